@@ -1,0 +1,273 @@
+#include "kleg/core/config_node.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace kleg {
+
+struct ConfigNode::Data {
+  std::string file;
+  YAML::Node root;
+  std::set<std::string> overridden;  // dotted keys set from the command line
+};
+
+namespace {
+
+const YAML::Node& yaml(const std::shared_ptr<void>& node) {
+  return *static_cast<const YAML::Node*>(node.get());
+}
+
+std::shared_ptr<void> wrap(const YAML::Node& node) {
+  return std::make_shared<YAML::Node>(node);
+}
+
+std::string childKey(const std::string& parent, const std::string& name) {
+  return parent.empty() ? name : parent + "." + name;
+}
+
+}  // namespace
+
+ConfigNode::ConfigNode(std::shared_ptr<Data> document, std::shared_ptr<void> node, std::string key)
+    : document_(std::move(document)), node_(std::move(node)), key_(std::move(key)) {}
+
+ConfigNode ConfigNode::loadString(const std::string& text, const std::string& file) {
+  auto document = std::make_shared<Data>();
+  document->file = file;
+  try {
+    document->root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError({file, e.mark.is_null() ? 0 : e.mark.line + 1}, "", "not valid YAML: " + e.msg);
+  }
+  if (!document->root.IsMap())
+    throw InputError({file, 0}, "", "the scenario must be a YAML mapping");
+  return ConfigNode(document, wrap(document->root), "");
+}
+
+ConfigNode ConfigNode::loadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({path, 0}, "", "cannot open the file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return loadString(text.str(), path);
+}
+
+void ConfigNode::override(const std::string& dotted_path, const std::string& yaml_value) {
+  const SourceLocation where{"--set " + dotted_path, 0};
+  YAML::Node value;
+  try {
+    value = YAML::Load(yaml_value);
+  } catch (const YAML::Exception& e) {
+    throw InputError(where, dotted_path, "not a valid YAML value: " + e.msg);
+  }
+  std::vector<std::string> parts;
+  std::stringstream stream(dotted_path);
+  for (std::string part; std::getline(stream, part, '.');) {
+    if (part.empty()) throw InputError(where, dotted_path, "empty component in the key");
+    parts.push_back(part);
+  }
+  if (parts.empty()) throw InputError(where, dotted_path, "empty key");
+
+  // Walk with copies of YAML::Node handles: they refer to the same document.
+  YAML::Node current = yaml(node_);
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const std::string& part = parts[i];
+    const bool last = i + 1 == parts.size();
+    if (current.IsSequence()) {
+      char* end = nullptr;
+      const long index = std::strtol(part.c_str(), &end, 10);
+      if (*end != '\0' || index < 0 || static_cast<std::size_t>(index) >= current.size())
+        throw InputError(where, dotted_path, "'" + part + "' is not an index of the list");
+      if (last) {
+        current[static_cast<std::size_t>(index)] = value;
+      } else {
+        YAML::Node next = current[static_cast<std::size_t>(index)];
+        current.reset(next);
+      }
+    } else {
+      if (!current.IsMap() && !current.IsNull())
+        throw InputError(where, dotted_path, "'" + part + "' is inside a value that is not a mapping");
+      if (last) {
+        current[part] = value;
+      } else {
+        if (!current[part]) current[part] = YAML::Node(YAML::NodeType::Map);
+        YAML::Node next = current[part];
+        current.reset(next);
+      }
+    }
+  }
+  // Record the normalised key so errors point at the command line.
+  std::string key;
+  YAML::Node walk = yaml(node_);
+  for (const std::string& part : parts) {
+    if (walk.IsSequence()) {
+      key += "[" + part + "]";
+      YAML::Node next = walk[static_cast<std::size_t>(std::stoul(part))];
+      walk.reset(next);
+    } else {
+      key = childKey(key, part);
+      YAML::Node next = walk[part];
+      walk.reset(next);
+    }
+  }
+  document_->overridden.insert(key);
+}
+
+const std::string& ConfigNode::file() const { return document_->file; }
+
+std::string ConfigNode::directory() const {
+  const std::string& f = document_->file;
+  const auto slash = f.find_last_of('/');
+  return slash == std::string::npos ? std::string(".") : f.substr(0, slash == 0 ? 1 : slash);
+}
+
+SourceLocation ConfigNode::where() const {
+  for (const std::string& set : document_->overridden) {
+    if (key_ == set || key_.rfind(set + ".", 0) == 0 || key_.rfind(set + "[", 0) == 0)
+      return {"--set " + set, 0};
+  }
+  const YAML::Mark mark = yaml(node_).Mark();
+  return {document_->file, mark.is_null() ? 0 : mark.line + 1};
+}
+
+bool ConfigNode::isMap() const { return yaml(node_).IsMap(); }
+bool ConfigNode::isSequence() const { return yaml(node_).IsSequence(); }
+bool ConfigNode::isScalar() const { return yaml(node_).IsScalar(); }
+bool ConfigNode::isNull() const { return !yaml(node_).IsDefined() || yaml(node_).IsNull(); }
+
+bool ConfigNode::has(const std::string& name) const {
+  if (!isMap()) return false;
+  const YAML::Node child = yaml(node_)[name];
+  return child.IsDefined() && !child.IsNull();
+}
+
+ConfigNode ConfigNode::operator[](const std::string& name) const {
+  if (!isMap()) fail("must be a mapping");
+  const YAML::Node child = yaml(node_)[name];
+  if (!child.IsDefined() || child.IsNull())
+    throw InputError(where(), childKey(key_, name), "missing");
+  return ConfigNode(document_, wrap(child), childKey(key_, name));
+}
+
+std::vector<std::string> ConfigNode::keys() const {
+  std::vector<std::string> names;
+  if (!isMap()) return names;
+  for (const auto& entry : yaml(node_)) {
+    if (!entry.first.IsScalar())
+      throw InputError(where(), key_, "keys must be plain names");
+    names.push_back(entry.first.Scalar());
+  }
+  return names;
+}
+
+void ConfigNode::allowOnly(std::initializer_list<const char*> allowed) const {
+  allowOnly(std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+void ConfigNode::allowOnly(const std::vector<std::string>& allowed) const {
+  if (!isMap()) fail("must be a mapping");
+  for (const auto& entry : yaml(node_)) {
+    if (!entry.first.IsScalar()) throw InputError(where(), key_, "keys must be plain names");
+    const std::string& name = entry.first.Scalar();
+    if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      const YAML::Mark mark = entry.first.Mark();
+      throw InputError({document_->file, mark.is_null() ? 0 : mark.line + 1}, childKey(key_, name),
+                       "unknown key (expected one of: " + list + ")");
+    }
+  }
+}
+
+std::size_t ConfigNode::size() const {
+  if (!isSequence()) fail("must be a list");
+  return yaml(node_).size();
+}
+
+ConfigNode ConfigNode::operator[](std::size_t index) const {
+  if (!isSequence()) fail("must be a list");
+  if (index >= yaml(node_).size()) fail("has no entry " + std::to_string(index));
+  return ConfigNode(document_, wrap(yaml(node_)[index]), key_ + "[" + std::to_string(index) + "]");
+}
+
+double ConfigNode::asNumber() const {
+  if (!isScalar()) fail("must be a number");
+  double value = 0.0;
+  try {
+    value = yaml(node_).as<double>();
+  } catch (const YAML::Exception&) {
+    fail("must be a number, not '" + yaml(node_).Scalar() + "'");
+  }
+  if (!std::isfinite(value)) fail("must be a finite number");
+  return value;
+}
+
+int ConfigNode::asInteger() const {
+  const double value = asNumber();
+  if (value != std::floor(value) || std::abs(value) > 1e9) fail("must be a whole number");
+  return static_cast<int>(value);
+}
+
+bool ConfigNode::asBool() const {
+  if (!isScalar()) fail("must be true or false");
+  try {
+    return yaml(node_).as<bool>();
+  } catch (const YAML::Exception&) {
+    fail("must be true or false, not '" + yaml(node_).Scalar() + "'");
+  }
+}
+
+std::string ConfigNode::asText() const {
+  if (!isScalar()) fail("must be a text value");
+  return yaml(node_).Scalar();
+}
+
+Eigen::VectorXd ConfigNode::asVector(int expected_size) const {
+  if (!isSequence()) fail("must be a list of numbers");
+  const int n = static_cast<int>(size());
+  if (expected_size >= 0 && n != expected_size)
+    fail("must have " + std::to_string(expected_size) + " numbers, not " + std::to_string(n));
+  Eigen::VectorXd v(n);
+  for (int i = 0; i < n; ++i) v[i] = (*this)[static_cast<std::size_t>(i)].asNumber();
+  return v;
+}
+
+std::vector<int> ConfigNode::asIntegers() const {
+  if (!isSequence()) fail("must be a list of whole numbers");
+  std::vector<int> v;
+  for (std::size_t i = 0; i < size(); ++i) v.push_back((*this)[i].asInteger());
+  return v;
+}
+
+double ConfigNode::number(const std::string& name, double fallback) const {
+  return has(name) ? (*this)[name].asNumber() : fallback;
+}
+int ConfigNode::integer(const std::string& name, int fallback) const {
+  return has(name) ? (*this)[name].asInteger() : fallback;
+}
+bool ConfigNode::boolean(const std::string& name, bool fallback) const {
+  return has(name) ? (*this)[name].asBool() : fallback;
+}
+std::string ConfigNode::text(const std::string& name, const std::string& fallback) const {
+  return has(name) ? (*this)[name].asText() : fallback;
+}
+
+double ConfigNode::positive() const {
+  const double value = asNumber();
+  if (value <= 0.0) fail("must be positive");
+  return value;
+}
+
+double ConfigNode::nonNegative() const {
+  const double value = asNumber();
+  if (value < 0.0) fail("must not be negative");
+  return value;
+}
+
+void ConfigNode::fail(const std::string& message) const { throw InputError(where(), key_, message); }
+
+}  // namespace kleg

@@ -1,0 +1,29 @@
+#pragma once
+/// Errors in what a user hands kleg: a scenario, a terrain file, a command line.
+/// They carry where they happened so the message can name file, line and key.
+
+#include <stdexcept>
+#include <string>
+
+namespace kleg {
+
+/// A place in an input file. line is 1-based; 0 when unknown (a whole file).
+struct SourceLocation {
+  std::string file;
+  int line = 0;
+};
+
+/// Bad input: printed as one line "file:line: key: message", exit status 2.
+class InputError : public std::runtime_error {
+ public:
+  InputError(SourceLocation where, std::string key, const std::string& message);
+
+  const SourceLocation& where() const { return where_; }
+  const std::string& key() const { return key_; }
+
+ private:
+  SourceLocation where_;
+  std::string key_;
+};
+
+}  // namespace kleg

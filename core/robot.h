@@ -1,0 +1,31 @@
+#pragma once
+/// The robot as the centroidal model sees it: a point mass with K legs, each
+/// a foot that can reach a box around its nominal position.
+
+#include <Eigen/Core>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace kleg {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+struct Leg {
+  std::string name;
+  Eigen::Vector3d nominal = Eigen::Vector3d::Zero();  ///< foot relative to CoM, body frame [m]
+  Eigen::Vector3d range = Eigen::Vector3d::Zero();    ///< half-widths of the reachable box [m]
+};
+
+struct Robot {
+  double mass = 0.0;                      ///< [kg]
+  double nominal_height = 0.0;            ///< CoM above terrain [m]
+  double max_normal_force = kInfinity;    ///< per foot [N]; infinite when not given
+  double swing_height = 0.08;             ///< foot clearance of the swing path in the output [m]
+  std::vector<Leg> legs;
+
+  int legCount() const { return static_cast<int>(legs.size()); }
+  bool hasMaxNormalForce() const { return max_normal_force < kInfinity; }
+};
+
+}  // namespace kleg

@@ -1,0 +1,97 @@
+#pragma once
+/// A scenario as SPEC section 5 writes it: robot, environment, task, gait,
+/// weights, planner and solver settings, validated and with defaults filled.
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "kleg/core/config_node.h"
+#include "kleg/core/no_go_region.h"
+#include "kleg/core/robot.h"
+#include "kleg/core/terrain.h"
+
+namespace kleg {
+
+class Phase;
+
+/// A force at the CoM over a time window (the whole horizon by default).
+struct ExternalPush {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();  ///< [N]
+  double start = 0.0;                               ///< [s]
+  double duration = kInfinity;                      ///< [s]
+};
+
+struct Environment {
+  double gravity = 9.81;  ///< g0 [m/s²]; the gravity vector is (0, 0, −g0)
+  double friction = 0.7;  ///< μ
+  std::shared_ptr<const Terrain> terrain;
+  std::vector<ExternalPush> external_forces;
+  std::vector<NoGoRegion> no_go;
+
+  Eigen::Vector3d gravityVector() const { return {0.0, 0.0, -gravity}; }
+};
+
+struct Task {
+  Eigen::Vector2d start = Eigen::Vector2d::Zero();  ///< [m]
+  Eigen::Vector2d goal = Eigen::Vector2d::Zero();   ///< [m]
+  double yaw = 0.0;                                  ///< [rad]
+  bool final_com_xy = true;
+  bool final_rest = true;
+};
+
+struct Gait {
+  double dt = 0.0;  ///< [s]
+  std::vector<std::shared_ptr<const Phase>> phases;
+
+  double duration() const;
+  int intervalCount() const;  ///< N = T/Δt
+};
+
+struct Weights {
+  double k = 1.0;
+  double F = 1e-4;
+  double S = 10.0;
+};
+
+struct PlannerSettings {
+  bool enabled = false;
+  std::string planner = "RRTConnect";
+  double time_limit = 1.0;  ///< [s]
+  unsigned seed = 1;
+};
+
+struct SolverSettings {
+  std::string name = "ipopt";
+  int max_iterations = 500;
+  double tolerance = 1e-6;
+  double time_limit = kInfinity;  ///< wall seconds
+  bool limited_memory = false;    ///< quasi-Newton Hessian instead of the exact one
+  bool verbose = true;            ///< one progress line per iteration
+};
+
+struct Scenario {
+  std::string name;
+  std::string file;
+  Robot robot;
+  Environment environment;
+  Task task;
+  Gait gait;
+  Weights weights;
+  PlannerSettings planner;
+  SolverSettings solver;
+  std::vector<std::string> plugins;  ///< phase-type libraries, as given
+
+  /// c_start = (start, h(start) + nominal_height).
+  Eigen::Vector3d startCom() const;
+  /// The goal at the height of the start CoM (the reference keeps z constant).
+  Eigen::Vector3d goalCom() const;
+};
+
+/// Validates and loads a scenario; throws InputError on any bad input.
+Scenario loadScenario(const ConfigNode& root);
+/// Reads the file and loads it, applying "key=value" overrides first.
+Scenario loadScenarioFile(const std::string& path, const std::vector<std::string>& overrides = {});
+
+}  // namespace kleg

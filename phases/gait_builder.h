@@ -1,0 +1,20 @@
+#pragma once
+/// The `gait` section of a scenario: Δt and the phases, written out
+/// (`phases`) or generated from a named pattern (`pattern`).
+
+#include "kleg/core/config_node.h"
+#include "kleg/core/robot.h"
+#include "kleg/core/scenario.h"
+
+namespace kleg {
+
+/// Validates the gait section: exactly one of phases/pattern, every duration
+/// a whole multiple of dt (the error names the phase).
+Gait buildGait(const ConfigNode& gait, const Robot& robot);
+
+/// Loads a shared library of phase types through its exported
+/// `kleg_register_phases`. Errors name `where` (the `plugins` entry or --plugin).
+void loadPhasePlugin(const std::string& path, const ConfigNode& where);
+void loadPhasePlugin(const std::string& path, const SourceLocation& where);
+
+}  // namespace kleg

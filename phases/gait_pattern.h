@@ -1,0 +1,30 @@
+#pragma once
+/// Generated gaits (SPEC section 2): `gait.pattern: {type, cycles, swing,
+/// stance, settle, order}` expands into phases for any number of legs.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "kleg/core/config_node.h"
+#include "kleg/phases/phase.h"
+
+namespace kleg {
+
+struct GaitPatternInfo {
+  std::string name;
+  std::string legs;     ///< which K it fits, e.g. "any", "4", "even"
+  std::string summary;
+};
+
+/// Every known pattern, for `kleg list`.
+std::vector<GaitPatternInfo> gaitPatterns();
+
+/// The phases of the pattern for a robot with `leg_count` legs; a pattern
+/// that does not fit K is an InputError naming the pattern and K.
+std::vector<std::shared_ptr<const Phase>> expandGaitPattern(const ConfigNode& pattern, int leg_count);
+
+/// The contact sets of one cycle's airborne steps, as support leg lists.
+std::vector<std::vector<int>> patternSteps(const std::string& type, int leg_count, const std::vector<int>& order);
+
+}  // namespace kleg

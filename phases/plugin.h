@@ -1,0 +1,18 @@
+#pragma once
+/// The entry point a phase plugin exports. In the plugin:
+///
+///   extern "C" void kleg_register_phases(kleg::PhaseRegistry& registry) {
+///     registry.add("my_phase", "what it does", [](const kleg::ConfigNode& node, const kleg::Robot& robot) {...});
+///   }
+
+namespace kleg {
+class PhaseRegistry;
+}
+
+extern "C" {
+using RegisterPhasesFunction = void (*)(kleg::PhaseRegistry&);
+}
+
+namespace kleg {
+constexpr const char* kRegisterPhasesSymbol = "kleg_register_phases";
+}

@@ -1,0 +1,213 @@
+#include "kleg/solvers/ipopt/ipopt_solver.h"
+
+#include <IpIpoptApplication.hpp>
+#include <IpIpoptData.hpp>
+#include <IpTNLP.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "kleg/solvers/progress.h"
+
+namespace kleg {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+using Clock = std::chrono::steady_clock;
+
+constexpr Number kIpoptInfinity = 1e19;  ///< Ipopt's default nlp_upper_bound_inf
+
+double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
+/// Problem seen through Ipopt's TNLP interface (C-style indices).
+class ProblemTnlp : public Ipopt::TNLP {
+ public:
+  ProblemTnlp(const Problem& problem, const SolverOptions& options, ProgressPrinter& progress)
+      : problem_(problem), options_(options), progress_(progress), start_(Clock::now()),
+        g_(problem.constraintCount()) {}
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override {
+    n = problem_.variableCount();
+    m = problem_.constraintCount();
+    nnz_jac_g = problem_.jacobianPattern().nonZeros();
+    nnz_h_lag = problem_.hessianPattern().nonZeros();
+    style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l, Number* g_u) override {
+    const auto clip = [](double v) { return std::clamp(v, -kIpoptInfinity, kIpoptInfinity); };
+    for (Index j = 0; j < n; ++j) {
+      x_l[j] = clip(problem_.variableLower()[j]);
+      x_u[j] = clip(problem_.variableUpper()[j]);
+    }
+    for (Index r = 0; r < m; ++r) {
+      g_l[r] = clip(problem_.constraintLower()[r]);
+      g_u[r] = clip(problem_.constraintUpper()[r]);
+    }
+    return true;
+  }
+
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*, Index, bool init_lambda,
+                          Number*) override {
+    if (init_z || init_lambda) return false;
+    if (init_x) std::copy(problem_.initialGuess().data(), problem_.initialGuess().data() + n, x);
+    return true;
+  }
+
+  bool eval_f(Index, const Number* x, bool, Number& f) override {
+    const auto t = Clock::now();
+    f = problem_.objective(x);
+    evaluation_seconds_ += seconds(t);
+    return std::isfinite(f);
+  }
+
+  bool eval_grad_f(Index, const Number* x, bool, Number* grad) override {
+    const auto t = Clock::now();
+    problem_.objectiveGradient(x, grad);
+    evaluation_seconds_ += seconds(t);
+    return true;
+  }
+
+  bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
+    const auto t = Clock::now();
+    problem_.constraints(x, g);
+    evaluation_seconds_ += seconds(t);
+    return true;
+  }
+
+  bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* rows, Index* cols, Number* values) override {
+    if (values == nullptr) {
+      const SparsityPattern& p = problem_.jacobianPattern();
+      std::copy(p.rows.begin(), p.rows.end(), rows);
+      std::copy(p.cols.begin(), p.cols.end(), cols);
+      return true;
+    }
+    const auto t = Clock::now();
+    problem_.jacobianValues(x, values);
+    evaluation_seconds_ += seconds(t);
+    return true;
+  }
+
+  bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool, Index,
+              Index* rows, Index* cols, Number* values) override {
+    if (values == nullptr) {
+      const SparsityPattern& p = problem_.hessianPattern();
+      std::copy(p.rows.begin(), p.rows.end(), rows);
+      std::copy(p.cols.begin(), p.cols.end(), cols);
+      return true;
+    }
+    const auto t = Clock::now();
+    problem_.hessianValues(x, obj_factor, lambda, values);
+    evaluation_seconds_ += seconds(t);
+    return true;
+  }
+
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number obj_value, Number inf_pr, Number inf_du,
+                             Number, Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    iterations_ = iter;
+    progress_.iteration({iter, obj_value, inf_pr, inf_du, seconds(start_)});
+    if (seconds(start_) > options_.time_limit) {
+      out_of_time_ = true;
+      return false;
+    }
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
+                         const Number*, const Number*, Number obj_value, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    x_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+    objective_ = obj_value;
+  }
+
+  const Eigen::VectorXd& solution() const { return x_; }
+  int iterations() const { return iterations_; }
+  bool outOfTime() const { return out_of_time_; }
+  double evaluationSeconds() const { return evaluation_seconds_; }
+
+ private:
+  const Problem& problem_;
+  const SolverOptions& options_;
+  ProgressPrinter& progress_;
+  Clock::time_point start_;
+  Eigen::VectorXd g_;
+  Eigen::VectorXd x_;
+  double objective_ = 0.0;
+  double evaluation_seconds_ = 0.0;
+  int iterations_ = 0;
+  bool out_of_time_ = false;
+};
+
+SolverStatus statusOf(Ipopt::ApplicationReturnStatus status, bool out_of_time) {
+  using S = Ipopt::ApplicationReturnStatus;
+  if (out_of_time) return SolverStatus::kTimeLimit;
+  switch (status) {
+    case S::Solve_Succeeded: return SolverStatus::kConverged;
+    case S::Solved_To_Acceptable_Level: return SolverStatus::kAcceptable;
+    case S::Maximum_Iterations_Exceeded: return SolverStatus::kMaxIterations;
+    case S::Maximum_CpuTime_Exceeded: return SolverStatus::kTimeLimit;
+    case S::Infeasible_Problem_Detected: return SolverStatus::kInfeasible;
+    case S::Diverging_Iterates: return SolverStatus::kDiverged;
+    default: return SolverStatus::kError;
+  }
+}
+
+const char* describe(Ipopt::ApplicationReturnStatus status) {
+  using S = Ipopt::ApplicationReturnStatus;
+  switch (status) {
+    case S::Solve_Succeeded: return "Ipopt: optimal solution found";
+    case S::Solved_To_Acceptable_Level: return "Ipopt: solved to acceptable level";
+    case S::Infeasible_Problem_Detected: return "Ipopt: converged to a point of local infeasibility";
+    case S::Search_Direction_Becomes_Too_Small: return "Ipopt: search direction becomes too small";
+    case S::Diverging_Iterates: return "Ipopt: iterates diverging";
+    case S::User_Requested_Stop: return "Ipopt: stopped at the wall-time limit";
+    case S::Feasible_Point_Found: return "Ipopt: feasible point found";
+    case S::Maximum_Iterations_Exceeded: return "Ipopt: maximum number of iterations exceeded";
+    case S::Restoration_Failed: return "Ipopt: restoration phase failed";
+    case S::Error_In_Step_Computation: return "Ipopt: error in step computation";
+    case S::Maximum_CpuTime_Exceeded: return "Ipopt: maximum CPU time exceeded";
+    case S::Not_Enough_Degrees_Of_Freedom: return "Ipopt: not enough degrees of freedom";
+    case S::Invalid_Problem_Definition: return "Ipopt: invalid problem definition";
+    case S::Invalid_Option: return "Ipopt: invalid option";
+    case S::Invalid_Number_Detected: return "Ipopt: invalid number (NaN or Inf) in an evaluation";
+    default: return "Ipopt: internal error";
+  }
+}
+
+}  // namespace
+
+SolverResult IpoptSolver::solve(const Problem& problem, const SolverOptions& options) const {
+  SolverResult result;
+  result.solver = name();
+  const auto start = Clock::now();
+  ProgressPrinter progress(options, name());
+  Ipopt::SmartPtr<ProblemTnlp> tnlp = new ProblemTnlp(problem, options, progress);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetIntegerValue("print_level", 0);
+  app->Options()->SetStringValue("sb", "yes");
+  app->Options()->SetStringValue("linear_solver", "mumps");
+  app->Options()->SetNumericValue("tol", options.tolerance);
+  app->Options()->SetNumericValue("constr_viol_tol", options.tolerance);
+  app->Options()->SetIntegerValue("max_iter", options.max_iterations);
+  app->Options()->SetStringValue("hessian_approximation", options.limited_memory ? "limited-memory" : "exact");
+  if (std::isfinite(options.time_limit)) app->Options()->SetNumericValue("max_cpu_time", options.time_limit);
+
+  Ipopt::ApplicationReturnStatus status = app->Initialize();
+  if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(tnlp);
+
+  result.seconds = seconds(start);
+  result.evaluation_seconds = tnlp->evaluationSeconds();
+  result.iterations = tnlp->iterations();
+  result.message = describe(status);
+  result.x = tnlp->solution().size() == problem.variableCount() ? tnlp->solution() : problem.initialGuess();
+  result.objective = problem.objective(result.x.data());
+  result.max_violation = problem.maxViolation(result.x.data());
+  result.status = confirmConvergence(statusOf(status, tnlp->outOfTime()), result.max_violation, options.tolerance);
+  return result;
+}
+
+}  // namespace kleg
