@@ -127,10 +127,12 @@ PlannerSettings loadPlanner(const ConfigNode& root) {
 
 SolverSettings loadSolver(const ConfigNode& root) {
   SolverSettings s;
+  s.name_location = root.where();
   if (!root.has("solver")) return s;
   const ConfigNode node = root["solver"];
   node.allowOnly({"name", "max_iterations", "tolerance", "time_limit", "hessian", "verbose"});
   s.name = node.text("name", s.name);
+  s.name_location = node.has("name") ? node["name"].where() : node.where();
   if (node.has("max_iterations")) {
     s.max_iterations = node["max_iterations"].asInteger();
     if (s.max_iterations <= 0) node["max_iterations"].fail("must be positive");

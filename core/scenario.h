@@ -69,6 +69,7 @@ struct SolverSettings {
   double time_limit = kInfinity;  ///< wall seconds
   bool limited_memory = false;    ///< quasi-Newton Hessian instead of the exact one
   bool verbose = true;            ///< one progress line per iteration
+  SourceLocation name_location;   ///< where `name` was given, for errors
 };
 
 struct Scenario {

@@ -34,6 +34,30 @@ SolverStatus confirmConvergence(SolverStatus backend_status, double max_violatio
   return max_violation <= tolerance ? SolverStatus::kConverged : SolverStatus::kAcceptable;
 }
 
+SolverOptions solverOptions(const SolverSettings& settings) {
+  SolverOptions options;
+  options.max_iterations = settings.max_iterations;
+  options.tolerance = settings.tolerance;
+  options.time_limit = settings.time_limit;
+  options.limited_memory = settings.limited_memory;
+  options.verbose = settings.verbose;
+  return options;
+}
+
+SolveSummary solveSummary(const SolverResult& result, double setup_seconds) {
+  SolveSummary s;
+  s.solver = result.solver;
+  s.status = statusName(result.status);
+  s.converged = result.converged();
+  s.message = result.message;
+  s.iterations = result.iterations;
+  s.solve_seconds = result.seconds;
+  s.setup_seconds = setup_seconds;
+  s.objective = result.objective;
+  s.max_violation = result.max_violation;
+  return s;
+}
+
 std::unique_ptr<Solver> makeSolver(const std::string& name) { return SolverRegistry::instance().create(name); }
 std::vector<std::string> solverNames() { return SolverRegistry::instance().names(); }
 bool hasSolver(const std::string& name) { return SolverRegistry::instance().has(name); }

@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "kleg/core/problem.h"
+#include "kleg/core/scenario.h"
+#include "kleg/core/solution_writer.h"
 
 namespace kleg {
 
@@ -73,5 +75,10 @@ bool hasSolver(const std::string& name);
 /// the tolerance and the unscaled violation is within it; otherwise a
 /// backend success is `acceptable`.
 SolverStatus confirmConvergence(SolverStatus backend_status, double max_violation, double tolerance);
+
+/// The options a scenario's `solver` section asks for.
+SolverOptions solverOptions(const SolverSettings& settings);
+/// The result in solution.json's words.
+SolveSummary solveSummary(const SolverResult& result, double setup_seconds);
 
 }  // namespace kleg

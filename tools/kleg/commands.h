@@ -1,0 +1,38 @@
+#pragma once
+/// The `kleg` subcommands (SPEC section 7). Each returns the exit status.
+
+#include <string>
+#include <vector>
+
+#include "session.h"
+
+namespace kleg::cli {
+
+struct PlanArguments {
+  ScenarioArguments scenario;
+  std::string solver;  ///< overrides solver.name
+  std::string out = "kleg_out";
+  bool plots = true;
+  bool quiet = false;  ///< no per-iteration progress
+};
+
+struct CompareArguments {
+  ScenarioArguments scenario;
+  std::vector<std::string> solvers{"ipopt", "nlopt-slsqp", "ceres"};
+  std::string out = "kleg_compare";
+};
+
+struct InspectArguments {
+  ScenarioArguments scenario;
+  std::string out;  ///< where layout.json and layout.png go; none when empty
+  bool plots = true;
+};
+
+int runPlan(const PlanArguments& arguments);
+int runCompare(const CompareArguments& arguments);
+int runCheck(const ScenarioArguments& arguments);
+int runInspect(const InspectArguments& arguments);
+int runList(const std::vector<std::string>& plugins);
+int runPlot(const std::string& solution, const std::string& out);
+
+}  // namespace kleg::cli

@@ -1,0 +1,78 @@
+/// `kleg compare`: one problem through several solvers, one table.
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <sstream>
+
+#include "commands.h"
+#include "kleg/core/atomic_file.h"
+#include "kleg/core/plan.h"
+#include "kleg/core/solution_writer.h"
+#include "kleg/solvers/solver.h"
+
+namespace kleg::cli {
+namespace {
+
+struct Row {
+  SolveSummary summary;
+  double resimulation_error = 0.0;
+};
+
+}  // namespace
+
+int runCompare(const CompareArguments& arguments) {
+  for (const std::string& name : arguments.solvers)
+    if (!hasSolver(name)) throw InputError({"--solvers", 0}, name, "unknown solver");
+  ScenarioArguments quiet = arguments.scenario;
+  quiet.overrides.push_back("solver.verbose=false");
+  const PreparedProblem prepared = prepare(quiet);
+  const PlanningProblem& pp = *prepared.problem;
+  std::printf("kleg compare %s: %d variables, %d constraints\n", prepared.scenario->name.c_str(),
+              pp.problem.variableCount(), pp.problem.constraintCount());
+
+  std::vector<Row> rows;
+  bool all_converged = true;
+  for (const std::string& name : arguments.solvers) {
+    std::printf("  %-12s solving ...\n", name.c_str());
+    std::fflush(stdout);
+    const SolverResult result = makeSolver(name)->solve(pp.problem, solverOptions(prepared.scenario->solver));
+    const Plan plan = extractPlan(pp, result.x);
+    rows.push_back({solveSummary(result, prepared.setup_seconds), resimulationError(pp, plan)});
+    all_converged = all_converged && result.converged();
+    std::printf("  %-12s %s\n", name.c_str(), result.brief().c_str());
+    std::fflush(stdout);
+  }
+
+  std::ostringstream csv;
+  csv << "solver,status,iterations,solve_seconds,objective,max_violation,resimulation_error\n";
+  nlohmann::json records = nlohmann::json::array();
+  std::printf("\n%-12s %-15s %6s %10s %18s %12s %12s\n", "solver", "status", "iter", "seconds", "objective",
+              "violation", "resim error");
+  for (const Row& row : rows) {
+    const SolveSummary& s = row.summary;
+    std::printf("%-12s %-15s %6d %10.4f %18.10g %12.3e %12.3e\n", s.solver.c_str(), s.status.c_str(), s.iterations,
+                s.solve_seconds, s.objective, s.max_violation, row.resimulation_error);
+    char line[256];
+    std::snprintf(line, sizeof line, "%s,%s,%d,%.6f,%.12g,%.6e,%.6e\n", s.solver.c_str(), s.status.c_str(),
+                  s.iterations, s.solve_seconds, s.objective, s.max_violation, row.resimulation_error);
+    csv << line;
+    records.push_back({{"scenario", prepared.scenario->name},
+                       {"solver", s.solver},
+                       {"status", s.status},
+                       {"converged", s.converged},
+                       {"message", s.message},
+                       {"iterations", s.iterations},
+                       {"solve_seconds", s.solve_seconds},
+                       {"setup_seconds", s.setup_seconds},
+                       {"objective", s.objective},
+                       {"max_violation", s.max_violation},
+                       {"resimulation_error", row.resimulation_error}});
+  }
+  makeDirectories(arguments.out);
+  writeFileAtomically(arguments.out + "/compare.csv", csv.str());
+  writeFileAtomically(arguments.out + "/compare.json", records.dump(1) + "\n");
+  std::printf("wrote %s/compare.csv and %s/compare.json\n", arguments.out.c_str(), arguments.out.c_str());
+  return all_converged ? kConverged : kNotConverged;
+}
+
+}  // namespace kleg::cli

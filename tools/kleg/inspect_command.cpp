@@ -1,0 +1,59 @@
+/// `kleg inspect`: the variable and constraint layout, block by block.
+#include <cstdio>
+
+#include "commands.h"
+#include "kleg/core/atomic_file.h"
+#include "kleg/core/solution_writer.h"
+
+namespace kleg::cli {
+
+int runInspect(const InspectArguments& arguments) {
+  const PreparedProblem prepared = prepare(arguments.scenario);
+  const Problem& problem = prepared.problem->problem;
+  const Scenario& s = *prepared.scenario;
+
+  std::printf("phases of %s (dt %.4g s):\n", s.name.c_str(), s.gait.dt);
+  for (const PhaseSpan& span : prepared.problem->layout.spans)
+    std::printf("  %3d  intervals [%4d, %4d)  %s\n", span.index, span.first_interval, span.end_interval,
+                s.gait.phases[static_cast<std::size_t>(span.index)]->describe().c_str());
+
+  std::printf("\nvariables: %d in %zu blocks\n", problem.variableCount(), problem.variableBlocks().size());
+  for (const VariableBlock& block : problem.variableBlocks())
+    std::printf("  [%6d, %6d)  %5d  %s\n", block.offset, block.offset + block.size, block.size, block.name.c_str());
+
+  // Jacobian nonzeros per constraint block.
+  const SparsityPattern& jac = problem.jacobianPattern();
+  std::vector<int> nonzeros(problem.constraintBlocks().size(), 0);
+  std::size_t block = 0;
+  for (int k = 0; k < jac.nonZeros(); ++k) {
+    while (block + 1 < nonzeros.size() && jac.rows[static_cast<std::size_t>(k)] >= problem.constraintOffset(block + 1))
+      ++block;
+    ++nonzeros[block];
+  }
+  std::printf("\nconstraints: %d rows in %zu blocks\n", problem.constraintCount(), problem.constraintBlocks().size());
+  for (std::size_t b = 0; b < problem.constraintBlocks().size(); ++b) {
+    const ConstraintBlock& c = *problem.constraintBlocks()[b];
+    std::printf("  [%6d, %6d)  %5d rows  %6d nonzeros  %s\n", problem.constraintOffset(b),
+                problem.constraintOffset(b) + c.rows(), c.rows(), nonzeros[b], c.name().c_str());
+  }
+  std::printf("\ncosts: %zu blocks, %d residuals\n", problem.costBlocks().size(), problem.residualCount());
+  for (const QuadraticCost& cost : problem.costBlocks())
+    std::printf("  %-10s w = %-8.3g %5d residuals  %s\n", costTermName(cost.term), cost.weight, cost.residualCount(),
+                cost.name.c_str());
+  std::printf("\nJacobian %d x %d, %d nonzeros (%.3f%%); Hessian of the Lagrangian %d nonzeros (lower triangle)\n",
+              problem.constraintCount(), problem.variableCount(), jac.nonZeros(),
+              100.0 * jac.nonZeros() / std::max(1.0, 1.0 * problem.constraintCount() * problem.variableCount()),
+              problem.hessianPattern().nonZeros());
+
+  if (!arguments.out.empty()) {
+    makeDirectories(arguments.out);
+    const std::string layout = arguments.out + "/layout.json";
+    writeFileAtomically(layout, layoutJson(problem));
+    std::printf("wrote %s\n", layout.c_str());
+    std::fflush(stdout);
+    if (arguments.plots) runPlotScript({"--layout", layout, "--out", arguments.out});
+  }
+  return kConverged;
+}
+
+}  // namespace kleg::cli

@@ -1,0 +1,28 @@
+/// `kleg list`: what this build knows by name.
+#include <cstdio>
+
+#include "commands.h"
+#include "kleg/core/terrain_registry.h"
+#include "kleg/phases/gait_builder.h"
+#include "kleg/phases/gait_pattern.h"
+#include "kleg/phases/phase_registry.h"
+#include "kleg/solvers/solver.h"
+
+namespace kleg::cli {
+
+int runList(const std::vector<std::string>& plugins) {
+  for (const std::string& plugin : plugins) loadPhasePlugin(plugin, SourceLocation{"--plugin", 0});
+  std::printf("phase types:\n");
+  for (const auto& entry : PhaseRegistry::instance().entries())
+    std::printf("  %-12s %s\n", entry.type.c_str(), entry.summary.c_str());
+  std::printf("gait patterns:\n");
+  for (const auto& pattern : gaitPatterns())
+    std::printf("  %-12s K %-5s %s\n", pattern.name.c_str(), pattern.legs.c_str(), pattern.summary.c_str());
+  std::printf("terrains:\n");
+  for (const auto& type : terrainTypes()) std::printf("  %s\n", type.c_str());
+  std::printf("solvers:\n");
+  for (const auto& name : solverNames()) std::printf("  %s\n", name.c_str());
+  return kConverged;
+}
+
+}  // namespace kleg::cli

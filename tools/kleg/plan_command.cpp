@@ -1,0 +1,47 @@
+/// `kleg plan`: terrain pass, assembly, solve, outputs, figures.
+#include <cstdio>
+#include <iostream>
+
+#include "commands.h"
+#include "kleg/core/plan.h"
+#include "kleg/core/solution_writer.h"
+#include "kleg/solvers/solver.h"
+
+namespace kleg::cli {
+
+int runPlan(const PlanArguments& arguments) {
+  ScenarioArguments scenario_arguments = arguments.scenario;
+  if (!arguments.solver.empty()) scenario_arguments.overrides.push_back("solver.name=" + arguments.solver);
+  if (arguments.quiet) scenario_arguments.overrides.push_back("solver.verbose=false");
+  PreparedProblem prepared = prepare(scenario_arguments);
+  const Scenario& scenario = *prepared.scenario;
+  const PlanningProblem& pp = *prepared.problem;
+  std::printf("kleg plan %s: %d legs, %d intervals, %d variables, %d constraints (setup %.3f s)\n",
+              scenario.name.c_str(), scenario.robot.legCount(), pp.layout.interval_count,
+              pp.problem.variableCount(), pp.problem.constraintCount(), prepared.setup_seconds);
+  std::fflush(stdout);
+
+  const auto solver = makeSolver(scenario.solver.name);
+  const SolverResult result = solver->solve(pp.problem, solverOptions(scenario.solver));
+  const Plan plan = extractPlan(pp, result.x);
+  const SolveSummary summary = solveSummary(result, prepared.setup_seconds);
+  const auto written = writePlanFiles(arguments.out, pp, plan, summary);
+
+  std::printf("\n%s\n", result.brief().c_str());
+  if (!result.converged())
+    std::printf("NOT CONVERGED (%s): %s; outputs are marked status \"%s\"\n", statusName(result.status),
+                result.message.c_str(), statusName(result.status));
+  std::printf("objective terms: lin_mom %.6g, ang_mom %.6g, force %.6g, foothold %.6g; re-simulation error %.3e\n",
+              plan.objective_terms.at("lin_mom"), plan.objective_terms.at("ang_mom"),
+              plan.objective_terms.at("force"), plan.objective_terms.at("foothold"), resimulationError(pp, plan));
+  for (const auto& path : written) std::printf("wrote %s\n", path.c_str());
+  std::fflush(stdout);
+  if (arguments.plots) runPlotScript({arguments.out + "/solution.json", "--out", arguments.out});
+  return result.converged() ? kConverged : kNotConverged;
+}
+
+int runPlot(const std::string& solution, const std::string& out) {
+  return runPlotScript({solution, "--out", out}) ? kConverged : kBadInput;
+}
+
+}  // namespace kleg::cli
