@@ -1,0 +1,21 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable for every C++ test under tests/<area>/.
+file(GLOB KLEG_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
+add_executable(kleg_tests ${KLEG_TEST_SOURCES})
+target_compile_options(kleg_tests PRIVATE -Wall -Wextra)
+target_include_directories(kleg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(kleg_tests PRIVATE kleg GTest::gtest GTest::gtest_main)
+target_compile_definitions(kleg_tests PRIVATE
+  KLEG_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+  KLEG_BINARY="$<TARGET_FILE:kleg_cli>")
+add_dependencies(kleg_tests kleg_cli)
+gtest_discover_tests(kleg_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+find_program(KLEG_TEST_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(KLEG_TEST_PYTHON)
+  add_test(NAME plot_script
+    COMMAND ${KLEG_TEST_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/plot -v)
+  set_tests_properties(plot_script PROPERTIES ENVIRONMENT "KLEG_PLOT_SCRIPT=${PROJECT_SOURCE_DIR}/tools/plot/kleg_plot.py")
+endif()

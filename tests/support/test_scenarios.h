@@ -1,0 +1,56 @@
+#pragma once
+/// Scenario texts the tests build problems from, and the one-liners that
+/// turn them into assembled problems.
+
+#include <memory>
+#include <string>
+
+#include "kleg/core/planning_problem.h"
+#include "kleg/core/scenario.h"
+
+namespace kleg::test {
+
+/// The legs block of a quadruped (LF, RF, LH, RH).
+inline std::string quadrupedRobot(double mass = 30.0, const std::string& extra = "") {
+  return "robot:\n"
+         "  mass: " + std::to_string(mass) + "\n"
+         "  nominal_height: 0.45\n" + extra +
+         "  legs:\n"
+         "    - {name: LF, nominal: [0.35, 0.20, -0.45], range: [0.15, 0.10, 0.10]}\n"
+         "    - {name: RF, nominal: [0.35, -0.20, -0.45], range: [0.15, 0.10, 0.10]}\n"
+         "    - {name: LH, nominal: [-0.35, 0.20, -0.45], range: [0.15, 0.10, 0.10]}\n"
+         "    - {name: RH, nominal: [-0.35, -0.20, -0.45], range: [0.15, 0.10, 0.10]}\n";
+}
+
+/// A quadruped with the given gait section body (indented two spaces) and task.
+inline std::string quadrupedScenario(const std::string& gait, const std::string& goal = "[0.3, 0.0]",
+                                     const std::string& extra = "") {
+  return quadrupedRobot() +
+         "task: {start: [0.0, 0.0], goal: " + goal + "}\n"
+         "gait:\n" + gait + extra;
+}
+
+/// Stance 0.2, trot pair, trot pair, stance 0.2 at dt 0.05 (1 s).
+inline std::string smallTrot(double dt = 0.05) {
+  return quadrupedScenario("  dt: " + std::to_string(dt) +
+                           "\n"
+                           "  phases:\n"
+                           "    - {type: stance, duration: 0.2}\n"
+                           "    - {type: support, legs: [0, 3], duration: 0.3}\n"
+                           "    - {type: support, legs: [1, 2], duration: 0.3}\n"
+                           "    - {type: stance, duration: 0.2}\n");
+}
+
+/// Standing still: start == goal, one stance phase.
+inline std::string standingStill(double duration = 0.4) {
+  return quadrupedScenario("  dt: 0.05\n  phases:\n    - {type: stance, duration: " + std::to_string(duration) + "}\n",
+                           "[0.0, 0.0]");
+}
+
+inline std::shared_ptr<const Scenario> scenarioFrom(const std::string& yaml, const std::string& file = "test.yaml") {
+  return std::make_shared<Scenario>(loadScenario(ConfigNode::loadString(yaml, file)));
+}
+
+inline PlanningProblem problemFrom(const std::string& yaml) { return assemble(scenarioFrom(yaml)); }
+
+}  // namespace kleg::test
