@@ -36,7 +36,8 @@ int runPlan(const PlanArguments& arguments) {
               plan.objective_terms.at("force"), plan.objective_terms.at("foothold"), resimulationError(pp, plan));
   for (const auto& path : written) std::printf("wrote %s\n", path.c_str());
   std::fflush(stdout);
-  if (arguments.plots) runPlotScript({arguments.out + "/solution.json", "--out", arguments.out});
+  if (arguments.plots)
+    runPlotScript({arguments.out + "/solution.json", "--layout", arguments.out + "/layout.json", "--out", arguments.out});
   return result.converged() ? kConverged : kNotConverged;
 }
 

@@ -1,0 +1,1312 @@
+#!/usr/bin/env python3
+"""Figures for a kleg plan: CoM, momenta, contact forces, feet, top and side
+views over the terrain, an animation, and the problem layout.
+
+Usage
+    kleg_plot.py SOLUTION.json --out DIR [--terrain TERRAIN.json] [--no-animation]
+    kleg_plot.py --layout LAYOUT.json --out DIR
+    kleg_plot.py SOLUTION.json --layout LAYOUT.json --out DIR     (both at once)
+    --jobs J draws J figures at a time in forked processes (default: the CPUs,
+    at most 4; --jobs 1 draws everything in this process).
+
+Figures written to DIR (PNG, 1200 x 800 px):
+    com.png         CoM x, y, z over time, with the reference when given
+    momentum.png    linear and angular momentum per axis, references dashed
+    forces.png      contact force per leg with the friction pyramid
+                    (|f_x|, |f_y| <= mu f_z) and f_max, and the gait diagram
+    feet.png        foot x, y, z over time, one column per leg
+    top_view.png    terrain, body path, heading, desired and optimized
+                    footholds, gaps and no-go regions
+    side_view.png   x-z view: terrain profile along the path, CoM and feet
+    plan.gif        animation of feet, CoM and contact forces (skipped with
+                    --no-animation or when Pillow is missing)
+    layout.png      variable blocks, constraint blocks and the Jacobian
+                    sparsity pattern (layout mode)
+
+SOLUTION.json: the keys of SPEC section 6 (scenario, solver, status, dt, mass,
+gravity[3], friction, legs, time[N+1], com/lin_mom/ang_mom[N+1][3],
+contact[N][K], force[N][K][3], foot[N][K][3], footholds, external_force[N][3]),
+and optionally
+    reference         {com, lin_mom, ang_mom: [N+1][3], yaw: [N+1]}, each optional
+    max_normal_force  number or null
+    terrain           {type: str,
+                       samples: {x: [nx], y: [ny], height: [ny][nx]},
+                       gaps: [[x0, x1], ...],
+                       no_go: [{circle: [x, y, r]} | {polygon: [[x, y], ...]}]}
+TERRAIN.json holds the same terrain object (bare, or as {"terrain": {...}}) and
+takes precedence over the one in SOLUTION.json. Without samples the ground is
+drawn from the foothold heights (0 when there are none).
+
+LAYOUT.json:
+    {"variables":   [{"name": str, "offset": int, "size": int}, ...],
+     "constraints": [{"name": str, "offset": int, "size": int}, ...],
+     "jacobian":    {"rows": [int, ...], "cols": [int, ...]},
+     "variable_count": int, "constraint_count": int}
+Offsets are 0-based indices into the variable vector and the constraint rows;
+jacobian holds one (row, col) pair per structural nonzero.
+
+Exit status: 0 written; 2 bad usage or malformed input (one line on stderr
+naming the file and the key, nothing written); 3 matplotlib is not installed.
+The paths written are printed one per line.
+"""
+
+import argparse
+import contextlib
+import json
+import math
+import os
+import re
+import sys
+import tempfile
+
+EXIT_BAD_INPUT = 2
+EXIT_NO_MATPLOTLIB = 3
+
+FIG_SIZE = (12.0, 8.0)  # [in], at DPI: 1200 x 800 px
+DPI = 100
+GIF_SIZE = (8.0, 3.4)   # [in]
+GIF_DPI = 80
+GIF_MAX_FRAMES = 60
+
+AXIS_COLORS = ("#c0392b", "#27864a", "#2c6fbb")  # x, y, z
+LEG_COLORS = ("#1b9e77", "#d95f02", "#7570b3", "#e7298a",
+              "#66a61e", "#e6ab02", "#a6761d", "#666666")
+REF_STYLE = {"color": "0.25", "ls": "--", "lw": 1.2}
+FLIGHT_COLOR = "#dbe7f3"
+SWING_COLOR = "0.93"
+FRICTION_COLOR = "#8fb8de"
+GROUND_COLOR = "#d9cbb3"
+GROUND_EDGE = "#8c7a5b"
+NO_GO_COLOR = "#c0392b"
+
+
+# --------------------------------------------------------------------------
+# Input checking (plain Python, so that it works without numpy/matplotlib)
+# --------------------------------------------------------------------------
+
+class InputError(Exception):
+    """A malformed input file; str() is the one-line message."""
+
+    def __init__(self, path, key, message):
+        where = f"{path}: key '{key}'" if key else path
+        super().__init__(f"kleg: {where}: {message}")
+
+
+def _is_number(v):
+    return isinstance(v, (int, float)) and not isinstance(v, bool) \
+        and math.isfinite(v)
+
+
+def _is_int(v):
+    return isinstance(v, int) and not isinstance(v, bool)
+
+
+def _dims_text(dims):
+    return "".join(f"[{'n' if d is None else d}]" for d in dims)
+
+
+class _Checker:
+    """Checks the shape and leaf type of nested JSON arrays."""
+
+    def __init__(self, path):
+        self.path = path
+
+    def fail(self, key, message):
+        raise InputError(self.path, key, message)
+
+    def array(self, value, key, dims, leaf="number"):
+        """value must be nested lists of shape dims; leaf 'number' or 'bool'."""
+        self._array(value, key, key, dims, dims, leaf)
+        return value
+
+    def _array(self, value, top, key, dims, all_dims, leaf):
+        if not dims:
+            ok = isinstance(value, bool) if leaf == "bool" else _is_number(value)
+            if not ok:
+                kind = "true/false" if leaf == "bool" else "a finite number"
+                self.fail(top, f"{key} is {json.dumps(value)[:40]}, expected {kind}")
+            return
+        if not isinstance(value, list):
+            self.fail(top, f"expected an array of shape {_dims_text(all_dims)}, "
+                           f"{key} is not an array")
+        if dims[0] is not None and len(value) != dims[0]:
+            self.fail(top, f"expected shape {_dims_text(all_dims)}, "
+                           f"{key} has length {len(value)}")
+        for i, item in enumerate(value):
+            self._array(item, top, f"{key}[{i}]", dims[1:], all_dims, leaf)
+
+    def number(self, obj, key, positive=False, prefix=""):
+        if key not in obj:
+            self.fail(prefix + key, "missing")
+        v = obj[key]
+        if not _is_number(v) or (positive and v <= 0):
+            kind = "a positive number" if positive else "a finite number"
+            self.fail(prefix + key, f"is {json.dumps(v)[:40]}, expected {kind}")
+        return float(v)
+
+    def integer(self, obj, key, lo, hi, prefix=""):
+        if key not in obj:
+            self.fail(prefix + key, "missing")
+        v = obj[key]
+        if not _is_int(v) or not lo <= v <= hi:
+            self.fail(prefix + key, f"is {json.dumps(v)[:40]}, "
+                                    f"expected an integer in [{lo}, {hi}]")
+        return v
+
+    def string(self, obj, key, prefix=""):
+        if key not in obj:
+            self.fail(prefix + key, "missing")
+        if not isinstance(obj[key], str):
+            self.fail(prefix + key, "expected a string")
+        return obj[key]
+
+    def mapping(self, obj, key):
+        if not isinstance(obj, dict):
+            self.fail(key, "expected an object")
+        return obj
+
+
+def load_json(path):
+    try:
+        with open(path, encoding="utf-8") as f:
+            text = f.read()
+    except OSError as e:
+        raise InputError(path, None, f"cannot read: {e.strerror}") from None
+    except UnicodeDecodeError:
+        raise InputError(path, None, "not valid JSON: not UTF-8 text") from None
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as e:
+        raise InputError(f"{path}:{e.lineno}", None,
+                         f"not valid JSON: {e.msg}") from None
+
+
+REQUIRED_SCALARS = ("dt", "mass", "friction")
+KNOT_VECTORS = ("com", "lin_mom", "ang_mom")
+
+
+def check_solution(doc, path):
+    """Validate a solution.json document; returns it."""
+    ck = _Checker(path)
+    if not isinstance(doc, dict):
+        ck.fail(None, "expected a JSON object at the top level")
+    for key in ("scenario", "solver", "status"):
+        ck.string(doc, key)
+    for key in REQUIRED_SCALARS:
+        ck.number(doc, key, positive=True)
+    for key in ("gravity", "legs", "time") + KNOT_VECTORS + (
+            "contact", "force", "foot", "footholds", "external_force"):
+        if key not in doc:
+            ck.fail(key, "missing")
+    ck.array(doc["gravity"], "gravity", [3])
+    legs = doc["legs"]
+    if not isinstance(legs, list) or not legs or \
+            not all(isinstance(n, str) for n in legs):
+        ck.fail("legs", "expected a non-empty array of leg names")
+    time = ck.array(doc["time"], "time", [None])
+    n = len(time) - 1
+    k = len(legs)
+    if n < 1:
+        ck.fail("time", "expected at least 2 knots")
+    dt = doc["dt"]
+    for i in range(n):
+        step = time[i + 1] - time[i]
+        if step <= 0 or abs(step - dt) > 1e-3 * dt:
+            ck.fail("time", f"time[{i + 1}] - time[{i}] = {step:.6g} "
+                            f"does not match dt = {dt:.6g}")
+    for key in KNOT_VECTORS:
+        ck.array(doc[key], key, [n + 1, 3])
+    ck.array(doc["contact"], "contact", [n, k], leaf="bool")
+    ck.array(doc["force"], "force", [n, k, 3])
+    ck.array(doc["foot"], "foot", [n, k, 3])
+    ck.array(doc["external_force"], "external_force", [n, 3])
+    _check_footholds(ck, doc["footholds"], n, k, doc["contact"])
+    _check_reference(ck, doc.get("reference"), n)
+    fmax = doc.get("max_normal_force")
+    if fmax is not None and (not _is_number(fmax) or fmax <= 0):
+        ck.fail("max_normal_force", "expected a positive number or null")
+    if doc.get("terrain") is not None:
+        check_terrain(doc["terrain"], path, "terrain.")
+    return doc
+
+
+def _check_footholds(ck, footholds, n, k, contact):
+    if not isinstance(footholds, list):
+        ck.fail("footholds", "expected an array")
+    for j, fh in enumerate(footholds):
+        key = f"footholds[{j}]"
+        if not isinstance(fh, dict):
+            ck.fail(key, "expected an object")
+        leg = ck.integer(fh, "leg", 0, k - 1, prefix=key + ".")
+        first = ck.integer(fh, "first_interval", 0, n - 1, prefix=key + ".")
+        last = ck.integer(fh, "last_interval", first, n - 1, prefix=key + ".")
+        for sub in ("position", "desired"):
+            if sub not in fh:
+                ck.fail(f"{key}.{sub}", "missing")
+            ck.array(fh[sub], f"{key}.{sub}", [3])
+        if not all(contact[i][leg] for i in range(first, last + 1)):
+            ck.fail(key, f"leg {leg} is not in contact on every interval "
+                         f"{first}..{last}")
+
+
+def _check_reference(ck, ref, n):
+    if ref is None:
+        return
+    ck.mapping(ref, "reference")
+    for key in KNOT_VECTORS:
+        if ref.get(key) is not None:
+            ck.array(ref[key], f"reference.{key}", [n + 1, 3])
+    if ref.get("yaw") is not None:
+        ck.array(ref["yaw"], "reference.yaw", [n + 1])
+
+
+def check_terrain(terrain, path, prefix=""):
+    """Validate a terrain object (see the module docstring)."""
+    ck = _Checker(path)
+    if not isinstance(terrain, dict):
+        ck.fail(prefix.rstrip(".") or None, "expected a terrain object")
+    if "type" in terrain and not isinstance(terrain["type"], str):
+        ck.fail(prefix + "type", "expected a string")
+    samples = terrain.get("samples")
+    if samples is not None:
+        key = prefix + "samples"
+        ck.mapping(samples, key)
+        for axis in ("x", "y", "height"):
+            if axis not in samples:
+                ck.fail(f"{key}.{axis}", "missing")
+        xs = ck.array(samples["x"], key + ".x", [None])
+        ys = ck.array(samples["y"], key + ".y", [None])
+        for name, values in (("x", xs), ("y", ys)):
+            if len(values) < 2 or any(b <= a for a, b in zip(values, values[1:])):
+                ck.fail(f"{key}.{name}", "expected at least 2 increasing values")
+        ck.array(samples["height"], key + ".height", [len(ys), len(xs)])
+    gaps = terrain.get("gaps") or []
+    ck.array(gaps, prefix + "gaps", [None, 2])
+    for j, (x0, x1) in enumerate(gaps):
+        if x1 <= x0:
+            ck.fail(f"{prefix}gaps[{j}]", "expected [x0, x1] with x0 < x1")
+    no_go = terrain.get("no_go") or []
+    if not isinstance(no_go, list):
+        ck.fail(prefix + "no_go", "expected an array")
+    for j, region in enumerate(no_go):
+        key = f"{prefix}no_go[{j}]"
+        if isinstance(region, dict) and "circle" in region:
+            ck.array(region["circle"], key + ".circle", [3])
+            if region["circle"][2] <= 0:
+                ck.fail(key + ".circle", "radius must be positive")
+        elif isinstance(region, dict) and "polygon" in region:
+            ck.array(region["polygon"], key + ".polygon", [None, 2])
+            if len(region["polygon"]) < 3:
+                ck.fail(key + ".polygon", "expected at least 3 vertices")
+        else:
+            ck.fail(key, "expected {circle: [x, y, r]} or {polygon: [[x, y], ...]}")
+    return terrain
+
+
+def load_terrain_file(path):
+    doc = load_json(path)
+    if isinstance(doc, dict) and isinstance(doc.get("terrain"), dict):
+        return check_terrain(doc["terrain"], path, "terrain.")
+    return check_terrain(doc, path)
+
+
+def check_layout(doc, path):
+    """Validate a layout.json document (see the module docstring)."""
+    ck = _Checker(path)
+    if not isinstance(doc, dict):
+        ck.fail(None, "expected a JSON object at the top level")
+    n = ck.integer(doc, "variable_count", 0, 1 << 40)
+    m = ck.integer(doc, "constraint_count", 0, 1 << 40)
+    for key, count in (("variables", n), ("constraints", m)):
+        blocks = doc.get(key)
+        if not isinstance(blocks, list):
+            ck.fail(key, "missing or not an array")
+        for j, block in enumerate(blocks):
+            bkey = f"{key}[{j}]"
+            if not isinstance(block, dict):
+                ck.fail(bkey, "expected an object")
+            ck.string(block, "name", prefix=bkey + ".")
+            offset = ck.integer(block, "offset", 0, count, prefix=bkey + ".")
+            ck.integer(block, "size", 0, count - offset, prefix=bkey + ".")
+    jac = doc.get("jacobian")
+    if not isinstance(jac, dict):
+        ck.fail("jacobian", "missing or not an object")
+    for key, count in (("rows", m), ("cols", n)):
+        values = jac.get(key)
+        if not isinstance(values, list):
+            ck.fail(f"jacobian.{key}", "missing or not an array")
+        for j, v in enumerate(values):
+            if not _is_int(v) or not 0 <= v < count:
+                ck.fail(f"jacobian.{key}", f"entry {j} is {json.dumps(v)[:40]}, "
+                                           f"expected an integer in [0, {count - 1}]")
+    if len(jac["rows"]) != len(jac["cols"]):
+        ck.fail("jacobian", f"rows has {len(jac['rows'])} entries, "
+                            f"cols has {len(jac['cols'])}")
+    return doc
+
+
+# --------------------------------------------------------------------------
+# Output
+# --------------------------------------------------------------------------
+
+def current_umask():
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+@contextlib.contextmanager
+def atomic_path(final_path):
+    """Yields a temporary path beside final_path; renames it on success."""
+    folder, name = os.path.split(final_path)
+    stem, ext = os.path.splitext(name)
+    fd, tmp = tempfile.mkstemp(prefix=f".{stem}.", suffix=ext, dir=folder or ".")
+    os.close(fd)
+    try:
+        yield tmp
+        os.chmod(tmp, 0o666 & ~current_umask())  # mkstemp makes it private
+        os.replace(tmp, final_path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+
+
+class Writer:
+    """Saves figures atomically into one folder and remembers what it wrote."""
+
+    def __init__(self, folder):
+        self.folder = folder
+        self.written = []
+
+    def path(self, name):
+        return os.path.join(self.folder, name)
+
+    def save(self, fig, name):
+        final = self.path(name)
+        with atomic_path(final) as tmp:
+            fig.savefig(tmp, format="png", dpi=DPI)
+        self.written.append(final)
+
+
+# --------------------------------------------------------------------------
+# Plotting (numpy and matplotlib are imported by main() once input is valid)
+# --------------------------------------------------------------------------
+
+np = None
+mpl = None
+
+
+def import_matplotlib():
+    global np, mpl
+    import numpy
+    import matplotlib
+    matplotlib.use("Agg")
+    np, mpl = numpy, matplotlib
+    mpl.rcParams.update({
+        "font.family": "STIXGeneral",
+        "mathtext.fontset": "stix",
+        "font.size": 12,
+        "axes.titlesize": 13,
+        "axes.labelsize": 12,
+        "legend.fontsize": 10,
+        "xtick.labelsize": 10.5,
+        "ytick.labelsize": 10.5,
+        "figure.titlesize": 15,
+        "axes.grid": True,
+        "grid.color": "0.85",
+        "grid.linewidth": 0.6,
+        "axes.spines.top": False,
+        "axes.spines.right": False,
+        "axes.linewidth": 0.8,
+        "lines.linewidth": 1.6,
+        "legend.frameon": True,
+        "legend.framealpha": 0.9,
+        "legend.edgecolor": "0.8",
+        "savefig.facecolor": "white",
+    })
+
+
+def new_figure(size=FIG_SIZE, dpi=DPI, layout=None):
+    """A figure on an Agg canvas. The plan figures place their axes with fixed
+    margins (MARGINS): an automatic layout pass would double the render time."""
+    from matplotlib.figure import Figure
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    fig = Figure(figsize=size, dpi=dpi, layout=layout)
+    FigureCanvasAgg(fig)
+    return fig
+
+
+MARGINS = {"left": 0.068, "right": 0.985, "top": 0.925, "bottom": 0.075}
+
+
+def margins(**overrides):
+    return {**MARGINS, **overrides}
+
+
+def leg_color(index):
+    if index < len(LEG_COLORS):
+        return LEG_COLORS[index]
+    return mpl.colormaps["tab20"](index % 20)
+
+
+class Plan:
+    """The solution as numpy arrays, with the derived quantities figures share."""
+
+    def __init__(self, doc, terrain):
+        self.legs = doc["legs"]
+        self.n, self.k = len(doc["time"]) - 1, len(self.legs)
+        self.mass = float(doc["mass"])
+        self.gravity = np.asarray(doc["gravity"], float)
+        self.mu = float(doc["friction"])
+        self.fmax = doc.get("max_normal_force")
+        self.t = np.asarray(doc["time"], float)
+        self.com = np.asarray(doc["com"], float)
+        self.lin_mom = np.asarray(doc["lin_mom"], float)
+        self.ang_mom = np.asarray(doc["ang_mom"], float)
+        self.contact = np.asarray(doc["contact"], bool)
+        self.force = np.asarray(doc["force"], float)
+        self.foot = np.asarray(doc["foot"], float)
+        self.footholds = doc["footholds"]
+        ref = doc.get("reference") or {}
+        self.ref = {key: np.asarray(ref[key], float)
+                    for key in KNOT_VECTORS + ("yaw",) if ref.get(key) is not None}
+        self.terrain = terrain or {}
+        self.ground = Ground(self.terrain, self.footholds)
+        self.t_mid = 0.5 * (self.t[:-1] + self.t[1:])
+        self.title = f"{doc['scenario']}  ({doc['solver']}, {doc['status']})"
+
+    def contact_runs(self, leg):
+        """(first, last) interval of each maximal run in contact."""
+        return runs(self.contact[:, leg])
+
+    def flight_runs(self):
+        return runs(~self.contact.any(axis=1))
+
+
+def runs(mask):
+    """(first, last) index pairs of the maximal True runs of a 1-D mask."""
+    padded = np.concatenate(([False], np.asarray(mask, bool), [False]))
+    edges = np.flatnonzero(padded[1:] != padded[:-1])
+    return list(zip(edges[0::2], edges[1::2] - 1))
+
+
+class Ground:
+    """Terrain height: bilinear in the samples, else the nearest foothold's z."""
+
+    def __init__(self, terrain, footholds):
+        samples = terrain.get("samples")
+        self.has_samples = samples is not None
+        if self.has_samples:
+            self.x = np.asarray(samples["x"], float)
+            self.y = np.asarray(samples["y"], float)
+            self.h = np.asarray(samples["height"], float)
+        pts = [fh["position"] for fh in footholds]
+        self.points = np.asarray(pts, float).reshape(-1, 3)
+        self.gaps = terrain.get("gaps") or []
+        self.no_go = terrain.get("no_go") or []
+        self.type = terrain.get("type", "flat" if not self.has_samples else "")
+
+    def height(self, x, y):
+        x = np.asarray(x, float)
+        y = np.broadcast_to(np.asarray(y, float), x.shape)
+        if self.has_samples:
+            return self._bilinear(x, y)
+        if len(self.points) == 0:
+            return np.zeros_like(x)
+        d2 = (x[..., None] - self.points[:, 0]) ** 2 + \
+             (y[..., None] - self.points[:, 1]) ** 2
+        return self.points[np.argmin(d2, axis=-1), 2]
+
+    def _bilinear(self, x, y):
+        def locate(grid, v):
+            v = np.clip(v, grid[0], grid[-1])
+            i = np.clip(np.searchsorted(grid, v) - 1, 0, len(grid) - 2)
+            return i, (v - grid[i]) / (grid[i + 1] - grid[i])
+        i, fx = locate(self.x, x)
+        j, fy = locate(self.y, y)
+        h = self.h
+        return ((1 - fy) * ((1 - fx) * h[j, i] + fx * h[j, i + 1])
+                + fy * ((1 - fx) * h[j + 1, i] + fx * h[j + 1, i + 1]))
+
+    def in_gap(self, x):
+        x = np.asarray(x, float)
+        inside = np.zeros(x.shape, bool)
+        for x0, x1 in self.gaps:
+            inside |= (x >= x0) & (x <= x1)
+        return inside
+
+
+# ---- shared axis helpers ---------------------------------------------------
+
+def shade_flight(ax, plan, label=True):
+    for j, (a, b) in enumerate(plan.flight_runs()):
+        ax.axvspan(plan.t[a], plan.t[b + 1], color=FLIGHT_COLOR, lw=0, zorder=0,
+                   label="flight" if label and j == 0 else None)
+
+
+def ensure_span(ax, span):
+    """Widen the y limits to at least span, so that round-off is not magnified."""
+    lo, hi = ax.get_ylim()
+    if hi - lo < span:
+        mid = 0.5 * (lo + hi)
+        ax.set_ylim(mid - 0.5 * span, mid + 0.5 * span)
+
+
+def time_axis(ax, plan, label=True):
+    ax.set_xlim(plan.t[0], plan.t[-1])
+    if label:
+        ax.set_xlabel("time [s]")
+
+
+# ---- figures ---------------------------------------------------------------
+
+def figure_com(plan, writer):
+    fig = new_figure()
+    axes = fig.subplots(3, 1, sharex=True,
+                        gridspec_kw=margins(hspace=0.1))
+    ref = plan.ref.get("com")
+    span = max(1e-2, 0.02 * np.ptp(plan.com, axis=0).max())
+    for a, ax in enumerate(axes):
+        shade_flight(ax, plan, label=a == 0)
+        ax.plot(plan.t, plan.com[:, a], color=AXIS_COLORS[a], label="optimized")
+        if ref is not None:
+            ax.plot(plan.t, ref[:, a], label="reference", **REF_STYLE)
+        ax.set_ylabel(f"$c_{'xyz'[a]}$ [m]")
+        ensure_span(ax, span)
+        time_axis(ax, plan, label=a == 2)
+    axes[0].legend(loc="best", ncol=3)
+    fig.suptitle(f"Centre of mass — {plan.title}")
+    writer.save(fig, "com.png")
+
+
+def figure_momentum(plan, writer):
+    fig = new_figure()
+    axes = fig.subplots(2, 3, sharex=True,
+                        gridspec_kw=margins(left=0.06, top=0.9, hspace=0.16, wspace=0.3))
+    rows = (("lin_mom", plan.lin_mom, "l", "kg·m/s", 1e-2),
+            ("ang_mom", plan.ang_mom, "k", "kg·m²/s", 1e-3))
+    for r, (key, values, symbol, unit, floor) in enumerate(rows):
+        ref = plan.ref.get(key)
+        scale = np.abs(values).max()
+        if ref is not None:
+            scale = max(scale, np.abs(ref).max())
+        span = max(floor, 0.05 * scale)
+        for a in range(3):
+            ax = axes[r, a]
+            shade_flight(ax, plan, label=r == 0 and a == 0)
+            ax.plot(plan.t, values[:, a], color=AXIS_COLORS[a], label="optimized")
+            if ref is not None:
+                ax.plot(plan.t, ref[:, a], label="reference", **REF_STYLE)
+            ax.set_ylabel(f"${symbol}_{'xyz'[a]}$ [{unit}]")
+            ensure_span(ax, span)
+            time_axis(ax, plan, label=r == 1)
+        axes[r, 0].set_title("Linear momentum" if r == 0 else "Angular momentum",
+                             loc="left", fontweight="bold")
+    axes[0, 0].legend(loc="best")
+    fig.suptitle(f"Centroidal momentum — {plan.title}")
+    writer.save(fig, "momentum.png")
+
+
+def leg_grid(k):
+    """(columns, rows) of the per-leg panels: one column up to four legs."""
+    cols = 1 if k <= 4 else 2
+    return cols, -(-k // cols)
+
+
+def force_limits(plan):
+    """y limits shared by the force panels, and whether f_max is inside them."""
+    f = plan.force
+    hi = max(f[:, :, 2].max(), 1.0)
+    fmax_shown = plan.fmax is not None and plan.fmax <= 1.6 * hi
+    if fmax_shown:
+        hi = max(hi, plan.fmax)
+    lo = min(f.min(), -plan.mu * f[:, :, 2].max())
+    return (lo - 0.08 * (hi - lo), hi + 0.1 * (hi - lo)), fmax_shown
+
+
+def figure_forces(plan, writer):
+    fig = new_figure()
+    cols, rows = leg_grid(plan.k)
+    gait_height = 0.35 + 0.22 * plan.k / cols
+    grid = fig.add_gridspec(rows + 1, cols, height_ratios=[1.0] * rows + [gait_height],
+                            **margins(top=0.875, hspace=0.5, wspace=0.1))
+    limits, fmax_shown = force_limits(plan)
+    first = None
+    for leg in range(plan.k):
+        ax = fig.add_subplot(grid[leg // cols, leg % cols], sharex=first, sharey=first)
+        first = first or ax
+        plot_leg_force(ax, plan, leg, fmax_shown)
+        if leg % cols == 0:
+            ax.set_ylabel("force [N]")
+        time_axis(ax, plan, label=False)
+        ax.tick_params(labelbottom=cols > 1 and leg // cols == rows - 1)
+    first.set_ylim(*limits)
+    fig.legend(*first.get_legend_handles_labels(), loc="upper center",
+               bbox_to_anchor=(0.5, 0.945), ncol=7, fontsize=10)
+    gait = fig.add_subplot(grid[rows, :], sharex=first if cols == 1 else None)
+    plot_gait(gait, plan)
+    fig.suptitle(f"Contact forces and gait — {plan.title}")
+    writer.save(fig, "forces.png")
+
+
+def plot_leg_force(ax, plan, leg, fmax_shown):
+    t, f = plan.t, plan.force[:, leg, :]
+    for j, (a, b) in enumerate(runs(~plan.contact[:, leg])):
+        ax.axvspan(t[a], t[b + 1], color=SWING_COLOR, lw=0, zorder=0,
+                   label="no contact" if j == 0 else None)
+    cone = plan.mu * np.maximum(f[:, 2], 0.0)
+    cone = np.where(plan.contact[:, leg], cone, np.nan)
+    ax.fill_between(t, np.append(-cone, -cone[-1]), np.append(cone, cone[-1]),
+                    step="post", color=FRICTION_COLOR, alpha=0.35, lw=0,
+                    label=r"friction $\pm\mu f_z$")
+    names = ("$f_x$", "$f_y$", "$f_z$")
+    for a in range(3):
+        ax.stairs(f[:, a], t, color=AXIS_COLORS[a], lw=1.4, label=names[a],
+                  baseline=None)
+    if plan.fmax is not None:
+        note = "" if fmax_shown else " (off scale)"
+        ax.axhline(plan.fmax, color="k", ls=":", lw=1.2,
+                   label=rf"$f_{{\max}}$ = {plan.fmax:g} N{note}")
+    ax.axhline(0.0, color="0.4", lw=0.6)
+    ax.set_title(plan.legs[leg], loc="left", fontweight="bold",
+                 color=leg_color(leg))
+
+
+def plot_gait(ax, plan):
+    for leg in range(plan.k):
+        bars = [(plan.t[a], plan.t[b + 1] - plan.t[a]) for a, b in plan.contact_runs(leg)]
+        ax.broken_barh(bars, (leg - 0.38, 0.76), facecolor=leg_color(leg),
+                       edgecolor="white", lw=0.5)
+    ax.set_yticks(range(plan.k), plan.legs)
+    ax.set_ylim(plan.k - 0.5, -0.5)
+    ax.grid(axis="y", visible=False)
+    ax.set_title("Contact schedule (bar: in contact)", loc="left",
+                 fontweight="bold")
+    time_axis(ax, plan)
+
+
+def figure_feet(plan, writer):
+    fig = new_figure()
+    axes = fig.subplots(3, plan.k, sharex=True, sharey="row", squeeze=False,
+                        gridspec_kw=margins(top=0.9, hspace=0.1, wspace=0.06))
+    under = plan.ground.height(plan.foot[:, :, 0], plan.foot[:, :, 1])
+    z = plan.foot[:, :, 2]
+    z_pad = 0.12 * max(np.ptp(z), 0.05)
+    z_floor = min(z.min(), under.min()) - z_pad
+    for leg in range(plan.k):
+        for a in range(3):
+            ax = axes[a, leg]
+            for j, (s0, s1) in enumerate(runs(~plan.contact[:, leg])):
+                ax.axvspan(plan.t[s0], plan.t[s1 + 1], color=SWING_COLOR, lw=0,
+                           zorder=0, label="swing" if j == 0 else None)
+            if a == 2:
+                ax.fill_between(plan.t_mid, under[:, leg], z_floor - 1.0,
+                                color=GROUND_COLOR, lw=0, zorder=1,
+                                label="terrain under foot")
+            ax.plot(plan.t_mid, plan.foot[:, leg, a], color=AXIS_COLORS[a],
+                    zorder=3, label="foot")
+            plot_desired_footholds(ax, plan, leg, a)
+            time_axis(ax, plan, label=a == 2)
+            if leg == 0:
+                ax.set_ylabel(f"foot {'xyz'[a]} [m]")
+        axes[0, leg].set_title(plan.legs[leg], fontweight="bold", color=leg_color(leg))
+    if plan.k > 1:  # keep the end labels of neighbouring columns apart
+        from matplotlib.ticker import MaxNLocator
+        axes[0, 0].xaxis.set_major_locator(MaxNLocator(nbins=5, prune="upper"))
+    axes[2, 0].set_ylim(z_floor, z.max() + z_pad)
+    for a in range(2):
+        ensure_span(axes[a, 0], 0.05)
+    axes[2, 0].legend(loc="upper left", fontsize=9)
+    fig.suptitle(f"Foot positions — {plan.title}")
+    writer.save(fig, "feet.png")
+
+
+def plot_desired_footholds(ax, plan, leg, axis):
+    first = True
+    for fh in plan.footholds:
+        if fh["leg"] != leg:
+            continue
+        t0, t1 = plan.t[fh["first_interval"]], plan.t[fh["last_interval"] + 1]
+        ax.plot([t0, t1], [fh["desired"][axis]] * 2, zorder=4,
+                label="desired foothold" if first else None, **REF_STYLE)
+        first = False
+
+
+def view_limits(plan, margin=0.12):
+    """(lo, hi) corners in x, y of everything the views show, with a margin."""
+    pts = [plan.com[:, :2], plan.foot[:, :, :2].reshape(-1, 2)]
+    if "com" in plan.ref:
+        pts.append(plan.ref["com"][:, :2])
+    for fh in plan.footholds:
+        pts.append(np.array([fh["position"][:2], fh["desired"][:2]]))
+    for region in plan.ground.no_go:
+        if "circle" in region:
+            x, y, r = region["circle"]
+            pts.append(np.array([[x - r, y - r], [x + r, y + r]]))
+        else:
+            pts.append(np.asarray(region["polygon"], float))
+    pts = np.vstack(pts)
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    pad = max(margin, 0.06 * (hi - lo).max())
+    return lo - pad, hi + pad
+
+
+def terrain_colormap():
+    from matplotlib.colors import LinearSegmentedColormap
+    return LinearSegmentedColormap.from_list(
+        "kleg_terrain", ["#fbfaf6", "#e4dccb", "#b9ab8e", "#8c7a5b"])
+
+
+def draw_terrain_map(ax, plan, colorbar_axes=None, contours=True):
+    g = plan.ground
+    if not g.has_samples:
+        ax.set_facecolor("#fbfaf6")
+        return
+    ax.set_facecolor("0.94")  # outside the sampled terrain
+    lo, hi = float(g.h.min()), float(g.h.max())
+    if hi - lo < 1e-6:
+        lo, hi = lo - 0.01, hi + 0.01
+    image = ax.imshow(g.h, origin="lower", extent=(g.x[0], g.x[-1], g.y[0], g.y[-1]),
+                      cmap=terrain_colormap(), vmin=lo, vmax=hi,
+                      interpolation="bilinear", aspect="auto", zorder=0)
+    if contours and np.ptp(g.h) > 1e-6:
+        ax.contour(g.x, g.y, g.h, levels=8, colors="k", linewidths=0.35,
+                   alpha=0.3, zorder=1)
+    if colorbar_axes is not None:
+        colorbar_axes.grid(False)
+        bar = ax.figure.colorbar(image, cax=colorbar_axes)
+        bar.set_label("terrain height [m]")
+
+
+def draw_obstacles(ax, plan, legend=True):
+    from matplotlib.patches import Circle, Polygon
+    style = {"facecolor": NO_GO_COLOR, "alpha": 0.3, "edgecolor": NO_GO_COLOR,
+             "lw": 1.2, "hatch": "xx", "zorder": 2}
+    for j, region in enumerate(plan.ground.no_go):
+        label = "no-go region" if legend and j == 0 else None
+        if "circle" in region:
+            x, y, r = region["circle"]
+            ax.add_patch(Circle((x, y), r, label=label, **style))
+        else:
+            ax.add_patch(Polygon(region["polygon"], closed=True, label=label, **style))
+    for j, (x0, x1) in enumerate(plan.ground.gaps):
+        ax.axvspan(x0, x1, facecolor="white", edgecolor="0.3", hatch="//",
+                   alpha=0.85, lw=0.8, zorder=1,
+                   label="gap (no foothold)" if legend and j == 0 else None)
+
+
+def headings(plan):
+    """Heading angle per knot: the reference yaw, else the direction of travel."""
+    if "yaw" in plan.ref:
+        return plan.ref["yaw"], np.ones(plan.n + 1, bool)
+    v = plan.lin_mom[:, :2]
+    speed = np.hypot(v[:, 0], v[:, 1])
+    return np.arctan2(v[:, 1], v[:, 0]), speed > 0.05 * max(speed.max(), 1e-9)
+
+
+def figure_top_view(plan, writer):
+    fig = new_figure()
+    grid = fig.add_gridspec(1, 2, width_ratios=[1.0, 0.2],
+                            **margins(left=0.06, right=0.99, wspace=0.04))
+    ax = fig.add_subplot(grid[0, 0])
+    side = grid[0, 1].subgridspec(2, 2, height_ratios=[1.0, 0.8],
+                                  width_ratios=[0.14, 1.0], hspace=0.05, wspace=0.0)
+    legend_ax = fig.add_subplot(side[0, :])
+    legend_ax.axis("off")
+    cbar_ax = fig.add_subplot(side[1, 0]) if plan.ground.has_samples else None
+    draw_terrain_map(ax, plan, cbar_ax)
+    draw_obstacles(ax, plan)
+    for leg in range(plan.k):
+        ax.plot(plan.foot[:, leg, 0], plan.foot[:, leg, 1], color=leg_color(leg),
+                lw=0.8, alpha=0.55, zorder=3)
+    if "com" in plan.ref:
+        ax.plot(plan.ref["com"][:, 0], plan.ref["com"][:, 1], zorder=4,
+                label="reference path", **REF_STYLE)
+    ax.plot(plan.com[:, 0], plan.com[:, 1], color="k", lw=2.0, zorder=5,
+            label="CoM path")
+    draw_headings(ax, plan)
+    ax.plot(*plan.com[0, :2], "s", color="k", ms=8, zorder=7, label="start")
+    ax.plot(*plan.com[-1, :2], "*", color="k", ms=13, zorder=7, label="end")
+    lo, hi = view_limits(plan)
+    ax.set_xlim(lo[0], hi[0])
+    ax.set_ylim(lo[1], hi[1])
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    handles = ax.get_legend_handles_labels()[0] + foothold_handles(plan)
+    draw_footholds_xy(ax, plan)
+    legend_ax.legend(handles=handles, loc="upper left", fontsize=10,
+                     borderaxespad=0.0, frameon=False)
+    kind = f" over {plan.ground.type} terrain" if plan.ground.type else ""
+    fig.suptitle(f"Top view{kind} — {plan.title}")
+    writer.save(fig, "top_view.png")
+
+
+def draw_headings(ax, plan):
+    yaw, valid = headings(plan)
+    step = max(1, plan.n // 8)
+    idx = np.asarray([i for i in range(step // 2, plan.n + 1, step) if valid[i]], int)
+    if idx.size == 0:
+        return
+    lo, hi = view_limits(plan)
+    length = 0.045 * (hi - lo).max()
+    ax.quiver(plan.com[idx, 0], plan.com[idx, 1], length * np.cos(yaw[idx]),
+              length * np.sin(yaw[idx]), angles="xy", scale_units="xy", scale=1,
+              width=0.0028, headwidth=4.5, headlength=5, headaxislength=4.5,
+              color="#34495e", zorder=6, label="heading")
+
+
+def draw_footholds_xy(ax, plan):
+    for fh in plan.footholds:
+        c = leg_color(fh["leg"])
+        (px, py, _), (dx, dy, _) = fh["position"], fh["desired"]
+        ax.plot([dx, px], [dy, py], color=c, lw=0.8, zorder=5)
+        ax.plot(dx, dy, "o", ms=9, mfc="none", mec=c, mew=1.5, zorder=6)
+        ax.plot(px, py, "o", ms=6.5, color=c, mec="k", mew=0.5, zorder=6)
+
+
+def foothold_handles(plan):
+    from matplotlib.lines import Line2D
+    handles = [Line2D([], [], ls="none", marker="o", ms=7, color=leg_color(leg),
+                      mec="k", mew=0.5, label=f"leg {name}")
+               for leg, name in enumerate(plan.legs)]
+    handles += [Line2D([], [], ls="none", marker="o", ms=9, mfc="none", mec="0.3",
+                       mew=1.5, label="desired foothold"),
+                Line2D([], [], ls="none", marker="o", ms=6.5, color="0.3",
+                       label="optimized foothold")]
+    return handles
+
+
+def ground_profile(plan, xs):
+    """Terrain height under x, at the y of the knot nearest in x."""
+    nearest = np.argmin(np.abs(plan.com[None, :, 0] - xs[:, None]), axis=1)
+    return plan.ground.height(xs, plan.com[nearest, 1])
+
+
+def draw_ground_xz(ax, plan, x0, x1, floor):
+    """Terrain profile along the path, filled down to far below floor."""
+    span = x1 - x0
+    xs = np.linspace(x0 - 2 * span, x1 + 2 * span, 1500)
+    h = ground_profile(plan, xs)
+    gap = plan.ground.in_gap(xs)
+    bottom = floor - 10.0 * max(span, 1.0)
+    ax.fill_between(xs, bottom, np.where(gap, np.nan, h), color=GROUND_COLOR,
+                    lw=0, zorder=1, label="terrain")
+    ax.plot(xs, np.where(gap, np.nan, h), color=GROUND_EDGE, lw=1.2, zorder=2)
+    for j, (g0, g1) in enumerate(plan.ground.gaps):
+        top = max(np.interp(g0, xs, h), np.interp(g1, xs, h))
+        ax.fill_between([g0, g1], bottom, top, facecolor="white", edgecolor="0.3",
+                        hatch="//", lw=0, zorder=1,
+                        label="gap (no foothold)" if j == 0 else None)
+
+
+def vertical_exaggeration(width_m, height_m, box_ratio):
+    """A round factor that stretches z to fill the axes (1 if it fits as is)."""
+    room = box_ratio * width_m / max(height_m, 1e-9)
+    for factor in (20, 10, 5, 4, 3, 2.5, 2, 1.5, 1.25):
+        if room >= factor:
+            return factor
+    return 1
+
+
+def figure_side_view(plan, writer):
+    fig = new_figure()
+    ax = fig.add_subplot(fig.add_gridspec(1, 1, **margins(left=0.06))[0, 0])
+    lo, hi = view_limits(plan)
+    zs = np.concatenate([plan.com[:, 2], plan.foot[:, :, 2].ravel()])
+    z_pad = 0.15 * max(np.ptp(zs), 0.1)
+    floor, ceiling = zs.min() - z_pad, zs.max() + z_pad
+    draw_ground_xz(ax, plan, lo[0], hi[0], floor)
+    draw_snapshots_xz(ax, plan)
+    for leg in range(plan.k):
+        ax.plot(plan.foot[:, leg, 0], plan.foot[:, leg, 2], color=leg_color(leg),
+                lw=1.3, zorder=4, label=foot_label(plan.legs[leg]))
+    for fh in plan.footholds:
+        c = leg_color(fh["leg"])
+        ax.plot(fh["desired"][0], fh["desired"][2], "o", ms=9, mfc="none", mec=c,
+                mew=1.4, zorder=5)
+        ax.plot(fh["position"][0], fh["position"][2], "o", ms=6, color=c, mec="k",
+                mew=0.5, zorder=6)
+    if "com" in plan.ref:
+        ax.plot(plan.ref["com"][:, 0], plan.ref["com"][:, 2], zorder=5,
+                label="reference CoM", **REF_STYLE)
+    ax.plot(plan.com[:, 0], plan.com[:, 2], color="k", lw=2.0, zorder=6, label="CoM")
+    ax.set_xlim(lo[0], hi[0])
+    ax.set_ylim(floor, ceiling)
+    factor = vertical_exaggeration(hi[0] - lo[0], ceiling - floor, 0.62)
+    ax.set_aspect(factor, adjustable="datalim")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("z [m]" + (f"   (vertical scale ×{factor:g})" if factor > 1 else ""))
+    handles = ax.get_legend_handles_labels()[0] + foothold_handles(plan)[-2:]
+    ax.legend(handles=handles, loc="upper right", ncol=3, fontsize=9.5)
+    fig.suptitle(f"Side view (x–z) — {plan.title}")
+    writer.save(fig, "side_view.png")
+
+
+def foot_label(leg_name):
+    return leg_name if "foot" in leg_name.lower() else f"foot {leg_name}"
+
+
+def draw_snapshots_xz(ax, plan, count=5):
+    """Thin stick figures: CoM to every foot in contact at a few intervals."""
+    for i in np.linspace(0, plan.n - 1, count).round().astype(int):
+        c = plan.com[i]
+        for leg in np.flatnonzero(plan.contact[i]):
+            f = plan.foot[i, leg]
+            ax.plot([c[0], f[0]], [c[2], f[2]], color="0.6", lw=0.9, zorder=3)
+        ax.plot(c[0], c[2], "o", color="0.5", ms=4.5, zorder=3)
+
+
+# ---- animation -------------------------------------------------------------
+
+def write_animation(plan, writer):
+    """plan.gif: the background is drawn once, each frame blits the moving
+    artists over it (a full redraw per frame would take seconds)."""
+    from matplotlib import animation
+    if not animation.writers.is_available("pillow"):
+        print("kleg: warning: plan.gif skipped: Pillow is not installed "
+              "(apt-get install python3-pil)", file=sys.stderr)
+        return
+    from PIL import Image
+    median_cut = getattr(Image, "Quantize", Image).MEDIANCUT   # Pillow < 9.1: Image.*
+    no_dither = getattr(Image, "Dither", Image).NONE
+    fig = new_figure(GIF_SIZE, GIF_DPI)
+    side, top = fig.subplots(1, 2, width_ratios=[1.25, 1.0], gridspec_kw={
+        "left": 0.075, "right": 0.985, "top": 0.84, "bottom": 0.16, "wspace": 0.2})
+    scene = AnimationScene(plan, side, top)
+    canvas = fig.canvas
+    canvas.draw()
+    background = canvas.copy_from_bbox(fig.bbox)
+    size = canvas.get_width_height()
+    count = min(plan.n, GIF_MAX_FRAMES)
+    frames, palette = [], None
+    for i in np.unique(np.linspace(0, plan.n - 1, count).round().astype(int)):
+        canvas.restore_region(background)
+        scene.update(i)
+        for artist in scene.artists:
+            fig.draw_artist(artist)
+        rgb = Image.frombuffer("RGBA", size, bytes(canvas.buffer_rgba()),
+                               "raw", "RGBA", 0, 1).convert("RGB")
+        if palette is None:  # one palette for all frames: no flicker
+            palette = rgb.quantize(colors=255, method=median_cut)
+        frames.append(rgb.quantize(palette=palette, dither=no_dither))
+    duration = plan.t[-1] - plan.t[0]
+    frame_ms = int(round(1000.0 * np.clip(duration / len(frames), 0.04, 0.25)))
+    final = writer.path("plan.gif")
+    with atomic_path(final) as tmp:
+        frames[0].save(tmp, format="GIF", save_all=True, append_images=frames[1:],
+                       duration=frame_ms, loop=0)
+    writer.written.append(final)
+
+
+class AnimationScene:
+    """Static background in two views (x-z, x-y) and the artists that move."""
+
+    def __init__(self, plan, side, top):
+        self.plan = plan
+        lo, hi = view_limits(plan)
+        zs = np.concatenate([plan.com[:, 2], plan.foot[:, :, 2].ravel()])
+        z_pad = 0.1 * max(np.ptp(zs), 0.1)
+        floor = zs.min() - z_pad
+        draw_ground_xz(side, plan, lo[0], hi[0], floor)
+        side.plot(plan.com[:, 0], plan.com[:, 2], color="0.6", lw=0.8)
+        side.set_xlim(lo[0], hi[0])
+        side.set_ylim(floor, zs.max() + z_pad)
+        side.set_aspect("equal", adjustable="datalim")
+        draw_terrain_map(top, plan, contours=False)
+        draw_obstacles(top, plan, legend=False)
+        top.plot(plan.com[:, 0], plan.com[:, 1], color="0.5", lw=0.8)
+        top.set_xlim(lo[0], hi[0])
+        top.set_ylim(lo[1], hi[1])
+        top.set_aspect("equal", adjustable="datalim")
+        for ax, label in ((side, "z [m]"), (top, "y [m]")):
+            ax.grid(False)
+            ax.set_xlabel("x [m]", fontsize=9)
+            ax.set_ylabel(label, fontsize=9)
+            ax.tick_params(labelsize=8)
+        weight = plan.mass * max(np.linalg.norm(plan.gravity), 1e-9)
+        height = np.median(plan.com[:, 2]) - np.median(plan.foot[:, :, 2])
+        self.force_scale = 0.6 * max(height, 0.1) / weight  # [m/N]: m g -> 0.6 h
+        self.views = [self._moving(side, (0, 2)), self._moving(top, (0, 1))]
+        self.clock = side.set_title("t = 0.00 s", loc="left", fontsize=9)
+        side.figure.suptitle(plan.title, fontsize=10)
+        self.artists = [a for view in self.views for a in view[1:]] + [self.clock]
+        for artist in self.artists:
+            artist.set_animated(True)
+
+    def _moving(self, ax, axes):
+        from matplotlib.collections import LineCollection
+        k = self.plan.k
+        colors = [leg_color(leg) for leg in range(k)]
+        legs = LineCollection([], colors=colors, linewidths=1.5, zorder=5)
+        forces = LineCollection([], colors=AXIS_COLORS[0], linewidths=1.6, zorder=6)
+        ax.add_collection(legs)
+        ax.add_collection(forces)
+        feet = ax.scatter(np.zeros(k), np.zeros(k), s=22, zorder=7, c=colors,
+                          edgecolors="k", linewidths=0.4)
+        body, = ax.plot([], [], "o", color="k", ms=6, zorder=8)
+        return axes, legs, forces, feet, body
+
+    def update(self, i):
+        plan = self.plan
+        c, feet, on = plan.com[i], plan.foot[i], plan.contact[i]
+        tips = feet + self.force_scale * plan.force[i]
+        for (a, b), legs, forces, scatter, body in self.views:
+            legs.set_segments([[(c[a], c[b]), (f[a], f[b])] for f in feet])
+            forces.set_segments([[(feet[j, a], feet[j, b]), (tips[j, a], tips[j, b])]
+                                 for j in np.flatnonzero(on)])
+            scatter.set_offsets(feet[:, [a, b]])
+            scatter.set_sizes(np.where(on, 28.0, 8.0))
+            body.set_data([c[a]], [c[b]])
+        self.clock.set_text(f"t = {plan.t[i]:.2f} s")
+
+
+# ---- layout ----------------------------------------------------------------
+
+INDIVIDUAL_LABELS = 30  # up to this many blocks, every block is labelled
+
+
+def family_key(name):
+    return re.sub(r"\d+", "#", name)
+
+
+def block_families(blocks):
+    """Blocks sorted by offset, and the runs of adjacent blocks whose names
+    differ only in their numbers, as (label, start, end) families."""
+    blocks = sorted((b for b in blocks if b["size"] > 0), key=lambda b: b["offset"])
+    families = []
+    for b in blocks:
+        key = family_key(b["name"])
+        last = families[-1] if families else None
+        if last and last["key"] == key and last["end"] == b["offset"]:
+            last["end"] = b["offset"] + b["size"]
+            last["count"] += 1
+        else:
+            families.append({"key": key, "name": b["name"], "count": 1,
+                             "start": b["offset"], "end": b["offset"] + b["size"]})
+    labelled = [(f["name"] if f["count"] == 1
+                 else f"{f['key'].replace('#', '*')} (×{f['count']})",
+                 f["start"], f["end"]) for f in families]
+    return blocks, labelled
+
+
+def block_labels(blocks, families, total, max_labels):
+    """Tick positions and labels: every block when there are few, else the
+    families; at least total/max_labels apart, the widest kept first."""
+    if len(blocks) <= INDIVIDUAL_LABELS:
+        items = [(b["name"], b["offset"], b["offset"] + b["size"]) for b in blocks]
+    else:
+        items = families
+    gap = total / max_labels
+    kept = []
+    for label, start, end in sorted(items, key=lambda f: f[1] - f[2]):
+        centre = 0.5 * (start + end - 1)
+        if all(abs(centre - other) >= gap for other, _ in kept):
+            kept.append((centre, label))
+    kept.sort()
+    return [c for c, _ in kept], [name for _, name in kept]
+
+
+def block_bar(ax, blocks, vertical):
+    """One coloured span per block: a hue per family, alternating shades."""
+    from matplotlib.collections import PolyCollection
+    pairs = mpl.colormaps["tab20"].colors
+    hues, previous, shade = {}, None, 0
+    boxes, colors = [], []
+    for b in blocks:
+        key = family_key(b["name"])
+        hue = hues.setdefault(key, len(hues) % 10)
+        shade = 1 - shade if key == previous else 0
+        previous = key
+        lo, hi = b["offset"] - 0.5, b["offset"] + b["size"] - 0.5
+        box = [(lo, 0), (hi, 0), (hi, 1), (lo, 1)]
+        boxes.append([(y, x) for x, y in box] if vertical else box)
+        colors.append(pairs[2 * hue + shade])
+    ax.add_collection(PolyCollection(boxes, facecolors=colors, edgecolors="none"))
+    if vertical:
+        ax.set_xlim(0, 1)
+    else:
+        ax.set_ylim(0, 1)
+    ax.grid(False)
+    for edge in ("top", "right", "bottom", "left"):
+        ax.spines[edge].set_visible(False)
+
+
+def spy_marker_size(n, m, axes_inches):
+    """Marker edge [pt] of one matrix cell, within readable bounds."""
+    width_pt, height_pt = 72.0 * axes_inches[0], 72.0 * axes_inches[1]
+    return float(np.clip(min(width_pt / max(n, 1), height_pt / max(m, 1)), 0.6, 6.0))
+
+
+def figure_layout(layout, writer):
+    n, m = layout["variable_count"], layout["constraint_count"]
+    rows = np.asarray(layout["jacobian"]["rows"], int)
+    cols = np.asarray(layout["jacobian"]["cols"], int)
+    var_blocks, var_families = block_families(layout["variables"])
+    con_blocks, con_families = block_families(layout["constraints"])
+    fig = new_figure(layout="constrained")
+    grid = fig.add_gridspec(2, 2, width_ratios=[0.028, 1.0], height_ratios=[0.04, 1.0])
+    spy = fig.add_subplot(grid[1, 1])
+    vbar = fig.add_subplot(grid[0, 1])
+    cbar = fig.add_subplot(grid[1, 0])
+    xlim, ylim = (-0.5, max(n, 1) - 0.5), (max(m, 1) - 0.5, -0.5)
+    spy.set_xlim(*xlim)
+    spy.set_ylim(*ylim)
+    vbar.set_xlim(*xlim)
+    cbar.set_ylim(*ylim)
+    size = spy_marker_size(n, m, (0.8 * FIG_SIZE[0], 0.72 * FIG_SIZE[1]))
+    spy.plot(cols, rows, ls="none", marker="s", ms=size, mew=0, color="#1a1a2e")
+    draw_block_lines(spy, var_blocks, var_families, True, "#2c6fbb")
+    draw_block_lines(spy, con_blocks, con_families, False, "#c0392b")
+    spy.grid(False)
+    spy.set_xlabel("variable index")
+    spy.set_ylabel("constraint row")
+    spy.yaxis.set_label_position("right")
+    spy.yaxis.tick_right()
+    for edge in ("top", "right"):
+        spy.spines[edge].set_visible(True)
+    block_bar(vbar, var_blocks, vertical=False)
+    ticks, labels = block_labels(var_blocks, var_families, max(n, 1), 45)
+    vbar.tick_params(axis="x", top=True, labeltop=True, bottom=False,
+                     labelbottom=False, length=2)
+    vbar.set_xticks(ticks, labels, rotation=40, ha="left", rotation_mode="anchor",
+                    fontsize=9.5)
+    vbar.set_yticks([])
+    block_bar(cbar, con_blocks, vertical=True)
+    ticks, labels = block_labels(con_blocks, con_families, max(m, 1), 38)
+    cbar.set_yticks(ticks, labels, fontsize=9.5)
+    cbar.tick_params(axis="y", length=2)
+    cbar.set_xticks([])
+    density = 100.0 * len(rows) / max(n * m, 1)
+    fig.suptitle(f"Problem layout: {n} variables, {m} constraint rows, "
+                 f"{len(rows)} Jacobian nonzeros ({density:.2g} % dense)")
+    writer.save(fig, "layout.png")
+
+
+def draw_block_lines(ax, blocks, families, vertical, color):
+    """Family boundaries as lines; single block boundaries fainter when few."""
+    from matplotlib.collections import LineCollection
+    starts = sorted({start for _, start, _ in families[1:]})
+    inner = [b["offset"] for b in blocks[1:] if b["offset"] not in set(starts)] \
+        if len(blocks) <= 120 else []
+    for positions, width, alpha in ((starts, 0.6, 0.7), (inner, 0.3, 0.25)):
+        if vertical:
+            segments = [[(p - 0.5, 0), (p - 0.5, 1)] for p in positions]
+            transform = ax.get_xaxis_transform()
+        else:
+            segments = [[(0, p - 0.5), (1, p - 0.5)] for p in positions]
+            transform = ax.get_yaxis_transform()
+        ax.add_collection(LineCollection(segments, colors=color, linewidths=width,
+                                         alpha=alpha, transform=transform))
+
+
+# --------------------------------------------------------------------------
+
+SOLUTION_FIGURES = (figure_com, figure_momentum, figure_forces, figure_feet,
+                    figure_top_view, figure_side_view)
+MAX_JOBS = 4
+
+
+def run_task(task):
+    """Draws one figure; returns the paths written."""
+    figure, data, folder = task
+    writer = Writer(folder)
+    figure(data, writer)
+    return writer.written
+
+
+def warm_up():
+    """Loads the fonts once, so that forked workers inherit them."""
+    fig = new_figure((1.0, 1.0), 50)
+    fig.text(0.5, 0.5, r"warm $f_z$ [N]", fontweight="bold")
+    fig.canvas.draw()
+
+
+def render(tasks, jobs):
+    """Runs the tasks, in forked worker processes when jobs > 1; returns the
+    paths written, in task order."""
+    import multiprocessing
+    jobs = min(jobs, len(tasks))
+    if jobs <= 1 or "fork" not in multiprocessing.get_all_start_methods():
+        return [path for task in tasks for path in run_task(task)]
+    from concurrent.futures import ProcessPoolExecutor
+    warm_up()
+    try:
+        pool = ProcessPoolExecutor(max_workers=jobs,
+                                   mp_context=multiprocessing.get_context("fork"))
+    except OSError:  # no semaphores here (e.g. no /dev/shm): draw in turn
+        return [path for task in tasks for path in run_task(task)]
+    with pool:
+        futures = [pool.submit(run_task, task) for task in tasks]
+        return [path for future in futures for path in future.result()]
+
+
+def default_jobs():
+    try:
+        cpus = len(os.sched_getaffinity(0))
+    except AttributeError:
+        cpus = os.cpu_count() or 1
+    return max(1, min(MAX_JOBS, cpus))
+
+
+def parse_args(argv):
+    parser = argparse.ArgumentParser(
+        prog="kleg_plot.py", description="Figures for a kleg plan.")
+    parser.add_argument("solution", nargs="?", help="solution.json written by kleg plan")
+    parser.add_argument("--out", required=True, help="folder for the figures")
+    parser.add_argument("--terrain", help="terrain.json (overrides the solution's terrain)")
+    parser.add_argument("--layout", help="layout.json: draw layout.png")
+    parser.add_argument("--no-animation", action="store_true", help="skip plan.gif")
+    parser.add_argument("--jobs", type=int, default=default_jobs(),
+                        help="figures drawn in parallel (default: CPUs, at most "
+                             f"{MAX_JOBS}; 1 draws them in this process)")
+    args = parser.parse_args(argv)
+    if args.solution is None and args.layout is None:
+        parser.error("give SOLUTION.json, --layout LAYOUT.json, or both")
+    if args.terrain and args.solution is None:
+        parser.error("--terrain needs SOLUTION.json")
+    if args.jobs < 1:
+        parser.error("--jobs must be at least 1")
+    return args
+
+
+def main(argv=None):
+    args = parse_args(argv)
+    try:
+        solution = layout = terrain = None
+        if args.solution:
+            solution = check_solution(load_json(args.solution), args.solution)
+            terrain = solution.get("terrain")
+            if args.terrain:
+                terrain = load_terrain_file(args.terrain)
+        if args.layout:
+            layout = check_layout(load_json(args.layout), args.layout)
+    except InputError as e:
+        print(e, file=sys.stderr)
+        return EXIT_BAD_INPUT
+    try:
+        import_matplotlib()
+    except ImportError:
+        print("kleg: plots skipped: matplotlib is not installed "
+              "(apt-get install python3-matplotlib)", file=sys.stderr)
+        return EXIT_NO_MATPLOTLIB
+    try:
+        os.makedirs(args.out, exist_ok=True)
+    except OSError as e:
+        print(f"kleg: {args.out}: cannot create the output folder: {e.strerror}",
+              file=sys.stderr)
+        return EXIT_BAD_INPUT
+    tasks = []
+    if solution is not None:
+        plan = Plan(solution, terrain)
+        figures = SOLUTION_FIGURES + (() if args.no_animation else (write_animation,))
+        tasks += [(figure, plan, args.out) for figure in figures]
+    if layout is not None:
+        tasks.append((figure_layout, layout, args.out))
+    for path in render(tasks, args.jobs):
+        print(path)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
