@@ -75,27 +75,32 @@ RowSplit splitRows(const Problem& problem) {
 /// for gradients starts a major iteration (the first one is at x0).
 class SlsqpEvaluator {
  public:
-  SlsqpEvaluator(const Problem& problem, const RowSplit& split, const SolverOptions& options,
-                 ProgressPrinter& progress)
-      : problem_(problem), split_(split), options_(options), progress_(progress), start_(Clock::now()),
-        x_(problem.variableCount()), g_(problem.constraintCount()),
+  SlsqpEvaluator(const Problem& problem, const RowSplit& split, const Eigen::VectorXd& scale,
+                 const SolverOptions& options, ProgressPrinter& progress)
+      : problem_(problem), split_(split), scale_(scale), options_(options), progress_(progress),
+        start_(Clock::now()), y_(problem.variableCount()), x_(problem.variableCount()),
+        g_(problem.constraintCount()),
         jacobian_(static_cast<std::size_t>(problem.jacobianPattern().nonZeros())) {}
 
   void setOptimizer(nlopt_opt optimizer) { optimizer_ = optimizer; }
 
-  double objective(const double* x, double* gradient) {
+  /// f and ∂f/∂y = D⁻¹ ∂f/∂x at y.
+  double objective(const double* y, double* gradient) {
     const auto t = Clock::now();
-    const double f = problem_.objective(x);
-    if (gradient != nullptr) problem_.objectiveGradient(x, gradient);
-    evaluate(x, gradient != nullptr);
+    evaluate(y, gradient != nullptr);
+    const double f = problem_.objective(x_.data());
+    if (gradient != nullptr) {
+      problem_.objectiveGradient(x_.data(), gradient);
+      for (int j = 0; j < x_.size(); ++j) gradient[j] /= scale_[j];
+    }
     evaluation_seconds_ += seconds(t);
-    if (gradient != nullptr) startIteration(x, f);
+    if (gradient != nullptr) startIteration(f);
     return f;
   }
 
-  void equality(unsigned m, double* result, const double* x, double* gradient) {
+  void equality(unsigned m, double* result, const double* y, double* gradient) {
     const auto t = Clock::now();
-    evaluate(x, gradient != nullptr);
+    evaluate(y, gradient != nullptr);
     for (unsigned k = 0; k < m; ++k) {
       const int r = split_.equality[k];
       result[k] = g_[r] - problem_.constraintUpper()[r];
@@ -104,9 +109,9 @@ class SlsqpEvaluator {
     evaluation_seconds_ += seconds(t);
   }
 
-  void inequality(unsigned m, double* result, const double* x, double* gradient) {
+  void inequality(unsigned m, double* result, const double* y, double* gradient) {
     const auto t = Clock::now();
-    evaluate(x, gradient != nullptr);
+    evaluate(y, gradient != nullptr);
     for (unsigned k = 0; k < m; ++k) {
       const InequalitySide& side = split_.inequality[k];
       result[k] = side.sign * (g_[side.row] - side.bound);
@@ -120,23 +125,24 @@ class SlsqpEvaluator {
   double evaluationSeconds() const { return evaluation_seconds_; }
 
  private:
-  /// g(x) and, when asked, its sparse Jacobian at x, unless cached already.
-  void evaluate(const double* x, bool with_jacobian) {
-    const std::size_t bytes = sizeof(double) * static_cast<std::size_t>(x_.size());
-    if (!has_point_ || std::memcmp(x, x_.data(), bytes) != 0) {
-      std::memcpy(x_.data(), x, bytes);
-      problem_.constraints(x, g_.data());
+  /// x = D⁻¹ y, g(x) and, when asked, the sparse Jacobian, unless cached already.
+  void evaluate(const double* y, bool with_jacobian) {
+    const std::size_t bytes = sizeof(double) * static_cast<std::size_t>(y_.size());
+    if (!has_point_ || std::memcmp(y, y_.data(), bytes) != 0) {
+      std::memcpy(y_.data(), y, bytes);
+      x_ = y_.cwiseQuotient(scale_);
+      problem_.constraints(x_.data(), g_.data());
       has_point_ = true;
       has_jacobian_ = false;
     }
     if (with_jacobian && !has_jacobian_) {
-      problem_.jacobianValues(x, jacobian_.data());
+      problem_.jacobianValues(x_.data(), jacobian_.data());
       has_jacobian_ = true;
     }
   }
 
-  /// Dense row-major m×n gradient (NLopt's layout: ∂c_k/∂x_j at k·n + j) from
-  /// the sparse Jacobian. Row r enters at `slot`[r] (if ≥ 0) and, for the
+  /// Dense row-major m×n gradient (NLopt's layout: ∂c_k/∂y_j at k·n + j) from
+  /// the sparse Jacobian, ∂g/∂y_j = ∂g/∂x_j / D_j. Row r enters at `slot`[r] (if ≥ 0) and, for the
   /// inequalities, also at `negated_slot`[r] with the sign flipped
   /// (g ≥ g_l is written c = g_l − g ≤ 0).
   void scatter(double* gradient, unsigned m, const std::vector<int>& slot,
@@ -147,40 +153,43 @@ class SlsqpEvaluator {
     for (std::size_t k = 0; k < jacobian_.size(); ++k) {
       const std::size_t row = static_cast<std::size_t>(pattern.rows[k]);
       const std::size_t col = static_cast<std::size_t>(pattern.cols[k]);
-      if (slot[row] >= 0) gradient[static_cast<std::size_t>(slot[row]) * n + col] += jacobian_[k];
+      const double value = jacobian_[k] / scale_[static_cast<Eigen::Index>(col)];
+      if (slot[row] >= 0) gradient[static_cast<std::size_t>(slot[row]) * n + col] += value;
       if (negated_slot != nullptr && (*negated_slot)[row] >= 0)
-        gradient[static_cast<std::size_t>((*negated_slot)[row]) * n + col] -= jacobian_[k];
+        gradient[static_cast<std::size_t>((*negated_slot)[row]) * n + col] -= value;
     }
   }
 
-  /// Progress for the major iteration that begins at x; past the iteration
-  /// budget, asks NLopt to stop (it then returns the best point so far).
-  void startIteration(const double* x, double f) {
+  /// Progress for the major iteration that begins at the cached point; past
+  /// the iteration budget, asks NLopt to stop (it then returns the best point so far).
+  void startIteration(double f) {
     const int iteration = gradient_evaluations_++;
     if (iteration > options_.max_iterations) {
       hit_iteration_limit_ = true;
       nlopt_force_stop(optimizer_);
       return;
     }
-    progress_.iteration({iteration, f, violation(x), std::numeric_limits<double>::quiet_NaN(), seconds(start_)});
+    progress_.iteration({iteration, f, violation(), std::numeric_limits<double>::quiet_NaN(), seconds(start_)});
   }
 
   /// max_r max(g_l − g, g − g_u, 0) and the bound violations, from the cache.
-  double violation(const double* x) const {
+  double violation() const {
     double worst = 0.0;
     for (int r = 0; r < g_.size(); ++r)
       worst = std::max({worst, problem_.constraintLower()[r] - g_[r], g_[r] - problem_.constraintUpper()[r]});
     for (int j = 0; j < x_.size(); ++j)
-      worst = std::max({worst, problem_.variableLower()[j] - x[j], x[j] - problem_.variableUpper()[j]});
+      worst = std::max({worst, problem_.variableLower()[j] - x_[j], x_[j] - problem_.variableUpper()[j]});
     return worst;
   }
 
   const Problem& problem_;
   const RowSplit& split_;
+  const Eigen::VectorXd& scale_;
   const SolverOptions& options_;
   ProgressPrinter& progress_;
   Clock::time_point start_;
   nlopt_opt optimizer_ = nullptr;
+  Eigen::VectorXd y_;  ///< the point SLSQP sees, y = D x
   Eigen::VectorXd x_;
   Eigen::VectorXd g_;
   std::vector<double> jacobian_;
@@ -214,6 +223,28 @@ SolverStatus statusOf(nlopt_result code, bool hit_iteration_limit) {
     case NLOPT_FORCED_STOP: return hit_iteration_limit ? SolverStatus::kMaxIterations : SolverStatus::kError;
     default: return SolverStatus::kError;
   }
+}
+
+/// Variable scaling y = D x with D_j = √(∂²f/∂x_j²), the objective's own
+/// curvature, clamped to [kMinScale, kMaxScale]; 1 where f does not depend
+/// on x_j. SLSQP's quasi-Newton Hessian starts from the identity, so in y it
+/// starts close to the true objective Hessian instead of being off by the
+/// ratio of the weights (w_F against w_S spans five decades).
+constexpr double kMinScale = 1e-3;
+constexpr double kMaxScale = 1e3;
+
+Eigen::VectorXd variableScale(const Problem& problem) {
+  const int n = problem.variableCount();
+  const SparsityPattern& pattern = problem.hessianPattern();
+  std::vector<double> values(static_cast<std::size_t>(pattern.nonZeros()));
+  const Eigen::VectorXd no_multipliers = Eigen::VectorXd::Zero(std::max(problem.constraintCount(), 1));
+  problem.hessianValues(problem.initialGuess().data(), 1.0, no_multipliers.data(), values.data());
+  Eigen::VectorXd scale = Eigen::VectorXd::Ones(n);
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    const int j = pattern.rows[k];
+    if (j == pattern.cols[k] && values[k] > 0.0) scale[j] = std::clamp(std::sqrt(values[k]), kMinScale, kMaxScale);
+  }
+  return scale;
 }
 
 std::string describe(nlopt_result code, bool hit_iteration_limit, nlopt_opt optimizer) {
@@ -264,13 +295,17 @@ SolverResult NloptSlsqpSolver::solve(const Problem& problem, const SolverOptions
     return result;
   }
 
+  const Eigen::VectorXd scale = variableScale(problem);
+  const Eigen::VectorXd y_lower = problem.variableLower().cwiseProduct(scale);
+  const Eigen::VectorXd y_upper = problem.variableUpper().cwiseProduct(scale);
+  Eigen::VectorXd y = x.cwiseProduct(scale);
   ProgressPrinter progress(options, name());
-  SlsqpEvaluator evaluator(problem, split, options, progress);
+  SlsqpEvaluator evaluator(problem, split, scale, options, progress);
   nlopt_opt optimizer = nlopt_create(NLOPT_LD_SLSQP, static_cast<unsigned>(n));
   evaluator.setOptimizer(optimizer);
   nlopt_set_min_objective(optimizer, objectiveCallback, &evaluator);
-  nlopt_set_lower_bounds(optimizer, problem.variableLower().data());
-  nlopt_set_upper_bounds(optimizer, problem.variableUpper().data());
+  nlopt_set_lower_bounds(optimizer, y_lower.data());
+  nlopt_set_upper_bounds(optimizer, y_upper.data());
   // A point counts as feasible for NLopt (and its ftol/xtol tests) only when
   // every row is within the tolerance, the same unscaled measure as maxViolation.
   if (!split.equality.empty()) {
@@ -289,18 +324,23 @@ SolverResult NloptSlsqpSolver::solve(const Problem& problem, const SolverOptions
   if (std::isfinite(options.time_limit)) nlopt_set_maxtime(optimizer, options.time_limit);
 
   double minimum = 0.0;
-  const nlopt_result code = nlopt_optimize(optimizer, x.data(), &minimum);
+  const nlopt_result code = nlopt_optimize(optimizer, y.data(), &minimum);
 
   result.seconds = seconds(start);
   result.evaluation_seconds = evaluator.evaluationSeconds();
   result.iterations = std::min(evaluator.iterations(), options.max_iterations);
   result.message = describe(code, evaluator.hitIterationLimit(), optimizer);
   nlopt_destroy(optimizer);
-  result.x = x;
-  result.objective = problem.objective(x.data());
-  result.max_violation = problem.maxViolation(x.data());
+  result.x = y.cwiseQuotient(scale).cwiseMax(problem.variableLower()).cwiseMin(problem.variableUpper());
+  result.objective = problem.objective(result.x.data());
+  result.max_violation = problem.maxViolation(result.x.data());
   result.status = confirmConvergence(statusOf(code, evaluator.hitIterationLimit()), result.max_violation,
                                      options.tolerance);
+  if (result.status == SolverStatus::kAcceptable &&
+      result.max_violation > std::max(options.tolerance, kAcceptableViolation)) {
+    result.status = SolverStatus::kInfeasible;
+    result.message += "; the point violates the constraints";
+  }
   return result;
 }
 

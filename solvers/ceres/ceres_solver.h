@@ -1,0 +1,32 @@
+#pragma once
+/// Ceres (Levenberg–Marquardt on a sparse least-squares problem) on the
+/// soft-constraint form of the NLP, made exact by an augmented Lagrangian:
+///
+///   min_x ½‖r(x)‖² + Σ_eq ½ρ (g_r − b_r + λ_r/ρ)² + Σ_sides ½ρ max(0, c_s + μ_s/ρ)²
+///
+/// with r the objective residuals, c_s = g_r − g_u or g_l − g_r ≤ 0 each finite
+/// side of an inequality row, and x_l ≤ x ≤ x_u kept by Ceres' bounds. Between
+/// inner solves the multipliers move, λ ← λ + ρ(g − b), μ ← max(0, μ + ρ c), and
+/// ρ grows when the violation stalls, until the unscaled violation meets the
+/// tolerance. Ceres itself stays in the .cpp.
+
+#include "kleg/solvers/solver.h"
+
+namespace kleg {
+
+class CeresSoftConstraintSolver : public Solver {
+ public:
+  std::string name() const override { return "ceres"; }
+  /// `iterations` is the total number of inner Levenberg–Marquardt steps
+  /// (accepted or not) over all outer iterations, and `max_iterations`
+  /// bounds that total. `converged`: the last inner solve converged and the
+  /// violation is within the tolerance; `acceptable`: the inner solve
+  /// converged but the outer loop ended (penalty or outer-iteration limit)
+  /// with the violation above the tolerance yet within
+  /// max(tolerance, kAcceptableViolation); beyond that `infeasible`.
+  SolverResult solve(const Problem& problem, const SolverOptions& options) const override;
+
+  static constexpr double kAcceptableViolation = 1e-5;  ///< constraint units
+};
+
+}  // namespace kleg

@@ -1,0 +1,123 @@
+/// The Ceres soft-constraint adapter: the augmented-Lagrangian loop drives the
+/// violation to the tolerance, the optimum matches Ipopt's, and what it
+/// reports (objective, violation, status) is the true Problem's, not the
+/// penalized one's.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include "kleg/core/fixed_value_constraint.h"
+#include "kleg/core/plan.h"
+#include "kleg/solvers/ceres/ceres_solver.h"
+#include "kleg/solvers/solver.h"
+#include "support/test_scenarios.h"
+
+namespace kleg::test {
+namespace {
+
+constexpr const char* kSolver = "ceres";
+/// Measured gap to Ipopt: 7e-8 relative on the small gait, 4e-7 on a 2.4 s
+/// trot, both from a violation near 1e-7 trading against the objective; the
+/// bound leaves two decades of margin.
+constexpr double kObjectiveAgreement = 1e-5;
+
+/// x_0 = 1 and x_0 = 2 at once: no point satisfies both rows.
+Problem contradictoryProblem() {
+  VariableBlock block;
+  block.name = "x";
+  block.size = 1;
+  block.lower = Eigen::VectorXd::Constant(1, -10.0);
+  block.upper = Eigen::VectorXd::Constant(1, 10.0);
+  block.initial = Eigen::VectorXd::Zero(1);
+  std::vector<std::unique_ptr<ConstraintBlock>> rows;
+  rows.push_back(std::make_unique<FixedValueConstraint>("one", std::vector<int>{0}, std::vector<double>{1.0}));
+  rows.push_back(std::make_unique<FixedValueConstraint>("two", std::vector<int>{0}, std::vector<double>{2.0}));
+  return Problem({block}, std::move(rows), {});
+}
+
+SolverOptions quietOptions(const PlanningProblem& pp) {
+  SolverOptions options = solverOptions(pp.scenario->solver);
+  options.verbose = false;
+  return options;
+}
+
+TEST(CeresSolver, IsRegistered) { EXPECT_TRUE(hasSolver(kSolver)); }
+
+TEST(CeresSolver, StandingStillCarriesTheWeightEquallyWithZeroMomenta) {
+  const PlanningProblem pp = problemFrom(standingStill(0.2));
+  const SolverResult result = makeSolver(kSolver)->solve(pp.problem, quietOptions(pp));
+  ASSERT_TRUE(result.converged()) << result.brief() << " | " << result.message;
+  const Plan plan = extractPlan(pp, result.x);
+  const double weight_share = pp.scenario->robot.mass * pp.scenario->environment.gravity / 4.0;
+  for (const auto& forces : plan.force)
+    for (const Eigen::Vector3d& F : forces) EXPECT_NEAR(F.z(), weight_share, 1e-3 * weight_share);
+  for (std::size_t i = 0; i < plan.time.size(); ++i) {
+    EXPECT_LT(plan.lin_mom[i].norm(), 1e-5);
+    EXPECT_LT(plan.ang_mom[i].norm(), 1e-5);
+  }
+}
+
+TEST(CeresSolver, SmallGaitMeetsTheViolationAndIpoptsObjective) {
+  const PlanningProblem pp = problemFrom(smallTrot(0.05));
+  const SolverOptions options = quietOptions(pp);
+  const SolverResult result = makeSolver(kSolver)->solve(pp.problem, options);
+  ASSERT_TRUE(result.usable()) << result.brief();
+  EXPECT_LE(result.max_violation, 1e-5) << result.brief();
+  EXPECT_TRUE(result.converged()) << result.brief() << " | " << result.message;
+  // Reported: the true objective and violation at x, not the penalized cost.
+  EXPECT_EQ(result.objective, pp.problem.objective(result.x.data()));
+  EXPECT_EQ(result.max_violation, pp.problem.maxViolation(result.x.data()));
+  EXPECT_GT(result.iterations, 0);
+  EXPECT_LE(result.evaluation_seconds, result.seconds);
+  if (!hasSolver("ipopt")) GTEST_SKIP() << "ipopt not built";
+  const SolverResult reference = makeSolver("ipopt")->solve(pp.problem, options);
+  ASSERT_TRUE(reference.converged()) << reference.brief();
+  EXPECT_NEAR(result.objective, reference.objective, kObjectiveAgreement * std::abs(reference.objective));
+}
+
+TEST(CeresSolver, TwoIterationsAreReportedAsTheIterationLimit) {
+  const PlanningProblem pp = problemFrom(smallTrot(0.05));
+  SolverOptions options = quietOptions(pp);
+  options.max_iterations = 2;
+  const SolverResult result = makeSolver(kSolver)->solve(pp.problem, options);
+  EXPECT_EQ(result.status, SolverStatus::kMaxIterations) << result.brief() << " | " << result.message;
+  EXPECT_FALSE(result.converged());
+  EXPECT_LE(result.iterations, 2);
+  EXPECT_TRUE(result.usable());
+}
+
+TEST(CeresSolver, AnExhaustedTimeLimitIsReportedAsSuch) {
+  const PlanningProblem pp = problemFrom(smallTrot(0.05));
+  SolverOptions options = quietOptions(pp);
+  options.time_limit = 1e-9;
+  const SolverResult result = makeSolver(kSolver)->solve(pp.problem, options);
+  EXPECT_EQ(result.status, SolverStatus::kTimeLimit) << result.brief();
+  EXPECT_FALSE(result.converged());
+  EXPECT_TRUE(result.usable());
+}
+
+TEST(CeresSolver, PrintsOneProgressLinePerOuterIteration) {
+  const PlanningProblem pp = problemFrom(standingStill(0.2));
+  SolverOptions options = quietOptions(pp);
+  std::ostringstream log;
+  options.verbose = true;
+  options.log = &log;
+  const SolverResult result = makeSolver(kSolver)->solve(pp.problem, options);
+  EXPECT_NE(log.str().find(kSolver), std::string::npos);
+  EXPECT_NE(result.message.find("outer iterations"), std::string::npos) << result.message;
+}
+
+
+TEST(CeresSolver, ContradictoryRowsAreNeverReportedAsSolved) {
+  SolverOptions options;
+  options.verbose = false;
+  const SolverResult result = makeSolver(kSolver)->solve(contradictoryProblem(), options);
+  EXPECT_EQ(result.status, SolverStatus::kInfeasible) << result.brief() << " | " << result.message;
+  EXPECT_NEAR(result.max_violation, 0.5, 1e-6);  // the least-squares compromise x_0 = 1.5
+}
+
+}  // namespace
+}  // namespace kleg::test

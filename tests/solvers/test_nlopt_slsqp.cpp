@@ -1,0 +1,154 @@
+/// NLopt SLSQP on small plans: exact where the answer is known, the same
+/// optimum as Ipopt on a gait, honest about iteration limits, and a refusal
+/// (not an hour-long run) when the dense problem is too large.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include "kleg/core/fixed_value_constraint.h"
+#include "kleg/core/plan.h"
+#include "kleg/solvers/nlopt/nlopt_slsqp_solver.h"
+#include "kleg/solvers/solver.h"
+#include "support/test_scenarios.h"
+
+namespace kleg::test {
+namespace {
+
+constexpr const char* kSolver = "nlopt-slsqp";
+
+/// x_0 = 1 and x_0 = 2 at once: no point satisfies both rows.
+Problem contradictoryProblem() {
+  VariableBlock block;
+  block.name = "x";
+  block.size = 1;
+  block.lower = Eigen::VectorXd::Constant(1, -10.0);
+  block.upper = Eigen::VectorXd::Constant(1, 10.0);
+  block.initial = Eigen::VectorXd::Zero(1);
+  std::vector<std::unique_ptr<ConstraintBlock>> rows;
+  rows.push_back(std::make_unique<FixedValueConstraint>("one", std::vector<int>{0}, std::vector<double>{1.0}));
+  rows.push_back(std::make_unique<FixedValueConstraint>("two", std::vector<int>{0}, std::vector<double>{2.0}));
+  return Problem({block}, std::move(rows), {});
+}
+
+SolverOptions quietOptions(const PlanningProblem& pp) {
+  SolverOptions options = solverOptions(pp.scenario->solver);
+  options.verbose = false;
+  return options;
+}
+
+TEST(NloptSlsqp, IsRegistered) { EXPECT_TRUE(hasSolver(kSolver)); }
+
+TEST(NloptSlsqp, StandingStillCarriesTheWeightEquallyWithZeroMomenta) {
+  const PlanningProblem pp = problemFrom(standingStill(0.2));
+  const SolverResult result = makeSolver(kSolver)->solve(pp.problem, quietOptions(pp));
+  ASSERT_TRUE(result.converged()) << result.brief() << " | " << result.message;
+  EXPECT_LE(result.max_violation, pp.scenario->solver.tolerance);
+  const Plan plan = extractPlan(pp, result.x);
+  const double weight_share = pp.scenario->robot.mass * pp.scenario->environment.gravity / 4.0;
+  for (const auto& forces : plan.force)
+    for (const Eigen::Vector3d& F : forces) EXPECT_NEAR(F.z(), weight_share, 1e-3 * weight_share);
+  for (std::size_t i = 0; i < plan.time.size(); ++i) {
+    EXPECT_LT(plan.lin_mom[i].norm(), 1e-6);
+    EXPECT_LT(plan.ang_mom[i].norm(), 1e-6);
+  }
+}
+
+TEST(NloptSlsqp, SmallGaitReachesIpoptsOptimum) {
+  if (!hasSolver("ipopt")) GTEST_SKIP() << "ipopt not built";
+  const PlanningProblem pp = problemFrom(smallTrot(0.05));
+  const SolverOptions options = quietOptions(pp);
+  const SolverResult reference = makeSolver("ipopt")->solve(pp.problem, options);
+  ASSERT_TRUE(reference.converged()) << reference.brief();
+  const SolverResult result = makeSolver(kSolver)->solve(pp.problem, options);
+  ASSERT_TRUE(result.converged()) << result.brief() << " | " << result.message;
+  EXPECT_NEAR(result.objective, reference.objective, 1e-4 * std::abs(reference.objective));
+  EXPECT_LE(result.max_violation, options.tolerance);
+  // The reported figures are the Problem's own at the returned x.
+  EXPECT_EQ(result.objective, pp.problem.objective(result.x.data()));
+  EXPECT_EQ(result.max_violation, pp.problem.maxViolation(result.x.data()));
+  EXPECT_GT(result.iterations, 0);
+  EXPECT_GT(result.evaluation_seconds, 0.0);
+  EXPECT_LE(result.evaluation_seconds, result.seconds);
+}
+
+TEST(NloptSlsqp, TwoIterationsAreReportedAsTheIterationLimit) {
+  const PlanningProblem pp = problemFrom(smallTrot(0.1));
+  SolverOptions options = quietOptions(pp);
+  options.max_iterations = 2;
+  const SolverResult result = makeSolver(kSolver)->solve(pp.problem, options);
+  EXPECT_EQ(result.status, SolverStatus::kMaxIterations) << result.brief() << " | " << result.message;
+  EXPECT_FALSE(result.converged());
+  EXPECT_LE(result.iterations, 2);
+  EXPECT_TRUE(result.usable());
+}
+
+TEST(NloptSlsqp, AnExhaustedTimeLimitIsReportedAsSuch) {
+  const PlanningProblem pp = problemFrom(smallTrot(0.1));
+  SolverOptions options = quietOptions(pp);
+  options.time_limit = 1e-9;
+  const SolverResult result = makeSolver(kSolver)->solve(pp.problem, options);
+  EXPECT_EQ(result.status, SolverStatus::kTimeLimit) << result.brief() << " | " << result.message;
+  EXPECT_FALSE(result.converged());
+  EXPECT_TRUE(result.usable());
+}
+
+TEST(NloptSlsqp, PrintsOneProgressLinePerMajorIteration) {
+  const PlanningProblem pp = problemFrom(standingStill(0.2));
+  SolverOptions options = quietOptions(pp);
+  std::ostringstream log;
+  options.verbose = true;
+  options.log = &log;
+  const SolverResult result = makeSolver(kSolver)->solve(pp.problem, options);
+  const std::string text = log.str();
+  EXPECT_NE(text.find(kSolver), std::string::npos);
+  // A header, then one line for x0 and one per major iteration.
+  const long lines = static_cast<long>(std::count(text.begin(), text.end(), '\n'));
+  EXPECT_GE(lines, 1 + 1 + result.iterations);
+}
+
+TEST(NloptSlsqp, RefusesAProblemTooLargeForDenseAlgebra) {
+  // More variables than the dense limit: an empty-objective problem is enough.
+  const int n = NloptSlsqpSolver::kMaxVariables + 1;
+  VariableBlock block;
+  block.name = "x";
+  block.size = n;
+  block.lower = Eigen::VectorXd::Constant(n, -1.0);
+  block.upper = Eigen::VectorXd::Constant(n, 1.0);
+  block.initial = Eigen::VectorXd::Zero(n);
+  const Problem problem({block}, {}, {});
+  SolverOptions options;
+  options.verbose = false;
+  const SolverResult result = makeSolver(kSolver)->solve(problem, options);
+  EXPECT_EQ(result.status, SolverStatus::kError);
+  EXPECT_NE(result.message.find("too large"), std::string::npos) << result.message;
+  EXPECT_EQ(result.iterations, 0);
+  EXPECT_LT(result.seconds, 1.0);
+}
+
+TEST(NloptSlsqp, RefusesATrotOfTwoAndAHalfSecondsAtFiftyHertz) {
+  // A 2.4 s trot at dt = 0.02: about 2000 variables, hours of dense algebra.
+  const PlanningProblem pp = problemFrom(quadrupedScenario(
+      "  dt: 0.02\n  pattern: {type: trot, cycles: 5, swing: 0.2}\n", "[1.0, 0.0]"));
+  ASSERT_GT(pp.problem.variableCount(), NloptSlsqpSolver::kMaxVariables);
+  const SolverResult result = makeSolver(kSolver)->solve(pp.problem, quietOptions(pp));
+  EXPECT_EQ(result.status, SolverStatus::kError);
+  EXPECT_FALSE(result.converged());
+  EXPECT_TRUE(result.usable());  // the initial guess comes back
+}
+
+
+TEST(NloptSlsqp, ContradictoryRowsAreNeverReportedAsSolved) {
+  SolverOptions options;
+  options.verbose = false;
+  const SolverResult result = makeSolver(kSolver)->solve(contradictoryProblem(), options);
+  EXPECT_FALSE(result.converged()) << result.brief() << " | " << result.message;
+  EXPECT_NE(result.status, SolverStatus::kAcceptable) << result.brief() << " | " << result.message;
+  EXPECT_GE(result.max_violation, 0.5 - 1e-9);
+}
+
+}  // namespace
+}  // namespace kleg::test
