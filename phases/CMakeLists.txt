@@ -1,2 +1,3 @@
 file(GLOB KLEG_PHASE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 target_sources(kleg PRIVATE ${KLEG_PHASE_SOURCES})
+add_subdirectory(plugins)

@@ -1,0 +1,209 @@
+/// Phase types loaded as plugins: the example `jump` plugin built in the tree
+/// (phases/plugins) registers through the loader, shows in `kleg list`, plans
+/// from a scenario's `plugins:` list and reaches its apex; a missing file or a
+/// library without the entry point is bad input naming the file.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <random>
+#include <string>
+
+#include "kleg/phases/gait_builder.h"
+#include "kleg/phases/phase_registry.h"
+#include "kleg/solvers/solver.h"
+#include "support/derivative_check.h"
+#include "support/test_scenarios.h"
+
+namespace kleg::test {
+namespace {
+
+constexpr double kApex = 0.15;        ///< [m] more than the 0.32 s flight rises on its own
+constexpr double kTolerance = 1e-6;   ///< solver tolerance and violation bound
+constexpr int kBadInputStatus = 2;
+
+/// Plugins are built beside bin/: <build>/plugins/lib<name>.so.
+std::string pluginPath(const std::string& name) {
+  const std::string binary = KLEG_BINARY;
+  return binary.substr(0, binary.find_last_of('/')) + "/../plugins/lib" + name + ".so";
+}
+std::string jumpPlugin() { return pluginPath("kleg_jump_phase"); }
+std::string notAPlugin() { return pluginPath("kleg_not_a_plugin"); }
+std::string missingPlugin() { return pluginPath("kleg_no_such_plugin"); }
+
+struct CommandRun {
+  int status = -1;
+  std::string output;  ///< stdout and stderr
+};
+
+CommandRun kleg(const std::string& arguments) {
+  CommandRun run;
+  FILE* pipe = popen(("'" + std::string(KLEG_BINARY) + "' " + arguments + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return run;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) run.output += buffer;
+  const int status = pclose(pipe);
+  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+std::string quoted(const std::string& path) { return "'" + path + "'"; }
+
+int lineCount(const std::string& text) {
+  int lines = 0;
+  for (char c : text) lines += c == '\n';
+  return lines + (!text.empty() && text.back() != '\n');
+}
+
+/// A quadruped standing, jumping forward 0.2 m, landing.
+std::string jumpScenario(const std::string& plugins_line) {
+  return plugins_line + quadrupedRobot(30.0, "  max_normal_force: 1200\n") +
+         "task: {start: [0.0, 0.0], goal: [0.2, 0.0]}\n"
+         "gait:\n"
+         "  dt: 0.02\n"
+         "  phases:\n"
+         "    - {type: stance, duration: 0.3}\n"
+         "    - {type: jump, duration: 0.32, apex: " + std::to_string(kApex) + "}\n"
+         "    - {type: stance, duration: 0.3}\n";
+}
+
+std::string pluginsLine() { return "plugins: ['" + jumpPlugin() + "']\n"; }
+
+const ConstraintBlock* findBlock(const Problem& problem, const std::string& name) {
+  for (const auto& block : problem.constraintBlocks())
+    if (block->name() == name) return block.get();
+  return nullptr;
+}
+
+std::string loadError(const std::string& path) {
+  try {
+    loadPhasePlugin(path, SourceLocation{"--plugin", 0});
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(PhasePlugin, TheLoaderRegistersTheJumpType) {
+  ASSERT_TRUE(std::filesystem::exists(jumpPlugin())) << jumpPlugin() << " is not built";
+  loadPhasePlugin(jumpPlugin(), SourceLocation{"--plugin", 0});
+  EXPECT_TRUE(PhaseRegistry::instance().has("jump"));
+}
+
+TEST(PhasePlugin, AMissingFileOrALibraryWithoutTheEntryPointIsBadInputNamingTheFile) {
+  const std::string missing = loadError(missingPlugin());
+  EXPECT_NE(missing.find(missingPlugin()), std::string::npos) << missing;
+  ASSERT_TRUE(std::filesystem::exists(notAPlugin())) << notAPlugin() << " is not built";
+  const std::string not_a_plugin = loadError(notAPlugin());
+  EXPECT_NE(not_a_plugin.find(notAPlugin()), std::string::npos) << not_a_plugin;
+  EXPECT_NE(not_a_plugin.find("kleg_register_phases"), std::string::npos) << not_a_plugin;
+}
+
+TEST(PhasePlugin, KlegListShowsThePluginsPhaseType) {
+  const CommandRun with = kleg("list --plugin " + quoted(jumpPlugin()));
+  EXPECT_EQ(with.status, 0) << with.output;
+  EXPECT_NE(with.output.find("\n  jump "), std::string::npos) << with.output;
+  const CommandRun without = kleg("list");
+  EXPECT_EQ(without.status, 0) << without.output;
+  EXPECT_EQ(without.output.find("\n  jump "), std::string::npos) << without.output;
+}
+
+TEST(PhasePlugin, ABadPluginOnTheCommandLineExitsTwoWithOneLineNamingTheFile) {
+  const std::string scenario = quoted(std::string(KLEG_EXAMPLES_DIR) + "/quadruped_trot.yaml");
+  for (const std::string& path : {missingPlugin(), notAPlugin()}) {
+    const std::string commands[] = {"list", "check " + scenario, "plan " + scenario + " --quiet --no-plots"};
+    for (const std::string& command : commands) {
+      SCOPED_TRACE(command + " --plugin " + path);
+      const CommandRun run = kleg(command + " --plugin " + quoted(path));
+      EXPECT_EQ(run.status, kBadInputStatus) << run.output;
+      EXPECT_EQ(lineCount(run.output), 1) << run.output;
+      EXPECT_NE(run.output.find(path), std::string::npos) << run.output;
+    }
+  }
+}
+
+TEST(PhasePlugin, ARelativePluginsEntryIsResolvedAgainstTheScenarioFile) {
+  std::string message;
+  try {
+    scenarioFrom("plugins: [plugins/missing.so]\n" + smallTrot(), "/scenarios/jumps/here.yaml");
+  } catch (const InputError& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("/scenarios/jumps/here.yaml:1"), std::string::npos) << message;
+  EXPECT_NE(message.find("/scenarios/jumps/plugins/missing.so"), std::string::npos) << message;
+}
+
+TEST(PhasePlugin, AScenarioWithThePluginPlansAJumpThatReachesItsApex) {
+  const auto scenario = scenarioFrom(jumpScenario(pluginsLine()), "jump.yaml");
+  ASSERT_EQ(scenario->plugins.size(), 1u);
+  ASSERT_EQ(scenario->gait.phases.size(), 3u);
+  EXPECT_EQ(scenario->gait.phases[1]->type(), "jump");
+  const PlanningProblem pp = assemble(scenario);
+  const PhaseSpan& jump = pp.layout.spans[1];
+  for (int i = jump.first_interval; i < jump.end_interval; ++i)
+    EXPECT_TRUE(pp.layout.schedule->legsInContact(i).empty()) << "interval " << i;
+  const ConstraintBlock* apex = findBlock(pp.problem, "jump apex phase 1");
+  ASSERT_NE(apex, nullptr);
+
+  SolverOptions options = solverOptions(scenario->solver);
+  options.verbose = false;
+  const SolverResult result = makeSolver("ipopt")->solve(pp.problem, options);
+  ASSERT_TRUE(result.converged()) << result.brief();
+  EXPECT_LE(result.max_violation, kTolerance);
+
+  const int takeoff = jump.first_interval;
+  const int middle = takeoff + jump.intervalCount() / 2;
+  const double rise = result.x[pp.layout.comIndex(middle) + 2] - result.x[pp.layout.comIndex(takeoff) + 2];
+  EXPECT_GE(rise, kApex - kTolerance);
+  EXPECT_LT(rise, kApex + 1e-4) << "the apex row binds: a free flight would rise less";
+  double g = 0.0;
+  apex->values(result.x.data(), &g);
+  EXPECT_DOUBLE_EQ(g, rise);
+}
+
+TEST(PhasePlugin, TheApexConstraintHasAnExactJacobianAndNoHessian) {
+  const PlanningProblem pp = problemFrom(jumpScenario(pluginsLine()));
+  const ConstraintBlock* apex = findBlock(pp.problem, "jump apex phase 1");
+  ASSERT_NE(apex, nullptr);
+  EXPECT_EQ(apex->rows(), 1);
+  EXPECT_DOUBLE_EQ(apex->lower()[0], kApex);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int trial = 0; trial < 3; ++trial) {
+    Eigen::VectorXd x = pp.problem.initialGuess();
+    for (int j = 0; j < x.size(); ++j) x[j] += 0.1 * unit(rng);
+    EXPECT_LT(relativeError(blockJacobian(*apex, x), numericJacobian(*apex, x, 1e-6)), 1e-8);
+    const Eigen::VectorXd lambda = Eigen::VectorXd::Constant(1, unit(rng));
+    EXPECT_EQ(blockHessian(*apex, x, lambda).norm(), 0.0);
+  }
+}
+
+TEST(PhasePlugin, TheJumpPhaseChecksItsKeys) {
+  loadPhasePlugin(jumpPlugin(), SourceLocation{"--plugin", 0});
+  for (const char* entry : {"{type: jump, duration: 0.3}", "{type: jump, duration: 0.3, apex: -0.1}",
+                            "{type: jump, duration: 0.3, apex: 0.1, height: 1}"}) {
+    SCOPED_TRACE(entry);
+    EXPECT_THROW(scenarioFrom(quadrupedScenario(std::string("  dt: 0.02\n  phases:\n    - ") + entry + "\n")),
+                 InputError);
+  }
+}
+
+TEST(PhasePlugin, TheJumpExamplePlansWithThePluginAndNeedsIt) {
+  const std::string example = quoted(std::string(KLEG_EXAMPLES_DIR) + "/quadruped_jump.yaml");
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / "kleg_test_quadruped_jump";
+  std::filesystem::remove_all(out);
+  const CommandRun planned = kleg("plan " + example + " --plugin " + quoted(jumpPlugin()) +
+                                  " --quiet --no-plots --out " + quoted(out.string()));
+  EXPECT_EQ(planned.status, 0) << planned.output;
+  EXPECT_TRUE(std::filesystem::exists(out / "solution.json"));
+  std::filesystem::remove_all(out);
+
+  const CommandRun unknown = kleg("check " + example);
+  EXPECT_EQ(unknown.status, kBadInputStatus) << unknown.output;
+  EXPECT_NE(unknown.output.find("unknown phase type 'jump'"), std::string::npos) << unknown.output;
+}
+
+}  // namespace
+}  // namespace kleg::test
