@@ -10,7 +10,7 @@ target_link_libraries(kleg_tests PRIVATE kleg GTest::gtest GTest::gtest_main)
 target_compile_definitions(kleg_tests PRIVATE
   KLEG_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
   KLEG_BINARY="$<TARGET_FILE:kleg_cli>")
-add_dependencies(kleg_tests kleg_cli)
+add_dependencies(kleg_tests kleg_cli kleg_jump_phase kleg_not_a_plugin)
 gtest_discover_tests(kleg_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 find_program(KLEG_TEST_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)

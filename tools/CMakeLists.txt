@@ -1,1 +1,2 @@
 add_subdirectory(kleg)
+add_subdirectory(bench)

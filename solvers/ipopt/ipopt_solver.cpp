@@ -194,6 +194,15 @@ SolverResult IpoptSolver::solve(const Problem& problem, const SolverOptions& opt
   app->Options()->SetNumericValue("constr_viol_tol", options.tolerance);
   app->Options()->SetIntegerValue("max_iter", options.max_iterations);
   app->Options()->SetStringValue("hessian_approximation", options.limited_memory ? "limited-memory" : "exact");
+  // The KKT systems of a gait are long chains of small blocks: approximate
+  // minimum degree orders them with less work than MUMPS' automatic choice,
+  // and the least-squares estimate of the initial multipliers and the
+  // unconditional refinement step each cost a factorization or solves that
+  // these well-scaled problems do not need (refinement still runs whenever
+  // the residual asks for it).
+  app->Options()->SetIntegerValue("mumps_pivot_order", 0);
+  app->Options()->SetNumericValue("constr_mult_init_max", 0.0);
+  app->Options()->SetIntegerValue("min_refinement_steps", 0);
   if (std::isfinite(options.time_limit)) app->Options()->SetNumericValue("max_cpu_time", options.time_limit);
 
   Ipopt::ApplicationReturnStatus status = app->Initialize();
