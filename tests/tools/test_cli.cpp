@@ -1,0 +1,158 @@
+/// The kleg command line end to end: the files `plan` writes and their keys,
+/// the exit codes, and the other subcommands.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "support/kleg_command.h"
+#include "support/test_scenarios.h"
+
+namespace kleg::test {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+class CommandLine : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = fs::temp_directory_path() / ("kleg_cli_" + std::to_string(::getpid()) + "_" +
+                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(folder_);
+    fs::create_directories(folder_);
+    scenario_ = (folder_ / "small.yaml").string();
+    std::ofstream(scenario_) << "name: small_trot\n" << smallTrot(0.05);
+  }
+  void TearDown() override { fs::remove_all(folder_); }
+
+  json readJson(const fs::path& path) {
+    std::ifstream in(path);
+    return json::parse(in);
+  }
+
+  fs::path folder_;
+  std::string scenario_;
+};
+
+TEST_F(CommandLine, PlanWritesEverySolutionKeyWithTheRightShapes) {
+  const fs::path out = folder_ / "out";
+  const CommandRun run = runKleg("plan " + shellQuoted(scenario_) + " --out " + shellQuoted(out.string()) + " --no-plots");
+  ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_NE(run.output.find("converged"), std::string::npos);
+  for (const char* file : {"solution.json", "trajectory.csv", "summary.txt", "layout.json"})
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+
+  const json s = readJson(out / "solution.json");
+  for (const char* key : {"scenario", "solver", "status", "iterations", "solve_seconds", "setup_seconds", "objective",
+                          "objective_terms", "max_violation", "dt", "mass", "gravity", "friction", "legs", "time",
+                          "com", "lin_mom", "ang_mom", "contact", "force", "foot", "footholds", "external_force"})
+    EXPECT_TRUE(s.contains(key)) << key;
+  EXPECT_EQ(s["scenario"], "small_trot");
+  EXPECT_EQ(s["solver"], "ipopt");
+  EXPECT_EQ(s["status"], "converged");
+  const int N = 20, K = 4;
+  EXPECT_EQ(s["time"].size(), N + 1u);
+  EXPECT_EQ(s["com"].size(), N + 1u);
+  EXPECT_EQ(s["com"][0].size(), 3u);
+  EXPECT_EQ(s["contact"].size(), static_cast<std::size_t>(N));
+  EXPECT_EQ(s["contact"][0].size(), static_cast<std::size_t>(K));
+  EXPECT_EQ(s["force"].size(), static_cast<std::size_t>(N));
+  EXPECT_EQ(s["force"][0].size(), static_cast<std::size_t>(K));
+  EXPECT_EQ(s["foot"][0][0].size(), 3u);
+  EXPECT_EQ(s["external_force"].size(), static_cast<std::size_t>(N));
+  EXPECT_EQ(s["legs"], json({"LF", "RF", "LH", "RH"}));
+  EXPECT_EQ(s["gravity"], json({0.0, 0.0, -9.81}));
+  double sum = 0.0;
+  for (const char* term : {"lin_mom", "ang_mom", "force", "foothold"}) sum += s["objective_terms"][term].get<double>();
+  EXPECT_NEAR(sum, s["objective"].get<double>(), 1e-9 * s["objective"].get<double>());
+  for (const auto& f : s["footholds"]) {
+    for (const char* key : {"leg", "first_interval", "last_interval", "position", "desired"})
+      EXPECT_TRUE(f.contains(key)) << key;
+    EXPECT_LE(f["first_interval"].get<int>(), f["last_interval"].get<int>());
+  }
+  // Off contact: zero force.
+  for (int i = 0; i < N; ++i)
+    for (int leg = 0; leg < K; ++leg)
+      if (!s["contact"][i][leg].get<bool>()) EXPECT_EQ(s["force"][i][leg], json({0.0, 0.0, 0.0}));
+
+  std::ifstream csv(out / "trajectory.csv");
+  int rows = 0;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  EXPECT_EQ(rows, N + 2);  // header and one row per knot
+}
+
+TEST_F(CommandLine, ANonConvergedSolveExitsOneAndMarksItsOutputs) {
+  const fs::path out = folder_ / "out";
+  const CommandRun run = runKleg("plan " + shellQuoted(scenario_) + " --out " + shellQuoted(out.string()) +
+                                 " --no-plots --set solver.max_iterations=2");
+  EXPECT_EQ(run.status, 1) << run.output;
+  EXPECT_NE(run.output.find("NOT CONVERGED"), std::string::npos);
+  const json s = readJson(out / "solution.json");
+  EXPECT_EQ(s["status"], "max_iterations");
+  EXPECT_EQ(s["converged"], false);
+}
+
+TEST_F(CommandLine, OverridesReachTheProblem) {
+  const CommandRun run = runKleg("check " + shellQuoted(scenario_) + " --set gait.dt=0.1");
+  ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_NE(run.output.find("10 intervals"), std::string::npos) << run.output;
+  const CommandRun bad = runKleg("check " + shellQuoted(scenario_) + " --set robot.mass=-1");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.output.find("--set robot.mass"), std::string::npos) << bad.output;
+}
+
+TEST_F(CommandLine, CheckInspectAndListDescribeTheProblem) {
+  const CommandRun check = runKleg("check " + shellQuoted(scenario_));
+  ASSERT_EQ(check.status, 0) << check.output;
+  EXPECT_NE(check.output.find("variables"), std::string::npos);
+
+  const CommandRun inspect = runKleg("inspect " + shellQuoted(scenario_) + " --out " + shellQuoted((folder_ / "layout").string()) +
+                                     " --no-plots");
+  ASSERT_EQ(inspect.status, 0) << inspect.output;
+  for (const char* block : {"com", "lin_mom", "ang_mom", "foothold LF #0", "dynamics", "friction", "reachability",
+                            "terrain contact", "initial state", "final state"})
+    EXPECT_NE(inspect.output.find(block), std::string::npos) << block;
+  const json layout = readJson(folder_ / "layout" / "layout.json");
+  EXPECT_EQ(layout["jacobian"]["rows"].size(), layout["jacobian"]["cols"].size());
+
+  const CommandRun list = runKleg("list");
+  ASSERT_EQ(list.status, 0);
+  for (const char* name : {"stance", "support", "swing", "flight", "trot", "wave", "tripod", "flat", "heightmap", "ipopt"})
+    EXPECT_NE(list.output.find(name), std::string::npos) << name;
+}
+
+TEST_F(CommandLine, CompareWritesOneRecordPerSolver) {
+  const fs::path out = folder_ / "compare";
+  const CommandRun run =
+      runKleg("compare " + shellQuoted(scenario_) + " --solvers ipopt,ceres --out " + shellQuoted(out.string()));
+  ASSERT_EQ(run.status, 0) << run.output;
+  const json records = readJson(out / "compare.json");
+  ASSERT_EQ(records.size(), 2u);
+  EXPECT_EQ(records[0]["solver"], "ipopt");
+  EXPECT_EQ(records[1]["solver"], "ceres");
+  for (const auto& r : records) {
+    EXPECT_EQ(r["status"], "converged");
+    EXPECT_LT(r["resimulation_error"].get<double>(), 1e-3);
+  }
+  EXPECT_NEAR(records[0]["objective"].get<double>(), records[1]["objective"].get<double>(),
+              1e-4 * records[0]["objective"].get<double>());
+  EXPECT_TRUE(fs::exists(out / "compare.csv"));
+}
+
+TEST_F(CommandLine, UsageErrorsExitTwo) {
+  EXPECT_EQ(runKleg("").status, 2);
+  EXPECT_EQ(runKleg("plan").status, 2);
+  EXPECT_EQ(runKleg("frobnicate").status, 2);
+  const CommandRun solver = runKleg("plan " + shellQuoted(scenario_) + " --solver nosuch --no-plots --out " +
+                                    shellQuoted((folder_ / "never").string()));
+  EXPECT_EQ(solver.status, 2);
+  EXPECT_NE(solver.output.find("unknown solver 'nosuch'"), std::string::npos) << solver.output;
+  EXPECT_FALSE(fs::exists(folder_ / "never"));
+}
+
+}  // namespace
+}  // namespace kleg::test
