@@ -14,6 +14,7 @@
 #include "kleg/phases/gait_builder.h"
 #include "kleg/phases/phase_registry.h"
 #include "kleg/solvers/solver.h"
+#include "support/kleg_command.h"
 #include "support/derivative_check.h"
 #include "support/test_scenarios.h"
 
@@ -33,23 +34,8 @@ std::string jumpPlugin() { return pluginPath("kleg_jump_phase"); }
 std::string notAPlugin() { return pluginPath("kleg_not_a_plugin"); }
 std::string missingPlugin() { return pluginPath("kleg_no_such_plugin"); }
 
-struct CommandRun {
-  int status = -1;
-  std::string output;  ///< stdout and stderr
-};
-
-CommandRun kleg(const std::string& arguments) {
-  CommandRun run;
-  FILE* pipe = popen(("'" + std::string(KLEG_BINARY) + "' " + arguments + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return run;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) run.output += buffer;
-  const int status = pclose(pipe);
-  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
-
-std::string quoted(const std::string& path) { return "'" + path + "'"; }
+CommandRun kleg(const std::string& arguments) { return runKleg(arguments); }
+std::string quoted(const std::string& path) { return shellQuoted(path); }
 
 int lineCount(const std::string& text) {
   int lines = 0;
