@@ -9,16 +9,11 @@
 #include "kleg/core/centroidal_dynamics_constraint.h"
 #include "kleg/core/plan.h"
 #include "kleg/solvers/solver.h"
+#include "support/solver_fixtures.h"
 #include "support/test_scenarios.h"
 
 namespace kleg::test {
 namespace {
-
-SolverResult solveQuietly(const PlanningProblem& pp) {
-  SolverOptions options = solverOptions(pp.scenario->solver);
-  options.verbose = false;
-  return makeSolver("ipopt")->solve(pp.problem, options);
-}
 
 TEST(Physics, StandingStillCarriesTheWeightEquallyWithZeroMomenta) {
   const PlanningProblem pp = problemFrom(standingStill());

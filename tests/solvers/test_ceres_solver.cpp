@@ -13,6 +13,7 @@
 #include "kleg/core/plan.h"
 #include "kleg/solvers/ceres/ceres_solver.h"
 #include "kleg/solvers/solver.h"
+#include "support/solver_fixtures.h"
 #include "support/test_scenarios.h"
 
 namespace kleg::test {
@@ -23,26 +24,6 @@ constexpr const char* kSolver = "ceres";
 /// trot, both from a violation near 1e-7 trading against the objective; the
 /// bound leaves two decades of margin.
 constexpr double kObjectiveAgreement = 1e-5;
-
-/// x_0 = 1 and x_0 = 2 at once: no point satisfies both rows.
-Problem contradictoryProblem() {
-  VariableBlock block;
-  block.name = "x";
-  block.size = 1;
-  block.lower = Eigen::VectorXd::Constant(1, -10.0);
-  block.upper = Eigen::VectorXd::Constant(1, 10.0);
-  block.initial = Eigen::VectorXd::Zero(1);
-  std::vector<std::unique_ptr<ConstraintBlock>> rows;
-  rows.push_back(std::make_unique<FixedValueConstraint>("one", std::vector<int>{0}, std::vector<double>{1.0}));
-  rows.push_back(std::make_unique<FixedValueConstraint>("two", std::vector<int>{0}, std::vector<double>{2.0}));
-  return Problem({block}, std::move(rows), {});
-}
-
-SolverOptions quietOptions(const PlanningProblem& pp) {
-  SolverOptions options = solverOptions(pp.scenario->solver);
-  options.verbose = false;
-  return options;
-}
 
 TEST(CeresSolver, IsRegistered) { EXPECT_TRUE(hasSolver(kSolver)); }
 

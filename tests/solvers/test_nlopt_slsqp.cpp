@@ -13,32 +13,13 @@
 #include "kleg/core/plan.h"
 #include "kleg/solvers/nlopt/nlopt_slsqp_solver.h"
 #include "kleg/solvers/solver.h"
+#include "support/solver_fixtures.h"
 #include "support/test_scenarios.h"
 
 namespace kleg::test {
 namespace {
 
 constexpr const char* kSolver = "nlopt-slsqp";
-
-/// x_0 = 1 and x_0 = 2 at once: no point satisfies both rows.
-Problem contradictoryProblem() {
-  VariableBlock block;
-  block.name = "x";
-  block.size = 1;
-  block.lower = Eigen::VectorXd::Constant(1, -10.0);
-  block.upper = Eigen::VectorXd::Constant(1, 10.0);
-  block.initial = Eigen::VectorXd::Zero(1);
-  std::vector<std::unique_ptr<ConstraintBlock>> rows;
-  rows.push_back(std::make_unique<FixedValueConstraint>("one", std::vector<int>{0}, std::vector<double>{1.0}));
-  rows.push_back(std::make_unique<FixedValueConstraint>("two", std::vector<int>{0}, std::vector<double>{2.0}));
-  return Problem({block}, std::move(rows), {});
-}
-
-SolverOptions quietOptions(const PlanningProblem& pp) {
-  SolverOptions options = solverOptions(pp.scenario->solver);
-  options.verbose = false;
-  return options;
-}
 
 TEST(NloptSlsqp, IsRegistered) { EXPECT_TRUE(hasSolver(kSolver)); }
 
