@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace kleg {
 namespace {
@@ -12,14 +13,27 @@ using Eigen::Vector3d;
 /// Minimum-jerk blend 0 → 1, zero velocity and acceleration at both ends.
 double blend(double tau) { return tau * tau * tau * (10.0 - 15.0 * tau + 6.0 * tau * tau); }
 
-/// The swing foot from `from` (lift-off) to `to` (touch-down) at τ ∈ (0, 1):
-/// horizontally a minimum-jerk blend; vertically the higher of the straight
-/// blend and the terrain under the foot, plus a clearance bump 4τ(1−τ)·h so
-/// the foot never passes through a step edge.
-Vector3d swingPoint(const Vector3d& from, const Vector3d& to, double tau, const Terrain& terrain, double clearance) {
-  const double s = blend(tau);
-  Vector3d p = from + s * (to - from);
-  const double ground = terrain.height(p.x(), p.y());
+/// Spacing of the terrain samples under a swing foot's step between two output samples [m].
+constexpr double kSwingGroundSpacing = 0.005;
+
+/// The swing foot from `from` (lift-off) to `to` (touch-down) at τ ∈ (0, 1),
+/// with output samples dτ apart: horizontally a minimum-jerk blend p(τ);
+/// vertically the higher of the straight blend and the highest ground under
+/// the foot between p(τ − dτ) and p(τ + dτ), plus a clearance bump 4τ(1−τ)·h.
+/// Each sample then lies above all ground under the segments to its
+/// neighbours, so the straight line between two samples never cuts a step
+/// edge the samples themselves would miss.
+Vector3d swingPoint(const Vector3d& from, const Vector3d& to, double tau, double dtau, const Terrain& terrain,
+                    double clearance) {
+  const auto along = [&](double t) -> Vector3d { return from + blend(std::clamp(t, 0.0, 1.0)) * (to - from); };
+  Vector3d p = along(tau);
+  const Vector3d a = along(tau - dtau), b = along(tau + dtau);
+  const int steps = std::max(1, static_cast<int>(std::ceil((b - a).head<2>().norm() / kSwingGroundSpacing)));
+  double ground = -std::numeric_limits<double>::infinity();
+  for (int k = 0; k <= steps; ++k) {
+    const Vector3d q = a + (b - a) * (static_cast<double>(k) / steps);
+    ground = std::max(ground, terrain.height(q.x(), q.y()));
+  }
   p.z() = std::max(p.z(), ground) + 4.0 * tau * (1.0 - tau) * clearance;
   return p;
 }
@@ -67,9 +81,9 @@ Plan extractPlan(const PlanningProblem& pp, const Eigen::VectorXd& x) {
         if (runs[r].first > i && after == nullptr) after = &plan.footholds[r];
       }
       if (before && after) {
-        const double tau = static_cast<double>(i - before->last_interval) /
-                           static_cast<double>(after->first_interval - before->last_interval);
-        foot = swingPoint(before->position, after->position, tau, terrain, s.robot.swing_height);
+        const double dtau = 1.0 / static_cast<double>(after->first_interval - before->last_interval);
+        const double tau = static_cast<double>(i - before->last_interval) * dtau;
+        foot = swingPoint(before->position, after->position, tau, dtau, terrain, s.robot.swing_height);
       } else if (before || after) {
         foot = (before ? before : after)->position;
       } else {

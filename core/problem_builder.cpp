@@ -6,6 +6,7 @@
 #include "kleg/core/fixed_value_constraint.h"
 #include "kleg/core/rotation.h"
 #include "kleg/core/terrain_contact_constraint.h"
+#include "kleg/core/terrain_pass.h"
 #include "kleg/phases/phase.h"
 
 namespace kleg {
@@ -182,7 +183,7 @@ PlanningProblem ProblemBuilder::assemble(std::shared_ptr<const Scenario> scenari
 }
 
 PlanningProblem assemble(std::shared_ptr<const Scenario> scenario) {
-  const Seed seed = straightLineSeed(*scenario);
+  const Seed seed = scenario->planner.enabled ? terrainPassSeed(*scenario) : straightLineSeed(*scenario);
   return ProblemBuilder::assemble(std::move(scenario), seed);
 }
 

@@ -39,6 +39,16 @@ std::vector<Case> cases() {
       {"rough_ground", quadrupedRobot() +
                            "environment: {terrain: {type: rough, amplitude: 0.03, wavelength: 0.4, seed: 3}}\n"
                            "task: {start: [0, 0], goal: [0.3, 0.2]}\ngait:\n" + trot_phases},
+      {"gap_with_terrain_pass", quadrupedRobot() +
+                                    "environment: {terrain: {type: gap, x: 0.3, width: 0.1}}\n"
+                                    "task: {start: [0, 0], goal: [0.4, 0.0]}\n"
+                                    "planner: {enabled: true}\ngait:\n" + trot_phases},
+      {"no_go_with_terrain_pass",
+       quadrupedRobot() +
+           "environment: {terrain: {type: step, x: 0.3, height: 0.05}, no_go: [{circle: [0.6, 0.75, 0.1]}, "
+           "{polygon: [[-0.2, -0.6], [0.4, -0.6], [0.1, -0.9]]}]}\n"
+           "task: {start: [0, 0], goal: [0.4, 0.1]}\n"
+           "planner: {enabled: true}\ngait:\n" + trot_phases},
       {"hopper_pushed",
        "robot:\n  mass: 5\n  nominal_height: 0.3\n  legs:\n    - {name: foot, nominal: [0, 0, -0.3], range: [0.1, 0.1, 0.1]}\n"
        "environment: {external_force: {force: [5, -3, 0], start: 0.1, duration: 0.2}}\n"

@@ -1,0 +1,208 @@
+/// The terrain pass and what it makes of the plan: feet off gaps and no-go
+/// regions and on the surface, the body around the regions, the same seed the
+/// same plan, blocked worlds and unknown planners refused, and flat open
+/// ground left as SPEC section 1's problem.
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "kleg/core/error.h"
+#include "kleg/core/ground_cells.h"
+#include "kleg/core/plan.h"
+#include "kleg/core/terrain_pass.h"
+#include "kleg/solvers/solver.h"
+#include "support/test_scenarios.h"
+
+namespace kleg::test {
+namespace {
+
+const std::string kPlanner = "{enabled: true, planner: RRTConnect, time_limit: 0.5, seed: 1}";
+
+/// A quadruped trotting with the terrain pass on: settle 0.2 + cycles × 0.4 +
+/// settle 0.2 at dt 0.05.
+std::string passScenario(const std::string& environment, const std::string& goal, int cycles,
+                         const std::string& planner = kPlanner) {
+  return quadrupedRobot() + "environment: " + environment + "\n" +
+         "task: {start: [0.0, 0.0], goal: " + goal + "}\n"
+         "gait:\n  dt: 0.05\n  pattern: {type: trot, cycles: " + std::to_string(cycles) +
+         ", swing: 0.2, stance: 0.0, settle: 0.2}\n"
+         "planner: " + planner + "\n";
+}
+
+const std::string kGap = "{terrain: {type: gap, x: 0.25, width: 0.15}}";
+/// A circle across the straight line and a wall below it, too close to pass
+/// between and too long to go around: the body must pass above the circle.
+const std::string kNoGo =
+    "{no_go: [{circle: [0.75, -0.05, 0.15]}, {polygon: [[0.6, -2.6], [0.9, -2.6], [0.9, -0.85], [0.6, -0.85]]}]}";
+
+struct Solved {
+  PlanningProblem problem;
+  SolverResult result;
+  Plan plan;
+};
+
+Solved solve(const std::string& yaml) {
+  PlanningProblem pp = problemFrom(yaml);
+  SolverOptions options = solverOptions(pp.scenario->solver);
+  options.verbose = false;
+  SolverResult result = makeSolver("ipopt")->solve(pp.problem, options);
+  Plan plan = extractPlan(pp, result.x);
+  return {std::move(pp), std::move(result), std::move(plan)};
+}
+
+double nearestRegion(const Scenario& s, const Eigen::Vector3d& p) {
+  double nearest = kInfinity;
+  for (const NoGoRegion& region : s.environment.no_go) nearest = std::min(nearest, region.distance(p.x(), p.y()));
+  return nearest;
+}
+
+TEST(TerrainPass, NoFootholdStandsInTheGapAndFeetLieOnTheSurface) {
+  const Solved s = solve(passScenario(kGap, "[0.6, 0.0]", 2));
+  ASSERT_TRUE(s.result.converged()) << s.result.brief();
+  const Terrain& terrain = *s.problem.scenario->environment.terrain;
+  int beyond = 0;
+  for (const PlannedFoothold& f : s.plan.footholds) {
+    EXPECT_TRUE(terrain.footholdAllowed(f.position.x(), f.position.y())) << "leg " << f.leg << " at " << f.position.x();
+    EXPECT_TRUE(terrain.footholdAllowed(f.desired.x(), f.desired.y()));
+    EXPECT_LT(std::abs(f.position.z() - terrain.height(f.position.x(), f.position.y())), 1e-6);
+    if (f.position.x() > 0.4) ++beyond;
+  }
+  EXPECT_GT(beyond, 0);  // the feet did cross
+}
+
+TEST(TerrainPass, FeetOnAStepLieOnTheSurfaceAndOffTheEdge) {
+  const Solved s = solve(passScenario("{terrain: {type: step, x: 0.3, height: 0.08}}", "[0.6, 0.0]", 2));
+  ASSERT_TRUE(s.result.converged()) << s.result.brief();
+  const Terrain& terrain = *s.problem.scenario->environment.terrain;
+  for (const PlannedFoothold& f : s.plan.footholds) {
+    EXPECT_LT(std::abs(f.position.z() - terrain.height(f.position.x(), f.position.y())), 1e-6);
+    EXPECT_LE(terrain.gradient(f.position.x(), f.position.y()).norm(), kMaxFootholdSlope);
+  }
+}
+
+class AroundNoGoRegions : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { solved_ = new Solved(solve(passScenario(kNoGo, "[1.5, 0.0]", 7))); }
+  static void TearDownTestSuite() { delete solved_; }
+  static Solved* solved_;
+};
+Solved* AroundNoGoRegions::solved_ = nullptr;
+
+TEST_F(AroundNoGoRegions, TheSolvedPlanConverges) {
+  EXPECT_TRUE(solved_->result.converged()) << solved_->result.brief();
+}
+
+TEST_F(AroundNoGoRegions, NoFootholdStandsInARegion) {
+  const Scenario& s = *solved_->problem.scenario;
+  for (const PlannedFoothold& f : solved_->plan.footholds) {
+    EXPECT_GT(nearestRegion(s, f.position), 0.0) << "leg " << f.leg << " from interval " << f.first_interval;
+    EXPECT_GT(nearestRegion(s, f.desired), 0.0);
+  }
+}
+
+TEST_F(AroundNoGoRegions, TheBodyPathNeverCrossesARegion) {
+  const Scenario& s = *solved_->problem.scenario;
+  const Seed seed = terrainPassSeed(s);
+  const double T = s.gait.duration();
+  for (int k = 0; k <= 400; ++k) EXPECT_GT(nearestRegion(s, seed.path->position(T * k / 400)), 0.0);
+  for (const Eigen::Vector3d& c : solved_->plan.com) EXPECT_GT(nearestRegion(s, c), 0.0);
+  // It went around: somewhere the body is well off the straight line.
+  double widest = 0.0;
+  for (const Eigen::Vector3d& c : solved_->plan.com) widest = std::max(widest, std::abs(c.y()));
+  EXPECT_GT(widest, 0.3);
+}
+
+TEST_F(AroundNoGoRegions, TheFeetOnlyGetBoxesAndTheComACorridorWhenThereIsBadGround) {
+  std::set<std::string> names;
+  for (const auto& block : solved_->problem.problem.constraintBlocks()) names.insert(block->name());
+  EXPECT_EQ(names.count("foothold regions"), 1u);
+  EXPECT_EQ(names.count("com corridor"), 1u);
+}
+
+TEST(TerrainPass, OnFlatOpenGroundTheProblemIsSpecSectionOnes) {
+  const std::string with_pass = passScenario("{terrain: {type: flat}}", "[0.5, 0.0]", 2);
+  const std::string without = passScenario("{terrain: {type: flat}}", "[0.5, 0.0]", 2, "{enabled: false}");
+  const PlanningProblem a = problemFrom(with_pass), b = problemFrom(without);
+  ASSERT_EQ(a.problem.constraintBlocks().size(), b.problem.constraintBlocks().size());
+  for (std::size_t k = 0; k < a.problem.constraintBlocks().size(); ++k)
+    EXPECT_EQ(a.problem.constraintBlocks()[k]->name(), b.problem.constraintBlocks()[k]->name());
+  EXPECT_EQ(a.problem.variableCount(), b.problem.variableCount());
+  EXPECT_EQ(a.problem.constraintCount(), b.problem.constraintCount());
+  // The open straight line is kept: the same reference as without the pass.
+  for (std::size_t i = 0; i < a.reference.com.size(); ++i)
+    EXPECT_LT((a.reference.com[i] - b.reference.com[i]).norm(), 1e-9) << "knot " << i;
+}
+
+TEST(TerrainPass, TheSameSeedGivesTheSamePlan) {
+  const std::string yaml = passScenario(kNoGo, "[1.5, 0.0]", 7);
+  const Solved first = solve(yaml), second = solve(yaml);
+  ASSERT_EQ(first.result.x.size(), second.result.x.size());
+  EXPECT_TRUE(first.result.x == second.result.x);
+  EXPECT_EQ(first.result.iterations, second.result.iterations);
+}
+
+TEST(TerrainPass, TheSeedIsUsed) {
+  // The circle leaves room on both sides; some seed goes the other way or
+  // along a different path than seed 1.
+  const std::string world = "{no_go: [{circle: [0.75, 0.0, 0.15]}]}";
+  const auto reference = [&](int seed) {
+    const std::string planner = "{enabled: true, planner: RRTConnect, seed: " + std::to_string(seed) + "}";
+    const auto s = scenarioFrom(passScenario(world, "[1.5, 0.0]", 7, planner));
+    return terrainPassSeed(*s).path->position(s->gait.duration() / 2);
+  };
+  const Eigen::Vector3d one = reference(1);
+  EXPECT_EQ(one, reference(1));
+  bool differs = false;
+  for (int seed = 2; seed <= 6 && !differs; ++seed) differs = (reference(seed) - one).norm() > 1e-9;
+  EXPECT_TRUE(differs);
+}
+
+TEST(TerrainPass, OtherPlannersFindARepeatablePath) {
+  const std::string world = "{no_go: [{circle: [0.75, 0.0, 0.15]}]}";
+  for (const char* name : {"RRTstar", "KPIECE1", "BITstar"}) {
+    SCOPED_TRACE(name);
+    const auto s = scenarioFrom(
+        passScenario(world, "[1.5, 0.0]", 7, std::string("{enabled: true, planner: ") + name + ", seed: 4}"));
+    const Seed a = terrainPassSeed(*s), b = terrainPassSeed(*s);
+    const double T = s->gait.duration();
+    for (int k = 0; k <= 20; ++k) {
+      EXPECT_EQ(a.path->position(T * k / 20), b.path->position(T * k / 20));
+      EXPECT_GT(nearestRegion(*s, a.path->position(T * k / 20)), 0.0);
+    }
+  }
+}
+
+void expectInputError(const std::string& yaml, const std::string& words) {
+  try {
+    problemFrom(yaml);
+    ADD_FAILURE() << "no InputError; expected one saying '" << words << "'";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+  }
+}
+
+TEST(TerrainPass, AGoalInsideANoGoRegionIsAnInputError) {
+  expectInputError(passScenario("{no_go: [{circle: [1.5, 0.0, 0.2]}]}", "[1.5, 0.0]", 5),
+                   "no path from start to goal: at the goal");
+}
+
+TEST(TerrainPass, AWalledOffGoalIsAnInputError) {
+  const std::string wall = "{no_go: [{polygon: [[0.7, -3.0], [0.8, -3.0], [0.8, 3.0], [0.7, 3.0]]}]}";
+  expectInputError(passScenario(wall, "[1.5, 0.0]", 5, "{enabled: true, planner: RRTConnect, time_limit: 0.1}"),
+                   "no path from start to goal: RRTConnect found none within 0.1 s");
+}
+
+TEST(TerrainPass, AGapTooWideToStepOverIsAnInputError) {
+  expectInputError(passScenario("{terrain: {type: gap, x: 0.3, width: 1.3}}", "[2.2, 0.0]", 2,
+                                "{enabled: true, time_limit: 0.1}"),
+                   "no path from start to goal");
+}
+
+TEST(TerrainPass, AnUnknownPlannerIsAnInputErrorNamingTheKey) {
+  expectInputError(passScenario("{terrain: {type: flat}}", "[0.5, 0.0]", 2, "{enabled: true, planner: Dijkstra}"),
+                   "planner.planner: unknown planner 'Dijkstra' (known: RRTConnect");
+}
+
+}  // namespace
+}  // namespace kleg::test
