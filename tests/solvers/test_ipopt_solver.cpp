@@ -1,0 +1,76 @@
+/// The Ipopt adapter: exact and limited-memory Hessians reach the same
+/// optimum, and every way a solve can end is reported as it is.
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "support/solver_fixtures.h"
+#include "support/test_scenarios.h"
+
+namespace kleg::test {
+namespace {
+
+TEST(IpoptSolver, LimitedMemoryApproachesTheExactOptimumAndSaysWhetherItGotThere) {
+  // Quasi-Newton is slow on these problems (force weights 1e-4 against
+  // momentum weights 1 make them ill-conditioned): it must head for the same
+  // optimum and report honestly where it stopped.
+  const PlanningProblem pp = problemFrom(smallTrot(0.1));
+  SolverOptions options = quietOptions(pp);
+  const SolverResult exact = makeSolver("ipopt")->solve(pp.problem, options);
+  options.limited_memory = true;
+  options.max_iterations = 400;
+  const SolverResult quasi = makeSolver("ipopt")->solve(pp.problem, options);
+  ASSERT_TRUE(exact.converged()) << exact.brief();
+  EXPECT_LT(exact.iterations, 30);
+  EXPECT_LE(quasi.max_violation, 1e-5) << quasi.brief();
+  EXPECT_NEAR(quasi.objective, exact.objective, 1e-2 * exact.objective) << quasi.brief();
+  if (quasi.converged()) {
+    EXPECT_NEAR(quasi.objective, exact.objective, 1e-5 * exact.objective);
+  } else {
+    EXPECT_EQ(quasi.status, SolverStatus::kMaxIterations) << quasi.brief();
+  }
+}
+
+TEST(IpoptSolver, AnIterationLimitIsNotConvergence) {
+  const PlanningProblem pp = problemFrom(smallTrot(0.05));
+  SolverOptions options = quietOptions(pp);
+  options.max_iterations = 2;
+  const SolverResult result = makeSolver("ipopt")->solve(pp.problem, options);
+  EXPECT_EQ(result.status, SolverStatus::kMaxIterations);
+  EXPECT_FALSE(result.converged());
+  EXPECT_TRUE(result.usable());
+  EXPECT_EQ(result.iterations, 2);
+}
+
+TEST(IpoptSolver, ContradictoryRowsAreNeverSolved) {
+  const Problem problem = contradictoryProblem();
+  SolverOptions options;
+  options.verbose = false;
+  const SolverResult result = makeSolver("ipopt")->solve(problem, options);
+  EXPECT_FALSE(result.converged()) << result.brief();
+  EXPECT_NE(result.status, SolverStatus::kAcceptable);
+  EXPECT_GT(result.max_violation, 0.1);
+}
+
+TEST(IpoptSolver, PrintsOneProgressLinePerIteration) {
+  const PlanningProblem pp = problemFrom(standingStill());
+  std::ostringstream log;
+  SolverOptions options = solverOptions(pp.scenario->solver);
+  options.log = &log;
+  const SolverResult result = makeSolver("ipopt")->solve(pp.problem, options);
+  ASSERT_TRUE(result.converged());
+  int lines = 0;
+  std::istringstream in(log.str());
+  for (std::string line; std::getline(in, line);) lines += line.find("iter") == std::string::npos;
+  EXPECT_EQ(lines, result.iterations + 1);  // iteration 0 is the initial point
+}
+
+TEST(IpoptSolver, AConvergedStatusMeansTheToleranceHolds) {
+  EXPECT_EQ(confirmConvergence(SolverStatus::kConverged, 1e-7, 1e-6), SolverStatus::kConverged);
+  EXPECT_EQ(confirmConvergence(SolverStatus::kConverged, 1e-5, 1e-6), SolverStatus::kAcceptable);
+  EXPECT_EQ(confirmConvergence(SolverStatus::kMaxIterations, 0.0, 1e-6), SolverStatus::kMaxIterations);
+}
+
+}  // namespace
+}  // namespace kleg::test
