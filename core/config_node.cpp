@@ -18,13 +18,36 @@ struct ConfigNode::Data {
 
 namespace {
 
-const YAML::Node& yaml(const std::shared_ptr<void>& node) {
-  return *static_cast<const YAML::Node*>(node.get());
+/// What a ConfigNode holds: the YAML node and, for a mapping entry, where its
+/// key stands. Errors about a whole value name the key's line, which for a
+/// block mapping or list is the line above its first entry.
+struct Handle {
+  YAML::Node node;
+  YAML::Mark key_mark = YAML::Mark::null_mark();
+};
+
+const YAML::Node& yaml(const std::shared_ptr<void>& node) { return static_cast<const Handle*>(node.get())->node; }
+
+const YAML::Mark& keyMark(const std::shared_ptr<void>& node) { return static_cast<const Handle*>(node.get())->key_mark; }
+
+std::shared_ptr<void> wrap(const YAML::Node& node, const YAML::Mark& key_mark = YAML::Mark::null_mark()) {
+  return std::make_shared<Handle>(Handle{node, key_mark});
 }
 
-std::shared_ptr<void> wrap(const YAML::Node& node) {
-  return std::make_shared<YAML::Node>(node);
+/// The mark of the first key `name` of a mapping (the entry yaml-cpp's
+/// lookup returns).
+YAML::Mark markOfKey(const YAML::Node& map, const std::string& name) {
+  for (const auto& entry : map)
+    if (entry.first.IsScalar() && entry.first.Scalar() == name) return entry.first.Mark();
+  return YAML::Mark::null_mark();
 }
+
+/// A quoted scalar ("30", '1') is text, whatever it spells: yaml-cpp tags it "!".
+bool quoted(const YAML::Node& scalar) { return scalar.Tag() == "!"; }
+
+int lineOf(const YAML::Mark& mark) { return mark.is_null() ? 0 : mark.line + 1; }
+
+constexpr double kLargestInteger = 1e9;  ///< |whole numbers| a scenario may give
 
 std::string childKey(const std::string& parent, const std::string& name) {
   return parent.empty() ? name : parent + "." + name;
@@ -41,10 +64,15 @@ ConfigNode ConfigNode::loadString(const std::string& text, const std::string& fi
   try {
     document->root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError({file, e.mark.is_null() ? 0 : e.mark.line + 1}, "", "not valid YAML: " + e.msg);
+    throw InputError({file, std::max(lineOf(e.mark), 1)}, "", "not valid YAML: " + e.msg);
   }
+  if (!document->root.IsDefined() || document->root.IsNull())
+    throw InputError({file, std::max(lineOf(document->root.Mark()), 1)}, "",
+                     "the scenario is empty: it must be a YAML mapping (robot, task, gait, ...)");
   if (!document->root.IsMap())
-    throw InputError({file, 0}, "", "the scenario must be a YAML mapping");
+    throw InputError({file, std::max(lineOf(document->root.Mark()), 1)}, "",
+                     "the scenario must be a YAML mapping (robot, task, gait, ...), not a " +
+                         std::string(document->root.IsSequence() ? "list" : "single value"));
   return ConfigNode(document, wrap(document->root), "");
 }
 
@@ -130,8 +158,25 @@ SourceLocation ConfigNode::where() const {
     if (key_ == set || key_.rfind(set + ".", 0) == 0 || key_.rfind(set + "[", 0) == 0)
       return {"--set " + set, 0};
   }
-  const YAML::Mark mark = yaml(node_).Mark();
-  return {document_->file, mark.is_null() ? 0 : mark.line + 1};
+  const YAML::Mark& key_mark = keyMark(node_);
+  const YAML::Mark mark = key_mark.is_null() ? yaml(node_).Mark() : key_mark;
+  return {document_->file, lineOf(mark)};
+}
+
+SourceLocation ConfigNode::locate(const std::string& dotted_key) const {
+  ConfigNode node = *this;
+  std::stringstream stream(dotted_key);
+  for (std::string part; std::getline(stream, part, '.');) {
+    if (node.isMap() && node.has(part)) {
+      node = node[part];
+    } else if (node.isSequence() && !part.empty() && part.find_first_not_of("0123456789") == std::string::npos &&
+               std::stoul(part) < node.size()) {
+      node = node[static_cast<std::size_t>(std::stoul(part))];
+    } else {
+      break;
+    }
+  }
+  return node.where();
 }
 
 bool ConfigNode::isMap() const { return yaml(node_).IsMap(); }
@@ -150,7 +195,7 @@ ConfigNode ConfigNode::operator[](const std::string& name) const {
   const YAML::Node child = yaml(node_)[name];
   if (!child.IsDefined() || child.IsNull())
     throw InputError(where(), childKey(key_, name), "missing");
-  return ConfigNode(document_, wrap(child), childKey(key_, name));
+  return ConfigNode(document_, wrap(child, markOfKey(yaml(node_), name)), childKey(key_, name));
 }
 
 std::vector<std::string> ConfigNode::keys() const {
@@ -170,16 +215,18 @@ void ConfigNode::allowOnly(std::initializer_list<const char*> allowed) const {
 
 void ConfigNode::allowOnly(const std::vector<std::string>& allowed) const {
   if (!isMap()) fail("must be a mapping");
+  std::set<std::string> seen;
   for (const auto& entry : yaml(node_)) {
     if (!entry.first.IsScalar()) throw InputError(where(), key_, "keys must be plain names");
     const std::string& name = entry.first.Scalar();
+    const SourceLocation at{document_->file, lineOf(entry.first.Mark())};
     if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      const YAML::Mark mark = entry.first.Mark();
-      throw InputError({document_->file, mark.is_null() ? 0 : mark.line + 1}, childKey(key_, name),
-                       "unknown key (expected one of: " + list + ")");
+      throw InputError(at, childKey(key_, name), "unknown key (expected one of: " + list + ")");
     }
+    // yaml-cpp keeps both entries and reads the first: a second one is a mistake.
+    if (!seen.insert(name).second) throw InputError(at, childKey(key_, name), "given twice");
   }
 }
 
@@ -196,6 +243,7 @@ ConfigNode ConfigNode::operator[](std::size_t index) const {
 
 double ConfigNode::asNumber() const {
   if (!isScalar()) fail("must be a number");
+  if (quoted(yaml(node_))) fail("must be a number, not the text \"" + yaml(node_).Scalar() + "\"");
   double value = 0.0;
   try {
     value = yaml(node_).as<double>();
@@ -208,12 +256,14 @@ double ConfigNode::asNumber() const {
 
 int ConfigNode::asInteger() const {
   const double value = asNumber();
-  if (value != std::floor(value) || std::abs(value) > 1e9) fail("must be a whole number");
+  if (value != std::floor(value)) fail("must be a whole number");
+  if (std::abs(value) > kLargestInteger) fail("is too large (at most 1e9 in magnitude)");
   return static_cast<int>(value);
 }
 
 bool ConfigNode::asBool() const {
   if (!isScalar()) fail("must be true or false");
+  if (quoted(yaml(node_))) fail("must be true or false, not the text \"" + yaml(node_).Scalar() + "\"");
   try {
     return yaml(node_).as<bool>();
   } catch (const YAML::Exception&) {

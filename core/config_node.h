@@ -33,6 +33,9 @@ class ConfigNode {
   /// The dotted key of this node, e.g. "robot.legs[2].range".
   const std::string& key() const { return key_; }
   SourceLocation where() const;
+  /// Where a dotted key below this node is ("planner.planner",
+  /// "robot.legs.0.range"): the deepest part of it that the file has.
+  SourceLocation locate(const std::string& dotted_key) const;
 
   bool isMap() const;
   bool isSequence() const;

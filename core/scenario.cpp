@@ -127,12 +127,10 @@ PlannerSettings loadPlanner(const ConfigNode& root) {
 
 SolverSettings loadSolver(const ConfigNode& root) {
   SolverSettings s;
-  s.name_location = root.where();
   if (!root.has("solver")) return s;
   const ConfigNode node = root["solver"];
   node.allowOnly({"name", "max_iterations", "tolerance", "time_limit", "hessian", "verbose"});
   s.name = node.text("name", s.name);
-  s.name_location = node.has("name") ? node["name"].where() : node.where();
   if (node.has("max_iterations")) {
     s.max_iterations = node["max_iterations"].asInteger();
     if (s.max_iterations <= 0) node["max_iterations"].fail("must be positive");
@@ -163,6 +161,10 @@ int Gait::intervalCount() const {
   return n;
 }
 
+SourceLocation Scenario::where(const std::string& dotted_key) const {
+  return source ? source->locate(dotted_key) : SourceLocation{file, 0};
+}
+
 Eigen::Vector3d Scenario::startCom() const {
   const double ground = environment.terrain->height(task.start.x(), task.start.y());
   return {task.start.x(), task.start.y(), ground + robot.nominal_height};
@@ -177,6 +179,7 @@ Scenario loadScenario(const ConfigNode& root) {
                   "plugins"});
   Scenario s;
   s.file = root.file();
+  s.source = std::make_shared<const ConfigNode>(root);
   s.name = root.text("name", fileStem(root.file()));
   if (root.has("plugins")) {
     const ConfigNode list = root["plugins"];

@@ -69,7 +69,6 @@ struct SolverSettings {
   double time_limit = kInfinity;  ///< wall seconds
   bool limited_memory = false;    ///< quasi-Newton Hessian instead of the exact one
   bool verbose = true;            ///< one progress line per iteration
-  SourceLocation name_location;   ///< where `name` was given, for errors
 };
 
 struct Scenario {
@@ -83,6 +82,10 @@ struct Scenario {
   PlannerSettings planner;
   SolverSettings solver;
   std::vector<std::string> plugins;  ///< phase-type libraries, as given
+  std::shared_ptr<const ConfigNode> source;  ///< the file it came from, for errors found later
+
+  /// Where a dotted key of the scenario was written (file and line).
+  SourceLocation where(const std::string& dotted_key) const;
 
   /// c_start = (start, h(start) + nominal_height).
   Eigen::Vector3d startCom() const;

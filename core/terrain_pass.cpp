@@ -155,7 +155,7 @@ class TerrainPass {
   void checkPose(const Eigen::Vector2d& p, double yaw, const char* which) const;
   std::vector<Eigen::Vector2d> planBodyPath(double yaw) const;
   InputError error(const std::string& key, const std::string& message) const {
-    return InputError(SourceLocation{scenario_.file, 0}, key, message);
+    return InputError(scenario_.where(key), key, message);
   }
 
   const Scenario& scenario_;

@@ -26,7 +26,7 @@ std::shared_ptr<const Scenario> loadScenario(const ScenarioArguments& arguments)
   if (!hasSolver(scenario->solver.name)) {
     std::string known;
     for (const auto& name : solverNames()) known += (known.empty() ? "" : ", ") + name;
-    throw InputError(scenario->solver.name_location, "solver.name",
+    throw InputError(scenario->where("solver.name"), "solver.name",
                      "unknown solver '" + scenario->solver.name + "' (known: " + known + ")");
   }
   return scenario;
