@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "commands.h"
+#include "kleg/core/terrain_pass.h"
 #include "kleg/core/terrain_registry.h"
 #include "kleg/phases/gait_builder.h"
 #include "kleg/phases/gait_pattern.h"
@@ -20,6 +21,9 @@ int runList(const std::vector<std::string>& plugins) {
     std::printf("  %-12s K %-5s %s\n", pattern.name.c_str(), pattern.legs.c_str(), pattern.summary.c_str());
   std::printf("terrains:\n");
   for (const auto& type : terrainTypes()) std::printf("  %s\n", type.c_str());
+  std::printf("terrain-pass planners (OMPL):\n ");
+  for (const auto& name : terrainPassPlanners()) std::printf(" %s", name.c_str());
+  std::printf("\n");
   std::printf("solvers:\n");
   for (const auto& name : solverNames()) std::printf("  %s\n", name.c_str());
   return kConverged;
