@@ -13,10 +13,12 @@ struct CommandRun {
   std::string output;  ///< stdout and stderr
 };
 
-/// `kleg ARGUMENTS` through the shell; arguments are passed as written.
-inline CommandRun runKleg(const std::string& arguments, bool with_stderr = true) {
+/// `kleg ARGUMENTS` through the shell; arguments are passed as written,
+/// `environment` ("NAME=value …") is set for this run alone.
+inline CommandRun runKleg(const std::string& arguments, bool with_stderr = true, const std::string& environment = "") {
   CommandRun run;
-  const std::string command = "'" + std::string(KLEG_BINARY) + "' " + arguments + (with_stderr ? " 2>&1" : "");
+  const std::string command = (environment.empty() ? "" : "env " + environment + " ") + "'" +
+                              std::string(KLEG_BINARY) + "' " + arguments + (with_stderr ? " 2>&1" : "");
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return run;
   char buffer[4096];

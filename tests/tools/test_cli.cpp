@@ -143,6 +143,23 @@ TEST_F(CommandLine, CompareWritesOneRecordPerSolver) {
   EXPECT_TRUE(fs::exists(out / "compare.csv"));
 }
 
+TEST_F(CommandLine, PlanDrawsItsFiguresAndKeepsItsOutputsWithoutPython) {
+  const fs::path out = folder_ / "plots";
+  const CommandRun run = runKleg("plan " + shellQuoted(scenario_) + " --quiet --out " + shellQuoted(out.string()));
+  ASSERT_EQ(run.status, 0) << run.output;
+  for (const char* figure : {"com.png", "momentum.png", "forces.png", "feet.png", "top_view.png", "side_view.png",
+                             "plan.gif", "layout.png"})
+    EXPECT_GT(fs::exists(out / figure) ? fs::file_size(out / figure) : 0u, 1000u) << figure;
+
+  const fs::path bare = folder_ / "no_python";
+  const CommandRun without = runKleg("plan " + shellQuoted(scenario_) + " --quiet --out " + shellQuoted(bare.string()),
+                                     true, "KLEG_PYTHON=/nonexistent/python3");
+  EXPECT_EQ(without.status, 0) << without.output;
+  EXPECT_NE(without.output.find("plots skipped"), std::string::npos) << without.output;
+  EXPECT_TRUE(fs::exists(bare / "solution.json"));
+  EXPECT_FALSE(fs::exists(bare / "com.png"));
+}
+
 TEST_F(CommandLine, UsageErrorsExitTwo) {
   EXPECT_EQ(runKleg("").status, 2);
   EXPECT_EQ(runKleg("plan").status, 2);
