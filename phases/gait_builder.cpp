@@ -1,14 +1,77 @@
 #include "kleg/phases/gait_builder.h"
 
+#include <cstdio>
+#include <string>
+
 #include "kleg/phases/gait_pattern.h"
 #include "kleg/phases/phase_registry.h"
 
 namespace kleg {
+namespace {
+
+/// The largest horizon kleg assembles, N = T/Δt intervals. A problem of this
+/// size has some 10⁶ variables for a quadruped; anything larger is a typo in
+/// dt or a duration, and is refused before memory is spent on it.
+constexpr long long kMaxIntervals = 200000;
+/// The largest decision vector: 9(N + 1) for c, l, k plus 3 per leg in
+/// contact per interval for the forces.
+constexpr long long kMaxVariables = 5000000;
+
+std::string limitText(long long limit) { return std::to_string(limit); }
+
+std::string secondsText(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g s", seconds);
+  return text;
+}
+
+/// duration/dt as a count that fits an int, or the InputError on gait.dt.
+void checkIntervalsOf(double duration, const ConfigNode& dt_node) {
+  const double ratio = duration / dt_node.asNumber();
+  if (!(ratio <= static_cast<double>(kMaxIntervals)))
+    dt_node.fail("a phase of " + secondsText(duration) + " at this dt has more than " +
+                 limitText(kMaxIntervals) + " intervals, the largest horizon kleg assembles");
+}
+
+/// The whole gait: N and the variable count within the limits.
+void checkSize(const Gait& gait, int leg_count, const ConfigNode& dt_node) {
+  long long intervals = 0;
+  long long force_variables = 0;
+  for (const auto& phase : gait.phases) {
+    const long long n = phase->intervalCount(gait.dt);
+    intervals += n;
+    force_variables += 3 * n * static_cast<long long>(phase->contactLegs(leg_count).size());
+  }
+  if (intervals > kMaxIntervals)
+    dt_node.fail("the gait has " + std::to_string(intervals) + " intervals of dt; at most " +
+                 limitText(kMaxIntervals) + " are assembled");
+  const long long variables = 9 * (intervals + 1) + force_variables;
+  if (variables > kMaxVariables)
+    dt_node.fail("the gait needs " + std::to_string(variables) + " variables at this dt; at most " +
+                 limitText(kMaxVariables) + " are assembled");
+}
+
+/// Each cycle of a pattern has at least one phase of at least one interval
+/// (a wave: one per leg), so more cycles than that cannot fit the horizon
+/// limit; refusing them here keeps the expansion from allocating them.
+void checkCycles(const ConfigNode& pattern, int leg_count) {
+  if (!pattern.isMap() || !pattern.has("cycles")) return;
+  const ConfigNode cycles = pattern["cycles"];
+  const long long count = cycles.asInteger();
+  const bool wave = pattern.has("type") && pattern["type"].isScalar() && pattern["type"].asText() == "wave";
+  const long long per_cycle = wave ? leg_count : 1;
+  if (count * per_cycle > kMaxIntervals)
+    cycles.fail(std::to_string(count) + " cycles exceed the " + limitText(kMaxIntervals) +
+                " intervals kleg assembles");
+}
+
+}  // namespace
 
 Gait buildGait(const ConfigNode& node, const Robot& robot) {
   node.allowOnly({"dt", "phases", "pattern"});
   Gait gait;
-  gait.dt = node["dt"].positive();
+  const ConfigNode dt_node = node["dt"];
+  gait.dt = dt_node.positive();
   if (node.has("phases") == node.has("pattern"))
     node.fail("needs either 'phases' or 'pattern', not both and not neither");
 
@@ -18,6 +81,7 @@ Gait buildGait(const ConfigNode& node, const Robot& robot) {
     for (std::size_t p = 0; p < list.size(); ++p) {
       const ConfigNode entry = list[p];
       std::shared_ptr<const Phase> phase = PhaseRegistry::instance().create(entry, robot);
+      checkIntervalsOf(phase->duration(), dt_node);
       if (phase->intervalCount(gait.dt) < 0)
         entry["duration"].fail("phase " + std::to_string(p) + " (" + phase->type() + "): duration " +
                                std::to_string(phase->duration()) + " s is not a whole multiple of dt = " +
@@ -26,12 +90,16 @@ Gait buildGait(const ConfigNode& node, const Robot& robot) {
     }
   } else {
     const ConfigNode pattern = node["pattern"];
+    checkCycles(pattern, robot.legCount());
     gait.phases = expandGaitPattern(pattern, robot.legCount());
-    for (const auto& phase : gait.phases)
+    for (const auto& phase : gait.phases) {
+      checkIntervalsOf(phase->duration(), dt_node);
       if (phase->intervalCount(gait.dt) < 0)
         pattern.fail("a " + phase->type() + " phase of " + std::to_string(phase->duration()) +
                      " s is not a whole multiple of dt = " + std::to_string(gait.dt) + " s");
+    }
   }
+  checkSize(gait, robot.legCount(), dt_node);
   return gait;
 }
 

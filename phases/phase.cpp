@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "kleg/core/centroidal_dynamics_constraint.h"
 #include "kleg/core/friction_pyramid_constraint.h"
@@ -12,6 +13,7 @@ namespace kleg {
 
 int wholeIntervals(double duration, double dt) {
   const double ratio = duration / dt;
+  if (!(ratio < static_cast<double>(std::numeric_limits<int>::max()))) return -1;  // also NaN
   const double rounded = std::round(ratio);
   if (rounded < 1.0 || std::abs(ratio - rounded) > 1e-9 * rounded) return -1;
   return static_cast<int>(rounded);

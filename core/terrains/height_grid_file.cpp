@@ -13,6 +13,8 @@ namespace {
 constexpr int kMinGridSide = 2;        ///< a cubic patch needs two samples per axis
 constexpr long long kMaxPgmGrey = 65535;   ///< largest maxval the PGM format allows
 constexpr long long kMaxPgmSide = 1 << 20;  ///< larger widths or heights are a corrupt header
+/// Room for kMaxGridSamples heights as CSV text ("-12.3456, " is ten bytes).
+constexpr unsigned long long kMaxGridFileBytes = 16ULL * kMaxGridSamples;
 
 /// Raises errors against the terrain file, with the scenario key.
 class FileErrors {
@@ -174,7 +176,8 @@ GridSamples readPgm(const std::string& data, const FileErrors& errors) {
     const std::size_t bytes_per_sample = maxval < 256 ? 1 : 2;
     const std::size_t available = (data.size() - reader.position()) / bytes_per_sample;
     if (available < count)
-      errors.fail(0, "truncated: expected " + std::to_string(count) + " samples, found " + std::to_string(available));
+      errors.fail(reader.tokenLine(), "truncated: the header asks for " + std::to_string(count) +
+                                          " samples, the file holds " + std::to_string(available));
     const auto* bytes = reinterpret_cast<const unsigned char*>(data.data() + reader.position());
     for (std::size_t i = 0; i < count; ++i) {
       const long long grey = bytes_per_sample == 1 ? bytes[i] : (bytes[2 * i] << 8) | bytes[2 * i + 1];
@@ -202,6 +205,14 @@ GridSamples readGridSamples(const std::string& path, const ConfigNode& file_node
   std::error_code ignored;
   if (std::filesystem::is_directory(path, ignored))
     file_node.fail("the terrain file '" + path + "' is a folder");
+  if (!std::filesystem::exists(path, ignored)) file_node.fail("the terrain file '" + path + "' does not exist");
+  // Not a device or a pipe (which may never end), and not larger than any grid we accept.
+  if (!std::filesystem::is_regular_file(path, ignored))
+    file_node.fail("the terrain file '" + path + "' is not a regular file");
+  const auto bytes = std::filesystem::file_size(path, ignored);
+  if (!ignored && bytes > kMaxGridFileBytes)
+    file_node.fail("the terrain file '" + path + "' is " + std::to_string(bytes) + " bytes, more than the " +
+                   std::to_string(kMaxGridFileBytes) + " a heightmap may have");
   std::ifstream in(path, std::ios::binary);
   if (!in) file_node.fail("cannot open the terrain file '" + path + "'");
   std::ostringstream buffer;

@@ -1,0 +1,14 @@
+# bad: dt 1e-9 over 1000 s: 10^12 intervals
+robot:
+  mass: 30.0
+  nominal_height: 0.45
+  legs:
+    - {name: LF, nominal: [0.35, 0.20, -0.45], range: [0.15, 0.10, 0.10]}
+    - {name: RF, nominal: [0.35, -0.20, -0.45], range: [0.15, 0.10, 0.10]}
+    - {name: LH, nominal: [-0.35, 0.20, -0.45], range: [0.15, 0.10, 0.10]}
+    - {name: RH, nominal: [-0.35, -0.20, -0.45], range: [0.15, 0.10, 0.10]}
+task: {start: [0.0, 0.0], goal: [0.3, 0.0]}
+gait:
+  dt: 1.0e-9
+  phases:
+    - {type: stance, duration: 1000}

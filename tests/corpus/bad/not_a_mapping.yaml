@@ -1,0 +1,3 @@
+# bad: the document is a list, not a mapping
+- robot
+- task

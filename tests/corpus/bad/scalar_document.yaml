@@ -1,0 +1,2 @@
+# bad: the document is a single word
+kleg

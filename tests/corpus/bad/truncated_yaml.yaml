@@ -1,0 +1,9 @@
+# bad: the file ends inside a flow list
+robot:
+  mass: 30.0
+  nominal_height: 0.45
+  legs:
+    - {name: LF, nominal: [0.35, 0.20, -0.45], range: [0.15, 0.10, 0.10]}
+    - {name: RF, nominal: [0.35, -0.20, -0.45], range: [0.15, 0.10, 0.10]}
+    - {name: LH, nominal: [-0.35, 0.20, -0.45], range: [0.15, 0.10, 0.10]}
+    - {name: RH, nominal: [-0.35, -0.20

@@ -1,0 +1,158 @@
+/// Malformed scenarios through the real binary: every file of
+/// tests/corpus/bad/ must end `kleg check` and `kleg plan` with exit status 2
+/// and one line on stderr naming the file, the line and the key that
+/// tests/corpus/bad/expected.txt lists for it, with nothing written and no
+/// crash. And a scenario that cannot be solved must still write its outputs,
+/// marked not converged, and exit 1.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "support/run_kleg.h"
+
+namespace kleg::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kCorpus = fs::path(KLEG_EXAMPLES_DIR).parent_path() / "tests" / "corpus";
+const fs::path kBad = kCorpus / "bad";
+
+/// One line of expected.txt: "scenario.yaml named-file:line key".
+struct BadCase {
+  std::string scenario;   ///< file name in tests/corpus/bad/
+  std::string named;      ///< the file the message must name (the scenario or a terrain file)
+  int line = 0;           ///< the line it must name
+  std::string key;        ///< the dotted key it must name; "-" for none
+};
+
+/// What gtest prints for a case: its line of expected.txt.
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.scenario << " " << c.named << ":" << c.line << " " << c.key; }
+
+std::vector<BadCase> manifest() {
+  std::vector<BadCase> cases;
+  std::ifstream in(kBad / "expected.txt");
+  for (std::string text; std::getline(in, text);) {
+    if (text.empty() || text[0] == '#') continue;
+    std::istringstream fields(text);
+    BadCase c;
+    std::string where;
+    fields >> c.scenario >> where >> c.key;
+    const auto colon = where.rfind(':');
+    c.named = where.substr(0, colon);
+    c.line = std::stoi(where.substr(colon + 1));
+    cases.push_back(c);
+  }
+  return cases;
+}
+
+std::string caseName(const testing::TestParamInfo<BadCase>& info) {
+  std::string name = fs::path(info.param.scenario).stem().string();
+  for (char& ch : name)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return name;
+}
+
+/// The one line must read "kleg: FILE:LINE: KEY: message" (no KEY for "-").
+void expectOneLineNaming(const RunResult& run, const BadCase& c) {
+  EXPECT_TRUE(run.exited) << "ended by " << run.how() << "\n" << run.err;
+  EXPECT_EQ(run.exit_status, 2) << run.err;
+  const std::vector<std::string> err = lines(run.err);
+  ASSERT_EQ(err.size(), 1u) << "stderr:\n" << run.err;
+  const std::string prefix = "kleg: " + (kBad / c.named).string() + ":" + std::to_string(c.line) + ": ";
+  EXPECT_EQ(err[0].rfind(prefix, 0), 0u) << err[0] << "\n  expected to start with " << prefix;
+  if (c.key != "-") {
+    EXPECT_EQ(err[0].compare(prefix.size(), c.key.size() + 2, c.key + ": "), 0)
+        << err[0] << "\n  expected the key " << c.key;
+  }
+  EXPECT_GT(err[0].size(), prefix.size() + (c.key == "-" ? 0 : c.key.size() + 2)) << "no message: " << err[0];
+}
+
+class BadInput : public testing::TestWithParam<BadCase> {};
+
+TEST_P(BadInput, CheckExitsTwoWithOneLine) {
+  const BadCase& c = GetParam();
+  const RunResult run = launchKleg({"check", (kBad / c.scenario).string()});
+  expectOneLineNaming(run, c);
+  EXPECT_EQ(run.out, "") << "check printed a report for a bad file";
+}
+
+TEST_P(BadInput, PlanExitsTwoAndWritesNothing) {
+  const BadCase& c = GetParam();
+  const fs::path scratch = freshFolder("kleg_bad");
+  const fs::path out = scratch / "out";
+  const RunResult run = launchKleg({"plan", (kBad / c.scenario).string(), "--out", out.string(), "--no-plots"});
+  expectOneLineNaming(run, c);
+  EXPECT_FALSE(fs::exists(out)) << "plan created " << out;
+  EXPECT_TRUE(fs::is_empty(scratch));
+  fs::remove_all(scratch);
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, BadInput, testing::ValuesIn(manifest()), caseName);
+
+TEST(BadInputCorpus, EveryScenarioIsListed) {
+  std::set<std::string> listed;
+  for (const BadCase& c : manifest()) {
+    EXPECT_TRUE(fs::exists(kBad / c.scenario)) << c.scenario;
+    EXPECT_TRUE(listed.insert(c.scenario).second) << c.scenario << " is listed twice";
+  }
+  for (const auto& entry : fs::directory_iterator(kBad)) {
+    if (entry.path().extension() == ".yaml") {
+      EXPECT_TRUE(listed.count(entry.path().filename().string())) << entry.path() << " is not in expected.txt";
+    }
+  }
+  EXPECT_GE(listed.size(), 40u);
+}
+
+TEST(BadInputOverride, SetNamesTheCommandLine) {
+  const RunResult run = launchKleg({"check", (fs::path(KLEG_EXAMPLES_DIR) / "quadruped_trot.yaml").string(), "--set",
+                                 "robot.mass=-1"});
+  EXPECT_EQ(run.exit_status, 2) << run.how();
+  const std::vector<std::string> err = lines(run.err);
+  ASSERT_EQ(err.size(), 1u) << run.err;
+  EXPECT_EQ(err[0].rfind("kleg: --set robot.mass: robot.mass: ", 0), 0u) << err[0];
+}
+
+TEST(BadInputOverride, TimeLimitMustBePositive) {
+  const RunResult run = launchKleg({"check", (fs::path(KLEG_EXAMPLES_DIR) / "quadruped_trot.yaml").string(), "--set",
+                                 "solver.time_limit=-1"});
+  EXPECT_EQ(run.exit_status, 2) << run.how();
+  EXPECT_EQ(lines(run.err).size(), 1u) << run.err;
+  EXPECT_NE(run.err.find("solver.time_limit"), std::string::npos) << run.err;
+}
+
+TEST(BadInputFile, MissingScenario) {
+  const RunResult run = launchKleg({"check", (kBad / "no_such_scenario.yaml").string()});
+  EXPECT_EQ(run.exit_status, 2) << run.how();
+  const std::vector<std::string> err = lines(run.err);
+  ASSERT_EQ(err.size(), 1u) << run.err;
+  EXPECT_NE(err[0].find("no_such_scenario.yaml"), std::string::npos) << err[0];
+}
+
+/// A 1 s flight between two rests: the take-off speed it needs (about g·T/2
+/// up, with the CoM back within ±0.1 m of its nominal height on landing) is
+/// beyond what 4 × 300 N can give a 30 kg body inside the legs' reach.
+TEST(Infeasible, FlightTooLongWritesOutputsMarkedNotConverged) {
+  const fs::path out = freshFolder("kleg_infeasible");
+  const RunResult run = launchKleg({"plan", (kCorpus / "infeasible_flight.yaml").string(), "--out", out.string(),
+                                 "--no-plots", "--quiet"});
+  EXPECT_TRUE(run.exited) << run.how() << "\n" << run.err;
+  EXPECT_EQ(run.exit_status, 1) << run.out << run.err;
+  ASSERT_TRUE(fs::exists(out / "solution.json")) << run.out << run.err;
+  const nlohmann::json solution = nlohmann::json::parse(readText(out / "solution.json"));
+  EXPECT_NE(solution.at("status").get<std::string>(), "converged");
+  EXPECT_NE(solution.at("status").get<std::string>(), "acceptable");
+  EXPECT_EQ(solution.at("converged").get<bool>(), false);
+  EXPECT_GT(solution.at("max_violation").get<double>(), 1e-3);
+  EXPECT_NE(run.out.find("NOT CONVERGED"), std::string::npos) << run.out;
+  fs::remove_all(out);
+}
+
+}  // namespace
+}  // namespace kleg::test

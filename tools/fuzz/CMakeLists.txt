@@ -1,0 +1,25 @@
+# The libFuzzer target for the scenario loader (tools/ci/fuzz.sh runs it).
+# Configure with -DKLEG_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++; on Debian 12:
+# apt-get install clang libclang-rt-14-dev.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "KLEG_FUZZ needs clang for libFuzzer: configure with -DCMAKE_CXX_COMPILER=clang++")
+endif()
+
+# The loader, the terrains, the phases and the assembler, compiled again with
+# coverage and sanitizers into a static library of their own; the shared
+# libkleg and the solvers are not part of what is fuzzed.
+set(KLEG_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+file(GLOB KLEG_FUZZ_LIBRARY_SOURCES CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/core/*.cpp ${PROJECT_SOURCE_DIR}/core/terrains/*.cpp ${PROJECT_SOURCE_DIR}/phases/*.cpp)
+add_library(kleg_fuzz_core STATIC ${KLEG_FUZZ_LIBRARY_SOURCES})
+target_compile_options(kleg_fuzz_core PRIVATE ${KLEG_FUZZ_FLAGS} -fsanitize=fuzzer-no-link)
+target_include_directories(kleg_fuzz_core PUBLIC ${KLEG_INCLUDE_ROOT})
+target_include_directories(kleg_fuzz_core SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(kleg_fuzz_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json ${OMPL_LIBRARIES}
+  ${CMAKE_DL_LIBS})
+
+add_executable(fuzz_scenario fuzz_scenario.cpp)
+target_compile_options(fuzz_scenario PRIVATE ${KLEG_FUZZ_FLAGS} -fsanitize=fuzzer)
+target_link_options(fuzz_scenario PRIVATE ${KLEG_FUZZ_FLAGS} -fsanitize=fuzzer)
+target_link_libraries(fuzz_scenario PRIVATE kleg_fuzz_core)
+target_compile_definitions(fuzz_scenario PRIVATE KLEG_FUZZ_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/corpus/bad")
