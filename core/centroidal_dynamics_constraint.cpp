@@ -1,11 +1,10 @@
 #include "kleg/core/centroidal_dynamics_constraint.h"
 
-#include "kleg/core/rotation.h"
+#include <Eigen/Geometry>
 
 namespace kleg {
 
 using Eigen::Map;
-using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
 CentroidalDynamicsConstraint::CentroidalDynamicsConstraint(const Layout& layout, const KnotReference& reference,
@@ -56,9 +55,9 @@ void CentroidalDynamicsConstraint::jacobianAt(int interval, const double* x, int
     const Map<const Vector3d> F(x + contact.force), S(x + contact.foothold);
     J.addDiagonal(row + 3, contact.force, -dt_);
     // ∂/∂F of −Δt (S − c) × F = −Δt [S − c]×;  ∂/∂S = Δt [F]×;  ∂/∂c = −Δt [F]×.
-    J.addBlock(row + 6, contact.force, -dt_ * crossMatrix(S - c));
-    J.addBlock(row + 6, contact.foothold, dt_ * crossMatrix(F));
-    J.addBlock(row + 6, n.c, -dt_ * crossMatrix(F));
+    J.addCrossBlock(row + 6, contact.force, S - c, -dt_);
+    J.addCrossBlock(row + 6, contact.foothold, F, dt_);
+    J.addCrossBlock(row + 6, n.c, F, -dt_);
   }
 }
 
@@ -67,10 +66,10 @@ void CentroidalDynamicsConstraint::hessianAt(int interval, const double*, const 
   // φ = −Δt μᵀ((S − c) × F) = Δt (S − c)ᵀ [μ]× F with μ the multipliers of (7):
   // ∂²φ/∂S∂F = Δt [μ]×,  ∂²φ/∂c∂F = −Δt [μ]×. Rows (5) and (6) are linear.
   const Instance& n = at(interval);
-  const Matrix3d M = dt_ * crossMatrix(Map<const Vector3d>(multipliers + 6));
+  const Map<const Vector3d> mu(multipliers + 6);
   for (const Contact& contact : n.contacts) {
-    H.addBlock(contact.foothold, contact.force, M);
-    H.addBlock(n.c, contact.force, -M);
+    H.addCrossBlock(contact.foothold, contact.force, mu, dt_);
+    H.addCrossBlock(n.c, contact.force, mu, -dt_);
   }
 }
 

@@ -49,10 +49,14 @@ void FrictionPyramidConstraint::jacobianAt(int interval, const double* x, int ro
     const SurfaceFrame frame = frameAt(x, c.foothold);
     const Map<const Vector3d> F(x + c.force);
     for (const Vector3d& a : rows_) {
-      J.addBlock(r, c.force, (frame.R * a).transpose());
       if (frame_varies_) {
+        J.addBlock(r, c.force, (frame.R * a).transpose());
         J.add(r, c.foothold, F.dot(frame.dR[0] * a));
         J.add(r, c.foothold + 1, F.dot(frame.dR[1] * a));
+      } else {
+        // R = I: the row is a itself, whose zeros are structural.
+        for (int k = 0; k < 3; ++k)
+          if (a[k] != 0.0) J.add(r, c.force + k, a[k]);
       }
       ++r;
     }

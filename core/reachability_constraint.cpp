@@ -18,6 +18,11 @@ ReachabilityConstraint::ReachabilityConstraint(const Layout& layout, const KnotR
       for (int a = 0; a < 3; ++a)
         setBounds(i, 3 * static_cast<int>(c) + a, leg.nominal[a] - leg.range[a], leg.nominal[a] + leg.range[a]);
     }
+    std::vector<Entry> nonzero;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        if (inst.Rt(r, c) != 0.0) nonzero.push_back({r, c, inst.Rt(r, c)});
+    entries_.push_back(std::move(nonzero));
     instances_.push_back(std::move(inst));
   }
 }
@@ -33,9 +38,13 @@ void ReachabilityConstraint::valuesAt(int interval, const double* x, double* g) 
 
 void ReachabilityConstraint::jacobianAt(int interval, const double*, int row, SparseWriter& J) const {
   const Instance& n = instances_[static_cast<std::size_t>(interval - first())];
+  const auto& entries = entries_[static_cast<std::size_t>(interval - first())];
   for (std::size_t k = 0; k < n.contacts.size(); ++k) {
-    J.addBlock(row + 3 * static_cast<int>(k), n.contacts[k].foothold, n.Rt);
-    J.addBlock(row + 3 * static_cast<int>(k), n.com, -n.Rt);
+    const int r0 = row + 3 * static_cast<int>(k);
+    for (const Entry& e : entries) {
+      J.add(r0 + e.row, n.contacts[k].foothold + e.col, e.value);
+      J.add(r0 + e.row, n.com + e.col, -e.value);
+    }
   }
 }
 

@@ -29,6 +29,13 @@ class ReachabilityConstraint : public IntervalConstraint {
     Eigen::Matrix3d Rt;  // R(ψ_i)ᵀ
     std::vector<Contact> contacts;
   };
+  /// The entries of R(ψ_i)ᵀ that are not exactly zero: ψ is data, so this
+  /// pattern is fixed (three entries when ψ is a multiple of π/2, five else).
+  struct Entry {
+    int row, col;
+    double value;
+  };
+  std::vector<std::vector<Entry>> entries_;  // per interval
   std::vector<Instance> instances_;
 };
 

@@ -44,6 +44,16 @@ class SparseWriter {
   void addDiagonal(int row, int col, double s, int n = 3) {
     for (int k = 0; k < n; ++k) add(row + k, col + k, s);
   }
+  /// s·[v]× at (row, col): the six off-diagonal entries of a cross-product
+  /// matrix (its diagonal is structurally zero, so it is not emitted).
+  void addCrossBlock(int row, int col, const Eigen::Vector3d& v, double s = 1.0) {
+    add(row, col + 1, -s * v.z());
+    add(row, col + 2, s * v.y());
+    add(row + 1, col, s * v.z());
+    add(row + 1, col + 2, -s * v.x());
+    add(row + 2, col, -s * v.y());
+    add(row + 2, col + 1, s * v.x());
+  }
   /// The lower triangle of a symmetric block on the diagonal at (index, index).
   template <typename Derived>
   void addSymmetricBlock(int index, const Eigen::MatrixBase<Derived>& m) {
