@@ -6,17 +6,23 @@ using Eigen::Map;
 using Eigen::Vector3d;
 
 namespace {
-int rowsPerContact(const Robot& robot) { return robot.hasMaxNormalForce() ? 5 : 4; }
+int rowsPerContact(const Scenario& scenario) {
+  return scenario.robot.hasMaxNormalForce() && !FrictionPyramidConstraint::normalLimitIsBound(scenario) ? 5 : 4;
+}
 }  // namespace
+
+bool FrictionPyramidConstraint::normalLimitIsBound(const Scenario& scenario) {
+  return scenario.environment.terrain->type() == "flat";
+}
 
 FrictionPyramidConstraint::FrictionPyramidConstraint(const Layout& layout, const Scenario& scenario, int first,
                                                      int end, const std::vector<int>& legs)
-    : IntervalConstraint("friction", first, end, rowsPerContact(scenario.robot) * static_cast<int>(legs.size())),
+    : IntervalConstraint("friction", first, end, rowsPerContact(scenario) * static_cast<int>(legs.size())),
       terrain_(scenario.environment.terrain),
       frame_varies_(terrain_->type() != "flat") {
   const double mu = scenario.environment.friction;
   rows_ = {Vector3d(-1, 0, mu), Vector3d(1, 0, mu), Vector3d(0, -1, mu), Vector3d(0, 1, mu)};
-  if (scenario.robot.hasMaxNormalForce()) rows_.emplace_back(0, 0, 1);
+  if (rowsPerContact(scenario) == 5) rows_.emplace_back(0, 0, 1);
   const int per = static_cast<int>(rows_.size());
   for (int i = first; i < end; ++i) {
     std::vector<Contact> at;

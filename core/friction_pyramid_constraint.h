@@ -6,7 +6,9 @@
 ///   n·F ≤ f_max  (only when the robot has max_normal_force).
 ///
 /// Each row is a_kᵀ Rᵀ F for a constant a_k, so on uneven ground its
-/// derivatives in S come from ∂R and ∂²R of the terrain frame.
+/// derivatives in S come from ∂R and ∂²R of the terrain frame. On flat
+/// ground n = e_z, so n·F ≤ f_max is the bound F^z ≤ f_max on the force
+/// variable, which solvers handle far more cheaply than a row.
 
 #include <memory>
 #include <vector>
@@ -21,6 +23,9 @@ class FrictionPyramidConstraint : public IntervalConstraint {
  public:
   FrictionPyramidConstraint(const Layout& layout, const Scenario& scenario, int first, int end,
                             const std::vector<int>& legs);
+
+  /// Whether n·F ≤ f_max is written as a bound on F^z (flat ground) rather than a row.
+  static bool normalLimitIsBound(const Scenario& scenario);
 
  protected:
   void valuesAt(int interval, const double* x, double* g) const override;

@@ -37,11 +37,18 @@ void Phase::contribute(const PhaseSpan& span, ProblemBuilder& builder) const {
   const double share = span.legs.empty() ? 0.0
                                          : scenario.robot.mass * scenario.environment.gravity /
                                                static_cast<double>(span.legs.size());
+  // n·F ≤ f_max as a bound on F^z where the friction block says it is one.
+  const double normal_limit = scenario.robot.hasMaxNormalForce() && FrictionPyramidConstraint::normalLimitIsBound(scenario)
+                                  ? scenario.robot.max_normal_force
+                                  : kInfinity;
+  Eigen::VectorXd lower = Eigen::VectorXd::Constant(3 * n, -kInfinity);
+  Eigen::VectorXd upper = Eigen::VectorXd::Constant(3 * n, kInfinity);
+  for (int j = 0; j < n; ++j) upper[3 * j + 2] = normal_limit;
   for (int leg : span.legs) {
     Eigen::VectorXd initial = Eigen::VectorXd::Zero(3 * n);
     for (int j = 0; j < n; ++j) initial[3 * j + 2] = share;
     const int offset = builder.addVariables(
-        "force " + scenario.robot.legs[static_cast<std::size_t>(leg)].name + " phase " + phase, initial);
+        "force " + scenario.robot.legs[static_cast<std::size_t>(leg)].name + " phase " + phase, initial, lower, upper);
     for (int j = 0; j < n; ++j) builder.setForceIndex(span.first_interval + j, leg, offset + 3 * j);
   }
 

@@ -140,3 +140,38 @@ TEST_F(SolvedGait, TheObjectiveTermsSumToTheObjective) {
 
 }  // namespace
 }  // namespace kleg::test
+
+namespace kleg::test {
+namespace {
+
+/// A stance that shifts the body 0.2 m: the front feet would like more than
+/// f_max, so the limit is active and must hold (a bound on flat ground, a row
+/// in the surface frame on a slope).
+void expectNormalForceLimitHolds(const std::string& terrain) {
+  const double mass = 30.0, limit = 0.27 * mass * 9.81;
+  const std::string yaml = quadrupedRobot(mass, "  max_normal_force: " + std::to_string(limit) + "\n") +
+                           "environment: {terrain: " + terrain + "}\n"
+                           "task: {start: [0, 0], goal: [0.2, 0.0]}\n"
+                           "gait:\n  dt: 0.05\n  phases:\n    - {type: stance, duration: 1.0}\n";
+  const PlanningProblem pp = problemFrom(yaml);
+  const SolverResult result = solveQuietly(pp);
+  ASSERT_TRUE(result.converged()) << result.brief();
+  const Plan plan = extractPlan(pp, result.x);
+  double largest = 0.0;
+  for (std::size_t i = 0; i < plan.force.size(); ++i)
+    for (std::size_t leg = 0; leg < plan.force[i].size(); ++leg) {
+      const Eigen::Vector3d& S = plan.foot[i][leg];
+      const Eigen::Vector3d n = pp.scenario->environment.terrain->frame(S.x(), S.y()).R.col(2);
+      largest = std::max(largest, n.dot(plan.force[i][leg]));
+    }
+  EXPECT_LE(largest, limit + 1e-6);
+  EXPECT_GT(largest, limit - 1e-3);  // active somewhere
+}
+
+TEST(Physics, TheNormalForceLimitHoldsOnFlatGround) { expectNormalForceLimitHolds("{type: flat}"); }
+TEST(Physics, TheNormalForceLimitHoldsOnASlope) {
+  expectNormalForceLimitHolds("{type: slope, x: -1.0, grade: 0.1}");
+}
+
+}  // namespace
+}  // namespace kleg::test
