@@ -14,6 +14,7 @@ option(KLEG_WITH_NLOPT "Build the NLopt SLSQP solver adapter" ON)
 option(KLEG_WITH_CERES "Build the Ceres soft-constraint solver adapter" ON)
 option(KLEG_BUILD_TESTS "Build the unit tests" ON)
 option(KLEG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(KLEG_FUZZ "Build the libFuzzer target for the scenario loader (needs clang)" OFF)
 
 if(KLEG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

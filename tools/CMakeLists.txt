@@ -1,2 +1,5 @@
 add_subdirectory(kleg)
 add_subdirectory(bench)
+if(KLEG_FUZZ)
+  add_subdirectory(fuzz)
+endif()
