@@ -67,6 +67,8 @@ constexpr double kAreaMargin = 0.5;
 constexpr double kMaxDetour = 2.0;
 /// B-spline smoothing steps after simplification (PathSimplifier::smoothBSpline).
 constexpr unsigned kSmoothingSteps = 5;
+/// At most this many 2.5 cm ground cells (a 50 m × 50 m area).
+constexpr double kMaxGroundCells = 4e6;
 
 using PlannerFactory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&)>;
 
@@ -182,6 +184,13 @@ TerrainPass::TerrainPass(const Scenario& scenario)
   for (const Leg& leg : scenario.robot.legs)
     radius = std::max(radius, leg.nominal.head<2>().norm() + leg.range.head<2>().norm());
   const Eigen::Vector2d grow = Eigen::Vector2d::Constant(radius + 2.0 * kCellSize);
+  // The cells are classified up front: refuse an area that would take
+  // minutes to classify (or overflow the grid) before building it.
+  const Eigen::Vector2d extent = bounds_.upper - bounds_.lower + 2.0 * grow;
+  const double cells = std::ceil(extent.x() / kCellSize) * std::ceil(extent.y() / kCellSize);
+  if (!(cells <= kMaxGroundCells))
+    throw error("task.goal", "the planning area is too large for the terrain pass (more than " +
+                                 number(kMaxGroundCells) + " ground cells of " + number(kCellSize) + " m)");
   cells_ = std::make_shared<GroundCells>(terrain_, scenario.environment.no_go,
                                          GroundBox{bounds_.lower - grow, bounds_.upper + grow});
   traversability_ = std::make_unique<Traversability>(scenario.robot, scenario.environment.no_go, cells_);
