@@ -20,7 +20,7 @@ CentroidalDynamicsConstraint::CentroidalDynamicsConstraint(const Layout& layout,
     inst.l_next = layout.linMomIndex(i + 1);
     inst.k_next = layout.angMomIndex(i + 1);
     inst.constant_force = mass * gravity + reference.external_force[static_cast<std::size_t>(i)];
-    for (int leg : legs) inst.contacts.push_back({layout.forceIndex(i, leg), layout.footholdIndex(i, leg)});
+    for (int leg : legs) inst.contacts.push_back(layout.contactIndex(i, leg));
     instances_.push_back(std::move(inst));
   }
 }

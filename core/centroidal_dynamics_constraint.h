@@ -28,10 +28,7 @@ class CentroidalDynamicsConstraint : public IntervalConstraint {
   void hessianAt(int interval, const double* x, const double* multipliers, SparseWriter& hessian) const override;
 
  private:
-  struct Contact {
-    int force;     ///< index of F_λ,i
-    int foothold;  ///< index of S_λ(i)
-  };
+  using Contact = ContactIndex;
   struct Instance {
     int c, l, k;           ///< knot i
     int c_next, l_next, k_next;  ///< knot i + 1

@@ -27,7 +27,7 @@ FrictionPyramidConstraint::FrictionPyramidConstraint(const Layout& layout, const
   for (int i = first; i < end; ++i) {
     std::vector<Contact> at;
     for (std::size_t c = 0; c < legs.size(); ++c) {
-      at.push_back({layout.forceIndex(i, legs[c]), layout.footholdIndex(i, legs[c])});
+      at.push_back(layout.contactIndex(i, legs[c]));
       for (int k = 0; k < 4; ++k) setBounds(i, per * static_cast<int>(c) + k, 0.0, kInfinity);
       if (per == 5) setBounds(i, per * static_cast<int>(c) + 4, -kInfinity, scenario.robot.max_normal_force);
     }

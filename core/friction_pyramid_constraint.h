@@ -33,10 +33,7 @@ class FrictionPyramidConstraint : public IntervalConstraint {
   void hessianAt(int interval, const double* x, const double* multipliers, SparseWriter& hessian) const override;
 
  private:
-  struct Contact {
-    int force;
-    int foothold;
-  };
+  using Contact = ContactIndex;
   SurfaceFrame frameAt(const double* x, int foothold) const;
 
   std::shared_ptr<const Terrain> terrain_;

@@ -12,6 +12,12 @@
 
 namespace kleg {
 
+/// Where the force and the foothold of one leg in contact on one interval live.
+struct ContactIndex {
+  int force;     ///< F_λ,i
+  int foothold;  ///< S_λ(i)
+};
+
 /// Indices of the physical quantities in the decision vector.
 struct Layout {
   int knot_count = 0;      ///< N + 1
@@ -34,6 +40,9 @@ struct Layout {
   int footholdIndex(int interval, int leg) const {
     const int run = schedule->runAt(interval, leg);
     return run < 0 ? -1 : foothold[static_cast<std::size_t>(run)];
+  }
+  ContactIndex contactIndex(int interval, int leg) const {
+    return {forceIndex(interval, leg), footholdIndex(interval, leg)};
   }
 };
 

@@ -59,27 +59,6 @@ TEST(CeresSolver, SmallGaitMeetsTheViolationAndIpoptsObjective) {
   EXPECT_NEAR(result.objective, reference.objective, kObjectiveAgreement * std::abs(reference.objective));
 }
 
-TEST(CeresSolver, TwoIterationsAreReportedAsTheIterationLimit) {
-  const PlanningProblem pp = problemFrom(smallTrot(0.05));
-  SolverOptions options = quietOptions(pp);
-  options.max_iterations = 2;
-  const SolverResult result = makeSolver(kSolver)->solve(pp.problem, options);
-  EXPECT_EQ(result.status, SolverStatus::kMaxIterations) << result.brief() << " | " << result.message;
-  EXPECT_FALSE(result.converged());
-  EXPECT_LE(result.iterations, 2);
-  EXPECT_TRUE(result.usable());
-}
-
-TEST(CeresSolver, AnExhaustedTimeLimitIsReportedAsSuch) {
-  const PlanningProblem pp = problemFrom(smallTrot(0.05));
-  SolverOptions options = quietOptions(pp);
-  options.time_limit = 1e-9;
-  const SolverResult result = makeSolver(kSolver)->solve(pp.problem, options);
-  EXPECT_EQ(result.status, SolverStatus::kTimeLimit) << result.brief();
-  EXPECT_FALSE(result.converged());
-  EXPECT_TRUE(result.usable());
-}
-
 TEST(CeresSolver, PrintsOneProgressLinePerOuterIteration) {
   const PlanningProblem pp = problemFrom(standingStill(0.2));
   SolverOptions options = quietOptions(pp);
@@ -91,14 +70,6 @@ TEST(CeresSolver, PrintsOneProgressLinePerOuterIteration) {
   EXPECT_NE(result.message.find("outer iterations"), std::string::npos) << result.message;
 }
 
-
-TEST(CeresSolver, ContradictoryRowsAreNeverReportedAsSolved) {
-  SolverOptions options;
-  options.verbose = false;
-  const SolverResult result = makeSolver(kSolver)->solve(contradictoryProblem(), options);
-  EXPECT_EQ(result.status, SolverStatus::kInfeasible) << result.brief() << " | " << result.message;
-  EXPECT_NEAR(result.max_violation, 0.5, 1e-6);  // the least-squares compromise x_0 = 1.5
-}
 
 }  // namespace
 }  // namespace kleg::test

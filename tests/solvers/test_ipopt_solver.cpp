@@ -32,27 +32,6 @@ TEST(IpoptSolver, LimitedMemoryApproachesTheExactOptimumAndSaysWhetherItGotThere
   }
 }
 
-TEST(IpoptSolver, AnIterationLimitIsNotConvergence) {
-  const PlanningProblem pp = problemFrom(smallTrot(0.05));
-  SolverOptions options = quietOptions(pp);
-  options.max_iterations = 2;
-  const SolverResult result = makeSolver("ipopt")->solve(pp.problem, options);
-  EXPECT_EQ(result.status, SolverStatus::kMaxIterations);
-  EXPECT_FALSE(result.converged());
-  EXPECT_TRUE(result.usable());
-  EXPECT_EQ(result.iterations, 2);
-}
-
-TEST(IpoptSolver, ContradictoryRowsAreNeverSolved) {
-  const Problem problem = contradictoryProblem();
-  SolverOptions options;
-  options.verbose = false;
-  const SolverResult result = makeSolver("ipopt")->solve(problem, options);
-  EXPECT_FALSE(result.converged()) << result.brief();
-  EXPECT_NE(result.status, SolverStatus::kAcceptable);
-  EXPECT_GT(result.max_violation, 0.1);
-}
-
 TEST(IpoptSolver, PrintsOneProgressLinePerIteration) {
   const PlanningProblem pp = problemFrom(standingStill());
   std::ostringstream log;

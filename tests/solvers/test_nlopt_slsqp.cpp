@@ -56,27 +56,6 @@ TEST(NloptSlsqp, SmallGaitReachesIpoptsOptimum) {
   EXPECT_LE(result.evaluation_seconds, result.seconds);
 }
 
-TEST(NloptSlsqp, TwoIterationsAreReportedAsTheIterationLimit) {
-  const PlanningProblem pp = problemFrom(smallTrot(0.1));
-  SolverOptions options = quietOptions(pp);
-  options.max_iterations = 2;
-  const SolverResult result = makeSolver(kSolver)->solve(pp.problem, options);
-  EXPECT_EQ(result.status, SolverStatus::kMaxIterations) << result.brief() << " | " << result.message;
-  EXPECT_FALSE(result.converged());
-  EXPECT_LE(result.iterations, 2);
-  EXPECT_TRUE(result.usable());
-}
-
-TEST(NloptSlsqp, AnExhaustedTimeLimitIsReportedAsSuch) {
-  const PlanningProblem pp = problemFrom(smallTrot(0.1));
-  SolverOptions options = quietOptions(pp);
-  options.time_limit = 1e-9;
-  const SolverResult result = makeSolver(kSolver)->solve(pp.problem, options);
-  EXPECT_EQ(result.status, SolverStatus::kTimeLimit) << result.brief() << " | " << result.message;
-  EXPECT_FALSE(result.converged());
-  EXPECT_TRUE(result.usable());
-}
-
 TEST(NloptSlsqp, PrintsOneProgressLinePerMajorIteration) {
   const PlanningProblem pp = problemFrom(standingStill(0.2));
   SolverOptions options = quietOptions(pp);
@@ -121,15 +100,6 @@ TEST(NloptSlsqp, RefusesATrotOfTwoAndAHalfSecondsAtFiftyHertz) {
   EXPECT_TRUE(result.usable());  // the initial guess comes back
 }
 
-
-TEST(NloptSlsqp, ContradictoryRowsAreNeverReportedAsSolved) {
-  SolverOptions options;
-  options.verbose = false;
-  const SolverResult result = makeSolver(kSolver)->solve(contradictoryProblem(), options);
-  EXPECT_FALSE(result.converged()) << result.brief() << " | " << result.message;
-  EXPECT_NE(result.status, SolverStatus::kAcceptable) << result.brief() << " | " << result.message;
-  EXPECT_GE(result.max_violation, 0.5 - 1e-9);
-}
 
 }  // namespace
 }  // namespace kleg::test

@@ -77,7 +77,9 @@ TEST_F(CommandLine, PlanWritesEverySolutionKeyWithTheRightShapes) {
   // Off contact: zero force.
   for (int i = 0; i < N; ++i)
     for (int leg = 0; leg < K; ++leg)
-      if (!s["contact"][i][leg].get<bool>()) EXPECT_EQ(s["force"][i][leg], json({0.0, 0.0, 0.0}));
+      if (!s["contact"][i][leg].get<bool>()) {
+        EXPECT_EQ(s["force"][i][leg], json({0.0, 0.0, 0.0}));
+      }
 
   std::ifstream csv(out / "trajectory.csv");
   int rows = 0;
