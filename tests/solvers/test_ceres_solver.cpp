@@ -27,20 +27,6 @@ constexpr double kObjectiveAgreement = 1e-5;
 
 TEST(CeresSolver, IsRegistered) { EXPECT_TRUE(hasSolver(kSolver)); }
 
-TEST(CeresSolver, StandingStillCarriesTheWeightEquallyWithZeroMomenta) {
-  const PlanningProblem pp = problemFrom(standingStill(0.2));
-  const SolverResult result = makeSolver(kSolver)->solve(pp.problem, quietOptions(pp));
-  ASSERT_TRUE(result.converged()) << result.brief() << " | " << result.message;
-  const Plan plan = extractPlan(pp, result.x);
-  const double weight_share = pp.scenario->robot.mass * pp.scenario->environment.gravity / 4.0;
-  for (const auto& forces : plan.force)
-    for (const Eigen::Vector3d& F : forces) EXPECT_NEAR(F.z(), weight_share, 1e-3 * weight_share);
-  for (std::size_t i = 0; i < plan.time.size(); ++i) {
-    EXPECT_LT(plan.lin_mom[i].norm(), 1e-5);
-    EXPECT_LT(plan.ang_mom[i].norm(), 1e-5);
-  }
-}
-
 TEST(CeresSolver, SmallGaitMeetsTheViolationAndIpoptsObjective) {
   const PlanningProblem pp = problemFrom(smallTrot(0.05));
   const SolverOptions options = quietOptions(pp);

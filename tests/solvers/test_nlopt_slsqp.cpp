@@ -23,21 +23,6 @@ constexpr const char* kSolver = "nlopt-slsqp";
 
 TEST(NloptSlsqp, IsRegistered) { EXPECT_TRUE(hasSolver(kSolver)); }
 
-TEST(NloptSlsqp, StandingStillCarriesTheWeightEquallyWithZeroMomenta) {
-  const PlanningProblem pp = problemFrom(standingStill(0.2));
-  const SolverResult result = makeSolver(kSolver)->solve(pp.problem, quietOptions(pp));
-  ASSERT_TRUE(result.converged()) << result.brief() << " | " << result.message;
-  EXPECT_LE(result.max_violation, pp.scenario->solver.tolerance);
-  const Plan plan = extractPlan(pp, result.x);
-  const double weight_share = pp.scenario->robot.mass * pp.scenario->environment.gravity / 4.0;
-  for (const auto& forces : plan.force)
-    for (const Eigen::Vector3d& F : forces) EXPECT_NEAR(F.z(), weight_share, 1e-3 * weight_share);
-  for (std::size_t i = 0; i < plan.time.size(); ++i) {
-    EXPECT_LT(plan.lin_mom[i].norm(), 1e-6);
-    EXPECT_LT(plan.ang_mom[i].norm(), 1e-6);
-  }
-}
-
 TEST(NloptSlsqp, SmallGaitReachesIpoptsOptimum) {
   if (!hasSolver("ipopt")) GTEST_SKIP() << "ipopt not built";
   const PlanningProblem pp = problemFrom(smallTrot(0.05));

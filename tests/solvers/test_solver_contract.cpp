@@ -1,9 +1,10 @@
 /// What every solver adapter promises (SPEC section 4), checked for each one
-/// built: a limit is reported as that limit, and rows no point satisfies are
-/// never called solved.
+/// built: standing still is solved exactly, a limit is reported as that
+/// limit, and rows no point satisfies are never called solved.
 
 #include <gtest/gtest.h>
 
+#include "kleg/core/plan.h"
 #include "support/solver_fixtures.h"
 #include "support/test_scenarios.h"
 
@@ -11,6 +12,21 @@ namespace kleg::test {
 namespace {
 
 class SolverContract : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SolverContract, StandingStillCarriesTheWeightEquallyWithZeroMomenta) {
+  const PlanningProblem pp = problemFrom(standingStill(0.2));
+  const SolverResult result = solveQuietly(pp, GetParam());
+  ASSERT_TRUE(result.converged()) << result.brief() << " | " << result.message;
+  EXPECT_LE(result.max_violation, pp.scenario->solver.tolerance);
+  const Plan plan = extractPlan(pp, result.x);
+  const double weight_share = pp.scenario->robot.mass * pp.scenario->environment.gravity / 4.0;
+  for (const auto& forces : plan.force)
+    for (const Eigen::Vector3d& F : forces) EXPECT_NEAR(F.z(), weight_share, 1e-3 * weight_share);
+  for (std::size_t i = 0; i < plan.time.size(); ++i) {
+    EXPECT_LT(plan.lin_mom[i].norm(), 1e-5);
+    EXPECT_LT(plan.ang_mom[i].norm(), 1e-5);
+  }
+}
 
 TEST_P(SolverContract, TwoIterationsAreReportedAsTheIterationLimit) {
   const PlanningProblem pp = problemFrom(smallTrot(0.1));
