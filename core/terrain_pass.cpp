@@ -67,8 +67,10 @@ constexpr double kAreaMargin = 0.5;
 constexpr double kMaxDetour = 2.0;
 /// B-spline smoothing steps after simplification (PathSimplifier::smoothBSpline).
 constexpr unsigned kSmoothingSteps = 5;
-/// At most this many 2.5 cm ground cells (a 50 m × 50 m area).
-constexpr double kMaxGroundCells = 4e6;
+/// At most this many 2.5 cm ground cells (156 m², e.g. 25 m × 6 m, legs'
+/// reach included): classifying them is the pass's fixed cost, up to about
+/// half a second on rough ground.
+constexpr double kMaxGroundCells = 2.5e5;
 
 using PlannerFactory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&)>;
 

@@ -4,6 +4,7 @@
 # the examples and tests/corpus. A crash, a sanitizer report, a leak, a
 # timeout or an exception other than InputError fails the run; the input
 # that caused it is saved as $build/finding-* (add it to tests/corpus/bad/).
+# The seed is fixed so that CI explores the same inputs on every run.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${KLEG_FUZZ_BUILD_DIR:-build-fuzz}
@@ -23,6 +24,6 @@ trap 'rm -rf "$work"' EXIT
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 "$build/tools/fuzz/fuzz_scenario" "$work" examples tests/corpus tests/corpus/bad \
-  -dict=tools/fuzz/scenario.dict -max_total_time="$seconds" -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
+  -dict=tools/fuzz/scenario.dict -seed=1 -max_total_time="$seconds" -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
   -artifact_prefix="$build/finding-" -print_final_stats=1
 echo "fuzz: build $((built - start)) s, fuzzing ${seconds} s, no findings"

@@ -1,0 +1,24 @@
+# bad: a leg 20 m from the body makes the terrain pass classify an area too large
+# Footholds go to ground that is not too steep; the body follows the mean height.
+name: rough
+robot:
+  mass: 30.0
+  nominal_height: 0.45
+  max_normal_force: 800
+  legs:
+    - {name: LF, nominal: [0.35, 0.20, -0.45], range: [0.15, 0.10, 0.10]}
+    - {name: RF, nominal: [0.35, -0.20, -0.45], range: [0.15, 0.10, 0.10]}
+    - {name: LH, nominal: [-0.35, 0.20, -0.45], range: [0.15, 0.10, 0.10]}
+    - {name: RH, nominal: [-20.35, -0.20, -0.45], range: [0.15, 0.10, 0.10]}
+environment:
+  friction: 0.7
+  terrain: {type: rough, amplitude: 0.02, wavelength: 0.6, seed: 1}
+task:
+  start: [0.0, 0.0]
+  goal: [1.2, 0.0]
+gait:
+  dt: 0.04
+  # settle 0.2 + 6 cycles × (0.2 + 0.2) + settle 0.2 = 2.8 s
+  pattern: {type: trot, cycles: 6, swing: 0.2, stance: 0.0, settle: 0.2}
+planner: {enabled: true, planner: RRTConnect, time_limit: 0.5, seed: 1}
+solver: {name: ipopt, max_iterations: 500, tolerance: 1.0e-6}
