@@ -3,10 +3,12 @@
 /// For each Δt it prints the problem size and the medians over R solves of
 /// iterations, solve seconds, the share of the solve spent in kleg's own
 /// function evaluations, and seconds per knot (which should stay about
-/// constant if the solve grows linearly with the number of knots).
+/// constant if the solve grows linearly with the number of knots), then the
+/// exponent p of a least-squares fit solve ∝ knots^p over the grid.
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -37,6 +39,20 @@ std::vector<std::string> split(const std::string& list) {
   return parts;
 }
 
+/// Slope of the least-squares line through (log x, log y).
+double logLogSlope(const std::vector<double>& x, const std::vector<double>& y) {
+  const std::size_t n = x.size();
+  double mx = 0.0, my = 0.0;
+  for (std::size_t i = 0; i < n; ++i) mx += std::log(x[i]) / n, my += std::log(y[i]) / n;
+  double sxy = 0.0, sxx = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dx = std::log(x[i]) - mx;
+    sxy += dx * (std::log(y[i]) - my);
+    sxx += dx * dx;
+  }
+  return sxy / sxx;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -55,6 +71,7 @@ int main(int argc, char** argv) {
   std::printf("kleg_bench %s, solver %s, medians of %d solves\n", scenario_path.c_str(), solver_name.c_str(), repeats);
   std::printf("%8s %6s %8s %9s %6s %10s %10s %9s %12s %10s\n", "dt", "knots", "vars", "cons", "iter", "solve[s]",
               "setup[s]", "eval[%]", "s/knot[us]", "status");
+  std::vector<double> knot_counts, solve_medians;
   for (const std::string& dt : steps) {
     try {
       const auto setup_start = std::chrono::steady_clock::now();
@@ -78,6 +95,8 @@ int main(int argc, char** argv) {
         status = kleg::statusName(result.status);
       }
       const int knots = pp.layout.knot_count;
+      knot_counts.push_back(knots);
+      solve_medians.push_back(median(seconds));
       std::printf("%8s %6d %8d %9d %6.0f %10.4f %10.4f %9.1f %12.1f %10s\n", dt.c_str(), knots,
                   pp.problem.variableCount(), pp.problem.constraintCount(), median(iterations), median(seconds), setup,
                   median(shares), 1e6 * median(seconds) / knots, status.c_str());
@@ -87,5 +106,8 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  if (knot_counts.size() >= 2 && knot_counts.front() != knot_counts.back())
+    std::printf("solve time grows as knots^%.2f (least-squares fit over %zu grids; 1 is linear)\n",
+                logLogSlope(knot_counts, solve_medians), knot_counts.size());
   return 0;
 }
