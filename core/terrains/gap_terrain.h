@@ -6,22 +6,18 @@
 #include <memory>
 
 #include "kleg/core/config_node.h"
-#include "kleg/core/terrain.h"
+#include "kleg/core/terrains/flat_terrain.h"
 
 namespace kleg {
 
-class GapTerrain : public Terrain {
+class GapTerrain : public FlatTerrain {
  public:
-  GapTerrain(double start, double width) : start_(start), width_(width) {}
+  GapTerrain(double start, double width) : FlatTerrain(0.0), start_(start), width_(width) {}
 
   /// {type: gap, x, width}, width > 0.
   static std::unique_ptr<Terrain> fromConfig(const ConfigNode& node);
 
   std::string type() const override { return "gap"; }
-  double height(double x, double y) const override;
-  Eigen::Vector2d gradient(double x, double y) const override;
-  Eigen::Matrix2d hessian(double x, double y) const override;
-  Eigen::Vector4d thirdDerivatives(double x, double y) const override;
   bool footholdAllowed(double x, double y) const override;
 
   double start() const { return start_; }  ///< [m]

@@ -7,11 +7,11 @@
 #include <memory>
 
 #include "kleg/core/config_node.h"
-#include "kleg/core/terrain.h"
+#include "kleg/core/terrains/profile_terrain.h"
 
 namespace kleg {
 
-class SlopeTerrain : public Terrain {
+class SlopeTerrain : public ProfileTerrain {
  public:
   SlopeTerrain(double start, double grade) : start_(start), grade_(grade) {}
 
@@ -19,12 +19,10 @@ class SlopeTerrain : public Terrain {
   static std::unique_ptr<Terrain> fromConfig(const ConfigNode& node);
 
   std::string type() const override { return "slope"; }
-  double height(double x, double y) const override;
-  Eigen::Vector2d gradient(double x, double y) const override;
-  Eigen::Matrix2d hessian(double x, double y) const override;
-  Eigen::Vector4d thirdDerivatives(double x, double y) const override;
 
  private:
+  EdgeProfile profile(double x) const override;
+
   double start_;  ///< x where the incline begins [m]
   double grade_;  ///< dh/dx on the incline [m/m]
 };

@@ -18,6 +18,9 @@ struct EdgeProfile {
   double d3 = 0.0;  ///< d³/dd³
 };
 
+/// The profile times a constant (a step of height a, a ramp of grade a).
+inline EdgeProfile operator*(double a, const EdgeProfile& p) { return {a * p.value, a * p.d1, a * p.d2, a * p.d3}; }
+
 /// The unit step at d = 0: 0 for d ≤ −w/2, 1 for d ≥ w/2, and across the band
 /// the degree-7 smoothstep S(s) = 35s⁴ − 84s⁵ + 70s⁶ − 20s⁷ with s = d/w + ½,
 /// whose first three derivatives vanish at both ends of the band (S′ = 140 s³(1 − s)³).

@@ -33,20 +33,9 @@ std::unique_ptr<Terrain> StairsTerrain::fromConfig(const ConfigNode& node) {
 EdgeProfile StairsTerrain::profile(double x) const {
   const double d = x - start_;
   const double nearest = std::clamp(std::round(d / run_), 0.0, static_cast<double>(steps_ - 1));
-  const EdgeProfile edge = smoothUnitStep(d - nearest * run_);
-  return {rise_ * (nearest + edge.value), rise_ * edge.d1, rise_ * edge.d2, rise_ * edge.d3};
+  EdgeProfile h = rise_ * smoothUnitStep(d - nearest * run_);
+  h.value += rise_ * nearest;
+  return h;
 }
-
-double StairsTerrain::height(double x, double) const { return profile(x).value; }
-
-Eigen::Vector2d StairsTerrain::gradient(double x, double) const { return {profile(x).d1, 0.0}; }
-
-Eigen::Matrix2d StairsTerrain::hessian(double x, double) const {
-  Eigen::Matrix2d H = Eigen::Matrix2d::Zero();
-  H(0, 0) = profile(x).d2;
-  return H;
-}
-
-Eigen::Vector4d StairsTerrain::thirdDerivatives(double x, double) const { return {profile(x).d3, 0.0, 0.0, 0.0}; }
 
 }  // namespace kleg

@@ -7,12 +7,11 @@
 #include <memory>
 
 #include "kleg/core/config_node.h"
-#include "kleg/core/terrain.h"
-#include "kleg/core/terrains/smooth_edge.h"
+#include "kleg/core/terrains/profile_terrain.h"
 
 namespace kleg {
 
-class StairsTerrain : public Terrain {
+class StairsTerrain : public ProfileTerrain {
  public:
   /// run must exceed kEdgeSmoothingWidth (so that smoothed edges never
   /// overlap) and steps must be at least 1; otherwise std::invalid_argument.
@@ -22,14 +21,9 @@ class StairsTerrain : public Terrain {
   static std::unique_ptr<Terrain> fromConfig(const ConfigNode& node);
 
   std::string type() const override { return "stairs"; }
-  double height(double x, double y) const override;
-  Eigen::Vector2d gradient(double x, double y) const override;
-  Eigen::Matrix2d hessian(double x, double y) const override;
-  Eigen::Vector4d thirdDerivatives(double x, double y) const override;
 
  private:
-  /// h and its derivatives along x (h does not depend on y).
-  EdgeProfile profile(double x) const;
+  EdgeProfile profile(double x) const override;
 
   double start_;  ///< x of the first edge [m]
   double rise_;   ///< height of each step [m]

@@ -6,11 +6,11 @@
 #include <memory>
 
 #include "kleg/core/config_node.h"
-#include "kleg/core/terrain.h"
+#include "kleg/core/terrains/profile_terrain.h"
 
 namespace kleg {
 
-class StepTerrain : public Terrain {
+class StepTerrain : public ProfileTerrain {
  public:
   StepTerrain(double edge, double step_height) : edge_(edge), step_height_(step_height) {}
 
@@ -18,12 +18,10 @@ class StepTerrain : public Terrain {
   static std::unique_ptr<Terrain> fromConfig(const ConfigNode& node);
 
   std::string type() const override { return "step"; }
-  double height(double x, double y) const override;
-  Eigen::Vector2d gradient(double x, double y) const override;
-  Eigen::Matrix2d hessian(double x, double y) const override;
-  Eigen::Vector4d thirdDerivatives(double x, double y) const override;
 
  private:
+  EdgeProfile profile(double x) const override;
+
   double edge_;         ///< x of the edge [m]
   double step_height_;  ///< height after the edge [m]
 };
