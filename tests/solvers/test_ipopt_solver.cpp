@@ -34,13 +34,11 @@ TEST(IpoptSolver, LimitedMemoryApproachesTheExactOptimumAndSaysWhetherItGotThere
 
 TEST(IpoptSolver, PrintsOneProgressLinePerIteration) {
   const PlanningProblem pp = problemFrom(standingStill());
-  std::ostringstream log;
-  SolverOptions options = solverOptions(pp.scenario->solver);
-  options.log = &log;
-  const SolverResult result = makeSolver("ipopt")->solve(pp.problem, options);
+  std::string log;
+  const SolverResult result = solveLogged(pp, "ipopt", log);
   ASSERT_TRUE(result.converged());
   int lines = 0;
-  std::istringstream in(log.str());
+  std::istringstream in(log);
   for (std::string line; std::getline(in, line);) lines += line.find("iter") == std::string::npos;
   EXPECT_EQ(lines, result.iterations + 1);  // iteration 0 is the initial point
 }

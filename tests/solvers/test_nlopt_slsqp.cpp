@@ -26,29 +26,17 @@ TEST(NloptSlsqp, IsRegistered) { EXPECT_TRUE(hasSolver(kSolver)); }
 TEST(NloptSlsqp, SmallGaitReachesIpoptsOptimum) {
   if (!hasSolver("ipopt")) GTEST_SKIP() << "ipopt not built";
   const PlanningProblem pp = problemFrom(smallTrot(0.05));
-  const SolverOptions options = quietOptions(pp);
-  const SolverResult reference = makeSolver("ipopt")->solve(pp.problem, options);
-  ASSERT_TRUE(reference.converged()) << reference.brief();
-  const SolverResult result = makeSolver(kSolver)->solve(pp.problem, options);
+  const SolverResult result = solveQuietly(pp, kSolver);
   ASSERT_TRUE(result.converged()) << result.brief() << " | " << result.message;
-  EXPECT_NEAR(result.objective, reference.objective, 1e-4 * std::abs(reference.objective));
-  EXPECT_LE(result.max_violation, options.tolerance);
-  // The reported figures are the Problem's own at the returned x.
-  EXPECT_EQ(result.objective, pp.problem.objective(result.x.data()));
-  EXPECT_EQ(result.max_violation, pp.problem.maxViolation(result.x.data()));
-  EXPECT_GT(result.iterations, 0);
-  EXPECT_GT(result.evaluation_seconds, 0.0);
-  EXPECT_LE(result.evaluation_seconds, result.seconds);
+  const double reference = ipoptObjective(pp);
+  EXPECT_NEAR(result.objective, reference, 1e-4 * std::abs(reference));
+  EXPECT_LE(result.max_violation, pp.scenario->solver.tolerance);
 }
 
 TEST(NloptSlsqp, PrintsOneProgressLinePerMajorIteration) {
   const PlanningProblem pp = problemFrom(standingStill(0.2));
-  SolverOptions options = quietOptions(pp);
-  std::ostringstream log;
-  options.verbose = true;
-  options.log = &log;
-  const SolverResult result = makeSolver(kSolver)->solve(pp.problem, options);
-  const std::string text = log.str();
+  std::string text;
+  const SolverResult result = solveLogged(pp, kSolver, text);
   EXPECT_NE(text.find(kSolver), std::string::npos);
   // A header, then one line for x0 and one per major iteration.
   const long lines = static_cast<long>(std::count(text.begin(), text.end(), '\n'));

@@ -1,6 +1,7 @@
 /// What every solver adapter promises (SPEC section 4), checked for each one
-/// built: standing still is solved exactly, a limit is reported as that
-/// limit, and rows no point satisfies are never called solved.
+/// built: standing still is solved exactly, the figures reported are the
+/// Problem's own at the returned x, a limit is reported as that limit, and
+/// rows no point satisfies are never called solved.
 
 #include <gtest/gtest.h>
 
@@ -26,6 +27,20 @@ TEST_P(SolverContract, StandingStillCarriesTheWeightEquallyWithZeroMomenta) {
     EXPECT_LT(plan.lin_mom[i].norm(), 1e-5);
     EXPECT_LT(plan.ang_mom[i].norm(), 1e-5);
   }
+}
+
+TEST_P(SolverContract, ReportsTheProblemsOwnFiguresAtItsSolution) {
+  // Not a penalized cost or a scaled violation: what Problem says at x.
+  const PlanningProblem pp = problemFrom(smallTrot(0.1));
+  std::string log;
+  const SolverResult result = solveLogged(pp, GetParam(), log);
+  ASSERT_TRUE(result.usable()) << result.brief();
+  EXPECT_EQ(result.objective, pp.problem.objective(result.x.data()));
+  EXPECT_EQ(result.max_violation, pp.problem.maxViolation(result.x.data()));
+  EXPECT_GT(result.iterations, 0);
+  EXPECT_GT(result.evaluation_seconds, 0.0);
+  EXPECT_LE(result.evaluation_seconds, result.seconds);
+  EXPECT_NE(log.find(GetParam()), std::string::npos) << "progress lines name the solver";
 }
 
 TEST_P(SolverContract, TwoIterationsAreReportedAsTheIterationLimit) {

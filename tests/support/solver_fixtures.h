@@ -2,7 +2,10 @@
 /// Solving in tests: quiet options from the scenario, and a problem no
 /// solver may report as solved.
 
+#include <gtest/gtest.h>
+
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -20,6 +23,24 @@ inline SolverOptions quietOptions(const PlanningProblem& pp) {
 
 inline SolverResult solveQuietly(const PlanningProblem& pp, const std::string& solver = "ipopt") {
   return makeSolver(solver)->solve(pp.problem, quietOptions(pp));
+}
+
+/// Ipopt's optimum of the same problem: the reference the other adapters meet.
+inline double ipoptObjective(const PlanningProblem& pp) {
+  const SolverResult reference = solveQuietly(pp, "ipopt");
+  EXPECT_TRUE(reference.converged()) << reference.brief();
+  return reference.objective;
+}
+
+/// A solve that prints its progress into `log`.
+inline SolverResult solveLogged(const PlanningProblem& pp, const std::string& solver, std::string& log) {
+  std::ostringstream stream;
+  SolverOptions options = quietOptions(pp);
+  options.verbose = true;
+  options.log = &stream;
+  SolverResult result = makeSolver(solver)->solve(pp.problem, options);
+  log = stream.str();
+  return result;
 }
 
 /// x_0 = 1 and x_0 = 2 at once: no point satisfies both rows.
