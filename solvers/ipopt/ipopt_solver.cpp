@@ -156,6 +156,24 @@ SolverStatus statusOf(Ipopt::ApplicationReturnStatus status, bool out_of_time) {
   }
 }
 
+/// Ipopt relaxes every inequality bound by bound_relax_factor·max(1, |bound|)
+/// and may finish that far outside it; a converged plan needs the unscaled
+/// violation within the tolerance, so the factor keeps that slack under a
+/// tenth of it even for the largest bound (800 N of f_max as a row on uneven
+/// ground would otherwise allow 8e-6 N over).
+double boundRelaxFactor(const Problem& problem, double tolerance) {
+  double largest = 1.0;
+  const auto widen = [&largest](const Eigen::VectorXd& bounds) {
+    for (Eigen::Index j = 0; j < bounds.size(); ++j)
+      if (std::abs(bounds[j]) < kIpoptInfinity) largest = std::max(largest, std::abs(bounds[j]));
+  };
+  widen(problem.variableLower());
+  widen(problem.variableUpper());
+  widen(problem.constraintLower());
+  widen(problem.constraintUpper());
+  return std::min(1e-8, 0.1 * tolerance / largest);
+}
+
 const char* describe(Ipopt::ApplicationReturnStatus status) {
   using S = Ipopt::ApplicationReturnStatus;
   switch (status) {
@@ -213,6 +231,7 @@ SolverResult IpoptSolver::solve(const Problem& problem, const SolverOptions& opt
     app->Options()->SetStringValue("bound_mult_init_method", "mu-based");
     app->Options()->SetNumericValue("mu_init", 1e-2);
   }
+  app->Options()->SetNumericValue("bound_relax_factor", boundRelaxFactor(problem, options.tolerance));
   if (std::isfinite(options.time_limit)) app->Options()->SetNumericValue("max_cpu_time", options.time_limit);
 
   Ipopt::ApplicationReturnStatus status = app->Initialize();

@@ -146,9 +146,10 @@ namespace {
 
 /// A stance that shifts the body 0.2 m: the front feet would like more than
 /// f_max, so the limit is active and must hold (a bound on flat ground, a row
-/// in the surface frame on a slope).
-void expectNormalForceLimitHolds(const std::string& terrain) {
-  const double mass = 30.0, limit = 0.27 * mass * 9.81;
+/// in the surface frame on a slope), to the tolerance in newtons whatever
+/// the size of f_max.
+void expectNormalForceLimitHolds(const std::string& terrain, double mass = 30.0) {
+  const double limit = 0.27 * mass * 9.81;
   const std::string yaml = quadrupedRobot(mass, "  max_normal_force: " + std::to_string(limit) + "\n") +
                            "environment: {terrain: " + terrain + "}\n"
                            "task: {start: [0, 0], goal: [0.2, 0.0]}\n"
@@ -171,6 +172,11 @@ void expectNormalForceLimitHolds(const std::string& terrain) {
 TEST(Physics, TheNormalForceLimitHoldsOnFlatGround) { expectNormalForceLimitHolds("{type: flat}"); }
 TEST(Physics, TheNormalForceLimitHoldsOnASlope) {
   expectNormalForceLimitHolds("{type: slope, x: -1.0, grade: 0.1}");
+}
+TEST(Physics, ALargeNormalForceLimitHoldsToTheToleranceInNewtons) {
+  // f_max ≈ 800 N: a relative slack of 1e-8 on the bound would already be 8e-6 N.
+  expectNormalForceLimitHolds("{type: slope, x: -1.0, grade: 0.1}", 300.0);
+  expectNormalForceLimitHolds("{type: flat}", 300.0);
 }
 
 }  // namespace
