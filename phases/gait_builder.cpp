@@ -92,11 +92,22 @@ Gait buildGait(const ConfigNode& node, const Robot& robot) {
     const ConfigNode pattern = node["pattern"];
     checkCycles(pattern, robot.legCount());
     gait.phases = expandGaitPattern(pattern, robot.legCount());
+    const std::string type = pattern["type"].asText();
+    // Every phase of a pattern lasts one of its duration keys (or the
+    // default settle), so an off-grid phase is blamed on that key.
+    for (const char* key : {"swing", "stance", "settle"}) {
+      if (!pattern.has(key)) continue;
+      const double duration = pattern[key].asNumber();
+      if (duration > 0.0 && wholeIntervals(duration, gait.dt) < 0)
+        pattern[key].fail("the " + type + " pattern's " + key + " of " + secondsText(duration) +
+                          " is not a whole multiple of dt = " + secondsText(gait.dt));
+    }
     for (const auto& phase : gait.phases) {
       checkIntervalsOf(phase->duration(), dt_node);
       if (phase->intervalCount(gait.dt) < 0)
-        pattern.fail("a " + phase->type() + " phase of " + std::to_string(phase->duration()) +
-                     " s is not a whole multiple of dt = " + std::to_string(gait.dt) + " s");
+        pattern.fail("the " + type + " pattern makes a " + phase->type() + " phase of " +
+                     secondsText(phase->duration()) + ", not a whole multiple of dt = " + secondsText(gait.dt) +
+                     (pattern.has("settle") ? "" : " (settle not given: the default applies)"));
     }
   }
   checkSize(gait, robot.legCount(), dt_node);

@@ -178,20 +178,37 @@ TEST(GaitPattern, BadCountsAndDurationsAreErrors) {
   EXPECT_NE(errorOf("{type: trot, swing: 0.2, stride: 1}", 4).find("stride"), std::string::npos);
 }
 
-TEST(GaitPattern, DurationsOffTheTimeGridAreAnErrorNamingThePattern) {
-  for (const char* pattern : {"{type: trot, swing: 0.31}", "{type: trot, swing: 0.3, stance: 0.05}",
-                              "{type: trot, swing: 0.3, settle: 0.11}"}) {
+TEST(GaitPattern, DurationsOffTheTimeGridAreAnErrorNamingTheirKey) {
+  struct Case {
+    std::string pattern, key, type;
+  };
+  const std::vector<Case> cases = {{"{type: trot, swing: 0.31}", "gait.pattern.swing", "trot"},
+                                   {"{type: trot, swing: 0.3, stance: 0.05}", "gait.pattern.stance", "trot"},
+                                   {"{type: pace, swing: 0.3, settle: 0.11}", "gait.pattern.settle", "pace"}};
+  for (const auto& [pattern, key, type] : cases) {
     SCOPED_TRACE(pattern);
     std::string message;
     try {
-      scenarioFrom(quadrupedScenario(std::string("  dt: 0.02\n  pattern: ") + pattern + "\n"), "trot.yaml");
+      scenarioFrom(quadrupedScenario("  dt: 0.02\n  pattern: " + pattern + "\n"), "trot.yaml");
     } catch (const InputError& e) {
       message = e.what();
     }
     EXPECT_NE(message.find("trot.yaml:"), std::string::npos) << message;
-    EXPECT_NE(message.find("gait.pattern"), std::string::npos) << message;
+    EXPECT_NE(message.find(key + ":"), std::string::npos) << message;
+    EXPECT_NE(message.find("the " + type + " pattern"), std::string::npos) << message;
     EXPECT_NE(message.find("not a whole multiple of dt"), std::string::npos) << message;
   }
+}
+
+TEST(GaitPattern, AnOffGridDefaultSettleIsAnErrorSayingSo) {
+  std::string message;
+  try {
+    scenarioFrom(quadrupedScenario("  dt: 0.03\n  pattern: {type: trot, swing: 0.3}\n"), "trot.yaml");
+  } catch (const InputError& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("gait.pattern:"), std::string::npos) << message;
+  EXPECT_NE(message.find("default"), std::string::npos) << message;
 }
 
 }  // namespace
