@@ -4,8 +4,6 @@
 /// library without the entry point is bad input naming the file.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <random>
@@ -14,8 +12,8 @@
 #include "kleg/phases/gait_builder.h"
 #include "kleg/phases/phase_registry.h"
 #include "kleg/solvers/solver.h"
-#include "support/kleg_command.h"
 #include "support/derivative_check.h"
+#include "support/run_kleg.h"
 #include "support/test_scenarios.h"
 
 namespace kleg::test {
@@ -34,8 +32,6 @@ std::string jumpPlugin() { return pluginPath("kleg_jump_phase"); }
 std::string notAPlugin() { return pluginPath("kleg_not_a_plugin"); }
 std::string missingPlugin() { return pluginPath("kleg_no_such_plugin"); }
 
-CommandRun kleg(const std::string& arguments) { return runKleg(arguments); }
-std::string quoted(const std::string& path) { return shellQuoted(path); }
 
 int lineCount(const std::string& text) {
   int lines = 0;
@@ -88,24 +84,26 @@ TEST(PhasePlugin, AMissingFileOrALibraryWithoutTheEntryPointIsBadInputNamingTheF
 }
 
 TEST(PhasePlugin, KlegListShowsThePluginsPhaseType) {
-  const CommandRun with = kleg("list --plugin " + quoted(jumpPlugin()));
-  EXPECT_EQ(with.status, 0) << with.output;
-  EXPECT_NE(with.output.find("\n  jump "), std::string::npos) << with.output;
-  const CommandRun without = kleg("list");
-  EXPECT_EQ(without.status, 0) << without.output;
-  EXPECT_EQ(without.output.find("\n  jump "), std::string::npos) << without.output;
+  const RunResult with = launchKleg({"list", "--plugin", jumpPlugin()});
+  EXPECT_EQ(with.exit_status, 0) << with.output();
+  EXPECT_NE(with.output().find("\n  jump "), std::string::npos) << with.output();
+  const RunResult without = launchKleg({"list"});
+  EXPECT_EQ(without.exit_status, 0) << without.output();
+  EXPECT_EQ(without.output().find("\n  jump "), std::string::npos) << without.output();
 }
 
 TEST(PhasePlugin, ABadPluginOnTheCommandLineExitsTwoWithOneLineNamingTheFile) {
-  const std::string scenario = quoted(std::string(KLEG_EXAMPLES_DIR) + "/quadruped_trot.yaml");
+  const std::string scenario = std::string(KLEG_EXAMPLES_DIR) + "/quadruped_trot.yaml";
   for (const std::string& path : {missingPlugin(), notAPlugin()}) {
-    const std::string commands[] = {"list", "check " + scenario, "plan " + scenario + " --quiet --no-plots"};
-    for (const std::string& command : commands) {
-      SCOPED_TRACE(command + " --plugin " + path);
-      const CommandRun run = kleg(command + " --plugin " + quoted(path));
-      EXPECT_EQ(run.status, kBadInputStatus) << run.output;
-      EXPECT_EQ(lineCount(run.output), 1) << run.output;
-      EXPECT_NE(run.output.find(path), std::string::npos) << run.output;
+    const std::vector<std::vector<std::string>> commands = {
+        {"list"}, {"check", scenario}, {"plan", scenario, "--quiet", "--no-plots"}};
+    for (std::vector<std::string> command : commands) {
+      SCOPED_TRACE(command[0] + " --plugin " + path);
+      command.insert(command.end(), {"--plugin", path});
+      const RunResult run = launchKleg(command);
+      EXPECT_EQ(run.exit_status, kBadInputStatus) << run.output();
+      EXPECT_EQ(lineCount(run.output()), 1) << run.output();
+      EXPECT_NE(run.output().find(path), std::string::npos) << run.output();
     }
   }
 }
@@ -177,18 +175,17 @@ TEST(PhasePlugin, TheJumpPhaseChecksItsKeys) {
 }
 
 TEST(PhasePlugin, TheJumpExamplePlansWithThePluginAndNeedsIt) {
-  const std::string example = quoted(std::string(KLEG_EXAMPLES_DIR) + "/quadruped_jump.yaml");
+  const std::string example = std::string(KLEG_EXAMPLES_DIR) + "/quadruped_jump.yaml";
   const std::filesystem::path out = std::filesystem::temp_directory_path() / "kleg_test_quadruped_jump";
   std::filesystem::remove_all(out);
-  const CommandRun planned = kleg("plan " + example + " --plugin " + quoted(jumpPlugin()) +
-                                  " --quiet --no-plots --out " + quoted(out.string()));
-  EXPECT_EQ(planned.status, 0) << planned.output;
+  const RunResult planned = launchKleg({"plan", example, "--plugin", jumpPlugin(), "--quiet", "--no-plots", "--out", out.string()});
+  EXPECT_EQ(planned.exit_status, 0) << planned.output();
   EXPECT_TRUE(std::filesystem::exists(out / "solution.json"));
   std::filesystem::remove_all(out);
 
-  const CommandRun unknown = kleg("check " + example);
-  EXPECT_EQ(unknown.status, kBadInputStatus) << unknown.output;
-  EXPECT_NE(unknown.output.find("unknown phase type 'jump'"), std::string::npos) << unknown.output;
+  const RunResult unknown = launchKleg({"check", example});
+  EXPECT_EQ(unknown.exit_status, kBadInputStatus) << unknown.output();
+  EXPECT_NE(unknown.output().find("unknown phase type 'jump'"), std::string::npos) << unknown.output();
 }
 
 }  // namespace

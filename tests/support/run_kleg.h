@@ -26,6 +26,9 @@ struct RunResult {
   std::string err;       ///< stderr
   double seconds = 0.0;  ///< wall time
 
+  /// Everything it printed, stdout then stderr.
+  std::string output() const { return out + err; }
+
   /// "exit 2" or "signal 11", for failure messages.
   std::string how() const {
     return exited ? "exit " + std::to_string(exit_status) : "signal " + std::to_string(signal);
@@ -36,6 +39,8 @@ struct RunOptions {
   /// RLIMIT_FSIZE of the child [bytes]; writes past it fail with EFBIG.
   /// Negative: unlimited. (Root ignores file permissions, not this limit.)
   long long file_size_limit = -1;
+  /// "NAME=value" entries added to the child's environment.
+  std::vector<std::string> environment;
 };
 
 /// A fresh, empty folder under the system's temporary folder.
@@ -73,6 +78,10 @@ inline RunResult launchKleg(const std::vector<std::string>& arguments, const Run
     ::dup2(in, 0);
     ::dup2(out, 1);
     ::dup2(err, 2);
+    for (const std::string& entry : options.environment) {
+      const std::size_t equals = entry.find('=');
+      ::setenv(entry.substr(0, equals).c_str(), entry.substr(equals + 1).c_str(), 1);
+    }
     if (options.file_size_limit >= 0) {
       // A write past the limit then fails with EFBIG instead of raising SIGXFSZ.
       ::signal(SIGXFSZ, SIG_IGN);

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "support/kleg_command.h"
+#include "support/run_kleg.h"
 #include "support/test_scenarios.h"
 
 namespace kleg::test {
@@ -40,9 +40,9 @@ class CommandLine : public ::testing::Test {
 
 TEST_F(CommandLine, PlanWritesEverySolutionKeyWithTheRightShapes) {
   const fs::path out = folder_ / "out";
-  const CommandRun run = runKleg("plan " + shellQuoted(scenario_) + " --out " + shellQuoted(out.string()) + " --no-plots");
-  ASSERT_EQ(run.status, 0) << run.output;
-  EXPECT_NE(run.output.find("converged"), std::string::npos);
+  const RunResult run = launchKleg({"plan", scenario_, "--out", out.string(), "--no-plots"});
+  ASSERT_EQ(run.exit_status, 0) << run.output();
+  EXPECT_NE(run.output().find("converged"), std::string::npos);
   for (const char* file : {"solution.json", "trajectory.csv", "summary.txt", "layout.json"})
     EXPECT_TRUE(fs::exists(out / file)) << file;
 
@@ -89,49 +89,47 @@ TEST_F(CommandLine, PlanWritesEverySolutionKeyWithTheRightShapes) {
 
 TEST_F(CommandLine, ANonConvergedSolveExitsOneAndMarksItsOutputs) {
   const fs::path out = folder_ / "out";
-  const CommandRun run = runKleg("plan " + shellQuoted(scenario_) + " --out " + shellQuoted(out.string()) +
-                                 " --no-plots --set solver.max_iterations=2");
-  EXPECT_EQ(run.status, 1) << run.output;
-  EXPECT_NE(run.output.find("NOT CONVERGED"), std::string::npos);
+  const RunResult run = launchKleg({"plan", scenario_, "--out", out.string(), "--no-plots", "--set", "solver.max_iterations=2"});
+  EXPECT_EQ(run.exit_status, 1) << run.output();
+  EXPECT_NE(run.output().find("NOT CONVERGED"), std::string::npos);
   const json s = readJson(out / "solution.json");
   EXPECT_EQ(s["status"], "max_iterations");
   EXPECT_EQ(s["converged"], false);
 }
 
 TEST_F(CommandLine, OverridesReachTheProblem) {
-  const CommandRun run = runKleg("check " + shellQuoted(scenario_) + " --set gait.dt=0.1");
-  ASSERT_EQ(run.status, 0) << run.output;
-  EXPECT_NE(run.output.find("10 intervals"), std::string::npos) << run.output;
-  const CommandRun bad = runKleg("check " + shellQuoted(scenario_) + " --set robot.mass=-1");
-  EXPECT_EQ(bad.status, 2);
-  EXPECT_NE(bad.output.find("--set robot.mass"), std::string::npos) << bad.output;
+  const RunResult run = launchKleg({"check", scenario_, "--set", "gait.dt=0.1"});
+  ASSERT_EQ(run.exit_status, 0) << run.output();
+  EXPECT_NE(run.output().find("10 intervals"), std::string::npos) << run.output();
+  const RunResult bad = launchKleg({"check", scenario_, "--set", "robot.mass=-1"});
+  EXPECT_EQ(bad.exit_status, 2);
+  EXPECT_NE(bad.output().find("--set robot.mass"), std::string::npos) << bad.output();
 }
 
 TEST_F(CommandLine, CheckInspectAndListDescribeTheProblem) {
-  const CommandRun check = runKleg("check " + shellQuoted(scenario_));
-  ASSERT_EQ(check.status, 0) << check.output;
-  EXPECT_NE(check.output.find("variables"), std::string::npos);
+  const RunResult check = launchKleg({"check", scenario_});
+  ASSERT_EQ(check.exit_status, 0) << check.output();
+  EXPECT_NE(check.output().find("variables"), std::string::npos);
 
-  const CommandRun inspect = runKleg("inspect " + shellQuoted(scenario_) + " --out " + shellQuoted((folder_ / "layout").string()) +
-                                     " --no-plots");
-  ASSERT_EQ(inspect.status, 0) << inspect.output;
+  const RunResult inspect = launchKleg({"inspect", scenario_, "--out", (folder_ / "layout").string(), "--no-plots"});
+  ASSERT_EQ(inspect.exit_status, 0) << inspect.output();
   for (const char* block : {"com", "lin_mom", "ang_mom", "foothold LF #0", "dynamics", "friction", "reachability",
                             "terrain contact", "initial state", "final state"})
-    EXPECT_NE(inspect.output.find(block), std::string::npos) << block;
+    EXPECT_NE(inspect.output().find(block), std::string::npos) << block;
   const json layout = readJson(folder_ / "layout" / "layout.json");
   EXPECT_EQ(layout["jacobian"]["rows"].size(), layout["jacobian"]["cols"].size());
 
-  const CommandRun list = runKleg("list");
-  ASSERT_EQ(list.status, 0);
+  const RunResult list = launchKleg({"list"});
+  ASSERT_EQ(list.exit_status, 0);
   for (const char* name : {"stance", "support", "swing", "flight", "trot", "wave", "tripod", "flat", "heightmap", "ipopt"})
-    EXPECT_NE(list.output.find(name), std::string::npos) << name;
+    EXPECT_NE(list.output().find(name), std::string::npos) << name;
 }
 
 TEST_F(CommandLine, CompareWritesOneRecordPerSolver) {
   const fs::path out = folder_ / "compare";
-  const CommandRun run =
-      runKleg("compare " + shellQuoted(scenario_) + " --solvers ipopt,ceres --out " + shellQuoted(out.string()));
-  ASSERT_EQ(run.status, 0) << run.output;
+  const RunResult run =
+      launchKleg({"compare", scenario_, "--solvers", "ipopt,ceres", "--out", out.string()});
+  ASSERT_EQ(run.exit_status, 0) << run.output();
   const json records = readJson(out / "compare.json");
   ASSERT_EQ(records.size(), 2u);
   EXPECT_EQ(records[0]["solver"], "ipopt");
@@ -147,29 +145,28 @@ TEST_F(CommandLine, CompareWritesOneRecordPerSolver) {
 
 TEST_F(CommandLine, PlanDrawsItsFiguresAndKeepsItsOutputsWithoutPython) {
   const fs::path out = folder_ / "plots";
-  const CommandRun run = runKleg("plan " + shellQuoted(scenario_) + " --quiet --out " + shellQuoted(out.string()));
-  ASSERT_EQ(run.status, 0) << run.output;
+  const RunResult run = launchKleg({"plan", scenario_, "--quiet", "--out", out.string()});
+  ASSERT_EQ(run.exit_status, 0) << run.output();
   for (const char* figure : {"com.png", "momentum.png", "forces.png", "feet.png", "top_view.png", "side_view.png",
                              "plan.gif", "layout.png"})
     EXPECT_GT(fs::exists(out / figure) ? fs::file_size(out / figure) : 0u, 1000u) << figure;
 
   const fs::path bare = folder_ / "no_python";
-  const CommandRun without = runKleg("plan " + shellQuoted(scenario_) + " --quiet --out " + shellQuoted(bare.string()),
-                                     true, "KLEG_PYTHON=/nonexistent/python3");
-  EXPECT_EQ(without.status, 0) << without.output;
-  EXPECT_NE(without.output.find("plots skipped"), std::string::npos) << without.output;
+  const RunResult without = launchKleg({"plan", scenario_, "--quiet", "--out", bare.string()},
+                                        {-1, {"KLEG_PYTHON=/nonexistent/python3"}});
+  EXPECT_EQ(without.exit_status, 0) << without.output();
+  EXPECT_NE(without.output().find("plots skipped"), std::string::npos) << without.output();
   EXPECT_TRUE(fs::exists(bare / "solution.json"));
   EXPECT_FALSE(fs::exists(bare / "com.png"));
 }
 
 TEST_F(CommandLine, UsageErrorsExitTwo) {
-  EXPECT_EQ(runKleg("").status, 2);
-  EXPECT_EQ(runKleg("plan").status, 2);
-  EXPECT_EQ(runKleg("frobnicate").status, 2);
-  const CommandRun solver = runKleg("plan " + shellQuoted(scenario_) + " --solver nosuch --no-plots --out " +
-                                    shellQuoted((folder_ / "never").string()));
-  EXPECT_EQ(solver.status, 2);
-  EXPECT_NE(solver.output.find("unknown solver 'nosuch'"), std::string::npos) << solver.output;
+  EXPECT_EQ(launchKleg({}).exit_status, 2);
+  EXPECT_EQ(launchKleg({"plan"}).exit_status, 2);
+  EXPECT_EQ(launchKleg({"frobnicate"}).exit_status, 2);
+  const RunResult solver = launchKleg({"plan", scenario_, "--solver", "nosuch", "--no-plots", "--out", (folder_ / "never").string()});
+  EXPECT_EQ(solver.exit_status, 2);
+  EXPECT_NE(solver.output().find("unknown solver 'nosuch'"), std::string::npos) << solver.output();
   EXPECT_FALSE(fs::exists(folder_ / "never"));
 }
 
