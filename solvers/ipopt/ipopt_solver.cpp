@@ -224,7 +224,7 @@ SolverResult IpoptSolver::solve(const Problem& problem, const SolverOptions& opt
   // The initial guess of a gait is already close to its optimum (the trot
   // starts at objective 238 against 242): a small barrier parameter with the
   // bound multipliers on the central path (z = mu / slack) keeps the first
-  // steps there instead of pushing far inside the bounds; a third fewer
+  // steps there instead of pushing far inside the bounds: 30 % fewer
   // iterations across the examples, to the same optima. Quasi-Newton builds
   // its curvature on the way and keeps Ipopt's defaults.
   if (!options.limited_memory) {
