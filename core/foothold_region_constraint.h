@@ -2,7 +2,7 @@
 #include <vector>
 
 #include "kleg/core/constraint_block.h"
-#include "kleg/core/ground_cells.h"
+#include "kleg/core/ground_box.h"
 
 namespace kleg {
 

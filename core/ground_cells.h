@@ -3,13 +3,17 @@
 /// that the terrain pass asks a table instead of the terrain at every check:
 /// the height at each cell, its distance to the nearest no-go region, and
 /// whether a foot may stand anywhere in it (not over a gap, not too steep, not
-/// too close to a no-go region).
+/// too close to a no-go region). The cells are world-axis squares, but only
+/// those meeting an oriented box are kept: a band along the walk, whatever
+/// its direction.
 
 #include <Eigen/Core>
 #include <optional>
 #include <vector>
 
+#include "kleg/core/ground_box.h"
 #include "kleg/core/no_go_region.h"
+#include "kleg/core/oriented_box.h"
 #include "kleg/core/terrain.h"
 
 namespace kleg {
@@ -29,20 +33,16 @@ constexpr double kMaxFootholdSlope = 0.5;
 /// 1-Lipschitz).
 constexpr double kFootClearance = 0.03;
 
-/// An axis-aligned box in the ground plane [m].
-struct GroundBox {
-  Eigen::Vector2d lower = Eigen::Vector2d::Zero();
-  Eigen::Vector2d upper = Eigen::Vector2d::Zero();
-
-  bool contains(const Eigen::Vector2d& p) const {
-    return (p.array() >= lower.array()).all() && (p.array() <= upper.array()).all();
-  }
-};
-
 class GroundCells {
  public:
-  /// Classifies the cells covering `area` (grown to whole cells).
-  GroundCells(const Terrain& terrain, const std::vector<NoGoRegion>& no_go, const GroundBox& area);
+  /// Lays the cells over the world-axis bounding box of `region` and
+  /// classifies those that meet it; the others are refused, at height 0.
+  GroundCells(const Terrain& terrain, const std::vector<NoGoRegion>& no_go, const OrientedBox& region);
+
+  /// How many cells the constructor would classify for `region`, cheaply and
+  /// before any is built: +∞ for a grid over 10⁶ cells wide or tall, or a
+  /// region with a corner that is not finite.
+  static double countFor(const OrientedBox& region);
 
   const GroundBox& area() const { return area_; }
   int columns() const { return columns_; }  ///< along x
@@ -62,7 +62,12 @@ class GroundCells {
   /// differences between the corners are under kMaxFootholdSlope, and the
   /// centre is kFootClearance away from every no-go region.
   bool footholdAllowed(const Eigen::Vector2i& cell) const { return at(cell).foothold; }
-  /// Whether some cell of the area is not a foothold cell (there is ground to
+  /// Whether the cell meets the region given to the constructor.
+  bool classified(const Eigen::Vector2i& cell) const {
+    const Span& span = spans_[static_cast<std::size_t>(cell.y())];
+    return cell.x() >= span.first && cell.x() <= span.last;
+  }
+  /// Whether some classified cell is not a foothold cell (there is ground to
   /// keep the feet out of).
   bool anyFootholdRefused() const { return refused_ > 0; }
 
@@ -84,8 +89,28 @@ class GroundCells {
     double no_go_distance = 0.0;
     bool foothold = false;
   };
+  /// The classified columns first..last of a row (first > last: none), and
+  /// where the row's cells start in cells_.
+  struct Span {
+    int first = 0;
+    int last = -1;
+    std::size_t offset = 0;
+  };
+  struct Grid {
+    GroundBox area;
+    int columns = 0;
+    int rows = 0;
+    std::vector<Span> spans;
+  };
+  /// The grid for `region`, or nothing when it is over 10⁶ cells wide or tall
+  /// or a corner is not finite.
+  static std::optional<Grid> layOut(const OrientedBox& region);
+
   const Cell& at(const Eigen::Vector2i& c) const {
-    return cells_[static_cast<std::size_t>(c.y() * columns_ + c.x())];
+    static const Cell outside;
+    const Span& span = spans_[static_cast<std::size_t>(c.y())];
+    if (c.x() < span.first || c.x() > span.last) return outside;
+    return cells_[span.offset + static_cast<std::size_t>(c.x() - span.first)];
   }
   bool rangeAllowed(int x0, int x1, int y0, int y1) const;
 
@@ -93,7 +118,8 @@ class GroundCells {
   int columns_ = 0;
   int rows_ = 0;
   int refused_ = 0;
-  std::vector<Cell> cells_;  ///< row-major: cells_[row * columns_ + column]
+  std::vector<Span> spans_;  ///< one per row
+  std::vector<Cell> cells_;  ///< row by row, each row's classified columns
 };
 
 }  // namespace kleg

@@ -67,9 +67,10 @@ constexpr double kAreaMargin = 0.5;
 constexpr double kMaxDetour = 2.0;
 /// B-spline smoothing steps after simplification (PathSimplifier::smoothBSpline).
 constexpr unsigned kSmoothingSteps = 5;
-/// At most this many 2.5 cm ground cells (156 m², e.g. 25 m × 6 m, legs'
-/// reach included): classifying them is the pass's fixed cost, up to about
-/// half a second on rough ground.
+/// At most this many 2.5 cm ground cells (156 m² of the band along the walk,
+/// legs' reach included: about 65 m of open walk in any direction):
+/// classifying them is the pass's fixed cost, up to about half a second on
+/// rough ground.
 constexpr double kMaxGroundCells = 2.5e5;
 
 using PlannerFactory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&)>;
@@ -132,20 +133,38 @@ class LogLevelScope {
   ompl::msg::LogLevel previous_;
 };
 
-/// OMPL asks this whether an SE(2) state (x, y, ψ) of the CoM is traversable.
+/// OMPL asks this whether an SE(2) state (x, y, ψ) of the CoM is in the
+/// planning area and traversable.
 class TraversabilityChecker : public ob::StateValidityChecker {
  public:
-  TraversabilityChecker(const ob::SpaceInformationPtr& si, const Traversability& traversability)
-      : ob::StateValidityChecker(si), traversability_(traversability) {}
+  TraversabilityChecker(const ob::SpaceInformationPtr& si, const OrientedBox& area,
+                        const Traversability& traversability)
+      : ob::StateValidityChecker(si), area_(area), traversability_(traversability) {}
 
   bool isValid(const ob::State* state) const override {
     const auto* pose = state->as<ob::SE2StateSpace::StateType>();
-    return traversability_.check(pose->getX(), pose->getY(), pose->getYaw()).ok();
+    return area_.contains({pose->getX(), pose->getY()}) &&
+           traversability_.check(pose->getX(), pose->getY(), pose->getYaw()).ok();
   }
 
  private:
+  const OrientedBox& area_;
   const Traversability& traversability_;
 };
+
+/// The extent of a region along the box's axis and normal, (s, t) [m].
+GroundBox localExtent(const NoGoRegion& region, const OrientedBox& frame) {
+  if (region.shape() == NoGoRegion::Shape::circle) {
+    const Eigen::Vector2d c = frame.local(region.center());
+    return {c - Eigen::Vector2d::Constant(region.radius()), c + Eigen::Vector2d::Constant(region.radius())};
+  }
+  GroundBox extent{frame.local(region.vertices().front()), frame.local(region.vertices().front())};
+  for (const Eigen::Vector2d& v : region.vertices()) {
+    extent.lower = extent.lower.cwiseMin(frame.local(v));
+    extent.upper = extent.upper.cwiseMax(frame.local(v));
+  }
+  return extent;
+}
 
 /// The one owner of OMPL in kleg: it builds the SimpleSetup over SE(2), plans,
 /// simplifies and hands the path on as a seed.
@@ -155,7 +174,7 @@ class TerrainPass {
   Seed run();
 
  private:
-  GroundBox planningArea() const;
+  OrientedBox planningArea() const;
   void checkPose(const Eigen::Vector2d& p, double yaw, const char* which) const;
   std::vector<Eigen::Vector2d> planBodyPath(double yaw) const;
   InputError error(const std::string& key, const std::string& message) const {
@@ -165,7 +184,7 @@ class TerrainPass {
   const Scenario& scenario_;
   const Terrain& terrain_;
   PlannerFactory factory_;
-  GroundBox bounds_;  ///< where the CoM may go
+  OrientedBox bounds_;  ///< where the CoM may go
   std::shared_ptr<const GroundCells> cells_;
   std::unique_ptr<Traversability> traversability_;
 };
@@ -185,30 +204,36 @@ TerrainPass::TerrainPass(const Scenario& scenario)
   double radius = 0.0;
   for (const Leg& leg : scenario.robot.legs)
     radius = std::max(radius, leg.nominal.head<2>().norm() + leg.range.head<2>().norm());
-  const Eigen::Vector2d grow = Eigen::Vector2d::Constant(radius + 2.0 * kCellSize);
+  const OrientedBox ground = bounds_.grown(radius + 2.0 * kCellSize);
   // The cells are classified up front: refuse an area that would take
   // minutes to classify (or overflow the grid) before building it.
-  const Eigen::Vector2d extent = bounds_.upper - bounds_.lower + 2.0 * grow;
-  const double cells = std::ceil(extent.x() / kCellSize) * std::ceil(extent.y() / kCellSize);
-  if (!(cells <= kMaxGroundCells))
+  if (!(GroundCells::countFor(ground) <= kMaxGroundCells))
     throw error("task.goal", "the planning area is too large for the terrain pass (more than " +
                                  number(kMaxGroundCells) + " ground cells of " + number(kCellSize) + " m)");
-  cells_ = std::make_shared<GroundCells>(terrain_, scenario.environment.no_go,
-                                         GroundBox{bounds_.lower - grow, bounds_.upper + grow});
+  cells_ = std::make_shared<GroundCells>(terrain_, scenario.environment.no_go, ground);
   traversability_ = std::make_unique<Traversability>(scenario.robot, scenario.environment.no_go, cells_);
 }
 
-GroundBox TerrainPass::planningArea() const {
+/// A box laid along the walk from start to goal (along x when they
+/// coincide): the segment, the no-go regions, kAreaMargin around them, at
+/// most kMaxDetour beyond the segment on any side.
+OrientedBox TerrainPass::planningArea() const {
   const Eigen::Vector2d start = scenario_.task.start, goal = scenario_.task.goal;
-  GroundBox area{start.cwiseMin(goal), start.cwiseMax(goal)};
-  const GroundBox limit{area.lower - Eigen::Vector2d::Constant(kMaxDetour),
-                        area.upper + Eigen::Vector2d::Constant(kMaxDetour)};
+  const double length = (goal - start).stableNorm();  // no overflow for far goals
+  OrientedBox area;
+  area.origin = start;
+  if (length > 0.0) area.axis = (goal - start) / length;
+  area.lower = Eigen::Vector2d::Zero();
+  area.upper = Eigen::Vector2d(length, 0.0);
+  const Eigen::Vector2d limit_lower = area.lower - Eigen::Vector2d::Constant(kMaxDetour);
+  const Eigen::Vector2d limit_upper = area.upper + Eigen::Vector2d::Constant(kMaxDetour);
   for (const NoGoRegion& region : scenario_.environment.no_go) {
-    area.lower = area.lower.cwiseMin(region.lowerCorner());
-    area.upper = area.upper.cwiseMax(region.upperCorner());
+    const GroundBox extent = localExtent(region, area);
+    area.lower = area.lower.cwiseMin(extent.lower);
+    area.upper = area.upper.cwiseMax(extent.upper);
   }
-  area.lower = (area.lower - Eigen::Vector2d::Constant(kAreaMargin)).cwiseMax(limit.lower);
-  area.upper = (area.upper + Eigen::Vector2d::Constant(kAreaMargin)).cwiseMin(limit.upper);
+  area.lower = (area.lower - Eigen::Vector2d::Constant(kAreaMargin)).cwiseMax(limit_lower);
+  area.upper = (area.upper + Eigen::Vector2d::Constant(kAreaMargin)).cwiseMin(limit_upper);
   return area;
 }
 
@@ -229,16 +254,19 @@ std::vector<Eigen::Vector2d> TerrainPass::planBodyPath(double yaw) const {
   }
 
   auto space = std::make_shared<ob::SE2StateSpace>();
+  // OMPL samples the world-axis box around the area; the checker keeps the
+  // states inside it.
+  const GroundBox box = bounds_.bounds();
   ob::RealVectorBounds bounds(2);
   for (int a = 0; a < 2; ++a) {
-    bounds.setLow(static_cast<unsigned>(a), bounds_.lower[a]);
-    bounds.setHigh(static_cast<unsigned>(a), bounds_.upper[a]);
+    bounds.setLow(static_cast<unsigned>(a), box.lower[a]);
+    bounds.setHigh(static_cast<unsigned>(a), box.upper[a]);
   }
   space->setBounds(bounds);
 
   og::SimpleSetup setup(space);
   const ob::SpaceInformationPtr& si = setup.getSpaceInformation();
-  setup.setStateValidityChecker(std::make_shared<TraversabilityChecker>(si, *traversability_));
+  setup.setStateValidityChecker(std::make_shared<TraversabilityChecker>(si, bounds_, *traversability_));
   // Motions are checked every cell length (the SE(2) metric adds ½|Δψ|).
   si->setStateValidityCheckingResolution(kCellSize / space->getMaximumExtent());
 
@@ -247,6 +275,9 @@ std::vector<Eigen::Vector2d> TerrainPass::planBodyPath(double yaw) const {
   start->setYaw(yaw);
   goal->setXY(scenario_.task.goal.x(), scenario_.task.goal.y());
   goal->setYaw(yaw);
+  // A walk along −x has ψ = π, which OMPL's SO(2) bounds refuse; it wants −π.
+  start.enforceBounds();
+  goal.enforceBounds();
   setup.setStartAndGoalStates(start, goal);
   setup.setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
   const ob::PlannerPtr planner = factory_(si);

@@ -173,6 +173,23 @@ TEST(TerrainPass, OtherPlannersFindARepeatablePath) {
   }
 }
 
+TEST(TerrainPass, WalksInEveryDirectionGoAroundTheRegionToTheGoal) {
+  // Along −x the heading is π, the edge of OMPL's SO(2) range.
+  for (const Eigen::Vector2d& goal : {Eigen::Vector2d(-1.5, 0.0), Eigen::Vector2d(0.0, 1.5),
+                                     Eigen::Vector2d(1.06, -1.06), Eigen::Vector2d(-1.06, 1.06)}) {
+    SCOPED_TRACE(goal.transpose());
+    const Eigen::Vector2d middle = 0.5 * goal;
+    const std::string world = "{no_go: [{circle: [" + std::to_string(middle.x()) + ", " +
+                              std::to_string(middle.y()) + ", 0.15]}]}";
+    const std::string target = "[" + std::to_string(goal.x()) + ", " + std::to_string(goal.y()) + "]";
+    const auto s = scenarioFrom(passScenario(world, target, 7));
+    const Seed seed = terrainPassSeed(*s);
+    const double T = s->gait.duration();
+    for (int k = 0; k <= 40; ++k) EXPECT_GT(nearestRegion(*s, seed.path->position(T * k / 40)), 0.0) << k;
+    EXPECT_LT((seed.path->position(T).head<2>() - goal).norm(), 1e-9);
+  }
+}
+
 void expectInputError(const std::string& yaml, const std::string& words) {
   try {
     problemFrom(yaml);
@@ -180,6 +197,17 @@ void expectInputError(const std::string& yaml, const std::string& words) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
   }
+}
+
+TEST(TerrainPass, ADiagonalWalkNeedsNoMoreGroundThanTheSameWalkAlongX) {
+  // 20 m either way; the world-axis box around the diagonal one would hold
+  // 3.6e5 cells, over the limit, but the band along it holds about 7e4.
+  for (const char* goal : {"[20.0, 0.0]", "[14.14, 14.14]"}) {
+    SCOPED_TRACE(goal);
+    const auto s = scenarioFrom(passScenario("{terrain: {type: flat}}", goal, 5));
+    EXPECT_NO_THROW(terrainPassSeed(*s));
+  }
+  expectInputError(passScenario("{terrain: {type: flat}}", "[80.0, 0.0]", 5), "too large for the terrain pass");
 }
 
 TEST(TerrainPass, AGoalInsideANoGoRegionIsAnInputError) {
