@@ -17,7 +17,10 @@
 namespace kleg::test {
 namespace {
 
-const std::string kPlanner = "{enabled: true, planner: RRTConnect, time_limit: 0.5, seed: 1}";
+/// RRTConnect stops at its first path, so a generous limit costs nothing where
+/// a path exists and keeps slow builds (sanitizers, a loaded machine) from
+/// timing out.
+const std::string kPlanner = "{enabled: true, planner: RRTConnect, time_limit: 2.0, seed: 1}";
 
 /// A quadruped trotting with the terrain pass on: settle 0.2 + cycles × 0.4 +
 /// settle 0.2 at dt 0.05.
@@ -147,7 +150,7 @@ TEST(TerrainPass, TheSeedIsUsed) {
   // along a different path than seed 1.
   const std::string world = "{no_go: [{circle: [0.75, 0.0, 0.15]}]}";
   const auto reference = [&](int seed) {
-    const std::string planner = "{enabled: true, planner: RRTConnect, seed: " + std::to_string(seed) + "}";
+    const std::string planner = "{enabled: true, planner: RRTConnect, time_limit: 2.0, seed: " + std::to_string(seed) + "}";
     const auto s = scenarioFrom(passScenario(world, "[1.5, 0.0]", 7, planner));
     return terrainPassSeed(*s).path->position(s->gait.duration() / 2);
   };
@@ -162,8 +165,9 @@ TEST(TerrainPass, OtherPlannersFindARepeatablePath) {
   const std::string world = "{no_go: [{circle: [0.75, 0.0, 0.15]}]}";
   for (const char* name : {"RRTstar", "KPIECE1", "BITstar"}) {
     SCOPED_TRACE(name);
-    const auto s = scenarioFrom(
-        passScenario(world, "[1.5, 0.0]", 7, std::string("{enabled: true, planner: ") + name + ", seed: 4}"));
+    // The optimizing planners stop at their iteration cap long before the time limit.
+    const std::string planner = std::string("{enabled: true, planner: ") + name + ", time_limit: 20, seed: 4}";
+    const auto s = scenarioFrom(passScenario(world, "[1.5, 0.0]", 7, planner));
     const Seed a = terrainPassSeed(*s), b = terrainPassSeed(*s);
     const double T = s->gait.duration();
     for (int k = 0; k <= 20; ++k) {
