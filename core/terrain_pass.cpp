@@ -32,6 +32,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <atomic>
 #include <cmath>
 #include <functional>
 #include <iomanip>
@@ -286,7 +287,8 @@ std::vector<Eigen::Vector2d> TerrainPass::planBodyPath(double yaw) const {
 
   ob::PlannerTerminationCondition stop = ob::timedPlannerTerminationCondition(settings.time_limit);
   if (planner->getSpecs().optimizingPaths) {
-    auto calls = std::make_shared<unsigned>(0);
+    // Atomic: PRMstar asks from its two threads at once.
+    auto calls = std::make_shared<std::atomic<unsigned>>(0);
     stop = ob::plannerOrTerminationCondition(
         stop, ob::PlannerTerminationCondition([calls] { return ++*calls > kOptimizingIterations; }));
   }
