@@ -65,7 +65,7 @@ double GroundCells::countFor(const OrientedBox& region) {
   const std::optional<Grid> grid = layOut(region);
   if (!grid) return std::numeric_limits<double>::infinity();
   double count = 0.0;
-  for (const Span& span : grid->spans) count += std::max(0, span.last - span.first + 1);
+  for (const Span& span : grid->spans) count += span.size();
   return count;
 }
 
@@ -79,7 +79,7 @@ GroundCells::GroundCells(const Terrain& terrain, const std::vector<NoGoRegion>& 
   std::size_t count = 0;
   for (Span& span : spans_) {
     span.offset = count;
-    count += static_cast<std::size_t>(std::max(0, span.last - span.first + 1));
+    count += static_cast<std::size_t>(span.size());
   }
   cells_.resize(count);
 
@@ -107,7 +107,7 @@ GroundCells::GroundCells(const Terrain& terrain, const std::vector<NoGoRegion>& 
     for (int r = line - 1; r <= line; ++r) {
       if (r < 0 || r >= rows_) continue;
       const Span& span = spans_[static_cast<std::size_t>(r)];
-      if (span.first > span.last) continue;
+      if (span.size() == 0) continue;
       first = std::min(first, span.first);
       last = std::max(last, span.last);
     }

@@ -8,6 +8,7 @@
 /// its direction.
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <optional>
 #include <vector>
 
@@ -95,6 +96,7 @@ class GroundCells {
     int first = 0;
     int last = -1;
     std::size_t offset = 0;
+    int size() const { return std::max(0, last - first + 1); }
   };
   struct Grid {
     GroundBox area;
