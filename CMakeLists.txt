@@ -9,12 +9,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(KLEG_WITH_IPOPT "Build the Ipopt solver adapter" ON)
-option(KLEG_WITH_NLOPT "Build the NLopt SLSQP solver adapter" ON)
-option(KLEG_WITH_CERES "Build the Ceres soft-constraint solver adapter" ON)
 option(KLEG_BUILD_TESTS "Build the unit tests" ON)
 option(KLEG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(KLEG_FUZZ "Build the libFuzzer target for the scenario loader (needs clang)" OFF)
+# The solver backends have one option each (KLEG_WITH_IPOPT, KLEG_WITH_NLOPT,
+# KLEG_WITH_CERES), declared in their folders under solvers/.
 
 if(KLEG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -23,29 +22,30 @@ endif()
 
 include(GNUInstallDirs)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(ompl REQUIRED)
 find_package(PkgConfig REQUIRED)
 
-# Sources are written "kleg/core/...": the build tree sees the source root as kleg/.
-set(KLEG_INCLUDE_ROOT ${PROJECT_BINARY_DIR}/include)
-file(MAKE_DIRECTORY ${KLEG_INCLUDE_ROOT})
-file(CREATE_LINK ${PROJECT_SOURCE_DIR} ${KLEG_INCLUDE_ROOT}/kleg SYMBOLIC)
-
-add_library(kleg SHARED)
-add_library(kleg::kleg ALIAS kleg)
-set_target_properties(kleg PROPERTIES EXPORT_NAME kleg VERSION ${PROJECT_VERSION} SOVERSION 0)
-target_compile_options(kleg PRIVATE -Wall -Wextra)
-target_include_directories(kleg PUBLIC
-  $<BUILD_INTERFACE:${KLEG_INCLUDE_ROOT}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(kleg PUBLIC Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+# The layers, bottom to top: core <- phases <- the command line, and
+# core <- solvers (the interface) <- one library per backend <- the registry.
+# Sources include "kleg/<layer>/...". Each layer's target sees an include root
+# of its own that holds only its own folder, and gets the roots of the layers
+# below by linking them, so an include of a layer above fails to compile.
+include(tools/cmake/KlegLayer.cmake)
 
 add_subdirectory(core)
 add_subdirectory(phases)
 add_subdirectory(solvers)
+
+# kleg::kleg: every layer, for programs that plan (find_package(kleg)).
+add_library(kleg INTERFACE)
+add_library(kleg::kleg ALIAS kleg)
+target_link_libraries(kleg INTERFACE kleg_core kleg_phases kleg_solvers)
+set_property(GLOBAL APPEND PROPERTY KLEG_EXPORTED_TARGETS kleg)
+
 add_subdirectory(tools)
 
 if(KLEG_BUILD_TESTS)
@@ -53,12 +53,11 @@ if(KLEG_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# Installation: headers, the library and a CMake package (find_package(kleg)).
+# Installation: the headers of what was built, the libraries, the example
+# phase plugin and a CMake package (find_package(kleg)).
 include(CMakePackageConfigHelpers)
-foreach(dir core core/terrains phases solvers)
-  install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kleg/${dir} FILES_MATCHING PATTERN "*.h")
-endforeach()
-install(TARGETS kleg EXPORT klegTargets
+get_property(kleg_exported GLOBAL PROPERTY KLEG_EXPORTED_TARGETS)
+install(TARGETS ${kleg_exported} EXPORT klegTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

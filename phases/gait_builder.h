@@ -2,9 +2,9 @@
 /// The `gait` section of a scenario: Δt and the phases, written out
 /// (`phases`) or generated from a named pattern (`pattern`).
 
-#include "kleg/core/config_node.h"
-#include "kleg/core/robot.h"
-#include "kleg/core/scenario.h"
+#include "kleg/core/scenario/config_node.h"
+#include "kleg/core/scenario/robot.h"
+#include "kleg/core/scenario/scenario.h"
 
 namespace kleg {
 

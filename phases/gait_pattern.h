@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "kleg/core/config_node.h"
-#include "kleg/phases/phase.h"
+#include "kleg/core/scenario/config_node.h"
+#include "kleg/core/problem/phase.h"
 
 namespace kleg {
 

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "kleg/core/config_node.h"
-#include "kleg/core/robot.h"
-#include "kleg/phases/phase.h"
+#include "kleg/core/scenario/config_node.h"
+#include "kleg/core/scenario/robot.h"
+#include "kleg/core/problem/phase.h"
 
 namespace kleg {
 

@@ -1,5 +1,5 @@
 #pragma once
-#include "kleg/phases/phase.h"
+#include "kleg/core/problem/phase.h"
 
 namespace kleg {
 

@@ -1,28 +1,48 @@
-target_sources(kleg PRIVATE
-  ${CMAKE_CURRENT_SOURCE_DIR}/solver.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/solver_registry.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/progress.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/backends.cpp)
+# kleg_solver: the Solver interface and what every adapter shares. Each
+# backend is a folder with a CMakeLists.txt holding its option and one
+# kleg_add_solver line; kleg_solvers, the registry, registers what was built.
+file(GLOB KLEG_SOLVER_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+add_library(kleg_solver SHARED progress.cpp)
+add_library(kleg::solver ALIAS kleg_solver)
+kleg_layer(kleg_solver solvers HEADERS ${KLEG_SOLVER_HEADERS})
+target_link_libraries(kleg_solver PUBLIC kleg_core)
 
-# One option per backend; each links PRIVATE so no public header names it,
-# and KLEG_WITH_<NAME> tells backends.cpp to register it.
-function(kleg_backend option source target)
-  if(${option} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${source})
-    target_sources(kleg PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${source})
-    target_link_libraries(kleg PRIVATE ${target})
-    target_compile_definitions(kleg PRIVATE ${option})
-  endif()
+# kleg_add_solver(NAME name CLASS Class HEADER file.h SOURCES ... LIBRARIES ...)
+# builds the adapter as kleg_solver_<name>, linking its backend PRIVATE, and
+# registers `NAME` as `Class` (declared in HEADER of the calling folder).
+function(kleg_add_solver)
+  cmake_parse_arguments(ARG "" "NAME;CLASS;HEADER" "SOURCES;LIBRARIES" ${ARGN})
+  string(MAKE_C_IDENTIFIER ${ARG_NAME} id)
+  set(target kleg_solver_${id})
+  file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  add_library(${target} SHARED ${ARG_SOURCES})
+  kleg_layer(${target} ${folder})
+  target_link_libraries(${target} PUBLIC kleg_solver PRIVATE ${ARG_LIBRARIES})
+  set_property(GLOBAL APPEND PROPERTY KLEG_SOLVER_TARGETS ${target})
+  set_property(GLOBAL APPEND PROPERTY KLEG_SOLVER_INCLUDES "#include \"kleg/${folder}/${ARG_HEADER}\"")
+  set_property(GLOBAL APPEND PROPERTY KLEG_SOLVER_REGISTRATIONS
+    "  registry.add(\"${ARG_NAME}\", [] { return std::make_unique<${ARG_CLASS}>()SEMICOLON })SEMICOLON")
 endfunction()
 
-if(KLEG_WITH_IPOPT)
-  pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-endif()
-if(KLEG_WITH_NLOPT)
-  find_package(NLopt REQUIRED)
-endif()
-if(KLEG_WITH_CERES)
-  find_package(Ceres REQUIRED)
-endif()
-kleg_backend(KLEG_WITH_IPOPT ipopt/ipopt_solver.cpp PkgConfig::IPOPT)
-kleg_backend(KLEG_WITH_NLOPT nlopt/nlopt_slsqp_solver.cpp NLopt::nlopt)
-kleg_backend(KLEG_WITH_CERES ceres/ceres_solver.cpp Ceres::ceres)
+file(GLOB backend_folders LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(folder ${backend_folders})
+  if(IS_DIRECTORY ${folder} AND EXISTS ${folder}/CMakeLists.txt)
+    add_subdirectory(${folder})
+  endif()
+endforeach()
+
+get_property(KLEG_SOLVER_TARGETS GLOBAL PROPERTY KLEG_SOLVER_TARGETS)
+get_property(includes GLOBAL PROPERTY KLEG_SOLVER_INCLUDES)
+get_property(registrations GLOBAL PROPERTY KLEG_SOLVER_REGISTRATIONS)
+list(JOIN includes "\n" KLEG_SOLVER_INCLUDES)
+list(JOIN registrations "\n" KLEG_SOLVER_REGISTRATIONS)
+string(REPLACE "SEMICOLON" ";" KLEG_SOLVER_REGISTRATIONS "${KLEG_SOLVER_REGISTRATIONS}")
+configure_file(builtin_solvers.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_solvers.cpp @ONLY)
+
+add_library(kleg_solvers SHARED solver_registry.cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_solvers.cpp)
+add_library(kleg::solvers ALIAS kleg_solvers)
+target_include_directories(kleg_solvers PRIVATE ${PROJECT_BINARY_DIR}/include/kleg_solver)
+target_compile_options(kleg_solvers PRIVATE -Wall -Wextra)
+set_target_properties(kleg_solvers PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+target_link_libraries(kleg_solvers PUBLIC kleg_solver PRIVATE ${KLEG_SOLVER_TARGETS})
+set_property(GLOBAL APPEND PROPERTY KLEG_EXPORTED_TARGETS kleg_solvers)

@@ -6,11 +6,16 @@ file(GLOB KLEG_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cp
 add_executable(kleg_tests ${KLEG_TEST_SOURCES})
 target_compile_options(kleg_tests PRIVATE -Wall -Wextra)
 target_include_directories(kleg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kleg_tests PRIVATE kleg GTest::gtest GTest::gtest_main)
+get_property(KLEG_SOLVER_TARGETS GLOBAL PROPERTY KLEG_SOLVER_TARGETS)
+target_link_libraries(kleg_tests PRIVATE kleg ${KLEG_SOLVER_TARGETS} GTest::gtest GTest::gtest_main)
 target_compile_definitions(kleg_tests PRIVATE
   KLEG_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
   KLEG_BINARY="$<TARGET_FILE:kleg_cli>")
 add_dependencies(kleg_tests kleg_cli kleg_jump_phase kleg_not_a_plugin)
+
+# A library without the plugin entry point, for the loader's error path.
+add_library(kleg_not_a_plugin MODULE phases/not_a_plugin.cpp)
+set_target_properties(kleg_not_a_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${KLEG_PLUGIN_DIR})
 gtest_discover_tests(kleg_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 find_program(KLEG_TEST_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)

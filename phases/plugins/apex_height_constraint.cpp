@@ -1,6 +1,6 @@
 #include "kleg/phases/plugins/apex_height_constraint.h"
 
-#include "kleg/core/robot.h"
+#include "kleg/core/scenario/robot.h"
 
 namespace kleg::plugins {
 namespace {

@@ -5,8 +5,8 @@
 ///
 /// between two knots of the same flight. Linear in x, so its Hessian is empty.
 
-#include "kleg/core/constraint_block.h"
-#include "kleg/core/planning_problem.h"
+#include "kleg/core/problem/constraint_block.h"
+#include "kleg/core/problem/planning_problem.h"
 
 namespace kleg::plugins {
 

@@ -3,7 +3,7 @@
 ///   - {type: jump, duration: 0.3, apex: 0.08}
 ///
 /// No leg is in contact (the physics are the flight's, added by
-/// Phase::contribute); on top, the CoM at the middle knot of the phase must be
+/// Phase::contribute); on top (addExtraBlocks), the CoM at the middle knot of the phase must be
 /// at least `apex` above the CoM at takeoff, the phase's first knot. Load it
 /// with `kleg plan … --plugin build/plugins/libkleg_jump_phase.so` or a
 /// scenario's `plugins:` list.
@@ -11,7 +11,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "kleg/core/problem_builder.h"
+#include "kleg/core/problem/problem_builder.h"
 #include "kleg/phases/phase_registry.h"
 #include "kleg/phases/plugin.h"
 #include "kleg/phases/plugins/apex_height_constraint.h"
@@ -32,8 +32,8 @@ class JumpPhase : public Phase {
     return Phase::describe() + text;
   }
 
-  void contribute(const PhaseSpan& span, ProblemBuilder& builder) const override {
-    Phase::contribute(span, builder);
+ protected:
+  void addExtraBlocks(const PhaseSpan& span, ProblemBuilder& builder) const override {
     // Knot first_interval is the takeoff; the middle knot is the apex of a
     // ballistic flight (the earlier of the two middle knots for an odd count).
     const int takeoff = span.first_interval;

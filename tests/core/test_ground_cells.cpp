@@ -7,9 +7,9 @@
 #include <cmath>
 #include <random>
 
-#include "kleg/core/ground_cells.h"
-#include "kleg/core/terrains/flat_terrain.h"
-#include "kleg/core/terrains/gap_terrain.h"
+#include "kleg/core/terrain_pass/ground_cells.h"
+#include "kleg/core/terrain/flat_terrain.h"
+#include "kleg/core/terrain/gap_terrain.h"
 
 namespace kleg::test {
 namespace {

@@ -6,8 +6,8 @@
 
 #include <Eigen/Geometry>
 
-#include "kleg/core/centroidal_dynamics_constraint.h"
-#include "kleg/core/plan.h"
+#include "kleg/core/blocks/centroidal_dynamics_constraint.h"
+#include "kleg/core/output/plan.h"
 #include "kleg/solvers/solver.h"
 #include "support/solver_fixtures.h"
 #include "support/test_scenarios.h"

@@ -17,19 +17,19 @@
 #include <string>
 #include <vector>
 
-#include "kleg/core/config_node.h"
-#include "kleg/core/error.h"
-#include "kleg/core/no_go_region.h"
-#include "kleg/core/terrain.h"
-#include "kleg/core/terrain_registry.h"
-#include "kleg/core/terrains/flat_terrain.h"
-#include "kleg/core/terrains/gap_terrain.h"
-#include "kleg/core/terrains/heightmap_terrain.h"
-#include "kleg/core/terrains/rough_terrain.h"
-#include "kleg/core/terrains/slope_terrain.h"
-#include "kleg/core/terrains/smooth_edge.h"
-#include "kleg/core/terrains/stairs_terrain.h"
-#include "kleg/core/terrains/step_terrain.h"
+#include "kleg/core/scenario/config_node.h"
+#include "kleg/core/scenario/error.h"
+#include "kleg/core/terrain/no_go_region.h"
+#include "kleg/core/terrain/terrain.h"
+#include "kleg/core/terrain/terrain_registry.h"
+#include "kleg/core/terrain/flat_terrain.h"
+#include "kleg/core/terrain/gap_terrain.h"
+#include "kleg/core/terrain/heightmap_terrain.h"
+#include "kleg/core/terrain/rough_terrain.h"
+#include "kleg/core/terrain/slope_terrain.h"
+#include "kleg/core/terrain/smooth_edge.h"
+#include "kleg/core/terrain/stairs_terrain.h"
+#include "kleg/core/terrain/step_terrain.h"
 
 namespace kleg {
 namespace {

@@ -7,11 +7,11 @@
 
 #include <set>
 
-#include "kleg/core/error.h"
-#include "kleg/core/ground_cells.h"
-#include "kleg/core/plan.h"
-#include "kleg/core/terrain_pass.h"
-#include "kleg/solvers/solver.h"
+#include "kleg/core/scenario/error.h"
+#include "kleg/core/terrain_pass/ground_cells.h"
+#include "kleg/core/output/plan.h"
+#include "kleg/core/terrain_pass/terrain_pass.h"
+#include "kleg/solvers/solver_registry.h"
 #include "support/test_scenarios.h"
 
 namespace kleg::test {
@@ -47,7 +47,7 @@ struct Solved {
 
 Solved solve(const std::string& yaml) {
   PlanningProblem pp = problemFrom(yaml);
-  SolverOptions options = solverOptions(pp.scenario->solver);
+  SolverOptions options = pp.scenario->solver;
   options.verbose = false;
   SolverResult result = makeSolver("ipopt")->solve(pp.problem, options);
   Plan plan = extractPlan(pp, result.x);

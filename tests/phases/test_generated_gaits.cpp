@@ -9,8 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "kleg/core/plan.h"
-#include "kleg/solvers/solver.h"
+#include "kleg/core/output/plan.h"
+#include "kleg/solvers/solver_registry.h"
+#include "kleg/phases/scenario_loader.h"
 #include "support/test_scenarios.h"
 
 namespace kleg::test {
@@ -94,7 +95,7 @@ TEST_P(GeneratedGait, PlansConvergedWithThePhysicsAndThePromisedPhases) {
   for (int i = 0; i < pp.layout.interval_count; ++i)
     EXPECT_EQ(pp.layout.schedule->legsInContact(i), promised[static_cast<std::size_t>(i)]) << "interval " << i;
 
-  SolverOptions options = solverOptions(scenario->solver);
+  SolverOptions options = scenario->solver;
   options.verbose = false;
   const SolverResult result = makeSolver("ipopt")->solve(pp.problem, options);
   ASSERT_TRUE(result.converged()) << example.file << ": " << result.brief();

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "kleg/solvers/solver.h"
+#include "kleg/solvers/solver_registry.h"
 #include "support/test_scenarios.h"
 
 namespace kleg::test {
@@ -63,7 +63,7 @@ std::vector<double> jacobianAt(const Problem& problem, const Eigen::VectorXd& x)
 }
 
 double solvedObjective(const Problem& problem, const Scenario& scenario) {
-  SolverOptions options = solverOptions(scenario.solver);
+  SolverOptions options = scenario.solver;
   options.verbose = false;
   const SolverResult result = makeSolver("ipopt")->solve(problem, options);
   EXPECT_TRUE(result.converged()) << result.brief();

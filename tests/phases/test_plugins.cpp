@@ -11,7 +11,7 @@
 
 #include "kleg/phases/gait_builder.h"
 #include "kleg/phases/phase_registry.h"
-#include "kleg/solvers/solver.h"
+#include "kleg/solvers/solver_registry.h"
 #include "support/derivative_check.h"
 #include "support/run_kleg.h"
 #include "support/test_scenarios.h"
@@ -131,7 +131,7 @@ TEST(PhasePlugin, AScenarioWithThePluginPlansAJumpThatReachesItsApex) {
   const ConstraintBlock* apex = findBlock(pp.problem, "jump apex phase 1");
   ASSERT_NE(apex, nullptr);
 
-  SolverOptions options = solverOptions(scenario->solver);
+  SolverOptions options = scenario->solver;
   options.verbose = false;
   const SolverResult result = makeSolver("ipopt")->solve(pp.problem, options);
   ASSERT_TRUE(result.converged()) << result.brief();

@@ -9,10 +9,10 @@
 #include <memory>
 #include <sstream>
 
-#include "kleg/core/fixed_value_constraint.h"
-#include "kleg/core/plan.h"
+#include "kleg/core/blocks/fixed_value_constraint.h"
+#include "kleg/core/output/plan.h"
 #include "kleg/solvers/ceres/ceres_solver.h"
-#include "kleg/solvers/solver.h"
+#include "kleg/solvers/solver_registry.h"
 #include "support/solver_fixtures.h"
 #include "support/test_scenarios.h"
 

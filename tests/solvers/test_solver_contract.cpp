@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "kleg/core/plan.h"
+#include "kleg/core/output/plan.h"
 #include "support/solver_fixtures.h"
 #include "support/test_scenarios.h"
 

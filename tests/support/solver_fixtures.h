@@ -9,14 +9,14 @@
 #include <string>
 #include <vector>
 
-#include "kleg/core/fixed_value_constraint.h"
-#include "kleg/core/planning_problem.h"
-#include "kleg/solvers/solver.h"
+#include "kleg/core/blocks/fixed_value_constraint.h"
+#include "kleg/core/problem/planning_problem.h"
+#include "kleg/solvers/solver_registry.h"
 
 namespace kleg::test {
 
 inline SolverOptions quietOptions(const PlanningProblem& pp) {
-  SolverOptions options = solverOptions(pp.scenario->solver);
+  SolverOptions options = pp.scenario->solver;
   options.verbose = false;
   return options;
 }

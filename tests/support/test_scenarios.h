@@ -5,8 +5,9 @@
 #include <memory>
 #include <string>
 
-#include "kleg/core/planning_problem.h"
-#include "kleg/core/scenario.h"
+#include "kleg/core/problem/planning_problem.h"
+#include "kleg/core/scenario/scenario.h"
+#include "kleg/phases/scenario_loader.h"
 
 namespace kleg::test {
 

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "kleg/core/atomic_file.h"
+#include "kleg/core/output/atomic_file.h"
 #include "support/run_kleg.h"
 
 namespace kleg::test {

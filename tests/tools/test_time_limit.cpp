@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "kleg/solvers/solver.h"
+#include "kleg/solvers/solver_registry.h"
 #include "support/run_kleg.h"
 
 namespace kleg::test {

@@ -16,9 +16,10 @@
 #include <string>
 #include <vector>
 
-#include "kleg/core/planning_problem.h"
-#include "kleg/core/scenario.h"
-#include "kleg/solvers/solver.h"
+#include "kleg/core/problem/planning_problem.h"
+#include "kleg/core/scenario/scenario.h"
+#include "kleg/solvers/solver_registry.h"
+#include "kleg/phases/scenario_loader.h"
 
 #ifndef KLEG_EXAMPLES_DIR
 #define KLEG_EXAMPLES_DIR "examples"
@@ -78,7 +79,7 @@ int main(int argc, char** argv) {
       auto scenario = std::make_shared<kleg::Scenario>(kleg::loadScenarioFile(scenario_path, {"gait.dt=" + dt}));
       const kleg::PlanningProblem pp = kleg::assemble(scenario);
       const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start).count();
-      kleg::SolverOptions options = kleg::solverOptions(scenario->solver);
+      kleg::SolverOptions options = scenario->solver;
       options.verbose = false;
       const auto solver = kleg::makeSolver(solver_name);
       if (!solver) {

@@ -1,9 +1,9 @@
 /// Plans a scenario through kleg's public API and prints where the feet go:
 ///   plan_scenario SCENARIO.yaml [SOLVER]
-#include <kleg/core/plan.h>
-#include <kleg/core/planning_problem.h>
-#include <kleg/core/scenario.h>
-#include <kleg/solvers/solver.h>
+#include <kleg/core/output/plan.h>
+#include <kleg/core/problem/planning_problem.h>
+#include <kleg/phases/scenario_loader.h>
+#include <kleg/solvers/solver_registry.h>
 
 #include <cstdio>
 #include <memory>
@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "unknown solver\n");
       return 2;
     }
-    kleg::SolverOptions options = kleg::solverOptions(scenario->solver);
+    kleg::SolverOptions options = scenario->solver;
     options.verbose = false;
     const kleg::SolverResult result = solver->solve(problem.problem, options);
     const kleg::Plan plan = kleg::extractPlan(problem, result.x);

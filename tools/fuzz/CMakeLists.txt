@@ -7,13 +7,14 @@ endif()
 
 # The loader, the terrains, the phases and the assembler, compiled again with
 # coverage and sanitizers into a static library of their own; the shared
-# libkleg and the solvers are not part of what is fuzzed.
+# kleg libraries and the solvers are not part of what is fuzzed.
 set(KLEG_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-file(GLOB KLEG_FUZZ_LIBRARY_SOURCES CONFIGURE_DEPENDS
-  ${PROJECT_SOURCE_DIR}/core/*.cpp ${PROJECT_SOURCE_DIR}/core/terrains/*.cpp ${PROJECT_SOURCE_DIR}/phases/*.cpp)
+file(GLOB_RECURSE KLEG_FUZZ_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.cpp)
+file(GLOB KLEG_FUZZ_PHASE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/phases/*.cpp)
+set(KLEG_FUZZ_LIBRARY_SOURCES ${KLEG_FUZZ_CORE_SOURCES} ${KLEG_FUZZ_PHASE_SOURCES})
 add_library(kleg_fuzz_core STATIC ${KLEG_FUZZ_LIBRARY_SOURCES})
 target_compile_options(kleg_fuzz_core PRIVATE ${KLEG_FUZZ_FLAGS} -fsanitize=fuzzer-no-link)
-target_include_directories(kleg_fuzz_core PUBLIC ${KLEG_INCLUDE_ROOT})
+target_include_directories(kleg_fuzz_core PUBLIC ${PROJECT_BINARY_DIR}/include/kleg_core ${PROJECT_BINARY_DIR}/include/kleg_phases)
 target_include_directories(kleg_fuzz_core SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(kleg_fuzz_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json ${OMPL_LIBRARIES}
   ${CMAKE_DL_LIBS})

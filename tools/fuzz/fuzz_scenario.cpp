@@ -11,10 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "kleg/core/config_node.h"
-#include "kleg/core/error.h"
-#include "kleg/core/planning_problem.h"
-#include "kleg/core/scenario.h"
+#include "kleg/core/scenario/config_node.h"
+#include "kleg/core/scenario/error.h"
+#include "kleg/core/problem/planning_problem.h"
+#include "kleg/core/scenario/scenario.h"
+#include "kleg/phases/scenario_loader.h"
 
 namespace {
 

@@ -5,16 +5,16 @@
 #include <sstream>
 
 #include "commands.h"
-#include "kleg/core/atomic_file.h"
-#include "kleg/core/plan.h"
-#include "kleg/core/solution_writer.h"
-#include "kleg/solvers/solver.h"
+#include "kleg/core/output/atomic_file.h"
+#include "kleg/core/output/plan.h"
+#include "kleg/core/output/solution_writer.h"
+#include "kleg/solvers/solver_registry.h"
 
 namespace kleg::cli {
 namespace {
 
 struct Row {
-  SolveSummary summary;
+  SolverResult result;
   double resimulation_error = 0.0;
 };
 
@@ -35,9 +35,9 @@ int runCompare(const CompareArguments& arguments) {
   for (const std::string& name : arguments.solvers) {
     std::printf("  %-12s solving ...\n", name.c_str());
     std::fflush(stdout);
-    const SolverResult result = makeSolver(name)->solve(pp.problem, solverOptions(prepared.scenario->solver));
+    const SolverResult result = makeSolver(name)->solve(pp.problem, prepared.scenario->solver);
     const Plan plan = extractPlan(pp, result.x);
-    rows.push_back({solveSummary(result, prepared.setup_seconds), resimulationError(pp, plan)});
+    rows.push_back({result, resimulationError(pp, plan)});
     all_converged = all_converged && result.converged();
     std::printf("  %-12s %s\n", name.c_str(), result.brief().c_str());
     std::fflush(stdout);
@@ -49,21 +49,22 @@ int runCompare(const CompareArguments& arguments) {
   std::printf("\n%-12s %-15s %6s %10s %18s %12s %12s\n", "solver", "status", "iter", "seconds", "objective",
               "violation", "resim error");
   for (const Row& row : rows) {
-    const SolveSummary& s = row.summary;
-    std::printf("%-12s %-15s %6d %10.4f %18.10g %12.3e %12.3e\n", s.solver.c_str(), s.status.c_str(), s.iterations,
-                s.solve_seconds, s.objective, s.max_violation, row.resimulation_error);
+    const SolverResult& s = row.result;
+    const char* status = statusName(s.status);
+    std::printf("%-12s %-15s %6d %10.4f %18.10g %12.3e %12.3e\n", s.solver.c_str(), status, s.iterations,
+                s.seconds, s.objective, s.max_violation, row.resimulation_error);
     char line[256];
-    std::snprintf(line, sizeof line, "%s,%s,%d,%.6f,%.12g,%.6e,%.6e\n", s.solver.c_str(), s.status.c_str(),
-                  s.iterations, s.solve_seconds, s.objective, s.max_violation, row.resimulation_error);
+    std::snprintf(line, sizeof line, "%s,%s,%d,%.6f,%.12g,%.6e,%.6e\n", s.solver.c_str(), status,
+                  s.iterations, s.seconds, s.objective, s.max_violation, row.resimulation_error);
     csv << line;
     records.push_back({{"scenario", prepared.scenario->name},
                        {"solver", s.solver},
-                       {"status", s.status},
-                       {"converged", s.converged},
+                       {"status", status},
+                       {"converged", s.converged()},
                        {"message", s.message},
                        {"iterations", s.iterations},
-                       {"solve_seconds", s.solve_seconds},
-                       {"setup_seconds", s.setup_seconds},
+                       {"solve_seconds", s.seconds},
+                       {"setup_seconds", prepared.setup_seconds},
                        {"objective", s.objective},
                        {"max_violation", s.max_violation},
                        {"resimulation_error", row.resimulation_error}});

@@ -2,8 +2,8 @@
 #include <cstdio>
 
 #include "commands.h"
-#include "kleg/core/atomic_file.h"
-#include "kleg/core/solution_writer.h"
+#include "kleg/core/output/atomic_file.h"
+#include "kleg/core/output/solution_writer.h"
 
 namespace kleg::cli {
 

@@ -2,12 +2,12 @@
 #include <cstdio>
 
 #include "commands.h"
-#include "kleg/core/terrain_pass.h"
-#include "kleg/core/terrain_registry.h"
+#include "kleg/core/terrain_pass/terrain_pass.h"
+#include "kleg/core/terrain/terrain_registry.h"
 #include "kleg/phases/gait_builder.h"
 #include "kleg/phases/gait_pattern.h"
 #include "kleg/phases/phase_registry.h"
-#include "kleg/solvers/solver.h"
+#include "kleg/solvers/solver_registry.h"
 
 namespace kleg::cli {
 

@@ -3,9 +3,9 @@
 #include <iostream>
 
 #include "commands.h"
-#include "kleg/core/plan.h"
-#include "kleg/core/solution_writer.h"
-#include "kleg/solvers/solver.h"
+#include "kleg/core/output/plan.h"
+#include "kleg/core/output/solution_writer.h"
+#include "kleg/solvers/solver_registry.h"
 
 namespace kleg::cli {
 
@@ -22,10 +22,9 @@ int runPlan(const PlanArguments& arguments) {
   std::fflush(stdout);
 
   const auto solver = makeSolver(scenario.solver.name);
-  const SolverResult result = solver->solve(pp.problem, solverOptions(scenario.solver));
+  const SolverResult result = solver->solve(pp.problem, scenario.solver);
   const Plan plan = extractPlan(pp, result.x);
-  const SolveSummary summary = solveSummary(result, prepared.setup_seconds);
-  const auto written = writePlanFiles(arguments.out, pp, plan, summary);
+  const auto written = writePlanFiles(arguments.out, pp, plan, result, prepared.setup_seconds);
 
   std::printf("\n%s\n", result.brief().c_str());
   if (!result.converged())

@@ -9,7 +9,8 @@
 #include <iostream>
 
 #include "kleg/phases/gait_builder.h"
-#include "kleg/solvers/solver.h"
+#include "kleg/solvers/solver_registry.h"
+#include "kleg/phases/scenario_loader.h"
 
 #ifndef KLEG_PLOT_SCRIPT_SOURCE
 #define KLEG_PLOT_SCRIPT_SOURCE ""

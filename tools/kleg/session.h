@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "kleg/core/planning_problem.h"
-#include "kleg/core/scenario.h"
+#include "kleg/core/problem/planning_problem.h"
+#include "kleg/core/scenario/scenario.h"
 
 namespace kleg::cli {
 

@@ -1,0 +1,45 @@
+#pragma once
+/// The discrete centroidal dynamics of SPEC section 1 (explicit Euler), nine
+/// rows per interval i:
+///
+///   c_{i+1} − c_i − (Δt/m) l_i                                = 0   (5)
+///   l_{i+1} − l_i − Δt (Σ_{λ∈C(i)} F_λ,i + m g + F_e,i)       = 0   (6)
+///   k_{i+1} − k_i − Δt Σ_{λ∈C(i)} (S_λ(i) − c_i) × F_λ,i      = 0   (7)
+///
+/// (7) uses the moment of a contact force about the CoM, (S − c) × F: a foot
+/// ahead of the CoM (+x) pushing up (+z) gives a torque along −y.
+
+#include <vector>
+
+#include "kleg/core/blocks/interval_constraint.h"
+#include "kleg/core/problem/planning_problem.h"
+
+namespace kleg {
+
+class CentroidalDynamicsConstraint : public IntervalConstraint {
+ public:
+  /// Intervals [first, end) with the legs of `legs` in contact.
+  CentroidalDynamicsConstraint(const Layout& layout, const KnotReference& reference, double mass,
+                               const Eigen::Vector3d& gravity, int first, int end, const std::vector<int>& legs);
+
+ protected:
+  void valuesAt(int interval, const double* x, double* g) const override;
+  void jacobianAt(int interval, const double* x, int row, SparseWriter& jacobian) const override;
+  void hessianAt(int interval, const double* x, const double* multipliers, SparseWriter& hessian) const override;
+
+ private:
+  using Contact = ContactIndex;
+  struct Instance {
+    int c, l, k;           ///< knot i
+    int c_next, l_next, k_next;  ///< knot i + 1
+    Eigen::Vector3d constant_force;  ///< m g + F_e,i
+    std::vector<Contact> contacts;
+  };
+  const Instance& at(int interval) const { return instances_[static_cast<std::size_t>(interval - first())]; }
+
+  double dt_;
+  double mass_;
+  std::vector<Instance> instances_;
+};
+
+}  // namespace kleg

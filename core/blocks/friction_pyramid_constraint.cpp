@@ -1,0 +1,92 @@
+#include "kleg/core/blocks/friction_pyramid_constraint.h"
+
+namespace kleg {
+
+using Eigen::Map;
+using Eigen::Vector3d;
+
+namespace {
+int rowsPerContact(const Scenario& scenario) {
+  return scenario.robot.hasMaxNormalForce() && !FrictionPyramidConstraint::normalLimitIsBound(scenario) ? 5 : 4;
+}
+}  // namespace
+
+bool FrictionPyramidConstraint::normalLimitIsBound(const Scenario& scenario) {
+  return scenario.environment.terrain->type() == "flat";
+}
+
+FrictionPyramidConstraint::FrictionPyramidConstraint(const Layout& layout, const Scenario& scenario, int first,
+                                                     int end, const std::vector<int>& legs)
+    : IntervalConstraint("friction", first, end, rowsPerContact(scenario) * static_cast<int>(legs.size())),
+      terrain_(scenario.environment.terrain),
+      frame_varies_(terrain_->type() != "flat") {
+  const double mu = scenario.environment.friction;
+  rows_ = {Vector3d(-1, 0, mu), Vector3d(1, 0, mu), Vector3d(0, -1, mu), Vector3d(0, 1, mu)};
+  if (rowsPerContact(scenario) == 5) rows_.emplace_back(0, 0, 1);
+  const int per = static_cast<int>(rows_.size());
+  for (int i = first; i < end; ++i) {
+    std::vector<Contact> at;
+    for (std::size_t c = 0; c < legs.size(); ++c) {
+      at.push_back(layout.contactIndex(i, legs[c]));
+      for (int k = 0; k < 4; ++k) setBounds(i, per * static_cast<int>(c) + k, 0.0, kInfinity);
+      if (per == 5) setBounds(i, per * static_cast<int>(c) + 4, -kInfinity, scenario.robot.max_normal_force);
+    }
+    contacts_.push_back(std::move(at));
+  }
+}
+
+SurfaceFrame FrictionPyramidConstraint::frameAt(const double* x, int foothold) const {
+  return frame_varies_ ? terrain_->frame(x[foothold], x[foothold + 1]) : SurfaceFrame{};
+}
+
+void FrictionPyramidConstraint::valuesAt(int interval, const double* x, double* g) const {
+  const auto& contacts = contacts_[static_cast<std::size_t>(interval - first())];
+  int r = 0;
+  for (const Contact& c : contacts) {
+    const Vector3d local = frameAt(x, c.foothold).R.transpose() * Map<const Vector3d>(x + c.force);
+    for (const Vector3d& a : rows_) g[r++] = a.dot(local);
+  }
+}
+
+void FrictionPyramidConstraint::jacobianAt(int interval, const double* x, int row, SparseWriter& J) const {
+  const auto& contacts = contacts_[static_cast<std::size_t>(interval - first())];
+  int r = row;
+  for (const Contact& c : contacts) {
+    const SurfaceFrame frame = frameAt(x, c.foothold);
+    const Map<const Vector3d> F(x + c.force);
+    for (const Vector3d& a : rows_) {
+      if (frame_varies_) {
+        J.addBlock(r, c.force, (frame.R * a).transpose());
+        J.add(r, c.foothold, F.dot(frame.dR[0] * a));
+        J.add(r, c.foothold + 1, F.dot(frame.dR[1] * a));
+      } else {
+        // R = I: the row is a itself, whose zeros are structural.
+        for (int k = 0; k < 3; ++k)
+          if (a[k] != 0.0) J.add(r, c.force + k, a[k]);
+      }
+      ++r;
+    }
+  }
+}
+
+void FrictionPyramidConstraint::hessianAt(int interval, const double* x, const double* multipliers,
+                                          SparseWriter& H) const {
+  if (!frame_varies_) return;  // linear in F when R is constant
+  const auto& contacts = contacts_[static_cast<std::size_t>(interval - first())];
+  const int per = static_cast<int>(rows_.size());
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    const Contact& c = contacts[k];
+    // Σ_r μ_r a_rᵀ Rᵀ F = wᵀ Rᵀ F with w = Σ_r μ_r a_r.
+    Vector3d w = Vector3d::Zero();
+    for (int r = 0; r < per; ++r) w += multipliers[per * static_cast<int>(k) + r] * rows_[static_cast<std::size_t>(r)];
+    const SurfaceFrame frame = frameAt(x, c.foothold);
+    const Map<const Vector3d> F(x + c.force);
+    H.addBlock(c.foothold, c.force, (frame.dR[0] * w).transpose());
+    H.addBlock(c.foothold + 1, c.force, (frame.dR[1] * w).transpose());
+    H.add(c.foothold, c.foothold, F.dot(frame.d2R[0] * w));
+    H.add(c.foothold + 1, c.foothold, F.dot(frame.d2R[1] * w));
+    H.add(c.foothold + 1, c.foothold + 1, F.dot(frame.d2R[2] * w));
+  }
+}
+
+}  // namespace kleg

@@ -1,0 +1,43 @@
+#pragma once
+/// A solved plan in physical terms, read back out of the decision vector:
+/// what solution.json holds (SPEC section 6).
+
+#include <Eigen/Core>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "kleg/core/problem/planning_problem.h"
+
+namespace kleg {
+
+struct PlannedFoothold {
+  int leg = 0;
+  int first_interval = 0;
+  int last_interval = 0;  ///< inclusive
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d desired = Eigen::Vector3d::Zero();
+};
+
+struct Plan {
+  std::vector<double> time;             ///< t_i, knots
+  std::vector<Eigen::Vector3d> com;     ///< c_i
+  std::vector<Eigen::Vector3d> lin_mom; ///< l_i
+  std::vector<Eigen::Vector3d> ang_mom; ///< k_i
+  std::vector<std::vector<bool>> contact;             ///< [N][K]
+  std::vector<std::vector<Eigen::Vector3d>> force;    ///< [N][K], zero off contact
+  std::vector<std::vector<Eigen::Vector3d>> foot;     ///< [N][K], foothold or swing path
+  std::vector<PlannedFoothold> footholds;             ///< by leg, then time
+  std::vector<Eigen::Vector3d> external_force;        ///< [N]
+  double objective = 0.0;
+  std::map<std::string, double> objective_terms;      ///< lin_mom, ang_mom, force, foothold
+};
+
+Plan extractPlan(const PlanningProblem& problem, const Eigen::VectorXd& x);
+
+/// Integrates eqs (5)–(7) forward from the solved c_0, l_0, k_0 with the
+/// solved forces and footholds; returns the largest difference to the solved
+/// states over every knot and component.
+double resimulationError(const PlanningProblem& problem, const Plan& plan);
+
+}  // namespace kleg

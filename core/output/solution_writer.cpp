@@ -1,0 +1,249 @@
+#include "kleg/core/output/solution_writer.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+#include "kleg/core/output/atomic_file.h"
+
+namespace kleg {
+namespace {
+
+using nlohmann::json;
+
+constexpr int kTerrainSamplesX = 80;       ///< grid of the terrain picture
+constexpr int kTerrainSamplesY = 50;
+constexpr double kTerrainMargin = 0.5;     ///< [m] around path and footholds
+
+json vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+json vecs(const std::vector<Eigen::Vector3d>& list) {
+  json a = json::array();
+  for (const auto& v : list) a.push_back(vec(v));
+  return a;
+}
+
+json terrainJson(const PlanningProblem& pp, const Plan& plan) {
+  const Environment& env = pp.scenario->environment;
+  const Terrain& terrain = *env.terrain;
+  Eigen::Vector2d lo(plan.com.front().x(), plan.com.front().y()), hi = lo;
+  const auto grow = [&](const Eigen::Vector3d& p) {
+    lo = lo.cwiseMin(p.head<2>());
+    hi = hi.cwiseMax(p.head<2>());
+  };
+  for (const auto& c : plan.com) grow(c);
+  for (const auto& f : plan.footholds) grow(f.position), grow(f.desired);
+  for (const NoGoRegion& region : env.no_go) {
+    lo = lo.cwiseMin(region.lowerCorner());
+    hi = hi.cwiseMax(region.upperCorner());
+  }
+  lo.array() -= kTerrainMargin;
+  hi.array() += kTerrainMargin;
+
+  json xs = json::array(), ys = json::array(), heights = json::array(), allowed = json::array();
+  for (int c = 0; c < kTerrainSamplesX; ++c) xs.push_back(lo.x() + (hi.x() - lo.x()) * c / (kTerrainSamplesX - 1));
+  for (int r = 0; r < kTerrainSamplesY; ++r) ys.push_back(lo.y() + (hi.y() - lo.y()) * r / (kTerrainSamplesY - 1));
+  for (int r = 0; r < kTerrainSamplesY; ++r) {
+    json row = json::array(), ok = json::array();
+    for (int c = 0; c < kTerrainSamplesX; ++c) {
+      const double x = xs[static_cast<std::size_t>(c)], y = ys[static_cast<std::size_t>(r)];
+      row.push_back(terrain.height(x, y));
+      ok.push_back(terrain.footholdAllowed(x, y));
+    }
+    heights.push_back(row);
+    allowed.push_back(ok);
+  }
+  // Stretches in x along the path's mean y where no foot may stand (gaps).
+  json gaps = json::array();
+  const double y_mid = 0.5 * (lo.y() + hi.y());
+  constexpr int kGapScan = 2000;
+  bool open = false;
+  double gap_start = 0.0;
+  for (int k = 0; k <= kGapScan; ++k) {
+    const double x = lo.x() + (hi.x() - lo.x()) * k / kGapScan;
+    const bool blocked = !terrain.footholdAllowed(x, y_mid);
+    if (blocked && !open) open = true, gap_start = x;
+    if (!blocked && open) open = false, gaps.push_back(json::array({gap_start, x}));
+  }
+  if (open) gaps.push_back(json::array({gap_start, hi.x()}));
+
+  json regions = json::array();
+  for (const NoGoRegion& region : env.no_go) {
+    if (region.shape() == NoGoRegion::Shape::circle) {
+      regions.push_back({{"circle", json::array({region.center().x(), region.center().y(), region.radius()})}});
+    } else {
+      json vertices = json::array();
+      for (const auto& v : region.vertices()) vertices.push_back(json::array({v.x(), v.y()}));
+      regions.push_back({{"polygon", vertices}});
+    }
+  }
+  return {{"type", terrain.type()},
+          {"samples", {{"x", xs}, {"y", ys}, {"height", heights}, {"foothold_allowed", allowed}}},
+          {"gaps", gaps},
+          {"no_go", regions}};
+}
+
+}  // namespace
+
+std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const SolverResult& result, double setup_seconds) {
+  const Scenario& s = *pp.scenario;
+  json j;
+  j["scenario"] = s.name;
+  j["solver"] = result.solver;
+  j["status"] = statusName(result.status);
+  j["converged"] = result.converged();
+  j["message"] = result.message;
+  j["iterations"] = result.iterations;
+  j["solve_seconds"] = result.seconds;
+  j["setup_seconds"] = setup_seconds;
+  j["objective"] = result.objective;
+  j["objective_terms"] = plan.objective_terms;
+  j["max_violation"] = result.max_violation;
+  j["resimulation_error"] = resimulationError(pp, plan);
+  j["dt"] = pp.layout.dt;
+  j["mass"] = s.robot.mass;
+  j["gravity"] = vec(s.environment.gravityVector());
+  j["friction"] = s.environment.friction;
+  j["max_normal_force"] = s.robot.hasMaxNormalForce() ? json(s.robot.max_normal_force) : json(nullptr);
+  json legs = json::array();
+  for (const Leg& leg : s.robot.legs) legs.push_back(leg.name);
+  j["legs"] = legs;
+  j["time"] = plan.time;
+  j["com"] = vecs(plan.com);
+  j["lin_mom"] = vecs(plan.lin_mom);
+  j["ang_mom"] = vecs(plan.ang_mom);
+  json contact = json::array(), force = json::array(), foot = json::array();
+  for (std::size_t i = 0; i < plan.contact.size(); ++i) {
+    json c = json::array();
+    for (bool b : plan.contact[i]) c.push_back(b);
+    contact.push_back(c);
+    force.push_back(vecs(plan.force[i]));
+    foot.push_back(vecs(plan.foot[i]));
+  }
+  j["contact"] = contact;
+  j["force"] = force;
+  j["foot"] = foot;
+  json footholds = json::array();
+  for (const PlannedFoothold& f : plan.footholds)
+    footholds.push_back({{"leg", f.leg},
+                         {"first_interval", f.first_interval},
+                         {"last_interval", f.last_interval},
+                         {"position", vec(f.position)},
+                         {"desired", vec(f.desired)}});
+  j["footholds"] = footholds;
+  j["external_force"] = vecs(plan.external_force);
+  j["reference"] = {{"com", vecs(pp.reference.com)},
+                    {"lin_mom", vecs(pp.reference.lin_mom)},
+                    {"ang_mom", vecs(pp.reference.ang_mom)},
+                    {"yaw", pp.reference.yaw}};
+  j["problem"] = {{"variables", pp.problem.variableCount()},
+                  {"constraints", pp.problem.constraintCount()},
+                  {"jacobian_nonzeros", pp.problem.jacobianPattern().nonZeros()},
+                  {"hessian_nonzeros", pp.problem.hessianPattern().nonZeros()}};
+  j["terrain"] = terrainJson(pp, plan);
+  return j.dump(1) + "\n";
+}
+
+std::string trajectoryCsv(const PlanningProblem& pp, const Plan& plan) {
+  const Scenario& s = *pp.scenario;
+  std::ostringstream out;
+  out.precision(10);
+  out << "t,com_x,com_y,com_z,lin_mom_x,lin_mom_y,lin_mom_z,ang_mom_x,ang_mom_y,ang_mom_z";
+  for (const Leg& leg : s.robot.legs)
+    for (const char* what : {"contact", "force_x", "force_y", "force_z", "foot_x", "foot_y", "foot_z"})
+      out << "," << leg.name << "_" << what;
+  out << "\n";
+  for (std::size_t i = 0; i < plan.time.size(); ++i) {
+    out << plan.time[i];
+    for (const auto* v : {&plan.com[i], &plan.lin_mom[i], &plan.ang_mom[i]})
+      out << "," << v->x() << "," << v->y() << "," << v->z();
+    for (std::size_t leg = 0; leg < s.robot.legs.size(); ++leg) {
+      if (i >= plan.contact.size()) {
+        out << ",,,,,,,";
+        continue;
+      }
+      const auto& F = plan.force[i][leg];
+      const auto& p = plan.foot[i][leg];
+      out << "," << (plan.contact[i][leg] ? 1 : 0) << "," << F.x() << "," << F.y() << "," << F.z() << "," << p.x()
+          << "," << p.y() << "," << p.z();
+    }
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::string summaryText(const PlanningProblem& pp, const Plan& plan, const SolverResult& result, double setup_seconds,
+                        double resimulation_error) {
+  const Scenario& s = *pp.scenario;
+  std::ostringstream out;
+  char line[256];
+  out << "kleg plan: " << s.name << " (" << s.file << ")\n";
+  std::snprintf(line, sizeof line, "robot: %d legs, %.3g kg; horizon %.3g s, dt %.4g s, %d intervals, %zu phases\n",
+                s.robot.legCount(), s.robot.mass, pp.layout.interval_count * pp.layout.dt, pp.layout.dt,
+                pp.layout.interval_count, s.gait.phases.size());
+  out << line;
+  std::snprintf(line, sizeof line, "problem: %d variables, %d constraints, %d Jacobian and %d Hessian nonzeros\n",
+                pp.problem.variableCount(), pp.problem.constraintCount(), pp.problem.jacobianPattern().nonZeros(),
+                pp.problem.hessianPattern().nonZeros());
+  out << line;
+  std::snprintf(line, sizeof line, "solver: %s, status %s%s, %d iterations, %.3f s (setup %.3f s)\n",
+                result.solver.c_str(), statusName(result.status), result.converged() ? "" : " (NOT CONVERGED)",
+                result.iterations, result.seconds, setup_seconds);
+  out << line;
+  if (!result.message.empty()) out << "message: " << result.message << "\n";
+  std::snprintf(line, sizeof line, "objective %.10g = lin_mom %.6g + ang_mom %.6g + force %.6g + foothold %.6g\n",
+                result.objective, plan.objective_terms.at("lin_mom"), plan.objective_terms.at("ang_mom"),
+                plan.objective_terms.at("force"), plan.objective_terms.at("foothold"));
+  out << line;
+  std::snprintf(line, sizeof line, "max constraint violation %.3e, re-simulated dynamics error %.3e\n",
+                result.max_violation, resimulation_error);
+  out << line;
+  out << "footholds:\n";
+  for (const PlannedFoothold& f : plan.footholds) {
+    std::snprintf(line, sizeof line, "  %-4s intervals %4d..%-4d at (%.3f, %.3f, %.3f), desired (%.3f, %.3f, %.3f)\n",
+                  s.robot.legs[static_cast<std::size_t>(f.leg)].name.c_str(), f.first_interval, f.last_interval,
+                  f.position.x(), f.position.y(), f.position.z(), f.desired.x(), f.desired.y(), f.desired.z());
+    out << line;
+  }
+  return out.str();
+}
+
+std::string layoutJson(const Problem& problem) {
+  json variables = json::array(), constraints = json::array();
+  for (const VariableBlock& block : problem.variableBlocks())
+    variables.push_back({{"name", block.name}, {"offset", block.offset}, {"size", block.size}});
+  for (std::size_t b = 0; b < problem.constraintBlocks().size(); ++b)
+    constraints.push_back({{"name", problem.constraintBlocks()[b]->name()},
+                           {"offset", problem.constraintOffset(b)},
+                           {"size", problem.constraintBlocks()[b]->rows()}});
+  json j;
+  j["variables"] = variables;
+  j["constraints"] = constraints;
+  j["jacobian"] = {{"rows", problem.jacobianPattern().rows}, {"cols", problem.jacobianPattern().cols}};
+  j["variable_count"] = problem.variableCount();
+  j["constraint_count"] = problem.constraintCount();
+  return j.dump() + "\n";
+}
+
+std::vector<std::string> writePlanFiles(const std::string& folder, const PlanningProblem& pp, const Plan& plan,
+                                        const SolverResult& result, double setup_seconds) {
+  makeDirectories(folder);
+  // Render everything first, so a failure leaves nothing half-written.
+  const std::string solution = solutionJson(pp, plan, result, setup_seconds);
+  const std::string csv = trajectoryCsv(pp, plan);
+  const std::string text = summaryText(pp, plan, result, setup_seconds, resimulationError(pp, plan));
+  const std::string layout = layoutJson(pp.problem);
+  std::vector<std::string> paths;
+  for (const auto& [name, contents] : {std::pair<const char*, const std::string*>{"trajectory.csv", &csv},
+                                       {"summary.txt", &text},
+                                       {"layout.json", &layout},
+                                       {"solution.json", &solution}}) {
+    paths.push_back(folder + "/" + name);
+    writeFileAtomically(paths.back(), *contents);
+  }
+  return paths;
+}
+
+}  // namespace kleg

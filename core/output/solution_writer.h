@@ -1,0 +1,30 @@
+#pragma once
+/// The files of a plan (SPEC section 6): solution.json for programs,
+/// trajectory.csv for spreadsheets, summary.txt for people, layout.json for
+/// the layout picture.
+
+#include <string>
+#include <vector>
+
+#include "kleg/core/output/plan.h"
+#include "kleg/core/problem/planning_problem.h"
+#include "kleg/core/solve/solver_result.h"
+
+namespace kleg {
+
+/// solution.json as text.
+std::string solutionJson(const PlanningProblem& problem, const Plan& plan, const SolverResult& result, double setup_seconds);
+/// One row per knot: t, com, lin_mom, ang_mom, then force and foot per leg (interval i; empty at the last knot).
+std::string trajectoryCsv(const PlanningProblem& problem, const Plan& plan);
+/// A human summary: problem size, solve, objective terms, footholds.
+std::string summaryText(const PlanningProblem& problem, const Plan& plan, const SolverResult& result, double setup_seconds,
+                        double resimulation_error);
+/// Variable and constraint blocks with offsets, and the Jacobian pattern.
+std::string layoutJson(const Problem& problem);
+
+/// Writes solution.json, trajectory.csv, summary.txt and layout.json into
+/// `folder` (created if needed); returns the paths written.
+std::vector<std::string> writePlanFiles(const std::string& folder, const PlanningProblem& problem, const Plan& plan,
+                                        const SolverResult& result, double setup_seconds);
+
+}  // namespace kleg

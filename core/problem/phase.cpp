@@ -1,0 +1,88 @@
+#include "kleg/core/problem/phase.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "kleg/core/blocks/centroidal_dynamics_constraint.h"
+#include "kleg/core/blocks/friction_pyramid_constraint.h"
+#include "kleg/core/problem/problem_builder.h"
+#include "kleg/core/blocks/reachability_constraint.h"
+
+namespace kleg {
+
+int wholeIntervals(double duration, double dt) {
+  const double ratio = duration / dt;
+  if (!(ratio < static_cast<double>(std::numeric_limits<int>::max()))) return -1;  // also NaN
+  const double rounded = std::round(ratio);
+  if (rounded < 1.0 || std::abs(ratio - rounded) > 1e-9 * rounded) return -1;
+  return static_cast<int>(rounded);
+}
+
+int Phase::intervalCount(double dt) const { return wholeIntervals(duration_, dt); }
+
+std::string Phase::describe() const {
+  char text[64];
+  std::snprintf(text, sizeof text, "%s %.3g s", type().c_str(), duration_);
+  return text;
+}
+
+void Phase::contribute(const PhaseSpan& span, ProblemBuilder& builder) const {
+  const Scenario& scenario = builder.scenario();
+  const Layout& layout = builder.layout();
+  const std::string& phase = std::to_string(span.index);
+  const int n = span.intervalCount();
+
+  // One force block per leg in contact, F = (0, 0, m g0 / |C|) to start.
+  const double share = span.legs.empty() ? 0.0
+                                         : scenario.robot.mass * scenario.environment.gravity /
+                                               static_cast<double>(span.legs.size());
+  // n·F ≤ f_max as a bound on F^z where the friction block says it is one.
+  const double normal_limit = scenario.robot.hasMaxNormalForce() && FrictionPyramidConstraint::normalLimitIsBound(scenario)
+                                  ? scenario.robot.max_normal_force
+                                  : kInfinity;
+  Eigen::VectorXd lower = Eigen::VectorXd::Constant(3 * n, -kInfinity);
+  Eigen::VectorXd upper = Eigen::VectorXd::Constant(3 * n, kInfinity);
+  for (int j = 0; j < n; ++j) upper[3 * j + 2] = normal_limit;
+  for (int leg : span.legs) {
+    Eigen::VectorXd initial = Eigen::VectorXd::Zero(3 * n);
+    for (int j = 0; j < n; ++j) initial[3 * j + 2] = share;
+    const int offset = builder.addVariables(
+        "force " + scenario.robot.legs[static_cast<std::size_t>(leg)].name + " phase " + phase, initial, lower, upper);
+    for (int j = 0; j < n; ++j) builder.setForceIndex(span.first_interval + j, leg, offset + 3 * j);
+  }
+
+  builder.addConstraint(std::make_unique<CentroidalDynamicsConstraint>(
+      layout, builder.reference(), scenario.robot.mass, scenario.environment.gravityVector(), span.first_interval,
+      span.end_interval, span.legs));
+  if (!span.legs.empty()) addContactBlocks(span, builder);
+  addExtraBlocks(span, builder);
+}
+
+void Phase::addExtraBlocks(const PhaseSpan&, ProblemBuilder&) const {}
+
+void Phase::addContactBlocks(const PhaseSpan& span, ProblemBuilder& builder) const {
+  const Scenario& scenario = builder.scenario();
+  const Layout& layout = builder.layout();
+  const std::string& phase = std::to_string(span.index);
+  builder.addConstraint(std::make_unique<FrictionPyramidConstraint>(layout, scenario, span.first_interval,
+                                                                     span.end_interval, span.legs));
+  builder.addConstraint(std::make_unique<ReachabilityConstraint>(layout, builder.reference(), scenario.robot,
+                                                                  span.first_interval, span.end_interval, span.legs));
+
+  // ½ w_F ‖F‖² and ½ w_S ‖S − S_d‖², per interval and leg in contact.
+  QuadraticCost force{"force phase " + phase, CostTerm::kForce, scenario.weights.F, {}, {}};
+  QuadraticCost foothold{"foothold phase " + phase, CostTerm::kFoothold, scenario.weights.S, {}, {}};
+  const double zero[3] = {0.0, 0.0, 0.0};
+  for (int i = span.first_interval; i < span.end_interval; ++i) {
+    for (int leg : span.legs) {
+      force.addTracking(layout.forceIndex(i, leg), zero, 3);
+      const int run = layout.schedule->runAt(i, leg);
+      foothold.addTracking(layout.footholdIndex(i, leg), builder.reference().footholds[static_cast<std::size_t>(run)].data(), 3);
+    }
+  }
+  builder.addCost(std::move(force));
+  builder.addCost(std::move(foothold));
+}
+
+}  // namespace kleg

@@ -1,0 +1,69 @@
+#pragma once
+/// An assembled plan request: the scenario, where every quantity lives in x,
+/// the reference it tracks, and the NLP itself.
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "kleg/core/problem/contact_schedule.h"
+#include "kleg/core/problem/problem.h"
+#include "kleg/core/scenario/scenario.h"
+
+namespace kleg {
+
+/// Where the force and the foothold of one leg in contact on one interval live.
+struct ContactIndex {
+  int force;     ///< F_λ,i
+  int foothold;  ///< S_λ(i)
+};
+
+/// Indices of the physical quantities in the decision vector.
+struct Layout {
+  int knot_count = 0;      ///< N + 1
+  int interval_count = 0;  ///< N
+  int leg_count = 0;       ///< K
+  double dt = 0.0;
+  int com = 0;      ///< c_i at com + 3i
+  int lin_mom = 0;  ///< l_i at lin_mom + 3i
+  int ang_mom = 0;  ///< k_i at ang_mom + 3i
+  std::vector<int> force;         ///< F_λ,i at force[i·K + λ]; −1 off contact
+  std::vector<int> foothold;      ///< S of run r at foothold[r]
+  std::vector<PhaseSpan> spans;
+  std::shared_ptr<const ContactSchedule> schedule;
+
+  int comIndex(int knot) const { return com + 3 * knot; }
+  int linMomIndex(int knot) const { return lin_mom + 3 * knot; }
+  int angMomIndex(int knot) const { return ang_mom + 3 * knot; }
+  int forceIndex(int interval, int leg) const { return force[static_cast<std::size_t>(interval * leg_count + leg)]; }
+  /// S_λ(i), or −1 when λ is off contact on interval i.
+  int footholdIndex(int interval, int leg) const {
+    const int run = schedule->runAt(interval, leg);
+    return run < 0 ? -1 : foothold[static_cast<std::size_t>(run)];
+  }
+  ContactIndex contactIndex(int interval, int leg) const {
+    return {forceIndex(interval, leg), footholdIndex(interval, leg)};
+  }
+};
+
+/// The reference sampled on the grid.
+struct KnotReference {
+  std::vector<Eigen::Vector3d> com;      ///< c_ref(t_i), knots
+  std::vector<Eigen::Vector3d> lin_mom;  ///< l_d,i = m ċ_ref(t_i)
+  std::vector<Eigen::Vector3d> ang_mom;  ///< k_d,i = 0
+  std::vector<double> yaw;               ///< ψ(t_i)
+  std::vector<Eigen::Vector3d> footholds;       ///< S_d per contact run
+  std::vector<Eigen::Vector3d> external_force;  ///< F_e,i per interval
+};
+
+struct PlanningProblem {
+  std::shared_ptr<const Scenario> scenario;
+  Layout layout;
+  KnotReference reference;
+  Problem problem;
+};
+
+/// Assembles the problem; with no seed given, the straight-line seed.
+PlanningProblem assemble(std::shared_ptr<const Scenario> scenario);
+
+}  // namespace kleg

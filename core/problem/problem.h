@@ -1,0 +1,98 @@
+#pragma once
+/// The assembled nonlinear program, the one thing a solver adapter sees:
+///
+///   min f(x) = Σ_blocks ½ w ‖A x − b‖²   s.t.  g_l ≤ g(x) ≤ g_u,  x_l ≤ x ≤ x_u
+///
+/// with the Jacobian of g and the Hessian of the Lagrangian σ∇²f + Σ λ_r ∇²g_r
+/// in fixed sparse patterns (coordinate form, Hessian lower triangle). The
+/// objective is also available as residuals for least-squares solvers.
+
+#include <Eigen/Core>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "kleg/core/problem/constraint_block.h"
+#include "kleg/core/problem/quadratic_cost.h"
+#include "kleg/core/problem/sparse_writer.h"
+#include "kleg/core/problem/variable_block.h"
+
+namespace kleg {
+
+class Problem {
+ public:
+  /// Takes the blocks, records all patterns. Variable blocks must tile 0..n.
+  Problem(std::vector<VariableBlock> variables, std::vector<std::unique_ptr<ConstraintBlock>> constraints,
+          std::vector<QuadraticCost> costs);
+  Problem(Problem&&) noexcept;
+  Problem& operator=(Problem&&) noexcept;
+  ~Problem();
+
+  int variableCount() const { return variable_count_; }
+  int constraintCount() const { return constraint_count_; }
+
+  const Eigen::VectorXd& initialGuess() const { return initial_; }
+  const Eigen::VectorXd& variableLower() const { return x_lower_; }
+  const Eigen::VectorXd& variableUpper() const { return x_upper_; }
+  const Eigen::VectorXd& constraintLower() const { return g_lower_; }
+  const Eigen::VectorXd& constraintUpper() const { return g_upper_; }
+
+  double objective(const double* x) const;
+  void objectiveGradient(const double* x, double* gradient) const;
+  void constraints(const double* x, double* g) const;
+
+  const SparsityPattern& jacobianPattern() const { return jacobian_; }
+  void jacobianValues(const double* x, double* values) const;
+
+  /// Lower triangle of σ∇²f + Σ_r λ_r ∇²g_r.
+  const SparsityPattern& hessianPattern() const { return hessian_; }
+  void hessianValues(const double* x, double objective_factor, const double* multipliers,
+                     double* values) const;
+
+  /// Objective as residuals: f = ½ Σ r_j², r = √w (A x − b).
+  int residualCount() const { return residual_count_; }
+  void residuals(const double* x, double* r) const;
+  /// ∂r/∂x: constant.
+  const SparsityPattern& residualJacobianPattern() const { return residual_jacobian_; }
+  const std::vector<double>& residualJacobianValues() const { return residual_jacobian_values_; }
+
+  /// Largest violation of any constraint row or variable bound (unscaled).
+  double maxViolation(const double* x) const;
+  /// The objective split by term name (lin_mom, ang_mom, force, foothold, ...).
+  std::map<std::string, double> objectiveTerms(const double* x) const;
+
+  // Layout, for inspection and tests.
+  const std::vector<VariableBlock>& variableBlocks() const { return variables_; }
+  const std::vector<std::unique_ptr<ConstraintBlock>>& constraintBlocks() const { return constraints_; }
+  int constraintOffset(std::size_t block) const { return constraint_offsets_[block]; }
+  const std::vector<QuadraticCost>& costBlocks() const { return costs_; }
+
+ private:
+  double costValue(const QuadraticCost& cost, const double* x) const;
+
+  int variable_count_ = 0;
+  int constraint_count_ = 0;
+  int residual_count_ = 0;
+  std::vector<VariableBlock> variables_;
+  std::vector<std::unique_ptr<ConstraintBlock>> constraints_;
+  std::vector<int> constraint_offsets_;
+  std::vector<QuadraticCost> costs_;
+
+  Eigen::VectorXd initial_, x_lower_, x_upper_, g_lower_, g_upper_;
+
+  SparsityPattern jacobian_;
+  std::vector<int> jacobian_slots_;
+  std::vector<int> jacobian_counts_;  // entries emitted per block
+
+  SparsityPattern hessian_;
+  std::vector<int> hessian_slots_;
+  std::vector<int> hessian_counts_;       // per constraint block
+  std::vector<double> cost_hessian_;      // w AᵀA values, in the cost's emitted order
+  int cost_hessian_first_slot_ = 0;       // cost entries come after the constraint entries
+
+  SparsityPattern residual_jacobian_;
+  std::vector<double> residual_jacobian_values_;
+};
+
+}  // namespace kleg

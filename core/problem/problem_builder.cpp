@@ -1,0 +1,190 @@
+#include "kleg/core/problem/problem_builder.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "kleg/core/blocks/fixed_value_constraint.h"
+#include "kleg/core/problem/rotation.h"
+#include "kleg/core/blocks/terrain_contact_constraint.h"
+#include "kleg/core/terrain_pass/terrain_pass.h"
+#include "kleg/core/problem/phase.h"
+
+namespace kleg {
+namespace {
+
+Eigen::Vector3d externalForceOn(const Environment& env, double t_mid) {
+  Eigen::Vector3d total = Eigen::Vector3d::Zero();
+  for (const ExternalPush& push : env.external_forces)
+    if (t_mid >= push.start && t_mid < push.start + push.duration) total += push.force;
+  return total;
+}
+
+}  // namespace
+
+Seed straightLineSeed(const Scenario& scenario) {
+  Seed seed;
+  seed.path = std::make_shared<MinimumJerkPath>(scenario.startCom(), scenario.goalCom(),
+                                                scenario.gait.duration(), scenario.task.yaw);
+  return seed;
+}
+
+ProblemBuilder::ProblemBuilder(std::shared_ptr<const Scenario> scenario, const Seed& seed)
+    : scenario_(std::move(scenario)) {
+  const Scenario& s = *scenario_;
+  const int K = s.robot.legCount();
+  const int N = s.gait.intervalCount();
+  layout_.dt = s.gait.dt;
+  layout_.leg_count = K;
+  layout_.interval_count = N;
+  layout_.knot_count = N + 1;
+  layout_.spans = phaseSpans(s.gait.phases, s.gait.dt, K);
+  layout_.schedule = std::make_shared<ContactSchedule>(layout_.spans, K, N);
+  layout_.force.assign(static_cast<std::size_t>(N * K), -1);
+
+  const ReferencePath& path = *seed.path;
+  for (int i = 0; i <= N; ++i) {
+    const double t = i * layout_.dt;
+    reference_.com.push_back(path.position(t));
+    reference_.lin_mom.push_back(s.robot.mass * path.velocity(t));
+    reference_.ang_mom.push_back(Eigen::Vector3d::Zero());
+    reference_.yaw.push_back(path.yaw(t));
+  }
+  for (int i = 0; i < N; ++i)
+    reference_.external_force.push_back(externalForceOn(s.environment, (i + 0.5) * layout_.dt));
+
+  addStates();
+  addFootholds(seed);
+  addBoundaryConditions();
+  addMomentumCost();
+}
+
+int ProblemBuilder::addVariables(const std::string& name, const Eigen::VectorXd& initial) {
+  const Eigen::VectorXd inf = Eigen::VectorXd::Constant(initial.size(), kInfinity);
+  return addVariables(name, initial, -inf, inf);
+}
+
+int ProblemBuilder::addVariables(const std::string& name, const Eigen::VectorXd& initial,
+                                 const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
+  VariableBlock block;
+  block.name = name;
+  block.offset = variable_count_;
+  block.size = static_cast<int>(initial.size());
+  block.initial = initial;
+  block.lower = lower;
+  block.upper = upper;
+  variable_count_ += block.size;
+  variables_.push_back(std::move(block));
+  return variables_.back().offset;
+}
+
+void ProblemBuilder::setForceIndex(int interval, int leg, int index) {
+  if (!layout_.schedule->inContact(interval, leg))
+    throw std::logic_error("a force for leg " + std::to_string(leg) + " off contact on interval " +
+                           std::to_string(interval));
+  layout_.force[static_cast<std::size_t>(interval * layout_.leg_count + leg)] = index;
+}
+
+void ProblemBuilder::addConstraint(std::unique_ptr<ConstraintBlock> block) { constraints_.push_back(std::move(block)); }
+
+void ProblemBuilder::addCost(QuadraticCost cost) { costs_.push_back(std::move(cost)); }
+
+void ProblemBuilder::addStates() {
+  const int knots = layout_.knot_count;
+  Eigen::VectorXd com(3 * knots), lin(3 * knots);
+  for (int i = 0; i < knots; ++i) {
+    com.segment<3>(3 * i) = reference_.com[static_cast<std::size_t>(i)];
+    lin.segment<3>(3 * i) = reference_.lin_mom[static_cast<std::size_t>(i)];
+  }
+  layout_.com = addVariables("com", com);
+  layout_.lin_mom = addVariables("lin_mom", lin);
+  layout_.ang_mom = addVariables("ang_mom", Eigen::VectorXd::Zero(3 * knots));
+}
+
+void ProblemBuilder::addFootholds(const Seed& seed) {
+  const Scenario& s = *scenario_;
+  const Terrain& terrain = *s.environment.terrain;
+  std::vector<int> per_leg(static_cast<std::size_t>(layout_.leg_count), 0);
+  for (const ContactRun& run : layout_.schedule->runs()) {
+    Eigen::Vector3d desired;
+    const auto snapped = seed.footholds.find({run.leg, run.first});
+    if (snapped != seed.footholds.end()) {
+      desired = snapped->second;
+    } else {
+      // S_d = c_ref(t_mid) + R(ψ(t_mid)) r_λ, on the terrain.
+      const double t_mid = (run.first + run.last + 1) * layout_.dt / 2.0;
+      desired = seed.path->position(t_mid) +
+                yawRotation(seed.path->yaw(t_mid)) * s.robot.legs[static_cast<std::size_t>(run.leg)].nominal;
+      desired.z() = terrain.height(desired.x(), desired.y());
+    }
+    reference_.footholds.push_back(desired);
+    const std::string name = "foothold " + s.robot.legs[static_cast<std::size_t>(run.leg)].name + " #" +
+                             std::to_string(per_leg[static_cast<std::size_t>(run.leg)]++);
+    layout_.foothold.push_back(addVariables(name, desired));
+  }
+  if (!layout_.foothold.empty())
+    addConstraint(std::make_unique<TerrainContactConstraint>(layout_.foothold, s.environment.terrain));
+}
+
+void ProblemBuilder::addBoundaryConditions() {
+  const Scenario& s = *scenario_;
+  const int N = layout_.interval_count;
+  std::vector<int> indices;
+  std::vector<double> values;
+  const auto fix = [&](int index, double value) {
+    indices.push_back(index);
+    values.push_back(value);
+  };
+  const Eigen::Vector3d start = s.startCom();
+  for (int a = 0; a < 3; ++a) fix(layout_.comIndex(0) + a, start[a]);
+  for (int a = 0; a < 3; ++a) fix(layout_.linMomIndex(0) + a, 0.0);
+  for (int a = 0; a < 3; ++a) fix(layout_.angMomIndex(0) + a, 0.0);
+  addConstraint(std::make_unique<FixedValueConstraint>("initial state", indices, values));
+
+  indices.clear();
+  values.clear();
+  if (s.task.final_com_xy) {
+    fix(layout_.comIndex(N) + 0, s.task.goal.x());
+    fix(layout_.comIndex(N) + 1, s.task.goal.y());
+  }
+  if (s.task.final_rest) {
+    for (int a = 0; a < 3; ++a) fix(layout_.linMomIndex(N) + a, 0.0);
+    for (int a = 0; a < 3; ++a) fix(layout_.angMomIndex(N) + a, 0.0);
+  }
+  if (!indices.empty()) addConstraint(std::make_unique<FixedValueConstraint>("final state", indices, values));
+}
+
+void ProblemBuilder::addMomentumCost() {
+  QuadraticCost lin{"linear momentum tracking", CostTerm::kLinearMomentum, 1.0, {}, {}};
+  QuadraticCost ang{"angular momentum tracking", CostTerm::kAngularMomentum, scenario_->weights.k, {}, {}};
+  for (int i = 0; i < layout_.knot_count; ++i) {
+    lin.addTracking(layout_.linMomIndex(i), reference_.lin_mom[static_cast<std::size_t>(i)].data(), 3);
+    ang.addTracking(layout_.angMomIndex(i), reference_.ang_mom[static_cast<std::size_t>(i)].data(), 3);
+  }
+  addCost(std::move(lin));
+  addCost(std::move(ang));
+}
+
+PlanningProblem ProblemBuilder::finish() {
+  for (int i = 0; i < layout_.interval_count; ++i)
+    for (int leg = 0; leg < layout_.leg_count; ++leg)
+      if (layout_.schedule->inContact(i, leg) && layout_.forceIndex(i, leg) < 0)
+        throw std::logic_error("no phase added a force for leg " + std::to_string(leg) + " on interval " +
+                               std::to_string(i));
+  Problem problem(std::move(variables_), std::move(constraints_), std::move(costs_));
+  return PlanningProblem{scenario_, std::move(layout_), std::move(reference_), std::move(problem)};
+}
+
+PlanningProblem ProblemBuilder::assemble(std::shared_ptr<const Scenario> scenario, const Seed& seed) {
+  ProblemBuilder builder(std::move(scenario), seed);
+  for (const PhaseSpan& span : builder.layout_.spans)
+    builder.scenario().gait.phases[static_cast<std::size_t>(span.index)]->contribute(span, builder);
+  for (const auto& extend : seed.extensions) extend(builder);
+  return builder.finish();
+}
+
+PlanningProblem assemble(std::shared_ptr<const Scenario> scenario) {
+  const Seed seed = scenario->planner.enabled ? terrainPassSeed(*scenario) : straightLineSeed(*scenario);
+  return ProblemBuilder::assemble(std::move(scenario), seed);
+}
+
+}  // namespace kleg

@@ -1,0 +1,60 @@
+#pragma once
+/// The assembler. It lays the phases on the time grid, owns the knot states
+/// (c, l, k) and the footholds of the contact runs, and collects the blocks
+/// every phase contributes into one Problem. Blocks refer to variables by
+/// indices resolved here, once.
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "kleg/core/problem/contact_schedule.h"
+#include "kleg/core/problem/planning_problem.h"
+#include "kleg/core/problem/problem.h"
+#include "kleg/core/scenario/scenario.h"
+#include "kleg/core/problem/seed.h"
+
+namespace kleg {
+
+class ProblemBuilder {
+ public:
+  ProblemBuilder(std::shared_ptr<const Scenario> scenario, const Seed& seed);
+
+  // The context a phase builds on.
+  const Scenario& scenario() const { return *scenario_; }
+  const Layout& layout() const { return layout_; }
+  const KnotReference& reference() const { return reference_; }
+  double dt() const { return layout_.dt; }
+
+  // Adding blocks.
+  /// Appends a variable block (unbounded if no bounds are given); returns its offset.
+  int addVariables(const std::string& name, const Eigen::VectorXd& initial);
+  int addVariables(const std::string& name, const Eigen::VectorXd& initial, const Eigen::VectorXd& lower,
+                   const Eigen::VectorXd& upper);
+  /// Records where F_λ,i lives; every leg in contact on an interval needs one.
+  void setForceIndex(int interval, int leg, int index);
+  void addConstraint(std::unique_ptr<ConstraintBlock> block);
+  void addCost(QuadraticCost cost);
+
+  /// Runs the phases and extensions and returns the assembled problem.
+  static PlanningProblem assemble(std::shared_ptr<const Scenario> scenario, const Seed& seed);
+
+ private:
+  void addStates();
+  void addFootholds(const Seed& seed);
+  void addBoundaryConditions();
+  void addMomentumCost();
+  PlanningProblem finish();
+
+  std::shared_ptr<const Scenario> scenario_;
+  std::vector<PhaseSpan> spans_;
+  Layout layout_;
+  KnotReference reference_;
+  std::vector<VariableBlock> variables_;
+  std::vector<std::unique_ptr<ConstraintBlock>> constraints_;
+  std::vector<QuadraticCost> costs_;
+  int variable_count_ = 0;
+};
+
+}  // namespace kleg

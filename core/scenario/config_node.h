@@ -1,0 +1,88 @@
+#pragma once
+/// A read-only view of one node of a scenario file that knows where it came
+/// from. Every accessor validates (type, finiteness, vector length) and throws
+/// InputError naming file, line and the dotted key, so loaders stay short and
+/// every message has the same shape. yaml-cpp stays out of this header so that
+/// plugins and users need not see it.
+
+#include <Eigen/Core>
+#include <initializer_list>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "kleg/core/scenario/error.h"
+
+namespace kleg {
+
+class ConfigNode {
+ public:
+  /// Parses a YAML file; its root must be a mapping.
+  static ConfigNode loadFile(const std::string& path);
+  /// Parses YAML text as if it were the file `file` (for tests and fuzzing).
+  static ConfigNode loadString(const std::string& text, const std::string& file);
+
+  /// Replaces (or adds) the value at a dotted path, e.g. "solver.name" or
+  /// "robot.legs.0.range", with `yaml_value` parsed as YAML. Errors in it are
+  /// reported against "--set path".
+  void override(const std::string& dotted_path, const std::string& yaml_value);
+
+  const std::string& file() const;
+  /// The folder of the file, for resolving relative file names.
+  std::string directory() const;
+  /// The dotted key of this node, e.g. "robot.legs[2].range".
+  const std::string& key() const { return key_; }
+  SourceLocation where() const;
+  /// Where a dotted key below this node is ("planner.planner",
+  /// "robot.legs.0.range"): the deepest part of it that the file has.
+  SourceLocation locate(const std::string& dotted_key) const;
+
+  bool isMap() const;
+  bool isSequence() const;
+  bool isScalar() const;
+  bool isNull() const;
+
+  // Mappings.
+  bool has(const std::string& name) const;
+  ConfigNode operator[](const std::string& name) const;  ///< required child
+  std::vector<std::string> keys() const;
+  /// Rejects any key not in `allowed`.
+  void allowOnly(std::initializer_list<const char*> allowed) const;
+  void allowOnly(const std::vector<std::string>& allowed) const;
+
+  // Sequences.
+  std::size_t size() const;
+  ConfigNode operator[](std::size_t index) const;
+
+  // Scalars.
+  double asNumber() const;  ///< finite
+  int asInteger() const;
+  bool asBool() const;
+  std::string asText() const;
+  Eigen::VectorXd asVector(int expected_size = -1) const;  ///< finite entries
+  std::vector<int> asIntegers() const;
+
+  // Shorthands for an optional child with a default.
+  double number(const std::string& name, double fallback) const;
+  int integer(const std::string& name, int fallback) const;
+  bool boolean(const std::string& name, bool fallback) const;
+  std::string text(const std::string& name, const std::string& fallback) const;
+
+  // Value checks that name this node.
+  double positive() const;     ///< asNumber() > 0
+  double nonNegative() const;  ///< asNumber() >= 0
+
+  [[noreturn]] void fail(const std::string& message) const;
+
+  struct Data;  // the parsed document (yaml-cpp); defined in the .cpp
+
+ private:
+  ConfigNode(std::shared_ptr<Data> document, std::shared_ptr<void> node, std::string key);
+  const void* raw() const { return node_.get(); }
+
+  std::shared_ptr<Data> document_;
+  std::shared_ptr<void> node_;  // a YAML::Node
+  std::string key_;
+};
+
+}  // namespace kleg

@@ -1,0 +1,216 @@
+#include "kleg/core/scenario/scenario.h"
+
+#include <cmath>
+
+#include "kleg/core/terrain/terrain_registry.h"
+#include "kleg/core/problem/phase.h"
+
+namespace kleg {
+namespace {
+
+std::string fileStem(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+  const auto dot = base.find_last_of('.');
+  return dot == std::string::npos || dot == 0 ? base : base.substr(0, dot);
+}
+
+Eigen::Vector3d vector3(const ConfigNode& node) { return node.asVector(3); }
+Eigen::Vector2d vector2(const ConfigNode& node) { return node.asVector(2); }
+
+Robot loadRobot(const ConfigNode& node) {
+  node.allowOnly({"mass", "nominal_height", "max_normal_force", "swing_height", "legs"});
+  Robot robot;
+  robot.mass = node["mass"].positive();
+  robot.nominal_height = node["nominal_height"].positive();
+  if (node.has("max_normal_force")) robot.max_normal_force = node["max_normal_force"].positive();
+  if (node.has("swing_height")) robot.swing_height = node["swing_height"].nonNegative();
+  const ConfigNode legs = node["legs"];
+  if (legs.size() == 0) legs.fail("the robot needs at least one leg");
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    const ConfigNode leg = legs[i];
+    leg.allowOnly({"name", "nominal", "range"});
+    Leg l;
+    l.name = leg.text("name", "leg" + std::to_string(i));
+    l.nominal = vector3(leg["nominal"]);
+    l.range = vector3(leg["range"]);
+    if ((l.range.array() < 0.0).any()) leg["range"].fail("ranges must not be negative");
+    for (const Leg& other : robot.legs)
+      if (other.name == l.name) leg["name"].fail("leg name '" + l.name + "' is used twice");
+    robot.legs.push_back(l);
+  }
+  return robot;
+}
+
+ExternalPush loadPush(const ConfigNode& node) {
+  ExternalPush push;
+  if (node.isSequence()) {
+    push.force = vector3(node);
+    return push;
+  }
+  node.allowOnly({"force", "start", "duration"});
+  push.force = vector3(node["force"]);
+  push.start = node.number("start", 0.0);
+  if (node.has("duration")) push.duration = node["duration"].positive();
+  return push;
+}
+
+Environment loadEnvironment(const ConfigNode& root) {
+  Environment env;
+  if (!root.has("environment")) {
+    env.terrain = makeFlatTerrain(0.0);
+    return env;
+  }
+  const ConfigNode node = root["environment"];
+  node.allowOnly({"gravity", "friction", "terrain", "external_force", "no_go"});
+  if (node.has("gravity")) env.gravity = node["gravity"].positive();
+  if (node.has("friction")) env.friction = node["friction"].positive();
+  env.terrain = node.has("terrain") ? std::shared_ptr<const Terrain>(makeTerrain(node["terrain"]))
+                                    : makeFlatTerrain(0.0);
+  if (node.has("external_force")) {
+    const ConfigNode pushes = node["external_force"];
+    // One push is [fx, fy, fz] or {force, start, duration}; several are a list of those.
+    const bool many = pushes.isSequence() && pushes.size() > 0 && !pushes[std::size_t{0}].isScalar();
+    if (many) {
+      for (std::size_t i = 0; i < pushes.size(); ++i) env.external_forces.push_back(loadPush(pushes[i]));
+    } else {
+      env.external_forces.push_back(loadPush(pushes));
+    }
+  }
+  env.no_go = loadNoGoRegions(node);
+  return env;
+}
+
+Task loadTask(const ConfigNode& root) {
+  Task task;
+  const ConfigNode node = root["task"];
+  node.allowOnly({"start", "goal", "yaw", "final"});
+  task.start = vector2(node["start"]);
+  task.goal = vector2(node["goal"]);
+  task.yaw = node.number("yaw", 0.0);
+  if (node.has("final")) {
+    const ConfigNode final_node = node["final"];
+    final_node.allowOnly({"com_xy", "rest"});
+    task.final_com_xy = final_node.boolean("com_xy", true);
+    task.final_rest = final_node.boolean("rest", true);
+  }
+  return task;
+}
+
+Weights loadWeights(const ConfigNode& root) {
+  Weights w;
+  if (!root.has("weights")) return w;
+  const ConfigNode node = root["weights"];
+  node.allowOnly({"k", "F", "S"});
+  if (node.has("k")) w.k = node["k"].nonNegative();
+  if (node.has("F")) w.F = node["F"].nonNegative();
+  if (node.has("S")) w.S = node["S"].nonNegative();
+  return w;
+}
+
+PlannerSettings loadPlanner(const ConfigNode& root) {
+  PlannerSettings p;
+  if (!root.has("planner")) return p;
+  const ConfigNode node = root["planner"];
+  node.allowOnly({"enabled", "planner", "time_limit", "seed"});
+  p.enabled = node.boolean("enabled", false);
+  p.planner = node.text("planner", p.planner);
+  if (node.has("time_limit")) p.time_limit = node["time_limit"].positive();
+  if (node.has("seed")) {
+    const int seed = node["seed"].asInteger();
+    if (seed < 0) node["seed"].fail("must not be negative");
+    p.seed = static_cast<unsigned>(seed);
+  }
+  return p;
+}
+
+SolverOptions loadSolver(const ConfigNode& root) {
+  SolverOptions s;
+  if (!root.has("solver")) return s;
+  const ConfigNode node = root["solver"];
+  node.allowOnly({"name", "max_iterations", "tolerance", "time_limit", "hessian", "verbose"});
+  s.name = node.text("name", s.name);
+  if (node.has("max_iterations")) {
+    s.max_iterations = node["max_iterations"].asInteger();
+    if (s.max_iterations <= 0) node["max_iterations"].fail("must be positive");
+  }
+  if (node.has("tolerance")) s.tolerance = node["tolerance"].positive();
+  if (node.has("time_limit")) s.time_limit = node["time_limit"].positive();
+  if (node.has("hessian")) {
+    const std::string h = node["hessian"].asText();
+    if (h != "exact" && h != "limited-memory")
+      node["hessian"].fail("must be 'exact' or 'limited-memory', not '" + h + "'");
+    s.limited_memory = h == "limited-memory";
+  }
+  s.verbose = node.boolean("verbose", true);
+  if (const std::string why = s.validate(); !why.empty()) {
+    const std::string key = why.substr(0, why.find(':'));
+    (node.has(key) ? node[key] : node).fail(why.substr(why.find(':') + 2));
+  }
+  return s;
+}
+
+}  // namespace
+
+double Gait::duration() const {
+  double total = 0.0;
+  for (const auto& phase : phases) total += phase->duration();
+  return total;
+}
+
+int Gait::intervalCount() const {
+  int n = 0;
+  for (const auto& phase : phases) n += phase->intervalCount(dt);
+  return n;
+}
+
+SourceLocation Scenario::where(const std::string& dotted_key) const {
+  return source ? source->locate(dotted_key) : SourceLocation{file, 0};
+}
+
+Eigen::Vector3d Scenario::startCom() const {
+  const double ground = environment.terrain->height(task.start.x(), task.start.y());
+  return {task.start.x(), task.start.y(), ground + robot.nominal_height};
+}
+
+Eigen::Vector3d Scenario::goalCom() const {
+  return {task.goal.x(), task.goal.y(), startCom().z()};
+}
+
+Scenario parseScenario(const ConfigNode& root) {
+  root.allowOnly({"name", "robot", "environment", "task", "gait", "weights", "planner", "solver",
+                  "plugins"});
+  Scenario s;
+  s.file = root.file();
+  s.source = std::make_shared<const ConfigNode>(root);
+  s.name = root.text("name", fileStem(root.file()));
+  if (root.has("plugins")) {
+    const ConfigNode list = root["plugins"];
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      std::string path = list[i].asText();
+      if (!path.empty() && path[0] != '/') path = root.directory() + "/" + path;
+      s.plugins.push_back(path);
+    }
+  }
+  s.robot = loadRobot(root["robot"]);
+  s.environment = loadEnvironment(root);
+  s.task = loadTask(root);
+  (void)root["gait"];  // required: its contents are the phases layer's to read
+  s.weights = loadWeights(root);
+  s.planner = loadPlanner(root);
+  s.solver = loadSolver(root);
+  return s;
+}
+
+ConfigNode readScenarioFile(const std::string& path, const std::vector<std::string>& overrides) {
+  ConfigNode root = ConfigNode::loadFile(path);
+  for (const std::string& item : overrides) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError({"--set", 0}, item, "expected key=value");
+    root.override(item.substr(0, eq), item.substr(eq + 1));
+  }
+  return root;
+}
+
+}  // namespace kleg

@@ -1,0 +1,95 @@
+#pragma once
+/// A scenario as SPEC section 5 writes it: robot, environment, task, gait,
+/// weights, planner and solver settings, validated and with defaults filled.
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "kleg/core/scenario/config_node.h"
+#include "kleg/core/terrain/no_go_region.h"
+#include "kleg/core/scenario/robot.h"
+#include "kleg/core/solve/solver_options.h"
+#include "kleg/core/terrain/terrain.h"
+
+namespace kleg {
+
+class Phase;
+
+/// A force at the CoM over a time window (the whole horizon by default).
+struct ExternalPush {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();  ///< [N]
+  double start = 0.0;                               ///< [s]
+  double duration = kInfinity;                      ///< [s]
+};
+
+struct Environment {
+  double gravity = 9.81;  ///< g0 [m/s²]; the gravity vector is (0, 0, −g0)
+  double friction = 0.7;  ///< μ
+  std::shared_ptr<const Terrain> terrain;
+  std::vector<ExternalPush> external_forces;
+  std::vector<NoGoRegion> no_go;
+
+  Eigen::Vector3d gravityVector() const { return {0.0, 0.0, -gravity}; }
+};
+
+struct Task {
+  Eigen::Vector2d start = Eigen::Vector2d::Zero();  ///< [m]
+  Eigen::Vector2d goal = Eigen::Vector2d::Zero();   ///< [m]
+  double yaw = 0.0;                                  ///< [rad]
+  bool final_com_xy = true;
+  bool final_rest = true;
+};
+
+struct Gait {
+  double dt = 0.0;  ///< [s]
+  std::vector<std::shared_ptr<const Phase>> phases;
+
+  double duration() const;
+  int intervalCount() const;  ///< N = T/Δt
+};
+
+struct Weights {
+  double k = 1.0;
+  double F = 1e-4;
+  double S = 10.0;
+};
+
+struct PlannerSettings {
+  bool enabled = false;
+  std::string planner = "RRTConnect";
+  double time_limit = 1.0;  ///< [s]
+  unsigned seed = 1;
+};
+
+struct Scenario {
+  std::string name;
+  std::string file;
+  Robot robot;
+  Environment environment;
+  Task task;
+  Gait gait;
+  Weights weights;
+  PlannerSettings planner;
+  SolverOptions solver;
+  std::vector<std::string> plugins;  ///< phase-type libraries, as given
+  std::shared_ptr<const ConfigNode> source;  ///< the file it came from, for errors found later
+
+  /// Where a dotted key of the scenario was written (file and line).
+  SourceLocation where(const std::string& dotted_key) const;
+
+  /// c_start = (start, h(start) + nominal_height).
+  Eigen::Vector3d startCom() const;
+  /// The goal at the height of the start CoM (the reference keeps z constant).
+  Eigen::Vector3d goalCom() const;
+};
+
+/// Validates every section but the gait and fills the defaults; the gait's
+/// phases are built from `gait` by the layer that owns the phase registry
+/// (phases/scenario_loader.h). Throws InputError on any bad input.
+Scenario parseScenario(const ConfigNode& root);
+/// Reads the file and applies "key=value" overrides.
+ConfigNode readScenarioFile(const std::string& path, const std::vector<std::string>& overrides = {});
+
+}  // namespace kleg

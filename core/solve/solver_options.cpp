@@ -1,0 +1,15 @@
+#include "kleg/core/solve/solver_options.h"
+
+#include <cmath>
+
+namespace kleg {
+
+std::string SolverOptions::validate() const {
+  if (name.empty()) return "name: must not be empty";
+  if (max_iterations <= 0) return "max_iterations: must be positive";
+  if (!(tolerance > 0.0) || !std::isfinite(tolerance)) return "tolerance: must be positive and finite";
+  if (!(time_limit > 0.0)) return "time_limit: must be positive";
+  return "";
+}
+
+}  // namespace kleg

@@ -1,0 +1,25 @@
+#pragma once
+/// What a solve is asked to do: the scenario's `solver` section, and the one
+/// options type every adapter takes.
+
+#include <iosfwd>
+#include <limits>
+#include <string>
+
+namespace kleg {
+
+struct SolverOptions {
+  std::string name = "ipopt";   ///< the adapter, by its registered name
+  int max_iterations = 500;
+  double tolerance = 1e-6;      ///< optimality and constraint violation
+  double time_limit = std::numeric_limits<double>::infinity();  ///< wall seconds
+  bool limited_memory = false;  ///< quasi-Newton Hessian instead of the exact one (Ipopt)
+  bool verbose = true;          ///< one progress line per iteration on `log`
+  std::ostream* log = nullptr;  ///< defaults to std::cout
+
+  /// Empty when the options can be used; else the first bad field and why,
+  /// as "tolerance: must be positive". Every adapter checks it before solving.
+  std::string validate() const;
+};
+
+}  // namespace kleg

@@ -1,0 +1,33 @@
+#pragma once
+/// The one record of a solve, whatever the solver: how it ended, what it
+/// cost, and the solution (SPEC section 4). solution.json writes it as it is.
+
+#include <Eigen/Core>
+#include <limits>
+#include <string>
+
+#include "kleg/core/solve/solver_status.h"
+
+namespace kleg {
+
+struct SolverResult {
+  std::string solver;      ///< the adapter's registered name
+  SolverStatus status = SolverStatus::kError;
+  std::string message;     ///< the backend's own words
+  int iterations = 0;
+  double seconds = 0.0;    ///< wall time of the solver call
+  double objective = std::numeric_limits<double>::quiet_NaN();
+  double max_violation = std::numeric_limits<double>::infinity();  ///< unscaled, rows and bounds
+  double evaluation_seconds = 0.0;  ///< time inside Problem evaluations
+  Eigen::VectorXd x;
+
+  bool converged() const { return status == SolverStatus::kConverged; }
+  /// A solution with finite values exists (possibly not converged).
+  bool usable() const;
+  /// One line: "ipopt: converged after 5 iterations in 0.065 s, objective …, max violation …".
+  std::string brief() const;
+  /// Several lines: every field, the share of time in kleg's evaluations, the message.
+  std::string fullReport() const;
+};
+
+}  // namespace kleg

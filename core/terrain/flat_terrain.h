@@ -1,0 +1,28 @@
+#pragma once
+/// Level ground: h(x, y) = height.
+
+#include <memory>
+
+#include "kleg/core/scenario/config_node.h"
+#include "kleg/core/terrain/terrain.h"
+
+namespace kleg {
+
+class FlatTerrain : public Terrain {
+ public:
+  explicit FlatTerrain(double height = 0.0) : height_(height) {}
+
+  /// {type: flat, height (0)}.
+  static std::unique_ptr<Terrain> fromConfig(const ConfigNode& node);
+
+  std::string type() const override { return "flat"; }
+  double height(double x, double y) const override;
+  Eigen::Vector2d gradient(double x, double y) const override;
+  Eigen::Matrix2d hessian(double x, double y) const override;
+  Eigen::Vector4d thirdDerivatives(double x, double y) const override;
+
+ private:
+  double height_;  ///< [m]
+};
+
+}  // namespace kleg

@@ -1,0 +1,12 @@
+#include "kleg/core/terrain/gap_terrain.h"
+
+namespace kleg {
+
+std::unique_ptr<Terrain> GapTerrain::fromConfig(const ConfigNode& node) {
+  node.allowOnly({"type", "x", "width"});
+  return std::make_unique<GapTerrain>(node["x"].asNumber(), node["width"].positive());
+}
+
+bool GapTerrain::footholdAllowed(double x, double) const { return x < start_ || x > start_ + width_; }
+
+}  // namespace kleg

@@ -1,0 +1,14 @@
+#include "kleg/core/terrain/slope_terrain.h"
+
+namespace kleg {
+
+std::unique_ptr<Terrain> SlopeTerrain::fromConfig(const ConfigNode& node) {
+  node.allowOnly({"type", "x", "grade"});
+  return std::make_unique<SlopeTerrain>(node["x"].asNumber(), node["grade"].asNumber());
+}
+
+EdgeProfile SlopeTerrain::profile(double x) const {
+  return grade_ * smoothRamp(x - start_);
+}
+
+}  // namespace kleg

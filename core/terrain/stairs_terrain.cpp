@@ -1,0 +1,41 @@
+#include "kleg/core/terrain/stairs_terrain.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace kleg {
+
+StairsTerrain::StairsTerrain(double start, double rise, double run, int steps)
+    : start_(start), rise_(rise), run_(run), steps_(steps) {
+  if (!(run > kEdgeSmoothingWidth)) throw std::invalid_argument("stairs: run must exceed the edge smoothing width");
+  if (steps < 1) throw std::invalid_argument("stairs: at least one step");
+}
+
+std::unique_ptr<Terrain> StairsTerrain::fromConfig(const ConfigNode& node) {
+  node.allowOnly({"type", "x", "rise", "run", "steps"});
+  const double run = node["run"].positive();
+  if (run <= kEdgeSmoothingWidth) {
+    std::ostringstream message;
+    message << "must be longer than the edge smoothing width (" << kEdgeSmoothingWidth << " m)";
+    node["run"].fail(message.str());
+  }
+  const int steps = node["steps"].asInteger();
+  if (steps < 1) node["steps"].fail("must be at least 1");
+  return std::make_unique<StairsTerrain>(node["x"].asNumber(), node["rise"].asNumber(), run, steps);
+}
+
+/// Only the edge nearest to x can be inside its smoothing band, because
+/// run > kEdgeSmoothingWidth: with j the nearest edge index (clamped to the
+/// flight), every edge before it is fully climbed and every edge after it not
+/// yet reached, so h = rise·(j + E(x − start − j·run)) with E the smoothed unit step.
+EdgeProfile StairsTerrain::profile(double x) const {
+  const double d = x - start_;
+  const double nearest = std::clamp(std::round(d / run_), 0.0, static_cast<double>(steps_ - 1));
+  EdgeProfile h = rise_ * smoothUnitStep(d - nearest * run_);
+  h.value += rise_ * nearest;
+  return h;
+}
+
+}  // namespace kleg

@@ -1,0 +1,14 @@
+#include "kleg/core/terrain/step_terrain.h"
+
+namespace kleg {
+
+std::unique_ptr<Terrain> StepTerrain::fromConfig(const ConfigNode& node) {
+  node.allowOnly({"type", "x", "height"});
+  return std::make_unique<StepTerrain>(node["x"].asNumber(), node["height"].asNumber());
+}
+
+EdgeProfile StepTerrain::profile(double x) const {
+  return step_height_ * smoothUnitStep(x - edge_);
+}
+
+}  // namespace kleg

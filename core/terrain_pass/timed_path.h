@@ -1,0 +1,59 @@
+#pragma once
+/// A body path through planar waypoints, timed over the horizon so that it
+/// starts and ends at rest: the arc length travelled at t is
+///   σ(t) = L s(t/T),  s(τ) = 10τ³ − 15τ⁴ + 6τ⁵,
+/// the minimum-jerk profile of the straight-line reference applied to the
+/// length L of the path. The path is resampled at equal arc length; between
+/// samples it is linear, so ċ_ref(t) = (P_{k+1} − P_k)/Δσ · σ̇(t).
+/// The heading follows the tangent, ψ = atan2 of the chord over ± kHeadingWindow
+/// of arc length (one-sided at the ends, so it is constant there), unwrapped
+/// so that it never jumps by 2π. The CoM height is given per sample by the
+/// caller and smoothed along the path over ± kHeightWindow.
+
+#include <Eigen/Core>
+#include <functional>
+#include <utility>
+#include <vector>
+
+#include "kleg/core/problem/reference_path.h"
+
+namespace kleg {
+
+/// Arc length between samples of the path, at most [m].
+constexpr double kPathSampleSpacing = 0.01;
+/// Half the chord over which the heading is taken [m]: it averages the
+/// direction over about a foot's reach, so corners left by the planner turn
+/// the body gradually.
+constexpr double kHeadingWindow = 0.3;
+/// Half the window of the moving average of the CoM height [m]: the ground
+/// under the feet changes in steps as each foot crosses an edge, the body
+/// height should not.
+constexpr double kHeightWindow = 0.15;
+/// A path shorter than this is a point: the body stays where it is [m].
+constexpr double kPointPathLength = 1e-3;
+
+class TimedPath : public ReferencePath {
+ public:
+  /// `height(x, y, ψ)` is the CoM height wanted at a pose [m]. `yaw` is the
+  /// heading kept when the path is a point.
+  TimedPath(const std::vector<Eigen::Vector2d>& waypoints, double horizon, double yaw,
+            const std::function<double(double, double, double)>& height);
+
+  Eigen::Vector3d position(double t) const override;
+  Eigen::Vector3d velocity(double t) const override;
+  double yaw(double t) const override;
+
+  double length() const { return length_; }  ///< L [m]
+
+ private:
+  /// The sample index k and the fraction within [σ_k, σ_{k+1}] at time t.
+  std::pair<std::size_t, double> locate(double t) const;
+
+  double horizon_;
+  double length_ = 0.0;
+  double spacing_ = 0.0;                 ///< Δσ [m]
+  std::vector<Eigen::Vector3d> points_;  ///< P_k = (x, y, z) at σ_k = kΔσ
+  std::vector<double> yaw_;              ///< ψ_k
+};
+
+}  // namespace kleg

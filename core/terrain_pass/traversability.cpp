@@ -1,0 +1,173 @@
+#include "kleg/core/terrain_pass/traversability.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "kleg/core/problem/rotation.h"
+
+namespace kleg {
+namespace {
+
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+/// Whether the segments [a, b] and [c, d] cross properly (each has the ends of
+/// the other strictly on either side). Segments that only touch have an end on
+/// the other, at distance 0, which the vertex–edge distances below see.
+bool segmentsCross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                   const Eigen::Vector2d& d) {
+  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
+  const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+  return ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0));
+}
+
+/// Distance from the rectangle {middle + R u : |u_x| ≤ half_x, |u_y| ≤ half_y}
+/// to a no-go region, 0 or less when they meet. A circle: the distance from its
+/// centre to the nearest point of the rectangle, minus the radius. A polygon:
+/// they meet when a vertex of one lies in the other or two edges cross;
+/// otherwise the distance is attained between a vertex of one and an edge of
+/// the other.
+double rectangleDistance(const NoGoRegion& region, const Eigen::Vector2d& middle, const Eigen::Matrix2d& R,
+                         const Eigen::Vector2d& half) {
+  const auto toBox = [&](const Eigen::Vector2d& p) -> Eigen::Vector2d { return R.transpose() * (p - middle); };
+  const auto boxGap = [&](const Eigen::Vector2d& u) { return (u - u.cwiseMax(-half).cwiseMin(half)).norm(); };
+  if (region.shape() == NoGoRegion::Shape::circle) return boxGap(toBox(region.center())) - region.radius();
+
+  const std::array<Eigen::Vector2d, 4> corners{
+      middle + R * Eigen::Vector2d(-half.x(), -half.y()), middle + R * Eigen::Vector2d(half.x(), -half.y()),
+      middle + R * Eigen::Vector2d(half.x(), half.y()), middle + R * Eigen::Vector2d(-half.x(), half.y())};
+  double nearest = kInfinity;
+  for (const Eigen::Vector2d& corner : corners) {
+    const double d = region.distance(corner.x(), corner.y());
+    if (d <= 0.0) return d;
+    nearest = std::min(nearest, d);
+  }
+  const auto& v = region.vertices();
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const double d = boxGap(toBox(v[i]));
+    if (d <= 0.0) return 0.0;
+    nearest = std::min(nearest, d);
+    const Eigen::Vector2d& next = v[(i + 1) % v.size()];
+    for (std::size_t k = 0; k < corners.size(); ++k)
+      if (segmentsCross(v[i], next, corners[k], corners[(k + 1) % corners.size()])) return 0.0;
+  }
+  return nearest;
+}
+
+std::string metres(double value) {
+  std::ostringstream out;
+  out << std::setprecision(3) << value;
+  return out.str();
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> Traversability::samples(const Eigen::Vector2d& lower, const Eigen::Vector2d& upper,
+                                                     double spacing) {
+  const Eigen::Vector2d size = upper - lower;
+  const int nx = std::max(1, static_cast<int>(std::ceil(size.x() / spacing)));
+  const int ny = std::max(1, static_cast<int>(std::ceil(size.y() / spacing)));
+  std::vector<Eigen::Vector2d> points;
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i)
+      points.push_back(lower + Eigen::Vector2d(size.x() * i / nx, size.y() * j / ny));
+  return points;
+}
+
+Traversability::Traversability(const Robot& robot, std::vector<NoGoRegion> no_go,
+                               std::shared_ptr<const GroundCells> cells)
+    : no_go_(std::move(no_go)), cells_(std::move(cells)) {
+  box_lower_ = Eigen::Vector2d::Constant(kInfinity);
+  box_upper_ = Eigen::Vector2d::Constant(-kInfinity);
+  Eigen::Vector2d feet_lower = box_lower_, feet_upper = box_upper_;
+  double vertical_reach = kInfinity;
+  for (const Leg& leg : robot.legs) {
+    leg_names_.push_back(leg.name);
+    const Eigen::Vector2d nominal = leg.nominal.head<2>(), range = leg.range.head<2>();
+    box_lower_ = box_lower_.cwiseMin(nominal - range);
+    box_upper_ = box_upper_.cwiseMax(nominal + range);
+    feet_lower = feet_lower.cwiseMin(nominal);
+    feet_upper = feet_upper.cwiseMax(nominal);
+    vertical_reach = std::min(vertical_reach, 2.0 * leg.range.z());
+    reach_samples_.push_back(samples(nominal - range, nominal + range, kCellSize));
+  }
+  max_step_ = kStepReachShare * vertical_reach;
+  body_middle_ = 0.5 * (box_lower_ + box_upper_);
+  body_samples_ = samples(box_lower_ - body_middle_, box_upper_ - body_middle_, kBodySampleSpacing);
+  foot_samples_ = samples(feet_lower, feet_upper, kBodySampleSpacing);
+}
+
+PoseCheck Traversability::check(double x, double y, double yaw) const {
+  const Eigen::Matrix2d R = yawRotation(yaw).topLeftCorner<2, 2>();
+  const Eigen::Vector2d com(x, y);
+  const GroundCells& cells = *cells_;
+
+  const Eigen::Vector2d middle = com + R * body_middle_;
+  const Eigen::Vector2d half = 0.5 * (box_upper_ - box_lower_);
+  for (const NoGoRegion& region : no_go_) {
+    const double d = rectangleDistance(region, middle, R, half);
+    if (d < kBodyClearance) return {PoseProblem::no_go, -1, d};
+  }
+
+  // The plane h ≈ a + g·u through the heights under the box. The samples form
+  // a grid symmetric about the box middle, so Σu = 0 and Σ u_x u_y = 0, and
+  // least squares gives g_x = Σ u_x h / Σ u_x², likewise g_y.
+  Eigen::Vector2d moment = Eigen::Vector2d::Zero(), spread = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& u : body_samples_) {
+    moment += u * cells.height(cells.cellAt(middle + R * u));
+    spread += u.cwiseProduct(u);
+  }
+  Eigen::Vector2d gradient = Eigen::Vector2d::Zero();
+  for (int a = 0; a < 2; ++a)
+    if (spread[a] > 0.0) gradient[a] = moment[a] / spread[a];
+  if (gradient.norm() > kMaxBodySlope) return {PoseProblem::slope, -1, gradient.norm()};
+
+  double low = kInfinity, high = -kInfinity;
+  for (const Eigen::Vector2d& u : foot_samples_) {
+    const double h = cells.height(cells.cellAt(com + R * u));
+    low = std::min(low, h);
+    high = std::max(high, h);
+  }
+  if (high - low > max_step_) return {PoseProblem::step, -1, high - low};
+
+  for (std::size_t leg = 0; leg < reach_samples_.size(); ++leg) {
+    const auto& reach = reach_samples_[leg];
+    const bool found = std::any_of(reach.begin(), reach.end(), [&](const Eigen::Vector2d& u) {
+      return cells.footholdAllowed(cells.cellAt(com + R * u));
+    });
+    if (!found) return {PoseProblem::no_foothold, static_cast<int>(leg), 0.0};
+  }
+  return {};
+}
+
+std::string Traversability::describe(const PoseCheck& c) const {
+  switch (c.problem) {
+    case PoseProblem::none:
+      return "the pose is traversable";
+    case PoseProblem::no_go:
+      return c.value <= 0.0 ? "the body overlaps a no-go region"
+                          : "the body comes within " + metres(c.value) + " m of a no-go region (it must keep " +
+                                metres(kBodyClearance) + " m)";
+    case PoseProblem::slope:
+      return "the ground under the body is too steep (slope " + metres(c.value) + ", at most " +
+             metres(kMaxBodySlope) + ")";
+    case PoseProblem::step:
+      return "the ground under the feet differs by " + metres(c.value) + " m in height (the legs reach " +
+             metres(max_step_) + " m)";
+    case PoseProblem::no_foothold:
+      return "leg " + leg_names_[static_cast<std::size_t>(c.leg)] +
+             " has no foothold within reach (a gap, a no-go region or steep ground)";
+  }
+  return "";
+}
+
+double Traversability::meanFootHeight(double x, double y, double yaw) const {
+  const Eigen::Matrix2d R = yawRotation(yaw).topLeftCorner<2, 2>();
+  double sum = 0.0;
+  for (const Eigen::Vector2d& u : foot_samples_) sum += cells_->height(cells_->cellAt(Eigen::Vector2d(x, y) + R * u));
+  return sum / static_cast<double>(foot_samples_.size());
+}
+
+}  // namespace kleg

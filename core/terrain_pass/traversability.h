@@ -1,0 +1,86 @@
+#pragma once
+/// Where the body may stand: the test a planner's state validity checker asks
+/// for a pose (x, y, ψ) of the CoM. The body is the box the legs can reach
+/// around it (each leg's nominal ± range, in the body frame), and a pose is
+/// traversable when
+/// - no point of that box comes within kBodyClearance of a no-go region,
+/// - the plane fitted to the ground under the box is less steep than kMaxBodySlope,
+/// - the ground under the feet (the rectangle of the nominal foot positions)
+///   varies by less than the vertical reach all legs share, kStepReachShare·2·min_λ b_λ^z
+///   (a step taller than that leaves some foot out of reach whatever the CoM
+///   height: the reach box is upright, R(ψ) turns only about z),
+/// - every leg's reach box holds at least one foothold cell (the body may pass
+///   over a gap, but each foot needs ground).
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "kleg/core/terrain_pass/ground_cells.h"
+#include "kleg/core/terrain/no_go_region.h"
+#include "kleg/core/scenario/robot.h"
+
+namespace kleg {
+
+/// Least distance from the body box to any no-go region [m], measured exactly
+/// between the rectangle and the circle or polygon.
+constexpr double kBodyClearance = 0.05;
+/// Spacing of the height samples under the body box and the feet [m]: fine
+/// enough to see both sides of every step under a body, coarse enough that a
+/// planner may check tens of thousands of poses.
+constexpr double kBodySampleSpacing = 0.1;
+/// Steepest mean ground under the body, the gradient of the least-squares
+/// plane through the heights under the box [m/m].
+constexpr double kMaxBodySlope = 0.4;
+/// Share of the vertical reach band the legs have in common (2·min_λ b_λ^z)
+/// that height differences under the feet may take, leaving the rest for the
+/// CoM to move.
+constexpr double kStepReachShare = 0.9;
+
+/// Why a pose is not traversable.
+enum class PoseProblem { none, no_go, slope, step, no_foothold };
+
+struct PoseCheck {
+  PoseProblem problem = PoseProblem::none;
+  int leg = -1;        ///< the leg without a foothold (no_foothold)
+  double value = 0.0;  ///< the offending distance [m], slope [m/m] or height difference [m]
+
+  bool ok() const { return problem == PoseProblem::none; }
+};
+
+class Traversability {
+ public:
+  Traversability(const Robot& robot, std::vector<NoGoRegion> no_go, std::shared_ptr<const GroundCells> cells);
+
+  PoseCheck check(double x, double y, double yaw) const;
+  /// A sentence for an error message: "the body comes within 0.02 m of a no-go region".
+  std::string describe(const PoseCheck& check) const;
+
+  /// Mean ground height under the feet (over the rectangle of the nominal
+  /// foot positions) at the pose [m], from the cells.
+  double meanFootHeight(double x, double y, double yaw) const;
+
+  /// The body box in the body frame [m].
+  const Eigen::Vector2d& boxLower() const { return box_lower_; }
+  const Eigen::Vector2d& boxUpper() const { return box_upper_; }
+  /// Height differences under the feet allowed at a pose [m].
+  double maxStep() const { return max_step_; }
+
+ private:
+  /// Sample points of a box in the body frame, at most `spacing` apart.
+  static std::vector<Eigen::Vector2d> samples(const Eigen::Vector2d& lower, const Eigen::Vector2d& upper,
+                                              double spacing);
+
+  std::vector<std::string> leg_names_;
+  std::vector<NoGoRegion> no_go_;
+  std::shared_ptr<const GroundCells> cells_;
+  Eigen::Vector2d box_lower_, box_upper_;
+  double max_step_ = 0.0;
+  std::vector<Eigen::Vector2d> body_samples_;  ///< body box, centred on its own middle
+  Eigen::Vector2d body_middle_;
+  std::vector<Eigen::Vector2d> foot_samples_;  ///< rectangle of the nominal feet
+  std::vector<std::vector<Eigen::Vector2d>> reach_samples_;  ///< per leg
+};
+
+}  // namespace kleg

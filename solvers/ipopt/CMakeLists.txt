@@ -1,0 +1,5 @@
+option(KLEG_WITH_IPOPT "Build the Ipopt solver adapter" ON)
+if(KLEG_WITH_IPOPT)
+  pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+  kleg_add_solver(NAME ipopt CLASS IpoptSolver HEADER ipopt_solver.h SOURCES ipopt_solver.cpp LIBRARIES PkgConfig::IPOPT)
+endif()
