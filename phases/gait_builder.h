@@ -2,7 +2,7 @@
 /// The `gait` section of a scenario: Δt and the phases, written out
 /// (`phases`) or generated from a named pattern (`pattern`).
 
-#include "kleg/core/scenario/config_node.h"
+#include "kleg/core/input/config_node.h"
 #include "kleg/core/scenario/robot.h"
 #include "kleg/core/scenario/scenario.h"
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "kleg/core/scenario/config_node.h"
+#include "kleg/core/input/config_node.h"
 #include "kleg/core/problem/phase.h"
 
 namespace kleg {

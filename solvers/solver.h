@@ -1,6 +1,6 @@
 #pragma once
 /// One interface for every NLP solver. An adapter sees only the assembled
-/// Problem (core/problem/problem.h) and the solve record (core/solve/); it
+/// Problem (core/nlp/problem.h) and the solve record (core/solve/); it
 /// knows nothing of phases or robots, and the rest of kleg knows no solver
 /// library, only this header.
 
@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "kleg/core/problem/problem.h"
+#include "kleg/core/nlp/problem.h"
 #include "kleg/core/solve/solver_options.h"
 #include "kleg/core/solve/solver_result.h"
 

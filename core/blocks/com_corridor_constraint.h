@@ -3,7 +3,7 @@
 
 #include <Eigen/Core>
 
-#include "kleg/core/problem/constraint_block.h"
+#include "kleg/core/nlp/constraint_block.h"
 
 namespace kleg {
 

@@ -1,7 +1,7 @@
 #pragma once
 #include <vector>
 
-#include "kleg/core/problem/constraint_block.h"
+#include "kleg/core/nlp/constraint_block.h"
 
 namespace kleg {
 

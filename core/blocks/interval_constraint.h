@@ -2,7 +2,7 @@
 /// The base of every time-sampled constraint: the same rows for each interval
 /// i of a phase, filled by one function per instance.
 
-#include "kleg/core/problem/constraint_block.h"
+#include "kleg/core/nlp/constraint_block.h"
 
 namespace kleg {
 

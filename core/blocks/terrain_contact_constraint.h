@@ -2,7 +2,7 @@
 #include <memory>
 #include <vector>
 
-#include "kleg/core/problem/constraint_block.h"
+#include "kleg/core/nlp/constraint_block.h"
 #include "kleg/core/terrain/terrain.h"
 
 namespace kleg {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "kleg/core/problem/contact_schedule.h"
-#include "kleg/core/problem/problem.h"
+#include "kleg/core/nlp/problem.h"
 #include "kleg/core/scenario/scenario.h"
 
 namespace kleg {

@@ -11,7 +11,7 @@
 
 #include "kleg/core/problem/contact_schedule.h"
 #include "kleg/core/problem/planning_problem.h"
-#include "kleg/core/problem/problem.h"
+#include "kleg/core/nlp/problem.h"
 #include "kleg/core/scenario/scenario.h"
 #include "kleg/core/problem/seed.h"
 

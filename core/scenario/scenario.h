@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "kleg/core/scenario/config_node.h"
+#include "kleg/core/input/config_node.h"
 #include "kleg/core/terrain/no_go_region.h"
 #include "kleg/core/scenario/robot.h"
 #include "kleg/core/solve/solver_options.h"

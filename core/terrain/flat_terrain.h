@@ -3,7 +3,7 @@
 
 #include <memory>
 
-#include "kleg/core/scenario/config_node.h"
+#include "kleg/core/input/config_node.h"
 #include "kleg/core/terrain/terrain.h"
 
 namespace kleg {

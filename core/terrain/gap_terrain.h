@@ -5,7 +5,7 @@
 
 #include <memory>
 
-#include "kleg/core/scenario/config_node.h"
+#include "kleg/core/input/config_node.h"
 #include "kleg/core/terrain/flat_terrain.h"
 
 namespace kleg {

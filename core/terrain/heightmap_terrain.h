@@ -11,7 +11,7 @@
 #include <memory>
 #include <vector>
 
-#include "kleg/core/scenario/config_node.h"
+#include "kleg/core/input/config_node.h"
 #include "kleg/core/terrain/terrain.h"
 
 namespace kleg {

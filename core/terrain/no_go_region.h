@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "kleg/core/scenario/config_node.h"
+#include "kleg/core/input/config_node.h"
 
 namespace kleg {
 

@@ -6,7 +6,7 @@
 
 #include <memory>
 
-#include "kleg/core/scenario/config_node.h"
+#include "kleg/core/input/config_node.h"
 #include "kleg/core/terrain/profile_terrain.h"
 
 namespace kleg {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "kleg/core/scenario/config_node.h"
+#include "kleg/core/input/config_node.h"
 #include "kleg/core/terrain/terrain.h"
 
 namespace kleg {

@@ -45,7 +45,7 @@
 
 #include "kleg/core/blocks/com_corridor_constraint.h"
 #include "kleg/core/problem/contact_schedule.h"
-#include "kleg/core/scenario/error.h"
+#include "kleg/core/input/error.h"
 #include "kleg/core/blocks/foothold_region_constraint.h"
 #include "kleg/core/terrain_pass/ground_cells.h"
 #include "kleg/core/problem/problem_builder.h"

@@ -5,7 +5,7 @@
 ///
 /// between two knots of the same flight. Linear in x, so its Hessian is empty.
 
-#include "kleg/core/problem/constraint_block.h"
+#include "kleg/core/nlp/constraint_block.h"
 #include "kleg/core/problem/planning_problem.h"
 
 namespace kleg::plugins {

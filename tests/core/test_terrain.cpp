@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "kleg/core/scenario/config_node.h"
-#include "kleg/core/scenario/error.h"
+#include "kleg/core/input/config_node.h"
+#include "kleg/core/input/error.h"
 #include "kleg/core/terrain/no_go_region.h"
 #include "kleg/core/terrain/terrain.h"
 #include "kleg/core/terrain/terrain_registry.h"

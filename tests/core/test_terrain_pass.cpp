@@ -7,7 +7,7 @@
 
 #include <set>
 
-#include "kleg/core/scenario/error.h"
+#include "kleg/core/input/error.h"
 #include "kleg/core/terrain_pass/ground_cells.h"
 #include "kleg/core/output/plan.h"
 #include "kleg/core/terrain_pass/terrain_pass.h"

@@ -4,8 +4,8 @@
 
 #include <Eigen/Core>
 
-#include "kleg/core/problem/constraint_block.h"
-#include "kleg/core/problem/problem.h"
+#include "kleg/core/nlp/constraint_block.h"
+#include "kleg/core/nlp/problem.h"
 
 namespace kleg::test {
 

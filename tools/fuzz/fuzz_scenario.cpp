@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "kleg/core/scenario/config_node.h"
-#include "kleg/core/scenario/error.h"
+#include "kleg/core/input/config_node.h"
+#include "kleg/core/input/error.h"
 #include "kleg/core/problem/planning_problem.h"
 #include "kleg/core/scenario/scenario.h"
 #include "kleg/phases/scenario_loader.h"

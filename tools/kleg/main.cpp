@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "commands.h"
-#include "kleg/core/scenario/error.h"
+#include "kleg/core/input/error.h"
 
 namespace {
 

@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "kleg/core/problem/constraint_block.h"
-#include "kleg/core/problem/quadratic_cost.h"
-#include "kleg/core/problem/sparse_writer.h"
-#include "kleg/core/problem/variable_block.h"
+#include "kleg/core/nlp/constraint_block.h"
+#include "kleg/core/nlp/quadratic_cost.h"
+#include "kleg/core/nlp/sparse_writer.h"
+#include "kleg/core/nlp/variable_block.h"
 
 namespace kleg {
 

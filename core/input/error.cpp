@@ -1,4 +1,4 @@
-#include "kleg/core/scenario/error.h"
+#include "kleg/core/input/error.h"
 
 namespace kleg {
 namespace {

@@ -1,4 +1,4 @@
-#include "kleg/core/problem/problem.h"
+#include "kleg/core/nlp/problem.h"
 
 #include <algorithm>
 #include <cmath>

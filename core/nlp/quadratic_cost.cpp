@@ -1,4 +1,4 @@
-#include "kleg/core/problem/quadratic_cost.h"
+#include "kleg/core/nlp/quadratic_cost.h"
 
 namespace kleg {
 

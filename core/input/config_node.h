@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "kleg/core/scenario/error.h"
+#include "kleg/core/input/error.h"
 
 namespace kleg {
 

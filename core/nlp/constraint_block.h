@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "kleg/core/problem/sparse_writer.h"
+#include "kleg/core/nlp/sparse_writer.h"
 
 namespace kleg {
 

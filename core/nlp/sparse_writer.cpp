@@ -1,4 +1,4 @@
-#include "kleg/core/problem/sparse_writer.h"
+#include "kleg/core/nlp/sparse_writer.h"
 
 #include <algorithm>
 #include <numeric>

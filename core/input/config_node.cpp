@@ -1,4 +1,4 @@
-#include "kleg/core/scenario/config_node.h"
+#include "kleg/core/input/config_node.h"
 
 #include <yaml-cpp/yaml.h>
 
