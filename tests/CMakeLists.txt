@@ -10,6 +10,7 @@ get_property(KLEG_SOLVER_TARGETS GLOBAL PROPERTY KLEG_SOLVER_TARGETS)
 target_link_libraries(kleg_tests PRIVATE kleg ${KLEG_SOLVER_TARGETS} GTest::gtest GTest::gtest_main)
 target_compile_definitions(kleg_tests PRIVATE
   KLEG_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+  KLEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   KLEG_BINARY="$<TARGET_FILE:kleg_cli>")
 add_dependencies(kleg_tests kleg_cli kleg_jump_phase kleg_not_a_plugin)
 
@@ -24,3 +25,7 @@ if(KLEG_TEST_PYTHON)
     COMMAND ${KLEG_TEST_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/plot -v)
   set_tests_properties(plot_script PROPERTIES ENVIRONMENT "KLEG_PLOT_SCRIPT=${PROJECT_SOURCE_DIR}/tools/plot/kleg_plot.py")
 endif()
+
+# Includes run one way only (tools/ci/layers.sh): the build's include roots
+# enforce it; this names the file and line.
+add_test(NAME include_layers COMMAND bash ${PROJECT_SOURCE_DIR}/tools/ci/layers.sh)

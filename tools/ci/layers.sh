@@ -49,7 +49,7 @@ while IFS= read -r file; do
     echo "$(layer "$file") -> $(layer "$target")" >> "$edges"
     [[ $file == core/* && $target == core/* ]] && echo "$(folder "$file") -> $(folder "$target")" >> "$core_edges"
   done < <(includes "$file")
-done < <(git ls-files '*.h' '*.cpp' '*.cpp.in')
+done < <(find core phases solvers tools tests -name '*.h' -o -name '*.cpp' -o -name '*.cpp.in' | LC_ALL=C sort)
 
 echo "include graph (count  from -> to):"
 sort "$edges" | uniq -c | awk '$2 != $4'
