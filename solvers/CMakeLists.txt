@@ -43,6 +43,6 @@ add_library(kleg_solvers SHARED solver_registry.cpp ${CMAKE_CURRENT_BINARY_DIR}/
 add_library(kleg::solvers ALIAS kleg_solvers)
 target_include_directories(kleg_solvers PRIVATE ${PROJECT_BINARY_DIR}/include/kleg_solver)
 target_compile_options(kleg_solvers PRIVATE -Wall -Wextra)
-set_target_properties(kleg_solvers PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+set_target_properties(kleg_solvers PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0 EXPORT_NAME solvers)
 target_link_libraries(kleg_solvers PUBLIC kleg_solver PRIVATE ${KLEG_SOLVER_TARGETS})
 set_property(GLOBAL APPEND PROPERTY KLEG_EXPORTED_TARGETS kleg_solvers)

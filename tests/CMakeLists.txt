@@ -3,6 +3,15 @@ include(GoogleTest)
 
 # One executable for every C++ test under tests/<area>/.
 file(GLOB KLEG_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
+# A backend's own tests only where it is built.
+foreach(backend ipopt:ipopt_solver nlopt_slsqp:nlopt_slsqp ceres:ceres_solver)
+  string(REPLACE ":" ";" pair ${backend})
+  list(GET pair 0 name)
+  list(GET pair 1 file)
+  if(NOT TARGET kleg_solver_${name})
+    list(REMOVE_ITEM KLEG_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/solvers/test_${file}.cpp)
+  endif()
+endforeach()
 add_executable(kleg_tests ${KLEG_TEST_SOURCES})
 target_compile_options(kleg_tests PRIVATE -Wall -Wextra)
 target_include_directories(kleg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

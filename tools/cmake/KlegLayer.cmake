@@ -26,6 +26,7 @@ function(kleg_layer target folder)
     $<BUILD_INTERFACE:${root}>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_options(${target} PRIVATE -Wall -Wextra)
-  set_target_properties(${target} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+  string(REGEX REPLACE "^kleg_" "" export_name ${target})
+  set_target_properties(${target} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0 EXPORT_NAME ${export_name})
   set_property(GLOBAL APPEND PROPERTY KLEG_EXPORTED_TARGETS ${target})
 endfunction()
