@@ -15,6 +15,8 @@ struct ContactRun {
   int last = 0;   ///< last interval, inclusive
 
   int length() const { return last - first + 1; }
+  /// The middle of the time the run covers, t_mid = (first + last + 1)Δt/2 [s].
+  double middleTime(double dt) const { return (first + last + 1) * dt / 2.0; }
 };
 
 class ContactSchedule {

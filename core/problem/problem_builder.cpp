@@ -3,11 +3,13 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "kleg/core/blocks/com_corridor_constraint.h"
 #include "kleg/core/blocks/fixed_value_constraint.h"
-#include "kleg/core/problem/rotation.h"
+#include "kleg/core/blocks/foothold_region_constraint.h"
 #include "kleg/core/blocks/terrain_contact_constraint.h"
-#include "kleg/core/terrain_pass/terrain_pass.h"
+#include "kleg/core/problem/nominal_foothold.h"
 #include "kleg/core/problem/phase.h"
+#include "kleg/core/terrain_pass/terrain_pass.h"
 
 namespace kleg {
 namespace {
@@ -19,6 +21,12 @@ Eigen::Vector3d externalForceOn(const Environment& env, double t_mid) {
   return total;
 }
 
+/// The entry for index i of a per-run or per-knot list of the seed, if any.
+template <class T>
+const T* entry(const std::vector<std::optional<T>>& list, std::size_t i) {
+  return i < list.size() && list[i] ? &*list[i] : nullptr;
+}
+
 }  // namespace
 
 Seed straightLineSeed(const Scenario& scenario) {
@@ -28,7 +36,8 @@ Seed straightLineSeed(const Scenario& scenario) {
   return seed;
 }
 
-ProblemBuilder::ProblemBuilder(std::shared_ptr<const Scenario> scenario, const Seed& seed)
+ProblemBuilder::ProblemBuilder(std::shared_ptr<const Scenario> scenario, std::vector<PhaseSpan> spans,
+                               std::shared_ptr<const ContactSchedule> schedule, const Seed& seed)
     : scenario_(std::move(scenario)) {
   const Scenario& s = *scenario_;
   const int K = s.robot.legCount();
@@ -37,8 +46,15 @@ ProblemBuilder::ProblemBuilder(std::shared_ptr<const Scenario> scenario, const S
   layout_.leg_count = K;
   layout_.interval_count = N;
   layout_.knot_count = N + 1;
-  layout_.spans = phaseSpans(s.gait.phases, s.gait.dt, K);
-  layout_.schedule = std::make_shared<ContactSchedule>(layout_.spans, K, N);
+  layout_.spans = std::move(spans);
+  layout_.schedule = std::move(schedule);
+  if (layout_.schedule->legCount() != K || layout_.schedule->intervalCount() != N)
+    throw std::logic_error("the contact schedule is not the scenario's");
+  const std::size_t runs = layout_.schedule->runs().size();
+  if ((!seed.footholds.empty() && seed.footholds.size() != runs) ||
+      (!seed.foothold_regions.empty() && seed.foothold_regions.size() != runs) ||
+      (!seed.corridor.empty() && seed.corridor.size() != static_cast<std::size_t>(N + 1)))
+    throw std::logic_error("the seed was made for another contact schedule or horizon");
   layout_.force.assign(static_cast<std::size_t>(N * K), -1);
 
   const ReferencePath& path = *seed.path;
@@ -104,16 +120,15 @@ void ProblemBuilder::addFootholds(const Seed& seed) {
   const Scenario& s = *scenario_;
   const Terrain& terrain = *s.environment.terrain;
   std::vector<int> per_leg(static_cast<std::size_t>(layout_.leg_count), 0);
-  for (const ContactRun& run : layout_.schedule->runs()) {
+  const auto& runs = layout_.schedule->runs();
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const ContactRun& run = runs[r];
     Eigen::Vector3d desired;
-    const auto snapped = seed.footholds.find({run.leg, run.first});
-    if (snapped != seed.footholds.end()) {
-      desired = snapped->second;
+    if (const Eigen::Vector3d* snapped = entry(seed.footholds, r)) {
+      desired = *snapped;
     } else {
-      // S_d = c_ref(t_mid) + R(ψ(t_mid)) r_λ, on the terrain.
-      const double t_mid = (run.first + run.last + 1) * layout_.dt / 2.0;
-      desired = seed.path->position(t_mid) +
-                yawRotation(seed.path->yaw(t_mid)) * s.robot.legs[static_cast<std::size_t>(run.leg)].nominal;
+      // S_d on the terrain.
+      desired = nominalFoothold(*seed.path, run, layout_.dt, s.robot.legs[static_cast<std::size_t>(run.leg)].nominal);
       desired.z() = terrain.height(desired.x(), desired.y());
     }
     reference_.footholds.push_back(desired);
@@ -123,6 +138,32 @@ void ProblemBuilder::addFootholds(const Seed& seed) {
   }
   if (!layout_.foothold.empty())
     addConstraint(std::make_unique<TerrainContactConstraint>(layout_.foothold, s.environment.terrain));
+}
+
+void ProblemBuilder::addFootholdRegions(const Seed& seed) {
+  std::vector<int> footholds;
+  std::vector<GroundBox> regions;
+  for (std::size_t r = 0; r < layout_.foothold.size(); ++r) {
+    if (const GroundBox* box = entry(seed.foothold_regions, r)) {
+      footholds.push_back(layout_.foothold[r]);
+      regions.push_back(*box);
+    }
+  }
+  if (!footholds.empty()) addConstraint(std::make_unique<FootholdRegionConstraint>(footholds, regions));
+}
+
+void ProblemBuilder::addCorridor(const Seed& seed) {
+  std::vector<int> com;
+  std::vector<Eigen::Vector2d> centers;
+  std::vector<double> radii;
+  for (int i = 0; i < layout_.knot_count; ++i) {
+    if (const CorridorDisc* disc = entry(seed.corridor, static_cast<std::size_t>(i))) {
+      com.push_back(layout_.comIndex(i));
+      centers.push_back(disc->center);
+      radii.push_back(disc->radius);
+    }
+  }
+  if (!com.empty()) addConstraint(std::make_unique<ComCorridorConstraint>(com, centers, radii));
 }
 
 void ProblemBuilder::addBoundaryConditions() {
@@ -174,17 +215,24 @@ PlanningProblem ProblemBuilder::finish() {
   return PlanningProblem{scenario_, std::move(layout_), std::move(reference_), std::move(problem)};
 }
 
-PlanningProblem ProblemBuilder::assemble(std::shared_ptr<const Scenario> scenario, const Seed& seed) {
-  ProblemBuilder builder(std::move(scenario), seed);
+PlanningProblem ProblemBuilder::assemble(std::shared_ptr<const Scenario> scenario, std::vector<PhaseSpan> spans,
+                                         std::shared_ptr<const ContactSchedule> schedule, const Seed& seed) {
+  ProblemBuilder builder(std::move(scenario), std::move(spans), std::move(schedule), seed);
   for (const PhaseSpan& span : builder.layout_.spans)
     builder.scenario().gait.phases[static_cast<std::size_t>(span.index)]->contribute(span, builder);
-  for (const auto& extend : seed.extensions) extend(builder);
+  builder.addFootholdRegions(seed);
+  builder.addCorridor(seed);
   return builder.finish();
 }
 
 PlanningProblem assemble(std::shared_ptr<const Scenario> scenario) {
-  const Seed seed = scenario->planner.enabled ? terrainPassSeed(*scenario) : straightLineSeed(*scenario);
-  return ProblemBuilder::assemble(std::move(scenario), seed);
+  // One schedule for the terrain pass and the assembler: the seed's per-run
+  // data follows its runs.
+  const Scenario& s = *scenario;
+  std::vector<PhaseSpan> spans = phaseSpans(s.gait.phases, s.gait.dt, s.robot.legCount());
+  auto schedule = std::make_shared<const ContactSchedule>(spans, s.robot.legCount(), s.gait.intervalCount());
+  const Seed seed = s.planner.enabled ? terrainPassSeed(s, *schedule) : straightLineSeed(s);
+  return ProblemBuilder::assemble(std::move(scenario), std::move(spans), std::move(schedule), seed);
 }
 
 }  // namespace kleg

@@ -1,8 +1,9 @@
 #pragma once
-/// The assembler. It lays the phases on the time grid, owns the knot states
-/// (c, l, k) and the footholds of the contact runs, and collects the blocks
-/// every phase contributes into one Problem. Blocks refer to variables by
-/// indices resolved here, once.
+/// The assembler. It takes the phases laid on the time grid and their
+/// contact schedule, owns the knot states (c, l, k) and the footholds of the
+/// contact runs, collects the blocks every phase contributes into one Problem
+/// and, after the phases, adds the foothold regions and the CoM corridor the
+/// seed asks for. Blocks refer to variables by indices resolved here, once.
 
 #include <Eigen/Core>
 #include <memory>
@@ -19,7 +20,11 @@ namespace kleg {
 
 class ProblemBuilder {
  public:
-  ProblemBuilder(std::shared_ptr<const Scenario> scenario, const Seed& seed);
+  /// `spans` and `schedule` are the scenario's phases on the grid
+  /// (phaseSpans) and the schedule built from them; the seed's per-run data
+  /// follows schedule->runs().
+  ProblemBuilder(std::shared_ptr<const Scenario> scenario, std::vector<PhaseSpan> spans,
+                 std::shared_ptr<const ContactSchedule> schedule, const Seed& seed);
 
   // The context a phase builds on.
   const Scenario& scenario() const { return *scenario_; }
@@ -37,18 +42,21 @@ class ProblemBuilder {
   void addConstraint(std::unique_ptr<ConstraintBlock> block);
   void addCost(QuadraticCost cost);
 
-  /// Runs the phases and extensions and returns the assembled problem.
-  static PlanningProblem assemble(std::shared_ptr<const Scenario> scenario, const Seed& seed);
+  /// Runs the phases, adds the seed's foothold regions and corridor and
+  /// returns the assembled problem.
+  static PlanningProblem assemble(std::shared_ptr<const Scenario> scenario, std::vector<PhaseSpan> spans,
+                                  std::shared_ptr<const ContactSchedule> schedule, const Seed& seed);
 
  private:
   void addStates();
   void addFootholds(const Seed& seed);
+  void addFootholdRegions(const Seed& seed);
+  void addCorridor(const Seed& seed);
   void addBoundaryConditions();
   void addMomentumCost();
   PlanningProblem finish();
 
   std::shared_ptr<const Scenario> scenario_;
-  std::vector<PhaseSpan> spans_;
   Layout layout_;
   KnotReference reference_;
   std::vector<VariableBlock> variables_;

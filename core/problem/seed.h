@@ -1,31 +1,39 @@
 #pragma once
 /// What the terrain pass (or, without one, the straight line) hands the
-/// assembler: the reference path, the footholds it chose, and any extra
-/// constraint blocks the environment asks for (safe foothold regions, a
-/// corridor around the path). On flat ground without regions there are none,
-/// so the problem is exactly SPEC section 1's.
+/// assembler, as data: the reference path, the footholds it chose, the box of
+/// good ground each foothold keeps to and the disc around the path the CoM
+/// keeps to. The assembler turns the boxes into a FootholdRegionConstraint
+/// and the discs into a ComCorridorConstraint. On flat ground without regions
+/// there are neither, so the problem is exactly SPEC section 1's.
 
 #include <Eigen/Core>
-#include <functional>
-#include <map>
 #include <memory>
-#include <utility>
+#include <optional>
 #include <vector>
 
 #include "kleg/core/problem/reference_path.h"
+#include "kleg/core/terrain/ground_box.h"
 
 namespace kleg {
 
-class ProblemBuilder;
 struct Scenario;
+
+/// The disc ‖c_i^{xy} − center‖ ≤ radius the CoM keeps to at one knot.
+struct CorridorDisc {
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();  ///< p_i [m]
+  double radius = 0.0;                               ///< ρ_i > 0 [m]
+};
 
 struct Seed {
   std::shared_ptr<const ReferencePath> path;
-  /// Snapped footholds by (leg, first interval of the run); a run missing here
-  /// gets the nominal foothold of SPEC section 1.
-  std::map<std::pair<int, int>, Eigen::Vector3d> footholds;
-  /// Extra blocks, added after the phases.
-  std::vector<std::function<void(ProblemBuilder&)>> extensions;
+  /// Per contact run, in the order of ContactSchedule::runs(): the snapped
+  /// foothold. A run without one (or an empty list) gets the nominal
+  /// foothold of SPEC section 1.
+  std::vector<std::optional<Eigen::Vector3d>> footholds;
+  /// Per contact run: the box its foothold stays in, where one applies.
+  std::vector<std::optional<GroundBox>> foothold_regions;
+  /// Per knot: the disc the CoM stays in, where one applies.
+  std::vector<std::optional<CorridorDisc>> corridor;
 };
 
 /// The seed without a terrain pass: the minimum-jerk straight line.

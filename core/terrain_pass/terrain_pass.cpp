@@ -36,20 +36,17 @@
 #include <cmath>
 #include <functional>
 #include <iomanip>
-#include <map>
 #include <memory>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
 
-#include "kleg/core/blocks/com_corridor_constraint.h"
 #include "kleg/core/problem/contact_schedule.h"
-#include "kleg/core/scenario/error.h"
-#include "kleg/core/blocks/foothold_region_constraint.h"
-#include "kleg/core/terrain_pass/ground_cells.h"
-#include "kleg/core/problem/problem_builder.h"
+#include "kleg/core/problem/nominal_foothold.h"
 #include "kleg/core/problem/rotation.h"
+#include "kleg/core/scenario/error.h"
+#include "kleg/core/terrain_pass/ground_cells.h"
 #include "kleg/core/scenario/scenario.h"
 #include "kleg/core/terrain_pass/timed_path.h"
 #include "kleg/core/terrain_pass/traversability.h"
@@ -172,7 +169,7 @@ GroundBox localExtent(const NoGoRegion& region, const OrientedBox& frame) {
 class TerrainPass {
  public:
   explicit TerrainPass(const Scenario& scenario);
-  Seed run();
+  Seed run(const ContactSchedule& schedule);
 
  private:
   OrientedBox planningArea() const;
@@ -312,7 +309,7 @@ std::vector<Eigen::Vector2d> TerrainPass::planBodyPath(double yaw) const {
   return waypoints;
 }
 
-Seed TerrainPass::run() {
+Seed TerrainPass::run(const ContactSchedule& schedule) {
   const Scenario& s = scenario_;
   const Eigen::Vector2d start = s.task.start, goal = s.task.goal;
   const bool moves = (goal - start).norm() >= kPointPathLength;
@@ -337,62 +334,36 @@ Seed TerrainPass::run() {
 
   // Footholds: the nominal place at the middle of each contact run, moved to
   // the nearest foothold cell within the leg's reach.
-  const int K = s.robot.legCount(), N = s.gait.intervalCount();
-  const ContactSchedule schedule(phaseSpans(s.gait.phases, s.gait.dt, K), K, N);
-  std::map<std::pair<int, int>, GroundBox> boxes;
+  const bool keep_off_bad_ground = cells_->anyFootholdRefused();
   for (const ContactRun& run : schedule.runs()) {
     const Leg& leg = s.robot.legs[static_cast<std::size_t>(run.leg)];
-    const double t_mid = (run.first + run.last + 1) * s.gait.dt / 2.0;
+    const double t_mid = run.middleTime(s.gait.dt);
     const double psi = path->yaw(t_mid);
-    const Eigen::Vector2d target = (path->position(t_mid) + yawRotation(psi) * leg.nominal).head<2>();
+    const Eigen::Vector2d target = nominalFoothold(*path, run, s.gait.dt, leg.nominal).head<2>();
     const std::optional<Eigen::Vector2d> snapped =
         cells_->nearestFoothold(target, target, psi, leg.range.head<2>());
     if (!snapped)
       throw error("environment", "no foothold within reach of leg " + leg.name + " at t = " + number(t_mid) +
                                      " s near " + point(target) +
                                      " (a gap, a no-go region or steep ground covers its whole range)");
-    seed.footholds[{run.leg, run.first}] = {snapped->x(), snapped->y(), terrain.height(snapped->x(), snapped->y())};
+    seed.footholds.emplace_back(Eigen::Vector3d(snapped->x(), snapped->y(), terrain.height(snapped->x(), snapped->y())));
+    // Bad ground to keep the feet off: each foothold stays in its box.
     const Eigen::Vector2d reach = yawRotation(psi).topLeftCorner<2, 2>().cwiseAbs() * leg.range.head<2>();
-    boxes[{run.leg, run.first}] = cells_->footholdBox(*snapped, reach);
+    seed.foothold_regions.push_back(keep_off_bad_ground ? std::optional<GroundBox>(cells_->footholdBox(*snapped, reach))
+                                                        : std::nullopt);
   }
 
-  // Bad ground to keep the feet off: each foothold stays in its box.
-  if (cells_->anyFootholdRefused()) {
-    seed.extensions.push_back([boxes](ProblemBuilder& builder) {
-      const Layout& layout = builder.layout();
-      const auto& runs = layout.schedule->runs();
-      std::vector<int> footholds;
-      std::vector<GroundBox> regions;
-      for (std::size_t r = 0; r < runs.size(); ++r) {
-        const auto box = boxes.find({runs[r].leg, runs[r].first});
-        if (box == boxes.end()) continue;
-        footholds.push_back(layout.foothold[r]);
-        regions.push_back(box->second);
-      }
-      if (!footholds.empty()) builder.addConstraint(std::make_unique<FootholdRegionConstraint>(footholds, regions));
-    });
-  }
-
-  // No-go regions: the CoM stays in a corridor around the reference.
+  // No-go regions: the CoM stays in a disc around the reference at every knot,
+  // half as wide as the reference is far from the nearest region.
   if (!s.environment.no_go.empty()) {
-    seed.extensions.push_back([](ProblemBuilder& builder) {
-      const Layout& layout = builder.layout();
-      const auto& regions = builder.scenario().environment.no_go;
-      std::vector<int> com;
-      std::vector<Eigen::Vector2d> centers;
-      std::vector<double> radii;
-      for (int i = 0; i < layout.knot_count; ++i) {
-        const Eigen::Vector2d p = builder.reference().com[static_cast<std::size_t>(i)].head<2>();
-        double nearest = kInfinity;
-        for (const NoGoRegion& region : regions) nearest = std::min(nearest, region.distance(p.x(), p.y()));
-        if (!(nearest > 0.0))
-          throw std::logic_error("the reference path enters a no-go region at knot " + std::to_string(i));
-        com.push_back(layout.comIndex(i));
-        centers.push_back(p);
-        radii.push_back(0.5 * nearest);
-      }
-      builder.addConstraint(std::make_unique<ComCorridorConstraint>(com, centers, radii));
-    });
+    for (int i = 0; i <= schedule.intervalCount(); ++i) {
+      const Eigen::Vector2d p = path->position(i * s.gait.dt).head<2>();
+      double nearest = kInfinity;
+      for (const NoGoRegion& region : s.environment.no_go) nearest = std::min(nearest, region.distance(p.x(), p.y()));
+      if (!(nearest > 0.0))
+        throw std::logic_error("the reference path enters a no-go region at knot " + std::to_string(i));
+      seed.corridor.push_back(CorridorDisc{p, 0.5 * nearest});
+    }
   }
   return seed;
 }
@@ -405,10 +376,10 @@ std::vector<std::string> terrainPassPlanners() {
   return names;
 }
 
-Seed terrainPassSeed(const Scenario& scenario) {
+Seed terrainPassSeed(const Scenario& scenario, const ContactSchedule& schedule) {
   std::lock_guard<std::mutex> lock(passMutex());
   TerrainPass pass(scenario);
-  return pass.run();
+  return pass.run(schedule);
 }
 
 }  // namespace kleg

@@ -4,10 +4,10 @@
 /// is simplified, smoothed and timed over the horizon (timed_path.h), and each
 /// contact run gets a foothold near its nominal place along that path, moved
 /// to the nearest cell a foot may stand on (ground_cells.h). Where the ground
-/// has cells a foot must avoid, the seed also keeps every foothold in a box of
-/// good cells (FootholdRegionConstraint) and, with no-go regions, the CoM in a
-/// corridor around the path (ComCorridorConstraint). OMPL stays inside the
-/// source file.
+/// has cells a foot must avoid, the seed also gives every foothold a box of
+/// good cells and, with no-go regions, every knot a disc around the path for
+/// the CoM; the assembler makes the blocks. OMPL stays inside the source
+/// file.
 ///
 /// Repeatability: OMPL draws every random generator's seed from one
 /// process-wide generator. The pass re-seeds it with planner.seed before it
@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "kleg/core/problem/contact_schedule.h"
 #include "kleg/core/problem/seed.h"
 
 namespace kleg {
@@ -34,10 +35,11 @@ constexpr unsigned kOptimizingIterations = 1000;
 /// The names planner.planner accepts, in the order `kleg list` shows them.
 std::vector<std::string> terrainPassPlanners();
 
-/// The seed of the terrain pass. InputError when planner.planner is unknown,
-/// when the start or goal pose is not traversable, when the planner finds no
-/// path ("no path from start to goal: …") or a contact run has no foothold
-/// within the leg's reach.
-Seed terrainPassSeed(const Scenario& scenario);
+/// The seed of the terrain pass, with one foothold per run of `schedule`
+/// (the scenario's). InputError when planner.planner is unknown, when the
+/// start or goal pose is not traversable, when the planner finds no path
+/// ("no path from start to goal: …") or a contact run has no foothold within
+/// the leg's reach.
+Seed terrainPassSeed(const Scenario& scenario, const ContactSchedule& schedule);
 
 }  // namespace kleg

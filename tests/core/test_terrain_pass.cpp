@@ -106,7 +106,7 @@ TEST_F(AroundNoGoRegions, NoFootholdStandsInARegion) {
 
 TEST_F(AroundNoGoRegions, TheBodyPathNeverCrossesARegion) {
   const Scenario& s = *solved_->problem.scenario;
-  const Seed seed = terrainPassSeed(s);
+  const Seed seed = terrainPassSeed(s, scheduleOf(s));
   const double T = s.gait.duration();
   for (int k = 0; k <= 400; ++k) EXPECT_GT(nearestRegion(s, seed.path->position(T * k / 400)), 0.0);
   for (const Eigen::Vector3d& c : solved_->plan.com) EXPECT_GT(nearestRegion(s, c), 0.0);
@@ -152,7 +152,7 @@ TEST(TerrainPass, TheSeedIsUsed) {
   const auto reference = [&](int seed) {
     const std::string planner = "{enabled: true, planner: RRTConnect, time_limit: 2.0, seed: " + std::to_string(seed) + "}";
     const auto s = scenarioFrom(passScenario(world, "[1.5, 0.0]", 7, planner));
-    return terrainPassSeed(*s).path->position(s->gait.duration() / 2);
+    return terrainPassSeed(*s, scheduleOf(*s)).path->position(s->gait.duration() / 2);
   };
   const Eigen::Vector3d one = reference(1);
   EXPECT_EQ(one, reference(1));
@@ -168,7 +168,7 @@ TEST(TerrainPass, OtherPlannersFindARepeatablePath) {
     // The optimizing planners stop at their iteration cap long before the time limit.
     const std::string planner = std::string("{enabled: true, planner: ") + name + ", time_limit: 20, seed: 4}";
     const auto s = scenarioFrom(passScenario(world, "[1.5, 0.0]", 7, planner));
-    const Seed a = terrainPassSeed(*s), b = terrainPassSeed(*s);
+    const Seed a = terrainPassSeed(*s, scheduleOf(*s)), b = terrainPassSeed(*s, scheduleOf(*s));
     const double T = s->gait.duration();
     for (int k = 0; k <= 20; ++k) {
       EXPECT_EQ(a.path->position(T * k / 20), b.path->position(T * k / 20));
@@ -187,7 +187,7 @@ TEST(TerrainPass, WalksInEveryDirectionGoAroundTheRegionToTheGoal) {
                               std::to_string(middle.y()) + ", 0.15]}]}";
     const std::string target = "[" + std::to_string(goal.x()) + ", " + std::to_string(goal.y()) + "]";
     const auto s = scenarioFrom(passScenario(world, target, 7));
-    const Seed seed = terrainPassSeed(*s);
+    const Seed seed = terrainPassSeed(*s, scheduleOf(*s));
     const double T = s->gait.duration();
     for (int k = 0; k <= 40; ++k) EXPECT_GT(nearestRegion(*s, seed.path->position(T * k / 40)), 0.0) << k;
     EXPECT_LT((seed.path->position(T).head<2>() - goal).norm(), 1e-9);
@@ -209,7 +209,7 @@ TEST(TerrainPass, ADiagonalWalkNeedsNoMoreGroundThanTheSameWalkAlongX) {
   for (const char* goal : {"[20.0, 0.0]", "[14.14, 14.14]"}) {
     SCOPED_TRACE(goal);
     const auto s = scenarioFrom(passScenario("{terrain: {type: flat}}", goal, 5));
-    EXPECT_NO_THROW(terrainPassSeed(*s));
+    EXPECT_NO_THROW(terrainPassSeed(*s, scheduleOf(*s)));
   }
   expectInputError(passScenario("{terrain: {type: flat}}", "[80.0, 0.0]", 5), "too large for the terrain pass");
 }

@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "kleg/core/problem/contact_schedule.h"
 #include "kleg/core/problem/planning_problem.h"
 #include "kleg/core/scenario/scenario.h"
 #include "kleg/phases/scenario_loader.h"
@@ -53,5 +54,11 @@ inline std::shared_ptr<const Scenario> scenarioFrom(const std::string& yaml, con
 }
 
 inline PlanningProblem problemFrom(const std::string& yaml) { return assemble(scenarioFrom(yaml)); }
+
+/// The contact schedule assemble() builds for the scenario.
+inline ContactSchedule scheduleOf(const Scenario& s) {
+  return ContactSchedule(phaseSpans(s.gait.phases, s.gait.dt, s.robot.legCount()), s.robot.legCount(),
+                         s.gait.intervalCount());
+}
 
 }  // namespace kleg::test

@@ -1,0 +1,19 @@
+#pragma once
+/// Where a contact run's foot goes on the reference: the leg's nominal
+/// position beside the CoM at the middle of the run,
+///   c_ref(t_mid) + R(ψ(t_mid)) r_λ,
+/// SPEC section 1's S_d before its z is put on the terrain. The assembler
+/// takes it as S_d; the terrain pass snaps it to good ground.
+
+#include <Eigen/Core>
+
+#include "kleg/core/problem/contact_schedule.h"
+#include "kleg/core/problem/reference_path.h"
+
+namespace kleg {
+
+/// [m]; `nominal` is r_λ in the body frame.
+Eigen::Vector3d nominalFoothold(const ReferencePath& path, const ContactRun& run, double dt,
+                                const Eigen::Vector3d& nominal);
+
+}  // namespace kleg
