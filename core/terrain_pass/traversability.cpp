@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <iomanip>
-#include <sstream>
 
 #include "kleg/core/problem/rotation.h"
+#include "kleg/core/terrain_pass/pass_text.h"
 
 namespace kleg {
 namespace {
@@ -54,12 +53,6 @@ double rectangleDistance(const NoGoRegion& region, const Eigen::Vector2d& middle
       if (segmentsCross(v[i], next, corners[k], corners[(k + 1) % corners.size()])) return 0.0;
   }
   return nearest;
-}
-
-std::string metres(double value) {
-  std::ostringstream out;
-  out << std::setprecision(3) << value;
-  return out.str();
 }
 
 }  // namespace
@@ -148,14 +141,14 @@ std::string Traversability::describe(const PoseCheck& c) const {
       return "the pose is traversable";
     case PoseProblem::no_go:
       return c.value <= 0.0 ? "the body overlaps a no-go region"
-                          : "the body comes within " + metres(c.value) + " m of a no-go region (it must keep " +
-                                metres(kBodyClearance) + " m)";
+                          : "the body comes within " + shortNumber(c.value) + " m of a no-go region (it must keep " +
+                                shortNumber(kBodyClearance) + " m)";
     case PoseProblem::slope:
-      return "the ground under the body is too steep (slope " + metres(c.value) + ", at most " +
-             metres(kMaxBodySlope) + ")";
+      return "the ground under the body is too steep (slope " + shortNumber(c.value) + ", at most " +
+             shortNumber(kMaxBodySlope) + ")";
     case PoseProblem::step:
-      return "the ground under the feet differs by " + metres(c.value) + " m in height (the legs reach " +
-             metres(max_step_) + " m)";
+      return "the ground under the feet differs by " + shortNumber(c.value) + " m in height (the legs reach " +
+             shortNumber(max_step_) + " m)";
     case PoseProblem::no_foothold:
       return "leg " + leg_names_[static_cast<std::size_t>(c.leg)] +
              " has no foothold within reach (a gap, a no-go region or steep ground)";

@@ -123,6 +123,33 @@ TEST_F(AroundNoGoRegions, TheFeetOnlyGetBoxesAndTheComACorridorWhenThereIsBadGro
   EXPECT_EQ(names.count("com corridor"), 1u);
 }
 
+TEST_F(AroundNoGoRegions, TheSeedCarriesEveryBoxAndDiscTheBlocksAreMadeOf) {
+  const Scenario& s = *solved_->problem.scenario;
+  const ContactSchedule schedule = scheduleOf(s);
+  const Seed seed = terrainPassSeed(s, schedule);
+  ASSERT_EQ(seed.footholds.size(), schedule.runs().size());
+  ASSERT_EQ(seed.foothold_regions.size(), schedule.runs().size());
+  for (std::size_t r = 0; r < schedule.runs().size(); ++r) {
+    ASSERT_TRUE(seed.footholds[r] && seed.foothold_regions[r]) << "run " << r;
+    EXPECT_TRUE(seed.foothold_regions[r]->contains(seed.footholds[r]->head<2>())) << "run " << r;
+  }
+  ASSERT_EQ(seed.corridor.size(), static_cast<std::size_t>(s.gait.intervalCount() + 1));
+  for (const auto& disc : seed.corridor) {
+    ASSERT_TRUE(disc);
+    EXPECT_GT(disc->radius, 0.0);
+    EXPECT_LT(disc->radius, nearestRegion(s, {disc->center.x(), disc->center.y(), 0.0}));
+  }
+  // The assembler made one row pair per box and one row per disc, from that data.
+  for (const auto& block : solved_->problem.problem.constraintBlocks()) {
+    if (block->name() == "foothold regions") {
+      EXPECT_EQ(block->rows(), 2 * static_cast<int>(schedule.runs().size()));
+    }
+    if (block->name() == "com corridor") {
+      EXPECT_EQ(block->rows(), s.gait.intervalCount() + 1);
+    }
+  }
+}
+
 TEST(TerrainPass, OnFlatOpenGroundTheProblemIsSpecSectionOnes) {
   const std::string with_pass = passScenario("{terrain: {type: flat}}", "[0.5, 0.0]", 2);
   const std::string without = passScenario("{terrain: {type: flat}}", "[0.5, 0.0]", 2, "{enabled: false}");

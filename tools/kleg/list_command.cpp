@@ -2,7 +2,7 @@
 #include <cstdio>
 
 #include "commands.h"
-#include "kleg/core/terrain_pass/terrain_pass.h"
+#include "kleg/core/terrain_pass/planner_catalogue.h"
 #include "kleg/core/terrain/terrain_registry.h"
 #include "kleg/phases/gait_builder.h"
 #include "kleg/phases/gait_pattern.h"
