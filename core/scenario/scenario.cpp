@@ -1,6 +1,7 @@
 #include "kleg/core/scenario/scenario.h"
 
 #include <cmath>
+#include <utility>
 
 #include "kleg/core/terrain/terrain_registry.h"
 #include "kleg/core/problem/phase.h"
@@ -108,11 +109,32 @@ Weights loadWeights(const ConfigNode& root) {
   return w;
 }
 
+/// The terrain pass's limits, by key: each positive and finite.
+constexpr std::pair<const char*, double PlannerSettings::*> kPlannerLimits[] = {
+    {"max_body_slope", &PlannerSettings::max_body_slope},
+    {"max_foothold_slope", &PlannerSettings::max_foothold_slope},
+    {"step_reach_share", &PlannerSettings::step_reach_share},
+    {"body_clearance", &PlannerSettings::body_clearance},
+    {"foot_clearance", &PlannerSettings::foot_clearance},
+    {"area_margin", &PlannerSettings::area_margin},
+    {"max_detour", &PlannerSettings::max_detour},
+    {"max_ground_cells", &PlannerSettings::max_ground_cells},
+};
+
+/// Reports the first field `validate()` refuses at its key, as "key: why".
+void failIfInvalid(const ConfigNode& node, const std::string& why) {
+  if (why.empty()) return;
+  const std::string key = why.substr(0, why.find(':'));
+  (node.has(key) ? node[key] : node).fail(why.substr(why.find(':') + 2));
+}
+
 PlannerSettings loadPlanner(const ConfigNode& root) {
   PlannerSettings p;
   if (!root.has("planner")) return p;
   const ConfigNode node = root["planner"];
-  node.allowOnly({"enabled", "planner", "time_limit", "seed"});
+  std::vector<std::string> keys{"enabled", "planner", "time_limit", "seed"};
+  for (const auto& [key, field] : kPlannerLimits) keys.push_back(key);
+  node.allowOnly(keys);
   p.enabled = node.boolean("enabled", false);
   p.planner = node.text("planner", p.planner);
   if (node.has("time_limit")) p.time_limit = node["time_limit"].positive();
@@ -121,6 +143,9 @@ PlannerSettings loadPlanner(const ConfigNode& root) {
     if (seed < 0) node["seed"].fail("must not be negative");
     p.seed = static_cast<unsigned>(seed);
   }
+  for (const auto& [key, field] : kPlannerLimits)
+    if (node.has(key)) p.*field = node[key].positive();
+  failIfInvalid(node, p.validate());
   return p;
 }
 
@@ -143,14 +168,19 @@ SolverOptions loadSolver(const ConfigNode& root) {
     s.limited_memory = h == "limited-memory";
   }
   s.verbose = node.boolean("verbose", true);
-  if (const std::string why = s.validate(); !why.empty()) {
-    const std::string key = why.substr(0, why.find(':'));
-    (node.has(key) ? node[key] : node).fail(why.substr(why.find(':') + 2));
-  }
+  failIfInvalid(node, s.validate());
   return s;
 }
 
 }  // namespace
+
+std::string PlannerSettings::validate() const {
+  if (!(time_limit > 0.0)) return "time_limit: must be positive";
+  for (const auto& [key, field] : kPlannerLimits)
+    if (!(this->*field > 0.0) || !std::isfinite(this->*field)) return std::string(key) + ": must be positive and finite";
+  if (step_reach_share > 1.0) return "step_reach_share: must be at most 1 (a share of the legs' reach)";
+  return "";
+}
 
 double Gait::duration() const {
   double total = 0.0;

@@ -56,11 +56,40 @@ struct Weights {
   double S = 10.0;
 };
 
+/// The terrain pass (SPEC section 3) and the limits of the ground it accepts.
 struct PlannerSettings {
   bool enabled = false;
   std::string planner = "RRTConnect";
   double time_limit = 1.0;  ///< [s]
   unsigned seed = 1;
+  /// Steepest mean ground the body may cross: the gradient of the plane
+  /// fitted to the ground under the legs' reach box [m/m].
+  double max_body_slope = 0.4;
+  /// Steepest ground a foot may stand on, |∇h| [m/m] (0.5 ≈ 27°). Steeper
+  /// ground than μ allows is refused too: a foot on a slope s needs μ ≥ s.
+  double max_foothold_slope = 0.5;
+  /// Share of the vertical reach all legs have in common (2·min_λ b_λ^z)
+  /// that height differences under the feet may take; the rest is left for
+  /// the CoM to move. In (0, 1].
+  double step_reach_share = 0.9;
+  /// Least distance from the legs' reach box to any no-go region [m].
+  double body_clearance = 0.05;
+  /// Least distance from the centre of a foothold cell to any no-go region
+  /// [m]; at least half a cell's diagonal, so no point of the cell is in one.
+  double foot_clearance = 0.03;
+  /// How far the planning area extends beyond start, goal and the no-go
+  /// regions [m].
+  double area_margin = 0.5;
+  /// How far the planning area extends at most beyond start and goal on any
+  /// side [m]: the widest detour a path may make.
+  double max_detour = 2.0;
+  /// Most ground cells (2.5 cm squares) the pass classifies, its fixed cost:
+  /// 2.5e5 hold about 65 m of open walk.
+  double max_ground_cells = 2.5e5;
+
+  /// Empty when the settings can be used; else the first bad field and why,
+  /// as "max_body_slope: must be positive".
+  std::string validate() const;
 };
 
 struct Scenario {

@@ -7,6 +7,9 @@
 #include <utility>
 
 #include "kleg/core/problem/rotation.h"
+#include "kleg/core/scenario/error.h"
+#include "kleg/core/scenario/scenario.h"
+#include "kleg/core/terrain_pass/pass_text.h"
 
 namespace kleg {
 
@@ -69,7 +72,24 @@ double GroundCells::countFor(const OrientedBox& region) {
   return count;
 }
 
-GroundCells::GroundCells(const Terrain& terrain, const std::vector<NoGoRegion>& no_go, const OrientedBox& region) {
+std::string FootholdLimits::describe() const {
+  return "a gap, ground steeper than planner.max_foothold_slope " + shortNumber(max_slope) +
+         ", or within planner.foot_clearance " + shortNumber(clearance) + " m of a no-go region";
+}
+
+FootholdLimits footholdLimits(const Scenario& scenario) {
+  const PlannerSettings& settings = scenario.planner;
+  const double half_diagonal = kCellSize / std::sqrt(2.0);
+  if (!(settings.foot_clearance >= half_diagonal))
+    throw InputError(scenario.where("planner.foot_clearance"), "planner.foot_clearance",
+                     "must be at least " + shortNumber(half_diagonal) + " m, half the diagonal of a " +
+                         shortNumber(kCellSize) + " m ground cell, so that no point of a foothold cell is in a region");
+  return {settings.max_foothold_slope, settings.foot_clearance};
+}
+
+GroundCells::GroundCells(const Terrain& terrain, const std::vector<NoGoRegion>& no_go, const OrientedBox& region,
+                         const FootholdLimits& limits)
+    : limits_(limits) {
   std::optional<Grid> grid = layOut(region);
   if (!grid) throw std::length_error("ground cells: the area is too large for a grid");
   area_ = grid->area;
@@ -115,7 +135,7 @@ GroundCells::GroundCells(const Terrain& terrain, const std::vector<NoGoRegion>& 
   };
 
   // Over a cell of slope g the corners differ by at most |g|·√2·kCellSize.
-  const double max_corner_rise = kMaxFootholdSlope * std::sqrt(2.0) * kCellSize;
+  const double max_corner_rise = limits_.max_slope * std::sqrt(2.0) * kCellSize;
   auto [first0, last0] = lineRange(0);
   CornerLine below = cornerLine(0, first0, last0);
   for (int r = 0; r < rows_; ++r) {
@@ -141,8 +161,8 @@ GroundCells::GroundCells(const Terrain& terrain, const std::vector<NoGoRegion>& 
         }
       }
       cell.foothold = allowed && high - low <= max_corner_rise &&
-                      terrain.gradient(p.x(), p.y()).norm() <= kMaxFootholdSlope &&
-                      cell.no_go_distance >= kFootClearance;
+                      terrain.gradient(p.x(), p.y()).norm() <= limits_.max_slope &&
+                      cell.no_go_distance >= limits_.clearance;
       if (!cell.foothold) ++refused_;
     }
     below = std::move(above);

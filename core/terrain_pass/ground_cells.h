@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "kleg/core/terrain/ground_box.h"
@@ -19,26 +20,41 @@
 
 namespace kleg {
 
+struct Scenario;
+
 /// Side of a cell [m]. Small against a foot's reach (≈ 0.1 m) and large against
 /// the smoothing band of a terrain edge (kEdgeSmoothingWidth = 5 mm), so that an
 /// edge always falls between two corners of a cell and shows as a steep cell.
 constexpr double kCellSize = 0.025;
-/// Steepest ground a foot may stand on, |∇h| [m/m] (≈ 27°). The friction
-/// pyramid is written in the surface frame, so the NLP could use steeper
-/// ground, but a foot placed on the flank of an edge would stand on the few
-/// millimetres over which the edge is smoothed.
-constexpr double kMaxFootholdSlope = 0.5;
-/// Least distance from the centre of a foothold cell to any no-go region [m].
-/// Larger than the half diagonal of a cell (kCellSize/√2 ≈ 0.018 m), so every
-/// point of a foothold cell stays outside the regions (the distance is
-/// 1-Lipschitz).
-constexpr double kFootClearance = 0.03;
+
+/// Where a foot may stand (planner.max_foothold_slope, planner.foot_clearance).
+struct FootholdLimits {
+  /// Steepest ground, |∇h| [m/m]. The friction pyramid is written in the
+  /// surface frame, so the NLP could use steeper ground, but a foot placed on
+  /// the flank of an edge would stand on the few millimetres over which the
+  /// edge is smoothed.
+  double max_slope = 0.0;
+  /// Least distance from the centre of a foothold cell to any no-go region
+  /// [m]. At least the half diagonal of a cell (kCellSize/√2 ≈ 0.018 m), so
+  /// every point of a foothold cell stays outside the regions (the distance
+  /// is 1-Lipschitz).
+  double clearance = 0.0;
+
+  /// What a foot may not stand on, with the keys that set it: "a gap, ground
+  /// steeper than planner.max_foothold_slope 0.5, or within …".
+  std::string describe() const;
+};
+
+/// The scenario's limits. InputError when planner.foot_clearance is under
+/// the half diagonal of a cell.
+FootholdLimits footholdLimits(const Scenario& scenario);
 
 class GroundCells {
  public:
   /// Lays the cells over the world-axis bounding box of `region` and
   /// classifies those that meet it; the others are refused, at height 0.
-  GroundCells(const Terrain& terrain, const std::vector<NoGoRegion>& no_go, const OrientedBox& region);
+  GroundCells(const Terrain& terrain, const std::vector<NoGoRegion>& no_go, const OrientedBox& region,
+              const FootholdLimits& limits);
 
   /// How many cells the constructor would classify for `region`, cheaply and
   /// before any is built: +∞ for a grid over 10⁶ cells wide or tall, or a
@@ -46,6 +62,7 @@ class GroundCells {
   static double countFor(const OrientedBox& region);
 
   const GroundBox& area() const { return area_; }
+  const FootholdLimits& limits() const { return limits_; }
   int columns() const { return columns_; }  ///< along x
   int rows() const { return rows_; }        ///< along y
 
@@ -60,8 +77,8 @@ class GroundCells {
   double noGoDistance(const Eigen::Vector2i& cell) const { return at(cell).no_go_distance; }
   /// A foot may stand anywhere in the cell: the terrain allows a foothold at
   /// its centre and four corners, the slope |∇h| at the centre and the height
-  /// differences between the corners are under kMaxFootholdSlope, and the
-  /// centre is kFootClearance away from every no-go region.
+  /// differences between the corners are under limits().max_slope, and the
+  /// centre is limits().clearance away from every no-go region.
   bool footholdAllowed(const Eigen::Vector2i& cell) const { return at(cell).foothold; }
   /// Whether the cell meets the region given to the constructor.
   bool classified(const Eigen::Vector2i& cell) const {
@@ -117,6 +134,7 @@ class GroundCells {
   bool rangeAllowed(int x0, int x1, int y0, int y1) const;
 
   GroundBox area_;
+  FootholdLimits limits_;
   int columns_ = 0;
   int rows_ = 0;
   int refused_ = 0;

@@ -5,10 +5,22 @@
 
 namespace kleg {
 
-std::string shortNumber(double value) {
+namespace {
+
+std::string significant(double value, int digits) {
   std::ostringstream out;
-  out << std::setprecision(3) << value;
+  out << std::setprecision(digits) << value;
   return out.str();
+}
+
+}  // namespace
+
+std::string shortNumber(double value) { return significant(value, 3); }
+
+std::string numberBeside(double value, double limit) {
+  int digits = 3;
+  while (digits < 17 && significant(value, digits) == significant(limit, digits)) ++digits;
+  return significant(value, digits);
 }
 
 std::string groundPoint(const Eigen::Vector2d& p) {

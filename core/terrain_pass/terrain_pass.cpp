@@ -1,6 +1,7 @@
 #include "kleg/core/terrain_pass/terrain_pass.h"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -18,18 +19,6 @@
 namespace kleg {
 namespace {
 
-/// The planning area extends this far beyond start, goal and the no-go
-/// regions, for the CoM [m]; the cells extend another body box radius.
-constexpr double kAreaMargin = 0.5;
-/// The area never extends further than this beyond start and goal [m], so
-/// that a region far away does not grow the cell grid.
-constexpr double kMaxDetour = 2.0;
-/// At most this many 2.5 cm ground cells (156 m² of the band along the walk,
-/// legs' reach included: about 65 m of open walk in any direction):
-/// classifying them is the pass's fixed cost, up to about half a second on
-/// rough ground.
-constexpr double kMaxGroundCells = 2.5e5;
-
 /// The extent of a region along the box's axis and normal, (s, t) [m].
 GroundBox localExtent(const NoGoRegion& region, const OrientedBox& frame) {
   if (region.shape() == NoGoRegion::Shape::circle) {
@@ -45,9 +34,11 @@ GroundBox localExtent(const NoGoRegion& region, const OrientedBox& frame) {
 }
 
 /// A box laid along the walk from start to goal (along x when they
-/// coincide): the segment, the no-go regions, kAreaMargin around them, at
-/// most kMaxDetour beyond the segment on any side.
+/// coincide): the segment, the no-go regions, planner.area_margin around
+/// them, at most planner.max_detour beyond the segment on any side. The CoM
+/// stays in it; the ground cells extend another body box radius.
 OrientedBox planningArea(const Scenario& scenario) {
+  const PlannerSettings& settings = scenario.planner;
   const Eigen::Vector2d start = scenario.task.start, goal = scenario.task.goal;
   const double length = (goal - start).stableNorm();  // no overflow for far goals
   OrientedBox area;
@@ -55,15 +46,15 @@ OrientedBox planningArea(const Scenario& scenario) {
   if (length > 0.0) area.axis = (goal - start) / length;
   area.lower = Eigen::Vector2d::Zero();
   area.upper = Eigen::Vector2d(length, 0.0);
-  const Eigen::Vector2d limit_lower = area.lower - Eigen::Vector2d::Constant(kMaxDetour);
-  const Eigen::Vector2d limit_upper = area.upper + Eigen::Vector2d::Constant(kMaxDetour);
+  const Eigen::Vector2d limit_lower = area.lower - Eigen::Vector2d::Constant(settings.max_detour);
+  const Eigen::Vector2d limit_upper = area.upper + Eigen::Vector2d::Constant(settings.max_detour);
   for (const NoGoRegion& region : scenario.environment.no_go) {
     const GroundBox extent = localExtent(region, area);
     area.lower = area.lower.cwiseMin(extent.lower);
     area.upper = area.upper.cwiseMax(extent.upper);
   }
-  area.lower = (area.lower - Eigen::Vector2d::Constant(kAreaMargin)).cwiseMax(limit_lower);
-  area.upper = (area.upper + Eigen::Vector2d::Constant(kAreaMargin)).cwiseMin(limit_upper);
+  area.lower = (area.lower - Eigen::Vector2d::Constant(settings.area_margin)).cwiseMax(limit_lower);
+  area.upper = (area.upper + Eigen::Vector2d::Constant(settings.area_margin)).cwiseMin(limit_upper);
   return area;
 }
 
@@ -77,6 +68,7 @@ class TerrainPass {
 
  private:
   void checkPose(const Eigen::Vector2d& p, double yaw, const char* which) const;
+  InputError noPath(double yaw) const;
   InputError error(const std::string& key, const std::string& message) const {
     return InputError(scenario_.where(key), key, message);
   }
@@ -102,18 +94,38 @@ TerrainPass::TerrainPass(const Scenario& scenario) : scenario_(scenario) {
   const OrientedBox ground = bounds_.grown(radius + 2.0 * kCellSize);
   // The cells are classified up front: refuse an area that would take
   // minutes to classify (or overflow the grid) before building it.
-  if (!(GroundCells::countFor(ground) <= kMaxGroundCells))
-    throw error("task.goal", "the planning area is too large for the terrain pass (more than " +
-                                 shortNumber(kMaxGroundCells) + " ground cells of " + shortNumber(kCellSize) + " m)");
-  cells_ = std::make_shared<GroundCells>(*scenario.environment.terrain, scenario.environment.no_go, ground);
-  traversability_ = std::make_unique<Traversability>(scenario.robot, scenario.environment.no_go, cells_);
+  const double count = GroundCells::countFor(ground);
+  if (!(count <= scenario.planner.max_ground_cells))
+    throw error("task.goal", "the planning area is too large for the terrain pass: " +
+                                 (std::isfinite(count) ? shortNumber(count) : std::string("too many")) +
+                                 " ground cells of " + shortNumber(kCellSize) + " m, more than planner.max_ground_cells " +
+                                 shortNumber(scenario.planner.max_ground_cells));
+  cells_ = std::make_shared<GroundCells>(*scenario.environment.terrain, scenario.environment.no_go, ground,
+                                         footholdLimits(scenario));
+  traversability_ =
+      std::make_unique<Traversability>(scenario.robot, scenario.planner, scenario.environment.no_go, cells_);
 }
 
 void TerrainPass::checkPose(const Eigen::Vector2d& p, double yaw, const char* which) const {
   const PoseCheck check = traversability_->check(p.x(), p.y(), yaw);
   if (!check.ok())
-    throw error(std::string("task.") + which, std::string("no path from start to goal: at the ") + which + " " +
-                                                  groundPoint(p) + " " + traversability_->describe(check));
+    throw error(std::string("task.") + which, std::string("no path from start to goal: at the ") + which + ", " +
+                                                  traversability_->describe(check, p));
+}
+
+/// The planner found nothing: say so, and name the limit that refuses the
+/// straight line, and where.
+InputError TerrainPass::noPath(double yaw) const {
+  const PlannerSettings& settings = scenario_.planner;
+  std::string message = "no path from start to goal: " + settings.planner + " found none within " +
+                        shortNumber(settings.time_limit) + " s (planner.time_limit)";
+  const std::optional<RefusedPose> refused = traversability_->worstRefused(scenario_.task.start, scenario_.task.goal, yaw);
+  if (!refused) return error("planner", message + ", though the straight line is clear");
+  message += "; on the straight line, " + traversability_->describe(refused->check, refused->where);
+  if (refused->check.problem == PoseProblem::no_go)
+    message += ", and a way around keeps within planner.area_margin " + shortNumber(settings.area_margin) +
+               " m of the regions and planner.max_detour " + shortNumber(settings.max_detour) + " m of the line";
+  return error("planner", message);
 }
 
 Seed TerrainPass::run(const ContactSchedule& schedule) {
@@ -124,10 +136,7 @@ Seed TerrainPass::run(const ContactSchedule& schedule) {
 
   Seed seed;
   const std::shared_ptr<const TimedPath> path = BodyPathPlanner(s, bounds_, *traversability_).plan();
-  if (!path)
-    throw error("planner", "no path from start to goal: " + s.planner.planner + " found none within " +
-                               shortNumber(s.planner.time_limit) +
-                               " s (no-go regions, gaps or steep ground may wall the goal off)");
+  if (!path) throw noPath(yaw);
   seed.path = path;
 
   // Bad ground to keep the feet off: each foothold stays in its box.

@@ -69,9 +69,9 @@ std::vector<Eigen::Vector2d> Traversability::samples(const Eigen::Vector2d& lowe
   return points;
 }
 
-Traversability::Traversability(const Robot& robot, std::vector<NoGoRegion> no_go,
+Traversability::Traversability(const Robot& robot, const PlannerSettings& limits, std::vector<NoGoRegion> no_go,
                                std::shared_ptr<const GroundCells> cells)
-    : no_go_(std::move(no_go)), cells_(std::move(cells)) {
+    : limits_(limits), no_go_(std::move(no_go)), cells_(std::move(cells)) {
   box_lower_ = Eigen::Vector2d::Constant(kInfinity);
   box_upper_ = Eigen::Vector2d::Constant(-kInfinity);
   Eigen::Vector2d feet_lower = box_lower_, feet_upper = box_upper_;
@@ -86,7 +86,8 @@ Traversability::Traversability(const Robot& robot, std::vector<NoGoRegion> no_go
     vertical_reach = std::min(vertical_reach, 2.0 * leg.range.z());
     reach_samples_.push_back(samples(nominal - range, nominal + range, kCellSize));
   }
-  max_step_ = kStepReachShare * vertical_reach;
+  vertical_reach_ = vertical_reach;
+  max_step_ = limits_.step_reach_share * vertical_reach;
   body_middle_ = 0.5 * (box_lower_ + box_upper_);
   body_samples_ = samples(box_lower_ - body_middle_, box_upper_ - body_middle_, kBodySampleSpacing);
   foot_samples_ = samples(feet_lower, feet_upper, kBodySampleSpacing);
@@ -101,7 +102,7 @@ PoseCheck Traversability::check(double x, double y, double yaw) const {
   const Eigen::Vector2d half = 0.5 * (box_upper_ - box_lower_);
   for (const NoGoRegion& region : no_go_) {
     const double d = rectangleDistance(region, middle, R, half);
-    if (d < kBodyClearance) return {PoseProblem::no_go, -1, d};
+    if (d < limits_.body_clearance) return {PoseProblem::no_go, -1, d};
   }
 
   // The plane h ≈ a + g·u through the heights under the box. The samples form
@@ -115,7 +116,7 @@ PoseCheck Traversability::check(double x, double y, double yaw) const {
   Eigen::Vector2d gradient = Eigen::Vector2d::Zero();
   for (int a = 0; a < 2; ++a)
     if (spread[a] > 0.0) gradient[a] = moment[a] / spread[a];
-  if (gradient.norm() > kMaxBodySlope) return {PoseProblem::slope, -1, gradient.norm()};
+  if (gradient.norm() > limits_.max_body_slope) return {PoseProblem::slope, -1, gradient.norm()};
 
   double low = kInfinity, high = -kInfinity;
   for (const Eigen::Vector2d& u : foot_samples_) {
@@ -135,25 +136,48 @@ PoseCheck Traversability::check(double x, double y, double yaw) const {
   return {};
 }
 
-std::string Traversability::describe(const PoseCheck& c) const {
+std::string Traversability::describe(const PoseCheck& c, const Eigen::Vector2d& where) const {
+  const std::string at = " at " + groundPoint(where);
   switch (c.problem) {
     case PoseProblem::none:
-      return "the pose is traversable";
+      return "the pose" + at + " is traversable";
     case PoseProblem::no_go:
-      return c.value <= 0.0 ? "the body overlaps a no-go region"
-                          : "the body comes within " + shortNumber(c.value) + " m of a no-go region (it must keep " +
-                                shortNumber(kBodyClearance) + " m)";
+      return "the body (the legs' reach box)" + at +
+             (c.value <= 0.0 ? " overlaps a no-go region, where planner.body_clearance " +
+                                   shortNumber(limits_.body_clearance) + " m must stay between them"
+                             : " comes within " + numberBeside(c.value, limits_.body_clearance) +
+                                   " m of a no-go region, closer than planner.body_clearance " +
+                                   shortNumber(limits_.body_clearance) + " m");
     case PoseProblem::slope:
-      return "the ground under the body is too steep (slope " + shortNumber(c.value) + ", at most " +
-             shortNumber(kMaxBodySlope) + ")";
+      return "the body slope " + numberBeside(c.value, limits_.max_body_slope) + at + " exceeds planner.max_body_slope " +
+             shortNumber(limits_.max_body_slope);
     case PoseProblem::step:
-      return "the ground under the feet differs by " + shortNumber(c.value) + " m in height (the legs reach " +
+      return "the ground under the feet" + at + " differs by " + numberBeside(c.value, max_step_) +
+             " m in height, more than planner.step_reach_share " + shortNumber(limits_.step_reach_share) +
+             " of the legs' vertical reach " + shortNumber(vertical_reach_) + " m allows (" +
              shortNumber(max_step_) + " m)";
     case PoseProblem::no_foothold:
-      return "leg " + leg_names_[static_cast<std::size_t>(c.leg)] +
-             " has no foothold within reach (a gap, a no-go region or steep ground)";
+      return "leg " + leg_names_[static_cast<std::size_t>(c.leg)] + at +
+             " has no foothold within reach: its whole range is " + cells_->limits().describe();
   }
   return "";
+}
+
+std::optional<RefusedPose> Traversability::worstRefused(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                                                        double yaw) const {
+  std::optional<RefusedPose> worst;
+  const auto worse = [](const PoseCheck& a, const PoseCheck& b) {
+    if (a.problem == PoseProblem::no_go) return a.value < b.value;
+    return a.problem != PoseProblem::no_foothold && a.value > b.value;
+  };
+  const int steps = std::max(1, static_cast<int>(std::ceil((to - from).norm() / kCellSize)));
+  for (int k = 0; k <= steps; ++k) {
+    const Eigen::Vector2d p = from + (to - from) * (static_cast<double>(k) / steps);
+    const PoseCheck c = check(p.x(), p.y(), yaw);
+    if (c.ok() || (worst && (c.problem != worst->check.problem || !worse(c, worst->check)))) continue;
+    worst = RefusedPose{p, c};
+  }
+  return worst;
 }
 
 double Traversability::meanFootHeight(double x, double y, double yaw) const {

@@ -3,40 +3,34 @@
 /// for a pose (x, y, ψ) of the CoM. The body is the box the legs can reach
 /// around it (each leg's nominal ± range, in the body frame), and a pose is
 /// traversable when
-/// - no point of that box comes within kBodyClearance of a no-go region,
-/// - the plane fitted to the ground under the box is less steep than kMaxBodySlope,
+/// - no point of that box comes within planner.body_clearance of a no-go region,
+/// - the plane fitted to the ground under the box is no steeper than
+///   planner.max_body_slope,
 /// - the ground under the feet (the rectangle of the nominal foot positions)
-///   varies by less than the vertical reach all legs share, kStepReachShare·2·min_λ b_λ^z
-///   (a step taller than that leaves some foot out of reach whatever the CoM
-///   height: the reach box is upright, R(ψ) turns only about z),
+///   varies by no more than planner.step_reach_share of the vertical reach all
+///   legs share, 2·min_λ b_λ^z (a step taller than that leaves some foot out
+///   of reach whatever the CoM height: the reach box is upright, R(ψ) turns
+///   only about z),
 /// - every leg's reach box holds at least one foothold cell (the body may pass
 ///   over a gap, but each foot needs ground).
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "kleg/core/terrain_pass/ground_cells.h"
-#include "kleg/core/terrain/no_go_region.h"
 #include "kleg/core/scenario/robot.h"
+#include "kleg/core/scenario/scenario.h"
+#include "kleg/core/terrain/no_go_region.h"
+#include "kleg/core/terrain_pass/ground_cells.h"
 
 namespace kleg {
 
-/// Least distance from the body box to any no-go region [m], measured exactly
-/// between the rectangle and the circle or polygon.
-constexpr double kBodyClearance = 0.05;
 /// Spacing of the height samples under the body box and the feet [m]: fine
 /// enough to see both sides of every step under a body, coarse enough that a
 /// planner may check tens of thousands of poses.
 constexpr double kBodySampleSpacing = 0.1;
-/// Steepest mean ground under the body, the gradient of the least-squares
-/// plane through the heights under the box [m/m].
-constexpr double kMaxBodySlope = 0.4;
-/// Share of the vertical reach band the legs have in common (2·min_λ b_λ^z)
-/// that height differences under the feet may take, leaving the rest for the
-/// CoM to move.
-constexpr double kStepReachShare = 0.9;
 
 /// Why a pose is not traversable.
 enum class PoseProblem { none, no_go, slope, step, no_foothold };
@@ -49,13 +43,27 @@ struct PoseCheck {
   bool ok() const { return problem == PoseProblem::none; }
 };
 
+/// A pose that is not traversable, and where.
+struct RefusedPose {
+  Eigen::Vector2d where;
+  PoseCheck check;
+};
+
 class Traversability {
  public:
-  Traversability(const Robot& robot, std::vector<NoGoRegion> no_go, std::shared_ptr<const GroundCells> cells);
+  Traversability(const Robot& robot, const PlannerSettings& limits, std::vector<NoGoRegion> no_go,
+                 std::shared_ptr<const GroundCells> cells);
 
   PoseCheck check(double x, double y, double yaw) const;
-  /// A sentence for an error message: "the body comes within 0.02 m of a no-go region".
-  std::string describe(const PoseCheck& check) const;
+  /// A sentence for an error message naming the limit that refused the pose
+  /// at `where` and its key: "the body slope 0.52 at (1.20, 0.00) exceeds
+  /// planner.max_body_slope 0.4".
+  std::string describe(const PoseCheck& check, const Eigen::Vector2d& where) const;
+  /// Why check() refuses the segment from `from` to `to` (heading `yaw`, a
+  /// pose every cell length): of the kind of problem met first, the worst
+  /// pose (the steepest, the tallest step, the deepest into a region), so an
+  /// error names the value a limit must allow; nothing when every pose passes.
+  std::optional<RefusedPose> worstRefused(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double yaw) const;
 
   /// Mean ground height under the feet (over the rectangle of the nominal
   /// foot positions) at the pose [m], from the cells.
@@ -73,9 +81,11 @@ class Traversability {
                                               double spacing);
 
   std::vector<std::string> leg_names_;
+  PlannerSettings limits_;
   std::vector<NoGoRegion> no_go_;
   std::shared_ptr<const GroundCells> cells_;
   Eigen::Vector2d box_lower_, box_upper_;
+  double vertical_reach_ = 0.0;  ///< 2·min_λ b_λ^z [m]
   double max_step_ = 0.0;
   std::vector<Eigen::Vector2d> body_samples_;  ///< body box, centred on its own middle
   Eigen::Vector2d body_middle_;

@@ -7,12 +7,16 @@
 #include <cmath>
 #include <random>
 
+#include "kleg/core/scenario/scenario.h"
 #include "kleg/core/terrain_pass/ground_cells.h"
 #include "kleg/core/terrain/flat_terrain.h"
 #include "kleg/core/terrain/gap_terrain.h"
 
 namespace kleg::test {
 namespace {
+
+/// The scenario's default limits.
+const FootholdLimits kLimits{PlannerSettings{}.max_foothold_slope, PlannerSettings{}.foot_clearance};
 
 /// A 10 m × 1 m band from the origin along the direction `heading`.
 OrientedBox band(double heading) {
@@ -43,7 +47,7 @@ TEST(GroundCells, ADiagonalBandCostsAboutAsManyCellsAsOneAlongX) {
 TEST(GroundCells, EveryPointOfTheBoxIsInAClassifiedCellAndFarPointsAreNot) {
   const FlatTerrain flat;
   const OrientedBox box = band(M_PI / 4);
-  const GroundCells cells(flat, {}, box);
+  const GroundCells cells(flat, {}, box, kLimits);
   std::mt19937 random(7);
   std::uniform_real_distribution<double> s(box.lower.x(), box.upper.x()), t(box.lower.y(), box.upper.y());
   for (int k = 0; k < 2000; ++k) {
@@ -66,7 +70,7 @@ TEST(GroundCells, ATurnedBandSeesTheSameGround) {
   // elsewhere, exactly as the terrain says at each cell centre.
   const GapTerrain gap(3.0, 0.3);
   const OrientedBox box = band(0.6);
-  const GroundCells cells(gap, {}, box);
+  const GroundCells cells(gap, {}, box, kLimits);
   EXPECT_TRUE(cells.anyFootholdRefused());
   std::mt19937 random(3);
   std::uniform_real_distribution<double> s(box.lower.x(), box.upper.x()), t(box.lower.y(), box.upper.y());

@@ -7,58 +7,16 @@
 
 #include <set>
 
-#include "kleg/core/scenario/error.h"
-#include "kleg/core/terrain_pass/ground_cells.h"
-#include "kleg/core/output/plan.h"
-#include "kleg/core/terrain_pass/terrain_pass.h"
-#include "kleg/solvers/solver_registry.h"
-#include "support/test_scenarios.h"
+#include "support/terrain_pass_fixtures.h"
 
 namespace kleg::test {
 namespace {
-
-/// RRTConnect stops at its first path, so a generous limit costs nothing where
-/// a path exists and keeps slow builds (sanitizers, a loaded machine) from
-/// timing out.
-const std::string kPlanner = "{enabled: true, planner: RRTConnect, time_limit: 2.0, seed: 1}";
-
-/// A quadruped trotting with the terrain pass on: settle 0.2 + cycles × 0.4 +
-/// settle 0.2 at dt 0.05.
-std::string passScenario(const std::string& environment, const std::string& goal, int cycles,
-                         const std::string& planner = kPlanner) {
-  return quadrupedRobot() + "environment: " + environment + "\n" +
-         "task: {start: [0.0, 0.0], goal: " + goal + "}\n"
-         "gait:\n  dt: 0.05\n  pattern: {type: trot, cycles: " + std::to_string(cycles) +
-         ", swing: 0.2, stance: 0.0, settle: 0.2}\n"
-         "planner: " + planner + "\n";
-}
 
 const std::string kGap = "{terrain: {type: gap, x: 0.25, width: 0.15}}";
 /// A circle across the straight line and a wall below it, too close to pass
 /// between and too long to go around: the body must pass above the circle.
 const std::string kNoGo =
     "{no_go: [{circle: [0.75, -0.05, 0.15]}, {polygon: [[0.6, -2.6], [0.9, -2.6], [0.9, -0.85], [0.6, -0.85]]}]}";
-
-struct Solved {
-  PlanningProblem problem;
-  SolverResult result;
-  Plan plan;
-};
-
-Solved solve(const std::string& yaml) {
-  PlanningProblem pp = problemFrom(yaml);
-  SolverOptions options = pp.scenario->solver;
-  options.verbose = false;
-  SolverResult result = makeSolver("ipopt")->solve(pp.problem, options);
-  Plan plan = extractPlan(pp, result.x);
-  return {std::move(pp), std::move(result), std::move(plan)};
-}
-
-double nearestRegion(const Scenario& s, const Eigen::Vector3d& p) {
-  double nearest = kInfinity;
-  for (const NoGoRegion& region : s.environment.no_go) nearest = std::min(nearest, region.distance(p.x(), p.y()));
-  return nearest;
-}
 
 TEST(TerrainPass, NoFootholdStandsInTheGapAndFeetLieOnTheSurface) {
   const Solved s = solve(passScenario(kGap, "[0.6, 0.0]", 2));
@@ -80,7 +38,7 @@ TEST(TerrainPass, FeetOnAStepLieOnTheSurfaceAndOffTheEdge) {
   const Terrain& terrain = *s.problem.scenario->environment.terrain;
   for (const PlannedFoothold& f : s.plan.footholds) {
     EXPECT_LT(std::abs(f.position.z() - terrain.height(f.position.x(), f.position.y())), 1e-6);
-    EXPECT_LE(terrain.gradient(f.position.x(), f.position.y()).norm(), kMaxFootholdSlope);
+    EXPECT_LE(terrain.gradient(f.position.x(), f.position.y()).norm(), PlannerSettings{}.max_foothold_slope);
   }
 }
 
@@ -106,7 +64,7 @@ TEST_F(AroundNoGoRegions, NoFootholdStandsInARegion) {
 
 TEST_F(AroundNoGoRegions, TheBodyPathNeverCrossesARegion) {
   const Scenario& s = *solved_->problem.scenario;
-  const Seed seed = terrainPassSeed(s, scheduleOf(s));
+  const Seed seed = passSeed(s);
   const double T = s.gait.duration();
   for (int k = 0; k <= 400; ++k) EXPECT_GT(nearestRegion(s, seed.path->position(T * k / 400)), 0.0);
   for (const Eigen::Vector3d& c : solved_->plan.com) EXPECT_GT(nearestRegion(s, c), 0.0);
@@ -179,7 +137,7 @@ TEST(TerrainPass, TheSeedIsUsed) {
   const auto reference = [&](int seed) {
     const std::string planner = "{enabled: true, planner: RRTConnect, time_limit: 2.0, seed: " + std::to_string(seed) + "}";
     const auto s = scenarioFrom(passScenario(world, "[1.5, 0.0]", 7, planner));
-    return terrainPassSeed(*s, scheduleOf(*s)).path->position(s->gait.duration() / 2);
+    return passSeed(*s).path->position(s->gait.duration() / 2);
   };
   const Eigen::Vector3d one = reference(1);
   EXPECT_EQ(one, reference(1));
@@ -195,7 +153,7 @@ TEST(TerrainPass, OtherPlannersFindARepeatablePath) {
     // The optimizing planners stop at their iteration cap long before the time limit.
     const std::string planner = std::string("{enabled: true, planner: ") + name + ", time_limit: 20, seed: 4}";
     const auto s = scenarioFrom(passScenario(world, "[1.5, 0.0]", 7, planner));
-    const Seed a = terrainPassSeed(*s, scheduleOf(*s)), b = terrainPassSeed(*s, scheduleOf(*s));
+    const Seed a = passSeed(*s), b = passSeed(*s);
     const double T = s->gait.duration();
     for (int k = 0; k <= 20; ++k) {
       EXPECT_EQ(a.path->position(T * k / 20), b.path->position(T * k / 20));
@@ -214,19 +172,10 @@ TEST(TerrainPass, WalksInEveryDirectionGoAroundTheRegionToTheGoal) {
                               std::to_string(middle.y()) + ", 0.15]}]}";
     const std::string target = "[" + std::to_string(goal.x()) + ", " + std::to_string(goal.y()) + "]";
     const auto s = scenarioFrom(passScenario(world, target, 7));
-    const Seed seed = terrainPassSeed(*s, scheduleOf(*s));
+    const Seed seed = passSeed(*s);
     const double T = s->gait.duration();
     for (int k = 0; k <= 40; ++k) EXPECT_GT(nearestRegion(*s, seed.path->position(T * k / 40)), 0.0) << k;
     EXPECT_LT((seed.path->position(T).head<2>() - goal).norm(), 1e-9);
-  }
-}
-
-void expectInputError(const std::string& yaml, const std::string& words) {
-  try {
-    problemFrom(yaml);
-    ADD_FAILURE() << "no InputError; expected one saying '" << words << "'";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
   }
 }
 
@@ -236,7 +185,7 @@ TEST(TerrainPass, ADiagonalWalkNeedsNoMoreGroundThanTheSameWalkAlongX) {
   for (const char* goal : {"[20.0, 0.0]", "[14.14, 14.14]"}) {
     SCOPED_TRACE(goal);
     const auto s = scenarioFrom(passScenario("{terrain: {type: flat}}", goal, 5));
-    EXPECT_NO_THROW(terrainPassSeed(*s, scheduleOf(*s)));
+    EXPECT_NO_THROW(passSeed(*s));
   }
   expectInputError(passScenario("{terrain: {type: flat}}", "[80.0, 0.0]", 5), "too large for the terrain pass");
 }

@@ -1,0 +1,100 @@
+/// The terrain pass's limits are scenario keys: each default lets a world
+/// through that the tightened limit refuses, and the refusal names the key
+/// and where it bit.
+
+#include <gtest/gtest.h>
+
+#include "support/terrain_pass_fixtures.h"
+
+namespace kleg::test {
+namespace {
+
+TEST(TerrainPassLimits, TheDefaultsAreTheLimitsTheExamplesWereMadeWith) {
+  const auto s = scenarioFrom(passScenario("{terrain: {type: flat}}", "[0.5, 0.0]", 2));
+  const PlannerSettings& p = s->planner;
+  EXPECT_EQ(p.max_body_slope, 0.4);
+  EXPECT_EQ(p.max_foothold_slope, 0.5);
+  EXPECT_EQ(p.step_reach_share, 0.9);
+  EXPECT_EQ(p.body_clearance, 0.05);
+  EXPECT_EQ(p.foot_clearance, 0.03);
+  EXPECT_EQ(p.area_margin, 0.5);
+  EXPECT_EQ(p.max_detour, 2.0);
+  EXPECT_EQ(p.max_ground_cells, 2.5e5);
+}
+
+TEST(TerrainPassLimits, EachKeyIsReadAndRefusedWhenNotPositiveAndFinite) {
+  for (const char* key : {"max_body_slope", "max_foothold_slope", "step_reach_share", "body_clearance",
+                          "foot_clearance", "area_margin", "max_detour", "max_ground_cells"}) {
+    SCOPED_TRACE(key);
+    const auto s = scenarioFrom(passScenario("{terrain: {type: flat}}", "[0.5, 0.0]", 2,
+                                             plannerWith(std::string(key) + ": 0.75")));
+    const PlannerSettings& p = s->planner;
+    const double read[] = {p.max_body_slope, p.max_foothold_slope, p.step_reach_share, p.body_clearance,
+                           p.foot_clearance, p.area_margin, p.max_detour, p.max_ground_cells};
+    EXPECT_EQ(std::count(std::begin(read), std::end(read), 0.75), 1);
+    for (const char* bad : {"0", "-1", ".inf", ".nan"}) {
+      try {
+        scenarioFrom(passScenario("{terrain: {type: flat}}", "[0.5, 0.0]", 2,
+                                  plannerWith(std::string(key) + ": " + bad)));
+        ADD_FAILURE() << key << ": " << bad << " was accepted";
+      } catch (const InputError& e) {
+        EXPECT_EQ(e.key(), std::string("planner.") + key) << e.what();
+        EXPECT_NE(std::string(e.what()).find("test.yaml:"), std::string::npos) << e.what();
+      }
+    }
+  }
+  expectInputError(passScenario("{terrain: {type: flat}}", "[0.5, 0.0]", 2, plannerWith("step_reach_share: 1.5")),
+                   "planner.step_reach_share: must be at most 1");
+}
+
+/// A world the default limits let through, and the same world with one limit
+/// tightened, refused by a message naming that limit's key and value.
+struct LimitCase {
+  const char* name;
+  std::string environment;
+  std::string goal;
+  std::string tightened;  ///< planner keys
+  std::string refusal;    ///< words of the message
+};
+
+void PrintTo(const LimitCase& c, std::ostream* os) { *os << c.name; }
+
+class EveryLimit : public testing::TestWithParam<LimitCase> {};
+
+TEST_P(EveryLimit, PassesByDefaultAndRefusesByNameWhenTightened) {
+  const LimitCase& c = GetParam();
+  EXPECT_NO_THROW(passSeed(*scenarioFrom(passScenario(c.environment, c.goal, 7))));
+  expectInputError(passScenario(c.environment, c.goal, 7, plannerWith(c.tightened, 0.3)), c.refusal);
+}
+
+/// A circle beside the start: 0.3 m from the legs' reach box, 0.4 m from
+/// the nominal feet.
+const std::string kCircleBeside = "{no_go: [{circle: [0.0, 0.8, 0.2]}]}";
+/// A circle across the straight line and a wall below it: the way round
+/// passes above the circle, up to y ≈ 0.45.
+const std::string kAbove =
+    "{no_go: [{circle: [0.75, -0.05, 0.15]}, {polygon: [[0.6, -2.6], [0.9, -2.6], [0.9, -0.85], [0.6, -0.85]]}]}";
+
+INSTANTIATE_TEST_SUITE_P(
+    TerrainPassLimits, EveryLimit,
+    testing::Values(
+        LimitCase{"body_slope", "{terrain: {type: slope, x: 0.3, grade: 0.2}}", "[1.5, 0.0]", "max_body_slope: 0.15",
+                  "the body slope 0.2 at (1.50, 0.00) exceeds planner.max_body_slope 0.15"},
+        LimitCase{"foothold_slope", "{terrain: {type: slope, x: 0.3, grade: 0.2}}", "[1.5, 0.0]",
+                  "max_foothold_slope: 0.15", "ground steeper than planner.max_foothold_slope 0.15"},
+        LimitCase{"step", "{terrain: {type: step, x: 0.75, height: 0.17}}", "[1.5, 0.0]", "step_reach_share: 0.5",
+                  "m in height, more than planner.step_reach_share 0.5 of the legs' vertical reach 0.2 m"},
+        LimitCase{"body_clearance", kCircleBeside, "[1.0, 0.0]", "body_clearance: 0.5",
+                  "of a no-go region, closer than planner.body_clearance 0.5 m"},
+        LimitCase{"foot_clearance", kCircleBeside, "[1.0, 0.0]", "foot_clearance: 0.7",
+                  "leg LF at (0.00, 0.00) has no foothold within reach"},
+        LimitCase{"foot_clearance_named", kCircleBeside, "[1.0, 0.0]", "foot_clearance: 0.7",
+                  "within planner.foot_clearance 0.7 m of a no-go region"},
+        LimitCase{"area_margin", kAbove, "[1.5, 0.0]", "area_margin: 0.05", "planner.area_margin 0.05 m"},
+        LimitCase{"max_detour", kAbove, "[1.5, 0.0]", "max_detour: 0.2", "planner.max_detour 0.2 m of the line"},
+        LimitCase{"ground_cells", "{terrain: {type: flat}}", "[1.5, 0.0]", "max_ground_cells: 1000",
+                  "ground cells of 0.025 m, more than planner.max_ground_cells 1e+03"}),
+    [](const testing::TestParamInfo<LimitCase>& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace kleg::test
