@@ -73,8 +73,10 @@ double GroundCells::countFor(const OrientedBox& region) {
 }
 
 std::string FootholdLimits::describe() const {
-  return "a gap, ground steeper than planner.max_foothold_slope " + shortNumber(max_slope) +
-         ", or within planner.foot_clearance " + shortNumber(clearance) + " m of a no-go region";
+  const std::string steep = slope_from_friction ? "ground steeper than environment.friction " + shortNumber(max_slope) +
+                                                      " allows (a foot on slope s needs μ ≥ s)"
+                                                : "ground steeper than planner.max_foothold_slope " + shortNumber(max_slope);
+  return "a gap, " + steep + ", or within planner.foot_clearance " + shortNumber(clearance) + " m of a no-go region";
 }
 
 FootholdLimits footholdLimits(const Scenario& scenario) {
@@ -84,7 +86,9 @@ FootholdLimits footholdLimits(const Scenario& scenario) {
     throw InputError(scenario.where("planner.foot_clearance"), "planner.foot_clearance",
                      "must be at least " + shortNumber(half_diagonal) + " m, half the diagonal of a " +
                          shortNumber(kCellSize) + " m ground cell, so that no point of a foothold cell is in a region");
-  return {settings.max_foothold_slope, settings.foot_clearance};
+  const double friction = scenario.environment.friction;
+  return {std::min(settings.max_foothold_slope, friction), friction < settings.max_foothold_slope,
+          settings.foot_clearance};
 }
 
 GroundCells::GroundCells(const Terrain& terrain, const std::vector<NoGoRegion>& no_go, const OrientedBox& region,

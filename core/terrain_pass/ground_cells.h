@@ -34,6 +34,9 @@ struct FootholdLimits {
   /// the flank of an edge would stand on the few millimetres over which the
   /// edge is smoothed.
   double max_slope = 0.0;
+  /// Whether μ sets max_slope, below planner.max_foothold_slope: a foot on
+  /// ground of slope s (tan of its angle) slides unless μ ≥ s.
+  bool slope_from_friction = false;
   /// Least distance from the centre of a foothold cell to any no-go region
   /// [m]. At least the half diagonal of a cell (kCellSize/√2 ≈ 0.018 m), so
   /// every point of a foothold cell stays outside the regions (the distance
@@ -45,8 +48,9 @@ struct FootholdLimits {
   std::string describe() const;
 };
 
-/// The scenario's limits. InputError when planner.foot_clearance is under
-/// the half diagonal of a cell.
+/// The scenario's limits: the slope min(planner.max_foothold_slope, μ).
+/// InputError when planner.foot_clearance is under the half diagonal of a
+/// cell.
 FootholdLimits footholdLimits(const Scenario& scenario);
 
 class GroundCells {

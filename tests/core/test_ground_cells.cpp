@@ -16,7 +16,7 @@ namespace kleg::test {
 namespace {
 
 /// The scenario's default limits.
-const FootholdLimits kLimits{PlannerSettings{}.max_foothold_slope, PlannerSettings{}.foot_clearance};
+const FootholdLimits kLimits{PlannerSettings{}.max_foothold_slope, false, PlannerSettings{}.foot_clearance};
 
 /// A 10 m × 1 m band from the origin along the direction `heading`.
 OrientedBox band(double heading) {

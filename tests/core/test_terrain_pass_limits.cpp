@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "support/terrain_pass_fixtures.h"
 
 namespace kleg::test {
@@ -95,6 +98,33 @@ INSTANTIATE_TEST_SUITE_P(
         LimitCase{"ground_cells", "{terrain: {type: flat}}", "[1.5, 0.0]", "max_ground_cells: 1000",
                   "ground cells of 0.025 m, more than planner.max_ground_cells 1e+03"}),
     [](const testing::TestParamInfo<LimitCase>& info) { return std::string(info.param.name); });
+
+TEST(TerrainPassLimits, NoFootholdIsSteeperThanTheFrictionAllows) {
+  // The walk ends 0.3 m before a 0.4 slope: the front feet's nominal places
+  // at the end lie on it, the flat ground before it within their reach. A
+  // foot on slope s needs μ ≥ s.
+  const auto footholdSlopes = [](double friction) {
+    const std::string world = "{friction: " + std::to_string(friction) + ", terrain: {type: slope, x: 0.8, grade: 0.4}}";
+    const auto s = scenarioFrom(passScenario(world, "[0.5, 0.0]", 2));
+    const Terrain& terrain = *s->environment.terrain;
+    std::vector<double> slopes;
+    for (const auto& f : passSeed(*s).footholds) slopes.push_back(terrain.gradient(f->x(), f->y()).norm());
+    return slopes;
+  };
+  const std::vector<double> grippy = footholdSlopes(0.7), slippery = footholdSlopes(0.3);
+  // With μ = 0.7 the slope is good ground (planner.max_foothold_slope 0.5) and some foot stands on it …
+  EXPECT_GT(*std::max_element(grippy.begin(), grippy.end()), 0.39);
+  // … with μ = 0.3 none does.
+  for (std::size_t r = 0; r < slippery.size(); ++r) EXPECT_LE(slippery[r], 0.3) << "run " << r;
+}
+
+TEST(TerrainPassLimits, GroundSteeperThanTheFrictionAllowsIsRefusedNamingTheFriction) {
+  const std::string slope = "terrain: {type: slope, x: 0.3, grade: 0.2}}";
+  EXPECT_NO_THROW(passSeed(*scenarioFrom(passScenario("{friction: 0.3, " + slope, "[1.5, 0.0]", 7))));
+  expectInputError(passScenario("{friction: 0.15, " + slope, "[1.5, 0.0]", 7, plannerWith("", 0.3)),
+                   "has no foothold within reach: its whole range is a gap, ground steeper than "
+                   "environment.friction 0.15 allows");
+}
 
 }  // namespace
 }  // namespace kleg::test

@@ -22,7 +22,8 @@ inline const std::string kPlanner = "{enabled: true, planner: RRTConnect, time_l
 
 /// kPlanner with more keys, e.g. "max_body_slope: 0.5", and its own time limit [s].
 inline std::string plannerWith(const std::string& keys, double time_limit = 2.0) {
-  return "{enabled: true, planner: RRTConnect, time_limit: " + std::to_string(time_limit) + ", seed: 1, " + keys + "}";
+  return "{enabled: true, planner: RRTConnect, time_limit: " + std::to_string(time_limit) + ", seed: 1" +
+         (keys.empty() ? "" : ", " + keys) + "}";
 }
 
 /// A quadruped trotting with the terrain pass on: settle 0.2 + cycles × 0.4 +
