@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "support/terrain_pass_fixtures.h"
@@ -124,6 +125,33 @@ TEST(TerrainPassLimits, GroundSteeperThanTheFrictionAllowsIsRefusedNamingTheFric
   expectInputError(passScenario("{friction: 0.15, " + slope, "[1.5, 0.0]", 7, plannerWith("", 0.3)),
                    "has no foothold within reach: its whole range is a gap, ground steeper than "
                    "environment.friction 0.15 allows");
+}
+
+/// A 40 kg biped walking up three stairs of 10 cm rise and 25 cm run onto the
+/// landing: their mean slope is 0.4.
+std::string bipedOnStairs(const std::string& planner) {
+  return "robot:\n"
+         "  mass: 40.0\n"
+         "  nominal_height: 0.8\n"
+         "  legs:\n"
+         "    - {name: L, nominal: [0.0, 0.1, -0.8], range: [0.25, 0.05, 0.1]}\n"
+         "    - {name: R, nominal: [0.0, -0.1, -0.8], range: [0.25, 0.05, 0.1]}\n"
+         "environment: {friction: 0.8, terrain: {type: stairs, x: 0.3, rise: 0.1, run: 0.25, steps: 3}}\n"
+         "task: {start: [0.0, 0.0], goal: [1.4, 0.0]}\n"
+         "gait:\n  dt: 0.05\n  pattern: {type: walk, cycles: 6, swing: 0.3, stance: 0.1, settle: 0.2}\n"
+         "planner: " + planner + "\n";
+}
+
+TEST(TerrainPassLimits, ABipedClimbsStairsOfSlope04OnlyWithTheBodySlopeLimitRaised) {
+  expectInputError(bipedOnStairs(plannerWith("", 0.3)), "exceeds planner.max_body_slope 0.4");
+
+  const Solved s = solve(bipedOnStairs(plannerWith("max_body_slope: 0.5")));
+  ASSERT_TRUE(s.result.converged()) << s.result.brief();
+  const Terrain& terrain = *s.problem.scenario->environment.terrain;
+  for (const PlannedFoothold& f : s.plan.footholds)
+    EXPECT_LT(std::abs(f.position.z() - terrain.height(f.position.x(), f.position.y())), 1e-6) << "leg " << f.leg;
+  EXPECT_NEAR(s.plan.footholds.back().position.z(), 0.3, 1e-6);  // on the landing
+  EXPECT_GT(s.plan.com.back().z(), 0.3 + 0.7);
 }
 
 }  // namespace
