@@ -67,7 +67,7 @@ class TerrainPass {
   Seed run(const ContactSchedule& schedule);
 
  private:
-  void checkPose(const Eigen::Vector2d& p, double yaw, const char* which) const;
+  void checkEnd(const Eigen::Vector2d& p, double yaw, const char* which);
   InputError noPath(double yaw) const;
   InputError error(const std::string& key, const std::string& message) const {
     return InputError(scenario_.where(key), key, message);
@@ -86,12 +86,8 @@ TerrainPass::TerrainPass(const Scenario& scenario) : scenario_(scenario) {
     throw error("planner.planner", "unknown planner '" + scenario.planner.planner + "' (known: " + known + ")");
   }
   bounds_ = planningArea(scenario);
-  // The cells cover every point of the body box at any CoM inside the bounds:
-  // no point of a leg's reach box is further from the CoM than |r_λ| + |b_λ|.
-  double radius = 0.0;
-  for (const Leg& leg : scenario.robot.legs)
-    radius = std::max(radius, leg.nominal.head<2>().norm() + leg.range.head<2>().norm());
-  const OrientedBox ground = bounds_.grown(radius + 2.0 * kCellSize);
+  // The cells cover every point of the body box at any CoM inside the bounds.
+  const OrientedBox ground = bounds_.grown(reachRadius(scenario.robot) + 2.0 * kCellSize);
   // The cells are classified up front: refuse an area that would take
   // minutes to classify (or overflow the grid) before building it.
   const double count = GroundCells::countFor(ground);
@@ -106,11 +102,16 @@ TerrainPass::TerrainPass(const Scenario& scenario) : scenario_(scenario) {
       std::make_unique<Traversability>(scenario.robot, scenario.planner, scenario.environment.no_go, cells_);
 }
 
-void TerrainPass::checkPose(const Eigen::Vector2d& p, double yaw, const char* which) const {
-  const PoseCheck check = traversability_->check(p.x(), p.y(), yaw);
+/// The feet stand at their nominal places at the start and the goal: there
+/// the trunk keeps the clearance, and the walk may leave or reach an end
+/// whose reach box meets a region.
+void TerrainPass::checkEnd(const Eigen::Vector2d& p, double yaw, const char* which) {
+  if (traversability_->check(p.x(), p.y(), yaw).ok()) return;
+  const PoseCheck check = traversability_->checkEnd(p.x(), p.y(), yaw);
   if (!check.ok())
     throw error(std::string("task.") + which, std::string("no path from start to goal: at the ") + which + ", " +
                                                   traversability_->describe(check, p));
+  traversability_->relaxNear(p);
 }
 
 /// The planner found nothing: say so, and name the limit that refuses the
@@ -131,8 +132,8 @@ InputError TerrainPass::noPath(double yaw) const {
 Seed TerrainPass::run(const ContactSchedule& schedule) {
   const Scenario& s = scenario_;
   const double yaw = walkHeading(s.task.start, s.task.goal, s.task.yaw);
-  checkPose(s.task.start, yaw, "start");
-  checkPose(s.task.goal, yaw, "goal");
+  checkEnd(s.task.start, yaw, "start");
+  checkEnd(s.task.goal, yaw, "goal");
 
   Seed seed;
   const std::shared_ptr<const TimedPath> path = BodyPathPlanner(s, bounds_, *traversability_).plan();

@@ -57,6 +57,13 @@ double rectangleDistance(const NoGoRegion& region, const Eigen::Vector2d& middle
 
 }  // namespace
 
+double reachRadius(const Robot& robot) {
+  double radius = 0.0;
+  for (const Leg& leg : robot.legs)
+    radius = std::max(radius, leg.nominal.head<2>().norm() + leg.range.head<2>().norm());
+  return radius;
+}
+
 std::vector<Eigen::Vector2d> Traversability::samples(const Eigen::Vector2d& lower, const Eigen::Vector2d& upper,
                                                      double spacing) {
   const Eigen::Vector2d size = upper - lower;
@@ -88,21 +95,41 @@ Traversability::Traversability(const Robot& robot, const PlannerSettings& limits
   }
   vertical_reach_ = vertical_reach;
   max_step_ = limits_.step_reach_share * vertical_reach;
+  trunk_lower_ = feet_lower.cwiseMin(Eigen::Vector2d::Zero());
+  trunk_upper_ = feet_upper.cwiseMax(Eigen::Vector2d::Zero());
+  reach_radius_ = reachRadius(robot);
   body_middle_ = 0.5 * (box_lower_ + box_upper_);
   body_samples_ = samples(box_lower_ - body_middle_, box_upper_ - body_middle_, kBodySampleSpacing);
   foot_samples_ = samples(feet_lower, feet_upper, kBodySampleSpacing);
 }
 
 PoseCheck Traversability::check(double x, double y, double yaw) const {
+  const Eigen::Vector2d com(x, y);
+  const bool near_end = std::any_of(relaxed_ends_.begin(), relaxed_ends_.end(),
+                                    [&](const Eigen::Vector2d& end) { return (com - end).norm() <= reach_radius_; });
+  return checkWith(x, y, yaw, near_end ? BodyExtent::trunk : BodyExtent::reach);
+}
+
+PoseCheck Traversability::checkEnd(double x, double y, double yaw) const {
+  return checkWith(x, y, yaw, BodyExtent::trunk);
+}
+
+void Traversability::relaxNear(const Eigen::Vector2d& end) { relaxed_ends_.push_back(end); }
+
+PoseCheck Traversability::checkWith(double x, double y, double yaw, BodyExtent extent) const {
   const Eigen::Matrix2d R = yawRotation(yaw).topLeftCorner<2, 2>();
   const Eigen::Vector2d com(x, y);
   const GroundCells& cells = *cells_;
 
   const Eigen::Vector2d middle = com + R * body_middle_;
-  const Eigen::Vector2d half = 0.5 * (box_upper_ - box_lower_);
-  for (const NoGoRegion& region : no_go_) {
-    const double d = rectangleDistance(region, middle, R, half);
-    if (d < limits_.body_clearance) return {PoseProblem::no_go, -1, d};
+  {
+    const bool trunk = extent == BodyExtent::trunk;
+    const Eigen::Vector2d lower = trunk ? trunk_lower_ : box_lower_, upper = trunk ? trunk_upper_ : box_upper_;
+    const Eigen::Vector2d center = com + R * (0.5 * (lower + upper)), half = 0.5 * (upper - lower);
+    for (const NoGoRegion& region : no_go_) {
+      const double d = rectangleDistance(region, center, R, half);
+      if (d < limits_.body_clearance) return {PoseProblem::no_go, -1, d, extent};
+    }
   }
 
   // The plane h ≈ a + g·u through the heights under the box. The samples form
@@ -142,7 +169,8 @@ std::string Traversability::describe(const PoseCheck& c, const Eigen::Vector2d& 
     case PoseProblem::none:
       return "the pose" + at + " is traversable";
     case PoseProblem::no_go:
-      return "the body (the legs' reach box)" + at +
+      return (c.extent == BodyExtent::trunk ? "the trunk (the CoM and the nominal feet)"
+                                            : "the body (the legs' reach box)") + at +
              (c.value <= 0.0 ? " overlaps a no-go region, where planner.body_clearance " +
                                    shortNumber(limits_.body_clearance) + " m must stay between them"
                              : " comes within " + numberBeside(c.value, limits_.body_clearance) +

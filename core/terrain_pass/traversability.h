@@ -13,6 +13,10 @@
 ///   only about z),
 /// - every leg's reach box holds at least one foothold cell (the body may pass
 ///   over a gap, but each foot needs ground).
+/// At the start and the goal the feet stand at their nominal places, so there
+/// only the trunk (the rectangle of the CoM and the nominal feet) keeps the
+/// clearance; a walk from a start whose reach box meets a region (or to such
+/// a goal) relaxes the test the same way within reachRadius of it.
 
 #include <Eigen/Core>
 #include <memory>
@@ -35,13 +39,24 @@ constexpr double kBodySampleSpacing = 0.1;
 /// Why a pose is not traversable.
 enum class PoseProblem { none, no_go, slope, step, no_foothold };
 
+/// What keeps planner.body_clearance from the no-go regions.
+enum class BodyExtent {
+  reach,  ///< the legs' reach box: wherever the feet may go
+  trunk,  ///< the rectangle of the CoM and the nominal feet: the body standing on them
+};
+
 struct PoseCheck {
   PoseProblem problem = PoseProblem::none;
   int leg = -1;        ///< the leg without a foothold (no_foothold)
   double value = 0.0;  ///< the offending distance [m], slope [m/m] or height difference [m]
+  BodyExtent extent = BodyExtent::reach;  ///< what came too close (no_go)
 
   bool ok() const { return problem == PoseProblem::none; }
 };
+
+/// The farthest any point of a leg's reach box is from the CoM in the ground
+/// plane, at most max_λ |r_λ| + |b_λ| [m].
+double reachRadius(const Robot& robot);
 
 /// A pose that is not traversable, and where.
 struct RefusedPose {
@@ -54,7 +69,16 @@ class Traversability {
   Traversability(const Robot& robot, const PlannerSettings& limits, std::vector<NoGoRegion> no_go,
                  std::shared_ptr<const GroundCells> cells);
 
+  /// The test a planner asks: the reach box keeps the clearance, the trunk
+  /// only near an end passed to relaxNear().
   PoseCheck check(double x, double y, double yaw) const;
+  /// The test of a pose the walk starts or ends at: the trunk keeps the
+  /// clearance (the footholds keep off the regions by themselves).
+  PoseCheck checkEnd(double x, double y, double yaw) const;
+  /// From now on check() tests the poses within reachRadius of `end` as
+  /// checkEnd() does, so that a walk can leave (or reach) an end whose reach
+  /// box meets a region: its reach box overlaps the one at the end.
+  void relaxNear(const Eigen::Vector2d& end);
   /// A sentence for an error message naming the limit that refused the pose
   /// at `where` and its key: "the body slope 0.52 at (1.20, 0.00) exceeds
   /// planner.max_body_slope 0.4".
@@ -76,6 +100,8 @@ class Traversability {
   double maxStep() const { return max_step_; }
 
  private:
+  PoseCheck checkWith(double x, double y, double yaw, BodyExtent extent) const;
+
   /// Sample points of a box in the body frame, at most `spacing` apart.
   static std::vector<Eigen::Vector2d> samples(const Eigen::Vector2d& lower, const Eigen::Vector2d& upper,
                                               double spacing);
@@ -89,6 +115,9 @@ class Traversability {
   double max_step_ = 0.0;
   std::vector<Eigen::Vector2d> body_samples_;  ///< body box, centred on its own middle
   Eigen::Vector2d body_middle_;
+  Eigen::Vector2d trunk_lower_, trunk_upper_;  ///< the CoM and the nominal feet, body frame [m]
+  double reach_radius_ = 0.0;                  ///< [m]
+  std::vector<Eigen::Vector2d> relaxed_ends_;
   std::vector<Eigen::Vector2d> foot_samples_;  ///< rectangle of the nominal feet
   std::vector<std::vector<Eigen::Vector2d>> reach_samples_;  ///< per leg
 };

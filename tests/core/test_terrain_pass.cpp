@@ -207,6 +207,30 @@ TEST(TerrainPass, AGapTooWideToStepOverIsAnInputError) {
                    "no path from start to goal");
 }
 
+TEST(TerrainPass, AnEndWhoseReachBoxMeetsARegionPlansWhileTheTrunkAndNominalFeetAreClear) {
+  // The quadruped's reach box is [-0.5, 0.5] × [-0.3, 0.3] about the CoM, its
+  // trunk (the CoM and the nominal feet) [-0.35, 0.35] × [-0.2, 0.2]. Each
+  // circle meets a hind or front leg's reach box at the start or the goal
+  // (1, 0), and stays 0.1 m from the trunk there.
+  for (const char* circle : {"[-0.45, 0.35, 0.08]", "[1.45, -0.35, 0.08]"}) {
+    SCOPED_TRACE(circle);
+    const Solved s = solve(passScenario(std::string("{no_go: [{circle: ") + circle + "}]}", "[1.0, 0.0]", 5));
+    const NoGoRegion& region = s.problem.scenario->environment.no_go.front();
+    const Eigen::Vector2d end = region.center().x() < 0.5 ? Eigen::Vector2d(0.0, 0.0) : Eigen::Vector2d(1.0, 0.0);
+    const Eigen::Vector2d to_reach = (region.center() - end).cwiseAbs() - Eigen::Vector2d(0.5, 0.3);
+    const Eigen::Vector2d to_trunk = (region.center() - end).cwiseAbs() - Eigen::Vector2d(0.35, 0.2);
+    ASSERT_LT(to_reach.cwiseMax(0.0).norm(), region.radius());
+    ASSERT_GT(to_trunk.cwiseMax(0.0).norm() - region.radius(), PlannerSettings{}.body_clearance);
+
+    ASSERT_TRUE(s.result.converged()) << s.result.brief();
+    for (const PlannedFoothold& f : s.plan.footholds) EXPECT_GT(nearestRegion(*s.problem.scenario, f.position), 0.0);
+    for (const Eigen::Vector3d& c : s.plan.com) EXPECT_GT(nearestRegion(*s.problem.scenario, c), 0.0);
+  }
+  // A circle that reaches the trunk at the start is still refused.
+  expectInputError(passScenario("{no_go: [{circle: [-0.45, 0.35, 0.2]}]}", "[1.0, 0.0]", 5),
+                   "at the start, the trunk (the CoM and the nominal feet) at (0.00, 0.00) overlaps a no-go region");
+}
+
 TEST(TerrainPass, AnUnknownPlannerIsAnInputErrorNamingTheKey) {
   expectInputError(passScenario("{terrain: {type: flat}}", "[0.5, 0.0]", 2, "{enabled: true, planner: Dijkstra}"),
                    "planner.planner: unknown planner 'Dijkstra' (known: RRTConnect");
