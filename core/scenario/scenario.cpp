@@ -176,8 +176,10 @@ SolverOptions loadSolver(const ConfigNode& root) {
 
 std::string PlannerSettings::validate() const {
   if (!(time_limit > 0.0)) return "time_limit: must be positive";
-  for (const auto& [key, field] : kPlannerLimits)
-    if (!(this->*field > 0.0) || !std::isfinite(this->*field)) return std::string(key) + ": must be positive and finite";
+  for (const auto& [key, field] : kPlannerLimits) {
+    const double value = this->*field;
+    if (!(value > 0.0) || !std::isfinite(value)) return std::string(key) + ": must be positive and finite";
+  }
   if (step_reach_share > 1.0) return "step_reach_share: must be at most 1 (a share of the legs' reach)";
   return "";
 }

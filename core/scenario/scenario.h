@@ -72,7 +72,8 @@ struct PlannerSettings {
   /// that height differences under the feet may take; the rest is left for
   /// the CoM to move. In (0, 1].
   double step_reach_share = 0.9;
-  /// Least distance from the legs' reach box to any no-go region [m].
+  /// Least distance from the legs' reach box to any no-go region [m]; at the
+  /// start and the goal, from the trunk (the CoM and the nominal feet).
   double body_clearance = 0.05;
   /// Least distance from the centre of a foothold cell to any no-go region
   /// [m]; at least half a cell's diagonal, so no point of the cell is in one.

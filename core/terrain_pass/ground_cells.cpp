@@ -73,9 +73,9 @@ double GroundCells::countFor(const OrientedBox& region) {
 }
 
 std::string FootholdLimits::describe() const {
-  const std::string steep = slope_from_friction ? "ground steeper than environment.friction " + shortNumber(max_slope) +
-                                                      " allows (a foot on slope s needs μ ≥ s)"
-                                                : "ground steeper than planner.max_foothold_slope " + shortNumber(max_slope);
+  std::string steep = "ground steeper than planner.max_foothold_slope " + shortNumber(max_slope);
+  if (slope_from_friction)
+    steep = "ground steeper than environment.friction " + shortNumber(max_slope) + " allows (a foot on slope s needs μ ≥ s)";
   return "a gap, " + steep + ", or within planner.foot_clearance " + shortNumber(clearance) + " m of a no-go region";
 }
 

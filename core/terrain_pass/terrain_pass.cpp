@@ -90,12 +90,12 @@ TerrainPass::TerrainPass(const Scenario& scenario) : scenario_(scenario) {
   const OrientedBox ground = bounds_.grown(reachRadius(scenario.robot) + 2.0 * kCellSize);
   // The cells are classified up front: refuse an area that would take
   // minutes to classify (or overflow the grid) before building it.
-  const double count = GroundCells::countFor(ground);
-  if (!(count <= scenario.planner.max_ground_cells))
+  const double count = GroundCells::countFor(ground), limit = scenario.planner.max_ground_cells;
+  if (!(count <= limit))
     throw error("task.goal", "the planning area is too large for the terrain pass: " +
                                  (std::isfinite(count) ? shortNumber(count) : std::string("too many")) +
-                                 " ground cells of " + shortNumber(kCellSize) + " m, more than planner.max_ground_cells " +
-                                 shortNumber(scenario.planner.max_ground_cells));
+                                 " ground cells of " + shortNumber(kCellSize) +
+                                 " m, more than planner.max_ground_cells " + shortNumber(limit));
   cells_ = std::make_shared<GroundCells>(*scenario.environment.terrain, scenario.environment.no_go, ground,
                                          footholdLimits(scenario));
   traversability_ =
@@ -120,7 +120,8 @@ InputError TerrainPass::noPath(double yaw) const {
   const PlannerSettings& settings = scenario_.planner;
   std::string message = "no path from start to goal: " + settings.planner + " found none within " +
                         shortNumber(settings.time_limit) + " s (planner.time_limit)";
-  const std::optional<RefusedPose> refused = traversability_->worstRefused(scenario_.task.start, scenario_.task.goal, yaw);
+  const std::optional<RefusedPose> refused =
+      traversability_->worstRefused(scenario_.task.start, scenario_.task.goal, yaw);
   if (!refused) return error("planner", message + ", though the straight line is clear");
   message += "; on the straight line, " + traversability_->describe(refused->check, refused->where);
   if (refused->check.problem == PoseProblem::no_go)

@@ -177,8 +177,8 @@ std::string Traversability::describe(const PoseCheck& c, const Eigen::Vector2d& 
                                    " m of a no-go region, closer than planner.body_clearance " +
                                    shortNumber(limits_.body_clearance) + " m");
     case PoseProblem::slope:
-      return "the body slope " + numberBeside(c.value, limits_.max_body_slope) + at + " exceeds planner.max_body_slope " +
-             shortNumber(limits_.max_body_slope);
+      return "the body slope " + numberBeside(c.value, limits_.max_body_slope) + at +
+             " exceeds planner.max_body_slope " + shortNumber(limits_.max_body_slope);
     case PoseProblem::step:
       return "the ground under the feet" + at + " differs by " + numberBeside(c.value, max_step_) +
              " m in height, more than planner.step_reach_share " + shortNumber(limits_.step_reach_share) +

@@ -105,7 +105,8 @@ TEST(TerrainPassLimits, NoFootholdIsSteeperThanTheFrictionAllows) {
   // at the end lie on it, the flat ground before it within their reach. A
   // foot on slope s needs μ ≥ s.
   const auto footholdSlopes = [](double friction) {
-    const std::string world = "{friction: " + std::to_string(friction) + ", terrain: {type: slope, x: 0.8, grade: 0.4}}";
+    const std::string world =
+        "{friction: " + std::to_string(friction) + ", terrain: {type: slope, x: 0.8, grade: 0.4}}";
     const auto s = scenarioFrom(passScenario(world, "[0.5, 0.0]", 2));
     const Terrain& terrain = *s->environment.terrain;
     std::vector<double> slopes;
