@@ -7,58 +7,16 @@
 
 #include <set>
 
-#include "kleg/core/input/error.h"
-#include "kleg/core/terrain_pass/ground_cells.h"
-#include "kleg/core/output/plan.h"
-#include "kleg/core/terrain_pass/terrain_pass.h"
-#include "kleg/solvers/solver_registry.h"
-#include "support/test_scenarios.h"
+#include "support/terrain_pass_fixtures.h"
 
 namespace kleg::test {
 namespace {
-
-/// RRTConnect stops at its first path, so a generous limit costs nothing where
-/// a path exists and keeps slow builds (sanitizers, a loaded machine) from
-/// timing out.
-const std::string kPlanner = "{enabled: true, planner: RRTConnect, time_limit: 2.0, seed: 1}";
-
-/// A quadruped trotting with the terrain pass on: settle 0.2 + cycles × 0.4 +
-/// settle 0.2 at dt 0.05.
-std::string passScenario(const std::string& environment, const std::string& goal, int cycles,
-                         const std::string& planner = kPlanner) {
-  return quadrupedRobot() + "environment: " + environment + "\n" +
-         "task: {start: [0.0, 0.0], goal: " + goal + "}\n"
-         "gait:\n  dt: 0.05\n  pattern: {type: trot, cycles: " + std::to_string(cycles) +
-         ", swing: 0.2, stance: 0.0, settle: 0.2}\n"
-         "planner: " + planner + "\n";
-}
 
 const std::string kGap = "{terrain: {type: gap, x: 0.25, width: 0.15}}";
 /// A circle across the straight line and a wall below it, too close to pass
 /// between and too long to go around: the body must pass above the circle.
 const std::string kNoGo =
     "{no_go: [{circle: [0.75, -0.05, 0.15]}, {polygon: [[0.6, -2.6], [0.9, -2.6], [0.9, -0.85], [0.6, -0.85]]}]}";
-
-struct Solved {
-  PlanningProblem problem;
-  SolverResult result;
-  Plan plan;
-};
-
-Solved solve(const std::string& yaml) {
-  PlanningProblem pp = problemFrom(yaml);
-  SolverOptions options = pp.scenario->solver;
-  options.verbose = false;
-  SolverResult result = makeSolver("ipopt")->solve(pp.problem, options);
-  Plan plan = extractPlan(pp, result.x);
-  return {std::move(pp), std::move(result), std::move(plan)};
-}
-
-double nearestRegion(const Scenario& s, const Eigen::Vector3d& p) {
-  double nearest = kInfinity;
-  for (const NoGoRegion& region : s.environment.no_go) nearest = std::min(nearest, region.distance(p.x(), p.y()));
-  return nearest;
-}
 
 TEST(TerrainPass, NoFootholdStandsInTheGapAndFeetLieOnTheSurface) {
   const Solved s = solve(passScenario(kGap, "[0.6, 0.0]", 2));
@@ -80,7 +38,7 @@ TEST(TerrainPass, FeetOnAStepLieOnTheSurfaceAndOffTheEdge) {
   const Terrain& terrain = *s.problem.scenario->environment.terrain;
   for (const PlannedFoothold& f : s.plan.footholds) {
     EXPECT_LT(std::abs(f.position.z() - terrain.height(f.position.x(), f.position.y())), 1e-6);
-    EXPECT_LE(terrain.gradient(f.position.x(), f.position.y()).norm(), kMaxFootholdSlope);
+    EXPECT_LE(terrain.gradient(f.position.x(), f.position.y()).norm(), PlannerSettings{}.max_foothold_slope);
   }
 }
 
@@ -106,7 +64,7 @@ TEST_F(AroundNoGoRegions, NoFootholdStandsInARegion) {
 
 TEST_F(AroundNoGoRegions, TheBodyPathNeverCrossesARegion) {
   const Scenario& s = *solved_->problem.scenario;
-  const Seed seed = terrainPassSeed(s);
+  const Seed seed = passSeed(s);
   const double T = s.gait.duration();
   for (int k = 0; k <= 400; ++k) EXPECT_GT(nearestRegion(s, seed.path->position(T * k / 400)), 0.0);
   for (const Eigen::Vector3d& c : solved_->plan.com) EXPECT_GT(nearestRegion(s, c), 0.0);
@@ -121,6 +79,33 @@ TEST_F(AroundNoGoRegions, TheFeetOnlyGetBoxesAndTheComACorridorWhenThereIsBadGro
   for (const auto& block : solved_->problem.problem.constraintBlocks()) names.insert(block->name());
   EXPECT_EQ(names.count("foothold regions"), 1u);
   EXPECT_EQ(names.count("com corridor"), 1u);
+}
+
+TEST_F(AroundNoGoRegions, TheSeedCarriesEveryBoxAndDiscTheBlocksAreMadeOf) {
+  const Scenario& s = *solved_->problem.scenario;
+  const ContactSchedule schedule = scheduleOf(s);
+  const Seed seed = terrainPassSeed(s, schedule);
+  ASSERT_EQ(seed.footholds.size(), schedule.runs().size());
+  ASSERT_EQ(seed.foothold_regions.size(), schedule.runs().size());
+  for (std::size_t r = 0; r < schedule.runs().size(); ++r) {
+    ASSERT_TRUE(seed.footholds[r] && seed.foothold_regions[r]) << "run " << r;
+    EXPECT_TRUE(seed.foothold_regions[r]->contains(seed.footholds[r]->head<2>())) << "run " << r;
+  }
+  ASSERT_EQ(seed.corridor.size(), static_cast<std::size_t>(s.gait.intervalCount() + 1));
+  for (const auto& disc : seed.corridor) {
+    ASSERT_TRUE(disc);
+    EXPECT_GT(disc->radius, 0.0);
+    EXPECT_LT(disc->radius, nearestRegion(s, {disc->center.x(), disc->center.y(), 0.0}));
+  }
+  // The assembler made one row pair per box and one row per disc, from that data.
+  for (const auto& block : solved_->problem.problem.constraintBlocks()) {
+    if (block->name() == "foothold regions") {
+      EXPECT_EQ(block->rows(), 2 * static_cast<int>(schedule.runs().size()));
+    }
+    if (block->name() == "com corridor") {
+      EXPECT_EQ(block->rows(), s.gait.intervalCount() + 1);
+    }
+  }
 }
 
 TEST(TerrainPass, OnFlatOpenGroundTheProblemIsSpecSectionOnes) {
@@ -152,7 +137,7 @@ TEST(TerrainPass, TheSeedIsUsed) {
   const auto reference = [&](int seed) {
     const std::string planner = "{enabled: true, planner: RRTConnect, time_limit: 2.0, seed: " + std::to_string(seed) + "}";
     const auto s = scenarioFrom(passScenario(world, "[1.5, 0.0]", 7, planner));
-    return terrainPassSeed(*s).path->position(s->gait.duration() / 2);
+    return passSeed(*s).path->position(s->gait.duration() / 2);
   };
   const Eigen::Vector3d one = reference(1);
   EXPECT_EQ(one, reference(1));
@@ -168,7 +153,7 @@ TEST(TerrainPass, OtherPlannersFindARepeatablePath) {
     // The optimizing planners stop at their iteration cap long before the time limit.
     const std::string planner = std::string("{enabled: true, planner: ") + name + ", time_limit: 20, seed: 4}";
     const auto s = scenarioFrom(passScenario(world, "[1.5, 0.0]", 7, planner));
-    const Seed a = terrainPassSeed(*s), b = terrainPassSeed(*s);
+    const Seed a = passSeed(*s), b = passSeed(*s);
     const double T = s->gait.duration();
     for (int k = 0; k <= 20; ++k) {
       EXPECT_EQ(a.path->position(T * k / 20), b.path->position(T * k / 20));
@@ -187,19 +172,10 @@ TEST(TerrainPass, WalksInEveryDirectionGoAroundTheRegionToTheGoal) {
                               std::to_string(middle.y()) + ", 0.15]}]}";
     const std::string target = "[" + std::to_string(goal.x()) + ", " + std::to_string(goal.y()) + "]";
     const auto s = scenarioFrom(passScenario(world, target, 7));
-    const Seed seed = terrainPassSeed(*s);
+    const Seed seed = passSeed(*s);
     const double T = s->gait.duration();
     for (int k = 0; k <= 40; ++k) EXPECT_GT(nearestRegion(*s, seed.path->position(T * k / 40)), 0.0) << k;
     EXPECT_LT((seed.path->position(T).head<2>() - goal).norm(), 1e-9);
-  }
-}
-
-void expectInputError(const std::string& yaml, const std::string& words) {
-  try {
-    problemFrom(yaml);
-    ADD_FAILURE() << "no InputError; expected one saying '" << words << "'";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
   }
 }
 
@@ -209,7 +185,7 @@ TEST(TerrainPass, ADiagonalWalkNeedsNoMoreGroundThanTheSameWalkAlongX) {
   for (const char* goal : {"[20.0, 0.0]", "[14.14, 14.14]"}) {
     SCOPED_TRACE(goal);
     const auto s = scenarioFrom(passScenario("{terrain: {type: flat}}", goal, 5));
-    EXPECT_NO_THROW(terrainPassSeed(*s));
+    EXPECT_NO_THROW(passSeed(*s));
   }
   expectInputError(passScenario("{terrain: {type: flat}}", "[80.0, 0.0]", 5), "too large for the terrain pass");
 }
@@ -229,6 +205,30 @@ TEST(TerrainPass, AGapTooWideToStepOverIsAnInputError) {
   expectInputError(passScenario("{terrain: {type: gap, x: 0.3, width: 1.3}}", "[2.2, 0.0]", 2,
                                 "{enabled: true, time_limit: 0.1}"),
                    "no path from start to goal");
+}
+
+TEST(TerrainPass, AnEndWhoseReachBoxMeetsARegionPlansWhileTheTrunkAndNominalFeetAreClear) {
+  // The quadruped's reach box is [-0.5, 0.5] × [-0.3, 0.3] about the CoM, its
+  // trunk (the CoM and the nominal feet) [-0.35, 0.35] × [-0.2, 0.2]. Each
+  // circle meets a hind or front leg's reach box at the start or the goal
+  // (1, 0), and stays 0.1 m from the trunk there.
+  for (const char* circle : {"[-0.45, 0.35, 0.08]", "[1.45, -0.35, 0.08]"}) {
+    SCOPED_TRACE(circle);
+    const Solved s = solve(passScenario(std::string("{no_go: [{circle: ") + circle + "}]}", "[1.0, 0.0]", 5));
+    const NoGoRegion& region = s.problem.scenario->environment.no_go.front();
+    const Eigen::Vector2d end = region.center().x() < 0.5 ? Eigen::Vector2d(0.0, 0.0) : Eigen::Vector2d(1.0, 0.0);
+    const Eigen::Vector2d to_reach = (region.center() - end).cwiseAbs() - Eigen::Vector2d(0.5, 0.3);
+    const Eigen::Vector2d to_trunk = (region.center() - end).cwiseAbs() - Eigen::Vector2d(0.35, 0.2);
+    ASSERT_LT(to_reach.cwiseMax(0.0).norm(), region.radius());
+    ASSERT_GT(to_trunk.cwiseMax(0.0).norm() - region.radius(), PlannerSettings{}.body_clearance);
+
+    ASSERT_TRUE(s.result.converged()) << s.result.brief();
+    for (const PlannedFoothold& f : s.plan.footholds) EXPECT_GT(nearestRegion(*s.problem.scenario, f.position), 0.0);
+    for (const Eigen::Vector3d& c : s.plan.com) EXPECT_GT(nearestRegion(*s.problem.scenario, c), 0.0);
+  }
+  // A circle that reaches the trunk at the start is still refused.
+  expectInputError(passScenario("{no_go: [{circle: [-0.45, 0.35, 0.2]}]}", "[1.0, 0.0]", 5),
+                   "at the start, the trunk (the CoM and the nominal feet) at (0.00, 0.00) overlaps a no-go region");
 }
 
 TEST(TerrainPass, AnUnknownPlannerIsAnInputErrorNamingTheKey) {
