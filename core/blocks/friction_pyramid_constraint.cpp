@@ -12,14 +12,16 @@ int rowsPerContact(const Scenario& scenario) {
 }  // namespace
 
 bool FrictionPyramidConstraint::normalLimitIsBound(const Scenario& scenario) {
-  return scenario.environment.terrain->type() == "flat";
+  const Terrain& terrain = *scenario.environment.terrain;
+  return terrain.hasConstantNormal() && terrain.frame(0.0, 0.0).R.col(2) == Vector3d::UnitZ();
 }
 
 FrictionPyramidConstraint::FrictionPyramidConstraint(const Layout& layout, const Scenario& scenario, int first,
                                                      int end, const std::vector<int>& legs)
     : IntervalConstraint("friction", first, end, rowsPerContact(scenario) * static_cast<int>(legs.size())),
       terrain_(scenario.environment.terrain),
-      frame_varies_(terrain_->type() != "flat") {
+      frame_varies_(!terrain_->hasConstantNormal()),
+      constant_frame_(frame_varies_ ? SurfaceFrame{} : terrain_->frame(0.0, 0.0)) {
   const double mu = scenario.environment.friction;
   rows_ = {Vector3d(-1, 0, mu), Vector3d(1, 0, mu), Vector3d(0, -1, mu), Vector3d(0, 1, mu)};
   if (rowsPerContact(scenario) == 5) rows_.emplace_back(0, 0, 1);
@@ -36,7 +38,7 @@ FrictionPyramidConstraint::FrictionPyramidConstraint(const Layout& layout, const
 }
 
 SurfaceFrame FrictionPyramidConstraint::frameAt(const double* x, int foothold) const {
-  return frame_varies_ ? terrain_->frame(x[foothold], x[foothold + 1]) : SurfaceFrame{};
+  return frame_varies_ ? terrain_->frame(x[foothold], x[foothold + 1]) : constant_frame_;
 }
 
 void FrictionPyramidConstraint::valuesAt(int interval, const double* x, double* g) const {
@@ -60,9 +62,10 @@ void FrictionPyramidConstraint::jacobianAt(int interval, const double* x, int ro
         J.add(r, c.foothold, F.dot(frame.dR[0] * a));
         J.add(r, c.foothold + 1, F.dot(frame.dR[1] * a));
       } else {
-        // R = I: the row is a itself, whose zeros are structural.
+        // R is constant, so are the zeros of R a (on level ground R = I and R a = a).
+        const Vector3d row_of_force = frame.R * a;
         for (int k = 0; k < 3; ++k)
-          if (a[k] != 0.0) J.add(r, c.force + k, a[k]);
+          if (row_of_force[k] != 0.0) J.add(r, c.force + k, row_of_force[k]);
       }
       ++r;
     }

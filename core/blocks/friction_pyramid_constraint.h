@@ -8,7 +8,8 @@
 /// Each row is a_kᵀ Rᵀ F for a constant a_k, so on uneven ground its
 /// derivatives in S come from ∂R and ∂²R of the terrain frame. On flat
 /// ground n = e_z, so n·F ≤ f_max is the bound F^z ≤ f_max on the force
-/// variable, which solvers handle far more cheaply than a row.
+/// variable, which solvers handle far more cheaply than a row. Where the
+/// terrain's normal is constant, R is too and the rows are linear in F.
 
 #include <memory>
 #include <vector>
@@ -24,7 +25,7 @@ class FrictionPyramidConstraint : public IntervalConstraint {
   FrictionPyramidConstraint(const Layout& layout, const Scenario& scenario, int first, int end,
                             const std::vector<int>& legs);
 
-  /// Whether n·F ≤ f_max is written as a bound on F^z (flat ground) rather than a row.
+  /// Whether n·F ≤ f_max is written as a bound on F^z (n = e_z everywhere) rather than a row.
   static bool normalLimitIsBound(const Scenario& scenario);
 
  protected:
@@ -37,7 +38,8 @@ class FrictionPyramidConstraint : public IntervalConstraint {
   SurfaceFrame frameAt(const double* x, int foothold) const;
 
   std::shared_ptr<const Terrain> terrain_;
-  bool frame_varies_;  // false on flat ground: R is the identity everywhere
+  bool frame_varies_;  // false where the terrain's normal is constant
+  SurfaceFrame constant_frame_;  // R when it does not vary
   std::vector<Eigen::Vector3d> rows_;  // a_k
   std::vector<std::vector<Contact>> contacts_;  // per interval
 };

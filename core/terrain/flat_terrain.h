@@ -20,6 +20,7 @@ class FlatTerrain : public Terrain {
   Eigen::Vector2d gradient(double x, double y) const override;
   Eigen::Matrix2d hessian(double x, double y) const override;
   Eigen::Vector4d thirdDerivatives(double x, double y) const override;
+  bool hasConstantNormal() const override { return true; }
 
  private:
   double height_;  ///< [m]

@@ -38,6 +38,12 @@ class Terrain {
   /// height there is still defined (the body may pass over it).
   virtual bool footholdAllowed(double /*x*/, double /*y*/) const { return true; }
 
+  /// Whether the normal is the same at every (x, y), so that the surface frame
+  /// is a constant and the friction rows are linear in F. False unless that
+  /// holds everywhere (a slope bends at its smoothed edge): false is always
+  /// correct, only slower.
+  virtual bool hasConstantNormal() const { return false; }
+
   /// The surface frame and its derivatives, from the derivatives of h.
   SurfaceFrame frame(double x, double y) const;
 };
