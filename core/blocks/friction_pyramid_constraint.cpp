@@ -6,32 +6,34 @@ using Eigen::Map;
 using Eigen::Vector3d;
 
 namespace {
-int rowsPerContact(const Scenario& scenario) {
-  return scenario.robot.hasMaxNormalForce() && !FrictionPyramidConstraint::normalLimitIsBound(scenario) ? 5 : 4;
+/// n·F ≤ f_max is a fifth row per contact when it is given and not a bound.
+bool hasLimitRow(const std::optional<double>& max_normal_force, const Terrain& terrain) {
+  return max_normal_force && !FrictionPyramidConstraint::normalLimitIsBound(terrain);
 }
 }  // namespace
 
-bool FrictionPyramidConstraint::normalLimitIsBound(const Scenario& scenario) {
-  const Terrain& terrain = *scenario.environment.terrain;
+bool FrictionPyramidConstraint::normalLimitIsBound(const Terrain& terrain) {
   return terrain.hasConstantNormal() && terrain.frame(0.0, 0.0).R.col(2) == Vector3d::UnitZ();
 }
 
-FrictionPyramidConstraint::FrictionPyramidConstraint(const Layout& layout, const Scenario& scenario, int first,
-                                                     int end, const std::vector<int>& legs)
-    : IntervalConstraint("friction", first, end, rowsPerContact(scenario) * static_cast<int>(legs.size())),
-      terrain_(scenario.environment.terrain),
+FrictionPyramidConstraint::FrictionPyramidConstraint(const Layout& layout, double mu,
+                                                     std::optional<double> max_normal_force,
+                                                     std::shared_ptr<const Terrain> terrain, int first, int end,
+                                                     const std::vector<int>& legs)
+    : IntervalConstraint("friction", first, end,
+                         (hasLimitRow(max_normal_force, *terrain) ? 5 : 4) * static_cast<int>(legs.size())),
+      terrain_(std::move(terrain)),
       frame_varies_(!terrain_->hasConstantNormal()),
       constant_frame_(frame_varies_ ? SurfaceFrame{} : terrain_->frame(0.0, 0.0)) {
-  const double mu = scenario.environment.friction;
   rows_ = {Vector3d(-1, 0, mu), Vector3d(1, 0, mu), Vector3d(0, -1, mu), Vector3d(0, 1, mu)};
-  if (rowsPerContact(scenario) == 5) rows_.emplace_back(0, 0, 1);
+  if (hasLimitRow(max_normal_force, *terrain_)) rows_.emplace_back(0, 0, 1);
   const int per = static_cast<int>(rows_.size());
   for (int i = first; i < end; ++i) {
     std::vector<Contact> at;
     for (std::size_t c = 0; c < legs.size(); ++c) {
       at.push_back(layout.contactIndex(i, legs[c]));
       for (int k = 0; k < 4; ++k) setBounds(i, per * static_cast<int>(c) + k, 0.0, kInfinity);
-      if (per == 5) setBounds(i, per * static_cast<int>(c) + 4, -kInfinity, scenario.robot.max_normal_force);
+      if (per == 5) setBounds(i, per * static_cast<int>(c) + 4, -kInfinity, *max_normal_force);
     }
     contacts_.push_back(std::move(at));
   }

@@ -12,6 +12,7 @@
 /// terrain's normal is constant, R is too and the rows are linear in F.
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "kleg/core/blocks/interval_constraint.h"
@@ -22,11 +23,13 @@ namespace kleg {
 
 class FrictionPyramidConstraint : public IntervalConstraint {
  public:
-  FrictionPyramidConstraint(const Layout& layout, const Scenario& scenario, int first, int end,
-                            const std::vector<int>& legs);
+  /// Intervals [first, end) with the legs of `legs` in contact; f_max [N]
+  /// only when the robot has one.
+  FrictionPyramidConstraint(const Layout& layout, double mu, std::optional<double> max_normal_force,
+                            std::shared_ptr<const Terrain> terrain, int first, int end, const std::vector<int>& legs);
 
   /// Whether n·F ≤ f_max is written as a bound on F^z (n = e_z everywhere) rather than a row.
-  static bool normalLimitIsBound(const Scenario& scenario);
+  static bool normalLimitIsBound(const Terrain& terrain);
 
  protected:
   void valuesAt(int interval, const double* x, double* g) const override;

@@ -8,12 +8,13 @@ using Eigen::Map;
 using Eigen::Vector3d;
 
 ReachabilityConstraint::ReachabilityConstraint(const Layout& layout, const KnotReference& reference,
-                                               const Robot& robot, int first, int end, const std::vector<int>& legs)
+                                               const std::vector<Leg>& robot_legs, int first, int end,
+                                               const std::vector<int>& legs)
     : IntervalConstraint("reachability", first, end, 3 * static_cast<int>(legs.size())) {
   for (int i = first; i < end; ++i) {
     Instance inst{layout.comIndex(i), yawRotation(reference.yaw[static_cast<std::size_t>(i)]).transpose(), {}};
     for (std::size_t c = 0; c < legs.size(); ++c) {
-      const Leg& leg = robot.legs[static_cast<std::size_t>(legs[c])];
+      const Leg& leg = robot_legs[static_cast<std::size_t>(legs[c])];
       inst.contacts.push_back({layout.footholdIndex(i, legs[c])});
       for (int a = 0; a < 3; ++a)
         setBounds(i, 3 * static_cast<int>(c) + a, leg.nominal[a] - leg.range[a], leg.nominal[a] + leg.range[a]);

@@ -7,13 +7,16 @@
 
 #include "kleg/core/blocks/interval_constraint.h"
 #include "kleg/core/problem/planning_problem.h"
+#include "kleg/core/scenario/robot.h"
 
 namespace kleg {
 
 class ReachabilityConstraint : public IntervalConstraint {
  public:
-  ReachabilityConstraint(const Layout& layout, const KnotReference& reference, const Robot& robot, int first,
-                         int end, const std::vector<int>& legs);
+  /// Intervals [first, end) with the legs of `legs` in contact; `robot_legs`
+  /// gives every leg's nominal position and range.
+  ReachabilityConstraint(const Layout& layout, const KnotReference& reference, const std::vector<Leg>& robot_legs,
+                         int first, int end, const std::vector<int>& legs);
 
  protected:
   void valuesAt(int interval, const double* x, double* g) const override;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 #include "kleg/core/blocks/centroidal_dynamics_constraint.h"
 #include "kleg/core/blocks/friction_pyramid_constraint.h"
@@ -38,9 +39,10 @@ void Phase::contribute(const PhaseSpan& span, ProblemBuilder& builder) const {
                                          : scenario.robot.mass * scenario.environment.gravity /
                                                static_cast<double>(span.legs.size());
   // n·F ≤ f_max as a bound on F^z where the friction block says it is one.
-  const double normal_limit = scenario.robot.hasMaxNormalForce() && FrictionPyramidConstraint::normalLimitIsBound(scenario)
-                                  ? scenario.robot.max_normal_force
-                                  : kInfinity;
+  const double normal_limit =
+      scenario.robot.hasMaxNormalForce() && FrictionPyramidConstraint::normalLimitIsBound(*scenario.environment.terrain)
+          ? scenario.robot.max_normal_force
+          : kInfinity;
   Eigen::VectorXd lower = Eigen::VectorXd::Constant(3 * n, -kInfinity);
   Eigen::VectorXd upper = Eigen::VectorXd::Constant(3 * n, kInfinity);
   for (int j = 0; j < n; ++j) upper[3 * j + 2] = normal_limit;
@@ -65,9 +67,13 @@ void Phase::addContactBlocks(const PhaseSpan& span, ProblemBuilder& builder) con
   const Scenario& scenario = builder.scenario();
   const Layout& layout = builder.layout();
   const std::string& phase = std::to_string(span.index);
-  builder.addConstraint(std::make_unique<FrictionPyramidConstraint>(layout, scenario, span.first_interval,
-                                                                     span.end_interval, span.legs));
-  builder.addConstraint(std::make_unique<ReachabilityConstraint>(layout, builder.reference(), scenario.robot,
+  const Robot& robot = scenario.robot;
+  const std::optional<double> max_normal_force =
+      robot.hasMaxNormalForce() ? std::optional<double>(robot.max_normal_force) : std::nullopt;
+  builder.addConstraint(std::make_unique<FrictionPyramidConstraint>(
+      layout, scenario.environment.friction, max_normal_force, scenario.environment.terrain, span.first_interval,
+      span.end_interval, span.legs));
+  builder.addConstraint(std::make_unique<ReachabilityConstraint>(layout, builder.reference(), robot.legs,
                                                                   span.first_interval, span.end_interval, span.legs));
 
   // ½ w_F ‖F‖² and ½ w_S ‖S − S_d‖², per interval and leg in contact.
