@@ -9,6 +9,7 @@
 #include "kleg/core/blocks/friction_pyramid_constraint.h"
 #include "kleg/core/problem/problem_builder.h"
 #include "kleg/core/blocks/reachability_constraint.h"
+#include "kleg/core/blocks/tracking_costs.h"
 
 namespace kleg {
 
@@ -66,7 +67,6 @@ void Phase::addExtraBlocks(const PhaseSpan&, ProblemBuilder&) const {}
 void Phase::addContactBlocks(const PhaseSpan& span, ProblemBuilder& builder) const {
   const Scenario& scenario = builder.scenario();
   const Layout& layout = builder.layout();
-  const std::string& phase = std::to_string(span.index);
   const Robot& robot = scenario.robot;
   const std::optional<double> max_normal_force =
       robot.hasMaxNormalForce() ? std::optional<double>(robot.max_normal_force) : std::nullopt;
@@ -76,19 +76,8 @@ void Phase::addContactBlocks(const PhaseSpan& span, ProblemBuilder& builder) con
   builder.addConstraint(std::make_unique<ReachabilityConstraint>(layout, builder.reference(), robot.legs,
                                                                   span.first_interval, span.end_interval, span.legs));
 
-  // ½ w_F ‖F‖² and ½ w_S ‖S − S_d‖², per interval and leg in contact.
-  QuadraticCost force{"force phase " + phase, CostTerm::kForce, scenario.weights.F, {}, {}};
-  QuadraticCost foothold{"foothold phase " + phase, CostTerm::kFoothold, scenario.weights.S, {}, {}};
-  const double zero[3] = {0.0, 0.0, 0.0};
-  for (int i = span.first_interval; i < span.end_interval; ++i) {
-    for (int leg : span.legs) {
-      force.addTracking(layout.forceIndex(i, leg), zero, 3);
-      const int run = layout.schedule->runAt(i, leg);
-      foothold.addTracking(layout.footholdIndex(i, leg), builder.reference().footholds[static_cast<std::size_t>(run)].data(), 3);
-    }
-  }
-  builder.addCost(std::move(force));
-  builder.addCost(std::move(foothold));
+  builder.addCost(forceCost(layout, span, scenario.weights.F));
+  builder.addCost(footholdCost(layout, builder.reference(), span, scenario.weights.S));
 }
 
 }  // namespace kleg

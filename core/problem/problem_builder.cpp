@@ -6,6 +6,7 @@
 #include "kleg/core/blocks/fixed_value_constraint.h"
 #include "kleg/core/problem/rotation.h"
 #include "kleg/core/blocks/terrain_contact_constraint.h"
+#include "kleg/core/blocks/tracking_costs.h"
 #include "kleg/core/terrain_pass/terrain_pass.h"
 #include "kleg/core/problem/phase.h"
 
@@ -154,14 +155,8 @@ void ProblemBuilder::addBoundaryConditions() {
 }
 
 void ProblemBuilder::addMomentumCost() {
-  QuadraticCost lin{"linear momentum tracking", CostTerm::kLinearMomentum, 1.0, {}, {}};
-  QuadraticCost ang{"angular momentum tracking", CostTerm::kAngularMomentum, scenario_->weights.k, {}, {}};
-  for (int i = 0; i < layout_.knot_count; ++i) {
-    lin.addTracking(layout_.linMomIndex(i), reference_.lin_mom[static_cast<std::size_t>(i)].data(), 3);
-    ang.addTracking(layout_.angMomIndex(i), reference_.ang_mom[static_cast<std::size_t>(i)].data(), 3);
-  }
-  addCost(std::move(lin));
-  addCost(std::move(ang));
+  addCost(linearMomentumCost(layout_, reference_));
+  addCost(angularMomentumCost(layout_, reference_, scenario_->weights.k));
 }
 
 PlanningProblem ProblemBuilder::finish() {

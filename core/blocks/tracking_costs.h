@@ -1,0 +1,21 @@
+#pragma once
+/// The cost blocks of the objective (SPEC section 1), each a QuadraticCost:
+///
+///   ½ Σ_{i=0..N} ‖l_i − l_d,i‖²,  ½ w_k Σ_{i=0..N} ‖k_i − k_d,i‖²           (every knot)
+///   ½ w_F Σ_i Σ_{λ∈C(i)} ‖F_λ,i‖²,  ½ w_S Σ_i Σ_{λ∈C(i)} ‖S_λ(i) − S_d,λ(i)‖²   (per phase)
+///
+/// The foothold term is summed per interval, so a longer contact run weighs more.
+
+#include "kleg/core/problem/phase.h"
+#include "kleg/core/problem/planning_problem.h"
+#include "kleg/core/problem/quadratic_cost.h"
+
+namespace kleg {
+
+QuadraticCost linearMomentumCost(const Layout& layout, const KnotReference& reference);
+QuadraticCost angularMomentumCost(const Layout& layout, const KnotReference& reference, double weight);
+/// Over the intervals and legs in contact of one phase.
+QuadraticCost forceCost(const Layout& layout, const PhaseSpan& span, double weight);
+QuadraticCost footholdCost(const Layout& layout, const KnotReference& reference, const PhaseSpan& span, double weight);
+
+}  // namespace kleg
