@@ -238,6 +238,27 @@ TEST(TerrainFrame, FlatGroundGivesTheIdentity) {
   for (const Eigen::Matrix3d& d : f.d2R) EXPECT_EQ(d.cwiseAbs().maxCoeff(), 0.0);
 }
 
+TEST(TerrainFrame, IsConstantExactlyWhereTheTerrainSaysItsNormalIs) {
+  for (const DerivativeCase& c : derivativeCases()) {
+    SCOPED_TRACE(c.name);
+    std::mt19937 generator(5);
+    const Eigen::Vector2d first = c.sample(generator);
+    const SurfaceFrame reference = c.terrain->frame(first.x(), first.y());
+    double largest_change = 0.0;
+    for (int k = 0; k < kSamplesPerTerrain; ++k) {
+      const Eigen::Vector2d p = c.sample(generator);
+      largest_change = std::max(largest_change, (c.terrain->frame(p.x(), p.y()).R - reference.R).cwiseAbs().maxCoeff());
+    }
+    // Only the level planes claim it; every other type bends somewhere (a slope at its edge).
+    EXPECT_EQ(c.terrain->hasConstantNormal(), c.name == "flat" || c.name == "gap");
+    if (c.terrain->hasConstantNormal()) {
+      EXPECT_EQ(largest_change, 0.0);
+    } else {
+      EXPECT_GT(largest_change, 1e-3);
+    }
+  }
+}
+
 TEST(TerrainFrame, KnownNormalOnAPlane) {
   // On the slope, past the band, n ∝ (−grade, 0, 1).
   const double grade = 0.5;
