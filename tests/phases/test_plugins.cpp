@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 #include <cstdio>
 #include <filesystem>
-#include <random>
 #include <string>
 
 #include "kleg/phases/gait_builder.h"
@@ -147,21 +146,20 @@ TEST(PhasePlugin, AScenarioWithThePluginPlansAJumpThatReachesItsApex) {
   EXPECT_DOUBLE_EQ(g, rise);
 }
 
-TEST(PhasePlugin, TheApexConstraintHasAnExactJacobianAndNoHessian) {
+TEST(PhasePlugin, TheJumpPhaseAddsOneApexRowOnTheHeightsOfItsTakeoffAndMiddleKnots) {
   const PlanningProblem pp = problemFrom(jumpScenario(pluginsLine()));
   const ConstraintBlock* apex = findBlock(pp.problem, "jump apex phase 1");
   ASSERT_NE(apex, nullptr);
   EXPECT_EQ(apex->rows(), 1);
   EXPECT_DOUBLE_EQ(apex->lower()[0], kApex);
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  for (int trial = 0; trial < 3; ++trial) {
-    Eigen::VectorXd x = pp.problem.initialGuess();
-    for (int j = 0; j < x.size(); ++j) x[j] += 0.1 * unit(rng);
-    EXPECT_LT(relativeError(blockJacobian(*apex, x), numericJacobian(*apex, x, 1e-6)), 1e-8);
-    const Eigen::VectorXd lambda = Eigen::VectorXd::Constant(1, unit(rng));
-    EXPECT_EQ(blockHessian(*apex, x, lambda).norm(), 0.0);
-  }
+  // Its derivatives against differences: test_blocks.cpp (plugin_apex_height).
+  const PhaseSpan& jump = pp.layout.spans[1];
+  const int takeoff = jump.first_interval;
+  const int middle = takeoff + jump.intervalCount() / 2;
+  const Eigen::MatrixXd J = blockJacobian(*apex, pp.problem.initialGuess());
+  EXPECT_EQ(J(0, pp.layout.comIndex(middle) + 2), 1.0);
+  EXPECT_EQ(J(0, pp.layout.comIndex(takeoff) + 2), -1.0);
+  EXPECT_EQ(J.cwiseAbs().sum(), 2.0);
 }
 
 TEST(PhasePlugin, TheJumpPhaseChecksItsKeys) {

@@ -1,29 +1,19 @@
 #include "support/derivative_check.h"
 
 #include <algorithm>
-#include <vector>
+#include <cmath>
+#include <set>
 
 namespace kleg::test {
 namespace {
 
-/// Fills a dense matrix through a block's recorded pattern.
+/// The entries `emit` writes, in order.
 template <typename Emit>
-Eigen::MatrixXd dense(int rows, int cols, bool lower, Emit emit) {
-  std::vector<std::pair<int, int>> pattern;
-  SparseWriter recorder = SparseWriter::recorder(&pattern, lower);
+Entries recorded(bool lower, Emit emit) {
+  Entries entries;
+  SparseWriter recorder = SparseWriter::recorder(&entries, lower);
   emit(recorder);
-  std::vector<int> slots;
-  const SparsityPattern unique = compressPattern(pattern, &slots);
-  std::vector<double> values(static_cast<std::size_t>(unique.nonZeros()), 0.0);
-  SparseWriter filler = SparseWriter::filler(values.data(), slots.data(), lower);
-  emit(filler);
-  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(rows, cols);
-  for (int k = 0; k < unique.nonZeros(); ++k) {
-    const int r = unique.rows[static_cast<std::size_t>(k)], c = unique.cols[static_cast<std::size_t>(k)];
-    m(r, c) += values[static_cast<std::size_t>(k)];
-    if (lower && r != c) m(c, r) += values[static_cast<std::size_t>(k)];
-  }
-  return m;
+  return entries;
 }
 
 Eigen::MatrixXd denseFromPattern(const SparsityPattern& p, const std::vector<double>& values, int rows, int cols,
@@ -35,6 +25,17 @@ Eigen::MatrixXd denseFromPattern(const SparsityPattern& p, const std::vector<dou
     if (symmetric && r != c) m(c, r) += values[static_cast<std::size_t>(k)];
   }
   return m;
+}
+
+/// Fills a dense matrix through a block's recorded pattern.
+template <typename Emit>
+Eigen::MatrixXd dense(int rows, int cols, bool lower, Emit emit) {
+  std::vector<int> slots;
+  const SparsityPattern unique = compressPattern(recorded(lower, emit), &slots);
+  std::vector<double> values(static_cast<std::size_t>(unique.nonZeros()), 0.0);
+  SparseWriter filler = SparseWriter::filler(values.data(), slots.data(), lower);
+  emit(filler);
+  return denseFromPattern(unique, values, rows, cols, lower);
 }
 
 }  // namespace
@@ -49,35 +50,52 @@ Eigen::MatrixXd blockHessian(const ConstraintBlock& block, const Eigen::VectorXd
   return dense(n, n, true, [&](SparseWriter& w) { block.hessian(x.data(), lambda.data(), w); });
 }
 
-Eigen::MatrixXd numericJacobian(const ConstraintBlock& block, const Eigen::VectorXd& x, double step) {
-  const int n = static_cast<int>(x.size());
-  Eigen::MatrixXd J(block.rows(), n);
-  Eigen::VectorXd plus(block.rows()), minus(block.rows()), xp = x;
-  for (int j = 0; j < n; ++j) {
+Entries jacobianEntries(const ConstraintBlock& block, const Eigen::VectorXd& x) {
+  return recorded(false, [&](SparseWriter& w) { block.jacobian(x.data(), w); });
+}
+
+Entries hessianEntries(const ConstraintBlock& block, const Eigen::VectorXd& x, const Eigen::VectorXd& lambda) {
+  return recorded(true, [&](SparseWriter& w) { block.hessian(x.data(), lambda.data(), w); });
+}
+
+Entries entriesOf(const SparsityPattern& pattern) {
+  Entries entries;
+  for (int k = 0; k < pattern.nonZeros(); ++k)
+    entries.emplace_back(pattern.rows[static_cast<std::size_t>(k)], pattern.cols[static_cast<std::size_t>(k)]);
+  return entries;
+}
+
+Eigen::MatrixXd centralDifferences(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& f,
+                                   const Eigen::VectorXd& x, double step) {
+  Eigen::VectorXd xp = x;
+  Eigen::MatrixXd d;
+  for (int j = 0; j < x.size(); ++j) {
     xp[j] = x[j] + step;
-    block.values(xp.data(), plus.data());
+    const Eigen::VectorXd plus = f(xp);
     xp[j] = x[j] - step;
-    block.values(xp.data(), minus.data());
+    const Eigen::VectorXd minus = f(xp);
     xp[j] = x[j];
-    J.col(j) = (plus - minus) / (2.0 * step);
+    if (j == 0) d.resize(plus.size(), x.size());
+    d.col(j) = (plus - minus) / (2.0 * step);
   }
-  return J;
+  return d;
+}
+
+Eigen::MatrixXd numericJacobian(const ConstraintBlock& block, const Eigen::VectorXd& x, double step) {
+  return centralDifferences(
+      [&](const Eigen::VectorXd& at) {
+        Eigen::VectorXd g(block.rows());
+        block.values(at.data(), g.data());
+        return g;
+      },
+      x, step);
 }
 
 Eigen::MatrixXd numericHessian(const ConstraintBlock& block, const Eigen::VectorXd& x, const Eigen::VectorXd& lambda,
                                double step) {
-  const int n = static_cast<int>(x.size());
-  Eigen::MatrixXd H(n, n);
-  Eigen::VectorXd xp = x;
-  for (int j = 0; j < n; ++j) {
-    xp[j] = x[j] + step;
-    const Eigen::VectorXd plus = blockJacobian(block, xp).transpose() * lambda;
-    xp[j] = x[j] - step;
-    const Eigen::VectorXd minus = blockJacobian(block, xp).transpose() * lambda;
-    xp[j] = x[j];
-    H.col(j) = (plus - minus) / (2.0 * step);
-  }
-  return H;
+  return centralDifferences(
+      [&](const Eigen::VectorXd& at) -> Eigen::VectorXd { return blockJacobian(block, at).transpose() * lambda; }, x,
+      step);
 }
 
 Eigen::MatrixXd problemJacobian(const Problem& problem, const Eigen::VectorXd& x) {
@@ -93,37 +111,51 @@ Eigen::MatrixXd problemHessian(const Problem& problem, const Eigen::VectorXd& x,
   return denseFromPattern(problem.hessianPattern(), values, problem.variableCount(), problem.variableCount(), true);
 }
 
-Eigen::VectorXd numericGradient(const Problem& problem, const Eigen::VectorXd& x, double step) {
-  Eigen::VectorXd g(x.size()), xp = x;
-  for (int j = 0; j < x.size(); ++j) {
-    xp[j] = x[j] + step;
-    const double plus = problem.objective(xp.data());
-    xp[j] = x[j] - step;
-    const double minus = problem.objective(xp.data());
-    xp[j] = x[j];
-    g[j] = (plus - minus) / (2.0 * step);
-  }
-  return g;
+Eigen::MatrixXd residualJacobian(const Problem& problem) {
+  return denseFromPattern(problem.residualJacobianPattern(), problem.residualJacobianValues(), problem.residualCount(),
+                          problem.variableCount(), false);
 }
 
-Eigen::MatrixXd numericObjectiveHessian(const Problem& problem, const Eigen::VectorXd& x, double step) {
-  const int n = static_cast<int>(x.size());
-  Eigen::MatrixXd H(n, n);
-  Eigen::VectorXd xp = x, plus(n), minus(n);
-  for (int j = 0; j < n; ++j) {
-    xp[j] = x[j] + step;
-    problem.objectiveGradient(xp.data(), plus.data());
-    xp[j] = x[j] - step;
-    problem.objectiveGradient(xp.data(), minus.data());
-    xp[j] = x[j];
-    H.col(j) = (plus - minus) / (2.0 * step);
-  }
-  return H;
+Eigen::VectorXd numericGradient(const Problem& problem, const Eigen::VectorXd& x, double step) {
+  return centralDifferences(
+             [&](const Eigen::VectorXd& at) { return Eigen::VectorXd::Constant(1, problem.objective(at.data())); },
+             x, step)
+      .transpose();
+}
+
+Eigen::MatrixXd numericJacobian(const Problem& problem, const Eigen::VectorXd& x, double step) {
+  return centralDifferences(
+      [&](const Eigen::VectorXd& at) {
+        Eigen::VectorXd g(problem.constraintCount());
+        problem.constraints(at.data(), g.data());
+        return g;
+      },
+      x, step);
+}
+
+Eigen::MatrixXd numericLagrangianHessian(const Problem& problem, const Eigen::VectorXd& x, double sigma,
+                                         const Eigen::VectorXd& lambda, double step) {
+  return centralDifferences(
+      [&](const Eigen::VectorXd& at) -> Eigen::VectorXd {
+        Eigen::VectorXd gradient(at.size());
+        problem.objectiveGradient(at.data(), gradient.data());
+        return sigma * gradient + problemJacobian(problem, at).transpose() * lambda;
+      },
+      x, step);
 }
 
 double relativeError(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   if (a.size() == 0) return 0.0;
   return (a - b).cwiseAbs().maxCoeff() / (1.0 + b.cwiseAbs().maxCoeff());
+}
+
+double largestOutside(const Eigen::MatrixXd& m, const Entries& entries, bool symmetric) {
+  const std::set<std::pair<int, int>> inside(entries.begin(), entries.end());
+  double largest = 0.0;
+  for (int r = 0; r < m.rows(); ++r)
+    for (int c = 0; c < m.cols(); ++c)
+      if (!inside.count({r, c}) && !(symmetric && inside.count({c, r}))) largest = std::max(largest, std::abs(m(r, c)));
+  return largest;
 }
 
 }  // namespace kleg::test

@@ -3,16 +3,29 @@
 /// check every analytic derivative against the values it differentiates.
 
 #include <Eigen/Core>
+#include <functional>
+#include <utility>
+#include <vector>
 
 #include "kleg/core/problem/constraint_block.h"
 #include "kleg/core/problem/problem.h"
 
 namespace kleg::test {
 
+/// (row, col) as a block emits them, in order (a Hessian's in the lower triangle).
+using Entries = std::vector<std::pair<int, int>>;
+
 /// ∂g/∂x of one block, dense (rows × n).
 Eigen::MatrixXd blockJacobian(const ConstraintBlock& block, const Eigen::VectorXd& x);
 /// Σ λ_r ∇²g_r of one block, dense and symmetric (n × n).
 Eigen::MatrixXd blockHessian(const ConstraintBlock& block, const Eigen::VectorXd& x, const Eigen::VectorXd& lambda);
+Entries jacobianEntries(const ConstraintBlock& block, const Eigen::VectorXd& x);
+Entries hessianEntries(const ConstraintBlock& block, const Eigen::VectorXd& x, const Eigen::VectorXd& lambda);
+Entries entriesOf(const SparsityPattern& pattern);
+
+/// Column j is (f(x + h e_j) − f(x − h e_j)) / 2h.
+Eigen::MatrixXd centralDifferences(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& f,
+                                   const Eigen::VectorXd& x, double step);
 
 /// Central differences of the block's values.
 Eigen::MatrixXd numericJacobian(const ConstraintBlock& block, const Eigen::VectorXd& x, double step);
@@ -24,12 +37,19 @@ Eigen::MatrixXd numericHessian(const ConstraintBlock& block, const Eigen::Vector
 Eigen::MatrixXd problemJacobian(const Problem& problem, const Eigen::VectorXd& x);
 Eigen::MatrixXd problemHessian(const Problem& problem, const Eigen::VectorXd& x, double sigma,
                                const Eigen::VectorXd& lambda);
+/// ∂r/∂x of the objective's residuals, dense.
+Eigen::MatrixXd residualJacobian(const Problem& problem);
 
-/// Central differences of the objective and of its analytic gradient.
+/// Central differences of the objective, of all constraint rows, and of
+/// σ∇f + Jᵀλ (analytic gradient and Jacobian), the Hessian of the Lagrangian.
 Eigen::VectorXd numericGradient(const Problem& problem, const Eigen::VectorXd& x, double step);
-Eigen::MatrixXd numericObjectiveHessian(const Problem& problem, const Eigen::VectorXd& x, double step);
+Eigen::MatrixXd numericJacobian(const Problem& problem, const Eigen::VectorXd& x, double step);
+Eigen::MatrixXd numericLagrangianHessian(const Problem& problem, const Eigen::VectorXd& x, double sigma,
+                                         const Eigen::VectorXd& lambda, double step);
 
 /// max |a − b| / (1 + max |b|).
 double relativeError(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b);
+/// The largest |m(r, c)| over the (r, c) that are not entries, nor mirror one when `symmetric`.
+double largestOutside(const Eigen::MatrixXd& m, const Entries& entries, bool symmetric);
 
 }  // namespace kleg::test
