@@ -32,7 +32,6 @@ class IntervalConstraint : public ConstraintBlock {
 
   int rowOf(int interval) const { return (interval - first_) * rows_per_interval_; }
   int first() const { return first_; }
-  int rowsPerInterval() const { return rows_per_interval_; }
   /// Rows are set per interval: r-th row of interval i.
   void setBounds(int interval, int r, double lower, double upper) {
     lower_[rowOf(interval) + r] = lower;

@@ -1,12 +1,9 @@
 #include "kleg/core/problem/contact_schedule.h"
 
-#include <memory>
-
 namespace kleg {
 
 ContactSchedule::ContactSchedule(const std::vector<PhaseSpan>& spans, int leg_count, int interval_count)
     : leg_count_(leg_count),
-      interval_count_(interval_count),
       run_at_(static_cast<std::size_t>(leg_count * interval_count), -1) {
   std::vector<char> down(run_at_.size(), 0);
   for (const PhaseSpan& span : spans)

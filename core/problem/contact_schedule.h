@@ -3,6 +3,7 @@
 /// maximal stretches of consecutive intervals a leg stays down. Each run has
 /// one foothold, since the foot does not slide.
 
+#include <memory>
 #include <vector>
 
 #include "kleg/core/problem/phase.h"
@@ -13,16 +14,12 @@ struct ContactRun {
   int leg = 0;
   int first = 0;  ///< first interval
   int last = 0;   ///< last interval, inclusive
-
-  int length() const { return last - first + 1; }
 };
 
 class ContactSchedule {
  public:
   ContactSchedule(const std::vector<PhaseSpan>& spans, int leg_count, int interval_count);
 
-  int legCount() const { return leg_count_; }
-  int intervalCount() const { return interval_count_; }
   bool inContact(int interval, int leg) const { return runAt(interval, leg) >= 0; }
   /// Index into runs() of the run holding `leg` down on `interval`, or −1.
   int runAt(int interval, int leg) const { return run_at_[static_cast<std::size_t>(interval * leg_count_ + leg)]; }
@@ -32,7 +29,6 @@ class ContactSchedule {
 
  private:
   int leg_count_;
-  int interval_count_;
   std::vector<ContactRun> runs_;
   std::vector<int> run_at_;
 };

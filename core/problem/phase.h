@@ -9,7 +9,6 @@
 /// This is the interface the assembler sees; the types themselves, their
 /// registry and the gaits built from them live in phases/.
 
-#include <memory>
 #include <string>
 #include <vector>
 

@@ -1,6 +1,5 @@
 #include "kleg/core/problem/problem_builder.h"
 
-#include <cmath>
 #include <stdexcept>
 
 #include "kleg/core/blocks/fixed_value_constraint.h"

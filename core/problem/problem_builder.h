@@ -25,7 +25,6 @@ class ProblemBuilder {
   const Scenario& scenario() const { return *scenario_; }
   const Layout& layout() const { return layout_; }
   const KnotReference& reference() const { return reference_; }
-  double dt() const { return layout_.dt; }
 
   // Adding blocks.
   /// Appends a variable block (unbounded if no bounds are given); returns its offset.
@@ -48,7 +47,6 @@ class ProblemBuilder {
   PlanningProblem finish();
 
   std::shared_ptr<const Scenario> scenario_;
-  std::vector<PhaseSpan> spans_;
   Layout layout_;
   KnotReference reference_;
   std::vector<VariableBlock> variables_;

@@ -1,6 +1,5 @@
 #pragma once
 #include <Eigen/Core>
-#include <Eigen/Geometry>
 #include <cmath>
 
 namespace kleg {
@@ -11,13 +10,6 @@ inline Eigen::Matrix3d yawRotation(double yaw) {
   Eigen::Matrix3d R;
   R << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
   return R;
-}
-
-/// [v]×, the matrix with [v]× w = v × w.
-inline Eigen::Matrix3d crossMatrix(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return m;
 }
 
 }  // namespace kleg
