@@ -20,9 +20,6 @@ class GapTerrain : public FlatTerrain {
   std::string type() const override { return "gap"; }
   bool footholdAllowed(double x, double y) const override;
 
-  double start() const { return start_; }  ///< [m]
-  double width() const { return width_; }  ///< [m]
-
  private:
   double start_;  ///< x of the near edge [m]
   double width_;  ///< extent in x [m]

@@ -46,8 +46,6 @@ class HeightmapTerrain : public Terrain {
   Eigen::Matrix2d hessian(double x, double y) const override;
   Eigen::Vector4d thirdDerivatives(double x, double y) const override;
 
-  const HeightGrid& grid() const { return grid_; }
-
  private:
   /// Where a point falls: cell (row, col), local coordinates in [0, 1], and
   /// whether it was clamped in x or y.

@@ -7,7 +7,6 @@
 
 #include <Eigen/Core>
 #include <array>
-#include <memory>
 #include <string>
 
 namespace kleg {
