@@ -182,7 +182,6 @@ SourceLocation ConfigNode::locate(const std::string& dotted_key) const {
 bool ConfigNode::isMap() const { return yaml(node_).IsMap(); }
 bool ConfigNode::isSequence() const { return yaml(node_).IsSequence(); }
 bool ConfigNode::isScalar() const { return yaml(node_).IsScalar(); }
-bool ConfigNode::isNull() const { return !yaml(node_).IsDefined() || yaml(node_).IsNull(); }
 
 bool ConfigNode::has(const std::string& name) const {
   if (!isMap()) return false;
@@ -196,17 +195,6 @@ ConfigNode ConfigNode::operator[](const std::string& name) const {
   if (!child.IsDefined() || child.IsNull())
     throw InputError(where(), childKey(key_, name), "missing");
   return ConfigNode(document_, wrap(child, markOfKey(yaml(node_), name)), childKey(key_, name));
-}
-
-std::vector<std::string> ConfigNode::keys() const {
-  std::vector<std::string> names;
-  if (!isMap()) return names;
-  for (const auto& entry : yaml(node_)) {
-    if (!entry.first.IsScalar())
-      throw InputError(where(), key_, "keys must be plain names");
-    names.push_back(entry.first.Scalar());
-  }
-  return names;
 }
 
 void ConfigNode::allowOnly(std::initializer_list<const char*> allowed) const {

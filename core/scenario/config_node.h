@@ -40,12 +40,10 @@ class ConfigNode {
   bool isMap() const;
   bool isSequence() const;
   bool isScalar() const;
-  bool isNull() const;
 
   // Mappings.
   bool has(const std::string& name) const;
   ConfigNode operator[](const std::string& name) const;  ///< required child
-  std::vector<std::string> keys() const;
   /// Rejects any key not in `allowed`.
   void allowOnly(std::initializer_list<const char*> allowed) const;
   void allowOnly(const std::vector<std::string>& allowed) const;
@@ -78,7 +76,6 @@ class ConfigNode {
 
  private:
   ConfigNode(std::shared_ptr<Data> document, std::shared_ptr<void> node, std::string key);
-  const void* raw() const { return node_.get(); }
 
   std::shared_ptr<Data> document_;
   std::shared_ptr<void> node_;  // a YAML::Node

@@ -1,7 +1,5 @@
 #include "kleg/core/scenario/scenario.h"
 
-#include <cmath>
-
 #include "kleg/core/terrain/terrain_registry.h"
 #include "kleg/core/problem/phase.h"
 
