@@ -70,21 +70,6 @@ std::vector<int> allLegs(int K) {
   return legs;
 }
 
-/// The legs in contact during a step.
-std::vector<int> stepContacts(const Step& step, int K) {
-  switch (step.kind) {
-    case Step::Kind::kSwing: {
-      std::vector<int> legs;
-      for (int leg = 0; leg < K; ++leg)
-        if (leg != step.leg) legs.push_back(leg);
-      return legs;
-    }
-    case Step::Kind::kSupport: return step.legs;
-    case Step::Kind::kFlight: break;
-  }
-  return {};
-}
-
 /// "K = 4", "an even K": what the pattern's `legs` field asks of the robot.
 std::string fitText(const std::string& legs) { return legs == "even" ? "an even K" : "K = " + legs; }
 
@@ -111,12 +96,6 @@ std::vector<GaitPatternInfo> gaitPatterns() {
       {"pronk", "any", "flight: all legs leave the ground together"},
       {"hop", "1", "flight"},
   };
-}
-
-std::vector<std::vector<int>> patternSteps(const std::string& type, int K, const std::vector<int>& order) {
-  std::vector<std::vector<int>> contacts;
-  for (const Step& step : cycleSteps(type, K, order)) contacts.push_back(stepContacts(step, K));
-  return contacts;
 }
 
 std::vector<std::shared_ptr<const Phase>> expandGaitPattern(const ConfigNode& pattern, int K) {

@@ -24,7 +24,5 @@ std::vector<GaitPatternInfo> gaitPatterns();
 /// that does not fit K is an InputError naming the pattern and K.
 std::vector<std::shared_ptr<const Phase>> expandGaitPattern(const ConfigNode& pattern, int leg_count);
 
-/// The contact sets of one cycle's airborne steps, as support leg lists.
-std::vector<std::vector<int>> patternSteps(const std::string& type, int leg_count, const std::vector<int>& order);
 
 }  // namespace kleg

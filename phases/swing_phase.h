@@ -10,7 +10,6 @@ class SwingPhase : public Phase {
   std::string type() const override { return "swing"; }
   std::vector<int> contactLegs(int leg_count) const override;
   std::string describe() const override;
-  int swingLeg() const { return leg_; }
 
  private:
   int leg_;

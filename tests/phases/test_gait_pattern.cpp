@@ -58,8 +58,13 @@ std::vector<Expected> settled(int K, std::vector<Expected> steps) {
   return steps;
 }
 
-/// The contact sets of one cycle, as patternSteps gives them.
-std::vector<Legs> cycle(const std::string& type, int K) { return patternSteps(type, K, all(K)); }
+/// The contact sets of one cycle, without settle phases around it.
+std::vector<Legs> cycle(const std::string& type, int K) {
+  std::vector<Legs> contacts;
+  for (const auto& phase : expand("{type: " + type + ", swing: 0.2, settle: 0}", K))
+    contacts.push_back(phase->contactLegs(K));
+  return contacts;
+}
 
 std::string errorOf(const std::string& pattern, int K) {
   try {
