@@ -88,14 +88,10 @@ TEST_P(BlockDerivatives, JacobianMatchesCentralDifferencesOfTheValues) {
       b.problem.objectiveGradient(x.data(), gradient.data());
       EXPECT_GT(gradient.cwiseAbs().maxCoeff(), 0.0);
       EXPECT_LT(relativeError(gradient, numericGradient(b.problem, x, b.step)), kTolerance);
-      const auto residuals = [&](const Eigen::VectorXd& at) {
-        Eigen::VectorXd out(b.problem.residualCount());
-        b.problem.residuals(at.data(), out.data());
-        return out;
-      };
+      b.problem.residuals(x.data(), r.data());
       const Eigen::MatrixXd Jr = residualJacobian(b.problem);
-      EXPECT_LT(relativeError(Jr, centralDifferences(residuals, x, b.step)), kTolerance);
-      EXPECT_LT(relativeError(Jr.transpose() * residuals(x), gradient), 1e-12);
+      EXPECT_LT(relativeError(Jr, numericResidualJacobian(b.problem, x, b.step)), kTolerance);
+      EXPECT_LT(relativeError(Jr.transpose() * r, gradient), 1e-12);
     }
   }
 }

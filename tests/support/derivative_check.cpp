@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <set>
 
 namespace kleg::test {
@@ -38,6 +39,33 @@ Eigen::MatrixXd dense(int rows, int cols, bool lower, Emit emit) {
   return denseFromPattern(unique, values, rows, cols, lower);
 }
 
+/// Column j is (f(x + h e_j) − f(x − h e_j)) / 2h.
+Eigen::MatrixXd centralDifferences(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& f,
+                                   const Eigen::VectorXd& x, double step) {
+  Eigen::VectorXd xp = x;
+  Eigen::MatrixXd d;
+  for (int j = 0; j < x.size(); ++j) {
+    xp[j] = x[j] + step;
+    const Eigen::VectorXd plus = f(xp);
+    xp[j] = x[j] - step;
+    const Eigen::VectorXd minus = f(xp);
+    xp[j] = x[j];
+    if (j == 0) d.resize(plus.size(), x.size());
+    d.col(j) = (plus - minus) / (2.0 * step);
+  }
+  return d;
+}
+
+/// x ↦ the `rows` values that `evaluate(x, out)` writes.
+template <typename Evaluate>
+std::function<Eigen::VectorXd(const Eigen::VectorXd&)> valuesOf(int rows, Evaluate evaluate) {
+  return [rows, evaluate](const Eigen::VectorXd& at) {
+    Eigen::VectorXd out(rows);
+    evaluate(at.data(), out.data());
+    return out;
+  };
+}
+
 }  // namespace
 
 Eigen::MatrixXd blockJacobian(const ConstraintBlock& block, const Eigen::VectorXd& x) {
@@ -65,30 +93,9 @@ Entries entriesOf(const SparsityPattern& pattern) {
   return entries;
 }
 
-Eigen::MatrixXd centralDifferences(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& f,
-                                   const Eigen::VectorXd& x, double step) {
-  Eigen::VectorXd xp = x;
-  Eigen::MatrixXd d;
-  for (int j = 0; j < x.size(); ++j) {
-    xp[j] = x[j] + step;
-    const Eigen::VectorXd plus = f(xp);
-    xp[j] = x[j] - step;
-    const Eigen::VectorXd minus = f(xp);
-    xp[j] = x[j];
-    if (j == 0) d.resize(plus.size(), x.size());
-    d.col(j) = (plus - minus) / (2.0 * step);
-  }
-  return d;
-}
-
 Eigen::MatrixXd numericJacobian(const ConstraintBlock& block, const Eigen::VectorXd& x, double step) {
-  return centralDifferences(
-      [&](const Eigen::VectorXd& at) {
-        Eigen::VectorXd g(block.rows());
-        block.values(at.data(), g.data());
-        return g;
-      },
-      x, step);
+  return centralDifferences(valuesOf(block.rows(), [&](const double* at, double* g) { block.values(at, g); }), x,
+                            step);
 }
 
 Eigen::MatrixXd numericHessian(const ConstraintBlock& block, const Eigen::VectorXd& x, const Eigen::VectorXd& lambda,
@@ -125,12 +132,12 @@ Eigen::VectorXd numericGradient(const Problem& problem, const Eigen::VectorXd& x
 
 Eigen::MatrixXd numericJacobian(const Problem& problem, const Eigen::VectorXd& x, double step) {
   return centralDifferences(
-      [&](const Eigen::VectorXd& at) {
-        Eigen::VectorXd g(problem.constraintCount());
-        problem.constraints(at.data(), g.data());
-        return g;
-      },
-      x, step);
+      valuesOf(problem.constraintCount(), [&](const double* at, double* g) { problem.constraints(at, g); }), x, step);
+}
+
+Eigen::MatrixXd numericResidualJacobian(const Problem& problem, const Eigen::VectorXd& x, double step) {
+  return centralDifferences(
+      valuesOf(problem.residualCount(), [&](const double* at, double* r) { problem.residuals(at, r); }), x, step);
 }
 
 Eigen::MatrixXd numericLagrangianHessian(const Problem& problem, const Eigen::VectorXd& x, double sigma,

@@ -3,7 +3,6 @@
 /// check every analytic derivative against the values it differentiates.
 
 #include <Eigen/Core>
-#include <functional>
 #include <utility>
 #include <vector>
 
@@ -23,10 +22,6 @@ Entries jacobianEntries(const ConstraintBlock& block, const Eigen::VectorXd& x);
 Entries hessianEntries(const ConstraintBlock& block, const Eigen::VectorXd& x, const Eigen::VectorXd& lambda);
 Entries entriesOf(const SparsityPattern& pattern);
 
-/// Column j is (f(x + h e_j) − f(x − h e_j)) / 2h.
-Eigen::MatrixXd centralDifferences(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& f,
-                                   const Eigen::VectorXd& x, double step);
-
 /// Central differences of the block's values.
 Eigen::MatrixXd numericJacobian(const ConstraintBlock& block, const Eigen::VectorXd& x, double step);
 /// Central differences of λᵀ J(x) (the analytic Jacobian), giving Σ λ_r ∇²g_r.
@@ -40,10 +35,12 @@ Eigen::MatrixXd problemHessian(const Problem& problem, const Eigen::VectorXd& x,
 /// ∂r/∂x of the objective's residuals, dense.
 Eigen::MatrixXd residualJacobian(const Problem& problem);
 
-/// Central differences of the objective, of all constraint rows, and of
-/// σ∇f + Jᵀλ (analytic gradient and Jacobian), the Hessian of the Lagrangian.
+/// Central differences of the objective, of all constraint rows, of the
+/// objective's residuals, and of σ∇f + Jᵀλ (analytic gradient and Jacobian),
+/// the Hessian of the Lagrangian.
 Eigen::VectorXd numericGradient(const Problem& problem, const Eigen::VectorXd& x, double step);
 Eigen::MatrixXd numericJacobian(const Problem& problem, const Eigen::VectorXd& x, double step);
+Eigen::MatrixXd numericResidualJacobian(const Problem& problem, const Eigen::VectorXd& x, double step);
 Eigen::MatrixXd numericLagrangianHessian(const Problem& problem, const Eigen::VectorXd& x, double sigma,
                                          const Eigen::VectorXd& lambda, double step);
 
