@@ -6,37 +6,41 @@ using Eigen::Map;
 using Eigen::Vector3d;
 
 namespace {
-int rowsPerContact(const Scenario& scenario) {
-  return scenario.robot.hasMaxNormalForce() && !FrictionPyramidConstraint::normalLimitIsBound(scenario) ? 5 : 4;
+/// n·F ≤ f_max is a fifth row per contact when it is given and not a bound.
+bool hasLimitRow(const std::optional<double>& max_normal_force, const Terrain& terrain) {
+  return max_normal_force && !FrictionPyramidConstraint::normalLimitIsBound(terrain);
 }
 }  // namespace
 
-bool FrictionPyramidConstraint::normalLimitIsBound(const Scenario& scenario) {
-  return scenario.environment.terrain->type() == "flat";
+bool FrictionPyramidConstraint::normalLimitIsBound(const Terrain& terrain) {
+  return terrain.hasConstantNormal() && terrain.frame(0.0, 0.0).R.col(2) == Vector3d::UnitZ();
 }
 
-FrictionPyramidConstraint::FrictionPyramidConstraint(const Layout& layout, const Scenario& scenario, int first,
-                                                     int end, const std::vector<int>& legs)
-    : IntervalConstraint("friction", first, end, rowsPerContact(scenario) * static_cast<int>(legs.size())),
-      terrain_(scenario.environment.terrain),
-      frame_varies_(terrain_->type() != "flat") {
-  const double mu = scenario.environment.friction;
+FrictionPyramidConstraint::FrictionPyramidConstraint(const Layout& layout, double mu,
+                                                     std::optional<double> max_normal_force,
+                                                     std::shared_ptr<const Terrain> terrain, int first, int end,
+                                                     const std::vector<int>& legs)
+    : IntervalConstraint("friction", first, end,
+                         (hasLimitRow(max_normal_force, *terrain) ? 5 : 4) * static_cast<int>(legs.size())),
+      terrain_(std::move(terrain)),
+      frame_varies_(!terrain_->hasConstantNormal()),
+      constant_frame_(frame_varies_ ? SurfaceFrame{} : terrain_->frame(0.0, 0.0)) {
   rows_ = {Vector3d(-1, 0, mu), Vector3d(1, 0, mu), Vector3d(0, -1, mu), Vector3d(0, 1, mu)};
-  if (rowsPerContact(scenario) == 5) rows_.emplace_back(0, 0, 1);
+  if (hasLimitRow(max_normal_force, *terrain_)) rows_.emplace_back(0, 0, 1);
   const int per = static_cast<int>(rows_.size());
   for (int i = first; i < end; ++i) {
     std::vector<Contact> at;
     for (std::size_t c = 0; c < legs.size(); ++c) {
       at.push_back(layout.contactIndex(i, legs[c]));
       for (int k = 0; k < 4; ++k) setBounds(i, per * static_cast<int>(c) + k, 0.0, kInfinity);
-      if (per == 5) setBounds(i, per * static_cast<int>(c) + 4, -kInfinity, scenario.robot.max_normal_force);
+      if (per == 5) setBounds(i, per * static_cast<int>(c) + 4, -kInfinity, *max_normal_force);
     }
     contacts_.push_back(std::move(at));
   }
 }
 
 SurfaceFrame FrictionPyramidConstraint::frameAt(const double* x, int foothold) const {
-  return frame_varies_ ? terrain_->frame(x[foothold], x[foothold + 1]) : SurfaceFrame{};
+  return frame_varies_ ? terrain_->frame(x[foothold], x[foothold + 1]) : constant_frame_;
 }
 
 void FrictionPyramidConstraint::valuesAt(int interval, const double* x, double* g) const {
@@ -60,9 +64,10 @@ void FrictionPyramidConstraint::jacobianAt(int interval, const double* x, int ro
         J.add(r, c.foothold, F.dot(frame.dR[0] * a));
         J.add(r, c.foothold + 1, F.dot(frame.dR[1] * a));
       } else {
-        // R = I: the row is a itself, whose zeros are structural.
+        // R is constant, so are the zeros of R a (on level ground R = I and R a = a).
+        const Vector3d row_of_force = frame.R * a;
         for (int k = 0; k < 3; ++k)
-          if (a[k] != 0.0) J.add(r, c.force + k, a[k]);
+          if (row_of_force[k] != 0.0) J.add(r, c.force + k, row_of_force[k]);
       }
       ++r;
     }

@@ -1,7 +1,5 @@
 #include "kleg/core/problem/contact_schedule.h"
 
-#include <memory>
-
 namespace kleg {
 
 ContactSchedule::ContactSchedule(const std::vector<PhaseSpan>& spans, int leg_count, int interval_count)

@@ -3,6 +3,7 @@
 /// maximal stretches of consecutive intervals a leg stays down. Each run has
 /// one foothold, since the foot does not slide.
 
+#include <memory>
 #include <vector>
 
 #include "kleg/core/problem/phase.h"
@@ -14,7 +15,6 @@ struct ContactRun {
   int first = 0;  ///< first interval
   int last = 0;   ///< last interval, inclusive
 
-  int length() const { return last - first + 1; }
   /// The middle of the time the run covers, t_mid = (first + last + 1)Δt/2 [s].
   double middleTime(double dt) const { return (first + last + 1) * dt / 2.0; }
 };

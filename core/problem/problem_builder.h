@@ -30,7 +30,6 @@ class ProblemBuilder {
   const Scenario& scenario() const { return *scenario_; }
   const Layout& layout() const { return layout_; }
   const KnotReference& reference() const { return reference_; }
-  double dt() const { return layout_.dt; }
 
   // Adding blocks.
   /// Appends a variable block (unbounded if no bounds are given); returns its offset.
