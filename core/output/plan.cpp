@@ -15,6 +15,10 @@ double blend(double tau) { return tau * tau * tau * (10.0 - 15.0 * tau + 6.0 * t
 
 /// Spacing of the terrain samples under a swing foot's step between two output samples [m].
 constexpr double kSwingGroundSpacing = 0.005;
+/// At most this many spacings per step (1 m): a longer step (an unconverged
+/// plan far from home) is sampled more coarsely, so the output work is bounded
+/// by the problem size and never by a distance.
+constexpr double kSwingGroundSamples = 200;
 
 /// The swing foot from `from` (lift-off) to `to` (touch-down) at τ ∈ (0, 1),
 /// with output samples dτ apart: horizontally a minimum-jerk blend p(τ);
@@ -28,7 +32,9 @@ Vector3d swingPoint(const Vector3d& from, const Vector3d& to, double tau, double
   const auto along = [&](double t) -> Vector3d { return from + blend(std::clamp(t, 0.0, 1.0)) * (to - from); };
   Vector3d p = along(tau);
   const Vector3d a = along(tau - dtau), b = along(tau + dtau);
-  const int steps = std::max(1, static_cast<int>(std::ceil((b - a).head<2>().norm() / kSwingGroundSpacing)));
+  const double wanted = std::ceil((b - a).head<2>().norm() / kSwingGroundSpacing);  // NaN when diverged
+  const int steps = wanted < kSwingGroundSamples ? std::max(1, static_cast<int>(wanted))
+                                                 : static_cast<int>(kSwingGroundSamples);
   double ground = -std::numeric_limits<double>::infinity();
   for (int k = 0; k <= steps; ++k) {
     const Vector3d q = a + (b - a) * (static_cast<double>(k) / steps);
@@ -61,11 +67,15 @@ Plan extractPlan(const PlanningProblem& pp, const Eigen::VectorXd& x) {
   plan.foot = plan.force;
   const Terrain& terrain = *s.environment.terrain;
   for (int leg = 0; leg < K; ++leg) {
-    // The runs of this leg in time order, to find lift-off and touch-down.
+    // The runs of this leg in time order; `next` walks along them with i, so
+    // lift-off and touch-down are found in one pass.
     std::vector<std::size_t> own;
     for (std::size_t r = 0; r < runs.size(); ++r)
       if (runs[r].leg == leg) own.push_back(r);
+    std::sort(own.begin(), own.end(), [&](std::size_t a, std::size_t b) { return runs[a].first < runs[b].first; });
+    std::size_t next = 0;  // the first run of this leg that ends at or after i
     for (int i = 0; i < N; ++i) {
+      while (next < own.size() && runs[own[next]].last < i) ++next;
       auto& foot = plan.foot[static_cast<std::size_t>(i)][static_cast<std::size_t>(leg)];
       const int run = L.schedule->runAt(i, leg);
       if (run >= 0) {
@@ -74,12 +84,8 @@ Plan extractPlan(const PlanningProblem& pp, const Eigen::VectorXd& x) {
         foot = x.segment<3>(L.foothold[static_cast<std::size_t>(run)]);
         continue;
       }
-      const PlannedFoothold* before = nullptr;
-      const PlannedFoothold* after = nullptr;
-      for (std::size_t r : own) {
-        if (runs[r].last < i) before = &plan.footholds[r];
-        if (runs[r].first > i && after == nullptr) after = &plan.footholds[r];
-      }
+      const PlannedFoothold* before = next > 0 ? &plan.footholds[own[next - 1]] : nullptr;
+      const PlannedFoothold* after = next < own.size() ? &plan.footholds[own[next]] : nullptr;
       if (before && after) {
         const double dtau = 1.0 / static_cast<double>(after->first_interval - before->last_interval);
         const double tau = static_cast<double>(i - before->last_interval) * dtau;
