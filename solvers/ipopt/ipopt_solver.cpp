@@ -206,6 +206,7 @@ SolverResult IpoptSolver::solve(const Problem& problem, const SolverOptions& opt
   Ipopt::SmartPtr<ProblemTnlp> tnlp = new ProblemTnlp(problem, options, progress);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);
+  app->Options()->SetStringValue("option_file_name", "");  // no ./ipopt.opt: a plan must not depend on the folder
   app->Options()->SetStringValue("sb", "yes");
   app->Options()->SetStringValue("linear_solver", "mumps");
   app->Options()->SetNumericValue("tol", options.tolerance);

@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "support/solver_fixtures.h"
@@ -47,6 +51,28 @@ TEST(IpoptSolver, AConvergedStatusMeansTheToleranceHolds) {
   EXPECT_EQ(confirmConvergence(SolverStatus::kConverged, 1e-7, 1e-6), SolverStatus::kConverged);
   EXPECT_EQ(confirmConvergence(SolverStatus::kConverged, 1e-5, 1e-6), SolverStatus::kAcceptable);
   EXPECT_EQ(confirmConvergence(SolverStatus::kMaxIterations, 0.0, 1e-6), SolverStatus::kMaxIterations);
+}
+
+/// Ipopt reads ./ipopt.opt unless told otherwise; a plan must not depend on
+/// the folder it is run from.
+TEST(IpoptSolver, IgnoresAnOptionsFileInTheCurrentFolder) {
+  const PlanningProblem pp = problemFrom(smallTrot(0.1));
+  const SolverOptions options = quietOptions(pp);
+  const SolverResult here = makeSolver("ipopt")->solve(pp.problem, options);
+  ASSERT_TRUE(here.converged()) << here.brief();
+  ASSERT_GT(here.iterations, 1);
+
+  const std::filesystem::path before = std::filesystem::current_path();
+  std::string folder = (std::filesystem::temp_directory_path() / "kleg_ipopt_opt.XXXXXX").string();
+  ASSERT_NE(::mkdtemp(folder.data()), nullptr);
+  std::ofstream(std::filesystem::path(folder) / "ipopt.opt") << "max_iter 1\ntol 1e-1\n";
+  std::filesystem::current_path(folder);
+  const SolverResult there = makeSolver("ipopt")->solve(pp.problem, options);
+  std::filesystem::current_path(before);
+  std::filesystem::remove_all(folder);
+  EXPECT_EQ(there.status, here.status) << there.brief();
+  EXPECT_EQ(there.iterations, here.iterations);
+  EXPECT_DOUBLE_EQ(there.objective, here.objective);
 }
 
 }  // namespace
