@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "kleg/core/output/atomic_file.h"
+#include "kleg/core/output/output_folder.h"
 
 namespace kleg {
 namespace {
@@ -227,23 +227,17 @@ std::string layoutJson(const Problem& problem) {
   return j.dump() + "\n";
 }
 
-std::vector<std::string> writePlanFiles(const std::string& folder, const PlanningProblem& pp, const Plan& plan,
-                                        const SolverResult& result, double setup_seconds) {
-  makeDirectories(folder);
-  // Render everything first, so a failure leaves nothing half-written.
+void writePlanFiles(OutputFolder& folder, const PlanningProblem& pp, const Plan& plan, const SolverResult& result,
+                    double setup_seconds) {
+  // Render everything first: the folder receives whole files only.
   const std::string solution = solutionJson(pp, plan, result, setup_seconds);
   const std::string csv = trajectoryCsv(pp, plan);
   const std::string text = summaryText(pp, plan, result, setup_seconds, resimulationError(pp, plan));
   const std::string layout = layoutJson(pp.problem);
-  std::vector<std::string> paths;
-  for (const auto& [name, contents] : {std::pair<const char*, const std::string*>{"trajectory.csv", &csv},
-                                       {"summary.txt", &text},
-                                       {"layout.json", &layout},
-                                       {"solution.json", &solution}}) {
-    paths.push_back(folder + "/" + name);
-    writeFileAtomically(paths.back(), *contents);
-  }
-  return paths;
+  folder.write("trajectory.csv", csv);
+  folder.write("summary.txt", text);
+  folder.write("layout.json", layout);
+  folder.write("solution.json", solution);
 }
 
 }  // namespace kleg

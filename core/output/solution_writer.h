@@ -4,8 +4,8 @@
 /// the layout picture.
 
 #include <string>
-#include <vector>
 
+#include "kleg/core/output/output_folder.h"
 #include "kleg/core/output/plan.h"
 #include "kleg/core/problem/planning_problem.h"
 #include "kleg/core/solve/solver_result.h"
@@ -23,8 +23,8 @@ std::string summaryText(const PlanningProblem& problem, const Plan& plan, const 
 std::string layoutJson(const Problem& problem);
 
 /// Writes solution.json, trajectory.csv, summary.txt and layout.json into
-/// `folder` (created if needed); returns the paths written.
-std::vector<std::string> writePlanFiles(const std::string& folder, const PlanningProblem& problem, const Plan& plan,
-                                        const SolverResult& result, double setup_seconds);
+/// `folder`, to be committed with whatever else goes there.
+void writePlanFiles(OutputFolder& folder, const PlanningProblem& problem, const Plan& plan, const SolverResult& result,
+                    double setup_seconds);
 
 }  // namespace kleg

@@ -3,6 +3,7 @@
 /// what it printed and how it ended, for the tests of the command line.
 
 #include <fcntl.h>
+#include <grp.h>
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -41,6 +42,11 @@ struct RunOptions {
   long long file_size_limit = -1;
   /// "NAME=value" entries added to the child's environment.
   std::vector<std::string> environment;
+  /// With a file-size limit, leave SIGXFSZ at its default: a write past the
+  /// limit then kills the child instead of failing with EFBIG.
+  bool default_sigxfsz = false;
+  /// Run as nobody when the tests run as root, so file permissions bind.
+  bool as_nobody = false;
 };
 
 /// A fresh, empty folder under the system's temporary folder.
@@ -57,8 +63,15 @@ inline std::string readText(const std::filesystem::path& path) {
   return text.str();
 }
 
-/// Runs KLEG_BINARY with `arguments`; stdin is /dev/null.
-inline RunResult launchKleg(const std::vector<std::string>& arguments, const RunOptions& options = {}) {
+/// A kleg started and not yet waited for.
+struct Started {
+  pid_t pid = -1;
+  std::filesystem::path capture;  ///< its stdout and stderr
+  std::chrono::steady_clock::time_point start;
+};
+
+/// Starts KLEG_BINARY with `arguments`; stdin is /dev/null.
+inline Started startKleg(const std::vector<std::string>& arguments, const RunOptions& options = {}) {
   const std::filesystem::path capture = freshFolder("kleg_run");
   const std::string out_path = (capture / "stdout").string();
   const std::string err_path = (capture / "stderr").string();
@@ -84,24 +97,51 @@ inline RunResult launchKleg(const std::vector<std::string>& arguments, const Run
     }
     if (options.file_size_limit >= 0) {
       // A write past the limit then fails with EFBIG instead of raising SIGXFSZ.
-      ::signal(SIGXFSZ, SIG_IGN);
+      ::signal(SIGXFSZ, options.default_sigxfsz ? SIG_DFL : SIG_IGN);
       const rlimit limit{static_cast<rlim_t>(options.file_size_limit), static_cast<rlim_t>(options.file_size_limit)};
       ::setrlimit(RLIMIT_FSIZE, &limit);
+    }
+    if (options.as_nobody && ::geteuid() == 0) {
+      constexpr uid_t kNobody = 65534;
+      if (::setgroups(0, nullptr) != 0 || ::setgid(kNobody) != 0 || ::setuid(kNobody) != 0) ::_exit(126);
     }
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }
+  if (child < 0) throw std::runtime_error("cannot run " KLEG_BINARY);
+  return {child, capture, start};
+}
+
+/// Waits for a started kleg and collects what it printed.
+inline RunResult finishKleg(const Started& started) {
+  const std::string out_path = (started.capture / "stdout").string();
+  const std::string err_path = (started.capture / "stderr").string();
   RunResult result;
   int status = 0;
-  if (child < 0 || ::waitpid(child, &status, 0) != child) throw std::runtime_error("cannot run " KLEG_BINARY);
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (::waitpid(started.pid, &status, 0) != started.pid) throw std::runtime_error("cannot wait for " KLEG_BINARY);
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started.start).count();
   result.exited = WIFEXITED(status);
   result.exit_status = result.exited ? WEXITSTATUS(status) : -1;
   result.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
   result.out = readText(out_path);
   result.err = readText(err_path);
-  std::filesystem::remove_all(capture);
+  std::filesystem::remove_all(started.capture);
   return result;
+}
+
+/// Runs KLEG_BINARY with `arguments` to its end; stdin is /dev/null.
+inline RunResult launchKleg(const std::vector<std::string>& arguments, const RunOptions& options = {}) {
+  return finishKleg(startKleg(arguments, options));
+}
+
+/// A stand-in for the plotting interpreter, in `folder`: writes part of a
+/// figure into the folder it is given (its last argument), then runs the
+/// shell command `then`. KLEG_PYTHON=its path makes kleg run it.
+inline std::filesystem::path fakePython(const std::filesystem::path& folder, const std::string& then) {
+  const std::filesystem::path script = folder / "python3";
+  std::ofstream(script) << "#!/bin/sh\nfor last; do :; done\necho half > \"$last/com.png\"\n" << then << "\n";
+  std::filesystem::permissions(script, std::filesystem::perms::owner_all);
+  return script;
 }
 
 /// The lines of `text` (a last line without '\n' counts).

@@ -1,6 +1,7 @@
 /// `solver.time_limit` is honoured by every solver: a tiny limit on a problem
 /// that takes far longer ends with status time_limit, exit status 1, outputs
-/// written, and the run comes back within about one iteration.
+/// written, and the run comes back within about one iteration. The limit is
+/// the whole run's: the terrain pass and the figures stop at it too.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -77,6 +78,46 @@ TEST(TimeLimitKey, ScenarioKeyIsHonoured) {
   EXPECT_EQ(run.exit_status, 1) << run.how() << run.out << run.err;
   EXPECT_EQ(solutionIn(folder / "out").at("status").get<std::string>(), "time_limit");
   fs::remove_all(folder);
+}
+
+/// [s] a run limited to kRunLimit may overrun it by its last check and the
+/// outputs, far less than the 30 s the phase would take unstopped.
+constexpr double kRunLimit = 2.0;
+constexpr double kOverrun = 5.0;
+
+/// A wall across the walk: the terrain pass searches for the whole of its
+/// planner.time_limit (30 s) and finds no path; the run's limit stops it.
+TEST(TimeLimitRun, StopsTheTerrainPass) {
+  const fs::path out = freshFolder("kleg_time_limit");
+  const RunResult run = launchKleg({"plan", kTrot, "--out", out.string(), "--no-plots",
+                                    "--quiet", "--set", "task.goal=[2.0, 0.0]", "--set",
+                                    "planner={enabled: true, planner: RRTConnect, time_limit: 30}", "--set",
+                                    "environment.no_go=[{polygon: [[0.9, -3.0], [1.0, -3.0], [1.0, 3.0], [0.9, 3.0]]}]",
+                                    "--set", "solver.time_limit=" + std::to_string(kRunLimit)});
+  EXPECT_LT(run.seconds, kRunLimit + kOverrun) << run.err;
+  EXPECT_EQ(run.exit_status, 2) << run.how() << run.out << run.err;
+  ASSERT_EQ(lines(run.err).size(), 1u) << run.err;
+  EXPECT_NE(run.err.find("solver.time_limit: the run's time limit of 2 s ran out in the terrain pass"),
+            std::string::npos)
+      << run.err;
+  fs::remove_all(out);
+}
+
+/// A plotting interpreter that would take a minute is killed at the limit;
+/// the numeric outputs stay, the half-drawn figure does not.
+TEST(TimeLimitRun, StopsTheFigures) {
+  const fs::path out = freshFolder("kleg_time_limit");
+  const fs::path python = fakePython(freshFolder("kleg_fake_python"), "exec sleep 60");
+  const RunResult run = launchKleg({"plan", kTrot, "--out", out.string(), "--quiet", "--set", "gait.dt=0.05", "--set",
+                                    "solver.time_limit=" + std::to_string(kRunLimit)},
+                                   {-1, {"KLEG_PYTHON=" + python.string()}});
+  EXPECT_LT(run.seconds, kRunLimit + kOverrun) << run.err;
+  EXPECT_EQ(run.exit_status, 0) << run.how() << run.out << run.err;
+  EXPECT_NE(run.err.find("kleg: plots stopped: the time limit of 2 s was reached"), std::string::npos) << run.err;
+  EXPECT_TRUE(fs::exists(out / "solution.json"));
+  EXPECT_FALSE(fs::exists(out / "com.png"));
+  fs::remove_all(python.parent_path());
+  fs::remove_all(out);
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "commands.h"
-#include "kleg/core/output/atomic_file.h"
+#include "kleg/core/output/output_folder.h"
 #include "kleg/core/output/plan.h"
 #include "kleg/core/output/solution_writer.h"
 #include "kleg/solvers/solver_registry.h"
@@ -25,6 +25,7 @@ int runCompare(const CompareArguments& arguments) {
     if (!hasSolver(name)) throw InputError({"--solvers", 0}, name, "unknown solver");
   ScenarioArguments quiet = arguments.scenario;
   quiet.overrides.push_back("solver.verbose=false");
+  checkOutputFolder(arguments.out);  // before anything is solved
   const PreparedProblem prepared = prepare(quiet);
   const PlanningProblem& pp = *prepared.problem;
   std::printf("kleg compare %s: %d variables, %d constraints\n", prepared.scenario->name.c_str(),
@@ -69,10 +70,10 @@ int runCompare(const CompareArguments& arguments) {
                        {"max_violation", s.max_violation},
                        {"resimulation_error", row.resimulation_error}});
   }
-  makeDirectories(arguments.out);
-  writeFileAtomically(arguments.out + "/compare.csv", csv.str());
-  writeFileAtomically(arguments.out + "/compare.json", records.dump(1) + "\n");
-  std::printf("wrote %s/compare.csv and %s/compare.json\n", arguments.out.c_str(), arguments.out.c_str());
+  OutputFolder folder(arguments.out);
+  folder.write("compare.csv", csv.str());
+  folder.write("compare.json", records.dump(1) + "\n");
+  for (const auto& path : folder.commit()) std::printf("wrote %s\n", path.c_str());
   return all_converged ? kConverged : kNotConverged;
 }
 

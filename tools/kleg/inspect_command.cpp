@@ -2,12 +2,13 @@
 #include <cstdio>
 
 #include "commands.h"
-#include "kleg/core/output/atomic_file.h"
+#include "kleg/core/output/output_folder.h"
 #include "kleg/core/output/solution_writer.h"
 
 namespace kleg::cli {
 
 int runInspect(const InspectArguments& arguments) {
+  if (!arguments.out.empty()) checkOutputFolder(arguments.out);
   const PreparedProblem prepared = prepare(arguments.scenario);
   const Problem& problem = prepared.problem->problem;
   const Scenario& s = *prepared.scenario;
@@ -46,12 +47,10 @@ int runInspect(const InspectArguments& arguments) {
               problem.hessianPattern().nonZeros());
 
   if (!arguments.out.empty()) {
-    makeDirectories(arguments.out);
-    const std::string layout = arguments.out + "/layout.json";
-    writeFileAtomically(layout, layoutJson(problem));
-    std::printf("wrote %s\n", layout.c_str());
-    std::fflush(stdout);
-    if (arguments.plots) runPlotScript({"--layout", layout, "--out", arguments.out});
+    OutputFolder folder(arguments.out, prepared.deadline.remaining());
+    folder.write("layout.json", layoutJson(problem));
+    if (arguments.plots) drawFigures(folder, {"--layout", folder.staging() + "/layout.json"}, prepared.deadline);
+    for (const auto& path : folder.commit()) std::printf("wrote %s\n", path.c_str());
   }
   return kConverged;
 }

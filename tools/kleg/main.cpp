@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "kleg/core/input/error.h"
+#include "kleg/core/output/output_folder.h"
 
 namespace {
 
@@ -81,11 +82,10 @@ int main(int argc, char** argv) {
       }
       return runPlot(plot_solution, plot_out);
     }
-  } catch (const kleg::InputError& e) {
-    std::cerr << "kleg: " << e.what() << "\n";
-    return kBadInput;
   } catch (const std::exception& e) {
-    std::cerr << "kleg: error: " << e.what() << "\n";
+    // Bad input and unusable output folders name what is wrong themselves.
+    const bool named = dynamic_cast<const kleg::InputError*>(&e) || dynamic_cast<const kleg::OutputError*>(&e);
+    std::cerr << "kleg: " << (named ? "" : "error: ") << e.what() << "\n";
     return kBadInput;
   }
   return kBadInput;

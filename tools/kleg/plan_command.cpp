@@ -13,6 +13,7 @@ int runPlan(const PlanArguments& arguments) {
   ScenarioArguments scenario_arguments = arguments.scenario;
   if (!arguments.solver.empty()) scenario_arguments.overrides.push_back("solver.name=" + arguments.solver);
   if (arguments.quiet) scenario_arguments.overrides.push_back("solver.verbose=false");
+  checkOutputFolder(arguments.out);  // before anything is solved
   PreparedProblem prepared = prepare(scenario_arguments);
   const Scenario& scenario = *prepared.scenario;
   const PlanningProblem& pp = *prepared.problem;
@@ -21,10 +22,12 @@ int runPlan(const PlanArguments& arguments) {
               pp.problem.variableCount(), pp.problem.constraintCount(), prepared.setup_seconds);
   std::fflush(stdout);
 
-  const auto solver = makeSolver(scenario.solver.name);
-  const SolverResult result = solver->solve(pp.problem, scenario.solver);
+  SolverOptions options = scenario.solver;
+  options.time_limit = prepared.deadline.solverLimit();
+  const SolverResult result = makeSolver(options.name)->solve(pp.problem, options);
   const Plan plan = extractPlan(pp, result.x);
-  const auto written = writePlanFiles(arguments.out, pp, plan, result, prepared.setup_seconds);
+  OutputFolder folder(arguments.out, prepared.deadline.remaining());
+  writePlanFiles(folder, pp, plan, result, prepared.setup_seconds);
 
   std::printf("\n%s\n", result.brief().c_str());
   if (!result.converged())
@@ -33,15 +36,16 @@ int runPlan(const PlanArguments& arguments) {
   std::printf("objective terms: lin_mom %.6g, ang_mom %.6g, force %.6g, foothold %.6g; re-simulation error %.3e\n",
               plan.objective_terms.at("lin_mom"), plan.objective_terms.at("ang_mom"),
               plan.objective_terms.at("force"), plan.objective_terms.at("foothold"), resimulationError(pp, plan));
-  for (const auto& path : written) std::printf("wrote %s\n", path.c_str());
   std::fflush(stdout);
   if (arguments.plots)
-    runPlotScript({arguments.out + "/solution.json", "--layout", arguments.out + "/layout.json", "--out", arguments.out});
+    drawFigures(folder, {folder.staging() + "/solution.json", "--layout", folder.staging() + "/layout.json"},
+                prepared.deadline);
+  for (const auto& path : folder.commit()) std::printf("wrote %s\n", path.c_str());
   return result.converged() ? kConverged : kNotConverged;
 }
 
 int runPlot(const std::string& solution, const std::string& out) {
-  return runPlotScript({solution, "--out", out}) ? kConverged : kBadInput;
+  return runPlotScript({solution, "--out", out}, Deadline(), true) ? kConverged : kBadInput;
 }
 
 }  // namespace kleg::cli

@@ -1,13 +1,18 @@
 #include "session.h"
 
+#include <fcntl.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <thread>
 
+#include "kleg/core/input/error.h"
 #include "kleg/phases/gait_builder.h"
 #include "kleg/solvers/solver_registry.h"
 #include "kleg/phases/scenario_loader.h"
@@ -20,8 +25,32 @@
 #endif
 
 namespace kleg::cli {
+namespace {
 
-std::shared_ptr<const Scenario> loadScenario(const ScenarioArguments& arguments) {
+/// The run starts when kleg does: loading counts against the time limit.
+const std::chrono::steady_clock::time_point kStart = std::chrono::steady_clock::now();
+
+/// [s] what a phase whose time is up still gets, since its limit must be
+/// positive: it stops at its first check.
+constexpr double kLeastTime = 1e-6;
+
+std::string secondsText(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g s", seconds);
+  return text;
+}
+
+}  // namespace
+
+Deadline::Deadline(double time_limit) : limit_(time_limit) {}
+
+double Deadline::remaining() const {
+  return limit_ - std::chrono::duration<double>(std::chrono::steady_clock::now() - kStart).count();
+}
+
+double Deadline::solverLimit() const { return std::max(remaining(), kLeastTime); }
+
+std::shared_ptr<Scenario> loadScenario(const ScenarioArguments& arguments) {
   for (const std::string& plugin : arguments.plugins) loadPhasePlugin(plugin, SourceLocation{"--plugin", 0});
   auto scenario = std::make_shared<Scenario>(loadScenarioFile(arguments.path, arguments.overrides));
   if (!hasSolver(scenario->solver.name)) {
@@ -36,8 +65,22 @@ std::shared_ptr<const Scenario> loadScenario(const ScenarioArguments& arguments)
 PreparedProblem prepare(const ScenarioArguments& arguments) {
   const auto start = std::chrono::steady_clock::now();
   PreparedProblem prepared;
-  prepared.scenario = loadScenario(arguments);
-  prepared.problem = std::make_unique<PlanningProblem>(assemble(prepared.scenario));
+  const auto scenario = loadScenario(arguments);
+  prepared.deadline = Deadline(scenario->solver.time_limit);
+  const double planner_limit = scenario->planner.time_limit;
+  const bool cut = scenario->planner.enabled && prepared.deadline.remaining() < planner_limit;
+  if (cut) scenario->planner.time_limit = prepared.deadline.solverLimit();
+  prepared.scenario = scenario;
+  try {
+    prepared.problem = std::make_unique<PlanningProblem>(assemble(prepared.scenario));
+  } catch (const InputError& e) {
+    if (!cut || e.key() != "planner") throw;
+    throw InputError(scenario->where("solver.time_limit"), "solver.time_limit",
+                     "the run's time limit of " + secondsText(prepared.deadline.limit()) +
+                         " ran out in the terrain pass, which found no path in the " +
+                         secondsText(scenario->planner.time_limit) + " left of planner.time_limit " +
+                         secondsText(planner_limit));
+  }
   prepared.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return prepared;
 }
@@ -58,7 +101,7 @@ std::string python() {
 
 }  // namespace
 
-bool runPlotScript(const std::vector<std::string>& arguments) {
+bool runPlotScript(const std::vector<std::string>& arguments, const Deadline& deadline, bool echo) {
   const std::string script = plotScript();
   const std::string interpreter = python();
   if (script.empty()) {
@@ -69,6 +112,10 @@ bool runPlotScript(const std::vector<std::string>& arguments) {
     std::cerr << "kleg: plots skipped: " << interpreter << " not found (apt-get install python3-matplotlib)\n";
     return false;
   }
+  if (!(deadline.remaining() > 0.0)) {
+    std::cerr << "kleg: plots skipped: the time limit of " << secondsText(deadline.limit()) << " was reached\n";
+    return false;
+  }
   std::vector<std::string> argv_storage{interpreter, script};
   argv_storage.insert(argv_storage.end(), arguments.begin(), arguments.end());
   std::vector<char*> argv;
@@ -77,13 +124,35 @@ bool runPlotScript(const std::vector<std::string>& arguments) {
   std::cout << std::flush;
   const pid_t child = fork();
   if (child == 0) {
+    ::setpgid(0, 0);  // its own group, so the deadline stops its workers too
+    if (!echo) {
+      const int null = ::open("/dev/null", O_WRONLY);
+      if (null >= 0) ::dup2(null, 1);
+    }
     execv(interpreter.c_str(), argv.data());
     _exit(127);
   }
-  int status = 0;
-  if (child < 0 || waitpid(child, &status, 0) < 0) {
+  if (child < 0) {
     std::cerr << "kleg: plots skipped: cannot start " << interpreter << "\n";
     return false;
+  }
+  ::setpgid(child, child);
+  int status = 0;
+  const bool limited = deadline.remaining() < std::numeric_limits<double>::infinity();
+  for (;;) {
+    const pid_t ended = ::waitpid(child, &status, limited ? WNOHANG : 0);
+    if (ended == child) break;
+    if (ended < 0 && errno != EINTR) {
+      std::cerr << "kleg: plots skipped: lost " << interpreter << "\n";
+      return false;
+    }
+    if (limited && !(deadline.remaining() > 0.0)) {
+      ::kill(-child, SIGKILL);
+      ::waitpid(child, &status, 0);
+      std::cerr << "kleg: plots stopped: the time limit of " << secondsText(deadline.limit()) << " was reached\n";
+      return false;
+    }
+    if (limited) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
@@ -91,6 +160,11 @@ bool runPlotScript(const std::vector<std::string>& arguments) {
     return false;
   }
   return true;
+}
+
+void drawFigures(OutputFolder& folder, std::vector<std::string> arguments, const Deadline& deadline) {
+  arguments.insert(arguments.end(), {"--out", folder.staging()});
+  if (!runPlotScript(arguments, deadline, false)) folder.keepOnlyWritten();
 }
 
 }  // namespace kleg::cli

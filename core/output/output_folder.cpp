@@ -1,0 +1,274 @@
+#include "kleg/core/output/output_folder.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <thread>
+
+namespace kleg {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Every name a kleg command writes into its output folder.
+const char* const kOutputNames[] = {"solution.json", "trajectory.csv", "summary.txt",  "layout.json",
+                                    "compare.csv",   "compare.json",   "com.png",      "momentum.png",
+                                    "forces.png",    "feet.png",       "top_view.png", "side_view.png",
+                                    "plan.gif",      "layout.png"};
+
+bool allDigits(const std::string& text) {
+  return !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+bool startsWith(const std::string& text, const std::string& prefix) { return text.rfind(prefix, 0) == 0; }
+
+/// Names of this folder's staging and set-aside siblings, `.NAME.kleg-new-PID`
+/// and `.NAME.kleg-old-PID`, and of its lock.
+std::string sibling(const fs::path& target, const std::string& what) {
+  return (target.parent_path() / ("." + target.filename().string() + ".kleg-" + what)).string();
+}
+
+bool isLeftover(const fs::path& target, const std::string& name) {
+  for (const char* what : {"new-", "old-"}) {
+    const std::string prefix = fs::path(sibling(target, what)).filename().string();
+    if (startsWith(name, prefix) && allDigits(name.substr(prefix.size()))) return true;
+  }
+  return false;
+}
+
+/// KLEG_TEST_OUTPUT_FAULT=K:SIGNAL raises SIGNAL at the K-th step of a write
+/// (K:-MS pauses MS milliseconds there): the tests stop a writer between any
+/// two of its steps.
+void step() {
+  static const std::pair<int, int> fault = [] {
+    const char* text = std::getenv("KLEG_TEST_OUTPUT_FAULT");
+    int at = 0, action = 0;
+    if (text == nullptr || std::sscanf(text, "%d:%d", &at, &action) != 2) return std::pair<int, int>{0, 0};
+    return std::pair<int, int>{at, action};
+  }();
+  static int count = 0;
+  if (fault.first <= 0 || ++count != fault.first) return;
+  if (fault.second > 0) std::raise(fault.second);
+  std::this_thread::sleep_for(std::chrono::milliseconds(-fault.second));
+}
+
+fs::path resolve(const std::string& folder) {
+  if (folder.empty()) throw OutputError("cannot write outputs to an empty folder name");
+  fs::path path = fs::absolute(folder).lexically_normal();
+  if (!path.has_filename()) path = path.parent_path();  // "out/"
+  std::error_code error;
+  const fs::path real = fs::weakly_canonical(path, error);  // a link to a folder: that folder
+  return error ? path : real;
+}
+
+bool holds(const fs::path& outer, const fs::path& inner) {
+  const auto [end, _] = std::mismatch(outer.begin(), outer.end(), inner.begin(), inner.end());
+  return end == outer.end();
+}
+
+void check(const std::string& given, const fs::path& target) {
+  const auto fail = [&](const std::string& why) { throw OutputError("cannot write outputs to " + given + ": " + why); };
+  const auto writable = [&](const fs::path& folder) {
+    if (::access(folder.c_str(), W_OK | X_OK) != 0)
+      fail((folder == target ? std::string("it") : folder.string()) + " is not writable (" + std::strerror(errno) + ")");
+  };
+  if (target == target.root_path()) fail("the root folder cannot be replaced");
+  std::error_code error;
+  const fs::path here = fs::current_path(error);
+  if (!error && holds(target, here)) fail("it is the current folder or holds it");
+  const fs::file_status status = fs::symlink_status(target, error);
+  if (fs::exists(status)) {
+    if (!fs::is_directory(status)) fail("it is not a folder");
+    for (const auto& entry : fs::directory_iterator(target, error)) {
+      const std::string name = entry.path().filename().string();
+      if (!isOutputFileName(name) || !entry.is_regular_file())
+        fail("it holds " + name + ", which kleg did not write (outputs replace the whole folder)");
+    }
+    if (error) fail(error.message());
+    writable(target);
+  }
+  fs::path above = target.parent_path();
+  while (!fs::exists(fs::symlink_status(above, error)) && above != above.root_path()) above = above.parent_path();
+  if (!fs::is_directory(above)) fail(above.string() + " is not a folder");
+  writable(above);
+}
+
+/// Flushes a folder's entries to disk, so a rename in it survives a crash.
+bool syncFolder(const std::string& folder) {
+  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return false;
+  const bool synced = ::fsync(fd) == 0;
+  return ::close(fd) == 0 && synced;
+}
+
+}  // namespace
+
+bool isOutputFileName(const std::string& name) {
+  for (const char* known : kOutputNames) {
+    const std::string file = known;
+    if (name == file) return true;
+    // What an earlier kleg's per-file writes and the plotting script's leave.
+    if (startsWith(name, file + ".tmp.") && allDigits(name.substr(file.size() + 5))) return true;
+    const auto dot = file.rfind('.');
+    if (startsWith(name, "." + file.substr(0, dot + 1)) && name.size() > file.size() + 1 &&
+        name.compare(name.size() - (file.size() - dot), std::string::npos, file, dot) == 0)
+      return true;
+  }
+  return false;
+}
+
+void checkOutputFolder(const std::string& folder) { check(folder, resolve(folder)); }
+
+OutputFolder::OutputFolder(std::string folder, double lock_wait) : folder_(std::move(folder)) {
+  while (folder_.size() > 1 && folder_.back() == '/') folder_.pop_back();
+  try {
+    open(lock_wait);
+  } catch (...) {
+    release();
+    throw;
+  }
+}
+
+void OutputFolder::open(double lock_wait) {
+  const fs::path target = resolve(folder_);
+  target_ = target.string();
+  check(folder_, target);
+  const auto fail = [&](const std::string& why) {
+    throw OutputError("cannot write outputs to " + folder_ + ": " + why);
+  };
+  std::error_code error;
+  fs::create_directories(target.parent_path(), error);
+  if (error) fail(error.message());
+
+  lock_path_ = sibling(target, "lock");
+  const auto start = std::chrono::steady_clock::now();
+  const bool wait = !(lock_wait < kWaitForever);
+  for (;;) {
+    lock_ = ::open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    if (lock_ < 0) fail(lock_path_ + ": " + std::strerror(errno));
+    while (::flock(lock_, wait ? LOCK_EX : LOCK_EX | LOCK_NB) != 0) {
+      if (errno != EINTR && errno != EWOULDBLOCK) fail(lock_path_ + ": " + std::strerror(errno));
+      if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > lock_wait)
+        fail("another kleg is still writing into it");
+      if (errno == EWOULDBLOCK) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    // The holder before us removes the lock file when it is done: ours counts
+    // only while the path still names it.
+    struct stat held {}, named {};
+    if (::fstat(lock_, &held) == 0 && ::stat(lock_path_.c_str(), &named) == 0 && held.st_ino == named.st_ino &&
+        held.st_dev == named.st_dev)
+      break;
+    ::close(lock_);
+    lock_ = -1;
+  }
+  locked_ = true;
+  step();
+  // Holding the lock, every staging or set-aside sibling is a killed writer's.
+  for (const auto& entry : fs::directory_iterator(target.parent_path(), error))
+    if (isLeftover(target, entry.path().filename().string())) fs::remove_all(entry.path(), error);
+  step();
+  staging_ = sibling(target, "new-" + std::to_string(::getpid()));
+  if (::mkdir(staging_.c_str(), 0777) != 0) {
+    const int why = errno;
+    staging_.clear();
+    fail(std::strerror(why));
+  }
+  step();
+}
+
+OutputFolder::~OutputFolder() { release(); }
+
+void OutputFolder::release() {
+  if (!committed_ && !staging_.empty()) {
+    std::error_code error;
+    fs::remove_all(staging_, error);
+  }
+  if (locked_) ::unlink(lock_path_.c_str());  // while still holding it: see open()
+  if (lock_ >= 0) ::close(lock_);
+  locked_ = false;
+  lock_ = -1;
+}
+
+void OutputFolder::write(const std::string& name, const std::string& contents) {
+  const std::string path = staging_ + "/" + name;
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  bool ok = fd >= 0;
+  for (std::size_t done = 0; ok && done < contents.size();) {
+    const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    ok = n > 0;
+    if (ok) done += static_cast<std::size_t>(n);
+  }
+  ok = ok && ::fsync(fd) == 0;
+  const int why = errno;
+  if (fd >= 0 && ::close(fd) != 0) ok = false;
+  if (!ok) throw OutputError("cannot write " + folder_ + "/" + name + ": " + std::strerror(why ? why : EIO));
+  written_.push_back(name);
+  step();
+}
+
+void OutputFolder::keepOnlyWritten() {
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(staging_, error))
+    if (std::find(written_.begin(), written_.end(), entry.path().filename().string()) == written_.end())
+      fs::remove_all(entry.path(), error);
+}
+
+std::vector<std::string> OutputFolder::commit() {
+  const auto fail = [&](const std::string& why) {
+    throw OutputError("cannot write outputs to " + folder_ + ": " + why);
+  };
+  std::vector<std::string> names = written_, others;
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(staging_, error)) {
+    const std::string name = entry.path().filename().string();
+    if (std::find(names.begin(), names.end(), name) == names.end()) others.push_back(name);
+  }
+  std::sort(others.begin(), others.end());
+  names.insert(names.end(), others.begin(), others.end());
+  if (!syncFolder(staging_)) fail(std::string("cannot flush the new outputs: ") + std::strerror(errno));
+  step();
+
+  const std::string parent = fs::path(target_).parent_path().string();
+  if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) == 0) {
+    committed_ = true;
+    step();
+    fs::remove_all(staging_, error);  // now the previous outputs
+  } else if (errno == ENOENT) {
+    if (std::rename(staging_.c_str(), target_.c_str()) != 0) fail(std::strerror(errno));
+    committed_ = true;
+  } else if (errno == EINVAL || errno == ENOSYS || errno == ENOTSUP) {
+    // A file system without an atomic exchange: the folder is missing, never
+    // mixed, between the two renames.
+    const std::string aside = sibling(fs::path(target_), "old-" + std::to_string(::getpid()));
+    if (std::rename(target_.c_str(), aside.c_str()) != 0) fail(std::strerror(errno));
+    step();
+    if (std::rename(staging_.c_str(), target_.c_str()) != 0) {
+      const int why = errno;
+      std::rename(aside.c_str(), target_.c_str());
+      fail(std::strerror(why));
+    }
+    committed_ = true;
+    step();
+    fs::remove_all(aside, error);
+  } else {
+    fail(std::strerror(errno));
+  }
+  syncFolder(parent);
+  step();
+  std::vector<std::string> paths;
+  for (const std::string& name : names) paths.push_back(folder_ + "/" + name);
+  return paths;
+}
+
+}  // namespace kleg
