@@ -9,13 +9,16 @@
 namespace kleg {
 namespace {
 
-/// The largest horizon kleg assembles, N = T/Δt intervals. A problem of this
-/// size has some 10⁶ variables for a quadruped; anything larger is a typo in
-/// dt or a duration, and is refused before memory is spent on it.
-constexpr long long kMaxIntervals = 200000;
-/// The largest decision vector: 9(N + 1) for c, l, k plus 3 per leg in
-/// contact per interval for the forces.
-constexpr long long kMaxVariables = 5000000;
+/// The largest horizon kleg assembles, N = T/Δt intervals: what Ipopt solves
+/// well within a minute on a 2-core machine (the trot at dt 0.02 with more
+/// cycles: 10 020 intervals in 14 s, 16 000 in 34 s, 20 020 in 67 s; the
+/// solve grows as N^2.3). A larger horizon could not finish in a time limit
+/// a user waits for, and is most likely a typo in dt or a duration.
+constexpr long long kMaxIntervals = 16000;
+/// The largest decision vector, 9(N + 1) for c, l, k plus 3 per leg in
+/// contact per interval for the forces: the trot's at kMaxIntervals, so that
+/// more legs mean a shorter horizon rather than a longer solve.
+constexpr long long kMaxVariables = 250000;
 
 std::string limitText(long long limit) { return std::to_string(limit); }
 
