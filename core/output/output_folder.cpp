@@ -62,6 +62,10 @@ void step() {
   std::this_thread::sleep_for(std::chrono::milliseconds(-fault.second));
 }
 
+[[noreturn]] void cannotWrite(const std::string& folder, const std::string& why) {
+  throw OutputError("cannot write outputs to " + folder + ": " + why);
+}
+
 fs::path resolve(const std::string& folder) {
   if (folder.empty()) throw OutputError("cannot write outputs to an empty folder name");
   fs::path path = fs::absolute(folder).lexically_normal();
@@ -77,7 +81,7 @@ bool holds(const fs::path& outer, const fs::path& inner) {
 }
 
 void check(const std::string& given, const fs::path& target) {
-  const auto fail = [&](const std::string& why) { throw OutputError("cannot write outputs to " + given + ": " + why); };
+  const auto fail = [&](const std::string& why) { cannotWrite(given, why); };
   const auto writable = [&](const fs::path& folder) {
     if (::access(folder.c_str(), W_OK | X_OK) != 0)
       fail((folder == target ? std::string("it") : folder.string()) + " is not writable (" + std::strerror(errno) + ")");
@@ -143,9 +147,7 @@ void OutputFolder::open(double lock_wait) {
   const fs::path target = resolve(folder_);
   target_ = target.string();
   check(folder_, target);
-  const auto fail = [&](const std::string& why) {
-    throw OutputError("cannot write outputs to " + folder_ + ": " + why);
-  };
+  const auto fail = [&](const std::string& why) { cannotWrite(folder_, why); };
   std::error_code error;
   fs::create_directories(target.parent_path(), error);
   if (error) fail(error.message());
@@ -225,9 +227,7 @@ void OutputFolder::keepOnlyWritten() {
 }
 
 std::vector<std::string> OutputFolder::commit() {
-  const auto fail = [&](const std::string& why) {
-    throw OutputError("cannot write outputs to " + folder_ + ": " + why);
-  };
+  const auto fail = [&](const std::string& why) { cannotWrite(folder_, why); };
   std::vector<std::string> names = written_, others;
   std::error_code error;
   for (const auto& entry : fs::directory_iterator(staging_, error)) {
