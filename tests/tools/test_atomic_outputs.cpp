@@ -183,6 +183,27 @@ TEST(AtomicOutputs, SecondPlanReplacesTheFirstWholeAndLeavesNothingBeside) {
   fs::remove_all(scratch);
 }
 
+/// `kleg compare` and `kleg inspect --out` replace the folder the same way.
+TEST(AtomicOutputs, CompareAndInspectReplaceTheFolderWhole) {
+  const fs::path scratch = freshFolder("kleg_atomic");
+  const fs::path out = scratch / "out";
+  ASSERT_EQ(launchKleg(planTrot(out, "0.1")).exit_status, 0);
+  const RunResult compare =
+      launchKleg({"compare", kTrot, "--solvers", "ipopt", "--out", out.string(), "--set", "gait.dt=0.1"});
+  ASSERT_EQ(compare.exit_status, 0) << compare.how() << compare.err;
+  Snapshot files = snapshot(out);
+  EXPECT_EQ(files.size(), 2u);
+  EXPECT_EQ(nlohmann::json::parse(files.at("compare.json")).size(), 1u);
+  EXPECT_EQ(lines(files.at("compare.csv")).size(), 2u);
+  const RunResult inspect = launchKleg({"inspect", kTrot, "--out", out.string(), "--no-plots", "--set", "gait.dt=0.1"});
+  ASSERT_EQ(inspect.exit_status, 0) << inspect.how() << inspect.err;
+  files = snapshot(out);
+  EXPECT_EQ(files.size(), 1u);
+  EXPECT_TRUE(files.count("layout.json"));
+  EXPECT_EQ(leftovers(scratch, out), std::vector<std::string>{});
+  fs::remove_all(scratch);
+}
+
 /// Checked before the scenario is solved: exit 2, one line naming the path,
 /// nothing printed on stdout, nothing written.
 void expectRefusedBeforeSolving(const RunResult& run, const fs::path& named) {
