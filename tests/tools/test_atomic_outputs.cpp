@@ -305,14 +305,14 @@ TEST(AtomicOutputs, SignalAtEveryStepLeavesOnePlanWhole) {
   constexpr int kMostSteps = 30;
   const fs::path scratch = freshFolder("kleg_atomic");
   const fs::path out = scratch / "out";
-  ASSERT_EQ(launchKleg(planTrot(out, "0.1")).exit_status, 0);
+  ASSERT_EQ(launchKleg(planTrot(out, "0.2")).exit_status, 0);
   for (const int signal : {SIGKILL, SIGTERM}) {
     int step = 1;
     for (; step <= kMostSteps; ++step) {
       SCOPED_TRACE("signal " + std::to_string(signal) + " at step " + std::to_string(step));
       const Snapshot before = snapshot(out);
       const std::string dt =
-          nlohmann::json::parse(before.at("solution.json")).at("dt").get<double>() == 0.1 ? "0.05" : "0.1";
+          nlohmann::json::parse(before.at("solution.json")).at("dt").get<double>() == 0.2 ? "0.1" : "0.2";
       RunOptions options;
       options.environment = {"KLEG_TEST_OUTPUT_FAULT=" + std::to_string(step) + ":" + std::to_string(signal)};
       const RunResult run = launchKleg(planTrot(out, dt), options);
