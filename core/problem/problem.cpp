@@ -8,10 +8,39 @@
 namespace kleg {
 namespace {
 
-void checkCount(const char* what, int emitted, int declared) {
-  if (emitted != declared)
-    throw std::logic_error(std::string(what) + ": a block emitted " + std::to_string(emitted) +
-                           " entries where its pattern has " + std::to_string(declared));
+/// Runs one evaluation of `block`; an exception becomes a failure that names it.
+template <typename Evaluate>
+EvaluationStatus guarded(const char* what, const ConstraintBlock& block, Evaluate&& evaluate) noexcept {
+  const auto threw = [&](const std::string& detail) {
+    return EvaluationStatus(EvaluationStatus::Kind::kThrew, std::string(what) + " of block '" + block.name() +
+                                                                "' threw" + detail);
+  };
+  try {
+    evaluate();
+    return {};
+  } catch (const std::exception& e) {
+    return threw(std::string(": ") + e.what());
+  } catch (...) {
+    return threw("");
+  }
+}
+
+EvaluationStatus countMismatch(const char* what, const ConstraintBlock& block, int emitted, int declared) {
+  return EvaluationStatus(EvaluationStatus::Kind::kEntryCount,
+                          "block '" + block.name() + "' emitted " + std::to_string(emitted) + " " + what +
+                              " entries where its pattern has " + std::to_string(declared));
+}
+
+/// The index of the first value that is NaN or infinite; `count` if none is.
+int firstNonFinite(const double* values, int count) {
+  for (int k = 0; k < count; ++k)
+    if (!std::isfinite(values[k])) return k;
+  return count;
+}
+
+EvaluationStatus notFinite(const std::string& what, double value) {
+  return EvaluationStatus(EvaluationStatus::Kind::kNotFinite,
+                          what + " is " + (std::isnan(value) ? "NaN" : value > 0 ? "+inf" : "-inf"));
 }
 
 }  // namespace
@@ -112,13 +141,38 @@ double Problem::costValue(const QuadraticCost& cost, const double* x) const {
   return 0.5 * cost.weight * sum;
 }
 
-double Problem::objective(const double* x) const {
-  double f = 0.0;
-  for (const QuadraticCost& cost : costs_) f += costValue(cost, x);
-  return f;
+std::size_t Problem::variableBlockOf(int index) const {
+  const auto after = std::upper_bound(variables_.begin(), variables_.end(), index,
+                                      [](int j, const VariableBlock& block) { return j < block.offset; });
+  return static_cast<std::size_t>(after - variables_.begin()) - 1;
 }
 
-void Problem::objectiveGradient(const double* x, double* gradient) const {
+std::size_t Problem::constraintBlockOf(int row) const {
+  const auto after = std::upper_bound(constraint_offsets_.begin(), constraint_offsets_.end(), row);
+  return static_cast<std::size_t>(after - constraint_offsets_.begin()) - 1;
+}
+
+std::string Problem::variableName(int index) const {
+  const VariableBlock& block = variables_[variableBlockOf(index)];
+  return block.name + "[" + std::to_string(index - block.offset) + "]";
+}
+
+EvaluationStatus Problem::objective(const double* x, double* f) const {
+  *f = 0.0;
+  for (const QuadraticCost& cost : costs_) {
+    const double value = costValue(cost, x);
+    if (!std::isfinite(value)) return notFinite("cost '" + cost.name + "'", value);
+    *f += value;
+  }
+  return {};
+}
+
+double Problem::objective(const double* x) const {
+  double f = 0.0;
+  return objective(x, &f) ? f : std::numeric_limits<double>::quiet_NaN();
+}
+
+EvaluationStatus Problem::objectiveGradient(const double* x, double* gradient) const {
   std::fill(gradient, gradient + variable_count_, 0.0);
   thread_local std::vector<double> r;
   for (const QuadraticCost& cost : costs_) {
@@ -128,40 +182,79 @@ void Problem::objectiveGradient(const double* x, double* gradient) const {
     for (const auto& c : cost.coefficients)
       gradient[c.col] += cost.weight * c.value * r[static_cast<std::size_t>(c.row)];
   }
+  const int bad = firstNonFinite(gradient, variable_count_);
+  if (bad < variable_count_) return notFinite("the objective gradient at " + variableName(bad), gradient[bad]);
+  return {};
 }
 
-void Problem::constraints(const double* x, double* g) const {
-  for (std::size_t b = 0; b < constraints_.size(); ++b) constraints_[b]->values(x, g + constraint_offsets_[b]);
+EvaluationStatus Problem::constraints(const double* x, double* g) const {
+  for (std::size_t b = 0; b < constraints_.size(); ++b) {
+    const ConstraintBlock& block = *constraints_[b];
+    double* rows = g + constraint_offsets_[b];
+    EvaluationStatus status = guarded("the values", block, [&] { block.values(x, rows); });
+    if (!status) return status;
+    const int bad = firstNonFinite(rows, block.rows());
+    if (bad < block.rows())
+      return notFinite("row " + std::to_string(bad) + " of block '" + block.name() + "'", rows[bad]);
+  }
+  return {};
 }
 
-void Problem::jacobianValues(const double* x, double* values) const {
+EvaluationStatus Problem::jacobianValues(const double* x, double* values) const {
   std::fill(values, values + jacobian_.nonZeros(), 0.0);
   SparseWriter writer = SparseWriter::filler(values, jacobian_slots_.data(), false);
   int expected = 0;
   for (std::size_t b = 0; b < constraints_.size(); ++b) {
+    const ConstraintBlock& block = *constraints_[b];
     writer.setRowOffset(constraint_offsets_[b]);
-    constraints_[b]->jacobian(x, writer);
+    const int before = expected;
     expected += jacobian_counts_[b];
-    checkCount("jacobian", writer.count(), expected);
+    writer.limitEntries(expected);
+    EvaluationStatus status = guarded("the Jacobian", block, [&] { block.jacobian(x, writer); });
+    if (!status) return status;
+    if (writer.count() != expected)
+      return countMismatch("Jacobian", block, writer.count() - before, expected - before);
   }
+  const int bad = firstNonFinite(values, jacobian_.nonZeros());
+  if (bad < jacobian_.nonZeros()) {
+    const int row = jacobian_.rows[static_cast<std::size_t>(bad)];
+    const ConstraintBlock& block = *constraints_[constraintBlockOf(row)];
+    return notFinite("the Jacobian of block '" + block.name() + "' in " +
+                         variableName(jacobian_.cols[static_cast<std::size_t>(bad)]),
+                     values[bad]);
+  }
+  return {};
 }
 
-void Problem::hessianValues(const double* x, double objective_factor, const double* multipliers,
-                            double* values) const {
+EvaluationStatus Problem::hessianValues(const double* x, double objective_factor, const double* multipliers,
+                                        double* values) const {
   std::fill(values, values + hessian_.nonZeros(), 0.0);
   SparseWriter writer = SparseWriter::filler(values, hessian_slots_.data(), true);
   int expected = 0;
   for (std::size_t b = 0; b < constraints_.size(); ++b) {
-    constraints_[b]->hessian(x, multipliers + constraint_offsets_[b], writer);
+    const ConstraintBlock& block = *constraints_[b];
+    const int before = expected;
     expected += hessian_counts_[b];
-    checkCount("hessian", writer.count(), expected);
+    writer.limitEntries(expected);
+    EvaluationStatus status =
+        guarded("the Hessian", block, [&] { block.hessian(x, multipliers + constraint_offsets_[b], writer); });
+    if (!status) return status;
+    if (writer.count() != expected)
+      return countMismatch("Hessian", block, writer.count() - before, expected - before);
   }
   for (std::size_t k = 0; k < cost_hessian_.size(); ++k)
     values[hessian_slots_[static_cast<std::size_t>(cost_hessian_first_slot_) + k]] +=
         objective_factor * cost_hessian_[k];
+  // Entries sum several blocks, so a bad one is named by its variables.
+  const int bad = firstNonFinite(values, hessian_.nonZeros());
+  if (bad < hessian_.nonZeros())
+    return notFinite("the Hessian of the Lagrangian in (" + variableName(hessian_.rows[static_cast<std::size_t>(bad)]) +
+                         ", " + variableName(hessian_.cols[static_cast<std::size_t>(bad)]) + ")",
+                     values[bad]);
+  return {};
 }
 
-void Problem::residuals(const double* x, double* r) const {
+EvaluationStatus Problem::residuals(const double* x, double* r) const {
   int offset = 0;
   for (const QuadraticCost& cost : costs_) {
     const double scale = std::sqrt(cost.weight);
@@ -169,13 +262,17 @@ void Problem::residuals(const double* x, double* r) const {
     for (int j = 0; j < cost.residualCount(); ++j) block[j] = -cost.targets[static_cast<std::size_t>(j)];
     for (const auto& c : cost.coefficients) block[c.row] += c.value * x[c.col];
     for (int j = 0; j < cost.residualCount(); ++j) block[j] *= scale;
+    const int bad = firstNonFinite(block, cost.residualCount());
+    if (bad < cost.residualCount())
+      return notFinite("residual " + std::to_string(bad) + " of cost '" + cost.name + "'", block[bad]);
     offset += cost.residualCount();
   }
+  return {};
 }
 
 double Problem::maxViolation(const double* x) const {
   Eigen::VectorXd g(constraint_count_);
-  constraints(x, g.data());
+  if (!constraints(x, g.data())) return std::numeric_limits<double>::infinity();
   double worst = 0.0;
   for (int r = 0; r < constraint_count_; ++r)
     worst = std::max({worst, g_lower_[r] - g[r], g[r] - g_upper_[r]});

@@ -6,6 +6,11 @@
 /// with the Jacobian of g and the Hessian of the Lagrangian σ∇²f + Σ λ_r ∇²g_r
 /// in fixed sparse patterns (coordinate form, Hessian lower triangle). The
 /// objective is also available as residuals for least-squares solvers.
+///
+/// x is partitioned into variable blocks (com, lin_mom, ang_mom, a force per
+/// leg and phase, a foothold per contact): contiguous, in order, tiling 0..n.
+/// Evaluations never throw; each returns an EvaluationStatus, and after a
+/// failure its output is unspecified.
 
 #include <Eigen/Core>
 #include <map>
@@ -14,6 +19,7 @@
 #include <vector>
 
 #include "kleg/core/problem/constraint_block.h"
+#include "kleg/core/problem/evaluation_status.h"
 #include "kleg/core/problem/quadratic_cost.h"
 #include "kleg/core/problem/sparse_writer.h"
 #include "kleg/core/problem/variable_block.h"
@@ -38,38 +44,49 @@ class Problem {
   const Eigen::VectorXd& constraintLower() const { return g_lower_; }
   const Eigen::VectorXd& constraintUpper() const { return g_upper_; }
 
+  /// The partition of x, in order: block b holds x[offset, offset + size).
+  const std::vector<VariableBlock>& variableBlocks() const { return variables_; }
+  /// The index in variableBlocks() of the block that holds x[index].
+  std::size_t variableBlockOf(int index) const;
+
+  EvaluationStatus objective(const double* x, double* f) const;
+  /// f(x) for reports: NaN where it cannot be evaluated.
   double objective(const double* x) const;
-  void objectiveGradient(const double* x, double* gradient) const;
-  void constraints(const double* x, double* g) const;
+  EvaluationStatus objectiveGradient(const double* x, double* gradient) const;
+  EvaluationStatus constraints(const double* x, double* g) const;
 
   const SparsityPattern& jacobianPattern() const { return jacobian_; }
-  void jacobianValues(const double* x, double* values) const;
+  EvaluationStatus jacobianValues(const double* x, double* values) const;
 
   /// Lower triangle of σ∇²f + Σ_r λ_r ∇²g_r.
   const SparsityPattern& hessianPattern() const { return hessian_; }
-  void hessianValues(const double* x, double objective_factor, const double* multipliers,
-                     double* values) const;
+  EvaluationStatus hessianValues(const double* x, double objective_factor, const double* multipliers,
+                                 double* values) const;
 
   /// Objective as residuals: f = ½ Σ r_j², r = √w (A x − b).
   int residualCount() const { return residual_count_; }
-  void residuals(const double* x, double* r) const;
+  EvaluationStatus residuals(const double* x, double* r) const;
   /// ∂r/∂x: constant.
   const SparsityPattern& residualJacobianPattern() const { return residual_jacobian_; }
   const std::vector<double>& residualJacobianValues() const { return residual_jacobian_values_; }
 
-  /// Largest violation of any constraint row or variable bound (unscaled).
+  /// Largest violation of any constraint row or variable bound (unscaled);
+  /// +∞ where g cannot be evaluated.
   double maxViolation(const double* x) const;
   /// The objective split by term name (lin_mom, ang_mom, force, foothold, ...).
   std::map<std::string, double> objectiveTerms(const double* x) const;
 
   // Layout, for inspection and tests.
-  const std::vector<VariableBlock>& variableBlocks() const { return variables_; }
   const std::vector<std::unique_ptr<ConstraintBlock>>& constraintBlocks() const { return constraints_; }
   int constraintOffset(std::size_t block) const { return constraint_offsets_[block]; }
   const std::vector<QuadraticCost>& costBlocks() const { return costs_; }
 
  private:
   double costValue(const QuadraticCost& cost, const double* x) const;
+  /// The constraint block that holds row `row` of g.
+  std::size_t constraintBlockOf(int row) const;
+  /// "com[12]": a variable by its block's name and its index in the block.
+  std::string variableName(int index) const;
 
   int variable_count_ = 0;
   int constraint_count_ = 0;

@@ -7,6 +7,7 @@
 /// emits exactly as many entries as it declared.
 
 #include <Eigen/Core>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -22,13 +23,17 @@ class SparseWriter {
 
   /// Rows passed to add() are relative to this offset (the block's first row).
   void setRowOffset(int offset) { row_offset_ = offset; }
+  /// Filling writes no more than `count` entries in all; later ones are only
+  /// counted, so a block that emits more than its pattern holds is caught by
+  /// the count instead of writing past the slots.
+  void limitEntries(int count) { limit_ = count; }
 
   void add(int row, int col, double value) {
     row += row_offset_;
     if (pattern_ != nullptr) {
       if (lower_ && col > row) std::swap(row, col);
       pattern_->emplace_back(row, col);
-    } else {
+    } else if (cursor_ < limit_) {
       values_[slots_[cursor_]] += value;
     }
     ++cursor_;
@@ -72,6 +77,7 @@ class SparseWriter {
   bool lower_ = false;
   int row_offset_ = 0;
   int cursor_ = 0;
+  int limit_ = std::numeric_limits<int>::max();
 };
 
 /// A fixed sparsity pattern in coordinate form, unique entries sorted by (row, col).

@@ -101,7 +101,7 @@ TEST_P(Derivatives, ObjectiveGradientAndHessianMatchFiniteDifferences) {
   for (int trial = 0; trial < 3; ++trial) {
     const Eigen::VectorXd x = randomPoint(pp.problem, rng);
     Eigen::VectorXd gradient(x.size());
-    pp.problem.objectiveGradient(x.data(), gradient.data());
+    ASSERT_TRUE(pp.problem.objectiveGradient(x.data(), gradient.data()).ok());
     EXPECT_LT(relativeError(gradient, numericGradient(pp.problem, x, 1e-4)), kTolerance);
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(pp.problem.constraintCount());
     EXPECT_LT(relativeError(problemHessian(pp.problem, x, 1.0, zero), numericObjectiveHessian(pp.problem, x, kStep)),
@@ -129,7 +129,7 @@ TEST_P(Derivatives, AssembledMatricesAreTheSumOfTheirBlocks) {
 
   // Residual form: f = ½‖r‖² and ∂r/∂x matches the residuals' differences.
   Eigen::VectorXd r(problem.residualCount());
-  problem.residuals(x.data(), r.data());
+  ASSERT_TRUE(problem.residuals(x.data(), r.data()).ok());
   EXPECT_NEAR(0.5 * r.squaredNorm(), problem.objective(x.data()), 1e-9 * (1.0 + problem.objective(x.data())));
   Eigen::MatrixXd residual_jacobian = Eigen::MatrixXd::Zero(problem.residualCount(), problem.variableCount());
   const SparsityPattern& p = problem.residualJacobianPattern();
@@ -137,7 +137,7 @@ TEST_P(Derivatives, AssembledMatricesAreTheSumOfTheirBlocks) {
     residual_jacobian(p.rows[static_cast<std::size_t>(k)], p.cols[static_cast<std::size_t>(k)]) +=
         problem.residualJacobianValues()[static_cast<std::size_t>(k)];
   Eigen::VectorXd gradient(x.size());
-  problem.objectiveGradient(x.data(), gradient.data());
+  ASSERT_TRUE(problem.objectiveGradient(x.data(), gradient.data()).ok());
   EXPECT_LT(relativeError(residual_jacobian.transpose() * r, gradient), 1e-10);
 }
 

@@ -58,7 +58,7 @@ class PatternEquivalence : public ::testing::TestWithParam<Pair> {};
 
 std::vector<double> jacobianAt(const Problem& problem, const Eigen::VectorXd& x) {
   std::vector<double> values(static_cast<std::size_t>(problem.jacobianPattern().nonZeros()));
-  problem.jacobianValues(x.data(), values.data());
+  EXPECT_TRUE(problem.jacobianValues(x.data(), values.data()).ok());
   return values;
 }
 
@@ -93,8 +93,8 @@ TEST_P(PatternEquivalence, GeneratedAndExplicitPhasesAssembleTheSameProblem) {
   EXPECT_EQ(jacobianAt(a, x0), jacobianAt(b, x0));
   EXPECT_EQ(a.objective(x0.data()), b.objective(x0.data()));
   Eigen::VectorXd ga(a.constraintCount()), gb(b.constraintCount());
-  a.constraints(x0.data(), ga.data());
-  b.constraints(x0.data(), gb.data());
+  ASSERT_TRUE(a.constraints(x0.data(), ga.data()).ok());
+  ASSERT_TRUE(b.constraints(x0.data(), gb.data()).ok());
   EXPECT_EQ(ga, gb);
 
   const double solved_a = solvedObjective(a, *generated.scenario);

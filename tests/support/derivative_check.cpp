@@ -1,5 +1,7 @@
 #include "support/derivative_check.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <vector>
 
@@ -82,14 +84,16 @@ Eigen::MatrixXd numericHessian(const ConstraintBlock& block, const Eigen::Vector
 
 Eigen::MatrixXd problemJacobian(const Problem& problem, const Eigen::VectorXd& x) {
   std::vector<double> values(static_cast<std::size_t>(problem.jacobianPattern().nonZeros()));
-  problem.jacobianValues(x.data(), values.data());
+  const EvaluationStatus status = problem.jacobianValues(x.data(), values.data());
+  EXPECT_TRUE(status.ok()) << status.message();
   return denseFromPattern(problem.jacobianPattern(), values, problem.constraintCount(), problem.variableCount(), false);
 }
 
 Eigen::MatrixXd problemHessian(const Problem& problem, const Eigen::VectorXd& x, double sigma,
                                const Eigen::VectorXd& lambda) {
   std::vector<double> values(static_cast<std::size_t>(problem.hessianPattern().nonZeros()));
-  problem.hessianValues(x.data(), sigma, lambda.data(), values.data());
+  const EvaluationStatus status = problem.hessianValues(x.data(), sigma, lambda.data(), values.data());
+  EXPECT_TRUE(status.ok()) << status.message();
   return denseFromPattern(problem.hessianPattern(), values, problem.variableCount(), problem.variableCount(), true);
 }
 
@@ -112,9 +116,9 @@ Eigen::MatrixXd numericObjectiveHessian(const Problem& problem, const Eigen::Vec
   Eigen::VectorXd xp = x, plus(n), minus(n);
   for (int j = 0; j < n; ++j) {
     xp[j] = x[j] + step;
-    problem.objectiveGradient(xp.data(), plus.data());
+    EXPECT_TRUE(problem.objectiveGradient(xp.data(), plus.data()).ok());
     xp[j] = x[j] - step;
-    problem.objectiveGradient(xp.data(), minus.data());
+    EXPECT_TRUE(problem.objectiveGradient(xp.data(), minus.data()).ok());
     xp[j] = x[j];
     H.col(j) = (plus - minus) / (2.0 * step);
   }

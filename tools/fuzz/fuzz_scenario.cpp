@@ -7,6 +7,8 @@
 ///   build-fuzz/tools/fuzz/fuzz_scenario CORPUS_DIR -max_total_time=60
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
@@ -34,6 +36,16 @@ const char* const kPlannerTimeLimit = "0.02";
 /// files resolve to the corpus' data files (ragged.csv, truncated.pgm, ...).
 const std::string kScenarioPath = std::string(KLEG_FUZZ_DATA_DIR) + "/fuzz_input.yaml";
 
+/// A block that throws or breaks its pattern is a finding, as its exception
+/// was before evaluations reported a status; values that are not finite are
+/// not (extreme valid input reaches them).
+void expectNoBug(const kleg::EvaluationStatus& status) {
+  using Kind = kleg::EvaluationStatus::Kind;
+  if (status.kind() != Kind::kThrew && status.kind() != Kind::kEntryCount) return;
+  std::fprintf(stderr, "%s\n", status.message().c_str());
+  std::abort();
+}
+
 void evaluateAtInitialGuess(const kleg::Problem& problem) {
   const Eigen::VectorXd& x = problem.initialGuess();
   std::vector<double> g(static_cast<std::size_t>(problem.constraintCount()));
@@ -42,12 +54,13 @@ void evaluateAtInitialGuess(const kleg::Problem& problem) {
   std::vector<double> hessian(static_cast<std::size_t>(problem.hessianPattern().nonZeros()));
   std::vector<double> multipliers(g.size(), 1.0);
   std::vector<double> residuals(static_cast<std::size_t>(problem.residualCount()));
-  (void)problem.objective(x.data());
-  problem.objectiveGradient(x.data(), gradient.data());
-  problem.constraints(x.data(), g.data());
-  problem.jacobianValues(x.data(), jacobian.data());
-  problem.hessianValues(x.data(), 1.0, multipliers.data(), hessian.data());
-  problem.residuals(x.data(), residuals.data());
+  double f = 0.0;
+  expectNoBug(problem.objective(x.data(), &f));
+  expectNoBug(problem.objectiveGradient(x.data(), gradient.data()));
+  expectNoBug(problem.constraints(x.data(), g.data()));
+  expectNoBug(problem.jacobianValues(x.data(), jacobian.data()));
+  expectNoBug(problem.hessianValues(x.data(), 1.0, multipliers.data(), hessian.data()));
+  expectNoBug(problem.residuals(x.data(), residuals.data()));
   (void)problem.maxViolation(x.data());
 }
 
