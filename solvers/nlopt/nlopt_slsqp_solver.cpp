@@ -7,7 +7,9 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "kleg/solvers/progress.h"
@@ -21,6 +23,12 @@ using Clock = std::chrono::steady_clock;
 /// evaluation limit stops the run; SLSQP's line search needs a handful, so
 /// this only catches a line search that never ends.
 constexpr int kEvaluationsPerIteration = 50;
+
+/// The optimizer, destroyed with its owner.
+struct NloptDestroy {
+  void operator()(nlopt_opt optimizer) const { nlopt_destroy(optimizer); }
+};
+using Optimizer = std::unique_ptr<std::remove_pointer_t<nlopt_opt>, NloptDestroy>;
 
 double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
 
@@ -301,36 +309,43 @@ SolverResult NloptSlsqpSolver::solve(const Problem& problem, const SolverOptions
   Eigen::VectorXd y = x.cwiseProduct(scale);
   ProgressPrinter progress(options, name());
   SlsqpEvaluator evaluator(problem, split, scale, options, progress);
-  nlopt_opt optimizer = nlopt_create(NLOPT_LD_SLSQP, static_cast<unsigned>(n));
-  evaluator.setOptimizer(optimizer);
-  nlopt_set_min_objective(optimizer, objectiveCallback, &evaluator);
-  nlopt_set_lower_bounds(optimizer, y_lower.data());
-  nlopt_set_upper_bounds(optimizer, y_upper.data());
+  const Optimizer optimizer(nlopt_create(NLOPT_LD_SLSQP, static_cast<unsigned>(n)));
+  if (!optimizer) {
+    result.status = SolverStatus::kError;
+    result.message = "NLopt SLSQP: cannot create the optimizer";
+    result.objective = problem.objective(x.data());
+    result.max_violation = problem.maxViolation(x.data());
+    result.seconds = seconds(start);
+    return result;
+  }
+  evaluator.setOptimizer(optimizer.get());
+  nlopt_set_min_objective(optimizer.get(), objectiveCallback, &evaluator);
+  nlopt_set_lower_bounds(optimizer.get(), y_lower.data());
+  nlopt_set_upper_bounds(optimizer.get(), y_upper.data());
   // A point counts as feasible for NLopt (and its ftol/xtol tests) only when
   // every row is within the tolerance, the same unscaled measure as maxViolation.
   if (!split.equality.empty()) {
     const std::vector<double> tol(split.equality.size(), options.tolerance);
-    nlopt_add_equality_mconstraint(optimizer, static_cast<unsigned>(split.equality.size()), equalityCallback,
+    nlopt_add_equality_mconstraint(optimizer.get(), static_cast<unsigned>(split.equality.size()), equalityCallback,
                                    &evaluator, tol.data());
   }
   if (!split.inequality.empty()) {
     const std::vector<double> tol(split.inequality.size(), options.tolerance);
-    nlopt_add_inequality_mconstraint(optimizer, static_cast<unsigned>(split.inequality.size()),
+    nlopt_add_inequality_mconstraint(optimizer.get(), static_cast<unsigned>(split.inequality.size()),
                                      inequalityCallback, &evaluator, tol.data());
   }
-  nlopt_set_ftol_rel(optimizer, options.tolerance);
-  nlopt_set_xtol_rel(optimizer, options.tolerance);
-  nlopt_set_maxeval(optimizer, kEvaluationsPerIteration * (options.max_iterations + 1));
-  if (std::isfinite(options.time_limit)) nlopt_set_maxtime(optimizer, options.time_limit);
+  nlopt_set_ftol_rel(optimizer.get(), options.tolerance);
+  nlopt_set_xtol_rel(optimizer.get(), options.tolerance);
+  nlopt_set_maxeval(optimizer.get(), kEvaluationsPerIteration * (options.max_iterations + 1));
+  if (std::isfinite(options.time_limit)) nlopt_set_maxtime(optimizer.get(), options.time_limit);
 
   double minimum = 0.0;
-  const nlopt_result code = nlopt_optimize(optimizer, y.data(), &minimum);
+  const nlopt_result code = nlopt_optimize(optimizer.get(), y.data(), &minimum);
 
   result.seconds = seconds(start);
   result.evaluation_seconds = evaluator.evaluationSeconds();
   result.iterations = std::min(evaluator.iterations(), options.max_iterations);
-  result.message = describe(code, evaluator.hitIterationLimit(), optimizer);
-  nlopt_destroy(optimizer);
+  result.message = describe(code, evaluator.hitIterationLimit(), optimizer.get());
   result.x = y.cwiseQuotient(scale).cwiseMax(problem.variableLower()).cwiseMin(problem.variableUpper());
   result.objective = problem.objective(result.x.data());
   result.max_violation = problem.maxViolation(result.x.data());
