@@ -37,4 +37,11 @@ SparsityPattern compressPattern(const std::vector<std::pair<int, int>>& recorded
   return pattern;
 }
 
+std::vector<int> rowStarts(const SparsityPattern& pattern, int rows) {
+  std::vector<int> starts(static_cast<std::size_t>(rows) + 1, 0);
+  for (int r : pattern.rows) ++starts[static_cast<std::size_t>(r) + 1];
+  for (std::size_t r = 0; r < static_cast<std::size_t>(rows); ++r) starts[r + 1] += starts[r];
+  return starts;
+}
+
 }  // namespace kleg

@@ -90,4 +90,8 @@ struct SparsityPattern {
 /// Merges recorded entries into a unique pattern and the slot of each entry.
 SparsityPattern compressPattern(const std::vector<std::pair<int, int>>& recorded, std::vector<int>* slots);
 
+/// Where each row's entries begin in `pattern` (sorted by row): row r holds
+/// entries [starts[r], starts[r + 1]); `rows` + 1 values.
+std::vector<int> rowStarts(const SparsityPattern& pattern, int rows);
+
 }  // namespace kleg

@@ -5,28 +5,30 @@
 #include <IpTNLP.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+#include <string>
+#include <utility>
 
+#include "kleg/solvers/evaluation_failure.h"
 #include "kleg/solvers/progress.h"
+#include "kleg/solvers/result_tail.h"
+#include "kleg/solvers/stopwatch.h"
 
 namespace kleg {
 namespace {
 
 using Ipopt::Index;
 using Ipopt::Number;
-using Clock = std::chrono::steady_clock;
 
 constexpr Number kIpoptInfinity = 1e19;  ///< Ipopt's default nlp_upper_bound_inf
 
-double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
-
-/// Problem seen through Ipopt's TNLP interface (C-style indices).
+/// Problem seen through Ipopt's TNLP interface (C-style indices). A failed
+/// evaluation returns false, and the next iteration stops the solve.
 class ProblemTnlp : public Ipopt::TNLP {
  public:
-  ProblemTnlp(const Problem& problem, const SolverOptions& options, ProgressPrinter& progress)
-      : problem_(problem), options_(options), progress_(progress), start_(Clock::now()),
-        g_(problem.constraintCount()) {}
+  ProblemTnlp(const Problem& problem, const SolverOptions& options, ProgressPrinter& progress, Stopwatch& stopwatch,
+              EvaluationFailure& failure)
+      : problem_(problem), options_(options), progress_(progress), stopwatch_(stopwatch), failure_(failure) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override {
     n = problem_.variableCount();
@@ -58,24 +60,15 @@ class ProblemTnlp : public Ipopt::TNLP {
   }
 
   bool eval_f(Index, const Number* x, bool, Number& f) override {
-    const auto t = Clock::now();
-    f = problem_.objective(x);
-    evaluation_seconds_ += seconds(t);
-    return std::isfinite(f);
+    return evaluate([&] { return problem_.objective(x, &f); });
   }
 
   bool eval_grad_f(Index, const Number* x, bool, Number* grad) override {
-    const auto t = Clock::now();
-    problem_.objectiveGradient(x, grad);
-    evaluation_seconds_ += seconds(t);
-    return true;
+    return evaluate([&] { return problem_.objectiveGradient(x, grad); });
   }
 
   bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
-    const auto t = Clock::now();
-    problem_.constraints(x, g);
-    evaluation_seconds_ += seconds(t);
-    return true;
+    return evaluate([&] { return problem_.constraints(x, g); });
   }
 
   bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* rows, Index* cols, Number* values) override {
@@ -85,10 +78,7 @@ class ProblemTnlp : public Ipopt::TNLP {
       std::copy(p.cols.begin(), p.cols.end(), cols);
       return true;
     }
-    const auto t = Clock::now();
-    problem_.jacobianValues(x, values);
-    evaluation_seconds_ += seconds(t);
-    return true;
+    return evaluate([&] { return problem_.jacobianValues(x, values); });
   }
 
   bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool, Index,
@@ -99,18 +89,16 @@ class ProblemTnlp : public Ipopt::TNLP {
       std::copy(p.cols.begin(), p.cols.end(), cols);
       return true;
     }
-    const auto t = Clock::now();
-    problem_.hessianValues(x, obj_factor, lambda, values);
-    evaluation_seconds_ += seconds(t);
-    return true;
+    return evaluate([&] { return problem_.hessianValues(x, obj_factor, lambda, values); });
   }
 
   bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number obj_value, Number inf_pr, Number inf_du,
                              Number, Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     iterations_ = iter;
-    progress_.iteration({iter, obj_value, inf_pr, inf_du, seconds(start_)});
-    if (seconds(start_) > options_.time_limit) {
+    progress_.iteration({iter, obj_value, inf_pr, inf_du, stopwatch_.seconds()});
+    if (failure_.failed()) return false;
+    if (stopwatch_.seconds() > options_.time_limit) {
       out_of_time_ = true;
       return false;
     }
@@ -118,26 +106,28 @@ class ProblemTnlp : public Ipopt::TNLP {
   }
 
   void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
-                         const Number*, const Number*, Number obj_value, const Ipopt::IpoptData*,
+                         const Number*, const Number*, Number, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
     x_ = Eigen::Map<const Eigen::VectorXd>(x, n);
-    objective_ = obj_value;
   }
 
-  const Eigen::VectorXd& solution() const { return x_; }
+  /// Empty when Ipopt never reached finalize_solution.
+  Eigen::VectorXd& solution() { return x_; }
   int iterations() const { return iterations_; }
   bool outOfTime() const { return out_of_time_; }
-  double evaluationSeconds() const { return evaluation_seconds_; }
 
  private:
+  template <typename Evaluate>
+  bool evaluate(Evaluate&& evaluation) {
+    return failure_.record(stopwatch_.time(evaluation));
+  }
+
   const Problem& problem_;
   const SolverOptions& options_;
   ProgressPrinter& progress_;
-  Clock::time_point start_;
-  Eigen::VectorXd g_;
+  Stopwatch& stopwatch_;
+  EvaluationFailure& failure_;
   Eigen::VectorXd x_;
-  double objective_ = 0.0;
-  double evaluation_seconds_ = 0.0;
   int iterations_ = 0;
   bool out_of_time_ = false;
 };
@@ -174,7 +164,7 @@ double boundRelaxFactor(const Problem& problem, double tolerance) {
   return std::min(1e-8, 0.1 * tolerance / largest);
 }
 
-const char* describe(Ipopt::ApplicationReturnStatus status) {
+const char* describe(Ipopt::ApplicationReturnStatus status, bool out_of_time) {
   using S = Ipopt::ApplicationReturnStatus;
   switch (status) {
     case S::Solve_Succeeded: return "Ipopt: optimal solution found";
@@ -182,7 +172,7 @@ const char* describe(Ipopt::ApplicationReturnStatus status) {
     case S::Infeasible_Problem_Detected: return "Ipopt: converged to a point of local infeasibility";
     case S::Search_Direction_Becomes_Too_Small: return "Ipopt: search direction becomes too small";
     case S::Diverging_Iterates: return "Ipopt: iterates diverging";
-    case S::User_Requested_Stop: return "Ipopt: stopped at the wall-time limit";
+    case S::User_Requested_Stop: return out_of_time ? "Ipopt: stopped at the wall-time limit" : "Ipopt: stopped";
     case S::Feasible_Point_Found: return "Ipopt: feasible point found";
     case S::Maximum_Iterations_Exceeded: return "Ipopt: maximum number of iterations exceeded";
     case S::Restoration_Failed: return "Ipopt: restoration phase failed";
@@ -199,11 +189,10 @@ const char* describe(Ipopt::ApplicationReturnStatus status) {
 }  // namespace
 
 SolverResult IpoptSolver::solve(const Problem& problem, const SolverOptions& options) const {
-  SolverResult result;
-  result.solver = name();
-  const auto start = Clock::now();
+  Stopwatch stopwatch;
   ProgressPrinter progress(options, name());
-  Ipopt::SmartPtr<ProblemTnlp> tnlp = new ProblemTnlp(problem, options, progress);
+  EvaluationFailure failure;
+  Ipopt::SmartPtr<ProblemTnlp> tnlp = new ProblemTnlp(problem, options, progress, stopwatch, failure);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);
   app->Options()->SetStringValue("sb", "yes");
@@ -237,15 +226,9 @@ SolverResult IpoptSolver::solve(const Problem& problem, const SolverOptions& opt
   Ipopt::ApplicationReturnStatus status = app->Initialize();
   if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(tnlp);
 
-  result.seconds = seconds(start);
-  result.evaluation_seconds = tnlp->evaluationSeconds();
-  result.iterations = tnlp->iterations();
-  result.message = describe(status);
-  result.x = tnlp->solution().size() == problem.variableCount() ? tnlp->solution() : problem.initialGuess();
-  result.objective = problem.objective(result.x.data());
-  result.max_violation = problem.maxViolation(result.x.data());
-  result.status = confirmConvergence(statusOf(status, tnlp->outOfTime()), result.max_violation, options.tolerance);
-  return result;
+  return finishSolve(name(), problem, options, stopwatch, failure,
+                     {statusOf(status, tnlp->outOfTime()), describe(status, tnlp->outOfTime()), tnlp->iterations(),
+                      std::move(tnlp->solution())});
 }
 
 }  // namespace kleg

@@ -3,7 +3,6 @@
 #include <nlopt.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -12,12 +11,14 @@
 #include <type_traits>
 #include <vector>
 
+#include "kleg/solvers/constraint_rows.h"
+#include "kleg/solvers/evaluation_failure.h"
 #include "kleg/solvers/progress.h"
+#include "kleg/solvers/result_tail.h"
+#include "kleg/solvers/stopwatch.h"
 
 namespace kleg {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 /// Line-search evaluations allowed per major iteration before NLopt's own
 /// evaluation limit stops the run; SLSQP's line search needs a handful, so
@@ -30,141 +31,96 @@ struct NloptDestroy {
 };
 using Optimizer = std::unique_ptr<std::remove_pointer_t<nlopt_opt>, NloptDestroy>;
 
-double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
-
-/// One finite side of a row that is not an equality, written as
-/// c(x) = sign·(g_r(x) − bound) ≤ 0: sign +1 for g ≤ g_u, −1 for g ≥ g_l.
-struct InequalitySide {
-  int row = 0;
-  double bound = 0.0;
-  double sign = 1.0;
-};
-
-/// The rows of g split into SLSQP's two vector constraints: rows with
-/// g_l == g_u form h(x) = g(x) − g_u = 0, every other finite side a row of
-/// c(x) ≤ 0. Rows free on both sides are left out.
-struct RowSplit {
-  std::vector<int> equality;
-  std::vector<InequalitySide> inequality;
-  std::vector<int> equality_slot;  ///< per row: its index in `equality`, −1 if none
-  std::vector<int> upper_slot;     ///< per row: its index in `inequality` as g ≤ g_u, −1 if none
-  std::vector<int> lower_slot;     ///< per row: its index in `inequality` as g ≥ g_l, −1 if none
-};
-
-RowSplit splitRows(const Problem& problem) {
-  RowSplit split;
-  const int m = problem.constraintCount();
-  split.equality_slot.assign(static_cast<std::size_t>(m), -1);
-  split.upper_slot.assign(static_cast<std::size_t>(m), -1);
-  split.lower_slot.assign(static_cast<std::size_t>(m), -1);
-  for (int r = 0; r < m; ++r) {
-    const double lower = problem.constraintLower()[r];
-    const double upper = problem.constraintUpper()[r];
-    if (lower == upper) {
-      split.equality_slot[static_cast<std::size_t>(r)] = static_cast<int>(split.equality.size());
-      split.equality.push_back(r);
-      continue;
-    }
-    if (std::isfinite(upper)) {
-      split.upper_slot[static_cast<std::size_t>(r)] = static_cast<int>(split.inequality.size());
-      split.inequality.push_back({r, upper, 1.0});
-    }
-    if (std::isfinite(lower)) {
-      split.lower_slot[static_cast<std::size_t>(r)] = static_cast<int>(split.inequality.size());
-      split.inequality.push_back({r, lower, -1.0});
-    }
-  }
-  return split;
-}
-
 /// The Problem seen through NLopt's callbacks. SLSQP evaluates the objective
 /// first and then both constraint vectors at the same point, so g(x) and its
 /// Jacobian are computed once per point and cached. An evaluation that asks
-/// for gradients starts a major iteration (the first one is at x0).
+/// for gradients starts a major iteration (the first one is at x0). A failed
+/// evaluation forces NLopt to stop.
 class SlsqpEvaluator {
  public:
-  SlsqpEvaluator(const Problem& problem, const RowSplit& split, const Eigen::VectorXd& scale,
-                 const SolverOptions& options, ProgressPrinter& progress)
-      : problem_(problem), split_(split), scale_(scale), options_(options), progress_(progress),
-        start_(Clock::now()), y_(problem.variableCount()), x_(problem.variableCount()),
+  SlsqpEvaluator(const Problem& problem, const ConstraintRows& rows, const Eigen::VectorXd& scale,
+                 const SolverOptions& options, ProgressPrinter& progress, Stopwatch& stopwatch,
+                 EvaluationFailure& failure)
+      : problem_(problem), rows_(rows), scale_(scale), options_(options), progress_(progress),
+        stopwatch_(stopwatch), failure_(failure), y_(problem.variableCount()), x_(problem.variableCount()),
         g_(problem.constraintCount()),
-        jacobian_(static_cast<std::size_t>(problem.jacobianPattern().nonZeros())) {}
+        jacobian_(static_cast<std::size_t>(problem.jacobianPattern().nonZeros())),
+        row_starts_(rowStarts(problem.jacobianPattern(), problem.constraintCount())) {}
 
   void setOptimizer(nlopt_opt optimizer) { optimizer_ = optimizer; }
 
   /// f and ∂f/∂y = D⁻¹ ∂f/∂x at y.
   double objective(const double* y, double* gradient) {
-    const auto t = Clock::now();
-    evaluate(y, gradient != nullptr);
-    const double f = problem_.objective(x_.data());
-    if (gradient != nullptr) {
-      problem_.objectiveGradient(x_.data(), gradient);
+    double f = HUGE_VAL;
+    const bool ok = stopwatch_.time([&] {
+      if (!evaluate(y, gradient != nullptr) || !check(problem_.objective(x_.data(), &f))) return false;
+      if (gradient == nullptr) return true;
+      if (!check(problem_.objectiveGradient(x_.data(), gradient))) return false;
       for (int j = 0; j < x_.size(); ++j) gradient[j] /= scale_[j];
-    }
-    evaluation_seconds_ += seconds(t);
-    if (gradient != nullptr) startIteration(f);
+      return true;
+    });
+    if (ok && gradient != nullptr) startIteration(f);
     return f;
   }
 
-  void equality(unsigned m, double* result, const double* y, double* gradient) {
-    const auto t = Clock::now();
-    evaluate(y, gradient != nullptr);
-    for (unsigned k = 0; k < m; ++k) {
-      const int r = split_.equality[k];
-      result[k] = g_[r] - problem_.constraintUpper()[r];
-    }
-    if (gradient != nullptr) scatter(gradient, m, split_.equality_slot, nullptr);
-    evaluation_seconds_ += seconds(t);
+  /// c(x) and its gradient for `sides`, one of the two vector constraints.
+  void constraints(const std::vector<ConstraintSide>& sides, double* result, const double* y, double* gradient) {
+    stopwatch_.time([&] {
+      if (!evaluate(y, gradient != nullptr)) return false;
+      for (std::size_t k = 0; k < sides.size(); ++k) result[k] = sides[k].value(g_[sides[k].row]);
+      if (gradient != nullptr) scatter(gradient, sides);
+      return true;
+    });
   }
 
-  void inequality(unsigned m, double* result, const double* y, double* gradient) {
-    const auto t = Clock::now();
-    evaluate(y, gradient != nullptr);
-    for (unsigned k = 0; k < m; ++k) {
-      const InequalitySide& side = split_.inequality[k];
-      result[k] = side.sign * (g_[side.row] - side.bound);
-    }
-    if (gradient != nullptr) scatter(gradient, m, split_.upper_slot, &split_.lower_slot);
-    evaluation_seconds_ += seconds(t);
-  }
-
+  const ConstraintRows& rows() const { return rows_; }
   int iterations() const { return std::max(gradient_evaluations_ - 1, 0); }
   bool hitIterationLimit() const { return hit_iteration_limit_; }
-  double evaluationSeconds() const { return evaluation_seconds_; }
+
+  /// Ends the run on something that went wrong outside the Problem.
+  void fail(const std::string& what) {
+    (void)check(EvaluationStatus(EvaluationStatus::Kind::kThrew, what));
+  }
 
  private:
+  /// Records `status`; on a failure, asks NLopt to stop and forgets the cached point.
+  bool check(const EvaluationStatus& status) {
+    if (failure_.record(status)) return true;
+    has_point_ = false;
+    nlopt_force_stop(optimizer_);
+    return false;
+  }
+
   /// x = D⁻¹ y, g(x) and, when asked, the sparse Jacobian, unless cached already.
-  void evaluate(const double* y, bool with_jacobian) {
+  bool evaluate(const double* y, bool with_jacobian) {
     const std::size_t bytes = sizeof(double) * static_cast<std::size_t>(y_.size());
     if (!has_point_ || std::memcmp(y, y_.data(), bytes) != 0) {
       std::memcpy(y_.data(), y, bytes);
       x_ = y_.cwiseQuotient(scale_);
-      problem_.constraints(x_.data(), g_.data());
-      has_point_ = true;
       has_jacobian_ = false;
+      if (!check(problem_.constraints(x_.data(), g_.data()))) return false;
+      has_point_ = true;
     }
     if (with_jacobian && !has_jacobian_) {
-      problem_.jacobianValues(x_.data(), jacobian_.data());
+      if (!check(problem_.jacobianValues(x_.data(), jacobian_.data()))) return false;
       has_jacobian_ = true;
     }
+    return true;
   }
 
-  /// Dense row-major m×n gradient (NLopt's layout: ∂c_k/∂y_j at k·n + j) from
-  /// the sparse Jacobian, ∂g/∂y_j = ∂g/∂x_j / D_j. Row r enters at `slot`[r] (if ≥ 0) and, for the
-  /// inequalities, also at `negated_slot`[r] with the sign flipped
-  /// (g ≥ g_l is written c = g_l − g ≤ 0).
-  void scatter(double* gradient, unsigned m, const std::vector<int>& slot,
-               const std::vector<int>* negated_slot) const {
+  /// Dense row-major gradient of `sides` (NLopt's layout: ∂c_k/∂y_j at k·n + j)
+  /// from the sparse Jacobian: ∂c_k/∂y_j = sign_k ∂g_r/∂x_j / D_j.
+  void scatter(double* gradient, const std::vector<ConstraintSide>& sides) const {
     const std::size_t n = static_cast<std::size_t>(x_.size());
-    std::fill(gradient, gradient + static_cast<std::size_t>(m) * n, 0.0);
+    std::fill(gradient, gradient + sides.size() * n, 0.0);
     const SparsityPattern& pattern = problem_.jacobianPattern();
-    for (std::size_t k = 0; k < jacobian_.size(); ++k) {
-      const std::size_t row = static_cast<std::size_t>(pattern.rows[k]);
-      const std::size_t col = static_cast<std::size_t>(pattern.cols[k]);
-      const double value = jacobian_[k] / scale_[static_cast<Eigen::Index>(col)];
-      if (slot[row] >= 0) gradient[static_cast<std::size_t>(slot[row]) * n + col] += value;
-      if (negated_slot != nullptr && (*negated_slot)[row] >= 0)
-        gradient[static_cast<std::size_t>((*negated_slot)[row]) * n + col] -= value;
+    for (std::size_t k = 0; k < sides.size(); ++k) {
+      const std::size_t row = static_cast<std::size_t>(sides[k].row);
+      for (int e = row_starts_[row]; e < row_starts_[row + 1]; ++e) {
+        const std::size_t col = static_cast<std::size_t>(pattern.cols[static_cast<std::size_t>(e)]);
+        gradient[k * n + col] +=
+            sides[k].sign() * (jacobian_[static_cast<std::size_t>(e)] / scale_[static_cast<Eigen::Index>(col)]);
+      }
     }
   }
 
@@ -177,7 +133,7 @@ class SlsqpEvaluator {
       nlopt_force_stop(optimizer_);
       return;
     }
-    progress_.iteration({iteration, f, violation(), std::numeric_limits<double>::quiet_NaN(), seconds(start_)});
+    progress_.iteration({iteration, f, violation(), std::numeric_limits<double>::quiet_NaN(), stopwatch_.seconds()});
   }
 
   /// max_r max(g_l − g, g − g_u, 0) and the bound violations, from the cache.
@@ -191,33 +147,53 @@ class SlsqpEvaluator {
   }
 
   const Problem& problem_;
-  const RowSplit& split_;
+  const ConstraintRows& rows_;
   const Eigen::VectorXd& scale_;
   const SolverOptions& options_;
   ProgressPrinter& progress_;
-  Clock::time_point start_;
+  Stopwatch& stopwatch_;
+  EvaluationFailure& failure_;
   nlopt_opt optimizer_ = nullptr;
   Eigen::VectorXd y_;  ///< the point SLSQP sees, y = D x
   Eigen::VectorXd x_;
   Eigen::VectorXd g_;
   std::vector<double> jacobian_;
+  std::vector<int> row_starts_;  ///< of the Jacobian pattern
   bool has_point_ = false;
   bool has_jacobian_ = false;
   int gradient_evaluations_ = 0;
   bool hit_iteration_limit_ = false;
-  double evaluation_seconds_ = 0.0;
 };
 
+/// NLopt is C: nothing may throw through it.
+template <typename Call>
+void guarded(void* data, Call&& call) noexcept {
+  auto* evaluator = static_cast<SlsqpEvaluator*>(data);
+  try {
+    call(*evaluator);
+  } catch (const std::exception& e) {
+    evaluator->fail(std::string("an NLopt callback threw: ") + e.what());
+  } catch (...) {
+    evaluator->fail("an NLopt callback threw");
+  }
+}
+
 double objectiveCallback(unsigned, const double* x, double* gradient, void* data) {
-  return static_cast<SlsqpEvaluator*>(data)->objective(x, gradient);
+  double f = HUGE_VAL;
+  guarded(data, [&](SlsqpEvaluator& evaluator) { f = evaluator.objective(x, gradient); });
+  return f;
 }
 
-void equalityCallback(unsigned m, double* result, unsigned, const double* x, double* gradient, void* data) {
-  static_cast<SlsqpEvaluator*>(data)->equality(m, result, x, gradient);
+void equalityCallback(unsigned, double* result, unsigned, const double* x, double* gradient, void* data) {
+  guarded(data, [&](SlsqpEvaluator& evaluator) {
+    evaluator.constraints(evaluator.rows().equalities, result, x, gradient);
+  });
 }
 
-void inequalityCallback(unsigned m, double* result, unsigned, const double* x, double* gradient, void* data) {
-  static_cast<SlsqpEvaluator*>(data)->inequality(m, result, x, gradient);
+void inequalityCallback(unsigned, double* result, unsigned, const double* x, double* gradient, void* data) {
+  guarded(data, [&](SlsqpEvaluator& evaluator) {
+    evaluator.constraints(evaluator.rows().inequalities, result, x, gradient);
+  });
 }
 
 SolverStatus statusOf(nlopt_result code, bool hit_iteration_limit) {
@@ -241,13 +217,14 @@ SolverStatus statusOf(nlopt_result code, bool hit_iteration_limit) {
 constexpr double kMinScale = 1e-3;
 constexpr double kMaxScale = 1e3;
 
-Eigen::VectorXd variableScale(const Problem& problem) {
+Eigen::VectorXd variableScale(const Problem& problem, EvaluationFailure& failure) {
   const int n = problem.variableCount();
   const SparsityPattern& pattern = problem.hessianPattern();
   std::vector<double> values(static_cast<std::size_t>(pattern.nonZeros()));
   const Eigen::VectorXd no_multipliers = Eigen::VectorXd::Zero(std::max(problem.constraintCount(), 1));
-  problem.hessianValues(problem.initialGuess().data(), 1.0, no_multipliers.data(), values.data());
   Eigen::VectorXd scale = Eigen::VectorXd::Ones(n);
+  if (!failure.record(problem.hessianValues(problem.initialGuess().data(), 1.0, no_multipliers.data(), values.data())))
+    return scale;
   for (std::size_t k = 0; k < values.size(); ++k) {
     const int j = pattern.rows[k];
     if (j == pattern.cols[k] && values[k] > 0.0) scale[j] = std::clamp(std::sqrt(values[k]), kMinScale, kMaxScale);
@@ -280,58 +257,52 @@ std::string describe(nlopt_result code, bool hit_iteration_limit, nlopt_opt opti
 }  // namespace
 
 SolverResult NloptSlsqpSolver::solve(const Problem& problem, const SolverOptions& options) const {
-  SolverResult result;
-  result.solver = name();
-  const auto start = Clock::now();
+  Stopwatch stopwatch;
   const int n = problem.variableCount();
-  const RowSplit split = splitRows(problem);
+  const ConstraintRows rows = splitConstraintRows(problem);
   const double dense_entries =
-      static_cast<double>(split.equality.size() + split.inequality.size()) * static_cast<double>(n);
+      static_cast<double>(rows.equalities.size() + rows.inequalities.size()) * static_cast<double>(n);
 
   // x0 inside the bounds: SLSQP keeps its iterates there.
-  Eigen::VectorXd x = problem.initialGuess().cwiseMax(problem.variableLower()).cwiseMin(problem.variableUpper());
-  result.x = x;
+  const Eigen::VectorXd x0 =
+      problem.initialGuess().cwiseMax(problem.variableLower()).cwiseMin(problem.variableUpper());
+  EvaluationFailure failure;
   if (n > kMaxVariables || dense_entries > kMaxJacobianEntries) {
-    result.status = SolverStatus::kError;
-    result.message = "NLopt SLSQP: the problem is too large for a dense solver (" + std::to_string(n) +
-                     " variables, dense Jacobian of " + std::to_string(static_cast<long long>(dense_entries)) +
-                     " entries; limits " + std::to_string(kMaxVariables) + " and " +
-                     std::to_string(static_cast<long long>(kMaxJacobianEntries)) + "); use ipopt or ceres";
-    result.objective = problem.objective(x.data());
-    result.max_violation = problem.maxViolation(x.data());
-    result.seconds = seconds(start);
-    return result;
+    const std::string message =
+        "NLopt SLSQP: the problem is too large for a dense solver (" + std::to_string(n) +
+        " variables, dense Jacobian of " + std::to_string(static_cast<long long>(dense_entries)) + " entries; limits " +
+        std::to_string(kMaxVariables) + " and " + std::to_string(static_cast<long long>(kMaxJacobianEntries)) +
+        "); use ipopt or ceres";
+    return finishSolve(name(), problem, options, stopwatch, failure, {SolverStatus::kError, message, 0, x0});
   }
 
-  const Eigen::VectorXd scale = variableScale(problem);
+  const Eigen::VectorXd scale = variableScale(problem, failure);
+  if (failure.failed())
+    return finishSolve(name(), problem, options, stopwatch, failure,
+                       {SolverStatus::kError, "NLopt SLSQP: not started", 0, x0});
   const Eigen::VectorXd y_lower = problem.variableLower().cwiseProduct(scale);
   const Eigen::VectorXd y_upper = problem.variableUpper().cwiseProduct(scale);
-  Eigen::VectorXd y = x.cwiseProduct(scale);
+  Eigen::VectorXd y = x0.cwiseProduct(scale);
   ProgressPrinter progress(options, name());
-  SlsqpEvaluator evaluator(problem, split, scale, options, progress);
+  SlsqpEvaluator evaluator(problem, rows, scale, options, progress, stopwatch, failure);
   const Optimizer optimizer(nlopt_create(NLOPT_LD_SLSQP, static_cast<unsigned>(n)));
-  if (!optimizer) {
-    result.status = SolverStatus::kError;
-    result.message = "NLopt SLSQP: cannot create the optimizer";
-    result.objective = problem.objective(x.data());
-    result.max_violation = problem.maxViolation(x.data());
-    result.seconds = seconds(start);
-    return result;
-  }
+  if (!optimizer)
+    return finishSolve(name(), problem, options, stopwatch, failure,
+                       {SolverStatus::kError, "NLopt SLSQP: cannot create the optimizer", 0, x0});
   evaluator.setOptimizer(optimizer.get());
   nlopt_set_min_objective(optimizer.get(), objectiveCallback, &evaluator);
   nlopt_set_lower_bounds(optimizer.get(), y_lower.data());
   nlopt_set_upper_bounds(optimizer.get(), y_upper.data());
   // A point counts as feasible for NLopt (and its ftol/xtol tests) only when
   // every row is within the tolerance, the same unscaled measure as maxViolation.
-  if (!split.equality.empty()) {
-    const std::vector<double> tol(split.equality.size(), options.tolerance);
-    nlopt_add_equality_mconstraint(optimizer.get(), static_cast<unsigned>(split.equality.size()), equalityCallback,
+  if (!rows.equalities.empty()) {
+    const std::vector<double> tol(rows.equalities.size(), options.tolerance);
+    nlopt_add_equality_mconstraint(optimizer.get(), static_cast<unsigned>(rows.equalities.size()), equalityCallback,
                                    &evaluator, tol.data());
   }
-  if (!split.inequality.empty()) {
-    const std::vector<double> tol(split.inequality.size(), options.tolerance);
-    nlopt_add_inequality_mconstraint(optimizer.get(), static_cast<unsigned>(split.inequality.size()),
+  if (!rows.inequalities.empty()) {
+    const std::vector<double> tol(rows.inequalities.size(), options.tolerance);
+    nlopt_add_inequality_mconstraint(optimizer.get(), static_cast<unsigned>(rows.inequalities.size()),
                                      inequalityCallback, &evaluator, tol.data());
   }
   nlopt_set_ftol_rel(optimizer.get(), options.tolerance);
@@ -342,15 +313,11 @@ SolverResult NloptSlsqpSolver::solve(const Problem& problem, const SolverOptions
   double minimum = 0.0;
   const nlopt_result code = nlopt_optimize(optimizer.get(), y.data(), &minimum);
 
-  result.seconds = seconds(start);
-  result.evaluation_seconds = evaluator.evaluationSeconds();
-  result.iterations = std::min(evaluator.iterations(), options.max_iterations);
-  result.message = describe(code, evaluator.hitIterationLimit(), optimizer.get());
-  result.x = y.cwiseQuotient(scale).cwiseMax(problem.variableLower()).cwiseMin(problem.variableUpper());
-  result.objective = problem.objective(result.x.data());
-  result.max_violation = problem.maxViolation(result.x.data());
-  result.status = confirmConvergence(statusOf(code, evaluator.hitIterationLimit()), result.max_violation,
-                                     options.tolerance);
+  SolverResult result = finishSolve(
+      name(), problem, options, stopwatch, failure,
+      {statusOf(code, evaluator.hitIterationLimit()), describe(code, evaluator.hitIterationLimit(), optimizer.get()),
+       std::min(evaluator.iterations(), options.max_iterations),
+       y.cwiseQuotient(scale).cwiseMax(problem.variableLower()).cwiseMin(problem.variableUpper())});
   if (result.status == SolverStatus::kAcceptable &&
       result.max_violation > std::max(options.tolerance, kAcceptableViolation)) {
     result.status = SolverStatus::kInfeasible;

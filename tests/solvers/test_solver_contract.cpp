@@ -1,11 +1,15 @@
 /// What every solver adapter promises (SPEC section 4), checked for each one
 /// built: standing still is solved exactly, the figures reported are the
-/// Problem's own at the returned x, a limit is reported as that limit, and
-/// rows no point satisfies are never called solved.
+/// Problem's own at the returned x, a limit is reported as that limit, rows
+/// no point satisfies are never called solved, and an evaluation that fails
+/// ends the solve as an error instead of escaping it.
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "kleg/core/output/plan.h"
+#include "support/faulty_block.h"
 #include "support/solver_fixtures.h"
 #include "support/test_scenarios.h"
 
@@ -72,6 +76,37 @@ TEST_P(SolverContract, ContradictoryRowsAreNeverReportedAsSolved) {
   EXPECT_FALSE(result.converged()) << result.brief();
   EXPECT_NE(result.status, SolverStatus::kAcceptable) << result.brief();
   EXPECT_GT(result.max_violation, 0.1);
+}
+
+TEST_P(SolverContract, AFailedEvaluationEndsTheSolveAsAnErrorThatSaysSo) {
+  // The block breaks once x_0 passes 0.5 on the way from 0 to 1, or (at −1)
+  // already at the initial guess; nothing may escape the backend's C code.
+  using Fault = FaultyBlock::Fault;
+  using Where = FaultyBlock::Where;
+  struct Case {
+    Fault fault;
+    Where where;
+    double threshold;
+    const char* says;
+  };
+  const Case cases[] = {
+      {Fault::kThrow, Where::kValues, 0.5, "the values of block 'faulty' threw"},
+      {Fault::kNaN, Where::kValues, 0.5, "row 0 of block 'faulty' is NaN"},
+      {Fault::kThrow, Where::kJacobian, 0.5, "the Jacobian of block 'faulty' threw"},
+      {Fault::kThrow, Where::kValues, -1.0, "the values of block 'faulty' threw"},
+  };
+  SolverOptions options;
+  options.verbose = false;
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.says + std::string(" past x_0 = ") + std::to_string(c.threshold));
+    const Problem problem = faultyProblem(c.fault, c.where, c.threshold);
+    SolverResult result;
+    EXPECT_NO_THROW(result = makeSolver(GetParam())->solve(problem, options));
+    EXPECT_EQ(result.status, SolverStatus::kError) << result.brief() << " | " << result.message;
+    EXPECT_NE(result.message.find("evaluation failed: " + std::string(c.says)), std::string::npos) << result.message;
+    EXPECT_EQ(result.solver, GetParam());
+    EXPECT_EQ(result.x.size(), 2);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Built, SolverContract, ::testing::ValuesIn(solverNames()),
