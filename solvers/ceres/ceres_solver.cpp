@@ -290,6 +290,8 @@ std::string describe(int outer, double penalty, const std::string& ending, const
 
 SolverResult CeresSoftConstraintSolver::solve(const Problem& problem, const SolverOptions& options) const {
   Stopwatch stopwatch;
+  if (const std::string invalid = options.validate(); !invalid.empty())
+    return refuseSolve(name(), problem, options, stopwatch, invalid);
   ProgressPrinter progress(options, name());
   EvaluationFailure failure;
 

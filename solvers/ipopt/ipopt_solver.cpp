@@ -190,6 +190,8 @@ const char* describe(Ipopt::ApplicationReturnStatus status, bool out_of_time) {
 
 SolverResult IpoptSolver::solve(const Problem& problem, const SolverOptions& options) const {
   Stopwatch stopwatch;
+  if (const std::string invalid = options.validate(); !invalid.empty())
+    return refuseSolve(name(), problem, options, stopwatch, invalid);
   ProgressPrinter progress(options, name());
   EvaluationFailure failure;
   Ipopt::SmartPtr<ProblemTnlp> tnlp = new ProblemTnlp(problem, options, progress, stopwatch, failure);

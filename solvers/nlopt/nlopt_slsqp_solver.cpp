@@ -258,6 +258,8 @@ std::string describe(nlopt_result code, bool hit_iteration_limit, nlopt_opt opti
 
 SolverResult NloptSlsqpSolver::solve(const Problem& problem, const SolverOptions& options) const {
   Stopwatch stopwatch;
+  if (const std::string invalid = options.validate(); !invalid.empty())
+    return refuseSolve(name(), problem, options, stopwatch, invalid);
   const int n = problem.variableCount();
   const ConstraintRows rows = splitConstraintRows(problem);
   const double dense_entries =

@@ -1,8 +1,9 @@
 /// What every solver adapter promises (SPEC section 4), checked for each one
 /// built: standing still is solved exactly, the figures reported are the
 /// Problem's own at the returned x, a limit is reported as that limit, rows
-/// no point satisfies are never called solved, and an evaluation that fails
-/// ends the solve as an error instead of escaping it.
+/// no point satisfies are never called solved, options that do not validate
+/// are refused, and an evaluation that fails ends the solve as an error
+/// instead of escaping it.
 
 #include <gtest/gtest.h>
 
@@ -76,6 +77,28 @@ TEST_P(SolverContract, ContradictoryRowsAreNeverReportedAsSolved) {
   EXPECT_FALSE(result.converged()) << result.brief();
   EXPECT_NE(result.status, SolverStatus::kAcceptable) << result.brief();
   EXPECT_GT(result.max_violation, 0.1);
+}
+
+TEST_P(SolverContract, InvalidOptionsAreRefusedWithTheirOwnReason) {
+  const Problem problem = contradictoryProblem();
+  SolverOptions valid;
+  valid.verbose = false;
+  SolverOptions no_iterations = valid, negative_tolerance = valid, no_time = valid, unnamed = valid;
+  no_iterations.max_iterations = 0;
+  negative_tolerance.tolerance = -1e-6;
+  no_time.time_limit = 0.0;
+  unnamed.name.clear();
+  for (const SolverOptions& options : {no_iterations, negative_tolerance, no_time, unnamed}) {
+    const std::string reason = options.validate();
+    ASSERT_FALSE(reason.empty());
+    SCOPED_TRACE(reason);
+    const SolverResult result = makeSolver(GetParam())->solve(problem, options);
+    EXPECT_EQ(result.status, SolverStatus::kError) << result.brief();
+    EXPECT_EQ(result.message, reason);
+    EXPECT_EQ(result.iterations, 0);
+    EXPECT_EQ(result.x, problem.initialGuess());
+    EXPECT_EQ(result.solver, GetParam());
+  }
 }
 
 TEST_P(SolverContract, AFailedEvaluationEndsTheSolveAsAnErrorThatSaysSo) {
