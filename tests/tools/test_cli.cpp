@@ -7,7 +7,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
+#include "kleg/solvers/solver_registry.h"
 #include "support/run_kleg.h"
 #include "support/test_scenarios.h"
 
@@ -141,6 +144,21 @@ TEST_F(CommandLine, CompareWritesOneRecordPerSolver) {
   EXPECT_NEAR(records[0]["objective"].get<double>(), records[1]["objective"].get<double>(),
               1e-4 * records[0]["objective"].get<double>());
   EXPECT_TRUE(fs::exists(out / "compare.csv"));
+}
+
+TEST_F(CommandLine, CompareAndTheSolverOptionOfferEverySolverTheRegistryHas) {
+  const std::string still = (folder_ / "still.yaml").string();
+  std::ofstream(still) << "name: still\n" << standingStill(0.2);
+  const fs::path out = folder_ / "compare";
+  const RunResult run = launchKleg({"compare", still, "--out", out.string()});
+  ASSERT_EQ(run.exit_status, 0) << run.output();
+  std::vector<std::string> compared;
+  for (const auto& r : readJson(out / "compare.json")) compared.push_back(r["solver"].get<std::string>());
+  EXPECT_EQ(compared, solverNames());
+
+  const RunResult help = launchKleg({"plan", "--help"});
+  ASSERT_EQ(help.exit_status, 0) << help.output();
+  for (const std::string& name : solverNames()) EXPECT_NE(help.output().find(name), std::string::npos) << name;
 }
 
 TEST_F(CommandLine, PlanDrawsItsFiguresAndKeepsItsOutputsWithoutPython) {

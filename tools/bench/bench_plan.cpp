@@ -58,7 +58,7 @@ double logLogSlope(const std::vector<double>& x, const std::vector<double>& y) {
 
 int main(int argc, char** argv) {
   std::string scenario_path = std::string(KLEG_EXAMPLES_DIR) + "/quadruped_trot.yaml";
-  std::string solver_name = "ipopt";
+  std::string solver_name = kleg::SolverOptions{}.name;  // the library's default
   std::vector<std::string> steps{"0.02", "0.01", "0.005", "0.0025"};
   int repeats = 5;
   for (int a = 1; a < argc; ++a) {

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "kleg/solvers/solver_registry.h"
 #include "session.h"
 
 namespace kleg::cli {
@@ -18,7 +19,7 @@ struct PlanArguments {
 
 struct CompareArguments {
   ScenarioArguments scenario;
-  std::vector<std::string> solvers{"ipopt", "nlopt-slsqp", "ceres"};
+  std::vector<std::string> solvers = solverNames();  ///< every solver this build has
   std::string out = "kleg_compare";
 };
 

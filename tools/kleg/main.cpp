@@ -2,9 +2,11 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <string>
 
 #include "commands.h"
 #include "kleg/core/scenario/error.h"
+#include "kleg/solvers/solver_registry.h"
 
 namespace {
 
@@ -13,6 +15,15 @@ void addScenarioOptions(CLI::App* command, kleg::cli::ScenarioArguments& argumen
   command->add_option("--set", arguments.overrides, "override a scenario key, e.g. --set gait.dt=0.01")
       ->type_name("KEY=VALUE");
   command->add_option("--plugin", arguments.plugins, "load a phase-type plugin library")->type_name("PATH");
+}
+
+/// "ceres, ipopt or nlopt-slsqp": the solvers this build registered.
+std::string solverChoice() {
+  const std::vector<std::string> names = kleg::solverNames();
+  std::string text;
+  for (std::size_t k = 0; k < names.size(); ++k)
+    text += (k == 0 ? "" : k + 1 == names.size() ? " or " : ", ") + names[k];
+  return text;
 }
 
 }  // namespace
@@ -25,7 +36,7 @@ int main(int argc, char** argv) {
   PlanArguments plan;
   CLI::App* plan_command = app.add_subcommand("plan", "plan a scenario and write its outputs and figures");
   addScenarioOptions(plan_command, plan.scenario);
-  plan_command->add_option("--solver", plan.solver, "ipopt, nlopt-slsqp or ceres (default: the scenario's)");
+  plan_command->add_option("--solver", plan.solver, solverChoice() + " (default: the scenario's)");
   plan_command->add_option("--out", plan.out, "output folder")->capture_default_str();
   plan_command->add_flag("!--no-plots", plan.plots, "skip the figures");
   plan_command->add_flag("--quiet", plan.quiet, "no per-iteration progress");
