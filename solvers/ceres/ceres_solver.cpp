@@ -39,8 +39,8 @@ constexpr int kThreads = 1;
 
 /// g(x), its Jacobian and the objective residuals r(x), computed once per
 /// point Ceres visits; every residual block reads its row from here. Ceres
-/// writes the point into `x` (the parameter blocks are its scalars) before
-/// it calls PrepareForEvaluation. After a failed evaluation the residual
+/// writes the point into `x` (the parameter blocks are its variable blocks)
+/// before it calls PrepareForEvaluation. After a failed evaluation the residual
 /// blocks return false, Ceres' way to reject a point.
 class EvaluationCache : public ceres::EvaluationCallback {
  public:
@@ -106,60 +106,86 @@ struct Multipliers {
   std::vector<double> values;
 };
 
+/// Where one Jacobian entry of a row lands: its entry in the row's pattern,
+/// the residual block's parameter block, and the column within that block.
+struct EntryPlace {
+  int entry;
+  int parameter;
+  int column;
+};
+
+/// The parameter blocks a row depends on (the variable blocks that hold its
+/// free scalars, in order) and where each of its free entries goes.
+struct RowTerm {
+  std::vector<int> blocks;  ///< indices into Problem::variableBlocks()
+  std::vector<EntryPlace> places;
+};
+
 /// One scalar residual on one row: an objective residual r_j, or the penalty
 /// of a constraint side c (constraint_rows.h), √ρ (c + λ/ρ) for an equality
 /// and √ρ max(0, c + μ/ρ) for an inequality side. Its parameter blocks are
-/// the free scalars the row depends on, so Ceres sees the exact sparsity.
+/// the variable blocks that hold the row's free scalars; its Jacobian is the
+/// row's entries in those blocks and zero elsewhere.
 class TermResidual : public ceres::CostFunction {
  public:
   /// An objective residual.
-  TermResidual(const EvaluationCache& cache, const Multipliers& multipliers, int row, std::vector<int> entries)
-      : TermResidual(cache, multipliers, row, std::move(entries), {}, -1) {}
-  /// The penalty of `side`, whose multiplier is Multipliers::values[term].
-  TermResidual(const EvaluationCache& cache, const Multipliers& multipliers, const ConstraintSide& side, int term,
-               std::vector<int> entries)
-      : TermResidual(cache, multipliers, side.row, std::move(entries), side, term) {}
+  TermResidual(const EvaluationCache& cache, const Multipliers& multipliers, int row, RowTerm term,
+               const std::vector<VariableBlock>& blocks)
+      : TermResidual(cache, multipliers, row, std::move(term), blocks, {}, -1) {}
+  /// The penalty of `side`, whose multiplier is Multipliers::values[index].
+  TermResidual(const EvaluationCache& cache, const Multipliers& multipliers, const ConstraintSide& side, int index,
+               RowTerm term, const std::vector<VariableBlock>& blocks)
+      : TermResidual(cache, multipliers, side.row, std::move(term), blocks, side, index) {}
 
   bool Evaluate(double const* const*, double* residuals, double** jacobians) const override {
     if (!cache_.valid()) return false;
-    if (term_ < 0) {
+    if (index_ < 0) {
       residuals[0] = cache_.residual(row_);
-      if (jacobians != nullptr)
-        for (std::size_t k = 0; k < entries_.size(); ++k)
-          if (jacobians[k] != nullptr) jacobians[k][0] = cache_.residualJacobian(entries_[k]);
+      fill(jacobians, 1.0, [this](int entry) { return cache_.residualJacobian(entry); });
       return true;
     }
     const double rho = multipliers_.penalty;
-    const double shift = multipliers_.values[static_cast<std::size_t>(term_)] / rho;
+    const double shift = multipliers_.values[static_cast<std::size_t>(index_)] / rho;
     const double shifted = side_.value(cache_.constraint(row_)) + shift;
     const bool equality = side_.kind == ConstraintSide::Kind::kEquality;
     const double value = equality ? shifted : std::max(0.0, shifted);
     residuals[0] = std::sqrt(rho) * value;
     const double slope = equality || value > 0.0 ? side_.sign() * std::sqrt(rho) : 0.0;  // ∂residual/∂g
-    if (jacobians != nullptr)
-      for (std::size_t k = 0; k < entries_.size(); ++k)
-        if (jacobians[k] != nullptr) jacobians[k][0] = slope * cache_.jacobian(entries_[k]);
+    fill(jacobians, slope, [this](int entry) { return cache_.jacobian(entry); });
     return true;
   }
 
  private:
-  TermResidual(const EvaluationCache& cache, const Multipliers& multipliers, int row, std::vector<int> entries,
-               const ConstraintSide& side, int term)
-      : cache_(cache), multipliers_(multipliers), row_(row), entries_(std::move(entries)), side_(side), term_(term) {
+  TermResidual(const EvaluationCache& cache, const Multipliers& multipliers, int row, RowTerm term,
+               const std::vector<VariableBlock>& blocks, const ConstraintSide& side, int index)
+      : cache_(cache), multipliers_(multipliers), row_(row), places_(std::move(term.places)), side_(side),
+        index_(index) {
     set_num_residuals(1);
-    mutable_parameter_block_sizes()->assign(entries_.size(), 1);
+    for (int b : term.blocks) mutable_parameter_block_sizes()->push_back(blocks[static_cast<std::size_t>(b)].size);
+  }
+
+  /// jacobians[p] = slope · the row's entries in block p, zero elsewhere.
+  template <typename Entry>
+  void fill(double** jacobians, double slope, Entry&& entry) const {
+    if (jacobians == nullptr) return;
+    for (std::size_t p = 0; p < parameter_block_sizes().size(); ++p)
+      if (jacobians[p] != nullptr) std::fill(jacobians[p], jacobians[p] + parameter_block_sizes()[p], 0.0);
+    for (const EntryPlace& place : places_)
+      if (jacobians[place.parameter] != nullptr) jacobians[place.parameter][place.column] = slope * entry(place.entry);
   }
 
   const EvaluationCache& cache_;
   const Multipliers& multipliers_;
   int row_;
-  std::vector<int> entries_;  ///< per parameter block: its entry in the row's Jacobian
+  std::vector<EntryPlace> places_;
   ConstraintSide side_;
-  int term_;                  ///< index into Multipliers::values; −1 for an objective residual
+  int index_;  ///< into Multipliers::values; −1 for an objective residual
 };
 
-/// Everything one run needs: the Ceres problem over the scalars of x that
-/// are free (x_l < x_u); fixed scalars keep their value and enter no block.
+/// Everything one run needs: the Ceres problem whose parameter blocks are the
+/// Problem's variable blocks. Fixed scalars (x_l == x_u) keep their value: a
+/// subset manifold holds them in a block with free ones, and a row on fixed
+/// scalars only is constant and left out.
 class SoftConstraintProblem {
  public:
   SoftConstraintProblem(const Problem& problem, std::vector<double>& x, Stopwatch& stopwatch,
@@ -167,18 +193,22 @@ class SoftConstraintProblem {
       : problem_(problem), x_(x), stopwatch_(stopwatch), failure_(failure), cache_(problem, x, stopwatch, failure),
         ceres_problem_(problemOptions(&cache_)) {
     const int n = problem.variableCount();
+    const std::vector<VariableBlock>& blocks = problem.variableBlocks();
     free_.resize(static_cast<std::size_t>(n));
-    for (int j = 0; j < n; ++j)
+    block_of_.resize(static_cast<std::size_t>(n));
+    for (int j = 0; j < n; ++j) {
       free_[static_cast<std::size_t>(j)] = problem.variableLower()[j] < problem.variableUpper()[j];
+      block_of_[static_cast<std::size_t>(j)] = static_cast<int>(problem.variableBlockOf(j));
+    }
 
     const SparsityPattern& objective = problem.residualJacobianPattern();
     const std::vector<int> objective_starts = rowStarts(objective, problem.residualCount());
     for (int row = 0; row < problem.residualCount(); ++row) {
-      std::vector<double*> blocks;
-      std::vector<int> entries = freeEntries(objective, objective_starts, row, blocks);
-      if (!blocks.empty())
-        ceres_problem_.AddResidualBlock(new TermResidual(cache_, multipliers_, row, std::move(entries)), nullptr,
-                                        blocks);
+      RowTerm term = rowTerm(objective, objective_starts, row);
+      if (term.blocks.empty()) continue;
+      const std::vector<double*> parameters = parameterBlocks(term);
+      ceres_problem_.AddResidualBlock(new TermResidual(cache_, multipliers_, row, std::move(term), blocks), nullptr,
+                                      parameters);
     }
 
     const SparsityPattern& jacobian = problem.jacobianPattern();
@@ -186,25 +216,33 @@ class SoftConstraintProblem {
     const ConstraintRows rows = splitConstraintRows(problem);
     for (const std::vector<ConstraintSide>* sides : {&rows.equalities, &rows.inequalities}) {
       for (const ConstraintSide& side : *sides) {
-        // A row on fixed scalars only is constant and left out.
-        std::vector<double*> blocks;
-        std::vector<int> entries = freeEntries(jacobian, starts, side.row, blocks);
-        if (blocks.empty()) continue;
-        const int term = static_cast<int>(terms_.size());
+        RowTerm term = rowTerm(jacobian, starts, side.row);
+        if (term.blocks.empty()) continue;
+        const std::vector<double*> parameters = parameterBlocks(term);
+        const int index = static_cast<int>(terms_.size());
         terms_.push_back(side);
-        ceres_problem_.AddResidualBlock(new TermResidual(cache_, multipliers_, side, term, std::move(entries)),
-                                        nullptr, blocks);
+        ceres_problem_.AddResidualBlock(new TermResidual(cache_, multipliers_, side, index, std::move(term), blocks),
+                                        nullptr, parameters);
       }
     }
     multipliers_.values.assign(terms_.size(), 0.0);
 
-    for (int j = 0; j < n; ++j) {
-      double* block = &x_[static_cast<std::size_t>(j)];
-      if (!free_[static_cast<std::size_t>(j)] || !ceres_problem_.HasParameterBlock(block)) continue;
-      const double lower = problem.variableLower()[j];
-      const double upper = problem.variableUpper()[j];
-      if (std::isfinite(lower)) ceres_problem_.SetParameterLowerBound(block, 0, lower);
-      if (std::isfinite(upper)) ceres_problem_.SetParameterUpperBound(block, 0, upper);
+    for (const VariableBlock& block : blocks) {
+      double* values = &x_[static_cast<std::size_t>(block.offset)];
+      if (!ceres_problem_.HasParameterBlock(values)) continue;
+      std::vector<int> fixed;
+      for (int k = 0; k < block.size; ++k) {
+        const int j = block.offset + k;
+        if (!free_[static_cast<std::size_t>(j)]) {
+          fixed.push_back(k);
+          continue;
+        }
+        if (std::isfinite(problem.variableLower()[j]))
+          ceres_problem_.SetParameterLowerBound(values, k, problem.variableLower()[j]);
+        if (std::isfinite(problem.variableUpper()[j]))
+          ceres_problem_.SetParameterUpperBound(values, k, problem.variableUpper()[j]);
+      }
+      if (!fixed.empty()) ceres_problem_.SetManifold(values, new ceres::SubsetManifold(block.size, fixed));
     }
   }
 
@@ -233,17 +271,30 @@ class SoftConstraintProblem {
     return options;
   }
 
-  /// The entries of `row` of `pattern` on free scalars, and their scalars as parameter blocks.
-  std::vector<int> freeEntries(const SparsityPattern& pattern, const std::vector<int>& starts, int row,
-                               std::vector<double*>& blocks) {
-    std::vector<int> entries;
+  /// The blocks `row` of `pattern` touches through free scalars, and where its entries go.
+  RowTerm rowTerm(const SparsityPattern& pattern, const std::vector<int>& starts, int row) const {
+    RowTerm term;
+    const std::vector<VariableBlock>& blocks = problem_.variableBlocks();
     for (int k = starts[static_cast<std::size_t>(row)]; k < starts[static_cast<std::size_t>(row) + 1]; ++k) {
       const int col = pattern.cols[static_cast<std::size_t>(k)];
       if (!free_[static_cast<std::size_t>(col)]) continue;
-      entries.push_back(k);
-      blocks.push_back(&x_[static_cast<std::size_t>(col)]);
+      const int block = block_of_[static_cast<std::size_t>(col)];
+      // Columns are sorted, so a row meets each block in one run.
+      if (term.blocks.empty() || term.blocks.back() != block) term.blocks.push_back(block);
+      term.places.push_back({k, static_cast<int>(term.blocks.size()) - 1,
+                             col - blocks[static_cast<std::size_t>(block)].offset});
     }
-    return entries;
+    return term;
+  }
+
+  /// Where Ceres reads and writes each block of `term`: its values in x.
+  std::vector<double*> parameterBlocks(const RowTerm& term) {
+    std::vector<double*> parameters;
+    for (int b : term.blocks) {
+      const VariableBlock& block = problem_.variableBlocks()[static_cast<std::size_t>(b)];
+      parameters.push_back(&x_[static_cast<std::size_t>(block.offset)]);
+    }
+    return parameters;
   }
 
   const Problem& problem_;
@@ -251,9 +302,10 @@ class SoftConstraintProblem {
   Stopwatch& stopwatch_;
   EvaluationFailure& failure_;
   std::vector<bool> free_;
+  std::vector<int> block_of_;  ///< per scalar of x: its variable block
   EvaluationCache cache_;
   Multipliers multipliers_;
-  std::vector<ConstraintSide> terms_;  ///< the constraint sides with a residual block, by term
+  std::vector<ConstraintSide> terms_;  ///< the constraint sides with a residual block, by multiplier index
   ceres::Problem ceres_problem_;
 };
 
@@ -261,12 +313,19 @@ ceres::Solver::Options innerOptions() {
   ceres::Solver::Options options;
   options.minimizer_type = ceres::TRUST_REGION;
   options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  // Ceres stores a residual's Jacobian dense over every parameter block it
+  // touches: a dynamics row spans all of com, lin_mom and ang_mom (about 90
+  // times its nonzeros on the trot), so the fixed block structure makes the
+  // normal equations dense (111 s for the trot, against 1 s with a block per
+  // scalar). Dynamic sparsity factors only the entries that are not zero.
   if (ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE)) {
     options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
     options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
+    options.dynamic_sparsity = true;
   } else if (ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::EIGEN_SPARSE)) {
     options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
     options.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
+    options.dynamic_sparsity = true;
   } else {
     options.linear_solver_type = ceres::CGNR;
   }

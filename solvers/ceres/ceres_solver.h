@@ -8,7 +8,9 @@
 /// side of an inequality row, and x_l ≤ x ≤ x_u kept by Ceres' bounds. Between
 /// inner solves the multipliers move, λ ← λ + ρ(g − b), μ ← max(0, μ + ρ c), and
 /// ρ grows when the violation stalls, until the unscaled violation meets the
-/// tolerance. Ceres itself stays in the .cpp.
+/// tolerance. Ceres' parameter blocks are the Problem's variable blocks; each
+/// residual depends on the blocks that hold its row's variables. Ceres itself
+/// stays in the .cpp.
 
 #include "kleg/solvers/solver.h"
 

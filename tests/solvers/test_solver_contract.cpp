@@ -79,6 +79,19 @@ TEST_P(SolverContract, ContradictoryRowsAreNeverReportedAsSolved) {
   EXPECT_GT(result.max_violation, 0.1);
 }
 
+TEST_P(SolverContract, FixedScalarsKeepTheirValueBesideFreeOnesAndInBlocksOfTheirOwn) {
+  const Problem problem = partlyFixedProblem();
+  SolverOptions options;
+  options.verbose = false;
+  const SolverResult result = makeSolver(GetParam())->solve(problem, options);
+  ASSERT_TRUE(result.converged()) << result.brief() << " | " << result.message;
+  EXPECT_EQ(result.x[1], 2.0);
+  EXPECT_EQ(result.x[3], 3.0);
+  EXPECT_NEAR(result.x[0], 0.5, 1e-5);
+  EXPECT_NEAR(result.x[2], -1.5, 1e-5);
+  EXPECT_NEAR(result.objective, 4.75, 1e-5);
+}
+
 TEST_P(SolverContract, InvalidOptionsAreRefusedWithTheirOwnReason) {
   const Problem problem = contradictoryProblem();
   SolverOptions valid;
