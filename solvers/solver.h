@@ -24,17 +24,15 @@ struct IterationInfo {
   double seconds = 0.0;    ///< since the solve began
 };
 
+/// An adapter; solver_registry.h makes them by name. solve() refuses options
+/// that do not validate (status error, validate()'s message), stops its
+/// backend on the first failed evaluation (status error, the failure in the
+/// message), and reports the Problem's own figures at the returned x.
 class Solver {
  public:
   virtual ~Solver() = default;
   virtual std::string name() const = 0;
   virtual SolverResult solve(const Problem& problem, const SolverOptions& options) const = 0;
 };
-
-/// The adapters this build has, by name (see solvers/registry.h); nullptr
-/// for an unknown name.
-std::unique_ptr<Solver> makeSolver(const std::string& name);
-std::vector<std::string> solverNames();
-bool hasSolver(const std::string& name);
 
 }  // namespace kleg

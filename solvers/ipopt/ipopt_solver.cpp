@@ -72,23 +72,13 @@ class ProblemTnlp : public Ipopt::TNLP {
   }
 
   bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* rows, Index* cols, Number* values) override {
-    if (values == nullptr) {
-      const SparsityPattern& p = problem_.jacobianPattern();
-      std::copy(p.rows.begin(), p.rows.end(), rows);
-      std::copy(p.cols.begin(), p.cols.end(), cols);
-      return true;
-    }
+    if (values == nullptr) return copyPattern(problem_.jacobianPattern(), rows, cols);
     return evaluate([&] { return problem_.jacobianValues(x, values); });
   }
 
   bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool, Index,
               Index* rows, Index* cols, Number* values) override {
-    if (values == nullptr) {
-      const SparsityPattern& p = problem_.hessianPattern();
-      std::copy(p.rows.begin(), p.rows.end(), rows);
-      std::copy(p.cols.begin(), p.cols.end(), cols);
-      return true;
-    }
+    if (values == nullptr) return copyPattern(problem_.hessianPattern(), rows, cols);
     return evaluate([&] { return problem_.hessianValues(x, obj_factor, lambda, values); });
   }
 
@@ -117,6 +107,13 @@ class ProblemTnlp : public Ipopt::TNLP {
   bool outOfTime() const { return out_of_time_; }
 
  private:
+  /// Ipopt asks for a pattern once, with values == nullptr.
+  static bool copyPattern(const SparsityPattern& pattern, Index* rows, Index* cols) {
+    std::copy(pattern.rows.begin(), pattern.rows.end(), rows);
+    std::copy(pattern.cols.begin(), pattern.cols.end(), cols);
+    return true;
+  }
+
   template <typename Evaluate>
   bool evaluate(Evaluate&& evaluation) {
     return failure_.record(stopwatch_.time(evaluation));
