@@ -1,5 +1,7 @@
 #include "support/derivative_check.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -107,14 +109,16 @@ Eigen::MatrixXd numericHessian(const ConstraintBlock& block, const Eigen::Vector
 
 Eigen::MatrixXd problemJacobian(const Problem& problem, const Eigen::VectorXd& x) {
   std::vector<double> values(static_cast<std::size_t>(problem.jacobianPattern().nonZeros()));
-  problem.jacobianValues(x.data(), values.data());
+  const EvaluationStatus status = problem.jacobianValues(x.data(), values.data());
+  EXPECT_TRUE(status.ok()) << status.message();
   return denseFromPattern(problem.jacobianPattern(), values, problem.constraintCount(), problem.variableCount(), false);
 }
 
 Eigen::MatrixXd problemHessian(const Problem& problem, const Eigen::VectorXd& x, double sigma,
                                const Eigen::VectorXd& lambda) {
   std::vector<double> values(static_cast<std::size_t>(problem.hessianPattern().nonZeros()));
-  problem.hessianValues(x.data(), sigma, lambda.data(), values.data());
+  const EvaluationStatus status = problem.hessianValues(x.data(), sigma, lambda.data(), values.data());
+  EXPECT_TRUE(status.ok()) << status.message();
   return denseFromPattern(problem.hessianPattern(), values, problem.variableCount(), problem.variableCount(), true);
 }
 
