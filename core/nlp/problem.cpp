@@ -51,6 +51,10 @@ Problem::Problem(std::vector<VariableBlock> variables, std::vector<std::unique_p
   for (const VariableBlock& block : variables_) {
     if (block.offset != variable_count_)
       throw std::logic_error("variable block '" + block.name + "' does not follow the previous block");
+    const int element = block.element_size > 0 ? block.element_size : block.size;
+    if (element > 0 && block.size % element != 0)
+      throw std::logic_error("variable block '" + block.name + "' is not a whole number of its elements");
+    for (int start = 0; start < block.size; start += element) elements_.push_back({block.offset + start, element});
     variable_count_ += block.size;
   }
   initial_.resize(variable_count_);
@@ -145,6 +149,12 @@ std::size_t Problem::variableBlockOf(int index) const {
   const auto after = std::upper_bound(variables_.begin(), variables_.end(), index,
                                       [](int j, const VariableBlock& block) { return j < block.offset; });
   return static_cast<std::size_t>(after - variables_.begin()) - 1;
+}
+
+std::size_t Problem::variableElementOf(int index) const {
+  const auto after = std::upper_bound(elements_.begin(), elements_.end(), index,
+                                      [](int j, const VariableRange& element) { return j < element.offset; });
+  return static_cast<std::size_t>(after - elements_.begin()) - 1;
 }
 
 std::size_t Problem::constraintBlockOf(int row) const {

@@ -48,6 +48,12 @@ class Problem {
   const std::vector<VariableBlock>& variableBlocks() const { return variables_; }
   /// The index in variableBlocks() of the block that holds x[index].
   std::size_t variableBlockOf(int index) const;
+  /// The finer partition of x into the blocks' elements (c_i, l_i, k_i, F_λ,i,
+  /// S_λ,p: 3 each), in order: the natural parameter blocks of a solver that
+  /// stores derivatives dense per block.
+  const std::vector<VariableRange>& variableElements() const { return elements_; }
+  /// The index in variableElements() of the element that holds x[index].
+  std::size_t variableElementOf(int index) const;
 
   EvaluationStatus objective(const double* x, double* f) const;
   /// f(x) for reports: NaN where it cannot be evaluated.
@@ -92,6 +98,7 @@ class Problem {
   int constraint_count_ = 0;
   int residual_count_ = 0;
   std::vector<VariableBlock> variables_;
+  std::vector<VariableRange> elements_;
   std::vector<std::unique_ptr<ConstraintBlock>> constraints_;
   std::vector<int> constraint_offsets_;
   std::vector<QuadraticCost> costs_;

@@ -51,7 +51,7 @@ void Phase::contribute(const PhaseSpan& span, ProblemBuilder& builder) const {
     Eigen::VectorXd initial = Eigen::VectorXd::Zero(3 * n);
     for (int j = 0; j < n; ++j) initial[3 * j + 2] = share;
     const int offset = builder.addVariables(
-        "force " + scenario.robot.legs[static_cast<std::size_t>(leg)].name + " phase " + phase, initial, lower, upper);
+        "force " + scenario.robot.legs[static_cast<std::size_t>(leg)].name + " phase " + phase, initial, lower, upper, 3);
     for (int j = 0; j < n; ++j) builder.setForceIndex(span.first_interval + j, leg, offset + 3 * j);
   }
 

@@ -74,17 +74,18 @@ ProblemBuilder::ProblemBuilder(std::shared_ptr<const Scenario> scenario, std::ve
   addMomentumCost();
 }
 
-int ProblemBuilder::addVariables(const std::string& name, const Eigen::VectorXd& initial) {
+int ProblemBuilder::addVariables(const std::string& name, const Eigen::VectorXd& initial, int element_size) {
   const Eigen::VectorXd inf = Eigen::VectorXd::Constant(initial.size(), kInfinity);
-  return addVariables(name, initial, -inf, inf);
+  return addVariables(name, initial, -inf, inf, element_size);
 }
 
 int ProblemBuilder::addVariables(const std::string& name, const Eigen::VectorXd& initial,
-                                 const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
+                                 const Eigen::VectorXd& lower, const Eigen::VectorXd& upper, int element_size) {
   VariableBlock block;
   block.name = name;
   block.offset = variable_count_;
   block.size = static_cast<int>(initial.size());
+  block.element_size = element_size;
   block.initial = initial;
   block.lower = lower;
   block.upper = upper;
@@ -111,9 +112,9 @@ void ProblemBuilder::addStates() {
     com.segment<3>(3 * i) = reference_.com[static_cast<std::size_t>(i)];
     lin.segment<3>(3 * i) = reference_.lin_mom[static_cast<std::size_t>(i)];
   }
-  layout_.com = addVariables("com", com);
-  layout_.lin_mom = addVariables("lin_mom", lin);
-  layout_.ang_mom = addVariables("ang_mom", Eigen::VectorXd::Zero(3 * knots));
+  layout_.com = addVariables("com", com, 3);
+  layout_.lin_mom = addVariables("lin_mom", lin, 3);
+  layout_.ang_mom = addVariables("ang_mom", Eigen::VectorXd::Zero(3 * knots), 3);
 }
 
 void ProblemBuilder::addFootholds(const Seed& seed) {

@@ -32,10 +32,11 @@ class ProblemBuilder {
   const KnotReference& reference() const { return reference_; }
 
   // Adding blocks.
-  /// Appends a variable block (unbounded if no bounds are given); returns its offset.
-  int addVariables(const std::string& name, const Eigen::VectorXd& initial);
+  /// Appends a variable block (unbounded if no bounds are given) of
+  /// elements of `element_size` entries (0: one element); returns its offset.
+  int addVariables(const std::string& name, const Eigen::VectorXd& initial, int element_size = 0);
   int addVariables(const std::string& name, const Eigen::VectorXd& initial, const Eigen::VectorXd& lower,
-                   const Eigen::VectorXd& upper);
+                   const Eigen::VectorXd& upper, int element_size = 0);
   /// Records where F_λ,i lives; every leg in contact on an interval needs one.
   void setForceIndex(int interval, int leg, int index);
   void addConstraint(std::unique_ptr<ConstraintBlock> block);

@@ -39,7 +39,7 @@ constexpr int kThreads = 1;
 
 /// g(x), its Jacobian and the objective residuals r(x), computed once per
 /// point Ceres visits; every residual block reads its row from here. Ceres
-/// writes the point into `x` (the parameter blocks are its variable blocks)
+/// writes the point into `x` (the parameter blocks are its elements)
 /// before it calls PrepareForEvaluation. After a failed evaluation the residual
 /// blocks return false, Ceres' way to reject a point.
 class EvaluationCache : public ceres::EvaluationCallback {
@@ -114,27 +114,27 @@ struct EntryPlace {
   int column;
 };
 
-/// The parameter blocks a row depends on (the variable blocks that hold its
-/// free scalars, in order) and where each of its free entries goes.
+/// The parameter blocks a row depends on (the elements that hold its free
+/// scalars, in order) and where each of its free entries goes.
 struct RowTerm {
-  std::vector<int> blocks;  ///< indices into Problem::variableBlocks()
+  std::vector<int> blocks;  ///< indices into Problem::variableElements()
   std::vector<EntryPlace> places;
 };
 
 /// One scalar residual on one row: an objective residual r_j, or the penalty
 /// of a constraint side c (constraint_rows.h), √ρ (c + λ/ρ) for an equality
 /// and √ρ max(0, c + μ/ρ) for an inequality side. Its parameter blocks are
-/// the variable blocks that hold the row's free scalars; its Jacobian is the
+/// the elements that hold the row's free scalars; its Jacobian is the
 /// row's entries in those blocks and zero elsewhere.
 class TermResidual : public ceres::CostFunction {
  public:
   /// An objective residual.
   TermResidual(const EvaluationCache& cache, const Multipliers& multipliers, int row, RowTerm term,
-               const std::vector<VariableBlock>& blocks)
+               const std::vector<VariableRange>& blocks)
       : TermResidual(cache, multipliers, row, std::move(term), blocks, {}, -1) {}
   /// The penalty of `side`, whose multiplier is Multipliers::values[index].
   TermResidual(const EvaluationCache& cache, const Multipliers& multipliers, const ConstraintSide& side, int index,
-               RowTerm term, const std::vector<VariableBlock>& blocks)
+               RowTerm term, const std::vector<VariableRange>& blocks)
       : TermResidual(cache, multipliers, side.row, std::move(term), blocks, side, index) {}
 
   bool Evaluate(double const* const*, double* residuals, double** jacobians) const override {
@@ -157,7 +157,7 @@ class TermResidual : public ceres::CostFunction {
 
  private:
   TermResidual(const EvaluationCache& cache, const Multipliers& multipliers, int row, RowTerm term,
-               const std::vector<VariableBlock>& blocks, const ConstraintSide& side, int index)
+               const std::vector<VariableRange>& blocks, const ConstraintSide& side, int index)
       : cache_(cache), multipliers_(multipliers), row_(row), places_(std::move(term.places)), side_(side),
         index_(index) {
     set_num_residuals(1);
@@ -183,9 +183,10 @@ class TermResidual : public ceres::CostFunction {
 };
 
 /// Everything one run needs: the Ceres problem whose parameter blocks are the
-/// Problem's variable blocks. Fixed scalars (x_l == x_u) keep their value: a
-/// subset manifold holds them in a block with free ones, and a row on fixed
-/// scalars only is constant and left out.
+/// elements of the Problem's variable blocks (Problem::variableElements).
+/// Fixed scalars (x_l == x_u) keep their value: a subset manifold holds them
+/// in a block with free ones, and a row on fixed scalars only is constant and
+/// left out.
 class SoftConstraintProblem {
  public:
   SoftConstraintProblem(const Problem& problem, std::vector<double>& x, Stopwatch& stopwatch,
@@ -193,12 +194,12 @@ class SoftConstraintProblem {
       : problem_(problem), x_(x), stopwatch_(stopwatch), failure_(failure), cache_(problem, x, stopwatch, failure),
         ceres_problem_(problemOptions(&cache_)) {
     const int n = problem.variableCount();
-    const std::vector<VariableBlock>& blocks = problem.variableBlocks();
+    const std::vector<VariableRange>& blocks = problem.variableElements();
     free_.resize(static_cast<std::size_t>(n));
     block_of_.resize(static_cast<std::size_t>(n));
     for (int j = 0; j < n; ++j) {
       free_[static_cast<std::size_t>(j)] = problem.variableLower()[j] < problem.variableUpper()[j];
-      block_of_[static_cast<std::size_t>(j)] = static_cast<int>(problem.variableBlockOf(j));
+      block_of_[static_cast<std::size_t>(j)] = static_cast<int>(problem.variableElementOf(j));
     }
 
     const SparsityPattern& objective = problem.residualJacobianPattern();
@@ -227,7 +228,7 @@ class SoftConstraintProblem {
     }
     multipliers_.values.assign(terms_.size(), 0.0);
 
-    for (const VariableBlock& block : blocks) {
+    for (const VariableRange& block : blocks) {
       double* values = &x_[static_cast<std::size_t>(block.offset)];
       if (!ceres_problem_.HasParameterBlock(values)) continue;
       std::vector<int> fixed;
@@ -274,7 +275,7 @@ class SoftConstraintProblem {
   /// The blocks `row` of `pattern` touches through free scalars, and where its entries go.
   RowTerm rowTerm(const SparsityPattern& pattern, const std::vector<int>& starts, int row) const {
     RowTerm term;
-    const std::vector<VariableBlock>& blocks = problem_.variableBlocks();
+    const std::vector<VariableRange>& blocks = problem_.variableElements();
     for (int k = starts[static_cast<std::size_t>(row)]; k < starts[static_cast<std::size_t>(row) + 1]; ++k) {
       const int col = pattern.cols[static_cast<std::size_t>(k)];
       if (!free_[static_cast<std::size_t>(col)]) continue;
@@ -291,7 +292,7 @@ class SoftConstraintProblem {
   std::vector<double*> parameterBlocks(const RowTerm& term) {
     std::vector<double*> parameters;
     for (int b : term.blocks) {
-      const VariableBlock& block = problem_.variableBlocks()[static_cast<std::size_t>(b)];
+      const VariableRange& block = problem_.variableElements()[static_cast<std::size_t>(b)];
       parameters.push_back(&x_[static_cast<std::size_t>(block.offset)]);
     }
     return parameters;
@@ -302,7 +303,7 @@ class SoftConstraintProblem {
   Stopwatch& stopwatch_;
   EvaluationFailure& failure_;
   std::vector<bool> free_;
-  std::vector<int> block_of_;  ///< per scalar of x: its variable block
+  std::vector<int> block_of_;  ///< per scalar of x: its element
   EvaluationCache cache_;
   Multipliers multipliers_;
   std::vector<ConstraintSide> terms_;  ///< the constraint sides with a residual block, by multiplier index
@@ -314,18 +315,16 @@ ceres::Solver::Options innerOptions() {
   options.minimizer_type = ceres::TRUST_REGION;
   options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   // Ceres stores a residual's Jacobian dense over every parameter block it
-  // touches: a dynamics row spans all of com, lin_mom and ang_mom (about 90
-  // times its nonzeros on the trot), so the fixed block structure makes the
-  // normal equations dense (111 s for the trot, against 1 s with a block per
-  // scalar). Dynamic sparsity factors only the entries that are not zero.
+  // touches; with the problem's elements (3-vectors) as blocks a dynamics row
+  // touches three of them, so the fixed block structure stays sparse and is
+  // analysed once (dynamic sparsity re-analyses at every iteration: 2.7x
+  // slower on the trot).
   if (ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE)) {
     options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
     options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
-    options.dynamic_sparsity = true;
   } else if (ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::EIGEN_SPARSE)) {
     options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
     options.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
-    options.dynamic_sparsity = true;
   } else {
     options.linear_solver_type = ceres::CGNR;
   }

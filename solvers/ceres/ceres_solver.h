@@ -8,8 +8,9 @@
 /// side of an inequality row, and x_l ≤ x ≤ x_u kept by Ceres' bounds. Between
 /// inner solves the multipliers move, λ ← λ + ρ(g − b), μ ← max(0, μ + ρ c), and
 /// ρ grows when the violation stalls, until the unscaled violation meets the
-/// tolerance. Ceres' parameter blocks are the Problem's variable blocks; each
-/// residual depends on the blocks that hold its row's variables. Ceres itself
+/// tolerance. Ceres' parameter blocks are the elements of the Problem's
+/// variable blocks (c_i, l_i, k_i, F_λ,i, S_λ,p: 3-vectors); each residual
+/// depends on the elements that hold its row's variables. Ceres itself
 /// stays in the .cpp.
 
 #include "kleg/solvers/solver.h"

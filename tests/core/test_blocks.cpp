@@ -65,7 +65,7 @@ TEST_P(BlockDerivatives, ValuesFillEveryRowAndRepeat) {
       const Eigen::VectorXd x = b.randomPoint(rng);
       const double f = b.problem.objective(x.data());
       Eigen::VectorXd r(b.problem.residualCount());
-      b.problem.residuals(x.data(), r.data());
+      ASSERT_TRUE(b.problem.residuals(x.data(), r.data()).ok());
       EXPECT_GT(f, 0.0);
       EXPECT_NEAR(0.5 * r.squaredNorm(), f, 1e-12 * f);
       EXPECT_NEAR(b.problem.objectiveTerms(x.data()).at(costTermName(cost->term)), f, 1e-12 * f);
@@ -85,10 +85,10 @@ TEST_P(BlockDerivatives, JacobianMatchesCentralDifferencesOfTheValues) {
     }
     if (b.cost() != nullptr) {
       Eigen::VectorXd gradient(x.size()), r(b.problem.residualCount());
-      b.problem.objectiveGradient(x.data(), gradient.data());
+      ASSERT_TRUE(b.problem.objectiveGradient(x.data(), gradient.data()).ok());
       EXPECT_GT(gradient.cwiseAbs().maxCoeff(), 0.0);
       EXPECT_LT(relativeError(gradient, numericGradient(b.problem, x, b.step)), kTolerance);
-      b.problem.residuals(x.data(), r.data());
+      ASSERT_TRUE(b.problem.residuals(x.data(), r.data()).ok());
       const Eigen::MatrixXd Jr = residualJacobian(b.problem);
       EXPECT_LT(relativeError(Jr, numericResidualJacobian(b.problem, x, b.step)), kTolerance);
       EXPECT_LT(relativeError(Jr.transpose() * r, gradient), 1e-12);

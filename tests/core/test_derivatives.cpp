@@ -61,7 +61,7 @@ TEST(AssembledProblem, JacobianGradientAndLagrangianHessianMatchCentralDifferenc
     EXPECT_LT(relativeError(problemJacobian(problem, x), numericJacobian(problem, x, kStep)), kTolerance);
 
     Eigen::VectorXd gradient(x.size());
-    problem.objectiveGradient(x.data(), gradient.data());
+    ASSERT_TRUE(problem.objectiveGradient(x.data(), gradient.data()).ok());
     // The objective is quadratic, so a larger step is exact and rounds less.
     EXPECT_LT(relativeError(gradient, numericGradient(problem, x, 1e-4)), kTolerance);
 

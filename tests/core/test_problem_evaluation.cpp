@@ -119,5 +119,36 @@ TEST(ProblemPartition, BlocksTileTheVariablesAndEveryIndexFindsItsBlock) {
   EXPECT_EQ(next, pp.problem.variableCount());
 }
 
+TEST(ProblemPartition, ElementsCutEveryBlockIntoItsThreeVectorsAndTileTheVariables) {
+  const PlanningProblem pp = problemFrom(smallTrot(0.1));
+  const Problem& problem = pp.problem;
+  const std::vector<VariableRange>& elements = problem.variableElements();
+  // c, l, k per knot, F per interval and leg in contact, S per contact run.
+  EXPECT_EQ(static_cast<int>(elements.size()), problem.variableCount() / 3);
+  int next = 0;
+  for (std::size_t e = 0; e < elements.size(); ++e) {
+    EXPECT_EQ(elements[e].offset, next);
+    EXPECT_EQ(elements[e].size, 3);
+    for (int j = elements[e].offset; j < elements[e].offset + elements[e].size; ++j)
+      ASSERT_EQ(problem.variableElementOf(j), e) << "x[" << j << "]";
+    const VariableBlock& block = problem.variableBlocks()[problem.variableBlockOf(elements[e].offset)];
+    EXPECT_LE(elements[e].offset + elements[e].size, block.offset + block.size) << block.name;
+    next += elements[e].size;
+  }
+  EXPECT_EQ(next, problem.variableCount());
+  EXPECT_EQ(problem.variableElementOf(pp.layout.comIndex(2) + 1), problem.variableElementOf(pp.layout.comIndex(2)));
+  EXPECT_NE(problem.variableElementOf(pp.layout.comIndex(2)), problem.variableElementOf(pp.layout.comIndex(3)));
+}
+
+TEST(ProblemPartition, ABlockThatIsNotAWholeNumberOfElementsIsRefused) {
+  VariableBlock block;
+  block.name = "odd";
+  block.size = 4;
+  block.element_size = 3;
+  block.lower = block.upper = block.initial = Eigen::VectorXd::Zero(4);
+  std::vector<VariableBlock> blocks{block};
+  EXPECT_THROW(Problem(std::move(blocks), {}, {}), std::logic_error);
+}
+
 }  // namespace
 }  // namespace kleg::test

@@ -136,12 +136,12 @@ Eigen::VectorXd numericGradient(const Problem& problem, const Eigen::VectorXd& x
 
 Eigen::MatrixXd numericJacobian(const Problem& problem, const Eigen::VectorXd& x, double step) {
   return centralDifferences(
-      valuesOf(problem.constraintCount(), [&](const double* at, double* g) { problem.constraints(at, g); }), x, step);
+      valuesOf(problem.constraintCount(), [&](const double* at, double* g) { EXPECT_TRUE(problem.constraints(at, g).ok()); }), x, step);
 }
 
 Eigen::MatrixXd numericResidualJacobian(const Problem& problem, const Eigen::VectorXd& x, double step) {
   return centralDifferences(
-      valuesOf(problem.residualCount(), [&](const double* at, double* r) { problem.residuals(at, r); }), x, step);
+      valuesOf(problem.residualCount(), [&](const double* at, double* r) { EXPECT_TRUE(problem.residuals(at, r).ok()); }), x, step);
 }
 
 Eigen::MatrixXd numericLagrangianHessian(const Problem& problem, const Eigen::VectorXd& x, double sigma,
@@ -149,7 +149,7 @@ Eigen::MatrixXd numericLagrangianHessian(const Problem& problem, const Eigen::Ve
   return centralDifferences(
       [&](const Eigen::VectorXd& at) -> Eigen::VectorXd {
         Eigen::VectorXd gradient(at.size());
-        problem.objectiveGradient(at.data(), gradient.data());
+        EXPECT_TRUE(problem.objectiveGradient(at.data(), gradient.data()).ok());
         return sigma * gradient + problemJacobian(problem, at).transpose() * lambda;
       },
       x, step);
