@@ -191,7 +191,9 @@ std::string summaryText(const PlanningProblem& pp, const Plan& plan, const Solve
                 result.solver.c_str(), statusName(result.status), result.converged() ? "" : " (NOT CONVERGED)",
                 result.iterations, result.seconds, setup_seconds);
   out << line;
-  if (!result.message.empty()) out << "message: " << result.message << "\n";
+  std::istringstream report(result.fullReport());
+  out << "solve report:\n";
+  for (std::string field; std::getline(report, field);) out << "  " << field << "\n";
   std::snprintf(line, sizeof line, "objective %.10g = lin_mom %.6g + ang_mom %.6g + force %.6g + foothold %.6g\n",
                 result.objective, plan.objective_terms.at("lin_mom"), plan.objective_terms.at("ang_mom"),
                 plan.objective_terms.at("force"), plan.objective_terms.at("foothold"));

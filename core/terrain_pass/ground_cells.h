@@ -76,9 +76,6 @@ class GroundCells {
 
   /// Terrain height at the centre of the cell [m].
   double height(const Eigen::Vector2i& cell) const { return at(cell).height; }
-  /// Signed distance from the centre of the cell to the nearest no-go region
-  /// [m], +∞ without regions.
-  double noGoDistance(const Eigen::Vector2i& cell) const { return at(cell).no_go_distance; }
   /// A foot may stand anywhere in the cell: the terrain allows a foothold at
   /// its centre and four corners, the slope |∇h| at the centre and the height
   /// differences between the corners are under limits().max_slope, and the

@@ -93,12 +93,6 @@ class Traversability {
   /// foot positions) at the pose [m], from the cells.
   double meanFootHeight(double x, double y, double yaw) const;
 
-  /// The body box in the body frame [m].
-  const Eigen::Vector2d& boxLower() const { return box_lower_; }
-  const Eigen::Vector2d& boxUpper() const { return box_upper_; }
-  /// Height differences under the feet allowed at a pose [m].
-  double maxStep() const { return max_step_; }
-
  private:
   PoseCheck checkWith(double x, double y, double yaw, BodyExtent extent) const;
 
