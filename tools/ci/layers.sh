@@ -3,7 +3,7 @@
 # include root per layer (docs/architecture.md):
 #   core        includes kleg/core only
 #   phases      includes kleg/core and kleg/phases
-#   solvers/*.h includes kleg/core and the solver interface (solvers/*.h)
+#   solvers/*.h includes core's nlp/ and solve/ and the solver interface (solvers/*.h)
 #   a backend   includes those and its own folder
 # and prints the include graph between layers (and between core's folders
 # with --core). Exit 1 on the first rule broken, naming the file and line.
@@ -21,8 +21,9 @@ allowed() {  # layer-of-file target -> 0 if allowed
     phases/*) [[ $target == core/* || $target == phases/* ]] ;;
     solvers/*/*)
       local own=${file#solvers/}; own=${own%%/*}
-      [[ $target == core/* || $target =~ ^solvers/[^/]+\.h$ || $target == solvers/$own/* ]] ;;
-    solvers/*) [[ $target == core/* || $target =~ ^solvers/[^/]+\.h$ ]] ;;
+      [[ $target == core/nlp/* || $target == core/solve/* || $target =~ ^solvers/[^/]+\.h$ ||
+         $target == solvers/$own/* ]] ;;
+    solvers/*) [[ $target == core/nlp/* || $target == core/solve/* || $target =~ ^solvers/[^/]+\.h$ ]] ;;
     *) true ;;
   esac
 }
