@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <cstdio>
 #include <set>
 #include <sstream>
+
+#include "kleg/core/input/input_file.h"
+#include "kleg/core/input/limits.h"
 
 namespace kleg {
 
@@ -77,11 +80,9 @@ ConfigNode ConfigNode::loadString(const std::string& text, const std::string& fi
 }
 
 ConfigNode ConfigNode::loadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0}, "", "cannot open the file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return loadString(text.str(), path);
+  const InputFile file = readInputFile(path, limits::kScenarioBytes);
+  if (!file.problem.empty()) throw InputError({path, 0}, "", "the scenario file " + file.problem);
+  return loadString(file.text, path);
 }
 
 void ConfigNode::override(const std::string& dotted_path, const std::string& yaml_value) {
@@ -316,6 +317,47 @@ double ConfigNode::nonNegative() const {
   const double value = asNumber();
   if (value < 0.0) fail("must not be negative");
   return value;
+}
+
+namespace {
+
+std::string quantity(double value, const std::string& unit) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return unit.empty() ? text : std::string(text) + " " + unit;
+}
+
+}  // namespace
+
+double ConfigNode::positive(double most, const std::string& unit) const {
+  const double value = positive();
+  if (value > most) fail("must be at most " + quantity(most, unit));
+  return value;
+}
+
+double ConfigNode::nonNegative(double most, const std::string& unit) const {
+  const double value = nonNegative();
+  if (value > most) fail("must be at most " + quantity(most, unit));
+  return value;
+}
+
+double ConfigNode::within(double least, double most, const std::string& unit) const {
+  const double value = asNumber();
+  if (value < least || value > most)
+    fail("must be between " + quantity(least, "") + " and " + quantity(most, unit));
+  return value;
+}
+
+double ConfigNode::magnitude(double most, const std::string& unit) const {
+  const double value = asNumber();
+  if (std::abs(value) > most) fail("must be within ±" + quantity(most, unit));
+  return value;
+}
+
+Eigen::VectorXd ConfigNode::asVector(int expected_size, double most, const std::string& unit) const {
+  const Eigen::VectorXd v = asVector(expected_size);
+  for (int i = 0; i < v.size(); ++i) (*this)[static_cast<std::size_t>(i)].magnitude(most, unit);
+  return v;
 }
 
 void ConfigNode::fail(const std::string& message) const { throw InputError(where(), key_, message); }

@@ -17,7 +17,7 @@ namespace kleg {
 
 class ConfigNode {
  public:
-  /// Parses a YAML file; its root must be a mapping.
+  /// Parses a YAML file of at most limits::kScenarioBytes; its root must be a mapping.
   static ConfigNode loadFile(const std::string& path);
   /// Parses YAML text as if it were the file `file` (for tests and fuzzing).
   static ConfigNode loadString(const std::string& text, const std::string& file);
@@ -68,9 +68,16 @@ class ConfigNode {
   bool boolean(const std::string& name, bool fallback) const;
   std::string text(const std::string& name, const std::string& fallback) const;
 
-  // Value checks that name this node.
+  // Value checks that name this node; `unit` ("m", "N") is for the message.
   double positive() const;     ///< asNumber() > 0
   double nonNegative() const;  ///< asNumber() >= 0
+  double positive(double most, const std::string& unit) const;     ///< 0 < asNumber() <= most
+  double nonNegative(double most, const std::string& unit) const;  ///< 0 <= asNumber() <= most
+  double within(double least, double most, const std::string& unit) const;  ///< least <= asNumber() <= most
+  double magnitude(double most, const std::string& unit) const;    ///< |asNumber()| <= most
+  /// asVector with every entry's magnitude at most `most`.
+  Eigen::VectorXd asVector(int expected_size, double most, const std::string& unit) const;
+
 
   [[noreturn]] void fail(const std::string& message) const;
 

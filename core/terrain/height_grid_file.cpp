@@ -3,9 +3,11 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <cstdio>
+#include <string_view>
+
+#include "kleg/core/input/input_file.h"
+#include "kleg/core/input/limits.h"
 
 namespace kleg {
 namespace {
@@ -13,8 +15,8 @@ namespace {
 constexpr int kMinGridSide = 2;        ///< a cubic patch needs two samples per axis
 constexpr long long kMaxPgmGrey = 65535;   ///< largest maxval the PGM format allows
 constexpr long long kMaxPgmSide = 1 << 20;  ///< larger widths or heights are a corrupt header
-/// Room for kMaxGridSamples heights as CSV text ("-12.3456, " is ten bytes).
-constexpr unsigned long long kMaxGridFileBytes = 16ULL * kMaxGridSamples;
+
+std::string samplesText() { return std::to_string(limits::kGridSamples) + " samples"; }
 
 /// Raises errors against the terrain file, with the scenario key.
 class FileErrors {
@@ -29,9 +31,9 @@ class FileErrors {
   std::string key_;
 };
 
-std::string trim(const std::string& text) {
+std::string_view trim(std::string_view text) {
   const auto first = text.find_first_not_of(" \t\r");
-  if (first == std::string::npos) return "";
+  if (first == std::string_view::npos) return {};
   const auto last = text.find_last_not_of(" \t\r");
   return text.substr(first, last - first + 1);
 }
@@ -49,32 +51,48 @@ void checkSize(const GridSamples& grid, const FileErrors& errors) {
                        std::to_string(grid.cols));
 }
 
-GridSamples readCsv(const std::string& text, const FileErrors& errors) {
+std::string numberText(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
+
+/// Heights are values × scale, within ±limits::kCoordinate.
+GridSamples readCsv(std::string_view text, double scale, const FileErrors& errors) {
   GridSamples grid;
   grid.format = GridSamples::Format::csv;
-  std::istringstream in(text);
   int line_number = 0;
-  for (std::string line; std::getline(in, line);) {
+  std::vector<double> row;
+  for (std::size_t begin = 0; begin < text.size();) {
+    const std::size_t end = std::min(text.find('\n', begin), text.size());
+    std::string_view line = text.substr(begin, end - begin);
+    begin = end + 1;
     ++line_number;
-    if (line_number == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // UTF-8 byte-order mark
-    const std::string content = trim(line);
+    if (line_number == 1 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);  // UTF-8 byte-order mark
+    const std::string_view content = trim(line);
     if (content.empty() || content[0] == '#') continue;
-    std::vector<double> row;
-    std::istringstream fields(content);
-    for (std::string field; std::getline(fields, field, ',');) {
-      const std::string value = trim(field);
+    row.clear();
+    for (std::size_t field_begin = 0; field_begin <= content.size();) {
+      const std::size_t comma = std::min(content.find(',', field_begin), content.size());
+      const std::string_view value = trim(content.substr(field_begin, comma - field_begin));
+      field_begin = comma + 1;
       const int column = static_cast<int>(row.size()) + 1;
-      if (value.empty()) errors.fail(line_number, "empty value in column " + std::to_string(column));
+      if (value.empty())
+        errors.fail(line_number, comma == content.size() && column > 1 ? "empty value after the last comma"
+                                                                       : "empty value in column " + std::to_string(column));
       double number = 0.0;
-      const char* end = value.data() + value.size();
-      const auto [stop, status] = std::from_chars(value.data(), end, number);
-      if (status != std::errc() || stop != end)
-        errors.fail(line_number, "'" + value + "' in column " + std::to_string(column) + " is not a number");
-      if (!std::isfinite(number))
-        errors.fail(line_number, "'" + value + "' in column " + std::to_string(column) + " is not a finite number");
+      const char* stop_at = value.data() + value.size();
+      const auto [stop, status] = std::from_chars(value.data(), stop_at, number);
+      const std::string shown = "'" + std::string(value.substr(0, 40)) + "' in column " + std::to_string(column);
+      if (status != std::errc() || stop != stop_at) errors.fail(line_number, shown + " is not a number");
+      if (!std::isfinite(number)) errors.fail(line_number, shown + " is not a finite number");
+      if (!(std::abs(number * scale) <= limits::kCoordinate))
+        errors.fail(line_number, shown + (scale == 1.0 ? "" : " × scale " + numberText(scale)) +
+                                     " is a height beyond the ±" + numberText(limits::kCoordinate) + " m kleg accepts");
       row.push_back(number);
+      if (static_cast<long long>(grid.values.size() + row.size()) > limits::kGridSamples)
+        errors.fail(line_number, "the heightmap has more than the " + samplesText() + " kleg reads");
     }
-    if (content.back() == ',') errors.fail(line_number, "empty value after the last comma");
     if (grid.rows == 0) {
       grid.cols = static_cast<int>(row.size());
     } else if (static_cast<int>(row.size()) != grid.cols) {
@@ -159,9 +177,11 @@ GridSamples readPgm(const std::string& data, const FileErrors& errors) {
   header(width, "the width");
   header(height, "the height");
   header(maxval, "maxval");
-  if (width < 1 || height < 1 || width > kMaxPgmSide || height > kMaxPgmSide ||
-      width * height > kMaxGridSamples)
+  if (width < 1 || height < 1 || width > kMaxPgmSide || height > kMaxPgmSide)
     errors.fail(reader.line(), "bad PGM header: size " + std::to_string(width) + "×" + std::to_string(height));
+  if (width * height > limits::kGridSamples)
+    errors.fail(reader.line(), "the PGM header asks for " + std::to_string(width) + "×" + std::to_string(height) +
+                                   ", more than the " + samplesText() + " kleg reads");
   if (maxval < 1 || maxval > kMaxPgmGrey)
     errors.fail(reader.line(), "bad PGM header: maxval " + std::to_string(maxval) + " is not in 1..65535");
 
@@ -201,28 +221,17 @@ GridSamples readPgm(const std::string& data, const FileErrors& errors) {
 
 }  // namespace
 
-GridSamples readGridSamples(const std::string& path, const ConfigNode& file_node) {
-  std::error_code ignored;
-  if (std::filesystem::is_directory(path, ignored))
-    file_node.fail("the terrain file '" + path + "' is a folder");
-  if (!std::filesystem::exists(path, ignored)) file_node.fail("the terrain file '" + path + "' does not exist");
-  // Not a device or a pipe (which may never end), and not larger than any grid we accept.
-  if (!std::filesystem::is_regular_file(path, ignored))
-    file_node.fail("the terrain file '" + path + "' is not a regular file");
-  const auto bytes = std::filesystem::file_size(path, ignored);
-  if (!ignored && bytes > kMaxGridFileBytes)
-    file_node.fail("the terrain file '" + path + "' is " + std::to_string(bytes) + " bytes, more than the " +
-                   std::to_string(kMaxGridFileBytes) + " a heightmap may have");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) file_node.fail("cannot open the terrain file '" + path + "'");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) file_node.fail("cannot read the terrain file '" + path + "'");
-  const std::string data = buffer.str();
-
-  const FileErrors errors(path, file_node.key());
+GridSamples parseGridSamples(const std::string& data, const std::string& path, const std::string& key,
+                             double csv_scale) {
+  const FileErrors errors(path, key);
   const bool pgm_magic = data.size() >= 2 && data[0] == 'P' && (data[1] == '2' || data[1] == '5');
-  return pgm_magic || endsWithPgm(path) ? readPgm(data, errors) : readCsv(data, errors);
+  return pgm_magic || endsWithPgm(path) ? readPgm(data, errors) : readCsv(data, csv_scale, errors);
+}
+
+GridSamples readGridSamples(const std::string& path, const ConfigNode& file_node, double csv_scale) {
+  const InputFile file = readInputFile(path, limits::kHeightmapBytes);
+  if (!file.problem.empty()) file_node.fail("the terrain file '" + path + "' " + file.problem);
+  return parseGridSamples(file.text, path, file_node.key(), csv_scale);
 }
 
 }  // namespace kleg

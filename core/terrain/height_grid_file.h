@@ -13,9 +13,6 @@
 
 namespace kleg {
 
-/// Largest grid accepted, to refuse a corrupt header before allocating.
-constexpr long long kMaxGridSamples = 1LL << 26;
-
 struct GridSamples {
   enum class Format { csv, pgm };
   Format format = Format::csv;
@@ -25,9 +22,16 @@ struct GridSamples {
 };
 
 /// Reads `path` as PGM when it starts with P2/P5 or ends in .pgm, else as
-/// CSV. Needs at least 2×2 finite samples. Errors are InputError with the key
-/// of `file_node`: a file that cannot be read is reported where `file_node`
-/// stands in the scenario, a malformed one at its own name and line.
-GridSamples readGridSamples(const std::string& path, const ConfigNode& file_node);
+/// CSV. The file has at most limits::kHeightmapBytes and limits::kGridSamples
+/// samples, at least 2×2; a CSV value times `csv_scale` is a height within
+/// ±limits::kCoordinate. Errors are InputError with the key of `file_node`: a
+/// file that cannot be read is reported where `file_node` stands in the
+/// scenario, a malformed one at its own name and line.
+GridSamples readGridSamples(const std::string& path, const ConfigNode& file_node, double csv_scale = 1.0);
+
+/// The samples in `data`, the bytes of the file `path`, with the errors of
+/// readGridSamples naming `path` and `key`.
+GridSamples parseGridSamples(const std::string& data, const std::string& path, const std::string& key,
+                             double csv_scale = 1.0);
 
 }  // namespace kleg

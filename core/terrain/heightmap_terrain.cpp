@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "kleg/core/input/limits.h"
 #include "kleg/core/terrain/height_grid_file.h"
 
 namespace kleg {
@@ -92,22 +93,28 @@ HeightmapTerrain::HeightmapTerrain(HeightGrid grid) : grid_(std::move(grid)) {
 std::unique_ptr<Terrain> HeightmapTerrain::fromConfig(const ConfigNode& node) {
   node.allowOnly({"type", "file", "resolution", "origin", "scale"});
   HeightGrid grid;
-  grid.resolution = node["resolution"].positive();
-  if (node.has("origin")) grid.origin = node["origin"].asVector(2);
+  grid.resolution = node["resolution"].within(limits::kFinestResolution, limits::kCoordinate, "m");
+  if (node.has("origin")) grid.origin = node["origin"].asVector(2, limits::kCoordinate, "m");
   const double scale = node.has("scale") ? node["scale"].positive() : 1.0;
 
   const ConfigNode file = node["file"];
   const std::string name = file.asText();
   if (name.empty()) file.fail("must name a file");
   const std::string path = name.front() == '/' ? name : node.directory() + "/" + name;
-  const GridSamples samples = readGridSamples(path, file);
-  if (samples.format == GridSamples::Format::pgm && !node.has("scale"))
-    node.fail("scale (m per grey level) is required for a PGM heightmap");
+  GridSamples samples = readGridSamples(path, file, scale);
+  if (samples.format == GridSamples::Format::pgm) {
+    if (!node.has("scale")) node.fail("scale (m per grey level) is required for a PGM heightmap");
+    const double highest = *std::max_element(samples.values.begin(), samples.values.end());
+    if (highest * scale > limits::kCoordinate)
+      node["scale"].fail("lifts grey level " + std::to_string(static_cast<long long>(highest)) + " of '" + path +
+                         "' beyond the " + std::to_string(static_cast<long long>(limits::kCoordinate)) +
+                         " m a height may have");
+  }
 
   grid.rows = samples.rows;
   grid.cols = samples.cols;
-  grid.heights.reserve(samples.values.size());
-  for (double v : samples.values) grid.heights.push_back(v * scale);
+  grid.heights = std::move(samples.values);
+  for (double& h : grid.heights) h *= scale;
   return std::make_unique<HeightmapTerrain>(std::move(grid));
 }
 

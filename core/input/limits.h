@@ -1,0 +1,38 @@
+#pragma once
+/// What kleg accepts, in one place: sizes checked before an input is read or
+/// built whole, so that memory and time stay bounded, and bounds on values
+/// beyond which a number is no longer physical (and the NLP would overflow).
+/// README.md's limits table lists the same numbers.
+
+#include <cstddef>
+
+namespace kleg::limits {
+
+// Sizes.
+constexpr std::size_t kScenarioBytes = 1 << 20;       ///< a scenario file (or a --set value)
+constexpr int kYamlDepth = 32;                         ///< nested mappings and lists; a scenario needs 6
+constexpr std::size_t kHeightmapBytes = 64ULL << 20;   ///< a heightmap file
+constexpr long long kGridSamples = 1LL << 22;          ///< heightmap samples (2048 × 2048)
+constexpr int kLegs = 64;
+constexpr int kPhases = 50000;                         ///< phases of a gait, listed or generated
+constexpr int kPushes = 100;                           ///< entries of environment.external_force
+constexpr int kNoGoVertices = 1000;                    ///< all no-go regions together; a circle counts one
+/// The horizon, N = T/Δt: some 10⁶ variables for a quadruped; anything
+/// larger is a typo in dt or a duration.
+constexpr long long kIntervals = 200000;
+/// The decision vector: 9(N + 1) for c, l, k plus 3 per leg in contact per interval.
+constexpr long long kVariables = 5000000;
+
+// Values.
+constexpr double kCoordinate = 1e4;         ///< [m] |x|, |y| of any place, and |height| of the ground
+constexpr double kRobotSize = 10.0;         ///< [m] nominal height, leg offsets and ranges
+constexpr double kMass = 1e5;               ///< [kg]
+constexpr double kGravity = 100.0;          ///< [m/s²] four times Jupiter's
+constexpr double kFriction = 10.0;          ///< μ; real contacts stay below 2
+constexpr double kForce = 1e6;              ///< [N] |component| of an external force
+constexpr double kGrade = 10.0;             ///< slope rise per run (84°)
+constexpr double kShortestWavelength = 0.01;  ///< [m] rough ground; shorter bumps overflow its derivatives
+constexpr double kFinestResolution = 1e-3;  ///< [m] heightmap sample spacing
+constexpr double kPlannerSeconds = 3600.0;  ///< [s] planner.time_limit
+
+}  // namespace kleg::limits
