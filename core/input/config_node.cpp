@@ -5,18 +5,23 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <set>
 #include <sstream>
 
 #include "kleg/core/input/input_file.h"
 #include "kleg/core/input/limits.h"
+#include "kleg/core/input/yaml_screen.h"
 
 namespace kleg {
 
 struct ConfigNode::Data {
   std::string file;
   YAML::Node root;
-  std::set<std::string> overridden;  // dotted keys set from the command line
+  /// Dotted keys written from the command line, with the --set path that wrote them.
+  std::map<std::string, std::string> overridden;
+  /// Where the mappings and lists that a --set copied stood in the file.
+  std::map<std::string, YAML::Mark> copied_marks;
 };
 
 namespace {
@@ -37,16 +42,31 @@ std::shared_ptr<void> wrap(const YAML::Node& node, const YAML::Mark& key_mark = 
   return std::make_shared<Handle>(Handle{node, key_mark});
 }
 
-/// The mark of the first key `name` of a mapping (the entry yaml-cpp's
-/// lookup returns).
-YAML::Mark markOfKey(const YAML::Node& map, const std::string& name) {
-  for (const auto& entry : map)
-    if (entry.first.IsScalar() && entry.first.Scalar() == name) return entry.first.Mark();
-  return YAML::Mark::null_mark();
+/// A quoted scalar ("30", '1') is text, whatever it spells (yaml-cpp tags it
+/// "!"), and so is one tagged !!str.
+bool isText(const YAML::Node& scalar) { return scalar.Tag() == "!" || scalar.Tag() == "tag:yaml.org,2002:str"; }
+
+/// Whether a scalar's tag lets it be read as a number or a boolean: none
+/// ("?"), or the YAML core tag of that type.
+bool tagAllows(const YAML::Node& scalar, std::initializer_list<const char*> core_tags) {
+  if (scalar.Tag() == "?") return true;
+  for (const char* tag : core_tags)
+    if (scalar.Tag() == std::string("tag:yaml.org,2002:") + tag) return true;
+  return false;
 }
 
-/// A quoted scalar ("30", '1') is text, whatever it spells: yaml-cpp tags it "!".
-bool quoted(const YAML::Node& scalar) { return scalar.Tag() == "!"; }
+/// The first entry of a mapping named `name` (the one yaml-cpp's lookup
+/// returns); false when there is none.
+bool findEntry(const YAML::Node& map, const std::string& name, YAML::Node& value, YAML::Mark& key_mark) {
+  for (const auto& entry : map) {
+    if (entry.first.IsScalar() && entry.first.Scalar() == name) {
+      value.reset(entry.second);
+      key_mark = entry.first.Mark();
+      return true;
+    }
+  }
+  return false;
+}
 
 int lineOf(const YAML::Mark& mark) { return mark.is_null() ? 0 : mark.line + 1; }
 
@@ -54,6 +74,73 @@ constexpr double kLargestInteger = 1e9;  ///< |whole numbers| a scenario may giv
 
 std::string childKey(const std::string& parent, const std::string& name) {
   return parent.empty() ? name : parent + "." + name;
+}
+
+/// Where `key` was written: the most specific --set that wrote it or a key
+/// above it, else its mark in the file (or, for a mapping or list a --set
+/// copied, where the original stood).
+SourceLocation locationOf(const ConfigNode::Data& document, const std::string& key, const YAML::Mark& mark) {
+  const std::string* set = nullptr;
+  std::size_t longest = 0;
+  for (const auto& [written, path] : document.overridden) {
+    const bool covers = key == written || key.rfind(written + ".", 0) == 0 || key.rfind(written + "[", 0) == 0;
+    if (covers && (set == nullptr || written.size() >= longest)) {
+      set = &path;
+      longest = written.size();
+    }
+  }
+  if (set != nullptr) return {"--set " + *set, 0};
+  if (mark.is_null()) {
+    const auto copied = document.copied_marks.find(key);
+    if (copied != document.copied_marks.end()) return {document.file, lineOf(copied->second)};
+  }
+  return {document.file, lineOf(mark)};
+}
+
+/// The parts of a --set key, "robot.legs.0.range"; none may be empty.
+std::vector<std::string> keyParts(const std::string& dotted_path, const SourceLocation& where) {
+  std::vector<std::string> parts;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t dot = dotted_path.find('.', begin);
+    parts.push_back(dotted_path.substr(begin, dot == std::string::npos ? std::string::npos : dot - begin));
+    if (parts.back().empty())
+      throw InputError(where, dotted_path, dotted_path.empty() ? "empty key" : "empty part in the key");
+    if (dot == std::string::npos) return parts;
+    begin = dot + 1;
+  }
+}
+
+/// The entry `part` names in a list: digits, within its size.
+std::size_t listIndex(const YAML::Node& list, const std::string& part, const SourceLocation& where,
+                      const std::string& dotted_path) {
+  const bool digits = !part.empty() && part.size() < 10 && part.find_first_not_of("0123456789") == std::string::npos;
+  if (!digits || std::stoul(part) >= list.size())
+    throw InputError(where, dotted_path,
+                     "'" + part + "' is not an index of the list (0.." + std::to_string(list.size()) + " excluded)");
+  return std::stoul(part);
+}
+
+/// A new mapping or list with the entries of `original` but `part` set to
+/// `value`: the original may be shared through an alias, which must not change.
+YAML::Node withEntry(const YAML::Node& original, const std::string& part, const YAML::Node& value) {
+  if (original.IsSequence()) {
+    YAML::Node copy(YAML::NodeType::Sequence);
+    const std::size_t index = std::stoul(part);
+    for (std::size_t i = 0; i < original.size(); ++i) copy.push_back(i == index ? value : original[i]);
+    return copy;
+  }
+  YAML::Node copy(YAML::NodeType::Map);
+  bool replaced = false;
+  if (original.IsMap()) {
+    for (const auto& entry : original) {
+      const bool target = !replaced && entry.first.IsScalar() && entry.first.Scalar() == part;
+      copy.force_insert(entry.first, target ? value : entry.second);
+      replaced = replaced || target;
+    }
+  }
+  if (!replaced) copy.force_insert(part, value);
+  return copy;
 }
 
 }  // namespace
@@ -64,6 +151,7 @@ ConfigNode::ConfigNode(std::shared_ptr<Data> document, std::shared_ptr<void> nod
 ConfigNode ConfigNode::loadString(const std::string& text, const std::string& file) {
   auto document = std::make_shared<Data>();
   document->file = file;
+  screenYaml(text, file, "", true);
   try {
     document->root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
@@ -87,63 +175,52 @@ ConfigNode ConfigNode::loadFile(const std::string& path) {
 
 void ConfigNode::override(const std::string& dotted_path, const std::string& yaml_value) {
   const SourceLocation where{"--set " + dotted_path, 0};
+  const std::vector<std::string> parts = keyParts(dotted_path, where);
+
+  // The mappings and lists from this node down to the one that gets the
+  // value (a missing one is null), with their dotted keys.
+  std::vector<YAML::Node> path{yaml(node_)};
+  std::vector<std::string> keys{key_};
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const YAML::Node& node = path.back();
+    const std::string& part = parts[i];
+    YAML::Node next;
+    if (node.IsSequence()) {
+      const std::size_t index = listIndex(node, part, where, dotted_path);
+      keys.push_back(keys.back() + "[" + std::to_string(index) + "]");
+      next.reset(node[index]);
+    } else if (node.IsMap() || !node.IsDefined() || node.IsNull()) {
+      keys.push_back(childKey(keys.back(), part));
+      YAML::Mark ignored;
+      if (node.IsMap()) findEntry(node, part, next, ignored);
+    } else {
+      throw InputError(where, dotted_path, "'" + part + "' is inside a value that is not a mapping");
+    }
+    if (i + 1 < parts.size()) path.push_back(next);
+  }
+  const std::string& key = keys.back();
+
+  screenYaml(yaml_value, where.file, key, false);
   YAML::Node value;
   try {
-    value = YAML::Load(yaml_value);
+    value.reset(YAML::Load(yaml_value));
   } catch (const YAML::Exception& e) {
-    throw InputError(where, dotted_path, "not a valid YAML value: " + e.msg);
+    throw InputError(where, key, "not valid YAML: " + e.msg);
   }
-  std::vector<std::string> parts;
-  std::stringstream stream(dotted_path);
-  for (std::string part; std::getline(stream, part, '.');) {
-    if (part.empty()) throw InputError(where, dotted_path, "empty component in the key");
-    parts.push_back(part);
-  }
-  if (parts.empty()) throw InputError(where, dotted_path, "empty key");
 
-  // Walk with copies of YAML::Node handles: they refer to the same document.
-  YAML::Node current = yaml(node_);
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    const std::string& part = parts[i];
-    const bool last = i + 1 == parts.size();
-    if (current.IsSequence()) {
-      char* end = nullptr;
-      const long index = std::strtol(part.c_str(), &end, 10);
-      if (*end != '\0' || index < 0 || static_cast<std::size_t>(index) >= current.size())
-        throw InputError(where, dotted_path, "'" + part + "' is not an index of the list");
-      if (last) {
-        current[static_cast<std::size_t>(index)] = value;
-      } else {
-        YAML::Node next = current[static_cast<std::size_t>(index)];
-        current.reset(next);
-      }
+  // Rebuild the path from copies, bottom up, keeping where each stood.
+  for (std::size_t i = path.size(); i-- > 0;) {
+    const YAML::Node& original = path[i];
+    if (original.IsDefined() && !original.IsNull()) {
+      if (!original.Mark().is_null()) document_->copied_marks.emplace(keys[i], original.Mark());
     } else {
-      if (!current.IsMap() && !current.IsNull())
-        throw InputError(where, dotted_path, "'" + part + "' is inside a value that is not a mapping");
-      if (last) {
-        current[part] = value;
-      } else {
-        if (!current[part]) current[part] = YAML::Node(YAML::NodeType::Map);
-        YAML::Node next = current[part];
-        current.reset(next);
-      }
+      document_->overridden.emplace(keys[i], dotted_path);  // made for this --set
     }
+    value.reset(withEntry(original, parts[i], value));  // reset: assigning a Node rewrites the node it refers to
   }
-  // Record the normalised key so errors point at the command line.
-  std::string key;
-  YAML::Node walk = yaml(node_);
-  for (const std::string& part : parts) {
-    if (walk.IsSequence()) {
-      key += "[" + part + "]";
-      YAML::Node next = walk[static_cast<std::size_t>(std::stoul(part))];
-      walk.reset(next);
-    } else {
-      key = childKey(key, part);
-      YAML::Node next = walk[part];
-      walk.reset(next);
-    }
-  }
-  document_->overridden.insert(key);
+  static_cast<Handle*>(node_.get())->node.reset(value);
+  if (key_.empty()) document_->root.reset(value);
+  document_->overridden[key] = dotted_path;
 }
 
 const std::string& ConfigNode::file() const { return document_->file; }
@@ -155,27 +232,31 @@ std::string ConfigNode::directory() const {
 }
 
 SourceLocation ConfigNode::where() const {
-  for (const std::string& set : document_->overridden) {
-    if (key_ == set || key_.rfind(set + ".", 0) == 0 || key_.rfind(set + "[", 0) == 0)
-      return {"--set " + set, 0};
-  }
   const YAML::Mark& key_mark = keyMark(node_);
   const YAML::Mark mark = key_mark.is_null() ? yaml(node_).Mark() : key_mark;
-  return {document_->file, lineOf(mark)};
+  return locationOf(*document_, key_, mark);
+}
+
+bool ConfigNode::child(const std::string& name, ConfigNode& out) const {
+  if (!isMap()) return false;
+  YAML::Node value;
+  YAML::Mark key_mark;
+  if (!findEntry(yaml(node_), name, value, key_mark)) return false;
+  out = ConfigNode(document_, wrap(value, key_mark), childKey(key_, name));
+  return true;
 }
 
 SourceLocation ConfigNode::locate(const std::string& dotted_key) const {
   ConfigNode node = *this;
   std::stringstream stream(dotted_key);
   for (std::string part; std::getline(stream, part, '.');) {
-    if (node.isMap() && node.has(part)) {
-      node = node[part];
-    } else if (node.isSequence() && !part.empty() && part.find_first_not_of("0123456789") == std::string::npos &&
-               std::stoul(part) < node.size()) {
+    if (node.isMap() && node.child(part, node)) continue;
+    if (node.isSequence() && !part.empty() && part.size() < 10 &&
+        part.find_first_not_of("0123456789") == std::string::npos && std::stoul(part) < node.size()) {
       node = node[static_cast<std::size_t>(std::stoul(part))];
-    } else {
-      break;
+      continue;
     }
+    break;
   }
   return node.where();
 }
@@ -186,17 +267,16 @@ bool ConfigNode::isScalar() const { return yaml(node_).IsScalar(); }
 bool ConfigNode::isNull() const { return !yaml(node_).IsDefined() || yaml(node_).IsNull(); }
 
 bool ConfigNode::has(const std::string& name) const {
-  if (!isMap()) return false;
-  const YAML::Node child = yaml(node_)[name];
-  return child.IsDefined() && !child.IsNull();
+  ConfigNode ignored = *this;
+  return child(name, ignored);
 }
 
 ConfigNode ConfigNode::operator[](const std::string& name) const {
   if (!isMap()) fail("must be a mapping");
-  const YAML::Node child = yaml(node_)[name];
-  if (!child.IsDefined() || child.IsNull())
-    throw InputError(where(), childKey(key_, name), "missing");
-  return ConfigNode(document_, wrap(child, markOfKey(yaml(node_), name)), childKey(key_, name));
+  ConfigNode found = *this;
+  if (!child(name, found)) throw InputError(where(), childKey(key_, name), "missing");
+  if (found.isNull()) found.fail("has no value");
+  return found;
 }
 
 std::vector<std::string> ConfigNode::keys() const {
@@ -220,7 +300,8 @@ void ConfigNode::allowOnly(const std::vector<std::string>& allowed) const {
   for (const auto& entry : yaml(node_)) {
     if (!entry.first.IsScalar()) throw InputError(where(), key_, "keys must be plain names");
     const std::string& name = entry.first.Scalar();
-    const SourceLocation at{document_->file, lineOf(entry.first.Mark())};
+    const YAML::Mark mark = entry.first.Mark();
+    const SourceLocation at = locationOf(*document_, childKey(key_, name), mark);
     if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
@@ -244,7 +325,8 @@ ConfigNode ConfigNode::operator[](std::size_t index) const {
 
 double ConfigNode::asNumber() const {
   if (!isScalar()) fail("must be a number");
-  if (quoted(yaml(node_))) fail("must be a number, not the text \"" + yaml(node_).Scalar() + "\"");
+  if (isText(yaml(node_))) fail("must be a number, not the text \"" + yaml(node_).Scalar() + "\"");
+  if (!tagAllows(yaml(node_), {"int", "float"})) fail("must be a number, not a value tagged " + yaml(node_).Tag());
   double value = 0.0;
   try {
     value = yaml(node_).as<double>();
@@ -264,7 +346,8 @@ int ConfigNode::asInteger() const {
 
 bool ConfigNode::asBool() const {
   if (!isScalar()) fail("must be true or false");
-  if (quoted(yaml(node_))) fail("must be true or false, not the text \"" + yaml(node_).Scalar() + "\"");
+  if (isText(yaml(node_))) fail("must be true or false, not the text \"" + yaml(node_).Scalar() + "\"");
+  if (!tagAllows(yaml(node_), {"bool"})) fail("must be true or false, not a value tagged " + yaml(node_).Tag());
   try {
     return yaml(node_).as<bool>();
   } catch (const YAML::Exception&) {

@@ -19,12 +19,15 @@ class ConfigNode {
  public:
   /// Parses a YAML file of at most limits::kScenarioBytes; its root must be a mapping.
   static ConfigNode loadFile(const std::string& path);
-  /// Parses YAML text as if it were the file `file` (for tests and fuzzing).
+  /// Parses YAML text as if it were the file `file`: one document, UTF-8,
+  /// nested at most limits::kYamlDepth deep.
   static ConfigNode loadString(const std::string& text, const std::string& file);
 
-  /// Replaces (or adds) the value at a dotted path, e.g. "solver.name" or
-  /// "robot.legs.0.range", with `yaml_value` parsed as YAML. Errors in it are
-  /// reported against "--set path".
+  /// Replaces (or adds) the value at a dotted path below this node (the
+  /// root), e.g. "solver.name" or "robot.legs.0.range", with `yaml_value`
+  /// parsed as YAML. The mappings and lists on the path are copied first, so
+  /// that a node shared through an alias changes in this place only. Errors
+  /// in what it wrote are reported against "--set path".
   void override(const std::string& dotted_path, const std::string& yaml_value);
 
   const std::string& file() const;
@@ -43,8 +46,10 @@ class ConfigNode {
   bool isNull() const;
 
   // Mappings.
+  /// Whether the key is written, even without a value.
   bool has(const std::string& name) const;
-  ConfigNode operator[](const std::string& name) const;  ///< required child
+  /// The child; an error when it is missing or has no value (at its own line).
+  ConfigNode operator[](const std::string& name) const;
   std::vector<std::string> keys() const;
   /// Rejects any key not in `allowed`.
   void allowOnly(std::initializer_list<const char*> allowed) const;
@@ -78,7 +83,6 @@ class ConfigNode {
   /// asVector with every entry's magnitude at most `most`.
   Eigen::VectorXd asVector(int expected_size, double most, const std::string& unit) const;
 
-
   [[noreturn]] void fail(const std::string& message) const;
 
   struct Data;  // the parsed document (yaml-cpp); defined in the .cpp
@@ -86,6 +90,8 @@ class ConfigNode {
  private:
   ConfigNode(std::shared_ptr<Data> document, std::shared_ptr<void> node, std::string key);
   const void* raw() const { return node_.get(); }
+  /// The child `name`, null or not; false when there is no such key.
+  bool child(const std::string& name, ConfigNode& out) const;
 
   std::shared_ptr<Data> document_;
   std::shared_ptr<void> node_;  // a YAML::Node
