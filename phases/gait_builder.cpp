@@ -1,21 +1,19 @@
 #include "kleg/phases/gait_builder.h"
 
 #include <cstdio>
+#include <numeric>
 #include <string>
 
+#include "kleg/core/input/limits.h"
 #include "kleg/phases/gait_pattern.h"
 #include "kleg/phases/phase_registry.h"
 
 namespace kleg {
 namespace {
 
-/// The largest horizon kleg assembles, N = T/Δt intervals. A problem of this
-/// size has some 10⁶ variables for a quadruped; anything larger is a typo in
-/// dt or a duration, and is refused before memory is spent on it.
-constexpr long long kMaxIntervals = 200000;
-/// The largest decision vector: 9(N + 1) for c, l, k plus 3 per leg in
-/// contact per interval for the forces.
-constexpr long long kMaxVariables = 5000000;
+using limits::kIntervals;
+using limits::kPhases;
+using limits::kVariables;
 
 std::string limitText(long long limit) { return std::to_string(limit); }
 
@@ -28,9 +26,9 @@ std::string secondsText(double seconds) {
 /// duration/dt as a count that fits an int, or the InputError on gait.dt.
 void checkIntervalsOf(double duration, const ConfigNode& dt_node) {
   const double ratio = duration / dt_node.asNumber();
-  if (!(ratio <= static_cast<double>(kMaxIntervals)))
+  if (!(ratio <= static_cast<double>(kIntervals)))
     dt_node.fail("a phase of " + secondsText(duration) + " at this dt has more than " +
-                 limitText(kMaxIntervals) + " intervals, the largest horizon kleg assembles");
+                 limitText(kIntervals) + " intervals, the largest horizon kleg assembles");
 }
 
 /// The whole gait: N and the variable count within the limits.
@@ -42,27 +40,30 @@ void checkSize(const Gait& gait, int leg_count, const ConfigNode& dt_node) {
     intervals += n;
     force_variables += 3 * n * static_cast<long long>(phase->contactLegs(leg_count).size());
   }
-  if (intervals > kMaxIntervals)
+  if (intervals > kIntervals)
     dt_node.fail("the gait has " + std::to_string(intervals) + " intervals of dt; at most " +
-                 limitText(kMaxIntervals) + " are assembled");
+                 limitText(kIntervals) + " are assembled");
   const long long variables = 9 * (intervals + 1) + force_variables;
-  if (variables > kMaxVariables)
+  if (variables > kVariables)
     dt_node.fail("the gait needs " + std::to_string(variables) + " variables at this dt; at most " +
-                 limitText(kMaxVariables) + " are assembled");
+                 limitText(kVariables) + " are assembled");
 }
 
-/// Each cycle of a pattern has at least one phase of at least one interval
-/// (a wave: one per leg), so more cycles than that cannot fit the horizon
-/// limit; refusing them here keeps the expansion from allocating them.
-void checkCycles(const ConfigNode& pattern, int leg_count) {
-  if (!pattern.isMap() || !pattern.has("cycles")) return;
+/// A pattern makes a settle at each end and, per cycle, each step followed
+/// by its stance: counted here, so that too many phases are refused before
+/// the expansion allocates them.
+void checkPatternSize(const ConfigNode& pattern, int leg_count) {
+  if (!pattern.isMap() || !pattern.has("cycles") || !pattern.has("type") || !pattern["type"].isScalar()) return;
   const ConfigNode cycles = pattern["cycles"];
   const long long count = cycles.asInteger();
-  const bool wave = pattern.has("type") && pattern["type"].isScalar() && pattern["type"].asText() == "wave";
-  const long long per_cycle = wave ? leg_count : 1;
-  if (count * per_cycle > kMaxIntervals)
-    cycles.fail(std::to_string(count) + " cycles exceed the " + limitText(kMaxIntervals) +
-                " intervals kleg assembles");
+  std::vector<int> order(static_cast<std::size_t>(leg_count));
+  std::iota(order.begin(), order.end(), 0);
+  const long long steps = static_cast<long long>(patternSteps(pattern["type"].asText(), leg_count, order).size());
+  const bool stance = pattern.has("stance") && pattern["stance"].isScalar() && pattern["stance"].asNumber() > 0.0;
+  const long long phases = 2 + count * steps * (stance ? 2 : 1);
+  if (phases > kPhases)
+    cycles.fail(std::to_string(count) + " cycles make " + std::to_string(phases) + " phases; at most " +
+                limitText(kPhases) + " are accepted");
 }
 
 }  // namespace
@@ -78,6 +79,8 @@ Gait buildGait(const ConfigNode& node, const Robot& robot) {
   if (node.has("phases")) {
     const ConfigNode list = node["phases"];
     if (list.size() == 0) list.fail("the gait needs at least one phase");
+    if (list.size() > static_cast<std::size_t>(kPhases))
+      list.fail("has " + std::to_string(list.size()) + " phases; at most " + limitText(kPhases) + " are accepted");
     for (std::size_t p = 0; p < list.size(); ++p) {
       const ConfigNode entry = list[p];
       std::shared_ptr<const Phase> phase = PhaseRegistry::instance().create(entry, robot);
@@ -90,7 +93,7 @@ Gait buildGait(const ConfigNode& node, const Robot& robot) {
     }
   } else {
     const ConfigNode pattern = node["pattern"];
-    checkCycles(pattern, robot.legCount());
+    checkPatternSize(pattern, robot.legCount());
     gait.phases = expandGaitPattern(pattern, robot.legCount());
     const std::string type = pattern["type"].asText();
     // Every phase of a pattern lasts one of its duration keys (or the

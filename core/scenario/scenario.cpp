@@ -1,9 +1,11 @@
 #include "kleg/core/scenario/scenario.h"
 
 #include <cmath>
+#include <set>
 
-#include "kleg/core/terrain/terrain_registry.h"
+#include "kleg/core/input/limits.h"
 #include "kleg/core/problem/phase.h"
+#include "kleg/core/terrain/terrain_registry.h"
 
 namespace kleg {
 namespace {
@@ -18,6 +20,16 @@ std::string fileStem(const std::string& path) {
 Eigen::Vector3d vector3(const ConfigNode& node) { return node.asVector(3); }
 Eigen::Vector2d vector2(const ConfigNode& node) { return node.asVector(2); }
 
+/// One push is [fx, fy, fz] or {force, start, duration}; several are a list of those.
+std::vector<ConfigNode> pushNodes(const ConfigNode& external_force) {
+  const bool many = external_force.isSequence() && external_force.size() > 0 &&
+                    !external_force[std::size_t{0}].isScalar();
+  if (!many) return {external_force};
+  std::vector<ConfigNode> nodes;
+  for (std::size_t i = 0; i < external_force.size(); ++i) nodes.push_back(external_force[i]);
+  return nodes;
+}
+
 Robot loadRobot(const ConfigNode& node) {
   node.allowOnly({"mass", "nominal_height", "max_normal_force", "swing_height", "legs"});
   Robot robot;
@@ -27,6 +39,9 @@ Robot loadRobot(const ConfigNode& node) {
   if (node.has("swing_height")) robot.swing_height = node["swing_height"].nonNegative();
   const ConfigNode legs = node["legs"];
   if (legs.size() == 0) legs.fail("the robot needs at least one leg");
+  if (legs.size() > static_cast<std::size_t>(limits::kLegs))
+    legs.fail("has " + std::to_string(legs.size()) + " legs; kleg plans for at most " + std::to_string(limits::kLegs));
+  std::set<std::string> names;
   for (std::size_t i = 0; i < legs.size(); ++i) {
     const ConfigNode leg = legs[i];
     leg.allowOnly({"name", "nominal", "range"});
@@ -35,8 +50,7 @@ Robot loadRobot(const ConfigNode& node) {
     l.nominal = vector3(leg["nominal"]);
     l.range = vector3(leg["range"]);
     if ((l.range.array() < 0.0).any()) leg["range"].fail("ranges must not be negative");
-    for (const Leg& other : robot.legs)
-      if (other.name == l.name) leg["name"].fail("leg name '" + l.name + "' is used twice");
+    if (!names.insert(l.name).second) leg["name"].fail("leg name '" + l.name + "' is used twice");
     robot.legs.push_back(l);
   }
   return robot;
@@ -68,14 +82,11 @@ Environment loadEnvironment(const ConfigNode& root) {
   env.terrain = node.has("terrain") ? std::shared_ptr<const Terrain>(makeTerrain(node["terrain"]))
                                     : makeFlatTerrain(0.0);
   if (node.has("external_force")) {
-    const ConfigNode pushes = node["external_force"];
-    // One push is [fx, fy, fz] or {force, start, duration}; several are a list of those.
-    const bool many = pushes.isSequence() && pushes.size() > 0 && !pushes[std::size_t{0}].isScalar();
-    if (many) {
-      for (std::size_t i = 0; i < pushes.size(); ++i) env.external_forces.push_back(loadPush(pushes[i]));
-    } else {
-      env.external_forces.push_back(loadPush(pushes));
-    }
+    const std::vector<ConfigNode> pushes = pushNodes(node["external_force"]);
+    if (pushes.size() > static_cast<std::size_t>(limits::kPushes))
+      node["external_force"].fail("has " + std::to_string(pushes.size()) + " pushes; at most " +
+                                  std::to_string(limits::kPushes) + " are accepted");
+    for (const ConfigNode& push : pushes) env.external_forces.push_back(loadPush(push));
   }
   env.no_go = loadNoGoRegions(node);
   return env;

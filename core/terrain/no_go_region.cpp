@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "kleg/core/input/limits.h"
+
 namespace kleg {
 namespace {
 
@@ -117,22 +119,34 @@ std::vector<NoGoRegion> loadNoGoRegions(const ConfigNode& environment) {
   if (!environment.has("no_go")) return regions;
   const ConfigNode list = environment["no_go"];
   if (!list.isSequence()) list.fail("must be a list of {circle: [x, y, r]} or {polygon: [[x, y], ...]}");
+  // Every cell the terrain pass classifies measures its distance to every
+  // edge, and the simplicity test is quadratic: the vertices are counted
+  // before any is read.
+  std::size_t vertices = 0;
+  const auto count = [&](std::size_t more, const ConfigNode& node) {
+    vertices += more;
+    if (vertices > static_cast<std::size_t>(limits::kNoGoVertices))
+      node.fail("the no-go regions have " + std::to_string(vertices) + " vertices so far (a circle counts one); at most " +
+                std::to_string(limits::kNoGoVertices) + " in all are accepted");
+  };
   for (std::size_t i = 0; i < list.size(); ++i) {
     const ConfigNode entry = list[i];
     entry.allowOnly({"circle", "polygon"});
     if (entry.has("circle") == entry.has("polygon")) entry.fail("needs exactly one of circle or polygon");
     if (entry.has("circle")) {
+      count(1, entry);
       const ConfigNode circle = entry["circle"];
       const Eigen::VectorXd c = circle.asVector(3);
       if (!(c[2] > 0.0)) circle[std::size_t{2}].fail("the radius must be positive");
       regions.push_back(NoGoRegion::circle(c.head<2>(), c[2]));
     } else {
       const ConfigNode polygon = entry["polygon"];
-      std::vector<Eigen::Vector2d> vertices;
-      for (std::size_t k = 0; k < polygon.size(); ++k) vertices.emplace_back(polygon[k].asVector(2));
-      const std::string problem = NoGoRegion::polygonProblem(vertices);
+      count(polygon.size(), polygon);
+      std::vector<Eigen::Vector2d> corners;
+      for (std::size_t k = 0; k < polygon.size(); ++k) corners.emplace_back(polygon[k].asVector(2));
+      const std::string problem = NoGoRegion::polygonProblem(corners);
       if (!problem.empty()) polygon.fail(problem);
-      regions.push_back(NoGoRegion::polygon(std::move(vertices)));
+      regions.push_back(NoGoRegion::polygon(std::move(corners)));
     }
   }
   return regions;

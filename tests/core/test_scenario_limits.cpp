@@ -1,0 +1,128 @@
+/// The sizes and value bounds a scenario is held to (core/input/limits.h):
+/// counts are checked before anything is built from them, refusals are
+/// quick, and the largest accepted sizes load.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "support/test_scenarios.h"
+
+namespace kleg::test {
+namespace {
+
+struct Outcome {
+  bool accepted = false;
+  std::string key;      ///< the key an error names
+  std::string message;  ///< the whole error
+  double seconds = 0.0;
+};
+
+Outcome load(const std::string& yaml) {
+  Outcome outcome;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    scenarioFrom(yaml);
+    outcome.accepted = true;
+  } catch (const InputError& e) {
+    outcome.key = e.key();
+    outcome.message = e.what();
+  }
+  outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return outcome;
+}
+
+/// Refused naming `key`, quickly: the largest texts here take about a second
+/// to parse under sanitizers, a quadratic check on them took minutes.
+void expectRefused(const std::string& yaml, const std::string& key) {
+  const Outcome o = load(yaml);
+  EXPECT_FALSE(o.accepted) << "accepted";
+  EXPECT_EQ(o.key, key) << o.message;
+  EXPECT_LT(o.seconds, 5.0) << o.message;
+}
+
+void expectAccepted(const std::string& yaml) {
+  const Outcome o = load(yaml);
+  EXPECT_TRUE(o.accepted) << o.message;
+}
+
+const char* const kStanceGait = "  dt: 0.05\n  phases:\n    - {type: stance, duration: 1.0}\n";
+
+std::string withEnvironment(const std::string& environment, const std::string& planner = "") {
+  return quadrupedScenario(kStanceGait, "[0.3, 0.0]", "environment:\n" + environment + planner);
+}
+
+const char* const kPlannerOn = "planner: {enabled: true}\n";
+
+/// A regular polygon of n vertices around (x, 3).
+std::string polygon(int n, double x) {
+  std::string text = "[";
+  for (int k = 0; k < n; ++k) {
+    const double a = 2.0 * M_PI * k / n;
+    text += (k ? ", [" : "[") + std::to_string(x + 0.5 * std::cos(a)) + ", " + std::to_string(3.0 + 0.5 * std::sin(a)) + "]";
+  }
+  return text + "]";
+}
+
+TEST(ScenarioLimits, APolygonOfOverAThousandVerticesIsRefusedAtOnce) {
+  expectRefused(withEnvironment("  no_go:\n    - {polygon: " + polygon(60000, 2.0) + "}\n", kPlannerOn),
+                "environment.no_go[0].polygon");
+  expectAccepted(withEnvironment("  no_go:\n    - {polygon: " + polygon(1000, 2.0) + "}\n", kPlannerOn));
+}
+
+TEST(ScenarioLimits, TheVertexLimitHoldsForAllRegionsTogether) {
+  expectRefused(withEnvironment("  no_go:\n    - {polygon: " + polygon(600, 2.0) + "}\n    - {polygon: " +
+                                    polygon(400, 4.0) + "}\n    - {circle: [6, 3, 0.5]}\n",
+                                kPlannerOn),
+                "environment.no_go[2]");
+}
+
+std::string legs(int count) {
+  std::string text = "robot:\n  mass: 30\n  nominal_height: 0.45\n  legs:\n"
+                     "    - &leg {nominal: [0.3, 0.2, -0.45], range: [0.1, 0.1, 0.1]}\n";
+  for (int k = 1; k < count; ++k) text += "    - *leg\n";
+  return text + "task: {start: [0, 0], goal: [0, 0]}\ngait: {dt: 0.1, phases: [{type: stance, duration: 0.2}]}\n";
+}
+
+TEST(ScenarioLimits, AtMostSixtyFourLegs) {
+  expectAccepted(legs(64));
+  expectRefused(legs(65), "robot.legs");
+  expectRefused(legs(100000), "robot.legs");
+}
+
+/// `count` one-interval stance phases, all aliases of the first.
+std::string aliasedPhases(int count) {
+  std::string text = "  dt: 0.01\n  phases:\n    - &p {type: stance, duration: 0.01}\n";
+  for (int k = 1; k < count; ++k) text += "    - *p\n";
+  return quadrupedScenario(text, "[0.0, 0.0]");
+}
+
+TEST(ScenarioLimits, AtMostFiftyThousandPhasesCountedBeforeTheyAreBuilt) {
+  expectRefused(aliasedPhases(50001), "gait.phases");
+  expectRefused(aliasedPhases(200000), "gait.phases");
+}
+
+TEST(ScenarioLimits, APatternOfTooManyPhasesIsRefusedBeforeItIsExpanded) {
+  // 30 000 trot cycles of 4 phases each: 120 002 phases of one interval.
+  expectRefused(quadrupedScenario("  dt: 0.05\n  pattern: {type: trot, cycles: 30000, swing: 0.05, stance: 0.05, "
+                                  "settle: 0.05}\n"),
+                "gait.pattern.cycles");
+  expectAccepted(quadrupedScenario("  dt: 0.05\n  pattern: {type: trot, cycles: 12000, swing: 0.05, stance: 0.05, "
+                                   "settle: 0.05}\n",
+                                   "[0.0, 0.0]"));
+}
+
+std::string pushes(int count, const std::string& push = "{force: [0, 10, 0], start: 0.2, duration: 0.1}") {
+  std::string text = "  external_force:\n";
+  for (int k = 0; k < count; ++k) text += "    - " + push + "\n";
+  return withEnvironment(text);
+}
+
+TEST(ScenarioLimits, AtMostAHundredPushes) {
+  expectAccepted(pushes(100));
+  expectRefused(pushes(101), "environment.external_force");
+}
+
+}  // namespace
+}  // namespace kleg::test
