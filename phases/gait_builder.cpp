@@ -66,6 +66,13 @@ void checkPatternSize(const ConfigNode& pattern, int leg_count) {
                 limitText(kPhases) + " are accepted");
 }
 
+/// A gait that never touches the ground has nothing to push off with.
+void checkContact(const Gait& gait, int leg_count, const ConfigNode& node) {
+  for (const auto& phase : gait.phases)
+    if (!phase->contactLegs(leg_count).empty()) return;
+  node.fail("no phase has a leg on the ground, so nothing could move the robot (add a stance phase)");
+}
+
 }  // namespace
 
 Gait buildGait(const ConfigNode& node, const Robot& robot) {
@@ -91,6 +98,7 @@ Gait buildGait(const ConfigNode& node, const Robot& robot) {
                                std::to_string(gait.dt) + " s");
       gait.phases.push_back(std::move(phase));
     }
+    checkContact(gait, robot.legCount(), list);
   } else {
     const ConfigNode pattern = node["pattern"];
     checkPatternSize(pattern, robot.legCount());
@@ -112,6 +120,7 @@ Gait buildGait(const ConfigNode& node, const Robot& robot) {
                      secondsText(phase->duration()) + ", not a whole multiple of dt = " + secondsText(gait.dt) +
                      (pattern.has("settle") ? "" : " (settle not given: the default applies)"));
     }
+    checkContact(gait, robot.legCount(), pattern);
   }
   checkSize(gait, robot.legCount(), dt_node);
   return gait;

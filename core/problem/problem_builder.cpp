@@ -15,7 +15,7 @@ namespace {
 Eigen::Vector3d externalForceOn(const Environment& env, double t_mid) {
   Eigen::Vector3d total = Eigen::Vector3d::Zero();
   for (const ExternalPush& push : env.external_forces)
-    if (t_mid >= push.start && t_mid < push.start + push.duration) total += push.force;
+    if (push.actsAt(t_mid)) total += push.force;
   return total;
 }
 

@@ -1,6 +1,8 @@
 #include "kleg/core/scenario/scenario.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 #include "kleg/core/input/limits.h"
@@ -17,8 +19,16 @@ std::string fileStem(const std::string& path) {
   return dot == std::string::npos || dot == 0 ? base : base.substr(0, dot);
 }
 
-Eigen::Vector3d vector3(const ConfigNode& node) { return node.asVector(3); }
-Eigen::Vector2d vector2(const ConfigNode& node) { return node.asVector(2); }
+std::string seconds(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g s", value);
+  return text;
+}
+
+/// A place in the plane [m].
+Eigen::Vector2d place(const ConfigNode& node) { return node.asVector(2, limits::kCoordinate, "m"); }
+/// A leg's offset or reach [m].
+Eigen::Vector3d legVector(const ConfigNode& node) { return node.asVector(3, limits::kRobotSize, "m"); }
 
 /// One push is [fx, fy, fz] or {force, start, duration}; several are a list of those.
 std::vector<ConfigNode> pushNodes(const ConfigNode& external_force) {
@@ -33,10 +43,16 @@ std::vector<ConfigNode> pushNodes(const ConfigNode& external_force) {
 Robot loadRobot(const ConfigNode& node) {
   node.allowOnly({"mass", "nominal_height", "max_normal_force", "swing_height", "legs"});
   Robot robot;
-  robot.mass = node["mass"].positive();
-  robot.nominal_height = node["nominal_height"].positive();
+  robot.mass = node["mass"].positive(limits::kMass, "kg");
+  robot.nominal_height = node["nominal_height"].positive(limits::kRobotSize, "m");
   if (node.has("max_normal_force")) robot.max_normal_force = node["max_normal_force"].positive();
-  if (node.has("swing_height")) robot.swing_height = node["swing_height"].nonNegative();
+  if (node.has("swing_height")) {
+    const ConfigNode swing = node["swing_height"];
+    robot.swing_height = swing.nonNegative();
+    if (robot.swing_height > robot.nominal_height)
+      swing.fail("must be at most robot.nominal_height (" + std::to_string(robot.nominal_height) +
+                 " m): a swing foot does not rise above the CoM");
+  }
   const ConfigNode legs = node["legs"];
   if (legs.size() == 0) legs.fail("the robot needs at least one leg");
   if (legs.size() > static_cast<std::size_t>(limits::kLegs))
@@ -47,8 +63,8 @@ Robot loadRobot(const ConfigNode& node) {
     leg.allowOnly({"name", "nominal", "range"});
     Leg l;
     l.name = leg.text("name", "leg" + std::to_string(i));
-    l.nominal = vector3(leg["nominal"]);
-    l.range = vector3(leg["range"]);
+    l.nominal = legVector(leg["nominal"]);
+    l.range = legVector(leg["range"]);
     if ((l.range.array() < 0.0).any()) leg["range"].fail("ranges must not be negative");
     if (!names.insert(l.name).second) leg["name"].fail("leg name '" + l.name + "' is used twice");
     robot.legs.push_back(l);
@@ -59,11 +75,11 @@ Robot loadRobot(const ConfigNode& node) {
 ExternalPush loadPush(const ConfigNode& node) {
   ExternalPush push;
   if (node.isSequence()) {
-    push.force = vector3(node);
+    push.force = node.asVector(3, limits::kForce, "N");
     return push;
   }
   node.allowOnly({"force", "start", "duration"});
-  push.force = vector3(node["force"]);
+  push.force = node["force"].asVector(3, limits::kForce, "N");
   push.start = node.number("start", 0.0);
   if (node.has("duration")) push.duration = node["duration"].positive();
   return push;
@@ -77,8 +93,8 @@ Environment loadEnvironment(const ConfigNode& root) {
   }
   const ConfigNode node = root["environment"];
   node.allowOnly({"gravity", "friction", "terrain", "external_force", "no_go"});
-  if (node.has("gravity")) env.gravity = node["gravity"].positive();
-  if (node.has("friction")) env.friction = node["friction"].positive();
+  if (node.has("gravity")) env.gravity = node["gravity"].positive(limits::kGravity, "m/s²");
+  if (node.has("friction")) env.friction = node["friction"].positive(limits::kFriction, "");
   env.terrain = node.has("terrain") ? std::shared_ptr<const Terrain>(makeTerrain(node["terrain"]))
                                     : makeFlatTerrain(0.0);
   if (node.has("external_force")) {
@@ -96,8 +112,8 @@ Task loadTask(const ConfigNode& root) {
   Task task;
   const ConfigNode node = root["task"];
   node.allowOnly({"start", "goal", "yaw", "final"});
-  task.start = vector2(node["start"]);
-  task.goal = vector2(node["goal"]);
+  task.start = place(node["start"]);
+  task.goal = place(node["goal"]);
   task.yaw = node.number("yaw", 0.0);
   if (node.has("final")) {
     const ConfigNode final_node = node["final"];
@@ -126,7 +142,7 @@ PlannerSettings loadPlanner(const ConfigNode& root) {
   node.allowOnly({"enabled", "planner", "time_limit", "seed"});
   p.enabled = node.boolean("enabled", false);
   p.planner = node.text("planner", p.planner);
-  if (node.has("time_limit")) p.time_limit = node["time_limit"].positive();
+  if (node.has("time_limit")) p.time_limit = node["time_limit"].positive(limits::kPlannerSeconds, "s");
   if (node.has("seed")) {
     const int seed = node["seed"].asInteger();
     if (seed < 0) node["seed"].fail("must not be negative");
@@ -210,7 +226,40 @@ Scenario parseScenario(const ConfigNode& root) {
   s.weights = loadWeights(root);
   s.planner = loadPlanner(root);
   s.solver = loadSolver(root);
+  // The NLP alone knows no gap and no region: only the pass keeps feet and body out.
+  if (!s.planner.enabled) {
+    const std::string enable = ", which is off: set planner.enabled: true";
+    if (s.environment.terrain->refusesFootholds())
+      root["environment"]["terrain"].fail("a " + s.environment.terrain->type() +
+                                          " keeps feet off its ground only through the terrain pass" + enable);
+    if (!s.environment.no_go.empty())
+      root["environment"]["no_go"].fail("no-go regions are kept clear only by the terrain pass" + enable);
+  }
   return s;
+}
+
+void checkPushesAct(const Scenario& s) {
+  if (s.environment.external_forces.empty() || !s.source) return;
+  const std::vector<ConfigNode> nodes = pushNodes((*s.source)["environment"]["external_force"]);
+  const int N = s.gait.intervalCount();
+  const double dt = s.gait.dt;
+  const double last = (N - 0.5) * dt;  // the midpoint of the last interval
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const ExternalPush& push = s.environment.external_forces[i];
+    // The active midpoints (k + ½)Δt form a run; the first one at or after
+    // start is within one interval of start/Δt − ½.
+    const double first = std::floor(push.start / dt - 0.5);
+    const int k0 = static_cast<int>(std::clamp(first, 0.0, static_cast<double>(N - 1)));
+    bool acts = false;
+    for (int k = k0; k <= std::min(N - 1, k0 + 2); ++k) acts = acts || push.actsAt((k + 0.5) * dt);
+    if (acts) continue;
+    if (push.start > last)
+      nodes[i]["start"].fail("the push starts at " + seconds(push.start) + ", after the last interval of the " +
+                             seconds(s.gait.duration()) + " horizon (each acts at its midpoint): it would do nothing");
+    nodes[i]["duration"].fail("the push from " + seconds(push.start) + " to " + seconds(push.start + push.duration) +
+                              " covers no interval midpoint of the horizon (dt " + seconds(dt) +
+                              "): it would do nothing");
+  }
 }
 
 ConfigNode readScenarioFile(const std::string& path, const std::vector<std::string>& overrides) {

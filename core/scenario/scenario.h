@@ -22,6 +22,9 @@ struct ExternalPush {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();  ///< [N]
   double start = 0.0;                               ///< [s]
   double duration = kInfinity;                      ///< [s]
+
+  /// Whether it acts at time t [s]; an interval feels it at its midpoint.
+  bool actsAt(double t) const { return t >= start && t < start + duration; }
 };
 
 struct Environment {
@@ -87,8 +90,12 @@ struct Scenario {
 
 /// Validates every section but the gait and fills the defaults; the gait's
 /// phases are built from `gait` by the layer that owns the phase registry
-/// (phases/scenario_loader.h). Throws InputError on any bad input.
+/// (phases/scenario_loader.h). Throws InputError on any bad input, also for a
+/// gap or no-go region with the terrain pass off: nothing else keeps them.
 Scenario parseScenario(const ConfigNode& root);
+/// Once the gait is built: every push acts on at least one interval, else an
+/// InputError names its start (after the horizon) or duration.
+void checkPushesAct(const Scenario& scenario);
 /// Reads the file and applies "key=value" overrides.
 ConfigNode readScenarioFile(const std::string& path, const std::vector<std::string>& overrides = {});
 

@@ -1,10 +1,12 @@
 #include "kleg/core/terrain/flat_terrain.h"
 
+#include "kleg/core/input/limits.h"
+
 namespace kleg {
 
 std::unique_ptr<Terrain> FlatTerrain::fromConfig(const ConfigNode& node) {
   node.allowOnly({"type", "height"});
-  return std::make_unique<FlatTerrain>(node.number("height", 0.0));
+  return std::make_unique<FlatTerrain>(node.has("height") ? node["height"].magnitude(limits::kCoordinate, "m") : 0.0);
 }
 
 double FlatTerrain::height(double, double) const { return height_; }

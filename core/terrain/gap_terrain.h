@@ -19,6 +19,7 @@ class GapTerrain : public FlatTerrain {
 
   std::string type() const override { return "gap"; }
   bool footholdAllowed(double x, double y) const override;
+  bool refusesFootholds() const override { return true; }
 
   double start() const { return start_; }  ///< [m]
   double width() const { return width_; }  ///< [m]

@@ -136,14 +136,14 @@ std::vector<NoGoRegion> loadNoGoRegions(const ConfigNode& environment) {
     if (entry.has("circle")) {
       count(1, entry);
       const ConfigNode circle = entry["circle"];
-      const Eigen::VectorXd c = circle.asVector(3);
+      const Eigen::VectorXd c = circle.asVector(3, limits::kCoordinate, "m");
       if (!(c[2] > 0.0)) circle[std::size_t{2}].fail("the radius must be positive");
       regions.push_back(NoGoRegion::circle(c.head<2>(), c[2]));
     } else {
       const ConfigNode polygon = entry["polygon"];
       count(polygon.size(), polygon);
       std::vector<Eigen::Vector2d> corners;
-      for (std::size_t k = 0; k < polygon.size(); ++k) corners.emplace_back(polygon[k].asVector(2));
+      for (std::size_t k = 0; k < polygon.size(); ++k) corners.emplace_back(polygon[k].asVector(2, limits::kCoordinate, "m"));
       const std::string problem = NoGoRegion::polygonProblem(corners);
       if (!problem.empty()) polygon.fail(problem);
       regions.push_back(NoGoRegion::polygon(std::move(corners)));

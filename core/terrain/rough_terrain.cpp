@@ -3,6 +3,8 @@
 #include <cmath>
 #include <random>
 
+#include "kleg/core/input/limits.h"
+
 namespace kleg {
 namespace {
 
@@ -31,8 +33,8 @@ RoughTerrain::RoughTerrain(double amplitude, double wavelength, std::uint32_t se
 
 std::unique_ptr<Terrain> RoughTerrain::fromConfig(const ConfigNode& node) {
   node.allowOnly({"type", "amplitude", "wavelength", "seed"});
-  const double amplitude = node["amplitude"].nonNegative();
-  const double wavelength = node["wavelength"].positive();
+  const double amplitude = node["amplitude"].nonNegative(limits::kCoordinate, "m");
+  const double wavelength = node["wavelength"].within(limits::kShortestWavelength, limits::kCoordinate, "m");
   const int seed = node.integer("seed", 1);
   if (seed < 0) node["seed"].fail("must not be negative");
   return std::make_unique<RoughTerrain>(amplitude, wavelength, static_cast<std::uint32_t>(seed));

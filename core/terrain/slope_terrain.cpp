@@ -1,10 +1,13 @@
 #include "kleg/core/terrain/slope_terrain.h"
 
+#include "kleg/core/input/limits.h"
+
 namespace kleg {
 
 std::unique_ptr<Terrain> SlopeTerrain::fromConfig(const ConfigNode& node) {
   node.allowOnly({"type", "x", "grade"});
-  return std::make_unique<SlopeTerrain>(node["x"].asNumber(), node["grade"].asNumber());
+  return std::make_unique<SlopeTerrain>(node["x"].magnitude(limits::kCoordinate, "m"),
+                                        node["grade"].magnitude(limits::kGrade, ""));
 }
 
 EdgeProfile SlopeTerrain::profile(double x) const {

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "kleg/core/input/limits.h"
+
 namespace kleg {
 
 StairsTerrain::StairsTerrain(double start, double rise, double run, int steps)
@@ -15,15 +17,21 @@ StairsTerrain::StairsTerrain(double start, double rise, double run, int steps)
 
 std::unique_ptr<Terrain> StairsTerrain::fromConfig(const ConfigNode& node) {
   node.allowOnly({"type", "x", "rise", "run", "steps"});
-  const double run = node["run"].positive();
+  const double run = node["run"].positive(limits::kCoordinate, "m");
   if (run <= kEdgeSmoothingWidth) {
     std::ostringstream message;
     message << "must be longer than the edge smoothing width (" << kEdgeSmoothingWidth << " m)";
     node["run"].fail(message.str());
   }
+  const double rise = node["rise"].magnitude(limits::kCoordinate, "m");
   const int steps = node["steps"].asInteger();
   if (steps < 1) node["steps"].fail("must be at least 1");
-  return std::make_unique<StairsTerrain>(node["x"].asNumber(), node["rise"].asNumber(), run, steps);
+  if (std::abs(rise) * steps > limits::kCoordinate) {
+    std::ostringstream message;
+    message << steps << " steps of " << rise << " m rise beyond the " << limits::kCoordinate << " m a height may have";
+    node["steps"].fail(message.str());
+  }
+  return std::make_unique<StairsTerrain>(node["x"].magnitude(limits::kCoordinate, "m"), rise, run, steps);
 }
 
 /// Only the edge nearest to x can be inside its smoothing band, because

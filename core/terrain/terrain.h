@@ -37,6 +37,9 @@ class Terrain {
   /// Whether a foot may stand at (x, y): false over a gap, for instance. The
   /// height there is still defined (the body may pass over it).
   virtual bool footholdAllowed(double /*x*/, double /*y*/) const { return true; }
+  /// Whether footholdAllowed is false anywhere: then only the terrain pass
+  /// keeps the feet off that ground (the NLP sees a height field).
+  virtual bool refusesFootholds() const { return false; }
 
   /// The surface frame and its derivatives, from the derivatives of h.
   SurfaceFrame frame(double x, double y) const;

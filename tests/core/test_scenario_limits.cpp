@@ -124,5 +124,68 @@ TEST(ScenarioLimits, AtMostAHundredPushes) {
   expectRefused(pushes(101), "environment.external_force");
 }
 
+TEST(ScenarioPushes, APushOutsideTheHorizonIsRefusedNamingIt) {
+  // The horizon is 1 s in intervals of 0.05 s.
+  expectRefused(pushes(1, "{force: [0, 10, 0], start: 5.0, duration: 0.5}"), "environment.external_force[0].start");
+  expectRefused(pushes(1, "{force: [0, 10, 0], start: 1.0}"), "environment.external_force[0].start");
+  expectRefused(pushes(1, "{force: [0, 10, 0], start: -3.0, duration: 1.0}"),
+                "environment.external_force[0].duration");
+  // Between two interval midpoints (0.525 and 0.575): it would act on none.
+  expectRefused(pushes(1, "{force: [0, 10, 0], start: 0.53, duration: 0.04}"),
+                "environment.external_force[0].duration");
+  expectAccepted(pushes(1, "{force: [0, 10, 0], start: -3.0, duration: 3.03}"));
+  expectAccepted(pushes(1, "{force: [0, 10, 0], start: 0.97}"));
+  expectRefused(withEnvironment("  external_force: {force: [0, 10, 0], start: 2.0}\n"),
+                "environment.external_force.start");
+}
+
+TEST(ScenarioBounds, PhysicallyAbsurdValuesAreRefused) {
+  expectRefused(withEnvironment("  friction: 10.5\n"), "environment.friction");
+  expectAccepted(withEnvironment("  friction: 10\n"));
+  expectRefused(withEnvironment("  gravity: 1000\n"), "environment.gravity");
+  expectRefused(withEnvironment("  external_force: [0, 1e7, 0]\n"), "environment.external_force[1]");
+  expectRefused(quadrupedRobot(1e6) + "task: {start: [0, 0], goal: [0, 0]}\ngait:\n" + kStanceGait, "robot.mass");
+  expectRefused(quadrupedRobot(30.0, "  swing_height: 0.5\n") + "task: {start: [0, 0], goal: [0, 0]}\ngait:\n" +
+                    kStanceGait,
+                "robot.swing_height");
+  expectAccepted(quadrupedRobot(30.0, "  swing_height: 0.45\n") + "task: {start: [0, 0], goal: [0, 0]}\ngait:\n" +
+                 kStanceGait);
+  expectRefused(quadrupedScenario(kStanceGait, "[1e300, 0.0]"), "task.goal[0]");
+  expectRefused(quadrupedScenario(kStanceGait, "[20000, 0.0]"), "task.goal[0]");
+  expectRefused(quadrupedScenario(kStanceGait, "[0, 0]", "planner: {enabled: true, time_limit: 1e300}\n"),
+                "planner.time_limit");
+}
+
+TEST(ScenarioBounds, TerrainParametersThatOverflowTheGroundAreRefused) {
+  expectRefused(withEnvironment("  terrain: {type: step, x: 0.5, height: 1e300}\n"), "environment.terrain.height");
+  expectRefused(withEnvironment("  terrain: {type: flat, height: -2e4}\n"), "environment.terrain.height");
+  expectRefused(withEnvironment("  terrain: {type: slope, x: 0.5, grade: 1e300}\n"), "environment.terrain.grade");
+  expectRefused(withEnvironment("  terrain: {type: stairs, x: 0.5, rise: 1, run: 0.3, steps: 100000}\n"),
+                "environment.terrain.steps");
+  expectRefused(withEnvironment("  terrain: {type: rough, amplitude: 0.02, wavelength: 1e-300}\n"),
+                "environment.terrain.wavelength");
+  expectRefused(withEnvironment("  terrain: {type: rough, amplitude: 1e300, wavelength: 1}\n"),
+                "environment.terrain.amplitude");
+  expectRefused(withEnvironment("  no_go:\n    - {circle: [1e300, 0, 1]}\n", kPlannerOn),
+                "environment.no_go[0].circle[0]");
+}
+
+TEST(ScenarioPlanner, AGapOrNoGoRegionWithoutTheTerrainPassIsRefused) {
+  const Outcome gap = load(withEnvironment("  terrain: {type: gap, x: 0.1, width: 0.1}\n"));
+  EXPECT_EQ(gap.key, "environment.terrain") << gap.message;
+  EXPECT_NE(gap.message.find("planner.enabled: true"), std::string::npos) << gap.message;
+  const Outcome no_go = load(withEnvironment("  no_go:\n    - {circle: [0.2, 0, 0.05]}\n"));
+  EXPECT_EQ(no_go.key, "environment.no_go") << no_go.message;
+  EXPECT_NE(no_go.message.find("planner.enabled: true"), std::string::npos) << no_go.message;
+  expectAccepted(withEnvironment("  terrain: {type: gap, x: 0.1, width: 0.1}\n", kPlannerOn));
+  expectAccepted(withEnvironment("  no_go:\n    - {circle: [0.2, 0, 0.05]}\n", kPlannerOn));
+}
+
+TEST(ScenarioGait, AGaitWithoutAnyContactIsRefused) {
+  expectRefused(quadrupedScenario("  dt: 0.05\n  phases:\n    - {type: flight, duration: 0.3}\n"), "gait.phases");
+  expectRefused(quadrupedScenario("  dt: 0.05\n  pattern: {type: pronk, cycles: 3, swing: 0.1, settle: 0}\n"),
+                "gait.pattern");
+}
+
 }  // namespace
 }  // namespace kleg::test

@@ -1,4 +1,4 @@
-# bad: the terrain pass over an area far too large to classify (goal x = 1.0e300 m)
+# bad: a goal beyond the ±10 km kleg accepts, with the terrain pass on (goal x = 1.0e300 m)
 robot:
   mass: 30.0
   nominal_height: 0.45

@@ -1,4 +1,4 @@
-# bad: a leg 20 m from the body makes the terrain pass classify an area too large
+# bad: a leg 9.9 m from the body makes the terrain pass classify an area too large
 # Footholds go to ground that is not too steep; the body follows the mean height.
 name: rough
 robot:
@@ -9,7 +9,7 @@ robot:
     - {name: LF, nominal: [0.35, 0.20, -0.45], range: [0.15, 0.10, 0.10]}
     - {name: RF, nominal: [0.35, -0.20, -0.45], range: [0.15, 0.10, 0.10]}
     - {name: LH, nominal: [-0.35, 0.20, -0.45], range: [0.15, 0.10, 0.10]}
-    - {name: RH, nominal: [-20.35, -0.20, -0.45], range: [0.15, 0.10, 0.10]}
+    - {name: RH, nominal: [-9.9, -0.20, -0.45], range: [0.15, 0.10, 0.10]}
 environment:
   friction: 0.7
   terrain: {type: rough, amplitude: 0.02, wavelength: 0.6, seed: 1}
