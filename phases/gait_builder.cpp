@@ -96,6 +96,8 @@ Gait buildGait(const ConfigNode& node, const Robot& robot) {
         entry["duration"].fail("phase " + std::to_string(p) + " (" + phase->type() + "): duration " +
                                std::to_string(phase->duration()) + " s is not a whole multiple of dt = " +
                                std::to_string(gait.dt) + " s");
+      const std::string plugin = PhaseRegistry::instance().pluginOf(phase->type());
+      if (!plugin.empty()) gait.type_plugins[phase->type()] = plugin;
       gait.phases.push_back(std::move(phase));
     }
     checkContact(gait, robot.legCount(), list);

@@ -13,7 +13,10 @@ namespace kleg {
 Gait buildGait(const ConfigNode& gait, const Robot& robot);
 
 /// Loads a shared library of phase types through its exported
-/// `kleg_register_phases`. Errors name `where` (the `plugins` entry or --plugin).
+/// `kleg_register_phases`. Errors name `where` (the `plugins` entry or
+/// --plugin) and the library: one that cannot be loaded, has no entry point,
+/// throws from it or registers a type that exists already (built in or from
+/// another plugin). The same file under a second name registers once.
 void loadPhasePlugin(const std::string& path, const ConfigNode& where);
 void loadPhasePlugin(const std::string& path, const SourceLocation& where);
 

@@ -1,6 +1,7 @@
 #include "kleg/phases/phase_registry.h"
 
 #include <set>
+#include <stdexcept>
 
 #include "kleg/phases/flight_phase.h"
 #include "kleg/phases/stance_phase.h"
@@ -52,10 +53,19 @@ PhaseRegistry& PhaseRegistry::instance() {
 }
 
 void PhaseRegistry::add(const std::string& type, const std::string& summary, PhaseFactory factory) {
-  types_[type] = Registered{summary, std::move(factory)};
+  const auto found = types_.find(type);
+  if (found != types_.end())
+    throw std::invalid_argument("phase type '" + type + "' is already registered " +
+                                (found->second.plugin.empty() ? "(built in)" : "by plugin '" + found->second.plugin + "'"));
+  types_[type] = Registered{summary, std::move(factory), registering_};
 }
 
 bool PhaseRegistry::has(const std::string& type) const { return types_.count(type) > 0; }
+
+std::string PhaseRegistry::pluginOf(const std::string& type) const {
+  const auto found = types_.find(type);
+  return found == types_.end() ? "" : found->second.plugin;
+}
 
 std::unique_ptr<Phase> PhaseRegistry::create(const ConfigNode& node, const Robot& robot) const {
   const ConfigNode type_node = node["type"];
@@ -66,7 +76,14 @@ std::unique_ptr<Phase> PhaseRegistry::create(const ConfigNode& node, const Robot
     for (const auto& entry : types_) known += (known.empty() ? "" : ", ") + entry.first;
     type_node.fail("unknown phase type '" + type + "' (known: " + known + ")");
   }
-  return found->second.factory(node, robot);
+  try {
+    return found->second.factory(node, robot);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    if (found->second.plugin.empty()) throw;  // a bug in kleg, not in a plugin
+    type_node.fail("phase type '" + type + "' of plugin '" + found->second.plugin + "' failed: " + e.what());
+  }
 }
 
 std::vector<PhaseRegistry::Entry> PhaseRegistry::entries() const {

@@ -22,10 +22,14 @@ class PhaseRegistry {
  public:
   static PhaseRegistry& instance();
 
-  /// Registers a type; a second registration of a name replaces the first.
+  /// Registers a type; a name that is already registered (built in or by
+  /// another plugin) is a std::invalid_argument.
   void add(const std::string& type, const std::string& summary, PhaseFactory factory);
   bool has(const std::string& type) const;
-  /// Throws InputError naming the node's `type` key for an unknown type.
+  /// The plugin that registered `type`; "" for a built-in or unknown type.
+  std::string pluginOf(const std::string& type) const;
+  /// Throws InputError naming the node's `type` key for an unknown type, or
+  /// for whatever else a plugin's factory throws (naming the plugin).
   std::unique_ptr<Phase> create(const ConfigNode& node, const Robot& robot) const;
 
   struct Entry {
@@ -36,11 +40,16 @@ class PhaseRegistry {
 
  private:
   PhaseRegistry();
+  // The loader says which plugin's entry point is running.
+  friend void loadPhasePlugin(const std::string& path, const SourceLocation& where);
+
   struct Registered {
     std::string summary;
     PhaseFactory factory;
+    std::string plugin;  ///< "" for a built-in
   };
   std::map<std::string, Registered> types_;
+  std::string registering_;  ///< the plugin whose entry point runs
 };
 
 /// Reads the `duration` key of a phase entry (positive seconds).

@@ -4,6 +4,10 @@
 ///   extern "C" void kleg_register_phases(kleg::PhaseRegistry& registry) {
 ///     registry.add("my_phase", "what it does", [](const kleg::ConfigNode& node, const kleg::Robot& robot) {...});
 ///   }
+///
+/// A plugin adds types; it cannot replace one (a built-in or another
+/// plugin's). What its entry point, factories or phases throw is reported
+/// naming the plugin.
 
 namespace kleg {
 class PhaseRegistry;

@@ -14,6 +14,7 @@ namespace kleg {
 
 void loadPhasePlugin(const std::string& path, const SourceLocation& where) {
   static std::set<std::string> loaded;
+  static std::set<void*> libraries;  // one file under two names registers once
   if (loaded.count(path)) return;
   void* library = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (library == nullptr) {
@@ -26,7 +27,23 @@ void loadPhasePlugin(const std::string& path, const SourceLocation& where) {
     throw InputError(where, "plugins",
                      "'" + path + "' is not a kleg phase plugin: it has no " + kRegisterPhasesSymbol + " function");
   }
-  entry(PhaseRegistry::instance());
+  if (!libraries.insert(library).second) {
+    dlclose(library);
+    loaded.insert(path);
+    return;
+  }
+  PhaseRegistry& registry = PhaseRegistry::instance();
+  registry.registering_ = path;
+  try {
+    entry(registry);
+  } catch (const std::exception& e) {
+    registry.registering_.clear();
+    throw InputError(where, "plugins", "phase plugin '" + path + "' failed to register its phase types: " + e.what());
+  } catch (...) {
+    registry.registering_.clear();
+    throw InputError(where, "plugins", "phase plugin '" + path + "' threw while registering its phase types");
+  }
+  registry.registering_.clear();
   loaded.insert(path);
 }
 

@@ -176,8 +176,20 @@ PlanningProblem ProblemBuilder::finish() {
 
 PlanningProblem ProblemBuilder::assemble(std::shared_ptr<const Scenario> scenario, const Seed& seed) {
   ProblemBuilder builder(std::move(scenario), seed);
-  for (const PhaseSpan& span : builder.layout_.spans)
-    builder.scenario().gait.phases[static_cast<std::size_t>(span.index)]->contribute(span, builder);
+  const Gait& gait = builder.scenario().gait;
+  for (const PhaseSpan& span : builder.layout_.spans) {
+    const Phase& phase = *gait.phases[static_cast<std::size_t>(span.index)];
+    try {
+      phase.contribute(span, builder);
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception& e) {
+      const auto plugin = gait.type_plugins.find(phase.type());
+      throw std::runtime_error("phase " + std::to_string(span.index) + " (type '" + phase.type() + "'" +
+                               (plugin == gait.type_plugins.end() ? "" : " of plugin '" + plugin->second + "'") +
+                               ") failed to add its blocks: " + e.what());
+    }
+  }
   for (const auto& extend : seed.extensions) extend(builder);
   return builder.finish();
 }

@@ -3,6 +3,7 @@
 /// weights, planner and solver settings, validated and with defaults filled.
 
 #include <Eigen/Core>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -48,6 +49,9 @@ struct Task {
 struct Gait {
   double dt = 0.0;  ///< [s]
   std::vector<std::shared_ptr<const Phase>> phases;
+  /// The plugin that defined each phase type the gait uses from one, by
+  /// type, so that what a plugin's phase throws can name it.
+  std::map<std::string, std::string> type_plugins;
 
   double duration() const;
   int intervalCount() const;  ///< N = T/Δt

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <string>
 
@@ -186,6 +187,56 @@ TEST(PhasePlugin, TheJumpExamplePlansWithThePluginAndNeedsIt) {
   const RunResult unknown = launchKleg({"check", example});
   EXPECT_EQ(unknown.exit_status, kBadInputStatus) << unknown.output();
   EXPECT_NE(unknown.output().find("unknown phase type 'jump'"), std::string::npos) << unknown.output();
+}
+
+/// A scenario file in a fresh folder whose gait has one phase `entry`.
+std::string scenarioWithPhase(const std::string& entry) {
+  const std::filesystem::path folder = freshFolder("kleg_plugin_scenario");
+  const std::string path = (folder / "scenario.yaml").string();
+  std::ofstream(path) << quadrupedScenario(
+      "  dt: 0.05\n  phases:\n    - {type: stance, duration: 0.1}\n    - " + entry + "\n", "[0.0, 0.0]");
+  return path;
+}
+
+/// Exit 2 with one line that names every one of `parts`.
+void expectOneLineNaming(const RunResult& run, const std::vector<std::string>& parts) {
+  EXPECT_EQ(run.exit_status, kBadInputStatus) << run.output();
+  EXPECT_EQ(lineCount(run.output()), 1) << run.output();
+  for (const std::string& part : parts) EXPECT_NE(run.output().find(part), std::string::npos) << part << " in " << run.output();
+}
+
+TEST(PhasePlugin, APluginCannotReplaceABuiltInType) {
+  const std::string plugin = pluginPath("kleg_test_replacing_plugin");
+  ASSERT_TRUE(std::filesystem::exists(plugin)) << plugin << " is not built";
+  expectOneLineNaming(launchKleg({"list", "--plugin", plugin}), {plugin, "'stance'"});
+  expectOneLineNaming(launchKleg({"check", std::string(KLEG_EXAMPLES_DIR) + "/quadruped_trot.yaml", "--plugin", plugin}),
+                      {plugin, "'stance'"});
+}
+
+TEST(PhasePlugin, ThePluginLoadedTwiceUnderAnotherNameRegistersOnce) {
+  const std::filesystem::path folder = freshFolder("kleg_plugin_link");
+  const std::filesystem::path link = folder / "libjump_again.so";
+  std::filesystem::create_symlink(jumpPlugin(), link);
+  const RunResult run = launchKleg({"list", "--plugin", jumpPlugin(), "--plugin", link.string()});
+  EXPECT_EQ(run.exit_status, 0) << run.output();
+  std::filesystem::remove_all(folder);
+}
+
+TEST(PhasePlugin, AnExceptionInAPluginNamesThePlugin) {
+  const std::string failing = pluginPath("kleg_test_failing_registration_plugin");
+  const std::string throwing = pluginPath("kleg_test_throwing_plugin");
+  ASSERT_TRUE(std::filesystem::exists(failing)) << failing << " is not built";
+  ASSERT_TRUE(std::filesystem::exists(throwing)) << throwing << " is not built";
+  expectOneLineNaming(launchKleg({"list", "--plugin", failing}), {failing, "this plugin cannot register"});
+
+  const std::string bad_factory = scenarioWithPhase("{type: bad_factory, duration: 0.1}");
+  expectOneLineNaming(launchKleg({"check", bad_factory, "--plugin", throwing}),
+                      {bad_factory + ":14:", "gait.phases[1].type", throwing, "bad_factory fails to read its entry"});
+  const std::string bad_blocks = scenarioWithPhase("{type: bad_blocks, duration: 0.1}");
+  expectOneLineNaming(launchKleg({"check", bad_blocks, "--plugin", throwing}),
+                      {throwing, "'bad_blocks'", "bad_blocks fails to add its blocks"});
+  for (const std::string& path : {bad_factory, bad_blocks})
+    std::filesystem::remove_all(std::filesystem::path(path).parent_path());
 }
 
 }  // namespace
