@@ -64,7 +64,17 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    // One line, like every other refusal.
+    std::string message = e.what();
+    for (char& c : message)
+      if (c == '\n') c = ' ';
+    if (argc > 1 && argv[1][0] != '-' && app.get_subcommands().empty()) {
+      std::string known;
+      for (const CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; }))
+        known += (known.empty() ? "" : ", ") + command->get_name();
+      message = "unknown command '" + std::string(argv[1]) + "' (one of " + known + ")";
+    }
+    std::cerr << "kleg: " << message << " (kleg --help for usage)\n";
     return kBadInput;
   }
 

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -75,22 +76,45 @@ bool runPlotScript(const std::vector<std::string>& arguments) {
   for (auto& a : argv_storage) argv.push_back(a.data());
   argv.push_back(nullptr);
   std::cout << std::flush;
+  // The script's stderr comes through kleg, so that a failure it does not
+  // explain still gets a line.
+  int err[2];
+  if (pipe(err) != 0) {
+    std::cerr << "kleg: plots skipped: cannot start " << interpreter << "\n";
+    return false;
+  }
   const pid_t child = fork();
   if (child == 0) {
+    close(err[0]);
+    dup2(err[1], 2);
     execv(interpreter.c_str(), argv.data());
     _exit(127);
   }
+  close(err[1]);
+  std::string said;
+  char buffer[4096];
+  for (ssize_t got; (got = read(err[0], buffer, sizeof buffer)) != 0;) {
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) break;
+    said.append(buffer, static_cast<std::size_t>(got));
+  }
+  close(err[0]);
+  std::cerr << said << std::flush;
   int status = 0;
   if (child < 0 || waitpid(child, &status, 0) < 0) {
     std::cerr << "kleg: plots skipped: cannot start " << interpreter << "\n";
     return false;
   }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
-      std::cerr << "kleg: plots skipped: cannot run " << interpreter << "\n";
-    return false;
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return true;
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
+    std::cerr << "kleg: plots skipped: cannot run " << interpreter << "\n";
+  } else if (said.empty()) {
+    std::cerr << "kleg: plots not drawn: " << interpreter << " " << script
+              << (WIFEXITED(status) ? " exited with status " + std::to_string(WEXITSTATUS(status))
+                                    : " was ended by signal " + std::to_string(WTERMSIG(status)))
+              << " and said nothing\n";
   }
-  return true;
+  return false;
 }
 
 }  // namespace kleg::cli
