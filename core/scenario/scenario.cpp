@@ -6,6 +6,7 @@
 #include <set>
 
 #include "kleg/core/input/limits.h"
+#include "kleg/core/input/utf8.h"
 #include "kleg/core/problem/phase.h"
 #include "kleg/core/terrain/terrain_registry.h"
 
@@ -210,7 +211,7 @@ Scenario parseScenario(const ConfigNode& root) {
   Scenario s;
   s.file = root.file();
   s.source = std::make_shared<const ConfigNode>(root);
-  s.name = root.text("name", fileStem(root.file()));
+  s.name = root.text("name", printableUtf8(fileStem(root.file())));  // the name goes into JSON
   if (root.has("plugins")) {
     const ConfigNode list = root["plugins"];
     for (std::size_t i = 0; i < list.size(); ++i) {

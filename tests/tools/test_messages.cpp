@@ -96,6 +96,13 @@ TEST_F(MessageFiles, APlotThatCannotBeDrawnSaysWhy) {
   expectRefusal(launchKleg({"plot", solution.string(), "--out", (folder_ / "plots").string()}, options), "plot");
 }
 
+TEST_F(MessageFiles, AFileNameThatIsNotUtf8NamesThePlanInUtf8) {
+  const fs::path scenario = write("caf\xe9.yaml", smallTrot(0.1));
+  const RunResult run = launchKleg({"plan", scenario.string(), "--out", (folder_ / "out").string(), "--no-plots", "--quiet"});
+  EXPECT_EQ(run.exit_status, 0) << run.output();
+  EXPECT_NE(readText(folder_ / "out" / "solution.json").find("\"scenario\": \"caf?\""), std::string::npos);
+}
+
 /// `kleg check` on `path` refuses it (one line naming `part`) within `seconds`.
 double expectQuickRefusal(const fs::path& path, const std::string& part, double seconds = 5.0) {
   const RunResult run = launchKleg({"check", path.string()});
