@@ -263,14 +263,18 @@ void checkPushesAct(const Scenario& s) {
   }
 }
 
-ConfigNode readScenarioFile(const std::string& path, const std::vector<std::string>& overrides) {
-  ConfigNode root = ConfigNode::loadFile(path);
+void applyOverrides(ConfigNode& root, const std::vector<std::string>& overrides) {
   for (const std::string& item : overrides) {
     const auto eq = item.find('=');
     if (eq == std::string::npos || eq == 0)
-      throw InputError({"--set", 0}, item, "expected key=value");
+      throw InputError({"--set " + printableUtf8(item), 0}, "", "expected key=value");
     root.override(item.substr(0, eq), item.substr(eq + 1));
   }
+}
+
+ConfigNode readScenarioFile(const std::string& path, const std::vector<std::string>& overrides) {
+  ConfigNode root = ConfigNode::loadFile(path);
+  applyOverrides(root, overrides);
   return root;
 }
 

@@ -100,6 +100,8 @@ Scenario parseScenario(const ConfigNode& root);
 /// Once the gait is built: every push acts on at least one interval, else an
 /// InputError names its start (after the horizon) or duration.
 void checkPushesAct(const Scenario& scenario);
+/// Applies "key=value" items (--set) in order; InputError names the item.
+void applyOverrides(ConfigNode& root, const std::vector<std::string>& overrides);
 /// Reads the file and applies "key=value" overrides.
 ConfigNode readScenarioFile(const std::string& path, const std::vector<std::string>& overrides = {});
 

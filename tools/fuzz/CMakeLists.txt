@@ -1,4 +1,5 @@
-# The libFuzzer target for the scenario loader (tools/ci/fuzz.sh runs it).
+# The libFuzzer targets for the scenario loader and the other inputs
+# (tools/ci/fuzz.sh runs them).
 # Configure with -DKLEG_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++; on Debian 12:
 # apt-get install clang libclang-rt-14-dev.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -19,8 +20,11 @@ target_include_directories(kleg_fuzz_core SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(kleg_fuzz_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json ${OMPL_LIBRARIES}
   ${CMAKE_DL_LIBS})
 
-add_executable(fuzz_scenario fuzz_scenario.cpp)
-target_compile_options(fuzz_scenario PRIVATE ${KLEG_FUZZ_FLAGS} -fsanitize=fuzzer)
-target_link_options(fuzz_scenario PRIVATE ${KLEG_FUZZ_FLAGS} -fsanitize=fuzzer)
-target_link_libraries(fuzz_scenario PRIVATE kleg_fuzz_core)
-target_compile_definitions(fuzz_scenario PRIVATE KLEG_FUZZ_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/corpus/bad")
+# fuzz_scenario reads scenario files; fuzz_inputs heightmaps and --set items.
+foreach(target fuzz_scenario fuzz_inputs)
+  add_executable(${target} ${target}.cpp)
+  target_compile_options(${target} PRIVATE ${KLEG_FUZZ_FLAGS} -fsanitize=fuzzer)
+  target_link_options(${target} PRIVATE ${KLEG_FUZZ_FLAGS} -fsanitize=fuzzer)
+  target_link_libraries(${target} PRIVATE kleg_fuzz_core)
+  target_compile_definitions(${target} PRIVATE KLEG_FUZZ_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/corpus/bad")
+endforeach()
