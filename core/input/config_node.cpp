@@ -200,6 +200,9 @@ void ConfigNode::override(const std::string& dotted_path, const std::string& yam
   }
   const std::string& key = keys.back();
 
+  if (yaml_value.size() > limits::kScenarioBytes)
+    throw InputError(where, key, "the value has " + std::to_string(yaml_value.size()) + " bytes, more than the " +
+                                     std::to_string(limits::kScenarioBytes) + " a scenario file may have");
   screenYaml(yaml_value, where.file, key, false);
   YAML::Node value;
   try {

@@ -25,9 +25,10 @@ class ConfigNode {
 
   /// Replaces (or adds) the value at a dotted path below this node (the
   /// root), e.g. "solver.name" or "robot.legs.0.range", with `yaml_value`
-  /// parsed as YAML. The mappings and lists on the path are copied first, so
-  /// that a node shared through an alias changes in this place only. Errors
-  /// in what it wrote are reported against "--set path".
+  /// parsed as YAML (at most limits::kScenarioBytes of it). The mappings and
+  /// lists on the path are copied first, so that a node shared through an
+  /// alias changes in this place only. Errors in what it wrote are reported
+  /// against "--set path".
   void override(const std::string& dotted_path, const std::string& yaml_value);
 
   const std::string& file() const;

@@ -154,6 +154,15 @@ TEST(ConfigNodeOverride, AValueOfSeveralDocumentsIsRefused) {
   EXPECT_THROW(root.override("robot.mass", "\"\xff\""), InputError);
 }
 
+TEST(ConfigNodeOverride, AValueOverOneMebibyteIsRefused) {
+  ConfigNode root = load("robot: {mass: 1}\n");
+  const InputError e = errorOf([&] { root.override("name", std::string((1 << 20) + 1, 'a')); });
+  EXPECT_EQ(e.where().file, "--set name") << e.what();
+  EXPECT_NE(std::string(e.what()).find("1048576"), std::string::npos) << e.what();
+  root.override("name", std::string(1 << 20, 'a'));
+  EXPECT_EQ(root["name"].asText().size(), 1u << 20);
+}
+
 TEST(ConfigNodeOverride, AnUnknownKeyFromTheCommandLineIsBlamedOnIt) {
   ConfigNode root = load("robot: {mass: 1}\n");
   root.override("robot.masss", "2");
