@@ -1,6 +1,5 @@
 #include "kleg/phases/gait_builder.h"
 
-#include <cstdio>
 #include <numeric>
 #include <string>
 
@@ -17,17 +16,11 @@ using limits::kVariables;
 
 std::string limitText(long long limit) { return std::to_string(limit); }
 
-std::string secondsText(double seconds) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g s", seconds);
-  return text;
-}
-
 /// duration/dt as a count that fits an int, or the InputError on gait.dt.
 void checkIntervalsOf(double duration, const ConfigNode& dt_node) {
   const double ratio = duration / dt_node.asNumber();
   if (!(ratio <= static_cast<double>(kIntervals)))
-    dt_node.fail("a phase of " + secondsText(duration) + " at this dt has more than " +
+    dt_node.fail("a phase of " + quantityText(duration, "s") + " at this dt has more than " +
                  limitText(kIntervals) + " intervals, the largest horizon kleg assembles");
 }
 
@@ -112,14 +105,15 @@ Gait buildGait(const ConfigNode& node, const Robot& robot) {
       if (!pattern.has(key)) continue;
       const double duration = pattern[key].asNumber();
       if (duration > 0.0 && wholeIntervals(duration, gait.dt) < 0)
-        pattern[key].fail("the " + type + " pattern's " + key + " of " + secondsText(duration) +
-                          " is not a whole multiple of dt = " + secondsText(gait.dt));
+        pattern[key].fail("the " + type + " pattern's " + key + " of " + quantityText(duration, "s") +
+                          " is not a whole multiple of dt = " + quantityText(gait.dt, "s"));
     }
     for (const auto& phase : gait.phases) {
       checkIntervalsOf(phase->duration(), dt_node);
       if (phase->intervalCount(gait.dt) < 0)
         pattern.fail("the " + type + " pattern makes a " + phase->type() + " phase of " +
-                     secondsText(phase->duration()) + ", not a whole multiple of dt = " + secondsText(gait.dt) +
+                     quantityText(phase->duration(), "s") + ", not a whole multiple of dt = " +
+                     quantityText(gait.dt, "s") +
                      (pattern.has("settle") ? "" : " (settle not given: the default applies)"));
     }
     checkContact(gait, robot.legCount(), pattern);

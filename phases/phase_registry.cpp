@@ -55,8 +55,9 @@ PhaseRegistry& PhaseRegistry::instance() {
 void PhaseRegistry::add(const std::string& type, const std::string& summary, PhaseFactory factory) {
   const auto found = types_.find(type);
   if (found != types_.end())
-    throw std::invalid_argument("phase type '" + type + "' is already registered " +
-                                (found->second.plugin.empty() ? "(built in)" : "by plugin '" + found->second.plugin + "'"));
+    throw std::invalid_argument(
+        "phase type '" + type + "' is already registered " +
+        (found->second.plugin.empty() ? "(built in)" : "by plugin '" + found->second.plugin + "'"));
   types_[type] = Registered{summary, std::move(factory), registering_};
 }
 

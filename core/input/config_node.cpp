@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <set>
 #include <sstream>
@@ -405,38 +404,28 @@ double ConfigNode::nonNegative() const {
   return value;
 }
 
-namespace {
-
-std::string quantity(double value, const std::string& unit) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return unit.empty() ? text : std::string(text) + " " + unit;
-}
-
-}  // namespace
-
 double ConfigNode::positive(double most, const std::string& unit) const {
   const double value = positive();
-  if (value > most) fail("must be at most " + quantity(most, unit));
+  if (value > most) fail("must be at most " + quantityText(most, unit));
   return value;
 }
 
 double ConfigNode::nonNegative(double most, const std::string& unit) const {
   const double value = nonNegative();
-  if (value > most) fail("must be at most " + quantity(most, unit));
+  if (value > most) fail("must be at most " + quantityText(most, unit));
   return value;
 }
 
 double ConfigNode::within(double least, double most, const std::string& unit) const {
   const double value = asNumber();
   if (value < least || value > most)
-    fail("must be between " + quantity(least, "") + " and " + quantity(most, unit));
+    fail("must be between " + quantityText(least, "") + " and " + quantityText(most, unit));
   return value;
 }
 
 double ConfigNode::magnitude(double most, const std::string& unit) const {
   const double value = asNumber();
-  if (std::abs(value) > most) fail("must be within ±" + quantity(most, unit));
+  if (std::abs(value) > most) fail("must be within ±" + quantityText(most, unit));
   return value;
 }
 

@@ -1,6 +1,15 @@
 #include "kleg/core/input/error.h"
 
+#include <cstdio>
+
 namespace kleg {
+
+std::string quantityText(double value, const std::string& unit) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return unit.empty() ? text : std::string(text) + " " + unit;
+}
+
 namespace {
 
 std::string formatInputError(const SourceLocation& where, const std::string& key,

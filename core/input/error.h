@@ -13,6 +13,9 @@ struct SourceLocation {
   int line = 0;
 };
 
+/// A number as messages write it, %g with its unit: "0.05 s", "10000 m", "10".
+std::string quantityText(double value, const std::string& unit = "");
+
 /// Bad input: printed as one line "file:line: key: message", exit status 2.
 class InputError : public std::runtime_error {
  public:

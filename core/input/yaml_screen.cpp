@@ -135,10 +135,12 @@ void screenYaml(const std::string& text, const std::string& source, const std::s
   }
   // Outside every value: in a comment, a tag or an anchor name.
   const std::size_t bad = invalidUtf8(text);
-  if (bad != std::string::npos)
-    throw InputError({source, lines ? 1 + static_cast<int>(std::count(text.begin(), text.begin() + bad, '\n')) : 0}, key,
+  if (bad != std::string::npos) {
+    const int line = lines ? 1 + static_cast<int>(std::count(text.begin(), text.begin() + bad, '\n')) : 0;
+    throw InputError({source, line}, key,
                      "not UTF-8 text (byte " + byteText(static_cast<unsigned char>(text[bad])) +
                          "); a scenario is UTF-8");
+  }
 }
 
 }  // namespace kleg

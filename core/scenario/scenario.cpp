@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <set>
 
 #include "kleg/core/input/limits.h"
@@ -18,12 +17,6 @@ std::string fileStem(const std::string& path) {
   std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
   const auto dot = base.find_last_of('.');
   return dot == std::string::npos || dot == 0 ? base : base.substr(0, dot);
-}
-
-std::string seconds(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g s", value);
-  return text;
 }
 
 /// A place in the plane [m].
@@ -255,10 +248,12 @@ void checkPushesAct(const Scenario& s) {
     for (int k = k0; k <= std::min(N - 1, k0 + 2); ++k) acts = acts || push.actsAt((k + 0.5) * dt);
     if (acts) continue;
     if (push.start > last)
-      nodes[i]["start"].fail("the push starts at " + seconds(push.start) + ", after the last interval of the " +
-                             seconds(s.gait.duration()) + " horizon (each acts at its midpoint): it would do nothing");
-    nodes[i]["duration"].fail("the push from " + seconds(push.start) + " to " + seconds(push.start + push.duration) +
-                              " covers no interval midpoint of the horizon (dt " + seconds(dt) +
+      nodes[i]["start"].fail("the push starts at " + quantityText(push.start, "s") +
+                             ", after the last interval of the " + quantityText(s.gait.duration(), "s") +
+                             " horizon (each acts at its midpoint): it would do nothing");
+    nodes[i]["duration"].fail("the push from " + quantityText(push.start, "s") + " to " +
+                              quantityText(push.start + push.duration, "s") +
+                              " covers no interval midpoint of the horizon (dt " + quantityText(dt, "s") +
                               "): it would do nothing");
   }
 }

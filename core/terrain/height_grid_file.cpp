@@ -3,7 +3,6 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <string_view>
 
 #include "kleg/core/input/input_file.h"
@@ -51,12 +50,6 @@ void checkSize(const GridSamples& grid, const FileErrors& errors) {
                        std::to_string(grid.cols));
 }
 
-std::string numberText(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", value);
-  return text;
-}
-
 /// Heights are values × scale, within ±limits::kCoordinate.
 GridSamples readCsv(std::string_view text, double scale, const FileErrors& errors) {
   GridSamples grid;
@@ -78,8 +71,9 @@ GridSamples readCsv(std::string_view text, double scale, const FileErrors& error
       field_begin = comma + 1;
       const int column = static_cast<int>(row.size()) + 1;
       if (value.empty())
-        errors.fail(line_number, comma == content.size() && column > 1 ? "empty value after the last comma"
-                                                                       : "empty value in column " + std::to_string(column));
+        errors.fail(line_number, comma == content.size() && column > 1
+                                     ? "empty value after the last comma"
+                                     : "empty value in column " + std::to_string(column));
       double number = 0.0;
       const char* stop_at = value.data() + value.size();
       const auto [stop, status] = std::from_chars(value.data(), stop_at, number);
@@ -87,8 +81,9 @@ GridSamples readCsv(std::string_view text, double scale, const FileErrors& error
       if (status != std::errc() || stop != stop_at) errors.fail(line_number, shown + " is not a number");
       if (!std::isfinite(number)) errors.fail(line_number, shown + " is not a finite number");
       if (!(std::abs(number * scale) <= limits::kCoordinate))
-        errors.fail(line_number, shown + (scale == 1.0 ? "" : " × scale " + numberText(scale)) +
-                                     " is a height beyond the ±" + numberText(limits::kCoordinate) + " m kleg accepts");
+        errors.fail(line_number, shown + (scale == 1.0 ? "" : " × scale " + quantityText(scale)) +
+                                     " is a height beyond the ±" + quantityText(limits::kCoordinate, "m") +
+                                     " kleg accepts");
       row.push_back(number);
       if (static_cast<long long>(grid.values.size() + row.size()) > limits::kGridSamples)
         errors.fail(line_number, "the heightmap has more than the " + samplesText() + " kleg reads");

@@ -106,9 +106,8 @@ std::unique_ptr<Terrain> HeightmapTerrain::fromConfig(const ConfigNode& node) {
     if (!node.has("scale")) node.fail("scale (m per grey level) is required for a PGM heightmap");
     const double highest = *std::max_element(samples.values.begin(), samples.values.end());
     if (highest * scale > limits::kCoordinate)
-      node["scale"].fail("lifts grey level " + std::to_string(static_cast<long long>(highest)) + " of '" + path +
-                         "' beyond the " + std::to_string(static_cast<long long>(limits::kCoordinate)) +
-                         " m a height may have");
+      node["scale"].fail("lifts grey level " + quantityText(highest) + " of '" + path + "' beyond the " +
+                         quantityText(limits::kCoordinate, "m") + " a height may have");
   }
 
   grid.rows = samples.rows;

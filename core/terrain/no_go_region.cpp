@@ -126,8 +126,9 @@ std::vector<NoGoRegion> loadNoGoRegions(const ConfigNode& environment) {
   const auto count = [&](std::size_t more, const ConfigNode& node) {
     vertices += more;
     if (vertices > static_cast<std::size_t>(limits::kNoGoVertices))
-      node.fail("the no-go regions have " + std::to_string(vertices) + " vertices so far (a circle counts one); at most " +
-                std::to_string(limits::kNoGoVertices) + " in all are accepted");
+      node.fail("the no-go regions have " + std::to_string(vertices) +
+                " vertices so far (a circle counts one); at most " + std::to_string(limits::kNoGoVertices) +
+                " in all are accepted");
   };
   for (std::size_t i = 0; i < list.size(); ++i) {
     const ConfigNode entry = list[i];
@@ -143,7 +144,8 @@ std::vector<NoGoRegion> loadNoGoRegions(const ConfigNode& environment) {
       const ConfigNode polygon = entry["polygon"];
       count(polygon.size(), polygon);
       std::vector<Eigen::Vector2d> corners;
-      for (std::size_t k = 0; k < polygon.size(); ++k) corners.emplace_back(polygon[k].asVector(2, limits::kCoordinate, "m"));
+      for (std::size_t k = 0; k < polygon.size(); ++k)
+        corners.emplace_back(polygon[k].asVector(2, limits::kCoordinate, "m"));
       const std::string problem = NoGoRegion::polygonProblem(corners);
       if (!problem.empty()) polygon.fail(problem);
       regions.push_back(NoGoRegion::polygon(std::move(corners)));

@@ -46,8 +46,8 @@ TEST(ConfigNodeTags, ATaggedStringIsText) {
 }
 
 std::string nested(int depth) {
-  return "name: " + std::string(static_cast<std::size_t>(depth), '[') + std::string(static_cast<std::size_t>(depth), ']') +
-         "\n";
+  const std::size_t n = static_cast<std::size_t>(depth);
+  return "name: " + std::string(n, '[') + std::string(n, ']') + "\n";
 }
 
 TEST(ConfigNodeNesting, TooDeepIsRefusedNamingTheLimit) {

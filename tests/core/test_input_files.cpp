@@ -78,9 +78,11 @@ TEST_F(InputFiles, ADeviceIsRefusedWithoutReadingIt) {
 }
 
 TEST_F(InputFiles, AScenarioOverOneMebibyteIsRefusedBeforeItIsRead) {
-  EXPECT_TRUE(has(loadError(sparse("big.yaml", (1 << 20) + 1)), "more than the 1048576 bytes")) << loadError(folder_ / "big.yaml");
+  const std::string over = loadError(sparse("big.yaml", (1 << 20) + 1));
+  EXPECT_TRUE(has(over, "more than the 1048576 bytes")) << over;
   // At the limit it is read (and found to be no YAML mapping).
-  EXPECT_FALSE(has(loadError(sparse("edge.yaml", 1 << 20)), "bytes")) << loadError(folder_ / "edge.yaml");
+  const std::string at = loadError(sparse("edge.yaml", 1 << 20));
+  EXPECT_FALSE(has(at, "bytes")) << at;
 }
 
 /// The message of loading a heightmap terrain that names `file`.

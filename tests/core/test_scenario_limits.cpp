@@ -60,7 +60,8 @@ std::string polygon(int n, double x) {
   std::string text = "[";
   for (int k = 0; k < n; ++k) {
     const double a = 2.0 * M_PI * k / n;
-    text += (k ? ", [" : "[") + std::to_string(x + 0.5 * std::cos(a)) + ", " + std::to_string(3.0 + 0.5 * std::sin(a)) + "]";
+    text += (k ? ", [" : "[") + std::to_string(x + 0.5 * std::cos(a)) + ", " +
+            std::to_string(3.0 + 0.5 * std::sin(a)) + "]";
   }
   return text + "]";
 }

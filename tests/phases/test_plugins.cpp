@@ -202,15 +202,16 @@ std::string scenarioWithPhase(const std::string& entry) {
 void expectOneLineNaming(const RunResult& run, const std::vector<std::string>& parts) {
   EXPECT_EQ(run.exit_status, kBadInputStatus) << run.output();
   EXPECT_EQ(lineCount(run.output()), 1) << run.output();
-  for (const std::string& part : parts) EXPECT_NE(run.output().find(part), std::string::npos) << part << " in " << run.output();
+  for (const std::string& part : parts)
+    EXPECT_NE(run.output().find(part), std::string::npos) << part << " in " << run.output();
 }
 
 TEST(PhasePlugin, APluginCannotReplaceABuiltInType) {
   const std::string plugin = pluginPath("kleg_test_replacing_plugin");
   ASSERT_TRUE(std::filesystem::exists(plugin)) << plugin << " is not built";
   expectOneLineNaming(launchKleg({"list", "--plugin", plugin}), {plugin, "'stance'"});
-  expectOneLineNaming(launchKleg({"check", std::string(KLEG_EXAMPLES_DIR) + "/quadruped_trot.yaml", "--plugin", plugin}),
-                      {plugin, "'stance'"});
+  const std::string trot = std::string(KLEG_EXAMPLES_DIR) + "/quadruped_trot.yaml";
+  expectOneLineNaming(launchKleg({"check", trot, "--plugin", plugin}), {plugin, "'stance'"});
 }
 
 TEST(PhasePlugin, ThePluginLoadedTwiceUnderAnotherNameRegistersOnce) {

@@ -33,8 +33,9 @@ void expectRefusal(const RunResult& run, const std::string& start, const std::st
 }
 
 TEST(Messages, UsageErrorsAreOneLineWithThePrefix) {
-  for (const std::vector<std::string>& arguments :
-       std::vector<std::vector<std::string>>{{}, {"check"}, {"frobnicate"}, {"check", kTrot, "--bogus"}, {"plan", "--out"}}) {
+  const std::vector<std::vector<std::string>> usages = {
+      {}, {"check"}, {"frobnicate"}, {"check", kTrot, "--bogus"}, {"plan", "--out"}};
+  for (const std::vector<std::string>& arguments : usages) {
     std::string shown;
     for (const std::string& a : arguments) shown += " " + a;
     SCOPED_TRACE("kleg" + shown);
@@ -98,7 +99,8 @@ TEST_F(MessageFiles, APlotThatCannotBeDrawnSaysWhy) {
 
 TEST_F(MessageFiles, AFileNameThatIsNotUtf8NamesThePlanInUtf8) {
   const fs::path scenario = write("caf\xe9.yaml", smallTrot(0.1));
-  const RunResult run = launchKleg({"plan", scenario.string(), "--out", (folder_ / "out").string(), "--no-plots", "--quiet"});
+  const RunResult run =
+      launchKleg({"plan", scenario.string(), "--out", (folder_ / "out").string(), "--no-plots", "--quiet"});
   EXPECT_EQ(run.exit_status, 0) << run.output();
   EXPECT_NE(readText(folder_ / "out" / "solution.json").find("\"scenario\": \"caf?\""), std::string::npos);
 }
@@ -117,14 +119,19 @@ std::string smallScenario(const std::string& rest) {
   return quadrupedRobot() + "task: {start: [0.0, 0.0], goal: [0.3, 0.0]}\n" + rest;
 }
 
+/// A small scenario on a heightmap from `file`.
+std::string onHeightmap(const std::string& file, double resolution) {
+  return smallScenario("environment: {terrain: {type: heightmap, file: " + file +
+                       ", resolution: " + std::to_string(resolution) +
+                       "}}\ngait: {dt: 0.1, phases: [{type: stance, duration: 0.2}]}\n");
+}
+
 TEST_F(MessageFiles, TheLargestInputsAreRefusedQuickly) {
   // A scenario file of 1 MiB + 1 and a heightmap of 64 MiB + 1 (sparse).
   fs::resize_file(write("big.yaml", ""), (1 << 20) + 1);
   expectQuickRefusal(folder_ / "big.yaml", "1048576");
   fs::resize_file(write("big.csv", ""), (64ULL << 20) + 1);
-  const fs::path big_csv = write("big_heightmap.yaml", smallScenario("environment: {terrain: {type: heightmap, file: big.csv, "
-                                                                     "resolution: 0.1}}\ngait: {dt: 0.1, phases: [{type: stance, duration: 0.2}]}\n"));
-  expectQuickRefusal(big_csv, "67108864");
+  expectQuickRefusal(write("big_heightmap.yaml", onHeightmap("big.csv", 0.1)), "67108864");
 
   // 50 001 phases by alias, in under 1 MiB.
   std::string phases = "gait:\n  dt: 0.01\n  phases:\n    - &p {type: stance, duration: 0.01}\n";
@@ -150,9 +157,7 @@ TEST_F(MessageFiles, TheLargestInputsAreRefusedQuickly) {
     for (int c = 0; c < 2048; ++c) row += c ? ",0" : "0";
     for (int r = 0; r < 2049; ++r) csv << row << "\n";
   }
-  expectQuickRefusal(write("many_samples.yaml", smallScenario("environment: {terrain: {type: heightmap, file: many.csv, "
-                                                              "resolution: 0.01}}\ngait: {dt: 0.1, phases: [{type: stance, duration: 0.2}]}\n")),
-                     "4194304 samples");
+  expectQuickRefusal(write("many_samples.yaml", onHeightmap("many.csv", 0.01)), "4194304 samples");
 
   // Lists nested 100 000 deep.
   expectQuickRefusal(write("deep.yaml", "name: " + std::string(100000, '[') + std::string(100000, ']') + "\n"),
