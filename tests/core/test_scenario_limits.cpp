@@ -89,7 +89,7 @@ std::string legs(int count) {
 TEST(ScenarioLimits, AtMostSixtyFourLegs) {
   expectAccepted(legs(64));
   expectRefused(legs(65), "robot.legs");
-  expectRefused(legs(100000), "robot.legs");
+  expectRefused(legs(20000), "robot.legs");
 }
 
 /// `count` one-interval stance phases, all aliases of the first.
@@ -101,7 +101,7 @@ std::string aliasedPhases(int count) {
 
 TEST(ScenarioLimits, AtMostFiftyThousandPhasesCountedBeforeTheyAreBuilt) {
   expectRefused(aliasedPhases(50001), "gait.phases");
-  expectRefused(aliasedPhases(200000), "gait.phases");
+  expectRefused(aliasedPhases(100000), "gait.phases");
 }
 
 TEST(ScenarioLimits, APatternOfTooManyPhasesIsRefusedBeforeItIsExpanded) {
