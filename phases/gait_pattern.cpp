@@ -98,6 +98,12 @@ std::vector<GaitPatternInfo> gaitPatterns() {
   };
 }
 
+std::size_t stepsPerCycle(const std::string& type, int K) {
+  std::vector<int> order(static_cast<std::size_t>(std::max(K, 0)));
+  std::iota(order.begin(), order.end(), 0);
+  return cycleSteps(type, K, order).size();
+}
+
 std::vector<std::shared_ptr<const Phase>> expandGaitPattern(const ConfigNode& pattern, int K) {
   pattern.allowOnly({"type", "cycles", "swing", "stance", "settle", "order"});
   const ConfigNode type_node = pattern["type"];

@@ -24,5 +24,10 @@ std::vector<GaitPatternInfo> gaitPatterns();
 /// that does not fit K is an InputError naming the pattern and K.
 std::vector<std::shared_ptr<const Phase>> expandGaitPattern(const ConfigNode& pattern, int leg_count);
 
+/// The airborne steps in one cycle of pattern `type` for K legs (a wave: K),
+/// so that a pattern's size can be checked before it is expanded; 0 for an
+/// unknown type.
+std::size_t stepsPerCycle(const std::string& type, int leg_count);
+
 
 }  // namespace kleg

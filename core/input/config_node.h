@@ -17,14 +17,18 @@ namespace kleg {
 
 class ConfigNode {
  public:
-  /// Parses a YAML file; its root must be a mapping.
+  /// Parses a YAML file of at most limits::kScenarioBytes; its root must be a mapping.
   static ConfigNode loadFile(const std::string& path);
-  /// Parses YAML text as if it were the file `file` (for tests and fuzzing).
+  /// Parses YAML text as if it were the file `file`: one document, UTF-8,
+  /// nested at most limits::kYamlDepth deep.
   static ConfigNode loadString(const std::string& text, const std::string& file);
 
-  /// Replaces (or adds) the value at a dotted path, e.g. "solver.name" or
-  /// "robot.legs.0.range", with `yaml_value` parsed as YAML. Errors in it are
-  /// reported against "--set path".
+  /// Replaces (or adds) the value at a dotted path below this node (the
+  /// root), e.g. "solver.name" or "robot.legs.0.range", with `yaml_value`
+  /// parsed as YAML (at most limits::kScenarioBytes of it). The mappings and
+  /// lists on the path are copied first, so that a node shared through an
+  /// alias changes in this place only. Errors in what it wrote are reported
+  /// against "--set path".
   void override(const std::string& dotted_path, const std::string& yaml_value);
 
   const std::string& file() const;
@@ -40,10 +44,13 @@ class ConfigNode {
   bool isMap() const;
   bool isSequence() const;
   bool isScalar() const;
+  bool isNull() const;  ///< missing, or written without a value
 
   // Mappings.
+  /// Whether the key is written, even without a value.
   bool has(const std::string& name) const;
-  ConfigNode operator[](const std::string& name) const;  ///< required child
+  /// The child; an error when it is missing or has no value (at its own line).
+  ConfigNode operator[](const std::string& name) const;
   /// Rejects any key not in `allowed`.
   void allowOnly(std::initializer_list<const char*> allowed) const;
   void allowOnly(const std::vector<std::string>& allowed) const;
@@ -66,9 +73,15 @@ class ConfigNode {
   bool boolean(const std::string& name, bool fallback) const;
   std::string text(const std::string& name, const std::string& fallback) const;
 
-  // Value checks that name this node.
+  // Value checks that name this node; `unit` ("m", "N") is for the message.
   double positive() const;     ///< asNumber() > 0
   double nonNegative() const;  ///< asNumber() >= 0
+  double positive(double most, const std::string& unit) const;     ///< 0 < asNumber() <= most
+  double nonNegative(double most, const std::string& unit) const;  ///< 0 <= asNumber() <= most
+  double within(double least, double most, const std::string& unit) const;  ///< least <= asNumber() <= most
+  double magnitude(double most, const std::string& unit) const;    ///< |asNumber()| <= most
+  /// asVector with every entry's magnitude at most `most`.
+  Eigen::VectorXd asVector(int expected_size, double most, const std::string& unit) const;
 
   [[noreturn]] void fail(const std::string& message) const;
 
@@ -76,6 +89,8 @@ class ConfigNode {
 
  private:
   ConfigNode(std::shared_ptr<Data> document, std::shared_ptr<void> node, std::string key);
+  /// The child `name`, null or not; false when there is no such key.
+  bool child(const std::string& name, ConfigNode& out) const;
 
   std::shared_ptr<Data> document_;
   std::shared_ptr<void> node_;  // a YAML::Node

@@ -17,7 +17,7 @@ namespace {
 Eigen::Vector3d externalForceOn(const Environment& env, double t_mid) {
   Eigen::Vector3d total = Eigen::Vector3d::Zero();
   for (const ExternalPush& push : env.external_forces)
-    if (t_mid >= push.start && t_mid < push.start + push.duration) total += push.force;
+    if (push.actsAt(t_mid)) total += push.force;
   return total;
 }
 
@@ -213,8 +213,20 @@ PlanningProblem ProblemBuilder::finish() {
 PlanningProblem ProblemBuilder::assemble(std::shared_ptr<const Scenario> scenario, std::vector<PhaseSpan> spans,
                                          std::shared_ptr<const ContactSchedule> schedule, const Seed& seed) {
   ProblemBuilder builder(std::move(scenario), std::move(spans), std::move(schedule), seed);
-  for (const PhaseSpan& span : builder.layout_.spans)
-    builder.scenario().gait.phases[static_cast<std::size_t>(span.index)]->contribute(span, builder);
+  const Gait& gait = builder.scenario().gait;
+  for (const PhaseSpan& span : builder.layout_.spans) {
+    const Phase& phase = *gait.phases[static_cast<std::size_t>(span.index)];
+    try {
+      phase.contribute(span, builder);
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception& e) {
+      const auto plugin = gait.type_plugins.find(phase.type());
+      throw std::runtime_error("phase " + std::to_string(span.index) + " (type '" + phase.type() + "'" +
+                               (plugin == gait.type_plugins.end() ? "" : " of plugin '" + plugin->second + "'") +
+                               ") failed to add its blocks: " + e.what());
+    }
+  }
   builder.addFootholdRegions(seed);
   builder.addCorridor(seed);
   return builder.finish();

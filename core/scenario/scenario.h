@@ -3,6 +3,7 @@
 /// weights, planner and solver settings, validated and with defaults filled.
 
 #include <Eigen/Core>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,6 +23,9 @@ struct ExternalPush {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();  ///< [N]
   double start = 0.0;                               ///< [s]
   double duration = kInfinity;                      ///< [s]
+
+  /// Whether it acts at time t [s]; an interval feels it at its midpoint.
+  bool actsAt(double t) const { return t >= start && t < start + duration; }
 };
 
 struct Environment {
@@ -45,6 +49,9 @@ struct Task {
 struct Gait {
   double dt = 0.0;  ///< [s]
   std::vector<std::shared_ptr<const Phase>> phases;
+  /// The plugin that defined each phase type the gait uses from one, by
+  /// type, so that what a plugin's phase throws can name it.
+  std::map<std::string, std::string> type_plugins;
 
   double duration() const;
   int intervalCount() const;  ///< N = T/Δt
@@ -117,8 +124,14 @@ struct Scenario {
 
 /// Validates every section but the gait and fills the defaults; the gait's
 /// phases are built from `gait` by the layer that owns the phase registry
-/// (phases/scenario_loader.h). Throws InputError on any bad input.
+/// (phases/scenario_loader.h). Throws InputError on any bad input, also for a
+/// gap or no-go region with the terrain pass off: nothing else keeps them.
 Scenario parseScenario(const ConfigNode& root);
+/// Once the gait is built: every push acts on at least one interval, else an
+/// InputError names its start (after the horizon) or duration.
+void checkPushesAct(const Scenario& scenario);
+/// Applies "key=value" items (--set) in order; InputError names the item.
+void applyOverrides(ConfigNode& root, const std::vector<std::string>& overrides);
 /// Reads the file and applies "key=value" overrides.
 ConfigNode readScenarioFile(const std::string& path, const std::vector<std::string>& overrides = {});
 

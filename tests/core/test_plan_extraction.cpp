@@ -18,12 +18,17 @@ namespace {
 /// [s] the 1 s trot renders in milliseconds; minutes before the bound.
 constexpr double kPromptOutputs = 1.0;
 
-double renderSeconds(const std::string& goal) {
+/// Renders the trot with every other foothold of each leg moved `step` along
+/// x, as an unconverged solve far from home leaves them: swing steps of `step`.
+double renderSeconds(double step) {
   const PlanningProblem pp = problemFrom(quadrupedScenario(
-      "  dt: 0.05\n  pattern: {type: trot, cycles: 5, swing: 0.2, stance: 0.0, settle: 0.2}\n", goal));
+      "  dt: 0.05\n  pattern: {type: trot, cycles: 5, swing: 0.2, stance: 0.0, settle: 0.2}\n"));
   SolverResult result;
   result.solver = "none";
   result.x = pp.problem.initialGuess();
+  // Runs are ordered by leg, then time: consecutive runs of a leg alternate.
+  for (std::size_t r = 0; r < pp.layout.foothold.size(); ++r)
+    if (r % 2 == 1) result.x[pp.layout.foothold[r]] += step;
   const auto start = std::chrono::steady_clock::now();
   const Plan plan = extractPlan(pp, result.x);
   const std::string json = solutionJson(pp, plan, result, 0.0);
@@ -31,14 +36,14 @@ double renderSeconds(const std::string& goal) {
   EXPECT_FALSE(json.empty());
   EXPECT_FALSE(csv.empty());
   for (const auto& row : plan.foot)
-    for (const auto& p : row) EXPECT_TRUE(std::isfinite(p.z())) << goal;
+    for (const auto& p : row) EXPECT_TRUE(std::isfinite(p.z())) << step;
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 TEST(PlanExtraction, FarGoalRendersPromptly) {
-  for (const char* goal : {"[1.0e6, 0.0]", "[1.0e8, 0.0]", "[1.0e10, 0.0]"}) {
-    SCOPED_TRACE(goal);
-    EXPECT_LT(renderSeconds(goal), kPromptOutputs);
+  for (double step : {1.0e6, 1.0e8, 1.0e10}) {
+    SCOPED_TRACE(step);
+    EXPECT_LT(renderSeconds(step), kPromptOutputs);
   }
 }
 

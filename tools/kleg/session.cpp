@@ -2,10 +2,12 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -122,9 +124,18 @@ bool runPlotScript(const std::vector<std::string>& arguments, const Deadline& de
   for (auto& a : argv_storage) argv.push_back(a.data());
   argv.push_back(nullptr);
   std::cout << std::flush;
+  // The script's stderr comes through kleg, so that a failure it does not
+  // explain still gets a line.
+  int err[2];
+  if (pipe(err) != 0) {
+    std::cerr << "kleg: plots skipped: cannot start " << interpreter << "\n";
+    return false;
+  }
   const pid_t child = fork();
   if (child == 0) {
     ::setpgid(0, 0);  // its own group, so the deadline stops its workers too
+    close(err[0]);
+    dup2(err[1], 2);
     if (!echo) {
       const int null = ::open("/dev/null", O_WRONLY);
       if (null >= 0) ::dup2(null, 1);
@@ -132,34 +143,57 @@ bool runPlotScript(const std::vector<std::string>& arguments, const Deadline& de
     execv(interpreter.c_str(), argv.data());
     _exit(127);
   }
+  close(err[1]);
   if (child < 0) {
+    close(err[0]);
     std::cerr << "kleg: plots skipped: cannot start " << interpreter << "\n";
     return false;
   }
   ::setpgid(child, child);
-  int status = 0;
+  // Read what the script says until it closes stderr, watching the deadline.
   const bool limited = deadline.remaining() < std::numeric_limits<double>::infinity();
+  std::string said;
+  char buffer[4096];
+  bool stopped = false;
   for (;;) {
-    const pid_t ended = ::waitpid(child, &status, limited ? WNOHANG : 0);
-    if (ended == child) break;
-    if (ended < 0 && errno != EINTR) {
-      std::cerr << "kleg: plots skipped: lost " << interpreter << "\n";
-      return false;
+    pollfd ready{err[0], POLLIN, 0};
+    const int polled = ::poll(&ready, 1, limited ? 10 : -1);
+    if (polled < 0 && errno != EINTR) break;
+    if (polled > 0) {
+      const ssize_t got = read(err[0], buffer, sizeof buffer);
+      if (got == 0) break;
+      if (got < 0 && errno != EINTR) break;
+      if (got > 0) said.append(buffer, static_cast<std::size_t>(got));
     }
     if (limited && !(deadline.remaining() > 0.0)) {
       ::kill(-child, SIGKILL);
-      ::waitpid(child, &status, 0);
-      std::cerr << "kleg: plots stopped: the time limit of " << secondsText(deadline.limit()) << " was reached\n";
+      stopped = true;
+      break;
+    }
+  }
+  close(err[0]);
+  std::cerr << said << std::flush;
+  int status = 0;
+  while (::waitpid(child, &status, 0) < 0) {
+    if (errno != EINTR) {
+      std::cerr << "kleg: plots skipped: lost " << interpreter << "\n";
       return false;
     }
-    if (limited) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
-      std::cerr << "kleg: plots skipped: cannot run " << interpreter << "\n";
+  if (stopped) {
+    std::cerr << "kleg: plots stopped: the time limit of " << secondsText(deadline.limit()) << " was reached\n";
     return false;
   }
-  return true;
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return true;
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
+    std::cerr << "kleg: plots skipped: cannot run " << interpreter << "\n";
+  } else if (said.empty()) {
+    std::cerr << "kleg: plots not drawn: " << interpreter << " " << script
+              << (WIFEXITED(status) ? " exited with status " + std::to_string(WEXITSTATUS(status))
+                                    : " was ended by signal " + std::to_string(WTERMSIG(status)))
+              << " and said nothing\n";
+  }
+  return false;
 }
 
 void drawFigures(OutputFolder& folder, std::vector<std::string> arguments, const Deadline& deadline) {
