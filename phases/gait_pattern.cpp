@@ -14,7 +14,7 @@ namespace {
 constexpr double kDefaultSettle = 0.2;  ///< [s] full stance at both ends
 constexpr int kDefaultCycles = 1;
 
-/// One airborne step of a cycle, as the SPEC table writes it: swing(leg),
+/// One airborne step of a cycle, as docs/scenario.md lists it: swing(leg),
 /// support(legs) or flight. The phase type is kept as written (not inferred
 /// from the contact set), so a generated gait is the same problem as the
 /// explicit phases it stands for, type for type.

@@ -1,5 +1,5 @@
 #pragma once
-/// Generated gaits (SPEC section 2): `gait.pattern: {type, cycles, swing,
+/// Generated gaits (docs/scenario.md): `gait.pattern: {type, cycles, swing,
 /// stance, settle, order}` expands into phases for any number of legs.
 
 #include <memory>

@@ -1,5 +1,5 @@
 #pragma once
-/// The discrete centroidal dynamics of SPEC section 1 (explicit Euler), nine
+/// The discrete centroidal dynamics of docs/model.md (explicit Euler), nine
 /// rows per interval i:
 ///
 ///   c_{i+1} − c_i − (Δt/m) l_i                                = 0   (5)

@@ -1,6 +1,6 @@
 #pragma once
 /// The linearised friction pyramid of every contact force, in the surface
-/// frame R = [t1 t2 n] at the foothold (SPEC section 1):
+/// frame R = [t1 t2 n] at the foothold (docs/model.md):
 ///
 ///   μ n·F − t1·F ≥ 0,  μ n·F + t1·F ≥ 0,  μ n·F − t2·F ≥ 0,  μ n·F + t2·F ≥ 0,
 ///   n·F ≤ f_max  (only when the robot has max_normal_force).

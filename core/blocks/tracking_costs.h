@@ -1,5 +1,5 @@
 #pragma once
-/// The cost blocks of the objective (SPEC section 1), each a QuadraticCost:
+/// The cost blocks of the objective (docs/model.md), each a QuadraticCost:
 ///
 ///   ½ Σ_{i=0..N} ‖l_i − l_d,i‖²,  ½ w_k Σ_{i=0..N} ‖k_i − k_d,i‖²           (every knot)
 ///   ½ w_F Σ_i Σ_{λ∈C(i)} ‖F_λ,i‖²,  ½ w_S Σ_i Σ_{λ∈C(i)} ‖S_λ(i) − S_d,λ(i)‖²   (per phase)

@@ -1,6 +1,6 @@
 #pragma once
 /// A solved plan in physical terms, read back out of the decision vector:
-/// what solution.json holds (SPEC section 6).
+/// what solution.json holds (docs/outputs.md).
 
 #include <Eigen/Core>
 #include <map>

@@ -1,5 +1,5 @@
 #pragma once
-/// The files of a plan (SPEC section 6): solution.json for programs,
+/// The files of a plan (docs/outputs.md): solution.json for programs,
 /// trajectory.csv for spreadsheets, summary.txt for people, layout.json for
 /// the layout picture.
 

@@ -2,7 +2,7 @@
 /// Where a contact run's foot goes on the reference: the leg's nominal
 /// position beside the CoM at the middle of the run,
 ///   c_ref(t_mid) + R(ψ(t_mid)) r_λ,
-/// SPEC section 1's S_d before its z is put on the terrain. The assembler
+/// the nominal S_d of docs/model.md before its z is put on the terrain. The assembler
 /// takes it as S_d; the terrain pass snaps it to good ground.
 
 #include <Eigen/Core>

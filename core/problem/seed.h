@@ -4,7 +4,7 @@
 /// good ground each foothold keeps to and the disc around the path the CoM
 /// keeps to. The assembler turns the boxes into a FootholdRegionConstraint
 /// and the discs into a ComCorridorConstraint. On flat ground without regions
-/// there are neither, so the problem is exactly SPEC section 1's.
+/// there are neither, so the problem is exactly the one of docs/model.md.
 
 #include <Eigen/Core>
 #include <memory>
@@ -28,7 +28,7 @@ struct Seed {
   std::shared_ptr<const ReferencePath> path;
   /// Per contact run, in the order of ContactSchedule::runs(): the snapped
   /// foothold. A run without one (or an empty list) gets the nominal
-  /// foothold of SPEC section 1.
+  /// foothold (docs/model.md).
   std::vector<std::optional<Eigen::Vector3d>> footholds;
   /// Per contact run: the box its foothold stays in, where one applies.
   std::vector<std::optional<GroundBox>> foothold_regions;

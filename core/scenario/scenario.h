@@ -1,5 +1,5 @@
 #pragma once
-/// A scenario as SPEC section 5 writes it: robot, environment, task, gait,
+/// A scenario as docs/scenario.md describes it: robot, environment, task, gait,
 /// weights, planner and solver settings, validated and with defaults filled.
 
 #include <Eigen/Core>
@@ -63,7 +63,7 @@ struct Weights {
   double S = 10.0;
 };
 
-/// The terrain pass (SPEC section 3) and the limits of the ground it accepts.
+/// The terrain pass and the limits of the ground it accepts.
 struct PlannerSettings {
   bool enabled = false;
   std::string planner = "RRTConnect";

@@ -1,6 +1,6 @@
 #pragma once
 /// The one record of a solve, whatever the solver: how it ended, what it
-/// cost, and the solution (SPEC section 4). solution.json writes it as it is.
+/// cost, and the solution. solution.json writes it as it is.
 
 #include <Eigen/Core>
 #include <limits>

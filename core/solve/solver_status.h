@@ -1,5 +1,5 @@
 #pragma once
-/// How a solve ended: the one status every solver reports (SPEC section 4).
+/// How a solve ended: the one status every solver reports.
 
 namespace kleg {
 

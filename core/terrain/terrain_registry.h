@@ -1,6 +1,6 @@
 #pragma once
 /// Terrain types by name, as `environment.terrain.type` selects them. The
-/// built-in types (SPEC section 3) are always registered; a plugin may add
+/// built-in types are always registered; a plugin may add
 /// its own with registerTerrain. Each factory validates its own keys (unknown
 /// keys, required keys, value ranges) and throws InputError.
 
@@ -21,7 +21,7 @@ using TerrainFactory = std::function<std::unique_ptr<Terrain>(const ConfigNode& 
 /// std::logic_error (a programming mistake, not bad input).
 void registerTerrain(const std::string& type, TerrainFactory factory);
 
-/// The registered type names, built-ins first in SPEC order (for `kleg list`).
+/// The registered type names, built-ins first in the order of docs/scenario.md (for `kleg list`).
 std::vector<std::string> terrainTypes();
 
 /// The terrain that `terrain_node` describes, e.g. {type: step, x: 0.5,

@@ -1,5 +1,5 @@
 #pragma once
-/// The terrain pass (SPEC section 3): an OMPL planner finds a body path from
+/// The terrain pass: an OMPL planner finds a body path from
 /// start to goal over ground the body may cross (traversability.h), the path
 /// is simplified, smoothed and timed over the horizon (body_path_planner.h),
 /// and each contact run gets a foothold near its nominal place along that

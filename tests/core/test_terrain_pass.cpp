@@ -1,7 +1,7 @@
 /// The terrain pass and what it makes of the plan: feet off gaps and no-go
 /// regions and on the surface, the body around the regions, the same seed the
 /// same plan, blocked worlds and unknown planners refused, and flat open
-/// ground left as SPEC section 1's problem.
+/// ground left as the problem of docs/model.md.
 
 #include <gtest/gtest.h>
 

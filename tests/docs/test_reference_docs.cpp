@@ -330,6 +330,22 @@ TEST(ReferenceDocs, NoMarkdownFileLinksOutsideTheRepository) {
   }
 }
 
+TEST(ReferenceDocs, NoSourceCommentCitesADocumentOutsideTheRepository) {
+  const std::regex outside(R"re(\bSPEC\b|\.\./shared)re");
+  int files = 0;
+  for (const char* folder : {"core", "phases", "solvers", "tools", "tests"}) {
+    for (const auto& entry : fs::recursive_directory_iterator(kRoot / folder)) {
+      const std::string extension = entry.path().extension().string();
+      if (extension != ".h" && extension != ".cpp" && extension != ".py" && extension != ".sh") continue;
+      if (entry.path().filename() == "test_reference_docs.cpp") continue;  // it names what it looks for
+      ++files;
+      EXPECT_FALSE(std::regex_search(readText(entry.path()), outside))
+          << fs::relative(entry.path(), kRoot).string() << " cites a document a clone has not: cite docs/ instead";
+    }
+  }
+  EXPECT_GT(files, 100);
+}
+
 TEST(ReferenceDocs, EveryRelativeLinkTargetExists) {
   std::vector<fs::path> files{kRoot / "README.md"};
   for (const auto& entry : fs::directory_iterator(kRoot / "docs"))

@@ -1,4 +1,4 @@
-/// Generated gaits (SPEC section 2): each pattern's phases and contact sets for
+/// Generated gaits (docs/scenario.md): each pattern's phases and contact sets for
 /// the K it fits, the settle and stance phases around them, and the errors
 /// for a pattern that does not fit, a bad order or a duration off the grid.
 

@@ -1,7 +1,7 @@
 """Tests for tools/plot/kleg_plot.py.
 
-Synthetic plans are built from the discrete centroidal dynamics of SPEC
-section 1 (explicit Euler, the torque (S - c) x F), so that the figures see
+Synthetic plans are built from the discrete centroidal dynamics of
+docs/model.md (explicit Euler, the torque (S - c) x F), so that the figures see
 physically shaped data: a quadruped trot over a heightmap with a gap and
 no-go regions, and a one-legged hop with flight phases and no optional keys.
 

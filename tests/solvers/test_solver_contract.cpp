@@ -1,4 +1,4 @@
-/// What every solver adapter promises (SPEC section 4), checked for each one
+/// What every solver adapter promises, checked for each one
 /// built: standing still is solved exactly, the figures reported are the
 /// Problem's own at the returned x, a limit is reported as that limit, rows
 /// no point satisfies are never called solved, options that do not validate

@@ -114,7 +114,7 @@ std::vector<int> addFootholds(Variables& variables, const Terrain& terrain, cons
   return indices;
 }
 
-/// Leg λ of K: pairs front to back, left before right, as SPEC section 2 lists them.
+/// Leg λ of K: pairs front to back, left before right, as docs/scenario.md lists them.
 Vector3d nominalFoot(int leg, int leg_count) {
   if (leg_count == 1) return {0.0, 0.0, -0.45};
   const int pairs = (leg_count + 1) / 2;

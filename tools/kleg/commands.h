@@ -1,5 +1,5 @@
 #pragma once
-/// The `kleg` subcommands (SPEC section 7). Each returns the exit status.
+/// The `kleg` subcommands (docs/cli.md). Each returns the exit status.
 
 #include <string>
 #include <vector>

@@ -14,7 +14,7 @@
 
 namespace kleg::cli {
 
-/// SPEC section 7.
+/// docs/cli.md.
 enum ExitCode { kConverged = 0, kNotConverged = 1, kBadInput = 2 };
 
 struct ScenarioArguments {

@@ -23,7 +23,7 @@ Figures written to DIR (PNG, 1200 x 800 px):
     layout.png      variable blocks, constraint blocks and the Jacobian
                     sparsity pattern (layout mode)
 
-SOLUTION.json: the keys of SPEC section 6 (scenario, solver, status, dt, mass,
+SOLUTION.json: the keys of docs/outputs.md (scenario, solver, status, dt, mass,
 gravity[3], friction, legs, time[N+1], com/lin_mom/ang_mom[N+1][3],
 contact[N][K], force[N][K][3], foot[N][K][3], footholds, external_force[N][3]),
 and optionally
