@@ -14,6 +14,7 @@
 #include "kleg/core/nlp/constraint_block.h"
 #include "kleg/core/nlp/problem.h"
 #include "kleg/core/nlp/quadratic_cost.h"
+#include "support/boxed_variables.h"
 
 namespace kleg::test {
 
@@ -61,12 +62,7 @@ class FaultyBlock : public ConstraintBlock {
 /// min ½ (x_0 − 1)² + ½ (x_1 − 0.5)² from x = 0, x in [−10, 10]², with a
 /// FaultyBlock: any solver heading for x_0 = 1 passes x_0 = threshold.
 inline Problem faultyProblem(FaultyBlock::Fault fault, FaultyBlock::Where where, double threshold = 0.5) {
-  VariableBlock block;
-  block.name = "x";
-  block.size = 2;
-  block.lower = Eigen::VectorXd::Constant(2, -10.0);
-  block.upper = Eigen::VectorXd::Constant(2, 10.0);
-  block.initial = Eigen::VectorXd::Zero(2);
+  const VariableBlock block = boxedVariables("x", 2);
   std::vector<std::unique_ptr<ConstraintBlock>> rows;
   rows.push_back(std::make_unique<FaultyBlock>(fault, where, threshold));
   QuadraticCost cost{"pull", CostTerm::kOther, 1.0, {}, {}};

@@ -12,6 +12,7 @@
 #include "kleg/core/blocks/fixed_value_constraint.h"
 #include "kleg/core/problem/planning_problem.h"
 #include "kleg/solvers/solver_registry.h"
+#include "support/boxed_variables.h"
 
 namespace kleg::test {
 
@@ -80,12 +81,7 @@ inline Problem partlyFixedProblem() {
 
 /// x_0 = 1 and x_0 = 2 at once: no point satisfies both rows.
 inline Problem contradictoryProblem() {
-  VariableBlock block;
-  block.name = "x";
-  block.size = 1;
-  block.lower = Eigen::VectorXd::Constant(1, -10.0);
-  block.upper = Eigen::VectorXd::Constant(1, 10.0);
-  block.initial = Eigen::VectorXd::Zero(1);
+  const VariableBlock block = boxedVariables("x", 1);
   std::vector<std::unique_ptr<ConstraintBlock>> rows;
   rows.push_back(std::make_unique<FixedValueConstraint>("one", std::vector<int>{0}, std::vector<double>{1.0}));
   rows.push_back(std::make_unique<FixedValueConstraint>("two", std::vector<int>{0}, std::vector<double>{2.0}));

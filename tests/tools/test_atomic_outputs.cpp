@@ -141,7 +141,7 @@ TEST(OutputFolder, RefusesFoldersItMustNotReplace) {
   const fs::path scratch = freshFolder("kleg_output_folder");
   std::ofstream(scratch / "file") << "a regular file";
   fs::create_directory(scratch / "notes");
-  std::ofstream(scratch / "notes" / "todo.txt") << "mine";
+  std::ofstream(scratch / "notes" / "mine.txt") << "mine";
   for (const fs::path& bad : {scratch / "file", scratch / "file" / "out", scratch / "notes", fs::current_path(),
                               fs::current_path().parent_path(), fs::path("/")}) {
     SCOPED_TRACE(bad.string());
@@ -153,7 +153,7 @@ TEST(OutputFolder, RefusesFoldersItMustNotReplace) {
     }
   }
   EXPECT_THROW(OutputFolder{(scratch / "notes").string()}, OutputError);
-  EXPECT_EQ(readText(scratch / "notes" / "todo.txt"), "mine");
+  EXPECT_EQ(readText(scratch / "notes" / "mine.txt"), "mine");
   EXPECT_EQ(readText(scratch / "file"), "a regular file");
   EXPECT_NO_THROW(checkOutputFolder((scratch / "new" / "out").string()));
   EXPECT_FALSE(fs::exists(scratch / "new")) << "a check creates nothing";
