@@ -27,6 +27,7 @@ struct Layout {
   int com = 0;      ///< c_i at com + 3i
   int lin_mom = 0;  ///< l_i at lin_mom + 3i
   int ang_mom = 0;  ///< k_i at ang_mom + 3i
+  int orientation = -1;  ///< θ_i = (roll, pitch, yaw) at orientation + 3i (rigid_body); −1 otherwise
   std::vector<int> force;         ///< F_λ,i at force[i·K + λ]; −1 off contact
   std::vector<int> foothold;      ///< S of run r at foothold[r]
   std::vector<PhaseSpan> spans;
@@ -35,6 +36,7 @@ struct Layout {
   int comIndex(int knot) const { return com + 3 * knot; }
   int linMomIndex(int knot) const { return lin_mom + 3 * knot; }
   int angMomIndex(int knot) const { return ang_mom + 3 * knot; }
+  int orientationIndex(int knot) const { return orientation + 3 * knot; }
   int forceIndex(int interval, int leg) const { return force[static_cast<std::size_t>(interval * leg_count + leg)]; }
   /// S_λ(i), or −1 when λ is off contact on interval i.
   int footholdIndex(int interval, int leg) const {

@@ -170,6 +170,15 @@ PlannerSettings loadPlanner(const ConfigNode& root) {
   return p;
 }
 
+Model loadModel(const ConfigNode& root) {
+  if (!root.has("model")) return Model::centroidal;
+  const std::string name = root["model"].asText();
+  for (Model model : {Model::centroidal, Model::point_mass, Model::rigid_body})
+    if (name == modelName(model)) return model;
+  root["model"].fail("must be 'centroidal', 'point_mass' or 'rigid_body', not '" + name + "'");
+  return Model::centroidal;
+}
+
 SolverOptions loadSolver(const ConfigNode& root) {
   SolverOptions s;
   if (!root.has("solver")) return s;
@@ -230,13 +239,26 @@ Eigen::Vector3d Scenario::goalCom() const {
   return {task.goal.x(), task.goal.y(), startCom().z()};
 }
 
+const char* modelName(Model model) {
+  switch (model) {
+    case Model::point_mass:
+      return "point_mass";
+    case Model::rigid_body:
+      return "rigid_body";
+    case Model::centroidal:
+      break;
+  }
+  return "centroidal";
+}
+
 Scenario parseScenario(const ConfigNode& root) {
-  root.allowOnly({"name", "robot", "environment", "task", "gait", "weights", "planner", "solver",
+  root.allowOnly({"name", "model", "robot", "environment", "task", "gait", "weights", "planner", "solver",
                   "plugins"});
   Scenario s;
   s.file = root.file();
   s.source = std::make_shared<const ConfigNode>(root);
   s.name = root.text("name", printableUtf8(fileStem(root.file())));  // the name goes into JSON
+  s.model = loadModel(root);
   if (root.has("plugins")) {
     const ConfigNode list = root["plugins"];
     for (std::size_t i = 0; i < list.size(); ++i) {

@@ -100,8 +100,17 @@ struct PlannerSettings {
   std::string validate() const;
 };
 
+/// Which dynamics the plan obeys (docs/model.md): the centroidal model of
+/// the base formulation, its point-mass relaxation without angular momentum,
+/// or the centroidal model with the base orientation as a variable.
+enum class Model { centroidal, point_mass, rigid_body };
+
+/// "centroidal", "point_mass" or "rigid_body": the scenario's spelling.
+const char* modelName(Model model);
+
 struct Scenario {
   std::string name;
+  Model model = Model::centroidal;
   std::string file;
   Robot robot;
   Environment environment;
