@@ -1,0 +1,252 @@
+#!/usr/bin/python3
+"""Regenerates the measured parts of README.md from the current build.
+
+    /usr/bin/python3 tools/docs/refresh_readme.py [--build build] [--only NAME,...] [--quick]
+
+Every generated part of the README sits between two markers,
+
+    <!-- refresh_readme: NAME -->
+    ...
+    <!-- /refresh_readme -->
+
+and this script replaces what lies between them; the rest of the README is
+left as written. The parts:
+
+  timing    how long the default example takes, solve alone and with figures
+  figures   examples/figures/: the default example as `kleg plan` draws it
+  compare   the solver comparison table (`kleg compare`)
+  speed     the grid-refinement table (`kleg_bench`)
+
+Each table and paragraph names the machine and the date it was measured on,
+since timings mean nothing without them. --quick takes fewer repeats and skips
+the slow SLSQP solves (for trying the script, not for the README).
+"""
+
+import argparse
+import json
+import os
+import platform
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from datetime import date
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+DEFAULT_EXAMPLE = "examples/quadruped_trot.yaml"
+MARKER = re.compile(r"(<!-- refresh_readme: (\w+) -->\n)(.*?)(<!-- /refresh_readme -->)", re.S)
+
+# The solver comparison: (label, scenario, overrides).
+COMPARISONS = [
+    ("quadruped_trot, dt 0.05 (48 intervals)", "examples/quadruped_trot.yaml", ["gait.dt=0.05"]),
+    ("biped_walk, dt 0.05", "examples/biped_walk.yaml", ["gait.dt=0.05"]),
+    ("hexapod_tripod, dt 0.05", "examples/hexapod_tripod.yaml", ["gait.dt=0.05"]),
+    ("quadruped_trot, dt 0.02 (120 intervals)", "examples/quadruped_trot.yaml", []),
+    ("step_up (terrain pass)", "examples/step_up.yaml", []),
+]
+
+
+def machine_text():
+    """'a 2-core Intel(R) Xeon(R) … with 23 GiB, Debian GNU/Linux 12, on 2026-12-15'."""
+    cpu = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    cpu = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    memory = ""
+    try:
+        with open("/proc/meminfo") as f:
+            kib = int(f.readline().split()[1])
+            memory = f" with {round(kib / 2**20)} GiB"
+    except (OSError, ValueError, IndexError):
+        pass
+    system = platform.system()
+    try:
+        with open("/etc/os-release") as f:
+            for line in f:
+                if line.startswith("PRETTY_NAME="):
+                    system = line.split("=", 1)[1].strip().strip('"')
+    except OSError:
+        pass
+    load = os.getloadavg()[0]
+    return (f"a {os.cpu_count()}-core {cpu}{memory}, {system}, Release build, load average {load:.1f}"
+            f" (other work was running), on {date.today().isoformat()}")
+
+
+def run(command, **kwargs):
+    result = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, **kwargs)
+    if result.returncode not in (0, 1):
+        sys.exit(f"refresh_readme: {' '.join(command)} failed ({result.returncode}): {result.stderr.strip()}")
+    return result
+
+
+def timed(command):
+    start = time.perf_counter()
+    run(command)
+    return time.perf_counter() - start
+
+
+def part_timing(kleg, repeats):
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "out")
+        bare, full, solve = [], [], []
+        for _ in range(repeats):
+            bare.append(timed([kleg, "plan", DEFAULT_EXAMPLE, "--out", out, "--no-plots", "--quiet"]))
+            with open(os.path.join(out, "solution.json")) as f:
+                doc = json.load(f)
+            solve.append(doc["solve_seconds"])
+        for _ in range(max(1, repeats // 2)):
+            full.append(timed([kleg, "plan", DEFAULT_EXAMPLE, "--out", out, "--quiet"]))
+        figures = len([n for n in os.listdir(out) if n.endswith((".png", ".gif"))])
+    n = doc["problem"]["intervals"] if "intervals" in doc.get("problem", {}) else len(doc["time"]) - 1
+    return (
+        f"How long a plan takes: the solve alone takes milliseconds, the figures\n"
+        f"seconds. On the default example (`{DEFAULT_EXAMPLE}`, {n} intervals),\n"
+        f"medians of {repeats} runs on {machine_text()}: the {doc['solver']} solve took\n"
+        f"{statistics.median(solve):.3f} s (`solve_seconds`, {doc['iterations']} iterations), "
+        f"`kleg plan --no-plots`\n{statistics.median(bare):.2f} s from start to exit, and `kleg plan` "
+        f"with its {figures} figures\n{statistics.median(full):.1f} s.\n"
+    )
+
+
+def part_figures(kleg):
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "out")
+        run([kleg, "plan", DEFAULT_EXAMPLE, "--out", out, "--quiet"])
+        target = os.path.join(ROOT, "examples", "figures")
+        os.makedirs(target, exist_ok=True)
+        for name in os.listdir(target):
+            if name.endswith((".png", ".gif")):
+                os.remove(os.path.join(target, name))
+        drawn = sorted(n for n in os.listdir(out) if n.endswith((".png", ".gif")))
+        for name in drawn:
+            shutil.copyfile(os.path.join(out, name), os.path.join(target, name))
+    captions = {
+        "forces.png": "contact forces and gait diagram",
+        "top_view.png": "top view: CoM path, desired and optimized footholds",
+        "com.png": "CoM",
+        "momentum.png": "momenta with their references",
+        "feet.png": "foot positions per leg",
+        "side_view.png": "side view",
+        "plan.gif": "the plan animated",
+        "layout.png": "variable layout and Jacobian sparsity",
+    }
+    order = [n for n in captions if n in drawn] + [n for n in drawn if n not in captions]
+    lines = [f"The default example as `kleg plan` draws it (`examples/figures/`, drawn on {date.today().isoformat()}):", ""]
+    lines += [f"![{captions.get(n, os.path.splitext(n)[0])}](examples/figures/{n})" for n in order]
+    return "\n".join(lines) + "\n"
+
+
+def number(value, digits):
+    return "–" if value is None else f"{value:.{digits}g}"
+
+
+def part_compare(kleg, quick):
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for label, scenario, overrides in COMPARISONS:
+            out = os.path.join(tmp, "compare")
+            solvers = "ipopt,ceres" if quick else "ipopt,nlopt-slsqp,ceres"
+            command = [kleg, "compare", scenario, "--solvers", solvers, "--out", out]
+            for item in overrides:
+                command += ["--set", item]
+            if "step_up" in scenario:
+                command[4] = "ipopt,ceres"  # the pass's problem is far beyond SLSQP's size limit
+            run(command)
+            with open(os.path.join(out, "compare.json")) as f:
+                records = json.load(f)
+            for k, r in enumerate(records):
+                status = r["status"]
+                if not r["converged"] and r.get("message"):
+                    status += f" ({r['message']})"
+                refused = r["iterations"] == 0 and not r["converged"]
+                rows.append(
+                    "| {} | {} | {} | {} | {:.3g} | {} | {} | {} |".format(
+                        label if k == 0 else "", r["solver"], status, r["iterations"], r["solve_seconds"],
+                        "–" if refused else f"{r['objective']:.10g}",
+                        "–" if refused else f"{r['max_violation']:.1e}",
+                        "–" if refused else f"{r['resimulation_error']:.1e}",
+                    )
+                )
+    head = [
+        f"Measured with `kleg compare` on {machine_text()} (tolerance 1e-6):",
+        "",
+        "| scenario | solver | status | iterations | seconds | objective | max violation | re-sim error |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    return "\n".join(head + rows) + "\n"
+
+
+def part_speed(bench, repeats):
+    result = run([bench, "--repeats", str(repeats)])
+    rows, slope = [], None
+    for line in result.stdout.splitlines():
+        cells = line.split()
+        if len(cells) == 10 and re.fullmatch(r"[0-9.]+", cells[0]):
+            dt, knots, variables, constraints, iterations, solve, _setup, share, per_knot, _status = cells
+            rows.append(
+                f"| {dt} | {knots} | {variables} | {constraints} | {iterations} | {float(solve):.3f} | {share} | "
+                f"{float(per_knot) / 1000:.2f} |"
+            )
+        found = re.search(r"knots\^([0-9.]+)", line)
+        if found:
+            slope = found.group(1)
+    head = [
+        f"Medians of {repeats} solves on {machine_text()}:",
+        "",
+        "| dt | knots | variables | constraints | iterations | solve [s] | own evaluations [%] | per knot [ms] |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    tail = ["", f"A least-squares fit solve ∝ knots^p over the grid gives p = {slope}."] if slope else []
+    return "\n".join(head + rows + tail) + "\n"
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--build", default="build", help="the build folder (default: build)")
+    parser.add_argument("--only", default="", help="comma-separated parts to refresh (default: all)")
+    parser.add_argument("--quick", action="store_true", help="fewer repeats, no SLSQP")
+    args = parser.parse_args()
+    kleg = os.path.join(ROOT, args.build, "bin", "kleg")
+    bench = os.path.join(ROOT, args.build, "bin", "kleg_bench")
+    for tool in (kleg, bench):
+        if not os.access(tool, os.X_OK):
+            sys.exit(f"refresh_readme: {tool} is missing; build first")
+    repeats = 3 if args.quick else 11
+    makers = {
+        "timing": lambda: part_timing(kleg, repeats),
+        "figures": lambda: part_figures(kleg),
+        "compare": lambda: part_compare(kleg, args.quick),
+        "speed": lambda: part_speed(bench, repeats),
+    }
+    wanted = [p for p in args.only.split(",") if p] or list(makers)
+    unknown = [p for p in wanted if p not in makers]
+    if unknown:
+        sys.exit(f"refresh_readme: unknown part {unknown[0]} (one of {', '.join(makers)})")
+
+    path = os.path.join(ROOT, "README.md")
+    with open(path) as f:
+        text = f.read()
+    present = {m.group(2) for m in MARKER.finditer(text)}
+    missing = [p for p in wanted if p not in present]
+    if missing:
+        sys.exit(f"refresh_readme: README.md has no '<!-- refresh_readme: {missing[0]} -->' part")
+    made = {}
+    for part in wanted:
+        print(f"refresh_readme: {part} ...", flush=True)
+        made[part] = makers[part]()
+    text = MARKER.sub(lambda m: m.group(1) + made.get(m.group(2), m.group(3)) + m.group(4), text)
+    with open(path, "w") as f:
+        f.write(text)
+    print(f"refresh_readme: wrote {', '.join(wanted)} into README.md")
+
+
+if __name__ == "__main__":
+    main()
