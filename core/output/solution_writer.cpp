@@ -2,7 +2,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 #include "kleg/core/output/output_folder.h"
@@ -84,6 +86,16 @@ json terrainJson(const PlanningProblem& pp, const Plan& plan) {
           {"no_go", regions}};
 }
 
+/// Where a leg's foot is at the last knot N: where it was on the last
+/// interval (its foothold, or the lift-off foothold it stays at after its
+/// last contact), or, for a leg that never touches down, its nominal place
+/// under the final CoM.
+Eigen::Vector3d finalFoot(const PlanningProblem& pp, const Plan& plan, std::size_t leg) {
+  for (const PlannedFoothold& f : plan.footholds)
+    if (static_cast<std::size_t>(f.leg) == leg) return plan.foot.back()[leg];
+  return plan.com.back() + pp.scenario->robot.legs[leg].nominal;
+}
+
 }  // namespace
 
 std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const SolverResult& result, double setup_seconds) {
@@ -147,26 +159,32 @@ std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const Solv
 
 std::string trajectoryCsv(const PlanningProblem& pp, const Plan& plan) {
   const Scenario& s = *pp.scenario;
+  const std::size_t N = plan.contact.size(), K = s.robot.legs.size();
   std::ostringstream out;
   out.precision(10);
-  out << "t,com_x,com_y,com_z,lin_mom_x,lin_mom_y,lin_mom_z,ang_mom_x,ang_mom_y,ang_mom_z";
+  out << "t [s],com_x [m],com_y [m],com_z [m],lin_mom_x [kg m/s],lin_mom_y [kg m/s],lin_mom_z [kg m/s],"
+         "ang_mom_x [kg m^2/s],ang_mom_y [kg m^2/s],ang_mom_z [kg m^2/s]";
   for (const Leg& leg : s.robot.legs)
-    for (const char* what : {"contact", "force_x", "force_y", "force_z", "foot_x", "foot_y", "foot_z"})
+    for (const char* what : {"contact", "force_x [N]", "force_y [N]", "force_z [N]", "foot_x [m]", "foot_y [m]",
+                             "foot_z [m]"})
       out << "," << leg.name << "_" << what;
   out << "\n";
+  // A value that does not exist is written as nan, so that every row has
+  // every column: the force of a leg off the ground, and at knot N (which
+  // starts no interval) the contact and forces.
+  const auto number = [](std::ostream& to, double v) { std::isnan(v) ? to << "nan" : to << v; };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   for (std::size_t i = 0; i < plan.time.size(); ++i) {
     out << plan.time[i];
     for (const auto* v : {&plan.com[i], &plan.lin_mom[i], &plan.ang_mom[i]})
       out << "," << v->x() << "," << v->y() << "," << v->z();
-    for (std::size_t leg = 0; leg < s.robot.legs.size(); ++leg) {
-      if (i >= plan.contact.size()) {
-        out << ",,,,,,,";
-        continue;
-      }
-      const auto& F = plan.force[i][leg];
-      const auto& p = plan.foot[i][leg];
-      out << "," << (plan.contact[i][leg] ? 1 : 0) << "," << F.x() << "," << F.y() << "," << F.z() << "," << p.x()
-          << "," << p.y() << "," << p.z();
+    for (std::size_t leg = 0; leg < K; ++leg) {
+      const bool interval = i < N;
+      const bool on = interval && plan.contact[i][leg];
+      const Eigen::Vector3d F = on ? plan.force[i][leg] : Eigen::Vector3d::Constant(nan);
+      const Eigen::Vector3d p = interval ? plan.foot[i][leg] : finalFoot(pp, plan, leg);
+      number(out << ",", interval ? (on ? 1.0 : 0.0) : nan);
+      for (double v : {F.x(), F.y(), F.z(), p.x(), p.y(), p.z()}) number(out << ",", v);
     }
     out << "\n";
   }

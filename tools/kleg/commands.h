@@ -14,7 +14,8 @@ struct PlanArguments {
   std::string solver;  ///< overrides solver.name
   std::string out = "kleg_out";
   bool plots = true;
-  bool quiet = false;  ///< no per-iteration progress
+  std::vector<std::string> figures;  ///< --plots: the figure stems to draw; every one when empty
+  bool quiet = false;                ///< no per-iteration progress, no figure progress
 };
 
 struct CompareArguments {

@@ -39,7 +39,12 @@ int main(int argc, char** argv) {
   addScenarioOptions(plan_command, plan.scenario);
   plan_command->add_option("--solver", plan.solver, solverChoice() + " (default: the scenario's)");
   plan_command->add_option("--out", plan.out, "output folder")->capture_default_str();
-  plan_command->add_flag("!--no-plots", plan.plots, "skip the figures");
+  CLI::Option* no_plots = plan_command->add_flag("!--no-plots", plan.plots, "skip the figures");
+  plan_command->add_option("--plots", plan.figures, "draw only these figures, e.g. com,forces")
+      ->delimiter(',')
+      ->check(CLI::IsMember(figureNames()))
+      ->excludes(no_plots)
+      ->type_name("NAME,...");
   plan_command->add_flag("--quiet", plan.quiet, "no per-iteration progress");
 
   CompareArguments compare;

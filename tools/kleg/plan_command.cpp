@@ -1,5 +1,6 @@
 /// `kleg plan`: terrain pass, assembly, solve, outputs, figures.
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "commands.h"
@@ -37,15 +38,26 @@ int runPlan(const PlanArguments& arguments) {
               plan.objective_terms.at("lin_mom"), plan.objective_terms.at("ang_mom"),
               plan.objective_terms.at("force"), plan.objective_terms.at("foothold"), resimulationError(pp, plan));
   std::fflush(stdout);
-  if (arguments.plots)
-    drawFigures(folder, {folder.staging() + "/solution.json", "--layout", folder.staging() + "/layout.json"},
-                prepared.deadline);
+  if (arguments.plots) {
+    std::vector<std::string> plot{folder.staging() + "/solution.json", "--layout", folder.staging() + "/layout.json"};
+    if (!arguments.figures.empty()) {
+      std::string only;
+      for (const std::string& name : arguments.figures) only += (only.empty() ? "" : ",") + name;
+      plot.insert(plot.end(), {"--only", only});
+    }
+    if (!arguments.quiet) plot.push_back("--progress");
+    drawFigures(folder, plot, prepared.deadline, !arguments.quiet);
+  }
   for (const auto& path : folder.commit()) std::printf("wrote %s\n", path.c_str());
   return result.converged() ? kConverged : kNotConverged;
 }
 
 int runPlot(const std::string& solution, const std::string& out) {
-  return runPlotScript({solution, "--out", out}, Deadline(), true) ? kConverged : kBadInput;
+  // layout.json, which kleg plan writes beside solution.json, gives layout.png.
+  const std::filesystem::path layout = std::filesystem::path(solution).parent_path() / "layout.json";
+  std::vector<std::string> arguments{solution, "--out", out, "--progress"};
+  if (std::filesystem::is_regular_file(layout)) arguments.insert(arguments.end(), {"--layout", layout.string()});
+  return runPlotScript(arguments, Deadline(), true) ? kConverged : kBadInput;
 }
 
 }  // namespace kleg::cli

@@ -196,9 +196,15 @@ bool runPlotScript(const std::vector<std::string>& arguments, const Deadline& de
   return false;
 }
 
-void drawFigures(OutputFolder& folder, std::vector<std::string> arguments, const Deadline& deadline) {
+void drawFigures(OutputFolder& folder, std::vector<std::string> arguments, const Deadline& deadline, bool echo) {
   arguments.insert(arguments.end(), {"--out", folder.staging()});
-  if (!runPlotScript(arguments, deadline, false)) folder.keepOnlyWritten();
+  if (!runPlotScript(arguments, deadline, echo)) folder.keepOnlyWritten();
+}
+
+const std::vector<std::string>& figureNames() {
+  static const std::vector<std::string> names{"com",       "momentum",  "forces", "feet",   "top_view",
+                                              "side_view", "orientation", "plan", "layout"};
+  return names;
 }
 
 }  // namespace kleg::cli

@@ -59,6 +59,11 @@ bool runPlotScript(const std::vector<std::string>& arguments, const Deadline& de
 
 /// runPlotScript into the staging folder (`--out` added); figures that were
 /// not all drawn are dropped, so the folder has all of them or none.
-void drawFigures(OutputFolder& folder, std::vector<std::string> arguments, const Deadline& deadline);
+void drawFigures(OutputFolder& folder, std::vector<std::string> arguments, const Deadline& deadline,
+                 bool echo = false);
+
+/// The figures kleg_plot.py draws, by file stem (com for com.png, plan for
+/// plan.gif), for `kleg plan --plots`.
+const std::vector<std::string>& figureNames();
 
 }  // namespace kleg::cli

@@ -58,13 +58,14 @@ import os
 import re
 import sys
 import tempfile
+import time
 
 EXIT_BAD_INPUT = 2
 EXIT_NO_MATPLOTLIB = 3
 
 FIG_SIZE = (12.0, 8.0)  # [in], at DPI: 1200 x 800 px
 DPI = 100
-GIF_SIZE = (8.0, 3.4)   # [in]
+GIF_SIZE = (12.0, 5.4)  # [in], at GIF_DPI: 960 x 432 px
 GIF_DPI = 80
 GIF_MAX_FRAMES = 60
 
@@ -222,6 +223,15 @@ def check_solution(doc, path):
     ck.array(doc["external_force"], "external_force", [n, 3])
     _check_footholds(ck, doc["footholds"], n, k, doc["contact"])
     _check_reference(ck, doc.get("reference"), n)
+    if doc.get("model") is not None and not isinstance(doc["model"], str):
+        ck.fail("model", "expected a string")
+    if doc.get("orientation") is not None:
+        ck.array(doc["orientation"], "orientation", [n + 1, 3])
+    terms = doc.get("objective_terms")
+    if terms is not None:
+        ck.mapping(terms, "objective_terms")
+        for name in terms:
+            ck.number(terms, name, prefix="objective_terms.")
     fmax = doc.get("max_normal_force")
     if fmax is not None and (not _is_number(fmax) or fmax <= 0):
         ck.fail("max_normal_force", "expected a positive number or null")
@@ -474,6 +484,19 @@ class Plan:
         self.ground = Ground(self.terrain, self.footholds)
         self.t_mid = 0.5 * (self.t[:-1] + self.t[1:])
         self.title = f"{doc['scenario']}  ({doc['solver']}, {doc['status']})"
+        self.model = doc.get("model")
+        self.orientation = (np.asarray(doc["orientation"], float)
+                            if doc.get("orientation") is not None else None)
+        self.objective_terms = doc.get("objective_terms") or {}
+        self.body_half = body_half_extents(self)
+
+    def attitude(self, i):
+        """(roll, pitch, yaw) at knot i: the planned orientation, else level
+        at the heading."""
+        if self.orientation is not None:
+            return self.orientation[i]
+        yaw, _ = headings(self)
+        return np.array([0.0, 0.0, yaw[i]])
 
     def contact_runs(self, leg):
         """(first, last) interval of each maximal run in contact."""
@@ -481,6 +504,79 @@ class Plan:
 
     def flight_runs(self):
         return runs(~self.contact.any(axis=1))
+
+
+def rotation(roll, pitch, yaw):
+    """R = Rz(yaw) Ry(pitch) Rx(roll): body frame to world."""
+    cr, sr, cp, sp = math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch)
+    cy, sy = math.cos(yaw), math.sin(yaw)
+    return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+                     [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+                     [-sp, cp * sr, cp * cr]])
+
+
+BODY_FILL = 0.7       # the body's footprint: this share of the nominal feet's box
+BODY_MIN_HALF = 0.04  # [m] half extent of a body whose feet share one point
+
+
+def body_half_extents(plan):
+    """Half length, width and height of the drawn body [m]: the box of the
+    nominal feet in the body frame (the stance feet about the CoM, turned by
+    the heading and averaged per leg), shrunk by BODY_FILL."""
+    yaw, _ = headings(plan)
+    nominal = []
+    for leg in range(plan.k):
+        on = np.flatnonzero(plan.contact[:, leg])
+        if on.size == 0:
+            continue
+        rel = plan.foot[on, leg, :2] - plan.com[on, :2]
+        c, s_ = np.cos(yaw[on]), np.sin(yaw[on])
+        nominal.append([np.mean(c * rel[:, 0] + s_ * rel[:, 1]),
+                        np.mean(-s_ * rel[:, 0] + c * rel[:, 1])])
+    half = BODY_FILL * np.abs(np.asarray(nominal)).max(axis=0) if nominal else np.zeros(2)
+    half = np.maximum(half, BODY_MIN_HALF)
+    return np.array([half[0], half[1], max(BODY_MIN_HALF, 0.25 * half[0])])
+
+
+def body_outline(plan, i, axes):
+    """The body box at knot i seen along the missing axis: the convex hull of
+    its eight corners projected onto axes (0, 1 for the top view, 0, 2 for
+    the side view)."""
+    signs = np.array([[a, b, c] for a in (-1, 1) for b in (-1, 1) for c in (-1, 1)])
+    corners = plan.com[i] + (signs * plan.body_half) @ rotation(*plan.attitude(i)).T
+    return convex_hull(corners[:, list(axes)])
+
+
+def convex_hull(points):
+    """Counter-clockwise hull of 2-D points (Andrew's monotone chain)."""
+    pts = sorted(map(tuple, np.round(points, 12)))
+    if len(pts) <= 2:
+        return np.asarray(pts)
+
+    def half(seq):
+        chain = []
+        for p in seq:
+            while len(chain) >= 2 and ((chain[-1][0] - chain[-2][0]) * (p[1] - chain[-2][1]) -
+                                       (chain[-1][1] - chain[-2][1]) * (p[0] - chain[-2][0])) <= 0:
+                chain.pop()
+            chain.append(p)
+        return chain[:-1]
+    return np.asarray(half(pts) + half(reversed(pts)))
+
+
+BODY_STYLE = {"facecolor": (0.55, 0.62, 0.66, 0.2), "edgecolor": (0.17, 0.24, 0.31, 0.7),
+              "lw": 0.9}
+
+
+def draw_bodies(ax, plan, axes, knots, zorder=3, label="body"):
+    from matplotlib.patches import Polygon
+    for j, i in enumerate(knots):
+        ax.add_patch(Polygon(body_outline(plan, i, axes), closed=True, zorder=zorder,
+                             gid="body", label=label if j == 0 else None, **BODY_STYLE))
+
+
+def snapshot_knots(plan, count=5):
+    return np.unique(np.linspace(0, plan.n - 1, count).round().astype(int))
 
 
 def runs(mask):
@@ -505,6 +601,16 @@ class Ground:
         self.gaps = terrain.get("gaps") or []
         self.no_go = terrain.get("no_go") or []
         self.type = terrain.get("type", "flat" if not self.has_samples else "")
+
+    def varies(self):
+        """Whether the sampled heights differ: level ground has no colourbar."""
+        return self.has_samples and float(np.ptp(self.h)) > 1e-6
+
+    def slope(self, x, y, step=1e-3):
+        """(∂h/∂x, ∂h/∂y) by central differences of the drawn surface."""
+        hx = (self.height(x + step, y) - self.height(x - step, y)) / (2 * step)
+        hy = (self.height(x, y + step) - self.height(x, y - step)) / (2 * step)
+        return hx, hy
 
     def height(self, x, y):
         x = np.asarray(x, float)
@@ -655,10 +761,13 @@ def plot_leg_force(ax, plan, leg, fmax_shown):
         ax.axvspan(t[a], t[b + 1], color=SWING_COLOR, lw=0, zorder=0,
                    label="no contact" if j == 0 else None)
     cone = plan.mu * np.maximum(f[:, 2], 0.0)
-    cone = np.where(plan.contact[:, leg], cone, np.nan)
-    ax.fill_between(t, np.append(-cone, -cone[-1]), np.append(cone, cone[-1]),
-                    step="post", color=FRICTION_COLOR, alpha=0.35, lw=0,
-                    label=r"friction $\pm\mu f_z$")
+    # One band per contact run, from its first interval's start to its last
+    # interval's end: step="post" needs the last value repeated at t[b + 1].
+    for j, (a, b) in enumerate(plan.contact_runs(leg)):
+        band = np.append(cone[a:b + 1], cone[b])
+        ax.fill_between(t[a:b + 2], -band, band, step="post", color=FRICTION_COLOR,
+                        alpha=0.35, lw=0, gid="friction",
+                        label=r"friction $\pm\mu f_z$" if j == 0 else None)
     names = ("$f_x$", "$f_y$", "$f_z$")
     for a in range(3):
         ax.stairs(f[:, a], t, color=AXIS_COLORS[a], lw=1.4, label=names[a],
@@ -688,7 +797,7 @@ def plot_gait(ax, plan):
 def figure_feet(plan, writer):
     fig = new_figure()
     axes = fig.subplots(3, plan.k, sharex=True, sharey="row", squeeze=False,
-                        gridspec_kw=margins(top=0.9, hspace=0.1, wspace=0.06))
+                        gridspec_kw=margins(top=0.84, hspace=0.1, wspace=0.06))
     under = plan.ground.height(plan.foot[:, :, 0], plan.foot[:, :, 1])
     z = plan.foot[:, :, 2]
     z_pad = 0.12 * max(np.ptp(z), 0.05)
@@ -716,7 +825,13 @@ def figure_feet(plan, writer):
     axes[2, 0].set_ylim(z_floor, z.max() + z_pad)
     for a in range(2):
         ensure_span(axes[a, 0], 0.05)
-    axes[2, 0].legend(loc="upper left", fontsize=9)
+    # Above the panels, clear of the data: one entry per kind, from every panel.
+    entries = {}
+    for ax in axes.ravel():
+        for handle, label in zip(*ax.get_legend_handles_labels()):
+            entries.setdefault(label, handle)
+    fig.legend(entries.values(), entries.keys(), loc="upper center",
+               bbox_to_anchor=(0.5, 0.935), ncol=len(entries), fontsize=10)
     fig.suptitle(f"Foot positions — {plan.title}")
     writer.save(fig, "feet.png")
 
@@ -758,14 +873,18 @@ def terrain_colormap():
 
 
 def draw_terrain_map(ax, plan, colorbar_axes=None, contours=True):
+    """Heights as an image with a colourbar; level ground as one plain colour,
+    named in the axes corner (a colourbar of one height says nothing)."""
     g = plan.ground
-    if not g.has_samples:
+    if not g.varies():
         ax.set_facecolor("#fbfaf6")
+        level = float(g.h.flat[0]) if g.has_samples else None
+        if level is not None:
+            ax.text(0.01, 0.01, f"level ground at z = {level:.3g} m", fontsize=9,
+                    color="0.35", transform=ax.transAxes, zorder=9)
         return
     ax.set_facecolor("0.94")  # outside the sampled terrain
     lo, hi = float(g.h.min()), float(g.h.max())
-    if hi - lo < 1e-6:
-        lo, hi = lo - 0.01, hi + 0.01
     image = ax.imshow(g.h, origin="lower", extent=(g.x[0], g.x[-1], g.y[0], g.y[-1]),
                       cmap=terrain_colormap(), vmin=lo, vmax=hi,
                       interpolation="bilinear", aspect="auto", zorder=0)
@@ -796,7 +915,10 @@ def draw_obstacles(ax, plan, legend=True):
 
 
 def headings(plan):
-    """Heading angle per knot: the reference yaw, else the direction of travel."""
+    """Heading angle per knot: the planned yaw, else the reference yaw, else
+    the direction of travel."""
+    if plan.orientation is not None:
+        return plan.orientation[:, 2], np.ones(plan.n + 1, bool)
     if "yaw" in plan.ref:
         return plan.ref["yaw"], np.ones(plan.n + 1, bool)
     v = plan.lin_mom[:, :2]
@@ -813,7 +935,7 @@ def figure_top_view(plan, writer):
                                   width_ratios=[0.14, 1.0], hspace=0.05, wspace=0.0)
     legend_ax = fig.add_subplot(side[0, :])
     legend_ax.axis("off")
-    cbar_ax = fig.add_subplot(side[1, 0]) if plan.ground.has_samples else None
+    cbar_ax = fig.add_subplot(side[1, 0]) if plan.ground.varies() else None
     draw_terrain_map(ax, plan, cbar_ax)
     draw_obstacles(ax, plan)
     for leg in range(plan.k):
@@ -824,6 +946,7 @@ def figure_top_view(plan, writer):
                 label="reference path", **REF_STYLE)
     ax.plot(plan.com[:, 0], plan.com[:, 1], color="k", lw=2.0, zorder=5,
             label="CoM path")
+    draw_bodies(ax, plan, (0, 1), snapshot_knots(plan))
     draw_headings(ax, plan)
     ax.plot(*plan.com[0, :2], "s", color="k", ms=8, zorder=7, label="start")
     ax.plot(*plan.com[-1, :2], "*", color="k", ms=13, zorder=7, label="end")
@@ -842,18 +965,25 @@ def figure_top_view(plan, writer):
     writer.save(fig, "top_view.png")
 
 
+HEADING_ZORDER = 4   # under the CoM path (5), so that arrows never hide it
+
+
 def draw_headings(ax, plan):
+    """Short thin arrows along the path; none whose tip would reach past the
+    goal (the last CoM)."""
     yaw, valid = headings(plan)
+    lo, hi = view_limits(plan)
+    length = 0.035 * (hi - lo).max()
     step = max(1, plan.n // 8)
-    idx = np.asarray([i for i in range(step // 2, plan.n + 1, step) if valid[i]], int)
+    to_goal = np.linalg.norm(plan.com[:, :2] - plan.com[-1, :2], axis=1)
+    idx = np.asarray([i for i in range(step // 2, plan.n + 1, step)
+                      if valid[i] and to_goal[i] >= 1.5 * length], int)
     if idx.size == 0:
         return
-    lo, hi = view_limits(plan)
-    length = 0.045 * (hi - lo).max()
     ax.quiver(plan.com[idx, 0], plan.com[idx, 1], length * np.cos(yaw[idx]),
               length * np.sin(yaw[idx]), angles="xy", scale_units="xy", scale=1,
-              width=0.0028, headwidth=4.5, headlength=5, headaxislength=4.5,
-              color="#34495e", zorder=6, label="heading")
+              width=0.0015, headwidth=6.5, headlength=6.5, headaxislength=6,
+              color="#2e86c1", zorder=HEADING_ZORDER, label="heading")
 
 
 def draw_footholds_xy(ax, plan):
@@ -883,30 +1013,43 @@ def ground_profile(plan, xs):
     return plan.ground.height(xs, plan.com[nearest, 1])
 
 
+STEPPED_TERRAINS = ("step", "stairs")
+
+
+def vertical_risers(xs, h):
+    """A profile of flat treads with each change of height made a vertical
+    riser at the middle of the stretch over which the samples blend it (the
+    terrain's own edge is far narrower than a sample cell)."""
+    changing = np.abs(np.diff(h)) > 1e-9
+    out_x, out_h = [xs[0]], [h[0]]
+    for a, b in runs(changing):          # samples a .. b + 1 blend one edge
+        mid = 0.5 * (xs[a] + xs[b + 1])
+        out_x += [xs[a], mid, mid]
+        out_h += [h[a], h[a], h[b + 1]]
+    out_x.append(xs[-1])
+    out_h.append(h[-1])
+    return np.asarray(out_x), np.asarray(out_h)
+
+
 def draw_ground_xz(ax, plan, x0, x1, floor):
-    """Terrain profile along the path, filled down to far below floor."""
+    """Terrain profile along the path, filled down to far below floor; steps
+    and stairs with vertical risers."""
     span = x1 - x0
     xs = np.linspace(x0 - 2 * span, x1 + 2 * span, 1500)
     h = ground_profile(plan, xs)
+    if plan.ground.type in STEPPED_TERRAINS:
+        xs, h = vertical_risers(xs, h)
     gap = plan.ground.in_gap(xs)
     bottom = floor - 10.0 * max(span, 1.0)
     ax.fill_between(xs, bottom, np.where(gap, np.nan, h), color=GROUND_COLOR,
                     lw=0, zorder=1, label="terrain")
-    ax.plot(xs, np.where(gap, np.nan, h), color=GROUND_EDGE, lw=1.2, zorder=2)
+    ax.plot(xs, np.where(gap, np.nan, h), color=GROUND_EDGE, lw=1.2, zorder=2,
+            gid="ground")
     for j, (g0, g1) in enumerate(plan.ground.gaps):
         top = max(np.interp(g0, xs, h), np.interp(g1, xs, h))
         ax.fill_between([g0, g1], bottom, top, facecolor="white", edgecolor="0.3",
                         hatch="//", lw=0, zorder=1,
                         label="gap (no foothold)" if j == 0 else None)
-
-
-def vertical_exaggeration(width_m, height_m, box_ratio):
-    """A round factor that stretches z to fill the axes (1 if it fits as is)."""
-    room = box_ratio * width_m / max(height_m, 1e-9)
-    for factor in (20, 10, 5, 4, 3, 2.5, 2, 1.5, 1.25):
-        if room >= factor:
-            return factor
-    return 1
 
 
 def figure_side_view(plan, writer):
@@ -931,30 +1074,154 @@ def figure_side_view(plan, writer):
         ax.plot(plan.ref["com"][:, 0], plan.ref["com"][:, 2], zorder=5,
                 label="reference CoM", **REF_STYLE)
     ax.plot(plan.com[:, 0], plan.com[:, 2], color="k", lw=2.0, zorder=6, label="CoM")
-    ax.set_xlim(lo[0], hi[0])
-    ax.set_ylim(floor, ceiling)
-    factor = vertical_exaggeration(hi[0] - lo[0], ceiling - floor, 0.62)
-    ax.set_aspect(factor, adjustable="datalim")
+    set_true_scale(ax, (lo[0], hi[0]), (floor, ceiling))
     ax.set_xlabel("x [m]")
-    ax.set_ylabel("z [m]" + (f"   (vertical scale ×{factor:g})" if factor > 1 else ""))
+    ax.set_ylabel("z [m]   (true scale: z as x, no exaggeration)")
     handles = ax.get_legend_handles_labels()[0] + foothold_handles(plan)[-2:]
     ax.legend(handles=handles, loc="upper right", ncol=3, fontsize=9.5)
     fig.suptitle(f"Side view (x–z) — {plan.title}")
     writer.save(fig, "side_view.png")
 
 
+def set_true_scale(ax, xlim, zlim):
+    """One scale for every plan, z as x, so that heights and slopes look as
+    they are: the limits are widened (z upward from the floor, else x about
+    its middle) to the axes' shape."""
+    pos = ax.get_position()
+    width, height = ax.figure.get_size_inches()
+    ratio = (pos.height * height) / (pos.width * width)
+    x_span, z_span = xlim[1] - xlim[0], zlim[1] - zlim[0]
+    if x_span * ratio >= z_span:
+        zlim = (zlim[0], zlim[0] + x_span * ratio)
+    else:
+        mid = 0.5 * (xlim[0] + xlim[1])
+        xlim = (mid - 0.5 * z_span / ratio, mid + 0.5 * z_span / ratio)
+    ax.set_xlim(*xlim)
+    ax.set_ylim(*zlim)
+    ax.set_aspect(1.0, adjustable="datalim")
+
+
 def foot_label(leg_name):
     return leg_name if "foot" in leg_name.lower() else f"foot {leg_name}"
 
 
-def draw_snapshots_xz(ax, plan, count=5):
-    """Thin stick figures: CoM to every foot in contact at a few intervals."""
-    for i in np.linspace(0, plan.n - 1, count).round().astype(int):
+def draw_snapshots_xz(ax, plan):
+    """Thin stick figures at a few knots: the body box, CoM to every foot in
+    contact, and the knot's time above it."""
+    knots = snapshot_knots(plan)
+    draw_bodies(ax, plan, (0, 2), knots)
+    for i in knots:
         c = plan.com[i]
         for leg in np.flatnonzero(plan.contact[i]):
             f = plan.foot[i, leg]
             ax.plot([c[0], f[0]], [c[2], f[2]], color="0.6", lw=0.9, zorder=3)
         ax.plot(c[0], c[2], "o", color="0.5", ms=4.5, zorder=3)
+        top = body_outline(plan, i, (0, 2))[:, 1].max()
+        ax.annotate(f"t = {plan.t[i]:.2f} s", (c[0], top), xytext=(0, 4),
+                    textcoords="offset points", ha="center", va="bottom",
+                    fontsize=9, color="0.3", zorder=7, gid="snapshot_time")
+
+
+# ---- orientation ----------------------------------------------------------
+
+def ground_attitude(plan):
+    """(roll, pitch) of the ground under the CoM at each knot, in the frame
+    turned by the heading: roll = atan(∂h/∂(left)), pitch = −atan(∂h/∂(forward)),
+    the attitude of a body lying on that ground [rad]."""
+    yaw, _ = headings(plan)
+    hx, hy = plan.ground.slope(plan.com[:, 0], plan.com[:, 1])
+    forward = np.cos(yaw) * hx + np.sin(yaw) * hy
+    left = -np.sin(yaw) * hx + np.cos(yaw) * hy
+    return np.arctan(left), -np.arctan(forward)
+
+
+def figure_orientation(plan, writer):
+    """Roll, pitch, yaw against θ_d = (0, 0, ψ_ref), with the ground's roll
+    and pitch under the CoM; only for a plan with `orientation`."""
+    if plan.orientation is None:
+        return
+    fig = new_figure()
+    axes = fig.subplots(3, 1, sharex=True, gridspec_kw=margins(hspace=0.1))
+    angles = np.degrees(plan.orientation.copy())
+    angles[:, 2] = np.degrees(np.unwrap(plan.orientation[:, 2]))
+    reference = np.zeros((plan.n + 1, 3))
+    if "yaw" in plan.ref:
+        reference[:, 2] = plan.ref["yaw"]
+    reference = np.degrees(reference)
+    reference[:, 2] = np.degrees(np.unwrap(np.radians(reference[:, 2])))
+    ground = np.degrees(np.column_stack(ground_attitude(plan)))
+    names = ("roll φ", "pitch θ", "yaw ψ")
+    for a, ax in enumerate(axes):
+        shade_flight(ax, plan, label=a == 0)
+        if a < 2 and plan.ground.has_samples:
+            ax.plot(plan.t, ground[:, a], color=GROUND_EDGE, lw=1.2, gid="ground",
+                    label="ground under the CoM")
+        ax.plot(plan.t, reference[:, a], label="reference", **REF_STYLE)
+        ax.plot(plan.t, angles[:, a], color=AXIS_COLORS[a], label="optimized")
+        ax.set_ylabel(f"{names[a]} [deg]")
+        ensure_span(ax, 2.0)
+        time_axis(ax, plan, label=a == 2)
+    entries = {}
+    for ax in axes:
+        for handle, label in zip(*ax.get_legend_handles_labels()):
+            entries.setdefault(label, handle)
+    axes[0].legend(entries.values(), entries.keys(), loc="best", ncol=4)
+    fig.suptitle(f"Base orientation — {plan.title}")
+    writer.save(fig, "orientation.png")
+
+
+# ---- models ------------------------------------------------------------------
+
+MODEL_STYLES = ({"ls": "-", "lw": 2.0}, {"ls": "--", "lw": 1.7}, {"ls": ":", "lw": 2.0},
+                {"ls": "-.", "lw": 1.6})
+MODEL_COLORS = ("#2c3e50", "#c0392b", "#2c6fbb", "#27864a", "#8e44ad", "#d35400")
+
+
+def figure_models(plans, labels, writer):
+    """models.png: the plans of one scenario under several models, side by side:
+    CoM, linear and angular momentum per axis, and the objective terms."""
+    fig = new_figure((14.0, 8.0))
+    grid = fig.add_gridspec(3, 4, width_ratios=[1, 1, 1, 0.9],
+                            **margins(left=0.055, right=0.985, top=0.86,
+                                      hspace=0.14, wspace=0.32))
+    rows = (("com", "c", "m"), ("lin_mom", "l", "kg·m/s"), ("ang_mom", "k", "kg·m²/s"))
+    first = None
+    for r, (key, symbol, unit) in enumerate(rows):
+        for a in range(3):
+            ax = fig.add_subplot(grid[r, a], sharex=first)
+            first = first or ax
+            for j, (plan, label) in enumerate(zip(plans, labels)):
+                ax.plot(plan.t, getattr(plan, key)[:, a], label=label,
+                        color=MODEL_COLORS[j % len(MODEL_COLORS)],
+                        **MODEL_STYLES[j % len(MODEL_STYLES)])
+            ax.set_ylabel(f"${symbol}_{'xyz'[a]}$ [{unit}]")
+            ensure_span(ax, 1e-2 if r < 2 else 1e-3)
+            ax.tick_params(labelbottom=r == 2)
+            if r == 2:
+                ax.set_xlabel("time [s]")
+    bars = fig.add_subplot(grid[:, 3])
+    terms = []
+    for plan in plans:
+        terms += [t for t in plan.objective_terms if t not in terms]
+    width = 0.8 / max(len(plans), 1)
+    y = np.arange(len(terms))
+    for j, (plan, label) in enumerate(zip(plans, labels)):
+        values = [plan.objective_terms.get(t, 0.0) for t in terms]
+        bars.barh(y + (j - 0.5 * (len(plans) - 1)) * width, values, height=width,
+                  color=MODEL_COLORS[j % len(MODEL_COLORS)], label=label, gid="objective")
+    bars.set_yticks(y, terms)
+    bars.set_ylim(len(terms) - 0.5, -0.5)
+    positive = [v for p in plans for v in p.objective_terms.values() if v > 0]
+    if positive and max(positive) > 100 * min(positive):
+        bars.set_xscale("log")
+    bars.set_xlabel("objective term")
+    bars.set_title("Objective terms", loc="left", fontweight="bold")
+    bars.grid(axis="y", visible=False)
+    fig.legend(*first.get_legend_handles_labels(), loc="upper center",
+               bbox_to_anchor=(0.5, 0.935), ncol=len(plans))
+    scenarios = sorted({plan.title.split("  (")[0] for plan in plans})
+    fig.suptitle(f"Models compared — {', '.join(scenarios)}")
+    writer.save(fig, "models.png")
 
 
 # ---- animation -------------------------------------------------------------
@@ -972,7 +1239,7 @@ def write_animation(plan, writer):
     no_dither = getattr(Image, "Dither", Image).NONE
     fig = new_figure(GIF_SIZE, GIF_DPI)
     side, top = fig.subplots(1, 2, width_ratios=[1.25, 1.0], gridspec_kw={
-        "left": 0.075, "right": 0.985, "top": 0.84, "bottom": 0.16, "wspace": 0.2})
+        "left": 0.06, "right": 0.985, "top": 0.8, "bottom": 0.12, "wspace": 0.16})
     scene = AnimationScene(plan, side, top)
     canvas = fig.canvas
     canvas.draw()
@@ -1027,15 +1294,42 @@ class AnimationScene:
         weight = plan.mass * max(np.linalg.norm(plan.gravity), 1e-9)
         height = np.median(plan.com[:, 2]) - np.median(plan.foot[:, :, 2])
         self.force_scale = 0.6 * max(height, 0.1) / weight  # [m/N]: m g -> 0.6 h
+        self.draw_force_scale(side, weight, lo[0], zs.max() + z_pad)
         self.views = [self._moving(side, (0, 2)), self._moving(top, (0, 1))]
-        self.clock = side.set_title("t = 0.00 s", loc="left", fontsize=9)
-        side.figure.suptitle(plan.title, fontsize=10)
+        self.clock = side.set_title("t = 0.00 s", loc="left", fontsize=10)
+        side.figure.suptitle(plan.title, fontsize=11)
+        self.legend = self.draw_legend(side.figure)
         self.artists = [a for view in self.views for a in view[1:]] + [self.clock]
         for artist in self.artists:
             artist.set_animated(True)
 
+    def draw_force_scale(self, ax, weight, x_left, ceiling):
+        """A fixed arrow of the weight m g at the force arrows' scale, in the
+        top left corner, above the robot."""
+        length = self.force_scale * weight
+        x = x_left + 0.04 * np.ptp(ax.get_xlim())
+        z = ceiling - length
+        ax.annotate("", (x, z + length), (x, z), zorder=9, gid="force_scale",
+                    arrowprops={"arrowstyle": "-|>", "color": AXIS_COLORS[0], "lw": 1.6,
+                                "shrinkA": 0, "shrinkB": 0})
+        ax.text(x, z + 0.5 * length, f"  force scale: m g = {weight:.4g} N",
+                fontsize=9, va="center", color=AXIS_COLORS[0], zorder=9)
+
+    def draw_legend(self, fig):
+        from matplotlib.lines import Line2D
+        from matplotlib.patches import Patch
+        handles = [Line2D([], [], color=leg_color(leg), lw=2, marker="o", ms=5,
+                          mec="k", mew=0.4, label=name)
+                   for leg, name in enumerate(self.plan.legs)]
+        handles += [Line2D([], [], ls="none", marker="o", color="k", ms=6, label="CoM"),
+                    Patch(label="body", **BODY_STYLE),
+                    Line2D([], [], color=AXIS_COLORS[0], lw=1.6, label="contact force")]
+        return fig.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0.935),
+                          ncol=len(handles), fontsize=9, frameon=False)
+
     def _moving(self, ax, axes):
         from matplotlib.collections import LineCollection
+        from matplotlib.patches import Polygon
         k = self.plan.k
         colors = [leg_color(leg) for leg in range(k)]
         legs = LineCollection([], colors=colors, linewidths=1.5, zorder=5)
@@ -1045,13 +1339,16 @@ class AnimationScene:
         feet = ax.scatter(np.zeros(k), np.zeros(k), s=22, zorder=7, c=colors,
                           edgecolors="k", linewidths=0.4)
         body, = ax.plot([], [], "o", color="k", ms=6, zorder=8)
-        return axes, legs, forces, feet, body
+        box = ax.add_patch(Polygon(body_outline(self.plan, 0, axes), closed=True,
+                                   zorder=4, gid="body", **BODY_STYLE))
+        return axes, legs, forces, feet, body, box
 
     def update(self, i):
         plan = self.plan
         c, feet, on = plan.com[i], plan.foot[i], plan.contact[i]
         tips = feet + self.force_scale * plan.force[i]
-        for (a, b), legs, forces, scatter, body in self.views:
+        for (a, b), legs, forces, scatter, body, box in self.views:
+            box.set_xy(body_outline(plan, i, (a, b)))
             legs.set_segments([[(c[a], c[b]), (f[a], f[b])] for f in feet])
             forces.set_segments([[(feet[j, a], feet[j, b]), (tips[j, a], tips[j, b])]
                                  for j in np.flatnonzero(on)])
@@ -1202,17 +1499,24 @@ def draw_block_lines(ax, blocks, families, vertical, color):
 
 # --------------------------------------------------------------------------
 
-SOLUTION_FIGURES = (figure_com, figure_momentum, figure_forces, figure_feet,
-                    figure_top_view, figure_side_view)
+# The figures by file stem, in drawing order: (stem, draws it, needs).
+FIGURES = (("com", figure_com, "solution"), ("momentum", figure_momentum, "solution"),
+           ("forces", figure_forces, "solution"), ("feet", figure_feet, "solution"),
+           ("top_view", figure_top_view, "solution"),
+           ("side_view", figure_side_view, "solution"),
+           ("orientation", figure_orientation, "solution"),
+           ("plan", write_animation, "solution"), ("layout", figure_layout, "layout"))
+FIGURE_NAMES = tuple(name for name, _, _ in FIGURES)
 MAX_JOBS = 4
 
 
 def run_task(task):
-    """Draws one figure; returns the paths written."""
+    """Draws one figure; returns the paths written and the seconds it took."""
     figure, data, folder = task
+    start = time.perf_counter()
     writer = Writer(folder)
     figure(data, writer)
-    return writer.written
+    return writer.written, time.perf_counter() - start
 
 
 def warm_up():
@@ -1223,22 +1527,25 @@ def warm_up():
 
 
 def render(tasks, jobs):
-    """Runs the tasks, in forked worker processes when jobs > 1; returns the
-    paths written, in task order."""
+    """Runs the tasks, in forked worker processes when jobs > 1; yields
+    (paths, seconds) per task as each finishes."""
     import multiprocessing
     jobs = min(jobs, len(tasks))
     if jobs <= 1 or "fork" not in multiprocessing.get_all_start_methods():
-        return [path for task in tasks for path in run_task(task)]
-    from concurrent.futures import ProcessPoolExecutor
+        yield from map(run_task, tasks)
+        return
+    from concurrent.futures import ProcessPoolExecutor, as_completed
     warm_up()
     try:
         pool = ProcessPoolExecutor(max_workers=jobs,
                                    mp_context=multiprocessing.get_context("fork"))
     except OSError:  # no semaphores here (e.g. no /dev/shm): draw in turn
-        return [path for task in tasks for path in run_task(task)]
+        yield from map(run_task, tasks)
+        return
     with pool:
         futures = [pool.submit(run_task, task) for task in tasks]
-        return [path for future in futures for path in future.result()]
+        for future in as_completed(futures):
+            yield future.result()
 
 
 def default_jobs():
@@ -1249,6 +1556,15 @@ def default_jobs():
     return max(1, min(MAX_JOBS, cpus))
 
 
+def figure_list(text, parser):
+    names = [name.strip() for name in text.split(",") if name.strip()]
+    unknown = [name for name in names if name not in FIGURE_NAMES]
+    if unknown or not names:
+        parser.error(f"--only: unknown figure '{(unknown or [text])[0]}' "
+                     f"(one of: {', '.join(FIGURE_NAMES)})")
+    return set(names)
+
+
 def parse_args(argv):
     parser = argparse.ArgumentParser(
         prog="kleg_plot.py", description="Figures for a kleg plan.")
@@ -1257,6 +1573,11 @@ def parse_args(argv):
     parser.add_argument("--terrain", help="terrain.json (overrides the solution's terrain)")
     parser.add_argument("--layout", help="layout.json: draw layout.png")
     parser.add_argument("--no-animation", action="store_true", help="skip plan.gif")
+    parser.add_argument("--only", metavar="NAME,...",
+                        help="draw only these figures, by file stem: " + ", ".join(FIGURE_NAMES))
+    parser.add_argument("--progress", action="store_true",
+                        help="a line per figure with its seconds and the total, "
+                             "in place of the paths")
     parser.add_argument("--jobs", type=int, default=default_jobs(),
                         help="figures drawn in parallel (default: CPUs, at most "
                              f"{MAX_JOBS}; 1 draws them in this process)")
@@ -1267,10 +1588,66 @@ def parse_args(argv):
         parser.error("--terrain needs SOLUTION.json")
     if args.jobs < 1:
         parser.error("--jobs must be at least 1")
+    args.only = figure_list(args.only, parser) if args.only is not None else set(FIGURE_NAMES)
+    if args.no_animation:
+        args.only.discard("plan")
     return args
 
 
+def parse_models_args(argv):
+    parser = argparse.ArgumentParser(
+        prog="kleg_plot.py models",
+        description="models.png: the plans of one scenario under several models.")
+    parser.add_argument("solutions", nargs="+", metavar="SOLUTION.json")
+    parser.add_argument("--out", required=True, help="folder for models.png")
+    parser.add_argument("--labels", required=True,
+                        help="comma-separated names of the models, one per solution")
+    args = parser.parse_args(argv)
+    args.labels = [label.strip() for label in args.labels.split(",")]
+    if len(args.labels) != len(args.solutions):
+        parser.error(f"--labels names {len(args.labels)} models for "
+                     f"{len(args.solutions)} solutions")
+    return args
+
+
+def prepare_out(folder):
+    """Creates the output folder; returns an exit status, or None when done."""
+    try:
+        import_matplotlib()
+    except ImportError:
+        print("kleg: plots skipped: matplotlib is not installed "
+              "(apt-get install python3-matplotlib)", file=sys.stderr)
+        return EXIT_NO_MATPLOTLIB
+    try:
+        os.makedirs(folder, exist_ok=True)
+    except OSError as e:
+        print(f"kleg: {folder}: cannot create the output folder: {e.strerror}",
+              file=sys.stderr)
+        return EXIT_BAD_INPUT
+    return None
+
+
+def main_models(argv):
+    args = parse_models_args(argv)
+    try:
+        docs = [check_solution(load_json(path), path) for path in args.solutions]
+    except InputError as e:
+        print(e, file=sys.stderr)
+        return EXIT_BAD_INPUT
+    failed = prepare_out(args.out)
+    if failed is not None:
+        return failed
+    writer = Writer(args.out)
+    figure_models([Plan(doc, doc.get("terrain")) for doc in docs], args.labels, writer)
+    for path in writer.written:
+        print(path)
+    return 0
+
+
 def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    if argv[:1] == ["models"]:
+        return main_models(argv[1:])
     args = parse_args(argv)
     try:
         solution = layout = terrain = None
@@ -1284,27 +1661,24 @@ def main(argv=None):
     except InputError as e:
         print(e, file=sys.stderr)
         return EXIT_BAD_INPUT
-    try:
-        import_matplotlib()
-    except ImportError:
-        print("kleg: plots skipped: matplotlib is not installed "
-              "(apt-get install python3-matplotlib)", file=sys.stderr)
-        return EXIT_NO_MATPLOTLIB
-    try:
-        os.makedirs(args.out, exist_ok=True)
-    except OSError as e:
-        print(f"kleg: {args.out}: cannot create the output folder: {e.strerror}",
-              file=sys.stderr)
-        return EXIT_BAD_INPUT
-    tasks = []
-    if solution is not None:
-        plan = Plan(solution, terrain)
-        figures = SOLUTION_FIGURES + (() if args.no_animation else (write_animation,))
-        tasks += [(figure, plan, args.out) for figure in figures]
-    if layout is not None:
-        tasks.append((figure_layout, layout, args.out))
-    for path in render(tasks, args.jobs):
-        print(path)
+    failed = prepare_out(args.out)
+    if failed is not None:
+        return failed
+    start = time.perf_counter()
+    data = {"solution": Plan(solution, terrain) if solution is not None else None,
+            "layout": layout}
+    tasks = [(figure, data[needs], args.out) for name, figure, needs in FIGURES
+             if name in args.only and data[needs] is not None]
+    count = 0
+    for paths, seconds in render(tasks, args.jobs):
+        for path in paths:
+            count += 1
+            if args.progress:
+                print(f"  drew {os.path.basename(path):<16} {seconds:6.2f} s", flush=True)
+            else:
+                print(path, flush=True)
+    if args.progress:
+        print(f"figures: {count} drawn in {time.perf_counter() - start:.2f} s", flush=True)
     return 0
 
 
