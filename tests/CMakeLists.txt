@@ -39,7 +39,8 @@ find_program(KLEG_TEST_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(KLEG_TEST_PYTHON)
   add_test(NAME plot_script
     COMMAND ${KLEG_TEST_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/plot -v)
-  set_tests_properties(plot_script PROPERTIES ENVIRONMENT "KLEG_PLOT_SCRIPT=${PROJECT_SOURCE_DIR}/tools/plot/kleg_plot.py")
+  set_tests_properties(plot_script PROPERTIES ENVIRONMENT
+    "KLEG_PLOT_SCRIPT=${PROJECT_SOURCE_DIR}/tools/plot/kleg_plot.py;KLEG_BINARY=$<TARGET_FILE:kleg_cli>")
 endif()
 
 # Includes run one way only (tools/ci/layers.sh): the build's include roots

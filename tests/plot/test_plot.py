@@ -8,6 +8,7 @@ no-go regions, and a one-legged hop with flight phases and no optional keys.
 Run: /usr/bin/python3 -m unittest discover -s tests/plot -v
 """
 
+import importlib.util
 import json
 import math
 import os
@@ -22,6 +23,8 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 SCRIPT = os.path.join(HERE, "..", "..", "tools", "plot", "kleg_plot.py")
 PYTHON = sys.executable
+EXAMPLES = os.path.join(HERE, "..", "..", "examples")
+KLEG = os.environ.get("KLEG_BINARY") or os.path.join(HERE, "..", "..", "build", "bin", "kleg")
 
 FIGURES = ("com.png", "momentum.png", "forces.png", "feet.png",
            "top_view.png", "side_view.png")
@@ -553,6 +556,355 @@ class MissingMatplotlib(PlotTestCase):
                          "kleg: plots skipped: matplotlib is not installed "
                          "(apt-get install python3-matplotlib)")
         self.assertFalse(os.path.exists(out))
+
+
+# ---- the script's own functions, on real and synthetic plans -----------------
+
+def load_script():
+    spec = importlib.util.spec_from_file_location("kleg_plot", SCRIPT)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    module.import_matplotlib()
+    return module
+
+
+kp = load_script()
+
+
+class Capture:
+    """A writer that keeps the figures instead of saving them."""
+
+    def __init__(self):
+        self.figures = {}
+        self.written = []
+
+    def save(self, fig, name):
+        fig.canvas.draw()
+        self.figures[name] = fig
+
+
+def draw(figure, doc):
+    capture = Capture()
+    figure(kp.Plan(doc, doc.get("terrain")), capture)
+    return capture.figures
+
+
+_real = {}
+
+
+def real_plan(example, *extra):
+    """solution.json and trajectory.csv of `kleg plan` on an example (run
+    once per example and kept for the other tests)."""
+    if (example, extra) not in _real:
+        out = tempfile.mkdtemp(prefix=f"kleg_plot_real_{example}_")
+        result = subprocess.run([KLEG, "plan", os.path.join(EXAMPLES, example + ".yaml"),
+                                 "--out", os.path.join(out, "plan"), "--no-plots", "--quiet",
+                                 *extra], capture_output=True, text=True, timeout=300)
+        if result.returncode != 0:
+            raise AssertionError(f"kleg plan {example}: {result.stdout}{result.stderr}")
+        with open(os.path.join(out, "plan", "solution.json"), encoding="utf-8") as f:
+            _real[(example, extra)] = (json.load(f), os.path.join(out, "plan"))
+    doc, folder = _real[(example, extra)]
+    return json.loads(json.dumps(doc)), folder
+
+
+class FigureDefects(unittest.TestCase):
+    """Each test draws one figure and checks the artist that used to be wrong."""
+
+    def test_friction_band_covers_every_contact_interval(self):
+        plan = kp.Plan(make_trot(40), None)
+        fig = kp.new_figure()
+        for leg in range(plan.k):
+            ax = fig.add_subplot(2, 2, leg + 1)
+            kp.plot_leg_force(ax, plan, leg, False)
+            bands = [c for c in ax.collections if c.get_gid() == "friction"]
+            spans = [(p.vertices[:, 0].min(), p.vertices[:, 0].max())
+                     for c in bands for p in c.get_paths()]
+            runs_ = plan.contact_runs(leg)
+            self.assertEqual(len(spans), len(runs_))
+            for (a, b), (x0, x1) in zip(runs_, sorted(spans)):
+                self.assertAlmostEqual(x0, plan.t[a], places=9)
+                self.assertAlmostEqual(x1, plan.t[b + 1], places=9)   # through lift-off
+
+    def test_feet_legend_leaves_the_data_clear(self):
+        fig = draw(kp.figure_feet, make_trot(40))["feet.png"]
+        self.assertTrue(all(ax.get_legend() is None for ax in fig.axes))
+        self.assertEqual(len(fig.legends), 1)
+        box = fig.legends[0].get_window_extent()
+        for ax in fig.axes:
+            self.assertFalse(box.overlaps(ax.get_window_extent()), "legend over a panel")
+
+    def test_heading_arrows_are_under_the_path_and_stop_before_the_goal(self):
+        doc = make_trot(40)
+        fig = draw(kp.figure_top_view, doc)["top_view.png"]
+        ax = fig.axes[0]
+        from matplotlib.quiver import Quiver
+        quiver = next(c for c in ax.collections if isinstance(c, Quiver))
+        path = next(line for line in ax.lines if line.get_label() == "CoM path")
+        self.assertLess(quiver.get_zorder(), path.get_zorder())
+        end = np.array(doc["com"][-1][:2])
+        start = np.array(doc["com"][0][:2])
+        forward = (end - start) / np.linalg.norm(end - start)
+        tips = quiver.XY + np.column_stack([quiver.U, quiver.V])
+        self.assertGreaterEqual(len(tips), 3)
+        self.assertTrue(((tips - end) @ forward < 0).all(), "an arrow reaches past the goal")
+        span = np.ptp(ax.get_xlim())
+        self.assertLess(np.hypot(quiver.U, quiver.V).max(), 0.05 * span)
+
+    def test_level_ground_has_no_colourbar(self):
+        doc = make_trot(40)
+        flat = doc["terrain"]
+        flat["samples"]["height"] = np.zeros_like(flat["samples"]["height"]).tolist()
+        flat["type"] = "flat"
+        bars = [ax for ax in draw(kp.figure_top_view, doc)["top_view.png"].axes
+                if ax.get_ylabel() == "terrain height [m]"]
+        self.assertEqual(bars, [])
+        bars = [ax for ax in draw(kp.figure_top_view, make_trot(40))["top_view.png"].axes
+                if ax.get_ylabel() == "terrain height [m]"]
+        self.assertEqual(len(bars), 1)
+
+    def test_side_view_is_at_true_scale_for_every_plan(self):
+        for doc in (make_trot(40), make_hop(), real_plan("hopper_hop")[0]):
+            ax = draw(kp.figure_side_view, doc)["side_view.png"].axes[0]
+            self.assertEqual(ax.get_aspect(), 1.0, doc["scenario"])
+            self.assertIn("true scale", ax.get_ylabel())
+            # the limits themselves are 1:1 on the axes' box: nothing is stretched
+            box = ax.get_window_extent()
+            per_m_x = box.width / np.ptp(ax.get_xlim())
+            per_m_z = box.height / np.ptp(ax.get_ylim())
+            self.assertAlmostEqual(per_m_x / per_m_z, 1.0, delta=0.02)
+
+    def test_stairs_have_vertical_risers(self):
+        doc, _ = real_plan("stairs")
+        ax = draw(kp.figure_side_view, doc)["side_view.png"].axes[0]
+        ground = next(line for line in ax.lines if line.get_gid() == "ground")
+        x, z = (np.asarray(v, float) for v in ground.get_data())
+        dx, dz = np.diff(x), np.diff(z)
+        risers = (dx == 0) & (np.abs(dz) > 0.03)
+        self.assertEqual(risers.sum(), 3)                       # three 7 cm steps
+        self.assertTrue(np.allclose(dz[risers], 0.07, atol=1e-6))
+        ramps = (dx > 0) & (np.abs(dz) > 1e-6)
+        self.assertFalse(ramps.any(), "a riser drawn as a ramp")
+
+    def test_snapshots_are_labelled_with_their_time(self):
+        doc = make_trot(40)
+        ax = draw(kp.figure_side_view, doc)["side_view.png"].axes[0]
+        labels = [t.get_text() for t in ax.texts if t.get_gid() == "snapshot_time"]
+        plan = kp.Plan(doc, doc.get("terrain"))
+        self.assertEqual(labels, [f"t = {plan.t[i]:.2f} s" for i in kp.snapshot_knots(plan)])
+        self.assertGreaterEqual(len(labels), 4)
+
+    def test_animation_is_large_with_a_leg_legend_and_a_force_scale(self):
+        doc = make_trot(40)
+        plan = kp.Plan(doc, doc.get("terrain"))
+        fig = kp.new_figure(kp.GIF_SIZE, kp.GIF_DPI)
+        side, top = fig.subplots(1, 2)
+        scene = kp.AnimationScene(plan, side, top)
+        self.assertGreaterEqual(fig.canvas.get_width_height()[0], 960)
+        names = [t.get_text() for t in scene.legend.get_texts()]
+        for leg in doc["legs"]:
+            self.assertIn(leg, names)
+        self.assertTrue(any(t.get_gid() == "force_scale" for t in side.texts))
+        out = os.path.join(tempfile.mkdtemp(prefix="kleg_plot_gif_"), "plots")
+        result = run_script(write_json(os.path.dirname(out), "s.json", doc), "--out", out,
+                            "--only", "plan")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with open(os.path.join(out, "plan.gif"), "rb") as f:
+            width, height = struct.unpack("<HH", f.read(10)[6:10])
+        self.assertGreaterEqual(width, 960)
+        self.assertGreater(height, 0.4 * width)
+
+
+def with_orientation(doc, roll=0.0, pitch=0.0, yaw=None, model="rigid_body"):
+    """A real solution with the keys of the rigid-body model added."""
+    n = len(doc["time"]) - 1
+    ref_yaw = np.asarray(doc["reference"]["yaw"], float)
+    t = np.asarray(doc["time"], float)
+    wave = np.sin(2 * np.pi * t / t[-1])
+    orientation = np.column_stack([roll + 0.02 * wave, pitch - 0.03 * wave,
+                                   (ref_yaw if yaw is None else np.full(n + 1, yaw))])
+    doc["model"] = model
+    doc["orientation"] = orientation.tolist()
+    doc["objective_terms"]["orientation"] = 0.25
+    return doc
+
+
+class BodyAndOrientation(PlotTestCase):
+
+    def test_body_box_turns_with_the_orientation_else_the_reference_yaw(self):
+        def long_edge_angle(outline):
+            edges = np.diff(np.vstack([outline, outline[:1]]), axis=0)
+            e = edges[np.argmax(np.hypot(edges[:, 0], edges[:, 1]))]
+            return math.atan2(e[1], e[0]) % math.pi
+        doc, _ = real_plan("quadruped_trot")
+        plan = kp.Plan(with_orientation(doc, pitch=0.2, yaw=0.6), None)
+        self.assertAlmostEqual(long_edge_angle(kp.body_outline(plan, 0, (0, 1))), 0.6, places=6)
+        plan = kp.Plan(with_orientation(doc, pitch=0.2, yaw=0.0), None)
+        side = kp.body_outline(plan, 0, (0, 2))
+        pitch = plan.orientation[0, 1]
+        # pitch turns the body's x axis to (cos θ, 0, -sin θ): that edge's slope in x-z
+        self.assertAlmostEqual(long_edge_angle(side), (-pitch) % math.pi, delta=0.02)
+        trot = make_trot(40)                  # no orientation: the reference yaw
+        plan = kp.Plan(trot, None)
+        self.assertAlmostEqual(long_edge_angle(kp.body_outline(plan, 5, (0, 1))),
+                               trot["reference"]["yaw"][5] % math.pi, places=6)
+        bodies = [p for p in draw(kp.figure_top_view, trot)["top_view.png"].axes[0].patches
+                  if p.get_gid() == "body"]
+        self.assertEqual(len(bodies), len(kp.snapshot_knots(plan)))
+
+    def test_orientation_figure_only_with_orientation(self):
+        doc, _ = real_plan("quadruped_trot")
+        out, _ = self._plot(doc)
+        self.assertFalse(os.path.exists(os.path.join(out, "orientation.png")))
+        out, result = self._plot(with_orientation(doc))
+        self.assertGoodPng(os.path.join(out, "orientation.png"))
+        self.assertIn(os.path.join(out, "orientation.png"), result.stdout.splitlines())
+
+    def test_orientation_figure_shows_the_references_and_the_slope_under_the_com(self):
+        doc, _ = real_plan("quadruped_trot")
+        grade = 0.2                            # the ground rises 20 % along x
+        samples = doc["terrain"]["samples"]
+        samples["height"] = [[grade * x for x in samples["x"]] for _ in samples["y"]]
+        doc["terrain"]["type"] = "slope"
+        fig = draw(kp.figure_orientation, with_orientation(doc))["orientation.png"]
+        roll_ax, pitch_ax, yaw_ax = fig.axes
+        def line(ax, label):
+            return next(np.asarray(l.get_ydata(), float) for l in ax.lines if l.get_label() == label)
+        self.assertTrue(np.allclose(line(pitch_ax, "ground under the CoM"),
+                                    -math.degrees(math.atan(grade)), atol=1e-6))
+        self.assertTrue(np.allclose(line(roll_ax, "ground under the CoM"), 0.0, atol=1e-6))
+        self.assertTrue(np.allclose(line(roll_ax, "reference"), 0.0))
+        self.assertTrue(np.allclose(line(yaw_ax, "reference"),
+                                    np.degrees(doc["reference"]["yaw"])))
+        self.assertTrue(np.allclose(line(pitch_ax, "optimized"),
+                                    np.degrees(np.asarray(doc["orientation"])[:, 1])))
+
+    def test_bad_orientation_is_refused(self):
+        doc, _ = real_plan("quadruped_trot")
+        doc = with_orientation(doc)
+        doc["orientation"] = doc["orientation"][:-1]
+        src = write_json(self.tmp, "solution.json", doc)
+        result = run_script(src, "--out", os.path.join(self.tmp, "p"))
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("'orientation'", result.stderr)
+        doc["orientation"] = [[0.0, 0.0]] * len(doc["time"])
+        result = run_script(write_json(self.tmp, "solution.json", doc), "--out",
+                            os.path.join(self.tmp, "p"))
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("orientation[0]", result.stderr)
+
+    def _plot(self, doc):
+        out = os.path.join(self.tmp, f"plots{len(os.listdir(self.tmp))}")
+        result = run_script(write_json(self.tmp, "solution.json", doc), "--out", out,
+                            "--no-animation")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        return out, result
+
+
+class ModelComparison(PlotTestCase):
+
+    def models(self):
+        doc, _ = real_plan("quadruped_trot")
+        point = json.loads(json.dumps(doc))
+        point["model"] = "point_mass"
+        point["ang_mom"] = np.zeros((len(doc["time"]), 3)).tolist()
+        centroidal = json.loads(json.dumps(doc))
+        centroidal["model"] = "centroidal"
+        rigid = with_orientation(json.loads(json.dumps(doc)))
+        return [write_json(self.tmp, f"{name}.json", d) for name, d in
+                (("point_mass", point), ("centroidal", centroidal), ("rigid_body", rigid))]
+
+    def test_models_figure(self):
+        paths = self.models()
+        out = os.path.join(self.tmp, "cmp")
+        result = run_script("models", "--out", out, "--labels",
+                            "point_mass,centroidal,rigid_body", *paths)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertEqual(result.stdout.split(), [os.path.join(out, "models.png")])
+        self.assertGoodPng(os.path.join(out, "models.png"), size=(1400, 800))
+        plans = [kp.Plan(kp.load_json(p), None) for p in paths]
+        capture = Capture()
+        kp.figure_models(plans, ["point_mass", "centroidal", "rigid_body"], capture)
+        fig = capture.figures["models.png"]
+        self.assertEqual([t.get_text() for t in fig.legends[0].get_texts()],
+                         ["point_mass", "centroidal", "rigid_body"])
+        bars = fig.axes[-1]
+        self.assertIn("orientation", [t.get_text() for t in bars.get_yticklabels()])
+        self.assertEqual(len(fig.axes), 10)          # 3 x 3 panels and the terms
+
+    def test_labels_must_match_the_solutions(self):
+        paths = self.models()
+        result = run_script("models", "--out", os.path.join(self.tmp, "cmp"),
+                            "--labels", "point_mass,centroidal", *paths)
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("--labels", result.stderr)
+
+
+class FigureSelection(PlotTestCase):
+
+    def test_only_draws_the_named_figures(self):
+        src = write_json(self.tmp, "solution.json", make_hop())
+        lay = write_json(self.tmp, "layout.json", make_layout())
+        out = os.path.join(self.tmp, "plots")
+        result = run_script(src, "--layout", lay, "--out", out, "--only", "com,layout")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertEqual(sorted(os.listdir(out)), ["com.png", "layout.png"])
+
+    def test_unknown_figure_is_refused_with_the_names(self):
+        src = write_json(self.tmp, "solution.json", make_hop())
+        result = run_script(src, "--out", os.path.join(self.tmp, "p"), "--only", "com,nope")
+        self.assertEqual(result.returncode, 2)
+        for name in kp.FIGURE_NAMES:
+            self.assertIn(name, result.stderr)
+
+    def test_progress_names_each_figure_and_the_total(self):
+        src = write_json(self.tmp, "solution.json", make_hop())
+        out = os.path.join(self.tmp, "plots")
+        result = run_script(src, "--out", out, "--progress", "--no-animation")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        lines = result.stdout.splitlines()
+        for name in FIGURES:
+            self.assertTrue(any(line.split()[:2] == ["drew", name] and line.endswith(" s")
+                                for line in lines), f"{name}: {lines}")
+        self.assertRegex(lines[-1], r"^figures: 6 drawn in \d+\.\d\d s$")
+
+    def test_figure_names_are_documented(self):
+        with open(os.path.join(HERE, "..", "..", "docs", "outputs.md"), encoding="utf-8") as f:
+            doc = f.read()
+        for name in kp.FIGURE_NAMES:
+            self.assertTrue(f"`{name}`" in doc, f"`{name}` is not in docs/outputs.md")
+
+
+class TrajectoryCsv(unittest.TestCase):
+
+    def test_numpy_reads_it_with_units_and_nan(self):
+        for example in ("quadruped_trot", "hopper_hop", "biped_walk"):
+            doc, folder = real_plan(example)
+            path = os.path.join(folder, "trajectory.csv")
+            data = np.loadtxt(path, delimiter=",", skiprows=1)
+            with open(path, encoding="utf-8") as f:
+                header = f.readline().strip().split(",")
+            n, k = len(doc["time"]) - 1, len(doc["legs"])
+            self.assertEqual(data.shape, (n + 1, 10 + 7 * k), example)
+            self.assertEqual(header[:4], ["t [s]", "com_x [m]", "com_y [m]", "com_z [m]"])
+            self.assertIn("lin_mom_x [kg m/s]", header)
+            self.assertIn("ang_mom_z [kg m^2/s]", header)
+            self.assertTrue(np.allclose(data[:, 1:4], doc["com"]))
+            contact = np.asarray(doc["contact"], bool)
+            force = np.asarray(doc["force"], float)
+            for leg, name in enumerate(doc["legs"]):
+                col = header.index(f"{name}_contact")
+                self.assertEqual(header[col + 1:col + 7],
+                                 [f"{name}_force_{a} [N]" for a in "xyz"] +
+                                 [f"{name}_foot_{a} [m]" for a in "xyz"])
+                f = data[:n, col + 1:col + 4]
+                self.assertTrue(np.isnan(f[~contact[:, leg]]).all(), "swing force not nan")
+                self.assertTrue(np.allclose(f[contact[:, leg]], force[contact[:, leg], leg]))
+                self.assertTrue(np.isnan(data[n, col:col + 4]).all(), "final knot's forces")
+                feet = data[:, col + 4:col + 7]
+                self.assertTrue(np.isfinite(feet).all(), "a foot missing")
+                self.assertTrue(np.allclose(feet[:n], np.asarray(doc["foot"])[:, leg]))
+                self.assertTrue(np.allclose(feet[n], doc["foot"][-1][leg]))
 
 
 if __name__ == "__main__":

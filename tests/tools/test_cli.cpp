@@ -178,6 +178,49 @@ TEST_F(CommandLine, PlanDrawsItsFiguresAndKeepsItsOutputsWithoutPython) {
   EXPECT_FALSE(fs::exists(bare / "com.png"));
 }
 
+TEST_F(CommandLine, PlotsDrawsTheNamedFiguresAndShowsTheirTimes) {
+  const fs::path out = folder_ / "some";
+  const RunResult run = launchKleg({"plan", scenario_, "--out", out.string(), "--plots", "com,forces"});
+  ASSERT_EQ(run.exit_status, 0) << run.output();
+  EXPECT_TRUE(fs::exists(out / "com.png"));
+  EXPECT_TRUE(fs::exists(out / "forces.png"));
+  for (const char* figure : {"momentum.png", "feet.png", "top_view.png", "side_view.png", "plan.gif", "layout.png"})
+    EXPECT_FALSE(fs::exists(out / figure)) << figure;
+  // A line per figure with its seconds, and the total.
+  EXPECT_NE(run.out.find("drew com.png"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("drew forces.png"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("figures: 2 drawn in "), std::string::npos) << run.out;
+
+  const RunResult quiet = launchKleg({"plan", scenario_, "--quiet", "--out", out.string(), "--plots", "com"});
+  ASSERT_EQ(quiet.exit_status, 0) << quiet.output();
+  EXPECT_EQ(quiet.out.find("drew com.png"), std::string::npos) << quiet.out;
+  EXPECT_EQ(quiet.out.find("figures:"), std::string::npos) << quiet.out;
+  EXPECT_TRUE(fs::exists(out / "com.png"));
+}
+
+TEST_F(CommandLine, AnUnknownFigureIsRefusedWithTheNames) {
+  const fs::path never = folder_ / "never";
+  const RunResult run = launchKleg({"plan", scenario_, "--out", never.string(), "--plots", "com,nosuch"});
+  EXPECT_EQ(run.exit_status, 2) << run.output();
+  EXPECT_NE(run.err.find("nosuch"), std::string::npos) << run.err;
+  for (const char* name : {"com", "momentum", "forces", "feet", "top_view", "side_view", "orientation", "plan", "layout"})
+    EXPECT_NE(run.err.find(name), std::string::npos) << name << " is not listed in: " << run.err;
+  EXPECT_FALSE(fs::exists(never));
+  EXPECT_EQ(launchKleg({"plan", scenario_, "--out", never.string(), "--plots", "com", "--no-plots"}).exit_status, 2);
+}
+
+TEST_F(CommandLine, PlotDrawsWhatPlanDrawsLayoutIncluded) {
+  const fs::path out = folder_ / "numbers";
+  ASSERT_EQ(launchKleg({"plan", scenario_, "--quiet", "--no-plots", "--out", out.string()}).exit_status, 0);
+  const fs::path figures = folder_ / "figures";
+  const RunResult run = launchKleg({"plot", (out / "solution.json").string(), "--out", figures.string()});
+  ASSERT_EQ(run.exit_status, 0) << run.output();
+  for (const char* figure : {"com.png", "momentum.png", "forces.png", "feet.png", "top_view.png", "side_view.png",
+                             "plan.gif", "layout.png"})
+    EXPECT_TRUE(fs::exists(figures / figure)) << figure;
+  EXPECT_NE(run.out.find("figures: 8 drawn in "), std::string::npos) << run.out;
+}
+
 TEST_F(CommandLine, UsageErrorsExitTwo) {
   EXPECT_EQ(launchKleg({}).exit_status, 2);
   EXPECT_EQ(launchKleg({"plan"}).exit_status, 2);

@@ -6,8 +6,13 @@ Usage
     kleg_plot.py SOLUTION.json --out DIR [--terrain TERRAIN.json] [--no-animation]
     kleg_plot.py --layout LAYOUT.json --out DIR
     kleg_plot.py SOLUTION.json --layout LAYOUT.json --out DIR     (both at once)
+    kleg_plot.py models --out DIR --labels A,B,... SOL_A.json SOL_B.json ...
     --jobs J draws J figures at a time in forked processes (default: the CPUs,
     at most 4; --jobs 1 draws everything in this process).
+    --only NAME,... draws only the figures of these names (the file stems:
+    com, momentum, forces, feet, top_view, side_view, orientation, plan, layout).
+    --progress prints a line per figure with its seconds and the total in
+    place of the paths.
 
 Figures written to DIR (PNG, 1200 x 800 px):
     com.png         CoM x, y, z over time, with the reference when given
@@ -17,9 +22,17 @@ Figures written to DIR (PNG, 1200 x 800 px):
     feet.png        foot x, y, z over time, one column per leg
     top_view.png    terrain, body path, heading, desired and optimized
                     footholds, gaps and no-go regions
-    side_view.png   x-z view: terrain profile along the path, CoM and feet
-    plan.gif        animation of feet, CoM and contact forces (skipped with
+    side_view.png   x-z view at true scale: terrain profile along the path
+                    (vertical risers for steps and stairs), CoM, feet, and
+                    the body at a few knots labelled with their times
+    orientation.png roll, pitch, yaw against (0, 0, reference yaw) and the
+                    ground's roll and pitch under the CoM (only with
+                    `orientation`)
+    plan.gif        animation (960 x 432 px) of feet, body, CoM and contact
+                    forces with a leg legend and a force scale (skipped with
                     --no-animation or when Pillow is missing)
+    models.png      (models form) CoM, momenta and objective terms of one
+                    scenario under several models
     layout.png      variable blocks, constraint blocks and the Jacobian
                     sparsity pattern (layout mode)
 
@@ -27,6 +40,9 @@ SOLUTION.json: the keys of docs/outputs.md (scenario, solver, status, dt, mass,
 gravity[3], friction, legs, time[N+1], com/lin_mom/ang_mom[N+1][3],
 contact[N][K], force[N][K][3], foot[N][K][3], footholds, external_force[N][3]),
 and optionally
+    model             str (point_mass, centroidal, rigid_body)
+    orientation       [N+1][3] roll, pitch, yaw of the base per knot [rad]
+    objective_terms   {name: number}
     reference         {com, lin_mom, ang_mom: [N+1][3], yaw: [N+1]}, each optional
     max_normal_force  number or null
     terrain           {type: str,
