@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 const char* const kOutputNames[] = {"solution.json", "trajectory.csv", "summary.txt",  "layout.json",
                                     "compare.csv",   "compare.json",   "com.png",      "momentum.png",
                                     "forces.png",    "feet.png",       "top_view.png", "side_view.png",
-                                    "plan.gif",      "layout.png"};
+                                    "plan.gif",      "layout.png",   "models.png"};
 
 bool allDigits(const std::string& text) {
   return !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
@@ -80,6 +80,21 @@ bool holds(const fs::path& outer, const fs::path& inner) {
   return end == outer.end();
 }
 
+/// "" when kleg writes an entry like this one into an output folder: a file of
+/// a known name, or a subfolder (one solution of `kleg compare`) holding only
+/// such files; otherwise the name to blame, "notes" or "notes/mine.txt".
+std::string foreignEntry(const fs::directory_entry& entry) {
+  const std::string name = entry.path().filename().string();
+  std::error_code error;
+  if (entry.is_regular_file(error)) return isOutputFileName(name) ? "" : name;
+  if (entry.is_symlink(error) || !entry.is_directory(error) || fs::is_empty(entry.path(), error)) return name;
+  for (const auto& inner : fs::directory_iterator(entry.path(), error)) {
+    const std::string inner_name = inner.path().filename().string();
+    if (!inner.is_regular_file(error) || !isOutputFileName(inner_name)) return name + "/" + inner_name;
+  }
+  return error ? name : "";
+}
+
 void check(const std::string& given, const fs::path& target) {
   const auto fail = [&](const std::string& why) { cannotWrite(given, why); };
   const auto writable = [&](const fs::path& folder) {
@@ -94,9 +109,8 @@ void check(const std::string& given, const fs::path& target) {
   if (fs::exists(status)) {
     if (!fs::is_directory(status)) fail("it is not a folder");
     for (const auto& entry : fs::directory_iterator(target, error)) {
-      const std::string name = entry.path().filename().string();
-      if (!isOutputFileName(name) || !entry.is_regular_file())
-        fail("it holds " + name + ", which kleg did not write (outputs replace the whole folder)");
+      const std::string foreign = foreignEntry(entry);
+      if (!foreign.empty()) fail("it holds " + foreign + ", which kleg did not write (outputs replace the whole folder)");
     }
     if (error) fail(error.message());
     writable(target);
@@ -203,6 +217,11 @@ void OutputFolder::release() {
 
 void OutputFolder::write(const std::string& name, const std::string& contents) {
   const std::string path = staging_ + "/" + name;
+  if (const auto slash = name.rfind('/'); slash != std::string::npos) {
+    std::error_code error;
+    fs::create_directories(staging_ + "/" + name.substr(0, slash), error);
+    if (error) throw OutputError("cannot write " + folder_ + "/" + name + ": " + error.message());
+  }
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
   bool ok = fd >= 0;
   for (std::size_t done = 0; ok && done < contents.size();) {
@@ -219,21 +238,32 @@ void OutputFolder::write(const std::string& name, const std::string& contents) {
   step();
 }
 
+std::vector<std::string> OutputFolder::stagedFiles() const {
+  std::vector<std::string> names;
+  std::error_code error;
+  for (const auto& entry : fs::recursive_directory_iterator(staging_, error))
+    if (!entry.is_directory(error)) names.push_back(fs::path(entry.path()).lexically_relative(staging_).string());
+  return names;
+}
+
 void OutputFolder::keepOnlyWritten() {
   std::error_code error;
-  for (const auto& entry : fs::directory_iterator(staging_, error))
-    if (std::find(written_.begin(), written_.end(), entry.path().filename().string()) == written_.end())
-      fs::remove_all(entry.path(), error);
+  for (const std::string& name : stagedFiles())
+    if (std::find(written_.begin(), written_.end(), name) == written_.end()) fs::remove(staging_ + "/" + name, error);
+  // Subfolders the figures made and nothing written holds.
+  std::vector<fs::path> folders;
+  for (const auto& entry : fs::recursive_directory_iterator(staging_, error))
+    if (entry.is_directory(error)) folders.push_back(entry.path());
+  for (auto it = folders.rbegin(); it != folders.rend(); ++it)
+    if (fs::is_empty(*it, error)) fs::remove(*it, error);
 }
 
 std::vector<std::string> OutputFolder::commit() {
   const auto fail = [&](const std::string& why) { cannotWrite(folder_, why); };
   std::vector<std::string> names = written_, others;
   std::error_code error;
-  for (const auto& entry : fs::directory_iterator(staging_, error)) {
-    const std::string name = entry.path().filename().string();
+  for (const std::string& name : stagedFiles())
     if (std::find(names.begin(), names.end(), name) == names.end()) others.push_back(name);
-  }
   std::sort(others.begin(), others.end());
   names.insert(names.end(), others.begin(), others.end());
   if (!syncFolder(staging_)) fail(std::string("cannot flush the new outputs: ") + std::strerror(errno));

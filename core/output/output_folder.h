@@ -24,7 +24,7 @@ class OutputError : public std::runtime_error {
 bool isOutputFileName(const std::string& name);
 
 /// Throws OutputError unless outputs can replace `folder`: absent, or a folder
-/// holding only files kleg writes; not the current folder or one holding it;
+/// holding only files kleg writes (or subfolders holding only those); not the current folder or one holding it;
 /// it and the nearest existing folder above it writable. Creates nothing, so
 /// a command can ask before it solves.
 void checkOutputFolder(const std::string& folder);
@@ -45,7 +45,8 @@ class OutputFolder {
   /// Where files go until commit(), for a child process that writes some.
   const std::string& staging() const { return staging_; }
 
-  /// Writes one file into the staging folder, flushed to disk.
+  /// Writes one file into the staging folder, flushed to disk; a `name` with
+  /// a slash, "ipopt/solution.json", goes into a subfolder made for it.
   void write(const std::string& name, const std::string& contents);
   /// Removes from the staging folder what write() did not put there: the
   /// partial figures of a plotting run that failed or was stopped.
@@ -56,6 +57,8 @@ class OutputFolder {
 
  private:
   void open(double lock_wait);
+  /// Every file in the staging folder, by its path relative to it.
+  std::vector<std::string> stagedFiles() const;
   void release();
 
   std::string folder_;    ///< as given, for messages

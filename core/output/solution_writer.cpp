@@ -229,16 +229,17 @@ std::string layoutJson(const Problem& problem) {
 }
 
 void writePlanFiles(OutputFolder& folder, const PlanningProblem& pp, const Plan& plan, const SolverResult& result,
-                    double setup_seconds) {
+                    double setup_seconds, const std::string& subfolder) {
   // Render everything first: the folder receives whole files only.
   const std::string solution = solutionJson(pp, plan, result, setup_seconds);
   const std::string csv = trajectoryCsv(pp, plan);
   const std::string text = summaryText(pp, plan, result, setup_seconds, resimulationError(pp, plan));
   const std::string layout = layoutJson(pp.problem);
-  folder.write("trajectory.csv", csv);
-  folder.write("summary.txt", text);
-  folder.write("layout.json", layout);
-  folder.write("solution.json", solution);
+  const std::string in = subfolder.empty() ? "" : subfolder + "/";
+  folder.write(in + "trajectory.csv", csv);
+  folder.write(in + "summary.txt", text);
+  folder.write(in + "layout.json", layout);
+  folder.write(in + "solution.json", solution);
 }
 
 }  // namespace kleg

@@ -23,8 +23,9 @@ std::string summaryText(const PlanningProblem& problem, const Plan& plan, const 
 std::string layoutJson(const Problem& problem);
 
 /// Writes solution.json, trajectory.csv, summary.txt and layout.json into
-/// `folder`, to be committed with whatever else goes there.
+/// `folder` (into its `subfolder` when one is named), to be committed with
+/// whatever else goes there.
 void writePlanFiles(OutputFolder& folder, const PlanningProblem& problem, const Plan& plan, const SolverResult& result,
-                    double setup_seconds);
+                    double setup_seconds, const std::string& subfolder = "");
 
 }  // namespace kleg

@@ -602,7 +602,7 @@ TEST(ReferenceDocs, EveryCommandOptionAndVariableIsInCliMd) {
   const std::string doc = readDoc("docs/cli.md");
   const std::string main = readText(kRoot / "tools" / "kleg" / "main.cpp");
   static const std::regex subcommand(R"re(add_subcommand\(\s*"(\w+)")re");
-  static const std::regex option(R"re(add_(?:option|flag)\(\s*"!?(--[\w-]+)")re");
+  static const std::regex option(R"re((?:add_option|add_flag|add_flag_callback|set_version_flag)\(\s*"!?(--[\w-]+)")re");
   int subcommands = 0, options = 0;
   for (std::sregex_iterator it(main.begin(), main.end(), subcommand), end; it != end; ++it, ++subcommands)
     EXPECT_NE(doc.find("\n## kleg " + (*it)[1].str() + "\n"), std::string::npos)
@@ -610,7 +610,7 @@ TEST(ReferenceDocs, EveryCommandOptionAndVariableIsInCliMd) {
   for (std::sregex_iterator it(main.begin(), main.end(), option), end; it != end; ++it, ++options)
     EXPECT_TRUE(std::regex_search(doc, std::regex("`" + (*it)[1].str() + "[` ]")))
         << "the option " << (*it)[1] << " is not in docs/cli.md";
-  EXPECT_EQ(subcommands, 6);
+  EXPECT_EQ(subcommands, 7);
   EXPECT_GE(options, 10);
 
   static const std::regex getenv_call(R"re(getenv\(\s*"(\w+)"\s*\))re");

@@ -33,12 +33,13 @@ std::vector<std::string> planTrot(const fs::path& out, const std::string& dt = "
   return {"plan", kTrot, "--out", out.string(), "--no-plots", "--quiet", "--set", "gait.dt=" + dt};
 }
 
-using Snapshot = std::map<std::string, std::string>;  ///< file name → contents
+using Snapshot = std::map<std::string, std::string>;  ///< path in the folder → contents
 
 Snapshot snapshot(const fs::path& folder) {
   Snapshot files;
   if (!fs::is_directory(folder)) return files;
-  for (const auto& entry : fs::directory_iterator(folder)) files[entry.path().filename().string()] = readText(entry);
+  for (const auto& entry : fs::recursive_directory_iterator(folder))
+    if (!entry.is_directory()) files[entry.path().lexically_relative(folder).string()] = readText(entry);
   return files;
 }
 
@@ -192,9 +193,18 @@ TEST(AtomicOutputs, CompareAndInspectReplaceTheFolderWhole) {
       launchKleg({"compare", kTrot, "--solvers", "ipopt", "--out", out.string(), "--set", "gait.dt=0.1"});
   ASSERT_EQ(compare.exit_status, 0) << compare.how() << compare.err;
   Snapshot files = snapshot(out);
-  EXPECT_EQ(files.size(), 2u);
+  EXPECT_EQ(files.size(), 6u);  // the tables and the plan of the one solver
   EXPECT_EQ(nlohmann::json::parse(files.at("compare.json")).size(), 1u);
   EXPECT_EQ(lines(files.at("compare.csv")).size(), 2u);
+  for (const char* name : kPlanFiles) EXPECT_TRUE(files.count(std::string("ipopt/") + name)) << name;
+  // A comparison replaces one with subfolders as well.
+  const RunResult again =
+      launchKleg({"compare", kTrot, "--solvers", "ceres", "--out", out.string(), "--set", "gait.dt=0.1"});
+  ASSERT_EQ(again.exit_status, 0) << again.how() << again.err;
+  files = snapshot(out);
+  EXPECT_EQ(files.size(), 6u);
+  EXPECT_TRUE(files.count("ceres/solution.json"));
+  EXPECT_FALSE(fs::exists(out / "ipopt"));
   const RunResult inspect = launchKleg({"inspect", kTrot, "--out", out.string(), "--no-plots", "--set", "gait.dt=0.1"});
   ASSERT_EQ(inspect.exit_status, 0) << inspect.how() << inspect.err;
   files = snapshot(out);

@@ -5,6 +5,7 @@ set_target_properties(kleg_cli PROPERTIES OUTPUT_NAME kleg RUNTIME_OUTPUT_DIRECT
 target_compile_options(kleg_cli PRIVATE -Wall -Wextra)
 target_link_libraries(kleg_cli PRIVATE kleg_phases kleg_solvers CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(kleg_cli PRIVATE
+  KLEG_VERSION="${PROJECT_VERSION}"
   KLEG_PLOT_SCRIPT_SOURCE="${PROJECT_SOURCE_DIR}/tools/plot/kleg_plot.py"
   KLEG_PLOT_SCRIPT_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/kleg/kleg_plot.py")
 install(TARGETS kleg_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

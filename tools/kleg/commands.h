@@ -17,10 +17,14 @@ struct PlanArguments {
   bool quiet = false;  ///< no per-iteration progress
 };
 
+/// A solver comparison (one model, several solvers) or a model comparison
+/// (several models, one solver).
 struct CompareArguments {
   ScenarioArguments scenario;
-  std::vector<std::string> solvers = solverNames();  ///< every solver this build has
+  std::vector<std::string> solvers;  ///< empty: every solver this build has, or with --models the scenario's
+  std::vector<std::string> models;   ///< empty: the scenario's; several: a model comparison
   std::string out = "kleg_compare";
+  bool plots = true;  ///< the figure of a model comparison
 };
 
 struct InspectArguments {

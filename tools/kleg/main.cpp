@@ -1,6 +1,7 @@
 /// kleg: plan the motion of a K-legged robot on its centroidal dynamics.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <iostream>
 #include <string>
 
@@ -11,44 +12,104 @@
 
 namespace {
 
+#ifndef KLEG_VERSION
+#define KLEG_VERSION "unknown"
+#endif
+
 void addScenarioOptions(CLI::App* command, kleg::cli::ScenarioArguments& arguments) {
-  command->add_option("scenario", arguments.path, "scenario file (YAML)")->required();
+  command->add_option("scenario", arguments.path, "scenario file (YAML)")->required()->type_name("FILE");
   command->add_option("--set", arguments.overrides, "override a scenario key, e.g. --set gait.dt=0.01")
       ->type_name("KEY=VALUE");
   command->add_option("--plugin", arguments.plugins, "load a phase-type plugin library")->type_name("PATH");
 }
 
 /// "ceres, ipopt or nlopt-slsqp": the solvers this build registered.
-std::string solverChoice() {
+std::string solverChoice(const char* last_separator) {
   const std::vector<std::string> names = kleg::solverNames();
   std::string text;
   for (std::size_t k = 0; k < names.size(); ++k)
-    text += (k == 0 ? "" : k + 1 == names.size() ? " or " : ", ") + names[k];
+    text += (k == 0 ? "" : k + 1 == names.size() ? last_separator : ", ") + names[k];
   return text;
+}
+
+/// Edits (insertions, deletions, substitutions) that turn `a` into `b`.
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::vector<CLI::App*> commands(CLI::App& app) {
+  return app.get_subcommands([](const CLI::App*) { return true; });
+}
+
+/// "plan, compare, check, inspect, list, plot, help".
+std::string commandList(CLI::App& app) {
+  std::string known;
+  for (const CLI::App* command : commands(app)) known += (known.empty() ? "" : ", ") + command->get_name();
+  return known;
+}
+
+/// "unknown command 'plann' (did you mean plan?); the commands are plan, ...".
+std::string unknownCommand(CLI::App& app, const std::string& name) {
+  std::string nearest;
+  std::size_t best = 3;  // suggest only what is at most two edits away
+  for (const CLI::App* command : commands(app)) {
+    const std::size_t distance = editDistance(name, command->get_name());
+    if (distance < best) best = distance, nearest = command->get_name();
+  }
+  return "unknown command '" + name + "'" + (nearest.empty() ? "" : " (did you mean " + nearest + "?)") +
+         "; the commands are " + commandList(app);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace kleg::cli;
-  CLI::App app{"kleg: trajectory optimization for robots with any number of legs"};
+  // The name is set, so that help shows "kleg", not the path it was run by.
+  CLI::App app{"kleg: trajectory optimization for robots with any number of legs", "kleg"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", "kleg " KLEG_VERSION, "print the version and exit");
+  app.footer("kleg help COMMAND (or kleg COMMAND --help) shows the options of a command.");
 
   PlanArguments plan;
   CLI::App* plan_command = app.add_subcommand("plan", "plan a scenario and write its outputs and figures");
   addScenarioOptions(plan_command, plan.scenario);
-  plan_command->add_option("--solver", plan.solver, solverChoice() + " (default: the scenario's)");
-  plan_command->add_option("--out", plan.out, "output folder")->capture_default_str();
-  plan_command->add_flag("!--no-plots", plan.plots, "skip the figures");
+  plan_command->add_option("--solver", plan.solver, solverChoice(" or ") + " (default: the scenario's)")
+      ->type_name("NAME");
+  plan_command->add_option("--out", plan.out, "output folder (default: " + plan.out + ")")->type_name("DIR");
+  // Flags set through callbacks: CLI11 would print a bound flag's default as "{false}".
+  plan_command->add_flag_callback("--no-plots", [&plan] { plan.plots = false; }, "skip the figures");
   plan_command->add_flag("--quiet", plan.quiet, "no per-iteration progress");
 
   CompareArguments compare;
-  CLI::App* compare_command = app.add_subcommand("compare", "solve the same problem with several solvers");
+  CLI::App* compare_command =
+      app.add_subcommand("compare", "solve the same scenario with several solvers, or under several models");
   addScenarioOptions(compare_command, compare.scenario);
-  compare_command->add_option("--solvers", compare.solvers, "comma-separated solver names")
+  compare_command
+      ->add_option("--solvers", compare.solvers,
+                   "comma-separated solver names (default: every solver, " + solverChoice(", ") +
+                       "; with several --models, the scenario's)")
       ->delimiter(',')
-      ->capture_default_str();
-  compare_command->add_option("--out", compare.out, "output folder")->capture_default_str();
+      ->type_name("NAMES");
+  compare_command
+      ->add_option("--models", compare.models,
+                   "comma-separated models to solve the scenario under: point_mass, centroidal, rigid_body "
+                   "(default: the scenario's)")
+      ->delimiter(',')
+      ->type_name("NAMES");
+  compare_command->add_option("--out", compare.out, "output folder (default: " + compare.out + ")")->type_name("DIR");
+  compare_command->add_flag_callback("--no-plots", [&compare] { compare.plots = false; },
+                                     "skip the figure of a model comparison");
 
   ScenarioArguments check;
   CLI::App* check_command = app.add_subcommand("check", "validate a scenario and report the problem size");
@@ -57,8 +118,10 @@ int main(int argc, char** argv) {
   InspectArguments inspect;
   CLI::App* inspect_command = app.add_subcommand("inspect", "show the variable and constraint layout");
   addScenarioOptions(inspect_command, inspect.scenario);
-  inspect_command->add_option("--out", inspect.out, "also write layout.json and the sparsity picture here");
-  inspect_command->add_flag("!--no-plots", inspect.plots, "skip the picture");
+  inspect_command
+      ->add_option("--out", inspect.out, "also write layout.json and the sparsity picture here (default: none)")
+      ->type_name("DIR");
+  inspect_command->add_flag_callback("--no-plots", [&inspect] { inspect.plots = false; }, "skip the picture");
 
   std::vector<std::string> list_plugins;
   CLI::App* list_command = app.add_subcommand("list", "registered phase types, gait patterns, terrains, solvers");
@@ -66,8 +129,15 @@ int main(int argc, char** argv) {
 
   std::string plot_solution, plot_out;
   CLI::App* plot_command = app.add_subcommand("plot", "draw the figures of a solution.json");
-  plot_command->add_option("solution", plot_solution, "solution.json")->required()->check(CLI::ExistingFile);
-  plot_command->add_option("--out", plot_out, "output folder (default: beside the solution)");
+  plot_command->add_option("solution", plot_solution, "solution.json")
+      ->required()
+      ->check(CLI::ExistingFile)
+      ->type_name("FILE");
+  plot_command->add_option("--out", plot_out, "output folder (default: beside the solution)")->type_name("DIR");
+
+  std::string help_topic;
+  CLI::App* help_command = app.add_subcommand("help", "show this help, or a command's");
+  help_command->add_option("command", help_topic, "the command whose options to show")->type_name("COMMAND");
 
   try {
     app.parse(argc, argv);
@@ -75,18 +145,37 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
     // One line, like every other refusal.
     std::string message = e.what();
     for (char& c : message)
       if (c == '\n') c = ' ';
-    if (argc > 1 && argv[1][0] != '-' && app.get_subcommands().empty()) {
-      std::string known;
-      for (const CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; }))
-        known += (known.empty() ? "" : ", ") + command->get_name();
-      message = "unknown command '" + std::string(argv[1]) + "' (one of " + known + ")";
-    }
+    if (argc > 1 && argv[1][0] != '-' && app.get_subcommands().empty()) message = unknownCommand(app, argv[1]);
+    else if (app.get_subcommands().empty())
+      message = "a command is required: one of " + commandList(app);
     std::cerr << "kleg: " << message << " (kleg --help for usage)\n";
+    return kBadInput;
+  }
+
+  if (*help_command) {
+    if (help_topic.empty()) {
+      // app.help() would show the selected command's, that is help's own.
+      std::cout << app.get_formatter()->make_help(&app, app.get_name(), CLI::AppFormatMode::Normal);
+      return kConverged;
+    }
+    for (CLI::App* command : commands(app))
+      if (command->get_name() == help_topic) {
+        std::cout << command->help(app.get_name());
+        return kConverged;
+      }
+    std::cerr << "kleg: help: " << unknownCommand(app, help_topic) << "\n";
+    return kBadInput;
+  }
+  if (*compare_command && compare.solvers.size() > 1 && compare.models.size() > 1) {
+    std::cerr << "kleg: compare: --solvers and --models both name several; one of them must name a single one "
+                 "(kleg help compare)\n";
     return kBadInput;
   }
 
