@@ -20,7 +20,8 @@ target_link_libraries(kleg_tests PRIVATE kleg kleg_jump_blocks ${KLEG_SOLVER_TAR
 target_compile_definitions(kleg_tests PRIVATE
   KLEG_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
   KLEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  KLEG_BINARY="$<TARGET_FILE:kleg_cli>")
+  KLEG_BINARY="$<TARGET_FILE:kleg_cli>"
+  KLEG_VERSION="${PROJECT_VERSION}")
 add_dependencies(kleg_tests kleg_cli kleg_jump_phase kleg_not_a_plugin)
 
 # A library without the plugin entry point, for the loader's error path.
