@@ -161,6 +161,41 @@ TEST(OutputFolder, RefusesFoldersItMustNotReplace) {
   fs::remove_all(scratch);
 }
 
+TEST(OutputFolder, SubfoldersHoldPlansAndAForeignOneIsRefused) {
+  const fs::path scratch = freshFolder("kleg_output_folder");
+  const fs::path out = scratch / "out";
+  {
+    OutputFolder folder(out.string());
+    folder.write("compare.json", "[]");
+    folder.write("ipopt/solution.json", "{}");
+    folder.write("ipopt/summary.txt", "text");
+    // What a figure drew beside them and a failed drawing leaves behind.
+    std::ofstream(folder.staging() + "/models.png") << "half";
+    fs::create_directory(folder.staging() + "/ceres");
+    std::ofstream(folder.staging() + "/ceres/com.png") << "half";
+    folder.keepOnlyWritten();
+    const std::vector<std::string> paths = folder.commit();
+    EXPECT_EQ(paths, (std::vector<std::string>{out.string() + "/compare.json", out.string() + "/ipopt/solution.json",
+                                               out.string() + "/ipopt/summary.txt"}));
+  }
+  EXPECT_EQ(readText(out / "ipopt" / "solution.json"), "{}");
+  EXPECT_FALSE(fs::exists(out / "models.png"));
+  EXPECT_FALSE(fs::exists(out / "ceres"));
+  EXPECT_NO_THROW(checkOutputFolder(out.string()));  // kleg's own subfolder
+
+  std::ofstream(out / "ipopt" / "mine.txt") << "mine";
+  try {
+    checkOutputFolder(out.string());
+    ADD_FAILURE() << "accepted";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("it holds ipopt/mine.txt"), std::string::npos) << e.what();
+  }
+  fs::remove(out / "ipopt" / "mine.txt");
+  fs::create_directory(out / "empty");
+  EXPECT_THROW(checkOutputFolder(out.string()), OutputError) << "an empty folder kleg did not make";
+  fs::remove_all(scratch);
+}
+
 TEST(OutputFolder, KnowsTheNamesKlegWrites) {
   for (const char* name : {"solution.json", "plan.gif", "compare.csv", "layout.png", "solution.json.tmp.123",
                            ".com.k3j_x9.png"})
