@@ -33,12 +33,13 @@ std::vector<std::string> planTrot(const fs::path& out, const std::string& dt = "
   return {"plan", kTrot, "--out", out.string(), "--no-plots", "--quiet", "--set", "gait.dt=" + dt};
 }
 
-using Snapshot = std::map<std::string, std::string>;  ///< file name → contents
+using Snapshot = std::map<std::string, std::string>;  ///< path in the folder → contents
 
 Snapshot snapshot(const fs::path& folder) {
   Snapshot files;
   if (!fs::is_directory(folder)) return files;
-  for (const auto& entry : fs::directory_iterator(folder)) files[entry.path().filename().string()] = readText(entry);
+  for (const auto& entry : fs::recursive_directory_iterator(folder))
+    if (!entry.is_directory()) files[entry.path().lexically_relative(folder).string()] = readText(entry);
   return files;
 }
 
@@ -160,6 +161,41 @@ TEST(OutputFolder, RefusesFoldersItMustNotReplace) {
   fs::remove_all(scratch);
 }
 
+TEST(OutputFolder, SubfoldersHoldPlansAndAForeignOneIsRefused) {
+  const fs::path scratch = freshFolder("kleg_output_folder");
+  const fs::path out = scratch / "out";
+  {
+    OutputFolder folder(out.string());
+    folder.write("compare.json", "[]");
+    folder.write("ipopt/solution.json", "{}");
+    folder.write("ipopt/summary.txt", "text");
+    // What a figure drew beside them and a failed drawing leaves behind.
+    std::ofstream(folder.staging() + "/models.png") << "half";
+    fs::create_directory(folder.staging() + "/ceres");
+    std::ofstream(folder.staging() + "/ceres/com.png") << "half";
+    folder.keepOnlyWritten();
+    const std::vector<std::string> paths = folder.commit();
+    EXPECT_EQ(paths, (std::vector<std::string>{out.string() + "/compare.json", out.string() + "/ipopt/solution.json",
+                                               out.string() + "/ipopt/summary.txt"}));
+  }
+  EXPECT_EQ(readText(out / "ipopt" / "solution.json"), "{}");
+  EXPECT_FALSE(fs::exists(out / "models.png"));
+  EXPECT_FALSE(fs::exists(out / "ceres"));
+  EXPECT_NO_THROW(checkOutputFolder(out.string()));  // kleg's own subfolder
+
+  std::ofstream(out / "ipopt" / "mine.txt") << "mine";
+  try {
+    checkOutputFolder(out.string());
+    ADD_FAILURE() << "accepted";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("it holds ipopt/mine.txt"), std::string::npos) << e.what();
+  }
+  fs::remove(out / "ipopt" / "mine.txt");
+  fs::create_directory(out / "empty");
+  EXPECT_THROW(checkOutputFolder(out.string()), OutputError) << "an empty folder kleg did not make";
+  fs::remove_all(scratch);
+}
+
 TEST(OutputFolder, KnowsTheNamesKlegWrites) {
   for (const char* name : {"solution.json", "plan.gif", "compare.csv", "layout.png", "solution.json.tmp.123",
                            ".com.k3j_x9.png"})
@@ -192,9 +228,18 @@ TEST(AtomicOutputs, CompareAndInspectReplaceTheFolderWhole) {
       launchKleg({"compare", kTrot, "--solvers", "ipopt", "--out", out.string(), "--set", "gait.dt=0.1"});
   ASSERT_EQ(compare.exit_status, 0) << compare.how() << compare.err;
   Snapshot files = snapshot(out);
-  EXPECT_EQ(files.size(), 2u);
+  EXPECT_EQ(files.size(), 6u);  // the tables and the plan of the one solver
   EXPECT_EQ(nlohmann::json::parse(files.at("compare.json")).size(), 1u);
   EXPECT_EQ(lines(files.at("compare.csv")).size(), 2u);
+  for (const char* name : kPlanFiles) EXPECT_TRUE(files.count(std::string("ipopt/") + name)) << name;
+  // A comparison replaces one with subfolders as well.
+  const RunResult again =
+      launchKleg({"compare", kTrot, "--solvers", "ceres", "--out", out.string(), "--set", "gait.dt=0.1"});
+  ASSERT_EQ(again.exit_status, 0) << again.how() << again.err;
+  files = snapshot(out);
+  EXPECT_EQ(files.size(), 6u);
+  EXPECT_TRUE(files.count("ceres/solution.json"));
+  EXPECT_FALSE(fs::exists(out / "ipopt"));
   const RunResult inspect = launchKleg({"inspect", kTrot, "--out", out.string(), "--no-plots", "--set", "gait.dt=0.1"});
   ASSERT_EQ(inspect.exit_status, 0) << inspect.how() << inspect.err;
   files = snapshot(out);
