@@ -164,15 +164,15 @@ def part_compare(kleg, quick):
                 records = json.load(f)
             for k, r in enumerate(records):
                 status = r["status"]
-                if not r["converged"] and r.get("message"):
-                    status += f" ({r['message']})"
-                refused = r["iterations"] == 0 and not r["converged"]
+                if status == "refused" and r.get("message"):
+                    # "NLopt SLSQP: the problem is too large … (2001 variables, …)" → the reason alone
+                    status += ": " + r["message"].split(": ", 1)[-1].split(" (")[0]
                 rows.append(
                     "| {} | {} | {} | {} | {:.3g} | {} | {} | {} |".format(
-                        label if k == 0 else "", r["solver"], status, r["iterations"], r["solve_seconds"],
-                        "–" if refused else f"{r['objective']:.10g}",
-                        "–" if refused else f"{r['max_violation']:.1e}",
-                        "–" if refused else f"{r['resimulation_error']:.1e}",
+                        label if k == 0 else "", r["solver"], status, r["iterations"] or "–", r["solve_seconds"],
+                        "–" if r["objective"] is None else f"{r['objective']:.10g}",
+                        "–" if r["max_violation"] is None else f"{r['max_violation']:.1e}",
+                        "–" if r["resimulation_error"] is None else f"{r['resimulation_error']:.1e}",
                     )
                 )
     head = [
