@@ -73,4 +73,13 @@ void CentroidalDynamicsConstraint::hessianAt(int interval, const double*, const 
   }
 }
 
+RowMeaning CentroidalDynamicsConstraint::describeRowAt(int, int r) const {
+  static const char* const kState[] = {"c", "l", "k"};
+  static const char* const kUnit[] = {"m", "kg·m/s", "kg·m²/s"};
+  RowMeaning meaning;
+  meaning.what = std::string(kState[r / 3]) + "_" + "xyz"[r % 3];
+  meaning.unit = kUnit[r / 3];
+  return meaning;
+}
+
 }  // namespace kleg

@@ -26,6 +26,8 @@ class CentroidalDynamicsConstraint : public IntervalConstraint {
   void valuesAt(int interval, const double* x, double* g) const override;
   void jacobianAt(int interval, const double* x, int row, SparseWriter& jacobian) const override;
   void hessianAt(int interval, const double* x, const double* multipliers, SparseWriter& hessian) const override;
+  /// Rows 0–2 are (5) for c [m], 3–5 (6) for l [kg·m/s], 6–8 (7) for k [kg·m²/s].
+  RowMeaning describeRowAt(int interval, int r) const override;
 
  private:
   using Contact = ContactIndex;

@@ -37,4 +37,12 @@ void ComCorridorConstraint::hessian(const double*, const double* multipliers, Sp
   for (std::size_t i = 0; i < com_.size(); ++i) hessian.addDiagonal(com_[i], com_[i], 2.0 * multipliers[i], 2);
 }
 
+RowMeaning ComCorridorConstraint::describeRow(int row) const {
+  RowMeaning meaning;
+  meaning.variable = com_[static_cast<std::size_t>(row)];
+  meaning.what = "‖c_xy − p‖² ≤ ρ²";
+  meaning.unit = "m²";
+  return meaning;
+}
+
 }  // namespace kleg

@@ -22,6 +22,8 @@ class ComCorridorConstraint : public ConstraintBlock {
   void values(const double* x, double* g) const override;
   void jacobian(const double* x, SparseWriter& jacobian) const override;
   void hessian(const double* x, const double* multipliers, SparseWriter& hessian) const override;
+  /// The row of knot i, by its c_i^x [m²].
+  RowMeaning describeRow(int row) const override;
 
  private:
   std::vector<int> com_;

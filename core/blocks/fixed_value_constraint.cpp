@@ -16,4 +16,10 @@ void FixedValueConstraint::jacobian(const double*, SparseWriter& jacobian) const
   for (std::size_t r = 0; r < indices_.size(); ++r) jacobian.add(static_cast<int>(r), indices_[r], 1.0);
 }
 
+RowMeaning FixedValueConstraint::describeRow(int row) const {
+  RowMeaning meaning;
+  meaning.variable = indices_[static_cast<std::size_t>(row)];
+  return meaning;
+}
+
 }  // namespace kleg

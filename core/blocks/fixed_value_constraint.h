@@ -14,6 +14,8 @@ class FixedValueConstraint : public ConstraintBlock {
   void values(const double* x, double* g) const override;
   void jacobian(const double* x, SparseWriter& jacobian) const override;
   void hessian(const double*, const double*, SparseWriter&) const override {}  // linear
+  /// The variable the row fixes; its name and unit are the variable's.
+  RowMeaning describeRow(int row) const override;
 
  private:
   std::vector<int> indices_;

@@ -19,6 +19,8 @@ class FootholdRegionConstraint : public ConstraintBlock {
   void values(const double* x, double* g) const override;
   void jacobian(const double* x, SparseWriter& jacobian) const override;
   void hessian(const double*, const double*, SparseWriter&) const override {}  // linear
+  /// The foothold, by its S^x or S^y, and the side of its box [m].
+  RowMeaning describeRow(int row) const override;
 
  private:
   std::vector<int> footholds_;

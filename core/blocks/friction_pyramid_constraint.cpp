@@ -24,7 +24,8 @@ FrictionPyramidConstraint::FrictionPyramidConstraint(const Layout& layout, doubl
                          (hasLimitRow(max_normal_force, *terrain) ? 5 : 4) * static_cast<int>(legs.size())),
       terrain_(std::move(terrain)),
       frame_varies_(!terrain_->hasConstantNormal()),
-      constant_frame_(frame_varies_ ? SurfaceFrame{} : terrain_->frame(0.0, 0.0)) {
+      constant_frame_(frame_varies_ ? SurfaceFrame{} : terrain_->frame(0.0, 0.0)),
+      legs_(legs) {
   rows_ = {Vector3d(-1, 0, mu), Vector3d(1, 0, mu), Vector3d(0, -1, mu), Vector3d(0, 1, mu)};
   if (hasLimitRow(max_normal_force, *terrain_)) rows_.emplace_back(0, 0, 1);
   const int per = static_cast<int>(rows_.size());
@@ -92,6 +93,18 @@ void FrictionPyramidConstraint::hessianAt(int interval, const double* x, const d
     H.add(c.foothold + 1, c.foothold, F.dot(frame.d2R[1] * w));
     H.add(c.foothold + 1, c.foothold + 1, F.dot(frame.d2R[2] * w));
   }
+}
+
+RowMeaning FrictionPyramidConstraint::describeRowAt(int, int r) const {
+  // f_n = n·F, f_t = t·F: the rows a_k of the constructor, in order.
+  static const char* const kFace[] = {"μ f_n ≥ f_t1", "μ f_n ≥ −f_t1", "μ f_n ≥ f_t2", "μ f_n ≥ −f_t2",
+                                      "f_n ≤ f_max"};
+  const int per = static_cast<int>(rows_.size());
+  RowMeaning meaning;
+  meaning.leg = legs_[static_cast<std::size_t>(r / per)];
+  meaning.what = kFace[r % per];
+  meaning.unit = "N";
+  return meaning;
 }
 
 }  // namespace kleg

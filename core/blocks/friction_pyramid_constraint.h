@@ -35,6 +35,8 @@ class FrictionPyramidConstraint : public IntervalConstraint {
   void valuesAt(int interval, const double* x, double* g) const override;
   void jacobianAt(int interval, const double* x, int row, SparseWriter& jacobian) const override;
   void hessianAt(int interval, const double* x, const double* multipliers, SparseWriter& hessian) const override;
+  /// The leg and the face of its pyramid (or its normal limit) [N].
+  RowMeaning describeRowAt(int interval, int r) const override;
 
  private:
   using Contact = ContactIndex;
@@ -45,6 +47,7 @@ class FrictionPyramidConstraint : public IntervalConstraint {
   SurfaceFrame constant_frame_;  // R when it does not vary
   std::vector<Eigen::Vector3d> rows_;  // a_k
   std::vector<std::vector<Contact>> contacts_;  // per interval
+  std::vector<int> legs_;  // in contact, in row order
 };
 
 }  // namespace kleg

@@ -23,12 +23,26 @@ class IntervalConstraint : public ConstraintBlock {
   void hessian(const double* x, const double* multipliers, SparseWriter& hessian) const final {
     for (int i = first_; i < end_; ++i) hessianAt(i, x, multipliers + rowOf(i), hessian);
   }
+  /// The interval of the row, and what describeRowAt says of it.
+  RowMeaning describeRow(int row) const final {
+    const int interval = first_ + row / rows_per_interval_;
+    RowMeaning meaning = describeRowAt(interval, row % rows_per_interval_);
+    meaning.interval = interval;
+    return meaning;
+  }
 
  protected:
   virtual void valuesAt(int interval, const double* x, double* g) const = 0;
   /// `row` is the first row of this interval within the block.
   virtual void jacobianAt(int interval, const double* x, int row, SparseWriter& jacobian) const = 0;
   virtual void hessianAt(int interval, const double* x, const double* multipliers, SparseWriter& hessian) const = 0;
+
+  /// What the r-th row of an interval constrains; by default only its number.
+  virtual RowMeaning describeRowAt(int /*interval*/, int r) const {
+    RowMeaning meaning;
+    meaning.what = "row " + std::to_string(r);
+    return meaning;
+  }
 
   int rowOf(int interval) const { return (interval - first_) * rows_per_interval_; }
   int first() const { return first_; }

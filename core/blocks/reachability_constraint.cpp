@@ -10,7 +10,7 @@ using Eigen::Vector3d;
 ReachabilityConstraint::ReachabilityConstraint(const Layout& layout, const KnotReference& reference,
                                                const std::vector<Leg>& robot_legs, int first, int end,
                                                const std::vector<int>& legs)
-    : IntervalConstraint("reachability", first, end, 3 * static_cast<int>(legs.size())) {
+    : IntervalConstraint("reachability", first, end, 3 * static_cast<int>(legs.size())), legs_(legs) {
   for (int i = first; i < end; ++i) {
     Instance inst{layout.comIndex(i), yawRotation(reference.yaw[static_cast<std::size_t>(i)]).transpose(), {}};
     for (std::size_t c = 0; c < legs.size(); ++c) {
@@ -47,6 +47,14 @@ void ReachabilityConstraint::jacobianAt(int interval, const double*, int row, Sp
       J.add(r0 + e.row, n.com + e.col, -e.value);
     }
   }
+}
+
+RowMeaning ReachabilityConstraint::describeRowAt(int, int r) const {
+  RowMeaning meaning;
+  meaning.leg = legs_[static_cast<std::size_t>(r / 3)];
+  meaning.what = std::string("reach box ") + "xyz"[r % 3] + " (heading frame)";
+  meaning.unit = "m";
+  return meaning;
 }
 
 }  // namespace kleg

@@ -22,6 +22,8 @@ class ReachabilityConstraint : public IntervalConstraint {
   void valuesAt(int interval, const double* x, double* g) const override;
   void jacobianAt(int interval, const double* x, int row, SparseWriter& jacobian) const override;
   void hessianAt(int, const double*, const double*, SparseWriter&) const override {}  // linear
+  /// The leg and the axis of its reach box, in the heading frame [m].
+  RowMeaning describeRowAt(int interval, int r) const override;
 
  private:
   struct Contact {
@@ -40,6 +42,7 @@ class ReachabilityConstraint : public IntervalConstraint {
   };
   std::vector<std::vector<Entry>> entries_;  // per interval
   std::vector<Instance> instances_;
+  std::vector<int> legs_;  // in contact, in row order
 };
 
 }  // namespace kleg

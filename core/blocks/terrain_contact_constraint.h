@@ -15,6 +15,8 @@ class TerrainContactConstraint : public ConstraintBlock {
   void jacobian(const double* x, SparseWriter& jacobian) const override;
   /// −λ ∇²h on (S^x, S^y).
   void hessian(const double* x, const double* multipliers, SparseWriter& hessian) const override;
+  /// The foothold, by its S^x [m].
+  RowMeaning describeRow(int row) const override;
 
  private:
   std::vector<int> footholds_;  // index of S^x of each foothold

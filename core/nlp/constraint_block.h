@@ -2,7 +2,8 @@
 /// A block of constraint rows lower ≤ g(x) ≤ upper with exact derivatives.
 /// Each block evaluates its rows, emits its Jacobian entries (rows relative to
 /// the block) and the entries of Σ_r λ_r ∇²g_r. The emitted pattern must not
-/// depend on x: it is recorded once when the problem is assembled.
+/// depend on x: it is recorded once when the problem is assembled. For
+/// reports, a block also says what each of its rows constrains.
 
 #include <Eigen/Core>
 #include <string>
@@ -10,6 +11,19 @@
 #include "kleg/core/nlp/sparse_writer.h"
 
 namespace kleg {
+
+/// What one row of a block constrains, so that a violated row can be named
+/// ("friction LF, t = 1.24 s"). Fields a block cannot tell stay −1 or empty;
+/// a row that concerns a single variable names it, and whoever knows the
+/// layout of x finds its knot, interval or leg from that.
+struct RowMeaning {
+  int interval = -1;  ///< the interval i of the row
+  int knot = -1;      ///< the knot i of the row
+  int leg = -1;       ///< the leg λ of the row
+  int variable = -1;  ///< the one variable the row concerns
+  std::string what;   ///< the row itself, e.g. "μ f_n ≥ f_t1"
+  std::string unit;   ///< the unit of g(x) in this row, e.g. "N"
+};
 
 class ConstraintBlock {
  public:
@@ -31,6 +45,14 @@ class ConstraintBlock {
   /// Σ_r multipliers[r] ∇²g_r (lower triangle, global indices). A block that is
   /// linear in x emits nothing and says so by implementing this empty.
   virtual void hessian(const double* x, const double* multipliers, SparseWriter& hessian) const = 0;
+
+  /// What row `row` (relative to the block) constrains; by default only its
+  /// number.
+  virtual RowMeaning describeRow(int row) const {
+    RowMeaning meaning;
+    meaning.what = "row " + std::to_string(row);
+    return meaning;
+  }
 
  protected:
   std::string name_;

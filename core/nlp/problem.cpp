@@ -290,6 +290,25 @@ double Problem::maxViolation(const double* x) const {
   return std::isnan(worst) ? std::numeric_limits<double>::infinity() : worst;
 }
 
+Eigen::VectorXd Problem::rowViolations(const double* x) const {
+  Eigen::VectorXd violation(constraint_count_);
+  for (std::size_t b = 0; b < constraints_.size(); ++b) {
+    const ConstraintBlock& block = *constraints_[b];
+    const int offset = constraint_offsets_[b];
+    double* rows = violation.data() + offset;
+    if (!guarded("the values", block, [&] { block.values(x, rows); })) {
+      violation.segment(offset, block.rows()).setConstant(std::numeric_limits<double>::infinity());
+      continue;
+    }
+    for (int r = 0; r < block.rows(); ++r) {
+      const double g = rows[r];
+      rows[r] = std::isfinite(g) ? std::max({0.0, g_lower_[offset + r] - g, g - g_upper_[offset + r]})
+                                 : std::numeric_limits<double>::infinity();
+    }
+  }
+  return violation;
+}
+
 std::map<std::string, double> Problem::objectiveTerms(const double* x) const {
   std::map<std::string, double> terms;
   for (const QuadraticCost& cost : costs_) terms[costTermName(cost.term)] += costValue(cost, x);

@@ -79,6 +79,10 @@ class Problem {
   /// Largest violation of any constraint row or variable bound (unscaled);
   /// +∞ where g cannot be evaluated.
   double maxViolation(const double* x) const;
+  /// Per constraint row, how far g(x) lies outside its bounds (0 within
+  /// them), unscaled; +∞ on every row of a block that cannot be evaluated at
+  /// x, and on a row that is not finite.
+  Eigen::VectorXd rowViolations(const double* x) const;
   /// The objective split by term name (lin_mom, ang_mom, force, foothold, ...).
   std::map<std::string, double> objectiveTerms(const double* x) const;
 

@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <sstream>
 
+#include "kleg/core/output/layout_text.h"
 #include "kleg/core/output/output_folder.h"
+#include "kleg/core/output/violation_report.h"
 
 namespace kleg {
 namespace {
@@ -84,6 +86,22 @@ json terrainJson(const PlanningProblem& pp, const Plan& plan) {
           {"no_go", regions}};
 }
 
+/// The worst violated rows, as docs/outputs.md lists them under `violations`.
+json violationsJson(const PlanningProblem& pp, const ViolationReport& report) {
+  const Scenario& s = *pp.scenario;
+  json list = json::array();
+  for (const Violation& v : report.worst)
+    list.push_back({{"block", v.block},
+                    {"phase", v.phase >= 0 ? json(v.phase) : json(nullptr)},
+                    {"leg", v.leg >= 0 ? json(s.robot.legs[static_cast<std::size_t>(v.leg)].name) : json(nullptr)},
+                    {"time", v.time},
+                    {"violation", v.violation},
+                    {"unit", v.unit},
+                    {"row", v.row >= 0 ? json(v.row) : json(nullptr)},
+                    {"what", v.what}});
+  return list;
+}
+
 }  // namespace
 
 std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const SolverResult& result, double setup_seconds) {
@@ -100,6 +118,7 @@ std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const Solv
   j["objective"] = result.objective;
   j["objective_terms"] = plan.objective_terms;
   j["max_violation"] = result.max_violation;
+  j["violations"] = violationsJson(pp, reportViolations(pp, result.x));
   j["resimulation_error"] = resimulationError(pp, plan);
   j["dt"] = pp.layout.dt;
   j["mass"] = s.robot.mass;
@@ -183,6 +202,7 @@ std::string summaryText(const PlanningProblem& pp, const Plan& plan, const Solve
                 s.robot.legCount(), s.robot.mass, pp.layout.interval_count * pp.layout.dt, pp.layout.dt,
                 pp.layout.interval_count, s.gait.phases.size());
   out << line;
+  out << "phases:\n" << phaseLines(pp, "  ");
   std::snprintf(line, sizeof line, "problem: %d variables, %d constraints, %d Jacobian and %d Hessian nonzeros\n",
                 pp.problem.variableCount(), pp.problem.constraintCount(), pp.problem.jacobianPattern().nonZeros(),
                 pp.problem.hessianPattern().nonZeros());
@@ -201,11 +221,16 @@ std::string summaryText(const PlanningProblem& pp, const Plan& plan, const Solve
   std::snprintf(line, sizeof line, "max constraint violation %.3e, re-simulated dynamics error %.3e\n",
                 result.max_violation, resimulation_error);
   out << line;
+  out << violationText(pp, reportViolations(pp, result.x));
   out << "footholds:\n";
   for (const PlannedFoothold& f : plan.footholds) {
-    std::snprintf(line, sizeof line, "  %-4s intervals %4d..%-4d at (%.3f, %.3f, %.3f), desired (%.3f, %.3f, %.3f)\n",
-                  s.robot.legs[static_cast<std::size_t>(f.leg)].name.c_str(), f.first_interval, f.last_interval,
-                  f.position.x(), f.position.y(), f.position.z(), f.desired.x(), f.desired.y(), f.desired.z());
+    std::snprintf(line, sizeof line,
+                  "  %-4s %-11s %s  intervals [%d, %d)  at (%.3f, %.3f, %.3f), desired (%.3f, %.3f, %.3f)\n",
+                  s.robot.legs[static_cast<std::size_t>(f.leg)].name.c_str(),
+                  phaseSpan(phaseAt(pp.layout, f.first_interval), phaseAt(pp.layout, f.last_interval)).c_str(),
+                  timeSpan(pp.layout, f.first_interval, f.last_interval + 1).c_str(), f.first_interval,
+                  f.last_interval + 1, f.position.x(), f.position.y(), f.position.z(), f.desired.x(), f.desired.y(),
+                  f.desired.z());
     out << line;
   }
   return out.str();

@@ -32,6 +32,9 @@ struct Layout {
   std::vector<int> foothold;      ///< S of run r at foothold[r]
   std::vector<PhaseSpan> spans;
   std::shared_ptr<const ContactSchedule> schedule;
+  /// Per constraint block, in the problem's order: the index of the phase
+  /// that added it, −1 for the assembler's own (boundary conditions, terrain).
+  std::vector<int> constraint_phase;
 
   int comIndex(int knot) const { return com + 3 * knot; }
   int linMomIndex(int knot) const { return lin_mom + 3 * knot; }

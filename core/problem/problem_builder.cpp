@@ -101,7 +101,10 @@ void ProblemBuilder::setForceIndex(int interval, int leg, int index) {
   layout_.force[static_cast<std::size_t>(interval * layout_.leg_count + leg)] = index;
 }
 
-void ProblemBuilder::addConstraint(std::unique_ptr<ConstraintBlock> block) { constraints_.push_back(std::move(block)); }
+void ProblemBuilder::addConstraint(std::unique_ptr<ConstraintBlock> block) {
+  constraints_.push_back(std::move(block));
+  layout_.constraint_phase.push_back(contributing_phase_);
+}
 
 void ProblemBuilder::addCost(QuadraticCost cost) { costs_.push_back(std::move(cost)); }
 
@@ -217,7 +220,9 @@ PlanningProblem ProblemBuilder::assemble(std::shared_ptr<const Scenario> scenari
   for (const PhaseSpan& span : builder.layout_.spans) {
     const Phase& phase = *gait.phases[static_cast<std::size_t>(span.index)];
     try {
+      builder.contributing_phase_ = span.index;
       phase.contribute(span, builder);
+      builder.contributing_phase_ = -1;
     } catch (const InputError&) {
       throw;
     } catch (const std::exception& e) {

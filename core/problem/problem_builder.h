@@ -63,6 +63,7 @@ class ProblemBuilder {
   std::vector<std::unique_ptr<ConstraintBlock>> constraints_;
   std::vector<QuadraticCost> costs_;
   int variable_count_ = 0;
+  int contributing_phase_ = -1;  ///< the phase adding blocks now, −1 outside the phases
 };
 
 }  // namespace kleg

@@ -5,6 +5,7 @@
 #include "commands.h"
 #include "kleg/core/output/plan.h"
 #include "kleg/core/output/solution_writer.h"
+#include "kleg/core/output/violation_report.h"
 #include "kleg/solvers/solver_registry.h"
 
 namespace kleg::cli {
@@ -33,6 +34,7 @@ int runPlan(const PlanArguments& arguments) {
   if (!result.converged())
     std::printf("NOT CONVERGED (%s): %s; outputs are marked status \"%s\"\n", statusName(result.status),
                 result.message.c_str(), statusName(result.status));
+  std::printf("%s", violationText(pp, reportViolations(pp, result.x)).c_str());
   std::printf("objective terms: lin_mom %.6g, ang_mom %.6g, force %.6g, foothold %.6g; re-simulation error %.3e\n",
               plan.objective_terms.at("lin_mom"), plan.objective_terms.at("ang_mom"),
               plan.objective_terms.at("force"), plan.objective_terms.at("foothold"), resimulationError(pp, plan));

@@ -1,0 +1,44 @@
+#include "kleg/core/output/layout_text.h"
+
+#include <cstdio>
+
+namespace kleg {
+
+int phaseAt(const Layout& layout, int interval) {
+  for (const PhaseSpan& span : layout.spans)
+    if (interval >= span.first_interval && interval < span.end_interval) return span.index;
+  return -1;
+}
+
+std::string legNames(const Scenario& scenario, const std::vector<int>& legs) {
+  std::string names;
+  for (int leg : legs) names += (names.empty() ? "" : " ") + scenario.robot.legs[static_cast<std::size_t>(leg)].name;
+  return names.empty() ? "none" : names;
+}
+
+std::string timeSpan(const Layout& layout, int first, int end) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.3f–%.3f s", first * layout.dt, end * layout.dt);
+  return text;
+}
+
+std::string phaseSpan(int first, int last) {
+  return first == last ? "phase " + std::to_string(first)
+                       : "phases " + std::to_string(first) + "–" + std::to_string(last);
+}
+
+std::string phaseLines(const PlanningProblem& pp, const std::string& indent) {
+  const Scenario& s = *pp.scenario;
+  std::string lines;
+  for (const PhaseSpan& span : pp.layout.spans) {
+    char line[160];
+    std::snprintf(line, sizeof line, "%3d  %-8s %s  intervals [%d, %d)  legs ", span.index,
+                  s.gait.phases[static_cast<std::size_t>(span.index)]->type().c_str(),
+                  timeSpan(pp.layout, span.first_interval, span.end_interval).c_str(), span.first_interval,
+                  span.end_interval);
+    lines += indent + line + legNames(s, span.legs) + "\n";
+  }
+  return lines;
+}
+
+}  // namespace kleg
