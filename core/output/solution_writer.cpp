@@ -225,7 +225,7 @@ std::string summaryText(const PlanningProblem& pp, const Plan& plan, const Solve
   out << "footholds:\n";
   for (const PlannedFoothold& f : plan.footholds) {
     std::snprintf(line, sizeof line,
-                  "  %-4s %-11s %s  intervals [%d, %d)  at (%.3f, %.3f, %.3f), desired (%.3f, %.3f, %.3f)\n",
+                  "  %-4s %s, %s, intervals [%d, %d): at (%.3f, %.3f, %.3f), desired (%.3f, %.3f, %.3f)\n",
                   s.robot.legs[static_cast<std::size_t>(f.leg)].name.c_str(),
                   phaseSpan(phaseAt(pp.layout, f.first_interval), phaseAt(pp.layout, f.last_interval)).c_str(),
                   timeSpan(pp.layout, f.first_interval, f.last_interval + 1).c_str(), f.first_interval,

@@ -27,4 +27,12 @@ void ApexHeightConstraint::jacobian(const double*, SparseWriter& jacobian) const
 
 void ApexHeightConstraint::hessian(const double*, const double*, SparseWriter&) const {}
 
+RowMeaning ApexHeightConstraint::describeRow(int) const {
+  RowMeaning meaning;
+  meaning.variable = apex_height_;
+  meaning.what = "c_z apex − c_z take-off ≥ apex";
+  meaning.unit = "m";
+  return meaning;
+}
+
 }  // namespace kleg::plugins

@@ -18,6 +18,8 @@ class ApexHeightConstraint : public ConstraintBlock {
   void values(const double* x, double* g) const override;
   void jacobian(const double* x, SparseWriter& jacobian) const override;
   void hessian(const double* x, const double* multipliers, SparseWriter& hessian) const override;
+  /// The rise, at the apex knot [m].
+  RowMeaning describeRow(int row) const override;
 
  private:
   int takeoff_height_;  ///< index of c^z at the takeoff knot

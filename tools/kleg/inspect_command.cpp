@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "commands.h"
+#include "kleg/core/output/layout_text.h"
 #include "kleg/core/output/output_folder.h"
 #include "kleg/core/output/solution_writer.h"
 
@@ -12,11 +13,18 @@ int runInspect(const InspectArguments& arguments) {
   const PreparedProblem prepared = prepare(arguments.scenario);
   const Problem& problem = prepared.problem->problem;
   const Scenario& s = *prepared.scenario;
+  const Layout& layout = prepared.problem->layout;
 
-  std::printf("phases of %s (dt %.4g s):\n", s.name.c_str(), s.gait.dt);
-  for (const PhaseSpan& span : prepared.problem->layout.spans)
-    std::printf("  %3d  intervals [%4d, %4d)  %s\n", span.index, span.first_interval, span.end_interval,
-                s.gait.phases[static_cast<std::size_t>(span.index)]->describe().c_str());
+  std::printf("phases of %s (dt %.4g s):\n%s", s.name.c_str(), s.gait.dt, phaseLines(*prepared.problem, "  ").c_str());
+
+  std::printf("\ncontact runs: %zu, one foothold each\n", layout.schedule->runs().size());
+  for (std::size_t r = 0; r < layout.schedule->runs().size(); ++r) {
+    const ContactRun& run = layout.schedule->runs()[r];
+    const VariableBlock& foothold = problem.variableBlocks()[problem.variableBlockOf(layout.foothold[r])];
+    std::printf("  %s  %s  %s  intervals [%d, %d)\n", foothold.name.c_str(),
+                phaseSpan(phaseAt(layout, run.first), phaseAt(layout, run.last)).c_str(),
+                timeSpan(layout, run.first, run.last + 1).c_str(), run.first, run.last + 1);
+  }
 
   std::printf("\nvariables: %d in %zu blocks\n", problem.variableCount(), problem.variableBlocks().size());
   for (const VariableBlock& block : problem.variableBlocks())
@@ -34,8 +42,16 @@ int runInspect(const InspectArguments& arguments) {
   std::printf("\nconstraints: %d rows in %zu blocks\n", problem.constraintCount(), problem.constraintBlocks().size());
   for (std::size_t b = 0; b < problem.constraintBlocks().size(); ++b) {
     const ConstraintBlock& c = *problem.constraintBlocks()[b];
-    std::printf("  [%6d, %6d)  %5d rows  %6d nonzeros  %s\n", problem.constraintOffset(b),
-                problem.constraintOffset(b) + c.rows(), c.rows(), nonzeros[b], c.name().c_str());
+    // The phase that added the block, its time and its legs in contact.
+    std::string phase;
+    const int index = b < layout.constraint_phase.size() ? layout.constraint_phase[b] : -1;
+    if (index >= 0) {
+      const PhaseSpan& span = layout.spans[static_cast<std::size_t>(index)];
+      phase = "  phase " + std::to_string(index) + " " + s.gait.phases[static_cast<std::size_t>(index)]->type() +
+              "  " + timeSpan(layout, span.first_interval, span.end_interval) + "  legs " + legNames(s, span.legs);
+    }
+    std::printf("  [%6d, %6d)  %5d rows  %6d nonzeros  %s%s\n", problem.constraintOffset(b),
+                problem.constraintOffset(b) + c.rows(), c.rows(), nonzeros[b], c.name().c_str(), phase.c_str());
   }
   std::printf("\ncosts: %zu blocks, %d residuals\n", problem.costBlocks().size(), problem.residualCount());
   for (const QuadraticCost& cost : problem.costBlocks())
