@@ -27,6 +27,21 @@ std::string phaseSpan(int first, int last) {
                        : "phases " + std::to_string(first) + "–" + std::to_string(last);
 }
 
+std::string terrainPassLine(const TerrainPassSummary& pass) {
+  char text[256];
+  std::snprintf(text, sizeof text, "terrain pass: %s found a body path of %.3g m in %.3g s; ", pass.planner.c_str(),
+                pass.path_length, pass.seconds);
+  std::string line = text;
+  if (pass.moved == 0) {
+    line += "snapping moved none of the " + std::to_string(pass.footholds) + " footholds";
+  } else {
+    std::snprintf(text, sizeof text, "snapping moved %d of %d footholds, at most %.3g m", pass.moved, pass.footholds,
+                  pass.largest_move);
+    line += text;
+  }
+  return line;
+}
+
 std::string phaseLines(const PlanningProblem& pp, const std::string& indent) {
   const Scenario& s = *pp.scenario;
   std::string lines;

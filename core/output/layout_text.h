@@ -21,6 +21,11 @@ std::string timeSpan(const Layout& layout, int first, int end);
 /// Phases [first, last] as "phase 2" or "phases 2–4".
 std::string phaseSpan(int first, int last);
 
+/// What the terrain pass did, in one line: "terrain pass: RRTConnect found a
+/// body path of 2.41 m in 0.052 s; snapping moved 3 of 24 footholds, at
+/// most 0.062 m".
+std::string terrainPassLine(const TerrainPassSummary& pass);
+
 /// One line per phase, each starting with `indent`:
 /// "0  stance    0.000–0.400 s  intervals [0, 8)  legs LF RF LH RH".
 std::string phaseLines(const PlanningProblem& problem, const std::string& indent);

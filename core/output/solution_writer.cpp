@@ -203,6 +203,7 @@ std::string summaryText(const PlanningProblem& pp, const Plan& plan, const Solve
                 pp.layout.interval_count, s.gait.phases.size());
   out << line;
   out << "phases:\n" << phaseLines(pp, "  ");
+  if (pp.terrain_pass) out << terrainPassLine(*pp.terrain_pass) << "\n";
   std::snprintf(line, sizeof line, "problem: %d variables, %d constraints, %d Jacobian and %d Hessian nonzeros\n",
                 pp.problem.variableCount(), pp.problem.constraintCount(), pp.problem.jacobianPattern().nonZeros(),
                 pp.problem.hessianPattern().nonZeros());

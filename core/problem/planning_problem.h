@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "kleg/core/problem/contact_schedule.h"
+#include "kleg/core/problem/seed.h"
 #include "kleg/core/nlp/problem.h"
 #include "kleg/core/scenario/scenario.h"
 
@@ -66,6 +67,7 @@ struct PlanningProblem {
   Layout layout;
   KnotReference reference;
   Problem problem;
+  std::optional<TerrainPassSummary> terrain_pass;  ///< when the terrain pass ran
 };
 
 /// Assembles the problem; with no seed given, the straight-line seed.

@@ -210,7 +210,7 @@ PlanningProblem ProblemBuilder::finish() {
         throw std::logic_error("no phase added a force for leg " + std::to_string(leg) + " on interval " +
                                std::to_string(i));
   Problem problem(std::move(variables_), std::move(constraints_), std::move(costs_));
-  return PlanningProblem{scenario_, std::move(layout_), std::move(reference_), std::move(problem)};
+  return PlanningProblem{scenario_, std::move(layout_), std::move(reference_), std::move(problem), std::nullopt};
 }
 
 PlanningProblem ProblemBuilder::assemble(std::shared_ptr<const Scenario> scenario, std::vector<PhaseSpan> spans,
@@ -244,7 +244,9 @@ PlanningProblem assemble(std::shared_ptr<const Scenario> scenario) {
   std::vector<PhaseSpan> spans = phaseSpans(s.gait.phases, s.gait.dt, s.robot.legCount());
   auto schedule = std::make_shared<const ContactSchedule>(spans, s.robot.legCount(), s.gait.intervalCount());
   const Seed seed = s.planner.enabled ? terrainPassSeed(s, *schedule) : straightLineSeed(s);
-  return ProblemBuilder::assemble(std::move(scenario), std::move(spans), std::move(schedule), seed);
+  PlanningProblem problem = ProblemBuilder::assemble(std::move(scenario), std::move(spans), std::move(schedule), seed);
+  problem.terrain_pass = seed.terrain_pass;
+  return problem;
 }
 
 }  // namespace kleg

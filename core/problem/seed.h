@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "kleg/core/problem/reference_path.h"
@@ -24,6 +25,16 @@ struct CorridorDisc {
   double radius = 0.0;                               ///< ρ_i > 0 [m]
 };
 
+/// What the terrain pass did, for the one line kleg prints of it.
+struct TerrainPassSummary {
+  std::string planner;        ///< planner.planner
+  double path_length = 0.0;   ///< of the body path in the ground plane [m]
+  double seconds = 0.0;       ///< wall time of the whole pass [s]
+  int footholds = 0;          ///< contact runs given a foothold
+  int moved = 0;              ///< footholds snapping moved off their nominal place
+  double largest_move = 0.0;  ///< the farthest of those moves [m]
+};
+
 struct Seed {
   std::shared_ptr<const ReferencePath> path;
   /// Per contact run, in the order of ContactSchedule::runs(): the snapped
@@ -34,6 +45,8 @@ struct Seed {
   std::vector<std::optional<GroundBox>> foothold_regions;
   /// Per knot: the disc the CoM stays in, where one applies.
   std::vector<std::optional<CorridorDisc>> corridor;
+  /// What the terrain pass did; nothing without one.
+  std::optional<TerrainPassSummary> terrain_pass;
 };
 
 /// The seed without a terrain pass: the minimum-jerk straight line.

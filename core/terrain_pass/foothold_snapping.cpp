@@ -29,7 +29,7 @@ std::vector<SnappedFoothold> snapFootholds(const Scenario& scenario, const Conta
     // The box may reach as far as the leg does, in world axes.
     const Eigen::Vector2d reach = yawRotation(psi).topLeftCorner<2, 2>().cwiseAbs() * leg.range.head<2>();
     footholds.push_back({Eigen::Vector3d(snapped->x(), snapped->y(), terrain.height(snapped->x(), snapped->y())),
-                         cells.footholdBox(*snapped, reach)});
+                         cells.footholdBox(*snapped, reach), (*snapped - target).norm()});
   }
   return footholds;
 }

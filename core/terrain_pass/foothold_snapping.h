@@ -19,6 +19,7 @@ struct Scenario;
 struct SnappedFoothold {
   Eigen::Vector3d position;  ///< on the terrain [m]
   GroundBox region;          ///< foothold cells only, holding `position`
+  double moved = 0.0;        ///< how far from the nominal place in the ground plane [m]
 };
 
 /// One per run of `schedule`, in its order. InputError (key `environment`)

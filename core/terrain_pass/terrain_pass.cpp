@@ -1,6 +1,7 @@
 #include "kleg/core/terrain_pass/terrain_pass.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -140,13 +141,20 @@ Seed TerrainPass::run(const ContactSchedule& schedule) {
   const std::shared_ptr<const TimedPath> path = BodyPathPlanner(s, bounds_, *traversability_).plan();
   if (!path) throw noPath(yaw);
   seed.path = path;
+  TerrainPassSummary summary;
+  summary.planner = s.planner.planner;
+  summary.path_length = path->length();
 
   // Bad ground to keep the feet off: each foothold stays in its box.
   const bool keep_off_bad_ground = cells_->anyFootholdRefused();
   for (const SnappedFoothold& foothold : snapFootholds(s, schedule, *path, *cells_)) {
     seed.footholds.emplace_back(foothold.position);
     seed.foothold_regions.push_back(keep_off_bad_ground ? std::optional<GroundBox>(foothold.region) : std::nullopt);
+    ++summary.footholds;
+    if (foothold.moved > 0.0) ++summary.moved;
+    summary.largest_move = std::max(summary.largest_move, foothold.moved);
   }
+  seed.terrain_pass = summary;
 
   // No-go regions: the CoM stays in a disc around the reference at every knot,
   // half as wide as the reference is far from the nearest region.
@@ -166,8 +174,11 @@ Seed TerrainPass::run(const ContactSchedule& schedule) {
 }  // namespace
 
 Seed terrainPassSeed(const Scenario& scenario, const ContactSchedule& schedule) {
+  const auto start = std::chrono::steady_clock::now();
   TerrainPass pass(scenario);
-  return pass.run(schedule);
+  Seed seed = pass.run(schedule);
+  seed.terrain_pass->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return seed;
 }
 
 }  // namespace kleg

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "kleg/core/output/layout_text.h"
 #include "kleg/core/output/plan.h"
 #include "kleg/core/output/solution_writer.h"
 #include "kleg/core/output/violation_report.h"
@@ -21,6 +22,7 @@ int runPlan(const PlanArguments& arguments) {
   std::printf("kleg plan %s: %d legs, %d intervals, %d variables, %d constraints (setup %.3f s)\n",
               scenario.name.c_str(), scenario.robot.legCount(), pp.layout.interval_count,
               pp.problem.variableCount(), pp.problem.constraintCount(), prepared.setup_seconds);
+  if (pp.terrain_pass && !arguments.quiet) std::printf("%s\n", terrainPassLine(*pp.terrain_pass).c_str());
   std::fflush(stdout);
 
   SolverOptions options = scenario.solver;
