@@ -24,8 +24,8 @@ std::vector<SnappedFoothold> snapFootholds(const Scenario& scenario, const Conta
     if (!snapped)
       throw InputError(scenario.where("environment"), "environment",
                        "no foothold within reach of leg " + leg.name + " at t = " + shortNumber(t_mid) +
-                           " s near " + groundPoint(target) + ": its whole range is " +
-                           cells.limits().describe());
+                           " s near " + groundPoint(target) + ": " +
+                           cells.whyRefused(cells.cellsWithin(target, psi, leg.range.head<2>())));
     // The box may reach as far as the leg does, in world axes.
     const Eigen::Vector2d reach = yawRotation(psi).topLeftCorner<2, 2>().cwiseAbs() * leg.range.head<2>();
     footholds.push_back({Eigen::Vector3d(snapped->x(), snapped->y(), terrain.height(snapped->x(), snapped->y())),

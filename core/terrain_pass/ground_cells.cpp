@@ -164,9 +164,11 @@ GroundCells::GroundCells(const Terrain& terrain, const std::vector<NoGoRegion>& 
           allowed = allowed && line->allowed[k];
         }
       }
-      cell.foothold = allowed && high - low <= max_corner_rise &&
-                      terrain.gradient(p.x(), p.y()).norm() <= limits_.max_slope &&
+      const double gradient = terrain.gradient(p.x(), p.y()).norm();
+      cell.foothold = allowed && high - low <= max_corner_rise && gradient <= limits_.max_slope &&
                       cell.no_go_distance >= limits_.clearance;
+      cell.over_gap = !allowed;
+      cell.steepness = static_cast<float>(std::max(gradient, (high - low) / (std::sqrt(2.0) * kCellSize)));
       if (!cell.foothold) ++refused_;
     }
     below = std::move(above);
@@ -183,27 +185,77 @@ Eigen::Vector2d GroundCells::center(const Eigen::Vector2i& cell) const {
   return area_.lower + kCellSize * (cell.cast<double>() + Eigen::Vector2d::Constant(0.5));
 }
 
-std::optional<Eigen::Vector2d> GroundCells::nearestFoothold(const Eigen::Vector2d& target,
-                                                            const Eigen::Vector2d& box_center, double yaw,
-                                                            const Eigen::Vector2d& half_range) const {
-  if (area_.contains(target) && footholdAllowed(cellAt(target))) return target;
+std::vector<Eigen::Vector2i> GroundCells::cellsWithin(const Eigen::Vector2d& box_center, double yaw,
+                                                      const Eigen::Vector2d& half_range) const {
   const Eigen::Matrix2d R = yawRotation(yaw).topLeftCorner<2, 2>();
   // The world-axis bounds of the rotated box, then the body-frame test per cell.
   const Eigen::Vector2d reach = R.cwiseAbs() * half_range;
   const Eigen::Vector2i first = cellAt(box_center - reach), last = cellAt(box_center + reach);
-  std::optional<Eigen::Vector2d> best;
-  double best_distance = std::numeric_limits<double>::infinity();
+  std::vector<Eigen::Vector2i> cells;
   for (int r = first.y(); r <= last.y(); ++r) {
     for (int c = first.x(); c <= last.x(); ++c) {
-      if (!footholdAllowed({c, r})) continue;
-      const Eigen::Vector2d p = center({c, r});
-      const Eigen::Vector2d local = R.transpose() * (p - box_center);
-      if ((local.cwiseAbs().array() > half_range.array()).any()) continue;
-      const double d = (p - target).squaredNorm();
-      if (d < best_distance) best_distance = d, best = p;
+      const Eigen::Vector2d local = R.transpose() * (center({c, r}) - box_center);
+      if ((local.cwiseAbs().array() <= half_range.array()).all()) cells.emplace_back(c, r);
     }
   }
+  return cells;
+}
+
+std::optional<Eigen::Vector2d> GroundCells::nearestFoothold(const Eigen::Vector2d& target,
+                                                            const Eigen::Vector2d& box_center, double yaw,
+                                                            const Eigen::Vector2d& half_range) const {
+  if (area_.contains(target) && footholdAllowed(cellAt(target))) return target;
+  std::optional<Eigen::Vector2d> best;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2i& cell : cellsWithin(box_center, yaw, half_range)) {
+    if (!footholdAllowed(cell)) continue;
+    const Eigen::Vector2d p = center(cell);
+    const double d = (p - target).squaredNorm();
+    if (d < best_distance) best_distance = d, best = p;
+  }
   return best;
+}
+
+std::string GroundCells::whyRefused(const std::vector<Eigen::Vector2i>& cells) const {
+  int gap = 0, steep = 0, near = 0, outside = 0;
+  double gentlest = std::numeric_limits<double>::infinity(), farthest = -std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2i& c : cells) {
+    const Cell& cell = at(c);
+    if (cell.foothold) continue;
+    bool named = false;
+    if (cell.over_gap) ++gap, named = true;
+    if (cell.steepness > limits_.max_slope) {
+      ++steep, named = true;
+      gentlest = std::min(gentlest, static_cast<double>(cell.steepness));
+    }
+    if (cell.no_go_distance < limits_.clearance) {
+      ++near, named = true;
+      farthest = std::max(farthest, cell.no_go_distance);
+    }
+    if (!named) ++outside;
+  }
+  std::vector<std::string> reasons;
+  if (gap > 0) reasons.push_back(std::to_string(gap) + " lie over a gap");
+  if (steep > 0) {
+    const std::string value = numberBeside(gentlest, limits_.max_slope);
+    reasons.push_back(std::to_string(steep) + " are steeper than " +
+                      (limits_.slope_from_friction
+                           ? "environment.friction " + shortNumber(limits_.max_slope) +
+                                 " allows (a foot on slope s needs μ ≥ s; the gentlest " + value + ")"
+                           : "planner.max_foothold_slope " + shortNumber(limits_.max_slope) + " (the gentlest " +
+                                 value + ")"));
+  }
+  if (near > 0)
+    reasons.push_back(std::to_string(near) + " are within planner.foot_clearance " + shortNumber(limits_.clearance) +
+                      " m of a no-go region (" +
+                      (farthest > 0.0 ? "the farthest " + numberBeside(farthest, limits_.clearance) + " m"
+                                      : "each inside one") + ")");
+  if (outside > 0) reasons.push_back(std::to_string(outside) + " lie outside the ground the terrain pass classified");
+  if (reasons.empty()) return "its range holds no ground cell: it may not stand on " + limits_.describe();
+  std::string text = "of its " + std::to_string(cells.size()) + " cells, ";
+  for (std::size_t k = 0; k < reasons.size(); ++k)
+    text += (k == 0 ? "" : k + 1 == reasons.size() ? " and " : ", ") + reasons[k];
+  return text;
 }
 
 bool GroundCells::rangeAllowed(int x0, int x1, int y0, int y1) const {

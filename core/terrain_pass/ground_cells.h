@@ -96,6 +96,14 @@ class GroundCells {
   /// centre of a foothold cell; nothing when the box holds none.
   std::optional<Eigen::Vector2d> nearestFoothold(const Eigen::Vector2d& target, const Eigen::Vector2d& center,
                                                  double yaw, const Eigen::Vector2d& half_range) const;
+  /// The cells whose centres lie in that box, row by row.
+  std::vector<Eigen::Vector2i> cellsWithin(const Eigen::Vector2d& center, double yaw,
+                                           const Eigen::Vector2d& half_range) const;
+  /// Why none of `cells` is a foothold cell, naming each limit that refuses
+  /// some of them with how many and the value nearest the limit: "of its 96
+  /// cells, 96 are steeper than planner.max_foothold_slope 0.15 (the gentlest
+  /// 0.2)". Refused cells that meet no limit lie outside the classified area.
+  std::string whyRefused(const std::vector<Eigen::Vector2i>& cells) const;
 
   /// The largest box of foothold cells grown from the cell of `p` one row or
   /// column at a time, each side at most `max_half` from p: a convex region
@@ -106,6 +114,8 @@ class GroundCells {
   struct Cell {
     double height = 0.0;
     double no_go_distance = 0.0;
+    float steepness = 0.0f;  ///< max(|∇h| at the centre, corner rise / (√2 kCellSize)) [m/m]
+    bool over_gap = false;   ///< the terrain refuses a foothold at the centre or a corner
     bool foothold = false;
   };
   /// The classified columns first..last of a row (first > last: none), and

@@ -111,7 +111,7 @@ void TerrainPass::checkEnd(const Eigen::Vector2d& p, double yaw, const char* whi
   const PoseCheck check = traversability_->checkEnd(p.x(), p.y(), yaw);
   if (!check.ok())
     throw error(std::string("task.") + which, std::string("no path from start to goal: at the ") + which + ", " +
-                                                  traversability_->describe(check, p));
+                                                  traversability_->describe(check, p, yaw));
   traversability_->relaxNear(p);
 }
 
@@ -124,7 +124,7 @@ InputError TerrainPass::noPath(double yaw) const {
   const std::optional<RefusedPose> refused =
       traversability_->worstRefused(scenario_.task.start, scenario_.task.goal, yaw);
   if (!refused) return error("planner", message + ", though the straight line is clear");
-  message += "; on the straight line, " + traversability_->describe(refused->check, refused->where);
+  message += "; on the straight line, " + traversability_->describe(refused->check, refused->where, refused->yaw);
   if (refused->check.problem == PoseProblem::no_go)
     message += ", and a way around keeps within planner.area_margin " + shortNumber(settings.area_margin) +
                " m of the regions and planner.max_detour " + shortNumber(settings.max_detour) + " m of the line";

@@ -163,7 +163,7 @@ PoseCheck Traversability::checkWith(double x, double y, double yaw, BodyExtent e
   return {};
 }
 
-std::string Traversability::describe(const PoseCheck& c, const Eigen::Vector2d& where) const {
+std::string Traversability::describe(const PoseCheck& c, const Eigen::Vector2d& where, double yaw) const {
   const std::string at = " at " + groundPoint(where);
   switch (c.problem) {
     case PoseProblem::none:
@@ -184,9 +184,20 @@ std::string Traversability::describe(const PoseCheck& c, const Eigen::Vector2d& 
              " m in height, more than planner.step_reach_share " + shortNumber(limits_.step_reach_share) +
              " of the legs' vertical reach " + shortNumber(vertical_reach_) + " m allows (" +
              shortNumber(max_step_) + " m)";
-    case PoseProblem::no_foothold:
-      return "leg " + leg_names_[static_cast<std::size_t>(c.leg)] + at +
-             " has no foothold within reach: its whole range is " + cells_->limits().describe();
+    case PoseProblem::no_foothold: {
+      // The cells the check asked, once each.
+      const Eigen::Matrix2d R = yawRotation(yaw).topLeftCorner<2, 2>();
+      std::vector<Eigen::Vector2i> reach;
+      for (const Eigen::Vector2d& u : reach_samples_[static_cast<std::size_t>(c.leg)])
+        reach.push_back(cells_->cellAt(where + R * u));
+      const auto before = [](const Eigen::Vector2i& a, const Eigen::Vector2i& b) {
+        return a.y() != b.y() ? a.y() < b.y() : a.x() < b.x();
+      };
+      std::sort(reach.begin(), reach.end(), before);
+      reach.erase(std::unique(reach.begin(), reach.end()), reach.end());
+      return "leg " + leg_names_[static_cast<std::size_t>(c.leg)] + at + " has no foothold within reach: " +
+             cells_->whyRefused(reach);
+    }
   }
   return "";
 }
@@ -203,7 +214,7 @@ std::optional<RefusedPose> Traversability::worstRefused(const Eigen::Vector2d& f
     const Eigen::Vector2d p = from + (to - from) * (static_cast<double>(k) / steps);
     const PoseCheck c = check(p.x(), p.y(), yaw);
     if (c.ok() || (worst && (c.problem != worst->check.problem || !worse(c, worst->check)))) continue;
-    worst = RefusedPose{p, c};
+    worst = RefusedPose{p, yaw, c};
   }
   return worst;
 }

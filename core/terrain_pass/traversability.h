@@ -61,6 +61,7 @@ double reachRadius(const Robot& robot);
 /// A pose that is not traversable, and where.
 struct RefusedPose {
   Eigen::Vector2d where;
+  double yaw = 0.0;
   PoseCheck check;
 };
 
@@ -80,9 +81,9 @@ class Traversability {
   /// box meets a region: its reach box overlaps the one at the end.
   void relaxNear(const Eigen::Vector2d& end);
   /// A sentence for an error message naming the limit that refused the pose
-  /// at `where` and its key: "the body slope 0.52 at (1.20, 0.00) exceeds
-  /// planner.max_body_slope 0.4".
-  std::string describe(const PoseCheck& check, const Eigen::Vector2d& where) const;
+  /// at `where` (heading `yaw`) and its key, with the value found: "the body
+  /// slope 0.52 at (1.20, 0.00) exceeds planner.max_body_slope 0.4".
+  std::string describe(const PoseCheck& check, const Eigen::Vector2d& where, double yaw) const;
   /// Why check() refuses the segment from `from` to `to` (heading `yaw`, a
   /// pose every cell length): of the kind of problem met first, the worst
   /// pose (the steepest, the tallest step, the deepest into a region), so an

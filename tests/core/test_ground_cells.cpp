@@ -11,6 +11,7 @@
 #include "kleg/core/terrain_pass/ground_cells.h"
 #include "kleg/core/terrain/flat_terrain.h"
 #include "kleg/core/terrain/gap_terrain.h"
+#include "kleg/core/terrain/slope_terrain.h"
 
 namespace kleg::test {
 namespace {
@@ -89,6 +90,34 @@ TEST(GroundCells, AnAreaNoGridCanHoldCountsAsInfinite) {
   EXPECT_TRUE(std::isinf(GroundCells::countFor(far)));
   far.axis = {std::nan(""), 0.0};
   EXPECT_TRUE(std::isinf(GroundCells::countFor(far)));
+}
+
+/// A refused reach names each limit that refuses its cells, how many, and
+/// the value nearest the limit.
+TEST(GroundCells, ARefusedReachSaysWhichLimitRefusesItsCellsAndByHowMuch) {
+  // A 0.2 m × 0.1 m reach (half ranges 0.1, 0.05): 8 × 4 cells of 2.5 cm.
+  const Eigen::Vector2d half(0.1, 0.05);
+  const GapTerrain gap(1.0, 1.0);
+  const GroundCells over_gap(gap, {}, band(0.0), kLimits);
+  const std::vector<Eigen::Vector2i> in_gap = over_gap.cellsWithin({1.5, 0.0}, 0.0, half);
+  EXPECT_EQ(in_gap.size(), 32u);
+  EXPECT_EQ(over_gap.whyRefused(in_gap), "of its 32 cells, 32 lie over a gap");
+
+  const SlopeTerrain slope(0.5, 0.8);  // steeper than the 0.5 allowed
+  const GroundCells steep(slope, {}, band(0.0), kLimits);
+  EXPECT_EQ(steep.whyRefused(steep.cellsWithin({2.0, 0.0}, 0.3, half)),
+            "of its 32 cells, 32 are steeper than planner.max_foothold_slope 0.5 (the gentlest 0.8)");
+  // Straddling the foot of the slope, only the cells on it are refused.
+  const std::string straddling = steep.whyRefused(steep.cellsWithin({0.5, 0.0}, 0.0, half));
+  EXPECT_EQ(straddling, "") << straddling;
+
+  const FlatTerrain flat;
+  const FootholdLimits far{kLimits.max_slope, false, 0.4};
+  const GroundCells near_region(flat, {NoGoRegion::circle({3.0, 0.5}, 0.2)}, band(0.0), far);
+  // Four cells, centred (3 ± 0.0125, 0.2 ± 0.0125): the farthest from the
+  // circle is √(0.0125² + 0.3125²) − 0.2 = 0.11275 m away.
+  EXPECT_EQ(near_region.whyRefused(near_region.cellsWithin({3.0, 0.2}, 0.0, {0.02, 0.02})),
+            "of its 4 cells, 4 are within planner.foot_clearance 0.4 m of a no-go region (the farthest 0.113 m)");
 }
 
 }  // namespace

@@ -85,7 +85,7 @@ INSTANTIATE_TEST_SUITE_P(
         LimitCase{"body_slope", "{terrain: {type: slope, x: 0.3, grade: 0.2}}", "[1.5, 0.0]", "max_body_slope: 0.15",
                   "the body slope 0.2 at (1.50, 0.00) exceeds planner.max_body_slope 0.15"},
         LimitCase{"foothold_slope", "{terrain: {type: slope, x: 0.3, grade: 0.2}}", "[1.5, 0.0]",
-                  "max_foothold_slope: 0.15", "ground steeper than planner.max_foothold_slope 0.15"},
+                  "max_foothold_slope: 0.15", "are steeper than planner.max_foothold_slope 0.15 (the gentlest 0.2)"},
         LimitCase{"step", "{terrain: {type: step, x: 0.75, height: 0.17}}", "[1.5, 0.0]", "step_reach_share: 0.5",
                   "m in height, more than planner.step_reach_share 0.5 of the legs' vertical reach 0.2 m"},
         LimitCase{"body_clearance", kCircleBeside, "[1.0, 0.0]", "body_clearance: 0.5",
@@ -93,7 +93,7 @@ INSTANTIATE_TEST_SUITE_P(
         LimitCase{"foot_clearance", kCircleBeside, "[1.0, 0.0]", "foot_clearance: 0.7",
                   "leg LF at (0.00, 0.00) has no foothold within reach"},
         LimitCase{"foot_clearance_named", kCircleBeside, "[1.0, 0.0]", "foot_clearance: 0.7",
-                  "within planner.foot_clearance 0.7 m of a no-go region"},
+                  "of its 117 cells, 117 are within planner.foot_clearance 0.7 m of a no-go region (the farthest 0.659 m)"},
         LimitCase{"area_margin", kAbove, "[1.5, 0.0]", "area_margin: 0.05", "planner.area_margin 0.05 m"},
         LimitCase{"max_detour", kAbove, "[1.5, 0.0]", "max_detour: 0.2", "planner.max_detour 0.2 m of the line"},
         LimitCase{"ground_cells", "{terrain: {type: flat}}", "[1.5, 0.0]", "max_ground_cells: 1000",
@@ -124,8 +124,8 @@ TEST(TerrainPassLimits, GroundSteeperThanTheFrictionAllowsIsRefusedNamingTheFric
   const std::string slope = "terrain: {type: slope, x: 0.3, grade: 0.2}}";
   EXPECT_NO_THROW(passSeed(*scenarioFrom(passScenario("{friction: 0.3, " + slope, "[1.5, 0.0]", 7))));
   expectInputError(passScenario("{friction: 0.15, " + slope, "[1.5, 0.0]", 7, plannerWith("", 0.3)),
-                   "has no foothold within reach: its whole range is a gap, ground steeper than "
-                   "environment.friction 0.15 allows");
+                   "has no foothold within reach: of its 117 cells, 117 are steeper than "
+                   "environment.friction 0.15 allows (a foot on slope s needs μ ≥ s; the gentlest 0.2)");
 }
 
 /// A 40 kg biped walking up three stairs of 10 cm rise and 25 cm run onto the
