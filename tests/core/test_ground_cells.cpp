@@ -107,9 +107,9 @@ TEST(GroundCells, ARefusedReachSaysWhichLimitRefusesItsCellsAndByHowMuch) {
   const GroundCells steep(slope, {}, band(0.0), kLimits);
   EXPECT_EQ(steep.whyRefused(steep.cellsWithin({2.0, 0.0}, 0.3, half)),
             "of its 32 cells, 32 are steeper than planner.max_foothold_slope 0.5 (the gentlest 0.8)");
-  // Straddling the foot of the slope, only the cells on it are refused.
-  const std::string straddling = steep.whyRefused(steep.cellsWithin({0.5, 0.0}, 0.0, half));
-  EXPECT_EQ(straddling, "") << straddling;
+  // Straddling the foot of the slope, only the four columns on it are refused.
+  EXPECT_EQ(steep.whyRefused(steep.cellsWithin({0.5, 0.0}, 0.0, half)),
+            "of its 32 cells, 16 are steeper than planner.max_foothold_slope 0.5 (the gentlest 0.8)");
 
   const FlatTerrain flat;
   const FootholdLimits far{kLimits.max_slope, false, 0.4};
