@@ -7,6 +7,8 @@
 
 #include <set>
 
+#include "kleg/core/problem/nominal_foothold.h"
+#include "kleg/core/terrain_pass/timed_path.h"
 #include "support/terrain_pass_fixtures.h"
 
 namespace kleg::test {
@@ -30,6 +32,35 @@ TEST(TerrainPass, NoFootholdStandsInTheGapAndFeetLieOnTheSurface) {
     if (f.position.x() > 0.4) ++beyond;
   }
   EXPECT_GT(beyond, 0);  // the feet did cross
+}
+
+TEST(TerrainPass, ItsSummaryCountsTheFootholdsSnappingMovedAndHowFar) {
+  const auto scenario = scenarioFrom(passScenario(kGap, "[0.6, 0.0]", 2));
+  const ContactSchedule schedule = scheduleOf(*scenario);
+  const Seed seed = terrainPassSeed(*scenario, schedule);
+  ASSERT_TRUE(seed.terrain_pass);
+  const TerrainPassSummary& pass = *seed.terrain_pass;
+  EXPECT_EQ(pass.planner, "RRTConnect");
+  EXPECT_DOUBLE_EQ(pass.path_length, dynamic_cast<const TimedPath&>(*seed.path).length());
+  EXPECT_GE(pass.path_length, 0.6 - 1e-9);  // no shorter than the straight line
+  EXPECT_GT(pass.seconds, 0.0);
+  ASSERT_EQ(pass.footholds, static_cast<int>(schedule.runs().size()));
+  int moved = 0;
+  double largest = 0.0;
+  for (std::size_t r = 0; r < schedule.runs().size(); ++r) {
+    const ContactRun& run = schedule.runs()[r];
+    const Eigen::Vector3d nominal = nominalFoothold(
+        *seed.path, run, scenario->gait.dt, scenario->robot.legs[static_cast<std::size_t>(run.leg)].nominal);
+    const double d = (seed.footholds[r]->head<2>() - nominal.head<2>()).norm();
+    moved += d > 0.0;
+    largest = std::max(largest, d);
+  }
+  EXPECT_GT(moved, 0);  // some nominal place falls in the gap
+  EXPECT_EQ(pass.moved, moved);
+  EXPECT_NEAR(pass.largest_move, largest, 1e-12);
+  // The assembled problem keeps it; without the pass there is none.
+  EXPECT_EQ(assemble(scenario).terrain_pass->moved, moved);
+  EXPECT_FALSE(problemFrom(smallTrot()).terrain_pass);
 }
 
 TEST(TerrainPass, FeetOnAStepLieOnTheSurfaceAndOffTheEdge) {

@@ -149,5 +149,34 @@ TEST_F(FailureReports, SummaryAndInspectNameLegsAndGiveSeconds) {
       << inspect.out;
 }
 
+TEST_F(FailureReports, TheTerrainPassSaysWhatItDidInOneLineUnlessQuiet) {
+  const std::string gap = std::string(KLEG_EXAMPLES_DIR) + "/gap.yaml";
+  const fs::path out = folder_ / "out";
+  const RunResult run = launchKleg({"plan", gap, "--out", out.string(), "--no-plots"});
+  ASSERT_EQ(run.exit_status, 0) << run.output();
+  const std::string start = "terrain pass: RRTConnect found a body path of ";
+  const std::size_t at = run.out.find(start);
+  ASSERT_NE(at, std::string::npos) << run.out;
+  const std::string line = run.out.substr(at, run.out.find('\n', at) - at);
+  double length = 0.0, seconds = 0.0, largest = 0.0;
+  int moved = 0, footholds = 0;
+  ASSERT_EQ(std::sscanf(line.c_str(),
+                        "terrain pass: RRTConnect found a body path of %lf m in %lf s; snapping moved %d of %d "
+                        "footholds, at most %lf m",
+                        &length, &seconds, &moved, &footholds, &largest),
+            5)
+      << line;
+  EXPECT_NEAR(length, 1.0, 0.05);  // the example walks 1 m
+  EXPECT_EQ(footholds, static_cast<int>(readJson(out / "solution.json")["footholds"].size()));
+  EXPECT_GT(moved, 0);
+  EXPECT_GT(largest, 0.0);
+  EXPECT_LT(largest, 0.25);  // within a leg's reach
+  EXPECT_NE(readText(out / "summary.txt").find(start), std::string::npos);
+
+  const RunResult quiet = launchKleg({"plan", gap, "--out", out.string(), "--no-plots", "--quiet"});
+  ASSERT_EQ(quiet.exit_status, 0) << quiet.output();
+  EXPECT_EQ(quiet.out.find("terrain pass:"), std::string::npos) << quiet.out;
+}
+
 }  // namespace
 }  // namespace kleg::test
