@@ -4,6 +4,8 @@
 /// amounts, and the report must name exactly those.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <set>
 #include <tuple>
 
@@ -166,6 +168,20 @@ TEST_F(ViolationReportTest, OneEntryPerBlockPhaseAndLegWorstFirstAndAtMostTen) {
     EXPECT_GT(v.violation, report.tolerance);
   }
   EXPECT_DOUBLE_EQ(report.worst.front().violation, report.max_violation);
+}
+
+TEST_F(ViolationReportTest, AStateThatIsNotFiniteBreaksItsRowsWithoutBound) {
+  Eigen::VectorXd x = *solution_;
+  const int knot = 12;  // phase 2 (support RF LH, intervals 10..15)
+  x[problem_->layout.comIndex(knot) + 2] = std::numeric_limits<double>::quiet_NaN();
+  const ViolationReport report = reportViolations(*problem_, x);
+  ASSERT_FALSE(report.worst.empty());
+  EXPECT_TRUE(std::isinf(report.max_violation));
+  const Violation& worst = report.worst.front();
+  EXPECT_TRUE(std::isinf(worst.violation));
+  EXPECT_EQ(worst.phase, 2);
+  EXPECT_EQ(describeViolation(*problem_, worst).find("inf"), describeViolation(*problem_, worst).find(": ") + 2)
+      << describeViolation(*problem_, worst);
 }
 
 TEST_F(ViolationReportTest, EveryBlockKnowsThePhaseThatAddedIt) {
