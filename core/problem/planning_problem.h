@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "kleg/core/problem/contact_schedule.h"
+#include "kleg/core/problem/seed.h"
 #include "kleg/core/nlp/problem.h"
 #include "kleg/core/scenario/scenario.h"
 
@@ -32,6 +33,9 @@ struct Layout {
   std::vector<int> foothold;      ///< S of run r at foothold[r]
   std::vector<PhaseSpan> spans;
   std::shared_ptr<const ContactSchedule> schedule;
+  /// Per constraint block, in the problem's order: the index of the phase
+  /// that added it, −1 for the assembler's own (boundary conditions, terrain).
+  std::vector<int> constraint_phase;
 
   int comIndex(int knot) const { return com + 3 * knot; }
   int linMomIndex(int knot) const { return lin_mom + 3 * knot; }
@@ -63,6 +67,7 @@ struct PlanningProblem {
   Layout layout;
   KnotReference reference;
   Problem problem;
+  std::optional<TerrainPassSummary> terrain_pass;  ///< when the terrain pass ran
 };
 
 /// Assembles the problem; with no seed given, the straight-line seed.

@@ -101,7 +101,10 @@ void ProblemBuilder::setForceIndex(int interval, int leg, int index) {
   layout_.force[static_cast<std::size_t>(interval * layout_.leg_count + leg)] = index;
 }
 
-void ProblemBuilder::addConstraint(std::unique_ptr<ConstraintBlock> block) { constraints_.push_back(std::move(block)); }
+void ProblemBuilder::addConstraint(std::unique_ptr<ConstraintBlock> block) {
+  constraints_.push_back(std::move(block));
+  layout_.constraint_phase.push_back(contributing_phase_);
+}
 
 void ProblemBuilder::addCost(QuadraticCost cost) { costs_.push_back(std::move(cost)); }
 
@@ -207,7 +210,7 @@ PlanningProblem ProblemBuilder::finish() {
         throw std::logic_error("no phase added a force for leg " + std::to_string(leg) + " on interval " +
                                std::to_string(i));
   Problem problem(std::move(variables_), std::move(constraints_), std::move(costs_));
-  return PlanningProblem{scenario_, std::move(layout_), std::move(reference_), std::move(problem)};
+  return PlanningProblem{scenario_, std::move(layout_), std::move(reference_), std::move(problem), std::nullopt};
 }
 
 PlanningProblem ProblemBuilder::assemble(std::shared_ptr<const Scenario> scenario, std::vector<PhaseSpan> spans,
@@ -217,7 +220,9 @@ PlanningProblem ProblemBuilder::assemble(std::shared_ptr<const Scenario> scenari
   for (const PhaseSpan& span : builder.layout_.spans) {
     const Phase& phase = *gait.phases[static_cast<std::size_t>(span.index)];
     try {
+      builder.contributing_phase_ = span.index;
       phase.contribute(span, builder);
+      builder.contributing_phase_ = -1;
     } catch (const InputError&) {
       throw;
     } catch (const std::exception& e) {
@@ -239,7 +244,9 @@ PlanningProblem assemble(std::shared_ptr<const Scenario> scenario) {
   std::vector<PhaseSpan> spans = phaseSpans(s.gait.phases, s.gait.dt, s.robot.legCount());
   auto schedule = std::make_shared<const ContactSchedule>(spans, s.robot.legCount(), s.gait.intervalCount());
   const Seed seed = s.planner.enabled ? terrainPassSeed(s, *schedule) : straightLineSeed(s);
-  return ProblemBuilder::assemble(std::move(scenario), std::move(spans), std::move(schedule), seed);
+  PlanningProblem problem = ProblemBuilder::assemble(std::move(scenario), std::move(spans), std::move(schedule), seed);
+  problem.terrain_pass = seed.terrain_pass;
+  return problem;
 }
 
 }  // namespace kleg

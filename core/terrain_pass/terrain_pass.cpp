@@ -1,6 +1,7 @@
 #include "kleg/core/terrain_pass/terrain_pass.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -110,7 +111,7 @@ void TerrainPass::checkEnd(const Eigen::Vector2d& p, double yaw, const char* whi
   const PoseCheck check = traversability_->checkEnd(p.x(), p.y(), yaw);
   if (!check.ok())
     throw error(std::string("task.") + which, std::string("no path from start to goal: at the ") + which + ", " +
-                                                  traversability_->describe(check, p));
+                                                  traversability_->describe(check, p, yaw));
   traversability_->relaxNear(p);
 }
 
@@ -123,7 +124,7 @@ InputError TerrainPass::noPath(double yaw) const {
   const std::optional<RefusedPose> refused =
       traversability_->worstRefused(scenario_.task.start, scenario_.task.goal, yaw);
   if (!refused) return error("planner", message + ", though the straight line is clear");
-  message += "; on the straight line, " + traversability_->describe(refused->check, refused->where);
+  message += "; on the straight line, " + traversability_->describe(refused->check, refused->where, refused->yaw);
   if (refused->check.problem == PoseProblem::no_go)
     message += ", and a way around keeps within planner.area_margin " + shortNumber(settings.area_margin) +
                " m of the regions and planner.max_detour " + shortNumber(settings.max_detour) + " m of the line";
@@ -140,13 +141,20 @@ Seed TerrainPass::run(const ContactSchedule& schedule) {
   const std::shared_ptr<const TimedPath> path = BodyPathPlanner(s, bounds_, *traversability_).plan();
   if (!path) throw noPath(yaw);
   seed.path = path;
+  TerrainPassSummary summary;
+  summary.planner = s.planner.planner;
+  summary.path_length = path->length();
 
   // Bad ground to keep the feet off: each foothold stays in its box.
   const bool keep_off_bad_ground = cells_->anyFootholdRefused();
   for (const SnappedFoothold& foothold : snapFootholds(s, schedule, *path, *cells_)) {
     seed.footholds.emplace_back(foothold.position);
     seed.foothold_regions.push_back(keep_off_bad_ground ? std::optional<GroundBox>(foothold.region) : std::nullopt);
+    ++summary.footholds;
+    if (foothold.moved > 0.0) ++summary.moved;
+    summary.largest_move = std::max(summary.largest_move, foothold.moved);
   }
+  seed.terrain_pass = summary;
 
   // No-go regions: the CoM stays in a disc around the reference at every knot,
   // half as wide as the reference is far from the nearest region.
@@ -166,8 +174,11 @@ Seed TerrainPass::run(const ContactSchedule& schedule) {
 }  // namespace
 
 Seed terrainPassSeed(const Scenario& scenario, const ContactSchedule& schedule) {
+  const auto start = std::chrono::steady_clock::now();
   TerrainPass pass(scenario);
-  return pass.run(schedule);
+  Seed seed = pass.run(schedule);
+  seed.terrain_pass->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return seed;
 }
 
 }  // namespace kleg
