@@ -1,6 +1,7 @@
 #pragma once
 /// The discrete centroidal dynamics of docs/model.md (explicit Euler), nine
-/// rows per interval i:
+/// rows per interval i (six for the point-mass model, whose layout has no k:
+/// then (7) is left out):
 ///
 ///   c_{i+1} − c_i − (Δt/m) l_i                                = 0   (5)
 ///   l_{i+1} − l_i − Δt (Σ_{λ∈C(i)} F_λ,i + m g + F_e,i)       = 0   (6)
@@ -39,6 +40,7 @@ class CentroidalDynamicsConstraint : public IntervalConstraint {
 
   double dt_;
   double mass_;
+  bool angular_;  ///< rows (7) are there: the layout has k
   std::vector<Instance> instances_;
 };
 

@@ -34,6 +34,7 @@ constexpr double kRobotSize = 10.0;         ///< [m] nominal height, leg offsets
 constexpr double kMass = 1e5;               ///< [kg]
 constexpr double kGravity = 100.0;          ///< [m/s²] four times Jupiter's
 constexpr double kFriction = 10.0;          ///< μ; real contacts stay below 2
+constexpr double kInertia = 1e8;            ///< [kg m²] |entry| of robot.inertia
 constexpr double kForce = 1e6;              ///< [N] |component| of an external force
 constexpr double kGrade = 10.0;             ///< slope rise per run (84°)
 constexpr double kShortestWavelength = 0.01;  ///< [m] rough ground; shorter bumps overflow its derivatives

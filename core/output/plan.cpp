@@ -55,8 +55,10 @@ Plan extractPlan(const PlanningProblem& pp, const Eigen::VectorXd& x) {
     plan.time.push_back(i * L.dt);
     plan.com.push_back(x.segment<3>(L.comIndex(i)));
     plan.lin_mom.push_back(x.segment<3>(L.linMomIndex(i)));
-    plan.ang_mom.push_back(x.segment<3>(L.angMomIndex(i)));
+    if (L.hasAngularMomentum()) plan.ang_mom.push_back(x.segment<3>(L.angMomIndex(i)));
+    if (L.hasOrientation()) plan.orientation.push_back(x.segment<3>(L.orientationIndex(i)));
   }
+  if (!L.hasAngularMomentum()) plan.ang_mom = integratedAngularMomentum(pp, x);
   const auto& runs = L.schedule->runs();
   for (std::size_t r = 0; r < runs.size(); ++r)
     plan.footholds.push_back({runs[r].leg, runs[r].first, runs[r].last, x.segment<3>(L.foothold[r]),
@@ -103,6 +105,22 @@ Plan extractPlan(const PlanningProblem& pp, const Eigen::VectorXd& x) {
   plan.objective_terms = pp.problem.objectiveTerms(x.data());
   for (const char* term : {"lin_mom", "ang_mom", "force", "foothold"}) plan.objective_terms.emplace(term, 0.0);
   return plan;
+}
+
+std::vector<Vector3d> integratedAngularMomentum(const PlanningProblem& pp, const Eigen::VectorXd& x) {
+  const Layout& L = pp.layout;
+  std::vector<Vector3d> k{Vector3d::Zero()};
+  for (int i = 0; i < L.interval_count; ++i) {
+    const Vector3d c = x.segment<3>(L.comIndex(i));
+    Vector3d torque = Vector3d::Zero();
+    for (int leg = 0; leg < L.leg_count; ++leg) {
+      if (!L.schedule->inContact(i, leg)) continue;
+      const ContactIndex at = L.contactIndex(i, leg);
+      torque += (x.segment<3>(at.foothold) - c).cross(x.segment<3>(at.force));
+    }
+    k.push_back(k.back() + L.dt * torque);
+  }
+  return k;
 }
 
 double resimulationError(const PlanningProblem& pp, const Plan& plan) {

@@ -23,17 +23,22 @@ struct Plan {
   std::vector<double> time;             ///< t_i, knots
   std::vector<Eigen::Vector3d> com;     ///< c_i
   std::vector<Eigen::Vector3d> lin_mom; ///< l_i
-  std::vector<Eigen::Vector3d> ang_mom; ///< k_i
+  std::vector<Eigen::Vector3d> ang_mom; ///< k_i; for point_mass, eq (7) integrated from F and S
+  std::vector<Eigen::Vector3d> orientation;  ///< θ_i = (roll, pitch, yaw) (rigid_body; empty otherwise)
   std::vector<std::vector<bool>> contact;             ///< [N][K]
   std::vector<std::vector<Eigen::Vector3d>> force;    ///< [N][K], zero off contact
   std::vector<std::vector<Eigen::Vector3d>> foot;     ///< [N][K], foothold or swing path
   std::vector<PlannedFoothold> footholds;             ///< by leg, then time
   std::vector<Eigen::Vector3d> external_force;        ///< [N]
   double objective = 0.0;
-  std::map<std::string, double> objective_terms;      ///< lin_mom, ang_mom, force, foothold
+  std::map<std::string, double> objective_terms;      ///< lin_mom, ang_mom, force, foothold (, orientation)
 };
 
 Plan extractPlan(const PlanningProblem& problem, const Eigen::VectorXd& x);
+
+/// k_i from eq (7) integrated from k_0 = 0 with the forces and footholds of
+/// x, one per knot: what a plan without angular momentum variables implies.
+std::vector<Eigen::Vector3d> integratedAngularMomentum(const PlanningProblem& problem, const Eigen::VectorXd& x);
 
 /// Integrates eqs (5)–(7) forward from the solved c_0, l_0, k_0 with the
 /// solved forces and footholds; returns the largest difference to the solved

@@ -90,6 +90,7 @@ std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const Solv
   const Scenario& s = *pp.scenario;
   json j;
   j["scenario"] = s.name;
+  j["model"] = modelName(s.model);
   j["solver"] = result.solver;
   j["status"] = statusName(result.status);
   j["converged"] = result.converged();

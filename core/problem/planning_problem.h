@@ -26,7 +26,7 @@ struct Layout {
   double dt = 0.0;
   int com = 0;      ///< c_i at com + 3i
   int lin_mom = 0;  ///< l_i at lin_mom + 3i
-  int ang_mom = 0;  ///< k_i at ang_mom + 3i
+  int ang_mom = 0;  ///< k_i at ang_mom + 3i; −1 for point_mass, which has no k
   int orientation = -1;  ///< θ_i = (roll, pitch, yaw) at orientation + 3i (rigid_body); −1 otherwise
   std::vector<int> force;         ///< F_λ,i at force[i·K + λ]; −1 off contact
   std::vector<int> foothold;      ///< S of run r at foothold[r]
@@ -37,6 +37,8 @@ struct Layout {
   int linMomIndex(int knot) const { return lin_mom + 3 * knot; }
   int angMomIndex(int knot) const { return ang_mom + 3 * knot; }
   int orientationIndex(int knot) const { return orientation + 3 * knot; }
+  bool hasAngularMomentum() const { return ang_mom >= 0; }
+  bool hasOrientation() const { return orientation >= 0; }
   int forceIndex(int interval, int leg) const { return force[static_cast<std::size_t>(interval * leg_count + leg)]; }
   /// S_λ(i), or −1 when λ is off contact on interval i.
   int footholdIndex(int interval, int leg) const {
@@ -52,8 +54,9 @@ struct Layout {
 struct KnotReference {
   std::vector<Eigen::Vector3d> com;      ///< c_ref(t_i), knots
   std::vector<Eigen::Vector3d> lin_mom;  ///< l_d,i = m ċ_ref(t_i)
-  std::vector<Eigen::Vector3d> ang_mom;  ///< k_d,i = 0
+  std::vector<Eigen::Vector3d> ang_mom;  ///< k_d,i: 0, or for rigid_body R_z(ψ) I_b R_z(ψ)ᵀ (0, 0, ψ̇)
   std::vector<double> yaw;               ///< ψ(t_i)
+  std::vector<Eigen::Vector3d> orientation;  ///< θ_d,i = (0, 0, ψ(t_i)) (rigid_body; empty otherwise)
   std::vector<Eigen::Vector3d> footholds;       ///< S_d per contact run
   std::vector<Eigen::Vector3d> external_force;  ///< F_e,i per interval
 };

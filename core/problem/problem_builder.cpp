@@ -9,6 +9,7 @@
 #include "kleg/core/blocks/tracking_costs.h"
 #include "kleg/core/problem/nominal_foothold.h"
 #include "kleg/core/problem/phase.h"
+#include "kleg/core/problem/rotation.h"
 #include "kleg/core/terrain_pass/terrain_pass.h"
 
 namespace kleg {
@@ -58,12 +59,22 @@ ProblemBuilder::ProblemBuilder(std::shared_ptr<const Scenario> scenario, std::ve
   layout_.force.assign(static_cast<std::size_t>(N * K), -1);
 
   const ReferencePath& path = *seed.path;
+  const bool rigid = s.model == Model::rigid_body;
   for (int i = 0; i <= N; ++i) {
     const double t = i * layout_.dt;
+    const double yaw = path.yaw(t);
     reference_.com.push_back(path.position(t));
     reference_.lin_mom.push_back(s.robot.mass * path.velocity(t));
-    reference_.ang_mom.push_back(Eigen::Vector3d::Zero());
-    reference_.yaw.push_back(path.yaw(t));
+    reference_.yaw.push_back(yaw);
+    if (!rigid) {
+      reference_.ang_mom.push_back(Eigen::Vector3d::Zero());
+      continue;
+    }
+    // The momentum of the body turning with the reference heading.
+    const Eigen::Matrix3d Rz = yawRotation(yaw);
+    const double yaw_rate = 0.0;
+    reference_.ang_mom.push_back(Rz * *s.robot.inertia * Rz.transpose() * Eigen::Vector3d(0.0, 0.0, yaw_rate));
+    reference_.orientation.push_back(Eigen::Vector3d(0.0, 0.0, yaw));
   }
   for (int i = 0; i < N; ++i)
     reference_.external_force.push_back(externalForceOn(s.environment, (i + 0.5) * layout_.dt));
@@ -114,7 +125,12 @@ void ProblemBuilder::addStates() {
   }
   layout_.com = addVariables("com", com, 3);
   layout_.lin_mom = addVariables("lin_mom", lin, 3);
-  layout_.ang_mom = addVariables("ang_mom", Eigen::VectorXd::Zero(3 * knots), 3);
+  const Model model = scenario_->model;
+  layout_.ang_mom = model == Model::point_mass ? -1 : addVariables("ang_mom", Eigen::VectorXd::Zero(3 * knots), 3);
+  if (model != Model::rigid_body) return;
+  Eigen::VectorXd orientation(3 * knots);
+  for (int i = 0; i < knots; ++i) orientation.segment<3>(3 * i) = reference_.orientation[static_cast<std::size_t>(i)];
+  layout_.orientation = addVariables("orientation", orientation, 3);
 }
 
 void ProblemBuilder::addFootholds(const Seed& seed) {
@@ -179,7 +195,14 @@ void ProblemBuilder::addBoundaryConditions() {
   const Eigen::Vector3d start = s.startCom();
   for (int a = 0; a < 3; ++a) fix(layout_.comIndex(0) + a, start[a]);
   for (int a = 0; a < 3; ++a) fix(layout_.linMomIndex(0) + a, 0.0);
-  for (int a = 0; a < 3; ++a) fix(layout_.angMomIndex(0) + a, 0.0);
+  if (layout_.hasAngularMomentum())
+    for (int a = 0; a < 3; ++a) fix(layout_.angMomIndex(0) + a, 0.0);
+  if (layout_.hasOrientation()) {
+    // θ_0 = (0, 0, ψ_start).
+    fix(layout_.orientationIndex(0) + 0, 0.0);
+    fix(layout_.orientationIndex(0) + 1, 0.0);
+    fix(layout_.orientationIndex(0) + 2, s.task.yaw);
+  }
   addConstraint(std::make_unique<FixedValueConstraint>("initial state", indices, values));
 
   indices.clear();
@@ -190,14 +213,17 @@ void ProblemBuilder::addBoundaryConditions() {
   }
   if (s.task.final_rest) {
     for (int a = 0; a < 3; ++a) fix(layout_.linMomIndex(N) + a, 0.0);
-    for (int a = 0; a < 3; ++a) fix(layout_.angMomIndex(N) + a, 0.0);
+    if (layout_.hasAngularMomentum())
+      for (int a = 0; a < 3; ++a) fix(layout_.angMomIndex(N) + a, 0.0);
+    // θ_N^ψ = ψ_goal; roll and pitch are free at the end.
+    if (layout_.hasOrientation()) fix(layout_.orientationIndex(N) + 2, s.task.yaw);
   }
   if (!indices.empty()) addConstraint(std::make_unique<FixedValueConstraint>("final state", indices, values));
 }
 
 void ProblemBuilder::addMomentumCost() {
   addCost(linearMomentumCost(layout_, reference_));
-  addCost(angularMomentumCost(layout_, reference_, scenario_->weights.k));
+  if (layout_.hasAngularMomentum()) addCost(angularMomentumCost(layout_, reference_, scenario_->weights.k));
 }
 
 PlanningProblem ProblemBuilder::finish() {

@@ -3,6 +3,7 @@
 /// a foot that can reach a box around its nominal position.
 
 #include <Eigen/Core>
+#include <optional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -22,6 +23,9 @@ struct Robot {
   double nominal_height = 0.0;            ///< CoM above terrain [m]
   double max_normal_force = kInfinity;    ///< per foot [N]; infinite when not given
   double swing_height = 0.08;             ///< foot clearance of the swing path in the output [m]
+  /// I_b, the body-frame inertia about the CoM [kg m²]: symmetric positive
+  /// definite; read by the rigid_body model only.
+  std::optional<Eigen::Matrix3d> inertia;
   std::vector<Leg> legs;
 
   int legCount() const { return static_cast<int>(legs.size()); }

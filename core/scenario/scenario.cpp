@@ -1,5 +1,7 @@
 #include "kleg/core/scenario/scenario.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -35,8 +37,27 @@ std::vector<ConfigNode> pushNodes(const ConfigNode& external_force) {
   return nodes;
 }
 
+/// [Ixx, Iyy, Izz] or [Ixx, Iyy, Izz, Ixy, Ixz, Iyz], symmetric positive definite [kg m²].
+Eigen::Matrix3d loadInertia(const ConfigNode& node) {
+  const std::size_t n = node.isSequence() ? node.size() : 0;
+  if (n != 3 && n != 6)
+    node.fail("must be [Ixx, Iyy, Izz] or [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] (kg m²)");
+  const Eigen::VectorXd v = node.asVector(static_cast<int>(n), limits::kInertia, "kg m²");
+  Eigen::Matrix3d inertia = v.head<3>().asDiagonal();
+  if (n == 6) {
+    inertia(0, 1) = inertia(1, 0) = v[3];
+    inertia(0, 2) = inertia(2, 0) = v[4];
+    inertia(1, 2) = inertia(2, 1) = v[5];
+  }
+  const Eigen::Vector3d eigen = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia).eigenvalues();
+  if (!(eigen.minCoeff() > 1e-12 * eigen.cwiseAbs().maxCoeff()) || !(eigen.minCoeff() > 0.0))
+    node.fail("must be positive definite (its smallest eigenvalue is " + std::to_string(eigen.minCoeff()) +
+              " kg m²)");
+  return inertia;
+}
+
 Robot loadRobot(const ConfigNode& node) {
-  node.allowOnly({"mass", "nominal_height", "max_normal_force", "swing_height", "legs"});
+  node.allowOnly({"mass", "nominal_height", "max_normal_force", "swing_height", "inertia", "legs"});
   Robot robot;
   robot.mass = node["mass"].positive(limits::kMass, "kg");
   robot.nominal_height = node["nominal_height"].positive(limits::kRobotSize, "m");
@@ -48,6 +69,7 @@ Robot loadRobot(const ConfigNode& node) {
       swing.fail("must be at most robot.nominal_height (" + std::to_string(robot.nominal_height) +
                  " m): a swing foot does not rise above the CoM");
   }
+  if (node.has("inertia")) robot.inertia = loadInertia(node["inertia"]);
   const ConfigNode legs = node["legs"];
   if (legs.size() == 0) legs.fail("the robot needs at least one leg");
   if (legs.size() > static_cast<std::size_t>(limits::kLegs))
@@ -123,8 +145,9 @@ Weights loadWeights(const ConfigNode& root) {
   Weights w;
   if (!root.has("weights")) return w;
   const ConfigNode node = root["weights"];
-  node.allowOnly({"k", "F", "S"});
+  node.allowOnly({"k", "F", "S", "theta"});
   if (node.has("k")) w.k = node["k"].nonNegative();
+  if (node.has("theta")) w.theta = node["theta"].nonNegative();
   if (node.has("F")) w.F = node["F"].nonNegative();
   if (node.has("S")) w.S = node["S"].nonNegative();
   return w;
@@ -183,7 +206,7 @@ SolverOptions loadSolver(const ConfigNode& root) {
   SolverOptions s;
   if (!root.has("solver")) return s;
   const ConfigNode node = root["solver"];
-  node.allowOnly({"name", "max_iterations", "tolerance", "time_limit", "hessian", "verbose"});
+  node.allowOnly({"name", "max_iterations", "tolerance", "time_limit", "hessian", "verbose", "warm_start"});
   s.name = node.text("name", s.name);
   if (node.has("max_iterations")) {
     s.max_iterations = node["max_iterations"].asInteger();
@@ -198,6 +221,7 @@ SolverOptions loadSolver(const ConfigNode& root) {
     s.limited_memory = h == "limited-memory";
   }
   s.verbose = node.boolean("verbose", true);
+  s.warm_start = node.text("warm_start", s.warm_start);
   failIfInvalid(node, s.validate());
   return s;
 }
@@ -268,6 +292,8 @@ Scenario parseScenario(const ConfigNode& root) {
     }
   }
   s.robot = loadRobot(root["robot"]);
+  if (s.model == Model::rigid_body && !s.robot.inertia)
+    root["robot"].fail("model rigid_body needs robot.inertia: [Ixx, Iyy, Izz] or [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] (kg m²)");
   s.environment = loadEnvironment(root);
   s.task = loadTask(root);
   (void)root["gait"];  // required: its contents are the phases layer's to read

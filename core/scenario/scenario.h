@@ -61,6 +61,7 @@ struct Weights {
   double k = 1.0;
   double F = 1e-4;
   double S = 10.0;
+  double theta = 10.0;  ///< w_θ, orientation tracking (rigid_body)
 };
 
 /// The terrain pass and the limits of the ground it accepts.

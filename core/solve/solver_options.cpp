@@ -9,6 +9,8 @@ std::string SolverOptions::validate() const {
   if (max_iterations <= 0) return "max_iterations: must be positive";
   if (!(tolerance > 0.0) || !std::isfinite(tolerance)) return "tolerance: must be positive and finite";
   if (!(time_limit > 0.0)) return "time_limit: must be positive";
+  if (!warm_start.empty() && warm_start != "point_mass")
+    return "warm_start: must be 'point_mass' (or left out), not '" + warm_start + "'";
   return "";
 }
 

@@ -15,6 +15,10 @@ struct SolverOptions {
   double time_limit = std::numeric_limits<double>::infinity();  ///< wall seconds
   bool limited_memory = false;  ///< quasi-Newton Hessian instead of the exact one (Ipopt)
   bool verbose = true;          ///< one progress line per iteration on `log`
+  /// "point_mass": the point-mass relaxation is solved first and its solution
+  /// starts the scenario's model; empty: the plain initial guess. The
+  /// adapters ignore it: whoever drives the solves reads it.
+  std::string warm_start;
   std::ostream* log = nullptr;  ///< defaults to std::cout
 
   /// Empty when the options can be used; else the first bad field and why,

@@ -191,9 +191,10 @@ Horizon horizon(int leg_count, std::vector<int> legs, const Terrain& terrain, do
 const std::vector<int> kQuadrupedLegs{0, 1, 2, 3};
 const std::vector<int> kTrotPair{0, 3};
 
-BlockUnderTest dynamics(int leg_count, std::vector<int> legs) {
+BlockUnderTest dynamics(int leg_count, std::vector<int> legs, bool angular = true) {
   const FlatTerrain ground;
   Horizon h = horizon(leg_count, std::move(legs), ground);
+  if (!angular) h.layout.ang_mom = -1;  // point_mass: rows (5) and (6) alone
   return std::move(h.variables)
       .with(std::make_unique<CentroidalDynamicsConstraint>(h.layout, h.reference, kMass, Vector3d(0, 0, -kGravity),
                                                            h.span.first_interval, h.span.end_interval, h.span.legs));
@@ -295,6 +296,7 @@ const std::vector<BlockVariant>& blockVariants() {
       {"dynamics_hopper", [] { return dynamics(1, {0}); }},
       {"dynamics_trot_pair", [] { return dynamics(4, kTrotPair); }},
       {"dynamics_hexapod_stance", [] { return dynamics(6, {0, 1, 2, 3, 4, 5}); }},
+      {"dynamics_point_mass_trot_pair", [] { return dynamics(4, kTrotPair, false); }},
       {"friction_flat", [] { return friction(flat(), std::nullopt); }},
       {"friction_flat_max_force", [] { return friction(flat(), kMaxNormalForce, kTrotPair); }},
       {"friction_slope", [] { return friction(incline(), std::nullopt); }},
