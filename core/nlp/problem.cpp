@@ -145,6 +145,13 @@ double Problem::costValue(const QuadraticCost& cost, const double* x) const {
   return 0.5 * cost.weight * sum;
 }
 
+void Problem::setInitialGuess(const Eigen::VectorXd& x) {
+  if (x.size() != variable_count_)
+    throw std::invalid_argument("an initial guess of " + std::to_string(x.size()) + " values for " +
+                                std::to_string(variable_count_) + " variables");
+  initial_ = x;
+}
+
 std::size_t Problem::variableBlockOf(int index) const {
   const auto after = std::upper_bound(variables_.begin(), variables_.end(), index,
                                       [](int j, const VariableBlock& block) { return j < block.offset; });

@@ -39,6 +39,9 @@ class Problem {
   int constraintCount() const { return constraint_count_; }
 
   const Eigen::VectorXd& initialGuess() const { return initial_; }
+  /// Replaces the point the solvers start from (a warm start); the patterns
+  /// stay those recorded at assembly. Throws std::invalid_argument on a size mismatch.
+  void setInitialGuess(const Eigen::VectorXd& x);
   const Eigen::VectorXd& variableLower() const { return x_lower_; }
   const Eigen::VectorXd& variableUpper() const { return x_upper_; }
   const Eigen::VectorXd& constraintLower() const { return g_lower_; }

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <limits>
 
+#include "kleg/core/problem/euler_rate_map.h"
+#include "kleg/core/problem/euler_rotation.h"
+
 namespace kleg {
 namespace {
 
@@ -128,6 +131,10 @@ double resimulationError(const PlanningProblem& pp, const Plan& plan) {
   const double dt = pp.layout.dt, m = s.robot.mass;
   const Vector3d gravity = s.environment.gravityVector();
   Vector3d c = plan.com.front(), l = plan.lin_mom.front(), k = plan.ang_mom.front();
+  const bool turning = !plan.orientation.empty();
+  Eigen::Matrix3d inverse_inertia = Eigen::Matrix3d::Identity();
+  if (turning) inverse_inertia = s.robot.inertia->inverse();
+  Vector3d theta = turning ? plan.orientation.front() : Vector3d::Zero();
   double worst = 0.0;
   for (int i = 0; i < pp.layout.interval_count; ++i) {
     Vector3d force = m * gravity + plan.external_force[static_cast<std::size_t>(i)];
@@ -142,8 +149,14 @@ double resimulationError(const PlanningProblem& pp, const Plan& plan) {
     const Vector3d c_next = c + dt / m * l;
     const Vector3d l_next = l + dt * force;
     const Vector3d k_next = k + dt * torque;
-    c = c_next, l = l_next, k = k_next;
     const std::size_t n = static_cast<std::size_t>(i + 1);
+    if (turning) {
+      // (8): θ_{i+1} = θ_i + Δt T(θ_i)⁻¹ R(θ_i) I_b⁻¹ R(θ_i)ᵀ k_i.
+      const Eigen::Matrix3d R = EulerRotation(theta).matrix();
+      theta += dt * EulerRateMap(theta).matrix().lu().solve(R * inverse_inertia * R.transpose() * k);
+      worst = std::max(worst, (theta - plan.orientation[n]).cwiseAbs().maxCoeff());
+    }
+    c = c_next, l = l_next, k = k_next;
     worst = std::max({worst, (c - plan.com[n]).cwiseAbs().maxCoeff(), (l - plan.lin_mom[n]).cwiseAbs().maxCoeff(),
                       (k - plan.ang_mom[n]).cwiseAbs().maxCoeff()});
   }

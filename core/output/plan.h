@@ -40,9 +40,9 @@ Plan extractPlan(const PlanningProblem& problem, const Eigen::VectorXd& x);
 /// x, one per knot: what a plan without angular momentum variables implies.
 std::vector<Eigen::Vector3d> integratedAngularMomentum(const PlanningProblem& problem, const Eigen::VectorXd& x);
 
-/// Integrates eqs (5)–(7) forward from the solved c_0, l_0, k_0 with the
-/// solved forces and footholds; returns the largest difference to the solved
-/// states over every knot and component.
+/// Integrates eqs (5)–(7), and (8) for rigid_body, forward from the solved
+/// c_0, l_0, k_0 (θ_0) with the solved forces and footholds; returns the
+/// largest difference to the solved states over every knot and component.
 double resimulationError(const PlanningProblem& problem, const Plan& plan);
 
 }  // namespace kleg

@@ -86,7 +86,8 @@ json terrainJson(const PlanningProblem& pp, const Plan& plan) {
 
 }  // namespace
 
-std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const SolverResult& result, double setup_seconds) {
+std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const SolverResult& result, double setup_seconds,
+                         const SolverResult* warm_start) {
   const Scenario& s = *pp.scenario;
   json j;
   j["scenario"] = s.name;
@@ -101,6 +102,12 @@ std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const Solv
   j["objective"] = result.objective;
   j["objective_terms"] = plan.objective_terms;
   j["max_violation"] = result.max_violation;
+  if (warm_start)
+    j["warm_start"] = {{"model", modelName(Model::point_mass)},
+                       {"status", statusName(warm_start->status)},
+                       {"iterations", warm_start->iterations},
+                       {"seconds", warm_start->seconds},
+                       {"objective", warm_start->objective}};
   j["resimulation_error"] = resimulationError(pp, plan);
   j["dt"] = pp.layout.dt;
   j["mass"] = s.robot.mass;
@@ -114,6 +121,7 @@ std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const Solv
   j["com"] = vecs(plan.com);
   j["lin_mom"] = vecs(plan.lin_mom);
   j["ang_mom"] = vecs(plan.ang_mom);
+  if (!plan.orientation.empty()) j["orientation"] = vecs(plan.orientation);
   json contact = json::array(), force = json::array(), foot = json::array();
   for (std::size_t i = 0; i < plan.contact.size(); ++i) {
     json c = json::array();
@@ -150,7 +158,9 @@ std::string trajectoryCsv(const PlanningProblem& pp, const Plan& plan) {
   const Scenario& s = *pp.scenario;
   std::ostringstream out;
   out.precision(10);
+  const bool turning = !plan.orientation.empty();
   out << "t,com_x,com_y,com_z,lin_mom_x,lin_mom_y,lin_mom_z,ang_mom_x,ang_mom_y,ang_mom_z";
+  if (turning) out << ",roll,pitch,yaw";
   for (const Leg& leg : s.robot.legs)
     for (const char* what : {"contact", "force_x", "force_y", "force_z", "foot_x", "foot_y", "foot_z"})
       out << "," << leg.name << "_" << what;
@@ -159,6 +169,8 @@ std::string trajectoryCsv(const PlanningProblem& pp, const Plan& plan) {
     out << plan.time[i];
     for (const auto* v : {&plan.com[i], &plan.lin_mom[i], &plan.ang_mom[i]})
       out << "," << v->x() << "," << v->y() << "," << v->z();
+    if (turning)
+      out << "," << plan.orientation[i].x() << "," << plan.orientation[i].y() << "," << plan.orientation[i].z();
     for (std::size_t leg = 0; leg < s.robot.legs.size(); ++leg) {
       if (i >= plan.contact.size()) {
         out << ",,,,,,,";
@@ -175,11 +187,11 @@ std::string trajectoryCsv(const PlanningProblem& pp, const Plan& plan) {
 }
 
 std::string summaryText(const PlanningProblem& pp, const Plan& plan, const SolverResult& result, double setup_seconds,
-                        double resimulation_error) {
+                        double resimulation_error, const SolverResult* warm_start) {
   const Scenario& s = *pp.scenario;
   std::ostringstream out;
   char line[256];
-  out << "kleg plan: " << s.name << " (" << s.file << ")\n";
+  out << "kleg plan: " << s.name << " (" << s.file << "), model " << modelName(s.model) << "\n";
   std::snprintf(line, sizeof line, "robot: %d legs, %.3g kg; horizon %.3g s, dt %.4g s, %d intervals, %zu phases\n",
                 s.robot.legCount(), s.robot.mass, pp.layout.interval_count * pp.layout.dt, pp.layout.dt,
                 pp.layout.interval_count, s.gait.phases.size());
@@ -192,6 +204,11 @@ std::string summaryText(const PlanningProblem& pp, const Plan& plan, const Solve
                 result.solver.c_str(), statusName(result.status), result.converged() ? "" : " (NOT CONVERGED)",
                 result.iterations, result.seconds, setup_seconds);
   out << line;
+  if (warm_start) {
+    std::snprintf(line, sizeof line, "warm start: point_mass, status %s, %d iterations, %.3f s, objective %.10g\n",
+                  statusName(warm_start->status), warm_start->iterations, warm_start->seconds, warm_start->objective);
+    out << line;
+  }
   std::istringstream report(result.fullReport());
   out << "solve report:\n";
   for (std::string field; std::getline(report, field);) out << "  " << field << "\n";
@@ -199,6 +216,10 @@ std::string summaryText(const PlanningProblem& pp, const Plan& plan, const Solve
                 result.objective, plan.objective_terms.at("lin_mom"), plan.objective_terms.at("ang_mom"),
                 plan.objective_terms.at("force"), plan.objective_terms.at("foothold"));
   out << line;
+  if (const auto orientation = plan.objective_terms.find("orientation"); orientation != plan.objective_terms.end()) {
+    std::snprintf(line, sizeof line, "  + orientation %.6g\n", orientation->second);
+    out << line;
+  }
   std::snprintf(line, sizeof line, "max constraint violation %.3e, re-simulated dynamics error %.3e\n",
                 result.max_violation, resimulation_error);
   out << line;
@@ -230,11 +251,11 @@ std::string layoutJson(const Problem& problem) {
 }
 
 void writePlanFiles(OutputFolder& folder, const PlanningProblem& pp, const Plan& plan, const SolverResult& result,
-                    double setup_seconds) {
+                    double setup_seconds, const SolverResult* warm_start) {
   // Render everything first: the folder receives whole files only.
-  const std::string solution = solutionJson(pp, plan, result, setup_seconds);
+  const std::string solution = solutionJson(pp, plan, result, setup_seconds, warm_start);
   const std::string csv = trajectoryCsv(pp, plan);
-  const std::string text = summaryText(pp, plan, result, setup_seconds, resimulationError(pp, plan));
+  const std::string text = summaryText(pp, plan, result, setup_seconds, resimulationError(pp, plan), warm_start);
   const std::string layout = layoutJson(pp.problem);
   folder.write("trajectory.csv", csv);
   folder.write("summary.txt", text);

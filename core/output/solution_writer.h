@@ -12,19 +12,21 @@
 
 namespace kleg {
 
-/// solution.json as text.
-std::string solutionJson(const PlanningProblem& problem, const Plan& plan, const SolverResult& result, double setup_seconds);
-/// One row per knot: t, com, lin_mom, ang_mom, then force and foot per leg (interval i; empty at the last knot).
+/// solution.json as text; `warm_start` is the point-mass solve that started
+/// this one, if any.
+std::string solutionJson(const PlanningProblem& problem, const Plan& plan, const SolverResult& result, double setup_seconds,
+                         const SolverResult* warm_start = nullptr);
+/// One row per knot: t, com, lin_mom, ang_mom (roll, pitch, yaw for rigid_body), then force and foot per leg (interval i; empty at the last knot).
 std::string trajectoryCsv(const PlanningProblem& problem, const Plan& plan);
 /// A human summary: problem size, solve, objective terms, footholds.
 std::string summaryText(const PlanningProblem& problem, const Plan& plan, const SolverResult& result, double setup_seconds,
-                        double resimulation_error);
+                        double resimulation_error, const SolverResult* warm_start = nullptr);
 /// Variable and constraint blocks with offsets, and the Jacobian pattern.
 std::string layoutJson(const Problem& problem);
 
 /// Writes solution.json, trajectory.csv, summary.txt and layout.json into
 /// `folder`, to be committed with whatever else goes there.
 void writePlanFiles(OutputFolder& folder, const PlanningProblem& problem, const Plan& plan, const SolverResult& result,
-                    double setup_seconds);
+                    double setup_seconds, const SolverResult* warm_start = nullptr);
 
 }  // namespace kleg

@@ -70,5 +70,9 @@ struct PlanningProblem {
 
 /// Assembles the problem; with no seed given, the straight-line seed.
 PlanningProblem assemble(std::shared_ptr<const Scenario> scenario);
+/// The scenario's problem under each of `models` in turn, from one terrain
+/// pass and one contact schedule, so that their variables correspond.
+std::vector<PlanningProblem> assembleModels(std::shared_ptr<const Scenario> scenario,
+                                            const std::vector<Model>& models);
 
 }  // namespace kleg

@@ -258,14 +258,30 @@ PlanningProblem ProblemBuilder::assemble(std::shared_ptr<const Scenario> scenari
   return builder.finish();
 }
 
-PlanningProblem assemble(std::shared_ptr<const Scenario> scenario) {
+std::vector<PlanningProblem> assembleModels(std::shared_ptr<const Scenario> scenario,
+                                            const std::vector<Model>& models) {
   // One schedule for the terrain pass and the assembler: the seed's per-run
-  // data follows its runs.
+  // data follows its runs. One pass for every model: they share the path.
   const Scenario& s = *scenario;
   std::vector<PhaseSpan> spans = phaseSpans(s.gait.phases, s.gait.dt, s.robot.legCount());
   auto schedule = std::make_shared<const ContactSchedule>(spans, s.robot.legCount(), s.gait.intervalCount());
   const Seed seed = s.planner.enabled ? terrainPassSeed(s, *schedule) : straightLineSeed(s);
-  return ProblemBuilder::assemble(std::move(scenario), std::move(spans), std::move(schedule), seed);
+  std::vector<PlanningProblem> problems;
+  for (Model model : models) {
+    std::shared_ptr<const Scenario> variant = scenario;
+    if (model != s.model) {
+      auto copy = std::make_shared<Scenario>(s);
+      copy->model = model;
+      variant = std::move(copy);
+    }
+    problems.push_back(ProblemBuilder::assemble(std::move(variant), spans, schedule, seed));
+  }
+  return problems;
+}
+
+PlanningProblem assemble(std::shared_ptr<const Scenario> scenario) {
+  const Model model = scenario->model;
+  return std::move(assembleModels(std::move(scenario), {model}).front());
 }
 
 }  // namespace kleg

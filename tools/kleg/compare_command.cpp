@@ -2,6 +2,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 #include "commands.h"
@@ -16,6 +17,7 @@ namespace {
 struct Row {
   SolverResult result;
   double resimulation_error = 0.0;
+  std::optional<SolverResult> warm_start;  ///< the point-mass solve first
 };
 
 }  // namespace
@@ -26,7 +28,7 @@ int runCompare(const CompareArguments& arguments) {
   ScenarioArguments quiet = arguments.scenario;
   quiet.overrides.push_back("solver.verbose=false");
   checkOutputFolder(arguments.out);  // before anything is solved
-  const PreparedProblem prepared = prepare(quiet);
+  PreparedProblem prepared = prepare(quiet);
   const PlanningProblem& pp = *prepared.problem;
   std::printf("kleg compare %s: %d variables, %d constraints\n", prepared.scenario->name.c_str(),
               pp.problem.variableCount(), pp.problem.constraintCount());
@@ -36,9 +38,10 @@ int runCompare(const CompareArguments& arguments) {
   for (const std::string& name : arguments.solvers) {
     std::printf("  %-12s solving ...\n", name.c_str());
     std::fflush(stdout);
-    const SolverResult result = makeSolver(name)->solve(pp.problem, prepared.scenario->solver);
+    const Solves solves = solvePrepared(prepared, name, prepared.scenario->solver);
+    const SolverResult& result = solves.result;
     const Plan plan = extractPlan(pp, result.x);
-    rows.push_back({result, resimulationError(pp, plan)});
+    rows.push_back({result, resimulationError(pp, plan), solves.relaxed});
     all_converged = all_converged && result.converged();
     std::printf("  %-12s %s\n", name.c_str(), result.brief().c_str());
     std::fflush(stdout);
@@ -69,6 +72,11 @@ int runCompare(const CompareArguments& arguments) {
                        {"objective", s.objective},
                        {"max_violation", s.max_violation},
                        {"resimulation_error", row.resimulation_error}});
+    if (row.warm_start)
+      records.back()["warm_start"] = {{"model", modelName(Model::point_mass)},
+                                      {"status", statusName(row.warm_start->status)},
+                                      {"iterations", row.warm_start->iterations},
+                                      {"seconds", row.warm_start->seconds}};
   }
   OutputFolder folder(arguments.out);
   folder.write("compare.csv", csv.str());

@@ -17,6 +17,9 @@ int runPlan(const PlanArguments& arguments) {
   PreparedProblem prepared = prepare(scenario_arguments);
   const Scenario& scenario = *prepared.scenario;
   const PlanningProblem& pp = *prepared.problem;
+  if (prepared.relaxed)
+    std::printf("warm start: the point-mass relaxation first (%d variables, %d constraints)\n",
+                prepared.relaxed->problem.variableCount(), prepared.relaxed->problem.constraintCount());
   std::printf("kleg plan %s: %d legs, %d intervals, %d variables, %d constraints (setup %.3f s)\n",
               scenario.name.c_str(), scenario.robot.legCount(), pp.layout.interval_count,
               pp.problem.variableCount(), pp.problem.constraintCount(), prepared.setup_seconds);
@@ -24,10 +27,15 @@ int runPlan(const PlanArguments& arguments) {
 
   SolverOptions options = scenario.solver;
   options.time_limit = prepared.deadline.solverLimit();
-  const SolverResult result = makeSolver(options.name)->solve(pp.problem, options);
+  const Deadline& deadline = prepared.deadline;
+  const Solves solves = solvePrepared(prepared, options.name, options, [&](SolverOptions& final_options) {
+    final_options.time_limit = deadline.solverLimit();
+  });
+  const SolverResult& result = solves.result;
+  if (solves.relaxed) std::printf("\nwarm start (point_mass): %s\n", solves.relaxed->brief().c_str());
   const Plan plan = extractPlan(pp, result.x);
   OutputFolder folder(arguments.out, prepared.deadline.remaining());
-  writePlanFiles(folder, pp, plan, result, prepared.setup_seconds);
+  writePlanFiles(folder, pp, plan, result, prepared.setup_seconds, solves.relaxed ? &*solves.relaxed : nullptr);
 
   std::printf("\n%s\n", result.brief().c_str());
   if (!result.converged())

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "kleg/core/input/error.h"
+#include "kleg/core/output/warm_start.h"
 #include "kleg/phases/gait_builder.h"
 #include "kleg/solvers/solver_registry.h"
 #include "kleg/phases/scenario_loader.h"
@@ -74,7 +75,13 @@ PreparedProblem prepare(const ScenarioArguments& arguments) {
   if (cut) scenario->planner.time_limit = prepared.deadline.solverLimit();
   prepared.scenario = scenario;
   try {
-    prepared.problem = std::make_unique<PlanningProblem>(assemble(prepared.scenario));
+    if (scenario->solver.warm_start == "point_mass" && scenario->model != Model::point_mass) {
+      std::vector<PlanningProblem> both = assembleModels(prepared.scenario, {Model::point_mass, scenario->model});
+      prepared.relaxed = std::make_unique<PlanningProblem>(std::move(both[0]));
+      prepared.problem = std::make_unique<PlanningProblem>(std::move(both[1]));
+    } else {
+      prepared.problem = std::make_unique<PlanningProblem>(assemble(prepared.scenario));
+    }
   } catch (const InputError& e) {
     if (!cut || e.key() != "planner") throw;
     throw InputError(scenario->where("solver.time_limit"), "solver.time_limit",
@@ -85,6 +92,26 @@ PreparedProblem prepare(const ScenarioArguments& arguments) {
   }
   prepared.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return prepared;
+}
+
+Solves solvePrepared(PreparedProblem& prepared, const std::string& solver, const SolverOptions& options,
+                     const std::function<void(SolverOptions&)>& before_final) {
+  Solves solves;
+  if (prepared.relaxed) {
+    solves.relaxed = makeSolver(solver)->solve(prepared.relaxed->problem, options);
+    // The plain guess is the relaxation's own: an unusable relaxed solution
+    // (NaN, say) starts the problem from that.
+    Problem& problem = prepared.problem->problem;
+    const PlanningProblem& relaxed = *prepared.relaxed;
+    Eigen::VectorXd guess = problem.initialGuess();
+    if (solves.relaxed->usable()) guess = warmStartGuess(relaxed, solves.relaxed->x, *prepared.problem);
+    else guess = warmStartGuess(relaxed, relaxed.problem.initialGuess(), *prepared.problem);
+    problem.setInitialGuess(guess);
+  }
+  SolverOptions final_options = options;
+  if (before_final) before_final(final_options);
+  solves.result = makeSolver(solver)->solve(prepared.problem->problem, final_options);
+  return solves;
 }
 
 namespace {

@@ -3,7 +3,9 @@
 /// overrides, assembling it with the setup time measured, the run's deadline,
 /// the figures and the exit codes.
 
+#include <functional>
 #include <limits>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -11,6 +13,8 @@
 #include "kleg/core/output/output_folder.h"
 #include "kleg/core/problem/planning_problem.h"
 #include "kleg/core/scenario/scenario.h"
+#include "kleg/core/solve/solver_options.h"
+#include "kleg/core/solve/solver_result.h"
 
 namespace kleg::cli {
 
@@ -42,6 +46,8 @@ class Deadline {
 struct PreparedProblem {
   std::shared_ptr<const Scenario> scenario;
   std::unique_ptr<PlanningProblem> problem;
+  /// The point-mass relaxation solved first (solver.warm_start); null without one.
+  std::unique_ptr<PlanningProblem> relaxed;
   double setup_seconds = 0.0;  ///< loading, terrain pass, assembly
   Deadline deadline;
 };
@@ -50,6 +56,18 @@ struct PreparedProblem {
 std::shared_ptr<Scenario> loadScenario(const ScenarioArguments& arguments);
 /// loadScenario, then the terrain pass (within the deadline) and assembly.
 PreparedProblem prepare(const ScenarioArguments& arguments);
+
+/// A solve of the prepared problem and, with a warm start, of the relaxation before it.
+struct Solves {
+  SolverResult result;                  ///< the scenario's model
+  std::optional<SolverResult> relaxed;  ///< the point-mass solve that started it
+};
+
+/// Solves the relaxation (when prepared) with `options`, starts the problem
+/// from its solution and solves it; `before_final` adjusts the options of the
+/// final solve (a deadline that shrank meanwhile), if given.
+Solves solvePrepared(PreparedProblem& prepared, const std::string& solver, const SolverOptions& options,
+                     const std::function<void(SolverOptions&)>& before_final = {});
 
 /// Draws figures with matplotlib (tools/plot/kleg_plot.py) into the folder
 /// the arguments name, killing the script at the deadline; `echo` passes on
