@@ -24,6 +24,12 @@ QuadraticCost angularMomentumCost(const Layout& layout, const KnotReference& ref
                       reference.ang_mom);
 }
 
+QuadraticCost orientationCost(const Layout& layout, const KnotReference& reference, double weight) {
+  std::vector<Eigen::Vector3d> targets;
+  for (double yaw : reference.yaw) targets.emplace_back(0.0, 0.0, yaw);
+  return knotTracking("orientation tracking", CostTerm::kOrientation, weight, layout, layout.orientation, targets);
+}
+
 QuadraticCost forceCost(const Layout& layout, const PhaseSpan& span, double weight) {
   QuadraticCost cost{"force phase " + std::to_string(span.index), CostTerm::kForce, weight, {}, {}};
   const double zero[3] = {0.0, 0.0, 0.0};

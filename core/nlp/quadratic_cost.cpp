@@ -8,6 +8,7 @@ const char* costTermName(CostTerm term) {
     case CostTerm::kAngularMomentum: return "ang_mom";
     case CostTerm::kForce: return "force";
     case CostTerm::kFoothold: return "foothold";
+    case CostTerm::kOrientation: return "orientation";
     case CostTerm::kOther: return "other";
   }
   return "other";

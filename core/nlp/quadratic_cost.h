@@ -1,7 +1,7 @@
 #pragma once
 /// A least-squares cost block ½ w Σ_r (a_rᵀ x − b_r)² with constant sparse a_r.
-/// Every term of the kleg objective has this form (momentum, force and
-/// foothold tracking), which gives an exact constant Hessian w AᵀA and lets
+/// Every term of the kleg objective has this form (momentum, force,
+/// foothold and orientation tracking), which gives an exact constant Hessian w AᵀA and lets
 /// least-squares solvers take the residuals directly.
 
 #include <string>
@@ -10,7 +10,7 @@
 namespace kleg {
 
 /// The objective_terms of solution.json.
-enum class CostTerm { kLinearMomentum, kAngularMomentum, kForce, kFoothold, kOther };
+enum class CostTerm { kLinearMomentum, kAngularMomentum, kForce, kFoothold, kOrientation, kOther };
 
 const char* costTermName(CostTerm term);
 

@@ -6,11 +6,13 @@
 #include <optional>
 #include <ostream>
 
+#include "kleg/core/blocks/body_reachability_constraint.h"
 #include "kleg/core/blocks/centroidal_dynamics_constraint.h"
 #include "kleg/core/blocks/com_corridor_constraint.h"
 #include "kleg/core/blocks/fixed_value_constraint.h"
 #include "kleg/core/blocks/foothold_region_constraint.h"
 #include "kleg/core/blocks/friction_pyramid_constraint.h"
+#include "kleg/core/blocks/orientation_dynamics_constraint.h"
 #include "kleg/core/blocks/reachability_constraint.h"
 #include "kleg/core/blocks/terrain_contact_constraint.h"
 #include "kleg/core/blocks/tracking_costs.h"
@@ -188,6 +190,27 @@ Horizon horizon(int leg_count, std::vector<int> legs, const Terrain& terrain, do
   return h;
 }
 
+/// The base orientation θ_i = tilt + (0, 0, 0.05 i) at every knot, within
+/// kOrientationSpread of it: the rigid-body model's variables.
+constexpr double kOrientationSpread = 0.25;  ///< [rad]
+
+void addOrientation(Horizon& h, const Vector3d& tilt) {
+  VectorXd theta(3 * h.layout.knot_count);
+  for (int i = 0; i < h.layout.knot_count; ++i) theta.segment<3>(3 * i) = tilt + Vector3d(0.0, 0.0, 0.05 * i);
+  h.layout.orientation = h.variables.add("orientation", theta, kOrientationSpread);
+}
+
+/// Roll and pitch away from level, and a yaw.
+const Vector3d kTilted(0.2, -0.3, 0.4);
+
+/// A principal inertia, and a full one with products of inertia [kg m²].
+Eigen::Matrix3d diagonalInertia() { return Vector3d(0.4, 1.1, 1.3).asDiagonal(); }
+Eigen::Matrix3d fullInertia() {
+  Eigen::Matrix3d I;
+  I << 0.4, 0.05, -0.08, 0.05, 1.1, 0.03, -0.08, 0.03, 1.3;
+  return I;
+}
+
 const std::vector<int> kQuadrupedLegs{0, 1, 2, 3};
 const std::vector<int> kTrotPair{0, 3};
 
@@ -217,6 +240,23 @@ BlockUnderTest reachability(double yaw) {
                                                      h.span.end_interval, h.span.legs));
 }
 
+BlockUnderTest orientationDynamics(const Eigen::Matrix3d& inertia, const Vector3d& tilt) {
+  const FlatTerrain ground;
+  Horizon h = horizon(4, kTrotPair, ground);
+  addOrientation(h, tilt);
+  return std::move(h.variables)
+      .with(std::make_unique<OrientationDynamicsConstraint>(h.layout, inertia, 0, h.layout.interval_count));
+}
+
+BlockUnderTest bodyReachability(std::vector<int> legs, const Vector3d& tilt) {
+  const FlatTerrain ground;
+  Horizon h = horizon(4, std::move(legs), ground);
+  addOrientation(h, tilt);
+  return std::move(h.variables)
+      .with(std::make_unique<BodyReachabilityConstraint>(h.layout, h.robot_legs, h.span.first_interval,
+                                                         h.span.end_interval, h.span.legs));
+}
+
 BlockUnderTest apexHeight() {
   const FlatTerrain ground;
   Horizon h = horizon(4, {}, ground);
@@ -224,9 +264,10 @@ BlockUnderTest apexHeight() {
 }
 
 /// The objective's cost blocks on a trot pair.
-BlockUnderTest cost(const std::function<QuadraticCost(const Horizon&)>& make) {
+BlockUnderTest cost(const std::function<QuadraticCost(const Horizon&)>& make, bool orientation = false) {
   const FlatTerrain ground;
-  Horizon h = horizon(4, kTrotPair, ground);
+  Horizon h = horizon(4, kTrotPair, ground, kFootSpread, orientation ? 0.3 : 0.0);
+  if (orientation) addOrientation(h, kTilted);
   QuadraticCost built = make(h);
   return std::move(h.variables).with(std::move(built));
 }
@@ -326,6 +367,11 @@ const std::vector<BlockVariant>& blockVariants() {
        }},
       {"reachability", [] { return reachability(0.0); }},
       {"reachability_turned", [] { return reachability(0.3); }},
+      {"orientation_dynamics", [] { return orientationDynamics(diagonalInertia(), kTilted); }},
+      {"orientation_dynamics_level", [] { return orientationDynamics(diagonalInertia(), Vector3d::Zero()); }},
+      {"orientation_dynamics_full_inertia", [] { return orientationDynamics(fullInertia(), kTilted); }},
+      {"body_reachability", [] { return bodyReachability(kTrotPair, kTilted); }},
+      {"body_reachability_level", [] { return bodyReachability(kQuadrupedLegs, Vector3d::Zero()); }},
       {"fixed_value", fixedValue},
       {"foothold_region", footholdRegion},
       {"com_corridor", comCorridor},
@@ -337,6 +383,8 @@ const std::vector<BlockVariant>& blockVariants() {
       {"cost_force", [] { return cost([](const Horizon& h) { return forceCost(h.layout, h.span, 1e-4); }); }},
       {"cost_foothold",
        [] { return cost([](const Horizon& h) { return footholdCost(h.layout, h.reference, h.span, 10.0); }); }},
+      {"cost_orientation",
+       [] { return cost([](const Horizon& h) { return orientationCost(h.layout, h.reference, 10.0); }, true); }},
   };
   return variants;
 }
