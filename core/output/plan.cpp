@@ -1,6 +1,7 @@
 #include "kleg/core/output/plan.h"
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <limits>

@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 
+#include "kleg/core/blocks/body_reachability_constraint.h"
 #include "kleg/core/blocks/centroidal_dynamics_constraint.h"
 #include "kleg/core/blocks/friction_pyramid_constraint.h"
 #include "kleg/core/problem/problem_builder.h"
@@ -73,8 +74,13 @@ void Phase::addContactBlocks(const PhaseSpan& span, ProblemBuilder& builder) con
   builder.addConstraint(std::make_unique<FrictionPyramidConstraint>(
       layout, scenario.environment.friction, max_normal_force, scenario.environment.terrain, span.first_interval,
       span.end_interval, span.legs));
-  builder.addConstraint(std::make_unique<ReachabilityConstraint>(layout, builder.reference(), robot.legs,
-                                                                  span.first_interval, span.end_interval, span.legs));
+  // The box turns with the body where the orientation is a variable, else with the reference heading.
+  if (layout.hasOrientation())
+    builder.addConstraint(std::make_unique<BodyReachabilityConstraint>(layout, robot.legs, span.first_interval,
+                                                                       span.end_interval, span.legs));
+  else
+    builder.addConstraint(std::make_unique<ReachabilityConstraint>(layout, builder.reference(), robot.legs,
+                                                                    span.first_interval, span.end_interval, span.legs));
 
   builder.addCost(forceCost(layout, span, scenario.weights.F));
   builder.addCost(footholdCost(layout, builder.reference(), span, scenario.weights.S));

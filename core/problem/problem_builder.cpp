@@ -5,6 +5,7 @@
 #include "kleg/core/blocks/com_corridor_constraint.h"
 #include "kleg/core/blocks/fixed_value_constraint.h"
 #include "kleg/core/blocks/foothold_region_constraint.h"
+#include "kleg/core/blocks/orientation_dynamics_constraint.h"
 #include "kleg/core/blocks/terrain_contact_constraint.h"
 #include "kleg/core/blocks/tracking_costs.h"
 #include "kleg/core/problem/nominal_foothold.h"
@@ -83,6 +84,7 @@ ProblemBuilder::ProblemBuilder(std::shared_ptr<const Scenario> scenario, std::ve
   addFootholds(seed);
   addBoundaryConditions();
   addMomentumCost();
+  addOrientation();
 }
 
 int ProblemBuilder::addVariables(const std::string& name, const Eigen::VectorXd& initial, int element_size) {
@@ -224,6 +226,14 @@ void ProblemBuilder::addBoundaryConditions() {
 void ProblemBuilder::addMomentumCost() {
   addCost(linearMomentumCost(layout_, reference_));
   if (layout_.hasAngularMomentum()) addCost(angularMomentumCost(layout_, reference_, scenario_->weights.k));
+}
+
+void ProblemBuilder::addOrientation() {
+  if (!layout_.hasOrientation()) return;
+  // (8) on every interval: the body turns with the momentum it has.
+  addConstraint(std::make_unique<OrientationDynamicsConstraint>(layout_, *scenario_->robot.inertia, 0,
+                                                                layout_.interval_count));
+  addCost(orientationCost(layout_, reference_, scenario_->weights.theta));
 }
 
 PlanningProblem ProblemBuilder::finish() {

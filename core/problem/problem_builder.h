@@ -54,6 +54,8 @@ class ProblemBuilder {
   void addCorridor(const Seed& seed);
   void addBoundaryConditions();
   void addMomentumCost();
+  /// rigid_body: eq (8) over the horizon and the orientation tracking term.
+  void addOrientation();
   PlanningProblem finish();
 
   std::shared_ptr<const Scenario> scenario_;

@@ -41,9 +41,11 @@ int runPlan(const PlanArguments& arguments) {
   if (!result.converged())
     std::printf("NOT CONVERGED (%s): %s; outputs are marked status \"%s\"\n", statusName(result.status),
                 result.message.c_str(), statusName(result.status));
-  std::printf("objective terms: lin_mom %.6g, ang_mom %.6g, force %.6g, foothold %.6g; re-simulation error %.3e\n",
-              plan.objective_terms.at("lin_mom"), plan.objective_terms.at("ang_mom"),
-              plan.objective_terms.at("force"), plan.objective_terms.at("foothold"), resimulationError(pp, plan));
+  std::printf("objective terms: lin_mom %.6g, ang_mom %.6g, force %.6g, foothold %.6g", plan.objective_terms.at("lin_mom"),
+              plan.objective_terms.at("ang_mom"), plan.objective_terms.at("force"), plan.objective_terms.at("foothold"));
+  if (const auto term = plan.objective_terms.find("orientation"); term != plan.objective_terms.end())
+    std::printf(", orientation %.6g", term->second);
+  std::printf("; re-simulation error %.3e\n", resimulationError(pp, plan));
   std::fflush(stdout);
   if (arguments.plots)
     drawFigures(folder, {folder.staging() + "/solution.json", "--layout", folder.staging() + "/layout.json"},
