@@ -32,7 +32,7 @@ const T* entry(const std::vector<std::optional<T>>& list, std::size_t i) {
 Seed straightLineSeed(const Scenario& scenario) {
   Seed seed;
   seed.path = std::make_shared<MinimumJerkPath>(scenario.startCom(), scenario.goalCom(),
-                                                scenario.gait.duration(), scenario.task.yaw);
+                                                scenario.gait.duration(), scenario.task.start_yaw, scenario.task.yaw);
   return seed;
 }
 

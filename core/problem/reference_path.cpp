@@ -5,8 +5,8 @@
 namespace kleg {
 
 MinimumJerkPath::MinimumJerkPath(const Eigen::Vector3d& start, const Eigen::Vector3d& goal, double horizon,
-                                 double yaw)
-    : start_(start), goal_(goal), horizon_(horizon), yaw_(yaw) {}
+                                 double start_yaw, double goal_yaw)
+    : start_(start), goal_(goal), horizon_(horizon), start_yaw_(start_yaw), goal_yaw_(goal_yaw) {}
 
 double MinimumJerkPath::s(double tau) {
   tau = std::clamp(tau, 0.0, 1.0);
@@ -24,6 +24,16 @@ Eigen::Vector3d MinimumJerkPath::position(double t) const {
 
 Eigen::Vector3d MinimumJerkPath::velocity(double t) const {
   return (goal_ - start_) * sPrime(t / horizon_) / horizon_;
+}
+
+double MinimumJerkPath::yaw(double t) const {
+  // Without a turn the heading is exactly ψ_goal, not ψ_goal + 0·s.
+  if (start_yaw_ == goal_yaw_) return goal_yaw_;
+  return start_yaw_ + (goal_yaw_ - start_yaw_) * s(t / horizon_);
+}
+
+double MinimumJerkPath::yawRate(double t) const {
+  return (goal_yaw_ - start_yaw_) * sPrime(t / horizon_) / horizon_;
 }
 
 }  // namespace kleg

@@ -106,10 +106,11 @@ Environment loadEnvironment(const ConfigNode& root) {
 Task loadTask(const ConfigNode& root) {
   Task task;
   const ConfigNode node = root["task"];
-  node.allowOnly({"start", "goal", "yaw", "final"});
+  node.allowOnly({"start", "goal", "yaw", "start_yaw", "final"});
   task.start = place(node["start"]);
   task.goal = place(node["goal"]);
   task.yaw = node.number("yaw", 0.0);
+  task.start_yaw = node.number("start_yaw", task.yaw);
   if (node.has("final")) {
     const ConfigNode final_node = node["final"];
     final_node.allowOnly({"com_xy", "rest"});

@@ -41,7 +41,8 @@ struct Environment {
 struct Task {
   Eigen::Vector2d start = Eigen::Vector2d::Zero();  ///< [m]
   Eigen::Vector2d goal = Eigen::Vector2d::Zero();   ///< [m]
-  double yaw = 0.0;                                  ///< [rad]
+  double yaw = 0.0;                                  ///< ψ_goal, the heading at the end [rad]
+  double start_yaw = 0.0;                            ///< ψ_start, the heading at the start [rad]; yaw unless given
   bool final_com_xy = true;
   bool final_rest = true;
 };

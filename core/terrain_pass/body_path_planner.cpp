@@ -73,10 +73,6 @@ bool moves(const Eigen::Vector2d& start, const Eigen::Vector2d& goal) {
 
 }  // namespace
 
-double walkHeading(const Eigen::Vector2d& start, const Eigen::Vector2d& goal, double yaw) {
-  return moves(start, goal) ? std::atan2(goal.y() - start.y(), goal.x() - start.x()) : yaw;
-}
-
 struct BodyPathPlanner::Ompl {
   std::lock_guard<std::mutex> lock{omplMutex()};
   LogLevelScope warnings_only{ompl::msg::LOG_WARN};
@@ -116,13 +112,14 @@ BodyPathPlanner::BodyPathPlanner(const Scenario& scenario, const OrientedBox& ar
   // Motions are checked every cell length (the SE(2) metric adds ½|Δψ|).
   si->setStateValidityCheckingResolution(kCellSize / space->getMaximumExtent());
 
-  const double yaw = walkHeading(start, goal, scenario.task.yaw);
+  // The body leaves facing ψ_start and arrives facing ψ_goal.
   ob::ScopedState<ob::SE2StateSpace> from(space), to(space);
   from->setXY(start.x(), start.y());
-  from->setYaw(yaw);
+  from->setYaw(scenario.task.start_yaw);
   to->setXY(goal.x(), goal.y());
-  to->setYaw(yaw);
-  // A walk along −x has ψ = π, which OMPL's SO(2) bounds refuse; it wants −π.
+  to->setYaw(scenario.task.yaw);
+  // OMPL's SO(2) bounds are [−π, π): a heading of π (a walk along −x) it wants
+  // as −π, and any other turn brought into that range.
   from.enforceBounds();
   to.enforceBounds();
   setup.setStartAndGoalStates(from, to);
@@ -165,7 +162,7 @@ std::shared_ptr<const TimedPath> BodyPathPlanner::plan() {
   const Traversability& traversability = traversability_;
   const double nominal_height = s.robot.nominal_height;
   return std::make_shared<TimedPath>(
-      waypoints, s.gait.duration(), s.task.yaw,
+      waypoints, s.gait.duration(), s.task.start_yaw, s.task.yaw,
       [&](double x, double y, double psi) { return traversability.meanFootHeight(x, y, psi) + nominal_height; });
 }
 

@@ -24,10 +24,6 @@ namespace kleg {
 
 struct Scenario;
 
-/// The heading of a walk: along start → goal, or `yaw` when they are closer
-/// than kPointPathLength [rad].
-double walkHeading(const Eigen::Vector2d& start, const Eigen::Vector2d& goal, double yaw);
-
 class BodyPathPlanner {
  public:
   /// Sets up planner.planner (a name in terrainPassPlanners()) over the

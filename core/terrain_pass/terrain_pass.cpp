@@ -68,7 +68,8 @@ class TerrainPass {
 
  private:
   void checkEnd(const Eigen::Vector2d& p, double yaw, const char* which);
-  InputError noPath(double yaw) const;
+  InputError noPath() const;
+  void checkTurnInPlace(const TimedPath& path, int intervals) const;
   InputError error(const std::string& key, const std::string& message) const {
     return InputError(scenario_.where(key), key, message);
   }
@@ -116,12 +117,13 @@ void TerrainPass::checkEnd(const Eigen::Vector2d& p, double yaw, const char* whi
 
 /// The planner found nothing: say so, and name the limit that refuses the
 /// straight line, and where.
-InputError TerrainPass::noPath(double yaw) const {
+InputError TerrainPass::noPath() const {
   const PlannerSettings& settings = scenario_.planner;
   std::string message = "no path from start to goal: " + settings.planner + " found none within " +
                         shortNumber(settings.time_limit) + " s (planner.time_limit)";
   const std::optional<RefusedPose> refused =
-      traversability_->worstRefused(scenario_.task.start, scenario_.task.goal, yaw);
+      traversability_->worstRefused(scenario_.task.start, scenario_.task.goal, scenario_.task.start_yaw,
+                                    scenario_.task.yaw);
   if (!refused) return error("planner", message + ", though the straight line is clear");
   message += "; on the straight line, " + traversability_->describe(refused->check, refused->where);
   if (refused->check.problem == PoseProblem::no_go)
@@ -130,15 +132,32 @@ InputError TerrainPass::noPath(double yaw) const {
   return error("planner", message);
 }
 
+/// A walk is checked by the planner, at the headings of its states from
+/// task.start_yaw to task.yaw; a turn on the spot is planned by no one, so
+/// its poses at the knots, the ones the reach boxes are built at, are checked
+/// here (the start and the goal pose were, by checkEnd).
+void TerrainPass::checkTurnInPlace(const TimedPath& path, int intervals) const {
+  if (path.length() > 0.0 || scenario_.task.start_yaw == scenario_.task.yaw) return;
+  for (int i = 1; i < intervals; ++i) {
+    const double t = i * scenario_.gait.dt;
+    const Eigen::Vector2d p = path.position(t).head<2>();
+    const PoseCheck check = traversability_->check(p.x(), p.y(), path.yaw(t));
+    if (!check.ok())
+      throw error("task.start_yaw", "the body cannot turn on the spot from task.start_yaw to task.yaw: " +
+                                        traversability_->describe(check, p) + ", heading " +
+                                        shortNumber(path.yaw(t)) + " rad");
+  }
+}
+
 Seed TerrainPass::run(const ContactSchedule& schedule) {
   const Scenario& s = scenario_;
-  const double yaw = walkHeading(s.task.start, s.task.goal, s.task.yaw);
-  checkEnd(s.task.start, yaw, "start");
-  checkEnd(s.task.goal, yaw, "goal");
+  checkEnd(s.task.start, s.task.start_yaw, "start");
+  checkEnd(s.task.goal, s.task.yaw, "goal");
 
   Seed seed;
   const std::shared_ptr<const TimedPath> path = BodyPathPlanner(s, bounds_, *traversability_).plan();
-  if (!path) throw noPath(yaw);
+  if (!path) throw noPath();
+  checkTurnInPlace(*path, schedule.intervalCount());
   seed.path = path;
 
   // Bad ground to keep the feet off: each foothold stays in its box.

@@ -18,9 +18,9 @@ double angleDifference(double a, double b) {
 
 }  // namespace
 
-TimedPath::TimedPath(const std::vector<Eigen::Vector2d>& waypoints, double horizon, double yaw,
-                     const std::function<double(double, double, double)>& height)
-    : horizon_(horizon) {
+TimedPath::TimedPath(const std::vector<Eigen::Vector2d>& waypoints, double horizon, double start_yaw,
+                     double goal_yaw, const std::function<double(double, double, double)>& height)
+    : horizon_(horizon), start_yaw_(start_yaw), goal_yaw_(goal_yaw) {
   std::vector<Eigen::Vector2d> path;
   for (const Eigen::Vector2d& w : waypoints)
     if (path.empty() || (w - path.back()).norm() > 0.0) path.push_back(w);
@@ -30,8 +30,8 @@ TimedPath::TimedPath(const std::vector<Eigen::Vector2d>& waypoints, double horiz
 
   if (length_ < kPointPathLength) {
     const Eigen::Vector2d& p = path.front();
-    points_.emplace_back(p.x(), p.y(), height(p.x(), p.y(), yaw));
-    yaw_.push_back(yaw);
+    points_.emplace_back(p.x(), p.y(), height(p.x(), p.y(), goal_yaw));
+    yaw_.push_back(goal_yaw);
     length_ = 0.0;
     return;
   }
@@ -56,6 +56,22 @@ TimedPath::TimedPath(const std::vector<Eigen::Vector2d>& waypoints, double horiz
                                   xy[static_cast<std::size_t>(std::max(0, k - heading_half))];
     const double psi = std::atan2(chord.y(), chord.x());
     yaw_.push_back(yaw_.empty() ? psi : yaw_.back() + angleDifference(psi, yaw_.back()));
+  }
+
+  // The task's headings, as turns from the walk's direction on the branch of
+  // it nearest each end's tangent, blended along the path.
+  const Eigen::Vector2d walk = path.back() - path.front();
+  const double walk_yaw = std::atan2(walk.y(), walk.x());
+  const auto nearestBranch = [&](double tangent) {
+    return walk_yaw + 2.0 * kPi * std::round((tangent - walk_yaw) / (2.0 * kPi));
+  };
+  const double turn_start = start_yaw - nearestBranch(yaw_.front());
+  const double turn_goal = goal_yaw - nearestBranch(yaw_.back());
+  if (turn_start != 0.0 || turn_goal != 0.0) {
+    for (int k = 0; k <= M; ++k) {
+      const double b = MinimumJerkPath::s(static_cast<double>(k) / M);
+      yaw_[static_cast<std::size_t>(k)] += turn_start * (1.0 - b) + turn_goal * b;
+    }
   }
 
   // Height per sample, then the moving average over ± kHeightWindow with the
@@ -97,9 +113,20 @@ Eigen::Vector3d TimedPath::velocity(double t) const {
 }
 
 double TimedPath::yaw(double t) const {
+  if (yaw_.size() < 2) {
+    if (start_yaw_ == goal_yaw_) return goal_yaw_;
+    return start_yaw_ + (goal_yaw_ - start_yaw_) * MinimumJerkPath::s(t / horizon_);
+  }
   const auto [k, f] = locate(t);
-  if (yaw_.size() < 2) return yaw_.front();
   return (1.0 - f) * yaw_[k] + f * yaw_[k + 1];
+}
+
+double TimedPath::yawRate(double t) const {
+  if (t < 0.0 || t > horizon_) return 0.0;
+  if (yaw_.size() < 2) return (goal_yaw_ - start_yaw_) * MinimumJerkPath::sPrime(t / horizon_) / horizon_;
+  const auto [k, f] = locate(t);
+  const double sigma_rate = length_ * MinimumJerkPath::sPrime(t / horizon_) / horizon_;  // σ̇ [m/s]
+  return (yaw_[k + 1] - yaw_[k]) / spacing_ * sigma_rate;
 }
 
 }  // namespace kleg

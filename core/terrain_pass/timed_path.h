@@ -7,7 +7,21 @@
 /// samples it is linear, so ċ_ref(t) = (P_{k+1} − P_k)/Δσ · σ̇(t).
 /// The heading follows the tangent, ψ = atan2 of the chord over ± kHeadingWindow
 /// of arc length (one-sided at the ends, so it is constant there), unwrapped
-/// so that it never jumps by 2π. The CoM height is given per sample by the
+/// so that it never jumps by 2π, turned by the task's headings: a body asked
+/// to start at ψ_start and end at ψ_goal while the walk runs along ψ_walk
+/// (the direction from the first waypoint to the last) is turned from the
+/// tangent by δ_start = ψ_start − ψ_walk at the start and δ_goal = ψ_goal − ψ_walk
+/// at the goal, blended along the path as
+///   ψ_k = ψ_tan,k + δ_start (1 − s(σ_k/L)) + δ_goal s(σ_k/L).
+/// A path that leaves and reaches its ends along the walk so starts at ψ_start
+/// and ends at ψ_goal; one that leaves sideways round an obstacle starts as
+/// much off ψ_start as its tangent is off the walk. (ψ_walk is taken on the
+/// branch nearest each end's tangent, so δ is the turn the task asks, never
+/// a whole turn more.) The turn is a function of arc length, so the poses the
+/// traversability check sees are the poses the reference holds. A path that is
+/// a point turns in place with the minimum-jerk timing,
+///   ψ(t) = ψ_start + (ψ_goal − ψ_start) s(t/T).
+/// The CoM height is given per sample by the
 /// caller and smoothed along the path over ± kHeightWindow.
 
 #include <Eigen/Core>
@@ -34,14 +48,16 @@ constexpr double kPointPathLength = 1e-3;
 
 class TimedPath : public ReferencePath {
  public:
-  /// `height(x, y, ψ)` is the CoM height wanted at a pose [m]. `yaw` is the
-  /// heading kept when the path is a point.
-  TimedPath(const std::vector<Eigen::Vector2d>& waypoints, double horizon, double yaw,
+  /// `height(x, y, ψ)` is the CoM height wanted at a pose [m]; the body
+  /// heads ψ_start = `start_yaw` at the start and ψ_goal = `goal_yaw` at the goal.
+  TimedPath(const std::vector<Eigen::Vector2d>& waypoints, double horizon, double start_yaw, double goal_yaw,
             const std::function<double(double, double, double)>& height);
 
   Eigen::Vector3d position(double t) const override;
   Eigen::Vector3d velocity(double t) const override;
   double yaw(double t) const override;
+  /// The derivative of yaw(t): (ψ_{k+1} − ψ_k)/Δσ · σ̇(t) along the path.
+  double yawRate(double t) const override;
 
   double length() const { return length_; }  ///< L [m]
 
@@ -54,6 +70,7 @@ class TimedPath : public ReferencePath {
   double spacing_ = 0.0;                 ///< Δσ [m]
   std::vector<Eigen::Vector3d> points_;  ///< P_k = (x, y, z) at σ_k = kΔσ
   std::vector<double> yaw_;              ///< ψ_k
+  double start_yaw_, goal_yaw_;          ///< ψ_start, ψ_goal: the turn in place of a point path
 };
 
 }  // namespace kleg

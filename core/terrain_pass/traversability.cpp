@@ -192,7 +192,7 @@ std::string Traversability::describe(const PoseCheck& c, const Eigen::Vector2d& 
 }
 
 std::optional<RefusedPose> Traversability::worstRefused(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
-                                                        double yaw) const {
+                                                        double from_yaw, double to_yaw) const {
   std::optional<RefusedPose> worst;
   const auto worse = [](const PoseCheck& a, const PoseCheck& b) {
     if (a.problem == PoseProblem::no_go) return a.value < b.value;
@@ -200,8 +200,9 @@ std::optional<RefusedPose> Traversability::worstRefused(const Eigen::Vector2d& f
   };
   const int steps = std::max(1, static_cast<int>(std::ceil((to - from).norm() / kCellSize)));
   for (int k = 0; k <= steps; ++k) {
-    const Eigen::Vector2d p = from + (to - from) * (static_cast<double>(k) / steps);
-    const PoseCheck c = check(p.x(), p.y(), yaw);
+    const double f = static_cast<double>(k) / steps;
+    const Eigen::Vector2d p = from + (to - from) * f;
+    const PoseCheck c = check(p.x(), p.y(), from_yaw == to_yaw ? to_yaw : from_yaw + (to_yaw - from_yaw) * f);
     if (c.ok() || (worst && (c.problem != worst->check.problem || !worse(c, worst->check)))) continue;
     worst = RefusedPose{p, c};
   }

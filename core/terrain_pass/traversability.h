@@ -83,11 +83,13 @@ class Traversability {
   /// at `where` and its key: "the body slope 0.52 at (1.20, 0.00) exceeds
   /// planner.max_body_slope 0.4".
   std::string describe(const PoseCheck& check, const Eigen::Vector2d& where) const;
-  /// Why check() refuses the segment from `from` to `to` (heading `yaw`, a
-  /// pose every cell length): of the kind of problem met first, the worst
-  /// pose (the steepest, the tallest step, the deepest into a region), so an
-  /// error names the value a limit must allow; nothing when every pose passes.
-  std::optional<RefusedPose> worstRefused(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double yaw) const;
+  /// Why check() refuses the segment from `from` to `to` (a pose every cell
+  /// length, its heading turning evenly from `from_yaw` to `to_yaw`): of the
+  /// kind of problem met first, the worst pose (the steepest, the tallest
+  /// step, the deepest into a region), so an error names the value a limit
+  /// must allow; nothing when every pose passes.
+  std::optional<RefusedPose> worstRefused(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double from_yaw,
+                                          double to_yaw) const;
 
   /// Mean ground height under the feet (over the rectangle of the nominal
   /// foot positions) at the pose [m], from the cells.
