@@ -73,8 +73,7 @@ ProblemBuilder::ProblemBuilder(std::shared_ptr<const Scenario> scenario, std::ve
     }
     // The momentum of the body turning with the reference heading.
     const Eigen::Matrix3d Rz = yawRotation(yaw);
-    const double yaw_rate = 0.0;
-    reference_.ang_mom.push_back(Rz * *s.robot.inertia * Rz.transpose() * Eigen::Vector3d(0.0, 0.0, yaw_rate));
+    reference_.ang_mom.push_back(Rz * *s.robot.inertia * Rz.transpose() * Eigen::Vector3d(0.0, 0.0, path.yawRate(t)));
     reference_.orientation.push_back(Eigen::Vector3d(0.0, 0.0, yaw));
   }
   for (int i = 0; i < N; ++i)
@@ -203,7 +202,7 @@ void ProblemBuilder::addBoundaryConditions() {
     // θ_0 = (0, 0, ψ_start).
     fix(layout_.orientationIndex(0) + 0, 0.0);
     fix(layout_.orientationIndex(0) + 1, 0.0);
-    fix(layout_.orientationIndex(0) + 2, s.task.yaw);
+    fix(layout_.orientationIndex(0) + 2, s.task.start_yaw);
   }
   addConstraint(std::make_unique<FixedValueConstraint>("initial state", indices, values));
 
