@@ -134,6 +134,30 @@ TEST(ModelLadder, AWarmStartFromThePointMassReachesTheSameOptimum) {
   EXPECT_NEAR(warm.objective, cold.objective, 1e-6 * cold.objective);
 }
 
+TEST(ModelLadder, ARigidQuadrupedTurnsOnTheSpotToTheGoalHeadingAndEndsAtRest) {
+  const std::string yaml = "model: rigid_body\n" + quadrupedRobot(30.0, "  inertia: [0.5, 1.3, 1.6]\n") +
+                           "task: {start: [0.0, 0.0], goal: [0.0, 0.0], start_yaw: 0.0, yaw: 1.5707963267948966}\n"
+                           "gait:\n"
+                           "  dt: 0.04\n"
+                           "  pattern: {type: trot, cycles: 4, swing: 0.2, stance: 0.0, settle: 0.2}\n";
+  const PlanningProblem pp = problemFrom(yaml);
+  const SolverResult result = solveQuietly(pp);
+  ASSERT_TRUE(result.converged()) << result.brief();
+  const Plan plan = extractPlan(pp, result.x);
+  EXPECT_NEAR(plan.orientation.front().z(), 0.0, 1e-9);
+  EXPECT_NEAR(plan.orientation.back().z(), M_PI / 2.0, 1e-8);
+  EXPECT_LT(plan.ang_mom.back().norm(), 1e-8);
+  EXPECT_LT(plan.lin_mom.back().norm(), 1e-8);
+  EXPECT_LT((plan.com.back() - plan.com.front()).head<2>().norm(), 1e-8);
+  // Half way through, the body is turning left: positive yaw momentum, and
+  // the feet gave it (the torque about z is what eq (7) integrates).
+  const std::size_t middle = plan.time.size() / 2;
+  EXPECT_GT(plan.ang_mom[middle].z(), 0.05);
+  EXPECT_GT(plan.orientation[middle].z(), 0.5);
+  EXPECT_LT(plan.orientation[middle].z(), 1.1);
+  EXPECT_LT(resimulationError(pp, plan), 1e-6);
+}
+
 std::string jumpPlugin() {
   const std::string binary = KLEG_BINARY;
   return binary.substr(0, binary.find_last_of('/')) + "/../plugins/libkleg_jump_phase.so";
