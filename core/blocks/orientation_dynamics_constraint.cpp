@@ -14,8 +14,8 @@ using Eigen::Vector3d;
 
 namespace {
 
-/// The rows of T where T and its partials can be nonzero, per column: the
-/// third column of T is e_z, its second has no z.
+/// The entries (row, column) of T that are not structurally zero: its third
+/// column is e_z and its second has no z, whatever θ.
 constexpr int kRateMapEntries[6][2] = {{0, 0}, {1, 0}, {2, 0}, {0, 1}, {1, 1}, {2, 2}};
 
 }  // namespace
@@ -85,8 +85,10 @@ void OrientationDynamicsConstraint::hessianAt(int interval, const double* x, con
     for (int l = 0; l <= j; ++l) {
       const Matrix3d& Rl = rotation.partial(l);
       const Matrix3d& Rjl = rotation.secondPartial(j, l);
-      const double rotational = (Rjl.transpose() * mu).dot(A * Rt_k) + (Rj.transpose() * mu).dot(A * (Rl.transpose() * k)) +
-                                (Rl.transpose() * mu).dot(A * (Rj.transpose() * k)) + Rt_mu.dot(A * (Rjl.transpose() * k));
+      const double rotational = (Rjl.transpose() * mu).dot(A * Rt_k) +
+                                (Rj.transpose() * mu).dot(A * (Rl.transpose() * k)) +
+                                (Rl.transpose() * mu).dot(A * (Rj.transpose() * k)) +
+                                Rt_mu.dot(A * (Rjl.transpose() * k));
       theta_theta(j, l) = mu.dot(rates.secondPartial(j, l) * step) - Tj_mu[l] -
                           rates.partial(l).col(j).dot(mu) - dt_ * rotational;
       theta_theta(l, j) = theta_theta(j, l);

@@ -131,7 +131,8 @@ TEST(Turning, ATurnOnTheSpotThatSweepsTheTrunkIntoARegionIsRefused) {
                       std::string("environment: {terrain: {type: flat}}").size(), circle);
   expectInputError(near_region, "task.start_yaw: the body cannot turn on the spot");
   std::string no_turn = near_region;
-  no_turn.replace(no_turn.find("start_yaw: 0.0"), std::string("start_yaw: 0.0").size(), "start_yaw: 1.5707963267948966");
+  const std::string from_east = "start_yaw: 0.0";
+  no_turn.replace(no_turn.find(from_east), from_east.size(), "start_yaw: 1.5707963267948966");
   EXPECT_NO_THROW(passSeed(*scenarioFrom(no_turn)));
 }
 
