@@ -1,9 +1,13 @@
 #include "kleg/core/output/plan.h"
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "kleg/core/problem/euler_rate_map.h"
+#include "kleg/core/problem/euler_rotation.h"
 
 namespace kleg {
 namespace {
@@ -55,8 +59,10 @@ Plan extractPlan(const PlanningProblem& pp, const Eigen::VectorXd& x) {
     plan.time.push_back(i * L.dt);
     plan.com.push_back(x.segment<3>(L.comIndex(i)));
     plan.lin_mom.push_back(x.segment<3>(L.linMomIndex(i)));
-    plan.ang_mom.push_back(x.segment<3>(L.angMomIndex(i)));
+    if (L.hasAngularMomentum()) plan.ang_mom.push_back(x.segment<3>(L.angMomIndex(i)));
+    if (L.hasOrientation()) plan.orientation.push_back(x.segment<3>(L.orientationIndex(i)));
   }
+  if (!L.hasAngularMomentum()) plan.ang_mom = integratedAngularMomentum(pp, x);
   const auto& runs = L.schedule->runs();
   for (std::size_t r = 0; r < runs.size(); ++r)
     plan.footholds.push_back({runs[r].leg, runs[r].first, runs[r].last, x.segment<3>(L.foothold[r]),
@@ -105,11 +111,31 @@ Plan extractPlan(const PlanningProblem& pp, const Eigen::VectorXd& x) {
   return plan;
 }
 
+std::vector<Vector3d> integratedAngularMomentum(const PlanningProblem& pp, const Eigen::VectorXd& x) {
+  const Layout& L = pp.layout;
+  std::vector<Vector3d> k{Vector3d::Zero()};
+  for (int i = 0; i < L.interval_count; ++i) {
+    const Vector3d c = x.segment<3>(L.comIndex(i));
+    Vector3d torque = Vector3d::Zero();
+    for (int leg = 0; leg < L.leg_count; ++leg) {
+      if (!L.schedule->inContact(i, leg)) continue;
+      const ContactIndex at = L.contactIndex(i, leg);
+      torque += (x.segment<3>(at.foothold) - c).cross(x.segment<3>(at.force));
+    }
+    k.push_back(k.back() + L.dt * torque);
+  }
+  return k;
+}
+
 double resimulationError(const PlanningProblem& pp, const Plan& plan) {
   const Scenario& s = *pp.scenario;
   const double dt = pp.layout.dt, m = s.robot.mass;
   const Vector3d gravity = s.environment.gravityVector();
   Vector3d c = plan.com.front(), l = plan.lin_mom.front(), k = plan.ang_mom.front();
+  const bool turning = !plan.orientation.empty();
+  Eigen::Matrix3d inverse_inertia = Eigen::Matrix3d::Identity();
+  if (turning) inverse_inertia = s.robot.inertia->inverse();
+  Vector3d theta = turning ? plan.orientation.front() : Vector3d::Zero();
   double worst = 0.0;
   for (int i = 0; i < pp.layout.interval_count; ++i) {
     Vector3d force = m * gravity + plan.external_force[static_cast<std::size_t>(i)];
@@ -124,8 +150,14 @@ double resimulationError(const PlanningProblem& pp, const Plan& plan) {
     const Vector3d c_next = c + dt / m * l;
     const Vector3d l_next = l + dt * force;
     const Vector3d k_next = k + dt * torque;
-    c = c_next, l = l_next, k = k_next;
     const std::size_t n = static_cast<std::size_t>(i + 1);
+    if (turning) {
+      // (8): θ_{i+1} = θ_i + Δt T(θ_i)⁻¹ R(θ_i) I_b⁻¹ R(θ_i)ᵀ k_i.
+      const Eigen::Matrix3d R = EulerRotation(theta).matrix();
+      theta += dt * EulerRateMap(theta).matrix().lu().solve(R * inverse_inertia * R.transpose() * k);
+      worst = std::max(worst, (theta - plan.orientation[n]).cwiseAbs().maxCoeff());
+    }
+    c = c_next, l = l_next, k = k_next;
     worst = std::max({worst, (c - plan.com[n]).cwiseAbs().maxCoeff(), (l - plan.lin_mom[n]).cwiseAbs().maxCoeff(),
                       (k - plan.ang_mom[n]).cwiseAbs().maxCoeff()});
   }

@@ -116,10 +116,12 @@ json violationsJson(const PlanningProblem& pp, const ViolationReport& report) {
 
 }  // namespace
 
-std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const SolverResult& result, double setup_seconds) {
+std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const SolverResult& result, double setup_seconds,
+                         const SolverResult* warm_start) {
   const Scenario& s = *pp.scenario;
   json j;
   j["scenario"] = s.name;
+  j["model"] = modelName(s.model);
   j["solver"] = result.solver;
   j["status"] = statusName(result.status);
   j["converged"] = result.converged();
@@ -131,6 +133,12 @@ std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const Solv
   j["objective_terms"] = plan.objective_terms;
   j["max_violation"] = result.max_violation;
   j["violations"] = violationsJson(pp, reportViolations(pp, result.x));
+  if (warm_start)
+    j["warm_start"] = {{"model", modelName(Model::point_mass)},
+                       {"status", statusName(warm_start->status)},
+                       {"iterations", warm_start->iterations},
+                       {"seconds", warm_start->seconds},
+                       {"objective", warm_start->objective}};
   j["resimulation_error"] = resimulationError(pp, plan);
   j["dt"] = pp.layout.dt;
   j["mass"] = s.robot.mass;
@@ -144,6 +152,7 @@ std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const Solv
   j["com"] = vecs(plan.com);
   j["lin_mom"] = vecs(plan.lin_mom);
   j["ang_mom"] = vecs(plan.ang_mom);
+  if (!plan.orientation.empty()) j["orientation"] = vecs(plan.orientation);
   json contact = json::array(), force = json::array(), foot = json::array();
   for (std::size_t i = 0; i < plan.contact.size(); ++i) {
     json c = json::array();
@@ -181,8 +190,10 @@ std::string trajectoryCsv(const PlanningProblem& pp, const Plan& plan) {
   const std::size_t N = plan.contact.size(), K = s.robot.legs.size();
   std::ostringstream out;
   out.precision(10);
+  const bool turning = !plan.orientation.empty();
   out << "t [s],com_x [m],com_y [m],com_z [m],lin_mom_x [kg m/s],lin_mom_y [kg m/s],lin_mom_z [kg m/s],"
          "ang_mom_x [kg m^2/s],ang_mom_y [kg m^2/s],ang_mom_z [kg m^2/s]";
+  if (turning) out << ",roll [rad],pitch [rad],yaw [rad]";
   for (const Leg& leg : s.robot.legs)
     for (const char* what : {"contact", "force_x [N]", "force_y [N]", "force_z [N]", "foot_x [m]", "foot_y [m]",
                              "foot_z [m]"})
@@ -197,6 +208,8 @@ std::string trajectoryCsv(const PlanningProblem& pp, const Plan& plan) {
     out << plan.time[i];
     for (const auto* v : {&plan.com[i], &plan.lin_mom[i], &plan.ang_mom[i]})
       out << "," << v->x() << "," << v->y() << "," << v->z();
+    if (turning)
+      out << "," << plan.orientation[i].x() << "," << plan.orientation[i].y() << "," << plan.orientation[i].z();
     for (std::size_t leg = 0; leg < K; ++leg) {
       const bool interval = i < N;
       const bool on = interval && plan.contact[i][leg];
@@ -211,11 +224,11 @@ std::string trajectoryCsv(const PlanningProblem& pp, const Plan& plan) {
 }
 
 std::string summaryText(const PlanningProblem& pp, const Plan& plan, const SolverResult& result, double setup_seconds,
-                        double resimulation_error) {
+                        double resimulation_error, const SolverResult* warm_start) {
   const Scenario& s = *pp.scenario;
   std::ostringstream out;
   char line[256];
-  out << "kleg plan: " << s.name << " (" << s.file << ")\n";
+  out << "kleg plan: " << s.name << " (" << s.file << "), model " << modelName(s.model) << "\n";
   std::snprintf(line, sizeof line, "robot: %d legs, %.3g kg; horizon %.3g s, dt %.4g s, %d intervals, %zu phases\n",
                 s.robot.legCount(), s.robot.mass, pp.layout.interval_count * pp.layout.dt, pp.layout.dt,
                 pp.layout.interval_count, s.gait.phases.size());
@@ -230,6 +243,11 @@ std::string summaryText(const PlanningProblem& pp, const Plan& plan, const Solve
                 result.solver.c_str(), statusName(result.status), result.converged() ? "" : " (NOT CONVERGED)",
                 result.iterations, result.seconds, setup_seconds);
   out << line;
+  if (warm_start) {
+    std::snprintf(line, sizeof line, "warm start: point_mass, status %s, %d iterations, %.3f s, objective %.10g\n",
+                  statusName(warm_start->status), warm_start->iterations, warm_start->seconds, warm_start->objective);
+    out << line;
+  }
   std::istringstream report(result.fullReport());
   out << "solve report:\n";
   for (std::string field; std::getline(report, field);) out << "  " << field << "\n";
@@ -237,6 +255,10 @@ std::string summaryText(const PlanningProblem& pp, const Plan& plan, const Solve
                 result.objective, plan.objective_terms.at("lin_mom"), plan.objective_terms.at("ang_mom"),
                 plan.objective_terms.at("force"), plan.objective_terms.at("foothold"));
   out << line;
+  if (const auto orientation = plan.objective_terms.find("orientation"); orientation != plan.objective_terms.end()) {
+    std::snprintf(line, sizeof line, "  + orientation %.6g\n", orientation->second);
+    out << line;
+  }
   std::snprintf(line, sizeof line, "max constraint violation %.3e, re-simulated dynamics error %.3e\n",
                 result.max_violation, resimulation_error);
   out << line;
@@ -273,11 +295,11 @@ std::string layoutJson(const Problem& problem) {
 }
 
 void writePlanFiles(OutputFolder& folder, const PlanningProblem& pp, const Plan& plan, const SolverResult& result,
-                    double setup_seconds, const std::string& subfolder) {
+                    double setup_seconds, const SolverResult* warm_start, const std::string& subfolder) {
   // Render everything first: the folder receives whole files only.
-  const std::string solution = solutionJson(pp, plan, result, setup_seconds);
+  const std::string solution = solutionJson(pp, plan, result, setup_seconds, warm_start);
   const std::string csv = trajectoryCsv(pp, plan);
-  const std::string text = summaryText(pp, plan, result, setup_seconds, resimulationError(pp, plan));
+  const std::string text = summaryText(pp, plan, result, setup_seconds, resimulationError(pp, plan), warm_start);
   const std::string layout = layoutJson(pp.problem);
   const std::string in = subfolder.empty() ? "" : subfolder + "/";
   folder.write(in + "trajectory.csv", csv);

@@ -12,13 +12,17 @@
 
 namespace kleg {
 
-/// solution.json as text.
-std::string solutionJson(const PlanningProblem& problem, const Plan& plan, const SolverResult& result, double setup_seconds);
-/// One row per knot: t, com, lin_mom, ang_mom, then force and foot per leg (interval i; empty at the last knot).
+/// solution.json as text; `warm_start` is the point-mass solve that started
+/// this one, if any.
+std::string solutionJson(const PlanningProblem& problem, const Plan& plan, const SolverResult& result, double setup_seconds,
+                         const SolverResult* warm_start = nullptr);
+/// One row per knot with units in the header: t, com, lin_mom, ang_mom (roll,
+/// pitch, yaw for rigid_body), then contact, force and foot per leg; nan where
+/// a value does not exist (docs/outputs.md).
 std::string trajectoryCsv(const PlanningProblem& problem, const Plan& plan);
 /// A human summary: problem size, solve, objective terms, footholds.
 std::string summaryText(const PlanningProblem& problem, const Plan& plan, const SolverResult& result, double setup_seconds,
-                        double resimulation_error);
+                        double resimulation_error, const SolverResult* warm_start = nullptr);
 /// Variable and constraint blocks with offsets, and the Jacobian pattern.
 std::string layoutJson(const Problem& problem);
 
@@ -26,6 +30,7 @@ std::string layoutJson(const Problem& problem);
 /// `folder` (into its `subfolder` when one is named), to be committed with
 /// whatever else goes there.
 void writePlanFiles(OutputFolder& folder, const PlanningProblem& problem, const Plan& plan, const SolverResult& result,
-                    double setup_seconds, const std::string& subfolder = "");
+                    double setup_seconds, const SolverResult* warm_start = nullptr,
+                    const std::string& subfolder = "");
 
 }  // namespace kleg

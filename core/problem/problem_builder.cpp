@@ -5,10 +5,12 @@
 #include "kleg/core/blocks/com_corridor_constraint.h"
 #include "kleg/core/blocks/fixed_value_constraint.h"
 #include "kleg/core/blocks/foothold_region_constraint.h"
+#include "kleg/core/blocks/orientation_dynamics_constraint.h"
 #include "kleg/core/blocks/terrain_contact_constraint.h"
 #include "kleg/core/blocks/tracking_costs.h"
 #include "kleg/core/problem/nominal_foothold.h"
 #include "kleg/core/problem/phase.h"
+#include "kleg/core/problem/rotation.h"
 #include "kleg/core/terrain_pass/terrain_pass.h"
 
 namespace kleg {
@@ -32,7 +34,7 @@ const T* entry(const std::vector<std::optional<T>>& list, std::size_t i) {
 Seed straightLineSeed(const Scenario& scenario) {
   Seed seed;
   seed.path = std::make_shared<MinimumJerkPath>(scenario.startCom(), scenario.goalCom(),
-                                                scenario.gait.duration(), scenario.task.yaw);
+                                                scenario.gait.duration(), scenario.task.start_yaw, scenario.task.yaw);
   return seed;
 }
 
@@ -58,12 +60,21 @@ ProblemBuilder::ProblemBuilder(std::shared_ptr<const Scenario> scenario, std::ve
   layout_.force.assign(static_cast<std::size_t>(N * K), -1);
 
   const ReferencePath& path = *seed.path;
+  const bool rigid = s.model == Model::rigid_body;
   for (int i = 0; i <= N; ++i) {
     const double t = i * layout_.dt;
+    const double yaw = path.yaw(t);
     reference_.com.push_back(path.position(t));
     reference_.lin_mom.push_back(s.robot.mass * path.velocity(t));
-    reference_.ang_mom.push_back(Eigen::Vector3d::Zero());
-    reference_.yaw.push_back(path.yaw(t));
+    reference_.yaw.push_back(yaw);
+    if (!rigid) {
+      reference_.ang_mom.push_back(Eigen::Vector3d::Zero());
+      continue;
+    }
+    // The momentum of the body turning with the reference heading.
+    const Eigen::Matrix3d Rz = yawRotation(yaw);
+    reference_.ang_mom.push_back(Rz * *s.robot.inertia * Rz.transpose() * Eigen::Vector3d(0.0, 0.0, path.yawRate(t)));
+    reference_.orientation.push_back(Eigen::Vector3d(0.0, 0.0, yaw));
   }
   for (int i = 0; i < N; ++i)
     reference_.external_force.push_back(externalForceOn(s.environment, (i + 0.5) * layout_.dt));
@@ -72,6 +83,7 @@ ProblemBuilder::ProblemBuilder(std::shared_ptr<const Scenario> scenario, std::ve
   addFootholds(seed);
   addBoundaryConditions();
   addMomentumCost();
+  addOrientation();
 }
 
 int ProblemBuilder::addVariables(const std::string& name, const Eigen::VectorXd& initial, int element_size) {
@@ -117,7 +129,12 @@ void ProblemBuilder::addStates() {
   }
   layout_.com = addVariables("com", com, 3);
   layout_.lin_mom = addVariables("lin_mom", lin, 3);
-  layout_.ang_mom = addVariables("ang_mom", Eigen::VectorXd::Zero(3 * knots), 3);
+  const Model model = scenario_->model;
+  layout_.ang_mom = model == Model::point_mass ? -1 : addVariables("ang_mom", Eigen::VectorXd::Zero(3 * knots), 3);
+  if (model != Model::rigid_body) return;
+  Eigen::VectorXd orientation(3 * knots);
+  for (int i = 0; i < knots; ++i) orientation.segment<3>(3 * i) = reference_.orientation[static_cast<std::size_t>(i)];
+  layout_.orientation = addVariables("orientation", orientation, 3);
 }
 
 void ProblemBuilder::addFootholds(const Seed& seed) {
@@ -182,7 +199,14 @@ void ProblemBuilder::addBoundaryConditions() {
   const Eigen::Vector3d start = s.startCom();
   for (int a = 0; a < 3; ++a) fix(layout_.comIndex(0) + a, start[a]);
   for (int a = 0; a < 3; ++a) fix(layout_.linMomIndex(0) + a, 0.0);
-  for (int a = 0; a < 3; ++a) fix(layout_.angMomIndex(0) + a, 0.0);
+  if (layout_.hasAngularMomentum())
+    for (int a = 0; a < 3; ++a) fix(layout_.angMomIndex(0) + a, 0.0);
+  if (layout_.hasOrientation()) {
+    // θ_0 = (0, 0, ψ_start).
+    fix(layout_.orientationIndex(0) + 0, 0.0);
+    fix(layout_.orientationIndex(0) + 1, 0.0);
+    fix(layout_.orientationIndex(0) + 2, s.task.start_yaw);
+  }
   addConstraint(std::make_unique<FixedValueConstraint>("initial state", indices, values));
 
   indices.clear();
@@ -193,14 +217,25 @@ void ProblemBuilder::addBoundaryConditions() {
   }
   if (s.task.final_rest) {
     for (int a = 0; a < 3; ++a) fix(layout_.linMomIndex(N) + a, 0.0);
-    for (int a = 0; a < 3; ++a) fix(layout_.angMomIndex(N) + a, 0.0);
+    if (layout_.hasAngularMomentum())
+      for (int a = 0; a < 3; ++a) fix(layout_.angMomIndex(N) + a, 0.0);
+    // θ_N^ψ = ψ_goal; roll and pitch are free at the end.
+    if (layout_.hasOrientation()) fix(layout_.orientationIndex(N) + 2, s.task.yaw);
   }
   if (!indices.empty()) addConstraint(std::make_unique<FixedValueConstraint>("final state", indices, values));
 }
 
 void ProblemBuilder::addMomentumCost() {
   addCost(linearMomentumCost(layout_, reference_));
-  addCost(angularMomentumCost(layout_, reference_, scenario_->weights.k));
+  if (layout_.hasAngularMomentum()) addCost(angularMomentumCost(layout_, reference_, scenario_->weights.k));
+}
+
+void ProblemBuilder::addOrientation() {
+  if (!layout_.hasOrientation()) return;
+  // (8) on every interval: the body turns with the momentum it has.
+  addConstraint(std::make_unique<OrientationDynamicsConstraint>(layout_, *scenario_->robot.inertia, 0,
+                                                                layout_.interval_count));
+  addCost(orientationCost(layout_, reference_, scenario_->weights.theta));
 }
 
 PlanningProblem ProblemBuilder::finish() {
@@ -237,16 +272,31 @@ PlanningProblem ProblemBuilder::assemble(std::shared_ptr<const Scenario> scenari
   return builder.finish();
 }
 
-PlanningProblem assemble(std::shared_ptr<const Scenario> scenario) {
+std::vector<PlanningProblem> assembleModels(std::shared_ptr<const Scenario> scenario,
+                                            const std::vector<Model>& models) {
   // One schedule for the terrain pass and the assembler: the seed's per-run
-  // data follows its runs.
+  // data follows its runs. One pass for every model: they share the path.
   const Scenario& s = *scenario;
   std::vector<PhaseSpan> spans = phaseSpans(s.gait.phases, s.gait.dt, s.robot.legCount());
   auto schedule = std::make_shared<const ContactSchedule>(spans, s.robot.legCount(), s.gait.intervalCount());
   const Seed seed = s.planner.enabled ? terrainPassSeed(s, *schedule) : straightLineSeed(s);
-  PlanningProblem problem = ProblemBuilder::assemble(std::move(scenario), std::move(spans), std::move(schedule), seed);
-  problem.terrain_pass = seed.terrain_pass;
-  return problem;
+  std::vector<PlanningProblem> problems;
+  for (Model model : models) {
+    std::shared_ptr<const Scenario> variant = scenario;
+    if (model != s.model) {
+      auto copy = std::make_shared<Scenario>(s);
+      copy->model = model;
+      variant = std::move(copy);
+    }
+    problems.push_back(ProblemBuilder::assemble(std::move(variant), spans, schedule, seed));
+    problems.back().terrain_pass = seed.terrain_pass;
+  }
+  return problems;
+}
+
+PlanningProblem assemble(std::shared_ptr<const Scenario> scenario) {
+  const Model model = scenario->model;
+  return std::move(assembleModels(std::move(scenario), {model}).front());
 }
 
 }  // namespace kleg

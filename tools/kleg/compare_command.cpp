@@ -2,8 +2,9 @@
 /// models with one solver; one table, and each solution in its own subfolder.
 #include <nlohmann/json.hpp>
 
-#include <cstdio>
 #include <algorithm>
+#include <cstdio>
+#include <optional>
 #include <sstream>
 
 #include "commands.h"
@@ -31,6 +32,7 @@ struct Row {
   double resimulation_error = 0.0;
   bool beyond_tolerance = false;  ///< resimulation_error above solver.tolerance
   double setup_seconds = 0.0;
+  std::optional<SolverResult> warm_start;  ///< the point-mass solve that started it
 };
 
 /// A solve that ended in `error` before its first iteration never had a plan:
@@ -93,7 +95,7 @@ ScenarioArguments withEntry(ScenarioArguments arguments, const Entry& entry) {
 
 /// Solves `entry` on `prepared`, writes its plan into the folder's subfolder
 /// named after it, and returns its row.
-Row solve(const Entry& entry, const PreparedProblem& prepared, OutputFolder& folder) {
+Row solve(const Entry& entry, PreparedProblem& prepared, OutputFolder& folder) {
   const PlanningProblem& pp = *prepared.problem;
   Row row;
   row.entry = entry;
@@ -101,13 +103,16 @@ Row solve(const Entry& entry, const PreparedProblem& prepared, OutputFolder& fol
   row.setup_seconds = prepared.setup_seconds;
   SolverOptions options = prepared.scenario->solver;
   if (!entry.solver.empty()) options.name = entry.solver;
-  row.result = makeSolver(options.name)->solve(pp.problem, options);
+  Solves solves = solvePrepared(prepared, options.name, options);
+  row.result = std::move(solves.result);
+  row.warm_start = std::move(solves.relaxed);
   row.refused = refused(row.result);
   if (row.refused) return row;
   const Plan plan = extractPlan(pp, row.result.x);
   row.resimulation_error = resimulationError(pp, plan);
   row.beyond_tolerance = !(row.resimulation_error <= options.tolerance);
-  writePlanFiles(folder, pp, plan, row.result, prepared.setup_seconds, entry.label);
+  writePlanFiles(folder, pp, plan, row.result, prepared.setup_seconds, row.warm_start ? &*row.warm_start : nullptr,
+                 entry.label);
   return row;
 }
 
@@ -166,6 +171,11 @@ void writeTables(OutputFolder& folder, const std::string& first_column, const st
                        {"resimulation_error", number(row.resimulation_error)},
                        {"resimulation_within_tolerance", row.refused ? nlohmann::json() : nlohmann::json(!row.beyond_tolerance)},
                        {"solution", row.refused ? nlohmann::json() : nlohmann::json(row.entry.label + "/solution.json")}});
+    if (row.warm_start)
+      records.back()["warm_start"] = {{"model", modelName(Model::point_mass)},
+                                      {"status", statusName(row.warm_start->status)},
+                                      {"iterations", row.warm_start->iterations},
+                                      {"seconds", row.warm_start->seconds}};
   }
   folder.write("compare.csv", csv.str());
   folder.write("compare.json", records.dump(1) + "\n");
@@ -213,7 +223,7 @@ int runCompare(const CompareArguments& arguments) {
   std::vector<Row> rows;
   bool all_converged = true;
   for (std::size_t k = 0; k < list.size(); ++k) {
-    const PreparedProblem& prepared = problems[by_model ? k : 0];
+    PreparedProblem& prepared = problems[by_model ? k : 0];
     std::printf("%s%s", k == 0 ? "" : ", ", list[k].label.c_str());
     if (by_model) std::printf(" (%d variables)", prepared.problem->problem.variableCount());
     std::fflush(stdout);

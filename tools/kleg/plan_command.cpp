@@ -20,6 +20,9 @@ int runPlan(const PlanArguments& arguments) {
   PreparedProblem prepared = prepare(scenario_arguments);
   const Scenario& scenario = *prepared.scenario;
   const PlanningProblem& pp = *prepared.problem;
+  if (prepared.relaxed)
+    std::printf("warm start: the point-mass relaxation first (%d variables, %d constraints)\n",
+                prepared.relaxed->problem.variableCount(), prepared.relaxed->problem.constraintCount());
   std::printf("kleg plan %s: %d legs, %d intervals, %d variables, %d constraints (setup %.3f s)\n",
               scenario.name.c_str(), scenario.robot.legCount(), pp.layout.interval_count,
               pp.problem.variableCount(), pp.problem.constraintCount(), prepared.setup_seconds);
@@ -28,19 +31,26 @@ int runPlan(const PlanArguments& arguments) {
 
   SolverOptions options = scenario.solver;
   options.time_limit = prepared.deadline.solverLimit();
-  const SolverResult result = makeSolver(options.name)->solve(pp.problem, options);
+  const Deadline& deadline = prepared.deadline;
+  const Solves solves = solvePrepared(prepared, options.name, options, [&](SolverOptions& final_options) {
+    final_options.time_limit = deadline.solverLimit();
+  });
+  const SolverResult& result = solves.result;
+  if (solves.relaxed) std::printf("\nwarm start (point_mass): %s\n", solves.relaxed->brief().c_str());
   const Plan plan = extractPlan(pp, result.x);
   OutputFolder folder(arguments.out, prepared.deadline.remaining());
-  writePlanFiles(folder, pp, plan, result, prepared.setup_seconds);
+  writePlanFiles(folder, pp, plan, result, prepared.setup_seconds, solves.relaxed ? &*solves.relaxed : nullptr);
 
   std::printf("\n%s\n", result.brief().c_str());
   if (!result.converged())
     std::printf("NOT CONVERGED (%s): %s; outputs are marked status \"%s\"\n", statusName(result.status),
                 result.message.c_str(), statusName(result.status));
   std::printf("%s", violationText(pp, reportViolations(pp, result.x)).c_str());
-  std::printf("objective terms: lin_mom %.6g, ang_mom %.6g, force %.6g, foothold %.6g; re-simulation error %.3e\n",
-              plan.objective_terms.at("lin_mom"), plan.objective_terms.at("ang_mom"),
-              plan.objective_terms.at("force"), plan.objective_terms.at("foothold"), resimulationError(pp, plan));
+  std::printf("objective terms: lin_mom %.6g, ang_mom %.6g, force %.6g, foothold %.6g", plan.objective_terms.at("lin_mom"),
+              plan.objective_terms.at("ang_mom"), plan.objective_terms.at("force"), plan.objective_terms.at("foothold"));
+  if (const auto term = plan.objective_terms.find("orientation"); term != plan.objective_terms.end())
+    std::printf(", orientation %.6g", term->second);
+  std::printf("; re-simulation error %.3e\n", resimulationError(pp, plan));
   std::fflush(stdout);
   if (arguments.plots) {
     std::vector<std::string> plot{folder.staging() + "/solution.json", "--layout", folder.staging() + "/layout.json"};
