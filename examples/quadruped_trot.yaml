@@ -4,6 +4,7 @@ robot:
   mass: 30.0
   nominal_height: 0.45
   max_normal_force: 800
+  inertia: [0.5, 1.3, 1.6]       # body frame, about the CoM [kg m²]; used by model: rigid_body
   legs:
     - {name: LF, nominal: [0.35, 0.20, -0.45], range: [0.15, 0.10, 0.10]}
     - {name: RF, nominal: [0.35, -0.20, -0.45], range: [0.15, 0.10, 0.10]}
