@@ -25,7 +25,7 @@ void checkIntervalsOf(double duration, const ConfigNode& dt_node) {
 }
 
 /// The whole gait: N and the variable count within the limits.
-void checkSize(const Gait& gait, int leg_count, const ConfigNode& dt_node) {
+void checkSize(const Gait& gait, int leg_count, Model model, const ConfigNode& dt_node) {
   long long intervals = 0;
   long long force_variables = 0;
   for (const auto& phase : gait.phases) {
@@ -36,7 +36,7 @@ void checkSize(const Gait& gait, int leg_count, const ConfigNode& dt_node) {
   if (intervals > kIntervals)
     dt_node.fail("the gait has " + std::to_string(intervals) + " intervals of dt; at most " +
                  limitText(kIntervals) + " are assembled");
-  const long long variables = 9 * (intervals + 1) + force_variables;
+  const long long variables = knotStateSize(model) * (intervals + 1) + force_variables;
   if (variables > kVariables)
     dt_node.fail("the gait needs " + std::to_string(variables) + " variables at this dt; at most " +
                  limitText(kVariables) + " are assembled");
@@ -66,7 +66,7 @@ void checkContact(const Gait& gait, int leg_count, const ConfigNode& node) {
 
 }  // namespace
 
-Gait buildGait(const ConfigNode& node, const Robot& robot) {
+Gait buildGait(const ConfigNode& node, const Robot& robot, Model model) {
   node.allowOnly({"dt", "phases", "pattern"});
   Gait gait;
   const ConfigNode dt_node = node["dt"];
@@ -116,7 +116,7 @@ Gait buildGait(const ConfigNode& node, const Robot& robot) {
     }
     checkContact(gait, robot.legCount(), pattern);
   }
-  checkSize(gait, robot.legCount(), dt_node);
+  checkSize(gait, robot.legCount(), model, dt_node);
   return gait;
 }
 

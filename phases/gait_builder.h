@@ -9,8 +9,9 @@
 namespace kleg {
 
 /// Validates the gait section: exactly one of phases/pattern, every duration
-/// a whole multiple of dt (the error names the phase).
-Gait buildGait(const ConfigNode& gait, const Robot& robot);
+/// a whole multiple of dt (the error names the phase), and the problem the
+/// gait makes under `model` within the variable limit.
+Gait buildGait(const ConfigNode& gait, const Robot& robot, Model model = Model::centroidal);
 
 /// Loads a shared library of phase types through its exported
 /// `kleg_register_phases`. Errors name `where` (the `plugins` entry or

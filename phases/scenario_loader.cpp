@@ -7,7 +7,7 @@ namespace kleg {
 Scenario loadScenario(const ConfigNode& root) {
   Scenario scenario = parseScenario(root);
   for (std::size_t i = 0; i < scenario.plugins.size(); ++i) loadPhasePlugin(scenario.plugins[i], root["plugins"][i]);
-  scenario.gait = buildGait(root["gait"], scenario.robot);
+  scenario.gait = buildGait(root["gait"], scenario.robot, scenario.model);
   checkPushesAct(scenario);
   return scenario;
 }

@@ -276,6 +276,18 @@ const char* modelName(Model model) {
   return "centroidal";
 }
 
+int knotStateSize(Model model) {
+  switch (model) {
+    case Model::point_mass:
+      return 6;
+    case Model::rigid_body:
+      return 12;
+    case Model::centroidal:
+      break;
+  }
+  return 9;
+}
+
 Scenario parseScenario(const ConfigNode& root) {
   root.allowOnly({"name", "model", "robot", "environment", "task", "gait", "weights", "planner", "solver",
                   "plugins"});

@@ -109,6 +109,9 @@ enum class Model { centroidal, point_mass, rigid_body };
 
 /// "centroidal", "point_mass" or "rigid_body": the scenario's spelling.
 const char* modelName(Model model);
+/// The variables of one knot's state: c, l (point_mass); c, l, k
+/// (centroidal); c, l, k, θ (rigid_body).
+int knotStateSize(Model model);
 
 struct Scenario {
   std::string name;

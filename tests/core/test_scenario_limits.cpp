@@ -189,5 +189,21 @@ TEST(ScenarioGait, AGaitWithoutAnyContactIsRefused) {
                 "gait.pattern");
 }
 
+/// The variable limit counts each model's knot state: a quadruped standing
+/// 11 000 intervals has 6, 9 or 12 variables per knot and 12 per interval,
+/// 198 006, 231 009 or 264 012 in all, so only the rigid body is refused.
+TEST(ScenarioLimits, TheVariableLimitCountsTheModelsKnotState) {
+  const std::string gait = "  dt: 0.001\n  phases:\n    - {type: stance, duration: 11.0}\n";
+  const auto standing = [&](const std::string& model) {
+    return "model: " + model + "\n" + quadrupedRobot(30.0, "  inertia: [0.5, 1.3, 1.6]\n") +
+           "task: {start: [0.0, 0.0], goal: [0.0, 0.0]}\ngait:\n" + gait;
+  };
+  expectAccepted(standing("point_mass"));
+  expectAccepted(standing("centroidal"));
+  expectRefused(standing("rigid_body"), "gait.dt");
+  const Outcome rigid = load(standing("rigid_body"));
+  EXPECT_NE(rigid.message.find("264012 variables"), std::string::npos) << rigid.message;
+}
+
 }  // namespace
 }  // namespace kleg::test
