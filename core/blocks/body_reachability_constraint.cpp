@@ -1,5 +1,6 @@
 #include "kleg/core/blocks/body_reachability_constraint.h"
 
+#include "kleg/core/blocks/reachability_constraint.h"
 #include "kleg/core/problem/euler_rotation.h"
 
 namespace kleg {
@@ -75,12 +76,6 @@ void BodyReachabilityConstraint::hessianAt(int interval, const double* x, const 
     for (int a = 0; a < 3; ++a) H.add(n.com + a, n.theta + j, theta_com(a, j));
 }
 
-RowMeaning BodyReachabilityConstraint::describeRowAt(int, int r) const {
-  RowMeaning meaning;
-  meaning.leg = legs_[static_cast<std::size_t>(r / 3)];
-  meaning.what = std::string("reach box ") + "xyz"[r % 3] + " (body frame)";
-  meaning.unit = "m";
-  return meaning;
-}
+RowMeaning BodyReachabilityConstraint::describeRowAt(int, int r) const { return reachRowMeaning(legs_, r, "body"); }
 
 }  // namespace kleg

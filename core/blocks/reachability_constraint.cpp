@@ -49,12 +49,14 @@ void ReachabilityConstraint::jacobianAt(int interval, const double*, int row, Sp
   }
 }
 
-RowMeaning ReachabilityConstraint::describeRowAt(int, int r) const {
+RowMeaning reachRowMeaning(const std::vector<int>& legs, int r, const char* frame) {
   RowMeaning meaning;
-  meaning.leg = legs_[static_cast<std::size_t>(r / 3)];
-  meaning.what = std::string("reach box ") + "xyz"[r % 3] + " (heading frame)";
+  meaning.leg = legs[static_cast<std::size_t>(r / 3)];
+  meaning.what = std::string("reach box ") + "xyz"[r % 3] + " (" + frame + " frame)";
   meaning.unit = "m";
   return meaning;
 }
+
+RowMeaning ReachabilityConstraint::describeRowAt(int, int r) const { return reachRowMeaning(legs_, r, "heading"); }
 
 }  // namespace kleg

@@ -11,6 +11,10 @@
 
 namespace kleg {
 
+/// What row r of a leg's reach box says: axis r % 3 of the leg of row r / 3
+/// among `legs`, in the named frame.
+RowMeaning reachRowMeaning(const std::vector<int>& legs, int r, const char* frame);
+
 class ReachabilityConstraint : public IntervalConstraint {
  public:
   /// Intervals [first, end) with the legs of `legs` in contact; `robot_legs`

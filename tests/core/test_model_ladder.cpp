@@ -29,13 +29,7 @@ using Eigen::Vector3d;
 std::string rigidTrot(const std::string& inertia) {
   return "model: rigid_body\n" + quadrupedRobot(30.0, "  inertia: " + inertia + "\n") +
          "task: {start: [0.0, 0.0], goal: [0.3, 0.0]}\n"
-         "gait:\n"
-         "  dt: 0.05\n"
-         "  phases:\n"
-         "    - {type: stance, duration: 0.2}\n"
-         "    - {type: support, legs: [0, 3], duration: 0.3}\n"
-         "    - {type: support, legs: [1, 2], duration: 0.3}\n"
-         "    - {type: stance, duration: 0.2}\n";
+         "gait:\n" + smallTrotGait();
 }
 
 std::shared_ptr<const Scenario> withModel(const std::string& yaml, Model model) {

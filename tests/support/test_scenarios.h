@@ -32,16 +32,19 @@ inline std::string quadrupedScenario(const std::string& gait, const std::string&
          "gait:\n" + gait + extra;
 }
 
-/// Stance 0.2, trot pair, trot pair, stance 0.2 at dt 0.05 (1 s).
-inline std::string smallTrot(double dt = 0.05) {
-  return quadrupedScenario("  dt: " + std::to_string(dt) +
-                           "\n"
-                           "  phases:\n"
-                           "    - {type: stance, duration: 0.2}\n"
-                           "    - {type: support, legs: [0, 3], duration: 0.3}\n"
-                           "    - {type: support, legs: [1, 2], duration: 0.3}\n"
-                           "    - {type: stance, duration: 0.2}\n");
+/// The gait section body of smallTrot.
+inline std::string smallTrotGait(double dt = 0.05) {
+  return "  dt: " + std::to_string(dt) +
+         "\n"
+         "  phases:\n"
+         "    - {type: stance, duration: 0.2}\n"
+         "    - {type: support, legs: [0, 3], duration: 0.3}\n"
+         "    - {type: support, legs: [1, 2], duration: 0.3}\n"
+         "    - {type: stance, duration: 0.2}\n";
 }
+
+/// Stance 0.2, trot pair, trot pair, stance 0.2 at dt 0.05 (1 s).
+inline std::string smallTrot(double dt = 0.05) { return quadrupedScenario(smallTrotGait(dt)); }
 
 /// Standing still: start == goal, one stance phase.
 inline std::string standingStill(double duration = 0.4) {
