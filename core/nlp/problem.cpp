@@ -57,6 +57,7 @@ Problem::Problem(std::vector<VariableBlock> variables, std::vector<std::unique_p
     for (int start = 0; start < block.size; start += element) elements_.push_back({block.offset + start, element});
     variable_count_ += block.size;
   }
+  stages_ = StageMap::unknown(variable_count_);
   initial_.resize(variable_count_);
   x_lower_.resize(variable_count_);
   x_upper_.resize(variable_count_);
@@ -129,6 +130,16 @@ Problem::Problem(std::vector<VariableBlock> variables, std::vector<std::unique_p
   residual_jacobian_values_.assign(static_cast<std::size_t>(residual_jacobian_.nonZeros()), 0.0);
   for (std::size_t k = 0; k < residual_values.size(); ++k)
     residual_jacobian_values_[static_cast<std::size_t>(residual_slots[k])] += residual_values[k];
+}
+
+void Problem::setStages(StageMap stages) {
+  if (stages.stage_count < 1 || stages.spans.size() != static_cast<std::size_t>(variable_count_))
+    throw std::invalid_argument("a stage map must name a stage for each of the " + std::to_string(variable_count_) +
+                                " variables");
+  for (const StageSpan& span : stages.spans)
+    if (span.first < 0 || span.last < span.first || span.last >= stages.stage_count)
+      throw std::invalid_argument("a stage span lies outside the " + std::to_string(stages.stage_count) + " stages");
+  stages_ = std::move(stages);
 }
 
 Problem::Problem(Problem&&) noexcept = default;

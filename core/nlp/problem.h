@@ -22,6 +22,7 @@
 #include "kleg/core/nlp/evaluation_status.h"
 #include "kleg/core/nlp/quadratic_cost.h"
 #include "kleg/core/nlp/sparse_writer.h"
+#include "kleg/core/nlp/stage_map.h"
 #include "kleg/core/nlp/variable_block.h"
 
 namespace kleg {
@@ -54,6 +55,12 @@ class Problem {
   const std::vector<VariableRange>& variableElements() const { return elements_; }
   /// The index in variableElements() of the element that holds x[index].
   std::size_t variableElementOf(int index) const;
+
+  /// The stage of each variable, for solvers that exploit the time
+  /// structure; until the assembler says otherwise, one stage holds all.
+  const StageMap& stages() const { return stages_; }
+  /// Replaces the stage map; it must describe every variable (else throws).
+  void setStages(StageMap stages);
 
   EvaluationStatus objective(const double* x, double* f) const;
   /// f(x) for reports: NaN where it cannot be evaluated.
@@ -103,6 +110,7 @@ class Problem {
   int residual_count_ = 0;
   std::vector<VariableBlock> variables_;
   std::vector<VariableRange> elements_;
+  StageMap stages_;
   std::vector<std::unique_ptr<ConstraintBlock>> constraints_;
   std::vector<int> constraint_offsets_;
   std::vector<QuadraticCost> costs_;

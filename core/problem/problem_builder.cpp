@@ -1,4 +1,5 @@
 #include "kleg/core/problem/problem_builder.h"
+#include "kleg/core/problem/stage_map_of_layout.h"
 
 #include <stdexcept>
 
@@ -210,6 +211,7 @@ PlanningProblem ProblemBuilder::finish() {
         throw std::logic_error("no phase added a force for leg " + std::to_string(leg) + " on interval " +
                                std::to_string(i));
   Problem problem(std::move(variables_), std::move(constraints_), std::move(costs_));
+  problem.setStages(stageMapOf(layout_, problem.variableCount()));
   return PlanningProblem{scenario_, std::move(layout_), std::move(reference_), std::move(problem), std::nullopt};
 }
 

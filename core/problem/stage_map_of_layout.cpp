@@ -1,0 +1,30 @@
+#include "kleg/core/problem/stage_map_of_layout.h"
+
+#include <algorithm>
+
+namespace kleg {
+
+StageMap stageMapOf(const Layout& layout, int variable_count) {
+  const int stages = layout.knot_count;
+  StageMap map = StageMap::unknown(variable_count, stages);
+  const auto place = [&](int index, int size, int first, int last) {
+    if (index < 0) return;
+    for (int a = 0; a < size && index + a < variable_count; ++a)
+      map.spans[static_cast<std::size_t>(index + a)] = StageSpan{first, last};
+  };
+  for (int i = 0; i < layout.knot_count; ++i) {
+    place(layout.comIndex(i), 3, i, i);
+    place(layout.linMomIndex(i), 3, i, i);
+    place(layout.angMomIndex(i), 3, i, i);
+    if (layout.orientation >= 0) place(layout.orientationIndex(i), 3, i, i);
+  }
+  for (int i = 0; i < layout.interval_count; ++i)
+    for (int leg = 0; leg < layout.leg_count; ++leg)
+      if (layout.schedule->inContact(i, leg)) place(layout.forceIndex(i, leg), 3, i, i);
+  const auto& runs = layout.schedule->runs();
+  for (std::size_t r = 0; r < runs.size() && r < layout.foothold.size(); ++r)
+    place(layout.foothold[r], 3, runs[r].first, std::min(runs[r].last + 1, stages - 1));
+  return map;
+}
+
+}  // namespace kleg

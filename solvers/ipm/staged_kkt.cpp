@@ -1,0 +1,269 @@
+#include "kleg/solvers/ipm/staged_kkt.h"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <climits>
+
+namespace kleg {
+namespace {
+
+constexpr int kCoupling = -1;
+constexpr int kFixed = -2;
+
+}  // namespace
+
+StagedKkt::StagedKkt(const Problem& problem, const std::vector<char>& fixed) : variable_count_(problem.variableCount()) {
+  const int n = variable_count_;
+  const int m = problem.constraintCount();
+  const StageMap& map = problem.stages();
+  const int stages = map.stage_count;
+  const SparsityPattern& jac = problem.jacobianPattern();
+  const SparsityPattern& hes = problem.hessianPattern();
+
+  std::vector<int> stage(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j) {
+    const StageSpan& span = map.spans[static_cast<std::size_t>(j)];
+    stage[j] = fixed[j] ? kFixed : span.coupling() ? kCoupling : span.first;
+  }
+
+  // Jacobian entries grouped by row, fixed columns left out.
+  row_start_.assign(static_cast<std::size_t>(m) + 1, 0);
+  for (int k = 0; k < jac.nonZeros(); ++k)
+    if (stage[jac.cols[k]] != kFixed) ++row_start_[jac.rows[k] + 1];
+  for (int r = 0; r < m; ++r) row_start_[r + 1] += row_start_[r];
+  row_entry_.assign(static_cast<std::size_t>(row_start_[m]), 0);
+  {
+    std::vector<int> fill(row_start_.begin(), row_start_.end() - 1);
+    for (int k = 0; k < jac.nonZeros(); ++k)
+      if (stage[jac.cols[k]] != kFixed) row_entry_[fill[jac.rows[k]]++] = k;
+  }
+  const auto rowColumns = [&](int r, auto&& visit) {
+    for (int e = row_start_[r]; e < row_start_[r + 1]; ++e) visit(jac.cols[row_entry_[e]]);
+  };
+
+  // A row or Hessian entry must join neighbouring stages at most: the
+  // variables of earlier stages it touches become coupling variables.
+  for (int r = 0; r < m; ++r) {
+    int hi = -1;
+    rowColumns(r, [&](int j) { hi = std::max(hi, stage[j]); });
+    rowColumns(r, [&](int j) {
+      if (stage[j] >= 0 && stage[j] < hi - 1) stage[j] = kCoupling;
+    });
+  }
+  for (int k = 0; k < hes.nonZeros(); ++k) {
+    int& a = stage[hes.rows[k]];
+    int& b = stage[hes.cols[k]];
+    if (a >= 0 && b >= 0 && std::abs(a - b) > 1) (a < b ? a : b) = kCoupling;
+  }
+
+  // The range of fronts each coupling variable lives in, and the front each
+  // row and Hessian entry is assembled in: the first stage it touches, or,
+  // touching coupling variables only, the latest first front of theirs.
+  std::vector<int> lo(static_cast<std::size_t>(n), INT_MAX), hi(static_cast<std::size_t>(n), -1);
+  const auto live = [&](int j, int front) {
+    lo[j] = std::min(lo[j], front);
+    hi[j] = std::max(hi[j], front);
+  };
+  row_front_.assign(static_cast<std::size_t>(m), -1);
+  hessian_front_.assign(static_cast<std::size_t>(hes.nonZeros()), -1);
+  for (int r = 0; r < m; ++r) {
+    int first = INT_MAX;
+    rowColumns(r, [&](int j) {
+      if (stage[j] >= 0) first = std::min(first, stage[j]);
+    });
+    if (first == INT_MAX) continue;
+    row_front_[r] = first;
+    rowColumns(r, [&](int j) {
+      if (stage[j] == kCoupling) live(j, first);
+    });
+  }
+  for (int k = 0; k < hes.nonZeros(); ++k) {
+    const int a = hes.rows[k], b = hes.cols[k];
+    if (stage[a] == kFixed || stage[b] == kFixed) continue;
+    if (stage[a] >= 0 || stage[b] >= 0) {
+      const int first = std::min(stage[a] >= 0 ? stage[a] : INT_MAX, stage[b] >= 0 ? stage[b] : INT_MAX);
+      hessian_front_[k] = first;
+      if (stage[a] == kCoupling) live(a, first);
+      if (stage[b] == kCoupling) live(b, first);
+    }
+  }
+  const auto commonFront = [&](auto&& each) {
+    int front = 0;
+    each([&](int j) {
+      if (hi[j] >= 0) front = std::max(front, lo[j]);
+    });
+    each([&](int j) { live(j, front); });
+    return front;
+  };
+  for (int r = 0; r < m; ++r) {
+    if (row_front_[r] >= 0 || row_start_[r] == row_start_[r + 1]) continue;
+    row_front_[r] = commonFront([&](auto&& visit) { rowColumns(r, visit); });
+  }
+  for (int k = 0; k < hes.nonZeros(); ++k) {
+    const int a = hes.rows[k], b = hes.cols[k];
+    if (hessian_front_[k] >= 0 || stage[a] == kFixed || stage[b] == kFixed) continue;
+    hessian_front_[k] = commonFront([&](auto&& visit) {
+      visit(a);
+      visit(b);
+    });
+  }
+  for (int j = 0; j < n; ++j)
+    if (stage[j] == kCoupling) {
+      ++coupling_count_;
+      if (hi[j] < 0) lo[j] = hi[j] = 0;
+    }
+
+  // The fronts: [stage s, couplings ending at s | stage s + 1, couplings going on].
+  std::vector<std::vector<int>> in_stage(static_cast<std::size_t>(stages)), ending(static_cast<std::size_t>(stages)),
+      going_on(static_cast<std::size_t>(stages));
+  for (int j = 0; j < n; ++j) {
+    if (stage[j] >= 0) in_stage[stage[j]].push_back(j);
+    if (stage[j] != kCoupling) continue;
+    ending[hi[j]].push_back(j);
+    for (int s = lo[j]; s < hi[j]; ++s) going_on[s].push_back(j);
+  }
+  fronts_.resize(static_cast<std::size_t>(stages));
+  pivot_front_.assign(static_cast<std::size_t>(n), -1);
+  pivot_position_.assign(static_cast<std::size_t>(n), -1);
+  for (int s = 0; s < stages; ++s) {
+    Front& f = fronts_[s];
+    f.variables = in_stage[s];
+    f.variables.insert(f.variables.end(), ending[s].begin(), ending[s].end());
+    f.pivots = static_cast<int>(f.variables.size());
+    if (s + 1 < stages) f.variables.insert(f.variables.end(), in_stage[s + 1].begin(), in_stage[s + 1].end());
+    f.variables.insert(f.variables.end(), going_on[s].begin(), going_on[s].end());
+    f.handed = static_cast<int>(f.variables.size()) - f.pivots;
+    const int size = f.pivots + f.handed;
+    f.matrix.setZero(size, size);
+    f.work.setZero(size);
+    for (int i = 0; i < f.pivots; ++i) {
+      pivot_front_[f.variables[i]] = s;
+      pivot_position_[f.variables[i]] = i;
+    }
+  }
+
+  // Positions, with a scratch map of the current front.
+  std::vector<int> where(static_cast<std::size_t>(n), -1);
+  const auto enter = [&](int s) {
+    for (std::size_t i = 0; i < fronts_[s].variables.size(); ++i) where[fronts_[s].variables[i]] = static_cast<int>(i);
+  };
+  const auto leave = [&](int s) {
+    for (int j : fronts_[s].variables) where[j] = -1;
+  };
+  std::vector<std::vector<int>> rows_at(static_cast<std::size_t>(stages)), hessian_at(static_cast<std::size_t>(stages));
+  for (int r = 0; r < m; ++r)
+    if (row_front_[r] >= 0) rows_at[row_front_[r]].push_back(r);
+  for (int k = 0; k < hes.nonZeros(); ++k)
+    if (hessian_front_[k] >= 0) hessian_at[hessian_front_[k]].push_back(k);
+  entry_position_.assign(static_cast<std::size_t>(jac.nonZeros()), -1);
+  hessian_offset_.assign(static_cast<std::size_t>(hes.nonZeros()), -1);
+  for (int s = 0; s < stages; ++s) {
+    Front& f = fronts_[s];
+    const int size = f.pivots + f.handed;
+    enter(s);
+    for (int r : rows_at[s])
+      for (int e = row_start_[r]; e < row_start_[r + 1]; ++e) entry_position_[row_entry_[e]] = where[jac.cols[row_entry_[e]]];
+    for (int k : hessian_at[s]) {
+      const int a = where[hes.rows[k]], b = where[hes.cols[k]];
+      hessian_offset_[k] = std::max(a, b) + std::min(a, b) * size;
+    }
+    leave(s);
+    if (s + 1 < stages) {
+      enter(s + 1);
+      f.next.resize(static_cast<std::size_t>(f.handed));
+      for (int i = 0; i < f.handed; ++i) f.next[i] = where[f.variables[f.pivots + i]];
+      leave(s + 1);
+    }
+  }
+}
+
+int StagedKkt::widestFront() const {
+  int widest = 0;
+  for (const Front& f : fronts_) widest = std::max(widest, f.pivots + f.handed);
+  return widest;
+}
+
+bool StagedKkt::factor(const double* hessian, const double* jacobian, const Eigen::VectorXd& diagonal,
+                       const Eigen::VectorXd& row_weight) {
+  for (Front& f : fronts_) f.matrix.triangularView<Eigen::Lower>().setZero();
+  for (std::size_t k = 0; k < hessian_offset_.size(); ++k)
+    if (hessian_offset_[k] >= 0) fronts_[hessian_front_[k]].matrix.data()[hessian_offset_[k]] += hessian[k];
+  for (int j = 0; j < variable_count_; ++j)
+    if (pivot_front_[j] >= 0) fronts_[pivot_front_[j]].matrix(pivot_position_[j], pivot_position_[j]) += diagonal[j];
+  const int m = static_cast<int>(row_front_.size());
+  for (int r = 0; r < m; ++r) {
+    const double w = row_weight[r];
+    if (row_front_[r] < 0 || w == 0.0) continue;
+    Eigen::MatrixXd& F = fronts_[row_front_[r]].matrix;
+    for (int e = row_start_[r]; e < row_start_[r + 1]; ++e) {
+      const int ke = row_entry_[e];
+      const int pe = entry_position_[ke];
+      const double ve = w * jacobian[ke];
+      F(pe, pe) += ve * jacobian[ke];
+      for (int q = row_start_[r]; q < e; ++q) {
+        const int kq = row_entry_[q];
+        const int pq = entry_position_[kq];
+        const double v = ve * jacobian[kq];
+        if (pe == pq) F(pe, pe) += 2.0 * v;
+        else if (pe > pq) F(pe, pq) += v;
+        else F(pq, pe) += v;
+      }
+    }
+  }
+
+  for (std::size_t s = 0; s < fronts_.size(); ++s) {
+    Front& f = fronts_[s];
+    Eigen::MatrixXd& F = f.matrix;
+    const int p = f.pivots, r = f.handed;
+    if (p > 0) {
+      Eigen::Ref<Eigen::MatrixXd> A = F.topLeftCorner(p, p);
+      Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(A);
+      if (llt.info() != Eigen::Success) return false;
+      if (r > 0) {
+        auto W = F.bottomLeftCorner(r, p);
+        A.triangularView<Eigen::Lower>().transpose().solveInPlace<Eigen::OnTheRight>(W);
+        F.bottomRightCorner(r, r).selfadjointView<Eigen::Lower>().rankUpdate(W, -1.0);
+      }
+    }
+    if (s + 1 < fronts_.size() && r > 0) {
+      Eigen::MatrixXd& G = fronts_[s + 1].matrix;
+      for (int j = 0; j < r; ++j)
+        for (int i = j; i < r; ++i) {
+          const int a = f.next[i], b = f.next[j];
+          G(std::max(a, b), std::min(a, b)) += F(p + i, p + j);
+        }
+    }
+  }
+  return true;
+}
+
+void StagedKkt::solve(Eigen::VectorXd& b) {
+  for (Front& f : fronts_) {
+    f.work.setZero();
+    for (int i = 0; i < f.pivots; ++i) f.work[i] = b[f.variables[i]];
+  }
+  for (std::size_t s = 0; s < fronts_.size(); ++s) {
+    Front& f = fronts_[s];
+    const int p = f.pivots, r = f.handed;
+    auto y = f.work.head(p);
+    f.matrix.topLeftCorner(p, p).triangularView<Eigen::Lower>().solveInPlace(y);
+    if (r == 0) continue;
+    f.work.tail(r).noalias() -= f.matrix.bottomLeftCorner(r, p) * y;
+    if (s + 1 < fronts_.size())
+      for (int i = 0; i < r; ++i) fronts_[s + 1].work[f.next[i]] += f.work[p + i];
+  }
+  for (std::size_t s = fronts_.size(); s-- > 0;) {
+    Front& f = fronts_[s];
+    const int p = f.pivots, r = f.handed;
+    if (r > 0 && s + 1 < fronts_.size()) {
+      for (int i = 0; i < r; ++i) f.work[p + i] = fronts_[s + 1].work[f.next[i]];
+      f.work.head(p).noalias() -= f.matrix.bottomLeftCorner(r, p).transpose() * f.work.tail(r);
+    }
+    auto x = f.work.head(p);
+    f.matrix.topLeftCorner(p, p).triangularView<Eigen::Lower>().transpose().solveInPlace(x);
+  }
+  for (int j = 0; j < variable_count_; ++j)
+    b[j] = pivot_front_[j] >= 0 ? fronts_[pivot_front_[j]].work[pivot_position_[j]] : 0.0;
+}
+
+}  // namespace kleg
