@@ -34,6 +34,7 @@ constexpr int kMaxSoc = 4;
 // against the unregularized system removes it from the step.
 constexpr double kDualRegularization = 1e-9;
 constexpr int kMaxRefinements = 8;
+constexpr double kRefinementTolerance = 1e-10;  // relative to the right-hand side
 constexpr int kMaxRestorationIterations = 40;
 
 bool finite(double v) { return std::isfinite(v); }
@@ -74,7 +75,7 @@ class InteriorPoint {
     sizeN({&x_, &zl_, &zu_, &grad_, &dx_, &dzl_, &dzu_, &rx_, &sigma_x_, &diag_, &cond_, &xt_, &grad_t_, &res_x_,
            &corr_x_, &jty_, &xr_, &dr_});
     sizeM({&s_, &y_, &vl_, &vu_, &g_, &ds_, &dy_, &dvl_, &dvu_, &rs_, &rc_, &sigma_s_, &weight_, &st_, &gt_,
-           &res_c_, &corr_y_, &dtrue_, &soc_c_, &jdx_});
+           &res_c_, &corr_y_, &corr_c_, &dtrue_, &soc_c_, &jdx_});
     for (int k = 0; k < 7; ++k) saved_[k].setZero(k < 3 ? n_ : m_);
     jac_.assign(static_cast<std::size_t>(problem.jacobianPattern().nonZeros()), 0.0);
     hes_.assign(static_cast<std::size_t>(problem.hessianPattern().nonZeros()), 0.0);
@@ -167,7 +168,7 @@ class InteriorPoint {
   // The step and the Newton system.
   VectorXd dx_, ds_, dy_, dzl_, dzu_, dvl_, dvu_;
   VectorXd rx_, rs_, rc_, sigma_x_, sigma_s_, diag_, weight_, dtrue_, cond_, jty_, jdx_;
-  VectorXd res_x_, res_c_, corr_x_, corr_y_;
+  VectorXd res_x_, res_c_, corr_x_, corr_y_, corr_c_;
   VectorXd saved_[7];  // a step kept while second-order corrections are tried
   double delta_w_ = 0.0, delta_w_last_ = 0.0;
   // The trial point.
@@ -337,17 +338,19 @@ bool InteriorPoint::factorNewton(bool restoration) {
 }
 
 void InteriorPoint::solveReduced(const VectorXd& a, const VectorXd& b, VectorXd& u, VectorXd& v) {
-  // Condensed: M u = a + Jᵀ W b, v = W (J u − b).
-  const auto regularizedSolve = [&](const VectorXd& ra, const VectorXd& rb, VectorXd& su, VectorXd& sv) {
-    for (int r = 0; r < m_; ++r) jdx_[r] = weight_[r] * rb[r];
-    multiplyJacobianTransposed(jdx_, cond_);
+  // Condensed: M u = a + Jᵀ W b, v = W (J u − b); J u is left in jdx_.
+  const auto regularizedSolve = [&](const VectorXd& ra, const VectorXd& rb, VectorXd& su, VectorXd& sv,
+                                    VectorXd& jsu) {
+    for (int r = 0; r < m_; ++r) jsu[r] = weight_[r] * rb[r];
+    multiplyJacobianTransposed(jsu, cond_);
     for (int j = 0; j < n_; ++j) su[j] = fixed_[j] ? 0.0 : ra[j] + cond_[j];
     kkt_->solve(su);
-    multiplyJacobian(su, jdx_);
-    for (int r = 0; r < m_; ++r) sv[r] = weight_[r] * (jdx_[r] - rb[r]);
+    multiplyJacobian(su, jsu);
+    for (int r = 0; r < m_; ++r) sv[r] = weight_[r] * (jsu[r] - rb[r]);
   };
-  regularizedSolve(a, b, u, v);
-  // Refinement against the system with the true dual diagonal.
+  regularizedSolve(a, b, u, v, jdx_);
+  // Refinement against the system with the true dual diagonal, while the
+  // regularization still shows in the residual.
   const auto residualNorm = [&]() {
     multiplyHessian(u, res_x_);
     multiplyJacobianTransposed(v, cond_);
@@ -356,7 +359,6 @@ void InteriorPoint::solveReduced(const VectorXd& a, const VectorXd& b, VectorXd&
       res_x_[j] = fixed_[j] ? 0.0 : a[j] - res_x_[j] - diag_[j] * u[j] - cond_[j];
       worst = std::max(worst, std::abs(res_x_[j]));
     }
-    multiplyJacobian(u, jdx_);
     for (int r = 0; r < m_; ++r) {
       res_c_[r] = kind_[r] == RowKind::kFree ? 0.0 : b[r] - jdx_[r] + dtrue_[r] * v[r];
       worst = std::max(worst, std::abs(res_c_[r]));
@@ -365,10 +367,11 @@ void InteriorPoint::solveReduced(const VectorXd& a, const VectorXd& b, VectorXd&
   };
   const double scale = std::max({1.0, a.lpNorm<Eigen::Infinity>(), b.lpNorm<Eigen::Infinity>()});
   double norm = residualNorm();
-  for (int k = 0; k < kMaxRefinements && norm > 1e-12 * scale; ++k) {
-    regularizedSolve(res_x_, res_c_, corr_x_, corr_y_);
+  for (int k = 0; k < kMaxRefinements && norm > kRefinementTolerance * scale; ++k) {
+    regularizedSolve(res_x_, res_c_, corr_x_, corr_y_, corr_c_);
     u += corr_x_;
     v += corr_y_;
+    jdx_ += corr_c_;
     const double before = norm;
     norm = residualNorm();
     if (norm > 0.5 * before) break;  // singular rows: keep the regularized step

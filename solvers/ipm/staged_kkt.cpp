@@ -122,6 +122,19 @@ StagedKkt::StagedKkt(const Problem& problem, const std::vector<char>& fixed) : v
     ending[hi[j]].push_back(j);
     for (int s = lo[j]; s < hi[j]; ++s) going_on[s].push_back(j);
   }
+  // The variables of stage s + 1 that front s hands on are those its rows
+  // and Hessian entries touch; the others meet stage s nowhere.
+  std::vector<int> touched_by(static_cast<std::size_t>(n), -1);
+  const auto touch = [&](int j, int front) {
+    if (stage[j] == front + 1) touched_by[j] = front;
+  };
+  for (int r = 0; r < m; ++r)
+    if (row_front_[r] >= 0) rowColumns(r, [&](int j) { touch(j, row_front_[r]); });
+  for (int k = 0; k < hes.nonZeros(); ++k)
+    if (hessian_front_[k] >= 0) {
+      touch(hes.rows[k], hessian_front_[k]);
+      touch(hes.cols[k], hessian_front_[k]);
+    }
   fronts_.resize(static_cast<std::size_t>(stages));
   pivot_front_.assign(static_cast<std::size_t>(n), -1);
   pivot_position_.assign(static_cast<std::size_t>(n), -1);
@@ -130,7 +143,9 @@ StagedKkt::StagedKkt(const Problem& problem, const std::vector<char>& fixed) : v
     f.variables = in_stage[s];
     f.variables.insert(f.variables.end(), ending[s].begin(), ending[s].end());
     f.pivots = static_cast<int>(f.variables.size());
-    if (s + 1 < stages) f.variables.insert(f.variables.end(), in_stage[s + 1].begin(), in_stage[s + 1].end());
+    if (s + 1 < stages)
+      for (int j : in_stage[s + 1])
+        if (touched_by[j] == s) f.variables.push_back(j);
     f.variables.insert(f.variables.end(), going_on[s].begin(), going_on[s].end());
     f.handed = static_cast<int>(f.variables.size()) - f.pivots;
     const int size = f.pivots + f.handed;

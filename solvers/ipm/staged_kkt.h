@@ -8,7 +8,7 @@
 /// each row), factored along the stages of the Problem's StageMap as a chain
 /// of dense fronts. Front s pivots on the variables of stage s and on the
 /// coupling variables (footholds) that no later stage touches; what it does
-/// not pivot on — the variables of stage s + 1 and the coupling variables
+/// not pivot on — the variables of stage s + 1 it touches and the coupling variables
 /// still in use — it hands to front s + 1 as a Schur complement. The fronts'
 /// sizes depend on the number of legs and of footholds in use at once, not
 /// on the number of stages, so one factorization costs O(stages).
