@@ -1,0 +1,250 @@
+/// kleg-ipm: it reaches Ipopt's optimum on every example and on generated
+/// gaits of one to eight legs, restarts from its own primal-dual point,
+/// and its staged factorization solves the condensed Newton system exactly,
+/// with fronts as wide for a fine grid as for a coarse one — also where a
+/// row joins distant stages and a variable has no stage.
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "kleg/phases/gait_builder.h"
+#include "kleg/solvers/ipm/ipm_solver.h"
+#include "kleg/solvers/ipm/staged_kkt.h"
+#include "support/boxed_variables.h"
+#include "support/solver_fixtures.h"
+#include "support/test_scenarios.h"
+
+namespace kleg::test {
+namespace {
+
+constexpr double kRelativeObjective = 1e-6;
+/// The reference: Ipopt far inside the tolerance, so that its own stopping
+/// point (up to 1e-6 from the optimum at the scenarios' tolerance) does not
+/// count as a difference.
+constexpr double kReferenceTolerance = 1e-8;
+
+double ipoptOptimum(const Problem& problem, const SolverOptions& scenario_options) {
+  SolverOptions options = scenario_options;
+  options.tolerance = kReferenceTolerance;
+  const SolverResult reference = makeSolver("ipopt")->solve(problem, options);
+  EXPECT_TRUE(reference.converged()) << reference.brief();
+  return reference.objective;
+}
+
+void expectIpoptsOptimum(const PlanningProblem& pp) {
+  const SolverOptions options = quietOptions(pp);
+  const SolverResult result = makeSolver("kleg-ipm")->solve(pp.problem, options);
+  ASSERT_TRUE(result.converged()) << result.brief() << " | " << result.message;
+  EXPECT_LE(result.max_violation, options.tolerance);
+  const double optimum = ipoptOptimum(pp.problem, options);
+  EXPECT_NEAR(result.objective, optimum, kRelativeObjective * std::abs(optimum)) << result.brief();
+}
+
+std::string jumpPlugin() {
+  const std::string binary = KLEG_BINARY;
+  return binary.substr(0, binary.find_last_of('/')) + "/../plugins/libkleg_jump_phase.so";
+}
+
+TEST(IpmSolver, ReachesIpoptsOptimumOnEveryExample) {
+  loadPhasePlugin(jumpPlugin(), SourceLocation{"--plugin", 0});
+  int examples = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(KLEG_EXAMPLES_DIR)) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().filename().string());
+    auto scenario = std::make_shared<Scenario>(loadScenarioFile(entry.path().string(), {}));
+    expectIpoptsOptimum(assemble(scenario));
+    ++examples;
+  }
+  EXPECT_GE(examples, 16);
+}
+
+/// K legs on an ellipse around the body, each with room to step.
+std::string robotWithLegs(int K) {
+  std::string legs;
+  for (int leg = 0; leg < K; ++leg) {
+    const double angle = K == 1 ? 0.0 : 2.0 * M_PI * (leg + 0.5) / K;
+    const double x = K == 1 ? 0.0 : 0.3 * std::cos(angle), y = K == 1 ? 0.0 : 0.2 * std::sin(angle);
+    legs += "    - {name: L" + std::to_string(leg) + ", nominal: [" + std::to_string(x) + ", " + std::to_string(y) +
+            ", -0.4], range: [0.12, 0.08, 0.08]}\n";
+  }
+  return "robot:\n  mass: 20.0\n  nominal_height: 0.4\n  legs:\n" + legs;
+}
+
+TEST(IpmSolver, ReachesIpoptsOptimumOnGeneratedGaitsOfOneToEightLegs) {
+  for (int K = 1; K <= 8; ++K) {
+    // One leg hops; more legs walk the wave, even counts also alternate.
+    std::vector<std::string> patterns{K == 1 ? "{type: hop, cycles: 2, swing: 0.2, stance: 0.2, settle: 0.2}"
+                                             : "{type: wave, cycles: 1, swing: 0.1, stance: 0.0, settle: 0.1}"};
+    if (K % 2 == 0) patterns.push_back("{type: alternating, cycles: 2, swing: 0.15, stance: 0.0, settle: 0.1}");
+    for (const std::string& pattern : patterns) {
+      SCOPED_TRACE("K = " + std::to_string(K) + ", " + pattern);
+      const std::string yaml = robotWithLegs(K) + "task: {start: [0.0, 0.0], goal: [" + (K == 1 ? "0.0" : "0.15") +
+                               ", 0.0]}\ngait:\n  dt: 0.05\n  pattern: " + pattern + "\n";
+      expectIpoptsOptimum(problemFrom(yaml));
+    }
+  }
+}
+
+TEST(IpmSolver, RestartedFromItsOwnPointItConvergesAtOnceToTheSamePlan) {
+  const PlanningProblem pp = problemFrom(smallTrot(0.05));
+  const IpmSolver solver;
+  PrimalDualPoint end;
+  const SolverResult first = solver.solveFrom(pp.problem, quietOptions(pp), nullptr, &end);
+  ASSERT_TRUE(first.converged()) << first.brief();
+  ASSERT_EQ(end.x.size(), pp.problem.variableCount());
+  EXPECT_EQ(end.x, first.x);
+  const SolverResult again = solver.solveFrom(pp.problem, quietOptions(pp), &end, nullptr);
+  ASSERT_TRUE(again.converged()) << again.brief();
+  EXPECT_LE(again.iterations, 1);
+  EXPECT_LT(again.iterations, first.iterations);
+  EXPECT_NEAR(again.objective, first.objective, 1e-9 * std::abs(first.objective));
+}
+
+TEST(IpmSolver, AStartOfTheWrongSizeIsRefused) {
+  const PlanningProblem pp = problemFrom(smallTrot(0.1));
+  PrimalDualPoint start;
+  start.x = pp.problem.initialGuess();
+  const SolverResult result = IpmSolver().solveFrom(pp.problem, quietOptions(pp), &start, nullptr);
+  EXPECT_EQ(result.status, SolverStatus::kError);
+  EXPECT_NE(result.message.find("start point"), std::string::npos) << result.message;
+  EXPECT_EQ(result.iterations, 0);
+}
+
+/// Rows Σ a_k x_k + Σ b_k x_k² between bounds, written out term by term.
+class PolynomialRows : public ConstraintBlock {
+ public:
+  struct Term {
+    int row, col;
+    double linear, square;
+  };
+  PolynomialRows(std::vector<Term> terms, const std::vector<std::pair<double, double>>& bounds)
+      : ConstraintBlock("rows", static_cast<int>(bounds.size())), terms_(std::move(terms)) {
+    for (std::size_t r = 0; r < bounds.size(); ++r) lower_[r] = bounds[r].first, upper_[r] = bounds[r].second;
+  }
+  void values(const double* x, double* g) const override {
+    std::fill(g, g + rows(), 0.0);
+    for (const Term& t : terms_) g[t.row] += t.linear * x[t.col] + t.square * x[t.col] * x[t.col];
+  }
+  void jacobian(const double* x, SparseWriter& jacobian) const override {
+    for (const Term& t : terms_) jacobian.add(t.row, t.col, t.linear + 2.0 * t.square * x[t.col]);
+  }
+  void hessian(const double*, const double* multipliers, SparseWriter& hessian) const override {
+    for (const Term& t : terms_)
+      if (t.square != 0.0) hessian.add(t.col, t.col, 2.0 * t.square * multipliers[t.row]);
+  }
+
+ private:
+  std::vector<Term> terms_;
+};
+
+/// A chain of `stages` stages of two variables each, linked stage to stage,
+/// plus a row that joins the first stage to the last, a coupling variable
+/// over stages 2–5 and a variable of no stage.
+Problem chainProblem(int stages) {
+  const int n = 2 * stages + 2;
+  const int coupling = 2 * stages, stageless = 2 * stages + 1;
+  std::vector<PolynomialRows::Term> terms;
+  std::vector<std::pair<double, double>> bounds;
+  const auto row = [&](std::vector<PolynomialRows::Term> row_terms, double lo, double hi) {
+    for (auto& t : row_terms) t.row = static_cast<int>(bounds.size()), terms.push_back(t);
+    bounds.emplace_back(lo, hi);
+  };
+  for (int i = 0; i + 1 < stages; ++i)
+    row({{0, 2 * i + 2, 1.0, 0.0}, {0, 2 * i, -1.0, 0.0}, {0, 2 * i + 1, -0.1, 0.05}}, 0.0, 0.0);
+  for (int i = 0; i < stages; ++i) row({{0, 2 * i + 1, 1.0, 0.3}, {0, 2 * i, 0.2, 0.0}}, -1.0, 1.5);
+  row({{0, 0, 1.0, 0.0}, {0, 2 * (stages - 1), 1.0, 0.0}, {0, coupling, 1.0, 0.0}}, 1.0, 1.0);
+  for (int i = 2; i <= 5; ++i) row({{0, 2 * i + 1, 1.0, 0.0}, {0, coupling, -1.0, 0.0}}, -HUGE_VAL, 0.5);
+  row({{0, stageless, 1.0, 0.0}, {0, stages, -1.0, 0.0}}, 0.5, 0.5);
+  std::vector<std::unique_ptr<ConstraintBlock>> blocks;
+  blocks.push_back(std::make_unique<PolynomialRows>(terms, bounds));
+  QuadraticCost cost{"pull", CostTerm::kOther, 1.0, {}, {}};
+  for (int j = 0; j < n; ++j) {
+    const double target = std::sin(0.7 * j);
+    cost.addTracking(j, &target, 1);
+  }
+  Problem problem({boxedVariables("x", n)}, std::move(blocks), {cost});
+  StageMap map = StageMap::unknown(n, stages);
+  for (int i = 0; i < stages; ++i) map.spans[2 * i] = map.spans[2 * i + 1] = StageSpan{i, i};
+  map.spans[coupling] = StageSpan{2, 5};
+  problem.setStages(map);
+  return problem;
+}
+
+/// M = H + diag(d) + Jᵀ diag(w) J, dense, from the same values.
+Eigen::MatrixXd denseCondensed(const Problem& problem, const std::vector<double>& h, const std::vector<double>& j,
+                               const Eigen::VectorXd& d, const Eigen::VectorXd& w) {
+  const int n = problem.variableCount();
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(problem.constraintCount(), n), M = Eigen::MatrixXd::Zero(n, n);
+  for (int k = 0; k < problem.jacobianPattern().nonZeros(); ++k)
+    J(problem.jacobianPattern().rows[k], problem.jacobianPattern().cols[k]) += j[k];
+  for (int k = 0; k < problem.hessianPattern().nonZeros(); ++k) {
+    const int a = problem.hessianPattern().rows[k], b = problem.hessianPattern().cols[k];
+    M(a, b) += h[k];
+    if (a != b) M(b, a) += h[k];
+  }
+  M += d.asDiagonal();
+  M += J.transpose() * w.asDiagonal() * J;
+  return M;
+}
+
+void expectExactSolve(const Problem& problem) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  const int n = problem.variableCount(), m = problem.constraintCount();
+  std::vector<double> h(static_cast<std::size_t>(problem.hessianPattern().nonZeros())),
+      j(static_cast<std::size_t>(problem.jacobianPattern().nonZeros()));
+  for (double& v : h) v = uniform(random);
+  for (double& v : j) v = uniform(random);
+  Eigen::VectorXd d(n), w(m), b(n);
+  for (int k = 0; k < n; ++k) d[k] = 5.0 + uniform(random), b[k] = uniform(random);
+  for (int r = 0; r < m; ++r) w[r] = std::pow(10.0, 3.0 * (uniform(random) + 1.0));
+  StagedKkt kkt(problem, std::vector<char>(static_cast<std::size_t>(n), 0));
+  ASSERT_TRUE(kkt.factor(h.data(), j.data(), d, w));
+  const Eigen::MatrixXd M = denseCondensed(problem, h, j, d, w);
+  const Eigen::VectorXd expected = M.llt().solve(b);
+  Eigen::VectorXd x = b;
+  kkt.solve(x);
+  EXPECT_LE((x - expected).norm(), 1e-9 * expected.norm());
+  EXPECT_LE((M * x - b).norm(), 1e-9 * b.norm() * M.norm());
+
+  // An indefinite matrix is said to be one.
+  for (int k = 0; k < n; ++k) d[k] = -50.0;
+  EXPECT_FALSE(kkt.factor(h.data(), j.data(), d, Eigen::VectorXd::Zero(m)));
+}
+
+TEST(StagedKkt, SolvesTheCondensedSystemOfATrotExactly) { expectExactSolve(problemFrom(smallTrot(0.1)).problem); }
+
+TEST(StagedKkt, SolvesExactlyWhereARowJoinsDistantStagesAndAVariableHasNone) {
+  expectExactSolve(chainProblem(12));
+}
+
+TEST(StagedKkt, FrontsAreAsWideForAFineGridAsForACoarseOne) {
+  const auto widest = [](const Problem& problem) {
+    return StagedKkt(problem, std::vector<char>(static_cast<std::size_t>(problem.variableCount()), 0)).widestFront();
+  };
+  const PlanningProblem coarse = problemFrom(smallTrot(0.05)), fine = problemFrom(smallTrot(0.0125));
+  EXPECT_EQ(StagedKkt(fine.problem, std::vector<char>(fine.problem.variableCount(), 0)).frontCount(),
+            fine.layout.knot_count);
+  EXPECT_EQ(widest(coarse.problem), widest(fine.problem));
+  EXPECT_LT(widest(fine.problem), fine.problem.variableCount() / 20);
+  EXPECT_EQ(widest(chainProblem(12)), widest(chainProblem(48)));
+}
+
+TEST(IpmSolver, ReachesIpoptsOptimumWhereARowJoinsDistantStagesAndAVariableHasNone) {
+  const Problem problem = chainProblem(12);
+  SolverOptions options;
+  options.verbose = false;
+  const SolverResult result = makeSolver("kleg-ipm")->solve(problem, options);
+  ASSERT_TRUE(result.converged()) << result.brief() << " | " << result.message;
+  const double optimum = ipoptOptimum(problem, options);
+  EXPECT_NEAR(result.objective, optimum, kRelativeObjective * std::abs(optimum));
+}
+
+}  // namespace
+}  // namespace kleg::test
