@@ -1,10 +1,12 @@
-/// Benchmark of the Ipopt solve as the grid is refined:
-///   kleg_bench [SCENARIO.yaml] [--repeats R] [--solver NAME] [--dt a,b,c]
-/// For each Δt it prints the problem size and the medians over R solves of
-/// iterations, solve seconds, the share of the solve spent in kleg's own
-/// function evaluations, and seconds per knot (which should stay about
-/// constant if the solve grows linearly with the number of knots), then the
-/// exponent p of a least-squares fit solve ∝ knots^p over the grid.
+/// Benchmark of the solvers as the grid is refined, side by side in one run:
+///   kleg_bench [SCENARIO.yaml] [--repeats R] [--solver A,B,…] [--dt a,b,c] [--set key=value …]
+/// For each Δt and each solver (by default ipopt and kleg-ipm, those of them
+/// built) it prints the problem size and the medians over R solves of
+/// iterations, solve seconds, seconds per iteration, the share of the solve
+/// spent in kleg's own function evaluations, and seconds per knot (about
+/// constant if the solve grows linearly with the number of knots), then per
+/// solver the exponent p of a least-squares fit solve ∝ knots^p over the grid.
+/// The solvers take turns on every repeat, so a change of load hits both.
 
 #include <algorithm>
 #include <chrono>
@@ -58,49 +60,67 @@ double logLogSlope(const std::vector<double>& x, const std::vector<double>& y) {
 
 int main(int argc, char** argv) {
   std::string scenario_path = std::string(KLEG_EXAMPLES_DIR) + "/quadruped_trot.yaml";
-  std::string solver_name = kleg::SolverOptions{}.name;  // the library's default
+  std::vector<std::string> solver_names;
+  for (const std::string& name : {"ipopt", "kleg-ipm"})
+    for (const std::string& built : kleg::solverNames())
+      if (built == name) solver_names.push_back(name);
   std::vector<std::string> steps{"0.02", "0.01", "0.005", "0.0025"};
+  std::vector<std::string> overrides;
   int repeats = 5;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     if (arg == "--repeats" && a + 1 < argc) repeats = std::max(1, std::atoi(argv[++a]));
-    else if (arg == "--solver" && a + 1 < argc) solver_name = argv[++a];
+    else if (arg == "--solver" && a + 1 < argc) solver_names = split(argv[++a]);
     else if (arg == "--dt" && a + 1 < argc) steps = split(argv[++a]);
+    else if (arg == "--set" && a + 1 < argc) overrides.push_back(argv[++a]);
     else scenario_path = arg;
   }
+  std::vector<std::unique_ptr<kleg::Solver>> solvers;
+  std::string listed;
+  for (const std::string& name : solver_names) {
+    solvers.push_back(kleg::makeSolver(name));
+    if (!solvers.back()) {
+      std::fprintf(stderr, "unknown solver %s\n", name.c_str());
+      return 2;
+    }
+    listed += (listed.empty() ? "" : ", ") + name;
+  }
 
-  std::printf("kleg_bench %s, solver %s, medians of %d solves\n", scenario_path.c_str(), solver_name.c_str(), repeats);
-  std::printf("%8s %6s %8s %9s %6s %10s %10s %9s %12s %10s\n", "dt", "knots", "vars", "cons", "iter", "solve[s]",
-              "setup[s]", "eval[%]", "s/knot[us]", "status");
-  std::vector<double> knot_counts, solve_medians;
+  std::string set_text;
+  for (const std::string& o : overrides) set_text += " --set " + o;
+  std::printf("kleg_bench %s%s, solvers %s, medians of %d solves\n", scenario_path.c_str(), set_text.c_str(),
+              listed.c_str(), repeats);
+  std::printf("%8s %6s %8s %9s %10s %6s %10s %10s %9s %12s %10s\n", "dt", "knots", "vars", "cons", "solver", "iter",
+              "solve[s]", "iter[ms]", "eval[%]", "s/knot[us]", "status");
+  std::vector<double> knot_counts;
+  std::vector<std::vector<double>> solve_medians(solvers.size());
   for (const std::string& dt : steps) {
     try {
-      const auto setup_start = std::chrono::steady_clock::now();
-      auto scenario = std::make_shared<kleg::Scenario>(kleg::loadScenarioFile(scenario_path, {"gait.dt=" + dt}));
+      std::vector<std::string> sets = overrides;
+      sets.push_back("gait.dt=" + dt);
+      auto scenario = std::make_shared<kleg::Scenario>(kleg::loadScenarioFile(scenario_path, sets));
       const kleg::PlanningProblem pp = kleg::assemble(scenario);
-      const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start).count();
       kleg::SolverOptions options = scenario->solver;
       options.verbose = false;
-      const auto solver = kleg::makeSolver(solver_name);
-      if (!solver) {
-        std::fprintf(stderr, "unknown solver %s\n", solver_name.c_str());
-        return 2;
-      }
-      std::vector<double> seconds, iterations, shares;
-      std::string status;
-      for (int r = 0; r < repeats; ++r) {
-        const kleg::SolverResult result = solver->solve(pp.problem, options);
-        seconds.push_back(result.seconds);
-        iterations.push_back(result.iterations);
-        shares.push_back(100.0 * result.evaluation_seconds / std::max(result.seconds, 1e-12));
-        status = kleg::statusName(result.status);
-      }
+      std::vector<std::vector<double>> seconds(solvers.size()), iterations(solvers.size()), shares(solvers.size());
+      std::vector<std::string> status(solvers.size());
+      for (int r = 0; r < repeats; ++r)
+        for (std::size_t k = 0; k < solvers.size(); ++k) {
+          const kleg::SolverResult result = solvers[k]->solve(pp.problem, options);
+          seconds[k].push_back(result.seconds);
+          iterations[k].push_back(result.iterations);
+          shares[k].push_back(100.0 * result.evaluation_seconds / std::max(result.seconds, 1e-12));
+          status[k] = kleg::statusName(result.status);
+        }
       const int knots = pp.layout.knot_count;
       knot_counts.push_back(knots);
-      solve_medians.push_back(median(seconds));
-      std::printf("%8s %6d %8d %9d %6.0f %10.4f %10.4f %9.1f %12.1f %10s\n", dt.c_str(), knots,
-                  pp.problem.variableCount(), pp.problem.constraintCount(), median(iterations), median(seconds), setup,
-                  median(shares), 1e6 * median(seconds) / knots, status.c_str());
+      for (std::size_t k = 0; k < solvers.size(); ++k) {
+        const double solve = median(seconds[k]), iters = median(iterations[k]);
+        solve_medians[k].push_back(solve);
+        std::printf("%8s %6d %8d %9d %10s %6.0f %10.4f %10.3f %9.1f %12.1f %10s\n", dt.c_str(), knots,
+                    pp.problem.variableCount(), pp.problem.constraintCount(), solver_names[k].c_str(), iters, solve,
+                    1e3 * solve / std::max(iters, 1.0), median(shares[k]), 1e6 * solve / knots, status[k].c_str());
+      }
       std::fflush(stdout);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "dt %s: %s\n", dt.c_str(), e.what());
@@ -108,7 +128,8 @@ int main(int argc, char** argv) {
     }
   }
   if (knot_counts.size() >= 2 && knot_counts.front() != knot_counts.back())
-    std::printf("solve time grows as knots^%.2f (least-squares fit over %zu grids; 1 is linear)\n",
-                logLogSlope(knot_counts, solve_medians), knot_counts.size());
+    for (std::size_t k = 0; k < solvers.size(); ++k)
+      std::printf("%s: solve time grows as knots^%.2f (least-squares fit over %zu grids; 1 is linear)\n",
+                  solver_names[k].c_str(), logLogSlope(knot_counts, solve_medians[k]), knot_counts.size());
   return 0;
 }
