@@ -170,6 +170,14 @@ StagedKkt::StagedKkt(const Problem& problem, const std::vector<char>& fixed) : v
     if (row_front_[r] >= 0) rows_at[row_front_[r]].push_back(r);
   for (int k = 0; k < hes.nonZeros(); ++k)
     if (hessian_front_[k] >= 0) hessian_at[hessian_front_[k]].push_back(k);
+  front_rows_.assign(1, 0);
+  front_hessian_.assign(1, 0);
+  for (int s = 0; s < stages; ++s) {
+    rows_by_front_.insert(rows_by_front_.end(), rows_at[s].begin(), rows_at[s].end());
+    hessian_by_front_.insert(hessian_by_front_.end(), hessian_at[s].begin(), hessian_at[s].end());
+    front_rows_.push_back(static_cast<int>(rows_by_front_.size()));
+    front_hessian_.push_back(static_cast<int>(hessian_by_front_.size()));
+  }
   entry_position_.assign(static_cast<std::size_t>(jac.nonZeros()), -1);
   hessian_offset_.assign(static_cast<std::size_t>(hes.nonZeros()), -1);
   for (int s = 0; s < stages; ++s) {
@@ -200,36 +208,46 @@ int StagedKkt::widestFront() const {
 
 bool StagedKkt::factor(const double* hessian, const double* jacobian, const Eigen::VectorXd& diagonal,
                        const Eigen::VectorXd& row_weight) {
-  for (Front& f : fronts_) f.matrix.triangularView<Eigen::Lower>().setZero();
-  for (std::size_t k = 0; k < hessian_offset_.size(); ++k)
-    if (hessian_offset_[k] >= 0) fronts_[hessian_front_[k]].matrix.data()[hessian_offset_[k]] += hessian[k];
-  for (int j = 0; j < variable_count_; ++j)
-    if (pivot_front_[j] >= 0) fronts_[pivot_front_[j]].matrix(pivot_position_[j], pivot_position_[j]) += diagonal[j];
-  const int m = static_cast<int>(row_front_.size());
-  for (int r = 0; r < m; ++r) {
-    const double w = row_weight[r];
-    if (row_front_[r] < 0 || w == 0.0) continue;
-    Eigen::MatrixXd& F = fronts_[row_front_[r]].matrix;
-    for (int e = row_start_[r]; e < row_start_[r + 1]; ++e) {
-      const int ke = row_entry_[e];
-      const int pe = entry_position_[ke];
-      const double ve = w * jacobian[ke];
-      F(pe, pe) += ve * jacobian[ke];
-      for (int q = row_start_[r]; q < e; ++q) {
-        const int kq = row_entry_[q];
-        const int pq = entry_position_[kq];
-        const double v = ve * jacobian[kq];
-        if (pe == pq) F(pe, pe) += 2.0 * v;
-        else if (pe > pq) F(pe, pq) += v;
-        else F(pq, pe) += v;
-      }
-    }
-  }
-
+  // Front by front, each assembled, handed the previous Schur complement and
+  // factored while it is in cache.
   for (std::size_t s = 0; s < fronts_.size(); ++s) {
     Front& f = fronts_[s];
     Eigen::MatrixXd& F = f.matrix;
     const int p = f.pivots, r = f.handed;
+    F.triangularView<Eigen::Lower>().setZero();
+    for (int e = front_hessian_[s]; e < front_hessian_[s + 1]; ++e) {
+      const int k = hessian_by_front_[e];
+      F.data()[hessian_offset_[k]] += hessian[k];
+    }
+    for (int i = 0; i < p; ++i) F(i, i) += diagonal[f.variables[i]];
+    for (int e = front_rows_[s]; e < front_rows_[s + 1]; ++e) {
+      const int row = rows_by_front_[e];
+      const double w = row_weight[row];
+      if (w == 0.0) continue;
+      for (int a = row_start_[row]; a < row_start_[row + 1]; ++a) {
+        const int ka = row_entry_[a];
+        const int pa = entry_position_[ka];
+        const double va = w * jacobian[ka];
+        F(pa, pa) += va * jacobian[ka];
+        for (int b = row_start_[row]; b < a; ++b) {
+          const int kb = row_entry_[b];
+          const int pb = entry_position_[kb];
+          const double v = va * jacobian[kb];
+          if (pa == pb) F(pa, pa) += 2.0 * v;
+          else if (pa > pb) F(pa, pb) += v;
+          else F(pb, pa) += v;
+        }
+      }
+    }
+    if (s > 0) {
+      const Front& before = fronts_[s - 1];
+      const int bp = before.pivots, br = before.handed;
+      for (int j = 0; j < br; ++j)
+        for (int i = j; i < br; ++i) {
+          const int a = before.next[i], b = before.next[j];
+          F(std::max(a, b), std::min(a, b)) += before.matrix(bp + i, bp + j);
+        }
+    }
     if (p > 0) {
       Eigen::Ref<Eigen::MatrixXd> A = F.topLeftCorner(p, p);
       Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(A);
@@ -240,32 +258,24 @@ bool StagedKkt::factor(const double* hessian, const double* jacobian, const Eige
         F.bottomRightCorner(r, r).selfadjointView<Eigen::Lower>().rankUpdate(W, -1.0);
       }
     }
-    if (s + 1 < fronts_.size() && r > 0) {
-      Eigen::MatrixXd& G = fronts_[s + 1].matrix;
-      for (int j = 0; j < r; ++j)
-        for (int i = j; i < r; ++i) {
-          const int a = f.next[i], b = f.next[j];
-          G(std::max(a, b), std::min(a, b)) += F(p + i, p + j);
-        }
-    }
   }
   return true;
 }
 
 void StagedKkt::solve(Eigen::VectorXd& b) {
-  for (Front& f : fronts_) {
-    f.work.setZero();
-    for (int i = 0; i < f.pivots; ++i) f.work[i] = b[f.variables[i]];
-  }
   for (std::size_t s = 0; s < fronts_.size(); ++s) {
     Front& f = fronts_[s];
     const int p = f.pivots, r = f.handed;
+    for (int i = 0; i < p; ++i) f.work[i] = b[f.variables[i]];
+    f.work.tail(r).setZero();
+    if (s > 0) {
+      const Front& before = fronts_[s - 1];
+      for (int i = 0; i < before.handed; ++i) f.work[before.next[i]] += before.work[before.pivots + i];
+    }
     auto y = f.work.head(p);
     f.matrix.topLeftCorner(p, p).triangularView<Eigen::Lower>().solveInPlace(y);
     if (r == 0) continue;
     f.work.tail(r).noalias() -= f.matrix.bottomLeftCorner(r, p) * y;
-    if (s + 1 < fronts_.size())
-      for (int i = 0; i < r; ++i) fronts_[s + 1].work[f.next[i]] += f.work[p + i];
   }
   for (std::size_t s = fronts_.size(); s-- > 0;) {
     Front& f = fronts_[s];

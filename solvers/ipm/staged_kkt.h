@@ -64,6 +64,9 @@ class StagedKkt {
   std::vector<int> row_front_;                       // per row; −1: touches no free variable
   std::vector<int> entry_position_;                  // per Jacobian entry: position in its row's front; −1: fixed
   std::vector<int> pivot_front_, pivot_position_;    // per variable; −1: fixed
+  // Rows and Hessian entries in the order of their fronts: front s holds
+  // rows_by_front_[front_rows_[s] ...], hessian_by_front_[front_hessian_[s] ...].
+  std::vector<int> rows_by_front_, front_rows_, hessian_by_front_, front_hessian_;
   int variable_count_ = 0;
   int coupling_count_ = 0;
 };

@@ -184,28 +184,47 @@ def part_compare(kleg, quick):
     return "\n".join(head + rows) + "\n"
 
 
-def part_speed(bench, repeats):
-    result = run([bench, "--repeats", str(repeats)])
-    rows, slope = [], None
-    for line in result.stdout.splitlines():
+def bench_rows(output):
+    """The rows and the per-solver exponents of one kleg_bench run."""
+    rows, slopes = [], {}
+    for line in output.splitlines():
         cells = line.split()
-        if len(cells) == 10 and re.fullmatch(r"[0-9.]+", cells[0]):
-            dt, knots, variables, constraints, iterations, solve, _setup, share, per_knot, _status = cells
-            rows.append(
-                f"| {dt} | {knots} | {variables} | {constraints} | {iterations} | {float(solve):.3f} | {share} | "
-                f"{float(per_knot) / 1000:.2f} |"
-            )
-        found = re.search(r"knots\^([0-9.]+)", line)
+        if len(cells) == 11 and re.fullmatch(r"[0-9.]+", cells[0]):
+            keys = ["dt", "knots", "variables", "constraints", "solver", "iterations", "solve", "per_iteration",
+                    "share", "per_knot", "status"]
+            rows.append(dict(zip(keys, cells)))
+        found = re.search(r"^(\S+): solve time grows as knots\^([0-9.]+)", line)
         if found:
-            slope = found.group(1)
+            slopes[found.group(1)] = found.group(2)
+    return rows, slopes
+
+
+def part_speed(bench, repeats):
+    rows, slopes = bench_rows(run([bench, "--repeats", str(repeats)]).stdout)
+    wave, _ = bench_rows(
+        run([bench, os.path.join(ROOT, "examples", "octopod_alternating.yaml"), "--repeats", str(repeats),
+             "--dt", "0.02", "--set", "gait.pattern.type=wave"]).stdout)
     head = [
-        f"Medians of {repeats} solves on {machine_text()}:",
+        f"Medians of {repeats} solves on {machine_text()}, the solvers taking turns:",
         "",
-        "| dt | knots | variables | constraints | iterations | solve [s] | own evaluations [%] | per knot [ms] |",
-        "|---|---|---|---|---|---|---|---|",
+        "| dt | knots | variables | constraints | solver | iterations | solve [ms] | per iteration [ms] | own evaluations [%] |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
-    tail = ["", f"A least-squares fit solve ∝ knots^p over the grid gives p = {slope}."] if slope else []
-    return "\n".join(head + rows + tail) + "\n"
+    lines = [
+        f"| {r['dt']} | {r['knots']} | {r['variables']} | {r['constraints']} | {r['solver']} | {r['iterations']} | "
+        f"{1000 * float(r['solve']):.1f} | {float(r['per_iteration']):.2f} | {r['share']} |"
+        for r in rows
+    ]
+    tail = []
+    if slopes:
+        fits = ", ".join(f"{name} p = {p}" for name, p in slopes.items())
+        tail += ["", f"A least-squares fit solve ∝ knots^p over the grid gives {fits}."]
+    if wave:
+        each = ", ".join(
+            f"{r['solver']} {1000 * float(r['solve']):.1f} ms ({r['iterations']} iterations)" for r in wave)
+        tail += ["", f"The octopod wave (`octopod_alternating.yaml` with `gait.pattern.type=wave`, dt 0.02, "
+                 f"{wave[0]['knots']} knots, {wave[0]['variables']} variables): {each}."]
+    return "\n".join(head + lines + tail) + "\n"
 
 
 def main():
