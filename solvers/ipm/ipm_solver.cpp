@@ -635,6 +635,8 @@ BackendEnd InteriorPoint::run(const PrimalDualPoint* start, PrimalDualPoint* end
   theta_max_ = 1e4 * std::max(1.0, theta0);
   theta_min_ = 1e-4 * std::max(1.0, theta0);
   const double mu_min = options_.tolerance / 10.0;
+  // At most one filter entry per iteration: sized here, not in the loop.
+  filter_.reserve(static_cast<std::size_t>(std::min(options_.max_iterations, 100000)) + 2);
 
   for (;;) {
     if (!evaluateDerivatives()) return finish(SolverStatus::kError, "evaluation failed");

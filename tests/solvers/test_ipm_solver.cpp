@@ -7,7 +7,10 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -19,6 +22,18 @@
 #include "support/boxed_variables.h"
 #include "support/solver_fixtures.h"
 #include "support/test_scenarios.h"
+
+/// Every operator new of the process, counted: a solve that allocates in
+/// its iteration loop allocates more the more iterations it takes.
+std::atomic<long> g_allocations{0};
+
+void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace kleg::test {
 namespace {
@@ -104,6 +119,20 @@ TEST(IpmSolver, RestartedFromItsOwnPointItConvergesAtOnceToTheSamePlan) {
   EXPECT_LE(again.iterations, 1);
   EXPECT_LT(again.iterations, first.iterations);
   EXPECT_NEAR(again.objective, first.objective, 1e-9 * std::abs(first.objective));
+}
+
+TEST(IpmSolver, ItsIterationsAllocateNothing) {
+  const PlanningProblem pp = problemFrom(smallTrot(0.05));
+  const auto allocationsWithin = [&](int iterations) {
+    SolverOptions options = quietOptions(pp);
+    options.max_iterations = iterations;
+    const long before = g_allocations.load();
+    const SolverResult result = makeSolver("kleg-ipm")->solve(pp.problem, options);
+    EXPECT_EQ(result.iterations, iterations) << result.brief();
+    return g_allocations.load() - before;
+  };
+  allocationsWithin(1);  // what a first solve of the process sets up once
+  EXPECT_EQ(allocationsWithin(1), allocationsWithin(4));
 }
 
 TEST(IpmSolver, AStartOfTheWrongSizeIsRefused) {

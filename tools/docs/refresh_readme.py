@@ -153,12 +153,12 @@ def part_compare(kleg, quick):
     with tempfile.TemporaryDirectory() as tmp:
         for label, scenario, overrides in COMPARISONS:
             out = os.path.join(tmp, "compare")
-            solvers = "ipopt,ceres" if quick else "ipopt,nlopt-slsqp,ceres"
+            solvers = "ipopt,kleg-ipm,ceres" if quick else "ipopt,kleg-ipm,nlopt-slsqp,ceres"
             command = [kleg, "compare", scenario, "--solvers", solvers, "--out", out]
             for item in overrides:
                 command += ["--set", item]
             if "step_up" in scenario:
-                command[4] = "ipopt,ceres"  # the pass's problem is far beyond SLSQP's size limit
+                command[4] = "ipopt,kleg-ipm,ceres"  # the pass's problem is far beyond SLSQP's size limit
             run(command)
             with open(os.path.join(out, "compare.json")) as f:
                 records = json.load(f)
