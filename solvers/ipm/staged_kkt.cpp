@@ -184,8 +184,12 @@ StagedKkt::StagedKkt(const Problem& problem, const std::vector<char>& fixed) : v
     Front& f = fronts_[s];
     const int size = f.pivots + f.handed;
     enter(s);
-    for (int r : rows_at[s])
+    for (int r : rows_at[s]) {
       for (int e = row_start_[r]; e < row_start_[r + 1]; ++e) entry_position_[row_entry_[e]] = where[jac.cols[row_entry_[e]]];
+      // By rising position, so that each pair lands below the diagonal as it comes.
+      std::sort(row_entry_.begin() + row_start_[r], row_entry_.begin() + row_start_[r + 1],
+                [&](int a, int b) { return entry_position_[a] < entry_position_[b]; });
+    }
     for (int k : hessian_at[s]) {
       const int a = where[hes.rows[k]], b = where[hes.cols[k]];
       hessian_offset_[k] = std::max(a, b) + std::min(a, b) * size;
@@ -224,19 +228,14 @@ bool StagedKkt::factor(const double* hessian, const double* jacobian, const Eige
       const int row = rows_by_front_[e];
       const double w = row_weight[row];
       if (w == 0.0) continue;
+      // Entries by rising position, one per column (the pattern is unique):
+      // entry b after entry a lies below the diagonal in a's column.
       for (int a = row_start_[row]; a < row_start_[row + 1]; ++a) {
         const int ka = row_entry_[a];
-        const int pa = entry_position_[ka];
         const double va = w * jacobian[ka];
-        F(pa, pa) += va * jacobian[ka];
-        for (int b = row_start_[row]; b < a; ++b) {
-          const int kb = row_entry_[b];
-          const int pb = entry_position_[kb];
-          const double v = va * jacobian[kb];
-          if (pa == pb) F(pa, pa) += 2.0 * v;
-          else if (pa > pb) F(pa, pb) += v;
-          else F(pb, pa) += v;
-        }
+        double* column = F.data() + static_cast<Eigen::Index>(entry_position_[ka]) * F.rows();
+        column[entry_position_[ka]] += va * jacobian[ka];
+        for (int b = a + 1; b < row_start_[row + 1]; ++b) column[entry_position_[row_entry_[b]]] += va * jacobian[row_entry_[b]];
       }
     }
     if (s > 0) {
