@@ -34,7 +34,7 @@ constexpr int kMaxSoc = 4;
 // against the unregularized system removes it from the step.
 constexpr double kDualRegularization = 1e-9;
 constexpr int kMaxRefinements = 8;
-constexpr double kRefinementTolerance = 1e-10;  // relative to the right-hand side
+constexpr double kRefinementTolerance = 1e-8;  // relative to the right-hand side
 constexpr int kMaxRestorationIterations = 40;
 
 bool finite(double v) { return std::isfinite(v); }
@@ -72,9 +72,9 @@ class InteriorPoint {
     const auto sizeM = [&](std::initializer_list<VectorXd*> v) {
       for (VectorXd* p : v) p->setZero(m_);
     };
-    sizeN({&x_, &zl_, &zu_, &grad_, &dx_, &dzl_, &dzu_, &rx_, &sigma_x_, &diag_, &cond_, &xt_, &grad_t_, &res_x_,
+    sizeN({&x_, &zl_, &zu_, &grad_, &dx_, &dzl_, &dzu_, &rx_, &sigma_x_, &diag_, &cond_, &xt_, &res_x_,
            &corr_x_, &jty_, &xr_, &dr_});
-    sizeM({&s_, &y_, &vl_, &vu_, &g_, &ds_, &dy_, &dvl_, &dvu_, &rs_, &rc_, &sigma_s_, &weight_, &st_, &gt_,
+    sizeM({&y_kept_, &s_, &y_, &vl_, &vu_, &g_, &ds_, &dy_, &dvl_, &dvu_, &rs_, &rc_, &sigma_s_, &weight_, &st_, &gt_,
            &res_c_, &corr_y_, &corr_c_, &dtrue_, &soc_c_, &jdx_});
     for (int k = 0; k < 7; ++k) saved_[k].setZero(k < 3 ? n_ : m_);
     jac_.assign(static_cast<std::size_t>(problem.jacobianPattern().nonZeros()), 0.0);
@@ -172,10 +172,10 @@ class InteriorPoint {
   VectorXd saved_[7];  // a step kept while second-order corrections are tried
   double delta_w_ = 0.0, delta_w_last_ = 0.0;
   // The trial point.
-  VectorXd xt_, st_, gt_, grad_t_, soc_c_;
+  VectorXd xt_, st_, gt_, soc_c_;
   double ft_ = 0.0;
-  // Restoration's reference point and scaling.
-  VectorXd xr_, dr_;
+  // Restoration's reference point and scaling, and the multipliers it keeps.
+  VectorXd xr_, dr_, y_kept_;
   // The filter: pairs (θ, φ).
   std::vector<std::pair<double, double>> filter_;
   double theta_max_ = 0.0, theta_min_ = 0.0;
@@ -379,8 +379,8 @@ void InteriorPoint::solveReduced(const VectorXd& a, const VectorXd& b, VectorXd&
 }
 
 void InteriorPoint::computeStep(const VectorXd& c, bool restoration) {
-  // Right-hand sides of the reduced system [H + Σ, Jᵀ; J, −D] (dx, dy) = (−r_x, −r̃_c).
-  if (!restoration) multiplyJacobianTransposed(y_, jty_);
+  // Right-hand sides of the reduced system [H + Σ, Jᵀ; J, −D] (dx, dy) = (−r_x, −r̃_c);
+  // jty_ holds Jᵀy at the iterate.
   for (int j = 0; j < n_; ++j) {
     if (fixed_[j]) {
       rx_[j] = 0.0;
@@ -578,7 +578,7 @@ bool InteriorPoint::restore() {
   filter_.emplace_back((1.0 - kGammaTheta) * theta_start, barrierObjective(f_, x_, s_) - kGammaPhi * theta_start);
   xr_ = x_;
   for (int j = 0; j < n_; ++j) dr_[j] = std::min(1.0, 1.0 / std::max(std::abs(x_[j]), 1e-12));
-  VectorXd y_saved = y_;
+  y_kept_ = y_;
   for (int k = 0; k < kMaxRestorationIterations; ++k) {
     if (stopwatch_.seconds() > options_.time_limit) return false;
     if (!evaluate([&] { return problem_.jacobianValues(x_.data(), jac_.data()); })) return false;
@@ -594,7 +594,7 @@ bool InteriorPoint::restore() {
       const double theta_t = theta(gt_, st_);
       if (finite(theta_t) && finite(ft_) && theta_t <= (1.0 - 1e-4 * alpha) * theta0) {
         acceptTrial(alpha);
-        y_ = y_saved;
+        y_ = y_kept_;
         moved = true;
         break;
       }
@@ -620,7 +620,7 @@ BackendEnd InteriorPoint::run(const PrimalDualPoint* start, PrimalDualPoint* end
     }
     return BackendEnd{status, "kleg-ipm: " + std::move(message), iterations_, x_};
   };
-  if (!evaluatePoint(x_, f_, g_)) return finish(SolverStatus::kError, "evaluation failed at the start");
+  if (!evaluatePoint(x_, f_, g_)) return finish(SolverStatus::kError, "stopped at a failed evaluation");
   for (int r = 0; r < m_; ++r) {
     s_[r] = kind_[r] == RowKind::kInequality ? pushInside(g_[r], gl_[r], gu_[r]) : 0.0;
     vl_[r] = kind_[r] == RowKind::kInequality && finite(gl_[r]) ? mu_ / (s_[r] - gl_[r]) : 0.0;
@@ -639,7 +639,7 @@ BackendEnd InteriorPoint::run(const PrimalDualPoint* start, PrimalDualPoint* end
   filter_.reserve(static_cast<std::size_t>(std::min(options_.max_iterations, 100000)) + 2);
 
   for (;;) {
-    if (!evaluateDerivatives()) return finish(SolverStatus::kError, "evaluation failed");
+    if (!evaluateDerivatives()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
     multiplyJacobianTransposed(y_, jty_);
     Errors error = optimalityError(0.0);
     progress_.iteration({iterations_, f_, error.primal, error.dual, stopwatch_.seconds()});
@@ -658,7 +658,7 @@ BackendEnd InteriorPoint::run(const PrimalDualPoint* start, PrimalDualPoint* end
     }
 
     if (!evaluate([&] { return problem_.hessianValues(x_.data(), 1.0, y_.data(), hes_.data()); }))
-      return finish(SolverStatus::kError, "evaluation failed");
+      return finish(SolverStatus::kError, "stopped at a failed evaluation");
     if (!factorNewton(false)) return finish(SolverStatus::kError, "no regularization gives the Newton matrix its inertia");
     for (int r = 0; r < m_; ++r) soc_c_[r] = residual(r, g_, s_);
     computeStep(soc_c_, false);
@@ -671,13 +671,13 @@ BackendEnd InteriorPoint::run(const PrimalDualPoint* start, PrimalDualPoint* end
     }();
     if (tiny) {
       trialPoint(1.0, dx_, ds_);
-      if (!evaluatePoint(xt_, ft_, gt_)) return finish(SolverStatus::kError, "evaluation failed");
+      if (!evaluatePoint(xt_, ft_, gt_)) return finish(SolverStatus::kError, "stopped at a failed evaluation");
       acceptTrial(1.0);
       alpha = 1.0;
     } else if (!lineSearch(alpha)) {
-      if (failure_.failed()) return finish(SolverStatus::kError, "evaluation failed");
+      if (failure_.failed()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
       if (!restore()) {
-        if (failure_.failed()) return finish(SolverStatus::kError, "evaluation failed");
+        if (failure_.failed()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
         if (stopwatch_.seconds() > options_.time_limit)
           return finish(SolverStatus::kTimeLimit, "stopped at the wall-time limit");
         const bool infeasible = maxResidual(g_, s_) > options_.tolerance;
