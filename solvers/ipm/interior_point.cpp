@@ -1,0 +1,579 @@
+#include "kleg/solvers/ipm/interior_point.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace kleg {
+namespace {
+
+using Eigen::VectorXd;
+
+// The constants of Wächter & Biegler (2006), as Ipopt sets them.
+constexpr double kBoundPush = 1e-2;        // κ₁ = κ₂: how far inside its bounds a start is moved
+constexpr double kTauMin = 0.99;           // fraction to the boundary
+constexpr double kMuFactor = 0.2;          // κ_μ
+constexpr double kMuPower = 1.5;           // θ_μ
+constexpr double kBarrierTolFactor = 10.0; // κ_ε
+constexpr double kSigmaMax = 1e10;         // κ_Σ: bound multipliers stay within this of μ/slack
+constexpr double kGammaTheta = 1e-5, kGammaPhi = 1e-8;
+constexpr double kEta = 1e-4;              // Armijo
+constexpr double kSPhi = 2.3, kSTheta = 1.1, kDelta = 1.0;
+constexpr double kScaleMax = 100.0;        // s_max of the scaled optimality error
+constexpr int kMaxSoc = 4;
+// The dual regularization of the condensed system; iterative refinement
+// against the unregularized system removes it from the step.
+constexpr double kDualRegularization = 1e-9;
+constexpr int kMaxRefinements = 8;
+constexpr double kRefinementTolerance = 1e-8;  // relative to the right-hand side
+constexpr int kMaxRestorationIterations = 40;
+
+bool finite(double v) { return std::isfinite(v); }
+
+}  // namespace
+
+InteriorPoint::InteriorPoint(const Problem& problem, const SolverOptions& options, ProgressPrinter& progress, Stopwatch& stopwatch,
+              EvaluationFailure& failure)
+    : problem_(problem),
+      options_(options),
+      progress_(progress),
+      stopwatch_(stopwatch),
+      failure_(failure),
+      n_(problem.variableCount()),
+      m_(problem.constraintCount()),
+      xl_(problem.variableLower()),
+      xu_(problem.variableUpper()),
+      gl_(problem.constraintLower()),
+      gu_(problem.constraintUpper()),
+      fixed_(static_cast<std::size_t>(n_), 0),
+      kind_(static_cast<std::size_t>(m_), RowKind::kFree) {
+  for (int j = 0; j < n_; ++j) fixed_[j] = xl_[j] == xu_[j];
+  for (int r = 0; r < m_; ++r) {
+    if (gl_[r] == gu_[r]) kind_[r] = RowKind::kEquality;
+    else if (finite(gl_[r]) || finite(gu_[r])) kind_[r] = RowKind::kInequality;
+  }
+  kkt_ = std::make_unique<StagedKkt>(problem, fixed_);
+  const auto sizeN = [&](std::initializer_list<VectorXd*> v) {
+    for (VectorXd* p : v) p->setZero(n_);
+  };
+  const auto sizeM = [&](std::initializer_list<VectorXd*> v) {
+    for (VectorXd* p : v) p->setZero(m_);
+  };
+  sizeN({&x_, &zl_, &zu_, &grad_, &dx_, &dzl_, &dzu_, &rx_, &sigma_x_, &diag_, &cond_, &xt_, &res_x_,
+         &corr_x_, &jty_, &xr_, &dr_});
+  sizeM({&y_kept_, &s_, &y_, &vl_, &vu_, &g_, &ds_, &dy_, &dvl_, &dvu_, &rs_, &rc_, &sigma_s_, &weight_, &st_, &gt_,
+         &res_c_, &corr_y_, &corr_c_, &dtrue_, &soc_c_, &jdx_});
+  for (int k = 0; k < 7; ++k) saved_[k].setZero(k < 3 ? n_ : m_);
+  jac_.assign(static_cast<std::size_t>(problem.jacobianPattern().nonZeros()), 0.0);
+  hes_.assign(static_cast<std::size_t>(problem.hessianPattern().nonZeros()), 0.0);
+}
+
+double InteriorPoint::pushInside(double v, double lo, double hi) const {
+  const bool has_lo = finite(lo), has_hi = finite(hi);
+  if (has_lo && has_hi) {
+    const double pl = std::min(kBoundPush * std::max(1.0, std::abs(lo)), kBoundPush * (hi - lo));
+    const double pu = std::min(kBoundPush * std::max(1.0, std::abs(hi)), kBoundPush * (hi - lo));
+    return std::clamp(v, lo + pl, hi - pu);
+  }
+  if (has_lo) return std::max(v, lo + kBoundPush * std::max(1.0, std::abs(lo)));
+  if (has_hi) return std::min(v, hi - kBoundPush * std::max(1.0, std::abs(hi)));
+  return v;
+}
+
+void InteriorPoint::initialize(const PrimalDualPoint* start) {
+  x_ = start ? start->x : problem_.initialGuess();
+  mu_ = start ? std::max(start->barrier, options_.tolerance / 10.0) : 1e-2;
+  tau_ = std::max(kTauMin, 1.0 - mu_);
+  for (int j = 0; j < n_; ++j) x_[j] = fixed_[j] ? xl_[j] : pushInside(x_[j], xl_[j], xu_[j]);
+  for (int j = 0; j < n_; ++j) {
+    // On the central path, z = μ / slack, unless the start brings its own.
+    zl_[j] = !fixed_[j] && finite(xl_[j]) ? mu_ / (x_[j] - xl_[j]) : 0.0;
+    zu_[j] = !fixed_[j] && finite(xu_[j]) ? mu_ / (xu_[j] - x_[j]) : 0.0;
+    if (start) {
+      if (zl_[j] > 0.0) zl_[j] = std::max(start->lower_multipliers[j], 1e-3 * zl_[j]);
+      if (zu_[j] > 0.0) zu_[j] = std::max(start->upper_multipliers[j], 1e-3 * zu_[j]);
+    }
+  }
+  y_.setZero();
+  if (start) y_ = start->row_multipliers;
+}
+
+double InteriorPoint::theta(const VectorXd& g, const VectorXd& s) const {
+  double sum = 0.0;
+  for (int r = 0; r < m_; ++r) sum += std::abs(residual(r, g, s));
+  return sum;
+}
+
+double InteriorPoint::maxResidual(const VectorXd& g, const VectorXd& s) const {
+  double worst = 0.0;
+  for (int r = 0; r < m_; ++r) worst = std::max(worst, std::abs(residual(r, g, s)));
+  return worst;
+}
+
+double InteriorPoint::barrierObjective(double f, const VectorXd& x, const VectorXd& s) const {
+  double phi = f;
+  for (int j = 0; j < n_; ++j) {
+    if (fixed_[j]) continue;
+    if (finite(xl_[j])) phi -= mu_ * std::log(x[j] - xl_[j]);
+    if (finite(xu_[j])) phi -= mu_ * std::log(xu_[j] - x[j]);
+  }
+  for (int r = 0; r < m_; ++r) {
+    if (kind_[r] != RowKind::kInequality) continue;
+    if (finite(gl_[r])) phi -= mu_ * std::log(s[r] - gl_[r]);
+    if (finite(gu_[r])) phi -= mu_ * std::log(gu_[r] - s[r]);
+  }
+  return phi;
+}
+
+void InteriorPoint::multiplyJacobianTransposed(const VectorXd& v, VectorXd& out) const {
+  const SparsityPattern& p = problem_.jacobianPattern();
+  out.setZero();
+  for (int k = 0; k < p.nonZeros(); ++k) out[p.cols[k]] += jac_[k] * v[p.rows[k]];
+  for (int j = 0; j < n_; ++j)
+    if (fixed_[j]) out[j] = 0.0;
+}
+
+void InteriorPoint::multiplyJacobian(const VectorXd& v, VectorXd& out) const {
+  const SparsityPattern& p = problem_.jacobianPattern();
+  out.setZero();
+  for (int k = 0; k < p.nonZeros(); ++k)
+    if (!fixed_[p.cols[k]]) out[p.rows[k]] += jac_[k] * v[p.cols[k]];
+}
+
+void InteriorPoint::multiplyHessian(const VectorXd& v, VectorXd& out) const {
+  const SparsityPattern& p = problem_.hessianPattern();
+  out.setZero();
+  for (int k = 0; k < p.nonZeros(); ++k) {
+    const int a = p.rows[k], b = p.cols[k];
+    if (fixed_[a] || fixed_[b]) continue;
+    out[a] += hes_[k] * v[b];
+    if (a != b) out[b] += hes_[k] * v[a];
+  }
+}
+
+InteriorPoint::Errors InteriorPoint::optimalityError(double mu) const {
+  Errors e;
+  double multipliers = 0.0;
+  int count = 0;
+  for (int j = 0; j < n_; ++j) {
+    if (fixed_[j]) continue;
+    e.dual = std::max(e.dual, std::abs(grad_[j] + jty_[j] - zl_[j] + zu_[j]));
+    if (finite(xl_[j])) e.complementarity = std::max(e.complementarity, std::abs((x_[j] - xl_[j]) * zl_[j] - mu));
+    if (finite(xu_[j])) e.complementarity = std::max(e.complementarity, std::abs((xu_[j] - x_[j]) * zu_[j] - mu));
+    multipliers += zl_[j] + zu_[j];
+    ++count;
+  }
+  for (int r = 0; r < m_; ++r) {
+    multipliers += std::abs(y_[r]);
+    ++count;
+    if (kind_[r] != RowKind::kInequality) continue;
+    e.dual = std::max(e.dual, std::abs(-y_[r] - vl_[r] + vu_[r]));
+    if (finite(gl_[r])) e.complementarity = std::max(e.complementarity, std::abs((s_[r] - gl_[r]) * vl_[r] - mu));
+    if (finite(gu_[r])) e.complementarity = std::max(e.complementarity, std::abs((gu_[r] - s_[r]) * vu_[r] - mu));
+    multipliers += vl_[r] + vu_[r];
+  }
+  e.primal = maxResidual(g_, s_);
+  const double sd = std::max(kScaleMax, multipliers / std::max(1, count)) / kScaleMax;
+  e.scaled = std::max({e.dual / sd, e.primal, e.complementarity / sd});
+  return e;
+}
+
+bool InteriorPoint::factorNewton(bool restoration) {
+  for (int j = 0; j < n_; ++j) {
+    double sigma = 0.0;
+    if (!fixed_[j]) {
+      if (finite(xl_[j])) sigma += zl_[j] / (x_[j] - xl_[j]);
+      if (finite(xu_[j])) sigma += zu_[j] / (xu_[j] - x_[j]);
+      if (restoration) sigma += std::sqrt(mu_) * dr_[j] * dr_[j];
+    }
+    sigma_x_[j] = sigma;
+  }
+  for (int r = 0; r < m_; ++r) {
+    double sigma = 0.0;
+    if (kind_[r] == RowKind::kInequality) {
+      if (finite(gl_[r])) sigma += vl_[r] / (s_[r] - gl_[r]);
+      if (finite(gu_[r])) sigma += vu_[r] / (gu_[r] - s_[r]);
+    }
+    sigma_s_[r] = sigma;
+  }
+  const double* hessian = hes_.data();
+  if (restoration) std::fill(hes_.begin(), hes_.end(), 0.0);
+  const auto attempt = [&](double delta) {
+    delta_w_ = delta;
+    for (int j = 0; j < n_; ++j) diag_[j] = sigma_x_[j] + delta;
+    for (int r = 0; r < m_; ++r) {
+      switch (kind_[r]) {
+        case RowKind::kEquality: dtrue_[r] = 0.0; break;
+        case RowKind::kInequality: dtrue_[r] = 1.0 / (sigma_s_[r] + delta); break;
+        default: dtrue_[r] = std::numeric_limits<double>::infinity(); break;
+      }
+      weight_[r] = kind_[r] == RowKind::kFree ? 0.0 : 1.0 / (dtrue_[r] + kDualRegularization);
+    }
+    return kkt_->factor(hessian, jac_.data(), diag_, weight_);
+  };
+  if (attempt(0.0)) return true;
+  double delta = delta_w_last_ == 0.0 ? 1e-4 : std::max(1e-20, delta_w_last_ / 3.0);
+  while (delta < 1e40) {
+    if (attempt(delta)) {
+      delta_w_last_ = delta;
+      return true;
+    }
+    delta *= delta_w_last_ == 0.0 ? 100.0 : 8.0;
+  }
+  return false;
+}
+
+void InteriorPoint::solveReduced(const VectorXd& a, const VectorXd& b, VectorXd& u, VectorXd& v) {
+  // Condensed: M u = a + Jᵀ W b, v = W (J u − b); J u is left in jdx_.
+  const auto regularizedSolve = [&](const VectorXd& ra, const VectorXd& rb, VectorXd& su, VectorXd& sv,
+                                    VectorXd& jsu) {
+    for (int r = 0; r < m_; ++r) jsu[r] = weight_[r] * rb[r];
+    multiplyJacobianTransposed(jsu, cond_);
+    for (int j = 0; j < n_; ++j) su[j] = fixed_[j] ? 0.0 : ra[j] + cond_[j];
+    kkt_->solve(su);
+    multiplyJacobian(su, jsu);
+    for (int r = 0; r < m_; ++r) sv[r] = weight_[r] * (jsu[r] - rb[r]);
+  };
+  regularizedSolve(a, b, u, v, jdx_);
+  // Refinement against the system with the true dual diagonal, while the
+  // regularization still shows in the residual.
+  const auto residualNorm = [&]() {
+    multiplyHessian(u, res_x_);
+    multiplyJacobianTransposed(v, cond_);
+    double worst = 0.0;
+    for (int j = 0; j < n_; ++j) {
+      res_x_[j] = fixed_[j] ? 0.0 : a[j] - res_x_[j] - diag_[j] * u[j] - cond_[j];
+      worst = std::max(worst, std::abs(res_x_[j]));
+    }
+    for (int r = 0; r < m_; ++r) {
+      res_c_[r] = kind_[r] == RowKind::kFree ? 0.0 : b[r] - jdx_[r] + dtrue_[r] * v[r];
+      worst = std::max(worst, std::abs(res_c_[r]));
+    }
+    return worst;
+  };
+  const double scale = std::max({1.0, a.lpNorm<Eigen::Infinity>(), b.lpNorm<Eigen::Infinity>()});
+  double norm = residualNorm();
+  for (int k = 0; k < kMaxRefinements && norm > kRefinementTolerance * scale; ++k) {
+    regularizedSolve(res_x_, res_c_, corr_x_, corr_y_, corr_c_);
+    u += corr_x_;
+    v += corr_y_;
+    jdx_ += corr_c_;
+    const double before = norm;
+    norm = residualNorm();
+    if (norm > 0.5 * before) break;  // singular rows: keep the regularized step
+  }
+}
+
+void InteriorPoint::computeStep(const VectorXd& c, bool restoration) {
+  // Right-hand sides of the reduced system [H + Σ, Jᵀ; J, −D] (dx, dy) = (−r_x, −r̃_c);
+  // jty_ holds Jᵀy at the iterate.
+  for (int j = 0; j < n_; ++j) {
+    if (fixed_[j]) {
+      rx_[j] = 0.0;
+      continue;
+    }
+    double r = restoration ? std::sqrt(mu_) * dr_[j] * dr_[j] * (x_[j] - xr_[j]) : grad_[j] + jty_[j];
+    if (finite(xl_[j])) r -= mu_ / (x_[j] - xl_[j]);
+    if (finite(xu_[j])) r += mu_ / (xu_[j] - x_[j]);
+    rx_[j] = -r;
+  }
+  for (int r = 0; r < m_; ++r) {
+    rs_[r] = 0.0;
+    rc_[r] = 0.0;
+    if (kind_[r] == RowKind::kFree) continue;
+    if (kind_[r] == RowKind::kInequality) {
+      double rs = restoration ? 0.0 : -y_[r];
+      if (finite(gl_[r])) rs -= mu_ / (s_[r] - gl_[r]);
+      if (finite(gu_[r])) rs += mu_ / (gu_[r] - s_[r]);
+      rs_[r] = rs;
+      rc_[r] = -(c[r] + rs / (sigma_s_[r] + delta_w_));
+    } else {
+      rc_[r] = -c[r];
+    }
+  }
+  solveReduced(rx_, rc_, dx_, dy_);
+  for (int r = 0; r < m_; ++r)
+    ds_[r] = kind_[r] == RowKind::kInequality ? (dy_[r] - rs_[r]) / (sigma_s_[r] + delta_w_) : 0.0;
+  for (int j = 0; j < n_; ++j) {
+    dzl_[j] = dzu_[j] = 0.0;
+    if (fixed_[j]) continue;
+    if (finite(xl_[j])) dzl_[j] = (mu_ - zl_[j] * (x_[j] - xl_[j]) - zl_[j] * dx_[j]) / (x_[j] - xl_[j]);
+    if (finite(xu_[j])) dzu_[j] = (mu_ - zu_[j] * (xu_[j] - x_[j]) + zu_[j] * dx_[j]) / (xu_[j] - x_[j]);
+  }
+  for (int r = 0; r < m_; ++r) {
+    dvl_[r] = dvu_[r] = 0.0;
+    if (kind_[r] != RowKind::kInequality) continue;
+    if (finite(gl_[r])) dvl_[r] = (mu_ - vl_[r] * (s_[r] - gl_[r]) - vl_[r] * ds_[r]) / (s_[r] - gl_[r]);
+    if (finite(gu_[r])) dvu_[r] = (mu_ - vu_[r] * (gu_[r] - s_[r]) + vu_[r] * ds_[r]) / (gu_[r] - s_[r]);
+  }
+}
+
+double InteriorPoint::fractionToBoundary(double tau) const {
+  double alpha = 1.0;
+  const auto limit = [&](double gap, double step) {
+    if (step < 0.0) alpha = std::min(alpha, -tau * gap / step);
+  };
+  for (int j = 0; j < n_; ++j) {
+    if (fixed_[j]) continue;
+    if (finite(xl_[j])) limit(x_[j] - xl_[j], dx_[j]);
+    if (finite(xu_[j])) limit(xu_[j] - x_[j], -dx_[j]);
+  }
+  for (int r = 0; r < m_; ++r) {
+    if (kind_[r] != RowKind::kInequality) continue;
+    if (finite(gl_[r])) limit(s_[r] - gl_[r], ds_[r]);
+    if (finite(gu_[r])) limit(gu_[r] - s_[r], -ds_[r]);
+  }
+  return alpha;
+}
+
+double InteriorPoint::dualFractionToBoundary(double tau) const {
+  double alpha = 1.0;
+  const auto limit = [&](double z, double dz) {
+    if (dz < 0.0 && z > 0.0) alpha = std::min(alpha, -tau * z / dz);
+  };
+  for (int j = 0; j < n_; ++j) {
+    limit(zl_[j], dzl_[j]);
+    limit(zu_[j], dzu_[j]);
+  }
+  for (int r = 0; r < m_; ++r) {
+    limit(vl_[r], dvl_[r]);
+    limit(vu_[r], dvu_[r]);
+  }
+  return alpha;
+}
+
+void InteriorPoint::trialPoint(double alpha, const VectorXd& dx, const VectorXd& ds) {
+  xt_ = x_ + alpha * dx;
+  st_ = s_ + alpha * ds;
+}
+
+bool InteriorPoint::filterAccepts(double theta, double phi) const {
+  if (theta > theta_max_) return false;
+  for (const auto& [ft, fp] : filter_)
+    if (theta >= ft && phi >= fp) return false;
+  return true;
+}
+
+void InteriorPoint::acceptTrial(double alpha) {
+  const double alpha_z = dualFractionToBoundary(tau_);
+  x_.swap(xt_);
+  s_.swap(st_);
+  g_.swap(gt_);
+  f_ = ft_;
+  y_ += alpha * dy_;
+  zl_ += alpha_z * dzl_;
+  zu_ += alpha_z * dzu_;
+  vl_ += alpha_z * dvl_;
+  vu_ += alpha_z * dvu_;
+  // Keep each bound multiplier within κ_Σ of μ / slack.
+  const auto safeguard = [&](double& z, double gap) {
+    z = std::clamp(z, mu_ / (kSigmaMax * gap), kSigmaMax * mu_ / gap);
+  };
+  for (int j = 0; j < n_; ++j) {
+    if (fixed_[j]) continue;
+    if (finite(xl_[j])) safeguard(zl_[j], x_[j] - xl_[j]);
+    if (finite(xu_[j])) safeguard(zu_[j], xu_[j] - x_[j]);
+  }
+  for (int r = 0; r < m_; ++r) {
+    if (kind_[r] != RowKind::kInequality) continue;
+    if (finite(gl_[r])) safeguard(vl_[r], s_[r] - gl_[r]);
+    if (finite(gu_[r])) safeguard(vu_[r], gu_[r] - s_[r]);
+  }
+}
+
+bool InteriorPoint::lineSearch(double& alpha_taken) {
+  const double theta0 = theta(g_, s_);
+  const double phi0 = barrierObjective(f_, x_, s_);
+  // ∇φᵀd: the barrier objective's slope along the step.
+  double slope = 0.0;
+  for (int j = 0; j < n_; ++j) {
+    if (fixed_[j]) continue;
+    double d = grad_[j];
+    if (finite(xl_[j])) d -= mu_ / (x_[j] - xl_[j]);
+    if (finite(xu_[j])) d += mu_ / (xu_[j] - x_[j]);
+    slope += d * dx_[j];
+  }
+  for (int r = 0; r < m_; ++r) {
+    if (kind_[r] != RowKind::kInequality) continue;
+    double d = 0.0;
+    if (finite(gl_[r])) d -= mu_ / (s_[r] - gl_[r]);
+    if (finite(gu_[r])) d += mu_ / (gu_[r] - s_[r]);
+    slope += d * ds_[r];
+  }
+  const double alpha_max = fractionToBoundary(tau_);
+  double alpha_min = 0.05 * kGammaTheta;
+  if (slope < 0.0)
+    alpha_min = 0.05 * std::min({kGammaTheta, kGammaPhi * theta0 / -slope,
+                                 kDelta * std::pow(theta0, kSTheta) / std::pow(-slope, kSPhi)});
+  const auto accepted = [&](double alpha, double theta_t, double phi_t, bool& f_type) {
+    if (!filterAccepts(theta_t, phi_t)) return false;
+    f_type = slope < 0.0 && theta0 <= theta_min_ &&
+             alpha * std::pow(-slope, kSPhi) > kDelta * std::pow(theta0, kSTheta);
+    if (f_type) return phi_t <= phi0 + kEta * alpha * slope;
+    return theta_t <= (1.0 - kGammaTheta) * theta0 || phi_t <= phi0 - kGammaPhi * theta0;
+  };
+  const auto augmentFilter = [&](bool f_type) {
+    if (!f_type) filter_.emplace_back((1.0 - kGammaTheta) * theta0, phi0 - kGammaPhi * theta0);
+  };
+
+  for (double alpha = alpha_max; alpha >= alpha_min; alpha *= 0.5) {
+    trialPoint(alpha, dx_, ds_);
+    if (!evaluatePoint(xt_, ft_, gt_)) return false;
+    const double theta_t = theta(gt_, st_);
+    const double phi_t = barrierObjective(ft_, xt_, st_);
+    bool f_type = false;
+    if (finite(phi_t) && finite(theta_t) && accepted(alpha, theta_t, phi_t, f_type)) {
+      augmentFilter(f_type);
+      acceptTrial(alpha);
+      alpha_taken = alpha;
+      return true;
+    }
+    // Second-order correction: the full step was rejected while it raised θ.
+    if (alpha == alpha_max && finite(theta_t) && theta_t >= theta0) {
+      saveStep();
+      for (int r = 0; r < m_; ++r) soc_c_[r] = alpha * residual(r, g_, s_) + residual(r, gt_, st_);
+      double theta_soc_old = theta_t, theta_soc = theta_t;
+      for (int p = 0; p < kMaxSoc && (p == 0 || theta_soc <= 0.99 * theta_soc_old); ++p) {
+        computeStep(soc_c_, false);
+        const double alpha_soc = fractionToBoundary(tau_);
+        trialPoint(alpha_soc, dx_, ds_);
+        if (!evaluatePoint(xt_, ft_, gt_)) return false;
+        theta_soc_old = theta_soc;
+        theta_soc = theta(gt_, st_);
+        const double phi_soc = barrierObjective(ft_, xt_, st_);
+        if (finite(phi_soc) && finite(theta_soc) && accepted(alpha, theta_soc, phi_soc, f_type)) {
+          augmentFilter(f_type);
+          acceptTrial(alpha_soc);
+          alpha_taken = alpha_soc;
+          return true;
+        }
+        for (int r = 0; r < m_; ++r) soc_c_[r] = alpha_soc * soc_c_[r] + residual(r, gt_, st_);
+      }
+      restoreStep();
+    }
+  }
+  alpha_taken = 0.0;
+  return false;
+}
+
+bool InteriorPoint::restore() {
+  // Minimize θ by regularized Gauss-Newton steps that keep the barrier on
+  // the bounds and stay near the point where the line search failed, until
+  // the original filter accepts a point with θ well reduced.
+  const double theta_start = theta(g_, s_);
+  filter_.emplace_back((1.0 - kGammaTheta) * theta_start, barrierObjective(f_, x_, s_) - kGammaPhi * theta_start);
+  xr_ = x_;
+  for (int j = 0; j < n_; ++j) dr_[j] = std::min(1.0, 1.0 / std::max(std::abs(x_[j]), 1e-12));
+  y_kept_ = y_;
+  for (int k = 0; k < kMaxRestorationIterations; ++k) {
+    if (stopwatch_.seconds() > options_.time_limit) return false;
+    if (!evaluate([&] { return problem_.jacobianValues(x_.data(), jac_.data()); })) return false;
+    if (!factorNewton(true)) return false;
+    for (int r = 0; r < m_; ++r) soc_c_[r] = residual(r, g_, s_);
+    computeStep(soc_c_, true);
+    const double theta0 = theta(g_, s_);
+    const double alpha_max = fractionToBoundary(tau_);
+    bool moved = false;
+    for (double alpha = alpha_max; alpha > 1e-8; alpha *= 0.5) {
+      trialPoint(alpha, dx_, ds_);
+      if (!evaluatePoint(xt_, ft_, gt_)) return false;
+      const double theta_t = theta(gt_, st_);
+      if (finite(theta_t) && finite(ft_) && theta_t <= (1.0 - 1e-4 * alpha) * theta0) {
+        acceptTrial(alpha);
+        y_ = y_kept_;
+        moved = true;
+        break;
+      }
+    }
+    ++iterations_;
+    if (!moved) return false;
+    const double theta_now = theta(g_, s_);
+    if (theta_now <= 0.9 * theta_start && filterAccepts(theta_now, barrierObjective(f_, x_, s_))) return true;
+    if (theta_now <= 1e-2 * options_.tolerance) return true;
+  }
+  return false;
+}
+
+BackendEnd InteriorPoint::run(const PrimalDualPoint* start, PrimalDualPoint* end) {
+  initialize(start);
+  const auto finish = [&](SolverStatus status, std::string message) {
+    if (end) {
+      end->x = x_;
+      end->row_multipliers = y_;
+      end->lower_multipliers = zl_;
+      end->upper_multipliers = zu_;
+      end->barrier = mu_;
+    }
+    return BackendEnd{status, "kleg-ipm: " + std::move(message), iterations_, x_};
+  };
+  if (!evaluatePoint(x_, f_, g_)) return finish(SolverStatus::kError, "stopped at a failed evaluation");
+  for (int r = 0; r < m_; ++r) {
+    s_[r] = kind_[r] == RowKind::kInequality ? pushInside(g_[r], gl_[r], gu_[r]) : 0.0;
+    vl_[r] = kind_[r] == RowKind::kInequality && finite(gl_[r]) ? mu_ / (s_[r] - gl_[r]) : 0.0;
+    vu_[r] = kind_[r] == RowKind::kInequality && finite(gu_[r]) ? mu_ / (gu_[r] - s_[r]) : 0.0;
+    if (start && kind_[r] == RowKind::kInequality) {
+      // The row multiplier of a start is −v_L + v_U of its slack.
+      if (start->row_multipliers[r] < 0.0 && vl_[r] > 0.0) vl_[r] = std::max(vl_[r], -start->row_multipliers[r]);
+      if (start->row_multipliers[r] > 0.0 && vu_[r] > 0.0) vu_[r] = std::max(vu_[r], start->row_multipliers[r]);
+    }
+  }
+  const double theta0 = theta(g_, s_);
+  theta_max_ = 1e4 * std::max(1.0, theta0);
+  theta_min_ = 1e-4 * std::max(1.0, theta0);
+  const double mu_min = options_.tolerance / 10.0;
+  // At most one filter entry per iteration: sized here, not in the loop.
+  filter_.reserve(static_cast<std::size_t>(std::min(options_.max_iterations, 100000)) + 2);
+
+  for (;;) {
+    if (!evaluateDerivatives()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
+    multiplyJacobianTransposed(y_, jty_);
+    Errors error = optimalityError(0.0);
+    progress_.iteration({iterations_, f_, error.primal, error.dual, stopwatch_.seconds()});
+    if (error.scaled <= options_.tolerance && error.primal <= options_.tolerance)
+      return finish(SolverStatus::kConverged, "optimal solution found");
+    if (iterations_ >= options_.max_iterations)
+      return finish(SolverStatus::kMaxIterations, "maximum number of iterations exceeded");
+    if (stopwatch_.seconds() > options_.time_limit)
+      return finish(SolverStatus::kTimeLimit, "stopped at the wall-time limit");
+
+    // Monotone barrier update (Fiacco–McCormick).
+    while (mu_ > mu_min && optimalityError(mu_).scaled <= kBarrierTolFactor * mu_) {
+      mu_ = std::max(mu_min, std::min(kMuFactor * mu_, std::pow(mu_, kMuPower)));
+      tau_ = std::max(kTauMin, 1.0 - mu_);
+      filter_.clear();
+    }
+
+    if (!evaluate([&] { return problem_.hessianValues(x_.data(), 1.0, y_.data(), hes_.data()); }))
+      return finish(SolverStatus::kError, "stopped at a failed evaluation");
+    if (!factorNewton(false)) return finish(SolverStatus::kError, "no regularization gives the Newton matrix its inertia");
+    for (int r = 0; r < m_; ++r) soc_c_[r] = residual(r, g_, s_);
+    computeStep(soc_c_, false);
+
+    double alpha = 0.0;
+    const bool tiny = [&] {
+      for (int j = 0; j < n_; ++j)
+        if (std::abs(dx_[j]) > 10.0 * std::numeric_limits<double>::epsilon() * (1.0 + std::abs(x_[j]))) return false;
+      return true;
+    }();
+    if (tiny) {
+      trialPoint(1.0, dx_, ds_);
+      if (!evaluatePoint(xt_, ft_, gt_)) return finish(SolverStatus::kError, "stopped at a failed evaluation");
+      acceptTrial(1.0);
+      alpha = 1.0;
+    } else if (!lineSearch(alpha)) {
+      if (failure_.failed()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
+      if (!restore()) {
+        if (failure_.failed()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
+        if (stopwatch_.seconds() > options_.time_limit)
+          return finish(SolverStatus::kTimeLimit, "stopped at the wall-time limit");
+        const bool infeasible = maxResidual(g_, s_) > options_.tolerance;
+        return finish(infeasible ? SolverStatus::kInfeasible : SolverStatus::kError,
+                      infeasible ? "converged to a point of local infeasibility" : "restoration failed");
+      }
+      continue;
+    }
+    ++iterations_;
+  }
+}
+
+}  // namespace kleg

@@ -1,0 +1,134 @@
+#pragma once
+/// The interior point method of kleg-ipm on one Problem: the iterate, its
+/// derivatives and the method's workspace, all sized when it is made, and
+/// run() for the iterations (docs/solvers.md). The adapter, IpmSolver,
+/// wraps it in the common result record.
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "kleg/solvers/evaluation_failure.h"
+#include "kleg/solvers/ipm/ipm_solver.h"
+#include "kleg/solvers/ipm/staged_kkt.h"
+#include "kleg/solvers/progress.h"
+#include "kleg/solvers/result_tail.h"
+#include "kleg/solvers/stopwatch.h"
+
+namespace kleg {
+
+/// How the method sees a row of g: an equality, an inequality with a
+/// slack, or a row free on both sides that it leaves out.
+enum class RowKind { kEquality, kInequality, kFree };
+
+/// One solve of the method; run() once.
+class InteriorPoint {
+ public:
+  InteriorPoint(const Problem& problem, const SolverOptions& options, ProgressPrinter& progress, Stopwatch& stopwatch,
+                EvaluationFailure& failure);
+
+  /// Runs the method from `start` (or the Problem's initial guess).
+  BackendEnd run(const PrimalDualPoint* start, PrimalDualPoint* end);
+
+ private:
+  // Evaluations, each recorded; false stops the solve.
+  template <typename Evaluate>
+  bool evaluate(Evaluate&& evaluation) {
+    return failure_.record(stopwatch_.time(evaluation));
+  }
+  bool evaluatePoint(const Eigen::VectorXd& x, double& f, Eigen::VectorXd& g) {
+    return evaluate([&] { return problem_.objective(x.data(), &f); }) &&
+           evaluate([&] { return problem_.constraints(x.data(), g.data()); });
+  }
+  bool evaluateDerivatives() {
+    return evaluate([&] { return problem_.objectiveGradient(x_.data(), grad_.data()); }) &&
+           evaluate([&] { return problem_.jacobianValues(x_.data(), jac_.data()); });
+  }
+
+  void initialize(const PrimalDualPoint* start);
+  double pushInside(double v, double lo, double hi) const;
+  /// c(x, s): g − bound on equality rows, g − s on inequality rows.
+  double residual(int r, const Eigen::VectorXd& g, const Eigen::VectorXd& s) const {
+    switch (kind_[r]) {
+      case RowKind::kEquality: return g[r] - gl_[r];
+      case RowKind::kInequality: return g[r] - s[r];
+      default: return 0.0;
+    }
+  }
+  double theta(const Eigen::VectorXd& g, const Eigen::VectorXd& s) const;
+  double maxResidual(const Eigen::VectorXd& g, const Eigen::VectorXd& s) const;
+  double barrierObjective(double f, const Eigen::VectorXd& x, const Eigen::VectorXd& s) const;
+  void multiplyJacobianTransposed(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
+  void multiplyJacobian(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
+  void multiplyHessian(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
+
+  struct Errors {
+    double dual = 0.0, primal = 0.0, complementarity = 0.0, scaled = 0.0;
+  };
+  Errors optimalityError(double mu) const;
+
+  /// Factors the Newton matrix at the current iterate with the smallest
+  /// regularization that gives it the right inertia; `restoration` replaces
+  /// the Hessian by the proximity term.
+  bool factorNewton(bool restoration);
+  /// Solves the reduced system for the right-hand sides (a, b), refining
+  /// against the unregularized system; results in (u, v).
+  void solveReduced(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Eigen::VectorXd& u, Eigen::VectorXd& v);
+  /// The step (dx, ds, dy, dz, dv) for the barrier μ, the rows' residuals
+  /// taken from `c` (c(x, s) itself, or the second-order corrected one).
+  void computeStep(const Eigen::VectorXd& c, bool restoration);
+  double fractionToBoundary(double tau) const;
+  double dualFractionToBoundary(double tau) const;
+  void trialPoint(double alpha, const Eigen::VectorXd& dx, const Eigen::VectorXd& ds);
+  bool filterAccepts(double theta, double phi) const;
+  /// Backtracking filter line search; false when the step fell below α_min.
+  bool lineSearch(double& alpha_taken);
+  /// Feasibility restoration; false when it could not reduce θ.
+  bool restore();
+  void acceptTrial(double alpha);
+  void saveStep() {
+    saved_[0] = dx_, saved_[1] = dzl_, saved_[2] = dzu_;
+    saved_[3] = ds_, saved_[4] = dy_, saved_[5] = dvl_, saved_[6] = dvu_;
+  }
+  void restoreStep() {
+    dx_ = saved_[0], dzl_ = saved_[1], dzu_ = saved_[2];
+    ds_ = saved_[3], dy_ = saved_[4], dvl_ = saved_[5], dvu_ = saved_[6];
+  }
+
+  const Problem& problem_;
+  const SolverOptions& options_;
+  ProgressPrinter& progress_;
+  Stopwatch& stopwatch_;
+  EvaluationFailure& failure_;
+  const int n_, m_;
+  const Eigen::VectorXd &xl_, &xu_, &gl_, &gu_;
+  std::vector<char> fixed_;
+  std::vector<RowKind> kind_;
+  std::unique_ptr<StagedKkt> kkt_;
+
+  // The iterate.
+  Eigen::VectorXd x_, s_, y_, zl_, zu_, vl_, vu_;
+  double f_ = 0.0, mu_ = 1e-2, tau_ = 0.99;  // set by initialize()
+  Eigen::VectorXd grad_, g_;
+  std::vector<double> jac_, hes_;
+  // The step and the Newton system.
+  Eigen::VectorXd dx_, ds_, dy_, dzl_, dzu_, dvl_, dvu_;
+  Eigen::VectorXd rx_, rs_, rc_, sigma_x_, sigma_s_, diag_, weight_, dtrue_, cond_, jty_, jdx_;
+  Eigen::VectorXd res_x_, res_c_, corr_x_, corr_y_, corr_c_;
+  Eigen::VectorXd saved_[7];  // a step kept while second-order corrections are tried
+  double delta_w_ = 0.0, delta_w_last_ = 0.0;
+  // The trial point.
+  Eigen::VectorXd xt_, st_, gt_, soc_c_;
+  double ft_ = 0.0;
+  // Restoration's reference point and scaling, and the multipliers it keeps.
+  Eigen::VectorXd xr_, dr_, y_kept_;
+  // The filter: pairs (θ, φ).
+  std::vector<std::pair<double, double>> filter_;
+  double theta_max_ = 0.0, theta_min_ = 0.0;
+  int iterations_ = 0;
+};
+
+
+}  // namespace kleg
