@@ -149,13 +149,17 @@ StagedKkt::StagedKkt(const Problem& problem, const std::vector<char>& fixed) : v
     f.variables.insert(f.variables.end(), going_on[s].begin(), going_on[s].end());
     f.handed = static_cast<int>(f.variables.size()) - f.pivots;
     const int size = f.pivots + f.handed;
-    f.matrix.setZero(size, size);
+    f.matrix.setZero(size, f.pivots);
     f.work.setZero(size);
     for (int i = 0; i < f.pivots; ++i) {
       pivot_front_[f.variables[i]] = s;
       pivot_position_[f.variables[i]] = i;
     }
   }
+
+  int widest_handed = 0;
+  for (const Front& f : fronts_) widest_handed = std::max(widest_handed, f.handed);
+  for (auto& schur : schur_) schur.assign(static_cast<std::size_t>(widest_handed) * widest_handed, 0.0);
 
   // Positions, with a scratch map of the current front.
   std::vector<int> where(static_cast<std::size_t>(n), -1);
@@ -192,7 +196,8 @@ StagedKkt::StagedKkt(const Problem& problem, const std::vector<char>& fixed) : v
     }
     for (int k : hessian_at[s]) {
       const int a = where[hes.rows[k]], b = where[hes.cols[k]];
-      hessian_offset_[k] = std::max(a, b) + std::min(a, b) * size;
+      const int hi = std::max(a, b), lo = std::min(a, b);
+      hessian_offset_[k] = lo < f.pivots ? hi + lo * size : size * f.pivots + (hi - f.pivots) + (lo - f.pivots) * f.handed;
     }
     leave(s);
     if (s + 1 < stages) {
@@ -210,20 +215,36 @@ int StagedKkt::widestFront() const {
   return widest;
 }
 
+namespace {
+
+/// Entry (a, b), a ≥ b, of a front held as K = its first p columns and S
+/// the r × r block after them.
+double& frontEntry(Eigen::MatrixXd& K, Eigen::Map<Eigen::MatrixXd>& S, int p, int a, int b) {
+  return b < p ? K(a, b) : S(a - p, b - p);
+}
+
+}  // namespace
+
 bool StagedKkt::factor(const double* hessian, const double* jacobian, const Eigen::VectorXd& diagonal,
                        const Eigen::VectorXd& row_weight) {
   // Front by front, each assembled, handed the previous Schur complement and
   // factored while it is in cache.
+  int current = 0;
   for (std::size_t s = 0; s < fronts_.size(); ++s) {
     Front& f = fronts_[s];
-    Eigen::MatrixXd& F = f.matrix;
+    Eigen::MatrixXd& K = f.matrix;
     const int p = f.pivots, r = f.handed;
-    F.triangularView<Eigen::Lower>().setZero();
+    const Eigen::Index k_size = K.size();
+    Eigen::Map<Eigen::MatrixXd> S(schur_[current].data(), r, r);
+    K.setZero();
+    S.triangularView<Eigen::Lower>().setZero();
     for (int e = front_hessian_[s]; e < front_hessian_[s + 1]; ++e) {
       const int k = hessian_by_front_[e];
-      F.data()[hessian_offset_[k]] += hessian[k];
+      const Eigen::Index offset = hessian_offset_[k];
+      if (offset < k_size) K.data()[offset] += hessian[k];
+      else S.data()[offset - k_size] += hessian[k];
     }
-    for (int i = 0; i < p; ++i) F(i, i) += diagonal[f.variables[i]];
+    for (int i = 0; i < p; ++i) K(i, i) += diagonal[f.variables[i]];
     for (int e = front_rows_[s]; e < front_rows_[s + 1]; ++e) {
       const int row = rows_by_front_[e];
       const double w = row_weight[row];
@@ -232,31 +253,39 @@ bool StagedKkt::factor(const double* hessian, const double* jacobian, const Eige
       // entry b after entry a lies below the diagonal in a's column.
       for (int a = row_start_[row]; a < row_start_[row + 1]; ++a) {
         const int ka = row_entry_[a];
+        const int pa = entry_position_[ka];
         const double va = w * jacobian[ka];
-        double* column = F.data() + static_cast<Eigen::Index>(entry_position_[ka]) * F.rows();
-        column[entry_position_[ka]] += va * jacobian[ka];
-        for (int b = a + 1; b < row_start_[row + 1]; ++b) column[entry_position_[row_entry_[b]]] += va * jacobian[row_entry_[b]];
+        // Column pa of K, or column pa − p of S with its rows shifted by p.
+        const bool in_k = pa < p;
+        double* column = in_k ? K.data() + static_cast<Eigen::Index>(pa) * K.rows()
+                              : S.data() + static_cast<Eigen::Index>(pa - p) * r;
+        const int shift = in_k ? 0 : p;
+        column[pa - shift] += va * jacobian[ka];
+        for (int b = a + 1; b < row_start_[row + 1]; ++b)
+          column[entry_position_[row_entry_[b]] - shift] += va * jacobian[row_entry_[b]];
       }
     }
     if (s > 0) {
       const Front& before = fronts_[s - 1];
-      const int bp = before.pivots, br = before.handed;
+      const int br = before.handed;
+      const Eigen::Map<const Eigen::MatrixXd> handed(schur_[1 - current].data(), br, br);
       for (int j = 0; j < br; ++j)
         for (int i = j; i < br; ++i) {
           const int a = before.next[i], b = before.next[j];
-          F(std::max(a, b), std::min(a, b)) += before.matrix(bp + i, bp + j);
+          frontEntry(K, S, p, std::max(a, b), std::min(a, b)) += handed(i, j);
         }
     }
     if (p > 0) {
-      Eigen::Ref<Eigen::MatrixXd> A = F.topLeftCorner(p, p);
+      Eigen::Ref<Eigen::MatrixXd> A = K.topRows(p);
       Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(A);
       if (llt.info() != Eigen::Success) return false;
       if (r > 0) {
-        auto W = F.bottomLeftCorner(r, p);
+        auto W = K.bottomRows(r);
         A.triangularView<Eigen::Lower>().transpose().solveInPlace<Eigen::OnTheRight>(W);
-        F.bottomRightCorner(r, r).selfadjointView<Eigen::Lower>().rankUpdate(W, -1.0);
+        S.selfadjointView<Eigen::Lower>().rankUpdate(W, -1.0);
       }
     }
+    current = 1 - current;
   }
   return true;
 }
@@ -272,19 +301,19 @@ void StagedKkt::solve(Eigen::VectorXd& b) {
       for (int i = 0; i < before.handed; ++i) f.work[before.next[i]] += before.work[before.pivots + i];
     }
     auto y = f.work.head(p);
-    f.matrix.topLeftCorner(p, p).triangularView<Eigen::Lower>().solveInPlace(y);
+    f.matrix.topRows(p).triangularView<Eigen::Lower>().solveInPlace(y);
     if (r == 0) continue;
-    f.work.tail(r).noalias() -= f.matrix.bottomLeftCorner(r, p) * y;
+    f.work.tail(r).noalias() -= f.matrix.bottomRows(r) * y;
   }
   for (std::size_t s = fronts_.size(); s-- > 0;) {
     Front& f = fronts_[s];
     const int p = f.pivots, r = f.handed;
     if (r > 0 && s + 1 < fronts_.size()) {
       for (int i = 0; i < r; ++i) f.work[p + i] = fronts_[s + 1].work[f.next[i]];
-      f.work.head(p).noalias() -= f.matrix.bottomLeftCorner(r, p).transpose() * f.work.tail(r);
+      f.work.head(p).noalias() -= f.matrix.bottomRows(r).transpose() * f.work.tail(r);
     }
     auto x = f.work.head(p);
-    f.matrix.topLeftCorner(p, p).triangularView<Eigen::Lower>().transpose().solveInPlace(x);
+    f.matrix.topRows(p).triangularView<Eigen::Lower>().transpose().solveInPlace(x);
   }
   for (int j = 0; j < variable_count_; ++j)
     b[j] = pivot_front_[j] >= 0 ? fronts_[pivot_front_[j]].work[pivot_position_[j]] : 0.0;

@@ -53,12 +53,13 @@ class StagedKkt {
     int handed = 0;                 ///< r: handed to the next front
     std::vector<int> variables;     ///< global index of each of the p + r positions
     std::vector<int> next;          ///< position in the next front of each handed position
-    Eigen::MatrixXd matrix;         ///< (p + r)², lower triangle: [L 0; W S] after factoring
+    Eigen::MatrixXd matrix;         ///< (p + r) × p: [L; W] after factoring (S lives in a scratch)
     Eigen::VectorXd work;
   };
 
   std::vector<Front> fronts_;
-  // Destinations of the assembly: front and column-major offset in its matrix.
+  // Destinations of the assembly: front and column-major offset in its
+  // (p + r)² matrix [K | S], K its first p columns, S the r × r rest.
   std::vector<int> hessian_front_, hessian_offset_;  // per Hessian entry; −1: left out
   std::vector<int> row_start_, row_entry_;           // Jacobian entries of row r: row_entry_[row_start_[r] ...]
   std::vector<int> row_front_;                       // per row; −1: touches no free variable
@@ -67,6 +68,8 @@ class StagedKkt {
   // Rows and Hessian entries in the order of their fronts: front s holds
   // rows_by_front_[front_rows_[s] ...], hessian_by_front_[front_hessian_[s] ...].
   std::vector<int> rows_by_front_, front_rows_, hessian_by_front_, front_hessian_;
+  // The Schur complement being built and the one handed on: r × r each.
+  std::vector<double> schur_[2];
   int variable_count_ = 0;
   int coupling_count_ = 0;
 };
