@@ -33,11 +33,15 @@ void* operator new(std::size_t size) {
   throw std::bad_alloc();
 }
 // operator new above takes its memory from malloc, so free is its match.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 namespace kleg::test {
 namespace {
