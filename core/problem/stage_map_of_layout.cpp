@@ -12,10 +12,11 @@ StageMap stageMapOf(const Layout& layout, int variable_count) {
     for (int a = 0; a < size && index + a < variable_count; ++a)
       map.spans[static_cast<std::size_t>(index + a)] = StageSpan{first, last};
   };
+  // A state a model leaves out has a negative offset in the layout.
   for (int i = 0; i < layout.knot_count; ++i) {
-    place(layout.comIndex(i), 3, i, i);
-    place(layout.linMomIndex(i), 3, i, i);
-    place(layout.angMomIndex(i), 3, i, i);
+    if (layout.com >= 0) place(layout.comIndex(i), 3, i, i);
+    if (layout.lin_mom >= 0) place(layout.linMomIndex(i), 3, i, i);
+    if (layout.ang_mom >= 0) place(layout.angMomIndex(i), 3, i, i);
     if (layout.orientation >= 0) place(layout.orientationIndex(i), 3, i, i);
   }
   for (int i = 0; i < layout.interval_count; ++i)
