@@ -9,6 +9,7 @@ Scenario loadScenario(const ConfigNode& root) {
   for (std::size_t i = 0; i < scenario.plugins.size(); ++i) loadPhasePlugin(scenario.plugins[i], root["plugins"][i]);
   scenario.gait = buildGait(root["gait"], scenario.robot);
   checkPushesAct(scenario);
+  checkMovingStart(scenario);
   return scenario;
 }
 

@@ -304,6 +304,16 @@ void ConfigNode::allowOnly(const std::vector<std::string>& allowed) const {
   }
 }
 
+std::vector<std::string> ConfigNode::keys() const {
+  if (!isMap()) fail("must be a mapping");
+  std::vector<std::string> names;
+  for (const auto& entry : yaml(node_)) {
+    if (!entry.first.IsScalar()) throw InputError(where(), key_, "keys must be plain names");
+    names.push_back(entry.first.Scalar());
+  }
+  return names;
+}
+
 std::size_t ConfigNode::size() const {
   if (!isSequence()) fail("must be a list");
   return yaml(node_).size();

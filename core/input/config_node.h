@@ -49,6 +49,8 @@ class ConfigNode {
   // Mappings.
   /// Whether the key is written, even without a value.
   bool has(const std::string& name) const;
+  /// The keys of a mapping, in the order written.
+  std::vector<std::string> keys() const;
   /// The child; an error when it is missing or has no value (at its own line).
   ConfigNode operator[](const std::string& name) const;
   /// Rejects any key not in `allowed`.

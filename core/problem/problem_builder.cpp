@@ -1,5 +1,7 @@
 #include "kleg/core/problem/problem_builder.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "kleg/core/blocks/com_corridor_constraint.h"
@@ -31,6 +33,17 @@ const T* entry(const std::vector<std::optional<T>>& list, std::size_t i) {
 
 }  // namespace
 
+Window planWindow(const Scenario& s) {
+  const int N = s.gait.intervalCount();
+  Window window;
+  window.first = std::clamp(static_cast<int>(std::lround(s.task.start_time / s.gait.dt)), 0, N);
+  window.end = N;
+  if (s.task.end_time < kInfinity)
+    window.end = std::clamp(static_cast<int>(std::lround(s.task.end_time / s.gait.dt)), window.first, N);
+  window.reaches_end = window.end == N;
+  return window;
+}
+
 Seed straightLineSeed(const Scenario& scenario) {
   Seed seed;
   seed.path = std::make_shared<MinimumJerkPath>(scenario.startCom(), scenario.goalCom(),
@@ -43,7 +56,8 @@ ProblemBuilder::ProblemBuilder(std::shared_ptr<const Scenario> scenario, std::ve
     : scenario_(std::move(scenario)) {
   const Scenario& s = *scenario_;
   const int K = s.robot.legCount();
-  const int N = s.gait.intervalCount();
+  const Window window = planWindow(s);
+  const int N = window.end - window.first;
   layout_.dt = s.gait.dt;
   layout_.leg_count = K;
   layout_.interval_count = N;
@@ -52,6 +66,8 @@ ProblemBuilder::ProblemBuilder(std::shared_ptr<const Scenario> scenario, std::ve
   layout_.schedule = std::move(schedule);
   if (layout_.schedule->legCount() != K || layout_.schedule->intervalCount() != N)
     throw std::logic_error("the contact schedule is not the scenario's");
+  // The references of the whole plan, at absolute time t_0 + iΔt.
+  const double t0 = window.first * layout_.dt;
   const std::size_t runs = layout_.schedule->runs().size();
   if ((!seed.footholds.empty() && seed.footholds.size() != runs) ||
       (!seed.foothold_regions.empty() && seed.foothold_regions.size() != runs) ||
@@ -62,7 +78,7 @@ ProblemBuilder::ProblemBuilder(std::shared_ptr<const Scenario> scenario, std::ve
   const ReferencePath& path = *seed.path;
   const bool rigid = s.model == Model::rigid_body;
   for (int i = 0; i <= N; ++i) {
-    const double t = i * layout_.dt;
+    const double t = t0 + i * layout_.dt;
     const double yaw = path.yaw(t);
     reference_.com.push_back(path.position(t));
     reference_.lin_mom.push_back(s.robot.mass * path.velocity(t));
@@ -77,7 +93,7 @@ ProblemBuilder::ProblemBuilder(std::shared_ptr<const Scenario> scenario, std::ve
     reference_.orientation.push_back(Eigen::Vector3d(0.0, 0.0, yaw));
   }
   for (int i = 0; i < N; ++i)
-    reference_.external_force.push_back(externalForceOn(s.environment, (i + 0.5) * layout_.dt));
+    reference_.external_force.push_back(externalForceOn(s.environment, t0 + (i + 0.5) * layout_.dt));
 
   addStates();
   addFootholds(seed);
@@ -196,21 +212,35 @@ void ProblemBuilder::addBoundaryConditions() {
     indices.push_back(index);
     values.push_back(value);
   };
-  const Eigen::Vector3d start = s.startCom();
+  // Rest at c_start unless task.start_state says otherwise.
+  const StartState& given = s.task.start_state;
+  const Eigen::Vector3d start = given.com.value_or(s.startCom());
+  const Eigen::Vector3d lin_mom = given.lin_mom.value_or(Eigen::Vector3d::Zero());
+  const Eigen::Vector3d ang_mom = given.ang_mom.value_or(Eigen::Vector3d::Zero());
+  const Eigen::Vector3d orientation = given.orientation.value_or(Eigen::Vector3d(0.0, 0.0, s.task.start_yaw));
   for (int a = 0; a < 3; ++a) fix(layout_.comIndex(0) + a, start[a]);
-  for (int a = 0; a < 3; ++a) fix(layout_.linMomIndex(0) + a, 0.0);
+  for (int a = 0; a < 3; ++a) fix(layout_.linMomIndex(0) + a, lin_mom[a]);
   if (layout_.hasAngularMomentum())
-    for (int a = 0; a < 3; ++a) fix(layout_.angMomIndex(0) + a, 0.0);
-  if (layout_.hasOrientation()) {
-    // θ_0 = (0, 0, ψ_start).
-    fix(layout_.orientationIndex(0) + 0, 0.0);
-    fix(layout_.orientationIndex(0) + 1, 0.0);
-    fix(layout_.orientationIndex(0) + 2, s.task.start_yaw);
-  }
+    for (int a = 0; a < 3; ++a) fix(layout_.angMomIndex(0) + a, ang_mom[a]);
+  if (layout_.hasOrientation())
+    for (int a = 0; a < 3; ++a) fix(layout_.orientationIndex(0) + a, orientation[a]);
   addConstraint(std::make_unique<FixedValueConstraint>("initial state", indices, values));
+
+  // A foot already on the ground stays where it is: x and y fixed, z from
+  // the terrain contact row.
+  indices.clear();
+  values.clear();
+  for (const auto& [leg, foot] : s.task.stance_feet) {
+    if (layout_.interval_count == 0 || !layout_.schedule->inContact(0, leg)) continue;
+    const int index = layout_.footholdIndex(0, leg);
+    fix(index + 0, foot.x());
+    fix(index + 1, foot.y());
+  }
+  if (!indices.empty()) addConstraint(std::make_unique<FixedValueConstraint>("stance feet", indices, values));
 
   indices.clear();
   values.clear();
+  if (!planWindow(s).reaches_end) return;  // a receding window ends free
   if (s.task.final_com_xy) {
     fix(layout_.comIndex(N) + 0, s.task.goal.x());
     fix(layout_.comIndex(N) + 1, s.task.goal.y());
@@ -277,9 +307,31 @@ std::vector<PlanningProblem> assembleModels(std::shared_ptr<const Scenario> scen
   // One schedule for the terrain pass and the assembler: the seed's per-run
   // data follows its runs. One pass for every model: they share the path.
   const Scenario& s = *scenario;
-  std::vector<PhaseSpan> spans = phaseSpans(s.gait.phases, s.gait.dt, s.robot.legCount());
-  auto schedule = std::make_shared<const ContactSchedule>(spans, s.robot.legCount(), s.gait.intervalCount());
-  const Seed seed = s.planner.enabled ? terrainPassSeed(s, *schedule) : straightLineSeed(s);
+  const int K = s.robot.legCount();
+  std::vector<PhaseSpan> spans = phaseSpans(s.gait.phases, s.gait.dt, K);
+  auto schedule = std::make_shared<const ContactSchedule>(spans, K, s.gait.intervalCount());
+  Seed seed = s.planner.enabled ? terrainPassSeed(s, *schedule) : straightLineSeed(s);
+  const Window window = planWindow(s);
+  if (window.first > 0 || !window.reaches_end) {
+    // The phases of [t_0, t_end], and the footholds the whole plan wants.
+    const auto full = schedule;
+    spans = windowSpans(spans, window);
+    schedule = std::make_shared<const ContactSchedule>(spans, K, window.end - window.first);
+    seed.footholds.clear();
+    for (const ContactRun& run : schedule->runs()) {
+      const ContactRun& whole = full->runs()[static_cast<std::size_t>(full->runAt(run.first + window.first, run.leg))];
+      Eigen::Vector3d desired =
+          nominalFoothold(*seed.path, whole, s.gait.dt, s.robot.legs[static_cast<std::size_t>(run.leg)].nominal);
+      desired.z() = s.environment.terrain->height(desired.x(), desired.y());
+      seed.footholds.push_back(desired);
+    }
+    // Where a stance foot is given, the guess starts there.
+    for (std::size_t r = 0; r < schedule->runs().size(); ++r) {
+      const ContactRun& run = schedule->runs()[r];
+      const auto foot = s.task.stance_feet.find(run.leg);
+      if (run.first == 0 && foot != s.task.stance_feet.end()) seed.footholds[r] = foot->second;
+    }
+  }
   std::vector<PlanningProblem> problems;
   for (Model model : models) {
     std::shared_ptr<const Scenario> variant = scenario;
@@ -292,6 +344,16 @@ std::vector<PlanningProblem> assembleModels(std::shared_ptr<const Scenario> scen
     problems.back().terrain_pass = seed.terrain_pass;
   }
   return problems;
+}
+
+std::vector<PhaseSpan> windowSpans(const std::vector<PhaseSpan>& spans, const Window& window) {
+  std::vector<PhaseSpan> clipped;
+  for (PhaseSpan span : spans) {
+    span.first_interval = std::max(span.first_interval, window.first) - window.first;
+    span.end_interval = std::min(span.end_interval, window.end) - window.first;
+    if (span.end_interval > span.first_interval) clipped.push_back(std::move(span));
+  }
+  return clipped;
 }
 
 PlanningProblem assemble(std::shared_ptr<const Scenario> scenario) {

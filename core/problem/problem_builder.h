@@ -18,6 +18,19 @@
 
 namespace kleg {
 
+/// The intervals of the whole gait a plan covers: [first, end) of 0..N.
+struct Window {
+  int first = 0;  ///< t_0/Δt (task.start_time)
+  int end = 0;    ///< one past the last: N, or less for a receding window (task.end_time)
+  bool reaches_end = true;  ///< end == N: the final conditions apply
+};
+
+/// The scenario's window on its gait's grid.
+Window planWindow(const Scenario& scenario);
+/// The spans of the window, clipped to it and counted from its first interval;
+/// phases wholly outside it are left out.
+std::vector<PhaseSpan> windowSpans(const std::vector<PhaseSpan>& spans, const Window& window);
+
 class ProblemBuilder {
  public:
   /// `spans` and `schedule` are the scenario's phases on the grid

@@ -125,10 +125,41 @@ Environment loadEnvironment(const ConfigNode& root) {
   return env;
 }
 
-Task loadTask(const ConfigNode& root) {
+StartState loadStartState(const ConfigNode& node) {
+  node.allowOnly({"com", "lin_mom", "ang_mom", "orientation"});
+  StartState state;
+  if (node.has("com")) state.com = node["com"].asVector(3, limits::kCoordinate, "m");
+  if (node.has("lin_mom")) state.lin_mom = node["lin_mom"].asVector(3, limits::kMomentum, "kg m/s");
+  if (node.has("ang_mom")) state.ang_mom = node["ang_mom"].asVector(3, limits::kMomentum, "kg m²/s");
+  if (node.has("orientation")) state.orientation = node["orientation"].asVector(3, limits::kAngle, "rad");
+  return state;
+}
+
+/// {LEG: [x, y, z]}, by leg name.
+std::map<int, Eigen::Vector3d> loadStanceFeet(const ConfigNode& node, const Robot& robot) {
+  if (!node.isMap()) node.fail("must map leg names to footholds, as {LF: [x, y, z]}");
+  std::map<int, Eigen::Vector3d> feet;
+  for (const std::string& name : node.keys()) {
+    const auto leg = std::find_if(robot.legs.begin(), robot.legs.end(), [&](const Leg& l) { return l.name == name; });
+    if (leg == robot.legs.end()) {
+      std::string legs;
+      for (const Leg& l : robot.legs) legs += (legs.empty() ? "" : ", ") + l.name;
+      node[name].fail("the robot has no leg " + name + " (its legs: " + legs + ")");
+    }
+    const int index = static_cast<int>(leg - robot.legs.begin());
+    if (feet.count(index)) node[name].fail("given twice");
+    feet[index] = node[name].asVector(3, limits::kCoordinate, "m");
+  }
+  return feet;
+}
+
+Task loadTask(const ConfigNode& root, const Robot& robot) {
   Task task;
   const ConfigNode node = root["task"];
-  node.allowOnly({"start", "goal", "yaw", "start_yaw", "final"});
+  node.allowOnly({"start", "goal", "yaw", "start_yaw", "final", "start_state", "start_time", "stance_feet"});
+  if (node.has("start_state")) task.start_state = loadStartState(node["start_state"]);
+  if (node.has("start_time")) task.start_time = node["start_time"].nonNegative();
+  if (node.has("stance_feet")) task.stance_feet = loadStanceFeet(node["stance_feet"], robot);
   task.start = place(node["start"]);
   task.goal = place(node["goal"]);
   task.yaw = node.number("yaw", 0.0);
@@ -296,7 +327,7 @@ Scenario parseScenario(const ConfigNode& root) {
   if (s.model == Model::rigid_body && !s.robot.inertia)
     root["robot"].fail("model rigid_body needs robot.inertia: [Ixx, Iyy, Izz] or [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] (kg m²)");
   s.environment = loadEnvironment(root);
-  s.task = loadTask(root);
+  s.task = loadTask(root, s.robot);
   (void)root["gait"];  // required: its contents are the phases layer's to read
   s.weights = loadWeights(root);
   s.planner = loadPlanner(root);
@@ -311,6 +342,43 @@ Scenario parseScenario(const ConfigNode& root) {
       root["environment"]["no_go"].fail("no-go regions are kept clear only by the terrain pass" + enable);
   }
   return s;
+}
+
+void checkMovingStart(const Scenario& s) {
+  if (!s.source) return;
+  const ConfigNode task = (*s.source)["task"];
+  const double dt = s.gait.dt;
+  const int N = s.gait.intervalCount();
+  const int first = wholeIntervals(s.task.start_time, dt);
+  if (s.task.start_time > 0.0 && first < 0)
+    task["start_time"].fail(quantityText(s.task.start_time, "s") + " is not a whole multiple of dt = " +
+                            quantityText(dt, "s"));
+  if (first >= N)
+    task["start_time"].fail(quantityText(s.task.start_time, "s") + " is not before the end of the " +
+                            quantityText(s.gait.duration(), "s") + " horizon");
+  if (s.task.start_time > 0.0 && s.planner.enabled)
+    task["start_time"].fail("a plan that starts part-way needs planner.enabled: false");
+  if (s.task.stance_feet.empty()) return;
+  // The contact set at t_0 is the one of the phase that holds its first interval.
+  std::vector<int> legs;
+  double end = 0.0;
+  for (const auto& phase : s.gait.phases) {
+    end += phase->duration();
+    if (end > (first + 0.5) * dt) {
+      legs = phase->contactLegs(s.robot.legCount());
+      break;
+    }
+  }
+  for (const auto& [leg, foot] : s.task.stance_feet) {
+    const std::string& name = s.robot.legs[static_cast<std::size_t>(leg)].name;
+    const ConfigNode node = task["stance_feet"][name];
+    if (std::find(legs.begin(), legs.end(), leg) == legs.end())
+      node.fail("leg " + name + " is not in contact at t_0 = " + quantityText(first * dt, "s"));
+    const double ground = s.environment.terrain->height(foot.x(), foot.y());
+    if (std::abs(foot.z() - ground) > 1e-4)
+      node.fail("the foot must be on the terrain: z = " + quantityText(foot.z(), "m") + ", the ground is at " +
+                quantityText(ground, "m"));
+  }
 }
 
 void checkPushesAct(const Scenario& s) {

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,15 @@ struct Environment {
   Eigen::Vector3d gravityVector() const { return {0.0, 0.0, -gravity}; }
 };
 
+/// The state a plan starts from instead of rest (task.start_state); each part
+/// not given keeps its rest value.
+struct StartState {
+  std::optional<Eigen::Vector3d> com;          ///< c_0 [m]
+  std::optional<Eigen::Vector3d> lin_mom;      ///< l_0 [kg m/s]
+  std::optional<Eigen::Vector3d> ang_mom;      ///< k_0 [kg m²/s]
+  std::optional<Eigen::Vector3d> orientation;  ///< θ_0 = (roll, pitch, yaw) [rad] (rigid_body)
+};
+
 struct Task {
   Eigen::Vector2d start = Eigen::Vector2d::Zero();  ///< [m]
   Eigen::Vector2d goal = Eigen::Vector2d::Zero();   ///< [m]
@@ -45,6 +55,15 @@ struct Task {
   double start_yaw = 0.0;                            ///< ψ_start, the heading at the start [rad]; yaw unless given
   bool final_com_xy = true;
   bool final_rest = true;
+  StartState start_state;
+  /// t_0: the plan covers [t_0, T] of the gait, a whole number of intervals in [s].
+  double start_time = 0.0;
+  /// Footholds of legs in contact at t_0, by leg index [m]; on the terrain.
+  std::map<int, Eigen::Vector3d> stance_feet;
+  /// Where the plan ends [s]: T unless a receding window stops short of it
+  /// (not a scenario key; the replanning loop sets it). The final conditions
+  /// hold only at T.
+  double end_time = kInfinity;
 };
 
 struct Gait {
@@ -141,6 +160,10 @@ Scenario parseScenario(const ConfigNode& root);
 /// Once the gait is built: every push acts on at least one interval, else an
 /// InputError names its start (after the horizon) or duration.
 void checkPushesAct(const Scenario& scenario);
+/// Once the gait is built: task.start_time is a whole number of intervals
+/// before T, and every stance foot belongs to a leg in contact at t_0 and
+/// lies on the terrain; else an InputError names the key.
+void checkMovingStart(const Scenario& scenario);
 /// Applies "key=value" items (--set) in order; InputError names the item.
 void applyOverrides(ConfigNode& root, const std::vector<std::string>& overrides);
 /// Reads the file and applies "key=value" overrides.
