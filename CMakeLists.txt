@@ -43,7 +43,7 @@ add_subdirectory(solvers)
 # kleg::kleg: every layer, for programs that plan (find_package(kleg)).
 add_library(kleg INTERFACE)
 add_library(kleg::kleg ALIAS kleg)
-target_link_libraries(kleg INTERFACE kleg_core kleg_phases kleg_solvers)
+target_link_libraries(kleg INTERFACE kleg_core kleg_phases kleg_solvers kleg_replan)
 set_property(GLOBAL APPEND PROPERTY KLEG_EXPORTED_TARGETS kleg)
 
 add_subdirectory(tools)

@@ -1,3 +1,4 @@
+add_subdirectory(replan)
 add_subdirectory(kleg)
 add_subdirectory(bench)
 if(KLEG_FUZZ)

@@ -153,6 +153,25 @@ std::map<int, Eigen::Vector3d> loadStanceFeet(const ConfigNode& node, const Robo
   return feet;
 }
 
+std::vector<ExternalPush> loadPushes(const ConfigNode& node) {
+  const std::vector<ConfigNode> pushes = pushNodes(node);
+  if (pushes.size() > static_cast<std::size_t>(limits::kPushes))
+    node.fail("has " + std::to_string(pushes.size()) + " pushes; at most " + std::to_string(limits::kPushes) +
+              " are accepted");
+  std::vector<ExternalPush> loaded;
+  for (const ConfigNode& push : pushes) loaded.push_back(loadPush(push));
+  return loaded;
+}
+
+Simulation loadSimulation(const ConfigNode& root) {
+  Simulation simulation;
+  if (!root.has("simulation")) return simulation;
+  const ConfigNode node = root["simulation"];
+  node.allowOnly({"pushes"});
+  if (node.has("pushes")) simulation.pushes = loadPushes(node["pushes"]);
+  return simulation;
+}
+
 Task loadTask(const ConfigNode& root, const Robot& robot) {
   Task task;
   const ConfigNode node = root["task"];
@@ -309,7 +328,7 @@ const char* modelName(Model model) {
 
 Scenario parseScenario(const ConfigNode& root) {
   root.allowOnly({"name", "model", "robot", "environment", "task", "gait", "weights", "planner", "solver",
-                  "plugins"});
+                  "simulation", "plugins"});
   Scenario s;
   s.file = root.file();
   s.source = std::make_shared<const ConfigNode>(root);
@@ -332,6 +351,7 @@ Scenario parseScenario(const ConfigNode& root) {
   s.weights = loadWeights(root);
   s.planner = loadPlanner(root);
   s.solver = loadSolver(root);
+  s.simulation = loadSimulation(root);
   // The NLP alone knows no gap and no region: only the pass keeps feet and body out.
   if (!s.planner.enabled) {
     const std::string enable = ", which is off: set planner.enabled: true";

@@ -48,6 +48,11 @@ struct StartState {
   std::optional<Eigen::Vector3d> orientation;  ///< θ_0 = (roll, pitch, yaw) [rad] (rigid_body)
 };
 
+/// What `kleg mpc` does to the robot that the planner is not told of.
+struct Simulation {
+  std::vector<ExternalPush> pushes;  ///< simulation.pushes, the external_force format
+};
+
 struct Task {
   Eigen::Vector2d start = Eigen::Vector2d::Zero();  ///< [m]
   Eigen::Vector2d goal = Eigen::Vector2d::Zero();   ///< [m]
@@ -140,6 +145,7 @@ struct Scenario {
   Weights weights;
   PlannerSettings planner;
   SolverOptions solver;
+  Simulation simulation;
   std::vector<std::string> plugins;  ///< phase-type libraries, as given
   std::shared_ptr<const ConfigNode> source;  ///< the file it came from, for errors found later
 

@@ -1,0 +1,62 @@
+#pragma once
+/// The closed loop of `kleg mpc`: a plant (plant.h) driven by a replanner
+/// (replanner.h) tick by tick, disturbed by pushes the planner is not told
+/// of, beside the open-loop replay of the first plan under the same pushes.
+
+#include <functional>
+#include <vector>
+
+#include "kleg/core/solve/solver_status.h"
+#include "kleg/tools/replan/plant.h"
+#include "kleg/tools/replan/replanner.h"
+
+namespace kleg {
+
+struct ClosedLoopSettings {
+  ReplanSettings replan;
+  int tick_intervals = 1;      ///< Δt_mpc / Δt: the plan's intervals per tick
+  double deadline = 0.0;       ///< wall seconds a tick's setup and solve may take; 0: Δt_mpc
+  double plant_step = 1e-3;    ///< the RK4 step [s]
+};
+
+/// One tick: what was solved, what the plant was given and where it was.
+struct TickRecord {
+  double time = 0.0;            ///< t_k [s]
+  double solve_seconds = 0.0;
+  double setup_seconds = 0.0;
+  int iterations = 0;
+  SolverStatus status = SolverStatus::kError;
+  bool warm = false;
+  bool missed_deadline = false;  ///< setup + solve took longer than the deadline
+  bool held = false;             ///< the solve failed: the last good plan's input was applied
+  BodyState state;               ///< the plant at t_k
+  Eigen::Vector3d planned_com = Eigen::Vector3d::Zero();  ///< the first plan's c at t_k
+  PlantInput input;              ///< held over [t_k, t_k+1); input.external includes the push
+  Eigen::Vector3d push = Eigen::Vector3d::Zero();          ///< the unknown part of input.external
+};
+
+struct ClosedLoopRun {
+  SolverResult first_plan;             ///< the whole plan from the start, solved cold
+  std::shared_ptr<const PlanningProblem> first_problem;
+  std::vector<TickRecord> ticks;
+  BodyState final_state;               ///< the plant at T
+  std::vector<BodyState> open_loop;    ///< the first plan replayed under the pushes, at every tick and T
+  double tick_seconds = 0.0;           ///< Δt_mpc
+
+  int missedDeadlines() const;
+  int failedSolves() const;            ///< ticks whose solve did not converge
+};
+
+/// Runs the loop over the whole plan of `scenario`: the first plan from its
+/// start state, then one window per tick from the plant's state. `progress`
+/// (if given) is called after every tick.
+ClosedLoopRun runClosedLoop(std::shared_ptr<const Scenario> scenario, const SolverOptions& options,
+                            const ClosedLoopSettings& settings,
+                            const std::function<void(const TickRecord&, int tick_count)>& progress = {});
+
+/// The pushes of simulation.pushes in force at time t [N].
+Eigen::Vector3d pushAt(const Scenario& scenario, double t);
+/// The scenario's own (known) external force at time t [N].
+Eigen::Vector3d knownForceAt(const Scenario& scenario, double t);
+
+}  // namespace kleg

@@ -1,0 +1,77 @@
+#pragma once
+/// Receding-horizon replanning: the plan of a scenario re-solved over the
+/// window [t_k, min(t_k + H, T)] from a measured state and the feet that are
+/// down, with the references of the whole plan at absolute time, each solve
+/// started from the previous solution shifted to the new window.
+
+#include <Eigen/Core>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kleg/core/problem/planning_problem.h"
+#include "kleg/core/scenario/scenario.h"
+#include "kleg/core/solve/solver_options.h"
+#include "kleg/core/solve/solver_result.h"
+#include "kleg/tools/replan/plant.h"
+
+namespace kleg {
+
+class Solver;
+
+struct ReplanSettings {
+  double horizon = 0.6;     ///< H [s]; the window is cut to whole intervals
+  bool warm_start = true;   ///< start from the previous solution, shifted
+};
+
+/// One solve of the window starting at interval `first` of the whole plan.
+struct WindowSolve {
+  int first = 0;                ///< t_k / Δt
+  SolverResult result;
+  double setup_seconds = 0.0;   ///< window scenario, assembly and the shifted start
+  bool warm = false;            ///< started from a previous solution
+  std::shared_ptr<const PlanningProblem> problem;
+
+  /// The contact set, forces and footholds the solution applies on its
+  /// interval `interval` (counted from the window's start).
+  PlantInput inputOn(int interval) const;
+  /// The CoM it plans at knot `knot`.
+  Eigen::Vector3d comAt(int knot) const;
+};
+
+class Replanner {
+ public:
+  /// `plan` is the whole scenario (its terrain pass off); `options` how each
+  /// window is solved, by the solver `options.name`.
+  Replanner(std::shared_ptr<const Scenario> plan, const ReplanSettings& settings, const SolverOptions& options);
+  ~Replanner();
+
+  /// Solves the window from interval `first` on, starting from `state` with
+  /// `stance_feet` (leg → foothold) the feet on the ground. A usable result
+  /// becomes the start of the next solve.
+  WindowSolve solve(int first, const BodyState& state, const std::map<int, Eigen::Vector3d>& stance_feet);
+  /// Forgets the previous solution: the next solve starts cold.
+  void reset() { previous_.reset(); }
+
+  const Scenario& plan() const { return *plan_; }
+  int windowIntervals() const { return window_intervals_; }
+
+ private:
+  std::shared_ptr<const Scenario> plan_;
+  ReplanSettings settings_;
+  SolverOptions options_;
+  std::unique_ptr<Solver> solver_;
+  int window_intervals_ = 0;
+  std::optional<WindowSolve> previous_;
+};
+
+/// The guess for `next` from a solution of `previous`, which starts
+/// `next_first − previous_first` intervals earlier: each knot, force and
+/// foothold takes the value of the same absolute time, and what the
+/// previous window does not reach keeps the guess already in `next`.
+Eigen::VectorXd shiftedStart(const PlanningProblem& previous, int previous_first, const Eigen::VectorXd& x,
+                             const PlanningProblem& next, int next_first);
+
+}  // namespace kleg
