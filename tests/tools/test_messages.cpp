@@ -44,7 +44,7 @@ TEST(Messages, UsageErrorsAreOneLineWithThePrefix) {
 }
 
 TEST(Messages, AnUnknownCommandIsNamed) {
-  expectRefusal(launchKleg({"frobnicate", kTrot}), "unknown command 'frobnicate'; the commands are plan, compare, check");
+  expectRefusal(launchKleg({"frobnicate", kTrot}), "unknown command 'frobnicate'; the commands are plan, compare, mpc, check");
   expectRefusal(launchKleg({"plann", kTrot}), "unknown command 'plann' (did you mean plan?); the commands are plan");
   expectRefusal(launchKleg({"help", "plann"}), "help: unknown command 'plann' (did you mean plan?)");
 }

@@ -1,5 +1,5 @@
 find_package(CLI11 REQUIRED)
-add_executable(kleg_cli main.cpp session.cpp plan_command.cpp compare_command.cpp check_command.cpp
+add_executable(kleg_cli main.cpp session.cpp plan_command.cpp compare_command.cpp mpc_command.cpp check_command.cpp
   inspect_command.cpp list_command.cpp)
 set_target_properties(kleg_cli PROPERTIES OUTPUT_NAME kleg RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_compile_options(kleg_cli PRIVATE -Wall -Wextra)

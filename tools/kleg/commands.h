@@ -34,7 +34,18 @@ struct InspectArguments {
   bool plots = true;
 };
 
+/// The closed loop of receding-horizon replanning.
+struct MpcArguments {
+  ScenarioArguments scenario;
+  std::string solver;   ///< overrides solver.name
+  double horizon = 0.6; ///< H [s]
+  double rate = 0.0;    ///< ticks per second; 0: one per gait.dt
+  std::string out = "kleg_mpc";
+  bool quiet = false;
+};
+
 int runPlan(const PlanArguments& arguments);
+int runMpc(const MpcArguments& arguments);
 int runCompare(const CompareArguments& arguments);
 int runCheck(const ScenarioArguments& arguments);
 int runInspect(const InspectArguments& arguments);

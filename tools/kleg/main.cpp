@@ -52,7 +52,7 @@ std::vector<CLI::App*> commands(CLI::App& app) {
   return app.get_subcommands([](const CLI::App*) { return true; });
 }
 
-/// "plan, compare, check, inspect, list, plot, help".
+/// "plan, compare, mpc, check, inspect, list, plot, help".
 std::string commandList(CLI::App& app) {
   std::string known;
   for (const CLI::App* command : commands(app)) known += (known.empty() ? "" : ", ") + command->get_name();
@@ -148,6 +148,18 @@ int main(int argc, char** argv) {
   compare_command->add_flag_callback("--no-plots", [&compare] { compare.plots = false; },
                                      "skip the figure of a model comparison");
 
+  MpcArguments mpc;
+  CLI::App* mpc_command =
+      app.add_subcommand("mpc", "replan in closed loop against a simulated robot, pushes and all");
+  addScenarioOptions(mpc_command, mpc.scenario);
+  mpc_command->add_option("--solver", mpc.solver, solverChoice(" or ") + " (default: the scenario's)")
+      ->type_name("NAME");
+  mpc_command->add_option("--horizon", mpc.horizon, "the receding window [s] (default: 0.6)")->type_name("H");
+  mpc_command->add_option("--rate", mpc.rate, "ticks per second; 1/rate a whole number of gait.dt (default: 1/dt)")
+      ->type_name("HZ");
+  mpc_command->add_option("--out", mpc.out, "output folder (default: " + mpc.out + ")")->type_name("DIR");
+  mpc_command->add_flag("--quiet", mpc.quiet, "no per-tick progress");
+
   ScenarioArguments check;
   CLI::App* check_command = app.add_subcommand("check", "validate a scenario and report the problem size");
   addScenarioOptions(check_command, check);
@@ -221,6 +233,7 @@ int main(int argc, char** argv) {
   try {
     if (*plan_command) return runPlan(plan);
     if (*compare_command) return runCompare(compare);
+    if (*mpc_command) return runMpc(mpc);
     if (*check_command) return runCheck(check);
     if (*inspect_command) return runInspect(inspect);
     if (*list_command) return runList(list_plugins);

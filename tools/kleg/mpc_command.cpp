@@ -1,0 +1,157 @@
+/// `kleg mpc`: the closed loop of receding-horizon replanning, its record
+/// (mpc.csv), its summary (mpc.json) and the progress on the console.
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "commands.h"
+#include "kleg/tools/replan/closed_loop.h"
+
+namespace kleg::cli {
+namespace {
+
+/// The q-quantile of `values` (nearest rank) [same unit].
+double quantile(std::vector<double> values, double q) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size())));
+  return values[std::min(values.size() - 1, rank == 0 ? 0 : rank - 1)];
+}
+
+void vectorColumns(std::ostringstream& csv, const Eigen::Vector3d& v) {
+  csv << ',' << v.x() << ',' << v.y() << ',' << v.z();
+}
+
+std::string csvText(const Scenario& s, const ClosedLoopRun& run) {
+  std::ostringstream csv;
+  csv.precision(17);
+  csv << "time,solve_seconds,setup_seconds,iterations,status,warm,missed_deadline,held,"
+         "com_x,com_y,com_z,lin_mom_x,lin_mom_y,lin_mom_z,ang_mom_x,ang_mom_y,ang_mom_z,"
+         "roll,pitch,yaw,planned_com_x,planned_com_y,planned_com_z";
+  for (const Leg& leg : s.robot.legs)
+    for (const char* column : {"contact", "fx", "fy", "fz", "sx", "sy", "sz"}) csv << ',' << leg.name << '_' << column;
+  csv << ",external_x,external_y,external_z,push_x,push_y,push_z\n";
+  for (const TickRecord& t : run.ticks) {
+    csv << t.time << ',' << t.solve_seconds << ',' << t.setup_seconds << ',' << t.iterations << ','
+        << statusName(t.status) << ',' << t.warm << ',' << t.missed_deadline << ',' << t.held;
+    vectorColumns(csv, t.state.com);
+    vectorColumns(csv, t.state.lin_mom);
+    vectorColumns(csv, t.state.ang_mom);
+    vectorColumns(csv, t.state.orientation);
+    vectorColumns(csv, t.planned_com);
+    for (std::size_t leg = 0; leg < t.input.contact.size(); ++leg) {
+      csv << ',' << t.input.contact[leg];
+      vectorColumns(csv, t.input.force[leg]);
+      vectorColumns(csv, t.input.foothold[leg]);
+    }
+    vectorColumns(csv, t.input.external);
+    vectorColumns(csv, t.push);
+    csv << '\n';
+  }
+  return csv.str();
+}
+
+}  // namespace
+
+int runMpc(const MpcArguments& arguments) {
+  ScenarioArguments scenario_arguments = arguments.scenario;
+  if (!arguments.solver.empty()) scenario_arguments.overrides.push_back("solver.name=" + arguments.solver);
+  checkOutputFolder(arguments.out);
+  const std::shared_ptr<const Scenario> scenario = loadScenario(scenario_arguments);
+  const Scenario& s = *scenario;
+  const double dt = s.gait.dt;
+  if (s.planner.enabled) {
+    std::cerr << "kleg: mpc: " << s.file << ": planner.enabled: the closed loop replans without the terrain pass\n";
+    return kBadInput;
+  }
+  const double rate = arguments.rate > 0.0 ? arguments.rate : 1.0 / dt;
+  const double ticks_per_interval = 1.0 / (rate * dt);
+  const int tick_intervals = static_cast<int>(std::lround(ticks_per_interval));
+  if (!(arguments.rate >= 0.0) || tick_intervals < 1 || std::abs(ticks_per_interval - tick_intervals) > 1e-9) {
+    std::cerr << "kleg: mpc: --rate " << rate << ": a tick (1/rate) must be a whole number of gait.dt = " << dt
+              << " s\n";
+    return kBadInput;
+  }
+  if (!(arguments.horizon > 0.0)) {
+    std::cerr << "kleg: mpc: --horizon must be positive\n";
+    return kBadInput;
+  }
+  SolverOptions options = s.solver;
+  options.verbose = false;
+  ClosedLoopSettings settings;
+  settings.replan.horizon = arguments.horizon;
+  settings.tick_intervals = tick_intervals;
+  std::printf("kleg mpc %s: %d legs, %d intervals, window %.3g s, %.4g Hz, solver %s\n", s.name.c_str(),
+              s.robot.legCount(), s.gait.intervalCount(), arguments.horizon, rate, options.name.c_str());
+  std::fflush(stdout);
+  const int every = std::max(1, static_cast<int>(std::lround(0.25 / (tick_intervals * dt))));
+  const ClosedLoopRun run = runClosedLoop(scenario, options, settings, [&](const TickRecord& t, int count) {
+    const int k = static_cast<int>(std::lround(t.time / (tick_intervals * dt)));
+    if (arguments.quiet || (k % every != 0 && k + 1 != count)) return;
+    std::printf("  t %6.2f s  tick %4d/%d  solve %6.2f ms  %2d it  %-10s |c - c_plan| %.3f m\n", t.time, k + 1, count,
+                1e3 * t.solve_seconds, t.iterations, statusName(t.status), (t.state.com - t.planned_com).norm());
+    std::fflush(stdout);
+  });
+  if (!run.first_plan.usable()) {
+    std::printf("the first plan failed: %s\n", run.first_plan.brief().c_str());
+    return kNotConverged;
+  }
+
+  std::vector<double> solve, setup;
+  int warm_iterations = 0, warm_ticks = 0;
+  double worst = 0.0;
+  for (const TickRecord& t : run.ticks) {
+    if (t.held && t.iterations == 0) continue;  // the last interval, not solved
+    solve.push_back(t.solve_seconds);
+    setup.push_back(t.setup_seconds);
+    if (t.warm) warm_iterations += t.iterations, ++warm_ticks;
+    worst = std::max(worst, (t.state.com - t.planned_com).norm());
+  }
+  const Eigen::Vector2d goal = s.task.goal;
+  const double final_error = (run.final_state.com.head<2>() - goal).norm();
+  const double open_error = (run.open_loop.back().com.head<2>() - goal).norm();
+  double open_drift = 0.0;
+  for (std::size_t k = 0; k < run.ticks.size() && k < run.open_loop.size(); ++k)
+    open_drift = std::max(open_drift, (run.open_loop[k].com - run.ticks[k].planned_com).norm());
+  double busy = 0.0;
+  for (std::size_t k = 0; k < solve.size(); ++k) busy += solve[k] + setup[k];
+  const int missed = run.missedDeadlines(), failed = run.failedSolves();
+
+  nlohmann::ordered_json summary;
+  summary["scenario"] = s.name;
+  summary["solver"] = options.name;
+  summary["horizon"] = arguments.horizon;
+  summary["rate"] = rate;
+  summary["tick_seconds"] = run.tick_seconds;
+  summary["ticks"] = run.ticks.size();
+  summary["first_plan"] = {{"status", statusName(run.first_plan.status)},
+                           {"iterations", run.first_plan.iterations},
+                           {"seconds", run.first_plan.seconds}};
+  summary["solve_seconds"] = {{"median", quantile(solve, 0.5)}, {"p99", quantile(solve, 0.99)},
+                              {"max", quantile(solve, 1.0)}};
+  summary["setup_seconds"] = {{"median", quantile(setup, 0.5)}, {"p99", quantile(setup, 0.99)}};
+  summary["achieved_rate"] = busy > 0.0 ? static_cast<double>(solve.size()) / busy : 0.0;
+  summary["mean_warm_iterations"] = warm_ticks ? static_cast<double>(warm_iterations) / warm_ticks : 0.0;
+  summary["missed_deadlines"] = missed;
+  summary["failed_solves"] = failed;
+  summary["final_position_error"] = final_error;
+  summary["max_tracking_error"] = worst;
+  summary["open_loop"] = {{"final_position_error", open_error}, {"max_drift", open_drift}};
+  summary["met_rate"] = missed == 0 && failed == 0;
+
+  OutputFolder folder(arguments.out);
+  folder.write("mpc.csv", csvText(s, run));
+  folder.write("mpc.json", summary.dump(2) + "\n");
+  std::printf("\nsolve median %.2f ms, p99 %.2f ms (setup median %.2f ms); %d missed deadlines, %d failed solves\n",
+              1e3 * quantile(solve, 0.5), 1e3 * quantile(solve, 0.99), 1e3 * quantile(setup, 0.5), missed, failed);
+  std::printf("final position error: closed loop %.3f m, open-loop replay %.3f m (largest drift %.3f m)\n",
+              final_error, open_error, open_drift);
+  for (const auto& path : folder.commit()) std::printf("wrote %s\n", path.c_str());
+  return missed == 0 && failed == 0 ? kConverged : kNotConverged;
+}
+
+}  // namespace kleg::cli
