@@ -1,0 +1,238 @@
+// The kleg viewer: the plans inlined in the page (the JSON element
+// #kleg-plans, an array of {path, solution}) shown in 3D with a timeline.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { PlanData, PLAN_COLORS, legColor, planLabels } from './plan_data.js';
+import { buildTerrain } from './terrain.js';
+import { Robot } from './robot.js';
+import { GaitDiagram } from './gait_diagram.js';
+
+const SPEEDS = [0.1, 0.25, 0.5, 1, 2];
+
+function fail(message) {
+  const box = document.getElementById('message');
+  box.textContent = `kleg viewer: ${message}`;
+  box.hidden = false;
+  throw new Error(message);
+}
+
+function motionBounds(plans) {
+  const box = new THREE.Box3();
+  const point = new THREE.Vector3();
+  for (const plan of plans) {
+    for (let i = 0; i <= plan.n; ++i) box.expandByPoint(point.fromArray(plan.com, 3 * i));
+    for (let j = 0; j < plan.foot.length; j += 3) box.expandByPoint(point.fromArray(plan.foot, j));
+  }
+  return box;
+}
+
+class Viewer {
+  constructor(entries) {
+    this.plans = entries.map(({ solution, path }) => new PlanData(solution, path));
+    this.labels = planLabels(entries);
+    this.start = Math.min(...this.plans.map((p) => p.start));
+    this.end = Math.max(...this.plans.map((p) => p.end));
+    this.time = this.start;
+    this.playing = false;
+    this.speed = 1;
+    this.frames = 0; // frames drawn, for the page's frame rate
+    this.dirty = true;
+
+    const canvas = document.getElementById('scene');
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    this.scene = new THREE.Scene();
+    this.scene.background = new THREE.Color('#f3f4f6');
+    this.scene.add(new THREE.HemisphereLight('#ffffff', '#8a8a7a', 2.2));
+    const sun = new THREE.DirectionalLight('#ffffff', 1.6);
+    sun.position.set(-2, -3, 5);
+    this.scene.add(sun);
+
+    const bounds = motionBounds(this.plans);
+    this.scene.add(buildTerrain(this.plans[0].terrain, bounds));
+    this.robots = this.plans.map((plan, j) => new Robot(plan, PLAN_COLORS[j % PLAN_COLORS.length]));
+    for (const robot of this.robots) this.scene.add(robot.group);
+
+    this.camera = new THREE.PerspectiveCamera(45, 1, 0.01, 200);
+    this.camera.up.set(0, 0, 1);
+    const center = bounds.getCenter(new THREE.Vector3());
+    const size = Math.max(bounds.getSize(new THREE.Vector3()).length(), 0.8);
+    this.camera.position.set(center.x - 0.35 * size, center.y - 1.1 * size, center.z + 0.6 * size);
+    this.controls = new OrbitControls(this.camera, canvas);
+    this.controls.target.copy(center);
+    this.controls.update();
+    this.controls.addEventListener('change', () => (this.dirty = true));
+
+    this.buildLegend();
+    this.buildTimeline();
+    window.addEventListener('resize', () => this.resize());
+    this.resize();
+    this.setTime(this.start);
+  }
+
+  buildLegend() {
+    const legend = document.getElementById('legend');
+    this.plans.forEach((plan, j) => {
+      const row = document.createElement('label');
+      row.className = 'plan';
+      const toggle = document.createElement('input');
+      toggle.type = 'checkbox';
+      toggle.checked = true;
+      toggle.addEventListener('change', () => this.showPlan(j, toggle.checked));
+      const swatch = document.createElement('span');
+      swatch.className = 'swatch';
+      swatch.style.background = PLAN_COLORS[j % PLAN_COLORS.length];
+      const status = plan.solution.status ? ` (${plan.solution.status})` : '';
+      row.append(toggle, swatch, document.createTextNode(this.labels[j] + status));
+      legend.append(row);
+    });
+    const legs = document.createElement('div');
+    legs.className = 'legs';
+    const widest = this.plans.reduce((a, b) => (b.k > a.k ? b : a));
+    widest.legs.forEach((name, leg) => {
+      const item = document.createElement('span');
+      item.innerHTML = `<span class="swatch"></span>${name}`;
+      item.firstChild.style.background = legColor(leg);
+      legs.append(item);
+    });
+    legend.append(legs);
+    const keys = document.createElement('div');
+    keys.className = 'keys';
+    keys.textContent =
+      'red arrows: contact forces (weight = 0.6 m) · discs: footholds, rings: desired · dashed: CoM reference';
+    legend.append(keys);
+  }
+
+  showPlan(j, visible) {
+    this.robots[j].group.visible = visible;
+    this.dirty = true;
+  }
+
+  buildTimeline() {
+    this.playButton = document.getElementById('play');
+    this.slider = document.getElementById('time');
+    this.clock = document.getElementById('clock');
+    const speed = document.getElementById('speed');
+    for (const s of SPEEDS) speed.add(new Option(`${s}×`, String(s), s === 1, s === 1));
+    speed.addEventListener('change', () => (this.speed = Number(speed.value)));
+    this.slider.min = String(this.start);
+    this.slider.max = String(this.end);
+    this.slider.step = 'any';
+    this.slider.addEventListener('input', () => {
+      this.pause();
+      this.setTime(Number(this.slider.value));
+    });
+    this.playButton.addEventListener('click', () => (this.playing ? this.pause() : this.play()));
+    window.addEventListener('keydown', (event) => {
+      if (event.code !== 'Space' || event.target instanceof HTMLSelectElement) return;
+      event.preventDefault();
+      this.playing ? this.pause() : this.play();
+    });
+    this.gait = new GaitDiagram(document.getElementById('gait'), this.plans, this.start, this.end, (t) => {
+      this.pause();
+      this.setTime(t);
+    });
+  }
+
+  play() {
+    if (this.time >= this.end) this.time = this.start;
+    this.playing = true;
+    this.playButton.textContent = '❚❚';
+    this.last = performance.now();
+  }
+
+  pause() {
+    this.playing = false;
+    this.playButton.textContent = '▶';
+  }
+
+  setTime(t) {
+    this.time = Math.min(Math.max(t, this.start), this.end);
+    for (const robot of this.robots) robot.setTime(this.time);
+    this.slider.value = String(this.time);
+    this.clock.textContent = `t = ${this.time.toFixed(2)} s / ${this.end.toFixed(2)} s`;
+    this.gait.setTime(this.time);
+    this.dirty = true;
+  }
+
+  resize() {
+    const canvas = this.renderer.domElement;
+    const width = canvas.clientWidth;
+    const height = canvas.clientHeight;
+    this.renderer.setSize(width, height, false);
+    this.camera.aspect = width / Math.max(height, 1);
+    this.camera.updateProjectionMatrix();
+    this.gait.resize();
+    this.dirty = true;
+  }
+
+  frame(now) {
+    if (this.playing) {
+      const elapsed = Math.min((now - this.last) / 1000, 0.1);
+      this.last = now;
+      let t = this.time + elapsed * this.speed;
+      if (t > this.end) t = this.start + (t - this.end);
+      this.setTime(t);
+    }
+    if (this.dirty) {
+      this.renderer.render(this.scene, this.camera);
+      this.dirty = false;
+      ++this.frames;
+    }
+  }
+
+  /// The body's box on the screen in CSS pixels {x, y, width, height}, for the page's tests.
+  bodyOnScreen(j) {
+    const body = this.robots[j].body;
+    const [hx, hy, hz] = this.robots[j].plan.bodyHalf;
+    const rect = this.renderer.domElement.getBoundingClientRect();
+    const corner = new THREE.Vector3();
+    let x0 = Infinity;
+    let y0 = Infinity;
+    let x1 = -Infinity;
+    let y1 = -Infinity;
+    for (const sx of [-1, 1])
+      for (const sy of [-1, 1])
+        for (const sz of [-1, 1]) {
+          corner.set(sx * hx, sy * hy, sz * hz).applyMatrix4(body.matrixWorld).project(this.camera);
+          const px = rect.left + ((corner.x + 1) / 2) * rect.width;
+          const py = rect.top + ((1 - corner.y) / 2) * rect.height;
+          (x0 = Math.min(x0, px)), (y0 = Math.min(y0, py)), (x1 = Math.max(x1, px)), (y1 = Math.max(y1, py));
+        }
+    return { x: x0, y: y0, width: x1 - x0, height: y1 - y0 };
+  }
+}
+
+function start() {
+  let entries;
+  try {
+    entries = JSON.parse(document.getElementById('kleg-plans').textContent);
+  } catch (error) {
+    fail(`the plans inlined in this page cannot be read: ${error.message}`);
+  }
+  if (!Array.isArray(entries) || entries.length === 0) fail('this page holds no plan');
+  const viewer = new Viewer(entries);
+  const loop = (now) => {
+    viewer.frame(now);
+    requestAnimationFrame(loop);
+  };
+  viewer.frame(performance.now());
+  // Milliseconds from the start of loading to the first frame drawn.
+  const loaded = performance.now();
+  window.klegViewer = {
+    loadMilliseconds: loaded,
+    get frames() { return viewer.frames; },
+    get time() { return viewer.time; },
+    get start() { return viewer.start; },
+    get end() { return viewer.end; },
+    get robots() { return viewer.robots.length; },
+    play: () => viewer.play(),
+    pause: () => viewer.pause(),
+    setTime: (t) => viewer.setTime(t),
+    showPlan: (j, visible) => viewer.showPlan(j, visible),
+    bodyOnScreen: (j) => viewer.bodyOnScreen(j),
+  };
+  requestAnimationFrame(loop);
+}
+
+start();

@@ -1,0 +1,112 @@
+// The terrain of solution.json as a mesh: the sampled heights (heightmaps,
+// stairs, steps), coloured by height, red where no foothold may go (gaps),
+// and the no-go regions as translucent red prisms.
+import * as THREE from 'three';
+
+const LOW = new THREE.Color('#d9e0cf');
+const HIGH = new THREE.Color('#9c8c6a');
+const FORBIDDEN = new THREE.Color('#c96a63');
+const NO_GO = '#d1495b';
+const NO_GO_HEIGHT = 0.25; // [m] drawn height of a no-go prism
+
+/// Height at (x, y), bilinear in the samples, for placing the no-go prisms.
+function heightAt(samples, x, y) {
+  const locate = (grid, v) => {
+    const c = Math.min(Math.max(v, grid[0]), grid[grid.length - 1]);
+    let i = 0;
+    while (i < grid.length - 2 && grid[i + 1] < c) ++i;
+    return [i, (c - grid[i]) / (grid[i + 1] - grid[i])];
+  };
+  const [i, fx] = locate(samples.x, x);
+  const [j, fy] = locate(samples.y, y);
+  const h = samples.height;
+  return (1 - fy) * ((1 - fx) * h[j][i] + fx * h[j][i + 1]) + fy * ((1 - fx) * h[j + 1][i] + fx * h[j + 1][i + 1]);
+}
+
+function sampledSurface(samples) {
+  const { x, y, height } = samples;
+  const nx = x.length;
+  const ny = y.length;
+  const allowed = samples.foothold_allowed;
+  let lo = Infinity;
+  let hi = -Infinity;
+  for (const row of height) for (const h of row) (lo = Math.min(lo, h)), (hi = Math.max(hi, h));
+  const span = hi - lo > 1e-6 ? hi - lo : 1;
+  const positions = new Float32Array(nx * ny * 3);
+  const colors = new Float32Array(nx * ny * 3);
+  const color = new THREE.Color();
+  for (let j = 0; j < ny; ++j)
+    for (let i = 0; i < nx; ++i) {
+      const v = j * nx + i;
+      positions.set([x[i], y[j], height[j][i]], 3 * v);
+      color.copy(LOW).lerp(HIGH, (height[j][i] - lo) / span);
+      if (allowed && !allowed[j][i]) color.lerp(FORBIDDEN, 0.8);
+      colors.set([color.r, color.g, color.b], 3 * v);
+    }
+  const index = [];
+  for (let j = 0; j + 1 < ny; ++j)
+    for (let i = 0; i + 1 < nx; ++i) {
+      const a = j * nx + i;
+      index.push(a, a + 1, a + nx + 1, a, a + nx + 1, a + nx);
+    }
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
+  geometry.setAttribute('color', new THREE.BufferAttribute(colors, 3));
+  geometry.setIndex(index);
+  geometry.computeVertexNormals();
+  return geometry;
+}
+
+function flatSurface(bounds) {
+  const geometry = new THREE.PlaneGeometry(bounds.max.x - bounds.min.x + 1, bounds.max.y - bounds.min.y + 1);
+  geometry.translate((bounds.min.x + bounds.max.x) / 2, (bounds.min.y + bounds.max.y) / 2, 0);
+  const colors = new Float32Array(geometry.attributes.position.count * 3);
+  for (let v = 0; v < colors.length; v += 3) colors.set([LOW.r, LOW.g, LOW.b], v);
+  geometry.setAttribute('color', new THREE.BufferAttribute(colors, 3));
+  return geometry;
+}
+
+function noGoRegion(region, samples) {
+  let shape;
+  let cx;
+  let cy;
+  if (region.circle) {
+    const [x, y, r] = region.circle;
+    shape = new THREE.Shape().absarc(x, y, r, 0, 2 * Math.PI);
+    (cx = x), (cy = y);
+  } else {
+    const points = region.polygon.map(([x, y]) => new THREE.Vector2(x, y));
+    shape = new THREE.Shape(points);
+    cx = points.reduce((s, p) => s + p.x, 0) / points.length;
+    cy = points.reduce((s, p) => s + p.y, 0) / points.length;
+  }
+  const geometry = new THREE.ExtrudeGeometry(shape, { depth: NO_GO_HEIGHT, bevelEnabled: false, curveSegments: 24 });
+  const mesh = new THREE.Mesh(
+    geometry,
+    new THREE.MeshLambertMaterial({ color: NO_GO, transparent: true, opacity: 0.35, depthWrite: false }),
+  );
+  mesh.position.z = samples ? heightAt(samples, cx, cy) : 0;
+  return mesh;
+}
+
+/// The terrain group; `bounds` (a Box3 of the motion) sizes level ground that has no samples.
+export function buildTerrain(terrain, bounds) {
+  const group = new THREE.Group();
+  group.name = 'terrain';
+  const samples = terrain?.samples ?? null;
+  const geometry = samples ? sampledSurface(samples) : flatSurface(bounds);
+  const surface = new THREE.Mesh(
+    geometry,
+    new THREE.MeshLambertMaterial({ vertexColors: true, side: THREE.DoubleSide }),
+  );
+  surface.name = 'ground';
+  group.add(surface);
+  const grid = new THREE.LineSegments(
+    new THREE.WireframeGeometry(geometry),
+    new THREE.LineBasicMaterial({ color: '#6b705c', transparent: true, opacity: 0.08 }),
+  );
+  grid.position.z = 0.0005;
+  group.add(grid);
+  for (const region of terrain?.no_go ?? []) group.add(noGoRegion(region, samples));
+  return group;
+}
