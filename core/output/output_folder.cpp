@@ -24,7 +24,8 @@ namespace fs = std::filesystem;
 const char* const kOutputNames[] = {"solution.json", "trajectory.csv", "summary.txt",  "layout.json",
                                     "compare.csv",   "compare.json",   "com.png",      "momentum.png",
                                     "forces.png",    "feet.png",       "top_view.png", "side_view.png",
-                                    "plan.gif",      "layout.png",   "orientation.png", "models.png"};
+                                    "plan.gif",      "layout.png",   "orientation.png", "models.png",
+                                    "plan.html"};
 
 bool allDigits(const std::string& text) {
   return !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });

@@ -1,12 +1,14 @@
 find_package(CLI11 REQUIRED)
 add_executable(kleg_cli main.cpp session.cpp plan_command.cpp compare_command.cpp check_command.cpp
-  inspect_command.cpp list_command.cpp)
+  inspect_command.cpp list_command.cpp view_command.cpp viewer_page.cpp)
 set_target_properties(kleg_cli PROPERTIES OUTPUT_NAME kleg RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_compile_options(kleg_cli PRIVATE -Wall -Wextra)
 target_link_libraries(kleg_cli PRIVATE kleg_phases kleg_solvers CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(kleg_cli PRIVATE
   KLEG_VERSION="${PROJECT_VERSION}"
   KLEG_PLOT_SCRIPT_SOURCE="${PROJECT_SOURCE_DIR}/tools/plot/kleg_plot.py"
-  KLEG_PLOT_SCRIPT_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/kleg/kleg_plot.py")
+  KLEG_PLOT_SCRIPT_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/kleg/kleg_plot.py"
+  KLEG_VIEWER_TEMPLATE_BUILT="${KLEG_VIEWER_TEMPLATE}"
+  KLEG_VIEWER_TEMPLATE_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/kleg/kleg_viewer.html")
 install(TARGETS kleg_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/tools/plot/kleg_plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/kleg OPTIONAL)

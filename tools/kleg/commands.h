@@ -34,11 +34,18 @@ struct InspectArguments {
   bool plots = true;
 };
 
+/// The 3D viewer page of one or more solutions (tools/viewer).
+struct ViewArguments {
+  std::vector<std::string> solutions;
+  std::string out;  ///< the page; plan.html beside the first solution when empty
+};
+
 int runPlan(const PlanArguments& arguments);
 int runCompare(const CompareArguments& arguments);
 int runCheck(const ScenarioArguments& arguments);
 int runInspect(const InspectArguments& arguments);
 int runList(const std::vector<std::string>& plugins);
 int runPlot(const std::string& solution, const std::string& out);
+int runView(const ViewArguments& arguments);
 
 }  // namespace kleg::cli

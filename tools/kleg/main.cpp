@@ -52,7 +52,7 @@ std::vector<CLI::App*> commands(CLI::App& app) {
   return app.get_subcommands([](const CLI::App*) { return true; });
 }
 
-/// "plan, compare, check, inspect, list, plot, help".
+/// "plan, compare, check, inspect, list, plot, view, help".
 std::string commandList(CLI::App& app) {
   std::string known;
   for (const CLI::App* command : commands(app)) known += (known.empty() ? "" : ", ") + command->get_name();
@@ -172,6 +172,16 @@ int main(int argc, char** argv) {
       ->type_name("FILE");
   plot_command->add_option("--out", plot_out, "output folder (default: beside the solution)")->type_name("DIR");
 
+  ViewArguments view;
+  CLI::App* view_command =
+      app.add_subcommand("view", "write the 3D viewer page of solutions, overlaid when several");
+  view_command->add_option("solutions", view.solutions, "solution.json files")
+      ->required()
+      ->check(CLI::ExistingFile)
+      ->type_name("FILE ...");
+  view_command->add_option("--out", view.out, "the page to write (default: plan.html beside the first solution)")
+      ->type_name("FILE");
+
   std::string help_topic;
   CLI::App* help_command = app.add_subcommand("help", "show this help, or a command's");
   help_command->add_option("command", help_topic, "the command whose options to show")->type_name("COMMAND");
@@ -224,6 +234,7 @@ int main(int argc, char** argv) {
     if (*check_command) return runCheck(check);
     if (*inspect_command) return runInspect(inspect);
     if (*list_command) return runList(list_plugins);
+    if (*view_command) return runView(view);
     if (*plot_command) {
       if (plot_out.empty()) {
         const auto slash = plot_solution.find_last_of('/');

@@ -1,4 +1,6 @@
 /// `kleg plan`: terrain pass, assembly, solve, outputs, figures.
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -9,8 +11,28 @@
 #include "kleg/core/output/solution_writer.h"
 #include "kleg/core/output/violation_report.h"
 #include "kleg/solvers/solver_registry.h"
+#include "viewer_page.h"
 
 namespace kleg::cli {
+namespace {
+
+/// plan.html, the 3D viewer of the plan just written; a page that cannot be
+/// made is skipped with a message, like a figure.
+void writeViewerPage(OutputFolder& folder, bool echo) {
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    const std::string page = viewerPage({readViewedPlan(folder.staging() + "/solution.json")});
+    folder.write("plan.html", page);
+  } catch (const std::exception& e) {
+    std::cerr << "kleg: plots skipped: plan.html: " << e.what() << "\n";
+    return;
+  }
+  if (echo)
+    std::printf("  drew %-16s %6.2f s\n", "plan.html",
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+}
+
+}  // namespace
 
 int runPlan(const PlanArguments& arguments) {
   ScenarioArguments scenario_arguments = arguments.scenario;
@@ -53,14 +75,20 @@ int runPlan(const PlanArguments& arguments) {
   std::printf("; re-simulation error %.3e\n", resimulationError(pp, plan));
   std::fflush(stdout);
   if (arguments.plots) {
-    std::vector<std::string> plot{folder.staging() + "/solution.json", "--layout", folder.staging() + "/layout.json"};
-    if (!arguments.figures.empty()) {
-      std::string only;
-      for (const std::string& name : arguments.figures) only += (only.empty() ? "" : ",") + name;
-      plot.insert(plot.end(), {"--only", only});
+    // The viewer page is kleg's own; the other figures are the plotting script's.
+    const auto& figures = arguments.figures;
+    const bool all = figures.empty();
+    std::string only;
+    for (const std::string& name : figures)
+      if (name != kViewerFigure) only += (only.empty() ? "" : ",") + name;
+    if (all || !only.empty()) {
+      std::vector<std::string> plot{folder.staging() + "/solution.json", "--layout", folder.staging() + "/layout.json"};
+      if (!all) plot.insert(plot.end(), {"--only", only});
+      if (!arguments.quiet) plot.push_back("--progress");
+      drawFigures(folder, plot, prepared.deadline, !arguments.quiet);
     }
-    if (!arguments.quiet) plot.push_back("--progress");
-    drawFigures(folder, plot, prepared.deadline, !arguments.quiet);
+    if (all || std::find(figures.begin(), figures.end(), kViewerFigure) != figures.end())
+      writeViewerPage(folder, !arguments.quiet);
   }
   for (const auto& path : folder.commit()) std::printf("wrote %s\n", path.c_str());
   return result.converged() ? kConverged : kNotConverged;

@@ -230,7 +230,8 @@ void drawFigures(OutputFolder& folder, std::vector<std::string> arguments, const
 
 const std::vector<std::string>& figureNames() {
   static const std::vector<std::string> names{"com",       "momentum",  "forces", "feet",   "top_view",
-                                              "side_view", "orientation", "plan", "layout"};
+                                              "side_view", "orientation", "plan", "layout",
+                                              kViewerFigure};
   return names;
 }
 

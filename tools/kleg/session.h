@@ -80,8 +80,11 @@ bool runPlotScript(const std::vector<std::string>& arguments, const Deadline& de
 void drawFigures(OutputFolder& folder, std::vector<std::string> arguments, const Deadline& deadline,
                  bool echo = false);
 
-/// The figures kleg_plot.py draws, by file stem (com for com.png, plan for
-/// plan.gif), for `kleg plan --plots`.
+/// The figure name of plan.html, the 3D viewer page that kleg writes itself.
+inline constexpr const char* kViewerFigure = "view";
+
+/// The figures of `kleg plan --plots` by name: those kleg_plot.py draws, by
+/// file stem (com for com.png, plan for plan.gif), and kViewerFigure.
 const std::vector<std::string>& figureNames();
 
 }  // namespace kleg::cli

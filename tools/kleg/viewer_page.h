@@ -1,0 +1,32 @@
+#pragma once
+/// The 3D viewer page (tools/viewer): one self-contained HTML file, the
+/// viewer's template with the plans inlined, for `kleg view` and the
+/// plan.html of `kleg plan`.
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace kleg::cli {
+
+/// A solution.json to show, with the path it is named by in the legend.
+struct ViewedPlan {
+  std::string path;
+  nlohmann::json solution;
+};
+
+/// Reads a solution.json and checks what the viewer draws (time, com, legs,
+/// foot, force, contact and their sizes); throws InputError naming the file,
+/// the line and the key.
+ViewedPlan readViewedPlan(const std::string& path);
+
+/// The template kleg_viewer.html: KLEG_VIEWER_TEMPLATE, else the one this
+/// build made, else the installed one; empty when there is none.
+std::string viewerTemplatePath();
+
+/// The page showing these plans; throws std::runtime_error when the template
+/// is missing or malformed.
+std::string viewerPage(const std::vector<ViewedPlan>& plans);
+
+}  // namespace kleg::cli
