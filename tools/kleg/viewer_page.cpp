@@ -1,6 +1,7 @@
 #include "viewer_page.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -81,6 +82,37 @@ class Checker {
   const json& document_;
 };
 
+/// What the page draws of a solution, numbers to 6 significant digits (a
+/// micrometre on a metre, a milli-newton on a hundred newtons): a third of
+/// the size, so that a long plan's page loads fast.
+const char* const kViewedKeys[] = {"time",    "legs",  "com",    "foot",     "force",    "contact",
+                                   "footholds", "orientation", "terrain", "mass", "gravity", "scenario",
+                                   "solver",  "model", "status"};
+
+json rounded(const json& value) {
+  if (value.is_number_float()) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", value.get<double>());
+    return std::strtod(text, nullptr);
+  }
+  if (value.is_array() || value.is_object()) {
+    json out = value;
+    for (auto& item : out) item = rounded(item);
+    return out;
+  }
+  return value;
+}
+
+json viewed(const json& solution) {
+  json out = json::object();
+  for (const char* key : kViewedKeys)
+    if (const auto it = solution.find(key); it != solution.end()) out[key] = rounded(*it);
+  if (const auto reference = solution.find("reference"); reference != solution.end() && reference->is_object())
+    for (const char* key : {"com", "yaw"})
+      if (const auto it = reference->find(key); it != reference->end()) out["reference"][key] = rounded(*it);
+  return out;
+}
+
 }  // namespace
 
 ViewedPlan readViewedPlan(const std::string& path) {
@@ -130,7 +162,7 @@ std::string viewerPage(const std::vector<ViewedPlan>& plans) {
   if (at == std::string::npos) throw std::runtime_error("the viewer's template " + path + " has no " + kPlansMarker);
 
   json entries = json::array();
-  for (const ViewedPlan& plan : plans) entries.push_back({{"path", plan.path}, {"solution", plan.solution}});
+  for (const ViewedPlan& plan : plans) entries.push_back({{"path", plan.path}, {"solution", viewed(plan.solution)}});
   std::string data = entries.dump();
   // Inside a script element "</" could close it; "<\/" reads the same in JSON.
   for (std::size_t slash = data.find("</"); slash != std::string::npos; slash = data.find("</", slash + 3))

@@ -1,6 +1,7 @@
 // The gait diagram under the timeline: a row per leg (per plan when several
 // are shown), filled where the leg is in contact, with a cursor at the time.
-// Clicking or dragging on it moves the time.
+// Clicking or dragging on it moves the time. The rows are drawn once; the
+// cursor is an element of its own, moved without redrawing them.
 import { legColor } from './plan_data.js';
 
 const ROW = 11; // [px] height of one leg's row
@@ -8,8 +9,9 @@ const GAP = 5; // [px] between two plans' rows
 const LABEL = 64; // [px] width of the leg names on the left
 
 export class GaitDiagram {
-  constructor(canvas, plans, start, end, onScrub) {
+  constructor(canvas, cursor, plans, start, end, onScrub) {
     this.canvas = canvas;
+    this.cursor = cursor;
     this.plans = plans;
     this.start = start;
     this.end = end;
@@ -17,6 +19,7 @@ export class GaitDiagram {
     const rows = plans.reduce((sum, plan) => sum + plan.k, 0);
     this.height = rows * ROW + (plans.length - 1) * GAP + 4;
     canvas.style.height = `${this.height}px`;
+    cursor.style.height = `${this.height}px`;
     let dragging = false;
     const scrub = (event) => {
       const rect = canvas.getBoundingClientRect();
@@ -37,20 +40,17 @@ export class GaitDiagram {
     this.width = this.canvas.clientWidth;
     this.canvas.width = Math.round(this.width * ratio);
     this.canvas.height = Math.round(this.height * ratio);
-    this.context = this.canvas.getContext('2d');
-    this.context.setTransform(ratio, 0, 0, ratio, 0, 0);
-    this.background = null;
-    this.draw();
+    const g = this.canvas.getContext('2d');
+    g.setTransform(ratio, 0, 0, ratio, 0, 0);
+    if (this.width > LABEL) this.drawRows(g);
+    this.setTime(this.time);
   }
 
   x(t) {
     return LABEL + ((t - this.start) / Math.max(this.end - this.start, 1e-9)) * (this.width - LABEL);
   }
 
-  /// The rows are drawn once into an image; a new time only moves the cursor.
-  drawRows() {
-    const g = this.context;
-    g.clearRect(0, 0, this.width, this.height);
+  drawRows(g) {
     g.font = '10px sans-serif';
     g.textBaseline = 'middle';
     let y = 2;
@@ -69,21 +69,10 @@ export class GaitDiagram {
       }
       y += GAP;
     });
-    this.background = g.getImageData(0, 0, this.canvas.width, this.canvas.height);
-  }
-
-  draw() {
-    if (!this.context || this.width <= LABEL) return;
-    if (!this.background) this.drawRows();
-    const g = this.context;
-    g.putImageData(this.background, 0, 0);
-    const x = this.x(this.time);
-    g.fillStyle = '#111';
-    g.fillRect(x - 1, 0, 2, this.height);
   }
 
   setTime(t) {
     this.time = t;
-    this.draw();
+    if (this.width > LABEL) this.cursor.style.transform = `translateX(${(this.x(t) - 1).toFixed(1)}px)`;
   }
 }

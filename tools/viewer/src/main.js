@@ -8,6 +8,28 @@ import { Robot } from './robot.js';
 import { GaitDiagram } from './gait_diagram.js';
 
 const SPEEDS = [0.1, 0.25, 0.5, 1, 2];
+const SMOOTH_FRAME_MS = 1000 / 40; // playing slower than this lowers the resolution
+const LOWEST_RESOLUTION = 0.5; // share of the full pixel ratio it goes down to
+
+/// Whether WebGL draws in software (no GPU): multisampling there costs more than it shows.
+function softwareRenderer(renderer) {
+  const gl = renderer.getContext();
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  const name = info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) : '';
+  return /swiftshader|llvmpipe|software/i.test(name);
+}
+
+/// The renderer: multisampled on a GPU. The context is made without first
+/// (making one is slow in software) and made again with it on a GPU.
+function makeRenderer(canvas) {
+  const plain = new THREE.WebGLRenderer({ canvas, antialias: false });
+  if (softwareRenderer(plain)) return plain;
+  plain.dispose();
+  plain.forceContextLoss();
+  const fresh = canvas.cloneNode();
+  canvas.replaceWith(fresh);
+  return new THREE.WebGLRenderer({ canvas: fresh, antialias: true });
+}
 
 function fail(message) {
   const box = document.getElementById('message');
@@ -38,9 +60,12 @@ class Viewer {
     this.frames = 0; // frames drawn, for the page's frame rate
     this.dirty = true;
 
-    const canvas = document.getElementById('scene');
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true });
-    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    this.renderer = makeRenderer(document.getElementById('scene'));
+    const canvas = this.renderer.domElement;
+    this.fullRatio = Math.min(window.devicePixelRatio, 2);
+    this.renderer.setPixelRatio(this.fullRatio);
+    this.frameMs = 0; // the average time between two frames while playing
+    this.framesTimed = 0; // frames in that average, since the resolution last changed
     this.scene = new THREE.Scene();
     this.scene.background = new THREE.Color('#f3f4f6');
     this.scene.add(new THREE.HemisphereLight('#ffffff', '#8a8a7a', 2.2));
@@ -128,7 +153,7 @@ class Viewer {
       event.preventDefault();
       this.playing ? this.pause() : this.play();
     });
-    this.gait = new GaitDiagram(document.getElementById('gait'), this.plans, this.start, this.end, (t) => {
+    this.gait = new GaitDiagram(document.getElementById('gait'), document.getElementById('cursor'), this.plans, this.start, this.end, (t) => {
       this.pause();
       this.setTime(t);
     });
@@ -137,6 +162,7 @@ class Viewer {
   play() {
     if (this.time >= this.end) this.time = this.start;
     this.playing = true;
+    this.framesTimed = 0;
     this.playButton.textContent = '❚❚';
     this.last = performance.now();
   }
@@ -144,6 +170,24 @@ class Viewer {
   pause() {
     this.playing = false;
     this.playButton.textContent = '▶';
+    this.setResolution(this.fullRatio); // a still picture is drawn sharp
+  }
+
+  setResolution(ratio) {
+    if (ratio === this.renderer.getPixelRatio()) return;
+    this.renderer.setPixelRatio(ratio);
+    this.resize();
+  }
+
+  /// On a slow machine playing draws fewer pixels, down to LOWEST_RESOLUTION,
+  /// rather than fewer frames.
+  adaptResolution(elapsedMs) {
+    this.frameMs = this.framesTimed ? 0.8 * this.frameMs + 0.2 * elapsedMs : elapsedMs;
+    const ratio = this.renderer.getPixelRatio();
+    if (++this.framesTimed >= 8 && this.frameMs > SMOOTH_FRAME_MS && ratio > LOWEST_RESOLUTION * this.fullRatio + 1e-9) {
+      this.setResolution(Math.max(0.85 * ratio, LOWEST_RESOLUTION * this.fullRatio));
+      this.framesTimed = 0;
+    }
   }
 
   setTime(t) {
@@ -159,6 +203,7 @@ class Viewer {
     const canvas = this.renderer.domElement;
     const width = canvas.clientWidth;
     const height = canvas.clientHeight;
+    if (!width || !height) return;
     this.renderer.setSize(width, height, false);
     this.camera.aspect = width / Math.max(height, 1);
     this.camera.updateProjectionMatrix();
@@ -168,6 +213,7 @@ class Viewer {
 
   frame(now) {
     if (this.playing) {
+      this.adaptResolution(now - this.last);
       const elapsed = Math.min((now - this.last) / 1000, 0.1);
       this.last = now;
       let t = this.time + elapsed * this.speed;

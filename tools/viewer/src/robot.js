@@ -7,6 +7,39 @@ import { legColor } from './plan_data.js';
 const FORCE_COLOR = '#d62728';
 const FORCE_LENGTH_PER_WEIGHT = 0.6; // [m] arrow length of a force equal to the robot's weight
 const REFERENCE_COLOR = '#555555';
+const DASH = 0.03; // [m] of the reference's dashes
+const GAP = 0.02; // [m] between them
+
+// Shared by every robot; every solid uses the Lambert material and every
+// line the basic one, so that the page compiles few shader programs.
+const FOOT = new THREE.SphereGeometry(0.02, 14, 10);
+const SHAFT = new THREE.CylinderGeometry(0.006, 0.006, 1, 8).translate(0, 0.5, 0);
+const HEAD = new THREE.ConeGeometry(0.018, 1, 12).translate(0, -0.5, 0);
+const UP = new THREE.Vector3(0, 1, 0);
+
+/// A contact force: a shaft and a head along the force from the foot.
+class ForceArrow {
+  constructor() {
+    const material = new THREE.MeshLambertMaterial({ color: FORCE_COLOR });
+    this.shaft = new THREE.Mesh(SHAFT, material);
+    this.head = new THREE.Mesh(HEAD, material);
+    this.group = new THREE.Group();
+    this.group.add(this.shaft, this.head);
+    this.direction = new THREE.Vector3();
+  }
+
+  /// Along `force` from `origin`, `length` long; none when too short to see.
+  set(origin, force, length) {
+    this.group.visible = length > 1e-3;
+    if (!this.group.visible) return;
+    this.group.position.copy(origin);
+    this.group.quaternion.setFromUnitVectors(UP, this.direction.copy(force).normalize());
+    const head = Math.min(0.045, 0.4 * length);
+    this.shaft.scale.set(1, length - head, 1);
+    this.head.position.y = length;
+    this.head.scale.set(1, head, 1);
+  }
+}
 
 function line(points, material) {
   const geometry = new THREE.BufferGeometry();
@@ -16,6 +49,30 @@ function line(points, material) {
 
 function knotsAsFloat32(values) {
   return Float32Array.from(values);
+}
+
+/// A dashed polyline as segments: DASH drawn, GAP left out, along its length.
+function dashes(points) {
+  const count = points.length / 3;
+  const along = new Float64Array(count); // arc length at each point
+  for (let i = 1; i < count; ++i)
+    along[i] =
+      along[i - 1] +
+      Math.hypot(points[3 * i] - points[3 * i - 3], points[3 * i + 1] - points[3 * i - 2], points[3 * i + 2] - points[3 * i - 1]);
+  const out = [];
+  let i = 0; // the segment [i, i + 1] holding the arc length asked for
+  const at = (length) => {
+    while (i + 2 < count && along[i + 1] < length) ++i;
+    const span = along[i + 1] - along[i];
+    const s = span > 0 ? Math.min(Math.max((length - along[i]) / span, 0), 1) : 0;
+    for (let c = 0; c < 3; ++c) out.push(points[3 * i + c] + s * (points[3 * i + 3 + c] - points[3 * i + c]));
+  };
+  // Each dash is one straight segment: short enough for the curves drawn.
+  for (let start = 0; start < along[count - 1]; start += DASH + GAP) {
+    at(start);
+    at(Math.min(start + DASH, along[count - 1]));
+  }
+  return new Float32Array(out);
 }
 
 export class Robot {
@@ -36,11 +93,8 @@ export class Robot {
     const plan = this.plan;
     this.group.add(line(knotsAsFloat32(plan.com), new THREE.LineBasicMaterial({ color })));
     if (plan.referenceCom) {
-      const reference = line(
-        knotsAsFloat32(plan.referenceCom),
-        new THREE.LineDashedMaterial({ color: REFERENCE_COLOR, dashSize: 0.03, gapSize: 0.02 }),
-      );
-      reference.computeLineDistances();
+      const reference = new THREE.LineSegments(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: REFERENCE_COLOR }));
+      reference.geometry.setAttribute('position', new THREE.BufferAttribute(dashes(plan.referenceCom), 3));
       this.group.add(reference);
     }
   }
@@ -56,7 +110,7 @@ export class Robot {
     );
     const rings = new THREE.InstancedMesh(
       new THREE.TorusGeometry(0.026, 0.004, 6, 28),
-      new THREE.MeshBasicMaterial(),
+      new THREE.MeshLambertMaterial(),
       footholds.length,
     );
     const matrix = new THREE.Matrix4();
@@ -81,44 +135,30 @@ export class Robot {
     // The heading: a stripe on the front half of the top.
     const nose = new THREE.Mesh(
       new THREE.BoxGeometry(hx, 0.3 * hy, 0.002),
-      new THREE.MeshBasicMaterial({ color: '#f4f1de' }),
+      new THREE.MeshLambertMaterial({ color: '#f4f1de' }),
     );
     nose.position.set(0.5 * hx, 0, hz + 0.001);
     this.body.add(nose);
     this.moving.add(this.body);
-    this.com = new THREE.Mesh(new THREE.SphereGeometry(0.015, 12, 8), new THREE.MeshBasicMaterial({ color: '#111' }));
+    this.com = new THREE.Mesh(new THREE.SphereGeometry(0.015, 12, 8), new THREE.MeshLambertMaterial({ color: '#111' }));
     this.moving.add(this.com);
   }
 
   buildLegs() {
     const k = this.plan.k;
-    const colors = new Float32Array(6 * k);
-    const color = new THREE.Color();
-    for (let leg = 0; leg < k; ++leg) {
-      color.set(legColor(leg));
-      colors.set([color.r, color.g, color.b, color.r, color.g, color.b], 6 * leg);
-    }
-    const geometry = new THREE.BufferGeometry();
-    this.legPositions = new THREE.BufferAttribute(new Float32Array(6 * k), 3);
-    this.legPositions.setUsage(THREE.DynamicDrawUsage);
-    geometry.setAttribute('position', this.legPositions);
-    geometry.setAttribute('color', new THREE.BufferAttribute(colors, 3));
-    this.legs = new THREE.LineSegments(geometry, new THREE.LineBasicMaterial({ vertexColors: true }));
-    this.legs.frustumCulled = false;
-    this.moving.add(this.legs);
+    this.legs = [];
     this.feet = [];
     this.arrows = [];
-    const direction = new THREE.Vector3(0, 0, 1);
     for (let leg = 0; leg < k; ++leg) {
-      const foot = new THREE.Mesh(
-        new THREE.SphereGeometry(0.02, 14, 10),
-        new THREE.MeshLambertMaterial({ color: legColor(leg) }),
-      );
+      const segment = line(new Float32Array(6), new THREE.LineBasicMaterial({ color: legColor(leg) }));
+      segment.geometry.attributes.position.setUsage(THREE.DynamicDrawUsage);
+      segment.frustumCulled = false;
+      this.legs.push(segment);
+      const foot = new THREE.Mesh(FOOT, new THREE.MeshLambertMaterial({ color: legColor(leg) }));
       this.feet.push(foot);
-      this.moving.add(foot);
-      const arrow = new THREE.ArrowHelper(direction, new THREE.Vector3(), 0.1, FORCE_COLOR, 0.04, 0.025);
+      const arrow = new ForceArrow();
       this.arrows.push(arrow);
-      this.moving.add(arrow);
+      this.moving.add(segment, foot, arrow.group);
     }
     this.hip = new THREE.Vector3();
     this.footPoint = new THREE.Vector3();
@@ -145,7 +185,6 @@ export class Robot {
     this.com.position.copy(this.body.position);
     // Feet are per interval: blend towards the next interval's.
     const next = Math.min(i + 1, plan.n - 1);
-    const positions = this.legPositions.array;
     for (let leg = 0; leg < k; ++leg) {
       const at = (i * k + leg) * 3;
       const to = (next * k + leg) * 3;
@@ -156,20 +195,16 @@ export class Robot {
         f[at + 2] + s * (f[to + 2] - f[at + 2]),
       );
       this.hip.fromArray(plan.hips[leg]).applyMatrix4(this.body.matrixWorld);
-      positions.set([this.hip.x, this.hip.y, this.hip.z, this.footPoint.x, this.footPoint.y, this.footPoint.z], 6 * leg);
+      const segment = this.legs[leg].geometry.attributes.position;
+      segment.array.set([this.hip.x, this.hip.y, this.hip.z, this.footPoint.x, this.footPoint.y, this.footPoint.z]);
+      segment.needsUpdate = true;
       const onGround = plan.contact[i * k + leg] === 1;
       this.feet[leg].position.copy(this.footPoint);
       this.feet[leg].scale.setScalar(onGround ? 1 : 0.6);
       const arrow = this.arrows[leg];
       this.forceVector.fromArray(plan.force, at);
       const length = (this.forceVector.length() / plan.weight) * FORCE_LENGTH_PER_WEIGHT;
-      arrow.visible = onGround && length > 1e-3;
-      if (arrow.visible) {
-        arrow.position.copy(this.footPoint);
-        arrow.setDirection(this.forceVector.normalize());
-        arrow.setLength(length, Math.min(0.04, 0.4 * length), Math.min(0.025, 0.25 * length));
-      }
+      arrow.set(this.footPoint, this.forceVector, onGround ? length : 0);
     }
-    this.legPositions.needsUpdate = true;
   }
 }

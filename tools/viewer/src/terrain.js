@@ -1,6 +1,8 @@
 // The terrain of solution.json as a mesh: the sampled heights (heightmaps,
 // stairs, steps), coloured by height, red where no foothold may go (gaps),
-// and the no-go regions as translucent red prisms.
+// with a grid on it, and the no-go regions as translucent red prisms.
+// The surface's shading is baked into its vertex colours: an unlit material
+// fills the screen several times faster in a software renderer.
 import * as THREE from 'three';
 
 const LOW = new THREE.Color('#d9e0cf');
@@ -8,6 +10,9 @@ const HIGH = new THREE.Color('#9c8c6a');
 const FORBIDDEN = new THREE.Color('#c96a63');
 const NO_GO = '#d1495b';
 const NO_GO_HEIGHT = 0.25; // [m] drawn height of a no-go prism
+const GRID_STEP = 0.1; // [m] between two grid lines on the ground
+const LIGHT = new THREE.Vector3(-0.35, -0.5, 1).normalize(); // towards the light
+const AMBIENT = 0.72; // share of the colour lit from every side
 
 /// Height at (x, y), bilinear in the samples, for placing the no-go prisms.
 function heightAt(samples, x, y) {
@@ -54,7 +59,55 @@ function sampledSurface(samples) {
   geometry.setAttribute('color', new THREE.BufferAttribute(colors, 3));
   geometry.setIndex(index);
   geometry.computeVertexNormals();
+  bakeShading(geometry);
   return geometry;
+}
+
+/// Lights the linear vertex colours from LIGHT by the normals, and leaves them sRGB.
+function bakeShading(geometry) {
+  const normals = geometry.attributes.normal;
+  const colors = geometry.attributes.color.array;
+  const normal = new THREE.Vector3();
+  const color = new THREE.Color();
+  const srgb = { r: 0, g: 0, b: 0 };
+  for (let v = 0; v < normals.count; ++v) {
+    normal.fromBufferAttribute(normals, v);
+    const light = AMBIENT + (1 - AMBIENT) * Math.max(0, normal.dot(LIGHT)) / LIGHT.z;
+    color.setRGB(colors[3 * v], colors[3 * v + 1], colors[3 * v + 2]).multiplyScalar(light);
+    color.getRGB(srgb, THREE.SRGBColorSpace);
+    colors.set([Math.min(srgb.r, 1), Math.min(srgb.g, 1), Math.min(srgb.b, 1)], 3 * v);
+  }
+}
+
+/// Unlit vertex colours with grid lines every GRID_STEP, computed in the
+/// fragment shader: line geometry and textures are far slower to draw in a
+/// software renderer. The colours are sRGB already (bakeShading), so the
+/// shader writes them as they are.
+function groundMaterial() {
+  return new THREE.ShaderMaterial({
+    side: THREE.DoubleSide,
+    vertexColors: true,
+    uniforms: { step: { value: GRID_STEP }, lineColor: { value: new THREE.Vector3(0.68, 0.7, 0.64) } },
+    vertexShader: `
+      varying vec3 vColor;
+      varying vec2 vPlace;
+      void main() {
+        vColor = color;
+        vPlace = position.xy;
+        gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
+      }`,
+    fragmentShader: `
+      uniform float step;
+      uniform vec3 lineColor;
+      varying vec3 vColor;
+      varying vec2 vPlace;
+      void main() {
+        vec2 cell = vPlace / step;
+        vec2 distance = abs(fract(cell - 0.5) - 0.5) / fwidth(cell);
+        float line = 1.0 - min(min(distance.x, distance.y), 1.0);
+        gl_FragColor = vec4(mix(vColor, lineColor, 0.8 * line), 1.0);
+      }`,
+  });
 }
 
 function flatSurface(bounds) {
@@ -63,6 +116,7 @@ function flatSurface(bounds) {
   const colors = new Float32Array(geometry.attributes.position.count * 3);
   for (let v = 0; v < colors.length; v += 3) colors.set([LOW.r, LOW.g, LOW.b], v);
   geometry.setAttribute('color', new THREE.BufferAttribute(colors, 3));
+  bakeShading(geometry);
   return geometry;
 }
 
@@ -95,18 +149,9 @@ export function buildTerrain(terrain, bounds) {
   group.name = 'terrain';
   const samples = terrain?.samples ?? null;
   const geometry = samples ? sampledSurface(samples) : flatSurface(bounds);
-  const surface = new THREE.Mesh(
-    geometry,
-    new THREE.MeshLambertMaterial({ vertexColors: true, side: THREE.DoubleSide }),
-  );
+  const surface = new THREE.Mesh(geometry, groundMaterial());
   surface.name = 'ground';
   group.add(surface);
-  const grid = new THREE.LineSegments(
-    new THREE.WireframeGeometry(geometry),
-    new THREE.LineBasicMaterial({ color: '#6b705c', transparent: true, opacity: 0.08 }),
-  );
-  grid.position.z = 0.0005;
-  group.add(grid);
   for (const region of terrain?.no_go ?? []) group.add(noGoRegion(region, samples));
   return group;
 }

@@ -1,0 +1,243 @@
+// The viewer page in a real browser: Debian's headless Chromium driven by
+// Playwright over pages that `kleg view` writes. It checks that the page
+// loads without console errors, draws something, that the robot moves when
+// the timeline moves, that an overlay shows two robots, and that a
+// 960-interval plan loads in under a second and plays at 30 frames per
+// second or more (both measured by the page's own timer, and printed).
+//
+//   KLEG_BINARY=build/bin/kleg KLEG_EXAMPLES_DIR=examples \
+//   KLEG_VIEWER_NODE_MODULES=build/tools/viewer/npm/node_modules node tests/viewer/test_viewer.mjs
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import { createRequire } from 'node:module';
+import os from 'node:os';
+import path from 'node:path';
+
+const CHROMIUM = process.env.KLEG_CHROMIUM || '/usr/bin/chromium';
+const KLEG = process.env.KLEG_BINARY;
+const EXAMPLES = process.env.KLEG_EXAMPLES_DIR;
+const MODULES = process.env.KLEG_VIEWER_NODE_MODULES;
+const VIEWPORT = { width: 1280, height: 720 };
+const MAX_LOAD_MS = 1000;
+const MIN_FPS = 30;
+
+function missing(what) {
+  console.error(`test_viewer: ${what} (tools/install-deps.sh installs nodejs, npm and chromium; then rebuild)`);
+  process.exit(1);
+}
+
+if (!KLEG || !EXAMPLES || !MODULES) missing('KLEG_BINARY, KLEG_EXAMPLES_DIR and KLEG_VIEWER_NODE_MODULES must be set');
+if (!fs.existsSync(CHROMIUM)) missing(`${CHROMIUM} not found`);
+let chromium;
+try {
+  ({ chromium } = createRequire(path.resolve(MODULES, 'index.js'))('playwright-core'));
+} catch (error) {
+  missing(`playwright-core not found in ${MODULES}: ${error.message}`);
+}
+
+const work = fs.mkdtempSync(path.join(os.tmpdir(), 'kleg-viewer-'));
+
+function kleg(...args) {
+  return execFileSync(path.resolve(KLEG), args, { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+}
+
+function plan(name, ...overrides) {
+  const out = path.join(work, name);
+  kleg('plan', path.join(EXAMPLES, 'quadruped_trot.yaml'), '--out', out, '--no-plots', '--quiet', ...overrides);
+  return path.join(out, 'solution.json');
+}
+
+function view(page, ...solutions) {
+  const out = path.join(work, page);
+  kleg('view', ...solutions, '--out', out);
+  return out;
+}
+
+const tests = [];
+const test = (name, body) => tests.push({ name, body });
+
+/// Opens a page, failing on any console error or uncaught exception.
+async function open(browser, file) {
+  const page = await browser.newPage({ viewport: VIEWPORT });
+  const errors = [];
+  page.on('console', (message) => message.type() === 'error' && errors.push(message.text()));
+  page.on('pageerror', (error) => errors.push(error.message));
+  await page.goto(`file://${file}`);
+  await page.waitForFunction(() => window.klegViewer !== undefined, null, { timeout: 10000 });
+  page.errors = errors;
+  return page;
+}
+
+const nextFrames = (page) =>
+  page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+
+/// Runs `measure` over the RGBA pixels of PNG images, decoded by the browser
+/// itself in a blank page; returns what it returns.
+async function overPixels(browser, pngs, measure) {
+  const page = await browser.newPage();
+  const result = await page.evaluate(
+    async ({ images, body }) => {
+      const decoded = [];
+      for (const base64 of images) {
+        const bytes = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
+        const image = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
+        const context = new OffscreenCanvas(image.width, image.height).getContext('2d');
+        context.drawImage(image, 0, 0);
+        decoded.push(context.getImageData(0, 0, image.width, image.height));
+      }
+      return new Function('images', body)(decoded);
+    },
+    { images: pngs.map((png) => png.toString('base64')), body: `return (${measure.toString()})(images);` },
+  );
+  await page.close();
+  return result;
+}
+
+/// How many colours an image has, and the share of its pixels unlike its top-left one.
+const colourStats = ([image]) => {
+  const rgba = image.data;
+  const colors = new Set();
+  let unlike = 0;
+  for (let p = 0; p < rgba.length; p += 4) {
+    colors.add((rgba[p] >> 3) * 1024 + (rgba[p + 1] >> 3) * 32 + (rgba[p + 2] >> 3));
+    if (Math.abs(rgba[p] - rgba[0]) + Math.abs(rgba[p + 1] - rgba[1]) + Math.abs(rgba[p + 2] - rgba[2]) > 24) ++unlike;
+  }
+  return { width: image.width, height: image.height, colors: colors.size, share: unlike / (rgba.length / 4) };
+};
+
+/// The share of pixels that differ by more than a little between two images of one size.
+const changedShare = ([a, b]) => {
+  if (a.data.length !== b.data.length) return -1;
+  let changed = 0;
+  for (let p = 0; p < a.data.length; p += 4) {
+    const d = Math.abs(a.data[p] - b.data[p]) + Math.abs(a.data[p + 1] - b.data[p + 1]) + Math.abs(a.data[p + 2] - b.data[p + 2]);
+    if (d > 24) ++changed;
+  }
+  return changed / (a.data.length / 4);
+};
+
+/// The smallest clip holding every box, within the viewport.
+function union(...boxes) {
+  const x0 = Math.max(0, Math.floor(Math.min(...boxes.map((b) => b.x))) - 4);
+  const y0 = Math.max(0, Math.floor(Math.min(...boxes.map((b) => b.y))) - 4);
+  const x1 = Math.min(VIEWPORT.width, Math.ceil(Math.max(...boxes.map((b) => b.x + b.width))) + 4);
+  const y1 = Math.min(VIEWPORT.height, Math.ceil(Math.max(...boxes.map((b) => b.y + b.height))) + 4);
+  assert.ok(x1 - x0 > 8 && y1 - y0 > 8, `the body is off the screen: ${JSON.stringify(boxes)}`);
+  return { x: x0, y: y0, width: x1 - x0, height: y1 - y0 };
+}
+
+const trot = plan('trot');
+const pointMass = plan('point_mass', '--set', 'model=point_mass');
+const fine = plan('fine', '--set', 'gait.dt=0.0025');
+const single = view('single.html', trot);
+const overlay = view('overlay.html', trot, pointMass);
+const large = view('large.html', fine);
+
+test('the page loads without console errors and draws the scene', async (browser) => {
+  const page = await open(browser, single);
+  await nextFrames(page);
+  const { width, height, colors, share } = await overPixels(browser, [await page.locator('#scene').screenshot()], colourStats);
+  console.log(`  canvas ${width}x${height}: ${colors} colours, ${(100 * share).toFixed(1)}% unlike the corner`);
+  assert.ok(colors > 30, `the canvas has ${colors} colours: blank`);
+  assert.ok(share > 0.1, `only ${(100 * share).toFixed(1)}% of the canvas differs from its corner: blank`);
+  assert.equal(await page.locator('#legend .plan').count(), 1);
+  assert.deepEqual(page.errors, []);
+});
+
+test('the robot moves when the timeline moves', async (browser) => {
+  const page = await open(browser, single);
+  const { start, end } = await page.evaluate(() => ({ start: klegViewer.start, end: klegViewer.end }));
+  const later = start + 0.6 * (end - start);
+  const slider = page.locator('#time');
+  await slider.fill(String(start));
+  await nextFrames(page);
+  const before = await page.evaluate(() => klegViewer.bodyOnScreen(0));
+  const shot = async (clip) => page.screenshot({ clip });
+  await slider.fill(String(later));
+  await nextFrames(page);
+  const after = await page.evaluate(() => klegViewer.bodyOnScreen(0));
+  assert.ok(Math.abs(await page.evaluate(() => klegViewer.time) - later) < 1e-6, 'the slider did not set the time');
+  const clip = union(before, after);
+  const atLater = await shot(clip);
+  await slider.fill(String(start));
+  await nextFrames(page);
+  const atStart = await shot(clip);
+  const share = await overPixels(browser, [atStart, atLater], changedShare);
+  console.log(`  body moved by ${(after.x - before.x).toFixed(0)} px; ${(100 * share).toFixed(1)}% of its region changed`);
+  assert.ok(share > 0.05, `the body's region changed in ${(100 * share).toFixed(2)}% of its pixels`);
+  assert.deepEqual(page.errors, []);
+});
+
+test('an overlay shows two robots, each one hidden by its legend entry', async (browser) => {
+  const page = await open(browser, overlay);
+  assert.equal(await page.evaluate(() => klegViewer.robots), 2);
+  assert.equal(await page.locator('#legend .plan').count(), 2);
+  await page.evaluate(() => klegViewer.setTime(klegViewer.start + 0.5 * (klegViewer.end - klegViewer.start)));
+  await nextFrames(page);
+  for (const j of [0, 1]) {
+    const clip = union(await page.evaluate((k) => klegViewer.bodyOnScreen(k), j));
+    const shown = await page.screenshot({ clip });
+    const toggle = page.locator('#legend .plan input').nth(j);
+    await toggle.uncheck();
+    await nextFrames(page);
+    const hidden = await page.screenshot({ clip });
+    await toggle.check();
+    await nextFrames(page);
+    const share = await overPixels(browser, [shown, hidden], changedShare);
+    console.log(`  robot ${j + 1}: hiding it changes ${(100 * share).toFixed(1)}% of its region`);
+    assert.ok(share > 0.05, `robot ${j + 1} is not drawn: hiding it changed ${(100 * share).toFixed(2)}% of its region`);
+  }
+  assert.deepEqual(page.errors, []);
+});
+
+test('a 960-interval plan loads in under a second and plays at 30 frames per second or more', async (browser) => {
+  const intervals = JSON.parse(fs.readFileSync(fine, 'utf8')).time.length - 1;
+  assert.equal(intervals, 960);
+  const page = await open(browser, large);
+  const load = await page.evaluate(() => klegViewer.loadMilliseconds);
+  const fps = await page.evaluate(
+    () =>
+      new Promise((done) => {
+        klegViewer.play();
+        // Counted after a second of playing: the first frames compile and settle.
+        setTimeout(() => {
+          const frames = klegViewer.frames;
+          const begin = performance.now();
+          setTimeout(() => done(((klegViewer.frames - frames) * 1000) / (performance.now() - begin)), 2000);
+        }, 1000);
+      }),
+  );
+  const moved = await page.evaluate(() => klegViewer.time > klegViewer.start);
+  console.log(`  960 intervals (${(fs.statSync(large).size / 1e6).toFixed(1)} MB page): loaded in ${load.toFixed(0)} ms, plays at ${fps.toFixed(1)} frames per second`);
+  assert.ok(moved, 'playing did not advance the time');
+  assert.ok(load < MAX_LOAD_MS, `loading took ${load.toFixed(0)} ms, not under ${MAX_LOAD_MS} ms`);
+  assert.ok(fps >= MIN_FPS, `${fps.toFixed(1)} frames per second, fewer than ${MIN_FPS}`);
+  assert.deepEqual(page.errors, []);
+});
+
+const browser = await chromium.launch({
+  executablePath: CHROMIUM,
+  // WebGL in software, through ANGLE's SwiftShader backend for WebGL.
+  args: ['--no-sandbox', '--use-gl=angle', '--use-angle=swiftshader-webgl', '--enable-unsafe-swiftshader'],
+});
+let passed = 0;
+let failed = 0;
+try {
+  for (const { name, body } of tests) {
+    const begin = Date.now();
+    try {
+      await body(browser);
+      ++passed;
+      console.log(`ok ${name} (${Date.now() - begin} ms)`);
+    } catch (error) {
+      ++failed;
+      console.log(`FAILED ${name}: ${error.message}`);
+    }
+  }
+} finally {
+  await browser.close();
+  fs.rmSync(work, { recursive: true, force: true });
+}
+console.log(`${passed} passed, ${failed} failed`);
+process.exit(failed ? 1 : 0);
