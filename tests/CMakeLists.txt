@@ -44,6 +44,17 @@ if(KLEG_TEST_PYTHON)
     "KLEG_PLOT_SCRIPT=${PROJECT_SOURCE_DIR}/tools/plot/kleg_plot.py;KLEG_BINARY=$<TARGET_FILE:kleg_cli>")
 endif()
 
+# The viewer page in headless Chromium (tests/viewer). Without node, npm or
+# Chromium it fails and says what to install: it is never skipped.
+if(KLEG_NODE AND KLEG_NPM)
+  add_test(NAME viewer_browser COMMAND ${KLEG_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/test_viewer.mjs)
+  set_tests_properties(viewer_browser PROPERTIES TIMEOUT 120 ENVIRONMENT
+    "KLEG_BINARY=$<TARGET_FILE:kleg_cli>;KLEG_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples;KLEG_VIEWER_NODE_MODULES=${KLEG_VIEWER_NODE_MODULES}")
+else()
+  add_test(NAME viewer_browser COMMAND sh -c
+    "echo 'viewer_browser: node and npm are missing, so the viewer was not built (tools/install-deps.sh installs nodejs, npm and chromium)' >&2; exit 1")
+endif()
+
 # Includes run one way only (tools/ci/layers.sh): the build's include roots
 # enforce it; this names the file and line.
 add_test(NAME include_layers COMMAND bash ${PROJECT_SOURCE_DIR}/tools/ci/layers.sh)

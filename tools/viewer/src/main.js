@@ -8,7 +8,7 @@ import { Robot } from './robot.js';
 import { GaitDiagram } from './gait_diagram.js';
 
 const SPEEDS = [0.1, 0.25, 0.5, 1, 2];
-const SMOOTH_FRAME_MS = 1000 / 40; // playing slower than this lowers the resolution
+const SMOOTH_FRAME_MS = 1000 / 45; // playing slower than this lowers the resolution
 const LOWEST_RESOLUTION = 0.5; // share of the full pixel ratio it goes down to
 
 /// Whether WebGL draws in software (no GPU): multisampling there costs more than it shows.
@@ -75,7 +75,8 @@ class Viewer {
 
     const bounds = motionBounds(this.plans);
     this.scene.add(buildTerrain(this.plans[0].terrain, bounds));
-    this.robots = this.plans.map((plan, j) => new Robot(plan, PLAN_COLORS[j % PLAN_COLORS.length]));
+    const opacity = this.plans.length > 1 ? 0.6 : 0.85;
+    this.robots = this.plans.map((plan, j) => new Robot(plan, PLAN_COLORS[j % PLAN_COLORS.length], opacity));
     for (const robot of this.robots) this.scene.add(robot.group);
 
     this.camera = new THREE.PerspectiveCamera(45, 1, 0.01, 200);
@@ -184,8 +185,8 @@ class Viewer {
   adaptResolution(elapsedMs) {
     this.frameMs = this.framesTimed ? 0.8 * this.frameMs + 0.2 * elapsedMs : elapsedMs;
     const ratio = this.renderer.getPixelRatio();
-    if (++this.framesTimed >= 8 && this.frameMs > SMOOTH_FRAME_MS && ratio > LOWEST_RESOLUTION * this.fullRatio + 1e-9) {
-      this.setResolution(Math.max(0.85 * ratio, LOWEST_RESOLUTION * this.fullRatio));
+    if (++this.framesTimed >= 4 && this.frameMs > SMOOTH_FRAME_MS && ratio > LOWEST_RESOLUTION * this.fullRatio + 1e-9) {
+      this.setResolution(Math.max(0.75 * ratio, LOWEST_RESOLUTION * this.fullRatio));
       this.framesTimed = 0;
     }
   }

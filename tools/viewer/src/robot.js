@@ -76,7 +76,8 @@ function dashes(points) {
 }
 
 export class Robot {
-  constructor(plan, color) {
+  /// `opacity` of the body: lower when plans overlay, so that each shows through.
+  constructor(plan, color, opacity = 0.85) {
     this.plan = plan;
     this.group = new THREE.Group();
     this.moving = new THREE.Group(); // what follows the time; the legend hides the whole group
@@ -85,7 +86,7 @@ export class Robot {
     this.euler = new THREE.Euler(0, 0, 0, 'ZYX');
     this.buildPaths(color);
     this.buildFootholds();
-    this.buildBody(color);
+    this.buildBody(color, opacity);
     this.buildLegs();
   }
 
@@ -127,10 +128,10 @@ export class Robot {
     this.group.add(filled, rings);
   }
 
-  buildBody(color) {
+  buildBody(color, opacity) {
     const [hx, hy, hz] = this.plan.bodyHalf;
     const box = new THREE.BoxGeometry(2 * hx, 2 * hy, 2 * hz);
-    this.body = new THREE.Mesh(box, new THREE.MeshLambertMaterial({ color, transparent: true, opacity: 0.85 }));
+    this.body = new THREE.Mesh(box, new THREE.MeshLambertMaterial({ color, transparent: true, opacity }));
     this.body.add(new THREE.LineSegments(new THREE.EdgesGeometry(box), new THREE.LineBasicMaterial({ color: '#222' })));
     // The heading: a stripe on the front half of the top.
     const nose = new THREE.Mesh(
