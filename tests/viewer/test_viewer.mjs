@@ -196,7 +196,7 @@ test('a 960-interval plan loads in under a second and plays at 30 frames per sec
   assert.equal(intervals, 960);
   const page = await open(browser, large);
   const load = await page.evaluate(() => klegViewer.loadMilliseconds);
-  const fps = await page.evaluate(
+  const [fps, resolution] = await page.evaluate(
     () =>
       new Promise((done) => {
         klegViewer.play();
@@ -204,12 +204,15 @@ test('a 960-interval plan loads in under a second and plays at 30 frames per sec
         setTimeout(() => {
           const frames = klegViewer.frames;
           const begin = performance.now();
-          setTimeout(() => done(((klegViewer.frames - frames) * 1000) / (performance.now() - begin)), 2000);
+          setTimeout(
+            () => done([((klegViewer.frames - frames) * 1000) / (performance.now() - begin), klegViewer.resolution]),
+            2000,
+          );
         }, 1000);
       }),
   );
   const moved = await page.evaluate(() => klegViewer.time > klegViewer.start);
-  console.log(`  960 intervals (${(fs.statSync(large).size / 1e6).toFixed(1)} MB page): loaded in ${load.toFixed(0)} ms, plays at ${fps.toFixed(1)} frames per second`);
+  console.log(`  960 intervals (${(fs.statSync(large).size / 1e6).toFixed(1)} MB page): loaded in ${load.toFixed(0)} ms, plays at ${fps.toFixed(1)} frames per second (at ${(100 * resolution).toFixed(0)}% resolution)`);
   assert.ok(moved, 'playing did not advance the time');
   assert.ok(load < MAX_LOAD_MS, `loading took ${load.toFixed(0)} ms, not under ${MAX_LOAD_MS} ms`);
   assert.ok(fps >= MIN_FPS, `${fps.toFixed(1)} frames per second, fewer than ${MIN_FPS}`);

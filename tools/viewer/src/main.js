@@ -9,7 +9,7 @@ import { GaitDiagram } from './gait_diagram.js';
 
 const SPEEDS = [0.1, 0.25, 0.5, 1, 2];
 const SMOOTH_FRAME_MS = 1000 / 45; // playing slower than this lowers the resolution
-const LOWEST_RESOLUTION = 0.5; // share of the full pixel ratio it goes down to
+const LOWEST_RESOLUTION = 0.35; // share of the full pixel ratio it goes down to
 
 /// Whether WebGL draws in software (no GPU): multisampling there costs more than it shows.
 function softwareRenderer(renderer) {
@@ -273,6 +273,7 @@ function start() {
     get start() { return viewer.start; },
     get end() { return viewer.end; },
     get robots() { return viewer.robots.length; },
+    get resolution() { return viewer.renderer.getPixelRatio() / viewer.fullRatio; },
     play: () => viewer.play(),
     pause: () => viewer.pause(),
     setTime: (t) => viewer.setTime(t),
