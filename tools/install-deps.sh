@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages kleg builds and plots with, only those missing.
+# Installs the Debian 12 packages kleg builds, plots and views plans with, only those missing.
 set -euo pipefail
 
 packages=(
@@ -8,7 +8,12 @@ packages=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libyaml-cpp-dev libgtest-dev libcli11-dev nlohmann-json3-dev
   python3-matplotlib
+  chromium  # the viewer's browser test
 )
+# node and npm build the viewer page (tools/viewer/build.sh); a node installed
+# otherwise (with its own npm) is kept: Debian's npm would conflict with it.
+command -v node >/dev/null || packages+=(nodejs)
+command -v npm >/dev/null || packages+=(npm)
 packages+=("$@")  # extra packages a caller needs (e.g. clang for the fuzzer)
 
 missing=()

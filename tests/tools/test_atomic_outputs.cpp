@@ -421,7 +421,11 @@ TEST(AtomicOutputs, FiguresThatFailAreNotKept) {
   arguments.erase(std::find(arguments.begin(), arguments.end(), "--no-plots"));
   const RunResult run = launchKleg(arguments, {-1, {"KLEG_PYTHON=" + python.string()}});
   EXPECT_EQ(run.exit_status, 0) << run.how() << run.err;
-  EXPECT_EQ(planProblem(snapshot(out)), "");
+  // The viewer page needs no Python: it is kept, the matplotlib figures are not.
+  Snapshot files = snapshot(out);
+  EXPECT_EQ(files.erase("plan.html"), 1u);
+  EXPECT_EQ(planProblem(files), "");
+  fs::remove(out / "plan.html");
   EXPECT_EQ(leftovers(scratch, out), std::vector<std::string>{});
   fs::remove_all(python.parent_path());
   fs::remove_all(scratch);
