@@ -13,7 +13,8 @@ and this script replaces what lies between them; the rest of the README is
 left as written. The parts:
 
   timing    how long the default example takes, solve alone and with figures
-  figures   examples/figures/: the default example as `kleg plan` draws it
+  figures   examples/figures/: the default example as `kleg plan` draws it,
+            and viewer.png, its plan.html in headless Chromium (node, chromium)
   compare   the solver comparison table (`kleg compare`)
   speed     the grid-refinement table (`kleg_bench`)
 
@@ -116,6 +117,9 @@ def part_timing(kleg, repeats):
     )
 
 
+VIEWER_SHOT = "viewer.png"  # the screenshot of plan.html in examples/figures
+
+
 def part_figures(kleg):
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "out")
@@ -128,6 +132,12 @@ def part_figures(kleg):
         drawn = sorted(n for n in os.listdir(out) if n.endswith((".png", ".gif")))
         for name in drawn:
             shutil.copyfile(os.path.join(out, name), os.path.join(target, name))
+        # plan.html as headless Chromium shows it, halfway through the plan.
+        build = os.path.dirname(os.path.dirname(kleg))
+        modules = os.path.join(build, "tools", "viewer", "npm", "node_modules")
+        run(["node", os.path.join(ROOT, "tools", "viewer", "screenshot.mjs"), os.path.join(out, "plan.html"),
+             os.path.join(target, VIEWER_SHOT)], env={**os.environ, "KLEG_VIEWER_NODE_MODULES": modules})
+        drawn.append(VIEWER_SHOT)
     captions = {
         "forces.png": "contact forces and gait diagram",
         "top_view.png": "top view: CoM path, desired and optimized footholds",
@@ -137,6 +147,7 @@ def part_figures(kleg):
         "side_view.png": "side view",
         "plan.gif": "the plan animated",
         "layout.png": "variable layout and Jacobian sparsity",
+        VIEWER_SHOT: "plan.html, the plan in 3D in the browser",
     }
     order = [n for n in captions if n in drawn] + [n for n in drawn if n not in captions]
     lines = [f"The default example as `kleg plan` draws it (`examples/figures/`, drawn on {date.today().isoformat()}):", ""]
