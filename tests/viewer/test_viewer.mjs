@@ -169,6 +169,51 @@ test('the robot moves when the timeline moves', async (browser) => {
   assert.deepEqual(page.errors, []);
 });
 
+test('play, pause, the gait diagram and the mouse work the page', async (browser) => {
+  const page = await open(browser, single);
+  const time = () => page.evaluate(() => klegViewer.time);
+  const { start, end } = await page.evaluate(() => ({ start: klegViewer.start, end: klegViewer.end }));
+  await page.click('#play');
+  await page.waitForTimeout(400);
+  await page.click('#play');
+  const paused = await time();
+  assert.ok(paused > start, `playing did not move the time from ${start}`);
+  await page.waitForTimeout(200);
+  assert.equal(await time(), paused, 'the time moved while paused');
+  assert.equal(await page.textContent('#play'), '▶');
+
+  // A click in the middle of the gait diagram's time axis goes to the middle of the plan.
+  const gait = await page.locator('#gait').boundingBox();
+  const label = 64; // the width of the leg names
+  await page.mouse.click(gait.x + label + 0.5 * (gait.width - label), gait.y + gait.height / 2);
+  const middle = start + 0.5 * (end - start);
+  assert.ok(Math.abs((await time()) - middle) < 0.02 * (end - start), `the gait diagram went to ${await time()}, not ${middle}`);
+  assert.match(await page.textContent('#clock'), new RegExp(`t = ${middle.toFixed(2)} s`));
+
+  // Dragging orbits the camera, the wheel zooms: the whole picture changes.
+  const scene = page.locator('#scene');
+  const box = await scene.boundingBox();
+  const before = await scene.screenshot();
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2 + 160, box.y + box.height / 2 + 40, { steps: 8 });
+  await page.mouse.up();
+  await nextFrames(page);
+  const orbited = await scene.screenshot();
+  await page.mouse.wheel(0, -600);
+  await page.waitForTimeout(150);
+  await nextFrames(page);
+  const zoomed = await scene.screenshot();
+  const [turned, closer] = [
+    await overPixels(browser, [before, orbited], changedShare),
+    await overPixels(browser, [orbited, zoomed], changedShare),
+  ];
+  console.log(`  orbiting changed ${(100 * turned).toFixed(1)}% of the canvas, zooming ${(100 * closer).toFixed(1)}%`);
+  assert.ok(turned > 0.05, 'dragging did not turn the view');
+  assert.ok(closer > 0.05, 'the wheel did not zoom');
+  assert.deepEqual(page.errors, []);
+});
+
 test('an overlay shows two robots, each one hidden by its legend entry', async (browser) => {
   const page = await open(browser, overlay);
   assert.equal(await page.evaluate(() => klegViewer.robots), 2);

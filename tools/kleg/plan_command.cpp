@@ -81,14 +81,14 @@ int runPlan(const PlanArguments& arguments) {
     std::string only;
     for (const std::string& name : figures)
       if (name != kViewerFigure) only += (only.empty() ? "" : ",") + name;
+    if (all || std::find(figures.begin(), figures.end(), kViewerFigure) != figures.end())
+      writeViewerPage(folder, !arguments.quiet);
     if (all || !only.empty()) {
       std::vector<std::string> plot{folder.staging() + "/solution.json", "--layout", folder.staging() + "/layout.json"};
       if (!all) plot.insert(plot.end(), {"--only", only});
       if (!arguments.quiet) plot.push_back("--progress");
       drawFigures(folder, plot, prepared.deadline, !arguments.quiet);
     }
-    if (all || std::find(figures.begin(), figures.end(), kViewerFigure) != figures.end())
-      writeViewerPage(folder, !arguments.quiet);
   }
   for (const auto& path : folder.commit()) std::printf("wrote %s\n", path.c_str());
   return result.converged() ? kConverged : kNotConverged;

@@ -150,7 +150,9 @@ class Viewer {
     });
     this.playButton.addEventListener('click', () => (this.playing ? this.pause() : this.play()));
     window.addEventListener('keydown', (event) => {
-      if (event.code !== 'Space' || event.target instanceof HTMLSelectElement) return;
+      // A focused button or list takes the space bar itself.
+      if (event.code !== 'Space' || event.target instanceof HTMLSelectElement || event.target instanceof HTMLButtonElement)
+        return;
       event.preventDefault();
       this.playing ? this.pause() : this.play();
     });
