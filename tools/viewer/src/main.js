@@ -82,7 +82,7 @@ class Viewer {
     this.camera = new THREE.PerspectiveCamera(45, 1, 0.01, 200);
     this.camera.up.set(0, 0, 1);
     const center = bounds.getCenter(new THREE.Vector3());
-    const size = Math.max(bounds.getSize(new THREE.Vector3()).length(), 0.8);
+    const size = Math.max(bounds.getSize(new THREE.Vector3()).length(), 1.2);
     this.camera.position.set(center.x - 0.35 * size, center.y - 1.1 * size, center.z + 0.6 * size);
     this.controls = new OrbitControls(this.camera, canvas);
     this.controls.target.copy(center);
