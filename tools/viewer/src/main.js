@@ -10,6 +10,7 @@ import { GaitDiagram } from './gait_diagram.js';
 const SPEEDS = [0.1, 0.25, 0.5, 1, 2];
 const SMOOTH_FRAME_MS = 1000 / 45; // playing slower than this lowers the resolution
 const LOWEST_RESOLUTION = 0.35; // share of the full pixel ratio it goes down to
+const CONTROLS_MS = 100; // [ms] between two updates of the slider and the clock while playing
 
 /// Whether WebGL draws in software (no GPU): multisampling there costs more than it shows.
 function softwareRenderer(renderer) {
@@ -66,6 +67,7 @@ class Viewer {
     this.renderer.setPixelRatio(this.fullRatio);
     this.frameMs = 0; // the average time between two frames while playing
     this.framesTimed = 0; // frames in that average, since the resolution last changed
+    this.controlsShown = 0; // when the slider and the clock were last updated [ms]
     this.scene = new THREE.Scene();
     this.scene.background = new THREE.Color('#f3f4f6');
     this.scene.add(new THREE.HemisphereLight('#ffffff', '#8a8a7a', 2.2));
@@ -145,8 +147,9 @@ class Viewer {
     this.slider.max = String(this.end);
     this.slider.step = 'any';
     this.slider.addEventListener('input', () => {
+      const t = Number(this.slider.value); // before pause() shows the time it stopped at
       this.pause();
-      this.setTime(Number(this.slider.value));
+      this.setTime(t);
     });
     this.playButton.addEventListener('click', () => (this.playing ? this.pause() : this.play()));
     window.addEventListener('keydown', (event) => {
@@ -174,6 +177,7 @@ class Viewer {
     this.playing = false;
     this.playButton.textContent = '▶';
     this.setResolution(this.fullRatio); // a still picture is drawn sharp
+    this.setTime(this.time); // and its controls show the time exactly
   }
 
   setResolution(ratio) {
@@ -196,8 +200,14 @@ class Viewer {
   setTime(t) {
     this.time = Math.min(Math.max(t, this.start), this.end);
     for (const robot of this.robots) robot.setTime(this.time);
-    this.slider.value = String(this.time);
-    this.clock.textContent = `t = ${this.time.toFixed(2)} s / ${this.end.toFixed(2)} s`;
+    // While playing, the slider and the clock follow a few times a second:
+    // redrawing them every frame costs a software renderer frames.
+    const now = performance.now();
+    if (!this.playing || now - this.controlsShown >= CONTROLS_MS) {
+      this.slider.value = String(this.time);
+      this.clock.textContent = `t = ${this.time.toFixed(2)} s / ${this.end.toFixed(2)} s`;
+      this.controlsShown = now;
+    }
     this.gait.setTime(this.time);
     this.dirty = true;
   }
