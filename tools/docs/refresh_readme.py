@@ -78,7 +78,7 @@ def machine_text():
         pass
     load = os.getloadavg()[0]
     return (f"a {os.cpu_count()}-core {cpu}{memory}, {system}, Release build, load average {load:.1f}"
-            f" (other work was running), on {date.today().isoformat()}")
+            f" when measured, on {date.today().isoformat()}")
 
 
 def run(command, **kwargs):
