@@ -58,15 +58,15 @@ TimedPath::TimedPath(const std::vector<Eigen::Vector2d>& waypoints, double horiz
     yaw_.push_back(yaw_.empty() ? psi : yaw_.back() + angleDifference(psi, yaw_.back()));
   }
 
-  // The task's headings, as turns from the walk's direction on the branch of
-  // it nearest each end's tangent, blended along the path.
-  const Eigen::Vector2d walk = path.back() - path.front();
-  const double walk_yaw = std::atan2(walk.y(), walk.x());
-  const auto nearestBranch = [&](double tangent) {
-    return walk_yaw + 2.0 * kPi * std::round((tangent - walk_yaw) / (2.0 * kPi));
-  };
-  const double turn_start = start_yaw - nearestBranch(yaw_.front());
-  const double turn_goal = goal_yaw - nearestBranch(yaw_.back());
+  // The path starts at the start heading and ends at the goal heading, as
+  // the task writes them (a rigid body's θ_0 and θ_N are those numbers): the
+  // tangent's branch nearest the start heading, and the turn from each end's
+  // tangent to the task's heading blended along the path, so the middle
+  // follows the tangent.
+  const double branch = 2.0 * kPi * std::round((start_yaw - yaw_.front()) / (2.0 * kPi));
+  for (double& psi : yaw_) psi += branch;
+  const double turn_start = start_yaw - yaw_.front();
+  const double turn_goal = goal_yaw - yaw_.back();
   if (turn_start != 0.0 || turn_goal != 0.0) {
     for (int k = 0; k <= M; ++k) {
       const double b = MinimumJerkPath::s(static_cast<double>(k) / M);

@@ -54,12 +54,12 @@ TEST(Turning, ATimedPathTurnsFromStartToGoalAlongAnyWalk) {
   const std::vector<Vector2d> bend{{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}};
   const TimedPath follows(bend, T, M_PI / 4, M_PI / 4, flatHeight);
   const TimedPath turned(bend, T, -0.5, 2.5, flatHeight);
-  // The tangent alone: 0 at the start, π/2 at the goal. Turned by
-  // −0.5 − π/4 at the start and 2.5 − π/4 at the goal.
-  EXPECT_NEAR(follows.yaw(0.0), 0.0, 1e-12);
-  EXPECT_NEAR(follows.yaw(T), kQuarterTurn, 1e-12);
-  EXPECT_NEAR(turned.yaw(0.0), -0.5 - M_PI / 4, 1e-12);
-  EXPECT_NEAR(turned.yaw(T), 2.5 + M_PI / 4, 1e-12);
+  // Whatever the tangent does at the ends (0 at the start, π/2 at the
+  // goal), the path starts and ends at the task's headings, as written.
+  EXPECT_NEAR(follows.yaw(0.0), M_PI / 4, 1e-12);
+  EXPECT_NEAR(follows.yaw(T), M_PI / 4, 1e-12);
+  EXPECT_NEAR(turned.yaw(0.0), -0.5, 1e-12);
+  EXPECT_NEAR(turned.yaw(T), 2.5, 1e-12);
   for (const TimedPath* path : {&follows, &turned}) {
     EXPECT_EQ(path->yawRate(0.0), 0.0);
     EXPECT_EQ(path->yawRate(T), 0.0);
