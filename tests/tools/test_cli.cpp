@@ -216,7 +216,7 @@ TEST_F(CommandLine, PlotDrawsWhatPlanDrawsLayoutIncluded) {
   const RunResult run = launchKleg({"plot", (out / "solution.json").string(), "--out", figures.string()});
   ASSERT_EQ(run.exit_status, 0) << run.output();
   for (const char* figure : {"com.png", "momentum.png", "forces.png", "feet.png", "top_view.png", "side_view.png",
-                             "plan.gif", "layout.png"})
+                             "plan.gif", "layout.png", "plan.html"})
     EXPECT_TRUE(fs::exists(figures / figure)) << figure;
   EXPECT_NE(run.out.find("figures: 8 drawn in "), std::string::npos) << run.out;
 }

@@ -99,7 +99,9 @@ int runPlot(const std::string& solution, const std::string& out) {
   const std::filesystem::path layout = std::filesystem::path(solution).parent_path() / "layout.json";
   std::vector<std::string> arguments{solution, "--out", out, "--progress"};
   if (std::filesystem::is_regular_file(layout)) arguments.insert(arguments.end(), {"--layout", layout.string()});
-  return runPlotScript(arguments, Deadline(), true) ? kConverged : kBadInput;
+  if (!runPlotScript(arguments, Deadline(), true)) return kBadInput;
+  // The 3D page too, as kleg plan writes it beside the figures.
+  return runView({{solution}, (std::filesystem::path(out) / "plan.html").string()});
 }
 
 }  // namespace kleg::cli
