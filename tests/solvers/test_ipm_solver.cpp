@@ -10,8 +10,8 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
-#include <new>
 #include <filesystem>
+#include <new>
 #include <random>
 #include <string>
 #include <vector>
@@ -24,21 +24,39 @@
 #include "support/test_scenarios.h"
 
 /// Every operator new of the process, counted: a solve that allocates in
-/// its iteration loop allocates more the more iterations it takes.
+/// its iteration loop allocates more the more iterations it takes. Every
+/// plain and array form, throwing or not, is replaced with its delete, so
+/// that none pairs a malloc with another allocator's release (AddressSanitizer
+/// replaces the forms left out, and would see new freed by free). The aligned
+/// forms stay the library's, new and delete alike.
 std::atomic<long> g_allocations{0};
 
-void* operator new(std::size_t size) {
+namespace {
+void* countedAllocation(std::size_t size) noexcept {
   ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  return std::malloc(size == 0 ? 1 : size);
+}
+void* countedOrThrow(std::size_t size) {
+  if (void* p = countedAllocation(size)) return p;
   throw std::bad_alloc();
 }
-// operator new above takes its memory from malloc, so free is its match.
+}  // namespace
+
+void* operator new(std::size_t size) { return countedOrThrow(size); }
+void* operator new[](std::size_t size) { return countedOrThrow(size); }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return countedAllocation(size); }
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return countedAllocation(size); }
+// The forms above take their memory from malloc, so free is their match.
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 #endif
 void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
 #endif
