@@ -1,9 +1,9 @@
 // The viewer page in a real browser: Debian's headless Chromium driven by
 // Playwright over pages that `kleg view` writes. It checks that the page
 // loads without console errors, draws something, that the robot moves when
-// the timeline moves, that an overlay shows two robots, and that a
-// 960-interval plan loads in under a second and plays at 30 frames per
-// second or more (both measured by the page's own timer, and printed).
+// the timeline moves, that an overlay shows two robots, that steps and
+// stairs have vertical risers, and that a 960-interval plan loads in under
+// a second and plays at 30 frames per second or more (both measured by the page's own timer, and printed).
 //
 //   KLEG_BINARY=build/bin/kleg KLEG_EXAMPLES_DIR=examples \
 //   KLEG_VIEWER_NODE_MODULES=build/tools/viewer/npm/node_modules node tests/viewer/test_viewer.mjs
@@ -256,6 +256,50 @@ test('plans of every kind show without errors', async (browser) => {
     const expected = JSON.parse(fs.readFileSync(path.join(work, example, 'solution.json'), 'utf8')).legs.length;
     console.log(`  ${example}: ${legs} legs`);
     assert.equal(legs, expected, `${example}: the legend's legs`);
+    assert.deepEqual(page.errors, [], example);
+    await page.close();
+  }
+});
+
+// Two terrains with edges, each given here so that the test knows them.
+const STEPPED = [
+  { example: 'step_up', terrain: { type: 'step', x: 0.5, rise: 0.1, run: 0, steps: 1 }, set: '{type: step, x: 0.5, height: 0.1}' },
+  { example: 'stairs', terrain: { type: 'stairs', x: 0.4, rise: 0.07, run: 0.35, steps: 3 }, set: '{type: stairs, x: 0.4, rise: 0.07, run: 0.35, steps: 3}' },
+];
+
+test('steps and stairs are drawn with flat treads and vertical risers at their edges', async (browser) => {
+  for (const { example, terrain, set } of STEPPED) {
+    const solution = planExample(example, example, '--set', `environment.terrain=${set}`);
+    const samples = JSON.parse(fs.readFileSync(solution, 'utf8')).terrain.samples;
+    const cell = samples.x[1] - samples.x[0];
+    const page = await open(browser, view(`${example}.html`, solution));
+    const vertices = await page.evaluate(() => klegViewer.groundVertices());
+    const treads = Array.from({ length: terrain.steps + 1 }, (_, k) => k * terrain.rise);
+    // Every vertex on a tread: no height blended between two.
+    for (let v = 2; v < vertices.length; v += 3)
+      assert.ok(treads.some((h) => Math.abs(vertices[v] - h) < 1e-6), `${example}: a vertex at height ${vertices[v]}, on no tread`);
+    // A riser: vertices at one (x, y) one rise apart, along every row of samples.
+    const heights = new Map();
+    for (let v = 0; v < vertices.length; v += 3) {
+      const key = `${vertices[v].toFixed(6)} ${vertices[v + 1].toFixed(6)}`;
+      heights.set(key, [...(heights.get(key) ?? []), vertices[v + 2]]);
+    }
+    const risers = new Map(); // x -> rows it stands on
+    for (const [key, zs] of heights) {
+      const rise = Math.max(...zs) - Math.min(...zs);
+      if (rise < 1e-6) continue;
+      assert.ok(Math.abs(rise - terrain.rise) < 1e-6, `${example}: a riser of ${rise} m, not ${terrain.rise} m`);
+      const x = key.split(' ')[0];
+      risers.set(x, (risers.get(x) ?? 0) + 1);
+    }
+    const edges = [...risers.keys()].map(Number).sort((a, b) => a - b);
+    console.log(`  ${example}: risers at x = ${edges.map((x) => x.toFixed(3)).join(', ')} m`);
+    assert.equal(edges.length, terrain.steps, `${example}: ${edges.length} risers, not ${terrain.steps}`);
+    edges.forEach((x, k) => {
+      const edge = terrain.x + k * terrain.run;
+      assert.ok(Math.abs(x - edge) <= cell, `${example}: riser ${k + 1} at x = ${x}, more than a sample cell from the edge at ${edge}`);
+    });
+    for (const [x, rows] of risers) assert.equal(rows, samples.y.length, `${example}: the riser at x = ${x} misses rows`);
     assert.deepEqual(page.errors, [], example);
     await page.close();
   }

@@ -291,6 +291,8 @@ function start() {
     setTime: (t) => viewer.setTime(t),
     showPlan: (j, visible) => viewer.showPlan(j, visible),
     bodyOnScreen: (j) => viewer.bodyOnScreen(j),
+    /// The ground mesh's vertices as [x, y, z, x, y, z, …], for the page's tests.
+    groundVertices: () => Array.from(viewer.scene.getObjectByName('ground').geometry.attributes.position.array),
   };
   requestAnimationFrame(loop);
 }

@@ -1,5 +1,5 @@
 // The terrain of solution.json as a mesh: the sampled heights (heightmaps,
-// stairs, steps), coloured by height, red where no foothold may go (gaps),
+// stairs, steps; steps and stairs with vertical risers), coloured by height, red where no foothold may go (gaps),
 // with a grid on it, and the no-go regions as translucent red prisms.
 // The surface's shading is baked into its vertex colours: an unlit material
 // fills the screen several times faster in a software renderer.
@@ -28,32 +28,83 @@ function heightAt(samples, x, y) {
   return (1 - fy) * ((1 - fx) * h[j][i] + fx * h[j][i + 1]) + fy * ((1 - fx) * h[j + 1][i] + fx * h[j + 1][i + 1]);
 }
 
-function sampledSurface(samples) {
-  const { x, y, height } = samples;
+/// Terrains whose height changes by edges: drawn with vertical risers.
+const STEPPED_TERRAINS = ['step', 'stairs'];
+
+/// The sample columns as drawn: every column, or for a stepped terrain the
+/// columns with each change of height made a vertical riser at the middle of
+/// the stretch over which the samples blend it (the terrain's own edge is far
+/// narrower than a sample cell), as the side view draws it. Each entry is
+/// {x, column}: where it is drawn and the sample column whose heights it takes;
+/// a riser is two entries at one x.
+function drawnColumns(samples, stepped) {
+  const { x, height } = samples;
   const nx = x.length;
+  if (!stepped) return Array.from(x, (at, column) => ({ x: at, column }));
+  // Steps and stairs vary along x only: one row tells where the edges are.
+  const changes = (i) => height.some((row) => Math.abs(row[i + 1] - row[i]) > 1e-9);
+  const columns = [{ x: x[0], column: 0 }];
+  for (let i = 0; i + 1 < nx; ) {
+    if (!changes(i)) {
+      columns.push({ x: x[i + 1], column: i + 1 });
+      ++i;
+      continue;
+    }
+    let b = i; // samples i .. b + 1 blend one edge
+    while (b + 2 < nx && changes(b + 1)) ++b;
+    const middle = 0.5 * (x[i] + x[b + 1]);
+    columns.push({ x: middle, column: i }, { x: middle, column: b + 1 }, { x: x[b + 1], column: b + 1 });
+    i = b + 1;
+  }
+  return columns;
+}
+
+function sampledSurface(samples, stepped) {
+  const { y, height } = samples;
+  const columns = drawnColumns(samples, stepped);
+  const nx = columns.length;
   const ny = y.length;
   const allowed = samples.foothold_allowed;
   let lo = Infinity;
   let hi = -Infinity;
   for (const row of height) for (const h of row) (lo = Math.min(lo, h)), (hi = Math.max(hi, h));
   const span = hi - lo > 1e-6 ? hi - lo : 1;
-  const positions = new Float32Array(nx * ny * 3);
-  const colors = new Float32Array(nx * ny * 3);
+  // A riser's faces get vertices of their own, so that its shading is not
+  // blended with the treads'.
+  const risers = [];
+  for (let c = 0; c + 1 < nx; ++c) if (columns[c].x === columns[c + 1].x) risers.push(c);
+  const count = (nx + 2 * risers.length) * ny;
+  const positions = new Float32Array(count * 3);
+  const colors = new Float32Array(count * 3);
   const color = new THREE.Color();
-  for (let j = 0; j < ny; ++j)
-    for (let i = 0; i < nx; ++i) {
-      const v = j * nx + i;
-      positions.set([x[i], y[j], height[j][i]], 3 * v);
-      color.copy(LOW).lerp(HIGH, (height[j][i] - lo) / span);
-      if (allowed && !allowed[j][i]) color.lerp(FORBIDDEN, 0.8);
-      colors.set([color.r, color.g, color.b], 3 * v);
-    }
+  let vertex = 0;
+  const addVertex = ({ x, column }, j) => {
+    const h = height[j][column];
+    positions[3 * vertex] = x;
+    positions[3 * vertex + 1] = y[j];
+    positions[3 * vertex + 2] = h;
+    color.copy(LOW).lerp(HIGH, (h - lo) / span);
+    if (allowed && !allowed[j][column]) color.lerp(FORBIDDEN, 0.8);
+    color.toArray(colors, 3 * vertex);
+    return vertex++;
+  };
+  for (let j = 0; j < ny; ++j) for (const column of columns) addVertex(column, j);
   const index = [];
+  const quad = (a, b, c, d) => index.push(a, b, c, a, c, d);
   for (let j = 0; j + 1 < ny; ++j)
-    for (let i = 0; i + 1 < nx; ++i) {
-      const a = j * nx + i;
-      index.push(a, a + 1, a + nx + 1, a, a + nx + 1, a + nx);
+    for (let c = 0; c + 1 < nx; ++c) {
+      if (columns[c].x === columns[c + 1].x) continue;
+      const a = j * nx + c;
+      quad(a, a + 1, a + nx + 1, a + nx);
     }
+  for (const c of risers) {
+    const first = vertex;
+    for (let j = 0; j < ny; ++j) addVertex(columns[c], j), addVertex(columns[c + 1], j);
+    for (let j = 0; j + 1 < ny; ++j) {
+      const a = first + 2 * j;
+      quad(a, a + 1, a + 3, a + 2);
+    }
+  }
   const geometry = new THREE.BufferGeometry();
   geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
   geometry.setAttribute('color', new THREE.BufferAttribute(colors, 3));
@@ -103,7 +154,8 @@ function groundMaterial() {
       varying vec2 vPlace;
       void main() {
         vec2 cell = vPlace / step;
-        vec2 distance = abs(fract(cell - 0.5) - 0.5) / fwidth(cell);
+        // On a riser x stays put: no line across it, and no division by zero.
+        vec2 distance = abs(fract(cell - 0.5) - 0.5) / max(fwidth(cell), vec2(1e-6));
         float line = 1.0 - min(min(distance.x, distance.y), 1.0);
         gl_FragColor = vec4(mix(vColor, lineColor, 0.8 * line), 1.0);
       }`,
@@ -148,7 +200,8 @@ export function buildTerrain(terrain, bounds) {
   const group = new THREE.Group();
   group.name = 'terrain';
   const samples = terrain?.samples ?? null;
-  const geometry = samples ? sampledSurface(samples) : flatSurface(bounds);
+  const stepped = STEPPED_TERRAINS.includes(terrain?.type);
+  const geometry = samples ? sampledSurface(samples, stepped) : flatSurface(bounds);
   const surface = new THREE.Mesh(geometry, groundMaterial());
   surface.name = 'ground';
   group.add(surface);
