@@ -111,7 +111,52 @@ function sampledSurface(samples, stepped) {
   geometry.setIndex(index);
   geometry.computeVertexNormals();
   bakeShading(geometry);
+  geometry.setIndex(mergeLevelCells(geometry, columns, ny, index.slice(6 * (ny - 1) * (nx - 1 - risers.length))));
   return geometry;
+}
+
+/// The surface's triangles with each rectangle of level cells of one colour
+/// drawn as one quad instead of two triangles a cell: the same picture
+/// (those cells interpolate nothing), a fraction of the triangles for a
+/// software renderer to set up (level ground: 2 instead of 7900). `rest`
+/// are the triangles that stay as they are (the risers').
+function mergeLevelCells(geometry, columns, ny, rest) {
+  const nx = columns.length;
+  const z = geometry.attributes.position.array;
+  const rgb = geometry.attributes.color.array;
+  const same = (a, b) => z[3 * a + 2] === z[3 * b + 2] && rgb[3 * a] === rgb[3 * b] && rgb[3 * a + 1] === rgb[3 * b + 1] && rgb[3 * a + 2] === rgb[3 * b + 2];
+  const level = (j, c) => {
+    if (columns[c].x === columns[c + 1].x) return false;
+    const a = j * nx + c;
+    return same(a, a + 1) && same(a, a + nx) && same(a, a + nx + 1);
+  };
+  const index = [];
+  const quad = (a, b, c, d) => index.push(a, b, c, a, c, d);
+  // Runs of level cells along x in a row, each extended over the rows below
+  // while they hold the same run.
+  let open = new Map(); // `${first column},${last column}` -> its first row
+  const close = (key, first, last) => {
+    const [c0, c1] = key.split(',').map(Number);
+    quad(first * nx + c0, first * nx + c1 + 1, (last + 1) * nx + c1 + 1, (last + 1) * nx + c0);
+  };
+  for (let j = 0; j <= ny - 1; ++j) {
+    const runs = new Map();
+    for (let c = 0; j + 1 < ny && c + 1 < nx; ++c) {
+      if (!level(j, c)) {
+        if (columns[c].x !== columns[c + 1].x) quad(j * nx + c, j * nx + c + 1, (j + 1) * nx + c + 1, (j + 1) * nx + c);
+        continue;
+      }
+      let last = c;
+      while (last + 2 < nx && level(j, last + 1) && same(j * nx + c, j * nx + last + 1)) ++last;
+      const key = `${c},${last}`;
+      const above = open.get(key);
+      runs.set(key, above !== undefined && same(above * nx + c, j * nx + c) ? above : j);
+      c = last;
+    }
+    for (const [key, first] of open) if (runs.get(key) !== first) close(key, first, j - 1);
+    open = runs;
+  }
+  return index.concat(rest);
 }
 
 /// Lights the linear vertex colours from LIGHT by the normals, and leaves them sRGB.
