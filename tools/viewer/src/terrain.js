@@ -111,52 +111,41 @@ function sampledSurface(samples, stepped) {
   geometry.setIndex(index);
   geometry.computeVertexNormals();
   bakeShading(geometry);
-  geometry.setIndex(mergeLevelCells(geometry, columns, ny, index.slice(6 * (ny - 1) * (nx - 1 - risers.length))));
+  const level = levelRectangles(geometry, columns, ny, risers);
+  if (level) geometry.setIndex(level);
   return geometry;
 }
 
-/// The surface's triangles with each rectangle of level cells of one colour
-/// drawn as one quad instead of two triangles a cell: the same picture
-/// (those cells interpolate nothing), a fraction of the triangles for a
-/// software renderer to set up (level ground: 2 instead of 7900). `rest`
-/// are the triangles that stay as they are (the risers').
-function mergeLevelCells(geometry, columns, ny, rest) {
+/// The surface's triangles as a rectangle per tread and per riser across all
+/// rows when every cell is level and the rows are alike (level ground, steps,
+/// stairs, gaps across x), else null. The same picture (those cells
+/// interpolate nothing) with no crack (every edge is shared whole), and a
+/// fraction of the triangles a software renderer spends its time on (level
+/// ground: 2 instead of 7900).
+function levelRectangles(geometry, columns, ny, risers) {
   const nx = columns.length;
   const z = geometry.attributes.position.array;
   const rgb = geometry.attributes.color.array;
-  const same = (a, b) => z[3 * a + 2] === z[3 * b + 2] && rgb[3 * a] === rgb[3 * b] && rgb[3 * a + 1] === rgb[3 * b + 1] && rgb[3 * a + 2] === rgb[3 * b + 2];
-  const level = (j, c) => {
-    if (columns[c].x === columns[c + 1].x) return false;
-    const a = j * nx + c;
-    return same(a, a + 1) && same(a, a + nx) && same(a, a + nx + 1);
-  };
+  const same = (a, b) =>
+    z[3 * a + 2] === z[3 * b + 2] && rgb[3 * a] === rgb[3 * b] && rgb[3 * a + 1] === rgb[3 * b + 1] && rgb[3 * a + 2] === rgb[3 * b + 2];
+  // Every vertex like the one at its column in the first row, and every cell level.
+  for (let v = nx; v < nx * ny; ++v) if (!same(v, v % nx)) return null;
+  for (let c = 0; c + 1 < nx; ++c) if (!same(c, c + 1) && columns[c].x !== columns[c + 1].x) return null;
   const index = [];
   const quad = (a, b, c, d) => index.push(a, b, c, a, c, d);
-  // Runs of level cells along x in a row, each extended over the rows below
-  // while they hold the same run.
-  let open = new Map(); // `${first column},${last column}` -> its first row
-  const close = (key, first, last) => {
-    const [c0, c1] = key.split(',').map(Number);
-    quad(first * nx + c0, first * nx + c1 + 1, (last + 1) * nx + c1 + 1, (last + 1) * nx + c0);
-  };
-  for (let j = 0; j <= ny - 1; ++j) {
-    const runs = new Map();
-    for (let c = 0; j + 1 < ny && c + 1 < nx; ++c) {
-      if (!level(j, c)) {
-        if (columns[c].x !== columns[c + 1].x) quad(j * nx + c, j * nx + c + 1, (j + 1) * nx + c + 1, (j + 1) * nx + c);
-        continue;
-      }
-      let last = c;
-      while (last + 2 < nx && level(j, last + 1) && same(j * nx + c, j * nx + last + 1)) ++last;
-      const key = `${c},${last}`;
-      const above = open.get(key);
-      runs.set(key, above !== undefined && same(above * nx + c, j * nx + c) ? above : j);
-      c = last;
-    }
-    for (const [key, first] of open) if (runs.get(key) !== first) close(key, first, j - 1);
-    open = runs;
+  const last = (ny - 1) * nx;
+  for (let c0 = 0; c0 + 1 < nx; ) {
+    let c1 = c0 + 1; // a tread: the columns c0 .. c1, up to a riser or the end
+    while (c1 + 1 < nx && columns[c1].x !== columns[c1 + 1].x) ++c1;
+    quad(c0, c1, last + c1, last + c0);
+    c0 = c1 + 1;
   }
-  return index.concat(rest);
+  // A riser's own vertices follow the surface's, two a row (its foot and top).
+  risers.forEach((c, r) => {
+    const first = nx * ny + 2 * ny * r;
+    quad(first, first + 1, first + 2 * (ny - 1) + 1, first + 2 * (ny - 1));
+  });
+  return index;
 }
 
 /// Lights the linear vertex colours from LIGHT by the normals, and leaves them sRGB.
