@@ -2,6 +2,7 @@
 // which move with the time, and its CoM path, reference and footholds, which
 // stay.
 import * as THREE from 'three';
+import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
 import { legColor } from './plan_data.js';
 
 const FORCE_COLOR = '#d62728';
@@ -15,6 +16,10 @@ const GAP = 0.02; // [m] between them
 const FOOT = new THREE.SphereGeometry(0.02, 14, 10);
 const SHAFT = new THREE.CylinderGeometry(0.006, 0.006, 1, 8).translate(0, 0.5, 0);
 const HEAD = new THREE.ConeGeometry(0.018, 1, 12).translate(0, -0.5, 0);
+// Footholds lie flat on the ground: a software renderer's time goes by the
+// triangle, and flat shapes take a tenth of those of solids.
+const DISC = new THREE.CircleGeometry(0.018, 20);
+const RING = new THREE.RingGeometry(0.022, 0.03, 28);
 const UP = new THREE.Vector3(0, 1, 0);
 
 /// A contact force: a shaft and a head along the force from the foot.
@@ -100,32 +105,30 @@ export class Robot {
     }
   }
 
-  /// Optimized footholds as filled discs, desired ones as rings, in the leg's colour.
+  /// Optimized footholds as filled discs, desired ones as rings, in the leg's
+  /// colour: one mesh of them all, which stays. Instancing draws far slower
+  /// than one plain mesh in a software renderer.
   buildFootholds() {
     const footholds = this.plan.footholds;
     if (!footholds.length) return;
-    const filled = new THREE.InstancedMesh(
-      new THREE.CylinderGeometry(0.018, 0.018, 0.006, 20).rotateX(Math.PI / 2),
-      new THREE.MeshLambertMaterial(),
-      footholds.length,
-    );
-    const rings = new THREE.InstancedMesh(
-      new THREE.TorusGeometry(0.026, 0.004, 6, 28),
-      new THREE.MeshLambertMaterial(),
-      footholds.length,
-    );
-    const matrix = new THREE.Matrix4();
     const color = new THREE.Color();
-    footholds.forEach((foothold, j) => {
+    const placed = (shape, [x, y, z]) => {
+      const geometry = shape.clone().translate(x, y, z);
+      const colors = new Float32Array(3 * geometry.attributes.position.count);
+      for (let v = 0; v < colors.length; v += 3) color.toArray(colors, v);
+      geometry.setAttribute('color', new THREE.BufferAttribute(colors, 3));
+      return geometry;
+    };
+    const parts = [];
+    for (const foothold of footholds) {
       color.set(legColor(foothold.leg));
       const [x, y, z] = foothold.position;
-      filled.setMatrixAt(j, matrix.makeTranslation(x, y, z + 0.003));
-      filled.setColorAt(j, color);
+      parts.push(placed(DISC, [x, y, z + 0.006]));
       const [dx, dy, dz] = foothold.desired ?? foothold.position;
-      rings.setMatrixAt(j, matrix.makeTranslation(dx, dy, dz + 0.004));
-      rings.setColorAt(j, color);
-    });
-    this.group.add(filled, rings);
+      parts.push(placed(RING, [dx, dy, dz + 0.005]));
+    }
+    this.group.add(new THREE.Mesh(mergeGeometries(parts), new THREE.MeshLambertMaterial({ vertexColors: true })));
+    for (const part of parts) part.dispose();
   }
 
   buildBody(color, opacity) {
