@@ -87,7 +87,7 @@ export class Robot {
     this.group = new THREE.Group();
     this.moving = new THREE.Group(); // what follows the time; the legend hides the whole group
     this.group.add(this.moving);
-    this.attitude = [0, 0, 0];
+    this.attitude = [[0, 0, 0], [0, 0, 0]]; // (roll, pitch, yaw) at the knots before and after the time
     this.euler = new THREE.Euler(0, 0, 0, 'ZYX');
     this.buildPaths(color);
     this.buildFootholds();
@@ -150,19 +150,29 @@ export class Robot {
 
   buildLegs() {
     const k = this.plan.k;
-    this.legs = [];
     this.feet = [];
     this.arrows = [];
+    // Every leg a segment of one line object: one draw and one upload a frame.
+    const geometry = new THREE.BufferGeometry();
+    const ends = new THREE.BufferAttribute(new Float32Array(6 * k), 3).setUsage(THREE.DynamicDrawUsage);
+    const colors = new Float32Array(6 * k);
+    const color = new THREE.Color();
     for (let leg = 0; leg < k; ++leg) {
-      const segment = line(new Float32Array(6), new THREE.LineBasicMaterial({ color: legColor(leg) }));
-      segment.geometry.attributes.position.setUsage(THREE.DynamicDrawUsage);
-      segment.frustumCulled = false;
-      this.legs.push(segment);
+      color.set(legColor(leg));
+      color.toArray(colors, 6 * leg);
+      color.toArray(colors, 6 * leg + 3);
+    }
+    geometry.setAttribute('position', ends);
+    geometry.setAttribute('color', new THREE.BufferAttribute(colors, 3));
+    this.legs = new THREE.LineSegments(geometry, new THREE.LineBasicMaterial({ vertexColors: true }));
+    this.legs.frustumCulled = false;
+    this.moving.add(this.legs);
+    for (let leg = 0; leg < k; ++leg) {
       const foot = new THREE.Mesh(FOOT, new THREE.MeshLambertMaterial({ color: legColor(leg) }));
       this.feet.push(foot);
       const arrow = new ForceArrow();
       this.arrows.push(arrow);
-      this.moving.add(segment, foot, arrow.group);
+      this.moving.add(foot, arrow.group);
     }
     this.hip = new THREE.Vector3();
     this.footPoint = new THREE.Vector3();
@@ -181,14 +191,16 @@ export class Robot {
       c[3 * i + 1] + s * (c[3 * i + 4] - c[3 * i + 1]),
       c[3 * i + 2] + s * (c[3 * i + 5] - c[3 * i + 2]),
     );
-    const a = plan.attitude(i, [0, 0, 0]);
-    const b = plan.attitude(i + 1, this.attitude);
+    const a = plan.attitude(i, this.attitude[0]);
+    const b = plan.attitude(i + 1, this.attitude[1]);
     this.euler.set(a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1]), a[2] + s * (b[2] - a[2]), 'ZYX');
     this.body.quaternion.setFromEuler(this.euler);
     this.body.updateMatrixWorld();
     this.com.position.copy(this.body.position);
     // Feet are per interval: blend towards the next interval's.
     const next = Math.min(i + 1, plan.n - 1);
+    const ends = this.legs.geometry.attributes.position;
+    ends.needsUpdate = true;
     for (let leg = 0; leg < k; ++leg) {
       const at = (i * k + leg) * 3;
       const to = (next * k + leg) * 3;
@@ -199,9 +211,8 @@ export class Robot {
         f[at + 2] + s * (f[to + 2] - f[at + 2]),
       );
       this.hip.fromArray(plan.hips[leg]).applyMatrix4(this.body.matrixWorld);
-      const segment = this.legs[leg].geometry.attributes.position;
-      segment.array.set([this.hip.x, this.hip.y, this.hip.z, this.footPoint.x, this.footPoint.y, this.footPoint.z]);
-      segment.needsUpdate = true;
+      this.hip.toArray(ends.array, 6 * leg);
+      this.footPoint.toArray(ends.array, 6 * leg + 3);
       const onGround = plan.contact[i * k + leg] === 1;
       this.feet[leg].position.copy(this.footPoint);
       this.feet[leg].scale.setScalar(onGround ? 1 : 0.6);
