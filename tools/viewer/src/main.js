@@ -10,6 +10,7 @@ import { GaitDiagram } from './gait_diagram.js';
 const SPEEDS = [0.1, 0.25, 0.5, 1, 2];
 const SMOOTH_FRAME_MS = 1000 / 45; // playing slower than this lowers the resolution
 const LOWEST_RESOLUTION = 0.35; // share of the full pixel ratio it goes down to
+const SETTLING_MS = 400; // [ms] not timed after playing starts or the resolution changes
 const CONTROLS_MS = 100; // [ms] between two updates of the slider and the clock while playing
 
 /// Whether WebGL draws in software (no GPU): multisampling there costs more than it shows.
@@ -67,6 +68,7 @@ class Viewer {
     this.renderer.setPixelRatio(this.fullRatio);
     this.frameMs = 0; // the average time between two frames while playing
     this.framesTimed = 0; // frames in that average, since the resolution last changed
+    this.settledAt = 0; // when the frames start to count [ms]
     this.controlsShown = 0; // when the slider and the clock were last updated [ms]
     this.scene = new THREE.Scene();
     this.scene.background = new THREE.Color('#f3f4f6');
@@ -171,6 +173,7 @@ class Viewer {
     this.framesTimed = 0;
     this.playButton.textContent = '❚❚';
     this.last = performance.now();
+    this.settledAt = this.last + SETTLING_MS;
   }
 
   pause() {
@@ -187,13 +190,16 @@ class Viewer {
   }
 
   /// On a slow machine playing draws fewer pixels, down to LOWEST_RESOLUTION,
-  /// rather than fewer frames.
-  adaptResolution(elapsedMs) {
+  /// rather than fewer frames. The frames of the first SETTLING_MS after
+  /// playing starts or the resolution changes are slow anyway: they do not count.
+  adaptResolution(now, elapsedMs) {
+    if (now < this.settledAt) return;
     this.frameMs = this.framesTimed ? 0.8 * this.frameMs + 0.2 * elapsedMs : elapsedMs;
     const ratio = this.renderer.getPixelRatio();
     if (++this.framesTimed >= 4 && this.frameMs > SMOOTH_FRAME_MS && ratio > LOWEST_RESOLUTION * this.fullRatio + 1e-9) {
       this.setResolution(Math.max(0.75 * ratio, LOWEST_RESOLUTION * this.fullRatio));
       this.framesTimed = 0;
+      this.settledAt = now + SETTLING_MS;
     }
   }
 
@@ -226,7 +232,7 @@ class Viewer {
 
   frame(now) {
     if (this.playing) {
-      this.adaptResolution(now - this.last);
+      this.adaptResolution(now, now - this.last);
       const elapsed = Math.min((now - this.last) / 1000, 0.1);
       this.last = now;
       let t = this.time + elapsed * this.speed;
