@@ -118,10 +118,10 @@ function sampledSurface(samples, stepped) {
 
 /// The surface's triangles as a rectangle per tread and per riser across all
 /// rows when every cell is level and the rows are alike (level ground, steps,
-/// stairs, gaps across x), else null. The same picture (those cells
-/// interpolate nothing) with no crack (every edge is shared whole), and a
-/// fraction of the triangles a software renderer spends its time on (level
-/// ground: 2 instead of 7900).
+/// stairs; not gaps, whose colour blends across a cell), else null. The same
+/// picture (those cells interpolate nothing) with no crack (every edge is
+/// shared whole), and a fraction of the triangles a software renderer spends
+/// its time on (level ground: 2 instead of 7900).
 function levelRectangles(geometry, columns, ny, risers) {
   const nx = columns.length;
   const z = geometry.attributes.position.array;
