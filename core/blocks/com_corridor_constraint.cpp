@@ -38,11 +38,7 @@ void ComCorridorConstraint::hessian(const double*, const double* multipliers, Sp
 }
 
 RowMeaning ComCorridorConstraint::describeRow(int row) const {
-  RowMeaning meaning;
-  meaning.variable = com_[static_cast<std::size_t>(row)];
-  meaning.what = "‖c_xy − p‖² ≤ ρ²";
-  meaning.unit = "m²";
-  return meaning;
+  return variableRow(com_[static_cast<std::size_t>(row)], "‖c_xy − p‖² ≤ ρ²", "m²");
 }
 
 }  // namespace kleg

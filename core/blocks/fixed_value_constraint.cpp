@@ -17,9 +17,7 @@ void FixedValueConstraint::jacobian(const double*, SparseWriter& jacobian) const
 }
 
 RowMeaning FixedValueConstraint::describeRow(int row) const {
-  RowMeaning meaning;
-  meaning.variable = indices_[static_cast<std::size_t>(row)];
-  return meaning;
+  return variableRow(indices_[static_cast<std::size_t>(row)]);
 }
 
 }  // namespace kleg

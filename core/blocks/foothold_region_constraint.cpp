@@ -29,11 +29,8 @@ void FootholdRegionConstraint::jacobian(const double*, SparseWriter& jacobian) c
 }
 
 RowMeaning FootholdRegionConstraint::describeRow(int row) const {
-  RowMeaning meaning;
-  meaning.variable = footholds_[static_cast<std::size_t>(row / 2)] + row % 2;
-  meaning.what = row % 2 == 0 ? "S_x in its box of good ground" : "S_y in its box of good ground";
-  meaning.unit = "m";
-  return meaning;
+  return variableRow(footholds_[static_cast<std::size_t>(row / 2)] + row % 2,
+                     row % 2 == 0 ? "S_x in its box of good ground" : "S_y in its box of good ground", "m");
 }
 
 }  // namespace kleg

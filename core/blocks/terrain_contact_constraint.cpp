@@ -33,11 +33,7 @@ void TerrainContactConstraint::hessian(const double* x, const double* multiplier
 }
 
 RowMeaning TerrainContactConstraint::describeRow(int row) const {
-  RowMeaning meaning;
-  meaning.variable = footholds_[static_cast<std::size_t>(row)];
-  meaning.what = "S_z = h(S_x, S_y)";
-  meaning.unit = "m";
-  return meaning;
+  return variableRow(footholds_[static_cast<std::size_t>(row)], "S_z = h(S_x, S_y)", "m");
 }
 
 }  // namespace kleg

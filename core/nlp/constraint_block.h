@@ -25,6 +25,15 @@ struct RowMeaning {
   std::string unit;   ///< the unit of g(x) in this row, e.g. "N"
 };
 
+/// The meaning of a row that concerns the one variable `variable`.
+inline RowMeaning variableRow(int variable, std::string what = {}, std::string unit = {}) {
+  RowMeaning meaning;
+  meaning.variable = variable;
+  meaning.what = std::move(what);
+  meaning.unit = std::move(unit);
+  return meaning;
+}
+
 class ConstraintBlock {
  public:
   ConstraintBlock(std::string name, int rows)

@@ -30,13 +30,7 @@ std::string trotWithTask(const std::string& task_keys) {
          "task:\n"
          "  start: [0.0, 0.0]\n"
          "  goal: [0.3, 0.0]\n" + task_keys +
-         "gait:\n"
-         "  dt: 0.05\n"
-         "  phases:\n"
-         "    - {type: stance, duration: 0.2}\n"
-         "    - {type: support, legs: [0, 3], duration: 0.3}\n"
-         "    - {type: support, legs: [1, 2], duration: 0.3}\n"
-         "    - {type: stance, duration: 0.2}\n";
+         "gait:\n" + smallTrotGait();
 }
 
 TEST(MovingStart, ARestartFromMidGaitReproducesTheRestOfThePlan) {

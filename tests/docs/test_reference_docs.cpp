@@ -32,8 +32,7 @@
 #include "kleg/phases/phase_registry.h"
 #include "kleg/phases/scenario_loader.h"
 #include "kleg/solvers/solver_registry.h"
-#include "support/run_kleg.h"
-#include "support/test_scenarios.h"
+#include "support/small_trot_folder.h"
 
 namespace kleg::test {
 namespace {
@@ -274,11 +273,6 @@ class WrittenOutputs : public ::testing::Test {
     delete folder_;
     delete plan_;
     delete compare_;
-  }
-
-  static json readJson(const fs::path& path) {
-    std::ifstream in(path);
-    return json::parse(in);
   }
 
   static fs::path* folder_;

@@ -11,8 +11,7 @@
 #include <vector>
 
 #include "kleg/solvers/solver_registry.h"
-#include "support/run_kleg.h"
-#include "support/test_scenarios.h"
+#include "support/small_trot_folder.h"
 
 namespace kleg::test {
 namespace {
@@ -20,26 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-class CommandLine : public ::testing::Test {
- protected:
-  void SetUp() override {
-    folder_ = fs::temp_directory_path() / ("kleg_cli_" + std::to_string(::getpid()) + "_" +
-                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(folder_);
-    fs::create_directories(folder_);
-    scenario_ = (folder_ / "small.yaml").string();
-    std::ofstream(scenario_) << "name: small_trot\n" << smallTrot(0.05);
-  }
-  void TearDown() override { fs::remove_all(folder_); }
-
-  json readJson(const fs::path& path) {
-    std::ifstream in(path);
-    return json::parse(in);
-  }
-
-  fs::path folder_;
-  std::string scenario_;
-};
+using CommandLine = SmallTrotFolder;
 
 TEST_F(CommandLine, PlanWritesEverySolutionKeyWithTheRightShapes) {
   const fs::path out = folder_ / "out";

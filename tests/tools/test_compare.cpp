@@ -11,8 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "support/run_kleg.h"
-#include "support/test_scenarios.h"
+#include "support/small_trot_folder.h"
 
 namespace kleg::test {
 namespace {
@@ -23,19 +22,8 @@ using nlohmann::json;
 const std::string kTrot = std::string(KLEG_EXAMPLES_DIR) + "/quadruped_trot.yaml";
 const char* const kPlanFiles[] = {"solution.json", "trajectory.csv", "summary.txt", "layout.json"};
 
-class Compare : public ::testing::Test {
+class Compare : public SmallTrotFolder {
  protected:
-  void SetUp() override {
-    folder_ = freshFolder("kleg_compare_" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
-    scenario_ = (folder_ / "small.yaml").string();
-    std::ofstream(scenario_) << "name: small_trot\n" << smallTrot(0.05);
-  }
-  void TearDown() override { fs::remove_all(folder_); }
-
-  static json readJson(const fs::path& path) {
-    std::ifstream in(path);
-    return json::parse(in);
-  }
 
   /// The printed line that starts with `start`, or "".
   static std::string lineStarting(const std::string& text, const std::string& start) {
@@ -61,9 +49,6 @@ class Compare : public ::testing::Test {
                              "sys.exit(" << status << ")\n";
     return script;
   }
-
-  fs::path folder_;
-  std::string scenario_;
 };
 
 TEST_F(Compare, TheTableShowsEachSolversMessageAndARefusedSolverGetsNoPlan) {

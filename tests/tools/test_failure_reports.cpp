@@ -14,8 +14,7 @@
 #include <fstream>
 #include <string>
 
-#include "support/run_kleg.h"
-#include "support/test_scenarios.h"
+#include "support/small_trot_folder.h"
 
 namespace kleg::test {
 namespace {
@@ -24,11 +23,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 const std::string kInfeasible = std::string(KLEG_SOURCE_DIR) + "/tests/corpus/infeasible_flight.yaml";
-
-json readJson(const fs::path& path) {
-  std::ifstream in(path);
-  return json::parse(in);
-}
 
 /// The line docs/outputs.md gives for an entry of `violations`.
 std::string lineOf(const json& v, const json& solution, const std::vector<std::string>& phase_types) {

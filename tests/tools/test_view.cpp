@@ -13,8 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "support/run_kleg.h"
-#include "support/test_scenarios.h"
+#include "support/small_trot_folder.h"
 
 namespace kleg::test {
 namespace {
@@ -22,16 +21,9 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string readAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 /// The plans a page holds: the text of its <script id="kleg-plans"> element.
 json plansOf(const fs::path& page) {
-  const std::string html = readAll(page);
+  const std::string html = readText(page);
   const std::string open = "<script id=\"kleg-plans\" type=\"application/json\">";
   const std::size_t start = html.find(open);
   if (start == std::string::npos) return json();
@@ -39,17 +31,8 @@ json plansOf(const fs::path& page) {
   return json::parse(html.substr(start + open.size(), end - start - open.size()));
 }
 
-class View : public ::testing::Test {
+class View : public SmallTrotFolder {
  protected:
-  void SetUp() override {
-    folder_ = fs::temp_directory_path() / ("kleg_view_" + std::to_string(::getpid()) + "_" +
-                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(folder_);
-    fs::create_directories(folder_);
-    scenario_ = (folder_ / "small.yaml").string();
-    std::ofstream(scenario_) << "name: small_trot\n" << smallTrot(0.05);
-  }
-  void TearDown() override { fs::remove_all(folder_); }
 
   fs::path plan(const std::string& name, std::vector<std::string> extra = {}) {
     const fs::path out = folder_ / name;
@@ -59,9 +42,6 @@ class View : public ::testing::Test {
     EXPECT_EQ(run.exit_status, 0) << run.output();
     return out;
   }
-
-  fs::path folder_;
-  std::string scenario_;
 };
 
 TEST_F(View, ThePageHoldsEachSolutionInOrder) {
@@ -72,7 +52,7 @@ TEST_F(View, ThePageHoldsEachSolutionInOrder) {
                                     page.string()});
   ASSERT_EQ(run.exit_status, 0) << run.output();
   EXPECT_NE(run.out.find("wrote " + page.string() + " (2 plans"), std::string::npos) << run.out;
-  const std::string html = readAll(page);
+  const std::string html = readText(page);
   EXPECT_EQ(html.find("@KLEG_PLANS@"), std::string::npos);
   EXPECT_EQ(html.find("@KLEG_VIEWER_SCRIPT@"), std::string::npos);
   EXPECT_NE(html.find("<canvas id=\"scene\">"), std::string::npos);
@@ -82,7 +62,7 @@ TEST_F(View, ThePageHoldsEachSolutionInOrder) {
   const json plans = plansOf(page);
   ASSERT_EQ(plans.size(), 2u);
   EXPECT_EQ(plans[0]["path"], (a / "solution.json").string());
-  const json original = json::parse(readAll(b / "solution.json"));
+  const json original = json::parse(readText(b / "solution.json"));
   const json& shown = plans[1]["solution"];
   EXPECT_EQ(shown["time"].size(), original["time"].size());
   EXPECT_EQ(shown["legs"], original["legs"]);
@@ -119,7 +99,7 @@ TEST_F(View, BadSolutionsAreRefusedWithTheFileAndKey) {
   EXPECT_EQ(run.err, "kleg: " + truncated.string() + ":3: not valid JSON\n");
 
   const fs::path short_foot = folder_ / "short.json";
-  json solution = json::parse(readAll(plan("a", {"--no-plots"}) / "solution.json"));
+  json solution = json::parse(readText(plan("a", {"--no-plots"}) / "solution.json"));
   solution["foot"].erase(solution["foot"].begin());
   std::ofstream(short_foot) << solution.dump();
   run = launchKleg({"view", short_foot.string(), "--out", (folder_ / "never.html").string()});
