@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(KLEG_BUILD_TESTS "Build the unit tests" ON)
+option(KLEG_BUILD_BENCH "Build the benchmark programs (tools/bench)" ON)
 option(KLEG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(KLEG_FUZZ "Build the libFuzzer target for the scenario loader (needs clang)" OFF)
 # The solver backends have one option each (KLEG_WITH_IPOPT, KLEG_WITH_NLOPT,

@@ -36,11 +36,14 @@ foreach(plugin replacing throwing failing_registration)
 endforeach()
 gtest_discover_tests(kleg_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+# The tests of the Python and JavaScript code carry the label `script`: the
+# sanitizer run (tools/ci/sanitizers.sh) leaves them out, having no C++ of
+# their own to check.
 find_program(KLEG_TEST_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(KLEG_TEST_PYTHON)
   add_test(NAME plot_script
     COMMAND ${KLEG_TEST_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/plot -v)
-  set_tests_properties(plot_script PROPERTIES ENVIRONMENT
+  set_tests_properties(plot_script PROPERTIES LABELS script ENVIRONMENT
     "KLEG_PLOT_SCRIPT=${PROJECT_SOURCE_DIR}/tools/plot/kleg_plot.py;KLEG_BINARY=$<TARGET_FILE:kleg_cli>")
 endif()
 
@@ -49,11 +52,12 @@ endif()
 if(KLEG_NODE AND KLEG_NPM)
   add_test(NAME viewer_browser COMMAND ${KLEG_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/test_viewer.mjs)
   # Alone, so that its frame-rate figure measures the page, not the tests beside it.
-  set_tests_properties(viewer_browser PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE ENVIRONMENT
+  set_tests_properties(viewer_browser PROPERTIES LABELS script TIMEOUT 120 RUN_SERIAL TRUE ENVIRONMENT
     "KLEG_BINARY=$<TARGET_FILE:kleg_cli>;KLEG_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples;KLEG_VIEWER_NODE_MODULES=${KLEG_VIEWER_NODE_MODULES}")
 else()
   add_test(NAME viewer_browser COMMAND sh -c
     "echo 'viewer_browser: node and npm are missing, so the viewer was not built (tools/install-deps.sh installs nodejs, npm and chromium)' >&2; exit 1")
+  set_tests_properties(viewer_browser PROPERTIES LABELS script)
 endif()
 
 # Includes run one way only (tools/ci/layers.sh): the build's include roots

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # CI: build everything with AddressSanitizer and UndefinedBehaviorSanitizer
-# (KLEG_SANITIZE) in a second build folder and run the whole test suite there.
+# (KLEG_SANITIZE) in a second build folder and run the test suite there, all
+# but the tests of the Python and JavaScript code (label `script`).
 # Any report fails the run: ASan aborts, UBSan halts, LeakSanitizer checks
 # every process at exit. Debug information is line tables only (-g1): enough
 # for the file:line of every frame in a report, and a faster build.
@@ -10,11 +11,11 @@ build=${KLEG_ASAN_BUILD_DIR:-build-asan}
 
 start=$(date +%s)
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
-  -DKLEG_SANITIZE=ON > /dev/null
+  -DKLEG_SANITIZE=ON -DKLEG_BUILD_BENCH=OFF > /dev/null
 cmake --build "$build" -j2
 built=$(date +%s)
 
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:check_initialization_order=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-ctest --test-dir "$build" --output-on-failure -j2
+ctest --test-dir "$build" --output-on-failure -j2 --label-exclude script
 echo "sanitizers: build $((built - start)) s, tests $(($(date +%s) - built)) s"
