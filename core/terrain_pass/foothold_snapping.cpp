@@ -1,37 +1,204 @@
 #include "kleg/core/terrain_pass/foothold_snapping.h"
 
+#include <algorithm>
+#include <limits>
 #include <optional>
 
+#include "kleg/core/input/error.h"
 #include "kleg/core/problem/nominal_foothold.h"
 #include "kleg/core/problem/rotation.h"
-#include "kleg/core/input/error.h"
 #include "kleg/core/scenario/scenario.h"
 #include "kleg/core/terrain_pass/pass_text.h"
 
 namespace kleg {
+namespace {
+
+/// A leg's reach box at one knot of the reference, in the ground plane: the
+/// foot stands within center ± R·half_range.
+struct KnotReach {
+  Eigen::Vector2d center;
+  Eigen::Matrix2d R;
+  double yaw = 0.0;
+};
+
+class RunFootholds {
+ public:
+  RunFootholds(const Scenario& scenario, const ContactSchedule& schedule, const ReferencePath& path,
+               const GroundCells& cells)
+      : scenario_(scenario), schedule_(schedule), path_(path), cells_(cells), dt_(scenario.gait.dt) {}
+
+  std::optional<SnappedFoothold> snap(const ContactRun& run) const;
+  std::string refusal(const ContactRun& run) const;
+
+ private:
+  const Leg& legOf(const ContactRun& run) const { return scenario_.robot.legs[static_cast<std::size_t>(run.leg)]; }
+  KnotReach reachAt(int leg, int knot) const;
+  bool inReach(const Eigen::Vector2d& p, const KnotReach& box, const Eigen::Vector2d& half) const {
+    return ((box.R.transpose() * (p - box.center)).cwiseAbs().array() <= half.array() + 1e-9).all();
+  }
+  bool hasFoothold(const KnotReach& box, const Eigen::Vector2d& half) const;
+  /// The refused ground along the walk through p: its two edges, found in
+  /// steps of half a cell along `direction` from p (which lies on it).
+  std::pair<Eigen::Vector2d, Eigen::Vector2d> refusedStretch(const Eigen::Vector2d& p,
+                                                             const Eigen::Vector2d& direction) const;
+
+  const Scenario& scenario_;
+  const ContactSchedule& schedule_;
+  const ReferencePath& path_;
+  const GroundCells& cells_;
+  double dt_;
+};
+
+KnotReach RunFootholds::reachAt(int leg, int knot) const {
+  const double t = knot * dt_, psi = path_.yaw(t);
+  const Eigen::Matrix2d R = yawRotation(psi).topLeftCorner<2, 2>();
+  const Eigen::Vector2d nominal = scenario_.robot.legs[static_cast<std::size_t>(leg)].nominal.head<2>();
+  return {path_.position(t).head<2>() + R * nominal, R, psi};
+}
+
+bool RunFootholds::hasFoothold(const KnotReach& box, const Eigen::Vector2d& half) const {
+  const std::vector<Eigen::Vector2i> within = cells_.cellsWithin(box.center, box.yaw, half);
+  return std::any_of(within.begin(), within.end(),
+                     [&](const Eigen::Vector2i& c) { return cells_.footholdAllowed(c); });
+}
+
+/// The foot stands still through the run, and the NLP keeps it in the leg's
+/// reach box at every knot first … last of it: the foothold is the nominal
+/// place moved to the nearest foothold cell in the reach box at the middle of
+/// the run when that lies in every knot's box, else the nearest foothold cell
+/// that does.
+std::optional<SnappedFoothold> RunFootholds::snap(const ContactRun& run) const {
+  const Leg& leg = legOf(run);
+  const Eigen::Vector2d half = leg.range.head<2>();
+  const double t_mid = run.middleTime(dt_), psi = path_.yaw(t_mid);
+  const Eigen::Vector2d target = nominalFoothold(path_, run, dt_, leg.nominal).head<2>();
+  std::vector<KnotReach> boxes;
+  for (int i = run.first; i <= run.last; ++i) boxes.push_back(reachAt(run.leg, i));
+  const auto inEvery = [&](const Eigen::Vector2d& p) {
+    return std::all_of(boxes.begin(), boxes.end(), [&](const KnotReach& b) { return inReach(p, b, half); });
+  };
+
+  std::optional<Eigen::Vector2d> snapped = cells_.nearestFoothold(target, target, psi, half);
+  if (!snapped || !inEvery(*snapped)) {
+    snapped.reset();
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector2i& cell : cells_.cellsWithin(boxes.front().center, boxes.front().yaw, half)) {
+      const Eigen::Vector2d p = cells_.center(cell);
+      if (!cells_.footholdAllowed(cell) || !inEvery(p)) continue;
+      const double d = (p - target).squaredNorm();
+      if (d < nearest) nearest = d, snapped = p;
+    }
+  }
+  if (!snapped) return std::nullopt;
+  // The box may reach as far as the leg does, in world axes.
+  const Eigen::Vector2d reach = yawRotation(psi).topLeftCorner<2, 2>().cwiseAbs() * half;
+  const Terrain& terrain = *scenario_.environment.terrain;
+  return SnappedFoothold{Eigen::Vector3d(snapped->x(), snapped->y(), terrain.height(snapped->x(), snapped->y())),
+                         cells_.footholdBox(*snapped, reach), (*snapped - target).norm()};
+}
+
+std::pair<Eigen::Vector2d, Eigen::Vector2d> RunFootholds::refusedStretch(const Eigen::Vector2d& p,
+                                                                         const Eigen::Vector2d& direction) const {
+  // Over a gap the terrain's own test gives its edges exactly; other refused
+  // ground (steep, near a region) shows in the cells.
+  const Terrain& terrain = *scenario_.environment.terrain;
+  const bool gap = !terrain.footholdAllowed(p.x(), p.y());
+  const GroundBox& area = cells_.area();
+  const auto refused = [&](const Eigen::Vector2d& q) {
+    if (!area.contains(q)) return false;
+    return gap ? !terrain.footholdAllowed(q.x(), q.y()) : !cells_.footholdAllowed(cells_.cellAt(q));
+  };
+  const double step = 0.5 * kCellSize;
+  const auto edge = [&](double sign) {
+    double inside = 0.0;
+    while (refused(p + sign * (inside + step) * direction)) inside += step;
+    double outside = inside + step;
+    for (int k = 0; k < 30; ++k) {
+      const double middle = 0.5 * (inside + outside);
+      (refused(p + sign * middle * direction) ? inside : outside) = middle;
+    }
+    return Eigen::Vector2d(p + sign * inside * direction);
+  };
+  return {edge(-1.0), edge(1.0)};
+}
+
+/// Why a run has no foothold: the knots at which the leg's reach holds no
+/// foothold cell at all, the refused ground under it, and how long the leg
+/// would have to be in the air to pass over it; or, when every knot's box
+/// holds some, that the foot cannot stay on one side for the whole run.
+std::string RunFootholds::refusal(const ContactRun& run) const {
+  const Leg& leg = legOf(run);
+  const Eigen::Vector2d half = leg.range.head<2>();
+  const std::string where = "no foothold for leg " + leg.name + ", on the ground from t = " +
+                            shortNumber(run.first * dt_) + " to " + shortNumber((run.last + 1) * dt_) + " s";
+  int blocked = -1;
+  for (int i = run.first; i <= run.last && blocked < 0; ++i)
+    if (!hasFoothold(reachAt(run.leg, i), half)) blocked = i;
+
+  // The walk's direction there, for the extent of the refused ground along it.
+  const int knot = blocked >= 0 ? blocked : (run.first + run.last) / 2;
+  const KnotReach box = reachAt(run.leg, knot);
+  Eigen::Vector2d direction = path_.velocity(knot * dt_).head<2>();
+  direction = direction.norm() > 0.0 ? direction.normalized() : box.R.col(0);
+  const Eigen::Vector2d local = box.R.transpose() * direction;
+  const double reach = 2.0 * (half.cwiseProduct(local.cwiseAbs())).sum();  // the box's extent along the walk
+
+  if (blocked < 0) {
+    const KnotReach a = reachAt(run.leg, run.first), b = reachAt(run.leg, run.last);
+    return where + ": its reach boxes at the first and the last knot of that contact share no foothold "
+                              "cell (the hip moves " + shortNumber((b.center - a.center).norm()) +
+                          " m while the foot stands, of the " + shortNumber(reach) +
+                          " m the leg reaches along the walk, beside ground where " +
+                          cells_.whyRefused(cells_.cellsWithin(a.center, a.yaw, half)) +
+                          "); a shorter contact (a shorter stance or swing, more cycles) would let it step";
+  }
+
+  // The whole stretch of knots over which this leg's reach holds no foothold.
+  const int N = schedule_.intervalCount();
+  int from = blocked, to = blocked;
+  while (from > 0 && !hasFoothold(reachAt(run.leg, from - 1), half)) --from;
+  while (to < N && !hasFoothold(reachAt(run.leg, to + 1), half)) ++to;
+  const auto [near, far] = refusedStretch(box.center, direction);
+  const double width = (far - near).norm();
+  // The leg must be off the ground on intervals from … to (the knot of an
+  // interval is its first), (to − from + 1)Δt in all.
+  const double air = (std::min(to, N - 1) - from + 1) * dt_;
+  int longest = 0;
+  for (int i = 0, up = 0; i < N; ++i) {
+    up = schedule_.inContact(i, run.leg) ? 0 : up + 1;
+    longest = std::max(longest, up);
+  }
+  std::string needed = "a swing of " + leg.name + " over those " + shortNumber(air) + " s";
+  if (longest * dt_ < air - 1e-9)
+    needed += " (its longest swing lasts " + shortNumber(longest * dt_) + " s: a longer gait.pattern.swing)";
+  return where + ": from t = " + shortNumber(from * dt_) + " to " + shortNumber(std::min(to + 1, N) * dt_) +
+          " s its reach box lies wholly over refused ground (" +
+          cells_.whyRefused(cells_.cellsWithin(box.center, box.yaw, half)) + "), the gap from " + groundPoint(near) +
+          " to " + groundPoint(far) + ", " + shortNumber(width) + " m along the walk, wider than the " +
+          shortNumber(reach) + " m the leg reaches; to cross it " + leg.name +
+          " must be in the air then: " + needed + ", or a flight phase over the gap";
+}
+
+}  // namespace
 
 std::vector<SnappedFoothold> snapFootholds(const Scenario& scenario, const ContactSchedule& schedule,
                                            const ReferencePath& path, const GroundCells& cells) {
-  const Terrain& terrain = *scenario.environment.terrain;
-  const double dt = scenario.gait.dt;
-  std::vector<SnappedFoothold> footholds;
+  const RunFootholds footholds(scenario, schedule, path, cells);
+  std::vector<SnappedFoothold> snapped;
   for (const ContactRun& run : schedule.runs()) {
-    const Leg& leg = scenario.robot.legs[static_cast<std::size_t>(run.leg)];
-    const double t_mid = run.middleTime(dt);
-    const double psi = path.yaw(t_mid);
-    const Eigen::Vector2d target = nominalFoothold(path, run, dt, leg.nominal).head<2>();
-    const std::optional<Eigen::Vector2d> snapped = cells.nearestFoothold(target, target, psi, leg.range.head<2>());
-    if (!snapped)
-      throw InputError(scenario.where("environment"), "environment",
-                       "no foothold within reach of leg " + leg.name + " at t = " + shortNumber(t_mid) +
-                           " s near " + groundPoint(target) + ": " +
-                           cells.whyRefused(cells.cellsWithin(target, psi, leg.range.head<2>())));
-    // The box may reach as far as the leg does, in world axes.
-    const Eigen::Vector2d reach = yawRotation(psi).topLeftCorner<2, 2>().cwiseAbs() * leg.range.head<2>();
-    footholds.push_back({Eigen::Vector3d(snapped->x(), snapped->y(), terrain.height(snapped->x(), snapped->y())),
-                         cells.footholdBox(*snapped, reach), (*snapped - target).norm()});
+    std::optional<SnappedFoothold> foothold = footholds.snap(run);
+    if (!foothold) throw InputError(scenario.where("environment"), "environment", footholds.refusal(run));
+    snapped.push_back(*foothold);
   }
-  return footholds;
+  return snapped;
+}
+
+std::optional<std::string> missingFoothold(const Scenario& scenario, const ContactSchedule& schedule,
+                                           const ReferencePath& path, const GroundCells& cells) {
+  const RunFootholds footholds(scenario, schedule, path, cells);
+  for (const ContactRun& run : schedule.runs())
+    if (!footholds.snap(run)) return footholds.refusal(run);
+  return std::nullopt;
 }
 
 }  // namespace kleg

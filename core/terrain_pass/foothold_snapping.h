@@ -1,10 +1,16 @@
 #pragma once
-/// Footholds on good ground: each contact run's nominal foothold along the
-/// body path (nominalFoothold) moved to the nearest foothold cell within the
-/// leg's reach, and the box of foothold cells grown around it that the NLP
-/// may slide the foot in (FootholdRegionConstraint).
+/// Footholds on good ground, one per contact run along the timed body path:
+/// the foot stands still through the run and the NLP keeps it in the leg's
+/// reach box at every knot of it, so the foothold is the run's nominal place
+/// (nominalFoothold) moved to the nearest foothold cell in the reach box at
+/// the middle of the run when that cell lies in the box of every knot, else
+/// to the nearest cell that does; with the box of foothold cells grown around
+/// it that the NLP may slide the foot in (FootholdRegionConstraint). A leg
+/// passes over a gap while it swings: a run needs ground only at its own knots.
 
 #include <Eigen/Core>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "kleg/core/problem/contact_schedule.h"
@@ -22,9 +28,18 @@ struct SnappedFoothold {
   double moved = 0.0;        ///< how far from the nominal place in the ground plane [m]
 };
 
-/// One per run of `schedule`, in its order. InputError (key `environment`)
-/// when a run has no foothold cell within the leg's reach.
+/// One per run of `schedule`, in its order. InputError (key `environment`,
+/// the words of missingFoothold) when a run has no foothold cell within the
+/// leg's reach at all of its knots.
 std::vector<SnappedFoothold> snapFootholds(const Scenario& scenario, const ContactSchedule& schedule,
+                                           const ReferencePath& path, const GroundCells& cells);
+
+/// Why the first run without a foothold has none, nothing when every run has
+/// one: the leg, when its reach lies wholly over refused ground (and the gap's
+/// edges along the walk), and how long the leg would have to be in the air to
+/// pass over it (a swing then, a longer one, or a flight phase); or that its
+/// contact lasts longer than its reach can stand beside the gap.
+std::optional<std::string> missingFoothold(const Scenario& scenario, const ContactSchedule& schedule,
                                            const ReferencePath& path, const GroundCells& cells);
 
 }  // namespace kleg

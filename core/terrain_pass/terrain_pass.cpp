@@ -11,6 +11,7 @@
 #include "kleg/core/input/error.h"
 #include "kleg/core/scenario/scenario.h"
 #include "kleg/core/terrain_pass/body_path_planner.h"
+#include "kleg/core/terrain_pass/contact_timing.h"
 #include "kleg/core/terrain_pass/foothold_snapping.h"
 #include "kleg/core/terrain_pass/ground_cells.h"
 #include "kleg/core/terrain_pass/pass_text.h"
@@ -69,7 +70,7 @@ class TerrainPass {
 
  private:
   void checkEnd(const Eigen::Vector2d& p, double yaw, const char* which);
-  InputError noPath() const;
+  InputError noPath(const ContactSchedule& schedule) const;
   void checkTurnInPlace(const TimedPath& path, int intervals) const;
   InputError error(const std::string& key, const std::string& message) const {
     return InputError(scenario_.where(key), key, message);
@@ -118,7 +119,7 @@ void TerrainPass::checkEnd(const Eigen::Vector2d& p, double yaw, const char* whi
 
 /// The planner found nothing: say so, and name the limit that refuses the
 /// straight line, and where.
-InputError TerrainPass::noPath() const {
+InputError TerrainPass::noPath(const ContactSchedule& schedule) const {
   const PlannerSettings& settings = scenario_.planner;
   std::string message = "no path from start to goal: " + settings.planner + " found none within " +
                         shortNumber(settings.time_limit) + " s (planner.time_limit)";
@@ -127,6 +128,19 @@ InputError TerrainPass::noPath() const {
                                     scenario_.task.yaw);
   if (!refused) return error("planner", message + ", though the straight line is clear");
   message += "; on the straight line, " + traversability_->describe(refused->check, refused->where, refused->yaw);
+  if (refused->check.problem == PoseProblem::no_foothold) {
+    // Which contact of that leg lands the gait on the refused ground, and
+    // what it would take to pass over it: the straight line timed as the
+    // reference would be.
+    const Traversability& traversability = *traversability_;
+    const double nominal_height = scenario_.robot.nominal_height;
+    const TimedPath line({scenario_.task.start, scenario_.task.goal}, scenario_.gait.duration(),
+                         scenario_.task.start_yaw, scenario_.task.yaw, [&](double x, double y, double psi) {
+                           return traversability.meanFootHeight(x, y, psi) + nominal_height;
+                         });
+    if (const std::optional<std::string> missing = missingFoothold(scenario_, schedule, line, *cells_))
+      message += "; timed as the gait walks it, " + *missing;
+  }
   if (refused->check.problem == PoseProblem::no_go)
     message += ", and a way around keeps within planner.area_margin " + shortNumber(settings.area_margin) +
                " m of the regions and planner.max_detour " + shortNumber(settings.max_detour) + " m of the line";
@@ -155,9 +169,13 @@ Seed TerrainPass::run(const ContactSchedule& schedule) {
   checkEnd(s.task.start, s.task.start_yaw, "start");
   checkEnd(s.task.goal, s.task.yaw, "goal");
 
+  // The feet the gait has in the air may pass over ground they cannot stand on.
+  if ((s.task.goal - s.task.start).norm() >= kPointPathLength)
+    traversability_->useContactTiming(std::make_shared<ContactTiming>(schedule, s.task.start, s.task.goal));
+
   Seed seed;
   const std::shared_ptr<const TimedPath> path = BodyPathPlanner(s, bounds_, *traversability_).plan();
-  if (!path) throw noPath();
+  if (!path) throw noPath(schedule);
   checkTurnInPlace(*path, schedule.intervalCount());
   seed.path = path;
   TerrainPassSummary summary;

@@ -107,16 +107,16 @@ PoseCheck Traversability::check(double x, double y, double yaw) const {
   const Eigen::Vector2d com(x, y);
   const bool near_end = std::any_of(relaxed_ends_.begin(), relaxed_ends_.end(),
                                     [&](const Eigen::Vector2d& end) { return (com - end).norm() <= reach_radius_; });
-  return checkWith(x, y, yaw, near_end ? BodyExtent::trunk : BodyExtent::reach);
+  return checkWith(x, y, yaw, near_end ? BodyExtent::trunk : BodyExtent::reach, timing_ != nullptr);
 }
 
 PoseCheck Traversability::checkEnd(double x, double y, double yaw) const {
-  return checkWith(x, y, yaw, BodyExtent::trunk);
+  return checkWith(x, y, yaw, BodyExtent::trunk, false);
 }
 
 void Traversability::relaxNear(const Eigen::Vector2d& end) { relaxed_ends_.push_back(end); }
 
-PoseCheck Traversability::checkWith(double x, double y, double yaw, BodyExtent extent) const {
+PoseCheck Traversability::checkWith(double x, double y, double yaw, BodyExtent extent, bool timed) const {
   const Eigen::Matrix2d R = yawRotation(yaw).topLeftCorner<2, 2>();
   const Eigen::Vector2d com(x, y);
   const GroundCells& cells = *cells_;
@@ -153,14 +153,31 @@ PoseCheck Traversability::checkWith(double x, double y, double yaw, BodyExtent e
   }
   if (high - low > max_step_) return {PoseProblem::step, -1, high - low};
 
-  for (std::size_t leg = 0; leg < reach_samples_.size(); ++leg) {
-    const auto& reach = reach_samples_[leg];
-    const bool found = std::any_of(reach.begin(), reach.end(), [&](const Eigen::Vector2d& u) {
-      return cells.footholdAllowed(cells.cellAt(com + R * u));
-    });
-    if (!found) return {PoseProblem::no_foothold, static_cast<int>(leg), 0.0};
+  std::size_t missing = 0;
+  while (missing < reach_samples_.size() && hasFoothold(missing, com, R)) ++missing;
+  if (missing == reach_samples_.size()) return {};
+  if (!timed) return {PoseProblem::no_foothold, static_cast<int>(missing), 0.0};
+
+  // Some leg finds no ground: the pose still serves when, on an interval
+  // around the time the walk gets here, every leg down then does.
+  std::vector<char> found(reach_samples_.size(), 1);
+  for (std::size_t leg = missing; leg < reach_samples_.size(); ++leg) found[leg] = hasFoothold(leg, com, R);
+  const auto [first, last] = timing_->intervalsNear(com);
+  for (int i = first; i <= last; ++i) {
+    const std::vector<int>& down = timing_->legsDown(i);
+    if (std::all_of(down.begin(), down.end(), [&](int leg) { return found[static_cast<std::size_t>(leg)] != 0; }))
+      return {};
   }
-  return {};
+  // Name a leg down at the time itself that finds none, else the first.
+  for (int leg : timing_->legsDown(timing_->intervalAt(com)))
+    if (!found[static_cast<std::size_t>(leg)]) return {PoseProblem::no_foothold, leg, 0.0};
+  return {PoseProblem::no_foothold, static_cast<int>(missing), 0.0};
+}
+
+bool Traversability::hasFoothold(std::size_t leg, const Eigen::Vector2d& com, const Eigen::Matrix2d& R) const {
+  const auto& reach = reach_samples_[leg];
+  return std::any_of(reach.begin(), reach.end(),
+                     [&](const Eigen::Vector2d& u) { return cells_->footholdAllowed(cells_->cellAt(com + R * u)); });
 }
 
 std::string Traversability::describe(const PoseCheck& c, const Eigen::Vector2d& where, double yaw) const {

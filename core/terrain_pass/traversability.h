@@ -12,7 +12,10 @@
 ///   of reach whatever the CoM height: the reach box is upright, R(ψ) turns
 ///   only about z),
 /// - every leg's reach box holds at least one foothold cell (the body may pass
-///   over a gap, but each foot needs ground).
+///   over a gap, but each foot needs ground) or, once the contact timing is
+///   given (useContactTiming), every leg the gait has down on some interval
+///   around the time the walk reaches the pose (contact_timing.h): a leg in
+///   the air may pass over a gap wider than its reach.
 /// At the start and the goal the feet stand at their nominal places, so there
 /// only the trunk (the rectangle of the CoM and the nominal feet) keeps the
 /// clearance; a walk from a start whose reach box meets a region (or to such
@@ -27,6 +30,7 @@
 #include "kleg/core/scenario/robot.h"
 #include "kleg/core/scenario/scenario.h"
 #include "kleg/core/terrain/no_go_region.h"
+#include "kleg/core/terrain_pass/contact_timing.h"
 #include "kleg/core/terrain_pass/ground_cells.h"
 
 namespace kleg {
@@ -80,6 +84,9 @@ class Traversability {
   /// checkEnd() does, so that a walk can leave (or reach) an end whose reach
   /// box meets a region: its reach box overlaps the one at the end.
   void relaxNear(const Eigen::Vector2d& end);
+  /// From now on check() asks footholds only of the legs the gait has down
+  /// around the time the walk reaches a pose (checkEnd() still of every leg).
+  void useContactTiming(std::shared_ptr<const ContactTiming> timing) { timing_ = std::move(timing); }
   /// A sentence for an error message naming the limit that refused the pose
   /// at `where` (heading `yaw`) and its key, with the value found: "the body
   /// slope 0.52 at (1.20, 0.00) exceeds planner.max_body_slope 0.4".
@@ -97,7 +104,9 @@ class Traversability {
   double meanFootHeight(double x, double y, double yaw) const;
 
  private:
-  PoseCheck checkWith(double x, double y, double yaw, BodyExtent extent) const;
+  PoseCheck checkWith(double x, double y, double yaw, BodyExtent extent, bool timed) const;
+  /// Whether leg's reach box holds a foothold cell at the pose.
+  bool hasFoothold(std::size_t leg, const Eigen::Vector2d& com, const Eigen::Matrix2d& R) const;
 
   /// Sample points of a box in the body frame, at most `spacing` apart.
   static std::vector<Eigen::Vector2d> samples(const Eigen::Vector2d& lower, const Eigen::Vector2d& upper,
@@ -117,6 +126,7 @@ class Traversability {
   std::vector<Eigen::Vector2d> relaxed_ends_;
   std::vector<Eigen::Vector2d> foot_samples_;  ///< rectangle of the nominal feet
   std::vector<std::vector<Eigen::Vector2d>> reach_samples_;  ///< per leg
+  std::shared_ptr<const ContactTiming> timing_;
 };
 
 }  // namespace kleg
