@@ -1,6 +1,7 @@
 #include "kleg/core/terrain_pass/foothold_snapping.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <optional>
 
@@ -56,17 +57,25 @@ KnotReach RunFootholds::reachAt(int leg, int knot) const {
   return {path_.position(t).head<2>() + R * nominal, R, psi};
 }
 
+/// As the planner's check asks it (traversability.h): a cell under some point
+/// of the box, the points a cell length apart.
 bool RunFootholds::hasFoothold(const KnotReach& box, const Eigen::Vector2d& half) const {
-  const std::vector<Eigen::Vector2i> within = cells_.cellsWithin(box.center, box.yaw, half);
-  return std::any_of(within.begin(), within.end(),
-                     [&](const Eigen::Vector2i& c) { return cells_.footholdAllowed(c); });
+  const int nx = std::max(1, static_cast<int>(std::ceil(2.0 * half.x() / kCellSize)));
+  const int ny = std::max(1, static_cast<int>(std::ceil(2.0 * half.y() / kCellSize)));
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) {
+      const Eigen::Vector2d u(half.x() * (2.0 * i / nx - 1.0), half.y() * (2.0 * j / ny - 1.0));
+      if (cells_.footholdAllowed(cells_.cellAt(box.center + box.R * u))) return true;
+    }
+  return false;
 }
 
 /// The foot stands still through the run, and the NLP keeps it in the leg's
 /// reach box at every knot first … last of it: the foothold is the nominal
 /// place moved to the nearest foothold cell in the reach box at the middle of
 /// the run when that lies in every knot's box, else the nearest foothold cell
-/// that does.
+/// that does, else (the NLP may still move the body) the first. Nothing when
+/// the box at the middle holds no foothold cell.
 std::optional<SnappedFoothold> RunFootholds::snap(const ContactRun& run) const {
   const Leg& leg = legOf(run);
   const Eigen::Vector2d half = leg.range.head<2>();
@@ -79,8 +88,8 @@ std::optional<SnappedFoothold> RunFootholds::snap(const ContactRun& run) const {
   };
 
   std::optional<Eigen::Vector2d> snapped = cells_.nearestFoothold(target, target, psi, half);
-  if (!snapped || !inEvery(*snapped)) {
-    snapped.reset();
+  if (!snapped) return std::nullopt;
+  if (!inEvery(*snapped)) {
     double nearest = std::numeric_limits<double>::infinity();
     for (const Eigen::Vector2i& cell : cells_.cellsWithin(boxes.front().center, boxes.front().yaw, half)) {
       const Eigen::Vector2d p = cells_.center(cell);
@@ -89,7 +98,6 @@ std::optional<SnappedFoothold> RunFootholds::snap(const ContactRun& run) const {
       if (d < nearest) nearest = d, snapped = p;
     }
   }
-  if (!snapped) return std::nullopt;
   // The box may reach as far as the leg does, in world axes.
   const Eigen::Vector2d reach = yawRotation(psi).topLeftCorner<2, 2>().cwiseAbs() * half;
   const Terrain& terrain = *scenario_.environment.terrain;
@@ -131,27 +139,21 @@ std::string RunFootholds::refusal(const ContactRun& run) const {
   const Eigen::Vector2d half = leg.range.head<2>();
   const std::string where = "no foothold for leg " + leg.name + ", on the ground from t = " +
                             shortNumber(run.first * dt_) + " to " + shortNumber((run.last + 1) * dt_) + " s";
+  // The knot of the run whose box holds no foothold nearest its middle (the
+  // middle itself when only the box there holds none).
   int blocked = -1;
-  for (int i = run.first; i <= run.last && blocked < 0; ++i)
-    if (!hasFoothold(reachAt(run.leg, i), half)) blocked = i;
-
+  const int middle = static_cast<int>(std::floor(run.middleTime(dt_) / dt_));
+  for (int i = run.first; i <= run.last; ++i)
+    if (!hasFoothold(reachAt(run.leg, i), half) && (blocked < 0 || std::abs(i - middle) < std::abs(blocked - middle)))
+      blocked = i;
+  if (blocked < 0) blocked = std::clamp(middle, run.first, run.last);
   // The walk's direction there, for the extent of the refused ground along it.
-  const int knot = blocked >= 0 ? blocked : (run.first + run.last) / 2;
+  const int knot = blocked;
   const KnotReach box = reachAt(run.leg, knot);
   Eigen::Vector2d direction = path_.velocity(knot * dt_).head<2>();
   direction = direction.norm() > 0.0 ? direction.normalized() : box.R.col(0);
   const Eigen::Vector2d local = box.R.transpose() * direction;
   const double reach = 2.0 * (half.cwiseProduct(local.cwiseAbs())).sum();  // the box's extent along the walk
-
-  if (blocked < 0) {
-    const KnotReach a = reachAt(run.leg, run.first), b = reachAt(run.leg, run.last);
-    return where + ": its reach boxes at the first and the last knot of that contact share no foothold "
-                              "cell (the hip moves " + shortNumber((b.center - a.center).norm()) +
-                          " m while the foot stands, of the " + shortNumber(reach) +
-                          " m the leg reaches along the walk, beside ground where " +
-                          cells_.whyRefused(cells_.cellsWithin(a.center, a.yaw, half)) +
-                          "); a shorter contact (a shorter stance or swing, more cycles) would let it step";
-  }
 
   // The whole stretch of knots over which this leg's reach holds no foothold.
   const int N = schedule_.intervalCount();
@@ -160,6 +162,8 @@ std::string RunFootholds::refusal(const ContactRun& run) const {
   while (to < N && !hasFoothold(reachAt(run.leg, to + 1), half)) ++to;
   const auto [near, far] = refusedStretch(box.center, direction);
   const double width = (far - near).norm();
+  const Terrain& terrain = *scenario_.environment.terrain;
+  const std::string what = terrain.footholdAllowed(box.center.x(), box.center.y()) ? "the refused ground" : "the gap";
   // The leg must be off the ground on intervals from … to (the knot of an
   // interval is its first), (to − from + 1)Δt in all.
   const double air = (std::min(to, N - 1) - from + 1) * dt_;
@@ -173,10 +177,10 @@ std::string RunFootholds::refusal(const ContactRun& run) const {
     needed += " (its longest swing lasts " + shortNumber(longest * dt_) + " s: a longer gait.pattern.swing)";
   return where + ": from t = " + shortNumber(from * dt_) + " to " + shortNumber(std::min(to + 1, N) * dt_) +
           " s its reach box lies wholly over refused ground (" +
-          cells_.whyRefused(cells_.cellsWithin(box.center, box.yaw, half)) + "), the gap from " + groundPoint(near) +
+          cells_.whyRefused(cells_.cellsWithin(box.center, box.yaw, half)) + "), " + what + " from " + groundPoint(near) +
           " to " + groundPoint(far) + ", " + shortNumber(width) + " m along the walk, wider than the " +
           shortNumber(reach) + " m the leg reaches; to cross it " + leg.name +
-          " must be in the air then: " + needed + ", or a flight phase over the gap";
+          " must be in the air then: " + needed + ", or a flight phase over " + what;
 }
 
 }  // namespace

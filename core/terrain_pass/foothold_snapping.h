@@ -30,7 +30,7 @@ struct SnappedFoothold {
 
 /// One per run of `schedule`, in its order. InputError (key `environment`,
 /// the words of missingFoothold) when a run has no foothold cell within the
-/// leg's reach at all of its knots.
+/// leg's reach at its middle.
 std::vector<SnappedFoothold> snapFootholds(const Scenario& scenario, const ContactSchedule& schedule,
                                            const ReferencePath& path, const GroundCells& cells);
 

@@ -71,6 +71,8 @@ class TerrainPass {
  private:
   void checkEnd(const Eigen::Vector2d& p, double yaw, const char* which);
   InputError noPath(const ContactSchedule& schedule) const;
+  /// The straight line from start to goal, timed as a planned path is.
+  std::shared_ptr<const TimedPath> straightLine() const;
   void checkTurnInPlace(const TimedPath& path, int intervals) const;
   InputError error(const std::string& key, const std::string& message) const {
     return InputError(scenario_.where(key), key, message);
@@ -117,6 +119,15 @@ void TerrainPass::checkEnd(const Eigen::Vector2d& p, double yaw, const char* whi
   traversability_->relaxNear(p);
 }
 
+std::shared_ptr<const TimedPath> TerrainPass::straightLine() const {
+  const Traversability& traversability = *traversability_;
+  const double nominal_height = scenario_.robot.nominal_height;
+  return std::make_shared<TimedPath>(
+      std::vector<Eigen::Vector2d>{scenario_.task.start, scenario_.task.goal}, scenario_.gait.duration(),
+      scenario_.task.start_yaw, scenario_.task.yaw,
+      [&](double x, double y, double psi) { return traversability.meanFootHeight(x, y, psi) + nominal_height; });
+}
+
 /// The planner found nothing: say so, and name the limit that refuses the
 /// straight line, and where.
 InputError TerrainPass::noPath(const ContactSchedule& schedule) const {
@@ -132,12 +143,7 @@ InputError TerrainPass::noPath(const ContactSchedule& schedule) const {
     // Which contact of that leg lands the gait on the refused ground, and
     // what it would take to pass over it: the straight line timed as the
     // reference would be.
-    const Traversability& traversability = *traversability_;
-    const double nominal_height = scenario_.robot.nominal_height;
-    const TimedPath line({scenario_.task.start, scenario_.task.goal}, scenario_.gait.duration(),
-                         scenario_.task.start_yaw, scenario_.task.yaw, [&](double x, double y, double psi) {
-                           return traversability.meanFootHeight(x, y, psi) + nominal_height;
-                         });
+    const TimedPath line = *straightLine();
     if (const std::optional<std::string> missing = missingFoothold(scenario_, schedule, line, *cells_))
       message += "; timed as the gait walks it, " + *missing;
   }
@@ -169,13 +175,31 @@ Seed TerrainPass::run(const ContactSchedule& schedule) {
   checkEnd(s.task.start, s.task.start_yaw, "start");
   checkEnd(s.task.goal, s.task.yaw, "goal");
 
-  // The feet the gait has in the air may pass over ground they cannot stand on.
-  if ((s.task.goal - s.task.start).norm() >= kPointPathLength)
-    traversability_->useContactTiming(std::make_shared<ContactTiming>(schedule, s.task.start, s.task.goal));
+  // Every leg finds ground at every pose of the path when it can. Where some
+  // pose of the straight line leaves a foot without ground, a foot the gait
+  // has in the air may pass over ground it cannot stand on: a straight line
+  // that passes so is the path (the swing feet cross the gap along the
+  // walk); else the planner looks for a path with ground for every leg, and
+  // when there is none, for one with ground for the legs down.
+  std::shared_ptr<const TimedPath> path;
+  const auto lineRefused = [&] {
+    return traversability_->worstRefused(s.task.start, s.task.goal, s.task.start_yaw, s.task.yaw).has_value();
+  };
+  const bool walk = (s.task.goal - s.task.start).norm() >= kPointPathLength;
+  const auto timing = walk ? std::make_shared<ContactTiming>(schedule, s.task.start, s.task.goal) : nullptr;
+  if (walk && lineRefused()) {
+    traversability_->useContactTiming(timing);
+    if (!lineRefused()) path = straightLine();
+    traversability_->useContactTiming(nullptr);
+  }
+  if (!path) path = BodyPathPlanner(s, bounds_, *traversability_).plan();
+  if (!path && walk) {
+    traversability_->useContactTiming(timing);
+    path = BodyPathPlanner(s, bounds_, *traversability_).plan();
+  }
+  if (!path) throw noPath(schedule);
 
   Seed seed;
-  const std::shared_ptr<const TimedPath> path = BodyPathPlanner(s, bounds_, *traversability_).plan();
-  if (!path) throw noPath(schedule);
   checkTurnInPlace(*path, schedule.intervalCount());
   seed.path = path;
   TerrainPassSummary summary;
