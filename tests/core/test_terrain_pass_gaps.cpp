@@ -1,0 +1,102 @@
+/// Gaps wider than a foot reaches: the terrain pass lets a leg the gait has in
+/// the air pass over them, refuses a gait that keeps a leg down over one
+/// (naming the leg, the gap and the air time it would need), and the plans
+/// that cross keep every foot off the gap and draw each swing above its edges.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "support/terrain_pass_fixtures.h"
+
+namespace kleg::test {
+namespace {
+
+std::string exampleText(const std::string& name) {
+  std::ifstream in(std::string(KLEG_EXAMPLES_DIR) + "/" + name);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// A trot with long legs, reach ±0.3 m along x around hips at ±0.35 m, 2 m
+/// forward over `width` of gap from x = 0.8, with 0.1 s swings.
+std::string longLegTrot(double width) {
+  return "robot:\n  mass: 30.0\n  nominal_height: 0.45\n  legs:\n"
+         "    - {name: LF, nominal: [0.35, 0.20, -0.45], range: [0.3, 0.10, 0.10]}\n"
+         "    - {name: RF, nominal: [0.35, -0.20, -0.45], range: [0.3, 0.10, 0.10]}\n"
+         "    - {name: LH, nominal: [-0.35, 0.20, -0.45], range: [0.3, 0.10, 0.10]}\n"
+         "    - {name: RH, nominal: [-0.35, -0.20, -0.45], range: [0.3, 0.10, 0.10]}\n"
+         "environment: {terrain: {type: gap, x: 0.8, width: " + std::to_string(width) + "}}\n"
+         "task: {start: [0.0, 0.0], goal: [2.0, 0.0]}\n"
+         "gait:\n  dt: 0.02\n  pattern: {type: trot, cycles: 34, swing: 0.1, stance: 0.0, settle: 0.2}\n"
+         "planner: " + plannerWith("", 0.1) + "\n";
+}
+
+TEST(TerrainPassGaps, TheWidestGapATrotCrossesIsTwiceItsReachAlongTheWalk) {
+  // On paper: a trot lifts LF with RH and RF with LH, so at every knot one
+  // front foot (and one hind foot) is down. Both front hips sit at x = c + 0.35
+  // and reach ±b_x = ±0.3 m, so the front foot that is down has ground only
+  // while the hip is within 0.3 m of an edge: the widest gap is 2·b_x = 0.6 m,
+  // whatever the swing (a longer swing lifts one front foot longer, never
+  // both). The cells (2.5 cm) cost up to a cell at each edge, so 0.54 m (10 %
+  // narrower) leaves every reach box ground; 0.66 m (10 % wider) leaves the
+  // hip 0.06 m with no ground in reach, more than it moves between two
+  // contact middles (≤ 0.56 m/s × 0.1 s at the peak of the 7.2 s walk).
+  const auto narrower = scenarioFrom(longLegTrot(0.54));
+  const Seed seed = passSeed(*narrower);
+  const Terrain& terrain = *narrower->environment.terrain;
+  for (std::size_t r = 0; r < seed.footholds.size(); ++r) {
+    ASSERT_TRUE(seed.footholds[r] && seed.foothold_regions[r]);
+    EXPECT_TRUE(terrain.footholdAllowed(seed.footholds[r]->x(), seed.footholds[r]->y()));
+    // The box the NLP keeps the foot in lies wholly on one side of the gap.
+    const GroundBox& box = *seed.foothold_regions[r];
+    EXPECT_TRUE(box.upper.x() < 0.8 || box.lower.x() > 0.8 + 0.54) << box.lower.x() << " " << box.upper.x();
+  }
+  expectInputError(longLegTrot(0.66), "lies wholly over refused ground");
+  expectInputError(longLegTrot(0.66), "the gap from (0.80, ");
+  expectInputError(longLegTrot(0.66), "to (1.46, ");
+  expectInputError(longLegTrot(0.66), "0.66 m along the walk, wider than the 0.6");
+  expectInputError(longLegTrot(0.66), "must be in the air then: a swing of ");
+  expectInputError(longLegTrot(0.66), "or a flight phase over the gap");
+}
+
+class OverAWideGap : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(OverAWideGap, NoFootStandsInTheGapAndEverySwingClearsItsEdges) {
+  const std::string text = exampleText(GetParam());
+  const Solved s = solve(text);
+  ASSERT_TRUE(s.result.converged()) << s.result.brief();
+  const Scenario& scenario = *s.problem.scenario;
+  const Terrain& terrain = *scenario.environment.terrain;
+  int beyond = 0;
+  for (const PlannedFoothold& f : s.plan.footholds) {
+    EXPECT_TRUE(terrain.footholdAllowed(f.position.x(), f.position.y())) << "leg " << f.leg << " at " << f.position.x();
+    if (f.position.x() > 1.0) ++beyond;
+  }
+  EXPECT_GT(beyond, 0);
+  // Each edge of the gap: where a swing foot's drawn path passes over it, it
+  // is above the ground (height 0) by a good part of the swing height.
+  const double near = scenario.environment.terrain->footholdAllowed(0.5, 0.0) ? 0.65 : 0.5;
+  const double width = near == 0.65 ? 0.45 : 0.55;
+  int crossings = 0;
+  for (int leg = 0; leg < static_cast<int>(scenario.robot.legs.size()); ++leg) {
+    for (std::size_t i = 0; i + 1 < s.plan.foot.size(); ++i) {
+      const Eigen::Vector3d a = s.plan.foot[i][static_cast<std::size_t>(leg)];
+      const Eigen::Vector3d b = s.plan.foot[i + 1][static_cast<std::size_t>(leg)];
+      for (double edge : {near, near + width}) {
+        if ((a.x() - edge) * (b.x() - edge) > 0.0 || a.x() == b.x()) continue;
+        const double z = a.z() + (b.z() - a.z()) * (edge - a.x()) / (b.x() - a.x());
+        EXPECT_GT(z, 0.02) << "leg " << leg << " over the edge at x = " << edge;
+        ++crossings;
+      }
+    }
+  }
+  EXPECT_GE(crossings, 8);  // four feet, two edges each
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, OverAWideGap, ::testing::Values("gap_wide.yaml", "gap_flight.yaml"));
+
+}  // namespace
+}  // namespace kleg::test
