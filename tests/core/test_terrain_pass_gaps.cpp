@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include "support/terrain_pass_fixtures.h"
 
@@ -62,6 +64,65 @@ TEST(TerrainPassGaps, TheWidestGapATrotCrossesIsTwiceItsReachAlongTheWalk) {
   expectInputError(longLegTrot(0.66), "or a flight phase over the gap");
 }
 
+/// The flying trot of gap_wide.yaml with the gap from x = 0.70 `width` wide.
+std::string flyingTrot(double width) {
+  std::string text = exampleText("gap_wide.yaml");
+  const std::string gap = "terrain: {type: gap, x: 0.7, width: 0.45}";
+  text.replace(text.find(gap), gap.size(), "terrain: {type: gap, x: 0.7, width: " + std::to_string(width) + "}");
+  return text;
+}
+
+/// Where the terrain lets no foot stand along y = 0: the gap's two edges [m].
+std::pair<double, double> gapEdges(const Terrain& terrain) {
+  double near = -1.0, far = -1.0;
+  for (double x = 0.0; x < 3.0; x += 1e-3) {
+    if (!terrain.footholdAllowed(x, 0.0) && near < 0.0) near = x;
+    if (!terrain.footholdAllowed(x, 0.0)) far = x;
+  }
+  return {near, far};
+}
+
+TEST(TerrainPassGaps, AFlightBetweenTheDiagonalPairsCarriesATrotOverWhatItsReachCannot) {
+  // On paper: with no flight one front foot is always down, so the widest
+  // gap is 2·b_x = 0.3 m; the plain trot with gap_wide's timing is refused
+  // over 0.45 m, naming a front leg. With a flight of t_f between the pairs,
+  // the front hips must move on by w − 2·b_x while all feet are in the air,
+  // w ≤ 2·b_x + v·t_f, v the speed of the flight (the optimizer's choice).
+  // The pass judges each contact by the reach box at its middle along the
+  // minimum-jerk reference (2.8 s, 1.8 m): of the runs around the gap from
+  // x = 0.70, RH's (1.4–1.8 s) has its hip at 0.788 m at the middle, ground
+  // from 0.638 on, and LH's (2.0–2.4 s) at 1.325 m, ground up to 1.475 m.
+  // So the gap may end at 1.475 m: w_max = 0.775 m (less up to a 2.5 cm
+  // cell at the edge), 2·b_x + 0.475 m, the hind hips' travel between those
+  // middles less their distance to the near edge. A gap of 0.70 m (10 %
+  // narrower) plans: RF's last knot on the ground before it is 1.15 s, LF's
+  // first after it 1.4 s, and between them the optimizer moves the hips on
+  // by at least w − 2·b_x = 0.40 m. One of 0.85 m (10 % wider) is refused
+  // naming LH.
+  std::string plain = exampleText("gap_wide.yaml");
+  for (std::size_t at; (at = plain.find("    - {type: flight, duration: 0.2}\n")) != std::string::npos;)
+    plain.erase(at, std::string("    - {type: flight, duration: 0.2}\n").size());
+  // The planner's search for a way round fails; it need not take long.
+  const std::string limit = "time_limit: 2.0";
+  plain.replace(plain.find(limit), limit.size(), "time_limit: 0.1");
+  expectInputError(plain, "lies wholly over refused ground");
+  expectInputError(plain, "the gap from (0.70, ");
+  expectInputError(plain, "F, on the ground from t = ");  // LF or RF, a front leg
+
+  const Solved narrower = solve(flyingTrot(0.70));
+  ASSERT_TRUE(narrower.result.converged()) << narrower.result.brief();
+  const Terrain& terrain = *narrower.problem.scenario->environment.terrain;
+  for (const PlannedFoothold& f : narrower.plan.footholds)
+    EXPECT_TRUE(terrain.footholdAllowed(f.position.x(), f.position.y())) << "leg " << f.leg << " at " << f.position.x();
+  const double dt = narrower.problem.scenario->gait.dt;
+  const auto knot = [&](double t) { return static_cast<std::size_t>(std::lround(t / dt)); };
+  EXPECT_GE(narrower.plan.com[knot(1.4)].x() - narrower.plan.com[knot(1.15)].x(), 0.40 - 1e-6);
+
+  expectInputError(flyingTrot(0.85), "no foothold for leg LH, on the ground from t = 2 to 2.4 s");
+  expectInputError(flyingTrot(0.85), "the gap from (0.70, 0.20) to (1.55, 0.20), 0.85 m along the walk");
+  expectInputError(flyingTrot(0.85), "or a flight phase over the gap");
+}
+
 class OverAWideGap : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(OverAWideGap, NoFootStandsInTheGapAndEverySwingClearsItsEdges) {
@@ -70,22 +131,22 @@ TEST_P(OverAWideGap, NoFootStandsInTheGapAndEverySwingClearsItsEdges) {
   ASSERT_TRUE(s.result.converged()) << s.result.brief();
   const Scenario& scenario = *s.problem.scenario;
   const Terrain& terrain = *scenario.environment.terrain;
+  const auto [near, far] = gapEdges(terrain);
+  ASSERT_GT(far, near);
   int beyond = 0;
   for (const PlannedFoothold& f : s.plan.footholds) {
     EXPECT_TRUE(terrain.footholdAllowed(f.position.x(), f.position.y())) << "leg " << f.leg << " at " << f.position.x();
-    if (f.position.x() > 1.0) ++beyond;
+    if (f.position.x() > far) ++beyond;
   }
   EXPECT_GT(beyond, 0);
   // Each edge of the gap: where a swing foot's drawn path passes over it, it
   // is above the ground (height 0) by a good part of the swing height.
-  const double near = scenario.environment.terrain->footholdAllowed(0.5, 0.0) ? 0.65 : 0.5;
-  const double width = near == 0.65 ? 0.45 : 0.55;
   int crossings = 0;
   for (int leg = 0; leg < static_cast<int>(scenario.robot.legs.size()); ++leg) {
     for (std::size_t i = 0; i + 1 < s.plan.foot.size(); ++i) {
       const Eigen::Vector3d a = s.plan.foot[i][static_cast<std::size_t>(leg)];
       const Eigen::Vector3d b = s.plan.foot[i + 1][static_cast<std::size_t>(leg)];
-      for (double edge : {near, near + width}) {
+      for (double edge : {near, far}) {
         if ((a.x() - edge) * (b.x() - edge) > 0.0 || a.x() == b.x()) continue;
         const double z = a.z() + (b.z() - a.z()) * (edge - a.x()) / (b.x() - a.x());
         EXPECT_GT(z, 0.02) << "leg " << leg << " over the edge at x = " << edge;
@@ -96,7 +157,7 @@ TEST_P(OverAWideGap, NoFootStandsInTheGapAndEverySwingClearsItsEdges) {
   EXPECT_GE(crossings, 8);  // four feet, two edges each
 }
 
-INSTANTIATE_TEST_SUITE_P(Examples, OverAWideGap, ::testing::Values("gap_wide.yaml", "gap_flight.yaml"));
+INSTANTIATE_TEST_SUITE_P(Examples, OverAWideGap, ::testing::Values("gap_wide.yaml", "gap_bound.yaml", "gap_flight.yaml"));
 
 }  // namespace
 }  // namespace kleg::test
