@@ -29,8 +29,26 @@ std::string phaseSpan(int first, int last) {
 
 std::string terrainPassLine(const TerrainPassSummary& pass) {
   char text[256];
-  std::snprintf(text, sizeof text, "terrain pass: %s found a body path of %.3g m in %.3g s; ", pass.planner.c_str(),
-                pass.path_length, pass.seconds);
+  switch (pass.source) {
+    case BodyPathSource::planner:
+      std::snprintf(text, sizeof text, "terrain pass: %s found a body path of %.3g m in %.3g s; ",
+                    pass.planner.c_str(), pass.path_length, pass.seconds);
+      break;
+    case BodyPathSource::planner_legs_down:
+      std::snprintf(text, sizeof text,
+                    "terrain pass: %s found a body path of %.3g m with ground for the legs down in %.3g s; ",
+                    pass.planner.c_str(), pass.path_length, pass.seconds);
+      break;
+    case BodyPathSource::straight_line:
+      std::snprintf(text, sizeof text,
+                    "terrain pass: the straight line of %.3g m has ground for the legs down, no search, in %.3g s; ",
+                    pass.path_length, pass.seconds);
+      break;
+    case BodyPathSource::in_place:
+      std::snprintf(text, sizeof text, "terrain pass: start and goal coincide, no search, in %.3g s; ",
+                    pass.seconds);
+      break;
+  }
   std::string line = text;
   if (pass.moved == 0) {
     line += "snapping moved none of the " + std::to_string(pass.footholds) + " footholds";

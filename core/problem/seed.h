@@ -25,9 +25,18 @@ struct CorridorDisc {
   double radius = 0.0;                               ///< ρ_i > 0 [m]
 };
 
+/// Where the terrain pass's body path came from.
+enum class BodyPathSource {
+  planner,            ///< the planner, with ground for every leg at every pose
+  planner_legs_down,  ///< the planner, with ground for the legs the gait has down
+  straight_line,      ///< the straight line, with ground for the legs down: no search
+  in_place,           ///< start and goal coincide: nothing to search
+};
+
 /// What the terrain pass did, for the one line kleg prints of it.
 struct TerrainPassSummary {
   std::string planner;        ///< planner.planner
+  BodyPathSource source = BodyPathSource::planner;
   double path_length = 0.0;   ///< of the body path in the ground plane [m]
   double seconds = 0.0;       ///< wall time of the whole pass [s]
   int footholds = 0;          ///< contact runs given a foothold

@@ -182,6 +182,7 @@ Seed TerrainPass::run(const ContactSchedule& schedule) {
   // walk); else the planner looks for a path with ground for every leg, and
   // when there is none, for one with ground for the legs down.
   std::shared_ptr<const TimedPath> path;
+  BodyPathSource source = BodyPathSource::planner;
   const auto lineRefused = [&] {
     return traversability_->worstRefused(s.task.start, s.task.goal, s.task.start_yaw, s.task.yaw).has_value();
   };
@@ -189,14 +190,16 @@ Seed TerrainPass::run(const ContactSchedule& schedule) {
   const auto timing = walk ? std::make_shared<ContactTiming>(schedule, s.task.start, s.task.goal) : nullptr;
   if (walk && lineRefused()) {
     traversability_->useContactTiming(timing);
-    if (!lineRefused()) path = straightLine();
+    if (!lineRefused()) path = straightLine(), source = BodyPathSource::straight_line;
     traversability_->useContactTiming(nullptr);
   }
   if (!path) path = BodyPathPlanner(s, bounds_, *traversability_).plan();
   if (!path && walk) {
     traversability_->useContactTiming(timing);
     path = BodyPathPlanner(s, bounds_, *traversability_).plan();
+    source = BodyPathSource::planner_legs_down;
   }
+  if (!walk) source = BodyPathSource::in_place;
   if (!path) throw noPath(schedule);
 
   Seed seed;
@@ -204,6 +207,7 @@ Seed TerrainPass::run(const ContactSchedule& schedule) {
   seed.path = path;
   TerrainPassSummary summary;
   summary.planner = s.planner.planner;
+  summary.source = source;
   summary.path_length = path->length();
 
   // Bad ground to keep the feet off: each foothold stays in its box.

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <utility>
 
+#include "kleg/core/output/layout_text.h"
 #include "support/terrain_pass_fixtures.h"
 
 namespace kleg::test {
@@ -121,6 +122,23 @@ TEST(TerrainPassGaps, AFlightBetweenTheDiagonalPairsCarriesATrotOverWhatItsReach
   expectInputError(flyingTrot(0.85), "no foothold for leg LH, on the ground from t = 2 to 2.4 s");
   expectInputError(flyingTrot(0.85), "the gap from (0.70, 0.20) to (1.55, 0.20), 0.85 m along the walk");
   expectInputError(flyingTrot(0.85), "or a flight phase over the gap");
+}
+
+TEST(TerrainPassGaps, TheLineSaysWhenTheStraightLineServedWithoutASearch) {
+  // Over the gap of gap_wide.yaml some foot of the straight line has no
+  // ground, but each leg the gait has down does: the line is the path.
+  const auto wide = scenarioFrom(exampleText("gap_wide.yaml"));
+  const TerrainPassSummary pass = *passSeed(*wide).terrain_pass;
+  EXPECT_EQ(pass.source, BodyPathSource::straight_line);
+  EXPECT_EQ(terrainPassLine(pass).rfind("terrain pass: the straight line of 1.8 m has ground for the legs down, "
+                                        "no search, in ", 0),
+            0u)
+      << terrainPassLine(pass);
+  // Over gap.yaml's narrower gap every leg finds ground: the planner's path.
+  const auto narrow = scenarioFrom(exampleText("gap.yaml"));
+  const TerrainPassSummary planned = *passSeed(*narrow).terrain_pass;
+  EXPECT_EQ(planned.source, BodyPathSource::planner);
+  EXPECT_EQ(terrainPassLine(planned).rfind("terrain pass: RRTConnect found a body path of ", 0), 0u);
 }
 
 class OverAWideGap : public ::testing::TestWithParam<const char*> {};
