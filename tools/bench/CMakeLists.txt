@@ -14,3 +14,13 @@ target_compile_definitions(kleg_bench_models PRIVATE KLEG_EXAMPLES_DIR="${PROJEC
                                                      KLEG_JUMP_PLUGIN="$<TARGET_FILE:kleg_jump_phase>")
 add_dependencies(kleg_bench_models kleg_jump_phase)
 add_custom_target(bench_models COMMAND kleg_bench_models DEPENDS kleg_bench_models USES_TERMINAL)
+
+# The whole `kleg plan` process over a gap, terrain pass included: gap_wide
+# against gap.yaml, the baseline.
+add_executable(kleg_bench_gap bench_gap.cpp)
+set_target_properties(kleg_bench_gap PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_link_libraries(kleg_bench_gap PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(kleg_bench_gap PRIVATE KLEG_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+                                                  KLEG_BINARY="$<TARGET_FILE:kleg_cli>")
+add_dependencies(kleg_bench_gap kleg_cli)
+add_custom_target(bench_gap COMMAND kleg_bench_gap DEPENDS kleg_bench_gap USES_TERMINAL)

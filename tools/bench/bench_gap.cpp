@@ -1,0 +1,143 @@
+/// Benchmark of the whole `kleg plan` process over a gap, terrain pass included:
+///   kleg_bench_gap [SCENARIO.yaml …] [--repeats R] [--kleg PATH]
+/// Runs `kleg plan SCENARIO --no-plots --quiet` R times (5 by default) for
+/// each scenario (by default gap.yaml, the baseline, and gap_wide.yaml), the
+/// scenarios taking turns on every repeat so that a change of load hits all
+/// of them, and prints side by side the medians of the process's wall time,
+/// of the terrain pass (summary.txt's line), of the setup (reading, pass and
+/// assembly) and of the solve (solution.json), with the iterations and the
+/// objective of the last run.
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#ifndef KLEG_EXAMPLES_DIR
+#define KLEG_EXAMPLES_DIR "examples"
+#endif
+#ifndef KLEG_BINARY
+#define KLEG_BINARY "kleg"
+#endif
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// Runs `argv` with its output to /dev/null; its exit status, −1 when it
+/// could not be started or did not exit.
+int run(const std::vector<std::string>& argv) {
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  const int started = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (started != 0) return -1;
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status)) return -1;
+  return WEXITSTATUS(status);
+}
+
+/// The seconds of summary.txt's "terrain pass: … in X s; …" line; 0 without one.
+double terrainPassSeconds(const fs::path& summary) {
+  std::ifstream in(summary);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("terrain pass:", 0) != 0) continue;
+    const std::size_t in_at = line.find(" in "), end = line.find(" s;");
+    if (in_at != std::string::npos && end != std::string::npos && end > in_at)
+      return std::atof(line.substr(in_at + 4, end - in_at - 4).c_str());
+  }
+  return 0.0;
+}
+
+struct Runs {
+  std::string scenario;
+  std::vector<double> process, pass, setup, solve;
+  int iterations = 0;
+  double objective = 0.0;
+  std::string solver;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> scenarios;
+  int repeats = 5;
+  std::string kleg = KLEG_BINARY;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--repeats" && i + 1 < argc) {
+      repeats = std::max(1, std::atoi(argv[++i]));
+    } else if (a == "--kleg" && i + 1 < argc) {
+      kleg = argv[++i];
+    } else if (a.rfind("--", 0) == 0) {
+      std::fprintf(stderr, "usage: kleg_bench_gap [SCENARIO.yaml …] [--repeats R] [--kleg PATH]\n");
+      return 2;
+    } else {
+      scenarios.push_back(a);
+    }
+  }
+  if (scenarios.empty())
+    scenarios = {std::string(KLEG_EXAMPLES_DIR) + "/gap.yaml", std::string(KLEG_EXAMPLES_DIR) + "/gap_wide.yaml"};
+
+  const fs::path out = fs::temp_directory_path() / ("kleg_bench_gap_" + std::to_string(getpid()));
+  std::vector<Runs> runs;
+  for (const std::string& s : scenarios) runs.push_back(Runs{s, {}, {}, {}, {}, 0, 0.0, ""});
+  for (int r = 0; r < repeats; ++r) {
+    for (Runs& scenario : runs) {
+      const auto start = std::chrono::steady_clock::now();
+      const int status = run({kleg, "plan", scenario.scenario, "--out", out.string(), "--no-plots", "--quiet"});
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (status != 0) {
+        std::fprintf(stderr, "kleg_bench_gap: %s plan %s exited with %d\n", kleg.c_str(), scenario.scenario.c_str(),
+                     status);
+        fs::remove_all(out);
+        return 1;
+      }
+      std::ifstream in(out / "solution.json");
+      const nlohmann::json solution = nlohmann::json::parse(in);
+      scenario.process.push_back(seconds);
+      scenario.pass.push_back(terrainPassSeconds(out / "summary.txt"));
+      scenario.setup.push_back(solution.at("setup_seconds").get<double>());
+      scenario.solve.push_back(solution.at("solve_seconds").get<double>());
+      scenario.iterations = solution.at("iterations").get<int>();
+      scenario.objective = solution.at("objective").get<double>();
+      scenario.solver = solution.at("solver").get<std::string>();
+    }
+  }
+  fs::remove_all(out);
+
+  std::printf("kleg plan --no-plots --quiet, medians of %d runs (the first scenario is the baseline)\n", repeats);
+  std::printf("%-20s %-9s %10s %10s %12s %10s %10s %14s\n", "scenario", "solver", "process s", "pass s",
+              "setup s", "solve s", "iterations", "objective");
+  for (const Runs& scenario : runs)
+    std::printf("%-20s %-9s %10.4f %10.4f %12.4f %10.4f %10d %14.6f\n",
+                fs::path(scenario.scenario).filename().string().c_str(), scenario.solver.c_str(),
+                median(scenario.process), median(scenario.pass), median(scenario.setup), median(scenario.solve),
+                scenario.iterations, scenario.objective);
+  return 0;
+}
