@@ -1,8 +1,8 @@
 /// Benchmark of the whole `kleg plan` process over a gap, terrain pass included:
-///   kleg_bench_gap [SCENARIO.yaml …] [--repeats R] [--kleg PATH]
-/// Runs `kleg plan SCENARIO --no-plots --quiet` R times (5 by default) for
-/// each scenario (by default gap.yaml, the baseline, and gap_wide.yaml), the
-/// scenarios taking turns on every repeat so that a change of load hits all
+///   kleg_bench_gap [SCENARIO.yaml[:SOLVER] …] [--repeats R] [--kleg PATH]
+/// Runs `kleg plan SCENARIO --no-plots --quiet [--solver SOLVER]` R times (5
+/// by default) for each scenario (by default gap.yaml, the baseline,
+/// gap_wide.yaml, and gap_wide.yaml with Ipopt), the scenarios taking turns on every repeat so that a change of load hits all
 /// of them, and prints side by side the medians of the process's wall time,
 /// of the terrain pass (summary.txt's line), of the setup (reading, pass and
 /// assembly) and of the solve (solution.json), with the iterations and the
@@ -76,6 +76,7 @@ double terrainPassSeconds(const fs::path& summary) {
 
 struct Runs {
   std::string scenario;
+  std::string solver_option;  ///< --solver's value, empty for the scenario's
   std::vector<double> process, pass, setup, solve;
   int iterations = 0;
   double objective = 0.0;
@@ -95,22 +96,29 @@ int main(int argc, char** argv) {
     } else if (a == "--kleg" && i + 1 < argc) {
       kleg = argv[++i];
     } else if (a.rfind("--", 0) == 0) {
-      std::fprintf(stderr, "usage: kleg_bench_gap [SCENARIO.yaml …] [--repeats R] [--kleg PATH]\n");
+      std::fprintf(stderr, "usage: kleg_bench_gap [SCENARIO.yaml[:SOLVER] …] [--repeats R] [--kleg PATH]\n");
       return 2;
     } else {
       scenarios.push_back(a);
     }
   }
   if (scenarios.empty())
-    scenarios = {std::string(KLEG_EXAMPLES_DIR) + "/gap.yaml", std::string(KLEG_EXAMPLES_DIR) + "/gap_wide.yaml"};
+    scenarios = {std::string(KLEG_EXAMPLES_DIR) + "/gap.yaml", std::string(KLEG_EXAMPLES_DIR) + "/gap_wide.yaml",
+                 std::string(KLEG_EXAMPLES_DIR) + "/gap_wide.yaml:ipopt"};
 
   const fs::path out = fs::temp_directory_path() / ("kleg_bench_gap_" + std::to_string(getpid()));
   std::vector<Runs> runs;
-  for (const std::string& s : scenarios) runs.push_back(Runs{s, {}, {}, {}, {}, 0, 0.0, ""});
+  for (const std::string& s : scenarios) {
+    const std::size_t colon = s.rfind(':');
+    const bool named = colon != std::string::npos && s.find('/', colon) == std::string::npos;
+    runs.push_back(Runs{named ? s.substr(0, colon) : s, named ? s.substr(colon + 1) : "", {}, {}, {}, {}, 0, 0.0, ""});
+  }
   for (int r = 0; r < repeats; ++r) {
     for (Runs& scenario : runs) {
       const auto start = std::chrono::steady_clock::now();
-      const int status = run({kleg, "plan", scenario.scenario, "--out", out.string(), "--no-plots", "--quiet"});
+      std::vector<std::string> command{kleg, "plan", scenario.scenario, "--out", out.string(), "--no-plots", "--quiet"};
+      if (!scenario.solver_option.empty()) command.insert(command.end(), {"--solver", scenario.solver_option});
+      const int status = run(command);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (status != 0) {
         std::fprintf(stderr, "kleg_bench_gap: %s plan %s exited with %d\n", kleg.c_str(), scenario.scenario.c_str(),
