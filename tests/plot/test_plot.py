@@ -715,6 +715,57 @@ class FigureDefects(unittest.TestCase):
         self.assertGreater(height, 0.4 * width)
 
 
+class GapFigures(unittest.TestCase):
+    """The gap of gap_wide.yaml, where no foot may stand, in the top view, the
+    side view and both views of plan.gif."""
+
+    def gap_extent(self, ax):
+        """The x extent of the artist drawn as the gap, and its lowest z (the
+        top view's band spans the axes in y)."""
+        fig = ax.figure
+        fig.canvas.draw()
+        bands = [a for a in list(ax.patches) + list(ax.collections) if a.get_gid() == "gap"]
+        self.assertEqual(len(bands), 1, "one gap, one band")
+        band = bands[0]
+        if hasattr(band, "get_paths"):                           # fill_between, data coordinates
+            xz = np.concatenate([p.vertices for p in band.get_paths()])
+            return xz[:, 0].min(), xz[:, 0].max(), xz[:, 1].min()
+        box = band.get_window_extent(fig.canvas.get_renderer())
+        (x0, z0), (x1, _) = ax.transData.inverted().transform([[box.x0, box.y0], [box.x1, box.y1]])
+        return x0, x1, z0
+
+    def check_side(self, ax, gap):
+        x0, x1, z0 = self.gap_extent(ax)
+        self.assertAlmostEqual(x0, gap[0], delta=0.005)
+        self.assertAlmostEqual(x1, gap[1], delta=0.005)
+        self.assertLessEqual(z0, ax.get_ylim()[0] + 1e-9)     # the band drops below the view
+        ground = next(line for line in ax.lines if line.get_gid() == "ground")
+        x, z = (np.asarray(v, float) for v in ground.get_data())
+        inside = (x > gap[0] + 0.01) & (x < gap[1] - 0.01)
+        self.assertTrue(inside.any() and np.isnan(z[inside]).all(), "the ground line crosses the gap")
+        self.assertTrue(np.isfinite(z[(x < gap[0] - 0.01) | (x > gap[1] + 0.01)]).all())
+
+    def check_top(self, ax, gap):
+        x0, x1, _ = self.gap_extent(ax)
+        self.assertAlmostEqual(x0, gap[0], delta=0.005)
+        self.assertAlmostEqual(x1, gap[1], delta=0.005)
+
+    def test_every_view_of_the_ground_shows_the_gap(self):
+        doc, _ = real_plan("gap_wide")
+        gaps = doc["terrain"]["gaps"]
+        self.assertEqual(len(gaps), 1)
+        self.assertAlmostEqual(gaps[0][0], 0.70, delta=0.01)
+        self.assertAlmostEqual(gaps[0][1], 1.15, delta=0.01)
+        self.check_top(draw(kp.figure_top_view, doc)["top_view.png"].axes[0], gaps[0])
+        self.check_side(draw(kp.figure_side_view, doc)["side_view.png"].axes[0], gaps[0])
+        plan = kp.Plan(doc, doc.get("terrain"))
+        fig = kp.new_figure(kp.GIF_SIZE, kp.GIF_DPI)
+        side, top = fig.subplots(1, 2)
+        kp.AnimationScene(plan, side, top)
+        self.check_side(side, gaps[0])
+        self.check_top(top, gaps[0])
+
+
 def with_orientation(doc, roll=0.0, pitch=0.0, yaw=None, model="rigid_body"):
     """A real solution with the keys of the rigid-body model added."""
     n = len(doc["time"]) - 1

@@ -926,7 +926,7 @@ def draw_obstacles(ax, plan, legend=True):
             ax.add_patch(Polygon(region["polygon"], closed=True, label=label, **style))
     for j, (x0, x1) in enumerate(plan.ground.gaps):
         ax.axvspan(x0, x1, facecolor="white", edgecolor="0.3", hatch="//",
-                   alpha=0.85, lw=0.8, zorder=1,
+                   alpha=0.85, lw=0.8, zorder=1, gid="gap",
                    label="gap (no foothold)" if legend and j == 0 else None)
 
 
@@ -1064,7 +1064,7 @@ def draw_ground_xz(ax, plan, x0, x1, floor):
     for j, (g0, g1) in enumerate(plan.ground.gaps):
         top = max(np.interp(g0, xs, h), np.interp(g1, xs, h))
         ax.fill_between([g0, g1], bottom, top, facecolor="white", edgecolor="0.3",
-                        hatch="//", lw=0, zorder=1,
+                        hatch="//", lw=0, zorder=1, gid="gap",
                         label="gap (no foothold)" if j == 0 else None)
 
 
