@@ -7,8 +7,9 @@
 # with its hip at most b_x past the near edge, the next lands with its hip at
 # least b_x short of the far edge, so the hips must move on by the gap less
 # 2·b_x (15 cm) while all four feet are in the air, and the limit becomes
-# 2·b_x + v·t_flight. The gap lies where the flights fall: at 0.65 a front
-# foot's contact would have its middle over the gap.
+# 2·b_x + v·t_flight. The gap lies where the flights fall along the
+# reference: from x = 0.65, RF's contact from 0.8 to 1.2 s would have no
+# ground in reach at its middle (hip at 0.79 m, reach 0.64–0.94 m).
 name: gap_wide
 robot:
   mass: 30.0
