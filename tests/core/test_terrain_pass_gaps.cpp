@@ -93,9 +93,8 @@ TEST(TerrainPassGaps, AFlightBetweenTheDiagonalPairsCarriesATrotOverWhatItsReach
   // minimum-jerk reference (2.8 s, 1.8 m): of the runs around the gap from
   // x = 0.70, RH's (1.4–1.8 s) has its hip at 0.788 m at the middle, ground
   // from 0.638 on, and LH's (2.0–2.4 s) at 1.325 m, ground up to 1.475 m.
-  // So the gap may end at 1.475 m: w_max = 0.775 m (less up to a 2.5 cm
-  // cell at the edge), 2·b_x + 0.475 m, the hind hips' travel between those
-  // middles less their distance to the near edge. A gap of 0.70 m (10 %
+  // So the gap may end at 1.475 m: w_max = 1.475 − 0.70 = 0.775 m (less up
+  // to a 2.5 cm cell at the edge), far beyond 2·b_x. A gap of 0.70 m (10 %
   // narrower) plans: RF's last knot on the ground before it is 1.15 s, LF's
   // first after it 1.4 s, and between them the optimizer moves the hips on
   // by at least w − 2·b_x = 0.40 m. One of 0.85 m (10 % wider) is refused
