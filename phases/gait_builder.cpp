@@ -1,6 +1,8 @@
 #include "kleg/phases/gait_builder.h"
 
+#include <initializer_list>
 #include <numeric>
+#include <optional>
 #include <string>
 
 #include "kleg/core/input/limits.h"
@@ -64,10 +66,60 @@ void checkContact(const Gait& gait, int leg_count, const ConfigNode& node) {
   node.fail("no phase has a leg on the ground, so nothing could move the robot (add a stance phase)");
 }
 
+/// The keys of a phase entry that bound its duration; the gait reads them,
+/// the phase type never sees them.
+constexpr std::initializer_list<const char*> kBoundKeys = {"min_duration", "max_duration"};
+
+/// A bound of a phase's duration and the key that set it ("" for a default).
+struct Bound {
+  double value = 0.0;
+  std::optional<ConfigNode> key;
+};
+
+/// gait.optimize_durations: per phase, min ≤ d_p ≤ max with the phase's own
+/// min_duration / max_duration first, then the gait-wide min / max, then
+/// d_p⁰/2 and 2 d_p⁰. The written duration must lie within them.
+std::vector<DurationBounds> durationBounds(const Gait& gait, const ConfigNode& settings,
+                                           const std::vector<std::optional<ConfigNode>>& entries) {
+  settings.allowOnly({"min", "max"});
+  const auto gaitWide = [&](const char* name) -> std::optional<ConfigNode> {
+    if (!settings.has(name)) return std::nullopt;
+    return settings[name];
+  };
+  std::vector<DurationBounds> bounds;
+  for (std::size_t p = 0; p < gait.phases.size(); ++p) {
+    const double written = gait.phases[p]->duration();
+    const auto pick = [&](const char* own, const char* wide, double fallback) {
+      Bound bound{fallback, std::nullopt};
+      if (p < entries.size() && entries[p] && entries[p]->has(own)) bound.key = (*entries[p])[own];
+      else bound.key = gaitWide(wide);
+      if (bound.key) bound.value = bound.key->positive();
+      return bound;
+    };
+    const Bound low = pick("min_duration", "min", 0.5 * written);
+    const Bound high = pick("max_duration", "max", 2.0 * written);
+    const std::string phase = "phase " + std::to_string(p) + " (" + gait.phases[p]->type() + ", written " +
+                              quantityText(written, "s") + ")";
+    if (low.value > high.value)
+      (low.key ? *low.key : *high.key)
+          .fail(phase + ": the least duration " + quantityText(low.value, "s") + " exceeds the greatest " +
+                quantityText(high.value, "s"));
+    if (written < low.value) low.key->fail(phase + ": the written duration is below this least duration of " +
+                                           quantityText(low.value, "s"));
+    if (written > high.value) high.key->fail(phase + ": the written duration is above this greatest duration of " +
+                                             quantityText(high.value, "s"));
+    bounds.push_back({low.value, high.value});
+  }
+  return bounds;
+}
+
 }  // namespace
 
 Gait buildGait(const ConfigNode& node, const Robot& robot, Model model) {
-  node.allowOnly({"dt", "phases", "pattern"});
+  node.allowOnly({"dt", "phases", "pattern", "optimize_durations"});
+  const bool optimize = node.has("optimize_durations");
+  // The explicit entries, for the bounds a phase sets itself.
+  std::vector<std::optional<ConfigNode>> entries;
   Gait gait;
   const ConfigNode dt_node = node["dt"];
   gait.dt = dt_node.positive();
@@ -81,7 +133,10 @@ Gait buildGait(const ConfigNode& node, const Robot& robot, Model model) {
       list.fail("has " + std::to_string(list.size()) + " phases; at most " + limitText(kPhases) + " are accepted");
     for (std::size_t p = 0; p < list.size(); ++p) {
       const ConfigNode entry = list[p];
-      std::shared_ptr<const Phase> phase = PhaseRegistry::instance().create(entry, robot);
+      for (const char* key : kBoundKeys)
+        if (!optimize && entry.has(key)) entry[key].fail("bounds a phase's duration only with gait.optimize_durations");
+      entries.emplace_back(entry);
+      std::shared_ptr<const Phase> phase = PhaseRegistry::instance().create(entry.without(kBoundKeys), robot);
       checkIntervalsOf(phase->duration(), dt_node);
       if (phase->intervalCount(gait.dt) < 0)
         entry["duration"].fail("phase " + std::to_string(p) + " (" + phase->type() + "): duration " +
@@ -117,6 +172,7 @@ Gait buildGait(const ConfigNode& node, const Robot& robot, Model model) {
     checkContact(gait, robot.legCount(), pattern);
   }
   checkSize(gait, robot.legCount(), model, dt_node);
+  if (optimize) gait.duration_bounds = durationBounds(gait, node["optimize_durations"], entries);
   return gait;
 }
 

@@ -9,6 +9,10 @@
 ///
 /// (7) uses the moment of a contact force about the CoM, (S − c) × F: a foot
 /// ahead of the CoM (+x) pushing up (+z) gives a torque along −y.
+///
+/// Where the phase durations are variables, Δt is the interval's h = d_p/n_p
+/// (IntervalStep) and every row is also a function of d_p: its derivative
+/// in d_p is −1/n_p times the rate the row integrates.
 
 #include <vector>
 
@@ -37,10 +41,12 @@ class CentroidalDynamicsConstraint : public IntervalConstraint {
     int c_next, l_next, k_next;  ///< knot i + 1
     Eigen::Vector3d constant_force;  ///< m g + F_e,i
     std::vector<Contact> contacts;
+    IntervalStep step;  ///< Δt, or h_p = d_p / n_p
   };
+  /// Σ F_λ + m g + F_e and Σ (S_λ − c) × F_λ (zero without rows (7)) at x.
+  void rates(const Instance& n, const double* x, Eigen::Vector3d& force, Eigen::Vector3d& torque) const;
   const Instance& at(int interval) const { return instances_[static_cast<std::size_t>(interval - first())]; }
 
-  double dt_;
   double mass_;
   bool angular_;  ///< rows (7) are there: the layout has k
   std::vector<Instance> instances_;

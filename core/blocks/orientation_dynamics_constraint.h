@@ -8,6 +8,8 @@
 /// rates to the angular velocity ω = T θ̇ (both world frame), k the angular
 /// momentum about the CoM and I_b the body-frame inertia: explicit Euler on
 /// θ̇ = T⁻¹ ω with ω = (R I_b Rᵀ)⁻¹ k, written without the inverse of T.
+/// Where the phase durations are variables, Δt is the interval's
+/// h = d_p/n_p (IntervalStep), and the rows depend on d_p too.
 
 #include <Eigen/Core>
 #include <vector>
@@ -31,10 +33,10 @@ class OrientationDynamicsConstraint : public IntervalConstraint {
  private:
   struct Instance {
     int theta, theta_next, k;
+    IntervalStep step;  ///< Δt, or h_p = d_p / n_p
   };
   const Instance& at(int interval) const { return instances_[static_cast<std::size_t>(interval - first())]; }
 
-  double dt_;
   Eigen::Matrix3d inverse_inertia_;  ///< I_b⁻¹
   std::vector<Instance> instances_;
 };

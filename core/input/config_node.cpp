@@ -282,6 +282,20 @@ ConfigNode ConfigNode::operator[](const std::string& name) const {
   return found;
 }
 
+ConfigNode ConfigNode::without(std::initializer_list<const char*> names) const {
+  if (!isMap()) return *this;
+  YAML::Node kept(YAML::NodeType::Map);
+  for (const auto& entry : yaml(node_)) {
+    const bool dropped = entry.first.IsScalar() && std::any_of(names.begin(), names.end(), [&](const char* name) {
+                           return entry.first.Scalar() == name;
+                         });
+    if (!dropped) kept.force_insert(entry.first, entry.second);
+  }
+  // The new mapping has no place in the file; it stands where this one does.
+  const YAML::Mark& key_mark = keyMark(node_);
+  return ConfigNode(document_, wrap(kept, key_mark.is_null() ? yaml(node_).Mark() : key_mark), key_);
+}
+
 void ConfigNode::allowOnly(std::initializer_list<const char*> allowed) const {
   allowOnly(std::vector<std::string>(allowed.begin(), allowed.end()));
 }

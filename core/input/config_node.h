@@ -53,6 +53,10 @@ class ConfigNode {
   std::vector<std::string> keys() const;
   /// The child; an error when it is missing or has no value (at its own line).
   ConfigNode operator[](const std::string& name) const;
+  /// The same mapping without the entries `names`, for a reader that
+  /// handles those keys itself before passing the rest on; every entry kept
+  /// still names its own line.
+  ConfigNode without(std::initializer_list<const char*> names) const;
   /// Rejects any key not in `allowed`.
   void allowOnly(std::initializer_list<const char*> allowed) const;
   void allowOnly(const std::vector<std::string>& allowed) const;

@@ -55,8 +55,17 @@ Plan extractPlan(const PlanningProblem& pp, const Eigen::VectorXd& x) {
   const Scenario& s = *pp.scenario;
   const int N = L.interval_count, K = L.leg_count;
   Plan plan;
+  for (int i = 0; i < N; ++i) plan.step.push_back(L.step(i).at(x.data()));
+  if (L.hasDurations())
+    for (std::size_t p = 0; p < L.spans.size(); ++p) {
+      plan.written_durations.push_back(L.spans[p].intervalCount() * L.dt);
+      plan.durations.push_back(x[L.duration + static_cast<int>(p)]);
+    }
+  // With the durations fixed, t_i = iΔt exactly; else the sum of the steps before it.
+  double clock = 0.0;
   for (int i = 0; i <= N; ++i) {
-    plan.time.push_back(i * L.dt);
+    plan.time.push_back(L.hasDurations() ? clock : i * L.dt);
+    if (i < N) clock += plan.step[static_cast<std::size_t>(i)];
     plan.com.push_back(x.segment<3>(L.comIndex(i)));
     plan.lin_mom.push_back(x.segment<3>(L.linMomIndex(i)));
     if (L.hasAngularMomentum()) plan.ang_mom.push_back(x.segment<3>(L.angMomIndex(i)));
@@ -93,8 +102,13 @@ Plan extractPlan(const PlanningProblem& pp, const Eigen::VectorXd& x) {
       const PlannedFoothold* before = next > 0 ? &plan.footholds[own[next - 1]] : nullptr;
       const PlannedFoothold* after = next < own.size() ? &plan.footholds[own[next]] : nullptr;
       if (before && after) {
-        const double dtau = 1.0 / static_cast<double>(after->first_interval - before->last_interval);
-        const double tau = static_cast<double>(i - before->last_interval) * dtau;
+        // τ runs over the swing's time, the optimized time where the steps are variables.
+        const auto at = [&](int knot) {
+          return L.hasDurations() ? plan.time[static_cast<std::size_t>(knot)] : static_cast<double>(knot);
+        };
+        const double inverse = 1.0 / (at(after->first_interval) - at(before->last_interval));
+        const double dtau = (at(i + 1) - at(i)) * inverse;
+        const double tau = (at(i) - at(before->last_interval)) * inverse;
         foot = swingPoint(before->position, after->position, tau, dtau, terrain, s.robot.swing_height);
       } else if (before || after) {
         foot = (before ? before : after)->position;
@@ -122,14 +136,14 @@ std::vector<Vector3d> integratedAngularMomentum(const PlanningProblem& pp, const
       const ContactIndex at = L.contactIndex(i, leg);
       torque += (x.segment<3>(at.foothold) - c).cross(x.segment<3>(at.force));
     }
-    k.push_back(k.back() + L.dt * torque);
+    k.push_back(k.back() + L.step(i).at(x.data()) * torque);
   }
   return k;
 }
 
 double resimulationError(const PlanningProblem& pp, const Plan& plan) {
   const Scenario& s = *pp.scenario;
-  const double dt = pp.layout.dt, m = s.robot.mass;
+  const double m = s.robot.mass;
   const Vector3d gravity = s.environment.gravityVector();
   Vector3d c = plan.com.front(), l = plan.lin_mom.front(), k = plan.ang_mom.front();
   const bool turning = !plan.orientation.empty();
@@ -138,6 +152,7 @@ double resimulationError(const PlanningProblem& pp, const Plan& plan) {
   Vector3d theta = turning ? plan.orientation.front() : Vector3d::Zero();
   double worst = 0.0;
   for (int i = 0; i < pp.layout.interval_count; ++i) {
+    const double dt = plan.step[static_cast<std::size_t>(i)];  // the solved step of the interval
     Vector3d force = m * gravity + plan.external_force[static_cast<std::size_t>(i)];
     Vector3d torque = Vector3d::Zero();
     for (int leg = 0; leg < pp.layout.leg_count; ++leg) {

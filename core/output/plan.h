@@ -20,7 +20,12 @@ struct PlannedFoothold {
 };
 
 struct Plan {
-  std::vector<double> time;             ///< t_i, knots
+  std::vector<double> time;             ///< t_i, knots: iΔt, or the optimized cumulative times
+  std::vector<double> step;             ///< per interval, the length it lasts: Δt, or h_p = d_p / n_p [s]
+  /// Per phase (optimized durations only; empty otherwise): the written d_p⁰
+  /// and the optimized d_p [s].
+  std::vector<double> written_durations;
+  std::vector<double> durations;
   std::vector<Eigen::Vector3d> com;     ///< c_i
   std::vector<Eigen::Vector3d> lin_mom; ///< l_i
   std::vector<Eigen::Vector3d> ang_mom; ///< k_i; for point_mass, eq (7) integrated from F and S

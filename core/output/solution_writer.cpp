@@ -149,6 +149,10 @@ std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const Solv
   for (const Leg& leg : s.robot.legs) legs.push_back(leg.name);
   j["legs"] = legs;
   j["time"] = plan.time;
+  if (!plan.durations.empty()) {
+    j["durations"] = plan.durations;
+    j["written_durations"] = plan.written_durations;
+  }
   j["com"] = vecs(plan.com);
   j["lin_mom"] = vecs(plan.lin_mom);
   j["ang_mom"] = vecs(plan.ang_mom);
@@ -194,6 +198,9 @@ std::string trajectoryCsv(const PlanningProblem& pp, const Plan& plan) {
   out << "t [s],com_x [m],com_y [m],com_z [m],lin_mom_x [kg m/s],lin_mom_y [kg m/s],lin_mom_z [kg m/s],"
          "ang_mom_x [kg m^2/s],ang_mom_y [kg m^2/s],ang_mom_z [kg m^2/s]";
   if (turning) out << ",roll [rad],pitch [rad],yaw [rad]";
+  // Optimized durations: the step of the interval that starts at the knot.
+  const bool timed = !plan.durations.empty();
+  if (timed) out << ",step [s]";
   for (const Leg& leg : s.robot.legs)
     for (const char* what : {"contact", "force_x [N]", "force_y [N]", "force_z [N]", "foot_x [m]", "foot_y [m]",
                              "foot_z [m]"})
@@ -210,6 +217,7 @@ std::string trajectoryCsv(const PlanningProblem& pp, const Plan& plan) {
       out << "," << v->x() << "," << v->y() << "," << v->z();
     if (turning)
       out << "," << plan.orientation[i].x() << "," << plan.orientation[i].y() << "," << plan.orientation[i].z();
+    if (timed) number(out << ",", i < N ? plan.step[i] : nan);
     for (std::size_t leg = 0; leg < K; ++leg) {
       const bool interval = i < N;
       const bool on = interval && plan.contact[i][leg];
@@ -234,6 +242,17 @@ std::string summaryText(const PlanningProblem& pp, const Plan& plan, const Solve
                 pp.layout.interval_count, s.gait.phases.size());
   out << line;
   out << "phases:\n" << phaseLines(pp, "  ");
+  if (!plan.durations.empty()) {
+    out << "optimized durations (written → optimized, from t):\n";
+    for (std::size_t p = 0; p < plan.durations.size(); ++p) {
+      const PhaseSpan& span = pp.layout.spans[p];
+      std::snprintf(line, sizeof line, "  %3d  %-8s %.3f s → %.3f s  (%+.0f%%), from %.3f s\n", span.index,
+                    s.gait.phases[static_cast<std::size_t>(span.index)]->type().c_str(), plan.written_durations[p],
+                    plan.durations[p], 100.0 * (plan.durations[p] / plan.written_durations[p] - 1.0),
+                    plan.time[static_cast<std::size_t>(span.first_interval)]);
+      out << line;
+    }
+  }
   if (pp.terrain_pass) out << terrainPassLine(*pp.terrain_pass) << "\n";
   std::snprintf(line, sizeof line, "problem: %d variables, %d constraints, %d Jacobian and %d Hessian nonzeros\n",
                 pp.problem.variableCount(), pp.problem.constraintCount(), pp.problem.jacobianPattern().nonZeros(),

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "kleg/core/problem/contact_schedule.h"
+#include "kleg/core/problem/interval_step.h"
 #include "kleg/core/problem/seed.h"
 #include "kleg/core/nlp/problem.h"
 #include "kleg/core/scenario/scenario.h"
@@ -29,6 +30,9 @@ struct Layout {
   int lin_mom = 0;  ///< l_i at lin_mom + 3i
   int ang_mom = 0;  ///< k_i at ang_mom + 3i; −1 for point_mass, which has no k
   int orientation = -1;  ///< θ_i = (roll, pitch, yaw) at orientation + 3i (rigid_body); −1 otherwise
+  /// d_p of the p-th span at duration + p when the phase durations are
+  /// variables (gait.optimize_durations); −1 while they are fixed.
+  int duration = -1;
   std::vector<int> force;         ///< F_λ,i at force[i·K + λ]; −1 off contact
   std::vector<int> foothold;      ///< S of run r at foothold[r]
   std::vector<PhaseSpan> spans;
@@ -51,6 +55,18 @@ struct Layout {
   }
   ContactIndex contactIndex(int interval, int leg) const {
     return {forceIndex(interval, leg), footholdIndex(interval, leg)};
+  }
+  bool hasDurations() const { return duration >= 0; }
+  /// The length of interval i: Δt, or h_p = d_p / n_p of its phase.
+  IntervalStep step(int interval) const {
+    IntervalStep step{dt, -1, 0.0};
+    if (duration < 0) return step;
+    for (std::size_t p = 0; p < spans.size(); ++p) {
+      if (interval < spans[p].first_interval || interval >= spans[p].end_interval) continue;
+      step.duration = duration + static_cast<int>(p);
+      step.per_duration = 1.0 / static_cast<double>(spans[p].intervalCount());
+    }
+    return step;
   }
 };
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "kleg/core/blocks/com_corridor_constraint.h"
+#include "kleg/core/blocks/duration_sum_constraint.h"
 #include "kleg/core/blocks/fixed_value_constraint.h"
 #include "kleg/core/blocks/foothold_region_constraint.h"
 #include "kleg/core/blocks/orientation_dynamics_constraint.h"
@@ -97,6 +98,7 @@ ProblemBuilder::ProblemBuilder(std::shared_ptr<const Scenario> scenario, std::ve
     reference_.external_force.push_back(externalForceOn(s.environment, t0 + (i + 0.5) * layout_.dt));
 
   addStates();
+  addDurations();
   addFootholds(seed);
   addBoundaryConditions();
   addMomentumCost();
@@ -152,6 +154,26 @@ void ProblemBuilder::addStates() {
   Eigen::VectorXd orientation(3 * knots);
   for (int i = 0; i < knots; ++i) orientation.segment<3>(3 * i) = reference_.orientation[static_cast<std::size_t>(i)];
   layout_.orientation = addVariables("orientation", orientation, 3);
+}
+
+void ProblemBuilder::addDurations() {
+  const Gait& gait = scenario_->gait;
+  if (!gait.optimizesDurations()) return;
+  const Window window = planWindow(*scenario_);
+  if (window.first > 0 || !window.reaches_end)
+    throw std::invalid_argument("optimized phase durations need the whole horizon, not a window of it");
+  // The solve starts from the written durations d_p⁰ = n_p Δt.
+  const int phases = static_cast<int>(layout_.spans.size());
+  Eigen::VectorXd initial(phases), lower(phases), upper(phases);
+  for (int p = 0; p < phases; ++p) {
+    const PhaseSpan& span = layout_.spans[static_cast<std::size_t>(p)];
+    const DurationBounds& bounds = gait.duration_bounds[static_cast<std::size_t>(span.index)];
+    initial[p] = gait.phases[static_cast<std::size_t>(span.index)]->duration();
+    lower[p] = bounds.min;
+    upper[p] = bounds.max;
+  }
+  layout_.duration = addVariables("durations", initial, lower, upper);
+  addConstraint(std::make_unique<DurationSumConstraint>(layout_.duration, phases, gait.duration()));
 }
 
 void ProblemBuilder::addFootholds(const Seed& seed) {

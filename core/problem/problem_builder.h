@@ -62,6 +62,8 @@ class ProblemBuilder {
 
  private:
   void addStates();
+  /// gait.optimize_durations: d_p per phase within its bounds, Σ d_p = T.
+  void addDurations();
   void addFootholds(const Seed& seed);
   void addFootholdRegions(const Seed& seed);
   void addCorridor(const Seed& seed);

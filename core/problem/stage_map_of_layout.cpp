@@ -22,6 +22,14 @@ StageMap stageMapOf(const Layout& layout, int variable_count) {
   for (int i = 0; i < layout.interval_count; ++i)
     for (int leg = 0; leg < layout.leg_count; ++leg)
       if (layout.schedule->inContact(i, leg)) place(layout.forceIndex(i, leg), 3, i, i);
+  // d_p sets the step of every interval of its phase: it couples the knots
+  // from the phase's first to its last, as a foothold couples its run. The
+  // row Σ d_p = T joins them all; it is one row, so it widens the fronts by
+  // at most the number of phases.
+  if (layout.hasDurations())
+    for (std::size_t p = 0; p < layout.spans.size(); ++p)
+      place(layout.duration + static_cast<int>(p), 1, layout.spans[p].first_interval,
+            std::min(layout.spans[p].end_interval, stages - 1));
   const auto& runs = layout.schedule->runs();
   for (std::size_t r = 0; r < runs.size() && r < layout.foothold.size(); ++r)
     place(layout.foothold[r], 3, runs[r].first, std::min(runs[r].last + 1, stages - 1));

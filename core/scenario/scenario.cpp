@@ -390,6 +390,9 @@ void checkMovingStart(const Scenario& s) {
                             quantityText(s.gait.duration(), "s") + " horizon");
   if (s.task.start_time > 0.0 && s.planner.enabled)
     task["start_time"].fail("a plan that starts part-way needs planner.enabled: false");
+  if (s.task.start_time > 0.0 && s.gait.optimizesDurations())
+    task["start_time"].fail("gait.optimize_durations plans the whole horizon; a plan that starts part-way keeps "
+                            "the written durations");
   if (s.task.stance_feet.empty()) return;
   // The contact set at t_0 is the one of the phase that holds its first interval.
   std::vector<int> legs;

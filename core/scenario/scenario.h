@@ -71,15 +71,25 @@ struct Task {
   double end_time = kInfinity;
 };
 
+/// The range a phase's duration may take when the durations are optimized [s].
+struct DurationBounds {
+  double min = 0.0;
+  double max = 0.0;
+};
+
 struct Gait {
   double dt = 0.0;  ///< [s]
   std::vector<std::shared_ptr<const Phase>> phases;
+  /// gait.optimize_durations: the bounds of each phase's duration, in the
+  /// order of `phases`; empty while every phase lasts what is written.
+  std::vector<DurationBounds> duration_bounds;
   /// The plugin that defined each phase type the gait uses from one, by
   /// type, so that what a plugin's phase throws can name it.
   std::map<std::string, std::string> type_plugins;
 
   double duration() const;
   int intervalCount() const;  ///< N = T/Δt
+  bool optimizesDurations() const { return !duration_bounds.empty(); }
 };
 
 struct Weights {

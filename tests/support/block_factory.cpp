@@ -9,6 +9,7 @@
 #include "kleg/core/blocks/body_reachability_constraint.h"
 #include "kleg/core/blocks/centroidal_dynamics_constraint.h"
 #include "kleg/core/blocks/com_corridor_constraint.h"
+#include "kleg/core/blocks/duration_sum_constraint.h"
 #include "kleg/core/blocks/fixed_value_constraint.h"
 #include "kleg/core/blocks/foothold_region_constraint.h"
 #include "kleg/core/blocks/friction_pyramid_constraint.h"
@@ -200,6 +201,17 @@ void addOrientation(Horizon& h, const Vector3d& tilt) {
   h.layout.orientation = h.variables.add("orientation", theta, kOrientationSpread);
 }
 
+/// The phase durations as variables (gait.optimize_durations): d_p near
+/// n_p Δt, within kDurationSpread of it, so that h_p = d_p / n_p varies.
+constexpr double kDurationSpread = 0.05;  ///< [s]
+
+void addDurations(Horizon& h) {
+  VectorXd durations(static_cast<int>(h.layout.spans.size()));
+  for (std::size_t p = 0; p < h.layout.spans.size(); ++p)
+    durations[static_cast<int>(p)] = h.layout.spans[p].intervalCount() * kDt * (1.0 + 0.1 * static_cast<double>(p));
+  h.layout.duration = h.variables.add("durations", durations, kDurationSpread);
+}
+
 /// Roll and pitch away from level, and a yaw.
 const Vector3d kTilted(0.2, -0.3, 0.4);
 
@@ -214,10 +226,13 @@ Eigen::Matrix3d fullInertia() {
 const std::vector<int> kQuadrupedLegs{0, 1, 2, 3};
 const std::vector<int> kTrotPair{0, 3};
 
-BlockUnderTest dynamics(int leg_count, std::vector<int> legs, bool angular = true) {
+enum class Timing { fixed, optimized };
+
+BlockUnderTest dynamics(int leg_count, std::vector<int> legs, bool angular = true, Timing timing = Timing::fixed) {
   const FlatTerrain ground;
   Horizon h = horizon(leg_count, std::move(legs), ground);
   if (!angular) h.layout.ang_mom = -1;  // point_mass: rows (5) and (6) alone
+  if (timing == Timing::optimized) addDurations(h);
   return std::move(h.variables)
       .with(std::make_unique<CentroidalDynamicsConstraint>(h.layout, h.reference, kMass, Vector3d(0, 0, -kGravity),
                                                            h.span.first_interval, h.span.end_interval, h.span.legs));
@@ -241,10 +256,12 @@ BlockUnderTest reachability(double yaw) {
                                                      h.span.end_interval, h.span.legs));
 }
 
-BlockUnderTest orientationDynamics(const Eigen::Matrix3d& inertia, const Vector3d& tilt) {
+BlockUnderTest orientationDynamics(const Eigen::Matrix3d& inertia, const Vector3d& tilt,
+                                   Timing timing = Timing::fixed) {
   const FlatTerrain ground;
   Horizon h = horizon(4, kTrotPair, ground);
   addOrientation(h, tilt);
+  if (timing == Timing::optimized) addDurations(h);
   return std::move(h.variables)
       .with(std::make_unique<OrientationDynamicsConstraint>(h.layout, inertia, 0, h.layout.interval_count));
 }
@@ -296,6 +313,12 @@ std::shared_ptr<const Terrain> heightmap() {
   return std::make_shared<HeightmapTerrain>(grid);
 }
 
+BlockUnderTest durationSum() {
+  Variables variables;
+  variables.add("durations", (VectorXd(3) << 0.2, 0.3, 0.5).finished(), 0.05);
+  return std::move(variables).with(std::make_unique<DurationSumConstraint>(0, 3, 1.0));
+}
+
 BlockUnderTest fixedValue() {
   Variables variables;
   variables.add("x", (VectorXd(5) << 0.3, -1.0, 2.0, 0.0, 4.0).finished(), 0.5);
@@ -338,6 +361,11 @@ const std::vector<BlockVariant>& blockVariants() {
       {"dynamics_trot_pair", [] { return dynamics(4, kTrotPair); }},
       {"dynamics_hexapod_stance", [] { return dynamics(6, {0, 1, 2, 3, 4, 5}); }},
       {"dynamics_point_mass_trot_pair", [] { return dynamics(4, kTrotPair, false); }},
+      {"dynamics_timed_flight", [] { return dynamics(4, {}, true, Timing::optimized); }},
+      {"dynamics_timed_trot_pair", [] { return dynamics(4, kTrotPair, true, Timing::optimized); }},
+      {"dynamics_timed_hexapod_stance", [] { return dynamics(6, {0, 1, 2, 3, 4, 5}, true, Timing::optimized); }},
+      {"dynamics_timed_point_mass_trot_pair", [] { return dynamics(4, kTrotPair, false, Timing::optimized); }},
+      {"dynamics_timed_point_mass_flight", [] { return dynamics(4, {}, false, Timing::optimized); }},
       {"friction_flat", [] { return friction(flat(), std::nullopt); }},
       {"friction_flat_max_force", [] { return friction(flat(), kMaxNormalForce, kTrotPair); }},
       {"friction_slope", [] { return friction(incline(), std::nullopt); }},
@@ -372,9 +400,12 @@ const std::vector<BlockVariant>& blockVariants() {
       {"orientation_dynamics", [] { return orientationDynamics(diagonalInertia(), kTilted); }},
       {"orientation_dynamics_level", [] { return orientationDynamics(diagonalInertia(), Vector3d::Zero()); }},
       {"orientation_dynamics_full_inertia", [] { return orientationDynamics(fullInertia(), kTilted); }},
+      {"orientation_dynamics_timed",
+       [] { return orientationDynamics(fullInertia(), kTilted, Timing::optimized); }},
       {"body_reachability", [] { return bodyReachability(kTrotPair, kTilted); }},
       {"body_reachability_level", [] { return bodyReachability(kQuadrupedLegs, Vector3d::Zero()); }},
       {"fixed_value", fixedValue},
+      {"duration_sum", durationSum},
       {"foothold_region", footholdRegion},
       {"com_corridor", comCorridor},
       {"plugin_apex_height", apexHeight},
