@@ -58,7 +58,7 @@ Plan extractPlan(const PlanningProblem& pp, const Eigen::VectorXd& x) {
   for (int i = 0; i < N; ++i) plan.step.push_back(L.step(i).at(x.data()));
   if (L.hasDurations())
     for (std::size_t p = 0; p < L.spans.size(); ++p) {
-      plan.written_durations.push_back(L.spans[p].intervalCount() * L.dt);
+      plan.written_durations.push_back(s.gait.phases[static_cast<std::size_t>(L.spans[p].index)]->duration());
       plan.durations.push_back(x[L.duration + static_cast<int>(p)]);
     }
   // With the durations fixed, t_i = iΔt exactly; else the sum of the steps before it.
