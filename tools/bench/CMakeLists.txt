@@ -14,3 +14,10 @@ target_compile_definitions(kleg_bench_models PRIVATE KLEG_EXAMPLES_DIR="${PROJEC
                                                      KLEG_JUMP_PLUGIN="$<TARGET_FILE:kleg_jump_phase>")
 add_dependencies(kleg_bench_models kleg_jump_phase)
 add_custom_target(bench_models COMMAND kleg_bench_models DEPENDS kleg_bench_models USES_TERMINAL)
+
+# The trot with optimized phase durations beside its written durations.
+add_executable(kleg_bench_durations bench_durations.cpp)
+set_target_properties(kleg_bench_durations PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_link_libraries(kleg_bench_durations PRIVATE kleg_phases kleg_solvers)
+target_compile_definitions(kleg_bench_durations PRIVATE KLEG_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+add_custom_target(bench_durations COMMAND kleg_bench_durations DEPENDS kleg_bench_durations USES_TERMINAL)
