@@ -524,6 +524,13 @@ class MalformedInput(PlotTestCase):
         line = self.expect_failure(json.dumps(doc), "force")
         self.assertIn("force[7][2]", line)
 
+    def test_durations_that_do_not_fill_the_time_axis(self):
+        doc = make_trot(40)
+        phases = 4
+        doc["durations"] = [doc["time"][-1] / phases] * (phases - 1) + [0.01]
+        doc["written_durations"] = [doc["time"][-1] / phases] * phases
+        self.expect_failure(json.dumps(doc), "durations")
+
     def test_inconsistent_n(self):
         doc = make_hop()
         doc["contact"] = doc["contact"][:-1]
@@ -838,6 +845,45 @@ class ModelComparison(PlotTestCase):
                             "--labels", "point_mass,centroidal", *paths)
         self.assertEqual(result.returncode, 2)
         self.assertIn("--labels", result.stderr)
+
+
+class OptimizedDurations(PlotTestCase):
+    """A plan whose phase durations were optimized is drawn on its own times."""
+
+    def test_gait_diagram_and_time_axes_follow_the_optimized_times(self):
+        doc, _ = real_plan("quadruped_trot_timed")
+        t = np.asarray(doc["time"])
+        steps = np.diff(t)
+        self.assertGreater(np.ptp(steps), 1e-3, "the optimized steps must differ")
+        self.assertAlmostEqual(t[-1], sum(doc["durations"]), places=6)
+        fig = draw(kp.figure_forces, doc)["forces.png"]
+        gait = next(ax for ax in fig.axes if ax.get_title(loc="left").startswith("Contact schedule"))
+        self.assertEqual(gait.get_xlim(), (t[0], t[-1]))
+        plan = kp.Plan(doc, None)
+        bars = [c for c in gait.collections if c.get_gid() != "written_phase_ends"]
+        for leg, bar in enumerate(bars):
+            starts = sorted(p.vertices[:, 0].min() for p in bar.get_paths())
+            self.assertEqual(len(starts), len(plan.contact_runs(leg)))
+            for (a, _), x0 in zip(plan.contact_runs(leg), starts):
+                self.assertAlmostEqual(x0, t[a], places=9)
+        ticks = [c for c in gait.collections if c.get_gid() == "written_phase_ends"]
+        self.assertEqual(len(ticks), 1)
+        written = np.cumsum(doc["written_durations"])[:-1]
+        drawn = sorted(seg[0][0] for seg in ticks[0].get_segments())
+        np.testing.assert_allclose(drawn, written, atol=1e-9)
+        for name in ("com.png", "momentum.png", "feet.png"):
+            fig = draw({"com.png": kp.figure_com, "momentum.png": kp.figure_momentum,
+                        "feet.png": kp.figure_feet}[name], doc)[name]
+            for ax in fig.axes:
+                self.assertEqual(ax.get_xlim(), (t[0], t[-1]), name)
+
+    def test_the_script_draws_every_figure_of_a_timed_plan(self):
+        _, folder = real_plan("quadruped_trot_timed")
+        out = os.path.join(self.tmp, "plots")
+        result = run_script(os.path.join(folder, "solution.json"), "--out", out, "--no-animation")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        for name in FIGURES:
+            self.assertGoodPng(os.path.join(out, name))
 
 
 class FigureSelection(PlotTestCase):

@@ -45,6 +45,10 @@ and optionally
     objective_terms   {name: number}
     reference         {com, lin_mom, ang_mom: [N+1][3], yaw: [N+1]}, each optional
     max_normal_force  number or null
+    durations, written_durations
+                      [phases] optimized and written phase durations [s];
+                      with them time[] is the optimized time (steps need
+                      not be dt) and the figures are drawn on it
     terrain           {type: str,
                        samples: {x: [nx], y: [ny], height: [ny][nx]},
                        gaps: [[x0, x1], ...],
@@ -226,11 +230,14 @@ def check_solution(doc, path):
     if n < 1:
         ck.fail("time", "expected at least 2 knots")
     dt = doc["dt"]
+    timed = doc.get("durations") is not None
     for i in range(n):
         step = time[i + 1] - time[i]
-        if step <= 0 or abs(step - dt) > 1e-3 * dt:
+        if step <= 0 or (not timed and abs(step - dt) > 1e-3 * dt):
             ck.fail("time", f"time[{i + 1}] - time[{i}] = {step:.6g} "
                             f"does not match dt = {dt:.6g}")
+    if timed:
+        _check_durations(ck, doc, time)
     for key in KNOT_VECTORS:
         ck.array(doc[key], key, [n + 1, 3])
     ck.array(doc["contact"], "contact", [n, k], leaf="bool")
@@ -273,6 +280,19 @@ def _check_footholds(ck, footholds, n, k, contact):
         if not all(contact[i][leg] for i in range(first, last + 1)):
             ck.fail(key, f"leg {leg} is not in contact on every interval "
                          f"{first}..{last}")
+
+
+def _check_durations(ck, doc, time):
+    """Optimized durations: positive, one written duration each, and
+    together the optimized horizon time[-1]."""
+    durations = ck.array(doc["durations"], "durations", [None])
+    if len(durations) < 1 or min(durations) <= 0:
+        ck.fail("durations", "expected positive phase durations")
+    ck.array(doc.get("written_durations"), "written_durations", [len(durations)])
+    total = sum(durations)
+    if abs(total - (time[-1] - time[0])) > 1e-6 * max(1.0, total):
+        ck.fail("durations", f"sum to {total:.6g} s, the time axis spans "
+                             f"{time[-1] - time[0]:.6g} s")
 
 
 def _check_reference(ck, ref, n):
@@ -504,6 +524,9 @@ class Plan:
         self.orientation = (np.asarray(doc["orientation"], float)
                             if doc.get("orientation") is not None else None)
         self.objective_terms = doc.get("objective_terms") or {}
+        # Optimized durations: the knot times above are the optimized ones.
+        self.durations = doc.get("durations")
+        self.written_durations = doc.get("written_durations")
         self.body_half = body_half_extents(self)
 
     def attitude(self, i):
@@ -805,8 +828,16 @@ def plot_gait(ax, plan):
     ax.set_yticks(range(plan.k), plan.legs)
     ax.set_ylim(plan.k - 0.5, -0.5)
     ax.grid(axis="y", visible=False)
-    ax.set_title("Contact schedule (bar: in contact)", loc="left",
-                 fontweight="bold")
+    title = "Contact schedule (bar: in contact)"
+    if plan.durations is not None:
+        # Where the phases would end as written, beside where they end now.
+        written = plan.t[0] + np.cumsum(plan.written_durations)[:-1]
+        ax.vlines(written, -0.5, plan.k - 0.5, colors="0.35", linestyles=":",
+                  lw=1.0, zorder=3, gid="written_phase_ends",
+                  label="written phase ends")
+        title = ("Contact schedule on the optimized durations "
+                 "(bar: in contact; dotted: the written phase ends)")
+    ax.set_title(title, loc="left", fontweight="bold")
     time_axis(ax, plan)
 
 
