@@ -61,11 +61,8 @@ Plan extractPlan(const PlanningProblem& pp, const Eigen::VectorXd& x) {
       plan.written_durations.push_back(s.gait.phases[static_cast<std::size_t>(L.spans[p].index)]->duration());
       plan.durations.push_back(x[L.duration + static_cast<int>(p)]);
     }
-  // With the durations fixed, t_i = iΔt exactly; else the sum of the steps before it.
-  double clock = 0.0;
+  plan.time = L.knotTimes(x.data());
   for (int i = 0; i <= N; ++i) {
-    plan.time.push_back(L.hasDurations() ? clock : i * L.dt);
-    if (i < N) clock += plan.step[static_cast<std::size_t>(i)];
     plan.com.push_back(x.segment<3>(L.comIndex(i)));
     plan.lin_mom.push_back(x.segment<3>(L.linMomIndex(i)));
     if (L.hasAngularMomentum()) plan.ang_mom.push_back(x.segment<3>(L.angMomIndex(i)));

@@ -89,19 +89,22 @@ class VariableLocator {
 };
 
 /// Fills phase and time from what is known of the row.
-void locate(const Layout& layout, int block_phase, int interval, int knot, Violation& v) {
+/// `times`: t_i per knot, the optimized times where the durations are variables.
+void locate(const Layout& layout, const std::vector<double>& times, int block_phase, int interval, int knot,
+            Violation& v) {
   const int last_interval = layout.interval_count - 1;
   v.phase = block_phase >= 0 ? block_phase
             : interval >= 0  ? phaseAt(layout, interval)
             : knot >= 0      ? phaseAt(layout, std::min(knot, last_interval))
                              : -1;
+  const auto at = [&](int i) { return times[static_cast<std::size_t>(std::clamp(i, 0, layout.interval_count))]; };
   if (interval >= 0) {
-    v.time = interval * layout.dt;
+    v.time = at(interval);
   } else if (knot >= 0) {
-    v.time = knot * layout.dt;
+    v.time = at(knot);
   } else {
     for (const PhaseSpan& span : layout.spans)
-      if (span.index == v.phase) v.time = span.first_interval * layout.dt;
+      if (span.index == v.phase) v.time = at(span.first_interval);
   }
 }
 
@@ -117,6 +120,7 @@ ViolationReport reportViolations(const PlanningProblem& pp, const Eigen::VectorX
     return report;
   }
   const VariableLocator variables(layout, problem.variableCount());
+  const std::vector<double> times = layout.knotTimes(x.data());
   std::map<std::tuple<std::string, int, int>, Violation> worst;  // by (block, phase, leg)
   const auto take = [&](Violation v) {
     report.max_violation = std::max(report.max_violation, v.violation);
@@ -155,7 +159,7 @@ ViolationReport reportViolations(const PlanningProblem& pp, const Eigen::VectorX
         if (v.what.empty()) v.what = owner.quantity;
         if (v.unit.empty()) v.unit = owner.unit;
       }
-      locate(layout, block_phase, interval, knot, v);
+      locate(layout, times, block_phase, interval, knot, v);
       take(std::move(v));
     }
   }
@@ -180,7 +184,7 @@ ViolationReport reportViolations(const PlanningProblem& pp, const Eigen::VectorX
     v.what = !std::isfinite(x[j]) ? quantity
              : below > 0.0        ? quantity + " ≥ " + number("%.6g", lower[j])
                                   : quantity + " ≤ " + number("%.6g", upper[j]);
-    locate(layout, -1, owner.interval, owner.knot, v);
+    locate(layout, times, -1, owner.interval, owner.knot, v);
     take(std::move(v));
   }
 

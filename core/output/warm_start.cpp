@@ -28,6 +28,10 @@ Eigen::VectorXd warmStartGuess(const PlanningProblem& relaxed, const Eigen::Vect
   }
   for (std::size_t r = 0; r < to.foothold.size(); ++r)
     guess.segment<3>(to.foothold[r]) = x.segment<3>(from.foothold[r]);
+  // The relaxed plan's durations too: its forces and states belong to its steps.
+  if (to.hasDurations() && from.hasDurations())
+    guess.segment(to.duration, static_cast<Eigen::Index>(to.spans.size())) =
+        x.segment(from.duration, static_cast<Eigen::Index>(from.spans.size()));
   if (to.hasAngularMomentum()) {
     const std::vector<Eigen::Vector3d> k = integratedAngularMomentum(relaxed, x);
     for (int i = 0; i < to.knot_count; ++i) guess.segment<3>(to.angMomIndex(i)) = k[static_cast<std::size_t>(i)];

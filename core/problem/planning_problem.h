@@ -68,6 +68,17 @@ struct Layout {
     }
     return step;
   }
+  /// t_i of every knot from the plan's start [s]: iΔt, or, with variable
+  /// durations, the steps at x before knot i summed.
+  std::vector<double> knotTimes(const double* x) const {
+    std::vector<double> times;
+    double clock = 0.0;
+    for (int i = 0; i < knot_count; ++i) {
+      times.push_back(hasDurations() ? clock : i * dt);
+      if (i < interval_count) clock += step(i).at(x);
+    }
+    return times;
+  }
 };
 
 /// The reference sampled on the grid.

@@ -11,6 +11,7 @@
 #include <numeric>
 
 #include "kleg/core/output/plan.h"
+#include "kleg/core/output/warm_start.h"
 #include "support/solver_fixtures.h"
 #include "support/test_scenarios.h"
 
@@ -174,6 +175,18 @@ TEST(OptimizedDurations, EveryModelPlansWithOptimizedDurations) {
     const Plan plan = extractPlan(pp, b.x);
     EXPECT_LT(resimulationError(pp, plan), 1e-6);
   }
+}
+
+TEST(OptimizedDurations, APointMassWarmStartCarriesItsDurations) {
+  const auto scenario = scenarioFrom(hurriedTrot(kOptimized));
+  std::vector<PlanningProblem> problems = assembleModels(scenario, {Model::point_mass, Model::centroidal});
+  const SolverResult relaxed = solved(problems[0]);
+  const double cold = solved(problems[1]).objective;
+  const Eigen::VectorXd guess = warmStartGuess(problems[0], relaxed.x, problems[1]);
+  const int phases = static_cast<int>(problems[1].layout.spans.size());
+  EXPECT_EQ(guess.segment(problems[1].layout.duration, phases), relaxed.x.segment(problems[0].layout.duration, phases));
+  problems[1].problem.setInitialGuess(guess);
+  EXPECT_NEAR(solved(problems[1]).objective, cold, 1e-6 * cold);
 }
 
 TEST(OptimizedDurations, EverySolverReachesTheSameTimedOptimum) {
