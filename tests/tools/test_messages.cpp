@@ -49,6 +49,14 @@ TEST(Messages, AnUnknownCommandIsNamed) {
   expectRefusal(launchKleg({"help", "plann"}), "help: unknown command 'plann' (did you mean plan?)");
 }
 
+TEST(Messages, ReplanningRefusesOptimizedDurations) {
+  const std::string timed = std::string(KLEG_EXAMPLES_DIR) + "/quadruped_trot_timed.yaml";
+  const fs::path out = fs::temp_directory_path() / "kleg_messages_mpc_timed";
+  fs::remove_all(out);
+  expectRefusal(launchKleg({"mpc", timed, "--out", out.string()}), "mpc: ", "gait.optimize_durations");
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(Messages, HelpIsStillHelp) {
   const RunResult run = launchKleg({"--help"});
   EXPECT_EQ(run.exit_status, 0) << run.output();

@@ -68,6 +68,11 @@ int runMpc(const MpcArguments& arguments) {
     std::cerr << "kleg: mpc: " << s.file << ": planner.enabled: the closed loop replans without the terrain pass\n";
     return kBadInput;
   }
+  if (s.gait.optimizesDurations()) {
+    std::cerr << "kleg: mpc: " << s.file << ": gait.optimize_durations: the closed loop replans windows of the "
+              << "written durations\n";
+    return kBadInput;
+  }
   const double rate = arguments.rate > 0.0 ? arguments.rate : 1.0 / dt;
   const double ticks_per_interval = 1.0 / (rate * dt);
   const int tick_intervals = static_cast<int>(std::lround(ticks_per_interval));
