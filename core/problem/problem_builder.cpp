@@ -172,7 +172,8 @@ void ProblemBuilder::addDurations() {
     lower[p] = bounds.min;
     upper[p] = bounds.max;
   }
-  layout_.duration = addVariables("durations", initial, lower, upper);
+  // Each duration is an element of its own: a phase's rows touch only its d_p.
+  layout_.duration = addVariables("durations", initial, lower, upper, 1);
   addConstraint(std::make_unique<DurationSumConstraint>(layout_.duration, phases, gait.duration()));
 }
 
