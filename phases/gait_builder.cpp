@@ -70,7 +70,7 @@ void checkContact(const Gait& gait, int leg_count, const ConfigNode& node) {
 /// the phase type never sees them.
 constexpr std::initializer_list<const char*> kBoundKeys = {"min_duration", "max_duration"};
 
-/// A bound of a phase's duration and the key that set it ("" for a default).
+/// A bound of a phase's duration and the key that set it (none for a default).
 struct Bound {
   double value = 0.0;
   std::optional<ConfigNode> key;
