@@ -189,6 +189,23 @@ TEST(OptimizedDurations, APointMassWarmStartCarriesItsDurations) {
   EXPECT_NEAR(solved(problems[1]).objective, cold, 1e-6 * cold);
 }
 
+TEST(OptimizedDurations, TheTimedExamplesPlanBelowTheirFixedTwins) {
+  for (const std::string name : {"quadruped_trot", "hexapod_wave"}) {
+    SCOPED_TRACE(name);
+    const std::string folder = std::string(KLEG_EXAMPLES_DIR) + "/";
+    const auto timed = std::make_shared<Scenario>(loadScenarioFile(folder + name + "_timed.yaml"));
+    const auto fixed = std::make_shared<Scenario>(loadScenarioFile(folder + name + ".yaml"));
+    ASSERT_TRUE(timed->gait.optimizesDurations());
+    ASSERT_FALSE(fixed->gait.optimizesDurations());
+    EXPECT_EQ(timed->gait.intervalCount(), fixed->gait.intervalCount());
+    const PlanningProblem a = assemble(fixed), b = assemble(timed);
+    const SolverResult fixed_result = solved(a), timed_result = solved(b);
+    EXPECT_LT(timed_result.objective, fixed_result.objective);
+    EXPECT_LE(timed_result.iterations, 40);
+    EXPECT_LT(resimulationError(b, extractPlan(b, timed_result.x)), 1e-6);
+  }
+}
+
 TEST(OptimizedDurations, EverySolverReachesTheSameTimedOptimum) {
   const PlanningProblem pp = problemFrom(smallTrot() + kOptimized);
   const double reference = solved(pp, "ipopt").objective;
