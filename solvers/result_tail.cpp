@@ -30,6 +30,18 @@ SolverResult finishSolve(const std::string& solver, const Problem& problem, cons
   return result;
 }
 
+std::string startMismatch(const Problem& problem, const StartPoint& start) {
+  const Eigen::Index n = problem.variableCount(), m = problem.constraintCount();
+  if (start.x.size() != n)
+    return "a start of " + std::to_string(start.x.size()) + " values for " + std::to_string(n) + " variables";
+  const bool none = start.row_multipliers.size() == 0 && start.lower_multipliers.size() == 0 &&
+                    start.upper_multipliers.size() == 0;
+  if (!none && (start.row_multipliers.size() != m || start.lower_multipliers.size() != n ||
+                start.upper_multipliers.size() != n))
+    return "start multipliers that do not fit " + std::to_string(m) + " rows and " + std::to_string(n) + " variables";
+  return {};
+}
+
 SolverResult refuseSolve(const std::string& solver, const Problem& problem, const SolverOptions& options,
                          const Stopwatch& stopwatch, const std::string& message) {
   return finishSolve(solver, problem, options, stopwatch, EvaluationFailure{}, {SolverStatus::kError, message, 0, {}});

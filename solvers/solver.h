@@ -24,6 +24,23 @@ struct IterationInfo {
   double seconds = 0.0;    ///< since the solve began
 };
 
+/// Where a solve starts: x and, for the solvers that take them
+/// (Solver::takesMultipliers), the multipliers of the Lagrangian
+/// f + yᵀg − z_Lᵀ(x − x_l) − z_Uᵀ(x_u − x): one per row of g and, ≥ 0, one
+/// per variable for each bound (0 where the bound is infinite). Empty
+/// multipliers: the solver's own first ones. A receding-horizon replan
+/// starts from the last solution shifted by one tick (SolverResult carries
+/// the multipliers it ended with).
+struct StartPoint {
+  Eigen::VectorXd x;
+  Eigen::VectorXd row_multipliers;    ///< y
+  Eigen::VectorXd lower_multipliers;  ///< z_L
+  Eigen::VectorXd upper_multipliers;  ///< z_U
+  double barrier = 0.0;               ///< μ to resume an interior point method at; 0: its own first one
+
+  bool hasMultipliers() const { return row_multipliers.size() > 0; }
+};
+
 /// An adapter; solver_registry.h makes them by name. solve() refuses options
 /// that do not validate (status error, validate()'s message), stops its
 /// backend on the first failed evaluation (status error, the failure in the
@@ -32,7 +49,18 @@ class Solver {
  public:
   virtual ~Solver() = default;
   virtual std::string name() const = 0;
+  /// From the Problem's initial guess.
   virtual SolverResult solve(const Problem& problem, const SolverOptions& options) const = 0;
+  /// From `start`: its x instead of the initial guess and, where the solver
+  /// takes them, its multipliers. A start whose sizes do not fit the Problem
+  /// is refused (status error).
+  virtual SolverResult solveFrom(const Problem& problem, const SolverOptions& options, const StartPoint& start) const = 0;
+  /// Whether solveFrom uses the multipliers of its start (else x only).
+  virtual bool takesMultipliers() const { return false; }
 };
+
+/// Empty when `start` fits `problem` (x of n values; the multipliers empty,
+/// or of m, n and n values); else why not, for refuseSolve.
+std::string startMismatch(const Problem& problem, const StartPoint& start);
 
 }  // namespace kleg

@@ -38,6 +38,13 @@ class ConstraintBlock {
   const Eigen::VectorXd& lower() const { return lower_; }
   const Eigen::VectorXd& upper() const { return upper_; }
 
+  /// Bounds for the same rows; the Problem that holds the block keeps its
+  /// copy in step (Problem::setConstraintBounds).
+  void replaceBounds(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
+    lower_ = lower;
+    upper_ = upper;
+  }
+
   /// g(x) for this block's rows into g[0 .. rows).
   virtual void values(const double* x, double* g) const = 0;
   /// ∂g/∂x; rows relative to the block, columns global.

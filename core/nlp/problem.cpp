@@ -163,6 +163,20 @@ void Problem::setInitialGuess(const Eigen::VectorXd& x) {
   initial_ = x;
 }
 
+void Problem::setConstraintBounds(std::size_t block, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
+  if (block >= constraints_.size() || lower.size() != constraints_[block]->rows() || upper.size() != lower.size())
+    throw std::invalid_argument("new bounds that do not fit constraint block " + std::to_string(block));
+  constraints_[block]->replaceBounds(lower, upper);
+  g_lower_.segment(constraint_offsets_[block], lower.size()) = lower;
+  g_upper_.segment(constraint_offsets_[block], upper.size()) = upper;
+}
+
+void Problem::setCostTargets(std::size_t cost, const std::vector<double>& targets) {
+  if (cost >= costs_.size() || targets.size() != costs_[cost].targets.size())
+    throw std::invalid_argument("new targets that do not fit cost block " + std::to_string(cost));
+  costs_[cost].targets = targets;
+}
+
 std::size_t Problem::variableBlockOf(int index) const {
   const auto after = std::upper_bound(variables_.begin(), variables_.end(), index,
                                       [](int j, const VariableBlock& block) { return j < block.offset; });

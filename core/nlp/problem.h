@@ -43,6 +43,13 @@ class Problem {
   /// Replaces the point the solvers start from (a warm start); the patterns
   /// stay those recorded at assembly. Throws std::invalid_argument on a size mismatch.
   void setInitialGuess(const Eigen::VectorXd& x);
+  /// New bounds for the rows of constraint block `block` (the fixed values
+  /// of a boundary condition moved to another start); the patterns stay.
+  /// Throws std::invalid_argument on a size mismatch.
+  void setConstraintBounds(std::size_t block, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper);
+  /// New targets b of cost block `cost` (a reference at another time); A, w
+  /// and the Hessian stay. Throws std::invalid_argument on a size mismatch.
+  void setCostTargets(std::size_t cost, const std::vector<double>& targets);
   const Eigen::VectorXd& variableLower() const { return x_lower_; }
   const Eigen::VectorXd& variableUpper() const { return x_upper_; }
   const Eigen::VectorXd& constraintLower() const { return g_lower_; }

@@ -45,6 +45,79 @@ Window planWindow(const Scenario& s) {
   return window;
 }
 
+KnotReference sampleReference(const Scenario& s, const Window& window, const ReferencePath& path) {
+  KnotReference reference;
+  const double dt = s.gait.dt;
+  const int N = window.end - window.first;
+  const double t0 = window.first * dt;
+  const bool rigid = s.model == Model::rigid_body;
+  for (int i = 0; i <= N; ++i) {
+    const double t = t0 + i * dt;
+    const double yaw = path.yaw(t);
+    reference.com.push_back(path.position(t));
+    reference.lin_mom.push_back(s.robot.mass * path.velocity(t));
+    reference.yaw.push_back(yaw);
+    if (!rigid) {
+      reference.ang_mom.push_back(Eigen::Vector3d::Zero());
+      continue;
+    }
+    // The momentum of the body turning with the reference heading.
+    const Eigen::Matrix3d Rz = yawRotation(yaw);
+    reference.ang_mom.push_back(Rz * *s.robot.inertia * Rz.transpose() * Eigen::Vector3d(0.0, 0.0, path.yawRate(t)));
+    reference.orientation.push_back(Eigen::Vector3d(0.0, 0.0, yaw));
+  }
+  for (int i = 0; i < N; ++i)
+    reference.external_force.push_back(externalForceOn(s.environment, t0 + (i + 0.5) * dt));
+  return reference;
+}
+
+std::vector<Eigen::Vector3d> windowFootholds(const Scenario& s, const ContactSchedule& full,
+                                             const ContactSchedule& schedule, const ReferencePath& path,
+                                             const Window& window) {
+  std::vector<Eigen::Vector3d> footholds;
+  for (const ContactRun& run : schedule.runs()) {
+    const ContactRun& whole = full.runs()[static_cast<std::size_t>(full.runAt(run.first + window.first, run.leg))];
+    Eigen::Vector3d desired =
+        nominalFoothold(path, whole, s.gait.dt, s.robot.legs[static_cast<std::size_t>(run.leg)].nominal);
+    desired.z() = s.environment.terrain->height(desired.x(), desired.y());
+    // Where a stance foot is given, the plan starts there.
+    const auto foot = s.task.stance_feet.find(run.leg);
+    if (run.first == 0 && foot != s.task.stance_feet.end()) desired = foot->second;
+    footholds.push_back(desired);
+  }
+  return footholds;
+}
+
+FixedValues startValues(const Scenario& s, const Layout& layout) {
+  FixedValues fixed;
+  // Rest at c_start unless task.start_state says otherwise.
+  const StartState& given = s.task.start_state;
+  const Eigen::Vector3d start = given.com.value_or(s.startCom());
+  const Eigen::Vector3d lin_mom = given.lin_mom.value_or(Eigen::Vector3d::Zero());
+  const Eigen::Vector3d ang_mom = given.ang_mom.value_or(Eigen::Vector3d::Zero());
+  const Eigen::Vector3d orientation = given.orientation.value_or(Eigen::Vector3d(0.0, 0.0, s.task.start_yaw));
+  for (int a = 0; a < 3; ++a) fixed.add(layout.comIndex(0) + a, start[a]);
+  for (int a = 0; a < 3; ++a) fixed.add(layout.linMomIndex(0) + a, lin_mom[a]);
+  if (layout.hasAngularMomentum())
+    for (int a = 0; a < 3; ++a) fixed.add(layout.angMomIndex(0) + a, ang_mom[a]);
+  if (layout.hasOrientation())
+    for (int a = 0; a < 3; ++a) fixed.add(layout.orientationIndex(0) + a, orientation[a]);
+  return fixed;
+}
+
+FixedValues stanceValues(const Scenario& s, const Layout& layout) {
+  // A foot already on the ground stays where it is: x and y fixed, z from
+  // the terrain contact row.
+  FixedValues fixed;
+  for (const auto& [leg, foot] : s.task.stance_feet) {
+    if (layout.interval_count == 0 || !layout.schedule->inContact(0, leg)) continue;
+    const int index = layout.footholdIndex(0, leg);
+    fixed.add(index + 0, foot.x());
+    fixed.add(index + 1, foot.y());
+  }
+  return fixed;
+}
+
 Seed straightLineSeed(const Scenario& scenario) {
   Seed seed;
   seed.path = std::make_shared<MinimumJerkPath>(scenario.startCom(), scenario.goalCom(),
@@ -68,7 +141,6 @@ ProblemBuilder::ProblemBuilder(std::shared_ptr<const Scenario> scenario, std::ve
   if (layout_.schedule->legCount() != K || layout_.schedule->intervalCount() != N)
     throw std::logic_error("the contact schedule is not the scenario's");
   // The references of the whole plan, at absolute time t_0 + iΔt.
-  const double t0 = window.first * layout_.dt;
   const std::size_t runs = layout_.schedule->runs().size();
   if ((!seed.footholds.empty() && seed.footholds.size() != runs) ||
       (!seed.foothold_regions.empty() && seed.foothold_regions.size() != runs) ||
@@ -76,25 +148,7 @@ ProblemBuilder::ProblemBuilder(std::shared_ptr<const Scenario> scenario, std::ve
     throw std::logic_error("the seed was made for another contact schedule or horizon");
   layout_.force.assign(static_cast<std::size_t>(N * K), -1);
 
-  const ReferencePath& path = *seed.path;
-  const bool rigid = s.model == Model::rigid_body;
-  for (int i = 0; i <= N; ++i) {
-    const double t = t0 + i * layout_.dt;
-    const double yaw = path.yaw(t);
-    reference_.com.push_back(path.position(t));
-    reference_.lin_mom.push_back(s.robot.mass * path.velocity(t));
-    reference_.yaw.push_back(yaw);
-    if (!rigid) {
-      reference_.ang_mom.push_back(Eigen::Vector3d::Zero());
-      continue;
-    }
-    // The momentum of the body turning with the reference heading.
-    const Eigen::Matrix3d Rz = yawRotation(yaw);
-    reference_.ang_mom.push_back(Rz * *s.robot.inertia * Rz.transpose() * Eigen::Vector3d(0.0, 0.0, path.yawRate(t)));
-    reference_.orientation.push_back(Eigen::Vector3d(0.0, 0.0, yaw));
-  }
-  for (int i = 0; i < N; ++i)
-    reference_.external_force.push_back(externalForceOn(s.environment, t0 + (i + 0.5) * layout_.dt));
+  reference_ = sampleReference(s, window, *seed.path);
 
   addStates();
   addFootholds(seed);
@@ -207,40 +261,18 @@ void ProblemBuilder::addCorridor(const Seed& seed) {
 void ProblemBuilder::addBoundaryConditions() {
   const Scenario& s = *scenario_;
   const int N = layout_.interval_count;
+  const FixedValues start = startValues(s, layout_);
+  addConstraint(std::make_unique<FixedValueConstraint>("initial state", start.indices, start.values));
+  const FixedValues stance = stanceValues(s, layout_);
+  if (!stance.indices.empty())
+    addConstraint(std::make_unique<FixedValueConstraint>("stance feet", stance.indices, stance.values));
+
   std::vector<int> indices;
   std::vector<double> values;
   const auto fix = [&](int index, double value) {
     indices.push_back(index);
     values.push_back(value);
   };
-  // Rest at c_start unless task.start_state says otherwise.
-  const StartState& given = s.task.start_state;
-  const Eigen::Vector3d start = given.com.value_or(s.startCom());
-  const Eigen::Vector3d lin_mom = given.lin_mom.value_or(Eigen::Vector3d::Zero());
-  const Eigen::Vector3d ang_mom = given.ang_mom.value_or(Eigen::Vector3d::Zero());
-  const Eigen::Vector3d orientation = given.orientation.value_or(Eigen::Vector3d(0.0, 0.0, s.task.start_yaw));
-  for (int a = 0; a < 3; ++a) fix(layout_.comIndex(0) + a, start[a]);
-  for (int a = 0; a < 3; ++a) fix(layout_.linMomIndex(0) + a, lin_mom[a]);
-  if (layout_.hasAngularMomentum())
-    for (int a = 0; a < 3; ++a) fix(layout_.angMomIndex(0) + a, ang_mom[a]);
-  if (layout_.hasOrientation())
-    for (int a = 0; a < 3; ++a) fix(layout_.orientationIndex(0) + a, orientation[a]);
-  addConstraint(std::make_unique<FixedValueConstraint>("initial state", indices, values));
-
-  // A foot already on the ground stays where it is: x and y fixed, z from
-  // the terrain contact row.
-  indices.clear();
-  values.clear();
-  for (const auto& [leg, foot] : s.task.stance_feet) {
-    if (layout_.interval_count == 0 || !layout_.schedule->inContact(0, leg)) continue;
-    const int index = layout_.footholdIndex(0, leg);
-    fix(index + 0, foot.x());
-    fix(index + 1, foot.y());
-  }
-  if (!indices.empty()) addConstraint(std::make_unique<FixedValueConstraint>("stance feet", indices, values));
-
-  indices.clear();
-  values.clear();
   if (!planWindow(s).reaches_end) return;  // a receding window ends free
   if (s.task.final_com_xy) {
     fix(layout_.comIndex(N) + 0, s.task.goal.x());
@@ -320,19 +352,8 @@ std::vector<PlanningProblem> assembleModels(std::shared_ptr<const Scenario> scen
     spans = windowSpans(spans, window);
     schedule = std::make_shared<const ContactSchedule>(spans, K, window.end - window.first);
     seed.footholds.clear();
-    for (const ContactRun& run : schedule->runs()) {
-      const ContactRun& whole = full->runs()[static_cast<std::size_t>(full->runAt(run.first + window.first, run.leg))];
-      Eigen::Vector3d desired =
-          nominalFoothold(*seed.path, whole, s.gait.dt, s.robot.legs[static_cast<std::size_t>(run.leg)].nominal);
-      desired.z() = s.environment.terrain->height(desired.x(), desired.y());
-      seed.footholds.push_back(desired);
-    }
-    // Where a stance foot is given, the guess starts there.
-    for (std::size_t r = 0; r < schedule->runs().size(); ++r) {
-      const ContactRun& run = schedule->runs()[r];
-      const auto foot = s.task.stance_feet.find(run.leg);
-      if (run.first == 0 && foot != s.task.stance_feet.end()) seed.footholds[r] = foot->second;
-    }
+    for (const Eigen::Vector3d& foot : windowFootholds(s, *full, *schedule, *seed.path, window))
+      seed.footholds.emplace_back(foot);
   }
   std::vector<PlanningProblem> problems;
   for (Model model : models) {

@@ -31,6 +31,31 @@ Window planWindow(const Scenario& scenario);
 /// phases wholly outside it are left out.
 std::vector<PhaseSpan> windowSpans(const std::vector<PhaseSpan>& spans, const Window& window);
 
+/// The reference of the window's knots and intervals at absolute time
+/// (com, lin_mom, yaw, ang_mom, orientation, external_force), along `path`;
+/// the footholds are the contact schedule's and left empty.
+KnotReference sampleReference(const Scenario& scenario, const Window& window, const ReferencePath& path);
+/// S_d of every contact run of a window's `schedule`: where the whole
+/// plan's run (in `full`) wants the foot, or the stance foot given for a run
+/// that starts the window.
+std::vector<Eigen::Vector3d> windowFootholds(const Scenario& scenario, const ContactSchedule& full,
+                                             const ContactSchedule& schedule, const ReferencePath& path,
+                                             const Window& window);
+
+/// Variables and the values a boundary condition fixes them to.
+struct FixedValues {
+  std::vector<int> indices;
+  std::vector<double> values;
+  void add(int index, double value) {
+    indices.push_back(index);
+    values.push_back(value);
+  }
+};
+/// The "initial state" rows: c_0, l_0, k_0, θ_0 as the layout has them.
+FixedValues startValues(const Scenario& scenario, const Layout& layout);
+/// The "stance feet" rows: x and y of the footholds of task.stance_feet in contact at the start.
+FixedValues stanceValues(const Scenario& scenario, const Layout& layout);
+
 class ProblemBuilder {
  public:
   /// `spans` and `schedule` are the scenario's phases on the grid

@@ -20,6 +20,12 @@ struct SolverResult {
   double max_violation = std::numeric_limits<double>::infinity();  ///< unscaled, rows and bounds
   double evaluation_seconds = 0.0;  ///< time inside Problem evaluations
   Eigen::VectorXd x;
+  /// The multipliers at x, for the solvers that have them (else empty), as
+  /// a StartPoint takes them (solvers/solver.h): of the rows of g, of the
+  /// lower and of the upper variable bounds; and the barrier μ of an
+  /// interior point method at the end (0 otherwise).
+  Eigen::VectorXd row_multipliers, lower_multipliers, upper_multipliers;
+  double barrier = 0.0;
 
   bool converged() const { return status == SolverStatus::kConverged; }
   /// A solution with finite values exists (possibly not converged).

@@ -346,7 +346,14 @@ std::string describe(int outer, double penalty, const std::string& ending, const
 
 }  // namespace
 
-SolverResult CeresSoftConstraintSolver::solve(const Problem& problem, const SolverOptions& options) const {
+SolverResult CeresSoftConstraintSolver::solveFrom(const Problem& problem, const SolverOptions& options,
+                                  const StartPoint& start) const {
+  if (const std::string mismatch = startMismatch(problem, start); !mismatch.empty())
+    return refuseSolve(name(), problem, options, Stopwatch{}, mismatch);
+  return solveAt(problem, options, start.x);
+}
+
+SolverResult CeresSoftConstraintSolver::solveAt(const Problem& problem, const SolverOptions& options, const Eigen::VectorXd& guess) const {
   Stopwatch stopwatch;
   if (const std::string invalid = options.validate(); !invalid.empty())
     return refuseSolve(name(), problem, options, stopwatch, invalid);
@@ -355,7 +362,7 @@ SolverResult CeresSoftConstraintSolver::solve(const Problem& problem, const Solv
 
   // x0 inside the bounds (Ceres requires it); fixed scalars at their value.
   const Eigen::VectorXd x0 =
-      problem.initialGuess().cwiseMax(problem.variableLower()).cwiseMin(problem.variableUpper());
+      guess.cwiseMax(problem.variableLower()).cwiseMin(problem.variableUpper());
   std::vector<double> x(x0.data(), x0.data() + x0.size());
   SoftConstraintProblem soft(problem, x, stopwatch, failure);
   ceres::Solver::Options inner_options = innerOptions();

@@ -27,7 +27,14 @@ class CeresSoftConstraintSolver : public Solver {
   /// converged but the outer loop ended (penalty or outer-iteration limit)
   /// with the violation above the tolerance yet within
   /// max(tolerance, kAcceptableViolation); beyond that `infeasible`.
-  SolverResult solve(const Problem& problem, const SolverOptions& options) const override;
+  SolverResult solve(const Problem& problem, const SolverOptions& options) const override {
+    return solveAt(problem, options, problem.initialGuess());
+  }
+  /// From start.x; it takes no multipliers.
+  SolverResult solveFrom(const Problem& problem, const SolverOptions& options, const StartPoint& start) const override;
+
+ private:
+  SolverResult solveAt(const Problem& problem, const SolverOptions& options, const Eigen::VectorXd& guess) const;
 
   static constexpr double kAcceptableViolation = 1e-5;  ///< constraint units
 };

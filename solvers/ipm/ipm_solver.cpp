@@ -1,5 +1,7 @@
 #include "kleg/solvers/ipm/ipm_solver.h"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "kleg/solvers/evaluation_failure.h"
@@ -23,6 +25,40 @@ SolverResult IpmSolver::solveFrom(const Problem& problem, const SolverOptions& o
   EvaluationFailure failure;
   InteriorPoint method(problem, options, progress, stopwatch, failure);
   return finishSolve(name(), problem, options, stopwatch, failure, method.run(start, end));
+}
+
+SolverResult IpmSolver::solveFrom(const Problem& problem, const SolverOptions& options, const StartPoint& start) const {
+  if (const std::string mismatch = startMismatch(problem, start); !mismatch.empty())
+    return refuseSolve(name(), problem, options, Stopwatch{}, "kleg-ipm: " + mismatch);
+  PrimalDualPoint point;
+  point.x = start.x;
+  if (start.barrier > 0.0) point.barrier = start.barrier;
+  if (start.hasMultipliers()) {
+    point.row_multipliers = start.row_multipliers;
+    point.lower_multipliers = start.lower_multipliers;
+    point.upper_multipliers = start.upper_multipliers;
+  } else {
+    // As from the initial guess: no row multipliers, the bounds' on the
+    // central path z = μ / slack.
+    const Eigen::VectorXd &lower = problem.variableLower(), &upper = problem.variableUpper();
+    const auto central = [&](double slack) { return point.barrier / std::max(slack, 1e-8); };
+    point.row_multipliers = Eigen::VectorXd::Zero(problem.constraintCount());
+    point.lower_multipliers = Eigen::VectorXd::Zero(problem.variableCount());
+    point.upper_multipliers = Eigen::VectorXd::Zero(problem.variableCount());
+    for (Eigen::Index j = 0; j < start.x.size(); ++j) {
+      if (std::isfinite(lower[j])) point.lower_multipliers[j] = central(start.x[j] - lower[j]);
+      if (std::isfinite(upper[j])) point.upper_multipliers[j] = central(upper[j] - start.x[j]);
+    }
+  }
+  PrimalDualPoint end;
+  SolverResult result = solveFrom(problem, options, &point, &end);
+  if (end.x.size() == problem.variableCount()) {
+    result.row_multipliers = std::move(end.row_multipliers);
+    result.lower_multipliers = std::move(end.lower_multipliers);
+    result.upper_multipliers = std::move(end.upper_multipliers);
+    result.barrier = end.barrier;
+  }
+  return result;
 }
 
 }  // namespace kleg

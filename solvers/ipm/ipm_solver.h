@@ -30,6 +30,10 @@ class IpmSolver : public Solver {
   SolverResult solve(const Problem& problem, const SolverOptions& options) const override {
     return solveFrom(problem, options, nullptr, nullptr);
   }
+  /// From `start`, its multipliers and barrier included where it has them;
+  /// the result carries the last point's multipliers and barrier.
+  SolverResult solveFrom(const Problem& problem, const SolverOptions& options, const StartPoint& start) const override;
+  bool takesMultipliers() const override { return true; }
   /// Solves from `start` (the initial guess and the method's own first
   /// multipliers when null) and, when `end` is given, stores the last point.
   /// A start of the wrong sizes is refused as an error.

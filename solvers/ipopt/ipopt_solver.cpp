@@ -21,14 +21,20 @@ using Ipopt::Index;
 using Ipopt::Number;
 
 constexpr Number kIpoptInfinity = 1e19;  ///< Ipopt's default nlp_upper_bound_inf
+constexpr Number kWarmStartPush = 1e-6;  ///< how far a warm start is pushed inside its bounds
 
 /// Problem seen through Ipopt's TNLP interface (C-style indices). A failed
 /// evaluation returns false, and the next iteration stops the solve.
 class ProblemTnlp : public Ipopt::TNLP {
  public:
-  ProblemTnlp(const Problem& problem, const SolverOptions& options, ProgressPrinter& progress, Stopwatch& stopwatch,
-              EvaluationFailure& failure)
-      : problem_(problem), options_(options), progress_(progress), stopwatch_(stopwatch), failure_(failure) {}
+  ProblemTnlp(const Problem& problem, const SolverOptions& options, const StartPoint& start, ProgressPrinter& progress,
+              Stopwatch& stopwatch, EvaluationFailure& failure)
+      : problem_(problem),
+        options_(options),
+        start_(start),
+        progress_(progress),
+        stopwatch_(stopwatch),
+        failure_(failure) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override {
     n = problem_.variableCount();
@@ -52,10 +58,15 @@ class ProblemTnlp : public Ipopt::TNLP {
     return true;
   }
 
-  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*, Index, bool init_lambda,
-                          Number*) override {
-    if (init_z || init_lambda) return false;
-    if (init_x) std::copy(problem_.initialGuess().data(), problem_.initialGuess().data() + n, x);
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_l, Number* z_u, Index m,
+                          bool init_lambda, Number* lambda) override {
+    if ((init_z || init_lambda) && !start_.hasMultipliers()) return false;
+    if (init_x) std::copy(start_.x.data(), start_.x.data() + n, x);
+    if (init_z) {
+      std::copy(start_.lower_multipliers.data(), start_.lower_multipliers.data() + n, z_l);
+      std::copy(start_.upper_multipliers.data(), start_.upper_multipliers.data() + n, z_u);
+    }
+    if (init_lambda) std::copy(start_.row_multipliers.data(), start_.row_multipliers.data() + m, lambda);
     return true;
   }
 
@@ -83,9 +94,10 @@ class ProblemTnlp : public Ipopt::TNLP {
   }
 
   bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number obj_value, Number inf_pr, Number inf_du,
-                             Number, Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
+                             Number mu, Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     iterations_ = iter;
+    barrier_ = mu;
     progress_.iteration({iter, obj_value, inf_pr, inf_du, stopwatch_.seconds()});
     if (failure_.failed()) return false;
     if (stopwatch_.seconds() > options_.time_limit) {
@@ -95,14 +107,25 @@ class ProblemTnlp : public Ipopt::TNLP {
     return true;
   }
 
-  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
-                         const Number*, const Number*, Number, const Ipopt::IpoptData*,
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_l, const Number* z_u, Index m,
+                         const Number*, const Number* lambda, Number, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
     x_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+    z_l_ = Eigen::Map<const Eigen::VectorXd>(z_l, n);
+    z_u_ = Eigen::Map<const Eigen::VectorXd>(z_u, n);
+    lambda_ = Eigen::Map<const Eigen::VectorXd>(lambda, m);
   }
 
   /// Empty when Ipopt never reached finalize_solution.
   Eigen::VectorXd& solution() { return x_; }
+  /// The multipliers and barrier at the end, into `result` when Ipopt reached finalize_solution.
+  void storeMultipliers(SolverResult& result) const {
+    if (x_.size() == 0) return;
+    result.row_multipliers = lambda_;
+    result.lower_multipliers = z_l_;
+    result.upper_multipliers = z_u_;
+    result.barrier = barrier_;
+  }
   int iterations() const { return iterations_; }
   bool outOfTime() const { return out_of_time_; }
 
@@ -121,10 +144,12 @@ class ProblemTnlp : public Ipopt::TNLP {
 
   const Problem& problem_;
   const SolverOptions& options_;
+  const StartPoint& start_;
   ProgressPrinter& progress_;
   Stopwatch& stopwatch_;
   EvaluationFailure& failure_;
-  Eigen::VectorXd x_;
+  Eigen::VectorXd x_, z_l_, z_u_, lambda_;
+  double barrier_ = 0.0;
   int iterations_ = 0;
   bool out_of_time_ = false;
 };
@@ -186,12 +211,20 @@ const char* describe(Ipopt::ApplicationReturnStatus status, bool out_of_time) {
 }  // namespace
 
 SolverResult IpoptSolver::solve(const Problem& problem, const SolverOptions& options) const {
+  StartPoint start;
+  start.x = problem.initialGuess();
+  return solveFrom(problem, options, start);
+}
+
+SolverResult IpoptSolver::solveFrom(const Problem& problem, const SolverOptions& options, const StartPoint& start) const {
   Stopwatch stopwatch;
   if (const std::string invalid = options.validate(); !invalid.empty())
     return refuseSolve(name(), problem, options, stopwatch, invalid);
+  if (const std::string mismatch = startMismatch(problem, start); !mismatch.empty())
+    return refuseSolve(name(), problem, options, stopwatch, mismatch);
   ProgressPrinter progress(options, name());
   EvaluationFailure failure;
-  Ipopt::SmartPtr<ProblemTnlp> tnlp = new ProblemTnlp(problem, options, progress, stopwatch, failure);
+  Ipopt::SmartPtr<ProblemTnlp> tnlp = new ProblemTnlp(problem, options, start, progress, stopwatch, failure);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);
   app->Options()->SetStringValue("option_file_name", "");  // no ./ipopt.opt: a plan must not depend on the folder
@@ -220,15 +253,27 @@ SolverResult IpoptSolver::solve(const Problem& problem, const SolverOptions& opt
     app->Options()->SetStringValue("bound_mult_init_method", "mu-based");
     app->Options()->SetNumericValue("mu_init", 1e-2);
   }
+  if (start.hasMultipliers()) {
+    // A point near the solution with its multipliers: resume close to
+    // where the last solve ended, barely pushed inside the bounds.
+    app->Options()->SetStringValue("warm_start_init_point", "yes");
+    app->Options()->SetNumericValue("mu_init", start.barrier > 0.0 ? start.barrier : 1e-2);
+    app->Options()->SetNumericValue("warm_start_bound_push", kWarmStartPush);
+    app->Options()->SetNumericValue("warm_start_slack_bound_push", kWarmStartPush);
+    app->Options()->SetNumericValue("warm_start_mult_bound_push", kWarmStartPush);
+  }
   app->Options()->SetNumericValue("bound_relax_factor", boundRelaxFactor(problem, options.tolerance));
   if (std::isfinite(options.time_limit)) app->Options()->SetNumericValue("max_cpu_time", options.time_limit);
 
   Ipopt::ApplicationReturnStatus status = app->Initialize();
   if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(tnlp);
 
-  return finishSolve(name(), problem, options, stopwatch, failure,
-                     {statusOf(status, tnlp->outOfTime()), describe(status, tnlp->outOfTime()), tnlp->iterations(),
-                      std::move(tnlp->solution())});
+  SolverResult result =
+      finishSolve(name(), problem, options, stopwatch, failure,
+                  {statusOf(status, tnlp->outOfTime()), describe(status, tnlp->outOfTime()), tnlp->iterations(),
+                   std::move(tnlp->solution())});
+  tnlp->storeMultipliers(result);
+  return result;
 }
 
 }  // namespace kleg

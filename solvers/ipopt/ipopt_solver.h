@@ -11,6 +11,10 @@ class IpoptSolver : public Solver {
  public:
   std::string name() const override { return "ipopt"; }
   SolverResult solve(const Problem& problem, const SolverOptions& options) const override;
+  /// From `start`; with its multipliers, Ipopt's warm_start_init_point at
+  /// the start's barrier. The result carries the multipliers it ended with.
+  SolverResult solveFrom(const Problem& problem, const SolverOptions& options, const StartPoint& start) const override;
+  bool takesMultipliers() const override { return true; }
 };
 
 }  // namespace kleg

@@ -256,7 +256,14 @@ std::string describe(nlopt_result code, bool hit_iteration_limit, nlopt_opt opti
 
 }  // namespace
 
-SolverResult NloptSlsqpSolver::solve(const Problem& problem, const SolverOptions& options) const {
+SolverResult NloptSlsqpSolver::solveFrom(const Problem& problem, const SolverOptions& options,
+                                  const StartPoint& start) const {
+  if (const std::string mismatch = startMismatch(problem, start); !mismatch.empty())
+    return refuseSolve(name(), problem, options, Stopwatch{}, mismatch);
+  return solveAt(problem, options, start.x);
+}
+
+SolverResult NloptSlsqpSolver::solveAt(const Problem& problem, const SolverOptions& options, const Eigen::VectorXd& guess) const {
   Stopwatch stopwatch;
   if (const std::string invalid = options.validate(); !invalid.empty())
     return refuseSolve(name(), problem, options, stopwatch, invalid);
@@ -267,7 +274,7 @@ SolverResult NloptSlsqpSolver::solve(const Problem& problem, const SolverOptions
 
   // x0 inside the bounds: SLSQP keeps its iterates there.
   const Eigen::VectorXd x0 =
-      problem.initialGuess().cwiseMax(problem.variableLower()).cwiseMin(problem.variableUpper());
+      guess.cwiseMax(problem.variableLower()).cwiseMin(problem.variableUpper());
   EvaluationFailure failure;
   if (n > kMaxVariables || dense_entries > kMaxJacobianEntries) {
     const std::string message =

@@ -30,7 +30,14 @@ class NloptSlsqpSolver : public Solver {
   /// a success is `converged` only within the tolerance, `acceptable` within
   /// max(tolerance, kAcceptableViolation) and `infeasible` beyond (NLopt can
   /// report a stalled objective at a point that violates the rows).
-  SolverResult solve(const Problem& problem, const SolverOptions& options) const override;
+  SolverResult solve(const Problem& problem, const SolverOptions& options) const override {
+    return solveAt(problem, options, problem.initialGuess());
+  }
+  /// From start.x; it takes no multipliers.
+  SolverResult solveFrom(const Problem& problem, const SolverOptions& options, const StartPoint& start) const override;
+
+ private:
+  SolverResult solveAt(const Problem& problem, const SolverOptions& options, const Eigen::VectorXd& guess) const;
 
   static constexpr double kAcceptableViolation = 1e-5;  ///< constraint units
 };

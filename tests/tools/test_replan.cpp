@@ -102,6 +102,52 @@ TEST(Replanning, WarmStartedWindowsTakeFewerIterationsThanColdOnes) {
   EXPECT_LT(warm_iterations, cold_iterations);
 }
 
+/// Per solver: the loop from the previous solution shifted, with its
+/// multipliers, against the loop from the plain guess of every window.
+class WarmStartBySolver : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(WarmStartBySolver, WarmStartedWindowsWithTheirMultipliersTakeFewerIterations) {
+  const auto s = scenarioFrom(trot("solver: {name: " + GetParam() + "}\n"));
+  const ClosedLoopRun warm = runClosedLoop(s, quiet(*s), settings(true));
+  const ClosedLoopRun cold = runClosedLoop(s, quiet(*s), settings(false));
+  ASSERT_TRUE(warm.first_plan.converged());
+  ASSERT_EQ(warm.ticks.size(), cold.ticks.size());
+  EXPECT_EQ(warm.failedSolves(), 0);
+  EXPECT_EQ(cold.failedSolves(), 0);
+  int warm_iterations = 0, cold_iterations = 0, fewer = 0, more = 0;
+  for (std::size_t k = 1; k + 1 < warm.ticks.size(); ++k) {
+    warm_iterations += warm.ticks[k].iterations;
+    cold_iterations += cold.ticks[k].iterations;
+    fewer += warm.ticks[k].iterations < cold.ticks[k].iterations;
+    more += warm.ticks[k].iterations > cold.ticks[k].iterations;
+  }
+  EXPECT_LT(warm_iterations, cold_iterations);
+  EXPECT_GT(fewer, more);
+}
+
+TEST_P(WarmStartBySolver, WithoutAPushTheClosedLoopFollowsTheOpenLoopPlan) {
+  const auto s = scenarioFrom(trot("solver: {name: " + GetParam() + "}\n"));
+  const ClosedLoopRun run = runClosedLoop(s, quiet(*s), settings(true));
+  ASSERT_TRUE(run.first_plan.converged());
+  EXPECT_EQ(run.failedSolves(), 0);
+  double worst = 0.0;
+  for (const TickRecord& tick : run.ticks) worst = std::max(worst, (tick.state.com - tick.planned_com).norm());
+  EXPECT_LT(worst, 0.01);
+}
+
+INSTANTIATE_TEST_SUITE_P(Solvers, WarmStartBySolver, ::testing::Values("kleg-ipm", "ipopt"));
+
+TEST(Replanning, WindowsOfOneShapeAreAssembledOnce) {
+  const auto s = scenarioFrom(trot());
+  const ClosedLoopRun run = runClosedLoop(s, quiet(*s), settings(true));
+  const int assembled = run.assembledWindows();
+  EXPECT_GT(assembled, 0);
+  // The trot repeats every 20 intervals: the windows from 30 to 40 are
+  // those from 10 to 20 a cycle later, with the same feet down.
+  EXPECT_LE(assembled, static_cast<int>(run.ticks.size()) - 10);
+  for (const TickRecord& tick : run.ticks) EXPECT_EQ(tick.status, SolverStatus::kConverged);
+}
+
 TEST(Replanning, TheLoopRejectsAPushTheOpenLoopPlanDriftsUnder) {
   const auto s = scenarioFrom(trot("simulation:\n  pushes: {force: [0, 60, 0], start: 0.4, duration: 0.2}\n"));
   const ClosedLoopRun run = runClosedLoop(s, quiet(*s), settings(true));

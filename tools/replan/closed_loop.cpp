@@ -36,6 +36,10 @@ int ClosedLoopRun::missedDeadlines() const {
   return static_cast<int>(std::count_if(ticks.begin(), ticks.end(), [](const TickRecord& t) { return t.missed_deadline; }));
 }
 
+int ClosedLoopRun::assembledWindows() const {
+  return static_cast<int>(std::count_if(ticks.begin(), ticks.end(), [](const TickRecord& t) { return t.assembled; }));
+}
+
 int ClosedLoopRun::failedSolves() const {
   return static_cast<int>(std::count_if(ticks.begin(), ticks.end(),
                                         [](const TickRecord& t) { return t.status != SolverStatus::kConverged; }));
@@ -95,6 +99,7 @@ ClosedLoopRun runClosedLoop(std::shared_ptr<const Scenario> scenario, const Solv
     record.iterations = tick.result.iterations;
     record.status = tick.result.status;
     record.warm = tick.warm;
+    record.assembled = !last && tick.assembled;
     record.missed_deadline = !last && tick.setup_seconds + tick.result.seconds > deadline;
     if (last) record.solve_seconds = record.setup_seconds = 0.0, record.iterations = 0;
     if (tick.result.converged()) good = tick;

@@ -27,6 +27,7 @@ struct TickRecord {
   int iterations = 0;
   SolverStatus status = SolverStatus::kError;
   bool warm = false;
+  bool assembled = false;        ///< the window's problem was assembled, not updated
   bool missed_deadline = false;  ///< setup + solve took longer than the deadline
   bool held = false;             ///< the solve failed: the last good plan's input was applied
   BodyState state;               ///< the plant at t_k
@@ -44,6 +45,7 @@ struct ClosedLoopRun {
   double tick_seconds = 0.0;           ///< Δt_mpc
 
   int missedDeadlines() const;
+  int assembledWindows() const;        ///< ticks that assembled their window's problem
   int failedSolves() const;            ///< ticks whose solve did not converge
 };
 

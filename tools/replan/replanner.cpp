@@ -4,8 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
 
-#include "kleg/solvers/solver.h"
+#include "kleg/core/problem/window_update.h"
+
 #include "kleg/solvers/solver_registry.h"
 
 namespace kleg {
@@ -13,10 +15,6 @@ namespace {
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-void copyKnot(const Eigen::VectorXd& from, int from_index, Eigen::VectorXd& to, int to_index) {
-  if (from_index >= 0 && to_index >= 0) to.segment<3>(to_index) = from.segment<3>(from_index);
 }
 
 }  // namespace
@@ -39,30 +37,110 @@ PlantInput WindowSolve::inputOn(int interval) const {
 
 Eigen::Vector3d WindowSolve::comAt(int knot) const { return result.x.segment<3>(problem->layout.comIndex(knot)); }
 
-Eigen::VectorXd shiftedStart(const PlanningProblem& previous, int previous_first, const Eigen::VectorXd& x,
-                             const PlanningProblem& next, int next_first) {
-  const Layout& P = previous.layout;
-  const Layout& L = next.layout;
-  const int shift = next_first - previous_first;
-  Eigen::VectorXd guess = next.problem.initialGuess();
+namespace {
+
+/// Per variable of `next`, the variable of `previous` at the same absolute
+/// time (knot states, and forces and footholds of a leg down in both), or −1.
+std::vector<int> shiftedVariables(const Layout& P, const Layout& L, int shift, int n) {
+  std::vector<int> from(static_cast<std::size_t>(n), -1);
+  const auto link = [&](int to_index, int from_index) {
+    if (to_index < 0 || from_index < 0) return;
+    for (int a = 0; a < 3; ++a) from[static_cast<std::size_t>(to_index + a)] = from_index + a;
+  };
   for (int i = 0; i < L.knot_count; ++i) {
     const int j = i + shift;
     if (j < 0 || j >= P.knot_count) continue;
-    copyKnot(x, P.comIndex(j), guess, L.comIndex(i));
-    copyKnot(x, P.linMomIndex(j), guess, L.linMomIndex(i));
-    if (P.hasAngularMomentum() && L.hasAngularMomentum()) copyKnot(x, P.angMomIndex(j), guess, L.angMomIndex(i));
-    if (P.hasOrientation() && L.hasOrientation()) copyKnot(x, P.orientationIndex(j), guess, L.orientationIndex(i));
+    link(L.comIndex(i), P.comIndex(j));
+    link(L.linMomIndex(i), P.linMomIndex(j));
+    if (P.hasAngularMomentum() && L.hasAngularMomentum()) link(L.angMomIndex(i), P.angMomIndex(j));
+    if (P.hasOrientation() && L.hasOrientation()) link(L.orientationIndex(i), P.orientationIndex(j));
   }
   for (int i = 0; i < L.interval_count; ++i) {
     const int j = i + shift;
     if (j < 0 || j >= P.interval_count) continue;
     for (int leg = 0; leg < L.leg_count; ++leg) {
       if (!L.schedule->inContact(i, leg) || !P.schedule->inContact(j, leg)) continue;
-      copyKnot(x, P.forceIndex(j, leg), guess, L.forceIndex(i, leg));
-      copyKnot(x, P.footholdIndex(j, leg), guess, L.footholdIndex(i, leg));
+      link(L.forceIndex(i, leg), P.forceIndex(j, leg));
+      link(L.footholdIndex(i, leg), P.footholdIndex(j, leg));
     }
   }
+  return from;
+}
+
+/// What a row is, independent of the window: its block's kind (the name
+/// without the phase number), its meaning, leg, absolute interval and knot,
+/// and the variable it concerns (of the previous window).
+using RowKey = std::tuple<std::string, std::string, int, int, int, int>;
+
+std::string kindOf(const std::string& name) {
+  std::string kind;
+  for (char c : name)
+    if (c < '0' || c > '9') kind += c;
+  return kind;
+}
+
+template <typename VariableOf>
+std::vector<RowKey> rowKeys(const Problem& problem, int first, VariableOf&& variable_of) {
+  std::vector<RowKey> keys;
+  keys.reserve(static_cast<std::size_t>(problem.constraintCount()));
+  for (const auto& block : problem.constraintBlocks()) {
+    const std::string kind = kindOf(block->name());
+    for (int r = 0; r < block->rows(); ++r) {
+      const RowMeaning m = block->describeRow(r);
+      keys.emplace_back(kind, m.what, m.leg, m.interval < 0 ? -1 : m.interval + first,
+                        m.knot < 0 ? -1 : m.knot + first, m.variable < 0 ? -1 : variable_of(m.variable));
+    }
+  }
+  return keys;
+}
+
+}  // namespace
+
+Eigen::VectorXd shiftedStart(const PlanningProblem& previous, int previous_first, const Eigen::VectorXd& x,
+                             const PlanningProblem& next, int next_first) {
+  Eigen::VectorXd guess = next.problem.initialGuess();
+  const std::vector<int> from =
+      shiftedVariables(previous.layout, next.layout, next_first - previous_first, next.problem.variableCount());
+  for (std::size_t j = 0; j < from.size(); ++j)
+    if (from[j] >= 0) guess[static_cast<Eigen::Index>(j)] = x[from[j]];
   return guess;
+}
+
+StartPoint shiftedPoint(const PlanningProblem& previous, int previous_first, const SolverResult& result,
+                        const PlanningProblem& next, int next_first, double least_barrier) {
+  const Problem& N = next.problem;
+  const int n = N.variableCount(), m = N.constraintCount();
+  const std::vector<int> from = shiftedVariables(previous.layout, next.layout, next_first - previous_first, n);
+  StartPoint start;
+  start.x = N.initialGuess();
+  for (int j = 0; j < n; ++j)
+    if (from[static_cast<std::size_t>(j)] >= 0) start.x[j] = result.x[from[static_cast<std::size_t>(j)]];
+  if (result.row_multipliers.size() != previous.problem.constraintCount()) return start;
+
+  start.barrier = std::max(result.barrier, least_barrier);
+  start.lower_multipliers = Eigen::VectorXd::Zero(n);
+  start.upper_multipliers = Eigen::VectorXd::Zero(n);
+  const Eigen::VectorXd &lower = N.variableLower(), &upper = N.variableUpper();
+  for (int j = 0; j < n; ++j) {
+    const int f = from[static_cast<std::size_t>(j)];
+    if (std::isfinite(lower[j]))
+      start.lower_multipliers[j] = f >= 0 ? result.lower_multipliers[f]
+                                          : start.barrier / std::max(start.x[j] - lower[j], 1e-8);
+    if (std::isfinite(upper[j]))
+      start.upper_multipliers[j] = f >= 0 ? result.upper_multipliers[f]
+                                          : start.barrier / std::max(upper[j] - start.x[j], 1e-8);
+  }
+  std::map<RowKey, int> previous_rows;
+  const std::vector<RowKey> before = rowKeys(previous.problem, previous_first, [](int v) { return v; });
+  for (std::size_t r = 0; r < before.size(); ++r) previous_rows.emplace(before[r], static_cast<int>(r));
+  const std::vector<RowKey> after =
+      rowKeys(N, next_first, [&](int v) { return from[static_cast<std::size_t>(v)] < 0 ? -2 : from[static_cast<std::size_t>(v)]; });
+  start.row_multipliers = Eigen::VectorXd::Zero(m);
+  for (int r = 0; r < m; ++r) {
+    const auto match = previous_rows.find(after[static_cast<std::size_t>(r)]);
+    if (match != previous_rows.end()) start.row_multipliers[r] = result.row_multipliers[match->second];
+  }
+  return start;
 }
 
 Replanner::Replanner(std::shared_ptr<const Scenario> plan, const ReplanSettings& settings,
@@ -87,18 +165,29 @@ WindowSolve Replanner::solve(int first, const BodyState& state, const std::map<i
   if (plan_->model == Model::rigid_body) window->task.start_state.orientation = state.orientation;
   window->task.stance_feet = stance_feet;
   window->solver.warm_start.clear();
-  auto problem = std::make_shared<PlanningProblem>(assemble(window));
 
   WindowSolve tick;
   tick.first = first;
+  std::shared_ptr<PlanningProblem>& problem = shapes_[windowShape(*window)];
+  if (problem) {
+    updateWindow(*problem, window);
+  } else {
+    problem = std::make_shared<PlanningProblem>(assemble(window));
+    tick.assembled = true;
+  }
+  StartPoint point;
+  point.x = problem->problem.initialGuess();
   if (settings_.warm_start && previous_) {
-    Eigen::VectorXd guess = shiftedStart(*previous_->problem, previous_->first, previous_->result.x, *problem, first);
-    problem->problem.setInitialGuess(guess);
+    const bool duals = settings_.warm_multipliers && solver_->takesMultipliers();
+    point = shiftedPoint(*previous_->problem, previous_->first, previous_->result, *problem, first,
+                         settings_.warm_barrier);
+    if (!duals) point = StartPoint{point.x, {}, {}, {}, 0.0};
     tick.warm = true;
+    tick.warm_multipliers = point.hasMultipliers();
   }
   tick.problem = problem;
   tick.setup_seconds = secondsSince(start);
-  tick.result = solver_->solve(problem->problem, options_);
+  tick.result = solver_->solveFrom(problem->problem, options_, point);
   if (tick.result.usable()) previous_ = tick;
   return tick;
 }

@@ -2,7 +2,10 @@
 /// Receding-horizon replanning: the plan of a scenario re-solved over the
 /// window [t_k, min(t_k + H, T)] from a measured state and the feet that are
 /// down, with the references of the whole plan at absolute time, each solve
-/// started from the previous solution shifted to the new window.
+/// started from the previous solution shifted to the new window: x and,
+/// for the solvers that take them, the multipliers. A window's problem is
+/// assembled once per shape (core/problem/window_update.h) and updated in
+/// place for every later window of that shape.
 
 #include <Eigen/Core>
 #include <map>
@@ -15,23 +18,30 @@
 #include "kleg/core/scenario/scenario.h"
 #include "kleg/core/solve/solver_options.h"
 #include "kleg/core/solve/solver_result.h"
+#include "kleg/solvers/solver.h"
 #include "kleg/tools/replan/plant.h"
 
 namespace kleg {
 
-class Solver;
-
 struct ReplanSettings {
   double horizon = 0.6;     ///< H [s]; the window is cut to whole intervals
   bool warm_start = true;   ///< start from the previous solution, shifted
+  bool warm_multipliers = true;  ///< with its multipliers, where the solver takes them
+  /// The least barrier μ a warm start resumes at (interior point solvers):
+  /// the new end of the window is a guess, not a solution.
+  double warm_barrier = 1e-4;
 };
 
 /// One solve of the window starting at interval `first` of the whole plan.
 struct WindowSolve {
   int first = 0;                ///< t_k / Δt
   SolverResult result;
-  double setup_seconds = 0.0;   ///< window scenario, assembly and the shifted start
+  double setup_seconds = 0.0;   ///< the window's data, its problem (assembled or updated) and the shifted start
+  bool assembled = false;       ///< the first window of its shape: its problem was assembled
   bool warm = false;            ///< started from a previous solution
+  bool warm_multipliers = false;  ///< with its multipliers
+  /// The problem of the window's shape: later windows of that shape update
+  /// its data, its layout stays.
   std::shared_ptr<const PlanningProblem> problem;
 
   /// The contact set, forces and footholds the solution applies on its
@@ -57,6 +67,8 @@ class Replanner {
 
   const Scenario& plan() const { return *plan_; }
   int windowIntervals() const { return window_intervals_; }
+  /// The window shapes met so far, each assembled once.
+  int shapeCount() const { return static_cast<int>(shapes_.size()); }
 
  private:
   std::shared_ptr<const Scenario> plan_;
@@ -65,6 +77,7 @@ class Replanner {
   std::unique_ptr<Solver> solver_;
   int window_intervals_ = 0;
   std::optional<WindowSolve> previous_;
+  std::map<std::string, std::shared_ptr<PlanningProblem>> shapes_;
 };
 
 /// The guess for `next` from a solution of `previous`, which starts
@@ -73,5 +86,14 @@ class Replanner {
 /// previous window does not reach keeps the guess already in `next`.
 Eigen::VectorXd shiftedStart(const PlanningProblem& previous, int previous_first, const Eigen::VectorXd& x,
                              const PlanningProblem& next, int next_first);
+
+/// The start for `next` from a result of `previous` as shiftedStart places
+/// it, with the multipliers moved the same way: a row takes the multiplier
+/// of the row of the same block kind, meaning, leg and absolute interval
+/// or knot (or variable), a bound that of the same variable; the rest
+/// starts at 0 for the rows and on the central path z = μ / slack for the
+/// bounds, with μ = max(result.barrier, `least_barrier`).
+StartPoint shiftedPoint(const PlanningProblem& previous, int previous_first, const SolverResult& result,
+                        const PlanningProblem& next, int next_first, double least_barrier);
 
 }  // namespace kleg
