@@ -907,5 +907,75 @@ class TrajectoryCsv(unittest.TestCase):
                 self.assertTrue(np.allclose(feet[n], doc["foot"][-1][leg]))
 
 
+class MpcFigures(PlotTestCase):
+    """The figures of kleg mpc from mpc.csv and mpc.json."""
+
+    def write_run(self, ticks=50):
+        t = np.arange(ticks) * 0.02
+        planned = np.stack([0.02 * np.arange(ticks), np.zeros(ticks), np.full(ticks, 0.45)], axis=1)
+        closed = planned + np.stack([np.zeros(ticks), 0.001 * np.arange(ticks), np.zeros(ticks)], axis=1)
+        open_loop = planned + np.stack([np.zeros(ticks), 0.01 * np.arange(ticks), np.zeros(ticks)], axis=1)
+        push = np.where((t >= 0.4) & (t < 0.6), 150.0, 0.0)
+        folder = os.path.join(self.tmp, "run")
+        os.makedirs(folder)
+        header = ["time", "solve_seconds", "setup_seconds", "iterations", "status",
+                  "com_x", "com_y", "com_z", "planned_com_x", "planned_com_y", "planned_com_z",
+                  "open_loop_com_x", "open_loop_com_y", "open_loop_com_z", "push_x", "push_y", "push_z"]
+        with open(os.path.join(folder, "mpc.csv"), "w", encoding="utf-8") as f:
+            f.write(",".join(header) + "\n")
+            for k in range(ticks):
+                values = [t[k], 0.001 + 1e-5 * k, 2e-4, 4, "converged", *closed[k], *planned[k],
+                          *open_loop[k], 0.0, push[k], 0.0]
+                f.write(",".join(str(v) for v in values) + "\n")
+        summary = {"scenario": "test", "solver": "kleg-ipm", "horizon": 0.6, "rate": 50.0,
+                   "tick_seconds": 0.02, "solve_seconds": {"median": 0.00125, "p99": 0.0015},
+                   "final_position_error": 0.049, "open_loop": {"final_position_error": 0.49}}
+        write_json(folder, "mpc.json", summary)
+        return folder, t, planned, closed, open_loop
+
+    def test_the_figures_are_written(self):
+        folder, *_ = self.write_run()
+        out = os.path.join(self.tmp, "fig")
+        result = run_script("mpc", folder, "--out", out)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertEqual(result.stdout.split(), [os.path.join(out, "mpc_tracking.png"),
+                                                 os.path.join(out, "mpc_top_view.png")])
+        for name in ("mpc_tracking.png", "mpc_top_view.png"):
+            self.assertGoodPng(os.path.join(out, name))
+
+    def test_the_artists_show_the_run(self):
+        folder, t, planned, closed, open_loop = self.write_run()
+        columns, summary = kp.load_mpc(folder)
+        capture = Capture()
+        kp.figure_mpc_tracking(columns, summary, capture)
+        kp.figure_mpc_top_view(columns, summary, capture)
+        error_ax, time_ax = capture.figures["mpc_tracking.png"].axes
+        error = error_ax.get_lines()[0]
+        np.testing.assert_allclose(error.get_xdata(), t)
+        np.testing.assert_allclose(error.get_ydata(), 100.0 * np.linalg.norm(closed - planned, axis=1))
+        self.assertEqual(len(error_ax.patches), 1)  # the push, shaded once
+        deadline = [line for line in time_ax.get_lines() if line.get_label().startswith("deadline")]
+        self.assertEqual(len(deadline), 1)
+        np.testing.assert_allclose(deadline[0].get_ydata(), [20.0, 20.0])
+        np.testing.assert_allclose(time_ax.get_lines()[0].get_ydata(), 1e3 * columns["solve_seconds"])
+        top = capture.figures["mpc_top_view.png"].axes[0]
+        lines = {line.get_label().split(" (")[0]: line for line in top.get_lines()}
+        for label, path in (("first plan", planned), ("open-loop replay", open_loop), ("closed loop", closed)):
+            np.testing.assert_allclose(lines[label].get_xdata(), path[:, 0])
+            np.testing.assert_allclose(lines[label].get_ydata(), path[:, 1])
+        self.assertIn("0.49 m off", lines["open-loop replay"].get_label())
+
+    def test_a_missing_column_is_refused(self):
+        folder, *_ = self.write_run()
+        path = os.path.join(folder, "mpc.csv")
+        with open(path, encoding="utf-8") as f:
+            text = f.read().replace("open_loop_com_x", "something_else", 1)
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(text)
+        result = run_script("mpc", folder, "--out", os.path.join(self.tmp, "fig"))
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("open_loop_com_x", result.stderr)
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -14,3 +14,11 @@ target_compile_definitions(kleg_bench_models PRIVATE KLEG_EXAMPLES_DIR="${PROJEC
                                                      KLEG_JUMP_PLUGIN="$<TARGET_FILE:kleg_jump_phase>")
 add_dependencies(kleg_bench_models kleg_jump_phase)
 add_custom_target(bench_models COMMAND kleg_bench_models DEPENDS kleg_bench_models USES_TERMINAL)
+
+# The closed loop of quadruped_mpc per solver: warm with multipliers, warm
+# with x only, and cold.
+add_executable(kleg_bench_mpc bench_mpc.cpp)
+set_target_properties(kleg_bench_mpc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_link_libraries(kleg_bench_mpc PRIVATE kleg_phases kleg_replan)
+target_compile_definitions(kleg_bench_mpc PRIVATE KLEG_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+add_custom_target(bench_mpc COMMAND kleg_bench_mpc DEPENDS kleg_bench_mpc USES_TERMINAL)

@@ -42,6 +42,7 @@ struct MpcArguments {
   double rate = 0.0;    ///< ticks per second; 0: one per gait.dt
   std::string out = "kleg_mpc";
   bool quiet = false;
+  bool plots = true;    ///< mpc_tracking.png and mpc_top_view.png
 };
 
 /// The 3D viewer page of one or more solutions (tools/viewer).

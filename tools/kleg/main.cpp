@@ -159,6 +159,7 @@ int main(int argc, char** argv) {
       ->type_name("HZ");
   mpc_command->add_option("--out", mpc.out, "output folder (default: " + mpc.out + ")")->type_name("DIR");
   mpc_command->add_flag("--quiet", mpc.quiet, "no per-tick progress");
+  mpc_command->add_flag_callback("--no-plots", [&mpc] { mpc.plots = false; }, "skip the figures");
 
   ScenarioArguments check;
   CLI::App* check_command = app.add_subcommand("check", "validate a scenario and report the problem size");

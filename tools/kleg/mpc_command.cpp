@@ -29,20 +29,22 @@ void vectorColumns(std::ostringstream& csv, const Eigen::Vector3d& v) {
 std::string csvText(const Scenario& s, const ClosedLoopRun& run) {
   std::ostringstream csv;
   csv.precision(17);
-  csv << "time,solve_seconds,setup_seconds,iterations,status,warm,missed_deadline,held,"
+  csv << "time,solve_seconds,setup_seconds,iterations,status,warm,assembled,missed_deadline,held,"
          "com_x,com_y,com_z,lin_mom_x,lin_mom_y,lin_mom_z,ang_mom_x,ang_mom_y,ang_mom_z,"
-         "roll,pitch,yaw,planned_com_x,planned_com_y,planned_com_z";
+         "roll,pitch,yaw,planned_com_x,planned_com_y,planned_com_z,open_loop_com_x,open_loop_com_y,open_loop_com_z";
   for (const Leg& leg : s.robot.legs)
     for (const char* column : {"contact", "fx", "fy", "fz", "sx", "sy", "sz"}) csv << ',' << leg.name << '_' << column;
   csv << ",external_x,external_y,external_z,push_x,push_y,push_z\n";
-  for (const TickRecord& t : run.ticks) {
+  for (std::size_t k = 0; k < run.ticks.size(); ++k) {
+    const TickRecord& t = run.ticks[k];
     csv << t.time << ',' << t.solve_seconds << ',' << t.setup_seconds << ',' << t.iterations << ','
-        << statusName(t.status) << ',' << t.warm << ',' << t.missed_deadline << ',' << t.held;
+        << statusName(t.status) << ',' << t.warm << ',' << t.assembled << ',' << t.missed_deadline << ',' << t.held;
     vectorColumns(csv, t.state.com);
     vectorColumns(csv, t.state.lin_mom);
     vectorColumns(csv, t.state.ang_mom);
     vectorColumns(csv, t.state.orientation);
     vectorColumns(csv, t.planned_com);
+    vectorColumns(csv, k < run.open_loop.size() ? run.open_loop[k].com : run.open_loop.back().com);
     for (std::size_t leg = 0; leg < t.input.contact.size(); ++leg) {
       csv << ',' << t.input.contact[leg];
       vectorColumns(csv, t.input.force[leg]);
@@ -92,8 +94,9 @@ int runMpc(const MpcArguments& arguments) {
   const ClosedLoopRun run = runClosedLoop(scenario, options, settings, [&](const TickRecord& t, int count) {
     const int k = static_cast<int>(std::lround(t.time / (tick_intervals * dt)));
     if (arguments.quiet || (k % every != 0 && k + 1 != count)) return;
-    std::printf("  t %6.2f s  tick %4d/%d  solve %6.2f ms  %2d it  %-10s |c - c_plan| %.3f m\n", t.time, k + 1, count,
-                1e3 * t.solve_seconds, t.iterations, statusName(t.status), (t.state.com - t.planned_com).norm());
+    std::printf("  t %6.2f s  tick %4d/%d  setup %5.2f ms  solve %6.2f ms  %2d it  %-10s |c - c_plan| %.3f m\n",
+                t.time, k + 1, count, 1e3 * t.setup_seconds, 1e3 * t.solve_seconds, t.iterations,
+                statusName(t.status), (t.state.com - t.planned_com).norm());
     std::fflush(stdout);
   });
   if (!run.first_plan.usable()) {
@@ -134,6 +137,7 @@ int runMpc(const MpcArguments& arguments) {
   summary["solve_seconds"] = {{"median", quantile(solve, 0.5)}, {"p99", quantile(solve, 0.99)},
                               {"max", quantile(solve, 1.0)}};
   summary["setup_seconds"] = {{"median", quantile(setup, 0.5)}, {"p99", quantile(setup, 0.99)}};
+  summary["assembled_windows"] = run.assembledWindows();
   summary["achieved_rate"] = busy > 0.0 ? static_cast<double>(solve.size()) / busy : 0.0;
   summary["mean_warm_iterations"] = warm_ticks ? static_cast<double>(warm_iterations) / warm_ticks : 0.0;
   summary["missed_deadlines"] = missed;
@@ -146,8 +150,11 @@ int runMpc(const MpcArguments& arguments) {
   OutputFolder folder(arguments.out);
   folder.write("mpc.csv", csvText(s, run));
   folder.write("mpc.json", summary.dump(2) + "\n");
-  std::printf("\nsolve median %.2f ms, p99 %.2f ms (setup median %.2f ms); %d missed deadlines, %d failed solves\n",
-              1e3 * quantile(solve, 0.5), 1e3 * quantile(solve, 0.99), 1e3 * quantile(setup, 0.5), missed, failed);
+  if (arguments.plots) drawFigures(folder, {"mpc", folder.staging()}, Deadline());
+  std::printf("\nsolve median %.2f ms, p99 %.2f ms; setup median %.2f ms, p99 %.2f ms (%d windows assembled, the "
+              "rest updated); %d missed deadlines, %d failed solves\n",
+              1e3 * quantile(solve, 0.5), 1e3 * quantile(solve, 0.99), 1e3 * quantile(setup, 0.5),
+              1e3 * quantile(setup, 0.99), run.assembledWindows(), missed, failed);
   std::printf("final position error: closed loop %.3f m, open-loop replay %.3f m (largest drift %.3f m)\n",
               final_error, open_error, open_drift);
   for (const auto& path : folder.commit()) std::printf("wrote %s\n", path.c_str());

@@ -7,6 +7,7 @@ Usage
     kleg_plot.py --layout LAYOUT.json --out DIR
     kleg_plot.py SOLUTION.json --layout LAYOUT.json --out DIR     (both at once)
     kleg_plot.py models --out DIR --labels A,B,... SOL_A.json SOL_B.json ...
+    kleg_plot.py mpc --out DIR MPC_FOLDER        (mpc.csv and mpc.json of kleg mpc)
     --jobs J draws J figures at a time in forked processes (default: the CPUs,
     at most 4; --jobs 1 draws everything in this process).
     --only NAME,... draws only the figures of these names (the file stems:
@@ -33,6 +34,11 @@ Figures written to DIR (PNG, 1200 x 800 px):
                     --no-animation or when Pillow is missing)
     models.png      (models form) CoM, momenta and objective terms of one
                     scenario under several models
+    mpc_tracking.png (mpc form) per tick of the closed loop: the distance of
+                    the CoM from the first plan's, and the solve and setup
+                    time against the tick's deadline
+    mpc_top_view.png (mpc form) top view of the first plan, its open-loop
+                    replay and the closed loop under the same push
     layout.png      variable blocks, constraint blocks and the Jacobian
                     sparsity pattern (layout mode)
 
@@ -67,6 +73,7 @@ The paths written are printed one per line.
 """
 
 import argparse
+import csv
 import contextlib
 import json
 import math
@@ -1659,11 +1666,124 @@ def main_models(argv):
         print(path)
     return 0
 
+# ---- mpc ---------------------------------------------------------------------
+
+def load_mpc(folder):
+    """The columns of mpc.csv (as float arrays, status as strings) and mpc.json."""
+    csv_path, json_path = os.path.join(folder, "mpc.csv"), os.path.join(folder, "mpc.json")
+    try:
+        with open(csv_path, newline="", encoding="utf-8") as f:
+            rows = list(csv.DictReader(f))
+    except OSError as e:
+        raise InputError(csv_path, None, f"cannot read: {e.strerror}") from None
+    summary = load_json(json_path)
+    needed = ("time", "solve_seconds", "setup_seconds", "com_x", "com_y", "com_z",
+              "planned_com_x", "planned_com_y", "open_loop_com_x", "open_loop_com_y",
+              "push_x", "push_y")
+    if not rows:
+        raise InputError(csv_path, None, "no ticks")
+    for key in needed:
+        if key not in rows[0]:
+            raise InputError(csv_path, key, "no such column")
+    columns = {}
+    for key in rows[0]:
+        try:
+            columns[key] = np.array([float(r[key]) for r in rows])
+        except ValueError:
+            columns[key] = [r[key] for r in rows]
+    return columns, summary
+
+
+def figure_mpc_tracking(columns, summary, writer):
+    """mpc_tracking.png: tracking error and solve time per tick."""
+    fig = new_figure()
+    err_ax, time_ax = fig.subplots(2, 1, sharex=True, gridspec_kw=margins(hspace=0.25, top=0.9))
+    t = columns["time"]
+    error = np.hypot(np.hypot(columns["com_x"] - columns["planned_com_x"],
+                              columns["com_y"] - columns["planned_com_y"]),
+                     columns["com_z"] - columns["planned_com_z"])
+    err_ax.plot(t, 100.0 * error, color="C0", label="closed loop |c - c_plan|")
+    pushed = np.hypot(columns["push_x"], columns["push_y"]) > 0.0
+    for n, (first, last) in enumerate(runs(pushed)):
+        err_ax.axvspan(t[first], t[last] + summary.get("tick_seconds", 0.0), color="C3",
+                       alpha=0.15, label="push" if n == 0 else None)
+    err_ax.set_ylabel("tracking error [cm]")
+    err_ax.legend(loc="upper right")
+    err_ax.grid(True, alpha=0.3)
+    time_ax.plot(t, 1e3 * columns["solve_seconds"], color="C1", label="solve")
+    time_ax.plot(t, 1e3 * columns["setup_seconds"], color="C2", label="setup")
+    deadline = 1e3 * summary.get("tick_seconds", 0.0)
+    if deadline > 0.0:
+        time_ax.axhline(deadline, color="k", linestyle="--", label=f"deadline {deadline:.0f} ms")
+    time_ax.set_xlabel("t [s]")
+    time_ax.set_ylabel("per tick [ms]")
+    time_ax.set_title(f"{summary.get('solver', '')}: solve median "
+                      f"{1e3 * summary['solve_seconds']['median']:.2f} ms, "
+                      f"p99 {1e3 * summary['solve_seconds']['p99']:.2f} ms")
+    time_ax.legend(loc="upper right")
+    time_ax.grid(True, alpha=0.3)
+    fig.suptitle(f"{summary.get('scenario', '')}: closed loop at {summary.get('rate', 0):.4g} Hz, "
+                 f"window {summary.get('horizon', 0):.3g} s")
+    writer.save(fig, "mpc_tracking.png")
+
+
+def figure_mpc_top_view(columns, summary, writer):
+    """mpc_top_view.png: the first plan, its open-loop replay and the closed loop."""
+    fig = new_figure()
+    ax = fig.subplots(1, 1, gridspec_kw=margins())
+    ax.plot(columns["planned_com_x"], columns["planned_com_y"], color="k", linestyle="--",
+            label="first plan")
+    ax.plot(columns["open_loop_com_x"], columns["open_loop_com_y"], color="C3",
+            label=f"open-loop replay (ends {summary['open_loop']['final_position_error']:.2f} m off)")
+    ax.plot(columns["com_x"], columns["com_y"], color="C0",
+            label=f"closed loop (ends {summary['final_position_error']:.3f} m off)")
+    pushed = np.hypot(columns["push_x"], columns["push_y"]) > 0.0
+    if pushed.any():
+        i = int(np.argmax(pushed))
+        scale = 0.3 / max(1e-9, np.hypot(columns["push_x"][i], columns["push_y"][i]))
+        ax.annotate("", xy=(columns["com_x"][i] + scale * columns["push_x"][i],
+                            columns["com_y"][i] + scale * columns["push_y"][i]),
+                    xytext=(columns["com_x"][i], columns["com_y"][i]),
+                    arrowprops={"arrowstyle": "->", "color": "C3", "lw": 2})
+        ax.plot([], [], color="C3", marker=r"$\rightarrow$", linestyle="none", label="push")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best")
+    ax.set_title(f"{summary.get('scenario', '')}: top view of the CoM under the same push")
+    writer.save(fig, "mpc_top_view.png")
+
+
+def main_mpc(argv):
+    parser = argparse.ArgumentParser(
+        prog="kleg_plot.py mpc",
+        description="mpc_tracking.png and mpc_top_view.png from the folder of kleg mpc.")
+    parser.add_argument("folder", metavar="MPC_FOLDER", help="holds mpc.csv and mpc.json")
+    parser.add_argument("--out", required=True, help="folder for the figures")
+    args = parser.parse_args(argv)
+    failed = prepare_out(args.out)
+    if failed is not None:
+        return failed
+    try:
+        columns, summary = load_mpc(args.folder)
+    except InputError as e:
+        print(e, file=sys.stderr)
+        return EXIT_BAD_INPUT
+    writer = Writer(args.out)
+    figure_mpc_tracking(columns, summary, writer)
+    figure_mpc_top_view(columns, summary, writer)
+    for path in writer.written:
+        print(path)
+    return 0
+
 
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     if argv[:1] == ["models"]:
         return main_models(argv[1:])
+    if argv[:1] == ["mpc"]:
+        return main_mpc(argv[1:])
     args = parse_args(argv)
     try:
         solution = layout = terrain = None

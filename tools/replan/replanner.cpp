@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
-#include <tuple>
 
 #include "kleg/core/problem/window_update.h"
 
@@ -67,34 +66,23 @@ std::vector<int> shiftedVariables(const Layout& P, const Layout& L, int shift, i
   return from;
 }
 
-/// What a row is, independent of the window: its block's kind (the name
-/// without the phase number), its meaning, leg, absolute interval and knot,
-/// and the variable it concerns (of the previous window).
-using RowKey = std::tuple<std::string, std::string, int, int, int, int>;
+}  // namespace
 
-std::string kindOf(const std::string& name) {
-  std::string kind;
-  for (char c : name)
-    if (c < '0' || c > '9') kind += c;
-  return kind;
-}
-
-template <typename VariableOf>
-std::vector<RowKey> rowKeys(const Problem& problem, int first, VariableOf&& variable_of) {
-  std::vector<RowKey> keys;
-  keys.reserve(static_cast<std::size_t>(problem.constraintCount()));
+std::vector<RowTag> rowTags(const Problem& problem, std::map<std::string, int>& names) {
+  std::vector<RowTag> tags;
+  tags.reserve(static_cast<std::size_t>(problem.constraintCount()));
   for (const auto& block : problem.constraintBlocks()) {
-    const std::string kind = kindOf(block->name());
+    std::string kind;
+    for (char c : block->name())
+      if (c < '0' || c > '9') kind += c;
     for (int r = 0; r < block->rows(); ++r) {
       const RowMeaning m = block->describeRow(r);
-      keys.emplace_back(kind, m.what, m.leg, m.interval < 0 ? -1 : m.interval + first,
-                        m.knot < 0 ? -1 : m.knot + first, m.variable < 0 ? -1 : variable_of(m.variable));
+      const int name = names.emplace(kind + '\n' + m.what, static_cast<int>(names.size())).first->second;
+      tags.push_back({name, m.leg, m.interval, m.knot, m.variable});
     }
   }
-  return keys;
+  return tags;
 }
-
-}  // namespace
 
 Eigen::VectorXd shiftedStart(const PlanningProblem& previous, int previous_first, const Eigen::VectorXd& x,
                              const PlanningProblem& next, int next_first) {
@@ -107,7 +95,8 @@ Eigen::VectorXd shiftedStart(const PlanningProblem& previous, int previous_first
 }
 
 StartPoint shiftedPoint(const PlanningProblem& previous, int previous_first, const SolverResult& result,
-                        const PlanningProblem& next, int next_first, double least_barrier) {
+                        const std::vector<RowTag>& previous_rows, const PlanningProblem& next, int next_first,
+                        const std::vector<RowTag>& next_rows, double least_barrier) {
   const Problem& N = next.problem;
   const int n = N.variableCount(), m = N.constraintCount();
   const std::vector<int> from = shiftedVariables(previous.layout, next.layout, next_first - previous_first, n);
@@ -130,15 +119,25 @@ StartPoint shiftedPoint(const PlanningProblem& previous, int previous_first, con
       start.upper_multipliers[j] = f >= 0 ? result.upper_multipliers[f]
                                           : start.barrier / std::max(upper[j] - start.x[j], 1e-8);
   }
-  std::map<RowKey, int> previous_rows;
-  const std::vector<RowKey> before = rowKeys(previous.problem, previous_first, [](int v) { return v; });
-  for (std::size_t r = 0; r < before.size(); ++r) previous_rows.emplace(before[r], static_cast<int>(r));
-  const std::vector<RowKey> after =
-      rowKeys(N, next_first, [&](int v) { return from[static_cast<std::size_t>(v)] < 0 ? -2 : from[static_cast<std::size_t>(v)]; });
+  // A row's tag at absolute time, its variable that of the previous window.
+  const auto absolute = [](RowTag tag, int first, int variable) {
+    if (tag[2] >= 0) tag[2] += first;
+    if (tag[3] >= 0) tag[3] += first;
+    tag[4] = variable;
+    return tag;
+  };
+  std::map<RowTag, int> rows;
+  for (std::size_t r = 0; r < previous_rows.size(); ++r) {
+    const RowTag& tag = previous_rows[r];
+    rows.emplace(absolute(tag, previous_first, tag[4]), static_cast<int>(r));
+  }
   start.row_multipliers = Eigen::VectorXd::Zero(m);
   for (int r = 0; r < m; ++r) {
-    const auto match = previous_rows.find(after[static_cast<std::size_t>(r)]);
-    if (match != previous_rows.end()) start.row_multipliers[r] = result.row_multipliers[match->second];
+    const RowTag& tag = next_rows[static_cast<std::size_t>(r)];
+    const int variable = tag[4] < 0 ? -1 : from[static_cast<std::size_t>(tag[4])];
+    if (tag[4] >= 0 && variable < 0) continue;  // a variable the previous window does not have
+    const auto match = rows.find(absolute(tag, next_first, variable));
+    if (match != rows.end()) start.row_multipliers[r] = result.row_multipliers[match->second];
   }
   return start;
 }
@@ -152,6 +151,12 @@ Replanner::Replanner(std::shared_ptr<const Scenario> plan, const ReplanSettings&
 }
 
 Replanner::~Replanner() = default;
+
+const std::vector<RowTag>& Replanner::tagsOf(const PlanningProblem& problem) {
+  std::vector<RowTag>& tags = row_tags_[&problem];
+  if (tags.empty()) tags = rowTags(problem.problem, row_names_);
+  return tags;
+}
 
 WindowSolve Replanner::solve(int first, const BodyState& state, const std::map<int, Eigen::Vector3d>& stance_feet) {
   const auto start = std::chrono::steady_clock::now();
@@ -178,10 +183,11 @@ WindowSolve Replanner::solve(int first, const BodyState& state, const std::map<i
   StartPoint point;
   point.x = problem->problem.initialGuess();
   if (settings_.warm_start && previous_) {
-    const bool duals = settings_.warm_multipliers && solver_->takesMultipliers();
-    point = shiftedPoint(*previous_->problem, previous_->first, previous_->result, *problem, first,
-                         settings_.warm_barrier);
-    if (!duals) point = StartPoint{point.x, {}, {}, {}, 0.0};
+    if (settings_.warm_multipliers && solver_->takesMultipliers())
+      point = shiftedPoint(*previous_->problem, previous_->first, previous_->result, tagsOf(*previous_->problem),
+                           *problem, first, tagsOf(*problem), settings_.warm_barrier);
+    else
+      point.x = shiftedStart(*previous_->problem, previous_->first, previous_->result.x, *problem, first);
     tick.warm = true;
     tick.warm_multipliers = point.hasMultipliers();
   }

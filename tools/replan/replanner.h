@@ -8,6 +8,7 @@
 /// place for every later window of that shape.
 
 #include <Eigen/Core>
+#include <array>
 #include <map>
 #include <memory>
 #include <optional>
@@ -51,6 +52,12 @@ struct WindowSolve {
   Eigen::Vector3d comAt(int knot) const;
 };
 
+/// What a row of a window's problem is wherever the window starts: its
+/// block's kind (the name without the phase number) and meaning as a number
+/// from `names`, its leg, interval, knot and variable (−1 where none), the
+/// last three counted in the window. Made once per problem.
+using RowTag = std::array<int, 5>;
+
 class Replanner {
  public:
   /// `plan` is the whole scenario (its terrain pass off); `options` how each
@@ -78,6 +85,9 @@ class Replanner {
   int window_intervals_ = 0;
   std::optional<WindowSolve> previous_;
   std::map<std::string, std::shared_ptr<PlanningProblem>> shapes_;
+  std::map<const PlanningProblem*, std::vector<RowTag>> row_tags_;  ///< per shape's problem
+  std::map<std::string, int> row_names_;
+  const std::vector<RowTag>& tagsOf(const PlanningProblem& problem);
 };
 
 /// The guess for `next` from a solution of `previous`, which starts
@@ -93,7 +103,10 @@ Eigen::VectorXd shiftedStart(const PlanningProblem& previous, int previous_first
 /// or knot (or variable), a bound that of the same variable; the rest
 /// starts at 0 for the rows and on the central path z = μ / slack for the
 /// bounds, with μ = max(result.barrier, `least_barrier`).
+std::vector<RowTag> rowTags(const Problem& problem, std::map<std::string, int>& names);
+
 StartPoint shiftedPoint(const PlanningProblem& previous, int previous_first, const SolverResult& result,
-                        const PlanningProblem& next, int next_first, double least_barrier);
+                        const std::vector<RowTag>& previous_rows, const PlanningProblem& next, int next_first,
+                        const std::vector<RowTag>& next_rows, double least_barrier);
 
 }  // namespace kleg

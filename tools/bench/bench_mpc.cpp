@@ -1,0 +1,95 @@
+/// The closed loop of examples/quadruped_mpc.yaml (a 2 m trot shoved
+/// sideways by 150 N) replanned every 0.02 s over a 0.6 s window (30
+/// intervals), per solver and per start of each window: from the previous
+/// solution shifted with its multipliers, with x only (the baseline), and
+/// cold from the plain guess. Per row: median and p99 per-tick solve time,
+/// median setup (the window's data, its problem updated or assembled, the
+/// shifted start), mean iterations, the rate the solves would hold, the
+/// ticks over the 0.02 s deadline, and the final position error.
+///
+///   kleg_bench_mpc [SCENARIO] [--solvers a,b]
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "kleg/phases/scenario_loader.h"
+#include "kleg/solvers/solver_registry.h"
+#include "kleg/tools/replan/closed_loop.h"
+
+namespace {
+
+using namespace kleg;
+
+double quantile(std::vector<double> values, double q) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size())));
+  return values[std::min(values.size() - 1, rank == 0 ? 0 : rank - 1)];
+}
+
+struct Mode {
+  const char* name;
+  bool warm, multipliers;
+};
+
+void row(const std::shared_ptr<const Scenario>& scenario, const std::string& solver, const Mode& mode) {
+  SolverOptions options = scenario->solver;
+  options.name = solver;
+  options.verbose = false;
+  ClosedLoopSettings settings;
+  settings.replan.horizon = 0.6;
+  settings.replan.warm_start = mode.warm;
+  settings.replan.warm_multipliers = mode.multipliers;
+  settings.tick_intervals = 1;
+  const ClosedLoopRun run = runClosedLoop(scenario, options, settings);
+  if (!run.first_plan.usable()) {
+    std::printf("| %-9s | %-11s | the first plan failed: %s\n", solver.c_str(), mode.name, run.first_plan.brief().c_str());
+    return;
+  }
+  std::vector<double> solve, setup;
+  double iterations = 0.0, busy = 0.0;
+  for (const TickRecord& t : run.ticks) {
+    if (t.held && t.iterations == 0) continue;  // the last interval runs on the plan before it
+    solve.push_back(t.solve_seconds);
+    setup.push_back(t.setup_seconds);
+    iterations += t.iterations;
+    busy += t.solve_seconds + t.setup_seconds;
+  }
+  const double error = (run.final_state.com.head<2>() - scenario->task.goal).norm();
+  std::printf("| %-9s | %-11s | %8.2f | %8.2f | %8.3f | %5.2f | %7.0f | %4d/%-4zu | %5d | %7.4f |\n", solver.c_str(),
+              mode.name, 1e3 * quantile(solve, 0.5), 1e3 * quantile(solve, 0.99), 1e3 * quantile(setup, 0.5),
+              solve.empty() ? 0.0 : iterations / static_cast<double>(solve.size()),
+              busy > 0.0 ? static_cast<double>(solve.size()) / busy : 0.0, run.missedDeadlines(), run.ticks.size(),
+              run.failedSolves(), error);
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string file = std::string(KLEG_EXAMPLES_DIR) + "/quadruped_mpc.yaml";
+  std::vector<std::string> solvers = {"kleg-ipm", "ipopt"};
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    if (arg == "--solvers" && a + 1 < argc) {
+      solvers.clear();
+      std::stringstream list(argv[++a]);
+      for (std::string name; std::getline(list, name, ',');) solvers.push_back(name);
+    } else {
+      file = arg;
+    }
+  }
+  const auto scenario = std::make_shared<const Scenario>(loadScenarioFile(file));
+  std::printf("%s: window 0.6 s (%d intervals of %.3g s), a tick per interval, deadline %.3g s\n\n", file.c_str(),
+              static_cast<int>(std::lround(0.6 / scenario->gait.dt)), scenario->gait.dt, scenario->gait.dt);
+  std::printf("| solver    | start       | median ms | p99 ms | setup ms | iter. | rate Hz | missed    | fails | final m |\n");
+  std::printf("|-----------|-------------|----------:|-------:|---------:|------:|--------:|----------:|------:|--------:|\n");
+  const Mode modes[] = {{"multipliers", true, true}, {"x only", true, false}, {"cold", false, false}};
+  for (const std::string& solver : solvers)
+    for (const Mode& mode : modes) row(scenario, solver, mode);
+  return 0;
+}
