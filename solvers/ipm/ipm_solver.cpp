@@ -27,6 +27,25 @@ SolverResult IpmSolver::solveFrom(const Problem& problem, const SolverOptions& o
   return finishSolve(name(), problem, options, stopwatch, failure, method.run(start, end));
 }
 
+namespace {
+
+SolverResult withMultipliers(SolverResult result, PrimalDualPoint& end, const Problem& problem) {
+  if (end.x.size() == problem.variableCount()) {
+    result.row_multipliers = std::move(end.row_multipliers);
+    result.lower_multipliers = std::move(end.lower_multipliers);
+    result.upper_multipliers = std::move(end.upper_multipliers);
+    result.barrier = end.barrier;
+  }
+  return result;
+}
+
+}  // namespace
+
+SolverResult IpmSolver::solve(const Problem& problem, const SolverOptions& options) const {
+  PrimalDualPoint end;
+  return withMultipliers(solveFrom(problem, options, nullptr, &end), end, problem);
+}
+
 SolverResult IpmSolver::solveFrom(const Problem& problem, const SolverOptions& options, const StartPoint& start) const {
   if (const std::string mismatch = startMismatch(problem, start); !mismatch.empty())
     return refuseSolve(name(), problem, options, Stopwatch{}, "kleg-ipm: " + mismatch);
@@ -51,14 +70,7 @@ SolverResult IpmSolver::solveFrom(const Problem& problem, const SolverOptions& o
     }
   }
   PrimalDualPoint end;
-  SolverResult result = solveFrom(problem, options, &point, &end);
-  if (end.x.size() == problem.variableCount()) {
-    result.row_multipliers = std::move(end.row_multipliers);
-    result.lower_multipliers = std::move(end.lower_multipliers);
-    result.upper_multipliers = std::move(end.upper_multipliers);
-    result.barrier = end.barrier;
-  }
-  return result;
+  return withMultipliers(solveFrom(problem, options, &point, &end), end, problem);
 }
 
 }  // namespace kleg

@@ -27,9 +27,8 @@ struct PrimalDualPoint {
 class IpmSolver : public Solver {
  public:
   std::string name() const override { return "kleg-ipm"; }
-  SolverResult solve(const Problem& problem, const SolverOptions& options) const override {
-    return solveFrom(problem, options, nullptr, nullptr);
-  }
+  /// From the initial guess; the result carries the last point's multipliers and barrier.
+  SolverResult solve(const Problem& problem, const SolverOptions& options) const override;
   /// From `start`, its multipliers and barrier included where it has them;
   /// the result carries the last point's multipliers and barrier.
   SolverResult solveFrom(const Problem& problem, const SolverOptions& options, const StartPoint& start) const override;

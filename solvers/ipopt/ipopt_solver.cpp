@@ -120,7 +120,7 @@ class ProblemTnlp : public Ipopt::TNLP {
   Eigen::VectorXd& solution() { return x_; }
   /// The multipliers and barrier at the end, into `result` when Ipopt reached finalize_solution.
   void storeMultipliers(SolverResult& result) const {
-    if (x_.size() == 0) return;
+    if (z_l_.size() == 0) return;  // x_ itself is handed over to the result first
     result.row_multipliers = lambda_;
     result.lower_multipliers = z_l_;
     result.upper_multipliers = z_u_;

@@ -7,11 +7,12 @@
 /// shifted start), mean iterations, the rate the solves would hold, the
 /// ticks over the 0.02 s deadline, and the final position error.
 ///
-///   kleg_bench_mpc [SCENARIO] [--solvers a,b]
+///   kleg_bench_mpc [SCENARIO] [--solvers a,b] [--warm-barrier MU]
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -36,7 +37,8 @@ struct Mode {
   bool warm, multipliers;
 };
 
-void row(const std::shared_ptr<const Scenario>& scenario, const std::string& solver, const Mode& mode) {
+void row(const std::shared_ptr<const Scenario>& scenario, const std::string& solver, const Mode& mode,
+         double warm_barrier) {
   SolverOptions options = scenario->solver;
   options.name = solver;
   options.verbose = false;
@@ -44,6 +46,7 @@ void row(const std::shared_ptr<const Scenario>& scenario, const std::string& sol
   settings.replan.horizon = 0.6;
   settings.replan.warm_start = mode.warm;
   settings.replan.warm_multipliers = mode.multipliers;
+  if (warm_barrier > 0.0) settings.replan.warm_barrier = warm_barrier;
   settings.tick_intervals = 1;
   const ClosedLoopRun run = runClosedLoop(scenario, options, settings);
   if (!run.first_plan.usable()) {
@@ -73,12 +76,15 @@ void row(const std::shared_ptr<const Scenario>& scenario, const std::string& sol
 int main(int argc, char** argv) {
   std::string file = std::string(KLEG_EXAMPLES_DIR) + "/quadruped_mpc.yaml";
   std::vector<std::string> solvers = {"kleg-ipm", "ipopt"};
+  double warm_barrier = 0.0;  // 0: ReplanSettings' own
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     if (arg == "--solvers" && a + 1 < argc) {
       solvers.clear();
       std::stringstream list(argv[++a]);
       for (std::string name; std::getline(list, name, ',');) solvers.push_back(name);
+    } else if (arg == "--warm-barrier" && a + 1 < argc) {
+      warm_barrier = std::atof(argv[++a]);
     } else {
       file = arg;
     }
@@ -90,6 +96,6 @@ int main(int argc, char** argv) {
   std::printf("|-----------|-------------|----------:|-------:|---------:|------:|--------:|----------:|------:|--------:|\n");
   const Mode modes[] = {{"multipliers", true, true}, {"x only", true, false}, {"cold", false, false}};
   for (const std::string& solver : solvers)
-    for (const Mode& mode : modes) row(scenario, solver, mode);
+    for (const Mode& mode : modes) row(scenario, solver, mode, warm_barrier);
   return 0;
 }

@@ -28,9 +28,12 @@ struct ReplanSettings {
   double horizon = 0.6;     ///< H [s]; the window is cut to whole intervals
   bool warm_start = true;   ///< start from the previous solution, shifted
   bool warm_multipliers = true;  ///< with its multipliers, where the solver takes them
-  /// The least barrier μ a warm start resumes at (interior point solvers):
-  /// the new end of the window is a guess, not a solution.
-  double warm_barrier = 1e-4;
+  /// The least barrier μ a warm start resumes at (interior point solvers).
+  /// The shifted point is all but optimal, its new last tick aside: resuming
+  /// near the last solve's own μ (about 2e-7 at a tolerance of 1e-6) takes
+  /// 2.9 iterations a tick on quadruped_mpc, against 3.4 from 1e-6 and 4.0
+  /// from 1e-4 (kleg_bench_mpc --warm-barrier).
+  double warm_barrier = 1e-7;
 };
 
 /// One solve of the window starting at interval `first` of the whole plan.
