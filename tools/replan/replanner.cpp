@@ -94,52 +94,65 @@ Eigen::VectorXd shiftedStart(const PlanningProblem& previous, int previous_first
   return guess;
 }
 
-StartPoint shiftedPoint(const PlanningProblem& previous, int previous_first, const SolverResult& result,
-                        const std::vector<RowTag>& previous_rows, const PlanningProblem& next, int next_first,
-                        const std::vector<RowTag>& next_rows, double least_barrier) {
-  const Problem& N = next.problem;
-  const int n = N.variableCount(), m = N.constraintCount();
-  const std::vector<int> from = shiftedVariables(previous.layout, next.layout, next_first - previous_first, n);
-  StartPoint start;
-  start.x = N.initialGuess();
-  for (int j = 0; j < n; ++j)
-    if (from[static_cast<std::size_t>(j)] >= 0) start.x[j] = result.x[from[static_cast<std::size_t>(j)]];
-  if (result.row_multipliers.size() != previous.problem.constraintCount()) return start;
-
-  start.barrier = std::max(result.barrier, least_barrier);
-  start.lower_multipliers = Eigen::VectorXd::Zero(n);
-  start.upper_multipliers = Eigen::VectorXd::Zero(n);
-  const Eigen::VectorXd &lower = N.variableLower(), &upper = N.variableUpper();
-  for (int j = 0; j < n; ++j) {
-    const int f = from[static_cast<std::size_t>(j)];
-    if (std::isfinite(lower[j]))
-      start.lower_multipliers[j] = f >= 0 ? result.lower_multipliers[f]
-                                          : start.barrier / std::max(start.x[j] - lower[j], 1e-8);
-    if (std::isfinite(upper[j]))
-      start.upper_multipliers[j] = f >= 0 ? result.upper_multipliers[f]
-                                          : start.barrier / std::max(upper[j] - start.x[j], 1e-8);
-  }
-  // A row's tag at absolute time, its variable that of the previous window.
-  const auto absolute = [](RowTag tag, int first, int variable) {
-    if (tag[2] >= 0) tag[2] += first;
-    if (tag[3] >= 0) tag[3] += first;
+ShiftMap shiftMap(const PlanningProblem& previous, const std::vector<RowTag>& previous_rows,
+                  const PlanningProblem& next, const std::vector<RowTag>& next_rows, int shift) {
+  ShiftMap map;
+  map.variables = shiftedVariables(previous.layout, next.layout, shift, next.problem.variableCount());
+  // A row's tag in the previous window's time, its variable the previous window's.
+  const auto shifted = [](RowTag tag, int by, int variable) {
+    if (tag[2] >= 0) tag[2] += by;
+    if (tag[3] >= 0) tag[3] += by;
     tag[4] = variable;
     return tag;
   };
   std::map<RowTag, int> rows;
-  for (std::size_t r = 0; r < previous_rows.size(); ++r) {
-    const RowTag& tag = previous_rows[r];
-    rows.emplace(absolute(tag, previous_first, tag[4]), static_cast<int>(r));
+  for (std::size_t r = 0; r < previous_rows.size(); ++r) rows.emplace(previous_rows[r], static_cast<int>(r));
+  map.rows.assign(next_rows.size(), -1);
+  for (std::size_t r = 0; r < next_rows.size(); ++r) {
+    const RowTag& tag = next_rows[r];
+    const int variable = tag[4] < 0 ? -1 : map.variables[static_cast<std::size_t>(tag[4])];
+    if (tag[4] >= 0 && variable < 0) continue;  // a variable the previous window does not have
+    const auto match = rows.find(shifted(tag, shift, variable));
+    if (match != rows.end()) map.rows[r] = match->second;
+  }
+  return map;
+}
+
+StartPoint shiftedPoint(const ShiftMap& map, const SolverResult& result, const Problem& next, double least_barrier) {
+  const int n = next.variableCount(), m = next.constraintCount();
+  const auto from = [&map](int j) { return map.variables[static_cast<std::size_t>(j)]; };
+  StartPoint start;
+  start.x = next.initialGuess();
+  for (int j = 0; j < n; ++j)
+    if (from(j) >= 0) start.x[j] = result.x[from(j)];
+  if (result.row_multipliers.size() == 0) return start;
+
+  start.barrier = std::max(result.barrier, least_barrier);
+  start.lower_multipliers = Eigen::VectorXd::Zero(n);
+  start.upper_multipliers = Eigen::VectorXd::Zero(n);
+  const Eigen::VectorXd &lower = next.variableLower(), &upper = next.variableUpper();
+  for (int j = 0; j < n; ++j) {
+    if (std::isfinite(lower[j]))
+      start.lower_multipliers[j] = from(j) >= 0 ? result.lower_multipliers[from(j)]
+                                                : start.barrier / std::max(start.x[j] - lower[j], 1e-8);
+    if (std::isfinite(upper[j]))
+      start.upper_multipliers[j] = from(j) >= 0 ? result.upper_multipliers[from(j)]
+                                                : start.barrier / std::max(upper[j] - start.x[j], 1e-8);
   }
   start.row_multipliers = Eigen::VectorXd::Zero(m);
-  for (int r = 0; r < m; ++r) {
-    const RowTag& tag = next_rows[static_cast<std::size_t>(r)];
-    const int variable = tag[4] < 0 ? -1 : from[static_cast<std::size_t>(tag[4])];
-    if (tag[4] >= 0 && variable < 0) continue;  // a variable the previous window does not have
-    const auto match = rows.find(absolute(tag, next_first, variable));
-    if (match != rows.end()) start.row_multipliers[r] = result.row_multipliers[match->second];
-  }
+  for (int r = 0; r < m; ++r)
+    if (map.rows[static_cast<std::size_t>(r)] >= 0)
+      start.row_multipliers[r] = result.row_multipliers[map.rows[static_cast<std::size_t>(r)]];
   return start;
+}
+
+StartPoint shiftedPoint(const PlanningProblem& previous, int previous_first, const SolverResult& result,
+                        const std::vector<RowTag>& previous_rows, const PlanningProblem& next, int next_first,
+                        const std::vector<RowTag>& next_rows, double least_barrier) {
+  if (result.row_multipliers.size() != previous.problem.constraintCount())
+    return {shiftedStart(previous, previous_first, result.x, next, next_first), {}, {}, {}, 0.0};
+  return shiftedPoint(shiftMap(previous, previous_rows, next, next_rows, next_first - previous_first), result,
+                      next.problem, least_barrier);
 }
 
 Replanner::Replanner(std::shared_ptr<const Scenario> plan, const ReplanSettings& settings,
@@ -151,6 +164,12 @@ Replanner::Replanner(std::shared_ptr<const Scenario> plan, const ReplanSettings&
 }
 
 Replanner::~Replanner() = default;
+
+const ShiftMap& Replanner::shiftMapOf(const PlanningProblem& previous, const PlanningProblem& next, int shift) {
+  ShiftMap& map = shift_maps_[{&previous, &next, shift}];
+  if (map.variables.empty()) map = shiftMap(previous, tagsOf(previous), next, tagsOf(next), shift);
+  return map;
+}
 
 const std::vector<RowTag>& Replanner::tagsOf(const PlanningProblem& problem) {
   std::vector<RowTag>& tags = row_tags_[&problem];
@@ -183,9 +202,11 @@ WindowSolve Replanner::solve(int first, const BodyState& state, const std::map<i
   StartPoint point;
   point.x = problem->problem.initialGuess();
   if (settings_.warm_start && previous_) {
-    if (settings_.warm_multipliers && solver_->takesMultipliers())
-      point = shiftedPoint(*previous_->problem, previous_->first, previous_->result, tagsOf(*previous_->problem),
-                           *problem, first, tagsOf(*problem), settings_.warm_barrier);
+    const SolverResult& last = previous_->result;
+    if (settings_.warm_multipliers && solver_->takesMultipliers() &&
+        last.row_multipliers.size() == previous_->problem->problem.constraintCount())
+      point = shiftedPoint(shiftMapOf(*previous_->problem, *problem, first - previous_->first), last,
+                           problem->problem, settings_.warm_barrier);
     else
       point.x = shiftedStart(*previous_->problem, previous_->first, previous_->result.x, *problem, first);
     tick.warm = true;

@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "kleg/core/problem/planning_problem.h"
@@ -61,6 +62,14 @@ struct WindowSolve {
 /// last three counted in the window. Made once per problem.
 using RowTag = std::array<int, 5>;
 
+/// Where each variable and row of `next` finds its value in `previous`,
+/// which starts `shift` intervals earlier (−1: nowhere). It depends on the
+/// two shapes only, so a replanner keeps it per pair.
+struct ShiftMap {
+  std::vector<int> variables;
+  std::vector<int> rows;
+};
+
 class Replanner {
  public:
   /// `plan` is the whole scenario (its terrain pass off); `options` how each
@@ -90,7 +99,9 @@ class Replanner {
   std::map<std::string, std::shared_ptr<PlanningProblem>> shapes_;
   std::map<const PlanningProblem*, std::vector<RowTag>> row_tags_;  ///< per shape's problem
   std::map<std::string, int> row_names_;
+  std::map<std::tuple<const PlanningProblem*, const PlanningProblem*, int>, ShiftMap> shift_maps_;
   const std::vector<RowTag>& tagsOf(const PlanningProblem& problem);
+  const ShiftMap& shiftMapOf(const PlanningProblem& previous, const PlanningProblem& next, int shift);
 };
 
 /// The guess for `next` from a solution of `previous`, which starts
@@ -107,6 +118,11 @@ Eigen::VectorXd shiftedStart(const PlanningProblem& previous, int previous_first
 /// starts at 0 for the rows and on the central path z = μ / slack for the
 /// bounds, with μ = max(result.barrier, `least_barrier`).
 std::vector<RowTag> rowTags(const Problem& problem, std::map<std::string, int>& names);
+
+ShiftMap shiftMap(const PlanningProblem& previous, const std::vector<RowTag>& previous_rows,
+                  const PlanningProblem& next, const std::vector<RowTag>& next_rows, int shift);
+/// shiftedPoint through a map made before.
+StartPoint shiftedPoint(const ShiftMap& map, const SolverResult& result, const Problem& next, double least_barrier);
 
 StartPoint shiftedPoint(const PlanningProblem& previous, int previous_first, const SolverResult& result,
                         const std::vector<RowTag>& previous_rows, const PlanningProblem& next, int next_first,
