@@ -5,7 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "kleg/solvers/solver.h"
+#include "kleg/core/problem/window_update.h"
+
 #include "kleg/solvers/solver_registry.h"
 
 namespace kleg {
@@ -13,10 +14,6 @@ namespace {
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-void copyKnot(const Eigen::VectorXd& from, int from_index, Eigen::VectorXd& to, int to_index) {
-  if (from_index >= 0 && to_index >= 0) to.segment<3>(to_index) = from.segment<3>(from_index);
 }
 
 }  // namespace
@@ -39,30 +36,123 @@ PlantInput WindowSolve::inputOn(int interval) const {
 
 Eigen::Vector3d WindowSolve::comAt(int knot) const { return result.x.segment<3>(problem->layout.comIndex(knot)); }
 
-Eigen::VectorXd shiftedStart(const PlanningProblem& previous, int previous_first, const Eigen::VectorXd& x,
-                             const PlanningProblem& next, int next_first) {
-  const Layout& P = previous.layout;
-  const Layout& L = next.layout;
-  const int shift = next_first - previous_first;
-  Eigen::VectorXd guess = next.problem.initialGuess();
+namespace {
+
+/// Per variable of `next`, the variable of `previous` at the same absolute
+/// time (knot states, and forces and footholds of a leg down in both), or −1.
+std::vector<int> shiftedVariables(const Layout& P, const Layout& L, int shift, int n) {
+  std::vector<int> from(static_cast<std::size_t>(n), -1);
+  const auto link = [&](int to_index, int from_index) {
+    if (to_index < 0 || from_index < 0) return;
+    for (int a = 0; a < 3; ++a) from[static_cast<std::size_t>(to_index + a)] = from_index + a;
+  };
   for (int i = 0; i < L.knot_count; ++i) {
     const int j = i + shift;
     if (j < 0 || j >= P.knot_count) continue;
-    copyKnot(x, P.comIndex(j), guess, L.comIndex(i));
-    copyKnot(x, P.linMomIndex(j), guess, L.linMomIndex(i));
-    if (P.hasAngularMomentum() && L.hasAngularMomentum()) copyKnot(x, P.angMomIndex(j), guess, L.angMomIndex(i));
-    if (P.hasOrientation() && L.hasOrientation()) copyKnot(x, P.orientationIndex(j), guess, L.orientationIndex(i));
+    link(L.comIndex(i), P.comIndex(j));
+    link(L.linMomIndex(i), P.linMomIndex(j));
+    if (P.hasAngularMomentum() && L.hasAngularMomentum()) link(L.angMomIndex(i), P.angMomIndex(j));
+    if (P.hasOrientation() && L.hasOrientation()) link(L.orientationIndex(i), P.orientationIndex(j));
   }
   for (int i = 0; i < L.interval_count; ++i) {
     const int j = i + shift;
     if (j < 0 || j >= P.interval_count) continue;
     for (int leg = 0; leg < L.leg_count; ++leg) {
       if (!L.schedule->inContact(i, leg) || !P.schedule->inContact(j, leg)) continue;
-      copyKnot(x, P.forceIndex(j, leg), guess, L.forceIndex(i, leg));
-      copyKnot(x, P.footholdIndex(j, leg), guess, L.footholdIndex(i, leg));
+      link(L.forceIndex(i, leg), P.forceIndex(j, leg));
+      link(L.footholdIndex(i, leg), P.footholdIndex(j, leg));
     }
   }
+  return from;
+}
+
+}  // namespace
+
+std::vector<RowTag> rowTags(const Problem& problem, std::map<std::string, int>& names) {
+  std::vector<RowTag> tags;
+  tags.reserve(static_cast<std::size_t>(problem.constraintCount()));
+  for (const auto& block : problem.constraintBlocks()) {
+    std::string kind;
+    for (char c : block->name())
+      if (c < '0' || c > '9') kind += c;
+    for (int r = 0; r < block->rows(); ++r) {
+      const RowMeaning m = block->describeRow(r);
+      const int name = names.emplace(kind + '\n' + m.what, static_cast<int>(names.size())).first->second;
+      tags.push_back({name, m.leg, m.interval, m.knot, m.variable});
+    }
+  }
+  return tags;
+}
+
+Eigen::VectorXd shiftedStart(const PlanningProblem& previous, int previous_first, const Eigen::VectorXd& x,
+                             const PlanningProblem& next, int next_first) {
+  Eigen::VectorXd guess = next.problem.initialGuess();
+  const std::vector<int> from =
+      shiftedVariables(previous.layout, next.layout, next_first - previous_first, next.problem.variableCount());
+  for (std::size_t j = 0; j < from.size(); ++j)
+    if (from[j] >= 0) guess[static_cast<Eigen::Index>(j)] = x[from[j]];
   return guess;
+}
+
+ShiftMap shiftMap(const PlanningProblem& previous, const std::vector<RowTag>& previous_rows,
+                  const PlanningProblem& next, const std::vector<RowTag>& next_rows, int shift) {
+  ShiftMap map;
+  map.variables = shiftedVariables(previous.layout, next.layout, shift, next.problem.variableCount());
+  // A row's tag in the previous window's time, its variable the previous window's.
+  const auto shifted = [](RowTag tag, int by, int variable) {
+    if (tag[2] >= 0) tag[2] += by;
+    if (tag[3] >= 0) tag[3] += by;
+    tag[4] = variable;
+    return tag;
+  };
+  std::map<RowTag, int> rows;
+  for (std::size_t r = 0; r < previous_rows.size(); ++r) rows.emplace(previous_rows[r], static_cast<int>(r));
+  map.rows.assign(next_rows.size(), -1);
+  for (std::size_t r = 0; r < next_rows.size(); ++r) {
+    const RowTag& tag = next_rows[r];
+    const int variable = tag[4] < 0 ? -1 : map.variables[static_cast<std::size_t>(tag[4])];
+    if (tag[4] >= 0 && variable < 0) continue;  // a variable the previous window does not have
+    const auto match = rows.find(shifted(tag, shift, variable));
+    if (match != rows.end()) map.rows[r] = match->second;
+  }
+  return map;
+}
+
+StartPoint shiftedPoint(const ShiftMap& map, const SolverResult& result, const Problem& next, double least_barrier) {
+  const int n = next.variableCount(), m = next.constraintCount();
+  const auto from = [&map](int j) { return map.variables[static_cast<std::size_t>(j)]; };
+  StartPoint start;
+  start.x = next.initialGuess();
+  for (int j = 0; j < n; ++j)
+    if (from(j) >= 0) start.x[j] = result.x[from(j)];
+  if (result.row_multipliers.size() == 0) return start;
+
+  start.barrier = std::max(result.barrier, least_barrier);
+  start.lower_multipliers = Eigen::VectorXd::Zero(n);
+  start.upper_multipliers = Eigen::VectorXd::Zero(n);
+  const Eigen::VectorXd &lower = next.variableLower(), &upper = next.variableUpper();
+  for (int j = 0; j < n; ++j) {
+    if (std::isfinite(lower[j]))
+      start.lower_multipliers[j] = from(j) >= 0 ? result.lower_multipliers[from(j)]
+                                                : start.barrier / std::max(start.x[j] - lower[j], 1e-8);
+    if (std::isfinite(upper[j]))
+      start.upper_multipliers[j] = from(j) >= 0 ? result.upper_multipliers[from(j)]
+                                                : start.barrier / std::max(upper[j] - start.x[j], 1e-8);
+  }
+  start.row_multipliers = Eigen::VectorXd::Zero(m);
+  for (int r = 0; r < m; ++r)
+    if (map.rows[static_cast<std::size_t>(r)] >= 0)
+      start.row_multipliers[r] = result.row_multipliers[map.rows[static_cast<std::size_t>(r)]];
+  return start;
+}
+
+StartPoint shiftedPoint(const PlanningProblem& previous, int previous_first, const SolverResult& result,
+                        const std::vector<RowTag>& previous_rows, const PlanningProblem& next, int next_first,
+                        const std::vector<RowTag>& next_rows, double least_barrier) {
+  if (result.row_multipliers.size() != previous.problem.constraintCount())
+    return {shiftedStart(previous, previous_first, result.x, next, next_first), {}, {}, {}, 0.0};
+  return shiftedPoint(shiftMap(previous, previous_rows, next, next_rows, next_first - previous_first), result,
+                      next.problem, least_barrier);
 }
 
 Replanner::Replanner(std::shared_ptr<const Scenario> plan, const ReplanSettings& settings,
@@ -74,6 +164,18 @@ Replanner::Replanner(std::shared_ptr<const Scenario> plan, const ReplanSettings&
 }
 
 Replanner::~Replanner() = default;
+
+const ShiftMap& Replanner::shiftMapOf(const PlanningProblem& previous, const PlanningProblem& next, int shift) {
+  ShiftMap& map = shift_maps_[{&previous, &next, shift}];
+  if (map.variables.empty()) map = shiftMap(previous, tagsOf(previous), next, tagsOf(next), shift);
+  return map;
+}
+
+const std::vector<RowTag>& Replanner::tagsOf(const PlanningProblem& problem) {
+  std::vector<RowTag>& tags = row_tags_[&problem];
+  if (tags.empty()) tags = rowTags(problem.problem, row_names_);
+  return tags;
+}
 
 WindowSolve Replanner::solve(int first, const BodyState& state, const std::map<int, Eigen::Vector3d>& stance_feet) {
   const auto start = std::chrono::steady_clock::now();
@@ -87,18 +189,32 @@ WindowSolve Replanner::solve(int first, const BodyState& state, const std::map<i
   if (plan_->model == Model::rigid_body) window->task.start_state.orientation = state.orientation;
   window->task.stance_feet = stance_feet;
   window->solver.warm_start.clear();
-  auto problem = std::make_shared<PlanningProblem>(assemble(window));
 
   WindowSolve tick;
   tick.first = first;
+  std::shared_ptr<PlanningProblem>& problem = shapes_[windowShape(*window)];
+  if (problem) {
+    updateWindow(*problem, window);
+  } else {
+    problem = std::make_shared<PlanningProblem>(assemble(window));
+    tick.assembled = true;
+  }
+  StartPoint point;
+  point.x = problem->problem.initialGuess();
   if (settings_.warm_start && previous_) {
-    Eigen::VectorXd guess = shiftedStart(*previous_->problem, previous_->first, previous_->result.x, *problem, first);
-    problem->problem.setInitialGuess(guess);
+    const SolverResult& last = previous_->result;
+    if (settings_.warm_multipliers && solver_->takesMultipliers() &&
+        last.row_multipliers.size() == previous_->problem->problem.constraintCount())
+      point = shiftedPoint(shiftMapOf(*previous_->problem, *problem, first - previous_->first), last,
+                           problem->problem, settings_.warm_barrier);
+    else
+      point.x = shiftedStart(*previous_->problem, previous_->first, previous_->result.x, *problem, first);
     tick.warm = true;
+    tick.warm_multipliers = point.hasMultipliers();
   }
   tick.problem = problem;
   tick.setup_seconds = secondsSince(start);
-  tick.result = solver_->solve(problem->problem, options_);
+  tick.result = solver_->solveFrom(problem->problem, options_, point);
   if (tick.result.usable()) previous_ = tick;
   return tick;
 }
