@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages kleg builds, plots and views plans with, only those missing.
+# Installs the Debian 12 packages kleg builds, plots and views plans with, only
+# those missing; then the Python environment .venv of the kleg module
+# (tools/python/requirements.txt, exact versions), unless it is up to date.
 set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
 
 packages=(
   build-essential cmake ninja-build pkg-config
@@ -8,6 +11,7 @@ packages=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libyaml-cpp-dev libgtest-dev libcli11-dev nlohmann-json3-dev
   python3-matplotlib
+  python3-venv python3-dev  # .venv and the headers the kleg module builds against
   chromium  # the viewer's browser test
 )
 # node and npm build the viewer page (tools/viewer/build.sh); a node installed
@@ -22,11 +26,23 @@ for p in "${packages[@]}"; do
 done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"
-  exit 0
+else
+  as_root=()
+  [ "$(id -u)" -eq 0 ] || as_root=(sudo)
+  echo "install-deps: installing ${missing[*]}"
+  "${as_root[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-as_root=()
-[ "$(id -u)" -eq 0 ] || as_root=(sudo)
-echo "install-deps: installing ${missing[*]}"
-"${as_root[@]}" apt-get update -qq
-DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# The Python packages, from the package registry into .venv; the copy of the
+# requirements kept inside it says what it holds.
+venv=$root/.venv
+requirements=$root/tools/python/requirements.txt
+if cmp -s "$requirements" "$venv/kleg-requirements.txt"; then
+  echo "install-deps: .venv up to date"
+else
+  echo "install-deps: making .venv from tools/python/requirements.txt"
+  /usr/bin/python3 -m venv "$venv"
+  "$venv/bin/python" -m pip install -q --disable-pip-version-check -r "$requirements"
+  cp "$requirements" "$venv/kleg-requirements.txt"
+fi

@@ -1,13 +1,21 @@
 find_package(CLI11 REQUIRED)
-add_executable(kleg_cli main.cpp session.cpp plan_command.cpp compare_command.cpp mpc_command.cpp check_command.cpp
+# What the subcommands share (session.h): a library, so that the Python
+# module (tools/python) prepares and solves a scenario exactly as kleg plan does.
+add_library(kleg_session STATIC session.cpp)
+target_include_directories(kleg_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(kleg_session PRIVATE -Wall -Wextra)
+target_link_libraries(kleg_session PUBLIC kleg_phases kleg_solvers)
+target_compile_definitions(kleg_session PRIVATE
+  KLEG_PLOT_SCRIPT_SOURCE="${PROJECT_SOURCE_DIR}/tools/plot/kleg_plot.py"
+  KLEG_PLOT_SCRIPT_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/kleg/kleg_plot.py")
+
+add_executable(kleg_cli main.cpp plan_command.cpp compare_command.cpp mpc_command.cpp check_command.cpp
   inspect_command.cpp list_command.cpp view_command.cpp viewer_page.cpp)
 set_target_properties(kleg_cli PROPERTIES OUTPUT_NAME kleg RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_compile_options(kleg_cli PRIVATE -Wall -Wextra)
-target_link_libraries(kleg_cli PRIVATE kleg_phases kleg_solvers kleg_replan CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(kleg_cli PRIVATE kleg_session kleg_phases kleg_solvers kleg_replan CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(kleg_cli PRIVATE
   KLEG_VERSION="${PROJECT_VERSION}"
-  KLEG_PLOT_SCRIPT_SOURCE="${PROJECT_SOURCE_DIR}/tools/plot/kleg_plot.py"
-  KLEG_PLOT_SCRIPT_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/kleg/kleg_plot.py"
   KLEG_VIEWER_TEMPLATE_BUILT="${KLEG_VIEWER_TEMPLATE}"
   KLEG_VIEWER_TEMPLATE_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/kleg/kleg_viewer.html")
 install(TARGETS kleg_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -45,10 +45,14 @@ std::string secondsText(double seconds) {
 
 }  // namespace
 
+Deadline::Clock::time_point Deadline::programStart() { return kStart; }
+
 Deadline::Deadline(double time_limit) : limit_(time_limit) {}
 
+Deadline::Deadline(double time_limit, Clock::time_point start) : limit_(time_limit), start_(start) {}
+
 double Deadline::remaining() const {
-  return limit_ - std::chrono::duration<double>(std::chrono::steady_clock::now() - kStart).count();
+  return limit_ - std::chrono::duration<double>(Clock::now() - start_).count();
 }
 
 double Deadline::solverLimit() const { return std::max(remaining(), kLeastTime); }
@@ -56,20 +60,28 @@ double Deadline::solverLimit() const { return std::max(remaining(), kLeastTime);
 std::shared_ptr<Scenario> loadScenario(const ScenarioArguments& arguments) {
   for (const std::string& plugin : arguments.plugins) loadPhasePlugin(plugin, SourceLocation{"--plugin", 0});
   auto scenario = std::make_shared<Scenario>(loadScenarioFile(arguments.path, arguments.overrides));
-  if (!hasSolver(scenario->solver.name)) {
-    std::string known;
-    for (const auto& name : solverNames()) known += (known.empty() ? "" : ", ") + name;
-    throw InputError(scenario->where("solver.name"), "solver.name",
-                     "unknown solver '" + scenario->solver.name + "' (known: " + known + ")");
-  }
+  checkSolverName(*scenario);
   return scenario;
 }
 
+void checkSolverName(const Scenario& scenario) {
+  if (hasSolver(scenario.solver.name)) return;
+  std::string known;
+  for (const auto& name : solverNames()) known += (known.empty() ? "" : ", ") + name;
+  throw InputError(scenario.where("solver.name"), "solver.name",
+                   "unknown solver '" + scenario.solver.name + "' (known: " + known + ")");
+}
+
 PreparedProblem prepare(const ScenarioArguments& arguments) {
-  const auto start = std::chrono::steady_clock::now();
-  PreparedProblem prepared;
+  const auto start = Deadline::Clock::now();
   const auto scenario = loadScenario(arguments);
-  prepared.deadline = Deadline(scenario->solver.time_limit);
+  return prepare(scenario, Deadline(scenario->solver.time_limit), start);
+}
+
+PreparedProblem prepare(std::shared_ptr<Scenario> scenario, const Deadline& deadline,
+                        Deadline::Clock::time_point start) {
+  PreparedProblem prepared;
+  prepared.deadline = deadline;
   const double planner_limit = scenario->planner.time_limit;
   const bool cut = scenario->planner.enabled && prepared.deadline.remaining() < planner_limit;
   if (cut) scenario->planner.time_limit = prepared.deadline.solverLimit();

@@ -3,6 +3,7 @@
 /// overrides, assembling it with the setup time measured, the run's deadline,
 /// the figures and the exit codes.
 
+#include <chrono>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -31,8 +32,12 @@ struct ScenarioArguments {
 /// The terrain pass, the solve and the figures each get what remains.
 class Deadline {
  public:
+  using Clock = std::chrono::steady_clock;
   Deadline() = default;  ///< none
+  /// `time_limit` counted from the start of the program.
   explicit Deadline(double time_limit);
+  /// `time_limit` counted from `start`: a program that plans many times.
+  Deadline(double time_limit, Clock::time_point start);
 
   double limit() const { return limit_; }  ///< [s], infinite for none
   double remaining() const;                ///< [s], infinite for none
@@ -41,6 +46,8 @@ class Deadline {
 
  private:
   double limit_ = std::numeric_limits<double>::infinity();
+  Clock::time_point start_ = programStart();
+  static Clock::time_point programStart();
 };
 
 struct PreparedProblem {
@@ -54,8 +61,15 @@ struct PreparedProblem {
 
 /// Loads plugins, the scenario and overrides; checks the solver name.
 std::shared_ptr<Scenario> loadScenario(const ScenarioArguments& arguments);
+/// An InputError at solver.name unless this build has that solver.
+void checkSolverName(const Scenario& scenario);
 /// loadScenario, then the terrain pass (within the deadline) and assembly.
 PreparedProblem prepare(const ScenarioArguments& arguments);
+/// The terrain pass (within `deadline`) and assembly of a loaded scenario,
+/// which it may change (planner.time_limit cut to the deadline);
+/// setup_seconds counts from `start`.
+PreparedProblem prepare(std::shared_ptr<Scenario> scenario, const Deadline& deadline,
+                        Deadline::Clock::time_point start);
 
 /// A solve of the prepared problem and, with a warm start, of the relaxation before it.
 struct Solves {

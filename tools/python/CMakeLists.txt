@@ -1,0 +1,39 @@
+# kleg._core, the Python module, and the kleg package beside it in
+# <build>/python (PYTHONPATH for the tests), built from the same libraries as
+# the command line. pip install . (pyproject.toml) builds this folder with
+# scikit-build-core and installs the module, the package and the libraries.
+if(NOT SKBUILD AND NOT Python_EXECUTABLE)
+  set(Python_EXECUTABLE ${PROJECT_SOURCE_DIR}/.venv/bin/python)
+endif()
+find_package(Python 3.9 COMPONENTS Interpreter Development.Module REQUIRED)
+execute_process(COMMAND ${Python_EXECUTABLE} -m nanobind --cmake_dir
+  OUTPUT_VARIABLE nanobind_ROOT OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
+find_package(nanobind CONFIG REQUIRED)
+
+nanobind_add_module(kleg_python_core NB_STATIC kleg_bindings.cpp)
+set_target_properties(kleg_python_core PROPERTIES OUTPUT_NAME _core
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/kleg)
+target_link_libraries(kleg_python_core PRIVATE kleg_session kleg_phases kleg_solvers kleg_replan)
+target_include_directories(kleg_python_core PRIVATE ${PROJECT_SOURCE_DIR}/tools/kleg)
+
+# The pure-Python package, copied beside the module.
+file(GLOB kleg_python_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kleg/*)
+set(kleg_python_copies)
+foreach(source ${kleg_python_sources})
+  get_filename_component(name ${source} NAME)
+  set(copy ${PROJECT_BINARY_DIR}/python/kleg/${name})
+  add_custom_command(OUTPUT ${copy} COMMAND ${CMAKE_COMMAND} -E copy ${source} ${copy} DEPENDS ${source})
+  list(APPEND kleg_python_copies ${copy})
+endforeach()
+add_custom_target(kleg_python ALL DEPENDS kleg_python_core ${kleg_python_copies})
+set(KLEG_PYTHON_INTERPRETER ${Python_EXECUTABLE} CACHE INTERNAL "The Python the kleg module is built for")
+
+if(SKBUILD)
+  # The wheel: the module, the package and the libraries it loads, beside it.
+  set_target_properties(kleg_python_core PROPERTIES INSTALL_RPATH "$ORIGIN")
+  get_property(kleg_solver_targets GLOBAL PROPERTY KLEG_SOLVER_TARGETS)
+  install(TARGETS kleg_python_core LIBRARY DESTINATION kleg COMPONENT python)
+  install(TARGETS kleg_core kleg_phases kleg_solver kleg_solvers kleg_replan ${kleg_solver_targets}
+    LIBRARY DESTINATION kleg COMPONENT python)
+  install(FILES ${kleg_python_sources} DESTINATION kleg COMPONENT python)
+endif()

@@ -1,0 +1,226 @@
+"""kleg from Python: load a scenario, plan it, compare solvers, replan, sweep.
+
+A plan made here is the plan ``kleg plan`` makes: the same C++ functions load
+the scenario, prepare and solve it, and write its files. See docs/python.md.
+
+    >>> import kleg
+    >>> scenario = kleg.Scenario.load("examples/quadruped_trot.yaml", overrides={"gait.dt": 0.05})
+    >>> solution = kleg.plan(scenario)
+    >>> solution.status, solution.com.shape
+"""
+
+from __future__ import annotations
+
+import builtins
+import json
+import os
+from typing import Any, Iterable, Mapping, Sequence, Union
+
+from . import _core
+from .errors import InputError, OutputError
+
+Solution = _core.Solution
+BodyState = _core.BodyState
+WindowSolve = _core.WindowSolve
+
+Overrides = Union[Mapping[str, Any], Sequence[str], None]
+
+__all__ = [
+    "BodyState", "InputError", "OutputError", "Replanner", "Scenario", "Solution", "WindowSolve",
+    "compare", "list", "plan", "sweep",
+]
+
+
+def override_value(value: Any) -> str:
+    """A Python value as the YAML text of a ``key=value`` override."""
+    if isinstance(value, str):
+        return value
+    return json.dumps(value)  # numbers, flags, lists and mappings: JSON is YAML
+
+
+def override_items(overrides: Overrides) -> list[str]:
+    """``{"gait.dt": 0.02}`` or ``["gait.dt=0.02"]`` as the command line's ``--set`` items."""
+    if not overrides:
+        return []
+    if isinstance(overrides, Mapping):
+        return [f"{key}={override_value(value)}" for key, value in overrides.items()]
+    return [str(item) for item in overrides]
+
+
+class Scenario:
+    """A validated scenario: what ``kleg plan`` would plan.
+
+    Made by :meth:`load` (a file) or :meth:`from_dict`; validation and its
+    errors are the command line's (:class:`InputError`). A scenario pickles as
+    its text, file name and overrides, so it can be sent to other processes.
+    """
+
+    def __init__(self, loaded: _core.LoadedScenario, text: str, file: str, overrides: list[str],
+                 plugins: Sequence[str] = ()) -> None:
+        self._loaded = loaded
+        self._text = text
+        self._file = file
+        self._overrides = builtins.list(overrides)
+        self._plugins = [str(p) for p in plugins]
+
+    @classmethod
+    def load(cls, path: Union[str, os.PathLike], overrides: Overrides = None,
+             plugins: Iterable[Union[str, os.PathLike]] = ()) -> "Scenario":
+        """Reads a scenario file, applying overrides (``--set``) in order.
+
+        ``plugins`` are phase-type libraries, as ``--plugin`` loads them.
+        """
+        path = os.fspath(path)
+        items = override_items(overrides)
+        plugin_paths = [os.fspath(p) for p in plugins]
+        loaded = _core.load_file(path, items, plugin_paths)
+        with open(path, encoding="utf-8") as f:
+            text = f.read()
+        return cls(loaded, text, path, items, plugin_paths)
+
+    @classmethod
+    def from_dict(cls, document: Mapping[str, Any], file: str = "<dict>", overrides: Overrides = None) -> "Scenario":
+        """Validates a scenario given as a dict (as :meth:`to_dict` returns).
+
+        ``file`` names it in error messages and is where relative file names
+        (a heightmap) are resolved from.
+        """
+        text = json.dumps(document, indent=1)
+        items = override_items(overrides)
+        return cls(_core.load_text(text, file, items), text, file, items)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The scenario document, overrides applied: dicts, lists, numbers, text."""
+        return self._loaded.to_dict()
+
+    def with_overrides(self, overrides: Overrides) -> "Scenario":
+        """This scenario with more overrides, applied after its own."""
+        items = self._overrides + override_items(overrides)
+        return Scenario(_core.load_text(self._text, self._file, items), self._text, self._file, items, self._plugins)
+
+    @property
+    def name(self) -> str:
+        return self._loaded.name
+
+    @property
+    def model(self) -> str:
+        return self._loaded.model
+
+    @property
+    def solver(self) -> str:
+        return self._loaded.solver
+
+    @property
+    def dt(self) -> float:
+        return self._loaded.dt
+
+    @property
+    def legs(self) -> int:
+        return self._loaded.legs
+
+    @property
+    def file(self) -> str:
+        return self._file
+
+    @property
+    def overrides(self) -> list[str]:
+        return builtins.list(self._overrides)
+
+    def __getstate__(self) -> dict[str, Any]:
+        return {"text": self._text, "file": self._file, "overrides": self._overrides, "plugins": self._plugins}
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        for plugin in state["plugins"]:
+            _core.load_plugin(plugin)
+        self.__init__(_core.load_text(state["text"], state["file"], state["overrides"]), state["text"],
+                      state["file"], state["overrides"], state["plugins"])
+
+    def __repr__(self) -> str:
+        return f"Scenario({self.name!r}, file={self._file!r}, model={self.model!r}, solver={self.solver!r})"
+
+
+def _scenario(scenario: Union[Scenario, str, os.PathLike]) -> Scenario:
+    return scenario if isinstance(scenario, Scenario) else Scenario.load(scenario)
+
+
+def plan(scenario: Union[Scenario, str, os.PathLike], solver: str | None = None, verbose: bool = False) -> Solution:
+    """Plans a scenario as ``kleg plan`` does (``--solver``; ``--quiet`` unless ``verbose``).
+
+    The GIL is released while it solves, so threads plan in parallel. The
+    returned :class:`Solution` holds the plan as NumPy arrays named as in
+    solution.json; ``solution.save(folder)`` writes the files of ``kleg plan
+    --no-plots``.
+    """
+    scenario = _scenario(scenario)
+    if solver is not None and solver != scenario.solver:
+        scenario = scenario.with_overrides({"solver.name": solver})
+    return _core.plan(scenario._loaded, verbose)
+
+
+def compare(scenario: Union[Scenario, str, os.PathLike], solvers: Sequence[str] | None = None,
+            models: Sequence[str] | None = None, out: str | os.PathLike | None = None):
+    """One scenario through several solvers, or under several models with one solver.
+
+    Returns a pandas DataFrame, one row per solve (``label``: the solver's or
+    the model's name), like compare.csv of ``kleg compare``; with ``out``, each
+    solution's files go to ``out/<label>/``. ``solvers`` defaults to every
+    solver of this build (the scenario's with several models).
+    """
+    import pandas
+
+    scenario = _scenario(scenario)
+    if solvers and models and len(solvers) > 1 and len(models) > 1:
+        raise ValueError("solvers and models both name several; one of them must name a single one")
+    entries: list[tuple[str, str, str | None]] = []
+    if models and len(models) > 1:
+        solver = solvers[0] if solvers else scenario.solver
+        entries = [(model, solver, model) for model in models]
+    else:
+        model = models[0] if models else None
+        entries = [(name, name, model) for name in (solvers or _core.catalogue()["solvers"])]
+    rows = []
+    for label, solver, model in entries:
+        point = scenario.with_overrides({"model": model}) if model else scenario
+        solution = plan(point, solver=solver)
+        if out is not None:
+            solution.save(os.path.join(os.fspath(out), label))
+        rows.append({"label": label, "solver": solver, "model": solution.model, "status": solution.status,
+                     "iterations": solution.iterations, "seconds": solution.seconds,
+                     "objective": solution.objective, "max_violation": solution.max_violation,
+                     "resimulation_error": solution.resimulation_error})
+    return pandas.DataFrame(rows).set_index("label")
+
+
+def list(plugins: Iterable[Union[str, os.PathLike]] = ()) -> dict[str, Any]:  # noqa: A001 (kleg list)
+    """What this build knows by name, as ``kleg list``: phase types, gait
+    patterns, terrains, terrain-pass planners and solvers."""
+    for plugin in plugins:
+        _core.load_plugin(os.fspath(plugin))
+    return _core.catalogue()
+
+
+class Replanner:
+    """Receding-horizon replanning (``kleg mpc``): the plan of a scenario
+    re-solved over [t_k, min(t_k + horizon, T)] from a measured state, each
+    solve warm-started from the previous one shifted."""
+
+    def __init__(self, scenario: Union[Scenario, str, os.PathLike], horizon: float = 0.6,
+                 warm_start: bool = True, solver: str | None = None) -> None:
+        self.scenario = _scenario(scenario)
+        self._replanner = _core.Replanner(self.scenario._loaded, horizon, warm_start, solver or "")
+
+    def solve(self, first: int, state: BodyState, stance_feet: Mapping[int, Sequence[float]]) -> WindowSolve:
+        """Solves the window from interval ``first``, from ``state`` with
+        ``stance_feet`` (leg index → foothold) on the ground."""
+        return self._replanner.solve(first, state, dict(stance_feet))
+
+    def reset(self) -> None:
+        """Forgets the previous solution: the next solve starts cold."""
+        self._replanner.reset()
+
+    @property
+    def window_intervals(self) -> int:
+        return self._replanner.window_intervals
+
+
+from .sweep import sweep  # noqa: E402  (sweep uses plan)

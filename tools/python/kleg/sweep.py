@@ -1,0 +1,235 @@
+"""Sweeps: every combination of a grid of overrides planned, on a process
+pool or a Dask cluster, as one table plus each plan's files."""
+
+from __future__ import annotations
+
+import concurrent.futures
+import itertools
+import multiprocessing
+import os
+import re
+from typing import Any, Callable, Mapping, Sequence, Union
+
+from .errors import InputError
+
+#: A point's status when its worker died on both tries.
+WORKER_DIED = "worker_died"
+#: A point's status when its scenario (with the point's overrides) is bad input.
+INPUT_ERROR = "input_error"
+#: A point's status when planning it raised anything else.
+ERROR = "error"
+
+RESULT_COLUMNS = ["status", "iterations", "seconds", "objective", "max_violation", "message", "folder"]
+
+
+def grid_points(grid: Mapping[str, Sequence[Any]]) -> list[dict[str, Any]]:
+    """Every combination of the grid's values, the last key varying fastest."""
+    keys = [str(k) for k in grid]
+    for key, values in grid.items():
+        if isinstance(values, (str, bytes)) or not hasattr(values, "__iter__"):
+            raise ValueError(f"grid: {key}: needs a list of values")
+    return [dict(zip(keys, values)) for values in itertools.product(*(list(v) for v in grid.values()))]
+
+
+def point_folder(index: int, point: Mapping[str, Any]) -> str:
+    """``007_gait.dt=0.02_robot.mass=12``: the point's subfolder."""
+    parts = [f"{index:03d}"] + [f"{key}={value}" for key, value in point.items()]
+    return re.sub(r"[^A-Za-z0-9._=+-]", "_", "_".join(parts))[:200]
+
+
+def plan_point(scenario, point: Mapping[str, Any], solver: str | None, folder: str | None) -> dict[str, Any]:
+    """Plans one point of a sweep and writes its files; what went wrong is its row."""
+    from . import plan
+
+    try:
+        solution = plan(scenario.with_overrides(dict(point)), solver=solver)
+        if folder:
+            solution.save(folder)
+        return {"status": solution.status, "iterations": solution.iterations, "seconds": solution.seconds,
+                "objective": solution.objective, "max_violation": solution.max_violation,
+                "message": solution.message, "folder": folder or ""}
+    except InputError as e:
+        return failed_row(INPUT_ERROR, str(e))
+    except Exception as e:  # a point never loses the sweep
+        return failed_row(ERROR, f"{type(e).__name__}: {e}")
+
+
+def failed_row(status: str, message: str) -> dict[str, Any]:
+    nan = float("nan")
+    return {"status": status, "iterations": 0, "seconds": nan, "objective": nan, "max_violation": nan,
+            "message": message, "folder": ""}
+
+
+def _is_worker_death(error: BaseException) -> bool:
+    """The process that ran the point is gone: a broken pool, a killed Dask worker."""
+    if isinstance(error, concurrent.futures.process.BrokenProcessPool):
+        return True
+    name = type(error).__name__
+    return name in ("KilledWorker", "CommClosedError", "FutureCancelledError", "CancelledError")
+
+
+class _Pool:
+    """A process pool that is made anew when a worker dies."""
+
+    def __init__(self, workers: int | None) -> None:
+        self.workers = workers or os.cpu_count() or 1
+        self._context = multiprocessing.get_context("forkserver")
+
+    def make(self, workers: int | None = None) -> concurrent.futures.ProcessPoolExecutor:
+        return concurrent.futures.ProcessPoolExecutor(max_workers=workers or self.workers, mp_context=self._context)
+
+
+def _dask_client(executor: Any, workers: int | None = None):
+    """A distributed Client for "dask" (a LocalCluster), an address, or a Client."""
+    import dask
+    from distributed import Client, LocalCluster
+
+    if isinstance(executor, Client):
+        return executor, None
+    # A worker that dies is reported at once; sweep retries it once itself.
+    dask.config.set({"distributed.scheduler.allowed-failures": 0})
+    if executor == "dask":
+        cluster = LocalCluster(n_workers=workers or 2, threads_per_worker=1, processes=True, dashboard_address=None)
+        return Client(cluster), cluster
+    return Client(str(executor)), None
+
+
+def _is_dask(executor: Any) -> bool:
+    if executor == "dask" or (isinstance(executor, str) and "://" in executor):
+        return True
+    return type(executor).__name__ == "Client" and type(executor).__module__.startswith("distributed")
+
+
+def sweep(scenario, grid: Mapping[str, Sequence[Any]], executor: Any = "process", out: str | os.PathLike | None = None,
+          solver: str | None = None, workers: int | None = None, progress: bool = False,
+          task: Callable[..., dict[str, Any]] = plan_point):
+    """Plans every combination of ``grid`` (override key → values) and returns
+    a pandas DataFrame: one row per point, the grid's values, then status,
+    iterations, seconds, objective, max_violation, message and folder.
+
+    ``executor``: ``"process"`` (a process pool of ``workers``, default every
+    core), ``"sequential"`` (this process), ``"dask"`` (a Dask LocalCluster of
+    2 workers, or ``workers``), a scheduler address such as
+    ``"tcp://host:8786"``, a ``distributed.Client``, or any
+    ``concurrent.futures.Executor``. With ``out``, each point's files go to
+    ``out/<NNN_key=value...>/`` (a folder every worker can reach) and the
+    table to ``out/sweep.csv``.
+
+    A point that fails is a row with its status (``input_error``, ``error``, or
+    the solver's) and message. A point whose worker died is tried once more,
+    alone in a new process; if it dies again its row says ``worker_died``.
+    ``task`` plans one point (the default, :func:`plan_point`).
+    """
+    import pandas
+
+    from . import Scenario, _scenario
+
+    scenario = _scenario(scenario)
+    assert isinstance(scenario, Scenario)
+    points = grid_points(grid)
+    folders = [os.path.join(os.fspath(out), point_folder(i, p)) if out is not None else None
+               for i, p in enumerate(points)]
+    bar = _progress_bar(len(points)) if progress else None
+    rows: list[dict[str, Any] | None] = [None] * len(points)
+
+    def done(index: int, row: dict[str, Any]) -> None:
+        rows[index] = row
+        if bar is not None:
+            bar.update(1)
+            if row["status"] != "converged":
+                bar.write(f"point {index} {points[index]}: {row['status']} {row['message'][:120]}")
+
+    if executor == "sequential":
+        for i, point in enumerate(points):
+            done(i, task(scenario, point, solver, folders[i]))
+    elif _is_dask(executor):
+        _run_dask(executor, workers, task, scenario, points, solver, folders, done)
+    else:
+        _run_pool(executor, workers, task, scenario, points, solver, folders, done)
+    if bar is not None:
+        bar.close()
+
+    table = pandas.DataFrame([{**point, **row} for point, row in zip(points, rows)])
+    table.index.name = "point"
+    if out is not None:
+        os.makedirs(os.fspath(out), exist_ok=True)
+        table.to_csv(os.path.join(os.fspath(out), "sweep.csv"))
+    return table
+
+
+def _progress_bar(total: int):
+    from tqdm import tqdm
+
+    return tqdm(total=total, unit="plan", desc="kleg sweep", dynamic_ncols=True)
+
+
+def _run_pool(executor, workers, task, scenario, points, solver, folders, done) -> None:
+    pool = _Pool(workers)
+    own = executor in (None, "process")
+    runner = pool.make() if own else executor
+    died: list[int] = []
+    try:
+        futures = {runner.submit(task, scenario, p, solver, folders[i]): i for i, p in enumerate(points)}
+        for future in concurrent.futures.as_completed(futures):
+            index = futures[future]
+            error = future.exception()
+            if error is None:
+                done(index, future.result())
+            elif _is_worker_death(error):
+                died.append(index)
+            else:
+                done(index, failed_row(ERROR, f"{type(error).__name__}: {error}"))
+    finally:
+        if own:
+            runner.shutdown(wait=True, cancel_futures=True)
+    # The second try: each point alone in a new process, so that only the
+    # point whose own process dies again is reported.
+    retries = {}
+    try:
+        for index in died:
+            solo = pool.make(1)
+            retries[solo.submit(task, scenario, points[index], solver, folders[index])] = (index, solo)
+        for future in concurrent.futures.as_completed(retries):
+            index, _ = retries[future]
+            error = future.exception()
+            if error is None:
+                done(index, future.result())
+            elif _is_worker_death(error):
+                done(index, failed_row(WORKER_DIED, f"the worker planning it died twice ({error})"))
+            else:
+                done(index, failed_row(ERROR, f"{type(error).__name__}: {error}"))
+    finally:
+        for _, solo in retries.values():
+            solo.shutdown(wait=True)
+
+
+def _run_dask(executor, workers, task, scenario, points, solver, folders, done) -> None:
+    from distributed import as_completed
+
+    client, cluster = _dask_client(executor, workers)
+    try:
+        tries = {}
+        def submit(index: int, attempt: int):
+            future = client.submit(task, scenario, points[index], solver, folders[index], pure=False,
+                                   key=f"kleg-sweep-{os.getpid()}-{id(points)}-{index}-{attempt}")
+            tries[future.key] = (index, attempt)
+            return future
+
+        pending = as_completed([submit(i, 0) for i in range(len(points))])
+        for future in pending:
+            index, attempt = tries[future.key]
+            if future.status == "finished":
+                done(index, future.result())
+                continue
+            error = future.exception()
+            if _is_worker_death(error):
+                if attempt == 0:
+                    pending.add(submit(index, 1))
+                else:
+                    done(index, failed_row(WORKER_DIED, f"the worker planning it died twice ({error})"))
+            else:
+                done(index, failed_row(ERROR, f"{type(error).__name__}: {error}"))
+    finally:
+        if cluster is not None:
+            client.close()
+            cluster.close()

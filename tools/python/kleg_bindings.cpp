@@ -1,0 +1,345 @@
+/// kleg._core: the C++ library seen from Python. A scenario is loaded and a
+/// plan prepared and solved by the same functions as `kleg plan` (session.h),
+/// so that a plan made here is the plan the command line makes; the GIL is
+/// released while a scenario loads, its problem assembles and it solves.
+#include <nanobind/nanobind.h>
+#include <nanobind/ndarray.h>
+#include <nanobind/stl/map.h>
+#include <nanobind/stl/optional.h>
+#include <nanobind/stl/shared_ptr.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/vector.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "kleg/core/input/config_node.h"
+#include "kleg/core/input/error.h"
+#include "kleg/core/output/output_folder.h"
+#include "kleg/core/output/plan.h"
+#include "kleg/core/output/solution_writer.h"
+#include "kleg/core/terrain/terrain_registry.h"
+#include "kleg/core/terrain_pass/planner_catalogue.h"
+#include "kleg/phases/gait_builder.h"
+#include "kleg/phases/gait_pattern.h"
+#include "kleg/phases/phase_registry.h"
+#include "kleg/phases/scenario_loader.h"
+#include "kleg/solvers/solver_registry.h"
+#include "kleg/tools/replan/replanner.h"
+#include "session.h"
+
+namespace nb = nanobind;
+using namespace nb::literals;
+
+namespace kleg::python {
+namespace {
+
+/// A validated scenario and the document it was read from (overrides applied).
+struct LoadedScenario {
+  std::shared_ptr<const Scenario> scenario;
+  ConfigNode root;
+};
+
+/// A solved plan and what it was solved from, so that it can be written later.
+struct Solution {
+  std::shared_ptr<cli::PreparedProblem> prepared;
+  cli::Solves solves;
+  Plan plan;
+  double resimulation_error = 0.0;
+};
+
+LoadedScenario finishLoading(ConfigNode root) {
+  auto scenario = std::make_shared<Scenario>(loadScenario(root));
+  cli::checkSolverName(*scenario);
+  return LoadedScenario{std::move(scenario), std::move(root)};
+}
+
+LoadedScenario loadFile(const std::string& path, const std::vector<std::string>& overrides,
+                        const std::vector<std::string>& plugins) {
+  nb::gil_scoped_release released;
+  for (const std::string& plugin : plugins) loadPhasePlugin(plugin, SourceLocation{"--plugin", 0});
+  return finishLoading(readScenarioFile(path, overrides));
+}
+
+LoadedScenario loadText(const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {
+  nb::gil_scoped_release released;
+  ConfigNode root = ConfigNode::loadString(text, file);
+  applyOverrides(root, overrides);
+  return finishLoading(std::move(root));
+}
+
+/// A YAML scalar as Python reads it: null, true/false, a whole number, a number, else text.
+nb::object scalarValue(const std::string& text) {
+  if (text == "true" || text == "True" || text == "TRUE") return nb::bool_(true);
+  if (text == "false" || text == "False" || text == "FALSE") return nb::bool_(false);
+  if (text == "~" || text == "null" || text == "Null" || text == "NULL") return nb::none();
+  if (!text.empty()) {
+    char* end = nullptr;
+    errno = 0;
+    const long long whole = std::strtoll(text.c_str(), &end, 10);
+    if (*end == '\0' && errno == 0) return nb::int_(whole);
+    const double number = std::strtod(text.c_str(), &end);
+    if (*end == '\0') return nb::float_(number);
+  }
+  return nb::str(text.c_str());
+}
+
+nb::object nodeValue(const ConfigNode& node) {
+  if (node.isNull()) return nb::none();
+  if (node.isMap()) {
+    nb::dict mapping;
+    for (const std::string& key : node.keys()) {
+      // operator[] refuses a key written without a value: that is None.
+      mapping[key.c_str()] = node.isNull() ? nb::none() : [&]() -> nb::object {
+        try {
+          return nodeValue(node[key]);
+        } catch (const InputError&) {
+          return nb::none();
+        }
+      }();
+    }
+    return std::move(mapping);
+  }
+  if (node.isSequence()) {
+    nb::list items;
+    for (std::size_t i = 0; i < node.size(); ++i) items.append(nodeValue(node[i]));
+    return std::move(items);
+  }
+  return scalarValue(node.asText());
+}
+
+nb::dict record(std::initializer_list<std::pair<const char*, nb::object>> items) {
+  nb::dict mapping;
+  for (const auto& [key, value] : items) mapping[key] = value;
+  return mapping;
+}
+
+/// A NumPy array that owns a copy of `values`, of shape `shape`.
+nb::object doubles(std::vector<double> values, std::vector<std::size_t> shape) {
+  auto* owned = new std::vector<double>(std::move(values));
+  nb::capsule owner(owned, [](void* p) noexcept { delete static_cast<std::vector<double>*>(p); });
+  return nb::cast(nb::ndarray<nb::numpy, double>(owned->data(), shape.size(), shape.data(), owner));
+}
+
+nb::object flags(const std::vector<std::vector<bool>>& rows, std::size_t width) {
+  auto* bytes = new bool[rows.size() * width]();
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    for (std::size_t k = 0; k < width && k < rows[i].size(); ++k) bytes[i * width + k] = rows[i][k];
+  nb::capsule owner(bytes, [](void* p) noexcept { delete[] static_cast<bool*>(p); });
+  const std::size_t shape[2] = {rows.size(), width};
+  return nb::cast(nb::ndarray<nb::numpy, bool>(bytes, 2, shape, owner));
+}
+
+nb::object vectors(const std::vector<Eigen::Vector3d>& points) {
+  std::vector<double> values;
+  values.reserve(points.size() * 3);
+  for (const auto& p : points) values.insert(values.end(), {p.x(), p.y(), p.z()});
+  return doubles(std::move(values), {points.size(), 3});
+}
+
+nb::object perLeg(const std::vector<std::vector<Eigen::Vector3d>>& rows, std::size_t legs) {
+  std::vector<double> values(rows.size() * legs * 3, 0.0);
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    for (std::size_t k = 0; k < legs && k < rows[i].size(); ++k)
+      for (int c = 0; c < 3; ++c) values[(i * legs + k) * 3 + c] = rows[i][k][c];
+  return doubles(std::move(values), {rows.size(), legs, 3});
+}
+
+Eigen::Vector3d vector3(const std::vector<double>& v, const char* what) {
+  if (v.size() != 3) throw nb::value_error((std::string(what) + " must have 3 entries").c_str());
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+std::vector<double> list3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+std::shared_ptr<Solution> solve(const LoadedScenario& loaded, bool verbose) {
+  auto solution = std::make_shared<Solution>();
+  {
+    nb::gil_scoped_release released;
+    const auto start = cli::Deadline::Clock::now();
+    auto scenario = std::make_shared<Scenario>(*loaded.scenario);
+    scenario->solver.verbose = verbose;
+    const cli::Deadline deadline(scenario->solver.time_limit, start);
+    solution->prepared = std::make_shared<cli::PreparedProblem>(cli::prepare(scenario, deadline, start));
+    cli::PreparedProblem& prepared = *solution->prepared;
+    SolverOptions options = prepared.scenario->solver;
+    options.time_limit = deadline.solverLimit();
+    solution->solves = cli::solvePrepared(prepared, options.name, options, [&](SolverOptions& final_options) {
+      final_options.time_limit = deadline.solverLimit();
+    });
+    solution->plan = extractPlan(*prepared.problem, solution->solves.result.x);
+    solution->resimulation_error = resimulationError(*prepared.problem, solution->plan);
+  }
+  return solution;
+}
+
+std::vector<std::string> save(const Solution& solution, const std::string& folder_path) {
+  nb::gil_scoped_release released;
+  const cli::PreparedProblem& prepared = *solution.prepared;
+  OutputFolder folder(folder_path);
+  const SolverResult* relaxed = solution.solves.relaxed ? &*solution.solves.relaxed : nullptr;
+  writePlanFiles(folder, *prepared.problem, solution.plan, solution.solves.result, prepared.setup_seconds, relaxed);
+  return folder.commit();
+}
+
+nb::dict catalogue() {
+  nb::dict names;
+  nb::dict phases;
+  for (const auto& entry : PhaseRegistry::instance().entries()) phases[entry.type.c_str()] = entry.summary;
+  names["phase_types"] = phases;
+  nb::dict patterns;
+  for (const auto& pattern : gaitPatterns())
+    patterns[pattern.name.c_str()] = record({{"legs", nb::cast(pattern.legs)}, {"summary", nb::cast(pattern.summary)}});
+  names["gait_patterns"] = patterns;
+  names["terrains"] = nb::cast(terrainTypes());
+  names["planners"] = nb::cast(terrainPassPlanners());
+  names["solvers"] = nb::cast(solverNames());
+  return names;
+}
+
+/// The Python class kleg.errors.<name>, raised from C++.
+void raise(const char* name, const nb::tuple& arguments) {
+  nb::object type = nb::module_::import_("kleg.errors").attr(name);
+  nb::object error = nb::steal(PyObject_CallObject(type.ptr(), arguments.ptr()));
+  if (error.is_valid()) PyErr_SetObject(type.ptr(), error.ptr());
+}
+
+}  // namespace
+}  // namespace kleg::python
+
+NB_MODULE(_core, m) {
+  using namespace kleg;
+  using namespace kleg::python;
+  m.doc() = "The kleg C++ library: loading, planning and replanning (the kleg package wraps it).";
+
+  nb::register_exception_translator([](const std::exception_ptr& thrown, void*) {
+    try {
+      std::rethrow_exception(thrown);
+    } catch (const InputError& e) {
+      raise("InputError", nb::make_tuple(e.what(), e.where().file, e.where().line, e.key()));
+    } catch (const OutputError& e) {
+      raise("OutputError", nb::make_tuple(e.what()));
+    }
+  });
+
+  nb::class_<LoadedScenario>(m, "LoadedScenario", "A validated scenario.")
+      .def_prop_ro("name", [](const LoadedScenario& s) { return s.scenario->name; })
+      .def_prop_ro("model", [](const LoadedScenario& s) { return std::string(modelName(s.scenario->model)); })
+      .def_prop_ro("solver", [](const LoadedScenario& s) { return s.scenario->solver.name; })
+      .def_prop_ro("dt", [](const LoadedScenario& s) { return s.scenario->gait.dt; })
+      .def_prop_ro("legs", [](const LoadedScenario& s) { return s.scenario->robot.legCount(); })
+      .def("to_dict", [](const LoadedScenario& s) { return nodeValue(s.root); },
+           "The scenario document, overrides applied, as dicts, lists and scalars.");
+
+  m.def("load_file", &loadFile, "path"_a, "overrides"_a, "plugins"_a,
+        "Reads and validates a scenario file as kleg plan does, with key=value overrides.");
+  m.def("load_text", &loadText, "text"_a, "file"_a, "overrides"_a,
+        "Validates scenario YAML (or JSON) text as if read from `file`.");
+
+  nb::class_<Solution>(m, "Solution", "A solved plan.")
+      .def_prop_ro("status", [](const Solution& s) { return std::string(statusName(s.solves.result.status)); })
+      .def_prop_ro("converged", [](const Solution& s) { return s.solves.result.converged(); })
+      .def_prop_ro("message", [](const Solution& s) { return s.solves.result.message; })
+      .def_prop_ro("solver", [](const Solution& s) { return s.solves.result.solver; })
+      .def_prop_ro("model", [](const Solution& s) { return std::string(modelName(s.prepared->problem->scenario->model)); })
+      .def_prop_ro("iterations", [](const Solution& s) { return s.solves.result.iterations; })
+      .def_prop_ro("seconds", [](const Solution& s) { return s.solves.result.seconds; })
+      .def_prop_ro("setup_seconds", [](const Solution& s) { return s.prepared->setup_seconds; })
+      .def_prop_ro("objective", [](const Solution& s) { return s.solves.result.objective; })
+      .def_prop_ro("objective_terms", [](const Solution& s) { return s.plan.objective_terms; })
+      .def_prop_ro("max_violation", [](const Solution& s) { return s.solves.result.max_violation; })
+      .def_prop_ro("resimulation_error", [](const Solution& s) { return s.resimulation_error; })
+      .def_prop_ro("legs", [](const Solution& s) {
+        std::vector<std::string> names;
+        for (const auto& leg : s.prepared->scenario->robot.legs) names.push_back(leg.name);
+        return names;
+      })
+      .def_prop_ro("warm_start", [](const Solution& s) -> nb::object {
+        if (!s.solves.relaxed) return nb::none();
+        const SolverResult& r = *s.solves.relaxed;
+        return record({{"model", nb::cast("point_mass")}, {"status", nb::cast(statusName(r.status))}, {"iterations", nb::cast(r.iterations)}, {"seconds", nb::cast(r.seconds)}, {"objective", nb::cast(r.objective)}});
+      })
+      .def_prop_ro("time", [](const Solution& s) { return doubles(s.plan.time, {s.plan.time.size()}); })
+      .def_prop_ro("com", [](const Solution& s) { return vectors(s.plan.com); })
+      .def_prop_ro("lin_mom", [](const Solution& s) { return vectors(s.plan.lin_mom); })
+      .def_prop_ro("ang_mom", [](const Solution& s) { return vectors(s.plan.ang_mom); })
+      .def_prop_ro("orientation", [](const Solution& s) -> nb::object {
+        if (s.plan.orientation.empty()) return nb::none();
+        return vectors(s.plan.orientation);
+      })
+      .def_prop_ro("external_force", [](const Solution& s) { return vectors(s.plan.external_force); })
+      .def_prop_ro("contact", [](const Solution& s) {
+        return flags(s.plan.contact, static_cast<std::size_t>(s.prepared->scenario->robot.legCount()));
+      })
+      .def_prop_ro("force", [](const Solution& s) {
+        return perLeg(s.plan.force, static_cast<std::size_t>(s.prepared->scenario->robot.legCount()));
+      })
+      .def_prop_ro("foot", [](const Solution& s) {
+        return perLeg(s.plan.foot, static_cast<std::size_t>(s.prepared->scenario->robot.legCount()));
+      })
+      .def_prop_ro("footholds", [](const Solution& s) {
+        nb::list rows;
+        for (const auto& f : s.plan.footholds)
+          rows.append(record({{"leg", nb::cast(f.leg)}, {"first_interval", nb::cast(f.first_interval)}, {"last_interval", nb::cast(f.last_interval)}, {"position", nb::cast(list3(f.position))}, {"desired", nb::cast(list3(f.desired))}}));
+        return rows;
+      })
+      .def("save", &save, "folder"_a, "Writes solution.json, trajectory.csv, summary.txt and layout.json.");
+
+  m.def("plan", &solve, "scenario"_a, "verbose"_a = false, "Prepares and solves a scenario as kleg plan does.");
+  m.def("catalogue", &catalogue, "What this build knows by name.");
+  m.def("load_plugin", [](const std::string& path) { loadPhasePlugin(path, SourceLocation{"--plugin", 0}); },
+        "path"_a, "Loads a phase-type plugin library.");
+
+  nb::class_<BodyState>(m, "BodyState", "The centroidal state c, l, k (and θ for rigid_body).")
+      .def(nb::init<>())
+      .def_prop_rw("com", [](const BodyState& b) { return list3(b.com); },
+                   [](BodyState& b, const std::vector<double>& v) { b.com = vector3(v, "com"); })
+      .def_prop_rw("lin_mom", [](const BodyState& b) { return list3(b.lin_mom); },
+                   [](BodyState& b, const std::vector<double>& v) { b.lin_mom = vector3(v, "lin_mom"); })
+      .def_prop_rw("ang_mom", [](const BodyState& b) { return list3(b.ang_mom); },
+                   [](BodyState& b, const std::vector<double>& v) { b.ang_mom = vector3(v, "ang_mom"); })
+      .def_prop_rw("orientation", [](const BodyState& b) { return list3(b.orientation); },
+                   [](BodyState& b, const std::vector<double>& v) { b.orientation = vector3(v, "orientation"); });
+
+  nb::class_<WindowSolve>(m, "WindowSolve", "One solve of a receding window.")
+      .def_ro("first", &WindowSolve::first)
+      .def_ro("setup_seconds", &WindowSolve::setup_seconds)
+      .def_ro("warm", &WindowSolve::warm)
+      .def_prop_ro("status", [](const WindowSolve& w) { return std::string(statusName(w.result.status)); })
+      .def_prop_ro("iterations", [](const WindowSolve& w) { return w.result.iterations; })
+      .def_prop_ro("seconds", [](const WindowSolve& w) { return w.result.seconds; })
+      .def_prop_ro("objective", [](const WindowSolve& w) { return w.result.objective; })
+      .def_prop_ro("max_violation", [](const WindowSolve& w) { return w.result.max_violation; })
+      .def("com_at", [](const WindowSolve& w, int knot) { return list3(w.comAt(knot)); }, "knot"_a)
+      .def("input_on", [](const WindowSolve& w, int interval) {
+        const PlantInput input = w.inputOn(interval);
+        std::vector<std::vector<double>> force, foothold;
+        for (const auto& f : input.force) force.push_back(list3(f));
+        for (const auto& s : input.foothold) foothold.push_back(list3(s));
+        return record({{"contact", nb::cast(input.contact)}, {"force", nb::cast(force)}, {"foothold", nb::cast(foothold)}});
+      }, "interval"_a, "Contacts, forces and footholds the window applies on its interval `interval`.");
+
+  nb::class_<Replanner>(m, "Replanner", "Receding-horizon replanning of a scenario's plan.")
+      .def("__init__",
+           [](Replanner* self, const LoadedScenario& plan, double horizon, bool warm_start, const std::string& solver) {
+             SolverOptions options = plan.scenario->solver;
+             options.verbose = false;
+             if (!solver.empty()) options.name = solver;
+             new (self) Replanner(plan.scenario, ReplanSettings{horizon, warm_start}, options);
+           },
+           "plan"_a, "horizon"_a = 0.6, "warm_start"_a = true, "solver"_a = "")
+      .def("solve",
+           [](Replanner& r, int first, const BodyState& state, const std::map<int, std::vector<double>>& stance) {
+             std::map<int, Eigen::Vector3d> feet;
+             for (const auto& [leg, p] : stance) feet[leg] = vector3(p, "stance foot");
+             nb::gil_scoped_release released;
+             return r.solve(first, state, feet);
+           },
+           "first"_a, "state"_a, "stance_feet"_a, "Solves the window from interval `first` on.")
+      .def("reset", &Replanner::reset, "The next solve starts cold.")
+      .def_prop_ro("window_intervals", &Replanner::windowIntervals);
+}
