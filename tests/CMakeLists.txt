@@ -44,6 +44,14 @@ if(KLEG_TEST_PYTHON)
     "KLEG_PLOT_SCRIPT=${PROJECT_SOURCE_DIR}/tools/plot/kleg_plot.py;KLEG_BINARY=$<TARGET_FILE:kleg_cli>")
 endif()
 
+# The Python module (tests/python, pytest in .venv).
+if(TARGET kleg_python)
+  add_test(NAME python_module
+    COMMAND ${KLEG_PYTHON_INTERPRETER} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_module PROPERTIES TIMEOUT 300 ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;KLEG_BINARY=$<TARGET_FILE:kleg_cli>;KLEG_JUMP_PLUGIN=$<TARGET_FILE:kleg_jump_phase>")
+endif()
+
 # The viewer page in headless Chromium (tests/viewer). Without node, npm or
 # Chromium it fails and says what to install: it is never skipped.
 if(KLEG_NODE AND KLEG_NPM)

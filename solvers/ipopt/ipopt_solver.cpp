@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <string>
 #include <utility>
 
@@ -223,6 +224,10 @@ SolverResult IpoptSolver::solve(const Problem& problem, const SolverOptions& opt
   app->Options()->SetNumericValue("bound_relax_factor", boundRelaxFactor(problem, options.tolerance));
   if (std::isfinite(options.time_limit)) app->Options()->SetNumericValue("max_cpu_time", options.time_limit);
 
+  // MUMPS, sequential as Debian builds it, keeps state in Fortran module
+  // variables: two solves at once in one process corrupt each other.
+  static std::mutex mumps;
+  const std::lock_guard<std::mutex> one_at_a_time(mumps);
   Ipopt::ApplicationReturnStatus status = app->Initialize();
   if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(tnlp);
 

@@ -3,11 +3,13 @@ pool or a Dask cluster, as one table plus each plan's files."""
 
 from __future__ import annotations
 
+import collections
 import concurrent.futures
 import itertools
 import multiprocessing
 import os
 import re
+import threading
 from typing import Any, Callable, Mapping, Sequence, Union
 
 from .errors import InputError
@@ -68,17 +70,6 @@ def _is_worker_death(error: BaseException) -> bool:
     return name in ("KilledWorker", "CommClosedError", "FutureCancelledError", "CancelledError")
 
 
-class _Pool:
-    """A process pool that is made anew when a worker dies."""
-
-    def __init__(self, workers: int | None) -> None:
-        self.workers = workers or os.cpu_count() or 1
-        self._context = multiprocessing.get_context("forkserver")
-
-    def make(self, workers: int | None = None) -> concurrent.futures.ProcessPoolExecutor:
-        return concurrent.futures.ProcessPoolExecutor(max_workers=workers or self.workers, mp_context=self._context)
-
-
 def _dask_client(executor: Any, workers: int | None = None):
     """A distributed Client for "dask" (a LocalCluster), an address, or a Client."""
     import dask
@@ -86,10 +77,13 @@ def _dask_client(executor: Any, workers: int | None = None):
 
     if isinstance(executor, Client):
         return executor, None
-    # A worker that dies is reported at once; sweep retries it once itself.
-    dask.config.set({"distributed.scheduler.allowed-failures": 0})
     if executor == "dask":
-        cluster = LocalCluster(n_workers=workers or 2, threads_per_worker=1, processes=True, dashboard_address=None)
+        # A worker runs one point at a time and a death is reported at once,
+        # so that sweep retries the point that died, and only it, once itself.
+        with dask.config.set({"distributed.scheduler.allowed-failures": 0,
+                              "distributed.scheduler.worker-saturation": 1.0}):
+            cluster = LocalCluster(n_workers=workers or 2, threads_per_worker=1, processes=True,
+                                   dashboard_address=None)
         return Client(cluster), cluster
     return Client(str(executor)), None
 
@@ -117,7 +111,7 @@ def sweep(scenario, grid: Mapping[str, Sequence[Any]], executor: Any = "process"
 
     A point that fails is a row with its status (``input_error``, ``error``, or
     the solver's) and message. A point whose worker died is tried once more,
-    alone in a new process; if it dies again its row says ``worker_died``.
+    in a new worker; if it dies again its row says ``worker_died``.
     ``task`` plans one point (the default, :func:`plan_point`).
     """
     import pandas
@@ -164,43 +158,67 @@ def _progress_bar(total: int):
 
 
 def _run_pool(executor, workers, task, scenario, points, solver, folders, done) -> None:
-    pool = _Pool(workers)
-    own = executor in (None, "process")
-    runner = pool.make() if own else executor
-    died: list[int] = []
-    try:
-        futures = {runner.submit(task, scenario, p, solver, folders[i]): i for i, p in enumerate(points)}
-        for future in concurrent.futures.as_completed(futures):
-            index = futures[future]
+    if executor not in (None, "process"):
+        _run_executor(executor, task, scenario, points, solver, folders, done)
+        return
+    # One single-process pool per worker, each running one point at a time:
+    # a worker that dies takes only its own point with it.
+    context = multiprocessing.get_context("forkserver")
+    queue = collections.deque(range(len(points)))
+    tries = [0] * len(points)
+    lock = threading.Lock()
+
+    def feed() -> None:
+        pool = concurrent.futures.ProcessPoolExecutor(max_workers=1, mp_context=context)
+        try:
+            while True:
+                with lock:
+                    if not queue:
+                        return
+                    index = queue.popleft()
+                    tries[index] += 1
+                future = pool.submit(task, scenario, points[index], solver, folders[index])
+                error = future.exception()
+                if error is None:
+                    row = future.result()
+                elif _is_worker_death(error):
+                    pool.shutdown(wait=True)
+                    pool = concurrent.futures.ProcessPoolExecutor(max_workers=1, mp_context=context)
+                    if tries[index] < 2:
+                        with lock:
+                            queue.append(index)
+                        continue
+                    row = failed_row(WORKER_DIED, f"the worker planning it died twice ({error})")
+                else:
+                    row = failed_row(ERROR, f"{type(error).__name__}: {error}")
+                with lock:
+                    done(index, row)
+        finally:
+            pool.shutdown(wait=True)
+
+    feeders = [threading.Thread(target=feed) for _ in range(min(workers or os.cpu_count() or 1, len(points)))]
+    for feeder in feeders:
+        feeder.start()
+    for feeder in feeders:
+        feeder.join()
+
+
+def _run_executor(executor, task, scenario, points, solver, folders, done) -> None:
+    """Any concurrent.futures.Executor; a point whose worker died is submitted once more."""
+    pending = {executor.submit(task, scenario, p, solver, folders[i]): (i, 1) for i, p in enumerate(points)}
+    while pending:
+        finished, _ = concurrent.futures.wait(pending, return_when=concurrent.futures.FIRST_COMPLETED)
+        for future in finished:
+            index, attempt = pending.pop(future)
             error = future.exception()
             if error is None:
                 done(index, future.result())
-            elif _is_worker_death(error):
-                died.append(index)
-            else:
-                done(index, failed_row(ERROR, f"{type(error).__name__}: {error}"))
-    finally:
-        if own:
-            runner.shutdown(wait=True, cancel_futures=True)
-    # The second try: each point alone in a new process, so that only the
-    # point whose own process dies again is reported.
-    retries = {}
-    try:
-        for index in died:
-            solo = pool.make(1)
-            retries[solo.submit(task, scenario, points[index], solver, folders[index])] = (index, solo)
-        for future in concurrent.futures.as_completed(retries):
-            index, _ = retries[future]
-            error = future.exception()
-            if error is None:
-                done(index, future.result())
+            elif _is_worker_death(error) and attempt == 1:
+                pending[executor.submit(task, scenario, points[index], solver, folders[index])] = (index, 2)
             elif _is_worker_death(error):
                 done(index, failed_row(WORKER_DIED, f"the worker planning it died twice ({error})"))
             else:
                 done(index, failed_row(ERROR, f"{type(error).__name__}: {error}"))
-    finally:
-        for _, solo in retries.values():
-            solo.shutdown(wait=True)
 
 
 def _run_dask(executor, workers, task, scenario, points, solver, folders, done) -> None:
@@ -208,27 +226,36 @@ def _run_dask(executor, workers, task, scenario, points, solver, folders, done) 
 
     client, cluster = _dask_client(executor, workers)
     try:
+        # As many points in flight as the workers have threads: a worker that
+        # dies takes only the points it was running with it.
+        threads = sum(w.get("nthreads", 1) for w in client.scheduler_info()["workers"].values()) or 1
+        waiting = collections.deque((i, 1) for i in range(len(points)))
         tries = {}
-        def submit(index: int, attempt: int):
+        running = as_completed()
+
+        def submit_next() -> None:
+            index, attempt = waiting.popleft()
             future = client.submit(task, scenario, points[index], solver, folders[index], pure=False,
                                    key=f"kleg-sweep-{os.getpid()}-{id(points)}-{index}-{attempt}")
             tries[future.key] = (index, attempt)
-            return future
+            running.add(future)
 
-        pending = as_completed([submit(i, 0) for i in range(len(points))])
-        for future in pending:
+        for _ in range(min(threads, len(waiting))):
+            submit_next()
+        for future in running:
             index, attempt = tries[future.key]
             if future.status == "finished":
                 done(index, future.result())
-                continue
-            error = future.exception()
-            if _is_worker_death(error):
-                if attempt == 0:
-                    pending.add(submit(index, 1))
-                else:
-                    done(index, failed_row(WORKER_DIED, f"the worker planning it died twice ({error})"))
             else:
-                done(index, failed_row(ERROR, f"{type(error).__name__}: {error}"))
+                error = future.exception()
+                if _is_worker_death(error) and attempt == 1:
+                    waiting.appendleft((index, 2))
+                elif _is_worker_death(error):
+                    done(index, failed_row(WORKER_DIED, f"the worker planning it died twice ({error})"))
+                else:
+                    done(index, failed_row(ERROR, f"{type(error).__name__}: {error}"))
+            if waiting:
+                submit_next()
     finally:
         if cluster is not None:
             client.close()

@@ -1,0 +1,203 @@
+"""The Python package kleg against the command line it shares its library with.
+
+Run by ctest (tests/CMakeLists.txt) as
+    .venv/bin/python -m pytest tests/python
+with PYTHONPATH=<build>/python and KLEG_BINARY, KLEG_JUMP_PLUGIN set.
+"""
+
+import glob
+import json
+import os
+import pickle
+import re
+import subprocess
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import kleg
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
+EXAMPLES = os.path.join(ROOT, "examples")
+KLEG = os.environ.get("KLEG_BINARY", os.path.join(ROOT, "build", "bin", "kleg"))
+JUMP_PLUGIN = os.environ.get("KLEG_JUMP_PLUGIN", os.path.join(ROOT, "build", "plugins", "libkleg_jump_phase.so"))
+EXAMPLE_FILES = sorted(glob.glob(os.path.join(EXAMPLES, "*.yaml")))
+BAD_FILES = sorted(glob.glob(os.path.join(ROOT, "tests", "corpus", "bad", "*.yaml")))
+# Loaded once, for every test: a plugin stays loaded in a process, and the
+# command line is given it too wherever its registered types show.
+kleg.list(plugins=[JUMP_PLUGIN])
+
+
+def plugins_of(path):
+    return [JUMP_PLUGIN]
+
+
+def cli(*arguments):
+    return subprocess.run([KLEG, *arguments], capture_output=True, text=True, cwd=ROOT)
+
+
+def cli_plan(path, out, *extra):
+    options = [item for plugin in plugins_of(path) for item in ("--plugin", plugin)]
+    return cli("plan", path, "--out", str(out), "--no-plots", "--quiet", *options, *extra)
+
+
+@pytest.mark.parametrize("path", EXAMPLE_FILES, ids=lambda p: os.path.basename(p)[:-5])
+def test_plan_equals_the_command_line(path, tmp_path):
+    run = cli_plan(path, tmp_path / "cli")
+    assert run.returncode in (0, 1), run.stderr
+    expected = json.load(open(tmp_path / "cli" / "solution.json"))
+
+    solution = kleg.plan(kleg.Scenario.load(path, plugins=plugins_of(path)))
+    assert solution.status == expected["status"]
+    assert solution.iterations == expected["iterations"]
+    assert solution.objective == pytest.approx(expected["objective"], rel=0, abs=1e-12)
+    for term, value in expected["objective_terms"].items():
+        assert solution.objective_terms[term] == pytest.approx(value, rel=0, abs=1e-12)
+    assert solution.max_violation == pytest.approx(expected["max_violation"], rel=1e-9, abs=1e-15)
+    np.testing.assert_allclose(solution.time, expected["time"], rtol=0, atol=1e-12)
+    for name in ("com", "lin_mom", "ang_mom", "force", "foot"):
+        np.testing.assert_allclose(getattr(solution, name), np.array(expected[name], dtype=float), rtol=0,
+                                   atol=1e-9, err_msg=name)
+    np.testing.assert_array_equal(solution.contact, np.array(expected["contact"], dtype=bool))
+    if "orientation" in expected:
+        np.testing.assert_allclose(solution.orientation, expected["orientation"], rtol=0, atol=1e-9)
+    else:
+        assert solution.orientation is None
+
+
+def test_save_writes_the_files_of_kleg_plan(tmp_path):
+    path = os.path.join(EXAMPLES, "quadruped_trot.yaml")
+    cli_plan(path, tmp_path / "cli")
+    written = kleg.plan(kleg.Scenario.load(path)).save(str(tmp_path / "py"))
+    assert sorted(os.path.basename(p) for p in written) == sorted(os.listdir(tmp_path / "cli"))
+    ours, theirs = (json.load(open(tmp_path / d / "solution.json")) for d in ("py", "cli"))
+    for key in ("solve_seconds", "setup_seconds"):  # timings alone differ
+        ours.pop(key), theirs.pop(key)
+    ours.get("warm_start", {}).pop("seconds", None), theirs.get("warm_start", {}).pop("seconds", None)
+    assert ours == theirs
+    assert open(tmp_path / "py" / "trajectory.csv").read() == open(tmp_path / "cli" / "trajectory.csv").read()
+
+
+@pytest.mark.parametrize("path", BAD_FILES, ids=lambda p: os.path.basename(p)[:-5])
+def test_bad_input_raises_the_command_lines_error(path, tmp_path):
+    run = cli_plan(os.path.relpath(path, ROOT), tmp_path / "out")
+    assert run.returncode == 2
+    with pytest.raises(kleg.InputError) as raised:
+        kleg.plan(kleg.Scenario.load(os.path.relpath(path, ROOT)))
+    # The command line's clock starts before it loads the file: a time left may differ.
+    left = re.compile(r"[0-9.]+ s left")
+    assert left.sub("T s left", "kleg: " + str(raised.value)) == left.sub("T s left", run.stderr.strip().splitlines()[-1])
+    error = raised.value
+    if error.line:
+        assert str(error).startswith(f"{error.file}:{error.line}: ")
+    assert error.key and f" {error.key}" in str(error) or error.key in str(error)
+
+
+def test_overrides_are_the_command_lines_set(tmp_path):
+    path = os.path.join(EXAMPLES, "quadruped_trot.yaml")
+    run = cli_plan(path, tmp_path / "cli", "--set", "robot.mass=13.5", "--set", "gait.dt=0.025")
+    expected = json.load(open(tmp_path / "cli" / "solution.json"))
+    scenario = kleg.Scenario.load(path, overrides={"robot.mass": 13.5, "gait.dt": 0.025})
+    assert run.returncode == 0 and scenario.dt == 0.025
+    assert kleg.plan(scenario).objective == pytest.approx(expected["objective"], rel=0, abs=1e-12)
+    bad = cli("check", path, "--set", "gait.dt=-0.02")
+    with pytest.raises(kleg.InputError) as raised:
+        kleg.Scenario.load(path, overrides=["gait.dt=-0.02"])
+    assert "kleg: " + str(raised.value) == bad.stderr.strip()
+    assert (raised.value.file, raised.value.key) == ("--set gait.dt", "gait.dt")
+
+
+def test_a_scenario_round_trips_through_a_dict_and_pickle():
+    path = os.path.join(EXAMPLES, "quadruped_trot.yaml")
+    scenario = kleg.Scenario.load(path, overrides={"robot.mass": 11.0})
+    document = scenario.to_dict()
+    assert document["robot"]["mass"] == 11.0 and document["solver"]["name"] == "ipopt"
+    again = kleg.Scenario.from_dict(document, file=path)
+    assert again.to_dict() == document
+    assert kleg.plan(again).objective == kleg.plan(scenario).objective
+    copied = pickle.loads(pickle.dumps(scenario))
+    assert copied.to_dict() == document and copied.overrides == ["robot.mass=11.0"]
+    document["gait"]["dt"] = 0.0
+    with pytest.raises(kleg.InputError) as raised:
+        kleg.Scenario.from_dict(document, file="mine.yaml")
+    assert raised.value.file == "mine.yaml" and raised.value.key == "gait.dt" and raised.value.line > 0
+
+
+def test_solver_choice_and_list():
+    catalogue = kleg.list()
+    assert "ipopt" in catalogue["solvers"] and "trot" in catalogue["gait_patterns"]
+    assert {"phase_types", "terrains", "planners"} <= catalogue.keys()
+    with pytest.raises(kleg.InputError) as raised:
+        kleg.plan(os.path.join(EXAMPLES, "quadruped_trot.yaml"), solver="no-such-solver")
+    assert raised.value.key == "solver.name" and "unknown solver 'no-such-solver'" in str(raised.value)
+
+
+def test_compare_plans_each_solver_as_plan_does():
+    path = os.path.join(EXAMPLES, "hopper_hop.yaml")
+    table = kleg.compare(path, solvers=["ipopt"], models=None)
+    assert table.loc["ipopt", "objective"] == kleg.plan(path, solver="ipopt").objective
+    models = kleg.compare(path, models=["point_mass", "centroidal"])
+    assert list(models.index) == ["point_mass", "centroidal"]
+    assert list(models["model"]) == ["point_mass", "centroidal"]
+
+
+def test_replanner_tracks_the_plan_from_its_own_start():
+    scenario = kleg.Scenario.load(os.path.join(EXAMPLES, "quadruped_mpc.yaml"))
+    whole = kleg.plan(scenario)
+    replanner = kleg.Replanner(scenario, horizon=0.4)
+    state = kleg.BodyState()
+    state.com = whole.com[0].tolist()
+    state.lin_mom = whole.lin_mom[0].tolist()
+    stance = {leg: whole.foot[0][leg].tolist() for leg in range(scenario.legs) if whole.contact[0][leg]}
+    window = replanner.solve(0, state, stance)
+    assert window.status == "converged" and not window.warm
+    # From the plan's own start the window plans the whole plan's first knots.
+    np.testing.assert_allclose(window.com_at(1), whole.com[1], atol=2e-2)
+    second = replanner.solve(1, state, stance)
+    assert second.warm and second.first == 1
+
+
+def test_threads_plan_in_parallel():
+    """The GIL is released during a solve: while one thread is inside a plan,
+    another thread plans too, and spends CPU time doing so. With the GIL held
+    the second thread could not run at all until the first returned."""
+    long = kleg.Scenario.load(os.path.join(EXAMPLES, "hexapod_wave.yaml"), overrides={"solver.name": "kleg-ipm"})
+    short = kleg.Scenario.load(os.path.join(EXAMPLES, "quadruped_trot.yaml"), overrides={"solver.name": "kleg-ipm"})
+    expected = kleg.plan(short).objective
+    inside = threading.Event()
+    done = threading.Event()
+    during = {"plans": 0, "cpu": 0.0}
+
+    def other():
+        inside.wait()
+        cpu = time.thread_time()
+        while not done.is_set():
+            assert kleg.plan(short).objective == expected
+            if not done.is_set():
+                during["plans"] += 1
+                during["cpu"] = time.thread_time() - cpu
+
+    thread = threading.Thread(target=other)
+    thread.start()
+    for _ in range(3):  # a few long plans, so the other thread surely gets a turn
+        inside.set()
+        solution = kleg.plan(long)
+    done.set()
+    thread.join()
+    assert solution.status == "converged"
+    assert during["plans"] >= 1 and during["cpu"] > 0.01, during
+
+
+def test_ipopt_in_threads_solves_one_at_a_time_and_alike():
+    scenario = kleg.Scenario.load(os.path.join(EXAMPLES, "quadruped_trot.yaml"))
+    results = []
+    threads = [threading.Thread(target=lambda: results.extend(kleg.plan(scenario).objective for _ in range(2)))
+               for _ in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert len(results) == 4 and len(set(results)) == 1

@@ -1,0 +1,85 @@
+"""kleg.sweep: the same table sequentially, on a process pool and on Dask;
+failures as rows; a worker that dies retried once, then reported."""
+
+import functools
+import os
+
+import pandas
+import pytest
+
+import kleg
+from kleg.sweep import WORKER_DIED, plan_point
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TROT = os.path.join(HERE, "..", "..", "examples", "quadruped_trot.yaml")
+# 12 points: 2 of them bad input (0.03 s is no divisor of the trot's 0.2 s swing)
+# and 4 stopped at 3 iterations.
+GRID = {"gait.dt": [0.02, 0.025, 0.03], "robot.mass": [10.0, 12.0], "solver.max_iterations": [3, 500]}
+SAME = ["gait.dt", "robot.mass", "solver.max_iterations", "status", "iterations", "objective", "max_violation",
+        "message"]
+
+
+@pytest.fixture(scope="module")
+def sequential(tmp_path_factory):
+    out = tmp_path_factory.mktemp("sequential")
+    return kleg.sweep(TROT, GRID, executor="sequential", out=out), out
+
+
+def test_the_sequential_table(sequential):
+    table, out = sequential
+    assert len(table) == 12
+    assert list(table.columns[:3]) == list(GRID)
+    assert (table[table["gait.dt"] == 0.03]["status"] == "input_error").all()
+    assert table[table["gait.dt"] == 0.03]["message"].str.contains("gait.pattern.swing").all()
+    good = table[table["gait.dt"] != 0.03]
+    assert set(good[good["solver.max_iterations"] == 500]["status"]) == {"converged"}
+    assert set(good[good["solver.max_iterations"] == 3]["status"]) == {"max_iterations"}
+    # Heavier robots need more force: the objective grows with the mass.
+    converged = good[good["status"] == "converged"].set_index(["gait.dt", "robot.mass"])["objective"]
+    assert (converged.xs(12.0, level="robot.mass") > converged.xs(10.0, level="robot.mass")).all()
+    for folder in good["folder"]:
+        assert sorted(os.listdir(folder)) == ["layout.json", "solution.json", "summary.txt", "trajectory.csv"]
+    assert pandas.read_csv(out / "sweep.csv", index_col="point")["status"].tolist() == table["status"].tolist()
+
+
+def test_dask_local_cluster_gives_the_sequential_table(sequential):
+    from distributed import Client, LocalCluster
+
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+        with Client(cluster) as client:
+            assert len(client.scheduler_info()["workers"]) == 2
+            table = kleg.sweep(TROT, GRID, executor=client)
+    pandas.testing.assert_frame_equal(table[SAME], sequential[0][SAME])
+
+
+def test_process_pool_gives_the_sequential_table(sequential):
+    table = kleg.sweep(TROT, GRID, executor="process", workers=2)
+    pandas.testing.assert_frame_equal(table[SAME], sequential[0][SAME])
+
+
+def dies_once(scenario, point, solver, folder, markers):
+    """Kills its own process the first time it plans mass 12 (a marker file
+    remembers), and every time for mass 10 at dt 0.025."""
+    marker = os.path.join(markers, f"{point['gait.dt']}-{point['robot.mass']}")
+    if point["robot.mass"] == 10.0 and point["gait.dt"] == 0.025:
+        os._exit(3)
+    if point["robot.mass"] == 12.0 and not os.path.exists(marker):
+        open(marker, "w").close()
+        os._exit(3)
+    return plan_point(scenario, point, solver, folder)
+
+
+@pytest.mark.parametrize("executor", ["process", "dask"])
+def test_a_dead_worker_is_retried_once_then_reported(executor, tmp_path):
+    import sys
+
+    import cloudpickle
+
+    cloudpickle.register_pickle_by_value(sys.modules[__name__])  # Dask workers cannot import this file
+    grid = {"gait.dt": [0.02, 0.025], "robot.mass": [10.0, 12.0]}
+    task = functools.partial(dies_once, markers=str(tmp_path))
+    table = kleg.sweep(TROT, grid, executor=executor, workers=2, task=task).set_index(["gait.dt", "robot.mass"])
+    assert table.loc[(0.025, 10.0), "status"] == WORKER_DIED, table.loc[(0.025, 10.0), "message"]
+    assert "died twice" in table.loc[(0.025, 10.0), "message"]
+    for point in [(0.02, 10.0), (0.02, 12.0), (0.025, 12.0)]:
+        assert table.loc[point, "status"] == "converged", table.loc[point, "message"]
