@@ -4,8 +4,9 @@ set(KLEG_VIEWER_TEMPLATE ${PROJECT_BINARY_DIR}/share/kleg/kleg_viewer.html)
 add_subdirectory(viewer)
 set(KLEG_VIEWER_NODE_MODULES ${KLEG_VIEWER_NODE_MODULES} PARENT_SCOPE)
 add_subdirectory(kleg)
-# The Python module: on by default where tools/install-deps.sh made .venv.
-if(EXISTS ${PROJECT_SOURCE_DIR}/.venv/bin/python OR SKBUILD)
+# The Python module: on by default where tools/install-deps.sh made .venv
+# (not under the sanitizers: Python itself is not built with them).
+if((EXISTS ${PROJECT_SOURCE_DIR}/.venv/bin/python AND NOT KLEG_SANITIZE AND NOT KLEG_FUZZ) OR SKBUILD)
   set(kleg_python_default ON)
 else()
   set(kleg_python_default OFF)

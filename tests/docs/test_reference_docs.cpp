@@ -610,7 +610,7 @@ TEST(ReferenceDocs, EveryCommandOptionAndVariableIsInCliMd) {
   for (std::sregex_iterator it(main.begin(), main.end(), option), end; it != end; ++it, ++options)
     EXPECT_TRUE(std::regex_search(doc, std::regex("`" + (*it)[1].str() + "[` ]")))
         << "the option " << (*it)[1] << " is not in docs/cli.md";
-  EXPECT_EQ(subcommands, 9);
+  EXPECT_EQ(subcommands, 10);
   EXPECT_GE(options, 10);
 
   static const std::regex getenv_call(R"re(getenv\(\s*"(\w+)"\s*\))re");

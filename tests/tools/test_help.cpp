@@ -11,7 +11,7 @@
 namespace kleg::test {
 namespace {
 
-const std::vector<std::string> kCommands = {"plan", "compare", "mpc", "check", "inspect", "list", "plot", "view", "help"};
+const std::vector<std::string> kCommands = {"plan", "compare", "mpc", "check", "inspect", "list", "plot", "view", "sweep", "help"};
 
 /// Help text that reads clean: named kleg, no braces around defaults.
 void expectCleanHelp(const RunResult& run, const std::string& usage) {

@@ -10,7 +10,7 @@ target_compile_definitions(kleg_session PRIVATE
   KLEG_PLOT_SCRIPT_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/kleg/kleg_plot.py")
 
 add_executable(kleg_cli main.cpp plan_command.cpp compare_command.cpp mpc_command.cpp check_command.cpp
-  inspect_command.cpp list_command.cpp view_command.cpp viewer_page.cpp)
+  inspect_command.cpp list_command.cpp view_command.cpp viewer_page.cpp sweep_command.cpp)
 set_target_properties(kleg_cli PROPERTIES OUTPUT_NAME kleg RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_compile_options(kleg_cli PRIVATE -Wall -Wextra)
 target_link_libraries(kleg_cli PRIVATE kleg_session kleg_phases kleg_solvers kleg_replan CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -50,7 +50,20 @@ struct ViewArguments {
   std::string out;  ///< the page; plan.html beside the first solution when empty
 };
 
+/// Every combination of a grid of overrides planned (tools/python).
+struct SweepArguments {
+  ScenarioArguments scenario;
+  std::vector<std::string> grid;  ///< KEY=V1,V2,...
+  std::string solver;
+  bool dask = false;               ///< --dask: a LocalCluster, or the scheduler at dask_address
+  std::string dask_address;
+  int workers = 0;                 ///< 0: every core (2 Dask workers)
+  std::string out = "kleg_sweep";
+  bool quiet = false;
+};
+
 int runPlan(const PlanArguments& arguments);
+int runSweep(const SweepArguments& arguments);
 int runMpc(const MpcArguments& arguments);
 int runCompare(const CompareArguments& arguments);
 int runCheck(const ScenarioArguments& arguments);

@@ -52,7 +52,7 @@ std::vector<CLI::App*> commands(CLI::App& app) {
   return app.get_subcommands([](const CLI::App*) { return true; });
 }
 
-/// "plan, compare, mpc, check, inspect, list, plot, view, help".
+/// "plan, compare, mpc, check, inspect, list, plot, view, sweep, help".
 std::string commandList(CLI::App& app) {
   std::string known;
   for (const CLI::App* command : commands(app)) known += (known.empty() ? "" : ", ") + command->get_name();
@@ -194,6 +194,26 @@ int main(int argc, char** argv) {
   view_command->add_option("--out", view.out, "the page to write (default: plan.html beside the first solution)")
       ->type_name("FILE");
 
+  SweepArguments sweep;
+  CLI::App* sweep_command =
+      app.add_subcommand("sweep", "plan every combination of a grid of overrides, on cores or a Dask cluster");
+  addScenarioOptions(sweep_command, sweep.scenario);
+  sweep_command->add_option("--grid", sweep.grid, "a key and its values, e.g. --grid gait.dt=0.02,0.025")
+      ->required()
+      ->type_name("KEY=V1,V2,...");
+  sweep_command->add_option("--solver", sweep.solver, solverChoice(" or ") + " (default: the scenario's)")
+      ->type_name("NAME");
+  sweep_command
+      ->add_option_function<std::string>(
+          "--dask", [&sweep](const std::string& address) { sweep.dask = true, sweep.dask_address = address; },
+          "on Dask: the scheduler at ADDRESS, or without one a local cluster of 2 workers")
+      ->expected(0, 1)
+      ->type_name("ADDRESS");
+  sweep_command->add_option("--workers", sweep.workers, "processes, or local Dask workers (default: every core)")
+      ->type_name("N");
+  sweep_command->add_option("--out", sweep.out, "output folder (default: " + sweep.out + ")")->type_name("DIR");
+  sweep_command->add_flag("--quiet", sweep.quiet, "no progress bar");
+
   std::string help_topic;
   CLI::App* help_command = app.add_subcommand("help", "show this help, or a command's");
   help_command->add_option("command", help_topic, "the command whose options to show")->type_name("COMMAND");
@@ -244,6 +264,10 @@ int main(int argc, char** argv) {
     if (*plan_command) return runPlan(plan);
     if (*compare_command) return runCompare(compare);
     if (*mpc_command) return runMpc(mpc);
+    if (*sweep_command) {
+      sweep.dask = sweep.dask || sweep_command->count("--dask") > 0;
+      return runSweep(sweep);
+    }
     if (*check_command) return runCheck(check);
     if (*inspect_command) return runInspect(inspect);
     if (*list_command) return runList(list_plugins);

@@ -27,11 +27,15 @@ foreach(source ${kleg_python_sources})
 endforeach()
 add_custom_target(kleg_python ALL DEPENDS kleg_python_core ${kleg_python_copies})
 set(KLEG_PYTHON_INTERPRETER ${Python_EXECUTABLE} CACHE INTERNAL "The Python the kleg module is built for")
+# kleg sweep runs the package with it.
+target_compile_definitions(kleg_cli PRIVATE KLEG_PYTHON_INTERPRETER="${Python_EXECUTABLE}"
+  KLEG_PYTHON_PATH="${PROJECT_BINARY_DIR}/python")
 
 if(SKBUILD)
   # The wheel: the module, the package and the libraries it loads, beside it.
-  set_target_properties(kleg_python_core PROPERTIES INSTALL_RPATH "$ORIGIN")
   get_property(kleg_solver_targets GLOBAL PROPERTY KLEG_SOLVER_TARGETS)
+  set_target_properties(kleg_python_core kleg_core kleg_phases kleg_solver kleg_solvers kleg_replan
+    ${kleg_solver_targets} PROPERTIES INSTALL_RPATH "$ORIGIN")
   install(TARGETS kleg_python_core LIBRARY DESTINATION kleg COMPONENT python)
   install(TARGETS kleg_core kleg_phases kleg_solver kleg_solvers kleg_replan ${kleg_solver_targets}
     LIBRARY DESTINATION kleg COMPONENT python)
