@@ -83,3 +83,23 @@ def test_a_dead_worker_is_retried_once_then_reported(executor, tmp_path):
     assert "died twice" in table.loc[(0.025, 10.0), "message"]
     for point in [(0.02, 10.0), (0.02, 12.0), (0.025, 12.0)]:
         assert table.loc[point, "status"] == "converged", table.loc[point, "message"]
+
+
+def test_kleg_sweep_on_the_command_line(tmp_path):
+    import subprocess
+
+    kleg_binary = os.environ.get("KLEG_BINARY", os.path.join(HERE, "..", "..", "build", "bin", "kleg"))
+    out = tmp_path / "sweep"
+    run = subprocess.run([kleg_binary, "sweep", TROT, "--grid", "gait.dt=0.02,0.03", "--grid", "robot.mass=11",
+                          "--workers", "2", "--out", str(out)], capture_output=True, text=True)
+    assert run.returncode == 1, run.stderr  # one of the two points is bad input
+    table = pandas.read_csv(out / "sweep.csv", index_col="point")
+    assert table["status"].tolist() == ["converged", "input_error"]
+    assert table["robot.mass"].tolist() == [11, 11]
+    assert "kleg sweep" in run.stderr and "100%" in run.stderr  # the progress bar
+    assert "1 of 2 plans converged" in run.stdout
+    expected = kleg.plan(kleg.Scenario.load(TROT, overrides={"gait.dt": 0.02, "robot.mass": 11})).objective
+    assert table.loc[0, "objective"] == expected
+    bad = subprocess.run([kleg_binary, "sweep", TROT, "--grid", "gait.dt", "--out", str(out)],
+                         capture_output=True, text=True)
+    assert bad.returncode == 2 and bad.stderr.strip() == "kleg: sweep: --grid gait.dt: expected KEY=V1,V2,..."

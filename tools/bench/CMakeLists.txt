@@ -14,3 +14,11 @@ target_compile_definitions(kleg_bench_models PRIVATE KLEG_EXAMPLES_DIR="${PROJEC
                                                      KLEG_JUMP_PLUGIN="$<TARGET_FILE:kleg_jump_phase>")
 add_dependencies(kleg_bench_models kleg_jump_phase)
 add_custom_target(bench_models COMMAND kleg_bench_models DEPENDS kleg_bench_models USES_TERMINAL)
+
+# The Python package: kleg.plan's overhead and a sweep on 2 workers (bench_python.py).
+if(TARGET kleg_python)
+  add_custom_target(bench_python
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python
+            ${KLEG_PYTHON_INTERPRETER} ${CMAKE_CURRENT_SOURCE_DIR}/bench_python.py
+    DEPENDS kleg_python USES_TERMINAL)
+endif()

@@ -93,14 +93,11 @@ nb::object nodeValue(const ConfigNode& node) {
   if (node.isMap()) {
     nb::dict mapping;
     for (const std::string& key : node.keys()) {
-      // operator[] refuses a key written without a value: that is None.
-      mapping[key.c_str()] = node.isNull() ? nb::none() : [&]() -> nb::object {
-        try {
-          return nodeValue(node[key]);
-        } catch (const InputError&) {
-          return nb::none();
-        }
-      }();
+      try {
+        mapping[key.c_str()] = nodeValue(node[key]);
+      } catch (const InputError&) {
+        mapping[key.c_str()] = nb::none();  // a key written without a value
+      }
     }
     return std::move(mapping);
   }
@@ -112,6 +109,7 @@ nb::object nodeValue(const ConfigNode& node) {
   return scalarValue(node.asText());
 }
 
+/// A dict of named values.
 nb::dict record(std::initializer_list<std::pair<const char*, nb::object>> items) {
   nb::dict mapping;
   for (const auto& [key, value] : items) mapping[key] = value;
@@ -193,7 +191,8 @@ nb::dict catalogue() {
   names["phase_types"] = phases;
   nb::dict patterns;
   for (const auto& pattern : gaitPatterns())
-    patterns[pattern.name.c_str()] = record({{"legs", nb::cast(pattern.legs)}, {"summary", nb::cast(pattern.summary)}});
+    patterns[pattern.name.c_str()] =
+        record({{"legs", nb::cast(pattern.legs)}, {"summary", nb::cast(pattern.summary)}});
   names["gait_patterns"] = patterns;
   names["terrains"] = nb::cast(terrainTypes());
   names["planners"] = nb::cast(terrainPassPlanners());
@@ -245,7 +244,8 @@ NB_MODULE(_core, m) {
       .def_prop_ro("converged", [](const Solution& s) { return s.solves.result.converged(); })
       .def_prop_ro("message", [](const Solution& s) { return s.solves.result.message; })
       .def_prop_ro("solver", [](const Solution& s) { return s.solves.result.solver; })
-      .def_prop_ro("model", [](const Solution& s) { return std::string(modelName(s.prepared->problem->scenario->model)); })
+      .def_prop_ro("model",
+                   [](const Solution& s) { return std::string(modelName(s.prepared->problem->scenario->model)); })
       .def_prop_ro("iterations", [](const Solution& s) { return s.solves.result.iterations; })
       .def_prop_ro("seconds", [](const Solution& s) { return s.solves.result.seconds; })
       .def_prop_ro("setup_seconds", [](const Solution& s) { return s.prepared->setup_seconds; })
@@ -261,7 +261,11 @@ NB_MODULE(_core, m) {
       .def_prop_ro("warm_start", [](const Solution& s) -> nb::object {
         if (!s.solves.relaxed) return nb::none();
         const SolverResult& r = *s.solves.relaxed;
-        return record({{"model", nb::cast("point_mass")}, {"status", nb::cast(statusName(r.status))}, {"iterations", nb::cast(r.iterations)}, {"seconds", nb::cast(r.seconds)}, {"objective", nb::cast(r.objective)}});
+        return record({{"model", nb::cast("point_mass")},
+                       {"status", nb::cast(statusName(r.status))},
+                       {"iterations", nb::cast(r.iterations)},
+                       {"seconds", nb::cast(r.seconds)},
+                       {"objective", nb::cast(r.objective)}});
       })
       .def_prop_ro("time", [](const Solution& s) { return doubles(s.plan.time, {s.plan.time.size()}); })
       .def_prop_ro("com", [](const Solution& s) { return vectors(s.plan.com); })
@@ -284,7 +288,11 @@ NB_MODULE(_core, m) {
       .def_prop_ro("footholds", [](const Solution& s) {
         nb::list rows;
         for (const auto& f : s.plan.footholds)
-          rows.append(record({{"leg", nb::cast(f.leg)}, {"first_interval", nb::cast(f.first_interval)}, {"last_interval", nb::cast(f.last_interval)}, {"position", nb::cast(list3(f.position))}, {"desired", nb::cast(list3(f.desired))}}));
+          rows.append(record({{"leg", nb::cast(f.leg)},
+                              {"first_interval", nb::cast(f.first_interval)},
+                              {"last_interval", nb::cast(f.last_interval)},
+                              {"position", nb::cast(list3(f.position))},
+                              {"desired", nb::cast(list3(f.desired))}}));
         return rows;
       })
       .def("save", &save, "folder"_a, "Writes solution.json, trajectory.csv, summary.txt and layout.json.");
@@ -320,7 +328,9 @@ NB_MODULE(_core, m) {
         std::vector<std::vector<double>> force, foothold;
         for (const auto& f : input.force) force.push_back(list3(f));
         for (const auto& s : input.foothold) foothold.push_back(list3(s));
-        return record({{"contact", nb::cast(input.contact)}, {"force", nb::cast(force)}, {"foothold", nb::cast(foothold)}});
+        return record({{"contact", nb::cast(input.contact)},
+                       {"force", nb::cast(force)},
+                       {"foothold", nb::cast(foothold)}});
       }, "interval"_a, "Contacts, forces and footholds the window applies on its interval `interval`.");
 
   nb::class_<Replanner>(m, "Replanner", "Receding-horizon replanning of a scenario's plan.")
