@@ -82,7 +82,8 @@ def test_save_writes_the_files_of_kleg_plan(tmp_path):
 
 
 @pytest.mark.parametrize("path", BAD_FILES, ids=lambda p: os.path.basename(p)[:-5])
-def test_bad_input_raises_the_command_lines_error(path, tmp_path):
+def test_bad_input_raises_the_command_lines_error(path, tmp_path, monkeypatch):
+    monkeypatch.chdir(ROOT)  # the file named as the command line is given it, relative
     run = cli_plan(os.path.relpath(path, ROOT), tmp_path / "out")
     assert run.returncode == 2
     with pytest.raises(kleg.InputError) as raised:

@@ -58,10 +58,10 @@ def test_process_pool_gives_the_sequential_table(sequential):
 
 
 def dies_once(scenario, point, solver, folder, markers):
-    """Kills its own process the first time it plans mass 12 (a marker file
-    remembers), and every time for mass 10 at dt 0.025."""
-    marker = os.path.join(markers, f"{point['gait.dt']}-{point['robot.mass']}")
-    if point["robot.mass"] == 10.0 and point["gait.dt"] == 0.025:
+    """Kills its own process every time it plans mass 10, and the first time
+    it plans mass 12 (a marker file remembers)."""
+    marker = os.path.join(markers, f"{point['robot.mass']}")
+    if point["robot.mass"] == 10.0:
         os._exit(3)
     if point["robot.mass"] == 12.0 and not os.path.exists(marker):
         open(marker, "w").close()
@@ -76,13 +76,14 @@ def test_a_dead_worker_is_retried_once_then_reported(executor, tmp_path):
     import cloudpickle
 
     cloudpickle.register_pickle_by_value(sys.modules[__name__])  # Dask workers cannot import this file
-    grid = {"gait.dt": [0.02, 0.025], "robot.mass": [10.0, 12.0]}
+    grid = {"robot.mass": [10.0, 11.0, 12.0]}
     task = functools.partial(dies_once, markers=str(tmp_path))
-    table = kleg.sweep(TROT, grid, executor=executor, workers=2, task=task).set_index(["gait.dt", "robot.mass"])
-    assert table.loc[(0.025, 10.0), "status"] == WORKER_DIED, table.loc[(0.025, 10.0), "message"]
-    assert "died twice" in table.loc[(0.025, 10.0), "message"]
-    for point in [(0.02, 10.0), (0.02, 12.0), (0.025, 12.0)]:
-        assert table.loc[point, "status"] == "converged", table.loc[point, "message"]
+    table = kleg.sweep(TROT, grid, executor=executor, workers=2, task=task).set_index("robot.mass")
+    assert table.loc[10.0, "status"] == WORKER_DIED, table.loc[10.0, "message"]
+    assert "died twice" in table.loc[10.0, "message"]
+    for mass in (11.0, 12.0):  # 12 died once and was planned on its second try
+        assert table.loc[mass, "status"] == "converged", table.loc[mass, "message"]
+        assert os.path.exists(os.path.join(str(tmp_path), f"{mass}")) == (mass == 12.0)
 
 
 def test_kleg_sweep_on_the_command_line(tmp_path):
