@@ -17,7 +17,8 @@ target_link_libraries(kleg_python_core PRIVATE kleg_session kleg_phases kleg_sol
 target_include_directories(kleg_python_core PRIVATE ${PROJECT_SOURCE_DIR}/tools/kleg)
 
 # The pure-Python package, copied beside the module.
-file(GLOB kleg_python_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kleg/*)
+file(GLOB kleg_python_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kleg/*.py
+  ${CMAKE_CURRENT_SOURCE_DIR}/kleg/*.pyi ${CMAKE_CURRENT_SOURCE_DIR}/kleg/py.typed)
 set(kleg_python_copies)
 foreach(source ${kleg_python_sources})
   get_filename_component(name ${source} NAME)
