@@ -39,3 +39,11 @@ set_target_properties(kleg_bench_mpc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJE
 target_link_libraries(kleg_bench_mpc PRIVATE kleg_phases kleg_replan)
 target_compile_definitions(kleg_bench_mpc PRIVATE KLEG_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 add_custom_target(bench_mpc COMMAND kleg_bench_mpc DEPENDS kleg_bench_mpc USES_TERMINAL)
+
+# The Python package: kleg.plan's overhead and a sweep on 2 workers (bench_python.py).
+if(TARGET kleg_python)
+  add_custom_target(bench_python
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python
+            ${KLEG_PYTHON_INTERPRETER} ${CMAKE_CURRENT_SOURCE_DIR}/bench_python.py
+    DEPENDS kleg_python USES_TERMINAL)
+endif()
