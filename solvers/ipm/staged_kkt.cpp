@@ -200,6 +200,18 @@ StagedKkt::StagedKkt(const Problem& problem, const std::vector<char>& fixed) : v
       hessian_offset_[k] = lo < f.pivots ? hi + lo * size : size * f.pivots + (hi - f.pivots) + (lo - f.pivots) * f.handed;
     }
     leave(s);
+    if (s > 0) {
+      // The lower triangle of the handed block of front s − 1, column by column.
+      const Front& before = fronts_[s - 1];
+      const int br = before.handed;
+      f.from_before.clear();
+      f.from_before.reserve(static_cast<std::size_t>(br) * (br + 1) / 2);
+      for (int j = 0; j < br; ++j)
+        for (int i = j; i < br; ++i) {
+          const int a = std::max(before.next[i], before.next[j]), b = std::min(before.next[i], before.next[j]);
+          f.from_before.push_back(b < f.pivots ? a + b * size : size * f.pivots + (a - f.pivots) + (b - f.pivots) * f.handed);
+        }
+    }
     if (s + 1 < stages) {
       enter(s + 1);
       f.next.resize(static_cast<std::size_t>(f.handed));
@@ -207,6 +219,11 @@ StagedKkt::StagedKkt(const Problem& problem, const std::vector<char>& fixed) : v
       leave(s + 1);
     }
   }
+  row_position_.resize(row_entry_.size());
+  for (std::size_t e = 0; e < row_entry_.size(); ++e) row_position_[e] = entry_position_[row_entry_[e]];
+  int widest_row = 0;
+  for (int r = 0; r < m; ++r) widest_row = std::max(widest_row, row_start_[r + 1] - row_start_[r]);
+  row_values_.assign(static_cast<std::size_t>(widest_row), 0.0);
 }
 
 int StagedKkt::widestFront() const {
@@ -214,16 +231,6 @@ int StagedKkt::widestFront() const {
   for (const Front& f : fronts_) widest = std::max(widest, f.pivots + f.handed);
   return widest;
 }
-
-namespace {
-
-/// Entry (a, b), a ≥ b, of a front held as K = its first p columns and S
-/// the r × r block after them.
-double& frontEntry(Eigen::MatrixXd& K, Eigen::Map<Eigen::MatrixXd>& S, int p, int a, int b) {
-  return b < p ? K(a, b) : S(a - p, b - p);
-}
-
-}  // namespace
 
 bool StagedKkt::factor(const double* hessian, const double* jacobian, const Eigen::VectorXd& diagonal,
                        const Eigen::VectorXd& row_weight) {
@@ -251,28 +258,32 @@ bool StagedKkt::factor(const double* hessian, const double* jacobian, const Eige
       if (w == 0.0) continue;
       // Entries by rising position, one per column (the pattern is unique):
       // entry b after entry a lies below the diagonal in a's column.
-      for (int a = row_start_[row]; a < row_start_[row + 1]; ++a) {
-        const int ka = row_entry_[a];
-        const int pa = entry_position_[ka];
-        const double va = w * jacobian[ka];
+      const int begin = row_start_[row], count = row_start_[row + 1] - begin;
+      const int* position = row_position_.data() + begin;
+      double* value = row_values_.data();
+      for (int a = 0; a < count; ++a) value[a] = jacobian[row_entry_[begin + a]];
+      for (int a = 0; a < count; ++a) {
+        const int pa = position[a];
+        const double va = w * value[a];
         // Column pa of K, or column pa − p of S with its rows shifted by p.
         const bool in_k = pa < p;
         double* column = in_k ? K.data() + static_cast<Eigen::Index>(pa) * K.rows()
                               : S.data() + static_cast<Eigen::Index>(pa - p) * r;
         const int shift = in_k ? 0 : p;
-        column[pa - shift] += va * jacobian[ka];
-        for (int b = a + 1; b < row_start_[row + 1]; ++b)
-          column[entry_position_[row_entry_[b]] - shift] += va * jacobian[row_entry_[b]];
+        column[pa - shift] += va * value[a];
+        for (int b = a + 1; b < count; ++b) column[position[b] - shift] += va * value[b];
       }
     }
     if (s > 0) {
+      // The lower triangle handed on by front s − 1, column by column.
       const Front& before = fronts_[s - 1];
       const int br = before.handed;
-      const Eigen::Map<const Eigen::MatrixXd> handed(schur_[1 - current].data(), br, br);
+      const double* handed = schur_[1 - current].data();
+      const int* to = f.from_before.data();
       for (int j = 0; j < br; ++j)
-        for (int i = j; i < br; ++i) {
-          const int a = before.next[i], b = before.next[j];
-          frontEntry(K, S, p, std::max(a, b), std::min(a, b)) += handed(i, j);
+        for (int i = j; i < br; ++i, ++to) {
+          const Eigen::Index offset = *to;
+          (offset < k_size ? K.data()[offset] : S.data()[offset - k_size]) += handed[i + j * br];
         }
     }
     if (p > 0) {

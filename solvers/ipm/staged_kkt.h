@@ -53,6 +53,10 @@ class StagedKkt {
     int handed = 0;                 ///< r: handed to the next front
     std::vector<int> variables;     ///< global index of each of the p + r positions
     std::vector<int> next;          ///< position in the next front of each handed position
+    /// Where each lower-triangle entry of the Schur complement handed to
+    /// this front lands: offset into [K | S] (≥ K's size: into S), pairs in
+    /// the column-major order of the handed r × r block.
+    std::vector<int> from_before;
     Eigen::MatrixXd matrix;         ///< (p + r) × p: [L; W] after factoring (S lives in a scratch)
     Eigen::VectorXd work;
   };
@@ -64,6 +68,8 @@ class StagedKkt {
   std::vector<int> row_start_, row_entry_;           // Jacobian entries of row r: row_entry_[row_start_[r] ...]
   std::vector<int> row_front_;                       // per row; −1: touches no free variable
   std::vector<int> entry_position_;                  // per Jacobian entry: position in its row's front; −1: fixed
+  std::vector<int> row_position_;                    // entry_position_ of row_entry_[e], by e
+  std::vector<double> row_values_;                   // scratch: w J of one row, by e
   std::vector<int> pivot_front_, pivot_position_;    // per variable; −1: fixed
   // Rows and Hessian entries in the order of their fronts: front s holds
   // rows_by_front_[front_rows_[s] ...], hessian_by_front_[front_hessian_[s] ...].
