@@ -7,8 +7,14 @@
 /// constant if the solve grows linearly with the number of knots), then per
 /// solver the exponent p of a least-squares fit solve ∝ knots^p over the grid.
 /// The solvers take turns on every repeat, so a change of load hits both.
+/// Beside the wall-clock solve it prints the process CPU time of the solve:
+/// on a machine shared with other work the wall clock also counts the time
+/// the bench waits for a core, the CPU time does not, so the exponent is
+/// fitted on both (and per iteration, since the iteration count may change
+/// with the grid).
 
 #include <algorithm>
+#include <ctime>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -56,6 +62,13 @@ double logLogSlope(const std::vector<double>& x, const std::vector<double>& y) {
   return sxy / sxx;
 }
 
+/// CPU seconds used by this process so far (all its threads).
+double processSeconds() {
+  std::timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -66,7 +79,7 @@ int main(int argc, char** argv) {
       if (built == name) solver_names.push_back(name);
   std::vector<std::string> steps{"0.02", "0.01", "0.005", "0.0025"};
   std::vector<std::string> overrides;
-  int repeats = 5;
+  int repeats = 11;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     if (arg == "--repeats" && a + 1 < argc) repeats = std::max(1, std::atoi(argv[++a]));
@@ -90,10 +103,11 @@ int main(int argc, char** argv) {
   for (const std::string& o : overrides) set_text += " --set " + o;
   std::printf("kleg_bench %s%s, solvers %s, medians of %d solves\n", scenario_path.c_str(), set_text.c_str(),
               listed.c_str(), repeats);
-  std::printf("%8s %6s %8s %9s %10s %6s %10s %10s %9s %12s %10s\n", "dt", "knots", "vars", "cons", "solver", "iter",
-              "solve[s]", "iter[ms]", "eval[%]", "s/knot[us]", "status");
+  std::printf("%8s %6s %8s %9s %10s %6s %10s %10s %10s %9s %12s %10s\n", "dt", "knots", "vars", "cons", "solver", "iter",
+              "solve[s]", "cpu[s]", "iter[ms]", "eval[%]", "s/knot[us]", "status");
   std::vector<double> knot_counts;
-  std::vector<std::vector<double>> solve_medians(solvers.size());
+  std::vector<std::vector<double>> solve_medians(solvers.size()), cpu_medians(solvers.size()),
+      per_iteration_medians(solvers.size());
   for (const std::string& dt : steps) {
     try {
       std::vector<std::string> sets = overrides;
@@ -102,11 +116,14 @@ int main(int argc, char** argv) {
       const kleg::PlanningProblem pp = kleg::assemble(scenario);
       kleg::SolverOptions options = scenario->solver;
       options.verbose = false;
-      std::vector<std::vector<double>> seconds(solvers.size()), iterations(solvers.size()), shares(solvers.size());
+      std::vector<std::vector<double>> seconds(solvers.size()), cpu(solvers.size()), iterations(solvers.size()),
+          shares(solvers.size());
       std::vector<std::string> status(solvers.size());
       for (int r = 0; r < repeats; ++r)
         for (std::size_t k = 0; k < solvers.size(); ++k) {
+          const double cpu_start = processSeconds();
           const kleg::SolverResult result = solvers[k]->solve(pp.problem, options);
+          cpu[k].push_back(processSeconds() - cpu_start);
           seconds[k].push_back(result.seconds);
           iterations[k].push_back(result.iterations);
           shares[k].push_back(100.0 * result.evaluation_seconds / std::max(result.seconds, 1e-12));
@@ -115,11 +132,14 @@ int main(int argc, char** argv) {
       const int knots = pp.layout.knot_count;
       knot_counts.push_back(knots);
       for (std::size_t k = 0; k < solvers.size(); ++k) {
-        const double solve = median(seconds[k]), iters = median(iterations[k]);
+        const double solve = median(seconds[k]), cpu_solve = median(cpu[k]), iters = median(iterations[k]);
         solve_medians[k].push_back(solve);
-        std::printf("%8s %6d %8d %9d %10s %6.0f %10.4f %10.3f %9.1f %12.1f %10s\n", dt.c_str(), knots,
+        cpu_medians[k].push_back(cpu_solve);
+        per_iteration_medians[k].push_back(cpu_solve / std::max(iters, 1.0));
+        std::printf("%8s %6d %8d %9d %10s %6.0f %10.4f %10.4f %10.3f %9.1f %12.1f %10s\n", dt.c_str(), knots,
                     pp.problem.variableCount(), pp.problem.constraintCount(), solver_names[k].c_str(), iters, solve,
-                    1e3 * solve / std::max(iters, 1.0), median(shares[k]), 1e6 * solve / knots, status[k].c_str());
+                    cpu_solve, 1e3 * solve / std::max(iters, 1.0), median(shares[k]), 1e6 * solve / knots,
+                    status[k].c_str());
       }
       std::fflush(stdout);
     } catch (const std::exception& e) {
@@ -129,7 +149,10 @@ int main(int argc, char** argv) {
   }
   if (knot_counts.size() >= 2 && knot_counts.front() != knot_counts.back())
     for (std::size_t k = 0; k < solvers.size(); ++k)
-      std::printf("%s: solve time grows as knots^%.2f (least-squares fit over %zu grids; 1 is linear)\n",
-                  solver_names[k].c_str(), logLogSlope(knot_counts, solve_medians[k]), knot_counts.size());
+      std::printf("%s: solve time grows as knots^%.2f, CPU time as knots^%.2f, CPU time per iteration as knots^%.2f "
+                  "(least-squares fits over %zu grids; 1 is linear)\n",
+                  solver_names[k].c_str(), logLogSlope(knot_counts, solve_medians[k]),
+                  logLogSlope(knot_counts, cpu_medians[k]), logLogSlope(knot_counts, per_iteration_medians[k]),
+                  knot_counts.size());
   return 0;
 }
