@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "kleg/solvers/ipm/kkt_cache.h"
+
 namespace kleg {
 namespace {
 
@@ -52,7 +54,7 @@ InteriorPoint::InteriorPoint(const Problem& problem, const SolverOptions& option
     if (gl_[r] == gu_[r]) kind_[r] = RowKind::kEquality;
     else if (finite(gl_[r]) || finite(gu_[r])) kind_[r] = RowKind::kInequality;
   }
-  kkt_ = std::make_unique<StagedKkt>(problem, fixed_);
+  kkt_ = borrowStagedKkt(problem, fixed_);
   const auto sizeN = [&](std::initializer_list<VectorXd*> v) {
     for (VectorXd* p : v) p->setZero(n_);
   };
@@ -493,6 +495,8 @@ bool InteriorPoint::restore() {
   }
   return false;
 }
+
+InteriorPoint::~InteriorPoint() { giveBackStagedKkt(std::move(kkt_)); }
 
 BackendEnd InteriorPoint::run(const PrimalDualPoint* start, PrimalDualPoint* end) {
   initialize(start);

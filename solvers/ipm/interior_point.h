@@ -28,6 +28,10 @@ class InteriorPoint {
  public:
   InteriorPoint(const Problem& problem, const SolverOptions& options, ProgressPrinter& progress, Stopwatch& stopwatch,
                 EvaluationFailure& failure);
+  /// Gives its StagedKkt back for the next solve of the same patterns (kkt_cache.h).
+  ~InteriorPoint();
+  InteriorPoint(const InteriorPoint&) = delete;
+  InteriorPoint& operator=(const InteriorPoint&) = delete;
 
   /// Runs the method from `start` (or the Problem's initial guess).
   BackendEnd run(const PrimalDualPoint* start, PrimalDualPoint* end);

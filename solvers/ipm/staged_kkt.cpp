@@ -12,7 +12,13 @@ constexpr int kFixed = -2;
 
 }  // namespace
 
-StagedKkt::StagedKkt(const Problem& problem, const std::vector<char>& fixed) : variable_count_(problem.variableCount()) {
+StagedKkt::StagedKkt(const Problem& problem, const std::vector<char>& fixed)
+    : jacobian_pattern_(problem.jacobianPattern()),
+      hessian_pattern_(problem.hessianPattern()),
+      stage_map_(problem.stages()),
+      fixed_(fixed),
+      constraint_count_(problem.constraintCount()),
+      variable_count_(problem.variableCount()) {
   const int n = variable_count_;
   const int m = problem.constraintCount();
   const StageMap& map = problem.stages();
@@ -226,6 +232,18 @@ StagedKkt::StagedKkt(const Problem& problem, const std::vector<char>& fixed) : v
   row_values_.assign(static_cast<std::size_t>(widest_row), 0.0);
 }
 
+bool StagedKkt::madeFor(const Problem& problem, const std::vector<char>& fixed) const {
+  const auto same = [](const SparsityPattern& a, const SparsityPattern& b) { return a.rows == b.rows && a.cols == b.cols; };
+  const StageMap& map = problem.stages();
+  if (problem.variableCount() != variable_count_ || problem.constraintCount() != constraint_count_ ||
+      map.stage_count != stage_map_.stage_count || fixed != fixed_ || !same(problem.jacobianPattern(), jacobian_pattern_) ||
+      !same(problem.hessianPattern(), hessian_pattern_) || map.spans.size() != stage_map_.spans.size())
+    return false;
+  for (std::size_t j = 0; j < map.spans.size(); ++j)
+    if (map.spans[j].first != stage_map_.spans[j].first || map.spans[j].last != stage_map_.spans[j].last) return false;
+  return true;
+}
+
 int StagedKkt::widestFront() const {
   int widest = 0;
   for (const Front& f : fronts_) widest = std::max(widest, f.pivots + f.handed);
@@ -243,7 +261,8 @@ bool StagedKkt::factor(const double* hessian, const double* jacobian, const Eige
     const int p = f.pivots, r = f.handed;
     const Eigen::Index k_size = K.size();
     Eigen::Map<Eigen::MatrixXd> S(schur_[current].data(), r, r);
-    K.setZero();
+    // The Cholesky factor and the solves read the lower triangle only.
+    for (int j = 0; j < p; ++j) K.col(j).tail(p + r - j).setZero();
     S.triangularView<Eigen::Lower>().setZero();
     for (int e = front_hessian_[s]; e < front_hessian_[s + 1]; ++e) {
       const int k = hessian_by_front_[e];

@@ -46,6 +46,9 @@ class StagedKkt {
   int widestFront() const;
   /// Variables coupling several stages after the analysis.
   int couplingCount() const { return coupling_count_; }
+  /// True when it was analysed for the patterns, stages and fixed variables
+  /// of `problem` as they are now: it serves that Problem as is.
+  bool madeFor(const Problem& problem, const std::vector<char>& fixed) const;
 
  private:
   struct Front {
@@ -76,6 +79,11 @@ class StagedKkt {
   std::vector<int> rows_by_front_, front_rows_, hessian_by_front_, front_hessian_;
   // The Schur complement being built and the one handed on: r × r each.
   std::vector<double> schur_[2];
+  // What the analysis was made for, compared by madeFor().
+  SparsityPattern jacobian_pattern_, hessian_pattern_;
+  StageMap stage_map_;
+  std::vector<char> fixed_;
+  int constraint_count_ = 0;
   int variable_count_ = 0;
   int coupling_count_ = 0;
 };

@@ -2,7 +2,8 @@
 /// gaits of one to eight legs, restarts from its own primal-dual point,
 /// and its staged factorization solves the condensed Newton system exactly,
 /// with fronts as wide for a fine grid as for a coarse one — also where a
-/// row joins distant stages and a variable has no stage.
+/// row joins distant stages and a variable has no stage; the analysis kept
+/// from a solve serves the next Problem of the same patterns and no other.
 
 #include <gtest/gtest.h>
 
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <new>
 #include <random>
 #include <string>
@@ -18,6 +20,7 @@
 
 #include "kleg/phases/gait_builder.h"
 #include "kleg/solvers/ipm/ipm_solver.h"
+#include "kleg/solvers/ipm/kkt_cache.h"
 #include "kleg/solvers/ipm/staged_kkt.h"
 #include "support/boxed_variables.h"
 #include "support/solver_fixtures.h"
@@ -289,6 +292,50 @@ TEST(StagedKkt, FrontsAreAsWideForAFineGridAsForACoarseOne) {
   EXPECT_EQ(widest(coarse.problem), widest(fine.problem));
   EXPECT_LT(widest(fine.problem), fine.problem.variableCount() / 20);
   EXPECT_EQ(widest(chainProblem(12)), widest(chainProblem(48)));
+}
+
+TEST(StagedKkt, IsKeptForTheNextProblemOfTheSamePatternsOnly) {
+  const PlanningProblem pp = problemFrom(smallTrot(0.1)), twin = problemFrom(smallTrot(0.1)),
+                        finer = problemFrom(smallTrot(0.05));
+  const int n = pp.problem.variableCount();
+  const std::vector<char> free(static_cast<std::size_t>(n), 0);
+  std::vector<char> one_fixed = free;
+  one_fixed[0] = 1;
+
+  std::unique_ptr<StagedKkt> kkt = borrowStagedKkt(pp.problem, free);
+  const StagedKkt* analysed = kkt.get();
+  EXPECT_TRUE(kkt->madeFor(twin.problem, free));
+  EXPECT_FALSE(kkt->madeFor(twin.problem, one_fixed));
+  EXPECT_FALSE(kkt->madeFor(finer.problem, std::vector<char>(finer.problem.variableCount(), 0)));
+  giveBackStagedKkt(std::move(kkt));
+  kkt = borrowStagedKkt(twin.problem, free);
+  EXPECT_EQ(kkt.get(), analysed);  // the same patterns: the same analysis
+
+  // The kept one factors and solves as a new one does.
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  std::vector<double> h(static_cast<std::size_t>(pp.problem.hessianPattern().nonZeros())),
+      j(static_cast<std::size_t>(pp.problem.jacobianPattern().nonZeros()));
+  for (double& v : h) v = uniform(random);
+  for (double& v : j) v = uniform(random);
+  Eigen::VectorXd d(n), w(pp.problem.constraintCount()), b(n);
+  for (int k = 0; k < n; ++k) d[k] = 5.0 + uniform(random), b[k] = uniform(random);
+  for (int r = 0; r < w.size(); ++r) w[r] = std::pow(10.0, 3.0 * (uniform(random) + 1.0));
+  StagedKkt fresh(twin.problem, free);
+  ASSERT_TRUE(kkt->factor(h.data(), j.data(), d, w));
+  ASSERT_TRUE(fresh.factor(h.data(), j.data(), d, w));
+  Eigen::VectorXd x = b, y = b;
+  kkt->solve(x);
+  fresh.solve(y);
+  EXPECT_EQ(x, y);
+
+  giveBackStagedKkt(std::move(kkt));
+  kkt = borrowStagedKkt(pp.problem, one_fixed);  // other fixed variables: analysed anew
+  EXPECT_TRUE(kkt->madeFor(pp.problem, one_fixed));
+  EXPECT_FALSE(kkt->madeFor(pp.problem, free));
+  giveBackStagedKkt(std::move(kkt));
+  kkt = borrowStagedKkt(finer.problem, std::vector<char>(finer.problem.variableCount(), 0));
+  EXPECT_EQ(kkt->frontCount(), finer.layout.knot_count);
 }
 
 TEST(IpmSolver, ReachesIpoptsOptimumWhereARowJoinsDistantStagesAndAVariableHasNone) {

@@ -1,0 +1,23 @@
+#pragma once
+/// The analysis of a StagedKkt (its fronts, destinations and storage) kept
+/// from one solve for the next: a Problem solved again, or another Problem
+/// with the same patterns — a receding-horizon replanner's next window —
+/// skips the analysis and reuses the fronts' memory. One StagedKkt is kept
+/// per process, the one given back last; a solve that finds it taken or
+/// made for other patterns analyses its own.
+
+#include <memory>
+#include <vector>
+
+#include "kleg/solvers/ipm/staged_kkt.h"
+
+namespace kleg {
+
+/// The kept StagedKkt if it was made for the patterns, stages and fixed
+/// variables of `problem`, else a new one.
+std::unique_ptr<StagedKkt> borrowStagedKkt(const Problem& problem, const std::vector<char>& fixed);
+
+/// Keeps `kkt` for the next borrowStagedKkt, dropping the one kept before.
+void giveBackStagedKkt(std::unique_ptr<StagedKkt> kkt);
+
+}  // namespace kleg
