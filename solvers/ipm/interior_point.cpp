@@ -229,12 +229,15 @@ void InteriorPoint::solveReduced(const VectorXd& a, const VectorXd& b, VectorXd&
   // Condensed: M u = a + Jᵀ W b, v = W (J u − b); J u is left in jdx_.
   const auto regularizedSolve = [&](const VectorXd& ra, const VectorXd& rb, VectorXd& su, VectorXd& sv,
                                     VectorXd& jsu) {
-    for (int r = 0; r < m_; ++r) jsu[r] = weight_[r] * rb[r];
+    // Rows the fronts keep as slots take their part of the right-hand side
+    // and give their multiplier themselves.
+    for (int r = 0; r < m_; ++r) jsu[r] = kkt_->keepsRow(r) ? 0.0 : weight_[r] * rb[r];
     multiplyJacobianTransposed(jsu, cond_);
     for (int j = 0; j < n_; ++j) su[j] = fixed_[j] ? 0.0 : ra[j] + cond_[j];
-    kkt_->solve(su);
+    kkt_->solve(su, rb, sv);
     multiplyJacobian(su, jsu);
-    for (int r = 0; r < m_; ++r) sv[r] = weight_[r] * (jsu[r] - rb[r]);
+    for (int r = 0; r < m_; ++r)
+      if (weight_[r] == 0.0 || !kkt_->keepsRow(r)) sv[r] = weight_[r] * (jsu[r] - rb[r]);
   };
   regularizedSolve(a, b, u, v, jdx_);
   // Refinement against the system with the true dual diagonal, while the

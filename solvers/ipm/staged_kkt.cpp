@@ -12,7 +12,7 @@ constexpr int kFixed = -2;
 
 }  // namespace
 
-StagedKkt::StagedKkt(const Problem& problem, const std::vector<char>& fixed)
+StagedKkt::StagedKkt(const Problem& problem, const std::vector<char>& fixed, FrontForm form)
     : jacobian_pattern_(problem.jacobianPattern()),
       hessian_pattern_(problem.hessianPattern()),
       stage_map_(problem.stages()),
@@ -190,6 +190,7 @@ StagedKkt::StagedKkt(const Problem& problem, const std::vector<char>& fixed)
   }
   entry_position_.assign(static_cast<std::size_t>(jac.nonZeros()), -1);
   hessian_offset_.assign(static_cast<std::size_t>(hes.nonZeros()), -1);
+  std::vector<int> hessian_a(static_cast<std::size_t>(hes.nonZeros()), -1), hessian_b = hessian_a;
   for (int s = 0; s < stages; ++s) {
     Front& f = fronts_[s];
     const int size = f.pivots + f.handed;
@@ -202,6 +203,7 @@ StagedKkt::StagedKkt(const Problem& problem, const std::vector<char>& fixed)
     }
     for (int k : hessian_at[s]) {
       const int a = where[hes.rows[k]], b = where[hes.cols[k]];
+      hessian_a[k] = a, hessian_b[k] = b;
       const int hi = std::max(a, b), lo = std::min(a, b);
       hessian_offset_[k] = lo < f.pivots ? hi + lo * size : size * f.pivots + (hi - f.pivots) + (lo - f.pivots) * f.handed;
     }
@@ -230,6 +232,8 @@ StagedKkt::StagedKkt(const Problem& problem, const std::vector<char>& fixed)
   int widest_row = 0;
   for (int r = 0; r < m; ++r) widest_row = std::max(widest_row, row_start_[r + 1] - row_start_[r]);
   row_values_.assign(static_cast<std::size_t>(widest_row), 0.0);
+  row_slot_.assign(static_cast<std::size_t>(m), 0);
+  if (form != FrontForm::kCondensed) analyseSplit(form, hessian_a, hessian_b);
 }
 
 bool StagedKkt::madeFor(const Problem& problem, const std::vector<char>& fixed) const {
@@ -252,6 +256,24 @@ int StagedKkt::widestFront() const {
 
 bool StagedKkt::factor(const double* hessian, const double* jacobian, const Eigen::VectorXd& diagonal,
                        const Eigen::VectorXd& row_weight) {
+  // The split fronts need their blocks of pivots positive definite on their
+  // own; where one is not, the condensed fronts decide M's inertia.
+  split_factored_ = !splits_.empty() && factorSplit(hessian, jacobian, diagonal, row_weight);
+  return split_factored_ || factorCondensed(hessian, jacobian, diagonal, row_weight);
+}
+
+void StagedKkt::solve(Eigen::VectorXd& b) {
+  if (split_factored_) solveSplit(b, nullptr, nullptr);
+  else solveCondensed(b);
+}
+
+void StagedKkt::solve(Eigen::VectorXd& b, const Eigen::VectorXd& c, Eigen::VectorXd& y) {
+  if (split_factored_) solveSplit(b, &c, &y);
+  else solveCondensed(b);
+}
+
+bool StagedKkt::factorCondensed(const double* hessian, const double* jacobian, const Eigen::VectorXd& diagonal,
+                                const Eigen::VectorXd& row_weight) {
   // Front by front, each assembled, handed the previous Schur complement and
   // factored while it is in cache.
   int current = 0;
@@ -320,7 +342,7 @@ bool StagedKkt::factor(const double* hessian, const double* jacobian, const Eige
   return true;
 }
 
-void StagedKkt::solve(Eigen::VectorXd& b) {
+void StagedKkt::solveCondensed(Eigen::VectorXd& b) {
   for (std::size_t s = 0; s < fronts_.size(); ++s) {
     Front& f = fronts_[s];
     const int p = f.pivots, r = f.handed;

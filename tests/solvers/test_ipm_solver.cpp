@@ -251,7 +251,7 @@ Eigen::MatrixXd denseCondensed(const Problem& problem, const std::vector<double>
   return M;
 }
 
-void expectExactSolve(const Problem& problem) {
+void expectExactSolve(const Problem& problem, FrontForm form = FrontForm::kCheapest) {
   std::mt19937 random(7);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
   const int n = problem.variableCount(), m = problem.constraintCount();
@@ -261,14 +261,17 @@ void expectExactSolve(const Problem& problem) {
   for (double& v : j) v = uniform(random);
   Eigen::VectorXd d(n), w(m), b(n);
   for (int k = 0; k < n; ++k) d[k] = 5.0 + uniform(random), b[k] = uniform(random);
-  for (int r = 0; r < m; ++r) w[r] = std::pow(10.0, 3.0 * (uniform(random) + 1.0));
-  StagedKkt kkt(problem, std::vector<char>(static_cast<std::size_t>(n), 0));
+  // Row weights from 1 to 1e6, an equality row's 1e9 and a row left out.
+  for (int r = 0; r < m; ++r) w[r] = r % 7 == 3 ? 1e9 : r % 11 == 5 ? 0.0 : std::pow(10.0, 3.0 * (uniform(random) + 1.0));
+  StagedKkt kkt(problem, std::vector<char>(static_cast<std::size_t>(n), 0), form);
   ASSERT_TRUE(kkt.factor(h.data(), j.data(), d, w));
   const Eigen::MatrixXd M = denseCondensed(problem, h, j, d, w);
   const Eigen::VectorXd expected = M.llt().solve(b);
   Eigen::VectorXd x = b;
   kkt.solve(x);
-  EXPECT_LE((x - expected).norm(), 1e-9 * expected.norm());
+  if (form == FrontForm::kSplit) EXPECT_TRUE(kkt.factoredSplit());
+  // The 1e9 weight makes M ill-conditioned: the dense solve too is good to about 1e-9.
+  EXPECT_LE((x - expected).norm(), 1e-8 * expected.norm());
   EXPECT_LE((M * x - b).norm(), 1e-9 * b.norm() * M.norm());
 
   // An indefinite matrix is said to be one.
@@ -277,6 +280,11 @@ void expectExactSolve(const Problem& problem) {
 }
 
 TEST(StagedKkt, SolvesTheCondensedSystemOfATrotExactly) { expectExactSolve(problemFrom(smallTrot(0.1)).problem); }
+
+TEST(StagedKkt, SplitFrontsSolveTheCondensedSystemExactly) {
+  expectExactSolve(problemFrom(smallTrot(0.1)).problem, FrontForm::kSplit);
+  expectExactSolve(chainProblem(12), FrontForm::kSplit);
+}
 
 TEST(StagedKkt, SolvesExactlyWhereARowJoinsDistantStagesAndAVariableHasNone) {
   expectExactSolve(chainProblem(12));
