@@ -12,7 +12,13 @@ constexpr int kFixed = -2;
 
 }  // namespace
 
-StagedKkt::StagedKkt(const Problem& problem, const std::vector<char>& fixed) : variable_count_(problem.variableCount()) {
+StagedKkt::StagedKkt(const Problem& problem, const std::vector<char>& fixed, FrontForm form)
+    : jacobian_pattern_(problem.jacobianPattern()),
+      hessian_pattern_(problem.hessianPattern()),
+      stage_map_(problem.stages()),
+      fixed_(fixed),
+      constraint_count_(problem.constraintCount()),
+      variable_count_(problem.variableCount()) {
   const int n = variable_count_;
   const int m = problem.constraintCount();
   const StageMap& map = problem.stages();
@@ -184,6 +190,7 @@ StagedKkt::StagedKkt(const Problem& problem, const std::vector<char>& fixed) : v
   }
   entry_position_.assign(static_cast<std::size_t>(jac.nonZeros()), -1);
   hessian_offset_.assign(static_cast<std::size_t>(hes.nonZeros()), -1);
+  std::vector<int> hessian_a(static_cast<std::size_t>(hes.nonZeros()), -1), hessian_b = hessian_a;
   for (int s = 0; s < stages; ++s) {
     Front& f = fronts_[s];
     const int size = f.pivots + f.handed;
@@ -196,10 +203,23 @@ StagedKkt::StagedKkt(const Problem& problem, const std::vector<char>& fixed) : v
     }
     for (int k : hessian_at[s]) {
       const int a = where[hes.rows[k]], b = where[hes.cols[k]];
+      hessian_a[k] = a, hessian_b[k] = b;
       const int hi = std::max(a, b), lo = std::min(a, b);
       hessian_offset_[k] = lo < f.pivots ? hi + lo * size : size * f.pivots + (hi - f.pivots) + (lo - f.pivots) * f.handed;
     }
     leave(s);
+    if (s > 0) {
+      // The lower triangle of the handed block of front s − 1, column by column.
+      const Front& before = fronts_[s - 1];
+      const int br = before.handed;
+      f.from_before.clear();
+      f.from_before.reserve(static_cast<std::size_t>(br) * (br + 1) / 2);
+      for (int j = 0; j < br; ++j)
+        for (int i = j; i < br; ++i) {
+          const int a = std::max(before.next[i], before.next[j]), b = std::min(before.next[i], before.next[j]);
+          f.from_before.push_back(b < f.pivots ? a + b * size : size * f.pivots + (a - f.pivots) + (b - f.pivots) * f.handed);
+        }
+    }
     if (s + 1 < stages) {
       enter(s + 1);
       f.next.resize(static_cast<std::size_t>(f.handed));
@@ -207,6 +227,25 @@ StagedKkt::StagedKkt(const Problem& problem, const std::vector<char>& fixed) : v
       leave(s + 1);
     }
   }
+  row_position_.resize(row_entry_.size());
+  for (std::size_t e = 0; e < row_entry_.size(); ++e) row_position_[e] = entry_position_[row_entry_[e]];
+  int widest_row = 0;
+  for (int r = 0; r < m; ++r) widest_row = std::max(widest_row, row_start_[r + 1] - row_start_[r]);
+  row_values_.assign(static_cast<std::size_t>(widest_row), 0.0);
+  row_slot_.assign(static_cast<std::size_t>(m), 0);
+  if (form != FrontForm::kCondensed) analyseSplit(form, hessian_a, hessian_b);
+}
+
+bool StagedKkt::madeFor(const Problem& problem, const std::vector<char>& fixed) const {
+  const auto same = [](const SparsityPattern& a, const SparsityPattern& b) { return a.rows == b.rows && a.cols == b.cols; };
+  const StageMap& map = problem.stages();
+  if (problem.variableCount() != variable_count_ || problem.constraintCount() != constraint_count_ ||
+      map.stage_count != stage_map_.stage_count || fixed != fixed_ || !same(problem.jacobianPattern(), jacobian_pattern_) ||
+      !same(problem.hessianPattern(), hessian_pattern_) || map.spans.size() != stage_map_.spans.size())
+    return false;
+  for (std::size_t j = 0; j < map.spans.size(); ++j)
+    if (map.spans[j].first != stage_map_.spans[j].first || map.spans[j].last != stage_map_.spans[j].last) return false;
+  return true;
 }
 
 int StagedKkt::widestFront() const {
@@ -215,18 +254,26 @@ int StagedKkt::widestFront() const {
   return widest;
 }
 
-namespace {
-
-/// Entry (a, b), a ≥ b, of a front held as K = its first p columns and S
-/// the r × r block after them.
-double& frontEntry(Eigen::MatrixXd& K, Eigen::Map<Eigen::MatrixXd>& S, int p, int a, int b) {
-  return b < p ? K(a, b) : S(a - p, b - p);
-}
-
-}  // namespace
-
 bool StagedKkt::factor(const double* hessian, const double* jacobian, const Eigen::VectorXd& diagonal,
                        const Eigen::VectorXd& row_weight) {
+  // The split fronts need their blocks of pivots positive definite on their
+  // own; where one is not, the condensed fronts decide M's inertia.
+  split_factored_ = !splits_.empty() && factorSplit(hessian, jacobian, diagonal, row_weight);
+  return split_factored_ || factorCondensed(hessian, jacobian, diagonal, row_weight);
+}
+
+void StagedKkt::solve(Eigen::VectorXd& b) {
+  if (split_factored_) solveSplit(b, nullptr, nullptr);
+  else solveCondensed(b);
+}
+
+void StagedKkt::solve(Eigen::VectorXd& b, const Eigen::VectorXd& c, Eigen::VectorXd& y) {
+  if (split_factored_) solveSplit(b, &c, &y);
+  else solveCondensed(b);
+}
+
+bool StagedKkt::factorCondensed(const double* hessian, const double* jacobian, const Eigen::VectorXd& diagonal,
+                                const Eigen::VectorXd& row_weight) {
   // Front by front, each assembled, handed the previous Schur complement and
   // factored while it is in cache.
   int current = 0;
@@ -236,7 +283,8 @@ bool StagedKkt::factor(const double* hessian, const double* jacobian, const Eige
     const int p = f.pivots, r = f.handed;
     const Eigen::Index k_size = K.size();
     Eigen::Map<Eigen::MatrixXd> S(schur_[current].data(), r, r);
-    K.setZero();
+    // The Cholesky factor and the solves read the lower triangle only.
+    for (int j = 0; j < p; ++j) K.col(j).tail(p + r - j).setZero();
     S.triangularView<Eigen::Lower>().setZero();
     for (int e = front_hessian_[s]; e < front_hessian_[s + 1]; ++e) {
       const int k = hessian_by_front_[e];
@@ -251,28 +299,32 @@ bool StagedKkt::factor(const double* hessian, const double* jacobian, const Eige
       if (w == 0.0) continue;
       // Entries by rising position, one per column (the pattern is unique):
       // entry b after entry a lies below the diagonal in a's column.
-      for (int a = row_start_[row]; a < row_start_[row + 1]; ++a) {
-        const int ka = row_entry_[a];
-        const int pa = entry_position_[ka];
-        const double va = w * jacobian[ka];
+      const int begin = row_start_[row], count = row_start_[row + 1] - begin;
+      const int* position = row_position_.data() + begin;
+      double* value = row_values_.data();
+      for (int a = 0; a < count; ++a) value[a] = jacobian[row_entry_[begin + a]];
+      for (int a = 0; a < count; ++a) {
+        const int pa = position[a];
+        const double va = w * value[a];
         // Column pa of K, or column pa − p of S with its rows shifted by p.
         const bool in_k = pa < p;
         double* column = in_k ? K.data() + static_cast<Eigen::Index>(pa) * K.rows()
                               : S.data() + static_cast<Eigen::Index>(pa - p) * r;
         const int shift = in_k ? 0 : p;
-        column[pa - shift] += va * jacobian[ka];
-        for (int b = a + 1; b < row_start_[row + 1]; ++b)
-          column[entry_position_[row_entry_[b]] - shift] += va * jacobian[row_entry_[b]];
+        column[pa - shift] += va * value[a];
+        for (int b = a + 1; b < count; ++b) column[position[b] - shift] += va * value[b];
       }
     }
     if (s > 0) {
+      // The lower triangle handed on by front s − 1, column by column.
       const Front& before = fronts_[s - 1];
       const int br = before.handed;
-      const Eigen::Map<const Eigen::MatrixXd> handed(schur_[1 - current].data(), br, br);
+      const double* handed = schur_[1 - current].data();
+      const int* to = f.from_before.data();
       for (int j = 0; j < br; ++j)
-        for (int i = j; i < br; ++i) {
-          const int a = before.next[i], b = before.next[j];
-          frontEntry(K, S, p, std::max(a, b), std::min(a, b)) += handed(i, j);
+        for (int i = j; i < br; ++i, ++to) {
+          const Eigen::Index offset = *to;
+          (offset < k_size ? K.data()[offset] : S.data()[offset - k_size]) += handed[i + j * br];
         }
     }
     if (p > 0) {
@@ -290,7 +342,7 @@ bool StagedKkt::factor(const double* hessian, const double* jacobian, const Eige
   return true;
 }
 
-void StagedKkt::solve(Eigen::VectorXd& b) {
+void StagedKkt::solveCondensed(Eigen::VectorXd& b) {
   for (std::size_t s = 0; s < fronts_.size(); ++s) {
     Front& f = fronts_[s];
     const int p = f.pivots, r = f.handed;
