@@ -26,4 +26,4 @@ gait:
   # settle 0.2 + 4 cycles × (0.4 + 0.4) + settle 0.2 = 3.6 s
   pattern: {type: bound, cycles: 4, swing: 0.4, stance: 0.0, settle: 0.2}
 planner: {enabled: true, planner: RRTConnect, time_limit: 2.0, seed: 1}
-solver: {name: ipopt, max_iterations: 500, tolerance: 1.0e-6}
+solver: {name: kleg-ipm, max_iterations: 500, tolerance: 1.0e-6}

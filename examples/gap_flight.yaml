@@ -23,4 +23,4 @@ gait:
   # settle 0.3 + 4 cycles × (0.3 flight + 0.3 stance) + settle 0.3 = 3.0 s
   pattern: {type: pronk, cycles: 4, swing: 0.3, stance: 0.3, settle: 0.3}
 planner: {enabled: true, planner: RRTConnect, time_limit: 2.0, seed: 1}
-solver: {name: ipopt, max_iterations: 500, tolerance: 1.0e-6}
+solver: {name: kleg-ipm, max_iterations: 500, tolerance: 1.0e-6}

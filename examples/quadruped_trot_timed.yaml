@@ -26,4 +26,4 @@ gait:
   pattern: {type: trot, cycles: 5, swing: 0.2, stance: 0.0, settle: 0.2}
   optimize_durations: {}         # {min, max} [s]; default per phase d/2 and 2d
 weights: {k: 1.0, F: 1.0e-4, S: 10.0}
-solver: {name: ipopt, max_iterations: 500, tolerance: 1.0e-6}
+solver: {name: kleg-ipm, max_iterations: 500, tolerance: 1.0e-6}

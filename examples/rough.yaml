@@ -21,4 +21,4 @@ gait:
   # settle 0.2 + 6 cycles × (0.2 + 0.2) + settle 0.2 = 2.8 s
   pattern: {type: trot, cycles: 6, swing: 0.2, stance: 0.0, settle: 0.2}
 planner: {enabled: true, planner: RRTConnect, time_limit: 2.0, seed: 1}
-solver: {name: ipopt, max_iterations: 500, tolerance: 1.0e-6}
+solver: {name: kleg-ipm, max_iterations: 500, tolerance: 1.0e-6}

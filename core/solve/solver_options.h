@@ -9,7 +9,7 @@
 namespace kleg {
 
 struct SolverOptions {
-  std::string name = "ipopt";   ///< the adapter, by its registered name
+  std::string name = "kleg-ipm";  ///< the adapter, by its registered name
   int max_iterations = 500;
   double tolerance = 1e-6;      ///< optimality and constraint violation
   double time_limit = std::numeric_limits<double>::infinity();  ///< wall seconds

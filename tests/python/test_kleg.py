@@ -115,7 +115,7 @@ def test_a_scenario_round_trips_through_a_dict_and_pickle():
     path = os.path.join(EXAMPLES, "quadruped_trot.yaml")
     scenario = kleg.Scenario.load(path, overrides={"robot.mass": 11.0})
     document = scenario.to_dict()
-    assert document["robot"]["mass"] == 11.0 and document["solver"]["name"] == "ipopt"
+    assert document["robot"]["mass"] == 11.0 and document["solver"]["name"] == "kleg-ipm"
     again = kleg.Scenario.from_dict(document, file=path)
     assert again.to_dict() == document
     assert kleg.plan(again).objective == kleg.plan(scenario).objective

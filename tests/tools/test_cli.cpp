@@ -35,7 +35,7 @@ TEST_F(CommandLine, PlanWritesEverySolutionKeyWithTheRightShapes) {
                           "com", "lin_mom", "ang_mom", "contact", "force", "foot", "footholds", "external_force"})
     EXPECT_TRUE(s.contains(key)) << key;
   EXPECT_EQ(s["scenario"], "small_trot");
-  EXPECT_EQ(s["solver"], "ipopt");
+  EXPECT_EQ(s["solver"], "kleg-ipm");  // the default
   EXPECT_EQ(s["status"], "converged");
   const int N = 20, K = 4;
   EXPECT_EQ(s["time"].size(), N + 1u);

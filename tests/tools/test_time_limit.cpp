@@ -64,10 +64,10 @@ INSTANTIATE_TEST_SUITE_P(EverySolver, TimeLimit, testing::ValuesIn(solverNames()
 TEST(TimeLimitKey, ScenarioKeyIsHonoured) {
   const fs::path folder = freshFolder("kleg_time_limit_key");
   std::string text = readText(kTrot);
-  const std::string solver_line = "solver: {name: ipopt, max_iterations: 500, tolerance: 1.0e-6}";
+  const std::string solver_line = "solver: {name: kleg-ipm, max_iterations: 500, tolerance: 1.0e-6}";
   const auto at = text.find(solver_line);
   ASSERT_NE(at, std::string::npos) << "the trot example changed its solver line";
-  text.replace(at, solver_line.size(), "solver: {name: ipopt, max_iterations: 500, time_limit: 1.0e-3}");
+  text.replace(at, solver_line.size(), "solver: {name: kleg-ipm, max_iterations: 500, time_limit: 1.0e-3}");
   const auto dt = text.find("dt: 0.02");
   ASSERT_NE(dt, std::string::npos);
   text.replace(dt, 8, "dt: 0.005");
