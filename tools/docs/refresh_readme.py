@@ -118,6 +118,8 @@ def part_timing(kleg, repeats):
 
 
 VIEWER_SHOT = "viewer.png"  # the screenshot of plan.html in examples/figures
+GAP_EXAMPLE = "examples/gap_wide.yaml"  # its top and side views show a gap crossed
+GAP_VIEWS = ("top_view", "side_view")
 
 
 def part_figures(kleg):
@@ -138,6 +140,13 @@ def part_figures(kleg):
         run(["node", os.path.join(ROOT, "tools", "viewer", "screenshot.mjs"), os.path.join(out, "plan.html"),
              os.path.join(target, VIEWER_SHOT)], env={**os.environ, "KLEG_VIEWER_NODE_MODULES": modules})
         drawn.append(VIEWER_SHOT)
+        gap_out = os.path.join(tmp, "gap")
+        run([kleg, "plan", GAP_EXAMPLE, "--out", gap_out, "--quiet", "--plots", ",".join(GAP_VIEWS)])
+        gap_drawn = []
+        for view in GAP_VIEWS:
+            name = f"gap_wide_{view}.png"
+            shutil.copyfile(os.path.join(gap_out, view + ".png"), os.path.join(target, name))
+            gap_drawn.append(name)
     captions = {
         "forces.png": "contact forces and gait diagram",
         "top_view.png": "top view: CoM path, desired and optimized footholds",
@@ -152,6 +161,9 @@ def part_figures(kleg):
     order = [n for n in captions if n in drawn] + [n for n in drawn if n not in captions]
     lines = [f"The default example as `kleg plan` draws it (`examples/figures/`, drawn on {date.today().isoformat()}):", ""]
     lines += [f"![{captions.get(n, os.path.splitext(n)[0])}](examples/figures/{n})" for n in order]
+    lines += ["", f"`{os.path.basename(GAP_EXAMPLE)}`, a flying trot over a 45 cm gap (the hatched band):", ""]
+    lines += [f"![gap_wide.yaml, {n[len('gap_wide_'):-len('.png')].replace('_', ' ')}](examples/figures/{n})"
+              for n in gap_drawn]
     return "\n".join(lines) + "\n"
 
 
