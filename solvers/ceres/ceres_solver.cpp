@@ -29,6 +29,24 @@ constexpr double kMaxPenalty = 1e10;
 /// The penalty grows unless the violation fell below this fraction of the last one.
 constexpr double kRequiredDecrease = 0.25;
 constexpr int kMaxOuterIterations = 30;
+/// A free variable bounded on both sides (a phase duration) scales the rates
+/// of the dynamics rows it enters: at ρ = 10³ the first inner solve trades
+/// those rows against the objective and the durations wander into another
+/// local minimum (0.02 % above Ipopt's on the timed trot), so such a problem
+/// starts at ρ = 10⁶. Its optimum is also sensitive to the violation left
+/// (a relative 2·10⁻⁵ of the objective at 2·10⁻⁷ on the timed hexapod), so
+/// the outer loop drives the violation a decade below the tolerance.
+constexpr double kTwoSidedInitialPenalty = 1e6;
+constexpr double kTwoSidedViolationShare = 0.1;
+
+/// Whether some free variable has both bounds finite.
+bool hasTwoSidedBound(const Problem& problem) {
+  const Eigen::VectorXd& lower = problem.variableLower();
+  const Eigen::VectorXd& upper = problem.variableUpper();
+  for (Eigen::Index j = 0; j < lower.size(); ++j)
+    if (lower[j] < upper[j] && std::isfinite(lower[j]) && std::isfinite(upper[j])) return true;
+  return false;
+}
 
 /// Inner (Levenberg–Marquardt) stopping tests: tight, since the multiplier
 /// update is only as good as the inner minimum it starts from.
@@ -182,6 +200,36 @@ class TermResidual : public ceres::CostFunction {
   int index_;  ///< into Multipliers::values; −1 for an objective residual
 };
 
+/// The penalty of one side of a variable bound, √ρ max(0, c + μ/ρ) with
+/// c = x_j − x_u or x_l − x_j, on the element that holds x_j.
+class BoundResidual : public ceres::CostFunction {
+ public:
+  BoundResidual(const Multipliers& multipliers, const ConstraintSide& side, int index, int block_size, int column)
+      : multipliers_(multipliers), side_(side), index_(index), column_(column) {
+    set_num_residuals(1);
+    mutable_parameter_block_sizes()->push_back(block_size);
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    const double rho = multipliers_.penalty;
+    const double shifted =
+        side_.value(parameters[0][column_]) + multipliers_.values[static_cast<std::size_t>(index_)] / rho;
+    const double value = std::max(0.0, shifted);
+    residuals[0] = std::sqrt(rho) * value;
+    if (jacobians != nullptr && jacobians[0] != nullptr) {
+      std::fill(jacobians[0], jacobians[0] + parameter_block_sizes()[0], 0.0);
+      jacobians[0][column_] = value > 0.0 ? side_.sign() * std::sqrt(rho) : 0.0;
+    }
+    return true;
+  }
+
+ private:
+  const Multipliers& multipliers_;
+  ConstraintSide side_;  ///< row: the variable's index in x
+  int index_;
+  int column_;
+};
+
 /// Everything one run needs: the Ceres problem whose parameter blocks are the
 /// elements of the Problem's variable blocks (Problem::variableElements).
 /// Fixed scalars (x_l == x_u) keep their value: a subset manifold holds them
@@ -226,7 +274,6 @@ class SoftConstraintProblem {
                                         nullptr, parameters);
       }
     }
-    multipliers_.values.assign(terms_.size(), 0.0);
 
     for (const VariableRange& block : blocks) {
       double* values = &x_[static_cast<std::size_t>(block.offset)];
@@ -238,13 +285,25 @@ class SoftConstraintProblem {
           fixed.push_back(k);
           continue;
         }
-        if (std::isfinite(problem.variableLower()[j]))
-          ceres_problem_.SetParameterLowerBound(values, k, problem.variableLower()[j]);
-        if (std::isfinite(problem.variableUpper()[j]))
-          ceres_problem_.SetParameterUpperBound(values, k, problem.variableUpper()[j]);
+        {
+          // A bound is a penalized side like a row's: Ceres' own bounds
+          // project the Levenberg–Marquardt step, which then ignores the
+          // bound and crawls along it when it is active (a duration at its
+          // least value: 3000 steps without converging).
+          using Kind = ConstraintSide::Kind;
+          for (const ConstraintSide& side : {ConstraintSide{Kind::kUpper, j, problem.variableUpper()[j]},
+                                             ConstraintSide{Kind::kLower, j, problem.variableLower()[j]}}) {
+            if (!std::isfinite(side.bound)) continue;
+            const int index = static_cast<int>(terms_.size() + bound_terms_.size());
+            bound_terms_.push_back({index, side});
+            ceres_problem_.AddResidualBlock(new BoundResidual(multipliers_, side, index, block.size, k), nullptr,
+                                            values);
+          }
+        }
       }
       if (!fixed.empty()) ceres_problem_.SetManifold(values, new ceres::SubsetManifold(block.size, fixed));
     }
+    multipliers_.values.assign(terms_.size() + bound_terms_.size(), 0.0);
   }
 
   ceres::Problem& ceres() { return ceres_problem_; }
@@ -261,6 +320,10 @@ class SoftConstraintProblem {
       const double step = rho * side.value(g[static_cast<std::size_t>(side.row)]);
       double& multiplier = multipliers_.values[k];
       multiplier = side.kind == ConstraintSide::Kind::kEquality ? multiplier + step : std::max(0.0, multiplier + step);
+    }
+    for (const auto& [index, side] : bound_terms_) {
+      double& multiplier = multipliers_.values[static_cast<std::size_t>(index)];
+      multiplier = std::max(0.0, multiplier + rho * side.value(x_[static_cast<std::size_t>(side.row)]));
     }
     return true;
   }
@@ -306,6 +369,7 @@ class SoftConstraintProblem {
   std::vector<int> block_of_;  ///< per scalar of x: its element
   EvaluationCache cache_;
   Multipliers multipliers_;
+  std::vector<std::pair<int, ConstraintSide>> bound_terms_;
   std::vector<ConstraintSide> terms_;  ///< the constraint sides with a residual block, by multiplier index
   ceres::Problem ceres_problem_;
 };
@@ -365,6 +429,9 @@ SolverResult CeresSoftConstraintSolver::solveAt(const Problem& problem, const So
       guess.cwiseMax(problem.variableLower()).cwiseMin(problem.variableUpper());
   std::vector<double> x(x0.data(), x0.data() + x0.size());
   SoftConstraintProblem soft(problem, x, stopwatch, failure);
+  const bool two_sided = hasTwoSidedBound(problem);
+  if (two_sided) soft.multipliers().penalty = kTwoSidedInitialPenalty;
+  const double target_violation = two_sided ? kTwoSidedViolationShare * options.tolerance : options.tolerance;
   ceres::Solver::Options inner_options = innerOptions();
   StopOnFailure stop_on_failure(failure);
   inner_options.callbacks.push_back(&stop_on_failure);
@@ -408,15 +475,18 @@ SolverResult CeresSoftConstraintSolver::solveAt(const Problem& problem, const So
       ending = spent ? "iteration budget spent" : "wall-time limit reached";
       break;
     }
-    if (violation <= options.tolerance) {
+    if (violation <= target_violation) {
       backend_status = SolverStatus::kConverged;
       ending = "violation within the tolerance";
       break;
     }
     const bool stalled = violation > kRequiredDecrease * previous_violation;
     if (outer >= kMaxOuterIterations || (stalled && soft.multipliers().penalty >= kMaxPenalty)) {
+      // Short of the target but within the tolerance is still converged.
       const bool close = violation <= std::max(options.tolerance, kAcceptableViolation);
-      backend_status = close ? SolverStatus::kAcceptable : SolverStatus::kInfeasible;
+      backend_status = violation <= options.tolerance ? SolverStatus::kConverged
+                       : close                         ? SolverStatus::kAcceptable
+                                                       : SolverStatus::kInfeasible;
       ending = outer >= kMaxOuterIterations ? "outer-iteration limit reached" : "penalty at its limit";
       break;
     }
