@@ -4,8 +4,10 @@
 ///
 ///   min_x ½‖r(x)‖² + Σ_eq ½ρ (g_r − b_r + λ_r/ρ)² + Σ_sides ½ρ max(0, c_s + μ_s/ρ)²
 ///
-/// with r the objective residuals, c_s = g_r − g_u or g_l − g_r ≤ 0 each finite
-/// side of an inequality row, and x_l ≤ x ≤ x_u kept by Ceres' bounds. Between
+/// with r the objective residuals and c_s ≤ 0 each finite side of an
+/// inequality row (g_r − g_u, g_l − g_r) or of a variable bound (x_j − x_u,
+/// x_l − x_j): a bound is penalized like a row, not kept by Ceres' bounds,
+/// whose projected steps crawl along an active bound. Between
 /// inner solves the multipliers move, λ ← λ + ρ(g − b), μ ← max(0, μ + ρ c), and
 /// ρ grows when the violation stalls, until the unscaled violation meets the
 /// tolerance. Ceres' parameter blocks are the elements of the Problem's
