@@ -18,6 +18,7 @@
 #include "kleg/core/scenario/scenario.h"
 #include "kleg/phases/scenario_loader.h"
 #include "kleg/solvers/solver_registry.h"
+#include "bench_statistics.h"
 
 #ifndef KLEG_EXAMPLES_DIR
 #define KLEG_EXAMPLES_DIR "examples"
@@ -25,18 +26,8 @@
 
 namespace {
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-std::vector<std::string> split(const std::string& list) {
-  std::vector<std::string> parts;
-  std::stringstream stream(list);
-  for (std::string part; std::getline(stream, part, ',');) parts.push_back(part);
-  return parts;
-}
+using kleg::bench::median;
+using kleg::bench::split;
 
 struct Figures {
   std::vector<double> iterations, seconds;

@@ -24,6 +24,8 @@
 #include <string>
 #include <vector>
 
+#include "bench_statistics.h"
+
 #ifndef KLEG_EXAMPLES_DIR
 #define KLEG_EXAMPLES_DIR "examples"
 #endif
@@ -35,13 +37,9 @@ extern char** environ;
 
 namespace {
 
-namespace fs = std::filesystem;
+using kleg::bench::median;
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+namespace fs = std::filesystem;
 
 /// Runs `argv` with its output to /dev/null; its exit status, −1 when it
 /// could not be started or did not exit.

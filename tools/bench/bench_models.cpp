@@ -25,6 +25,7 @@
 #include "kleg/phases/gait_builder.h"
 #include "kleg/phases/scenario_loader.h"
 #include "kleg/solvers/solver_registry.h"
+#include "bench_statistics.h"
 
 #ifndef KLEG_EXAMPLES_DIR
 #define KLEG_EXAMPLES_DIR "examples"
@@ -35,14 +36,10 @@
 
 namespace {
 
+using kleg::bench::median;
+
 using kleg::PlanningProblem;
 using kleg::SolverResult;
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 struct Figures {
   double iterations = 0.0;  ///< median
