@@ -17,17 +17,7 @@ namespace {
 std::string trot(const std::string& model) {
   return "model: " + model + "\n" + quadrupedRobot(30.0, "  inertia: [0.5, 1.3, 1.6]\n") +
          "task: {start: [0.0, 0.0], goal: [0.6, 0.0]}\n"
-         "gait:\n"
-         "  dt: 0.02\n"
-         "  phases:\n"
-         "    - {type: stance, duration: 0.2}\n"
-         "    - {type: support, legs: [0, 3], duration: 0.2}\n"
-         "    - {type: support, legs: [1, 2], duration: 0.2}\n"
-         "    - {type: support, legs: [0, 3], duration: 0.2}\n"
-         "    - {type: support, legs: [1, 2], duration: 0.2}\n"
-         "    - {type: support, legs: [0, 3], duration: 0.2}\n"
-         "    - {type: support, legs: [1, 2], duration: 0.2}\n"
-         "    - {type: stance, duration: 0.2}\n";
+         "gait:\n" + threeCycleTrotGait();
 }
 
 /// The window of `plan` from interval `first`, 15 intervals long, from a

@@ -43,6 +43,21 @@ inline std::string smallTrotGait(double dt = 0.05) {
          "    - {type: stance, duration: 0.2}\n";
 }
 
+/// The gait section of a 1.6 s trot at dt 0.02: stance 0.2, three cycles
+/// of trot pairs of 0.2 s, stance 0.2 (the receding-horizon tests' walk).
+inline std::string threeCycleTrotGait() {
+  return "  dt: 0.02\n"
+         "  phases:\n"
+         "    - {type: stance, duration: 0.2}\n"
+         "    - {type: support, legs: [0, 3], duration: 0.2}\n"
+         "    - {type: support, legs: [1, 2], duration: 0.2}\n"
+         "    - {type: support, legs: [0, 3], duration: 0.2}\n"
+         "    - {type: support, legs: [1, 2], duration: 0.2}\n"
+         "    - {type: support, legs: [0, 3], duration: 0.2}\n"
+         "    - {type: support, legs: [1, 2], duration: 0.2}\n"
+         "    - {type: stance, duration: 0.2}\n";
+}
+
 /// Stance 0.2, trot pair, trot pair, stance 0.2 at dt 0.05 (1 s).
 inline std::string smallTrot(double dt = 0.05) { return quadrupedScenario(smallTrotGait(dt)); }
 

@@ -18,17 +18,7 @@ using Eigen::Vector3d;
 
 /// A 1.6 s trot over 0.6 m at dt 0.02, with `extra` top-level keys.
 std::string trot(const std::string& extra = "") {
-  return quadrupedScenario("  dt: 0.02\n"
-                           "  phases:\n"
-                           "    - {type: stance, duration: 0.2}\n"
-                           "    - {type: support, legs: [0, 3], duration: 0.2}\n"
-                           "    - {type: support, legs: [1, 2], duration: 0.2}\n"
-                           "    - {type: support, legs: [0, 3], duration: 0.2}\n"
-                           "    - {type: support, legs: [1, 2], duration: 0.2}\n"
-                           "    - {type: support, legs: [0, 3], duration: 0.2}\n"
-                           "    - {type: support, legs: [1, 2], duration: 0.2}\n"
-                           "    - {type: stance, duration: 0.2}\n",
-                           "[0.6, 0.0]", extra);
+  return quadrupedScenario(threeCycleTrotGait(), "[0.6, 0.0]", extra);
 }
 
 SolverOptions quiet(const Scenario& s) {
