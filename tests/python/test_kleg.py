@@ -161,10 +161,66 @@ def test_replanner_tracks_the_plan_from_its_own_start():
     assert second.warm and second.first == 1
 
 
+def cpu_overlap(work, threads=2):
+    """Runs ``work`` in ``threads`` threads at once; returns the sum of the
+    threads' CPU times (time.thread_time in each) over the wall time of the
+    section. Threads that take turns on one core, as under the GIL, stay at
+    or below 1; threads running at once on two cores approach 2."""
+    start = threading.Barrier(threads + 1)
+    cpu = []
+
+    def run():
+        start.wait()
+        began = time.thread_time()
+        work()
+        cpu.append(time.thread_time() - began)
+
+    pool = [threading.Thread(target=run) for _ in range(threads)]
+    for thread in pool:
+        thread.start()
+    start.wait()
+    began = time.perf_counter()
+    for thread in pool:
+        thread.join()
+    return sum(cpu) / (time.perf_counter() - began)
+
+
 def test_threads_plan_in_parallel():
-    """The GIL is released during a solve: while one thread is inside a plan,
-    another thread plans too, and spends CPU time doing so. With the GIL held
-    the second thread could not run at all until the first returned."""
+    """The GIL is released while kleg-ipm solves, so two threads planning at
+    once use two cores: their CPU times add up to more than the wall time of
+    the section, which threads taking turns under the GIL cannot do.
+
+    A loaded machine may not give this process two cores at a time. Each
+    round therefore also measures a control known to run in parallel
+    (hashlib releases the GIL on large buffers); only when the control
+    could not overlap either, in every round, does the test fall back to
+    asserting that one thread spends CPU inside plans while the other is
+    inside one (with the GIL held it could not run at all)."""
+    import hashlib
+
+    scenario = kleg.Scenario.load(os.path.join(EXAMPLES, "quadruped_trot.yaml"), overrides={"solver.name": "kleg-ipm"})
+    expected = kleg.plan(scenario).objective
+    objectives = []
+
+    def plans():
+        objectives.extend(kleg.plan(scenario).objective for _ in range(12))
+
+    data = bytes(1 << 24)
+    rounds = []
+    for _ in range(6):
+        rounds.append((cpu_overlap(plans), cpu_overlap(lambda: [hashlib.sha256(data).digest() for _ in range(4)])))
+        if rounds[-1][0] > 1.25:
+            break
+    assert objectives and set(objectives) == {expected}
+    if rounds[-1][0] > 1.25:
+        return
+    assert all(control <= 1.25 for _, control in rounds), f"(plans, control) CPU / wall per round: {rounds}"
+    assert_plans_while_another_plans()
+
+
+def assert_plans_while_another_plans():
+    """While one thread is inside a long plan, another plans too and spends
+    CPU doing so: with the GIL held it could not run until the first returned."""
     long = kleg.Scenario.load(os.path.join(EXAMPLES, "hexapod_wave.yaml"), overrides={"solver.name": "kleg-ipm"})
     short = kleg.Scenario.load(os.path.join(EXAMPLES, "quadruped_trot.yaml"), overrides={"solver.name": "kleg-ipm"})
     expected = kleg.plan(short).objective
