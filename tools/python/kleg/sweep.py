@@ -226,36 +226,39 @@ def _run_dask(executor, workers, task, scenario, points, solver, folders, done) 
 
     client, cluster = _dask_client(executor, workers)
     try:
-        # As many points in flight as the workers have threads: a worker that
-        # dies takes only the points it was running with it.
         threads = sum(w.get("nthreads", 1) for w in client.scheduler_info()["workers"].values()) or 1
-        waiting = collections.deque((i, 1) for i in range(len(points)))
-        tries = {}
-        running = as_completed()
+        prefix = f"kleg-sweep-{os.getpid()}-{id(points)}"
+        tries: dict[str, tuple[int, int]] = {}
 
-        def submit_next() -> None:
-            index, attempt = waiting.popleft()
-            future = client.submit(task, scenario, points[index], solver, folders[index], pure=False,
-                                   key=f"kleg-sweep-{os.getpid()}-{id(points)}-{index}-{attempt}")
-            tries[future.key] = (index, attempt)
-            running.add(future)
+        def submit(indices: Sequence[int], attempt: int) -> list:
+            keys = [f"{prefix}-{i}-{attempt}" for i in indices]
+            futures = client.map(task, [scenario] * len(indices), [points[i] for i in indices],
+                                 [solver] * len(indices), [folders[i] for i in indices], key=keys, pure=False)
+            tries.update((key, (i, attempt)) for key, i in zip(keys, indices))
+            return futures
 
-        for _ in range(min(threads, len(waiting))):
-            submit_next()
-        for future in running:
-            index, attempt = tries[future.key]
-            if future.status == "finished":
-                done(index, future.result())
+        # Every point at once, in one graph, when the scheduler holds back what
+        # its workers' threads cannot start (a task group larger than twice the
+        # threads): a worker then holds only the points it runs, and a death
+        # takes only those with it. A smaller sweep is fed one point per thread.
+        at_once = len(points) > 2 * threads
+        first = len(points) if at_once else threads
+        waiting = collections.deque((i, 1) for i in range(first, len(points)))
+        running = as_completed(submit(range(min(first, len(points))), 1), with_results=True, raise_errors=False)
+        for future, result in running:
+            index, attempt = tries.pop(future.key)
+            error = None if future.status == "finished" else future.exception()
+            if error is None:
+                done(index, result)
+            elif _is_worker_death(error) and attempt == 1:
+                waiting.appendleft((index, 2))
+            elif _is_worker_death(error):
+                done(index, failed_row(WORKER_DIED, f"the worker planning it died twice ({error})"))
             else:
-                error = future.exception()
-                if _is_worker_death(error) and attempt == 1:
-                    waiting.appendleft((index, 2))
-                elif _is_worker_death(error):
-                    done(index, failed_row(WORKER_DIED, f"the worker planning it died twice ({error})"))
-                else:
-                    done(index, failed_row(ERROR, f"{type(error).__name__}: {error}"))
+                done(index, failed_row(ERROR, f"{type(error).__name__}: {error}"))
             if waiting:
-                submit_next()
+                index, attempt = waiting.popleft()
+                running.update(submit([index], attempt))
     finally:
         if cluster is not None:
             client.close()
