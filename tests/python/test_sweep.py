@@ -59,8 +59,8 @@ def test_process_pool_gives_the_sequential_table(sequential):
 
 def dies_once(scenario, point, solver, folder, markers):
     """Kills its own process every time it plans mass 10, and the first time
-    it plans mass 12 (a marker file remembers)."""
-    marker = os.path.join(markers, f"{point['robot.mass']}")
+    it plans a point of mass 12 (a marker file per point remembers)."""
+    marker = os.path.join(markers, "_".join(f"{value}" for value in point.values()))
     if point["robot.mass"] == 10.0:
         os._exit(3)
     if point["robot.mass"] == 12.0 and not os.path.exists(marker):
@@ -69,21 +69,26 @@ def dies_once(scenario, point, solver, folder, markers):
     return plan_point(scenario, point, solver, folder)
 
 
-@pytest.mark.parametrize("executor", ["process", "dask"])
-def test_a_dead_worker_is_retried_once_then_reported(executor, tmp_path):
+# 3 points are fed to Dask one per worker thread; 6 (more than twice the
+# threads) are submitted at once for its scheduler to queue.
+@pytest.mark.parametrize("executor, iterations", [("process", [500]), ("dask", [500]), ("dask", [400, 500])])
+def test_a_dead_worker_is_retried_once_then_reported(executor, iterations, tmp_path):
     import sys
 
     import cloudpickle
 
     cloudpickle.register_pickle_by_value(sys.modules[__name__])  # Dask workers cannot import this file
-    grid = {"robot.mass": [10.0, 11.0, 12.0]}
+    grid = {"robot.mass": [10.0, 11.0, 12.0], "solver.max_iterations": iterations}
     task = functools.partial(dies_once, markers=str(tmp_path))
-    table = kleg.sweep(TROT, grid, executor=executor, workers=2, task=task).set_index("robot.mass")
-    assert table.loc[10.0, "status"] == WORKER_DIED, table.loc[10.0, "message"]
-    assert "died twice" in table.loc[10.0, "message"]
-    for mass in (11.0, 12.0):  # 12 died once and was planned on its second try
-        assert table.loc[mass, "status"] == "converged", table.loc[mass, "message"]
-        assert os.path.exists(os.path.join(str(tmp_path), f"{mass}")) == (mass == 12.0)
+    table = kleg.sweep(TROT, grid, executor=executor, workers=2, task=task)
+    assert len(table) == 3 * len(iterations)
+    for _, row in table.iterrows():
+        marker = os.path.join(str(tmp_path), f"{row['robot.mass']}_{row['solver.max_iterations']}")
+        if row["robot.mass"] == 10.0:
+            assert row["status"] == WORKER_DIED and "died twice" in row["message"], row["message"]
+        else:  # 12 died once and was planned on its second try; 11 never died
+            assert row["status"] == "converged", row["message"]
+            assert os.path.exists(marker) == (row["robot.mass"] == 12.0)
 
 
 def test_kleg_sweep_on_the_command_line(tmp_path):
