@@ -224,6 +224,9 @@ def _run_executor(executor, task, scenario, points, solver, folders, done) -> No
 def _run_dask(executor, workers, task, scenario, points, solver, folders, done) -> None:
     from distributed import as_completed
 
+    if not points:
+        return
+
     client, cluster = _dask_client(executor, workers)
     try:
         threads = sum(w.get("nthreads", 1) for w in client.scheduler_info()["workers"].values()) or 1
@@ -241,6 +244,7 @@ def _run_dask(executor, workers, task, scenario, points, solver, folders, done) 
         # its workers' threads cannot start (a task group larger than twice the
         # threads): a worker then holds only the points it runs, and a death
         # takes only those with it. A smaller sweep is fed one point per thread.
+        # The scenario goes with each point: it pickles as its text, about 1 kB.
         at_once = len(points) > 2 * threads
         first = len(points) if at_once else threads
         waiting = collections.deque((i, 1) for i in range(first, len(points)))
