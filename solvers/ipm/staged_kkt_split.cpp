@@ -35,6 +35,36 @@ double frontCost(double pivots, double handed) {
   return pivots * pivots * pivots / 6.0 + handed * pivots * pivots / 2.0 + handed * handed * pivots / 2.0;
 }
 
+// Factors the (c + nb) × c block [L; W] (column-major, leading dimension
+// c + nb) in place and subtracts W Wᵀ, pair by pair in update_to's order,
+// through add(to, value). With the size C known (the three forces of a
+// leg) the loops unroll; C = 0 takes c at run time. False when a pivot is
+// not positive.
+template <int C, typename Add>
+bool factorBlock(double* B, int c_dynamic, int nb, const int* update, Add&& add) {
+  const int c = C > 0 ? C : c_dynamic, ld = c + nb;
+  for (int k = 0; k < c; ++k) {
+    double* column = B + k * ld;
+    for (int m = 0; m < k; ++m) {
+      const double* before = B + m * ld;
+      const double l = before[k];
+      for (int i = k; i < ld; ++i) column[i] -= l * before[i];
+    }
+    if (!(column[k] > 0.0)) return false;
+    const double pivot = std::sqrt(column[k]);
+    column[k] = pivot;
+    for (int i = k + 1; i < ld; ++i) column[i] /= pivot;
+  }
+  const double* W = B + c;
+  for (int j = 0; j < nb; ++j)
+    for (int i = j; i < nb; ++i) {
+      double sum = 0.0;
+      for (int k = 0; k < c; ++k) sum += W[i + k * ld] * W[j + k * ld];
+      add(*update++, -sum);
+    }
+  return true;
+}
+
 }  // namespace
 
 void StagedKkt::analyseSplit(FrontForm form, const std::vector<int>& hessian_a,
@@ -241,27 +271,13 @@ bool StagedKkt::factorSplit(const double* hessian, const double* jacobian, const
 
     // The blocks are a few pivots each: plain loops beat a general kernel.
     for (const Block& block : x.blocks) {
-      const int c = block.size, nb = static_cast<int>(block.neighbours.size()), ld = c + nb;
-      double* B = storage + block.offset;  // [L; W], column-major
-      for (int k = 0; k < c; ++k) {
-        double* column = B + k * ld;
-        for (int m = 0; m < k; ++m) {
-          const double* before = B + m * ld;
-          const double l = before[k];
-          for (int i = k; i < ld; ++i) column[i] -= l * before[i];
-        }
-        if (!(column[k] > 0.0)) return false;
-        const double pivot = std::sqrt(column[k]);
-        column[k] = pivot;
-        for (int i = k + 1; i < ld; ++i) column[i] /= pivot;
-      }
+      const int c = block.size, nb = static_cast<int>(block.neighbours.size());
+      double* B = storage + block.offset;
       const int* update = block.update_to.data();
-      for (int j = 0; j < nb; ++j)
-        for (int i = j; i < nb; ++i) {
-          double sum = 0.0;
-          for (int k = 0; k < c; ++k) sum += B[c + i + k * ld] * B[c + j + k * ld];
-          add(*update++, -sum);
-        }
+      const bool positive = c == 3   ? factorBlock<3>(B, c, nb, update, add)
+                            : c == 1 ? factorBlock<1>(B, c, nb, update, add)
+                                     : factorBlock<0>(B, c, nb, update, add);
+      if (!positive) return false;
     }
 
     Eigen::Map<Eigen::MatrixXd> K(storage + x.dense_offset, dense, a + q);
