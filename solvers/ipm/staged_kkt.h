@@ -100,14 +100,18 @@ class StagedKkt {
     std::vector<int> position_block, position_index;    ///< per front position: block (−1: dense), index in it
     std::vector<Block> blocks;
     int dense_offset = 0;                               ///< of the D × (a + q) dense matrix in the storage
+    int pattern = 0;                                    ///< the split whose index arrays (all but the rows) this one uses
     // Destinations, 2 × offset in the storage or 2 × offset + 1 in the
     // handed Schur complement: per Hessian entry, pivot, condensed-row pair,
     // slot-row entry, slot, and pair handed by the front before.
     std::vector<int> hessian_to, diagonal_to, pair_to, entry_to, slot_to, from_before;
     std::vector<double> storage;
+    std::vector<double> handed_rows;                    ///< scratch: the r handed rows, slots' columns negated
     Eigen::VectorXd dense_work, block_work, by_position;
   };
   void analyseSplit(FrontForm form, const std::vector<int>& hessian_a, const std::vector<int>& hessian_b);
+  /// Lets splits of the same shape use one copy of their index arrays.
+  void shareIndexArrays();
   bool factorSplit(const double* hessian, const double* jacobian, const Eigen::VectorXd& diagonal,
                    const Eigen::VectorXd& row_weight);
   bool factorCondensed(const double* hessian, const double* jacobian, const Eigen::VectorXd& diagonal,

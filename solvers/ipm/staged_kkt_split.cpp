@@ -208,14 +208,55 @@ void StagedKkt::analyseSplit(FrontForm form, const std::vector<int>& hessian_a,
         for (int i = j; i < nb; ++i) block.update_to.push_back(denseTo(block.neighbours[i], block.neighbours[j]));
     }
     x.dense_work.setZero(dense);
+    x.handed_rows.assign(static_cast<std::size_t>(r * (a + q)), 0.0);
     x.block_work.setZero(block_values);
     x.by_position.setZero(size);
   }
   // Split where it pays: blocks and slots cost less than the fronts.
   if (form == FrontForm::kSplit || (form == FrontForm::kCheapest && split_cost < 0.8 * condensed_cost)) {
     splits_ = std::move(splits);
+    shareIndexArrays();
     for (const Split& x : splits_)
       for (int row : x.slot_rows) row_slot_[row] = 1;
+  }
+}
+
+void StagedKkt::shareIndexArrays() {
+  // Fronts of the same shape (a contact run's stages) would each hold the
+  // same index arrays; one copy of each keeps the factorization's reads in
+  // cache.
+  const auto same = [](const Split& u, const Split& v) {
+    const auto sameBlocks = [&] {
+      if (u.blocks.size() != v.blocks.size()) return false;
+      for (std::size_t b = 0; b < u.blocks.size(); ++b) {
+        const Block &bu = u.blocks[b], &bv = v.blocks[b];
+        if (bu.size != bv.size || bu.offset != bv.offset || bu.work != bv.work || bu.neighbours != bv.neighbours ||
+            bu.update_to != bv.update_to)
+          return false;
+      }
+      return true;
+    };
+    return u.slots == v.slots && u.rest == v.rest && u.dense_offset == v.dense_offset &&
+           u.hessian_to == v.hessian_to && u.diagonal_to == v.diagonal_to && u.pair_to == v.pair_to &&
+           u.entry_to == v.entry_to && u.slot_to == v.slot_to && u.from_before == v.from_before &&
+           u.position_block == v.position_block && u.position_index == v.position_index && sameBlocks();
+  };
+  std::vector<int> owners;
+  for (int s = 0; s < static_cast<int>(splits_.size()); ++s) {
+    Split& x = splits_[s];
+    x.pattern = s;
+    for (int o : owners)
+      if (same(splits_[o], x)) {
+        x.pattern = o;
+        break;
+      }
+    if (x.pattern == s) {
+      owners.push_back(s);
+      continue;
+    }
+    x.hessian_to = x.diagonal_to = x.pair_to = x.entry_to = x.slot_to = x.from_before = {};
+    x.position_block = x.position_index = {};
+    x.blocks = {};
   }
 }
 
@@ -225,6 +266,7 @@ bool StagedKkt::factorSplit(const double* hessian, const double* jacobian, const
   for (std::size_t s = 0; s < fronts_.size(); ++s) {
     const Front& f = fronts_[s];
     Split& x = splits_[s];
+    const Split& m = splits_[x.pattern];  // its index arrays
     const int p = f.pivots, r = f.handed, a = x.slots, q = x.rest, dense = a + q + r;
     double* storage = x.storage.data();
     Eigen::Map<Eigen::MatrixXd> S(schur_[current].data(), r, r);
@@ -236,9 +278,9 @@ bool StagedKkt::factorSplit(const double* hessian, const double* jacobian, const
 
     const int first_hessian = front_hessian_[s];
     for (int e = first_hessian; e < front_hessian_[s + 1]; ++e)
-      add(x.hessian_to[e - first_hessian], hessian[hessian_by_front_[e]]);
-    for (int i = 0; i < p; ++i) add(x.diagonal_to[i], diagonal[f.variables[i]]);
-    const int* to = x.pair_to.data();
+      add(m.hessian_to[e - first_hessian], hessian[hessian_by_front_[e]]);
+    for (int i = 0; i < p; ++i) add(m.diagonal_to[i], diagonal[f.variables[i]]);
+    const int* to = m.pair_to.data();
     for (int row : x.condensed_rows) {
       const int begin = row_start_[row], count = row_start_[row + 1] - begin;
       const double w = row_weight[row];
@@ -251,12 +293,12 @@ bool StagedKkt::factorSplit(const double* hessian, const double* jacobian, const
         for (int g = e; g < count; ++g) add(*to++, we * jacobian[row_entry_[begin + g]]);
       }
     }
-    to = x.entry_to.data();
+    to = m.entry_to.data();
     for (int k = 0; k < a; ++k) {
       const int row = x.slot_rows[k];
       const int begin = row_start_[row], count = row_start_[row + 1] - begin;
       const double w = row_weight[row];
-      add(x.slot_to[k], w == 0.0 ? -1.0 : -1.0 / w);  // a row left out: a slot of its own
+      add(m.slot_to[k], w == 0.0 ? -1.0 : -1.0 / w);  // a row left out: a slot of its own
       if (w != 0.0)
         for (int e = 0; e < count; ++e) add(to[e], jacobian[row_entry_[begin + e]]);
       to += count;
@@ -264,13 +306,13 @@ bool StagedKkt::factorSplit(const double* hessian, const double* jacobian, const
     if (s > 0) {
       const int br = fronts_[s - 1].handed;
       const double* handed = schur_[1 - current].data();
-      to = x.from_before.data();
+      to = m.from_before.data();
       for (int j = 0; j < br; ++j)
         for (int i = j; i < br; ++i) add(*to++, handed[i + j * br]);
     }
 
     // The blocks are a few pivots each: plain loops beat a general kernel.
-    for (const Block& block : x.blocks) {
+    for (const Block& block : m.blocks) {
       const int c = block.size, nb = static_cast<int>(block.neighbours.size());
       double* B = storage + block.offset;
       const int* update = block.update_to.data();
@@ -280,7 +322,7 @@ bool StagedKkt::factorSplit(const double* hessian, const double* jacobian, const
       if (!positive) return false;
     }
 
-    Eigen::Map<Eigen::MatrixXd> K(storage + x.dense_offset, dense, a + q);
+    Eigen::Map<Eigen::MatrixXd> K(storage + m.dense_offset, dense, a + q);
     if (a > 0) {
       Eigen::Ref<Eigen::MatrixXd> Y = K.topLeftCorner(a, a);
       Y.triangularView<Eigen::Lower>() = -Y;  // the slots' pivots are negative
@@ -290,7 +332,6 @@ bool StagedKkt::factorSplit(const double* hessian, const double* jacobian, const
         auto W = K.bottomLeftCorner(q + r, a);
         Y.triangularView<Eigen::Lower>().transpose().solveInPlace<Eigen::OnTheRight>(W);
         if (q > 0) K.bottomRightCorner(q + r, q).noalias() += W * W.topRows(q).transpose();
-        if (r > 0) S.selfadjointView<Eigen::Lower>().rankUpdate(W.bottomRows(r), 1.0);
       }
     }
     if (q > 0) {
@@ -300,8 +341,16 @@ bool StagedKkt::factorSplit(const double* hessian, const double* jacobian, const
       if (r > 0) {
         auto W = K.bottomRightCorner(r, q);
         A.triangularView<Eigen::Lower>().transpose().solveInPlace<Eigen::OnTheRight>(W);
-        S.selfadjointView<Eigen::Lower>().rankUpdate(W, -1.0);
       }
+    }
+    if (r > 0 && a + q > 0) {
+      // S + W_a W_aᵀ − W_q W_qᵀ as one product: the handed rows [W_a W_q]
+      // times their copy with the slots' columns negated.
+      const auto handed = K.bottomRows(r);
+      Eigen::Map<Eigen::MatrixXd> negated(x.handed_rows.data(), r, a + q);
+      negated.leftCols(a) = -handed.leftCols(a);
+      negated.rightCols(q) = handed.rightCols(q);
+      S.triangularView<Eigen::Lower>() -= handed * negated.transpose();
     }
     current = 1 - current;
   }
@@ -313,6 +362,7 @@ void StagedKkt::solveSplit(Eigen::VectorXd& b, const Eigen::VectorXd* c, Eigen::
   for (std::size_t s = 0; s < count; ++s) {
     const Front& f = fronts_[s];
     Split& x = splits_[s];
+    const Split& m = splits_[x.pattern];  // its index arrays
     const int p = f.pivots, r = f.handed, a = x.slots, q = x.rest, dense = a + q + r;
     Eigen::VectorXd& t = x.by_position;
     for (int i = 0; i < p; ++i) t[i] = b[f.variables[i]];
@@ -326,11 +376,11 @@ void StagedKkt::solveSplit(Eigen::VectorXd& b, const Eigen::VectorXd* c, Eigen::
     Eigen::VectorXd& dw = x.dense_work;
     for (int k = 0; k < a; ++k) dw[k] = c ? (*c)[x.slot_rows[k]] : 0.0;
     for (int i = 0; i < p + r; ++i) {
-      const int block = x.position_block[i];
-      if (block < 0) dw[x.position_index[i]] = t[i];
-      else x.block_work[x.blocks[block].work + x.position_index[i]] = t[i];
+      const int block = m.position_block[i];
+      if (block < 0) dw[m.position_index[i]] = t[i];
+      else x.block_work[m.blocks[block].work + m.position_index[i]] = t[i];
     }
-    for (const Block& block : x.blocks) {
+    for (const Block& block : m.blocks) {
       const int c = block.size, nb = static_cast<int>(block.neighbours.size()), ld = c + nb;
       const double* B = x.storage.data() + block.offset;
       double* z = x.block_work.data() + block.work;
@@ -340,7 +390,7 @@ void StagedKkt::solveSplit(Eigen::VectorXd& b, const Eigen::VectorXd* c, Eigen::
         for (int i = 0; i < nb; ++i) dw[block.neighbours[i]] -= B[c + i + k * ld] * z[k];
       }
     }
-    Eigen::Map<Eigen::MatrixXd> K(x.storage.data() + x.dense_offset, dense, a + q);
+    Eigen::Map<Eigen::MatrixXd> K(x.storage.data() + m.dense_offset, dense, a + q);
     if (a > 0) {
       auto zy = dw.head(a);
       K.topLeftCorner(a, a).triangularView<Eigen::Lower>().solveInPlace(zy);
@@ -355,11 +405,12 @@ void StagedKkt::solveSplit(Eigen::VectorXd& b, const Eigen::VectorXd* c, Eigen::
   for (std::size_t s = count; s-- > 0;) {
     const Front& f = fronts_[s];
     Split& x = splits_[s];
+    const Split& m = splits_[x.pattern];  // its index arrays
     const int p = f.pivots, r = f.handed, a = x.slots, q = x.rest, dense = a + q + r;
     Eigen::VectorXd& dw = x.dense_work;
     if (r > 0 && s + 1 < count)
       for (int i = 0; i < r; ++i) dw[a + q + i] = splits_[s + 1].by_position[f.next[i]];
-    Eigen::Map<Eigen::MatrixXd> K(x.storage.data() + x.dense_offset, dense, a + q);
+    Eigen::Map<Eigen::MatrixXd> K(x.storage.data() + m.dense_offset, dense, a + q);
     if (q > 0) {
       auto xq = dw.segment(a, q);
       if (r > 0) xq.noalias() -= K.bottomRightCorner(r, q).transpose() * dw.tail(r);
@@ -371,7 +422,7 @@ void StagedKkt::solveSplit(Eigen::VectorXd& b, const Eigen::VectorXd* c, Eigen::
       if (q + r > 0) xy.noalias() += K.bottomLeftCorner(q + r, a).transpose() * dw.tail(q + r);
       K.topLeftCorner(a, a).triangularView<Eigen::Lower>().transpose().solveInPlace(xy);
     }
-    for (const Block& block : x.blocks) {
+    for (const Block& block : m.blocks) {
       const int c = block.size, nb = static_cast<int>(block.neighbours.size()), ld = c + nb;
       const double* B = x.storage.data() + block.offset;
       double* z = x.block_work.data() + block.work;
@@ -386,8 +437,8 @@ void StagedKkt::solveSplit(Eigen::VectorXd& b, const Eigen::VectorXd* c, Eigen::
       for (int k = 0; k < a; ++k) (*y)[x.slot_rows[k]] = dw[k];
     Eigen::VectorXd& t = x.by_position;
     for (int i = 0; i < p + r; ++i) {
-      const int block = x.position_block[i];
-      t[i] = block < 0 ? dw[x.position_index[i]] : x.block_work[x.blocks[block].work + x.position_index[i]];
+      const int block = m.position_block[i];
+      t[i] = block < 0 ? dw[m.position_index[i]] : x.block_work[m.blocks[block].work + m.position_index[i]];
     }
   }
   for (int j = 0; j < variable_count_; ++j)
