@@ -154,14 +154,25 @@ void InteriorPoint::multiplyHessian(const VectorXd& v, VectorXd& out) const {
 }
 
 InteriorPoint::Errors InteriorPoint::optimalityError(double mu) const {
-  Errors e;
+  Errors e[2];
+  optimalityErrors(mu, mu, e);
+  return e[0];
+}
+
+void InteriorPoint::optimalityErrors(double mu0, double mu1, Errors (&e)[2]) const {
+  // One pass for both barriers: only the complementarity depends on μ.
+  double dual = 0.0, c0 = 0.0, c1 = 0.0;
   double multipliers = 0.0;
   int count = 0;
+  const auto complement = [&](double product) {
+    c0 = std::max(c0, std::abs(product - mu0));
+    c1 = std::max(c1, std::abs(product - mu1));
+  };
   for (int j = 0; j < n_; ++j) {
     if (fixed_[j]) continue;
-    e.dual = std::max(e.dual, std::abs(grad_[j] + jty_[j] - zl_[j] + zu_[j]));
-    if (finite(xl_[j])) e.complementarity = std::max(e.complementarity, std::abs((x_[j] - xl_[j]) * zl_[j] - mu));
-    if (finite(xu_[j])) e.complementarity = std::max(e.complementarity, std::abs((xu_[j] - x_[j]) * zu_[j] - mu));
+    dual = std::max(dual, std::abs(grad_[j] + jty_[j] - zl_[j] + zu_[j]));
+    if (finite(xl_[j])) complement((x_[j] - xl_[j]) * zl_[j]);
+    if (finite(xu_[j])) complement((xu_[j] - x_[j]) * zu_[j]);
     multipliers += zl_[j] + zu_[j];
     ++count;
   }
@@ -169,15 +180,20 @@ InteriorPoint::Errors InteriorPoint::optimalityError(double mu) const {
     multipliers += std::abs(y_[r]);
     ++count;
     if (kind_[r] != RowKind::kInequality) continue;
-    e.dual = std::max(e.dual, std::abs(-y_[r] - vl_[r] + vu_[r]));
-    if (finite(gl_[r])) e.complementarity = std::max(e.complementarity, std::abs((s_[r] - gl_[r]) * vl_[r] - mu));
-    if (finite(gu_[r])) e.complementarity = std::max(e.complementarity, std::abs((gu_[r] - s_[r]) * vu_[r] - mu));
+    dual = std::max(dual, std::abs(-y_[r] - vl_[r] + vu_[r]));
+    if (finite(gl_[r])) complement((s_[r] - gl_[r]) * vl_[r]);
+    if (finite(gu_[r])) complement((gu_[r] - s_[r]) * vu_[r]);
     multipliers += vl_[r] + vu_[r];
   }
-  e.primal = maxResidual(g_, s_);
+  const double primal = maxResidual(g_, s_);
   const double sd = std::max(kScaleMax, multipliers / std::max(1, count)) / kScaleMax;
-  e.scaled = std::max({e.dual / sd, e.primal, e.complementarity / sd});
-  return e;
+  const double complementarity[2] = {c0, c1};
+  for (int k = 0; k < 2; ++k) {
+    e[k].dual = dual;
+    e[k].primal = primal;
+    e[k].complementarity = complementarity[k];
+    e[k].scaled = std::max({dual / sd, primal, complementarity[k] / sd});
+  }
 }
 
 bool InteriorPoint::factorNewton(bool restoration) {
@@ -361,6 +377,7 @@ bool InteriorPoint::filterAccepts(double theta, double phi) const {
 
 void InteriorPoint::acceptTrial(double alpha) {
   const double alpha_z = dualFractionToBoundary(tau_);
+  phi_mu_ = -1.0;  // x moves: its φ is not known yet
   x_.swap(xt_);
   s_.swap(st_);
   g_.swap(gt_);
@@ -388,7 +405,8 @@ void InteriorPoint::acceptTrial(double alpha) {
 
 bool InteriorPoint::lineSearch(double& alpha_taken) {
   const double theta0 = theta(g_, s_);
-  const double phi0 = barrierObjective(f_, x_, s_);
+  // The accepted trial's φ serves while μ stays the same.
+  const double phi0 = phi_mu_ == mu_ ? phi_ : barrierObjective(f_, x_, s_);
   // ∇φᵀd: the barrier objective's slope along the step.
   double slope = 0.0;
   for (int j = 0; j < n_; ++j) {
@@ -430,6 +448,7 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
     if (finite(phi_t) && finite(theta_t) && accepted(alpha, theta_t, phi_t, f_type)) {
       augmentFilter(f_type);
       acceptTrial(alpha);
+      phi_ = phi_t, phi_mu_ = mu_;
       alpha_taken = alpha;
       return true;
     }
@@ -449,6 +468,7 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
         if (finite(phi_soc) && finite(theta_soc) && accepted(alpha, theta_soc, phi_soc, f_type)) {
           augmentFilter(f_type);
           acceptTrial(alpha_soc);
+          phi_ = phi_soc, phi_mu_ = mu_;
           alpha_taken = alpha_soc;
           return true;
         }
@@ -534,7 +554,9 @@ BackendEnd InteriorPoint::run(const PrimalDualPoint* start, PrimalDualPoint* end
   for (;;) {
     if (!evaluateDerivatives()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
     multiplyJacobianTransposed(y_, jty_);
-    Errors error = optimalityError(0.0);
+    Errors errors[2];  // at μ = 0 and at the current μ
+    optimalityErrors(0.0, mu_, errors);
+    const Errors& error = errors[0];
     progress_.iteration({iterations_, f_, error.primal, error.dual, stopwatch_.seconds()});
     if (error.scaled <= options_.tolerance && error.primal <= options_.tolerance)
       return finish(SolverStatus::kConverged, "optimal solution found");
@@ -544,7 +566,8 @@ BackendEnd InteriorPoint::run(const PrimalDualPoint* start, PrimalDualPoint* end
       return finish(SolverStatus::kTimeLimit, "stopped at the wall-time limit");
 
     // Monotone barrier update (Fiacco–McCormick).
-    while (mu_ > mu_min && optimalityError(mu_).scaled <= kBarrierTolFactor * mu_) {
+    for (double barrier_error = errors[1].scaled; mu_ > mu_min && barrier_error <= kBarrierTolFactor * mu_;
+         barrier_error = optimalityError(mu_).scaled) {
       mu_ = std::max(mu_min, std::min(kMuFactor * mu_, std::pow(mu_, kMuPower)));
       tau_ = std::max(kTauMin, 1.0 - mu_);
       filter_.clear();

@@ -72,6 +72,8 @@ class InteriorPoint {
     double dual = 0.0, primal = 0.0, complementarity = 0.0, scaled = 0.0;
   };
   Errors optimalityError(double mu) const;
+  /// The errors for the barriers μ₀ and μ₁ in one pass over the iterate.
+  void optimalityErrors(double mu0, double mu1, Errors (&e)[2]) const;
 
   /// Factors the Newton matrix at the current iterate with the smallest
   /// regularization that gives it the right inertia; `restoration` replaces
@@ -126,6 +128,8 @@ class InteriorPoint {
   // The trial point.
   Eigen::VectorXd xt_, st_, gt_, soc_c_;
   double ft_ = 0.0;
+  // φ of the iterate and the μ it was taken for (negative: not known).
+  double phi_ = 0.0, phi_mu_ = -1.0;
   // Restoration's reference point and scaling, and the multipliers it keeps.
   Eigen::VectorXd xr_, dr_, y_kept_;
   // The filter: pairs (θ, φ).
