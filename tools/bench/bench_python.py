@@ -28,8 +28,9 @@ from kleg.sweep import grid_points
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TROT = os.path.join(HERE, "..", "..", "examples", "quadruped_trot.yaml")
-# 48 points: 12 masses × 2 time steps × 2 iteration caps (the cap changes nothing here).
-GRID = {"robot.mass": [8.0 + k for k in range(12)], "gait.dt": [0.02, 0.025], "solver.max_iterations": [300, 500]}
+# 48 points: 12 masses × 2 time steps × 2 solvers. Fine steps, so that a plan
+# takes tens of milliseconds and the sweep measures the workers, not their start.
+GRID = {"robot.mass": [8.0 + k for k in range(12)], "gait.dt": [0.005, 0.01], "solver.name": ["kleg-ipm", "ipopt"]}
 
 
 def overhead(repeats: int) -> None:
