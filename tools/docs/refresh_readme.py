@@ -212,9 +212,9 @@ def bench_rows(output):
     rows, slopes = [], {}
     for line in output.splitlines():
         cells = line.split()
-        if len(cells) == 11 and re.fullmatch(r"[0-9.]+", cells[0]):
-            keys = ["dt", "knots", "variables", "constraints", "solver", "iterations", "solve", "per_iteration",
-                    "share", "per_knot", "status"]
+        if len(cells) == 12 and re.fullmatch(r"[0-9.]+", cells[0]):
+            keys = ["dt", "knots", "variables", "constraints", "solver", "iterations", "solve", "cpu",
+                    "per_iteration", "share", "per_knot", "status"]
             rows.append(dict(zip(keys, cells)))
         found = re.search(r"^(\S+): solve time grows as knots\^([0-9.]+)", line)
         if found:
@@ -230,12 +230,12 @@ def part_speed(bench, repeats):
     head = [
         f"Medians of {repeats} solves on {machine_text()}, the solvers taking turns:",
         "",
-        "| dt | knots | variables | constraints | solver | iterations | solve [ms] | per iteration [ms] | own evaluations [%] |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "| dt | knots | variables | constraints | solver | iterations | solve [ms] | CPU [ms] | per iteration [ms] | own evaluations [%] |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     lines = [
         f"| {r['dt']} | {r['knots']} | {r['variables']} | {r['constraints']} | {r['solver']} | {r['iterations']} | "
-        f"{1000 * float(r['solve']):.1f} | {float(r['per_iteration']):.2f} | {r['share']} |"
+        f"{1000 * float(r['solve']):.1f} | {1000 * float(r['cpu']):.1f} | {float(r['per_iteration']):.2f} | {r['share']} |"
         for r in rows
     ]
     tail = []
