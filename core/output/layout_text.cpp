@@ -57,6 +57,13 @@ std::string terrainPassLine(const TerrainPassSummary& pass) {
                   pass.largest_move);
     line += text;
   }
+  if (pass.left_to_timing > 0) {
+    // "no foothold for leg RF, on the ground from t = 0.8 to 1.2 s: …": up to the colon.
+    const std::string first = pass.first_left_to_timing.substr(0, pass.first_left_to_timing.find(':'));
+    line += "; the written timing leaves " + std::to_string(pass.left_to_timing) +
+            (pass.left_to_timing == 1 ? " contact run" : " contact runs") +
+            " without ground in reach, left to the optimized durations (" + first + ")";
+  }
   return line;
 }
 

@@ -29,6 +29,9 @@ class RunFootholds {
       : scenario_(scenario), schedule_(schedule), path_(path), cells_(cells), dt_(scenario.gait.dt) {}
 
   std::optional<SnappedFoothold> snap(const ContactRun& run) const;
+  /// The foothold cell nearest the run's nominal place within `kSearch` reach
+  /// boxes of it, for a run the written timing leaves without ground.
+  std::optional<SnappedFoothold> nearest(const ContactRun& run) const;
   std::string refusal(const ContactRun& run) const;
 
  private:
@@ -103,6 +106,20 @@ std::optional<SnappedFoothold> RunFootholds::snap(const ContactRun& run) const {
   const Terrain& terrain = *scenario_.environment.terrain;
   return SnappedFoothold{Eigen::Vector3d(snapped->x(), snapped->y(), terrain.height(snapped->x(), snapped->y())),
                          cells_.footholdBox(*snapped, reach), (*snapped - target).norm()};
+}
+
+std::optional<SnappedFoothold> RunFootholds::nearest(const ContactRun& run) const {
+  constexpr double kSearch = 4.0;  // reach boxes: a gap is crossed within a few strides
+  const Leg& leg = legOf(run);
+  const Eigen::Vector2d half = leg.range.head<2>();
+  const double psi = path_.yaw(run.middleTime(dt_));
+  const Eigen::Vector2d target = nominalFoothold(path_, run, dt_, leg.nominal).head<2>();
+  const std::optional<Eigen::Vector2d> snapped = cells_.nearestFoothold(target, target, psi, kSearch * half);
+  if (!snapped) return std::nullopt;
+  const Eigen::Vector2d reach = yawRotation(psi).topLeftCorner<2, 2>().cwiseAbs() * half;
+  const Terrain& terrain = *scenario_.environment.terrain;
+  return SnappedFoothold{Eigen::Vector3d(snapped->x(), snapped->y(), terrain.height(snapped->x(), snapped->y())),
+                         cells_.footholdBox(*snapped, reach), (*snapped - target).norm(), refusal(run)};
 }
 
 std::pair<Eigen::Vector2d, Eigen::Vector2d> RunFootholds::refusedStretch(const Eigen::Vector2d& p,
@@ -191,6 +208,7 @@ std::vector<SnappedFoothold> snapFootholds(const Scenario& scenario, const Conta
   std::vector<SnappedFoothold> snapped;
   for (const ContactRun& run : schedule.runs()) {
     std::optional<SnappedFoothold> foothold = footholds.snap(run);
+    if (!foothold && scenario.gait.optimizesDurations()) foothold = footholds.nearest(run);
     if (!foothold) throw InputError(scenario.where("environment"), "environment", footholds.refusal(run));
     snapped.push_back(*foothold);
   }

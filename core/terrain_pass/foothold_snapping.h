@@ -26,11 +26,16 @@ struct SnappedFoothold {
   Eigen::Vector3d position;  ///< on the terrain [m]
   GroundBox region;          ///< foothold cells only, holding `position`
   double moved = 0.0;        ///< how far from the nominal place in the ground plane [m]
+  /// With optimized durations, a run the written timing leaves without
+  /// ground in reach gets the foothold cell nearest its nominal place, and
+  /// the optimizer the timing: why it had none, else empty.
+  std::string left_to_timing;
 };
 
 /// One per run of `schedule`, in its order. InputError (key `environment`,
 /// the words of missingFoothold) when a run has no foothold cell within the
-/// leg's reach at its middle.
+/// leg's reach at its middle, unless the gait optimizes its durations: then
+/// the run takes the nearest foothold cell (`left_to_timing`).
 std::vector<SnappedFoothold> snapFootholds(const Scenario& scenario, const ContactSchedule& schedule,
                                            const ReferencePath& path, const GroundCells& cells);
 

@@ -218,6 +218,8 @@ Seed TerrainPass::run(const ContactSchedule& schedule) {
     ++summary.footholds;
     if (foothold.moved > 0.0) ++summary.moved;
     summary.largest_move = std::max(summary.largest_move, foothold.moved);
+    if (!foothold.left_to_timing.empty() && summary.left_to_timing++ == 0)
+      summary.first_left_to_timing = foothold.left_to_timing;
   }
   seed.terrain_pass = summary;
 

@@ -140,6 +140,35 @@ TEST(TerrainPassGaps, TheLineSaysWhenTheStraightLineServedWithoutASearch) {
   EXPECT_EQ(terrainPassLine(planned).rfind("terrain pass: RRTConnect found a body path of ", 0), 0u);
 }
 
+TEST(TerrainPassGaps, WithOptimizedDurationsAGapTheWrittenTimingCannotCrossIsLeftToTheOptimizer) {
+  // gap_wide's gap moved 5 cm nearer: as written, RF stands from 0.8 to
+  // 1.2 s with its reach wholly over the gap from 1 s on, and the pass
+  // refuses. With the durations free the pass gives such a run the foothold
+  // cell nearest its nominal place, says so, and the optimizer finds a
+  // timing that keeps every foot off the gap.
+  std::string text = exampleText("gap_wide.yaml");
+  const std::string gap = "x: 0.7,";
+  text.replace(text.find(gap), gap.size(), "x: 0.65,");
+  expectInputError(text, "no foothold for leg RF, on the ground from t = 0.8 to 1.2 s");
+
+  const std::string gait_end = "    - {type: stance, duration: 0.2}\nplanner:";
+  std::string scenario = text;
+  scenario.replace(scenario.find(gait_end), gait_end.size(),
+                   "    - {type: stance, duration: 0.2}\n  optimize_durations: {min: 0.05, max: 0.6}\nplanner:");
+  const TerrainPassSummary pass = *passSeed(*scenarioFrom(scenario)).terrain_pass;
+  EXPECT_EQ(pass.left_to_timing, 2);
+  EXPECT_NE(terrainPassLine(pass).find("the written timing leaves 2 contact runs without ground in reach, left to the "
+                                       "optimized durations (no foothold for leg RF, on the ground from t = 0.8 to 1.2 s)"),
+            std::string::npos)
+      << terrainPassLine(pass);
+
+  const Solved s = solve(scenario);
+  ASSERT_TRUE(s.result.converged()) << s.result.brief();
+  const Terrain& terrain = *s.problem.scenario->environment.terrain;
+  for (const PlannedFoothold& f : s.plan.footholds)
+    EXPECT_TRUE(terrain.footholdAllowed(f.position.x(), f.position.y())) << "leg " << f.leg << " at " << f.position.x();
+}
+
 class OverAWideGap : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(OverAWideGap, NoFootStandsInTheGapAndEverySwingClearsItsEdges) {
