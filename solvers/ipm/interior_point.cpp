@@ -82,9 +82,10 @@ double InteriorPoint::pushInside(double v, double lo, double hi) const {
   return v;
 }
 
-void InteriorPoint::initialize(const PrimalDualPoint* start) {
+void InteriorPoint::initialize(const StartPoint* start) {
   x_ = start ? start->x : problem_.initialGuess();
-  mu_ = start ? std::max(start->barrier, options_.tolerance / 10.0) : 1e-2;
+  const double barrier = start && start->barrier > 0.0 ? start->barrier : kFirstBarrier;
+  mu_ = start ? std::max(barrier, options_.tolerance / 10.0) : barrier;
   tau_ = std::max(kTauMin, 1.0 - mu_);
   for (int j = 0; j < n_; ++j) x_[j] = fixed_[j] ? xl_[j] : pushInside(x_[j], xl_[j], xu_[j]);
   for (int j = 0; j < n_; ++j) {
@@ -521,7 +522,7 @@ bool InteriorPoint::restore() {
 
 InteriorPoint::~InteriorPoint() { giveBackStagedKkt(std::move(kkt_)); }
 
-BackendEnd InteriorPoint::run(const PrimalDualPoint* start, PrimalDualPoint* end) {
+BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
   initialize(start);
   const auto finish = [&](SolverStatus status, std::string message) {
     if (end) {

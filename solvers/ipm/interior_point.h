@@ -26,6 +26,9 @@ enum class RowKind { kEquality, kInequality, kFree };
 /// One solve of the method; run() once.
 class InteriorPoint {
  public:
+  /// μ₀ of a start that brings no barrier of its own, as Ipopt's.
+  static constexpr double kFirstBarrier = 1e-2;
+
   InteriorPoint(const Problem& problem, const SolverOptions& options, ProgressPrinter& progress, Stopwatch& stopwatch,
                 EvaluationFailure& failure);
   /// Gives its StagedKkt back for the next solve of the same patterns (kkt_cache.h).
@@ -34,7 +37,7 @@ class InteriorPoint {
   InteriorPoint& operator=(const InteriorPoint&) = delete;
 
   /// Runs the method from `start` (or the Problem's initial guess).
-  BackendEnd run(const PrimalDualPoint* start, PrimalDualPoint* end);
+  BackendEnd run(const StartPoint* start, StartPoint* end);
 
  private:
   // Evaluations, each recorded; false stops the solve.
@@ -51,7 +54,7 @@ class InteriorPoint {
            evaluate([&] { return problem_.jacobianValues(x_.data(), jac_.data()); });
   }
 
-  void initialize(const PrimalDualPoint* start);
+  void initialize(const StartPoint* start);
   double pushInside(double v, double lo, double hi) const;
   /// c(x, s): g − bound on equality rows, g − s on inequality rows.
   double residual(int r, const Eigen::VectorXd& g, const Eigen::VectorXd& s) const {

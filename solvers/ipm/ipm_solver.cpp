@@ -12,8 +12,8 @@
 
 namespace kleg {
 
-SolverResult IpmSolver::solveFrom(const Problem& problem, const SolverOptions& options, const PrimalDualPoint* start,
-                                  PrimalDualPoint* end) const {
+SolverResult IpmSolver::solveFrom(const Problem& problem, const SolverOptions& options, const StartPoint* start,
+                                  StartPoint* end) const {
   Stopwatch stopwatch;
   if (const std::string invalid = options.validate(); !invalid.empty())
     return refuseSolve(name(), problem, options, stopwatch, invalid);
@@ -29,7 +29,7 @@ SolverResult IpmSolver::solveFrom(const Problem& problem, const SolverOptions& o
 
 namespace {
 
-SolverResult withMultipliers(SolverResult result, PrimalDualPoint& end, const Problem& problem) {
+SolverResult withMultipliers(SolverResult result, StartPoint& end, const Problem& problem) {
   if (end.x.size() == problem.variableCount()) {
     result.row_multipliers = std::move(end.row_multipliers);
     result.lower_multipliers = std::move(end.lower_multipliers);
@@ -42,16 +42,16 @@ SolverResult withMultipliers(SolverResult result, PrimalDualPoint& end, const Pr
 }  // namespace
 
 SolverResult IpmSolver::solve(const Problem& problem, const SolverOptions& options) const {
-  PrimalDualPoint end;
+  StartPoint end;
   return withMultipliers(solveFrom(problem, options, nullptr, &end), end, problem);
 }
 
 SolverResult IpmSolver::solveFrom(const Problem& problem, const SolverOptions& options, const StartPoint& start) const {
   if (const std::string mismatch = startMismatch(problem, start); !mismatch.empty())
     return refuseSolve(name(), problem, options, Stopwatch{}, "kleg-ipm: " + mismatch);
-  PrimalDualPoint point;
+  StartPoint point;
   point.x = start.x;
-  if (start.barrier > 0.0) point.barrier = start.barrier;
+  point.barrier = start.barrier > 0.0 ? start.barrier : InteriorPoint::kFirstBarrier;
   if (start.hasMultipliers()) {
     point.row_multipliers = start.row_multipliers;
     point.lower_multipliers = start.lower_multipliers;
@@ -69,7 +69,7 @@ SolverResult IpmSolver::solveFrom(const Problem& problem, const SolverOptions& o
       if (std::isfinite(upper[j])) point.upper_multipliers[j] = central(upper[j] - start.x[j]);
     }
   }
-  PrimalDualPoint end;
+  StartPoint end;
   return withMultipliers(solveFrom(problem, options, &point, &end), end, problem);
 }
 

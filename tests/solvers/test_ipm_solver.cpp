@@ -138,7 +138,7 @@ TEST(IpmSolver, ReachesIpoptsOptimumOnGeneratedGaitsOfOneToEightLegs) {
 TEST(IpmSolver, RestartedFromItsOwnPointItConvergesAtOnceToTheSamePlan) {
   const PlanningProblem pp = problemFrom(smallTrot(0.05));
   const IpmSolver solver;
-  PrimalDualPoint end;
+  StartPoint end;
   const SolverResult first = solver.solveFrom(pp.problem, quietOptions(pp), nullptr, &end);
   ASSERT_TRUE(first.converged()) << first.brief();
   ASSERT_EQ(end.x.size(), pp.problem.variableCount());
@@ -166,7 +166,7 @@ TEST(IpmSolver, ItsIterationsAllocateNothing) {
 
 TEST(IpmSolver, AStartOfTheWrongSizeIsRefused) {
   const PlanningProblem pp = problemFrom(smallTrot(0.1));
-  PrimalDualPoint start;
+  StartPoint start;
   start.x = pp.problem.initialGuess();
   const SolverResult result = IpmSolver().solveFrom(pp.problem, quietOptions(pp), &start, nullptr);
   EXPECT_EQ(result.status, SolverStatus::kError);
