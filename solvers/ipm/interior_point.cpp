@@ -404,6 +404,13 @@ void InteriorPoint::acceptTrial(double alpha) {
   }
 }
 
+double InteriorPoint::acceptLineSearchTrial(double alpha, double phi, bool f_type, double theta0, double phi0) {
+  if (!f_type) filter_.emplace_back((1.0 - kGammaTheta) * theta0, phi0 - kGammaPhi * theta0);
+  acceptTrial(alpha);
+  phi_ = phi, phi_mu_ = mu_;
+  return alpha;
+}
+
 bool InteriorPoint::lineSearch(double& alpha_taken) {
   const double theta0 = theta(g_, s_);
   // The accepted trial's φ serves while μ stays the same.
@@ -430,14 +437,11 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
     alpha_min = 0.05 * std::min({kGammaTheta, kGammaPhi * theta0 / -slope,
                                  kDelta * std::pow(theta0, kSTheta) / std::pow(-slope, kSPhi)});
   const auto accepted = [&](double alpha, double theta_t, double phi_t, bool& f_type) {
-    if (!filterAccepts(theta_t, phi_t)) return false;
+    if (!finite(phi_t) || !finite(theta_t) || !filterAccepts(theta_t, phi_t)) return false;
     f_type = slope < 0.0 && theta0 <= theta_min_ &&
              alpha * std::pow(-slope, kSPhi) > kDelta * std::pow(theta0, kSTheta);
     if (f_type) return phi_t <= phi0 + kEta * alpha * slope;
     return theta_t <= (1.0 - kGammaTheta) * theta0 || phi_t <= phi0 - kGammaPhi * theta0;
-  };
-  const auto augmentFilter = [&](bool f_type) {
-    if (!f_type) filter_.emplace_back((1.0 - kGammaTheta) * theta0, phi0 - kGammaPhi * theta0);
   };
 
   for (double alpha = alpha_max; alpha >= alpha_min; alpha *= 0.5) {
@@ -446,11 +450,8 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
     const double theta_t = theta(gt_, st_);
     const double phi_t = barrierObjective(ft_, xt_, st_);
     bool f_type = false;
-    if (finite(phi_t) && finite(theta_t) && accepted(alpha, theta_t, phi_t, f_type)) {
-      augmentFilter(f_type);
-      acceptTrial(alpha);
-      phi_ = phi_t, phi_mu_ = mu_;
-      alpha_taken = alpha;
+    if (accepted(alpha, theta_t, phi_t, f_type)) {
+      alpha_taken = acceptLineSearchTrial(alpha, phi_t, f_type, theta0, phi0);
       return true;
     }
     // Second-order correction: the full step was rejected while it raised θ.
@@ -466,11 +467,8 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
         theta_soc_old = theta_soc;
         theta_soc = theta(gt_, st_);
         const double phi_soc = barrierObjective(ft_, xt_, st_);
-        if (finite(phi_soc) && finite(theta_soc) && accepted(alpha, theta_soc, phi_soc, f_type)) {
-          augmentFilter(f_type);
-          acceptTrial(alpha_soc);
-          phi_ = phi_soc, phi_mu_ = mu_;
-          alpha_taken = alpha_soc;
+        if (accepted(alpha, theta_soc, phi_soc, f_type)) {
+          alpha_taken = acceptLineSearchTrial(alpha_soc, phi_soc, f_type, theta0, phi0);
           return true;
         }
         for (int r = 0; r < m_; ++r) soc_c_[r] = alpha_soc * soc_c_[r] + residual(r, gt_, st_);

@@ -92,6 +92,10 @@ class InteriorPoint {
   double dualFractionToBoundary(double tau) const;
   void trialPoint(double alpha, const Eigen::VectorXd& dx, const Eigen::VectorXd& ds);
   bool filterAccepts(double theta, double phi) const;
+  /// Moves to the trial point the line search accepted, reached by the step
+  /// α with barrier objective φ; a step not of f-type first adds the margin
+  /// of the iterate's (θ₀, φ₀) to the filter. Returns α.
+  double acceptLineSearchTrial(double alpha, double phi, bool f_type, double theta0, double phi0);
   /// Backtracking filter line search; false when the step fell below α_min.
   bool lineSearch(double& alpha_taken);
   /// Feasibility restoration; false when it could not reduce θ.
