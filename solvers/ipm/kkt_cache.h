@@ -3,8 +3,8 @@
 /// from one solve for the next: a Problem solved again, or another Problem
 /// with the same patterns — a receding-horizon replanner's next window —
 /// skips the analysis and reuses the fronts' memory. One StagedKkt is kept
-/// per process, the one given back last; a solve that finds it taken or
-/// made for other patterns analyses its own.
+/// per thread, the one given back last in it; a solve that finds it taken
+/// or made for other patterns analyses its own.
 
 #include <memory>
 #include <vector>
@@ -17,7 +17,8 @@ namespace kleg {
 /// variables of `problem`, else a new one.
 std::unique_ptr<StagedKkt> borrowStagedKkt(const Problem& problem, const std::vector<char>& fixed);
 
-/// Keeps `kkt` for the next borrowStagedKkt, dropping the one kept before.
+/// Keeps `kkt` for the next borrowStagedKkt of this thread, dropping the one
+/// kept before.
 void giveBackStagedKkt(std::unique_ptr<StagedKkt> kkt);
 
 }  // namespace kleg

@@ -3,7 +3,8 @@
 /// and its staged factorization solves the condensed Newton system exactly,
 /// with fronts as wide for a fine grid as for a coarse one — also where a
 /// row joins distant stages and a variable has no stage; the analysis kept
-/// from a solve serves the next Problem of the same patterns and no other.
+/// from a solve serves the next Problem of the same patterns and no other,
+/// and a solve in another thread leaves it kept.
 
 #include <gtest/gtest.h>
 
@@ -16,6 +17,7 @@
 #include <new>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "kleg/phases/gait_builder.h"
@@ -344,6 +346,29 @@ TEST(StagedKkt, IsKeptForTheNextProblemOfTheSamePatternsOnly) {
   giveBackStagedKkt(std::move(kkt));
   kkt = borrowStagedKkt(finer.problem, std::vector<char>(finer.problem.variableCount(), 0));
   EXPECT_EQ(kkt->frontCount(), finer.layout.knot_count);
+}
+
+TEST(StagedKkt, IsKeptPerThreadSoThatAnotherThreadsSolveLeavesIt) {
+  const PlanningProblem pp = problemFrom(smallTrot(0.1)), finer = problemFrom(smallTrot(0.05));
+  const std::vector<char> free(static_cast<std::size_t>(pp.problem.variableCount()), 0);
+  std::unique_ptr<StagedKkt> kkt = borrowStagedKkt(pp.problem, free);
+  const StagedKkt* analysed = kkt.get();
+  giveBackStagedKkt(std::move(kkt));
+
+  // Another thread finds nothing kept for the same patterns, then solves a
+  // Problem of other patterns and keeps that analysis.
+  std::thread([&] {
+    std::unique_ptr<StagedKkt> there = borrowStagedKkt(pp.problem, free);
+    EXPECT_NE(there.get(), analysed);  // this thread's analysis is not lent to another
+    giveBackStagedKkt(std::move(there));
+    SolverOptions options = quietOptions(finer);
+    options.max_iterations = 2;
+    makeSolver("kleg-ipm")->solve(finer.problem, options);
+  }).join();
+
+  kkt = borrowStagedKkt(pp.problem, free);
+  EXPECT_EQ(kkt.get(), analysed);  // nor evicted by it
+  giveBackStagedKkt(std::move(kkt));
 }
 
 TEST(IpmSolver, ReachesIpoptsOptimumWhereARowJoinsDistantStagesAndAVariableHasNone) {
