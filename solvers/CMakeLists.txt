@@ -2,7 +2,7 @@
 # backend is a folder with a CMakeLists.txt holding its option and one
 # kleg_add_solver line; kleg_solvers, the registry, registers what was built.
 file(GLOB KLEG_SOLVER_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
-add_library(kleg_solver SHARED constraint_rows.cpp progress.cpp result_tail.cpp)
+add_library(kleg_solver SHARED constraint_rows.cpp primal_start_solver.cpp progress.cpp result_tail.cpp)
 add_library(kleg::solver ALIAS kleg_solver)
 kleg_layer(kleg_solver solvers HEADERS ${KLEG_SOLVER_HEADERS})
 target_link_libraries(kleg_solver PUBLIC kleg_core)

@@ -410,13 +410,6 @@ std::string describe(int outer, double penalty, const std::string& ending, const
 
 }  // namespace
 
-SolverResult CeresSoftConstraintSolver::solveFrom(const Problem& problem, const SolverOptions& options,
-                                  const StartPoint& start) const {
-  if (const std::string mismatch = startMismatch(problem, start); !mismatch.empty())
-    return refuseSolve(name(), problem, options, Stopwatch{}, mismatch);
-  return solveAt(problem, options, start.x);
-}
-
 SolverResult CeresSoftConstraintSolver::solveAt(const Problem& problem, const SolverOptions& options, const Eigen::VectorXd& guess) const {
   Stopwatch stopwatch;
   if (const std::string invalid = options.validate(); !invalid.empty())

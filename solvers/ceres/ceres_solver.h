@@ -15,13 +15,15 @@
 /// depends on the elements that hold its row's variables. Ceres itself
 /// stays in the .cpp.
 
-#include "kleg/solvers/solver.h"
+#include "kleg/solvers/primal_start_solver.h"
 
 namespace kleg {
 
-class CeresSoftConstraintSolver : public Solver {
+class CeresSoftConstraintSolver : public PrimalStartSolver {
  public:
   std::string name() const override { return "ceres"; }
+
+ protected:
   /// `iterations` is the total number of inner Levenberg–Marquardt steps
   /// (accepted or not) over all outer iterations, and `max_iterations`
   /// bounds that total. `converged`: the last inner solve converged and the
@@ -29,15 +31,10 @@ class CeresSoftConstraintSolver : public Solver {
   /// converged but the outer loop ended (penalty or outer-iteration limit)
   /// with the violation above the tolerance yet within
   /// max(tolerance, kAcceptableViolation); beyond that `infeasible`.
-  SolverResult solve(const Problem& problem, const SolverOptions& options) const override {
-    return solveAt(problem, options, problem.initialGuess());
-  }
-  /// From start.x; it takes no multipliers.
-  SolverResult solveFrom(const Problem& problem, const SolverOptions& options, const StartPoint& start) const override;
+  SolverResult solveAt(const Problem& problem, const SolverOptions& options,
+                       const Eigen::VectorXd& guess) const override;
 
  private:
-  SolverResult solveAt(const Problem& problem, const SolverOptions& options, const Eigen::VectorXd& guess) const;
-
   static constexpr double kAcceptableViolation = 1e-5;  ///< constraint units
 };
 

@@ -256,13 +256,6 @@ std::string describe(nlopt_result code, bool hit_iteration_limit, nlopt_opt opti
 
 }  // namespace
 
-SolverResult NloptSlsqpSolver::solveFrom(const Problem& problem, const SolverOptions& options,
-                                  const StartPoint& start) const {
-  if (const std::string mismatch = startMismatch(problem, start); !mismatch.empty())
-    return refuseSolve(name(), problem, options, Stopwatch{}, mismatch);
-  return solveAt(problem, options, start.x);
-}
-
 SolverResult NloptSlsqpSolver::solveAt(const Problem& problem, const SolverOptions& options, const Eigen::VectorXd& guess) const {
   Stopwatch stopwatch;
   if (const std::string invalid = options.validate(); !invalid.empty())

@@ -8,11 +8,11 @@
 /// curvature, which brings a gait to Ipopt's optimum in a handful of major
 /// iterations instead of hundreds. NLopt stays in the .cpp.
 
-#include "kleg/solvers/solver.h"
+#include "kleg/solvers/primal_start_solver.h"
 
 namespace kleg {
 
-class NloptSlsqpSolver : public Solver {
+class NloptSlsqpSolver : public PrimalStartSolver {
  public:
   /// Largest decision vector SLSQP is asked to handle. Its CPU time per major
   /// iteration grows faster than n⁴ on kleg plans (measured: 0.03 s at
@@ -24,21 +24,18 @@ class NloptSlsqpSolver : public Solver {
   static constexpr double kMaxJacobianEntries = 5e6;
 
   std::string name() const override { return "nlopt-slsqp"; }
+
+ protected:
   /// `iterations` counts SLSQP major iterations (one gradient evaluation
   /// each, after the first at x0); line-search evaluations are not counted.
   /// `max_iterations` bounds those major iterations. A stop that NLopt calls
   /// a success is `converged` only within the tolerance, `acceptable` within
   /// max(tolerance, kAcceptableViolation) and `infeasible` beyond (NLopt can
   /// report a stalled objective at a point that violates the rows).
-  SolverResult solve(const Problem& problem, const SolverOptions& options) const override {
-    return solveAt(problem, options, problem.initialGuess());
-  }
-  /// From start.x; it takes no multipliers.
-  SolverResult solveFrom(const Problem& problem, const SolverOptions& options, const StartPoint& start) const override;
+  SolverResult solveAt(const Problem& problem, const SolverOptions& options,
+                       const Eigen::VectorXd& guess) const override;
 
  private:
-  SolverResult solveAt(const Problem& problem, const SolverOptions& options, const Eigen::VectorXd& guess) const;
-
   static constexpr double kAcceptableViolation = 1e-5;  ///< constraint units
 };
 
