@@ -62,9 +62,9 @@ InteriorPoint::InteriorPoint(const Problem& problem, const SolverOptions& option
     for (VectorXd* p : v) p->setZero(m_);
   };
   sizeN({&x_, &zl_, &zu_, &grad_, &dx_, &dzl_, &dzu_, &rx_, &sigma_x_, &diag_, &cond_, &xt_, &res_x_,
-         &corr_x_, &jty_, &xr_, &dr_});
+         &corr_x_, &jty_, &xr_, &dr_, &cross_xl_, &cross_xu_});
   sizeM({&y_kept_, &s_, &y_, &vl_, &vu_, &g_, &ds_, &dy_, &dvl_, &dvu_, &rs_, &rc_, &sigma_s_, &weight_, &st_, &gt_,
-         &res_c_, &corr_y_, &corr_c_, &dtrue_, &soc_c_, &jdx_});
+         &res_c_, &corr_y_, &corr_c_, &dtrue_, &soc_c_, &jdx_, &cross_sl_, &cross_su_});
   for (int k = 0; k < 7; ++k) saved_[k].setZero(k < 3 ? n_ : m_);
   jac_.assign(static_cast<std::size_t>(problem.jacobianPattern().nonZeros()), 0.0);
   hes_.assign(static_cast<std::size_t>(problem.hessianPattern().nonZeros()), 0.0);
@@ -295,8 +295,8 @@ void InteriorPoint::computeStep(const VectorXd& c, bool restoration) {
       continue;
     }
     double r = restoration ? std::sqrt(mu_) * dr_[j] * dr_[j] * (x_[j] - xr_[j]) : grad_[j] + jty_[j];
-    if (finite(xl_[j])) r -= mu_ / (x_[j] - xl_[j]);
-    if (finite(xu_[j])) r += mu_ / (xu_[j] - x_[j]);
+    if (finite(xl_[j])) r -= (mu_ - cross_xl_[j]) / (x_[j] - xl_[j]);
+    if (finite(xu_[j])) r += (mu_ - cross_xu_[j]) / (xu_[j] - x_[j]);
     rx_[j] = -r;
   }
   for (int r = 0; r < m_; ++r) {
@@ -305,8 +305,8 @@ void InteriorPoint::computeStep(const VectorXd& c, bool restoration) {
     if (kind_[r] == RowKind::kFree) continue;
     if (kind_[r] == RowKind::kInequality) {
       double rs = restoration ? 0.0 : -y_[r];
-      if (finite(gl_[r])) rs -= mu_ / (s_[r] - gl_[r]);
-      if (finite(gu_[r])) rs += mu_ / (gu_[r] - s_[r]);
+      if (finite(gl_[r])) rs -= (mu_ - cross_sl_[r]) / (s_[r] - gl_[r]);
+      if (finite(gu_[r])) rs += (mu_ - cross_su_[r]) / (gu_[r] - s_[r]);
       rs_[r] = rs;
       rc_[r] = -(c[r] + rs / (sigma_s_[r] + delta_w_));
     } else {
@@ -319,15 +319,62 @@ void InteriorPoint::computeStep(const VectorXd& c, bool restoration) {
   for (int j = 0; j < n_; ++j) {
     dzl_[j] = dzu_[j] = 0.0;
     if (fixed_[j]) continue;
-    if (finite(xl_[j])) dzl_[j] = (mu_ - zl_[j] * (x_[j] - xl_[j]) - zl_[j] * dx_[j]) / (x_[j] - xl_[j]);
-    if (finite(xu_[j])) dzu_[j] = (mu_ - zu_[j] * (xu_[j] - x_[j]) + zu_[j] * dx_[j]) / (xu_[j] - x_[j]);
+    if (finite(xl_[j])) dzl_[j] = (mu_ - cross_xl_[j] - zl_[j] * (x_[j] - xl_[j]) - zl_[j] * dx_[j]) / (x_[j] - xl_[j]);
+    if (finite(xu_[j])) dzu_[j] = (mu_ - cross_xu_[j] - zu_[j] * (xu_[j] - x_[j]) + zu_[j] * dx_[j]) / (xu_[j] - x_[j]);
   }
   for (int r = 0; r < m_; ++r) {
     dvl_[r] = dvu_[r] = 0.0;
     if (kind_[r] != RowKind::kInequality) continue;
-    if (finite(gl_[r])) dvl_[r] = (mu_ - vl_[r] * (s_[r] - gl_[r]) - vl_[r] * ds_[r]) / (s_[r] - gl_[r]);
-    if (finite(gu_[r])) dvu_[r] = (mu_ - vu_[r] * (gu_[r] - s_[r]) + vu_[r] * ds_[r]) / (gu_[r] - s_[r]);
+    if (finite(gl_[r])) dvl_[r] = (mu_ - cross_sl_[r] - vl_[r] * (s_[r] - gl_[r]) - vl_[r] * ds_[r]) / (s_[r] - gl_[r]);
+    if (finite(gu_[r])) dvu_[r] = (mu_ - cross_su_[r] - vu_[r] * (gu_[r] - s_[r]) + vu_[r] * ds_[r]) / (gu_[r] - s_[r]);
   }
+}
+
+double InteriorPoint::meanComplementarity(double alpha_p, double alpha_d) const {
+  double sum = 0.0;
+  int count = 0;
+  const auto add = [&](double gap, double dgap, double z, double dz) {
+    sum += (gap + alpha_p * dgap) * (z + alpha_d * dz);
+    ++count;
+  };
+  for (int j = 0; j < n_; ++j) {
+    if (fixed_[j]) continue;
+    if (finite(xl_[j])) add(x_[j] - xl_[j], dx_[j], zl_[j], dzl_[j]);
+    if (finite(xu_[j])) add(xu_[j] - x_[j], -dx_[j], zu_[j], dzu_[j]);
+  }
+  for (int r = 0; r < m_; ++r) {
+    if (kind_[r] != RowKind::kInequality) continue;
+    if (finite(gl_[r])) add(s_[r] - gl_[r], ds_[r], vl_[r], dvl_[r]);
+    if (finite(gu_[r])) add(gu_[r] - s_[r], -ds_[r], vu_[r], dvu_[r]);
+  }
+  return count > 0 ? sum / count : 0.0;
+}
+
+void InteriorPoint::adaptBarrier(double mu_min) {
+  clearCross();
+  const double mu = mu_;
+  mu_ = 0.0;
+  computeStep(soc_c_, false);  // the affine-scaling predictor
+  mu_ = mu;
+  const double mean = meanComplementarity(0.0, 0.0);
+  const double mean_affine = meanComplementarity(fractionToBoundary(1.0), dualFractionToBoundary(1.0));
+  const double sigma = mean > 0.0 ? std::pow(std::max(0.0, mean_affine) / mean, 3) : 1.0;
+  const double next = std::max(mu_min, std::min(mu_, sigma * mean));
+  if (next < mu_) {
+    mu_ = next;
+    tau_ = std::max(kTauMin, 1.0 - mu_);
+    filter_.clear();
+  }
+  // The corrector: the affine step's second-order terms come off μ.
+  for (int j = 0; j < n_; ++j) {
+    cross_xl_[j] = dx_[j] * dzl_[j];
+    cross_xu_[j] = -dx_[j] * dzu_[j];
+  }
+  for (int r = 0; r < m_; ++r) {
+    cross_sl_[r] = ds_[r] * dvl_[r];
+    cross_su_[r] = -ds_[r] * dvu_[r];
+  }
+  computeStep(soc_c_, false);
 }
 
 double InteriorPoint::fractionToBoundary(double tau) const {
@@ -484,6 +531,7 @@ bool InteriorPoint::restore() {
   // Minimize θ by regularized Gauss-Newton steps that keep the barrier on
   // the bounds and stay near the point where the line search failed, until
   // the original filter accepts a point with θ well reduced.
+  clearCross();
   const double theta_start = theta(g_, s_);
   filter_.emplace_back((1.0 - kGammaTheta) * theta_start, barrierObjective(f_, x_, s_) - kGammaPhi * theta_start);
   xr_ = x_;
@@ -564,7 +612,7 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
     if (stopwatch_.seconds() > options_.time_limit)
       return finish(SolverStatus::kTimeLimit, "stopped at the wall-time limit");
 
-    // Monotone barrier update (Fiacco–McCormick).
+    // Monotone barrier update (Fiacco–McCormick); adaptBarrier() may lower μ further.
     for (double barrier_error = errors[1].scaled; mu_ > mu_min && barrier_error <= kBarrierTolFactor * mu_;
          barrier_error = optimalityError(mu_).scaled) {
       mu_ = std::max(mu_min, std::min(kMuFactor * mu_, std::pow(mu_, kMuPower)));
@@ -576,7 +624,7 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
       return finish(SolverStatus::kError, "stopped at a failed evaluation");
     if (!factorNewton(false)) return finish(SolverStatus::kError, "no regularization gives the Newton matrix its inertia");
     for (int r = 0; r < m_; ++r) soc_c_[r] = residual(r, g_, s_);
-    computeStep(soc_c_, false);
+    adaptBarrier(mu_min);
 
     double alpha = 0.0;
     const bool tiny = [&] {

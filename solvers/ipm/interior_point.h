@@ -88,6 +88,17 @@ class InteriorPoint {
   /// The step (dx, ds, dy, dz, dv) for the barrier μ, the rows' residuals
   /// taken from `c` (c(x, s) itself, or the second-order corrected one).
   void computeStep(const Eigen::VectorXd& c, bool restoration);
+  /// The mean complementarity product over the bounds after the primal
+  /// step α_p and the dual step α_d (both 0: at the iterate).
+  double meanComplementarity(double alpha_p, double alpha_d) const;
+  /// Mehrotra's predictor–corrector: the affine-scaling step (μ = 0) of the
+  /// current factorization gives σ = (μ̄_aff / μ̄)³ and μ ← max(μ_min,
+  /// min(μ, σ μ̄)); the step is then recomputed for the new μ with the
+  /// predictor's second-order terms taken off the complementarity.
+  void adaptBarrier(double mu_min);
+  void clearCross() {
+    cross_xl_.setZero(), cross_xu_.setZero(), cross_sl_.setZero(), cross_su_.setZero();
+  }
   double fractionToBoundary(double tau) const;
   double dualFractionToBoundary(double tau) const;
   void trialPoint(double alpha, const Eigen::VectorXd& dx, const Eigen::VectorXd& ds);
@@ -130,6 +141,9 @@ class InteriorPoint {
   Eigen::VectorXd dx_, ds_, dy_, dzl_, dzu_, dvl_, dvu_;
   Eigen::VectorXd rx_, rs_, rc_, sigma_x_, sigma_s_, diag_, weight_, dtrue_, cond_, jty_, jdx_;
   Eigen::VectorXd res_x_, res_c_, corr_x_, corr_y_, corr_c_;
+  // Mehrotra's second-order terms Δgap_aff Δz_aff of each bound, taken off μ
+  // in the corrector (zero otherwise).
+  Eigen::VectorXd cross_xl_, cross_xu_, cross_sl_, cross_su_;
   Eigen::VectorXd saved_[7];  // a step kept while second-order corrections are tried
   double delta_w_ = 0.0, delta_w_last_ = 0.0;
   // The trial point.
