@@ -23,6 +23,12 @@ constexpr double kEta = 1e-4;              // Armijo
 constexpr double kSPhi = 2.3, kSTheta = 1.1, kDelta = 1.0;
 constexpr double kScaleMax = 100.0;        // s_max of the scaled optimality error
 constexpr int kMaxSoc = 4;
+// Mehrotra's predictor lowers μ only once the largest row violation is
+// within this factor of the mean complementarity: farther from feasible, the
+// affine step's prediction of the gaps says nothing of the barrier problem,
+// and a μ lowered there strands the iterate at the boundary (biped_walk and
+// quadruped_jump take 19 and 14 iterations instead of 11 and 6 without it).
+constexpr double kPredictorFeasibility = 30.0;
 // The dual regularization of the condensed system; iterative refinement
 // against the unregularized system removes it from the step.
 constexpr double kDualRegularization = 1e-9;
@@ -350,13 +356,17 @@ double InteriorPoint::meanComplementarity(double alpha_p, double alpha_d) const 
   return count > 0 ? sum / count : 0.0;
 }
 
-void InteriorPoint::adaptBarrier(double mu_min) {
+void InteriorPoint::adaptBarrier(double mu_min, double primal) {
   clearCross();
+  const double mean = meanComplementarity(0.0, 0.0);
+  if (primal > kPredictorFeasibility * mean) {
+    computeStep(soc_c_, false);
+    return;
+  }
   const double mu = mu_;
   mu_ = 0.0;
   computeStep(soc_c_, false);  // the affine-scaling predictor
   mu_ = mu;
-  const double mean = meanComplementarity(0.0, 0.0);
   const double mean_affine = meanComplementarity(fractionToBoundary(1.0), dualFractionToBoundary(1.0));
   const double sigma = mean > 0.0 ? std::pow(std::max(0.0, mean_affine) / mean, 3) : 1.0;
   const double next = std::max(mu_min, std::min(mu_, sigma * mean));
@@ -624,7 +634,7 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
       return finish(SolverStatus::kError, "stopped at a failed evaluation");
     if (!factorNewton(false)) return finish(SolverStatus::kError, "no regularization gives the Newton matrix its inertia");
     for (int r = 0; r < m_; ++r) soc_c_[r] = residual(r, g_, s_);
-    adaptBarrier(mu_min);
+    adaptBarrier(mu_min, error.primal);
 
     double alpha = 0.0;
     const bool tiny = [&] {

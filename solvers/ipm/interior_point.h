@@ -94,8 +94,10 @@ class InteriorPoint {
   /// Mehrotra's predictor–corrector: the affine-scaling step (μ = 0) of the
   /// current factorization gives σ = (μ̄_aff / μ̄)³ and μ ← max(μ_min,
   /// min(μ, σ μ̄)); the step is then recomputed for the new μ with the
-  /// predictor's second-order terms taken off the complementarity.
-  void adaptBarrier(double mu_min);
+  /// predictor's second-order terms taken off the complementarity. Far
+  /// from feasible (largest violation `primal` above κ μ̄) it leaves μ and
+  /// computes the plain step.
+  void adaptBarrier(double mu_min, double primal);
   void clearCross() {
     cross_xl_.setZero(), cross_xu_.setZero(), cross_sl_.setZero(), cross_su_.setZero();
   }
