@@ -248,7 +248,7 @@ bool InteriorPoint::factorNewton(bool restoration) {
   return false;
 }
 
-void InteriorPoint::solveReduced(const VectorXd& a, const VectorXd& b, VectorXd& u, VectorXd& v) {
+void InteriorPoint::solveReduced(const VectorXd& a, const VectorXd& b, VectorXd& u, VectorXd& v, bool refine) {
   // Condensed: M u = a + Jᵀ W b, v = W (J u − b); J u is left in jdx_.
   const auto regularizedSolve = [&](const VectorXd& ra, const VectorXd& rb, VectorXd& su, VectorXd& sv,
                                     VectorXd& jsu) {
@@ -263,6 +263,7 @@ void InteriorPoint::solveReduced(const VectorXd& a, const VectorXd& b, VectorXd&
       if (weight_[r] == 0.0 || !kkt_->keepsRow(r)) sv[r] = weight_[r] * (jsu[r] - rb[r]);
   };
   regularizedSolve(a, b, u, v, jdx_);
+  if (!refine) return;
   // Refinement against the system with the true dual diagonal, while the
   // regularization still shows in the residual.
   const auto residualNorm = [&]() {
@@ -292,7 +293,7 @@ void InteriorPoint::solveReduced(const VectorXd& a, const VectorXd& b, VectorXd&
   }
 }
 
-void InteriorPoint::computeStep(const VectorXd& c, bool restoration) {
+void InteriorPoint::computeStep(const VectorXd& c, bool restoration, bool refine) {
   // Right-hand sides of the reduced system [H + Σ, Jᵀ; J, −D] (dx, dy) = (−r_x, −r̃_c);
   // jty_ holds Jᵀy at the iterate.
   for (int j = 0; j < n_; ++j) {
@@ -319,7 +320,7 @@ void InteriorPoint::computeStep(const VectorXd& c, bool restoration) {
       rc_[r] = -c[r];
     }
   }
-  solveReduced(rx_, rc_, dx_, dy_);
+  solveReduced(rx_, rc_, dx_, dy_, refine);
   for (int r = 0; r < m_; ++r)
     ds_[r] = kind_[r] == RowKind::kInequality ? (dy_[r] - rs_[r]) / (sigma_s_[r] + delta_w_) : 0.0;
   for (int j = 0; j < n_; ++j) {
@@ -365,7 +366,9 @@ void InteriorPoint::adaptBarrier(double mu_min, double primal) {
   }
   const double mu = mu_;
   mu_ = 0.0;
-  computeStep(soc_c_, false);  // the affine-scaling predictor
+  // The affine-scaling predictor. It only sets σ and the corrector's
+  // second-order terms, so the regularized solve is accurate enough.
+  computeStep(soc_c_, false, /*refine=*/false);
   mu_ = mu;
   const double mean_affine = meanComplementarity(fractionToBoundary(1.0), dualFractionToBoundary(1.0));
   const double sigma = mean > 0.0 ? std::pow(std::max(0.0, mean_affine) / mean, 3) : 1.0;

@@ -83,11 +83,13 @@ class InteriorPoint {
   /// the Hessian by the proximity term.
   bool factorNewton(bool restoration);
   /// Solves the reduced system for the right-hand sides (a, b), refining
-  /// against the unregularized system; results in (u, v).
-  void solveReduced(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Eigen::VectorXd& u, Eigen::VectorXd& v);
+  /// against the unregularized system unless `refine` is false; results in
+  /// (u, v).
+  void solveReduced(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Eigen::VectorXd& u, Eigen::VectorXd& v,
+                    bool refine = true);
   /// The step (dx, ds, dy, dz, dv) for the barrier μ, the rows' residuals
   /// taken from `c` (c(x, s) itself, or the second-order corrected one).
-  void computeStep(const Eigen::VectorXd& c, bool restoration);
+  void computeStep(const Eigen::VectorXd& c, bool restoration, bool refine = true);
   /// The mean complementarity product over the bounds after the primal
   /// step α_p and the dual step α_d (both 0: at the iterate).
   double meanComplementarity(double alpha_p, double alpha_d) const;
