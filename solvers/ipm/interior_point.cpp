@@ -60,6 +60,10 @@ InteriorPoint::InteriorPoint(const Problem& problem, const SolverOptions& option
     if (gl_[r] == gu_[r]) kind_[r] = RowKind::kEquality;
     else if (finite(gl_[r]) || finite(gu_[r])) kind_[r] = RowKind::kInequality;
   }
+  for (int j = 0; j < n_; ++j)
+    if (!fixed_[j] && (finite(xl_[j]) || finite(xu_[j]))) bounded_.push_back(j);
+  for (int r = 0; r < m_; ++r)
+    if (kind_[r] == RowKind::kInequality) inequalities_.push_back(r);
   kkt_ = borrowStagedKkt(problem, fixed_);
   const auto sizeN = [&](std::initializer_list<VectorXd*> v) {
     for (VectorXd* p : v) p->setZero(n_);
@@ -121,13 +125,11 @@ double InteriorPoint::maxResidual(const VectorXd& g, const VectorXd& s) const {
 
 double InteriorPoint::barrierObjective(double f, const VectorXd& x, const VectorXd& s) const {
   double phi = f;
-  for (int j = 0; j < n_; ++j) {
-    if (fixed_[j]) continue;
+  for (const int j : bounded_) {
     if (finite(xl_[j])) phi -= mu_ * std::log(x[j] - xl_[j]);
     if (finite(xu_[j])) phi -= mu_ * std::log(xu_[j] - x[j]);
   }
-  for (int r = 0; r < m_; ++r) {
-    if (kind_[r] != RowKind::kInequality) continue;
+  for (const int r : inequalities_) {
     if (finite(gl_[r])) phi -= mu_ * std::log(s[r] - gl_[r]);
     if (finite(gu_[r])) phi -= mu_ * std::log(gu_[r] - s[r]);
   }
@@ -323,15 +325,12 @@ void InteriorPoint::computeStep(const VectorXd& c, bool restoration, bool refine
   solveReduced(rx_, rc_, dx_, dy_, refine);
   for (int r = 0; r < m_; ++r)
     ds_[r] = kind_[r] == RowKind::kInequality ? (dy_[r] - rs_[r]) / (sigma_s_[r] + delta_w_) : 0.0;
-  for (int j = 0; j < n_; ++j) {
-    dzl_[j] = dzu_[j] = 0.0;
-    if (fixed_[j]) continue;
+  // The multipliers of variables without bounds and of other rows stay 0.
+  for (const int j : bounded_) {
     if (finite(xl_[j])) dzl_[j] = (mu_ - cross_xl_[j] - zl_[j] * (x_[j] - xl_[j]) - zl_[j] * dx_[j]) / (x_[j] - xl_[j]);
     if (finite(xu_[j])) dzu_[j] = (mu_ - cross_xu_[j] - zu_[j] * (xu_[j] - x_[j]) + zu_[j] * dx_[j]) / (xu_[j] - x_[j]);
   }
-  for (int r = 0; r < m_; ++r) {
-    dvl_[r] = dvu_[r] = 0.0;
-    if (kind_[r] != RowKind::kInequality) continue;
+  for (const int r : inequalities_) {
     if (finite(gl_[r])) dvl_[r] = (mu_ - cross_sl_[r] - vl_[r] * (s_[r] - gl_[r]) - vl_[r] * ds_[r]) / (s_[r] - gl_[r]);
     if (finite(gu_[r])) dvu_[r] = (mu_ - cross_su_[r] - vu_[r] * (gu_[r] - s_[r]) + vu_[r] * ds_[r]) / (gu_[r] - s_[r]);
   }
@@ -344,13 +343,11 @@ double InteriorPoint::meanComplementarity(double alpha_p, double alpha_d) const 
     sum += (gap + alpha_p * dgap) * (z + alpha_d * dz);
     ++count;
   };
-  for (int j = 0; j < n_; ++j) {
-    if (fixed_[j]) continue;
+  for (const int j : bounded_) {
     if (finite(xl_[j])) add(x_[j] - xl_[j], dx_[j], zl_[j], dzl_[j]);
     if (finite(xu_[j])) add(xu_[j] - x_[j], -dx_[j], zu_[j], dzu_[j]);
   }
-  for (int r = 0; r < m_; ++r) {
-    if (kind_[r] != RowKind::kInequality) continue;
+  for (const int r : inequalities_) {
     if (finite(gl_[r])) add(s_[r] - gl_[r], ds_[r], vl_[r], dvl_[r]);
     if (finite(gu_[r])) add(gu_[r] - s_[r], -ds_[r], vu_[r], dvu_[r]);
   }
@@ -379,11 +376,11 @@ void InteriorPoint::adaptBarrier(double mu_min, double primal) {
     filter_.clear();
   }
   // The corrector: the affine step's second-order terms come off μ.
-  for (int j = 0; j < n_; ++j) {
+  for (const int j : bounded_) {
     cross_xl_[j] = dx_[j] * dzl_[j];
     cross_xu_[j] = -dx_[j] * dzu_[j];
   }
-  for (int r = 0; r < m_; ++r) {
+  for (const int r : inequalities_) {
     cross_sl_[r] = ds_[r] * dvl_[r];
     cross_su_[r] = -ds_[r] * dvu_[r];
   }
@@ -395,13 +392,11 @@ double InteriorPoint::fractionToBoundary(double tau) const {
   const auto limit = [&](double gap, double step) {
     if (step < 0.0) alpha = std::min(alpha, -tau * gap / step);
   };
-  for (int j = 0; j < n_; ++j) {
-    if (fixed_[j]) continue;
+  for (const int j : bounded_) {
     if (finite(xl_[j])) limit(x_[j] - xl_[j], dx_[j]);
     if (finite(xu_[j])) limit(xu_[j] - x_[j], -dx_[j]);
   }
-  for (int r = 0; r < m_; ++r) {
-    if (kind_[r] != RowKind::kInequality) continue;
+  for (const int r : inequalities_) {
     if (finite(gl_[r])) limit(s_[r] - gl_[r], ds_[r]);
     if (finite(gu_[r])) limit(gu_[r] - s_[r], -ds_[r]);
   }
@@ -413,11 +408,11 @@ double InteriorPoint::dualFractionToBoundary(double tau) const {
   const auto limit = [&](double z, double dz) {
     if (dz < 0.0 && z > 0.0) alpha = std::min(alpha, -tau * z / dz);
   };
-  for (int j = 0; j < n_; ++j) {
+  for (const int j : bounded_) {
     limit(zl_[j], dzl_[j]);
     limit(zu_[j], dzu_[j]);
   }
-  for (int r = 0; r < m_; ++r) {
+  for (const int r : inequalities_) {
     limit(vl_[r], dvl_[r]);
     limit(vu_[r], dvu_[r]);
   }
@@ -444,23 +439,17 @@ void InteriorPoint::acceptTrial(double alpha) {
   g_.swap(gt_);
   f_ = ft_;
   y_ += alpha * dy_;
-  zl_ += alpha_z * dzl_;
-  zu_ += alpha_z * dzu_;
-  vl_ += alpha_z * dvl_;
-  vu_ += alpha_z * dvu_;
-  // Keep each bound multiplier within κ_Σ of μ / slack.
-  const auto safeguard = [&](double& z, double gap) {
-    z = std::clamp(z, mu_ / (kSigmaMax * gap), kSigmaMax * mu_ / gap);
+  // Each bound multiplier moves by α_z and stays within κ_Σ of μ / slack.
+  const auto move = [&](double& z, double dz, double gap) {
+    z = std::clamp(z + alpha_z * dz, mu_ / (kSigmaMax * gap), kSigmaMax * mu_ / gap);
   };
-  for (int j = 0; j < n_; ++j) {
-    if (fixed_[j]) continue;
-    if (finite(xl_[j])) safeguard(zl_[j], x_[j] - xl_[j]);
-    if (finite(xu_[j])) safeguard(zu_[j], xu_[j] - x_[j]);
+  for (const int j : bounded_) {
+    if (finite(xl_[j])) move(zl_[j], dzl_[j], x_[j] - xl_[j]);
+    if (finite(xu_[j])) move(zu_[j], dzu_[j], xu_[j] - x_[j]);
   }
-  for (int r = 0; r < m_; ++r) {
-    if (kind_[r] != RowKind::kInequality) continue;
-    if (finite(gl_[r])) safeguard(vl_[r], s_[r] - gl_[r]);
-    if (finite(gu_[r])) safeguard(vu_[r], gu_[r] - s_[r]);
+  for (const int r : inequalities_) {
+    if (finite(gl_[r])) move(vl_[r], dvl_[r], s_[r] - gl_[r]);
+    if (finite(gu_[r])) move(vu_[r], dvu_[r], gu_[r] - s_[r]);
   }
 }
 

@@ -101,7 +101,8 @@ class InteriorPoint {
   /// computes the plain step.
   void adaptBarrier(double mu_min, double primal);
   void clearCross() {
-    cross_xl_.setZero(), cross_xu_.setZero(), cross_sl_.setZero(), cross_su_.setZero();
+    for (const int j : bounded_) cross_xl_[j] = cross_xu_[j] = 0.0;
+    for (const int r : inequalities_) cross_sl_[r] = cross_su_[r] = 0.0;
   }
   double fractionToBoundary(double tau) const;
   double dualFractionToBoundary(double tau) const;
@@ -134,6 +135,9 @@ class InteriorPoint {
   const Eigen::VectorXd &xl_, &xu_, &gl_, &gu_;
   std::vector<char> fixed_;
   std::vector<RowKind> kind_;
+  // The free variables with a finite bound and the inequality rows: the
+  // loops over the bounds visit these alone.
+  std::vector<int> bounded_, inequalities_;
   std::unique_ptr<StagedKkt> kkt_;
 
   // The iterate.
