@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
   const std::string examples = KLEG_EXAMPLES_DIR;
   try {
     if (*KLEG_JUMP_PLUGIN) kleg::loadPhasePlugin(KLEG_JUMP_PLUGIN, kleg::SourceLocation{"--plugin", 0});
-    std::printf("kleg_bench_models, ipopt, medians of %d solves\n\n", repeats);
+    std::printf("kleg_bench_models, each scenario's own solver, medians of %d solves\n\n", repeats);
 
     // (a) The trot, centroidal against rigid_body.
     const std::string trot = examples + "/quadruped_trot.yaml";
