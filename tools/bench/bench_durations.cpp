@@ -26,6 +26,8 @@
 
 namespace {
 
+constexpr const char* kUsage = "kleg_bench_durations [SCENARIO.yaml] [--repeats R] [--solver A,B,…] [--set key=value …]";
+
 using kleg::bench::median;
 using kleg::bench::split;
 
@@ -50,6 +52,7 @@ int main(int argc, char** argv) {
     if (arg == "--repeats" && a + 1 < argc) repeats = std::max(1, std::atoi(argv[++a]));
     else if (arg == "--solver" && a + 1 < argc) solver_names = split(argv[++a]);
     else if (arg == "--set" && a + 1 < argc) overrides.push_back(argv[++a]);
+    else if (const int status = kleg::bench::answerOption(arg, kUsage); status >= 0) return status;
     else scenario_path = arg;
   }
   try {

@@ -37,6 +37,8 @@ extern char** environ;
 
 namespace {
 
+constexpr const char* kUsage = "kleg_bench_gap [SCENARIO.yaml[:SOLVER] …] [--repeats R] [--kleg PATH]";
+
 using kleg::bench::median;
 
 namespace fs = std::filesystem;
@@ -93,9 +95,8 @@ int main(int argc, char** argv) {
       repeats = std::max(1, std::atoi(argv[++i]));
     } else if (a == "--kleg" && i + 1 < argc) {
       kleg = argv[++i];
-    } else if (a.rfind("--", 0) == 0) {
-      std::fprintf(stderr, "usage: kleg_bench_gap [SCENARIO.yaml[:SOLVER] …] [--repeats R] [--kleg PATH]\n");
-      return 2;
+    } else if (const int status = kleg::bench::answerOption(a, kUsage); status >= 0) {
+      return status;
     } else {
       scenarios.push_back(a);
     }

@@ -1,6 +1,6 @@
 /// Benchmark of the model ladder:
 ///   kleg_bench_models [--repeats R]
-/// prints the medians over R Ipopt solves of
+/// prints the medians over R solves, each scenario with its own solver, of
 ///   (a) the default trot as centroidal and as rigid_body (solve seconds,
 ///       iterations, and the rigid/centroidal time ratio),
 ///   (b) the 90° turn on the spot (examples/quadruped_turn.yaml),
@@ -35,6 +35,8 @@
 #endif
 
 namespace {
+
+constexpr const char* kUsage = "kleg_bench_models [--repeats R]";
 
 using kleg::bench::median;
 
@@ -107,6 +109,11 @@ int main(int argc, char** argv) {
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     if (arg == "--repeats" && a + 1 < argc) repeats = std::max(1, std::atoi(argv[++a]));
+    else if (const int status = kleg::bench::answerOption(arg, kUsage); status >= 0) return status;
+    else {
+      std::fprintf(stderr, "%s: unknown argument\nusage: %s\n", arg.c_str(), kUsage);
+      return 2;
+    }
   }
   const std::string examples = KLEG_EXAMPLES_DIR;
   try {

@@ -20,10 +20,13 @@
 #include "kleg/phases/scenario_loader.h"
 #include "kleg/solvers/solver_registry.h"
 #include "kleg/tools/replan/closed_loop.h"
+#include "bench_statistics.h"
 
 namespace {
 
 using namespace kleg;
+
+constexpr const char* kUsage = "kleg_bench_mpc [SCENARIO] [--solvers a,b] [--warm-barrier MU]";
 
 double quantile(std::vector<double> values, double q) {
   if (values.empty()) return 0.0;
@@ -85,11 +88,19 @@ int main(int argc, char** argv) {
       for (std::string name; std::getline(list, name, ',');) solvers.push_back(name);
     } else if (arg == "--warm-barrier" && a + 1 < argc) {
       warm_barrier = std::atof(argv[++a]);
+    } else if (const int status = kleg::bench::answerOption(arg, kUsage); status >= 0) {
+      return status;
     } else {
       file = arg;
     }
   }
-  const auto scenario = std::make_shared<const Scenario>(loadScenarioFile(file));
+  std::shared_ptr<const Scenario> scenario;
+  try {
+    scenario = std::make_shared<const Scenario>(loadScenarioFile(file));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  }
   std::printf("%s: window 0.6 s (%d intervals of %.3g s), a tick per interval, deadline %.3g s\n\n", file.c_str(),
               static_cast<int>(std::lround(0.6 / scenario->gait.dt)), scenario->gait.dt, scenario->gait.dt);
   std::printf("| solver    | start       | median ms | p99 ms | setup ms | iter. | rate Hz | missed    | fails | final m |\n");

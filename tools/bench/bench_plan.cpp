@@ -36,6 +36,8 @@
 
 namespace {
 
+constexpr const char* kUsage = "kleg_bench [SCENARIO.yaml] [--repeats R] [--solver A,B,…] [--dt a,b,c] [--set key=value …]";
+
 using kleg::bench::median;
 using kleg::bench::split;
 
@@ -77,6 +79,7 @@ int main(int argc, char** argv) {
     else if (arg == "--solver" && a + 1 < argc) solver_names = split(argv[++a]);
     else if (arg == "--dt" && a + 1 < argc) steps = split(argv[++a]);
     else if (arg == "--set" && a + 1 < argc) overrides.push_back(argv[++a]);
+    else if (const int status = kleg::bench::answerOption(arg, kUsage); status >= 0) return status;
     else scenario_path = arg;
   }
   std::vector<std::unique_ptr<kleg::Solver>> solvers;
