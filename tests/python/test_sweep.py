@@ -13,8 +13,8 @@ from kleg.sweep import WORKER_DIED, plan_point
 HERE = os.path.dirname(os.path.abspath(__file__))
 TROT = os.path.join(HERE, "..", "..", "examples", "quadruped_trot.yaml")
 # 12 points: 2 of them bad input (0.03 s is no divisor of the trot's 0.2 s swing)
-# and 4 stopped at 3 iterations.
-GRID = {"gait.dt": [0.02, 0.025, 0.03], "robot.mass": [10.0, 12.0], "solver.max_iterations": [3, 500]}
+# and 4 stopped after 1 iteration.
+GRID = {"gait.dt": [0.02, 0.025, 0.03], "robot.mass": [10.0, 12.0], "solver.max_iterations": [1, 500]}
 SAME = ["gait.dt", "robot.mass", "solver.max_iterations", "status", "iterations", "objective", "max_violation",
         "message"]
 
@@ -33,7 +33,7 @@ def test_the_sequential_table(sequential):
     assert table[table["gait.dt"] == 0.03]["message"].str.contains("gait.pattern.swing").all()
     good = table[table["gait.dt"] != 0.03]
     assert set(good[good["solver.max_iterations"] == 500]["status"]) == {"converged"}
-    assert set(good[good["solver.max_iterations"] == 3]["status"]) == {"max_iterations"}
+    assert set(good[good["solver.max_iterations"] == 1]["status"]) == {"max_iterations"}
     # Heavier robots need more force: the objective grows with the mass.
     converged = good[good["status"] == "converged"].set_index(["gait.dt", "robot.mass"])["objective"]
     assert (converged.xs(12.0, level="robot.mass") > converged.xs(10.0, level="robot.mass")).all()
