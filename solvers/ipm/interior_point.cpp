@@ -111,16 +111,14 @@ void InteriorPoint::initialize(const StartPoint* start) {
   if (start) y_ = start->row_multipliers;
 }
 
-double InteriorPoint::theta(const VectorXd& g, const VectorXd& s) const {
-  double sum = 0.0;
-  for (int r = 0; r < m_; ++r) sum += std::abs(residual(r, g, s));
-  return sum;
-}
-
-double InteriorPoint::maxResidual(const VectorXd& g, const VectorXd& s) const {
-  double worst = 0.0;
-  for (int r = 0; r < m_; ++r) worst = std::max(worst, std::abs(residual(r, g, s)));
-  return worst;
+InteriorPoint::Feasibility InteriorPoint::feasibility(const VectorXd& g, const VectorXd& s) const {
+  Feasibility f;
+  for (int r = 0; r < m_; ++r) {
+    const double v = std::abs(residual(r, g, s));
+    f.theta += v;
+    f.worst = std::max(f.worst, v);
+  }
+  return f;
 }
 
 double InteriorPoint::barrierObjective(double f, const VectorXd& x, const VectorXd& s) const {
@@ -173,9 +171,13 @@ void InteriorPoint::optimalityErrors(double mu0, double mu1, Errors (&e)[2]) con
   double dual = 0.0, c0 = 0.0, c1 = 0.0;
   double multipliers = 0.0;
   int count = 0;
+  double products = 0.0;
+  int bounds = 0;
   const auto complement = [&](double product) {
     c0 = std::max(c0, std::abs(product - mu0));
     c1 = std::max(c1, std::abs(product - mu1));
+    products += product;
+    ++bounds;
   };
   for (int j = 0; j < n_; ++j) {
     if (fixed_[j]) continue;
@@ -194,7 +196,7 @@ void InteriorPoint::optimalityErrors(double mu0, double mu1, Errors (&e)[2]) con
     if (finite(gu_[r])) complement((gu_[r] - s_[r]) * vu_[r]);
     multipliers += vl_[r] + vu_[r];
   }
-  const double primal = maxResidual(g_, s_);
+  const double primal = feasibility_.worst;
   const double sd = std::max(kScaleMax, multipliers / std::max(1, count)) / kScaleMax;
   const double complementarity[2] = {c0, c1};
   for (int k = 0; k < 2; ++k) {
@@ -202,6 +204,7 @@ void InteriorPoint::optimalityErrors(double mu0, double mu1, Errors (&e)[2]) con
     e[k].primal = primal;
     e[k].complementarity = complementarity[k];
     e[k].scaled = std::max({dual / sd, primal, complementarity[k] / sd});
+    e[k].mean_product = bounds > 0 ? products / bounds : 0.0;
   }
 }
 
@@ -354,10 +357,10 @@ double InteriorPoint::meanComplementarity(double alpha_p, double alpha_d) const 
   return count > 0 ? sum / count : 0.0;
 }
 
-void InteriorPoint::adaptBarrier(double mu_min, double primal) {
+void InteriorPoint::adaptBarrier(double mu_min, const Errors& error) {
   clearCross();
-  const double mean = meanComplementarity(0.0, 0.0);
-  if (primal > kPredictorFeasibility * mean) {
+  const double mean = error.mean_product;
+  if (error.primal > kPredictorFeasibility * mean) {
     computeStep(soc_c_, false);
     return;
   }
@@ -431,13 +434,14 @@ bool InteriorPoint::filterAccepts(double theta, double phi) const {
   return true;
 }
 
-void InteriorPoint::acceptTrial(double alpha) {
+void InteriorPoint::acceptTrial(double alpha, const Feasibility& trial) {
   const double alpha_z = dualFractionToBoundary(tau_);
   phi_mu_ = -1.0;  // x moves: its φ is not known yet
   x_.swap(xt_);
   s_.swap(st_);
   g_.swap(gt_);
   f_ = ft_;
+  feasibility_ = trial;
   y_ += alpha * dy_;
   // Each bound multiplier moves by α_z and stays within κ_Σ of μ / slack.
   const auto move = [&](double& z, double dz, double gap) {
@@ -453,15 +457,16 @@ void InteriorPoint::acceptTrial(double alpha) {
   }
 }
 
-double InteriorPoint::acceptLineSearchTrial(double alpha, double phi, bool f_type, double theta0, double phi0) {
+double InteriorPoint::acceptLineSearchTrial(double alpha, double phi, const Feasibility& trial, bool f_type,
+                                            double theta0, double phi0) {
   if (!f_type) filter_.emplace_back((1.0 - kGammaTheta) * theta0, phi0 - kGammaPhi * theta0);
-  acceptTrial(alpha);
+  acceptTrial(alpha, trial);
   phi_ = phi, phi_mu_ = mu_;
   return alpha;
 }
 
 bool InteriorPoint::lineSearch(double& alpha_taken) {
-  const double theta0 = theta(g_, s_);
+  const double theta0 = feasibility_.theta;
   // The accepted trial's φ serves while μ stays the same.
   const double phi0 = phi_mu_ == mu_ ? phi_ : barrierObjective(f_, x_, s_);
   // ∇φᵀd: the barrier objective's slope along the step.
@@ -496,11 +501,12 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
   for (double alpha = alpha_max; alpha >= alpha_min; alpha *= 0.5) {
     trialPoint(alpha, dx_, ds_);
     if (!evaluatePoint(xt_, ft_, gt_)) return false;
-    const double theta_t = theta(gt_, st_);
+    const Feasibility trial = feasibility(gt_, st_);
+    const double theta_t = trial.theta;
     const double phi_t = barrierObjective(ft_, xt_, st_);
     bool f_type = false;
     if (accepted(alpha, theta_t, phi_t, f_type)) {
-      alpha_taken = acceptLineSearchTrial(alpha, phi_t, f_type, theta0, phi0);
+      alpha_taken = acceptLineSearchTrial(alpha, phi_t, trial, f_type, theta0, phi0);
       return true;
     }
     // Second-order correction: the full step was rejected while it raised θ.
@@ -514,10 +520,11 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
         trialPoint(alpha_soc, dx_, ds_);
         if (!evaluatePoint(xt_, ft_, gt_)) return false;
         theta_soc_old = theta_soc;
-        theta_soc = theta(gt_, st_);
+        const Feasibility corrected = feasibility(gt_, st_);
+        theta_soc = corrected.theta;
         const double phi_soc = barrierObjective(ft_, xt_, st_);
         if (accepted(alpha, theta_soc, phi_soc, f_type)) {
-          alpha_taken = acceptLineSearchTrial(alpha_soc, phi_soc, f_type, theta0, phi0);
+          alpha_taken = acceptLineSearchTrial(alpha_soc, phi_soc, corrected, f_type, theta0, phi0);
           return true;
         }
         for (int r = 0; r < m_; ++r) soc_c_[r] = alpha_soc * soc_c_[r] + residual(r, gt_, st_);
@@ -534,7 +541,7 @@ bool InteriorPoint::restore() {
   // the bounds and stay near the point where the line search failed, until
   // the original filter accepts a point with θ well reduced.
   clearCross();
-  const double theta_start = theta(g_, s_);
+  const double theta_start = feasibility_.theta;
   filter_.emplace_back((1.0 - kGammaTheta) * theta_start, barrierObjective(f_, x_, s_) - kGammaPhi * theta_start);
   xr_ = x_;
   for (int j = 0; j < n_; ++j) dr_[j] = std::min(1.0, 1.0 / std::max(std::abs(x_[j]), 1e-12));
@@ -545,15 +552,16 @@ bool InteriorPoint::restore() {
     if (!factorNewton(true)) return false;
     for (int r = 0; r < m_; ++r) soc_c_[r] = residual(r, g_, s_);
     computeStep(soc_c_, true);
-    const double theta0 = theta(g_, s_);
+    const double theta0 = feasibility_.theta;
     const double alpha_max = fractionToBoundary(tau_);
     bool moved = false;
     for (double alpha = alpha_max; alpha > 1e-8; alpha *= 0.5) {
       trialPoint(alpha, dx_, ds_);
       if (!evaluatePoint(xt_, ft_, gt_)) return false;
-      const double theta_t = theta(gt_, st_);
+      const Feasibility trial = feasibility(gt_, st_);
+      const double theta_t = trial.theta;
       if (finite(theta_t) && finite(ft_) && theta_t <= (1.0 - 1e-4 * alpha) * theta0) {
-        acceptTrial(alpha);
+        acceptTrial(alpha, trial);
         y_ = y_kept_;
         moved = true;
         break;
@@ -561,7 +569,7 @@ bool InteriorPoint::restore() {
     }
     ++iterations_;
     if (!moved) return false;
-    const double theta_now = theta(g_, s_);
+    const double theta_now = feasibility_.theta;
     if (theta_now <= 0.9 * theta_start && filterAccepts(theta_now, barrierObjective(f_, x_, s_))) return true;
     if (theta_now <= 1e-2 * options_.tolerance) return true;
   }
@@ -593,7 +601,8 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
       if (start->row_multipliers[r] > 0.0 && vu_[r] > 0.0) vu_[r] = std::max(vu_[r], start->row_multipliers[r]);
     }
   }
-  const double theta0 = theta(g_, s_);
+  feasibility_ = feasibility(g_, s_);
+  const double theta0 = feasibility_.theta;
   theta_max_ = 1e4 * std::max(1.0, theta0);
   theta_min_ = 1e-4 * std::max(1.0, theta0);
   const double mu_min = options_.tolerance / 10.0;
@@ -626,7 +635,7 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
       return finish(SolverStatus::kError, "stopped at a failed evaluation");
     if (!factorNewton(false)) return finish(SolverStatus::kError, "no regularization gives the Newton matrix its inertia");
     for (int r = 0; r < m_; ++r) soc_c_[r] = residual(r, g_, s_);
-    adaptBarrier(mu_min, error.primal);
+    adaptBarrier(mu_min, error);
 
     double alpha = 0.0;
     const bool tiny = [&] {
@@ -637,7 +646,7 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
     if (tiny) {
       trialPoint(1.0, dx_, ds_);
       if (!evaluatePoint(xt_, ft_, gt_)) return finish(SolverStatus::kError, "stopped at a failed evaluation");
-      acceptTrial(1.0);
+      acceptTrial(1.0, feasibility(gt_, st_));
       alpha = 1.0;
     } else if (!lineSearch(alpha)) {
       if (failure_.failed()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
@@ -645,7 +654,7 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
         if (failure_.failed()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
         if (stopwatch_.seconds() > options_.time_limit)
           return finish(SolverStatus::kTimeLimit, "stopped at the wall-time limit");
-        const bool infeasible = maxResidual(g_, s_) > options_.tolerance;
+        const bool infeasible = feasibility_.worst > options_.tolerance;
         return finish(infeasible ? SolverStatus::kInfeasible : SolverStatus::kError,
                       infeasible ? "converged to a point of local infeasibility" : "restoration failed");
       }

@@ -64,8 +64,12 @@ class InteriorPoint {
       default: return 0.0;
     }
   }
-  double theta(const Eigen::VectorXd& g, const Eigen::VectorXd& s) const;
-  double maxResidual(const Eigen::VectorXd& g, const Eigen::VectorXd& s) const;
+  /// How far (g, s) is from the rows: the 1-norm θ of the residuals and
+  /// the largest of them.
+  struct Feasibility {
+    double theta = 0.0, worst = 0.0;
+  };
+  Feasibility feasibility(const Eigen::VectorXd& g, const Eigen::VectorXd& s) const;
   double barrierObjective(double f, const Eigen::VectorXd& x, const Eigen::VectorXd& s) const;
   void multiplyJacobianTransposed(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
   void multiplyJacobian(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
@@ -73,6 +77,7 @@ class InteriorPoint {
 
   struct Errors {
     double dual = 0.0, primal = 0.0, complementarity = 0.0, scaled = 0.0;
+    double mean_product = 0.0;  ///< the mean complementarity product, μ̄
   };
   Errors optimalityError(double mu) const;
   /// The errors for the barriers μ₀ and μ₁ in one pass over the iterate.
@@ -97,9 +102,9 @@ class InteriorPoint {
   /// current factorization gives σ = (μ̄_aff / μ̄)³ and μ ← max(μ_min,
   /// min(μ, σ μ̄)); the step is then recomputed for the new μ with the
   /// predictor's second-order terms taken off the complementarity. Far
-  /// from feasible (largest violation `primal` above κ μ̄) it leaves μ and
-  /// computes the plain step.
-  void adaptBarrier(double mu_min, double primal);
+  /// from feasible (largest violation above κ μ̄) it leaves μ and computes
+  /// the plain step. `error`: the iterate's errors.
+  void adaptBarrier(double mu_min, const Errors& error);
   void clearCross() {
     for (const int j : bounded_) cross_xl_[j] = cross_xu_[j] = 0.0;
     for (const int r : inequalities_) cross_sl_[r] = cross_su_[r] = 0.0;
@@ -111,12 +116,14 @@ class InteriorPoint {
   /// Moves to the trial point the line search accepted, reached by the step
   /// α with barrier objective φ; a step not of f-type first adds the margin
   /// of the iterate's (θ₀, φ₀) to the filter. Returns α.
-  double acceptLineSearchTrial(double alpha, double phi, bool f_type, double theta0, double phi0);
+  double acceptLineSearchTrial(double alpha, double phi, const Feasibility& trial, bool f_type, double theta0,
+                               double phi0);
   /// Backtracking filter line search; false when the step fell below α_min.
   bool lineSearch(double& alpha_taken);
   /// Feasibility restoration; false when it could not reduce θ.
   bool restore();
-  void acceptTrial(double alpha);
+  /// Moves to the trial point by the step α, `trial` its feasibility.
+  void acceptTrial(double alpha, const Feasibility& trial);
   void saveStep() {
     saved_[0] = dx_, saved_[1] = dzl_, saved_[2] = dzu_;
     saved_[3] = ds_, saved_[4] = dy_, saved_[5] = dvl_, saved_[6] = dvu_;
@@ -143,6 +150,7 @@ class InteriorPoint {
   // The iterate.
   Eigen::VectorXd x_, s_, y_, zl_, zu_, vl_, vu_;
   double f_ = 0.0, mu_ = 1e-2, tau_ = 0.99;  // set by initialize()
+  Feasibility feasibility_;                  // of the iterate, kept as it moves
   Eigen::VectorXd grad_, g_;
   std::vector<double> jac_, hes_;
   // The step and the Newton system.
