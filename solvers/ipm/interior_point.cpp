@@ -74,7 +74,7 @@ InteriorPoint::InteriorPoint(const Problem& problem, const SolverOptions& option
   sizeN({&x_, &zl_, &zu_, &grad_, &dx_, &dzl_, &dzu_, &rx_, &sigma_x_, &diag_, &cond_, &xt_, &res_x_,
          &corr_x_, &jty_, &xr_, &dr_, &cross_xl_, &cross_xu_});
   sizeM({&y_kept_, &s_, &y_, &vl_, &vu_, &g_, &ds_, &dy_, &dvl_, &dvu_, &rs_, &rc_, &sigma_s_, &weight_, &st_, &gt_,
-         &res_c_, &corr_y_, &corr_c_, &dtrue_, &soc_c_, &jdx_, &cross_sl_, &cross_su_});
+         &res_c_, &corr_y_, &corr_c_, &dtrue_, &soc_c_, &c_, &ct_, &jdx_, &cross_sl_, &cross_su_});
   for (int k = 0; k < 7; ++k) saved_[k].setZero(k < 3 ? n_ : m_);
   jac_.assign(static_cast<std::size_t>(problem.jacobianPattern().nonZeros()), 0.0);
   hes_.assign(static_cast<std::size_t>(problem.hessianPattern().nonZeros()), 0.0);
@@ -111,10 +111,11 @@ void InteriorPoint::initialize(const StartPoint* start) {
   if (start) y_ = start->row_multipliers;
 }
 
-InteriorPoint::Feasibility InteriorPoint::feasibility(const VectorXd& g, const VectorXd& s) const {
+InteriorPoint::Feasibility InteriorPoint::feasibility(const VectorXd& g, const VectorXd& s, VectorXd& c) const {
   Feasibility f;
   for (int r = 0; r < m_; ++r) {
-    const double v = std::abs(residual(r, g, s));
+    c[r] = residual(r, g, s);
+    const double v = std::abs(c[r]);
     f.theta += v;
     f.worst = std::max(f.worst, v);
   }
@@ -361,14 +362,14 @@ void InteriorPoint::adaptBarrier(double mu_min, const Errors& error) {
   clearCross();
   const double mean = error.mean_product;
   if (error.primal > kPredictorFeasibility * mean) {
-    computeStep(soc_c_, false);
+    computeStep(c_, false);
     return;
   }
   const double mu = mu_;
   mu_ = 0.0;
   // The affine-scaling predictor. It only sets σ and the corrector's
   // second-order terms, so the regularized solve is accurate enough.
-  computeStep(soc_c_, false, /*refine=*/false);
+  computeStep(c_, false, /*refine=*/false);
   mu_ = mu;
   const double mean_affine = meanComplementarity(fractionToBoundary(1.0), dualFractionToBoundary(1.0));
   const double sigma = mean > 0.0 ? std::pow(std::max(0.0, mean_affine) / mean, 3) : 1.0;
@@ -387,7 +388,7 @@ void InteriorPoint::adaptBarrier(double mu_min, const Errors& error) {
     cross_sl_[r] = ds_[r] * dvl_[r];
     cross_su_[r] = -ds_[r] * dvu_[r];
   }
-  computeStep(soc_c_, false);
+  computeStep(c_, false);
 }
 
 double InteriorPoint::fractionToBoundary(double tau) const {
@@ -440,6 +441,7 @@ void InteriorPoint::acceptTrial(double alpha, const Feasibility& trial) {
   x_.swap(xt_);
   s_.swap(st_);
   g_.swap(gt_);
+  c_.swap(ct_);
   f_ = ft_;
   feasibility_ = trial;
   y_ += alpha * dy_;
@@ -501,7 +503,7 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
   for (double alpha = alpha_max; alpha >= alpha_min; alpha *= 0.5) {
     trialPoint(alpha, dx_, ds_);
     if (!evaluatePoint(xt_, ft_, gt_)) return false;
-    const Feasibility trial = feasibility(gt_, st_);
+    const Feasibility trial = feasibility(gt_, st_, ct_);
     const double theta_t = trial.theta;
     const double phi_t = barrierObjective(ft_, xt_, st_);
     bool f_type = false;
@@ -512,7 +514,7 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
     // Second-order correction: the full step was rejected while it raised θ.
     if (alpha == alpha_max && finite(theta_t) && theta_t >= theta0) {
       saveStep();
-      for (int r = 0; r < m_; ++r) soc_c_[r] = alpha * residual(r, g_, s_) + residual(r, gt_, st_);
+      for (int r = 0; r < m_; ++r) soc_c_[r] = alpha * c_[r] + ct_[r];
       double theta_soc_old = theta_t, theta_soc = theta_t;
       for (int p = 0; p < kMaxSoc && (p == 0 || theta_soc <= 0.99 * theta_soc_old); ++p) {
         computeStep(soc_c_, false);
@@ -520,14 +522,14 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
         trialPoint(alpha_soc, dx_, ds_);
         if (!evaluatePoint(xt_, ft_, gt_)) return false;
         theta_soc_old = theta_soc;
-        const Feasibility corrected = feasibility(gt_, st_);
+        const Feasibility corrected = feasibility(gt_, st_, ct_);
         theta_soc = corrected.theta;
         const double phi_soc = barrierObjective(ft_, xt_, st_);
         if (accepted(alpha, theta_soc, phi_soc, f_type)) {
           alpha_taken = acceptLineSearchTrial(alpha_soc, phi_soc, corrected, f_type, theta0, phi0);
           return true;
         }
-        for (int r = 0; r < m_; ++r) soc_c_[r] = alpha_soc * soc_c_[r] + residual(r, gt_, st_);
+        for (int r = 0; r < m_; ++r) soc_c_[r] = alpha_soc * soc_c_[r] + ct_[r];
       }
       restoreStep();
     }
@@ -550,15 +552,14 @@ bool InteriorPoint::restore() {
     if (stopwatch_.seconds() > options_.time_limit) return false;
     if (!evaluate([&] { return problem_.jacobianValues(x_.data(), jac_.data()); })) return false;
     if (!factorNewton(true)) return false;
-    for (int r = 0; r < m_; ++r) soc_c_[r] = residual(r, g_, s_);
-    computeStep(soc_c_, true);
+    computeStep(c_, true);
     const double theta0 = feasibility_.theta;
     const double alpha_max = fractionToBoundary(tau_);
     bool moved = false;
     for (double alpha = alpha_max; alpha > 1e-8; alpha *= 0.5) {
       trialPoint(alpha, dx_, ds_);
       if (!evaluatePoint(xt_, ft_, gt_)) return false;
-      const Feasibility trial = feasibility(gt_, st_);
+      const Feasibility trial = feasibility(gt_, st_, ct_);
       const double theta_t = trial.theta;
       if (finite(theta_t) && finite(ft_) && theta_t <= (1.0 - 1e-4 * alpha) * theta0) {
         acceptTrial(alpha, trial);
@@ -601,7 +602,7 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
       if (start->row_multipliers[r] > 0.0 && vu_[r] > 0.0) vu_[r] = std::max(vu_[r], start->row_multipliers[r]);
     }
   }
-  feasibility_ = feasibility(g_, s_);
+  feasibility_ = feasibility(g_, s_, c_);
   const double theta0 = feasibility_.theta;
   theta_max_ = 1e4 * std::max(1.0, theta0);
   theta_min_ = 1e-4 * std::max(1.0, theta0);
@@ -634,7 +635,6 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
     if (!evaluate([&] { return problem_.hessianValues(x_.data(), 1.0, y_.data(), hes_.data()); }))
       return finish(SolverStatus::kError, "stopped at a failed evaluation");
     if (!factorNewton(false)) return finish(SolverStatus::kError, "no regularization gives the Newton matrix its inertia");
-    for (int r = 0; r < m_; ++r) soc_c_[r] = residual(r, g_, s_);
     adaptBarrier(mu_min, error);
 
     double alpha = 0.0;
@@ -646,7 +646,7 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
     if (tiny) {
       trialPoint(1.0, dx_, ds_);
       if (!evaluatePoint(xt_, ft_, gt_)) return finish(SolverStatus::kError, "stopped at a failed evaluation");
-      acceptTrial(1.0, feasibility(gt_, st_));
+      acceptTrial(1.0, feasibility(gt_, st_, ct_));
       alpha = 1.0;
     } else if (!lineSearch(alpha)) {
       if (failure_.failed()) return finish(SolverStatus::kError, "stopped at a failed evaluation");

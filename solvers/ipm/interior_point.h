@@ -65,11 +65,11 @@ class InteriorPoint {
     }
   }
   /// How far (g, s) is from the rows: the 1-norm θ of the residuals and
-  /// the largest of them.
+  /// the largest of them; the residuals go to `c`.
   struct Feasibility {
     double theta = 0.0, worst = 0.0;
   };
-  Feasibility feasibility(const Eigen::VectorXd& g, const Eigen::VectorXd& s) const;
+  Feasibility feasibility(const Eigen::VectorXd& g, const Eigen::VectorXd& s, Eigen::VectorXd& c) const;
   double barrierObjective(double f, const Eigen::VectorXd& x, const Eigen::VectorXd& s) const;
   void multiplyJacobianTransposed(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
   void multiplyJacobian(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
@@ -164,6 +164,7 @@ class InteriorPoint {
   double delta_w_ = 0.0, delta_w_last_ = 0.0;
   // The trial point.
   Eigen::VectorXd xt_, st_, gt_, soc_c_;
+  Eigen::VectorXd c_, ct_;  // the rows' residuals at the iterate and at the trial point
   double ft_ = 0.0;
   // φ of the iterate and the μ it was taken for (negative: not known).
   double phi_ = 0.0, phi_mu_ = -1.0;
