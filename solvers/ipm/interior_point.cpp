@@ -210,6 +210,22 @@ void InteriorPoint::optimalityErrors(double mu0, double mu1, Errors (&e)[2]) con
 }
 
 bool InteriorPoint::factorNewton(bool restoration) {
+  // The diagonal and the row weights for the regularization δ.
+  const auto weighRow = [&](int r, double delta) {
+    switch (kind_[r]) {
+      case RowKind::kEquality: dtrue_[r] = 0.0; break;
+      case RowKind::kInequality: dtrue_[r] = 1.0 / (sigma_s_[r] + delta); break;
+      default: dtrue_[r] = std::numeric_limits<double>::infinity(); break;
+    }
+    weight_[r] = kind_[r] == RowKind::kFree ? 0.0 : 1.0 / (dtrue_[r] + kDualRegularization);
+  };
+  const auto attempt = [&](double delta) {
+    delta_w_ = delta;
+    for (int j = 0; j < n_; ++j) diag_[j] = sigma_x_[j] + delta;
+    for (int r = 0; r < m_; ++r) weighRow(r, delta);
+    return kkt_->factor(hes_.data(), jac_.data(), diag_, weight_);
+  };
+  // Σ and the first attempt's (δ = 0) diagonal and weights in one pass.
   for (int j = 0; j < n_; ++j) {
     double sigma = 0.0;
     if (!fixed_[j]) {
@@ -218,6 +234,7 @@ bool InteriorPoint::factorNewton(bool restoration) {
       if (restoration) sigma += std::sqrt(mu_) * dr_[j] * dr_[j];
     }
     sigma_x_[j] = sigma;
+    diag_[j] = sigma;
   }
   for (int r = 0; r < m_; ++r) {
     double sigma = 0.0;
@@ -226,23 +243,11 @@ bool InteriorPoint::factorNewton(bool restoration) {
       if (finite(gu_[r])) sigma += vu_[r] / (gu_[r] - s_[r]);
     }
     sigma_s_[r] = sigma;
+    weighRow(r, 0.0);
   }
-  const double* hessian = hes_.data();
   if (restoration) std::fill(hes_.begin(), hes_.end(), 0.0);
-  const auto attempt = [&](double delta) {
-    delta_w_ = delta;
-    for (int j = 0; j < n_; ++j) diag_[j] = sigma_x_[j] + delta;
-    for (int r = 0; r < m_; ++r) {
-      switch (kind_[r]) {
-        case RowKind::kEquality: dtrue_[r] = 0.0; break;
-        case RowKind::kInequality: dtrue_[r] = 1.0 / (sigma_s_[r] + delta); break;
-        default: dtrue_[r] = std::numeric_limits<double>::infinity(); break;
-      }
-      weight_[r] = kind_[r] == RowKind::kFree ? 0.0 : 1.0 / (dtrue_[r] + kDualRegularization);
-    }
-    return kkt_->factor(hessian, jac_.data(), diag_, weight_);
-  };
-  if (attempt(0.0)) return true;
+  delta_w_ = 0.0;
+  if (kkt_->factor(hes_.data(), jac_.data(), diag_, weight_)) return true;
   double delta = delta_w_last_ == 0.0 ? 1e-4 : std::max(1e-20, delta_w_last_ / 3.0);
   while (delta < 1e40) {
     if (attempt(delta)) {
