@@ -38,6 +38,11 @@ constexpr int kMaxRestorationIterations = 40;
 
 bool finite(double v) { return std::isfinite(v); }
 
+/// The fraction to the boundary: α ≤ τ gap / −step for a step towards it.
+void limitToBoundary(double tau, double gap, double step, double& alpha) {
+  if (step < 0.0) alpha = std::min(alpha, -tau * gap / step);
+}
+
 }  // namespace
 
 InteriorPoint::InteriorPoint(const Problem& problem, const SolverOptions& options, ProgressPrinter& progress, Stopwatch& stopwatch,
@@ -332,14 +337,14 @@ void InteriorPoint::computeStep(const VectorXd& c, bool restoration, bool refine
     }
   }
   solveReduced(rx_, rc_, dx_, dy_, refine);
-  for (int r = 0; r < m_; ++r)
-    ds_[r] = kind_[r] == RowKind::kInequality ? (dy_[r] - rs_[r]) / (sigma_s_[r] + delta_w_) : 0.0;
-  // The multipliers of variables without bounds and of other rows stay 0.
+  // The slacks and multipliers of variables without bounds and of other
+  // rows stay 0.
   for (const int j : bounded_) {
     if (finite(xl_[j])) dzl_[j] = (mu_ - cross_xl_[j] - zl_[j] * (x_[j] - xl_[j]) - zl_[j] * dx_[j]) / (x_[j] - xl_[j]);
     if (finite(xu_[j])) dzu_[j] = (mu_ - cross_xu_[j] - zu_[j] * (xu_[j] - x_[j]) + zu_[j] * dx_[j]) / (xu_[j] - x_[j]);
   }
   for (const int r : inequalities_) {
+    ds_[r] = (dy_[r] - rs_[r]) / (sigma_s_[r] + delta_w_);
     if (finite(gl_[r])) dvl_[r] = (mu_ - cross_sl_[r] - vl_[r] * (s_[r] - gl_[r]) - vl_[r] * ds_[r]) / (s_[r] - gl_[r]);
     if (finite(gu_[r])) dvu_[r] = (mu_ - cross_su_[r] - vu_[r] * (gu_[r] - s_[r]) + vu_[r] * ds_[r]) / (gu_[r] - s_[r]);
   }
@@ -398,9 +403,7 @@ void InteriorPoint::adaptBarrier(double mu_min, const Errors& error) {
 
 double InteriorPoint::fractionToBoundary(double tau) const {
   double alpha = 1.0;
-  const auto limit = [&](double gap, double step) {
-    if (step < 0.0) alpha = std::min(alpha, -tau * gap / step);
-  };
+  const auto limit = [&](double gap, double step) { limitToBoundary(tau, gap, step, alpha); };
   for (const int j : bounded_) {
     if (finite(xl_[j])) limit(x_[j] - xl_[j], dx_[j]);
     if (finite(xu_[j])) limit(xu_[j] - x_[j], -dx_[j]);
@@ -477,22 +480,33 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
   // The accepted trial's φ serves while μ stays the same.
   const double phi0 = phi_mu_ == mu_ ? phi_ : barrierObjective(f_, x_, s_);
   // ∇φᵀd: the barrier objective's slope along the step.
-  double slope = 0.0;
+  // In the same pass, the fraction to the boundary α_max.
+  double slope = 0.0, alpha_max = 1.0;
   for (int j = 0; j < n_; ++j) {
     if (fixed_[j]) continue;
     double d = grad_[j];
-    if (finite(xl_[j])) d -= mu_ / (x_[j] - xl_[j]);
-    if (finite(xu_[j])) d += mu_ / (xu_[j] - x_[j]);
+    if (finite(xl_[j])) {
+      d -= mu_ / (x_[j] - xl_[j]);
+      limitToBoundary(tau_, x_[j] - xl_[j], dx_[j], alpha_max);
+    }
+    if (finite(xu_[j])) {
+      d += mu_ / (xu_[j] - x_[j]);
+      limitToBoundary(tau_, xu_[j] - x_[j], -dx_[j], alpha_max);
+    }
     slope += d * dx_[j];
   }
-  for (int r = 0; r < m_; ++r) {
-    if (kind_[r] != RowKind::kInequality) continue;
+  for (const int r : inequalities_) {
     double d = 0.0;
-    if (finite(gl_[r])) d -= mu_ / (s_[r] - gl_[r]);
-    if (finite(gu_[r])) d += mu_ / (gu_[r] - s_[r]);
+    if (finite(gl_[r])) {
+      d -= mu_ / (s_[r] - gl_[r]);
+      limitToBoundary(tau_, s_[r] - gl_[r], ds_[r], alpha_max);
+    }
+    if (finite(gu_[r])) {
+      d += mu_ / (gu_[r] - s_[r]);
+      limitToBoundary(tau_, gu_[r] - s_[r], -ds_[r], alpha_max);
+    }
     slope += d * ds_[r];
   }
-  const double alpha_max = fractionToBoundary(tau_);
   double alpha_min = 0.05 * kGammaTheta;
   if (slope < 0.0)
     alpha_min = 0.05 * std::min({kGammaTheta, kGammaPhi * theta0 / -slope,
