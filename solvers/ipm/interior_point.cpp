@@ -127,17 +127,17 @@ InteriorPoint::Feasibility InteriorPoint::feasibility(const VectorXd& g, const V
   return f;
 }
 
-double InteriorPoint::barrierObjective(double f, const VectorXd& x, const VectorXd& s) const {
-  double phi = f;
+double InteriorPoint::logBarrier(const VectorXd& x, const VectorXd& s) const {
+  double sum = 0.0;
   for (const int j : bounded_) {
-    if (finite(xl_[j])) phi -= mu_ * std::log(x[j] - xl_[j]);
-    if (finite(xu_[j])) phi -= mu_ * std::log(xu_[j] - x[j]);
+    if (finite(xl_[j])) sum += std::log(x[j] - xl_[j]);
+    if (finite(xu_[j])) sum += std::log(xu_[j] - x[j]);
   }
   for (const int r : inequalities_) {
-    if (finite(gl_[r])) phi -= mu_ * std::log(s[r] - gl_[r]);
-    if (finite(gu_[r])) phi -= mu_ * std::log(gu_[r] - s[r]);
+    if (finite(gl_[r])) sum += std::log(s[r] - gl_[r]);
+    if (finite(gu_[r])) sum += std::log(gu_[r] - s[r]);
   }
-  return phi;
+  return sum;
 }
 
 void InteriorPoint::multiplyJacobianTransposed(const VectorXd& v, VectorXd& out) const {
@@ -445,7 +445,7 @@ bool InteriorPoint::filterAccepts(double theta, double phi) const {
 
 void InteriorPoint::acceptTrial(double alpha, const Feasibility& trial) {
   const double alpha_z = dualFractionToBoundary(tau_);
-  phi_mu_ = -1.0;  // x moves: its φ is not known yet
+  log_barrier_known_ = false;  // x moves: its barrier is not known yet
   x_.swap(xt_);
   s_.swap(st_);
   g_.swap(gt_);
@@ -467,18 +467,19 @@ void InteriorPoint::acceptTrial(double alpha, const Feasibility& trial) {
   }
 }
 
-double InteriorPoint::acceptLineSearchTrial(double alpha, double phi, const Feasibility& trial, bool f_type,
+double InteriorPoint::acceptLineSearchTrial(double alpha, double log_barrier, const Feasibility& trial, bool f_type,
                                             double theta0, double phi0) {
   if (!f_type) filter_.emplace_back((1.0 - kGammaTheta) * theta0, phi0 - kGammaPhi * theta0);
   acceptTrial(alpha, trial);
-  phi_ = phi, phi_mu_ = mu_;
+  log_barrier_ = log_barrier, log_barrier_known_ = true;
   return alpha;
 }
 
 bool InteriorPoint::lineSearch(double& alpha_taken) {
   const double theta0 = feasibility_.theta;
-  // The accepted trial's φ serves while μ stays the same.
-  const double phi0 = phi_mu_ == mu_ ? phi_ : barrierObjective(f_, x_, s_);
+  // The accepted trial's log barrier serves for any μ.
+  if (!log_barrier_known_) log_barrier_ = logBarrier(x_, s_), log_barrier_known_ = true;
+  const double phi0 = f_ - mu_ * log_barrier_;
   // ∇φᵀd: the barrier objective's slope along the step.
   // In the same pass, the fraction to the boundary α_max.
   double slope = 0.0, alpha_max = 1.0;
@@ -524,10 +525,11 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
     if (!evaluatePoint(xt_, ft_, gt_)) return false;
     const Feasibility trial = feasibility(gt_, st_, ct_);
     const double theta_t = trial.theta;
-    const double phi_t = barrierObjective(ft_, xt_, st_);
+    const double barrier_t = logBarrier(xt_, st_);
+    const double phi_t = ft_ - mu_ * barrier_t;
     bool f_type = false;
     if (accepted(alpha, theta_t, phi_t, f_type)) {
-      alpha_taken = acceptLineSearchTrial(alpha, phi_t, trial, f_type, theta0, phi0);
+      alpha_taken = acceptLineSearchTrial(alpha, barrier_t, trial, f_type, theta0, phi0);
       return true;
     }
     // Second-order correction: the full step was rejected while it raised θ.
@@ -543,9 +545,10 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
         theta_soc_old = theta_soc;
         const Feasibility corrected = feasibility(gt_, st_, ct_);
         theta_soc = corrected.theta;
-        const double phi_soc = barrierObjective(ft_, xt_, st_);
+        const double barrier_soc = logBarrier(xt_, st_);
+        const double phi_soc = ft_ - mu_ * barrier_soc;
         if (accepted(alpha, theta_soc, phi_soc, f_type)) {
-          alpha_taken = acceptLineSearchTrial(alpha_soc, phi_soc, corrected, f_type, theta0, phi0);
+          alpha_taken = acceptLineSearchTrial(alpha_soc, barrier_soc, corrected, f_type, theta0, phi0);
           return true;
         }
         for (int r = 0; r < m_; ++r) soc_c_[r] = alpha_soc * soc_c_[r] + ct_[r];
@@ -563,7 +566,7 @@ bool InteriorPoint::restore() {
   // the original filter accepts a point with θ well reduced.
   clearCross();
   const double theta_start = feasibility_.theta;
-  filter_.emplace_back((1.0 - kGammaTheta) * theta_start, barrierObjective(f_, x_, s_) - kGammaPhi * theta_start);
+  filter_.emplace_back((1.0 - kGammaTheta) * theta_start, f_ - mu_ * logBarrier(x_, s_) - kGammaPhi * theta_start);
   xr_ = x_;
   for (int j = 0; j < n_; ++j) dr_[j] = std::min(1.0, 1.0 / std::max(std::abs(x_[j]), 1e-12));
   y_kept_ = y_;
@@ -590,7 +593,7 @@ bool InteriorPoint::restore() {
     ++iterations_;
     if (!moved) return false;
     const double theta_now = feasibility_.theta;
-    if (theta_now <= 0.9 * theta_start && filterAccepts(theta_now, barrierObjective(f_, x_, s_))) return true;
+    if (theta_now <= 0.9 * theta_start && filterAccepts(theta_now, f_ - mu_ * logBarrier(x_, s_))) return true;
     if (theta_now <= 1e-2 * options_.tolerance) return true;
   }
   return false;

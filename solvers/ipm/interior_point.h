@@ -70,7 +70,9 @@ class InteriorPoint {
     double theta = 0.0, worst = 0.0;
   };
   Feasibility feasibility(const Eigen::VectorXd& g, const Eigen::VectorXd& s, Eigen::VectorXd& c) const;
-  double barrierObjective(double f, const Eigen::VectorXd& x, const Eigen::VectorXd& s) const;
+  /// Σ log of the gaps to the bounds at (x, s): the barrier objective is
+  /// φ = f − μ Σ log.
+  double logBarrier(const Eigen::VectorXd& x, const Eigen::VectorXd& s) const;
   void multiplyJacobianTransposed(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
   void multiplyJacobian(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
   void multiplyHessian(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
@@ -114,9 +116,9 @@ class InteriorPoint {
   void trialPoint(double alpha, const Eigen::VectorXd& dx, const Eigen::VectorXd& ds);
   bool filterAccepts(double theta, double phi) const;
   /// Moves to the trial point the line search accepted, reached by the step
-  /// α with barrier objective φ; a step not of f-type first adds the margin
-  /// of the iterate's (θ₀, φ₀) to the filter. Returns α.
-  double acceptLineSearchTrial(double alpha, double phi, const Feasibility& trial, bool f_type, double theta0,
+  /// α, with its log barrier and feasibility; a step not of f-type first
+  /// adds the margin of the iterate's (θ₀, φ₀) to the filter. Returns α.
+  double acceptLineSearchTrial(double alpha, double log_barrier, const Feasibility& trial, bool f_type, double theta0,
                                double phi0);
   /// Backtracking filter line search; false when the step fell below α_min.
   bool lineSearch(double& alpha_taken);
@@ -166,8 +168,9 @@ class InteriorPoint {
   Eigen::VectorXd xt_, st_, gt_, soc_c_;
   Eigen::VectorXd c_, ct_;  // the rows' residuals at the iterate and at the trial point
   double ft_ = 0.0;
-  // φ of the iterate and the μ it was taken for (negative: not known).
-  double phi_ = 0.0, phi_mu_ = -1.0;
+  // Σ log of the iterate's gaps, kept from the line search that accepted it.
+  double log_barrier_ = 0.0;
+  bool log_barrier_known_ = false;
   // Restoration's reference point and scaling, and the multipliers it keeps.
   Eigen::VectorXd xr_, dr_, y_kept_;
   // The filter: pairs (θ, φ).
