@@ -38,6 +38,11 @@ constexpr int kMaxRestorationIterations = 40;
 
 bool finite(double v) { return std::isfinite(v); }
 
+/// The fraction to the boundary: α ≤ τ gap / −step for a step towards it.
+void limitToBoundary(double tau, double gap, double step, double& alpha) {
+  if (step < 0.0) alpha = std::min(alpha, -tau * gap / step);
+}
+
 }  // namespace
 
 InteriorPoint::InteriorPoint(const Problem& problem, const SolverOptions& options, ProgressPrinter& progress, Stopwatch& stopwatch,
@@ -74,7 +79,7 @@ InteriorPoint::InteriorPoint(const Problem& problem, const SolverOptions& option
   sizeN({&x_, &zl_, &zu_, &grad_, &dx_, &dzl_, &dzu_, &rx_, &sigma_x_, &diag_, &cond_, &xt_, &res_x_,
          &corr_x_, &jty_, &xr_, &dr_, &cross_xl_, &cross_xu_});
   sizeM({&y_kept_, &s_, &y_, &vl_, &vu_, &g_, &ds_, &dy_, &dvl_, &dvu_, &rs_, &rc_, &sigma_s_, &weight_, &st_, &gt_,
-         &res_c_, &corr_y_, &corr_c_, &dtrue_, &soc_c_, &jdx_, &cross_sl_, &cross_su_});
+         &res_c_, &corr_y_, &corr_c_, &dtrue_, &soc_c_, &c_, &ct_, &jdx_, &cross_sl_, &cross_su_});
   for (int k = 0; k < 7; ++k) saved_[k].setZero(k < 3 ? n_ : m_);
   jac_.assign(static_cast<std::size_t>(problem.jacobianPattern().nonZeros()), 0.0);
   hes_.assign(static_cast<std::size_t>(problem.hessianPattern().nonZeros()), 0.0);
@@ -111,29 +116,28 @@ void InteriorPoint::initialize(const StartPoint* start) {
   if (start) y_ = start->row_multipliers;
 }
 
-double InteriorPoint::theta(const VectorXd& g, const VectorXd& s) const {
+InteriorPoint::Feasibility InteriorPoint::feasibility(const VectorXd& g, const VectorXd& s, VectorXd& c) const {
+  Feasibility f;
+  for (int r = 0; r < m_; ++r) {
+    c[r] = residual(r, g, s);
+    const double v = std::abs(c[r]);
+    f.theta += v;
+    f.worst = std::max(f.worst, v);
+  }
+  return f;
+}
+
+double InteriorPoint::logBarrier(const VectorXd& x, const VectorXd& s) const {
   double sum = 0.0;
-  for (int r = 0; r < m_; ++r) sum += std::abs(residual(r, g, s));
-  return sum;
-}
-
-double InteriorPoint::maxResidual(const VectorXd& g, const VectorXd& s) const {
-  double worst = 0.0;
-  for (int r = 0; r < m_; ++r) worst = std::max(worst, std::abs(residual(r, g, s)));
-  return worst;
-}
-
-double InteriorPoint::barrierObjective(double f, const VectorXd& x, const VectorXd& s) const {
-  double phi = f;
   for (const int j : bounded_) {
-    if (finite(xl_[j])) phi -= mu_ * std::log(x[j] - xl_[j]);
-    if (finite(xu_[j])) phi -= mu_ * std::log(xu_[j] - x[j]);
+    if (finite(xl_[j])) sum += std::log(x[j] - xl_[j]);
+    if (finite(xu_[j])) sum += std::log(xu_[j] - x[j]);
   }
   for (const int r : inequalities_) {
-    if (finite(gl_[r])) phi -= mu_ * std::log(s[r] - gl_[r]);
-    if (finite(gu_[r])) phi -= mu_ * std::log(gu_[r] - s[r]);
+    if (finite(gl_[r])) sum += std::log(s[r] - gl_[r]);
+    if (finite(gu_[r])) sum += std::log(gu_[r] - s[r]);
   }
-  return phi;
+  return sum;
 }
 
 void InteriorPoint::multiplyJacobianTransposed(const VectorXd& v, VectorXd& out) const {
@@ -173,9 +177,13 @@ void InteriorPoint::optimalityErrors(double mu0, double mu1, Errors (&e)[2]) con
   double dual = 0.0, c0 = 0.0, c1 = 0.0;
   double multipliers = 0.0;
   int count = 0;
+  double products = 0.0;
+  int bounds = 0;
   const auto complement = [&](double product) {
     c0 = std::max(c0, std::abs(product - mu0));
     c1 = std::max(c1, std::abs(product - mu1));
+    products += product;
+    ++bounds;
   };
   for (int j = 0; j < n_; ++j) {
     if (fixed_[j]) continue;
@@ -194,7 +202,7 @@ void InteriorPoint::optimalityErrors(double mu0, double mu1, Errors (&e)[2]) con
     if (finite(gu_[r])) complement((gu_[r] - s_[r]) * vu_[r]);
     multipliers += vl_[r] + vu_[r];
   }
-  const double primal = maxResidual(g_, s_);
+  const double primal = feasibility_.worst;
   const double sd = std::max(kScaleMax, multipliers / std::max(1, count)) / kScaleMax;
   const double complementarity[2] = {c0, c1};
   for (int k = 0; k < 2; ++k) {
@@ -202,10 +210,27 @@ void InteriorPoint::optimalityErrors(double mu0, double mu1, Errors (&e)[2]) con
     e[k].primal = primal;
     e[k].complementarity = complementarity[k];
     e[k].scaled = std::max({dual / sd, primal, complementarity[k] / sd});
+    e[k].mean_product = bounds > 0 ? products / bounds : 0.0;
   }
 }
 
 bool InteriorPoint::factorNewton(bool restoration) {
+  // The diagonal and the row weights for the regularization δ.
+  const auto weighRow = [&](int r, double delta) {
+    switch (kind_[r]) {
+      case RowKind::kEquality: dtrue_[r] = 0.0; break;
+      case RowKind::kInequality: dtrue_[r] = 1.0 / (sigma_s_[r] + delta); break;
+      default: dtrue_[r] = std::numeric_limits<double>::infinity(); break;
+    }
+    weight_[r] = kind_[r] == RowKind::kFree ? 0.0 : 1.0 / (dtrue_[r] + kDualRegularization);
+  };
+  const auto attempt = [&](double delta) {
+    delta_w_ = delta;
+    for (int j = 0; j < n_; ++j) diag_[j] = sigma_x_[j] + delta;
+    for (int r = 0; r < m_; ++r) weighRow(r, delta);
+    return kkt_->factor(hes_.data(), jac_.data(), diag_, weight_);
+  };
+  // Σ and the first attempt's (δ = 0) diagonal and weights in one pass.
   for (int j = 0; j < n_; ++j) {
     double sigma = 0.0;
     if (!fixed_[j]) {
@@ -214,6 +239,7 @@ bool InteriorPoint::factorNewton(bool restoration) {
       if (restoration) sigma += std::sqrt(mu_) * dr_[j] * dr_[j];
     }
     sigma_x_[j] = sigma;
+    diag_[j] = sigma;
   }
   for (int r = 0; r < m_; ++r) {
     double sigma = 0.0;
@@ -222,23 +248,11 @@ bool InteriorPoint::factorNewton(bool restoration) {
       if (finite(gu_[r])) sigma += vu_[r] / (gu_[r] - s_[r]);
     }
     sigma_s_[r] = sigma;
+    weighRow(r, 0.0);
   }
-  const double* hessian = hes_.data();
   if (restoration) std::fill(hes_.begin(), hes_.end(), 0.0);
-  const auto attempt = [&](double delta) {
-    delta_w_ = delta;
-    for (int j = 0; j < n_; ++j) diag_[j] = sigma_x_[j] + delta;
-    for (int r = 0; r < m_; ++r) {
-      switch (kind_[r]) {
-        case RowKind::kEquality: dtrue_[r] = 0.0; break;
-        case RowKind::kInequality: dtrue_[r] = 1.0 / (sigma_s_[r] + delta); break;
-        default: dtrue_[r] = std::numeric_limits<double>::infinity(); break;
-      }
-      weight_[r] = kind_[r] == RowKind::kFree ? 0.0 : 1.0 / (dtrue_[r] + kDualRegularization);
-    }
-    return kkt_->factor(hessian, jac_.data(), diag_, weight_);
-  };
-  if (attempt(0.0)) return true;
+  delta_w_ = 0.0;
+  if (kkt_->factor(hes_.data(), jac_.data(), diag_, weight_)) return true;
   double delta = delta_w_last_ == 0.0 ? 1e-4 : std::max(1e-20, delta_w_last_ / 3.0);
   while (delta < 1e40) {
     if (attempt(delta)) {
@@ -323,14 +337,14 @@ void InteriorPoint::computeStep(const VectorXd& c, bool restoration, bool refine
     }
   }
   solveReduced(rx_, rc_, dx_, dy_, refine);
-  for (int r = 0; r < m_; ++r)
-    ds_[r] = kind_[r] == RowKind::kInequality ? (dy_[r] - rs_[r]) / (sigma_s_[r] + delta_w_) : 0.0;
-  // The multipliers of variables without bounds and of other rows stay 0.
+  // The slacks and multipliers of variables without bounds and of other
+  // rows stay 0.
   for (const int j : bounded_) {
     if (finite(xl_[j])) dzl_[j] = (mu_ - cross_xl_[j] - zl_[j] * (x_[j] - xl_[j]) - zl_[j] * dx_[j]) / (x_[j] - xl_[j]);
     if (finite(xu_[j])) dzu_[j] = (mu_ - cross_xu_[j] - zu_[j] * (xu_[j] - x_[j]) + zu_[j] * dx_[j]) / (xu_[j] - x_[j]);
   }
   for (const int r : inequalities_) {
+    ds_[r] = (dy_[r] - rs_[r]) / (sigma_s_[r] + delta_w_);
     if (finite(gl_[r])) dvl_[r] = (mu_ - cross_sl_[r] - vl_[r] * (s_[r] - gl_[r]) - vl_[r] * ds_[r]) / (s_[r] - gl_[r]);
     if (finite(gu_[r])) dvu_[r] = (mu_ - cross_su_[r] - vu_[r] * (gu_[r] - s_[r]) + vu_[r] * ds_[r]) / (gu_[r] - s_[r]);
   }
@@ -354,18 +368,18 @@ double InteriorPoint::meanComplementarity(double alpha_p, double alpha_d) const 
   return count > 0 ? sum / count : 0.0;
 }
 
-void InteriorPoint::adaptBarrier(double mu_min, double primal) {
+void InteriorPoint::adaptBarrier(double mu_min, const Errors& error) {
   clearCross();
-  const double mean = meanComplementarity(0.0, 0.0);
-  if (primal > kPredictorFeasibility * mean) {
-    computeStep(soc_c_, false);
+  const double mean = error.mean_product;
+  if (error.primal > kPredictorFeasibility * mean) {
+    computeStep(c_, false);
     return;
   }
   const double mu = mu_;
   mu_ = 0.0;
   // The affine-scaling predictor. It only sets σ and the corrector's
   // second-order terms, so the regularized solve is accurate enough.
-  computeStep(soc_c_, false, /*refine=*/false);
+  computeStep(c_, false, /*refine=*/false);
   mu_ = mu;
   const double mean_affine = meanComplementarity(fractionToBoundary(1.0), dualFractionToBoundary(1.0));
   const double sigma = mean > 0.0 ? std::pow(std::max(0.0, mean_affine) / mean, 3) : 1.0;
@@ -384,14 +398,12 @@ void InteriorPoint::adaptBarrier(double mu_min, double primal) {
     cross_sl_[r] = ds_[r] * dvl_[r];
     cross_su_[r] = -ds_[r] * dvu_[r];
   }
-  computeStep(soc_c_, false);
+  computeStep(c_, false);
 }
 
 double InteriorPoint::fractionToBoundary(double tau) const {
   double alpha = 1.0;
-  const auto limit = [&](double gap, double step) {
-    if (step < 0.0) alpha = std::min(alpha, -tau * gap / step);
-  };
+  const auto limit = [&](double gap, double step) { limitToBoundary(tau, gap, step, alpha); };
   for (const int j : bounded_) {
     if (finite(xl_[j])) limit(x_[j] - xl_[j], dx_[j]);
     if (finite(xu_[j])) limit(xu_[j] - x_[j], -dx_[j]);
@@ -431,13 +443,15 @@ bool InteriorPoint::filterAccepts(double theta, double phi) const {
   return true;
 }
 
-void InteriorPoint::acceptTrial(double alpha) {
+void InteriorPoint::acceptTrial(double alpha, const Feasibility& trial) {
   const double alpha_z = dualFractionToBoundary(tau_);
-  phi_mu_ = -1.0;  // x moves: its φ is not known yet
+  log_barrier_known_ = false;  // x moves: its barrier is not known yet
   x_.swap(xt_);
   s_.swap(st_);
   g_.swap(gt_);
+  c_.swap(ct_);
   f_ = ft_;
+  feasibility_ = trial;
   y_ += alpha * dy_;
   // Each bound multiplier moves by α_z and stays within κ_Σ of μ / slack.
   const auto move = [&](double& z, double dz, double gap) {
@@ -453,34 +467,47 @@ void InteriorPoint::acceptTrial(double alpha) {
   }
 }
 
-double InteriorPoint::acceptLineSearchTrial(double alpha, double phi, bool f_type, double theta0, double phi0) {
+double InteriorPoint::acceptLineSearchTrial(double alpha, double log_barrier, const Feasibility& trial, bool f_type,
+                                            double theta0, double phi0) {
   if (!f_type) filter_.emplace_back((1.0 - kGammaTheta) * theta0, phi0 - kGammaPhi * theta0);
-  acceptTrial(alpha);
-  phi_ = phi, phi_mu_ = mu_;
+  acceptTrial(alpha, trial);
+  log_barrier_ = log_barrier, log_barrier_known_ = true;
   return alpha;
 }
 
 bool InteriorPoint::lineSearch(double& alpha_taken) {
-  const double theta0 = theta(g_, s_);
-  // The accepted trial's φ serves while μ stays the same.
-  const double phi0 = phi_mu_ == mu_ ? phi_ : barrierObjective(f_, x_, s_);
+  const double theta0 = feasibility_.theta;
+  // The accepted trial's log barrier serves for any μ.
+  if (!log_barrier_known_) log_barrier_ = logBarrier(x_, s_), log_barrier_known_ = true;
+  const double phi0 = f_ - mu_ * log_barrier_;
   // ∇φᵀd: the barrier objective's slope along the step.
-  double slope = 0.0;
+  // In the same pass, the fraction to the boundary α_max.
+  double slope = 0.0, alpha_max = 1.0;
   for (int j = 0; j < n_; ++j) {
     if (fixed_[j]) continue;
     double d = grad_[j];
-    if (finite(xl_[j])) d -= mu_ / (x_[j] - xl_[j]);
-    if (finite(xu_[j])) d += mu_ / (xu_[j] - x_[j]);
+    if (finite(xl_[j])) {
+      d -= mu_ / (x_[j] - xl_[j]);
+      limitToBoundary(tau_, x_[j] - xl_[j], dx_[j], alpha_max);
+    }
+    if (finite(xu_[j])) {
+      d += mu_ / (xu_[j] - x_[j]);
+      limitToBoundary(tau_, xu_[j] - x_[j], -dx_[j], alpha_max);
+    }
     slope += d * dx_[j];
   }
-  for (int r = 0; r < m_; ++r) {
-    if (kind_[r] != RowKind::kInequality) continue;
+  for (const int r : inequalities_) {
     double d = 0.0;
-    if (finite(gl_[r])) d -= mu_ / (s_[r] - gl_[r]);
-    if (finite(gu_[r])) d += mu_ / (gu_[r] - s_[r]);
+    if (finite(gl_[r])) {
+      d -= mu_ / (s_[r] - gl_[r]);
+      limitToBoundary(tau_, s_[r] - gl_[r], ds_[r], alpha_max);
+    }
+    if (finite(gu_[r])) {
+      d += mu_ / (gu_[r] - s_[r]);
+      limitToBoundary(tau_, gu_[r] - s_[r], -ds_[r], alpha_max);
+    }
     slope += d * ds_[r];
   }
-  const double alpha_max = fractionToBoundary(tau_);
   double alpha_min = 0.05 * kGammaTheta;
   if (slope < 0.0)
     alpha_min = 0.05 * std::min({kGammaTheta, kGammaPhi * theta0 / -slope,
@@ -496,17 +523,19 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
   for (double alpha = alpha_max; alpha >= alpha_min; alpha *= 0.5) {
     trialPoint(alpha, dx_, ds_);
     if (!evaluatePoint(xt_, ft_, gt_)) return false;
-    const double theta_t = theta(gt_, st_);
-    const double phi_t = barrierObjective(ft_, xt_, st_);
+    const Feasibility trial = feasibility(gt_, st_, ct_);
+    const double theta_t = trial.theta;
+    const double barrier_t = logBarrier(xt_, st_);
+    const double phi_t = ft_ - mu_ * barrier_t;
     bool f_type = false;
     if (accepted(alpha, theta_t, phi_t, f_type)) {
-      alpha_taken = acceptLineSearchTrial(alpha, phi_t, f_type, theta0, phi0);
+      alpha_taken = acceptLineSearchTrial(alpha, barrier_t, trial, f_type, theta0, phi0);
       return true;
     }
     // Second-order correction: the full step was rejected while it raised θ.
     if (alpha == alpha_max && finite(theta_t) && theta_t >= theta0) {
       saveStep();
-      for (int r = 0; r < m_; ++r) soc_c_[r] = alpha * residual(r, g_, s_) + residual(r, gt_, st_);
+      for (int r = 0; r < m_; ++r) soc_c_[r] = alpha * c_[r] + ct_[r];
       double theta_soc_old = theta_t, theta_soc = theta_t;
       for (int p = 0; p < kMaxSoc && (p == 0 || theta_soc <= 0.99 * theta_soc_old); ++p) {
         computeStep(soc_c_, false);
@@ -514,13 +543,15 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
         trialPoint(alpha_soc, dx_, ds_);
         if (!evaluatePoint(xt_, ft_, gt_)) return false;
         theta_soc_old = theta_soc;
-        theta_soc = theta(gt_, st_);
-        const double phi_soc = barrierObjective(ft_, xt_, st_);
+        const Feasibility corrected = feasibility(gt_, st_, ct_);
+        theta_soc = corrected.theta;
+        const double barrier_soc = logBarrier(xt_, st_);
+        const double phi_soc = ft_ - mu_ * barrier_soc;
         if (accepted(alpha, theta_soc, phi_soc, f_type)) {
-          alpha_taken = acceptLineSearchTrial(alpha_soc, phi_soc, f_type, theta0, phi0);
+          alpha_taken = acceptLineSearchTrial(alpha_soc, barrier_soc, corrected, f_type, theta0, phi0);
           return true;
         }
-        for (int r = 0; r < m_; ++r) soc_c_[r] = alpha_soc * soc_c_[r] + residual(r, gt_, st_);
+        for (int r = 0; r < m_; ++r) soc_c_[r] = alpha_soc * soc_c_[r] + ct_[r];
       }
       restoreStep();
     }
@@ -534,8 +565,8 @@ bool InteriorPoint::restore() {
   // the bounds and stay near the point where the line search failed, until
   // the original filter accepts a point with θ well reduced.
   clearCross();
-  const double theta_start = theta(g_, s_);
-  filter_.emplace_back((1.0 - kGammaTheta) * theta_start, barrierObjective(f_, x_, s_) - kGammaPhi * theta_start);
+  const double theta_start = feasibility_.theta;
+  filter_.emplace_back((1.0 - kGammaTheta) * theta_start, f_ - mu_ * logBarrier(x_, s_) - kGammaPhi * theta_start);
   xr_ = x_;
   for (int j = 0; j < n_; ++j) dr_[j] = std::min(1.0, 1.0 / std::max(std::abs(x_[j]), 1e-12));
   y_kept_ = y_;
@@ -543,17 +574,17 @@ bool InteriorPoint::restore() {
     if (stopwatch_.seconds() > options_.time_limit) return false;
     if (!evaluate([&] { return problem_.jacobianValues(x_.data(), jac_.data()); })) return false;
     if (!factorNewton(true)) return false;
-    for (int r = 0; r < m_; ++r) soc_c_[r] = residual(r, g_, s_);
-    computeStep(soc_c_, true);
-    const double theta0 = theta(g_, s_);
+    computeStep(c_, true);
+    const double theta0 = feasibility_.theta;
     const double alpha_max = fractionToBoundary(tau_);
     bool moved = false;
     for (double alpha = alpha_max; alpha > 1e-8; alpha *= 0.5) {
       trialPoint(alpha, dx_, ds_);
       if (!evaluatePoint(xt_, ft_, gt_)) return false;
-      const double theta_t = theta(gt_, st_);
+      const Feasibility trial = feasibility(gt_, st_, ct_);
+      const double theta_t = trial.theta;
       if (finite(theta_t) && finite(ft_) && theta_t <= (1.0 - 1e-4 * alpha) * theta0) {
-        acceptTrial(alpha);
+        acceptTrial(alpha, trial);
         y_ = y_kept_;
         moved = true;
         break;
@@ -561,8 +592,8 @@ bool InteriorPoint::restore() {
     }
     ++iterations_;
     if (!moved) return false;
-    const double theta_now = theta(g_, s_);
-    if (theta_now <= 0.9 * theta_start && filterAccepts(theta_now, barrierObjective(f_, x_, s_))) return true;
+    const double theta_now = feasibility_.theta;
+    if (theta_now <= 0.9 * theta_start && filterAccepts(theta_now, f_ - mu_ * logBarrier(x_, s_))) return true;
     if (theta_now <= 1e-2 * options_.tolerance) return true;
   }
   return false;
@@ -593,7 +624,8 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
       if (start->row_multipliers[r] > 0.0 && vu_[r] > 0.0) vu_[r] = std::max(vu_[r], start->row_multipliers[r]);
     }
   }
-  const double theta0 = theta(g_, s_);
+  feasibility_ = feasibility(g_, s_, c_);
+  const double theta0 = feasibility_.theta;
   theta_max_ = 1e4 * std::max(1.0, theta0);
   theta_min_ = 1e-4 * std::max(1.0, theta0);
   const double mu_min = options_.tolerance / 10.0;
@@ -625,8 +657,7 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
     if (!evaluate([&] { return problem_.hessianValues(x_.data(), 1.0, y_.data(), hes_.data()); }))
       return finish(SolverStatus::kError, "stopped at a failed evaluation");
     if (!factorNewton(false)) return finish(SolverStatus::kError, "no regularization gives the Newton matrix its inertia");
-    for (int r = 0; r < m_; ++r) soc_c_[r] = residual(r, g_, s_);
-    adaptBarrier(mu_min, error.primal);
+    adaptBarrier(mu_min, error);
 
     double alpha = 0.0;
     const bool tiny = [&] {
@@ -637,7 +668,7 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
     if (tiny) {
       trialPoint(1.0, dx_, ds_);
       if (!evaluatePoint(xt_, ft_, gt_)) return finish(SolverStatus::kError, "stopped at a failed evaluation");
-      acceptTrial(1.0);
+      acceptTrial(1.0, feasibility(gt_, st_, ct_));
       alpha = 1.0;
     } else if (!lineSearch(alpha)) {
       if (failure_.failed()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
@@ -645,7 +676,7 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
         if (failure_.failed()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
         if (stopwatch_.seconds() > options_.time_limit)
           return finish(SolverStatus::kTimeLimit, "stopped at the wall-time limit");
-        const bool infeasible = maxResidual(g_, s_) > options_.tolerance;
+        const bool infeasible = feasibility_.worst > options_.tolerance;
         return finish(infeasible ? SolverStatus::kInfeasible : SolverStatus::kError,
                       infeasible ? "converged to a point of local infeasibility" : "restoration failed");
       }

@@ -64,15 +64,22 @@ class InteriorPoint {
       default: return 0.0;
     }
   }
-  double theta(const Eigen::VectorXd& g, const Eigen::VectorXd& s) const;
-  double maxResidual(const Eigen::VectorXd& g, const Eigen::VectorXd& s) const;
-  double barrierObjective(double f, const Eigen::VectorXd& x, const Eigen::VectorXd& s) const;
+  /// How far (g, s) is from the rows: the 1-norm θ of the residuals and
+  /// the largest of them; the residuals go to `c`.
+  struct Feasibility {
+    double theta = 0.0, worst = 0.0;
+  };
+  Feasibility feasibility(const Eigen::VectorXd& g, const Eigen::VectorXd& s, Eigen::VectorXd& c) const;
+  /// Σ log of the gaps to the bounds at (x, s): the barrier objective is
+  /// φ = f − μ Σ log.
+  double logBarrier(const Eigen::VectorXd& x, const Eigen::VectorXd& s) const;
   void multiplyJacobianTransposed(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
   void multiplyJacobian(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
   void multiplyHessian(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
 
   struct Errors {
     double dual = 0.0, primal = 0.0, complementarity = 0.0, scaled = 0.0;
+    double mean_product = 0.0;  ///< the mean complementarity product, μ̄
   };
   Errors optimalityError(double mu) const;
   /// The errors for the barriers μ₀ and μ₁ in one pass over the iterate.
@@ -97,9 +104,9 @@ class InteriorPoint {
   /// current factorization gives σ = (μ̄_aff / μ̄)³ and μ ← max(μ_min,
   /// min(μ, σ μ̄)); the step is then recomputed for the new μ with the
   /// predictor's second-order terms taken off the complementarity. Far
-  /// from feasible (largest violation `primal` above κ μ̄) it leaves μ and
-  /// computes the plain step.
-  void adaptBarrier(double mu_min, double primal);
+  /// from feasible (largest violation above κ μ̄) it leaves μ and computes
+  /// the plain step. `error`: the iterate's errors.
+  void adaptBarrier(double mu_min, const Errors& error);
   void clearCross() {
     for (const int j : bounded_) cross_xl_[j] = cross_xu_[j] = 0.0;
     for (const int r : inequalities_) cross_sl_[r] = cross_su_[r] = 0.0;
@@ -109,14 +116,16 @@ class InteriorPoint {
   void trialPoint(double alpha, const Eigen::VectorXd& dx, const Eigen::VectorXd& ds);
   bool filterAccepts(double theta, double phi) const;
   /// Moves to the trial point the line search accepted, reached by the step
-  /// α with barrier objective φ; a step not of f-type first adds the margin
-  /// of the iterate's (θ₀, φ₀) to the filter. Returns α.
-  double acceptLineSearchTrial(double alpha, double phi, bool f_type, double theta0, double phi0);
+  /// α, with its log barrier and feasibility; a step not of f-type first
+  /// adds the margin of the iterate's (θ₀, φ₀) to the filter. Returns α.
+  double acceptLineSearchTrial(double alpha, double log_barrier, const Feasibility& trial, bool f_type, double theta0,
+                               double phi0);
   /// Backtracking filter line search; false when the step fell below α_min.
   bool lineSearch(double& alpha_taken);
   /// Feasibility restoration; false when it could not reduce θ.
   bool restore();
-  void acceptTrial(double alpha);
+  /// Moves to the trial point by the step α, `trial` its feasibility.
+  void acceptTrial(double alpha, const Feasibility& trial);
   void saveStep() {
     saved_[0] = dx_, saved_[1] = dzl_, saved_[2] = dzu_;
     saved_[3] = ds_, saved_[4] = dy_, saved_[5] = dvl_, saved_[6] = dvu_;
@@ -143,6 +152,7 @@ class InteriorPoint {
   // The iterate.
   Eigen::VectorXd x_, s_, y_, zl_, zu_, vl_, vu_;
   double f_ = 0.0, mu_ = 1e-2, tau_ = 0.99;  // set by initialize()
+  Feasibility feasibility_;                  // of the iterate, kept as it moves
   Eigen::VectorXd grad_, g_;
   std::vector<double> jac_, hes_;
   // The step and the Newton system.
@@ -156,9 +166,11 @@ class InteriorPoint {
   double delta_w_ = 0.0, delta_w_last_ = 0.0;
   // The trial point.
   Eigen::VectorXd xt_, st_, gt_, soc_c_;
+  Eigen::VectorXd c_, ct_;  // the rows' residuals at the iterate and at the trial point
   double ft_ = 0.0;
-  // φ of the iterate and the μ it was taken for (negative: not known).
-  double phi_ = 0.0, phi_mu_ = -1.0;
+  // Σ log of the iterate's gaps, kept from the line search that accepted it.
+  double log_barrier_ = 0.0;
+  bool log_barrier_known_ = false;
   // Restoration's reference point and scaling, and the multipliers it keeps.
   Eigen::VectorXd xr_, dr_, y_kept_;
   // The filter: pairs (θ, φ).
