@@ -6,7 +6,9 @@
 /// spent in kleg's own function evaluations, and seconds per knot (about
 /// constant if the solve grows linearly with the number of knots), then per
 /// solver the exponent p of a least-squares fit solve ∝ knots^p over the grid.
-/// The solvers take turns on every repeat, so a change of load hits both.
+/// The grids and the solvers take turns on every repeat, so a change of load
+/// hits all of them alike; with several grids each timed solve follows an
+/// untimed one of the same problem, so that it is a repeated solve.
 /// Beside the wall-clock solve it prints the process CPU time of the solve:
 /// on a machine shared with other work the wall clock also counts the time
 /// the bench waits for a core, the CPU time does not, so the exponent is
@@ -99,46 +101,62 @@ int main(int argc, char** argv) {
               listed.c_str(), repeats);
   std::printf("%8s %6s %8s %9s %10s %6s %10s %10s %10s %9s %12s %10s\n", "dt", "knots", "vars", "cons", "solver", "iter",
               "solve[s]", "cpu[s]", "iter[ms]", "eval[%]", "s/knot[us]", "status");
-  std::vector<double> knot_counts;
-  std::vector<std::vector<double>> solve_medians(solvers.size()), cpu_medians(solvers.size()),
-      per_iteration_medians(solvers.size());
+  // Every grid is assembled first; then the grids and the solvers take
+  // turns on every repeat, so that a change of load hits all of them alike.
+  struct Grid {
+    std::string dt;
+    kleg::PlanningProblem pp;
+    kleg::SolverOptions options;
+    std::vector<std::vector<double>> seconds, cpu, iterations, shares;
+    std::vector<std::string> status;
+  };
+  std::vector<Grid> grids;
   for (const std::string& dt : steps) {
     try {
       std::vector<std::string> sets = overrides;
       sets.push_back("gait.dt=" + dt);
       auto scenario = std::make_shared<kleg::Scenario>(kleg::loadScenarioFile(scenario_path, sets));
-      const kleg::PlanningProblem pp = kleg::assemble(scenario);
-      kleg::SolverOptions options = scenario->solver;
-      options.verbose = false;
-      std::vector<std::vector<double>> seconds(solvers.size()), cpu(solvers.size()), iterations(solvers.size()),
-          shares(solvers.size());
-      std::vector<std::string> status(solvers.size());
-      for (int r = 0; r < repeats; ++r)
-        for (std::size_t k = 0; k < solvers.size(); ++k) {
-          const double cpu_start = processSeconds();
-          const kleg::SolverResult result = solvers[k]->solve(pp.problem, options);
-          cpu[k].push_back(processSeconds() - cpu_start);
-          seconds[k].push_back(result.seconds);
-          iterations[k].push_back(result.iterations);
-          shares[k].push_back(100.0 * result.evaluation_seconds / std::max(result.seconds, 1e-12));
-          status[k] = kleg::statusName(result.status);
-        }
-      const int knots = pp.layout.knot_count;
-      knot_counts.push_back(knots);
-      for (std::size_t k = 0; k < solvers.size(); ++k) {
-        const double solve = median(seconds[k]), cpu_solve = median(cpu[k]), iters = median(iterations[k]);
-        solve_medians[k].push_back(solve);
-        cpu_medians[k].push_back(cpu_solve);
-        per_iteration_medians[k].push_back(cpu_solve / std::max(iters, 1.0));
-        std::printf("%8s %6d %8d %9d %10s %6.0f %10.4f %10.4f %10.3f %9.1f %12.1f %10s\n", dt.c_str(), knots,
-                    pp.problem.variableCount(), pp.problem.constraintCount(), solver_names[k].c_str(), iters, solve,
-                    cpu_solve, 1e3 * solve / std::max(iters, 1.0), median(shares[k]), 1e6 * solve / knots,
-                    status[k].c_str());
-      }
-      std::fflush(stdout);
+      Grid grid{dt, kleg::assemble(scenario), scenario->solver, {}, {}, {}, {}, {}};
+      grid.options.verbose = false;
+      for (auto* samples : {&grid.seconds, &grid.cpu, &grid.iterations, &grid.shares}) samples->resize(solvers.size());
+      grid.status.resize(solvers.size());
+      grids.push_back(std::move(grid));
     } catch (const std::exception& e) {
       std::fprintf(stderr, "dt %s: %s\n", dt.c_str(), e.what());
       return 2;
+    }
+  }
+  for (int r = 0; r < repeats; ++r)
+    for (Grid& grid : grids)
+      for (std::size_t k = 0; k < solvers.size(); ++k) {
+        // With several grids an untimed solve comes first, so that the timed
+        // one is a repeated solve of its grid (what a solver keeps from one
+        // solve for the next is kept for the last problem only).
+        if (grids.size() > 1) solvers[k]->solve(grid.pp.problem, grid.options);
+        const double cpu_start = processSeconds();
+        const kleg::SolverResult result = solvers[k]->solve(grid.pp.problem, grid.options);
+        grid.cpu[k].push_back(processSeconds() - cpu_start);
+        grid.seconds[k].push_back(result.seconds);
+        grid.iterations[k].push_back(result.iterations);
+        grid.shares[k].push_back(100.0 * result.evaluation_seconds / std::max(result.seconds, 1e-12));
+        grid.status[k] = kleg::statusName(result.status);
+      }
+
+  std::vector<double> knot_counts;
+  std::vector<std::vector<double>> solve_medians(solvers.size()), cpu_medians(solvers.size()),
+      per_iteration_medians(solvers.size());
+  for (const Grid& grid : grids) {
+    const int knots = grid.pp.layout.knot_count;
+    knot_counts.push_back(knots);
+    for (std::size_t k = 0; k < solvers.size(); ++k) {
+      const double solve = median(grid.seconds[k]), cpu_solve = median(grid.cpu[k]), iters = median(grid.iterations[k]);
+      solve_medians[k].push_back(solve);
+      cpu_medians[k].push_back(cpu_solve);
+      per_iteration_medians[k].push_back(cpu_solve / std::max(iters, 1.0));
+      std::printf("%8s %6d %8d %9d %10s %6.0f %10.4f %10.4f %10.3f %9.1f %12.1f %10s\n", grid.dt.c_str(), knots,
+                  grid.pp.problem.variableCount(), grid.pp.problem.constraintCount(), solver_names[k].c_str(), iters,
+                  solve, cpu_solve, 1e3 * solve / std::max(iters, 1.0), median(grid.shares[k]), 1e6 * solve / knots,
+                  grid.status[k].c_str());
     }
   }
   if (knot_counts.size() >= 2 && knot_counts.front() != knot_counts.back())
