@@ -70,19 +70,21 @@ InteriorPoint::InteriorPoint(const Problem& problem, const SolverOptions& option
   for (int r = 0; r < m_; ++r)
     if (kind_[r] == RowKind::kInequality) inequalities_.push_back(r);
   kkt_ = borrowStagedKkt(problem, fixed_);
-  const auto sizeN = [&](std::initializer_list<VectorXd*> v) {
-    for (VectorXd* p : v) p->setZero(n_);
+  // Sized, not zeroed: each is written whole before it is read, except the
+  // parts of a step and of Mehrotra's terms that only bounds have, which
+  // stay 0 elsewhere.
+  const auto size = [](int count, std::initializer_list<VectorXd*> v) {
+    for (VectorXd* p : v) p->resize(count);
   };
-  const auto sizeM = [&](std::initializer_list<VectorXd*> v) {
-    for (VectorXd* p : v) p->setZero(m_);
-  };
-  sizeN({&x_, &zl_, &zu_, &grad_, &dx_, &dzl_, &dzu_, &rx_, &sigma_x_, &diag_, &cond_, &xt_, &res_x_,
-         &corr_x_, &jty_, &xr_, &dr_, &cross_xl_, &cross_xu_});
-  sizeM({&y_kept_, &s_, &y_, &vl_, &vu_, &g_, &ds_, &dy_, &dvl_, &dvu_, &rs_, &rc_, &sigma_s_, &weight_, &st_, &gt_,
-         &res_c_, &corr_y_, &corr_c_, &dtrue_, &soc_c_, &c_, &ct_, &jdx_, &cross_sl_, &cross_su_});
-  for (int k = 0; k < 7; ++k) saved_[k].setZero(k < 3 ? n_ : m_);
-  jac_.assign(static_cast<std::size_t>(problem.jacobianPattern().nonZeros()), 0.0);
-  hes_.assign(static_cast<std::size_t>(problem.hessianPattern().nonZeros()), 0.0);
+  size(n_, {&x_, &zl_, &zu_, &grad_, &dx_, &rx_, &sigma_x_, &diag_, &cond_, &xt_, &res_x_, &corr_x_, &jty_, &xr_,
+            &dr_});
+  size(m_, {&y_kept_, &s_, &y_, &vl_, &vu_, &g_, &dy_, &rs_, &rc_, &sigma_s_, &weight_, &st_, &gt_, &res_c_,
+            &corr_y_, &corr_c_, &dtrue_, &soc_c_, &c_, &ct_, &jdx_});
+  for (VectorXd* p : {&dzl_, &dzu_, &cross_xl_, &cross_xu_}) p->setZero(n_);
+  for (VectorXd* p : {&ds_, &dvl_, &dvu_, &cross_sl_, &cross_su_}) p->setZero(m_);
+  for (int k = 0; k < 7; ++k) saved_[k].resize(k < 3 ? n_ : m_);
+  jac_.resize(static_cast<std::size_t>(problem.jacobianPattern().nonZeros()));
+  hes_.resize(static_cast<std::size_t>(problem.hessianPattern().nonZeros()));
 }
 
 double InteriorPoint::pushInside(double v, double lo, double hi) const {
