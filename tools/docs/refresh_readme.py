@@ -228,7 +228,7 @@ def part_speed(bench, repeats):
         run([bench, os.path.join(ROOT, "examples", "octopod_alternating.yaml"), "--repeats", str(repeats),
              "--dt", "0.02", "--set", "gait.pattern.type=wave"]).stdout)
     head = [
-        f"Medians of {repeats} solves on {machine_text()}, the solvers taking turns:",
+        f"Medians of {repeats} solves on {machine_text()}, the grids and the solvers taking turns:",
         "",
         "| dt | knots | variables | constraints | solver | iterations | solve [ms] | CPU [ms] | per iteration [ms] | own evaluations [%] |",
         "|---|---|---|---|---|---|---|---|---|---|",
