@@ -485,29 +485,22 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
   // ∇φᵀd: the barrier objective's slope along the step.
   // In the same pass, the fraction to the boundary α_max.
   double slope = 0.0, alpha_max = 1.0;
+  // A bound's part: −μ/gap on the lower side, +μ/gap on the upper one.
+  const auto bound = [&](double gap, double step, double side, double& d) {
+    d -= side * mu_ / gap;
+    limitToBoundary(tau_, gap, step, alpha_max);
+  };
   for (int j = 0; j < n_; ++j) {
     if (fixed_[j]) continue;
     double d = grad_[j];
-    if (finite(xl_[j])) {
-      d -= mu_ / (x_[j] - xl_[j]);
-      limitToBoundary(tau_, x_[j] - xl_[j], dx_[j], alpha_max);
-    }
-    if (finite(xu_[j])) {
-      d += mu_ / (xu_[j] - x_[j]);
-      limitToBoundary(tau_, xu_[j] - x_[j], -dx_[j], alpha_max);
-    }
+    if (finite(xl_[j])) bound(x_[j] - xl_[j], dx_[j], 1.0, d);
+    if (finite(xu_[j])) bound(xu_[j] - x_[j], -dx_[j], -1.0, d);
     slope += d * dx_[j];
   }
   for (const int r : inequalities_) {
     double d = 0.0;
-    if (finite(gl_[r])) {
-      d -= mu_ / (s_[r] - gl_[r]);
-      limitToBoundary(tau_, s_[r] - gl_[r], ds_[r], alpha_max);
-    }
-    if (finite(gu_[r])) {
-      d += mu_ / (gu_[r] - s_[r]);
-      limitToBoundary(tau_, gu_[r] - s_[r], -ds_[r], alpha_max);
-    }
+    if (finite(gl_[r])) bound(s_[r] - gl_[r], ds_[r], 1.0, d);
+    if (finite(gu_[r])) bound(gu_[r] - s_[r], -ds_[r], -1.0, d);
     slope += d * ds_[r];
   }
   double alpha_min = 0.05 * kGammaTheta;
