@@ -26,9 +26,6 @@
 
 #include "bench_statistics.h"
 
-#ifndef KLEG_EXAMPLES_DIR
-#define KLEG_EXAMPLES_DIR "examples"
-#endif
 #ifndef KLEG_BINARY
 #define KLEG_BINARY "kleg"
 #endif

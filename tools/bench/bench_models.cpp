@@ -27,9 +27,6 @@
 #include "kleg/solvers/solver_registry.h"
 #include "bench_statistics.h"
 
-#ifndef KLEG_EXAMPLES_DIR
-#define KLEG_EXAMPLES_DIR "examples"
-#endif
 #ifndef KLEG_JUMP_PLUGIN
 #define KLEG_JUMP_PLUGIN ""
 #endif

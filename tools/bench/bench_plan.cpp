@@ -30,11 +30,9 @@
 #include "kleg/core/scenario/scenario.h"
 #include "kleg/solvers/solver_registry.h"
 #include "kleg/phases/scenario_loader.h"
+#include "bench_solvers.h"
 #include "bench_statistics.h"
 
-#ifndef KLEG_EXAMPLES_DIR
-#define KLEG_EXAMPLES_DIR "examples"
-#endif
 
 namespace {
 
@@ -68,10 +66,7 @@ double processSeconds() {
 
 int main(int argc, char** argv) {
   std::string scenario_path = std::string(KLEG_EXAMPLES_DIR) + "/quadruped_trot.yaml";
-  std::vector<std::string> solver_names;
-  for (const std::string& name : {"ipopt", "kleg-ipm"})
-    for (const std::string& built : kleg::solverNames())
-      if (built == name) solver_names.push_back(name);
+  std::vector<std::string> solver_names = kleg::bench::defaultSolvers();
   std::vector<std::string> steps{"0.02", "0.01", "0.005", "0.0025"};
   std::vector<std::string> overrides;
   int repeats = 11;
