@@ -12,11 +12,12 @@ from kleg.sweep import WORKER_DIED, plan_point
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TROT = os.path.join(HERE, "..", "..", "examples", "quadruped_trot.yaml")
-# 12 points: 2 of them bad input (0.03 s is no divisor of the trot's 0.2 s swing)
-# and 4 stopped after 1 iteration.
-GRID = {"gait.dt": [0.02, 0.025, 0.03], "robot.mass": [10.0, 12.0], "solver.max_iterations": [1, 500]}
-SAME = ["gait.dt", "robot.mass", "solver.max_iterations", "status", "iterations", "objective", "max_violation",
-        "message"]
+# 16 points: 4 of them bad input (a swing of 0.15 s is a whole number of
+# steps of 0.025 s, not of 0.02 s: each value is good beside another) and 6
+# more stopped after 1 iteration.
+GRID = {"gait.dt": [0.02, 0.025], "gait.pattern.swing": [0.15, 0.2], "robot.mass": [10.0, 12.0],
+        "solver.max_iterations": [1, 500]}
+SAME = [*GRID, "status", "iterations", "objective", "max_violation", "message"]
 
 
 @pytest.fixture(scope="module")
@@ -27,19 +28,23 @@ def sequential(tmp_path_factory):
 
 def test_the_sequential_table(sequential):
     table, out = sequential
-    assert len(table) == 12
-    assert list(table.columns[:3]) == list(GRID)
-    assert (table[table["gait.dt"] == 0.03]["status"] == "input_error").all()
-    assert table[table["gait.dt"] == 0.03]["message"].str.contains("gait.pattern.swing").all()
-    good = table[table["gait.dt"] != 0.03]
+    assert len(table) == 16
+    assert list(table.columns[:4]) == list(GRID)
+    bad = (table["gait.dt"] == 0.02) & (table["gait.pattern.swing"] == 0.15)
+    assert (table[bad]["status"] == "input_error").all() and bad.sum() == 4
+    assert table[bad]["message"].str.contains("gait.pattern.swing").all()
+    good = table[~bad]
     assert set(good[good["solver.max_iterations"] == 500]["status"]) == {"converged"}
     assert set(good[good["solver.max_iterations"] == 1]["status"]) == {"max_iterations"}
     # Heavier robots need more force: the objective grows with the mass.
-    converged = good[good["status"] == "converged"].set_index(["gait.dt", "robot.mass"])["objective"]
-    assert (converged.xs(12.0, level="robot.mass") > converged.xs(10.0, level="robot.mass")).all()
+    converged = good[good["status"] == "converged"].set_index(["gait.dt", "gait.pattern.swing", "robot.mass"])
+    objective = converged["objective"]
+    assert (objective.xs(12.0, level="robot.mass") > objective.xs(10.0, level="robot.mass")).all()
     for folder in good["folder"]:
         assert sorted(os.listdir(folder)) == ["layout.json", "solution.json", "summary.txt", "trajectory.csv"]
-    assert pandas.read_csv(out / "sweep.csv", index_col="point")["status"].tolist() == table["status"].tolist()
+    written = pandas.read_csv(out / "sweep.csv", index_col="point")
+    assert written["status"].tolist() == table["status"].tolist()
+    assert sorted(os.listdir(out)) == sorted(["sweep.csv", *(os.path.basename(f) for f in good["folder"])])
 
 
 def test_dask_local_cluster_gives_the_sequential_table(sequential):
@@ -96,16 +101,19 @@ def test_kleg_sweep_on_the_command_line(tmp_path):
 
     kleg_binary = os.environ.get("KLEG_BINARY", os.path.join(HERE, "..", "..", "build", "bin", "kleg"))
     out = tmp_path / "sweep"
-    run = subprocess.run([kleg_binary, "sweep", TROT, "--grid", "gait.dt=0.02,0.03", "--grid", "robot.mass=11",
-                          "--workers", "2", "--out", str(out)], capture_output=True, text=True)
+    run = subprocess.run([kleg_binary, "sweep", TROT, "--grid", "gait.dt=0.025,0.02", "--grid", "robot.mass=11",
+                          "--grid", "gait.pattern.swing=0.15", "--workers", "2", "--out", str(out)],
+                         capture_output=True, text=True)
     assert run.returncode == 1, run.stderr  # one of the two points is bad input
-    table = pandas.read_csv(out / "sweep.csv", index_col="point")
+    table = pandas.read_csv(out / "sweep.csv", index_col="point").sort_index()  # rows as points finish
     assert table["status"].tolist() == ["converged", "input_error"]
     assert table["robot.mass"].tolist() == [11, 11]
     assert "kleg sweep" in run.stderr and "100%" in run.stderr  # the progress bar
     assert "1 of 2 plans converged" in run.stdout
-    expected = kleg.plan(kleg.Scenario.load(TROT, overrides={"gait.dt": 0.02, "robot.mass": 11})).objective
-    assert table.loc[0, "objective"] == expected
+    # The message the printed table leaves out, whole, on a line of its own.
+    assert f"point 1: input_error: {table.loc[1, 'message']}\n" in run.stdout
+    overrides = {"gait.dt": 0.025, "robot.mass": 11, "gait.pattern.swing": 0.15}
+    assert table.loc[0, "objective"] == kleg.plan(kleg.Scenario.load(TROT, overrides=overrides)).objective
     bad = subprocess.run([kleg_binary, "sweep", TROT, "--grid", "gait.dt", "--out", str(out)],
                          capture_output=True, text=True)
     assert bad.returncode == 2 and bad.stderr.strip() == "kleg: sweep: --grid gait.dt: expected KEY=V1,V2,..."

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <climits>
 #include <iostream>
 #include <string>
 
@@ -210,7 +211,20 @@ int main(int argc, char** argv) {
           "on Dask: the scheduler at ADDRESS, or without one a local cluster of 2 workers")
       ->expected(0, 1)
       ->type_name("ADDRESS");
-  sweep_command->add_option("--workers", sweep.workers, "processes, or local Dask workers (default: every core)")
+  // Parsed here, so that 0, -1 and 1.5 are refused as the other sweep refusals are.
+  sweep_command
+      ->add_option_function<std::string>(
+          "--workers",
+          [&sweep](const std::string& text) {
+            const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+            // More workers than points is as many as points: a huge count is the largest int.
+            const long long count = !digits ? 0 : text.size() > 9 ? INT_MAX : std::stoll(text);
+            if (count < 1)
+              throw CLI::ValidationError("sweep: --workers " + text,
+                                         "must be a positive whole number (leave the option out for every core)");
+            sweep.workers = static_cast<int>(count);
+          },
+          "processes, or local Dask workers (default: every core; on a local Dask cluster, 2)")
       ->type_name("N");
   sweep_command->add_option("--out", sweep.out, "output folder (default: " + sweep.out + ")")->type_name("DIR");
   sweep_command->add_flag("--quiet", sweep.quiet, "no progress bar");

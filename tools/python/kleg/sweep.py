@@ -1,18 +1,26 @@
 """Sweeps: every combination of a grid of overrides planned, on a process
-pool or a Dask cluster, as one table plus each plan's files."""
+pool or a Dask cluster, as one table plus each plan's files.
+
+Everything a sweep is given is checked before its first point: the grid
+(each value loaded once with its override), the executor and workers, the
+output folder; refusals name the command line's option and value.
+"""
 
 from __future__ import annotations
 
 import collections
 import concurrent.futures
+import csv
 import itertools
+import math
 import multiprocessing
 import os
 import re
+import shutil
 import threading
-from typing import Any, Callable, Mapping, Sequence, Union
+from typing import Any, Callable, Iterator, Mapping, Sequence
 
-from .errors import InputError
+from .errors import InputError, OutputError
 
 #: A point's status when its worker died on both tries.
 WORKER_DIED = "worker_died"
@@ -23,19 +31,103 @@ ERROR = "error"
 
 RESULT_COLUMNS = ["status", "iterations", "seconds", "objective", "max_violation", "message", "folder"]
 
+#: The most points a sweep plans; a larger grid is refused with its count.
+MAX_POINTS = 10_000
+#: Seconds a Dask scheduler has to answer before the sweep is refused.
+DASK_CONNECT_TIMEOUT = 5.0
+#: The table's file in the output folder.
+TABLE_FILE = "sweep.csv"
+#: What a point's folder holds: the files Solution.save writes (kleg plan --no-plots).
+PLAN_FILES = frozenset({"solution.json", "trajectory.csv", "summary.txt", "layout.json"})
+#: Executors named by a string; any other string is a Dask scheduler's address.
+NAMED_EXECUTORS = ("process", "sequential", "dask")
 
-def grid_points(grid: Mapping[str, Sequence[Any]]) -> list[dict[str, Any]]:
+# [SCHEME://]HOST:PORT, the address of a Dask scheduler.
+_ADDRESS = re.compile(r"(?:(?:tcp|tls|ws|wss|ucx)://)?(?:\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9_.-]+):(\d{1,5})")
+# What a point's OutputFolder leaves beside the point when it is killed.
+_POINT_STAGING = re.compile(r"\..+\.kleg-(?:new|old)-\d+")
+_POINT_LOCK = re.compile(r"\..+\.kleg-lock")
+
+
+class Grid:
+    """A sweep's grid: its keys, each key's values, and its points, made one
+    at a time (the last key varying fastest), never held all at once."""
+
+    def __init__(self, grid: Mapping[str, Sequence[Any]]) -> None:
+        self.keys = [str(key) for key in grid]
+        self.values: list[list[Any]] = []
+        if not self.keys:
+            raise ValueError("--grid: a sweep needs at least one key and its values")
+        for key, values in grid.items():
+            if isinstance(values, (str, bytes)) or not hasattr(values, "__iter__"):
+                raise ValueError(f"--grid {key}: needs a list of values")
+            # A long iterator stops one past the limit: the count below refuses it.
+            values = list(itertools.islice(values, MAX_POINTS + 1))
+            if not values:
+                raise ValueError(f"--grid {key}: has no values")
+            if len(values) > MAX_POINTS:
+                raise ValueError(f"--grid {key}: more than {MAX_POINTS} values, the most points a sweep plans")
+            self.values.append(values)
+        if len(self) > MAX_POINTS:
+            sizes = " × ".join(str(len(v)) for v in self.values)
+            raise ValueError(f"--grid: {len(self)} points ({sizes} values) is more than the {MAX_POINTS} "
+                             "a sweep plans")
+
+    def __len__(self) -> int:
+        return math.prod(len(values) for values in self.values)
+
+    def __iter__(self) -> Iterator[dict[str, Any]]:
+        for values in itertools.product(*self.values):
+            yield dict(zip(self.keys, values))
+
+
+def grid_points(grid: Mapping[str, Sequence[Any]]) -> Grid:
     """Every combination of the grid's values, the last key varying fastest."""
-    keys = [str(k) for k in grid]
-    for key, values in grid.items():
-        if isinstance(values, (str, bytes)) or not hasattr(values, "__iter__"):
-            raise ValueError(f"grid: {key}: needs a list of values")
-    return [dict(zip(keys, values)) for values in itertools.product(*(list(v) for v in grid.values()))]
+    return Grid(grid)
 
 
-def point_folder(index: int, point: Mapping[str, Any]) -> str:
+def check_grid(scenario, grid: Grid) -> list[str]:
+    """Loads the scenario once per value of each key, with that override after
+    its own, and raises the loader's InputError, naming the grid's key and
+    value, for the first value that fails beside every value of the other
+    keys too (a swing that is no multiple of the scenario's dt may be one of a
+    dt in the grid: that is the points' business). Returns the files the
+    scenarios loaded read."""
+    from . import override_items
+
+    files = _input_files(scenario)
+    for k, (key, values) in enumerate(zip(grid.keys, grid.values)):
+        others = [(other, v) for j, other in enumerate(grid.keys) if j != k for v in grid.values[j]]
+        for value in values:
+            item = override_items({key: value})[0]
+            try:
+                files += _input_files(_with_overrides(scenario, {key: value}, f"--grid {item}", key))
+            except InputError:
+                for other, v in others:
+                    try:
+                        files += _input_files(scenario.with_overrides({other: v, key: value}))
+                        break
+                    except InputError:
+                        pass
+                else:
+                    raise
+    return [f for f in dict.fromkeys(files) if os.path.exists(f)]
+
+
+def _with_overrides(scenario, overrides: Mapping[str, Any], option: str, key: str):
+    """The scenario with more overrides, or the loader's InputError blamed on
+    `option` ("--grid KEY=VALUE") in place of the "--set KEY" it names."""
+    try:
+        return scenario.with_overrides(overrides)
+    except InputError as e:
+        text, blamed = str(e), f"--set {key}"
+        text = text[len(blamed):] if e.file == blamed and text.startswith(blamed) else f": {text}"
+        raise InputError(option + text, e.file, e.line, e.key) from None
+
+
+def point_folder(index: int, point: Mapping[str, Any], width: int = 3) -> str:
     """``007_gait.dt=0.02_robot.mass=12``: the point's subfolder."""
-    parts = [f"{index:03d}"] + [f"{key}={value}" for key, value in point.items()]
+    parts = [f"{index:0{width}d}"] + [f"{key}={value}" for key, value in point.items()]
     return re.sub(r"[^A-Za-z0-9._=+-]", "_", "_".join(parts))[:200]
 
 
@@ -62,6 +154,24 @@ def failed_row(status: str, message: str) -> dict[str, Any]:
             "message": message, "folder": ""}
 
 
+def check_workers(workers: Any) -> None:
+    """None (every core; 2 on a local Dask cluster) or a positive whole number."""
+    if workers is None:
+        return
+    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+        raise ValueError(f"--workers {workers}: must be a positive whole number "
+                         "(leave the option out for every core)")
+
+
+def scheduler_address(text: str) -> str:
+    """``tcp://HOST:PORT`` (or ``HOST:PORT``, or another of Dask's schemes), else ValueError."""
+    match = _ADDRESS.fullmatch(text)
+    if match is None or not 0 < int(match.group(1)) < 65536:
+        raise ValueError(f"--dask {text}: not a scheduler address (expected [tcp://]HOST:PORT, "
+                         "e.g. tcp://10.0.0.5:8786)")
+    return text
+
+
 def _is_worker_death(error: BaseException) -> bool:
     """The process that ran the point is gone: a broken pool, a killed Dask worker."""
     if isinstance(error, concurrent.futures.process.BrokenProcessPool):
@@ -70,12 +180,29 @@ def _is_worker_death(error: BaseException) -> bool:
     return name in ("KilledWorker", "CommClosedError", "FutureCancelledError", "CancelledError")
 
 
+def _is_client(executor: Any) -> bool:
+    return type(executor).__name__ == "Client" and type(executor).__module__.startswith("distributed")
+
+
+def _is_dask(executor: Any) -> bool:
+    return _is_client(executor) or (isinstance(executor, str) and executor != "process" and executor != "sequential")
+
+
+def _check_executor(executor: Any) -> None:
+    if isinstance(executor, str):
+        if executor not in NAMED_EXECUTORS:
+            scheduler_address(executor)
+    elif executor is not None and not _is_client(executor) and not hasattr(executor, "submit"):
+        raise ValueError(f"executor {executor!r}: expected one of {', '.join(NAMED_EXECUTORS)}, a scheduler "
+                         "address, a distributed.Client or a concurrent.futures.Executor")
+
+
 def _dask_client(executor: Any, workers: int | None = None):
     """A distributed Client for "dask" (a LocalCluster), an address, or a Client."""
     import dask
     from distributed import Client, LocalCluster
 
-    if isinstance(executor, Client):
+    if _is_client(executor):
         return executor, None
     if executor == "dask":
         # A worker runs one point at a time and a death is reported at once,
@@ -85,13 +212,111 @@ def _dask_client(executor: Any, workers: int | None = None):
             cluster = LocalCluster(n_workers=workers or 2, threads_per_worker=1, processes=True,
                                    dashboard_address=None)
         return Client(cluster), cluster
-    return Client(str(executor)), None
+    try:
+        return Client(executor, timeout=DASK_CONNECT_TIMEOUT), None
+    except (OSError, TimeoutError) as e:
+        raise ValueError(f"--dask {executor}: no Dask scheduler answered within {DASK_CONNECT_TIMEOUT:g} s") from e
 
 
-def _is_dask(executor: Any) -> bool:
-    if executor == "dask" or (isinstance(executor, str) and "://" in executor):
-        return True
-    return type(executor).__name__ == "Client" and type(executor).__module__.startswith("distributed")
+def _inside(outer: str, inner: str) -> bool:
+    """Whether real path `inner` is `outer` or lies in it."""
+    return inner == outer or inner.startswith(outer.rstrip(os.sep) + os.sep)
+
+
+def _input_files(scenario) -> list[str]:
+    """The files a scenario reads: its own, its heightmap's, its plugins'."""
+    folder = os.path.dirname(scenario.file)
+    document = scenario.to_dict()
+    files = [scenario.file]
+    terrain = (document.get("environment") or {}).get("terrain")
+    if isinstance(terrain, dict) and isinstance(terrain.get("file"), str):
+        files.append(os.path.join(folder, terrain["file"]))
+    files += [os.path.join(folder, p) for p in document.get("plugins") or [] if isinstance(p, str)]
+    files += scenario._plugins  # --plugin: relative to the current folder
+    return [os.path.normpath(f) for f in files]
+
+
+def _foreign_entry(entry: os.DirEntry) -> str:
+    """"" when a sweep writes an entry like this one into its folder: the
+    table, a point's folder, or what a point killed while it was written left
+    beside it; otherwise the name to blame."""
+    name = entry.name
+    if entry.is_symlink():
+        return name
+    if entry.is_file():
+        return "" if name == TABLE_FILE or _POINT_LOCK.fullmatch(name) else name
+    if not entry.is_dir():
+        return name
+    inner = list(os.scandir(entry.path))
+    if not inner and not _POINT_STAGING.fullmatch(name):
+        return name
+    for item in inner:
+        if item.is_symlink() or not item.is_file() or item.name not in PLAN_FILES:
+            return f"{name}/{item.name}"
+    return ""
+
+
+def _check_out(out: str, inputs: Sequence[str]) -> None:
+    """Refuses, before any point, an `out` a sweep may not replace: one of its
+    inputs or holding one, the root or current folder or one holding it, not
+    a folder, holding what a sweep did not write, or not writable."""
+    target = os.path.realpath(out)
+
+    def fail(why: str):
+        raise OutputError(f"--out {out}: {why}")
+
+    for path in inputs:
+        if _inside(target, os.path.realpath(path)):
+            fail(f"{'it is' if os.path.realpath(path) == target else 'it holds'} {path}, which the sweep reads "
+                 "(an output is never one of its inputs)")
+    if target == os.path.dirname(target):
+        fail("the root folder cannot be replaced")
+    if _inside(target, os.path.realpath(os.getcwd())):
+        fail("it is the current folder or holds it")
+    if os.path.lexists(target):
+        if not os.path.isdir(target):
+            fail("it is not a folder")
+        for entry in os.scandir(target):
+            foreign = _foreign_entry(entry)
+            if foreign:
+                fail(f"it holds {foreign}, which kleg sweep did not write (a sweep replaces the whole folder)")
+        if not os.access(target, os.W_OK | os.X_OK):
+            fail("it is not writable")
+    above = os.path.dirname(target)
+    while not os.path.lexists(above):
+        above = os.path.dirname(above)
+    if not os.path.isdir(above):
+        fail(f"{above} is not a folder")
+    if not os.access(above, os.W_OK | os.X_OK):
+        fail(f"{above} is not writable")
+
+
+def _empty_folder(folder: str) -> None:
+    """An empty `folder`: made, or emptied of an earlier sweep (checked by _check_out)."""
+    os.makedirs(folder, exist_ok=True)
+    for entry in os.scandir(folder):
+        if entry.is_dir(follow_symlinks=False):
+            shutil.rmtree(entry.path)
+        else:
+            os.unlink(entry.path)
+
+
+class _TableFile:
+    """sweep.csv: the header, then a row appended and flushed as each point
+    finishes, so a sweep stopped midway leaves the table of its points done."""
+
+    def __init__(self, path: str, columns: Sequence[str]) -> None:
+        self._file = open(path, "w", newline="", encoding="utf-8")
+        self._writer = csv.writer(self._file)
+        self._writer.writerow(columns)
+        self._file.flush()
+
+    def append(self, values: Sequence[Any]) -> None:
+        self._writer.writerow(["" if isinstance(v, float) and math.isnan(v) else v for v in values])
+        self._file.flush()
+
+    def close(self) -> None:
+        self._file.close()
 
 
 def sweep(scenario, grid: Mapping[str, Sequence[Any]], executor: Any = "process", out: str | os.PathLike | None = None,
@@ -107,48 +332,79 @@ def sweep(scenario, grid: Mapping[str, Sequence[Any]], executor: Any = "process"
     ``"tcp://host:8786"``, a ``distributed.Client``, or any
     ``concurrent.futures.Executor``. With ``out``, each point's files go to
     ``out/<NNN_key=value...>/`` (a folder every worker can reach) and the
-    table to ``out/sweep.csv``.
+    table to ``out/sweep.csv``, a row appended as each point finishes; ``out``
+    is replaced whole: an earlier sweep's points are removed first.
+
+    Before any point, the grid (at most MAX_POINTS points; each value loaded
+    once with its override), ``workers``, ``executor`` and ``out`` are checked:
+    InputError, ValueError or OutputError, naming the command line's option.
 
     A point that fails is a row with its status (``input_error``, ``error``, or
     the solver's) and message. A point whose worker died is tried once more,
     in a new worker; if it dies again its row says ``worker_died``.
     ``task`` plans one point (the default, :func:`plan_point`).
     """
-    import pandas
-
     from . import Scenario, _scenario
 
     scenario = _scenario(scenario)
     assert isinstance(scenario, Scenario)
-    points = grid_points(grid)
-    folders = [os.path.join(os.fspath(out), point_folder(i, p)) if out is not None else None
-               for i, p in enumerate(points)]
-    bar = _progress_bar(len(points)) if progress else None
-    rows: list[dict[str, Any] | None] = [None] * len(points)
-
-    def done(index: int, row: dict[str, Any]) -> None:
-        rows[index] = row
-        if bar is not None:
-            bar.update(1)
-            if row["status"] != "converged":
-                bar.write(f"point {index} {points[index]}: {row['status']} {row['message'][:120]}")
-
-    if executor == "sequential":
-        for i, point in enumerate(points):
-            done(i, task(scenario, point, solver, folders[i]))
-    elif _is_dask(executor):
-        _run_dask(executor, workers, task, scenario, points, solver, folders, done)
-    else:
-        _run_pool(executor, workers, task, scenario, points, solver, folders, done)
-    if bar is not None:
-        bar.close()
-
-    table = pandas.DataFrame([{**point, **row} for point, row in zip(points, rows)])
-    table.index.name = "point"
+    points = Grid(grid)
+    check_workers(workers)
+    _check_executor(executor)
+    inputs = check_grid(scenario, points)
+    if solver is not None:
+        _with_overrides(scenario, {"solver.name": solver}, f"--solver {solver}", "solver.name")
     if out is not None:
-        os.makedirs(os.fspath(out), exist_ok=True)
-        table.to_csv(os.path.join(os.fspath(out), "sweep.csv"))
+        out = os.fspath(out)
+        _check_out(out, inputs)
+    if workers is not None:
+        workers = min(workers, len(points))  # more would idle
+    width = max(3, len(str(len(points) - 1)))
+    columns = [*points.keys, *RESULT_COLUMNS]
+    rows: dict[int, dict[str, Any]] = {}
+    bar = table_file = None
+    client = cluster = None
+    try:
+        if _is_dask(executor):
+            client, cluster = _dask_client(executor, workers)
+        if out is not None:
+            _empty_folder(out)
+            table_file = _TableFile(os.path.join(out, TABLE_FILE), ["point", *columns])
+        bar = _progress_bar(len(points)) if progress else None
+
+        def folder(index: int, point: Mapping[str, Any]) -> str | None:
+            return None if out is None else os.path.join(out, point_folder(index, point, width))
+
+        def done(index: int, point: Mapping[str, Any], row: dict[str, Any]) -> None:
+            rows[index] = {**point, **row}
+            if table_file is not None:
+                table_file.append([index, *(rows[index][c] for c in columns)])
+            if bar is not None:
+                bar.update(1)
+                if row["status"] != "converged":
+                    bar.write(f"point {index} {dict(point)}: {row['status']} {row['message'][:120]}")
+
+        work = (_Work(index, point, folder(index, point)) for index, point in enumerate(points))
+        run = (_run_sequential if executor == "sequential" else _run_dask if client is not None else _run_pool)
+        run(executor if client is None else client, workers, task, scenario, solver, work, done)
+    finally:
+        if bar is not None:
+            bar.close()
+        if table_file is not None:
+            table_file.close()
+        if cluster is not None:
+            client.close()
+            cluster.close()
+
+    import pandas  # here: a refusal above need not wait for it
+
+    table = pandas.DataFrame([rows[i] for i in sorted(rows)], columns=columns, index=sorted(rows))
+    table.index.name = "point"
     return table
+
+
+class _Work(collections.namedtuple("_Work", "index point folder")):
+    """One point to plan: its number, its overrides, its folder (or None)."""
 
 
 def _progress_bar(total: int):
@@ -157,113 +413,132 @@ def _progress_bar(total: int):
     return tqdm(total=total, unit="plan", desc="kleg sweep", dynamic_ncols=True)
 
 
-def _run_pool(executor, workers, task, scenario, points, solver, folders, done) -> None:
+def _died_twice(error: BaseException) -> dict[str, Any]:
+    return failed_row(WORKER_DIED, f"the worker planning it died twice ({error})")
+
+
+def _run_sequential(executor, workers, task, scenario, solver, work, done) -> None:
+    for w in work:
+        done(w.index, w.point, task(scenario, w.point, solver, w.folder))
+
+
+def _run_pool(executor, workers, task, scenario, solver, work, done) -> None:
     if executor not in (None, "process"):
-        _run_executor(executor, task, scenario, points, solver, folders, done)
+        _run_executor(executor, task, scenario, solver, work, done)
         return
     # One single-process pool per worker, each running one point at a time:
-    # a worker that dies takes only its own point with it.
+    # a worker that dies takes only its own point with it. The feeders draw
+    # points from `work` as they go, and a point to retry before them.
     context = multiprocessing.get_context("forkserver")
-    queue = collections.deque(range(len(points)))
-    tries = [0] * len(points)
+    retries: collections.deque = collections.deque()
     lock = threading.Lock()
+
+    def next_point():  # a retry first: the feeder whose point died is still feeding
+        with lock:
+            if retries:
+                return retries.popleft(), 2
+            w = next(work, None)
+            return w, 1
 
     def feed() -> None:
         pool = concurrent.futures.ProcessPoolExecutor(max_workers=1, mp_context=context)
         try:
             while True:
-                with lock:
-                    if not queue:
-                        return
-                    index = queue.popleft()
-                    tries[index] += 1
-                future = pool.submit(task, scenario, points[index], solver, folders[index])
+                w, attempt = next_point()
+                if w is None:
+                    return
+                future = pool.submit(task, scenario, w.point, solver, w.folder)
                 error = future.exception()
                 if error is None:
                     row = future.result()
                 elif _is_worker_death(error):
                     pool.shutdown(wait=True)
                     pool = concurrent.futures.ProcessPoolExecutor(max_workers=1, mp_context=context)
-                    if tries[index] < 2:
+                    if attempt < 2:
                         with lock:
-                            queue.append(index)
+                            retries.append(w)
                         continue
-                    row = failed_row(WORKER_DIED, f"the worker planning it died twice ({error})")
+                    row = _died_twice(error)
                 else:
                     row = failed_row(ERROR, f"{type(error).__name__}: {error}")
                 with lock:
-                    done(index, row)
+                    done(w.index, w.point, row)
         finally:
             pool.shutdown(wait=True)
 
-    feeders = [threading.Thread(target=feed) for _ in range(min(workers or os.cpu_count() or 1, len(points)))]
+    feeders = [threading.Thread(target=feed) for _ in range(workers or os.cpu_count() or 1)]
     for feeder in feeders:
         feeder.start()
     for feeder in feeders:
         feeder.join()
 
 
-def _run_executor(executor, task, scenario, points, solver, folders, done) -> None:
-    """Any concurrent.futures.Executor; a point whose worker died is submitted once more."""
-    pending = {executor.submit(task, scenario, p, solver, folders[i]): (i, 1) for i, p in enumerate(points)}
+def _run_executor(executor, task, scenario, solver, work, done) -> None:
+    """Any concurrent.futures.Executor, fed a bounded number of points at a
+    time; a point whose worker died is submitted once more."""
+    window = 2 * (getattr(executor, "_max_workers", None) or os.cpu_count() or 1)
+    pending: dict = {}
+
+    def submit(w, attempt: int) -> None:
+        pending[executor.submit(task, scenario, w.point, solver, w.folder)] = (w, attempt)
+
+    for w in itertools.islice(work, window):
+        submit(w, 1)
     while pending:
         finished, _ = concurrent.futures.wait(pending, return_when=concurrent.futures.FIRST_COMPLETED)
         for future in finished:
-            index, attempt = pending.pop(future)
+            w, attempt = pending.pop(future)
             error = future.exception()
             if error is None:
-                done(index, future.result())
+                done(w.index, w.point, future.result())
             elif _is_worker_death(error) and attempt == 1:
-                pending[executor.submit(task, scenario, points[index], solver, folders[index])] = (index, 2)
+                submit(w, 2)
+                continue
             elif _is_worker_death(error):
-                done(index, failed_row(WORKER_DIED, f"the worker planning it died twice ({error})"))
+                done(w.index, w.point, _died_twice(error))
             else:
-                done(index, failed_row(ERROR, f"{type(error).__name__}: {error}"))
+                done(w.index, w.point, failed_row(ERROR, f"{type(error).__name__}: {error}"))
+            for more in itertools.islice(work, 1):
+                submit(more, 1)
 
 
-def _run_dask(executor, workers, task, scenario, points, solver, folders, done) -> None:
+def _run_dask(client, workers, task, scenario, solver, work, done) -> None:
     from distributed import as_completed
 
-    if not points:
+    work = list(work)  # at most MAX_POINTS, the points of one graph
+    if not work:
         return
+    threads = sum(w.get("nthreads", 1) for w in client.scheduler_info()["workers"].values()) or 1
+    prefix = f"kleg-sweep-{os.getpid()}-{id(work)}"
+    tries: dict[str, tuple[Any, int]] = {}
 
-    client, cluster = _dask_client(executor, workers)
-    try:
-        threads = sum(w.get("nthreads", 1) for w in client.scheduler_info()["workers"].values()) or 1
-        prefix = f"kleg-sweep-{os.getpid()}-{id(points)}"
-        tries: dict[str, tuple[int, int]] = {}
+    def submit(items: Sequence, attempt: int) -> list:
+        keys = [f"{prefix}-{w.index}-{attempt}" for w in items]
+        futures = client.map(task, [scenario] * len(items), [w.point for w in items], [solver] * len(items),
+                             [w.folder for w in items], key=keys, pure=False)
+        tries.update((key, (w, attempt)) for key, w in zip(keys, items))
+        return futures
 
-        def submit(indices: Sequence[int], attempt: int) -> list:
-            keys = [f"{prefix}-{i}-{attempt}" for i in indices]
-            futures = client.map(task, [scenario] * len(indices), [points[i] for i in indices],
-                                 [solver] * len(indices), [folders[i] for i in indices], key=keys, pure=False)
-            tries.update((key, (i, attempt)) for key, i in zip(keys, indices))
-            return futures
-
-        # Every point at once, in one graph, when the scheduler holds back what
-        # its workers' threads cannot start (a task group larger than twice the
-        # threads): a worker then holds only the points it runs, and a death
-        # takes only those with it. A smaller sweep is fed one point per thread.
-        # The scenario goes with each point: it pickles as its text, about 1 kB.
-        at_once = len(points) > 2 * threads
-        first = len(points) if at_once else threads
-        waiting = collections.deque((i, 1) for i in range(first, len(points)))
-        running = as_completed(submit(range(min(first, len(points))), 1), with_results=True, raise_errors=False)
-        for future, result in running:
-            index, attempt = tries.pop(future.key)
-            error = None if future.status == "finished" else future.exception()
-            if error is None:
-                done(index, result)
-            elif _is_worker_death(error) and attempt == 1:
-                waiting.appendleft((index, 2))
-            elif _is_worker_death(error):
-                done(index, failed_row(WORKER_DIED, f"the worker planning it died twice ({error})"))
-            else:
-                done(index, failed_row(ERROR, f"{type(error).__name__}: {error}"))
-            if waiting:
-                index, attempt = waiting.popleft()
-                running.update(submit([index], attempt))
-    finally:
-        if cluster is not None:
-            client.close()
-            cluster.close()
+    # Every point at once, in one graph, when the scheduler holds back what
+    # its workers' threads cannot start (a task group larger than twice the
+    # threads): a worker then holds only the points it runs, and a death
+    # takes only those with it. A smaller sweep is fed one point per thread.
+    # The scenario goes with each point: it pickles as its text, about 1 kB.
+    at_once = len(work) > 2 * threads
+    first = len(work) if at_once else threads
+    waiting = collections.deque((w, 1) for w in work[first:])
+    running = as_completed(submit(work[:first], 1), with_results=True, raise_errors=False)
+    for future, result in running:
+        w, attempt = tries.pop(future.key)
+        error = None if future.status == "finished" else future.exception()
+        if error is None:
+            done(w.index, w.point, result)
+        elif _is_worker_death(error) and attempt == 1:
+            waiting.appendleft((w, 2))
+        elif _is_worker_death(error):
+            done(w.index, w.point, _died_twice(error))
+        else:
+            done(w.index, w.point, failed_row(ERROR, f"{type(error).__name__}: {error}"))
+        if waiting:
+            w, attempt = waiting.popleft()
+            running.update(submit([w], attempt))
