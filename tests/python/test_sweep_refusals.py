@@ -3,6 +3,7 @@ one line naming the option and its value, nothing planned or written), reads
 a grid's values as YAML, bounds the grid, replaces its output folder whole
 and streams its table into it."""
 
+import fcntl
 import os
 import shutil
 import signal
@@ -212,6 +213,18 @@ def test_a_grid_value_naming_a_heightmap_makes_it_an_input(tmp_path):
     assert os.listdir(tmp_path / "other") == ["mound.csv"]
 
 
+def test_a_folder_another_kleg_writes_into_is_refused(tmp_path):
+    out = tmp_path / "sweep"
+    with open(tmp_path / ".sweep.kleg-lock", "w") as held:
+        fcntl.flock(held, fcntl.LOCK_EX)
+        assert_refused(kleg_sweep("--grid", "robot.mass=10", "--out", out, *QUICK),
+                       f"kleg: sweep: --out {out}: another kleg is still writing into it")
+    assert not out.exists()
+    run = kleg_sweep("--grid", "robot.mass=10", "--out", out, *QUICK)  # the lock let go
+    assert run.returncode == 1, run.stderr
+    assert sorted(os.listdir(tmp_path)) == ["sweep"]  # the lock file removed with it
+
+
 def test_a_sweep_replaces_an_earlier_one_whole(tmp_path):
     out = tmp_path / "sweep"
     first = kleg_sweep("--grid", "robot.mass=10,11,12", "--out", out, *QUICK)
@@ -269,3 +282,10 @@ def test_a_killed_sweep_leaves_the_table_of_its_points_done(tmp_path):
     assert table.index.tolist() == list(range(len(table)))  # one worker: in order
     for folder in table["folder"]:
         assert os.path.exists(os.path.join(folder, "solution.json"))
+
+
+def test_the_documented_limits_are_the_code_s():
+    with open(os.path.join(HERE, "..", "..", "docs", "cli.md"), encoding="utf-8") as f:
+        cli = f.read()
+    assert f"a grid of more than {MAX_POINTS} points" in cli
+    assert f"does not answer within {DASK_CONNECT_TIMEOUT:g} s" in cli

@@ -11,6 +11,7 @@ from __future__ import annotations
 import collections
 import concurrent.futures
 import csv
+import fcntl
 import itertools
 import math
 import multiprocessing
@@ -291,6 +292,35 @@ def _check_out(out: str, inputs: Sequence[str]) -> None:
         fail(f"{above} is not writable")
 
 
+class _FolderLock:
+    """The lock `kleg plan` takes on an output folder (core/output/output_folder.h),
+    the sibling `.NAME.kleg-lock`, held while the sweep writes: two sweeps
+    into one folder would mix. A lock another kleg holds is refused, not waited for."""
+
+    def __init__(self, out: str) -> None:
+        target = os.path.realpath(out)
+        os.makedirs(os.path.dirname(target), exist_ok=True)
+        self._path = os.path.join(os.path.dirname(target), f".{os.path.basename(target)}.kleg-lock")
+        while True:
+            self._fd = os.open(self._path, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o666)
+            try:
+                fcntl.flock(self._fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except BlockingIOError:
+                os.close(self._fd)
+                raise OutputError(f"--out {out}: another kleg is still writing into it") from None
+            # The holder before us removes the file when done: ours counts only while the path names it.
+            try:
+                if os.path.samestat(os.fstat(self._fd), os.stat(self._path)):
+                    return
+            except FileNotFoundError:
+                pass
+            os.close(self._fd)
+
+    def release(self) -> None:
+        os.unlink(self._path)  # while still holding it: see __init__
+        os.close(self._fd)
+
+
 def _empty_folder(folder: str) -> None:
     """An empty `folder`: made, or emptied of an earlier sweep (checked by _check_out)."""
     os.makedirs(folder, exist_ok=True)
@@ -362,12 +392,13 @@ def sweep(scenario, grid: Mapping[str, Sequence[Any]], executor: Any = "process"
     width = max(3, len(str(len(points) - 1)))
     columns = [*points.keys, *RESULT_COLUMNS]
     rows: dict[int, dict[str, Any]] = {}
-    bar = table_file = None
+    bar = table_file = lock = None
     client = cluster = None
     try:
         if _is_dask(executor):
             client, cluster = _dask_client(executor, workers)
         if out is not None:
+            lock = _FolderLock(out)
             _empty_folder(out)
             table_file = _TableFile(os.path.join(out, TABLE_FILE), ["point", *columns])
         bar = _progress_bar(len(points)) if progress else None
@@ -392,6 +423,8 @@ def sweep(scenario, grid: Mapping[str, Sequence[Any]], executor: Any = "process"
             bar.close()
         if table_file is not None:
             table_file.close()
+        if lock is not None:
+            lock.release()
         if cluster is not None:
             client.close()
             cluster.close()
