@@ -19,6 +19,7 @@ import os
 import re
 import shutil
 import threading
+import time
 from typing import Any, Callable, Iterator, Mapping, Sequence
 
 from .errors import InputError, OutputError
@@ -36,6 +37,8 @@ RESULT_COLUMNS = ["status", "iterations", "seconds", "objective", "max_violation
 MAX_POINTS = 10_000
 #: Seconds a Dask scheduler has to answer before the sweep is refused.
 DASK_CONNECT_TIMEOUT = 5.0
+#: Seconds a Dask sweep waits for a free worker to retry a point whose worker died.
+RETRY_WAIT = 60.0
 #: The table's file in the output folder.
 TABLE_FILE = "sweep.csv"
 #: What a point's folder holds: the files Solution.save writes (kleg plan --no-plots).
@@ -545,12 +548,32 @@ def _run_dask(client, workers, task, scenario, solver, work, done) -> None:
     prefix = f"kleg-sweep-{os.getpid()}-{id(work)}"
     tries: dict[str, tuple[Any, int]] = {}
 
-    def submit(items: Sequence, attempt: int) -> list:
+    def submit(items: Sequence, attempt: int, worker: str | None = None) -> list:
         keys = [f"{prefix}-{w.index}-{attempt}" for w in items]
+        placed = {"workers": [worker], "allow_other_workers": True} if worker else {}
         futures = client.map(task, [scenario] * len(items), [w.point for w in items], [solver] * len(items),
-                             [w.folder for w in items], key=keys, pure=False)
+                             [w.folder for w in items], key=keys, pure=False, **placed)
         tries.update((key, (w, attempt)) for key, w in zip(keys, items))
         return futures
+
+    def send_retries(wait: bool) -> None:
+        # A retry goes to a worker with nothing to run: sent to a busy one,
+        # it would die with that one if its point kills it. `wait` polls
+        # for one (a dead worker is restarting) when nothing else is out.
+        start = time.monotonic()
+        while retries:
+            idle = [address for address, keys in client.processing().items() if not keys]
+            for address, w in zip(idle, list(retries)):
+                retries.remove(w)
+                running.update(submit([w], 2, address))
+            if idle or not wait:
+                return
+            if time.monotonic() - start > RETRY_WAIT:
+                for w in retries:
+                    done(w.index, w.point, failed_row(WORKER_DIED, f"its worker died and no worker was free "
+                                                                   f"to plan it again within {RETRY_WAIT:g} s"))
+                retries.clear()
+            time.sleep(0.05)
 
     # Every point at once, in one graph, when the scheduler holds back what
     # its workers' threads cannot start (a task group larger than twice the
@@ -559,19 +582,24 @@ def _run_dask(client, workers, task, scenario, solver, work, done) -> None:
     # The scenario goes with each point: it pickles as its text, about 1 kB.
     at_once = len(work) > 2 * threads
     first = len(work) if at_once else threads
-    waiting = collections.deque((w, 1) for w in work[first:])
+    waiting = collections.deque(work[first:])
+    retries: collections.deque = collections.deque()
     running = as_completed(submit(work[:first], 1), with_results=True, raise_errors=False)
-    for future, result in running:
-        w, attempt = tries.pop(future.key)
-        error = None if future.status == "finished" else future.exception()
-        if error is None:
-            done(w.index, w.point, result)
-        elif _is_worker_death(error) and attempt == 1:
-            waiting.appendleft((w, 2))
-        elif _is_worker_death(error):
-            done(w.index, w.point, _died_twice(error))
-        else:
-            done(w.index, w.point, failed_row(ERROR, f"{type(error).__name__}: {error}"))
-        if waiting:
-            w, attempt = waiting.popleft()
-            running.update(submit([w], attempt))
+    while True:
+        for future, result in running:
+            w, attempt = tries.pop(future.key)
+            error = None if future.status == "finished" else future.exception()
+            if error is None:
+                done(w.index, w.point, result)
+            elif _is_worker_death(error) and attempt == 1:
+                retries.append(w)
+            elif _is_worker_death(error):
+                done(w.index, w.point, _died_twice(error))
+            else:
+                done(w.index, w.point, failed_row(ERROR, f"{type(error).__name__}: {error}"))
+            send_retries(wait=False)
+            if waiting:
+                running.update(submit([waiting.popleft()], 1))
+        if not retries:
+            return
+        send_retries(wait=True)
