@@ -402,6 +402,7 @@ def sweep(scenario, grid: Mapping[str, Sequence[Any]], executor: Any = "process"
             client, cluster = _dask_client(executor, workers)
         if out is not None:
             lock = _FolderLock(out)
+            _check_out(out, inputs)  # again, now that no other kleg can write into it
             _empty_folder(out)
             table_file = _TableFile(os.path.join(out, TABLE_FILE), ["point", *columns])
         bar = _progress_bar(len(points)) if progress else None
