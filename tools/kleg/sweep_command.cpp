@@ -39,7 +39,7 @@ int runSweep(const SweepArguments& arguments) {
   for (const auto& item : arguments.scenario.overrides) words.insert(words.end(), {"--set", item});
   for (const auto& plugin : arguments.scenario.plugins) words.insert(words.end(), {"--plugin", plugin});
   if (!arguments.solver.empty()) words.insert(words.end(), {"--solver", arguments.solver});
-  if (arguments.dask) words.push_back("--dask");  // alone: a local cluster
+  if (arguments.dask) words.push_back("--dask");  // with no address after it: a local cluster
   if (!arguments.dask_address.empty()) words.push_back(arguments.dask_address);
   if (arguments.workers > 0) words.insert(words.end(), {"--workers", std::to_string(arguments.workers)});
   if (arguments.quiet) words.push_back("--quiet");
