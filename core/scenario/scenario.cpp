@@ -416,7 +416,30 @@ void checkMovingStart(const Scenario& s) {
   }
 }
 
+namespace {
+
+/// simulation.pushes: the plant applies each over its exact window, so one
+/// acts unless it lies wholly outside the plan's [t_0, T].
+void checkSimulatedPushesAct(const Scenario& s) {
+  if (s.simulation.pushes.empty() || !s.source) return;
+  const std::vector<ConfigNode> nodes = pushNodes((*s.source)["simulation"]["pushes"]);
+  const double t0 = s.task.start_time, T = s.gait.duration();
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const ExternalPush& push = s.simulation.pushes[i];
+    if (push.start >= T)
+      nodes[i]["start"].fail("the push starts at " + quantityText(push.start, "s") + ", at or after the end T = " +
+                             quantityText(T, "s") + " of the plan: it would do nothing");
+    if (push.start + push.duration <= t0)
+      nodes[i]["duration"].fail("the push from " + quantityText(push.start, "s") + " to " +
+                                quantityText(push.start + push.duration, "s") + " ends by the plan's start t_0 = " +
+                                quantityText(t0, "s") + ": it would do nothing");
+  }
+}
+
+}  // namespace
+
 void checkPushesAct(const Scenario& s) {
+  checkSimulatedPushesAct(s);
   if (s.environment.external_forces.empty() || !s.source) return;
   const std::vector<ConfigNode> nodes = pushNodes((*s.source)["environment"]["external_force"]);
   const int N = s.gait.intervalCount();

@@ -176,8 +176,10 @@ struct Scenario {
 /// (phases/scenario_loader.h). Throws InputError on any bad input, also for a
 /// gap or no-go region with the terrain pass off: nothing else keeps them.
 Scenario parseScenario(const ConfigNode& root);
-/// Once the gait is built: every push acts on at least one interval, else an
-/// InputError names its start (after the horizon) or duration.
+/// Once the gait is built: every push of environment.external_force acts on
+/// at least one interval's midpoint, and every push of simulation.pushes on
+/// some part of [t_0, T], else an InputError names its start (at or after
+/// the end) or duration.
 void checkPushesAct(const Scenario& scenario);
 /// Once the gait is built: task.start_time is a whole number of intervals
 /// before T, and every stance foot belongs to a leg in contact at t_0 and

@@ -161,6 +161,99 @@ def test_replanner_tracks_the_plan_from_its_own_start():
     assert second.warm and second.first == 1
 
 
+MPC = os.path.join(EXAMPLES, "quadruped_mpc.yaml")  # 180 intervals of 0.02 s, 4 legs
+
+
+@pytest.fixture(scope="module")
+def mpc_start():
+    """quadruped_mpc, its whole plan, the plan's start state and feet down."""
+    scenario = kleg.Scenario.load(MPC)
+    whole = kleg.plan(scenario)
+    state = kleg.BodyState()
+    state.com = whole.com[0].tolist()
+    state.lin_mom = whole.lin_mom[0].tolist()
+    stance = {leg: whole.foot[0][leg].tolist() for leg in range(scenario.legs) if whole.contact[0][leg]}
+    return scenario, whole, state, stance
+
+
+def test_a_window_refuses_a_knot_or_interval_outside_it(mpc_start):
+    scenario, _, state, stance = mpc_start
+    window = kleg.Replanner(scenario, horizon=0.4).solve(0, state, stance)  # 20 intervals, knots 0..20
+    assert len(window.com_at(20)) == 3 and len(window.input_on(19)["contact"]) == 4
+    for knot in (21, -1, 10**6, -(10**6)):
+        with pytest.raises(IndexError, match=rf"^knot {knot} is outside the window: its knots are 0\.\.20$"):
+            window.com_at(knot)
+    for interval in (20, -5, 10**6):
+        with pytest.raises(IndexError, match=rf"^interval {interval} is outside the window: its intervals are 0\.\.19$"):
+            window.input_on(interval)
+    with pytest.raises(IndexError, match=r"knot 10000000000 is outside the window"):
+        window.com_at(10**10)  # beyond a C int too
+
+
+def test_a_solve_refuses_a_start_outside_the_plan(mpc_start):
+    scenario, _, state, stance = mpc_start
+    replanner = kleg.Replanner(scenario, horizon=0.4)
+    for first in (-1, 180, 10**6):
+        with pytest.raises(ValueError, match=rf"^first {first}: the window must start on an interval of the plan, 0\.\.179$"):
+            replanner.solve(first, state, stance)
+    with pytest.raises(ValueError, match=r"^first 10000000000: "):
+        replanner.solve(10**10, state, stance)
+    # The last window of one interval is solved (its status is the solver's).
+    assert replanner.solve(179, state, {}).first == 179
+
+
+def test_a_solve_refuses_stance_feet_of_no_leg_or_a_leg_in_the_air(mpc_start):
+    scenario, whole, state, stance = mpc_start
+    replanner = kleg.Replanner(scenario, horizon=0.4)
+    for leg in (99, 4, -1):
+        with pytest.raises(ValueError, match=rf"^stance foot of leg {leg}: the robot's legs are 0\.\.3$"):
+            replanner.solve(0, state, {leg: [0.0, 0.0, 0.0]})
+    # On interval 10 the first trot pair is in the air.
+    up = [leg for leg in range(scenario.legs) if not whole.contact[10][leg]]
+    down = [leg for leg in range(scenario.legs) if whole.contact[10][leg]]
+    assert up and down
+    with pytest.raises(ValueError, match=rf"^stance foot of leg {up[0]} \([LR][FH]\): the leg is not in contact on interval 10$"):
+        replanner.solve(10, state, {up[0]: whole.foot[10][up[0]].tolist()})
+    with pytest.raises(ValueError, match=r"stance foot of leg 0 must have 3 entries, not 2"):
+        replanner.solve(0, state, {0: [0.0, 0.0]})
+    with pytest.raises(ValueError, match=r"stance foot of leg 0 \[nan, 0, 0\] must be finite"):
+        replanner.solve(0, state, {0: [float("nan"), 0.0, 0.0]})
+    # A leg that is down is taken.
+    assert replanner.solve(10, state, {down[0]: whole.foot[10][down[0]].tolist()}).first == 10
+
+
+def test_a_body_state_refuses_a_wrong_length_or_not_finite_value():
+    state = kleg.BodyState()
+    for key in ("com", "lin_mom", "ang_mom", "orientation"):
+        with pytest.raises(ValueError, match=rf"^{key} \[nan, 0, 0\] must be finite$"):
+            setattr(state, key, [float("nan"), 0.0, 0.0])
+        with pytest.raises(ValueError, match=rf"^{key} \[0, inf, 0\] must be finite$"):
+            setattr(state, key, [0.0, float("inf"), 0.0])
+        with pytest.raises(ValueError, match=rf"^{key} must have 3 entries, not 2$"):
+            setattr(state, key, [0.0, 0.0])
+    state.com = [0.0, 0.0, 0.45]
+    assert state.com == [0.0, 0.0, 0.45]
+
+
+def test_a_replanner_refuses_a_horizon_outside_one_interval_to_the_plan():
+    scenario = kleg.Scenario.load(MPC)  # 3.6 s at dt 0.02
+    refusals = {
+        float("inf"): "the window must be a finite number of seconds",
+        float("nan"): "the window must be a finite number of seconds",
+        1e10: r"the window must be at most the plan's length, T - t_0 = 3\.6 s",
+        3.61: "at most the plan's length",
+        1e-6: r"the window must be at least one interval, gait\.dt = 0\.02 s",
+        0.0: "at least one interval",
+        -0.6: "at least one interval",
+    }
+    for horizon, why in refusals.items():
+        with pytest.raises(ValueError, match=rf"^horizon \S+: {why}"):
+            kleg.Replanner(scenario, horizon=horizon)
+    assert kleg.Replanner(scenario, horizon=0.02).window_intervals == 1
+    assert kleg.Replanner(scenario, horizon=3.6).window_intervals == 180
+    assert kleg.Replanner(scenario).window_intervals == 30  # 0.6 s when left out
+
+
 def cpu_overlap(work, threads=2):
     """Runs ``work`` in ``threads`` threads at once; returns the sum of the
     threads' CPU times (time.thread_time in each) over the wall time of the

@@ -1,11 +1,16 @@
 /// Receding-horizon replanning (tools/replan): the plant integrates eqs
-/// (1)–(2) exactly where they are polynomial, the closed loop without a push
-/// follows the open-loop plan, warm-started windows take fewer iterations
-/// than cold ones, and a push the planner is not told of is rejected.
+/// (1)–(2) exactly where they are polynomial and applies a push over its own
+/// time window, the closed loop without a push follows the open-loop plan,
+/// warm-started windows take fewer iterations than cold ones, a push the
+/// planner is not told of is rejected, and a horizon, rate, window start,
+/// state, stance foot or index out of its range is refused.
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <numeric>
+#include <stdexcept>
 
 #include "kleg/tools/replan/closed_loop.h"
 #include "support/solver_fixtures.h"
@@ -61,6 +66,161 @@ TEST(Plant, FallsAndSpinsAsTheEquationsSay) {
   const BodyState held = plant.advance(still, foot, 0.2);
   EXPECT_NEAR((held.com - still.com).norm(), 0.0, 1e-12);
   EXPECT_NEAR(held.ang_mom.y(), -0.1 * 30.0 * 9.81 * 0.2, 1e-9);
+}
+
+PlantInput noFeet() {
+  PlantInput none;
+  none.contact.assign(4, false);
+  none.force.assign(4, Vector3d::Zero());
+  none.foothold.assign(4, Vector3d::Zero());
+  return none;
+}
+
+TEST(Plant, AppliesAPushOverItsExactWindowWhereverItFalls) {
+  const auto s = scenarioFrom(trot());
+  const Plant plant(*s);
+  BodyState start;
+  start.com = Vector3d(0.0, 0.0, 1.0);
+  const Vector3d F(0.0, 60.0, 0.0);
+  // From 0.4 s over one 0.02 s tick: the pushes start and end inside 1 ms
+  // steps, one within a single step.
+  for (const auto& [begin, length] : {std::pair{0.4023, 0.0061}, std::pair{0.4003, 0.0004}}) {
+    SCOPED_TRACE(begin);
+    const ExternalPush push{F, begin, length};
+    const BodyState free = plant.advance(start, noFeet(), 0.4, 0.02, {});
+    const BodyState pushed = plant.advance(start, noFeet(), 0.4, 0.02, {push});
+    // Δl = F·duration; Δc = F·duration/m times the time left after its middle.
+    EXPECT_NEAR((pushed.lin_mom - free.lin_mom - F * length).norm(), 0.0, 1e-12);
+    const Vector3d dc = F * length / 30.0 * (0.42 - (begin + length / 2));
+    EXPECT_NEAR((pushed.com - free.com - dc).norm(), 0.0, 1e-12);
+  }
+  // A push outside the span does nothing to it.
+  const BodyState later = plant.advance(start, noFeet(), 0.4, 0.02, {ExternalPush{F, 0.42, 0.1}});
+  EXPECT_NEAR((later.lin_mom - plant.advance(start, noFeet(), 0.4, 0.02, {}).lin_mom).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((meanForce({ExternalPush{F, 0.405, 0.01}}, 0.4, 0.42) - F / 2).norm(), 0.0, 1e-12);
+}
+
+TEST(Replanning, APushBetweenTwoTicksIsAcceptedAndActs) {
+  // 6 ms from 0.402 s: no tick's start (0.40, 0.42) and no midpoint (0.41).
+  const auto pushed = scenarioFrom(trot("simulation:\n  pushes: {force: [0, 60, 0], start: 0.402, duration: 0.006}\n"));
+  const auto free = scenarioFrom(trot());
+  const ClosedLoopRun with = runClosedLoop(pushed, quiet(*pushed), settings(true));
+  const ClosedLoopRun without = runClosedLoop(free, quiet(*free), settings(true));
+  ASSERT_GT(with.ticks.size(), 21u);
+  // The same state up to the tick that holds the push, then the momentum of its impulse.
+  EXPECT_EQ(with.ticks[20].state.lin_mom, without.ticks[20].state.lin_mom);
+  const Vector3d dl = with.ticks[21].state.lin_mom - without.ticks[21].state.lin_mom;
+  EXPECT_NEAR((dl - Vector3d(0.0, 60.0 * 0.006, 0.0)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((with.ticks[20].push - Vector3d(0.0, 60.0 * 0.006 / 0.02, 0.0)).norm(), 0.0, 1e-9);
+  EXPECT_EQ(with.ticks[19].push, Vector3d::Zero());
+  EXPECT_GT((with.open_loop.back().com - without.open_loop.back().com).norm(), 1e-4);
+}
+
+TEST(Replanning, AHorizonOutsideOneIntervalToThePlanIsRefused) {
+  const auto s = scenarioFrom(trot());  // 1.6 s at dt 0.02
+  for (double horizon : {std::numeric_limits<double>::infinity(), std::nan(""), 1e10, 1.61, 1e-6, 0.019, 0.0, -0.6}) {
+    SCOPED_TRACE(horizon);
+    EXPECT_NE(horizonFault(*s, horizon), "");
+    ReplanSettings replan;
+    replan.horizon = horizon;
+    EXPECT_THROW(Replanner(s, replan, quiet(*s)), std::invalid_argument);
+  }
+  EXPECT_NE(horizonFault(*s, 1e10).find("at most the plan's length, T - t_0 = 1.6 s"), std::string::npos);
+  EXPECT_NE(horizonFault(*s, 1e-6).find("at least one interval, gait.dt = 0.02 s"), std::string::npos);
+  const std::pair<double, int> windows[] = {{0.02, 1}, {0.6, 30}, {0.65, 32}, {1.6, 80}};
+  for (const auto& [horizon, intervals] : windows) {
+    EXPECT_EQ(horizonFault(*s, horizon), "") << horizon;
+    ReplanSettings replan;
+    replan.horizon = horizon;
+    EXPECT_EQ(Replanner(s, replan, quiet(*s)).windowIntervals(), intervals) << horizon;
+  }
+  // Left out: 0.6 s, or the whole plan when it is shorter.
+  EXPECT_EQ(Replanner(s, {}, quiet(*s)).windowIntervals(), 30);
+  const auto short_plan = scenarioFrom(smallTrot());  // 1 s at dt 0.05
+  EXPECT_EQ(horizonOf(*short_plan, {}), 0.6);
+  const auto shorter = scenarioFrom(standingStill(0.4));
+  EXPECT_NEAR(horizonOf(*shorter, {}), 0.4, 1e-12);
+}
+
+TEST(Replanning, ARateWhoseTickIsNoWholeNumberOfIntervalsInThePlanIsRefused) {
+  const auto s = scenarioFrom(trot());  // 1.6 s at dt 0.02
+  const double nan = std::nan(""), inf = std::numeric_limits<double>::infinity();
+  for (double rate : {0.0, -50.0, nan, inf, 0.25, 0.5, 30.0, 100.0, 1e300, 1e-300}) {
+    SCOPED_TRACE(rate);
+    EXPECT_NE(rateFault(*s, rate), "");
+  }
+  EXPECT_NE(rateFault(*s, 0.25).find("a tick (1/rate = 4 s) must be at most the plan's length"), std::string::npos);
+  EXPECT_NE(rateFault(*s, 100.0).find("at least one interval"), std::string::npos);
+  EXPECT_NE(rateFault(*s, 30.0).find("whole number of gait.dt"), std::string::npos);
+  const std::pair<double, int> ticks[] = {{50.0, 1}, {25.0, 2}, {10.0, 5}, {0.625, 80}};
+  for (const auto& [rate, intervals] : ticks) {
+    EXPECT_EQ(rateFault(*s, rate), "") << rate;
+    EXPECT_EQ(tickIntervalsOf(*s, rate), intervals) << rate;
+  }
+  for (int tick : {0, -1, 81}) {
+    ClosedLoopSettings loop = settings(true);
+    loop.tick_intervals = tick;
+    EXPECT_THROW(runClosedLoop(s, quiet(*s), loop), std::invalid_argument) << tick;
+  }
+}
+
+/// The message of what `call` throws as E, or "" when it throws nothing.
+template <class E, class F>
+std::string thrown(F call) {
+  try {
+    call();
+  } catch (const E& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Replanning, ASolveRefusesAStartStateOrStanceFootOutOfRange) {
+  const auto s = scenarioFrom(trot());  // 80 intervals; on interval 10 LF and RH are down
+  Replanner replanner(s, {}, quiet(*s));
+  BodyState state;
+  state.com = Vector3d(0.0, 0.0, 0.45);
+  const std::map<int, Vector3d> none;
+  const auto solve = [&](int first, const BodyState& b, const std::map<int, Vector3d>& feet) {
+    return [&, first, b, feet] { replanner.solve(first, b, feet); };
+  };
+  EXPECT_EQ(thrown<std::invalid_argument>(solve(-1, state, none)),
+            "first -1: the window must start on an interval of the plan, 0..79");
+  EXPECT_NE(thrown<std::invalid_argument>(solve(80, state, none)), "");
+  EXPECT_NE(thrown<std::invalid_argument>(solve(1000000, state, none)), "");
+  BodyState bad = state;
+  bad.com.x() = std::nan("");
+  EXPECT_EQ(thrown<std::invalid_argument>(solve(0, bad, none)), "state.com [nan, 0, 0.45]: must be finite");
+  bad = state;
+  bad.ang_mom.z() = std::numeric_limits<double>::infinity();
+  EXPECT_NE(thrown<std::invalid_argument>(solve(0, bad, none)).find("state.ang_mom"), std::string::npos);
+  EXPECT_EQ(thrown<std::invalid_argument>(solve(0, state, {{99, Vector3d::Zero()}})),
+            "stance foot of leg 99: the robot's legs are 0..3");
+  EXPECT_NE(thrown<std::invalid_argument>(solve(0, state, {{-1, Vector3d::Zero()}})), "");
+  EXPECT_EQ(thrown<std::invalid_argument>(solve(10, state, {{1, Vector3d(0.35, -0.2, 0.0)}})),
+            "stance foot of leg 1 (RF): the leg is not in contact on interval 10");
+  EXPECT_NE(thrown<std::invalid_argument>(solve(10, state, {{0, Vector3d(std::nan(""), 0.2, 0.0)}})), "");
+  // The same legs down are taken.
+  EXPECT_EQ(thrown<std::invalid_argument>(solve(10, state, {{0, Vector3d(0.35, 0.2, 0.0)}})), "");
+}
+
+TEST(Replanning, AWindowRefusesAKnotOrIntervalOutsideIt) {
+  const auto s = scenarioFrom(trot());
+  ReplanSettings replan;
+  replan.horizon = 0.4;
+  Replanner replanner(s, replan, quiet(*s));
+  BodyState state;
+  state.com = Vector3d(0.0, 0.0, 0.45);
+  const WindowSolve window = replanner.solve(0, state, {});
+  ASSERT_TRUE(window.result.usable());
+  EXPECT_NO_THROW(window.comAt(20));
+  EXPECT_NO_THROW(window.inputOn(19));
+  EXPECT_EQ(thrown<std::out_of_range>([&] { window.comAt(21); }), "knot 21 is outside the window: its knots are 0..20");
+  EXPECT_NE(thrown<std::out_of_range>([&] { window.comAt(-1); }), "");
+  EXPECT_NE(thrown<std::out_of_range>([&] { window.comAt(1000000); }), "");
+  EXPECT_EQ(thrown<std::out_of_range>([&] { window.inputOn(20); }),
+            "interval 20 is outside the window: its intervals are 0..19");
+  EXPECT_NE(thrown<std::out_of_range>([&] { window.inputOn(-5); }), "");
 }
 
 TEST(Replanning, WithoutAPushTheClosedLoopFollowsTheOpenLoopPlan) {

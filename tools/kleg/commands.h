@@ -1,6 +1,7 @@
 #pragma once
 /// The `kleg` subcommands (docs/cli.md). Each returns the exit status.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,8 +39,8 @@ struct InspectArguments {
 struct MpcArguments {
   ScenarioArguments scenario;
   std::string solver;   ///< overrides solver.name
-  double horizon = 0.6; ///< H [s]
-  double rate = 0.0;    ///< ticks per second; 0: one per gait.dt
+  std::optional<std::string> horizon;  ///< H [s] as written; none: 0.6 s, or the plan's length if shorter
+  std::optional<std::string> rate;     ///< ticks per second as written; none: one tick per gait.dt
   std::string out = "kleg_mpc";
   bool quiet = false;
   bool plots = true;    ///< mpc_tracking.png and mpc_top_view.png

@@ -154,8 +154,16 @@ int main(int argc, char** argv) {
   addScenarioOptions(mpc_command, mpc.scenario);
   mpc_command->add_option("--solver", mpc.solver, solverChoice(" or ") + " (default: the scenario's)")
       ->type_name("NAME");
-  mpc_command->add_option("--horizon", mpc.horizon, "the receding window [s] (default: 0.6)")->type_name("H");
-  mpc_command->add_option("--rate", mpc.rate, "ticks per second; 1/rate a whole number of gait.dt (default: 1/dt)")
+  // Kept as written, for the refusal to quote, and unset when left out.
+  mpc_command
+      ->add_option_function<std::string>(
+          "--horizon", [&mpc](const std::string& text) { mpc.horizon = text; },
+          "the receding window [s], one interval to the plan's length (default: 0.6, or the plan if shorter)")
+      ->type_name("H");
+  mpc_command
+      ->add_option_function<std::string>(
+          "--rate", [&mpc](const std::string& text) { mpc.rate = text; },
+          "ticks per second; 1/rate a whole number of gait.dt, at most the plan (default: 1/dt)")
       ->type_name("HZ");
   mpc_command->add_option("--out", mpc.out, "output folder (default: " + mpc.out + ")")->type_name("DIR");
   mpc_command->add_flag("--quiet", mpc.quiet, "no per-tick progress");

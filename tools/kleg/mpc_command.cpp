@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "commands.h"
@@ -57,6 +59,21 @@ std::string csvText(const Scenario& s, const ClosedLoopRun& run) {
   return csv.str();
 }
 
+/// The number an option's text reads as, else none.
+std::optional<double> optionNumber(const std::string& text) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  const double value = std::strtod(begin, &end);
+  if (text.empty() || end != begin + text.size()) return std::nullopt;
+  return value;
+}
+
+/// One line naming the option and its value as written.
+int refuse(const char* option, const std::string& text, const std::string& why) {
+  std::cerr << "kleg: mpc: " << option << " " << text << ": " << why << "\n";
+  return kBadInput;
+}
+
 }  // namespace
 
 int runMpc(const MpcArguments& arguments) {
@@ -75,25 +92,21 @@ int runMpc(const MpcArguments& arguments) {
               << "written durations\n";
     return kBadInput;
   }
-  const double rate = arguments.rate > 0.0 ? arguments.rate : 1.0 / dt;
-  const double ticks_per_interval = 1.0 / (rate * dt);
-  const int tick_intervals = static_cast<int>(std::lround(ticks_per_interval));
-  if (!(arguments.rate >= 0.0) || tick_intervals < 1 || std::abs(ticks_per_interval - tick_intervals) > 1e-9) {
-    std::cerr << "kleg: mpc: --rate " << rate << ": a tick (1/rate) must be a whole number of gait.dt = " << dt
-              << " s\n";
-    return kBadInput;
-  }
-  if (!(arguments.horizon > 0.0)) {
-    std::cerr << "kleg: mpc: --horizon must be positive\n";
-    return kBadInput;
-  }
+  const std::optional<double> horizon = arguments.horizon ? optionNumber(*arguments.horizon) : horizonOf(s, {});
+  if (!horizon) return refuse("--horizon", arguments.horizon.value_or(""), "must be a number of seconds");
+  if (const std::string fault = horizonFault(s, *horizon); !fault.empty())
+    return refuse("--horizon", arguments.horizon.value_or(""), fault);
+  const std::optional<double> rate = arguments.rate ? optionNumber(*arguments.rate) : 1.0 / dt;
+  if (!rate) return refuse("--rate", arguments.rate.value_or(""), "must be a number of ticks per second");
+  if (const std::string fault = rateFault(s, *rate); !fault.empty()) return refuse("--rate", arguments.rate.value_or(""), fault);
+  const int tick_intervals = tickIntervalsOf(s, *rate);
   SolverOptions options = s.solver;
   options.verbose = false;
   ClosedLoopSettings settings;
-  settings.replan.horizon = arguments.horizon;
+  settings.replan.horizon = *horizon;
   settings.tick_intervals = tick_intervals;
   std::printf("kleg mpc %s: %d legs, %d intervals, window %.3g s, %.4g Hz, solver %s\n", s.name.c_str(),
-              s.robot.legCount(), s.gait.intervalCount(), arguments.horizon, rate, options.name.c_str());
+              s.robot.legCount(), s.gait.intervalCount(), *horizon, *rate, options.name.c_str());
   std::fflush(stdout);
   const int every = std::max(1, static_cast<int>(std::lround(0.25 / (tick_intervals * dt))));
   const ClosedLoopRun run = runClosedLoop(scenario, options, settings, [&](const TickRecord& t, int count) {
@@ -132,8 +145,8 @@ int runMpc(const MpcArguments& arguments) {
   nlohmann::ordered_json summary;
   summary["scenario"] = s.name;
   summary["solver"] = options.name;
-  summary["horizon"] = arguments.horizon;
-  summary["rate"] = rate;
+  summary["horizon"] = *horizon;
+  summary["rate"] = *rate;
   summary["tick_seconds"] = run.tick_seconds;
   summary["ticks"] = run.ticks.size();
   summary["first_plan"] = {{"status", statusName(run.first_plan.status)},

@@ -12,6 +12,7 @@
 
 #include <cerrno>
 #include <cstdlib>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -147,12 +148,24 @@ nb::object perLeg(const std::vector<std::vector<Eigen::Vector3d>>& rows, std::si
   return doubles(std::move(values), {rows.size(), legs, 3});
 }
 
-Eigen::Vector3d vector3(const std::vector<double>& v, const char* what) {
-  if (v.size() != 3) throw nb::value_error((std::string(what) + " must have 3 entries").c_str());
-  return Eigen::Vector3d(v[0], v[1], v[2]);
+Eigen::Vector3d vector3(const std::vector<double>& v, const std::string& what) {
+  if (v.size() != 3)
+    throw nb::value_error((what + " must have 3 entries, not " + std::to_string(v.size())).c_str());
+  const Eigen::Vector3d x(v[0], v[1], v[2]);
+  if (!x.allFinite())
+    throw nb::value_error((what + " [" + quantityText(v[0]) + ", " + quantityText(v[1]) + ", " + quantityText(v[2]) +
+                           "] must be finite").c_str());
+  return x;
 }
 
 std::vector<double> list3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+/// A Python int as a C++ index; one no int holds is out of every range.
+int indexOf(long long index, const char* what) {
+  if (index < std::numeric_limits<int>::min() || index > std::numeric_limits<int>::max())
+    throw nb::index_error((std::string(what) + " " + std::to_string(index) + " is outside the window").c_str());
+  return static_cast<int>(index);
+}
 
 std::shared_ptr<Solution> solve(const LoadedScenario& loaded, bool verbose) {
   auto solution = std::make_shared<Solution>();
@@ -322,32 +335,46 @@ NB_MODULE(_core, m) {
       .def_prop_ro("seconds", [](const WindowSolve& w) { return w.result.seconds; })
       .def_prop_ro("objective", [](const WindowSolve& w) { return w.result.objective; })
       .def_prop_ro("max_violation", [](const WindowSolve& w) { return w.result.max_violation; })
-      .def("com_at", [](const WindowSolve& w, int knot) { return list3(w.comAt(knot)); }, "knot"_a)
-      .def("input_on", [](const WindowSolve& w, int interval) {
-        const PlantInput input = w.inputOn(interval);
+      .def("com_at", [](const WindowSolve& w, long long knot) { return list3(w.comAt(indexOf(knot, "knot"))); },
+           "knot"_a, "The CoM at knot `knot` of the window (IndexError outside it).")
+      .def("input_on", [](const WindowSolve& w, long long interval) {
+        const PlantInput input = w.inputOn(indexOf(interval, "interval"));
         std::vector<std::vector<double>> force, foothold;
         for (const auto& f : input.force) force.push_back(list3(f));
         for (const auto& s : input.foothold) foothold.push_back(list3(s));
         return record({{"contact", nb::cast(input.contact)},
                        {"force", nb::cast(force)},
                        {"foothold", nb::cast(foothold)}});
-      }, "interval"_a, "Contacts, forces and footholds the window applies on its interval `interval`.");
+      }, "interval"_a,
+      "Contacts, forces and footholds the window applies on its interval `interval` (IndexError outside it).");
 
   nb::class_<Replanner>(m, "Replanner", "Receding-horizon replanning of a scenario's plan.")
       .def("__init__",
-           [](Replanner* self, const LoadedScenario& plan, double horizon, bool warm_start, const std::string& solver) {
+           [](Replanner* self, const LoadedScenario& plan, std::optional<double> horizon, bool warm_start,
+              const std::string& solver) {
              SolverOptions options = plan.scenario->solver;
              options.verbose = false;
              if (!solver.empty()) options.name = solver;
-             new (self) Replanner(plan.scenario, ReplanSettings{horizon, warm_start}, options);
+             ReplanSettings settings;
+             settings.horizon = horizon;
+             settings.warm_start = warm_start;
+             new (self) Replanner(plan.scenario, settings, options);  // std::invalid_argument: ValueError
            },
-           "plan"_a, "horizon"_a = 0.6, "warm_start"_a = true, "solver"_a = "")
+           "plan"_a, "horizon"_a = nb::none(), "warm_start"_a = true, "solver"_a = "")
       .def("solve",
-           [](Replanner& r, int first, const BodyState& state, const std::map<int, std::vector<double>>& stance) {
+           [](Replanner& r, long long first, const BodyState& state,
+              const std::map<long long, std::vector<double>>& stance) {
              std::map<int, Eigen::Vector3d> feet;
-             for (const auto& [leg, p] : stance) feet[leg] = vector3(p, "stance foot");
+             for (const auto& [leg, p] : stance) {
+               if (leg < 0 || leg >= r.plan().robot.legCount())
+                 throw nb::value_error(("stance foot of leg " + std::to_string(leg) + ": the robot's legs are 0.." +
+                                        std::to_string(r.plan().robot.legCount() - 1)).c_str());
+               feet[static_cast<int>(leg)] = vector3(p, "stance foot of leg " + std::to_string(leg));
+             }
+             if (first < std::numeric_limits<int>::min() || first > std::numeric_limits<int>::max())
+               throw nb::value_error(("first " + std::to_string(first) + ": not an interval of the plan").c_str());
              nb::gil_scoped_release released;
-             return r.solve(first, state, feet);
+             return r.solve(static_cast<int>(first), state, feet);  // std::invalid_argument: ValueError
            },
            "first"_a, "state"_a, "stance_feet"_a, "Solves the window from interval `first` on.")
       .def("reset", &Replanner::reset, "The next solve starts cold.")

@@ -1,19 +1,17 @@
 #include "kleg/tools/replan/closed_loop.h"
 
 #include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <stdexcept>
+
+#include "kleg/core/input/error.h"
 
 #include "kleg/solvers/solver.h"
 #include "kleg/solvers/solver_registry.h"
 
 namespace kleg {
 namespace {
-
-Eigen::Vector3d sumAt(const std::vector<ExternalPush>& pushes, double t) {
-  Eigen::Vector3d total = Eigen::Vector3d::Zero();
-  for (const ExternalPush& push : pushes)
-    if (push.actsAt(t)) total += push.force;
-  return total;
-}
 
 BodyState startState(const PlanningProblem& pp, const Eigen::VectorXd& x) {
   const Layout& L = pp.layout;
@@ -27,9 +25,31 @@ BodyState startState(const PlanningProblem& pp, const Eigen::VectorXd& x) {
 
 }  // namespace
 
-Eigen::Vector3d pushAt(const Scenario& scenario, double t) { return sumAt(scenario.simulation.pushes, t); }
-Eigen::Vector3d knownForceAt(const Scenario& scenario, double t) {
-  return sumAt(scenario.environment.external_forces, t);
+Eigen::Vector3d meanForce(const std::vector<ExternalPush>& forces, double from, double to) {
+  Eigen::Vector3d impulse = Eigen::Vector3d::Zero();
+  for (const ExternalPush& force : forces) {
+    const double overlap = std::min(to, force.start + force.duration) - std::max(from, force.start);
+    if (overlap > 0.0) impulse += overlap * force.force;
+  }
+  return impulse / (to - from);
+}
+
+std::string rateFault(const Scenario& plan, double rate) {
+  if (!std::isfinite(rate) || rate <= 0.0) return "the rate must be a finite number of ticks per second above 0";
+  const double dt = plan.gait.dt, length = planSeconds(plan), tick = 1.0 / rate;
+  const std::string what = "a tick (1/rate = " + quantityText(tick, "s") + ")";
+  if (tick > length * (1.0 + 1e-9))
+    return what + " must be at most the plan's length, T - t_0 = " + quantityText(length, "s");
+  // tick/dt is at most the plan's intervals here: the conversion cannot overflow.
+  const double intervals = tick / dt;
+  if (intervals < 1.0 - 1e-9) return what + " must be at least one interval, gait.dt = " + quantityText(dt, "s");
+  if (std::abs(intervals - std::round(intervals)) > 1e-9 * intervals)
+    return what + " must be a whole number of gait.dt = " + quantityText(dt, "s");
+  return "";
+}
+
+int tickIntervalsOf(const Scenario& plan, double rate) {
+  return static_cast<int>(std::lround(1.0 / (rate * plan.gait.dt)));
 }
 
 int ClosedLoopRun::missedDeadlines() const {
@@ -51,10 +71,17 @@ ClosedLoopRun runClosedLoop(std::shared_ptr<const Scenario> scenario, const Solv
   const Scenario& s = *scenario;
   const double dt = s.gait.dt;
   const int N = s.gait.intervalCount();
-  const int m = std::max(1, settings.tick_intervals);
   const int first0 = static_cast<int>(std::lround(s.task.start_time / dt));
+  const int m = settings.tick_intervals;
+  if (m < 1 || m > N - first0)
+    throw std::invalid_argument("tick_intervals " + std::to_string(m) + ": a tick must be 1.." +
+                                std::to_string(N - first0) + " intervals, within the plan");
   const Plant plant(s, settings.plant_step);
+  // Every force at the CoM: the known ones the planner is told of and the pushes.
+  std::vector<ExternalPush> forces = s.environment.external_forces;
+  forces.insert(forces.end(), s.simulation.pushes.begin(), s.simulation.pushes.end());
 
+  Replanner replanner(scenario, settings.replan, options);  // refuses a bad horizon before any solve
   ClosedLoopRun run;
   run.tick_seconds = m * dt;
   const double deadline = settings.deadline > 0.0 ? settings.deadline : run.tick_seconds;
@@ -71,14 +98,10 @@ ClosedLoopRun runClosedLoop(std::shared_ptr<const Scenario> scenario, const Solv
   BodyState replay = start;
   for (int i = 0; i < F.interval_count; ++i) {
     if (i % m == 0) run.open_loop.push_back(replay);
-    PlantInput input = first.inputOn(i);
-    const double t_mid = (first0 + i + 0.5) * dt;
-    input.external = knownForceAt(s, t_mid) + pushAt(s, t_mid);
-    replay = plant.advance(replay, input, dt);
+    replay = plant.advance(replay, first.inputOn(i), (first0 + i) * dt, dt, forces);
   }
   run.open_loop.push_back(replay);
 
-  Replanner replanner(scenario, settings.replan, options);
   BodyState state = start;
   std::map<int, Eigen::Vector3d> down(s.task.stance_feet);  // the feet on the ground now
   std::optional<WindowSolve> good;
@@ -93,6 +116,9 @@ ClosedLoopRun runClosedLoop(std::shared_ptr<const Scenario> scenario, const Solv
     // measured state (c_N follows from c_0 and l_0): the last interval runs
     // on the plan before it.
     const bool last = N - first < 2 && good;
+    // A foot that has lifted off is no longer a stance foot.
+    for (auto foot = down.begin(); foot != down.end();)
+      foot = replanner.inContact(first, foot->first) ? std::next(foot) : down.erase(foot);
     const WindowSolve tick = last ? *good : replanner.solve(first, state, down);
     record.solve_seconds = tick.result.seconds;
     record.setup_seconds = tick.setup_seconds;
@@ -108,9 +134,7 @@ ClosedLoopRun runClosedLoop(std::shared_ptr<const Scenario> scenario, const Solv
     const WindowSolve& use = record.held && good ? *good : tick;
     const int interval = std::min(first - use.first, use.problem->layout.interval_count - 1);
     record.input = use.inputOn(interval);
-    const double t_mid = (first + 0.5 * m) * dt;
-    record.push = pushAt(s, t_mid);
-    record.input.external = knownForceAt(s, t_mid) + record.push;
+    const int steps = std::min(m, N - first);
     // The feet that stay down keep their place; new ones stand where planned.
     std::map<int, Eigen::Vector3d> next;
     for (std::size_t leg = 0; leg < record.input.contact.size(); ++leg) {
@@ -120,7 +144,10 @@ ClosedLoopRun runClosedLoop(std::shared_ptr<const Scenario> scenario, const Solv
       record.input.foothold[leg] = next[static_cast<int>(leg)];
     }
     down = std::move(next);
-    state = plant.advance(state, record.input, std::min(m, N - first) * dt);
+    state = plant.advance(state, record.input, first * dt, steps * dt, forces);
+    const double from = first * dt, to = (first + steps) * dt;
+    record.push = meanForce(s.simulation.pushes, from, to);
+    record.input.external = meanForce(s.environment.external_forces, from, to) + record.push;
     run.ticks.push_back(record);
     if (progress) progress(run.ticks.back(), ticks);
   }

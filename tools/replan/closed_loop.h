@@ -4,6 +4,7 @@
 /// of, beside the open-loop replay of the first plan under the same pushes.
 
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "kleg/core/solve/solver_status.h"
@@ -14,7 +15,7 @@ namespace kleg {
 
 struct ClosedLoopSettings {
   ReplanSettings replan;
-  int tick_intervals = 1;      ///< Δt_mpc / Δt: the plan's intervals per tick
+  int tick_intervals = 1;      ///< Δt_mpc / Δt: the plan's intervals per tick, 1 to the plan's intervals
   double deadline = 0.0;       ///< wall seconds a tick's setup and solve may take; 0: Δt_mpc
   double plant_step = 1e-3;    ///< the RK4 step [s]
 };
@@ -32,7 +33,10 @@ struct TickRecord {
   bool held = false;             ///< the solve failed: the last good plan's input was applied
   BodyState state;               ///< the plant at t_k
   Eigen::Vector3d planned_com = Eigen::Vector3d::Zero();  ///< the first plan's c at t_k
-  PlantInput input;              ///< held over [t_k, t_k+1); input.external includes the push
+  /// Held over [t_k, t_k+1); input.external is the mean force at the CoM
+  /// over the tick, the push included (the plant applies each force over
+  /// its own time window).
+  PlantInput input;
   Eigen::Vector3d push = Eigen::Vector3d::Zero();          ///< the unknown part of input.external
 };
 
@@ -49,16 +53,23 @@ struct ClosedLoopRun {
   int failedSolves() const;            ///< ticks whose solve did not converge
 };
 
+/// Why a tick of 1/`rate` seconds cannot drive the loop over `plan` (a rate
+/// not finite or not above 0; a tick not a whole number of gait.dt, or
+/// longer than the plan), or "" when it can.
+std::string rateFault(const Scenario& plan, double rate);
+/// Δt_mpc / Δt for a `rate` rateFault accepts.
+int tickIntervalsOf(const Scenario& plan, double rate);
+
 /// Runs the loop over the whole plan of `scenario`: the first plan from its
 /// start state, then one window per tick from the plant's state. `progress`
-/// (if given) is called after every tick.
+/// (if given) is called after every tick. Throws std::invalid_argument for
+/// a horizon or tick_intervals outside their ranges.
 ClosedLoopRun runClosedLoop(std::shared_ptr<const Scenario> scenario, const SolverOptions& options,
                             const ClosedLoopSettings& settings,
                             const std::function<void(const TickRecord&, int tick_count)>& progress = {});
 
-/// The pushes of simulation.pushes in force at time t [N].
-Eigen::Vector3d pushAt(const Scenario& scenario, double t);
-/// The scenario's own (known) external force at time t [N].
-Eigen::Vector3d knownForceAt(const Scenario& scenario, double t);
+/// The mean of `forces` over [from, to) [N]: each force times the part of
+/// the span its window covers.
+Eigen::Vector3d meanForce(const std::vector<ExternalPush>& forces, double from, double to);
 
 }  // namespace kleg

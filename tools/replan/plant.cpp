@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
 
 #include "kleg/core/problem/euler_rate_map.h"
@@ -41,19 +42,45 @@ BodyState Plant::rate(const BodyState& s, const PlantInput& input) const {
   return d;
 }
 
+BodyState Plant::rk4(const BodyState& state, const PlantInput& input, double h) const {
+  BodyState s = state;
+  const BodyState k1 = rate(s, input);
+  const BodyState k2 = rate(plus(s, k1, h / 2), input);
+  const BodyState k3 = rate(plus(s, k2, h / 2), input);
+  const BodyState k4 = rate(plus(s, k3, h), input);
+  s.com += h / 6 * (k1.com + 2 * k2.com + 2 * k3.com + k4.com);
+  s.lin_mom += h / 6 * (k1.lin_mom + 2 * k2.lin_mom + 2 * k3.lin_mom + k4.lin_mom);
+  s.ang_mom += h / 6 * (k1.ang_mom + 2 * k2.ang_mom + 2 * k3.ang_mom + k4.ang_mom);
+  s.orientation += h / 6 * (k1.orientation + 2 * k2.orientation + 2 * k3.orientation + k4.orientation);
+  return s;
+}
+
 BodyState Plant::advance(const BodyState& state, const PlantInput& input, double duration) const {
+  return advance(state, input, 0.0, duration, {});
+}
+
+BodyState Plant::advance(const BodyState& state, const PlantInput& input, double time, double duration,
+                         const std::vector<ExternalPush>& forces) const {
   const int steps = std::max(1, static_cast<int>(std::lround(duration / step_)));
   const double h = duration / steps;
   BodyState s = state;
+  PlantInput held = input;
+  std::vector<double> cuts;
   for (int n = 0; n < steps; ++n) {
-    const BodyState k1 = rate(s, input);
-    const BodyState k2 = rate(plus(s, k1, h / 2), input);
-    const BodyState k3 = rate(plus(s, k2, h / 2), input);
-    const BodyState k4 = rate(plus(s, k3, h), input);
-    s.com += h / 6 * (k1.com + 2 * k2.com + 2 * k3.com + k4.com);
-    s.lin_mom += h / 6 * (k1.lin_mom + 2 * k2.lin_mom + 2 * k3.lin_mom + k4.lin_mom);
-    s.ang_mom += h / 6 * (k1.ang_mom + 2 * k2.ang_mom + 2 * k3.ang_mom + k4.ang_mom);
-    s.orientation += h / 6 * (k1.orientation + 2 * k2.orientation + 2 * k3.orientation + k4.orientation);
+    const double a = time + n * h, b = time + (n + 1) * h;
+    // The step, cut where a force begins or ends inside it.
+    cuts.assign({a, b});
+    for (const ExternalPush& force : forces)
+      for (double edge : {force.start, force.start + force.duration})
+        if (edge > a && edge < b) cuts.push_back(edge);
+    std::sort(cuts.begin(), cuts.end());
+    for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
+      const double middle = 0.5 * (cuts[c] + cuts[c + 1]);
+      held.external = input.external;
+      for (const ExternalPush& force : forces)
+        if (force.actsAt(middle)) held.external += force.force;
+      s = rk4(s, held, cuts[c + 1] - cuts[c]);
+    }
   }
   return s;
 }

@@ -1,7 +1,10 @@
 #pragma once
 /// The robot the closed loop drives: eqs (1)–(2) of docs/model.md (and the
 /// base orientation for rigid_body) integrated with classic RK4, the contact
-/// forces, footholds and disturbance held over each step.
+/// forces and footholds held over each step, and each force at the CoM
+/// applied over its own time window: a step that a window's edge cuts is
+/// split there, so that a push acts for exactly its duration wherever it
+/// falls between the ticks.
 
 #include <Eigen/Core>
 #include <optional>
@@ -35,9 +38,15 @@ class Plant {
 
   /// The state after `duration` seconds with `input` held.
   BodyState advance(const BodyState& state, const PlantInput& input, double duration) const;
+  /// The state at `time` + `duration` from `state` at `time` [s], with
+  /// `input` held and, on top of input.external, each of `forces` acting
+  /// over [start, start + duration).
+  BodyState advance(const BodyState& state, const PlantInput& input, double time, double duration,
+                    const std::vector<ExternalPush>& forces) const;
 
  private:
   BodyState rate(const BodyState& state, const PlantInput& input) const;
+  BodyState rk4(const BodyState& state, const PlantInput& input, double h) const;
 
   double mass_;
   Eigen::Vector3d gravity_;

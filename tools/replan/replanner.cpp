@@ -5,7 +5,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "kleg/core/input/error.h"
 #include "kleg/core/problem/window_update.h"
+#include "kleg/core/solve/solver_status.h"
 
 #include "kleg/solvers/solver_registry.h"
 
@@ -16,10 +18,45 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+std::string vectorText(const Eigen::Vector3d& v) {
+  return "[" + quantityText(v.x()) + ", " + quantityText(v.y()) + ", " + quantityText(v.z()) + "]";
+}
+
+/// t_0/Δt: the plan's first interval.
+int firstInterval(const Scenario& plan) { return static_cast<int>(std::lround(plan.task.start_time / plan.gait.dt)); }
+
 }  // namespace
+
+double planSeconds(const Scenario& plan) {
+  return (plan.gait.intervalCount() - firstInterval(plan)) * plan.gait.dt;
+}
+
+double horizonOf(const Scenario& plan, const ReplanSettings& settings) {
+  return settings.horizon ? *settings.horizon : std::min(kDefaultHorizon, planSeconds(plan));
+}
+
+std::string horizonFault(const Scenario& plan, double horizon) {
+  const double dt = plan.gait.dt, length = planSeconds(plan);
+  if (!std::isfinite(horizon)) return "the window must be a finite number of seconds";
+  if (horizon < dt * (1.0 - 1e-9))
+    return "the window must be at least one interval, gait.dt = " + quantityText(dt, "s");
+  if (horizon > length * (1.0 + 1e-9))
+    return "the window must be at most the plan's length, T - t_0 = " + quantityText(length, "s");
+  return "";
+}
+
+void WindowSolve::checkIndex(const char* what, int index, int count) const {
+  if (index < 0 || index >= count)
+    throw std::out_of_range(std::string(what) + " " + std::to_string(index) + " is outside the window: its " + what +
+                            "s are 0.." + std::to_string(count - 1));
+  if (result.x.size() != problem->problem.variableCount())
+    throw std::logic_error(std::string("the window's solve left no solution (status ") + statusName(result.status) +
+                           ")");
+}
 
 PlantInput WindowSolve::inputOn(int interval) const {
   const Layout& L = problem->layout;
+  checkIndex("interval", interval, L.interval_count);
   PlantInput input;
   input.contact.assign(static_cast<std::size_t>(L.leg_count), false);
   input.force.assign(static_cast<std::size_t>(L.leg_count), Eigen::Vector3d::Zero());
@@ -34,7 +71,10 @@ PlantInput WindowSolve::inputOn(int interval) const {
   return input;
 }
 
-Eigen::Vector3d WindowSolve::comAt(int knot) const { return result.x.segment<3>(problem->layout.comIndex(knot)); }
+Eigen::Vector3d WindowSolve::comAt(int knot) const {
+  checkIndex("knot", knot, problem->layout.knot_count);
+  return result.x.segment<3>(problem->layout.comIndex(knot));
+}
 
 namespace {
 
@@ -159,8 +199,49 @@ Replanner::Replanner(std::shared_ptr<const Scenario> plan, const ReplanSettings&
                      const SolverOptions& options)
     : plan_(std::move(plan)), settings_(settings), options_(options), solver_(makeSolver(options.name)) {
   if (plan_->planner.enabled) throw std::invalid_argument("replanning needs planner.enabled: false");
-  if (!(settings_.horizon > 0.0)) throw std::invalid_argument("the replanning horizon must be positive");
-  window_intervals_ = std::max(1, static_cast<int>(std::floor(settings_.horizon / plan_->gait.dt + 1e-9)));
+  const double horizon = horizonOf(*plan_, settings_);
+  const std::string fault = horizonFault(*plan_, horizon);
+  if (!fault.empty()) throw std::invalid_argument("horizon " + quantityText(horizon) + ": " + fault);
+  // At most the plan's intervals: the conversion cannot overflow.
+  window_intervals_ = std::max(1, static_cast<int>(std::floor(horizon / plan_->gait.dt + 1e-9)));
+}
+
+bool Replanner::inContact(int interval, int leg) const {
+  double end = 0.0;
+  for (const auto& phase : plan_->gait.phases) {
+    end += phase->duration();
+    if (end > (interval + 0.5) * plan_->gait.dt) {
+      const std::vector<int> legs = phase->contactLegs(plan_->robot.legCount());
+      return std::find(legs.begin(), legs.end(), leg) != legs.end();
+    }
+  }
+  return false;
+}
+
+void Replanner::checkArguments(int first, const BodyState& state,
+                               const std::map<int, Eigen::Vector3d>& stance_feet) const {
+  const int first0 = firstInterval(*plan_), N = plan_->gait.intervalCount();
+  if (first < first0 || first >= N)
+    throw std::invalid_argument("first " + std::to_string(first) + ": the window must start on an interval of the plan, " +
+                                std::to_string(first0) + ".." + std::to_string(N - 1));
+  const std::pair<const char*, const Eigen::Vector3d*> parts[] = {
+      {"com", &state.com}, {"lin_mom", &state.lin_mom}, {"ang_mom", &state.ang_mom},
+      {"orientation", &state.orientation}};
+  for (const auto& [name, value] : parts)
+    if (!value->allFinite())
+      throw std::invalid_argument(std::string("state.") + name + " " + vectorText(*value) + ": must be finite");
+  const int K = plan_->robot.legCount();
+  for (const auto& [leg, foot] : stance_feet) {
+    const std::string which = "stance foot of leg " + std::to_string(leg);
+    if (leg < 0 || leg >= K)
+      throw std::invalid_argument(which + ": the robot's legs are 0.." + std::to_string(K - 1));
+    const std::string& name = plan_->robot.legs[static_cast<std::size_t>(leg)].name;
+    if (!foot.allFinite())
+      throw std::invalid_argument(which + " (" + name + ") " + vectorText(foot) + ": must be finite");
+    if (!inContact(first, leg))
+      throw std::invalid_argument(which + " (" + name + "): the leg is not in contact on interval " +
+                                  std::to_string(first));
+  }
 }
 
 Replanner::~Replanner() = default;
@@ -178,6 +259,7 @@ const std::vector<RowTag>& Replanner::tagsOf(const PlanningProblem& problem) {
 }
 
 WindowSolve Replanner::solve(int first, const BodyState& state, const std::map<int, Eigen::Vector3d>& stance_feet) {
+  checkArguments(first, state, stance_feet);
   const auto start = std::chrono::steady_clock::now();
   const double dt = plan_->gait.dt;
   auto window = std::make_shared<Scenario>(*plan_);

@@ -25,8 +25,13 @@
 
 namespace kleg {
 
+/// H when none is given [s] (or the plan's length, T − t_0, if shorter).
+constexpr double kDefaultHorizon = 0.6;
+
 struct ReplanSettings {
-  double horizon = 0.6;     ///< H [s]; the window is cut to whole intervals
+  /// H [s], from one interval to the plan's length; the window is cut to
+  /// whole intervals. Empty: kDefaultHorizon, or the plan's length if shorter.
+  std::optional<double> horizon;
   bool warm_start = true;   ///< start from the previous solution, shifted
   bool warm_multipliers = true;  ///< with its multipliers, where the solver takes them
   /// The least barrier μ a warm start resumes at (interior point solvers).
@@ -50,10 +55,15 @@ struct WindowSolve {
   std::shared_ptr<const PlanningProblem> problem;
 
   /// The contact set, forces and footholds the solution applies on its
-  /// interval `interval` (counted from the window's start).
+  /// interval `interval` (counted from the window's start). Throws
+  /// std::out_of_range for an interval outside the window, and
+  /// std::logic_error when the solve left no solution.
   PlantInput inputOn(int interval) const;
-  /// The CoM it plans at knot `knot`.
+  /// The CoM it plans at knot `knot`; throws as inputOn does.
   Eigen::Vector3d comAt(int knot) const;
+
+ private:
+  void checkIndex(const char* what, int index, int count) const;
 };
 
 /// What a row of a window's problem is wherever the window starts: its
@@ -70,19 +80,34 @@ struct ShiftMap {
   std::vector<int> rows;
 };
 
+/// The plan's length T − t_0 [s]: the longest horizon.
+double planSeconds(const Scenario& plan);
+/// H for `settings.horizon` (kDefaultHorizon where empty, cut to the plan).
+double horizonOf(const Scenario& plan, const ReplanSettings& settings);
+/// Why `horizon` [s] cannot be the window of `plan` (not finite, shorter than
+/// one interval, longer than the plan), or "" when it can.
+std::string horizonFault(const Scenario& plan, double horizon);
+
 class Replanner {
  public:
   /// `plan` is the whole scenario (its terrain pass off); `options` how each
-  /// window is solved, by the solver `options.name`.
+  /// window is solved, by the solver `options.name`. Throws
+  /// std::invalid_argument for a horizon horizonFault refuses.
   Replanner(std::shared_ptr<const Scenario> plan, const ReplanSettings& settings, const SolverOptions& options);
   ~Replanner();
 
   /// Solves the window from interval `first` on, starting from `state` with
   /// `stance_feet` (leg → foothold) the feet on the ground. A usable result
-  /// becomes the start of the next solve.
+  /// becomes the start of the next solve. Throws std::invalid_argument, naming
+  /// the argument and its value, for a `first` outside the plan's intervals
+  /// [t_0/Δt, N − 1], a state that is not finite, a stance foot of no leg,
+  /// of a leg not in contact on interval `first`, or not finite.
   WindowSolve solve(int first, const BodyState& state, const std::map<int, Eigen::Vector3d>& stance_feet);
   /// Forgets the previous solution: the next solve starts cold.
   void reset() { previous_.reset(); }
+
+  /// Whether `leg` is down on interval `interval` of the whole plan.
+  bool inContact(int interval, int leg) const;
 
   const Scenario& plan() const { return *plan_; }
   int windowIntervals() const { return window_intervals_; }
@@ -101,6 +126,7 @@ class Replanner {
   std::map<std::string, int> row_names_;
   std::map<std::tuple<const PlanningProblem*, const PlanningProblem*, int>, ShiftMap> shift_maps_;
   const std::vector<RowTag>& tagsOf(const PlanningProblem& problem);
+  void checkArguments(int first, const BodyState& state, const std::map<int, Eigen::Vector3d>& stance_feet) const;
   const ShiftMap& shiftMapOf(const PlanningProblem& previous, const PlanningProblem& next, int shift);
 };
 

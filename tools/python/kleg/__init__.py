@@ -202,16 +202,21 @@ def list(plugins: Iterable[Union[str, os.PathLike]] = ()) -> dict[str, Any]:  # 
 class Replanner:
     """Receding-horizon replanning (``kleg mpc``): the plan of a scenario
     re-solved over [t_k, min(t_k + horizon, T)] from a measured state, each
-    solve warm-started from the previous one shifted."""
+    solve warm-started from the previous one shifted. ``horizon`` [s] runs
+    from one ``gait.dt`` to the plan's length T - t_0 (ValueError outside);
+    None is 0.6 s, or the plan's length if shorter."""
 
-    def __init__(self, scenario: Union[Scenario, str, os.PathLike], horizon: float = 0.6,
+    def __init__(self, scenario: Union[Scenario, str, os.PathLike], horizon: float | None = None,
                  warm_start: bool = True, solver: str | None = None) -> None:
         self.scenario = _scenario(scenario)
         self._replanner = _core.Replanner(self.scenario._loaded, horizon, warm_start, solver or "")
 
     def solve(self, first: int, state: BodyState, stance_feet: Mapping[int, Sequence[float]]) -> WindowSolve:
         """Solves the window from interval ``first``, from ``state`` with
-        ``stance_feet`` (leg index → foothold) on the ground."""
+        ``stance_feet`` (leg index → foothold) on the ground. ValueError for
+        a ``first`` outside the plan's intervals, a state or foothold that is
+        not finite, or a stance foot of a leg the robot lacks or that is not
+        in contact on interval ``first``."""
         return self._replanner.solve(first, state, dict(stance_feet))
 
     def reset(self) -> None:

@@ -114,13 +114,14 @@ class WindowSolve:
     def objective(self) -> float: ...
     @property
     def max_violation(self) -> float: ...
-    def com_at(self, knot: int) -> list[float]: ...
+    def com_at(self, knot: int) -> list[float]:
+        """The CoM at knot `knot` of the window (IndexError outside it)."""
     def input_on(self, interval: int) -> dict[str, Any]:
-        """Contacts, forces and footholds the window applies on its interval `interval`."""
+        """Contacts, forces and footholds the window applies on its interval `interval` (IndexError outside it)."""
 
 class Replanner:
     """Receding-horizon replanning of a scenario's plan."""
-    def __init__(self, plan: LoadedScenario, horizon: float = 0.6, warm_start: bool = True,
+    def __init__(self, plan: LoadedScenario, horizon: float | None = None, warm_start: bool = True,
                  solver: str = "") -> None: ...
     def solve(self, first: int, state: BodyState, stance_feet: dict[int, list[float]]) -> WindowSolve:
         """Solves the window from interval `first` on."""
