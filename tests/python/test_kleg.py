@@ -241,10 +241,10 @@ def test_a_replanner_refuses_a_horizon_outside_one_interval_to_the_plan():
         float("inf"): "the window must be a finite number of seconds",
         float("nan"): "the window must be a finite number of seconds",
         1e10: r"the window must be at most the plan's length, T - t_0 = 3\.6 s",
-        3.61: "at most the plan's length",
+        3.61: "the window must be at most the plan's length",
         1e-6: r"the window must be at least one interval, gait\.dt = 0\.02 s",
-        0.0: "at least one interval",
-        -0.6: "at least one interval",
+        0.0: "the window must be at least one interval",
+        -0.6: "the window must be at least one interval",
     }
     for horizon, why in refusals.items():
         with pytest.raises(ValueError, match=rf"^horizon \S+: {why}"):
