@@ -98,7 +98,8 @@ int runMpc(const MpcArguments& arguments) {
     return refuse("--horizon", arguments.horizon.value_or(""), fault);
   const std::optional<double> rate = arguments.rate ? optionNumber(*arguments.rate) : 1.0 / dt;
   if (!rate) return refuse("--rate", arguments.rate.value_or(""), "must be a number of ticks per second");
-  if (const std::string fault = rateFault(s, *rate); !fault.empty()) return refuse("--rate", arguments.rate.value_or(""), fault);
+  if (const std::string fault = rateFault(s, *rate); !fault.empty())
+    return refuse("--rate", arguments.rate.value_or(""), fault);
   const int tick_intervals = tickIntervalsOf(s, *rate);
   SolverOptions options = s.solver;
   options.verbose = false;
