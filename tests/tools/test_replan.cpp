@@ -12,6 +12,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "kleg/core/input/error.h"
 #include "kleg/tools/replan/closed_loop.h"
 #include "support/solver_fixtures.h"
 #include "support/test_scenarios.h"
@@ -114,6 +115,15 @@ TEST(Replanning, APushBetweenTwoTicksIsAcceptedAndActs) {
   EXPECT_NEAR((with.ticks[20].push - Vector3d(0.0, 60.0 * 0.006 / 0.02, 0.0)).norm(), 0.0, 1e-9);
   EXPECT_EQ(with.ticks[19].push, Vector3d::Zero());
   EXPECT_GT((with.open_loop.back().com - without.open_loop.back().com).norm(), 1e-4);
+}
+
+TEST(Replanning, APushIsRefusedOnlyWhenItLiesWhollyOutsideThePlan) {
+  const auto pushes = [](const std::string& list) { return trot("simulation:\n  pushes: " + list + "\n"); };
+  // The plan is [0, 1.6 s]: a push that overlaps it by any time acts.
+  EXPECT_NO_THROW(scenarioFrom(pushes("[{force: [0, 60, 0], start: 1.599, duration: 1.0}, "
+                                      "{force: [0, 60, 0], start: -1.0, duration: 1.001}]")));
+  EXPECT_THROW(scenarioFrom(pushes("{force: [0, 60, 0], start: 1.6, duration: 0.1}")), InputError);
+  EXPECT_THROW(scenarioFrom(pushes("{force: [0, 60, 0], start: -1.0, duration: 1.0}")), InputError);
 }
 
 TEST(Replanning, AHorizonOutsideOneIntervalToThePlanIsRefused) {
