@@ -13,7 +13,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <thread>
+#include <utility>
 
 namespace kleg {
 namespace {
@@ -122,6 +124,22 @@ void check(const std::string& given, const fs::path& target) {
   writable(above);
 }
 
+/// A file's identity, device and inode; none for a path that names no file.
+std::optional<std::pair<dev_t, ino_t>> fileId(const fs::path& path) {
+  struct stat status {};
+  if (::stat(path.c_str(), &status) != 0) return std::nullopt;
+  return std::make_pair(status.st_dev, status.st_ino);
+}
+
+/// Which of `inputs` the file `path` is, by inode; "" when none.
+std::string inputNamed(const fs::path& path, const std::vector<std::string>& inputs) {
+  const auto id = fileId(path);
+  if (id)
+    for (const std::string& input : inputs)
+      if (fileId(input) == id) return input;
+  return "";
+}
+
 /// Flushes a folder's entries to disk, so a rename in it survives a crash.
 bool syncFolder(const std::string& folder) {
   const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
@@ -147,6 +165,44 @@ bool isOutputFileName(const std::string& name) {
 }
 
 void checkOutputFolder(const std::string& folder) { check(folder, resolve(folder)); }
+
+void checkNotAnInput(const std::string& output, const std::vector<std::string>& inputs) {
+  const std::string input = inputNamed(output, inputs);
+  if (!input.empty()) throw OutputError("cannot write " + output + ": it is the input " + input);
+}
+
+void checkHoldsNoInput(const std::string& folder, const std::vector<std::string>& inputs) {
+  const fs::path target = resolve(folder);
+  const auto fail = [&](const std::string& what) { cannotWrite(folder, "it holds " + what + ", which they would replace"); };
+  const auto resolved = [](const fs::path& path) {
+    std::error_code error;
+    const fs::path real = fs::weakly_canonical(path, error);
+    return error ? path : real;
+  };
+  for (const std::string& input : inputs) {
+    std::error_code error;
+    const fs::path named = fs::absolute(input, error).lexically_normal();
+    // The folders on the way resolved and the last name as it is (a link in
+    // the folder would go), or all of it resolved (a link to a file in it).
+    if (holds(target, resolved(named.parent_path()) / named.filename()) || holds(target, resolved(named)))
+      fail("the input " + input);
+  }
+  // Hard links, as deep as kleg writes (a file, or a subfolder's file):
+  // anything deeper is refused by checkOutputFolder.
+  std::error_code error;
+  if (!fs::is_directory(fs::symlink_status(target, error))) return;
+  for (const auto& entry : fs::directory_iterator(target, error)) {
+    std::vector<fs::path> files{entry.path()};
+    if (entry.is_directory(error) && !entry.is_symlink(error))
+      for (const auto& inner : fs::directory_iterator(entry.path(), error)) files.push_back(inner.path());
+    for (const fs::path& file : files) {
+      if (!fs::is_regular_file(fs::symlink_status(file, error))) continue;
+      const std::string input = inputNamed(file, inputs);
+      if (!input.empty())
+        fail(folder + "/" + file.lexically_relative(target).string() + ", a hard link to the input " + input);
+    }
+  }
+}
 
 OutputFolder::OutputFolder(std::string folder, double lock_wait) : folder_(std::move(folder)) {
   while (folder_.size() > 1 && folder_.back() == '/') folder_.pop_back();

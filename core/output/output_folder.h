@@ -29,6 +29,16 @@ bool isOutputFileName(const std::string& name);
 /// a command can ask before it solves.
 void checkOutputFolder(const std::string& folder);
 
+/// An output is never one of its command's inputs. Throws OutputError naming
+/// both paths when the file `output` is one of `inputs`: the same file by
+/// device and inode, so also through a symlink or a hard link.
+void checkNotAnInput(const std::string& output, const std::vector<std::string>& inputs);
+
+/// The same for a folder that outputs replace whole: throws when one of
+/// `inputs` lies inside `folder` (by the path it is named by or the file a
+/// symlink leads to), or a file in it is one of them by inode (a hard link).
+void checkHoldsNoInput(const std::string& folder, const std::vector<std::string>& inputs);
+
 class OutputFolder {
  public:
   static constexpr double kWaitForever = std::numeric_limits<double>::infinity();

@@ -97,11 +97,8 @@ std::unique_ptr<Terrain> HeightmapTerrain::fromConfig(const ConfigNode& node) {
   if (node.has("origin")) grid.origin = node["origin"].asVector(2, limits::kCoordinate, "m");
   const double scale = node.has("scale") ? node["scale"].positive() : 1.0;
 
-  const ConfigNode file = node["file"];
-  const std::string name = file.asText();
-  if (name.empty()) file.fail("must name a file");
-  const std::string path = name.front() == '/' ? name : node.directory() + "/" + name;
-  GridSamples samples = readGridSamples(path, file, scale);
+  const std::string path = filePath(node);
+  GridSamples samples = readGridSamples(path, node["file"], scale);
   if (samples.format == GridSamples::Format::pgm) {
     if (!node.has("scale")) node.fail("scale (m per grey level) is required for a PGM heightmap");
     const double highest = *std::max_element(samples.values.begin(), samples.values.end());
@@ -115,6 +112,13 @@ std::unique_ptr<Terrain> HeightmapTerrain::fromConfig(const ConfigNode& node) {
   grid.heights = std::move(samples.values);
   for (double& h : grid.heights) h *= scale;
   return std::make_unique<HeightmapTerrain>(std::move(grid));
+}
+
+std::string HeightmapTerrain::filePath(const ConfigNode& node) {
+  const ConfigNode file = node["file"];
+  const std::string name = file.asText();
+  if (name.empty()) file.fail("must name a file");
+  return name.front() == '/' ? name : node.directory() + "/" + name;
 }
 
 double HeightmapTerrain::coefficient(int row, int col) const {

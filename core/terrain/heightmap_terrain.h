@@ -39,6 +39,8 @@ class HeightmapTerrain : public Terrain {
   /// values times scale: for CSV scale is optional (1, the values being in m),
   /// for PGM it is required (m per grey level). File row 0 is at y = origin.y.
   static std::unique_ptr<Terrain> fromConfig(const ConfigNode& node);
+  /// The file such a node names, as fromConfig reads it.
+  static std::string filePath(const ConfigNode& node);
 
   std::string type() const override { return "heightmap"; }
   double height(double x, double y) const override;

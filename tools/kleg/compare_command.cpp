@@ -204,12 +204,12 @@ void drawModelsFigure(OutputFolder& folder, const std::vector<Row>& rows) {
 int runCompare(const CompareArguments& arguments) {
   const std::vector<Entry> list = entries(arguments);
   const bool by_model = arguments.models.size() > 1;
-  checkOutputFolder(arguments.out);  // before anything is solved
+  checkOutputFolderFor(arguments.out, arguments.scenario);  // before anything is solved
   // Assembled once for a solver comparison, once per model for a model one,
   // all before the first solve, so that bad input stops it with nothing solved.
   std::vector<PreparedProblem> problems;
   for (std::size_t k = 0; k < (by_model ? list.size() : 1); ++k)
-    problems.push_back(prepare(withEntry(arguments.scenario, list[k])));
+    problems.push_back(prepare(withEntry(arguments.scenario, list[k]), arguments.out));
   const Scenario& scenario = *problems.front().scenario;
   if (by_model) {
     std::printf("kleg compare %s with %s; solving ", scenario.name.c_str(), scenario.solver.name.c_str());

@@ -9,8 +9,8 @@
 namespace kleg::cli {
 
 int runInspect(const InspectArguments& arguments) {
-  if (!arguments.out.empty()) checkOutputFolder(arguments.out);
-  const PreparedProblem prepared = prepare(arguments.scenario);
+  if (!arguments.out.empty()) checkOutputFolderFor(arguments.out, arguments.scenario);
+  const PreparedProblem prepared = prepare(arguments.scenario, arguments.out);
   const Problem& problem = prepared.problem->problem;
   const Scenario& s = *prepared.scenario;
   const Layout& layout = prepared.problem->layout;

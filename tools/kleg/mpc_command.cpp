@@ -62,8 +62,8 @@ std::string csvText(const Scenario& s, const ClosedLoopRun& run) {
 int runMpc(const MpcArguments& arguments) {
   ScenarioArguments scenario_arguments = arguments.scenario;
   if (!arguments.solver.empty()) scenario_arguments.overrides.push_back("solver.name=" + arguments.solver);
-  checkOutputFolder(arguments.out);
-  const std::shared_ptr<const Scenario> scenario = loadScenario(scenario_arguments);
+  checkOutputFolderFor(arguments.out, scenario_arguments);
+  const std::shared_ptr<const Scenario> scenario = loadScenario(scenario_arguments, arguments.out);
   const Scenario& s = *scenario;
   const double dt = s.gait.dt;
   if (s.planner.enabled) {

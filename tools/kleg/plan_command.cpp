@@ -38,8 +38,8 @@ int runPlan(const PlanArguments& arguments) {
   ScenarioArguments scenario_arguments = arguments.scenario;
   if (!arguments.solver.empty()) scenario_arguments.overrides.push_back("solver.name=" + arguments.solver);
   if (arguments.quiet) scenario_arguments.overrides.push_back("solver.verbose=false");
-  checkOutputFolder(arguments.out);  // before anything is solved
-  PreparedProblem prepared = prepare(scenario_arguments);
+  checkOutputFolderFor(arguments.out, scenario_arguments);  // before anything is solved
+  PreparedProblem prepared = prepare(scenario_arguments, arguments.out);
   const Scenario& scenario = *prepared.scenario;
   const PlanningProblem& pp = *prepared.problem;
   if (prepared.relaxed)
@@ -98,7 +98,14 @@ int runPlot(const std::string& solution, const std::string& out) {
   // layout.json, which kleg plan writes beside solution.json, gives layout.png.
   const std::filesystem::path layout = std::filesystem::path(solution).parent_path() / "layout.json";
   std::vector<std::string> arguments{solution, "--out", out, "--progress"};
-  if (std::filesystem::is_regular_file(layout)) arguments.insert(arguments.end(), {"--layout", layout.string()});
+  std::vector<std::string> inputs{solution};
+  if (std::filesystem::is_regular_file(layout)) {
+    arguments.insert(arguments.end(), {"--layout", layout.string()});
+    inputs.push_back(layout.string());
+  }
+  // Each figure replaces its file in `out`: none may be an input.
+  for (const std::string& figure : figureNames())
+    checkNotAnInput((std::filesystem::path(out) / figureFile(figure)).string(), inputs);
   if (!runPlotScript(arguments, Deadline(), true)) return kBadInput;
   // The 3D page too, as kleg plan writes it beside the figures.
   return runView({{solution}, (std::filesystem::path(out) / "plan.html").string()});

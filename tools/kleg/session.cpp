@@ -16,6 +16,7 @@
 
 #include "kleg/core/input/error.h"
 #include "kleg/core/output/warm_start.h"
+#include "kleg/core/terrain/heightmap_terrain.h"
 #include "kleg/phases/gait_builder.h"
 #include "kleg/solvers/solver_registry.h"
 #include "kleg/phases/scenario_loader.h"
@@ -57,9 +58,26 @@ double Deadline::remaining() const {
 
 double Deadline::solverLimit() const { return std::max(remaining(), kLeastTime); }
 
-std::shared_ptr<Scenario> loadScenario(const ScenarioArguments& arguments) {
+std::vector<std::string> inputFiles(const ScenarioArguments& arguments, const Scenario* loaded) {
+  std::vector<std::string> files{arguments.path};
+  files.insert(files.end(), arguments.plugins.begin(), arguments.plugins.end());
+  if (loaded == nullptr) return files;
+  files.insert(files.end(), loaded->plugins.begin(), loaded->plugins.end());
+  const auto& terrain = loaded->environment.terrain;
+  if (terrain && terrain->type() == "heightmap" && loaded->source)
+    files.push_back(HeightmapTerrain::filePath((*loaded->source)["environment"]["terrain"]));
+  return files;
+}
+
+void checkOutputFolderFor(const std::string& out, const ScenarioArguments& arguments) {
+  checkHoldsNoInput(out, inputFiles(arguments));
+  checkOutputFolder(out);
+}
+
+std::shared_ptr<Scenario> loadScenario(const ScenarioArguments& arguments, const std::string& out) {
   for (const std::string& plugin : arguments.plugins) loadPhasePlugin(plugin, SourceLocation{"--plugin", 0});
   auto scenario = std::make_shared<Scenario>(loadScenarioFile(arguments.path, arguments.overrides));
+  if (!out.empty()) checkHoldsNoInput(out, inputFiles(arguments, scenario.get()));
   checkSolverName(*scenario);
   return scenario;
 }
@@ -72,9 +90,9 @@ void checkSolverName(const Scenario& scenario) {
                    "unknown solver '" + scenario.solver.name + "' (known: " + known + ")");
 }
 
-PreparedProblem prepare(const ScenarioArguments& arguments) {
+PreparedProblem prepare(const ScenarioArguments& arguments, const std::string& out) {
   const auto start = Deadline::Clock::now();
-  const auto scenario = loadScenario(arguments);
+  const auto scenario = loadScenario(arguments, out);
   return prepare(scenario, Deadline(scenario->solver.time_limit), start);
 }
 
@@ -245,6 +263,11 @@ const std::vector<std::string>& figureNames() {
                                               "side_view", "orientation", "plan", "layout",
                                               kViewerFigure};
   return names;
+}
+
+std::string figureFile(const std::string& name) {
+  if (name == kViewerFigure) return "plan.html";
+  return name + (name == "plan" ? ".gif" : ".png");
 }
 
 }  // namespace kleg::cli

@@ -59,12 +59,23 @@ struct PreparedProblem {
   Deadline deadline;
 };
 
-/// Loads plugins, the scenario and overrides; checks the solver name.
-std::shared_ptr<Scenario> loadScenario(const ScenarioArguments& arguments);
+/// The files a scenario command reads: the scenario and the plugins given,
+/// and once it is loaded the plugins it lists and the heightmap it names.
+std::vector<std::string> inputFiles(const ScenarioArguments& arguments, const Scenario* loaded = nullptr);
+
+/// Before a command that replaces the folder `out` loads anything: `out`
+/// holds neither the scenario nor a plugin (checkHoldsNoInput) and can be
+/// replaced (checkOutputFolder); otherwise OutputError.
+void checkOutputFolderFor(const std::string& out, const ScenarioArguments& arguments);
+
+/// Loads plugins, the scenario and overrides; checks the solver name. With
+/// `out`, the folder the command replaces, also refuses `out` when it holds
+/// an input only the loaded scenario names (checkHoldsNoInput).
+std::shared_ptr<Scenario> loadScenario(const ScenarioArguments& arguments, const std::string& out = "");
 /// An InputError at solver.name unless this build has that solver.
 void checkSolverName(const Scenario& scenario);
-/// loadScenario, then the terrain pass (within the deadline) and assembly.
-PreparedProblem prepare(const ScenarioArguments& arguments);
+/// loadScenario (with `out`), then the terrain pass (within the deadline) and assembly.
+PreparedProblem prepare(const ScenarioArguments& arguments, const std::string& out = "");
 /// The terrain pass (within `deadline`) and assembly of a loaded scenario,
 /// which it may change (planner.time_limit cut to the deadline);
 /// setup_seconds counts from `start`.
@@ -100,5 +111,7 @@ inline constexpr const char* kViewerFigure = "view";
 /// The figures of `kleg plan --plots` by name: those kleg_plot.py draws, by
 /// file stem (com for com.png, plan for plan.gif), and kViewerFigure.
 const std::vector<std::string>& figureNames();
+/// The file a figure of figureNames() is drawn into: com.png, plan.gif, plan.html.
+std::string figureFile(const std::string& name);
 
 }  // namespace kleg::cli

@@ -16,10 +16,11 @@ std::string defaultViewPath(const std::string& solution) {
 }
 
 int runView(const ViewArguments& arguments) {
+  const std::string out = arguments.out.empty() ? defaultViewPath(arguments.solutions.front()) : arguments.out;
+  checkNotAnInput(out, arguments.solutions);
   std::vector<ViewedPlan> plans;
   for (const std::string& path : arguments.solutions) plans.push_back(readViewedPlan(path));
   const std::string page = viewerPage(plans);
-  const std::string out = arguments.out.empty() ? defaultViewPath(arguments.solutions.front()) : arguments.out;
   // Written beside and renamed over, so that a reader never sees half a page.
   const std::string partial = out + ".kleg-tmp-" + std::to_string(::getpid());
   {
