@@ -12,6 +12,10 @@ namespace kleg::limits {
 constexpr std::size_t kScenarioBytes = 1 << 20;       ///< a scenario file (or a --set value)
 constexpr int kYamlDepth = 32;                         ///< nested mappings and lists; a scenario needs 6
 constexpr std::size_t kHeightmapBytes = 64ULL << 20;   ///< a heightmap file
+/// A solution.json read back (kleg view, and kleg plot's script, which holds
+/// the same number): the largest plan kleg writes, kIntervals of kLegs legs
+/// with one in contact, has about 130 MB.
+constexpr std::size_t kSolutionBytes = 256ULL << 20;
 constexpr long long kGridSamples = 1LL << 22;          ///< heightmap samples (2048 × 2048)
 constexpr int kLegs = 64;
 constexpr int kPhases = 50000;                         ///< phases of a gait, listed or generated

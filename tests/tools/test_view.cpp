@@ -1,18 +1,27 @@
 /// `kleg view` and the plan.html of `kleg plan`: the page holds the plans it
-/// was given, in the viewer's template, and bad solutions are refused with
-/// the file and key. What the page shows is checked in a browser
-/// (tests/viewer).
+/// was given, in the viewer's template, with its strings escaped and a
+/// Content-Security-Policy; bad solutions are refused with the file and key
+/// by `kleg view` and `kleg plot` alike, and devices, pipes and files over
+/// the byte limit before they are read. What the page shows is checked in a
+/// browser (tests/viewer).
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
+#include "kleg/core/input/limits.h"
 #include "support/small_trot_folder.h"
 
 namespace kleg::test {
@@ -130,6 +139,251 @@ TEST_F(View, AMissingTemplateIsOneLineAndPlanStillWritesItsFiles) {
   EXPECT_NE(run.err.find("kleg: plots skipped: plan.html: "), std::string::npos) << run.err;
   EXPECT_TRUE(fs::exists(out / "solution.json"));
   EXPECT_FALSE(fs::exists(out / "plan.html"));
+}
+
+/// Names that would be markup, a script's end, a comment that swallows the
+/// viewer's script, or line ends to JavaScript.
+const std::vector<std::string> kHostileNames = {
+    "<img src=x onerror=\"window.pwned=1\">", "</script><script>window.pwned=1</script>", "<!--<script>",
+    "<![CDATA[x]]>", "a\u2028b\u2029c", "\"quoted\" & 'single' &amp;"};
+
+TEST_F(View, ThePageEscapesEveryStringAndStatesAContentSecurityPolicy) {
+  json solution = json::parse(readText(plan("a", {"--no-plots"}) / "solution.json"));
+  solution["scenario"] = kHostileNames[1];
+  solution["solver"] = kHostileNames[2];
+  for (std::size_t leg = 0; leg < 4; ++leg) solution["legs"][leg] = kHostileNames[leg + 2];
+  solution["status"] = kHostileNames[0];
+  const fs::path file = folder_ / "hostile.json";
+  std::ofstream(file) << solution.dump();
+  const fs::path page = folder_ / "hostile.html";
+  const RunResult run = launchKleg({"view", file.string(), "--out", page.string()});
+  ASSERT_EQ(run.exit_status, 0) << run.output();
+
+  const std::string html = readText(page);
+  const std::string open = "<script id=\"kleg-plans\" type=\"application/json\">";
+  const std::size_t start = html.find(open) + open.size();
+  const std::string data = html.substr(start, html.find("</script>", start) - start);
+  for (const char* raw : {"<", ">", "&", "\u2028", "\u2029"})
+    EXPECT_EQ(data.find(raw), std::string::npos) << "the plans hold a raw " << raw;
+  const json shown = plansOf(page)[0]["solution"];
+  EXPECT_EQ(shown["scenario"], kHostileNames[1]);
+  EXPECT_EQ(shown["status"], kHostileNames[0]);
+  for (std::size_t leg = 0; leg < 4; ++leg) EXPECT_EQ(shown["legs"][leg], kHostileNames[leg + 2]);
+
+  // Only the page's own script and style, by hash; nothing from anywhere.
+  const std::regex policy(R"re(<meta http-equiv="Content-Security-Policy" content="([^"]*)">)re");
+  std::smatch match;
+  ASSERT_TRUE(std::regex_search(html, match, policy)) << "no Content-Security-Policy";
+  const std::string csp = match[1];
+  EXPECT_LT(static_cast<std::size_t>(match.position(0)), html.find("<style>")) << "the policy comes after the style";
+  for (const char* directive : {"default-src 'none'", "connect-src 'none'", "img-src 'none'", "base-uri 'none'"})
+    EXPECT_NE(csp.find(directive), std::string::npos) << csp;
+  EXPECT_TRUE(std::regex_search(csp, std::regex(R"(script-src 'sha256-[A-Za-z0-9+/]{43}=')"))) << csp;
+  EXPECT_TRUE(std::regex_search(csp, std::regex(R"(style-src 'sha256-[A-Za-z0-9+/]{43}=')"))) << csp;
+  EXPECT_EQ(csp.find("unsafe"), std::string::npos) << csp;
+}
+
+/// Runs kleg to its end, killed after `seconds` (a read that blocks).
+RunResult launchWithin(const std::vector<std::string>& arguments, double seconds) {
+  const Started started = startKleg(arguments);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  const auto ended = [&] {
+    siginfo_t info{};  // left for finishKleg to reap
+    return ::waitid(P_PID, static_cast<id_t>(started.pid), &info, WEXITED | WNOHANG | WNOWAIT) != 0 ||
+           info.si_pid != 0;
+  };
+  while (!ended() && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ::kill(started.pid, SIGKILL);  // ended already: nothing happens
+  return finishKleg(started);
+}
+
+/// `kleg view` and `kleg plot` refuse `path` at once with one line naming it
+/// and holding `part`, and write nothing.
+void expectBothRefuse(const fs::path& folder, const fs::path& path, const std::string& part) {
+  const fs::path page = folder / "never.html";
+  const fs::path figures = folder / "never";
+  for (const auto& arguments : {std::vector<std::string>{"view", path.string(), "--out", page.string()},
+                                std::vector<std::string>{"plot", path.string(), "--out", figures.string()}}) {
+    const RunResult run = launchWithin(arguments, 10.0);
+    EXPECT_TRUE(run.exited) << arguments[0] << " " << path << ": " << run.how();
+    EXPECT_EQ(run.exit_status, 2) << arguments[0] << " " << path << ": " << run.output();
+    EXPECT_EQ(lines(run.err).size(), 1u) << run.err;
+    EXPECT_NE(run.err.find("kleg: " + path.string() + ":"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find(part), std::string::npos) << arguments[0] << ": " << run.err;
+    EXPECT_LT(run.seconds, 3.0) << arguments[0] << " " << path;
+  }
+  EXPECT_FALSE(fs::exists(page));
+  EXPECT_FALSE(fs::exists(figures));
+}
+
+TEST_F(View, DevicesPipesAndHugeFilesAreRefusedBeforeTheyAreRead) {
+  expectBothRefuse(folder_, "/dev/zero", "not a regular file");
+  const fs::path fifo = folder_ / "fifo.json";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  expectBothRefuse(folder_, fifo, "not a regular file");
+  // One byte past the limit, sparse.
+  const fs::path huge = folder_ / "huge.json";
+  std::ofstream(huge) << "[";
+  fs::resize_file(huge, limits::kSolutionBytes + 1);
+  expectBothRefuse(folder_, huge, std::to_string(limits::kSolutionBytes) + " bytes");
+}
+
+TEST_F(View, ThePlottingScriptHoldsTheSameByteLimit) {
+  const std::string script = readText(fs::path(KLEG_SOURCE_DIR) / "tools/plot/kleg_plot.py");
+  const std::regex line(R"(\nSOLUTION_BYTES = (\d+) << (\d+))");
+  std::smatch match;
+  ASSERT_TRUE(std::regex_search(script, match, line)) << "kleg_plot.py has no SOLUTION_BYTES";
+  EXPECT_EQ(std::stoull(match[1]) << std::stoull(match[2]), limits::kSolutionBytes);
+}
+
+/// A solution of the small trot with one change, and what kleg view and kleg
+/// plot say of it.
+class MalformedSolution : public View {
+ protected:
+  void SetUp() override {
+    View::SetUp();
+    good_ = json::parse(readText(plan("a", {"--no-plots"}) / "solution.json"));
+  }
+
+  /// Writes the changed solution; expects `kleg view` to refuse it with
+  /// "kleg: FILE: KEY: MESSAGE" and `kleg plot` to name the key too.
+  void expectRefused(const json& solution, const std::string& key, const std::string& message,
+                     bool plot_checks_it = true) {
+    // The script names the array, "com" for com[3][2], and the rest in its message.
+    const std::string array = key.substr(0, key.find('['));
+    const fs::path file = folder_ / "bad.json";
+    std::ofstream(file) << solution.dump(1);
+    const fs::path page = folder_ / "never.html";
+    const RunResult view = launchKleg({"view", file.string(), "--out", page.string()});
+    EXPECT_EQ(view.exit_status, 2) << key;
+    EXPECT_EQ(view.err, "kleg: " + file.string() + ": " + key + ": " + message + "\n");
+    EXPECT_FALSE(fs::exists(page));
+    if (!plot_checks_it) return;
+    const RunResult plot = launchKleg({"plot", file.string(), "--out", (folder_ / "never").string()});
+    EXPECT_EQ(plot.exit_status, 2) << key << ": " << plot.output();
+    EXPECT_EQ(lines(plot.err).size(), 1u) << plot.err;
+    EXPECT_NE(plot.err.find("kleg: " + file.string() + ": key '" + array), std::string::npos) << plot.err;
+    EXPECT_FALSE(fs::exists(folder_ / "never"));
+  }
+
+  json good_;
+};
+
+TEST_F(MalformedSolution, ALegNameThatIsNotTextIsRefusedByItsIndex) {
+  json bad = good_;
+  bad["legs"][1] = json::object({{"name", "RF"}});
+  expectRefused(bad, "legs[1]", "must be a string");
+  const RunResult plot = launchKleg({"plot", (folder_ / "bad.json").string(), "--out", (folder_ / "never").string()});
+  EXPECT_EQ(plot.err, "kleg: " + (folder_ / "bad.json").string() + ": key 'legs[1]': must be a string\n");
+  bad["legs"][1] = 7;
+  expectRefused(bad, "legs[1]", "must be a string");
+  bad["legs"] = "LF";
+  expectRefused(bad, "legs", "expected an array");
+}
+
+TEST_F(MalformedSolution, NumbersMustBeFiniteNumbers) {
+  json bad = good_;
+  bad["com"][3][2] = "0.45";
+  expectRefused(bad, "com[3][2]", "must be a finite number");
+  bad = good_;
+  bad["force"][2][1][0] = nullptr;
+  expectRefused(bad, "force[2][1][0]", "must be a finite number");
+  // 1e999, beyond a double.
+  const fs::path file = folder_ / "infinite.json";
+  json probe = good_;
+  probe["com"][0] = {1e300, 0.0, 0.45};
+  std::string written = probe.dump();
+  const std::size_t at = written.find("1e+300");
+  ASSERT_NE(at, std::string::npos);
+  written.replace(at, 6, "1e999");
+  std::ofstream(file) << written;
+  const RunResult run = launchKleg({"view", file.string(), "--out", (folder_ / "never.html").string()});
+  EXPECT_EQ(run.exit_status, 2);
+  EXPECT_EQ(run.err, "kleg: " + file.string() + ": not valid JSON: a number beyond the range of a double\n");
+  // Python reads it as infinity.
+  const RunResult plot = launchKleg({"plot", file.string(), "--out", (folder_ / "never").string()});
+  EXPECT_EQ(plot.exit_status, 2);
+  EXPECT_NE(plot.err.find("kleg: " + file.string() + ": key 'com': com[0][0] is Infinity, expected a finite number"),
+            std::string::npos)
+      << plot.err;
+}
+
+TEST_F(MalformedSolution, ArraysMustHaveTheLengthsOfTheTimeAxisAndTheLegs) {
+  json bad = good_;
+  bad["com"].erase(bad["com"].begin());
+  expectRefused(bad, "com", "expected an array of 21");
+  bad = good_;
+  bad["contact"][4].erase(bad["contact"][4].begin());
+  expectRefused(bad, "contact[4]", "expected an array of 4");
+  bad = good_;
+  bad["contact"][4][1] = 1;
+  expectRefused(bad, "contact[4][1]", "must be true or false");
+  bad = good_;
+  bad["foot"][0][0] = {0.1, 0.2};
+  expectRefused(bad, "foot[0][0]", "expected an array of 3");
+  bad = good_;
+  bad["orientation"] = json::array({json::array({0.0, 0.0, 0.0})});
+  expectRefused(bad, "orientation", "expected an array of 21");
+  bad = good_;
+  bad["reference"]["yaw"].erase(bad["reference"]["yaw"].begin());
+  expectRefused(bad, "reference.yaw", "expected an array of 21");
+}
+
+TEST_F(MalformedSolution, TheTimeAxisMustRise) {
+  json bad = good_;
+  bad["time"][5] = bad["time"][4];
+  expectRefused(bad, "time[5]", "must be greater than the value before it");
+  bad["time"] = json::array({0.0});
+  expectRefused(bad, "time", "expected at least 2 values");
+}
+
+TEST_F(MalformedSolution, NamesTheViewerShowsMustBeText) {
+  json bad = good_;
+  bad["scenario"] = json::array({"trot"});
+  expectRefused(bad, "scenario", "must be a string");
+  bad = good_;
+  bad["status"] = 0;
+  expectRefused(bad, "status", "must be a string");
+  bad = good_;
+  bad["model"] = json::object();
+  expectRefused(bad, "model", "must be a string");
+}
+
+TEST_F(MalformedSolution, FootholdsAndTheTerrainAreCheckedToo) {
+  json bad = good_;
+  bad["footholds"][0]["leg"] = 4;
+  expectRefused(bad, "footholds[0].leg", "must be a leg's index, 0 to 3");
+  bad = good_;
+  bad["footholds"][1]["position"] = "here";
+  expectRefused(bad, "footholds[1].position", "expected an array of 3");
+  bad = good_;
+  bad["terrain"]["samples"]["height"].erase(bad["terrain"]["samples"]["height"].begin());
+  expectRefused(bad, "terrain.samples.height", "expected an array of 50");
+  bad = good_;
+  bad["terrain"]["samples"]["foothold_allowed"][0][0] = "yes";
+  expectRefused(bad, "terrain.samples.foothold_allowed[0][0]", "must be true or false", false);  // no figure reads it
+  bad = good_;
+  bad["terrain"]["no_go"] = json::array({json::object({{"circle", {0.5, 0.5, -0.1}}})});
+  expectRefused(bad, "terrain.no_go[0].circle[2]", "the radius must be positive");
+  bad = good_;
+  bad["mass"] = -30.0;
+  expectRefused(bad, "mass", "must be a positive number");
+}
+
+TEST_F(MalformedSolution, DeepNestingIsRefusedAsItIsRead) {
+  const fs::path file = folder_ / "deep.json";
+  std::string text = good_.dump();
+  text.insert(text.size() - 1, ",\"deep\":" + std::string(100000, '[') + std::string(100000, ']'));
+  std::ofstream(file) << text;
+  const RunResult view = launchKleg({"view", file.string(), "--out", (folder_ / "never.html").string()});
+  EXPECT_EQ(view.exit_status, 2) << view.how();
+  EXPECT_EQ(view.err, "kleg: " + file.string() + ": nested more than 16 deep, unlike a solution of kleg plan\n");
+  const RunResult plot = launchKleg({"plot", file.string(), "--out", (folder_ / "never").string()});
+  EXPECT_EQ(plot.exit_status, 2) << plot.how();
+  EXPECT_EQ(lines(plot.err).size(), 1u) << plot.err;
+  EXPECT_NE(plot.err.find("kleg: " + file.string() + ": not valid JSON: nested too deep"), std::string::npos)
+      << plot.err;
 }
 
 }  // namespace

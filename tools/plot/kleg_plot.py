@@ -83,6 +83,7 @@ import json
 import math
 import os
 import re
+import stat
 import sys
 import tempfile
 import time
@@ -194,12 +195,37 @@ class _Checker:
         return obj
 
 
-def load_json(path):
+# The most bytes an input file may have: limits::kSolutionBytes of
+# core/input/limits.h, the largest solution.json kleg writes with room to spare.
+SOLUTION_BYTES = 256 << 20
+
+
+def read_input(path, max_bytes=SOLUTION_BYTES):
+    """The bytes of a regular file of at most max_bytes. Devices and pipes
+    are refused before anything is read: they may never end. Opened without
+    blocking (a pipe would wait for a writer) and checked by the descriptor."""
     try:
-        with open(path, encoding="utf-8") as f:
-            text = f.read()
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
     except OSError as e:
         raise InputError(path, None, f"cannot read: {e.strerror}") from None
+    with os.fdopen(fd, "rb") as f:
+        status = os.fstat(f.fileno())
+        if stat.S_ISDIR(status.st_mode):
+            raise InputError(path, None, "is a directory, not a file")
+        if not stat.S_ISREG(status.st_mode):
+            raise InputError(path, None, "is not a regular file (a device, a pipe or a socket)")
+        if status.st_size > max_bytes:
+            raise InputError(path, None, f"is {status.st_size} bytes, more than the "
+                                         f"{max_bytes} bytes kleg reads")
+        data = f.read(max_bytes + 1)  # one byte past: a file that grew is caught too
+    if len(data) > max_bytes:
+        raise InputError(path, None, f"has grown, more than the {max_bytes} bytes kleg reads")
+    return data
+
+
+def load_json(path):
+    try:
+        text = read_input(path).decode("utf-8")
     except UnicodeDecodeError:
         raise InputError(path, None, "not valid JSON: not UTF-8 text") from None
     try:
@@ -207,6 +233,8 @@ def load_json(path):
     except json.JSONDecodeError as e:
         raise InputError(f"{path}:{e.lineno}", None,
                          f"not valid JSON: {e.msg}") from None
+    except RecursionError:
+        raise InputError(path, None, "not valid JSON: nested too deep") from None
 
 
 REQUIRED_SCALARS = ("dt", "mass", "friction")
@@ -228,9 +256,11 @@ def check_solution(doc, path):
             ck.fail(key, "missing")
     ck.array(doc["gravity"], "gravity", [3])
     legs = doc["legs"]
-    if not isinstance(legs, list) or not legs or \
-            not all(isinstance(n, str) for n in legs):
+    if not isinstance(legs, list) or not legs:
         ck.fail("legs", "expected a non-empty array of leg names")
+    for leg, name in enumerate(legs):
+        if not isinstance(name, str):
+            ck.fail(f"legs[{leg}]", "must be a string")
     time = ck.array(doc["time"], "time", [None])
     n = len(time) - 1
     k = len(legs)
