@@ -2,7 +2,8 @@
 # Builds the viewer's page template: three.js and the viewer's sources (src/)
 # bundled by esbuild into one script, inlined into src/template.html. The
 # result, OUT.html, opens from disk with no network; `kleg view` fills in the
-# plans at @KLEG_PLANS@.
+# plans at @KLEG_PLANS@. Its Content-Security-Policy admits that script and
+# the page's style sheet by their hashes, and nothing from anywhere.
 #   tools/viewer/build.sh OUT.html [WORK_DIR]
 # The npm packages, pinned by package-lock.json, are installed into WORK_DIR
 # (default: beside OUT.html), not into the source tree.
@@ -27,16 +28,29 @@ cp -r "$source_dir/src" "$work/src"
   --target=es2020 --legal-comments=none --log-level=warning --outfile=bundle.js)
 
 node - "$work/src/template.html" "$work/bundle.js" "$out.tmp" <<'JS'
+const crypto = require('crypto');
 const fs = require('fs');
 const [template, bundle, out] = process.argv.slice(2);
-const page = fs.readFileSync(template, 'utf8');
+let page = fs.readFileSync(template, 'utf8');
 const script = fs.readFileSync(bundle, 'utf8');
-// An inline script ends at the first "</script"; the plans' marker must stay unique.
-if (/<\/script/i.test(script)) throw new Error('the bundle holds "</script"');
-if (script.includes('@KLEG_PLANS@')) throw new Error('the bundle holds the marker @KLEG_PLANS@');
-const marker = '@KLEG_VIEWER_SCRIPT@';
-const at = page.indexOf(marker);
-if (at < 0) throw new Error(`${template} has no ${marker}`);
-fs.writeFileSync(out, page.slice(0, at) + script + page.slice(at + marker.length));
+// An inline script ends at the first "</script", or a later one after "<!--";
+// the markers must stay unique.
+if (/<\/script|<!--/i.test(script)) throw new Error('the bundle holds "</script" or "<!--"');
+if (script.includes('@KLEG_')) throw new Error('the bundle holds a marker @KLEG_…@');
+// The browser hashes the element's text after turning CR LF into LF.
+if (script.includes('\r')) throw new Error('the bundle holds a carriage return');
+// The Content-Security-Policy lets in only this script and this style sheet, by their SHA-256.
+const hash = (text) => `sha256-${crypto.createHash('sha256').update(text, 'utf8').digest('base64')}`;
+const style = /<style>([\s\S]*?)<\/style>/.exec(page);
+if (!style) throw new Error(`${template} has no <style> element`);
+const fill = (marker, text) => {
+  const at = page.indexOf(marker);
+  if (at < 0 || page.indexOf(marker, at + 1) >= 0) throw new Error(`${template} must hold ${marker} once`);
+  page = page.slice(0, at) + text + page.slice(at + marker.length);
+};
+fill('@KLEG_STYLE_HASH@', hash(style[1]));
+fill('@KLEG_SCRIPT_HASH@', hash(script));
+fill('@KLEG_VIEWER_SCRIPT@', script);
+fs.writeFileSync(out, page);
 JS
 mv "$out.tmp" "$out"

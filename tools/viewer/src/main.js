@@ -1,5 +1,7 @@
 // The kleg viewer: the plans inlined in the page (the JSON element
 // #kleg-plans, an array of {path, solution}) shown in 3D with a timeline.
+// What a plan names (legs, scenario, solver, paths) reaches the page as text
+// (text nodes, textContent), never as markup.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { PlanData, PLAN_COLORS, legColor, planLabels } from './plan_data.js';
@@ -121,8 +123,10 @@ class Viewer {
     const widest = this.plans.reduce((a, b) => (b.k > a.k ? b : a));
     widest.legs.forEach((name, leg) => {
       const item = document.createElement('span');
-      item.innerHTML = `<span class="swatch"></span>${name}`;
-      item.firstChild.style.background = legColor(leg);
+      const swatch = document.createElement('span');
+      swatch.className = 'swatch';
+      swatch.style.background = legColor(leg);
+      item.append(swatch, document.createTextNode(String(name)));
       legs.append(item);
     });
     legend.append(legs);
