@@ -2,8 +2,11 @@
 // Playwright over pages that `kleg view` writes. It checks that the page
 // loads without console errors, draws something, that the robot moves when
 // the timeline moves, that an overlay shows two robots, that steps and
-// stairs have vertical risers, and that a 960-interval plan loads in under
-// a second and plays at 30 frames per second or more (both measured by the page's own timer, and printed).
+// stairs have vertical risers, that a 960-interval plan loads in under
+// a second and plays at 30 frames per second or more (both measured by the
+// page's own timer, and printed), and that names written to run script (in
+// a scenario, a folder's path or a solution someone sent) show as text and
+// run nothing, the page's Content-Security-Policy refusing what is not its own.
 //
 //   KLEG_BINARY=build/bin/kleg KLEG_EXAMPLES_DIR=examples \
 //   KLEG_VIEWER_NODE_MODULES=build/tools/viewer/npm/node_modules node tests/viewer/test_viewer.mjs
@@ -336,6 +339,112 @@ test('a 960-interval plan loads in under a second and plays at 30 frames per sec
   assert.ok(load < MAX_LOAD_MS, `loading took ${load.toFixed(0)} ms, not under ${MAX_LOAD_MS} ms`);
   assert.ok(fps >= MIN_FPS, `${fps.toFixed(1)} frames per second, fewer than ${MIN_FPS}`);
   assert.deepEqual(page.errors, []);
+});
+
+// Names that would run script if they reached the page as markup, end or
+// comment out its script elements, or break a line of JavaScript. Each that
+// could run sets window.pwned or the title.
+const HOSTILE = [
+  '<img src=x onerror="window.pwned=1">',
+  '<svg onload="window.pwned=2"></svg>',
+  '</script><script>window.pwned=3</script>',
+  '<!--<script>',
+  '<![CDATA[</script><script>window.pwned=4</script>]]>',
+  'line\u2028separator\u2029paragraph',
+  '"quoted" & \'single\' &amp; &lt;',
+  '<script>document.title="pwned"</script>',
+];
+
+/// The corpus as a YAML double-quoted scalar: JSON's, with the line separators escaped.
+const yamlString = (text) => JSON.stringify(text).replace(/\u2028/g, '\\u2028').replace(/\u2029/g, '\\u2029');
+
+/// Opens a page of hostile names and checks what must hold on every one:
+/// none of their script ran, the viewer's did and drew, nothing was refused.
+async function openHostile(browser, file) {
+  const page = await open(browser, file);
+  await nextFrames(page);
+  const state = await page.evaluate(() => ({
+    pwned: window.pwned,
+    title: document.title,
+    frames: klegViewer.frames,
+    canvases: document.querySelectorAll('canvas#scene').length,
+    scripts: document.scripts.length,
+  }));
+  assert.equal(state.pwned, undefined, 'a name ran as script');
+  assert.equal(state.title, 'kleg plan', 'a name changed the title');
+  assert.ok(state.frames > 0, 'the viewer drew no frame');
+  assert.equal(state.canvases, 1);
+  assert.equal(state.scripts, 2, 'the page has other script elements than its own two');
+  const { colors } = await overPixels(browser, [await page.locator('#scene').screenshot()], colourStats);
+  assert.ok(colors > 30, `the canvas has ${colors} colours: blank`);
+  return page;
+}
+
+test('names from a scenario and a folder show as text and run nothing (kleg plan)', async (browser) => {
+  // Every name of the corpus at once as the scenario's name, and some in the output folder's path.
+  const name = HOSTILE.join(' ');
+  const scenario = path.join(work, 'hostile.yaml');
+  const trot = fs.readFileSync(path.join(EXAMPLES, 'quadruped_trot.yaml'), 'utf8');
+  fs.writeFileSync(scenario, trot.replace(/^name: .*$/m, `name: ${yamlString(name)}`));
+  // A file name holds no slash and at most 255 bytes: those of the corpus that fit.
+  const folder = path.join(work, [3, 0, 1, 5, 6].map((k) => HOSTILE[k].replace(/\//g, '')).join(' '));
+  kleg('plan', scenario, '--out', folder, '--plots', 'view', '--quiet');
+  const solution = JSON.parse(fs.readFileSync(path.join(folder, 'solution.json'), 'utf8'));
+  assert.equal(solution.scenario, name, 'the scenario name was not kept');
+  const page = await openHostile(browser, path.join(folder, 'plan.html'));
+  const label = await page.locator('#legend .plan').textContent();
+  assert.equal(label, `${name} · ${solution.solver} · ${solution.model} (${solution.status})`);
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
+
+test('names from a solution someone sent show as text and run nothing (kleg view)', async (browser) => {
+  const octopod = JSON.parse(fs.readFileSync(planExample('octopod_alternating', 'octopod'), 'utf8'));
+  assert.equal(octopod.legs.length, HOSTILE.length);
+  // Two copies with one scenario, solver and model: the legend names them by their paths.
+  const solutions = ['<!--<script> one', '<img src=x onerror="window.pwned=5"> two'].map((folder, j) => {
+    const sent = { ...octopod, legs: HOSTILE, scenario: HOSTILE[3], solver: HOSTILE[2], model: HOSTILE[1], status: HOSTILE[j] };
+    fs.mkdirSync(path.join(work, folder));
+    const file = path.join(work, folder, 'solution.json');
+    fs.writeFileSync(file, JSON.stringify(sent));
+    return file;
+  });
+  const page = await openHostile(browser, view('sent.html', ...solutions));
+  assert.deepEqual(await page.locator('#legend .legs > span').allTextContents(), HOSTILE);
+  assert.deepEqual(await page.locator('#legend .plan').allTextContents(), [
+    `${solutions[0]} (${HOSTILE[0]})`,
+    `${solutions[1]} (${HOSTILE[1]})`,
+  ]);
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
+
+test('the page runs no script but its own and reaches nothing outside itself', async (browser) => {
+  const page = await open(browser, single);
+  const policy = await page.evaluate(
+    () => document.querySelector('meta[http-equiv="Content-Security-Policy"]')?.content ?? '',
+  );
+  assert.match(policy, /default-src 'none'/);
+  assert.match(policy, /connect-src 'none'/);
+  const outcome = await page.evaluate(async () => {
+    const refused = [];
+    document.addEventListener('securitypolicyviolation', (event) => refused.push(event.effectiveDirective));
+    const script = document.createElement('script');
+    script.textContent = 'window.injected = 1';
+    document.body.append(script);
+    const box = document.createElement('div');
+    box.innerHTML = '<img src="data:image/gif;base64,R0lGODlhAQABAAAAACw=" onerror="window.handled = 1" onload="window.handled = 1">';
+    document.body.append(box);
+    const fetched = await fetch(location.href).then(() => 'fetched', () => 'refused');
+    await new Promise((done) => setTimeout(done, 200));
+    return { injected: window.injected, handled: window.handled, fetched, refused };
+  });
+  assert.equal(outcome.injected, undefined, 'an inline script ran');
+  assert.equal(outcome.handled, undefined, 'an inline event handler ran');
+  assert.equal(outcome.fetched, 'refused', 'the page fetched a file');
+  for (const directive of ['script-src-elem', 'connect-src'])
+    assert.ok(outcome.refused.includes(directive), `no ${directive} violation: ${outcome.refused}`);
+  await page.close();
 });
 
 const browser = await chromium.launch({
