@@ -14,7 +14,7 @@ constexpr int kYamlDepth = 32;                         ///< nested mappings and 
 constexpr std::size_t kHeightmapBytes = 64ULL << 20;   ///< a heightmap file
 /// A solution.json read back (kleg view, and kleg plot's script, which holds
 /// the same number): the largest plan kleg writes, kIntervals of kLegs legs
-/// with one in contact, has about 130 MB.
+/// with one in contact, has about 140 MB.
 constexpr std::size_t kSolutionBytes = 256ULL << 20;
 constexpr long long kGridSamples = 1LL << 22;          ///< heightmap samples (2048 × 2048)
 constexpr int kLegs = 64;

@@ -183,54 +183,85 @@ TEST_F(View, ThePageEscapesEveryStringAndStatesAContentSecurityPolicy) {
   EXPECT_EQ(csp.find("unsafe"), std::string::npos) << csp;
 }
 
-/// Runs kleg to its end, killed after `seconds` (a read that blocks).
-RunResult launchWithin(const std::vector<std::string>& arguments, double seconds) {
-  const Started started = startKleg(arguments);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  const auto ended = [&] {
-    siginfo_t info{};  // left for finishKleg to reap
-    return ::waitid(P_PID, static_cast<id_t>(started.pid), &info, WEXITED | WNOHANG | WNOWAIT) != 0 ||
-           info.si_pid != 0;
-  };
-  while (!ended() && std::chrono::steady_clock::now() < deadline)
+/// Runs `argv` to its end, killed after `seconds` (a read that blocks).
+RunResult runWithin(const std::vector<std::string>& argv, double seconds) {
+  const fs::path capture = freshFolder("kleg_run");
+  const auto start = std::chrono::steady_clock::now();
+  const pid_t child = ::fork();
+  if (child == 0) {
+    ::freopen("/dev/null", "r", stdin);
+    ::freopen((capture / "stdout").c_str(), "w", stdout);
+    ::freopen((capture / "stderr").c_str(), "w", stderr);
+    std::vector<char*> words;
+    for (const std::string& word : argv) words.push_back(const_cast<char*>(word.c_str()));
+    words.push_back(nullptr);
+    ::execv(words[0], words.data());
+    ::_exit(127);
+  }
+  RunResult run;
+  int status = 0;
+  const auto deadline = start + std::chrono::duration<double>(seconds);
+  while (::waitpid(child, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      ::kill(child, SIGKILL);
+      ::waitpid(child, &status, 0);
+      break;
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  ::kill(started.pid, SIGKILL);  // ended already: nothing happens
-  return finishKleg(started);
+  }
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run.exited = WIFEXITED(status);
+  run.exit_status = run.exited ? WEXITSTATUS(status) : -1;
+  run.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+  run.out = readText(capture / "stdout");
+  run.err = readText(capture / "stderr");
+  fs::remove_all(capture);
+  return run;
 }
 
-/// `kleg view` and `kleg plot` refuse `path` at once with one line naming it
-/// and holding `part`, and write nothing.
-void expectBothRefuse(const fs::path& folder, const fs::path& path, const std::string& part) {
+/// The plotting script on its own, as kleg runs it.
+const char* const kPlotScript = KLEG_SOURCE_DIR "/tools/plot/kleg_plot.py";
+
+RunResult runPlotScript(const fs::path& solution, const fs::path& out) {
+  return runWithin({"/usr/bin/python3", kPlotScript, solution.string(), "--out", out.string()}, 60.0);
+}
+
+/// `kleg view`, `kleg plot` and the plotting script on its own refuse `path`
+/// at once, with one line naming it and holding `part`, and write nothing.
+void expectAllRefuse(const fs::path& folder, const fs::path& path, const std::string& part) {
   const fs::path page = folder / "never.html";
   const fs::path figures = folder / "never";
-  for (const auto& arguments : {std::vector<std::string>{"view", path.string(), "--out", page.string()},
-                                std::vector<std::string>{"plot", path.string(), "--out", figures.string()}}) {
-    const RunResult run = launchWithin(arguments, 10.0);
-    EXPECT_TRUE(run.exited) << arguments[0] << " " << path << ": " << run.how();
-    EXPECT_EQ(run.exit_status, 2) << arguments[0] << " " << path << ": " << run.output();
+  for (const auto& arguments :
+       {std::vector<std::string>{KLEG_BINARY, "view", path.string(), "--out", page.string()},
+        std::vector<std::string>{KLEG_BINARY, "plot", path.string(), "--out", figures.string()},
+        std::vector<std::string>{"/usr/bin/python3", kPlotScript, path.string(), "--out", figures.string()}}) {
+    const std::string what = arguments[1] + " " + path.string();
+    const RunResult run = runWithin(arguments, 10.0);
+    EXPECT_TRUE(run.exited) << what << ": " << run.how();
+    EXPECT_EQ(run.exit_status, 2) << what << ": " << run.output();
     EXPECT_EQ(lines(run.err).size(), 1u) << run.err;
     EXPECT_NE(run.err.find("kleg: " + path.string() + ":"), std::string::npos) << run.err;
-    EXPECT_NE(run.err.find(part), std::string::npos) << arguments[0] << ": " << run.err;
-    EXPECT_LT(run.seconds, 3.0) << arguments[0] << " " << path;
+    EXPECT_NE(run.err.find(part), std::string::npos) << what << ": " << run.err;
+    EXPECT_LT(run.seconds, 3.0) << what;
   }
   EXPECT_FALSE(fs::exists(page));
   EXPECT_FALSE(fs::exists(figures));
 }
 
 TEST_F(View, DevicesPipesAndHugeFilesAreRefusedBeforeTheyAreRead) {
-  expectBothRefuse(folder_, "/dev/zero", "not a regular file");
+  expectAllRefuse(folder_, "/dev/zero", "not a regular file");
   const fs::path fifo = folder_ / "fifo.json";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  expectBothRefuse(folder_, fifo, "not a regular file");
+  expectAllRefuse(folder_, fifo, "not a regular file");
   // One byte past the limit, sparse.
   const fs::path huge = folder_ / "huge.json";
   std::ofstream(huge) << "[";
   fs::resize_file(huge, limits::kSolutionBytes + 1);
-  expectBothRefuse(folder_, huge, std::to_string(limits::kSolutionBytes) + " bytes");
+  expectAllRefuse(folder_, huge, std::to_string(limits::kSolutionBytes) + " bytes");
 }
 
 TEST_F(View, ThePlottingScriptHoldsTheSameByteLimit) {
-  const std::string script = readText(fs::path(KLEG_SOURCE_DIR) / "tools/plot/kleg_plot.py");
+  const std::string script = readText(kPlotScript);
   const std::regex line(R"(\nSOLUTION_BYTES = (\d+) << (\d+))");
   std::smatch match;
   ASSERT_TRUE(std::regex_search(script, match, line)) << "kleg_plot.py has no SOLUTION_BYTES";
@@ -246,25 +277,31 @@ class MalformedSolution : public View {
     good_ = json::parse(readText(plan("a", {"--no-plots"}) / "solution.json"));
   }
 
-  /// Writes the changed solution; expects `kleg view` to refuse it with
-  /// "kleg: FILE: KEY: MESSAGE" and `kleg plot` to name the key too.
+  /// Writes the changed solution; expects `kleg view` and `kleg plot` to
+  /// refuse it with "kleg: FILE: KEY: MESSAGE", and the plotting script on
+  /// its own, when it draws from the key, to name its array.
   void expectRefused(const json& solution, const std::string& key, const std::string& message,
-                     bool plot_checks_it = true) {
-    // The script names the array, "com" for com[3][2], and the rest in its message.
-    const std::string array = key.substr(0, key.find('['));
+                     bool script_reads_it = true) {
     const fs::path file = folder_ / "bad.json";
     std::ofstream(file) << solution.dump(1);
     const fs::path page = folder_ / "never.html";
-    const RunResult view = launchKleg({"view", file.string(), "--out", page.string()});
-    EXPECT_EQ(view.exit_status, 2) << key;
-    EXPECT_EQ(view.err, "kleg: " + file.string() + ": " + key + ": " + message + "\n");
+    const fs::path figures = folder_ / "never";
+    for (const auto& arguments : {std::vector<std::string>{"view", file.string(), "--out", page.string()},
+                                  std::vector<std::string>{"plot", file.string(), "--out", figures.string()}}) {
+      const RunResult run = launchKleg(arguments);
+      EXPECT_EQ(run.exit_status, 2) << arguments[0] << " " << key;
+      EXPECT_EQ(run.err, "kleg: " + file.string() + ": " + key + ": " + message + "\n") << arguments[0];
+    }
     EXPECT_FALSE(fs::exists(page));
-    if (!plot_checks_it) return;
-    const RunResult plot = launchKleg({"plot", file.string(), "--out", (folder_ / "never").string()});
-    EXPECT_EQ(plot.exit_status, 2) << key << ": " << plot.output();
-    EXPECT_EQ(lines(plot.err).size(), 1u) << plot.err;
-    EXPECT_NE(plot.err.find("kleg: " + file.string() + ": key '" + array), std::string::npos) << plot.err;
-    EXPECT_FALSE(fs::exists(folder_ / "never"));
+    EXPECT_FALSE(fs::exists(figures));
+    if (!script_reads_it) return;
+    // The script names the array, "com" for com[3][2], and the rest in its message.
+    const RunResult run = runPlotScript(file, figures);
+    EXPECT_EQ(run.exit_status, 2) << key << ": " << run.output();
+    EXPECT_EQ(lines(run.err).size(), 1u) << run.err;
+    EXPECT_NE(run.err.find("kleg: " + file.string() + ": key '" + key.substr(0, key.find('['))), std::string::npos)
+        << run.err;
+    EXPECT_FALSE(fs::exists(figures));
   }
 
   json good_;
@@ -274,8 +311,8 @@ TEST_F(MalformedSolution, ALegNameThatIsNotTextIsRefusedByItsIndex) {
   json bad = good_;
   bad["legs"][1] = json::object({{"name", "RF"}});
   expectRefused(bad, "legs[1]", "must be a string");
-  const RunResult plot = launchKleg({"plot", (folder_ / "bad.json").string(), "--out", (folder_ / "never").string()});
-  EXPECT_EQ(plot.err, "kleg: " + (folder_ / "bad.json").string() + ": key 'legs[1]': must be a string\n");
+  const RunResult script = runPlotScript(folder_ / "bad.json", folder_ / "never");
+  EXPECT_EQ(script.err, "kleg: " + (folder_ / "bad.json").string() + ": key 'legs[1]': must be a string\n");
   bad["legs"][1] = 7;
   expectRefused(bad, "legs[1]", "must be a string");
   bad["legs"] = "LF";
@@ -302,7 +339,7 @@ TEST_F(MalformedSolution, NumbersMustBeFiniteNumbers) {
   EXPECT_EQ(run.exit_status, 2);
   EXPECT_EQ(run.err, "kleg: " + file.string() + ": not valid JSON: a number beyond the range of a double\n");
   // Python reads it as infinity.
-  const RunResult plot = launchKleg({"plot", file.string(), "--out", (folder_ / "never").string()});
+  const RunResult plot = runPlotScript(file, folder_ / "never");
   EXPECT_EQ(plot.exit_status, 2);
   EXPECT_NE(plot.err.find("kleg: " + file.string() + ": key 'com': com[0][0] is Infinity, expected a finite number"),
             std::string::npos)
@@ -379,11 +416,11 @@ TEST_F(MalformedSolution, DeepNestingIsRefusedAsItIsRead) {
   const RunResult view = launchKleg({"view", file.string(), "--out", (folder_ / "never.html").string()});
   EXPECT_EQ(view.exit_status, 2) << view.how();
   EXPECT_EQ(view.err, "kleg: " + file.string() + ": nested more than 16 deep, unlike a solution of kleg plan\n");
-  const RunResult plot = launchKleg({"plot", file.string(), "--out", (folder_ / "never").string()});
-  EXPECT_EQ(plot.exit_status, 2) << plot.how();
-  EXPECT_EQ(lines(plot.err).size(), 1u) << plot.err;
-  EXPECT_NE(plot.err.find("kleg: " + file.string() + ": not valid JSON: nested too deep"), std::string::npos)
-      << plot.err;
+  const RunResult script = runPlotScript(file, folder_ / "never");
+  EXPECT_EQ(script.exit_status, 2) << script.how();
+  EXPECT_EQ(lines(script.err).size(), 1u) << script.err;
+  EXPECT_NE(script.err.find("kleg: " + file.string() + ": not valid JSON: nested too deep"), std::string::npos)
+      << script.err;
 }
 
 }  // namespace

@@ -106,9 +106,12 @@ int runPlot(const std::string& solution, const std::string& out) {
   // Each figure replaces its file in `out`: none may be an input.
   for (const std::string& figure : figureNames())
     checkNotAnInput((std::filesystem::path(out) / figureFile(figure)).string(), inputs);
+  // The 3D page too, as kleg plan writes it beside the figures: read and
+  // made first, so that a solution it refuses leaves no figure behind.
+  const std::string page = viewerPage({readViewedPlan(solution)});
   if (!runPlotScript(arguments, Deadline(), true)) return kBadInput;
-  // The 3D page too, as kleg plan writes it beside the figures.
-  return runView({{solution}, (std::filesystem::path(out) / "plan.html").string()});
+  writePageFile((std::filesystem::path(out) / "plan.html").string(), page, 1);
+  return kConverged;
 }
 
 }  // namespace kleg::cli

@@ -1,10 +1,5 @@
 /// `kleg view`: the 3D viewer page of one or more solutions.
-#include <unistd.h>
-
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <stdexcept>
 
 #include "commands.h"
 #include "viewer_page.h"
@@ -20,26 +15,7 @@ int runView(const ViewArguments& arguments) {
   checkNotAnInput(out, arguments.solutions);
   std::vector<ViewedPlan> plans;
   for (const std::string& path : arguments.solutions) plans.push_back(readViewedPlan(path));
-  const std::string page = viewerPage(plans);
-  // Written beside and renamed over, so that a reader never sees half a page.
-  const std::string partial = out + ".kleg-tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream file(partial, std::ios::binary | std::ios::trunc);
-    file << page;
-    file.flush();
-    if (!file) {
-      std::filesystem::remove(partial);
-      throw std::runtime_error("cannot write " + out);
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(partial, out, error);
-  if (error) {
-    std::filesystem::remove(partial);
-    throw std::runtime_error("cannot write " + out + ": " + error.message());
-  }
-  std::printf("wrote %s (%zu plan%s, %.1f MB): open it in a browser\n", out.c_str(), plans.size(),
-              plans.size() == 1 ? "" : "s", page.size() / 1e6);
+  writePageFile(out, viewerPage(plans), plans.size());
   return kConverged;
 }
 

@@ -1,5 +1,7 @@
 #include "viewer_page.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -308,6 +310,27 @@ std::string viewerPage(const std::vector<ViewedPlan>& plans) {
   for (const ViewedPlan& plan : plans) entries.push_back({{"path", plan.path}, {"solution", viewed(plan.solution)}});
   page.replace(at, std::string(kPlansMarker).size(), scriptText(entries));
   return page;
+}
+
+void writePageFile(const std::string& out, const std::string& page, std::size_t plans) {
+  const std::string partial = out + ".kleg-tmp-" + std::to_string(::getpid());
+  {
+    std::ofstream file(partial, std::ios::binary | std::ios::trunc);
+    file << page;
+    file.flush();
+    if (!file) {
+      std::filesystem::remove(partial);
+      throw std::runtime_error("cannot write " + out);
+    }
+  }
+  std::error_code error;
+  std::filesystem::rename(partial, out, error);
+  if (error) {
+    std::filesystem::remove(partial);
+    throw std::runtime_error("cannot write " + out + ": " + error.message());
+  }
+  std::printf("wrote %s (%zu plan%s, %.1f MB): open it in a browser\n", out.c_str(), plans, plans == 1 ? "" : "s",
+              page.size() / 1e6);
 }
 
 }  // namespace kleg::cli

@@ -29,4 +29,9 @@ std::string viewerTemplatePath();
 /// is missing or malformed.
 std::string viewerPage(const std::vector<ViewedPlan>& plans);
 
+/// Writes a page of `plans` plans to `out`, whole or not at all (beside it
+/// first, then renamed over), and prints the line that says so; throws
+/// std::runtime_error when it cannot.
+void writePageFile(const std::string& out, const std::string& page, std::size_t plans);
+
 }  // namespace kleg::cli
