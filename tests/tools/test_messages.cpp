@@ -101,7 +101,10 @@ TEST(Messages, SetItemsAreBlamedOnTheCommandLine) {
 }
 
 TEST_F(MessageFiles, APlotThatCannotBeDrawnSaysWhy) {
-  const fs::path solution = write("solution.json", "{}\n");
+  // A solution kleg plot accepts, since it reads and checks it before it draws.
+  const fs::path plan = folder_ / "plan";
+  ASSERT_EQ(launchKleg({"plan", kTrot, "--out", plan.string(), "--no-plots", "--quiet"}).exit_status, 0);
+  const fs::path solution = plan / "solution.json";
   RunOptions options;
   options.environment = {"KLEG_PYTHON=/bin/false"};
   expectRefusal(launchKleg({"plot", solution.string(), "--out", (folder_ / "plots").string()}, options), "plot");
