@@ -173,7 +173,9 @@ void checkNotAnInput(const std::string& output, const std::vector<std::string>& 
 
 void checkHoldsNoInput(const std::string& folder, const std::vector<std::string>& inputs) {
   const fs::path target = resolve(folder);
-  const auto fail = [&](const std::string& what) { cannotWrite(folder, "it holds " + what + ", which they would replace"); };
+  const auto fail = [&](const std::string& what) {
+    cannotWrite(folder, "it holds " + what + ", which they would replace");
+  };
   const auto resolved = [](const fs::path& path) {
     std::error_code error;
     const fs::path real = fs::weakly_canonical(path, error);
