@@ -65,6 +65,8 @@ class Problem {
   const std::vector<VariableRange>& variableElements() const { return elements_; }
   /// The index in variableElements() of the element that holds x[index].
   std::size_t variableElementOf(int index) const;
+  /// "com[12]": a variable by its block's name and its index in the block.
+  std::string variableName(int index) const;
 
   /// The stage of each variable, for solvers that exploit the time
   /// structure; until the assembler says otherwise, one stage holds all.
@@ -112,9 +114,6 @@ class Problem {
   double costValue(const QuadraticCost& cost, const double* x) const;
   /// The constraint block that holds row `row` of g.
   std::size_t constraintBlockOf(int row) const;
-  /// "com[12]": a variable by its block's name and its index in the block.
-  std::string variableName(int index) const;
-
   int variable_count_ = 0;
   int constraint_count_ = 0;
   int residual_count_ = 0;

@@ -16,6 +16,7 @@
 #include "kleg/core/problem/euler_rate_map.h"
 #include "kleg/core/problem/euler_rotation.h"
 #include "kleg/phases/gait_builder.h"
+#include "support/plugin_path.h"
 #include "support/solver_fixtures.h"
 #include "support/test_scenarios.h"
 
@@ -152,13 +153,8 @@ TEST(ModelLadder, ARigidQuadrupedTurnsOnTheSpotToTheGoalHeadingAndEndsAtRest) {
   EXPECT_LT(resimulationError(pp, plan), 1e-6);
 }
 
-std::string jumpPlugin() {
-  const std::string binary = KLEG_BINARY;
-  return binary.substr(0, binary.find_last_of('/')) + "/../plugins/libkleg_jump_phase.so";
-}
-
 TEST(ModelLadder, ThePointMassOptimumIsNeverAboveTheCentroidalOneOnAnyExample) {
-  loadPhasePlugin(jumpPlugin(), SourceLocation{"--plugin", 0});
+  loadPhasePlugin(pluginPath("kleg_jump_phase"), SourceLocation{"--plugin", 0});
   std::vector<fs::path> examples;
   for (const auto& entry : fs::directory_iterator(KLEG_EXAMPLES_DIR))
     if (entry.path().extension() == ".yaml") examples.push_back(entry.path());
