@@ -108,6 +108,34 @@ void locate(const Layout& layout, const std::vector<double>& times, int block_ph
   }
 }
 
+/// Row `r` of constraint block `b`, its `amount` beyond its bounds, located
+/// by what the block says of the row and by the variable it concerns.
+Violation locatedRow(const PlanningProblem& pp, const VariableLocator& variables, const std::vector<double>& times,
+                     std::size_t b, int r, double amount) {
+  const Layout& layout = pp.layout;
+  const ConstraintBlock& block = *pp.problem.constraintBlocks()[b];
+  const RowMeaning meaning = block.describeRow(r);
+  Violation v;
+  v.block = block.name();
+  v.violation = amount;
+  v.row = pp.problem.constraintOffset(b) + r;
+  v.leg = meaning.leg;
+  v.what = meaning.what;
+  v.unit = meaning.unit;
+  int interval = meaning.interval, knot = meaning.knot;
+  if (meaning.variable >= 0) {
+    const VariableMeaning owner = variables.at(meaning.variable);
+    v.variable = meaning.variable;
+    if (interval < 0 && knot < 0) interval = owner.interval, knot = owner.knot;
+    if (v.leg < 0) v.leg = owner.leg;
+    if (v.what.empty()) v.what = owner.quantity;
+    if (v.unit.empty()) v.unit = owner.unit;
+  }
+  const int block_phase = b < layout.constraint_phase.size() ? layout.constraint_phase[b] : -1;
+  locate(layout, times, block_phase, interval, knot, v);
+  return v;
+}
+
 }  // namespace
 
 ViolationReport reportViolations(const PlanningProblem& pp, const Eigen::VectorXd& x) {
@@ -133,34 +161,14 @@ ViolationReport reportViolations(const PlanningProblem& pp, const Eigen::VectorX
   const Eigen::VectorXd rows = problem.rowViolations(x.data());
   const auto& blocks = problem.constraintBlocks();
   for (std::size_t b = 0; b < blocks.size(); ++b) {
-    const ConstraintBlock& block = *blocks[b];
     const int offset = problem.constraintOffset(b);
-    const int block_phase = b < layout.constraint_phase.size() ? layout.constraint_phase[b] : -1;
-    for (int r = 0; r < block.rows(); ++r) {
+    for (int r = 0; r < blocks[b]->rows(); ++r) {
       const double amount = rows[offset + r];
       if (!(amount > report.tolerance)) {
         report.max_violation = std::max(report.max_violation, amount);
         continue;
       }
-      const RowMeaning meaning = block.describeRow(r);
-      Violation v;
-      v.block = block.name();
-      v.violation = amount;
-      v.row = offset + r;
-      v.leg = meaning.leg;
-      v.what = meaning.what;
-      v.unit = meaning.unit;
-      int interval = meaning.interval, knot = meaning.knot;
-      if (meaning.variable >= 0) {
-        const VariableMeaning owner = variables.at(meaning.variable);
-        v.variable = meaning.variable;
-        if (interval < 0 && knot < 0) interval = owner.interval, knot = owner.knot;
-        if (v.leg < 0) v.leg = owner.leg;
-        if (v.what.empty()) v.what = owner.quantity;
-        if (v.unit.empty()) v.unit = owner.unit;
-      }
-      locate(layout, times, block_phase, interval, knot, v);
-      take(std::move(v));
+      take(locatedRow(pp, variables, times, b, r, amount));
     }
   }
 
@@ -198,16 +206,31 @@ ViolationReport reportViolations(const PlanningProblem& pp, const Eigen::VectorX
   return report;
 }
 
-std::string describeViolation(const PlanningProblem& pp, const Violation& v) {
+namespace {
+
+/// "friction LF, phase 3 support, t = 1.24 s".
+std::string placeOf(const PlanningProblem& pp, const Violation& v) {
   const Scenario& s = *pp.scenario;
   std::string text = v.block;
   if (v.leg >= 0 && v.leg < s.robot.legCount()) text += " " + s.robot.legs[static_cast<std::size_t>(v.leg)].name;
   if (v.phase >= 0 && v.phase < static_cast<int>(s.gait.phases.size()))
     text += ", phase " + std::to_string(v.phase) + " " + s.gait.phases[static_cast<std::size_t>(v.phase)]->type();
-  text += ", t = " + number("%.4g", v.time) + " s: " + number("%.3g", v.violation);
+  return text + ", t = " + number("%.4g", v.time) + " s";
+}
+
+}  // namespace
+
+std::string describeViolation(const PlanningProblem& pp, const Violation& v) {
+  std::string text = placeOf(pp, v) + ": " + number("%.3g", v.violation);
   if (!v.unit.empty()) text += " " + v.unit;
   if (!v.what.empty()) text += " (" + v.what + ")";
   return text;
+}
+
+std::string describeRow(const PlanningProblem& pp, std::size_t block, int row) {
+  const VariableLocator variables(pp.layout, pp.problem.variableCount());
+  const Violation v = locatedRow(pp, variables, pp.layout.knotTimes(pp.problem.initialGuess().data()), block, row, 0.0);
+  return placeOf(pp, v) + (v.what.empty() ? "" : " (" + v.what + ")");
 }
 
 std::string violationText(const PlanningProblem& pp, const ViolationReport& report) {

@@ -48,6 +48,10 @@ ViolationReport reportViolations(const PlanningProblem& problem, const Eigen::Ve
 /// "friction LF, phase 3 support, t = 1.24 s: 0.42 N (μ f_n ≥ f_t1)".
 std::string describeViolation(const PlanningProblem& problem, const Violation& violation);
 
+/// "friction LF, phase 3 support, t = 1.24 s (μ f_n ≥ f_t1)": row `row` of constraint block
+/// `block`, located at the initial guess's times.
+std::string describeRow(const PlanningProblem& problem, std::size_t block, int row);
+
 /// The report for people: "constraints: all hold within solver.tolerance
 /// 1e-06 (worst 1.5e-10)", or the count of rows beyond it and then
 /// describeViolation of each of the worst, one indented line each.

@@ -1,12 +1,98 @@
-/// `kleg check`: validate the scenario and report the problem size.
+/// `kleg check`: validate the scenario and report the problem size; with
+/// --derivatives, every block's derivatives against central differences.
+#include <algorithm>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "commands.h"
+#include "kleg/core/nlp/derivative_check.h"
+#include "kleg/core/output/violation_report.h"
 
 namespace kleg::cli {
+namespace {
 
-int runCheck(const ScenarioArguments& arguments) {
-  const PreparedProblem prepared = prepare(arguments);
+std::string number(const char* format, double value) {
+  char text[48];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+
+/// "at row 17 dynamics, phase 0 stance, t = 0.34 s (l_z), com[52]: analytic 12.5, differences 12.5
+/// (random point 2)": where the worst entry of one derivative lies, by block row (or variable) and variable.
+std::string worstEntry(const PlanningProblem& pp, const BlockDerivativeCheck& block, const DerivativeError& error,
+                       bool hessian) {
+  const Problem& problem = pp.problem;
+  std::string text = "at ";
+  if (hessian) text += problem.variableName(error.row) + ", ";
+  else if (block.block != kObjectiveName)
+    text += "row " + std::to_string(error.row) + " " + describeRow(pp, block.index, error.row) + ", ";
+  text += problem.variableName(error.variable) + ": analytic " + number("%.6g", error.analytic) + ", differences " +
+          number("%.6g", error.numeric);
+  return text + (error.point == 0 ? " (the guess)" : " (random point " + std::to_string(error.point) + ")");
+}
+
+/// The blocks of one name (a block type, split by phase), with the worst of their errors.
+struct BlockGroup {
+  std::string name;
+  int blocks = 0;
+  int rows = 0;
+  const BlockDerivativeCheck* worst_jacobian = nullptr;
+  const BlockDerivativeCheck* worst_hessian = nullptr;
+};
+
+std::vector<BlockGroup> groupByName(const DerivativeCheckReport& report) {
+  std::vector<BlockGroup> groups;
+  for (const BlockDerivativeCheck& block : report.blocks) {
+    auto group = std::find_if(groups.begin(), groups.end(), [&](const BlockGroup& g) { return g.name == block.block; });
+    if (group == groups.end()) group = groups.insert(groups.end(), BlockGroup{block.block, 0, 0, &block, &block});
+    ++group->blocks;
+    group->rows += block.rows;
+    if (block.jacobian.relative > group->worst_jacobian->jacobian.relative) group->worst_jacobian = &block;
+    if (block.hessian.relative > group->worst_hessian->hessian.relative) group->worst_hessian = &block;
+  }
+  return groups;
+}
+
+int checkBlockDerivatives(const CheckArguments& arguments, const PlanningProblem& pp) {
+  DerivativeCheckOptions options;
+  options.random_points = arguments.points;
+  options.step = arguments.step;
+  const DerivativeCheckReport report = checkDerivatives(pp.problem, options);
+  const std::vector<BlockGroup> groups = groupByName(report);
+  std::printf("derivatives at the initial guess and %d random points against central differences (step %.3g);\n"
+              "error: max |analytic - differences| / (1 + max |differences|) per block, within %.3g to pass\n",
+              options.random_points, options.step, options.tolerance);
+  std::printf("  %-22s %6s %6s %10s %10s\n", "block", "blocks", "rows", "Jacobian", "Hessian");
+  for (const BlockGroup& g : groups)
+    std::printf("  %-22s %6d %6d %10.2e %10.2e\n", g.name.c_str(), g.blocks, g.rows,
+                g.worst_jacobian->jacobian.relative, g.worst_hessian->hessian.relative);
+  std::printf("worst entries:\n");
+  for (const BlockGroup& g : groups) {
+    const bool objective = g.name == kObjectiveName;
+    if (g.worst_jacobian->jacobian.row >= 0)
+      std::printf("  %s %s %s\n", g.name.c_str(), objective ? "gradient" : "Jacobian",
+                  worstEntry(pp, *g.worst_jacobian, g.worst_jacobian->jacobian, false).c_str());
+    if (g.worst_hessian->hessian.row >= 0)
+      std::printf("  %s Hessian %s\n", g.name.c_str(),
+                  worstEntry(pp, *g.worst_hessian, g.worst_hessian->hessian, true).c_str());
+  }
+  const BlockDerivativeCheck* worst = report.worst();
+  const double largest = worst ? std::max(worst->jacobian.relative, worst->hessian.relative) : 0.0;
+  if (report.passed()) {
+    std::printf("derivatives: every block within %.3g (worst %.2e, %s)\n", options.tolerance, largest,
+                worst ? worst->block.c_str() : "none");
+    return kConverged;
+  }
+  std::printf("derivatives: %s disagrees with its central differences (%.2e > %.3g)\n", worst->block.c_str(),
+              largest, options.tolerance);
+  return kNotConverged;
+}
+
+}  // namespace
+
+int runCheck(const CheckArguments& arguments) {
+  const PreparedProblem prepared = prepare(arguments.scenario);
   const Scenario& s = *prepared.scenario;
   const PlanningProblem& pp = *prepared.problem;
   std::printf("%s: valid\n", s.file.c_str());
@@ -19,7 +105,7 @@ int runCheck(const ScenarioArguments& arguments) {
   std::printf("problem: %d variables, %d constraints, %d Jacobian nonzeros, %d Hessian nonzeros\n",
               pp.problem.variableCount(), pp.problem.constraintCount(), pp.problem.jacobianPattern().nonZeros(),
               pp.problem.hessianPattern().nonZeros());
-  return kConverged;
+  return arguments.derivatives ? checkBlockDerivatives(arguments, pp) : kConverged;
 }
 
 }  // namespace kleg::cli

@@ -28,6 +28,14 @@ struct CompareArguments {
   bool plots = true;  ///< the figure of a model comparison
 };
 
+/// `kleg check`, and with --derivatives the check of every block's derivatives.
+struct CheckArguments {
+  ScenarioArguments scenario;
+  bool derivatives = false;
+  int points = 3;       ///< random points besides the initial guess
+  double step = 1e-6;   ///< central-difference step
+};
+
 struct InspectArguments {
   ScenarioArguments scenario;
   std::string out;  ///< where layout.json and layout.png go; none when empty
@@ -67,7 +75,7 @@ int runPlan(const PlanArguments& arguments);
 int runSweep(const SweepArguments& arguments);
 int runMpc(const MpcArguments& arguments);
 int runCompare(const CompareArguments& arguments);
-int runCheck(const ScenarioArguments& arguments);
+int runCheck(const CheckArguments& arguments);
 int runInspect(const InspectArguments& arguments);
 int runList(const std::vector<std::string>& plugins);
 int runPlot(const std::string& solution, const std::string& out);

@@ -161,9 +161,18 @@ int main(int argc, char** argv) {
   mpc_command->add_flag("--quiet", mpc.quiet, "no per-tick progress");
   mpc_command->add_flag_callback("--no-plots", [&mpc] { mpc.plots = false; }, "skip the figures");
 
-  ScenarioArguments check;
+  CheckArguments check;
   CLI::App* check_command = app.add_subcommand("check", "validate a scenario and report the problem size");
-  addScenarioOptions(check_command, check);
+  addScenarioOptions(check_command, check.scenario);
+  check_command->add_flag("--derivatives", check.derivatives,
+                          "also check every block's Jacobian and Hessian against central differences");
+  check_command
+      ->add_option("--points", check.points, "random points besides the initial guess (default: 3)")
+      ->check(CLI::NonNegativeNumber)
+      ->type_name("N");
+  check_command->add_option("--step", check.step, "central-difference step (default: 1e-06)")
+      ->check(CLI::Range(1e-12, 0.1))
+      ->type_name("H");
 
   InspectArguments inspect;
   CLI::App* inspect_command = app.add_subcommand("inspect", "show the variable and constraint layout");
