@@ -594,14 +594,18 @@ TEST(ReferenceDocs, TheCompleteExampleIsAValidScenario) {
 
 TEST(ReferenceDocs, EveryCommandOptionAndVariableIsInCliMd) {
   const std::string doc = readDoc("docs/cli.md");
-  const std::string main = readText(kRoot / "tools" / "kleg" / "main.cpp");
+  // Each command declares its options in its own file.
+  std::string sources;
+  for (const auto& entry : fs::directory_iterator(kRoot / "tools" / "kleg"))
+    if (entry.path().extension() == ".cpp") sources += readText(entry.path());
   static const std::regex subcommand(R"re(add_subcommand\(\s*"(\w+)")re");
-  static const std::regex option(R"re((?:add_option|add_flag|add_flag_callback|set_version_flag)\(\s*"!?(--[\w-]+)")re");
+  static const std::regex option(
+      R"re((?:add_option|add_option_function<[\w:]+>|add_flag|add_flag_callback|set_version_flag)\(\s*"!?(--[\w-]+)")re");
   int subcommands = 0, options = 0;
-  for (std::sregex_iterator it(main.begin(), main.end(), subcommand), end; it != end; ++it, ++subcommands)
+  for (std::sregex_iterator it(sources.begin(), sources.end(), subcommand), end; it != end; ++it, ++subcommands)
     EXPECT_NE(doc.find("\n## kleg " + (*it)[1].str() + "\n"), std::string::npos)
         << "docs/cli.md has no section '## kleg " << (*it)[1] << "'";
-  for (std::sregex_iterator it(main.begin(), main.end(), option), end; it != end; ++it, ++options)
+  for (std::sregex_iterator it(sources.begin(), sources.end(), option), end; it != end; ++it, ++options)
     EXPECT_TRUE(std::regex_search(doc, std::regex("`" + (*it)[1].str() + "[` ]")))
         << "the option " << (*it)[1] << " is not in docs/cli.md";
   EXPECT_EQ(subcommands, 10);

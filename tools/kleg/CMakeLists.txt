@@ -9,7 +9,7 @@ target_compile_definitions(kleg_session PRIVATE
   KLEG_PLOT_SCRIPT_SOURCE="${PROJECT_SOURCE_DIR}/tools/plot/kleg_plot.py"
   KLEG_PLOT_SCRIPT_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/kleg/kleg_plot.py")
 
-add_executable(kleg_cli main.cpp plan_command.cpp compare_command.cpp mpc_command.cpp check_command.cpp
+add_executable(kleg_cli main.cpp command_options.cpp help_command.cpp plan_command.cpp compare_command.cpp mpc_command.cpp check_command.cpp
   inspect_command.cpp list_command.cpp view_command.cpp viewer_page.cpp sweep_command.cpp)
 set_target_properties(kleg_cli PROPERTIES OUTPUT_NAME kleg RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_compile_options(kleg_cli PRIVATE -Wall -Wextra)

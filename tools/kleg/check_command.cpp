@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "command_options.h"
 #include "commands.h"
 #include "kleg/core/nlp/derivative_check.h"
 #include "kleg/core/output/violation_report.h"
@@ -106,6 +107,21 @@ int runCheck(const CheckArguments& arguments) {
               pp.problem.variableCount(), pp.problem.constraintCount(), pp.problem.jacobianPattern().nonZeros(),
               pp.problem.hessianPattern().nonZeros());
   return arguments.derivatives ? checkBlockDerivatives(arguments, pp) : kConverged;
+}
+
+Command addCheckCommand(CLI::App& kleg) {
+  auto check = std::make_shared<CheckArguments>();
+  CLI::App* command = kleg.add_subcommand("check", "validate a scenario and report the problem size");
+  addScenarioOptions(command, check->scenario);
+  command->add_flag("--derivatives", check->derivatives,
+                    "also check every block's Jacobian and Hessian against central differences");
+  command->add_option("--points", check->points, "random points besides the initial guess (default: 3)")
+      ->check(numberWithin(0, 1000))
+      ->type_name("N");
+  command->add_option("--step", check->step, "central-difference step (default: 1e-06)")
+      ->check(numberWithin(1e-12, 0.1))
+      ->type_name("H");
+  return {command, [check] { return runCheck(*check); }};
 }
 
 }  // namespace kleg::cli

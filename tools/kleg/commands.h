@@ -1,13 +1,45 @@
 #pragma once
 /// The `kleg` subcommands (docs/cli.md). Each returns the exit status.
 
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "kleg/solvers/solver_registry.h"
 #include "session.h"
 
+namespace CLI {
+class App;
+}
+
 namespace kleg::cli {
+
+/// One subcommand of `kleg`: its options, bound to its arguments, and what
+/// runs it once they are parsed.
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+/// Every subcommand added to `kleg`, in the order its help lists them; each
+/// declares its own options in its own file (add*Command below).
+std::vector<Command> addCommands(CLI::App& kleg);
+
+Command addPlanCommand(CLI::App& kleg);
+Command addCompareCommand(CLI::App& kleg);
+Command addMpcCommand(CLI::App& kleg);
+Command addCheckCommand(CLI::App& kleg);
+Command addInspectCommand(CLI::App& kleg);
+Command addListCommand(CLI::App& kleg);
+Command addPlotCommand(CLI::App& kleg);
+Command addViewCommand(CLI::App& kleg);
+Command addSweepCommand(CLI::App& kleg);
+Command addHelpCommand(CLI::App& kleg);
+
+/// "plan, compare, mpc, check, inspect, list, plot, view, sweep, help".
+std::string commandList(CLI::App& kleg);
+/// "unknown command 'plann' (did you mean plan?); the commands are plan, ...".
+std::string unknownCommand(CLI::App& kleg, const std::string& name);
 
 struct PlanArguments {
   ScenarioArguments scenario;

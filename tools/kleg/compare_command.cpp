@@ -7,6 +7,7 @@
 #include <optional>
 #include <sstream>
 
+#include "command_options.h"
 #include "commands.h"
 #include "kleg/core/input/error.h"
 #include "kleg/core/output/output_folder.h"
@@ -239,6 +240,36 @@ int runCompare(const CompareArguments& arguments) {
   if (by_model && arguments.plots) drawModelsFigure(folder, rows);
   for (const auto& path : folder.commit()) std::printf("wrote %s\n", path.c_str());
   return all_converged ? kConverged : kNotConverged;
+}
+
+Command addCompareCommand(CLI::App& kleg) {
+  auto compare = std::make_shared<CompareArguments>();
+  CLI::App* command =
+      kleg.add_subcommand("compare", "solve the same scenario with several solvers, or under several models");
+  addScenarioOptions(command, compare->scenario);
+  command
+      ->add_option("--solvers", compare->solvers,
+                   "comma-separated solver names (default: every solver, " + solverChoice(", ") +
+                       "; with several --models, the scenario's)")
+      ->delimiter(',')
+      ->type_name("NAMES");
+  command
+      ->add_option("--models", compare->models,
+                   "comma-separated models to solve the scenario under: point_mass, centroidal, rigid_body "
+                   "(default: the scenario's)")
+      ->delimiter(',')
+      ->type_name("NAMES");
+  command->add_option("--out", compare->out, "output folder (default: " + compare->out + ")")->type_name("DIR");
+  command->add_flag_callback("--no-plots", [compare] { compare->plots = false; },
+                             "skip the figure of a model comparison");
+  return {command, [compare] {
+            if (compare->solvers.size() > 1 && compare->models.size() > 1) {
+              std::cerr << "kleg: compare: --solvers and --models both name several; one of them must name a single "
+                           "one (kleg help compare)\n";
+              return static_cast<int>(kBadInput);
+            }
+            return runCompare(*compare);
+          }};
 }
 
 }  // namespace kleg::cli

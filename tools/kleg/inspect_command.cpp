@@ -1,6 +1,7 @@
 /// `kleg inspect`: the variable and constraint layout, block by block.
 #include <cstdio>
 
+#include "command_options.h"
 #include "commands.h"
 #include "kleg/core/output/layout_text.h"
 #include "kleg/core/output/output_folder.h"
@@ -69,6 +70,16 @@ int runInspect(const InspectArguments& arguments) {
     for (const auto& path : folder.commit()) std::printf("wrote %s\n", path.c_str());
   }
   return kConverged;
+}
+
+Command addInspectCommand(CLI::App& kleg) {
+  auto inspect = std::make_shared<InspectArguments>();
+  CLI::App* command = kleg.add_subcommand("inspect", "show the variable and constraint layout");
+  addScenarioOptions(command, inspect->scenario);
+  command->add_option("--out", inspect->out, "also write layout.json and the sparsity picture here (default: none)")
+      ->type_name("DIR");
+  command->add_flag_callback("--no-plots", [inspect] { inspect->plots = false; }, "skip the picture");
+  return {command, [inspect] { return runInspect(*inspect); }};
 }
 
 }  // namespace kleg::cli

@@ -1,6 +1,7 @@
 /// `kleg list`: what this build knows by name.
 #include <cstdio>
 
+#include "command_options.h"
 #include "commands.h"
 #include "kleg/core/terrain_pass/planner_catalogue.h"
 #include "kleg/core/terrain/terrain_registry.h"
@@ -27,6 +28,13 @@ int runList(const std::vector<std::string>& plugins) {
   std::printf("solvers:\n");
   for (const auto& name : solverNames()) std::printf("  %s\n", name.c_str());
   return kConverged;
+}
+
+Command addListCommand(CLI::App& kleg) {
+  auto plugins = std::make_shared<std::vector<std::string>>();
+  CLI::App* command = kleg.add_subcommand("list", "registered phase types, gait patterns, terrains, solvers");
+  command->add_option("--plugin", *plugins, "load a phase-type plugin library")->type_name("PATH");
+  return {command, [plugins] { return runList(*plugins); }};
 }
 
 }  // namespace kleg::cli

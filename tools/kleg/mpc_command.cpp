@@ -8,6 +8,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "command_options.h"
 #include "commands.h"
 #include "kleg/tools/replan/closed_loop.h"
 
@@ -164,6 +165,21 @@ int runMpc(const MpcArguments& arguments) {
               final_error, open_error, open_drift);
   for (const auto& path : folder.commit()) std::printf("wrote %s\n", path.c_str());
   return missed == 0 && failed == 0 ? kConverged : kNotConverged;
+}
+
+Command addMpcCommand(CLI::App& kleg) {
+  auto mpc = std::make_shared<MpcArguments>();
+  CLI::App* command = kleg.add_subcommand("mpc", "replan in closed loop against a simulated robot, pushes and all");
+  addScenarioOptions(command, mpc->scenario);
+  command->add_option("--solver", mpc->solver, solverChoice(" or ") + " (default: the scenario's)")
+      ->type_name("NAME");
+  command->add_option("--horizon", mpc->horizon, "the receding window [s] (default: 0.6)")->type_name("H");
+  command->add_option("--rate", mpc->rate, "ticks per second; 1/rate a whole number of gait.dt (default: 1/dt)")
+      ->type_name("HZ");
+  command->add_option("--out", mpc->out, "output folder (default: " + mpc->out + ")")->type_name("DIR");
+  command->add_flag("--quiet", mpc->quiet, "no per-tick progress");
+  command->add_flag_callback("--no-plots", [mpc] { mpc->plots = false; }, "skip the figures");
+  return {command, [mpc] { return runMpc(*mpc); }};
 }
 
 }  // namespace kleg::cli

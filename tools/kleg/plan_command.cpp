@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "command_options.h"
 #include "commands.h"
 #include "kleg/core/output/layout_text.h"
 #include "kleg/core/output/plan.h"
@@ -102,6 +103,66 @@ int runPlot(const std::string& solution, const std::string& out) {
   if (!runPlotScript(arguments, Deadline(), true)) return kBadInput;
   // The 3D page too, as kleg plan writes it beside the figures.
   return runView({{solution}, (std::filesystem::path(out) / "plan.html").string()});
+}
+
+namespace {
+
+/// Figure names of `plan`, comma-separated, else why not; unlike
+/// CLI::IsMember, it adds no "{a,b,…}" to the help text.
+CLI::Validator figureNameCheck() {
+  return CLI::Validator(
+      [](std::string& list) {
+        const std::vector<std::string> known = figureNames();
+        for (const std::string& name : splitList(list)) {
+          if (std::find(known.begin(), known.end(), name) != known.end()) continue;
+          std::string names;
+          for (const std::string& k : known) names += (names.empty() ? "" : ", ") + k;
+          return "'" + name + "' is not a figure (one of " + names + ")";
+        }
+        return std::string();
+      },
+      "");
+}
+
+}  // namespace
+
+Command addPlanCommand(CLI::App& kleg) {
+  auto plan = std::make_shared<PlanArguments>();
+  CLI::App* command = kleg.add_subcommand("plan", "plan a scenario and write its outputs and figures");
+  addScenarioOptions(command, plan->scenario);
+  command->add_option("--solver", plan->solver, solverChoice(" or ") + " (default: the scenario's)")
+      ->type_name("NAME");
+  command->add_option("--out", plan->out, "output folder (default: " + plan->out + ")")->type_name("DIR");
+  // Flags set through callbacks: CLI11 would print a bound flag's default as "{false}".
+  CLI::Option* no_plots = command->add_flag_callback("--no-plots", [plan] { plan->plots = false; }, "skip the figures");
+  // One text split here: a delimited vector option would show "NAME ..." in the help.
+  CLI::Option* some_plots =
+      command
+          ->add_option_function<std::string>(
+              "--plots", [plan](const std::string& list) { plan->figures = splitList(list); },
+              "draw only these figures, e.g. com,forces")
+          ->check(figureNameCheck())
+          ->type_name("NAME,...");
+  command->add_flag("--quiet", plan->quiet, "no per-iteration progress");
+  // Checked here, not with CLI11's excludes(), which would clutter the help.
+  command->parse_complete_callback([no_plots, some_plots] {
+    if (*no_plots && *some_plots) throw CLI::ExcludesError("--plots", "--no-plots");
+  });
+  return {command, [plan] { return runPlan(*plan); }};
+}
+
+Command addPlotCommand(CLI::App& kleg) {
+  auto solution = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  CLI::App* command = kleg.add_subcommand("plot", "draw the figures of a solution.json");
+  command->add_option("solution", *solution, "solution.json")->required()->check(CLI::ExistingFile)->type_name("FILE");
+  command->add_option("--out", *out, "output folder (default: beside the solution)")->type_name("DIR");
+  return {command, [solution, out] {
+            const auto slash = solution->find_last_of('/');
+            return runPlot(*solution, !out->empty()           ? *out
+                                      : slash == std::string::npos ? "."
+                                                                   : solution->substr(0, slash));
+          }};
 }
 
 }  // namespace kleg::cli

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "command_options.h"
 #include "commands.h"
 
 #ifndef KLEG_PYTHON_INTERPRETER
@@ -50,6 +51,33 @@ int runSweep(const SweepArguments& arguments) {
   ::execv(python.c_str(), argv.data());
   std::cerr << "kleg: sweep: cannot run " << python << "\n";
   return kBadInput;
+}
+
+Command addSweepCommand(CLI::App& kleg) {
+  auto sweep = std::make_shared<SweepArguments>();
+  CLI::App* command =
+      kleg.add_subcommand("sweep", "plan every combination of a grid of overrides, on cores or a Dask cluster");
+  addScenarioOptions(command, sweep->scenario);
+  command->add_option("--grid", sweep->grid, "a key and its values, e.g. --grid gait.dt=0.02,0.025")
+      ->required()
+      ->type_name("KEY=V1,V2,...");
+  command->add_option("--solver", sweep->solver, solverChoice(" or ") + " (default: the scenario's)")
+      ->type_name("NAME");
+  CLI::Option* dask =
+      command
+          ->add_option_function<std::string>(
+              "--dask", [sweep](const std::string& address) { sweep->dask = true, sweep->dask_address = address; },
+              "on Dask: the scheduler at ADDRESS, or without one a local cluster of 2 workers")
+          ->expected(0, 1)
+          ->type_name("ADDRESS");
+  command->add_option("--workers", sweep->workers, "processes, or local Dask workers (default: every core)")
+      ->type_name("N");
+  command->add_option("--out", sweep->out, "output folder (default: " + sweep->out + ")")->type_name("DIR");
+  command->add_flag("--quiet", sweep->quiet, "no progress bar");
+  return {command, [sweep, dask] {
+            sweep->dask = sweep->dask || dask->count() > 0;  // --dask with no address calls no function
+            return runSweep(*sweep);
+          }};
 }
 
 }  // namespace kleg::cli

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "command_options.h"
 #include "commands.h"
 #include "viewer_page.h"
 
@@ -40,6 +41,18 @@ int runView(const ViewArguments& arguments) {
   std::printf("wrote %s (%zu plan%s, %.1f MB): open it in a browser\n", out.c_str(), plans.size(),
               plans.size() == 1 ? "" : "s", page.size() / 1e6);
   return kConverged;
+}
+
+Command addViewCommand(CLI::App& kleg) {
+  auto view = std::make_shared<ViewArguments>();
+  CLI::App* command = kleg.add_subcommand("view", "write the 3D viewer page of solutions, overlaid when several");
+  command->add_option("solutions", view->solutions, "solution.json files")
+      ->required()
+      ->check(CLI::ExistingFile)
+      ->type_name("FILE ...");
+  command->add_option("--out", view->out, "the page to write (default: plan.html beside the first solution)")
+      ->type_name("FILE");
+  return {command, [view] { return runView(*view); }};
 }
 
 }  // namespace kleg::cli
