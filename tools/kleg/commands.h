@@ -1,6 +1,7 @@
 #pragma once
 /// The `kleg` subcommands (docs/cli.md). Each returns the exit status.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -8,7 +9,38 @@
 #include "kleg/solvers/solver_registry.h"
 #include "session.h"
 
+namespace CLI {
+class App;
+}
+
 namespace kleg::cli {
+
+/// One subcommand of `kleg`: its options, bound to its arguments, and what
+/// runs it once they are parsed.
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+/// Every subcommand added to `kleg`, in the order its help lists them; each
+/// declares its own options in its own file (add*Command below).
+std::vector<Command> addCommands(CLI::App& kleg);
+
+Command addPlanCommand(CLI::App& kleg);
+Command addCompareCommand(CLI::App& kleg);
+Command addMpcCommand(CLI::App& kleg);
+Command addCheckCommand(CLI::App& kleg);
+Command addInspectCommand(CLI::App& kleg);
+Command addListCommand(CLI::App& kleg);
+Command addPlotCommand(CLI::App& kleg);
+Command addViewCommand(CLI::App& kleg);
+Command addSweepCommand(CLI::App& kleg);
+Command addHelpCommand(CLI::App& kleg);
+
+/// "plan, compare, mpc, check, inspect, list, plot, view, sweep, help".
+std::string commandList(CLI::App& kleg);
+/// "unknown command 'plann' (did you mean plan?); the commands are plan, ...".
+std::string unknownCommand(CLI::App& kleg, const std::string& name);
 
 struct PlanArguments {
   ScenarioArguments scenario;
@@ -27,6 +59,14 @@ struct CompareArguments {
   std::vector<std::string> models;   ///< empty: the scenario's; several: a model comparison
   std::string out = "kleg_compare";
   bool plots = true;  ///< the figure of a model comparison
+};
+
+/// `kleg check`, and with --derivatives the check of every block's derivatives.
+struct CheckArguments {
+  ScenarioArguments scenario;
+  bool derivatives = false;
+  int points = 3;       ///< random points besides the initial guess
+  double step = 1e-6;   ///< central-difference step
 };
 
 struct InspectArguments {
@@ -68,7 +108,7 @@ int runPlan(const PlanArguments& arguments);
 int runSweep(const SweepArguments& arguments);
 int runMpc(const MpcArguments& arguments);
 int runCompare(const CompareArguments& arguments);
-int runCheck(const ScenarioArguments& arguments);
+int runCheck(const CheckArguments& arguments);
 int runInspect(const InspectArguments& arguments);
 int runList(const std::vector<std::string>& plugins);
 int runPlot(const std::string& solution, const std::string& out);

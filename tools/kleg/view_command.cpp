@@ -1,6 +1,7 @@
 /// `kleg view`: the 3D viewer page of one or more solutions.
 #include <filesystem>
 
+#include "command_options.h"
 #include "commands.h"
 #include "viewer_page.h"
 
@@ -17,6 +18,18 @@ int runView(const ViewArguments& arguments) {
   for (const std::string& path : arguments.solutions) plans.push_back(readViewedPlan(path));
   writePageFile(out, viewerPage(plans), plans.size());
   return kConverged;
+}
+
+Command addViewCommand(CLI::App& kleg) {
+  auto view = std::make_shared<ViewArguments>();
+  CLI::App* command = kleg.add_subcommand("view", "write the 3D viewer page of solutions, overlaid when several");
+  command->add_option("solutions", view->solutions, "solution.json files")
+      ->required()
+      ->check(CLI::ExistingFile)
+      ->type_name("FILE ...");
+  command->add_option("--out", view->out, "the page to write (default: plan.html beside the first solution)")
+      ->type_name("FILE");
+  return {command, [view] { return runView(*view); }};
 }
 
 }  // namespace kleg::cli
