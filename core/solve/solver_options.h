@@ -9,9 +9,15 @@
 namespace kleg {
 
 struct SolverOptions {
+  /// The tightest tolerance a solve may be asked for. A double carries about
+  /// 16 significant digits and the rows' values are of order 10², so a row
+  /// cannot be evaluated closer than about 10⁻¹⁴ to its bound and a stop
+  /// tighter than this could never be verified.
+  static constexpr double kMinTolerance = 1e-12;
+
   std::string name = "kleg-ipm";  ///< the adapter, by its registered name
   int max_iterations = 500;
-  double tolerance = 1e-6;      ///< optimality and constraint violation
+  double tolerance = 1e-6;      ///< optimality and constraint violation; at least kMinTolerance
   double time_limit = std::numeric_limits<double>::infinity();  ///< wall seconds
   bool limited_memory = false;  ///< quasi-Newton Hessian instead of the exact one (Ipopt)
   bool verbose = true;          ///< one progress line per iteration on `log`
