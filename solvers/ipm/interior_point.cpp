@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "kleg/solvers/ipm/kkt_cache.h"
@@ -35,6 +36,13 @@ constexpr double kDualRegularization = 1e-9;
 constexpr int kMaxRefinements = 8;
 constexpr double kRefinementTolerance = 1e-8;  // relative to the right-hand side
 constexpr int kMaxRestorationIterations = 40;
+// A stalled solve whose largest row residual is within this many machine
+// epsilons of the rows' scale is as feasible as doubles can tell: it ends
+// `acceptable` (or `error` short of optimality), never `infeasible`.
+constexpr double kRoundingEpsilons = 1e4;
+// Ipopt's acceptable_tol: the scaled optimality error a stalled solve that
+// is feasible to rounding must reach to end `acceptable`.
+constexpr double kAcceptableTolerance = 1e-6;
 
 bool finite(double v) { return std::isfinite(v); }
 
@@ -555,7 +563,7 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
   return false;
 }
 
-bool InteriorPoint::restore() {
+InteriorPoint::Restoration InteriorPoint::restore() {
   // Minimize θ by regularized Gauss-Newton steps that keep the barrier on
   // the bounds and stay near the point where the line search failed, until
   // the original filter accepts a point with θ well reduced.
@@ -566,16 +574,17 @@ bool InteriorPoint::restore() {
   for (int j = 0; j < n_; ++j) dr_[j] = std::min(1.0, 1.0 / std::max(std::abs(x_[j]), 1e-12));
   y_kept_ = y_;
   for (int k = 0; k < kMaxRestorationIterations; ++k) {
-    if (stopwatch_.seconds() > options_.time_limit) return false;
-    if (!evaluate([&] { return problem_.jacobianValues(x_.data(), jac_.data()); })) return false;
-    if (!factorNewton(true)) return false;
+    if (iterations_ >= options_.max_iterations) return Restoration::kIterationLimit;
+    if (stopwatch_.seconds() > options_.time_limit) return Restoration::kTimeLimit;
+    if (!evaluate([&] { return problem_.jacobianValues(x_.data(), jac_.data()); })) return Restoration::kStuck;
+    if (!factorNewton(true)) return Restoration::kStuck;
     computeStep(c_, true);
     const double theta0 = feasibility_.theta;
     const double alpha_max = fractionToBoundary(tau_);
     bool moved = false;
     for (double alpha = alpha_max; alpha > 1e-8; alpha *= 0.5) {
       trialPoint(alpha, dx_, ds_);
-      if (!evaluatePoint(xt_, ft_, gt_)) return false;
+      if (!evaluatePoint(xt_, ft_, gt_)) return Restoration::kStuck;
       const Feasibility trial = feasibility(gt_, st_, ct_);
       const double theta_t = trial.theta;
       if (finite(theta_t) && finite(ft_) && theta_t <= (1.0 - 1e-4 * alpha) * theta0) {
@@ -586,12 +595,32 @@ bool InteriorPoint::restore() {
       }
     }
     ++iterations_;
-    if (!moved) return false;
+    if (!moved) return Restoration::kStuck;
     const double theta_now = feasibility_.theta;
-    if (theta_now <= 0.9 * theta_start && filterAccepts(theta_now, f_ - mu_ * logBarrier(x_, s_))) return true;
-    if (theta_now <= 1e-2 * options_.tolerance) return true;
+    if (theta_now <= 0.9 * theta_start && filterAccepts(theta_now, f_ - mu_ * logBarrier(x_, s_)))
+      return Restoration::kRestored;
+    if (theta_now <= 1e-2 * options_.tolerance) return Restoration::kRestored;
+    // The line of the iterate restoration moved to (the main loop prints the
+    // one it hands back); the optimality error is not taken here.
+    progress_.iteration({iterations_, f_, feasibility_.worst, std::numeric_limits<double>::quiet_NaN(),
+                         stopwatch_.seconds()});
   }
-  return false;
+  return Restoration::kStuck;
+}
+
+double InteriorPoint::rowScale() const {
+  double scale = 1.0;
+  for (int r = 0; r < m_; ++r) {
+    if (kind_[r] == RowKind::kFree) continue;
+    scale = std::max(scale, std::abs(g_[r]));
+    if (finite(gl_[r])) scale = std::max(scale, std::abs(gl_[r]));
+    if (finite(gu_[r])) scale = std::max(scale, std::abs(gu_[r]));
+  }
+  return scale;
+}
+
+bool InteriorPoint::feasibleToRounding() const {
+  return feasibility_.worst <= kRoundingEpsilons * std::numeric_limits<double>::epsilon() * rowScale();
 }
 
 InteriorPoint::~InteriorPoint() { giveBackStagedKkt(std::move(kkt_)); }
@@ -607,6 +636,17 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
       end->barrier = mu_;
     }
     return BackendEnd{status, "kleg-ipm: " + std::move(message), iterations_, x_};
+  };
+  // A stall with the rows met to rounding: `acceptable` once the scaled
+  // optimality error at the iterate is within Ipopt's acceptable level.
+  const auto finishStalled = [&](const char* why) {
+    if (!evaluateDerivatives()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
+    multiplyJacobianTransposed(y_, jty_);
+    const Errors error = optimalityError(0.0);
+    char text[200];
+    std::snprintf(text, sizeof text, "%s with the rows met to rounding (largest residual %.3e, scale %.3e), "
+                  "scaled optimality error %.3e", why, feasibility_.worst, rowScale(), error.scaled);
+    return finish(error.scaled <= kAcceptableTolerance ? SolverStatus::kAcceptable : SolverStatus::kError, text);
   };
   if (!evaluatePoint(x_, f_, g_)) return finish(SolverStatus::kError, "stopped at a failed evaluation");
   for (int r = 0; r < m_; ++r) {
@@ -667,15 +707,20 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
       alpha = 1.0;
     } else if (!lineSearch(alpha)) {
       if (failure_.failed()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
-      if (!restore()) {
-        if (failure_.failed()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
-        if (stopwatch_.seconds() > options_.time_limit)
-          return finish(SolverStatus::kTimeLimit, "stopped at the wall-time limit");
-        const bool infeasible = feasibility_.worst > options_.tolerance;
-        return finish(infeasible ? SolverStatus::kInfeasible : SolverStatus::kError,
-                      infeasible ? "converged to a point of local infeasibility" : "restoration failed");
+      // Rows met to rounding leave restoration nothing to reduce.
+      if (feasibleToRounding()) return finishStalled("the line search failed");
+      switch (restore()) {
+        case Restoration::kRestored: continue;
+        case Restoration::kIterationLimit:
+          return finish(SolverStatus::kMaxIterations, "maximum number of iterations exceeded in restoration");
+        case Restoration::kTimeLimit: return finish(SolverStatus::kTimeLimit, "stopped at the wall-time limit");
+        case Restoration::kStuck: break;
       }
-      continue;
+      if (failure_.failed()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
+      if (feasibleToRounding()) return finishStalled("restoration could not reduce the violation");
+      const bool infeasible = feasibility_.worst > options_.tolerance;
+      return finish(infeasible ? SolverStatus::kInfeasible : SolverStatus::kError,
+                    infeasible ? "converged to a point of local infeasibility" : "restoration failed");
     }
     ++iterations_;
   }

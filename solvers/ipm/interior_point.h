@@ -122,8 +122,18 @@ class InteriorPoint {
                                double phi0);
   /// Backtracking filter line search; false when the step fell below α_min.
   bool lineSearch(double& alpha_taken);
-  /// Feasibility restoration; false when it could not reduce θ.
-  bool restore();
+  /// How feasibility restoration ended: back to the filter line search,
+  /// unable to reduce θ (or at a failed evaluation), or at a limit.
+  enum class Restoration { kRestored, kStuck, kIterationLimit, kTimeLimit };
+  /// Feasibility restoration; each of its iterations counts against
+  /// max_iterations.
+  Restoration restore();
+  /// The rows' scale: the largest |g_r| at the iterate or finite bound of a
+  /// row, and at least 1.
+  double rowScale() const;
+  /// The iterate's largest row residual is within kRoundingEpsilons machine
+  /// epsilons of the rows' scale: rounding, not infeasibility.
+  bool feasibleToRounding() const;
   /// Moves to the trial point by the step α, `trial` its feasibility.
   void acceptTrial(double alpha, const Feasibility& trial);
   void saveStep() {
