@@ -1,5 +1,8 @@
 /// kleg-ipm: it reaches Ipopt's optimum on every example and on generated
 /// gaits of one to eight legs, restarts from its own primal-dual point,
+/// ends a stall with the rows met to rounding `acceptable` (an infeasible
+/// flight still `infeasible`), counts restoration's iterations against the
+/// limit,
 /// and its staged factorization solves the condensed Newton system exactly,
 /// with fronts as wide for a fine grid as for a coarse one — also where a
 /// row joins distant stages and a variable has no stage; the analysis kept
@@ -16,6 +19,7 @@
 #include <memory>
 #include <new>
 #include <random>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -379,6 +383,104 @@ TEST(IpmSolver, ReachesIpoptsOptimumWhereARowJoinsDistantStagesAndAVariableHasNo
   ASSERT_TRUE(result.converged()) << result.brief() << " | " << result.message;
   const double optimum = ipoptOptimum(problem, options);
   EXPECT_NEAR(result.objective, optimum, kRelativeObjective * std::abs(optimum));
+}
+
+/// A scenario file of examples/ or tests/corpus/, solved by kleg-ipm with
+/// `overrides` (--set items) on top.
+PlanningProblem ipmProblemOf(const std::string& file, std::vector<std::string> overrides = {}) {
+  overrides.insert(overrides.begin(), "solver.name=kleg-ipm");
+  return assemble(std::make_shared<Scenario>(loadScenarioFile(file, overrides)));
+}
+
+const std::string kFlight = std::string(KLEG_SOURCE_DIR) + "/tests/corpus/infeasible_flight.yaml";
+/// The --set item of the tolerance floor.
+std::string floorTolerance() {
+  std::ostringstream item;
+  item << "solver.tolerance=" << SolverOptions::kMinTolerance;
+  return item.str();
+}
+const std::string kTolerance = floorTolerance();
+
+TEST(IpmSolver, TheDefaultTrotAtTheToleranceFloorEndsConvergedOrAcceptable) {
+  const PlanningProblem pp = ipmProblemOf(std::string(KLEG_EXAMPLES_DIR) + "/quadruped_trot.yaml", {kTolerance});
+  const SolverResult result = makeSolver("kleg-ipm")->solve(pp.problem, quietOptions(pp));
+  EXPECT_TRUE(result.status == SolverStatus::kConverged || result.status == SolverStatus::kAcceptable)
+      << result.brief() << " | " << result.message;
+  EXPECT_LE(result.max_violation, SolverOptions::kMinTolerance) << result.brief();
+}
+
+TEST(IpmSolver, AStallWithTheRowsMetToRoundingEndsAcceptable) {
+  // At the floor, the line search of these fails at a violation of 1e-13
+  // (before the rule: `error` after restoration found nothing to reduce).
+  for (const char* example : {"gap_wide.yaml", "gap_bound.yaml"}) {
+    SCOPED_TRACE(example);
+    const PlanningProblem pp = ipmProblemOf(std::string(KLEG_EXAMPLES_DIR) + "/" + example, {kTolerance});
+    const SolverResult result = makeSolver("kleg-ipm")->solve(pp.problem, quietOptions(pp));
+    EXPECT_EQ(result.status, SolverStatus::kAcceptable) << result.brief() << " | " << result.message;
+    EXPECT_NE(result.message.find("rows met to rounding"), std::string::npos) << result.message;
+    EXPECT_LE(result.max_violation, SolverOptions::kMinTolerance) << result.brief();
+    EXPECT_TRUE(result.usable());
+  }
+}
+
+TEST(IpmSolver, TheInfeasibleFlightStillEndsInfeasible) {
+  for (const std::string& tolerance : {std::string("solver.tolerance=1e-6"), kTolerance}) {
+    SCOPED_TRACE(tolerance);
+    const PlanningProblem pp = ipmProblemOf(kFlight, {tolerance});
+    const SolverResult result = makeSolver("kleg-ipm")->solve(pp.problem, quietOptions(pp));
+    EXPECT_EQ(result.status, SolverStatus::kInfeasible) << result.brief() << " | " << result.message;
+    EXPECT_GT(result.max_violation, 1e-3);
+  }
+}
+
+TEST(IpmSolver, AnIterationLimitOnTheInfeasibleFlightIsReportedAsSuch) {
+  const PlanningProblem pp = ipmProblemOf(kFlight);
+  for (const int limit : {1, 3, 10}) {
+    SCOPED_TRACE("max_iterations " + std::to_string(limit));
+    SolverOptions options = quietOptions(pp);
+    options.max_iterations = limit;
+    const SolverResult result = makeSolver("kleg-ipm")->solve(pp.problem, options);
+    EXPECT_EQ(result.status, SolverStatus::kMaxIterations) << result.brief() << " | " << result.message;
+    EXPECT_EQ(result.iterations, limit) << result.brief();
+    EXPECT_TRUE(result.usable());
+  }
+}
+
+/// The iterations of a verbose solve's log that restoration took: their
+/// progress lines give no optimality ("-").
+std::vector<int> restorationIterations(const std::string& log) {
+  std::vector<int> found;
+  std::istringstream in(log);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream fields(line);
+    int iteration = 0;
+    std::string objective, violation, optimality;
+    if (fields >> iteration >> objective >> violation >> optimality && optimality == "-") found.push_back(iteration);
+  }
+  return found;
+}
+
+TEST(IpmSolver, EveryRestorationIterationCountsAgainstTheLimit) {
+  // A longer flight, farther to go: its solve enters restoration three
+  // times, for several iterations each.
+  const PlanningProblem pp = ipmProblemOf(kFlight, {"gait.phases.1.duration=1.5", "task.goal=[4.0, 0.0]"});
+  std::ostringstream log;
+  SolverOptions options = quietOptions(pp);
+  options.verbose = true;
+  options.log = &log;
+  const SolverResult full = makeSolver("kleg-ipm")->solve(pp.problem, options);
+  const std::vector<int> restoration = restorationIterations(log.str());
+  ASSERT_GE(restoration.size(), 3u) << "the solve no longer goes through restoration:\n" << log.str();
+  for (const int limit : restoration) {
+    SCOPED_TRACE("max_iterations " + std::to_string(limit) + ", inside restoration");
+    ASSERT_LT(limit, full.iterations);
+    options = quietOptions(pp);
+    options.max_iterations = limit;
+    const SolverResult result = makeSolver("kleg-ipm")->solve(pp.problem, options);
+    EXPECT_EQ(result.status, SolverStatus::kMaxIterations) << result.brief() << " | " << result.message;
+    EXPECT_EQ(result.iterations, limit) << result.brief();
+    EXPECT_TRUE(result.usable());
+  }
 }
 
 }  // namespace

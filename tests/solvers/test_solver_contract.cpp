@@ -96,12 +96,14 @@ TEST_P(SolverContract, InvalidOptionsAreRefusedWithTheirOwnReason) {
   const Problem problem = contradictoryProblem();
   SolverOptions valid;
   valid.verbose = false;
-  SolverOptions no_iterations = valid, negative_tolerance = valid, no_time = valid, unnamed = valid;
+  SolverOptions no_iterations = valid, negative_tolerance = valid, below_floor = valid, no_time = valid,
+                unnamed = valid;
   no_iterations.max_iterations = 0;
   negative_tolerance.tolerance = -1e-6;
+  below_floor.tolerance = 0.99 * SolverOptions::kMinTolerance;
   no_time.time_limit = 0.0;
   unnamed.name.clear();
-  for (const SolverOptions& options : {no_iterations, negative_tolerance, no_time, unnamed}) {
+  for (const SolverOptions& options : {no_iterations, negative_tolerance, below_floor, no_time, unnamed}) {
     const std::string reason = options.validate();
     ASSERT_FALSE(reason.empty());
     SCOPED_TRACE(reason);
