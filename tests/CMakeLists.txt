@@ -41,6 +41,8 @@ gtest_discover_tests(kleg_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 # their own to check.
 find_program(KLEG_TEST_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(KLEG_TEST_PYTHON)
+  # tests/tools/test_csv_outputs.cpp reads kleg's CSV files back with it.
+  target_compile_definitions(kleg_tests PRIVATE KLEG_TEST_PYTHON="${KLEG_TEST_PYTHON}")
   add_test(NAME plot_script
     COMMAND ${KLEG_TEST_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/plot -v)
   set_tests_properties(plot_script PROPERTIES LABELS script ENVIRONMENT

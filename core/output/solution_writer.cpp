@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 
+#include "kleg/core/output/csv_field.h"
 #include "kleg/core/output/layout_text.h"
 #include "kleg/core/output/output_folder.h"
 #include "kleg/core/output/violation_report.h"
@@ -204,7 +205,7 @@ std::string trajectoryCsv(const PlanningProblem& pp, const Plan& plan) {
   for (const Leg& leg : s.robot.legs)
     for (const char* what : {"contact", "force_x [N]", "force_y [N]", "force_z [N]", "foot_x [m]", "foot_y [m]",
                              "foot_z [m]"})
-      out << "," << leg.name << "_" << what;
+      out << "," << csvField(leg.name + "_" + what);
   out << "\n";
   // A value that does not exist is written as nan, so that every row has
   // every column: the force of a leg off the ground, and at knot N (which

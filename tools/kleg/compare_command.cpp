@@ -9,6 +9,7 @@
 
 #include "commands.h"
 #include "kleg/core/input/error.h"
+#include "kleg/core/output/csv_field.h"
 #include "kleg/core/output/output_folder.h"
 #include "kleg/core/output/plan.h"
 #include "kleg/core/output/solution_writer.h"
@@ -45,13 +46,6 @@ std::string oneLine(std::string text) {
   for (char& c : text)
     if (c == '\n' || c == '\r') c = ' ';
   return text;
-}
-
-std::string csvField(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
 }
 
 std::string joined(const std::vector<std::string>& names, const char* separator) {
@@ -154,7 +148,7 @@ void writeTables(OutputFolder& folder, const std::string& first_column, const st
     else
       std::snprintf(numbers, sizeof numbers, "%d,%.6f,%.12g,%.6e,%.6e", s.iterations, s.seconds, s.objective,
                     s.max_violation, row.resimulation_error);
-    csv << csvField(row.entry.label) << "," << status << "," << csvField(oneLine(s.message)) << "," << numbers
+    csv << csvField(row.entry.label) << "," << csvField(status) << "," << csvField(oneLine(s.message)) << "," << numbers
         << "\n";
     const auto number = [&](double value) { return row.refused ? nlohmann::json() : nlohmann::json(value); };
     records.push_back({{"scenario", scenario},

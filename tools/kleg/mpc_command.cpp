@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "kleg/core/output/csv_field.h"
 #include "kleg/tools/replan/closed_loop.h"
 
 namespace kleg::cli {
@@ -33,12 +34,14 @@ std::string csvText(const Scenario& s, const ClosedLoopRun& run) {
          "com_x,com_y,com_z,lin_mom_x,lin_mom_y,lin_mom_z,ang_mom_x,ang_mom_y,ang_mom_z,"
          "roll,pitch,yaw,planned_com_x,planned_com_y,planned_com_z,open_loop_com_x,open_loop_com_y,open_loop_com_z";
   for (const Leg& leg : s.robot.legs)
-    for (const char* column : {"contact", "fx", "fy", "fz", "sx", "sy", "sz"}) csv << ',' << leg.name << '_' << column;
+    for (const char* column : {"contact", "fx", "fy", "fz", "sx", "sy", "sz"})
+      csv << ',' << csvField(leg.name + '_' + column);
   csv << ",external_x,external_y,external_z,push_x,push_y,push_z\n";
   for (std::size_t k = 0; k < run.ticks.size(); ++k) {
     const TickRecord& t = run.ticks[k];
     csv << t.time << ',' << t.solve_seconds << ',' << t.setup_seconds << ',' << t.iterations << ','
-        << statusName(t.status) << ',' << t.warm << ',' << t.assembled << ',' << t.missed_deadline << ',' << t.held;
+        << csvField(statusName(t.status)) << ',' << t.warm << ',' << t.assembled << ',' << t.missed_deadline << ','
+        << t.held;
     vectorColumns(csv, t.state.com);
     vectorColumns(csv, t.state.lin_mom);
     vectorColumns(csv, t.state.ang_mom);
