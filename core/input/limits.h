@@ -14,6 +14,7 @@ constexpr int kYamlDepth = 32;                         ///< nested mappings and 
 constexpr std::size_t kHeightmapBytes = 64ULL << 20;   ///< a heightmap file
 constexpr long long kGridSamples = 1LL << 22;          ///< heightmap samples (2048 × 2048)
 constexpr int kLegs = 64;
+constexpr std::size_t kLegName = 32;                   ///< characters of a leg's name
 constexpr int kPhases = 50000;                         ///< phases of a gait, listed or generated
 constexpr int kPushes = 100;                           ///< entries of environment.external_force
 constexpr int kNoGoVertices = 1000;                    ///< all no-go regions together; a circle counts one

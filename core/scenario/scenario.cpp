@@ -27,6 +27,41 @@ Eigen::Vector2d place(const ConfigNode& node) { return node.asVector(2, limits::
 /// A leg's offset or reach [m].
 Eigen::Vector3d legVector(const ConfigNode& node) { return node.asVector(3, limits::kRobotSize, "m"); }
 
+/// A leg's name starts column headers ("LF_force_x [N]") of CSV files that
+/// plain readers (numpy.loadtxt with skiprows=1) split at every comma and
+/// line break, quoted or not: so only characters no CSV reader treats
+/// specially, and few of them.
+bool legNameCharacter(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '.' ||
+         c == '-';
+}
+
+/// The character a leg name may not have, in words that fit on one line.
+std::string characterText(char c) {
+  if (c == ' ') return "a space";
+  if (c == '\t') return "a tab";
+  if (c == '\n' || c == '\r') return "a line break";
+  if (static_cast<unsigned char>(c) >= 0x80) return "a character that is not ASCII";
+  if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return "a control character";
+  return std::string("'") + c + "'";
+}
+
+/// robot.legs[i].name: 1 to limits::kLegName letters, digits, _ . or -.
+std::string legName(const ConfigNode& leg, std::size_t index) {
+  if (!leg.has("name")) return "leg" + std::to_string(index);
+  const ConfigNode node = leg["name"];
+  const std::string name = node.asText();
+  const std::string rule = "a leg name is 1 to " + std::to_string(limits::kLegName) +
+                           " ASCII letters, digits, '_', '.' or '-'";
+  if (name.empty()) node.fail("is empty; " + rule);
+  const auto bad = std::find_if_not(name.begin(), name.end(), legNameCharacter);
+  if (bad != name.end())
+    node.fail("has " + characterText(*bad) + " at character " + std::to_string(bad - name.begin() + 1) + "; " +
+              rule);
+  if (name.size() > limits::kLegName) node.fail("has " + std::to_string(name.size()) + " characters; " + rule);
+  return name;
+}
+
 /// One push is [fx, fy, fz] or {force, start, duration}; several are a list of those.
 std::vector<ConfigNode> pushNodes(const ConfigNode& external_force) {
   const bool many = external_force.isSequence() && external_force.size() > 0 &&
@@ -79,7 +114,7 @@ Robot loadRobot(const ConfigNode& node) {
     const ConfigNode leg = legs[i];
     leg.allowOnly({"name", "nominal", "range"});
     Leg l;
-    l.name = leg.text("name", "leg" + std::to_string(i));
+    l.name = legName(leg, i);
     l.nominal = legVector(leg["nominal"]);
     l.range = legVector(leg["range"]);
     if ((l.range.array() < 0.0).any()) leg["range"].fail("ranges must not be negative");

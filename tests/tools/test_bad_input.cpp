@@ -127,6 +127,43 @@ TEST(BadInputOverride, TimeLimitMustBePositive) {
   EXPECT_NE(run.err.find("solver.time_limit"), std::string::npos) << run.err;
 }
 
+/// A key written without a value is refused, from the command line too: it
+/// does not fall back to the default.
+TEST(BadInputOverride, NullOrEmptyIsRefusedNotTheDefault) {
+  for (const char* value : {"null", "~", ""}) {
+    SCOPED_TRACE(value);
+    const RunResult run = launchKleg({"check", (fs::path(KLEG_EXAMPLES_DIR) / "quadruped_trot.yaml").string(), "--set",
+                                      std::string("robot.max_normal_force=") + value});
+    EXPECT_EQ(run.exit_status, 2) << run.how();
+    const std::vector<std::string> err = lines(run.err);
+    ASSERT_EQ(err.size(), 1u) << run.err;
+    EXPECT_EQ(err[0], "kleg: --set robot.max_normal_force: robot.max_normal_force: has no value");
+  }
+}
+
+/// The leg-name rule holds for a name set on the command line, and the
+/// message stays one line whatever the name holds.
+TEST(BadInputOverride, LegNamesFollowTheSameRule) {
+  const std::string trot = (fs::path(KLEG_EXAMPLES_DIR) / "quadruped_trot.yaml").string();
+  for (const std::string name : {"L,F", "\"L,F\\nX\"", "'<script>'", "LF_1.a-b_0123456789abcdefghijklmn"}) {
+    SCOPED_TRACE(name);
+    const RunResult run = launchKleg({"check", trot, "--set", "robot.legs.0.name=" + name});
+    EXPECT_EQ(run.exit_status, 2) << run.how();
+    const std::vector<std::string> err = lines(run.err);
+    ASSERT_EQ(err.size(), 1u) << run.err;
+    EXPECT_EQ(err[0].rfind("kleg: --set robot.legs.0.name: robot.legs[0].name: ", 0), 0u) << err[0];
+    EXPECT_NE(err[0].find("a leg name is 1 to 32 ASCII letters, digits, '_', '.' or '-'"), std::string::npos) << err[0];
+  }
+  const RunResult longest = launchKleg({"check", trot, "--set", "robot.legs.0.name=LF_1.a-b_0123456789abcdefghijklm"});
+  EXPECT_EQ(longest.exit_status, 0) << longest.output();
+}
+
+TEST(GoodInput, ALegNameOf32AllowedCharactersIsAccepted) {
+  const RunResult run = launchKleg({"inspect", (kCorpus / "leg_name_32_characters.yaml").string()});
+  EXPECT_EQ(run.exit_status, 0) << run.output();
+  EXPECT_NE(run.out.find("legs LF RF_1.a-b_0123456789abcdefghijklm LH RH\n"), std::string::npos) << run.out;
+}
+
 TEST(BadInputFile, MissingScenario) {
   const RunResult run = launchKleg({"check", (kBad / "no_such_scenario.yaml").string()});
   EXPECT_EQ(run.exit_status, 2) << run.how();
