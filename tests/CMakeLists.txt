@@ -28,7 +28,7 @@ add_dependencies(kleg_tests kleg_cli kleg_jump_phase kleg_not_a_plugin)
 add_library(kleg_not_a_plugin MODULE phases/not_a_plugin.cpp)
 set_target_properties(kleg_not_a_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${KLEG_PLUGIN_DIR})
 # Plugins that misbehave, for the errors that must name them.
-foreach(plugin replacing throwing failing_registration)
+foreach(plugin replacing throwing failing_registration faulting)
   add_library(kleg_test_${plugin}_plugin MODULE phases/plugins/${plugin}_plugin.cpp)
   target_link_libraries(kleg_test_${plugin}_plugin PRIVATE kleg_phases)
   set_target_properties(kleg_test_${plugin}_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${KLEG_PLUGIN_DIR})

@@ -1,7 +1,8 @@
 /// Phase types loaded as plugins: the example `jump` plugin built in the tree
 /// (phases/plugins) registers through the loader, shows in `kleg list`, plans
-/// from a scenario's `plugins:` list and reaches its apex; a missing file or a
-/// library without the entry point is bad input naming the file.
+/// from a scenario's `plugins:` list and reaches its apex; a missing file, a
+/// library without the entry point or one that faults in it is bad input
+/// naming the file.
 
 #include <gtest/gtest.h>
 #include <cstdio>
@@ -237,6 +238,36 @@ TEST(PhasePlugin, AnExceptionInAPluginNamesThePlugin) {
                       {throwing, "'bad_blocks'", "bad_blocks fails to add its blocks"});
   for (const std::string& path : {bad_factory, bad_blocks})
     std::filesystem::remove_all(std::filesystem::path(path).parent_path());
+}
+
+/// The fault kills a trial child, not kleg. How the child ends depends on the
+/// build: SIGSEGV, or under AddressSanitizer its report and an abort or exit,
+/// so the line is checked up to the parenthesis that names it.
+TEST(PhasePlugin, APluginThatFaultsWhileRegisteringIsNamedAndKlegExitsTwo) {
+  const std::string faulting = pluginPath("kleg_test_faulting_plugin");
+  ASSERT_TRUE(std::filesystem::exists(faulting)) << faulting << " is not built";
+  const std::string fault = "phase plugin '" + faulting + "' faulted while registering its phase types (";
+  const std::string trot = std::string(KLEG_EXAMPLES_DIR) + "/quadruped_trot.yaml";
+  const std::filesystem::path scratch = freshFolder("kleg_faulting_plugin");
+  const std::filesystem::path out = scratch / "out";
+  const RunResult plan =
+      launchKleg({"plan", trot, "--plugin", faulting, "--quiet", "--no-plots", "--out", out.string()});
+  EXPECT_TRUE(plan.exited) << plan.how();
+  expectOneLineNaming(plan, {"kleg: --plugin: plugins: " + fault});
+  EXPECT_FALSE(std::filesystem::exists(out)) << "plan wrote " << out;
+  expectOneLineNaming(launchKleg({"list", "--plugin", faulting}), {fault});
+  std::filesystem::remove_all(scratch);
+
+  // Listed in a scenario, it is blamed on the scenario's line.
+  const std::filesystem::path listed = freshFolder("kleg_faulting_plugin_listed");
+  const std::string scenario = (listed / "scenario.yaml").string();
+  std::ofstream(scenario) << "plugins: ['" + faulting + "']\n" + smallTrot();
+  expectOneLineNaming(launchKleg({"check", scenario}), {"kleg: " + scenario + ":1: plugins: " + fault});
+  std::filesystem::remove_all(listed);
+
+  // In this process too (the tests' own, as a program using kleg would).
+  const std::string error = loadError(faulting);
+  EXPECT_EQ(error.rfind("--plugin: plugins: " + fault, 0), 0u) << error;
 }
 
 }  // namespace
