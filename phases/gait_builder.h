@@ -17,7 +17,9 @@ Gait buildGait(const ConfigNode& gait, const Robot& robot, Model model = Model::
 /// `kleg_register_phases`. Errors name `where` (the `plugins` entry or
 /// --plugin) and the library: one that cannot be loaded, has no entry point,
 /// throws from it or registers a type that exists already (built in or from
-/// another plugin). The same file under a second name registers once.
+/// another plugin), or faults in it: the entry point runs in a throwaway
+/// child process first, and a library whose child dies there (or exits) is
+/// never loaded. The same file under a second name registers once.
 void loadPhasePlugin(const std::string& path, const ConfigNode& where);
 void loadPhasePlugin(const std::string& path, const SourceLocation& where);
 

@@ -7,7 +7,8 @@
 ///
 /// A plugin adds types; it cannot replace one (a built-in or another
 /// plugin's). What its entry point, factories or phases throw is reported
-/// naming the plugin.
+/// naming the plugin, and so is a fault (a signal) in its entry point, which
+/// runs once in a throwaway child process before kleg loads the library.
 
 namespace kleg {
 class PhaseRegistry;

@@ -35,7 +35,7 @@ std::string signalName(int signal) {
 /// load in this process then reports in its own words.
 std::string faultWhileRegistering(const std::string& path) {
   int returned[2];  // the child writes one byte here once the entry point is done
-  if (pipe2(returned, O_CLOEXEC) != 0) return "";  // no trial: the plugin loads as it did before trials
+  if (pipe2(returned, O_CLOEXEC) != 0) return "";  // no child to try it in: the plugin loads untried
   const pid_t child = fork();
   if (child < 0) {
     close(returned[0]);
@@ -55,7 +55,7 @@ std::string faultWhileRegistering(const std::string& path) {
     if (entry != nullptr) {
       try {
         entry(PhaseRegistry::instance());
-      } catch (...) {
+      } catch (...) {  // not a fault: the load in kleg reports it
       }
     }
     const char done = 1;
