@@ -28,7 +28,7 @@ add_dependencies(kleg_tests kleg_cli kleg_jump_phase kleg_not_a_plugin)
 add_library(kleg_not_a_plugin MODULE phases/not_a_plugin.cpp)
 set_target_properties(kleg_not_a_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${KLEG_PLUGIN_DIR})
 # Plugins that misbehave, for the errors that must name them.
-foreach(plugin replacing throwing failing_registration miswritten_derivative)
+foreach(plugin replacing throwing failing_registration faulting miswritten_derivative)
   add_library(kleg_test_${plugin}_plugin MODULE phases/plugins/${plugin}_plugin.cpp)
   target_link_libraries(kleg_test_${plugin}_plugin PRIVATE kleg_phases)
   set_target_properties(kleg_test_${plugin}_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${KLEG_PLUGIN_DIR})
@@ -41,6 +41,8 @@ gtest_discover_tests(kleg_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 # their own to check.
 find_program(KLEG_TEST_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(KLEG_TEST_PYTHON)
+  # tests/tools/test_csv_outputs.cpp reads kleg's CSV files back with it.
+  target_compile_definitions(kleg_tests PRIVATE KLEG_TEST_PYTHON="${KLEG_TEST_PYTHON}")
   add_test(NAME plot_script
     COMMAND ${KLEG_TEST_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/plot -v)
   set_tests_properties(plot_script PROPERTIES LABELS script ENVIRONMENT
