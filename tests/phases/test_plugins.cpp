@@ -15,6 +15,7 @@
 #include "kleg/phases/phase_registry.h"
 #include "kleg/solvers/solver_registry.h"
 #include "support/derivative_check.h"
+#include "support/plugin_path.h"
 #include "support/run_kleg.h"
 #include "support/test_scenarios.h"
 
@@ -25,11 +26,6 @@ constexpr double kApex = 0.15;        ///< [m] more than the 0.32 s flight rises
 constexpr double kTolerance = 1e-6;   ///< solver tolerance and violation bound
 constexpr int kBadInputStatus = 2;
 
-/// Plugins are built beside bin/: <build>/plugins/lib<name>.so.
-std::string pluginPath(const std::string& name) {
-  const std::string binary = KLEG_BINARY;
-  return binary.substr(0, binary.find_last_of('/')) + "/../plugins/lib" + name + ".so";
-}
 std::string jumpPlugin() { return pluginPath("kleg_jump_phase"); }
 std::string notAPlugin() { return pluginPath("kleg_not_a_plugin"); }
 std::string missingPlugin() { return pluginPath("kleg_no_such_plugin"); }
