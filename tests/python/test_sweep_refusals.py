@@ -285,7 +285,11 @@ def test_a_killed_sweep_leaves_the_table_of_its_points_done(tmp_path):
 
 
 def test_the_documented_limits_are_the_code_s():
-    with open(os.path.join(HERE, "..", "..", "docs", "cli.md"), encoding="utf-8") as f:
-        cli = f.read()
+    def doc(name):
+        with open(os.path.join(HERE, "..", "..", "docs", name), encoding="utf-8") as f:
+            return " ".join(f.read().split())  # a sentence may break across lines
+    cli, python = doc("cli.md"), doc("python.md")
     assert f"a grid of more than {MAX_POINTS} points" in cli
     assert f"does not answer within {DASK_CONNECT_TIMEOUT:g} s" in cli
+    assert f"at most {MAX_POINTS} points" in python
+    assert f"does not answer within {DASK_CONNECT_TIMEOUT:g} s is refused" in python
