@@ -31,7 +31,8 @@ find_package(ompl REQUIRED)
 find_package(PkgConfig REQUIRED)
 
 # The layers, bottom to top: core <- phases <- the command line, and
-# core <- solvers (the interface) <- one library per backend <- the registry.
+# core <- solvers (the interface) <- one library per backend <- the registry
+# <- replan (receding-horizon replanning) <- the command line.
 # Sources include "kleg/<layer>/...". Each layer's target sees an include root
 # of its own that holds only its own folder, and gets the roots of the layers
 # below by linking them, so an include of a layer above fails to compile.
@@ -40,6 +41,7 @@ include(tools/cmake/KlegLayer.cmake)
 add_subdirectory(core)
 add_subdirectory(phases)
 add_subdirectory(solvers)
+add_subdirectory(replan)
 
 # kleg::kleg: every layer, for programs that plan (find_package(kleg)).
 add_library(kleg INTERFACE)

@@ -1,4 +1,3 @@
-add_subdirectory(replan)
 # The viewer's page template, built by tools/viewer and read by kleg view.
 set(KLEG_VIEWER_TEMPLATE ${PROJECT_BINARY_DIR}/share/kleg/kleg_viewer.html)
 add_subdirectory(viewer)

@@ -1,7 +1,7 @@
 /// docs/architecture.md's class diagram names types that exist: every class
-/// it names is defined in a header under core/, phases/ or solvers/, and every
-/// member it lists appears in that header. A rename that forgets the diagram
-/// fails here.
+/// it names is defined in a header under core/, phases/, solvers/ or
+/// replan/, and every member it lists appears in that header. A rename that
+/// forgets the diagram fails here.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -83,7 +83,7 @@ Diagram parse(const std::vector<std::string>& lines) {
 std::map<std::string, std::string> definitions(const std::filesystem::path& root) {
   static const std::regex definition(R"(\b(?:class|struct)\s+([A-Za-z_]\w*)\s*(?:final\s*)?[:{])");
   std::map<std::string, std::string> found;
-  for (const char* layer : {"core", "phases", "solvers"}) {
+  for (const char* layer : {"core", "phases", "solvers", "replan"}) {
     for (const auto& entry : std::filesystem::recursive_directory_iterator(root / layer)) {
       if (entry.path().extension() != ".h") continue;
       const std::string text = readFile(entry.path());
@@ -102,7 +102,7 @@ TEST(ArchitectureDiagram, EveryClassExistsInTheHeaders) {
   for (const std::string& name : diagram.classes) {
     const auto header = headers.find(name);
     if (header == headers.end()) {
-      ADD_FAILURE() << "docs/architecture.md names " << name << ", which no header under core/, phases/ or solvers/ defines";
+      ADD_FAILURE() << "docs/architecture.md names " << name << ", which no header under core/, phases/, solvers/ or replan/ defines";
       continue;
     }
     const auto listed = diagram.members.find(name);

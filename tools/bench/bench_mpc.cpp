@@ -19,7 +19,7 @@
 
 #include "kleg/phases/scenario_loader.h"
 #include "kleg/solvers/solver_registry.h"
-#include "kleg/tools/replan/closed_loop.h"
+#include "kleg/replan/closed_loop.h"
 #include "bench_statistics.h"
 
 namespace {

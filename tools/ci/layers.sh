@@ -5,6 +5,8 @@
 #   phases      includes kleg/core and kleg/phases
 #   solvers/*.h includes core's nlp/ and solve/ and the solver interface (solvers/*.h)
 #   a backend   includes those and its own folder
+#   replan      includes kleg/core, the Solver interface and the registry
+#               (solvers/solver.h, solvers/solver_registry.h) and kleg/replan
 # and prints the include graph between layers (and between core's folders
 # with --core). Exit 1 on the first rule broken, naming the file and line.
 set -euo pipefail
@@ -24,6 +26,8 @@ allowed() {  # layer-of-file target -> 0 if allowed
       [[ $target == core/nlp/* || $target == core/solve/* || $target =~ ^solvers/[^/]+\.h$ ||
          $target == solvers/$own/* ]] ;;
     solvers/*) [[ $target == core/nlp/* || $target == core/solve/* || $target =~ ^solvers/[^/]+\.h$ ]] ;;
+    replan/*) [[ $target == core/* || $target == solvers/solver.h || $target == solvers/solver_registry.h ||
+                 $target == replan/* ]] ;;
     *) true ;;
   esac
 }
@@ -33,6 +37,7 @@ layer() {  # a path -> its layer name
     phases/*) echo phases ;;
     solvers/*/*) local b=${1#solvers/}; echo "solvers/${b%%/*}" ;;
     solvers/*) echo solvers ;;
+    replan/*) echo replan ;;
     *) echo "${1%%/*}" ;;
   esac
 }
@@ -50,7 +55,7 @@ while IFS= read -r file; do
     echo "$(layer "$file") -> $(layer "$target")" >> "$edges"
     [[ $file == core/* && $target == core/* ]] && echo "$(folder "$file") -> $(folder "$target")" >> "$core_edges"
   done < <(includes "$file")
-done < <(find core phases solvers tools tests -name '*.h' -o -name '*.cpp' -o -name '*.cpp.in' | LC_ALL=C sort)
+done < <(find core phases solvers replan tools tests -name '*.h' -o -name '*.cpp' -o -name '*.cpp.in' | LC_ALL=C sort)
 
 echo "include graph (count  from -> to):"
 sort "$edges" | uniq -c | awk '$2 != $4'

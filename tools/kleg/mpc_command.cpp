@@ -13,7 +13,7 @@
 #include "command_options.h"
 #include "commands.h"
 #include "kleg/core/output/csv_field.h"
-#include "kleg/tools/replan/closed_loop.h"
+#include "kleg/replan/closed_loop.h"
 
 namespace kleg::cli {
 namespace {

@@ -30,7 +30,7 @@
 #include "kleg/phases/phase_registry.h"
 #include "kleg/phases/scenario_loader.h"
 #include "kleg/solvers/solver_registry.h"
-#include "kleg/tools/replan/replanner.h"
+#include "kleg/replan/replanner.h"
 #include "session.h"
 
 namespace nb = nanobind;

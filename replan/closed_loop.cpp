@@ -1,4 +1,4 @@
-#include "kleg/tools/replan/closed_loop.h"
+#include "kleg/replan/closed_loop.h"
 
 #include <algorithm>
 #include <cmath>

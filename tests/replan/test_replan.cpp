@@ -1,4 +1,4 @@
-/// Receding-horizon replanning (tools/replan): the plant integrates eqs
+/// Receding-horizon replanning (replan/): the plant integrates eqs
 /// (1)–(2) exactly where they are polynomial and applies a push over its own
 /// time window, the closed loop without a push follows the open-loop plan,
 /// warm-started windows take fewer iterations than cold ones, a push the
@@ -13,7 +13,7 @@
 #include <stdexcept>
 
 #include "kleg/core/input/error.h"
-#include "kleg/tools/replan/closed_loop.h"
+#include "kleg/replan/closed_loop.h"
 #include "support/solver_fixtures.h"
 #include "support/test_scenarios.h"
 

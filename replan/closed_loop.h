@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "kleg/core/solve/solver_status.h"
-#include "kleg/tools/replan/plant.h"
-#include "kleg/tools/replan/replanner.h"
+#include "kleg/replan/plant.h"
+#include "kleg/replan/replanner.h"
 
 namespace kleg {
 

@@ -1,4 +1,4 @@
-#include "kleg/tools/replan/plant.h"
+#include "kleg/replan/plant.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>

@@ -21,7 +21,7 @@
 #include "kleg/core/solve/solver_options.h"
 #include "kleg/core/solve/solver_result.h"
 #include "kleg/solvers/solver.h"
-#include "kleg/tools/replan/plant.h"
+#include "kleg/replan/plant.h"
 
 namespace kleg {
 

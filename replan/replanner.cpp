@@ -1,4 +1,4 @@
-#include "kleg/tools/replan/replanner.h"
+#include "kleg/replan/replanner.h"
 
 #include <algorithm>
 #include <chrono>
