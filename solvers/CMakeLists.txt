@@ -4,19 +4,23 @@
 file(GLOB KLEG_SOLVER_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 add_library(kleg_solver SHARED constraint_rows.cpp primal_start_solver.cpp progress.cpp result_tail.cpp)
 add_library(kleg::solver ALIAS kleg_solver)
-kleg_layer(kleg_solver solvers HEADERS ${KLEG_SOLVER_HEADERS})
+# Public: the interface, the registry, and the base class that the installed
+# adapter headers derive from; the rest is what the adapters share inside.
+kleg_layer(kleg_solver solvers HEADERS ${KLEG_SOLVER_HEADERS}
+  PUBLIC solver.h solver_registry.h primal_start_solver.h)
 target_link_libraries(kleg_solver PUBLIC kleg_core)
 
 # kleg_add_solver(NAME name CLASS Class HEADER file.h SOURCES ... LIBRARIES ...)
 # builds the adapter as kleg_solver_<name>, linking its backend PRIVATE, and
-# registers `NAME` as `Class` (declared in HEADER of the calling folder).
+# registers `NAME` as `Class` (declared in HEADER of the calling folder, the
+# one header of the backend that installs).
 function(kleg_add_solver)
   cmake_parse_arguments(ARG "" "NAME;CLASS;HEADER" "SOURCES;LIBRARIES" ${ARGN})
   string(MAKE_C_IDENTIFIER ${ARG_NAME} id)
   set(target kleg_solver_${id})
   file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
   add_library(${target} SHARED ${ARG_SOURCES})
-  kleg_layer(${target} ${folder})
+  kleg_layer(${target} ${folder} PUBLIC ${ARG_HEADER})
   target_link_libraries(${target} PUBLIC kleg_solver PRIVATE ${ARG_LIBRARIES})
   set_property(GLOBAL APPEND PROPERTY KLEG_SOLVER_TARGETS ${target})
   set_property(GLOBAL APPEND PROPERTY KLEG_SOLVER_INCLUDES "#include \"kleg/${folder}/${ARG_HEADER}\"")

@@ -1,10 +1,13 @@
-# kleg_layer(TARGET FOLDER [HEADERS h...]): gives a layer's library its own
-# include root, <build>/include/<target>/kleg/<folder>, a link to the source
-# folder (or, with HEADERS, to just those files: a layer whose subfolders are
-# layers of their own), and installs those headers as include/kleg/<folder>.
-# A target sees the headers of the layers it links and of no other.
+# kleg_layer(TARGET FOLDER [HEADERS h...] [PUBLIC h...]): gives a layer's
+# library its own include root, <build>/include/<target>/kleg/<folder>, a link
+# to the source folder (or, with HEADERS, to just those files: a layer whose
+# subfolders are layers of their own), and installs its public headers as
+# include/kleg/<folder>: those named by PUBLIC (file names in FOLDER), else
+# every header the root holds. A target sees the headers of the layers it
+# links and of no other; a program using the installed package sees only the
+# public ones.
 function(kleg_layer target folder)
-  cmake_parse_arguments(ARG "" "" "HEADERS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "HEADERS;PUBLIC" ${ARGN})
   set(root ${PROJECT_BINARY_DIR}/include/${target})
   get_filename_component(parent ${root}/kleg/${folder} DIRECTORY)
   file(MAKE_DIRECTORY ${parent})
@@ -14,11 +17,15 @@ function(kleg_layer target folder)
       get_filename_component(name ${header} NAME)
       file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder}/${name} ${root}/kleg/${folder}/${name} SYMBOLIC)
     endforeach()
+  elseif(NOT EXISTS ${root}/kleg/${folder})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${root}/kleg/${folder} SYMBOLIC)
+  endif()
+  if(ARG_PUBLIC)
+    list(TRANSFORM ARG_PUBLIC PREPEND ${PROJECT_SOURCE_DIR}/${folder}/)
+    install(FILES ${ARG_PUBLIC} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kleg/${folder})
+  elseif(ARG_HEADERS)
     install(FILES ${ARG_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kleg/${folder})
   else()
-    if(NOT EXISTS ${root}/kleg/${folder})
-      file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${root}/kleg/${folder} SYMBOLIC)
-    endif()
     install(DIRECTORY ${PROJECT_SOURCE_DIR}/${folder}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kleg/${folder}
       FILES_MATCHING PATTERN "*.h")
   endif()
