@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "kleg/core/input/config_node.h"
-#include "kleg/core/problem/phase.h"
+#include "kleg/core/model/phase.h"
 
 namespace kleg {
 

@@ -11,7 +11,7 @@
 
 #include "kleg/core/input/config_node.h"
 #include "kleg/core/scenario/robot.h"
-#include "kleg/core/problem/phase.h"
+#include "kleg/core/model/phase.h"
 
 namespace kleg {
 

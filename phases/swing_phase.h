@@ -1,5 +1,5 @@
 #pragma once
-#include "kleg/core/problem/phase.h"
+#include "kleg/core/model/phase.h"
 
 namespace kleg {
 

@@ -1,7 +1,7 @@
 #include "kleg/core/blocks/body_reachability_constraint.h"
 
 #include "kleg/core/blocks/reachability_constraint.h"
-#include "kleg/core/problem/euler_rotation.h"
+#include "kleg/core/model/euler_rotation.h"
 
 namespace kleg {
 

@@ -1,5 +1,7 @@
 #include "kleg/core/blocks/friction_pyramid_constraint.h"
 
+#include "kleg/core/scenario/robot.h"
+
 namespace kleg {
 
 using Eigen::Map;

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "kleg/core/blocks/interval_constraint.h"
-#include "kleg/core/problem/planning_problem.h"
+#include "kleg/core/model/layout.h"
 #include "kleg/core/terrain/terrain.h"
 
 namespace kleg {

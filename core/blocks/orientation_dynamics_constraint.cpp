@@ -3,8 +3,8 @@
 #include <Eigen/Cholesky>
 #include <stdexcept>
 
-#include "kleg/core/problem/euler_rate_map.h"
-#include "kleg/core/problem/euler_rotation.h"
+#include "kleg/core/model/euler_rate_map.h"
+#include "kleg/core/model/euler_rotation.h"
 
 namespace kleg {
 

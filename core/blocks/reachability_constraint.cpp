@@ -1,6 +1,6 @@
 #include "kleg/core/blocks/reachability_constraint.h"
 
-#include "kleg/core/problem/rotation.h"
+#include "kleg/core/model/rotation.h"
 
 namespace kleg {
 

@@ -6,7 +6,8 @@
 #include <vector>
 
 #include "kleg/core/blocks/interval_constraint.h"
-#include "kleg/core/problem/planning_problem.h"
+#include "kleg/core/model/knot_reference.h"
+#include "kleg/core/model/layout.h"
 #include "kleg/core/scenario/robot.h"
 
 namespace kleg {

@@ -7,8 +7,9 @@
 ///
 /// The foothold term is summed per interval, so a longer contact run weighs more.
 
-#include "kleg/core/problem/phase.h"
-#include "kleg/core/problem/planning_problem.h"
+#include "kleg/core/model/knot_reference.h"
+#include "kleg/core/model/layout.h"
+#include "kleg/core/model/phase.h"
 #include "kleg/core/nlp/quadratic_cost.h"
 
 namespace kleg {

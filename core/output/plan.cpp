@@ -6,8 +6,8 @@
 #include <cmath>
 #include <limits>
 
-#include "kleg/core/problem/euler_rate_map.h"
-#include "kleg/core/problem/euler_rotation.h"
+#include "kleg/core/model/euler_rate_map.h"
+#include "kleg/core/model/euler_rotation.h"
 
 namespace kleg {
 namespace {

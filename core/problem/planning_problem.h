@@ -2,95 +2,17 @@
 /// An assembled plan request: the scenario, where every quantity lives in x,
 /// the reference it tracks, and the NLP itself.
 
-#include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <vector>
 
-#include "kleg/core/problem/contact_schedule.h"
-#include "kleg/core/problem/interval_step.h"
-#include "kleg/core/problem/seed.h"
+#include "kleg/core/model/knot_reference.h"
+#include "kleg/core/model/layout.h"
+#include "kleg/core/model/seed.h"
 #include "kleg/core/nlp/problem.h"
 #include "kleg/core/scenario/scenario.h"
 
 namespace kleg {
-
-/// Where the force and the foothold of one leg in contact on one interval live.
-struct ContactIndex {
-  int force;     ///< F_λ,i
-  int foothold;  ///< S_λ(i)
-};
-
-/// Indices of the physical quantities in the decision vector.
-struct Layout {
-  int knot_count = 0;      ///< N + 1
-  int interval_count = 0;  ///< N
-  int leg_count = 0;       ///< K
-  double dt = 0.0;
-  int com = 0;      ///< c_i at com + 3i
-  int lin_mom = 0;  ///< l_i at lin_mom + 3i
-  int ang_mom = 0;  ///< k_i at ang_mom + 3i; −1 for point_mass, which has no k
-  int orientation = -1;  ///< θ_i = (roll, pitch, yaw) at orientation + 3i (rigid_body); −1 otherwise
-  /// d_p of the p-th span at duration + p when the phase durations are
-  /// variables (gait.optimize_durations); −1 while they are fixed.
-  int duration = -1;
-  std::vector<int> force;         ///< F_λ,i at force[i·K + λ]; −1 off contact
-  std::vector<int> foothold;      ///< S of run r at foothold[r]
-  std::vector<PhaseSpan> spans;
-  std::shared_ptr<const ContactSchedule> schedule;
-  /// Per constraint block, in the problem's order: the index of the phase
-  /// that added it, −1 for the assembler's own (boundary conditions, terrain).
-  std::vector<int> constraint_phase;
-
-  int comIndex(int knot) const { return com + 3 * knot; }
-  int linMomIndex(int knot) const { return lin_mom + 3 * knot; }
-  int angMomIndex(int knot) const { return ang_mom + 3 * knot; }
-  int orientationIndex(int knot) const { return orientation + 3 * knot; }
-  bool hasAngularMomentum() const { return ang_mom >= 0; }
-  bool hasOrientation() const { return orientation >= 0; }
-  int forceIndex(int interval, int leg) const { return force[static_cast<std::size_t>(interval * leg_count + leg)]; }
-  /// S_λ(i), or −1 when λ is off contact on interval i.
-  int footholdIndex(int interval, int leg) const {
-    const int run = schedule->runAt(interval, leg);
-    return run < 0 ? -1 : foothold[static_cast<std::size_t>(run)];
-  }
-  ContactIndex contactIndex(int interval, int leg) const {
-    return {forceIndex(interval, leg), footholdIndex(interval, leg)};
-  }
-  bool hasDurations() const { return duration >= 0; }
-  /// The length of interval i: Δt, or h_p = d_p / n_p of its phase.
-  IntervalStep step(int interval) const {
-    IntervalStep step{dt, -1, 0.0};
-    if (duration < 0) return step;
-    for (std::size_t p = 0; p < spans.size(); ++p) {
-      if (interval < spans[p].first_interval || interval >= spans[p].end_interval) continue;
-      step.duration = duration + static_cast<int>(p);
-      step.per_duration = 1.0 / static_cast<double>(spans[p].intervalCount());
-    }
-    return step;
-  }
-  /// t_i of every knot from the plan's start [s]: iΔt, or, with variable
-  /// durations, the steps at x before knot i summed.
-  std::vector<double> knotTimes(const double* x) const {
-    std::vector<double> times;
-    double clock = 0.0;
-    for (int i = 0; i < knot_count; ++i) {
-      times.push_back(hasDurations() ? clock : i * dt);
-      if (i < interval_count) clock += step(i).at(x);
-    }
-    return times;
-  }
-};
-
-/// The reference sampled on the grid.
-struct KnotReference {
-  std::vector<Eigen::Vector3d> com;      ///< c_ref(t_i), knots
-  std::vector<Eigen::Vector3d> lin_mom;  ///< l_d,i = m ċ_ref(t_i)
-  std::vector<Eigen::Vector3d> ang_mom;  ///< k_d,i: 0, or for rigid_body R_z(ψ) I_b R_z(ψ)ᵀ (0, 0, ψ̇)
-  std::vector<double> yaw;               ///< ψ(t_i)
-  std::vector<Eigen::Vector3d> orientation;  ///< θ_d,i = (0, 0, ψ(t_i)) (rigid_body; empty otherwise)
-  std::vector<Eigen::Vector3d> footholds;       ///< S_d per contact run
-  std::vector<Eigen::Vector3d> external_force;  ///< F_e,i per interval
-};
 
 struct PlanningProblem {
   std::shared_ptr<const Scenario> scenario;

@@ -12,9 +12,9 @@
 #include "kleg/core/blocks/orientation_dynamics_constraint.h"
 #include "kleg/core/blocks/terrain_contact_constraint.h"
 #include "kleg/core/blocks/tracking_costs.h"
-#include "kleg/core/problem/nominal_foothold.h"
-#include "kleg/core/problem/phase.h"
-#include "kleg/core/problem/rotation.h"
+#include "kleg/core/model/nominal_foothold.h"
+#include "kleg/core/model/phase.h"
+#include "kleg/core/model/rotation.h"
 #include "kleg/core/terrain_pass/terrain_pass.h"
 
 namespace kleg {

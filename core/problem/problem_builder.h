@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "kleg/core/problem/contact_schedule.h"
+#include "kleg/core/model/contact_schedule.h"
 #include "kleg/core/problem/planning_problem.h"
 #include "kleg/core/nlp/problem.h"
 #include "kleg/core/scenario/scenario.h"
-#include "kleg/core/problem/seed.h"
+#include "kleg/core/model/seed.h"
 
 namespace kleg {
 
@@ -30,6 +30,9 @@ Window planWindow(const Scenario& scenario);
 /// The spans of the window, clipped to it and counted from its first interval;
 /// phases wholly outside it are left out.
 std::vector<PhaseSpan> windowSpans(const std::vector<PhaseSpan>& spans, const Window& window);
+
+/// The seed without a terrain pass: the minimum-jerk straight line.
+Seed straightLineSeed(const Scenario& scenario);
 
 /// The reference of the window's knots and intervals at absolute time
 /// (com, lin_mom, yaw, ang_mom, orientation, external_force), along `path`;

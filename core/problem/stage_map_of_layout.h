@@ -4,7 +4,7 @@
 /// knot after it); any variable the layout does not place couples all.
 
 #include "kleg/core/nlp/stage_map.h"
-#include "kleg/core/problem/planning_problem.h"
+#include "kleg/core/model/layout.h"
 
 namespace kleg {
 

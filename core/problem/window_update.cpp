@@ -4,9 +4,9 @@
 #include <stdexcept>
 
 #include "kleg/core/blocks/tracking_costs.h"
-#include "kleg/core/problem/phase.h"
+#include "kleg/core/model/phase.h"
 #include "kleg/core/problem/problem_builder.h"
-#include "kleg/core/problem/seed.h"
+#include "kleg/core/model/seed.h"
 
 namespace kleg {
 namespace {

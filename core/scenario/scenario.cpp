@@ -9,7 +9,7 @@
 
 #include "kleg/core/input/limits.h"
 #include "kleg/core/input/utf8.h"
-#include "kleg/core/problem/phase.h"
+#include "kleg/core/model/phase.h"
 #include "kleg/core/terrain/terrain_registry.h"
 
 namespace kleg {

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "kleg/core/problem/reference_path.h"
+#include "kleg/core/model/reference_path.h"
 
 namespace kleg {
 

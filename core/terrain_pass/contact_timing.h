@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "kleg/core/problem/contact_schedule.h"
+#include "kleg/core/model/contact_schedule.h"
 
 namespace kleg {
 

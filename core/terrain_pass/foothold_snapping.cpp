@@ -6,8 +6,8 @@
 #include <optional>
 
 #include "kleg/core/input/error.h"
-#include "kleg/core/problem/nominal_foothold.h"
-#include "kleg/core/problem/rotation.h"
+#include "kleg/core/model/nominal_foothold.h"
+#include "kleg/core/model/rotation.h"
 #include "kleg/core/scenario/scenario.h"
 #include "kleg/core/terrain_pass/pass_text.h"
 

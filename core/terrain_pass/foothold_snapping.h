@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "kleg/core/problem/contact_schedule.h"
-#include "kleg/core/problem/reference_path.h"
+#include "kleg/core/model/contact_schedule.h"
+#include "kleg/core/model/reference_path.h"
 #include "kleg/core/terrain/ground_box.h"
 #include "kleg/core/terrain_pass/ground_cells.h"
 

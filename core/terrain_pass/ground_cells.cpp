@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "kleg/core/problem/rotation.h"
+#include "kleg/core/model/rotation.h"
 #include "kleg/core/input/error.h"
 #include "kleg/core/scenario/scenario.h"
 #include "kleg/core/terrain_pass/pass_text.h"

@@ -8,8 +8,8 @@
 /// foothold a box of good cells and, with no-go regions, every knot a disc
 /// around the path for the CoM; the assembler makes the blocks.
 
-#include "kleg/core/problem/contact_schedule.h"
-#include "kleg/core/problem/seed.h"
+#include "kleg/core/model/contact_schedule.h"
+#include "kleg/core/model/seed.h"
 
 namespace kleg {
 

@@ -29,7 +29,7 @@
 #include <utility>
 #include <vector>
 
-#include "kleg/core/problem/reference_path.h"
+#include "kleg/core/model/reference_path.h"
 
 namespace kleg {
 

@@ -4,7 +4,7 @@
 #include <array>
 #include <cmath>
 
-#include "kleg/core/problem/rotation.h"
+#include "kleg/core/model/rotation.h"
 #include "kleg/core/terrain_pass/pass_text.h"
 
 namespace kleg {

@@ -9,8 +9,8 @@
 #include <cmath>
 #include <random>
 
-#include "kleg/core/problem/euler_rate_map.h"
-#include "kleg/core/problem/euler_rotation.h"
+#include "kleg/core/model/euler_rate_map.h"
+#include "kleg/core/model/euler_rotation.h"
 
 namespace kleg {
 namespace {

@@ -13,8 +13,8 @@
 
 #include "kleg/core/output/plan.h"
 #include "kleg/core/output/warm_start.h"
-#include "kleg/core/problem/euler_rate_map.h"
-#include "kleg/core/problem/euler_rotation.h"
+#include "kleg/core/model/euler_rate_map.h"
+#include "kleg/core/model/euler_rotation.h"
 #include "kleg/phases/gait_builder.h"
 #include "support/plugin_path.h"
 #include "support/solver_fixtures.h"

@@ -12,7 +12,7 @@
 #include "kleg/core/blocks/body_reachability_constraint.h"
 #include "kleg/core/blocks/orientation_dynamics_constraint.h"
 #include "kleg/core/blocks/reachability_constraint.h"
-#include "kleg/core/problem/euler_rate_map.h"
+#include "kleg/core/model/euler_rate_map.h"
 #include "support/derivative_check.h"
 
 namespace kleg::test {

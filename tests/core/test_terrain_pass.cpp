@@ -7,7 +7,7 @@
 
 #include <set>
 
-#include "kleg/core/problem/nominal_foothold.h"
+#include "kleg/core/model/nominal_foothold.h"
 #include "kleg/core/terrain_pass/timed_path.h"
 #include "support/terrain_pass_fixtures.h"
 

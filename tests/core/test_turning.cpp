@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "kleg/core/problem/reference_path.h"
+#include "kleg/core/model/reference_path.h"
 #include "kleg/core/terrain_pass/timed_path.h"
 #include "support/terrain_pass_fixtures.h"
 

@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "kleg/core/problem/contact_schedule.h"
+#include "kleg/core/model/contact_schedule.h"
 #include "kleg/core/problem/planning_problem.h"
 #include "kleg/core/scenario/scenario.h"
 #include "kleg/phases/scenario_loader.h"

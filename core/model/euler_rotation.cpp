@@ -1,4 +1,4 @@
-#include "kleg/core/problem/euler_rotation.h"
+#include "kleg/core/model/euler_rotation.h"
 
 #include <cmath>
 

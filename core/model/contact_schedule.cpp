@@ -1,4 +1,4 @@
-#include "kleg/core/problem/contact_schedule.h"
+#include "kleg/core/model/contact_schedule.h"
 
 namespace kleg {
 

@@ -1,34 +1,18 @@
-#include "kleg/core/problem/phase.h"
+#include "kleg/core/model/phase.h"
 
-#include <cmath>
-#include <cstdio>
-#include <limits>
 #include <optional>
 
 #include "kleg/core/blocks/body_reachability_constraint.h"
 #include "kleg/core/blocks/centroidal_dynamics_constraint.h"
 #include "kleg/core/blocks/friction_pyramid_constraint.h"
-#include "kleg/core/problem/problem_builder.h"
 #include "kleg/core/blocks/reachability_constraint.h"
 #include "kleg/core/blocks/tracking_costs.h"
+#include "kleg/core/problem/problem_builder.h"
 
 namespace kleg {
 
-int wholeIntervals(double duration, double dt) {
-  const double ratio = duration / dt;
-  if (!(ratio < static_cast<double>(std::numeric_limits<int>::max()))) return -1;  // also NaN
-  const double rounded = std::round(ratio);
-  if (rounded < 1.0 || std::abs(ratio - rounded) > 1e-9 * rounded) return -1;
-  return static_cast<int>(rounded);
-}
-
-int Phase::intervalCount(double dt) const { return wholeIntervals(duration_, dt); }
-
-std::string Phase::describe() const {
-  char text[64];
-  std::snprintf(text, sizeof text, "%s %.3g s", type().c_str(), duration_);
-  return text;
-}
+// The part of Phase that makes blocks, so it sits above core/blocks; the rest
+// of Phase is in core/model/phase.cpp, below the blocks that take a PhaseSpan.
 
 void Phase::contribute(const PhaseSpan& span, ProblemBuilder& builder) const {
   const Scenario& scenario = builder.scenario();
@@ -62,8 +46,6 @@ void Phase::contribute(const PhaseSpan& span, ProblemBuilder& builder) const {
   if (!span.legs.empty()) addContactBlocks(span, builder);
   addExtraBlocks(span, builder);
 }
-
-void Phase::addExtraBlocks(const PhaseSpan&, ProblemBuilder&) const {}
 
 void Phase::addContactBlocks(const PhaseSpan& span, ProblemBuilder& builder) const {
   const Scenario& scenario = builder.scenario();

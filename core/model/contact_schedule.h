@@ -6,7 +6,7 @@
 #include <memory>
 #include <vector>
 
-#include "kleg/core/problem/phase.h"
+#include "kleg/core/model/phase.h"
 
 namespace kleg {
 

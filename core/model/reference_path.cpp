@@ -1,4 +1,4 @@
-#include "kleg/core/problem/reference_path.h"
+#include "kleg/core/model/reference_path.h"
 
 #include <algorithm>
 

@@ -7,8 +7,8 @@
 
 #include <Eigen/Core>
 
-#include "kleg/core/problem/contact_schedule.h"
-#include "kleg/core/problem/reference_path.h"
+#include "kleg/core/model/contact_schedule.h"
+#include "kleg/core/model/reference_path.h"
 
 namespace kleg {
 

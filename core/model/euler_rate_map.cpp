@@ -1,4 +1,4 @@
-#include "kleg/core/problem/euler_rate_map.h"
+#include "kleg/core/model/euler_rate_map.h"
 
 #include <cmath>
 

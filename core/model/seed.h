@@ -12,12 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "kleg/core/problem/reference_path.h"
+#include "kleg/core/model/reference_path.h"
 #include "kleg/core/terrain/ground_box.h"
 
 namespace kleg {
-
-struct Scenario;
 
 /// The disc ‖c_i^{xy} − center‖ ≤ radius the CoM keeps to at one knot.
 struct CorridorDisc {
@@ -61,8 +59,5 @@ struct Seed {
   /// What the terrain pass did; nothing without one.
   std::optional<TerrainPassSummary> terrain_pass;
 };
-
-/// The seed without a terrain pass: the minimum-jerk straight line.
-Seed straightLineSeed(const Scenario& scenario);
 
 }  // namespace kleg

@@ -7,7 +7,9 @@
 /// foothold, so they belong to the contact schedule (see ProblemBuilder).
 ///
 /// This is the interface the assembler sees; the types themselves, their
-/// registry and the gaits built from them live in phases/.
+/// registry and the gaits built from them live in phases/. contribute() is
+/// defined with the assembler (core/problem/phase_blocks.cpp), since it
+/// makes the blocks.
 
 #include <string>
 #include <vector>

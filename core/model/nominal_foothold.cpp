@@ -1,6 +1,6 @@
-#include "kleg/core/problem/nominal_foothold.h"
+#include "kleg/core/model/nominal_foothold.h"
 
-#include "kleg/core/problem/rotation.h"
+#include "kleg/core/model/rotation.h"
 
 namespace kleg {
 
