@@ -7,15 +7,32 @@
 #   a backend   includes those and its own folder
 #   replan      includes kleg/core, the Solver interface and the registry
 #               (solvers/solver.h, solvers/solver_registry.h) and kleg/replan
-# and prints the include graph between layers (and between core's folders
-# with --core). Exit 1 on the first rule broken, naming the file and line.
+# and that core's folders include only folders before their own in
+# core_folders, lowest first. Prints the include graph between layers (and
+# between core's folders with --core). Exit 1 on any rule broken, naming the
+# file and line.
+#   --core      also print the graph between core's folders
+#   --order     print core_folders, one a line, and stop
+#   --root DIR  check the tree at DIR instead of this repository's
 set -euo pipefail
-cd "$(dirname "$0")/../.."
+
+# Core's folders, lowest first: a file of one includes only its own folder
+# and those before it (docs/architecture.md draws this order).
+core_folders=(input nlp solve terrain model scenario blocks terrain_pass problem output)
+
+root="$(dirname "$0")/../.." show_core=
+while [ $# -gt 0 ]; do
+  case $1 in
+    --core) show_core=1 ;;
+    --order) printf '%s\n' "${core_folders[@]}"; exit 0 ;;
+    --root) [ $# -ge 2 ] || { echo "layers: --root needs a folder" >&2; exit 2; }; root=$2; shift ;;
+    *) echo "layers: unknown option $1" >&2; exit 2 ;;
+  esac
+  shift
+done
+cd "$root"
 
 status=0
-includes() {  # file -> "line:target" for every kleg include
-  grep -n -o -E '#include [<"]kleg/[^">]+[">]' "$1" | sed -E 's/#include [<"]kleg\/([^">]+)[">]/\1/' || true
-}
 allowed() {  # layer-of-file target -> 0 if allowed
   local file=$1 target=$2
   case $file in
@@ -31,35 +48,59 @@ allowed() {  # layer-of-file target -> 0 if allowed
     *) true ;;
   esac
 }
-layer() {  # a path -> its layer name
+layer() {  # a path -> its layer name, in REPLY (no subshell: this runs per include)
   case $1 in
-    core/*) echo core ;;
-    phases/*) echo phases ;;
-    solvers/*/*) local b=${1#solvers/}; echo "solvers/${b%%/*}" ;;
-    solvers/*) echo solvers ;;
-    replan/*) echo replan ;;
-    *) echo "${1%%/*}" ;;
+    core/*) REPLY=core ;;
+    phases/*) REPLY=phases ;;
+    solvers/*/*) REPLY=${1#solvers/}; REPLY="solvers/${REPLY%%/*}" ;;
+    solvers/*) REPLY=solvers ;;
+    replan/*) REPLY=replan ;;
+    *) REPLY=${1%%/*} ;;
   esac
 }
-folder() { local p=${1#core/}; [[ $p == */* ]] && echo "core/${p%%/*}" || echo core; }
+folder() { REPLY=${1#core/}; [[ $REPLY == */* ]] && REPLY="core/${REPLY%%/*}" || REPLY=core; }  # in REPLY
+declare -A rank  # core/<folder> -> its position in core_folders
+for i in "${!core_folders[@]}"; do rank[core/${core_folders[$i]}]=$i; done
 
+for name in "${core_folders[@]}"; do
+  [ -d "core/$name" ] || { echo "layers: core/$name is in core_folders but not in the tree"; status=1; }
+done
+while IFS= read -r dir; do
+  [ -n "${rank[$dir]:-}" ] || { echo "layers: $dir is a folder of core not in core_folders (tools/ci/layers.sh)"; status=1; }
+done < <(find core -mindepth 1 -maxdepth 1 -type d | LC_ALL=C sort)
+
+trees=()  # the folders of the tree to read (a --root tree may hold only some)
+for tree in core phases solvers replan tools tests; do [ -d "$tree" ] && trees+=("$tree"); done
 edges=$(mktemp); core_edges=$(mktemp)
 trap 'rm -f "$edges" "$core_edges"' EXIT
-while IFS= read -r file; do
-  while IFS=: read -r line target; do
-    [ -n "$target" ] || continue
-    if ! allowed "$file" "$target"; then
-      echo "layers: $file:$line includes kleg/$target, a layer above or beside $(layer "$file")"
+# Every kleg include of the tree's sources as file:line:target, in one grep.
+while IFS=: read -r file line target; do
+  if ! allowed "$file" "$target"; then
+    layer "$file"
+    echo "layers: $file:$line includes kleg/$target, a layer above or beside $REPLY"
+    status=1
+  fi
+  layer "$file"; from=$REPLY; layer "$target"
+  echo "$from -> $REPLY" >> "$edges"
+  if [[ $file == core/* && $target == core/* ]]; then
+    folder "$file"; from=$REPLY; folder "$target"; to=$REPLY
+    echo "$from -> $to" >> "$core_edges"
+    from_rank=${rank[$from]:-} to_rank=${rank[$to]:-}
+    if [ -z "$to_rank" ]; then
+      echo "layers: $file:$line includes kleg/$target, in $to, a folder not in core_folders"
+      status=1
+    elif [ -n "$from_rank" ] && [ "$to_rank" -gt "$from_rank" ]; then
+      echo "layers: $file:$line includes kleg/$target, above $from"
       status=1
     fi
-    echo "$(layer "$file") -> $(layer "$target")" >> "$edges"
-    [[ $file == core/* && $target == core/* ]] && echo "$(folder "$file") -> $(folder "$target")" >> "$core_edges"
-  done < <(includes "$file")
-done < <(find core phases solvers replan tools tests -name '*.h' -o -name '*.cpp' -o -name '*.cpp.in' | LC_ALL=C sort)
+  fi
+done < <(find "${trees[@]}" -name '*.h' -o -name '*.cpp' -o -name '*.cpp.in' | LC_ALL=C sort |
+         xargs -d '\n' grep -n -o -E '#include [<"]kleg/[^">]+[">]' /dev/null |
+         sed -E 's/#include [<"]kleg\/([^">]+)[">]/\1/')
 
 echo "include graph (count  from -> to):"
 sort "$edges" | uniq -c | awk '$2 != $4'
-if [ "${1:-}" = "--core" ]; then
+if [ -n "$show_core" ]; then
   echo "between core's folders:"
   sort "$core_edges" | uniq -c | awk '$2 != $4'
 fi
