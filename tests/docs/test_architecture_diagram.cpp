@@ -1,7 +1,9 @@
 /// docs/architecture.md's class diagram names types that exist: every class
 /// it names is defined in a header under core/, phases/, solvers/ or
 /// replan/, and every member it lists appears in that header. A rename that
-/// forgets the diagram fails here.
+/// forgets the diagram fails here. Its figure of core's folders and their
+/// table follow the order of tools/ci/layers.sh, and the figure's arrows are
+/// the includes between the folders.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -11,7 +13,10 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "support/layer_check.h"
 
 namespace {
 
@@ -92,6 +97,95 @@ std::map<std::string, std::string> definitions(const std::filesystem::path& root
     }
   }
   return found;
+}
+
+/// The lines inside `subgraph core` of the ```mermaid flowchart.
+std::vector<std::string> coreSubgraph(const std::string& markdown) {
+  static const std::regex end(R"(\s*end\s*)");
+  std::istringstream in(markdown);
+  std::vector<std::string> lines;
+  bool inside = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.find("subgraph core[") != std::string::npos) inside = true;
+    else if (inside && std::regex_match(line, end)) break;
+    else if (inside) lines.push_back(line);
+  }
+  return lines;
+}
+
+struct CoreFigure {
+  std::vector<std::string> folders;  ///< in the order the figure declares them
+  std::set<std::pair<std::string, std::string>> arrows;
+};
+
+CoreFigure coreFigure(const std::vector<std::string>& lines) {
+  static const std::regex node(R"(^\s*(\w+)\["core/(\w+)/"\]\s*$)");
+  static const std::regex arrow(R"(^\s*(\w+)\s*-->\s*(\w+)\s*$)");
+  CoreFigure figure;
+  std::map<std::string, std::string> folder_of;  // node id -> folder
+  for (const std::string& line : lines) {
+    std::smatch m;
+    if (std::regex_match(line, m, node)) {
+      folder_of[m[1]] = m[2];
+      figure.folders.push_back(m[2]);
+    } else if (std::regex_match(line, m, arrow)) {
+      figure.arrows.insert({folder_of.count(m[1]) ? folder_of[m[1]] : "?" + m[1].str(),
+                            folder_of.count(m[2]) ? folder_of[m[2]] : "?" + m[2].str()});
+    } else if (line.find_first_not_of(" ") != std::string::npos) {
+      ADD_FAILURE() << "docs/architecture.md: a line of core's figure that is neither a folder nor an arrow: " << line;
+    }
+  }
+  return figure;
+}
+
+/// The folders of the table of core's folders, top to bottom.
+std::vector<std::string> coreTable(const std::string& markdown) {
+  static const std::regex row(R"(^\| `core/(\w+)/` \|)");
+  std::istringstream in(markdown);
+  std::vector<std::string> folders;
+  for (std::string line; std::getline(in, line);) {
+    std::smatch m;
+    if (std::regex_search(line, m, row)) folders.push_back(m[1]);
+  }
+  return folders;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& name : names) text += (text.empty() ? "" : " ") + name;
+  return text;
+}
+
+TEST(ArchitectureDiagram, CoreFoldersFollowTheLayerCheck) {
+  const std::string markdown = readFile(std::filesystem::path(KLEG_SOURCE_DIR) / "docs" / "architecture.md");
+  const std::vector<std::string> order = kleg::test::coreFolders();
+  ASSERT_GE(order.size(), 10u) << "layers.sh --order printed too few folders";
+  const CoreFigure figure = coreFigure(coreSubgraph(markdown));
+  EXPECT_EQ(joined(figure.folders), joined(order)) << "docs/architecture.md: core's figure, lowest first";
+  EXPECT_EQ(joined(coreTable(markdown)), joined(order)) << "docs/architecture.md: the table of core's folders";
+
+  std::map<std::string, std::size_t> rank;
+  for (std::size_t i = 0; i < order.size(); ++i) rank[order[i]] = i;
+  for (const auto& [from, to] : figure.arrows)
+    EXPECT_TRUE(rank.count(from) && rank.count(to) && rank[to] < rank[from])
+        << "docs/architecture.md draws " << from << " --> " << to << ", which does not point down the order";
+  std::set<std::pair<std::string, std::string>> includes;
+  for (const auto& edge : kleg::test::coreFolderEdges()) includes.insert(edge);
+  ASSERT_FALSE(includes.empty()) << "layers.sh --core printed no includes between core's folders";
+  for (const auto& [from, to] : includes)
+    EXPECT_TRUE(figure.arrows.count({from, to})) << "core/" << from << " includes core/" << to
+                                                 << "; docs/architecture.md draws no arrow " << from << " --> " << to;
+  for (const auto& [from, to] : figure.arrows)
+    EXPECT_TRUE(includes.count({from, to})) << "docs/architecture.md draws " << from << " --> " << to
+                                            << ", but no file of core/" << from << " includes core/" << to;
+}
+
+TEST(ArchitectureDiagram, CoreFigureParserSeesFoldersAndArrows) {
+  const CoreFigure figure = coreFigure(coreSubgraph(
+      "flowchart BT\n  subgraph core[\"kleg_core\"]\n    low[\"core/low/\"]\n    high[\"core/high/\"]\n"
+      "    high --> low\n  end\n  other --> core\n"));
+  EXPECT_EQ(figure.folders, (std::vector<std::string>{"low", "high"}));
+  EXPECT_EQ(figure.arrows, (std::set<std::pair<std::string, std::string>>{{"high", "low"}}));
 }
 
 TEST(ArchitectureDiagram, EveryClassExistsInTheHeaders) {
