@@ -11,8 +11,8 @@
 
 namespace kleg {
 
-// The part of Phase that makes blocks, so it sits above core/blocks; the rest
-// of Phase is in core/model/phase.cpp, below the blocks that take a PhaseSpan.
+// The part of Phase that makes blocks, so it lives above core/blocks; the
+// rest of Phase, which the blocks and the schedule use, is core/model/phase.cpp.
 
 void Phase::contribute(const PhaseSpan& span, ProblemBuilder& builder) const {
   const Scenario& scenario = builder.scenario();
