@@ -32,7 +32,8 @@ find_package(PkgConfig REQUIRED)
 
 # The layers, bottom to top: core <- phases <- the command line, and
 # core <- solvers (the interface) <- one library per backend <- the registry
-# <- replan (receding-horizon replanning) <- the command line.
+# <- replan (receding-horizon replanning) <- session (what the command
+# line and the Python module share) <- the command line.
 # Sources include "kleg/<layer>/...". Each layer's target sees an include root
 # of its own that holds only its own folder, and gets the roots of the layers
 # below by linking them, so an include of a layer above fails to compile.
@@ -48,6 +49,7 @@ add_library(kleg INTERFACE)
 add_library(kleg::kleg ALIAS kleg)
 target_link_libraries(kleg INTERFACE kleg_core kleg_phases kleg_solvers kleg_replan)
 set_property(GLOBAL APPEND PROPERTY KLEG_EXPORTED_TARGETS kleg)
+add_subdirectory(session)
 
 add_subdirectory(tools)
 

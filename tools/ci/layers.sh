@@ -7,6 +7,8 @@
 #   a backend   includes those and its own folder
 #   replan      includes kleg/core, the Solver interface and the registry
 #               (solvers/solver.h, solvers/solver_registry.h) and kleg/replan
+#   session     includes kleg/core, kleg/phases, the Solver interface and the
+#               registry, and kleg/session (the command line and Python above it)
 # and prints the include graph between layers (and between core's folders
 # with --core). Exit 1 on the first rule broken, naming the file and line.
 set -euo pipefail
@@ -28,6 +30,8 @@ allowed() {  # layer-of-file target -> 0 if allowed
     solvers/*) [[ $target == core/nlp/* || $target == core/solve/* || $target =~ ^solvers/[^/]+\.h$ ]] ;;
     replan/*) [[ $target == core/* || $target == solvers/solver.h || $target == solvers/solver_registry.h ||
                  $target == replan/* ]] ;;
+    session/*) [[ $target == core/* || $target == phases/* || $target == solvers/solver.h ||
+                  $target == solvers/solver_registry.h || $target == session/* ]] ;;
     *) true ;;
   esac
 }
@@ -38,6 +42,7 @@ layer() {  # a path -> its layer name
     solvers/*/*) local b=${1#solvers/}; echo "solvers/${b%%/*}" ;;
     solvers/*) echo solvers ;;
     replan/*) echo replan ;;
+    session/*) echo session ;;
     *) echo "${1%%/*}" ;;
   esac
 }
@@ -55,7 +60,7 @@ while IFS= read -r file; do
     echo "$(layer "$file") -> $(layer "$target")" >> "$edges"
     [[ $file == core/* && $target == core/* ]] && echo "$(folder "$file") -> $(folder "$target")" >> "$core_edges"
   done < <(includes "$file")
-done < <(find core phases solvers replan tools tests -name '*.h' -o -name '*.cpp' -o -name '*.cpp.in' | LC_ALL=C sort)
+done < <(find core phases solvers replan session tools tests -name '*.h' -o -name '*.cpp' -o -name '*.cpp.in' | LC_ALL=C sort)
 
 echo "include graph (count  from -> to):"
 sort "$edges" | uniq -c | awk '$2 != $4'

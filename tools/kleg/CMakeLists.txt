@@ -1,14 +1,4 @@
 find_package(CLI11 REQUIRED)
-# What the subcommands share (session.h): a library, so that the Python
-# module (tools/python) prepares and solves a scenario exactly as kleg plan does.
-add_library(kleg_session STATIC session.cpp)
-target_include_directories(kleg_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(kleg_session PRIVATE -Wall -Wextra)
-target_link_libraries(kleg_session PUBLIC kleg_phases kleg_solvers)
-target_compile_definitions(kleg_session PRIVATE
-  KLEG_PLOT_SCRIPT_SOURCE="${PROJECT_SOURCE_DIR}/tools/plot/kleg_plot.py"
-  KLEG_PLOT_SCRIPT_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/kleg/kleg_plot.py")
-
 add_executable(kleg_cli main.cpp command_options.cpp help_command.cpp plan_command.cpp compare_command.cpp mpc_command.cpp check_command.cpp
   inspect_command.cpp list_command.cpp view_command.cpp viewer_page.cpp sweep_command.cpp)
 set_target_properties(kleg_cli PROPERTIES OUTPUT_NAME kleg RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

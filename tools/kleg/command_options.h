@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "session.h"
+#include "commands.h"
 
 namespace kleg::cli {
 

@@ -6,14 +6,21 @@
 #include <string>
 #include <vector>
 
+#include "kleg/session/deadline.h"
+#include "kleg/session/exit_code.h"
+#include "kleg/session/figures.h"
+#include "kleg/session/prepared_problem.h"
+#include "kleg/session/solves.h"
 #include "kleg/solvers/solver_registry.h"
-#include "session.h"
 
 namespace CLI {
 class App;
 }
 
 namespace kleg::cli {
+
+// The command line is a front end of the session: its names are the CLI's own.
+using namespace kleg::session;
 
 /// One subcommand of `kleg`: its options, bound to its arguments, and what
 /// runs it once they are parsed.

@@ -1,5 +1,5 @@
 /// kleg._core: the C++ library seen from Python. A scenario is loaded and a
-/// plan prepared and solved by the same functions as `kleg plan` (session.h),
+/// plan prepared and solved by the same functions as `kleg plan` (the session layer, session/),
 /// so that a plan made here is the plan the command line makes; the GIL is
 /// released while a scenario loads, its problem assembles and it solves.
 #include <nanobind/nanobind.h>
@@ -31,7 +31,9 @@
 #include "kleg/phases/scenario_loader.h"
 #include "kleg/solvers/solver_registry.h"
 #include "kleg/replan/replanner.h"
-#include "session.h"
+#include "kleg/session/deadline.h"
+#include "kleg/session/prepared_problem.h"
+#include "kleg/session/solves.h"
 
 namespace nb = nanobind;
 using namespace nb::literals;
@@ -47,15 +49,15 @@ struct LoadedScenario {
 
 /// A solved plan and what it was solved from, so that it can be written later.
 struct Solution {
-  std::shared_ptr<cli::PreparedProblem> prepared;
-  cli::Solves solves;
+  std::shared_ptr<session::PreparedProblem> prepared;
+  session::Solves solves;
   Plan plan;
   double resimulation_error = 0.0;
 };
 
 LoadedScenario finishLoading(ConfigNode root) {
   auto scenario = std::make_shared<Scenario>(loadScenario(root));
-  cli::checkSolverName(*scenario);
+  session::checkSolverName(*scenario);
   return LoadedScenario{std::move(scenario), std::move(root)};
 }
 
@@ -171,15 +173,15 @@ std::shared_ptr<Solution> solve(const LoadedScenario& loaded, bool verbose) {
   auto solution = std::make_shared<Solution>();
   {
     nb::gil_scoped_release released;
-    const auto start = cli::Deadline::Clock::now();
+    const auto start = session::Deadline::Clock::now();
     auto scenario = std::make_shared<Scenario>(*loaded.scenario);
     scenario->solver.verbose = verbose;
-    const cli::Deadline deadline(scenario->solver.time_limit, start);
-    solution->prepared = std::make_shared<cli::PreparedProblem>(cli::prepare(scenario, deadline, start));
-    cli::PreparedProblem& prepared = *solution->prepared;
+    const session::Deadline deadline(scenario->solver.time_limit, start);
+    solution->prepared = std::make_shared<session::PreparedProblem>(session::prepare(scenario, deadline, start));
+    session::PreparedProblem& prepared = *solution->prepared;
     SolverOptions options = prepared.scenario->solver;
     options.time_limit = deadline.solverLimit();
-    solution->solves = cli::solvePrepared(prepared, options.name, options, [&](SolverOptions& final_options) {
+    solution->solves = session::solvePrepared(prepared, options.name, options, [&](SolverOptions& final_options) {
       final_options.time_limit = deadline.solverLimit();
     });
     solution->plan = extractPlan(*prepared.problem, solution->solves.result.x);
@@ -190,7 +192,7 @@ std::shared_ptr<Solution> solve(const LoadedScenario& loaded, bool verbose) {
 
 std::vector<std::string> save(const Solution& solution, const std::string& folder_path) {
   nb::gil_scoped_release released;
-  const cli::PreparedProblem& prepared = *solution.prepared;
+  const session::PreparedProblem& prepared = *solution.prepared;
   OutputFolder folder(folder_path);
   const SolverResult* relaxed = solution.solves.relaxed ? &*solution.solves.relaxed : nullptr;
   writePlanFiles(folder, *prepared.problem, solution.plan, solution.solves.result, prepared.setup_seconds, relaxed);

@@ -1,0 +1,26 @@
+#pragma once
+/// The solve of a prepared problem, after the point-mass relaxation that
+/// starts it when the scenario asks for one (solver.warm_start).
+
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "kleg/core/solve/solver_options.h"
+#include "kleg/core/solve/solver_result.h"
+#include "kleg/session/prepared_problem.h"
+
+namespace kleg::session {
+
+struct Solves {
+  SolverResult result;                  ///< the scenario's model
+  std::optional<SolverResult> relaxed;  ///< the point-mass solve that started it
+};
+
+/// Solves the relaxation (when prepared) with `options`, starts the problem
+/// from its solution and solves it; `before_final` adjusts the options of the
+/// final solve (a deadline that shrank meanwhile), if given.
+Solves solvePrepared(PreparedProblem& prepared, const std::string& solver, const SolverOptions& options,
+                     const std::function<void(SolverOptions&)>& before_final = {});
+
+}  // namespace kleg::session
