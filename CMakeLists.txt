@@ -49,7 +49,6 @@ add_library(kleg INTERFACE)
 add_library(kleg::kleg ALIAS kleg)
 target_link_libraries(kleg INTERFACE kleg_core kleg_phases kleg_solvers kleg_replan)
 set_property(GLOBAL APPEND PROPERTY KLEG_EXPORTED_TARGETS kleg)
-add_subdirectory(session)
 
 add_subdirectory(tools)
 

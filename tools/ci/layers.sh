@@ -7,8 +7,9 @@
 #   a backend   includes those and its own folder
 #   replan      includes kleg/core, the Solver interface and the registry
 #               (solvers/solver.h, solvers/solver_registry.h) and kleg/replan
-#   session     includes kleg/core, kleg/phases, the Solver interface and the
-#               registry, and kleg/session (the command line and Python above it)
+#   tools/session includes kleg/core, kleg/phases, the Solver interface and
+#               the registry, and its own folder (the command line and Python
+#               above it include anything)
 # and prints the include graph between layers (and between core's folders
 # with --core). Exit 1 on the first rule broken, naming the file and line.
 set -euo pipefail
@@ -30,8 +31,8 @@ allowed() {  # layer-of-file target -> 0 if allowed
     solvers/*) [[ $target == core/nlp/* || $target == core/solve/* || $target =~ ^solvers/[^/]+\.h$ ]] ;;
     replan/*) [[ $target == core/* || $target == solvers/solver.h || $target == solvers/solver_registry.h ||
                  $target == replan/* ]] ;;
-    session/*) [[ $target == core/* || $target == phases/* || $target == solvers/solver.h ||
-                  $target == solvers/solver_registry.h || $target == session/* ]] ;;
+    tools/session/*) [[ $target == core/* || $target == phases/* || $target == solvers/solver.h ||
+                        $target == solvers/solver_registry.h || $target == tools/session/* ]] ;;
     *) true ;;
   esac
 }
@@ -42,7 +43,7 @@ layer() {  # a path -> its layer name
     solvers/*/*) local b=${1#solvers/}; echo "solvers/${b%%/*}" ;;
     solvers/*) echo solvers ;;
     replan/*) echo replan ;;
-    session/*) echo session ;;
+    tools/session/*) echo tools/session ;;
     *) echo "${1%%/*}" ;;
   esac
 }
@@ -60,7 +61,7 @@ while IFS= read -r file; do
     echo "$(layer "$file") -> $(layer "$target")" >> "$edges"
     [[ $file == core/* && $target == core/* ]] && echo "$(folder "$file") -> $(folder "$target")" >> "$core_edges"
   done < <(includes "$file")
-done < <(find core phases solvers replan session tools tests -name '*.h' -o -name '*.cpp' -o -name '*.cpp.in' | LC_ALL=C sort)
+done < <(find core phases solvers replan tools tests -name '*.h' -o -name '*.cpp' -o -name '*.cpp.in' | LC_ALL=C sort)
 
 echo "include graph (count  from -> to):"
 sort "$edges" | uniq -c | awk '$2 != $4'

@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "kleg/session/deadline.h"
-#include "kleg/session/exit_code.h"
-#include "kleg/session/figures.h"
-#include "kleg/session/prepared_problem.h"
-#include "kleg/session/solves.h"
+#include "kleg/tools/session/deadline.h"
+#include "kleg/tools/session/exit_code.h"
+#include "kleg/tools/session/figures.h"
+#include "kleg/tools/session/prepared_problem.h"
+#include "kleg/tools/session/solves.h"
 #include "kleg/solvers/solver_registry.h"
 
 namespace CLI {

@@ -1,5 +1,5 @@
 /// kleg._core: the C++ library seen from Python. A scenario is loaded and a
-/// plan prepared and solved by the same functions as `kleg plan` (the session layer, session/),
+/// plan prepared and solved by the same functions as `kleg plan` (the session layer, tools/session/),
 /// so that a plan made here is the plan the command line makes; the GIL is
 /// released while a scenario loads, its problem assembles and it solves.
 #include <nanobind/nanobind.h>
@@ -31,9 +31,9 @@
 #include "kleg/phases/scenario_loader.h"
 #include "kleg/solvers/solver_registry.h"
 #include "kleg/replan/replanner.h"
-#include "kleg/session/deadline.h"
-#include "kleg/session/prepared_problem.h"
-#include "kleg/session/solves.h"
+#include "kleg/tools/session/deadline.h"
+#include "kleg/tools/session/prepared_problem.h"
+#include "kleg/tools/session/solves.h"
 
 namespace nb = nanobind;
 using namespace nb::literals;

@@ -9,7 +9,7 @@
 
 #include "kleg/core/problem/planning_problem.h"
 #include "kleg/core/scenario/scenario.h"
-#include "kleg/session/deadline.h"
+#include "kleg/tools/session/deadline.h"
 
 namespace kleg::session {
 

@@ -1,4 +1,4 @@
-#include "kleg/session/figures.h"
+#include "kleg/tools/session/figures.h"
 
 #include <fcntl.h>
 #include <poll.h>

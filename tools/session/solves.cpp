@@ -1,4 +1,4 @@
-#include "kleg/session/solves.h"
+#include "kleg/tools/session/solves.h"
 
 #include "kleg/core/output/warm_start.h"
 #include "kleg/solvers/solver_registry.h"

@@ -2,7 +2,7 @@
 # both read, prepare, solve and draw a scenario exactly alike. It sits above
 # every other layer and is not installed: it is the front ends' own.
 add_library(kleg_session STATIC deadline.cpp prepared_problem.cpp solves.cpp figures.cpp)
-kleg_layer(kleg_session session INTERNAL)
+kleg_layer(kleg_session tools/session INTERNAL)
 target_link_libraries(kleg_session PUBLIC kleg_core kleg_phases kleg_solvers)
 target_compile_definitions(kleg_session PRIVATE
   KLEG_PLOT_SCRIPT_SOURCE="${PROJECT_SOURCE_DIR}/tools/plot/kleg_plot.py"

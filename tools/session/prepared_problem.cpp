@@ -1,4 +1,4 @@
-#include "kleg/session/prepared_problem.h"
+#include "kleg/tools/session/prepared_problem.h"
 
 #include <chrono>
 #include <utility>

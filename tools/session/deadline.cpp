@@ -1,4 +1,4 @@
-#include "kleg/session/deadline.h"
+#include "kleg/tools/session/deadline.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -8,7 +8,7 @@
 
 #include "kleg/core/solve/solver_options.h"
 #include "kleg/core/solve/solver_result.h"
-#include "kleg/session/prepared_problem.h"
+#include "kleg/tools/session/prepared_problem.h"
 
 namespace kleg::session {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "kleg/core/output/output_folder.h"
-#include "kleg/session/deadline.h"
+#include "kleg/tools/session/deadline.h"
 
 namespace kleg::session {
 
