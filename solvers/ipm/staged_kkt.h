@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "kleg/core/nlp/problem.h"
+#include "kleg/solvers/ipm/front_layout.h"
 
 namespace kleg {
 
@@ -53,11 +54,11 @@ class StagedKkt {
   /// True when row r is kept as a slot by the fronts of the last factor().
   bool keepsRow(int r) const { return split_factored_ && row_slot_[r] != 0; }
 
-  int frontCount() const { return static_cast<int>(fronts_.size()); }
+  int frontCount() const { return static_cast<int>(layout_.fronts.size()); }
   /// The widest front (pivots + handed on), a measure of the cost per stage.
   int widestFront() const;
   /// Variables coupling several stages after the analysis.
-  int couplingCount() const { return coupling_count_; }
+  int couplingCount() const { return layout_.coupling_count; }
   /// True when the fronts are split (staged_kkt_split.cpp): their dense rows
   /// kept as multiplier slots, small groups of pivots eliminated first.
   bool splitsFronts() const { return !splits_.empty(); }
@@ -69,16 +70,13 @@ class StagedKkt {
   bool madeFor(const Problem& problem, const std::vector<char>& fixed) const;
 
  private:
+  /// A condensed front's values: [L; W] after factoring (S lives in a scratch).
   struct Front {
-    int pivots = 0;                 ///< p: eliminated here
-    int handed = 0;                 ///< r: handed to the next front
-    std::vector<int> variables;     ///< global index of each of the p + r positions
-    std::vector<int> next;          ///< position in the next front of each handed position
     /// Where each lower-triangle entry of the Schur complement handed to
     /// this front lands: offset into [K | S] (≥ K's size: into S), pairs in
     /// the column-major order of the handed r × r block.
     std::vector<int> from_before;
-    Eigen::MatrixXd matrix;         ///< (p + r) × p: [L; W] after factoring (S lives in a scratch)
+    Eigen::MatrixXd matrix;  ///< (p + r) × p
     Eigen::VectorXd work;
   };
 
@@ -109,7 +107,9 @@ class StagedKkt {
     std::vector<double> handed_rows;                    ///< scratch: the r handed rows, slots' columns negated
     Eigen::VectorXd dense_work, block_work, by_position;
   };
-  void analyseSplit(FrontForm form, const std::vector<int>& hessian_a, const std::vector<int>& hessian_b);
+  void sizeCondensedFronts();
+  void placeCondensedValues();
+  void analyseSplit(FrontForm form);
   /// Lets splits of the same shape use one copy of their index arrays.
   void shareIndexArrays();
   bool factorSplit(const double* hessian, const double* jacobian, const Eigen::VectorXd& diagonal,
@@ -119,22 +119,15 @@ class StagedKkt {
   void solveSplit(Eigen::VectorXd& b, const Eigen::VectorXd* c, Eigen::VectorXd* y);
   void solveCondensed(Eigen::VectorXd& b);
 
-  std::vector<Front> fronts_;
+  FrontLayout layout_;
+  std::vector<Front> fronts_;  // the condensed values of layout_.fronts
   std::vector<Split> splits_;  // empty: the condensed fronts only
   bool split_factored_ = false;
   std::vector<char> row_slot_;  // per row: kept as a slot by the split fronts
-  // Destinations of the assembly: front and column-major offset in its
+  // Per e of layout_.hessian_by_front: column-major offset in its front's
   // (p + r)² matrix [K | S], K its first p columns, S the r × r rest.
-  std::vector<int> hessian_front_, hessian_offset_;  // per Hessian entry; −1: left out
-  std::vector<int> row_start_, row_entry_;           // Jacobian entries of row r: row_entry_[row_start_[r] ...]
-  std::vector<int> row_front_;                       // per row; −1: touches no free variable
-  std::vector<int> entry_position_;                  // per Jacobian entry: position in its row's front; −1: fixed
-  std::vector<int> row_position_;                    // entry_position_ of row_entry_[e], by e
-  std::vector<double> row_values_;                   // scratch: w J of one row, by e
-  std::vector<int> pivot_front_, pivot_position_;    // per variable; −1: fixed
-  // Rows and Hessian entries in the order of their fronts: front s holds
-  // rows_by_front_[front_rows_[s] ...], hessian_by_front_[front_hessian_[s] ...].
-  std::vector<int> rows_by_front_, front_rows_, hessian_by_front_, front_hessian_;
+  std::vector<int> hessian_offset_;
+  std::vector<double> row_values_;  // scratch: w J of one row, by e
   // The Schur complement being built and the one handed on: r × r each.
   std::vector<double> schur_[2];
   // What the analysis was made for, compared by madeFor().
@@ -143,7 +136,6 @@ class StagedKkt {
   std::vector<char> fixed_;
   int constraint_count_ = 0;
   int variable_count_ = 0;
-  int coupling_count_ = 0;
 };
 
 }  // namespace kleg

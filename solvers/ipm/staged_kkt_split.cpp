@@ -31,10 +31,6 @@ int findRoot(std::vector<int>& parent, int i) {
   return i;
 }
 
-double frontCost(double pivots, double handed) {
-  return pivots * pivots * pivots / 6.0 + handed * pivots * pivots / 2.0 + handed * handed * pivots / 2.0;
-}
-
 // Factors the (c + nb) × c block [L; W] (column-major, leading dimension
 // c + nb) in place and subtracts W Wᵀ, pair by pair in update_to's order,
 // through add(to, value). With the size C known (the three forces of a
@@ -67,19 +63,18 @@ bool factorBlock(double* B, int c_dynamic, int nb, const int* update, Add&& add)
 
 }  // namespace
 
-void StagedKkt::analyseSplit(FrontForm form, const std::vector<int>& hessian_a,
-                             const std::vector<int>& hessian_b) {
-  const int stages = static_cast<int>(fronts_.size());
+void StagedKkt::analyseSplit(FrontForm form) {
+  const int stages = static_cast<int>(layout_.fronts.size());
   std::vector<Split> splits(static_cast<std::size_t>(stages));
   double condensed_cost = 0.0, split_cost = 0.0;
   for (int s = 0; s < stages; ++s) {
-    const Front& f = fronts_[s];
+    const FrontVariables& f = layout_.fronts[s];
     Split& x = splits[s];
     const int p = f.pivots, r = f.handed, size = p + r;
     condensed_cost += frontCost(p, r);
-    const auto rowEntries = [&](int row) { return row_start_[row + 1] - row_start_[row]; };
-    for (int e = front_rows_[s]; e < front_rows_[s + 1]; ++e) {
-      const int row = rows_by_front_[e];
+    const auto rowEntries = [&](int row) { return layout_.row_start[row + 1] - layout_.row_start[row]; };
+    for (int e = layout_.front_rows[s]; e < layout_.front_rows[s + 1]; ++e) {
+      const int row = layout_.rows_by_front[e];
       (rowEntries(row) >= kKeptRowEntries ? x.slot_rows : x.condensed_rows).push_back(row);
     }
     const int a = x.slots = static_cast<int>(x.slot_rows.size());
@@ -89,18 +84,18 @@ void StagedKkt::analyseSplit(FrontForm form, const std::vector<int>& hessian_a,
     // condensed rows.
     std::vector<char> handed_in(static_cast<std::size_t>(p), 0);
     if (s > 0)
-      for (int i : fronts_[s - 1].next)
+      for (int i : layout_.fronts[s - 1].next)
         if (i < p) handed_in[i] = 1;
     std::vector<int> parent(static_cast<std::size_t>(p));
     std::iota(parent.begin(), parent.end(), 0);
     const auto join = [&](int i, int j) {
       if (i < p && j < p && !handed_in[i] && !handed_in[j]) parent[findRoot(parent, i)] = findRoot(parent, j);
     };
-    for (int e = front_hessian_[s]; e < front_hessian_[s + 1]; ++e)
-      join(hessian_a[hessian_by_front_[e]], hessian_b[hessian_by_front_[e]]);
+    for (int e = layout_.front_hessian[s]; e < layout_.front_hessian[s + 1]; ++e)
+      join(layout_.hessian_positions[e][0], layout_.hessian_positions[e][1]);
     for (int row : x.condensed_rows)
-      for (int e = row_start_[row]; e < row_start_[row + 1]; ++e)
-        for (int g = e + 1; g < row_start_[row + 1]; ++g) join(row_position_[e], row_position_[g]);
+      for (int e = layout_.row_start[row]; e < layout_.row_start[row + 1]; ++e)
+        for (int g = e + 1; g < layout_.row_start[row + 1]; ++g) join(layout_.row_position[e], layout_.row_position[g]);
     std::vector<int> group_size(static_cast<std::size_t>(p), 0);
     for (int i = 0; i < p; ++i) ++group_size[findRoot(parent, i)];
 
@@ -136,17 +131,17 @@ void StagedKkt::analyseSplit(FrontForm form, const std::vector<int>& hessian_a,
       if (bu >= 0 && bv != bu) neighbour_of[bu][denseIndex(v)] = 0;
       if (bv >= 0 && bu != bv) neighbour_of[bv][denseIndex(u)] = 0;
     };
-    for (int e = front_hessian_[s]; e < front_hessian_[s + 1]; ++e)
-      meet(hessian_a[hessian_by_front_[e]], hessian_b[hessian_by_front_[e]]);
+    for (int e = layout_.front_hessian[s]; e < layout_.front_hessian[s + 1]; ++e)
+      meet(layout_.hessian_positions[e][0], layout_.hessian_positions[e][1]);
     for (int row : x.condensed_rows)
-      for (int e = row_start_[row]; e < row_start_[row + 1]; ++e)
-        for (int g = e + 1; g < row_start_[row + 1]; ++g) meet(row_position_[e], row_position_[g]);
+      for (int e = layout_.row_start[row]; e < layout_.row_start[row + 1]; ++e)
+        for (int g = e + 1; g < layout_.row_start[row + 1]; ++g) meet(layout_.row_position[e], layout_.row_position[g]);
     for (int k = 0; k < a; ++k) {
       const int row = x.slot_rows[k];
-      for (int e = row_start_[row]; e < row_start_[row + 1]; ++e) meet(slot_node + k, row_position_[e]);
+      for (int e = layout_.row_start[row]; e < layout_.row_start[row + 1]; ++e) meet(slot_node + k, layout_.row_position[e]);
     }
     if (s > 0) {
-      const Front& before = fronts_[s - 1];
+      const FrontVariables& before = layout_.fronts[s - 1];
       for (int j = 0; j < before.handed; ++j)
         for (int i = j + 1; i < before.handed; ++i) meet(before.next[i], before.next[j]);
     }
@@ -185,20 +180,20 @@ void StagedKkt::analyseSplit(FrontForm form, const std::vector<int>& hessian_a,
                                : block.offset + std::max(lu, lv) + std::min(lu, lv) * rows)
              << 1;
     };
-    for (int e = front_hessian_[s]; e < front_hessian_[s + 1]; ++e)
-      x.hessian_to.push_back(pairTo(hessian_a[hessian_by_front_[e]], hessian_b[hessian_by_front_[e]]));
+    for (int e = layout_.front_hessian[s]; e < layout_.front_hessian[s + 1]; ++e)
+      x.hessian_to.push_back(pairTo(layout_.hessian_positions[e][0], layout_.hessian_positions[e][1]));
     for (int i = 0; i < p; ++i) x.diagonal_to.push_back(pairTo(i, i));
     for (int row : x.condensed_rows)
-      for (int e = row_start_[row]; e < row_start_[row + 1]; ++e)
-        for (int g = e; g < row_start_[row + 1]; ++g) x.pair_to.push_back(pairTo(row_position_[e], row_position_[g]));
+      for (int e = layout_.row_start[row]; e < layout_.row_start[row + 1]; ++e)
+        for (int g = e; g < layout_.row_start[row + 1]; ++g) x.pair_to.push_back(pairTo(layout_.row_position[e], layout_.row_position[g]));
     for (int k = 0; k < a; ++k) {
       x.slot_to.push_back(pairTo(slot_node + k, slot_node + k));
       const int row = x.slot_rows[k];
-      for (int e = row_start_[row]; e < row_start_[row + 1]; ++e)
-        x.entry_to.push_back(pairTo(slot_node + k, row_position_[e]));
+      for (int e = layout_.row_start[row]; e < layout_.row_start[row + 1]; ++e)
+        x.entry_to.push_back(pairTo(slot_node + k, layout_.row_position[e]));
     }
     if (s > 0) {
-      const Front& before = fronts_[s - 1];
+      const FrontVariables& before = layout_.fronts[s - 1];
       for (int j = 0; j < before.handed; ++j)
         for (int i = j; i < before.handed; ++i) x.from_before.push_back(pairTo(before.next[i], before.next[j]));
     }
@@ -263,8 +258,8 @@ void StagedKkt::shareIndexArrays() {
 bool StagedKkt::factorSplit(const double* hessian, const double* jacobian, const Eigen::VectorXd& diagonal,
                             const Eigen::VectorXd& row_weight) {
   int current = 0;
-  for (std::size_t s = 0; s < fronts_.size(); ++s) {
-    const Front& f = fronts_[s];
+  for (std::size_t s = 0; s < layout_.fronts.size(); ++s) {
+    const FrontVariables& f = layout_.fronts[s];
     Split& x = splits_[s];
     const Split& m = splits_[x.pattern];  // its index arrays
     const int p = f.pivots, r = f.handed, a = x.slots, q = x.rest, dense = a + q + r;
@@ -276,35 +271,35 @@ bool StagedKkt::factorSplit(const double* hessian, const double* jacobian, const
     double* const base[2] = {storage, schur};
     const auto add = [&](int to, double value) { base[to & 1][to >> 1] += value; };
 
-    const int first_hessian = front_hessian_[s];
-    for (int e = first_hessian; e < front_hessian_[s + 1]; ++e)
-      add(m.hessian_to[e - first_hessian], hessian[hessian_by_front_[e]]);
+    const int first_hessian = layout_.front_hessian[s];
+    for (int e = first_hessian; e < layout_.front_hessian[s + 1]; ++e)
+      add(m.hessian_to[e - first_hessian], hessian[layout_.hessian_by_front[e]]);
     for (int i = 0; i < p; ++i) add(m.diagonal_to[i], diagonal[f.variables[i]]);
     const int* to = m.pair_to.data();
     for (int row : x.condensed_rows) {
-      const int begin = row_start_[row], count = row_start_[row + 1] - begin;
+      const int begin = layout_.row_start[row], count = layout_.row_start[row + 1] - begin;
       const double w = row_weight[row];
       if (w == 0.0) {
         to += count * (count + 1) / 2;
         continue;
       }
       for (int e = 0; e < count; ++e) {
-        const double we = w * jacobian[row_entry_[begin + e]];
-        for (int g = e; g < count; ++g) add(*to++, we * jacobian[row_entry_[begin + g]]);
+        const double we = w * jacobian[layout_.row_entry[begin + e]];
+        for (int g = e; g < count; ++g) add(*to++, we * jacobian[layout_.row_entry[begin + g]]);
       }
     }
     to = m.entry_to.data();
     for (int k = 0; k < a; ++k) {
       const int row = x.slot_rows[k];
-      const int begin = row_start_[row], count = row_start_[row + 1] - begin;
+      const int begin = layout_.row_start[row], count = layout_.row_start[row + 1] - begin;
       const double w = row_weight[row];
       add(m.slot_to[k], w == 0.0 ? -1.0 : -1.0 / w);  // a row left out: a slot of its own
       if (w != 0.0)
-        for (int e = 0; e < count; ++e) add(to[e], jacobian[row_entry_[begin + e]]);
+        for (int e = 0; e < count; ++e) add(to[e], jacobian[layout_.row_entry[begin + e]]);
       to += count;
     }
     if (s > 0) {
-      const int br = fronts_[s - 1].handed;
+      const int br = layout_.fronts[s - 1].handed;
       const double* handed = schur_[1 - current].data();
       to = m.from_before.data();
       for (int j = 0; j < br; ++j)
@@ -358,21 +353,15 @@ bool StagedKkt::factorSplit(const double* hessian, const double* jacobian, const
 }
 
 void StagedKkt::solveSplit(Eigen::VectorXd& b, const Eigen::VectorXd* c, Eigen::VectorXd* y) {
-  const std::size_t count = fronts_.size();
+  const std::size_t count = layout_.fronts.size();
   for (std::size_t s = 0; s < count; ++s) {
-    const Front& f = fronts_[s];
+    const FrontVariables& f = layout_.fronts[s];
     Split& x = splits_[s];
     const Split& m = splits_[x.pattern];  // its index arrays
     const int p = f.pivots, r = f.handed, a = x.slots, q = x.rest, dense = a + q + r;
     Eigen::VectorXd& t = x.by_position;
-    for (int i = 0; i < p; ++i) t[i] = b[f.variables[i]];
-    t.tail(r).setZero();
-    if (s > 0) {
-      const Front& before = fronts_[s - 1];
-      const Split& bx = splits_[s - 1];
-      const int from = bx.slots + bx.rest;
-      for (int i = 0; i < before.handed; ++i) t[before.next[i]] += bx.dense_work[from + i];
-    }
+    const Split* bx = s > 0 ? &splits_[s - 1] : nullptr;
+    layout_.loadFront(static_cast<int>(s), b, bx ? bx->dense_work.data() + bx->slots + bx->rest : nullptr, t);
     Eigen::VectorXd& dw = x.dense_work;
     for (int k = 0; k < a; ++k) dw[k] = c ? (*c)[x.slot_rows[k]] : 0.0;
     for (int i = 0; i < p + r; ++i) {
@@ -403,7 +392,7 @@ void StagedKkt::solveSplit(Eigen::VectorXd& b, const Eigen::VectorXd* c, Eigen::
     }
   }
   for (std::size_t s = count; s-- > 0;) {
-    const Front& f = fronts_[s];
+    const FrontVariables& f = layout_.fronts[s];
     Split& x = splits_[s];
     const Split& m = splits_[x.pattern];  // its index arrays
     const int p = f.pivots, r = f.handed, a = x.slots, q = x.rest, dense = a + q + r;
@@ -441,8 +430,7 @@ void StagedKkt::solveSplit(Eigen::VectorXd& b, const Eigen::VectorXd* c, Eigen::
       t[i] = block < 0 ? dw[m.position_index[i]] : x.block_work[m.blocks[block].work + m.position_index[i]];
     }
   }
-  for (int j = 0; j < variable_count_; ++j)
-    b[j] = pivot_front_[j] >= 0 ? splits_[pivot_front_[j]].by_position[pivot_position_[j]] : 0.0;
+  layout_.unload(b, [&](int s, int i) { return splits_[s].by_position[i]; });
 }
 
 }  // namespace kleg
