@@ -1,0 +1,60 @@
+#pragma once
+/// The condensed form of a StagedKkt's fronts: front s assembles its part
+/// of M = H + diag(d) + Jᵀ diag(w) J and the Schur complement front s − 1
+/// handed on into one dense (p + r)² matrix,
+///
+///   [ A  Bᵀ ]      L = chol(A),  W = B L⁻ᵀ,
+///   [ B  S  ]      S − W Wᵀ handed to front s + 1,
+///
+/// and keeps [L; W] for the solves. Sized at construction; factor() and
+/// solve() do not allocate.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "kleg/solvers/ipm/front_layout.h"
+
+namespace kleg {
+
+class CondensedFronts {
+ public:
+  CondensedFronts() = default;
+  explicit CondensedFronts(const FrontLayout& layout);
+
+  /// Assembles M (as StagedKkt::factor) and factors it; false when M is
+  /// not positive definite.
+  bool factor(const FrontLayout& layout, const double* hessian, const double* jacobian,
+              const Eigen::VectorXd& diagonal, const Eigen::VectorXd& row_weight);
+  /// Solves M x = b in place; fixed variables get 0.
+  void solve(const FrontLayout& layout, Eigen::VectorXd& b);
+  /// Multiply-adds of one factorization.
+  double operations() const { return operations_; }
+
+ private:
+  /// Front s's values: K = [A; B], its first p columns, after factoring
+  /// [L; W]; the r × r S lives in a scratch.
+  struct Front {
+    /// Where each lower-triangle entry of the Schur complement handed to
+    /// this front lands: offset into [K | S] (≥ K's size: into S), pairs in
+    /// the column-major order of the handed r × r block.
+    std::vector<int> from_before;
+    Eigen::MatrixXd matrix;  ///< (p + r) × p
+    Eigen::VectorXd work;
+  };
+  void placeValues(const FrontLayout& layout);
+  void assemble(const FrontLayout& layout, int s, Eigen::Map<Eigen::MatrixXd>& S, const double* handed,
+                const double* hessian, const double* jacobian, const Eigen::VectorXd& diagonal,
+                const Eigen::VectorXd& row_weight);
+  bool eliminate(const FrontLayout& layout, int s, Eigen::Map<Eigen::MatrixXd>& S);
+
+  std::vector<Front> fronts_;
+  // Per e of layout.hessian_by_front: column-major offset in its front's
+  // [K | S], K its first p columns, S the r × r rest.
+  std::vector<int> hessian_to_;
+  std::vector<double> row_values_;  // scratch: w J of one row, by e
+  // The Schur complement being built and the one handed on: r × r each.
+  std::vector<double> schur_[2];
+  double operations_ = 0.0;
+};
+
+}  // namespace kleg
