@@ -5,9 +5,12 @@
 /// limit,
 /// and its staged factorization solves the condensed Newton system exactly,
 /// with fronts as wide for a fine grid as for a coarse one — also where a
-/// row joins distant stages and a variable has no stage; the analysis kept
-/// from a solve serves the next Problem of the same patterns and no other,
-/// and a solve in another thread leaves it kept.
+/// row joins distant stages and a variable has no stage; on a hand-made
+/// problem the condensed and the split fronts each solve as a dense LDLᵀ,
+/// agree with each other, refuse a matrix that is not positive definite
+/// and have the hand-counted fronts; the analysis kept from a solve serves
+/// the next Problem of the same patterns and no other, and a solve in
+/// another thread leaves it kept.
 
 #include <gtest/gtest.h>
 
@@ -25,8 +28,11 @@
 #include <vector>
 
 #include "kleg/phases/gait_builder.h"
+#include "kleg/solvers/ipm/condensed_fronts.h"
 #include "kleg/solvers/ipm/ipm_solver.h"
 #include "kleg/solvers/ipm/kkt_cache.h"
+#include "kleg/solvers/ipm/split_fronts.h"
+#include "kleg/solvers/ipm/stage_analysis.h"
 #include "kleg/solvers/ipm/staged_kkt.h"
 #include "support/boxed_variables.h"
 #include "support/solver_fixtures.h"
@@ -275,7 +281,9 @@ void expectExactSolve(const Problem& problem, FrontForm form = FrontForm::kCheap
   const Eigen::VectorXd expected = M.llt().solve(b);
   Eigen::VectorXd x = b;
   kkt.solve(x);
-  if (form == FrontForm::kSplit) EXPECT_TRUE(kkt.factoredSplit());
+  if (form == FrontForm::kSplit) {
+    EXPECT_TRUE(kkt.factoredSplit());
+  }
   // The 1e9 weight makes M ill-conditioned: the dense solve too is good to about 1e-9.
   EXPECT_LE((x - expected).norm(), 1e-8 * expected.norm());
   EXPECT_LE((M * x - b).norm(), 1e-9 * b.norm() * M.norm());
@@ -373,6 +381,181 @@ TEST(StagedKkt, IsKeptPerThreadSoThatAnotherThreadsSolveLeavesIt) {
   kkt = borrowStagedKkt(pp.problem, free);
   EXPECT_EQ(kkt.get(), analysed);  // nor evicted by it
   giveBackStagedKkt(std::move(kkt));
+}
+
+/// Three stages of two states and two legs of three forces each, and a
+/// foothold held over all three. Per stage: a momentum row of all its eight
+/// variables and the next stage's first state (kept as a slot by the split
+/// fronts: eight entries or more), a friction row per leg (its three forces:
+/// a block of the split fronts), a foothold row and a link to the next
+/// stage's second state.
+Problem handMadeProblem() {
+  constexpr int kStages = 3, kPerStage = 8, n = kStages * kPerStage + 1, foothold = n - 1;
+  std::vector<PolynomialRows::Term> terms;
+  std::vector<std::pair<double, double>> bounds;
+  const auto row = [&](std::vector<PolynomialRows::Term> row_terms, double lo, double hi) {
+    for (auto& t : row_terms) t.row = static_cast<int>(bounds.size()), terms.push_back(t);
+    bounds.emplace_back(lo, hi);
+  };
+  for (int i = 0; i < kStages; ++i) {
+    const int first = kPerStage * i, next = first + kPerStage;
+    std::vector<PolynomialRows::Term> momentum;
+    for (int k = 0; k < kPerStage; ++k) momentum.push_back({0, first + k, 1.0 + 0.1 * k, 0.0});
+    if (i + 1 < kStages) momentum.push_back({0, next, -1.0, 0.0});
+    row(momentum, 0.0, 0.0);
+    for (int leg = 0; leg < 2; ++leg) {
+      const int f = first + 2 + 3 * leg;
+      row({{0, f, 1.0, 0.0}, {0, f + 1, 0.5, 0.2}, {0, f + 2, -0.8, 0.0}}, -HUGE_VAL, 0.0);
+    }
+    row({{0, foothold, 1.0, 0.0}, {0, first + 1, -1.0, 0.1}}, -0.2, 0.2);
+    if (i + 1 < kStages) row({{0, next + 1, 1.0, 0.0}, {0, first + 1, -1.0, 0.0}, {0, first, -0.1, 0.0}}, 0.0, 0.0);
+  }
+  std::vector<std::unique_ptr<ConstraintBlock>> blocks;
+  blocks.push_back(std::make_unique<PolynomialRows>(terms, bounds));
+  QuadraticCost cost{"pull", CostTerm::kOther, 1.0, {}, {}};
+  for (int j = 0; j < n; ++j) {
+    const double target = std::cos(0.3 * j);
+    cost.addTracking(j, &target, 1);
+  }
+  Problem problem({boxedVariables("x", n)}, std::move(blocks), {cost});
+  StageMap map = StageMap::unknown(n, kStages);
+  for (int j = 0; j < foothold; ++j) map.spans[j] = StageSpan{j / kPerStage, j / kPerStage};
+  problem.setStages(map);
+  return problem;
+}
+
+/// Random values of M's parts for `problem`, the row weights from 1 to 1e3.
+struct NewtonValues {
+  std::vector<double> hessian, jacobian;
+  Eigen::VectorXd diagonal, weight, rhs;
+};
+NewtonValues randomNewtonValues(const Problem& problem, unsigned seed) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  const int n = problem.variableCount(), m = problem.constraintCount();
+  NewtonValues v;
+  v.hessian.resize(static_cast<std::size_t>(problem.hessianPattern().nonZeros()));
+  v.jacobian.resize(static_cast<std::size_t>(problem.jacobianPattern().nonZeros()));
+  for (double& h : v.hessian) h = uniform(random);
+  for (double& j : v.jacobian) j = uniform(random);
+  v.diagonal.resize(n), v.rhs.resize(n), v.weight.resize(m);
+  for (int k = 0; k < n; ++k) v.diagonal[k] = 5.0 + uniform(random), v.rhs[k] = uniform(random);
+  for (int r = 0; r < m; ++r) v.weight[r] = std::pow(10.0, 1.5 * (uniform(random) + 1.0));
+  return v;
+}
+
+Eigen::MatrixXd denseCondensed(const Problem& problem, const NewtonValues& v) {
+  return denseCondensed(problem, v.hessian, v.jacobian, v.diagonal, v.weight);
+}
+
+std::vector<char> noneFixed(const Problem& problem) {
+  return std::vector<char>(static_cast<std::size_t>(problem.variableCount()), 0);
+}
+
+/// |x − x*| ≤ 1e-10 |x*| with x* from a dense LDLᵀ of M.
+void expectDenseSolution(const Eigen::MatrixXd& M, const Eigen::VectorXd& b, const Eigen::VectorXd& x) {
+  const Eigen::VectorXd expected = M.ldlt().solve(b);
+  EXPECT_LE((x - expected).norm(), 1e-10 * expected.norm());
+}
+
+TEST(CondensedFronts, FactorAndSolveAsADenseLdltOfTheSameMatrix) {
+  const Problem problem = handMadeProblem();
+  const FrontLayout layout = analyseStages(problem, noneFixed(problem));
+  const NewtonValues v = randomNewtonValues(problem, 11);
+  CondensedFronts fronts(layout);
+  ASSERT_TRUE(fronts.factor(layout, v.hessian.data(), v.jacobian.data(), v.diagonal, v.weight));
+  Eigen::VectorXd x = v.rhs;
+  fronts.solve(layout, x);
+  expectDenseSolution(denseCondensed(problem, v), v.rhs, x);
+}
+
+TEST(SplitFronts, FactorAndSolveAsADenseLdltOfTheSameMatrix) {
+  const Problem problem = handMadeProblem();
+  const FrontLayout layout = analyseStages(problem, noneFixed(problem));
+  const NewtonValues v = randomNewtonValues(problem, 11);
+  SplitFronts fronts(layout, HUGE_VAL);
+  ASSERT_TRUE(fronts.factor(layout, v.hessian.data(), v.jacobian.data(), v.diagonal, v.weight));
+  const Eigen::MatrixXd M = denseCondensed(problem, v);
+  Eigen::VectorXd x = v.rhs;
+  fronts.solve(layout, x, nullptr, nullptr);
+  expectDenseSolution(M, v.rhs, x);
+
+  // With the kept rows' c: M x = b + Jᵀ diag(w) c, and y = w (J x − c) on them.
+  const int m = problem.constraintCount();
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(m, problem.variableCount());
+  for (int k = 0; k < problem.jacobianPattern().nonZeros(); ++k)
+    J(problem.jacobianPattern().rows[k], problem.jacobianPattern().cols[k]) += v.jacobian[k];
+  Eigen::VectorXd c = Eigen::VectorXd::Zero(m), y = Eigen::VectorXd::Zero(m);
+  int kept = 0;
+  for (int r = 0; r < m; ++r)
+    if (fronts.keepsRow(r)) c[r] = 0.5 - 0.1 * r, ++kept;
+  EXPECT_EQ(kept, 3);  // the momentum rows
+  x = v.rhs;
+  fronts.solve(layout, x, &c, &y);
+  expectDenseSolution(M, v.rhs + J.transpose() * v.weight.asDiagonal() * c, x);
+  const Eigen::VectorXd expected_y = v.weight.asDiagonal() * (J * x - c);
+  for (int r = 0; r < m; ++r)
+    if (fronts.keepsRow(r)) {
+      EXPECT_NEAR(y[r], expected_y[r], 1e-10 * expected_y.norm()) << "row " << r;
+    }
+}
+
+TEST(StagedKkt, SplitAndCondensedFrontsGiveTheSameSolution) {
+  const Problem problem = handMadeProblem();
+  const NewtonValues v = randomNewtonValues(problem, 5);
+  StagedKkt condensed(problem, noneFixed(problem), FrontForm::kCondensed),
+      split(problem, noneFixed(problem), FrontForm::kSplit);
+  ASSERT_TRUE(condensed.factor(v.hessian.data(), v.jacobian.data(), v.diagonal, v.weight));
+  ASSERT_TRUE(split.factor(v.hessian.data(), v.jacobian.data(), v.diagonal, v.weight));
+  EXPECT_FALSE(condensed.splitsFronts());
+  EXPECT_TRUE(split.factoredSplit());
+  Eigen::VectorXd x = v.rhs, z = v.rhs;
+  condensed.solve(x);
+  split.solve(z);
+  EXPECT_LE((x - z).norm(), 1e-10 * x.norm());
+}
+
+TEST(StagedKkt, ANonPositiveDefiniteMatrixFailsToFactorInBothForms) {
+  const Problem problem = handMadeProblem();
+  const FrontLayout layout = analyseStages(problem, noneFixed(problem));
+  NewtonValues v = randomNewtonValues(problem, 5);
+  // M's diagonal entry of the second stage's first state negative: a pivot
+  // of the split fronts' dense part, where the Schur complement is handed in.
+  v.diagonal[8] = -1e7;
+  ASSERT_LT(denseCondensed(problem, v)(8, 8), 0.0);
+  CondensedFronts condensed(layout);
+  SplitFronts split(layout, HUGE_VAL);
+  EXPECT_FALSE(condensed.factor(layout, v.hessian.data(), v.jacobian.data(), v.diagonal, v.weight));
+  EXPECT_FALSE(split.factor(layout, v.hessian.data(), v.jacobian.data(), v.diagonal, v.weight));
+  // And every diagonal entry negative, the rows left out: the blocks of
+  // the split fail first, and StagedKkt falls back to the condensed fronts.
+  v.diagonal.setConstant(-50.0);
+  v.weight.setZero();
+  EXPECT_FALSE(condensed.factor(layout, v.hessian.data(), v.jacobian.data(), v.diagonal, v.weight));
+  EXPECT_FALSE(split.factor(layout, v.hessian.data(), v.jacobian.data(), v.diagonal, v.weight));
+  StagedKkt kkt(problem, noneFixed(problem), FrontForm::kSplit);
+  EXPECT_FALSE(kkt.factor(v.hessian.data(), v.jacobian.data(), v.diagonal, v.weight));
+  EXPECT_FALSE(kkt.factoredSplit());
+}
+
+TEST(StagedKkt, TheHandMadeProblemHasTheHandCountedFronts) {
+  const Problem problem = handMadeProblem();
+  const StagedKkt kkt(problem, noneFixed(problem));
+  // Fronts 0 and 1: 8 pivots, handing on the next stage's two states and
+  // the foothold; front 2: its 8 and the foothold, handing nothing on.
+  EXPECT_EQ(kkt.frontCount(), 3);
+  EXPECT_EQ(kkt.widestFront(), 11);
+  EXPECT_EQ(kkt.couplingCount(), 1);
+  const FrontLayout layout = analyseStages(problem, noneFixed(problem));
+  ASSERT_EQ(layout.fronts.size(), 3u);
+  for (int s = 0; s < 3; ++s) {
+    EXPECT_EQ(layout.fronts[s].pivots, s < 2 ? 8 : 9) << "front " << s;
+    EXPECT_EQ(layout.fronts[s].handed, s < 2 ? 3 : 0) << "front " << s;
+  }
+  // The split is kept only within its budget of multiply-adds.
+  const SplitFronts split(layout, HUGE_VAL);
+  EXPECT_FALSE(split.empty());
+  EXPECT_TRUE(SplitFronts(layout, split.operations()).empty());
 }
 
 TEST(IpmSolver, ReachesIpoptsOptimumWhereARowJoinsDistantStagesAndAVariableHasNone) {
