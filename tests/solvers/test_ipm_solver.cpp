@@ -213,37 +213,50 @@ class PolynomialRows : public ConstraintBlock {
   std::vector<Term> terms_;
 };
 
-/// A chain of `stages` stages of two variables each, linked stage to stage,
-/// plus a row that joins the first stage to the last, a coupling variable
-/// over stages 2–5 and a variable of no stage.
-Problem chainProblem(int stages) {
-  const int n = 2 * stages + 2;
-  const int coupling = 2 * stages, stageless = 2 * stages + 1;
+/// PolynomialRows written row by row: row(terms, lower, upper) numbers the
+/// terms' row.
+struct RowWriter {
   std::vector<PolynomialRows::Term> terms;
   std::vector<std::pair<double, double>> bounds;
-  const auto row = [&](std::vector<PolynomialRows::Term> row_terms, double lo, double hi) {
+  void operator()(std::vector<PolynomialRows::Term> row_terms, double lo, double hi) {
     for (auto& t : row_terms) t.row = static_cast<int>(bounds.size()), terms.push_back(t);
     bounds.emplace_back(lo, hi);
-  };
-  for (int i = 0; i + 1 < stages; ++i)
-    row({{0, 2 * i + 2, 1.0, 0.0}, {0, 2 * i, -1.0, 0.0}, {0, 2 * i + 1, -0.1, 0.05}}, 0.0, 0.0);
-  for (int i = 0; i < stages; ++i) row({{0, 2 * i + 1, 1.0, 0.3}, {0, 2 * i, 0.2, 0.0}}, -1.0, 1.5);
-  row({{0, 0, 1.0, 0.0}, {0, 2 * (stages - 1), 1.0, 0.0}, {0, coupling, 1.0, 0.0}}, 1.0, 1.0);
-  for (int i = 2; i <= 5; ++i) row({{0, 2 * i + 1, 1.0, 0.0}, {0, coupling, -1.0, 0.0}}, -HUGE_VAL, 0.5);
-  row({{0, stageless, 1.0, 0.0}, {0, stages, -1.0, 0.0}}, 0.5, 0.5);
+  }
+};
+
+/// The Problem of `rows` over the variables `map` stages, each pulled
+/// towards sin(0.7 j).
+Problem polynomialProblem(const RowWriter& rows, const StageMap& map) {
+  const int n = static_cast<int>(map.spans.size());
   std::vector<std::unique_ptr<ConstraintBlock>> blocks;
-  blocks.push_back(std::make_unique<PolynomialRows>(terms, bounds));
+  blocks.push_back(std::make_unique<PolynomialRows>(rows.terms, rows.bounds));
   QuadraticCost cost{"pull", CostTerm::kOther, 1.0, {}, {}};
   for (int j = 0; j < n; ++j) {
     const double target = std::sin(0.7 * j);
     cost.addTracking(j, &target, 1);
   }
   Problem problem({boxedVariables("x", n)}, std::move(blocks), {cost});
+  problem.setStages(map);
+  return problem;
+}
+
+/// A chain of `stages` stages of two variables each, linked stage to stage,
+/// plus a row that joins the first stage to the last, a coupling variable
+/// over stages 2–5 and a variable of no stage.
+Problem chainProblem(int stages) {
+  const int n = 2 * stages + 2;
+  const int coupling = 2 * stages, stageless = 2 * stages + 1;
+  RowWriter row;
+  for (int i = 0; i + 1 < stages; ++i)
+    row({{0, 2 * i + 2, 1.0, 0.0}, {0, 2 * i, -1.0, 0.0}, {0, 2 * i + 1, -0.1, 0.05}}, 0.0, 0.0);
+  for (int i = 0; i < stages; ++i) row({{0, 2 * i + 1, 1.0, 0.3}, {0, 2 * i, 0.2, 0.0}}, -1.0, 1.5);
+  row({{0, 0, 1.0, 0.0}, {0, 2 * (stages - 1), 1.0, 0.0}, {0, coupling, 1.0, 0.0}}, 1.0, 1.0);
+  for (int i = 2; i <= 5; ++i) row({{0, 2 * i + 1, 1.0, 0.0}, {0, coupling, -1.0, 0.0}}, -HUGE_VAL, 0.5);
+  row({{0, stageless, 1.0, 0.0}, {0, stages, -1.0, 0.0}}, 0.5, 0.5);
   StageMap map = StageMap::unknown(n, stages);
   for (int i = 0; i < stages; ++i) map.spans[2 * i] = map.spans[2 * i + 1] = StageSpan{i, i};
   map.spans[coupling] = StageSpan{2, 5};
-  problem.setStages(map);
-  return problem;
+  return polynomialProblem(row, map);
 }
 
 /// M = H + diag(d) + Jᵀ diag(w) J, dense, from the same values.
@@ -391,12 +404,7 @@ TEST(StagedKkt, IsKeptPerThreadSoThatAnotherThreadsSolveLeavesIt) {
 /// stage's second state.
 Problem handMadeProblem() {
   constexpr int kStages = 3, kPerStage = 8, n = kStages * kPerStage + 1, foothold = n - 1;
-  std::vector<PolynomialRows::Term> terms;
-  std::vector<std::pair<double, double>> bounds;
-  const auto row = [&](std::vector<PolynomialRows::Term> row_terms, double lo, double hi) {
-    for (auto& t : row_terms) t.row = static_cast<int>(bounds.size()), terms.push_back(t);
-    bounds.emplace_back(lo, hi);
-  };
+  RowWriter row;
   for (int i = 0; i < kStages; ++i) {
     const int first = kPerStage * i, next = first + kPerStage;
     std::vector<PolynomialRows::Term> momentum;
@@ -410,18 +418,9 @@ Problem handMadeProblem() {
     row({{0, foothold, 1.0, 0.0}, {0, first + 1, -1.0, 0.1}}, -0.2, 0.2);
     if (i + 1 < kStages) row({{0, next + 1, 1.0, 0.0}, {0, first + 1, -1.0, 0.0}, {0, first, -0.1, 0.0}}, 0.0, 0.0);
   }
-  std::vector<std::unique_ptr<ConstraintBlock>> blocks;
-  blocks.push_back(std::make_unique<PolynomialRows>(terms, bounds));
-  QuadraticCost cost{"pull", CostTerm::kOther, 1.0, {}, {}};
-  for (int j = 0; j < n; ++j) {
-    const double target = std::cos(0.3 * j);
-    cost.addTracking(j, &target, 1);
-  }
-  Problem problem({boxedVariables("x", n)}, std::move(blocks), {cost});
   StageMap map = StageMap::unknown(n, kStages);
   for (int j = 0; j < foothold; ++j) map.spans[j] = StageSpan{j / kPerStage, j / kPerStage};
-  problem.setStages(map);
-  return problem;
+  return polynomialProblem(row, map);
 }
 
 /// Random values of M's parts for `problem`, the row weights from 1 to 1e3.
