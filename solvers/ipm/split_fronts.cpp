@@ -247,6 +247,7 @@ void SplitFronts::FrontAnalysis::placeValues() {
   }
 }
 
+// The scratch of the solves and of the Schur update.
 void SplitFronts::FrontAnalysis::sizeWorkspaces() {
   x_.dense_work.setZero(dense_);
   x_.handed_rows.assign(static_cast<std::size_t>(r_ * (a_ + q_)), 0.0);
