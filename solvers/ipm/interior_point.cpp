@@ -84,13 +84,14 @@ InteriorPoint::InteriorPoint(const Problem& problem, const SolverOptions& option
   const auto size = [](int count, std::initializer_list<VectorXd*> v) {
     for (VectorXd* p : v) p->resize(count);
   };
-  size(n_, {&x_, &zl_, &zu_, &grad_, &dx_, &rx_, &sigma_x_, &diag_, &cond_, &xt_, &res_x_, &corr_x_, &jty_, &xr_,
-            &dr_});
-  size(m_, {&y_kept_, &s_, &y_, &vl_, &vu_, &g_, &dy_, &rs_, &rc_, &sigma_s_, &weight_, &st_, &gt_, &res_c_,
-            &corr_y_, &corr_c_, &dtrue_, &soc_c_, &c_, &ct_, &jdx_});
-  for (VectorXd* p : {&dzl_, &dzu_, &cross_xl_, &cross_xu_}) p->setZero(n_);
-  for (VectorXd* p : {&ds_, &dvl_, &dvu_, &cross_sl_, &cross_su_}) p->setZero(m_);
-  for (int k = 0; k < 7; ++k) saved_[k].resize(k < 3 ? n_ : m_);
+  point_.resize(n_, m_);
+  trial_.resize(n_, m_);
+  step_.resize(n_, m_);
+  saved_.resize(n_, m_);
+  size(n_, {&grad_, &rx_, &sigma_x_, &diag_, &cond_, &res_x_, &corr_x_, &jty_, &xr_, &dr_});
+  size(m_, {&y_kept_, &rs_, &rc_, &sigma_s_, &weight_, &res_c_, &corr_y_, &corr_c_, &dtrue_, &soc_c_, &jdx_});
+  for (VectorXd* p : {&cross_xl_, &cross_xu_}) p->setZero(n_);
+  for (VectorXd* p : {&cross_sl_, &cross_su_}) p->setZero(m_);
   jac_.resize(static_cast<std::size_t>(problem.jacobianPattern().nonZeros()));
   hes_.resize(static_cast<std::size_t>(problem.hessianPattern().nonZeros()));
 }
@@ -108,25 +109,25 @@ double InteriorPoint::pushInside(double v, double lo, double hi) const {
 }
 
 void InteriorPoint::initialize(const StartPoint* start) {
-  x_ = start ? start->x : problem_.initialGuess();
+  point_.x = start ? start->x : problem_.initialGuess();
   const double barrier = start && start->barrier > 0.0 ? start->barrier : kFirstBarrier;
   mu_ = start ? std::max(barrier, options_.tolerance / 10.0) : barrier;
   tau_ = std::max(kTauMin, 1.0 - mu_);
-  for (int j = 0; j < n_; ++j) x_[j] = fixed_[j] ? xl_[j] : pushInside(x_[j], xl_[j], xu_[j]);
+  for (int j = 0; j < n_; ++j) point_.x[j] = fixed_[j] ? xl_[j] : pushInside(point_.x[j], xl_[j], xu_[j]);
   for (int j = 0; j < n_; ++j) {
     // On the central path, z = μ / slack, unless the start brings its own.
-    zl_[j] = !fixed_[j] && finite(xl_[j]) ? mu_ / (x_[j] - xl_[j]) : 0.0;
-    zu_[j] = !fixed_[j] && finite(xu_[j]) ? mu_ / (xu_[j] - x_[j]) : 0.0;
+    point_.zl[j] = !fixed_[j] && finite(xl_[j]) ? mu_ / (point_.x[j] - xl_[j]) : 0.0;
+    point_.zu[j] = !fixed_[j] && finite(xu_[j]) ? mu_ / (xu_[j] - point_.x[j]) : 0.0;
     if (start) {
-      if (zl_[j] > 0.0) zl_[j] = std::max(start->lower_multipliers[j], 1e-3 * zl_[j]);
-      if (zu_[j] > 0.0) zu_[j] = std::max(start->upper_multipliers[j], 1e-3 * zu_[j]);
+      if (point_.zl[j] > 0.0) point_.zl[j] = std::max(start->lower_multipliers[j], 1e-3 * point_.zl[j]);
+      if (point_.zu[j] > 0.0) point_.zu[j] = std::max(start->upper_multipliers[j], 1e-3 * point_.zu[j]);
     }
   }
-  y_.setZero();
-  if (start) y_ = start->row_multipliers;
+  point_.y.setZero();
+  if (start) point_.y = start->row_multipliers;
 }
 
-InteriorPoint::Feasibility InteriorPoint::feasibility(const VectorXd& g, const VectorXd& s, VectorXd& c) const {
+Feasibility InteriorPoint::feasibility(const VectorXd& g, const VectorXd& s, VectorXd& c) const {
   Feasibility f;
   for (int r = 0; r < m_; ++r) {
     c[r] = residual(r, g, s);
@@ -197,22 +198,22 @@ void InteriorPoint::optimalityErrors(double mu0, double mu1, Errors (&e)[2]) con
   };
   for (int j = 0; j < n_; ++j) {
     if (fixed_[j]) continue;
-    dual = std::max(dual, std::abs(grad_[j] + jty_[j] - zl_[j] + zu_[j]));
-    if (finite(xl_[j])) complement((x_[j] - xl_[j]) * zl_[j]);
-    if (finite(xu_[j])) complement((xu_[j] - x_[j]) * zu_[j]);
-    multipliers += zl_[j] + zu_[j];
+    dual = std::max(dual, std::abs(grad_[j] + jty_[j] - point_.zl[j] + point_.zu[j]));
+    if (finite(xl_[j])) complement((point_.x[j] - xl_[j]) * point_.zl[j]);
+    if (finite(xu_[j])) complement((xu_[j] - point_.x[j]) * point_.zu[j]);
+    multipliers += point_.zl[j] + point_.zu[j];
     ++count;
   }
   for (int r = 0; r < m_; ++r) {
-    multipliers += std::abs(y_[r]);
+    multipliers += std::abs(point_.y[r]);
     ++count;
     if (kind_[r] != RowKind::kInequality) continue;
-    dual = std::max(dual, std::abs(-y_[r] - vl_[r] + vu_[r]));
-    if (finite(gl_[r])) complement((s_[r] - gl_[r]) * vl_[r]);
-    if (finite(gu_[r])) complement((gu_[r] - s_[r]) * vu_[r]);
-    multipliers += vl_[r] + vu_[r];
+    dual = std::max(dual, std::abs(-point_.y[r] - point_.vl[r] + point_.vu[r]));
+    if (finite(gl_[r])) complement((point_.s[r] - gl_[r]) * point_.vl[r]);
+    if (finite(gu_[r])) complement((gu_[r] - point_.s[r]) * point_.vu[r]);
+    multipliers += point_.vl[r] + point_.vu[r];
   }
-  const double primal = feasibility_.worst;
+  const double primal = point_.feasibility.worst;
   const double sd = std::max(kScaleMax, multipliers / std::max(1, count)) / kScaleMax;
   const double complementarity[2] = {c0, c1};
   for (int k = 0; k < 2; ++k) {
@@ -244,8 +245,8 @@ bool InteriorPoint::factorNewton(bool restoration) {
   for (int j = 0; j < n_; ++j) {
     double sigma = 0.0;
     if (!fixed_[j]) {
-      if (finite(xl_[j])) sigma += zl_[j] / (x_[j] - xl_[j]);
-      if (finite(xu_[j])) sigma += zu_[j] / (xu_[j] - x_[j]);
+      if (finite(xl_[j])) sigma += point_.zl[j] / (point_.x[j] - xl_[j]);
+      if (finite(xu_[j])) sigma += point_.zu[j] / (xu_[j] - point_.x[j]);
       if (restoration) sigma += std::sqrt(mu_) * dr_[j] * dr_[j];
     }
     sigma_x_[j] = sigma;
@@ -254,8 +255,8 @@ bool InteriorPoint::factorNewton(bool restoration) {
   for (int r = 0; r < m_; ++r) {
     double sigma = 0.0;
     if (kind_[r] == RowKind::kInequality) {
-      if (finite(gl_[r])) sigma += vl_[r] / (s_[r] - gl_[r]);
-      if (finite(gu_[r])) sigma += vu_[r] / (gu_[r] - s_[r]);
+      if (finite(gl_[r])) sigma += point_.vl[r] / (point_.s[r] - gl_[r]);
+      if (finite(gu_[r])) sigma += point_.vu[r] / (gu_[r] - point_.s[r]);
     }
     sigma_s_[r] = sigma;
     weighRow(r, 0.0);
@@ -327,9 +328,9 @@ void InteriorPoint::computeStep(const VectorXd& c, bool restoration, bool refine
       rx_[j] = 0.0;
       continue;
     }
-    double r = restoration ? std::sqrt(mu_) * dr_[j] * dr_[j] * (x_[j] - xr_[j]) : grad_[j] + jty_[j];
-    if (finite(xl_[j])) r -= (mu_ - cross_xl_[j]) / (x_[j] - xl_[j]);
-    if (finite(xu_[j])) r += (mu_ - cross_xu_[j]) / (xu_[j] - x_[j]);
+    double r = restoration ? std::sqrt(mu_) * dr_[j] * dr_[j] * (point_.x[j] - xr_[j]) : grad_[j] + jty_[j];
+    if (finite(xl_[j])) r -= (mu_ - cross_xl_[j]) / (point_.x[j] - xl_[j]);
+    if (finite(xu_[j])) r += (mu_ - cross_xu_[j]) / (xu_[j] - point_.x[j]);
     rx_[j] = -r;
   }
   for (int r = 0; r < m_; ++r) {
@@ -337,26 +338,26 @@ void InteriorPoint::computeStep(const VectorXd& c, bool restoration, bool refine
     rc_[r] = 0.0;
     if (kind_[r] == RowKind::kFree) continue;
     if (kind_[r] == RowKind::kInequality) {
-      double rs = restoration ? 0.0 : -y_[r];
-      if (finite(gl_[r])) rs -= (mu_ - cross_sl_[r]) / (s_[r] - gl_[r]);
-      if (finite(gu_[r])) rs += (mu_ - cross_su_[r]) / (gu_[r] - s_[r]);
+      double rs = restoration ? 0.0 : -point_.y[r];
+      if (finite(gl_[r])) rs -= (mu_ - cross_sl_[r]) / (point_.s[r] - gl_[r]);
+      if (finite(gu_[r])) rs += (mu_ - cross_su_[r]) / (gu_[r] - point_.s[r]);
       rs_[r] = rs;
       rc_[r] = -(c[r] + rs / (sigma_s_[r] + delta_w_));
     } else {
       rc_[r] = -c[r];
     }
   }
-  solveReduced(rx_, rc_, dx_, dy_, refine);
+  solveReduced(rx_, rc_, step_.dx, step_.dy, refine);
   // The slacks and multipliers of variables without bounds and of other
   // rows stay 0.
   for (const int j : bounded_) {
-    if (finite(xl_[j])) dzl_[j] = (mu_ - cross_xl_[j] - zl_[j] * (x_[j] - xl_[j]) - zl_[j] * dx_[j]) / (x_[j] - xl_[j]);
-    if (finite(xu_[j])) dzu_[j] = (mu_ - cross_xu_[j] - zu_[j] * (xu_[j] - x_[j]) + zu_[j] * dx_[j]) / (xu_[j] - x_[j]);
+    if (finite(xl_[j])) step_.dzl[j] = (mu_ - cross_xl_[j] - point_.zl[j] * (point_.x[j] - xl_[j]) - point_.zl[j] * step_.dx[j]) / (point_.x[j] - xl_[j]);
+    if (finite(xu_[j])) step_.dzu[j] = (mu_ - cross_xu_[j] - point_.zu[j] * (xu_[j] - point_.x[j]) + point_.zu[j] * step_.dx[j]) / (xu_[j] - point_.x[j]);
   }
   for (const int r : inequalities_) {
-    ds_[r] = (dy_[r] - rs_[r]) / (sigma_s_[r] + delta_w_);
-    if (finite(gl_[r])) dvl_[r] = (mu_ - cross_sl_[r] - vl_[r] * (s_[r] - gl_[r]) - vl_[r] * ds_[r]) / (s_[r] - gl_[r]);
-    if (finite(gu_[r])) dvu_[r] = (mu_ - cross_su_[r] - vu_[r] * (gu_[r] - s_[r]) + vu_[r] * ds_[r]) / (gu_[r] - s_[r]);
+    step_.ds[r] = (step_.dy[r] - rs_[r]) / (sigma_s_[r] + delta_w_);
+    if (finite(gl_[r])) step_.dvl[r] = (mu_ - cross_sl_[r] - point_.vl[r] * (point_.s[r] - gl_[r]) - point_.vl[r] * step_.ds[r]) / (point_.s[r] - gl_[r]);
+    if (finite(gu_[r])) step_.dvu[r] = (mu_ - cross_su_[r] - point_.vu[r] * (gu_[r] - point_.s[r]) + point_.vu[r] * step_.ds[r]) / (gu_[r] - point_.s[r]);
   }
 }
 
@@ -368,12 +369,12 @@ double InteriorPoint::meanComplementarity(double alpha_p, double alpha_d) const 
     ++count;
   };
   for (const int j : bounded_) {
-    if (finite(xl_[j])) add(x_[j] - xl_[j], dx_[j], zl_[j], dzl_[j]);
-    if (finite(xu_[j])) add(xu_[j] - x_[j], -dx_[j], zu_[j], dzu_[j]);
+    if (finite(xl_[j])) add(point_.x[j] - xl_[j], step_.dx[j], point_.zl[j], step_.dzl[j]);
+    if (finite(xu_[j])) add(xu_[j] - point_.x[j], -step_.dx[j], point_.zu[j], step_.dzu[j]);
   }
   for (const int r : inequalities_) {
-    if (finite(gl_[r])) add(s_[r] - gl_[r], ds_[r], vl_[r], dvl_[r]);
-    if (finite(gu_[r])) add(gu_[r] - s_[r], -ds_[r], vu_[r], dvu_[r]);
+    if (finite(gl_[r])) add(point_.s[r] - gl_[r], step_.ds[r], point_.vl[r], step_.dvl[r]);
+    if (finite(gu_[r])) add(gu_[r] - point_.s[r], -step_.ds[r], point_.vu[r], step_.dvu[r]);
   }
   return count > 0 ? sum / count : 0.0;
 }
@@ -382,14 +383,14 @@ void InteriorPoint::adaptBarrier(double mu_min, const Errors& error) {
   clearCross();
   const double mean = error.mean_product;
   if (error.primal > kPredictorFeasibility * mean) {
-    computeStep(c_, false);
+    computeStep(point_.c, false);
     return;
   }
   const double mu = mu_;
   mu_ = 0.0;
   // The affine-scaling predictor. It only sets σ and the corrector's
   // second-order terms, so the regularized solve is accurate enough.
-  computeStep(c_, false, /*refine=*/false);
+  computeStep(point_.c, false, /*refine=*/false);
   mu_ = mu;
   const double mean_affine = meanComplementarity(fractionToBoundary(1.0), dualFractionToBoundary(1.0));
   const double sigma = mean > 0.0 ? std::pow(std::max(0.0, mean_affine) / mean, 3) : 1.0;
@@ -401,26 +402,26 @@ void InteriorPoint::adaptBarrier(double mu_min, const Errors& error) {
   }
   // The corrector: the affine step's second-order terms come off μ.
   for (const int j : bounded_) {
-    cross_xl_[j] = dx_[j] * dzl_[j];
-    cross_xu_[j] = -dx_[j] * dzu_[j];
+    cross_xl_[j] = step_.dx[j] * step_.dzl[j];
+    cross_xu_[j] = -step_.dx[j] * step_.dzu[j];
   }
   for (const int r : inequalities_) {
-    cross_sl_[r] = ds_[r] * dvl_[r];
-    cross_su_[r] = -ds_[r] * dvu_[r];
+    cross_sl_[r] = step_.ds[r] * step_.dvl[r];
+    cross_su_[r] = -step_.ds[r] * step_.dvu[r];
   }
-  computeStep(c_, false);
+  computeStep(point_.c, false);
 }
 
 double InteriorPoint::fractionToBoundary(double tau) const {
   double alpha = 1.0;
   const auto limit = [&](double gap, double step) { limitToBoundary(tau, gap, step, alpha); };
   for (const int j : bounded_) {
-    if (finite(xl_[j])) limit(x_[j] - xl_[j], dx_[j]);
-    if (finite(xu_[j])) limit(xu_[j] - x_[j], -dx_[j]);
+    if (finite(xl_[j])) limit(point_.x[j] - xl_[j], step_.dx[j]);
+    if (finite(xu_[j])) limit(xu_[j] - point_.x[j], -step_.dx[j]);
   }
   for (const int r : inequalities_) {
-    if (finite(gl_[r])) limit(s_[r] - gl_[r], ds_[r]);
-    if (finite(gu_[r])) limit(gu_[r] - s_[r], -ds_[r]);
+    if (finite(gl_[r])) limit(point_.s[r] - gl_[r], step_.ds[r]);
+    if (finite(gu_[r])) limit(gu_[r] - point_.s[r], -step_.ds[r]);
   }
   return alpha;
 }
@@ -431,19 +432,19 @@ double InteriorPoint::dualFractionToBoundary(double tau) const {
     if (dz < 0.0 && z > 0.0) alpha = std::min(alpha, -tau * z / dz);
   };
   for (const int j : bounded_) {
-    limit(zl_[j], dzl_[j]);
-    limit(zu_[j], dzu_[j]);
+    limit(point_.zl[j], step_.dzl[j]);
+    limit(point_.zu[j], step_.dzu[j]);
   }
   for (const int r : inequalities_) {
-    limit(vl_[r], dvl_[r]);
-    limit(vu_[r], dvu_[r]);
+    limit(point_.vl[r], step_.dvl[r]);
+    limit(point_.vu[r], step_.dvu[r]);
   }
   return alpha;
 }
 
 void InteriorPoint::trialPoint(double alpha, const VectorXd& dx, const VectorXd& ds) {
-  xt_ = x_ + alpha * dx;
-  st_ = s_ + alpha * ds;
+  trial_.x = point_.x + alpha * dx;
+  trial_.s = point_.s + alpha * ds;
 }
 
 bool InteriorPoint::filterAccepts(double theta, double phi) const {
@@ -456,24 +457,24 @@ bool InteriorPoint::filterAccepts(double theta, double phi) const {
 void InteriorPoint::acceptTrial(double alpha, const Feasibility& trial) {
   const double alpha_z = dualFractionToBoundary(tau_);
   log_barrier_known_ = false;  // x moves: its barrier is not known yet
-  x_.swap(xt_);
-  s_.swap(st_);
-  g_.swap(gt_);
-  c_.swap(ct_);
-  f_ = ft_;
-  feasibility_ = trial;
-  y_ += alpha * dy_;
+  point_.x.swap(trial_.x);
+  point_.s.swap(trial_.s);
+  point_.g.swap(trial_.g);
+  point_.c.swap(trial_.c);
+  point_.f = trial_.f;
+  point_.feasibility = trial;
+  point_.y += alpha * step_.dy;
   // Each bound multiplier moves by α_z and stays within κ_Σ of μ / slack.
   const auto move = [&](double& z, double dz, double gap) {
     z = std::clamp(z + alpha_z * dz, mu_ / (kSigmaMax * gap), kSigmaMax * mu_ / gap);
   };
   for (const int j : bounded_) {
-    if (finite(xl_[j])) move(zl_[j], dzl_[j], x_[j] - xl_[j]);
-    if (finite(xu_[j])) move(zu_[j], dzu_[j], xu_[j] - x_[j]);
+    if (finite(xl_[j])) move(point_.zl[j], step_.dzl[j], point_.x[j] - xl_[j]);
+    if (finite(xu_[j])) move(point_.zu[j], step_.dzu[j], xu_[j] - point_.x[j]);
   }
   for (const int r : inequalities_) {
-    if (finite(gl_[r])) move(vl_[r], dvl_[r], s_[r] - gl_[r]);
-    if (finite(gu_[r])) move(vu_[r], dvu_[r], gu_[r] - s_[r]);
+    if (finite(gl_[r])) move(point_.vl[r], step_.dvl[r], point_.s[r] - gl_[r]);
+    if (finite(gu_[r])) move(point_.vu[r], step_.dvu[r], gu_[r] - point_.s[r]);
   }
 }
 
@@ -486,10 +487,10 @@ double InteriorPoint::acceptLineSearchTrial(double alpha, double log_barrier, co
 }
 
 bool InteriorPoint::lineSearch(double& alpha_taken) {
-  const double theta0 = feasibility_.theta;
+  const double theta0 = point_.feasibility.theta;
   // The accepted trial's log barrier serves for any μ.
-  if (!log_barrier_known_) log_barrier_ = logBarrier(x_, s_), log_barrier_known_ = true;
-  const double phi0 = f_ - mu_ * log_barrier_;
+  if (!log_barrier_known_) log_barrier_ = logBarrier(point_.x, point_.s), log_barrier_known_ = true;
+  const double phi0 = point_.f - mu_ * log_barrier_;
   // ∇φᵀd: the barrier objective's slope along the step.
   // In the same pass, the fraction to the boundary α_max.
   double slope = 0.0, alpha_max = 1.0;
@@ -501,15 +502,15 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
   for (int j = 0; j < n_; ++j) {
     if (fixed_[j]) continue;
     double d = grad_[j];
-    if (finite(xl_[j])) bound(x_[j] - xl_[j], dx_[j], 1.0, d);
-    if (finite(xu_[j])) bound(xu_[j] - x_[j], -dx_[j], -1.0, d);
-    slope += d * dx_[j];
+    if (finite(xl_[j])) bound(point_.x[j] - xl_[j], step_.dx[j], 1.0, d);
+    if (finite(xu_[j])) bound(xu_[j] - point_.x[j], -step_.dx[j], -1.0, d);
+    slope += d * step_.dx[j];
   }
   for (const int r : inequalities_) {
     double d = 0.0;
-    if (finite(gl_[r])) bound(s_[r] - gl_[r], ds_[r], 1.0, d);
-    if (finite(gu_[r])) bound(gu_[r] - s_[r], -ds_[r], -1.0, d);
-    slope += d * ds_[r];
+    if (finite(gl_[r])) bound(point_.s[r] - gl_[r], step_.ds[r], 1.0, d);
+    if (finite(gu_[r])) bound(gu_[r] - point_.s[r], -step_.ds[r], -1.0, d);
+    slope += d * step_.ds[r];
   }
   double alpha_min = 0.05 * kGammaTheta;
   if (slope < 0.0)
@@ -524,12 +525,12 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
   };
 
   for (double alpha = alpha_max; alpha >= alpha_min; alpha *= 0.5) {
-    trialPoint(alpha, dx_, ds_);
-    if (!evaluatePoint(xt_, ft_, gt_)) return false;
-    const Feasibility trial = feasibility(gt_, st_, ct_);
+    trialPoint(alpha, step_.dx, step_.ds);
+    if (!evaluatePoint(trial_.x, trial_.f, trial_.g)) return false;
+    const Feasibility trial = feasibility(trial_.g, trial_.s, trial_.c);
     const double theta_t = trial.theta;
-    const double barrier_t = logBarrier(xt_, st_);
-    const double phi_t = ft_ - mu_ * barrier_t;
+    const double barrier_t = logBarrier(trial_.x, trial_.s);
+    const double phi_t = trial_.f - mu_ * barrier_t;
     bool f_type = false;
     if (accepted(alpha, theta_t, phi_t, f_type)) {
       alpha_taken = acceptLineSearchTrial(alpha, barrier_t, trial, f_type, theta0, phi0);
@@ -537,26 +538,26 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
     }
     // Second-order correction: the full step was rejected while it raised θ.
     if (alpha == alpha_max && finite(theta_t) && theta_t >= theta0) {
-      saveStep();
-      for (int r = 0; r < m_; ++r) soc_c_[r] = alpha * c_[r] + ct_[r];
+      saved_ = step_;
+      for (int r = 0; r < m_; ++r) soc_c_[r] = alpha * point_.c[r] + trial_.c[r];
       double theta_soc_old = theta_t, theta_soc = theta_t;
       for (int p = 0; p < kMaxSoc && (p == 0 || theta_soc <= 0.99 * theta_soc_old); ++p) {
         computeStep(soc_c_, false);
         const double alpha_soc = fractionToBoundary(tau_);
-        trialPoint(alpha_soc, dx_, ds_);
-        if (!evaluatePoint(xt_, ft_, gt_)) return false;
+        trialPoint(alpha_soc, step_.dx, step_.ds);
+        if (!evaluatePoint(trial_.x, trial_.f, trial_.g)) return false;
         theta_soc_old = theta_soc;
-        const Feasibility corrected = feasibility(gt_, st_, ct_);
+        const Feasibility corrected = feasibility(trial_.g, trial_.s, trial_.c);
         theta_soc = corrected.theta;
-        const double barrier_soc = logBarrier(xt_, st_);
-        const double phi_soc = ft_ - mu_ * barrier_soc;
+        const double barrier_soc = logBarrier(trial_.x, trial_.s);
+        const double phi_soc = trial_.f - mu_ * barrier_soc;
         if (accepted(alpha, theta_soc, phi_soc, f_type)) {
           alpha_taken = acceptLineSearchTrial(alpha_soc, barrier_soc, corrected, f_type, theta0, phi0);
           return true;
         }
-        for (int r = 0; r < m_; ++r) soc_c_[r] = alpha_soc * soc_c_[r] + ct_[r];
+        for (int r = 0; r < m_; ++r) soc_c_[r] = alpha_soc * soc_c_[r] + trial_.c[r];
       }
-      restoreStep();
+      step_ = saved_;
     }
   }
   alpha_taken = 0.0;
@@ -568,41 +569,41 @@ InteriorPoint::Restoration InteriorPoint::restore() {
   // the bounds and stay near the point where the line search failed, until
   // the original filter accepts a point with θ well reduced.
   clearCross();
-  const double theta_start = feasibility_.theta;
-  filter_.emplace_back((1.0 - kGammaTheta) * theta_start, f_ - mu_ * logBarrier(x_, s_) - kGammaPhi * theta_start);
-  xr_ = x_;
-  for (int j = 0; j < n_; ++j) dr_[j] = std::min(1.0, 1.0 / std::max(std::abs(x_[j]), 1e-12));
-  y_kept_ = y_;
+  const double theta_start = point_.feasibility.theta;
+  filter_.emplace_back((1.0 - kGammaTheta) * theta_start, point_.f - mu_ * logBarrier(point_.x, point_.s) - kGammaPhi * theta_start);
+  xr_ = point_.x;
+  for (int j = 0; j < n_; ++j) dr_[j] = std::min(1.0, 1.0 / std::max(std::abs(point_.x[j]), 1e-12));
+  y_kept_ = point_.y;
   for (int k = 0; k < kMaxRestorationIterations; ++k) {
     if (iterations_ >= options_.max_iterations) return Restoration::kIterationLimit;
     if (stopwatch_.seconds() > options_.time_limit) return Restoration::kTimeLimit;
-    if (!evaluate([&] { return problem_.jacobianValues(x_.data(), jac_.data()); })) return Restoration::kStuck;
+    if (!evaluate([&] { return problem_.jacobianValues(point_.x.data(), jac_.data()); })) return Restoration::kStuck;
     if (!factorNewton(true)) return Restoration::kStuck;
-    computeStep(c_, true);
-    const double theta0 = feasibility_.theta;
+    computeStep(point_.c, true);
+    const double theta0 = point_.feasibility.theta;
     const double alpha_max = fractionToBoundary(tau_);
     bool moved = false;
     for (double alpha = alpha_max; alpha > 1e-8; alpha *= 0.5) {
-      trialPoint(alpha, dx_, ds_);
-      if (!evaluatePoint(xt_, ft_, gt_)) return Restoration::kStuck;
-      const Feasibility trial = feasibility(gt_, st_, ct_);
+      trialPoint(alpha, step_.dx, step_.ds);
+      if (!evaluatePoint(trial_.x, trial_.f, trial_.g)) return Restoration::kStuck;
+      const Feasibility trial = feasibility(trial_.g, trial_.s, trial_.c);
       const double theta_t = trial.theta;
-      if (finite(theta_t) && finite(ft_) && theta_t <= (1.0 - 1e-4 * alpha) * theta0) {
+      if (finite(theta_t) && finite(trial_.f) && theta_t <= (1.0 - 1e-4 * alpha) * theta0) {
         acceptTrial(alpha, trial);
-        y_ = y_kept_;
+        point_.y = y_kept_;
         moved = true;
         break;
       }
     }
     ++iterations_;
     if (!moved) return Restoration::kStuck;
-    const double theta_now = feasibility_.theta;
-    if (theta_now <= 0.9 * theta_start && filterAccepts(theta_now, f_ - mu_ * logBarrier(x_, s_)))
+    const double theta_now = point_.feasibility.theta;
+    if (theta_now <= 0.9 * theta_start && filterAccepts(theta_now, point_.f - mu_ * logBarrier(point_.x, point_.s)))
       return Restoration::kRestored;
     if (theta_now <= 1e-2 * options_.tolerance) return Restoration::kRestored;
     // The line of the iterate restoration moved to (the main loop prints the
     // one it hands back); the optimality error is not taken here.
-    progress_.iteration({iterations_, f_, feasibility_.worst, std::numeric_limits<double>::quiet_NaN(),
+    progress_.iteration({iterations_, point_.f, point_.feasibility.worst, std::numeric_limits<double>::quiet_NaN(),
                          stopwatch_.seconds()});
   }
   return Restoration::kStuck;
@@ -612,7 +613,7 @@ double InteriorPoint::rowScale() const {
   double scale = 1.0;
   for (int r = 0; r < m_; ++r) {
     if (kind_[r] == RowKind::kFree) continue;
-    scale = std::max(scale, std::abs(g_[r]));
+    scale = std::max(scale, std::abs(point_.g[r]));
     if (finite(gl_[r])) scale = std::max(scale, std::abs(gl_[r]));
     if (finite(gu_[r])) scale = std::max(scale, std::abs(gu_[r]));
   }
@@ -620,7 +621,7 @@ double InteriorPoint::rowScale() const {
 }
 
 bool InteriorPoint::feasibleToRounding() const {
-  return feasibility_.worst <= kRoundingEpsilons * std::numeric_limits<double>::epsilon() * rowScale();
+  return point_.feasibility.worst <= kRoundingEpsilons * std::numeric_limits<double>::epsilon() * rowScale();
 }
 
 InteriorPoint::~InteriorPoint() { giveBackStagedKkt(std::move(kkt_)); }
@@ -629,38 +630,38 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
   initialize(start);
   const auto finish = [&](SolverStatus status, std::string message) {
     if (end) {
-      end->x = x_;
-      end->row_multipliers = y_;
-      end->lower_multipliers = zl_;
-      end->upper_multipliers = zu_;
+      end->x = point_.x;
+      end->row_multipliers = point_.y;
+      end->lower_multipliers = point_.zl;
+      end->upper_multipliers = point_.zu;
       end->barrier = mu_;
     }
-    return BackendEnd{status, "kleg-ipm: " + std::move(message), iterations_, x_};
+    return BackendEnd{status, "kleg-ipm: " + std::move(message), iterations_, point_.x};
   };
   // A stall with the rows met to rounding: `acceptable` once the scaled
   // optimality error at the iterate is within Ipopt's acceptable level.
   const auto finishStalled = [&](const char* why) {
     if (!evaluateDerivatives()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
-    multiplyJacobianTransposed(y_, jty_);
+    multiplyJacobianTransposed(point_.y, jty_);
     const Errors error = optimalityError(0.0);
     char text[200];
     std::snprintf(text, sizeof text, "%s with the rows met to rounding (largest residual %.3e, scale %.3e), "
-                  "scaled optimality error %.3e", why, feasibility_.worst, rowScale(), error.scaled);
+                  "scaled optimality error %.3e", why, point_.feasibility.worst, rowScale(), error.scaled);
     return finish(error.scaled <= kAcceptableTolerance ? SolverStatus::kAcceptable : SolverStatus::kError, text);
   };
-  if (!evaluatePoint(x_, f_, g_)) return finish(SolverStatus::kError, "stopped at a failed evaluation");
+  if (!evaluatePoint(point_.x, point_.f, point_.g)) return finish(SolverStatus::kError, "stopped at a failed evaluation");
   for (int r = 0; r < m_; ++r) {
-    s_[r] = kind_[r] == RowKind::kInequality ? pushInside(g_[r], gl_[r], gu_[r]) : 0.0;
-    vl_[r] = kind_[r] == RowKind::kInequality && finite(gl_[r]) ? mu_ / (s_[r] - gl_[r]) : 0.0;
-    vu_[r] = kind_[r] == RowKind::kInequality && finite(gu_[r]) ? mu_ / (gu_[r] - s_[r]) : 0.0;
+    point_.s[r] = kind_[r] == RowKind::kInequality ? pushInside(point_.g[r], gl_[r], gu_[r]) : 0.0;
+    point_.vl[r] = kind_[r] == RowKind::kInequality && finite(gl_[r]) ? mu_ / (point_.s[r] - gl_[r]) : 0.0;
+    point_.vu[r] = kind_[r] == RowKind::kInequality && finite(gu_[r]) ? mu_ / (gu_[r] - point_.s[r]) : 0.0;
     if (start && kind_[r] == RowKind::kInequality) {
       // The row multiplier of a start is −v_L + v_U of its slack.
-      if (start->row_multipliers[r] < 0.0 && vl_[r] > 0.0) vl_[r] = std::max(vl_[r], -start->row_multipliers[r]);
-      if (start->row_multipliers[r] > 0.0 && vu_[r] > 0.0) vu_[r] = std::max(vu_[r], start->row_multipliers[r]);
+      if (start->row_multipliers[r] < 0.0 && point_.vl[r] > 0.0) point_.vl[r] = std::max(point_.vl[r], -start->row_multipliers[r]);
+      if (start->row_multipliers[r] > 0.0 && point_.vu[r] > 0.0) point_.vu[r] = std::max(point_.vu[r], start->row_multipliers[r]);
     }
   }
-  feasibility_ = feasibility(g_, s_, c_);
-  const double theta0 = feasibility_.theta;
+  point_.feasibility = feasibility(point_.g, point_.s, point_.c);
+  const double theta0 = point_.feasibility.theta;
   theta_max_ = 1e4 * std::max(1.0, theta0);
   theta_min_ = 1e-4 * std::max(1.0, theta0);
   const double mu_min = options_.tolerance / 10.0;
@@ -669,11 +670,11 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
 
   for (;;) {
     if (!evaluateDerivatives()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
-    multiplyJacobianTransposed(y_, jty_);
+    multiplyJacobianTransposed(point_.y, jty_);
     Errors errors[2];  // at μ = 0 and at the current μ
     optimalityErrors(0.0, mu_, errors);
     const Errors& error = errors[0];
-    progress_.iteration({iterations_, f_, error.primal, error.dual, stopwatch_.seconds()});
+    progress_.iteration({iterations_, point_.f, error.primal, error.dual, stopwatch_.seconds()});
     if (error.scaled <= options_.tolerance && error.primal <= options_.tolerance)
       return finish(SolverStatus::kConverged, "optimal solution found");
     if (iterations_ >= options_.max_iterations)
@@ -689,7 +690,7 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
       filter_.clear();
     }
 
-    if (!evaluate([&] { return problem_.hessianValues(x_.data(), 1.0, y_.data(), hes_.data()); }))
+    if (!evaluate([&] { return problem_.hessianValues(point_.x.data(), 1.0, point_.y.data(), hes_.data()); }))
       return finish(SolverStatus::kError, "stopped at a failed evaluation");
     if (!factorNewton(false)) return finish(SolverStatus::kError, "no regularization gives the Newton matrix its inertia");
     adaptBarrier(mu_min, error);
@@ -697,13 +698,13 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
     double alpha = 0.0;
     const bool tiny = [&] {
       for (int j = 0; j < n_; ++j)
-        if (std::abs(dx_[j]) > 10.0 * std::numeric_limits<double>::epsilon() * (1.0 + std::abs(x_[j]))) return false;
+        if (std::abs(step_.dx[j]) > 10.0 * std::numeric_limits<double>::epsilon() * (1.0 + std::abs(point_.x[j]))) return false;
       return true;
     }();
     if (tiny) {
-      trialPoint(1.0, dx_, ds_);
-      if (!evaluatePoint(xt_, ft_, gt_)) return finish(SolverStatus::kError, "stopped at a failed evaluation");
-      acceptTrial(1.0, feasibility(gt_, st_, ct_));
+      trialPoint(1.0, step_.dx, step_.ds);
+      if (!evaluatePoint(trial_.x, trial_.f, trial_.g)) return finish(SolverStatus::kError, "stopped at a failed evaluation");
+      acceptTrial(1.0, feasibility(trial_.g, trial_.s, trial_.c));
       alpha = 1.0;
     } else if (!lineSearch(alpha)) {
       if (failure_.failed()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
@@ -718,7 +719,7 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
       }
       if (failure_.failed()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
       if (feasibleToRounding()) return finishStalled("restoration could not reduce the violation");
-      const bool infeasible = feasibility_.worst > options_.tolerance;
+      const bool infeasible = point_.feasibility.worst > options_.tolerance;
       return finish(infeasible ? SolverStatus::kInfeasible : SolverStatus::kError,
                     infeasible ? "converged to a point of local infeasibility" : "restoration failed");
     }

@@ -12,6 +12,7 @@
 
 #include "kleg/solvers/evaluation_failure.h"
 #include "kleg/solvers/ipm/ipm_solver.h"
+#include "kleg/solvers/ipm/iterate.h"
 #include "kleg/solvers/ipm/staged_kkt.h"
 #include "kleg/solvers/progress.h"
 #include "kleg/solvers/result_tail.h"
@@ -50,8 +51,8 @@ class InteriorPoint {
            evaluate([&] { return problem_.constraints(x.data(), g.data()); });
   }
   bool evaluateDerivatives() {
-    return evaluate([&] { return problem_.objectiveGradient(x_.data(), grad_.data()); }) &&
-           evaluate([&] { return problem_.jacobianValues(x_.data(), jac_.data()); });
+    return evaluate([&] { return problem_.objectiveGradient(point_.x.data(), grad_.data()); }) &&
+           evaluate([&] { return problem_.jacobianValues(point_.x.data(), jac_.data()); });
   }
 
   void initialize(const StartPoint* start);
@@ -66,9 +67,6 @@ class InteriorPoint {
   }
   /// How far (g, s) is from the rows: the 1-norm θ of the residuals and
   /// the largest of them; the residuals go to `c`.
-  struct Feasibility {
-    double theta = 0.0, worst = 0.0;
-  };
   Feasibility feasibility(const Eigen::VectorXd& g, const Eigen::VectorXd& s, Eigen::VectorXd& c) const;
   /// Σ log of the gaps to the bounds at (x, s): the barrier objective is
   /// φ = f − μ Σ log.
@@ -136,14 +134,6 @@ class InteriorPoint {
   bool feasibleToRounding() const;
   /// Moves to the trial point by the step α, `trial` its feasibility.
   void acceptTrial(double alpha, const Feasibility& trial);
-  void saveStep() {
-    saved_[0] = dx_, saved_[1] = dzl_, saved_[2] = dzu_;
-    saved_[3] = ds_, saved_[4] = dy_, saved_[5] = dvl_, saved_[6] = dvu_;
-  }
-  void restoreStep() {
-    dx_ = saved_[0], dzl_ = saved_[1], dzu_ = saved_[2];
-    ds_ = saved_[3], dy_ = saved_[4], dvl_ = saved_[5], dvu_ = saved_[6];
-  }
 
   const Problem& problem_;
   const SolverOptions& options_;
@@ -159,25 +149,21 @@ class InteriorPoint {
   std::vector<int> bounded_, inequalities_;
   std::unique_ptr<StagedKkt> kkt_;
 
-  // The iterate.
-  Eigen::VectorXd x_, s_, y_, zl_, zu_, vl_, vu_;
-  double f_ = 0.0, mu_ = 1e-2, tau_ = 0.99;  // set by initialize()
-  Feasibility feasibility_;                  // of the iterate, kept as it moves
-  Eigen::VectorXd grad_, g_;
+  Iterate point_;  // the iterate, its feasibility kept as it moves
+  double mu_ = 1e-2, tau_ = 0.99;  // set by initialize()
+  Eigen::VectorXd grad_;
   std::vector<double> jac_, hes_;
   // The step and the Newton system.
-  Eigen::VectorXd dx_, ds_, dy_, dzl_, dzu_, dvl_, dvu_;
+  Step step_;
   Eigen::VectorXd rx_, rs_, rc_, sigma_x_, sigma_s_, diag_, weight_, dtrue_, cond_, jty_, jdx_;
   Eigen::VectorXd res_x_, res_c_, corr_x_, corr_y_, corr_c_;
   // Mehrotra's second-order terms Δgap_aff Δz_aff of each bound, taken off μ
   // in the corrector (zero otherwise).
   Eigen::VectorXd cross_xl_, cross_xu_, cross_sl_, cross_su_;
-  Eigen::VectorXd saved_[7];  // a step kept while second-order corrections are tried
+  Step saved_;  // a step kept while second-order corrections are tried
   double delta_w_ = 0.0, delta_w_last_ = 0.0;
-  // The trial point.
-  Eigen::VectorXd xt_, st_, gt_, soc_c_;
-  Eigen::VectorXd c_, ct_;  // the rows' residuals at the iterate and at the trial point
-  double ft_ = 0.0;
+  Iterate trial_;           // the trial point
+  Eigen::VectorXd soc_c_;   // the rows' residuals of a second-order correction
   // Σ log of the iterate's gaps, kept from the line search that accepted it.
   double log_barrier_ = 0.0;
   bool log_barrier_known_ = false;
