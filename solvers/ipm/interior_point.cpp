@@ -46,6 +46,35 @@ constexpr double kAcceptableTolerance = 1e-6;
 
 bool finite(double v) { return std::isfinite(v); }
 
+std::vector<char> fixedVariables(const VectorXd& xl, const VectorXd& xu) {
+  std::vector<char> fixed(static_cast<std::size_t>(xl.size()));
+  for (Eigen::Index j = 0; j < xl.size(); ++j) fixed[j] = xl[j] == xu[j];
+  return fixed;
+}
+
+std::vector<RowKind> rowKinds(const VectorXd& gl, const VectorXd& gu) {
+  std::vector<RowKind> kind(static_cast<std::size_t>(gl.size()), RowKind::kFree);
+  for (Eigen::Index r = 0; r < gl.size(); ++r) {
+    if (gl[r] == gu[r]) kind[r] = RowKind::kEquality;
+    else if (finite(gl[r]) || finite(gu[r])) kind[r] = RowKind::kInequality;
+  }
+  return kind;
+}
+
+std::vector<int> boundedVariables(const VectorXd& xl, const VectorXd& xu, const std::vector<char>& fixed) {
+  std::vector<int> bounded;
+  for (int j = 0; j < static_cast<int>(xl.size()); ++j)
+    if (!fixed[j] && (finite(xl[j]) || finite(xu[j]))) bounded.push_back(j);
+  return bounded;
+}
+
+std::vector<int> inequalityRows(const std::vector<RowKind>& kind) {
+  std::vector<int> rows;
+  for (int r = 0; r < static_cast<int>(kind.size()); ++r)
+    if (kind[r] == RowKind::kInequality) rows.push_back(r);
+  return rows;
+}
+
 /// The fraction to the boundary: α ≤ τ gap / −step for a step towards it.
 void limitToBoundary(double tau, double gap, double step, double& alpha) {
   if (step < 0.0) alpha = std::min(alpha, -tau * gap / step);
@@ -66,17 +95,9 @@ InteriorPoint::InteriorPoint(const Problem& problem, const SolverOptions& option
       xu_(problem.variableUpper()),
       gl_(problem.constraintLower()),
       gu_(problem.constraintUpper()),
-      fixed_(static_cast<std::size_t>(n_), 0),
-      kind_(static_cast<std::size_t>(m_), RowKind::kFree) {
-  for (int j = 0; j < n_; ++j) fixed_[j] = xl_[j] == xu_[j];
-  for (int r = 0; r < m_; ++r) {
-    if (gl_[r] == gu_[r]) kind_[r] = RowKind::kEquality;
-    else if (finite(gl_[r]) || finite(gu_[r])) kind_[r] = RowKind::kInequality;
-  }
-  for (int j = 0; j < n_; ++j)
-    if (!fixed_[j] && (finite(xl_[j]) || finite(xu_[j]))) bounded_.push_back(j);
-  for (int r = 0; r < m_; ++r)
-    if (kind_[r] == RowKind::kInequality) inequalities_.push_back(r);
+      fixed_(fixedVariables(xl_, xu_)),
+      kind_(rowKinds(gl_, gu_)),
+      bounds_(xl_, xu_, gl_, gu_, boundedVariables(xl_, xu_, fixed_), inequalityRows(kind_)) {
   kkt_ = borrowStagedKkt(problem, fixed_);
   // Sized, not zeroed: each is written whole before it is read, except the
   // parts of a step and of Mehrotra's terms that only bounds have, which
@@ -90,8 +111,7 @@ InteriorPoint::InteriorPoint(const Problem& problem, const SolverOptions& option
   saved_.resize(n_, m_);
   size(n_, {&grad_, &rx_, &sigma_x_, &diag_, &cond_, &res_x_, &corr_x_, &jty_, &xr_, &dr_});
   size(m_, {&y_kept_, &rs_, &rc_, &sigma_s_, &weight_, &res_c_, &corr_y_, &corr_c_, &dtrue_, &soc_c_, &jdx_});
-  for (VectorXd* p : {&cross_xl_, &cross_xu_}) p->setZero(n_);
-  for (VectorXd* p : {&cross_sl_, &cross_su_}) p->setZero(m_);
+  cross_.setZero(n_, m_);
   jac_.resize(static_cast<std::size_t>(problem.jacobianPattern().nonZeros()));
   hes_.resize(static_cast<std::size_t>(problem.hessianPattern().nonZeros()));
 }
@@ -114,17 +134,36 @@ void InteriorPoint::initialize(const StartPoint* start) {
   mu_ = start ? std::max(barrier, options_.tolerance / 10.0) : barrier;
   tau_ = std::max(kTauMin, 1.0 - mu_);
   for (int j = 0; j < n_; ++j) point_.x[j] = fixed_[j] ? xl_[j] : pushInside(point_.x[j], xl_[j], xu_[j]);
-  for (int j = 0; j < n_; ++j) {
-    // On the central path, z = μ / slack, unless the start brings its own.
-    point_.zl[j] = !fixed_[j] && finite(xl_[j]) ? mu_ / (point_.x[j] - xl_[j]) : 0.0;
-    point_.zu[j] = !fixed_[j] && finite(xu_[j]) ? mu_ / (xu_[j] - point_.x[j]) : 0.0;
-    if (start) {
-      if (point_.zl[j] > 0.0) point_.zl[j] = std::max(start->lower_multipliers[j], 1e-3 * point_.zl[j]);
-      if (point_.zu[j] > 0.0) point_.zu[j] = std::max(start->upper_multipliers[j], 1e-3 * point_.zu[j]);
-    }
-  }
+  point_.zl.setZero();
+  point_.zu.setZero();
+  for (const int j : bounds_.bounded())
+    bounds_.ofVariable(j, point_.x, [&](const Bound& b) {
+      // On the central path, z = μ / slack, unless the start brings its own.
+      double& z = point_.z(b);
+      z = mu_ / b.gap;
+      if (start && z > 0.0) {
+        const VectorXd& given = b.family == BoundFamily::kLowerX ? start->lower_multipliers : start->upper_multipliers;
+        z = std::max(given[j], 1e-3 * z);
+      }
+    });
   point_.y.setZero();
   if (start) point_.y = start->row_multipliers;
+}
+
+void InteriorPoint::initializeSlacks(const StartPoint* start) {
+  for (int r = 0; r < m_; ++r)
+    point_.s[r] = kind_[r] == RowKind::kInequality ? pushInside(point_.g[r], gl_[r], gu_[r]) : 0.0;
+  point_.vl.setZero();
+  point_.vu.setZero();
+  for (const int r : bounds_.inequalities())
+    bounds_.ofRow(r, point_.s, [&](const Bound& b) {
+      double& v = point_.z(b);
+      v = mu_ / b.gap;
+      // The row multiplier y of a start is −v_L + v_U of its slack: each
+      // side takes −sign·y where that is positive.
+      const double given = start ? -b.sign * start->row_multipliers[r] : 0.0;
+      if (given > 0.0 && v > 0.0) v = std::max(v, given);
+    });
 }
 
 Feasibility InteriorPoint::feasibility(const VectorXd& g, const VectorXd& s, VectorXd& c) const {
@@ -140,14 +179,7 @@ Feasibility InteriorPoint::feasibility(const VectorXd& g, const VectorXd& s, Vec
 
 double InteriorPoint::logBarrier(const VectorXd& x, const VectorXd& s) const {
   double sum = 0.0;
-  for (const int j : bounded_) {
-    if (finite(xl_[j])) sum += std::log(x[j] - xl_[j]);
-    if (finite(xu_[j])) sum += std::log(xu_[j] - x[j]);
-  }
-  for (const int r : inequalities_) {
-    if (finite(gl_[r])) sum += std::log(s[r] - gl_[r]);
-    if (finite(gu_[r])) sum += std::log(gu_[r] - s[r]);
-  }
+  bounds_.forEach(x, s, [&](const Bound& b) { sum += std::log(b.gap); });
   return sum;
 }
 
@@ -196,11 +228,11 @@ void InteriorPoint::optimalityErrors(double mu0, double mu1, Errors (&e)[2]) con
     products += product;
     ++bounds;
   };
+  const auto complementBound = [&](const Bound& b) { complement(b.gap * point_.z(b)); };
   for (int j = 0; j < n_; ++j) {
     if (fixed_[j]) continue;
     dual = std::max(dual, std::abs(grad_[j] + jty_[j] - point_.zl[j] + point_.zu[j]));
-    if (finite(xl_[j])) complement((point_.x[j] - xl_[j]) * point_.zl[j]);
-    if (finite(xu_[j])) complement((xu_[j] - point_.x[j]) * point_.zu[j]);
+    bounds_.ofVariable(j, point_.x, complementBound);
     multipliers += point_.zl[j] + point_.zu[j];
     ++count;
   }
@@ -209,8 +241,7 @@ void InteriorPoint::optimalityErrors(double mu0, double mu1, Errors (&e)[2]) con
     ++count;
     if (kind_[r] != RowKind::kInequality) continue;
     dual = std::max(dual, std::abs(-point_.y[r] - point_.vl[r] + point_.vu[r]));
-    if (finite(gl_[r])) complement((point_.s[r] - gl_[r]) * point_.vl[r]);
-    if (finite(gu_[r])) complement((gu_[r] - point_.s[r]) * point_.vu[r]);
+    bounds_.ofRow(r, point_.s, complementBound);
     multipliers += point_.vl[r] + point_.vu[r];
   }
   const double primal = point_.feasibility.worst;
@@ -242,22 +273,20 @@ bool InteriorPoint::factorNewton(bool restoration) {
     return kkt_->factor(hes_.data(), jac_.data(), diag_, weight_);
   };
   // Σ and the first attempt's (δ = 0) diagonal and weights in one pass.
+  double sigma = 0.0;
+  const auto addSigma = [&](const Bound& b) { sigma += point_.z(b) / b.gap; };
   for (int j = 0; j < n_; ++j) {
-    double sigma = 0.0;
+    sigma = 0.0;
     if (!fixed_[j]) {
-      if (finite(xl_[j])) sigma += point_.zl[j] / (point_.x[j] - xl_[j]);
-      if (finite(xu_[j])) sigma += point_.zu[j] / (xu_[j] - point_.x[j]);
+      bounds_.ofVariable(j, point_.x, addSigma);
       if (restoration) sigma += std::sqrt(mu_) * dr_[j] * dr_[j];
     }
     sigma_x_[j] = sigma;
     diag_[j] = sigma;
   }
   for (int r = 0; r < m_; ++r) {
-    double sigma = 0.0;
-    if (kind_[r] == RowKind::kInequality) {
-      if (finite(gl_[r])) sigma += point_.vl[r] / (point_.s[r] - gl_[r]);
-      if (finite(gu_[r])) sigma += point_.vu[r] / (gu_[r] - point_.s[r]);
-    }
+    sigma = 0.0;
+    if (kind_[r] == RowKind::kInequality) bounds_.ofRow(r, point_.s, addSigma);
     sigma_s_[r] = sigma;
     weighRow(r, 0.0);
   }
@@ -329,8 +358,7 @@ void InteriorPoint::computeStep(const VectorXd& c, bool restoration, bool refine
       continue;
     }
     double r = restoration ? std::sqrt(mu_) * dr_[j] * dr_[j] * (point_.x[j] - xr_[j]) : grad_[j] + jty_[j];
-    if (finite(xl_[j])) r -= (mu_ - cross_xl_[j]) / (point_.x[j] - xl_[j]);
-    if (finite(xu_[j])) r += (mu_ - cross_xu_[j]) / (xu_[j] - point_.x[j]);
+    bounds_.ofVariable(j, point_.x, [&](const Bound& b) { r -= b.sign * ((mu_ - cross_[b]) / b.gap); });
     rx_[j] = -r;
   }
   for (int r = 0; r < m_; ++r) {
@@ -339,8 +367,7 @@ void InteriorPoint::computeStep(const VectorXd& c, bool restoration, bool refine
     if (kind_[r] == RowKind::kFree) continue;
     if (kind_[r] == RowKind::kInequality) {
       double rs = restoration ? 0.0 : -point_.y[r];
-      if (finite(gl_[r])) rs -= (mu_ - cross_sl_[r]) / (point_.s[r] - gl_[r]);
-      if (finite(gu_[r])) rs += (mu_ - cross_su_[r]) / (gu_[r] - point_.s[r]);
+      bounds_.ofRow(r, point_.s, [&](const Bound& b) { rs -= b.sign * ((mu_ - cross_[b]) / b.gap); });
       rs_[r] = rs;
       rc_[r] = -(c[r] + rs / (sigma_s_[r] + delta_w_));
     } else {
@@ -350,32 +377,21 @@ void InteriorPoint::computeStep(const VectorXd& c, bool restoration, bool refine
   solveReduced(rx_, rc_, step_.dx, step_.dy, refine);
   // The slacks and multipliers of variables without bounds and of other
   // rows stay 0.
-  for (const int j : bounded_) {
-    if (finite(xl_[j])) step_.dzl[j] = (mu_ - cross_xl_[j] - point_.zl[j] * (point_.x[j] - xl_[j]) - point_.zl[j] * step_.dx[j]) / (point_.x[j] - xl_[j]);
-    if (finite(xu_[j])) step_.dzu[j] = (mu_ - cross_xu_[j] - point_.zu[j] * (xu_[j] - point_.x[j]) + point_.zu[j] * step_.dx[j]) / (xu_[j] - point_.x[j]);
-  }
-  for (const int r : inequalities_) {
-    step_.ds[r] = (step_.dy[r] - rs_[r]) / (sigma_s_[r] + delta_w_);
-    if (finite(gl_[r])) step_.dvl[r] = (mu_ - cross_sl_[r] - point_.vl[r] * (point_.s[r] - gl_[r]) - point_.vl[r] * step_.ds[r]) / (point_.s[r] - gl_[r]);
-    if (finite(gu_[r])) step_.dvu[r] = (mu_ - cross_su_[r] - point_.vu[r] * (gu_[r] - point_.s[r]) + point_.vu[r] * step_.ds[r]) / (gu_[r] - point_.s[r]);
-  }
+  for (const int r : bounds_.inequalities()) step_.ds[r] = (step_.dy[r] - rs_[r]) / (sigma_s_[r] + delta_w_);
+  // Δz = (μ − cross − z gap − z Δgap) / gap from the linearized z gap = μ.
+  bounds_.forEach(point_.x, point_.s, [&](const Bound& b) {
+    const double z = point_.z(b);
+    step_.dz(b) = (mu_ - cross_[b] - z * b.gap - z * step_.dgap(b)) / b.gap;
+  });
 }
 
 double InteriorPoint::meanComplementarity(double alpha_p, double alpha_d) const {
   double sum = 0.0;
   int count = 0;
-  const auto add = [&](double gap, double dgap, double z, double dz) {
-    sum += (gap + alpha_p * dgap) * (z + alpha_d * dz);
+  bounds_.forEach(point_.x, point_.s, [&](const Bound& b) {
+    sum += (b.gap + alpha_p * step_.dgap(b)) * (point_.z(b) + alpha_d * step_.dz(b));
     ++count;
-  };
-  for (const int j : bounded_) {
-    if (finite(xl_[j])) add(point_.x[j] - xl_[j], step_.dx[j], point_.zl[j], step_.dzl[j]);
-    if (finite(xu_[j])) add(xu_[j] - point_.x[j], -step_.dx[j], point_.zu[j], step_.dzu[j]);
-  }
-  for (const int r : inequalities_) {
-    if (finite(gl_[r])) add(point_.s[r] - gl_[r], step_.ds[r], point_.vl[r], step_.dvl[r]);
-    if (finite(gu_[r])) add(gu_[r] - point_.s[r], -step_.ds[r], point_.vu[r], step_.dvu[r]);
-  }
+  });
   return count > 0 ? sum / count : 0.0;
 }
 
@@ -401,44 +417,22 @@ void InteriorPoint::adaptBarrier(double mu_min, const Errors& error) {
     filter_.clear();
   }
   // The corrector: the affine step's second-order terms come off μ.
-  for (const int j : bounded_) {
-    cross_xl_[j] = step_.dx[j] * step_.dzl[j];
-    cross_xu_[j] = -step_.dx[j] * step_.dzu[j];
-  }
-  for (const int r : inequalities_) {
-    cross_sl_[r] = step_.ds[r] * step_.dvl[r];
-    cross_su_[r] = -step_.ds[r] * step_.dvu[r];
-  }
+  bounds_.forEach(point_.x, point_.s, [&](const Bound& b) { cross_[b] = step_.dgap(b) * step_.dz(b); });
   computeStep(point_.c, false);
 }
 
 double InteriorPoint::fractionToBoundary(double tau) const {
   double alpha = 1.0;
-  const auto limit = [&](double gap, double step) { limitToBoundary(tau, gap, step, alpha); };
-  for (const int j : bounded_) {
-    if (finite(xl_[j])) limit(point_.x[j] - xl_[j], step_.dx[j]);
-    if (finite(xu_[j])) limit(xu_[j] - point_.x[j], -step_.dx[j]);
-  }
-  for (const int r : inequalities_) {
-    if (finite(gl_[r])) limit(point_.s[r] - gl_[r], step_.ds[r]);
-    if (finite(gu_[r])) limit(gu_[r] - point_.s[r], -step_.ds[r]);
-  }
+  bounds_.forEach(point_.x, point_.s, [&](const Bound& b) { limitToBoundary(tau, b.gap, step_.dgap(b), alpha); });
   return alpha;
 }
 
 double InteriorPoint::dualFractionToBoundary(double tau) const {
   double alpha = 1.0;
-  const auto limit = [&](double z, double dz) {
+  bounds_.forEach(point_.x, point_.s, [&](const Bound& b) {
+    const double z = point_.z(b), dz = step_.dz(b);
     if (dz < 0.0 && z > 0.0) alpha = std::min(alpha, -tau * z / dz);
-  };
-  for (const int j : bounded_) {
-    limit(point_.zl[j], step_.dzl[j]);
-    limit(point_.zu[j], step_.dzu[j]);
-  }
-  for (const int r : inequalities_) {
-    limit(point_.vl[r], step_.dvl[r]);
-    limit(point_.vu[r], step_.dvu[r]);
-  }
+  });
   return alpha;
 }
 
@@ -465,17 +459,10 @@ void InteriorPoint::acceptTrial(double alpha, const Feasibility& trial) {
   point_.feasibility = trial;
   point_.y += alpha * step_.dy;
   // Each bound multiplier moves by α_z and stays within κ_Σ of μ / slack.
-  const auto move = [&](double& z, double dz, double gap) {
-    z = std::clamp(z + alpha_z * dz, mu_ / (kSigmaMax * gap), kSigmaMax * mu_ / gap);
-  };
-  for (const int j : bounded_) {
-    if (finite(xl_[j])) move(point_.zl[j], step_.dzl[j], point_.x[j] - xl_[j]);
-    if (finite(xu_[j])) move(point_.zu[j], step_.dzu[j], xu_[j] - point_.x[j]);
-  }
-  for (const int r : inequalities_) {
-    if (finite(gl_[r])) move(point_.vl[r], step_.dvl[r], point_.s[r] - gl_[r]);
-    if (finite(gu_[r])) move(point_.vu[r], step_.dvu[r], gu_[r] - point_.s[r]);
-  }
+  bounds_.forEach(point_.x, point_.s, [&](const Bound& b) {
+    double& z = point_.z(b);
+    z = std::clamp(z + alpha_z * step_.dz(b), mu_ / (kSigmaMax * b.gap), kSigmaMax * mu_ / b.gap);
+  });
 }
 
 double InteriorPoint::acceptLineSearchTrial(double alpha, double log_barrier, const Feasibility& trial, bool f_type,
@@ -495,21 +482,20 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
   // In the same pass, the fraction to the boundary α_max.
   double slope = 0.0, alpha_max = 1.0;
   // A bound's part: −μ/gap on the lower side, +μ/gap on the upper one.
-  const auto bound = [&](double gap, double step, double side, double& d) {
-    d -= side * mu_ / gap;
-    limitToBoundary(tau_, gap, step, alpha_max);
+  double d = 0.0;
+  const auto bound = [&](const Bound& b) {
+    d -= b.sign * mu_ / b.gap;
+    limitToBoundary(tau_, b.gap, step_.dgap(b), alpha_max);
   };
   for (int j = 0; j < n_; ++j) {
     if (fixed_[j]) continue;
-    double d = grad_[j];
-    if (finite(xl_[j])) bound(point_.x[j] - xl_[j], step_.dx[j], 1.0, d);
-    if (finite(xu_[j])) bound(xu_[j] - point_.x[j], -step_.dx[j], -1.0, d);
+    d = grad_[j];
+    bounds_.ofVariable(j, point_.x, bound);
     slope += d * step_.dx[j];
   }
-  for (const int r : inequalities_) {
-    double d = 0.0;
-    if (finite(gl_[r])) bound(point_.s[r] - gl_[r], step_.ds[r], 1.0, d);
-    if (finite(gu_[r])) bound(gu_[r] - point_.s[r], -step_.ds[r], -1.0, d);
+  for (const int r : bounds_.inequalities()) {
+    d = 0.0;
+    bounds_.ofRow(r, point_.s, bound);
     slope += d * step_.ds[r];
   }
   double alpha_min = 0.05 * kGammaTheta;
@@ -650,16 +636,7 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
     return finish(error.scaled <= kAcceptableTolerance ? SolverStatus::kAcceptable : SolverStatus::kError, text);
   };
   if (!evaluatePoint(point_.x, point_.f, point_.g)) return finish(SolverStatus::kError, "stopped at a failed evaluation");
-  for (int r = 0; r < m_; ++r) {
-    point_.s[r] = kind_[r] == RowKind::kInequality ? pushInside(point_.g[r], gl_[r], gu_[r]) : 0.0;
-    point_.vl[r] = kind_[r] == RowKind::kInequality && finite(gl_[r]) ? mu_ / (point_.s[r] - gl_[r]) : 0.0;
-    point_.vu[r] = kind_[r] == RowKind::kInequality && finite(gu_[r]) ? mu_ / (gu_[r] - point_.s[r]) : 0.0;
-    if (start && kind_[r] == RowKind::kInequality) {
-      // The row multiplier of a start is −v_L + v_U of its slack.
-      if (start->row_multipliers[r] < 0.0 && point_.vl[r] > 0.0) point_.vl[r] = std::max(point_.vl[r], -start->row_multipliers[r]);
-      if (start->row_multipliers[r] > 0.0 && point_.vu[r] > 0.0) point_.vu[r] = std::max(point_.vu[r], start->row_multipliers[r]);
-    }
-  }
+  initializeSlacks(start);
   point_.feasibility = feasibility(point_.g, point_.s, point_.c);
   const double theta0 = point_.feasibility.theta;
   theta_max_ = 1e4 * std::max(1.0, theta0);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "kleg/solvers/evaluation_failure.h"
+#include "kleg/solvers/ipm/bounds.h"
 #include "kleg/solvers/ipm/ipm_solver.h"
 #include "kleg/solvers/ipm/iterate.h"
 #include "kleg/solvers/ipm/staged_kkt.h"
@@ -55,7 +56,11 @@ class InteriorPoint {
            evaluate([&] { return problem_.jacobianValues(point_.x.data(), jac_.data()); });
   }
 
+  /// x inside its bounds, y and z_L, z_U from `start` or the central path.
   void initialize(const StartPoint* start);
+  /// s inside its bounds at g(x), v_L and v_U on the central path or from
+  /// the start's row multipliers.
+  void initializeSlacks(const StartPoint* start);
   double pushInside(double v, double lo, double hi) const;
   /// c(x, s): g − bound on equality rows, g − s on inequality rows.
   double residual(int r, const Eigen::VectorXd& g, const Eigen::VectorXd& s) const {
@@ -106,8 +111,7 @@ class InteriorPoint {
   /// the plain step. `error`: the iterate's errors.
   void adaptBarrier(double mu_min, const Errors& error);
   void clearCross() {
-    for (const int j : bounded_) cross_xl_[j] = cross_xu_[j] = 0.0;
-    for (const int r : inequalities_) cross_sl_[r] = cross_su_[r] = 0.0;
+    bounds_.forEach(point_.x, point_.s, [&](const Bound& b) { cross_[b] = 0.0; });
   }
   double fractionToBoundary(double tau) const;
   double dualFractionToBoundary(double tau) const;
@@ -142,11 +146,9 @@ class InteriorPoint {
   EvaluationFailure& failure_;
   const int n_, m_;
   const Eigen::VectorXd &xl_, &xu_, &gl_, &gu_;
-  std::vector<char> fixed_;
-  std::vector<RowKind> kind_;
-  // The free variables with a finite bound and the inequality rows: the
-  // loops over the bounds visit these alone.
-  std::vector<int> bounded_, inequalities_;
+  const std::vector<char> fixed_;
+  const std::vector<RowKind> kind_;
+  const Bounds bounds_;
   std::unique_ptr<StagedKkt> kkt_;
 
   Iterate point_;  // the iterate, its feasibility kept as it moves
@@ -159,7 +161,7 @@ class InteriorPoint {
   Eigen::VectorXd res_x_, res_c_, corr_x_, corr_y_, corr_c_;
   // Mehrotra's second-order terms Δgap_aff Δz_aff of each bound, taken off μ
   // in the corrector (zero otherwise).
-  Eigen::VectorXd cross_xl_, cross_xu_, cross_sl_, cross_su_;
+  PerBound cross_;
   Step saved_;  // a step kept while second-order corrections are tried
   double delta_w_ = 0.0, delta_w_last_ = 0.0;
   Iterate trial_;           // the trial point
