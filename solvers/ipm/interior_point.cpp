@@ -19,9 +19,6 @@ constexpr double kMuFactor = 0.2;          // κ_μ
 constexpr double kMuPower = 1.5;           // θ_μ
 constexpr double kBarrierTolFactor = 10.0; // κ_ε
 constexpr double kSigmaMax = 1e10;         // κ_Σ: bound multipliers stay within this of μ/slack
-constexpr double kGammaTheta = 1e-5, kGammaPhi = 1e-8;
-constexpr double kEta = 1e-4;              // Armijo
-constexpr double kSPhi = 2.3, kSTheta = 1.1, kDelta = 1.0;
 constexpr double kScaleMax = 100.0;        // s_max of the scaled optimality error
 constexpr int kMaxSoc = 4;
 // Mehrotra's predictor lowers μ only once the largest row violation is
@@ -82,10 +79,11 @@ void limitToBoundary(double tau, double gap, double step, double& alpha) {
 
 }  // namespace
 
-InteriorPoint::InteriorPoint(const Problem& problem, const SolverOptions& options, ProgressPrinter& progress, Stopwatch& stopwatch,
-              EvaluationFailure& failure)
+InteriorPoint::InteriorPoint(const Problem& problem, const SolverOptions& options, const IpmOptions& ipm,
+                             ProgressPrinter& progress, Stopwatch& stopwatch, EvaluationFailure& failure)
     : problem_(problem),
       options_(options),
+      ipm_(ipm),
       progress_(progress),
       stopwatch_(stopwatch),
       failure_(failure),
@@ -97,7 +95,8 @@ InteriorPoint::InteriorPoint(const Problem& problem, const SolverOptions& option
       gu_(problem.constraintUpper()),
       fixed_(fixedVariables(xl_, xu_)),
       kind_(rowKinds(gl_, gu_)),
-      bounds_(xl_, xu_, gl_, gu_, boundedVariables(xl_, xu_, fixed_), inequalityRows(kind_)) {
+      bounds_(xl_, xu_, gl_, gu_, boundedVariables(xl_, xu_, fixed_), inequalityRows(kind_)),
+      filter_(ipm) {
   kkt_ = borrowStagedKkt(problem, fixed_);
   // Sized, not zeroed: each is written whole before it is read, except the
   // parts of a step and of Mehrotra's terms that only bounds have, which
@@ -441,13 +440,6 @@ void InteriorPoint::trialPoint(double alpha, const VectorXd& dx, const VectorXd&
   trial_.s = point_.s + alpha * ds;
 }
 
-bool InteriorPoint::filterAccepts(double theta, double phi) const {
-  if (theta > theta_max_) return false;
-  for (const auto& [ft, fp] : filter_)
-    if (theta >= ft && phi >= fp) return false;
-  return true;
-}
-
 void InteriorPoint::acceptTrial(double alpha, const Feasibility& trial) {
   const double alpha_z = dualFractionToBoundary(tau_);
   log_barrier_known_ = false;  // x moves: its barrier is not known yet
@@ -467,7 +459,7 @@ void InteriorPoint::acceptTrial(double alpha, const Feasibility& trial) {
 
 double InteriorPoint::acceptLineSearchTrial(double alpha, double log_barrier, const Feasibility& trial, bool f_type,
                                             double theta0, double phi0) {
-  if (!f_type) filter_.emplace_back((1.0 - kGammaTheta) * theta0, phi0 - kGammaPhi * theta0);
+  if (!f_type) filter_.add(theta0, phi0);
   acceptTrial(alpha, trial);
   log_barrier_ = log_barrier, log_barrier_known_ = true;
   return alpha;
@@ -498,16 +490,12 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
     bounds_.ofRow(r, point_.s, bound);
     slope += d * step_.ds[r];
   }
-  double alpha_min = 0.05 * kGammaTheta;
-  if (slope < 0.0)
-    alpha_min = 0.05 * std::min({kGammaTheta, kGammaPhi * theta0 / -slope,
-                                 kDelta * std::pow(theta0, kSTheta) / std::pow(-slope, kSPhi)});
+  const double alpha_min = filter_.minimumStep(theta0, slope);
   const auto accepted = [&](double alpha, double theta_t, double phi_t, bool& f_type) {
-    if (!finite(phi_t) || !finite(theta_t) || !filterAccepts(theta_t, phi_t)) return false;
-    f_type = slope < 0.0 && theta0 <= theta_min_ &&
-             alpha * std::pow(-slope, kSPhi) > kDelta * std::pow(theta0, kSTheta);
-    if (f_type) return phi_t <= phi0 + kEta * alpha * slope;
-    return theta_t <= (1.0 - kGammaTheta) * theta0 || phi_t <= phi0 - kGammaPhi * theta0;
+    if (!finite(phi_t) || !finite(theta_t) || !filter_.accepts(theta_t, phi_t)) return false;
+    f_type = filter_.switching(alpha, theta0, slope);
+    if (f_type) return filter_.armijo(phi_t, phi0, alpha, slope);
+    return filter_.sufficientDecrease(theta_t, phi_t, theta0, phi0);
   };
 
   for (double alpha = alpha_max; alpha >= alpha_min; alpha *= 0.5) {
@@ -556,7 +544,7 @@ InteriorPoint::Restoration InteriorPoint::restore() {
   // the original filter accepts a point with θ well reduced.
   clearCross();
   const double theta_start = point_.feasibility.theta;
-  filter_.emplace_back((1.0 - kGammaTheta) * theta_start, point_.f - mu_ * logBarrier(point_.x, point_.s) - kGammaPhi * theta_start);
+  filter_.add(theta_start, point_.f - mu_ * logBarrier(point_.x, point_.s));
   xr_ = point_.x;
   for (int j = 0; j < n_; ++j) dr_[j] = std::min(1.0, 1.0 / std::max(std::abs(point_.x[j]), 1e-12));
   y_kept_ = point_.y;
@@ -584,7 +572,7 @@ InteriorPoint::Restoration InteriorPoint::restore() {
     ++iterations_;
     if (!moved) return Restoration::kStuck;
     const double theta_now = point_.feasibility.theta;
-    if (theta_now <= 0.9 * theta_start && filterAccepts(theta_now, point_.f - mu_ * logBarrier(point_.x, point_.s)))
+    if (theta_now <= 0.9 * theta_start && filter_.accepts(theta_now, point_.f - mu_ * logBarrier(point_.x, point_.s)))
       return Restoration::kRestored;
     if (theta_now <= 1e-2 * options_.tolerance) return Restoration::kRestored;
     // The line of the iterate restoration moved to (the main loop prints the
@@ -638,9 +626,7 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
   if (!evaluatePoint(point_.x, point_.f, point_.g)) return finish(SolverStatus::kError, "stopped at a failed evaluation");
   initializeSlacks(start);
   point_.feasibility = feasibility(point_.g, point_.s, point_.c);
-  const double theta0 = point_.feasibility.theta;
-  theta_max_ = 1e4 * std::max(1.0, theta0);
-  theta_min_ = 1e-4 * std::max(1.0, theta0);
+  filter_.setLimits(point_.feasibility.theta);
   const double mu_min = options_.tolerance / 10.0;
   // At most one filter entry per iteration: sized here, not in the loop.
   filter_.reserve(static_cast<std::size_t>(std::min(options_.max_iterations, 100000)) + 2);

@@ -12,6 +12,8 @@
 
 #include "kleg/solvers/evaluation_failure.h"
 #include "kleg/solvers/ipm/bounds.h"
+#include "kleg/solvers/ipm/filter.h"
+#include "kleg/solvers/ipm/ipm_options.h"
 #include "kleg/solvers/ipm/ipm_solver.h"
 #include "kleg/solvers/ipm/iterate.h"
 #include "kleg/solvers/ipm/staged_kkt.h"
@@ -31,8 +33,8 @@ class InteriorPoint {
   /// μ₀ of a start that brings no barrier of its own, as Ipopt's.
   static constexpr double kFirstBarrier = 1e-2;
 
-  InteriorPoint(const Problem& problem, const SolverOptions& options, ProgressPrinter& progress, Stopwatch& stopwatch,
-                EvaluationFailure& failure);
+  InteriorPoint(const Problem& problem, const SolverOptions& options, const IpmOptions& ipm, ProgressPrinter& progress,
+                Stopwatch& stopwatch, EvaluationFailure& failure);
   /// Gives its StagedKkt back for the next solve of the same patterns (kkt_cache.h).
   ~InteriorPoint();
   InteriorPoint(const InteriorPoint&) = delete;
@@ -116,7 +118,6 @@ class InteriorPoint {
   double fractionToBoundary(double tau) const;
   double dualFractionToBoundary(double tau) const;
   void trialPoint(double alpha, const Eigen::VectorXd& dx, const Eigen::VectorXd& ds);
-  bool filterAccepts(double theta, double phi) const;
   /// Moves to the trial point the line search accepted, reached by the step
   /// α, with its log barrier and feasibility; a step not of f-type first
   /// adds the margin of the iterate's (θ₀, φ₀) to the filter. Returns α.
@@ -141,6 +142,7 @@ class InteriorPoint {
 
   const Problem& problem_;
   const SolverOptions& options_;
+  const IpmOptions& ipm_;
   ProgressPrinter& progress_;
   Stopwatch& stopwatch_;
   EvaluationFailure& failure_;
@@ -171,9 +173,7 @@ class InteriorPoint {
   bool log_barrier_known_ = false;
   // Restoration's reference point and scaling, and the multipliers it keeps.
   Eigen::VectorXd xr_, dr_, y_kept_;
-  // The filter: pairs (θ, φ).
-  std::vector<std::pair<double, double>> filter_;
-  double theta_max_ = 0.0, theta_min_ = 0.0;
+  Filter filter_;
   int iterations_ = 0;
 };
 

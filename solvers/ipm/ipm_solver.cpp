@@ -23,7 +23,8 @@ SolverResult IpmSolver::solveFrom(const Problem& problem, const SolverOptions& o
     return refuseSolve(name(), problem, options, stopwatch, "kleg-ipm: the start point does not fit the problem");
   ProgressPrinter progress(options, name());
   EvaluationFailure failure;
-  InteriorPoint method(problem, options, progress, stopwatch, failure);
+  const IpmOptions ipm;
+  InteriorPoint method(problem, options, ipm, progress, stopwatch, failure);
   return finishSolve(name(), problem, options, stopwatch, failure, method.run(start, end));
 }
 
