@@ -13,6 +13,10 @@
 
 namespace kleg {
 
+/// How the method sees a row of g: an equality, an inequality with a
+/// slack, or a row free on both sides that it leaves out.
+enum class RowKind { kEquality, kInequality, kFree };
+
 enum class BoundFamily : unsigned char { kLowerX, kUpperX, kLowerS, kUpperS };
 
 /// One finite bound at a point.

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <limits>
 
-#include "kleg/solvers/ipm/kkt_cache.h"
 
 namespace kleg {
 namespace {
@@ -27,11 +26,6 @@ constexpr int kMaxSoc = 4;
 // and a μ lowered there strands the iterate at the boundary (biped_walk and
 // quadruped_jump take 19 and 14 iterations instead of 11 and 6 without it).
 constexpr double kPredictorFeasibility = 30.0;
-// The dual regularization of the condensed system; iterative refinement
-// against the unregularized system removes it from the step.
-constexpr double kDualRegularization = 1e-9;
-constexpr int kMaxRefinements = 8;
-constexpr double kRefinementTolerance = 1e-8;  // relative to the right-hand side
 constexpr int kMaxRestorationIterations = 40;
 // A stalled solve whose largest row residual is within this many machine
 // epsilons of the rows' scale is as feasible as doubles can tell: it ends
@@ -96,23 +90,17 @@ InteriorPoint::InteriorPoint(const Problem& problem, const SolverOptions& option
       fixed_(fixedVariables(xl_, xu_)),
       kind_(rowKinds(gl_, gu_)),
       bounds_(xl_, xu_, gl_, gu_, boundedVariables(xl_, xu_, fixed_), inequalityRows(kind_)),
+      derivatives_(problem, fixed_),
+      newton_(problem, fixed_, kind_, bounds_, derivatives_, ipm),
       filter_(ipm) {
-  kkt_ = borrowStagedKkt(problem, fixed_);
-  // Sized, not zeroed: each is written whole before it is read, except the
-  // parts of a step and of Mehrotra's terms that only bounds have, which
-  // stay 0 elsewhere.
-  const auto size = [](int count, std::initializer_list<VectorXd*> v) {
-    for (VectorXd* p : v) p->resize(count);
-  };
+  // Sized, not zeroed: each is written whole before it is read.
   point_.resize(n_, m_);
   trial_.resize(n_, m_);
   step_.resize(n_, m_);
   saved_.resize(n_, m_);
-  size(n_, {&grad_, &rx_, &sigma_x_, &diag_, &cond_, &res_x_, &corr_x_, &jty_, &xr_, &dr_});
-  size(m_, {&y_kept_, &rs_, &rc_, &sigma_s_, &weight_, &res_c_, &corr_y_, &corr_c_, &dtrue_, &soc_c_, &jdx_});
   cross_.setZero(n_, m_);
-  jac_.resize(static_cast<std::size_t>(problem.jacobianPattern().nonZeros()));
-  hes_.resize(static_cast<std::size_t>(problem.hessianPattern().nonZeros()));
+  for (VectorXd* p : {&xr_, &dr_}) p->resize(n_);
+  for (VectorXd* p : {&y_kept_, &soc_c_}) p->resize(m_);
 }
 
 double InteriorPoint::pushInside(double v, double lo, double hi) const {
@@ -182,32 +170,6 @@ double InteriorPoint::logBarrier(const VectorXd& x, const VectorXd& s) const {
   return sum;
 }
 
-void InteriorPoint::multiplyJacobianTransposed(const VectorXd& v, VectorXd& out) const {
-  const SparsityPattern& p = problem_.jacobianPattern();
-  out.setZero();
-  for (int k = 0; k < p.nonZeros(); ++k) out[p.cols[k]] += jac_[k] * v[p.rows[k]];
-  for (int j = 0; j < n_; ++j)
-    if (fixed_[j]) out[j] = 0.0;
-}
-
-void InteriorPoint::multiplyJacobian(const VectorXd& v, VectorXd& out) const {
-  const SparsityPattern& p = problem_.jacobianPattern();
-  out.setZero();
-  for (int k = 0; k < p.nonZeros(); ++k)
-    if (!fixed_[p.cols[k]]) out[p.rows[k]] += jac_[k] * v[p.cols[k]];
-}
-
-void InteriorPoint::multiplyHessian(const VectorXd& v, VectorXd& out) const {
-  const SparsityPattern& p = problem_.hessianPattern();
-  out.setZero();
-  for (int k = 0; k < p.nonZeros(); ++k) {
-    const int a = p.rows[k], b = p.cols[k];
-    if (fixed_[a] || fixed_[b]) continue;
-    out[a] += hes_[k] * v[b];
-    if (a != b) out[b] += hes_[k] * v[a];
-  }
-}
-
 InteriorPoint::Errors InteriorPoint::optimalityError(double mu) const {
   Errors e[2];
   optimalityErrors(mu, mu, e);
@@ -230,7 +192,7 @@ void InteriorPoint::optimalityErrors(double mu0, double mu1, Errors (&e)[2]) con
   const auto complementBound = [&](const Bound& b) { complement(b.gap * point_.z(b)); };
   for (int j = 0; j < n_; ++j) {
     if (fixed_[j]) continue;
-    dual = std::max(dual, std::abs(grad_[j] + jty_[j] - point_.zl[j] + point_.zu[j]));
+    dual = std::max(dual, std::abs(derivatives_.gradient[j] + derivatives_.jty[j] - point_.zl[j] + point_.zu[j]));
     bounds_.ofVariable(j, point_.x, complementBound);
     multipliers += point_.zl[j] + point_.zu[j];
     ++count;
@@ -255,135 +217,6 @@ void InteriorPoint::optimalityErrors(double mu0, double mu1, Errors (&e)[2]) con
   }
 }
 
-bool InteriorPoint::factorNewton(bool restoration) {
-  // The diagonal and the row weights for the regularization δ.
-  const auto weighRow = [&](int r, double delta) {
-    switch (kind_[r]) {
-      case RowKind::kEquality: dtrue_[r] = 0.0; break;
-      case RowKind::kInequality: dtrue_[r] = 1.0 / (sigma_s_[r] + delta); break;
-      default: dtrue_[r] = std::numeric_limits<double>::infinity(); break;
-    }
-    weight_[r] = kind_[r] == RowKind::kFree ? 0.0 : 1.0 / (dtrue_[r] + kDualRegularization);
-  };
-  const auto attempt = [&](double delta) {
-    delta_w_ = delta;
-    for (int j = 0; j < n_; ++j) diag_[j] = sigma_x_[j] + delta;
-    for (int r = 0; r < m_; ++r) weighRow(r, delta);
-    return kkt_->factor(hes_.data(), jac_.data(), diag_, weight_);
-  };
-  // Σ and the first attempt's (δ = 0) diagonal and weights in one pass.
-  double sigma = 0.0;
-  const auto addSigma = [&](const Bound& b) { sigma += point_.z(b) / b.gap; };
-  for (int j = 0; j < n_; ++j) {
-    sigma = 0.0;
-    if (!fixed_[j]) {
-      bounds_.ofVariable(j, point_.x, addSigma);
-      if (restoration) sigma += std::sqrt(mu_) * dr_[j] * dr_[j];
-    }
-    sigma_x_[j] = sigma;
-    diag_[j] = sigma;
-  }
-  for (int r = 0; r < m_; ++r) {
-    sigma = 0.0;
-    if (kind_[r] == RowKind::kInequality) bounds_.ofRow(r, point_.s, addSigma);
-    sigma_s_[r] = sigma;
-    weighRow(r, 0.0);
-  }
-  if (restoration) std::fill(hes_.begin(), hes_.end(), 0.0);
-  delta_w_ = 0.0;
-  if (kkt_->factor(hes_.data(), jac_.data(), diag_, weight_)) return true;
-  double delta = delta_w_last_ == 0.0 ? 1e-4 : std::max(1e-20, delta_w_last_ / 3.0);
-  while (delta < 1e40) {
-    if (attempt(delta)) {
-      delta_w_last_ = delta;
-      return true;
-    }
-    delta *= delta_w_last_ == 0.0 ? 100.0 : 8.0;
-  }
-  return false;
-}
-
-void InteriorPoint::solveReduced(const VectorXd& a, const VectorXd& b, VectorXd& u, VectorXd& v, bool refine) {
-  // Condensed: M u = a + Jᵀ W b, v = W (J u − b); J u is left in jdx_.
-  const auto regularizedSolve = [&](const VectorXd& ra, const VectorXd& rb, VectorXd& su, VectorXd& sv,
-                                    VectorXd& jsu) {
-    // Rows the fronts keep as slots take their part of the right-hand side
-    // and give their multiplier themselves.
-    for (int r = 0; r < m_; ++r) jsu[r] = kkt_->keepsRow(r) ? 0.0 : weight_[r] * rb[r];
-    multiplyJacobianTransposed(jsu, cond_);
-    for (int j = 0; j < n_; ++j) su[j] = fixed_[j] ? 0.0 : ra[j] + cond_[j];
-    kkt_->solve(su, rb, sv);
-    multiplyJacobian(su, jsu);
-    for (int r = 0; r < m_; ++r)
-      if (weight_[r] == 0.0 || !kkt_->keepsRow(r)) sv[r] = weight_[r] * (jsu[r] - rb[r]);
-  };
-  regularizedSolve(a, b, u, v, jdx_);
-  if (!refine) return;
-  // Refinement against the system with the true dual diagonal, while the
-  // regularization still shows in the residual.
-  const auto residualNorm = [&]() {
-    multiplyHessian(u, res_x_);
-    multiplyJacobianTransposed(v, cond_);
-    double worst = 0.0;
-    for (int j = 0; j < n_; ++j) {
-      res_x_[j] = fixed_[j] ? 0.0 : a[j] - res_x_[j] - diag_[j] * u[j] - cond_[j];
-      worst = std::max(worst, std::abs(res_x_[j]));
-    }
-    for (int r = 0; r < m_; ++r) {
-      res_c_[r] = kind_[r] == RowKind::kFree ? 0.0 : b[r] - jdx_[r] + dtrue_[r] * v[r];
-      worst = std::max(worst, std::abs(res_c_[r]));
-    }
-    return worst;
-  };
-  const double scale = std::max({1.0, a.lpNorm<Eigen::Infinity>(), b.lpNorm<Eigen::Infinity>()});
-  double norm = residualNorm();
-  for (int k = 0; k < kMaxRefinements && norm > kRefinementTolerance * scale; ++k) {
-    regularizedSolve(res_x_, res_c_, corr_x_, corr_y_, corr_c_);
-    u += corr_x_;
-    v += corr_y_;
-    jdx_ += corr_c_;
-    const double before = norm;
-    norm = residualNorm();
-    if (norm > 0.5 * before) break;  // singular rows: keep the regularized step
-  }
-}
-
-void InteriorPoint::computeStep(const VectorXd& c, bool restoration, bool refine) {
-  // Right-hand sides of the reduced system [H + Σ, Jᵀ; J, −D] (dx, dy) = (−r_x, −r̃_c);
-  // jty_ holds Jᵀy at the iterate.
-  for (int j = 0; j < n_; ++j) {
-    if (fixed_[j]) {
-      rx_[j] = 0.0;
-      continue;
-    }
-    double r = restoration ? std::sqrt(mu_) * dr_[j] * dr_[j] * (point_.x[j] - xr_[j]) : grad_[j] + jty_[j];
-    bounds_.ofVariable(j, point_.x, [&](const Bound& b) { r -= b.sign * ((mu_ - cross_[b]) / b.gap); });
-    rx_[j] = -r;
-  }
-  for (int r = 0; r < m_; ++r) {
-    rs_[r] = 0.0;
-    rc_[r] = 0.0;
-    if (kind_[r] == RowKind::kFree) continue;
-    if (kind_[r] == RowKind::kInequality) {
-      double rs = restoration ? 0.0 : -point_.y[r];
-      bounds_.ofRow(r, point_.s, [&](const Bound& b) { rs -= b.sign * ((mu_ - cross_[b]) / b.gap); });
-      rs_[r] = rs;
-      rc_[r] = -(c[r] + rs / (sigma_s_[r] + delta_w_));
-    } else {
-      rc_[r] = -c[r];
-    }
-  }
-  solveReduced(rx_, rc_, step_.dx, step_.dy, refine);
-  // The slacks and multipliers of variables without bounds and of other
-  // rows stay 0.
-  for (const int r : bounds_.inequalities()) step_.ds[r] = (step_.dy[r] - rs_[r]) / (sigma_s_[r] + delta_w_);
-  // Δz = (μ − cross − z gap − z Δgap) / gap from the linearized z gap = μ.
-  bounds_.forEach(point_.x, point_.s, [&](const Bound& b) {
-    const double z = point_.z(b);
-    step_.dz(b) = (mu_ - cross_[b] - z * b.gap - z * step_.dgap(b)) / b.gap;
-  });
-}
-
 double InteriorPoint::meanComplementarity(double alpha_p, double alpha_d) const {
   double sum = 0.0;
   int count = 0;
@@ -398,14 +231,14 @@ void InteriorPoint::adaptBarrier(double mu_min, const Errors& error) {
   clearCross();
   const double mean = error.mean_product;
   if (error.primal > kPredictorFeasibility * mean) {
-    computeStep(point_.c, false);
+    computeStep(point_.c);
     return;
   }
   const double mu = mu_;
   mu_ = 0.0;
   // The affine-scaling predictor. It only sets σ and the corrector's
   // second-order terms, so the regularized solve is accurate enough.
-  computeStep(point_.c, false, /*refine=*/false);
+  computeStep(point_.c, /*refine=*/false);
   mu_ = mu;
   const double mean_affine = meanComplementarity(fractionToBoundary(1.0), dualFractionToBoundary(1.0));
   const double sigma = mean > 0.0 ? std::pow(std::max(0.0, mean_affine) / mean, 3) : 1.0;
@@ -417,7 +250,7 @@ void InteriorPoint::adaptBarrier(double mu_min, const Errors& error) {
   }
   // The corrector: the affine step's second-order terms come off μ.
   bounds_.forEach(point_.x, point_.s, [&](const Bound& b) { cross_[b] = step_.dgap(b) * step_.dz(b); });
-  computeStep(point_.c, false);
+  computeStep(point_.c);
 }
 
 double InteriorPoint::fractionToBoundary(double tau) const {
@@ -481,7 +314,7 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
   };
   for (int j = 0; j < n_; ++j) {
     if (fixed_[j]) continue;
-    d = grad_[j];
+    d = derivatives_.gradient[j];
     bounds_.ofVariable(j, point_.x, bound);
     slope += d * step_.dx[j];
   }
@@ -516,7 +349,7 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
       for (int r = 0; r < m_; ++r) soc_c_[r] = alpha * point_.c[r] + trial_.c[r];
       double theta_soc_old = theta_t, theta_soc = theta_t;
       for (int p = 0; p < kMaxSoc && (p == 0 || theta_soc <= 0.99 * theta_soc_old); ++p) {
-        computeStep(soc_c_, false);
+        computeStep(soc_c_);
         const double alpha_soc = fractionToBoundary(tau_);
         trialPoint(alpha_soc, step_.dx, step_.ds);
         if (!evaluatePoint(trial_.x, trial_.f, trial_.g)) return false;
@@ -548,12 +381,13 @@ InteriorPoint::Restoration InteriorPoint::restore() {
   xr_ = point_.x;
   for (int j = 0; j < n_; ++j) dr_[j] = std::min(1.0, 1.0 / std::max(std::abs(point_.x[j]), 1e-12));
   y_kept_ = point_.y;
+  const Proximity proximity{xr_, dr_};
   for (int k = 0; k < kMaxRestorationIterations; ++k) {
     if (iterations_ >= options_.max_iterations) return Restoration::kIterationLimit;
     if (stopwatch_.seconds() > options_.time_limit) return Restoration::kTimeLimit;
-    if (!evaluate([&] { return problem_.jacobianValues(point_.x.data(), jac_.data()); })) return Restoration::kStuck;
-    if (!factorNewton(true)) return Restoration::kStuck;
-    computeStep(point_.c, true);
+    if (!evaluate([&] { return problem_.jacobianValues(point_.x.data(), derivatives_.jacobian.data()); })) return Restoration::kStuck;
+    if (!newton_.factor(point_, mu_, &proximity)) return Restoration::kStuck;
+    newton_.computeStep(point_, {mu_, point_.c, cross_, &proximity}, step_);
     const double theta0 = point_.feasibility.theta;
     const double alpha_max = fractionToBoundary(tau_);
     bool moved = false;
@@ -598,8 +432,6 @@ bool InteriorPoint::feasibleToRounding() const {
   return point_.feasibility.worst <= kRoundingEpsilons * std::numeric_limits<double>::epsilon() * rowScale();
 }
 
-InteriorPoint::~InteriorPoint() { giveBackStagedKkt(std::move(kkt_)); }
-
 BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
   initialize(start);
   const auto finish = [&](SolverStatus status, std::string message) {
@@ -616,7 +448,7 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
   // optimality error at the iterate is within Ipopt's acceptable level.
   const auto finishStalled = [&](const char* why) {
     if (!evaluateDerivatives()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
-    multiplyJacobianTransposed(point_.y, jty_);
+    derivatives_.multiplyJacobianTransposed(point_.y, derivatives_.jty);
     const Errors error = optimalityError(0.0);
     char text[200];
     std::snprintf(text, sizeof text, "%s with the rows met to rounding (largest residual %.3e, scale %.3e), "
@@ -633,7 +465,7 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
 
   for (;;) {
     if (!evaluateDerivatives()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
-    multiplyJacobianTransposed(point_.y, jty_);
+    derivatives_.multiplyJacobianTransposed(point_.y, derivatives_.jty);
     Errors errors[2];  // at μ = 0 and at the current μ
     optimalityErrors(0.0, mu_, errors);
     const Errors& error = errors[0];
@@ -653,9 +485,9 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
       filter_.clear();
     }
 
-    if (!evaluate([&] { return problem_.hessianValues(point_.x.data(), 1.0, point_.y.data(), hes_.data()); }))
+    if (!evaluate([&] { return problem_.hessianValues(point_.x.data(), 1.0, point_.y.data(), derivatives_.hessian.data()); }))
       return finish(SolverStatus::kError, "stopped at a failed evaluation");
-    if (!factorNewton(false)) return finish(SolverStatus::kError, "no regularization gives the Newton matrix its inertia");
+    if (!newton_.factor(point_, mu_, nullptr)) return finish(SolverStatus::kError, "no regularization gives the Newton matrix its inertia");
     adaptBarrier(mu_min, error);
 
     double alpha = 0.0;

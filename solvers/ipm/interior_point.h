@@ -12,20 +12,17 @@
 
 #include "kleg/solvers/evaluation_failure.h"
 #include "kleg/solvers/ipm/bounds.h"
+#include "kleg/solvers/ipm/derivatives.h"
 #include "kleg/solvers/ipm/filter.h"
 #include "kleg/solvers/ipm/ipm_options.h"
 #include "kleg/solvers/ipm/ipm_solver.h"
 #include "kleg/solvers/ipm/iterate.h"
-#include "kleg/solvers/ipm/staged_kkt.h"
+#include "kleg/solvers/ipm/newton_system.h"
 #include "kleg/solvers/progress.h"
 #include "kleg/solvers/result_tail.h"
 #include "kleg/solvers/stopwatch.h"
 
 namespace kleg {
-
-/// How the method sees a row of g: an equality, an inequality with a
-/// slack, or a row free on both sides that it leaves out.
-enum class RowKind { kEquality, kInequality, kFree };
 
 /// One solve of the method; run() once.
 class InteriorPoint {
@@ -35,8 +32,6 @@ class InteriorPoint {
 
   InteriorPoint(const Problem& problem, const SolverOptions& options, const IpmOptions& ipm, ProgressPrinter& progress,
                 Stopwatch& stopwatch, EvaluationFailure& failure);
-  /// Gives its StagedKkt back for the next solve of the same patterns (kkt_cache.h).
-  ~InteriorPoint();
   InteriorPoint(const InteriorPoint&) = delete;
   InteriorPoint& operator=(const InteriorPoint&) = delete;
 
@@ -54,8 +49,8 @@ class InteriorPoint {
            evaluate([&] { return problem_.constraints(x.data(), g.data()); });
   }
   bool evaluateDerivatives() {
-    return evaluate([&] { return problem_.objectiveGradient(point_.x.data(), grad_.data()); }) &&
-           evaluate([&] { return problem_.jacobianValues(point_.x.data(), jac_.data()); });
+    return evaluate([&] { return problem_.objectiveGradient(point_.x.data(), derivatives_.gradient.data()); }) &&
+           evaluate([&] { return problem_.jacobianValues(point_.x.data(), derivatives_.jacobian.data()); });
   }
 
   /// x inside its bounds, y and z_L, z_U from `start` or the central path.
@@ -78,9 +73,6 @@ class InteriorPoint {
   /// Σ log of the gaps to the bounds at (x, s): the barrier objective is
   /// φ = f − μ Σ log.
   double logBarrier(const Eigen::VectorXd& x, const Eigen::VectorXd& s) const;
-  void multiplyJacobianTransposed(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
-  void multiplyJacobian(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
-  void multiplyHessian(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
 
   struct Errors {
     double dual = 0.0, primal = 0.0, complementarity = 0.0, scaled = 0.0;
@@ -90,18 +82,12 @@ class InteriorPoint {
   /// The errors for the barriers μ₀ and μ₁ in one pass over the iterate.
   void optimalityErrors(double mu0, double mu1, Errors (&e)[2]) const;
 
-  /// Factors the Newton matrix at the current iterate with the smallest
-  /// regularization that gives it the right inertia; `restoration` replaces
-  /// the Hessian by the proximity term.
-  bool factorNewton(bool restoration);
-  /// Solves the reduced system for the right-hand sides (a, b), refining
-  /// against the unregularized system unless `refine` is false; results in
-  /// (u, v).
-  void solveReduced(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Eigen::VectorXd& u, Eigen::VectorXd& v,
-                    bool refine = true);
-  /// The step (dx, ds, dy, dz, dv) for the barrier μ, the rows' residuals
-  /// taken from `c` (c(x, s) itself, or the second-order corrected one).
-  void computeStep(const Eigen::VectorXd& c, bool restoration, bool refine = true);
+  /// The step for the barrier μ from the last factorization, the rows'
+  /// residuals taken from `c` (c(x, s) itself, or the second-order
+  /// corrected one).
+  void computeStep(const Eigen::VectorXd& c, bool refine = true) {
+    newton_.computeStep(point_, {mu_, c, cross_, nullptr, refine}, step_);
+  }
   /// The mean complementarity product over the bounds after the primal
   /// step α_p and the dual step α_d (both 0: at the iterate).
   double meanComplementarity(double alpha_p, double alpha_d) const;
@@ -151,21 +137,16 @@ class InteriorPoint {
   const std::vector<char> fixed_;
   const std::vector<RowKind> kind_;
   const Bounds bounds_;
-  std::unique_ptr<StagedKkt> kkt_;
 
+  Derivatives derivatives_;  // at the iterate
+  NewtonSystem newton_;
   Iterate point_;  // the iterate, its feasibility kept as it moves
   double mu_ = 1e-2, tau_ = 0.99;  // set by initialize()
-  Eigen::VectorXd grad_;
-  std::vector<double> jac_, hes_;
-  // The step and the Newton system.
   Step step_;
-  Eigen::VectorXd rx_, rs_, rc_, sigma_x_, sigma_s_, diag_, weight_, dtrue_, cond_, jty_, jdx_;
-  Eigen::VectorXd res_x_, res_c_, corr_x_, corr_y_, corr_c_;
   // Mehrotra's second-order terms Δgap_aff Δz_aff of each bound, taken off μ
   // in the corrector (zero otherwise).
   PerBound cross_;
   Step saved_;  // a step kept while second-order corrections are tried
-  double delta_w_ = 0.0, delta_w_last_ = 0.0;
   Iterate trial_;           // the trial point
   Eigen::VectorXd soc_c_;   // the rows' residuals of a second-order correction
   // Σ log of the iterate's gaps, kept from the line search that accepted it.

@@ -1,0 +1,169 @@
+#include "kleg/solvers/ipm/newton_system.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "kleg/solvers/ipm/kkt_cache.h"
+
+namespace kleg {
+
+using Eigen::VectorXd;
+
+NewtonSystem::NewtonSystem(const Problem& problem, const std::vector<char>& fixed, const std::vector<RowKind>& kind,
+                           const Bounds& bounds, Derivatives& derivatives, const IpmOptions& options)
+    : n_(problem.variableCount()),
+      m_(problem.constraintCount()),
+      fixed_(fixed),
+      kind_(kind),
+      bounds_(bounds),
+      derivatives_(derivatives),
+      options_(options),
+      kkt_(borrowStagedKkt(problem, fixed)) {
+  // Sized, not zeroed: each is written whole before it is read.
+  for (VectorXd* p : {&sigma_x_, &diag_, &rx_, &cond_, &res_x_, &corr_x_}) p->resize(n_);
+  for (VectorXd* p : {&sigma_s_, &weight_, &dtrue_, &rs_, &rc_, &jdx_, &res_c_, &corr_y_, &corr_c_}) p->resize(m_);
+}
+
+NewtonSystem::~NewtonSystem() { giveBackStagedKkt(std::move(kkt_)); }
+
+void NewtonSystem::weighRow(int r, double delta) {
+  switch (kind_[r]) {
+    case RowKind::kEquality: dtrue_[r] = 0.0; break;
+    case RowKind::kInequality: dtrue_[r] = 1.0 / (sigma_s_[r] + delta); break;
+    default: dtrue_[r] = std::numeric_limits<double>::infinity(); break;
+  }
+  weight_[r] = kind_[r] == RowKind::kFree ? 0.0 : 1.0 / (dtrue_[r] + options_.jacobian_regularization_value);
+}
+
+bool NewtonSystem::factor(const Iterate& point, double mu, const Proximity* proximity) {
+  std::vector<double>& hessian = derivatives_.hessian;
+  const double* jacobian = derivatives_.jacobian.data();
+  // Σ and the first attempt's (δ_w = 0) diagonal and weights in one pass.
+  double sigma = 0.0;
+  const auto addSigma = [&](const Bound& b) { sigma += point.z(b) / b.gap; };
+  for (int j = 0; j < n_; ++j) {
+    sigma = 0.0;
+    if (!fixed_[j]) {
+      bounds_.ofVariable(j, point.x, addSigma);
+      if (proximity) sigma += std::sqrt(mu) * proximity->scaling[j] * proximity->scaling[j];
+    }
+    sigma_x_[j] = sigma;
+    diag_[j] = sigma;
+  }
+  for (int r = 0; r < m_; ++r) {
+    sigma = 0.0;
+    if (kind_[r] == RowKind::kInequality) bounds_.ofRow(r, point.s, addSigma);
+    sigma_s_[r] = sigma;
+    weighRow(r, 0.0);
+  }
+  if (proximity) std::fill(hessian.begin(), hessian.end(), 0.0);
+  delta_w_ = 0.0;
+  if (kkt_->factor(hessian.data(), jacobian, diag_, weight_)) return true;
+  // Ipopt's search for δ_w: from the first perturbation, or from a share of
+  // the last one that worked, up by a factor until M is positive definite.
+  const IpmOptions& o = options_;
+  const bool first = delta_w_last_ == 0.0;
+  double delta = first ? o.first_hessian_perturbation
+                       : std::max(o.min_hessian_perturbation, delta_w_last_ * o.perturb_dec_fact);
+  for (; delta < o.max_hessian_perturbation; delta *= first ? o.perturb_inc_fact_first : o.perturb_inc_fact) {
+    delta_w_ = delta;
+    for (int j = 0; j < n_; ++j) diag_[j] = sigma_x_[j] + delta;
+    for (int r = 0; r < m_; ++r) weighRow(r, delta);
+    if (kkt_->factor(hessian.data(), jacobian, diag_, weight_)) {
+      delta_w_last_ = delta;
+      return true;
+    }
+  }
+  return false;
+}
+
+void NewtonSystem::regularizedSolve(const VectorXd& a, const VectorXd& b, VectorXd& u, VectorXd& v, VectorXd& ju) {
+  // Condensed: M u = a + Jᵀ W b, v = W (J u − b). Rows the fronts keep as
+  // slots take their part of the right-hand side and give their multiplier
+  // themselves.
+  for (int r = 0; r < m_; ++r) ju[r] = kkt_->keepsRow(r) ? 0.0 : weight_[r] * b[r];
+  derivatives_.multiplyJacobianTransposed(ju, cond_);
+  for (int j = 0; j < n_; ++j) u[j] = fixed_[j] ? 0.0 : a[j] + cond_[j];
+  kkt_->solve(u, b, v);
+  derivatives_.multiplyJacobian(u, ju);
+  for (int r = 0; r < m_; ++r)
+    if (weight_[r] == 0.0 || !kkt_->keepsRow(r)) v[r] = weight_[r] * (ju[r] - b[r]);
+}
+
+double NewtonSystem::residualNorm(const VectorXd& a, const VectorXd& b, const VectorXd& u, const VectorXd& v) {
+  derivatives_.multiplyHessian(u, res_x_);
+  derivatives_.multiplyJacobianTransposed(v, cond_);
+  double worst = 0.0;
+  for (int j = 0; j < n_; ++j) {
+    res_x_[j] = fixed_[j] ? 0.0 : a[j] - res_x_[j] - diag_[j] * u[j] - cond_[j];
+    worst = std::max(worst, std::abs(res_x_[j]));
+  }
+  for (int r = 0; r < m_; ++r) {
+    res_c_[r] = kind_[r] == RowKind::kFree ? 0.0 : b[r] - jdx_[r] + dtrue_[r] * v[r];
+    worst = std::max(worst, std::abs(res_c_[r]));
+  }
+  return worst;
+}
+
+void NewtonSystem::solveReduced(const VectorXd& a, const VectorXd& b, VectorXd& u, VectorXd& v, bool refine) {
+  regularizedSolve(a, b, u, v, jdx_);
+  if (!refine) return;
+  // Refinement against the system with the true dual diagonal, while the
+  // regularization still shows in the residual.
+  const double scale = std::max({1.0, a.lpNorm<Eigen::Infinity>(), b.lpNorm<Eigen::Infinity>()});
+  double norm = residualNorm(a, b, u, v);
+  for (int k = 0; k < options_.max_refinement_steps && norm > options_.residual_ratio_max * scale; ++k) {
+    regularizedSolve(res_x_, res_c_, corr_x_, corr_y_, corr_c_);
+    u += corr_x_;
+    v += corr_y_;
+    jdx_ += corr_c_;
+    const double before = norm;
+    norm = residualNorm(a, b, u, v);
+    if (norm > options_.residual_improvement_factor * before) break;  // singular rows: keep the regularized step
+  }
+}
+
+void NewtonSystem::computeStep(const Iterate& point, const StepTarget& target, Step& step) {
+  // Right-hand sides of the reduced system [H + Σ, Jᵀ; J, −D] (dx, dy) = (−r_x, −r̃_c).
+  const double mu = target.mu;
+  const Proximity* proximity = target.proximity;
+  const auto barrierTerm = [&](double& r) {
+    return [&r, &target, mu](const Bound& b) { r -= b.sign * ((mu - target.cross[b]) / b.gap); };
+  };
+  for (int j = 0; j < n_; ++j) {
+    if (fixed_[j]) {
+      rx_[j] = 0.0;
+      continue;
+    }
+    double r = proximity ? std::sqrt(mu) * proximity->scaling[j] * proximity->scaling[j] *
+                               (point.x[j] - proximity->reference[j])
+                         : derivatives_.gradient[j] + derivatives_.jty[j];
+    bounds_.ofVariable(j, point.x, barrierTerm(r));
+    rx_[j] = -r;
+  }
+  for (int r = 0; r < m_; ++r) {
+    rs_[r] = 0.0;
+    rc_[r] = 0.0;
+    if (kind_[r] == RowKind::kFree) continue;
+    if (kind_[r] == RowKind::kInequality) {
+      double rs = proximity ? 0.0 : -point.y[r];
+      bounds_.ofRow(r, point.s, barrierTerm(rs));
+      rs_[r] = rs;
+      rc_[r] = -(target.c[r] + rs / (sigma_s_[r] + delta_w_));
+    } else {
+      rc_[r] = -target.c[r];
+    }
+  }
+  solveReduced(rx_, rc_, step.dx, step.dy, target.refine);
+  // The slacks and multipliers of variables without bounds and of other
+  // rows stay 0.
+  for (const int r : bounds_.inequalities()) step.ds[r] = (step.dy[r] - rs_[r]) / (sigma_s_[r] + delta_w_);
+  // Δz = (μ − cross − z gap − z Δgap) / gap from the linearized z gap = μ.
+  bounds_.forEach(point.x, point.s, [&](const Bound& b) {
+    const double z = point.z(b);
+    step.dz(b) = (mu - target.cross[b] - z * b.gap - z * step.dgap(b)) / b.gap;
+  });
+}
+
+}  // namespace kleg

@@ -1,0 +1,91 @@
+#pragma once
+/// The primal-dual Newton system of kleg-ipm (Ipopt's PDSystemSolver and
+/// PDPerturbationHandler, HPIPM's ocp_qp_ipm kkt): Σ of the bounds, the
+/// condensation of
+///
+///   [H + Σ_x + δ_w I, Jᵀ; J, −D] (Δx, Δy) = (r_x, r_c),  D = (Σ_s + δ_w)⁻¹ on inequality rows,
+///
+/// to M = H + Σ_x + δ_w I + Jᵀ W J over StagedKkt (W = (D + δ_c)⁻¹, δ_c the
+/// dual regularization), the inertia correction by δ_w, iterative
+/// refinement against the unregularized system, and the recovery of the
+/// full step (Δx, Δs, Δy, Δz, Δv) from the reduced solve.
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "kleg/core/nlp/problem.h"
+#include "kleg/solvers/ipm/bounds.h"
+#include "kleg/solvers/ipm/derivatives.h"
+#include "kleg/solvers/ipm/ipm_options.h"
+#include "kleg/solvers/ipm/iterate.h"
+#include "kleg/solvers/ipm/staged_kkt.h"
+
+namespace kleg {
+
+/// Restoration's proximity term (√μ / 2) ‖D_R (x − x_R)‖², which takes the
+/// place of f and of the Hessian.
+struct Proximity {
+  const Eigen::VectorXd& reference;  ///< x_R
+  const Eigen::VectorXd& scaling;    ///< D_R
+};
+
+/// What a step is computed for.
+struct StepTarget {
+  double mu;                             ///< the barrier; 0 for the affine-scaling predictor
+  const Eigen::VectorXd& c;              ///< the rows' residuals: c(x, s) or a second-order correction's
+  const PerBound& cross;                 ///< Mehrotra's terms, taken off μ (zero but in the corrector)
+  const Proximity* proximity = nullptr;  ///< restoration: its term instead of ∇f + Jᵀy, and no y
+  bool refine = true;                    ///< false: the regularized solve is enough (the predictor)
+};
+
+class NewtonSystem {
+ public:
+  /// Borrows a StagedKkt for the Problem's patterns (kkt_cache.h).
+  NewtonSystem(const Problem& problem, const std::vector<char>& fixed, const std::vector<RowKind>& kind,
+               const Bounds& bounds, Derivatives& derivatives, const IpmOptions& options);
+  /// Gives the StagedKkt back for the next solve of the same patterns.
+  ~NewtonSystem();
+  NewtonSystem(const NewtonSystem&) = delete;
+  NewtonSystem& operator=(const NewtonSystem&) = delete;
+
+  /// Σ at `point` and M factored with the smallest δ_w that gives it the
+  /// right inertia (δ_w = 0 first, then Ipopt's search). With a proximity
+  /// (restoration) its term replaces the Hessian, which is zeroed. False
+  /// when no δ_w below max_hessian_perturbation does.
+  bool factor(const Iterate& point, double mu, const Proximity* proximity);
+  /// The step at `point` for `target`, from the last factorization.
+  void computeStep(const Iterate& point, const StepTarget& target, Step& step);
+
+ private:
+  /// The row weights and D for the regularization δ.
+  void weighRow(int r, double delta);
+  /// Solves the reduced system for (a, b), refining unless `refine` is
+  /// false; results in (u, v), J u left in jdx_.
+  void solveReduced(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Eigen::VectorXd& u, Eigen::VectorXd& v,
+                    bool refine);
+  /// One solve with the regularized factorization; J su goes to jsu.
+  void regularizedSolve(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Eigen::VectorXd& u, Eigen::VectorXd& v,
+                        Eigen::VectorXd& ju);
+  /// The residual of (u, v) in the unregularized system for (a, b), left in
+  /// (res_x_, res_c_); its largest entry.
+  double residualNorm(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& u,
+                      const Eigen::VectorXd& v);
+
+  const int n_, m_;
+  const std::vector<char>& fixed_;
+  const std::vector<RowKind>& kind_;
+  const Bounds& bounds_;
+  Derivatives& derivatives_;
+  const IpmOptions& options_;
+  std::unique_ptr<StagedKkt> kkt_;
+
+  Eigen::VectorXd sigma_x_, sigma_s_;  // Σ of the variables' and the slacks' bounds
+  Eigen::VectorXd diag_, weight_;      // M's diagonal and row weights W
+  Eigen::VectorXd dtrue_;              // D, the unregularized dual diagonal
+  Eigen::VectorXd rx_, rs_, rc_;       // right-hand sides
+  Eigen::VectorXd cond_, jdx_, res_x_, res_c_, corr_x_, corr_y_, corr_c_;
+  double delta_w_ = 0.0, delta_w_last_ = 0.0;
+};
+
+}  // namespace kleg
