@@ -11,29 +11,13 @@ namespace {
 
 using Eigen::VectorXd;
 
-// The constants of Wächter & Biegler (2006), as Ipopt sets them.
-constexpr double kBoundPush = 1e-2;        // κ₁ = κ₂: how far inside its bounds a start is moved
-constexpr double kTauMin = 0.99;           // fraction to the boundary
-constexpr double kMuFactor = 0.2;          // κ_μ
-constexpr double kMuPower = 1.5;           // θ_μ
-constexpr double kBarrierTolFactor = 10.0; // κ_ε
-constexpr double kSigmaMax = 1e10;         // κ_Σ: bound multipliers stay within this of μ/slack
-constexpr double kScaleMax = 100.0;        // s_max of the scaled optimality error
-constexpr int kMaxSoc = 4;
-// Mehrotra's predictor lowers μ only once the largest row violation is
-// within this factor of the mean complementarity: farther from feasible, the
-// affine step's prediction of the gaps says nothing of the barrier problem,
-// and a μ lowered there strands the iterate at the boundary (biped_walk and
-// quadruped_jump take 19 and 14 iterations instead of 11 and 6 without it).
-constexpr double kPredictorFeasibility = 30.0;
-constexpr int kMaxRestorationIterations = 40;
 // A stalled solve whose largest row residual is within this many machine
 // epsilons of the rows' scale is as feasible as doubles can tell: it ends
 // `acceptable` (or `error` short of optimality), never `infeasible`.
 constexpr double kRoundingEpsilons = 1e4;
-// Ipopt's acceptable_tol: the scaled optimality error a stalled solve that
-// is feasible to rounding must reach to end `acceptable`.
-constexpr double kAcceptableTolerance = 1e-6;
+// The filter gains at most one entry per iteration; room for more than this
+// many is not taken ahead.
+constexpr int kFilterRoomMax = 100000;
 
 bool finite(double v) { return std::isfinite(v); }
 
@@ -106,20 +90,20 @@ InteriorPoint::InteriorPoint(const Problem& problem, const SolverOptions& option
 double InteriorPoint::pushInside(double v, double lo, double hi) const {
   const bool has_lo = finite(lo), has_hi = finite(hi);
   if (has_lo && has_hi) {
-    const double pl = std::min(kBoundPush * std::max(1.0, std::abs(lo)), kBoundPush * (hi - lo));
-    const double pu = std::min(kBoundPush * std::max(1.0, std::abs(hi)), kBoundPush * (hi - lo));
+    const double pl = std::min(ipm_.bound_push * std::max(1.0, std::abs(lo)), ipm_.bound_frac * (hi - lo));
+    const double pu = std::min(ipm_.bound_push * std::max(1.0, std::abs(hi)), ipm_.bound_frac * (hi - lo));
     return std::clamp(v, lo + pl, hi - pu);
   }
-  if (has_lo) return std::max(v, lo + kBoundPush * std::max(1.0, std::abs(lo)));
-  if (has_hi) return std::min(v, hi - kBoundPush * std::max(1.0, std::abs(hi)));
+  if (has_lo) return std::max(v, lo + ipm_.bound_push * std::max(1.0, std::abs(lo)));
+  if (has_hi) return std::min(v, hi - ipm_.bound_push * std::max(1.0, std::abs(hi)));
   return v;
 }
 
 void InteriorPoint::initialize(const StartPoint* start) {
   point_.x = start ? start->x : problem_.initialGuess();
-  const double barrier = start && start->barrier > 0.0 ? start->barrier : kFirstBarrier;
-  mu_ = start ? std::max(barrier, options_.tolerance / 10.0) : barrier;
-  tau_ = std::max(kTauMin, 1.0 - mu_);
+  const double barrier = start && start->barrier > 0.0 ? start->barrier : ipm_.mu_init;
+  mu_ = start ? std::max(barrier, muMin()) : barrier;
+  tau_ = std::max(ipm_.tau_min, 1.0 - mu_);
   for (int j = 0; j < n_; ++j) point_.x[j] = fixed_[j] ? xl_[j] : pushInside(point_.x[j], xl_[j], xu_[j]);
   point_.zl.setZero();
   point_.zu.setZero();
@@ -130,7 +114,7 @@ void InteriorPoint::initialize(const StartPoint* start) {
       z = mu_ / b.gap;
       if (start && z > 0.0) {
         const VectorXd& given = b.family == BoundFamily::kLowerX ? start->lower_multipliers : start->upper_multipliers;
-        z = std::max(given[j], 1e-3 * z);
+        z = std::max(given[j], ipm_.warm_start_mult_bound_push * z);
       }
     });
   point_.y.setZero();
@@ -206,7 +190,7 @@ void InteriorPoint::optimalityErrors(double mu0, double mu1, Errors (&e)[2]) con
     multipliers += point_.vl[r] + point_.vu[r];
   }
   const double primal = point_.feasibility.worst;
-  const double sd = std::max(kScaleMax, multipliers / std::max(1, count)) / kScaleMax;
+  const double sd = std::max(ipm_.s_max, multipliers / std::max(1, count)) / ipm_.s_max;
   const double complementarity[2] = {c0, c1};
   for (int k = 0; k < 2; ++k) {
     e[k].dual = dual;
@@ -230,7 +214,7 @@ double InteriorPoint::meanComplementarity(double alpha_p, double alpha_d) const 
 void InteriorPoint::adaptBarrier(double mu_min, const Errors& error) {
   clearCross();
   const double mean = error.mean_product;
-  if (error.primal > kPredictorFeasibility * mean) {
+  if (error.primal > ipm_.predictor_feasibility_factor * mean) {
     computeStep(point_.c);
     return;
   }
@@ -241,12 +225,10 @@ void InteriorPoint::adaptBarrier(double mu_min, const Errors& error) {
   computeStep(point_.c, /*refine=*/false);
   mu_ = mu;
   const double mean_affine = meanComplementarity(fractionToBoundary(1.0), dualFractionToBoundary(1.0));
-  const double sigma = mean > 0.0 ? std::pow(std::max(0.0, mean_affine) / mean, 3) : 1.0;
+  const double sigma = mean > 0.0 ? std::pow(std::max(0.0, mean_affine) / mean, ipm_.predictor_sigma_power) : 1.0;
   const double next = std::max(mu_min, std::min(mu_, sigma * mean));
   if (next < mu_) {
-    mu_ = next;
-    tau_ = std::max(kTauMin, 1.0 - mu_);
-    filter_.clear();
+    lowerBarrier(next);
   }
   // The corrector: the affine step's second-order terms come off μ.
   bounds_.forEach(point_.x, point_.s, [&](const Bound& b) { cross_[b] = step_.dgap(b) * step_.dz(b); });
@@ -286,7 +268,7 @@ void InteriorPoint::acceptTrial(double alpha, const Feasibility& trial) {
   // Each bound multiplier moves by α_z and stays within κ_Σ of μ / slack.
   bounds_.forEach(point_.x, point_.s, [&](const Bound& b) {
     double& z = point_.z(b);
-    z = std::clamp(z + alpha_z * step_.dz(b), mu_ / (kSigmaMax * b.gap), kSigmaMax * mu_ / b.gap);
+    z = std::clamp(z + alpha_z * step_.dz(b), mu_ / (ipm_.kappa_sigma * b.gap), ipm_.kappa_sigma * mu_ / b.gap);
   });
 }
 
@@ -331,7 +313,7 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
     return filter_.sufficientDecrease(theta_t, phi_t, theta0, phi0);
   };
 
-  for (double alpha = alpha_max; alpha >= alpha_min; alpha *= 0.5) {
+  for (double alpha = alpha_max; alpha >= alpha_min; alpha *= ipm_.alpha_red_factor) {
     trialPoint(alpha, step_.dx, step_.ds);
     if (!evaluatePoint(trial_.x, trial_.f, trial_.g)) return false;
     const Feasibility trial = feasibility(trial_.g, trial_.s, trial_.c);
@@ -348,7 +330,7 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
       saved_ = step_;
       for (int r = 0; r < m_; ++r) soc_c_[r] = alpha * point_.c[r] + trial_.c[r];
       double theta_soc_old = theta_t, theta_soc = theta_t;
-      for (int p = 0; p < kMaxSoc && (p == 0 || theta_soc <= 0.99 * theta_soc_old); ++p) {
+      for (int p = 0; p < ipm_.max_soc && (p == 0 || theta_soc <= ipm_.kappa_soc * theta_soc_old); ++p) {
         computeStep(soc_c_);
         const double alpha_soc = fractionToBoundary(tau_);
         trialPoint(alpha_soc, step_.dx, step_.ds);
@@ -379,10 +361,10 @@ InteriorPoint::Restoration InteriorPoint::restore() {
   const double theta_start = point_.feasibility.theta;
   filter_.add(theta_start, point_.f - mu_ * logBarrier(point_.x, point_.s));
   xr_ = point_.x;
-  for (int j = 0; j < n_; ++j) dr_[j] = std::min(1.0, 1.0 / std::max(std::abs(point_.x[j]), 1e-12));
+  for (int j = 0; j < n_; ++j) dr_[j] = std::min(1.0, 1.0 / std::abs(point_.x[j]));
   y_kept_ = point_.y;
   const Proximity proximity{xr_, dr_};
-  for (int k = 0; k < kMaxRestorationIterations; ++k) {
+  for (int k = 0; k < ipm_.max_restoration_iterations; ++k) {
     if (iterations_ >= options_.max_iterations) return Restoration::kIterationLimit;
     if (stopwatch_.seconds() > options_.time_limit) return Restoration::kTimeLimit;
     if (!evaluate([&] { return problem_.jacobianValues(point_.x.data(), derivatives_.jacobian.data()); })) return Restoration::kStuck;
@@ -391,12 +373,12 @@ InteriorPoint::Restoration InteriorPoint::restore() {
     const double theta0 = point_.feasibility.theta;
     const double alpha_max = fractionToBoundary(tau_);
     bool moved = false;
-    for (double alpha = alpha_max; alpha > 1e-8; alpha *= 0.5) {
+    for (double alpha = alpha_max; alpha > ipm_.restoration_alpha_min; alpha *= ipm_.alpha_red_factor) {
       trialPoint(alpha, step_.dx, step_.ds);
       if (!evaluatePoint(trial_.x, trial_.f, trial_.g)) return Restoration::kStuck;
       const Feasibility trial = feasibility(trial_.g, trial_.s, trial_.c);
       const double theta_t = trial.theta;
-      if (finite(theta_t) && finite(trial_.f) && theta_t <= (1.0 - 1e-4 * alpha) * theta0) {
+      if (finite(theta_t) && finite(trial_.f) && theta_t <= (1.0 - ipm_.restoration_eta * alpha) * theta0) {
         acceptTrial(alpha, trial);
         point_.y = y_kept_;
         moved = true;
@@ -406,9 +388,9 @@ InteriorPoint::Restoration InteriorPoint::restore() {
     ++iterations_;
     if (!moved) return Restoration::kStuck;
     const double theta_now = point_.feasibility.theta;
-    if (theta_now <= 0.9 * theta_start && filter_.accepts(theta_now, point_.f - mu_ * logBarrier(point_.x, point_.s)))
+    if (theta_now <= ipm_.required_infeasibility_reduction * theta_start && filter_.accepts(theta_now, point_.f - mu_ * logBarrier(point_.x, point_.s)))
       return Restoration::kRestored;
-    if (theta_now <= 1e-2 * options_.tolerance) return Restoration::kRestored;
+    if (theta_now <= ipm_.restoration_tol_fact * options_.tolerance) return Restoration::kRestored;
     // The line of the iterate restoration moved to (the main loop prints the
     // one it hands back); the optimality error is not taken here.
     progress_.iteration({iterations_, point_.f, point_.feasibility.worst, std::numeric_limits<double>::quiet_NaN(),
@@ -453,15 +435,15 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
     char text[200];
     std::snprintf(text, sizeof text, "%s with the rows met to rounding (largest residual %.3e, scale %.3e), "
                   "scaled optimality error %.3e", why, point_.feasibility.worst, rowScale(), error.scaled);
-    return finish(error.scaled <= kAcceptableTolerance ? SolverStatus::kAcceptable : SolverStatus::kError, text);
+    return finish(error.scaled <= ipm_.acceptable_tol ? SolverStatus::kAcceptable : SolverStatus::kError, text);
   };
   if (!evaluatePoint(point_.x, point_.f, point_.g)) return finish(SolverStatus::kError, "stopped at a failed evaluation");
   initializeSlacks(start);
   point_.feasibility = feasibility(point_.g, point_.s, point_.c);
   filter_.setLimits(point_.feasibility.theta);
-  const double mu_min = options_.tolerance / 10.0;
+  const double mu_min = muMin();
   // At most one filter entry per iteration: sized here, not in the loop.
-  filter_.reserve(static_cast<std::size_t>(std::min(options_.max_iterations, 100000)) + 2);
+  filter_.reserve(static_cast<std::size_t>(std::min(options_.max_iterations, kFilterRoomMax)) + 2);
 
   for (;;) {
     if (!evaluateDerivatives()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
@@ -478,11 +460,10 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
       return finish(SolverStatus::kTimeLimit, "stopped at the wall-time limit");
 
     // Monotone barrier update (Fiacco–McCormick); adaptBarrier() may lower μ further.
-    for (double barrier_error = errors[1].scaled; mu_ > mu_min && barrier_error <= kBarrierTolFactor * mu_;
+    for (double barrier_error = errors[1].scaled; mu_ > mu_min && barrier_error <= ipm_.barrier_tol_factor * mu_;
          barrier_error = optimalityError(mu_).scaled) {
-      mu_ = std::max(mu_min, std::min(kMuFactor * mu_, std::pow(mu_, kMuPower)));
-      tau_ = std::max(kTauMin, 1.0 - mu_);
-      filter_.clear();
+      lowerBarrier(std::max(mu_min, std::min(ipm_.mu_linear_decrease_factor * mu_,
+                                             std::pow(mu_, ipm_.mu_superlinear_decrease_power))));
     }
 
     if (!evaluate([&] { return problem_.hessianValues(point_.x.data(), 1.0, point_.y.data(), derivatives_.hessian.data()); }))
@@ -493,7 +474,7 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
     double alpha = 0.0;
     const bool tiny = [&] {
       for (int j = 0; j < n_; ++j)
-        if (std::abs(step_.dx[j]) > 10.0 * std::numeric_limits<double>::epsilon() * (1.0 + std::abs(point_.x[j]))) return false;
+        if (std::abs(step_.dx[j]) > ipm_.tiny_step_tol * (1.0 + std::abs(point_.x[j]))) return false;
       return true;
     }();
     if (tiny) {

@@ -27,9 +27,6 @@ namespace kleg {
 /// One solve of the method; run() once.
 class InteriorPoint {
  public:
-  /// μ₀ of a start that brings no barrier of its own, as Ipopt's.
-  static constexpr double kFirstBarrier = 1e-2;
-
   InteriorPoint(const Problem& problem, const SolverOptions& options, const IpmOptions& ipm, ProgressPrinter& progress,
                 Stopwatch& stopwatch, EvaluationFailure& failure);
   InteriorPoint(const InteriorPoint&) = delete;
@@ -98,6 +95,15 @@ class InteriorPoint {
   /// from feasible (largest violation above κ μ̄) it leaves μ and computes
   /// the plain step. `error`: the iterate's errors.
   void adaptBarrier(double mu_min, const Errors& error);
+  /// The least barrier, μ_min = mu_min_fact × tolerance.
+  double muMin() const { return options_.tolerance * ipm_.mu_min_fact; }
+  /// μ ← mu, with the fraction to the boundary τ = max(τ_min, 1 − μ) and the
+  /// filter reset for the new barrier problem.
+  void lowerBarrier(double mu) {
+    mu_ = mu;
+    tau_ = std::max(ipm_.tau_min, 1.0 - mu_);
+    filter_.clear();
+  }
   void clearCross() {
     bounds_.forEach(point_.x, point_.s, [&](const Bound& b) { cross_[b] = 0.0; });
   }

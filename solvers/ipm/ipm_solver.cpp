@@ -30,6 +30,9 @@ SolverResult IpmSolver::solveFrom(const Problem& problem, const SolverOptions& o
 
 namespace {
 
+// A start on or beyond a bound takes its multiplier there as at this slack.
+constexpr double kLeastStartSlack = 1e-8;
+
 SolverResult withMultipliers(SolverResult result, StartPoint& end, const Problem& problem) {
   if (end.x.size() == problem.variableCount()) {
     result.row_multipliers = std::move(end.row_multipliers);
@@ -52,7 +55,7 @@ SolverResult IpmSolver::solveFrom(const Problem& problem, const SolverOptions& o
     return refuseSolve(name(), problem, options, Stopwatch{}, "kleg-ipm: " + mismatch);
   StartPoint point;
   point.x = start.x;
-  point.barrier = start.barrier > 0.0 ? start.barrier : InteriorPoint::kFirstBarrier;
+  point.barrier = start.barrier > 0.0 ? start.barrier : IpmOptions().mu_init;
   if (start.hasMultipliers()) {
     point.row_multipliers = start.row_multipliers;
     point.lower_multipliers = start.lower_multipliers;
@@ -61,7 +64,7 @@ SolverResult IpmSolver::solveFrom(const Problem& problem, const SolverOptions& o
     // As from the initial guess: no row multipliers, the bounds' on the
     // central path z = μ / slack.
     const Eigen::VectorXd &lower = problem.variableLower(), &upper = problem.variableUpper();
-    const auto central = [&](double slack) { return point.barrier / std::max(slack, 1e-8); };
+    const auto central = [&](double slack) { return point.barrier / std::max(slack, kLeastStartSlack); };
     point.row_multipliers = Eigen::VectorXd::Zero(problem.constraintCount());
     point.lower_multipliers = Eigen::VectorXd::Zero(problem.variableCount());
     point.upper_multipliers = Eigen::VectorXd::Zero(problem.variableCount());
