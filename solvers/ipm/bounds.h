@@ -48,6 +48,15 @@ struct PerBound {
   double operator[](const Bound& b) const { return atBound(b, lower_x, upper_x, lower_s, upper_s); }
 };
 
+/// Per variable: x_L = x_U, left out of the method.
+std::vector<char> fixedVariables(const Eigen::VectorXd& xl, const Eigen::VectorXd& xu);
+/// Per row: an equality (g_L = g_U), an inequality (a finite side) or free.
+std::vector<RowKind> rowKinds(const Eigen::VectorXd& gl, const Eigen::VectorXd& gu);
+/// The variables that are not fixed and have a finite bound.
+std::vector<int> boundedVariables(const Eigen::VectorXd& xl, const Eigen::VectorXd& xu, const std::vector<char>& fixed);
+/// The rows of kind kInequality.
+std::vector<int> inequalityRows(const std::vector<RowKind>& kind);
+
 class Bounds {
  public:
   /// The variables' bounds [xl, xu] and the rows' [gl, gu]; `bounded` the

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
+#include <string>
 
 
 namespace kleg {
@@ -20,35 +22,6 @@ constexpr double kRoundingEpsilons = 1e4;
 constexpr int kFilterRoomMax = 100000;
 
 bool finite(double v) { return std::isfinite(v); }
-
-std::vector<char> fixedVariables(const VectorXd& xl, const VectorXd& xu) {
-  std::vector<char> fixed(static_cast<std::size_t>(xl.size()));
-  for (Eigen::Index j = 0; j < xl.size(); ++j) fixed[j] = xl[j] == xu[j];
-  return fixed;
-}
-
-std::vector<RowKind> rowKinds(const VectorXd& gl, const VectorXd& gu) {
-  std::vector<RowKind> kind(static_cast<std::size_t>(gl.size()), RowKind::kFree);
-  for (Eigen::Index r = 0; r < gl.size(); ++r) {
-    if (gl[r] == gu[r]) kind[r] = RowKind::kEquality;
-    else if (finite(gl[r]) || finite(gu[r])) kind[r] = RowKind::kInequality;
-  }
-  return kind;
-}
-
-std::vector<int> boundedVariables(const VectorXd& xl, const VectorXd& xu, const std::vector<char>& fixed) {
-  std::vector<int> bounded;
-  for (int j = 0; j < static_cast<int>(xl.size()); ++j)
-    if (!fixed[j] && (finite(xl[j]) || finite(xu[j]))) bounded.push_back(j);
-  return bounded;
-}
-
-std::vector<int> inequalityRows(const std::vector<RowKind>& kind) {
-  std::vector<int> rows;
-  for (int r = 0; r < static_cast<int>(kind.size()); ++r)
-    if (kind[r] == RowKind::kInequality) rows.push_back(r);
-  return rows;
-}
 
 /// The fraction to the boundary: α ≤ τ gap / −step for a step towards it.
 void limitToBoundary(double tau, double gap, double step, double& alpha) {
@@ -272,23 +245,17 @@ void InteriorPoint::acceptTrial(double alpha, const Feasibility& trial) {
   });
 }
 
-double InteriorPoint::acceptLineSearchTrial(double alpha, double log_barrier, const Feasibility& trial, bool f_type,
-                                            double theta0, double phi0) {
-  if (!f_type) filter_.add(theta0, phi0);
-  acceptTrial(alpha, trial);
-  log_barrier_ = log_barrier, log_barrier_known_ = true;
+double InteriorPoint::acceptLineSearchTrial(double alpha, const TrialValues& trial, bool f_type,
+                                            const SearchStart& from) {
+  if (!f_type) filter_.add(from.theta, from.phi);
+  acceptTrial(alpha, trial.feasibility);
+  log_barrier_ = trial.log_barrier, log_barrier_known_ = true;
   return alpha;
 }
 
-bool InteriorPoint::lineSearch(double& alpha_taken) {
-  const double theta0 = point_.feasibility.theta;
-  // The accepted trial's log barrier serves for any μ.
-  if (!log_barrier_known_) log_barrier_ = logBarrier(point_.x, point_.s), log_barrier_known_ = true;
-  const double phi0 = point_.f - mu_ * log_barrier_;
-  // ∇φᵀd: the barrier objective's slope along the step.
-  // In the same pass, the fraction to the boundary α_max.
-  double slope = 0.0, alpha_max = 1.0;
-  // A bound's part: −μ/gap on the lower side, +μ/gap on the upper one.
+void InteriorPoint::slopeAndFraction(double& slope, double& alpha_max) const {
+  slope = 0.0, alpha_max = 1.0;
+  // A bound's part of ∇φ: −μ/gap on the lower side, +μ/gap on the upper one.
   double d = 0.0;
   const auto bound = [&](const Bound& b) {
     d -= b.sign * mu_ / b.gap;
@@ -305,48 +272,70 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
     bounds_.ofRow(r, point_.s, bound);
     slope += d * step_.ds[r];
   }
-  const double alpha_min = filter_.minimumStep(theta0, slope);
-  const auto accepted = [&](double alpha, double theta_t, double phi_t, bool& f_type) {
-    if (!finite(phi_t) || !finite(theta_t) || !filter_.accepts(theta_t, phi_t)) return false;
-    f_type = filter_.switching(alpha, theta0, slope);
-    if (f_type) return filter_.armijo(phi_t, phi0, alpha, slope);
-    return filter_.sufficientDecrease(theta_t, phi_t, theta0, phi0);
-  };
+}
 
-  for (double alpha = alpha_max; alpha >= alpha_min; alpha *= ipm_.alpha_red_factor) {
-    trialPoint(alpha, step_.dx, step_.ds);
-    if (!evaluatePoint(trial_.x, trial_.f, trial_.g)) return false;
-    const Feasibility trial = feasibility(trial_.g, trial_.s, trial_.c);
-    const double theta_t = trial.theta;
-    const double barrier_t = logBarrier(trial_.x, trial_.s);
-    const double phi_t = trial_.f - mu_ * barrier_t;
+bool InteriorPoint::evaluateTrial(double alpha, TrialValues& values) {
+  trialPoint(alpha, step_.dx, step_.ds);
+  if (!evaluatePoint(trial_.x, trial_.f, trial_.g)) return false;
+  values.feasibility = feasibility(trial_.g, trial_.s, trial_.c);
+  values.log_barrier = logBarrier(trial_.x, trial_.s);
+  values.phi = trial_.f - mu_ * values.log_barrier;
+  return true;
+}
+
+bool InteriorPoint::acceptable(const SearchStart& from, double alpha, const TrialValues& trial, bool& f_type) const {
+  const double theta = trial.feasibility.theta, phi = trial.phi;
+  if (!finite(phi) || !finite(theta) || !filter_.accepts(theta, phi)) return false;
+  f_type = filter_.switching(alpha, from.theta, from.slope);
+  if (f_type) return filter_.armijo(phi, from.phi, alpha, from.slope);
+  return filter_.sufficientDecrease(theta, phi, from.theta, from.phi);
+}
+
+InteriorPoint::Correction InteriorPoint::correct(const SearchStart& from, double alpha, double theta_t,
+                                                 double& alpha_taken) {
+  saved_ = step_;
+  for (int r = 0; r < m_; ++r) soc_c_[r] = alpha * point_.c[r] + trial_.c[r];
+  double theta_soc_old = theta_t, theta_soc = theta_t;
+  for (int p = 0; p < ipm_.max_soc && (p == 0 || theta_soc <= ipm_.kappa_soc * theta_soc_old); ++p) {
+    computeStep(soc_c_);
+    const double alpha_soc = fractionToBoundary(tau_);
+    TrialValues corrected;
+    if (!evaluateTrial(alpha_soc, corrected)) return Correction::kFailed;
+    theta_soc_old = theta_soc;
+    theta_soc = corrected.feasibility.theta;
     bool f_type = false;
-    if (accepted(alpha, theta_t, phi_t, f_type)) {
-      alpha_taken = acceptLineSearchTrial(alpha, barrier_t, trial, f_type, theta0, phi0);
+    if (acceptable(from, alpha, corrected, f_type)) {
+      alpha_taken = acceptLineSearchTrial(alpha_soc, corrected, f_type, from);
+      return Correction::kAccepted;
+    }
+    for (int r = 0; r < m_; ++r) soc_c_[r] = alpha_soc * soc_c_[r] + trial_.c[r];
+  }
+  step_ = saved_;
+  return Correction::kRejected;
+}
+
+bool InteriorPoint::lineSearch(double& alpha_taken) {
+  SearchStart from;
+  from.theta = point_.feasibility.theta;
+  // The accepted trial's log barrier serves for any μ.
+  if (!log_barrier_known_) log_barrier_ = logBarrier(point_.x, point_.s), log_barrier_known_ = true;
+  from.phi = point_.f - mu_ * log_barrier_;
+  double alpha_max = 1.0;
+  slopeAndFraction(from.slope, alpha_max);
+  const double alpha_min = filter_.minimumStep(from.theta, from.slope);
+  for (double alpha = alpha_max; alpha >= alpha_min; alpha *= ipm_.alpha_red_factor) {
+    TrialValues trial;
+    if (!evaluateTrial(alpha, trial)) return false;
+    bool f_type = false;
+    if (acceptable(from, alpha, trial, f_type)) {
+      alpha_taken = acceptLineSearchTrial(alpha, trial, f_type, from);
       return true;
     }
     // Second-order correction: the full step was rejected while it raised θ.
-    if (alpha == alpha_max && finite(theta_t) && theta_t >= theta0) {
-      saved_ = step_;
-      for (int r = 0; r < m_; ++r) soc_c_[r] = alpha * point_.c[r] + trial_.c[r];
-      double theta_soc_old = theta_t, theta_soc = theta_t;
-      for (int p = 0; p < ipm_.max_soc && (p == 0 || theta_soc <= ipm_.kappa_soc * theta_soc_old); ++p) {
-        computeStep(soc_c_);
-        const double alpha_soc = fractionToBoundary(tau_);
-        trialPoint(alpha_soc, step_.dx, step_.ds);
-        if (!evaluatePoint(trial_.x, trial_.f, trial_.g)) return false;
-        theta_soc_old = theta_soc;
-        const Feasibility corrected = feasibility(trial_.g, trial_.s, trial_.c);
-        theta_soc = corrected.theta;
-        const double barrier_soc = logBarrier(trial_.x, trial_.s);
-        const double phi_soc = trial_.f - mu_ * barrier_soc;
-        if (accepted(alpha, theta_soc, phi_soc, f_type)) {
-          alpha_taken = acceptLineSearchTrial(alpha_soc, barrier_soc, corrected, f_type, theta0, phi0);
-          return true;
-        }
-        for (int r = 0; r < m_; ++r) soc_c_[r] = alpha_soc * soc_c_[r] + trial_.c[r];
-      }
-      step_ = saved_;
+    const double theta_t = trial.feasibility.theta;
+    if (alpha == alpha_max && finite(theta_t) && theta_t >= from.theta) {
+      const Correction correction = correct(from, alpha, theta_t, alpha_taken);
+      if (correction != Correction::kRejected) return correction == Correction::kAccepted;
     }
   }
   alpha_taken = 0.0;
@@ -414,90 +403,115 @@ bool InteriorPoint::feasibleToRounding() const {
   return point_.feasibility.worst <= kRoundingEpsilons * std::numeric_limits<double>::epsilon() * rowScale();
 }
 
+BackendEnd InteriorPoint::finish(SolverStatus status, std::string message) const {
+  if (end_) {
+    end_->x = point_.x;
+    end_->row_multipliers = point_.y;
+    end_->lower_multipliers = point_.zl;
+    end_->upper_multipliers = point_.zu;
+    end_->barrier = mu_;
+  }
+  return BackendEnd{status, "kleg-ipm: " + std::move(message), iterations_, point_.x};
+}
+
+BackendEnd InteriorPoint::failedEvaluation() const {
+  return finish(SolverStatus::kError, "stopped at a failed evaluation");
+}
+
+BackendEnd InteriorPoint::finishStalled(const char* why) {
+  if (!evaluateDerivatives()) return failedEvaluation();
+  derivatives_.multiplyJacobianTransposed(point_.y, derivatives_.jty);
+  const Errors error = optimalityError(0.0);
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "%s with the rows met to rounding (largest residual %.3e, scale %.3e), scaled optimality error %.3e",
+                why, point_.feasibility.worst, rowScale(), error.scaled);
+  return finish(error.scaled <= ipm_.acceptable_tol ? SolverStatus::kAcceptable : SolverStatus::kError, text);
+}
+
+std::optional<BackendEnd> InteriorPoint::stoppingTest(const Errors& error) const {
+  if (error.scaled <= options_.tolerance && error.primal <= options_.tolerance)
+    return finish(SolverStatus::kConverged, "optimal solution found");
+  if (iterations_ >= options_.max_iterations)
+    return finish(SolverStatus::kMaxIterations, "maximum number of iterations exceeded");
+  if (stopwatch_.seconds() > options_.time_limit)
+    return finish(SolverStatus::kTimeLimit, "stopped at the wall-time limit");
+  return std::nullopt;
+}
+
+void InteriorPoint::updateBarrier(double mu_min, double barrier_error) {
+  for (; mu_ > mu_min && barrier_error <= ipm_.barrier_tol_factor * mu_; barrier_error = optimalityError(mu_).scaled)
+    lowerBarrier(std::max(mu_min, std::min(ipm_.mu_linear_decrease_factor * mu_,
+                                           std::pow(mu_, ipm_.mu_superlinear_decrease_power))));
+}
+
+bool InteriorPoint::tinyStep() const {
+  for (int j = 0; j < n_; ++j)
+    if (std::abs(step_.dx[j]) > ipm_.tiny_step_tol * (1.0 + std::abs(point_.x[j]))) return false;
+  return true;
+}
+
+bool InteriorPoint::takeFullStep() {
+  trialPoint(1.0, step_.dx, step_.ds);
+  if (!evaluatePoint(trial_.x, trial_.f, trial_.g)) return false;
+  acceptTrial(1.0, feasibility(trial_.g, trial_.s, trial_.c));
+  return true;
+}
+
+std::optional<BackendEnd> InteriorPoint::recover() {
+  if (failure_.failed()) return failedEvaluation();
+  // Rows met to rounding leave restoration nothing to reduce.
+  if (feasibleToRounding()) return finishStalled("the line search failed");
+  switch (restore()) {
+    case Restoration::kRestored: return std::nullopt;
+    case Restoration::kIterationLimit:
+      return finish(SolverStatus::kMaxIterations, "maximum number of iterations exceeded in restoration");
+    case Restoration::kTimeLimit: return finish(SolverStatus::kTimeLimit, "stopped at the wall-time limit");
+    case Restoration::kStuck: break;
+  }
+  if (failure_.failed()) return failedEvaluation();
+  if (feasibleToRounding()) return finishStalled("restoration could not reduce the violation");
+  const bool infeasible = point_.feasibility.worst > options_.tolerance;
+  return finish(infeasible ? SolverStatus::kInfeasible : SolverStatus::kError,
+                infeasible ? "converged to a point of local infeasibility" : "restoration failed");
+}
+
 BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
+  end_ = end;
   initialize(start);
-  const auto finish = [&](SolverStatus status, std::string message) {
-    if (end) {
-      end->x = point_.x;
-      end->row_multipliers = point_.y;
-      end->lower_multipliers = point_.zl;
-      end->upper_multipliers = point_.zu;
-      end->barrier = mu_;
-    }
-    return BackendEnd{status, "kleg-ipm: " + std::move(message), iterations_, point_.x};
-  };
-  // A stall with the rows met to rounding: `acceptable` once the scaled
-  // optimality error at the iterate is within Ipopt's acceptable level.
-  const auto finishStalled = [&](const char* why) {
-    if (!evaluateDerivatives()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
-    derivatives_.multiplyJacobianTransposed(point_.y, derivatives_.jty);
-    const Errors error = optimalityError(0.0);
-    char text[200];
-    std::snprintf(text, sizeof text, "%s with the rows met to rounding (largest residual %.3e, scale %.3e), "
-                  "scaled optimality error %.3e", why, point_.feasibility.worst, rowScale(), error.scaled);
-    return finish(error.scaled <= ipm_.acceptable_tol ? SolverStatus::kAcceptable : SolverStatus::kError, text);
-  };
-  if (!evaluatePoint(point_.x, point_.f, point_.g)) return finish(SolverStatus::kError, "stopped at a failed evaluation");
+  if (!evaluatePoint(point_.x, point_.f, point_.g)) return failedEvaluation();
   initializeSlacks(start);
   point_.feasibility = feasibility(point_.g, point_.s, point_.c);
   filter_.setLimits(point_.feasibility.theta);
-  const double mu_min = muMin();
   // At most one filter entry per iteration: sized here, not in the loop.
   filter_.reserve(static_cast<std::size_t>(std::min(options_.max_iterations, kFilterRoomMax)) + 2);
+  const double mu_min = muMin();
 
   for (;;) {
-    if (!evaluateDerivatives()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
+    // The derivatives, the optimality error at μ = 0 and at μ, and the stop.
+    if (!evaluateDerivatives()) return failedEvaluation();
     derivatives_.multiplyJacobianTransposed(point_.y, derivatives_.jty);
-    Errors errors[2];  // at μ = 0 and at the current μ
+    Errors errors[2];
     optimalityErrors(0.0, mu_, errors);
     const Errors& error = errors[0];
     progress_.iteration({iterations_, point_.f, error.primal, error.dual, stopwatch_.seconds()});
-    if (error.scaled <= options_.tolerance && error.primal <= options_.tolerance)
-      return finish(SolverStatus::kConverged, "optimal solution found");
-    if (iterations_ >= options_.max_iterations)
-      return finish(SolverStatus::kMaxIterations, "maximum number of iterations exceeded");
-    if (stopwatch_.seconds() > options_.time_limit)
-      return finish(SolverStatus::kTimeLimit, "stopped at the wall-time limit");
+    if (const std::optional<BackendEnd> stop = stoppingTest(error)) return *stop;
 
-    // Monotone barrier update (Fiacco–McCormick); adaptBarrier() may lower μ further.
-    for (double barrier_error = errors[1].scaled; mu_ > mu_min && barrier_error <= ipm_.barrier_tol_factor * mu_;
-         barrier_error = optimalityError(mu_).scaled) {
-      lowerBarrier(std::max(mu_min, std::min(ipm_.mu_linear_decrease_factor * mu_,
-                                             std::pow(mu_, ipm_.mu_superlinear_decrease_power))));
-    }
-
+    // The barrier: monotone, then Mehrotra's predictor with the step.
+    updateBarrier(mu_min, errors[1].scaled);
     if (!evaluate([&] { return problem_.hessianValues(point_.x.data(), 1.0, point_.y.data(), derivatives_.hessian.data()); }))
-      return finish(SolverStatus::kError, "stopped at a failed evaluation");
-    if (!newton_.factor(point_, mu_, nullptr)) return finish(SolverStatus::kError, "no regularization gives the Newton matrix its inertia");
+      return failedEvaluation();
+    if (!newton_.factor(point_, mu_, nullptr))
+      return finish(SolverStatus::kError, "no regularization gives the Newton matrix its inertia");
     adaptBarrier(mu_min, error);
 
+    // The step: taken whole when tiny, else by the filter line search, else restoration.
     double alpha = 0.0;
-    const bool tiny = [&] {
-      for (int j = 0; j < n_; ++j)
-        if (std::abs(step_.dx[j]) > ipm_.tiny_step_tol * (1.0 + std::abs(point_.x[j]))) return false;
-      return true;
-    }();
-    if (tiny) {
-      trialPoint(1.0, step_.dx, step_.ds);
-      if (!evaluatePoint(trial_.x, trial_.f, trial_.g)) return finish(SolverStatus::kError, "stopped at a failed evaluation");
-      acceptTrial(1.0, feasibility(trial_.g, trial_.s, trial_.c));
-      alpha = 1.0;
+    if (tinyStep()) {
+      if (!takeFullStep()) return failedEvaluation();
     } else if (!lineSearch(alpha)) {
-      if (failure_.failed()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
-      // Rows met to rounding leave restoration nothing to reduce.
-      if (feasibleToRounding()) return finishStalled("the line search failed");
-      switch (restore()) {
-        case Restoration::kRestored: continue;
-        case Restoration::kIterationLimit:
-          return finish(SolverStatus::kMaxIterations, "maximum number of iterations exceeded in restoration");
-        case Restoration::kTimeLimit: return finish(SolverStatus::kTimeLimit, "stopped at the wall-time limit");
-        case Restoration::kStuck: break;
-      }
-      if (failure_.failed()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
-      if (feasibleToRounding()) return finishStalled("restoration could not reduce the violation");
-      const bool infeasible = point_.feasibility.worst > options_.tolerance;
-      return finish(infeasible ? SolverStatus::kInfeasible : SolverStatus::kError,
-                    infeasible ? "converged to a point of local infeasibility" : "restoration failed");
+      if (const std::optional<BackendEnd> stop = recover()) return *stop;
+      continue;  // restoration counted its own iterations
     }
     ++iterations_;
   }

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -110,11 +111,31 @@ class InteriorPoint {
   double fractionToBoundary(double tau) const;
   double dualFractionToBoundary(double tau) const;
   void trialPoint(double alpha, const Eigen::VectorXd& dx, const Eigen::VectorXd& ds);
+  /// Where the line search starts: θ₀, φ₀ and the slope ∇φᵀd along the step.
+  struct SearchStart {
+    double theta = 0.0, phi = 0.0, slope = 0.0;
+  };
+  /// A trial point's feasibility and barrier objective φ = f − μ Σ log.
+  struct TrialValues {
+    Feasibility feasibility;
+    double log_barrier = 0.0, phi = 0.0;
+  };
+  /// ∇φᵀd and, in the same pass, the fraction to the boundary α_max.
+  void slopeAndFraction(double& slope, double& alpha_max) const;
+  /// The trial point by the step α, evaluated; false at a failed evaluation.
+  bool evaluateTrial(double alpha, TrialValues& values);
+  /// The filter takes the trial at the step α: with the switching condition
+  /// (f_type) by Armijo on φ, else by sufficient decrease of θ or φ.
+  bool acceptable(const SearchStart& from, double alpha, const TrialValues& trial, bool& f_type) const;
   /// Moves to the trial point the line search accepted, reached by the step
-  /// α, with its log barrier and feasibility; a step not of f-type first
-  /// adds the margin of the iterate's (θ₀, φ₀) to the filter. Returns α.
-  double acceptLineSearchTrial(double alpha, double log_barrier, const Feasibility& trial, bool f_type, double theta0,
-                               double phi0);
+  /// α; a step not of f-type first adds the margin of (θ₀, φ₀) to the
+  /// filter. Returns α.
+  double acceptLineSearchTrial(double alpha, const TrialValues& trial, bool f_type, const SearchStart& from);
+  enum class Correction { kAccepted, kRejected, kFailed };
+  /// Second-order corrections of the full step α that raised θ to theta_t
+  /// (at most max_soc, while θ falls by kappa_soc); the step is restored
+  /// when none is accepted.
+  Correction correct(const SearchStart& from, double alpha, double theta_t, double& alpha_taken);
   /// Backtracking filter line search; false when the step fell below α_min.
   bool lineSearch(double& alpha_taken);
   /// How feasibility restoration ended: back to the filter line search,
@@ -129,6 +150,24 @@ class InteriorPoint {
   /// The iterate's largest row residual is within kRoundingEpsilons machine
   /// epsilons of the rows' scale: rounding, not infeasibility.
   bool feasibleToRounding() const;
+  /// The end of the solve with `status`, the iterate stored in end_.
+  BackendEnd finish(SolverStatus status, std::string message) const;
+  BackendEnd failedEvaluation() const;
+  /// A stall with the rows met to rounding: `acceptable` once the scaled
+  /// optimality error at the iterate is within acceptable_tol.
+  BackendEnd finishStalled(const char* why);
+  /// Converged, or at the iteration or time limit: the end; else none.
+  std::optional<BackendEnd> stoppingTest(const Errors& error) const;
+  /// Monotone barrier update (Fiacco–McCormick) while the barrier problem's
+  /// error is within κ_ε μ; adaptBarrier() may lower μ further.
+  void updateBarrier(double mu_min, double barrier_error);
+  /// Every |Δx_j| within tiny_step_tol (1 + |x_j|): too small for a line search.
+  bool tinyStep() const;
+  /// Moves by the whole step; false at a failed evaluation.
+  bool takeFullStep();
+  /// After a failed line search: restoration, and the end it may bring
+  /// (none when it restored the iterate).
+  std::optional<BackendEnd> recover();
   /// Moves to the trial point by the step α, `trial` its feasibility.
   void acceptTrial(double alpha, const Feasibility& trial);
 
@@ -162,6 +201,7 @@ class InteriorPoint {
   Eigen::VectorXd xr_, dr_, y_kept_;
   Filter filter_;
   int iterations_ = 0;
+  StartPoint* end_ = nullptr;  // where run() stores the last point
 };
 
 
