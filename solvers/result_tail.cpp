@@ -30,6 +30,16 @@ SolverResult finishSolve(const std::string& solver, const Problem& problem, cons
   return result;
 }
 
+RefusedSetting foreignSetting(const std::string& solver, const SolverOptions& options, int index) {
+  return {index, "the solver is " + solver + ", which reads no solver." + options.backend_settings[index].section +
+                     " settings"};
+}
+
+RefusedSetting Solver::checkOptions(const SolverOptions& options) const {
+  if (options.backend_settings.empty()) return {};
+  return foreignSetting(name(), options, 0);
+}
+
 std::string startMismatch(const Problem& problem, const StartPoint& start) {
   const Eigen::Index n = problem.variableCount(), m = problem.constraintCount();
   if (start.x.size() != n)

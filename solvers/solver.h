@@ -41,6 +41,12 @@ struct StartPoint {
   bool hasMultipliers() const { return row_multipliers.size() > 0; }
 };
 
+/// A backend setting (SolverOptions::backend_settings) an adapter refuses.
+struct RefusedSetting {
+  int index = -1;   ///< into backend_settings; −1: none refused
+  std::string why;  ///< "must be in (0, 1)"
+};
+
 /// An adapter; solver_registry.h makes them by name. solve() refuses options
 /// that do not validate (status error, validate()'s message), stops its
 /// backend on the first failed evaluation (status error, the failure in the
@@ -57,7 +63,15 @@ class Solver {
   virtual SolverResult solveFrom(const Problem& problem, const SolverOptions& options, const StartPoint& start) const = 0;
   /// Whether solveFrom uses the multipliers of its start (else x only).
   virtual bool takesMultipliers() const { return false; }
+  /// The first backend setting of `options` this adapter does not take, so
+  /// that the command line refuses it before anything runs. The default
+  /// reads no section and refuses every setting; an adapter that reads one
+  /// checks its keys and values.
+  virtual RefusedSetting checkOptions(const SolverOptions& options) const;
 };
+
+/// The refusal of setting `index` by an adapter that reads no section `setting.section`.
+RefusedSetting foreignSetting(const std::string& solver, const SolverOptions& options, int index);
 
 /// Empty when `start` fits `problem` (x of n values; the multipliers empty,
 /// or of m, n and n values); else why not, for refuseSolve.

@@ -282,18 +282,26 @@ ConfigNode ConfigNode::operator[](const std::string& name) const {
   return found;
 }
 
-ConfigNode ConfigNode::without(std::initializer_list<const char*> names) const {
+template <typename Dropped>
+ConfigNode ConfigNode::keptUnless(Dropped&& dropped) const {
   if (!isMap()) return *this;
   YAML::Node kept(YAML::NodeType::Map);
-  for (const auto& entry : yaml(node_)) {
-    const bool dropped = entry.first.IsScalar() && std::any_of(names.begin(), names.end(), [&](const char* name) {
-                           return entry.first.Scalar() == name;
-                         });
-    if (!dropped) kept.force_insert(entry.first, entry.second);
-  }
+  for (const auto& entry : yaml(node_))
+    if (!dropped(entry.first, entry.second)) kept.force_insert(entry.first, entry.second);
   // The new mapping has no place in the file; it stands where this one does.
   const YAML::Mark& key_mark = keyMark(node_);
   return ConfigNode(document_, wrap(kept, key_mark.is_null() ? yaml(node_).Mark() : key_mark), key_);
+}
+
+ConfigNode ConfigNode::without(std::initializer_list<const char*> names) const {
+  return keptUnless([&](const YAML::Node& key, const YAML::Node&) {
+    return key.IsScalar() &&
+           std::any_of(names.begin(), names.end(), [&](const char* name) { return key.Scalar() == name; });
+  });
+}
+
+ConfigNode ConfigNode::withoutMappings() const {
+  return keptUnless([](const YAML::Node&, const YAML::Node& value) { return value.IsMap(); });
 }
 
 void ConfigNode::allowOnly(std::initializer_list<const char*> allowed) const {

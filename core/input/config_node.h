@@ -57,6 +57,9 @@ class ConfigNode {
   /// handles those keys itself before passing the rest on; every entry kept
   /// still names its own line.
   ConfigNode without(std::initializer_list<const char*> names) const;
+  /// The same mapping without the entries whose values are mappings: its
+  /// plain keys, for allowOnly when the sections are read apart.
+  ConfigNode withoutMappings() const;
   /// Rejects any key not in `allowed`.
   void allowOnly(std::initializer_list<const char*> allowed) const;
   void allowOnly(const std::vector<std::string>& allowed) const;
@@ -95,6 +98,9 @@ class ConfigNode {
 
  private:
   ConfigNode(std::shared_ptr<Data> document, std::shared_ptr<void> node, std::string key);
+  /// The mapping without the entries for which dropped(key, value) holds.
+  template <typename Dropped>
+  ConfigNode keptUnless(Dropped&& dropped) const;
   /// The child `name`, null or not; false when there is no such key.
   bool child(const std::string& name, ConfigNode& out) const;
 

@@ -292,7 +292,18 @@ SolverOptions loadSolver(const ConfigNode& root) {
   SolverOptions s;
   if (!root.has("solver")) return s;
   const ConfigNode node = root["solver"];
-  node.allowOnly({"name", "max_iterations", "tolerance", "time_limit", "hessian", "verbose", "warm_start"});
+  const ConfigNode plain = node.withoutMappings();
+  plain.allowOnly({"name", "max_iterations", "tolerance", "time_limit", "hessian", "verbose", "warm_start"});
+  // A mapping is one backend's section: numbers its adapter checks.
+  for (const std::string& section : node.keys()) {
+    if (plain.has(section)) continue;
+    const ConfigNode entries = node[section];
+    for (const std::string& key : entries.keys()) {
+      const ConfigNode entry = entries[key];
+      const SourceLocation at = entry.where();
+      s.backend_settings.push_back({section, key, entry.asNumber(), at.file, at.line});
+    }
+  }
   s.name = node.text("name", s.name);
   if (node.has("max_iterations")) {
     s.max_iterations = node["max_iterations"].asInteger();

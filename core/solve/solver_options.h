@@ -5,8 +5,20 @@
 #include <iosfwd>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace kleg {
+
+/// A number for one backend, written `solver.<section>.<key>` (kleg-ipm's
+/// `solver.ipm.max_soc`, say). Carried as plain data: the adapter that reads
+/// the section checks it (Solver::checkOptions), the others refuse it.
+struct BackendSetting {
+  std::string section;  ///< "ipm"
+  std::string key;      ///< "max_soc"
+  double value = 0.0;
+  std::string file;     ///< where it was written: the scenario, or "--set ..."
+  int line = 0;         ///< 1-based; 0 when unknown
+};
 
 struct SolverOptions {
   /// The tightest tolerance a solve may be asked for. A double carries about
@@ -26,6 +38,8 @@ struct SolverOptions {
   /// adapters ignore it: whoever drives the solves reads it.
   std::string warm_start;
   std::ostream* log = nullptr;  ///< defaults to std::cout
+  /// The scenario's backend sections, in the order written.
+  std::vector<BackendSetting> backend_settings;
 
   /// Empty when the options can be used; else the first bad field and why,
   /// as "tolerance: must be positive". Every adapter checks it before solving.

@@ -3,27 +3,92 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "kleg/solvers/evaluation_failure.h"
 #include "kleg/solvers/ipm/interior_point.h"
+#include "kleg/solvers/ipm/ipm_options.h"
 #include "kleg/solvers/progress.h"
 #include "kleg/solvers/result_tail.h"
 #include "kleg/solvers/stopwatch.h"
 
 namespace kleg {
 
+namespace {
+
+// The scenario's section of kleg-ipm: solver.ipm.<key>.
+constexpr const char* kSection = "ipm";
+
+/// " (did you mean <key>?)" for the option at most two edits from `key`, or "".
+std::string suggestion(const std::string& key) {
+  const auto distance = [](const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+      std::size_t diagonal = row[0];
+      row[0] = i;
+      for (std::size_t j = 1; j <= b.size(); ++j) {
+        const std::size_t above = row[j];
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        diagonal = above;
+      }
+    }
+    return row[b.size()];
+  };
+  std::string nearest;
+  std::size_t best = 3;
+  for (const IpmOptions::Field& field : IpmOptions::fields())
+    if (const std::size_t d = distance(key, field.name); d < best) best = d, nearest = field.name;
+  return nearest.empty() ? "" : " (did you mean " + nearest + "?)";
+}
+
+/// IpmOptions from the defaults and the section's settings, or the first
+/// setting refused.
+RefusedSetting readSettings(const std::string& solver, const SolverOptions& options, IpmOptions& ipm) {
+  const std::vector<BackendSetting>& settings = options.backend_settings;
+  const int count = static_cast<int>(settings.size());
+  for (int i = 0; i < count; ++i) {
+    const BackendSetting& s = settings[i];
+    if (s.section != kSection) return foreignSetting(solver, options, i);
+    const IpmOptions::Field* field = IpmOptions::find(s.key);
+    if (!field) return {i, "unknown key" + suggestion(s.key) + "; docs/solvers.md lists the keys"};
+    for (int k = 0; k < i; ++k)
+      if (settings[k].section == s.section && settings[k].key == s.key) return {i, "given twice"};
+    if (const std::string why = ipm.set(*field, s.value); !why.empty()) return {i, why};
+  }
+  const std::string invalid = ipm.validate();
+  if (invalid.empty()) return {};
+  // "key: why" at that key's setting; a rule between two keys, at the last setting.
+  const std::string key = invalid.substr(0, invalid.find(':'));
+  for (int i = count - 1; i >= 0; --i)
+    if (settings[i].key == key) return {i, invalid.substr(key.size() + 2)};
+  return {count - 1, invalid};
+}
+
+}  // namespace
+
+RefusedSetting IpmSolver::checkOptions(const SolverOptions& options) const {
+  IpmOptions ipm;
+  return readSettings(name(), options, ipm);
+}
+
 SolverResult IpmSolver::solveFrom(const Problem& problem, const SolverOptions& options, const StartPoint* start,
                                   StartPoint* end) const {
   Stopwatch stopwatch;
   if (const std::string invalid = options.validate(); !invalid.empty())
     return refuseSolve(name(), problem, options, stopwatch, invalid);
+  IpmOptions ipm;
+  if (const RefusedSetting refused = readSettings(name(), options, ipm); refused.index >= 0) {
+    const BackendSetting& s = options.backend_settings[refused.index];
+    return refuseSolve(name(), problem, options, stopwatch,
+                       "kleg-ipm: solver." + s.section + "." + s.key + ": " + refused.why);
+  }
   if (start && (start->x.size() != problem.variableCount() || start->row_multipliers.size() != problem.constraintCount() ||
                 start->lower_multipliers.size() != problem.variableCount() ||
                 start->upper_multipliers.size() != problem.variableCount()))
     return refuseSolve(name(), problem, options, stopwatch, "kleg-ipm: the start point does not fit the problem");
   ProgressPrinter progress(options, name());
   EvaluationFailure failure;
-  const IpmOptions ipm;
   InteriorPoint method(problem, options, ipm, progress, stopwatch, failure);
   return finishSolve(name(), problem, options, stopwatch, failure, method.run(start, end));
 }
@@ -55,7 +120,9 @@ SolverResult IpmSolver::solveFrom(const Problem& problem, const SolverOptions& o
     return refuseSolve(name(), problem, options, Stopwatch{}, "kleg-ipm: " + mismatch);
   StartPoint point;
   point.x = start.x;
-  point.barrier = start.barrier > 0.0 ? start.barrier : IpmOptions().mu_init;
+  IpmOptions ipm;  // its μ₀; bad settings are refused by the solve below
+  (void)readSettings(name(), options, ipm);
+  point.barrier = start.barrier > 0.0 ? start.barrier : ipm.mu_init;
   if (start.hasMultipliers()) {
     point.row_multipliers = start.row_multipliers;
     point.lower_multipliers = start.lower_multipliers;

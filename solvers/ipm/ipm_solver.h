@@ -18,6 +18,9 @@ class IpmSolver : public Solver {
   /// the result carries the last point's multipliers and barrier.
   SolverResult solveFrom(const Problem& problem, const SolverOptions& options, const StartPoint& start) const override;
   bool takesMultipliers() const override { return true; }
+  /// Takes the settings of the section `ipm` (IpmOptions' fields by name),
+  /// refusing unknown keys, bad values and any other section.
+  RefusedSetting checkOptions(const SolverOptions& options) const override;
   /// Solves from `start` (the initial guess and the method's own first
   /// multipliers when null), which must bring all its multipliers, and, when
   /// `end` is given, stores the last point, its barrier included. A start of

@@ -83,11 +83,18 @@ std::shared_ptr<Scenario> loadScenario(const ScenarioArguments& arguments, const
 }
 
 void checkSolverName(const Scenario& scenario) {
-  if (hasSolver(scenario.solver.name)) return;
-  std::string known;
-  for (const auto& name : solverNames()) known += (known.empty() ? "" : ", ") + name;
-  throw InputError(scenario.where("solver.name"), "solver.name",
-                   "unknown solver '" + scenario.solver.name + "' (known: " + known + ")");
+  const SolverOptions& options = scenario.solver;
+  if (!hasSolver(options.name)) {
+    std::string known;
+    for (const auto& name : solverNames()) known += (known.empty() ? "" : ", ") + name;
+    throw InputError(scenario.where("solver.name"), "solver.name",
+                     "unknown solver '" + options.name + "' (known: " + known + ")");
+  }
+  // The backend's own settings (solver.<section>.<key>), checked by its adapter.
+  const RefusedSetting refused = makeSolver(options.name)->checkOptions(options);
+  if (refused.index < 0) return;
+  const BackendSetting& s = options.backend_settings[refused.index];
+  throw InputError({s.file, s.line}, "solver." + s.section + "." + s.key, refused.why);
 }
 
 PreparedProblem prepare(const ScenarioArguments& arguments, const std::string& out) {

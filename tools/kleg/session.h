@@ -72,7 +72,8 @@ void checkOutputFolderFor(const std::string& out, const ScenarioArguments& argum
 /// `out`, the folder the command replaces, also refuses `out` when it holds
 /// an input only the loaded scenario names (checkHoldsNoInput).
 std::shared_ptr<Scenario> loadScenario(const ScenarioArguments& arguments, const std::string& out = "");
-/// An InputError at solver.name unless this build has that solver.
+/// An InputError at solver.name unless this build has that solver, or at
+/// the first solver.<section>.<key> setting its adapter refuses.
 void checkSolverName(const Scenario& scenario);
 /// loadScenario (with `out`), then the terrain pass (within the deadline) and assembly.
 PreparedProblem prepare(const ScenarioArguments& arguments, const std::string& out = "");
