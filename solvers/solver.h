@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "kleg/core/nlp/problem.h"
@@ -43,8 +44,13 @@ struct StartPoint {
 
 /// A backend setting (SolverOptions::backend_settings) an adapter refuses.
 struct RefusedSetting {
+  RefusedSetting() = default;
+  RefusedSetting(int refused, std::string reason, std::vector<std::string> keys = {})
+      : index(refused), why(std::move(reason)), known(std::move(keys)) {}
+
   int index = -1;   ///< into backend_settings; −1: none refused
   std::string why;  ///< "must be in (0, 1)"
+  std::vector<std::string> known;  ///< for an unknown key: the section's keys, for a suggestion
 };
 
 /// An adapter; solver_registry.h makes them by name. solve() refuses options

@@ -19,29 +19,6 @@ namespace {
 // The scenario's section of kleg-ipm: solver.ipm.<key>.
 constexpr const char* kSection = "ipm";
 
-/// " (did you mean <key>?)" for the option at most two edits from `key`, or "".
-std::string suggestion(const std::string& key) {
-  const auto distance = [](const std::string& a, const std::string& b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-      std::size_t diagonal = row[0];
-      row[0] = i;
-      for (std::size_t j = 1; j <= b.size(); ++j) {
-        const std::size_t above = row[j];
-        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-        diagonal = above;
-      }
-    }
-    return row[b.size()];
-  };
-  std::string nearest;
-  std::size_t best = 3;
-  for (const IpmOptions::Field& field : IpmOptions::fields())
-    if (const std::size_t d = distance(key, field.name); d < best) best = d, nearest = field.name;
-  return nearest.empty() ? "" : " (did you mean " + nearest + "?)";
-}
-
 /// IpmOptions from the defaults and the section's settings, or the first
 /// setting refused.
 RefusedSetting readSettings(const std::string& solver, const SolverOptions& options, IpmOptions& ipm) {
@@ -51,7 +28,11 @@ RefusedSetting readSettings(const std::string& solver, const SolverOptions& opti
     const BackendSetting& s = settings[i];
     if (s.section != kSection) return foreignSetting(solver, options, i);
     const IpmOptions::Field* field = IpmOptions::find(s.key);
-    if (!field) return {i, "unknown key" + suggestion(s.key) + "; docs/solvers.md lists the keys"};
+    if (!field) {
+      RefusedSetting unknown(i, "unknown key");
+      for (const IpmOptions::Field& f : IpmOptions::fields()) unknown.known.push_back(f.name);
+      return unknown;
+    }
     for (int k = 0; k < i; ++k)
       if (settings[k].section == s.section && settings[k].key == s.key) return {i, "given twice"};
     if (const std::string why = ipm.set(*field, s.value); !why.empty()) return {i, why};

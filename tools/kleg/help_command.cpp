@@ -4,25 +4,10 @@
 
 #include "command_options.h"
 #include "commands.h"
+#include "session.h"
 
 namespace kleg::cli {
 namespace {
-
-/// Edits (insertions, deletions, substitutions) that turn `a` into `b`.
-std::size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
 
 std::vector<CLI::App*> commands(CLI::App& kleg) {
   return kleg.get_subcommands([](const CLI::App*) { return true; });
@@ -37,12 +22,9 @@ std::string commandList(CLI::App& kleg) {
 }
 
 std::string unknownCommand(CLI::App& kleg, const std::string& name) {
-  std::string nearest;
-  std::size_t best = 3;  // suggest only what is at most two edits away
-  for (const CLI::App* command : commands(kleg)) {
-    const std::size_t distance = editDistance(name, command->get_name());
-    if (distance < best) best = distance, nearest = command->get_name();
-  }
+  std::vector<std::string> names;
+  for (const CLI::App* command : commands(kleg)) names.push_back(command->get_name());
+  const std::string nearest = nearestName(name, names);
   return "unknown command '" + name + "'" + (nearest.empty() ? "" : " (did you mean " + nearest + "?)") +
          "; the commands are " + commandList(kleg);
 }

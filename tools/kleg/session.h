@@ -72,6 +72,9 @@ void checkOutputFolderFor(const std::string& out, const ScenarioArguments& argum
 /// `out`, the folder the command replaces, also refuses `out` when it holds
 /// an input only the loaded scenario names (checkHoldsNoInput).
 std::shared_ptr<Scenario> loadScenario(const ScenarioArguments& arguments, const std::string& out = "");
+/// The name of `names` at most two edits from `name` (the nearest), or ""
+/// when none is: for "did you mean ...?".
+std::string nearestName(const std::string& name, const std::vector<std::string>& names);
 /// An InputError at solver.name unless this build has that solver, or at
 /// the first solver.<section>.<key> setting its adapter refuses.
 void checkSolverName(const Scenario& scenario);
