@@ -7,7 +7,6 @@
 #include <optional>
 #include <string>
 
-
 namespace kleg {
 namespace {
 
@@ -50,7 +49,7 @@ InteriorPoint::InteriorPoint(const Problem& problem, const SolverOptions& option
       derivatives_(problem, fixed_),
       newton_(problem, fixed_, kind_, bounds_, derivatives_, ipm),
       filter_(ipm) {
-  // Sized, not zeroed: each is written whole before it is read.
+  // Sized once: the iterations do not allocate.
   point_.resize(n_, m_);
   trial_.resize(n_, m_);
   step_.resize(n_, m_);
