@@ -4,45 +4,21 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-
-#include "kleg/solvers/ipm/kkt_cache.h"
+#include <optional>
+#include <string>
 
 namespace kleg {
 namespace {
 
 using Eigen::VectorXd;
 
-// The constants of Wächter & Biegler (2006), as Ipopt sets them.
-constexpr double kBoundPush = 1e-2;        // κ₁ = κ₂: how far inside its bounds a start is moved
-constexpr double kTauMin = 0.99;           // fraction to the boundary
-constexpr double kMuFactor = 0.2;          // κ_μ
-constexpr double kMuPower = 1.5;           // θ_μ
-constexpr double kBarrierTolFactor = 10.0; // κ_ε
-constexpr double kSigmaMax = 1e10;         // κ_Σ: bound multipliers stay within this of μ/slack
-constexpr double kGammaTheta = 1e-5, kGammaPhi = 1e-8;
-constexpr double kEta = 1e-4;              // Armijo
-constexpr double kSPhi = 2.3, kSTheta = 1.1, kDelta = 1.0;
-constexpr double kScaleMax = 100.0;        // s_max of the scaled optimality error
-constexpr int kMaxSoc = 4;
-// Mehrotra's predictor lowers μ only once the largest row violation is
-// within this factor of the mean complementarity: farther from feasible, the
-// affine step's prediction of the gaps says nothing of the barrier problem,
-// and a μ lowered there strands the iterate at the boundary (biped_walk and
-// quadruped_jump take 19 and 14 iterations instead of 11 and 6 without it).
-constexpr double kPredictorFeasibility = 30.0;
-// The dual regularization of the condensed system; iterative refinement
-// against the unregularized system removes it from the step.
-constexpr double kDualRegularization = 1e-9;
-constexpr int kMaxRefinements = 8;
-constexpr double kRefinementTolerance = 1e-8;  // relative to the right-hand side
-constexpr int kMaxRestorationIterations = 40;
 // A stalled solve whose largest row residual is within this many machine
 // epsilons of the rows' scale is as feasible as doubles can tell: it ends
 // `acceptable` (or `error` short of optimality), never `infeasible`.
 constexpr double kRoundingEpsilons = 1e4;
-// Ipopt's acceptable_tol: the scaled optimality error a stalled solve that
-// is feasible to rounding must reach to end `acceptable`.
-constexpr double kAcceptableTolerance = 1e-6;
+// The filter gains at most one entry per iteration; room for more than this
+// many is not taken ahead.
+constexpr int kFilterRoomMax = 100000;
 
 bool finite(double v) { return std::isfinite(v); }
 
@@ -53,10 +29,11 @@ void limitToBoundary(double tau, double gap, double step, double& alpha) {
 
 }  // namespace
 
-InteriorPoint::InteriorPoint(const Problem& problem, const SolverOptions& options, ProgressPrinter& progress, Stopwatch& stopwatch,
-              EvaluationFailure& failure)
+InteriorPoint::InteriorPoint(const Problem& problem, const SolverOptions& options, const IpmOptions& ipm,
+                             ProgressPrinter& progress, Stopwatch& stopwatch, EvaluationFailure& failure)
     : problem_(problem),
       options_(options),
+      ipm_(ipm),
       progress_(progress),
       stopwatch_(stopwatch),
       failure_(failure),
@@ -66,67 +43,73 @@ InteriorPoint::InteriorPoint(const Problem& problem, const SolverOptions& option
       xu_(problem.variableUpper()),
       gl_(problem.constraintLower()),
       gu_(problem.constraintUpper()),
-      fixed_(static_cast<std::size_t>(n_), 0),
-      kind_(static_cast<std::size_t>(m_), RowKind::kFree) {
-  for (int j = 0; j < n_; ++j) fixed_[j] = xl_[j] == xu_[j];
-  for (int r = 0; r < m_; ++r) {
-    if (gl_[r] == gu_[r]) kind_[r] = RowKind::kEquality;
-    else if (finite(gl_[r]) || finite(gu_[r])) kind_[r] = RowKind::kInequality;
-  }
-  for (int j = 0; j < n_; ++j)
-    if (!fixed_[j] && (finite(xl_[j]) || finite(xu_[j]))) bounded_.push_back(j);
-  for (int r = 0; r < m_; ++r)
-    if (kind_[r] == RowKind::kInequality) inequalities_.push_back(r);
-  kkt_ = borrowStagedKkt(problem, fixed_);
-  // Sized, not zeroed: each is written whole before it is read, except the
-  // parts of a step and of Mehrotra's terms that only bounds have, which
-  // stay 0 elsewhere.
-  const auto size = [](int count, std::initializer_list<VectorXd*> v) {
-    for (VectorXd* p : v) p->resize(count);
-  };
-  size(n_, {&x_, &zl_, &zu_, &grad_, &dx_, &rx_, &sigma_x_, &diag_, &cond_, &xt_, &res_x_, &corr_x_, &jty_, &xr_,
-            &dr_});
-  size(m_, {&y_kept_, &s_, &y_, &vl_, &vu_, &g_, &dy_, &rs_, &rc_, &sigma_s_, &weight_, &st_, &gt_, &res_c_,
-            &corr_y_, &corr_c_, &dtrue_, &soc_c_, &c_, &ct_, &jdx_});
-  for (VectorXd* p : {&dzl_, &dzu_, &cross_xl_, &cross_xu_}) p->setZero(n_);
-  for (VectorXd* p : {&ds_, &dvl_, &dvu_, &cross_sl_, &cross_su_}) p->setZero(m_);
-  for (int k = 0; k < 7; ++k) saved_[k].resize(k < 3 ? n_ : m_);
-  jac_.resize(static_cast<std::size_t>(problem.jacobianPattern().nonZeros()));
-  hes_.resize(static_cast<std::size_t>(problem.hessianPattern().nonZeros()));
+      fixed_(fixedVariables(xl_, xu_)),
+      kind_(rowKinds(gl_, gu_)),
+      bounds_(xl_, xu_, gl_, gu_, boundedVariables(xl_, xu_, fixed_), inequalityRows(kind_)),
+      derivatives_(problem, fixed_),
+      newton_(problem, fixed_, kind_, bounds_, derivatives_, ipm),
+      filter_(ipm) {
+  // Sized once: the iterations do not allocate.
+  point_.resize(n_, m_);
+  trial_.resize(n_, m_);
+  step_.resize(n_, m_);
+  saved_.resize(n_, m_);
+  cross_.setZero(n_, m_);
+  for (VectorXd* p : {&xr_, &dr_}) p->resize(n_);
+  for (VectorXd* p : {&y_kept_, &soc_c_}) p->resize(m_);
 }
 
 double InteriorPoint::pushInside(double v, double lo, double hi) const {
   const bool has_lo = finite(lo), has_hi = finite(hi);
   if (has_lo && has_hi) {
-    const double pl = std::min(kBoundPush * std::max(1.0, std::abs(lo)), kBoundPush * (hi - lo));
-    const double pu = std::min(kBoundPush * std::max(1.0, std::abs(hi)), kBoundPush * (hi - lo));
+    const double pl = std::min(ipm_.bound_push * std::max(1.0, std::abs(lo)), ipm_.bound_frac * (hi - lo));
+    const double pu = std::min(ipm_.bound_push * std::max(1.0, std::abs(hi)), ipm_.bound_frac * (hi - lo));
     return std::clamp(v, lo + pl, hi - pu);
   }
-  if (has_lo) return std::max(v, lo + kBoundPush * std::max(1.0, std::abs(lo)));
-  if (has_hi) return std::min(v, hi - kBoundPush * std::max(1.0, std::abs(hi)));
+  if (has_lo) return std::max(v, lo + ipm_.bound_push * std::max(1.0, std::abs(lo)));
+  if (has_hi) return std::min(v, hi - ipm_.bound_push * std::max(1.0, std::abs(hi)));
   return v;
 }
 
 void InteriorPoint::initialize(const StartPoint* start) {
-  x_ = start ? start->x : problem_.initialGuess();
-  const double barrier = start && start->barrier > 0.0 ? start->barrier : kFirstBarrier;
-  mu_ = start ? std::max(barrier, options_.tolerance / 10.0) : barrier;
-  tau_ = std::max(kTauMin, 1.0 - mu_);
-  for (int j = 0; j < n_; ++j) x_[j] = fixed_[j] ? xl_[j] : pushInside(x_[j], xl_[j], xu_[j]);
-  for (int j = 0; j < n_; ++j) {
-    // On the central path, z = μ / slack, unless the start brings its own.
-    zl_[j] = !fixed_[j] && finite(xl_[j]) ? mu_ / (x_[j] - xl_[j]) : 0.0;
-    zu_[j] = !fixed_[j] && finite(xu_[j]) ? mu_ / (xu_[j] - x_[j]) : 0.0;
-    if (start) {
-      if (zl_[j] > 0.0) zl_[j] = std::max(start->lower_multipliers[j], 1e-3 * zl_[j]);
-      if (zu_[j] > 0.0) zu_[j] = std::max(start->upper_multipliers[j], 1e-3 * zu_[j]);
-    }
-  }
-  y_.setZero();
-  if (start) y_ = start->row_multipliers;
+  point_.x = start ? start->x : problem_.initialGuess();
+  const double barrier = start && start->barrier > 0.0 ? start->barrier : ipm_.mu_init;
+  mu_ = start ? std::max(barrier, muMin()) : barrier;
+  tau_ = std::max(ipm_.tau_min, 1.0 - mu_);
+  for (int j = 0; j < n_; ++j) point_.x[j] = fixed_[j] ? xl_[j] : pushInside(point_.x[j], xl_[j], xu_[j]);
+  point_.zl.setZero();
+  point_.zu.setZero();
+  for (const int j : bounds_.bounded())
+    bounds_.ofVariable(j, point_.x, [&](const Bound& b) {
+      // On the central path, z = μ / slack, unless the start brings its own.
+      double& z = point_.z(b);
+      z = mu_ / b.gap;
+      if (start && z > 0.0) {
+        const VectorXd& given = b.family == BoundFamily::kLowerX ? start->lower_multipliers : start->upper_multipliers;
+        z = std::max(given[j], ipm_.warm_start_mult_bound_push * z);
+      }
+    });
+  point_.y.setZero();
+  if (start) point_.y = start->row_multipliers;
 }
 
-InteriorPoint::Feasibility InteriorPoint::feasibility(const VectorXd& g, const VectorXd& s, VectorXd& c) const {
+void InteriorPoint::initializeSlacks(const StartPoint* start) {
+  for (int r = 0; r < m_; ++r)
+    point_.s[r] = kind_[r] == RowKind::kInequality ? pushInside(point_.g[r], gl_[r], gu_[r]) : 0.0;
+  point_.vl.setZero();
+  point_.vu.setZero();
+  for (const int r : bounds_.inequalities())
+    bounds_.ofRow(r, point_.s, [&](const Bound& b) {
+      double& v = point_.z(b);
+      v = mu_ / b.gap;
+      // The row multiplier y of a start is −v_L + v_U of its slack: each
+      // side takes −sign·y where that is positive.
+      const double given = start ? -b.sign * start->row_multipliers[r] : 0.0;
+      if (given > 0.0 && v > 0.0) v = std::max(v, given);
+    });
+}
+
+Feasibility InteriorPoint::feasibility(const VectorXd& g, const VectorXd& s, VectorXd& c) const {
   Feasibility f;
   for (int r = 0; r < m_; ++r) {
     c[r] = residual(r, g, s);
@@ -139,41 +122,8 @@ InteriorPoint::Feasibility InteriorPoint::feasibility(const VectorXd& g, const V
 
 double InteriorPoint::logBarrier(const VectorXd& x, const VectorXd& s) const {
   double sum = 0.0;
-  for (const int j : bounded_) {
-    if (finite(xl_[j])) sum += std::log(x[j] - xl_[j]);
-    if (finite(xu_[j])) sum += std::log(xu_[j] - x[j]);
-  }
-  for (const int r : inequalities_) {
-    if (finite(gl_[r])) sum += std::log(s[r] - gl_[r]);
-    if (finite(gu_[r])) sum += std::log(gu_[r] - s[r]);
-  }
+  bounds_.forEach(x, s, [&](const Bound& b) { sum += std::log(b.gap); });
   return sum;
-}
-
-void InteriorPoint::multiplyJacobianTransposed(const VectorXd& v, VectorXd& out) const {
-  const SparsityPattern& p = problem_.jacobianPattern();
-  out.setZero();
-  for (int k = 0; k < p.nonZeros(); ++k) out[p.cols[k]] += jac_[k] * v[p.rows[k]];
-  for (int j = 0; j < n_; ++j)
-    if (fixed_[j]) out[j] = 0.0;
-}
-
-void InteriorPoint::multiplyJacobian(const VectorXd& v, VectorXd& out) const {
-  const SparsityPattern& p = problem_.jacobianPattern();
-  out.setZero();
-  for (int k = 0; k < p.nonZeros(); ++k)
-    if (!fixed_[p.cols[k]]) out[p.rows[k]] += jac_[k] * v[p.cols[k]];
-}
-
-void InteriorPoint::multiplyHessian(const VectorXd& v, VectorXd& out) const {
-  const SparsityPattern& p = problem_.hessianPattern();
-  out.setZero();
-  for (int k = 0; k < p.nonZeros(); ++k) {
-    const int a = p.rows[k], b = p.cols[k];
-    if (fixed_[a] || fixed_[b]) continue;
-    out[a] += hes_[k] * v[b];
-    if (a != b) out[b] += hes_[k] * v[a];
-  }
 }
 
 InteriorPoint::Errors InteriorPoint::optimalityError(double mu) const {
@@ -195,25 +145,24 @@ void InteriorPoint::optimalityErrors(double mu0, double mu1, Errors (&e)[2]) con
     products += product;
     ++bounds;
   };
+  const auto complementBound = [&](const Bound& b) { complement(b.gap * point_.z(b)); };
   for (int j = 0; j < n_; ++j) {
     if (fixed_[j]) continue;
-    dual = std::max(dual, std::abs(grad_[j] + jty_[j] - zl_[j] + zu_[j]));
-    if (finite(xl_[j])) complement((x_[j] - xl_[j]) * zl_[j]);
-    if (finite(xu_[j])) complement((xu_[j] - x_[j]) * zu_[j]);
-    multipliers += zl_[j] + zu_[j];
+    dual = std::max(dual, std::abs(derivatives_.gradient[j] + derivatives_.jty[j] - point_.zl[j] + point_.zu[j]));
+    bounds_.ofVariable(j, point_.x, complementBound);
+    multipliers += point_.zl[j] + point_.zu[j];
     ++count;
   }
   for (int r = 0; r < m_; ++r) {
-    multipliers += std::abs(y_[r]);
+    multipliers += std::abs(point_.y[r]);
     ++count;
     if (kind_[r] != RowKind::kInequality) continue;
-    dual = std::max(dual, std::abs(-y_[r] - vl_[r] + vu_[r]));
-    if (finite(gl_[r])) complement((s_[r] - gl_[r]) * vl_[r]);
-    if (finite(gu_[r])) complement((gu_[r] - s_[r]) * vu_[r]);
-    multipliers += vl_[r] + vu_[r];
+    dual = std::max(dual, std::abs(-point_.y[r] - point_.vl[r] + point_.vu[r]));
+    bounds_.ofRow(r, point_.s, complementBound);
+    multipliers += point_.vl[r] + point_.vu[r];
   }
-  const double primal = feasibility_.worst;
-  const double sd = std::max(kScaleMax, multipliers / std::max(1, count)) / kScaleMax;
+  const double primal = point_.feasibility.worst;
+  const double sd = std::max(ipm_.s_max, multipliers / std::max(1, count)) / ipm_.s_max;
   const double complementarity[2] = {c0, c1};
   for (int k = 0; k < 2; ++k) {
     e[k].dual = dual;
@@ -224,339 +173,168 @@ void InteriorPoint::optimalityErrors(double mu0, double mu1, Errors (&e)[2]) con
   }
 }
 
-bool InteriorPoint::factorNewton(bool restoration) {
-  // The diagonal and the row weights for the regularization δ.
-  const auto weighRow = [&](int r, double delta) {
-    switch (kind_[r]) {
-      case RowKind::kEquality: dtrue_[r] = 0.0; break;
-      case RowKind::kInequality: dtrue_[r] = 1.0 / (sigma_s_[r] + delta); break;
-      default: dtrue_[r] = std::numeric_limits<double>::infinity(); break;
-    }
-    weight_[r] = kind_[r] == RowKind::kFree ? 0.0 : 1.0 / (dtrue_[r] + kDualRegularization);
-  };
-  const auto attempt = [&](double delta) {
-    delta_w_ = delta;
-    for (int j = 0; j < n_; ++j) diag_[j] = sigma_x_[j] + delta;
-    for (int r = 0; r < m_; ++r) weighRow(r, delta);
-    return kkt_->factor(hes_.data(), jac_.data(), diag_, weight_);
-  };
-  // Σ and the first attempt's (δ = 0) diagonal and weights in one pass.
-  for (int j = 0; j < n_; ++j) {
-    double sigma = 0.0;
-    if (!fixed_[j]) {
-      if (finite(xl_[j])) sigma += zl_[j] / (x_[j] - xl_[j]);
-      if (finite(xu_[j])) sigma += zu_[j] / (xu_[j] - x_[j]);
-      if (restoration) sigma += std::sqrt(mu_) * dr_[j] * dr_[j];
-    }
-    sigma_x_[j] = sigma;
-    diag_[j] = sigma;
-  }
-  for (int r = 0; r < m_; ++r) {
-    double sigma = 0.0;
-    if (kind_[r] == RowKind::kInequality) {
-      if (finite(gl_[r])) sigma += vl_[r] / (s_[r] - gl_[r]);
-      if (finite(gu_[r])) sigma += vu_[r] / (gu_[r] - s_[r]);
-    }
-    sigma_s_[r] = sigma;
-    weighRow(r, 0.0);
-  }
-  if (restoration) std::fill(hes_.begin(), hes_.end(), 0.0);
-  delta_w_ = 0.0;
-  if (kkt_->factor(hes_.data(), jac_.data(), diag_, weight_)) return true;
-  double delta = delta_w_last_ == 0.0 ? 1e-4 : std::max(1e-20, delta_w_last_ / 3.0);
-  while (delta < 1e40) {
-    if (attempt(delta)) {
-      delta_w_last_ = delta;
-      return true;
-    }
-    delta *= delta_w_last_ == 0.0 ? 100.0 : 8.0;
-  }
-  return false;
-}
-
-void InteriorPoint::solveReduced(const VectorXd& a, const VectorXd& b, VectorXd& u, VectorXd& v, bool refine) {
-  // Condensed: M u = a + Jᵀ W b, v = W (J u − b); J u is left in jdx_.
-  const auto regularizedSolve = [&](const VectorXd& ra, const VectorXd& rb, VectorXd& su, VectorXd& sv,
-                                    VectorXd& jsu) {
-    // Rows the fronts keep as slots take their part of the right-hand side
-    // and give their multiplier themselves.
-    for (int r = 0; r < m_; ++r) jsu[r] = kkt_->keepsRow(r) ? 0.0 : weight_[r] * rb[r];
-    multiplyJacobianTransposed(jsu, cond_);
-    for (int j = 0; j < n_; ++j) su[j] = fixed_[j] ? 0.0 : ra[j] + cond_[j];
-    kkt_->solve(su, rb, sv);
-    multiplyJacobian(su, jsu);
-    for (int r = 0; r < m_; ++r)
-      if (weight_[r] == 0.0 || !kkt_->keepsRow(r)) sv[r] = weight_[r] * (jsu[r] - rb[r]);
-  };
-  regularizedSolve(a, b, u, v, jdx_);
-  if (!refine) return;
-  // Refinement against the system with the true dual diagonal, while the
-  // regularization still shows in the residual.
-  const auto residualNorm = [&]() {
-    multiplyHessian(u, res_x_);
-    multiplyJacobianTransposed(v, cond_);
-    double worst = 0.0;
-    for (int j = 0; j < n_; ++j) {
-      res_x_[j] = fixed_[j] ? 0.0 : a[j] - res_x_[j] - diag_[j] * u[j] - cond_[j];
-      worst = std::max(worst, std::abs(res_x_[j]));
-    }
-    for (int r = 0; r < m_; ++r) {
-      res_c_[r] = kind_[r] == RowKind::kFree ? 0.0 : b[r] - jdx_[r] + dtrue_[r] * v[r];
-      worst = std::max(worst, std::abs(res_c_[r]));
-    }
-    return worst;
-  };
-  const double scale = std::max({1.0, a.lpNorm<Eigen::Infinity>(), b.lpNorm<Eigen::Infinity>()});
-  double norm = residualNorm();
-  for (int k = 0; k < kMaxRefinements && norm > kRefinementTolerance * scale; ++k) {
-    regularizedSolve(res_x_, res_c_, corr_x_, corr_y_, corr_c_);
-    u += corr_x_;
-    v += corr_y_;
-    jdx_ += corr_c_;
-    const double before = norm;
-    norm = residualNorm();
-    if (norm > 0.5 * before) break;  // singular rows: keep the regularized step
-  }
-}
-
-void InteriorPoint::computeStep(const VectorXd& c, bool restoration, bool refine) {
-  // Right-hand sides of the reduced system [H + Σ, Jᵀ; J, −D] (dx, dy) = (−r_x, −r̃_c);
-  // jty_ holds Jᵀy at the iterate.
-  for (int j = 0; j < n_; ++j) {
-    if (fixed_[j]) {
-      rx_[j] = 0.0;
-      continue;
-    }
-    double r = restoration ? std::sqrt(mu_) * dr_[j] * dr_[j] * (x_[j] - xr_[j]) : grad_[j] + jty_[j];
-    if (finite(xl_[j])) r -= (mu_ - cross_xl_[j]) / (x_[j] - xl_[j]);
-    if (finite(xu_[j])) r += (mu_ - cross_xu_[j]) / (xu_[j] - x_[j]);
-    rx_[j] = -r;
-  }
-  for (int r = 0; r < m_; ++r) {
-    rs_[r] = 0.0;
-    rc_[r] = 0.0;
-    if (kind_[r] == RowKind::kFree) continue;
-    if (kind_[r] == RowKind::kInequality) {
-      double rs = restoration ? 0.0 : -y_[r];
-      if (finite(gl_[r])) rs -= (mu_ - cross_sl_[r]) / (s_[r] - gl_[r]);
-      if (finite(gu_[r])) rs += (mu_ - cross_su_[r]) / (gu_[r] - s_[r]);
-      rs_[r] = rs;
-      rc_[r] = -(c[r] + rs / (sigma_s_[r] + delta_w_));
-    } else {
-      rc_[r] = -c[r];
-    }
-  }
-  solveReduced(rx_, rc_, dx_, dy_, refine);
-  // The slacks and multipliers of variables without bounds and of other
-  // rows stay 0.
-  for (const int j : bounded_) {
-    if (finite(xl_[j])) dzl_[j] = (mu_ - cross_xl_[j] - zl_[j] * (x_[j] - xl_[j]) - zl_[j] * dx_[j]) / (x_[j] - xl_[j]);
-    if (finite(xu_[j])) dzu_[j] = (mu_ - cross_xu_[j] - zu_[j] * (xu_[j] - x_[j]) + zu_[j] * dx_[j]) / (xu_[j] - x_[j]);
-  }
-  for (const int r : inequalities_) {
-    ds_[r] = (dy_[r] - rs_[r]) / (sigma_s_[r] + delta_w_);
-    if (finite(gl_[r])) dvl_[r] = (mu_ - cross_sl_[r] - vl_[r] * (s_[r] - gl_[r]) - vl_[r] * ds_[r]) / (s_[r] - gl_[r]);
-    if (finite(gu_[r])) dvu_[r] = (mu_ - cross_su_[r] - vu_[r] * (gu_[r] - s_[r]) + vu_[r] * ds_[r]) / (gu_[r] - s_[r]);
-  }
-}
-
 double InteriorPoint::meanComplementarity(double alpha_p, double alpha_d) const {
   double sum = 0.0;
   int count = 0;
-  const auto add = [&](double gap, double dgap, double z, double dz) {
-    sum += (gap + alpha_p * dgap) * (z + alpha_d * dz);
+  bounds_.forEach(point_.x, point_.s, [&](const Bound& b) {
+    sum += (b.gap + alpha_p * step_.dgap(b)) * (point_.z(b) + alpha_d * step_.dz(b));
     ++count;
-  };
-  for (const int j : bounded_) {
-    if (finite(xl_[j])) add(x_[j] - xl_[j], dx_[j], zl_[j], dzl_[j]);
-    if (finite(xu_[j])) add(xu_[j] - x_[j], -dx_[j], zu_[j], dzu_[j]);
-  }
-  for (const int r : inequalities_) {
-    if (finite(gl_[r])) add(s_[r] - gl_[r], ds_[r], vl_[r], dvl_[r]);
-    if (finite(gu_[r])) add(gu_[r] - s_[r], -ds_[r], vu_[r], dvu_[r]);
-  }
+  });
   return count > 0 ? sum / count : 0.0;
 }
 
 void InteriorPoint::adaptBarrier(double mu_min, const Errors& error) {
   clearCross();
   const double mean = error.mean_product;
-  if (error.primal > kPredictorFeasibility * mean) {
-    computeStep(c_, false);
+  if (error.primal > ipm_.predictor_feasibility_factor * mean) {
+    computeStep(point_.c);
     return;
   }
   const double mu = mu_;
   mu_ = 0.0;
   // The affine-scaling predictor. It only sets σ and the corrector's
   // second-order terms, so the regularized solve is accurate enough.
-  computeStep(c_, false, /*refine=*/false);
+  computeStep(point_.c, /*refine=*/false);
   mu_ = mu;
   const double mean_affine = meanComplementarity(fractionToBoundary(1.0), dualFractionToBoundary(1.0));
-  const double sigma = mean > 0.0 ? std::pow(std::max(0.0, mean_affine) / mean, 3) : 1.0;
+  const double sigma = mean > 0.0 ? std::pow(std::max(0.0, mean_affine) / mean, ipm_.predictor_sigma_power) : 1.0;
   const double next = std::max(mu_min, std::min(mu_, sigma * mean));
   if (next < mu_) {
-    mu_ = next;
-    tau_ = std::max(kTauMin, 1.0 - mu_);
-    filter_.clear();
+    lowerBarrier(next);
   }
   // The corrector: the affine step's second-order terms come off μ.
-  for (const int j : bounded_) {
-    cross_xl_[j] = dx_[j] * dzl_[j];
-    cross_xu_[j] = -dx_[j] * dzu_[j];
-  }
-  for (const int r : inequalities_) {
-    cross_sl_[r] = ds_[r] * dvl_[r];
-    cross_su_[r] = -ds_[r] * dvu_[r];
-  }
-  computeStep(c_, false);
+  bounds_.forEach(point_.x, point_.s, [&](const Bound& b) { cross_[b] = step_.dgap(b) * step_.dz(b); });
+  computeStep(point_.c);
 }
 
 double InteriorPoint::fractionToBoundary(double tau) const {
   double alpha = 1.0;
-  const auto limit = [&](double gap, double step) { limitToBoundary(tau, gap, step, alpha); };
-  for (const int j : bounded_) {
-    if (finite(xl_[j])) limit(x_[j] - xl_[j], dx_[j]);
-    if (finite(xu_[j])) limit(xu_[j] - x_[j], -dx_[j]);
-  }
-  for (const int r : inequalities_) {
-    if (finite(gl_[r])) limit(s_[r] - gl_[r], ds_[r]);
-    if (finite(gu_[r])) limit(gu_[r] - s_[r], -ds_[r]);
-  }
+  bounds_.forEach(point_.x, point_.s, [&](const Bound& b) { limitToBoundary(tau, b.gap, step_.dgap(b), alpha); });
   return alpha;
 }
 
 double InteriorPoint::dualFractionToBoundary(double tau) const {
   double alpha = 1.0;
-  const auto limit = [&](double z, double dz) {
+  bounds_.forEach(point_.x, point_.s, [&](const Bound& b) {
+    const double z = point_.z(b), dz = step_.dz(b);
     if (dz < 0.0 && z > 0.0) alpha = std::min(alpha, -tau * z / dz);
-  };
-  for (const int j : bounded_) {
-    limit(zl_[j], dzl_[j]);
-    limit(zu_[j], dzu_[j]);
-  }
-  for (const int r : inequalities_) {
-    limit(vl_[r], dvl_[r]);
-    limit(vu_[r], dvu_[r]);
-  }
+  });
   return alpha;
 }
 
 void InteriorPoint::trialPoint(double alpha, const VectorXd& dx, const VectorXd& ds) {
-  xt_ = x_ + alpha * dx;
-  st_ = s_ + alpha * ds;
-}
-
-bool InteriorPoint::filterAccepts(double theta, double phi) const {
-  if (theta > theta_max_) return false;
-  for (const auto& [ft, fp] : filter_)
-    if (theta >= ft && phi >= fp) return false;
-  return true;
+  trial_.x = point_.x + alpha * dx;
+  trial_.s = point_.s + alpha * ds;
 }
 
 void InteriorPoint::acceptTrial(double alpha, const Feasibility& trial) {
   const double alpha_z = dualFractionToBoundary(tau_);
   log_barrier_known_ = false;  // x moves: its barrier is not known yet
-  x_.swap(xt_);
-  s_.swap(st_);
-  g_.swap(gt_);
-  c_.swap(ct_);
-  f_ = ft_;
-  feasibility_ = trial;
-  y_ += alpha * dy_;
+  point_.x.swap(trial_.x);
+  point_.s.swap(trial_.s);
+  point_.g.swap(trial_.g);
+  point_.c.swap(trial_.c);
+  point_.f = trial_.f;
+  point_.feasibility = trial;
+  point_.y += alpha * step_.dy;
   // Each bound multiplier moves by α_z and stays within κ_Σ of μ / slack.
-  const auto move = [&](double& z, double dz, double gap) {
-    z = std::clamp(z + alpha_z * dz, mu_ / (kSigmaMax * gap), kSigmaMax * mu_ / gap);
-  };
-  for (const int j : bounded_) {
-    if (finite(xl_[j])) move(zl_[j], dzl_[j], x_[j] - xl_[j]);
-    if (finite(xu_[j])) move(zu_[j], dzu_[j], xu_[j] - x_[j]);
-  }
-  for (const int r : inequalities_) {
-    if (finite(gl_[r])) move(vl_[r], dvl_[r], s_[r] - gl_[r]);
-    if (finite(gu_[r])) move(vu_[r], dvu_[r], gu_[r] - s_[r]);
-  }
+  bounds_.forEach(point_.x, point_.s, [&](const Bound& b) {
+    double& z = point_.z(b);
+    z = std::clamp(z + alpha_z * step_.dz(b), mu_ / (ipm_.kappa_sigma * b.gap), ipm_.kappa_sigma * mu_ / b.gap);
+  });
 }
 
-double InteriorPoint::acceptLineSearchTrial(double alpha, double log_barrier, const Feasibility& trial, bool f_type,
-                                            double theta0, double phi0) {
-  if (!f_type) filter_.emplace_back((1.0 - kGammaTheta) * theta0, phi0 - kGammaPhi * theta0);
-  acceptTrial(alpha, trial);
-  log_barrier_ = log_barrier, log_barrier_known_ = true;
+double InteriorPoint::acceptLineSearchTrial(double alpha, const TrialValues& trial, bool f_type,
+                                            const SearchStart& from) {
+  if (!f_type) filter_.add(from.theta, from.phi);
+  acceptTrial(alpha, trial.feasibility);
+  log_barrier_ = trial.log_barrier, log_barrier_known_ = true;
   return alpha;
 }
 
-bool InteriorPoint::lineSearch(double& alpha_taken) {
-  const double theta0 = feasibility_.theta;
-  // The accepted trial's log barrier serves for any μ.
-  if (!log_barrier_known_) log_barrier_ = logBarrier(x_, s_), log_barrier_known_ = true;
-  const double phi0 = f_ - mu_ * log_barrier_;
-  // ∇φᵀd: the barrier objective's slope along the step.
-  // In the same pass, the fraction to the boundary α_max.
-  double slope = 0.0, alpha_max = 1.0;
-  // A bound's part: −μ/gap on the lower side, +μ/gap on the upper one.
-  const auto bound = [&](double gap, double step, double side, double& d) {
-    d -= side * mu_ / gap;
-    limitToBoundary(tau_, gap, step, alpha_max);
+void InteriorPoint::slopeAndFraction(double& slope, double& alpha_max) const {
+  slope = 0.0, alpha_max = 1.0;
+  // A bound's part of ∇φ: −μ/gap on the lower side, +μ/gap on the upper one.
+  double d = 0.0;
+  const auto bound = [&](const Bound& b) {
+    d -= b.sign * mu_ / b.gap;
+    limitToBoundary(tau_, b.gap, step_.dgap(b), alpha_max);
   };
   for (int j = 0; j < n_; ++j) {
     if (fixed_[j]) continue;
-    double d = grad_[j];
-    if (finite(xl_[j])) bound(x_[j] - xl_[j], dx_[j], 1.0, d);
-    if (finite(xu_[j])) bound(xu_[j] - x_[j], -dx_[j], -1.0, d);
-    slope += d * dx_[j];
+    d = derivatives_.gradient[j];
+    bounds_.ofVariable(j, point_.x, bound);
+    slope += d * step_.dx[j];
   }
-  for (const int r : inequalities_) {
-    double d = 0.0;
-    if (finite(gl_[r])) bound(s_[r] - gl_[r], ds_[r], 1.0, d);
-    if (finite(gu_[r])) bound(gu_[r] - s_[r], -ds_[r], -1.0, d);
-    slope += d * ds_[r];
+  for (const int r : bounds_.inequalities()) {
+    d = 0.0;
+    bounds_.ofRow(r, point_.s, bound);
+    slope += d * step_.ds[r];
   }
-  double alpha_min = 0.05 * kGammaTheta;
-  if (slope < 0.0)
-    alpha_min = 0.05 * std::min({kGammaTheta, kGammaPhi * theta0 / -slope,
-                                 kDelta * std::pow(theta0, kSTheta) / std::pow(-slope, kSPhi)});
-  const auto accepted = [&](double alpha, double theta_t, double phi_t, bool& f_type) {
-    if (!finite(phi_t) || !finite(theta_t) || !filterAccepts(theta_t, phi_t)) return false;
-    f_type = slope < 0.0 && theta0 <= theta_min_ &&
-             alpha * std::pow(-slope, kSPhi) > kDelta * std::pow(theta0, kSTheta);
-    if (f_type) return phi_t <= phi0 + kEta * alpha * slope;
-    return theta_t <= (1.0 - kGammaTheta) * theta0 || phi_t <= phi0 - kGammaPhi * theta0;
-  };
+}
 
-  for (double alpha = alpha_max; alpha >= alpha_min; alpha *= 0.5) {
-    trialPoint(alpha, dx_, ds_);
-    if (!evaluatePoint(xt_, ft_, gt_)) return false;
-    const Feasibility trial = feasibility(gt_, st_, ct_);
-    const double theta_t = trial.theta;
-    const double barrier_t = logBarrier(xt_, st_);
-    const double phi_t = ft_ - mu_ * barrier_t;
+bool InteriorPoint::evaluateTrial(double alpha, TrialValues& values) {
+  trialPoint(alpha, step_.dx, step_.ds);
+  if (!evaluatePoint(trial_.x, trial_.f, trial_.g)) return false;
+  values.feasibility = feasibility(trial_.g, trial_.s, trial_.c);
+  values.log_barrier = logBarrier(trial_.x, trial_.s);
+  values.phi = trial_.f - mu_ * values.log_barrier;
+  return true;
+}
+
+bool InteriorPoint::acceptable(const SearchStart& from, double alpha, const TrialValues& trial, bool& f_type) const {
+  const double theta = trial.feasibility.theta, phi = trial.phi;
+  if (!finite(phi) || !finite(theta) || !filter_.accepts(theta, phi)) return false;
+  f_type = filter_.switching(alpha, from.theta, from.slope);
+  if (f_type) return filter_.armijo(phi, from.phi, alpha, from.slope);
+  return filter_.sufficientDecrease(theta, phi, from.theta, from.phi);
+}
+
+InteriorPoint::Correction InteriorPoint::correct(const SearchStart& from, double alpha, double theta_t,
+                                                 double& alpha_taken) {
+  saved_ = step_;
+  for (int r = 0; r < m_; ++r) soc_c_[r] = alpha * point_.c[r] + trial_.c[r];
+  double theta_soc_old = theta_t, theta_soc = theta_t;
+  for (int p = 0; p < ipm_.max_soc && (p == 0 || theta_soc <= ipm_.kappa_soc * theta_soc_old); ++p) {
+    computeStep(soc_c_);
+    const double alpha_soc = fractionToBoundary(tau_);
+    TrialValues corrected;
+    if (!evaluateTrial(alpha_soc, corrected)) return Correction::kFailed;
+    theta_soc_old = theta_soc;
+    theta_soc = corrected.feasibility.theta;
     bool f_type = false;
-    if (accepted(alpha, theta_t, phi_t, f_type)) {
-      alpha_taken = acceptLineSearchTrial(alpha, barrier_t, trial, f_type, theta0, phi0);
+    if (acceptable(from, alpha, corrected, f_type)) {
+      alpha_taken = acceptLineSearchTrial(alpha_soc, corrected, f_type, from);
+      return Correction::kAccepted;
+    }
+    for (int r = 0; r < m_; ++r) soc_c_[r] = alpha_soc * soc_c_[r] + trial_.c[r];
+  }
+  step_ = saved_;
+  return Correction::kRejected;
+}
+
+bool InteriorPoint::lineSearch(double& alpha_taken) {
+  SearchStart from;
+  from.theta = point_.feasibility.theta;
+  // The accepted trial's log barrier serves for any μ.
+  if (!log_barrier_known_) log_barrier_ = logBarrier(point_.x, point_.s), log_barrier_known_ = true;
+  from.phi = point_.f - mu_ * log_barrier_;
+  double alpha_max = 1.0;
+  slopeAndFraction(from.slope, alpha_max);
+  const double alpha_min = filter_.minimumStep(from.theta, from.slope);
+  for (double alpha = alpha_max; alpha >= alpha_min; alpha *= ipm_.alpha_red_factor) {
+    TrialValues trial;
+    if (!evaluateTrial(alpha, trial)) return false;
+    bool f_type = false;
+    if (acceptable(from, alpha, trial, f_type)) {
+      alpha_taken = acceptLineSearchTrial(alpha, trial, f_type, from);
       return true;
     }
     // Second-order correction: the full step was rejected while it raised θ.
-    if (alpha == alpha_max && finite(theta_t) && theta_t >= theta0) {
-      saveStep();
-      for (int r = 0; r < m_; ++r) soc_c_[r] = alpha * c_[r] + ct_[r];
-      double theta_soc_old = theta_t, theta_soc = theta_t;
-      for (int p = 0; p < kMaxSoc && (p == 0 || theta_soc <= 0.99 * theta_soc_old); ++p) {
-        computeStep(soc_c_, false);
-        const double alpha_soc = fractionToBoundary(tau_);
-        trialPoint(alpha_soc, dx_, ds_);
-        if (!evaluatePoint(xt_, ft_, gt_)) return false;
-        theta_soc_old = theta_soc;
-        const Feasibility corrected = feasibility(gt_, st_, ct_);
-        theta_soc = corrected.theta;
-        const double barrier_soc = logBarrier(xt_, st_);
-        const double phi_soc = ft_ - mu_ * barrier_soc;
-        if (accepted(alpha, theta_soc, phi_soc, f_type)) {
-          alpha_taken = acceptLineSearchTrial(alpha_soc, barrier_soc, corrected, f_type, theta0, phi0);
-          return true;
-        }
-        for (int r = 0; r < m_; ++r) soc_c_[r] = alpha_soc * soc_c_[r] + ct_[r];
-      }
-      restoreStep();
+    const double theta_t = trial.feasibility.theta;
+    if (alpha == alpha_max && finite(theta_t) && theta_t >= from.theta) {
+      const Correction correction = correct(from, alpha, theta_t, alpha_taken);
+      if (correction != Correction::kRejected) return correction == Correction::kAccepted;
     }
   }
   alpha_taken = 0.0;
@@ -568,41 +346,42 @@ InteriorPoint::Restoration InteriorPoint::restore() {
   // the bounds and stay near the point where the line search failed, until
   // the original filter accepts a point with θ well reduced.
   clearCross();
-  const double theta_start = feasibility_.theta;
-  filter_.emplace_back((1.0 - kGammaTheta) * theta_start, f_ - mu_ * logBarrier(x_, s_) - kGammaPhi * theta_start);
-  xr_ = x_;
-  for (int j = 0; j < n_; ++j) dr_[j] = std::min(1.0, 1.0 / std::max(std::abs(x_[j]), 1e-12));
-  y_kept_ = y_;
-  for (int k = 0; k < kMaxRestorationIterations; ++k) {
+  const double theta_start = point_.feasibility.theta;
+  filter_.add(theta_start, point_.f - mu_ * logBarrier(point_.x, point_.s));
+  xr_ = point_.x;
+  for (int j = 0; j < n_; ++j) dr_[j] = std::min(1.0, 1.0 / std::abs(point_.x[j]));
+  y_kept_ = point_.y;
+  const Proximity proximity{xr_, dr_};
+  for (int k = 0; k < ipm_.max_restoration_iterations; ++k) {
     if (iterations_ >= options_.max_iterations) return Restoration::kIterationLimit;
     if (stopwatch_.seconds() > options_.time_limit) return Restoration::kTimeLimit;
-    if (!evaluate([&] { return problem_.jacobianValues(x_.data(), jac_.data()); })) return Restoration::kStuck;
-    if (!factorNewton(true)) return Restoration::kStuck;
-    computeStep(c_, true);
-    const double theta0 = feasibility_.theta;
+    if (!evaluate([&] { return problem_.jacobianValues(point_.x.data(), derivatives_.jacobian.data()); })) return Restoration::kStuck;
+    if (!newton_.factor(point_, mu_, &proximity)) return Restoration::kStuck;
+    newton_.computeStep(point_, {mu_, point_.c, cross_, &proximity}, step_);
+    const double theta0 = point_.feasibility.theta;
     const double alpha_max = fractionToBoundary(tau_);
     bool moved = false;
-    for (double alpha = alpha_max; alpha > 1e-8; alpha *= 0.5) {
-      trialPoint(alpha, dx_, ds_);
-      if (!evaluatePoint(xt_, ft_, gt_)) return Restoration::kStuck;
-      const Feasibility trial = feasibility(gt_, st_, ct_);
+    for (double alpha = alpha_max; alpha > ipm_.restoration_alpha_min; alpha *= ipm_.alpha_red_factor) {
+      trialPoint(alpha, step_.dx, step_.ds);
+      if (!evaluatePoint(trial_.x, trial_.f, trial_.g)) return Restoration::kStuck;
+      const Feasibility trial = feasibility(trial_.g, trial_.s, trial_.c);
       const double theta_t = trial.theta;
-      if (finite(theta_t) && finite(ft_) && theta_t <= (1.0 - 1e-4 * alpha) * theta0) {
+      if (finite(theta_t) && finite(trial_.f) && theta_t <= (1.0 - ipm_.restoration_eta * alpha) * theta0) {
         acceptTrial(alpha, trial);
-        y_ = y_kept_;
+        point_.y = y_kept_;
         moved = true;
         break;
       }
     }
     ++iterations_;
     if (!moved) return Restoration::kStuck;
-    const double theta_now = feasibility_.theta;
-    if (theta_now <= 0.9 * theta_start && filterAccepts(theta_now, f_ - mu_ * logBarrier(x_, s_)))
+    const double theta_now = point_.feasibility.theta;
+    if (theta_now <= ipm_.required_infeasibility_reduction * theta_start && filter_.accepts(theta_now, point_.f - mu_ * logBarrier(point_.x, point_.s)))
       return Restoration::kRestored;
-    if (theta_now <= 1e-2 * options_.tolerance) return Restoration::kRestored;
+    if (theta_now <= ipm_.restoration_tol_fact * options_.tolerance) return Restoration::kRestored;
     // The line of the iterate restoration moved to (the main loop prints the
     // one it hands back); the optimality error is not taken here.
-    progress_.iteration({iterations_, f_, feasibility_.worst, std::numeric_limits<double>::quiet_NaN(),
+    progress_.iteration({iterations_, point_.f, point_.feasibility.worst, std::numeric_limits<double>::quiet_NaN(),
                          stopwatch_.seconds()});
   }
   return Restoration::kStuck;
@@ -612,7 +391,7 @@ double InteriorPoint::rowScale() const {
   double scale = 1.0;
   for (int r = 0; r < m_; ++r) {
     if (kind_[r] == RowKind::kFree) continue;
-    scale = std::max(scale, std::abs(g_[r]));
+    scale = std::max(scale, std::abs(point_.g[r]));
     if (finite(gl_[r])) scale = std::max(scale, std::abs(gl_[r]));
     if (finite(gu_[r])) scale = std::max(scale, std::abs(gu_[r]));
   }
@@ -620,107 +399,118 @@ double InteriorPoint::rowScale() const {
 }
 
 bool InteriorPoint::feasibleToRounding() const {
-  return feasibility_.worst <= kRoundingEpsilons * std::numeric_limits<double>::epsilon() * rowScale();
+  return point_.feasibility.worst <= kRoundingEpsilons * std::numeric_limits<double>::epsilon() * rowScale();
 }
 
-InteriorPoint::~InteriorPoint() { giveBackStagedKkt(std::move(kkt_)); }
+BackendEnd InteriorPoint::finish(SolverStatus status, std::string message) const {
+  if (end_) {
+    end_->x = point_.x;
+    end_->row_multipliers = point_.y;
+    end_->lower_multipliers = point_.zl;
+    end_->upper_multipliers = point_.zu;
+    end_->barrier = mu_;
+  }
+  return BackendEnd{status, "kleg-ipm: " + std::move(message), iterations_, point_.x};
+}
+
+BackendEnd InteriorPoint::failedEvaluation() const {
+  return finish(SolverStatus::kError, "stopped at a failed evaluation");
+}
+
+BackendEnd InteriorPoint::finishStalled(const char* why) {
+  if (!evaluateDerivatives()) return failedEvaluation();
+  derivatives_.multiplyJacobianTransposed(point_.y, derivatives_.jty);
+  const Errors error = optimalityError(0.0);
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "%s with the rows met to rounding (largest residual %.3e, scale %.3e), scaled optimality error %.3e",
+                why, point_.feasibility.worst, rowScale(), error.scaled);
+  return finish(error.scaled <= ipm_.acceptable_tol ? SolverStatus::kAcceptable : SolverStatus::kError, text);
+}
+
+std::optional<BackendEnd> InteriorPoint::stoppingTest(const Errors& error) const {
+  if (error.scaled <= options_.tolerance && error.primal <= options_.tolerance)
+    return finish(SolverStatus::kConverged, "optimal solution found");
+  if (iterations_ >= options_.max_iterations)
+    return finish(SolverStatus::kMaxIterations, "maximum number of iterations exceeded");
+  if (stopwatch_.seconds() > options_.time_limit)
+    return finish(SolverStatus::kTimeLimit, "stopped at the wall-time limit");
+  return std::nullopt;
+}
+
+void InteriorPoint::updateBarrier(double mu_min, double barrier_error) {
+  for (; mu_ > mu_min && barrier_error <= ipm_.barrier_tol_factor * mu_; barrier_error = optimalityError(mu_).scaled)
+    lowerBarrier(std::max(mu_min, std::min(ipm_.mu_linear_decrease_factor * mu_,
+                                           std::pow(mu_, ipm_.mu_superlinear_decrease_power))));
+}
+
+bool InteriorPoint::tinyStep() const {
+  for (int j = 0; j < n_; ++j)
+    if (std::abs(step_.dx[j]) > ipm_.tiny_step_tol * (1.0 + std::abs(point_.x[j]))) return false;
+  return true;
+}
+
+bool InteriorPoint::takeFullStep() {
+  trialPoint(1.0, step_.dx, step_.ds);
+  if (!evaluatePoint(trial_.x, trial_.f, trial_.g)) return false;
+  acceptTrial(1.0, feasibility(trial_.g, trial_.s, trial_.c));
+  return true;
+}
+
+std::optional<BackendEnd> InteriorPoint::recover() {
+  if (failure_.failed()) return failedEvaluation();
+  // Rows met to rounding leave restoration nothing to reduce.
+  if (feasibleToRounding()) return finishStalled("the line search failed");
+  switch (restore()) {
+    case Restoration::kRestored: return std::nullopt;
+    case Restoration::kIterationLimit:
+      return finish(SolverStatus::kMaxIterations, "maximum number of iterations exceeded in restoration");
+    case Restoration::kTimeLimit: return finish(SolverStatus::kTimeLimit, "stopped at the wall-time limit");
+    case Restoration::kStuck: break;
+  }
+  if (failure_.failed()) return failedEvaluation();
+  if (feasibleToRounding()) return finishStalled("restoration could not reduce the violation");
+  const bool infeasible = point_.feasibility.worst > options_.tolerance;
+  return finish(infeasible ? SolverStatus::kInfeasible : SolverStatus::kError,
+                infeasible ? "converged to a point of local infeasibility" : "restoration failed");
+}
 
 BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
+  end_ = end;
   initialize(start);
-  const auto finish = [&](SolverStatus status, std::string message) {
-    if (end) {
-      end->x = x_;
-      end->row_multipliers = y_;
-      end->lower_multipliers = zl_;
-      end->upper_multipliers = zu_;
-      end->barrier = mu_;
-    }
-    return BackendEnd{status, "kleg-ipm: " + std::move(message), iterations_, x_};
-  };
-  // A stall with the rows met to rounding: `acceptable` once the scaled
-  // optimality error at the iterate is within Ipopt's acceptable level.
-  const auto finishStalled = [&](const char* why) {
-    if (!evaluateDerivatives()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
-    multiplyJacobianTransposed(y_, jty_);
-    const Errors error = optimalityError(0.0);
-    char text[200];
-    std::snprintf(text, sizeof text, "%s with the rows met to rounding (largest residual %.3e, scale %.3e), "
-                  "scaled optimality error %.3e", why, feasibility_.worst, rowScale(), error.scaled);
-    return finish(error.scaled <= kAcceptableTolerance ? SolverStatus::kAcceptable : SolverStatus::kError, text);
-  };
-  if (!evaluatePoint(x_, f_, g_)) return finish(SolverStatus::kError, "stopped at a failed evaluation");
-  for (int r = 0; r < m_; ++r) {
-    s_[r] = kind_[r] == RowKind::kInequality ? pushInside(g_[r], gl_[r], gu_[r]) : 0.0;
-    vl_[r] = kind_[r] == RowKind::kInequality && finite(gl_[r]) ? mu_ / (s_[r] - gl_[r]) : 0.0;
-    vu_[r] = kind_[r] == RowKind::kInequality && finite(gu_[r]) ? mu_ / (gu_[r] - s_[r]) : 0.0;
-    if (start && kind_[r] == RowKind::kInequality) {
-      // The row multiplier of a start is −v_L + v_U of its slack.
-      if (start->row_multipliers[r] < 0.0 && vl_[r] > 0.0) vl_[r] = std::max(vl_[r], -start->row_multipliers[r]);
-      if (start->row_multipliers[r] > 0.0 && vu_[r] > 0.0) vu_[r] = std::max(vu_[r], start->row_multipliers[r]);
-    }
-  }
-  feasibility_ = feasibility(g_, s_, c_);
-  const double theta0 = feasibility_.theta;
-  theta_max_ = 1e4 * std::max(1.0, theta0);
-  theta_min_ = 1e-4 * std::max(1.0, theta0);
-  const double mu_min = options_.tolerance / 10.0;
+  if (!evaluatePoint(point_.x, point_.f, point_.g)) return failedEvaluation();
+  initializeSlacks(start);
+  point_.feasibility = feasibility(point_.g, point_.s, point_.c);
+  filter_.setLimits(point_.feasibility.theta);
   // At most one filter entry per iteration: sized here, not in the loop.
-  filter_.reserve(static_cast<std::size_t>(std::min(options_.max_iterations, 100000)) + 2);
+  filter_.reserve(static_cast<std::size_t>(std::min(options_.max_iterations, kFilterRoomMax)) + 2);
+  const double mu_min = muMin();
 
   for (;;) {
-    if (!evaluateDerivatives()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
-    multiplyJacobianTransposed(y_, jty_);
-    Errors errors[2];  // at μ = 0 and at the current μ
+    // The derivatives, the optimality error at μ = 0 and at μ, and the stop.
+    if (!evaluateDerivatives()) return failedEvaluation();
+    derivatives_.multiplyJacobianTransposed(point_.y, derivatives_.jty);
+    Errors errors[2];
     optimalityErrors(0.0, mu_, errors);
     const Errors& error = errors[0];
-    progress_.iteration({iterations_, f_, error.primal, error.dual, stopwatch_.seconds()});
-    if (error.scaled <= options_.tolerance && error.primal <= options_.tolerance)
-      return finish(SolverStatus::kConverged, "optimal solution found");
-    if (iterations_ >= options_.max_iterations)
-      return finish(SolverStatus::kMaxIterations, "maximum number of iterations exceeded");
-    if (stopwatch_.seconds() > options_.time_limit)
-      return finish(SolverStatus::kTimeLimit, "stopped at the wall-time limit");
+    progress_.iteration({iterations_, point_.f, error.primal, error.dual, stopwatch_.seconds()});
+    if (const std::optional<BackendEnd> stop = stoppingTest(error)) return *stop;
 
-    // Monotone barrier update (Fiacco–McCormick); adaptBarrier() may lower μ further.
-    for (double barrier_error = errors[1].scaled; mu_ > mu_min && barrier_error <= kBarrierTolFactor * mu_;
-         barrier_error = optimalityError(mu_).scaled) {
-      mu_ = std::max(mu_min, std::min(kMuFactor * mu_, std::pow(mu_, kMuPower)));
-      tau_ = std::max(kTauMin, 1.0 - mu_);
-      filter_.clear();
-    }
-
-    if (!evaluate([&] { return problem_.hessianValues(x_.data(), 1.0, y_.data(), hes_.data()); }))
-      return finish(SolverStatus::kError, "stopped at a failed evaluation");
-    if (!factorNewton(false)) return finish(SolverStatus::kError, "no regularization gives the Newton matrix its inertia");
+    // The barrier: monotone, then Mehrotra's predictor with the step.
+    updateBarrier(mu_min, errors[1].scaled);
+    if (!evaluate([&] { return problem_.hessianValues(point_.x.data(), 1.0, point_.y.data(), derivatives_.hessian.data()); }))
+      return failedEvaluation();
+    if (!newton_.factor(point_, mu_, nullptr))
+      return finish(SolverStatus::kError, "no regularization gives the Newton matrix its inertia");
     adaptBarrier(mu_min, error);
 
+    // The step: taken whole when tiny, else by the filter line search, else restoration.
     double alpha = 0.0;
-    const bool tiny = [&] {
-      for (int j = 0; j < n_; ++j)
-        if (std::abs(dx_[j]) > 10.0 * std::numeric_limits<double>::epsilon() * (1.0 + std::abs(x_[j]))) return false;
-      return true;
-    }();
-    if (tiny) {
-      trialPoint(1.0, dx_, ds_);
-      if (!evaluatePoint(xt_, ft_, gt_)) return finish(SolverStatus::kError, "stopped at a failed evaluation");
-      acceptTrial(1.0, feasibility(gt_, st_, ct_));
-      alpha = 1.0;
+    if (tinyStep()) {
+      if (!takeFullStep()) return failedEvaluation();
     } else if (!lineSearch(alpha)) {
-      if (failure_.failed()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
-      // Rows met to rounding leave restoration nothing to reduce.
-      if (feasibleToRounding()) return finishStalled("the line search failed");
-      switch (restore()) {
-        case Restoration::kRestored: continue;
-        case Restoration::kIterationLimit:
-          return finish(SolverStatus::kMaxIterations, "maximum number of iterations exceeded in restoration");
-        case Restoration::kTimeLimit: return finish(SolverStatus::kTimeLimit, "stopped at the wall-time limit");
-        case Restoration::kStuck: break;
-      }
-      if (failure_.failed()) return finish(SolverStatus::kError, "stopped at a failed evaluation");
-      if (feasibleToRounding()) return finishStalled("restoration could not reduce the violation");
-      const bool infeasible = feasibility_.worst > options_.tolerance;
-      return finish(infeasible ? SolverStatus::kInfeasible : SolverStatus::kError,
-                    infeasible ? "converged to a point of local infeasibility" : "restoration failed");
+      if (const std::optional<BackendEnd> stop = recover()) return *stop;
+      continue;  // restoration counted its own iterations
     }
     ++iterations_;
   }

@@ -6,33 +6,30 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "kleg/solvers/evaluation_failure.h"
+#include "kleg/solvers/ipm/bounds.h"
+#include "kleg/solvers/ipm/derivatives.h"
+#include "kleg/solvers/ipm/filter.h"
+#include "kleg/solvers/ipm/ipm_options.h"
 #include "kleg/solvers/ipm/ipm_solver.h"
-#include "kleg/solvers/ipm/staged_kkt.h"
+#include "kleg/solvers/ipm/iterate.h"
+#include "kleg/solvers/ipm/newton_system.h"
 #include "kleg/solvers/progress.h"
 #include "kleg/solvers/result_tail.h"
 #include "kleg/solvers/stopwatch.h"
 
 namespace kleg {
 
-/// How the method sees a row of g: an equality, an inequality with a
-/// slack, or a row free on both sides that it leaves out.
-enum class RowKind { kEquality, kInequality, kFree };
-
 /// One solve of the method; run() once.
 class InteriorPoint {
  public:
-  /// μ₀ of a start that brings no barrier of its own, as Ipopt's.
-  static constexpr double kFirstBarrier = 1e-2;
-
-  InteriorPoint(const Problem& problem, const SolverOptions& options, ProgressPrinter& progress, Stopwatch& stopwatch,
-                EvaluationFailure& failure);
-  /// Gives its StagedKkt back for the next solve of the same patterns (kkt_cache.h).
-  ~InteriorPoint();
+  InteriorPoint(const Problem& problem, const SolverOptions& options, const IpmOptions& ipm, ProgressPrinter& progress,
+                Stopwatch& stopwatch, EvaluationFailure& failure);
   InteriorPoint(const InteriorPoint&) = delete;
   InteriorPoint& operator=(const InteriorPoint&) = delete;
 
@@ -50,11 +47,15 @@ class InteriorPoint {
            evaluate([&] { return problem_.constraints(x.data(), g.data()); });
   }
   bool evaluateDerivatives() {
-    return evaluate([&] { return problem_.objectiveGradient(x_.data(), grad_.data()); }) &&
-           evaluate([&] { return problem_.jacobianValues(x_.data(), jac_.data()); });
+    return evaluate([&] { return problem_.objectiveGradient(point_.x.data(), derivatives_.gradient.data()); }) &&
+           evaluate([&] { return problem_.jacobianValues(point_.x.data(), derivatives_.jacobian.data()); });
   }
 
+  /// x inside its bounds, y and z_L, z_U from `start` or the central path.
   void initialize(const StartPoint* start);
+  /// s inside its bounds at g(x), v_L and v_U on the central path or from
+  /// the start's row multipliers.
+  void initializeSlacks(const StartPoint* start);
   double pushInside(double v, double lo, double hi) const;
   /// c(x, s): g − bound on equality rows, g − s on inequality rows.
   double residual(int r, const Eigen::VectorXd& g, const Eigen::VectorXd& s) const {
@@ -66,16 +67,10 @@ class InteriorPoint {
   }
   /// How far (g, s) is from the rows: the 1-norm θ of the residuals and
   /// the largest of them; the residuals go to `c`.
-  struct Feasibility {
-    double theta = 0.0, worst = 0.0;
-  };
   Feasibility feasibility(const Eigen::VectorXd& g, const Eigen::VectorXd& s, Eigen::VectorXd& c) const;
   /// Σ log of the gaps to the bounds at (x, s): the barrier objective is
   /// φ = f − μ Σ log.
   double logBarrier(const Eigen::VectorXd& x, const Eigen::VectorXd& s) const;
-  void multiplyJacobianTransposed(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
-  void multiplyJacobian(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
-  void multiplyHessian(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
 
   struct Errors {
     double dual = 0.0, primal = 0.0, complementarity = 0.0, scaled = 0.0;
@@ -85,18 +80,12 @@ class InteriorPoint {
   /// The errors for the barriers μ₀ and μ₁ in one pass over the iterate.
   void optimalityErrors(double mu0, double mu1, Errors (&e)[2]) const;
 
-  /// Factors the Newton matrix at the current iterate with the smallest
-  /// regularization that gives it the right inertia; `restoration` replaces
-  /// the Hessian by the proximity term.
-  bool factorNewton(bool restoration);
-  /// Solves the reduced system for the right-hand sides (a, b), refining
-  /// against the unregularized system unless `refine` is false; results in
-  /// (u, v).
-  void solveReduced(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Eigen::VectorXd& u, Eigen::VectorXd& v,
-                    bool refine = true);
-  /// The step (dx, ds, dy, dz, dv) for the barrier μ, the rows' residuals
-  /// taken from `c` (c(x, s) itself, or the second-order corrected one).
-  void computeStep(const Eigen::VectorXd& c, bool restoration, bool refine = true);
+  /// The step for the barrier μ from the last factorization, the rows'
+  /// residuals taken from `c` (c(x, s) itself, or the second-order
+  /// corrected one).
+  void computeStep(const Eigen::VectorXd& c, bool refine = true) {
+    newton_.computeStep(point_, {mu_, c, cross_, nullptr, refine}, step_);
+  }
   /// The mean complementarity product over the bounds after the primal
   /// step α_p and the dual step α_d (both 0: at the iterate).
   double meanComplementarity(double alpha_p, double alpha_d) const;
@@ -107,19 +96,46 @@ class InteriorPoint {
   /// from feasible (largest violation above κ μ̄) it leaves μ and computes
   /// the plain step. `error`: the iterate's errors.
   void adaptBarrier(double mu_min, const Errors& error);
+  /// The least barrier, μ_min = mu_min_fact × tolerance.
+  double muMin() const { return options_.tolerance * ipm_.mu_min_fact; }
+  /// μ ← mu, with the fraction to the boundary τ = max(τ_min, 1 − μ) and the
+  /// filter reset for the new barrier problem.
+  void lowerBarrier(double mu) {
+    mu_ = mu;
+    tau_ = std::max(ipm_.tau_min, 1.0 - mu_);
+    filter_.clear();
+  }
   void clearCross() {
-    for (const int j : bounded_) cross_xl_[j] = cross_xu_[j] = 0.0;
-    for (const int r : inequalities_) cross_sl_[r] = cross_su_[r] = 0.0;
+    bounds_.forEach(point_.x, point_.s, [&](const Bound& b) { cross_[b] = 0.0; });
   }
   double fractionToBoundary(double tau) const;
   double dualFractionToBoundary(double tau) const;
   void trialPoint(double alpha, const Eigen::VectorXd& dx, const Eigen::VectorXd& ds);
-  bool filterAccepts(double theta, double phi) const;
+  /// Where the line search starts: θ₀, φ₀ and the slope ∇φᵀd along the step.
+  struct SearchStart {
+    double theta = 0.0, phi = 0.0, slope = 0.0;
+  };
+  /// A trial point's feasibility and barrier objective φ = f − μ Σ log.
+  struct TrialValues {
+    Feasibility feasibility;
+    double log_barrier = 0.0, phi = 0.0;
+  };
+  /// ∇φᵀd and, in the same pass, the fraction to the boundary α_max.
+  void slopeAndFraction(double& slope, double& alpha_max) const;
+  /// The trial point by the step α, evaluated; false at a failed evaluation.
+  bool evaluateTrial(double alpha, TrialValues& values);
+  /// The filter takes the trial at the step α: with the switching condition
+  /// (f_type) by Armijo on φ, else by sufficient decrease of θ or φ.
+  bool acceptable(const SearchStart& from, double alpha, const TrialValues& trial, bool& f_type) const;
   /// Moves to the trial point the line search accepted, reached by the step
-  /// α, with its log barrier and feasibility; a step not of f-type first
-  /// adds the margin of the iterate's (θ₀, φ₀) to the filter. Returns α.
-  double acceptLineSearchTrial(double alpha, double log_barrier, const Feasibility& trial, bool f_type, double theta0,
-                               double phi0);
+  /// α; a step not of f-type first adds the margin of (θ₀, φ₀) to the
+  /// filter. Returns α.
+  double acceptLineSearchTrial(double alpha, const TrialValues& trial, bool f_type, const SearchStart& from);
+  enum class Correction { kAccepted, kRejected, kFailed };
+  /// Second-order corrections of the full step α that raised θ to theta_t
+  /// (at most max_soc, while θ falls by kappa_soc); the step is restored
+  /// when none is accepted.
+  Correction correct(const SearchStart& from, double alpha, double theta_t, double& alpha_taken);
   /// Backtracking filter line search; false when the step fell below α_min.
   bool lineSearch(double& alpha_taken);
   /// How feasibility restoration ended: back to the filter line search,
@@ -134,59 +150,58 @@ class InteriorPoint {
   /// The iterate's largest row residual is within kRoundingEpsilons machine
   /// epsilons of the rows' scale: rounding, not infeasibility.
   bool feasibleToRounding() const;
+  /// The end of the solve with `status`, the iterate stored in end_.
+  BackendEnd finish(SolverStatus status, std::string message) const;
+  BackendEnd failedEvaluation() const;
+  /// A stall with the rows met to rounding: `acceptable` once the scaled
+  /// optimality error at the iterate is within acceptable_tol.
+  BackendEnd finishStalled(const char* why);
+  /// Converged, or at the iteration or time limit: the end; else none.
+  std::optional<BackendEnd> stoppingTest(const Errors& error) const;
+  /// Monotone barrier update (Fiacco–McCormick) while the barrier problem's
+  /// error is within κ_ε μ; adaptBarrier() may lower μ further.
+  void updateBarrier(double mu_min, double barrier_error);
+  /// Every |Δx_j| within tiny_step_tol (1 + |x_j|): too small for a line search.
+  bool tinyStep() const;
+  /// Moves by the whole step; false at a failed evaluation.
+  bool takeFullStep();
+  /// After a failed line search: restoration, and the end it may bring
+  /// (none when it restored the iterate).
+  std::optional<BackendEnd> recover();
   /// Moves to the trial point by the step α, `trial` its feasibility.
   void acceptTrial(double alpha, const Feasibility& trial);
-  void saveStep() {
-    saved_[0] = dx_, saved_[1] = dzl_, saved_[2] = dzu_;
-    saved_[3] = ds_, saved_[4] = dy_, saved_[5] = dvl_, saved_[6] = dvu_;
-  }
-  void restoreStep() {
-    dx_ = saved_[0], dzl_ = saved_[1], dzu_ = saved_[2];
-    ds_ = saved_[3], dy_ = saved_[4], dvl_ = saved_[5], dvu_ = saved_[6];
-  }
 
   const Problem& problem_;
   const SolverOptions& options_;
+  const IpmOptions& ipm_;
   ProgressPrinter& progress_;
   Stopwatch& stopwatch_;
   EvaluationFailure& failure_;
   const int n_, m_;
   const Eigen::VectorXd &xl_, &xu_, &gl_, &gu_;
-  std::vector<char> fixed_;
-  std::vector<RowKind> kind_;
-  // The free variables with a finite bound and the inequality rows: the
-  // loops over the bounds visit these alone.
-  std::vector<int> bounded_, inequalities_;
-  std::unique_ptr<StagedKkt> kkt_;
+  const std::vector<char> fixed_;
+  const std::vector<RowKind> kind_;
+  const Bounds bounds_;
 
-  // The iterate.
-  Eigen::VectorXd x_, s_, y_, zl_, zu_, vl_, vu_;
-  double f_ = 0.0, mu_ = 1e-2, tau_ = 0.99;  // set by initialize()
-  Feasibility feasibility_;                  // of the iterate, kept as it moves
-  Eigen::VectorXd grad_, g_;
-  std::vector<double> jac_, hes_;
-  // The step and the Newton system.
-  Eigen::VectorXd dx_, ds_, dy_, dzl_, dzu_, dvl_, dvu_;
-  Eigen::VectorXd rx_, rs_, rc_, sigma_x_, sigma_s_, diag_, weight_, dtrue_, cond_, jty_, jdx_;
-  Eigen::VectorXd res_x_, res_c_, corr_x_, corr_y_, corr_c_;
+  Derivatives derivatives_;  // at the iterate
+  NewtonSystem newton_;
+  Iterate point_;  // the iterate, its feasibility kept as it moves
+  double mu_ = 1e-2, tau_ = 0.99;  // set by initialize()
+  Step step_;
   // Mehrotra's second-order terms Δgap_aff Δz_aff of each bound, taken off μ
   // in the corrector (zero otherwise).
-  Eigen::VectorXd cross_xl_, cross_xu_, cross_sl_, cross_su_;
-  Eigen::VectorXd saved_[7];  // a step kept while second-order corrections are tried
-  double delta_w_ = 0.0, delta_w_last_ = 0.0;
-  // The trial point.
-  Eigen::VectorXd xt_, st_, gt_, soc_c_;
-  Eigen::VectorXd c_, ct_;  // the rows' residuals at the iterate and at the trial point
-  double ft_ = 0.0;
+  PerBound cross_;
+  Step saved_;  // a step kept while second-order corrections are tried
+  Iterate trial_;           // the trial point
+  Eigen::VectorXd soc_c_;   // the rows' residuals of a second-order correction
   // Σ log of the iterate's gaps, kept from the line search that accepted it.
   double log_barrier_ = 0.0;
   bool log_barrier_known_ = false;
   // Restoration's reference point and scaling, and the multipliers it keeps.
   Eigen::VectorXd xr_, dr_, y_kept_;
-  // The filter: pairs (θ, φ).
-  std::vector<std::pair<double, double>> filter_;
-  double theta_max_ = 0.0, theta_min_ = 0.0;
+  Filter filter_;
   int iterations_ = 0;
+  StartPoint* end_ = nullptr;  // where run() stores the last point
 };
 
 

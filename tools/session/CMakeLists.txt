@@ -1,7 +1,7 @@
 # kleg_session: what the command line and the Python module share, so that
 # both read, prepare, solve and draw a scenario exactly alike. It sits above
 # every other layer and is not installed: it is the front ends' own.
-add_library(kleg_session STATIC deadline.cpp prepared_problem.cpp solves.cpp figures.cpp)
+add_library(kleg_session STATIC deadline.cpp prepared_problem.cpp solves.cpp figures.cpp nearest_name.cpp)
 kleg_layer(kleg_session tools/session INTERNAL)
 target_link_libraries(kleg_session PUBLIC kleg_core kleg_phases kleg_solvers)
 target_compile_definitions(kleg_session PRIVATE
