@@ -186,6 +186,7 @@ double InteriorPoint::meanComplementarity(double alpha_p, double alpha_d) const 
 void InteriorPoint::adaptBarrier(double mu_min, const Errors& error) {
   clearCross();
   const double mean = error.mean_product;
+  record_.mean_complementarity = mean;
   if (error.primal > ipm_.predictor_feasibility_factor * mean) {
     computeStep(point_.c);
     return;
@@ -198,6 +199,7 @@ void InteriorPoint::adaptBarrier(double mu_min, const Errors& error) {
   mu_ = mu;
   const double mean_affine = meanComplementarity(fractionToBoundary(1.0), dualFractionToBoundary(1.0));
   const double sigma = mean > 0.0 ? std::pow(std::max(0.0, mean_affine) / mean, ipm_.predictor_sigma_power) : 1.0;
+  record_.mean_affine = mean_affine, record_.sigma = sigma;
   const double next = std::max(mu_min, std::min(mu_, sigma * mean));
   if (next < mu_) {
     lowerBarrier(next);
@@ -305,6 +307,7 @@ InteriorPoint::Correction InteriorPoint::correct(const SearchStart& from, double
     bool f_type = false;
     if (acceptable(from, alpha, corrected, f_type)) {
       alpha_taken = acceptLineSearchTrial(alpha_soc, corrected, f_type, from);
+      record_.second_order_correction = true;
       return Correction::kAccepted;
     }
     for (int r = 0; r < m_; ++r) soc_c_[r] = alpha_soc * soc_c_[r] + trial_.c[r];
@@ -370,6 +373,8 @@ InteriorPoint::Restoration InteriorPoint::restore() {
         acceptTrial(alpha, trial);
         point_.y = y_kept_;
         moved = true;
+        record(IterationRecord{iterations_, true, mu_, mu_, IterationRecord::kNone, IterationRecord::kNone,
+                               IterationRecord::kNone, alpha, false, trial.theta});
         break;
       }
     }
@@ -495,23 +500,29 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
     const Errors& error = errors[0];
     progress_.iteration({iterations_, point_.f, error.primal, error.dual, stopwatch_.seconds()});
     if (const std::optional<BackendEnd> stop = stoppingTest(error)) return *stop;
+    record_ = IterationRecord{};
+    record_.iteration = iterations_;
 
     // The barrier: monotone, then Mehrotra's predictor with the step.
     updateBarrier(mu_min, errors[1].scaled);
+    record_.mu_before = mu_;
     if (!evaluate([&] { return problem_.hessianValues(point_.x.data(), 1.0, point_.y.data(), derivatives_.hessian.data()); }))
       return failedEvaluation();
     if (!newton_.factor(point_, mu_, nullptr))
       return finish(SolverStatus::kError, "no regularization gives the Newton matrix its inertia");
     adaptBarrier(mu_min, error);
+    record_.mu = mu_;
 
     // The step: taken whole when tiny, else by the filter line search, else restoration.
-    double alpha = 0.0;
+    double alpha = 1.0;
     if (tinyStep()) {
       if (!takeFullStep()) return failedEvaluation();
     } else if (!lineSearch(alpha)) {
       if (const std::optional<BackendEnd> stop = recover()) return *stop;
       continue;  // restoration counted its own iterations
     }
+    record_.alpha = alpha, record_.theta = point_.feasibility.theta;
+    record(record_);
     ++iterations_;
   }
 }

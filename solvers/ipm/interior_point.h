@@ -18,6 +18,7 @@
 #include "kleg/solvers/ipm/ipm_options.h"
 #include "kleg/solvers/ipm/ipm_solver.h"
 #include "kleg/solvers/ipm/iterate.h"
+#include "kleg/solvers/ipm/iteration_trace.h"
 #include "kleg/solvers/ipm/newton_system.h"
 #include "kleg/solvers/progress.h"
 #include "kleg/solvers/result_tail.h"
@@ -35,6 +36,9 @@ class InteriorPoint {
 
   /// Runs the method from `start` (or the Problem's initial guess).
   BackendEnd run(const StartPoint* start, StartPoint* end);
+  /// Appends a record of each iteration run() takes to `trace` (none: the
+  /// default, and then nothing is recorded).
+  void keepTrace(IterationTrace* trace) { trace_ = trace; }
 
  private:
   // Evaluations, each recorded; false stops the solve.
@@ -170,6 +174,9 @@ class InteriorPoint {
   std::optional<BackendEnd> recover();
   /// Moves to the trial point by the step α, `trial` its feasibility.
   void acceptTrial(double alpha, const Feasibility& trial);
+  void record(const IterationRecord& r) {
+    if (trace_) trace_->push_back(r);
+  }
 
   const Problem& problem_;
   const SolverOptions& options_;
@@ -202,6 +209,8 @@ class InteriorPoint {
   Filter filter_;
   int iterations_ = 0;
   StartPoint* end_ = nullptr;  // where run() stores the last point
+  IterationTrace* trace_ = nullptr;
+  IterationRecord record_;  // of the iteration under way
 };
 
 

@@ -1,0 +1,249 @@
+/// The steps of kleg-ipm on small hand-made problems, each of which needs
+/// one part of the method: the second-order correction (the Maratos effect
+/// on a circle), feasibility restoration, entered where the line search fails and left
+/// once the filter takes the point (and Wächter and Biegler's example), and
+/// Mehrotra's predictor–corrector (σ from the affine-scaling step, μ from
+/// σ, and the plain step while the rows are far from met). The method's
+/// IterationTrace shows what each iteration did.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "kleg/core/nlp/problem.h"
+#include "kleg/core/nlp/quadratic_cost.h"
+#include "kleg/solvers/evaluation_failure.h"
+#include "kleg/solvers/ipm/interior_point.h"
+#include "kleg/solvers/ipm/ipm_options.h"
+#include "kleg/solvers/ipm/iteration_trace.h"
+#include "kleg/solvers/progress.h"
+#include "kleg/solvers/stopwatch.h"
+#include "support/boxed_variables.h"
+#include "support/polynomial_rows.h"
+
+namespace kleg::test {
+namespace {
+
+using Term = PolynomialRows::Term;
+
+/// The problem ½ w Σ (x_j − t_j)² over `rows`, x starting at `start` within
+/// [lower, upper].
+Problem handMade(const RowWriter& rows, double weight, const std::vector<double>& targets,
+                 const std::vector<double>& start, const std::vector<double>& lower,
+                 const std::vector<double>& upper) {
+  const int n = static_cast<int>(targets.size());
+  VariableBlock x = boxedVariables("x", n);
+  for (int j = 0; j < n; ++j) x.initial[j] = start[j], x.lower[j] = lower[j], x.upper[j] = upper[j];
+  std::vector<std::unique_ptr<ConstraintBlock>> blocks;
+  if (!rows.bounds.empty()) blocks.push_back(std::make_unique<PolynomialRows>(rows.terms, rows.bounds));
+  QuadraticCost cost{"pull", CostTerm::kOther, weight, {}, {}};
+  cost.addTracking(0, targets.data(), n);
+  return Problem({x}, std::move(blocks), {cost});
+}
+
+struct Solved {
+  BackendEnd end;
+  IterationTrace trace;
+};
+
+Solved solve(const Problem& problem, const IpmOptions& ipm = {}, double tolerance = 1e-8) {
+  SolverOptions options;
+  options.verbose = false;
+  options.tolerance = tolerance;
+  ProgressPrinter progress(options, "kleg-ipm");
+  Stopwatch stopwatch;
+  EvaluationFailure failure;
+  InteriorPoint method(problem, options, ipm, progress, stopwatch, failure);
+  Solved run;
+  method.keepTrace(&run.trace);
+  run.end = method.run(nullptr, nullptr);
+  return run;
+}
+
+int count(const IterationTrace& trace, bool IterationRecord::*flag) {
+  int n = 0;
+  for (const IterationRecord& r : trace) n += r.*flag ? 1 : 0;
+  return n;
+}
+
+// ---------------------------------------------------------------------------
+// Second-order correction
+// ---------------------------------------------------------------------------
+
+/// min 2(x₁² + x₂² − 1) − x₁ on the circle x₁² + x₂² = 1, from a point on
+/// it: the full Newton step raises both θ and f, so the filter rejects it
+/// however close the start is (the Maratos effect), unless the step is
+/// corrected for the circle's curvature. The optimum is (1, 0).
+Problem maratos(double angle) {
+  RowWriter rows;
+  rows({{0, 0, 0.0, 1.0}, {0, 1, 0.0, 1.0}}, 1.0, 1.0);
+  // 2(x₁² + x₂²) − x₁ = ½ · 4 · ((x₁ − ¼)² + x₂²) − ⅛
+  return handMade(rows, 4.0, {0.25, 0.0}, {std::cos(angle), std::sin(angle)}, {-10.0, -10.0},
+                  {10.0, 10.0});
+}
+
+TEST(IpmSecondOrderCorrection, TakesTheFullStepOnTheCircleThatTheFilterRejectsUncorrected) {
+  const Solved run = solve(maratos(0.6));
+  ASSERT_EQ(run.end.status, SolverStatus::kConverged) << run.end.message;
+  EXPECT_NEAR(run.end.x[0], 1.0, 1e-7);
+  EXPECT_NEAR(run.end.x[1], 0.0, 1e-7);
+  EXPECT_GE(count(run.trace, &IterationRecord::second_order_correction), 1);
+  for (const IterationRecord& r : run.trace) {
+    if (r.second_order_correction) {
+      EXPECT_GT(r.alpha, 0.9) << "a corrected step is the whole step";
+    }
+  }
+}
+
+TEST(IpmSecondOrderCorrection, WithoutItTheSameStartTakesShortSteps) {
+  IpmOptions none;
+  none.max_soc = 0;
+  const Solved corrected = solve(maratos(0.6)), plain = solve(maratos(0.6), none);
+  ASSERT_EQ(plain.end.status, SolverStatus::kConverged) << plain.end.message;
+  EXPECT_EQ(count(plain.trace, &IterationRecord::second_order_correction), 0);
+  int short_steps = 0;
+  for (const IterationRecord& r : plain.trace) short_steps += r.alpha < 0.9 ? 1 : 0;
+  EXPECT_GE(short_steps, 1);
+  EXPECT_LT(corrected.end.iterations, plain.end.iterations);
+}
+
+// ---------------------------------------------------------------------------
+// Feasibility restoration
+// ---------------------------------------------------------------------------
+
+/// Wächter and Biegler (2000): min x₁ subject to x₁² − x₂ = 1, x₁ − x₃ = ½,
+/// x₂, x₃ ≥ 0, from (−2, 1, 1). The steps of a barrier method keeping x₂
+/// and x₃ inside their bounds shrink to nothing at an infeasible point; a
+/// method that minimizes the violation (restoration) leaves it and reaches
+/// the optimum (1, 0, ½) (kleg-ipm's first steps do not get stuck at all:
+/// its start moves x₂, x₃ inside their bounds first). Here the objective is ½ · 0.1 (x₁ + 10)², which,
+/// too, only ever pulls x₁ down, in x₁ ∈ [−10, 10] and x₂, x₃ ∈ [0, 100]
+/// (upper bounds far off).
+Problem waechterBiegler() {
+  RowWriter rows;
+  rows({{0, 0, 0.0, 1.0}, {0, 1, -1.0, 0.0}}, 1.0, 1.0);
+  rows({{0, 0, 1.0, 0.0}, {0, 2, -1.0, 0.0}}, 0.5, 0.5);
+  return handMade(rows, 0.1, {-10.0, 0.0, 0.0}, {-2.0, 1.0, 1.0}, {-10.0, 0.0, 0.0}, {10.0, 100.0, 100.0});
+}
+
+TEST(IpmRestoration, WaechterAndBieglersStartReachesTheOptimum) {
+  const Solved run = solve(waechterBiegler());
+  ASSERT_EQ(run.end.status, SolverStatus::kConverged) << run.end.message;
+  EXPECT_NEAR(run.end.x[0], 1.0, 1e-6);
+  EXPECT_NEAR(run.end.x[1], 0.0, 1e-6);
+  EXPECT_NEAR(run.end.x[2], 0.5, 1e-6);
+}
+
+/// ½ ((x₁ − 3)² + (x₂ − 4)²) on the circle x₁² + x₂² = 100, from (½, ½),
+/// θ₀ = 99.5, with θ_max = theta_max_fact θ₀. The Newton step overshoots
+/// to about (50, 50); along it no trial point the line search tries has θ
+/// within θ_max = θ₀ / 100, so it fails and restoration's Gauss–Newton
+/// steps take θ down until the filter takes the point, then the method
+/// goes on to the optimum (6, 8).
+Problem farCircle() {
+  RowWriter rows;
+  rows({{0, 0, 0.0, 1.0}, {0, 1, 0.0, 1.0}}, 100.0, 100.0);
+  return handMade(rows, 1.0, {3.0, 4.0}, {0.5, 0.5}, {0.0, 0.0}, {200.0, 200.0});
+}
+
+TEST(IpmRestoration, IsEnteredWhereTheLineSearchFailsAndLeftOnceTheFilterTakesThePoint) {
+  IpmOptions ipm;
+  ipm.theta_max_fact = 1e-2;
+  const Solved run = solve(farCircle(), ipm);
+  ASSERT_EQ(run.end.status, SolverStatus::kConverged) << run.end.message;
+  EXPECT_NEAR(run.end.x[0], 6.0, 1e-6);
+  EXPECT_NEAR(run.end.x[1], 8.0, 1e-6);
+  ASSERT_GE(count(run.trace, &IterationRecord::restoration), 1) << "restoration was entered";
+  EXPECT_TRUE(run.trace.front().restoration) << "the first line search fails";
+  // Left once the point is within θ_max (1 % of θ₀ = 99.5): the iterations
+  // after the last of restoration are the method's own.
+  std::size_t last = 0;
+  for (std::size_t k = 0; k < run.trace.size(); ++k)
+    if (run.trace[k].restoration) last = k;
+  ASSERT_LT(last + 1, run.trace.size());
+  EXPECT_FALSE(run.trace[last + 1].restoration);
+  EXPECT_LE(run.trace[last].theta, 0.995);
+  for (std::size_t k = 0; k < last; ++k) {
+    if (run.trace[k].restoration) {
+      EXPECT_GT(run.trace[k].theta, 0.995) << "left at the first point within θ_max";
+    }
+  }
+  // Each restoration step reduced the violation.
+  for (std::size_t k = 1; k < run.trace.size(); ++k) {
+    if (run.trace[k].restoration && run.trace[k - 1].restoration) {
+      EXPECT_LT(run.trace[k].theta, run.trace[k - 1].theta);
+    }
+  }
+  // With the default θ_max the same start needs no restoration.
+  EXPECT_EQ(count(solve(farCircle()).trace, &IterationRecord::restoration), 0);
+}
+
+TEST(IpmRestoration, AnInfeasibleProblemEndsInRestorationAsInfeasible) {
+  // x₁² + x₂² = −1 has no point: restoration reduces θ to its least and stops.
+  RowWriter rows;
+  rows({{0, 0, 0.0, 1.0}, {0, 1, 0.0, 1.0}}, -1.0, -1.0);
+  const Solved run = solve(handMade(rows, 1.0, {0.5, 0.5}, {1.0, 1.0}, {-10.0, -10.0}, {10.0, 10.0}));
+  EXPECT_EQ(run.end.status, SolverStatus::kInfeasible) << run.end.message;
+  EXPECT_GE(count(run.trace, &IterationRecord::restoration), 1);
+  EXPECT_NEAR(run.end.x[0], 0.0, 1e-3);
+  EXPECT_NEAR(run.end.x[1], 0.0, 1e-3);
+}
+
+// ---------------------------------------------------------------------------
+// Mehrotra's predictor–corrector
+// ---------------------------------------------------------------------------
+
+/// ½ Σ (x_j − t_j)² in the box [0, 1]⁴ with two targets outside it: two
+/// bounds are active at the optimum (0, 0.3, 0.8, 1).
+Problem boxedQuadratic() {
+  return handMade(RowWriter{}, 1.0, {-0.5, 0.3, 0.8, 1.7}, {0.5, 0.5, 0.5, 0.5}, {0, 0, 0, 0}, {1, 1, 1, 1});
+}
+
+TEST(IpmMehrotra, TheCenteringIsTheAffineStepsComplementarityCubedAndSetsMu) {
+  const double tolerance = 1e-8;
+  const Solved run = solve(boxedQuadratic(), {}, tolerance);
+  ASSERT_EQ(run.end.status, SolverStatus::kConverged) << run.end.message;
+  EXPECT_NEAR(run.end.x[0], 0.0, 1e-7);
+  EXPECT_NEAR(run.end.x[3], 1.0, 1e-7);
+  const IpmOptions ipm;
+  const double mu_min = ipm.mu_min_fact * tolerance;
+  int predicted = 0;
+  for (const IterationRecord& r : run.trace) {
+    if (r.restoration || std::isnan(r.sigma)) continue;
+    ++predicted;
+    // The affine-scaling step lowers the mean complementarity: σ < 1.
+    EXPECT_LT(r.mean_affine, r.mean_complementarity) << "iteration " << r.iteration;
+    EXPECT_NEAR(r.sigma, std::pow(r.mean_affine / r.mean_complementarity, ipm.predictor_sigma_power),
+                1e-12 * std::max(1.0, r.sigma));
+    EXPECT_DOUBLE_EQ(r.mu, std::max(mu_min, std::min(r.mu_before, r.sigma * r.mean_complementarity)))
+        << "iteration " << r.iteration;
+  }
+  EXPECT_EQ(predicted, static_cast<int>(run.trace.size())) << "a problem of bounds alone is always feasible";
+  // σ μ̄ falls faster than the monotone rule's factor κ_μ at least once.
+  bool faster = false;
+  for (const IterationRecord& r : run.trace) faster |= r.mu < ipm.mu_linear_decrease_factor * r.mu_before;
+  EXPECT_TRUE(faster);
+}
+
+TEST(IpmMehrotra, FarFromTheRowsItTakesThePlainStepAndLeavesMu) {
+  // x₁ + x₂ = 10 from x = 0: the violation 10 is far above 30 μ̄.
+  RowWriter rows;
+  rows({{0, 0, 1.0, 0.0}, {0, 1, 1.0, 0.0}}, 10.0, 10.0);
+  const Solved run = solve(handMade(rows, 1.0, {3.0, 4.0}, {0.1, 0.1}, {0.0, 0.0}, {20.0, 20.0}));
+  ASSERT_EQ(run.end.status, SolverStatus::kConverged) << run.end.message;
+  EXPECT_NEAR(run.end.x[0], 4.5, 1e-6);
+  EXPECT_NEAR(run.end.x[1], 5.5, 1e-6);
+  ASSERT_FALSE(run.trace.empty());
+  const IterationRecord& first = run.trace.front();
+  EXPECT_TRUE(std::isnan(first.sigma));
+  EXPECT_TRUE(std::isnan(first.mean_affine));
+  EXPECT_EQ(first.mu, first.mu_before);
+  // Once the row is met, the predictor takes over.
+  EXPECT_FALSE(std::isnan(run.trace.back().sigma));
+}
+
+}  // namespace
+}  // namespace kleg::test
