@@ -78,6 +78,92 @@ int refuse(const char* option, const std::string& text, const std::string& why) 
   return kBadInput;
 }
 
+/// What the closed loop's ticks add up to.
+struct LoopFigures {
+  std::vector<double> solve, setup;  ///< [s] per solved tick
+  double mean_warm_iterations = 0.0;
+  double worst = 0.0;        ///< largest |c − c_plan| [m]
+  double final_error = 0.0;  ///< of the closed loop, to the goal [m]
+  double open_error = 0.0;   ///< of the open-loop replay [m]
+  double open_drift = 0.0;   ///< largest drift of the replay from the plan [m]
+  double achieved_rate = 0.0;
+  int missed = 0, failed = 0;
+};
+
+LoopFigures loopFigures(const Scenario& s, const ClosedLoopRun& run) {
+  LoopFigures f;
+  int warm_iterations = 0, warm_ticks = 0;
+  for (const TickRecord& t : run.ticks) {
+    if (t.held && t.iterations == 0) continue;  // the last interval, not solved
+    f.solve.push_back(t.solve_seconds);
+    f.setup.push_back(t.setup_seconds);
+    if (t.warm) warm_iterations += t.iterations, ++warm_ticks;
+    f.worst = std::max(f.worst, (t.state.com - t.planned_com).norm());
+  }
+  f.mean_warm_iterations = warm_ticks ? static_cast<double>(warm_iterations) / warm_ticks : 0.0;
+  const Eigen::Vector2d goal = s.task.goal;
+  f.final_error = (run.final_state.com.head<2>() - goal).norm();
+  f.open_error = (run.open_loop.back().com.head<2>() - goal).norm();
+  for (std::size_t k = 0; k < run.ticks.size() && k < run.open_loop.size(); ++k)
+    f.open_drift = std::max(f.open_drift, (run.open_loop[k].com - run.ticks[k].planned_com).norm());
+  double busy = 0.0;
+  for (std::size_t k = 0; k < f.solve.size(); ++k) busy += f.solve[k] + f.setup[k];
+  f.achieved_rate = busy > 0.0 ? static_cast<double>(f.solve.size()) / busy : 0.0;
+  f.missed = run.missedDeadlines(), f.failed = run.failedSolves();
+  return f;
+}
+
+/// mpc.json (docs/outputs.md).
+nlohmann::ordered_json summaryJson(const Scenario& s, const std::string& solver, double horizon, double rate,
+                                   const ClosedLoopRun& run, const LoopFigures& f) {
+  nlohmann::ordered_json summary;
+  summary["scenario"] = s.name;
+  summary["solver"] = solver;
+  summary["horizon"] = horizon;
+  summary["rate"] = rate;
+  summary["tick_seconds"] = run.tick_seconds;
+  summary["ticks"] = run.ticks.size();
+  summary["first_plan"] = {{"status", statusName(run.first_plan.status)},
+                           {"iterations", run.first_plan.iterations},
+                           {"seconds", run.first_plan.seconds}};
+  summary["solve_seconds"] = {{"median", quantile(f.solve, 0.5)}, {"p99", quantile(f.solve, 0.99)},
+                              {"max", quantile(f.solve, 1.0)}};
+  summary["setup_seconds"] = {{"median", quantile(f.setup, 0.5)}, {"p99", quantile(f.setup, 0.99)}};
+  summary["assembled_windows"] = run.assembledWindows();
+  summary["achieved_rate"] = f.achieved_rate;
+  summary["mean_warm_iterations"] = f.mean_warm_iterations;
+  summary["missed_deadlines"] = f.missed;
+  summary["failed_solves"] = f.failed;
+  summary["final_position_error"] = f.final_error;
+  summary["max_tracking_error"] = f.worst;
+  summary["open_loop"] = {{"final_position_error", f.open_error}, {"max_drift", f.open_drift}};
+  summary["met_rate"] = f.missed == 0 && f.failed == 0;
+  return summary;
+}
+
+void printFigures(const ClosedLoopRun& run, const LoopFigures& f) {
+  std::printf("\nsolve median %.2f ms, p99 %.2f ms; setup median %.2f ms, p99 %.2f ms (%d windows assembled, the "
+              "rest updated); %d missed deadlines, %d failed solves\n",
+              1e3 * quantile(f.solve, 0.5), 1e3 * quantile(f.solve, 0.99), 1e3 * quantile(f.setup, 0.5),
+              1e3 * quantile(f.setup, 0.99), run.assembledWindows(), f.missed, f.failed);
+  std::printf("final position error: closed loop %.3f m, open-loop replay %.3f m (largest drift %.3f m)\n",
+              f.final_error, f.open_error, f.open_drift);
+}
+
+/// True, with a line on stderr, when the scenario asks for what the closed loop does not do.
+bool refusesClosedLoop(const Scenario& s) {
+  if (s.planner.enabled) {
+    std::cerr << "kleg: mpc: " << s.file << ": planner.enabled: the closed loop replans without the terrain pass\n";
+    return true;
+  }
+  if (s.gait.optimizesDurations()) {
+    std::cerr << "kleg: mpc: " << s.file << ": gait.optimize_durations: the closed loop replans windows of the "
+              << "written durations\n";
+    return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 int runMpc(const MpcArguments& arguments) {
@@ -87,15 +173,7 @@ int runMpc(const MpcArguments& arguments) {
   const std::shared_ptr<const Scenario> scenario = loadScenario(scenario_arguments, arguments.out);
   const Scenario& s = *scenario;
   const double dt = s.gait.dt;
-  if (s.planner.enabled) {
-    std::cerr << "kleg: mpc: " << s.file << ": planner.enabled: the closed loop replans without the terrain pass\n";
-    return kBadInput;
-  }
-  if (s.gait.optimizesDurations()) {
-    std::cerr << "kleg: mpc: " << s.file << ": gait.optimize_durations: the closed loop replans windows of the "
-              << "written durations\n";
-    return kBadInput;
-  }
+  if (refusesClosedLoop(s)) return kBadInput;
   const std::optional<double> horizon = arguments.horizon ? optionNumber(*arguments.horizon) : horizonOf(s, {});
   if (!horizon) return refuse("--horizon", arguments.horizon.value_or(""), "must be a number of seconds");
   if (const std::string fault = horizonFault(s, *horizon); !fault.empty())
@@ -127,61 +205,14 @@ int runMpc(const MpcArguments& arguments) {
     return kNotConverged;
   }
 
-  std::vector<double> solve, setup;
-  int warm_iterations = 0, warm_ticks = 0;
-  double worst = 0.0;
-  for (const TickRecord& t : run.ticks) {
-    if (t.held && t.iterations == 0) continue;  // the last interval, not solved
-    solve.push_back(t.solve_seconds);
-    setup.push_back(t.setup_seconds);
-    if (t.warm) warm_iterations += t.iterations, ++warm_ticks;
-    worst = std::max(worst, (t.state.com - t.planned_com).norm());
-  }
-  const Eigen::Vector2d goal = s.task.goal;
-  const double final_error = (run.final_state.com.head<2>() - goal).norm();
-  const double open_error = (run.open_loop.back().com.head<2>() - goal).norm();
-  double open_drift = 0.0;
-  for (std::size_t k = 0; k < run.ticks.size() && k < run.open_loop.size(); ++k)
-    open_drift = std::max(open_drift, (run.open_loop[k].com - run.ticks[k].planned_com).norm());
-  double busy = 0.0;
-  for (std::size_t k = 0; k < solve.size(); ++k) busy += solve[k] + setup[k];
-  const int missed = run.missedDeadlines(), failed = run.failedSolves();
-
-  nlohmann::ordered_json summary;
-  summary["scenario"] = s.name;
-  summary["solver"] = options.name;
-  summary["horizon"] = *horizon;
-  summary["rate"] = *rate;
-  summary["tick_seconds"] = run.tick_seconds;
-  summary["ticks"] = run.ticks.size();
-  summary["first_plan"] = {{"status", statusName(run.first_plan.status)},
-                           {"iterations", run.first_plan.iterations},
-                           {"seconds", run.first_plan.seconds}};
-  summary["solve_seconds"] = {{"median", quantile(solve, 0.5)}, {"p99", quantile(solve, 0.99)},
-                              {"max", quantile(solve, 1.0)}};
-  summary["setup_seconds"] = {{"median", quantile(setup, 0.5)}, {"p99", quantile(setup, 0.99)}};
-  summary["assembled_windows"] = run.assembledWindows();
-  summary["achieved_rate"] = busy > 0.0 ? static_cast<double>(solve.size()) / busy : 0.0;
-  summary["mean_warm_iterations"] = warm_ticks ? static_cast<double>(warm_iterations) / warm_ticks : 0.0;
-  summary["missed_deadlines"] = missed;
-  summary["failed_solves"] = failed;
-  summary["final_position_error"] = final_error;
-  summary["max_tracking_error"] = worst;
-  summary["open_loop"] = {{"final_position_error", open_error}, {"max_drift", open_drift}};
-  summary["met_rate"] = missed == 0 && failed == 0;
-
+  const LoopFigures figures = loopFigures(s, run);
   OutputFolder folder(arguments.out);
   folder.write("mpc.csv", csvText(s, run));
-  folder.write("mpc.json", summary.dump(2) + "\n");
+  folder.write("mpc.json", summaryJson(s, options.name, *horizon, *rate, run, figures).dump(2) + "\n");
   if (arguments.plots) drawFigures(folder, {"mpc", folder.staging()}, Deadline());
-  std::printf("\nsolve median %.2f ms, p99 %.2f ms; setup median %.2f ms, p99 %.2f ms (%d windows assembled, the "
-              "rest updated); %d missed deadlines, %d failed solves\n",
-              1e3 * quantile(solve, 0.5), 1e3 * quantile(solve, 0.99), 1e3 * quantile(setup, 0.5),
-              1e3 * quantile(setup, 0.99), run.assembledWindows(), missed, failed);
-  std::printf("final position error: closed loop %.3f m, open-loop replay %.3f m (largest drift %.3f m)\n",
-              final_error, open_error, open_drift);
+  printFigures(run, figures);
   for (const auto& path : folder.commit()) std::printf("wrote %s\n", path.c_str());
-  return missed == 0 && failed == 0 ? kConverged : kNotConverged;
+  return figures.missed == 0 && figures.failed == 0 ? kConverged : kNotConverged;
 }
 
 Command addMpcCommand(CLI::App& kleg) {
