@@ -358,7 +358,8 @@ InteriorPoint::Restoration InteriorPoint::restore() {
   for (int k = 0; k < ipm_.max_restoration_iterations; ++k) {
     if (iterations_ >= options_.max_iterations) return Restoration::kIterationLimit;
     if (stopwatch_.seconds() > options_.time_limit) return Restoration::kTimeLimit;
-    if (!evaluate([&] { return problem_.jacobianValues(point_.x.data(), derivatives_.jacobian.data()); })) return Restoration::kStuck;
+    const auto jacobian = [&] { return problem_.jacobianValues(point_.x.data(), derivatives_.jacobian.data()); };
+    if (!evaluate(jacobian)) return Restoration::kStuck;
     if (!newton_.factor(point_, mu_, &proximity)) return Restoration::kStuck;
     newton_.computeStep(point_, {mu_, point_.c, cross_, &proximity}, step_);
     const double theta0 = point_.feasibility.theta;
@@ -381,7 +382,8 @@ InteriorPoint::Restoration InteriorPoint::restore() {
     ++iterations_;
     if (!moved) return Restoration::kStuck;
     const double theta_now = point_.feasibility.theta;
-    if (theta_now <= ipm_.required_infeasibility_reduction * theta_start && filter_.accepts(theta_now, point_.f - mu_ * logBarrier(point_.x, point_.s)))
+    const auto filter_takes = [&] { return filter_.accepts(theta_now, point_.f - mu_ * logBarrier(point_.x, point_.s)); };
+    if (theta_now <= ipm_.required_infeasibility_reduction * theta_start && filter_takes())
       return Restoration::kRestored;
     if (theta_now <= ipm_.restoration_tol_fact * options_.tolerance) return Restoration::kRestored;
     // The line of the iterate restoration moved to (the main loop prints the
@@ -506,7 +508,10 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
     // The barrier: monotone, then Mehrotra's predictor with the step.
     updateBarrier(mu_min, errors[1].scaled);
     record_.mu_before = mu_;
-    if (!evaluate([&] { return problem_.hessianValues(point_.x.data(), 1.0, point_.y.data(), derivatives_.hessian.data()); }))
+    const auto hessian = [&] {
+      return problem_.hessianValues(point_.x.data(), 1.0, point_.y.data(), derivatives_.hessian.data());
+    };
+    if (!evaluate(hessian))
       return failedEvaluation();
     if (!newton_.factor(point_, mu_, nullptr))
       return finish(SolverStatus::kError, "no regularization gives the Newton matrix its inertia");

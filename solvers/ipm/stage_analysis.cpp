@@ -242,7 +242,8 @@ void StageAnalysis::placeEntries() {
     enter(s);
     for (int e = l.front_rows[s]; e < l.front_rows[s + 1]; ++e) {
       const int r = l.rows_by_front[e];
-      for (int g = l.row_start[r]; g < l.row_start[r + 1]; ++g) entry_position[l.row_entry[g]] = where_[jac_.cols[l.row_entry[g]]];
+      for (int g = l.row_start[r]; g < l.row_start[r + 1]; ++g)
+        entry_position[l.row_entry[g]] = where_[jac_.cols[l.row_entry[g]]];
       std::sort(l.row_entry.begin() + l.row_start[r], l.row_entry.begin() + l.row_start[r + 1],
                 [&](int a, int b) { return entry_position[a] < entry_position[b]; });
     }
