@@ -568,6 +568,38 @@ TEST(ReferenceDocs, DocumentedDefaultsAreTheCodes) {
       << "docs/scenario.md does not give planner.planner's default " << planner.planner;
 }
 
+/// Every `name` a pattern's first group captures in the text, in order.
+std::vector<std::string> captured(const std::string& text, const std::regex& pattern) {
+  std::vector<std::string> names;
+  for (std::sregex_iterator it(text.begin(), text.end(), pattern), end; it != end; ++it) names.push_back((*it)[1]);
+  return names;
+}
+
+TEST(ReferenceDocs, EveryPlaceThatNamesTheDefaultSolverNamesTheCodes) {
+  const std::string name = SolverOptions{}.name;
+  // scenario.md: the top-level table's `solver` row and the solver table's `name` row.
+  const std::string scenario = readDoc("docs/scenario.md");
+  EXPECT_EQ(captured(scenario, std::regex(R"re(\| `solver` \| mapping \|[^\n]*default: `([\w-]+)` \|)re")),
+            std::vector<std::string>{name})
+      << "docs/scenario.md's top-level table does not give the default solver " << name;
+  // README.md: the paragraph on the default and the solvers table's row marked "the default".
+  const std::string readme = readDoc("README.md");
+  EXPECT_EQ(captured(readme, std::regex(R"re(\*\*The default solver\*\* is `([\w-]+)`)re")),
+            std::vector<std::string>{name})
+      << "README.md does not say that the default solver is " << name;
+  EXPECT_EQ(captured(readme, std::regex(R"re(\n\| `([\w-]+)` \|[^\n]*\| the default\b)re")),
+            std::vector<std::string>{name})
+      << "README.md's solvers table marks another row as the default";
+  EXPECT_EQ(readme.find("Ipopt stays the default"), std::string::npos);
+  // solvers.md: the section on the default.
+  const std::vector<std::string> body = section(readDoc("docs/solvers.md"), "## Which solver is the default");
+  ASSERT_FALSE(body.empty()) << "docs/solvers.md has no section '## Which solver is the default'";
+  std::string first;
+  for (const std::string& line : body)
+    if (first.empty() && !line.empty()) first = line;
+  EXPECT_EQ(first.rfind("`" + name + "` is the default", 0), 0u) << "docs/solvers.md: " << first;
+}
+
 TEST(ReferenceDocs, TheCompleteExampleIsAValidScenario) {
   std::string yaml;
   bool inside = false;
