@@ -18,14 +18,13 @@
 #include "kleg/core/problem/planning_problem.h"
 #include "kleg/phases/scenario_loader.h"
 #include "kleg/solvers/solver_registry.h"
+#include "docs/doc_reading.h"
 #include "support/run_kleg.h"
 
 namespace kleg::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-const fs::path kRoot = fs::path(KLEG_SOURCE_DIR).lexically_normal();
 
 /// The text between `<!-- refresh_readme: name -->` and its end marker.
 std::string generatedPart(const std::string& readme, const std::string& name) {
@@ -34,22 +33,6 @@ std::string generatedPart(const std::string& readme, const std::string& name) {
   if (start == std::string::npos) return "";
   const std::size_t end = readme.find("<!-- /refresh_readme -->", start);
   return end == std::string::npos ? "" : readme.substr(start + begin.size(), end - start - begin.size());
-}
-
-/// The cells of a Markdown table row, trimmed.
-std::vector<std::string> cells(const std::string& row) {
-  std::vector<std::string> out;
-  std::size_t start = row.find('|');
-  while (start != std::string::npos) {
-    const std::size_t end = row.find('|', start + 1);
-    if (end == std::string::npos) break;
-    std::string cell = row.substr(start + 1, end - start - 1);
-    cell.erase(0, cell.find_first_not_of(' '));
-    cell.erase(cell.find_last_not_of(' ') + 1);
-    out.push_back(cell);
-    start = end;
-  }
-  return out;
 }
 
 PlanningProblem trotAt(const std::string& dt) {

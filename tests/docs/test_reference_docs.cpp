@@ -32,6 +32,7 @@
 #include "kleg/phases/phase_registry.h"
 #include "kleg/phases/scenario_loader.h"
 #include "kleg/solvers/solver_registry.h"
+#include "docs/doc_reading.h"
 #include "support/small_trot_folder.h"
 
 namespace kleg::test {
@@ -40,29 +41,10 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-const fs::path kRoot = fs::path(KLEG_SOURCE_DIR).lexically_normal();
-
-std::string readDoc(const std::string& relative) { return readText(kRoot / relative); }
 
 // ---------------------------------------------------------------------------
 // Markdown: fences, code spans, links, headings, sections, tables
 // ---------------------------------------------------------------------------
-
-/// The lines of a Markdown text outside fenced code blocks (``` or ~~~).
-std::vector<std::string> proseLines(const std::string& markdown) {
-  std::vector<std::string> prose;
-  bool fence = false;
-  for (const std::string& line : lines(markdown)) {
-    const std::size_t start = line.find_first_not_of(' ');
-    const bool marker = start != std::string::npos && (line.compare(start, 3, "```") == 0 || line.compare(start, 3, "~~~") == 0);
-    if (marker) {
-      fence = !fence;
-      continue;
-    }
-    if (!fence) prose.push_back(line);
-  }
-  return prose;
-}
 
 /// The line without its `code spans`, which hold no links.
 std::string withoutCodeSpans(const std::string& line) {
@@ -110,39 +92,6 @@ std::set<std::string> anchors(const std::string& markdown) {
     found.insert(n == 0 ? base : base + "-" + std::to_string(n));
   }
   return found;
-}
-
-/// The lines of the section under the heading `title` (e.g. "## robot"),
-/// up to the next heading of the same or a higher level.
-std::vector<std::string> section(const std::string& markdown, const std::string& title) {
-  const std::size_t level = title.find(' ');
-  std::vector<std::string> body;
-  bool inside = false;
-  for (const std::string& line : proseLines(markdown)) {
-    const std::size_t hashes = line.find_first_not_of('#');
-    const bool heading = hashes > 0 && hashes != std::string::npos && line[hashes] == ' ';
-    if (inside && heading && hashes <= level) break;
-    if (inside) body.push_back(line);
-    if (line == title) inside = true;
-  }
-  return body;
-}
-
-/// The cells of a table row "| a | b |", trimmed; empty for other lines.
-std::vector<std::string> cells(const std::string& line) {
-  std::vector<std::string> list;
-  if (line.empty() || line[0] != '|') return list;
-  std::string cell;
-  for (std::size_t i = 1; i < line.size(); ++i) {
-    if (line[i] == '|' && line[i - 1] != '\\') {
-      const auto a = cell.find_first_not_of(' '), b = cell.find_last_not_of(' ');
-      list.push_back(a == std::string::npos ? "" : cell.substr(a, b - a + 1));
-      cell.clear();
-    } else {
-      cell += line[i];
-    }
-  }
-  return list;
 }
 
 /// The `keys` in the first column of the section's tables.
@@ -516,14 +465,6 @@ bool listsDefault(const std::vector<std::string>& body, const std::string& key, 
       if (std::abs(cellNumber(row[c]) - value) <= 1e-12 * std::abs(value)) return true;
   }
   return false;
-}
-
-/// A `constexpr <type> NAME = VALUE;` of a source file, as a number.
-double sourceConstant(const std::string& relative, const std::string& name) {
-  const std::string text = readText(kRoot / relative);
-  std::smatch m;
-  if (!std::regex_search(text, m, std::regex(name + R"re(\s*=\s*([-+0-9.eE]+)\s*;)re"))) return std::nan("");
-  return std::stod(m[1]);
 }
 
 TEST(ReferenceDocs, DocumentedDefaultsAreTheCodes) {
