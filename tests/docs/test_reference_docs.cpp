@@ -415,6 +415,29 @@ TEST(ReferenceDocs, EveryScenarioKeyIsInScenarioMd) {
     EXPECT_TRUE(documentsName(doc, key)) << "the scenario key `" << key << "` is not in docs/scenario.md";
 }
 
+TEST(ReferenceDocs, EveryScenarioKeyArchitectureMdNamesIsInScenarioMd) {
+  const std::string scenario = readDoc("docs/scenario.md");
+  const std::set<std::string> sections = firstColumnKeys(section(scenario, "## Top level"));
+  ASSERT_TRUE(sections.count("task") && sections.count("solver")) << "docs/scenario.md's top-level table was not read";
+  // The heading of each section: "## task", "## planner (the terrain pass)".
+  std::map<std::string, std::string> headings;
+  for (const std::string& line : proseLines(scenario))
+    for (const std::string& name : sections)
+      if (line == "## " + name || line.rfind("## " + name + " (", 0) == 0) headings[name] = line;
+  static const std::regex dotted(R"re(`([a-z_]+)\.([a-z_]+)[^`]*`)re");
+  const std::string architecture = readDoc("docs/architecture.md");
+  int named = 0;
+  for (std::sregex_iterator it(architecture.begin(), architecture.end(), dotted), end; it != end; ++it) {
+    const std::string first = (*it)[1], key = (*it)[2];
+    if (!headings.count(first)) continue;  // a file (`limits.h`) or a module (`kleg.plan`), not a scenario key
+    ++named;
+    EXPECT_TRUE(firstColumnKeys(section(scenario, headings[first])).count(key))
+        << "docs/architecture.md names " << (*it)[0] << ", which is not a key of " << headings[first]
+        << " in docs/scenario.md";
+  }
+  EXPECT_GE(named, 3) << "the scenario keys of docs/architecture.md were not found";
+}
+
 TEST(ReferenceDocs, EveryNameTheLoaderKnowsIsInScenarioMd) {
   const std::string doc = readDoc("docs/scenario.md");
   for (const std::string& type : terrainTypes())
