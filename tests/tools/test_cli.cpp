@@ -171,6 +171,17 @@ TEST_F(CommandLine, PlotsDrawsTheNamedFiguresAndShowsTheirTimes) {
   EXPECT_NE(run.out.find("drew forces.png"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("figures: 2 drawn in "), std::string::npos) << run.out;
 
+  // plan.html is a figure of --plots, drawn and counted with the others or alone.
+  const RunResult with_page = launchKleg({"plan", scenario_, "--out", out.string(), "--plots", "com,view"});
+  ASSERT_EQ(with_page.exit_status, 0) << with_page.output();
+  EXPECT_NE(with_page.out.find("drew plan.html"), std::string::npos) << with_page.out;
+  EXPECT_NE(with_page.out.find("figures: 2 drawn in "), std::string::npos) << with_page.out;
+  EXPECT_TRUE(fs::exists(out / "plan.html"));
+  const RunResult page_alone = launchKleg({"plan", scenario_, "--out", out.string(), "--plots", "view"});
+  ASSERT_EQ(page_alone.exit_status, 0) << page_alone.output();
+  EXPECT_NE(page_alone.out.find("figures: 1 drawn in "), std::string::npos) << page_alone.out;
+  EXPECT_FALSE(fs::exists(out / "com.png"));
+
   const RunResult quiet = launchKleg({"plan", scenario_, "--quiet", "--out", out.string(), "--plots", "com"});
   ASSERT_EQ(quiet.exit_status, 0) << quiet.output();
   EXPECT_EQ(quiet.out.find("drew com.png"), std::string::npos) << quiet.out;
@@ -198,7 +209,7 @@ TEST_F(CommandLine, PlotDrawsWhatPlanDrawsLayoutIncluded) {
   for (const char* figure : {"com.png", "momentum.png", "forces.png", "feet.png", "top_view.png", "side_view.png",
                              "plan.gif", "layout.png", "plan.html"})
     EXPECT_TRUE(fs::exists(figures / figure)) << figure;
-  EXPECT_NE(run.out.find("figures: 8 drawn in "), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("figures: 9 drawn in "), std::string::npos) << run.out;  // plan.html counted
 }
 
 TEST_F(CommandLine, UsageErrorsExitTwo) {

@@ -18,19 +18,20 @@ namespace kleg::cli {
 namespace {
 
 /// plan.html, the 3D viewer of the plan just written; a page that cannot be
-/// made is skipped with a message, like a figure.
-void writeViewerPage(OutputFolder& folder, bool echo) {
+/// made is skipped with a message, like a figure. Returns whether it was
+/// written, and its seconds.
+bool writeViewerPage(OutputFolder& folder, bool echo, double& seconds) {
   const auto start = std::chrono::steady_clock::now();
   try {
     const std::string page = viewerPage({readViewedPlan(folder.staging() + "/solution.json")});
     folder.write("plan.html", page);
   } catch (const std::exception& e) {
     std::cerr << "kleg: plots skipped: plan.html: " << e.what() << "\n";
-    return;
+    return false;
   }
-  if (echo)
-    std::printf("  drew %-16s %6.2f s\n", "plan.html",
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (echo) std::printf("  drew %-16s %6.2f s\n", "plan.html", seconds);
+  return true;
 }
 
 }  // namespace
@@ -82,13 +83,18 @@ int runPlan(const PlanArguments& arguments) {
     std::string only;
     for (const std::string& name : figures)
       if (name != kViewerFigure) only += (only.empty() ? "" : ",") + name;
-    if (all || std::find(figures.begin(), figures.end(), kViewerFigure) != figures.end())
-      writeViewerPage(folder, !arguments.quiet);
+    double page_seconds = 0.0;
+    const bool page = (all || std::find(figures.begin(), figures.end(), kViewerFigure) != figures.end()) &&
+                      writeViewerPage(folder, !arguments.quiet, page_seconds);
     if (all || !only.empty()) {
       std::vector<std::string> plot{folder.staging() + "/solution.json", "--layout", folder.staging() + "/layout.json"};
       if (!all) plot.insert(plot.end(), {"--only", only});
-      if (!arguments.quiet) plot.push_back("--progress");
+      // The script's closing line "figures: N drawn in S s" counts plan.html too.
+      if (!arguments.quiet)
+        plot.insert(plot.end(), {"--progress", "--drawn-before", page ? "1" : "0", std::to_string(page_seconds)});
       drawFigures(folder, plot, prepared.deadline, !arguments.quiet);
+    } else if (page && !arguments.quiet) {
+      std::printf("figures: 1 drawn in %.2f s\n", page_seconds);
     }
   }
   for (const auto& path : folder.commit()) std::printf("wrote %s\n", path.c_str());
@@ -108,8 +114,12 @@ int runPlot(const std::string& solution, const std::string& out) {
   for (const std::string& figure : figureNames())
     checkNotAnInput((std::filesystem::path(out) / figureFile(figure)).string(), inputs);
   // The 3D page too, as kleg plan writes it beside the figures: read and
-  // made first, so that a solution it refuses leaves no figure behind.
+  // made first, so that a solution it refuses leaves no figure behind, and
+  // counted in the script's closing line.
+  const auto start = std::chrono::steady_clock::now();
   const std::string page = viewerPage({readViewedPlan(solution)});
+  const double page_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  arguments.insert(arguments.end(), {"--drawn-before", "1", std::to_string(page_seconds)});
   if (!runPlotScript(arguments, Deadline(), true)) return kBadInput;
   writePageFile((std::filesystem::path(out) / "plan.html").string(), page, 1);
   return kConverged;

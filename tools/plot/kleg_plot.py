@@ -13,7 +13,8 @@ Usage
     --only NAME,... draws only the figures of these names (the file stems:
     com, momentum, forces, feet, top_view, side_view, orientation, plan, layout).
     --progress prints a line per figure with its seconds and the total in
-    place of the paths.
+    place of the paths; --drawn-before COUNT SECONDS adds to that total the
+    figures the caller drew (kleg plan's plan.html).
 
 Figures written to DIR (PNG, 1200 x 800 px):
     com.png         CoM x, y, z over time, with the reference when given
@@ -1662,6 +1663,8 @@ def parse_args(argv):
     parser.add_argument("--progress", action="store_true",
                         help="a line per figure with its seconds and the total, "
                              "in place of the paths")
+    parser.add_argument("--drawn-before", nargs=2, type=float, default=[0, 0.0], metavar=("COUNT", "SECONDS"),
+                        help="figures the caller drew and their seconds, counted in --progress's total")
     parser.add_argument("--jobs", type=int, default=default_jobs(),
                         help="figures drawn in parallel (default: CPUs, at most "
                              f"{MAX_JOBS}; 1 draws them in this process)")
@@ -1861,12 +1864,12 @@ def main(argv=None):
     failed = prepare_out(args.out)
     if failed is not None:
         return failed
-    start = time.perf_counter()
+    start = time.perf_counter() - args.drawn_before[1]
     data = {"solution": Plan(solution, terrain) if solution is not None else None,
             "layout": layout}
     tasks = [(figure, data[needs], args.out) for name, figure, needs in FIGURES
              if name in args.only and data[needs] is not None]
-    count = 0
+    count = int(args.drawn_before[0])
     for paths, seconds in render(tasks, args.jobs):
         for path in paths:
             count += 1
