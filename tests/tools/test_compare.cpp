@@ -1,6 +1,6 @@
 /// `kleg compare` end to end: the table with each solver's message, refused
-/// solvers, the re-simulation mark, a plan per solver, and the comparison of
-/// models with its figure.
+/// solvers (left out of the default list, saying why), the re-simulation
+/// mark, a plan per solver, and the comparison of models with its figure.
 
 #include <gtest/gtest.h>
 
@@ -88,6 +88,54 @@ TEST_F(Compare, TheTableShowsEachSolversMessageAndARefusedSolverGetsNoPlan) {
   EXPECT_EQ(csv[0], "solver,status,message,iterations,solve_seconds,objective,max_violation,resimulation_error");
   EXPECT_EQ(csv[1].rfind("nlopt-slsqp,refused,\"NLopt SLSQP: the problem is too large", 0), 0u) << csv[1];
   EXPECT_EQ(csv[2].rfind("ipopt,converged," + message + ",", 0), 0u) << csv[2];
+}
+
+TEST_F(Compare, WithoutSolversASolverThatRefusesTheProblemIsLeftOutSayingWhy) {
+  // SLSQP refuses the 2001 variables; the other solvers converge, so the exit status is 0.
+  const fs::path out = folder_ / "out";
+  const RunResult run = launchKleg({"compare", kTrot, "--out", out.string()});
+  EXPECT_EQ(run.exit_status, 0) << run.output();
+  const std::string left_out = lineStarting(run.out, "left out nlopt-slsqp: ");
+  EXPECT_NE(left_out.find("too large for a dense solver"), std::string::npos) << run.out;
+  EXPECT_EQ(lineStarting(run.out, "nlopt-slsqp "), "") << "a left-out solver has a row:\n" << run.out;
+  const json records = readJson(out / "compare.json");
+  ASSERT_EQ(records.size(), 3u) << records.dump(1);
+  for (const json& record : records) {
+    EXPECT_NE(record["solver"], "nlopt-slsqp");
+    EXPECT_EQ(record["status"], "converged") << record.dump();
+  }
+  EXPECT_EQ(lines(readText(out / "compare.csv")).size(), 4u);
+  EXPECT_FALSE(fs::exists(out / "nlopt-slsqp"));
+}
+
+TEST_F(Compare, WithoutSolversASolverThatRefusesTheSettingsIsLeftOutSayingWhy) {
+  // solver.ipm is kleg-ipm's section: every other solver refuses it.
+  const fs::path out = folder_ / "out";
+  const RunResult run =
+      launchKleg({"compare", scenario_, "--set", "solver.ipm.max_soc=2", "--out", out.string()});
+  EXPECT_EQ(run.exit_status, 0) << run.output();
+  for (const char* solver : {"ceres", "ipopt", "nlopt-slsqp"}) {
+    const std::string left_out = lineStarting(run.out, std::string("left out ") + solver + ": ");
+    EXPECT_NE(left_out.find("solver.ipm.max_soc: the solver is " + std::string(solver) + ", which reads no solver.ipm"),
+              std::string::npos)
+        << run.out;
+  }
+  const json records = readJson(out / "compare.json");
+  ASSERT_EQ(records.size(), 1u) << records.dump(1);
+  EXPECT_EQ(records[0]["solver"], "kleg-ipm");
+  EXPECT_TRUE(fs::exists(out / "kleg-ipm" / "solution.json"));
+  EXPECT_FALSE(fs::exists(out / "ipopt"));
+}
+
+TEST_F(Compare, NamedSolversAreAllRunOrRefusedAsBefore) {
+  // The first named solver refusing the settings stops the comparison before anything is solved.
+  const fs::path out = folder_ / "out";
+  const RunResult run = launchKleg(
+      {"compare", scenario_, "--solvers", "ipopt,kleg-ipm", "--set", "solver.ipm.max_soc=2", "--out", out.string()});
+  EXPECT_EQ(run.exit_status, 2) << run.output();
+  EXPECT_NE(run.err.find("solver.ipm.max_soc"), std::string::npos) << run.err;
+  EXPECT_EQ(run.out.find("left out"), std::string::npos) << run.out;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST_F(Compare, EachSolversPlanIsWhatPlanWrites) {

@@ -194,17 +194,32 @@ void drawModelsFigure(OutputFolder& folder, const std::vector<Row>& rows) {
   std::fprintf(stderr, "kleg: compare: the models figure was not drawn; the table and the solutions are written\n");
 }
 
+/// Why `solver` does not take the scenario's solver.<section> settings, or
+/// empty when it takes them.
+std::string refusedSettings(const std::string& solver, SolverOptions options) {
+  options.name = solver;
+  const RefusedSetting refused = makeSolver(solver)->checkOptions(options);
+  if (refused.index < 0) return "";
+  const BackendSetting& s = options.backend_settings[refused.index];
+  return "solver." + s.section + "." + s.key + ": " + refused.why;
+}
+
 }  // namespace
 
 int runCompare(const CompareArguments& arguments) {
   const std::vector<Entry> list = entries(arguments);
   const bool by_model = arguments.models.size() > 1;
+  // Without --solvers, every solver of the build that takes the problem: one
+  // that refuses it, or the scenario's solver settings, is left out, saying why.
+  const bool default_solvers = arguments.solvers.empty() && !by_model;
   checkOutputFolderFor(arguments.out, arguments.scenario);  // before anything is solved
   // Assembled once for a solver comparison, once per model for a model one,
   // all before the first solve, so that bad input stops it with nothing solved.
+  // The default solvers are checked against the scenario's own solver.
   std::vector<PreparedProblem> problems;
   for (std::size_t k = 0; k < (by_model ? list.size() : 1); ++k)
-    problems.push_back(prepare(withEntry(arguments.scenario, list[k]), arguments.out));
+    problems.push_back(prepare(
+        withEntry(arguments.scenario, default_solvers ? Entry{"", "", list[k].model} : list[k]), arguments.out));
   const Scenario& scenario = *problems.front().scenario;
   if (by_model) {
     std::printf("kleg compare %s with %s; solving ", scenario.name.c_str(), scenario.solver.name.c_str());
@@ -216,16 +231,32 @@ int runCompare(const CompareArguments& arguments) {
 
   OutputFolder folder(arguments.out);
   std::vector<Row> rows;
-  bool all_converged = true;
+  std::vector<std::string> left_out;  ///< "NAME: why"
+  bool first = true;
   for (std::size_t k = 0; k < list.size(); ++k) {
     PreparedProblem& prepared = problems[by_model ? k : 0];
-    std::printf("%s%s", k == 0 ? "" : ", ", list[k].label.c_str());
+    if (default_solvers) {
+      const std::string why = refusedSettings(list[k].solver, prepared.scenario->solver);
+      if (!why.empty()) {
+        left_out.push_back(list[k].label + ": " + why);
+        continue;
+      }
+    }
+    std::printf("%s%s", first ? "" : ", ", list[k].label.c_str());
+    first = false;
     if (by_model) std::printf(" (%d variables)", prepared.problem->problem.variableCount());
     std::fflush(stdout);
     rows.push_back(solve(list[k], prepared, folder));
-    all_converged = all_converged && rows.back().result.converged();
+    if (default_solvers && rows.back().refused) {
+      left_out.push_back(list[k].label + ": " + oneLine(rows.back().result.message));
+      rows.pop_back();
+    }
   }
   std::printf("\n");
+  for (const std::string& why : left_out) std::printf("left out %s\n", why.c_str());
+  const bool all_converged = !rows.empty() && std::all_of(rows.begin(), rows.end(), [](const Row& row) {
+    return row.result.converged();
+  });
 
   const std::string first_column = by_model ? "model" : "solver";
   printTable(first_column, rows, scenario.solver.tolerance);
@@ -243,8 +274,8 @@ Command addCompareCommand(CLI::App& kleg) {
   addScenarioOptions(command, compare->scenario);
   command
       ->add_option("--solvers", compare->solvers,
-                   "comma-separated solver names (default: every solver, " + solverChoice(", ") +
-                       "; with several --models, the scenario's)")
+                   "comma-separated solver names (default: every solver that takes the problem, of " +
+                       solverChoice(", ") + "; with several --models, the scenario's)")
       ->delimiter(',')
       ->type_name("NAMES");
   command
