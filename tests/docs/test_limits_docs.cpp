@@ -19,7 +19,7 @@ namespace {
 
 /// A whole number as the docs write it: "1000", "16 000", "4 194 304".
 std::string grouped(double value) {
-  std::string digits = std::to_string(static_cast<long long>(value));
+  std::string digits = std::to_string(std::llround(value));
   if (digits.size() <= 4) return digits;
   for (int at = static_cast<int>(digits.size()) - 3; at > 0; at -= 3) digits.insert(static_cast<std::size_t>(at), " ");
   return digits;
@@ -38,24 +38,27 @@ std::string powerOfTen(double value) {
   return lead == 1 ? power : std::to_string(lead) + "·" + power;
 }
 
-/// The rows of the first table in the section, below its header: first
-/// cell → second cell.
-std::map<std::string, std::string> tableRows(const std::string& doc, const std::string& title) {
+/// The rows of the section's table number `table` (0: the first), below
+/// its header: first cell → second cell.
+std::map<std::string, std::string> tableRows(const std::string& doc, const std::string& title, int table) {
   std::map<std::string, std::string> rows;
   int row_number = 0;
   for (const std::string& line : section(doc, title)) {
     const std::vector<std::string> row = cells(line);
-    if (row.empty() && row_number > 0) break;
-    if (row.size() >= 2 && ++row_number > 2) rows[row[0]] = row[1];  // rows 1 and 2: the header
+    if (row.empty() && row_number > 0) {  // a table ended
+      if (table-- == 0) break;
+      row_number = 0;
+    }
+    if (row.size() >= 2 && ++row_number > 2 && table == 0) rows[row[0]] = row[1];  // rows 1 and 2: the header
   }
   return rows;
 }
 
 /// Every row of the table is a row the test knows, each of its value
 /// cells holds every text the code's constants give, and the reverse.
-void expectRows(const std::string& file, const std::string& title,
+void expectRows(const std::string& file, const std::string& title, int table,
                 const std::map<std::string, std::vector<std::string>>& expected) {
-  const std::map<std::string, std::string> rows = tableRows(readDoc(file), title);
+  const std::map<std::string, std::string> rows = tableRows(readDoc(file), title, table);
   ASSERT_FALSE(rows.empty()) << file << " has no table under " << title;
   for (const auto& [label, value] : rows) {
     const auto known = expected.find(label);
@@ -81,7 +84,7 @@ TEST(LimitsDocs, ScenarioMdSizeLimitsAreTheCodes) {
   const double slsqp_entries = sourceConstant("solvers/nlopt/nlopt_slsqp_solver.h", "kMaxJacobianEntries");
   ASSERT_FALSE(std::isnan(pgm_side) || std::isnan(largest_integer) || std::isnan(slsqp_variables) ||
                std::isnan(slsqp_entries));
-  expectRows("docs/scenario.md", "## Size limits",
+  expectRows("docs/scenario.md", "## Size limits", 0,
              {
                  {"intervals N = T/Δt", {"at most " + grouped(limits::kIntervals)}},
                  {"decision variables, 9(N + 1) + 3 per leg on the ground per interval",
@@ -110,7 +113,7 @@ TEST(LimitsDocs, ScenarioMdHeightmapParagraphGivesTheCodesLimits) {
 TEST(LimitsDocs, ReadmeLimitsAreTheCodes) {
   const double solution_depth = sourceConstant("tools/kleg/viewer_page.cpp", "kDeepestNesting");
   ASSERT_FALSE(std::isnan(solution_depth));
-  expectRows("README.md", "### Limits",
+  expectRows("README.md", "### Limits", 0,
              {
                  {"scenario file, `--set` value",
                   {mebibytes(limits::kScenarioBytes), "nested " + grouped(limits::kYamlDepth) + " deep"}},
@@ -127,7 +130,47 @@ TEST(LimitsDocs, ReadmeLimitsAreTheCodes) {
              });
 }
 
+/// A length as the docs write it: "1 mm", "1 cm", "10 m", "10 km".
+std::string length(double meters) {
+  if (meters >= 1000) return grouped(meters / 1000) + " km";
+  if (meters >= 1) return grouped(meters) + " m";
+  if (meters >= 0.01) return grouped(meters * 100) + " cm";
+  return grouped(meters * 1000) + " mm";
+}
+
+TEST(LimitsDocs, ReadmeValueBoundsAreTheCodes) {
+  using namespace limits;
+  const std::string within = "within ±" + length(kCoordinate);
+  expectRows("README.md", "### Limits", 1,
+             {
+                 {"`environment.friction`", {"μ ≤ " + grouped(kFriction)}},
+                 {"`environment.gravity`", {"≤ " + grouped(kGravity) + " m/s²"}},
+                 {"`robot.mass`", {"≤ " + powerOfTen(kMass) + " kg"}},
+                 {"`robot.nominal_height`, each entry of a leg's `nominal` and `range`", {"≤ " + length(kRobotSize)}},
+                 {"`robot.swing_height`", {"≤ `robot.nominal_height`"}},
+                 {"each entry of `robot.inertia`", {"≤ " + powerOfTen(kInertia) + " kg m²"}},
+                 {"each component of an `external_force`", {"≤ " + powerOfTen(kForce) + " N"}},
+                 {"each component of `task.start_state`'s `lin_mom` and `ang_mom`",
+                  {"≤ " + powerOfTen(kMomentum) + " kg m/s, kg m²/s"}},
+                 {"each component of `task.start_state`'s `orientation`", {"≤ " + grouped(kAngle) + " rad"}},
+                 {"`task.start`, `task.goal`, no-go centres, radii and vertices, terrain `x`, heightmap `origin`",
+                  {within}},
+                 {"ground heights: flat and step `height`, stairs `rise` × `steps`, rough `amplitude`, heightmap "
+                  "samples × `scale`",
+                  {within}},
+                 {"slope `grade`", {"≤ " + grouped(kGrade) + " (84°)"}},
+                 {"rough `wavelength`", {length(kShortestWavelength) + " to " + length(kCoordinate)}},
+                 {"heightmap `resolution`", {length(kFinestResolution) + " to " + length(kCoordinate)}},
+                 {"`planner.time_limit`", {"≤ " + grouped(kPlannerSeconds) + " s"}},
+             });
+  EXPECT_NEAR(std::atan(kGrade) * 180 / M_PI, 84.0, 0.5) << "README.md gives the steepest grade as 84°";
+}
+
 TEST(LimitsDocs, NumbersAreWrittenAsTheDocsWriteThem) {
+  EXPECT_EQ(length(1e4), "10 km");
+  EXPECT_EQ(length(10.0), "10 m");
+  EXPECT_EQ(length(0.01), "1 cm");
+  EXPECT_EQ(length(1e-3), "1 mm");
   EXPECT_EQ(grouped(1000), "1000");
   EXPECT_EQ(grouped(16000), "16 000");
   EXPECT_EQ(grouped(4194304), "4 194 304");
