@@ -429,7 +429,9 @@ TEST(ReferenceDocs, EveryScenarioKeyArchitectureMdNamesIsInScenarioMd) {
   int named = 0;
   for (std::sregex_iterator it(architecture.begin(), architecture.end(), dotted), end; it != end; ++it) {
     const std::string first = (*it)[1], key = (*it)[2];
-    if (!headings.count(first)) continue;  // a file (`limits.h`) or a module (`kleg.plan`), not a scenario key
+    static const std::regex file(R"re(`\w+\.(h|cpp|py|md|json|csv|html|txt|yaml|png|gif)`)re");
+    // A file (`solver.h`) or a module (`kleg.plan`), not a scenario key.
+    if (!headings.count(first) || std::regex_match((*it)[0].str(), file)) continue;
     ++named;
     EXPECT_TRUE(firstColumnKeys(section(scenario, headings[first])).count(key))
         << "docs/architecture.md names " << (*it)[0] << ", which is not a key of " << headings[first]
