@@ -32,6 +32,7 @@
 #include "kleg/phases/phase_registry.h"
 #include "kleg/phases/scenario_loader.h"
 #include "kleg/solvers/solver_registry.h"
+#include "docs/doc_reading.h"
 #include "support/small_trot_folder.h"
 
 namespace kleg::test {
@@ -40,29 +41,10 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-const fs::path kRoot = fs::path(KLEG_SOURCE_DIR).lexically_normal();
-
-std::string readDoc(const std::string& relative) { return readText(kRoot / relative); }
 
 // ---------------------------------------------------------------------------
 // Markdown: fences, code spans, links, headings, sections, tables
 // ---------------------------------------------------------------------------
-
-/// The lines of a Markdown text outside fenced code blocks (``` or ~~~).
-std::vector<std::string> proseLines(const std::string& markdown) {
-  std::vector<std::string> prose;
-  bool fence = false;
-  for (const std::string& line : lines(markdown)) {
-    const std::size_t start = line.find_first_not_of(' ');
-    const bool marker = start != std::string::npos && (line.compare(start, 3, "```") == 0 || line.compare(start, 3, "~~~") == 0);
-    if (marker) {
-      fence = !fence;
-      continue;
-    }
-    if (!fence) prose.push_back(line);
-  }
-  return prose;
-}
 
 /// The line without its `code spans`, which hold no links.
 std::string withoutCodeSpans(const std::string& line) {
@@ -110,39 +92,6 @@ std::set<std::string> anchors(const std::string& markdown) {
     found.insert(n == 0 ? base : base + "-" + std::to_string(n));
   }
   return found;
-}
-
-/// The lines of the section under the heading `title` (e.g. "## robot"),
-/// up to the next heading of the same or a higher level.
-std::vector<std::string> section(const std::string& markdown, const std::string& title) {
-  const std::size_t level = title.find(' ');
-  std::vector<std::string> body;
-  bool inside = false;
-  for (const std::string& line : proseLines(markdown)) {
-    const std::size_t hashes = line.find_first_not_of('#');
-    const bool heading = hashes > 0 && hashes != std::string::npos && line[hashes] == ' ';
-    if (inside && heading && hashes <= level) break;
-    if (inside) body.push_back(line);
-    if (line == title) inside = true;
-  }
-  return body;
-}
-
-/// The cells of a table row "| a | b |", trimmed; empty for other lines.
-std::vector<std::string> cells(const std::string& line) {
-  std::vector<std::string> list;
-  if (line.empty() || line[0] != '|') return list;
-  std::string cell;
-  for (std::size_t i = 1; i < line.size(); ++i) {
-    if (line[i] == '|' && line[i - 1] != '\\') {
-      const auto a = cell.find_first_not_of(' '), b = cell.find_last_not_of(' ');
-      list.push_back(a == std::string::npos ? "" : cell.substr(a, b - a + 1));
-      cell.clear();
-    } else {
-      cell += line[i];
-    }
-  }
-  return list;
 }
 
 /// The `keys` in the first column of the section's tables.
@@ -466,6 +415,31 @@ TEST(ReferenceDocs, EveryScenarioKeyIsInScenarioMd) {
     EXPECT_TRUE(documentsName(doc, key)) << "the scenario key `" << key << "` is not in docs/scenario.md";
 }
 
+TEST(ReferenceDocs, EveryScenarioKeyArchitectureMdNamesIsInScenarioMd) {
+  const std::string scenario = readDoc("docs/scenario.md");
+  const std::set<std::string> sections = firstColumnKeys(section(scenario, "## Top level"));
+  ASSERT_TRUE(sections.count("task") && sections.count("solver")) << "docs/scenario.md's top-level table was not read";
+  // The heading of each section: "## task", "## planner (the terrain pass)".
+  std::map<std::string, std::string> headings;
+  for (const std::string& line : proseLines(scenario))
+    for (const std::string& name : sections)
+      if (line == "## " + name || line.rfind("## " + name + " (", 0) == 0) headings[name] = line;
+  static const std::regex dotted(R"re(`([a-z_]+)\.([a-z_]+)[^`]*`)re");
+  const std::string architecture = readDoc("docs/architecture.md");
+  int named = 0;
+  for (std::sregex_iterator it(architecture.begin(), architecture.end(), dotted), end; it != end; ++it) {
+    const std::string first = (*it)[1], key = (*it)[2];
+    static const std::regex file(R"re(`\w+\.(h|cpp|py|md|json|csv|html|txt|yaml|png|gif)`)re");
+    // A file (`solver.h`) or a module (`kleg.plan`), not a scenario key.
+    if (!headings.count(first) || std::regex_match((*it)[0].str(), file)) continue;
+    ++named;
+    EXPECT_TRUE(firstColumnKeys(section(scenario, headings[first])).count(key))
+        << "docs/architecture.md names " << (*it)[0] << ", which is not a key of " << headings[first]
+        << " in docs/scenario.md";
+  }
+  EXPECT_GE(named, 3) << "the scenario keys of docs/architecture.md were not found";
+}
+
 TEST(ReferenceDocs, EveryNameTheLoaderKnowsIsInScenarioMd) {
   const std::string doc = readDoc("docs/scenario.md");
   for (const std::string& type : terrainTypes())
@@ -518,14 +492,6 @@ bool listsDefault(const std::vector<std::string>& body, const std::string& key, 
   return false;
 }
 
-/// A `constexpr <type> NAME = VALUE;` of a source file, as a number.
-double sourceConstant(const std::string& relative, const std::string& name) {
-  const std::string text = readText(kRoot / relative);
-  std::smatch m;
-  if (!std::regex_search(text, m, std::regex(name + R"re(\s*=\s*([-+0-9.eE]+)\s*;)re"))) return std::nan("");
-  return std::stod(m[1]);
-}
-
 TEST(ReferenceDocs, DocumentedDefaultsAreTheCodes) {
   const std::string doc = readDoc("docs/scenario.md");
   const Robot robot;
@@ -566,6 +532,38 @@ TEST(ReferenceDocs, DocumentedDefaultsAreTheCodes) {
       << "docs/scenario.md does not give solver.name's default " << solver.name;
   EXPECT_NE(doc.find("| `planner` | text | | `" + planner.planner + "` |"), std::string::npos)
       << "docs/scenario.md does not give planner.planner's default " << planner.planner;
+}
+
+/// Every `name` a pattern's first group captures in the text, in order.
+std::vector<std::string> captured(const std::string& text, const std::regex& pattern) {
+  std::vector<std::string> names;
+  for (std::sregex_iterator it(text.begin(), text.end(), pattern), end; it != end; ++it) names.push_back((*it)[1]);
+  return names;
+}
+
+TEST(ReferenceDocs, EveryPlaceThatNamesTheDefaultSolverNamesTheCodes) {
+  const std::string name = SolverOptions{}.name;
+  // scenario.md: the top-level table's `solver` row and the solver table's `name` row.
+  const std::string scenario = readDoc("docs/scenario.md");
+  EXPECT_EQ(captured(scenario, std::regex(R"re(\| `solver` \| mapping \|[^\n]*default: `([\w-]+)` \|)re")),
+            std::vector<std::string>{name})
+      << "docs/scenario.md's top-level table does not give the default solver " << name;
+  // README.md: the paragraph on the default and the solvers table's row marked "the default".
+  const std::string readme = readDoc("README.md");
+  EXPECT_EQ(captured(readme, std::regex(R"re(\*\*The default solver\*\* is `([\w-]+)`)re")),
+            std::vector<std::string>{name})
+      << "README.md does not say that the default solver is " << name;
+  EXPECT_EQ(captured(readme, std::regex(R"re(\n\| `([\w-]+)` \|[^\n]*\| the default\b)re")),
+            std::vector<std::string>{name})
+      << "README.md's solvers table marks another row as the default";
+  EXPECT_EQ(readme.find("Ipopt stays the default"), std::string::npos);
+  // solvers.md: the section on the default.
+  const std::vector<std::string> body = section(readDoc("docs/solvers.md"), "## Which solver is the default");
+  ASSERT_FALSE(body.empty()) << "docs/solvers.md has no section '## Which solver is the default'";
+  std::string first;
+  for (const std::string& line : body)
+    if (first.empty() && !line.empty()) first = line;
+  EXPECT_EQ(first.rfind("`" + name + "` is the default", 0), 0u) << "docs/solvers.md: " << first;
 }
 
 TEST(ReferenceDocs, TheCompleteExampleIsAValidScenario) {
