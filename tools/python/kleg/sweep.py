@@ -1,5 +1,5 @@
-"""Sweeps: every combination of a grid of overrides planned, on a process
-pool or a Dask cluster, as one table plus each plan's files.
+"""Sweeps: every combination of a grid of overrides planned, on a thread
+pool, a process pool or a Dask cluster, as one table plus each plan's files.
 
 Everything a sweep is given is checked before its first point: the grid
 (each value loaded once with its override), the executor and workers, the
@@ -8,6 +8,7 @@ output folder; refusals name the command line's option and value.
 
 from __future__ import annotations
 
+import ast
 import collections
 import concurrent.futures
 import csv
@@ -18,6 +19,7 @@ import multiprocessing
 import os
 import re
 import shutil
+import sys
 import threading
 import time
 from typing import Any, Callable, Iterator, Mapping, Sequence
@@ -44,7 +46,9 @@ TABLE_FILE = "sweep.csv"
 #: What a point's folder holds: the files Solution.save writes (kleg plan --no-plots).
 PLAN_FILES = frozenset({"solution.json", "trajectory.csv", "summary.txt", "layout.json"})
 #: Executors named by a string; any other string is a Dask scheduler's address.
-NAMED_EXECUTORS = ("process", "sequential", "dask")
+NAMED_EXECUTORS = ("thread", "process", "sequential", "dask")
+#: The executors whose workers kleg starts as processes that import the main script again.
+PROCESS_EXECUTORS = ("process", "dask")
 
 # [SCHEME://]HOST:PORT, the address of a Dask scheduler.
 _ADDRESS = re.compile(r"(?:(?:tcp|tls|ws|wss|ucx)://)?(?:\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9_.-]+):(\d{1,5})")
@@ -189,7 +193,55 @@ def _is_client(executor: Any) -> bool:
 
 
 def _is_dask(executor: Any) -> bool:
-    return _is_client(executor) or (isinstance(executor, str) and executor != "process" and executor != "sequential")
+    return _is_client(executor) or (isinstance(executor, str) and executor not in ("thread", "process", "sequential"))
+
+
+def _unguarded(executor: str, why: str) -> RuntimeError:
+    return RuntimeError(f"kleg.sweep with executor={executor!r} {why}: a script that calls it must do so under "
+                        "`if __name__ == \"__main__\":` (or use the default thread executor)")
+
+
+def _guarded_lines(path: str) -> list[range] | None:
+    """The lines of a script's `if __name__ == "__main__":` blocks, or None
+    when its source cannot be read or parsed."""
+    try:
+        with open(path, encoding="utf-8") as file:
+            tree = ast.parse(file.read(), path)
+    except (OSError, SyntaxError, ValueError):
+        return None
+    blocks = []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.If) and isinstance(node.test, ast.Compare) and len(node.test.ops) == 1 \
+                and isinstance(node.test.ops[0], ast.Eq):
+            sides = [node.test.left, *node.test.comparators]
+            names = {side.id for side in sides if isinstance(side, ast.Name)}
+            texts = {side.value for side in sides if isinstance(side, ast.Constant)}
+            if names == {"__name__"} and texts == {"__main__"}:
+                blocks.append(range(node.body[0].lineno, node.body[-1].end_lineno + 1))
+    return blocks
+
+
+def _check_not_rerun(executor: Any) -> None:
+    """Refuses a sweep whose worker processes would run the main script again
+    and sweep again in each (multiprocessing's spawn and forkserver start, and
+    Dask's nannies, import the script as ``__mp_main__``): the call in a child
+    doing so, and, before any worker starts, a call from the top level of the
+    script outside ``if __name__ == "__main__":``."""
+    name = executor if isinstance(executor, str) else type(executor).__name__
+    main = sys.modules.get("__main__")
+    main_file = getattr(main, "__file__", None)
+    frame = sys._getframe(1)
+    while frame is not None:
+        names = frame.f_globals.get("__name__")
+        if names == "__mp_main__":
+            raise _unguarded(name, "started again in a child process")
+        if (main_file and executor in PROCESS_EXECUTORS and frame.f_code.co_name == "<module>"
+                and frame.f_globals is getattr(main, "__dict__", None)):
+            blocks = _guarded_lines(main_file)
+            if blocks is not None and not any(frame.f_lineno in block for block in blocks):
+                raise _unguarded(name, f"called at line {frame.f_lineno} of {main_file}, which each of its "
+                                       "worker processes runs again")
+        frame = frame.f_back
 
 
 def _check_executor(executor: Any) -> None:
@@ -352,15 +404,17 @@ class _TableFile:
         self._file.close()
 
 
-def sweep(scenario, grid: Mapping[str, Sequence[Any]], executor: Any = "process", out: str | os.PathLike | None = None,
+def sweep(scenario, grid: Mapping[str, Sequence[Any]], executor: Any = "thread", out: str | os.PathLike | None = None,
           solver: str | None = None, workers: int | None = None, progress: bool = False,
           task: Callable[..., dict[str, Any]] = plan_point):
     """Plans every combination of ``grid`` (override key → values) and returns
     a pandas DataFrame: one row per point, the grid's values, then status,
     iterations, seconds, objective, max_violation, message and folder.
 
-    ``executor``: ``"process"`` (a process pool of ``workers``, default every
-    core), ``"sequential"`` (this process), ``"dask"`` (a Dask LocalCluster of
+    ``executor``: ``"thread"`` (the default: a thread pool of ``workers``,
+    default every core, in this process; an Ipopt solve waits for another to
+    end), ``"process"`` (a process pool of ``workers``, default every core),
+    ``"sequential"`` (this process), ``"dask"`` (a Dask LocalCluster of
     2 workers, or ``workers``), a scheduler address such as
     ``"tcp://host:8786"``, a ``distributed.Client``, or any
     ``concurrent.futures.Executor``. With ``out``, each point's files go to
@@ -371,6 +425,8 @@ def sweep(scenario, grid: Mapping[str, Sequence[Any]], executor: Any = "process"
     Before any point, the grid (at most MAX_POINTS points; each value loaded
     once with its override), ``workers``, ``executor`` and ``out`` are checked:
     InputError, ValueError or OutputError, naming the command line's option.
+    A sweep on processes kleg starts (``"process"``, ``"dask"``) called from
+    a script outside ``if __name__ == "__main__":`` raises RuntimeError.
 
     A point that fails is a row with its status (``input_error``, ``error``, or
     the solver's) and message. A point whose worker died is tried once more,
@@ -383,7 +439,9 @@ def sweep(scenario, grid: Mapping[str, Sequence[Any]], executor: Any = "process"
     assert isinstance(scenario, Scenario)
     points = Grid(grid)
     check_workers(workers)
+    executor = "thread" if executor is None else executor
     _check_executor(executor)
+    _check_not_rerun(executor)
     inputs = check_grid(scenario, points)
     if solver is not None:
         _with_overrides(scenario, {"solver.name": solver}, f"--solver {solver}", "solver.name")
@@ -460,6 +518,11 @@ def _run_sequential(executor, workers, task, scenario, solver, work, done) -> No
 
 
 def _run_pool(executor, workers, task, scenario, solver, work, done) -> None:
+    if executor == "thread":
+        # The GIL is released while a point plans; Ipopt solves take turns in C++.
+        with concurrent.futures.ThreadPoolExecutor(max_workers=workers or os.cpu_count() or 1) as threads:
+            _run_executor(threads, task, scenario, solver, work, done)
+        return
     if executor not in (None, "process"):
         _run_executor(executor, task, scenario, solver, work, done)
         return
