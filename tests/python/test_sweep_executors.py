@@ -17,6 +17,9 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 TROT = os.path.join(ROOT, "examples", "quadruped_trot.yaml")
 SAME = ["robot.mass", "solver.max_iterations", "status", "iterations", "objective", "max_violation", "message"]
+# The kleg under test, for scripts run from another folder (PYTHONPATH may be relative).
+ENV = {**os.environ, "PYTHONPATH": os.pathsep.join([os.path.dirname(os.path.dirname(os.path.abspath(kleg.__file__))),
+                                                    os.environ.get("PYTHONPATH", "")]), "MPLBACKEND": "Agg"}
 GUARD = "a script that calls it must do so under `if __name__ == \"__main__\":` (or use the default thread executor)"
 
 
@@ -39,7 +42,7 @@ def run_script(tmp_path, body, guarded):
     script = tmp_path / "script.py"
     script.write_text("import kleg\n" + code + "\n")
     return subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=120,
-                          cwd=tmp_path)
+                          cwd=tmp_path, env=ENV)
 
 
 SWEEP = f"""
@@ -71,7 +74,7 @@ def test_a_sweep_while_a_child_imports_the_script_is_refused(tmp_path):
     script.write_text(f"import kleg\nkleg.sweep({TROT!r}, {{'robot.mass': [10]}}, executor='sequential')\n")
     run = subprocess.run([sys.executable, "-c", f"import runpy; runpy.run_path({str(script)!r}, "
                                                 "run_name='__mp_main__')"],
-                         capture_output=True, text=True, timeout=120, cwd=tmp_path)
+                         capture_output=True, text=True, timeout=120, cwd=tmp_path, env=ENV)
     assert run.returncode != 0
     assert "kleg.sweep with executor='sequential' started again in a child process: " + GUARD in run.stderr
 
@@ -96,9 +99,8 @@ def test_the_readme_snippet_runs_as_a_script(tmp_path):
     os.symlink(os.path.join(ROOT, "examples"), work / "examples")
     script = tmp_path / "snippet.py"
     script.write_text(readme_python_snippet())
-    env = {**os.environ, "MPLBACKEND": "Agg"}
     run = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=120, cwd=work,
-                         env=env)
+                         env=ENV)
     assert run.returncode == 0, run.stderr
     assert run.stdout.startswith("converged ")
     table = pandas.read_csv(work / "sweep" / "sweep.csv", index_col="point")
