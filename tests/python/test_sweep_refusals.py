@@ -22,6 +22,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 EXAMPLES = os.path.join(HERE, "..", "..", "examples")
 TROT = os.path.join(EXAMPLES, "quadruped_trot.yaml")
 KLEG = os.environ.get("KLEG_BINARY", os.path.join(HERE, "..", "..", "build", "bin", "kleg"))
+JUMP_PLUGIN = os.environ.get("KLEG_JUMP_PLUGIN", os.path.join(HERE, "..", "..", "build", "plugins",
+                                                              "libkleg_jump_phase.so"))
 # One iteration: a point plans in milliseconds (status max_iterations, exit 1).
 QUICK = ["--set", "solver.max_iterations=1", "--quiet"]
 
@@ -181,7 +183,7 @@ def inputs_beside_out(tmp_path):
         (tmp_path / folder).mkdir()
     shutil.copy(os.path.join(EXAMPLES, "heightmap_mound.csv"), tmp_path / "maps" / "mound.csv")
     plugin = tmp_path / "plugins" / "jump.so"
-    shutil.copy(os.environ["KLEG_JUMP_PLUGIN"], plugin)
+    shutil.copy(JUMP_PLUGIN, plugin)
     text = open(os.path.join(EXAMPLES, "heightmap.yaml")).read()
     scenario = tmp_path / "scenario" / "s.yaml"
     scenario.write_text(text.replace("heightmap_mound.csv", "../maps/mound.csv"))
