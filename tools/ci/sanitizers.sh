@@ -4,13 +4,15 @@
 # but the tests of the Python and JavaScript code (label `script`).
 # Any report fails the run: ASan aborts, UBSan halts, LeakSanitizer checks
 # every process at exit. Debug information is line tables only (-g1): enough
-# for the file:line of every frame in a report, and a faster build.
+# for the file:line of every frame in a report, and a faster build. -O1, as
+# AddressSanitizer's documentation advises: it compiles in about half the
+# time of -O2 here and the instrumented tests run little slower.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${KLEG_ASAN_BUILD_DIR:-build-asan}
 
 start=$(date +%s)
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DKLEG_SANITIZE=ON -DKLEG_BUILD_BENCH=OFF > /dev/null
 cmake --build "$build" -j2
 built=$(date +%s)
