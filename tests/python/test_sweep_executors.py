@@ -106,3 +106,16 @@ def test_the_readme_snippet_runs_as_a_script(tmp_path):
     table = pandas.read_csv(work / "sweep" / "sweep.csv", index_col="point")
     assert len(table) == 6 and set(table["status"]) == {"converged"}
     assert (work / "com.png").exists() and (work / "out" / "solution.json").exists()
+
+
+def test_the_readme_snippet_runs_as_a_notebook_cell(tmp_path):
+    """A notebook's kernel runs a cell in a __main__ with no file to re-import:
+    here the snippet is fed to the interpreter on standard input, whose
+    __main__ has no __file__ either."""
+    os.symlink(os.path.join(ROOT, "examples"), tmp_path / "examples")
+    run = subprocess.run([sys.executable, "-"], input=readme_python_snippet(), capture_output=True, text=True,
+                         timeout=120, cwd=tmp_path, env=ENV)
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.startswith("converged ")
+    table = pandas.read_csv(tmp_path / "sweep" / "sweep.csv", index_col="point")
+    assert len(table) == 6 and set(table["status"]) == {"converged"}
