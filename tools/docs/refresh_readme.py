@@ -105,7 +105,7 @@ def part_timing(kleg, repeats):
             solve.append(doc["solve_seconds"])
         for _ in range(max(1, repeats // 2)):
             full.append(timed([kleg, "plan", DEFAULT_EXAMPLE, "--out", out, "--quiet"]))
-        figures = len([n for n in os.listdir(out) if n.endswith((".png", ".gif"))])
+        figures = len([n for n in os.listdir(out) if n.endswith((".png", ".gif", ".html"))])
     n = doc["problem"]["intervals"] if "intervals" in doc.get("problem", {}) else len(doc["time"]) - 1
     return (
         f"How long a plan takes: the solve alone takes milliseconds, the figures\n"
