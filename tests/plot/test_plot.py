@@ -1,4 +1,5 @@
-"""Tests for tools/plot/kleg_plot.py.
+"""Tests for the plotting package tools/plot/kleg_figures and its entry
+tools/plot/kleg_plot.py.
 
 Synthetic plans are built from the discrete centroidal dynamics of
 docs/model.md (explicit Euler, the torque (S - c) x F), so that the figures see
@@ -8,7 +9,6 @@ no-go regions, and a one-legged hop with flight phases and no optional keys.
 Run: /usr/bin/python3 -m unittest discover -s tests/plot -v
 """
 
-import importlib.util
 import json
 import math
 import os
@@ -21,7 +21,8 @@ import unittest
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SCRIPT = os.path.join(HERE, "..", "..", "tools", "plot", "kleg_plot.py")
+PLOT_DIR = os.path.join(HERE, "..", "..", "tools", "plot")
+SCRIPT = os.path.join(PLOT_DIR, "kleg_plot.py")
 PYTHON = sys.executable
 EXAMPLES = os.path.join(HERE, "..", "..", "examples")
 KLEG = os.environ.get("KLEG_BINARY") or os.path.join(HERE, "..", "..", "build", "bin", "kleg")
@@ -565,17 +566,14 @@ class MissingMatplotlib(PlotTestCase):
         self.assertFalse(os.path.exists(out))
 
 
-# ---- the script's own functions, on real and synthetic plans -----------------
+# ---- the package's own functions, on real and synthetic plans ---------------
 
-def load_script():
-    spec = importlib.util.spec_from_file_location("kleg_plot", SCRIPT)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    module.import_matplotlib()
-    return module
+sys.path.insert(0, os.path.abspath(PLOT_DIR))
+from kleg_figures import (animation, cli, geometry, inputs, models, mpc,  # noqa: E402
+                          orientation, output, side_view, timeline, top_view)
+from kleg_figures.plan import Plan  # noqa: E402
 
-
-kp = load_script()
+output.import_matplotlib()
 
 
 class Capture:
@@ -592,7 +590,7 @@ class Capture:
 
 def draw(figure, doc):
     capture = Capture()
-    figure(kp.Plan(doc, doc.get("terrain")), capture)
+    figure(Plan(doc, doc.get("terrain")), capture)
     return capture.figures
 
 
@@ -619,11 +617,11 @@ class FigureDefects(unittest.TestCase):
     """Each test draws one figure and checks the artist that used to be wrong."""
 
     def test_friction_band_covers_every_contact_interval(self):
-        plan = kp.Plan(make_trot(40), None)
-        fig = kp.new_figure()
+        plan = Plan(make_trot(40), None)
+        fig = output.new_figure()
         for leg in range(plan.k):
             ax = fig.add_subplot(2, 2, leg + 1)
-            kp.plot_leg_force(ax, plan, leg, False)
+            timeline.plot_leg_force(ax, plan, leg, False)
             bands = [c for c in ax.collections if c.get_gid() == "friction"]
             spans = [(p.vertices[:, 0].min(), p.vertices[:, 0].max())
                      for c in bands for p in c.get_paths()]
@@ -634,7 +632,7 @@ class FigureDefects(unittest.TestCase):
                 self.assertAlmostEqual(x1, plan.t[b + 1], places=9)   # through lift-off
 
     def test_feet_legend_leaves_the_data_clear(self):
-        fig = draw(kp.figure_feet, make_trot(40))["feet.png"]
+        fig = draw(timeline.figure_feet, make_trot(40))["feet.png"]
         self.assertTrue(all(ax.get_legend() is None for ax in fig.axes))
         self.assertEqual(len(fig.legends), 1)
         box = fig.legends[0].get_window_extent()
@@ -643,7 +641,7 @@ class FigureDefects(unittest.TestCase):
 
     def test_heading_arrows_are_under_the_path_and_stop_before_the_goal(self):
         doc = make_trot(40)
-        fig = draw(kp.figure_top_view, doc)["top_view.png"]
+        fig = draw(top_view.figure_top_view, doc)["top_view.png"]
         ax = fig.axes[0]
         from matplotlib.quiver import Quiver
         quiver = next(c for c in ax.collections if isinstance(c, Quiver))
@@ -663,16 +661,16 @@ class FigureDefects(unittest.TestCase):
         flat = doc["terrain"]
         flat["samples"]["height"] = np.zeros_like(flat["samples"]["height"]).tolist()
         flat["type"] = "flat"
-        bars = [ax for ax in draw(kp.figure_top_view, doc)["top_view.png"].axes
+        bars = [ax for ax in draw(top_view.figure_top_view, doc)["top_view.png"].axes
                 if ax.get_ylabel() == "terrain height [m]"]
         self.assertEqual(bars, [])
-        bars = [ax for ax in draw(kp.figure_top_view, make_trot(40))["top_view.png"].axes
+        bars = [ax for ax in draw(top_view.figure_top_view, make_trot(40))["top_view.png"].axes
                 if ax.get_ylabel() == "terrain height [m]"]
         self.assertEqual(len(bars), 1)
 
     def test_side_view_is_at_true_scale_for_every_plan(self):
         for doc in (make_trot(40), make_hop(), real_plan("hopper_hop")[0]):
-            ax = draw(kp.figure_side_view, doc)["side_view.png"].axes[0]
+            ax = draw(side_view.figure_side_view, doc)["side_view.png"].axes[0]
             self.assertEqual(ax.get_aspect(), 1.0, doc["scenario"])
             self.assertIn("true scale", ax.get_ylabel())
             # the limits themselves are 1:1 on the axes' box: nothing is stretched
@@ -683,7 +681,7 @@ class FigureDefects(unittest.TestCase):
 
     def test_stairs_have_vertical_risers(self):
         doc, _ = real_plan("stairs")
-        ax = draw(kp.figure_side_view, doc)["side_view.png"].axes[0]
+        ax = draw(side_view.figure_side_view, doc)["side_view.png"].axes[0]
         ground = next(line for line in ax.lines if line.get_gid() == "ground")
         x, z = (np.asarray(v, float) for v in ground.get_data())
         dx, dz = np.diff(x), np.diff(z)
@@ -695,18 +693,18 @@ class FigureDefects(unittest.TestCase):
 
     def test_snapshots_are_labelled_with_their_time(self):
         doc = make_trot(40)
-        ax = draw(kp.figure_side_view, doc)["side_view.png"].axes[0]
+        ax = draw(side_view.figure_side_view, doc)["side_view.png"].axes[0]
         labels = [t.get_text() for t in ax.texts if t.get_gid() == "snapshot_time"]
-        plan = kp.Plan(doc, doc.get("terrain"))
-        self.assertEqual(labels, [f"t = {plan.t[i]:.2f} s" for i in kp.snapshot_knots(plan)])
+        plan = Plan(doc, doc.get("terrain"))
+        self.assertEqual(labels, [f"t = {plan.t[i]:.2f} s" for i in geometry.snapshot_knots(plan)])
         self.assertGreaterEqual(len(labels), 4)
 
     def test_animation_is_large_with_a_leg_legend_and_a_force_scale(self):
         doc = make_trot(40)
-        plan = kp.Plan(doc, doc.get("terrain"))
-        fig = kp.new_figure(kp.GIF_SIZE, kp.GIF_DPI)
+        plan = Plan(doc, doc.get("terrain"))
+        fig = output.new_figure(animation.GIF_SIZE, animation.GIF_DPI)
         side, top = fig.subplots(1, 2)
-        scene = kp.AnimationScene(plan, side, top)
+        scene = animation.AnimationScene(plan, side, top)
         self.assertGreaterEqual(fig.canvas.get_width_height()[0], 960)
         names = [t.get_text() for t in scene.legend.get_texts()]
         for leg in doc["legs"]:
@@ -763,12 +761,12 @@ class GapFigures(unittest.TestCase):
         self.assertEqual(len(gaps), 1)
         self.assertAlmostEqual(gaps[0][0], 0.70, delta=0.01)
         self.assertAlmostEqual(gaps[0][1], 1.15, delta=0.01)
-        self.check_top(draw(kp.figure_top_view, doc)["top_view.png"].axes[0], gaps[0])
-        self.check_side(draw(kp.figure_side_view, doc)["side_view.png"].axes[0], gaps[0])
-        plan = kp.Plan(doc, doc.get("terrain"))
-        fig = kp.new_figure(kp.GIF_SIZE, kp.GIF_DPI)
+        self.check_top(draw(top_view.figure_top_view, doc)["top_view.png"].axes[0], gaps[0])
+        self.check_side(draw(side_view.figure_side_view, doc)["side_view.png"].axes[0], gaps[0])
+        plan = Plan(doc, doc.get("terrain"))
+        fig = output.new_figure(animation.GIF_SIZE, animation.GIF_DPI)
         side, top = fig.subplots(1, 2)
-        kp.AnimationScene(plan, side, top)
+        animation.AnimationScene(plan, side, top)
         self.check_side(side, gaps[0])
         self.check_top(top, gaps[0])
 
@@ -795,20 +793,20 @@ class BodyAndOrientation(PlotTestCase):
             e = edges[np.argmax(np.hypot(edges[:, 0], edges[:, 1]))]
             return math.atan2(e[1], e[0]) % math.pi
         doc, _ = real_plan("quadruped_trot")
-        plan = kp.Plan(with_orientation(doc, pitch=0.2, yaw=0.6), None)
-        self.assertAlmostEqual(long_edge_angle(kp.body_outline(plan, 0, (0, 1))), 0.6, places=6)
-        plan = kp.Plan(with_orientation(doc, pitch=0.2, yaw=0.0), None)
-        side = kp.body_outline(plan, 0, (0, 2))
+        plan = Plan(with_orientation(doc, pitch=0.2, yaw=0.6), None)
+        self.assertAlmostEqual(long_edge_angle(geometry.body_outline(plan, 0, (0, 1))), 0.6, places=6)
+        plan = Plan(with_orientation(doc, pitch=0.2, yaw=0.0), None)
+        side = geometry.body_outline(plan, 0, (0, 2))
         pitch = plan.orientation[0, 1]
         # pitch turns the body's x axis to (cos θ, 0, -sin θ): that edge's slope in x-z
         self.assertAlmostEqual(long_edge_angle(side), (-pitch) % math.pi, delta=0.02)
         trot = make_trot(40)                  # no orientation: the reference yaw
-        plan = kp.Plan(trot, None)
-        self.assertAlmostEqual(long_edge_angle(kp.body_outline(plan, 5, (0, 1))),
+        plan = Plan(trot, None)
+        self.assertAlmostEqual(long_edge_angle(geometry.body_outline(plan, 5, (0, 1))),
                                trot["reference"]["yaw"][5] % math.pi, places=6)
-        bodies = [p for p in draw(kp.figure_top_view, trot)["top_view.png"].axes[0].patches
+        bodies = [p for p in draw(top_view.figure_top_view, trot)["top_view.png"].axes[0].patches
                   if p.get_gid() == "body"]
-        self.assertEqual(len(bodies), len(kp.snapshot_knots(plan)))
+        self.assertEqual(len(bodies), len(geometry.snapshot_knots(plan)))
 
     def test_orientation_figure_only_with_orientation(self):
         doc, _ = real_plan("quadruped_trot")
@@ -824,7 +822,7 @@ class BodyAndOrientation(PlotTestCase):
         samples = doc["terrain"]["samples"]
         samples["height"] = [[grade * x for x in samples["x"]] for _ in samples["y"]]
         doc["terrain"]["type"] = "slope"
-        fig = draw(kp.figure_orientation, with_orientation(doc))["orientation.png"]
+        fig = draw(orientation.figure_orientation, with_orientation(doc))["orientation.png"]
         roll_ax, pitch_ax, yaw_ax = fig.axes
         def line(ax, label):
             return next(np.asarray(l.get_ydata(), float) for l in ax.lines if l.get_label() == label)
@@ -880,9 +878,9 @@ class ModelComparison(PlotTestCase):
         self.assertEqual(result.returncode, 0, result.stderr)
         self.assertEqual(result.stdout.split(), [os.path.join(out, "models.png")])
         self.assertGoodPng(os.path.join(out, "models.png"), size=(1400, 800))
-        plans = [kp.Plan(kp.load_json(p), None) for p in paths]
+        plans = [Plan(inputs.load_json(p), None) for p in paths]
         capture = Capture()
-        kp.figure_models(plans, ["point_mass", "centroidal", "rigid_body"], capture)
+        models.figure_models(plans, ["point_mass", "centroidal", "rigid_body"], capture)
         fig = capture.figures["models.png"]
         self.assertEqual([t.get_text() for t in fig.legends[0].get_texts()],
                          ["point_mass", "centroidal", "rigid_body"])
@@ -907,10 +905,10 @@ class OptimizedDurations(PlotTestCase):
         steps = np.diff(t)
         self.assertGreater(np.ptp(steps), 1e-3, "the optimized steps must differ")
         self.assertAlmostEqual(t[-1], sum(doc["durations"]), places=6)
-        fig = draw(kp.figure_forces, doc)["forces.png"]
+        fig = draw(timeline.figure_forces, doc)["forces.png"]
         gait = next(ax for ax in fig.axes if ax.get_title(loc="left").startswith("Contact schedule"))
         self.assertEqual(gait.get_xlim(), (t[0], t[-1]))
-        plan = kp.Plan(doc, None)
+        plan = Plan(doc, None)
         bars = [c for c in gait.collections if c.get_gid() != "written_phase_ends"]
         for leg, bar in enumerate(bars):
             starts = sorted(p.vertices[:, 0].min() for p in bar.get_paths())
@@ -923,8 +921,8 @@ class OptimizedDurations(PlotTestCase):
         drawn = sorted(seg[0][0] for seg in ticks[0].get_segments())
         np.testing.assert_allclose(drawn, written, atol=1e-9)
         for name in ("com.png", "momentum.png", "feet.png"):
-            fig = draw({"com.png": kp.figure_com, "momentum.png": kp.figure_momentum,
-                        "feet.png": kp.figure_feet}[name], doc)[name]
+            fig = draw({"com.png": timeline.figure_com, "momentum.png": timeline.figure_momentum,
+                        "feet.png": timeline.figure_feet}[name], doc)[name]
             for ax in fig.axes:
                 self.assertEqual(ax.get_xlim(), (t[0], t[-1]), name)
 
@@ -951,7 +949,7 @@ class FigureSelection(PlotTestCase):
         src = write_json(self.tmp, "solution.json", make_hop())
         result = run_script(src, "--out", os.path.join(self.tmp, "p"), "--only", "com,nope")
         self.assertEqual(result.returncode, 2)
-        for name in kp.FIGURE_NAMES:
+        for name in cli.FIGURE_NAMES:
             self.assertIn(name, result.stderr)
 
     def test_progress_names_each_figure_and_the_total(self):
@@ -968,7 +966,7 @@ class FigureSelection(PlotTestCase):
     def test_figure_names_are_documented(self):
         with open(os.path.join(HERE, "..", "..", "docs", "outputs.md"), encoding="utf-8") as f:
             doc = f.read()
-        for name in kp.FIGURE_NAMES:
+        for name in cli.FIGURE_NAMES:
             self.assertTrue(f"`{name}`" in doc, f"`{name}` is not in docs/outputs.md")
 
 
@@ -1042,10 +1040,10 @@ class MpcFigures(PlotTestCase):
 
     def test_the_artists_show_the_run(self):
         folder, t, planned, closed, open_loop = self.write_run()
-        columns, summary = kp.load_mpc(folder)
+        columns, summary = inputs.load_mpc(folder)
         capture = Capture()
-        kp.figure_mpc_tracking(columns, summary, capture)
-        kp.figure_mpc_top_view(columns, summary, capture)
+        mpc.figure_mpc_tracking(columns, summary, capture)
+        mpc.figure_mpc_top_view(columns, summary, capture)
         error_ax, time_ax = capture.figures["mpc_tracking.png"].axes
         error = error_ax.get_lines()[0]
         np.testing.assert_allclose(error.get_xdata(), t)

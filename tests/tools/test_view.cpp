@@ -261,10 +261,10 @@ TEST_F(View, DevicesPipesAndHugeFilesAreRefusedBeforeTheyAreRead) {
 }
 
 TEST_F(View, ThePlottingScriptHoldsTheSameByteLimit) {
-  const std::string script = readText(kPlotScript);
+  const std::string script = readText(KLEG_SOURCE_DIR "/tools/plot/kleg_figures/inputs.py");
   const std::regex line(R"(\nSOLUTION_BYTES = (\d+) << (\d+))");
   std::smatch match;
-  ASSERT_TRUE(std::regex_search(script, match, line)) << "kleg_plot.py has no SOLUTION_BYTES";
+  ASSERT_TRUE(std::regex_search(script, match, line)) << "kleg_figures/inputs.py has no SOLUTION_BYTES";
   EXPECT_EQ(std::stoull(match[1]) << std::stoull(match[2]), limits::kSolutionBytes);
 }
 

@@ -10,3 +10,5 @@ target_compile_definitions(kleg_cli PRIVATE
   KLEG_VIEWER_TEMPLATE_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/kleg/kleg_viewer.html")
 install(TARGETS kleg_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/tools/plot/kleg_plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/kleg OPTIONAL)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/plot/kleg_figures DESTINATION ${CMAKE_INSTALL_DATADIR}/kleg
+        FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)

@@ -1,0 +1,79 @@
+"""kleg_figures: the figures of a kleg plan (CoM, momenta, contact forces,
+feet, top and side views over the terrain, an animation, and the problem
+layout), one module per family of figures. Run as tools/plot/kleg_plot.py or
+`python3 -m kleg_figures` with tools/plot on the path.
+
+Usage
+    kleg_plot.py SOLUTION.json --out DIR [--terrain TERRAIN.json] [--no-animation]
+    kleg_plot.py --layout LAYOUT.json --out DIR
+    kleg_plot.py SOLUTION.json --layout LAYOUT.json --out DIR     (both at once)
+    kleg_plot.py models --out DIR --labels A,B,... SOL_A.json SOL_B.json ...
+    kleg_plot.py mpc --out DIR MPC_FOLDER        (mpc.csv and mpc.json of kleg mpc)
+    --jobs J draws J figures at a time in forked processes (default: the CPUs,
+    at most 4; --jobs 1 draws everything in this process).
+    --only NAME,... draws only the figures of these names (the file stems:
+    com, momentum, forces, feet, top_view, side_view, orientation, plan, layout).
+    --progress prints a line per figure with its seconds and the total in
+    place of the paths; --drawn-before COUNT SECONDS adds to that total the
+    figures the caller drew (kleg plan's plan.html).
+
+Figures written to DIR (PNG, 1200 x 800 px):
+    com.png         CoM x, y, z over time, with the reference when given
+    momentum.png    linear and angular momentum per axis, references dashed
+    forces.png      contact force per leg with the friction pyramid
+                    (|f_x|, |f_y| <= mu f_z) and f_max, and the gait diagram
+    feet.png        foot x, y, z over time, one column per leg
+    top_view.png    terrain, body path, heading, desired and optimized
+                    footholds, gaps and no-go regions
+    side_view.png   x-z view at true scale: terrain profile along the path
+                    (vertical risers for steps and stairs), CoM, feet, and
+                    the body at a few knots labelled with their times
+    orientation.png roll, pitch, yaw against (0, 0, reference yaw) and the
+                    ground's roll and pitch under the CoM (only with
+                    `orientation`)
+    plan.gif        animation (960 x 432 px) of feet, body, CoM and contact
+                    forces with a leg legend and a force scale (skipped with
+                    --no-animation or when Pillow is missing)
+    models.png      (models form) CoM, momenta and objective terms of one
+                    scenario under several models
+    mpc_tracking.png (mpc form) per tick of the closed loop: the distance of
+                    the CoM from the first plan's, and the solve and setup
+                    time against the tick's deadline
+    mpc_top_view.png (mpc form) top view of the first plan, its open-loop
+                    replay and the closed loop under the same push
+    layout.png      variable blocks, constraint blocks and the Jacobian
+                    sparsity pattern (layout mode)
+
+SOLUTION.json: the keys of docs/outputs.md (scenario, solver, status, dt, mass,
+gravity[3], friction, legs, time[N+1], com/lin_mom/ang_mom[N+1][3],
+contact[N][K], force[N][K][3], foot[N][K][3], footholds, external_force[N][3]),
+and optionally
+    model             str (point_mass, centroidal, rigid_body)
+    orientation       [N+1][3] roll, pitch, yaw of the base per knot [rad]
+    objective_terms   {name: number}
+    reference         {com, lin_mom, ang_mom: [N+1][3], yaw: [N+1]}, each optional
+    max_normal_force  number or null
+    durations, written_durations
+                      [phases] optimized and written phase durations [s];
+                      with them time[] is the optimized time (steps need
+                      not be dt) and the figures are drawn on it
+    terrain           {type: str,
+                       samples: {x: [nx], y: [ny], height: [ny][nx]},
+                       gaps: [[x0, x1], ...],
+                       no_go: [{circle: [x, y, r]} | {polygon: [[x, y], ...]}]}
+TERRAIN.json holds the same terrain object (bare, or as {"terrain": {...}}) and
+takes precedence over the one in SOLUTION.json. Without samples the ground is
+drawn from the foothold heights (0 when there are none).
+
+LAYOUT.json:
+    {"variables":   [{"name": str, "offset": int, "size": int}, ...],
+     "constraints": [{"name": str, "offset": int, "size": int}, ...],
+     "jacobian":    {"rows": [int, ...], "cols": [int, ...]},
+     "variable_count": int, "constraint_count": int}
+Offsets are 0-based indices into the variable vector and the constraint rows;
+jacobian holds one (row, col) pair per structural nonzero.
+
+Exit status: 0 written; 2 bad usage or malformed input (one line on stderr
+naming the file and the key, nothing written); 3 matplotlib is not installed.
+The paths written are printed one per line.
+"""

@@ -1,0 +1,146 @@
+"""plan.gif: an animation of feet, body, CoM and contact forces."""
+
+import sys
+
+import numpy as np
+
+from .geometry import BODY_STYLE, body_outline, view_limits
+from .output import AXIS_COLORS, atomic_path, leg_color, new_figure
+from .terrain import draw_ground_xz, draw_obstacles, draw_terrain_map
+
+
+GIF_SIZE = (12.0, 5.4)  # [in], at GIF_DPI: 960 x 432 px
+GIF_DPI = 80
+GIF_MAX_FRAMES = 60
+
+
+def write_animation(plan, writer):
+    """plan.gif: the background is drawn once, each frame blits the moving
+    artists over it (a full redraw per frame would take seconds)."""
+    from matplotlib import animation
+    if not animation.writers.is_available("pillow"):
+        print("kleg: warning: plan.gif skipped: Pillow is not installed "
+              "(apt-get install python3-pil)", file=sys.stderr)
+        return
+    from PIL import Image
+    median_cut = getattr(Image, "Quantize", Image).MEDIANCUT   # Pillow < 9.1: Image.*
+    no_dither = getattr(Image, "Dither", Image).NONE
+    fig = new_figure(GIF_SIZE, GIF_DPI)
+    side, top = fig.subplots(1, 2, width_ratios=[1.25, 1.0], gridspec_kw={
+        "left": 0.06, "right": 0.985, "top": 0.8, "bottom": 0.12, "wspace": 0.16})
+    scene = AnimationScene(plan, side, top)
+    canvas = fig.canvas
+    canvas.draw()
+    background = canvas.copy_from_bbox(fig.bbox)
+    size = canvas.get_width_height()
+    count = min(plan.n, GIF_MAX_FRAMES)
+    frames, palette = [], None
+    for i in np.unique(np.linspace(0, plan.n - 1, count).round().astype(int)):
+        canvas.restore_region(background)
+        scene.update(i)
+        for artist in scene.artists:
+            fig.draw_artist(artist)
+        rgb = Image.frombuffer("RGBA", size, bytes(canvas.buffer_rgba()),
+                               "raw", "RGBA", 0, 1).convert("RGB")
+        if palette is None:  # one palette for all frames: no flicker
+            palette = rgb.quantize(colors=255, method=median_cut)
+        frames.append(rgb.quantize(palette=palette, dither=no_dither))
+    duration = plan.t[-1] - plan.t[0]
+    frame_ms = int(round(1000.0 * np.clip(duration / len(frames), 0.04, 0.25)))
+    final = writer.path("plan.gif")
+    with atomic_path(final) as tmp:
+        frames[0].save(tmp, format="GIF", save_all=True, append_images=frames[1:],
+                       duration=frame_ms, loop=0)
+    writer.written.append(final)
+
+
+class AnimationScene:
+    """Static background in two views (x-z, x-y) and the artists that move."""
+
+    def __init__(self, plan, side, top):
+        self.plan = plan
+        lo, hi = view_limits(plan)
+        zs = np.concatenate([plan.com[:, 2], plan.foot[:, :, 2].ravel()])
+        z_pad = 0.1 * max(np.ptp(zs), 0.1)
+        floor = zs.min() - z_pad
+        draw_ground_xz(side, plan, lo[0], hi[0], floor)
+        side.plot(plan.com[:, 0], plan.com[:, 2], color="0.6", lw=0.8)
+        side.set_xlim(lo[0], hi[0])
+        side.set_ylim(floor, zs.max() + z_pad)
+        side.set_aspect("equal", adjustable="datalim")
+        draw_terrain_map(top, plan, contours=False)
+        draw_obstacles(top, plan, legend=False)
+        top.plot(plan.com[:, 0], plan.com[:, 1], color="0.5", lw=0.8)
+        top.set_xlim(lo[0], hi[0])
+        top.set_ylim(lo[1], hi[1])
+        top.set_aspect("equal", adjustable="datalim")
+        for ax, label in ((side, "z [m]"), (top, "y [m]")):
+            ax.grid(False)
+            ax.set_xlabel("x [m]", fontsize=9)
+            ax.set_ylabel(label, fontsize=9)
+            ax.tick_params(labelsize=8)
+        weight = plan.mass * max(np.linalg.norm(plan.gravity), 1e-9)
+        height = np.median(plan.com[:, 2]) - np.median(plan.foot[:, :, 2])
+        self.force_scale = 0.6 * max(height, 0.1) / weight  # [m/N]: m g -> 0.6 h
+        self.draw_force_scale(side, weight, lo[0], zs.max() + z_pad)
+        self.views = [self._moving(side, (0, 2)), self._moving(top, (0, 1))]
+        self.clock = side.set_title("t = 0.00 s", loc="left", fontsize=10)
+        side.figure.suptitle(plan.title, fontsize=11)
+        self.legend = self.draw_legend(side.figure)
+        self.artists = [a for view in self.views for a in view[1:]] + [self.clock]
+        for artist in self.artists:
+            artist.set_animated(True)
+
+    def draw_force_scale(self, ax, weight, x_left, ceiling):
+        """A fixed arrow of the weight m g at the force arrows' scale, in the
+        top left corner, above the robot."""
+        length = self.force_scale * weight
+        x = x_left + 0.04 * np.ptp(ax.get_xlim())
+        z = ceiling - length
+        ax.annotate("", (x, z + length), (x, z), zorder=9, gid="force_scale",
+                    arrowprops={"arrowstyle": "-|>", "color": AXIS_COLORS[0], "lw": 1.6,
+                                "shrinkA": 0, "shrinkB": 0})
+        ax.text(x, z + 0.5 * length, f"  force scale: m g = {weight:.4g} N",
+                fontsize=9, va="center", color=AXIS_COLORS[0], zorder=9)
+
+    def draw_legend(self, fig):
+        from matplotlib.lines import Line2D
+        from matplotlib.patches import Patch
+        handles = [Line2D([], [], color=leg_color(leg), lw=2, marker="o", ms=5,
+                          mec="k", mew=0.4, label=name)
+                   for leg, name in enumerate(self.plan.legs)]
+        handles += [Line2D([], [], ls="none", marker="o", color="k", ms=6, label="CoM"),
+                    Patch(label="body", **BODY_STYLE),
+                    Line2D([], [], color=AXIS_COLORS[0], lw=1.6, label="contact force")]
+        return fig.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0.935),
+                          ncol=len(handles), fontsize=9, frameon=False)
+
+    def _moving(self, ax, axes):
+        from matplotlib.collections import LineCollection
+        from matplotlib.patches import Polygon
+        k = self.plan.k
+        colors = [leg_color(leg) for leg in range(k)]
+        legs = LineCollection([], colors=colors, linewidths=1.5, zorder=5)
+        forces = LineCollection([], colors=AXIS_COLORS[0], linewidths=1.6, zorder=6)
+        ax.add_collection(legs)
+        ax.add_collection(forces)
+        feet = ax.scatter(np.zeros(k), np.zeros(k), s=22, zorder=7, c=colors,
+                          edgecolors="k", linewidths=0.4)
+        body, = ax.plot([], [], "o", color="k", ms=6, zorder=8)
+        box = ax.add_patch(Polygon(body_outline(self.plan, 0, axes), closed=True,
+                                   zorder=4, gid="body", **BODY_STYLE))
+        return axes, legs, forces, feet, body, box
+
+    def update(self, i):
+        plan = self.plan
+        c, feet, on = plan.com[i], plan.foot[i], plan.contact[i]
+        tips = feet + self.force_scale * plan.force[i]
+        for (a, b), legs, forces, scatter, body, box in self.views:
+            box.set_xy(body_outline(plan, i, (a, b)))
+            legs.set_segments([[(c[a], c[b]), (f[a], f[b])] for f in feet])
+            forces.set_segments([[(feet[j, a], feet[j, b]), (tips[j, a], tips[j, b])]
+                                 for j in np.flatnonzero(on)])
+            scatter.set_offsets(feet[:, [a, b]])
+            scatter.set_sizes(np.where(on, 28.0, 8.0))
+            body.set_data([c[a]], [c[b]])
+        self.clock.set_text(f"t = {plan.t[i]:.2f} s")

@@ -1,0 +1,146 @@
+"""layout.png: the problem's variable and constraint blocks and the
+Jacobian's sparsity pattern."""
+
+import re
+
+import matplotlib as mpl
+import numpy as np
+
+from .output import FIG_SIZE, new_figure
+
+
+INDIVIDUAL_LABELS = 30  # up to this many blocks, every block is labelled
+
+
+def family_key(name):
+    return re.sub(r"\d+", "#", name)
+
+
+def block_families(blocks):
+    """Blocks sorted by offset, and the runs of adjacent blocks whose names
+    differ only in their numbers, as (label, start, end) families."""
+    blocks = sorted((b for b in blocks if b["size"] > 0), key=lambda b: b["offset"])
+    families = []
+    for b in blocks:
+        key = family_key(b["name"])
+        last = families[-1] if families else None
+        if last and last["key"] == key and last["end"] == b["offset"]:
+            last["end"] = b["offset"] + b["size"]
+            last["count"] += 1
+        else:
+            families.append({"key": key, "name": b["name"], "count": 1,
+                             "start": b["offset"], "end": b["offset"] + b["size"]})
+    labelled = [(f["name"] if f["count"] == 1
+                 else f"{f['key'].replace('#', '*')} (×{f['count']})",
+                 f["start"], f["end"]) for f in families]
+    return blocks, labelled
+
+
+def block_labels(blocks, families, total, max_labels):
+    """Tick positions and labels: every block when there are few, else the
+    families; at least total/max_labels apart, the widest kept first."""
+    if len(blocks) <= INDIVIDUAL_LABELS:
+        items = [(b["name"], b["offset"], b["offset"] + b["size"]) for b in blocks]
+    else:
+        items = families
+    gap = total / max_labels
+    kept = []
+    for label, start, end in sorted(items, key=lambda f: f[1] - f[2]):
+        centre = 0.5 * (start + end - 1)
+        if all(abs(centre - other) >= gap for other, _ in kept):
+            kept.append((centre, label))
+    kept.sort()
+    return [c for c, _ in kept], [name for _, name in kept]
+
+
+def block_bar(ax, blocks, vertical):
+    """One coloured span per block: a hue per family, alternating shades."""
+    from matplotlib.collections import PolyCollection
+    pairs = mpl.colormaps["tab20"].colors
+    hues, previous, shade = {}, None, 0
+    boxes, colors = [], []
+    for b in blocks:
+        key = family_key(b["name"])
+        hue = hues.setdefault(key, len(hues) % 10)
+        shade = 1 - shade if key == previous else 0
+        previous = key
+        lo, hi = b["offset"] - 0.5, b["offset"] + b["size"] - 0.5
+        box = [(lo, 0), (hi, 0), (hi, 1), (lo, 1)]
+        boxes.append([(y, x) for x, y in box] if vertical else box)
+        colors.append(pairs[2 * hue + shade])
+    ax.add_collection(PolyCollection(boxes, facecolors=colors, edgecolors="none"))
+    if vertical:
+        ax.set_xlim(0, 1)
+    else:
+        ax.set_ylim(0, 1)
+    ax.grid(False)
+    for edge in ("top", "right", "bottom", "left"):
+        ax.spines[edge].set_visible(False)
+
+
+def spy_marker_size(n, m, axes_inches):
+    """Marker edge [pt] of one matrix cell, within readable bounds."""
+    width_pt, height_pt = 72.0 * axes_inches[0], 72.0 * axes_inches[1]
+    return float(np.clip(min(width_pt / max(n, 1), height_pt / max(m, 1)), 0.6, 6.0))
+
+
+def figure_layout(layout, writer):
+    n, m = layout["variable_count"], layout["constraint_count"]
+    rows = np.asarray(layout["jacobian"]["rows"], int)
+    cols = np.asarray(layout["jacobian"]["cols"], int)
+    var_blocks, var_families = block_families(layout["variables"])
+    con_blocks, con_families = block_families(layout["constraints"])
+    fig = new_figure(layout="constrained")
+    grid = fig.add_gridspec(2, 2, width_ratios=[0.028, 1.0], height_ratios=[0.04, 1.0])
+    spy = fig.add_subplot(grid[1, 1])
+    vbar = fig.add_subplot(grid[0, 1])
+    cbar = fig.add_subplot(grid[1, 0])
+    xlim, ylim = (-0.5, max(n, 1) - 0.5), (max(m, 1) - 0.5, -0.5)
+    spy.set_xlim(*xlim)
+    spy.set_ylim(*ylim)
+    vbar.set_xlim(*xlim)
+    cbar.set_ylim(*ylim)
+    size = spy_marker_size(n, m, (0.8 * FIG_SIZE[0], 0.72 * FIG_SIZE[1]))
+    spy.plot(cols, rows, ls="none", marker="s", ms=size, mew=0, color="#1a1a2e")
+    draw_block_lines(spy, var_blocks, var_families, True, "#2c6fbb")
+    draw_block_lines(spy, con_blocks, con_families, False, "#c0392b")
+    spy.grid(False)
+    spy.set_xlabel("variable index")
+    spy.set_ylabel("constraint row")
+    spy.yaxis.set_label_position("right")
+    spy.yaxis.tick_right()
+    for edge in ("top", "right"):
+        spy.spines[edge].set_visible(True)
+    block_bar(vbar, var_blocks, vertical=False)
+    ticks, labels = block_labels(var_blocks, var_families, max(n, 1), 45)
+    vbar.tick_params(axis="x", top=True, labeltop=True, bottom=False,
+                     labelbottom=False, length=2)
+    vbar.set_xticks(ticks, labels, rotation=40, ha="left", rotation_mode="anchor",
+                    fontsize=9.5)
+    vbar.set_yticks([])
+    block_bar(cbar, con_blocks, vertical=True)
+    ticks, labels = block_labels(con_blocks, con_families, max(m, 1), 38)
+    cbar.set_yticks(ticks, labels, fontsize=9.5)
+    cbar.tick_params(axis="y", length=2)
+    cbar.set_xticks([])
+    density = 100.0 * len(rows) / max(n * m, 1)
+    fig.suptitle(f"Problem layout: {n} variables, {m} constraint rows, "
+                 f"{len(rows)} Jacobian nonzeros ({density:.2g} % dense)")
+    writer.save(fig, "layout.png")
+
+
+def draw_block_lines(ax, blocks, families, vertical, color):
+    """Family boundaries as lines; single block boundaries fainter when few."""
+    from matplotlib.collections import LineCollection
+    starts = sorted({start for _, start, _ in families[1:]})
+    inner = [b["offset"] for b in blocks[1:] if b["offset"] not in set(starts)] \
+        if len(blocks) <= 120 else []
+    for positions, width, alpha in ((starts, 0.6, 0.7), (inner, 0.3, 0.25)):
+        if vertical:
+            segments = [[(p - 0.5, 0), (p - 0.5, 1)] for p in positions]
+            transform = ax.get_xaxis_transform()
+        else:
+            segments = [[(0, p - 0.5), (1, p - 0.5)] for p in positions]
+            transform = ax.get_yaxis_transform()
+        ax.add_collection(LineCollection(segments, colors=color, linewidths=width,
+                                         alpha=alpha, transform=transform))

@@ -1,0 +1,117 @@
+"""Where figures go and how they look: atomic writes, the figure and its
+margins, matplotlib's settings and the shared colours."""
+
+import contextlib
+import os
+import tempfile
+
+FIG_SIZE = (12.0, 8.0)  # [in], at DPI: 1200 x 800 px
+DPI = 100
+
+AXIS_COLORS = ("#c0392b", "#27864a", "#2c6fbb")  # x, y, z
+LEG_COLORS = ("#1b9e77", "#d95f02", "#7570b3", "#e7298a",
+              "#66a61e", "#e6ab02", "#a6761d", "#666666")
+REF_STYLE = {"color": "0.25", "ls": "--", "lw": 1.2}
+FLIGHT_COLOR = "#dbe7f3"
+SWING_COLOR = "0.93"
+FRICTION_COLOR = "#8fb8de"
+GROUND_COLOR = "#d9cbb3"
+GROUND_EDGE = "#8c7a5b"
+NO_GO_COLOR = "#c0392b"
+
+
+def current_umask():
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+@contextlib.contextmanager
+def atomic_path(final_path):
+    """Yields a temporary path beside final_path; renames it on success."""
+    folder, name = os.path.split(final_path)
+    stem, ext = os.path.splitext(name)
+    fd, tmp = tempfile.mkstemp(prefix=f".{stem}.", suffix=ext, dir=folder or ".")
+    os.close(fd)
+    try:
+        yield tmp
+        os.chmod(tmp, 0o666 & ~current_umask())  # mkstemp makes it private
+        os.replace(tmp, final_path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+
+
+class Writer:
+    """Saves figures atomically into one folder and remembers what it wrote."""
+
+    def __init__(self, folder):
+        self.folder = folder
+        self.written = []
+
+    def path(self, name):
+        return os.path.join(self.folder, name)
+
+    def save(self, fig, name):
+        final = self.path(name)
+        with atomic_path(final) as tmp:
+            fig.savefig(tmp, format="png", dpi=DPI)
+        self.written.append(final)
+
+
+# matplotlib, once import_matplotlib() has found it: the input is checked
+# first, without numpy or matplotlib.
+mpl = None
+
+
+def import_matplotlib():
+    global mpl
+    import numpy  # noqa: F401  (raises ImportError as matplotlib would)
+    import matplotlib
+    matplotlib.use("Agg")
+    mpl = matplotlib
+    mpl.rcParams.update({
+        "font.family": "STIXGeneral",
+        "mathtext.fontset": "stix",
+        "font.size": 12,
+        "axes.titlesize": 13,
+        "axes.labelsize": 12,
+        "legend.fontsize": 10,
+        "xtick.labelsize": 10.5,
+        "ytick.labelsize": 10.5,
+        "figure.titlesize": 15,
+        "axes.grid": True,
+        "grid.color": "0.85",
+        "grid.linewidth": 0.6,
+        "axes.spines.top": False,
+        "axes.spines.right": False,
+        "axes.linewidth": 0.8,
+        "lines.linewidth": 1.6,
+        "legend.frameon": True,
+        "legend.framealpha": 0.9,
+        "legend.edgecolor": "0.8",
+        "savefig.facecolor": "white",
+    })
+
+
+def new_figure(size=FIG_SIZE, dpi=DPI, layout=None):
+    """A figure on an Agg canvas. The plan figures place their axes with fixed
+    margins (MARGINS): an automatic layout pass would double the render time."""
+    from matplotlib.figure import Figure
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    fig = Figure(figsize=size, dpi=dpi, layout=layout)
+    FigureCanvasAgg(fig)
+    return fig
+
+
+MARGINS = {"left": 0.068, "right": 0.985, "top": 0.925, "bottom": 0.075}
+
+
+def margins(**overrides):
+    return {**MARGINS, **overrides}
+
+
+def leg_color(index):
+    if index < len(LEG_COLORS):
+        return LEG_COLORS[index]
+    return mpl.colormaps["tab20"](index % 20)

@@ -1,0 +1,57 @@
+"""The solution as numpy arrays, with the quantities the figures share."""
+
+import numpy as np
+
+from .geometry import body_half_extents, headings, runs
+from .inputs import KNOT_VECTORS
+from .terrain import Ground
+
+
+class Plan:
+    """The solution as numpy arrays, with the derived quantities figures share."""
+
+    def __init__(self, doc, terrain):
+        self.legs = doc["legs"]
+        self.n, self.k = len(doc["time"]) - 1, len(self.legs)
+        self.mass = float(doc["mass"])
+        self.gravity = np.asarray(doc["gravity"], float)
+        self.mu = float(doc["friction"])
+        self.fmax = doc.get("max_normal_force")
+        self.t = np.asarray(doc["time"], float)
+        self.com = np.asarray(doc["com"], float)
+        self.lin_mom = np.asarray(doc["lin_mom"], float)
+        self.ang_mom = np.asarray(doc["ang_mom"], float)
+        self.contact = np.asarray(doc["contact"], bool)
+        self.force = np.asarray(doc["force"], float)
+        self.foot = np.asarray(doc["foot"], float)
+        self.footholds = doc["footholds"]
+        ref = doc.get("reference") or {}
+        self.ref = {key: np.asarray(ref[key], float)
+                    for key in KNOT_VECTORS + ("yaw",) if ref.get(key) is not None}
+        self.terrain = terrain or {}
+        self.ground = Ground(self.terrain, self.footholds)
+        self.t_mid = 0.5 * (self.t[:-1] + self.t[1:])
+        self.title = f"{doc['scenario']}  ({doc['solver']}, {doc['status']})"
+        self.model = doc.get("model")
+        self.orientation = (np.asarray(doc["orientation"], float)
+                            if doc.get("orientation") is not None else None)
+        self.objective_terms = doc.get("objective_terms") or {}
+        # Optimized durations: the knot times above are the optimized ones.
+        self.durations = doc.get("durations")
+        self.written_durations = doc.get("written_durations")
+        self.body_half = body_half_extents(self)
+
+    def attitude(self, i):
+        """(roll, pitch, yaw) at knot i: the planned orientation, else level
+        at the heading."""
+        if self.orientation is not None:
+            return self.orientation[i]
+        yaw, _ = headings(self)
+        return np.array([0.0, 0.0, yaw[i]])
+
+    def contact_runs(self, leg):
+        """(first, last) interval of each maximal run in contact."""
+        return runs(self.contact[:, leg])
+
+    def flight_runs(self):
+        return runs(~self.contact.any(axis=1))

@@ -1,0 +1,156 @@
+"""The terrain: heights under a point, the height map, the ground profile
+along the path, obstacles and gaps."""
+
+import numpy as np
+
+from .geometry import runs
+from .output import GROUND_COLOR, GROUND_EDGE, NO_GO_COLOR
+
+
+class Ground:
+    """Terrain height: bilinear in the samples, else the nearest foothold's z."""
+
+    def __init__(self, terrain, footholds):
+        samples = terrain.get("samples")
+        self.has_samples = samples is not None
+        if self.has_samples:
+            self.x = np.asarray(samples["x"], float)
+            self.y = np.asarray(samples["y"], float)
+            self.h = np.asarray(samples["height"], float)
+        pts = [fh["position"] for fh in footholds]
+        self.points = np.asarray(pts, float).reshape(-1, 3)
+        self.gaps = terrain.get("gaps") or []
+        self.no_go = terrain.get("no_go") or []
+        self.type = terrain.get("type", "flat" if not self.has_samples else "")
+
+    def varies(self):
+        """Whether the sampled heights differ: level ground has no colourbar."""
+        return self.has_samples and float(np.ptp(self.h)) > 1e-6
+
+    def slope(self, x, y, step=1e-3):
+        """(∂h/∂x, ∂h/∂y) by central differences of the drawn surface."""
+        hx = (self.height(x + step, y) - self.height(x - step, y)) / (2 * step)
+        hy = (self.height(x, y + step) - self.height(x, y - step)) / (2 * step)
+        return hx, hy
+
+    def height(self, x, y):
+        x = np.asarray(x, float)
+        y = np.broadcast_to(np.asarray(y, float), x.shape)
+        if self.has_samples:
+            return self._bilinear(x, y)
+        if len(self.points) == 0:
+            return np.zeros_like(x)
+        d2 = (x[..., None] - self.points[:, 0]) ** 2 + \
+             (y[..., None] - self.points[:, 1]) ** 2
+        return self.points[np.argmin(d2, axis=-1), 2]
+
+    def _bilinear(self, x, y):
+        def locate(grid, v):
+            v = np.clip(v, grid[0], grid[-1])
+            i = np.clip(np.searchsorted(grid, v) - 1, 0, len(grid) - 2)
+            return i, (v - grid[i]) / (grid[i + 1] - grid[i])
+        i, fx = locate(self.x, x)
+        j, fy = locate(self.y, y)
+        h = self.h
+        return ((1 - fy) * ((1 - fx) * h[j, i] + fx * h[j, i + 1])
+                + fy * ((1 - fx) * h[j + 1, i] + fx * h[j + 1, i + 1]))
+
+    def in_gap(self, x):
+        x = np.asarray(x, float)
+        inside = np.zeros(x.shape, bool)
+        for x0, x1 in self.gaps:
+            inside |= (x >= x0) & (x <= x1)
+        return inside
+
+
+def terrain_colormap():
+    from matplotlib.colors import LinearSegmentedColormap
+    return LinearSegmentedColormap.from_list(
+        "kleg_terrain", ["#fbfaf6", "#e4dccb", "#b9ab8e", "#8c7a5b"])
+
+
+def draw_terrain_map(ax, plan, colorbar_axes=None, contours=True):
+    """Heights as an image with a colourbar; level ground as one plain colour,
+    named in the axes corner (a colourbar of one height says nothing)."""
+    g = plan.ground
+    if not g.varies():
+        ax.set_facecolor("#fbfaf6")
+        level = float(g.h.flat[0]) if g.has_samples else None
+        if level is not None:
+            ax.text(0.01, 0.01, f"level ground at z = {level:.3g} m", fontsize=9,
+                    color="0.35", transform=ax.transAxes, zorder=9)
+        return
+    ax.set_facecolor("0.94")  # outside the sampled terrain
+    lo, hi = float(g.h.min()), float(g.h.max())
+    image = ax.imshow(g.h, origin="lower", extent=(g.x[0], g.x[-1], g.y[0], g.y[-1]),
+                      cmap=terrain_colormap(), vmin=lo, vmax=hi,
+                      interpolation="bilinear", aspect="auto", zorder=0)
+    if contours and np.ptp(g.h) > 1e-6:
+        ax.contour(g.x, g.y, g.h, levels=8, colors="k", linewidths=0.35,
+                   alpha=0.3, zorder=1)
+    if colorbar_axes is not None:
+        colorbar_axes.grid(False)
+        bar = ax.figure.colorbar(image, cax=colorbar_axes)
+        bar.set_label("terrain height [m]")
+
+
+def draw_obstacles(ax, plan, legend=True):
+    from matplotlib.patches import Circle, Polygon
+    style = {"facecolor": NO_GO_COLOR, "alpha": 0.3, "edgecolor": NO_GO_COLOR,
+             "lw": 1.2, "hatch": "xx", "zorder": 2}
+    for j, region in enumerate(plan.ground.no_go):
+        label = "no-go region" if legend and j == 0 else None
+        if "circle" in region:
+            x, y, r = region["circle"]
+            ax.add_patch(Circle((x, y), r, label=label, **style))
+        else:
+            ax.add_patch(Polygon(region["polygon"], closed=True, label=label, **style))
+    for j, (x0, x1) in enumerate(plan.ground.gaps):
+        ax.axvspan(x0, x1, facecolor="white", edgecolor="0.3", hatch="//",
+                   alpha=0.85, lw=0.8, zorder=1, gid="gap",
+                   label="gap (no foothold)" if legend and j == 0 else None)
+
+
+def ground_profile(plan, xs):
+    """Terrain height under x, at the y of the knot nearest in x."""
+    nearest = np.argmin(np.abs(plan.com[None, :, 0] - xs[:, None]), axis=1)
+    return plan.ground.height(xs, plan.com[nearest, 1])
+
+
+STEPPED_TERRAINS = ("step", "stairs")
+
+
+def vertical_risers(xs, h):
+    """A profile of flat treads with each change of height made a vertical
+    riser at the middle of the stretch over which the samples blend it (the
+    terrain's own edge is far narrower than a sample cell)."""
+    changing = np.abs(np.diff(h)) > 1e-9
+    out_x, out_h = [xs[0]], [h[0]]
+    for a, b in runs(changing):          # samples a .. b + 1 blend one edge
+        mid = 0.5 * (xs[a] + xs[b + 1])
+        out_x += [xs[a], mid, mid]
+        out_h += [h[a], h[a], h[b + 1]]
+    out_x.append(xs[-1])
+    out_h.append(h[-1])
+    return np.asarray(out_x), np.asarray(out_h)
+
+
+def draw_ground_xz(ax, plan, x0, x1, floor):
+    """Terrain profile along the path, filled down to far below floor; steps
+    and stairs with vertical risers."""
+    span = x1 - x0
+    xs = np.linspace(x0 - 2 * span, x1 + 2 * span, 1500)
+    h = ground_profile(plan, xs)
+    if plan.ground.type in STEPPED_TERRAINS:
+        xs, h = vertical_risers(xs, h)
+    gap = plan.ground.in_gap(xs)
+    bottom = floor - 10.0 * max(span, 1.0)
+    ax.fill_between(xs, bottom, np.where(gap, np.nan, h), color=GROUND_COLOR,
+                    lw=0, zorder=1, label="terrain")
+    ax.plot(xs, np.where(gap, np.nan, h), color=GROUND_EDGE, lw=1.2, zorder=2,
+            gid="ground")
+    for j, (g0, g1) in enumerate(plan.ground.gaps):
+        top = max(np.interp(g0, xs, h), np.interp(g1, xs, h))
+        ax.fill_between([g0, g1], bottom, top, facecolor="white", edgecolor="0.3",
+                        hatch="//", lw=0, zorder=1, gid="gap",
+                        label="gap (no foothold)" if j == 0 else None)

@@ -1,0 +1,88 @@
+"""top_view.png: terrain, body path, headings and footholds seen from above."""
+
+import numpy as np
+
+from .geometry import draw_bodies, headings, snapshot_knots, view_limits
+from .output import REF_STYLE, leg_color, margins, new_figure
+from .terrain import draw_obstacles, draw_terrain_map
+
+
+def figure_top_view(plan, writer):
+    fig = new_figure()
+    grid = fig.add_gridspec(1, 2, width_ratios=[1.0, 0.2],
+                            **margins(left=0.06, right=0.99, wspace=0.04))
+    ax = fig.add_subplot(grid[0, 0])
+    side = grid[0, 1].subgridspec(2, 2, height_ratios=[1.0, 0.8],
+                                  width_ratios=[0.14, 1.0], hspace=0.05, wspace=0.0)
+    legend_ax = fig.add_subplot(side[0, :])
+    legend_ax.axis("off")
+    cbar_ax = fig.add_subplot(side[1, 0]) if plan.ground.varies() else None
+    draw_terrain_map(ax, plan, cbar_ax)
+    draw_obstacles(ax, plan)
+    for leg in range(plan.k):
+        ax.plot(plan.foot[:, leg, 0], plan.foot[:, leg, 1], color=leg_color(leg),
+                lw=0.8, alpha=0.55, zorder=3)
+    if "com" in plan.ref:
+        ax.plot(plan.ref["com"][:, 0], plan.ref["com"][:, 1], zorder=4,
+                label="reference path", **REF_STYLE)
+    ax.plot(plan.com[:, 0], plan.com[:, 1], color="k", lw=2.0, zorder=5,
+            label="CoM path")
+    draw_bodies(ax, plan, (0, 1), snapshot_knots(plan))
+    draw_headings(ax, plan)
+    ax.plot(*plan.com[0, :2], "s", color="k", ms=8, zorder=7, label="start")
+    ax.plot(*plan.com[-1, :2], "*", color="k", ms=13, zorder=7, label="end")
+    lo, hi = view_limits(plan)
+    ax.set_xlim(lo[0], hi[0])
+    ax.set_ylim(lo[1], hi[1])
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    handles = ax.get_legend_handles_labels()[0] + foothold_handles(plan)
+    draw_footholds_xy(ax, plan)
+    legend_ax.legend(handles=handles, loc="upper left", fontsize=10,
+                     borderaxespad=0.0, frameon=False)
+    kind = f" over {plan.ground.type} terrain" if plan.ground.type else ""
+    fig.suptitle(f"Top view{kind} — {plan.title}")
+    writer.save(fig, "top_view.png")
+
+
+HEADING_ZORDER = 4   # under the CoM path (5), so that arrows never hide it
+
+
+def draw_headings(ax, plan):
+    """Short thin arrows along the path; none whose tip would reach past the
+    goal (the last CoM)."""
+    yaw, valid = headings(plan)
+    lo, hi = view_limits(plan)
+    length = 0.035 * (hi - lo).max()
+    step = max(1, plan.n // 8)
+    to_goal = np.linalg.norm(plan.com[:, :2] - plan.com[-1, :2], axis=1)
+    idx = np.asarray([i for i in range(step // 2, plan.n + 1, step)
+                      if valid[i] and to_goal[i] >= 1.5 * length], int)
+    if idx.size == 0:
+        return
+    ax.quiver(plan.com[idx, 0], plan.com[idx, 1], length * np.cos(yaw[idx]),
+              length * np.sin(yaw[idx]), angles="xy", scale_units="xy", scale=1,
+              width=0.0015, headwidth=6.5, headlength=6.5, headaxislength=6,
+              color="#2e86c1", zorder=HEADING_ZORDER, label="heading")
+
+
+def draw_footholds_xy(ax, plan):
+    for fh in plan.footholds:
+        c = leg_color(fh["leg"])
+        (px, py, _), (dx, dy, _) = fh["position"], fh["desired"]
+        ax.plot([dx, px], [dy, py], color=c, lw=0.8, zorder=5)
+        ax.plot(dx, dy, "o", ms=9, mfc="none", mec=c, mew=1.5, zorder=6)
+        ax.plot(px, py, "o", ms=6.5, color=c, mec="k", mew=0.5, zorder=6)
+
+
+def foothold_handles(plan):
+    from matplotlib.lines import Line2D
+    handles = [Line2D([], [], ls="none", marker="o", ms=7, color=leg_color(leg),
+                      mec="k", mew=0.5, label=f"leg {name}")
+               for leg, name in enumerate(plan.legs)]
+    handles += [Line2D([], [], ls="none", marker="o", ms=9, mfc="none", mec="0.3",
+                       mew=1.5, label="desired foothold"),
+                Line2D([], [], ls="none", marker="o", ms=6.5, color="0.3",
+                       label="optimized foothold")]
+    return handles
