@@ -115,3 +115,34 @@ def leg_color(index):
     if index < len(LEG_COLORS):
         return LEG_COLORS[index]
     return mpl.colormaps["tab20"](index % 20)
+
+
+LABEL_TRIES = 6  # rows an annotation may be moved up to clear the others
+
+
+def keep_apart(labels):
+    """Moves each annotation (offset in points) up by its own height, row by
+    row, until its box clears every text already in the figure; a label that
+    finds no room is hidden rather than drawn over another."""
+    from .artists import overlap, renderer_of, text_boxes
+    if not labels:
+        return
+    fig = labels[0].figure
+    for ax in {label.axes for label in labels}:
+        ax.apply_aspect()  # the limits an equal aspect sets, before boxes are measured
+    renderer = renderer_of(fig)
+    placed = [box for artist, box in text_boxes(fig) if artist not in labels]
+    for label in labels:
+        dx, dy = label.xyann
+        for _ in range(LABEL_TRIES):
+            box = label.get_window_extent(renderer)
+            if not any(overlap(box, other) for other in placed):
+                break
+            dy += box.height * 72.0 / fig.dpi
+            label.xyann = (dx, dy)
+        else:
+            box = label.get_window_extent(renderer)
+            if any(overlap(box, other) for other in placed):
+                label.set_visible(False)
+                continue
+        placed.append(label.get_window_extent(renderer))
