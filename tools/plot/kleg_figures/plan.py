@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from .geometry import body_half_extents, headings, runs
+from .geometry import body_half_extents, headings, hip_offsets, nominal_feet, runs
 from .inputs import KNOT_VECTORS
 from .terrain import Ground
 
@@ -39,7 +39,9 @@ class Plan:
         # Optimized durations: the knot times above are the optimized ones.
         self.durations = doc.get("durations")
         self.written_durations = doc.get("written_durations")
-        self.body_half = body_half_extents(self)
+        nominal = nominal_feet(self)
+        self.body_half = body_half_extents(nominal)
+        self.hip_offsets = hip_offsets(nominal, self.body_half)
 
     def attitude(self, i):
         """(roll, pitch, yaw) at knot i: the planned orientation, else level

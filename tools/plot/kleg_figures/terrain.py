@@ -55,6 +55,19 @@ class Ground:
         return ((1 - fy) * ((1 - fx) * h[j, i] + fx * h[j, i + 1])
                 + fy * ((1 - fx) * h[j + 1, i] + fx * h[j + 1, i + 1]))
 
+    def in_no_go(self, x, y):
+        """Whether the points (x, y) are inside a no-go region."""
+        from matplotlib.path import Path
+        xy = np.column_stack([np.ravel(x), np.ravel(y)])
+        inside = np.zeros(len(xy), bool)
+        for region in self.no_go:
+            if "circle" in region:
+                cx, cy, r = region["circle"]
+                inside |= np.hypot(xy[:, 0] - cx, xy[:, 1] - cy) <= r
+            else:
+                inside |= Path(np.asarray(region["polygon"], float)).contains_points(xy)
+        return inside.reshape(np.shape(x))
+
     def in_gap(self, x):
         x = np.asarray(x, float)
         inside = np.zeros(x.shape, bool)
@@ -82,10 +95,13 @@ def draw_terrain_map(ax, plan, colorbar_axes=None, contours=True):
         return
     ax.set_facecolor("0.94")  # outside the sampled terrain
     lo, hi = float(g.h.min()), float(g.h.max())
-    image = ax.imshow(g.h, origin="lower", extent=(g.x[0], g.x[-1], g.y[0], g.y[-1]),
-                      cmap=terrain_colormap(), vmin=lo, vmax=hi,
-                      interpolation="bilinear", aspect="auto", zorder=0)
-    if contours and np.ptp(g.h) > 1e-6:
+    # Each sample its own cell, not blended with its neighbours: a step's edge
+    # stays as sharp as the samples make it.
+    ax.grid(False)  # else pcolormesh removes the grid itself, with a warning
+    image = ax.pcolormesh(g.x, g.y, g.h, shading="nearest", cmap=terrain_colormap(),
+                          vmin=lo, vmax=hi, zorder=0, gid="terrain")
+    ax.grid(True)
+    if contours and g.type not in STEPPED_TERRAINS:
         ax.contour(g.x, g.y, g.h, levels=8, colors="k", linewidths=0.35,
                    alpha=0.3, zorder=1)
     if colorbar_axes is not None:
@@ -111,12 +127,6 @@ def draw_obstacles(ax, plan, legend=True):
                    label="gap (no foothold)" if legend and j == 0 else None)
 
 
-def ground_profile(plan, xs):
-    """Terrain height under x, at the y of the knot nearest in x."""
-    nearest = np.argmin(np.abs(plan.com[None, :, 0] - xs[:, None]), axis=1)
-    return plan.ground.height(xs, plan.com[nearest, 1])
-
-
 STEPPED_TERRAINS = ("step", "stairs")
 
 
@@ -136,21 +146,50 @@ def vertical_risers(xs, h):
 
 
 def draw_ground_xz(ax, plan, x0, x1, floor):
-    """Terrain profile along the path, filled down to far below floor; steps
-    and stairs with vertical risers."""
+    """Terrain profile along x from x0 to x1 (at the y of the knot nearest in
+    x), filled down to far below floor."""
     span = x1 - x0
-    xs = np.linspace(x0 - 2 * span, x1 + 2 * span, 1500)
-    h = ground_profile(plan, xs)
+    xs = np.linspace(x0 - 2 * span, x1 + 2 * span, PROFILE_SAMPLES)
+    ys = plan.com[np.argmin(np.abs(plan.com[None, :, 0] - xs[:, None]), axis=1), 1]
+    draw_ground_profile(ax, plan, xs, np.column_stack([xs, ys]), floor)
+
+
+PROFILE_SAMPLES = 1500
+
+
+def draw_ground_profile(ax, plan, s, xy, floor):
+    """The terrain under the ground points xy, drawn over the increasing
+    horizontal coordinates s and filled down to far below floor; steps and
+    stairs with vertical risers; a gap as a hatched band down out of view."""
+    span = s[-1] - s[0]
+    h = plan.ground.height(xy[:, 0], xy[:, 1])
+    bands = gap_ranges(plan.ground, s, xy[:, 0])
     if plan.ground.type in STEPPED_TERRAINS:
-        xs, h = vertical_risers(xs, h)
-    gap = plan.ground.in_gap(xs)
+        s_in, s, h = s, *vertical_risers(s, h)
+        xy = np.column_stack([np.interp(s, s_in, xy[:, a]) for a in (0, 1)])
+    gap = plan.ground.in_gap(xy[:, 0])
     bottom = floor - 10.0 * max(span, 1.0)
-    ax.fill_between(xs, bottom, np.where(gap, np.nan, h), color=GROUND_COLOR,
+    ax.fill_between(s, bottom, np.where(gap, np.nan, h), color=GROUND_COLOR,
                     lw=0, zorder=1, label="terrain")
-    ax.plot(xs, np.where(gap, np.nan, h), color=GROUND_EDGE, lw=1.2, zorder=2,
+    ax.plot(s, np.where(gap, np.nan, h), color=GROUND_EDGE, lw=1.2, zorder=2,
             gid="ground")
-    for j, (g0, g1) in enumerate(plan.ground.gaps):
-        top = max(np.interp(g0, xs, h), np.interp(g1, xs, h))
+    for j, (g0, g1) in enumerate(bands):
+        top = max(np.interp(g0, s, h), np.interp(g1, s, h))
         ax.fill_between([g0, g1], bottom, top, facecolor="white", edgecolor="0.3",
                         hatch="//", lw=0, zorder=1, gid="gap",
                         label="gap (no foothold)" if j == 0 else None)
+
+
+def gap_ranges(ground, s, x):
+    """(s0, s1) of each stretch of the samples whose x is in a gap, its ends
+    where x(s), linear between the samples, crosses the gap's edge."""
+    inside = ground.in_gap(x)
+    edges = [e for gap in ground.gaps for e in gap]
+
+    def crossing(i, j):  # between samples i and j, one inside and one out
+        between = [e for e in edges if min(x[i], x[j]) <= e <= max(x[i], x[j])]
+        if not between or x[i] == x[j]:
+            return s[j]
+        return s[i] + (between[0] - x[i]) / (x[j] - x[i]) * (s[j] - s[i])
+    return [(crossing(a - 1, a) if a > 0 else s[0],
+             crossing(b + 1, b) if b + 1 < len(s) else s[-1]) for a, b in runs(inside)]

@@ -2,8 +2,8 @@
 
 import numpy as np
 
-from .geometry import draw_bodies, headings, snapshot_knots, view_limits
-from .output import REF_STYLE, leg_color, margins, new_figure
+from .geometry import body_outline, draw_bodies, headings, spread_snapshots, view_limits
+from .output import REF_STYLE, keep_apart, leg_color, margins, new_figure
 from .terrain import draw_obstacles, draw_terrain_map
 
 
@@ -21,13 +21,14 @@ def figure_top_view(plan, writer):
     draw_obstacles(ax, plan)
     for leg in range(plan.k):
         ax.plot(plan.foot[:, leg, 0], plan.foot[:, leg, 1], color=leg_color(leg),
-                lw=0.8, alpha=0.55, zorder=3)
+                lw=FOOT_PATH_WIDTH, alpha=0.55, zorder=3, gid="foot_path")
     if "com" in plan.ref:
         ax.plot(plan.ref["com"][:, 0], plan.ref["com"][:, 1], zorder=4,
                 label="reference path", **REF_STYLE)
     ax.plot(plan.com[:, 0], plan.com[:, 1], color="k", lw=2.0, zorder=5,
             label="CoM path")
-    draw_bodies(ax, plan, (0, 1), snapshot_knots(plan))
+    knots = spread_snapshots(plan, lambda i: body_outline(plan, i, (0, 1)))
+    draw_bodies(ax, plan, (0, 1), knots)
     draw_headings(ax, plan)
     ax.plot(*plan.com[0, :2], "s", color="k", ms=8, zorder=7, label="start")
     ax.plot(*plan.com[-1, :2], "*", color="k", ms=13, zorder=7, label="end")
@@ -35,6 +36,7 @@ def figure_top_view(plan, writer):
     ax.set_xlim(lo[0], hi[0])
     ax.set_ylim(lo[1], hi[1])
     ax.set_aspect("equal", adjustable="datalim")
+    label_bodies(ax, plan, knots)
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     handles = ax.get_legend_handles_labels()[0] + foothold_handles(plan)
@@ -44,6 +46,22 @@ def figure_top_view(plan, writer):
     kind = f" over {plan.ground.type} terrain" if plan.ground.type else ""
     fig.suptitle(f"Top view{kind} — {plan.title}")
     writer.save(fig, "top_view.png")
+
+
+FOOT_PATH_WIDTH = 0.8
+
+
+def label_bodies(ax, plan, knots):
+    """Each body's time beside it (above its outline), clear of the others."""
+    labels = []
+    for i in knots:
+        outline = body_outline(plan, i, (0, 1))
+        labels.append(ax.annotate(
+            f"t = {plan.t[i]:.2f} s", (outline[:, 0].mean(), outline[:, 1].max()),
+            xytext=(0, 3), textcoords="offset points", ha="center", va="bottom",
+            fontsize=9, color="0.2", zorder=8, gid="snapshot_time",
+            bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.7}))
+    keep_apart(labels)
 
 
 HEADING_ZORDER = 4   # under the CoM path (5), so that arrows never hide it
@@ -78,7 +96,7 @@ def draw_footholds_xy(ax, plan):
 
 def foothold_handles(plan):
     from matplotlib.lines import Line2D
-    handles = [Line2D([], [], ls="none", marker="o", ms=7, color=leg_color(leg),
+    handles = [Line2D([], [], lw=FOOT_PATH_WIDTH, marker="o", ms=7, color=leg_color(leg),
                       mec="k", mew=0.5, label=f"leg {name}")
                for leg, name in enumerate(plan.legs)]
     handles += [Line2D([], [], ls="none", marker="o", ms=9, mfc="none", mec="0.3",
