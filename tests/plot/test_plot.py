@@ -12,6 +12,7 @@ Run: /usr/bin/python3 -m unittest discover -s tests/plot -v
 import json
 import math
 import os
+import re
 import struct
 import subprocess
 import sys
@@ -621,8 +622,9 @@ class FigureDefects(unittest.TestCase):
         fig = output.new_figure()
         for leg in range(plan.k):
             ax = fig.add_subplot(2, 2, leg + 1)
-            timeline.plot_leg_force(ax, plan, leg, False)
-            bands = [c for c in ax.collections if c.get_gid() == "friction"]
+            side = ax.twinx()
+            timeline.plot_leg_force(ax, side, plan, leg, False)
+            bands = [c for c in side.collections if c.get_gid() == "friction"]
             spans = [(p.vertices[:, 0].min(), p.vertices[:, 0].max())
                      for c in bands for p in c.get_paths()]
             runs_ = plan.contact_runs(leg)
@@ -693,11 +695,17 @@ class FigureDefects(unittest.TestCase):
 
     def test_snapshots_are_labelled_with_their_time(self):
         doc = make_trot(40)
-        ax = draw(side_view.figure_side_view, doc)["side_view.png"].axes[0]
-        labels = [t.get_text() for t in ax.texts if t.get_gid() == "snapshot_time"]
         plan = Plan(doc, doc.get("terrain"))
-        self.assertEqual(labels, [f"t = {plan.t[i]:.2f} s" for i in geometry.snapshot_knots(plan)])
-        self.assertGreaterEqual(len(labels), 4)
+        for name, figure in (("side_view.png", side_view.figure_side_view),
+                             ("top_view.png", top_view.figure_top_view)):
+            ax = draw(figure, doc)[name].axes[0]
+            labels = [t.get_text() for t in ax.texts
+                      if t.get_gid() == "snapshot_time" and t.get_visible()]
+            bodies = [p for p in ax.patches if p.get_gid() == "body"]
+            self.assertGreaterEqual(len(labels), 2, name)
+            self.assertEqual(len(labels), len(bodies), name)     # every body has its time
+            self.assertEqual(labels, sorted(set(labels), key=labels.index), name)
+            self.assertEqual(labels[0], f"t = {plan.t[0]:.2f} s", name)
 
     def test_animation_is_large_with_a_leg_legend_and_a_force_scale(self):
         doc = make_trot(40)
@@ -1074,3 +1082,301 @@ class MpcFigures(PlotTestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+# ---- the checks of artists.py, and the figure defects they catch -------------
+
+from kleg_figures import artists  # noqa: E402
+from matplotlib.colors import to_hex  # noqa: E402
+
+
+def example_names():
+    return sorted(name[:-5] for name in os.listdir(EXAMPLES) if name.endswith(".yaml"))
+
+
+def example_plan(example):
+    """real_plan of an example, with the plugin its header names loaded from
+    the build the kleg binary is in."""
+    with open(os.path.join(EXAMPLES, example + ".yaml"), encoding="utf-8") as f:
+        named = re.search(r"--plugin build/plugins/(\S+)", f.read())
+    if named is None:
+        return real_plan(example)
+    build = os.path.dirname(os.path.dirname(os.path.abspath(KLEG)))
+    return real_plan(example, "--plugin", os.path.join(build, "plugins", named.group(1)))
+
+
+def rotation_matrix(roll, pitch, yaw):
+    """Rz(yaw) Ry(pitch) Rx(roll), as docs/model.md writes the base's attitude."""
+    cr, sr, cp, sp, cy, sy = (f(a) for a in (roll, pitch, yaw) for f in (math.cos, math.sin))
+    rx = np.array([[1, 0, 0], [0, cr, -sr], [0, sr, cr]])
+    ry = np.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
+    rz = np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
+    return rz @ ry @ rx
+
+
+def turned(doc, angle):
+    """The plan turned by angle about the vertical through the origin (the
+    terrain is left out: give it one of its own)."""
+    r = rotation_matrix(0.0, 0.0, angle)
+    out = json.loads(json.dumps(doc))
+    out.pop("terrain", None)
+    for key in ("com", "lin_mom", "ang_mom", "force", "foot", "external_force"):
+        out[key] = (np.asarray(doc[key]) @ r.T).tolist()
+    for key in ("com", "lin_mom", "ang_mom"):
+        out["reference"][key] = (np.asarray(doc["reference"][key]) @ r.T).tolist()
+    out["reference"]["yaw"] = (np.asarray(doc["reference"]["yaw"]) + angle).tolist()
+    for fh in out["footholds"]:
+        for key in ("position", "desired"):
+            fh[key] = (r @ np.asarray(fh[key])).tolist()
+    return out
+
+
+def arc_length(xy):
+    return np.concatenate(([0.0], np.cumsum(np.hypot(*np.diff(xy, axis=0).T))))
+
+
+def labelled(artists_):
+    return [getattr(a, "get_text", lambda: "a legend")() for a in artists_]
+
+
+class ArtistChecks(unittest.TestCase):
+    """artists.py finds what it looks for (so that a clean figure means something)."""
+
+    def draw_case(self, clean):
+        fig = output.new_figure()
+        ax = fig.add_subplot(1, 1, 1)
+        ax.plot([0, 1], [0, 1], color="C0", label="diagonal")
+        ax.plot([0, 1], [0.5, 0.5], color="C1", ls="--", label="level" if clean else None)
+        ax.text(0.2, 0.9, "one label")
+        ax.text(0.2 if not clean else 0.7, 0.9, "another label")
+        ax.text(-0.6 if not clean else 0.4, 0.1, "by the edge", transform=ax.transAxes)
+        legend = ax.legend(loc="center" if not clean else "upper left",
+                           bbox_to_anchor=None if not clean else (1.0, 1.0))
+        fig.canvas.draw()
+        return fig, ax, legend
+
+    def test_the_checks_find_overlaps_covered_data_and_unlisted_lines(self):
+        fig, ax, legend = self.draw_case(clean=False)
+        self.assertEqual([sorted(labelled(pair)) for pair in artists.overlapping_texts(fig)],
+                         [["another label", "one label"]])
+        self.assertEqual(labelled(artists.texts_outside(fig)), ["by the edge"])
+        covered = {line.get_label() for _, line, _ in artists.legends_over_lines(fig)}
+        self.assertIn("diagonal", covered)
+        self.assertEqual([line.get_color() for line in artists.unlisted_lines(ax, legend)], ["C1"])
+
+    def test_a_clean_figure_passes(self):
+        fig, ax, legend = self.draw_case(clean=True)
+        self.assertEqual(artists.overlapping_texts(fig), [])
+        self.assertEqual(artists.texts_outside(fig), [])
+        self.assertEqual(artists.legends_over_lines(fig), [])
+        self.assertEqual(artists.unlisted_lines(ax, legend), [])
+
+
+class SideViewAlongThePath(unittest.TestCase):
+
+    def test_a_walk_along_y_spreads_over_its_length_on_the_ground_it_crosses(self):
+        doc = turned(make_trot(40, with_terrain=False), math.pi / 2)
+        xs, ys = np.linspace(-1.0, 1.0, 41), np.linspace(-0.8, 1.8, 53)
+        step = np.where(ys[:, None] > 0.5, 0.06, 0.0) + 0.0 * xs[None, :]
+        doc["terrain"] = {"type": "heightmap",
+                          "samples": {"x": xs.tolist(), "y": ys.tolist(), "height": step.tolist()}}
+        ax = draw(side_view.figure_side_view, doc)["side_view.png"].axes[0]
+        ref = np.asarray(doc["reference"]["com"])
+        self.assertLess(np.ptp(ref[:, 0]), 0.3)                      # x hardly changes
+        length = arc_length(ref[:, :2])[-1]
+        com = next(line for line in ax.lines if line.get_label() == "CoM")
+        self.assertAlmostEqual(np.ptp(com.get_xdata()), length, delta=0.05 * length)
+        self.assertIn("along the reference path", ax.get_xlabel())
+        # the profile is the terrain under the path, not under x
+        ground = next(line for line in ax.lines if line.get_gid() == "ground")
+        s, z = (np.asarray(v, float) for v in ground.get_data())
+        along = arc_length(ref[:, :2])
+        inside = (s > 0.02) & (s < along[-1] - 0.02)
+        x_at = np.interp(s[inside], along, ref[:, 0])
+        y_at = np.interp(s[inside], along, ref[:, 1])
+        expected = [height_at(doc["terrain"], x, y) for x, y in zip(x_at, y_at)]
+        np.testing.assert_allclose(z[inside], expected, atol=1e-9)
+        self.assertAlmostEqual(np.ptp(z[inside]), 0.06, delta=1e-9)  # the step is crossed
+
+    def test_the_turning_walk_keeps_its_y_motion(self):
+        doc, _ = example_plan("quadruped_turn_walk")
+        ax = draw(side_view.figure_side_view, doc)["side_view.png"].axes[0]
+        ref = np.asarray(doc["reference"]["com"])
+        length = arc_length(ref[:, :2])[-1]
+        self.assertGreater(length, 1.2 * np.ptp(ref[:, 0]))            # it does go along y
+        com = next(line for line in ax.lines if line.get_label() == "CoM")
+        self.assertAlmostEqual(np.ptp(com.get_xdata()), length, delta=0.05 * length)
+
+    def test_a_plan_that_stays_in_place_is_seen_along_x(self):
+        doc = make_hop()
+        for key in ("com",):
+            doc[key] = [[0.3, 0.1, c[2]] for c in doc[key]]
+        doc.pop("reference", None)
+        ax = draw(side_view.figure_side_view, doc)["side_view.png"].axes[0]
+        self.assertEqual(ax.get_xlabel(), "x [m]")
+        com = next(line for line in ax.lines if line.get_label() == "CoM")
+        np.testing.assert_allclose(com.get_xdata(), 0.3)
+
+    def test_legs_start_at_the_hips(self):
+        for doc in (example_plan("biped_turn")[0], example_plan("hexapod_slope")[0], make_trot(40)):
+            plan = Plan(doc, doc.get("terrain"))
+            ax = draw(side_view.figure_side_view, doc)["side_view.png"].axes[0]
+            times = [t.get_text() for t in ax.texts if t.get_gid() == "snapshot_time"]
+            knots = [i for i in range(plan.n) if f"t = {plan.t[i]:.2f} s" in times]
+            self.assertEqual(len(knots), len(times), doc["scenario"])
+            # the hips as docs/outputs.md defines them: the nominal feet (stance
+            # feet about the CoM in the heading's frame, averaged per leg)
+            # shrunk by 0.7, on the underside of a body 0.25 of its half length high
+            com, foot, contact = (np.asarray(doc[k], float) for k in ("com", "foot", "contact"))
+            contact = contact.astype(bool)
+            if doc.get("orientation") is not None:
+                attitude = np.asarray(doc["orientation"], float)
+            else:
+                attitude = np.column_stack([np.zeros((plan.n + 1, 2)), doc["reference"]["yaw"]])
+            nominal = []
+            for leg in range(plan.k):
+                on = np.flatnonzero(contact[:, leg])
+                yaw = attitude[on, 2]
+                rel = foot[on, leg, :2] - com[on, :2]
+                nominal.append([np.mean(np.cos(yaw) * rel[:, 0] + np.sin(yaw) * rel[:, 1]),
+                                np.mean(-np.sin(yaw) * rel[:, 0] + np.cos(yaw) * rel[:, 1])])
+            nominal = np.asarray(nominal)
+            half_x = max(0.7 * np.abs(nominal[:, 0]).max(), 0.04)
+            offsets = np.column_stack([0.7 * nominal, np.full(plan.k, -max(0.04, 0.25 * half_x))])
+            path = geometry.SidePath(plan)
+            expected = []
+            for i in knots:
+                hip = com[i] + offsets @ rotation_matrix(*attitude[i]).T
+                expected += [tuple(path.view(hip[leg])) for leg in np.flatnonzero(contact[i])]
+            starts = [(line.get_xdata()[0], line.get_ydata()[0])
+                      for line in ax.lines if line.get_gid() == "leg"]
+            self.assertEqual(len(starts), len(expected), doc["scenario"])
+            np.testing.assert_allclose(sorted(starts), sorted(expected), atol=1e-9)
+            centres = [tuple(path.view(com[i])) for i in knots]
+            for start in starts:       # not the CoM: the hips sit below and beside it
+                self.assertGreater(min(math.dist(start, c) for c in centres), 0.02, doc["scenario"])
+
+
+class CleanFigures(unittest.TestCase):
+    """No text over another, no legend over data, nothing cut by the edge."""
+
+    def assertClean(self, fig, what):
+        self.assertEqual([labelled(pair) for pair in artists.overlapping_texts(fig)], [], what)
+        self.assertEqual([(line.get_label(), count) for _, line, count
+                          in artists.legends_over_lines(fig)], [], what)
+        self.assertEqual(labelled(artists.texts_outside(fig)), [], what)
+
+    def test_the_views_of_every_example_and_of_the_synthetic_plans(self):
+        plans = [(name, example_plan(name)[0]) for name in example_names()]
+        plans += [("trot", make_trot(40)), ("hexapod", make_trot(60, robot=HEXAPOD)),
+                  ("hop", make_hop())]
+        self.assertGreaterEqual(len(plans), 25)
+        for name, doc in plans:
+            for figure, png in ((side_view.figure_side_view, "side_view.png"),
+                                (top_view.figure_top_view, "top_view.png")):
+                fig = draw(figure, doc)[png]
+                self.assertClean(fig, f"{name} {png}")
+                ax = fig.axes[0]
+                labels = [t for t in ax.texts if t.get_gid() == "snapshot_time"]
+                self.assertTrue(all(t.get_visible() for t in labels), f"{name} {png}")
+                bodies = [p for p in ax.patches if p.get_gid() == "body"]
+                self.assertEqual(len(labels), len(bodies), f"{name} {png}: a body without its time")
+                if png == "top_view.png":
+                    legend = fig.axes[1].get_legend()
+                    unlisted = artists.unlisted_lines(ax, legend)
+                    self.assertEqual([line.get_gid() or line.get_label() for line in unlisted], [],
+                                     f"{name} {png}: lines the legend does not show")
+
+    def test_the_figures_over_time(self):
+        plans = [(name, example_plan(name)[0]) for name in
+                 ("quadruped_trot", "octopod_alternating", "gap_flight", "hopper_hop",
+                  "quadruped_turn")]
+        plans += [("trot", make_trot(40)), ("hop", make_hop())]
+        for name, doc in plans:
+            for figure in (timeline.figure_com, timeline.figure_momentum,
+                           timeline.figure_forces, timeline.figure_feet):
+                for png, fig in draw(figure, doc).items():
+                    self.assertClean(fig, f"{name} {png}")
+
+
+class TimelineDefects(unittest.TestCase):
+
+    def test_forces_legend_clears_the_titles_and_f_xy_have_their_own_scale(self):
+        for doc in (example_plan("quadruped_trot")[0], example_plan("octopod_alternating")[0]):
+            fig = draw(timeline.figure_forces, doc)["forces.png"]
+            box = fig.legends[0].get_window_extent()
+            for ax in fig.axes:
+                self.assertFalse(artists.overlap(box, ax.get_window_extent()), doc["scenario"])
+            force = np.asarray(doc["force"])
+            tangential = np.abs(force[:, :, :2]).max()
+            self.assertLess(tangential, 0.2 * force[:, :, 2].max())     # lost at the f_z scale
+            sides = [ax for ax in fig.axes if any(p.get_gid() == "fx" for p in ax.patches)]
+            self.assertEqual(len(sides), len(doc["legs"]))
+            for ax in sides:
+                self.assertTrue(any(p.get_gid() == "fy" for p in ax.patches))
+                self.assertFalse(any(p.get_gid() == "fz" for p in ax.patches))
+                lo, hi = ax.get_ylim()
+                self.assertLessEqual(hi - lo, 3.0 * tangential, doc["scenario"])
+                self.assertGreaterEqual(hi, tangential)
+                self.assertLessEqual(lo, -tangential)
+
+    def test_feet_shade_the_gap_in_x_and_where_a_foot_crosses_it(self):
+        doc, _ = example_plan("gap_wide")
+        (x0, x1), = doc["terrain"]["gaps"]
+        fig = draw(timeline.figure_feet, doc)["feet.png"]
+        names = [t.get_text() for t in fig.legends[0].get_texts()]
+        self.assertIn("gap in x (no foothold)", names)
+        self.assertIn("foot over a gap or no-go region", names)
+        x_panels = [ax for ax in fig.axes if ax.get_subplotspec().rowspan.start == 0]
+        self.assertEqual(len(x_panels), len(doc["legs"]))
+        for ax in x_panels:
+            bands = [p for p in ax.patches if p.get_gid() == "gap"]
+            self.assertEqual(len(bands), 1)
+            y = ax.transData.inverted().transform(bands[0].get_window_extent())[:, 1]
+            self.assertAlmostEqual(y.min(), x0, delta=1e-6)
+            self.assertAlmostEqual(y.max(), x1, delta=1e-6)
+        foot, t = np.asarray(doc["foot"]), np.asarray(doc["time"])
+        z_panels = [ax for ax in fig.axes if ax.get_subplotspec().rowspan.start == 2]
+        crossed = 0
+        for leg, ax in enumerate(z_panels):
+            over = (foot[:, leg, 0] >= x0) & (foot[:, leg, 0] <= x1)
+            spans = sorted(ax.transData.inverted().transform(p.get_window_extent())[:, 0].tolist()
+                           for p in ax.patches if p.get_gid() == "over_gap")
+            self.assertEqual([(round(a, 6), round(b, 6)) for a, b in spans],
+                             [(round(t[a], 6), round(t[b + 1], 6)) for a, b in runs(over)])
+            crossed += bool(spans)
+        self.assertEqual(crossed, len(doc["legs"]))                  # every foot crosses it
+
+    def test_momentum_shades_the_flights_as_com_does(self):
+        doc = make_hop()
+        flights = [(doc["time"][a], doc["time"][b + 1])
+                   for a, b in runs(~np.asarray(doc["contact"]).any(axis=1))]
+        self.assertGreaterEqual(len(flights), 2)
+        for figure, png, panels in ((timeline.figure_com, "com.png", 3),
+                                    (timeline.figure_momentum, "momentum.png", 6)):
+            fig = draw(figure, doc)[png]
+            self.assertEqual(len(fig.axes), panels)
+            for ax in fig.axes:
+                spans = sorted(tuple(np.round(ax.transData.inverted().transform(
+                    p.get_window_extent())[:, 0], 6)) for p in ax.patches
+                    if to_hex(p.get_facecolor()) == output.FLIGHT_COLOR)
+                self.assertEqual(spans, [tuple(np.round(f, 6)) for f in flights], png)
+
+
+class TerrainAtItsResolution(unittest.TestCase):
+
+    def test_stairs_keep_sharp_edges_in_the_top_view(self):
+        doc, _ = example_plan("stairs")
+        ax = draw(top_view.figure_top_view, doc)["top_view.png"].axes[0]
+        self.assertEqual([im for im in ax.images], [])                  # no blended image
+        mesh = next(c for c in ax.collections if c.get_gid() == "terrain")
+        samples = doc["terrain"]["samples"]
+        h = np.asarray(samples["height"])
+        np.testing.assert_array_equal(np.asarray(mesh.get_array()).reshape(h.shape), h)
+        # one cell per sample, its edges half way to the neighbours
+        corners = mesh.get_coordinates()
+        xs = np.asarray(samples["x"])
+        np.testing.assert_allclose(corners[0, 1:-1, 0], 0.5 * (xs[:-1] + xs[1:]), atol=1e-12)
+        self.assertEqual(corners.shape[:2], (h.shape[0] + 1, h.shape[1] + 1))
+        from matplotlib.contour import ContourSet
+        self.assertFalse(any(isinstance(c, ContourSet) for c in ax.collections))

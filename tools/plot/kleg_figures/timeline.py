@@ -3,8 +3,8 @@
 import numpy as np
 
 from .geometry import runs
-from .output import (AXIS_COLORS, FLIGHT_COLOR, FRICTION_COLOR, GROUND_COLOR, REF_STYLE,
-                     SWING_COLOR, leg_color, margins, new_figure)
+from .output import (AXIS_COLORS, FLIGHT_COLOR, FRICTION_COLOR, GROUND_COLOR, NO_GO_COLOR,
+                     REF_STYLE, SWING_COLOR, leg_color, margins, new_figure)
 
 
 def shade_flight(ax, plan, label=True):
@@ -49,7 +49,7 @@ def figure_com(plan, writer):
 def figure_momentum(plan, writer):
     fig = new_figure()
     axes = fig.subplots(2, 3, sharex=True,
-                        gridspec_kw=margins(left=0.06, top=0.9, hspace=0.16, wspace=0.3))
+                        gridspec_kw=margins(left=0.075, top=0.9, hspace=0.16, wspace=0.34))
     rows = (("lin_mom", plan.lin_mom, "l", "kg·m/s", 1e-2),
             ("ang_mom", plan.ang_mom, "k", "kg·m²/s", 1e-3))
     for r, (key, values, symbol, unit, floor) in enumerate(rows):
@@ -81,14 +81,21 @@ def leg_grid(k):
 
 
 def force_limits(plan):
-    """y limits shared by the force panels, and whether f_max is inside them."""
+    """y limits shared by the normal-force axes, whether f_max is inside
+    them, and the limits of the tangential-force axes, scaled to f_x and f_y
+    (at the f_z scale they would be lost in the line width)."""
     f = plan.force
     hi = max(f[:, :, 2].max(), 1.0)
     fmax_shown = plan.fmax is not None and plan.fmax <= 1.6 * hi
     if fmax_shown:
         hi = max(hi, plan.fmax)
-    lo = min(f.min(), -plan.mu * f[:, :, 2].max())
-    return (lo - 0.08 * (hi - lo), hi + 0.1 * (hi - lo)), fmax_shown
+    lo = min(f[:, :, 2].min(), 0.0)
+    tangential = max(np.abs(f[:, :, :2]).max(), TANGENTIAL_FLOOR * hi)
+    return ((lo - 0.08 * (hi - lo), hi + 0.1 * (hi - lo)), fmax_shown,
+            (-1.25 * tangential, 1.25 * tangential))
+
+
+TANGENTIAL_FLOOR = 0.01  # the tangential axes span at least this share of f_z's
 
 
 def figure_forces(plan, writer):
@@ -96,27 +103,41 @@ def figure_forces(plan, writer):
     cols, rows = leg_grid(plan.k)
     gait_height = 0.35 + 0.22 * plan.k / cols
     grid = fig.add_gridspec(rows + 1, cols, height_ratios=[1.0] * rows + [gait_height],
-                            **margins(top=0.875, hspace=0.5, wspace=0.1))
-    limits, fmax_shown = force_limits(plan)
-    first = None
+                            **margins(top=0.9, right=0.76, hspace=0.5,
+                                      wspace=0.1 if cols == 1 else 0.3))
+    normal, fmax_shown, tangential = force_limits(plan)
+    first = first_t = None
     for leg in range(plan.k):
         ax = fig.add_subplot(grid[leg // cols, leg % cols], sharex=first, sharey=first)
-        first = first or ax
-        plot_leg_force(ax, plan, leg, fmax_shown)
+        side = ax.twinx()
+        if first_t is not None:
+            side.sharey(first_t)
+        first, first_t = first or ax, first_t or side
+        plot_leg_force(ax, side, plan, leg, fmax_shown)
         if leg % cols == 0:
-            ax.set_ylabel("force [N]")
+            ax.set_ylabel("$f_z$ [N]")
+        if leg % cols == cols - 1 or leg == plan.k - 1:
+            side.set_ylabel("$f_x$, $f_y$ [N]")
         time_axis(ax, plan, label=False)
         ax.tick_params(labelbottom=cols > 1 and leg // cols == rows - 1)
-    first.set_ylim(*limits)
-    fig.legend(*first.get_legend_handles_labels(), loc="upper center",
-               bbox_to_anchor=(0.5, 0.945), ncol=7, fontsize=10)
+    first.set_ylim(*normal)
+    first_t.set_ylim(*tangential)
+    # Beside the panels, clear of their titles and data.
+    entries = {}
+    for ax in (first, first_t):
+        for handle, label in zip(*ax.get_legend_handles_labels()):
+            entries.setdefault(label, handle)
+    fig.legend(entries.values(), entries.keys(), loc="upper left",
+               bbox_to_anchor=(0.835, 0.9), fontsize=10, borderaxespad=0.0)
     gait = fig.add_subplot(grid[rows, :], sharex=first if cols == 1 else None)
     plot_gait(gait, plan)
     fig.suptitle(f"Contact forces and gait — {plan.title}")
     writer.save(fig, "forces.png")
 
 
-def plot_leg_force(ax, plan, leg, fmax_shown):
+def plot_leg_force(ax, side, plan, leg, fmax_shown):
+    """f_z (and f_max) on ax; f_x, f_y and the friction band on side, an
+    axis of their own scale."""
     t, f = plan.t, plan.force[:, leg, :]
     for j, (a, b) in enumerate(runs(~plan.contact[:, leg])):
         ax.axvspan(t[a], t[b + 1], color=SWING_COLOR, lw=0, zorder=0,
@@ -126,18 +147,19 @@ def plot_leg_force(ax, plan, leg, fmax_shown):
     # interval's end: step="post" needs the last value repeated at t[b + 1].
     for j, (a, b) in enumerate(plan.contact_runs(leg)):
         band = np.append(cone[a:b + 1], cone[b])
-        ax.fill_between(t[a:b + 2], -band, band, step="post", color=FRICTION_COLOR,
-                        alpha=0.35, lw=0, gid="friction",
-                        label=r"friction $\pm\mu f_z$" if j == 0 else None)
+        side.fill_between(t[a:b + 2], -band, band, step="post", color=FRICTION_COLOR,
+                          alpha=0.25, lw=0, gid="friction",
+                          label=r"friction $\pm\mu f_z$" if j == 0 else None)
     names = ("$f_x$", "$f_y$", "$f_z$")
-    for a in range(3):
-        ax.stairs(f[:, a], t, color=AXIS_COLORS[a], lw=1.4, label=names[a],
-                  baseline=None)
+    for a, target in enumerate((side, side, ax)):
+        target.stairs(f[:, a], t, color=AXIS_COLORS[a], lw=1.4, label=names[a],
+                      baseline=None, gid=f"f{'xyz'[a]}")
     if plan.fmax is not None:
-        note = "" if fmax_shown else " (off scale)"
+        note = "" if fmax_shown else "\n(off scale)"
         ax.axhline(plan.fmax, color="k", ls=":", lw=1.2,
                    label=rf"$f_{{\max}}$ = {plan.fmax:g} N{note}")
-    ax.axhline(0.0, color="0.4", lw=0.6)
+    side.axhline(0.0, color="0.4", lw=0.6)
+    side.grid(False)
     ax.set_title(plan.legs[leg], loc="left", fontweight="bold",
                  color=leg_color(leg))
 
@@ -177,10 +199,13 @@ def figure_feet(plan, writer):
             for j, (s0, s1) in enumerate(runs(~plan.contact[:, leg])):
                 ax.axvspan(plan.t[s0], plan.t[s1 + 1], color=SWING_COLOR, lw=0,
                            zorder=0, label="swing" if j == 0 else None)
+            if a == 0:
+                shade_gaps(ax, plan)
             if a == 2:
                 ax.fill_between(plan.t_mid, under[:, leg], z_floor - 1.0,
                                 color=GROUND_COLOR, lw=0, zorder=1,
                                 label="terrain under foot")
+                shade_over_forbidden(ax, plan, leg)
             ax.plot(plan.t_mid, plan.foot[:, leg, a], color=AXIS_COLORS[a],
                     zorder=3, label="foot")
             plot_desired_footholds(ax, plan, leg, a)
@@ -203,6 +228,27 @@ def figure_feet(plan, writer):
                bbox_to_anchor=(0.5, 0.935), ncol=len(entries), fontsize=10)
     fig.suptitle(f"Foot positions — {plan.title}")
     writer.save(fig, "feet.png")
+
+
+GAP_STYLE = {"facecolor": "white", "edgecolor": "0.3", "hatch": "//", "alpha": 0.85,
+             "lw": 0.0, "zorder": 1}
+
+
+def shade_gaps(ax, plan):
+    """The x range of each gap, across a foot-x panel."""
+    for j, (x0, x1) in enumerate(plan.ground.gaps):
+        ax.axhspan(x0, x1, gid="gap", label="gap in x (no foothold)" if j == 0 else None,
+                   **GAP_STYLE)
+
+
+def shade_over_forbidden(ax, plan, leg):
+    """The intervals on which the foot is over a gap or a no-go region."""
+    x, y = plan.foot[:, leg, 0], plan.foot[:, leg, 1]
+    over = plan.ground.in_gap(x) | plan.ground.in_no_go(x, y)
+    for j, (a, b) in enumerate(runs(over)):
+        ax.axvspan(plan.t[a], plan.t[b + 1], facecolor=NO_GO_COLOR, alpha=0.18, lw=0,
+                   zorder=1, gid="over_gap",
+                   label="foot over a gap or no-go region" if j == 0 else None)
 
 
 def plot_desired_footholds(ax, plan, leg, axis):
