@@ -814,7 +814,11 @@ class BodyAndOrientation(PlotTestCase):
                                trot["reference"]["yaw"][5] % math.pi, places=6)
         bodies = [p for p in draw(top_view.figure_top_view, trot)["top_view.png"].axes[0].patches
                   if p.get_gid() == "body"]
-        self.assertEqual(len(bodies), len(geometry.snapshot_knots(plan)))
+        apart = geometry.spread_snapshots(plan, lambda i: geometry.body_outline(plan, i, (0, 1)))
+        self.assertGreaterEqual(len(apart), 2)
+        self.assertEqual(len(bodies), len(apart))
+        for body, i in zip(bodies, apart):
+            np.testing.assert_allclose(body.get_xy()[:-1], geometry.body_outline(plan, i, (0, 1)))
 
     def test_orientation_figure_only_with_orientation(self):
         doc, _ = real_plan("quadruped_trot")

@@ -149,12 +149,6 @@ class SidePath:
         s = np.asarray(s, float)
         return np.column_stack([np.interp(s, self.s, self.points[:, a]) for a in (0, 1)])
 
-    def direction(self, s):
-        """[n][2] unit tangents of the path at arc lengths s."""
-        seg = np.clip(np.searchsorted(self.s, np.asarray(s, float)) - 1, 0, len(self.s) - 2)
-        d = self.points[seg + 1] - self.points[seg]
-        return d / np.linalg.norm(d, axis=1, keepdims=True)
-
     def project(self, xy):
         """Arc lengths of the points of the path nearest to the points xy [..][2]."""
         xy = np.asarray(xy, float)
