@@ -20,14 +20,17 @@ Usage
 Figures written to DIR (PNG, 1200 x 800 px):
     com.png         CoM x, y, z over time, with the reference when given
     momentum.png    linear and angular momentum per axis, references dashed
-    forces.png      contact force per leg with the friction pyramid
-                    (|f_x|, |f_y| <= mu f_z) and f_max, and the gait diagram
-    feet.png        foot x, y, z over time, one column per leg
-    top_view.png    terrain, body path, heading, desired and optimized
-                    footholds, gaps and no-go regions
-    side_view.png   x-z view at true scale: terrain profile along the path
-                    (vertical risers for steps and stairs), CoM, feet, and
-                    the body at a few knots labelled with their times
+    forces.png      contact force per leg: f_z and f_max on the left axis,
+                    f_x, f_y and the friction band (|f_x|, |f_y| <= mu f_z)
+                    on a right axis of their own scale; the gait diagram
+    feet.png        foot x, y, z over time, one column per leg, gaps shaded
+    top_view.png    terrain (one cell per sample), body path, heading, the
+                    bodies that stand apart with their times, foot paths,
+                    desired and optimized footholds, gaps and no-go regions
+    side_view.png   the view at true scale along the reference path (else
+                    the CoM path): terrain profile under the path (vertical
+                    risers for steps and stairs), CoM, feet, and the bodies
+                    that stand apart, legs from the hips, with their times
     orientation.png roll, pitch, yaw against (0, 0, reference yaw) and the
                     ground's roll and pitch under the CoM (only with
                     `orientation`)

@@ -108,17 +108,19 @@ SNAPSHOT_CANDIDATES = 9  # knots, evenly spaced in time, tried as snapshots
 
 
 def spread_snapshots(plan, outline):
-    """The knots, in time order from the first, whose outlines (outline(i):
-    points in the view) have bounding boxes clear of those kept before: the
-    bodies of a view never merge into one slab."""
+    """The knots, in time order, whose outlines (outline(i): points in the
+    view) have bounding boxes clear of those kept before, tried first and
+    last first, then in time order: the bodies of a view never merge into
+    one slab, and the start and the end are shown when they stand apart."""
     kept, boxes = [], []
-    for i in snapshot_knots(plan, SNAPSHOT_CANDIDATES):
+    candidates = snapshot_knots(plan, SNAPSHOT_CANDIDATES)
+    for i in [candidates[0], candidates[-1], *candidates[1:-1]]:
         pts = np.asarray(outline(i), float)
         lo, hi = pts.min(axis=0), pts.max(axis=0)
         if all((hi < b_lo).any() or (lo > b_hi).any() for b_lo, b_hi in boxes):
             kept.append(int(i))
             boxes.append((lo, hi))
-    return kept
+    return sorted(set(kept))
 
 
 class SidePath:
