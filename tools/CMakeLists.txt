@@ -3,6 +3,7 @@ set(KLEG_VIEWER_TEMPLATE ${PROJECT_BINARY_DIR}/share/kleg/kleg_viewer.html)
 add_subdirectory(viewer)
 set(KLEG_VIEWER_NODE_MODULES ${KLEG_VIEWER_NODE_MODULES} PARENT_SCOPE)
 add_subdirectory(session)
+add_subdirectory(schema)
 add_subdirectory(kleg)
 # The Python module: on by default where tools/install-deps.sh made .venv
 # (not under the sanitizers: Python itself is not built with them).

@@ -10,7 +10,9 @@ packages=(
   libeigen3-dev libnlopt-cxx-dev libceres-dev coinor-libipopt-dev libompl-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libyaml-cpp-dev libgtest-dev libcli11-dev nlohmann-json3-dev
+  rapidjson-dev  # kleg view checks a solution against docs/schema with its SchemaValidator
   python3-matplotlib
+  python3-jsonschema  # the plotting package checks a solution against docs/schema
   python3-venv python3-dev  # .venv and the headers the kleg module builds against
   chromium  # the viewer's browser test
 )

@@ -126,6 +126,45 @@ TEST_F(View, BadSolutionsAreRefusedWithTheFileAndKey) {
   EXPECT_EQ(launchKleg({"view", (folder_ / "nope.json").string()}).exit_status, 2);
 }
 
+TEST_F(View, ASolutionThatBreaksTheSchemaIsRefusedWithTheKey) {
+  const json solution = json::parse(readText(plan("a", {"--no-plots"}) / "solution.json"));
+  const fs::path file = folder_ / "broken.json";
+  const fs::path page = folder_ / "never.html";
+  const auto refused = [&](const json& broken, const std::string& key_and_message) {
+    std::ofstream(file) << broken.dump();
+    const RunResult run = launchKleg({"view", file.string(), "--out", page.string()});
+    EXPECT_EQ(run.exit_status, 2) << run.output();
+    EXPECT_EQ(run.err, "kleg: " + file.string() + ": " + key_and_message + " (docs/schema/solution.schema.json)\n");
+    EXPECT_FALSE(fs::exists(page));
+  };
+  json broken = solution;
+  broken.erase("problem");
+  refused(broken, "problem: missing");
+  broken = solution;
+  broken["footholds"][1].erase("desired");
+  refused(broken, "footholds[1].desired: missing");
+  broken = solution;
+  broken["iterations"] = "3";
+  refused(broken, "iterations: must be a whole number");
+  broken = solution;
+  broken["terrain"]["samples"]["foothold_allowed"][2][5] = 0;
+  refused(broken, "terrain.samples.foothold_allowed[2][5]: must be true or false");
+  broken = solution;
+  broken["status"] = "done";
+  refused(broken, "status: must be one of converged, acceptable, max_iterations, time_limit, infeasible, diverged, "
+                  "error");
+  broken = solution;
+  broken["notes"] = "added by hand";
+  refused(broken, "notes: not a key the schema knows");
+  // The second of two solutions is checked too, and nothing is written.
+  const fs::path good = folder_ / "good.json";
+  std::ofstream(good) << solution.dump();
+  const RunResult run = launchKleg({"view", good.string(), file.string(), "--out", page.string()});
+  EXPECT_EQ(run.exit_status, 2) << run.output();
+  EXPECT_NE(run.err.find(file.string() + ": notes: "), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(page));
+}
+
 TEST_F(View, AMissingTemplateIsOneLineAndPlanStillWritesItsFiles) {
   const fs::path a = plan("a", {"--no-plots"});
   RunOptions options;
@@ -149,10 +188,10 @@ const std::vector<std::string> kHostileNames = {
 
 TEST_F(View, ThePageEscapesEveryStringAndStatesAContentSecurityPolicy) {
   json solution = json::parse(readText(plan("a", {"--no-plots"}) / "solution.json"));
-  solution["scenario"] = kHostileNames[1];
+  // Where the schema admits any text (status and model are names it lists).
+  solution["scenario"] = kHostileNames[0] + kHostileNames[1];
   solution["solver"] = kHostileNames[2];
   for (std::size_t leg = 0; leg < 4; ++leg) solution["legs"][leg] = kHostileNames[leg + 2];
-  solution["status"] = kHostileNames[0];
   const fs::path file = folder_ / "hostile.json";
   std::ofstream(file) << solution.dump();
   const fs::path page = folder_ / "hostile.html";
@@ -166,8 +205,7 @@ TEST_F(View, ThePageEscapesEveryStringAndStatesAContentSecurityPolicy) {
   for (const char* raw : {"<", ">", "&", "\u2028", "\u2029"})
     EXPECT_EQ(data.find(raw), std::string::npos) << "the plans hold a raw " << raw;
   const json shown = plansOf(page)[0]["solution"];
-  EXPECT_EQ(shown["scenario"], kHostileNames[1]);
-  EXPECT_EQ(shown["status"], kHostileNames[0]);
+  EXPECT_EQ(shown["scenario"], kHostileNames[0] + kHostileNames[1]);
   for (std::size_t leg = 0; leg < 4; ++leg) EXPECT_EQ(shown["legs"][leg], kHostileNames[leg + 2]);
 
   // Only the page's own script and style, by hash; nothing from anywhere.

@@ -402,8 +402,9 @@ test('names from a solution someone sent show as text and run nothing (kleg view
   const octopod = JSON.parse(fs.readFileSync(planExample('octopod_alternating', 'octopod'), 'utf8'));
   assert.equal(octopod.legs.length, HOSTILE.length);
   // Two copies with one scenario, solver and model: the legend names them by their paths.
-  const solutions = ['<!--<script> one', '<img src=x onerror="window.pwned=5"> two'].map((folder, j) => {
-    const sent = { ...octopod, legs: HOSTILE, scenario: HOSTILE[3], solver: HOSTILE[2], model: HOSTILE[1], status: HOSTILE[j] };
+  const solutions = ['<!--<script> one', '<img src=x onerror="window.pwned=5"> two'].map((folder) => {
+    // Hostile wherever the schema admits any text; model and status are names it lists.
+    const sent = { ...octopod, legs: HOSTILE, scenario: HOSTILE[3], solver: HOSTILE[2] };
     fs.mkdirSync(path.join(work, folder));
     const file = path.join(work, folder, 'solution.json');
     fs.writeFileSync(file, JSON.stringify(sent));
@@ -412,8 +413,8 @@ test('names from a solution someone sent show as text and run nothing (kleg view
   const page = await openHostile(browser, view('sent.html', ...solutions));
   assert.deepEqual(await page.locator('#legend .legs > span').allTextContents(), HOSTILE);
   assert.deepEqual(await page.locator('#legend .plan').allTextContents(), [
-    `${solutions[0]} (${HOSTILE[0]})`,
-    `${solutions[1]} (${HOSTILE[1]})`,
+    `${solutions[0]} (${octopod.status})`,
+    `${solutions[1]} (${octopod.status})`,
   ]);
   assert.deepEqual(page.errors, []);
   await page.close();

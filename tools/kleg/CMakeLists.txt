@@ -3,7 +3,7 @@ add_executable(kleg_cli main.cpp command_options.cpp help_command.cpp plan_comma
   inspect_command.cpp list_command.cpp view_command.cpp viewer_page.cpp sweep_command.cpp)
 set_target_properties(kleg_cli PROPERTIES OUTPUT_NAME kleg RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_compile_options(kleg_cli PRIVATE -Wall -Wextra)
-target_link_libraries(kleg_cli PRIVATE kleg_session kleg_phases kleg_solvers kleg_replan CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(kleg_cli PRIVATE kleg_session kleg_phases kleg_solvers kleg_replan kleg_schema CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(kleg_cli PRIVATE
   KLEG_VERSION="${PROJECT_VERSION}"
   KLEG_VIEWER_TEMPLATE_BUILT="${KLEG_VIEWER_TEMPLATE}"

@@ -3,6 +3,8 @@
 
 #include "command_options.h"
 #include "commands.h"
+#include "kleg/core/input/error.h"
+#include "kleg/tools/schema/schema_check.h"
 #include "viewer_page.h"
 
 namespace kleg::cli {
@@ -11,11 +13,25 @@ std::string defaultViewPath(const std::string& solution) {
   return (std::filesystem::path(solution).parent_path() / "plan.html").string();
 }
 
+namespace {
+
+/// A solution read for the page, refused unless it matches
+/// docs/schema/solution.schema.json: the page draws any plan kleg plan wrote,
+/// and only such plans.
+ViewedPlan readSolution(const std::string& path) {
+  ViewedPlan plan = readViewedPlan(path);
+  if (const auto fault = schema::checkAgainstSchema("solution", plan.solution.dump()))
+    throw InputError(SourceLocation{path, 0}, fault->key, fault->message + " (docs/schema/solution.schema.json)");
+  return plan;
+}
+
+}  // namespace
+
 int runView(const ViewArguments& arguments) {
   const std::string out = arguments.out.empty() ? defaultViewPath(arguments.solutions.front()) : arguments.out;
   checkNotAnInput(out, arguments.solutions);
   std::vector<ViewedPlan> plans;
-  for (const std::string& path : arguments.solutions) plans.push_back(readViewedPlan(path));
+  for (const std::string& path : arguments.solutions) plans.push_back(readSolution(path));
   writePageFile(out, viewerPage(plans), plans.size());
   return kConverged;
 }
