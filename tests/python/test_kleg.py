@@ -152,7 +152,7 @@ def test_replanner_tracks_the_plan_from_its_own_start():
     state = kleg.BodyState()
     state.com = whole.com[0].tolist()
     state.lin_mom = whole.lin_mom[0].tolist()
-    stance = {leg: whole.foot[0][leg].tolist() for leg in range(scenario.legs) if whole.contact[0][leg]}
+    stance = {leg: whole.foot[0][leg].tolist() for leg in range(scenario.leg_count) if whole.contact[0][leg]}
     window = replanner.solve(0, state, stance)
     assert window.status == "converged" and not window.warm
     # From the plan's own start the window plans the whole plan's first knots.
@@ -172,7 +172,7 @@ def mpc_start():
     state = kleg.BodyState()
     state.com = whole.com[0].tolist()
     state.lin_mom = whole.lin_mom[0].tolist()
-    stance = {leg: whole.foot[0][leg].tolist() for leg in range(scenario.legs) if whole.contact[0][leg]}
+    stance = {leg: whole.foot[0][leg].tolist() for leg in range(scenario.leg_count) if whole.contact[0][leg]}
     return scenario, whole, state, stance
 
 
@@ -209,8 +209,8 @@ def test_a_solve_refuses_stance_feet_of_no_leg_or_a_leg_in_the_air(mpc_start):
         with pytest.raises(ValueError, match=rf"^stance foot of leg {leg}: the robot's legs are 0\.\.3$"):
             replanner.solve(0, state, {leg: [0.0, 0.0, 0.0]})
     # On interval 10 the first trot pair is in the air.
-    up = [leg for leg in range(scenario.legs) if not whole.contact[10][leg]]
-    down = [leg for leg in range(scenario.legs) if whole.contact[10][leg]]
+    up = [leg for leg in range(scenario.leg_count) if not whole.contact[10][leg]]
+    down = [leg for leg in range(scenario.leg_count) if whole.contact[10][leg]]
     assert up and down
     with pytest.raises(ValueError, match=rf"^stance foot of leg {up[0]} \([LR][FH]\): the leg is not in contact on interval 10$"):
         replanner.solve(10, state, {up[0]: whole.foot[10][up[0]].tolist()})

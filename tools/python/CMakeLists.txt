@@ -13,7 +13,7 @@ find_package(nanobind CONFIG REQUIRED)
 nanobind_add_module(kleg_python_core NB_STATIC kleg_bindings.cpp)
 set_target_properties(kleg_python_core PROPERTIES OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/kleg)
-target_link_libraries(kleg_python_core PRIVATE kleg_session kleg_phases kleg_solvers kleg_replan)
+target_link_libraries(kleg_python_core PRIVATE kleg_session kleg_phases kleg_solvers kleg_replan kleg_schema)
 
 # The pure-Python package, copied beside the module.
 file(GLOB kleg_python_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kleg/*.py

@@ -9,8 +9,11 @@
 #include <nanobind/stl/shared_ptr.h>
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
+#include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <map>
@@ -34,6 +37,7 @@
 #include "kleg/tools/session/deadline.h"
 #include "kleg/tools/session/prepared_problem.h"
 #include "kleg/tools/session/solves.h"
+#include "kleg/tools/schema/schema_check.h"
 
 namespace nb = nanobind;
 using namespace nb::literals;
@@ -53,6 +57,8 @@ struct Solution {
   session::Solves solves;
   Plan plan;
   double resimulation_error = 0.0;
+  /// solution.json, made when a property that only it holds is first read.
+  mutable std::shared_ptr<const nlohmann::json> document;
 };
 
 LoadedScenario finishLoading(ConfigNode root) {
@@ -119,35 +125,158 @@ nb::dict record(std::initializer_list<std::pair<const char*, nb::object>> items)
   return mapping;
 }
 
+using Doubles = nb::ndarray<nb::numpy, double>;
+using Flags = nb::ndarray<nb::numpy, bool>;
+
 /// A NumPy array that owns a copy of `values`, of shape `shape`.
-nb::object doubles(std::vector<double> values, std::vector<std::size_t> shape) {
+Doubles doubles(std::vector<double> values, std::vector<std::size_t> shape) {
   auto* owned = new std::vector<double>(std::move(values));
   nb::capsule owner(owned, [](void* p) noexcept { delete static_cast<std::vector<double>*>(p); });
-  return nb::cast(nb::ndarray<nb::numpy, double>(owned->data(), shape.size(), shape.data(), owner));
+  return Doubles(owned->data(), shape.size(), shape.data(), owner);
 }
 
-nb::object flags(const std::vector<std::vector<bool>>& rows, std::size_t width) {
+Flags flags(const std::vector<std::vector<bool>>& rows, std::size_t width) {
   auto* bytes = new bool[rows.size() * width]();
   for (std::size_t i = 0; i < rows.size(); ++i)
     for (std::size_t k = 0; k < width && k < rows[i].size(); ++k) bytes[i * width + k] = rows[i][k];
   nb::capsule owner(bytes, [](void* p) noexcept { delete[] static_cast<bool*>(p); });
   const std::size_t shape[2] = {rows.size(), width};
-  return nb::cast(nb::ndarray<nb::numpy, bool>(bytes, 2, shape, owner));
+  return Flags(bytes, 2, shape, owner);
 }
 
-nb::object vectors(const std::vector<Eigen::Vector3d>& points) {
+Doubles vector(const Eigen::Vector3d& v) { return doubles({v.x(), v.y(), v.z()}, {3}); }
+
+Doubles vectors(const std::vector<Eigen::Vector3d>& points) {
   std::vector<double> values;
   values.reserve(points.size() * 3);
   for (const auto& p : points) values.insert(values.end(), {p.x(), p.y(), p.z()});
   return doubles(std::move(values), {points.size(), 3});
 }
 
-nb::object perLeg(const std::vector<std::vector<Eigen::Vector3d>>& rows, std::size_t legs) {
+Doubles perLeg(const std::vector<std::vector<Eigen::Vector3d>>& rows, std::size_t legs) {
   std::vector<double> values(rows.size() * legs * 3, 0.0);
   for (std::size_t i = 0; i < rows.size(); ++i)
     for (std::size_t k = 0; k < legs && k < rows[i].size(); ++k)
       for (int c = 0; c < 3; ++c) values[(i * legs + k) * 3 + c] = rows[i][k][c];
   return doubles(std::move(values), {rows.size(), legs, 3});
+}
+
+std::vector<std::string> legNames(const Scenario& scenario) {
+  std::vector<std::string> names;
+  for (const auto& leg : scenario.robot.legs) names.push_back(leg.name);
+  return names;
+}
+
+/// The shape of nested arrays whose leaves are all numbers (or all flags);
+/// nothing when they are ragged, mixed or hold anything else.
+std::optional<std::vector<std::size_t>> shapeOf(const nlohmann::json& value, bool flags) {
+  if (!value.is_array()) {
+    if (flags ? value.is_boolean() : value.is_number()) return std::vector<std::size_t>{};
+    return std::nullopt;
+  }
+  std::optional<std::vector<std::size_t>> inner;
+  for (const auto& item : value) {
+    auto shape = shapeOf(item, flags);
+    if (!shape || (inner && *shape != *inner)) return std::nullopt;
+    inner = std::move(shape);
+  }
+  if (!inner) return std::nullopt;  // empty: no leaf to tell the type by
+  inner->insert(inner->begin(), value.size());
+  return inner;
+}
+
+void flatten(const nlohmann::json& value, std::vector<double>& numbers, std::vector<bool>& bits) {
+  if (value.is_array()) {
+    for (const auto& item : value) flatten(item, numbers, bits);
+  } else if (value.is_boolean()) {
+    bits.push_back(value.get<bool>());
+  } else {
+    numbers.push_back(value.get<double>());
+  }
+}
+
+/// A part of solution.json in Python: arrays of numbers (or flags) of one
+/// shape as NumPy arrays, objects as dicts, other arrays as lists.
+nb::object pythonValue(const nlohmann::json& value) {
+  if (value.is_object()) {
+    nb::dict mapping;
+    for (const auto& [key, item] : value.items()) mapping[key.c_str()] = pythonValue(item);
+    return std::move(mapping);
+  }
+  if (value.is_array()) {
+    if (const auto shape = shapeOf(value, false)) {
+      std::vector<double> numbers;
+      std::vector<bool> bits;
+      flatten(value, numbers, bits);
+      return nb::cast(doubles(std::move(numbers), *shape));
+    }
+    if (const auto shape = shapeOf(value, true)) {
+      std::vector<double> numbers;
+      std::vector<bool> bits;
+      flatten(value, numbers, bits);
+      auto* owned = new bool[bits.size()]();
+      for (std::size_t i = 0; i < bits.size(); ++i) owned[i] = bits[i];
+      nb::capsule owner(owned, [](void* p) noexcept { delete[] static_cast<bool*>(p); });
+      return nb::cast(Flags(owned, shape->size(), shape->data(), owner));
+    }
+    nb::list items;
+    for (const auto& item : value) items.append(pythonValue(item));
+    return std::move(items);
+  }
+  if (value.is_null()) return nb::none();
+  if (value.is_boolean()) return nb::bool_(value.get<bool>());
+  if (value.is_number_integer()) return nb::int_(value.get<long long>());
+  if (value.is_number()) return nb::float_(value.get<double>());
+  return nb::str(value.get<std::string>().c_str());
+}
+
+/// terrain of solution.json: as pythonValue, with `gaps` an array [gaps][2]
+/// even when there are none.
+nb::dict terrainValue(const nlohmann::json& terrain) {
+  nb::dict value = nb::cast<nb::dict>(pythonValue(terrain));
+  if (terrain["gaps"].empty()) value["gaps"] = doubles({}, {0, 2});
+  return value;
+}
+
+const nlohmann::json& documentOf(const Solution& s) {
+  if (!s.document) {
+    const SolverResult* relaxed = s.solves.relaxed ? &*s.solves.relaxed : nullptr;
+    s.document = std::make_shared<const nlohmann::json>(nlohmann::json::parse(
+        solutionJson(*s.prepared->problem, s.plan, s.solves.result, s.prepared->setup_seconds, relaxed)));
+  }
+  return *s.document;
+}
+
+/// The description docs/schema/solution.schema.json gives the key `key`;
+/// kept for the module's life, as nanobind keeps the pointer.
+const char* solutionKeyDoc(const std::string& key) {
+  static const nlohmann::json properties =
+      nlohmann::json::parse(schema::schemaText("solution"))["properties"];
+  static std::map<std::string, std::string> docs;
+  auto it = docs.find(key);
+  if (it == docs.end()) {
+    // A key the schema lacks fails the import, and so every test of the module.
+    it = docs.emplace(key, properties.at(key).value("description", std::string())).first;
+  }
+  return it->second.c_str();
+}
+
+nb::object trajectoryFrame(const Solution& s) {
+  nb::object text = nb::cast(trajectoryCsv(*s.prepared->problem, s.plan));
+  nb::object frame =
+      nb::module_::import_("pandas").attr("read_csv")(nb::module_::import_("io").attr("StringIO")(text));
+  frame.attr("index").attr("name") = "knot";
+  return frame;
+}
+
+std::string solutionRepr(const Solution& s) {
+  std::string legs;
+  for (const std::string& name : legNames(*s.prepared->scenario)) legs += (legs.empty() ? "'" : ", '") + name + "'";
+  char objective[32];
+  std::snprintf(objective, sizeof objective, "%.10g", s.solves.result.objective);
+  return "Solution(status='" + std::string(statusName(s.solves.result.status)) + "', solver='" +
+         s.solves.result.solver + "', iterations=" + std::to_string(s.solves.result.iterations) +
+         ", objective=" + objective + ", knots=" + std::to_string(s.plan.time.size()) + ", legs=[" + legs + "])";
 }
 
 Eigen::Vector3d vector3(const std::vector<double>& v, const std::string& what) {
@@ -245,7 +374,10 @@ NB_MODULE(_core, m) {
       .def_prop_ro("model", [](const LoadedScenario& s) { return std::string(modelName(s.scenario->model)); })
       .def_prop_ro("solver", [](const LoadedScenario& s) { return s.scenario->solver.name; })
       .def_prop_ro("dt", [](const LoadedScenario& s) { return s.scenario->gait.dt; })
-      .def_prop_ro("legs", [](const LoadedScenario& s) { return s.scenario->robot.legCount(); })
+      .def_prop_ro("legs", [](const LoadedScenario& s) { return legNames(*s.scenario); },
+                   "The leg names, in index order.")
+      .def_prop_ro("leg_count", [](const LoadedScenario& s) { return s.scenario->robot.legCount(); },
+                   "The number of legs.")
       .def("to_dict", [](const LoadedScenario& s) { return nodeValue(s.root); },
            "The scenario document, overrides applied, as dicts, lists and scalars.");
 
@@ -254,62 +386,105 @@ NB_MODULE(_core, m) {
   m.def("load_text", &loadText, "text"_a, "file"_a, "overrides"_a,
         "Validates scenario YAML (or JSON) text as if read from `file`.");
 
-  nb::class_<Solution>(m, "Solution", "A solved plan.")
-      .def_prop_ro("status", [](const Solution& s) { return std::string(statusName(s.solves.result.status)); })
-      .def_prop_ro("converged", [](const Solution& s) { return s.solves.result.converged(); })
-      .def_prop_ro("message", [](const Solution& s) { return s.solves.result.message; })
-      .def_prop_ro("solver", [](const Solution& s) { return s.solves.result.solver; })
+  // Each property is the key of solution.json of its name, documented by
+  // the schema's description of it (docs/schema/solution.schema.json). An
+  // array is returned with rv_policy::move: a new array Python owns, not a
+  // view into the Solution.
+  const auto doc = [](const char* key) { return solutionKeyDoc(key); };
+  const auto legCount = [](const Solution& s) {
+    return static_cast<std::size_t>(s.prepared->scenario->robot.legCount());
+  };
+  nb::class_<Solution>(m, "Solution", "A solved plan: the keys of solution.json as properties, arrays as NumPy arrays.")
+      .def_prop_ro("scenario", [](const Solution& s) { return s.prepared->scenario->name; }, doc("scenario"))
+      .def_prop_ro("status", [](const Solution& s) { return std::string(statusName(s.solves.result.status)); },
+                   doc("status"))
+      .def_prop_ro("converged", [](const Solution& s) { return s.solves.result.converged(); }, doc("converged"))
+      .def_prop_ro("message", [](const Solution& s) { return s.solves.result.message; }, doc("message"))
+      .def_prop_ro("solver", [](const Solution& s) { return s.solves.result.solver; }, doc("solver"))
       .def_prop_ro("model",
-                   [](const Solution& s) { return std::string(modelName(s.prepared->problem->scenario->model)); })
-      .def_prop_ro("iterations", [](const Solution& s) { return s.solves.result.iterations; })
-      .def_prop_ro("seconds", [](const Solution& s) { return s.solves.result.seconds; })
-      .def_prop_ro("setup_seconds", [](const Solution& s) { return s.prepared->setup_seconds; })
-      .def_prop_ro("objective", [](const Solution& s) { return s.solves.result.objective; })
-      .def_prop_ro("objective_terms", [](const Solution& s) { return s.plan.objective_terms; })
-      .def_prop_ro("max_violation", [](const Solution& s) { return s.solves.result.max_violation; })
-      .def_prop_ro("resimulation_error", [](const Solution& s) { return s.resimulation_error; })
-      .def_prop_ro("legs", [](const Solution& s) {
-        std::vector<std::string> names;
-        for (const auto& leg : s.prepared->scenario->robot.legs) names.push_back(leg.name);
-        return names;
-      })
-      .def_prop_ro("warm_start", [](const Solution& s) -> nb::object {
-        if (!s.solves.relaxed) return nb::none();
+                   [](const Solution& s) { return std::string(modelName(s.prepared->problem->scenario->model)); },
+                   doc("model"))
+      .def_prop_ro("iterations", [](const Solution& s) { return s.solves.result.iterations; }, doc("iterations"))
+      .def_prop_ro("solve_seconds", [](const Solution& s) { return s.solves.result.seconds; }, doc("solve_seconds"))
+      .def_prop_ro("setup_seconds", [](const Solution& s) { return s.prepared->setup_seconds; }, doc("setup_seconds"))
+      .def_prop_ro("objective", [](const Solution& s) { return s.solves.result.objective; }, doc("objective"))
+      .def_prop_ro("objective_terms", [](const Solution& s) { return s.plan.objective_terms; }, doc("objective_terms"))
+      .def_prop_ro("max_violation", [](const Solution& s) { return s.solves.result.max_violation; },
+                   doc("max_violation"))
+      .def_prop_ro("violations",
+                   [](const Solution& s) { return nb::cast<nb::list>(pythonValue(documentOf(s)["violations"])); },
+                   doc("violations"))
+      .def_prop_ro("resimulation_error", [](const Solution& s) { return s.resimulation_error; },
+                   doc("resimulation_error"))
+      .def_prop_ro("warm_start", [](const Solution& s) -> std::optional<nb::dict> {
+        if (!s.solves.relaxed) return std::nullopt;
         const SolverResult& r = *s.solves.relaxed;
         return record({{"model", nb::cast("point_mass")},
                        {"status", nb::cast(statusName(r.status))},
                        {"iterations", nb::cast(r.iterations)},
                        {"seconds", nb::cast(r.seconds)},
                        {"objective", nb::cast(r.objective)}});
-      })
-      .def_prop_ro("time", [](const Solution& s) { return doubles(s.plan.time, {s.plan.time.size()}); })
-      .def_prop_ro("com", [](const Solution& s) { return vectors(s.plan.com); })
-      .def_prop_ro("lin_mom", [](const Solution& s) { return vectors(s.plan.lin_mom); })
-      .def_prop_ro("ang_mom", [](const Solution& s) { return vectors(s.plan.ang_mom); })
-      .def_prop_ro("orientation", [](const Solution& s) -> nb::object {
-        if (s.plan.orientation.empty()) return nb::none();
+      }, doc("warm_start"))
+      .def_prop_ro("problem",
+                   [](const Solution& s) { return nb::cast<nb::dict>(pythonValue(documentOf(s)["problem"])); },
+                   doc("problem"))
+      .def_prop_ro("dt", [](const Solution& s) { return s.prepared->problem->layout.dt; }, doc("dt"))
+      .def_prop_ro("mass", [](const Solution& s) { return s.prepared->scenario->robot.mass; }, doc("mass"))
+      .def_prop_ro("gravity",
+                   [](const Solution& s) { return vector(s.prepared->scenario->environment.gravityVector()); },
+                   doc("gravity"), nb::rv_policy::move)
+      .def_prop_ro("friction", [](const Solution& s) { return s.prepared->scenario->environment.friction; },
+                   doc("friction"))
+      .def_prop_ro("max_normal_force", [](const Solution& s) -> std::optional<double> {
+        const Robot& robot = s.prepared->scenario->robot;
+        if (!robot.hasMaxNormalForce()) return std::nullopt;
+        return robot.max_normal_force;
+      }, doc("max_normal_force"))
+      .def_prop_ro("legs", [](const Solution& s) { return legNames(*s.prepared->scenario); }, doc("legs"))
+      .def_prop_ro("time", [](const Solution& s) { return doubles(s.plan.time, {s.plan.time.size()}); }, doc("time"),
+                   nb::rv_policy::move)
+      .def_prop_ro("durations", [](const Solution& s) -> std::optional<Doubles> {
+        if (s.plan.durations.empty()) return std::nullopt;
+        return doubles(s.plan.durations, {s.plan.durations.size()});
+      }, doc("durations"), nb::rv_policy::move)
+      .def_prop_ro("written_durations", [](const Solution& s) -> std::optional<Doubles> {
+        if (s.plan.written_durations.empty()) return std::nullopt;
+        return doubles(s.plan.written_durations, {s.plan.written_durations.size()});
+      }, doc("written_durations"), nb::rv_policy::move)
+      .def_prop_ro("com", [](const Solution& s) { return vectors(s.plan.com); }, doc("com"), nb::rv_policy::move)
+      .def_prop_ro("lin_mom", [](const Solution& s) { return vectors(s.plan.lin_mom); }, doc("lin_mom"),
+                   nb::rv_policy::move)
+      .def_prop_ro("ang_mom", [](const Solution& s) { return vectors(s.plan.ang_mom); }, doc("ang_mom"),
+                   nb::rv_policy::move)
+      .def_prop_ro("orientation", [](const Solution& s) -> std::optional<Doubles> {
+        if (s.plan.orientation.empty()) return std::nullopt;
         return vectors(s.plan.orientation);
-      })
-      .def_prop_ro("external_force", [](const Solution& s) { return vectors(s.plan.external_force); })
-      .def_prop_ro("contact", [](const Solution& s) {
-        return flags(s.plan.contact, static_cast<std::size_t>(s.prepared->scenario->robot.legCount()));
-      })
-      .def_prop_ro("force", [](const Solution& s) {
-        return perLeg(s.plan.force, static_cast<std::size_t>(s.prepared->scenario->robot.legCount()));
-      })
-      .def_prop_ro("foot", [](const Solution& s) {
-        return perLeg(s.plan.foot, static_cast<std::size_t>(s.prepared->scenario->robot.legCount()));
-      })
+      }, doc("orientation"), nb::rv_policy::move)
+      .def_prop_ro("contact", [legCount](const Solution& s) { return flags(s.plan.contact, legCount(s)); },
+                   doc("contact"), nb::rv_policy::move)
+      .def_prop_ro("force", [legCount](const Solution& s) { return perLeg(s.plan.force, legCount(s)); }, doc("force"),
+                   nb::rv_policy::move)
+      .def_prop_ro("foot", [legCount](const Solution& s) { return perLeg(s.plan.foot, legCount(s)); }, doc("foot"),
+                   nb::rv_policy::move)
+      .def_prop_ro("external_force", [](const Solution& s) { return vectors(s.plan.external_force); },
+                   doc("external_force"), nb::rv_policy::move)
       .def_prop_ro("footholds", [](const Solution& s) {
-        nb::list rows;
+        std::vector<nb::dict> rows;
         for (const auto& f : s.plan.footholds)
-          rows.append(record({{"leg", nb::cast(f.leg)},
-                              {"first_interval", nb::cast(f.first_interval)},
-                              {"last_interval", nb::cast(f.last_interval)},
-                              {"position", nb::cast(list3(f.position))},
-                              {"desired", nb::cast(list3(f.desired))}}));
+          rows.push_back(record({{"leg", nb::cast(f.leg)},
+                                 {"first_interval", nb::cast(f.first_interval)},
+                                 {"last_interval", nb::cast(f.last_interval)},
+                                 {"position", nb::cast(vector(f.position))},
+                                 {"desired", nb::cast(vector(f.desired))}}));
         return rows;
-      })
+      }, doc("footholds"))
+      .def_prop_ro("reference",
+                   [](const Solution& s) { return nb::cast<nb::dict>(pythonValue(documentOf(s)["reference"])); },
+                   doc("reference"))
+      .def_prop_ro("terrain", [](const Solution& s) { return terrainValue(documentOf(s)["terrain"]); }, doc("terrain"))
+      .def("to_pandas", &trajectoryFrame,
+           "The plan as a pandas DataFrame, one row per knot (index `knot`), with the columns of trajectory.csv.")
+      .def("__repr__", &solutionRepr)
       .def("save", &save, "folder"_a, "Writes solution.json, trajectory.csv, summary.txt and layout.json.");
 
   m.def("plan", &solve, "scenario"_a, "verbose"_a = false, "Prepares and solves a scenario as kleg plan does.");

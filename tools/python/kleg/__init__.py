@@ -115,8 +115,14 @@ class Scenario:
         return self._loaded.dt
 
     @property
-    def legs(self) -> int:
+    def legs(self) -> list[str]:
+        """The leg names, in index order (as ``Solution.legs``)."""
         return self._loaded.legs
+
+    @property
+    def leg_count(self) -> int:
+        """The number of legs."""
+        return self._loaded.leg_count
 
     @property
     def file(self) -> str:
@@ -147,9 +153,10 @@ def plan(scenario: Union[Scenario, str, os.PathLike], solver: str | None = None,
     """Plans a scenario as ``kleg plan`` does (``--solver``; ``--quiet`` unless ``verbose``).
 
     The GIL is released while it solves, so threads plan in parallel. The
-    returned :class:`Solution` holds the plan as NumPy arrays named as in
-    solution.json; ``solution.save(folder)`` writes the files of ``kleg plan
-    --no-plots``.
+    returned :class:`Solution` has a property for each key of solution.json,
+    of the same name (docs/schema/solution.schema.json), arrays as NumPy
+    arrays; ``solution.to_pandas()`` is trajectory.csv as a DataFrame and
+    ``solution.save(folder)`` writes the files of ``kleg plan --no-plots``.
     """
     scenario = _scenario(scenario)
     if solver is not None and solver != scenario.solver:
@@ -185,7 +192,7 @@ def compare(scenario: Union[Scenario, str, os.PathLike], solvers: Sequence[str] 
         if out is not None:
             solution.save(os.path.join(os.fspath(out), label))
         rows.append({"label": label, "solver": solver, "model": solution.model, "status": solution.status,
-                     "iterations": solution.iterations, "seconds": solution.seconds,
+                     "iterations": solution.iterations, "seconds": solution.solve_seconds,
                      "objective": solution.objective, "max_violation": solution.max_violation,
                      "resimulation_error": solution.resimulation_error})
     return pandas.DataFrame(rows).set_index("label")

@@ -147,7 +147,7 @@ def plan_point(scenario, point: Mapping[str, Any], solver: str | None, folder: s
         solution = plan(scenario.with_overrides(dict(point)), solver=solver)
         if folder:
             solution.save(folder)
-        return {"status": solution.status, "iterations": solution.iterations, "seconds": solution.seconds,
+        return {"status": solution.status, "iterations": solution.iterations, "seconds": solution.solve_seconds,
                 "objective": solution.objective, "max_violation": solution.max_violation,
                 "message": solution.message, "folder": folder or ""}
     except InputError as e:
