@@ -105,21 +105,33 @@ def feet_array(contact, holds, dt, clearance):
     return foot
 
 
+def terrain_grid(xs, ys, height, allowed):
+    """A terrain object on the 80 x 50 grid solution.json has."""
+    return {"x": xs.tolist(), "y": ys.tolist(), "height": height.tolist(), "foothold_allowed": allowed.tolist()}
+
+
 def terrain_block():
-    xs = np.linspace(-0.7, 1.7, 49)
-    ys = np.linspace(-0.6, 0.9, 31)
+    xs = np.linspace(-0.7, 1.7, 80)
+    ys = np.linspace(-0.6, 0.9, 50)
     X, Y = np.meshgrid(xs, ys)
     step = 0.06 / (1 + np.exp(-(X - 0.62) / 0.02))
     bumps = 0.012 * np.sin(4.0 * X) * np.cos(5.0 * Y)
     return {
         "type": "heightmap",
-        "samples": {"x": xs.tolist(), "y": ys.tolist(),
-                    "height": (step + bumps).tolist()},
+        "samples": terrain_grid(xs, ys, step + bumps, ~((X >= 0.30) & (X <= 0.36))),
         "gaps": [[0.30, 0.36]],
         "no_go": [{"circle": [0.55, 0.55, 0.13]},
                   {"polygon": [[1.05, -0.55], [1.35, -0.45], [1.25, -0.25],
                                [1.0, -0.3]]}],
     }
+
+
+def flat_terrain(com):
+    """Level ground around a CoM path, as kleg writes it for flat terrain."""
+    xs = np.linspace(com[:, 0].min() - 0.5, com[:, 0].max() + 0.5, 80)
+    ys = np.linspace(com[:, 1].min() - 0.5, com[:, 1].max() + 0.5, 50)
+    return {"type": "flat", "samples": terrain_grid(xs, ys, np.zeros((50, 80)), np.ones((50, 80), bool)),
+            "gaps": [], "no_go": []}
 
 
 def height_at(terrain, x, y):
@@ -148,6 +160,13 @@ def base_solution(name, legs, dt, mass, t, com, lin, ang, contact, force, foot,
         "ang_mom": ang.tolist(), "contact": contact.tolist(),
         "force": force.tolist(), "foot": foot.tolist(), "footholds": holds,
         "external_force": np.zeros((n, 3)).tolist(),
+        # The rest of what solution.schema.json requires.
+        "model": "centroidal", "converged": True, "message": "Ipopt: optimal solution found",
+        "violations": [], "resimulation_error": 1e-9, "max_normal_force": None,
+        "problem": {"variables": 1, "constraints": 1, "jacobian_nonzeros": 1, "hessian_nonzeros": 1},
+        "reference": {"com": com.tolist(), "lin_mom": lin.tolist(), "ang_mom": np.zeros((n + 1, 3)).tolist(),
+                      "yaw": [0.0] * (n + 1)},
+        "terrain": flat_terrain(np.asarray(com)),
     }
 
 

@@ -133,35 +133,86 @@ def load_json(path):
         raise InputError(path, None, "not valid JSON: nested too deep") from None
 
 
-REQUIRED_SCALARS = ("dt", "mass", "friction")
 KNOT_VECTORS = ("com", "lin_mom", "ang_mom")
+SOLUTION_SCHEMA = "solution.schema.json"
+_HERE = os.path.dirname(os.path.abspath(__file__))
+# Where the schemas are: beside the package in the wheel, share/kleg/schema
+# beside share/kleg/kleg_figures when installed, docs/schema in the source tree.
+SCHEMA_FOLDERS = (os.path.join(_HERE, "schemas"), os.path.join(_HERE, os.pardir, "schema"),
+                  os.path.join(_HERE, os.pardir, os.pardir, os.pardir, "docs", "schema"))
+_validators = {}
+
+
+def schema_path(name=SOLUTION_SCHEMA):
+    """The first of SCHEMA_FOLDERS that holds the schema `name`, or None."""
+    for folder in SCHEMA_FOLDERS:
+        candidate = os.path.normpath(os.path.join(folder, name))
+        if os.path.isfile(candidate):
+            return candidate
+    return None
+
+
+def _validator(path):
+    """The draft-04 validator of solution.schema.json, made once."""
+    if "solution" not in _validators:
+        try:
+            import jsonschema
+        except ImportError:
+            raise InputError(path, None, "cannot be checked: the Python module jsonschema is missing "
+                                         "(tools/install-deps.sh installs python3-jsonschema)") from None
+        where = schema_path()
+        if where is None:
+            raise InputError(path, None, f"cannot be checked: {SOLUTION_SCHEMA} is in none of "
+                                         + ", ".join(os.path.normpath(f) for f in SCHEMA_FOLDERS))
+        with open(where, encoding="utf-8") as f:
+            _validators["solution"] = jsonschema.Draft4Validator(json.load(f))
+    return _validators["solution"]
+
+
+def _key_path(parts):
+    """("footholds", 1, "desired") as footholds[1].desired."""
+    text = ""
+    for part in parts:
+        text += f"[{part}]" if isinstance(part, int) else (f".{part}" if text else str(part))
+    return text
+
+
+def _schema_fault(error):
+    """The key and the message of a jsonschema error, the key's path in full."""
+    key = _key_path(error.absolute_path)
+    join = (lambda name: f"{key}.{name}" if key else name)
+    instance, rule = error.instance, error.validator
+    if rule == "required" and isinstance(instance, dict):
+        return join(next(r for r in error.validator_value if r not in instance)), "missing"
+    if rule == "additionalProperties" and isinstance(instance, dict):
+        known = error.schema.get("properties", {})
+        return join(next(name for name in instance if name not in known)), "not a key of solution.json"
+    if rule == "type":
+        kinds = error.validator_value if isinstance(error.validator_value, list) else [error.validator_value]
+        return key, f"is {json.dumps(instance)[:40]}, expected {' or '.join(kinds)}"
+    return key, error.message[:120]
+
+
+def check_by_schema(doc, path):
+    """Refuses a document that does not match docs/schema/solution.schema.json,
+    naming the key of the fault jsonschema finds most relevant."""
+    import jsonschema
+    error = jsonschema.exceptions.best_match(_validator(path).iter_errors(doc))
+    if error is not None:
+        key, message = _schema_fault(error)
+        raise InputError(path, key or None, message + f" ({SOLUTION_SCHEMA})")
 
 
 def check_solution(doc, path):
-    """Validate a solution.json document; returns it."""
+    """Validate a solution.json document by its schema, then what the figures
+    need that a schema cannot say: one N and one K throughout, a time axis
+    that steps by dt (or sums the durations), footholds in contact, finite
+    numbers and an increasing terrain grid; returns it."""
+    check_by_schema(doc, path)
     ck = _Checker(path)
-    if not isinstance(doc, dict):
-        ck.fail(None, "expected a JSON object at the top level")
-    for key in ("scenario", "solver", "status"):
-        ck.string(doc, key)
-    for key in REQUIRED_SCALARS:
-        ck.number(doc, key, positive=True)
-    for key in ("gravity", "legs", "time") + KNOT_VECTORS + (
-            "contact", "force", "foot", "footholds", "external_force"):
-        if key not in doc:
-            ck.fail(key, "missing")
-    ck.array(doc["gravity"], "gravity", [3])
-    legs = doc["legs"]
-    if not isinstance(legs, list) or not legs:
-        ck.fail("legs", "expected a non-empty array of leg names")
-    for leg, name in enumerate(legs):
-        if not isinstance(name, str):
-            ck.fail(f"legs[{leg}]", "must be a string")
     time = ck.array(doc["time"], "time", [None])
     n = len(time) - 1
-    k = len(legs)
-    if n < 1:
-        ck.fail("time", "expected at least 2 knots")
+    k = len(doc["legs"])
     dt = doc["dt"]
     timed = doc.get("durations") is not None
     for i in range(n):
@@ -171,6 +222,7 @@ def check_solution(doc, path):
                             f"does not match dt = {dt:.6g}")
     if timed:
         _check_durations(ck, doc, time)
+    ck.array(doc["gravity"], "gravity", [3])
     for key in KNOT_VECTORS:
         ck.array(doc[key], key, [n + 1, 3])
     ck.array(doc["contact"], "contact", [n, k], leaf="bool")
@@ -178,37 +230,26 @@ def check_solution(doc, path):
     ck.array(doc["foot"], "foot", [n, k, 3])
     ck.array(doc["external_force"], "external_force", [n, 3])
     _check_footholds(ck, doc["footholds"], n, k, doc["contact"])
-    _check_reference(ck, doc.get("reference"), n)
-    if doc.get("model") is not None and not isinstance(doc["model"], str):
-        ck.fail("model", "expected a string")
+    _check_reference(ck, doc["reference"], n)
     if doc.get("orientation") is not None:
         ck.array(doc["orientation"], "orientation", [n + 1, 3])
-    terms = doc.get("objective_terms")
-    if terms is not None:
-        ck.mapping(terms, "objective_terms")
-        for name in terms:
-            ck.number(terms, name, prefix="objective_terms.")
-    fmax = doc.get("max_normal_force")
+    for name in doc["objective_terms"]:
+        ck.number(doc["objective_terms"], name, prefix="objective_terms.")
+    fmax = doc["max_normal_force"]
     if fmax is not None and (not _is_number(fmax) or fmax <= 0):
         ck.fail("max_normal_force", "expected a positive number or null")
-    if doc.get("terrain") is not None:
-        check_terrain(doc["terrain"], path, "terrain.")
+    check_terrain(doc["terrain"], path, "terrain.")
     return doc
 
 
 def _check_footholds(ck, footholds, n, k, contact):
-    if not isinstance(footholds, list):
-        ck.fail("footholds", "expected an array")
+    """Each contact run on a leg and intervals of the plan, in contact throughout."""
     for j, fh in enumerate(footholds):
         key = f"footholds[{j}]"
-        if not isinstance(fh, dict):
-            ck.fail(key, "expected an object")
         leg = ck.integer(fh, "leg", 0, k - 1, prefix=key + ".")
         first = ck.integer(fh, "first_interval", 0, n - 1, prefix=key + ".")
         last = ck.integer(fh, "last_interval", first, n - 1, prefix=key + ".")
         for sub in ("position", "desired"):
-            if sub not in fh:
-                ck.fail(f"{key}.{sub}", "missing")
             ck.array(fh[sub], f"{key}.{sub}", [3])
         if not all(contact[i][leg] for i in range(first, last + 1)):
             ck.fail(key, f"leg {leg} is not in contact on every interval "
@@ -229,14 +270,9 @@ def _check_durations(ck, doc, time):
 
 
 def _check_reference(ck, ref, n):
-    if ref is None:
-        return
-    ck.mapping(ref, "reference")
     for key in KNOT_VECTORS:
-        if ref.get(key) is not None:
-            ck.array(ref[key], f"reference.{key}", [n + 1, 3])
-    if ref.get("yaw") is not None:
-        ck.array(ref["yaw"], "reference.yaw", [n + 1])
+        ck.array(ref[key], f"reference.{key}", [n + 1, 3])
+    ck.array(ref["yaw"], "reference.yaw", [n + 1])
 
 
 def check_terrain(terrain, path, prefix=""):
