@@ -147,8 +147,8 @@ TEST_F(View, ASolutionThatBreaksTheSchemaIsRefusedWithTheKey) {
   broken["iterations"] = "3";
   refused(broken, "iterations: must be a whole number");
   broken = solution;
-  broken["terrain"]["samples"]["foothold_allowed"][2][5] = 0;
-  refused(broken, "terrain.samples.foothold_allowed[2][5]: must be true or false");
+  broken["problem"]["variables"] = -1;
+  refused(broken, "problem.variables: must be at least 0");
   broken = solution;
   broken["status"] = "done";
   refused(broken, "status: must be one of converged, acceptable, max_iterations, time_limit, infeasible, diverged, "

@@ -18,3 +18,8 @@ kleg_layer(kleg_schema tools/schema INTERNAL)
 target_include_directories(kleg_schema SYSTEM PRIVATE ${RAPIDJSON_INCLUDE_DIRS})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/schema/ DESTINATION ${CMAKE_INSTALL_DATADIR}/kleg/schema
   FILES_MATCHING PATTERN "*.schema.json")
+if(SKBUILD)
+  # The plotting package looks for them in kleg_figures/schemas when it comes from the wheel.
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/schema/ DESTINATION kleg_figures/schemas COMPONENT python
+    FILES_MATCHING PATTERN "*.schema.json")
+endif()

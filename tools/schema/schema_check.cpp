@@ -99,7 +99,8 @@ SchemaFault faultOf(const rapidjson::SchemaValidator& validator, const Value& sc
     for (const Value& name : (*schema)["required"].GetArray())
       if (!value->HasMember(name)) return {joined(path, name.GetString()), "missing"};
   }
-  if (keyword == "additionalProperties" && value->IsObject()) {
+  if (keyword == "additionalProperties") {
+    if (!value->IsObject()) return {path, "not a key the schema knows"};  // the pointer names the key itself
     const auto properties = schema->FindMember("properties");
     for (const auto& member : value->GetObject())
       if (properties == schema->MemberEnd() || !properties->value.HasMember(member.name))
