@@ -56,6 +56,10 @@ if(TARGET kleg_python)
     COMMAND ${KLEG_PYTHON_INTERPRETER} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python_module PROPERTIES TIMEOUT 300 ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;KLEG_BINARY=$<TARGET_FILE:kleg_cli>;KLEG_JUMP_PLUGIN=$<TARGET_FILE:kleg_jump_phase>")
+  # The checked-in stubs are what nanobind's stubgen makes of the built module.
+  add_test(NAME python_stubs
+    COMMAND ${KLEG_PYTHON_INTERPRETER} ${PROJECT_SOURCE_DIR}/tools/python/stubs.py --check --build ${PROJECT_BINARY_DIR})
+  set_tests_properties(python_stubs PROPERTIES LABELS script)
 endif()
 
 # The viewer page in headless Chromium (tests/viewer). Without node, npm or

@@ -1,88 +1,230 @@
-"""The kleg C++ library: loading, planning and replanning (the kleg package wraps it)."""
+"""
+The kleg C++ library: loading, planning and replanning (the kleg package wraps it).
+"""
 
-from typing import Any
+from collections.abc import Mapping, Sequence
 
-import numpy as np
-import numpy.typing as npt
+import numpy
+from numpy.typing import NDArray
+
 
 class LoadedScenario:
     """A validated scenario."""
+
     @property
     def name(self) -> str: ...
+
     @property
     def model(self) -> str: ...
+
     @property
     def solver(self) -> str: ...
+
     @property
     def dt(self) -> float: ...
+
     @property
-    def legs(self) -> int: ...
-    def to_dict(self) -> dict[str, Any]:
+    def legs(self) -> list[str]:
+        """The leg names, in index order."""
+
+    @property
+    def leg_count(self) -> int:
+        """The number of legs."""
+
+    def to_dict(self) -> object:
         """The scenario document, overrides applied, as dicts, lists and scalars."""
 
-def load_file(path: str, overrides: list[str], plugins: list[str]) -> LoadedScenario:
-    """Reads and validates a scenario file as kleg plan does, with key=value overrides."""
+def load_file(path: str, overrides: Sequence[str], plugins: Sequence[str]) -> LoadedScenario:
+    """
+    Reads and validates a scenario file as kleg plan does, with key=value overrides.
+    """
 
-def load_text(text: str, file: str, overrides: list[str]) -> LoadedScenario:
+def load_text(text: str, file: str, overrides: Sequence[str]) -> LoadedScenario:
     """Validates scenario YAML (or JSON) text as if read from `file`."""
 
 class Solution:
-    """A solved plan; the arrays are named as in solution.json."""
+    """
+    A solved plan: the keys of solution.json as properties, arrays as NumPy arrays.
+    """
+
     @property
-    def status(self) -> str: ...
+    def scenario(self) -> str:
+        """The scenario's name."""
+
     @property
-    def converged(self) -> bool: ...
+    def status(self) -> str:
+        """How the solve ended: one of the status values."""
+
     @property
-    def message(self) -> str: ...
+    def converged(self) -> bool:
+        """True exactly when status is converged."""
+
     @property
-    def solver(self) -> str: ...
+    def message(self) -> str:
+        """The solver's own account of how it ended."""
+
     @property
-    def model(self) -> str: ...
+    def solver(self) -> str:
+        """The solver that ran: ipopt, kleg-ipm, nlopt-slsqp or ceres."""
+
     @property
-    def iterations(self) -> int: ...
+    def model(self) -> str:
+        """The dynamics the plan obeys (docs/model.md)."""
+
     @property
-    def seconds(self) -> float: ...
+    def iterations(self) -> int:
+        """The solver's iterations."""
+
     @property
-    def setup_seconds(self) -> float: ...
+    def solve_seconds(self) -> float:
+        """Wall time of the solver call alone [s]."""
+
     @property
-    def objective(self) -> float: ...
+    def setup_seconds(self) -> float:
+        """
+        Wall time of reading the scenario, the terrain pass and assembling the problem [s].
+        """
+
     @property
-    def objective_terms(self) -> dict[str, float]: ...
+    def objective(self) -> float:
+        """The cost J at the returned point."""
+
     @property
-    def max_violation(self) -> float: ...
+    def objective_terms(self) -> dict[str, float]:
+        """J split by term; the terms sum to objective."""
+
     @property
-    def resimulation_error(self) -> float: ...
+    def max_violation(self) -> float:
+        """
+        The largest violation of any constraint row or variable bound, unscaled, in the row's unit.
+        """
+
     @property
-    def legs(self) -> list[str]: ...
+    def violations(self) -> list:
+        """
+        For each constraint block, phase and leg, its worst row beyond solver.tolerance, worst first; empty when every row and bound holds.
+        """
+
     @property
-    def warm_start(self) -> dict[str, Any] | None: ...
+    def resimulation_error(self) -> float:
+        """
+        The largest difference between the solved state and the dynamics integrated forward, in the state's units.
+        """
+
     @property
-    def time(self) -> npt.NDArray[np.float64]: ...
+    def warm_start(self) -> dict | None:
+        """
+        Only with solver.warm_start: point_mass: the point-mass solve that gave the starting point.
+        """
+
     @property
-    def com(self) -> npt.NDArray[np.float64]: ...
+    def problem(self) -> dict:
+        """The size of the problem."""
+
     @property
-    def lin_mom(self) -> npt.NDArray[np.float64]: ...
+    def dt(self) -> float:
+        """The time step Δt [s]."""
+
     @property
-    def ang_mom(self) -> npt.NDArray[np.float64]: ...
+    def mass(self) -> float:
+        """The robot's mass m [kg]."""
+
     @property
-    def orientation(self) -> npt.NDArray[np.float64] | None: ...
+    def gravity(self) -> NDArray[numpy.float64]:
+        """The gravity vector (0, 0, −g₀) [m/s²]."""
+
     @property
-    def external_force(self) -> npt.NDArray[np.float64]: ...
+    def friction(self) -> float:
+        """The friction coefficient μ."""
+
     @property
-    def contact(self) -> npt.NDArray[np.bool_]: ...
+    def max_normal_force(self) -> float | None:
+        """The per-foot normal force limit; null when the scenario sets none [N]."""
+
     @property
-    def force(self) -> npt.NDArray[np.float64]: ...
+    def legs(self) -> list[str]:
+        """The K leg names, in index order."""
+
     @property
-    def foot(self) -> npt.NDArray[np.float64]: ...
+    def time(self) -> NDArray[numpy.float64]:
+        """The time t_i of each of the N + 1 knots [s]."""
+
     @property
-    def footholds(self) -> list[dict[str, Any]]: ...
+    def durations(self) -> NDArray[numpy.float64] | None:
+        """
+        gait.optimize_durations only: the optimized duration of each phase, in gait order [s].
+        """
+
+    @property
+    def written_durations(self) -> NDArray[numpy.float64] | None:
+        """
+        gait.optimize_durations only: the duration each phase has in the scenario [s].
+        """
+
+    @property
+    def com(self) -> NDArray[numpy.float64]:
+        """The CoM c_i at each of the N + 1 knots [m]."""
+
+    @property
+    def lin_mom(self) -> NDArray[numpy.float64]:
+        """The linear momentum l_i at each knot [kg·m/s]."""
+
+    @property
+    def ang_mom(self) -> NDArray[numpy.float64]:
+        """The angular momentum k_i about the CoM at each knot [kg·m²/s]."""
+
+    @property
+    def orientation(self) -> NDArray[numpy.float64] | None:
+        """
+        rigid_body only: the base orientation (roll, pitch, yaw) at each knot [rad].
+        """
+
+    @property
+    def contact(self) -> NDArray[numpy.bool_]:
+        """[N][K]: whether each leg is on the ground on each interval."""
+
+    @property
+    def force(self) -> NDArray[numpy.float64]:
+        """
+        [N][K][3]: the contact force of each leg on each interval, zero off the ground [N].
+        """
+
+    @property
+    def foot(self) -> NDArray[numpy.float64]:
+        """
+        [N][K][3]: where each foot is on each interval: its foothold, or a point of the swing arc [m].
+        """
+
+    @property
+    def external_force(self) -> NDArray[numpy.float64]:
+        """[N][3]: the external force at the CoM on each interval [N]."""
+
+    @property
+    def footholds(self) -> list[dict]:
+        """One entry per contact run, ordered by leg and time [m]."""
+
+    @property
+    def reference(self) -> dict:
+        """The reference the momenta and footholds are tracked against, per knot."""
+
+    @property
+    def terrain(self) -> dict:
+        """The ground around the plan, for the figures [m]."""
+
+    def to_pandas(self) -> object:
+        """
+        The plan as a pandas DataFrame, one row per knot (index `knot`), with the columns of trajectory.csv.
+        """
+
+    def __repr__(self) -> str: ...
+
     def save(self, folder: str) -> list[str]:
         """Writes solution.json, trajectory.csv, summary.txt and layout.json."""
 
 def plan(scenario: LoadedScenario, verbose: bool = False) -> Solution:
     """Prepares and solves a scenario as kleg plan does."""
 
-def catalogue() -> dict[str, Any]:
+def catalogue() -> dict:
     """What this build knows by name."""
 
 def load_plugin(path: str) -> None:
@@ -90,42 +232,78 @@ def load_plugin(path: str) -> None:
 
 class BodyState:
     """The centroidal state c, l, k (and θ for rigid_body)."""
+
     def __init__(self) -> None: ...
-    com: list[float]
-    lin_mom: list[float]
-    ang_mom: list[float]
-    orientation: list[float]
+
+    @property
+    def com(self) -> list[float]: ...
+
+    @com.setter
+    def com(self, arg: Sequence[float], /) -> None: ...
+
+    @property
+    def lin_mom(self) -> list[float]: ...
+
+    @lin_mom.setter
+    def lin_mom(self, arg: Sequence[float], /) -> None: ...
+
+    @property
+    def ang_mom(self) -> list[float]: ...
+
+    @ang_mom.setter
+    def ang_mom(self, arg: Sequence[float], /) -> None: ...
+
+    @property
+    def orientation(self) -> list[float]: ...
+
+    @orientation.setter
+    def orientation(self, arg: Sequence[float], /) -> None: ...
 
 class WindowSolve:
     """One solve of a receding window."""
+
     @property
     def first(self) -> int: ...
+
     @property
     def setup_seconds(self) -> float: ...
+
     @property
     def warm(self) -> bool: ...
+
     @property
     def status(self) -> str: ...
+
     @property
     def iterations(self) -> int: ...
+
     @property
     def seconds(self) -> float: ...
+
     @property
     def objective(self) -> float: ...
+
     @property
     def max_violation(self) -> float: ...
+
     def com_at(self, knot: int) -> list[float]:
         """The CoM at knot `knot` of the window (IndexError outside it)."""
-    def input_on(self, interval: int) -> dict[str, Any]:
-        """Contacts, forces and footholds the window applies on its interval `interval` (IndexError outside it)."""
+
+    def input_on(self, interval: int) -> dict:
+        """
+        Contacts, forces and footholds the window applies on its interval `interval` (IndexError outside it).
+        """
 
 class Replanner:
     """Receding-horizon replanning of a scenario's plan."""
-    def __init__(self, plan: LoadedScenario, horizon: float | None = None, warm_start: bool = True,
-                 solver: str = "") -> None: ...
-    def solve(self, first: int, state: BodyState, stance_feet: dict[int, list[float]]) -> WindowSolve:
+
+    def __init__(self, plan: LoadedScenario, horizon: float | None = None, warm_start: bool = True, solver: str = '') -> None: ...
+
+    def solve(self, first: int, state: BodyState, stance_feet: Mapping[int, Sequence[float]]) -> WindowSolve:
         """Solves the window from interval `first` on."""
+
     def reset(self) -> None:
         """The next solve starts cold."""
+
     @property
     def window_intervals(self) -> int: ...
