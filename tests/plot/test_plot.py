@@ -561,6 +561,22 @@ class MalformedInput(PlotTestCase):
         doc["legs"] = doc["legs"][:3]
         self.expect_failure(json.dumps(doc), "contact")
 
+    def test_keys_only_the_schema_checks(self):
+        doc = make_hop()
+        del doc["problem"]
+        line = self.expect_failure(json.dumps(doc), "problem")
+        self.assertIn("missing (solution.schema.json)", line)
+        doc = make_hop()
+        doc["violations"] = [{"block": "dynamics"}]
+        self.expect_failure(json.dumps(doc), "violations[0]")
+        doc = make_hop()
+        doc["status"] = "fine"
+        self.expect_failure(json.dumps(doc), "status")
+        doc = make_hop()
+        doc["notes"] = "by hand"
+        line = self.expect_failure(json.dumps(doc), "notes")
+        self.assertIn("not a key of solution.json", line)
+
     def test_bad_terrain_block(self):
         doc = make_trot(40)
         doc["terrain"]["samples"]["height"][3] = doc["terrain"]["samples"]["height"][3][:-1]
