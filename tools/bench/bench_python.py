@@ -42,7 +42,7 @@ def overhead(repeats: int) -> None:
         solution = kleg.plan(scenario)
         calls.append(time.perf_counter() - start)
         relaxed = solution.warm_start["seconds"] if solution.warm_start else 0.0
-        library.append(solution.setup_seconds + solution.seconds + relaxed)
+        library.append(solution.setup_seconds + solution.solve_seconds + relaxed)
     call, inside = statistics.median(calls), statistics.median(library)
     differences = statistics.median(c - s for c, s in zip(calls, library))
     print(f"kleg.plan on the trot, {repeats} repeats (medians)")
