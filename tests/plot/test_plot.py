@@ -565,7 +565,7 @@ class MalformedInput(PlotTestCase):
         doc = make_hop()
         del doc["problem"]
         line = self.expect_failure(json.dumps(doc), "problem")
-        self.assertIn("missing (solution.schema.json)", line)
+        self.assertIn("key 'problem': missing", line)
         doc = make_hop()
         doc["violations"] = [{"block": "dynamics"}]
         self.expect_failure(json.dumps(doc), "violations[0]")
@@ -575,7 +575,7 @@ class MalformedInput(PlotTestCase):
         doc = make_hop()
         doc["notes"] = "by hand"
         line = self.expect_failure(json.dumps(doc), "notes")
-        self.assertIn("not a key of solution.json", line)
+        self.assertIn("key 'notes': not a key the schema knows", line)
 
     def test_bad_terrain_block(self):
         doc = make_trot(40)

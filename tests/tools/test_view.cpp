@@ -134,7 +134,7 @@ TEST_F(View, ASolutionThatBreaksTheSchemaIsRefusedWithTheKey) {
     std::ofstream(file) << broken.dump();
     const RunResult run = launchKleg({"view", file.string(), "--out", page.string()});
     EXPECT_EQ(run.exit_status, 2) << run.output();
-    EXPECT_EQ(run.err, "kleg: " + file.string() + ": " + key_and_message + " (docs/schema/solution.schema.json)\n");
+    EXPECT_EQ(run.err, "kleg: " + file.string() + ": " + key_and_message + "\n");
     EXPECT_FALSE(fs::exists(page));
   };
   json broken = solution;

@@ -21,7 +21,7 @@ namespace {
 ViewedPlan readSolution(const std::string& path) {
   ViewedPlan plan = readViewedPlan(path);
   if (const auto fault = schema::checkAgainstSchema("solution", plan.solution.dump()))
-    throw InputError(SourceLocation{path, 0}, fault->key, fault->message + " (docs/schema/solution.schema.json)");
+    throw InputError(SourceLocation{path, 0}, fault->key, fault->message);
   return plan;
 }
 

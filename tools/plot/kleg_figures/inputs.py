@@ -177,6 +177,11 @@ def _key_path(parts):
     return text
 
 
+# A schema's types in the words kleg view uses for them.
+_TYPE_WORDS = {"number": "a number", "integer": "a whole number", "string": "a string", "boolean": "true or false",
+               "array": "an array", "object": "an object", "null": "null"}
+
+
 def _schema_fault(error):
     """The key and the message of a jsonschema error, the key's path in full."""
     key = _key_path(error.absolute_path)
@@ -186,10 +191,10 @@ def _schema_fault(error):
         return join(next(r for r in error.validator_value if r not in instance)), "missing"
     if rule == "additionalProperties" and isinstance(instance, dict):
         known = error.schema.get("properties", {})
-        return join(next(name for name in instance if name not in known)), "not a key of solution.json"
+        return join(next(name for name in instance if name not in known)), "not a key the schema knows"
     if rule == "type":
         kinds = error.validator_value if isinstance(error.validator_value, list) else [error.validator_value]
-        return key, f"is {json.dumps(instance)[:40]}, expected {' or '.join(kinds)}"
+        return key, "must be " + " or ".join(_TYPE_WORDS.get(kind, kind) for kind in kinds)
     return key, error.message[:120]
 
 
@@ -200,7 +205,7 @@ def check_by_schema(doc, path):
     error = jsonschema.exceptions.best_match(_validator(path).iter_errors(doc))
     if error is not None:
         key, message = _schema_fault(error)
-        raise InputError(path, key or None, message + f" ({SOLUTION_SCHEMA})")
+        raise InputError(path, key or None, message)
 
 
 def check_solution(doc, path):
