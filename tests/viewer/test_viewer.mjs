@@ -4,12 +4,14 @@
 // the timeline moves, that an overlay shows two robots, that steps and
 // stairs have vertical risers, that a 960-interval plan loads in under
 // a second and plays at 30 frames per second or more (both measured by the
-// page's own timer, and printed), and that names written to run script (in
+// page's own timer, and printed), that the URL's fragment #t= opens it at a
+// time, that the legend says what the colours and the grid mean, that the legs
+// are drawn several pixels wide, and that names written to run script (in
 // a scenario, a folder's path or a solution someone sent) show as text and
 // run nothing, the page's Content-Security-Policy refusing what is not its own.
 //
 //   KLEG_BINARY=build/bin/kleg KLEG_EXAMPLES_DIR=examples \
-//   KLEG_VIEWER_NODE_MODULES=build/tools/viewer/npm/node_modules node tests/viewer/test_viewer.mjs
+//   KLEG_VIEWER_NODE_MODULES=build/tools/viewer/npm/node_modules node tests/viewer/test_viewer.mjs [NAME_PATTERN]
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
@@ -64,15 +66,21 @@ function view(page, ...solutions) {
 const tests = [];
 const test = (name, body) => tests.push({ name, body });
 
-/// Opens a page, failing on any console error or uncaught exception.
-async function open(browser, file) {
+/// Opens a page (at a URL fragment such as '#t=1'), failing on any console
+/// error or uncaught exception; its console warnings are kept too.
+async function open(browser, file, fragment = '') {
   const page = await browser.newPage({ viewport: VIEWPORT });
   const errors = [];
-  page.on('console', (message) => message.type() === 'error' && errors.push(message.text()));
+  const warnings = [];
+  page.on('console', (message) => {
+    if (message.type() === 'error') errors.push(message.text());
+    if (message.type() === 'warning') warnings.push(message.text());
+  });
   page.on('pageerror', (error) => errors.push(error.message));
-  await page.goto(`file://${file}`);
+  await page.goto(`file://${file}${fragment}`);
   await page.waitForFunction(() => window.klegViewer !== undefined, null, { timeout: 10000 });
   page.errors = errors;
+  page.warnings = warnings;
   return page;
 }
 
@@ -243,6 +251,131 @@ test('an overlay shows two robots, each one hidden by its legend entry', async (
     console.log(`  robot ${j + 1}: hiding it changes ${(100 * share).toFixed(1)}% of its region`);
     assert.ok(share > 0.05, `robot ${j + 1} is not drawn: hiding it changed ${(100 * share).toFixed(2)}% of its region`);
   }
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
+
+test('the URL fragment #t= opens the page paused at that time, within the plan', async (browser) => {
+  const times = JSON.parse(fs.readFileSync(trot, 'utf8')).time;
+  const [start, end] = [times[0], times[times.length - 1]];
+  const inside = Number((start + 0.4 * (end - start)).toFixed(3));
+  const shows = async (page, fragment, time) => {
+    const shown = await page.evaluate(() => klegViewer.time);
+    assert.ok(Math.abs(shown - time) < 1e-9, `${fragment}: the page shows t = ${shown}, not ${time}`);
+    assert.equal(await page.textContent('#clock'), `t = ${time.toFixed(2)} s / ${end.toFixed(2)} s`, fragment);
+    assert.equal(Number(await page.inputValue('#time')), shown, `${fragment}: the slider`);
+    assert.equal(await page.textContent('#play'), '▶', `${fragment}: not paused`);
+  };
+  const warnings = (page) => page.warnings.filter((w) => w.includes('fragment')).length;
+  // Opened at a fragment: the time in the plan, past its end clamped, none, not a time.
+  const opened = [
+    { fragment: `#t=${inside}`, time: inside, warns: 0 },
+    { fragment: `#t=${end + 5}`, time: end, warns: 0 },
+    { fragment: '', time: start, warns: 0 },
+    { fragment: '#t=abc', time: start, warns: 1 },
+  ];
+  for (const { fragment, time, warns } of opened) {
+    const page = await open(browser, single, fragment);
+    await nextFrames(page);
+    await shows(page, fragment, time);
+    await page.waitForTimeout(150);
+    assert.equal(await page.evaluate(() => klegViewer.time), time, `${fragment}: the time moved`);
+    assert.equal(warnings(page), warns, `${fragment}: warnings ${page.warnings}`);
+    assert.deepEqual(page.errors, [], fragment);
+    await page.close();
+  }
+  // Changed on an open page, while it plays: a time pauses it there, anything else is ignored with a warning.
+  const page = await open(browser, single);
+  await page.click('#play');
+  const changed = [
+    { fragment: `#t=${inside}`, time: inside },
+    { fragment: '#t=-3', time: start },
+    ...['#t=', '#t=1e999', '#time=1', '#t=1&x=2', '#t=%E0%A4%A', '#t=1.5s'].map((fragment) => ({ fragment, time: start, warns: true })),
+  ];
+  for (const { fragment, time, warns } of changed) {
+    const before = warnings(page);
+    await page.evaluate((hash) => (window.location.hash = hash), fragment);
+    await page.waitForFunction((hash) => window.location.hash === hash, fragment);
+    await nextFrames(page);
+    await shows(page, fragment, time);
+    assert.equal(warnings(page) - before, warns ? 1 : 0, `${fragment}: warnings ${page.warnings}`);
+  }
+  assert.deepEqual(page.errors, []);
+  console.log(`  ${opened.length + changed.length} fragments; #t=${inside} shows t = ${inside.toFixed(2)} s`);
+  await page.close();
+});
+
+/// The legend's items of a row (legs or terrain): their text and their swatch's colours.
+const legendRow = (page, row) =>
+  page.evaluate(
+    (selector) =>
+      Array.from(document.querySelectorAll(selector), (item) => {
+        const style = getComputedStyle(item.querySelector('.swatch'));
+        return { text: item.textContent, color: style.backgroundColor, image: style.backgroundImage };
+      }),
+    `#legend .${row} > span`,
+  );
+
+/// Metres as the legend writes them: 2 decimals, and no "-0.00".
+const metres = (value) => value.toFixed(2).replace(/^-(0\.00)$/, '$1');
+
+test('the legend says what the terrain colours, the legs and the grid mean', async (browser) => {
+  const heights = (solution) => JSON.parse(fs.readFileSync(solution, 'utf8')).terrain.samples.height.flat();
+  const gap = planExample('gap', 'gap');
+  const heightmap = planExample('heightmap', 'heightmap');
+  const noGo = planExample('no_go_field', 'no_go_legend');
+  const [lo, hi] = [Math.min(...heights(heightmap)), Math.max(...heights(heightmap))];
+  assert.ok(hi - lo > 0.01, 'the heightmap example is level');
+  const expected = [
+    { file: single, terrain: [`level ground at ${metres(Math.max(...heights(trot)))} m`] },
+    { file: view('gap.html', gap), terrain: [/^level ground at/, 'gap: no foothold'] },
+    { file: view('heightmap.html', heightmap), terrain: [`ground ${metres(lo)} m to ${metres(hi)} m high`] },
+    { file: view('no_go.html', noGo), terrain: [/^(level )?ground/, 'no-go region'] },
+  ];
+  for (const { file, terrain } of expected) {
+    const page = await open(browser, file);
+    const items = await legendRow(page, 'terrain');
+    const name = path.basename(file);
+    console.log(`  ${name}: ${items.map((item) => item.text).join(' · ')}`);
+    assert.equal(items.length, terrain.length, `${name}: ${JSON.stringify(items)}`);
+    terrain.forEach((text, j) =>
+      typeof text === 'string' ? assert.equal(items[j].text, text, name) : assert.match(items[j].text, text, name),
+    );
+    const find = (text) => items.find((item) => item.text === text);
+    if (find('gap: no foothold')) assert.equal(find('gap: no foothold').color, 'rgb(201, 106, 99)', 'the gap is not red');
+    if (find('no-go region')) assert.equal(find('no-go region').color, 'rgb(209, 73, 91)', 'the no-go region is not red');
+    if (items[0].text.endsWith('m high')) assert.match(items[0].image, /linear-gradient/, 'the heights show no shade');
+    // Each leg its own colour.
+    const legs = await legendRow(page, 'legs');
+    assert.equal(new Set(legs.map((leg) => leg.color)).size, legs.length, `${name}: legs share a colour`);
+    // The scale: the spacing of the grid as the ground's shader draws it.
+    const step = await page.evaluate(() => klegViewer.gridStep);
+    assert.equal(step, 0.1);
+    assert.equal(await page.textContent('#legend .scale'), `grid: a line every ${step} m, a darker one every 1 m`);
+    assert.deepEqual(page.errors, [], name);
+    await page.close();
+  }
+});
+
+test('the legs are tubes several pixels wide, not 1-pixel lines', async (browser) => {
+  const page = await open(browser, single);
+  await page.evaluate(() => klegViewer.setTime(klegViewer.start + 0.3 * (klegViewer.end - klegViewer.start)));
+  await nextFrames(page);
+  const legs = await page.evaluate(() => klegViewer.legsOnScreen(0));
+  const points = legs.flatMap(({ from, to }) => [from, to]).map(({ x, y }) => ({ x, y, width: 0, height: 0 }));
+  const clip = union(...points);
+  const shown = await page.screenshot({ clip });
+  await page.evaluate(() => klegViewer.showLegs(0, false));
+  await nextFrames(page);
+  const hidden = await page.screenshot({ clip });
+  const share = await overPixels(browser, [shown, hidden], changedShare);
+  const changed = share * clip.width * clip.height;
+  const length = legs.reduce((sum, { from, to }) => sum + Math.hypot(to.x - from.x, to.y - from.y), 0);
+  const widths = legs.map((leg) => leg.width);
+  console.log(`  legs ${widths.map((w) => w.toFixed(1)).join(', ')} px wide; hiding them changes ${changed.toFixed(0)} px over ${length.toFixed(0)} px of legs`);
+  for (const width of widths) assert.ok(width >= 2, `a leg ${width.toFixed(2)} px wide`);
+  // Drawn pixels a pixel of leg length: a 1-pixel line has about 1 (less where the body hides it).
+  assert.ok(changed >= 2 * length, `hiding the legs changes ${changed.toFixed(0)} px over ${length.toFixed(0)} px of legs: thin lines`);
   assert.deepEqual(page.errors, []);
   await page.close();
 });
@@ -454,8 +587,10 @@ const browser = await chromium.launch({
 });
 let passed = 0;
 let failed = 0;
+// An argument (a regular expression) runs only the tests whose name matches it.
+const only = new RegExp(process.argv[2] ?? '');
 try {
-  for (const { name, body } of tests) {
+  for (const { name, body } of tests.filter((t) => only.test(t.name))) {
     const begin = Date.now();
     try {
       await body(browser);

@@ -5,8 +5,8 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { PlanData, PLAN_COLORS, legColor, planLabels } from './plan_data.js';
-import { buildTerrain } from './terrain.js';
-import { Robot } from './robot.js';
+import { buildTerrain, gridKey, terrainKey } from './terrain.js';
+import { LEG_RADIUS, Robot } from './robot.js';
 import { GaitDiagram } from './gait_diagram.js';
 
 const SPEEDS = [0.1, 0.25, 0.5, 1, 2];
@@ -118,23 +118,19 @@ class Viewer {
       row.append(toggle, swatch, document.createTextNode(this.labels[j] + status));
       legend.append(row);
     });
-    const legs = document.createElement('div');
-    legs.className = 'legs';
     const widest = this.plans.reduce((a, b) => (b.k > a.k ? b : a));
-    widest.legs.forEach((name, leg) => {
-      const item = document.createElement('span');
-      const swatch = document.createElement('span');
-      swatch.className = 'swatch';
-      swatch.style.background = legColor(leg);
-      item.append(swatch, document.createTextNode(String(name)));
-      legs.append(item);
-    });
-    legend.append(legs);
+    legend.append(
+      keyRow('legs', widest.legs.map((name, leg) => ({ colors: [legColor(leg)], text: String(name) }))),
+      keyRow('terrain', terrainKey(this.plans[0].terrain)),
+    );
+    const scale = document.createElement('div');
+    scale.className = 'scale';
+    scale.textContent = gridKey();
     const keys = document.createElement('div');
     keys.className = 'keys';
     keys.textContent =
       'red arrows: contact forces (weight = 0.6 m) · discs: footholds, rings: desired · dashed: CoM reference';
-    legend.append(keys);
+    legend.append(scale, keys);
   }
 
   showPlan(j, visible) {
@@ -250,11 +246,17 @@ class Viewer {
     }
   }
 
+  /// A point of the world on the screen, in CSS pixels {x, y}.
+  onScreen(point) {
+    const rect = this.renderer.domElement.getBoundingClientRect();
+    const p = point.clone().project(this.camera);
+    return { x: rect.left + ((p.x + 1) / 2) * rect.width, y: rect.top + ((1 - p.y) / 2) * rect.height };
+  }
+
   /// The body's box on the screen in CSS pixels {x, y, width, height}, for the page's tests.
   bodyOnScreen(j) {
     const body = this.robots[j].body;
     const [hx, hy, hz] = this.robots[j].plan.bodyHalf;
-    const rect = this.renderer.domElement.getBoundingClientRect();
     const corner = new THREE.Vector3();
     let x0 = Infinity;
     let y0 = Infinity;
@@ -263,13 +265,67 @@ class Viewer {
     for (const sx of [-1, 1])
       for (const sy of [-1, 1])
         for (const sz of [-1, 1]) {
-          corner.set(sx * hx, sy * hy, sz * hz).applyMatrix4(body.matrixWorld).project(this.camera);
-          const px = rect.left + ((corner.x + 1) / 2) * rect.width;
-          const py = rect.top + ((1 - corner.y) / 2) * rect.height;
-          (x0 = Math.min(x0, px)), (y0 = Math.min(y0, py)), (x1 = Math.max(x1, px)), (y1 = Math.max(y1, py));
+          const { x, y } = this.onScreen(corner.set(sx * hx, sy * hy, sz * hz).applyMatrix4(body.matrixWorld));
+          (x0 = Math.min(x0, x)), (y0 = Math.min(y0, y)), (x1 = Math.max(x1, x)), (y1 = Math.max(y1, y));
         }
     return { x: x0, y: y0, width: x1 - x0, height: y1 - y0 };
   }
+
+  /// Each leg's tube on the screen: its ends and its width (the tube's
+  /// diameter seen at its middle, across the line of sight).
+  legsOnScreen(j) {
+    return this.robots[j].legs.map((tube) => {
+      tube.updateMatrixWorld();
+      const from = new THREE.Vector3(0, 0, 0).applyMatrix4(tube.matrixWorld);
+      const to = new THREE.Vector3(0, 1, 0).applyMatrix4(tube.matrixWorld);
+      const middle = from.clone().lerp(to, 0.5);
+      const sight = middle.clone().sub(this.camera.position);
+      const across = new THREE.Vector3().crossVectors(sight, to.clone().sub(from)).normalize();
+      const a = this.onScreen(middle.clone().addScaledVector(across, LEG_RADIUS));
+      const b = this.onScreen(middle.clone().addScaledVector(across, -LEG_RADIUS));
+      return { from: this.onScreen(from), to: this.onScreen(to), width: Math.hypot(a.x - b.x, a.y - b.y) };
+    });
+  }
+}
+
+/// A row of the legend: an item a colour (or a shade between two), named as text.
+function keyRow(className, items) {
+  const row = document.createElement('div');
+  row.className = className;
+  for (const { colors, text } of items) {
+    const item = document.createElement('span');
+    const swatch = document.createElement('span');
+    swatch.className = 'swatch';
+    swatch.style.background = colors.length > 1 ? `linear-gradient(to right, ${colors.join(', ')})` : colors[0];
+    item.append(swatch, document.createTextNode(text));
+    row.append(item);
+  }
+  return row;
+}
+
+/// The time the URL's fragment asks for (`#t=1.2`, seconds), or null when it
+/// asks none; a fragment that is not one is ignored with a warning.
+function fragmentTime(hash) {
+  if (!hash || hash === '#') return null;
+  const match = /^#t=([^&]*)$/.exec(hash);
+  let text = '';
+  try {
+    text = match ? decodeURIComponent(match[1]).trim() : '';
+  } catch {
+    // a malformed escape: not a time either
+  }
+  const t = text === '' ? NaN : Number(text);
+  if (Number.isFinite(t)) return t;
+  console.warn(`kleg viewer: the fragment ${JSON.stringify(hash)} is not #t=SECONDS: ignored`);
+  return null;
+}
+
+/// Shows the time of the URL's fragment, paused, within the plan's span.
+function goToFragment(viewer) {
+  const t = fragmentTime(window.location.hash);
+  if (t === null) return;
+  viewer.pause();
+  viewer.setTime(t);
 }
 
 function start() {
@@ -281,6 +337,8 @@ function start() {
   }
   if (!Array.isArray(entries) || entries.length === 0) fail('this page holds no plan');
   const viewer = new Viewer(entries);
+  goToFragment(viewer);
+  window.addEventListener('hashchange', () => goToFragment(viewer));
   const loop = (now) => {
     viewer.frame(now);
     requestAnimationFrame(loop);
@@ -301,6 +359,15 @@ function start() {
     setTime: (t) => viewer.setTime(t),
     showPlan: (j, visible) => viewer.showPlan(j, visible),
     bodyOnScreen: (j) => viewer.bodyOnScreen(j),
+    /// Each leg's tube on the screen in CSS pixels: its ends {x, y} and its
+    /// width at its middle, for the page's tests.
+    legsOnScreen: (j) => viewer.legsOnScreen(j),
+    showLegs: (j, visible) => {
+      viewer.robots[j].legGroup.visible = visible;
+      viewer.dirty = true;
+    },
+    /// The spacing of the ground's grid lines as drawn [m].
+    get gridStep() { return viewer.scene.getObjectByName('ground').material.uniforms.step.value; },
     /// The ground mesh's vertices as [x, y, z, x, y, z, …], for the page's tests.
     groundVertices: () => Array.from(viewer.scene.getObjectByName('ground').geometry.attributes.position.array),
   };

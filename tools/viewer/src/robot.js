@@ -15,12 +15,23 @@ const GAP = 0.02; // [m] between them
 // line the basic one, so that the page compiles few shader programs.
 const FOOT = new THREE.SphereGeometry(0.02, 14, 10);
 const SHAFT = new THREE.CylinderGeometry(0.006, 0.006, 1, 8).translate(0, 0.5, 0);
+// A leg: a tube 1 m long from the origin up y, stretched from hip to foot. A
+// mesh, not a line: WebGL draws lines 1 px wide whatever is asked.
+export const LEG_RADIUS = 0.008; // [m]
+const LEG = new THREE.CylinderGeometry(LEG_RADIUS, LEG_RADIUS, 1, 8, 1, true).translate(0, 0.5, 0);
 const HEAD = new THREE.ConeGeometry(0.018, 1, 12).translate(0, -0.5, 0);
 // Footholds lie flat on the ground: a software renderer's time goes by the
 // triangle, and flat shapes take a tenth of those of solids.
 const DISC = new THREE.CircleGeometry(0.018, 20);
 const RING = new THREE.RingGeometry(0.022, 0.03, 28);
 const UP = new THREE.Vector3(0, 1, 0);
+
+/// Turns and places `object`, whose shape runs up its y axis, to run along
+/// `direction` from `origin`.
+function pointAlong(object, origin, direction) {
+  object.position.copy(origin);
+  object.quaternion.setFromUnitVectors(UP, direction);
+}
 
 /// A contact force: a shaft and a head along the force from the foot.
 class ForceArrow {
@@ -37,8 +48,7 @@ class ForceArrow {
   set(origin, force, length) {
     this.group.visible = length > 1e-3;
     if (!this.group.visible) return;
-    this.group.position.copy(origin);
-    this.group.quaternion.setFromUnitVectors(UP, this.direction.copy(force).normalize());
+    pointAlong(this.group, origin, this.direction.copy(force).normalize());
     const head = Math.min(0.045, 0.4 * length);
     this.shaft.scale.set(1, length - head, 1);
     this.head.position.y = length;
@@ -152,23 +162,16 @@ export class Robot {
     const k = this.plan.k;
     this.feet = [];
     this.arrows = [];
-    // Every leg a segment of one line object: one draw and one upload a frame.
-    const geometry = new THREE.BufferGeometry();
-    const ends = new THREE.BufferAttribute(new Float32Array(6 * k), 3).setUsage(THREE.DynamicDrawUsage);
-    const colors = new Float32Array(6 * k);
-    const color = new THREE.Color();
+    this.legs = []; // a tube a leg, from its hip to its foot
+    this.legGroup = new THREE.Group();
+    this.moving.add(this.legGroup);
     for (let leg = 0; leg < k; ++leg) {
-      color.set(legColor(leg));
-      color.toArray(colors, 6 * leg);
-      color.toArray(colors, 6 * leg + 3);
-    }
-    geometry.setAttribute('position', ends);
-    geometry.setAttribute('color', new THREE.BufferAttribute(colors, 3));
-    this.legs = new THREE.LineSegments(geometry, new THREE.LineBasicMaterial({ vertexColors: true }));
-    this.legs.frustumCulled = false;
-    this.moving.add(this.legs);
-    for (let leg = 0; leg < k; ++leg) {
-      const foot = new THREE.Mesh(FOOT, new THREE.MeshLambertMaterial({ color: legColor(leg) }));
+      const material = new THREE.MeshLambertMaterial({ color: legColor(leg) });
+      const tube = new THREE.Mesh(LEG, material);
+      tube.frustumCulled = false; // its bounds are the unit tube's, not the stretched one's
+      this.legs.push(tube);
+      this.legGroup.add(tube);
+      const foot = new THREE.Mesh(FOOT, material);
       this.feet.push(foot);
       const arrow = new ForceArrow();
       this.arrows.push(arrow);
@@ -177,6 +180,17 @@ export class Robot {
     this.hip = new THREE.Vector3();
     this.footPoint = new THREE.Vector3();
     this.forceVector = new THREE.Vector3();
+    this.legVector = new THREE.Vector3();
+  }
+
+  /// Stretches a leg's tube from `hip` to `foot`; none when they meet.
+  placeLeg(leg, hip, foot) {
+    const tube = this.legs[leg];
+    const length = this.legVector.subVectors(foot, hip).length();
+    tube.visible = length > 1e-6;
+    if (!tube.visible) return;
+    pointAlong(tube, hip, this.legVector.divideScalar(length));
+    tube.scale.set(1, length, 1);
   }
 
   /// Poses everything that moves at time t: the knots (CoM, attitude) and the
@@ -199,8 +213,6 @@ export class Robot {
     this.com.position.copy(this.body.position);
     // Feet are per interval: blend towards the next interval's.
     const next = Math.min(i + 1, plan.n - 1);
-    const ends = this.legs.geometry.attributes.position;
-    ends.needsUpdate = true;
     for (let leg = 0; leg < k; ++leg) {
       const at = (i * k + leg) * 3;
       const to = (next * k + leg) * 3;
@@ -211,8 +223,7 @@ export class Robot {
         f[at + 2] + s * (f[to + 2] - f[at + 2]),
       );
       this.hip.fromArray(plan.hips[leg]).applyMatrix4(this.body.matrixWorld);
-      this.hip.toArray(ends.array, 6 * leg);
-      this.footPoint.toArray(ends.array, 6 * leg + 3);
+      this.placeLeg(leg, this.hip, this.footPoint);
       const onGround = plan.contact[i * k + leg] === 1;
       this.feet[leg].position.copy(this.footPoint);
       this.feet[leg].scale.setScalar(onGround ? 1 : 0.6);

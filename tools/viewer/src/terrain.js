@@ -1,6 +1,7 @@
 // The terrain of solution.json as a mesh: the sampled heights (heightmaps,
 // stairs, steps; steps and stairs with vertical risers), coloured by height, red where no foothold may go (gaps),
-// with a grid on it, and the no-go regions as translucent red prisms.
+// with a grid on it, and the no-go regions as translucent red prisms; and
+// the key of those colours and of the grid's spacing, for the legend.
 // The surface's shading is baked into its vertex colours: an unlit material
 // fills the screen several times faster in a software renderer.
 import * as THREE from 'three';
@@ -10,7 +11,8 @@ const HIGH = new THREE.Color('#9c8c6a');
 const FORBIDDEN = new THREE.Color('#c96a63');
 const NO_GO = '#d1495b';
 const NO_GO_HEIGHT = 0.25; // [m] drawn height of a no-go prism
-const GRID_STEP = 0.1; // [m] between two grid lines on the ground
+export const GRID_STEP = 0.1; // [m] between two grid lines on the ground
+export const GRID_MAJOR = 10; // every this many lines one is darker: one a metre
 const LIGHT = new THREE.Vector3(-0.35, -0.5, 1).normalize(); // towards the light
 const AMBIENT = 0.72; // share of the colour lit from every side
 
@@ -59,16 +61,22 @@ function drawnColumns(samples, stepped) {
   return columns;
 }
 
+/// The lowest and highest sample [m], and whether they differ enough to shade.
+function heightRange(height) {
+  let lo = Infinity;
+  let hi = -Infinity;
+  for (const row of height) for (const h of row) (lo = Math.min(lo, h)), (hi = Math.max(hi, h));
+  return { lo, hi, varies: hi - lo > 1e-6 };
+}
+
 function sampledSurface(samples, stepped) {
   const { y, height } = samples;
   const columns = drawnColumns(samples, stepped);
   const nx = columns.length;
   const ny = y.length;
   const allowed = samples.foothold_allowed;
-  let lo = Infinity;
-  let hi = -Infinity;
-  for (const row of height) for (const h of row) (lo = Math.min(lo, h)), (hi = Math.max(hi, h));
-  const span = hi - lo > 1e-6 ? hi - lo : 1;
+  const { lo, hi, varies } = heightRange(height);
+  const span = varies ? hi - lo : 1;
   // A riser's faces get vertices of their own, so that its shading is not
   // blended with the treads'.
   const risers = [];
@@ -164,7 +172,8 @@ function bakeShading(geometry) {
   }
 }
 
-/// Unlit vertex colours with grid lines every GRID_STEP, computed in the
+/// Unlit vertex colours with grid lines every GRID_STEP, every GRID_MAJOR-th
+/// darker, computed in the
 /// fragment shader: line geometry and textures are far slower to draw in a
 /// software renderer. The colours are sRGB already (bakeShading), so the
 /// shader writes them as they are.
@@ -172,7 +181,12 @@ function groundMaterial() {
   return new THREE.ShaderMaterial({
     side: THREE.DoubleSide,
     vertexColors: true,
-    uniforms: { step: { value: GRID_STEP }, lineColor: { value: new THREE.Vector3(0.68, 0.7, 0.64) } },
+    uniforms: {
+      step: { value: GRID_STEP },
+      major: { value: GRID_MAJOR },
+      lineColor: { value: new THREE.Vector3(0.68, 0.7, 0.64) },
+      majorColor: { value: new THREE.Vector3(0.42, 0.44, 0.4) },
+    },
     vertexShader: `
       varying vec3 vColor;
       varying vec2 vPlace;
@@ -183,15 +197,22 @@ function groundMaterial() {
       }`,
     fragmentShader: `
       uniform float step;
+      uniform float major;
       uniform vec3 lineColor;
+      uniform vec3 majorColor;
       varying vec3 vColor;
       varying vec2 vPlace;
+      // 1 on a line every \`spacing\` cells, fading to 0 a pixel away.
+      float grid(vec2 cell, float spacing) {
+        vec2 at = cell / spacing;
+        // On a riser x stays put: no line across it, and no division by zero.
+        vec2 distance = abs(fract(at - 0.5) - 0.5) / max(fwidth(at), vec2(1e-6));
+        return 1.0 - min(min(distance.x, distance.y), 1.0);
+      }
       void main() {
         vec2 cell = vPlace / step;
-        // On a riser x stays put: no line across it, and no division by zero.
-        vec2 distance = abs(fract(cell - 0.5) - 0.5) / max(fwidth(cell), vec2(1e-6));
-        float line = 1.0 - min(min(distance.x, distance.y), 1.0);
-        gl_FragColor = vec4(mix(vColor, lineColor, 0.8 * line), 1.0);
+        vec3 shade = mix(vColor, lineColor, 0.8 * grid(cell, 1.0));
+        gl_FragColor = vec4(mix(shade, majorColor, 0.9 * grid(cell, major)), 1.0);
       }`,
   });
 }
@@ -241,4 +262,28 @@ export function buildTerrain(terrain, bounds) {
   group.add(surface);
   for (const region of terrain?.no_go ?? []) group.add(noGoRegion(region, samples));
   return group;
+}
+
+const hex = (color) => `#${color.getHexString()}`;
+/// Metres to 2 decimals, with no "-0.00".
+const metres = (value) => value.toFixed(2).replace(/^-(0\.00)$/, '$1');
+
+/// What the terrain's colours mean, as the legend shows them: [{colors, text}],
+/// `colors` one colour or the two ends of a shade.
+export function terrainKey(terrain) {
+  const samples = terrain?.samples ?? null;
+  const key = [];
+  const range = samples ? heightRange(samples.height) : null;
+  if (range?.varies)
+    key.push({ colors: [hex(LOW), hex(HIGH)], text: `ground ${metres(range.lo)} m to ${metres(range.hi)} m high` });
+  else key.push({ colors: [hex(LOW)], text: `level ground at ${metres(range?.lo ?? 0)} m` });
+  if (samples?.foothold_allowed?.some((row) => row.some((allowed) => !allowed)))
+    key.push({ colors: [hex(FORBIDDEN)], text: 'gap: no foothold' });
+  if (terrain?.no_go?.length) key.push({ colors: [NO_GO], text: 'no-go region' });
+  return key;
+}
+
+/// The grid's spacing as the legend says it.
+export function gridKey() {
+  return `grid: a line every ${GRID_STEP} m, a darker one every ${GRID_STEP * GRID_MAJOR} m`;
 }
