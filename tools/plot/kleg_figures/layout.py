@@ -16,6 +16,13 @@ def family_key(name):
     return re.sub(r"\d+", "#", name)
 
 
+def family_name(key, count):
+    """A family's label: its blocks' name without their numbers, and how
+    many there are ("foothold LF #0" … "#5": "foothold LF, 6 blocks")."""
+    name = re.sub(r"\s+", " ", re.sub(r"#+", "", key)).strip(" ,.-_:")
+    return f"{name or 'block'}, {count} blocks"
+
+
 def block_families(blocks):
     """Blocks sorted by offset, and the runs of adjacent blocks whose names
     differ only in their numbers, as (label, start, end) families."""
@@ -30,8 +37,7 @@ def block_families(blocks):
         else:
             families.append({"key": key, "name": b["name"], "count": 1,
                              "start": b["offset"], "end": b["offset"] + b["size"]})
-    labelled = [(f["name"] if f["count"] == 1
-                 else f"{f['key'].replace('#', '*')} (×{f['count']})",
+    labelled = [(f["name"] if f["count"] == 1 else family_name(f["key"], f["count"]),
                  f["start"], f["end"]) for f in families]
     return blocks, labelled
 
