@@ -12,6 +12,10 @@ from .terrain import draw_ground_xz, draw_obstacles, draw_terrain_map
 GIF_SIZE = (12.0, 5.4)  # [in], at GIF_DPI: 960 x 432 px
 GIF_DPI = 80
 GIF_MAX_FRAMES = 60
+# Font sizes [pt] of the GIF: at GIF_DPI a point is 80/72 px, so that the
+# smallest (ticks) is 11 px and reads at the GIF's own size.
+GIF_FONT = {"tick": 10.0, "label": 10.5, "legend": 10.0, "clock": 11.0, "title": 12.0}
+GIF_AXES = {"left": 0.065, "right": 0.985, "top": 0.76, "bottom": 0.13, "wspace": 0.18}
 
 
 def write_animation(plan, writer):
@@ -25,10 +29,7 @@ def write_animation(plan, writer):
     from PIL import Image
     median_cut = getattr(Image, "Quantize", Image).MEDIANCUT   # Pillow < 9.1: Image.*
     no_dither = getattr(Image, "Dither", Image).NONE
-    fig = new_figure(GIF_SIZE, GIF_DPI)
-    side, top = fig.subplots(1, 2, width_ratios=[1.25, 1.0], gridspec_kw={
-        "left": 0.06, "right": 0.985, "top": 0.8, "bottom": 0.12, "wspace": 0.16})
-    scene = AnimationScene(plan, side, top)
+    fig, scene = animation_figure(plan)
     canvas = fig.canvas
     canvas.draw()
     background = canvas.copy_from_bbox(fig.bbox)
@@ -54,6 +55,13 @@ def write_animation(plan, writer):
     writer.written.append(final)
 
 
+def animation_figure(plan):
+    """The GIF's figure at its pixel size, and its scene."""
+    fig = new_figure(GIF_SIZE, GIF_DPI)
+    side, top = fig.subplots(1, 2, width_ratios=[1.25, 1.0], gridspec_kw=GIF_AXES)
+    return fig, AnimationScene(plan, side, top)
+
+
 class AnimationScene:
     """Static background in two views (x-z, x-y) and the artists that move."""
 
@@ -76,16 +84,16 @@ class AnimationScene:
         top.set_aspect("equal", adjustable="datalim")
         for ax, label in ((side, "z [m]"), (top, "y [m]")):
             ax.grid(False)
-            ax.set_xlabel("x [m]", fontsize=9)
-            ax.set_ylabel(label, fontsize=9)
-            ax.tick_params(labelsize=8)
+            ax.set_xlabel("x [m]", fontsize=GIF_FONT["label"])
+            ax.set_ylabel(label, fontsize=GIF_FONT["label"])
+            ax.tick_params(labelsize=GIF_FONT["tick"])
         weight = plan.mass * max(np.linalg.norm(plan.gravity), 1e-9)
         height = np.median(plan.com[:, 2]) - np.median(plan.foot[:, :, 2])
         self.force_scale = 0.6 * max(height, 0.1) / weight  # [m/N]: m g -> 0.6 h
         self.draw_force_scale(side, weight, lo[0], zs.max() + z_pad)
         self.views = [self._moving(side, (0, 2)), self._moving(top, (0, 1))]
-        self.clock = side.set_title("t = 0.00 s", loc="left", fontsize=10)
-        side.figure.suptitle(plan.title, fontsize=11)
+        self.clock = side.set_title("t = 0.00 s", loc="left", fontsize=GIF_FONT["clock"])
+        side.figure.suptitle(plan.title, fontsize=GIF_FONT["title"], y=0.985)
         self.legend = self.draw_legend(side.figure)
         self.artists = [a for view in self.views for a in view[1:]] + [self.clock]
         for artist in self.artists:
@@ -93,15 +101,16 @@ class AnimationScene:
 
     def draw_force_scale(self, ax, weight, x_left, ceiling):
         """A fixed arrow of the weight m g at the force arrows' scale, in the
-        top left corner, above the robot."""
+        top left corner, above the robot; its value in the title's right end,
+        where the robot never walks under it."""
         length = self.force_scale * weight
         x = x_left + 0.04 * np.ptp(ax.get_xlim())
         z = ceiling - length
         ax.annotate("", (x, z + length), (x, z), zorder=9, gid="force_scale",
                     arrowprops={"arrowstyle": "-|>", "color": AXIS_COLORS[0], "lw": 1.6,
                                 "shrinkA": 0, "shrinkB": 0})
-        ax.text(x, z + 0.5 * length, f"  force scale: m g = {weight:.4g} N",
-                fontsize=9, va="center", color=AXIS_COLORS[0], zorder=9)
+        ax.set_title(f"force scale (arrow, top left): m g = {weight:.4g} N", loc="right",
+                     fontsize=GIF_FONT["legend"], color=AXIS_COLORS[0])
 
     def draw_legend(self, fig):
         from matplotlib.lines import Line2D
@@ -112,8 +121,15 @@ class AnimationScene:
         handles += [Line2D([], [], ls="none", marker="o", color="k", ms=6, label="CoM"),
                     Patch(label="body", **BODY_STYLE),
                     Line2D([], [], color=AXIS_COLORS[0], lw=1.6, label="contact force")]
-        return fig.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0.935),
-                          ncol=len(handles), fontsize=9, frameon=False)
+        # One row when it fits the figure's width, else as few rows as fit.
+        renderer = fig.canvas.get_renderer()
+        for ncol in range(len(handles), 0, -1):
+            legend = fig.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0.93),
+                                ncol=ncol, fontsize=GIF_FONT["legend"], frameon=False,
+                                columnspacing=1.2, handletextpad=0.5)
+            if legend.get_window_extent(renderer).width <= 0.98 * fig.bbox.width or ncol == 1:
+                return legend
+            legend.remove()
 
     def _moving(self, ax, axes):
         from matplotlib.collections import LineCollection
