@@ -202,17 +202,18 @@ function groundMaterial() {
       uniform vec3 majorColor;
       varying vec3 vColor;
       varying vec2 vPlace;
-      // 1 on a line every \`spacing\` cells, fading to 0 a pixel away.
-      float grid(vec2 cell, float spacing) {
-        vec2 at = cell / spacing;
-        // On a riser x stays put: no line across it, and no division by zero.
-        vec2 distance = abs(fract(at - 0.5) - 0.5) / max(fwidth(at), vec2(1e-6));
-        return 1.0 - min(min(distance.x, distance.y), 1.0);
-      }
       void main() {
         vec2 cell = vPlace / step;
-        vec3 shade = mix(vColor, lineColor, 0.8 * grid(cell, 1.0));
-        gl_FragColor = vec4(mix(shade, majorColor, 0.9 * grid(cell, major)), 1.0);
+        // A cell's size on the screen, once for both grids. On a riser x
+        // stays put: no line across it, and no division by zero.
+        vec2 width = max(fwidth(cell), vec2(1e-6));
+        // Pixels to the nearest line of each grid: a line is drawn where under 1.
+        vec2 minor = abs(fract(cell - 0.5) - 0.5) / width;
+        vec2 metre = abs(fract(cell / major - 0.5) - 0.5) * major / width;
+        float line = 1.0 - min(min(minor.x, minor.y), 1.0);
+        float strong = 1.0 - min(min(metre.x, metre.y), 1.0);
+        vec3 shade = mix(vColor, lineColor, 0.8 * line);
+        gl_FragColor = vec4(mix(shade, majorColor, 0.9 * strong), 1.0);
       }`,
   });
 }
