@@ -9,9 +9,10 @@ import unittest
 
 import numpy as np
 
-from test_figures_checks import all_texts, overlapping_texts, renderer_of, segment_hits_box
+from test_figures_checks import (all_texts, overlapping_labels, renderer_of, segment_hits_box,
+                                 tick_labels)
 from test_plot import real_plan
-from kleg_figures import animation
+from kleg_figures import animation, artists
 from kleg_figures.plan import Plan
 
 MIN_FONT_PX = 9.0   # the smallest font a GIF frame may use, in its own pixels
@@ -55,9 +56,9 @@ class AnimationFrames(unittest.TestCase):
     def test_no_two_texts_overlap_and_every_text_is_in_the_frame(self):
         for example in EXAMPLES:
             fig, _, renderer, _ = next(self.frames(example))
-            texts = all_texts(fig)
-            self.assertEqual(overlapping_texts(texts, renderer), [], example)
-            for text in texts:
+            self.assertEqual(overlapping_labels(fig), [], example)
+            self.assertEqual(artists.texts_outside(fig), [], example)
+            for text in tick_labels(fig):
                 box = text.get_window_extent(renderer)
                 self.assertTrue(fig.bbox.contains(box.x0, box.y0) and fig.bbox.contains(box.x1, box.y1),
                                 f"{example}: {text.get_text()!r} leaves the frame")

@@ -1,7 +1,9 @@
-"""Checks on a drawn figure's artists, shared by the tests of tests/plot:
-texts whose boxes overlap (turned with the text, not the upright box around
-it), and a legend box that covers plotted lines. The tests here show that
-each check finds what it looks for and passes what is clear.
+"""Checks on a drawn figure's artists that kleg_figures.artists leaves to
+its callers, shared by the tests of tests/figures_*: the texts of
+artists.text_boxes and the tick labels together, a turned label's box
+turned with it (its upright box is far wider than the label); and a
+segment of a collection (legs, forces) through a box. The tests here show
+that each check finds what it looks for and passes what is clear.
 
 Run: /usr/bin/python3 -m unittest discover -s tests/plot -p 'test_figures_*.py' -v
 """
@@ -14,11 +16,11 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.abspath(os.path.join(HERE, "..", "..", "tools", "plot")))
-from kleg_figures import output  # noqa: E402
+from kleg_figures import artists, output  # noqa: E402
 
 output.import_matplotlib()
 
-OVERLAP_PX = 1.0  # [px] texts may touch by this much: antialiased edges
+OVERLAP_PX = artists.TOUCH  # [px] texts may touch by this much
 
 
 def renderer_of(fig):
@@ -65,19 +67,6 @@ def polygons_overlap(a, b, tolerance=OVERLAP_PX):
     return True
 
 
-def visible_texts(texts):
-    return [t for t in texts if t.get_visible() and t.get_text().strip()]
-
-
-def overlapping_texts(texts, renderer):
-    """The pairs of texts (by their strings) whose boxes overlap."""
-    texts = visible_texts(texts)
-    corners = [text_corners(t, renderer) for t in texts]
-    return [(texts[i].get_text(), texts[j].get_text())
-            for i in range(len(texts)) for j in range(i + 1, len(texts))
-            if polygons_overlap(corners[i], corners[j])]
-
-
 def undrawn_tick_labels(fig):
     """The tick labels matplotlib keeps but does not draw: those of ticks
     outside the axis' view (their positions are stale)."""
@@ -92,11 +81,37 @@ def undrawn_tick_labels(fig):
     return hidden
 
 
+def tick_labels(fig):
+    """The tick labels a figure draws."""
+    renderer, hidden = renderer_of(fig), undrawn_tick_labels(fig)
+    return [t for ax in fig.axes for axis in (ax.xaxis, ax.yaxis)
+            for t in axis.get_ticklabels(which="both")
+            if id(t) not in hidden and artists.is_drawn(t, renderer)]
+
+
 def all_texts(fig):
-    """Every text a figure draws: titles, labels, tick labels, legends, annotations."""
+    """Every text a figure draws, a legend's one by one and the tick labels."""
     from matplotlib.text import Text
-    hidden = undrawn_tick_labels(fig)
-    return visible_texts(t for t in fig.findobj(Text) if id(t) not in hidden)
+    renderer, hidden = renderer_of(fig), undrawn_tick_labels(fig)
+    return [t for t in fig.findobj(Text) if id(t) not in hidden and artists.is_drawn(t, renderer)]
+
+
+def box_corners(box):
+    return np.array([[box.x0, box.y0], [box.x1, box.y0], [box.x1, box.y1], [box.x0, box.y1]])
+
+
+def overlapping_labels(fig):
+    """The pairs (by their text) among the texts and legends of
+    artists.text_boxes and the drawn tick labels whose boxes overlap, each
+    text's box turned with it."""
+    renderer = renderer_of(fig)
+    items = artists.text_boxes(fig) + [(t, None) for t in tick_labels(fig)]
+    shapes = [box_corners(box) if hasattr(artist, "get_texts") else text_corners(artist, renderer)
+              for artist, box in items]
+    names = ["legend" if hasattr(a, "get_texts") else a.get_text() for a, _ in items]
+    return [(names[i], names[j])
+            for i in range(len(items)) for j in range(i + 1, len(items))
+            if polygons_overlap(shapes[i], shapes[j])]
 
 
 def segment_hits_box(p, q, box):
@@ -116,49 +131,47 @@ def segment_hits_box(p, q, box):
     return True
 
 
-def lines_under(box, lines):
-    """The labels of the lines (Line2D) with a drawn segment or point in the box."""
-    hit = []
-    for line in lines:
-        if not line.get_visible():
-            continue
-        xy = line.get_transform().transform(np.asarray(line.get_xydata(), float))
-        xy = xy[np.isfinite(xy).all(axis=1)]
-        if len(xy) == 1:
-            inside = box.contains(*xy[0])
-        else:
-            inside = any(segment_hits_box(xy[i], xy[i + 1], box) for i in range(len(xy) - 1))
-        if inside:
-            hit.append(line.get_label())
-    return hit
-
-
 class TextOverlap(unittest.TestCase):
 
     def figure(self):
         fig = output.new_figure((4.0, 3.0), 100)
         return fig, fig.add_subplot(1, 1, 1)
 
-    def test_texts_on_one_spot_overlap_and_apart_do_not(self):
+    def test_texts_and_tick_labels_on_one_spot_overlap_and_apart_do_not(self):
         fig, ax = self.figure()
-        a = ax.text(0.2, 0.5, "first label", transform=ax.transAxes)
-        b = ax.text(0.25, 0.5, "second label", transform=ax.transAxes)
-        c = ax.text(0.2, 0.1, "far away", transform=ax.transAxes)
-        renderer = renderer_of(fig)
-        self.assertEqual(overlapping_texts([a, b, c], renderer), [("first label", "second label")])
+        ax.set_xlim(0, 1)
+        ax.set_xticks([0.5], ["a tick label"])
+        ax.set_yticks([])
+        ax.text(0.2, 0.5, "first label", transform=ax.transAxes)
+        ax.text(0.25, 0.5, "second label", transform=ax.transAxes)
+        ax.text(0.2, 0.8, "far away", transform=ax.transAxes)
+        self.assertEqual(overlapping_labels(fig), [("first label", "second label")])
+        ax.text(0.5, -0.03, "under the axis", transform=ax.transAxes, ha="center", va="top")
+        self.assertIn(("under the axis", "a tick label"), overlapping_labels(fig))
 
-    def test_turned_texts_side_by_side_do_not_overlap_though_their_upright_boxes_do(self):
+    def test_turned_tick_labels_side_by_side_do_not_overlap_though_their_upright_boxes_do(self):
         fig, ax = self.figure()
-        texts = [ax.text(0.1 + 0.08 * j, 0.3, f"a long turned label {j}", rotation=40,
-                         rotation_mode="anchor", transform=ax.transAxes) for j in range(3)]
+        ax.set_xlim(0, 1)
+        ax.set_yticks([])
+        ax.set_xticks([0.1, 0.18, 0.26], [f"a long turned label {j}" for j in range(3)],
+                      rotation=40, rotation_mode="anchor", ha="right")
         renderer = renderer_of(fig)
-        upright = [t.get_window_extent(renderer) for t in texts]
+        upright = [t.get_window_extent(renderer) for t in tick_labels(fig)]
+        self.assertEqual(len(upright), 3)
         self.assertTrue(upright[0].overlaps(upright[1]))
-        self.assertEqual(overlapping_texts(texts, renderer), [])
-        crowded = ax.text(0.1 + 0.005, 0.3 + 0.01, "a long turned label x", rotation=40,
-                          rotation_mode="anchor", transform=ax.transAxes)
-        self.assertEqual(overlapping_texts([texts[0], crowded], renderer_of(fig)),
-                         [("a long turned label 0", "a long turned label x")])
+        self.assertEqual(overlapping_labels(fig), [])
+        ax.set_xticks([0.1, 0.105], ["a long turned label 0", "a long turned label x"],
+                      rotation=40, rotation_mode="anchor", ha="right")
+        self.assertEqual(overlapping_labels(fig), [("a long turned label 0", "a long turned label x")])
+
+    def test_tick_labels_out_of_view_are_not_drawn(self):
+        fig, ax = self.figure()
+        ax.plot([0, 1], [0, 1])
+        ax.set_xticks([-1.0, 0.5, 2.0])
+        ax.set_xlim(0, 1)
+        renderer_of(fig)
+        self.assertEqual([t.get_text() for t in tick_labels(fig) if t in ax.get_xticklabels()],
+                         [ax.get_xticklabels()[1].get_text()])
 
     def test_the_corners_of_a_turned_text_lie_in_its_upright_box(self):
         fig, ax = self.figure()
@@ -172,18 +185,7 @@ class TextOverlap(unittest.TestCase):
             self.assertAlmostEqual(corners[:, 1].max(), box.y1, delta=1.0)
 
 
-class LegendOverData(unittest.TestCase):
-
-    def test_a_line_through_the_legend_is_found_and_one_beside_it_is_not(self):
-        fig = output.new_figure((4.0, 3.0), 100)
-        ax = fig.add_subplot(1, 1, 1)
-        ax.plot([0, 1], [0.9, 0.9], label="under")
-        ax.plot([0, 1], [0.1, 0.1], label="clear")
-        ax.set_ylim(0, 1)
-        legend = ax.legend(loc="upper right")
-        renderer_of(fig)
-        box = legend.get_window_extent()
-        self.assertEqual(lines_under(box, ax.lines), ["under"])
+class SegmentThroughBox(unittest.TestCase):
 
     def test_a_segment_crossing_the_box_with_no_vertex_in_it_is_found(self):
         from matplotlib.transforms import Bbox

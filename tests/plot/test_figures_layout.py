@@ -10,7 +10,7 @@ import os
 import re
 import unittest
 
-from test_figures_checks import all_texts, overlapping_texts, renderer_of
+from test_figures_checks import overlapping_labels, renderer_of
 from test_plot import Capture, make_layout, real_plan
 from kleg_figures import inputs, layout
 
@@ -66,7 +66,7 @@ class FamilyLabels(unittest.TestCase):
             labels = bar_labels(fig)
             self.assertGreater(len(labels), 5, name)
             self.assertFalse([t for t in labels if "*" in t], name)
-            self.assertEqual(overlapping_texts(all_texts(fig), renderer), [], name)
+            self.assertEqual(overlapping_labels(fig), [], name)
 
     def test_a_name_of_numbers_only_still_reads(self):
         self.assertEqual(layout.family_name(layout.family_key("#3"), 4), "block, 4 blocks")

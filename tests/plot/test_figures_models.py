@@ -14,7 +14,7 @@ import unittest
 
 import numpy as np
 
-from test_figures_checks import all_texts, overlapping_texts, renderer_of
+from test_figures_checks import overlapping_labels, renderer_of
 from test_plot import EXAMPLES, KLEG, Capture, real_plan
 from kleg_figures import models
 from kleg_figures.plan import Plan
@@ -98,7 +98,7 @@ class ObjectiveTerms(unittest.TestCase):
 
     def test_no_two_texts_of_the_figure_overlap(self):
         fig, bars, renderer = draw_models(self.docs, MODELS)
-        self.assertEqual(overlapping_texts(all_texts(fig), renderer), [])
+        self.assertEqual(overlapping_labels(fig), [])
         # Nor leave the figure: the largest value's label stays inside the axes.
         box = bars.get_window_extent(renderer)
         for label in value_labels(bars):
@@ -115,7 +115,7 @@ class ObjectiveTerms(unittest.TestCase):
         fig, bars, renderer = draw_models(many, labels)
         self.assertEqual(bars.get_xscale(), "linear")
         self.assertEqual(len(value_labels(bars)), 40)
-        self.assertEqual(overlapping_texts(all_texts(fig), renderer), [])
+        self.assertEqual(overlapping_labels(fig), [])
         self.assertIn("9.2", [t.get_text() for t in value_labels(bars)])
 
 

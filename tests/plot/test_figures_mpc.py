@@ -15,9 +15,9 @@ import unittest
 
 import numpy as np
 
-from test_figures_checks import all_texts, lines_under, overlapping_texts, renderer_of
+from test_figures_checks import overlapping_labels, renderer_of
 from test_plot import EXAMPLES, KLEG, Capture
-from kleg_figures import inputs, mpc
+from kleg_figures import artists, inputs, mpc
 
 
 @functools.lru_cache(maxsize=None)
@@ -70,14 +70,14 @@ class Tracking(unittest.TestCase):
 
     def test_the_legends_cover_neither_the_deadline_nor_the_data(self):
         fig, renderer, err_ax, time_ax = self.draw()
+        self.assertEqual(artists.legends_over_lines(fig), [])
         for ax in (err_ax, time_ax):
             box = ax.get_legend().get_window_extent(renderer)
-            self.assertEqual(lines_under(box, ax.lines), [], ax.get_ylabel())
             self.assertFalse(box.overlaps(ax.get_window_extent(renderer)), ax.get_ylabel())
-            self.assertTrue(fig.bbox.contains(box.x1, box.y1), "a legend leaves the figure")
+        self.assertEqual(artists.texts_outside(fig), [], "a legend leaves the figure")
         labels = [t.get_text() for t in time_ax.get_legend().get_texts()]
         self.assertIn(f"deadline {1e3 * self.summary['tick_seconds']:.0f} ms", labels)
-        self.assertEqual(overlapping_texts(all_texts(fig), renderer), [])
+        self.assertEqual(overlapping_labels(fig), [])
 
 
 class TopView(unittest.TestCase):
@@ -88,7 +88,7 @@ class TopView(unittest.TestCase):
 
     def test_a_panel_zooms_on_the_closed_loop_and_names_its_max_deviation(self):
         c = self.columns
-        fig, renderer = drawn(mpc.figure_mpc_top_view, c, self.summary, "mpc_top_view.png")
+        fig, _ = drawn(mpc.figure_mpc_top_view, c, self.summary, "mpc_top_view.png")
         self.assertEqual(len(fig.axes), 2)
         main, zoom = fig.axes
         deviation = np.hypot(c["com_x"] - c["planned_com_x"], c["com_y"] - c["planned_com_y"])
@@ -111,10 +111,8 @@ class TopView(unittest.TestCase):
         # The open loop stays off the zoom: its limits hold the closed loop and the plan only.
         low, high = zoom.get_ylim()
         self.assertLess(high - low, 0.2 * np.ptp(c["open_loop_com_y"]))
-        self.assertEqual(overlapping_texts(all_texts(fig), renderer), [])
-        for ax in (main, zoom):
-            box = ax.get_legend().get_window_extent(renderer)
-            self.assertEqual(lines_under(box, ax.lines), [], ax.get_title())
+        self.assertEqual(overlapping_labels(fig), [])
+        self.assertEqual(artists.legends_over_lines(fig), [])
 
 
 if __name__ == "__main__":
