@@ -15,11 +15,11 @@ const GAP = 0.02; // [m] between them
 // line the basic one, so that the page compiles few shader programs.
 const FOOT = new THREE.SphereGeometry(0.02, 14, 10);
 const SHAFT = new THREE.CylinderGeometry(0.006, 0.006, 1, 8).translate(0, 0.5, 0);
+const HEAD = new THREE.ConeGeometry(0.018, 1, 12).translate(0, -0.5, 0);
 // A leg: a tube 1 m long from the origin up y, stretched from hip to foot. A
 // mesh, not a line: WebGL draws lines 1 px wide whatever is asked.
 export const LEG_RADIUS = 0.008; // [m]
 const LEG = new THREE.CylinderGeometry(LEG_RADIUS, LEG_RADIUS, 1, 8, 1, true).translate(0, 0.5, 0);
-const HEAD = new THREE.ConeGeometry(0.018, 1, 12).translate(0, -0.5, 0);
 // Footholds lie flat on the ground: a software renderer's time goes by the
 // triangle, and flat shapes take a tenth of those of solids.
 const DISC = new THREE.CircleGeometry(0.018, 20);
@@ -168,7 +168,6 @@ export class Robot {
     for (let leg = 0; leg < k; ++leg) {
       const material = new THREE.MeshLambertMaterial({ color: legColor(leg) });
       const tube = new THREE.Mesh(LEG, material);
-      tube.frustumCulled = false; // its bounds are the unit tube's, not the stretched one's
       this.legs.push(tube);
       this.legGroup.add(tube);
       const foot = new THREE.Mesh(FOOT, material);
