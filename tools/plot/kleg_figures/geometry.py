@@ -108,17 +108,19 @@ SNAPSHOT_CANDIDATES = 9  # knots, evenly spaced in time, tried as snapshots
 
 
 def spread_snapshots(plan, outline):
-    """The knots, in time order from the first, whose outlines (outline(i):
-    points in the view) have bounding boxes clear of those kept before: the
-    bodies of a view never merge into one slab."""
+    """The knots, in time order, whose outlines (outline(i): points in the
+    view) have bounding boxes clear of those kept before, tried first and
+    last first, then in time order: the bodies of a view never merge into
+    one slab, and the start and the end are shown when they stand apart."""
     kept, boxes = [], []
-    for i in snapshot_knots(plan, SNAPSHOT_CANDIDATES):
+    candidates = snapshot_knots(plan, SNAPSHOT_CANDIDATES)
+    for i in [candidates[0], candidates[-1], *candidates[1:-1]]:
         pts = np.asarray(outline(i), float)
         lo, hi = pts.min(axis=0), pts.max(axis=0)
         if all((hi < b_lo).any() or (lo > b_hi).any() for b_lo, b_hi in boxes):
             kept.append(int(i))
             boxes.append((lo, hi))
-    return kept
+    return sorted(set(kept))
 
 
 class SidePath:
@@ -148,12 +150,6 @@ class SidePath:
         """[n][2] ground points at arc lengths s."""
         s = np.asarray(s, float)
         return np.column_stack([np.interp(s, self.s, self.points[:, a]) for a in (0, 1)])
-
-    def direction(self, s):
-        """[n][2] unit tangents of the path at arc lengths s."""
-        seg = np.clip(np.searchsorted(self.s, np.asarray(s, float)) - 1, 0, len(self.s) - 2)
-        d = self.points[seg + 1] - self.points[seg]
-        return d / np.linalg.norm(d, axis=1, keepdims=True)
 
     def project(self, xy):
         """Arc lengths of the points of the path nearest to the points xy [..][2]."""
