@@ -133,6 +133,18 @@ TEST_F(Schemas, AValueOfTheWrongTypeIsNamed) {
   EXPECT_EQ(faultText(checkAgainstSchema("solution", broken.dump())), "dt: must be above 0");
 }
 
+TEST_F(Schemas, TheNumbersADivergedSolveLeavesNotFiniteAreNull) {
+  // nlohmann-json writes a NaN or an infinity as null: a solve that diverged
+  // still writes a solution.json the schema, and so kleg view, accept.
+  json diverged = trot();
+  diverged["status"] = "diverged";
+  diverged["converged"] = false;
+  for (const char* key : {"objective", "max_violation", "resimulation_error"}) diverged[key] = nullptr;
+  EXPECT_EQ(faultText(checkAgainstSchema("solution", diverged.dump())), "matches");
+  diverged["objective"] = "nan";
+  EXPECT_EQ(faultText(checkAgainstSchema("solution", diverged.dump())), "objective: must be a number or null");
+}
+
 TEST_F(Schemas, AKeyTheSchemaDoesNotKnowIsNamed) {
   json broken = trot();
   broken["comment"] = "added";
