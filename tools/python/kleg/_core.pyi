@@ -87,7 +87,7 @@ class Solution:
 
     @property
     def objective(self) -> float:
-        """The cost J at the returned point."""
+        """The cost J at the returned point; null when it is not finite."""
 
     @property
     def objective_terms(self) -> dict[str, float]:
@@ -96,7 +96,7 @@ class Solution:
     @property
     def max_violation(self) -> float:
         """
-        The largest violation of any constraint row or variable bound, unscaled, in the row's unit.
+        The largest violation of any constraint row or variable bound, unscaled, in the row's unit; null when it is not finite.
         """
 
     @property
@@ -108,7 +108,7 @@ class Solution:
     @property
     def resimulation_error(self) -> float:
         """
-        The largest difference between the solved state and the dynamics integrated forward, in the state's units.
+        The largest difference between the solved state and the dynamics integrated forward, in the state's units; null when it is not finite.
         """
 
     @property
