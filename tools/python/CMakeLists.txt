@@ -27,17 +27,40 @@ foreach(source ${kleg_python_sources})
 endforeach()
 add_custom_target(kleg_python ALL DEPENDS kleg_python_core ${kleg_python_copies})
 set(KLEG_PYTHON_INTERPRETER ${Python_EXECUTABLE} CACHE INTERNAL "The Python the kleg module is built for")
-# kleg sweep runs the package with it.
-target_compile_definitions(kleg_cli PRIVATE KLEG_PYTHON_INTERPRETER="${Python_EXECUTABLE}"
-  KLEG_PYTHON_PATH="${PROJECT_BINARY_DIR}/python")
+if(NOT SKBUILD)
+  # kleg sweep runs the package with it; the wheel's kleg command names its
+  # own Python instead (kleg/_cli.py), the build's being a temporary one.
+  target_compile_definitions(kleg_cli PRIVATE KLEG_PYTHON_INTERPRETER="${Python_EXECUTABLE}"
+    KLEG_PYTHON_PATH="${PROJECT_BINARY_DIR}/python")
+endif()
 
 if(SKBUILD)
-  # The wheel: the module, the package and the libraries it loads, beside it.
+  # The wheel: the module, the package and the libraries it loads, beside it;
+  # the kleg binary in kleg/bin, the viewer's template in kleg/share and the
+  # plotting script in kleg/plot, which kleg/_cli.py points the binary at.
   get_property(kleg_solver_targets GLOBAL PROPERTY KLEG_SOLVER_TARGETS)
   set_target_properties(kleg_python_core kleg_core kleg_phases kleg_solver kleg_solvers kleg_replan
     ${kleg_solver_targets} PROPERTIES INSTALL_RPATH "$ORIGIN")
+  set_target_properties(kleg_cli PROPERTIES INSTALL_RPATH "$ORIGIN/..")
+  # Its install prefix is a new temporary folder every build: the installed
+  # plotting script's and template's paths, compiled into these two, would
+  # rebuild them each time, and the wheel's kleg command names both itself.
+  foreach(target kleg_session kleg_cli)
+    get_target_property(definitions ${target} COMPILE_DEFINITIONS)
+    list(FILTER definitions EXCLUDE REGEX "^KLEG_(PLOT_SCRIPT|VIEWER_TEMPLATE)_INSTALLED=")
+    set_target_properties(${target} PROPERTIES COMPILE_DEFINITIONS "${definitions}")
+  endforeach()
+  add_dependencies(kleg_python kleg_cli)  # the one target pyproject.toml builds
   install(TARGETS kleg_python_core LIBRARY DESTINATION kleg COMPONENT python)
   install(TARGETS kleg_core kleg_phases kleg_solver kleg_solvers kleg_replan ${kleg_solver_targets}
     LIBRARY DESTINATION kleg COMPONENT python)
+  install(TARGETS kleg_cli RUNTIME DESTINATION kleg/bin COMPONENT python)
   install(FILES ${kleg_python_sources} DESTINATION kleg COMPONENT python)
+  if(TARGET kleg_viewer)
+    add_dependencies(kleg_python kleg_viewer)
+    install(FILES ${KLEG_VIEWER_TEMPLATE} DESTINATION kleg/share COMPONENT python)
+  endif()
+  # kleg_plot.py and whatever package folder beside it the script imports.
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/plot/ DESTINATION kleg/plot COMPONENT python
+    PATTERN __pycache__ EXCLUDE PATTERN "*.pyc" EXCLUDE)
 endif()
