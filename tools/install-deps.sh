@@ -48,3 +48,15 @@ else
   "$venv/bin/python" -m pip install -q --disable-pip-version-check -r "$requirements"
   cp "$requirements" "$venv/kleg-requirements.txt"
 fi
+
+# The same packages as wheel files in .venv/wheels, for the wheel's test
+# (tools/ci/wheel_test.sh), which installs kleg into a fresh venv from them
+# with pip's --no-index.
+if cmp -s "$requirements" "$venv/wheels/kleg-requirements.txt"; then
+  echo "install-deps: .venv/wheels up to date"
+else
+  echo "install-deps: downloading the wheels of tools/python/requirements.txt into .venv/wheels"
+  "$venv/bin/python" -m pip download -q --disable-pip-version-check --only-binary :all: -d "$venv/wheels" \
+    -r "$requirements"
+  cp "$requirements" "$venv/wheels/kleg-requirements.txt"
+fi
