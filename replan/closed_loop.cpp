@@ -65,6 +65,27 @@ int ClosedLoopRun::failedSolves() const {
                                         [](const TickRecord& t) { return t.status != SolverStatus::kConverged; }));
 }
 
+void checkClosedLoop(const Scenario& plan, const ClosedLoopSettings& settings) {
+  if (plan.planner.enabled)
+    throw std::invalid_argument("planner.enabled: the closed loop replans without the terrain pass");
+  if (plan.gait.optimizesDurations())
+    throw std::invalid_argument("gait.optimize_durations: the closed loop replans windows of the written durations");
+  const double horizon = horizonOf(plan, settings.replan);
+  if (const std::string fault = horizonFault(plan, horizon); !fault.empty())
+    throw std::invalid_argument("horizon " + quantityText(horizon) + ": " + fault);
+  const int intervals = static_cast<int>(std::lround(planSeconds(plan) / plan.gait.dt));
+  const int m = settings.tick_intervals;
+  if (m < 1 || m > intervals)
+    throw std::invalid_argument("tick_intervals " + std::to_string(m) + ": a tick must be 1.." +
+                                std::to_string(intervals) + " intervals, within the plan");
+  if (!std::isfinite(settings.deadline) || settings.deadline < 0.0)
+    throw std::invalid_argument("deadline " + quantityText(settings.deadline) +
+                                ": must be a finite number of seconds, at least 0 (0: the tick)");
+  if (!std::isfinite(settings.plant_step) || settings.plant_step <= 0.0)
+    throw std::invalid_argument("plant_step " + quantityText(settings.plant_step) +
+                                ": must be a finite number of seconds above 0");
+}
+
 ClosedLoopRun runClosedLoop(std::shared_ptr<const Scenario> scenario, const SolverOptions& options,
                             const ClosedLoopSettings& settings,
                             const std::function<void(const TickRecord&, int tick_count)>& progress) {
@@ -73,15 +94,13 @@ ClosedLoopRun runClosedLoop(std::shared_ptr<const Scenario> scenario, const Solv
   const int N = s.gait.intervalCount();
   const int first0 = static_cast<int>(std::lround(s.task.start_time / dt));
   const int m = settings.tick_intervals;
-  if (m < 1 || m > N - first0)
-    throw std::invalid_argument("tick_intervals " + std::to_string(m) + ": a tick must be 1.." +
-                                std::to_string(N - first0) + " intervals, within the plan");
+  checkClosedLoop(s, settings);
   const Plant plant(s, settings.plant_step);
   // Every force at the CoM: the known ones the planner is told of and the pushes.
   std::vector<ExternalPush> forces = s.environment.external_forces;
   forces.insert(forces.end(), s.simulation.pushes.begin(), s.simulation.pushes.end());
 
-  Replanner replanner(scenario, settings.replan, options);  // refuses a bad horizon before any solve
+  Replanner replanner(scenario, settings.replan, options);
   ClosedLoopRun run;
   run.tick_seconds = m * dt;
   const double deadline = settings.deadline > 0.0 ? settings.deadline : run.tick_seconds;

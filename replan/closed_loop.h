@@ -60,10 +60,17 @@ std::string rateFault(const Scenario& plan, double rate);
 /// Δt_mpc / Δt for a `rate` rateFault accepts.
 int tickIntervalsOf(const Scenario& plan, double rate);
 
+/// Throws std::invalid_argument, naming the setting and its value, when the
+/// loop cannot run over `plan` so: a scenario with the terrain pass on or
+/// durations to optimize (a window replans the durations written), a horizon
+/// horizonFault refuses, tick_intervals outside 1 to the plan's intervals,
+/// a deadline not finite or below 0, a plant step not finite or not above 0.
+void checkClosedLoop(const Scenario& plan, const ClosedLoopSettings& settings);
+
 /// Runs the loop over the whole plan of `scenario`: the first plan from its
 /// start state, then one window per tick from the plant's state. `progress`
-/// (if given) is called after every tick. Throws std::invalid_argument for
-/// a horizon or tick_intervals outside their ranges.
+/// (if given) is called after every tick. Throws as checkClosedLoop does,
+/// before anything is solved.
 ClosedLoopRun runClosedLoop(std::shared_ptr<const Scenario> scenario, const SolverOptions& options,
                             const ClosedLoopSettings& settings,
                             const std::function<void(const TickRecord&, int tick_count)>& progress = {});

@@ -222,7 +222,7 @@ void Replanner::checkArguments(int first, const BodyState& state,
                                const std::map<int, Eigen::Vector3d>& stance_feet) const {
   const int first0 = firstInterval(*plan_), N = plan_->gait.intervalCount();
   if (first < first0 || first >= N)
-    throw std::invalid_argument("first " + std::to_string(first) +
+    throw std::out_of_range("first " + std::to_string(first) +
                                 ": the window must start on an interval of the plan, " + std::to_string(first0) +
                                 ".." + std::to_string(N - 1));
   const std::pair<const char*, const Eigen::Vector3d*> parts[] = {

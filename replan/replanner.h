@@ -98,10 +98,11 @@ class Replanner {
 
   /// Solves the window from interval `first` on, starting from `state` with
   /// `stance_feet` (leg → foothold) the feet on the ground. A usable result
-  /// becomes the start of the next solve. Throws std::invalid_argument, naming
-  /// the argument and its value, for a `first` outside the plan's intervals
-  /// [t_0/Δt, N − 1], a state that is not finite, a stance foot of no leg,
-  /// of a leg not in contact on interval `first`, or not finite.
+  /// becomes the start of the next solve. Throws, naming the argument and
+  /// its value, std::out_of_range for a `first` outside the plan's intervals
+  /// [t_0/Δt, N − 1], and std::invalid_argument for a state that is not
+  /// finite or a stance foot of no leg, of a leg not in contact on interval
+  /// `first`, or not finite.
   WindowSolve solve(int first, const BodyState& state, const std::map<int, Eigen::Vector3d>& stance_feet);
   /// Forgets the previous solution: the next solve starts cold.
   void reset() { previous_.reset(); }

@@ -149,9 +149,7 @@ def test_replanner_tracks_the_plan_from_its_own_start():
     scenario = kleg.Scenario.load(os.path.join(EXAMPLES, "quadruped_mpc.yaml"))
     whole = kleg.plan(scenario)
     replanner = kleg.Replanner(scenario, horizon=0.4)
-    state = kleg.BodyState()
-    state.com = whole.com[0].tolist()
-    state.lin_mom = whole.lin_mom[0].tolist()
+    state = kleg.BodyState(com=whole.com[0].tolist(), lin_mom=whole.lin_mom[0].tolist())
     stance = {leg: whole.foot[0][leg].tolist() for leg in range(scenario.leg_count) if whole.contact[0][leg]}
     window = replanner.solve(0, state, stance)
     assert window.status == "converged" and not window.warm
@@ -169,9 +167,7 @@ def mpc_start():
     """quadruped_mpc, its whole plan, the plan's start state and feet down."""
     scenario = kleg.Scenario.load(MPC)
     whole = kleg.plan(scenario)
-    state = kleg.BodyState()
-    state.com = whole.com[0].tolist()
-    state.lin_mom = whole.lin_mom[0].tolist()
+    state = kleg.BodyState(com=whole.com[0].tolist(), lin_mom=whole.lin_mom[0].tolist())
     stance = {leg: whole.foot[0][leg].tolist() for leg in range(scenario.leg_count) if whole.contact[0][leg]}
     return scenario, whole, state, stance
 
@@ -193,10 +189,10 @@ def test_a_window_refuses_a_knot_or_interval_outside_it(mpc_start):
 def test_a_solve_refuses_a_start_outside_the_plan(mpc_start):
     scenario, _, state, stance = mpc_start
     replanner = kleg.Replanner(scenario, horizon=0.4)
-    for first in (-1, 180, 10**6):
-        with pytest.raises(ValueError, match=rf"^first {first}: the window must start on an interval of the plan, 0\.\.179$"):
+    for first in (-1, -5, 180, 10000, 10**6):
+        with pytest.raises(IndexError, match=rf"^first {first}: the window must start on an interval of the plan, 0\.\.179$"):
             replanner.solve(first, state, stance)
-    with pytest.raises(ValueError, match=r"^first 10000000000: "):
+    with pytest.raises(IndexError, match=r"^first 10000000000: "):
         replanner.solve(10**10, state, stance)
     # The last window of one interval is solved (its status is the solver's).
     assert replanner.solve(179, state, {}).first == 179
@@ -223,7 +219,7 @@ def test_a_solve_refuses_stance_feet_of_no_leg_or_a_leg_in_the_air(mpc_start):
 
 
 def test_a_body_state_refuses_a_wrong_length_or_not_finite_value():
-    state = kleg.BodyState()
+    state = kleg.BodyState(com=[0.0, 0.0, 0.4], lin_mom=[0.0, 0.0, 0.0])
     for key in ("com", "lin_mom", "ang_mom", "orientation"):
         with pytest.raises(ValueError, match=rf"^{key} \[nan, 0, 0\] must be finite$"):
             setattr(state, key, [float("nan"), 0.0, 0.0])

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -185,6 +186,29 @@ std::string thrown(F call) {
   return "";
 }
 
+TEST(Replanning, TheClosedLoopRefusesSettingsItCannotRunNamingThem) {
+  const auto s = scenarioFrom(trot());  // 80 intervals of 0.02 s
+  const auto refusal = [&](const std::function<void(ClosedLoopSettings&)>& change) {
+    ClosedLoopSettings loop = settings(true);
+    change(loop);
+    return thrown<std::invalid_argument>([&] { checkClosedLoop(*s, loop); });
+  };
+  EXPECT_EQ(refusal([](ClosedLoopSettings&) {}), "");
+  EXPECT_EQ(refusal([](ClosedLoopSettings& l) { l.plant_step = 0.0; }),
+            "plant_step 0: must be a finite number of seconds above 0");
+  EXPECT_NE(refusal([](ClosedLoopSettings& l) { l.plant_step = std::nan(""); }).find("plant_step nan: "),
+            std::string::npos);
+  EXPECT_EQ(refusal([](ClosedLoopSettings& l) { l.deadline = -1.0; }),
+            "deadline -1: must be a finite number of seconds, at least 0 (0: the tick)");
+  EXPECT_EQ(refusal([](ClosedLoopSettings& l) { l.tick_intervals = 81; }),
+            "tick_intervals 81: a tick must be 1..80 intervals, within the plan");
+  EXPECT_NE(refusal([](ClosedLoopSettings& l) { l.replan.horizon = 10.0; }).find("horizon 10: "), std::string::npos);
+  auto planned = std::make_shared<Scenario>(*s);
+  planned->planner.enabled = true;
+  EXPECT_EQ(thrown<std::invalid_argument>([&] { runClosedLoop(planned, quiet(*s), settings(true)); }),
+            "planner.enabled: the closed loop replans without the terrain pass");
+}
+
 TEST(Replanning, ASolveRefusesAStartStateOrStanceFootOutOfRange) {
   const auto s = scenarioFrom(trot());  // 80 intervals; on interval 10 LF and RH are down
   Replanner replanner(s, {}, quiet(*s));
@@ -194,10 +218,10 @@ TEST(Replanning, ASolveRefusesAStartStateOrStanceFootOutOfRange) {
   const auto solve = [&](int first, const BodyState& b, const std::map<int, Vector3d>& feet) {
     return [&, first, b, feet] { replanner.solve(first, b, feet); };
   };
-  EXPECT_EQ(thrown<std::invalid_argument>(solve(-1, state, none)),
+  EXPECT_EQ(thrown<std::out_of_range>(solve(-1, state, none)),
             "first -1: the window must start on an interval of the plan, 0..79");
-  EXPECT_NE(thrown<std::invalid_argument>(solve(80, state, none)), "");
-  EXPECT_NE(thrown<std::invalid_argument>(solve(1000000, state, none)), "");
+  EXPECT_NE(thrown<std::out_of_range>(solve(80, state, none)), "");
+  EXPECT_NE(thrown<std::out_of_range>(solve(1000000, state, none)), "");
   BodyState bad = state;
   bad.com.x() = std::nan("");
   EXPECT_EQ(thrown<std::invalid_argument>(solve(0, bad, none)), "state.com [nan, 0, 0.45]: must be finite");

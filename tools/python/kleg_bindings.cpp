@@ -4,6 +4,7 @@
 /// released while a scenario loads, its problem assembles and it solves.
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
+#include <nanobind/stl/function.h>
 #include <nanobind/stl/map.h>
 #include <nanobind/stl/optional.h>
 #include <nanobind/stl/shared_ptr.h>
@@ -15,6 +16,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <limits>
 #include <map>
 #include <memory>
@@ -33,6 +35,7 @@
 #include "kleg/phases/phase_registry.h"
 #include "kleg/phases/scenario_loader.h"
 #include "kleg/solvers/solver_registry.h"
+#include "kleg/replan/closed_loop.h"
 #include "kleg/replan/replanner.h"
 #include "kleg/tools/session/deadline.h"
 #include "kleg/tools/session/prepared_problem.h"
@@ -291,6 +294,39 @@ Eigen::Vector3d vector3(const std::vector<double>& v, const std::string& what) {
 
 std::vector<double> list3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
+/// What acts on the robot over a step, as a dict of lists.
+nb::dict inputRecord(const PlantInput& input) {
+  std::vector<std::vector<double>> force, foothold;
+  for (const auto& f : input.force) force.push_back(list3(f));
+  for (const auto& p : input.foothold) foothold.push_back(list3(p));
+  return record({{"contact", nb::cast(input.contact)},
+                 {"force", nb::cast(force)},
+                 {"foothold", nb::cast(foothold)},
+                 {"external", nb::cast(list3(input.external))}});
+}
+
+/// A BodyState from Python: com and lin_mom given, ang_mom and θ 0 unless given.
+void makeBodyState(BodyState* self, const std::optional<std::vector<double>>& com,
+                   const std::optional<std::vector<double>>& lin_mom, const std::vector<double>& ang_mom,
+                   const std::vector<double>& orientation) {
+  for (const auto& [name, given] : {std::pair{"com", com.has_value()}, std::pair{"lin_mom", lin_mom.has_value()}})
+    if (!given)
+      throw nb::type_error((std::string("BodyState needs ") + name +
+                            ": BodyState(com=[x, y, z] m, lin_mom=[x, y, z] kg m/s, ang_mom=[0, 0, 0], "
+                            "orientation=[0, 0, 0]), the state the window starts from")
+                               .c_str());
+  new (self) BodyState{vector3(*com, "com"), vector3(*lin_mom, "lin_mom"), vector3(ang_mom, "ang_mom"),
+                       vector3(orientation, "orientation")};
+}
+
+/// The closed loop of a scenario as `kleg mpc` runs it, set up and checked
+/// before anything is solved.
+struct ClosedLoopSetup {
+  std::shared_ptr<const Scenario> plan;
+  SolverOptions options;
+  ClosedLoopSettings settings;
+};
+
 /// A Python int as a C++ index; one no int holds is out of every range.
 int indexOf(long long index, const char* what) {
   if (index < std::numeric_limits<int>::min() || index > std::numeric_limits<int>::max())
@@ -493,7 +529,9 @@ NB_MODULE(_core, m) {
         "path"_a, "Loads a phase-type plugin library.");
 
   nb::class_<BodyState>(m, "BodyState", "The centroidal state c, l, k (and θ for rigid_body).")
-      .def(nb::init<>())
+      .def("__init__", &makeBodyState, "com"_a = nb::none(), "lin_mom"_a = nb::none(),
+           "ang_mom"_a = std::vector<double>{0.0, 0.0, 0.0}, "orientation"_a = std::vector<double>{0.0, 0.0, 0.0},
+           "c [m] and l [kg m/s], required; k [kg m²/s] and θ = (roll, pitch, yaw) [rad], 0 unless given.")
       .def_prop_rw("com", [](const BodyState& b) { return list3(b.com); },
                    [](BodyState& b, const std::vector<double>& v) { b.com = vector3(v, "com"); })
       .def_prop_rw("lin_mom", [](const BodyState& b) { return list3(b.lin_mom); },
@@ -501,13 +539,21 @@ NB_MODULE(_core, m) {
       .def_prop_rw("ang_mom", [](const BodyState& b) { return list3(b.ang_mom); },
                    [](BodyState& b, const std::vector<double>& v) { b.ang_mom = vector3(v, "ang_mom"); })
       .def_prop_rw("orientation", [](const BodyState& b) { return list3(b.orientation); },
-                   [](BodyState& b, const std::vector<double>& v) { b.orientation = vector3(v, "orientation"); });
+                   [](BodyState& b, const std::vector<double>& v) { b.orientation = vector3(v, "orientation"); })
+      .def("__repr__", [](const BodyState& b) {
+        const auto text = [](const Eigen::Vector3d& v) {
+          return "[" + quantityText(v.x()) + ", " + quantityText(v.y()) + ", " + quantityText(v.z()) + "]";
+        };
+        return "BodyState(com=" + text(b.com) + ", lin_mom=" + text(b.lin_mom) + ", ang_mom=" + text(b.ang_mom) +
+               ", orientation=" + text(b.orientation) + ")";
+      });
 
   nb::class_<WindowSolve>(m, "WindowSolve", "One solve of a receding window.")
       .def_ro("first", &WindowSolve::first)
       .def_ro("setup_seconds", &WindowSolve::setup_seconds)
       .def_ro("warm", &WindowSolve::warm)
       .def_prop_ro("status", [](const WindowSolve& w) { return std::string(statusName(w.result.status)); })
+      .def_prop_ro("message", [](const WindowSolve& w) { return w.result.message; })
       .def_prop_ro("iterations", [](const WindowSolve& w) { return w.result.iterations; })
       .def_prop_ro("seconds", [](const WindowSolve& w) { return w.result.seconds; })
       .def_prop_ro("objective", [](const WindowSolve& w) { return w.result.objective; })
@@ -515,13 +561,7 @@ NB_MODULE(_core, m) {
       .def("com_at", [](const WindowSolve& w, long long knot) { return list3(w.comAt(indexOf(knot, "knot"))); },
            "knot"_a, "The CoM at knot `knot` of the window (IndexError outside it).")
       .def("input_on", [](const WindowSolve& w, long long interval) {
-        const PlantInput input = w.inputOn(indexOf(interval, "interval"));
-        std::vector<std::vector<double>> force, foothold;
-        for (const auto& f : input.force) force.push_back(list3(f));
-        for (const auto& s : input.foothold) foothold.push_back(list3(s));
-        return record({{"contact", nb::cast(input.contact)},
-                       {"force", nb::cast(force)},
-                       {"foothold", nb::cast(foothold)}});
+        return inputRecord(w.inputOn(indexOf(interval, "interval")));
       }, "interval"_a,
       "Contacts, forces and footholds the window applies on its interval `interval` (IndexError outside it).");
 
@@ -549,11 +589,76 @@ NB_MODULE(_core, m) {
                feet[static_cast<int>(leg)] = vector3(p, "stance foot of leg " + std::to_string(leg));
              }
              if (first < std::numeric_limits<int>::min() || first > std::numeric_limits<int>::max())
-               throw nb::value_error(("first " + std::to_string(first) + ": not an interval of the plan").c_str());
+               throw nb::index_error(("first " + std::to_string(first) + ": the window must start on an interval "
+                                      "of the plan, which no int holds").c_str());
              nb::gil_scoped_release released;
-             return r.solve(static_cast<int>(first), state, feet);  // std::invalid_argument: ValueError
+             // std::out_of_range (first): IndexError; std::invalid_argument: ValueError.
+             return r.solve(static_cast<int>(first), state, feet);
            },
            "first"_a, "state"_a, "stance_feet"_a, "Solves the window from interval `first` on.")
       .def("reset", &Replanner::reset, "The next solve starts cold.")
       .def_prop_ro("window_intervals", &Replanner::windowIntervals);
+
+  nb::class_<TickRecord>(m, "Tick", "One tick of the closed loop: what was solved, what the plant got, where it was.")
+      .def_ro("time", &TickRecord::time)
+      .def_ro("solve_seconds", &TickRecord::solve_seconds)
+      .def_ro("setup_seconds", &TickRecord::setup_seconds)
+      .def_ro("iterations", &TickRecord::iterations)
+      .def_prop_ro("status", [](const TickRecord& t) { return std::string(statusName(t.status)); })
+      .def_ro("warm", &TickRecord::warm)
+      .def_ro("assembled", &TickRecord::assembled)
+      .def_ro("missed_deadline", &TickRecord::missed_deadline)
+      .def_ro("held", &TickRecord::held)
+      .def_ro("state", &TickRecord::state)
+      .def_prop_ro("planned_com", [](const TickRecord& t) { return list3(t.planned_com); })
+      .def_prop_ro("input", [](const TickRecord& t) { return inputRecord(t.input); })
+      .def_prop_ro("push", [](const TickRecord& t) { return list3(t.push); });
+
+  nb::class_<ClosedLoopRun>(m, "ClosedLoopRun", "A run of the closed loop.")
+      .def_prop_ro("first_plan_status",
+                   [](const ClosedLoopRun& r) { return std::string(statusName(r.first_plan.status)); })
+      .def_prop_ro("first_plan_message", [](const ClosedLoopRun& r) { return r.first_plan.message; })
+      .def_ro("ticks", &ClosedLoopRun::ticks)
+      .def_ro("final_state", &ClosedLoopRun::final_state)
+      .def_ro("open_loop", &ClosedLoopRun::open_loop)
+      .def_ro("tick_seconds", &ClosedLoopRun::tick_seconds)
+      .def_prop_ro("missed_deadlines", &ClosedLoopRun::missedDeadlines)
+      .def_prop_ro("assembled_windows", &ClosedLoopRun::assembledWindows)
+      .def_prop_ro("failed_solves", &ClosedLoopRun::failedSolves);
+
+  nb::class_<ClosedLoopSetup>(m, "ClosedLoop", "The closed loop of kleg mpc over a scenario's plan.")
+      .def("__init__",
+           [](ClosedLoopSetup* self, const LoadedScenario& plan, std::optional<double> horizon,
+              std::optional<double> rate, const std::string& solver, bool warm_start, double deadline,
+              double plant_step) {
+             const Scenario& s = *plan.scenario;
+             ClosedLoopSetup setup{plan.scenario, s.solver, {}};
+             setup.options.verbose = false;
+             if (!solver.empty()) setup.options.name = solver;
+             const double ticks_per_second = rate.value_or(1.0 / s.gait.dt);
+             if (const std::string fault = rateFault(s, ticks_per_second); !fault.empty())
+               throw nb::value_error(("rate " + quantityText(ticks_per_second) + ": " + fault).c_str());
+             setup.settings.replan.horizon = horizon;
+             setup.settings.replan.warm_start = warm_start;
+             setup.settings.tick_intervals = tickIntervalsOf(s, ticks_per_second);
+             setup.settings.deadline = deadline;
+             setup.settings.plant_step = plant_step;
+             checkClosedLoop(s, setup.settings);  // std::invalid_argument: ValueError
+             new (self) ClosedLoopSetup(std::move(setup));
+           },
+           "plan"_a, "horizon"_a = nb::none(), "rate"_a = nb::none(), "solver"_a = "", "warm_start"_a = true,
+           "deadline"_a = 0.0, "plant_step"_a = 1e-3)
+      .def_prop_ro("tick_intervals", [](const ClosedLoopSetup& c) { return c.settings.tick_intervals; })
+      .def("run",
+           [](const ClosedLoopSetup& c, nb::object progress) {
+             std::function<void(const TickRecord&, int)> report;
+             if (!progress.is_none())
+               report = [&progress](const TickRecord& tick, int count) {
+                 nb::gil_scoped_acquire held;
+                 progress(tick, count);
+               };
+             nb::gil_scoped_release released;
+             return runClosedLoop(c.plan, c.options, c.settings, report);
+           },
+           "progress"_a = nb::none(), "Runs the loop; progress(tick, tick_count) after every tick.");
 }

@@ -26,7 +26,7 @@ WindowSolve = _core.WindowSolve
 Overrides = Union[Mapping[str, Any], Sequence[str], None]
 
 __all__ = [
-    "BodyState", "InputError", "OutputError", "Replanner", "Scenario", "Solution", "WindowSolve",
+    "BodyState", "ClosedLoop", "InputError", "OutputError", "Replanner", "Scenario", "Solution", "WindowSolve",
     "compare", "list", "plan", "sweep",
 ]
 
@@ -220,10 +220,12 @@ class Replanner:
 
     def solve(self, first: int, state: BodyState, stance_feet: Mapping[int, Sequence[float]]) -> WindowSolve:
         """Solves the window from interval ``first``, from ``state`` with
-        ``stance_feet`` (leg index → foothold) on the ground. ValueError for
-        a ``first`` outside the plan's intervals, a state or foothold that is
+        ``stance_feet`` (leg index → foothold) on the ground; checked before
+        anything is solved. IndexError for a ``first`` outside the plan's
+        intervals (naming them); ValueError for a state or foothold that is
         not finite, or a stance foot of a leg the robot lacks or that is not
-        in contact on interval ``first``."""
+        in contact on interval ``first`` (naming the leg and why). A solve
+        that fails says why in ``WindowSolve.message``."""
         return self._replanner.solve(first, state, dict(stance_feet))
 
     def reset(self) -> None:
@@ -233,6 +235,45 @@ class Replanner:
     @property
     def window_intervals(self) -> int:
         return self._replanner.window_intervals
+
+
+class ClosedLoop:
+    """The closed loop of ``kleg mpc``: a plant integrating the centroidal
+    dynamics (RK4 steps of ``plant_step`` [s]) under the pushes of
+    ``simulation.pushes``, which the planner is not told of, driven by a
+    :class:`Replanner` that solves a window of ``horizon`` [s] every tick of
+    1/``rate`` [s] (default one ``gait.dt``) from the plant's state, beside
+    the first plan replayed open loop under the same pushes. A tick whose
+    setup and solve take longer than ``deadline`` [s] (0: the tick) counts as
+    missed; one whose solve fails holds the last good plan.
+
+    Every setting is checked here, before anything is solved (ValueError
+    naming it): the horizon as :class:`Replanner` checks it, a tick that is
+    no whole number of ``gait.dt`` or longer than the plan, a deadline below
+    0, a plant step not above 0, and a scenario with the terrain pass on or
+    durations to optimize."""
+
+    def __init__(self, scenario: Union[Scenario, str, os.PathLike], horizon: float | None = None,
+                 rate: float | None = None, solver: str | None = None, warm_start: bool = True,
+                 deadline: float = 0.0, plant_step: float = 1e-3) -> None:
+        self.scenario = _scenario(scenario)
+        self._loop = _core.ClosedLoop(self.scenario._loaded, horizon, rate, solver or "", warm_start, deadline,
+                                      plant_step)
+
+    def run(self, progress=None) -> "_core.ClosedLoopRun":
+        """Runs the loop over the whole plan and returns its record: ``ticks``
+        (each a ``Tick``: time, status, iterations, solve and setup seconds,
+        warm, held, missed_deadline, the plant's ``state`` at its start, the
+        first plan's ``planned_com``, the ``input`` held over it and the
+        ``push``), ``final_state``, ``open_loop`` (the replay's states at
+        every tick and the end) and the counts. ``progress(tick, tick_count)``,
+        if given, is called after every tick. The GIL is released while it runs."""
+        return self._loop.run(progress)
+
+    @property
+    def tick_intervals(self) -> int:
+        """The plan's intervals a tick spans: 1/(rate · gait.dt)."""
+        return self._loop.tick_intervals
 
 
 from .sweep import sweep  # noqa: E402  (sweep uses plan)
