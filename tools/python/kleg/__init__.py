@@ -170,8 +170,13 @@ def compare(scenario: Union[Scenario, str, os.PathLike], solvers: Sequence[str] 
 
     Returns a pandas DataFrame, one row per solve (``label``: the solver's or
     the model's name), like compare.csv of ``kleg compare``; with ``out``, each
-    solution's files go to ``out/<label>/``. ``solvers`` defaults to every
-    solver of this build (the scenario's with several models).
+    solution's files go to ``out/<label>/``. ``solvers`` defaults, as in
+    ``kleg compare``, to every solver of this build that takes the problem:
+    one that refuses the scenario's solver settings, or the problem itself
+    (status ``error`` after no iteration, as SLSQP refuses a large problem),
+    has no row, and ``table.attrs["left_out"]`` maps its name to why (empty
+    when none was; named solvers are all run). With several models the
+    solver is the scenario's.
     """
     import pandas
 
@@ -185,17 +190,39 @@ def compare(scenario: Union[Scenario, str, os.PathLike], solvers: Sequence[str] 
     else:
         model = models[0] if models else None
         entries = [(name, name, model) for name in (solvers or _core.catalogue()["solvers"])]
-    rows = []
+    every_solver = not solvers and not (models and len(models) > 1)
+    rows, left_out = [], {}
     for label, solver, model in entries:
         point = scenario.with_overrides({"model": model}) if model else scenario
+        if every_solver:
+            try:
+                point = point.with_overrides({"solver.name": solver})
+            except InputError as e:  # the scenario's settings of another solver
+                left_out[label] = _without_place(e)
+                continue
         solution = plan(point, solver=solver)
+        if every_solver and solution.status == "error" and solution.iterations == 0:
+            left_out[label] = solution.message.replace("\r", " ").replace("\n", " ")  # kleg compare's line
+            continue
         if out is not None:
             solution.save(os.path.join(os.fspath(out), label))
         rows.append({"label": label, "solver": solver, "model": solution.model, "status": solution.status,
                      "iterations": solution.iterations, "seconds": solution.solve_seconds,
                      "objective": solution.objective, "max_violation": solution.max_violation,
                      "resimulation_error": solution.resimulation_error})
-    return pandas.DataFrame(rows).set_index("label")
+    columns = ["label", "solver", "model", "status", "iterations", "seconds", "objective", "max_violation",
+               "resimulation_error"]
+    table = pandas.DataFrame(rows, columns=columns).set_index("label")
+    table.attrs["left_out"] = left_out
+    return table
+
+
+def _without_place(error: InputError) -> str:
+    """An InputError's message without the file (and line) it starts with:
+    ``solver.ipm.max_soc: the solver is ceres, which reads no solver.ipm settings``."""
+    text = str(error)
+    place = f"{error.file}:{error.line}: " if error.line else f"{error.file}: "
+    return text[len(place):] if error.file and text.startswith(place) else text
 
 
 def list(plugins: Iterable[Union[str, os.PathLike]] = ()) -> dict[str, Any]:  # noqa: A001 (kleg list)
