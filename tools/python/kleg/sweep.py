@@ -475,7 +475,7 @@ def sweep(scenario, grid: Mapping[str, Sequence[Any]], executor: Any = "thread",
             if bar is not None:
                 bar.update(1)
                 if row["status"] != "converged":
-                    bar.write(f"point {index} {dict(point)}: {row['status']} {row['message'][:120]}")
+                    bar.write(f"point {index} {dict(point)}: {row['status']} {row['message']}")
 
         work = (_Work(index, point, folder(index, point)) for index, point in enumerate(points))
         run = (_run_sequential if executor == "sequential" else _run_dask if client is not None else _run_pool)
