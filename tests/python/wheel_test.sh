@@ -32,9 +32,10 @@ CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-2} "$python" -m pip whe
   || { tail -30 "$work/wheel_build.log"; fail "pip wheel did not build the wheel"; }
 wheel=$(ls "$work"/wheelhouse/kleg-*.whl)
 step "built $(basename "$wheel")"
-unzip -l "$wheel" | grep -q " kleg/bin/kleg$" || fail "the wheel has no kleg/bin/kleg"
-unzip -l "$wheel" | grep -q " kleg/plot/kleg_plot.py$" || fail "the wheel has no kleg/plot/kleg_plot.py"
-unzip -l "$wheel" | grep -q " kleg/share/kleg_viewer.html$" || fail "the wheel has no kleg/share/kleg_viewer.html"
+listing=$(unzip -l "$wheel")
+for file in kleg/bin/kleg kleg/plot/kleg_plot.py kleg/share/kleg_viewer.html; do
+  grep -q " $file\$" <<< "$listing" || fail "the wheel has no $file"
+done
 [ "$mode" = build ] && exit 0
 
 venv=$work/wheel-venv
