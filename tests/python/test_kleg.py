@@ -162,16 +162,6 @@ def test_replanner_tracks_the_plan_from_its_own_start():
 MPC = os.path.join(EXAMPLES, "quadruped_mpc.yaml")  # 180 intervals of 0.02 s, 4 legs
 
 
-@pytest.fixture(scope="module")
-def mpc_start():
-    """quadruped_mpc, its whole plan, the plan's start state and feet down."""
-    scenario = kleg.Scenario.load(MPC)
-    whole = kleg.plan(scenario)
-    state = kleg.BodyState(com=whole.com[0].tolist(), lin_mom=whole.lin_mom[0].tolist())
-    stance = {leg: whole.foot[0][leg].tolist() for leg in range(scenario.leg_count) if whole.contact[0][leg]}
-    return scenario, whole, state, stance
-
-
 def test_a_window_refuses_a_knot_or_interval_outside_it(mpc_start):
     scenario, _, state, stance = mpc_start
     window = kleg.Replanner(scenario, horizon=0.4).solve(0, state, stance)  # 20 intervals, knots 0..20
@@ -201,7 +191,7 @@ def test_a_solve_refuses_a_start_outside_the_plan(mpc_start):
 def test_a_solve_refuses_stance_feet_of_no_leg_or_a_leg_in_the_air(mpc_start):
     scenario, whole, state, stance = mpc_start
     replanner = kleg.Replanner(scenario, horizon=0.4)
-    for leg in (99, 4, -1):
+    for leg in (7, 99, 4, -1):
         with pytest.raises(ValueError, match=rf"^stance foot of leg {leg}: the robot's legs are 0\.\.3$"):
             replanner.solve(0, state, {leg: [0.0, 0.0, 0.0]})
     # On interval 10 the first trot pair is in the air.

@@ -78,36 +78,6 @@ def test_a_body_state_needs_its_com_and_linear_momentum():
     assert repr(state) == "BodyState(com=[0.1, 0, 0.45], lin_mom=[3, 0, 0], ang_mom=[0, 0, 0], orientation=[0, 0, 0])"
 
 
-@pytest.fixture(scope="module")
-def mpc_start():
-    """quadruped_mpc, its whole plan, the plan's start state and the feet down."""
-    scenario = kleg.Scenario.load(MPC)
-    whole = kleg.plan(scenario)
-    state = kleg.BodyState(com=whole.com[0].tolist(), lin_mom=whole.lin_mom[0].tolist())
-    stance = {leg: whole.foot[0][leg].tolist() for leg in range(scenario.legs) if whole.contact[0][leg]}
-    return scenario, whole, state, stance
-
-
-def test_a_solve_refuses_a_start_outside_the_plan_with_an_index_error(mpc_start):
-    scenario, _, state, stance = mpc_start
-    replanner = kleg.Replanner(scenario, horizon=0.4)
-    for first in (-5, 10000):
-        with pytest.raises(IndexError, match=rf"^first {first}: the window must start on an interval of the plan, "
-                                             r"0\.\.179$"):
-            replanner.solve(first, state, stance)
-
-
-def test_a_solve_refuses_a_stance_foot_of_no_leg_or_of_a_leg_in_the_air(mpc_start):
-    scenario, whole, state, _ = mpc_start
-    replanner = kleg.Replanner(scenario, horizon=0.4)
-    with pytest.raises(ValueError, match=r"^stance foot of leg 7: the robot's legs are 0\.\.3$"):
-        replanner.solve(0, state, {7: [0.0, 0.0, 0.0]})
-    up = next(leg for leg in range(scenario.legs) if not whole.contact[10][leg])
-    with pytest.raises(ValueError, match=rf"^stance foot of leg {up} \(\w+\): the leg is not in contact on "
-                                         r"interval 10$"):
-        replanner.solve(10, state, {up: whole.foot[10][up].tolist()})
-
-
 def test_a_window_that_fails_says_why(mpc_start):
     scenario, _, state, stance = mpc_start
     window = kleg.Replanner(scenario.with_overrides({"solver.max_iterations": 1}), horizon=0.4).solve(0, state, stance)
