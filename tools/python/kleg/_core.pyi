@@ -87,7 +87,7 @@ class Solution:
 
     @property
     def objective(self) -> float:
-        """The cost J at the returned point."""
+        """The cost J at the returned point; null when it is not finite."""
 
     @property
     def objective_terms(self) -> dict[str, float]:
@@ -96,7 +96,7 @@ class Solution:
     @property
     def max_violation(self) -> float:
         """
-        The largest violation of any constraint row or variable bound, unscaled, in the row's unit.
+        The largest violation of any constraint row or variable bound, unscaled, in the row's unit; null when it is not finite.
         """
 
     @property
@@ -108,7 +108,7 @@ class Solution:
     @property
     def resimulation_error(self) -> float:
         """
-        The largest difference between the solved state and the dynamics integrated forward, in the state's units.
+        The largest difference between the solved state and the dynamics integrated forward, in the state's units; null when it is not finite.
         """
 
     @property
@@ -233,7 +233,10 @@ def load_plugin(path: str) -> None:
 class BodyState:
     """The centroidal state c, l, k (and θ for rigid_body)."""
 
-    def __init__(self) -> None: ...
+    def __init__(self, com: Sequence[float] | None = None, lin_mom: Sequence[float] | None = None, ang_mom: Sequence[float] = [0.0, 0.0, 0.0], orientation: Sequence[float] = [0.0, 0.0, 0.0]) -> None:
+        """
+        c [m] and l [kg m/s], required; k [kg m²/s] and θ = (roll, pitch, yaw) [rad], 0 unless given.
+        """
 
     @property
     def com(self) -> list[float]: ...
@@ -259,6 +262,8 @@ class BodyState:
     @orientation.setter
     def orientation(self, arg: Sequence[float], /) -> None: ...
 
+    def __repr__(self) -> str: ...
+
 class WindowSolve:
     """One solve of a receding window."""
 
@@ -273,6 +278,9 @@ class WindowSolve:
 
     @property
     def status(self) -> str: ...
+
+    @property
+    def message(self) -> str: ...
 
     @property
     def iterations(self) -> int: ...
@@ -307,3 +315,88 @@ class Replanner:
 
     @property
     def window_intervals(self) -> int: ...
+
+class Tick:
+    """
+    One tick of the closed loop: what was solved, what the plant got, where it was.
+    """
+
+    @property
+    def time(self) -> float: ...
+
+    @property
+    def solve_seconds(self) -> float: ...
+
+    @property
+    def setup_seconds(self) -> float: ...
+
+    @property
+    def iterations(self) -> int: ...
+
+    @property
+    def status(self) -> str: ...
+
+    @property
+    def warm(self) -> bool: ...
+
+    @property
+    def assembled(self) -> bool: ...
+
+    @property
+    def missed_deadline(self) -> bool: ...
+
+    @property
+    def held(self) -> bool: ...
+
+    @property
+    def state(self) -> BodyState: ...
+
+    @property
+    def planned_com(self) -> list[float]: ...
+
+    @property
+    def input(self) -> dict: ...
+
+    @property
+    def push(self) -> list[float]: ...
+
+class ClosedLoopRun:
+    """A run of the closed loop."""
+
+    @property
+    def first_plan_status(self) -> str: ...
+
+    @property
+    def first_plan_message(self) -> str: ...
+
+    @property
+    def ticks(self) -> list[Tick]: ...
+
+    @property
+    def final_state(self) -> BodyState: ...
+
+    @property
+    def open_loop(self) -> list[BodyState]: ...
+
+    @property
+    def tick_seconds(self) -> float: ...
+
+    @property
+    def missed_deadlines(self) -> int: ...
+
+    @property
+    def assembled_windows(self) -> int: ...
+
+    @property
+    def failed_solves(self) -> int: ...
+
+class ClosedLoop:
+    """The closed loop of kleg mpc over a scenario's plan."""
+
+    def __init__(self, plan: LoadedScenario, horizon: float | None = None, rate: float | None = None, solver: str = '', warm_start: bool = True, deadline: float = 0.0, plant_step: float = 0.001) -> None: ...
+
+    @property
+    def tick_intervals(self) -> int: ...
+
+    def run(self, progress: object | None = None) -> ClosedLoopRun:
+        """Runs the loop; progress(tick, tick_count) after every tick."""
