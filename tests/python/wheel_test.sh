@@ -61,14 +61,14 @@ status=$?
 set -e
 cat bare.err
 [ "$status" -eq 0 ] || fail "kleg plan without matplotlib exited $status"
-grep -q "matplotlib is not installed in $venv/bin/python.*pip install 'kleg\[plots\]'" bare.err \
+grep -q "plots skipped: matplotlib and jsonschema are not installed in $venv/bin/python (pip install 'kleg\[plots\]'" bare.err \
   || fail "no line saying that the plots extra is missing"
 [ -f bare/solution.json ] || fail "kleg plan wrote no solution.json"
 ! ls bare/*.png > /dev/null 2>&1 || fail "figures drawn without matplotlib"
 step "kleg plan without matplotlib: the plan written, the line above, no figure"
 
 install "kleg[plots]"
-"$venv/bin/python" -c "import matplotlib" || fail "the plots extra did not install matplotlib"
+"$venv/bin/python" -c "import matplotlib, jsonschema" || fail "the plots extra did not install matplotlib and jsonschema"
 step "installed the plots extra"
 "$kleg" plan "$source_dir/examples/quadruped_trot.yaml" --out D --quiet
 for figure in com momentum forces feet top_view side_view; do

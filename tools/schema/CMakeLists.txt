@@ -19,7 +19,8 @@ target_include_directories(kleg_schema SYSTEM PRIVATE ${RAPIDJSON_INCLUDE_DIRS})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/schema/ DESTINATION ${CMAKE_INSTALL_DATADIR}/kleg/schema
   FILES_MATCHING PATTERN "*.schema.json")
 if(SKBUILD)
-  # The plotting package looks for them in kleg_figures/schemas when it comes from the wheel.
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/schema/ DESTINATION kleg_figures/schemas COMPONENT python
+  # The plotting package looks for them in kleg_figures/schemas when it comes
+  # from the wheel, which holds it in kleg/plot (tools/python/CMakeLists.txt).
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/schema/ DESTINATION kleg/plot/kleg_figures/schemas COMPONENT python
     FILES_MATCHING PATTERN "*.schema.json")
 endif()
