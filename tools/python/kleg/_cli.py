@@ -40,8 +40,11 @@ def main() -> int:
               "with pip install .", file=sys.stderr)
         return 2
     sys.stdout.flush()
-    os.execve(BINARY, ["kleg", *sys.argv[1:]], environment())
-    return 2  # not reached: execve replaces this process or raises OSError
+    try:
+        os.execve(BINARY, ["kleg", *sys.argv[1:]], environment())
+    except OSError as e:  # execve returns only when it fails
+        print(f"kleg: cannot run {BINARY}: {e.strerror}", file=sys.stderr)
+    return 2
 
 
 if __name__ == "__main__":
