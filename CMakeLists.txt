@@ -16,6 +16,17 @@ option(KLEG_FUZZ "Build the libFuzzer target for the scenario loader (needs clan
 # The solver backends have one option each (KLEG_WITH_IPOPT, KLEG_WITH_NLOPT,
 # KLEG_WITH_CERES), declared in their folders under solvers/.
 
+# Through ccache when it is installed and no launcher is given: the wheel's
+# build tree (build-wheel, pyproject.toml) then compiles from the objects of
+# the first build. Paths are hashed relative to the source tree, so two build
+# trees one level below it share their entries.
+option(KLEG_CCACHE "Compile through ccache when it is installed" ON)
+find_program(KLEG_CCACHE_PROGRAM ccache)
+if(KLEG_CCACHE AND KLEG_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=true ${KLEG_CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${CMAKE_CXX_COMPILER_LAUNCHER})
+endif()
+
 if(KLEG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

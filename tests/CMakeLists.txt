@@ -60,9 +60,9 @@ if(TARGET kleg_python)
   add_test(NAME python_stubs
     COMMAND ${KLEG_PYTHON_INTERPRETER} ${PROJECT_SOURCE_DIR}/tools/python/stubs.py --check --build ${PROJECT_BINARY_DIR})
   set_tests_properties(python_stubs PROPERTIES LABELS script)
-  # The wheel, built (its own build tree, build/wheel, kept between runs),
-  # installed into a fresh venv and its kleg command run there. The first
-  # build compiles the libraries again; .ci/run builds it before the suite.
+  # The wheel, built (its own build tree, build-wheel, kept between runs,
+  # compiled through ccache from this build's objects), installed into a
+  # fresh venv and its kleg command run there.
   add_test(NAME python_wheel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/wheel_test.sh ${PROJECT_SOURCE_DIR}
     ${PROJECT_BINARY_DIR}/wheel-test)
   set_tests_properties(python_wheel PROPERTIES LABELS "script;slow" TIMEOUT 1800)

@@ -7,6 +7,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 
 packages=(
   build-essential cmake ninja-build pkg-config
+  ccache  # a second build tree of the sources (the wheel's) compiles from the first's objects
   libeigen3-dev libnlopt-cxx-dev libceres-dev coinor-libipopt-dev libompl-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libyaml-cpp-dev libgtest-dev libcli11-dev nlohmann-json3-dev

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The wheel, whole: built by pip from the source tree (scikit-build-core,
-# its build tree build/wheel kept, so a second build only relinks what
-# changed), installed into a fresh venv from local wheel files alone
+# its build tree build-wheel kept, so a second build only relinks what
+# changed; the build compiles through ccache with the compiler of the
+# project's own build, `c++`, so after that build little is compiled), installed into a fresh venv from local wheel files alone
 # (--no-index: .venv/wheels, which tools/install-deps.sh fills), and its
 # `kleg` command run there: --version, a plan without matplotlib (a clear
 # line, no figures), then with the plots extra (figures drawn), kleg view
@@ -23,12 +24,13 @@ step() { echo "wheel_test: [$((SECONDS - started)) s] $*"; }
 mkdir -p "$work"
 work=$(cd "$work" && pwd)
 rm -rf "$work/wheelhouse"
-step "building the wheel (build tree $source_dir/build/wheel)"
-launcher=()
-command -v ccache >/dev/null && launcher=(--config-settings=cmake.define.CMAKE_CXX_COMPILER_LAUNCHER=ccache
-                                         --config-settings=cmake.define.CMAKE_C_COMPILER_LAUNCHER=ccache)
-CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-2} "$python" -m pip wheel -q --disable-pip-version-check \
-  --no-build-isolation --no-deps "${launcher[@]}" -w "$work/wheelhouse" "$source_dir" > "$work/wheel_build.log" 2>&1 \
+step "building the wheel (build tree $source_dir/build-wheel)"
+# pip would otherwise hand CMake the compiler its Python was built with
+# (x86_64-linux-gnu-g++), another name than the project build's, and ccache
+# would share nothing between the two.
+CXX=${CXX:-c++} CC=${CC:-cc} CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-2} \
+  "$python" -m pip wheel -q --disable-pip-version-check \
+  --no-build-isolation --no-deps -w "$work/wheelhouse" "$source_dir" > "$work/wheel_build.log" 2>&1 \
   || { tail -30 "$work/wheel_build.log"; fail "pip wheel did not build the wheel"; }
 wheel=$(ls "$work"/wheelhouse/kleg-*.whl)
 step "built $(basename "$wheel")"
