@@ -1211,6 +1211,29 @@ class ArtistChecks(unittest.TestCase):
         self.assertEqual(artists.unlisted_lines(ax, legend), [])
 
 
+def expected_hips(doc, i):
+    """[K][3] the hips at knot i as docs/outputs.md defines them: the nominal
+    feet (stance feet about the CoM in the heading's frame, averaged per leg)
+    shrunk by 0.7, on the underside of a body 0.25 of its half length high."""
+    com, foot, contact = (np.asarray(doc[k], float) for k in ("com", "foot", "contact"))
+    contact = contact.astype(bool)
+    if doc.get("orientation") is not None:
+        attitude = np.asarray(doc["orientation"], float)
+    else:
+        attitude = np.column_stack([np.zeros((len(com), 2)), doc["reference"]["yaw"]])
+    nominal = []
+    for leg in range(foot.shape[1]):
+        on = np.flatnonzero(contact[:, leg])
+        yaw = attitude[on, 2]
+        rel = foot[on, leg, :2] - com[on, :2]
+        nominal.append([np.mean(np.cos(yaw) * rel[:, 0] + np.sin(yaw) * rel[:, 1]),
+                        np.mean(-np.sin(yaw) * rel[:, 0] + np.cos(yaw) * rel[:, 1])])
+    nominal = np.asarray(nominal)
+    half_x = max(0.7 * np.abs(nominal[:, 0]).max(), 0.04)
+    offsets = np.column_stack([0.7 * nominal, np.full(len(nominal), -max(0.04, 0.25 * half_x))])
+    return com[i] + offsets @ rotation_matrix(*attitude[i]).T
+
+
 class SideViewAlongThePath(unittest.TestCase):
 
     def test_a_walk_along_y_spreads_over_its_length_on_the_ground_it_crosses(self):
@@ -1263,29 +1286,11 @@ class SideViewAlongThePath(unittest.TestCase):
             times = [t.get_text() for t in ax.texts if t.get_gid() == "snapshot_time"]
             knots = [i for i in range(plan.n) if f"t = {plan.t[i]:.2f} s" in times]
             self.assertEqual(len(knots), len(times), doc["scenario"])
-            # the hips as docs/outputs.md defines them: the nominal feet (stance
-            # feet about the CoM in the heading's frame, averaged per leg)
-            # shrunk by 0.7, on the underside of a body 0.25 of its half length high
-            com, foot, contact = (np.asarray(doc[k], float) for k in ("com", "foot", "contact"))
-            contact = contact.astype(bool)
-            if doc.get("orientation") is not None:
-                attitude = np.asarray(doc["orientation"], float)
-            else:
-                attitude = np.column_stack([np.zeros((plan.n + 1, 2)), doc["reference"]["yaw"]])
-            nominal = []
-            for leg in range(plan.k):
-                on = np.flatnonzero(contact[:, leg])
-                yaw = attitude[on, 2]
-                rel = foot[on, leg, :2] - com[on, :2]
-                nominal.append([np.mean(np.cos(yaw) * rel[:, 0] + np.sin(yaw) * rel[:, 1]),
-                                np.mean(-np.sin(yaw) * rel[:, 0] + np.cos(yaw) * rel[:, 1])])
-            nominal = np.asarray(nominal)
-            half_x = max(0.7 * np.abs(nominal[:, 0]).max(), 0.04)
-            offsets = np.column_stack([0.7 * nominal, np.full(plan.k, -max(0.04, 0.25 * half_x))])
             path = geometry.SidePath(plan)
+            com, contact = np.asarray(doc["com"], float), np.asarray(doc["contact"], bool)
             expected = []
             for i in knots:
-                hip = com[i] + offsets @ rotation_matrix(*attitude[i]).T
+                hip = expected_hips(doc, i)
                 expected += [tuple(path.view(hip[leg])) for leg in np.flatnonzero(contact[i])]
             starts = [(line.get_xdata()[0], line.get_ydata()[0])
                       for line in ax.lines if line.get_gid() == "leg"]

@@ -1,12 +1,14 @@
-"""plan.gif: an animation of feet, body, CoM and contact forces."""
+"""plan.gif: an animation of feet, legs, body, CoM and contact forces, seen
+from the side along the path (as side_view.png) and from above."""
 
 import sys
 
 import numpy as np
 
-from .geometry import BODY_STYLE, body_outline, view_limits
-from .output import AXIS_COLORS, atomic_path, leg_color, new_figure
-from .terrain import draw_ground_xz, draw_obstacles, draw_terrain_map
+from .geometry import BODY_STYLE, SidePath, body_corners, convex_hull, hips, view_limits
+from .output import AXIS_COLORS, atomic_path, leg_color, new_figure, set_equal_scale
+from .side_view import path_axis_label, side_limits
+from .terrain import PROFILE_SAMPLES, draw_ground_profile, draw_obstacles, draw_terrain_map
 
 
 GIF_SIZE = (12.0, 5.4)  # [in], at GIF_DPI: 960 x 432 px
@@ -67,31 +69,33 @@ class AnimationScene:
 
     def __init__(self, plan, side, top):
         self.plan = plan
+        path = SidePath(plan)
+        s_lo, s_hi = side_limits(plan, path)
         lo, hi = view_limits(plan)
         zs = np.concatenate([plan.com[:, 2], plan.foot[:, :, 2].ravel()])
         z_pad = 0.1 * max(np.ptp(zs), 0.1)
         floor = zs.min() - z_pad
-        draw_ground_xz(side, plan, lo[0], hi[0], floor)
-        side.plot(plan.com[:, 0], plan.com[:, 2], color="0.6", lw=0.8)
-        side.set_xlim(lo[0], hi[0])
-        side.set_ylim(floor, zs.max() + z_pad)
-        side.set_aspect("equal", adjustable="datalim")
+        span = s_hi - s_lo
+        s = np.linspace(s_lo - 2 * span, s_hi + 2 * span, PROFILE_SAMPLES)
+        draw_ground_profile(side, plan, s, path.point(s), floor)
+        com = path.view(plan.com)
+        side.plot(com[:, 0], com[:, 1], color="0.6", lw=0.8)
+        set_equal_scale(side, (s_lo, s_hi), (floor, zs.max() + z_pad), y_from_floor=True)
         draw_terrain_map(top, plan, contours=False)
         draw_obstacles(top, plan, legend=False)
         top.plot(plan.com[:, 0], plan.com[:, 1], color="0.5", lw=0.8)
-        top.set_xlim(lo[0], hi[0])
-        top.set_ylim(lo[1], hi[1])
-        top.set_aspect("equal", adjustable="datalim")
-        for ax, label in ((side, "z [m]"), (top, "y [m]")):
+        set_equal_scale(top, (lo[0], hi[0]), (lo[1], hi[1]))
+        for ax, x_label, y_label in ((side, path_axis_label(plan, path), "z [m]"),
+                                     (top, "x [m]", "y [m]")):
             ax.grid(False)
-            ax.set_xlabel("x [m]", fontsize=GIF_FONT["label"])
-            ax.set_ylabel(label, fontsize=GIF_FONT["label"])
+            ax.set_xlabel(x_label, fontsize=GIF_FONT["label"])
+            ax.set_ylabel(y_label, fontsize=GIF_FONT["label"])
             ax.tick_params(labelsize=GIF_FONT["tick"])
         weight = plan.mass * max(np.linalg.norm(plan.gravity), 1e-9)
         height = np.median(plan.com[:, 2]) - np.median(plan.foot[:, :, 2])
         self.force_scale = 0.6 * max(height, 0.1) / weight  # [m/N]: m g -> 0.6 h
-        self.draw_force_scale(side, weight, lo[0], zs.max() + z_pad)
-        self.views = [self._moving(side, (0, 2)), self._moving(top, (0, 1))]
+        self.draw_force_scale(side, weight, zs.max() + z_pad)
+        self.views = [self._moving(side, path.view), self._moving(top, lambda p: p[..., :2])]
         self.clock = side.set_title("t = 0.00 s", loc="left", fontsize=GIF_FONT["clock"])
         side.figure.suptitle(plan.title, fontsize=GIF_FONT["title"], y=0.985)
         self.legend = self.draw_legend(side.figure)
@@ -99,12 +103,13 @@ class AnimationScene:
         for artist in self.artists:
             artist.set_animated(True)
 
-    def draw_force_scale(self, ax, weight, x_left, ceiling):
+    def draw_force_scale(self, ax, weight, ceiling):
         """A fixed arrow of the weight m g at the force arrows' scale, in the
         top left corner, above the robot; its value in the title's right end,
         where the robot never walks under it."""
         length = self.force_scale * weight
-        x = x_left + 0.04 * np.ptp(ax.get_xlim())
+        x_left, x_right = ax.get_xlim()
+        x = x_left + 0.04 * (x_right - x_left)
         z = ceiling - length
         ax.annotate("", (x, z + length), (x, z), zorder=9, gid="force_scale",
                     arrowprops={"arrowstyle": "-|>", "color": AXIS_COLORS[0], "lw": 1.6,
@@ -131,7 +136,9 @@ class AnimationScene:
                 return legend
             legend.remove()
 
-    def _moving(self, ax, axes):
+    def _moving(self, ax, project):
+        """The moving artists of one view; project maps world points [..][3]
+        to the view's coordinates [..][2]."""
         from matplotlib.collections import LineCollection
         from matplotlib.patches import Polygon
         k = self.plan.k
@@ -143,20 +150,25 @@ class AnimationScene:
         feet = ax.scatter(np.zeros(k), np.zeros(k), s=22, zorder=7, c=colors,
                           edgecolors="k", linewidths=0.4)
         body, = ax.plot([], [], "o", color="k", ms=6, zorder=8)
-        box = ax.add_patch(Polygon(body_outline(self.plan, 0, axes), closed=True,
+        box = ax.add_patch(Polygon(np.zeros((1, 2)), closed=True,
                                    zorder=4, gid="body", **BODY_STYLE))
-        return axes, legs, forces, feet, body, box
+        return project, legs, forces, feet, body, box
 
     def update(self, i):
+        """Knot i: legs from the hips to the feet, the forces from the feet in
+        contact, the body box and the CoM, in every view."""
         plan = self.plan
-        c, feet, on = plan.com[i], plan.foot[i], plan.contact[i]
-        tips = feet + self.force_scale * plan.force[i]
-        for (a, b), legs, forces, scatter, body, box in self.views:
-            box.set_xy(body_outline(plan, i, (a, b)))
-            legs.set_segments([[(c[a], c[b]), (f[a], f[b])] for f in feet])
-            forces.set_segments([[(feet[j, a], feet[j, b]), (tips[j, a], tips[j, b])]
-                                 for j in np.flatnonzero(on)])
-            scatter.set_offsets(feet[:, [a, b]])
-            scatter.set_sizes(np.where(on, 28.0, 8.0))
-            body.set_data([c[a]], [c[b]])
+        on = np.flatnonzero(plan.contact[i])
+        points = np.vstack([plan.foot[i], hips(plan, i), plan.foot[i] + self.force_scale *
+                            plan.force[i], plan.com[i][None], body_corners(plan, i)])
+        k = plan.k
+        for project, legs, forces, scatter, body, box in self.views:
+            p = project(points)
+            feet, hip, tips, c = p[:k], p[k:2 * k], p[2 * k:3 * k], p[3 * k]
+            box.set_xy(convex_hull(p[3 * k + 1:]))
+            legs.set_segments(np.stack([hip, feet], axis=1))
+            forces.set_segments(np.stack([feet[on], tips[on]], axis=1))
+            scatter.set_offsets(feet)
+            scatter.set_sizes(np.where(plan.contact[i], 28.0, 8.0))
+            body.set_data([c[0]], [c[1]])
         self.clock.set_text(f"t = {plan.t[i]:.2f} s")

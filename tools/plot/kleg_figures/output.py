@@ -111,6 +111,27 @@ def margins(**overrides):
     return {**MARGINS, **overrides}
 
 
+def set_equal_scale(ax, xlim, ylim, y_from_floor=False):
+    """One scale on both axes with every limit in view: the short span is
+    widened to the axes' shape (about its middle, or y upward from its floor)
+    before the aspect is set, since an equal aspect left to matplotlib may
+    shrink a span to its data and cut what it did not count as data (feet
+    drawn later, patches)."""
+    pos = ax.get_position()
+    width, height = ax.figure.get_size_inches()
+    ratio = (pos.height * height) / (pos.width * width)
+    x_span, y_span = xlim[1] - xlim[0], ylim[1] - ylim[0]
+    if x_span * ratio >= y_span:
+        y_mid = ylim[0] + 0.5 * x_span * ratio if y_from_floor else 0.5 * (ylim[0] + ylim[1])
+        ylim = (y_mid - 0.5 * x_span * ratio, y_mid + 0.5 * x_span * ratio)
+    else:
+        x_mid = 0.5 * (xlim[0] + xlim[1])
+        xlim = (x_mid - 0.5 * y_span / ratio, x_mid + 0.5 * y_span / ratio)
+    ax.set_xlim(*xlim)
+    ax.set_ylim(*ylim)
+    ax.set_aspect(1.0, adjustable="datalim")
+
+
 def leg_color(index):
     if index < len(LEG_COLORS):
         return LEG_COLORS[index]

@@ -9,7 +9,7 @@ from matplotlib.lines import Line2D
 
 from .geometry import (BODY_STYLE, SidePath, body_corners, convex_hull, hips,
                        spread_snapshots)
-from .output import REF_STYLE, keep_apart, leg_color, margins, new_figure
+from .output import REF_STYLE, keep_apart, leg_color, margins, new_figure, set_equal_scale
 from .terrain import PROFILE_SAMPLES, draw_ground_profile
 from .top_view import foothold_handles
 
@@ -39,15 +39,11 @@ def figure_side_view(plan, writer):
         ref = path.view(plan.ref["com"])
         ax.plot(ref[:, 0], ref[:, 1], zorder=5, label="reference CoM", **REF_STYLE)
     ax.plot(com[:, 0], com[:, 1], color="k", lw=2.0, zorder=6, label="CoM")
-    set_true_scale(ax, (lo, hi), (floor, ceiling))
+    # true scale, z as x: heights and slopes look as they are
+    set_equal_scale(ax, (lo, hi), (floor, ceiling), y_from_floor=True)
     draw_snapshots(ax, plan, path)
-    if path.along_x:
-        ax.set_xlabel("x [m]")
-        where = "x–z"
-    else:
-        ax.set_xlabel("distance along the reference path [m]" if "com" in plan.ref
-                      else "distance along the CoM path [m]")
-        where = "along the path"
+    ax.set_xlabel(path_axis_label(plan, path))
+    where = "x–z" if path.along_x else "along the path"
     ax.set_ylabel("z [m]   (true scale: z as x, no exaggeration)")
     handles = ax.get_legend_handles_labels()[0] + foothold_handles(plan)[-2:]
     handles.append(Line2D([], [], **SNAPSHOT_LEG, label="leg at a snapshot (hip to foot)"))
@@ -55,6 +51,14 @@ def figure_side_view(plan, writer):
               borderaxespad=0.0, fontsize=9.5)
     fig.suptitle(f"Side view ({where}) — {plan.title}")
     writer.save(fig, "side_view.png")
+
+
+def path_axis_label(plan, path):
+    """What the side view's horizontal axis measures."""
+    if path.along_x:
+        return "x [m]"
+    return ("distance along the reference path [m]" if "com" in plan.ref
+            else "distance along the CoM path [m]")
 
 
 def side_limits(plan, path, margin=0.12):
@@ -66,24 +70,6 @@ def side_limits(plan, path, margin=0.12):
     s = path.project(np.vstack(pts)[:, :2])
     pad = max(margin, 0.06 * np.ptp(s))
     return s.min() - pad, s.max() + pad
-
-
-def set_true_scale(ax, xlim, zlim):
-    """One scale for every plan, z as x, so that heights and slopes look as
-    they are: the limits are widened (z upward from the floor, else x about
-    its middle) to the axes' shape."""
-    pos = ax.get_position()
-    width, height = ax.figure.get_size_inches()
-    ratio = (pos.height * height) / (pos.width * width)
-    x_span, z_span = xlim[1] - xlim[0], zlim[1] - zlim[0]
-    if x_span * ratio >= z_span:
-        zlim = (zlim[0], zlim[0] + x_span * ratio)
-    else:
-        mid = 0.5 * (xlim[0] + xlim[1])
-        xlim = (mid - 0.5 * z_span / ratio, mid + 0.5 * z_span / ratio)
-    ax.set_xlim(*xlim)
-    ax.set_ylim(*zlim)
-    ax.set_aspect(1.0, adjustable="datalim")
 
 
 def foot_label(leg_name):

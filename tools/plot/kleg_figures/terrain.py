@@ -145,15 +145,6 @@ def vertical_risers(xs, h):
     return np.asarray(out_x), np.asarray(out_h)
 
 
-def draw_ground_xz(ax, plan, x0, x1, floor):
-    """Terrain profile along x from x0 to x1 (at the y of the knot nearest in
-    x), filled down to far below floor."""
-    span = x1 - x0
-    xs = np.linspace(x0 - 2 * span, x1 + 2 * span, PROFILE_SAMPLES)
-    ys = plan.com[np.argmin(np.abs(plan.com[None, :, 0] - xs[:, None]), axis=1), 1]
-    draw_ground_profile(ax, plan, xs, np.column_stack([xs, ys]), floor)
-
-
 PROFILE_SAMPLES = 1500
 
 

@@ -3,7 +3,7 @@
 import numpy as np
 
 from .geometry import body_outline, draw_bodies, headings, spread_snapshots, view_limits
-from .output import REF_STYLE, keep_apart, leg_color, margins, new_figure
+from .output import REF_STYLE, keep_apart, leg_color, margins, new_figure, set_equal_scale
 from .terrain import draw_obstacles, draw_terrain_map
 
 
@@ -33,9 +33,7 @@ def figure_top_view(plan, writer):
     ax.plot(*plan.com[0, :2], "s", color="k", ms=8, zorder=7, label="start")
     ax.plot(*plan.com[-1, :2], "*", color="k", ms=13, zorder=7, label="end")
     lo, hi = view_limits(plan)
-    ax.set_xlim(lo[0], hi[0])
-    ax.set_ylim(lo[1], hi[1])
-    ax.set_aspect("equal", adjustable="datalim")
+    set_equal_scale(ax, (lo[0], hi[0]), (lo[1], hi[1]))
     label_bodies(ax, plan, knots)
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
