@@ -1114,9 +1114,20 @@ class MpcFigures(PlotTestCase):
             text = f.read().replace("open_loop_com_x", "something_else", 1)
         with open(path, "w", encoding="utf-8") as f:
             f.write(text)
-        result = run_script("mpc", folder, "--out", os.path.join(self.tmp, "fig"))
+        out = os.path.join(self.tmp, "fig")
+        result = run_script("mpc", folder, "--out", out)
         self.assertEqual(result.returncode, 2)
         self.assertIn("open_loop_com_x", result.stderr)
+        self.assertFalse(os.path.exists(out))        # refused before anything is made
+
+    def test_a_bad_solution_of_the_models_form_makes_nothing(self):
+        good = write_json(self.tmp, "good.json", make_hop())
+        bad = write_json(self.tmp, "bad.json", {"scenario": "hop"})
+        out = os.path.join(self.tmp, "fig")
+        result = run_script("models", "--out", out, "--labels", "a,b", good, bad)
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("bad.json", result.stderr)
+        self.assertFalse(os.path.exists(out))
 
 
 if __name__ == "__main__":

@@ -121,12 +121,18 @@ def parse_args(argv):
     return args
 
 
+def command_parser(command, description, out_help="folder for the figures"):
+    """The parser of the `kleg_plot.py COMMAND` forms, with their --out."""
+    parser = argparse.ArgumentParser(prog=f"kleg_plot.py {command}", description=description)
+    parser.add_argument("--out", required=True, help=out_help)
+    return parser
+
+
 def parse_models_args(argv):
-    parser = argparse.ArgumentParser(
-        prog="kleg_plot.py models",
-        description="models.png: the plans of one scenario under several models.")
+    parser = command_parser(
+        "models", "models.png: the plans of one scenario under several models.",
+        out_help="folder for models.png")
     parser.add_argument("solutions", nargs="+", metavar="SOLUTION.json")
-    parser.add_argument("--out", required=True, help="folder for models.png")
     parser.add_argument("--labels", required=True,
                         help="comma-separated names of the models, one per solution")
     args = parser.parse_args(argv)
@@ -135,6 +141,13 @@ def parse_models_args(argv):
         parser.error(f"--labels names {len(args.labels)} models for "
                      f"{len(args.solutions)} solutions")
     return args
+
+
+def parse_mpc_args(argv):
+    parser = command_parser(
+        "mpc", "mpc_tracking.png and mpc_top_view.png from the folder of kleg mpc.")
+    parser.add_argument("folder", metavar="MPC_FOLDER", help="holds mpc.csv and mpc.json")
+    return parser.parse_args(argv)
 
 
 def prepare_out(folder):
@@ -154,47 +167,49 @@ def prepare_out(folder):
     return None
 
 
-def main_models(argv):
-    args = parse_models_args(argv)
+def load_inputs(load, folder):
+    """Reads and checks the inputs (load() raises InputError on bad input),
+    then makes the output folder: (inputs, None), else (None, exit status)."""
     try:
-        docs = [check_solution(load_json(path), path) for path in args.solutions]
+        inputs = load()
     except InputError as e:
         print(e, file=sys.stderr)
-        return EXIT_BAD_INPUT
-    failed = prepare_out(args.out)
+        return None, EXIT_BAD_INPUT
+    return inputs, prepare_out(folder)
+
+
+def draw_all(folder, load, draw):
+    """The `models` and `mpc` forms: draw(inputs, writer) in this process
+    once the inputs are read, the paths printed; the exit status."""
+    inputs, failed = load_inputs(load, folder)
     if failed is not None:
         return failed
-    from .models import figure_models
-    from .plan import Plan
-    writer = Writer(args.out)
-    figure_models([Plan(doc, doc.get("terrain")) for doc in docs], args.labels, writer)
+    writer = Writer(folder)
+    draw(inputs, writer)
     for path in writer.written:
         print(path)
     return 0
+
+
+def main_models(argv):
+    args = parse_models_args(argv)
+
+    def draw(docs, writer):
+        from .models import figure_models
+        from .plan import Plan
+        figure_models([Plan(doc, doc.get("terrain")) for doc in docs], args.labels, writer)
+    return draw_all(args.out, lambda: [check_solution(load_json(path), path)
+                                       for path in args.solutions], draw)
 
 
 def main_mpc(argv):
-    parser = argparse.ArgumentParser(
-        prog="kleg_plot.py mpc",
-        description="mpc_tracking.png and mpc_top_view.png from the folder of kleg mpc.")
-    parser.add_argument("folder", metavar="MPC_FOLDER", help="holds mpc.csv and mpc.json")
-    parser.add_argument("--out", required=True, help="folder for the figures")
-    args = parser.parse_args(argv)
-    failed = prepare_out(args.out)
-    if failed is not None:
-        return failed
-    try:
-        columns, summary = load_mpc(args.folder)
-    except InputError as e:
-        print(e, file=sys.stderr)
-        return EXIT_BAD_INPUT
-    from .mpc import figure_mpc_top_view, figure_mpc_tracking
-    writer = Writer(args.out)
-    figure_mpc_tracking(columns, summary, writer)
-    figure_mpc_top_view(columns, summary, writer)
-    for path in writer.written:
-        print(path)
-    return 0
+    args = parse_mpc_args(argv)
+
+    def draw(run, writer):
+        from .mpc import figure_mpc_top_view, figure_mpc_tracking
+        figure_mpc_tracking(*run, writer)
+        figure_mpc_top_view(*run, writer)
+    return draw_all(args.out, lambda: load_mpc(args.folder), draw)
 
 
 def main(argv=None):
@@ -204,7 +219,8 @@ def main(argv=None):
     if argv[:1] == ["mpc"]:
         return main_mpc(argv[1:])
     args = parse_args(argv)
-    try:
+
+    def load():
         solution = layout = terrain = None
         if args.solution:
             solution = check_solution(load_json(args.solution), args.solution)
@@ -213,12 +229,11 @@ def main(argv=None):
                 terrain = load_terrain_file(args.terrain)
         if args.layout:
             layout = check_layout(load_json(args.layout), args.layout)
-    except InputError as e:
-        print(e, file=sys.stderr)
-        return EXIT_BAD_INPUT
-    failed = prepare_out(args.out)
+        return solution, terrain, layout
+    inputs, failed = load_inputs(load, args.out)
     if failed is not None:
         return failed
+    solution, terrain, layout = inputs
     from .plan import Plan
     start = time.perf_counter() - args.drawn_before[1]
     data = {"solution": Plan(solution, terrain) if solution is not None else None,
