@@ -17,7 +17,7 @@ Usage
     place of the paths; --drawn-before COUNT SECONDS adds to that total the
     figures the caller drew (kleg plan's plan.html).
 
-Figures written to DIR (PNG, 1200 x 800 px):
+Figures written to DIR (PNG, 1200 x 800 px unless said):
     com.png         CoM x, y, z over time, with the reference when given
     momentum.png    linear and angular momentum per axis, references dashed
     forces.png      contact force per leg: f_z and f_max on the left axis,
@@ -34,18 +34,26 @@ Figures written to DIR (PNG, 1200 x 800 px):
     orientation.png roll, pitch, yaw against (0, 0, reference yaw) and the
                     ground's roll and pitch under the CoM (only with
                     `orientation`)
-    plan.gif        animation (960 x 432 px) of feet, body, CoM and contact
-                    forces with a leg legend and a force scale (skipped with
+    plan.gif        animation (960 x 432 px, fonts of 11 px and more) of the
+                    side view along the path, as side_view.png, and the top
+                    view: feet, legs from the hips, body, CoM and contact
+                    forces, with a leg legend and a force scale (skipped with
                     --no-animation or when Pillow is missing)
-    models.png      (models form) CoM, momenta and objective terms of one
-                    scenario under several models
+    models.png      (models form, 1400 x 800 px) CoM and momenta of one
+                    scenario under several models, and the objective terms
+                    as bars labelled with their values ("none" where a model
+                    has no such term), on a log axis when they spread over
+                    more than a factor 100
     mpc_tracking.png (mpc form) per tick of the closed loop: the distance of
                     the CoM from the first plan's, and the solve and setup
-                    time against the tick's deadline
+                    times on a log axis against the tick's deadline
     mpc_top_view.png (mpc form) top view of the first plan, its open-loop
-                    replay and the closed loop under the same push
+                    replay and the closed loop under the same push; under
+                    it a panel with y stretched: the closed loop against
+                    the first plan, their largest distance marked
     layout.png      variable blocks, constraint blocks and the Jacobian
-                    sparsity pattern (layout mode)
+                    sparsity pattern (layout mode); the blocks too narrow
+                    for a label on their bar named in a side table
 
 SOLUTION.json: the keys of docs/outputs.md (scenario, solver, status, dt, mass,
 gravity[3], friction, legs, time[N+1], com/lin_mom/ang_mom[N+1][3],
