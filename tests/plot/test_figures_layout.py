@@ -16,7 +16,8 @@ from test_plot import Capture, make_layout, real_plan
 from kleg_figures import artists, inputs, layout
 
 EXAMPLES = ("quadruped_trot", "hexapod_tripod", "octopod_alternating", "biped_walk",
-            "hopper_hop")
+            "biped_turn", "hopper_hop")
+READABLE_PT = 8.0  # the smallest font of the side table, as docs/outputs.md gives it
 FAMILY = re.compile(r"^(?P<name>\S.*\S), (?P<count>\d+) blocks$")
 
 
@@ -87,10 +88,13 @@ class FamilyLabels(unittest.TestCase):
                 items = families if len(blocks) > layout.INDIVIDUAL_LABELS else \
                     [(b["name"], b["offset"], b["offset"] + b["size"]) for b in blocks]
                 for label, start, end in items:
-                    self.assertTrue(label in on_bars or f"{label}: " in table,
+                    self.assertTrue(label in on_bars or f"  {label}:" in table,
                                     f"{name}: {kind} {label!r} is named nowhere")
             self.assertEqual(artists.texts_outside(fig), [], name)
             self.assertEqual(overlapping_labels(fig), [], name)
+            table_font = [t.get_fontsize() for ax in fig.axes for t in ax.texts
+                          if t.get_gid() == "unlabelled_blocks"]
+            self.assertTrue(all(size >= READABLE_PT for size in table_font), name)
 
     def test_families_of_legs_with_numbers_stay_apart(self):
         doc = real_layout("hexapod_tripod")
@@ -103,13 +107,17 @@ class FamilyLabels(unittest.TestCase):
     def test_a_table_row_names_each_run_once_and_counts_the_rest(self):
         rows = layout.unlabelled_rows([("friction", 131, 291), ("initial state", 291, 300),
                                        ("friction", 501, 581), ("friction", 731, 811)])
-        self.assertEqual(rows, ["friction: 131–290, 501–580, … (3 runs)", "initial state: 291–299"])
+        self.assertEqual(rows, ["friction: 131–290, 501–580, … (3\u00a0runs)", "initial state: 291–299"])
         lines = layout.table_lines([("variables", [f"v{i}" for i in range(10)]),
                                     ("constraints", ["c0"])], 8)
         self.assertEqual(lines, ["variables", *[f"  v{i}" for i in range(6)],
                                  "  … and 4 more (see layout.json)"])
         self.assertEqual(len(layout.table_lines([("variables", ["v0"]), ("constraints", ["c0"])],
                                                 5)), 5)
+        long_row = "force R phase, 2 blocks: 2397–2456, 2547–2606, … (3\u00a0runs)"
+        self.assertEqual(layout.table_lines([("variables", [long_row])], 10),
+                         ["variables", "  force R phase, 2 blocks: 2397–2456,",
+                          "      2547–2606, … (3\u00a0runs)"])
 
     def test_a_name_of_numbers_only_still_reads(self):
         self.assertEqual(layout.family_name(layout.family_key("#3"), 4), "block, 4 blocks")

@@ -84,30 +84,36 @@ def unlabelled_rows(dropped):
     rows = []
     for label, spans in ranges.items():
         shown = ", ".join(spans[:RANGES_SHOWN])
-        more = f", … ({len(spans)} runs)" if len(spans) > RANGES_SHOWN else ""
+        more = f", … ({len(spans)}\u00a0runs)" if len(spans) > RANGES_SHOWN else ""  # kept whole
         rows.append(f"{label}: {shown}{more}")
     return rows
 
 
 TABLE_FONT = 9.0       # [pt]
-TABLE_MIN_FONT = 7.5   # [pt] the smallest the table shrinks to, to fit the figure's width
+TABLE_MIN_FONT = 8.0   # [pt] the smallest the table shrinks to, to fit the figure's width
+TABLE_WRAP = 40        # characters a row's line holds before its ranges go on to the next
 TABLE_LINE = 1.25      # line spacing, in font sizes
 TABLE_WIDTH = 0.3      # the side table's width, a share of the matrix's
 
 
 def table_lines(sections, max_lines):
-    """The table's lines: each section's title and its rows, indented, in at
-    most max_lines; the rows beyond them told as a count (the names are in
-    layout.json)."""
+    """The table's lines: each section's title and its rows, indented, a
+    long row wrapped after TABLE_WRAP characters, in at most max_lines; the
+    rows beyond them told as a count (the names are in layout.json)."""
+    import textwrap
     lines = []
     for title, rows in sections:
+        wrapped = [textwrap.wrap(row, TABLE_WRAP, initial_indent="  ", subsequent_indent="      ",
+                                 break_on_hyphens=False) for row in rows]
         room = max_lines - len(lines) - (2 if lines else 1)   # a blank line, the title
-        if room < min(len(rows), 2):
+        fits = len(wrapped)
+        while fits and sum(map(len, wrapped[:fits])) + (fits < len(rows)) > room:
+            fits -= 1
+        if fits == 0:
             break
-        shown = rows if len(rows) <= room else rows[:room - 1]
-        lines += ([""] if lines else []) + [title] + [f"  {row}" for row in shown]
-        if len(shown) < len(rows):
-            lines.append(f"  … and {len(rows) - len(shown)} more (see layout.json)")
+        lines += ([""] if lines else []) + [title] + [line for row in wrapped[:fits] for line in row]
+        if fits < len(rows):
+            lines.append(f"  … and {len(rows) - fits} more (see layout.json)")
     return lines
 
 
