@@ -1354,6 +1354,21 @@ class CleanFigures(unittest.TestCase):
                     self.assertClean(fig, f"{name} {png}")
 
 
+    def test_com_and_orientation_of_every_example(self):
+        # a long tick label (quadruped_push's c_y: −0.0075) once pushed its axis
+        # label out of the figure; a roll over the whole panel left the
+        # legend no clear corner (quadruped_turn_walk)
+        for name in example_names():
+            doc = example_plan(name)[0]
+            figures = [timeline.figure_com]
+            if doc.get("orientation") is not None:
+                figures.append(orientation.figure_orientation)
+            for figure in figures:
+                for png, fig in draw(figure, doc).items():
+                    self.assertClean(fig, f"{name} {png}")
+                    fig.clf()
+
+
 class TimelineDefects(unittest.TestCase):
 
     def test_forces_legend_clears_the_titles_and_f_xy_have_their_own_scale(self):

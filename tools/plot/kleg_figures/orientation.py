@@ -3,7 +3,7 @@
 import numpy as np
 
 from .geometry import headings
-from .output import AXIS_COLORS, GROUND_EDGE, REF_STYLE, margins, new_figure
+from .output import AXIS_COLORS, GROUND_EDGE, REF_STYLE, keep_left_labels_in, margins, new_figure
 from .timeline import ensure_span, shade_flight, time_axis
 
 
@@ -24,7 +24,7 @@ def figure_orientation(plan, writer):
     if plan.orientation is None:
         return
     fig = new_figure()
-    axes = fig.subplots(3, 1, sharex=True, gridspec_kw=margins(hspace=0.1))
+    axes = fig.subplots(3, 1, sharex=True, gridspec_kw=margins(top=0.89, hspace=0.1))
     angles = np.degrees(plan.orientation.copy())
     angles[:, 2] = np.degrees(np.unwrap(plan.orientation[:, 2]))
     reference = np.zeros((plan.n + 1, 3))
@@ -48,6 +48,10 @@ def figure_orientation(plan, writer):
     for ax in axes:
         for handle, label in zip(*ax.get_legend_handles_labels()):
             entries.setdefault(label, handle)
-    axes[0].legend(entries.values(), entries.keys(), loc="best", ncol=4)
+    # Above the panels: a roll that swings over the whole panel leaves no
+    # corner of it clear.
+    axes[0].legend(entries.values(), entries.keys(), loc="lower left", bbox_to_anchor=(0.0, 1.01),
+                   borderaxespad=0.0, ncol=4, frameon=False)
     fig.suptitle(f"Base orientation — {plan.title}")
+    keep_left_labels_in(fig)
     writer.save(fig, "orientation.png")

@@ -111,6 +111,29 @@ def margins(**overrides):
     return {**MARGINS, **overrides}
 
 
+EDGE_PAD = 4.0  # [px] room kept between the texts and the figure's left edge
+
+
+def keep_left_labels_in(fig):
+    """Moves the figure's grids right until every axes' labels clear the
+    left edge: the margins are fixed, while a long tick label (−0.0075) pushes
+    its axis label further left."""
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    left = min(ax.get_tightbbox(renderer).x0 for ax in fig.axes if ax.get_visible())
+    if left >= fig.bbox.x0 + EDGE_PAD:
+        return
+    shift = (fig.bbox.x0 + EDGE_PAD - left) / fig.bbox.width
+    grids = {ax.get_subplotspec().get_topmost_subplotspec().get_gridspec()
+             for ax in fig.axes if ax.get_subplotspec() is not None}
+    for grid in grids:
+        current = grid.left if grid.left is not None else fig.subplotpars.left
+        grid.update(left=current + shift)
+    for ax in fig.axes:          # GridSpec.update leaves the axes where they were
+        if ax.get_subplotspec() is not None:
+            ax.set_position(ax.get_subplotspec().get_position(fig))
+
+
 def set_equal_scale(ax, xlim, ylim, y_from_floor=False):
     """One scale on both axes with every limit in view: the short span is
     widened to the axes' shape (about its middle, or y upward from its floor)

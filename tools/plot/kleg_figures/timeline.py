@@ -4,7 +4,7 @@ import numpy as np
 
 from .geometry import runs
 from .output import (AXIS_COLORS, FLIGHT_COLOR, FRICTION_COLOR, GROUND_COLOR, NO_GO_COLOR,
-                     REF_STYLE, SWING_COLOR, leg_color, margins, new_figure)
+                     REF_STYLE, SWING_COLOR, keep_left_labels_in, leg_color, margins, new_figure)
 
 
 def shade_flight(ax, plan, label=True):
@@ -43,6 +43,7 @@ def figure_com(plan, writer):
         time_axis(ax, plan, label=a == 2)
     axes[0].legend(loc="best", ncol=3)
     fig.suptitle(f"Centre of mass — {plan.title}")
+    keep_left_labels_in(fig)
     writer.save(fig, "com.png")
 
 
@@ -71,6 +72,7 @@ def figure_momentum(plan, writer):
                              loc="left", fontweight="bold")
     axes[0, 0].legend(loc="best")
     fig.suptitle(f"Centroidal momentum — {plan.title}")
+    keep_left_labels_in(fig)
     writer.save(fig, "momentum.png")
 
 
@@ -132,6 +134,7 @@ def figure_forces(plan, writer):
     gait = fig.add_subplot(grid[rows, :], sharex=first if cols == 1 else None)
     plot_gait(gait, plan)
     fig.suptitle(f"Contact forces and gait — {plan.title}")
+    keep_left_labels_in(fig)
     writer.save(fig, "forces.png")
 
 
@@ -227,6 +230,7 @@ def figure_feet(plan, writer):
     fig.legend(entries.values(), entries.keys(), loc="upper center",
                bbox_to_anchor=(0.5, 0.935), ncol=len(entries), fontsize=10)
     fig.suptitle(f"Foot positions — {plan.title}")
+    keep_left_labels_in(fig)
     writer.save(fig, "feet.png")
 
 
