@@ -1114,9 +1114,20 @@ class MpcFigures(PlotTestCase):
             text = f.read().replace("open_loop_com_x", "something_else", 1)
         with open(path, "w", encoding="utf-8") as f:
             f.write(text)
-        result = run_script("mpc", folder, "--out", os.path.join(self.tmp, "fig"))
+        out = os.path.join(self.tmp, "fig")
+        result = run_script("mpc", folder, "--out", out)
         self.assertEqual(result.returncode, 2)
         self.assertIn("open_loop_com_x", result.stderr)
+        self.assertFalse(os.path.exists(out))        # refused before anything is made
+
+    def test_a_bad_solution_of_the_models_form_makes_nothing(self):
+        good = write_json(self.tmp, "good.json", make_hop())
+        bad = write_json(self.tmp, "bad.json", {"scenario": "hop"})
+        out = os.path.join(self.tmp, "fig")
+        result = run_script("models", "--out", out, "--labels", "a,b", good, bad)
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("bad.json", result.stderr)
+        self.assertFalse(os.path.exists(out))
 
 
 if __name__ == "__main__":
@@ -1211,6 +1222,29 @@ class ArtistChecks(unittest.TestCase):
         self.assertEqual(artists.unlisted_lines(ax, legend), [])
 
 
+def expected_hips(doc, i):
+    """[K][3] the hips at knot i as docs/outputs.md defines them: the nominal
+    feet (stance feet about the CoM in the heading's frame, averaged per leg)
+    shrunk by 0.7, on the underside of a body 0.25 of its half length high."""
+    com, foot, contact = (np.asarray(doc[k], float) for k in ("com", "foot", "contact"))
+    contact = contact.astype(bool)
+    if doc.get("orientation") is not None:
+        attitude = np.asarray(doc["orientation"], float)
+    else:
+        attitude = np.column_stack([np.zeros((len(com), 2)), doc["reference"]["yaw"]])
+    nominal = []
+    for leg in range(foot.shape[1]):
+        on = np.flatnonzero(contact[:, leg])
+        yaw = attitude[on, 2]
+        rel = foot[on, leg, :2] - com[on, :2]
+        nominal.append([np.mean(np.cos(yaw) * rel[:, 0] + np.sin(yaw) * rel[:, 1]),
+                        np.mean(-np.sin(yaw) * rel[:, 0] + np.cos(yaw) * rel[:, 1])])
+    nominal = np.asarray(nominal)
+    half_x = max(0.7 * np.abs(nominal[:, 0]).max(), 0.04)
+    offsets = np.column_stack([0.7 * nominal, np.full(len(nominal), -max(0.04, 0.25 * half_x))])
+    return com[i] + offsets @ rotation_matrix(*attitude[i]).T
+
+
 class SideViewAlongThePath(unittest.TestCase):
 
     def test_a_walk_along_y_spreads_over_its_length_on_the_ground_it_crosses(self):
@@ -1263,29 +1297,11 @@ class SideViewAlongThePath(unittest.TestCase):
             times = [t.get_text() for t in ax.texts if t.get_gid() == "snapshot_time"]
             knots = [i for i in range(plan.n) if f"t = {plan.t[i]:.2f} s" in times]
             self.assertEqual(len(knots), len(times), doc["scenario"])
-            # the hips as docs/outputs.md defines them: the nominal feet (stance
-            # feet about the CoM in the heading's frame, averaged per leg)
-            # shrunk by 0.7, on the underside of a body 0.25 of its half length high
-            com, foot, contact = (np.asarray(doc[k], float) for k in ("com", "foot", "contact"))
-            contact = contact.astype(bool)
-            if doc.get("orientation") is not None:
-                attitude = np.asarray(doc["orientation"], float)
-            else:
-                attitude = np.column_stack([np.zeros((plan.n + 1, 2)), doc["reference"]["yaw"]])
-            nominal = []
-            for leg in range(plan.k):
-                on = np.flatnonzero(contact[:, leg])
-                yaw = attitude[on, 2]
-                rel = foot[on, leg, :2] - com[on, :2]
-                nominal.append([np.mean(np.cos(yaw) * rel[:, 0] + np.sin(yaw) * rel[:, 1]),
-                                np.mean(-np.sin(yaw) * rel[:, 0] + np.cos(yaw) * rel[:, 1])])
-            nominal = np.asarray(nominal)
-            half_x = max(0.7 * np.abs(nominal[:, 0]).max(), 0.04)
-            offsets = np.column_stack([0.7 * nominal, np.full(plan.k, -max(0.04, 0.25 * half_x))])
             path = geometry.SidePath(plan)
+            com, contact = np.asarray(doc["com"], float), np.asarray(doc["contact"], bool)
             expected = []
             for i in knots:
-                hip = com[i] + offsets @ rotation_matrix(*attitude[i]).T
+                hip = expected_hips(doc, i)
                 expected += [tuple(path.view(hip[leg])) for leg in np.flatnonzero(contact[i])]
             starts = [(line.get_xdata()[0], line.get_ydata()[0])
                       for line in ax.lines if line.get_gid() == "leg"]
@@ -1336,6 +1352,21 @@ class CleanFigures(unittest.TestCase):
                            timeline.figure_forces, timeline.figure_feet):
                 for png, fig in draw(figure, doc).items():
                     self.assertClean(fig, f"{name} {png}")
+
+
+    def test_com_and_orientation_of_every_example(self):
+        # a long tick label (quadruped_push's c_y: −0.0075) once pushed its axis
+        # label out of the figure; a roll over the whole panel left the
+        # legend no clear corner (quadruped_turn_walk)
+        for name in example_names():
+            doc = example_plan(name)[0]
+            figures = [timeline.figure_com]
+            if doc.get("orientation") is not None:
+                figures.append(orientation.figure_orientation)
+            for figure in figures:
+                for png, fig in draw(figure, doc).items():
+                    self.assertClean(fig, f"{name} {png}")
+                    fig.clf()
 
 
 class TimelineDefects(unittest.TestCase):

@@ -111,6 +111,50 @@ def margins(**overrides):
     return {**MARGINS, **overrides}
 
 
+EDGE_PAD = 4.0  # [px] room kept between the texts and the figure's left edge
+
+
+def keep_left_labels_in(fig):
+    """Moves the figure's grids right until every axes' labels clear the
+    left edge: the margins are fixed, while a long tick label (−0.0075) pushes
+    its axis label further left."""
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    left = min(ax.get_tightbbox(renderer).x0 for ax in fig.axes if ax.get_visible())
+    if left >= fig.bbox.x0 + EDGE_PAD:
+        return
+    shift = (fig.bbox.x0 + EDGE_PAD - left) / fig.bbox.width
+    grids = {ax.get_subplotspec().get_topmost_subplotspec().get_gridspec()
+             for ax in fig.axes if ax.get_subplotspec() is not None}
+    for grid in grids:
+        current = grid.left if grid.left is not None else fig.subplotpars.left
+        grid.update(left=current + shift)
+    for ax in fig.axes:          # GridSpec.update leaves the axes where they were
+        if ax.get_subplotspec() is not None:
+            ax.set_position(ax.get_subplotspec().get_position(fig))
+
+
+def set_equal_scale(ax, xlim, ylim, y_from_floor=False):
+    """One scale on both axes with every limit in view: the short span is
+    widened to the axes' shape (about its middle, or y upward from its floor)
+    before the aspect is set, since an equal aspect left to matplotlib may
+    shrink a span to its data and cut what it did not count as data (feet
+    drawn later, patches)."""
+    pos = ax.get_position()
+    width, height = ax.figure.get_size_inches()
+    ratio = (pos.height * height) / (pos.width * width)
+    x_span, y_span = xlim[1] - xlim[0], ylim[1] - ylim[0]
+    if x_span * ratio >= y_span:
+        y_mid = ylim[0] + 0.5 * x_span * ratio if y_from_floor else 0.5 * (ylim[0] + ylim[1])
+        ylim = (y_mid - 0.5 * x_span * ratio, y_mid + 0.5 * x_span * ratio)
+    else:
+        x_mid = 0.5 * (xlim[0] + xlim[1])
+        xlim = (x_mid - 0.5 * y_span / ratio, x_mid + 0.5 * y_span / ratio)
+    ax.set_xlim(*xlim)
+    ax.set_ylim(*ylim)
+    ax.set_aspect(1.0, adjustable="datalim")
+
+
 def leg_color(index):
     if index < len(LEG_COLORS):
         return LEG_COLORS[index]
