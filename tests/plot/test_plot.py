@@ -1433,6 +1433,35 @@ class TimelineDefects(unittest.TestCase):
                 self.assertEqual(spans, [tuple(np.round(f, 6)) for f in flights], png)
 
 
+class ContactPhaseBands(unittest.TestCase):
+
+    def test_com_and_momentum_band_every_other_contact_phase(self):
+        """A trot switches its contact set every phase: the figures over time
+        band every other phase, from switch to switch, and say so in a legend."""
+        doc, _ = example_plan("quadruped_trot")
+        contact = np.asarray(doc["contact"])
+        t = doc["time"]
+        switches = [0] + [i for i in range(1, len(contact)) if (contact[i] != contact[i - 1]).any()]
+        ends = switches[1:] + [len(contact)]
+        phases = [(t[a], t[b]) for a, b in zip(switches, ends)]
+        self.assertGreaterEqual(len(phases), 6)
+        for figure, png in ((timeline.figure_com, "com.png"), (timeline.figure_momentum, "momentum.png")):
+            fig = draw(figure, doc)[png]
+            for ax in fig.axes:
+                bands = sorted((round(path.vertices[:, 0].min(), 6), round(path.vertices[:, 0].max(), 6))
+                               for c in ax.collections
+                               if to_hex(c.get_facecolor()[0]) == to_hex(output.PHASE_BAND_COLOR)
+                               for path in c.get_paths())
+                self.assertEqual(bands, [tuple(np.round(p, 6)) for p in phases[1::2]], png)
+                # The bands span the axes' height without widening the data's limits.
+                values = np.concatenate([line.get_ydata() for line in ax.get_lines()])
+                self.assertLessEqual(ax.dataLim.y1, values.max() + 1e-9, png)
+                self.assertGreaterEqual(ax.dataLim.y0, values.min() - 1e-9, png)
+            legends = fig.legends + [ax.get_legend() for ax in fig.axes if ax.get_legend()]
+            labels = [text.get_text() for legend in legends for text in legend.get_texts()]
+            self.assertIn("contact phases (alternate bands)", labels, png)
+
+
 class TerrainAtItsResolution(unittest.TestCase):
 
     def test_stairs_keep_sharp_edges_in_the_top_view(self):

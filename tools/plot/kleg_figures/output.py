@@ -13,6 +13,7 @@ LEG_COLORS = ("#1b9e77", "#d95f02", "#7570b3", "#e7298a",
               "#66a61e", "#e6ab02", "#a6761d", "#666666")
 REF_STYLE = {"color": "0.25", "ls": "--", "lw": 1.2}
 FLIGHT_COLOR = "#dbe7f3"
+PHASE_BAND_COLOR = "0.95"  # every other run of one contact set, behind the curves
 SWING_COLOR = "0.93"
 FRICTION_COLOR = "#8fb8de"
 GROUND_COLOR = "#d9cbb3"

@@ -57,3 +57,12 @@ class Plan:
 
     def flight_runs(self):
         return runs(~self.contact.any(axis=1))
+
+    def contact_phase_runs(self):
+        """(first, last) interval of each maximal run of one set of legs in
+        contact, flights included: where the contact set changes, the
+        momenta bend."""
+        change = np.flatnonzero((self.contact[1:] != self.contact[:-1]).any(axis=1)) + 1
+        starts = np.concatenate(([0], change))
+        ends = np.concatenate((change - 1, [len(self.contact) - 1]))
+        return list(zip(starts, ends))

@@ -1,16 +1,36 @@
 """Figures over time: com.png, momentum.png, forces.png and feet.png."""
 
 import numpy as np
+from matplotlib.collections import PolyCollection
 
 from .geometry import runs
 from .output import (AXIS_COLORS, FLIGHT_COLOR, FRICTION_COLOR, GROUND_COLOR, NO_GO_COLOR,
-                     REF_STYLE, SWING_COLOR, keep_left_labels_in, leg_color, margins, new_figure)
+                     PHASE_BAND_COLOR, REF_STYLE, SWING_COLOR, keep_left_labels_in, leg_color, margins,
+                     new_figure)
 
 
 def shade_flight(ax, plan, label=True):
     for j, (a, b) in enumerate(plan.flight_runs()):
         ax.axvspan(plan.t[a], plan.t[b + 1], color=FLIGHT_COLOR, lw=0, zorder=0,
                    label="flight" if label and j == 0 else None)
+
+
+def shade_contact_phases(ax, plan, label=True):
+    """Every other run of one contact set in a faint band (flights in their
+    own colour), so that a kink of a curve reads against the contact switch
+    that causes it."""
+    flights = set(plan.flight_runs())
+    banded = [run for run in plan.contact_phase_runs()[1::2] if run not in flights]
+    if banded:
+        # One collection in data x and axes y, added without moving the data
+        # limits: a legend placed "best" weighs patches as data, and bands over
+        # the whole height would leave it no room.
+        bands = PolyCollection([[(plan.t[a], 0), (plan.t[b + 1], 0), (plan.t[b + 1], 1), (plan.t[a], 1)]
+                                for a, b in banded], transform=ax.get_xaxis_transform(),
+                               facecolor=PHASE_BAND_COLOR, linewidth=0, zorder=0,
+                               label="contact phases (alternate bands)" if label else None)
+        ax.add_collection(bands, autolim=False)
+    shade_flight(ax, plan, label)
 
 
 def ensure_span(ax, span):
@@ -34,7 +54,7 @@ def figure_com(plan, writer):
     ref = plan.ref.get("com")
     span = max(1e-2, 0.02 * np.ptp(plan.com, axis=0).max())
     for a, ax in enumerate(axes):
-        shade_flight(ax, plan, label=a == 0)
+        shade_contact_phases(ax, plan, label=a == 0)
         ax.plot(plan.t, plan.com[:, a], color=AXIS_COLORS[a], label="optimized")
         if ref is not None:
             ax.plot(plan.t, ref[:, a], label="reference", **REF_STYLE)
@@ -50,7 +70,7 @@ def figure_com(plan, writer):
 def figure_momentum(plan, writer):
     fig = new_figure()
     axes = fig.subplots(2, 3, sharex=True,
-                        gridspec_kw=margins(left=0.075, top=0.9, hspace=0.16, wspace=0.34))
+                        gridspec_kw=margins(left=0.075, top=0.9, bottom=0.12, hspace=0.16, wspace=0.34))
     rows = (("lin_mom", plan.lin_mom, "l", "kg·m/s", 1e-2),
             ("ang_mom", plan.ang_mom, "k", "kg·m²/s", 1e-3))
     for r, (key, values, symbol, unit, floor) in enumerate(rows):
@@ -61,7 +81,7 @@ def figure_momentum(plan, writer):
         span = max(floor, 0.05 * scale)
         for a in range(3):
             ax = axes[r, a]
-            shade_flight(ax, plan, label=r == 0 and a == 0)
+            shade_contact_phases(ax, plan, label=r == 0 and a == 0)
             ax.plot(plan.t, values[:, a], color=AXIS_COLORS[a], label="optimized")
             if ref is not None:
                 ax.plot(plan.t, ref[:, a], label="reference", **REF_STYLE)
@@ -70,7 +90,8 @@ def figure_momentum(plan, writer):
             time_axis(ax, plan, label=r == 1)
         axes[r, 0].set_title("Linear momentum" if r == 0 else "Angular momentum",
                              loc="left", fontweight="bold")
-    axes[0, 0].legend(loc="best")
+    # Below the panels: inside one, it would cover a curve of some plan.
+    fig.legend(*axes[0, 0].get_legend_handles_labels(), loc="lower center", ncol=4, frameon=False)
     fig.suptitle(f"Centroidal momentum — {plan.title}")
     keep_left_labels_in(fig)
     writer.save(fig, "momentum.png")
