@@ -46,7 +46,10 @@ if(KLEG_TEST_PYTHON)
   target_compile_definitions(kleg_tests PRIVATE KLEG_TEST_PYTHON="${KLEG_TEST_PYTHON}")
   add_test(NAME plot_script
     COMMAND ${KLEG_TEST_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/plot -v)
-  set_tests_properties(plot_script PROPERTIES LABELS script ENVIRONMENT
+  # COST (seconds, about): the longest tests start first, beside the short
+  # ones, instead of last and alone; ctest has no timings of its own on a
+  # fresh build.
+  set_tests_properties(plot_script PROPERTIES LABELS script COST 140 ENVIRONMENT
     "KLEG_PLOT_SCRIPT=${PROJECT_SOURCE_DIR}/tools/plot/kleg_plot.py;KLEG_BINARY=$<TARGET_FILE:kleg_cli>")
 endif()
 
@@ -54,7 +57,7 @@ endif()
 if(TARGET kleg_python)
   add_test(NAME python_module
     COMMAND ${KLEG_PYTHON_INTERPRETER} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  set_tests_properties(python_module PROPERTIES TIMEOUT 300 ENVIRONMENT
+  set_tests_properties(python_module PROPERTIES TIMEOUT 300 COST 50 ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;KLEG_BINARY=$<TARGET_FILE:kleg_cli>;KLEG_JUMP_PLUGIN=$<TARGET_FILE:kleg_jump_phase>")
   # The checked-in stubs are what nanobind's stubgen makes of the built module.
   add_test(NAME python_stubs
@@ -65,7 +68,7 @@ if(TARGET kleg_python)
   # fresh venv and its kleg command run there.
   add_test(NAME python_wheel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/wheel_test.sh ${PROJECT_SOURCE_DIR}
     ${PROJECT_BINARY_DIR}/wheel-test)
-  set_tests_properties(python_wheel PROPERTIES LABELS "script;slow" TIMEOUT 1800)
+  set_tests_properties(python_wheel PROPERTIES LABELS "script;slow" TIMEOUT 1800 COST 55)
 endif()
 
 # The viewer page in headless Chromium (tests/viewer). Without node, npm or
