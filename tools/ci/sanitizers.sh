@@ -6,14 +6,17 @@
 # every process at exit. Debug information is line tables only (-g1): enough
 # for the file:line of every frame in a report, and a faster build. -O1, as
 # AddressSanitizer's documentation advises: it compiles in about half the
-# time of -O2 here and the instrumented tests run little slower.
+# time of -O2 here and the instrumented tests run little slower. Neither the
+# Python module (its tests, label `script`, are not run here) nor ccache (no
+# other tree compiles with these flags: every object would be a miss, each
+# paying for the cache's own preprocessing) is part of this build.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${KLEG_ASAN_BUILD_DIR:-build-asan}
 
 start=$(date +%s)
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
-  -DKLEG_SANITIZE=ON -DKLEG_BUILD_BENCH=OFF > /dev/null
+  -DKLEG_SANITIZE=ON -DKLEG_BUILD_BENCH=OFF -DKLEG_PYTHON=OFF -DKLEG_CCACHE=OFF > /dev/null
 cmake --build "$build" -j2
 built=$(date +%s)
 
