@@ -2,6 +2,7 @@
 set(KLEG_VIEWER_TEMPLATE ${PROJECT_BINARY_DIR}/share/kleg/kleg_viewer.html)
 add_subdirectory(viewer)
 set(KLEG_VIEWER_NODE_MODULES ${KLEG_VIEWER_NODE_MODULES} PARENT_SCOPE)
+add_subdirectory(robot)
 add_subdirectory(session)
 add_subdirectory(schema)
 add_subdirectory(kleg)

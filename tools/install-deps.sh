@@ -50,6 +50,18 @@ else
   cp "$requirements" "$venv/kleg-requirements.txt"
 fi
 
+# The robot packages (tools/python/robots.txt: Pinocchio and the robot
+# descriptions), into the same .venv; not into .venv/wheels, which the kleg
+# wheel's own test installs from.
+robots=$root/tools/python/robots.txt
+if cmp -s "$robots" "$venv/kleg-robots.txt"; then
+  echo "install-deps: robot packages up to date"
+else
+  echo "install-deps: installing tools/python/robots.txt into .venv"
+  "$venv/bin/python" -m pip install -q --disable-pip-version-check -r "$robots"
+  cp "$robots" "$venv/kleg-robots.txt"
+fi
+
 # The same packages as wheel files in .venv/wheels, for the wheel's test
 # (tools/ci/wheel_test.sh), which installs kleg into a fresh venv from them
 # with pip's --no-index.

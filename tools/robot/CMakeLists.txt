@@ -1,0 +1,51 @@
+# kleg_robot: a robot read from its URDF (docs/robots.md). It derives the
+# centroidal robot from the URDF's links, joints and limits, and gives a plan
+# in joint space; rigid-body kinematics and dynamics are Pinocchio's. It is
+# the one target that sees Pinocchio: no public header of it includes one of
+# Pinocchio's, and it compiles against the Eigen Pinocchio's binaries were
+# built with (cmeel-eigen 3.4.1, in .venv; Debian's is 3.4.0), without
+# -march flags, so that the types both compile agree in layout.
+#
+# Pinocchio comes from the Python package registry (libpinocchio, pulled in
+# by pin; tools/python/robots.txt): Debian 12 has none. Its CMake package
+# lives in .venv's cmeel.prefix; its Boost (1.90) is not Debian's (1.74, which
+# OMPL links), so its package is found with the prefix first and nothing of
+# Boost's leaks into the other layers.
+set(kleg_cmeel_prefix "")
+file(GLOB kleg_cmeel_candidates ${PROJECT_SOURCE_DIR}/.venv/lib/python3*/site-packages/cmeel.prefix)
+if(kleg_cmeel_candidates)
+  list(GET kleg_cmeel_candidates 0 kleg_cmeel_prefix)
+endif()
+set(KLEG_PINOCCHIO_PREFIX "${kleg_cmeel_prefix}" CACHE PATH
+  "Prefix holding Pinocchio's CMake package (default: .venv's cmeel.prefix)")
+if(KLEG_PINOCCHIO_PREFIX)
+  set(kleg_saved_prefix_path ${CMAKE_PREFIX_PATH})
+  list(PREPEND CMAKE_PREFIX_PATH ${KLEG_PINOCCHIO_PREFIX})
+  find_package(pinocchio 4.1 CONFIG QUIET PATHS ${KLEG_PINOCCHIO_PREFIX} NO_DEFAULT_PATH)
+  set(CMAKE_PREFIX_PATH ${kleg_saved_prefix_path})
+endif()
+if(pinocchio_FOUND)
+  set(kleg_robot_default ON)
+else()
+  set(kleg_robot_default OFF)
+endif()
+option(KLEG_WITH_PINOCCHIO "Read robots from their URDF (tools/robot; needs Pinocchio in .venv)" ${kleg_robot_default})
+if(KLEG_WITH_PINOCCHIO AND NOT pinocchio_FOUND)
+  message(FATAL_ERROR "KLEG_WITH_PINOCCHIO needs Pinocchio's CMake package: run tools/install-deps.sh "
+    "(it installs tools/python/robots.txt into .venv) or set KLEG_PINOCCHIO_PREFIX")
+endif()
+set(KLEG_WITH_PINOCCHIO ${KLEG_WITH_PINOCCHIO} PARENT_SCOPE)
+if(NOT KLEG_WITH_PINOCCHIO)
+  message(STATUS "kleg: robots from URDF off (no Pinocchio in .venv; tools/install-deps.sh installs it)")
+  return()
+endif()
+message(STATUS "kleg: robots from URDF with Pinocchio ${pinocchio_VERSION} (${KLEG_PINOCCHIO_PREFIX})")
+
+file(GLOB KLEG_ROBOT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(kleg_robot SHARED ${KLEG_ROBOT_SOURCES})
+add_library(kleg::robot ALIAS kleg_robot)
+kleg_layer(kleg_robot tools/robot)
+target_link_libraries(kleg_robot PUBLIC kleg_core PRIVATE pinocchio::pinocchio_default pinocchio::pinocchio_parsers)
+target_include_directories(kleg_robot SYSTEM BEFORE PRIVATE ${KLEG_PINOCCHIO_PREFIX}/include/eigen3)
+set_target_properties(kleg_robot PROPERTIES BUILD_RPATH "${KLEG_PINOCCHIO_PREFIX}/lib"
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};${KLEG_PINOCCHIO_PREFIX}/lib")
