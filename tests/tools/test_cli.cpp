@@ -194,7 +194,7 @@ TEST_F(CommandLine, AnUnknownFigureIsRefusedWithTheNames) {
   const RunResult run = launchKleg({"plan", scenario_, "--out", never.string(), "--plots", "com,nosuch"});
   EXPECT_EQ(run.exit_status, 2) << run.output();
   EXPECT_NE(run.err.find("nosuch"), std::string::npos) << run.err;
-  for (const char* name : {"com", "momentum", "forces", "feet", "top_view", "side_view", "orientation", "plan", "layout"})
+  for (const char* name : {"com", "momentum", "forces", "feet", "top_view", "side_view", "orientation", "joints", "plan", "layout"})
     EXPECT_NE(run.err.find(name), std::string::npos) << name << " is not listed in: " << run.err;
   EXPECT_FALSE(fs::exists(never));
   EXPECT_EQ(launchKleg({"plan", scenario_, "--out", never.string(), "--plots", "com", "--no-plots"}).exit_status, 2);

@@ -157,8 +157,8 @@ void drawFigures(OutputFolder& folder, std::vector<std::string> arguments, const
 }
 
 const std::vector<std::string>& figureNames() {
-  static const std::vector<std::string> names{"com",       "momentum",  "forces", "feet",   "top_view",
-                                              "side_view", "orientation", "plan", "layout",
+  static const std::vector<std::string> names{"com",       "momentum",    "forces", "feet", "top_view",
+                                              "side_view", "orientation", "joints", "plan", "layout",
                                               kViewerFigure};
   return names;
 }

@@ -23,6 +23,7 @@ FIGURES = (("com", "timeline.figure_com", "solution"),
            ("top_view", "top_view.figure_top_view", "solution"),
            ("side_view", "side_view.figure_side_view", "solution"),
            ("orientation", "orientation.figure_orientation", "solution"),
+           ("joints", "joints.figure_joints", "solution"),
            ("plan", "animation.write_animation", "solution"),
            ("layout", "layout.figure_layout", "layout"))
 FIGURE_NAMES = tuple(name for name, _, _ in FIGURES)

@@ -36,6 +36,8 @@ class Plan:
         self.orientation = (np.asarray(doc["orientation"], float)
                             if doc.get("orientation") is not None else None)
         self.objective_terms = doc.get("objective_terms") or {}
+        # A robot read from its URDF: the plan in joint space (joints.png).
+        self.joints = doc.get("joints")
         # Optimized durations: the knot times above are the optimized ones.
         self.durations = doc.get("durations")
         self.written_durations = doc.get("written_durations")
