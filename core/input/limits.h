@@ -16,6 +16,12 @@ constexpr std::size_t kHeightmapBytes = 64ULL << 20;   ///< a heightmap file
 /// the same number): the largest plan kleg writes, kIntervals of kLegs legs
 /// with one in contact, has about 140 MB.
 constexpr std::size_t kSolutionBytes = 256ULL << 20;
+/// A robot's URDF (Go2's has 25 kB, Tiago's 211 kB), and the mesh files of
+/// its links' visuals, which the viewer page carries (Go2's seven: 5.3 MB).
+constexpr std::size_t kUrdfBytes = 8ULL << 20;
+constexpr std::size_t kMeshBytes = 64ULL << 20;       ///< one mesh file
+constexpr std::size_t kMeshesBytes = 256ULL << 20;    ///< all of a robot's mesh files together
+constexpr int kMeshFiles = 1000;                       ///< a robot's distinct mesh files
 constexpr long long kGridSamples = 1LL << 22;          ///< heightmap samples (2048 × 2048)
 constexpr int kLegs = 64;
 constexpr std::size_t kLegName = 32;                   ///< characters of a leg's name

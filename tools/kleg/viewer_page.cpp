@@ -159,6 +159,22 @@ void checkTerrain(const Checker& check, const json& terrain) {
   }
 }
 
+/// robot.urdf and joints (names, q, base), which pose the robot's links.
+void checkJoints(const Checker& check, const json& solution, std::size_t knots) {
+  if (const json* robot = check.field(solution, "robot", "robot", false)) {
+    check.object(*robot, "robot");
+    if (const json* urdf = check.field(*robot, "urdf", "robot.urdf", false)) check.text(*urdf, "robot.urdf");
+  }
+  const json* joints = check.field(solution, "joints", "joints", false);
+  if (joints == nullptr) return;
+  check.object(*joints, "joints");
+  const json& names = *check.field(*joints, "names", "joints.names", true);
+  check.array(names, "joints.names");
+  for (std::size_t j = 0; j < names.size(); ++j) check.text(names[j], "joints.names[" + std::to_string(j) + "]");
+  check.nested(*check.field(*joints, "q", "joints.q", true), "joints.q", {knots, names.size()}, Leaf::number);
+  check.nested(*check.field(*joints, "base", "joints.base", true), "joints.base", {knots, 7}, Leaf::number);
+}
+
 /// Every key the page reads, with its type and shape: the time axis, the
 /// legs, and per knot and per interval arrays of matching lengths.
 void checkViewed(const std::string& path, const json& solution) {
@@ -206,6 +222,7 @@ void checkViewed(const std::string& path, const json& solution) {
     }
   }
   if (const json* terrain = check.field(solution, "terrain", "terrain", false)) checkTerrain(check, *terrain);
+  checkJoints(check, solution, knots);
 }
 
 /// What the page draws of a solution, numbers to 6 significant digits (a
@@ -229,14 +246,43 @@ json rounded(const json& value) {
   return value;
 }
 
+/// Of an object, the keys the page reads.
+void viewedKeys(const json& solution, const char* object, std::initializer_list<const char*> keys, json& out) {
+  if (const auto it = solution.find(object); it != solution.end() && it->is_object())
+    for (const char* key : keys)
+      if (const auto value = it->find(key); value != it->end()) out[object][key] = rounded(*value);
+}
+
 json viewed(const json& solution) {
   json out = json::object();
   for (const char* key : kViewedKeys)
     if (const auto it = solution.find(key); it != solution.end()) out[key] = rounded(*it);
-  if (const auto reference = solution.find("reference"); reference != solution.end() && reference->is_object())
-    for (const char* key : {"com", "yaw"})
-      if (const auto it = reference->find(key); it != reference->end()) out["reference"][key] = rounded(*it);
+  viewedKeys(solution, "reference", {"com", "yaw"}, out);
+  viewedKeys(solution, "joints", {"names", "q", "base"}, out);
   return out;
+}
+
+/// The robot's files as the page reads them: each {name, gzip: base64}, and
+/// the mesh files it cannot draw (the page names the first and the count).
+json robotEntry(const RobotFiles& files) {
+  const auto embedded = [](const EmbeddedFile& file) { return json{{"name", file.name}, {"gzip", base64(file.gzip)}}; };
+  json meshes = json::array();
+  for (const EmbeddedFile& mesh : files.meshes) meshes.push_back(embedded(mesh));
+  json missing = json::array();
+  for (const MissingMesh& mesh : files.missing) missing.push_back({{"name", mesh.name}, {"problem", mesh.problem}});
+  if (!files.problem.empty()) return {{"problem", files.problem}};
+  return {{"urdf", embedded(files.urdf)}, {"meshes", meshes}, {"missing", missing}};
+}
+
+/// What the page cannot draw of the robot, in one line; empty when it draws all.
+std::string robotNote(const RobotFiles& files) {
+  if (!files.problem.empty()) return files.problem + ": the page draws the centroidal plan alone";
+  if (files.missing.empty()) return "";
+  const std::size_t count = files.missing.size();
+  const MissingMesh& first = files.missing.front();
+  return files.urdf_path + ": " + std::to_string(count) + " mesh file" + (count == 1 ? "" : "s") +
+         " cannot be drawn (the first: " + first.name + ": " + first.problem +
+         "): the page draws those links as simple shapes";
 }
 
 /// JSON as the text of a script element: "<", ">" and "&" as \u003c, \u003e,
@@ -267,7 +313,7 @@ std::string scriptText(const json& value) {
 ViewedPlan readViewedPlan(const std::string& path) {
   const InputFile file = readInputFile(path, limits::kSolutionBytes);
   if (!file.problem.empty()) throw InputError(SourceLocation{path, 0}, "", "the solution " + file.problem);
-  ViewedPlan plan{path, json()};
+  ViewedPlan plan{path, json(), std::nullopt};
   const auto shallow = [&](int depth, json::parse_event_t, json&) {
     if (depth > kDeepestNesting)
       throw InputError(SourceLocation{path, 0}, "", "nested more than " + std::to_string(kDeepestNesting) +
@@ -282,6 +328,18 @@ ViewedPlan readViewedPlan(const std::string& path) {
     throw InputError(SourceLocation{path, 0}, "", "not valid JSON: a number beyond the range of a double");
   }
   checkViewed(path, plan.solution);
+  const json* urdf = plan.solution.contains("robot") ? &plan.solution["robot"] : nullptr;
+  if (urdf != nullptr && urdf->contains("urdf") && plan.solution.contains("joints")) {
+    const std::string written = (*urdf)["urdf"].get<std::string>();
+    const std::string urdf_path = urdfLocation(path, written);
+    if (urdf_path.empty()) {
+      plan.robot = RobotFiles{};
+      plan.robot->problem = "robot.urdf " + written + ": its package is nowhere";
+    } else {
+      plan.robot = readRobotFiles(path, urdf_path);
+    }
+    if (const std::string note = robotNote(*plan.robot); !note.empty()) std::fprintf(stderr, "kleg: %s\n", note.c_str());
+  }
   return plan;
 }
 
@@ -307,7 +365,11 @@ std::string viewerPage(const std::vector<ViewedPlan>& plans) {
   if (at == std::string::npos) throw std::runtime_error("the viewer's template " + path + " has no " + kPlansMarker);
 
   json entries = json::array();
-  for (const ViewedPlan& plan : plans) entries.push_back({{"path", plan.path}, {"solution", viewed(plan.solution)}});
+  for (const ViewedPlan& plan : plans) {
+    json entry = {{"path", plan.path}, {"solution", viewed(plan.solution)}};
+    if (plan.robot) entry["robot"] = robotEntry(*plan.robot);
+    entries.push_back(std::move(entry));
+  }
   page.replace(at, std::string(kPlansMarker).size(), scriptText(entries));
   return page;
 }

@@ -3,10 +3,13 @@
 /// viewer's template with the plans inlined, for `kleg view` and the
 /// plan.html of `kleg plan`.
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "robot_files.h"
 
 namespace kleg::cli {
 
@@ -14,11 +17,15 @@ namespace kleg::cli {
 struct ViewedPlan {
   std::string path;
   nlohmann::json solution;
+  /// The robot's URDF and meshes, when the solution has robot.urdf and joints.
+  std::optional<RobotFiles> robot;
 };
 
 /// Reads a solution.json and checks what the viewer draws (time, com, legs,
-/// foot, force, contact and their sizes); throws InputError naming the file,
-/// the line and the key.
+/// foot, force, contact, joints and their sizes); throws InputError naming
+/// the file, the line and the key. With robot.urdf and joints it reads the
+/// robot's files (readRobotFiles) and says on stderr, in one line, which of
+/// them the page cannot draw.
 ViewedPlan readViewedPlan(const std::string& path);
 
 /// The template kleg_viewer.html: KLEG_VIEWER_TEMPLATE, else the one this

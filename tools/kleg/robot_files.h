@@ -1,0 +1,67 @@
+#pragma once
+/// The files of a planned robot that the viewer page carries: its URDF and
+/// the mesh files its links' <visual> elements name, each gzip-compressed,
+/// so that the page draws the robot without reaching any file.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace kleg::cli {
+
+/// A file as the page holds it: its name as the URDF writes it
+/// ("package://go2_description/visuals/base.dae", "meshes/foot.stl") and its
+/// bytes, gzip-compressed.
+struct EmbeddedFile {
+  std::string name;
+  std::string gzip;
+};
+
+/// A mesh file the page cannot draw, and why ("does not exist", "no package
+/// example-robot-data on ROS_PACKAGE_PATH, ...", "not STL, COLLADA or OBJ").
+struct MissingMesh {
+  std::string name;
+  std::string problem;
+};
+
+struct RobotFiles {
+  std::string urdf_path;  ///< the URDF as read
+  /// Why the URDF was not read ("… does not exist"): then the page draws the
+  /// centroidal plan alone. Empty when it was.
+  std::string problem;
+  EmbeddedFile urdf;      ///< named by its file name
+  std::vector<EmbeddedFile> meshes;  ///< each file once, in the URDF's order
+  std::vector<MissingMesh> missing;  ///< each file once, in the URDF's order
+  std::size_t bytes = 0;  ///< of the URDF and the meshes read, before compression
+};
+
+/// The folder of a ROS package: ROS_PACKAGE_PATH's folders (a package or a
+/// folder of packages), then AMENT_PREFIX_PATH's prefixes (PREFIX/share/NAME),
+/// then the share folder of .venv's cmeel.prefix, where tools/install-deps.sh
+/// puts example-robot-data. Empty when none holds it; `searched` then says
+/// where it looked.
+std::string findPackage(const std::string& name, std::string* searched = nullptr);
+
+/// Reads the URDF at `urdf_path` and every mesh file its <visual> elements
+/// name (package://NAME/… through findPackage, file://… as a path, a
+/// relative path against the URDF's folder). The URDF over
+/// limits::kUrdfBytes, a mesh over limits::kMeshBytes or more than
+/// limits::kMeshFiles of them throw InputError naming the file, line and key
+/// (`solution_path`'s robot.urdf for the URDF, the URDF's line and
+/// `mesh filename` for a mesh), as does a URDF that is not XML; a mesh that
+/// cannot be found or read is listed in `missing`, and a URDF that cannot
+/// be found or read gives `problem`.
+RobotFiles readRobotFiles(const std::string& solution_path, const std::string& urdf_path);
+
+/// Where the URDF of a solution's robot.urdf lies: a package:// path through
+/// findPackage, a relative one against the solution's folder if it is there,
+/// else as written (the working folder's). Empty when a package is missing.
+std::string urdfLocation(const std::string& solution_path, const std::string& urdf);
+
+/// Bytes as base64 (RFC 4648, padded), for a page's JSON.
+std::string base64(const std::string& bytes);
+
+/// Bytes as a gzip member (RFC 1952), as the page's DecompressionStream reads it.
+std::string gzip(const std::string& bytes);
+
+}  // namespace kleg::cli
