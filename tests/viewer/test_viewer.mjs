@@ -9,11 +9,17 @@
 // are drawn several pixels wide, and that names written to run script (in
 // a scenario, a folder's path or a solution someone sent) show as text and
 // run nothing, the page's Content-Security-Policy refusing what is not its own.
+// A Go2 plan in joint space (a solution made here from the trot's, with
+// example-robot-data's Go2 standing at every knot) shows the robot's meshes
+// where its base is, following the timeline, hidden by the legend's toggle,
+// drawn as simple shapes (and said) when its mesh files are nowhere, in
+// a page under 10 MB that requests nothing.
 //
-//   KLEG_BINARY=build/bin/kleg KLEG_EXAMPLES_DIR=examples \
+//   KLEG_BINARY=build/bin/kleg KLEG_EXAMPLES_DIR=examples KLEG_ROBOT_PACKAGES=.venv/.../cmeel.prefix/share \
 //   KLEG_VIEWER_NODE_MODULES=build/tools/viewer/npm/node_modules node tests/viewer/test_viewer.mjs [NAME_PATTERN]
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
+import { execFileSync, spawnSync } from 'node:child_process';
+import crypto from 'node:crypto';
 import fs from 'node:fs';
 import { createRequire } from 'node:module';
 import os from 'node:os';
@@ -23,6 +29,8 @@ const CHROMIUM = process.env.KLEG_CHROMIUM || '/usr/bin/chromium';
 const KLEG = process.env.KLEG_BINARY;
 const EXAMPLES = process.env.KLEG_EXAMPLES_DIR;
 const MODULES = process.env.KLEG_VIEWER_NODE_MODULES;
+// Where example-robot-data lies (tools/install-deps.sh puts it in .venv).
+const ROBOT_PACKAGES = process.env.KLEG_ROBOT_PACKAGES;
 const VIEWPORT = { width: 1280, height: 720 };
 const MAX_LOAD_MS = 1000;
 const MIN_FPS = 30;
@@ -33,6 +41,9 @@ function missing(what) {
 }
 
 if (!KLEG || !EXAMPLES || !MODULES) missing('KLEG_BINARY, KLEG_EXAMPLES_DIR and KLEG_VIEWER_NODE_MODULES must be set');
+const GO2 = path.join(ROBOT_PACKAGES ?? '', 'example-robot-data/robots/go2_description');
+if (!ROBOT_PACKAGES || !fs.existsSync(path.join(GO2, 'urdf/go2.urdf')))
+  missing(`KLEG_ROBOT_PACKAGES must name the folder holding example-robot-data (${GO2}/urdf/go2.urdf not found)`);
 if (!fs.existsSync(CHROMIUM)) missing(`${CHROMIUM} not found`);
 let chromium;
 try {
@@ -67,7 +78,8 @@ const tests = [];
 const test = (name, body) => tests.push({ name, body });
 
 /// Opens a page (at a URL fragment such as '#t=1'), failing on any console
-/// error or uncaught exception; its console warnings are kept too.
+/// error or uncaught exception; its console warnings and the URLs it
+/// requests are kept too.
 async function open(browser, file, fragment = '') {
   const page = await browser.newPage({ viewport: VIEWPORT });
   const errors = [];
@@ -77,6 +89,9 @@ async function open(browser, file, fragment = '') {
     if (message.type() === 'warning') warnings.push(message.text());
   });
   page.on('pageerror', (error) => errors.push(error.message));
+  const requests = [];
+  page.on('request', (request) => requests.push(request.url()));
+  page.requests = requests;
   await page.goto(`file://${file}${fragment}`);
   await page.waitForFunction(() => window.klegViewer !== undefined, null, { timeout: 10000 });
   page.errors = errors;
@@ -587,6 +602,152 @@ test('the page runs no script but its own and reaches nothing outside itself', a
   assert.equal(outcome.fetched, 'refused', 'the page fetched a file');
   for (const directive of ['script-src-elem', 'connect-src'])
     assert.ok(outcome.refused.includes(directive), `no ${directive} violation: ${outcome.refused}`);
+  await page.close();
+});
+
+// A Go2 plan in joint space, made from the trot's plan without Pinocchio:
+// the keys of SPEC 9.4, the base at the CoM, level, and the joints at the
+// SRDF's `standing` pose at every knot. `urdf` is robot.urdf as written.
+function go2Solution(name, urdf) {
+  const solution = JSON.parse(fs.readFileSync(trot, 'utf8'));
+  const text = fs.readFileSync(path.join(GO2, 'urdf/go2.urdf'), 'utf8');
+  const joints = [...text.matchAll(/<joint\s+name="([^"]+)"\s+type="revolute">[\s\S]*?<limit\s+lower="([^"]+)"\s+upper="([^"]+)"\s+effort="([^"]+)"\s+velocity="([^"]+)"/g)];
+  const names = joints.map((j) => j[1]);
+  const srdf = fs.readFileSync(path.join(GO2, 'srdf/go2.srdf'), 'utf8');
+  const standing = /<group_state name="standing"[\s\S]*?<\/group_state>/.exec(srdf)[0];
+  const stand = new Map([...standing.matchAll(/<joint name="([^"]+)" value="([^"]+)"/g)].map((m) => [m[1], Number(m[2])]));
+  assert.equal(names.length, 12, 'Go2 has 12 revolute joints');
+  const q = names.map((joint) => stand.get(joint));
+  assert.ok(q.every(Number.isFinite), 'the standing pose names every joint');
+  const knots = solution.time.length;
+  const zeros = (rows, width) => Array.from({ length: rows }, () => new Array(width).fill(0));
+  const column = (k) => joints.map((j) => Number(j[k]));
+  solution.robot = {
+    mass: solution.mass,
+    urdf,
+    sha256: crypto.createHash('sha256').update(text).digest('hex'),
+  };
+  solution.joints = {
+    names,
+    q: Array.from({ length: knots }, () => [...q]),
+    dq: zeros(knots, names.length),
+    ddq: zeros(knots, names.length),
+    tau: zeros(knots - 1, names.length),
+    base: solution.com.map(([x, y, z]) => [x, y, z, 0, 0, 0, 1]),
+    lower: column(2),
+    upper: column(3),
+    effort: column(4),
+    velocity: column(5),
+    ik_residual: new Array(knots).fill(0),
+    base_wrench_residual: zeros(knots - 1, 6),
+    momentum_mismatch: new Array(knots).fill(0),
+  };
+  fs.mkdirSync(path.join(work, name), { recursive: true });
+  const file = path.join(work, name, 'solution.json');
+  fs.writeFileSync(file, JSON.stringify(solution));
+  return file;
+}
+
+/// kleg view of `solutions`: the page's path, its stderr and its size in bytes.
+function viewWithConsole(page, ...solutions) {
+  const out = path.join(work, page);
+  const run = spawnSync(path.resolve(KLEG), ['view', ...solutions, '--out', out], { encoding: 'utf8' });
+  assert.equal(run.status, 0, run.stderr);
+  return { page: out, stderr: run.stderr, stdout: run.stdout, bytes: fs.statSync(out).size };
+}
+
+const GO2_URDF = 'package://example-robot-data/robots/go2_description/urdf/go2.urdf';
+const go2 = viewWithConsole('go2.html', go2Solution('go2', GO2_URDF));
+// A copy of the URDF whose package resolves nowhere: no mesh file is found.
+const nowhere = path.join(work, 'nowhere.urdf');
+fs.writeFileSync(nowhere, fs.readFileSync(path.join(GO2, 'urdf/go2.urdf'), 'utf8').replaceAll('package://example-robot-data/', 'package://nowhere-robot-data/'));
+const go2Shapes = viewWithConsole('go2_shapes.html', go2Solution('go2_shapes', nowhere));
+
+/// Opens a page with a robot and waits for its links to be parsed and posed.
+async function openRobot(browser, file, fragment = '') {
+  const page = await open(browser, file, fragment);
+  await page.evaluate(() => klegViewer.modelsLoaded);
+  await nextFrames(page);
+  return page;
+}
+
+const distance = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+const centre = ({ min, max }) => min.map((v, c) => 0.5 * (v + max[c]));
+
+test('a Go2 plan in joint space shows its meshes at its base, following the timeline, swapped by the toggle', async (browser) => {
+  assert.ok(go2.bytes < 10e6, `the Go2 page has ${go2.bytes} bytes`);
+  assert.doesNotMatch(go2.stderr, /cannot be drawn/, go2.stderr);
+  const page = await openRobot(browser, go2.page);
+  const model = await page.evaluate(() => klegViewer.model(0));
+  const size = model.box.max.map((v, c) => v - model.box.min[c]);
+  console.log(`  Go2 page ${(go2.bytes / 1e6).toFixed(2)} MB; ${model.meshes} meshes, ${size.map((v) => v.toFixed(2)).join(' × ')} m, centred ${distance(centre(model.box), model.base).toFixed(3)} m from the base`);
+  assert.ok(model.meshes >= 17, `${model.meshes} meshes: Go2 has 17 links with a visual`);
+  assert.equal(model.shapes, 0, 'every link has its meshes');
+  assert.equal(model.lights, 0, "a mesh file's lights or cameras were kept");
+  assert.ok(model.visible, 'the robot is not shown');
+  // Go2 is 0.7 m long and 0.3 m wide standing: its box lies about its base.
+  assert.ok(distance(centre(model.box), model.base) < 0.2, `the meshes' box is centred away from the base: ${JSON.stringify(model)}`);
+  assert.ok(size[0] > 0.4 && size[0] < 1 && size[1] > 0.2 && size[1] < 0.6, `the meshes' box is ${size} m`);
+  assert.equal(await page.locator('#legend .note').count(), 0, 'the page says a mesh is missing');
+
+  // The timeline and the fragment move the base, and the meshes with it, to the plan's base at that time.
+  const solution = JSON.parse(fs.readFileSync(path.join(work, 'go2', 'solution.json'), 'utf8'));
+  const { time, joints } = solution;
+  const baseAt = (t) => {
+    const knot = time.findIndex((u) => u >= t);
+    const s = (t - time[knot - 1]) / (time[knot] - time[knot - 1]);
+    return joints.base[knot - 1].slice(0, 3).map((v, c) => v + s * (joints.base[knot][c] - v));
+  };
+  const [start, end] = [time[0], time[time.length - 1]];
+  const later = Number((start + 0.6 * (end - start)).toFixed(3));
+  const slider = page.locator('#time');
+  await slider.fill(String(later));
+  await nextFrames(page);
+  const after = await page.evaluate(() => klegViewer.model(0));
+  assert.ok(distance(after.base, baseAt(later)) < 1e-4, `the base is at ${after.base}, not ${baseAt(later)}`);
+  const moved = distance(centre(after.box), centre(model.box));
+  console.log(`  the meshes moved ${moved.toFixed(3)} m with the base's ${distance(after.base, model.base).toFixed(3)} m`);
+  assert.ok(Math.abs(moved - distance(after.base, model.base)) < 0.02, `the meshes moved ${moved} m`);
+  const inside = Number((start + 0.3 * (end - start)).toFixed(3));
+  await page.evaluate((hash) => (window.location.hash = hash), `#t=${inside}`);
+  await page.waitForFunction((t) => Math.abs(klegViewer.time - t) < 1e-9, inside);
+  const there = (await page.evaluate(() => klegViewer.model(0))).base;
+  assert.ok(distance(there, baseAt(inside)) < 1e-4, `#t=${inside} put the base at ${there}, not ${baseAt(inside)}`);
+
+  // The toggle: the centroidal body and legs instead, and back.
+  await nextFrames(page);
+  const clip = union(await page.evaluate(() => klegViewer.bodyOnScreen(0)));
+  const robot = await page.screenshot({ clip });
+  await page.locator('#show-model').uncheck();
+  await nextFrames(page);
+  assert.equal((await page.evaluate(() => klegViewer.model(0))).visible, false);
+  const centroidal = await page.screenshot({ clip });
+  await page.locator('#show-model').check();
+  await nextFrames(page);
+  assert.equal((await page.evaluate(() => klegViewer.model(0))).visible, true);
+  const share = await overPixels(browser, [robot, centroidal], changedShare);
+  console.log(`  the toggle changes ${(100 * share).toFixed(1)}% of the robot's region`);
+  assert.ok(share > 0.05, `the toggle changed ${(100 * share).toFixed(2)}% of the robot's region`);
+
+  // Its policy stands, and it asked for nothing but itself.
+  const policy = await page.evaluate(() => document.querySelector('meta[http-equiv="Content-Security-Policy"]').content);
+  for (const directive of ["default-src 'none'", "connect-src 'none'", "img-src 'none'"]) assert.ok(policy.includes(directive), policy);
+  assert.deepEqual(page.requests, [`file://${go2.page}`], 'the page requested more than itself');
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
+
+test('links whose mesh files are nowhere are drawn as simple shapes, and the console and the page say so', async (browser) => {
+  const lines = go2Shapes.stderr.trim().split('\n').filter((line) => line.includes('cannot be drawn'));
+  assert.equal(lines.length, 1, go2Shapes.stderr);
+  assert.match(lines[0], /7 mesh files cannot be drawn \(the first: package:\/\/nowhere-robot-data\/robots\/go2_description\/visuals\/base\.dae: no package nowhere-robot-data/);
+  const page = await openRobot(browser, go2Shapes.page);
+  const model = await page.evaluate(() => klegViewer.model(0));
+  console.log(`  ${model.shapes} links drawn as shapes (${model.meshes} meshes); the page says: ${await page.locator('#legend .note').textContent()}`);
+  assert.equal(model.shapes, 17, 'every link with a visual is drawn as shapes');
+  assert.ok(distance(centre(model.box), model.base) < 0.2, `the shapes' box is centred away from the base: ${JSON.stringify(model)}`);
+  assert.match(await page.locator('#legend .note').textContent(), /^7 mesh files cannot be drawn \(the first: package:\/\/nowhere-robot-data\/.*base\.dae: .*\): those links are drawn as simple shapes$/);
+  assert.deepEqual(page.errors, []);
   await page.close();
 });
 

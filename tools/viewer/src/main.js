@@ -1,5 +1,7 @@
 // The kleg viewer: the plans inlined in the page (the JSON element
-// #kleg-plans, an array of {path, solution}) shown in 3D with a timeline.
+// #kleg-plans, an array of {path, solution, robot?}) shown in 3D with a
+// timeline; a plan in joint space with its robot's files (robot) shows the
+// robot's links too.
 // What a plan names (legs, scenario, solver, paths) reaches the page as text
 // (text nodes, textContent), never as markup.
 import * as THREE from 'three';
@@ -8,6 +10,7 @@ import { PlanData, PLAN_COLORS, legColor, planLabels } from './plan_data.js';
 import { buildTerrain, gridKey, terrainKey } from './terrain.js';
 import { LEG_RADIUS, Robot } from './robot.js';
 import { GaitDiagram } from './gait_diagram.js';
+import { RobotModel } from './robot_model.js';
 
 const SPEEDS = [0.1, 0.25, 0.5, 1, 2];
 const SMOOTH_FRAME_MS = 1000 / 45; // playing slower than this lowers the resolution
@@ -97,6 +100,7 @@ class Viewer {
 
     this.buildLegend();
     this.buildTimeline();
+    this.modelsLoaded = this.loadModels(entries);
     window.addEventListener('resize', () => this.resize());
     this.resize();
     this.setTime(this.start);
@@ -131,6 +135,52 @@ class Viewer {
     keys.textContent =
       'red arrows: contact forces (weight = 0.6 m) · discs: footholds, rings: desired · dashed: CoM reference';
     legend.append(scale, keys);
+  }
+
+  /// The robots of the plans in joint space, parsed from the page's files
+  /// (asynchronously: they are inflated by the browser); then the legend's
+  /// toggle between them and the centroidal drawing, and what could not be drawn.
+  async loadModels(entries) {
+    const notes = [];
+    const say = (j, text) => notes.push(this.plans.length > 1 ? `${this.labels[j]}: ${text}` : text);
+    await Promise.all(
+      entries.map(async ({ robot: files }, j) => {
+        if (!files || !this.plans[j].q) return;
+        if (files.problem) return say(j, `${files.problem}: the centroidal plan is drawn alone`);
+        try {
+          const model = await RobotModel.load(files, this.plans[j], PLAN_COLORS[j % PLAN_COLORS.length]);
+          this.robots[j].attachModel(model);
+          if (model.note) say(j, model.note);
+        } catch (error) {
+          say(j, `the robot cannot be drawn (${error.message}): the centroidal plan is drawn alone`);
+        }
+      }),
+    );
+    const legend = document.getElementById('legend');
+    if (this.robots.some((robot) => robot.model)) {
+      const row = document.createElement('label');
+      row.className = 'model';
+      const toggle = document.createElement('input');
+      toggle.type = 'checkbox';
+      toggle.checked = true;
+      toggle.id = 'show-model';
+      toggle.addEventListener('change', () => this.showModels(toggle.checked));
+      row.append(toggle, document.createTextNode('robot: the links posed by the joint plan (else the centroidal body and legs; feet, forces and CoM in both)'));
+      legend.append(row);
+    }
+    for (const text of notes) {
+      console.warn(`kleg viewer: ${text}`);
+      const note = document.createElement('div');
+      note.className = 'note';
+      note.textContent = text;
+      legend.append(note);
+    }
+    this.setTime(this.time);
+  }
+
+  showModels(shown) {
+    for (const robot of this.robots) robot.showModel(shown);
+    this.dirty = true;
   }
 
   showPlan(j, visible) {
@@ -353,6 +403,24 @@ function start() {
     get start() { return viewer.start; },
     get end() { return viewer.end; },
     get robots() { return viewer.robots.length; },
+    /// Resolves once the robots' links are parsed and posed (at once without any).
+    modelsLoaded: viewer.modelsLoaded,
+    /// Of plan j's robot: the meshes drawn, their world box {min, max} and the
+    /// base's position, for the page's tests; null without a robot.
+    model: (j) => {
+      const model = viewer.robots[j].model;
+      if (!model) return null;
+      model.group.updateMatrixWorld(true);
+      const box = new THREE.Box3().setFromObject(model.robot);
+      return {
+        meshes: model.count((object) => object.isMesh),
+        lights: model.count((object) => object.isLight || object.isCamera),
+        shapes: model.shapes,
+        visible: model.group.visible,
+        box: { min: box.min.toArray(), max: box.max.toArray() },
+        base: model.robot.position.toArray(),
+      };
+    },
     get resolution() { return viewer.renderer.getPixelRatio() / viewer.fullRatio; },
     play: () => viewer.play(),
     pause: () => viewer.pause(),

@@ -65,6 +65,12 @@ export class PlanData {
     this.referenceCom = reference.com ? flat(reference.com, 3) : null;
     this.orientation = solution.orientation ? flat(solution.orientation, 3) : null;
     this.referenceYaw = reference.yaw ? Float64Array.from(reference.yaw) : null;
+    // The plan in joint space: the joints' angles and the base's pose
+    // (position, quaternion x y z w) at each knot, which pose the robot's links.
+    const joints = solution.joints ?? null;
+    this.jointNames = joints ? joints.names : null;
+    this.q = joints ? flat(joints.q, joints.names.length) : null;
+    this.base = joints ? flat(joints.base, 7) : null;
     this.footholds = solution.footholds ?? [];
     this.terrain = solution.terrain ?? null;
     this.mass = Number(solution.mass ?? 1);

@@ -1,6 +1,6 @@
-// One plan in the scene: its body box, legs, feet and contact-force arrows,
-// which move with the time, and its CoM path, reference and footholds, which
-// stay.
+// One plan in the scene: its body box, legs (or the robot's links, when the
+// plan is in joint space), feet and contact-force arrows, which move with the
+// time, and its CoM path, reference and footholds, which stay.
 import * as THREE from 'three';
 import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
 import { legColor } from './plan_data.js';
@@ -182,6 +182,22 @@ export class Robot {
     this.legVector = new THREE.Vector3();
   }
 
+  /// The robot's links (a RobotModel), drawn instead of the body and the
+  /// legs while shown; the feet, forces, CoM and paths stay either way.
+  attachModel(model) {
+    this.model = model;
+    this.moving.add(model.group);
+    this.showModel(true);
+  }
+
+  showModel(shown) {
+    if (!this.model) return;
+    this.model.group.visible = shown;
+    this.body.visible = !shown;
+    this.legGroup.visible = !shown;
+    this.model.setTime(this.time ?? this.plan.start);
+  }
+
   /// Stretches a leg's tube from `hip` to `foot`; none when they meet.
   placeLeg(leg, hip, foot) {
     const tube = this.legs[leg];
@@ -195,6 +211,8 @@ export class Robot {
   /// Poses everything that moves at time t: the knots (CoM, attitude) and the
   /// feet are interpolated, the forces and contacts are the interval's.
   setTime(t) {
+    this.time = t;
+    if (this.model?.group.visible) this.model.setTime(t);
     const plan = this.plan;
     const [i, s] = plan.locate(t);
     const k = plan.k;
