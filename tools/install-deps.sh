@@ -12,6 +12,7 @@ packages=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libyaml-cpp-dev libgtest-dev libcli11-dev nlohmann-json3-dev
   rapidjson-dev  # kleg view checks a solution against docs/schema with its SchemaValidator
+  zlib1g-dev libexpat1-dev  # kleg view finds a robot's meshes in its URDF and gzips them into the page
   python3-matplotlib
   python3-jsonschema  # the plotting package checks a solution against docs/schema
   python3-venv python3-dev  # .venv and the headers the kleg module builds against

@@ -463,3 +463,188 @@ TEST_F(MalformedSolution, DeepNestingIsRefusedAsItIsRead) {
 
 }  // namespace
 }  // namespace kleg::test
+
+namespace kleg::test {
+namespace {
+
+/// A solution of the small trot in joint space: robot.urdf a small URDF
+/// written here, with its mesh files, and joints of its two joints.
+class RobotPage : public MalformedSolution {
+ protected:
+  void SetUp() override {
+    MalformedSolution::SetUp();
+    fs::create_directories(folder_ / "robot" / "meshes");
+    urdf_ = folder_ / "robot" / "small.urdf";
+    writeUrdf({"meshes/body.stl", (folder_ / "robot" / "meshes" / "leg.obj").string(), "meshes/body.stl",
+               "meshes/gone.dae", "meshes/leg.ply"});
+    std::ofstream(folder_ / "robot" / "meshes" / "body.stl") << "solid body\nendsolid body\n";
+    std::ofstream(folder_ / "robot" / "meshes" / "leg.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    const std::size_t knots = good_["time"].size();
+    good_["robot"] = {{"urdf", urdf_.string()}};
+    good_["joints"] = {{"names", {"hip", "knee"}},
+                       {"q", json::array()},
+                       {"base", json::array()}};
+    for (std::size_t i = 0; i < knots; ++i) {
+      good_["joints"]["q"].push_back({0.1, -0.2});
+      good_["joints"]["base"].push_back({0.01 * i, 0.0, 0.3, 0.0, 0.0, 0.0, 1.0});
+    }
+  }
+
+  /// The URDF: a link per mesh file, each under <visual>, and a collision mesh that is not embedded.
+  void writeUrdf(const std::vector<std::string>& meshes) {
+    std::ofstream urdf(urdf_);
+    urdf << "<?xml version=\"1.0\"?>\n<robot name=\"small\">\n";
+    for (std::size_t j = 0; j < meshes.size(); ++j)
+      urdf << "  <link name=\"link" << j << "\">\n    <visual>\n      <geometry>\n        <mesh filename=\""
+           << meshes[j] << "\"/>\n      </geometry>\n    </visual>\n"
+           << "    <collision><geometry><mesh filename=\"meshes/collision.stl\"/></geometry></collision>\n  </link>\n";
+    urdf << "</robot>\n";
+  }
+
+  RunResult view(const json& solution) {
+    const fs::path file = folder_ / "robot.json";
+    std::ofstream(file) << solution.dump();
+    return launchKleg({"view", file.string(), "--out", (folder_ / "robot.html").string()});
+  }
+
+  fs::path urdf_;
+};
+
+std::string fromBase64(const std::string& text) {
+  static const std::string digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string bytes;
+  unsigned value = 0;
+  int bits = 0;
+  for (const char c : text) {
+    if (c == '=') break;
+    value = value << 6 | static_cast<unsigned>(digits.find(c));
+    if ((bits += 6) >= 8) bytes += static_cast<char>((value >> (bits -= 8)) & 0xFF);
+  }
+  return bytes;
+}
+
+/// A gzip member's header (1f 8b, deflate) and its trailer's size of the inflated bytes.
+std::size_t gzipSize(const std::string& member) {
+  EXPECT_GE(member.size(), 18u);
+  EXPECT_EQ(member.substr(0, 3), std::string("\x1f\x8b\x08"));
+  std::size_t size = 0;
+  for (int b = 3; b >= 0; --b) size = size << 8 | static_cast<unsigned char>(member[member.size() - 4 + b]);
+  return size;
+}
+
+TEST_F(RobotPage, ThePageCarriesTheUrdfAndEachVisualMeshOnceGzipped) {
+  const RunResult run = view(good_);
+  ASSERT_EQ(run.exit_status, 0) << run.output();
+  const json robot = plansOf(folder_ / "robot.html")[0]["robot"];
+  EXPECT_EQ(robot["urdf"]["name"], "small.urdf");
+  EXPECT_EQ(gzipSize(fromBase64(robot["urdf"]["gzip"])), fs::file_size(urdf_));
+  // The relative path against the URDF's folder, the absolute one as it is; each file once, no collision mesh.
+  ASSERT_EQ(robot["meshes"].size(), 2u) << robot["meshes"].dump();
+  EXPECT_EQ(robot["meshes"][0]["name"], "meshes/body.stl");
+  EXPECT_EQ(gzipSize(fromBase64(robot["meshes"][0]["gzip"])), fs::file_size(folder_ / "robot/meshes/body.stl"));
+  EXPECT_EQ(robot["meshes"][1]["name"], (folder_ / "robot/meshes/leg.obj").string());
+  ASSERT_EQ(robot["missing"].size(), 2u);
+  EXPECT_EQ(robot["missing"][0]["name"], "meshes/gone.dae");
+  EXPECT_EQ(robot["missing"][1]["problem"], "not STL, COLLADA or OBJ");
+  EXPECT_EQ(run.err, "kleg: " + urdf_.string() + ": 2 mesh files cannot be drawn (the first: meshes/gone.dae: " +
+                         (folder_ / "robot/meshes/gone.dae").string() +
+                         " does not exist): the page draws those links as simple shapes\n");
+  // The joints the page poses the robot by.
+  const json shown = plansOf(folder_ / "robot.html")[0]["solution"];
+  EXPECT_EQ(shown["joints"]["names"], good_["joints"]["names"]);
+  EXPECT_EQ(shown["joints"]["q"].size(), good_["time"].size());
+  EXPECT_FALSE(shown.contains("robot")) << "the page reads robot.urdf's files, not the key";
+}
+
+TEST_F(RobotPage, PackagePathsResolveThroughRosPackagePath) {
+  writeUrdf({"package://small_description/meshes/body.stl", "package://nowhere/meshes/body.stl"});
+  const fs::path file = folder_ / "robot.json";
+  std::ofstream(file) << good_.dump();
+  RunOptions options;
+  options.environment = {"ROS_PACKAGE_PATH=/nonexistent:" + (folder_ / "packages").string()};
+  const RunResult run = launchKleg({"view", file.string(), "--out", (folder_ / "robot.html").string()}, options);
+  fs::create_directories(folder_ / "packages");
+  ASSERT_EQ(run.exit_status, 0) << run.output();
+  EXPECT_NE(run.err.find("2 mesh files cannot be drawn (the first: package://small_description/meshes/body.stl: "
+                         "no package small_description in ROS_PACKAGE_PATH, AMENT_PREFIX_PATH"),
+            std::string::npos)
+      << run.err;
+  // A folder of packages on the path, or the package itself.
+  fs::create_symlink(folder_ / "robot", folder_ / "packages" / "small_description");
+  for (const std::string& path : {(folder_ / "packages").string(), (folder_ / "packages/small_description").string()}) {
+    options.environment = {"ROS_PACKAGE_PATH=" + path};
+    const RunResult found = launchKleg({"view", file.string(), "--out", (folder_ / "robot.html").string()}, options);
+    ASSERT_EQ(found.exit_status, 0) << found.output();
+    const json robot = plansOf(folder_ / "robot.html")[0]["robot"];
+    ASSERT_EQ(robot["meshes"].size(), 1u) << path;
+    EXPECT_EQ(robot["meshes"][0]["name"], "package://small_description/meshes/body.stl");
+    EXPECT_EQ(robot["missing"][0]["name"], "package://nowhere/meshes/body.stl");
+  }
+}
+
+TEST_F(RobotPage, AUrdfThatCannotBeFoundLeavesTheCentroidalPlan) {
+  json solution = good_;
+  solution["robot"]["urdf"] = (folder_ / "copied.urdf").string();
+  const RunResult run = view(solution);
+  ASSERT_EQ(run.exit_status, 0) << run.output();
+  EXPECT_EQ(run.err, "kleg: " + (folder_ / "copied.urdf").string() +
+                         " does not exist: the page draws the centroidal plan alone\n");
+  EXPECT_EQ(plansOf(folder_ / "robot.html")[0]["robot"]["problem"], (folder_ / "copied.urdf").string() + " does not exist");
+  // Without joints the URDF is not read at all.
+  solution.erase("joints");
+  const RunResult plain = view(solution);
+  ASSERT_EQ(plain.exit_status, 0) << plain.output();
+  EXPECT_EQ(plain.err, "");
+  EXPECT_FALSE(plansOf(folder_ / "robot.html")[0].contains("robot"));
+}
+
+TEST_F(RobotPage, AUrdfThatIsNotXmlIsRefusedWithItsLine) {
+  std::ofstream(urdf_) << "<robot name=\"small\">\n  <link name=\"a\">\n</robot>\n";
+  const RunResult run = view(good_);
+  EXPECT_EQ(run.exit_status, 2);
+  EXPECT_EQ(run.err, "kleg: " + urdf_.string() + ":3: not a URDF: the XML is malformed (mismatched tag)\n");
+  EXPECT_FALSE(fs::exists(folder_ / "robot.html"));
+}
+
+TEST_F(RobotPage, AUrdfOrAMeshOverItsLimitIsRefusedBeforeItIsRead) {
+  // Sparse files: their size is what stat says, and nothing of them is read.
+  fs::resize_file(folder_ / "robot/meshes/body.stl", limits::kMeshBytes + 1);
+  const RunResult mesh = view(good_);
+  EXPECT_EQ(mesh.exit_status, 2);
+  EXPECT_EQ(mesh.err, "kleg: " + urdf_.string() + ":6: mesh filename: " +
+                          (folder_ / "robot/meshes/body.stl").string() + " is " +
+                          std::to_string(limits::kMeshBytes + 1) + " bytes, more than the " +
+                          std::to_string(limits::kMeshBytes) + " bytes kleg reads\n");
+  EXPECT_FALSE(fs::exists(folder_ / "robot.html"));
+  fs::resize_file(urdf_, limits::kUrdfBytes + 1);
+  const RunResult urdf = view(good_);
+  EXPECT_EQ(urdf.exit_status, 2);
+  EXPECT_EQ(urdf.err, "kleg: " + (folder_ / "robot.json").string() + ": robot.urdf: " + urdf_.string() + " is " +
+                          std::to_string(limits::kUrdfBytes + 1) + " bytes, more than the " +
+                          std::to_string(limits::kUrdfBytes) + " bytes kleg reads\n");
+  EXPECT_FALSE(fs::exists(folder_ / "robot.html"));
+}
+
+TEST_F(RobotPage, JointsMustMatchTheTimeAxis) {
+  json bad = good_;
+  bad["joints"]["q"].erase(bad["joints"]["q"].begin());
+  expectRefused(bad, "joints.q", "expected an array of 21", false);
+  bad = good_;
+  bad["joints"]["q"][3] = {0.1};
+  expectRefused(bad, "joints.q[3]", "expected an array of 2", false);
+  bad = good_;
+  bad["joints"]["base"][0] = {0.0, 0.0, 0.3, 0.0, 0.0, 1.0};
+  expectRefused(bad, "joints.base[0]", "expected an array of 7", false);
+  bad = good_;
+  bad["joints"]["names"][1] = 2;
+  expectRefused(bad, "joints.names[1]", "must be a string", false);
+  bad = good_;
+  bad["joints"].erase("base");
+  expectRefused(bad, "joints.base", "missing (a solution.json of kleg plan has it)", false);
+  bad = good_;
+  bad["robot"]["urdf"] = 3;
+  expectRefused(bad, "robot.urdf", "must be a string", false);
+}
+
+}  // namespace
+}  // namespace kleg::test
