@@ -566,7 +566,7 @@ TEST_F(RobotPage, PackagePathsResolveThroughRosPackagePath) {
   fs::create_directories(folder_ / "packages");
   ASSERT_EQ(run.exit_status, 0) << run.output();
   EXPECT_NE(run.err.find("2 mesh files cannot be drawn (the first: package://small_description/meshes/body.stl: "
-                         "no package small_description in ROS_PACKAGE_PATH, AMENT_PREFIX_PATH"),
+                         "package 'small_description' has no file meshes/body.stl in ROS_PACKAGE_PATH, AMENT_PREFIX_PATH"),
             std::string::npos)
       << run.err;
   // A folder of packages on the path, or the package itself.

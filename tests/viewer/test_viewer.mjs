@@ -740,7 +740,7 @@ test('a Go2 plan in joint space shows its meshes at its base, following the time
 test('links whose mesh files are nowhere are drawn as simple shapes, and the console and the page say so', async (browser) => {
   const lines = go2Shapes.stderr.trim().split('\n').filter((line) => line.includes('cannot be drawn'));
   assert.equal(lines.length, 1, go2Shapes.stderr);
-  assert.match(lines[0], /7 mesh files cannot be drawn \(the first: package:\/\/nowhere-robot-data\/robots\/go2_description\/visuals\/base\.dae: no package nowhere-robot-data/);
+  assert.match(lines[0], /7 mesh files cannot be drawn \(the first: package:\/\/nowhere-robot-data\/robots\/go2_description\/visuals\/base\.dae: package 'nowhere-robot-data' has no file robots\/go2_description\/visuals\/base\.dae in ROS_PACKAGE_PATH, AMENT_PREFIX_PATH/);
   const page = await openRobot(browser, go2Shapes.page);
   const model = await page.evaluate(() => klegViewer.model(0));
   console.log(`  ${model.shapes} links drawn as shapes (${model.meshes} meshes); the page says: ${await page.locator('#legend .note').textContent()}`);

@@ -39,11 +39,6 @@ std::vector<std::string> searchPath(const char* variable) {
   return folders;
 }
 
-bool isFolder(const fs::path& path) {
-  std::error_code error;
-  return fs::is_directory(path, error);
-}
-
 /// A mesh named in a link's <visual>: the filename as written and its line.
 struct VisualMesh {
   std::string name;
@@ -89,18 +84,7 @@ std::vector<VisualMesh> visualMeshes(const std::string& path, const std::string&
 
 /// A mesh file's path on this machine, else empty and why.
 std::string meshLocation(const fs::path& urdf_folder, const std::string& name, std::string& problem) {
-  if (startsWith(name, kPackageScheme)) {
-    const std::string rest = name.substr(std::string(kPackageScheme).size());
-    const std::size_t slash = rest.find('/');
-    const std::string package = rest.substr(0, slash);
-    std::string searched;
-    const std::string folder = findPackage(package, &searched);
-    if (folder.empty()) {
-      problem = "no package " + package + " in " + searched;
-      return "";
-    }
-    return slash == std::string::npos ? folder : (fs::path(folder) / rest.substr(slash + 1)).string();
-  }
+  if (startsWith(name, kPackageScheme)) return resolvePackageFile(name, problem);
   if (startsWith(name, kFileScheme)) return name.substr(std::string(kFileScheme).size());
   if (name.find("://") != std::string::npos) {
     problem = "not a local file";
@@ -120,27 +104,31 @@ bool drawable(const std::string& name) {
 
 }  // namespace
 
-std::string findPackage(const std::string& name, std::string* searched) {
-  std::vector<std::string> places;
-  if (!name.empty() && name != "." && name != ".." && name.find('/') == std::string::npos) {
-    for (const std::string& folder : searchPath("ROS_PACKAGE_PATH")) {
-      if (fs::path(folder).filename() == name && isFolder(folder)) return folder;
-      if (isFolder(fs::path(folder) / name)) return (fs::path(folder) / name).string();
-    }
-    for (const std::string& prefix : searchPath("AMENT_PREFIX_PATH"))
-      if (isFolder(fs::path(prefix) / "share" / name)) return (fs::path(prefix) / "share" / name).string();
-    const std::string cmeel = KLEG_CMEEL_SHARE;
-    if (!cmeel.empty() && isFolder(fs::path(cmeel) / name)) return (fs::path(cmeel) / name).string();
+std::string resolvePackageFile(const std::string& uri, std::string& problem) {
+  const std::string rest = uri.substr(std::string(kPackageScheme).size());
+  const std::string name = rest.substr(0, rest.find('/'));
+  const std::string inside = rest.size() > name.size() ? rest.substr(name.size() + 1) : "";
+  if (name.empty() || inside.empty()) {
+    problem = "not package://NAME/PATH";
+    return "";
   }
-  if (searched != nullptr) {
-    *searched = "ROS_PACKAGE_PATH, AMENT_PREFIX_PATH";
-    if (*KLEG_CMEEL_SHARE) *searched += std::string(" or ") + KLEG_CMEEL_SHARE;
+  std::vector<fs::path> candidates;
+  for (const std::string& folder : searchPath("ROS_PACKAGE_PATH")) {
+    candidates.push_back(fs::path(folder) / name / inside);
+    if (fs::path(folder).filename() == name) candidates.push_back(fs::path(folder) / inside);
   }
+  for (const std::string& prefix : searchPath("AMENT_PREFIX_PATH"))
+    candidates.push_back(fs::path(prefix) / "share" / name / inside);
+  if (*KLEG_CMEEL_SHARE) candidates.push_back(fs::path(KLEG_CMEEL_SHARE) / name / inside);
+  std::error_code ignored;
+  for (const fs::path& candidate : candidates)
+    if (fs::is_regular_file(candidate, ignored)) return candidate.string();
+  problem = "package '" + name + "' has no file " + inside + " in ROS_PACKAGE_PATH, AMENT_PREFIX_PATH" +
+            (*KLEG_CMEEL_SHARE ? std::string(" or ") + KLEG_CMEEL_SHARE : std::string());
   return "";
 }
 
-std::string urdfLocation(const std::string& solution_path, const std::string& urdf) {
-  std::string problem;
+std::string urdfLocation(const std::string& solution_path, const std::string& urdf, std::string& problem) {
   if (startsWith(urdf, kPackageScheme) || startsWith(urdf, kFileScheme)) return meshLocation("", urdf, problem);
   const fs::path path(urdf);
   if (path.is_absolute()) return urdf;

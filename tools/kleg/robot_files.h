@@ -35,15 +35,17 @@ struct RobotFiles {
   std::size_t bytes = 0;  ///< of the URDF and the meshes read, before compression
 };
 
-/// The folder of a ROS package: ROS_PACKAGE_PATH's folders (a package or a
-/// folder of packages), then AMENT_PREFIX_PATH's prefixes (PREFIX/share/NAME),
-/// then the share folder of .venv's cmeel.prefix, where tools/install-deps.sh
-/// puts example-robot-data. Empty when none holds it; `searched` then says
-/// where it looked.
-std::string findPackage(const std::string& name, std::string* searched = nullptr);
+/// The file a package://NAME/PATH URI names, as ROS resolves it (and as the
+/// robot layer does for robot.urdf): the first of DIR/NAME/PATH (or DIR/PATH
+/// when DIR's own name is NAME) for each DIR of ROS_PACKAGE_PATH,
+/// PREFIX/share/NAME/PATH for each PREFIX of AMENT_PREFIX_PATH, then .venv's
+/// cmeel.prefix/share/NAME/PATH (tools/install-deps.sh puts
+/// example-robot-data there) that exists. Empty when none does, and
+/// `problem` says where it looked.
+std::string resolvePackageFile(const std::string& uri, std::string& problem);
 
 /// Reads the URDF at `urdf_path` and every mesh file its <visual> elements
-/// name (package://NAME/… through findPackage, file://… as a path, a
+/// name (package://NAME/… through resolvePackageFile, file://… as a path, a
 /// relative path against the URDF's folder). The URDF over
 /// limits::kUrdfBytes, a mesh over limits::kMeshBytes or more than
 /// limits::kMeshFiles of them throw InputError naming the file, line and key
@@ -54,9 +56,10 @@ std::string findPackage(const std::string& name, std::string* searched = nullptr
 RobotFiles readRobotFiles(const std::string& solution_path, const std::string& urdf_path);
 
 /// Where the URDF of a solution's robot.urdf lies: a package:// path through
-/// findPackage, a relative one against the solution's folder if it is there,
-/// else as written (the working folder's). Empty when a package is missing.
-std::string urdfLocation(const std::string& solution_path, const std::string& urdf);
+/// resolvePackageFile, a relative one against the solution's folder if it is
+/// there, else as written (the working folder's). Empty when a package has
+/// no such file, and `problem` says why.
+std::string urdfLocation(const std::string& solution_path, const std::string& urdf, std::string& problem);
 
 /// Bytes as base64 (RFC 4648, padded), for a page's JSON.
 std::string base64(const std::string& bytes);

@@ -331,10 +331,11 @@ ViewedPlan readViewedPlan(const std::string& path) {
   const json* urdf = plan.solution.contains("robot") ? &plan.solution["robot"] : nullptr;
   if (urdf != nullptr && urdf->contains("urdf") && plan.solution.contains("joints")) {
     const std::string written = (*urdf)["urdf"].get<std::string>();
-    const std::string urdf_path = urdfLocation(path, written);
+    std::string problem;
+    const std::string urdf_path = urdfLocation(path, written, problem);
     if (urdf_path.empty()) {
       plan.robot = RobotFiles{};
-      plan.robot->problem = "robot.urdf " + written + ": its package is nowhere";
+      plan.robot->problem = written + ": " + problem;
     } else {
       plan.robot = readRobotFiles(path, urdf_path);
     }

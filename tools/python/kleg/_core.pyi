@@ -211,6 +211,18 @@ class Solution:
     def terrain(self) -> dict:
         """The ground around the plan, for the figures [m]."""
 
+    @property
+    def robot(self) -> dict | None:
+        """
+        A robot from its URDF only: what is derived from it, the URDF's path and its SHA-256.
+        """
+
+    @property
+    def joints(self) -> dict | None:
+        """
+        A robot from its URDF only: the plan in joint space, which the viewer poses the robot by.
+        """
+
     def to_pandas(self) -> object:
         """
         The plan as a pandas DataFrame, one row per knot (index `knot`), with the columns of trajectory.csv.
