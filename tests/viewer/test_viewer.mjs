@@ -627,8 +627,11 @@ function go2Solution(name, urdf) {
     urdf,
     sha256: crypto.createHash('sha256').update(text).digest('hex'),
   };
+  // Go2's legs FL, FR, RL, RR are the trot's LF, RF, LH, RH.
+  const legOf = { FL: 'LF', FR: 'RF', RL: 'LH', RR: 'RH' };
   solution.joints = {
     names,
+    leg: names.map((joint) => legOf[joint.slice(0, 2)]),
     q: Array.from({ length: knots }, () => [...q]),
     dq: zeros(knots, names.length),
     ddq: zeros(knots, names.length),
@@ -638,9 +641,12 @@ function go2Solution(name, urdf) {
     upper: column(3),
     effort: column(4),
     velocity: column(5),
+    ik_tolerance: 1e-6,
     ik_residual: new Array(knots).fill(0),
+    ik_leg_residual: zeros(knots, solution.legs.length),
     base_wrench_residual: zeros(knots - 1, 6),
     momentum_mismatch: new Array(knots).fill(0),
+    checks: { position: null, velocity: null, torque: null, ik_residual: 0, base_force: 0, base_moment: 0, momentum_mismatch: 0, warnings: [] },
   };
   fs.mkdirSync(path.join(work, name), { recursive: true });
   const file = path.join(work, name, 'solution.json');

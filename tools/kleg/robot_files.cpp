@@ -102,6 +102,18 @@ bool drawable(const std::string& name) {
   return extension == ".stl" || extension == ".dae" || extension == ".obj";
 }
 
+/// Where robot.urdf lies: a package:// or file:// path as a mesh's, a
+/// relative one against the solution's folder if it is there, else as
+/// written (the working folder's).
+std::string urdfLocation(const std::string& solution_path, const std::string& urdf, std::string& problem) {
+  if (startsWith(urdf, kPackageScheme) || startsWith(urdf, kFileScheme)) return meshLocation("", urdf, problem);
+  const fs::path path(urdf);
+  if (path.is_absolute()) return urdf;
+  const fs::path beside = fs::path(solution_path).parent_path() / path;
+  std::error_code error;
+  return fs::exists(beside, error) ? beside.string() : urdf;
+}
+
 }  // namespace
 
 std::string resolvePackageFile(const std::string& uri, std::string& problem) {
@@ -128,18 +140,15 @@ std::string resolvePackageFile(const std::string& uri, std::string& problem) {
   return "";
 }
 
-std::string urdfLocation(const std::string& solution_path, const std::string& urdf, std::string& problem) {
-  if (startsWith(urdf, kPackageScheme) || startsWith(urdf, kFileScheme)) return meshLocation("", urdf, problem);
-  const fs::path path(urdf);
-  if (path.is_absolute()) return urdf;
-  const fs::path beside = fs::path(solution_path).parent_path() / path;
-  std::error_code error;
-  return fs::exists(beside, error) ? beside.string() : urdf;
-}
-
-RobotFiles readRobotFiles(const std::string& solution_path, const std::string& urdf_path) {
+RobotFiles readRobotFiles(const std::string& solution_path, const std::string& written) {
   RobotFiles files;
-  files.urdf_path = urdf_path;
+  std::string problem;
+  const std::string urdf_path = urdfLocation(solution_path, written, problem);
+  files.urdf_path = urdf_path.empty() ? written : urdf_path;
+  if (urdf_path.empty()) {
+    files.problem = written + ": " + problem;
+    return files;
+  }
   const InputFile urdf = readInputFile(urdf_path, limits::kUrdfBytes);
   if (urdf.problem.find("bytes kleg reads") != std::string::npos)
     throw InputError(SourceLocation{solution_path, 0}, "robot.urdf", urdf_path + " " + urdf.problem);

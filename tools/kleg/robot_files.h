@@ -44,22 +44,19 @@ struct RobotFiles {
 /// `problem` says where it looked.
 std::string resolvePackageFile(const std::string& uri, std::string& problem);
 
-/// Reads the URDF at `urdf_path` and every mesh file its <visual> elements
-/// name (package://NAME/… through resolvePackageFile, file://… as a path, a
-/// relative path against the URDF's folder). The URDF over
-/// limits::kUrdfBytes, a mesh over limits::kMeshBytes or more than
-/// limits::kMeshFiles of them throw InputError naming the file, line and key
-/// (`solution_path`'s robot.urdf for the URDF, the URDF's line and
-/// `mesh filename` for a mesh), as does a URDF that is not XML; a mesh that
-/// cannot be found or read is listed in `missing`, and a URDF that cannot
-/// be found or read gives `problem`.
-RobotFiles readRobotFiles(const std::string& solution_path, const std::string& urdf_path);
-
-/// Where the URDF of a solution's robot.urdf lies: a package:// path through
-/// resolvePackageFile, a relative one against the solution's folder if it is
-/// there, else as written (the working folder's). Empty when a package has
-/// no such file, and `problem` says why.
-std::string urdfLocation(const std::string& solution_path, const std::string& urdf, std::string& problem);
+/// Reads the URDF that robot.urdf names (`written`: package:// or file:// as
+/// a mesh's path, a relative path against `solution_path`'s folder if it is
+/// there, else the working folder's) and every mesh file its <visual>
+/// elements name (package://NAME/… through resolvePackageFile, file://… as
+/// a path, a relative path against the URDF's folder). The URDF over
+/// limits::kUrdfBytes, a mesh over limits::kMeshBytes, meshes over
+/// limits::kMeshesBytes together or more than limits::kMeshFiles of them
+/// throw InputError naming the file, line and key (`solution_path`'s
+/// robot.urdf for the URDF, the URDF's line and `mesh filename` for a
+/// mesh), as does a URDF that is not XML; a mesh that cannot be found or
+/// read is listed in `missing`, and a URDF that cannot be found or read
+/// gives `problem`.
+RobotFiles readRobotFiles(const std::string& solution_path, const std::string& written);
 
 /// Bytes as base64 (RFC 4648, padded), for a page's JSON.
 std::string base64(const std::string& bytes);

@@ -266,11 +266,11 @@ json viewed(const json& solution) {
 /// the mesh files it cannot draw (the page names the first and the count).
 json robotEntry(const RobotFiles& files) {
   const auto embedded = [](const EmbeddedFile& file) { return json{{"name", file.name}, {"gzip", base64(file.gzip)}}; };
+  if (!files.problem.empty()) return {{"problem", files.problem}};
   json meshes = json::array();
   for (const EmbeddedFile& mesh : files.meshes) meshes.push_back(embedded(mesh));
   json missing = json::array();
   for (const MissingMesh& mesh : files.missing) missing.push_back({{"name", mesh.name}, {"problem", mesh.problem}});
-  if (!files.problem.empty()) return {{"problem", files.problem}};
   return {{"urdf", embedded(files.urdf)}, {"meshes", meshes}, {"missing", missing}};
 }
 
@@ -328,17 +328,9 @@ ViewedPlan readViewedPlan(const std::string& path) {
     throw InputError(SourceLocation{path, 0}, "", "not valid JSON: a number beyond the range of a double");
   }
   checkViewed(path, plan.solution);
-  const json* urdf = plan.solution.contains("robot") ? &plan.solution["robot"] : nullptr;
-  if (urdf != nullptr && urdf->contains("urdf") && plan.solution.contains("joints")) {
-    const std::string written = (*urdf)["urdf"].get<std::string>();
-    std::string problem;
-    const std::string urdf_path = urdfLocation(path, written, problem);
-    if (urdf_path.empty()) {
-      plan.robot = RobotFiles{};
-      plan.robot->problem = written + ": " + problem;
-    } else {
-      plan.robot = readRobotFiles(path, urdf_path);
-    }
+  const auto robot = plan.solution.find("robot");
+  if (robot != plan.solution.end() && robot->contains("urdf") && plan.solution.contains("joints")) {
+    plan.robot = readRobotFiles(path, (*robot)["urdf"].get<std::string>());
     if (const std::string note = robotNote(*plan.robot); !note.empty()) std::fprintf(stderr, "kleg: %s\n", note.c_str());
   }
   return plan;
