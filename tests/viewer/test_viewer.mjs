@@ -664,9 +664,17 @@ function viewWithConsole(page, ...solutions) {
 
 const GO2_URDF = 'package://example-robot-data/robots/go2_description/urdf/go2.urdf';
 const go2 = viewWithConsole('go2.html', go2Solution('go2', GO2_URDF));
-// A copy of the URDF whose package resolves nowhere: no mesh file is found.
+// A copy of the URDF whose package resolves nowhere, but for the feet: an
+// STL file beside it (Go2's foot collision mesh), by a relative path.
 const nowhere = path.join(work, 'nowhere.urdf');
-fs.writeFileSync(nowhere, fs.readFileSync(path.join(GO2, 'urdf/go2.urdf'), 'utf8').replaceAll('package://example-robot-data/', 'package://nowhere-robot-data/'));
+fs.copyFileSync(path.join(GO2, 'collisions/foot_convex.stl'), path.join(work, 'foot.stl'));
+fs.writeFileSync(
+  nowhere,
+  fs
+    .readFileSync(path.join(GO2, 'urdf/go2.urdf'), 'utf8')
+    .replaceAll('package://example-robot-data/robots/go2_description/visuals/foot.dae', 'foot.stl')
+    .replaceAll('package://example-robot-data/', 'package://nowhere-robot-data/'),
+);
 const go2Shapes = viewWithConsole('go2_shapes.html', go2Solution('go2_shapes', nowhere));
 
 /// Opens a page with a robot and waits for its links to be parsed and posed.
@@ -689,6 +697,7 @@ test('a Go2 plan in joint space shows its meshes at its base, following the time
   console.log(`  Go2 page ${(go2.bytes / 1e6).toFixed(2)} MB; ${model.meshes} meshes, ${size.map((v) => v.toFixed(2)).join(' × ')} m, centred ${distance(centre(model.box), model.base).toFixed(3)} m from the base`);
   assert.ok(model.meshes >= 17, `${model.meshes} meshes: Go2 has 17 links with a visual`);
   assert.equal(model.shapes, 0, 'every link has its meshes');
+  assert.equal(model.fileMeshes, model.meshes, 'a mesh drawn is not from a file');
   assert.equal(model.lights, 0, "a mesh file's lights or cameras were kept");
   assert.ok(model.visible, 'the robot is not shown');
   // Go2 is 0.7 m long and 0.3 m wide standing: its box lies about its base.
@@ -743,16 +752,17 @@ test('a Go2 plan in joint space shows its meshes at its base, following the time
   await page.close();
 });
 
-test('links whose mesh files are nowhere are drawn as simple shapes, and the console and the page say so', async (browser) => {
+test('links whose mesh files are nowhere are drawn as simple shapes, and the console and the page say so; STL feet are drawn', async (browser) => {
   const lines = go2Shapes.stderr.trim().split('\n').filter((line) => line.includes('cannot be drawn'));
   assert.equal(lines.length, 1, go2Shapes.stderr);
-  assert.match(lines[0], /7 mesh files cannot be drawn \(the first: package:\/\/nowhere-robot-data\/robots\/go2_description\/visuals\/base\.dae: package 'nowhere-robot-data' has no file robots\/go2_description\/visuals\/base\.dae in ROS_PACKAGE_PATH, AMENT_PREFIX_PATH/);
+  assert.match(lines[0], /6 mesh files cannot be drawn \(the first: package:\/\/nowhere-robot-data\/robots\/go2_description\/visuals\/base\.dae: package 'nowhere-robot-data' has no file robots\/go2_description\/visuals\/base\.dae in ROS_PACKAGE_PATH, AMENT_PREFIX_PATH/);
   const page = await openRobot(browser, go2Shapes.page);
   const model = await page.evaluate(() => klegViewer.model(0));
   console.log(`  ${model.shapes} links drawn as shapes (${model.meshes} meshes); the page says: ${await page.locator('#legend .note').textContent()}`);
-  assert.equal(model.shapes, 17, 'every link with a visual is drawn as shapes');
+  assert.equal(model.shapes, 13, 'every link with a visual but the feet is drawn as shapes');
+  assert.equal(model.fileMeshes, 4, 'the four feet are drawn from their STL file');
   assert.ok(distance(centre(model.box), model.base) < 0.2, `the shapes' box is centred away from the base: ${JSON.stringify(model)}`);
-  assert.match(await page.locator('#legend .note').textContent(), /^7 mesh files cannot be drawn \(the first: package:\/\/nowhere-robot-data\/.*base\.dae: .*\): those links are drawn as simple shapes$/);
+  assert.match(await page.locator('#legend .note').textContent(), /^6 mesh files cannot be drawn \(the first: package:\/\/nowhere-robot-data\/.*base\.dae: .*\): those links are drawn as simple shapes$/);
   assert.deepEqual(page.errors, []);
   await page.close();
 });

@@ -414,6 +414,7 @@ function start() {
       const box = new THREE.Box3().setFromObject(model.robot);
       return {
         meshes: model.count((object) => object.isMesh),
+        fileMeshes: model.count((object) => object.isMesh && object.parent.name !== 'shape'),
         lights: model.count((object) => object.isLight || object.isCamera),
         shapes: model.shapes,
         visible: model.group.visible,
