@@ -12,6 +12,9 @@ namespace kleg::limits {
 constexpr std::size_t kScenarioBytes = 1 << 20;       ///< a scenario file (or a --set value)
 constexpr int kYamlDepth = 32;                         ///< nested mappings and lists; a scenario needs 6
 constexpr std::size_t kHeightmapBytes = 64ULL << 20;   ///< a heightmap file
+/// A URDF or SRDF file (robot.urdf, robot.stand.srdf): example-robot-data's
+/// largest, tiago_dual.urdf, has 211 kB.
+constexpr std::size_t kRobotFileBytes = 8ULL << 20;
 /// A solution.json read back (kleg view, and kleg plot's script, which holds
 /// the same number): the largest plan kleg writes, kIntervals of kLegs legs
 /// with one in contact, has about 140 MB.

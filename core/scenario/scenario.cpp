@@ -9,6 +9,8 @@
 
 #include "kleg/core/input/limits.h"
 #include "kleg/core/input/utf8.h"
+#include "kleg/core/scenario/leg_name.h"
+#include "kleg/core/scenario/urdf_robot_loader.h"
 #include "kleg/core/model/phase.h"
 #include "kleg/core/terrain/terrain_registry.h"
 
@@ -26,41 +28,6 @@ std::string fileStem(const std::string& path) {
 Eigen::Vector2d place(const ConfigNode& node) { return node.asVector(2, limits::kCoordinate, "m"); }
 /// A leg's offset or reach [m].
 Eigen::Vector3d legVector(const ConfigNode& node) { return node.asVector(3, limits::kRobotSize, "m"); }
-
-/// A leg's name starts column headers ("LF_force_x [N]") of CSV files that
-/// plain readers (numpy.loadtxt with skiprows=1) split at every comma and
-/// line break, quoted or not: so only characters no CSV reader treats
-/// specially, and few of them.
-bool legNameCharacter(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '.' ||
-         c == '-';
-}
-
-/// The character a leg name may not have, in words that fit on one line.
-std::string characterText(char c) {
-  if (c == ' ') return "a space";
-  if (c == '\t') return "a tab";
-  if (c == '\n' || c == '\r') return "a line break";
-  if (static_cast<unsigned char>(c) >= 0x80) return "a character that is not ASCII";
-  if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return "a control character";
-  return std::string("'") + c + "'";
-}
-
-/// robot.legs[i].name: 1 to limits::kLegName letters, digits, _ . or -.
-std::string legName(const ConfigNode& leg, std::size_t index) {
-  if (!leg.has("name")) return "leg" + std::to_string(index);
-  const ConfigNode node = leg["name"];
-  const std::string name = node.asText();
-  const std::string rule = "a leg name is 1 to " + std::to_string(limits::kLegName) +
-                           " ASCII letters, digits, '_', '.' or '-'";
-  if (name.empty()) node.fail("is empty; " + rule);
-  const auto bad = std::find_if_not(name.begin(), name.end(), legNameCharacter);
-  if (bad != name.end())
-    node.fail("has " + characterText(*bad) + " at character " + std::to_string(bad - name.begin() + 1) + "; " +
-              rule);
-  if (name.size() > limits::kLegName) node.fail("has " + std::to_string(name.size()) + " characters; " + rule);
-  return name;
-}
 
 /// One push is [fx, fy, fz] or {force, start, duration}; several are a list of those.
 std::vector<ConfigNode> pushNodes(const ConfigNode& external_force) {
@@ -91,19 +58,23 @@ Eigen::Matrix3d loadInertia(const ConfigNode& node) {
   return inertia;
 }
 
+/// robot.swing_height, at most the nominal height.
+void loadSwingHeight(const ConfigNode& node, Robot& robot) {
+  if (!node.has("swing_height")) return;
+  const ConfigNode swing = node["swing_height"];
+  robot.swing_height = swing.nonNegative();
+  if (robot.swing_height > robot.nominal_height)
+    swing.fail("must be at most robot.nominal_height (" + std::to_string(robot.nominal_height) +
+               " m): a swing foot does not rise above the CoM");
+}
+
 Robot loadRobot(const ConfigNode& node) {
   node.allowOnly({"mass", "nominal_height", "max_normal_force", "swing_height", "inertia", "legs"});
   Robot robot;
   robot.mass = node["mass"].positive(limits::kMass, "kg");
   robot.nominal_height = node["nominal_height"].positive(limits::kRobotSize, "m");
   if (node.has("max_normal_force")) robot.max_normal_force = node["max_normal_force"].positive();
-  if (node.has("swing_height")) {
-    const ConfigNode swing = node["swing_height"];
-    robot.swing_height = swing.nonNegative();
-    if (robot.swing_height > robot.nominal_height)
-      swing.fail("must be at most robot.nominal_height (" + std::to_string(robot.nominal_height) +
-                 " m): a swing foot does not rise above the CoM");
-  }
+  loadSwingHeight(node, robot);
   if (node.has("inertia")) robot.inertia = loadInertia(node["inertia"]);
   const ConfigNode legs = node["legs"];
   if (legs.size() == 0) legs.fail("the robot needs at least one leg");
@@ -400,10 +371,22 @@ Scenario parseScenario(const ConfigNode& root) {
       s.plugins.push_back(path);
     }
   }
-  s.robot = loadRobot(root["robot"]);
-  if (s.model == Model::rigid_body && !s.robot.inertia)
-    root["robot"].fail("model rigid_body needs robot.inertia: [Ixx, Iyy, Izz] or [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] (kg m²)");
-  s.environment = loadEnvironment(root);
+  const ConfigNode robot = root["robot"];
+  if (robot.isMap() && robot.has("urdf")) {
+    const auto keys = std::make_shared<UrdfRobot>(loadUrdfRobotKeys(robot));
+    // μ shapes the derived max_normal_force: the environment comes first.
+    s.environment = loadEnvironment(root);
+    auto derived = std::make_shared<DerivedRobot>();
+    s.robot = deriveRobot(*keys, s.environment.friction, robot, *derived);
+    loadSwingHeight(robot, s.robot);
+    s.urdf_robot = keys;
+    s.derived_robot = derived;
+  } else {
+    s.robot = loadRobot(robot);
+    if (s.model == Model::rigid_body && !s.robot.inertia)
+      robot.fail("model rigid_body needs robot.inertia: [Ixx, Iyy, Izz] or [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] (kg m²)");
+    s.environment = loadEnvironment(root);
+  }
   s.task = loadTask(root, s.robot);
   (void)root["gait"];  // required: its contents are the phases layer's to read
   s.weights = loadWeights(root);

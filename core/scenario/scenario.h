@@ -12,6 +12,7 @@
 #include "kleg/core/input/config_node.h"
 #include "kleg/core/terrain/no_go_region.h"
 #include "kleg/core/scenario/robot.h"
+#include "kleg/core/scenario/urdf_robot.h"
 #include "kleg/core/solve/solver_options.h"
 #include "kleg/core/terrain/terrain.h"
 
@@ -152,6 +153,10 @@ struct Scenario {
   Model model = Model::centroidal;
   std::string file;
   Robot robot;
+  /// robot.urdf's keys and what was derived from the file; null for a robot
+  /// written by hand. The plan in joint space reads both after the solve.
+  std::shared_ptr<const UrdfRobot> urdf_robot;
+  std::shared_ptr<const DerivedRobot> derived_robot;
   Environment environment;
   Task task;
   Gait gait;

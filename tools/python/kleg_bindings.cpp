@@ -65,6 +65,7 @@ struct Solution {
 };
 
 LoadedScenario finishLoading(ConfigNode root) {
+  session::installRobotLayer();
   auto scenario = std::make_shared<Scenario>(loadScenario(root));
   session::checkSolverName(*scenario);
   return LoadedScenario{std::move(scenario), std::move(root)};

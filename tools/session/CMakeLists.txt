@@ -7,3 +7,8 @@ target_link_libraries(kleg_session PUBLIC kleg_core kleg_phases kleg_solvers)
 target_compile_definitions(kleg_session PRIVATE
   KLEG_PLOT_SCRIPT_SOURCE="${PROJECT_SOURCE_DIR}/tools/plot/kleg_plot.py"
   KLEG_PLOT_SCRIPT_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/kleg/kleg_plot.py")
+if(TARGET kleg_robot)
+  # robot.urdf: the robot layer's derivation, installed by loadScenario.
+  target_link_libraries(kleg_session PUBLIC kleg_robot)
+  target_compile_definitions(kleg_session PRIVATE KLEG_WITH_URDF_ROBOTS)
+endif()

@@ -10,6 +10,9 @@
 #include "kleg/phases/scenario_loader.h"
 #include "kleg/solvers/solver_registry.h"
 #include "kleg/tools/session/nearest_name.h"
+#ifdef KLEG_WITH_URDF_ROBOTS
+#include "kleg/tools/robot/urdf_robots.h"
+#endif
 
 namespace kleg::session {
 
@@ -29,7 +32,14 @@ void checkOutputFolderFor(const std::string& out, const ScenarioArguments& argum
   checkOutputFolder(out);
 }
 
+void installRobotLayer() {
+#ifdef KLEG_WITH_URDF_ROBOTS
+  if (!robotDerivation()) installUrdfRobots();
+#endif
+}
+
 std::shared_ptr<Scenario> loadScenario(const ScenarioArguments& arguments, const std::string& out) {
+  installRobotLayer();
   for (const std::string& plugin : arguments.plugins) loadPhasePlugin(plugin, SourceLocation{"--plugin", 0});
   auto scenario = std::make_shared<Scenario>(loadScenarioFile(arguments.path, arguments.overrides));
   if (!out.empty()) checkHoldsNoInput(out, inputFiles(arguments, scenario.get()));

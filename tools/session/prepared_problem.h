@@ -37,6 +37,12 @@ std::vector<std::string> inputFiles(const ScenarioArguments& arguments, const Sc
 /// replaced (checkOutputFolder); otherwise OutputError.
 void checkOutputFolderFor(const std::string& out, const ScenarioArguments& arguments);
 
+/// Installs the robot layer's derivation for robot.urdf when this build has
+/// it (Pinocchio); without it a robot.urdf scenario is refused at that key.
+/// loadScenario calls it; a front end that loads scenarios itself calls it
+/// first.
+void installRobotLayer();
+
 /// Loads plugins, the scenario and overrides; checks the solver name. With
 /// `out`, the folder the command replaces, also refuses `out` when it holds
 /// an input only the loaded scenario names (checkHoldsNoInput).
