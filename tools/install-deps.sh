@@ -11,6 +11,7 @@ packages=(
   libeigen3-dev libnlopt-cxx-dev libceres-dev coinor-libipopt-dev libompl-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libyaml-cpp-dev libgtest-dev libcli11-dev nlohmann-json3-dev
+  libssl-dev  # libcrypto: the SHA-256 that keys the cache of derived URDF robots
   rapidjson-dev  # kleg view checks a solution against docs/schema with its SchemaValidator
   python3-matplotlib
   python3-jsonschema  # the plotting package checks a solution against docs/schema

@@ -1,30 +1,44 @@
 #include "kleg/tools/robot/pinocchio_robot.h"
 
+#include <console_bridge/console.h>
 #include <pinocchio/parsers/srdf.hpp>
 #include <pinocchio/parsers/urdf.hpp>
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
-#include <fstream>
 #include <set>
 #include <sstream>
+
+#include "kleg/core/input/error.h"
+#include "kleg/core/input/input_file.h"
+#include "kleg/core/input/limits.h"
+#include "kleg/tools/robot/package_path.h"
 
 namespace kleg {
 namespace {
 
 std::string inQuotes(const std::string& name) { return "'" + name + "'"; }
 
-/// The URDF's text; urdfdom's own file reader says nothing of why it failed.
-std::string readUrdf(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UrdfRobotError("robot.urdf", "cannot read " + path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+/// urdfdom says why a file is malformed through console_bridge, on stderr
+/// by default: kept here instead, for the one-line error.
+class ParserMessages : public console_bridge::OutputHandler {
+ public:
+  ParserMessages() {
+    console_bridge::useOutputHandler(this);
+    console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_ERROR);
+  }
+  ~ParserMessages() override { console_bridge::restorePreviousOutputHandler(); }
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_.empty()) first_ = text;
+  }
+  const std::string& first() const { return first_; }
+
+ private:
+  std::string first_;
+};
 
 /// The radius of a sphere collision geometry centred on the foot frame, in
-/// the foot's own link or in the link that carries it; 0 when there is none.
+/// the foot's own link or in a link fixed to the same joint; 0 when there is none.
 double sphereRadiusAt(const urdf::ModelInterface& tree, const pinocchio::Model& model, pinocchio::FrameIndex foot) {
   const pinocchio::Frame& frame = model.frames[foot];
   for (const auto& [name, link] : tree.links_) {
@@ -42,8 +56,18 @@ double sphereRadiusAt(const urdf::ModelInterface& tree, const pinocchio::Model& 
   return 0.0;
 }
 
+/// A one-degree-of-freedom joint's kind in words, for a leg that must not have it.
+std::string jointKind(const pinocchio::JointModel& joint) {
+  if (joint.nq() == 2 && joint.nv() == 1) return "continuous (it has no position limits)";
+  if (joint.nv() == 6) return "floating";
+  if (joint.nv() == 3) return "planar";
+  return "of " + std::to_string(joint.nv()) + " degrees of freedom";
+}
+
 LegChain legChain(const pinocchio::Model& model, const UrdfLeg& leg, std::size_t index, std::set<pinocchio::JointIndex>& taken) {
   const std::string key = "robot.legs[" + std::to_string(index) + "].frame";
+  // A URDF link and the fixed joint above it share a name only rarely; a
+  // body frame is what a foot usually names.
   if (!model.existFrame(leg.frame))
     throw UrdfRobotError(key, "the URDF has no frame " + inQuotes(leg.frame) + " (a link or a fixed joint)");
   LegChain chain;
@@ -53,13 +77,13 @@ LegChain legChain(const pinocchio::Model& model, const UrdfLeg& leg, std::size_t
     const auto& joint = model.joints[j];
     const std::string& name = model.names[j];
     if (joint.nv() != 1 || joint.nq() != 1)
-      throw UrdfRobotError(key, "joint " + inQuotes(name) + " in the chain of " + inQuotes(leg.frame) +
-                                    " is " + (joint.nq() == 2 ? "continuous" : "not one degree of freedom") +
-                                    ": a leg's joints are revolute or prismatic, with limits");
+      throw UrdfRobotError(key, "joint " + inQuotes(name) + " in the chain of " + inQuotes(leg.frame) + " is " +
+                                    jointKind(joint) + ": a leg's joints are revolute or prismatic, with limits");
     const int iq = joint.idx_q();
     if (!std::isfinite(model.lowerPositionLimit[iq]) || !std::isfinite(model.upperPositionLimit[iq]) ||
         model.lowerPositionLimit[iq] >= model.upperPositionLimit[iq])
-      throw UrdfRobotError(key, "joint " + inQuotes(name) + " in the chain of " + inQuotes(leg.frame) + " has no position limits");
+      throw UrdfRobotError(key, "joint " + inQuotes(name) + " in the chain of " + inQuotes(leg.frame) +
+                                    " has no position limits (lower < upper)");
     if (!taken.insert(j).second)
       throw UrdfRobotError(key, "joint " + inQuotes(name) + " is in the chain of another foot too: each foot needs a leg of its own");
     chain.joints.insert(chain.joints.begin(), j);
@@ -71,13 +95,17 @@ LegChain legChain(const pinocchio::Model& model, const UrdfLeg& leg, std::size_t
   return chain;
 }
 
-Eigen::VectorXd standConfiguration(pinocchio::Model& model, const UrdfRobot& robot, const std::vector<LegChain>& legs) {
+Eigen::VectorXd standConfiguration(pinocchio::Model& model, const UrdfRobot& robot, const std::vector<LegChain>& legs,
+                                   const std::string& srdf_text) {
   Eigen::VectorXd q = pinocchio::neutral(model);
   if (!robot.srdf.empty()) {
     try {
-      pinocchio::srdf::loadReferenceConfigurations(model, robot.srdf, false);
+      std::istringstream srdf(srdf_text);
+      pinocchio::srdf::loadReferenceConfigurationsFromXML(model, srdf, false);
     } catch (const std::exception& e) {
-      throw UrdfRobotError("robot.stand.srdf", std::string("cannot read the SRDF: ") + e.what());
+      std::string why = e.what();
+      why = why.substr(0, why.find('\n'));
+      throw UrdfRobotError("robot.stand.srdf", "cannot read the SRDF " + robot.srdf + ": " + why);
     }
     const auto found = model.referenceConfigurations.find(robot.srdf_config);
     if (found == model.referenceConfigurations.end())
@@ -96,16 +124,37 @@ Eigen::VectorXd standConfiguration(pinocchio::Model& model, const UrdfRobot& rob
         if (!robot.stand.count(model.names[j]))
           throw UrdfRobotError("robot.stand", "joint " + inQuotes(model.names[j]) + " of leg " + leg.name + " has no angle");
   }
+  const std::string key = robot.srdf.empty() ? "robot.stand" : "robot.stand.config";
+  for (const LegChain& leg : legs)
+    for (std::size_t k = 0; k < leg.joints.size(); ++k) {
+      const int iq = leg.q_index[k];
+      if (q[iq] < model.lowerPositionLimit[iq] || q[iq] > model.upperPositionLimit[iq])
+        throw UrdfRobotError(key, "joint " + inQuotes(model.names[leg.joints[k]]) + " stands at " +
+                                      quantityText(q[iq], "rad") + ", outside its limits [" +
+                                      quantityText(model.lowerPositionLimit[iq]) + ", " +
+                                      quantityText(model.upperPositionLimit[iq]) + "]");
+    }
   q.head<7>() << 0, 0, 0, 0, 0, 0, 1;  // the base at the identity
   return q;
 }
 
 }  // namespace
 
-PinocchioRobot loadPinocchioRobot(const UrdfRobot& robot) {
-  const std::string text = readUrdf(robot.urdf);
-  const urdf::ModelInterfaceSharedPtr tree = urdf::parseURDF(text);
-  if (!tree) throw UrdfRobotError("robot.urdf", "not a valid URDF: " + robot.urdf);
+std::string readRobotFile(const std::string& written, const std::string& key, std::string& path) {
+  path = resolvePackagePath(written, key);
+  const InputFile file = readInputFile(path, limits::kRobotFileBytes);
+  if (!file.problem.empty()) throw UrdfRobotError(key, path + " " + file.problem);
+  return file.text;
+}
+
+PinocchioRobot loadPinocchioRobot(const UrdfRobot& robot, const std::string& urdf_text, const std::string& srdf_text) {
+  urdf::ModelInterfaceSharedPtr tree;
+  {
+    ParserMessages messages;
+    tree = urdf::parseURDF(urdf_text);
+    if (!tree)
+      throw UrdfRobotError("robot.urdf", "not a valid URDF" + (messages.first().empty() ? "" : ": " + messages.first()));
+  }
   const std::string root = tree->getRoot() ? tree->getRoot()->name : "";
   if (!robot.base.empty() && robot.base != root)
     throw UrdfRobotError("robot.base", "must be the URDF's root link " + inQuotes(root) + ", the link the floating base joins");
@@ -130,8 +179,15 @@ PinocchioRobot loadPinocchioRobot(const UrdfRobot& robot) {
   for (pinocchio::JointIndex j = 2; j < static_cast<pinocchio::JointIndex>(model.njoints); ++j)
     for (int k = 0; k < model.joints[j].nv(); ++k)
       result.joint_names.push_back(model.joints[j].nv() == 1 ? model.names[j] : model.names[j] + "_" + std::to_string(k));
-  result.q_stand = standConfiguration(result.model, robot, result.legs);
+  result.q_stand = standConfiguration(result.model, robot, result.legs, srdf_text);
   return result;
+}
+
+PinocchioRobot loadPinocchioRobot(const UrdfRobot& robot) {
+  std::string path;
+  const std::string urdf = readRobotFile(robot.urdf, "robot.urdf", path);
+  const std::string srdf = robot.srdf.empty() ? "" : readRobotFile(robot.srdf, "robot.stand.srdf", path);
+  return loadPinocchioRobot(robot, urdf, srdf);
 }
 
 }  // namespace kleg

@@ -13,18 +13,6 @@
 
 namespace kleg {
 
-/// A fault in a URDF robot: the scenario key it belongs to ("robot.legs[2].frame")
-/// and, when it lies in the URDF, the element (`joint 'FR_knee'`), so that
-/// the loader can name file, line, key and element.
-class UrdfRobotError : public std::runtime_error {
- public:
-  UrdfRobotError(std::string key, const std::string& message) : std::runtime_error(message), key_(std::move(key)) {}
-  const std::string& key() const { return key_; }
-
- private:
-  std::string key_;
-};
-
 /// One leg: the joints from the base down to the foot, each one degree of
 /// freedom with position limits.
 struct LegChain {
@@ -45,10 +33,19 @@ struct PinocchioRobot {
   std::vector<std::string> joint_names;
 };
 
-/// Reads the URDF (no meshes) and the stand. Throws UrdfRobotError naming the
-/// scenario key for a missing or malformed file, a foot frame that does not
-/// exist, a leg joint that is continuous, floating or without limits, a chain
-/// shared by two feet, a stand missing a leg joint.
+/// The bytes of a URDF or SRDF robot.urdf or robot.stand.srdf names
+/// (package:// resolved), read when the file has at most
+/// limits::kRobotFileBytes; else UrdfRobotError at `key`. `path` is set to
+/// the file read.
+std::string readRobotFile(const std::string& written, const std::string& key, std::string& path);
+
+/// Builds the model from the URDF's text (no meshes are read) and the stand
+/// from robot.stand (an SRDF's text when it has srdf). Throws UrdfRobotError
+/// naming the scenario key for a malformed file, a foot frame that does not
+/// exist, a leg joint that is continuous, floating or without limits, a
+/// chain shared by two feet, a stand missing a leg joint or outside its limits.
+PinocchioRobot loadPinocchioRobot(const UrdfRobot& robot, const std::string& urdf_text, const std::string& srdf_text);
+/// The same, reading the files robot.urdf and robot.stand.srdf name.
 PinocchioRobot loadPinocchioRobot(const UrdfRobot& robot);
 
 }  // namespace kleg
