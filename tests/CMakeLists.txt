@@ -13,11 +13,20 @@ foreach(backend ipopt:ipopt_solver nlopt_slsqp:nlopt_slsqp ceres:ceres_solver kl
     list(REMOVE_ITEM KLEG_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/solvers/test_${file}.cpp)
   endif()
 endforeach()
+# The robot layer's tests (tests/robot) where it is built (Pinocchio).
+if(NOT TARGET kleg_robot)
+  list(FILTER KLEG_TEST_SOURCES EXCLUDE REGEX "/robot/[^/]*\\.cpp$")
+endif()
 add_executable(kleg_tests ${KLEG_TEST_SOURCES})
 target_compile_options(kleg_tests PRIVATE -Wall -Wextra)
 target_include_directories(kleg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 get_property(KLEG_SOLVER_TARGETS GLOBAL PROPERTY KLEG_SOLVER_TARGETS)
 target_link_libraries(kleg_tests PRIVATE kleg kleg_jump_blocks kleg_replan kleg_schema ${KLEG_SOLVER_TARGETS} GTest::gtest GTest::gtest_main)
+if(TARGET kleg_robot)
+  target_link_libraries(kleg_tests PRIVATE kleg_robot)
+  target_compile_definitions(kleg_tests PRIVATE
+    KLEG_ROBOTS_DIR="${KLEG_PINOCCHIO_PREFIX}/share/example-robot-data/robots")
+endif()
 target_compile_definitions(kleg_tests PRIVATE
   KLEG_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
   KLEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

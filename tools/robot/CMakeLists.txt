@@ -30,6 +30,12 @@ else()
   set(kleg_robot_default OFF)
 endif()
 option(KLEG_WITH_PINOCCHIO "Read robots from their URDF (tools/robot; needs Pinocchio in .venv)" ${kleg_robot_default})
+if(SKBUILD AND KLEG_WITH_PINOCCHIO)
+  # The wheel carries kleg's own libraries only: not Pinocchio's, which the
+  # robot layer would load from this machine's .venv.
+  message(STATUS "kleg: the wheel reads no URDF (it carries no Pinocchio)")
+  set(KLEG_WITH_PINOCCHIO OFF)
+endif()
 if(KLEG_WITH_PINOCCHIO AND NOT pinocchio_FOUND)
   message(FATAL_ERROR "KLEG_WITH_PINOCCHIO needs Pinocchio's CMake package: run tools/install-deps.sh "
     "(it installs tools/python/robots.txt into .venv) or set KLEG_PINOCCHIO_PREFIX")
@@ -56,3 +62,4 @@ find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_library(KLEG_CONSOLE_BRIDGE console_bridge PATHS ${KLEG_PINOCCHIO_PREFIX}/lib NO_DEFAULT_PATH REQUIRED)
 target_link_libraries(kleg_robot PRIVATE ${KLEG_CONSOLE_BRIDGE} OpenSSL::Crypto nlohmann_json::nlohmann_json)
 target_compile_definitions(kleg_robot PRIVATE KLEG_ROBOT_PACKAGES="${KLEG_PINOCCHIO_PREFIX}/share")
+

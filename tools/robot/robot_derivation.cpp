@@ -4,6 +4,7 @@
 #include <pinocchio/algorithm/centroidal.hpp>
 #include <pinocchio/algorithm/frames.hpp>
 #include <pinocchio/algorithm/joint-configuration.hpp>
+#include <pinocchio/algorithm/kinematics.hpp>
 
 #include <Eigen/Cholesky>
 
@@ -12,6 +13,7 @@
 #include <limits>
 
 #include "kleg/core/input/error.h"
+#include "kleg/tools/robot/urdf_robots.h"
 
 namespace kleg {
 namespace {
@@ -233,6 +235,29 @@ DerivedRobot deriveFromModel(const PinocchioRobot& robot, const UrdfRobot& keys,
     derived.legs.push_back(leg);
   }
   return derived;
+}
+
+ReachCheck checkReach(const UrdfRobot& keys, std::size_t leg, const Eigen::Vector3d& half_widths) {
+  const PinocchioRobot robot = loadPinocchioRobot(keys);
+  LegIk ik(robot, leg, keys.joint_margin);
+  pinocchio::Data data(robot.model);
+  const LegChain& chain = robot.legs[leg];
+  ReachCheck check;
+  check.reached = check.within_limits = true;
+  Eigen::VectorXd q = robot.q_stand;
+  for (const Eigen::Vector3d& target : reachGrid(ik.contactPoint(robot.q_stand), half_widths)) {
+    if (!ik.solve(target, q)) {
+      check.reached = false;
+      continue;
+    }
+    pinocchio::forwardKinematics(robot.model, data, q);
+    pinocchio::updateFramePlacements(robot.model, data);
+    const Eigen::Vector3d contact = data.oMf[chain.foot].translation() - chain.foot_radius * kNormal;
+    check.worst_residual = std::max(check.worst_residual, (contact - target).norm());
+    for (std::size_t k = 0; k < chain.q_index.size(); ++k)
+      check.within_limits = check.within_limits && q[chain.q_index[k]] >= ik.lower()[k] && q[chain.q_index[k]] <= ik.upper()[k];
+  }
+  return check;
 }
 
 }  // namespace kleg

@@ -1,0 +1,9 @@
+# L_knee has no position limits.
+robot:
+  urdf: urdf/no_limits.urdf
+  stand: {L_hip: 0.5, L_knee: -1.0, R_hip: 0.5, R_knee: -1.0}
+  legs:
+    - {name: L, frame: L_foot}
+    - {name: R, frame: R_foot}
+task: {start: [0, 0], goal: [0.1, 0]}
+gait: {dt: 0.05, phases: [{type: stance, duration: 0.5}]}
