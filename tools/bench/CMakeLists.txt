@@ -43,3 +43,8 @@ if(TARGET kleg_python)
             ${KLEG_PYTHON_INTERPRETER} ${CMAKE_CURRENT_SOURCE_DIR}/bench_python.py
     DEPENDS kleg_python USES_TERMINAL)
 endif()
+
+# A URDF robot's derivation, cold and from the cache (Go2 by default).
+if(TARGET kleg_robot)
+  kleg_add_bench(kleg_bench_robot bench_robot.cpp LIBRARIES kleg_robot)
+endif()
