@@ -29,6 +29,23 @@ json vecs(const std::vector<Eigen::Vector3d>& list) {
   return a;
 }
 
+/// Infinity as null: JSON has no number for it.
+json finiteOrNull(double value) { return std::isfinite(value) ? json(value) : json(nullptr); }
+
+/// `robot`: what a URDF robot's derivation gave (docs/robots.md); null for a
+/// robot written by hand.
+json robotJson(const Scenario& s) {
+  if (!s.derived_robot || !s.urdf_robot) return nullptr;
+  const DerivedRobot& d = *s.derived_robot;
+  json inertia = json::array(), legs = json::array();
+  for (int r = 0; r < 3; ++r) inertia.push_back(vec(d.inertia.row(r).transpose()));
+  for (const DerivedLeg& leg : d.legs)
+    legs.push_back({{"name", leg.name}, {"frame", leg.frame}, {"nominal", vec(leg.nominal)}, {"range", vec(leg.range)},
+                    {"max_normal_force", finiteOrNull(leg.max_normal_force)}, {"foot_radius", leg.foot_radius}});
+  return {{"mass", d.mass}, {"inertia", inertia}, {"com", vec(d.com)}, {"nominal_height", d.nominal_height},
+          {"legs", legs}, {"urdf", d.urdf_path}, {"sha256", d.urdf_sha256}};
+}
+
 json terrainJson(const PlanningProblem& pp, const Plan& plan) {
   const Environment& env = pp.scenario->environment;
   const Terrain& terrain = *env.terrain;
@@ -149,6 +166,7 @@ std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const Solv
   json legs = json::array();
   for (const Leg& leg : s.robot.legs) legs.push_back(leg.name);
   j["legs"] = legs;
+  if (s.derived_robot) j["robot"] = robotJson(s);
   j["time"] = plan.time;
   if (!plan.durations.empty()) {
     j["durations"] = plan.durations;
