@@ -9,9 +9,9 @@
 
 #include "kleg/core/input/limits.h"
 #include "kleg/core/input/utf8.h"
+#include "kleg/core/model/phase.h"
 #include "kleg/core/scenario/leg_name.h"
 #include "kleg/core/scenario/urdf_robot_loader.h"
-#include "kleg/core/model/phase.h"
 #include "kleg/core/terrain/terrain_registry.h"
 
 namespace kleg {

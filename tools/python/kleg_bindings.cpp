@@ -465,6 +465,11 @@ NB_MODULE(_core, m) {
       .def_prop_ro("problem",
                    [](const Solution& s) { return nb::cast<nb::dict>(pythonValue(documentOf(s)["problem"])); },
                    doc("problem"))
+      .def_prop_ro("robot", [](const Solution& s) -> std::optional<nb::dict> {
+        const nlohmann::json& document = documentOf(s);
+        if (!document.contains("robot")) return std::nullopt;
+        return nb::cast<nb::dict>(pythonValue(document["robot"]));
+      }, doc("robot"))
       .def_prop_ro("dt", [](const Solution& s) { return s.prepared->problem->layout.dt; }, doc("dt"))
       .def_prop_ro("mass", [](const Solution& s) { return s.prepared->scenario->robot.mass; }, doc("mass"))
       .def_prop_ro("gravity",

@@ -122,6 +122,12 @@ class Solution:
         """The size of the problem."""
 
     @property
+    def robot(self) -> dict | None:
+        """
+        What was derived from robot.urdf (docs/robots.md); only for a robot read from its URDF.
+        """
+
+    @property
     def dt(self) -> float:
         """The time step Δt [s]."""
 
