@@ -95,6 +95,7 @@ TEST(LimitsDocs, ScenarioMdSizeLimitsAreTheCodes) {
                  {"a leg's name", {"1 to " + grouped(limits::kLegName) + " characters"}},
                  {"heightmap samples", {"2 × 2 to " + kGrid}},
                  {"heightmap file", {"at most " + mebibytes(limits::kHeightmapBytes), "at most " + grouped(pgm_side)}},
+                 {"URDF or SRDF file", {"at most " + mebibytes(limits::kRobotFileBytes)}},
                  {"terrain-pass ground cells (2.5 cm)",
                   {"default " + grouped(static_cast<double>(PlannerSettings{}.max_ground_cells))}},
                  {"`nlopt-slsqp`",

@@ -7,9 +7,10 @@
 #   a backend   includes those and its own folder
 #   replan      includes kleg/core, the Solver interface and the registry
 #               (solvers/solver.h, solvers/solver_registry.h) and kleg/replan
+#   tools/robot includes kleg/core and its own folder
 #   tools/session includes kleg/core, kleg/phases, the Solver interface and
-#               the registry, and its own folder (the command line and Python
-#               above it include anything)
+#               the registry, the robot layer's urdf_robots.h, and its own
+#               folder (the command line and Python above it include anything)
 # and that core's folders include only folders before their own in
 # core_folders, lowest first. Prints the include graph between layers (and
 # between core's folders with --core). Exit 1 on any rule broken, naming the
@@ -48,8 +49,10 @@ allowed() {  # layer-of-file target -> 0 if allowed
     solvers/*) [[ $target == core/nlp/* || $target == core/solve/* || $target =~ ^solvers/[^/]+\.h$ ]] ;;
     replan/*) [[ $target == core/* || $target == solvers/solver.h || $target == solvers/solver_registry.h ||
                  $target == replan/* ]] ;;
+    tools/robot/*) [[ $target == core/* || $target == tools/robot/* ]] ;;
     tools/session/*) [[ $target == core/* || $target == phases/* || $target == solvers/solver.h ||
-                        $target == solvers/solver_registry.h || $target == tools/session/* ]] ;;
+                        $target == solvers/solver_registry.h || $target == tools/robot/urdf_robots.h ||
+                        $target == tools/session/* ]] ;;
     *) true ;;
   esac
 }
@@ -60,6 +63,7 @@ layer() {  # a path -> its layer name, in REPLY (no subshell: this runs per incl
     solvers/*/*) REPLY=${1#solvers/}; REPLY="solvers/${REPLY%%/*}" ;;
     solvers/*) REPLY=solvers ;;
     replan/*) REPLY=replan ;;
+    tools/robot/*) REPLY=tools/robot ;;
     tools/session/*) REPLY=tools/session ;;
     *) REPLY=${1%%/*} ;;
   esac
