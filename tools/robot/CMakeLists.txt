@@ -30,6 +30,12 @@ else()
   set(kleg_robot_default OFF)
 endif()
 option(KLEG_WITH_PINOCCHIO "Read robots from their URDF (tools/robot; needs Pinocchio in .venv)" ${kleg_robot_default})
+if(SKBUILD AND KLEG_WITH_PINOCCHIO)
+  # The wheel carries kleg's own libraries only: not Pinocchio's, which the
+  # robot layer would load from this machine's .venv.
+  message(STATUS "kleg: the wheel reads no URDF (it carries no Pinocchio)")
+  set(KLEG_WITH_PINOCCHIO OFF)
+endif()
 if(KLEG_WITH_PINOCCHIO AND NOT pinocchio_FOUND)
   message(FATAL_ERROR "KLEG_WITH_PINOCCHIO needs Pinocchio's CMake package: run tools/install-deps.sh "
     "(it installs tools/python/robots.txt into .venv) or set KLEG_PINOCCHIO_PREFIX")
@@ -49,3 +55,11 @@ target_link_libraries(kleg_robot PUBLIC kleg_core PRIVATE pinocchio::pinocchio_d
 target_include_directories(kleg_robot SYSTEM BEFORE PRIVATE ${KLEG_PINOCCHIO_PREFIX}/include/eigen3)
 set_target_properties(kleg_robot PROPERTIES BUILD_RPATH "${KLEG_PINOCCHIO_PREFIX}/lib"
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};${KLEG_PINOCCHIO_PREFIX}/lib")
+# urdfdom says why a URDF is malformed through console_bridge, which the
+# robot layer catches for its one-line error; SHA-256 for the cache keys is
+# OpenSSL's.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+find_library(KLEG_CONSOLE_BRIDGE console_bridge PATHS ${KLEG_PINOCCHIO_PREFIX}/lib NO_DEFAULT_PATH REQUIRED)
+target_link_libraries(kleg_robot PRIVATE ${KLEG_CONSOLE_BRIDGE} OpenSSL::Crypto nlohmann_json::nlohmann_json)
+target_compile_definitions(kleg_robot PRIVATE KLEG_ROBOT_PACKAGES="${KLEG_PINOCCHIO_PREFIX}/share")
+
