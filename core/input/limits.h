@@ -19,9 +19,8 @@ constexpr std::size_t kRobotFileBytes = 8ULL << 20;
 /// the same number): the largest plan kleg writes, kIntervals of kLegs legs
 /// with one in contact, has about 140 MB.
 constexpr std::size_t kSolutionBytes = 256ULL << 20;
-/// A robot's URDF (Go2's has 25 kB, Tiago's 211 kB), and the mesh files of
-/// its links' visuals, which the viewer page carries (Go2's seven: 5.3 MB).
-constexpr std::size_t kUrdfBytes = 8ULL << 20;
+/// The mesh files of a robot's link visuals, which the viewer page carries
+/// (Go2's seven: 5.3 MB).
 constexpr std::size_t kMeshBytes = 64ULL << 20;       ///< one mesh file
 constexpr std::size_t kMeshesBytes = 256ULL << 20;    ///< all of a robot's mesh files together
 constexpr int kMeshFiles = 1000;                       ///< a robot's distinct mesh files

@@ -122,7 +122,7 @@ TEST(LimitsDocs, ReadmeLimitsAreTheCodes) {
                  {"`solution.json` read by `kleg view` and `kleg plot`",
                   {mebibytes(limits::kSolutionBytes), "nested " + grouped(solution_depth) + " deep"}},
                  {"a robot's files that `kleg view` puts in its page",
-                  {"the URDF " + mebibytes(limits::kUrdfBytes), "each mesh file " + mebibytes(limits::kMeshBytes),
+                  {"the URDF " + mebibytes(limits::kRobotFileBytes), "each mesh file " + mebibytes(limits::kMeshBytes),
                    "all of them " + mebibytes(limits::kMeshesBytes), grouped(limits::kMeshFiles) + " files"}},
                  {"legs", {grouped(limits::kLegs)}},
                  {"a leg's name", {grouped(limits::kLegName) + " characters"}},

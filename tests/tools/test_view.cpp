@@ -616,12 +616,12 @@ TEST_F(RobotPage, AUrdfOrAMeshOverItsLimitIsRefusedBeforeItIsRead) {
                           std::to_string(limits::kMeshBytes + 1) + " bytes, more than the " +
                           std::to_string(limits::kMeshBytes) + " bytes kleg reads\n");
   EXPECT_FALSE(fs::exists(folder_ / "robot.html"));
-  fs::resize_file(urdf_, limits::kUrdfBytes + 1);
+  fs::resize_file(urdf_, limits::kRobotFileBytes + 1);
   const RunResult urdf = view(good_);
   EXPECT_EQ(urdf.exit_status, 2);
   EXPECT_EQ(urdf.err, "kleg: " + (folder_ / "robot.json").string() + ": robot.urdf: " + urdf_.string() + " is " +
-                          std::to_string(limits::kUrdfBytes + 1) + " bytes, more than the " +
-                          std::to_string(limits::kUrdfBytes) + " bytes kleg reads\n");
+                          std::to_string(limits::kRobotFileBytes + 1) + " bytes, more than the " +
+                          std::to_string(limits::kRobotFileBytes) + " bytes kleg reads\n");
   EXPECT_FALSE(fs::exists(folder_ / "robot.html"));
 }
 

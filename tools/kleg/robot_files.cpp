@@ -149,7 +149,7 @@ RobotFiles readRobotFiles(const std::string& solution_path, const std::string& w
     files.problem = written + ": " + problem;
     return files;
   }
-  const InputFile urdf = readInputFile(urdf_path, limits::kUrdfBytes);
+  const InputFile urdf = readInputFile(urdf_path, limits::kRobotFileBytes);
   if (urdf.problem.find("bytes kleg reads") != std::string::npos)
     throw InputError(SourceLocation{solution_path, 0}, "robot.urdf", urdf_path + " " + urdf.problem);
   if (!urdf.problem.empty()) {

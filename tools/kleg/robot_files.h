@@ -49,7 +49,7 @@ std::string resolvePackageFile(const std::string& uri, std::string& problem);
 /// there, else the working folder's) and every mesh file its <visual>
 /// elements name (package://NAME/… through resolvePackageFile, file://… as
 /// a path, a relative path against the URDF's folder). The URDF over
-/// limits::kUrdfBytes, a mesh over limits::kMeshBytes, meshes over
+/// limits::kRobotFileBytes, a mesh over limits::kMeshBytes, meshes over
 /// limits::kMeshesBytes together or more than limits::kMeshFiles of them
 /// throw InputError naming the file, line and key (`solution_path`'s
 /// robot.urdf for the URDF, the URDF's line and `mesh filename` for a

@@ -524,11 +524,6 @@ NB_MODULE(_core, m) {
                    [](const Solution& s) { return nb::cast<nb::dict>(pythonValue(documentOf(s)["reference"])); },
                    doc("reference"))
       .def_prop_ro("terrain", [](const Solution& s) { return terrainValue(documentOf(s)["terrain"]); }, doc("terrain"))
-      .def_prop_ro("robot", [](const Solution& s) -> std::optional<nb::dict> {
-        const auto it = documentOf(s).find("robot");
-        if (it == documentOf(s).end()) return std::nullopt;
-        return nb::cast<nb::dict>(pythonValue(*it));
-      }, doc("robot"))
       .def_prop_ro("joints", [](const Solution& s) -> std::optional<nb::dict> {
         const auto it = documentOf(s).find("joints");
         if (it == documentOf(s).end()) return std::nullopt;
