@@ -3,6 +3,9 @@ include(GoogleTest)
 
 # One executable for every C++ test under tests/<area>/.
 file(GLOB KLEG_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
+# The plan in joint space sees Pinocchio (and its Boost): a program of its own.
+file(GLOB KLEG_JOINT_SPACE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/robot/test_joint_space*.cpp)
+list(REMOVE_ITEM KLEG_TEST_SOURCES ${KLEG_JOINT_SPACE_TEST_SOURCES})
 # A backend's own tests only where it is built.
 foreach(backend ipopt:ipopt_solver nlopt_slsqp:nlopt_slsqp ceres:ceres_solver kleg_ipm:ipm_solver kleg_ipm:ipm_durations
         kleg_ipm:ipm_parts kleg_ipm:ipm_steps kleg_ipm:ipm_options_cli)
@@ -36,6 +39,24 @@ foreach(plugin replacing throwing failing_registration faulting miswritten_deriv
   add_dependencies(kleg_tests kleg_test_${plugin}_plugin)
 endforeach()
 gtest_discover_tests(kleg_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+if(TARGET kleg_robot)
+  # Imported targets are seen only where they were found: found again, as
+  # tools/robot finds them (the prefix first, for its Boost).
+  set(kleg_saved_prefix_path ${CMAKE_PREFIX_PATH})
+  list(PREPEND CMAKE_PREFIX_PATH ${KLEG_PINOCCHIO_PREFIX})
+  find_package(pinocchio 4.1 CONFIG REQUIRED PATHS ${KLEG_PINOCCHIO_PREFIX} NO_DEFAULT_PATH)
+  set(CMAKE_PREFIX_PATH ${kleg_saved_prefix_path})
+  add_executable(kleg_joint_space_tests ${KLEG_JOINT_SPACE_TEST_SOURCES})
+  target_compile_options(kleg_joint_space_tests PRIVATE -Wall -Wextra)
+  target_link_libraries(kleg_joint_space_tests PRIVATE kleg_robot kleg_phases kleg_schema pinocchio::pinocchio_default
+    GTest::gtest GTest::gtest_main)
+  target_include_directories(kleg_joint_space_tests SYSTEM BEFORE PRIVATE ${KLEG_PINOCCHIO_PREFIX}/include/eigen3)
+  target_compile_definitions(kleg_joint_space_tests PRIVATE KLEG_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+    KLEG_ROBOTS_DIR="${KLEG_PINOCCHIO_PREFIX}/share/example-robot-data/robots")
+  set_target_properties(kleg_joint_space_tests PROPERTIES BUILD_RPATH "${KLEG_PINOCCHIO_PREFIX}/lib")
+  gtest_discover_tests(kleg_joint_space_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endif()
 
 # The tests of the Python and JavaScript code carry the label `script`: the
 # sanitizer run (tools/ci/sanitizers.sh) leaves them out, having no C++ of
