@@ -115,10 +115,76 @@ json violationsJson(const PlanningProblem& pp, const ViolationReport& report) {
   return list;
 }
 
+/// A number, or null where it does not exist (a limit the URDF lacks).
+json numberOrNull(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json rows(const std::vector<Eigen::VectorXd>& list) {
+  json a = json::array();
+  for (const auto& v : list) a.push_back(std::vector<double>(v.data(), v.data() + v.size()));
+  return a;
+}
+
+template <int Size>
+json fixedRows(const std::vector<Eigen::Matrix<double, Size, 1>>& list) {
+  json a = json::array();
+  for (const auto& v : list) a.push_back(std::vector<double>(v.data(), v.data() + Size));
+  return a;
+}
+
+json limitsJson(const Eigen::VectorXd& limits) {
+  json a = json::array();
+  for (Eigen::Index j = 0; j < limits.size(); ++j) a.push_back(numberOrNull(limits[j]));
+  return a;
+}
+
+json limitCheckJson(const JointSpacePlan& joints, const JointLimitCheck& check) {
+  if (check.joint < 0) return nullptr;
+  const int leg = joints.leg[static_cast<std::size_t>(check.joint)];
+  return {{"joint", joints.names[static_cast<std::size_t>(check.joint)]},
+          {"leg", leg >= 0 ? json(joints.legs[static_cast<std::size_t>(leg)]) : json(nullptr)},
+          {"time", joints.time[static_cast<std::size_t>(check.knot)]},
+          {"value", check.value},
+          {"limit", check.limit},
+          {"exceeded", check.exceeded}};
+}
+
+/// The `joints` block (docs/outputs.md): the plan in joint space and its checks.
+json jointsJson(const JointSpacePlan& joints) {
+  const JointSpaceChecks checks = checkJointSpace(joints);
+  json leg = json::array();
+  for (int l : joints.leg) leg.push_back(l >= 0 ? json(joints.legs[static_cast<std::size_t>(l)]) : json(nullptr));
+  json j;
+  j["names"] = joints.names;
+  j["leg"] = leg;
+  j["q"] = rows(joints.q);
+  j["dq"] = rows(joints.dq);
+  j["ddq"] = rows(joints.ddq);
+  j["tau"] = rows(joints.tau);
+  j["base"] = fixedRows(joints.base);
+  j["lower"] = limitsJson(joints.lower);
+  j["upper"] = limitsJson(joints.upper);
+  j["velocity"] = limitsJson(joints.velocity);
+  j["effort"] = limitsJson(joints.effort);
+  j["ik_tolerance"] = joints.ik_tolerance;
+  j["ik_residual"] = joints.ik_residual;
+  j["ik_leg_residual"] = joints.ik_leg_residual;
+  j["base_wrench_residual"] = fixedRows(joints.base_wrench_residual);
+  j["momentum_mismatch"] = joints.momentum_mismatch;
+  j["checks"] = {{"position", limitCheckJson(joints, checks.position)},
+                 {"velocity", limitCheckJson(joints, checks.velocity)},
+                 {"torque", limitCheckJson(joints, checks.torque)},
+                 {"ik_residual", checks.ik_residual},
+                 {"base_force", checks.base_force},
+                 {"base_moment", checks.base_moment},
+                 {"momentum_mismatch", checks.momentum_mismatch},
+                 {"warnings", jointSpaceWarnings(joints, checks)}};
+  return j;
+}
+
 }  // namespace
 
 std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const SolverResult& result, double setup_seconds,
-                         const SolverResult* warm_start) {
+                         const SolverResult* warm_start, const JointSpacePlan* joints) {
   const Scenario& s = *pp.scenario;
   json j;
   j["scenario"] = s.name;
@@ -187,6 +253,7 @@ std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const Solv
                   {"jacobian_nonzeros", pp.problem.jacobianPattern().nonZeros()},
                   {"hessian_nonzeros", pp.problem.hessianPattern().nonZeros()}};
   j["terrain"] = terrainJson(pp, plan);
+  if (joints) j["joints"] = jointsJson(*joints);
   return j.dump(1) + "\n";
 }
 
@@ -232,8 +299,42 @@ std::string trajectoryCsv(const PlanningProblem& pp, const Plan& plan) {
   return out.str();
 }
 
+std::string jointsCsv(const JointSpacePlan& joints) {
+  std::ostringstream out;
+  out.precision(10);
+  const auto unit = [&](std::size_t j, const char* angular, const char* linear) {
+    return std::string(" [") + (joints.prismatic[j] ? linear : angular) + "]";
+  };
+  out << "t [s],base_x [m],base_y [m],base_z [m],base_qx,base_qy,base_qz,base_qw";
+  for (std::size_t j = 0; j < joints.names.size(); ++j) {
+    const std::string& name = joints.names[j];
+    out << "," << csvField(name + "_q" + unit(j, "rad", "m")) << "," << csvField(name + "_dq" + unit(j, "rad/s", "m/s"))
+        << "," << csvField(name + "_ddq" + unit(j, "rad/s^2", "m/s^2")) << ","
+        << csvField(name + "_tau" + unit(j, "N m", "N"));
+  }
+  out << ",ik_residual [m],base_force_x [N],base_force_y [N],base_force_z [N],base_moment_x [N m],"
+         "base_moment_y [N m],base_moment_z [N m],momentum_mismatch\n";
+  // τ and the base wrench are per interval: nan at knot N.
+  const auto number = [](std::ostream& to, double v) { std::isnan(v) ? to << "nan" : to << v; };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::size_t N = joints.tau.size();
+  for (std::size_t i = 0; i < joints.q.size(); ++i) {
+    out << joints.time[i];
+    for (int k = 0; k < 7; ++k) out << "," << joints.base[i][k];
+    for (std::size_t j = 0; j < joints.names.size(); ++j) {
+      const Eigen::Index c = static_cast<Eigen::Index>(j);
+      out << "," << joints.q[i][c] << "," << joints.dq[i][c] << "," << joints.ddq[i][c];
+      number(out << ",", i < N ? joints.tau[i][c] : nan);
+    }
+    out << "," << joints.ik_residual[i];
+    for (int k = 0; k < 6; ++k) number(out << ",", i < N ? joints.base_wrench_residual[i][k] : nan);
+    out << "," << joints.momentum_mismatch[i] << "\n";
+  }
+  return out.str();
+}
+
 std::string summaryText(const PlanningProblem& pp, const Plan& plan, const SolverResult& result, double setup_seconds,
-                        double resimulation_error, const SolverResult* warm_start) {
+                        double resimulation_error, const SolverResult* warm_start, const JointSpacePlan* joints) {
   const Scenario& s = *pp.scenario;
   std::ostringstream out;
   char line[256];
@@ -294,6 +395,7 @@ std::string summaryText(const PlanningProblem& pp, const Plan& plan, const Solve
                   f.desired.z());
     out << line;
   }
+  if (joints) out << jointSpaceSummary(*joints, checkJointSpace(*joints));
   return out.str();
 }
 
@@ -315,14 +417,17 @@ std::string layoutJson(const Problem& problem) {
 }
 
 void writePlanFiles(OutputFolder& folder, const PlanningProblem& pp, const Plan& plan, const SolverResult& result,
-                    double setup_seconds, const SolverResult* warm_start, const std::string& subfolder) {
+                    double setup_seconds, const SolverResult* warm_start, const std::string& subfolder,
+                    const JointSpacePlan* joints) {
   // Render everything first: the folder receives whole files only.
-  const std::string solution = solutionJson(pp, plan, result, setup_seconds, warm_start);
+  const std::string solution = solutionJson(pp, plan, result, setup_seconds, warm_start, joints);
   const std::string csv = trajectoryCsv(pp, plan);
-  const std::string text = summaryText(pp, plan, result, setup_seconds, resimulationError(pp, plan), warm_start);
+  const std::string text = summaryText(pp, plan, result, setup_seconds, resimulationError(pp, plan), warm_start, joints);
   const std::string layout = layoutJson(pp.problem);
+  const std::string joint_csv = joints ? jointsCsv(*joints) : "";
   const std::string in = subfolder.empty() ? "" : subfolder + "/";
   folder.write(in + "trajectory.csv", csv);
+  if (joints) folder.write(in + "joints.csv", joint_csv);
   folder.write(in + "summary.txt", text);
   folder.write(in + "layout.json", layout);
   folder.write(in + "solution.json", solution);

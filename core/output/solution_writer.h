@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "kleg/core/output/joint_space_plan.h"
 #include "kleg/core/output/output_folder.h"
 #include "kleg/core/output/plan.h"
 #include "kleg/core/problem/planning_problem.h"
@@ -13,24 +14,30 @@
 namespace kleg {
 
 /// solution.json as text; `warm_start` is the point-mass solve that started
-/// this one, if any.
+/// this one, if any; `joints` the plan in joint space of a URDF robot, if any.
 std::string solutionJson(const PlanningProblem& problem, const Plan& plan, const SolverResult& result, double setup_seconds,
-                         const SolverResult* warm_start = nullptr);
+                         const SolverResult* warm_start = nullptr, const JointSpacePlan* joints = nullptr);
 /// One row per knot with units in the header: t, com, lin_mom, ang_mom (roll,
 /// pitch, yaw for rigid_body), then contact, force and foot per leg; nan where
 /// a value does not exist (docs/outputs.md).
 std::string trajectoryCsv(const PlanningProblem& problem, const Plan& plan);
-/// A human summary: problem size, solve, objective terms, footholds.
+/// One row per knot of the plan in joint space: t, the base pose, then q,
+/// dq, ddq and tau per joint, the IK residual, the base wrench residual and
+/// the momentum mismatch; nan at knot N where a value is per interval.
+std::string jointsCsv(const JointSpacePlan& joints);
+/// A human summary: problem size, solve, objective terms, footholds (and
+/// the joint-space checks).
 std::string summaryText(const PlanningProblem& problem, const Plan& plan, const SolverResult& result, double setup_seconds,
-                        double resimulation_error, const SolverResult* warm_start = nullptr);
+                        double resimulation_error, const SolverResult* warm_start = nullptr,
+                        const JointSpacePlan* joints = nullptr);
 /// Variable and constraint blocks with offsets, and the Jacobian pattern.
 std::string layoutJson(const Problem& problem);
 
 /// Writes solution.json, trajectory.csv, summary.txt and layout.json into
-/// `folder` (into its `subfolder` when one is named), to be committed with
-/// whatever else goes there.
+/// `folder` (into its `subfolder` when one is named), and joints.csv with a
+/// plan in joint space, to be committed with whatever else goes there.
 void writePlanFiles(OutputFolder& folder, const PlanningProblem& problem, const Plan& plan, const SolverResult& result,
                     double setup_seconds, const SolverResult* warm_start = nullptr,
-                    const std::string& subfolder = "");
+                    const std::string& subfolder = "", const JointSpacePlan* joints = nullptr);
 
 }  // namespace kleg

@@ -518,6 +518,11 @@ NB_MODULE(_core, m) {
                    [](const Solution& s) { return nb::cast<nb::dict>(pythonValue(documentOf(s)["reference"])); },
                    doc("reference"))
       .def_prop_ro("terrain", [](const Solution& s) { return terrainValue(documentOf(s)["terrain"]); }, doc("terrain"))
+      .def_prop_ro("joints", [](const Solution& s) -> std::optional<nb::dict> {
+        const nlohmann::json& document = documentOf(s);
+        if (!document.contains("joints")) return std::nullopt;
+        return nb::cast<nb::dict>(pythonValue(document["joints"]));
+      }, doc("joints"))
       .def("to_pandas", &trajectoryFrame,
            "The plan as a pandas DataFrame, one row per knot (index `knot`), with the columns of trajectory.csv.")
       .def("__repr__", &solutionRepr)

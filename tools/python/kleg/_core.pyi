@@ -211,6 +211,12 @@ class Solution:
     def terrain(self) -> dict:
         """The ground around the plan, for the figures [m]."""
 
+    @property
+    def joints(self) -> dict | None:
+        """
+        Only for a robot read from its URDF (robot.urdf): the plan in joint space, found after the solve (docs/outputs.md#the-plan-in-joint-space-a-robot-from-its-urdf-only). nj is the number of the URDF's joints after the floating base, in Pinocchio's velocity order.
+        """
+
     def to_pandas(self) -> object:
         """
         The plan as a pandas DataFrame, one row per knot (index `knot`), with the columns of trajectory.csv.
