@@ -36,7 +36,7 @@ WholeBodyIk::WholeBodyIk(const PinocchioRobot& robot, const pinocchio::Model& mo
 Eigen::VectorXd WholeBodyIk::residual(const Eigen::VectorXd& q, const IkTarget& target) {
   Eigen::VectorXd e(rows());
   e.head<3>() = pinocchio::centerOfMass(model_, data_, q, false) - target.com;  // also the placements
-  pinocchio::updateFramePlacements(model_, data_);
+  updateTaskFrames();
   e.segment<3>(3) = pinocchio::log3(target.orientation.transpose() * data_.oMf[base_].rotation());
   for (std::size_t l = 0; l < legs_.size(); ++l)
     e.segment<3>(6 + 3 * static_cast<Eigen::Index>(l)) =
@@ -48,7 +48,7 @@ Eigen::MatrixXd WholeBodyIk::jacobian(const Eigen::VectorXd& q, const IkTarget& 
   const int nv = model_.nv;
   Eigen::MatrixXd full = Eigen::MatrixXd::Zero(rows(), nv);
   full.topRows<3>() = pinocchio::jacobianCenterOfMass(model_, data_, q, false);  // and every joint's Jacobian
-  pinocchio::updateFramePlacements(model_, data_);
+  updateTaskFrames();
   Eigen::Matrix<double, 6, Eigen::Dynamic> J = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, nv);
   // d log₃(R_dᵀ R Exp(ω)) = Jlog₃ dω, ω the base's angular velocity in its own axes.
   pinocchio::getFrameJacobian(model_, data_, base_, pinocchio::LOCAL, J);
@@ -64,6 +64,12 @@ Eigen::MatrixXd WholeBodyIk::jacobian(const Eigen::VectorXd& q, const IkTarget& 
   Eigen::MatrixXd moved(rows(), static_cast<Eigen::Index>(columns_.size()));
   for (std::size_t c = 0; c < columns_.size(); ++c) moved.col(static_cast<Eigen::Index>(c)) = full.col(columns_[c]);
   return moved;
+}
+
+void WholeBodyIk::updateTaskFrames() {
+  // Only the frames the tasks read: a URDF has a frame per link and joint.
+  pinocchio::updateFramePlacement(model_, data_, base_);
+  for (const LegChain& leg : legs_) pinocchio::updateFramePlacement(model_, data_, leg.foot);
 }
 
 void WholeBodyIk::clampToLimits(Eigen::VectorXd& q) const {

@@ -58,6 +58,8 @@ class WholeBodyIk {
 
  private:
   void clampToLimits(Eigen::VectorXd& q) const;
+  /// The base's and feet's placements from the joints' (after a kinematics pass).
+  void updateTaskFrames();
 
   const pinocchio::Model& model_;
   pinocchio::Data data_;

@@ -154,7 +154,6 @@ JointSpacePlan planInJointSpace(const PinocchioRobot& robot, const Plan& plan, c
     // τ = RNEA(q, v, a) − Σ_{λ∈C(i)} J_λᵀ F_λ − J_comᵀ F_e.
     Eigen::VectorXd tau = pinocchio::rnea(model, data, q[i], v[i], a[i]);
     tau -= pinocchio::jacobianCenterOfMass(model, data, q[i], false).transpose() * plan.external_force[i];
-    pinocchio::updateFramePlacements(model, data);
     for (std::size_t leg = 0; leg < K; ++leg) {
       if (!plan.contact[i][leg]) continue;
       J.setZero();
