@@ -43,3 +43,18 @@ if(TARGET kleg_python)
             ${KLEG_PYTHON_INTERPRETER} ${CMAKE_CURRENT_SOURCE_DIR}/bench_python.py
     DEPENDS kleg_python USES_TERMINAL)
 endif()
+
+# The plan in joint space of a Go2 trot beside its solve (a robot from its
+# URDF: where the robot layer is built). Its Go2 is derived with Pinocchio,
+# found again here as tools/robot finds it.
+if(TARGET kleg_robot)
+  set(kleg_saved_prefix_path ${CMAKE_PREFIX_PATH})
+  list(PREPEND CMAKE_PREFIX_PATH ${KLEG_PINOCCHIO_PREFIX})
+  find_package(pinocchio 4.1 CONFIG REQUIRED PATHS ${KLEG_PINOCCHIO_PREFIX} NO_DEFAULT_PATH)
+  set(CMAKE_PREFIX_PATH ${kleg_saved_prefix_path})
+  kleg_add_bench(kleg_bench_joint_space bench_joint_space.cpp
+                 LIBRARIES kleg_phases kleg_solvers kleg_robot pinocchio::pinocchio_default
+                 DEFINITIONS KLEG_ROBOTS_DIR="${KLEG_PINOCCHIO_PREFIX}/share/example-robot-data/robots")
+  target_include_directories(kleg_bench_joint_space SYSTEM BEFORE PRIVATE ${KLEG_PINOCCHIO_PREFIX}/include/eigen3)
+  set_target_properties(kleg_bench_joint_space PROPERTIES BUILD_RPATH "${KLEG_PINOCCHIO_PREFIX}/lib")
+endif()
