@@ -257,6 +257,36 @@ Plan rigidBodyPlan(const PinocchioRobot& robot, int N, double h, double g0) {
   return plan;
 }
 
+TEST(JointSpaceLightLegs, RoundFeetStandOnTheirLowestPointAndPushThere) {
+  constexpr double kRadius = 0.02;
+  const PinocchioRobot robot = test::lightLeggedBox(kRadius);
+  Plan plan = test::standingPlan(robot, 2, 0.05, kG0);
+  for (auto& c : plan.com) c.z() -= 0.02;
+  // Pushing forward too, so that the contact point's lever (the radius) matters.
+  for (auto& row : plan.force)
+    for (auto& F : row) F.x() = 0.3 * F.z();
+  const JointSpacePlan joints = planInJointSpace(robot, plan, test::levelOptions(plan, kG0));
+  pinocchio::Data data(robot.model);
+  const Eigen::VectorXd q = test::configuration(joints, 0);
+  Eigen::VectorXd expected = pinocchio::computeGeneralizedGravity(robot.model, data, q);
+  pinocchio::computeJointJacobians(robot.model, data, q);
+  pinocchio::updateFramePlacements(robot.model, data);
+  for (std::size_t leg = 0; leg < 4; ++leg) {
+    const Eigen::Vector3d frame = data.oMf[robot.legs[leg].foot].translation();
+    EXPECT_LT((frame - Eigen::Vector3d(0, 0, kRadius) - plan.foot[0][leg]).norm(), 1e-6);
+    // The force acts on the foot's material point at the contact point: a
+    // point fixed in the foot, r below the frame's origin at this q.
+    const pinocchio::Frame& foot = robot.model.frames[robot.legs[leg].foot];
+    const Eigen::Vector3d below = data.oMf[robot.legs[leg].foot].rotation().transpose() * Eigen::Vector3d(0, 0, -kRadius);
+    Eigen::Matrix<double, 6, Eigen::Dynamic> J = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, robot.model.nv);
+    pinocchio::getFrameJacobian(robot.model, data, foot.parentJoint,
+                                foot.placement * pinocchio::SE3(Eigen::Matrix3d::Identity(), below),
+                                pinocchio::LOCAL_WORLD_ALIGNED, J);
+    expected -= J.topRows<3>().transpose() * plan.force[0][leg];
+  }
+  EXPECT_LT((joints.tau[0] - expected.tail(12)).norm(), 1e-9 * expected.norm());
+}
+
 TEST(JointSpaceLightLegs, BaseWrenchResidualIsWhatTheLegsWeigh) {
   const PinocchioRobot robot = test::lightLeggedBox();
   const test::Stand stand = test::standOf(robot);

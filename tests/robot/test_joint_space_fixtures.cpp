@@ -43,7 +43,7 @@ std::string joint(const std::string& name, const std::string& parent, const std:
 
 }  // namespace
 
-PinocchioRobot lightLeggedBox() {
+PinocchioRobot lightLeggedBox(std::optional<double> foot_radius) {
   constexpr double kBody = 10.0, kLength = 0.6, kWidth = 0.3, kHeight = 0.1, kLink = 0.2;
   constexpr double kLinkMass = kBody * 1e-3 / 12;  // 12 links: 0.1 % of the body
   const Eigen::Vector3d tiny = Eigen::Vector3d::Constant(1e-8);
@@ -65,7 +65,7 @@ PinocchioRobot lightLeggedBox() {
          << joint(l + "_knee", l + "_thigh", l + "_shank", down, "0 1 0", -2.6, -0.1)
          << "  <joint name=\"" << l << "_foot_fixed\" type=\"fixed\"><parent link=\"" << l << "_shank\"/><child link=\""
          << l << "_foot\"/><origin xyz=\"" << down.transpose() << "\"/></joint>\n";
-    robot.legs.push_back({l, l + "_foot", {}, {}, {}});
+    robot.legs.push_back({l, l + "_foot", {}, {}, foot_radius});
     robot.stand[l + "_hip_roll"] = 0.0;
     robot.stand[l + "_thigh_pitch"] = 0.8;
     robot.stand[l + "_knee"] = -1.6;

@@ -4,6 +4,7 @@
 
 #include <pinocchio/multibody.hpp>
 
+#include <optional>
 #include <string>
 
 #include "kleg/core/output/plan.h"
@@ -17,8 +18,9 @@ PinocchioRobot go2();
 
 /// A 10 kg box (0.6 × 0.3 × 0.1 m) with four three-joint legs (hip roll,
 /// thigh and knee pitch, 0.2 m links) that together weigh 0.1 % of it,
-/// written as a URDF into the test's temporary folder.
-PinocchioRobot lightLeggedBox();
+/// written as a URDF into the test's temporary folder; robot.legs[i].foot_radius
+/// `foot_radius` when given.
+PinocchioRobot lightLeggedBox(std::optional<double> foot_radius = std::nullopt);
 
 /// The contact points and CoM at the stand, base at the identity.
 struct Stand {

@@ -151,14 +151,18 @@ JointSpacePlan planInJointSpace(const PinocchioRobot& robot, const Plan& plan, c
     out.momentum_mismatch.push_back((h.toVector() - planned).norm());
     if (i == N) break;
 
-    // τ = RNEA(q, v, a) − Σ_{λ∈C(i)} J_λᵀ F_λ − J_comᵀ F_e.
+    // τ = RNEA(q, v, a) − Σ_{λ∈C(i)} J_λᵀ F_λ − J_comᵀ F_e, J_λ the foot's
+    // material point at the contact point: the frame's origin moved by
+    // d = −foot_radius e_z, v_d = v_o + ω × d.
     Eigen::VectorXd tau = pinocchio::rnea(model, data, q[i], v[i], a[i]);
     tau -= pinocchio::jacobianCenterOfMass(model, data, q[i], false).transpose() * plan.external_force[i];
     for (std::size_t leg = 0; leg < K; ++leg) {
       if (!plan.contact[i][leg]) continue;
       J.setZero();
       pinocchio::getFrameJacobian(model, data, robot.legs[leg].foot, pinocchio::LOCAL_WORLD_ALIGNED, J);
-      tau -= J.topRows<3>().transpose() * plan.force[i][leg];
+      const Eigen::Vector3d d(0.0, 0.0, -robot.legs[leg].foot_radius);
+      const Eigen::MatrixXd J_contact = J.topRows<3>() - pinocchio::skew(d) * J.bottomRows<3>();
+      tau -= J_contact.transpose() * plan.force[i][leg];
     }
     out.tau.push_back(tau.tail(nj));
     // The free flyer's rows are a wrench at the base origin in base axes:
