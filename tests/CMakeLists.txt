@@ -53,8 +53,10 @@ if(TARGET kleg_robot)
     GTest::gtest GTest::gtest_main)
   target_include_directories(kleg_joint_space_tests SYSTEM BEFORE PRIVATE ${KLEG_PINOCCHIO_PREFIX}/include/eigen3)
   target_compile_definitions(kleg_joint_space_tests PRIVATE KLEG_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+    KLEG_BINARY="$<TARGET_FILE:kleg_cli>"
     KLEG_ROBOTS_DIR="${KLEG_PINOCCHIO_PREFIX}/share/example-robot-data/robots")
   set_target_properties(kleg_joint_space_tests PROPERTIES BUILD_RPATH "${KLEG_PINOCCHIO_PREFIX}/lib")
+  add_dependencies(kleg_joint_space_tests kleg_cli)
   gtest_discover_tests(kleg_joint_space_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()
 

@@ -106,8 +106,9 @@ Row solve(const Entry& entry, PreparedProblem& prepared, OutputFolder& folder) {
   const Plan plan = extractPlan(pp, row.result.x);
   row.resimulation_error = resimulationError(pp, plan);
   row.beyond_tolerance = !(row.resimulation_error <= options.tolerance);
+  const std::optional<JointSpacePlan> joints = planJointSpace(pp, plan);
   writePlanFiles(folder, pp, plan, row.result, prepared.setup_seconds, row.warm_start ? &*row.warm_start : nullptr,
-                 entry.label);
+                 entry.label, joints ? &*joints : nullptr);
   return row;
 }
 

@@ -62,8 +62,10 @@ int runPlan(const PlanArguments& arguments) {
   const SolverResult& result = solves.result;
   if (solves.relaxed) std::printf("\nwarm start (point_mass): %s\n", solves.relaxed->brief().c_str());
   const Plan plan = extractPlan(pp, result.x);
+  const std::optional<JointSpacePlan> joints = planJointSpace(pp, plan);
   OutputFolder folder(arguments.out, prepared.deadline.remaining());
-  writePlanFiles(folder, pp, plan, result, prepared.setup_seconds, solves.relaxed ? &*solves.relaxed : nullptr);
+  writePlanFiles(folder, pp, plan, result, prepared.setup_seconds, solves.relaxed ? &*solves.relaxed : nullptr, "",
+                 joints ? &*joints : nullptr);
 
   std::printf("\n%s\n", result.brief().c_str());
   if (!result.converged())
@@ -75,6 +77,7 @@ int runPlan(const PlanArguments& arguments) {
   if (const auto term = plan.objective_terms.find("orientation"); term != plan.objective_terms.end())
     std::printf(", orientation %.6g", term->second);
   std::printf("; re-simulation error %.3e\n", resimulationError(pp, plan));
+  if (joints) std::printf("%s", jointSpaceSummary(*joints, checkJointSpace(*joints)).c_str());
   std::fflush(stdout);
   if (arguments.plots) {
     // The viewer page is kleg's own; the other figures are the plotting script's.

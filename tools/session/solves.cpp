@@ -1,7 +1,13 @@
 #include "kleg/tools/session/solves.h"
 
+#include <cstdio>
+#include <exception>
+
 #include "kleg/core/output/warm_start.h"
 #include "kleg/solvers/solver_registry.h"
+#ifdef KLEG_WITH_URDF_ROBOTS
+#include "kleg/tools/robot/joint_space_pass.h"
+#endif
 
 namespace kleg::session {
 
@@ -23,6 +29,21 @@ Solves solvePrepared(PreparedProblem& prepared, const std::string& solver, const
   if (before_final) before_final(final_options);
   solves.result = makeSolver(solver)->solve(prepared.problem->problem, final_options);
   return solves;
+}
+
+std::optional<JointSpacePlan> planJointSpace(const PlanningProblem& problem, const Plan& plan) {
+  const Scenario& scenario = *problem.scenario;
+  if (!scenario.urdf_robot) return std::nullopt;
+#ifdef KLEG_WITH_URDF_ROBOTS
+  try {
+    return planInJointSpace(*scenario.urdf_robot, plan, jointSpaceOptions(problem));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "kleg: joint space skipped: %s: %s\n", scenario.urdf_robot->urdf.c_str(), e.what());
+  }
+#else
+  (void)plan;  // a scenario with robot.urdf does not load without the robot layer
+#endif
+  return std::nullopt;
 }
 
 }  // namespace kleg::session

@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "kleg/core/output/joint_space_plan.h"
+#include "kleg/core/output/plan.h"
 #include "kleg/core/solve/solver_options.h"
 #include "kleg/core/solve/solver_result.h"
 #include "kleg/tools/session/prepared_problem.h"
@@ -22,5 +24,11 @@ struct Solves {
 /// final solve (a deadline that shrank meanwhile), if given.
 Solves solvePrepared(PreparedProblem& prepared, const std::string& solver, const SolverOptions& options,
                      const std::function<void(SolverOptions&)>& before_final = {});
+
+/// The plan in joint space of a robot read from its URDF (robot.urdf), after
+/// the solve; none for a robot written by hand. A pass that fails (the URDF
+/// changed or went away since the scenario was read) is skipped with one
+/// line on the standard error, as a figure is: the plan's files stand.
+std::optional<JointSpacePlan> planJointSpace(const PlanningProblem& problem, const Plan& plan);
 
 }  // namespace kleg::session
