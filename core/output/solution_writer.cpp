@@ -148,6 +148,22 @@ json limitCheckJson(const JointSpacePlan& joints, const JointLimitCheck& check) 
           {"exceeded", check.exceeded}};
 }
 
+/// The `robot` block of a robot read from its URDF: what was derived from it.
+json robotJson(const DerivedRobot& robot) {
+  json inertia = json::array(), legs = json::array();
+  for (int r = 0; r < 3; ++r) inertia.push_back(vec(robot.inertia.row(r).transpose()));
+  for (const DerivedLeg& leg : robot.legs)
+    legs.push_back({{"name", leg.name},
+                    {"frame", leg.frame},
+                    {"nominal", vec(leg.nominal)},
+                    {"range", vec(leg.range)},
+                    {"max_normal_force", numberOrNull(leg.max_normal_force)},
+                    {"foot_radius", leg.foot_radius}});
+  return {{"mass", robot.mass},         {"inertia", inertia}, {"com", vec(robot.com)},
+          {"nominal_height", robot.nominal_height}, {"legs", legs}, {"urdf", robot.urdf_path},
+          {"sha256", robot.urdf_sha256}};
+}
+
 /// The `joints` block (docs/outputs.md): the plan in joint space and its checks.
 json jointsJson(const JointSpacePlan& joints) {
   const JointSpaceChecks checks = checkJointSpace(joints);
@@ -253,6 +269,7 @@ std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const Solv
                   {"jacobian_nonzeros", pp.problem.jacobianPattern().nonZeros()},
                   {"hessian_nonzeros", pp.problem.hessianPattern().nonZeros()}};
   j["terrain"] = terrainJson(pp, plan);
+  if (s.derived_robot) j["robot"] = robotJson(*s.derived_robot);
   if (joints) j["joints"] = jointsJson(*joints);
   return j.dump(1) + "\n";
 }

@@ -265,6 +265,13 @@ const char* solutionKeyDoc(const std::string& key) {
   return it->second.c_str();
 }
 
+/// A block of solution.json that only some plans have, else None.
+std::optional<nb::dict> optionalBlock(const Solution& s, const char* key) {
+  const nlohmann::json& document = documentOf(s);
+  if (!document.contains(key)) return std::nullopt;
+  return nb::cast<nb::dict>(pythonValue(document[key]));
+}
+
 nb::object trajectoryFrame(const Solution& s) {
   nb::object text = nb::cast(trajectoryCsv(*s.prepared->problem, s.plan));
   nb::object frame =
@@ -519,11 +526,8 @@ NB_MODULE(_core, m) {
                    [](const Solution& s) { return nb::cast<nb::dict>(pythonValue(documentOf(s)["reference"])); },
                    doc("reference"))
       .def_prop_ro("terrain", [](const Solution& s) { return terrainValue(documentOf(s)["terrain"]); }, doc("terrain"))
-      .def_prop_ro("joints", [](const Solution& s) -> std::optional<nb::dict> {
-        const nlohmann::json& document = documentOf(s);
-        if (!document.contains("joints")) return std::nullopt;
-        return nb::cast<nb::dict>(pythonValue(document["joints"]));
-      }, doc("joints"))
+      .def_prop_ro("robot", [](const Solution& s) { return optionalBlock(s, "robot"); }, doc("robot"))
+      .def_prop_ro("joints", [](const Solution& s) { return optionalBlock(s, "joints"); }, doc("joints"))
       .def("to_pandas", &trajectoryFrame,
            "The plan as a pandas DataFrame, one row per knot (index `knot`), with the columns of trajectory.csv.")
       .def("__repr__", &solutionRepr)

@@ -212,6 +212,12 @@ class Solution:
         """The ground around the plan, for the figures [m]."""
 
     @property
+    def robot(self) -> dict | None:
+        """
+        Only for a robot read from its URDF (robot.urdf): what was derived from it at the stand, base at the identity (docs/robots.md).
+        """
+
+    @property
     def joints(self) -> dict | None:
         """
         Only for a robot read from its URDF (robot.urdf): the plan in joint space, found after the solve (docs/outputs.md#the-plan-in-joint-space-a-robot-from-its-urdf-only). nj is the number of the URDF's joints after the floating base, in Pinocchio's velocity order.
