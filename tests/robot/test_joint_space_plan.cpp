@@ -36,7 +36,9 @@ std::string replaceAll(std::string text, const std::string& from, const std::str
 class Go2Plan : public ::testing::Test {
  protected:
   void SetUp() override {
-    folder_ = fs::path(::testing::TempDir()) / "kleg_go2_plan";
+    // A folder of the test's own: ctest runs the tests side by side.
+    folder_ = fs::path(::testing::TempDir()) /
+              (std::string("kleg_go2_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(folder_);
     fs::create_directories(folder_);
     // The derivation's cache in the test's own folder.

@@ -8,8 +8,9 @@
 #   replan      includes kleg/core, the Solver interface and the registry
 #               (solvers/solver.h, solvers/solver_registry.h) and kleg/replan
 #   tools/session includes kleg/core, kleg/phases, the Solver interface and
-#               the registry, and its own folder (the command line and Python
-#               above it include anything)
+#               the registry, the robot layer's two Pinocchio-free faces
+#               (tools/robot/urdf_robots.h, joint_space_pass.h) and its own
+#               folder (the command line and Python above it include anything)
 # and that core's folders include only folders before their own in
 # core_folders, lowest first. Prints the include graph between layers (and
 # between core's folders with --core). Exit 1 on any rule broken, naming the
@@ -49,7 +50,8 @@ allowed() {  # layer-of-file target -> 0 if allowed
     replan/*) [[ $target == core/* || $target == solvers/solver.h || $target == solvers/solver_registry.h ||
                  $target == replan/* ]] ;;
     tools/session/*) [[ $target == core/* || $target == phases/* || $target == solvers/solver.h ||
-                        $target == solvers/solver_registry.h || $target == tools/session/* ]] ;;
+                        $target == solvers/solver_registry.h || $target == tools/session/* ||
+                        $target == tools/robot/urdf_robots.h || $target == tools/robot/joint_space_pass.h ]] ;;
     *) true ;;
   esac
 }
