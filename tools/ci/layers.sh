@@ -9,7 +9,8 @@
 #               (solvers/solver.h, solvers/solver_registry.h) and kleg/replan
 #   tools/robot includes kleg/core and its own folder
 #   tools/session includes kleg/core, kleg/phases, the Solver interface and
-#               the registry, the robot layer's urdf_robots.h, and its own
+#               the registry, the robot layer's two Pinocchio-free faces
+#               (tools/robot/urdf_robots.h, joint_space_pass.h) and its own
 #               folder (the command line and Python above it include anything)
 # and that core's folders include only folders before their own in
 # core_folders, lowest first. Prints the include graph between layers (and
@@ -51,8 +52,8 @@ allowed() {  # layer-of-file target -> 0 if allowed
                  $target == replan/* ]] ;;
     tools/robot/*) [[ $target == core/* || $target == tools/robot/* ]] ;;
     tools/session/*) [[ $target == core/* || $target == phases/* || $target == solvers/solver.h ||
-                        $target == solvers/solver_registry.h || $target == tools/robot/urdf_robots.h ||
-                        $target == tools/session/* ]] ;;
+                        $target == solvers/solver_registry.h || $target == tools/session/* ||
+                        $target == tools/robot/urdf_robots.h || $target == tools/robot/joint_space_pass.h ]] ;;
     *) true ;;
   esac
 }

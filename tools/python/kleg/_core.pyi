@@ -122,12 +122,6 @@ class Solution:
         """The size of the problem."""
 
     @property
-    def robot(self) -> dict | None:
-        """
-        What was derived from robot.urdf (docs/robots.md); only for a robot read from its URDF.
-        """
-
-    @property
     def dt(self) -> float:
         """The time step Δt [s]."""
 
@@ -220,13 +214,13 @@ class Solution:
     @property
     def robot(self) -> dict | None:
         """
-        A robot from its URDF only: what is derived from it, the URDF's path and its SHA-256.
+        Only for a robot read from its URDF (robot.urdf): what was derived from it at the stand, base at the identity (docs/robots.md).
         """
 
     @property
     def joints(self) -> dict | None:
         """
-        A robot from its URDF only: the plan in joint space, which the viewer poses the robot by.
+        Only for a robot read from its URDF (robot.urdf): the plan in joint space, found after the solve (docs/outputs.md#the-plan-in-joint-space-a-robot-from-its-urdf-only). nj is the number of the URDF's joints after the floating base, in Pinocchio's velocity order.
         """
 
     def to_pandas(self) -> object:
