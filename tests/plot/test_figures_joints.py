@@ -33,10 +33,19 @@ def with_joints(doc, torque_scale=0.5, leg_index=True):
         "lower": np.tile(LOWER, len(legs)).tolist(), "upper": np.tile(UPPER, len(legs)).tolist(),
         "velocity": np.tile(VELOCITY, len(legs)).tolist(), "effort": effort.tolist(),
         "ik_residual": [0.0] * (n + 1), "base_wrench_residual": [[0.0] * 6] * n,
-        "momentum_mismatch": [0.0] * (n + 1)}
+        "momentum_mismatch": [0.0] * (n + 1), "checks": checks(names, t, tau, effort)}
     if leg_index:
-        doc["joints"]["leg"] = [i for i in range(len(legs)) for _ in JOINT_NAMES]
+        doc["joints"]["leg"] = [leg for leg in legs for _ in JOINT_NAMES]
     return doc
+
+
+def checks(names, t, tau, effort):
+    """`checks` as kleg writes it, for the torque: the largest |τ|/effort."""
+    use = np.abs(tau) / effort
+    i, j = np.unravel_index(np.argmax(use), use.shape)
+    torque = {"joint": names[j], "leg": names[j].split("_")[0], "time": float(t[i]),
+              "value": float(tau[i, j]), "limit": float(effort[j]), "exceeded": bool(use[i, j] > 1)}
+    return {"position": None, "velocity": None, "torque": torque, "warnings": []}
 
 
 class JointsFigure(unittest.TestCase):

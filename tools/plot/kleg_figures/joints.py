@@ -32,15 +32,16 @@ class JointPlan:
         self.upper = limit_array(doc.get("upper"), n)
         self.velocity = limit_array(doc.get("velocity"), n)
         self.effort = limit_array(doc.get("effort"), n)
+        self.checks = doc.get("checks") or {}
         self.legs = list(legs)
         self.leg_joints = self.joints_by_leg(doc.get("leg"), legs)
 
     def joints_by_leg(self, leg_of, legs):
-        """Per leg, the indices of its joints: from `leg` (the leg index of
-        each joint, −1 for none) when the solution has it, else by the leg's
-        name as the joint name's prefix (FL_hip_joint)."""
+        """Per leg, the indices of its joints: from `leg` (the name of the leg
+        each joint moves, null for another limb's) when the solution has it,
+        else by the leg's name as the joint name's prefix (FL_hip_joint)."""
         if leg_of is not None:
-            return [[j for j, leg in enumerate(leg_of) if leg == i] for i in range(len(legs))]
+            return [[j for j, leg in enumerate(leg_of) if leg == name] for name in legs]
         return [[j for j, name in enumerate(self.names)
                  if name.startswith(leg) and not name[len(leg):len(leg) + 1].isalnum()]
                 for leg in legs]
@@ -65,24 +66,6 @@ class JointPlan:
             return (self.q - self.lower) / (self.upper - self.lower)
         value, limit = (self.dq, self.velocity) if row == "dq" else (self.tau, self.effort)
         return np.abs(value) / limit
-
-    def worst(self):
-        """(text, usage) of the value nearest its limit or furthest beyond it."""
-        best = None
-        units = {"q": "rad", "dq": "rad/s", "tau": "N m"}
-        for row, what in (("q", "angle"), ("dq", "speed"), ("tau", "torque")):
-            use = self.usage(row)
-            if row == "q":
-                use = np.maximum(1.0 - use, use)  # the nearer limit
-            if not np.isfinite(use).any():
-                continue
-            i, j = np.unravel_index(np.nanargmax(np.where(np.isfinite(use), use, -np.inf)), use.shape)
-            if best is None or use[i, j] > best[0]:
-                value = {"q": self.q, "dq": self.dq, "tau": self.tau}[row][i, j]
-                limit = ({"dq": self.velocity, "tau": self.effort}[row][j] if row != "q" else
-                         (self.upper[j] if value > 0.5 * (self.lower[j] + self.upper[j]) else self.lower[j]))
-                best = (use[i, j], row, what, i, j, value, limit, units[row])
-        return best
 
 
 def figure_joints(plan, writer):
@@ -128,20 +111,28 @@ def figure_joints(plan, writer):
         handles = [line for line in first.get_lines() if line.get_gid() == "joint"]
         fig.legend(handles, roles, loc="lower center", ncol=len(roles), bbox_to_anchor=(0.5, 0.08 / height),
                    frameon=False, borderaxespad=0.0, title="each leg's joint")
-    fig.suptitle(f"Joints against their limits — {plan.title}{worst_line(joints, plan)}", fontsize=13)
+    fig.suptitle(f"Joints against their limits — {plan.title}{worst_line(joints)}", fontsize=13)
     keep_left_labels_in(fig)
     writer.save(fig, "joints.png")
 
 
-def worst_line(joints, plan):
-    """The suptitle's second line: the value nearest its limit, or beyond it."""
-    worst = joints.worst()
-    if worst is None:
+UNITS = {"position": "rad", "velocity": "rad/s", "torque": "N m"}
+
+
+def worst_line(joints):
+    """The suptitle's second line, from the checks kleg made (`checks`): the
+    first limit exceeded (torque, then velocity, then position), else the
+    torque nearest its effort limit."""
+    checks = joints.checks
+    found = [(what, checks[what]) for what in ("torque", "velocity", "position") if checks.get(what)]
+    if not found:
         return ""
-    use, _, what, i, j, value, limit, unit = worst
-    where = "beyond its limit" if use > 1.0 else "nearest its limit"
-    return (f"\n{where}: {joints.names[j]} {what} {value:.3g} {unit} (limit {limit:.3g} {unit}) "
-            f"at t = {plan.t[i]:.2f} s")
+    exceeded = [entry for entry in found if entry[1]["exceeded"]]
+    what, check = (exceeded or found)[0]
+    where = "beyond its limit" if check["exceeded"] else "nearest its limit"
+    unit = UNITS[what]
+    return (f"\n{where}: {check['joint']} {what} {check['value']:.3g} {unit} "
+            f"(limit {check['limit']:.3g} {unit}) at t = {check['time']:.2f} s")
 
 
 def draw_usage(ax, plan, joints, row, members):
