@@ -27,7 +27,7 @@ get_property(KLEG_SOLVER_TARGETS GLOBAL PROPERTY KLEG_SOLVER_TARGETS)
 target_link_libraries(kleg_tests PRIVATE kleg kleg_jump_blocks kleg_replan kleg_schema ${KLEG_SOLVER_TARGETS} GTest::gtest GTest::gtest_main)
 if(TARGET kleg_robot)
   target_link_libraries(kleg_tests PRIVATE kleg_robot)
-  target_compile_definitions(kleg_tests PRIVATE
+  target_compile_definitions(kleg_tests PRIVATE KLEG_TEST_ROBOT_LAYER
     KLEG_ROBOTS_DIR="${KLEG_PINOCCHIO_PREFIX}/share/example-robot-data/robots")
 endif()
 target_compile_definitions(kleg_tests PRIVATE
@@ -47,6 +47,12 @@ foreach(plugin replacing throwing failing_registration faulting miswritten_deriv
   set_target_properties(kleg_test_${plugin}_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${KLEG_PLUGIN_DIR})
   add_dependencies(kleg_tests kleg_test_${plugin}_plugin)
 endforeach()
+# Under the sanitizers the tests' own code is built without optimization:
+# it is thin (it calls the libraries and the kleg binary, which keep -O1),
+# and unoptimized it compiles in under half the time.
+if(KLEG_SANITIZE)
+  target_compile_options(kleg_tests PRIVATE -O0)
+endif()
 gtest_discover_tests(kleg_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 if(TARGET kleg_robot)

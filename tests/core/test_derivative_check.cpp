@@ -18,6 +18,7 @@
 #include "support/boxed_variables.h"
 #include "support/plugin_path.h"
 #include "support/test_scenarios.h"
+#include "support/robot_layer.h"
 
 namespace kleg::test {
 namespace {
@@ -129,7 +130,7 @@ TEST(BlockFactory, HoldsEveryBlockTypeTheExamplesAssemble) {
   loadPhasePlugin(pluginPath("kleg_jump_phase"), SourceLocation{"--plugin", 0});
   int examples = 0;
   for (const auto& entry : fs::directory_iterator(KLEG_EXAMPLES_DIR)) {
-    if (entry.path().extension() != ".yaml") continue;
+    if (entry.path().extension() != ".yaml" || !loadableHere(entry.path())) continue;
     ++examples;
     const auto scenario = std::make_shared<Scenario>(loadScenarioFile(entry.path().string(), {}));
     std::vector<Model> models{Model::point_mass, Model::centroidal};

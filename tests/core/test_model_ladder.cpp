@@ -19,6 +19,7 @@
 #include "support/plugin_path.h"
 #include "support/solver_fixtures.h"
 #include "support/test_scenarios.h"
+#include "support/robot_layer.h"
 
 namespace kleg::test {
 namespace {
@@ -157,7 +158,7 @@ TEST(ModelLadder, ThePointMassOptimumIsNeverAboveTheCentroidalOneOnAnyExample) {
   loadPhasePlugin(pluginPath("kleg_jump_phase"), SourceLocation{"--plugin", 0});
   std::vector<fs::path> examples;
   for (const auto& entry : fs::directory_iterator(KLEG_EXAMPLES_DIR))
-    if (entry.path().extension() == ".yaml") examples.push_back(entry.path());
+    if (entry.path().extension() == ".yaml" && loadableHere(entry.path())) examples.push_back(entry.path());
   std::sort(examples.begin(), examples.end());
   ASSERT_GE(examples.size(), 16u);
   for (const fs::path& path : examples) {

@@ -83,3 +83,35 @@ def test_solo12_from_joint_angles(tmp_path, monkeypatch):
     legs = [("LF", "FL_FOOT"), ("RF", "FR_FOOT"), ("LH", "HL_FOOT"), ("RH", "HR_FOOT")]
     doc = derived(tmp_path, monkeypatch, urdf, stand, legs)
     check(doc, pinocchio_reference(urdf, q_legs))
+
+
+EXAMPLES = pathlib.Path(__file__).parents[2] / "examples"
+
+
+def test_a_urdf_robots_plan_comes_with_its_joints_as_arrays(tmp_path, monkeypatch):
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    scenario = kleg.Scenario.load(str(EXAMPLES / "go2_trot.yaml"))
+    assert scenario.legs == ["LF", "RF", "LH", "RH"]
+    solution = kleg.plan(scenario)
+    assert solution.converged
+    assert solution.robot["mass"] == pytest.approx(solution.mass)
+    joints = solution.joints
+    n = len(solution.time) - 1
+    names = joints["names"]
+    assert len(names) == 12 and names[:3] == ["FL_hip_joint", "FL_thigh_joint", "FL_calf_joint"]
+    for key, rows in (("q", n + 1), ("dq", n + 1), ("ddq", n + 1), ("tau", n)):
+        assert isinstance(joints[key], np.ndarray) and joints[key].shape == (rows, 12), key
+    assert joints["base"].shape == (n + 1, 7)
+    assert np.all(joints["ik_residual"] < 1e-6)
+    # every angle within its URDF limits
+    assert np.all(joints["q"] >= joints["lower"] - 1e-9) and np.all(joints["q"] <= joints["upper"] + 1e-9)
+    # the stance legs hold the body up: each calf joint works against gravity on average
+    assert np.mean(np.abs(joints["tau"][:, 2::3])) > 0.5
+    saved = solution.save(str(tmp_path / "out"))
+    assert any(path.endswith("joints.csv") for path in saved)
+    assert hand_written_robot_has_no_joints()
+
+
+def hand_written_robot_has_no_joints():
+    solution = kleg.plan(kleg.Scenario.load(str(EXAMPLES / "quadruped_trot.yaml")))
+    return solution.robot is None and solution.joints is None

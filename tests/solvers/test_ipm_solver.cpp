@@ -38,6 +38,7 @@
 #include "support/polynomial_rows.h"
 #include "support/solver_fixtures.h"
 #include "support/test_scenarios.h"
+#include "support/robot_layer.h"
 
 /// Every operator new of the process, counted: a solve that allocates in
 /// its iteration loop allocates more the more iterations it takes. Every
@@ -112,7 +113,7 @@ TEST(IpmSolver, ReachesIpoptsOptimumOnEveryExample) {
   loadPhasePlugin(jumpPlugin(), SourceLocation{"--plugin", 0});
   int examples = 0;
   for (const auto& entry : std::filesystem::directory_iterator(KLEG_EXAMPLES_DIR)) {
-    if (entry.path().extension() != ".yaml") continue;
+    if (entry.path().extension() != ".yaml" || !loadableHere(entry.path())) continue;
     SCOPED_TRACE(entry.path().filename().string());
     auto scenario = std::make_shared<Scenario>(loadScenarioFile(entry.path().string(), {}));
     expectIpoptsOptimum(assemble(scenario));

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "support/run_kleg.h"
+#include "support/robot_layer.h"
 
 namespace kleg::test {
 namespace {
@@ -94,7 +95,30 @@ TEST_P(BadInput, PlanExitsTwoAndWritesNothing) {
   fs::remove_all(scratch);
 }
 
-INSTANTIATE_TEST_SUITE_P(Corpus, BadInput, testing::ValuesIn(manifest()), caseName);
+/// The cases this build can load: a robot.urdf case needs the robot layer.
+std::vector<BadCase> loadableCases() {
+  std::vector<BadCase> cases;
+  for (const BadCase& c : manifest())
+    if (loadableHere(kBad / c.scenario)) cases.push_back(c);
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, BadInput, testing::ValuesIn(loadableCases()), caseName);
+
+// A build without the robot layer refuses every robot.urdf case too, with
+// one line; where it is built, the cases above name their own keys.
+TEST(BadInputCorpus, UrdfCasesAreRefusedWithOneLineWithoutTheRobotLayer) {
+  if (kRobotLayerBuilt) return;  // BadInput runs them, each naming its key
+  int cases = 0;
+  for (const auto& entry : fs::directory_iterator(kBad)) {
+    if (entry.path().extension() != ".yaml" || !givesUrdfRobot(entry.path())) continue;
+    ++cases;
+    const RunResult run = launchKleg({"check", entry.path().string()});
+    EXPECT_EQ(run.exit_status, 2) << entry.path() << "\n" << run.err;
+    EXPECT_EQ(lines(run.err).size(), 1u) << run.err;
+  }
+  EXPECT_GE(cases, 10);
+}
 
 TEST(BadInputCorpus, EveryScenarioIsListed) {
   std::set<std::string> listed;

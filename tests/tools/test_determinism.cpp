@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "support/run_kleg.h"
+#include "support/robot_layer.h"
 
 namespace kleg::test {
 namespace {
@@ -22,7 +23,7 @@ std::vector<std::string> determinismScenarios() {
   std::vector<std::string> names{"quadruped_trot.yaml"};
   std::vector<std::string> terrain_pass;
   for (const auto& entry : fs::directory_iterator(KLEG_EXAMPLES_DIR)) {
-    if (entry.path().extension() != ".yaml") continue;
+    if (entry.path().extension() != ".yaml" || !loadableHere(entry.path())) continue;
     const std::string text = readText(entry.path());
     if (text.find("planner: {enabled: true") != std::string::npos) terrain_pass.push_back(entry.path().filename());
   }

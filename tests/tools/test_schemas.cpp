@@ -15,6 +15,7 @@
 #include "kleg/tools/schema/schema_check.h"
 #include "support/plugin_path.h"
 #include "support/run_kleg.h"
+#include "support/robot_layer.h"
 
 namespace kleg::test {
 namespace {
@@ -57,7 +58,7 @@ class Schemas : public ::testing::Test {
 TEST_F(Schemas, TheSolutionOfEveryExampleMatchesTheSchema) {
   std::vector<fs::path> examples;
   for (const auto& entry : fs::directory_iterator(KLEG_EXAMPLES_DIR))
-    if (entry.path().extension() == ".yaml") examples.push_back(entry.path());
+    if (entry.path().extension() == ".yaml" && loadableHere(entry.path())) examples.push_back(entry.path());
   std::sort(examples.begin(), examples.end());
   ASSERT_GE(examples.size(), 20u);
   bool durations = false, orientation = false, no_go = false;

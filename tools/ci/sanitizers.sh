@@ -9,14 +9,18 @@
 # time of -O2 here and the instrumented tests run little slower. Neither the
 # Python module (its tests, label `script`, are not run here) nor ccache (no
 # other tree compiles with these flags: every object would be a miss, each
-# paying for the cache's own preprocessing) is part of this build.
+# paying for the cache's own preprocessing) is part of this build, nor the
+# robot layer (Pinocchio, a prebuilt library without the sanitizers): its
+# Pinocchio translation units would double this build's time. The suite then
+# runs as a build without Pinocchio does, robot.urdf refused with one line.
+# The tests' own code compiles at -O0 (tests/CMakeLists.txt).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${KLEG_ASAN_BUILD_DIR:-build-asan}
 
 start=$(date +%s)
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
-  -DKLEG_SANITIZE=ON -DKLEG_BUILD_BENCH=OFF -DKLEG_PYTHON=OFF -DKLEG_CCACHE=OFF > /dev/null
+  -DKLEG_SANITIZE=ON -DKLEG_BUILD_BENCH=OFF -DKLEG_PYTHON=OFF -DKLEG_CCACHE=OFF -DKLEG_WITH_PINOCCHIO=OFF > /dev/null
 cmake --build "$build" -j2
 built=$(date +%s)
 

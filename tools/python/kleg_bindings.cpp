@@ -59,6 +59,8 @@ struct Solution {
   std::shared_ptr<session::PreparedProblem> prepared;
   session::Solves solves;
   Plan plan;
+  /// The plan in joint space of a robot read from its URDF; none otherwise.
+  std::optional<JointSpacePlan> joints;
   double resimulation_error = 0.0;
   /// solution.json, made when a property that only it holds is first read.
   mutable std::shared_ptr<const nlohmann::json> document;
@@ -246,7 +248,8 @@ const nlohmann::json& documentOf(const Solution& s) {
   if (!s.document) {
     const SolverResult* relaxed = s.solves.relaxed ? &*s.solves.relaxed : nullptr;
     s.document = std::make_shared<const nlohmann::json>(nlohmann::json::parse(
-        solutionJson(*s.prepared->problem, s.plan, s.solves.result, s.prepared->setup_seconds, relaxed)));
+        solutionJson(*s.prepared->problem, s.plan, s.solves.result, s.prepared->setup_seconds, relaxed,
+                     s.joints ? &*s.joints : nullptr)));
   }
   return *s.document;
 }
@@ -358,6 +361,7 @@ std::shared_ptr<Solution> solve(const LoadedScenario& loaded, bool verbose) {
       final_options.time_limit = deadline.solverLimit();
     });
     solution->plan = extractPlan(*prepared.problem, solution->solves.result.x);
+    solution->joints = session::planJointSpace(*prepared.problem, solution->plan);
     solution->resimulation_error = resimulationError(*prepared.problem, solution->plan);
   }
   return solution;
@@ -368,7 +372,8 @@ std::vector<std::string> save(const Solution& solution, const std::string& folde
   const session::PreparedProblem& prepared = *solution.prepared;
   OutputFolder folder(folder_path);
   const SolverResult* relaxed = solution.solves.relaxed ? &*solution.solves.relaxed : nullptr;
-  writePlanFiles(folder, *prepared.problem, solution.plan, solution.solves.result, prepared.setup_seconds, relaxed);
+  writePlanFiles(folder, *prepared.problem, solution.plan, solution.solves.result, prepared.setup_seconds, relaxed, "",
+                 solution.joints ? &*solution.joints : nullptr);
   return folder.commit();
 }
 
