@@ -480,13 +480,37 @@ class RobotPage : public MalformedSolution {
     std::ofstream(folder_ / "robot" / "meshes" / "body.stl") << "solid body\nendsolid body\n";
     std::ofstream(folder_ / "robot" / "meshes" / "leg.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
     const std::size_t knots = good_["time"].size();
-    good_["robot"] = {{"urdf", urdf_.string()}};
-    good_["joints"] = {{"names", {"hip", "knee"}},
-                       {"q", json::array()},
-                       {"base", json::array()}};
+    // Every key the schema asks for; the page reads urdf, names, q and base.
+    json legs = json::array();
+    for (const auto& leg : good_["legs"])
+      legs.push_back({{"name", leg}, {"frame", "link1"}, {"nominal", {0.0, 0.0, -0.3}}, {"range", {0.1, 0.1, 0.1}},
+                      {"max_normal_force", nullptr}, {"foot_radius", 0.0}});
+    good_["robot"] = {{"mass", good_["mass"]}, {"inertia", {{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}}},
+                      {"com", {0.0, 0.0, 0.0}}, {"nominal_height", 0.3}, {"legs", legs},
+                      {"urdf", urdf_.string()}, {"sha256", std::string(64, '0')}};
+    const json pair = {0.0, 0.0}, limits = {nullptr, nullptr};
+    json& joints = good_["joints"];
+    joints = {{"names", {"hip", "knee"}}, {"leg", {nullptr, nullptr}}, {"lower", limits}, {"upper", limits},
+              {"velocity", limits}, {"effort", limits}, {"ik_tolerance", 1e-6},
+              {"checks", {{"position", nullptr}, {"velocity", nullptr}, {"torque", nullptr}, {"ik_residual", 0.0},
+                          {"base_force", 0.0}, {"base_moment", 0.0}, {"momentum_mismatch", 0.0},
+                          {"warnings", json::array()}}}};
+    for (const char* key : {"q", "dq", "ddq", "tau", "base", "ik_residual", "ik_leg_residual", "base_wrench_residual",
+                            "momentum_mismatch"})
+      joints[key] = json::array();
     for (std::size_t i = 0; i < knots; ++i) {
-      good_["joints"]["q"].push_back({0.1, -0.2});
-      good_["joints"]["base"].push_back({0.01 * i, 0.0, 0.3, 0.0, 0.0, 0.0, 1.0});
+      joints["q"].push_back({0.1, -0.2});
+      joints["dq"].push_back(pair);
+      joints["ddq"].push_back(pair);
+      joints["base"].push_back({0.01 * i, 0.0, 0.3, 0.0, 0.0, 0.0, 1.0});
+      joints["ik_residual"].push_back(0.0);
+      joints["ik_leg_residual"].push_back(json::array());
+      for (std::size_t leg = 0; leg < legs.size(); ++leg) joints["ik_leg_residual"].back().push_back(0.0);
+      joints["momentum_mismatch"].push_back(0.0);
+      if (i + 1 < knots) {
+        joints["tau"].push_back(pair);
+        joints["base_wrench_residual"].push_back({0.0, 0.0, 0.0, 0.0, 0.0, 0.0});
+      }
     }
   }
 

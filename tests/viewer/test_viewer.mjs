@@ -622,13 +622,19 @@ function go2Solution(name, urdf) {
   const knots = solution.time.length;
   const zeros = (rows, width) => Array.from({ length: rows }, () => new Array(width).fill(0));
   const column = (k) => joints.map((j) => Number(j[k]));
+  // Go2's legs FL, FR, RL, RR are the trot's LF, RF, LH, RH.
+  const legOf = { FL: 'LF', FR: 'RF', RL: 'LH', RR: 'RH' };
+  // What the page does not read of `robot` is there as the schema asks.
   solution.robot = {
     mass: solution.mass,
+    inertia: [[0.1, 0, 0], [0, 0.3, 0], [0, 0, 0.3]],
+    com: [0, 0, 0],
+    nominal_height: 0.3,
+    legs: Object.keys(legOf).map((go2) => ({ name: legOf[go2], frame: `${go2}_foot`, nominal: [0, 0, -0.3],
+      range: [0.1, 0.1, 0.1], max_normal_force: null, foot_radius: 0.023 })),
     urdf,
     sha256: crypto.createHash('sha256').update(text).digest('hex'),
   };
-  // Go2's legs FL, FR, RL, RR are the trot's LF, RF, LH, RH.
-  const legOf = { FL: 'LF', FR: 'RF', RL: 'LH', RR: 'RH' };
   solution.joints = {
     names,
     leg: names.map((joint) => legOf[joint.slice(0, 2)]),

@@ -214,7 +214,7 @@ class Solution:
     @property
     def robot(self) -> dict | None:
         """
-        Only for a robot read from its URDF (robot.urdf): what was derived from it at the stand, base at the identity (docs/robots.md).
+        What was derived from robot.urdf (docs/robots.md); only for a robot read from its URDF.
         """
 
     @property
