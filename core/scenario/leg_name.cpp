@@ -44,4 +44,17 @@ std::string legName(const ConfigNode& leg, std::size_t index) {
   return name;
 }
 
+void checkLegCount(const ConfigNode& legs) {
+  if (legs.size() == 0) legs.fail("the robot needs at least one leg");
+  if (legs.size() > static_cast<std::size_t>(limits::kLegs))
+    legs.fail("has " + std::to_string(legs.size()) + " legs; kleg plans for at most " + std::to_string(limits::kLegs));
+}
+
+void checkLegNameUnused(const ConfigNode& legs, std::size_t index, const std::string& name,
+                        const std::vector<std::string>& earlier) {
+  if (std::find(earlier.begin(), earlier.end(), name) == earlier.end()) return;
+  const ConfigNode leg = legs[index];
+  (leg.has("name") ? leg["name"] : leg).fail("leg name '" + name + "' is used twice");
+}
+
 }  // namespace kleg

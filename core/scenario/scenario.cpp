@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <utility>
-#include <set>
 
 #include "kleg/core/input/limits.h"
 #include "kleg/core/input/utf8.h"
@@ -76,22 +75,15 @@ Robot loadRobot(const ConfigNode& node) {
   if (node.has("max_normal_force")) robot.max_normal_force = node["max_normal_force"].positive();
   loadSwingHeight(node, robot);
   if (node.has("inertia")) robot.inertia = loadInertia(node["inertia"]);
-  const ConfigNode legs = node["legs"];
-  if (legs.size() == 0) legs.fail("the robot needs at least one leg");
-  if (legs.size() > static_cast<std::size_t>(limits::kLegs))
-    legs.fail("has " + std::to_string(legs.size()) + " legs; kleg plans for at most " + std::to_string(limits::kLegs));
-  std::set<std::string> names;
-  for (std::size_t i = 0; i < legs.size(); ++i) {
-    const ConfigNode leg = legs[i];
+  robot.legs = loadLegList(node["legs"], [](const ConfigNode& leg, std::size_t i) {
     leg.allowOnly({"name", "nominal", "range"});
     Leg l;
     l.name = legName(leg, i);
     l.nominal = legVector(leg["nominal"]);
     l.range = legVector(leg["range"]);
     if ((l.range.array() < 0.0).any()) leg["range"].fail("ranges must not be negative");
-    if (!names.insert(l.name).second) leg["name"].fail("leg name '" + l.name + "' is used twice");
-    robot.legs.push_back(l);
-  }
+    return l;
+  });
   return robot;
 }
 

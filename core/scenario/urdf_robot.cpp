@@ -1,7 +1,6 @@
 #include "kleg/core/scenario/urdf_robot_loader.h"
 
 #include <algorithm>
-#include <set>
 #include <utility>
 
 #include "kleg/core/input/limits.h"
@@ -89,16 +88,7 @@ UrdfRobot loadUrdfRobotKeys(const ConfigNode& node) {
     robot.reach_aspect = aspect.asVector(3, limits::kRobotSize, "");
     if (!(robot.reach_aspect.array() > 0.0).all()) aspect.fail("every entry must be positive");
   }
-  const ConfigNode legs = node["legs"];
-  if (legs.size() == 0) legs.fail("the robot needs at least one leg");
-  if (legs.size() > static_cast<std::size_t>(limits::kLegs))
-    legs.fail("has " + std::to_string(legs.size()) + " legs; kleg plans for at most " + std::to_string(limits::kLegs));
-  std::set<std::string> names;
-  for (std::size_t i = 0; i < legs.size(); ++i) {
-    robot.legs.push_back(loadLeg(legs[i], i));
-    if (!names.insert(robot.legs.back().name).second)
-      legs[i]["name"].fail("leg name '" + robot.legs.back().name + "' is used twice");
-  }
+  robot.legs = loadLegList(node["legs"], loadLeg);
   return robot;
 }
 

@@ -5,15 +5,14 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstdlib>
 #include <filesystem>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 
 #include "kleg/core/input/error.h"
 #include "kleg/core/input/input_file.h"
 #include "kleg/core/input/limits.h"
+#include "kleg/core/input/package_uri.h"
 
 #ifndef KLEG_CMEEL_SHARE
 #define KLEG_CMEEL_SHARE ""
@@ -24,20 +23,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kPackageScheme = "package://";
 constexpr const char* kFileScheme = "file://";
 
 bool startsWith(const std::string& text, const std::string& prefix) { return text.rfind(prefix, 0) == 0; }
-
-std::vector<std::string> searchPath(const char* variable) {
-  std::vector<std::string> folders;
-  const char* value = std::getenv(variable);
-  if (value == nullptr) return folders;
-  std::stringstream in(value);
-  for (std::string folder; std::getline(in, folder, ':');)
-    if (!folder.empty()) folders.push_back(folder);
-  return folders;
-}
 
 /// A mesh named in a link's <visual>: the filename as written and its line.
 struct VisualMesh {
@@ -84,7 +72,7 @@ std::vector<VisualMesh> visualMeshes(const std::string& path, const std::string&
 
 /// A mesh file's path on this machine, else empty and why.
 std::string meshLocation(const fs::path& urdf_folder, const std::string& name, std::string& problem) {
-  if (startsWith(name, kPackageScheme)) return resolvePackageFile(name, problem);
+  if (isPackageUri(name)) return resolvePackageUri(name, KLEG_CMEEL_SHARE, problem);
   if (startsWith(name, kFileScheme)) return name.substr(std::string(kFileScheme).size());
   if (name.find("://") != std::string::npos) {
     problem = "not a local file";
@@ -106,7 +94,7 @@ bool drawable(const std::string& name) {
 /// relative one against the solution's folder if it is there, else as
 /// written (the working folder's).
 std::string urdfLocation(const std::string& solution_path, const std::string& urdf, std::string& problem) {
-  if (startsWith(urdf, kPackageScheme) || startsWith(urdf, kFileScheme)) return meshLocation("", urdf, problem);
+  if (isPackageUri(urdf) || startsWith(urdf, kFileScheme)) return meshLocation("", urdf, problem);
   const fs::path path(urdf);
   if (path.is_absolute()) return urdf;
   const fs::path beside = fs::path(solution_path).parent_path() / path;
@@ -115,30 +103,6 @@ std::string urdfLocation(const std::string& solution_path, const std::string& ur
 }
 
 }  // namespace
-
-std::string resolvePackageFile(const std::string& uri, std::string& problem) {
-  const std::string rest = uri.substr(std::string(kPackageScheme).size());
-  const std::string name = rest.substr(0, rest.find('/'));
-  const std::string inside = rest.size() > name.size() ? rest.substr(name.size() + 1) : "";
-  if (name.empty() || inside.empty()) {
-    problem = "not package://NAME/PATH";
-    return "";
-  }
-  std::vector<fs::path> candidates;
-  for (const std::string& folder : searchPath("ROS_PACKAGE_PATH")) {
-    candidates.push_back(fs::path(folder) / name / inside);
-    if (fs::path(folder).filename() == name) candidates.push_back(fs::path(folder) / inside);
-  }
-  for (const std::string& prefix : searchPath("AMENT_PREFIX_PATH"))
-    candidates.push_back(fs::path(prefix) / "share" / name / inside);
-  if (*KLEG_CMEEL_SHARE) candidates.push_back(fs::path(KLEG_CMEEL_SHARE) / name / inside);
-  std::error_code ignored;
-  for (const fs::path& candidate : candidates)
-    if (fs::is_regular_file(candidate, ignored)) return candidate.string();
-  problem = "package '" + name + "' has no file " + inside + " in ROS_PACKAGE_PATH, AMENT_PREFIX_PATH" +
-            (*KLEG_CMEEL_SHARE ? std::string(" or ") + KLEG_CMEEL_SHARE : std::string());
-  return "";
-}
 
 RobotFiles readRobotFiles(const std::string& solution_path, const std::string& written) {
   RobotFiles files;

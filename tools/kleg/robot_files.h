@@ -35,19 +35,10 @@ struct RobotFiles {
   std::size_t bytes = 0;  ///< of the URDF and the meshes read, before compression
 };
 
-/// The file a package://NAME/PATH URI names, as ROS resolves it (and as the
-/// robot layer does for robot.urdf): the first of DIR/NAME/PATH (or DIR/PATH
-/// when DIR's own name is NAME) for each DIR of ROS_PACKAGE_PATH,
-/// PREFIX/share/NAME/PATH for each PREFIX of AMENT_PREFIX_PATH, then .venv's
-/// cmeel.prefix/share/NAME/PATH (tools/install-deps.sh puts
-/// example-robot-data there) that exists. Empty when none does, and
-/// `problem` says where it looked.
-std::string resolvePackageFile(const std::string& uri, std::string& problem);
-
 /// Reads the URDF that robot.urdf names (`written`: package:// or file:// as
 /// a mesh's path, a relative path against `solution_path`'s folder if it is
 /// there, else the working folder's) and every mesh file its <visual>
-/// elements name (package://NAME/… through resolvePackageFile, file://… as
+/// elements name (package://NAME/… through core's resolvePackageUri, file://… as
 /// a path, a relative path against the URDF's folder). The URDF over
 /// limits::kRobotFileBytes, a mesh over limits::kMeshBytes, meshes over
 /// limits::kMeshesBytes together or more than limits::kMeshFiles of them

@@ -1,17 +1,14 @@
 #pragma once
-/// package://NAME/rest, resolved as ROS resolves it, so that a scenario can
-/// name example-robot-data's files the way their URDFs name their meshes.
+/// robot.urdf as a file on this machine.
 
 #include <string>
 
 namespace kleg {
 
-/// A path as written, or the file a package:// URI names: the first of
-/// DIR/NAME/rest (or DIR/rest when DIR's own name is NAME) for each DIR of
-/// ROS_PACKAGE_PATH, PREFIX/share/NAME/rest for each PREFIX of
-/// AMENT_PREFIX_PATH, then DEFAULT/NAME/rest with DEFAULT the share folder
-/// tools/install-deps.sh fills (.venv's cmeel.prefix/share) that exists.
-/// Throws UrdfRobotError at `key` when none does, naming where it looked.
+/// A path as written, or the file a package:// URI names (core's
+/// resolvePackageUri, with the share folder tools/install-deps.sh fills,
+/// .venv's cmeel.prefix/share, last). Throws UrdfRobotError at `key` when no
+/// file is found, naming where it looked.
 std::string resolvePackagePath(const std::string& path, const std::string& key);
 
 }  // namespace kleg
