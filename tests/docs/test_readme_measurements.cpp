@@ -56,6 +56,7 @@ TEST_F(ReadmeMeasurements, EveryPartIsGeneratedAndNamesItsMachineAndDay) {
     EXPECT_TRUE(std::regex_search(part, machine)) << "the '" << name << "' part names no machine and day:\n" << part;
   }
   EXPECT_FALSE(generatedPart(readme, "figures").empty());
+  EXPECT_TRUE(std::regex_search(generatedPart(readme, "robots"), machine)) << "the 'robots' part names no machine and day";
 }
 
 TEST_F(ReadmeMeasurements, SpeedTableSizesAreTheAssembledSizes) {
@@ -101,7 +102,8 @@ TEST_F(ReadmeMeasurements, IpoptObjectivesOfTheDefaultTrotAreTheOptimum) {
 }
 
 TEST_F(ReadmeMeasurements, EveryFigureShownIsThereAndEveryFigureThereIsShown) {
-  const std::string part = generatedPart(readme, "figures");
+  // The default example's figures, and the robots part's own.
+  const std::string part = generatedPart(readme, "figures") + generatedPart(readme, "robots");
   std::set<std::string> shown;
   const std::regex image(R"(\]\(examples/figures/([^)]+)\))");
   for (std::sregex_iterator it(part.begin(), part.end(), image), end; it != end; ++it) shown.insert((*it)[1]);

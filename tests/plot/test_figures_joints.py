@@ -1,5 +1,5 @@
 """joints.png: every leg's joints against their limits, drawn cleanly, and
-the value nearest or beyond a limit named in the title."""
+the largest torque, or the value beyond a limit, named in the title."""
 
 import unittest
 
@@ -91,7 +91,7 @@ class JointsFigure(unittest.TestCase):
 
     def test_the_title_names_the_joint_beyond_its_limit(self):
         within = draw(figure_joints, with_joints(make_trot(40), torque_scale=0.5))["joints.png"]
-        self.assertIn("nearest its limit", within._suptitle.get_text())
+        self.assertIn("largest torque, within its limit", within._suptitle.get_text())
         beyond = draw(figure_joints, with_joints(make_trot(40), torque_scale=1.3))["joints.png"]
         text = beyond._suptitle.get_text()
         self.assertIn("beyond its limit", text)

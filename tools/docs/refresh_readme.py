@@ -15,6 +15,8 @@ left as written. The parts:
   timing    how long the default example takes, solve alone and with figures
   figures   examples/figures/: the default example as `kleg plan` draws it,
             and viewer.png, its plan.html in headless Chromium (node, chromium)
+  robots    the robots read from their URDF: each example's solve and its
+            joints against their limits, with the Go2 trot's figures
   compare   the solver comparison table (`kleg compare`)
   speed     the grid-refinement table (`kleg_bench`)
 
@@ -120,6 +122,16 @@ def part_timing(kleg, repeats):
 VIEWER_SHOT = "viewer.png"  # the screenshot of plan.html in examples/figures
 GAP_EXAMPLE = "examples/gap_wide.yaml"  # its top and side views show a gap crossed
 GAP_VIEWS = ("top_view", "side_view")
+ROBOT_SHOWN = "examples/go2_trot.yaml"  # the robot example whose figures the README shows
+ROBOT_FIGURES = {"joints": "go2_trot_joints.png", "viewer": "go2_trot_viewer.png"}  # the robots part's own
+
+
+def screenshot(kleg, page, target, share="0.5"):
+    """`page` (a plan.html) as headless Chromium shows it at `share` of the plan."""
+    build = os.path.dirname(os.path.dirname(kleg))
+    modules = os.path.join(build, "tools", "viewer", "npm", "node_modules")
+    run(["node", os.path.join(ROOT, "tools", "viewer", "screenshot.mjs"), page, target, share],
+        env={**os.environ, "KLEG_VIEWER_NODE_MODULES": modules})
 
 
 def part_figures(kleg):
@@ -129,16 +141,13 @@ def part_figures(kleg):
         target = os.path.join(ROOT, "examples", "figures")
         os.makedirs(target, exist_ok=True)
         for name in os.listdir(target):
-            if name.endswith((".png", ".gif")):
+            if name.endswith((".png", ".gif")) and name not in ROBOT_FIGURES.values():
                 os.remove(os.path.join(target, name))
         drawn = sorted(n for n in os.listdir(out) if n.endswith((".png", ".gif")))
         for name in drawn:
             shutil.copyfile(os.path.join(out, name), os.path.join(target, name))
         # plan.html as headless Chromium shows it, halfway through the plan.
-        build = os.path.dirname(os.path.dirname(kleg))
-        modules = os.path.join(build, "tools", "viewer", "npm", "node_modules")
-        run(["node", os.path.join(ROOT, "tools", "viewer", "screenshot.mjs"), os.path.join(out, "plan.html"),
-             os.path.join(target, VIEWER_SHOT)], env={**os.environ, "KLEG_VIEWER_NODE_MODULES": modules})
+        screenshot(kleg, os.path.join(out, "plan.html"), os.path.join(target, VIEWER_SHOT))
         drawn.append(VIEWER_SHOT)
         gap_out = os.path.join(tmp, "gap")
         run([kleg, "plan", GAP_EXAMPLE, "--out", gap_out, "--quiet", "--plots", ",".join(GAP_VIEWS)])
@@ -165,6 +174,99 @@ def part_figures(kleg):
     lines += [f"![gap_wide.yaml, {n[len('gap_wide_'):-len('.png')].replace('_', ' ')}](examples/figures/{n})"
               for n in gap_drawn]
     return "\n".join(lines) + "\n"
+
+
+def urdf_examples():
+    """The examples that read their robot from a URDF (`urdf:` under `robot:`), by name."""
+    found = []
+    for name in sorted(os.listdir(os.path.join(ROOT, "examples"))):
+        if name.endswith(".yaml"):
+            with open(os.path.join(ROOT, "examples", name)) as f:
+                if "\n  urdf:" in f.read():
+                    found.append("examples/" + name)
+    return found
+
+
+UNITS = {"position": "rad", "velocity": "rad/s", "torque": "N m"}
+
+
+def check_cell(check, what):
+    """One joint check as the README states it: the joint, its worst value
+    and the limit, and when; the margin for a position."""
+    if not check:
+        return "–"
+    unit = UNITS[what]
+    when = f"t = {check['time']:.2f} s"
+    if what == "position":
+        past = "past" if check["exceeded"] else "from"
+        return (f"{check['joint']} {check['value']:.3f} {unit}, {abs(check['value'] - check['limit']):.3f} {past} "
+                f"its bound {check['limit']:.3f} ({when})")
+    verb = "**over**" if check["exceeded"] else "of"
+    return f"{check['joint']} {abs(check['value']):.3g} {verb} {check['limit']:.3g} {unit} ({when})"
+
+
+def verdict(checks):
+    """'within limits', or the limits exceeded."""
+    over = [what for what in ("position", "velocity", "torque") if checks.get(what) and checks[what]["exceeded"]]
+    if over:
+        return "**exceeded: " + ", ".join("speed" if what == "velocity" else what for what in over) + "**"
+    return "within limits"
+
+
+def placeholder(checks):
+    """Whether the URDF gives limits no motor has (example-robot-data's
+    Solo-12 and Bolt: 1000 rad/s and 1000 N m), so that its check says little."""
+    return any(checks.get(what) and checks[what]["limit"] >= 1000 for what in ("velocity", "torque"))
+
+
+def robot_row(kleg, scenario, out, plots):
+    """The README's row of a URDF example, planned into `out` (with `plots`,
+    e.g. ["--plots", "joints"], or ["--no-plots"]), and its solution."""
+    run([kleg, "plan", scenario, "--out", out, "--quiet"] + plots)
+    with open(os.path.join(out, "solution.json")) as f:
+        doc = json.load(f)
+    robot, checks = doc["robot"], doc["joints"]["checks"]
+    urdf = "/".join(robot["urdf"].split("/")[-3:])
+    row = (f"| `{os.path.basename(scenario)}` | `{urdf}` | {robot['mass']:.2f} | {doc['model']} | "
+           f"{doc['solver']}: {doc['status']}, {doc['iterations']} iterations | {verdict(checks)} | "
+           f"{check_cell(checks.get('position'), 'position')} | {check_cell(checks.get('velocity'), 'velocity')} | "
+           f"{check_cell(checks.get('torque'), 'torque')} |")
+    return row, doc
+
+
+def part_robots(kleg):
+    rows, placeholders = [], []
+    target = os.path.join(ROOT, "examples", "figures")
+    os.makedirs(target, exist_ok=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        for scenario in urdf_examples():
+            out = os.path.join(tmp, os.path.splitext(os.path.basename(scenario))[0])
+            shown = scenario == ROBOT_SHOWN
+            row, doc = robot_row(kleg, scenario, out, ["--plots", "joints,view"] if shown else ["--no-plots"])
+            rows.append(row)
+            if placeholder(doc["joints"]["checks"]):
+                placeholders.append(f"`{os.path.basename(scenario)}`")
+            if shown:
+                shutil.copyfile(os.path.join(out, "joints.png"), os.path.join(target, ROBOT_FIGURES["joints"]))
+                screenshot(kleg, os.path.join(out, "plan.html"), os.path.join(target, ROBOT_FIGURES["viewer"]), "0.4")
+    head = [
+        f"Each robot example as `kleg plan` plans it, its joints checked against the URDF's limits "
+        f"(planned on {machine_text()}):",
+        "",
+        "| file | URDF | mass [kg] | model | solve | joints | closest to a position bound [rad] | fastest joint | "
+        "largest torque |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    tail = []
+    if placeholders:
+        tail += ["", f"The URDFs of {' and '.join(placeholders)} give speed and effort limits of 1000, which no "
+                 f"motor has: placeholders, so their joint check tells little."]
+    shown = os.path.basename(ROBOT_SHOWN)
+    tail += ["", f"`{shown}`'s joints against their limits (`joints.png`) and its `plan.html`, the Go2 drawn "
+             f"from its URDF's meshes and posed by the joint plan:", "",
+             f"![{shown}, joints.png](examples/figures/{ROBOT_FIGURES['joints']})",
+             f"![{shown}, plan.html](examples/figures/{ROBOT_FIGURES['viewer']})"]
+    return "\n".join(head + rows + tail) + "\n"
 
 
 def number(value, digits):
@@ -265,6 +367,7 @@ def main():
     makers = {
         "timing": lambda: part_timing(kleg, repeats),
         "figures": lambda: part_figures(kleg),
+        "robots": lambda: part_robots(kleg),
         "compare": lambda: part_compare(kleg, args.quick),
         "speed": lambda: part_speed(bench, repeats),
     }

@@ -122,14 +122,14 @@ UNITS = {"position": "rad", "velocity": "rad/s", "torque": "N m"}
 def worst_line(joints):
     """The suptitle's second line, from the checks kleg made (`checks`): the
     first limit exceeded (torque, then velocity, then position), else the
-    torque nearest its effort limit."""
+    largest torque against its effort limit."""
     checks = joints.checks
     found = [(what, checks[what]) for what in ("torque", "velocity", "position") if checks.get(what)]
     if not found:
         return ""
     exceeded = [entry for entry in found if entry[1]["exceeded"]]
     what, check = (exceeded or found)[0]
-    where = "beyond its limit" if check["exceeded"] else "nearest its limit"
+    where = "beyond its limit" if check["exceeded"] else f"largest {what}, within its limit"
     unit = UNITS[what]
     return (f"\n{where}: {check['joint']} {what} {check['value']:.3g} {unit} "
             f"(limit {check['limit']:.3g} {unit}) at t = {check['time']:.2f} s")
