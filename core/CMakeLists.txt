@@ -9,3 +9,6 @@ target_link_libraries(kleg_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp nlohmann_j
 # forward-declares the two types makePlanner takes and returns).
 target_link_libraries(kleg_core PRIVATE ${OMPL_LIBRARIES})
 target_include_directories(kleg_core SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+# SHA-256 (core/input/sha256.h) is OpenSSL's libcrypto.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+target_link_libraries(kleg_core PRIVATE OpenSSL::Crypto)

@@ -11,7 +11,7 @@ packages=(
   libeigen3-dev libnlopt-cxx-dev libceres-dev coinor-libipopt-dev libompl-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libyaml-cpp-dev libgtest-dev libcli11-dev nlohmann-json3-dev
-  libssl-dev  # libcrypto: the SHA-256 that keys the cache of derived URDF robots
+  libssl-dev  # libcrypto: SHA-256, the fingerprint of a URDF (the derived robots' cache, kleg view)
   rapidjson-dev  # kleg view checks a solution against docs/schema with its SchemaValidator
   zlib1g-dev libexpat1-dev  # kleg view finds a robot's meshes in its URDF and gzips them into the page
   python3-matplotlib

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "kleg/core/input/limits.h"
+#include "kleg/core/input/sha256.h"
 #include "support/small_trot_folder.h"
 
 namespace kleg::test {
@@ -487,7 +488,7 @@ class RobotPage : public MalformedSolution {
                       {"max_normal_force", nullptr}, {"foot_radius", 0.0}});
     good_["robot"] = {{"mass", good_["mass"]}, {"inertia", {{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}}},
                       {"com", {0.0, 0.0, 0.0}}, {"nominal_height", 0.3}, {"legs", legs},
-                      {"urdf", urdf_.string()}, {"sha256", std::string(64, '0')}};
+                      {"urdf", urdf_.string()}, {"sha256", sha256Hex(readText(urdf_))}};
     const json pair = {0.0, 0.0}, limits = {nullptr, nullptr};
     json& joints = good_["joints"];
     joints = {{"names", {"hip", "knee"}}, {"leg", {nullptr, nullptr}}, {"lower", limits}, {"upper", limits},
@@ -523,6 +524,8 @@ class RobotPage : public MalformedSolution {
            << meshes[j] << "\"/>\n      </geometry>\n    </visual>\n"
            << "    <collision><geometry><mesh filename=\"meshes/collision.stl\"/></geometry></collision>\n  </link>\n";
     urdf << "</robot>\n";
+    urdf.close();
+    if (good_.contains("robot")) good_["robot"]["sha256"] = sha256Hex(readText(urdf_));
   }
 
   RunResult view(const json& solution) {
@@ -578,6 +581,17 @@ TEST_F(RobotPage, ThePageCarriesTheUrdfAndEachVisualMeshOnceGzipped) {
   EXPECT_EQ(shown["joints"]["names"], good_["joints"]["names"]);
   EXPECT_EQ(shown["joints"]["q"].size(), good_["time"].size());
   EXPECT_FALSE(shown.contains("robot")) << "the page reads robot.urdf's files, not the key";
+}
+
+TEST_F(RobotPage, AUrdfChangedSinceThePlanIsSaidAndStillDrawn) {
+  writeUrdf({"meshes/body.stl"});
+  EXPECT_EQ(view(good_).err, "");
+  std::ofstream(urdf_, std::ios::app) << "<!-- edited after the plan -->\n";
+  const RunResult run = view(good_);
+  EXPECT_EQ(run.exit_status, 0);
+  EXPECT_EQ(run.err, "kleg: " + urdf_.string() + " is not the URDF the plan was made for (its SHA-256 is not the "
+                     "solution's): the page poses its links all the same\n");
+  EXPECT_EQ(plansOf(folder_ / "robot.html")[0]["robot"]["meshes"].size(), 1u);
 }
 
 TEST_F(RobotPage, PackagePathsResolveThroughRosPackagePath) {

@@ -13,6 +13,7 @@
 #include "kleg/core/input/input_file.h"
 #include "kleg/core/input/limits.h"
 #include "kleg/core/input/package_uri.h"
+#include "kleg/core/input/sha256.h"
 
 #ifndef KLEG_CMEEL_SHARE
 #define KLEG_CMEEL_SHARE ""
@@ -123,6 +124,7 @@ RobotFiles readRobotFiles(const std::string& solution_path, const std::string& w
   const std::vector<VisualMesh> meshes = visualMeshes(urdf_path, urdf.text);
   files.urdf = {fs::path(urdf_path).filename().string(), gzip(urdf.text)};
   files.bytes = urdf.text.size();
+  files.sha256 = sha256Hex(urdf.text);
   const fs::path folder = fs::path(urdf_path).parent_path();
   std::set<std::string> seen;
   std::size_t mesh_bytes = 0;

@@ -33,6 +33,7 @@ struct RobotFiles {
   std::vector<EmbeddedFile> meshes;  ///< each file once, in the URDF's order
   std::vector<MissingMesh> missing;  ///< each file once, in the URDF's order
   std::size_t bytes = 0;  ///< of the URDF and the meshes read, before compression
+  std::string sha256;     ///< of the URDF's bytes, when it was read
 };
 
 /// Reads the URDF that robot.urdf names (`written`: package:// or file:// as

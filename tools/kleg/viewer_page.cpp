@@ -332,6 +332,11 @@ ViewedPlan readViewedPlan(const std::string& path) {
   if (robot != plan.solution.end() && robot->contains("urdf") && plan.solution.contains("joints")) {
     plan.robot = readRobotFiles(path, (*robot)["urdf"].get<std::string>());
     if (const std::string note = robotNote(*plan.robot); !note.empty()) std::fprintf(stderr, "kleg: %s\n", note.c_str());
+    const auto planned = robot->find("sha256");
+    if (plan.robot->problem.empty() && planned != robot->end() && planned->is_string() &&
+        planned->get<std::string>() != plan.robot->sha256)
+      std::fprintf(stderr, "kleg: %s is not the URDF the plan was made for (its SHA-256 is not the solution's): "
+                   "the page poses its links all the same\n", plan.robot->urdf_path.c_str());
   }
   return plan;
 }

@@ -56,10 +56,8 @@ target_include_directories(kleg_robot SYSTEM BEFORE PRIVATE ${KLEG_PINOCCHIO_PRE
 set_target_properties(kleg_robot PROPERTIES BUILD_RPATH "${KLEG_PINOCCHIO_PREFIX}/lib"
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};${KLEG_PINOCCHIO_PREFIX}/lib")
 # urdfdom says why a URDF is malformed through console_bridge, which the
-# robot layer catches for its one-line error; SHA-256 for the cache keys is
-# OpenSSL's.
-find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+# robot layer catches for its one-line error.
 find_library(KLEG_CONSOLE_BRIDGE console_bridge PATHS ${KLEG_PINOCCHIO_PREFIX}/lib NO_DEFAULT_PATH REQUIRED)
-target_link_libraries(kleg_robot PRIVATE ${KLEG_CONSOLE_BRIDGE} OpenSSL::Crypto nlohmann_json::nlohmann_json)
+target_link_libraries(kleg_robot PRIVATE ${KLEG_CONSOLE_BRIDGE} nlohmann_json::nlohmann_json)
 target_compile_definitions(kleg_robot PRIVATE KLEG_ROBOT_PACKAGES="${KLEG_PINOCCHIO_PREFIX}/share")
 

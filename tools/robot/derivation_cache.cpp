@@ -1,6 +1,5 @@
 #include "kleg/tools/robot/derivation_cache.h"
 
-#include <openssl/evp.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -71,17 +70,6 @@ DerivedRobot fromJson(const json& j) {
 std::string cacheFile(const std::string& key) { return derivationCacheFolder() + "/" + key + ".json"; }
 
 }  // namespace
-
-std::string sha256Hex(const std::string& bytes) {
-  unsigned char digest[EVP_MAX_MD_SIZE];
-  unsigned int length = 0;
-  if (EVP_Digest(bytes.data(), bytes.size(), digest, &length, EVP_sha256(), nullptr) != 1)
-    throw std::runtime_error("OpenSSL's SHA-256 failed");
-  static const char* hex = "0123456789abcdef";
-  std::string text;
-  for (unsigned int i = 0; i < length; ++i) text += {hex[digest[i] >> 4], hex[digest[i] & 15]};
-  return text;
-}
 
 std::string derivationKey(const UrdfRobot& keys, const std::string& urdf_text, const std::string& srdf_text,
                           double friction) {

@@ -6,12 +6,10 @@
 #include <optional>
 #include <string>
 
+#include "kleg/core/input/sha256.h"
 #include "kleg/core/scenario/urdf_robot.h"
 
 namespace kleg {
-
-/// SHA-256 of `bytes`, 64 lower-case hex digits (OpenSSL's libcrypto).
-std::string sha256Hex(const std::string& bytes);
 
 /// The cache key: SHA-256 over the URDF's and SRDF's bytes and every key
 /// that shapes the result (base, stand, legs with their frames and
