@@ -1,0 +1,56 @@
+#include "kleg/core/terrain_pass/swing_guess.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "kleg/core/model/reference_path.h"
+#include "kleg/core/terrain/swing_terrain.h"
+
+namespace kleg {
+
+bool inClearanceWindow(int k, int n) {
+  const int margin = std::max(1, static_cast<int>(std::ceil(0.1 * n)));
+  return std::min(k, n - k) >= margin;
+}
+
+namespace {
+
+/// The share s(k/n) − s((k−1)/n) of the way from S_lift to S_touch that step k takes.
+double stepOf(int k, int n) {
+  return MinimumJerkPath::s(static_cast<double>(k) / n) - MinimumJerkPath::s(static_cast<double>(k - 1) / n);
+}
+
+}  // namespace
+
+SwingGuess swingGuess(const Terrain& terrain, const SwingGuessRequest& request) {
+  const int n = request.intervals;
+  if (!request.lift && !request.touch) throw std::invalid_argument("swing guess: neither end of the air run is known");
+  if (n < 1) throw std::invalid_argument("swing guess: an air run has at least one interval");
+  if (!(request.clearance >= 0.0) || !(request.foot_radius >= 0.0))
+    throw std::invalid_argument("swing guess: clearance and foot radius must be ≥ 0");
+  const Eigen::Vector3d from = request.lift ? *request.lift : *request.touch;
+  const Eigen::Vector3d to = request.touch ? *request.touch : *request.lift;
+
+  SwingGuess guess;
+  Eigen::AlignedBox2d region;
+  double largest_step = 0.0;
+  for (int k = 0; k <= n; ++k) {
+    guess.knots.push_back(k == n ? to : from + MinimumJerkPath::s(static_cast<double>(k) / n) * (to - from));
+    region.extend(guess.knots.back().head<2>());
+    if (k > 0) largest_step = std::max(largest_step, (to - from).head<2>().norm() * stepOf(k, n));
+  }
+  guess.radius = swingDiscRadius(request.foot_radius, largest_step);
+  const SwingTerrain swing(terrain, guess.radius, region);
+  for (int k = 0; k <= n; ++k) {
+    const bool given = (k == 0 && request.lift) || (k == n && request.touch);
+    if (given) continue;
+    Eigen::Vector3d& p = guess.knots[static_cast<std::size_t>(k)];
+    const double floor = swing.height(p.x(), p.y()) + (inClearanceWindow(k, n) ? request.clearance : 0.0);
+    p.z() = std::max(p.z(), floor);
+  }
+  return guess;
+}
+
+}  // namespace kleg
