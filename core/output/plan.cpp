@@ -5,47 +5,118 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "kleg/core/model/euler_rate_map.h"
 #include "kleg/core/model/euler_rotation.h"
+#include "kleg/core/model/reference_path.h"
+#include "kleg/core/model/rotation.h"
+#include "kleg/core/terrain/swing_terrain.h"
 
 namespace kleg {
 namespace {
 
 using Eigen::Vector3d;
 
-/// Minimum-jerk blend 0 → 1, zero velocity and acceleration at both ends.
-double blend(double tau) { return tau * tau * tau * (10.0 - 15.0 * tau + 6.0 * tau * tau); }
+/// Rounding of c + R q and back [m]: a drawn knot that far outside its box is inside.
+constexpr double kBoxRounding = 1e-9;
 
-/// Spacing of the terrain samples under a swing foot's step between two output samples [m].
-constexpr double kSwingGroundSpacing = 0.005;
-/// At most this many spacings per step (1 m): a longer step (an unconverged
-/// plan far from home) is sampled more coarsely, so the output work is bounded
-/// by the problem size and never by a distance.
-constexpr double kSwingGroundSamples = 200;
+/// The rotation of the reach box at knot i, as the model's reach rows rotate
+/// it: R(θ_i) with a base orientation, else the reference heading R(ψ_i).
+Eigen::Matrix3d boxRotation(const PlanningProblem& pp, const Plan& plan, int i) {
+  const std::size_t k = static_cast<std::size_t>(i);
+  return plan.orientation.empty() ? yawRotation(pp.reference.yaw[k]) : EulerRotation(plan.orientation[k]).matrix();
+}
 
-/// The swing foot from `from` (lift-off) to `to` (touch-down) at τ ∈ (0, 1),
-/// with output samples dτ apart: horizontally a minimum-jerk blend p(τ);
-/// vertically the higher of the straight blend and the highest ground under
-/// the foot between p(τ − dτ) and p(τ + dτ), plus a clearance bump 4τ(1−τ)·h.
-/// Each sample then lies above all ground under the segments to its
-/// neighbours, so the straight line between two samples never cuts a step
-/// edge the samples themselves would miss.
-Vector3d swingPoint(const Vector3d& from, const Vector3d& to, double tau, double dtau, const Terrain& terrain,
-                    double clearance) {
-  const auto along = [&](double t) -> Vector3d { return from + blend(std::clamp(t, 0.0, 1.0)) * (to - from); };
-  Vector3d p = along(tau);
-  const Vector3d a = along(tau - dtau), b = along(tau + dtau);
-  const double wanted = std::ceil((b - a).head<2>().norm() / kSwingGroundSpacing);  // NaN when diverged
-  const int steps = wanted < kSwingGroundSamples ? std::max(1, static_cast<int>(wanted))
-                                                 : static_cast<int>(kSwingGroundSamples);
-  double ground = -std::numeric_limits<double>::infinity();
-  for (int k = 0; k <= steps; ++k) {
-    const Vector3d q = a + (b - a) * (static_cast<double>(k) / steps);
-    ground = std::max(ground, terrain.height(q.x(), q.y()));
+/// An air run of one leg between two of its contact runs: the intervals
+/// first..last, lift-off at knot first and touch-down at knot last + 1.
+struct Arc {
+  int leg, first, last;
+  std::size_t before, after;  ///< the contact runs (plan.footholds) it leaves and lands on
+};
+
+std::vector<Arc> arcsOf(const Layout& L) {
+  std::vector<Arc> arcs;
+  const ContactSchedule& schedule = *L.schedule;
+  for (int leg = 0; leg < L.leg_count; ++leg)
+    for (int i = 1; i < L.interval_count; ++i) {
+      if (schedule.inContact(i, leg) || !schedule.inContact(i - 1, leg)) continue;
+      int last = i;
+      while (last + 1 < L.interval_count && !schedule.inContact(last + 1, leg)) ++last;
+      if (last + 1 < L.interval_count)
+        arcs.push_back({leg, i, last, static_cast<std::size_t>(schedule.runAt(i - 1, leg)),
+                        static_cast<std::size_t>(schedule.runAt(last + 1, leg))});
+      i = last;
+    }
+  return arcs;
+}
+
+/// Draws `arc` into plan.foot (docs/outputs.md, "Per interval"). At knot i
+/// the foot is the mix (1 − w) W + w V, w = (4τ(1 − τ))², of the minimum-jerk
+/// blend s(τ) in the world, W, and the same blend relative to the CoM in the
+/// box's frame, V: at rest in the world at lift-off and touch-down, moving
+/// with the body at mid-swing. Its place in the box's frame, q = R_iᵀ (p − c_i),
+/// is clamped to the box r_λ ± b_λ; the foot then rises along z by the arc
+/// 4τ(1 − τ)·swing_height above the higher of that point and the swing terrain
+/// h̄, only as far as the box lets it, and never below h̄. h̄'s disc is half
+/// the arc's largest knot-to-knot step, so the straight lines between the
+/// drawn knots pass over the stair and gap edges that the knots pass.
+void drawArc(const PlanningProblem& pp, const Arc& arc, Plan& plan) {
+  const Scenario& s = *pp.scenario;
+  const Leg& leg = s.robot.legs[static_cast<std::size_t>(arc.leg)];
+  const Vector3d lower = leg.nominal - leg.range, upper = leg.nominal + leg.range;
+  const int a = arc.first, n = arc.last + 1 - arc.first;
+  const auto com = [&](int k) -> const Vector3d& { return plan.com[static_cast<std::size_t>(a + k)]; };
+  const auto time = [&](int k) { return plan.time[static_cast<std::size_t>(a + k)]; };
+  const Vector3d& lift = plan.footholds[arc.before].position;
+  const Vector3d& touch = plan.footholds[arc.after].position;
+  const Vector3d q_lift = boxRotation(pp, plan, a).transpose() * (lift - com(0));
+  const Vector3d q_touch = boxRotation(pp, plan, a + n).transpose() * (touch - com(n));
+
+  std::vector<Vector3d> p(static_cast<std::size_t>(n + 1)), q(p.size());
+  std::vector<Eigen::Matrix3d> R(p.size());
+  std::vector<double> tau(p.size());
+  p.front() = lift, p.back() = touch;
+  Eigen::AlignedBox2d region(lift.head<2>());
+  region.extend(touch.head<2>());
+  double largest_step = 0.0;
+  for (int k = 1; k <= n; ++k) {
+    const std::size_t j = static_cast<std::size_t>(k);
+    if (k < n) {
+      tau[j] = (time(k) - time(0)) / (time(n) - time(0));
+      R[j] = boxRotation(pp, plan, a + k);
+      const double blend = MinimumJerkPath::s(tau[j]), body = std::pow(4.0 * tau[j] * (1.0 - tau[j]), 2);
+      const Vector3d in_world = lift + blend * (touch - lift);
+      const Vector3d in_body = com(k) + R[j] * (q_lift + blend * (q_touch - q_lift));
+      q[j] = (R[j].transpose() * ((1.0 - body) * in_world + body * in_body - com(k))).cwiseMax(lower).cwiseMin(upper);
+      p[j] = com(k) + R[j] * q[j];
+      region.extend(p[j].head<2>());
+    }
+    largest_step = std::max(largest_step, (p[j] - p[j - 1]).head<2>().norm());
   }
-  p.z() = std::max(p.z(), ground) + 4.0 * tau * (1.0 - tau) * clearance;
-  return p;
+  const Terrain& terrain = *s.environment.terrain;
+  std::optional<SwingTerrain> swing;  // none for a diverged plan: then the terrain itself
+  if (std::all_of(p.begin(), p.end(), [](const Vector3d& v) { return v.allFinite(); }))
+    swing.emplace(terrain, swingDiscRadius(0.0, largest_step), region);
+  for (int k = 1; k < n; ++k) {
+    const std::size_t j = static_cast<std::size_t>(k);
+    Vector3d& foot = p[j];
+    const double ground = swing ? swing->height(foot.x(), foot.y()) : terrain.height(foot.x(), foot.y());
+    const double wanted = std::max(foot.z(), ground) + 4.0 * tau[j] * (1.0 - tau[j]) * s.robot.swing_height;
+    // Moving the foot by d along world z moves q by d·R_iᵀ e_z: the d that keep q in the box.
+    const Vector3d up = R[j].row(2).transpose();
+    double down_to = -kInfinity, up_to = kInfinity;
+    for (int axis = 0; axis < 3; ++axis) {
+      if (std::abs(up[axis]) < 1e-12) continue;
+      const double d0 = (lower[axis] - q[j][axis]) / up[axis], d1 = (upper[axis] - q[j][axis]) / up[axis];
+      down_to = std::max(down_to, std::min(d0, d1));
+      up_to = std::min(up_to, std::max(d0, d1));
+    }
+    const double shift = wanted - foot.z();
+    foot.z() = std::max(ground, foot.z() + (up_to >= down_to ? std::clamp(shift, down_to, up_to) : shift));
+  }
+  for (int k = 0; k < n; ++k)
+    plan.foot[static_cast<std::size_t>(a + k)][static_cast<std::size_t>(arc.leg)] = p[static_cast<std::size_t>(k)];
 }
 
 }  // namespace
@@ -77,7 +148,6 @@ Plan extractPlan(const PlanningProblem& pp, const Eigen::VectorXd& x) {
   plan.contact.assign(static_cast<std::size_t>(N), std::vector<bool>(static_cast<std::size_t>(K), false));
   plan.force.assign(static_cast<std::size_t>(N), std::vector<Vector3d>(static_cast<std::size_t>(K), Vector3d::Zero()));
   plan.foot = plan.force;
-  const Terrain& terrain = *s.environment.terrain;
   for (int leg = 0; leg < K; ++leg) {
     // The runs of this leg in time order; `next` walks along them with i, so
     // lift-off and touch-down are found in one pass.
@@ -98,28 +168,39 @@ Plan extractPlan(const PlanningProblem& pp, const Eigen::VectorXd& x) {
       }
       const PlannedFoothold* before = next > 0 ? &plan.footholds[own[next - 1]] : nullptr;
       const PlannedFoothold* after = next < own.size() ? &plan.footholds[own[next]] : nullptr;
-      if (before && after) {
-        // τ runs over the swing's time, the optimized time where the steps are variables.
-        const auto at = [&](int knot) {
-          return L.hasDurations() ? plan.time[static_cast<std::size_t>(knot)] : static_cast<double>(knot);
-        };
-        const double inverse = 1.0 / (at(after->first_interval) - at(before->last_interval));
-        const double dtau = (at(i + 1) - at(i)) * inverse;
-        const double tau = (at(i) - at(before->last_interval)) * inverse;
-        foot = swingPoint(before->position, after->position, tau, dtau, terrain, s.robot.swing_height);
-      } else if (before || after) {
+      if (before && after) continue;  // an arc, drawn below
+      if (before || after) {
         foot = (before ? before : after)->position;
       } else {
-        // A leg that never touches down hangs at its nominal place under the CoM.
-        foot = plan.com[static_cast<std::size_t>(i)] + s.robot.legs[static_cast<std::size_t>(leg)].nominal;
+        // A leg that never touches down hangs at its nominal place relative to the CoM.
+        foot = plan.com[static_cast<std::size_t>(i)] +
+               boxRotation(pp, plan, i) * s.robot.legs[static_cast<std::size_t>(leg)].nominal;
       }
     }
   }
+  for (const Arc& arc : arcsOf(L)) drawArc(pp, arc, plan);
   plan.external_force = pp.reference.external_force;
   plan.objective = pp.problem.objective(x.data());
   plan.objective_terms = pp.problem.objectiveTerms(x.data());
   for (const char* term : {"lin_mom", "ang_mom", "force", "foothold"}) plan.objective_terms.emplace(term, 0.0);
   return plan;
+}
+
+SwingExcursion worstSwingExcursion(const PlanningProblem& pp, const Plan& plan) {
+  SwingExcursion worst;
+  worst.distance = kBoxRounding;
+  for (const Arc& arc : arcsOf(pp.layout)) {
+    const Leg& leg = pp.scenario->robot.legs[static_cast<std::size_t>(arc.leg)];
+    for (int i = arc.first + 1; i <= arc.last; ++i) {
+      const std::size_t k = static_cast<std::size_t>(i);
+      const Vector3d q =
+          boxRotation(pp, plan, i).transpose() * (plan.foot[k][static_cast<std::size_t>(arc.leg)] - plan.com[k]);
+      const double beyond = ((q - leg.nominal).cwiseAbs() - leg.range).maxCoeff();
+      if (beyond > worst.distance) worst = {beyond, arc.leg, plan.time[k]};
+    }
+  }
+  if (worst.leg < 0) worst.distance = 0.0;
+  return worst;
 }
 
 std::vector<Vector3d> integratedAngularMomentum(const PlanningProblem& pp, const Eigen::VectorXd& x) {

@@ -41,6 +41,18 @@ struct Plan {
 
 Plan extractPlan(const PlanningProblem& problem, const Eigen::VectorXd& x);
 
+/// How far the drawn swing arcs leave their reach boxes (docs/outputs.md).
+struct SwingExcursion {
+  double distance = 0.0;  ///< the largest, over the knots inside every arc and the three axes, of |q − r_λ| − b_λ [m]
+  int leg = -1;           ///< the leg of that knot; −1 when every drawn knot is inside its box
+  double time = 0.0;      ///< t_i of that knot [s]
+};
+
+/// The worst excursion of the arcs of `plan` (knots strictly between a
+/// lift-off and its touch-down) beyond the box r_λ ± b_λ around c_i, in the
+/// frame the model's reach rows use: R(ψ_i), or R(θ_i) with a base orientation.
+SwingExcursion worstSwingExcursion(const PlanningProblem& problem, const Plan& plan);
+
 /// k_i from eq (7) integrated from k_0 = 0 with the forces and footholds of
 /// x, one per knot: what a plan without angular momentum variables implies.
 std::vector<Eigen::Vector3d> integratedAngularMomentum(const PlanningProblem& problem, const Eigen::VectorXd& x);

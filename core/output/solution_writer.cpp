@@ -402,6 +402,11 @@ std::string summaryText(const PlanningProblem& pp, const Plan& plan, const Solve
                 result.max_violation, resimulation_error);
   out << line;
   out << violationText(pp, reportViolations(pp, result.x));
+  if (const SwingExcursion arcs = worstSwingExcursion(pp, plan); arcs.leg >= 0) {
+    std::snprintf(line, sizeof line, "drawn swing arcs: leave their reach boxes by up to %.3f m (%s, t = %.3f s)\n",
+                  arcs.distance, s.robot.legs[static_cast<std::size_t>(arcs.leg)].name.c_str(), arcs.time);
+    out << line;
+  }
   out << "footholds:\n";
   for (const PlannedFoothold& f : plan.footholds) {
     std::snprintf(line, sizeof line,

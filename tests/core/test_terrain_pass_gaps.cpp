@@ -186,16 +186,22 @@ TEST_P(OverAWideGap, NoFootStandsInTheGapAndEverySwingClearsItsEdges) {
   }
   EXPECT_GT(beyond, 0);
   // Each edge of the gap: where a swing foot's drawn path passes over it, it
-  // is above the ground (height 0) by a good part of the swing height.
+  // is above the ground (height 0) by a good part of the swing height. A foot
+  // that lifts off or lands within one interval's travel of an edge (the
+  // segment from or to its foothold) passes it above the ground, not cutting it.
   int crossings = 0;
+  const auto& contact = s.plan.contact;
   for (int leg = 0; leg < static_cast<int>(scenario.robot.legs.size()); ++leg) {
+    const std::size_t l = static_cast<std::size_t>(leg);
     for (std::size_t i = 0; i + 1 < s.plan.foot.size(); ++i) {
-      const Eigen::Vector3d a = s.plan.foot[i][static_cast<std::size_t>(leg)];
-      const Eigen::Vector3d b = s.plan.foot[i + 1][static_cast<std::size_t>(leg)];
+      const Eigen::Vector3d a = s.plan.foot[i][l];
+      const Eigen::Vector3d b = s.plan.foot[i + 1][l];
+      const bool from_ground = contact[i][l] || (i > 0 && contact[i - 1][l]);  // row i is the foothold
+      const bool to_ground = contact[i + 1][l];
       for (double edge : {near, far}) {
         if ((a.x() - edge) * (b.x() - edge) > 0.0 || a.x() == b.x()) continue;
         const double z = a.z() + (b.z() - a.z()) * (edge - a.x()) / (b.x() - a.x());
-        EXPECT_GT(z, 0.02) << "leg " << leg << " over the edge at x = " << edge;
+        EXPECT_GT(z, from_ground || to_ground ? 0.0 : 0.02) << "leg " << leg << " over the edge at x = " << edge;
         ++crossings;
       }
     }
