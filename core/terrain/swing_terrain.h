@@ -1,5 +1,5 @@
 #pragma once
-/// The swing terrain h̄ of one air run (SPEC section 10): the highest ground
+/// The swing terrain h̄ of one air run (docs/model.md): the highest ground
 /// within a disc of radius r around (x, y), smoothed, with exact first and
 /// second derivatives for the clearance rows of a swing foot.
 ///
@@ -36,8 +36,8 @@ constexpr double kSwingTerrainSpacing = 0.005;
 constexpr int kSwingTerrainNodes = 1 << 16;
 constexpr int kSwingTerrainReach = 32;
 
-/// The disc radius of section 10: foot_radius plus half the largest
-/// knot-to-knot step of the swing [m].
+/// The disc radius of h̄: foot_radius plus half the largest knot-to-knot
+/// step of the swing [m].
 double swingDiscRadius(double foot_radius, double largest_step);
 
 class SwingTerrain {

@@ -1,5 +1,5 @@
 #pragma once
-/// The starting guess of one air run's swing foot (SPEC section 10): the
+/// The starting guess of one air run's swing foot (docs/model.md): the
 /// knots a … b + 1 of the run, straight across in x and y, raised over the
 /// swing terrain h̄ so that every knot of the clearance window clears it by
 /// the clearance and every other free knot lies on or above it — over steps,

@@ -42,7 +42,7 @@ double highestWithin(const Terrain& terrain, double x, double y, double radius) 
 
 Vector3d onGround(const Terrain& terrain, double x, double y) { return {x, y, terrain.height(x, y)}; }
 
-/// Checks one guess against the rules of section 10 and returns it.
+/// Checks one guess against the rules of docs/model.md and returns it.
 SwingGuess checkedGuess(const Terrain& terrain, const SwingGuessRequest& request) {
   const SwingGuess guess = swingGuess(terrain, request);
   const int n = request.intervals;

@@ -11,6 +11,7 @@
 #include <limits>
 #include <memory>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -18,6 +19,7 @@
 #include "kleg/core/terrain/flat_terrain.h"
 #include "kleg/core/terrain/swing_terrain.h"
 #include "kleg/core/terrain/terrain_registry.h"
+#include "docs/doc_reading.h"
 
 namespace kleg {
 namespace {
@@ -209,6 +211,25 @@ TEST(SwingTerrain, RefusesANegativeRadiusAndAnEmptyOrInfiniteRegion) {
   const SwingTerrain swing(flat, 0.05, around(0, 0, 1));
   EXPECT_TRUE(std::isnan(swing.height(std::nan(""), 0.0)));
   EXPECT_NEAR(swing.height(1e300, -1e300), 0.0, 1e-12);
+}
+
+TEST(SwingTerrain, TheModelDocsStateItsConstants) {
+  std::string text;  // the section's prose, its lines joined by single spaces
+  for (const std::string& line : test::section(test::readDoc("docs/model.md"), "## The swing terrain")) {
+    std::istringstream words(line);
+    for (std::string word; words >> word;) text += word + " ";
+  }
+  const auto says = [&](const std::string& words) {
+    EXPECT_NE(text.find(words), std::string::npos) << "docs/model.md, The swing terrain: no '" << words << "'";
+  };
+  says("δ = " + std::to_string(std::lround(1000 * kSwingTerrainSpacing)) + " mm");
+  says("4δ = " + std::to_string(std::lround(100 * 4 * kSwingTerrainSpacing)) + " cm");
+  says("R = r + 3√2 δ (r + " + std::to_string(std::lround(1000 * 3 * std::sqrt(2.0) * kSwingTerrainSpacing) / 10) + "." +
+       std::to_string(std::lround(1000 * 3 * std::sqrt(2.0) * kSwingTerrainSpacing) % 10) + " cm)");
+  EXPECT_EQ(kSwingTerrainNodes, 1 << 16);
+  says("2¹⁶ samples");
+  says(std::to_string(kSwingTerrainReach) + " spacings (" +
+       std::to_string(std::lround(100 * kSwingTerrainReach * kSwingTerrainSpacing)) + " cm at 5 mm)");
 }
 
 }  // namespace
