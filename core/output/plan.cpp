@@ -59,8 +59,8 @@ std::vector<Arc> arcsOf(const Layout& L) {
 /// is clamped to the box r_λ ± b_λ; the foot then rises along z by the arc
 /// 4τ(1 − τ)·swing_height above the higher of that point and the swing terrain
 /// h̄, only as far as the box lets it, and never below h̄. h̄'s disc is half
-/// the arc's largest knot-to-knot step, so the straight lines between the
-/// drawn knots pass over the stair and gap edges that the knots pass.
+/// the arc's largest knot-to-knot step (docs/model.md says what that buys the
+/// straight lines between the drawn knots).
 void drawArc(const PlanningProblem& pp, const Arc& arc, Plan& plan) {
   const Scenario& s = *pp.scenario;
   const Leg& leg = s.robot.legs[static_cast<std::size_t>(arc.leg)];
