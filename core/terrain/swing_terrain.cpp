@@ -114,11 +114,9 @@ SwingTerrain::SwingTerrain(const Terrain& terrain, double radius, const Eigen::A
       allowed[k] = terrain.footholdAllowed(x, y);
       refused = refused || !allowed[k];
     }
-  if (refused) {
-    std::vector<double> bridged = sample;
-    for (int J = 0; J < sample_rows; ++J) bridgeRefused(bridged, allowed, J * sample_columns, sample_columns, 1);
-    for (int I = 0; I < sample_columns; ++I) bridgeRefused(bridged, allowed, I, sample_rows, sample_columns);
-    sample = std::move(bridged);
+  if (refused) {  // the edges are allowed samples, which bridging leaves as they are
+    for (int J = 0; J < sample_rows; ++J) bridgeRefused(sample, allowed, J * sample_columns, sample_columns, 1);
+    for (int I = 0; I < sample_columns; ++I) bridgeRefused(sample, allowed, I, sample_rows, sample_columns);
   }
 
   // 2. Each node takes the largest sample within R: per sample row, the
