@@ -18,11 +18,17 @@ struct Leg {
   Eigen::Vector3d range = Eigen::Vector3d::Zero();    ///< half-widths of the reachable box [m]
 };
 
+/// Where the swing feet come from (robot.swing): drawn after the solve, or
+/// positions P_λ,j the NLP optimizes (docs/model.md, "Optimized swings").
+enum class SwingMode { drawn, optimized };
+
 struct Robot {
   double mass = 0.0;                      ///< [kg]
   double nominal_height = 0.0;            ///< CoM above terrain [m]
   double max_normal_force = kInfinity;    ///< per foot [N]; infinite when not given
   double swing_height = 0.08;             ///< foot clearance of the swing path in the output [m]
+  SwingMode swing = SwingMode::drawn;     ///< robot.swing
+  double swing_clearance = 0.03;          ///< optimized swings: P^z above the swing terrain mid-swing [m]
   /// I_b, the body-frame inertia about the CoM [kg m²]: symmetric positive
   /// definite; read by the rigid_body model only.
   std::optional<Eigen::Matrix3d> inertia;
@@ -30,6 +36,7 @@ struct Robot {
 
   int legCount() const { return static_cast<int>(legs.size()); }
   bool hasMaxNormalForce() const { return max_normal_force < kInfinity; }
+  bool optimizesSwings() const { return swing == SwingMode::optimized; }
 };
 
 }  // namespace kleg

@@ -68,8 +68,28 @@ void loadSwingHeight(const ConfigNode& node, Robot& robot) {
                " m): a swing foot does not rise above the CoM");
 }
 
+/// robot.swing and robot.swing_clearance; the clearance at most the height
+/// of every leg's reach box, which a swing foot cannot rise above.
+void loadSwing(const ConfigNode& node, Robot& robot) {
+  if (node.has("swing")) {
+    const std::string mode = node["swing"].asText();
+    if (mode == "optimized")
+      robot.swing = SwingMode::optimized;
+    else if (mode != "drawn")
+      node["swing"].fail("must be 'drawn' or 'optimized', not '" + mode + "'");
+  }
+  if (!node.has("swing_clearance")) return;
+  const ConfigNode clearance = node["swing_clearance"];
+  robot.swing_clearance = clearance.nonNegative(limits::kRobotSize, "m");
+  for (const Leg& leg : robot.legs)
+    if (robot.swing_clearance > 2.0 * leg.range.z())
+      clearance.fail("must be at most the height of leg " + leg.name + "'s reach box (" +
+                     std::to_string(2.0 * leg.range.z()) + " m): its foot cannot rise higher");
+}
+
 Robot loadRobot(const ConfigNode& node) {
-  node.allowOnly({"mass", "nominal_height", "max_normal_force", "swing_height", "inertia", "legs"});
+  node.allowOnly({"mass", "nominal_height", "max_normal_force", "swing_height", "swing", "swing_clearance", "inertia",
+                  "legs"});
   Robot robot;
   robot.mass = node["mass"].positive(limits::kMass, "kg");
   robot.nominal_height = node["nominal_height"].positive(limits::kRobotSize, "m");
@@ -92,6 +112,7 @@ Robot loadRobot(const ConfigNode& node) {
     if (!names.insert(l.name).second) leg["name"].fail("leg name '" + l.name + "' is used twice");
     robot.legs.push_back(l);
   }
+  loadSwing(node, robot);
   return robot;
 }
 
@@ -202,11 +223,12 @@ Weights loadWeights(const ConfigNode& root) {
   Weights w;
   if (!root.has("weights")) return w;
   const ConfigNode node = root["weights"];
-  node.allowOnly({"k", "F", "S", "theta"});
+  node.allowOnly({"k", "F", "S", "theta", "swing"});
   if (node.has("k")) w.k = node["k"].nonNegative();
   if (node.has("theta")) w.theta = node["theta"].nonNegative();
   if (node.has("F")) w.F = node["F"].nonNegative();
   if (node.has("S")) w.S = node["S"].nonNegative();
+  if (node.has("swing")) w.swing = node["swing"].nonNegative();
   return w;
 }
 
@@ -379,6 +401,7 @@ Scenario parseScenario(const ConfigNode& root) {
     auto derived = std::make_shared<DerivedRobot>();
     s.robot = deriveRobot(*keys, s.environment.friction, robot, *derived);
     loadSwingHeight(robot, s.robot);
+    loadSwing(robot, s.robot);
     s.urdf_robot = keys;
     s.derived_robot = derived;
   } else {

@@ -98,6 +98,7 @@ struct Weights {
   double F = 1e-4;
   double S = 10.0;
   double theta = 10.0;  ///< w_θ, orientation tracking (rigid_body)
+  double swing = 1e-5;  ///< w_P, smoothness of optimized swings [per (m/s²)²]
 };
 
 /// The terrain pass and the limits of the ground it accepts.

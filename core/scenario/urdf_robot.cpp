@@ -78,7 +78,8 @@ const RobotDerivation& robotDerivation() { return installedDerivation(); }
 
 UrdfRobot loadUrdfRobotKeys(const ConfigNode& node) {
   for (const char* key : {"mass", "inertia", "nominal_height"}) refuseDerived(node, key, "robot.urdf");
-  node.allowOnly({"urdf", "base", "stand", "joint_margin", "reach_aspect", "swing_height", "legs"});
+  node.allowOnly({"urdf", "base", "stand", "joint_margin", "reach_aspect", "swing_height", "swing",
+                  "swing_clearance", "legs"});
   UrdfRobot robot;
   robot.urdf = resolvedPath(node["urdf"]);
   robot.base = node.text("base", "");

@@ -501,11 +501,13 @@ TEST(ReferenceDocs, DocumentedDefaultsAreTheCodes) {
   const SolverOptions solver;
   const std::vector<std::tuple<std::string, std::string, double>> defaults = {
       {"## robot", "swing_height", robot.swing_height},
+      {"## robot", "swing_clearance", robot.swing_clearance},
       {"## environment", "gravity", environment.gravity},
       {"## environment", "friction", environment.friction},
       {"## weights", "k", weights.k},
       {"## weights", "F", weights.F},
       {"## weights", "S", weights.S},
+      {"## weights", "swing", weights.swing},
       {"## planner (the terrain pass)", "time_limit", planner.time_limit},
       {"## planner (the terrain pass)", "seed", planner.seed},
       {"## planner (the terrain pass)", "max_body_slope", planner.max_body_slope},
