@@ -1,6 +1,7 @@
 #pragma once
 /// Kinematic reachability in the frame of the rotating body (rigid-body
-/// model), three rows per interval and leg in contact:
+/// model), three rows per foot (the legs in contact on each interval of a
+/// phase, or the swing feet at their knots):
 ///
 ///   r_λ − b_λ ≤ R(θ_i)ᵀ (S_λ(i) − c_i) ≤ r_λ + b_λ
 ///
@@ -9,35 +10,34 @@
 
 #include <vector>
 
-#include "kleg/core/blocks/interval_constraint.h"
-#include "kleg/core/model/layout.h"
-#include "kleg/core/scenario/robot.h"
+#include "kleg/core/blocks/foot_box_constraint.h"
 
 namespace kleg {
 
-class BodyReachabilityConstraint : public IntervalConstraint {
+class BodyReachabilityConstraint : public FootBoxConstraint {
  public:
   /// Intervals [first, end) with the legs of `legs` in contact; `robot_legs`
   /// gives every leg's nominal position and range.
   BodyReachabilityConstraint(const Layout& layout, const std::vector<Leg>& robot_legs, int first, int end,
                              const std::vector<int>& legs);
+  /// The feet of `samples`, each at its knot: the swing feet's box.
+  BodyReachabilityConstraint(const Layout& layout, const std::vector<Leg>& robot_legs, std::vector<KnotFeet> samples);
 
  protected:
-  void valuesAt(int interval, const double* x, double* g) const override;
-  void jacobianAt(int interval, const double* x, int row, SparseWriter& jacobian) const override;
-  void hessianAt(int interval, const double* x, const double* multipliers, SparseWriter& hessian) const override;
-  RowMeaning describeRowAt(int interval, int r) const override;
+  void valuesAt(std::size_t sample, const double* x, double* g) const override;
+  void jacobianAt(std::size_t sample, const double* x, int row, SparseWriter& jacobian) const override;
+  void hessianAt(std::size_t sample, const double* x, const double* multipliers,
+                 SparseWriter& hessian) const override;
 
  private:
+  BodyReachabilityConstraint(const Layout& layout, const std::vector<Leg>& robot_legs, std::vector<KnotFeet> samples,
+                             Sampling sampling, std::string name);
+
   struct Instance {
     int com;
     int theta;
-    std::vector<int> footholds;  ///< S_λ(i), one per leg in contact
   };
-  const Instance& at(int interval) const { return instances_[static_cast<std::size_t>(interval - first())]; }
-
-  std::vector<Instance> instances_;
-  std::vector<int> legs_;  ///< in contact, in row order
+  std::vector<Instance> instances_;  ///< per sample
 };
 
 }  // namespace kleg

@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "kleg/core/model/air_run.h"
 #include "kleg/core/model/contact_schedule.h"
 #include "kleg/core/model/interval_step.h"
 
@@ -32,6 +33,11 @@ struct Layout {
   int duration = -1;
   std::vector<int> force;         ///< F_λ,i at force[i·K + λ]; −1 off contact
   std::vector<int> foothold;      ///< S of run r at foothold[r]
+  /// P_λ,j at swing[j·K + λ] (robot.swing: optimized); −1 where P is not a
+  /// variable, and empty with drawn swings.
+  std::vector<int> swing;
+  /// Every air run of the schedule with optimized swings; empty otherwise.
+  std::vector<AirRun> air_runs;
   std::vector<PhaseSpan> spans;
   std::shared_ptr<const ContactSchedule> schedule;
   /// Per constraint block, in the problem's order: the index of the phase
@@ -52,6 +58,17 @@ struct Layout {
   }
   ContactIndex contactIndex(int interval, int leg) const {
     return {forceIndex(interval, leg), footholdIndex(interval, leg)};
+  }
+  /// P_λ,j, or −1 where it is not a variable.
+  int swingIndex(int knot, int leg) const {
+    return swing.empty() ? -1 : swing[static_cast<std::size_t>(knot * leg_count + leg)];
+  }
+  /// Where the foot of an air run is at a knot j = a..b+1: S_lift at a, S_touch
+  /// at b+1 where the run has them, else P_λ,j (−1 where none).
+  int airFootIndex(const AirRun& run, int knot) const {
+    if (knot == run.first && run.lift >= 0) return foothold[static_cast<std::size_t>(run.lift)];
+    if (knot == run.last + 1 && run.touch >= 0) return foothold[static_cast<std::size_t>(run.touch)];
+    return swingIndex(knot, run.leg);
   }
   bool hasDurations() const { return duration >= 0; }
   /// The length of interval i: Δt, or h_p = d_p / n_p of its phase.

@@ -9,6 +9,7 @@ const char* costTermName(CostTerm term) {
     case CostTerm::kForce: return "force";
     case CostTerm::kFoothold: return "foothold";
     case CostTerm::kOrientation: return "orientation";
+    case CostTerm::kSwing: return "swing";
     case CostTerm::kOther: return "other";
   }
   return "other";

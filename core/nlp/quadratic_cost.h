@@ -10,7 +10,7 @@
 namespace kleg {
 
 /// The objective_terms of solution.json.
-enum class CostTerm { kLinearMomentum, kAngularMomentum, kForce, kFoothold, kOrientation, kOther };
+enum class CostTerm { kLinearMomentum, kAngularMomentum, kForce, kFoothold, kOrientation, kSwing, kOther };
 
 const char* costTermName(CostTerm term);
 

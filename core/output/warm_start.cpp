@@ -28,6 +28,11 @@ Eigen::VectorXd warmStartGuess(const PlanningProblem& relaxed, const Eigen::Vect
   }
   for (std::size_t r = 0; r < to.foothold.size(); ++r)
     guess.segment<3>(to.foothold[r]) = x.segment<3>(from.foothold[r]);
+  // Optimized swings: the relaxed plan's P where both have it; else the target's straight guess.
+  for (int i = 0; i < to.knot_count; ++i)
+    for (int leg = 0; leg < to.leg_count; ++leg)
+      if (to.swingIndex(i, leg) >= 0 && from.swingIndex(i, leg) >= 0)
+        guess.segment<3>(to.swingIndex(i, leg)) = x.segment<3>(from.swingIndex(i, leg));
   // The relaxed plan's durations too: its forces and states belong to its steps.
   if (to.hasDurations() && from.hasDurations())
     guess.segment(to.duration, static_cast<Eigen::Index>(to.spans.size())) =

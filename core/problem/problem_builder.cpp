@@ -9,12 +9,17 @@
 #include "kleg/core/blocks/duration_sum_constraint.h"
 #include "kleg/core/blocks/fixed_value_constraint.h"
 #include "kleg/core/blocks/foothold_region_constraint.h"
+#include "kleg/core/blocks/body_reachability_constraint.h"
 #include "kleg/core/blocks/orientation_dynamics_constraint.h"
+#include "kleg/core/blocks/reachability_constraint.h"
+#include "kleg/core/blocks/swing_clearance_constraint.h"
+#include "kleg/core/blocks/swing_smoothness_cost.h"
 #include "kleg/core/blocks/terrain_contact_constraint.h"
 #include "kleg/core/blocks/tracking_costs.h"
 #include "kleg/core/model/nominal_foothold.h"
 #include "kleg/core/model/phase.h"
 #include "kleg/core/model/rotation.h"
+#include "kleg/core/model/swing_guess.h"
 #include "kleg/core/terrain_pass/terrain_pass.h"
 
 namespace kleg {
@@ -154,6 +159,7 @@ ProblemBuilder::ProblemBuilder(std::shared_ptr<const Scenario> scenario, std::ve
   addStates();
   addDurations();
   addFootholds(seed);
+  addSwings(seed);
   addBoundaryConditions();
   addMomentumCost();
   addOrientation();
@@ -253,6 +259,59 @@ void ProblemBuilder::addFootholds(const Seed& seed) {
   }
   if (!layout_.foothold.empty())
     addConstraint(std::make_unique<TerrainContactConstraint>(layout_.foothold, s.environment.terrain));
+}
+
+void ProblemBuilder::addSwings(const Seed& seed) {
+  const Scenario& s = *scenario_;
+  if (!s.robot.optimizesSwings()) return;
+  const int K = layout_.leg_count;
+  layout_.air_runs = airRuns(*layout_.schedule);
+  layout_.swing.assign(static_cast<std::size_t>(layout_.knot_count * K), -1);
+  std::vector<int> per_leg(static_cast<std::size_t>(K), 0);
+  for (const AirRun& run : layout_.air_runs) {
+    if (!run.hasVariables()) continue;
+    const Leg& leg = s.robot.legs[static_cast<std::size_t>(run.leg)];
+    // A free end hangs over the foothold of the other end, or, for a leg
+    // never down, over its nominal place at the middle of the run.
+    Eigen::Vector3d lift, touch;
+    if (run.lift < 0 && run.touch < 0) {
+      lift = nominalFoothold(*seed.path, ContactRun{run.leg, run.first, run.last}, layout_.dt, leg.nominal);
+      lift.z() = s.environment.terrain->height(lift.x(), lift.y());
+      touch = lift;
+    } else {
+      lift = reference_.footholds[static_cast<std::size_t>(run.lift >= 0 ? run.lift : run.touch)];
+      touch = reference_.footholds[static_cast<std::size_t>(run.touch >= 0 ? run.touch : run.lift)];
+    }
+    const std::vector<Eigen::Vector3d> guess =
+        straightSwingGuess(run, lift, touch, s.robot.swing_clearance, *s.environment.terrain);
+    const int first = run.firstVariableKnot(), last = run.lastVariableKnot();
+    Eigen::VectorXd initial(3 * (last + 1 - first));
+    for (int j = first; j <= last; ++j)
+      initial.segment<3>(3 * (j - first)) = guess[static_cast<std::size_t>(j - run.first)];
+    const int offset = addVariables("swing " + leg.name + " #" + std::to_string(per_leg[static_cast<std::size_t>(run.leg)]++),
+                                    initial, 3);
+    for (int j = first; j <= last; ++j) layout_.swing[static_cast<std::size_t>(j * K + run.leg)] = offset + 3 * (j - first);
+  }
+}
+
+void ProblemBuilder::addSwingBlocks() {
+  const Scenario& s = *scenario_;
+  if (!s.robot.optimizesSwings()) return;
+  // The box turns as the stance feet's does: with θ where it is a variable.
+  std::vector<KnotFeet> feet = airFeet(layout_);
+  if (!feet.empty()) {
+    if (layout_.hasOrientation())
+      addConstraint(std::make_unique<BodyReachabilityConstraint>(layout_, s.robot.legs, std::move(feet)));
+    else
+      addConstraint(std::make_unique<ReachabilityConstraint>(layout_, reference_, s.robot.legs, std::move(feet)));
+  }
+  // Each run is measured against the terrain itself.
+  const std::vector<std::shared_ptr<const HeightField>> fields(layout_.air_runs.size(),
+                                                               heightFieldOf(s.environment.terrain));
+  auto clearance = std::make_unique<SwingClearanceConstraint>(layout_, s.robot.swing_clearance, fields);
+  if (clearance->rows() > 0) addConstraint(std::move(clearance));
+  QuadraticCost smoothness = swingSmoothnessCost(layout_, s.weights.swing);
+  if (smoothness.residualCount() > 0) addCost(std::move(smoothness));
 }
 
 void ProblemBuilder::addFootholdRegions(const Seed& seed) {
@@ -356,6 +415,7 @@ PlanningProblem ProblemBuilder::assemble(std::shared_ptr<const Scenario> scenari
   }
   builder.addFootholdRegions(seed);
   builder.addCorridor(seed);
+  builder.addSwingBlocks();
   return builder.finish();
 }
 

@@ -93,6 +93,10 @@ class ProblemBuilder {
   /// gait.optimize_durations: d_p per phase within its bounds, Σ d_p = T.
   void addDurations();
   void addFootholds(const Seed& seed);
+  /// robot.swing: optimized: P_λ,j of every air run, from straightSwingGuess.
+  void addSwings(const Seed& seed);
+  /// Their reach box, clearance and smoothness, after the phases.
+  void addSwingBlocks();
   void addFootholdRegions(const Seed& seed);
   void addCorridor(const Seed& seed);
   void addBoundaryConditions();

@@ -22,6 +22,9 @@ StageMap stageMapOf(const Layout& layout, int variable_count) {
   for (int i = 0; i < layout.interval_count; ++i)
     for (int leg = 0; leg < layout.leg_count; ++leg)
       if (layout.schedule->inContact(i, leg)) place(layout.forceIndex(i, leg), 3, i, i);
+  // An optimized swing's P_λ,j is a state of knot j.
+  for (int i = 0; i < layout.knot_count; ++i)
+    for (int leg = 0; leg < layout.leg_count; ++leg) place(layout.swingIndex(i, leg), 3, i, i);
   // d_p sets the step of every interval of its phase: it couples the knots
   // from the phase's first to its last, as a foothold couples its run. The
   // row Σ d_p = T joins them all; it is one row, so it widens the fronts by
