@@ -15,6 +15,8 @@
 #include "kleg/core/blocks/friction_pyramid_constraint.h"
 #include "kleg/core/blocks/orientation_dynamics_constraint.h"
 #include "kleg/core/blocks/reachability_constraint.h"
+#include "kleg/core/blocks/swing_clearance_constraint.h"
+#include "kleg/core/blocks/swing_smoothness_cost.h"
 #include "kleg/core/blocks/terrain_contact_constraint.h"
 #include "kleg/core/blocks/tracking_costs.h"
 #include "kleg/core/terrain/flat_terrain.h"
@@ -125,6 +127,8 @@ Vector3d nominalFoot(int leg, int leg_count) {
   return {x, leg % 2 == 0 ? 0.2 : -0.2, -0.45};
 }
 
+std::vector<int> kTrotPairLegs() { return {0, 3}; }
+
 /// What a phase block sees: K legs, four intervals in two phases, all legs
 /// down on [0, 2), then the legs of `span` on [2, 4). A block over `span`
 /// starts at interval 2, and a leg down in both phases keeps one foothold.
@@ -136,18 +140,18 @@ struct Horizon {
   std::vector<Leg> robot_legs;
 };
 
-Horizon horizon(int leg_count, std::vector<int> legs, const Terrain& terrain, double foot_spread = kFootSpread,
-                double yaw = 0.0) {
-  constexpr int kIntervals = 4;
+/// The horizon of `spans`, laid end to end from interval 0; the block under
+/// test is over spans[1].
+Horizon horizonOf(int leg_count, std::vector<PhaseSpan> spans, const Terrain& terrain, double foot_spread,
+                  double yaw) {
+  const int kIntervals = spans.back().end_interval;
   Horizon h;
   Layout& layout = h.layout;
   layout.dt = kDt;
   layout.leg_count = leg_count;
   layout.interval_count = kIntervals;
   layout.knot_count = kIntervals + 1;
-  std::vector<int> all(static_cast<std::size_t>(leg_count));
-  std::iota(all.begin(), all.end(), 0);
-  layout.spans = {PhaseSpan{0, 0, 2, all}, PhaseSpan{1, 2, kIntervals, std::move(legs)}};
+  layout.spans = std::move(spans);
   h.span = layout.spans[1];
   layout.schedule = std::make_shared<ContactSchedule>(layout.spans, leg_count, kIntervals);
   layout.force.assign(static_cast<std::size_t>(kIntervals * leg_count), -1);
@@ -189,6 +193,48 @@ Horizon horizon(int leg_count, std::vector<int> legs, const Terrain& terrain, do
   for (int leg = 0; leg < leg_count; ++leg)
     h.robot_legs.push_back({"leg " + std::to_string(leg), nominalFoot(leg, leg_count), Vector3d(0.15, 0.1, 0.1)});
   return h;
+}
+
+Horizon horizon(int leg_count, std::vector<int> legs, const Terrain& terrain, double foot_spread = kFootSpread,
+                double yaw = 0.0) {
+  std::vector<int> all(static_cast<std::size_t>(leg_count));
+  std::iota(all.begin(), all.end(), 0);
+  return horizonOf(leg_count, {PhaseSpan{0, 0, 2, all}, PhaseSpan{1, 2, 4, std::move(legs)}}, terrain, foot_spread,
+                   yaw);
+}
+
+/// A quadruped whose air runs have every kind of end: leg 3 up from the start
+/// to interval 1 (a free first end), legs 1 and 2 up on 2..4 between two
+/// footholds and again on 6..7 to the end (a free last end).
+Horizon swingHorizon(const Terrain& terrain, double yaw = 0.0) {
+  Horizon h = horizonOf(4,
+                        {PhaseSpan{0, 0, 2, {0, 1, 2}}, PhaseSpan{1, 2, 5, kTrotPairLegs()},
+                         PhaseSpan{2, 5, 6, {0, 1, 2, 3}}, PhaseSpan{3, 6, 8, kTrotPairLegs()}},
+                        terrain, kFootSpread, yaw);
+  return h;
+}
+
+/// The positions P_λ,j of optimized swings: kSwingLift above the nominal
+/// foot, moving forward, each within `spread` of it horizontally.
+constexpr double kSwingLift = 0.08;  ///< [m]
+
+void addSwings(Horizon& h, const Terrain& terrain, double spread = kFootSpread) {
+  Layout& layout = h.layout;
+  layout.air_runs = airRuns(*layout.schedule);
+  layout.swing.assign(static_cast<std::size_t>(layout.knot_count * layout.leg_count), -1);
+  for (const AirRun& run : layout.air_runs) {
+    if (!run.hasVariables()) continue;
+    const int first = run.firstVariableKnot(), last = run.lastVariableKnot();
+    VectorXd initial(3 * (last + 1 - first)), spreads(initial.size());
+    for (int j = first; j <= last; ++j) {
+      const Vector3d foot = nominalFoot(run.leg, layout.leg_count) + Vector3d(0.03 * j, 0.0, 0.45);
+      initial.segment<3>(3 * (j - first)) << foot.x(), foot.y(), terrain.height(foot.x(), foot.y()) + kSwingLift;
+      spreads.segment<3>(3 * (j - first)) << spread, spread, kFootSpread;
+    }
+    const int offset = h.variables.add("swing", initial, spreads);
+    for (int j = first; j <= last; ++j)
+      layout.swing[static_cast<std::size_t>(j * layout.leg_count + run.leg)] = offset + 3 * (j - first);
+  }
 }
 
 /// The base orientation θ_i = tilt + (0, 0, 0.05 i) at every knot, within
@@ -273,6 +319,37 @@ BlockUnderTest bodyReachability(std::vector<int> legs, const Vector3d& tilt) {
   return std::move(h.variables)
       .with(std::make_unique<BodyReachabilityConstraint>(h.layout, h.robot_legs, h.span.first_interval,
                                                          h.span.end_interval, h.span.legs));
+}
+
+/// The swing feet's box at their knots, turned with the reference heading
+/// or, with `tilt`, with the base orientation.
+BlockUnderTest swingReachability(std::optional<Vector3d> tilt) {
+  const FlatTerrain ground;
+  Horizon h = swingHorizon(ground, 0.3);
+  addSwings(h, ground);
+  if (!tilt) {
+    return std::move(h.variables)
+        .with(std::make_unique<ReachabilityConstraint>(h.layout, h.reference, h.robot_legs, airFeet(h.layout)));
+  }
+  addOrientation(h, *tilt);
+  return std::move(h.variables)
+      .with(std::make_unique<BodyReachabilityConstraint>(h.layout, h.robot_legs, airFeet(h.layout)));
+}
+
+BlockUnderTest swingClearance(std::shared_ptr<const Terrain> terrain, double spread = kFootSpread,
+                              double step = kStep) {
+  Horizon h = swingHorizon(*terrain);
+  addSwings(h, *terrain, spread);
+  const std::vector<std::shared_ptr<const HeightField>> fields(h.layout.air_runs.size(), heightFieldOf(terrain));
+  return std::move(h.variables).with(std::make_unique<SwingClearanceConstraint>(h.layout, 0.03, fields), step);
+}
+
+BlockUnderTest swingSmoothness() {
+  const FlatTerrain ground;
+  Horizon h = swingHorizon(ground);
+  addSwings(h, ground);
+  QuadraticCost cost = swingSmoothnessCost(h.layout, 1e-3);
+  return std::move(h.variables).with(std::move(cost));
 }
 
 BlockUnderTest apexHeight() {
@@ -409,6 +486,17 @@ const std::vector<BlockVariant>& blockVariants() {
       {"foothold_region", footholdRegion},
       {"com_corridor", comCorridor},
       {"plugin_apex_height", apexHeight},
+      {"swing_reachability", [] { return swingReachability(std::nullopt); }},
+      {"swing_reachability_body", [] { return swingReachability(kTilted); }},
+      {"swing_reachability_body_level", [] { return swingReachability(Vector3d::Zero()); }},
+      {"swing_clearance_flat", [] { return swingClearance(flat()); }},
+      {"swing_clearance_slope", [] { return swingClearance(incline()); }},
+      {"swing_clearance_rough", [] { return swingClearance(rough()); }},
+      {"swing_clearance_stairs_edges",
+       [] {
+         // Stairs whose edges fall under the swing feet (steps of 3 cm at the 3 cm strides).
+         return swingClearance(std::make_shared<StairsTerrain>(-0.4, 0.02, 0.03, 40), kEdgeSpread, kEdgeStep);
+       }},
       {"cost_linear_momentum",
        [] { return cost([](const Horizon& h) { return linearMomentumCost(h.layout, h.reference); }); }},
       {"cost_angular_momentum",
@@ -416,6 +504,7 @@ const std::vector<BlockVariant>& blockVariants() {
       {"cost_force", [] { return cost([](const Horizon& h) { return forceCost(h.layout, h.span, 1e-4); }); }},
       {"cost_foothold",
        [] { return cost([](const Horizon& h) { return footholdCost(h.layout, h.reference, h.span, 10.0); }); }},
+      {"cost_swing_smoothness", swingSmoothness},
       {"cost_orientation",
        [] { return cost([](const Horizon& h) { return orientationCost(h.layout, h.reference, 10.0); }, true); }},
   };

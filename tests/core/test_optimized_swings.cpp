@@ -1,0 +1,231 @@
+/// robot.swing: optimized: which knots of an air run hold a variable P (free
+/// ends, one-interval runs, flights), the stage of each P, the swing box's
+/// rows (the lift-off knot checked, the touch-down knot left to the stance
+/// block), the clearance window, the smoothness cost and the first guess; and
+/// that a drawn swing leaves the problem as it was.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "kleg/core/blocks/foot_box_constraint.h"
+#include "kleg/core/model/air_run.h"
+#include "kleg/core/model/rotation.h"
+#include "kleg/core/model/swing_guess.h"
+#include "kleg/core/terrain/flat_terrain.h"
+#include "kleg/core/terrain/stairs_terrain.h"
+#include "support/solver_fixtures.h"
+#include "support/test_scenarios.h"
+
+namespace kleg::test {
+namespace {
+
+/// dt 0.05: leg RH (3) up from the start for 2 intervals, the trot pair
+/// [0, 3] down for 4 (legs 1 and 2 up), all down for 1, legs 1, 2 and 3 down
+/// for 1 (leg 0 up for one interval), all down for 1, then leg RF (1) up to the end for 3.
+const std::string kGait =
+    "  dt: 0.05\n"
+    "  phases:\n"
+    "    - {type: swing, leg: 3, duration: 0.1}\n"
+    "    - {type: support, legs: [0, 3], duration: 0.2}\n"
+    "    - {type: stance, duration: 0.05}\n"
+    "    - {type: swing, leg: 0, duration: 0.05}\n"
+    "    - {type: stance, duration: 0.05}\n"
+    "    - {type: swing, leg: 1, duration: 0.15}\n";
+
+PlanningProblem problemWith(const std::string& swing) {
+  const std::string yaml = quadrupedRobot(30.0, swing.empty() ? "" : "  swing: " + swing + "\n") +
+                     "task: {start: [0.0, 0.0], goal: [0.3, 0.0]}\ngait:\n" + kGait;
+  return problemFrom(yaml);
+}
+
+const ConstraintBlock* blockNamed(const Problem& problem, const std::string& name) {
+  for (const auto& block : problem.constraintBlocks())
+    if (block->name() == name) return block.get();
+  return nullptr;
+}
+
+TEST(OptimizedSwings, AirRunsHaveTheirEndsAndMarginsAsTheScheduleSays) {
+  const PlanningProblem pp = problemWith("optimized");
+  const Layout& L = pp.layout;
+  ASSERT_EQ(L.interval_count, 14);
+  std::vector<std::tuple<int, int, int, bool, bool>> runs;  // leg, a, b, lift, touch
+  for (const AirRun& r : L.air_runs) runs.emplace_back(r.leg, r.first, r.last, r.lift >= 0, r.touch >= 0);
+  const std::vector<std::tuple<int, int, int, bool, bool>> expected{
+      {0, 8, 8, true, true}, {1, 2, 5, true, true}, {1, 11, 13, true, false},
+      {2, 2, 5, true, true}, {3, 0, 1, false, true}};
+  EXPECT_EQ(runs, expected);
+  // max(1, ⌈0.1 n⌉).
+  for (const auto& [n, margin] : std::vector<std::pair<int, int>>{{1, 1}, {5, 1}, {10, 1}, {11, 2}, {20, 2}, {21, 3}})
+    EXPECT_EQ((AirRun{0, 0, n - 1, 0, 0}.clearanceMargin()), margin) << "n = " << n;
+}
+
+TEST(OptimizedSwings, PIsAVariableInsideEachRunAndAtItsFreeEnds) {
+  const PlanningProblem pp = problemWith("optimized");
+  const Layout& L = pp.layout;
+  std::set<std::pair<int, int>> with;  // (knot, leg)
+  for (int j = 0; j < L.knot_count; ++j)
+    for (int leg = 0; leg < L.leg_count; ++leg)
+      if (L.swingIndex(j, leg) >= 0) with.insert({j, leg});
+  const std::set<std::pair<int, int>> expected{
+      {3, 1}, {4, 1}, {5, 1},              // a+1..b between two footholds
+      {3, 2}, {4, 2}, {5, 2},              //
+      {12, 1}, {13, 1}, {14, 1},           // a+1..b and the free last end N
+      {0, 3}, {1, 3}};                     // the free first end 0 and a+1..b
+  EXPECT_EQ(with, expected);  // leg 0's one-interval run has none
+  const PlanningProblem drawn = problemWith("");
+  EXPECT_TRUE(drawn.layout.swing.empty());
+  EXPECT_EQ(pp.problem.variableCount(), drawn.problem.variableCount() + 3 * static_cast<int>(expected.size()));
+  // P of knot j belongs to stage j alone.
+  const StageMap& stages = pp.problem.stages();
+  for (const auto& [j, leg] : expected)
+    for (int a = 0; a < 3; ++a) {
+      const StageSpan span = stages.spans[static_cast<std::size_t>(L.swingIndex(j, leg) + a)];
+      EXPECT_EQ(span.first, j);
+      EXPECT_EQ(span.last, j);
+    }
+}
+
+TEST(OptimizedSwings, TheSwingBoxChecksTheLiftOffKnotAndLeavesTouchDownToTheStanceBox) {
+  const PlanningProblem pp = problemWith("optimized");
+  const Layout& L = pp.layout;
+  const ConstraintBlock* box = blockNamed(pp.problem, "swing reachability");
+  ASSERT_NE(box, nullptr);
+  std::set<std::pair<int, int>> checked;  // (knot, leg)
+  for (int r = 0; r < box->rows(); r += 3) {
+    const RowMeaning m = box->describeRow(r);
+    EXPECT_EQ(m.interval, -1);
+    checked.insert({m.knot, m.leg});
+  }
+  // The variables, and each lift-off knot a with S_lift (leg 0's one-interval run too).
+  std::set<std::pair<int, int>> expected{{2, 1}, {2, 2}, {11, 1}, {8, 0}};
+  for (int j = 0; j < L.knot_count; ++j)
+    for (int leg = 0; leg < L.leg_count; ++leg)
+      if (L.swingIndex(j, leg) >= 0) expected.insert({j, leg});
+  EXPECT_EQ(checked, expected);
+  EXPECT_EQ(box->rows(), 3 * static_cast<int>(expected.size()));
+  // No knot is checked twice for one leg: the stance box has intervals of contact only.
+  for (const auto& [j, leg] : checked)
+    if (j < L.interval_count) EXPECT_FALSE(L.schedule->inContact(j, leg)) << "knot " << j << " leg " << leg;
+}
+
+TEST(OptimizedSwings, ClearanceRowsHoldTheClearanceInsideTheWindowAndTheGroundElsewhere) {
+  const PlanningProblem pp = problemWith("optimized");
+  const Layout& L = pp.layout;
+  const ConstraintBlock* rows = blockNamed(pp.problem, "swing clearance");
+  ASSERT_NE(rows, nullptr);
+  ASSERT_EQ(rows->rows(), 11);
+  int window = 0;
+  for (int r = 0; r < rows->rows(); ++r) {
+    const RowMeaning m = rows->describeRow(r);
+    ASSERT_GE(L.swingIndex(m.knot, m.leg), 0);
+    const AirRun* run = nullptr;
+    for (const AirRun& a : L.air_runs)
+      if (a.leg == m.leg && a.first <= m.knot && m.knot <= a.last + 1) run = &a;
+    ASSERT_NE(run, nullptr);
+    const bool inside = std::min(m.knot - run->first, run->last + 1 - m.knot) >= 1;
+    EXPECT_DOUBLE_EQ(rows->lower()[r], inside ? 0.03 : 0.0) << "knot " << m.knot << " leg " << m.leg;
+    EXPECT_EQ(rows->upper()[r], kInfinity);
+    window += inside;
+  }
+  EXPECT_EQ(window, 8);  // all but the free ends: knot 0 of RH and knot 14 of RF
+}
+
+TEST(OptimizedSwings, TheSmoothnessCostIsZeroOnAStraightLineAtRestAndPenalisesABend) {
+  const PlanningProblem pp = problemWith("optimized");
+  const Layout& L = pp.layout;
+  const QuadraticCost* smooth = nullptr;
+  for (const QuadraticCost& c : pp.problem.costBlocks())
+    if (c.term == CostTerm::kSwing) smooth = &c;
+  ASSERT_NE(smooth, nullptr);
+  EXPECT_DOUBLE_EQ(smooth->weight, 2.0 * pp.scenario->weights.swing);
+  // 3 residuals per knot a..b+1 of every run with all its positions: 5 + 5 + 4 + 3 + 2 knots.
+  EXPECT_EQ(smooth->residualCount(), 3 * (5 + 5 + 4 + 3 + 2));
+  // Every foot and P of the run of RF on 2..5 at one point: no acceleration, no cost.
+  Eigen::VectorXd x = pp.problem.initialGuess();
+  const AirRun& run = L.air_runs[1];
+  const Eigen::Vector3d still(0.3, -0.2, 0.0);
+  for (int j = run.first; j <= run.last + 1; ++j) x.segment<3>(L.airFootIndex(run, j)) = still;
+  // This run's 15 residuals (knots 2..6) come after those of leg 0's one-interval run.
+  const auto runResidual = [&](const Eigen::VectorXd& at, int first_residual, int count) {
+    double sum = 0.0;
+    for (int r = first_residual; r < first_residual + count; ++r) {
+      double value = 0.0;
+      for (const auto& c : smooth->coefficients)
+        if (c.row == r) value += c.value * at[c.col];
+      sum += value * value;
+    }
+    return sum;
+  };
+  const int first = 3 * 2;  // after leg 0's one-interval run, knots 8 and 9
+  EXPECT_NEAR(runResidual(x, first, 15), 0.0, 1e-18);
+  // Lifting P_4 by h gives second differences h, −2h, h at knots 3, 4, 5 over Δt².
+  const double h = 0.01, dt = L.dt;
+  x[L.swingIndex(4, 1) + 2] += h;
+  EXPECT_NEAR(runResidual(x, first, 15), 6.0 * h * h / std::pow(dt, 4), 1e-9 / std::pow(dt, 4));
+}
+
+TEST(OptimizedSwings, TheFirstGuessRunsStraightAboveTheHigherOfLineAndGround) {
+  const StairsTerrain stairs(0.2, 0.1, 0.3, 2);
+  const AirRun run{0, 4, 7, 0, 1};  // n = 4
+  const Eigen::Vector3d lift(0.0, 0.1, 0.0), touch(0.4, 0.1, 0.1);
+  const std::vector<Eigen::Vector3d> p = straightSwingGuess(run, lift, touch, 0.03, stairs);
+  ASSERT_EQ(p.size(), 5u);
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const double s = static_cast<double>(k) / 4.0;
+    EXPECT_NEAR(p[k].x(), 0.4 * s, 1e-12);
+    EXPECT_NEAR(p[k].y(), 0.1, 1e-12);
+    EXPECT_NEAR(p[k].z(), std::max(0.1 * s, stairs.height(p[k].x(), p[k].y())) + 0.03, 1e-12);
+  }
+  EXPECT_NEAR(p[2].z(), 0.1 + 0.03, 1e-12);  // over the first tread, above the line's 0.05
+}
+
+TEST(OptimizedSwings, DrawnSwingsLeaveTheProblemAsItWas) {
+  const PlanningProblem drawn = problemWith(""), explicit_drawn = problemWith("drawn");
+  EXPECT_EQ(drawn.problem.variableCount(), explicit_drawn.problem.variableCount());
+  EXPECT_EQ(drawn.problem.constraintCount(), explicit_drawn.problem.constraintCount());
+  EXPECT_EQ(blockNamed(drawn.problem, "swing reachability"), nullptr);
+  EXPECT_EQ(blockNamed(drawn.problem, "swing clearance"), nullptr);
+  for (const QuadraticCost& c : drawn.problem.costBlocks()) EXPECT_NE(c.term, CostTerm::kSwing);
+}
+
+TEST(OptimizedSwings, OnTheStairsEverySwingKnotIsInItsBoxAndClearsTheTreads) {
+  // The lift-off knot's box is new: on these stairs the drawn optimum has RH
+  // lift off at 1.6 s 1 cm below its box, beside RF on the third tread, and
+  // the terrain pass keeps each foothold on its tread. A reach 1 cm deeper
+  // (0.11 m) leaves room for both.
+  const std::string file = std::string(KLEG_SOURCE_DIR) + "/examples/stairs.yaml";
+  std::vector<std::string> overrides{"robot.swing=optimized"};
+  for (int leg = 0; leg < 4; ++leg) overrides.push_back("robot.legs." + std::to_string(leg) + ".range=[0.15, 0.10, 0.11]");
+  const PlanningProblem pp = assemble(std::make_shared<Scenario>(loadScenarioFile(file, overrides)));
+  const SolverResult result = solveQuietly(pp, pp.scenario->solver.name);
+  ASSERT_TRUE(result.converged()) << result.brief();
+  const Layout& L = pp.layout;
+  const Eigen::VectorXd& x = result.x;
+  const Robot& robot = pp.scenario->robot;
+  const Terrain& terrain = *pp.scenario->environment.terrain;
+  int knots = 0;
+  for (const AirRun& run : L.air_runs) {
+    const Leg& leg = robot.legs[static_cast<std::size_t>(run.leg)];
+    for (int j = run.first; j <= run.last + 1; ++j) {
+      const int at = L.airFootIndex(run, j);
+      if (at < 0) continue;
+      const Eigen::Vector3d p = x.segment<3>(at);
+      const Eigen::Vector3d local =
+          yawRotation(pp.reference.yaw[static_cast<std::size_t>(j)]).transpose() * (p - x.segment<3>(L.comIndex(j)));
+      for (int a = 0; a < 3; ++a)
+        EXPECT_LE(std::abs(local[a] - leg.nominal[a]), leg.range[a] + 1e-6)
+            << leg.name << " knot " << j << " axis " << a;
+      if (L.swingIndex(j, run.leg) < 0) continue;
+      ++knots;
+      const double above = p.z() - terrain.height(p.x(), p.y());
+      EXPECT_GE(above, (run.inClearanceWindow(j) ? robot.swing_clearance : 0.0) - 1e-6)
+          << leg.name << " knot " << j;
+    }
+  }
+  EXPECT_EQ(knots, 8 * 2 * 2 * 4);  // 8 cycles × 2 supports × 2 legs up × 4 knots inside 5 intervals
+}
+
+}  // namespace
+}  // namespace kleg::test
