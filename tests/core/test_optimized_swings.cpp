@@ -21,9 +21,9 @@
 namespace kleg::test {
 namespace {
 
-/// dt 0.05: leg RH (3) up from the start for 2 intervals, the trot pair
-/// [0, 3] down for 4 (legs 1 and 2 up), all down for 1, legs 1, 2 and 3 down
-/// for 1 (leg 0 up for one interval), all down for 1, then leg RF (1) up to the end for 3.
+/// dt 0.05, N = 12: leg RH (3) up on intervals 0..1 (from the start), the
+/// trot pair [0, 3] down on 2..5 (legs 1 and 2 up), all down on 6, leg LF (0)
+/// up on 7 alone, all down on 8, then leg RF (1) up on 9..11 (to the end).
 const std::string kGait =
     "  dt: 0.05\n"
     "  phases:\n"
@@ -49,11 +49,11 @@ const ConstraintBlock* blockNamed(const Problem& problem, const std::string& nam
 TEST(OptimizedSwings, AirRunsHaveTheirEndsAndMarginsAsTheScheduleSays) {
   const PlanningProblem pp = problemWith("optimized");
   const Layout& L = pp.layout;
-  ASSERT_EQ(L.interval_count, 14);
+  ASSERT_EQ(L.interval_count, 12);
   std::vector<std::tuple<int, int, int, bool, bool>> runs;  // leg, a, b, lift, touch
   for (const AirRun& r : L.air_runs) runs.emplace_back(r.leg, r.first, r.last, r.lift >= 0, r.touch >= 0);
   const std::vector<std::tuple<int, int, int, bool, bool>> expected{
-      {0, 8, 8, true, true}, {1, 2, 5, true, true}, {1, 11, 13, true, false},
+      {0, 7, 7, true, true}, {1, 2, 5, true, true}, {1, 9, 11, true, false},
       {2, 2, 5, true, true}, {3, 0, 1, false, true}};
   EXPECT_EQ(runs, expected);
   // max(1, ⌈0.1 n⌉).
@@ -71,7 +71,7 @@ TEST(OptimizedSwings, PIsAVariableInsideEachRunAndAtItsFreeEnds) {
   const std::set<std::pair<int, int>> expected{
       {3, 1}, {4, 1}, {5, 1},              // a+1..b between two footholds
       {3, 2}, {4, 2}, {5, 2},              //
-      {12, 1}, {13, 1}, {14, 1},           // a+1..b and the free last end N
+      {10, 1}, {11, 1}, {12, 1},           // a+1..b and the free last end N
       {0, 3}, {1, 3}};                     // the free first end 0 and a+1..b
   EXPECT_EQ(with, expected);  // leg 0's one-interval run has none
   const PlanningProblem drawn = problemWith("");
@@ -99,7 +99,7 @@ TEST(OptimizedSwings, TheSwingBoxChecksTheLiftOffKnotAndLeavesTouchDownToTheStan
     checked.insert({m.knot, m.leg});
   }
   // The variables, and each lift-off knot a with S_lift (leg 0's one-interval run too).
-  std::set<std::pair<int, int>> expected{{2, 1}, {2, 2}, {11, 1}, {8, 0}};
+  std::set<std::pair<int, int>> expected{{2, 1}, {2, 2}, {9, 1}, {7, 0}};
   for (int j = 0; j < L.knot_count; ++j)
     for (int leg = 0; leg < L.leg_count; ++leg)
       if (L.swingIndex(j, leg) >= 0) expected.insert({j, leg});
@@ -129,7 +129,7 @@ TEST(OptimizedSwings, ClearanceRowsHoldTheClearanceInsideTheWindowAndTheGroundEl
     EXPECT_EQ(rows->upper()[r], kInfinity);
     window += inside;
   }
-  EXPECT_EQ(window, 8);  // all but the free ends: knot 0 of RH and knot 14 of RF
+  EXPECT_EQ(window, 9);  // all but the free ends: knot 0 of RH and knot 12 of RF
 }
 
 TEST(OptimizedSwings, TheSmoothnessCostIsZeroOnAStraightLineAtRestAndPenalisesABend) {
@@ -158,7 +158,7 @@ TEST(OptimizedSwings, TheSmoothnessCostIsZeroOnAStraightLineAtRestAndPenalisesAB
     }
     return sum;
   };
-  const int first = 3 * 2;  // after leg 0's one-interval run, knots 8 and 9
+  const int first = 3 * 2;  // after leg 0's one-interval run, knots 7 and 8
   EXPECT_NEAR(runResidual(x, first, 15), 0.0, 1e-18);
   // Lifting P_4 by h gives second differences h, −2h, h at knots 3, 4, 5 over Δt².
   const double h = 0.01, dt = L.dt;
@@ -178,7 +178,7 @@ TEST(OptimizedSwings, TheFirstGuessRunsStraightAboveTheHigherOfLineAndGround) {
     EXPECT_NEAR(p[k].y(), 0.1, 1e-12);
     EXPECT_NEAR(p[k].z(), std::max(0.1 * s, stairs.height(p[k].x(), p[k].y())) + 0.03, 1e-12);
   }
-  EXPECT_NEAR(p[2].z(), 0.1 + 0.03, 1e-12);  // over the first tread, above the line's 0.05
+  EXPECT_NEAR(p[3].z(), 0.1 + 0.03, 1e-12);  // over the first tread, above the line's 0.075
 }
 
 TEST(OptimizedSwings, DrawnSwingsLeaveTheProblemAsItWas) {
