@@ -209,7 +209,7 @@ TEST_F(ViolationReportTest, EveryBlockKnowsThePhaseThatAddedIt) {
 }
 
 /// Every block of the factory describes each of its rows: by more than its
-/// number, with a unit, and within the block's own rows.
+/// number, with a unit and its interval or knot, and within the block's own rows.
 TEST(RowMeaning, EveryBlockVariantDescribesItsRows) {
   for (const BlockVariant& variant : blockVariants()) {
     const BlockUnderTest under = variant.make();
@@ -221,7 +221,7 @@ TEST(RowMeaning, EveryBlockVariantDescribesItsRows) {
       EXPECT_NE(meaning.what.rfind("row ", 0), 0u) << r;
       if (meaning.variable < 0) {
         EXPECT_FALSE(meaning.unit.empty()) << r;
-        EXPECT_GE(meaning.interval, 0) << r;
+        EXPECT_TRUE(meaning.interval >= 0 || meaning.knot >= 0) << r;  // a swing foot's row is at a knot
       } else {
         EXPECT_LT(meaning.variable, under.problem.variableCount()) << r;
       }
