@@ -5,13 +5,13 @@
 
 namespace kleg {
 
-int AirRun::clearanceMargin() const {
-  return std::max(1, static_cast<int>(std::ceil(0.1 * intervalCount() - 1e-9)));
-}
+int clearanceMargin(int n) { return std::max(1, static_cast<int>(std::ceil(0.1 * n - 1e-9))); }
 
-bool AirRun::inClearanceWindow(int knot) const {
-  return std::min(knot - first, last + 1 - knot) >= clearanceMargin();
-}
+bool inClearanceWindow(int k, int n) { return std::min(k, n - k) >= clearanceMargin(n); }
+
+int AirRun::clearanceMargin() const { return kleg::clearanceMargin(intervalCount()); }
+
+bool AirRun::inClearanceWindow(int knot) const { return kleg::inClearanceWindow(knot - first, intervalCount()); }
 
 std::vector<AirRun> airRuns(const ContactSchedule& schedule) {
   std::vector<AirRun> runs;

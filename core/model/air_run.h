@@ -30,6 +30,13 @@ struct AirRun {
   bool inClearanceWindow(int knot) const;
 };
 
+/// max(1, ⌈0.1 n⌉): how many knots at each end of a run of n intervals may
+/// pass below the clearance.
+int clearanceMargin(int n);
+/// Whether knot a + k of a run of n intervals must clear the ground by
+/// swing_clearance: min(k, n − k) ≥ clearanceMargin(n).
+bool inClearanceWindow(int k, int n);
+
 /// Every air run of `schedule`, ordered by leg, then time.
 std::vector<AirRun> airRuns(const ContactSchedule& schedule);
 

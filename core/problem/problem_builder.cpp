@@ -19,11 +19,22 @@
 #include "kleg/core/model/nominal_foothold.h"
 #include "kleg/core/model/phase.h"
 #include "kleg/core/model/rotation.h"
-#include "kleg/core/model/swing_guess.h"
+#include "kleg/core/terrain/swing_terrain.h"
+#include "kleg/core/terrain_pass/swing_guess.h"
 #include "kleg/core/terrain_pass/terrain_pass.h"
 
 namespace kleg {
 namespace {
+
+/// How far beyond its guessed knots and its reach box's half-diagonal an
+/// optimized swing's h̄ is built [m]; past it h̄ continues its border's values.
+constexpr double kSwingRegionMargin = 0.02;
+
+/// The radius of leg λ's foot: derived from a URDF robot, 0 for one written by hand [m].
+double footRadius(const Scenario& s, int leg) {
+  if (!s.derived_robot) return 0.0;
+  return s.derived_robot->legs[static_cast<std::size_t>(leg)].foot_radius;
+}
 
 Eigen::Vector3d externalForceOn(const Environment& env, double t_mid) {
   Eigen::Vector3d total = Eigen::Vector3d::Zero();
@@ -268,7 +279,9 @@ void ProblemBuilder::addSwings(const Seed& seed) {
   layout_.air_runs = airRuns(*layout_.schedule);
   layout_.swing.assign(static_cast<std::size_t>(layout_.knot_count * K), -1);
   std::vector<int> per_leg(static_cast<std::size_t>(K), 0);
-  for (const AirRun& run : layout_.air_runs) {
+  swing_fields_.assign(layout_.air_runs.size(), heightFieldOf(s.environment.terrain));
+  for (std::size_t r = 0; r < layout_.air_runs.size(); ++r) {
+    const AirRun& run = layout_.air_runs[r];
     if (!run.hasVariables()) continue;
     const Leg& leg = s.robot.legs[static_cast<std::size_t>(run.leg)];
     // A free end hangs over the foothold of the other end, or, for a leg
@@ -282,12 +295,25 @@ void ProblemBuilder::addSwings(const Seed& seed) {
       lift = reference_.footholds[static_cast<std::size_t>(run.lift >= 0 ? run.lift : run.touch)];
       touch = reference_.footholds[static_cast<std::size_t>(run.touch >= 0 ? run.touch : run.lift)];
     }
-    const std::vector<Eigen::Vector3d> guess =
-        straightSwingGuess(run, lift, touch, s.robot.swing_clearance, *s.environment.terrain);
+    const double foot_radius = footRadius(s, run.leg);
+    const SwingGuess guess = swingGuess(*s.environment.terrain, {lift, touch, run.intervalCount(),
+                                                                 s.robot.swing_clearance, foot_radius});
+    // The run's clearance rows measure P against h̄ of the guess's disc, over
+    // the guessed knots widened by the reach box's half-diagonal. On flat
+    // ground h̄ is h.
+    if (s.environment.terrain->type() != "flat") {
+      Eigen::AlignedBox2d region;
+      for (const Eigen::Vector3d& p : guess.knots) region.extend(p.head<2>());
+      const double slack = leg.range.head<2>().norm() + kSwingRegionMargin;
+      region.extend(Eigen::Vector2d(region.min().array() - slack));
+      region.extend(Eigen::Vector2d(region.max().array() + slack));
+      swing_fields_[static_cast<std::size_t>(r)] =
+          heightFieldOf(std::make_shared<const SwingTerrain>(*s.environment.terrain, guess.radius, region));
+    }
     const int first = run.firstVariableKnot(), last = run.lastVariableKnot();
     Eigen::VectorXd initial(3 * (last + 1 - first));
     for (int j = first; j <= last; ++j)
-      initial.segment<3>(3 * (j - first)) = guess[static_cast<std::size_t>(j - run.first)];
+      initial.segment<3>(3 * (j - first)) = guess.knots[static_cast<std::size_t>(j - run.first)];
     const int offset = addVariables("swing " + leg.name + " #" + std::to_string(per_leg[static_cast<std::size_t>(run.leg)]++),
                                     initial, 3);
     for (int j = first; j <= last; ++j) layout_.swing[static_cast<std::size_t>(j * K + run.leg)] = offset + 3 * (j - first);
@@ -305,10 +331,8 @@ void ProblemBuilder::addSwingBlocks() {
     else
       addConstraint(std::make_unique<ReachabilityConstraint>(layout_, reference_, s.robot.legs, std::move(feet)));
   }
-  // Each run is measured against the terrain itself.
-  const std::vector<std::shared_ptr<const HeightField>> fields(layout_.air_runs.size(),
-                                                               heightFieldOf(s.environment.terrain));
-  auto clearance = std::make_unique<SwingClearanceConstraint>(layout_, s.robot.swing_clearance, fields);
+  // Each run is measured against its swing terrain h̄ (addSwings).
+  auto clearance = std::make_unique<SwingClearanceConstraint>(layout_, s.robot.swing_clearance, swing_fields_);
   if (clearance->rows() > 0) addConstraint(std::move(clearance));
   QuadraticCost smoothness = swingSmoothnessCost(layout_, s.weights.swing);
   if (smoothness.residualCount() > 0) addCost(std::move(smoothness));

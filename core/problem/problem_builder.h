@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "kleg/core/blocks/height_field.h"
 #include "kleg/core/model/contact_schedule.h"
 #include "kleg/core/problem/planning_problem.h"
 #include "kleg/core/nlp/problem.h"
@@ -93,7 +94,8 @@ class ProblemBuilder {
   /// gait.optimize_durations: d_p per phase within its bounds, Σ d_p = T.
   void addDurations();
   void addFootholds(const Seed& seed);
-  /// robot.swing: optimized: P_λ,j of every air run, from straightSwingGuess.
+  /// robot.swing: optimized: P_λ,j of every air run, from the terrain
+  /// pass's swingGuess, and the run's swing terrain h̄ for its clearance rows.
   void addSwings(const Seed& seed);
   /// Their reach box, clearance and smoothness, after the phases.
   void addSwingBlocks();
@@ -111,6 +113,7 @@ class ProblemBuilder {
   std::vector<VariableBlock> variables_;
   std::vector<std::unique_ptr<ConstraintBlock>> constraints_;
   std::vector<QuadraticCost> costs_;
+  std::vector<std::shared_ptr<const HeightField>> swing_fields_;  ///< per air run: h̄ (addSwings)
   int variable_count_ = 0;
   int contributing_phase_ = -1;  ///< the phase adding blocks now, −1 outside the phases
 };

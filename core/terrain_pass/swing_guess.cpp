@@ -10,11 +10,6 @@
 
 namespace kleg {
 
-bool inClearanceWindow(int k, int n) {
-  const int margin = std::max(1, static_cast<int>(std::ceil(0.1 * n)));
-  return std::min(k, n - k) >= margin;
-}
-
 namespace {
 
 /// The share s(k/n) − s((k−1)/n) of the way from S_lift to S_touch that step k takes.

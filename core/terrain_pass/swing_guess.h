@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "kleg/core/model/air_run.h"
 #include "kleg/core/terrain/terrain.h"
 
 namespace kleg {
@@ -27,10 +28,6 @@ struct SwingGuess {
   std::vector<Eigen::Vector3d> knots;
   double radius = 0.0;  ///< the disc radius of the h̄ the knots clear [m]
 };
-
-/// Whether knot a + k of a run of n intervals has the clearance row:
-/// min(k, n − k) ≥ max(1, ⌈0.1 n⌉).
-bool inClearanceWindow(int k, int n);
 
 /// The guess of one air run, from one construction of its h̄. In x and y the
 /// knots follow the minimum-jerk blend s(k/n) from S_lift to S_touch (they

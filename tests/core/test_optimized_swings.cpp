@@ -12,7 +12,6 @@
 #include "kleg/core/blocks/foot_box_constraint.h"
 #include "kleg/core/model/air_run.h"
 #include "kleg/core/model/rotation.h"
-#include "kleg/core/model/swing_guess.h"
 #include "kleg/core/terrain/flat_terrain.h"
 #include "kleg/core/terrain/stairs_terrain.h"
 #include "support/solver_fixtures.h"
@@ -166,21 +165,6 @@ TEST(OptimizedSwings, TheSmoothnessCostIsZeroOnAStraightLineAtRestAndPenalisesAB
   EXPECT_NEAR(runResidual(x, first, 15), 6.0 * h * h / std::pow(dt, 4), 1e-9 / std::pow(dt, 4));
 }
 
-TEST(OptimizedSwings, TheFirstGuessRunsStraightAboveTheHigherOfLineAndGround) {
-  const StairsTerrain stairs(0.2, 0.1, 0.3, 2);
-  const AirRun run{0, 4, 7, 0, 1};  // n = 4
-  const Eigen::Vector3d lift(0.0, 0.1, 0.0), touch(0.4, 0.1, 0.1);
-  const std::vector<Eigen::Vector3d> p = straightSwingGuess(run, lift, touch, 0.03, stairs);
-  ASSERT_EQ(p.size(), 5u);
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    const double s = static_cast<double>(k) / 4.0;
-    EXPECT_NEAR(p[k].x(), 0.4 * s, 1e-12);
-    EXPECT_NEAR(p[k].y(), 0.1, 1e-12);
-    EXPECT_NEAR(p[k].z(), std::max(0.1 * s, stairs.height(p[k].x(), p[k].y())) + 0.03, 1e-12);
-  }
-  EXPECT_NEAR(p[3].z(), 0.1 + 0.03, 1e-12);  // over the first tread, above the line's 0.075
-}
-
 TEST(OptimizedSwings, DrawnSwingsLeaveTheProblemAsItWas) {
   const PlanningProblem drawn = problemWith(""), explicit_drawn = problemWith("drawn");
   EXPECT_EQ(drawn.problem.variableCount(), explicit_drawn.problem.variableCount());
@@ -193,11 +177,12 @@ TEST(OptimizedSwings, DrawnSwingsLeaveTheProblemAsItWas) {
 TEST(OptimizedSwings, OnTheStairsEverySwingKnotIsInItsBoxAndClearsTheTreads) {
   // The lift-off knot's box is new: on these stairs the drawn optimum has RH
   // lift off at 1.6 s 1 cm below its box, beside RF on the third tread, and
-  // the terrain pass keeps each foothold on its tread. A reach 1 cm deeper
-  // (0.11 m) leaves room for both.
+  // the terrain pass keeps each foothold on its tread; and the knot before
+  // a touch-down on the next tread clears h̄, the treads' height within the
+  // disc, by the clearance. A reach 2 cm deeper (0.12 m) leaves room for both.
   const std::string file = std::string(KLEG_SOURCE_DIR) + "/examples/stairs.yaml";
   std::vector<std::string> overrides{"robot.swing=optimized"};
-  for (int leg = 0; leg < 4; ++leg) overrides.push_back("robot.legs." + std::to_string(leg) + ".range=[0.15, 0.10, 0.11]");
+  for (int leg = 0; leg < 4; ++leg) overrides.push_back("robot.legs." + std::to_string(leg) + ".range=[0.15, 0.10, 0.12]");
   const PlanningProblem pp = assemble(std::make_shared<Scenario>(loadScenarioFile(file, overrides)));
   const SolverResult result = solveQuietly(pp, pp.scenario->solver.name);
   ASSERT_TRUE(result.converged()) << result.brief();
