@@ -64,6 +64,17 @@ else
   cp "$robots" "$venv/kleg-robots.txt"
 fi
 
+# MuJoCo (tools/python/simulate.txt), into the same .venv: kleg simulate
+# links the C library its wheel carries.
+simulate=$root/tools/python/simulate.txt
+if cmp -s "$simulate" "$venv/kleg-simulate.txt"; then
+  echo "install-deps: simulation packages up to date"
+else
+  echo "install-deps: installing tools/python/simulate.txt into .venv"
+  "$venv/bin/python" -m pip install -q --disable-pip-version-check -r "$simulate"
+  cp "$simulate" "$venv/kleg-simulate.txt"
+fi
+
 # The same packages as wheel files in .venv/wheels, for the wheel's test
 # (tools/ci/wheel_test.sh), which installs kleg into a fresh venv from them
 # with pip's --no-index.

@@ -27,7 +27,7 @@ const char* const kOutputNames[] = {"solution.json", "trajectory.csv", "summary.
                                     "compare.csv",   "compare.json",   "com.png",      "momentum.png",
                                     "forces.png",    "feet.png",       "top_view.png", "side_view.png",
                                     "plan.gif",      "layout.png",   "orientation.png", "models.png",
-                                    "mpc.csv",       "mpc.json",      "plan.html"};
+                                    "mpc.csv",       "mpc.json",      "plan.html",    "simulate.csv",  "simulate.json"};
 
 bool allDigits(const std::string& text) {
   return !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });

@@ -19,7 +19,7 @@ tools/install-deps.sh clang libclang-rt-14-dev
 start=$(date +%s)
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
   -DCMAKE_CXX_COMPILER=clang++ \
-  -DKLEG_FUZZ=ON -DKLEG_BUILD_TESTS=OFF -DKLEG_CCACHE=OFF -DKLEG_WITH_PINOCCHIO=OFF > /dev/null  # no other tree shares its objects
+  -DKLEG_FUZZ=ON -DKLEG_BUILD_TESTS=OFF -DKLEG_CCACHE=OFF -DKLEG_WITH_PINOCCHIO=OFF -DKLEG_WITH_MUJOCO=OFF > /dev/null  # no other tree shares its objects
 cmake --build "$build" -j2 --target fuzz_scenario fuzz_inputs
 built=$(date +%s)
 

@@ -4,7 +4,7 @@ find_package(CLI11 REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(EXPAT REQUIRED)
 add_executable(kleg_cli main.cpp command_options.cpp help_command.cpp plan_command.cpp compare_command.cpp mpc_command.cpp check_command.cpp
-  inspect_command.cpp list_command.cpp view_command.cpp viewer_page.cpp robot_files.cpp sweep_command.cpp)
+  inspect_command.cpp list_command.cpp view_command.cpp viewer_page.cpp robot_files.cpp simulate_command.cpp sweep_command.cpp)
 set_target_properties(kleg_cli PROPERTIES OUTPUT_NAME kleg RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_compile_options(kleg_cli PRIVATE -Wall -Wextra)
 target_link_libraries(kleg_cli PRIVATE kleg_session kleg_phases kleg_solvers kleg_replan kleg_schema CLI11::CLI11 nlohmann_json::nlohmann_json
@@ -15,6 +15,12 @@ target_compile_definitions(kleg_cli PRIVATE
   KLEG_VIEWER_TEMPLATE_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/kleg/kleg_viewer.html"
   # package:// meshes are looked for in .venv's robot packages too (tools/install-deps.sh).
   KLEG_CMEEL_SHARE="$<$<BOOL:${KLEG_PINOCCHIO_PREFIX}>:${KLEG_PINOCCHIO_PREFIX}/share>")
+# kleg simulate runs where MuJoCo was found (tools/simulate); elsewhere it
+# says what it needs.
+if(TARGET kleg_simulate)
+  target_link_libraries(kleg_cli PRIVATE kleg_simulate)
+  target_compile_definitions(kleg_cli PRIVATE KLEG_WITH_SIMULATE)
+endif()
 install(TARGETS kleg_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/tools/plot/kleg_plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/kleg OPTIONAL)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/plot/kleg_figures DESTINATION ${CMAKE_INSTALL_DATADIR}/kleg

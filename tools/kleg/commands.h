@@ -41,10 +41,11 @@ Command addInspectCommand(CLI::App& kleg);
 Command addListCommand(CLI::App& kleg);
 Command addPlotCommand(CLI::App& kleg);
 Command addViewCommand(CLI::App& kleg);
+Command addSimulateCommand(CLI::App& kleg);
 Command addSweepCommand(CLI::App& kleg);
 Command addHelpCommand(CLI::App& kleg);
 
-/// "plan, compare, mpc, check, inspect, list, plot, view, sweep, help".
+/// "plan, compare, mpc, check, inspect, list, plot, view, simulate, sweep, help".
 std::string commandList(CLI::App& kleg);
 /// "unknown command 'plann' (did you mean plan?); the commands are plan, ...".
 std::string unknownCommand(CLI::App& kleg, const std::string& name);

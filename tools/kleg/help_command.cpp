@@ -52,7 +52,7 @@ Command addHelpCommand(CLI::App& kleg) {
 std::vector<Command> addCommands(CLI::App& kleg) {
   return {addPlanCommand(kleg),    addCompareCommand(kleg), addMpcCommand(kleg),  addCheckCommand(kleg),
           addInspectCommand(kleg), addListCommand(kleg),    addPlotCommand(kleg), addViewCommand(kleg),
-          addSweepCommand(kleg),   addHelpCommand(kleg)};
+          addSimulateCommand(kleg), addSweepCommand(kleg), addHelpCommand(kleg)};
 }
 
 }  // namespace kleg::cli

@@ -91,9 +91,8 @@ bool drawable(const std::string& name) {
   return extension == ".stl" || extension == ".dae" || extension == ".obj";
 }
 
-/// Where robot.urdf lies: a package:// or file:// path as a mesh's, a
-/// relative one against the solution's folder if it is there, else as
-/// written (the working folder's).
+}  // namespace
+
 std::string urdfLocation(const std::string& solution_path, const std::string& urdf, std::string& problem) {
   if (isPackageUri(urdf) || startsWith(urdf, kFileScheme)) return meshLocation("", urdf, problem);
   const fs::path path(urdf);
@@ -102,8 +101,6 @@ std::string urdfLocation(const std::string& solution_path, const std::string& ur
   std::error_code error;
   return fs::exists(beside, error) ? beside.string() : urdf;
 }
-
-}  // namespace
 
 RobotFiles readRobotFiles(const std::string& solution_path, const std::string& written) {
   RobotFiles files;

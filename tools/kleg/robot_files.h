@@ -48,6 +48,12 @@ struct RobotFiles {
 /// mesh), as does a URDF that is not XML; a mesh that cannot be found or
 /// read is listed in `missing`, and a URDF that cannot be found or read
 /// gives `problem`.
+/// Where robot.urdf lies: a package:// or file:// path as a mesh's, a
+/// relative one against the solution's folder if it is there, else as
+/// written (the working folder's). Empty, with `problem`, for a package://
+/// path that no package folder holds.
+std::string urdfLocation(const std::string& solution_path, const std::string& urdf, std::string& problem);
+
 RobotFiles readRobotFiles(const std::string& solution_path, const std::string& written);
 
 /// Bytes as base64 (RFC 4648, padded), for a page's JSON.

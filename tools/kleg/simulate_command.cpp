@@ -1,0 +1,95 @@
+/// `kleg simulate`: a plan run on the simulated robot (docs/simulate.md).
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "command_options.h"
+#include "commands.h"
+#include "kleg/core/input/error.h"
+#include "kleg/core/output/output_folder.h"
+#include "robot_files.h"
+
+#ifdef KLEG_WITH_SIMULATE
+#include "kleg/tools/simulate/simulate_options.h"
+#include "kleg/tools/simulate/simulation.h"
+#include "kleg/tools/simulate/simulation_plan.h"
+#include "kleg/tools/simulate/simulation_report.h"
+#endif
+
+namespace kleg::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct SimulateArguments {
+  std::string solution;
+  std::string out;  ///< default: the folder simulate beside the solution
+  double rate = 1000.0;
+  std::optional<double> friction;
+};
+
+#ifdef KLEG_WITH_SIMULATE
+/// robot.urdf as a file that exists, else InputError at robot.urdf.
+std::string urdfFile(const simulate::SimulationPlan& plan) {
+  std::string problem;
+  const std::string path = urdfLocation(plan.path, plan.urdf, problem);
+  std::error_code error;
+  if (path.empty()) throw InputError(SourceLocation{plan.path, 0}, "robot.urdf", plan.urdf + ": " + problem);
+  if (!fs::is_regular_file(path, error))
+    throw InputError(SourceLocation{plan.path, 0}, "robot.urdf", path + " does not exist");
+  return path;
+}
+
+int runSimulate(const SimulateArguments& arguments) {
+  const std::string out = arguments.out.empty()
+                              ? (fs::path(arguments.solution).parent_path() / "simulate").string()
+                              : arguments.out;
+  const simulate::SimulationPlan plan = simulate::readSimulationPlan(arguments.solution);
+  simulate::SimulateOptions options;
+  options.rate = arguments.rate;
+  options.friction = arguments.friction;
+  options.validate(plan);
+  const std::string urdf = urdfFile(plan);
+  checkOutputFolder(out);
+  checkHoldsNoInput(out, {arguments.solution, urdf});
+  std::printf("kleg simulate %s: %zu joints, %zu legs, %d intervals, %.4g Hz, joint PD baseline\n",
+              arguments.solution.c_str(), plan.joints.size(), plan.legs.size(), plan.intervals(), options.rate);
+  std::fflush(stdout);
+  const simulate::SimulationRun run = simulate::simulatePlan(plan, urdf, options);
+  OutputFolder folder(out);
+  folder.write("simulate.csv", simulate::simulationCsv(plan, run));
+  folder.write("simulate.json", simulate::simulationJson(plan, run, options));
+  std::fputs(simulate::simulationSummaryText(plan, run).c_str(), stdout);
+  for (const auto& path : folder.commit()) std::printf("wrote %s\n", path.c_str());
+  return run.summary.fell ? kNotConverged : kConverged;
+}
+#else
+int runSimulate(const SimulateArguments&) {
+  std::cerr << "kleg: simulate: this kleg was built without MuJoCo: run tools/install-deps.sh "
+               "(it installs MuJoCo into .venv) and build again with KLEG_WITH_MUJOCO\n";
+  return kBadInput;
+}
+#endif
+
+}  // namespace
+
+Command addSimulateCommand(CLI::App& kleg) {
+  auto simulate = std::make_shared<SimulateArguments>();
+  CLI::App* command =
+      kleg.add_subcommand("simulate", "run a plan on the robot simulated in MuJoCo, tracked by joint PD");
+  command->add_option("solution", simulate->solution, "solution.json of a robot from its URDF")
+      ->required()
+      ->check(CLI::ExistingFile)
+      ->type_name("FILE");
+  command->add_option("--out", simulate->out, "output folder (default: simulate beside the solution)")
+      ->type_name("DIR");
+  command->add_option("--rate", simulate->rate, "simulation steps per second; 1/rate divides the plan's dt")
+      ->type_name("HZ")
+      ->default_val(1000);
+  command->add_option("--friction", simulate->friction, "the ground's friction coefficient (default: the plan's)")
+      ->type_name("MU");
+  return {command, [simulate] { return runSimulate(*simulate); }};
+}
+
+}  // namespace kleg::cli

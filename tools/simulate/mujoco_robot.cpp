@@ -1,0 +1,186 @@
+#include "kleg/tools/simulate/mujoco_robot.h"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <set>
+
+#include "kleg/core/input/error.h"
+#include "kleg/core/input/package_uri.h"
+#include "kleg/tools/simulate/simulate_options.h"
+#include "kleg/tools/simulate/simulation_plan.h"
+
+#ifndef KLEG_CMEEL_SHARE
+#define KLEG_CMEEL_SHARE ""
+#endif
+
+namespace kleg::simulate {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Owns a spec until the model is compiled from it.
+struct SpecHandle {
+  mjSpec* spec = nullptr;
+  ~SpecHandle() {
+    if (spec) mj_deleteSpec(spec);
+  }
+};
+
+/// Every element of one type, collected before any is deleted.
+template <typename Element, typename Cast>
+std::vector<Element*> elementsOf(mjSpec* spec, mjtObj type, Cast cast) {
+  std::vector<Element*> out;
+  for (mjsElement* e = mjs_firstElement(spec, type); e; e = mjs_nextElement(spec, e)) out.push_back(cast(e));
+  return out;
+}
+
+std::string nameOf(mjsElement* element) { return mjs_getString(mjs_getName(element)); }
+
+/// A collision mesh's file as MuJoCo should open it, or empty (with `why`)
+/// when MuJoCo cannot: not found, or a format it does not read (COLLADA).
+std::string meshFile(const std::string& written, const fs::path& urdf_folder, std::string& why) {
+  std::string path = written;
+  if (isPackageUri(written)) {
+    path = resolvePackageUri(written, KLEG_CMEEL_SHARE, why);
+    if (path.empty()) return "";
+  } else if (written.rfind("file://", 0) == 0) {
+    path = written.substr(7);
+  } else if (fs::path(written).is_relative()) {
+    path = (urdf_folder / written).string();
+  }
+  std::string extension = fs::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (extension != ".stl" && extension != ".obj" && extension != ".msh") {
+    why = "MuJoCo reads STL, OBJ and MSH meshes, not " + (extension.empty() ? std::string("this") : extension);
+    return "";
+  }
+  std::error_code error;
+  if (!fs::is_regular_file(path, error)) {
+    why = path + " does not exist";
+    return "";
+  }
+  return path;
+}
+
+void setContact(mjsGeom* geom, int contype, int conaffinity, double friction) {
+  geom->contype = contype;
+  geom->conaffinity = conaffinity;
+  geom->condim = 3;  // sliding friction; no torsional or rolling friction
+  geom->friction[0] = friction;
+  geom->friction[1] = 0.0;
+  geom->friction[2] = 0.0;
+}
+
+// Contact bits: the floor touches robot geometry, robot geometry never itself.
+constexpr int kFloorBit = 1;
+constexpr int kRobotBit = 2;
+
+}  // namespace
+
+MujocoRobot::MujocoRobot(const SimulationPlan& plan, const std::string& urdf_path, const SimulateOptions& options) {
+  const SourceLocation solution{plan.path, 0};
+  if (plan.terrain != "flat")
+    throw InputError(solution, "terrain.type",
+                     "the simulated ground is a plane: a plan on " + plan.terrain + " terrain cannot be simulated yet");
+  char error[1024] = "";
+  SpecHandle handle{mj_parseXML(urdf_path.c_str(), nullptr, error, sizeof error)};
+  if (!handle.spec) throw InputError(solution, "robot.urdf", urdf_path + ": MuJoCo cannot read it: " + error);
+  mjSpec* spec = handle.spec;
+  spec->compiler.fusestatic = 0;     // keep the foot frames' links as bodies
+  spec->compiler.discardvisual = 1;  // visuals draw nothing here (and are often COLLADA)
+  spec->strippath = 0;               // mesh files by the paths resolved below
+
+  const double mu = options.friction.value_or(plan.friction);
+  const fs::path urdf_folder = fs::path(urdf_path).parent_path();
+  std::set<std::string> dropped;
+  for (mjsMesh* mesh : elementsOf<mjsMesh>(spec, mjOBJ_MESH, mjs_asMesh)) {
+    std::string why;
+    const std::string file = meshFile(mjs_getString(mesh->file), urdf_folder, why);
+    if (file.empty()) {
+      dropped.insert(nameOf(mesh->element));
+      dropped_meshes.push_back(std::string(mjs_getString(mesh->file)) + ": " + why);
+      mjs_delete(spec, mesh->element);
+    } else {
+      mjs_setString(mesh->file, file.c_str());
+    }
+  }
+  for (mjsGeom* geom : elementsOf<mjsGeom>(spec, mjOBJ_GEOM, mjs_asGeom))
+    if (geom->type == mjGEOM_MESH && dropped.count(mjs_getString(geom->meshname))) mjs_delete(spec, geom->element);
+
+  std::vector<std::string> foot_names;
+  for (std::size_t k = 0; k < plan.legs.size(); ++k) {
+    const SimulatedLeg& leg = plan.legs[k];
+    mjsBody* foot = mjs_findBody(spec, leg.frame.c_str());
+    if (!foot)
+      throw InputError(solution, "robot.legs[" + std::to_string(k) + "].frame",
+                       "no link " + leg.frame + " in " + urdf_path + " as MuJoCo reads it");
+    std::vector<mjsElement*> own;
+    for (mjsElement* e = mjs_firstChild(foot, mjOBJ_GEOM, 0); e; e = mjs_nextChild(foot, e, 0)) own.push_back(e);
+    for (mjsElement* e : own) mjs_delete(spec, e);
+    mjsGeom* sphere = mjs_addGeom(foot, nullptr);
+    sphere->type = mjGEOM_SPHERE;
+    const double radius = leg.foot_radius > 0.0 ? leg.foot_radius : ContactModel::kPointFootRadius;
+    sphere->size[0] = radius;
+    foot_radius.push_back(radius);
+    foot_names.push_back("kleg_foot_" + leg.name);
+    mjs_setName(sphere->element, foot_names.back().c_str());
+  }
+  for (mjsGeom* geom : elementsOf<mjsGeom>(spec, mjOBJ_GEOM, mjs_asGeom)) setContact(geom, kRobotBit, kFloorBit, mu);
+  collision_geoms = static_cast<int>(elementsOf<mjsGeom>(spec, mjOBJ_GEOM, mjs_asGeom).size() - plan.legs.size());
+  for (mjsJoint* joint : elementsOf<mjsJoint>(spec, mjOBJ_JOINT, mjs_asJoint)) joint->armature = ContactModel::kArmature;
+
+  mjsBody* world = mjs_findBody(spec, "world");
+  mjsElement* root = world ? mjs_firstChild(world, mjOBJ_BODY, 0) : nullptr;
+  if (!root) throw InputError(solution, "robot.urdf", urdf_path + ": MuJoCo finds no link below the world");
+  mjsBody* root_body = mjs_asBody(root);
+  const std::string root_name = nameOf(root);
+  mjs_addFreeJoint(root_body);
+  mjsGeom* floor = mjs_addGeom(world, nullptr);
+  floor->type = mjGEOM_PLANE;
+  floor->size[0] = floor->size[1] = 0.0;  // infinite
+  floor->size[2] = 1.0;
+  mjs_setName(floor->element, "kleg_floor");
+  setContact(floor, kFloorBit, kRobotBit, mu);
+
+  spec->option.timestep = options.timestep();
+  std::copy(plan.gravity.begin(), plan.gravity.end(), spec->option.gravity);
+  spec->option.cone = ContactModel::kCone;
+  spec->option.impratio = ContactModel::kImpratio;
+
+  model = mj_compile(spec, nullptr);
+  if (!model)
+    throw InputError(solution, "robot.urdf", urdf_path + ": MuJoCo cannot compile it: " + mjs_getError(spec));
+  data = mj_makeData(model);
+  try {
+    resolveIndices(plan, urdf_path, root_name, foot_names);
+  } catch (...) {
+    mj_deleteData(data);
+    mj_deleteModel(model);
+    throw;
+  }
+}
+
+void MujocoRobot::resolveIndices(const SimulationPlan& plan, const std::string& urdf_path, const std::string& root_name,
+                                 const std::vector<std::string>& foot_names) {
+  base_body = mj_name2id(model, mjOBJ_BODY, root_name.c_str());
+  floor_geom = mj_name2id(model, mjOBJ_GEOM, "kleg_floor");
+  for (const std::string& name : foot_names) foot_geom.push_back(mj_name2id(model, mjOBJ_GEOM, name.c_str()));
+  for (std::size_t j = 0; j < plan.joints.size(); ++j) {
+    const int id = mj_name2id(model, mjOBJ_JOINT, plan.joints[j].c_str());
+    if (id < 0 || (model->jnt_type[id] != mjJNT_HINGE && model->jnt_type[id] != mjJNT_SLIDE))
+      throw InputError(SourceLocation{plan.path, 0}, "joints.names[" + std::to_string(j) + "]",
+                       "no hinge or slide joint " + plan.joints[j] + " in " + urdf_path + " as MuJoCo reads it");
+    qpos.push_back(model->jnt_qposadr[id]);
+    dof.push_back(model->jnt_dofadr[id]);
+  }
+}
+
+MujocoRobot::~MujocoRobot() {
+  if (data) mj_deleteData(data);
+  if (model) mj_deleteModel(model);
+}
+
+}  // namespace kleg::simulate

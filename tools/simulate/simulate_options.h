@@ -1,0 +1,27 @@
+#pragma once
+/// The options of a simulation (docs/simulate.md), with their validation.
+
+#include <optional>
+#include <string>
+
+namespace kleg::simulate {
+
+struct SimulationPlan;
+
+struct SimulateOptions {
+  double rate = 1000.0;             ///< [Hz] simulation and control steps per second
+  std::optional<double> friction;   ///< μ of the ground; none: the plan's
+  double settle = 0.5;              ///< [s] holding q_0 on the ground before the plan starts
+  double natural_frequency = 3.0;   ///< [Hz] of the joint PD on a leg's share of the body (docs/simulate.md)
+  double damping_ratio = 0.3;       ///< of that PD
+  double fall_height_fraction = 0.5;  ///< a base below this fraction of its planned height has fallen
+
+  /// Throws InputError naming the option and its value (file: the command
+  /// line) for a rate that is not positive or whose step 1/rate does not
+  /// divide every interval of `plan` (within 1e-9 s), a friction that is
+  /// not positive and finite.
+  void validate(const SimulationPlan& plan) const;
+  double timestep() const { return 1.0 / rate; }
+};
+
+}  // namespace kleg::simulate

@@ -1,0 +1,308 @@
+#include "kleg/tools/simulate/simulation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "kleg/core/input/error.h"
+#include "kleg/tools/simulate/mujoco_robot.h"
+#include "kleg/tools/simulate/simulate_options.h"
+#include "kleg/tools/simulate/simulation_plan.h"
+
+namespace kleg::simulate {
+
+namespace {
+
+using Vec3 = std::array<double, 3>;
+
+Vec3 lerp(const Vec3& a, const Vec3& b, double s) {
+  return {a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1]), a[2] + s * (b[2] - a[2])};
+}
+
+double distance(const Vec3& a, const Vec3& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+/// The rotation angle between two unit quaternions, 2 acos |⟨a, b⟩| [rad].
+double rotationBetween(const double* a, const double* b) {
+  const double dot = std::fabs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]);
+  return 2.0 * std::acos(std::min(1.0, dot));
+}
+
+/// Runs one plan on one model: the state it tracks and what it measured.
+class Simulation {
+ public:
+  Simulation(const SimulationPlan& plan, MujocoRobot& robot, const SimulateOptions& options)
+      : plan_(plan), robot_(robot), m_(robot.model), d_(robot.data), options_(options) {
+    run_.gains = jointPdGains(plan, options);
+    run_.mujoco_version = mj_versionString();
+    run_.foot_radius = robot.foot_radius;
+    run_.dropped_meshes = robot.dropped_meshes;
+    run_.collision_geoms = robot.collision_geoms;
+    run_.fall_height_fraction = options.fall_height_fraction;
+    std::copy(m_->geom_solref + mjNREF * robot.floor_geom, m_->geom_solref + mjNREF * (robot.floor_geom + 1),
+              run_.solref.begin());
+    std::copy(m_->geom_solimp + mjNIMP * robot.floor_geom, m_->geom_solimp + mjNIMP * (robot.floor_geom + 1),
+              run_.solimp.begin());
+    const std::size_t legs = plan.legs.size();
+    summary().slip_max.assign(legs, 0.0);
+    stance_open_.assign(legs, -1);
+    touchdown_.assign(legs, Vec3{});
+  }
+
+  SimulationRun run() {
+    placeAtFirstKnot();
+    const auto start = std::chrono::steady_clock::now();
+    settle();
+    if (!summary().fell) track();
+    summary().wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    summary().simulated_seconds = static_cast<double>(summary().steps) * m_->opt.timestep;
+    summary().real_time_factor =
+        summary().wall_seconds > 0.0 ? summary().simulated_seconds / summary().wall_seconds : 0.0;
+    return run_;
+  }
+
+ private:
+  SimulationSummary& summary() { return run_.summary; }
+  int steps(double seconds) const { return static_cast<int>(std::lround(seconds / m_->opt.timestep)); }
+  double now() const { return d_->time - run_.summary.settle_seconds; }
+
+  /// q_0 and the base pose of the first knot, raised so that the lowest foot
+  /// sphere touches the ground (a foot radius of 0 is simulated as a sphere).
+  void placeAtFirstKnot() {
+    const std::array<double, 7>& base = plan_.base.front();
+    d_->qpos[0] = base[0];
+    d_->qpos[1] = base[1];
+    d_->qpos[2] = base[2];
+    d_->qpos[3] = base[6];  // MuJoCo's quaternions are w x y z
+    d_->qpos[4] = base[3];
+    d_->qpos[5] = base[4];
+    d_->qpos[6] = base[5];
+    for (std::size_t j = 0; j < robot_.qpos.size(); ++j) d_->qpos[robot_.qpos[j]] = plan_.q.front()[j];
+    mj_forward(m_, d_);
+    double lowest = INFINITY;
+    for (std::size_t k = 0; k < robot_.foot_geom.size(); ++k)
+      lowest = std::min(lowest, d_->geom_xpos[3 * robot_.foot_geom[k] + 2] - robot_.foot_radius[k]);
+    d_->qpos[2] -= lowest;
+    mj_forward(m_, d_);
+  }
+
+  /// PD holding q_0 with τ_0 as feed-forward for options.settle seconds.
+  void settle() {
+    const int count = steps(options_.settle);
+    summary().settle_seconds = count * m_->opt.timestep;
+    const int every = std::max(1, steps(plan_.time[1] - plan_.time[0]));
+    const int average_from = count - std::min(count, steps(0.1));
+    double support = 0.0;
+    summary().settle_base_height_min = d_->qpos[2];
+    const std::vector<double> zero(plan_.joints.size(), 0.0);
+    for (int s = 0; s < count && !summary().fell; ++s) {
+      if ((count - s) % every == 0) record(plan_.com.front());
+      if (s >= average_from) support += verticalSupport();
+      control(plan_.tau.front(), plan_.q.front(), zero, 0.0);
+      mj_step(m_, d_);
+      ++summary().steps;
+      summary().settle_base_height_min = std::min(summary().settle_base_height_min, d_->qpos[2]);
+      checkFall(plan_.base.front()[2]);
+    }
+    const double weight = plan_.mass * std::sqrt(plan_.gravity[0] * plan_.gravity[0] +
+                                                 plan_.gravity[1] * plan_.gravity[1] + plan_.gravity[2] * plan_.gravity[2]);
+    summary().settle_support_ratio = count > average_from ? support / (count - average_from) / weight : 0.0;
+  }
+
+  /// Every interval of the plan, each in its whole number of steps.
+  void track() {
+    const int intervals = plan_.intervals();
+    const std::size_t nj = plan_.joints.size();
+    std::vector<double> q_ref(nj), v_ref(nj);
+    for (int i = 0; i < intervals && !summary().fell; ++i) {
+      const int n = steps(plan_.time[i + 1] - plan_.time[i]);
+      record(plan_.com[i]);
+      for (int s = 0; s < n && !summary().fell; ++s) {
+        const double a = static_cast<double>(s) / n;
+        for (std::size_t j = 0; j < nj; ++j) {
+          q_ref[j] = plan_.q[i][j] + a * (plan_.q[i + 1][j] - plan_.q[i][j]);
+          v_ref[j] = plan_.dq[i][j] + a * (plan_.dq[i + 1][j] - plan_.dq[i][j]);
+        }
+        measure(i, a);
+        control(plan_.tau[i], q_ref, v_ref, 1.0);
+        mj_step(m_, d_);
+        ++summary().steps;
+        const double next = static_cast<double>(s + 1) / n;
+        checkFall(plan_.base[i][2] + next * (plan_.base[i + 1][2] - plan_.base[i][2]));
+      }
+    }
+    const int last = summary().fell ? -1 : intervals;
+    if (last == intervals) {
+      measure(intervals - 1, 1.0);
+      record(plan_.com.back());
+    }
+    summary().com_error_final = last_com_error_;
+    closeStances(now());
+  }
+
+  /// The joint torques into qfrc_applied: feed-forward τ_ff, PD toward the
+  /// references; `count` saturations (0 while settling, 1 when tracking).
+  void control(const std::vector<double>& tau_ff, const std::vector<double>& q_ref, const std::vector<double>& v_ref,
+               double count) {
+    for (std::size_t j = 0; j < robot_.dof.size(); ++j) {
+      bool saturated = false;
+      d_->qfrc_applied[robot_.dof[j]] = jointTorque(run_.gains, tau_ff[j], q_ref[j], v_ref[j], d_->qpos[robot_.qpos[j]],
+                                                    d_->qvel[robot_.dof[j]], plan_.effort[j], saturated);
+      if (saturated && count > 0.0) ++summary().saturations;
+    }
+  }
+
+  /// The ground's force on foot k in the world frame, summed over its contacts [N].
+  Vec3 footForce(int k) const {
+    Vec3 total{0.0, 0.0, 0.0};
+    for (int c = 0; c < d_->ncon; ++c) {
+      const mjContact& contact = d_->contact[c];
+      if (contact.geom[0] != robot_.foot_geom[k] && contact.geom[1] != robot_.foot_geom[k]) continue;
+      mjtNum local[6];
+      mj_contactForce(m_, d_, c, local);
+      // The force on geom[1] from geom[0], in the contact frame (rows: normal, tangents).
+      const double sign = contact.geom[1] == robot_.foot_geom[k] ? 1.0 : -1.0;
+      for (int r = 0; r < 3; ++r)
+        for (int x = 0; x < 3; ++x) total[x] += sign * contact.frame[3 * r + x] * local[r];
+    }
+    return total;
+  }
+
+  double verticalSupport() const {
+    double total = 0.0;
+    for (std::size_t k = 0; k < robot_.foot_geom.size(); ++k) total += footForce(static_cast<int>(k))[2];
+    return total;
+  }
+
+  Vec3 footPosition(int k) const {
+    const mjtNum* p = d_->geom_xpos + 3 * robot_.foot_geom[k];
+    return {p[0], p[1], p[2]};
+  }
+
+  bool footOnGround(int k) const {
+    for (int c = 0; c < d_->ncon; ++c)
+      if (d_->contact[c].geom[0] == robot_.foot_geom[k] || d_->contact[c].geom[1] == robot_.foot_geom[k]) return true;
+    return false;
+  }
+
+  Vec3 com() const {
+    const mjtNum* c = d_->subtree_com + 3 * robot_.base_body;
+    return {c[0], c[1], c[2]};
+  }
+
+  /// Errors against the plan at fraction `a` of interval i, and each
+  /// stance's slip: from where MuJoCo first sees the foot on the ground.
+  void measure(int i, double a) {
+    last_com_error_ = distance(com(), lerp(plan_.com[i], plan_.com[i + 1], a));
+    summary().com_error_max = std::max(summary().com_error_max, last_com_error_);
+    const std::array<double, 7>& p = plan_.base[a < 0.5 ? i : i + 1];
+    const double planned[4] = {p[6], p[3], p[4], p[5]};
+    summary().orientation_error_max = std::max(summary().orientation_error_max, rotationBetween(d_->qpos + 3, planned));
+    const double t = now();
+    for (std::size_t k = 0; k < plan_.legs.size(); ++k) {
+      const int leg = static_cast<int>(k);
+      const bool stance = plan_.contact[std::min(i, plan_.intervals() - 1)][k];
+      if (!stance) {
+        closeStance(leg, t);
+        continue;
+      }
+      if (stance_open_[k] < 0) {
+        stance_open_[k] = static_cast<int>(summary().stances.size());
+        summary().stances.push_back({leg, t, t, 0.0, false});
+      }
+      StanceSlip& open = summary().stances[stance_open_[k]];
+      open.end = t;
+      const Vec3 foot = footPosition(leg);
+      if (!open.touched && footOnGround(leg)) {
+        open.touched = true;
+        touchdown_[k] = foot;
+      }
+      if (open.touched) {
+        const double slip = std::hypot(foot[0] - touchdown_[k][0], foot[1] - touchdown_[k][1]);
+        open.slip = std::max(open.slip, slip);
+        summary().slip_max[k] = std::max(summary().slip_max[k], slip);
+      }
+    }
+  }
+
+  void closeStance(int leg, double t) {
+    if (stance_open_[leg] < 0) return;
+    summary().stances[stance_open_[leg]].end = t;
+    stance_open_[leg] = -1;
+  }
+
+  void closeStances(double t) {
+    for (std::size_t k = 0; k < stance_open_.size(); ++k) closeStance(static_cast<int>(k), t);
+  }
+
+  /// The current slip of leg k's open stance, 0 when it is in the air.
+  double currentSlip(int k) const {
+    if (stance_open_[k] < 0 || !run_.summary.stances[stance_open_[k]].touched) return 0.0;
+    const Vec3 foot = footPosition(k);
+    return std::hypot(foot[0] - touchdown_[k][0], foot[1] - touchdown_[k][1]);
+  }
+
+  void record(const Vec3& planned_com) {
+    SimulationSample sample;
+    sample.time = now();
+    for (int x = 0; x < 3; ++x) sample.base[x] = d_->qpos[x];
+    sample.base[3] = d_->qpos[4];
+    sample.base[4] = d_->qpos[5];
+    sample.base[5] = d_->qpos[6];
+    sample.base[6] = d_->qpos[3];
+    sample.com = com();
+    sample.planned_com = planned_com;
+    for (int address : robot_.qpos) sample.q.push_back(d_->qpos[address]);
+    for (std::size_t k = 0; k < plan_.legs.size(); ++k) {
+      sample.force.push_back(footForce(static_cast<int>(k)));
+      sample.slip.push_back(currentSlip(static_cast<int>(k)));
+    }
+    run_.samples.push_back(std::move(sample));
+  }
+
+  /// A fall: the base below its fraction of `planned_height`, or a geom other
+  /// than a foot sphere touching the ground.
+  void checkFall(double planned_height) {
+    const double limit = options_.fall_height_fraction * planned_height;
+    if (d_->qpos[2] < limit) {
+      fall("base at " + quantityText(d_->qpos[2], "m") + ", below " + quantityText(limit, "m"));
+      return;
+    }
+    for (int c = 0; c < d_->ncon; ++c) {
+      const mjContact& contact = d_->contact[c];
+      const int other = contact.geom[0] == robot_.floor_geom ? contact.geom[1] : contact.geom[0];
+      if (std::find(robot_.foot_geom.begin(), robot_.foot_geom.end(), other) != robot_.foot_geom.end()) continue;
+      const char* body = mj_id2name(m_, mjOBJ_BODY, m_->geom_bodyid[other]);
+      fall(std::string(body ? body : "a body") + " touches the ground");
+      return;
+    }
+  }
+
+  void fall(const std::string& reason) {
+    summary().fell = true;
+    summary().fall_time = now();
+    summary().fall_reason = reason;
+    summary().com_error_final = last_com_error_;
+    closeStances(now());
+  }
+
+  const SimulationPlan& plan_;
+  MujocoRobot& robot_;
+  mjModel* m_;
+  mjData* d_;
+  const SimulateOptions& options_;
+  SimulationRun run_;
+  std::vector<int> stance_open_;  ///< [K] index in summary.stances of the leg's open stance, −1 in the air
+  std::vector<Vec3> touchdown_;   ///< [K] where the open stance's foot touched down
+  double last_com_error_ = 0.0;
+};
+
+}  // namespace
+
+SimulationRun simulatePlan(const SimulationPlan& plan, const std::string& urdf_path, const SimulateOptions& options) {
+  MujocoRobot robot(plan, urdf_path, options);
+  return Simulation(plan, robot, options).run();
+}
+
+}  // namespace kleg::simulate

@@ -1,0 +1,74 @@
+#pragma once
+/// A plan run on the simulated robot (docs/simulate.md): settled on the
+/// ground holding q_0, then tracked by the joint PD baseline at every step,
+/// with what MuJoCo measures recorded at the plan's knots and summarised
+/// over every step.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "kleg/tools/simulate/joint_pd.h"
+
+namespace kleg::simulate {
+
+struct SimulationPlan;
+struct SimulateOptions;
+
+/// The simulated robot at one instant: a row of simulate.csv.
+struct SimulationSample {
+  double time = 0.0;                  ///< [s] from the plan's start; negative while settling
+  std::array<double, 7> base{};       ///< position [m], quaternion x y z w
+  std::array<double, 3> com{};        ///< [m] MuJoCo's whole-body CoM
+  std::array<double, 3> planned_com{};  ///< [m] the plan's, interpolated; the first knot's while settling
+  std::vector<double> q;              ///< [nj] [rad]
+  std::vector<std::array<double, 3>> force;  ///< [K] the ground's force on each foot, world frame [N]
+  std::vector<double> slip;           ///< [K] horizontal travel of the foot since it touched down in this stance [m]
+};
+
+/// One stance of the plan on one leg, as simulated.
+struct StanceSlip {
+  int leg = 0;
+  double start = 0.0, end = 0.0;  ///< [s] the plan's stance
+  double slip = 0.0;              ///< [m] the largest horizontal travel of the foot after it touched down
+  bool touched = false;           ///< MuJoCo saw the foot on the ground during the stance
+};
+
+struct SimulationSummary {
+  double com_error_max = 0.0;          ///< [m] ‖c − c_plan‖ over every step of the plan
+  double com_error_final = 0.0;        ///< [m] at the plan's end (or the fall)
+  double orientation_error_max = 0.0;  ///< [rad] the base's rotation from the plan's
+  std::vector<double> slip_max;        ///< [K] [m] over the leg's stances
+  std::vector<StanceSlip> stances;
+  bool fell = false;
+  double fall_time = 0.0;              ///< [s] when it fell
+  std::string fall_reason;             ///< "base at 0.12 m, below 0.16 m" or "FL_calf touches the ground"
+  long saturations = 0;                ///< joint torques clipped at the effort limit, summed over steps and joints
+  long steps = 0;                      ///< simulation steps run, the settle included
+  double settle_seconds = 0.0;         ///< [s]
+  /// Σ of the feet's vertical forces over m |g|, averaged over the settle's last 0.1 s.
+  double settle_support_ratio = 0.0;
+  double settle_base_height_min = 0.0; ///< [m] the lowest the base came while settling
+  double simulated_seconds = 0.0;      ///< [s] settle and plan
+  double wall_seconds = 0.0;           ///< [s] spent stepping
+  double real_time_factor = 0.0;       ///< simulated over wall seconds
+};
+
+struct SimulationRun {
+  JointPdGains gains;
+  std::vector<SimulationSample> samples;  ///< at the plan's knots, and at the same spacing while settling
+  SimulationSummary summary;
+  std::string mujoco_version;
+  std::vector<double> foot_radius;          ///< [K] [m] the spheres simulated
+  std::vector<std::string> dropped_meshes;  ///< collision meshes MuJoCo could not read
+  int collision_geoms = 0;                  ///< the URDF's collision geometry kept for falls
+  std::array<double, 2> solref{};           ///< the floor's contact solref, as compiled (MuJoCo's default)
+  std::array<double, 5> solimp{};           ///< and solimp
+  double fall_height_fraction = 0.0;        ///< a base below this fraction of its planned height fell
+};
+
+/// Builds the robot from `urdf_path` and runs `plan`. Throws InputError for
+/// a URDF MuJoCo cannot use (MujocoRobot).
+SimulationRun simulatePlan(const SimulationPlan& plan, const std::string& urdf_path, const SimulateOptions& options);
+
+}  // namespace kleg::simulate

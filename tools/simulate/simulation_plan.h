@@ -1,0 +1,45 @@
+#pragma once
+/// What `kleg simulate` reads of a solution.json (docs/outputs.md): the plan
+/// in joint space of a URDF robot, its centroidal references and contacts.
+/// Plain data, read once; the simulation refers to it by index.
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace kleg::simulate {
+
+/// A leg: its foot frame in the URDF and the sphere that stands for the foot.
+struct SimulatedLeg {
+  std::string name;
+  std::string frame;
+  double foot_radius = 0.0;  ///< [m] as robot.legs[].foot_radius wrote it (0: a point foot)
+};
+
+struct SimulationPlan {
+  std::string path;  ///< the solution.json read, for messages
+  std::string urdf;  ///< robot.urdf as written
+  std::string terrain;  ///< terrain.type
+  double friction = 0.0;  ///< μ the plan was made with
+  std::array<double, 3> gravity{0.0, 0.0, -9.81};  ///< [m/s²]
+  double mass = 0.0;  ///< [kg]
+  double nominal_height = 0.0;  ///< [m] robot.nominal_height: the base's standing height above the feet
+  std::vector<SimulatedLeg> legs;  ///< [K]
+  std::vector<double> time;        ///< [N+1] t_i [s]
+  std::vector<std::string> joints; ///< [nj] joint names, v order
+  std::vector<double> effort;      ///< [nj] [N m]; 0 or less: no limit
+  std::vector<std::vector<double>> q, dq;       ///< [N+1][nj]
+  std::vector<std::vector<double>> tau;         ///< [N][nj] τ_i on interval i
+  std::vector<std::array<double, 7>> base;      ///< [N+1] position, quaternion x y z w
+  std::vector<std::array<double, 3>> com;       ///< [N+1] [m]
+  std::vector<std::vector<bool>> contact;       ///< [N][K]
+
+  int intervals() const { return static_cast<int>(tau.size()); }
+};
+
+/// Reads `path`. Throws InputError naming the file and the key for a file
+/// that is not a solution kleg wrote, a solution without `joints` (a plan of
+/// a robot written by hand: no URDF to simulate) and rows of the wrong size.
+SimulationPlan readSimulationPlan(const std::string& path);
+
+}  // namespace kleg::simulate
