@@ -21,7 +21,7 @@ void SimulateOptions::validate(const SimulationPlan& plan) const {
   for (std::size_t i = 0; i + 1 < plan.time.size(); ++i) {
     const double interval = plan.time[i + 1] - plan.time[i];
     const double steps = interval * rate;
-    if (steps < 1.0 - 1e-9 * rate || std::fabs(steps - std::round(steps)) > 1e-9 * rate)
+    if (steps < 1.0 - kStepTolerance * rate || std::fabs(steps - std::round(steps)) > kStepTolerance * rate)
       refuse("--rate", rate,
              "the step 1/rate = " + quantityText(1.0 / rate, "s") + " does not divide the plan's interval " +
                  std::to_string(i) + " of " + quantityText(interval, "s") + " (" + plan.path + ": time)");

@@ -9,6 +9,8 @@ namespace kleg::simulate {
 struct SimulationPlan;
 
 struct SimulateOptions {
+  static constexpr double kStepTolerance = 1e-9;  ///< [s] how far an interval may be from a whole number of steps
+
   double rate = 1000.0;             ///< [Hz] simulation and control steps per second
   std::optional<double> friction;   ///< μ of the ground; none: the plan's
   double settle = 0.5;              ///< [s] holding q_0 on the ground before the plan starts

@@ -92,7 +92,7 @@ class Simulation {
     const int count = steps(options_.settle);
     summary().settle_seconds = count * m_->opt.timestep;
     const int every = std::max(1, steps(plan_.time[1] - plan_.time[0]));
-    const int average_from = count - std::min(count, steps(0.1));
+    const int average_from = count - std::min(count, steps(SimulationSummary::kSupportWindow));
     double support = 0.0;
     summary().settle_base_height_min = d_->qpos[2];
     const std::vector<double> zero(plan_.joints.size(), 0.0);

@@ -46,7 +46,8 @@ struct SimulationSummary {
   long saturations = 0;                ///< joint torques clipped at the effort limit, summed over steps and joints
   long steps = 0;                      ///< simulation steps run, the settle included
   double settle_seconds = 0.0;         ///< [s]
-  /// Σ of the feet's vertical forces over m |g|, averaged over the settle's last 0.1 s.
+  static constexpr double kSupportWindow = 0.1;  ///< [s] the end of the settle support_ratio averages over
+  /// Σ of the feet's vertical forces over m |g|, averaged over the settle's last kSupportWindow.
   double settle_support_ratio = 0.0;
   double settle_base_height_min = 0.0; ///< [m] the lowest the base came while settling
   double simulated_seconds = 0.0;      ///< [s] settle and plan
