@@ -8,6 +8,7 @@
 #   replan      includes kleg/core, the Solver interface and the registry
 #               (solvers/solver.h, solvers/solver_registry.h) and kleg/replan
 #   tools/robot includes kleg/core and its own folder
+#   tools/simulate includes kleg/core and its own folder
 #   tools/session includes kleg/core, kleg/phases, the Solver interface and
 #               the registry, the robot layer's two Pinocchio-free faces
 #               (tools/robot/urdf_robots.h, joint_space_pass.h) and its own
@@ -51,6 +52,7 @@ allowed() {  # layer-of-file target -> 0 if allowed
     replan/*) [[ $target == core/* || $target == solvers/solver.h || $target == solvers/solver_registry.h ||
                  $target == replan/* ]] ;;
     tools/robot/*) [[ $target == core/* || $target == tools/robot/* ]] ;;
+    tools/simulate/*) [[ $target == core/* || $target == tools/simulate/* ]] ;;
     tools/session/*) [[ $target == core/* || $target == phases/* || $target == solvers/solver.h ||
                         $target == solvers/solver_registry.h || $target == tools/session/* ||
                         $target == tools/robot/urdf_robots.h || $target == tools/robot/joint_space_pass.h ]] ;;
@@ -65,6 +67,7 @@ layer() {  # a path -> its layer name, in REPLY (no subshell: this runs per incl
     solvers/*) REPLY=solvers ;;
     replan/*) REPLY=replan ;;
     tools/robot/*) REPLY=tools/robot ;;
+    tools/simulate/*) REPLY=tools/simulate ;;
     tools/session/*) REPLY=tools/session ;;
     *) REPLY=${1%%/*} ;;
   esac
