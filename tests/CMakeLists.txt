@@ -30,6 +30,10 @@ if(TARGET kleg_robot)
   target_compile_definitions(kleg_tests PRIVATE KLEG_TEST_ROBOT_LAYER
     KLEG_ROBOTS_DIR="${KLEG_PINOCCHIO_PREFIX}/share/example-robot-data/robots")
 endif()
+# kleg simulate's tests run the binary; they know whether it has MuJoCo.
+if(TARGET kleg_simulate)
+  target_compile_definitions(kleg_tests PRIVATE KLEG_TEST_SIMULATE)
+endif()
 target_compile_definitions(kleg_tests PRIVATE
   KLEG_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
   KLEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

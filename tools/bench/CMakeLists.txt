@@ -49,6 +49,13 @@ if(TARGET kleg_robot)
   kleg_add_bench(kleg_bench_robot bench_robot.cpp LIBRARIES kleg_robot)
 endif()
 
+# kleg simulate's real-time factor on the Go2 trot (where MuJoCo and the
+# robot layer, which plans it, are built).
+if(TARGET kleg_simulate AND TARGET kleg_robot)
+  kleg_add_bench(kleg_bench_simulate bench_simulate.cpp LIBRARIES kleg_simulate
+                 DEFINITIONS KLEG_BINARY="$<TARGET_FILE:kleg_cli>" DEPENDS kleg_cli)
+endif()
+
 # The plan in joint space of a Go2 trot beside its solve (a robot from its
 # URDF: where the robot layer is built). Its Go2 is derived with Pinocchio,
 # found again here as tools/robot finds it.

@@ -99,7 +99,7 @@ class Simulation {
     for (int s = 0; s < count && !summary().fell; ++s) {
       if ((count - s) % every == 0) record(plan_.com.front());
       if (s >= average_from) support += verticalSupport();
-      control(plan_.tau.front(), plan_.q.front(), zero, 0.0);
+      control(plan_.tau.front(), plan_.q.front(), zero);
       mj_step(m_, d_);
       ++summary().steps;
       summary().settle_base_height_min = std::min(summary().settle_base_height_min, d_->qpos[2]);
@@ -125,7 +125,7 @@ class Simulation {
           v_ref[j] = plan_.dq[i][j] + a * (plan_.dq[i + 1][j] - plan_.dq[i][j]);
         }
         measure(i, a);
-        control(plan_.tau[i], q_ref, v_ref, 1.0);
+        control(plan_.tau[i], q_ref, v_ref);
         mj_step(m_, d_);
         ++summary().steps;
         const double next = static_cast<double>(s + 1) / n;
@@ -142,14 +142,13 @@ class Simulation {
   }
 
   /// The joint torques into qfrc_applied: feed-forward τ_ff, PD toward the
-  /// references; `count` saturations (0 while settling, 1 when tracking).
-  void control(const std::vector<double>& tau_ff, const std::vector<double>& q_ref, const std::vector<double>& v_ref,
-               double count) {
+  /// references, each clip counted.
+  void control(const std::vector<double>& tau_ff, const std::vector<double>& q_ref, const std::vector<double>& v_ref) {
     for (std::size_t j = 0; j < robot_.dof.size(); ++j) {
       bool saturated = false;
       d_->qfrc_applied[robot_.dof[j]] = jointTorque(run_.gains, tau_ff[j], q_ref[j], v_ref[j], d_->qpos[robot_.qpos[j]],
                                                     d_->qvel[robot_.dof[j]], plan_.effort[j], saturated);
-      if (saturated && count > 0.0) ++summary().saturations;
+      if (saturated) ++summary().saturations;
     }
   }
 

@@ -43,7 +43,7 @@ struct SimulationSummary {
   bool fell = false;
   double fall_time = 0.0;              ///< [s] when it fell
   std::string fall_reason;             ///< "base at 0.12 m, below 0.16 m" or "FL_calf touches the ground"
-  long saturations = 0;                ///< joint torques clipped at the effort limit, summed over steps and joints
+  long saturations = 0;                ///< joint torques clipped at the effort limit, summed over every step (settle too) and joint
   long steps = 0;                      ///< simulation steps run, the settle included
   double settle_seconds = 0.0;         ///< [s]
   static constexpr double kSupportWindow = 0.1;  ///< [s] the end of the settle support_ratio averages over

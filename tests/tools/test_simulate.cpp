@@ -1,0 +1,239 @@
+/// `kleg simulate` through the real binary: the Go2 trot planned, settled on
+/// the simulated ground and tracked by the joint PD baseline to its end, with
+/// figures that must hold physically; bad solutions and options refused in
+/// one line naming the file and key or the option, exit status 2, nothing
+/// written; a build without MuJoCo says what it needs.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/robot_layer.h"
+#include "support/run_kleg.h"
+
+namespace kleg::test {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+#ifdef KLEG_TEST_SIMULATE
+constexpr bool kSimulateBuilt = true;
+#else
+constexpr bool kSimulateBuilt = false;
+#endif
+
+json readJsonFile(const fs::path& path) {
+  std::ifstream in(path);
+  return json::parse(in);
+}
+
+/// simulate.csv as a header and rows of numbers.
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+
+  int column(const std::string& name) const {
+    for (std::size_t c = 0; c < header.size(); ++c)
+      if (header[c] == name) return static_cast<int>(c);
+    return -1;
+  }
+};
+
+Csv readCsv(const fs::path& path) {
+  Csv csv;
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::istringstream names(line);
+  for (std::string name; std::getline(names, name, ',');) csv.header.push_back(name);
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    std::vector<double> row;
+    for (std::string field; std::getline(fields, field, ',');) row.push_back(std::stod(field));
+    csv.rows.push_back(row);
+  }
+  return csv;
+}
+
+/// The Go2 trot (examples/go2_trot.yaml) planned once for every test here.
+class Simulate : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    folder_ = new fs::path(freshFolder("kleg_simulate"));
+    if (!kSimulateBuilt || !kRobotLayerBuilt) return;
+    const RunResult plan = launchKleg({"plan", (fs::path(KLEG_EXAMPLES_DIR) / "go2_trot.yaml").string(), "--quiet",
+                                       "--no-plots", "--out", (*folder_ / "go2").string()});
+    planned_ = plan.exit_status == 0;
+    if (!planned_) std::cerr << plan.output();
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*folder_);
+    delete folder_;
+  }
+  void SetUp() override {
+    if (!kSimulateBuilt || !kRobotLayerBuilt) GTEST_SKIP() << "needs MuJoCo and Pinocchio (SimulateWithoutMuJoCo)";
+    ASSERT_TRUE(planned_) << "kleg plan examples/go2_trot.yaml failed";
+  }
+
+  static fs::path solution() { return *folder_ / "go2" / "solution.json"; }
+
+  /// The Go2 solution with `edit` applied, written as `name`.
+  static fs::path edited(const std::string& name, const std::function<void(json&)>& edit) {
+    json solution_json = readJsonFile(solution());
+    edit(solution_json);
+    const fs::path path = *folder_ / name;
+    std::ofstream(path) << solution_json.dump();
+    return path;
+  }
+
+  /// Runs kleg simulate and checks the refusal: exit 2, one line holding
+  /// each of `named`, no output folder.
+  static void expectRefused(const std::vector<std::string>& arguments, const std::vector<std::string>& named) {
+    const fs::path out = *folder_ / "refused";
+    std::vector<std::string> all{"simulate"};
+    all.insert(all.end(), arguments.begin(), arguments.end());
+    all.insert(all.end(), {"--out", out.string()});
+    const RunResult run = launchKleg(all);
+    EXPECT_TRUE(run.exited) << run.how();
+    EXPECT_EQ(run.exit_status, 2) << run.output();
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+    for (const std::string& text : named) EXPECT_NE(run.err.find(text), std::string::npos) << run.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+
+  static fs::path* folder_;
+  static bool planned_;
+};
+
+fs::path* Simulate::folder_ = nullptr;
+bool Simulate::planned_ = false;
+
+TEST_F(Simulate, TheGo2TrotSettlesAndRunsToTheEndWithHonestFigures) {
+  const fs::path out = *folder_ / "go2_simulated";
+  const RunResult run = launchKleg({"simulate", solution().string(), "--out", out.string()});
+  ASSERT_TRUE(run.exited) << run.how() << run.output();
+  ASSERT_EQ(run.exit_status, 0) << run.output();
+  const json plan = readJsonFile(solution());
+  const json summary = readJsonFile(out / "simulate.json");
+  EXPECT_TRUE(summary["completed"].get<bool>());
+  EXPECT_FALSE(summary["fell"].get<bool>());
+  EXPECT_EQ(summary["rate"].get<double>(), 1000.0);
+  EXPECT_FALSE(summary["mujoco_version"].get<std::string>().empty());
+  EXPECT_EQ(summary["controller"]["name"], "joint_pd");
+
+  // Every step of the settle and of the plan was run.
+  const double horizon = plan["time"].back().get<double>();
+  const double settle = summary["settle"]["seconds"].get<double>();
+  EXPECT_EQ(summary["steps"].get<long>(), std::lround((settle + horizon) * 1000.0));
+
+  // The settle keeps the base above the fall threshold.
+  const double start_height = plan["joints"]["base"][0][2].get<double>();
+  EXPECT_GT(summary["settle"]["base_height_min"].get<double>(),
+            summary["fall_height_fraction"].get<double>() * start_height);
+
+  // While settling, the feet carry the weight: Σ f_z = m g within 5 %, as the
+  // summary averages it and at each recorded instant of the settle's last 0.1 s.
+  const double weight = plan["mass"].get<double>() * 9.81;
+  EXPECT_NEAR(summary["settle"]["support_ratio"].get<double>(), 1.0, 0.05);
+  const Csv csv = readCsv(out / "simulate.csv");
+  const std::vector<std::string> legs = plan["legs"].get<std::vector<std::string>>();
+  int settle_rows = 0;
+  for (const auto& row : csv.rows) {
+    if (row[0] >= 0.0) continue;
+    ++settle_rows;
+    if (row[0] < -0.1) continue;
+    double support = 0.0;
+    for (const std::string& leg : legs) {
+      const int column = csv.column("force_" + leg + "_z");
+      ASSERT_GE(column, 0) << leg;
+      support += row[column];
+    }
+    EXPECT_NEAR(support, weight, 0.05 * weight) << "t = " << row[0];
+  }
+  EXPECT_GT(settle_rows, 0);
+  // A row per knot of the plan after the settle's, the last at the horizon.
+  EXPECT_EQ(csv.rows.size(), settle_rows + plan["time"].size());
+  EXPECT_NEAR(csv.rows.back()[0], horizon, 1e-9);
+
+  // The baseline's CoM error is reported, whatever it is; the final one is
+  // one of the errors the maximum is taken over.
+  const double com_max = summary["com_error_max"].get<double>();
+  const double com_final = summary["com_error_final"].get<double>();
+  EXPECT_TRUE(std::isfinite(com_max));
+  EXPECT_GE(com_final, 0.0);
+  EXPECT_LE(com_final, com_max + 1e-12);
+  EXPECT_TRUE(std::isfinite(summary["orientation_error_max"].get<double>()));
+  for (const std::string& leg : legs) EXPECT_GE(summary["slip_max"][leg].get<double>(), 0.0) << leg;
+  EXPECT_FALSE(summary["stances"].empty());
+  EXPECT_GE(summary["saturations"].get<long>(), 0);
+  EXPECT_GT(summary["real_time_factor"].get<double>(), 0.0);
+  EXPECT_NE(run.out.find("CoM error max"), std::string::npos) << run.out;
+}
+
+TEST_F(Simulate, ASolutionWithoutJointsIsRefused) {
+  const fs::path path = edited("no_joints.json", [](json& s) { s.erase("joints"); });
+  expectRefused({path.string()}, {path.string(), "joints"});
+}
+
+TEST_F(Simulate, AMissingUrdfIsRefused) {
+  const fs::path path = edited("missing_urdf.json", [this](json& s) { s["robot"]["urdf"] = (*folder_ / "gone.urdf").string(); });
+  expectRefused({path.string()}, {path.string(), "robot.urdf", "gone.urdf", "does not exist"});
+}
+
+TEST_F(Simulate, AMissingPackageIsRefused) {
+  const fs::path path = edited("missing_package.json", [](json& s) { s["robot"]["urdf"] = "package://no_such_robot/x.urdf"; });
+  expectRefused({path.string()}, {path.string(), "robot.urdf", "no_such_robot"});
+}
+
+TEST_F(Simulate, AFootFrameTheUrdfLacksIsRefused) {
+  const fs::path path = edited("no_frame.json", [](json& s) { s["robot"]["legs"][2]["frame"] = "no_such_foot"; });
+  expectRefused({path.string()}, {path.string(), "robot.legs[2].frame", "no_such_foot"});
+}
+
+TEST_F(Simulate, ARateWhoseStepDoesNotDivideTheIntervalIsRefused) {
+  expectRefused({solution().string(), "--rate", "333"}, {"--rate 333", "does not divide", "0.02 s"});
+  // A step longer than the interval divides nothing.
+  expectRefused({solution().string(), "--rate", "10"}, {"--rate 10", "does not divide"});
+  expectRefused({solution().string(), "--rate", "0"}, {"--rate 0", "positive"});
+  expectRefused({solution().string(), "--rate", "-1000"}, {"--rate -1000", "positive"});
+}
+
+TEST_F(Simulate, ANonPositiveFrictionIsRefused) {
+  expectRefused({solution().string(), "--friction", "0"}, {"--friction 0", "positive"});
+  expectRefused({solution().string(), "--friction", "-0.5"}, {"--friction -0.5", "positive"});
+}
+
+TEST_F(Simulate, ANonNumericOptionIsRefused) {
+  expectRefused({solution().string(), "--rate", "fast"}, {"--rate", "fast"});
+}
+
+TEST_F(Simulate, ATerrainOtherThanFlatIsRefused) {
+  const fs::path path = edited("stairs.json", [](json& s) { s["terrain"]["type"] = "stairs"; });
+  expectRefused({path.string()}, {path.string(), "terrain.type", "stairs"});
+}
+
+TEST(SimulateWithoutMuJoCo, SaysWhatItNeeds) {
+  if (kSimulateBuilt) GTEST_SKIP() << "this build has MuJoCo (Simulate.*)";
+  const fs::path folder = freshFolder("kleg_simulate_without");
+  const fs::path file = folder / "solution.json";
+  std::ofstream(file) << "{}";
+  const RunResult run = launchKleg({"simulate", file.string(), "--out", (folder / "out").string()});
+  EXPECT_EQ(run.exit_status, 2) << run.output();
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  EXPECT_NE(run.err.find("MuJoCo"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(folder / "out"));
+  fs::remove_all(folder);
+}
+
+}  // namespace
+}  // namespace kleg::test

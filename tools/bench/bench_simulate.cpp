@@ -1,0 +1,74 @@
+/// kleg simulate's speed (docs/simulate.md): the real-time factor of the
+/// joint PD baseline on a plan, MuJoCo building the model once per run and
+/// stepping the settle and the plan at 1 kHz; the median of several runs.
+/// Default: examples/go2_trot.yaml, planned first with the kleg binary.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "bench_statistics.h"
+#include "kleg/tools/simulate/simulate_options.h"
+#include "kleg/tools/simulate/simulation.h"
+#include "kleg/tools/simulate/simulation_plan.h"
+
+namespace {
+
+constexpr const char* kUsage = "kleg_bench_simulate [SOLUTION.json] (default: examples/go2_trot.yaml planned)";
+constexpr int kRuns = 5;
+
+/// Plans examples/go2_trot.yaml into `out`; its solution.json.
+std::string planGo2(const std::filesystem::path& out) {
+  const std::string scenario = std::string(KLEG_EXAMPLES_DIR) + "/go2_trot.yaml";
+  const std::string command = std::string(KLEG_BINARY) + " plan '" + scenario + "' --quiet --no-plots --out '" +
+                              out.string() + "' > /dev/null";
+  const int status = std::system(command.c_str());
+  if (status != 0) {
+    std::fprintf(stderr, "kleg_bench_simulate: %s exited with %d\n", command.c_str(), WEXITSTATUS(status));
+    std::exit(1);
+  }
+  return (out / "solution.json").string();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  namespace fs = std::filesystem;
+  std::string solution;
+  const fs::path out = fs::temp_directory_path() / ("kleg_bench_simulate_" + std::to_string(::getpid()));
+  if (argc > 1) {
+    const int answer = kleg::bench::answerOption(argv[1], kUsage);
+    if (answer >= 0) return answer;
+    solution = argv[1];
+  } else {
+    solution = planGo2(out);
+  }
+  try {
+    const kleg::simulate::SimulationPlan plan = kleg::simulate::readSimulationPlan(solution);
+    kleg::simulate::SimulateOptions options;
+    options.validate(plan);
+    std::vector<double> factors, walls;
+    kleg::simulate::SimulationSummary last;
+    for (int r = 0; r < kRuns; ++r) {
+      last = kleg::simulate::simulatePlan(plan, plan.urdf, options).summary;
+      factors.push_back(last.real_time_factor);
+      walls.push_back(last.wall_seconds);
+    }
+    std::printf("%s: %zu joints, %.2f s simulated (settle %.2f s) in %ld steps at %.4g Hz\n", solution.c_str(),
+                plan.joints.size(), last.simulated_seconds, last.settle_seconds, last.steps, options.rate);
+    std::printf("stepping: median %.3f s of wall time over %d runs: %.1fx real time (fastest %.1fx)\n",
+                kleg::bench::median(walls), kRuns, kleg::bench::median(factors),
+                *std::max_element(factors.begin(), factors.end()));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "kleg_bench_simulate: %s\n", e.what());
+    fs::remove_all(out);
+    return 2;
+  }
+  fs::remove_all(out);
+  return 0;
+}
