@@ -52,28 +52,23 @@ else
   cp "$requirements" "$venv/kleg-requirements.txt"
 fi
 
-# The robot packages (tools/python/robots.txt: Pinocchio and the robot
-# descriptions), into the same .venv; not into .venv/wheels, which the kleg
-# wheel's own test installs from.
-robots=$root/tools/python/robots.txt
-if cmp -s "$robots" "$venv/kleg-robots.txt"; then
-  echo "install-deps: robot packages up to date"
-else
-  echo "install-deps: installing tools/python/robots.txt into .venv"
-  "$venv/bin/python" -m pip install -q --disable-pip-version-check -r "$robots"
-  cp "$robots" "$venv/kleg-robots.txt"
-fi
-
-# MuJoCo (tools/python/simulate.txt), into the same .venv: kleg simulate
-# links the C library its wheel carries.
-simulate=$root/tools/python/simulate.txt
-if cmp -s "$simulate" "$venv/kleg-simulate.txt"; then
-  echo "install-deps: simulation packages up to date"
-else
-  echo "install-deps: installing tools/python/simulate.txt into .venv"
-  "$venv/bin/python" -m pip install -q --disable-pip-version-check -r "$simulate"
-  cp "$simulate" "$venv/kleg-simulate.txt"
-fi
+# Pinned packages installed into the same .venv beside requirements.txt
+# (not into .venv/wheels, which the kleg wheel's own test installs from),
+# unless the copy of the pins kept inside it says they are there.
+install_pins() {  # NAME (tools/python/NAME.txt) WHAT (for the messages)
+  local pins=$root/tools/python/$1.txt
+  if cmp -s "$pins" "$venv/kleg-$1.txt"; then
+    echo "install-deps: $2 up to date"
+  else
+    echo "install-deps: installing tools/python/$1.txt into .venv"
+    "$venv/bin/python" -m pip install -q --disable-pip-version-check -r "$pins"
+    cp "$pins" "$venv/kleg-$1.txt"
+  fi
+}
+# The robot packages: Pinocchio and the robot descriptions.
+install_pins robots "robot packages"
+# MuJoCo: kleg simulate links the C library its wheel carries.
+install_pins simulate "simulation packages"
 
 # The same packages as wheel files in .venv/wheels, for the wheel's test
 # (tools/ci/wheel_test.sh), which installs kleg into a fresh venv from them

@@ -132,11 +132,9 @@ class Simulation {
         checkFall(plan_.base[i][2] + next * (plan_.base[i + 1][2] - plan_.base[i][2]));
       }
     }
-    const int last = summary().fell ? -1 : intervals;
-    if (last == intervals) {
-      measure(intervals - 1, 1.0);
-      record(plan_.com.back());
-    }
+    if (summary().fell) return;  // fall() closed the stances and took the final error
+    measure(intervals - 1, 1.0);
+    record(plan_.com.back());
     summary().com_error_final = last_com_error_;
     closeStances(now());
   }
@@ -195,8 +193,8 @@ class Simulation {
   void measure(int i, double a) {
     last_com_error_ = distance(com(), lerp(plan_.com[i], plan_.com[i + 1], a));
     summary().com_error_max = std::max(summary().com_error_max, last_com_error_);
-    const std::array<double, 7>& p = plan_.base[a < 0.5 ? i : i + 1];
-    const double planned[4] = {p[6], p[3], p[4], p[5]};
+    double planned[4];
+    plannedOrientation(i, a, planned);
     summary().orientation_error_max = std::max(summary().orientation_error_max, rotationBetween(d_->qpos + 3, planned));
     const double t = now();
     for (std::size_t k = 0; k < plan_.legs.size(); ++k) {
@@ -223,6 +221,21 @@ class Simulation {
         summary().slip_max[k] = std::max(summary().slip_max[k], slip);
       }
     }
+  }
+
+  /// The plan's base quaternion at fraction `a` of interval i, w x y z:
+  /// the knots' normalized linear blend (the shorter way round).
+  void plannedOrientation(int i, double a, double* wxyz) const {
+    const std::array<double, 7>& p = plan_.base[i];
+    const std::array<double, 7>& q = plan_.base[i + 1];
+    const double sign = p[3] * q[3] + p[4] * q[4] + p[5] * q[5] + p[6] * q[6] < 0.0 ? -1.0 : 1.0;
+    const int order[4] = {6, 3, 4, 5};
+    double norm = 0.0;
+    for (int c = 0; c < 4; ++c) {
+      wxyz[c] = (1.0 - a) * p[order[c]] + a * sign * q[order[c]];
+      norm += wxyz[c] * wxyz[c];
+    }
+    for (int c = 0; c < 4; ++c) wxyz[c] /= std::sqrt(norm);
   }
 
   void closeStance(int leg, double t) {
