@@ -606,7 +606,7 @@ TEST(ReferenceDocs, EveryCommandOptionAndVariableIsInCliMd) {
   for (std::sregex_iterator it(sources.begin(), sources.end(), option), end; it != end; ++it, ++options)
     EXPECT_TRUE(std::regex_search(doc, std::regex("`" + (*it)[1].str() + "[` ]")))
         << "the option " << (*it)[1] << " is not in docs/cli.md";
-  EXPECT_EQ(subcommands, 10);
+  EXPECT_EQ(subcommands, 11);
   EXPECT_GE(options, 10);
 
   static const std::regex getenv_call(R"re(getenv\(\s*"(\w+)"\s*\))re");

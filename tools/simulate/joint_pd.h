@@ -1,7 +1,8 @@
 #pragma once
 /// The baseline controller: joint PD toward the plan's q(t), dq(t) with the
-/// plan's torques τ(t) as feed-forward (SPEC 9.3), clipped at the URDF's
-/// effort limits. It has no feedback on the floating base.
+/// plan's torques τ(t) (joints.tau, docs/outputs.md) as feed-forward,
+/// clipped at the URDF's effort limits. It has no feedback on the floating
+/// base.
 
 #include <vector>
 
