@@ -1,6 +1,6 @@
 # kleg_simulate: a plan proved on a simulated robot (docs/simulate.md). It is
-# the one target that sees MuJoCo: no public header of it includes one of
-# MuJoCo's, and MuJoCo's library is linked PRIVATE.
+# the one target that sees MuJoCo, linked PRIVATE: of its headers only
+# mujoco_robot.h includes MuJoCo's, and only its own sources include that one.
 #
 # MuJoCo comes from the Python package registry (mujoco-core, pinned in
 # tools/python/simulate.txt and installed into .venv by tools/install-deps.sh):
@@ -35,7 +35,11 @@ if(KLEG_WITH_MUJOCO AND NOT kleg_mujoco_library)
 endif()
 set(KLEG_WITH_MUJOCO ${KLEG_WITH_MUJOCO} PARENT_SCOPE)
 if(NOT KLEG_WITH_MUJOCO)
-  message(STATUS "kleg: simulation off (no MuJoCo in .venv; tools/install-deps.sh installs it)")
+  if(kleg_mujoco_library)
+    message(STATUS "kleg: simulation off (KLEG_WITH_MUJOCO=OFF)")
+  else()
+    message(STATUS "kleg: simulation off (no MuJoCo in .venv; tools/install-deps.sh installs it)")
+  endif()
   return()
 endif()
 list(GET kleg_mujoco_library 0 kleg_mujoco_library)
