@@ -129,7 +129,21 @@ MujocoRobot::MujocoRobot(const SimulationPlan& plan, const std::string& urdf_pat
     mjs_setName(sphere->element, foot_names.back().c_str());
   }
   for (mjsGeom* geom : elementsOf<mjsGeom>(spec, mjOBJ_GEOM, mjs_asGeom)) setContact(geom, kRobotBit, kFloorBit, mu);
+  // The link a foot frame is fixed to reaches the ground beside the foot
+  // sphere in a normal stance (Solo's lower leg ends at its foot point): its
+  // geometry touches nothing, so that only the sphere carries the foot.
   collision_geoms = static_cast<int>(elementsOf<mjsGeom>(spec, mjOBJ_GEOM, mjs_asGeom).size() - plan.legs.size());
+  for (const SimulatedLeg& leg : plan.legs) {
+    mjsBody* foot = mjs_findBody(spec, leg.frame.c_str());
+    if (mjs_firstChild(foot, mjOBJ_JOINT, 0)) continue;  // the foot frame moves on a joint of its own
+    mjsBody* shank = mjs_getParent(foot->element);
+    for (mjsElement* e = mjs_firstChild(shank, mjOBJ_GEOM, 0); e; e = mjs_nextChild(shank, e, 0)) {
+      mjsGeom* geom = mjs_asGeom(e);
+      geom->contype = geom->conaffinity = 0;
+      --collision_geoms;
+      ++shank_geoms;
+    }
+  }
   for (mjsJoint* joint : elementsOf<mjsJoint>(spec, mjOBJ_JOINT, mjs_asJoint)) joint->armature = ContactModel::kArmature;
 
   mjsBody* world = mjs_findBody(spec, "world");

@@ -43,6 +43,7 @@ class MujocoRobot {
   std::vector<double> foot_radius;  ///< [K] [m] as simulated
   std::vector<std::string> dropped_meshes;  ///< collision meshes MuJoCo cannot read (not STL, OBJ or MSH), dropped
   int collision_geoms = 0;        ///< the URDF's collision geometry kept (not the feet): it detects a fall
+  int shank_geoms = 0;            ///< geometry of the links the foot frames are fixed to: it touches nothing
 
  private:
   /// The ids of the root body, the floor, the feet and the plan's joints in the compiled model.

@@ -39,6 +39,7 @@ class Simulation {
     run_.foot_radius = robot.foot_radius;
     run_.dropped_meshes = robot.dropped_meshes;
     run_.collision_geoms = robot.collision_geoms;
+    run_.shank_geoms = robot.shank_geoms;
     run_.fall_height_fraction = options.fall_height_fraction;
     std::copy(m_->geom_solref + mjNREF * robot.floor_geom, m_->geom_solref + mjNREF * (robot.floor_geom + 1),
               run_.solref.begin());

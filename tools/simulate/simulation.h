@@ -63,6 +63,7 @@ struct SimulationRun {
   std::vector<double> foot_radius;          ///< [K] [m] the spheres simulated
   std::vector<std::string> dropped_meshes;  ///< collision meshes MuJoCo could not read
   int collision_geoms = 0;                  ///< the URDF's collision geometry kept for falls
+  int shank_geoms = 0;                      ///< geometry of the links the feet are fixed to, touching nothing
   std::array<double, 2> solref{};           ///< the floor's contact solref, as compiled (MuJoCo's default)
   std::array<double, 5> solimp{};           ///< and solimp
   double fall_height_fraction = 0.0;        ///< a base below this fraction of its planned height fell

@@ -60,6 +60,7 @@ std::string simulationJson(const SimulationPlan& plan, const SimulationRun& run,
                     {"armature", ContactModel::kArmature},
                     {"foot_radius", run.foot_radius},
                     {"collision_geoms", run.collision_geoms},
+                    {"shank_geoms", run.shank_geoms},
                     {"dropped_meshes", run.dropped_meshes}};
   out["settle"] = {{"seconds", s.settle_seconds},
                    {"support_ratio", s.settle_support_ratio},
