@@ -179,6 +179,11 @@ Plan extractPlan(const PlanningProblem& pp, const Eigen::VectorXd& x) {
     }
   }
   for (const Arc& arc : arcsOf(L)) drawArc(pp, arc, plan);
+  // Optimized swings are where the solve put them, not where an arc is drawn.
+  for (int i = 0; i < N; ++i)
+    for (int leg = 0; leg < K; ++leg)
+      if (L.swingIndex(i, leg) >= 0)
+        plan.foot[static_cast<std::size_t>(i)][static_cast<std::size_t>(leg)] = x.segment<3>(L.swingIndex(i, leg));
   plan.external_force = pp.reference.external_force;
   plan.objective = pp.problem.objective(x.data());
   plan.objective_terms = pp.problem.objectiveTerms(x.data());

@@ -12,6 +12,7 @@
 #include "kleg/core/blocks/foot_box_constraint.h"
 #include "kleg/core/model/air_run.h"
 #include "kleg/core/model/rotation.h"
+#include "kleg/core/output/plan.h"
 #include "kleg/core/terrain/flat_terrain.h"
 #include "kleg/core/terrain/stairs_terrain.h"
 #include "support/solver_fixtures.h"
@@ -210,6 +211,13 @@ TEST(OptimizedSwings, OnTheStairsEverySwingKnotIsInItsBoxAndClearsTheTreads) {
     }
   }
   EXPECT_EQ(knots, 8 * 2 * 2 * 4);  // 8 cycles × 2 supports × 2 legs up × 4 knots inside 5 intervals
+  // The outputs (the CSV's, the figures' and the viewer's feet) are these P, not a drawn arc.
+  const Plan plan = extractPlan(pp, x);
+  for (int i = 0; i < L.interval_count; ++i)
+    for (int leg = 0; leg < L.leg_count; ++leg)
+      if (L.swingIndex(i, leg) >= 0)
+        EXPECT_EQ(plan.foot[static_cast<std::size_t>(i)][static_cast<std::size_t>(leg)], x.segment<3>(L.swingIndex(i, leg)))
+            << "leg " << leg << " knot " << i;
 }
 
 }  // namespace
