@@ -20,13 +20,6 @@
 namespace kleg::test {
 namespace {
 
-std::string exampleText(const std::string& name) {
-  std::ifstream in(std::string(KLEG_EXAMPLES_DIR) + "/" + name);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 /// How far the foot of `leg` at knot i lies outside its reach box, per axis
 /// (negative inside), in the frame the model's reach rows use.
 Eigen::Vector3d outsideBox(const Solved& s, int leg, std::size_t i) {

@@ -16,28 +16,18 @@
 #include "kleg/core/terrain/flat_terrain.h"
 #include "kleg/core/terrain/terrain_registry.h"
 #include "kleg/core/terrain_pass/swing_guess.h"
+#include "support/highest_ground.h"
 
 namespace kleg {
 namespace {
+
+using test::highestWithin;
 
 using Eigen::Vector3d;
 
 std::unique_ptr<Terrain> exampleTerrain(const std::string& name) {
   const ConfigNode root = ConfigNode::loadFile(std::string(KLEG_EXAMPLES_DIR) + "/" + name);
   return makeTerrain(root["environment"]["terrain"]);
-}
-
-/// The highest ground within `radius` of (x, y), on polar rings 1 mm apart.
-double highestWithin(const Terrain& terrain, double x, double y, double radius) {
-  double highest = terrain.height(x, y);
-  for (double rho = 0.001; rho <= radius + 1e-12; rho += 0.001) {
-    const int around = std::max(8, static_cast<int>(std::ceil(2.0 * M_PI * rho / 0.001)));
-    for (int k = 0; k < around; ++k) {
-      const double phi = 2.0 * M_PI * k / around;
-      highest = std::max(highest, terrain.height(x + rho * std::cos(phi), y + rho * std::sin(phi)));
-    }
-  }
-  return highest;
 }
 
 Vector3d onGround(const Terrain& terrain, double x, double y) { return {x, y, terrain.height(x, y)}; }

@@ -18,11 +18,14 @@
 #include "kleg/core/input/config_node.h"
 #include "kleg/core/terrain/flat_terrain.h"
 #include "kleg/core/terrain/swing_terrain.h"
+#include "support/highest_ground.h"
 #include "kleg/core/terrain/terrain_registry.h"
 #include "docs/doc_reading.h"
 
 namespace kleg {
 namespace {
+
+using test::highestWithin;
 
 /// The terrain of examples/`name`.
 std::unique_ptr<Terrain> exampleTerrain(const std::string& name) {
@@ -33,19 +36,6 @@ std::unique_ptr<Terrain> exampleTerrain(const std::string& name) {
 /// A box of `half` [m] around (x, y).
 Eigen::AlignedBox2d around(double x, double y, double half) {
   return {Eigen::Vector2d(x - half, y - half), Eigen::Vector2d(x + half, y + half)};
-}
-
-/// The highest ground within `radius` of (x, y), on polar rings 1 mm apart.
-double highestWithin(const Terrain& terrain, double x, double y, double radius) {
-  double highest = terrain.height(x, y);
-  for (double rho = 0.001; rho <= radius + 1e-12; rho += 0.001) {
-    const int around = std::max(8, static_cast<int>(std::ceil(2.0 * M_PI * rho / 0.001)));
-    for (int k = 0; k < around; ++k) {
-      const double phi = 2.0 * M_PI * k / around;
-      highest = std::max(highest, terrain.height(x + rho * std::cos(phi), y + rho * std::sin(phi)));
-    }
-  }
-  return highest;
 }
 
 // examples/stairs.yaml: three 7 cm steps, 35 cm deep, edges at x = 0.4, 0.75, 1.1.

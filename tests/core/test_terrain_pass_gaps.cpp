@@ -16,13 +16,6 @@
 namespace kleg::test {
 namespace {
 
-std::string exampleText(const std::string& name) {
-  std::ifstream in(std::string(KLEG_EXAMPLES_DIR) + "/" + name);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 /// A trot with long legs, reach ±0.3 m along x around hips at ±0.35 m, 2 m
 /// forward over `width` of gap from x = 0.8, with 0.1 s swings.
 std::string longLegTrot(double width) {

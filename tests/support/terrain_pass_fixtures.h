@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "kleg/core/output/plan.h"
@@ -38,6 +40,14 @@ inline std::string passScenario(const std::string& environment, const std::strin
 }
 
 /// The terrain pass's seed for the schedule assemble() would build.
+/// The text of examples/NAME.
+inline std::string exampleText(const std::string& name) {
+  std::ifstream in(std::string(KLEG_EXAMPLES_DIR) + "/" + name);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 inline Seed passSeed(const Scenario& s) { return terrainPassSeed(s, scheduleOf(s)); }
 
 struct Solved {
