@@ -19,7 +19,8 @@ QuadraticCost swingSmoothnessCost(const Layout& layout, double weight) {
     for (int j = a; j <= end; ++j) {
       // A ghost knot folds into its end knot: their coefficients add up, one entry per variable.
       std::vector<std::pair<int, double>> terms;
-      for (const auto& [knot, c] : {std::pair{j + 1, 1.0}, std::pair{j, -2.0}, std::pair{j - 1, 1.0}}) {
+      for (const auto& [knot_of_term, c] : {std::pair{j + 1, 1.0}, std::pair{j, -2.0}, std::pair{j - 1, 1.0}}) {
+        const int knot = knot_of_term;  // a lambda may not capture a structured binding in C++17
         const auto same = std::find_if(terms.begin(), terms.end(), [&](const auto& t) { return t.first == position(knot); });
         if (same == terms.end())
           terms.emplace_back(position(knot), c);
