@@ -39,6 +39,8 @@ import time
 from datetime import date
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "tools", "plot"))
+from kleg_figures.joints import CHECK_UNITS  # noqa: E402  (the figures' units for the same checks)
 DEFAULT_EXAMPLE = "examples/quadruped_trot.yaml"
 MARKER = re.compile(r"(<!-- refresh_readme: (\w+) -->\n)(.*?)(<!-- /refresh_readme -->)", re.S)
 
@@ -187,15 +189,12 @@ def urdf_examples():
     return found
 
 
-UNITS = {"position": "rad", "velocity": "rad/s", "torque": "N m"}
-
-
 def check_cell(check, what):
     """One joint check as the README states it: the joint, its worst value
     and the limit, and when; the margin for a position."""
     if not check:
         return "–"
-    unit = UNITS[what]
+    unit = CHECK_UNITS[what]
     when = f"t = {check['time']:.2f} s"
     if what == "position":
         past = "past" if check["exceeded"] else "from"
@@ -213,7 +212,7 @@ def verdict(checks):
     return "within limits"
 
 
-def placeholder(checks):
+def limits_no_motor_has(checks):
     """Whether the URDF gives limits no motor has (example-robot-data's
     Solo-12 and Bolt: 1000 rad/s and 1000 N m), so that its check says little."""
     return any(checks.get(what) and checks[what]["limit"] >= 1000 for what in ("velocity", "torque"))
@@ -244,7 +243,7 @@ def part_robots(kleg):
             shown = scenario == ROBOT_SHOWN
             row, doc = robot_row(kleg, scenario, out, ["--plots", "joints,view"] if shown else ["--no-plots"])
             rows.append(row)
-            if placeholder(doc["joints"]["checks"]):
+            if limits_no_motor_has(doc["joints"]["checks"]):
                 placeholders.append(f"`{os.path.basename(scenario)}`")
             if shown:
                 shutil.copyfile(os.path.join(out, "joints.png"), os.path.join(target, ROBOT_FIGURES["joints"]))

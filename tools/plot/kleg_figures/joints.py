@@ -116,7 +116,8 @@ def figure_joints(plan, writer):
     writer.save(fig, "joints.png")
 
 
-UNITS = {"position": "rad", "velocity": "rad/s", "torque": "N m"}
+# The unit of each joint check in solution.json's joints.checks.
+CHECK_UNITS = {"position": "rad", "velocity": "rad/s", "torque": "N m"}
 
 
 def worst_line(joints):
@@ -130,7 +131,7 @@ def worst_line(joints):
     exceeded = [entry for entry in found if entry[1]["exceeded"]]
     what, check = (exceeded or found)[0]
     where = "beyond its limit" if check["exceeded"] else f"largest {what}, within its limit"
-    unit = UNITS[what]
+    unit = CHECK_UNITS[what]
     return (f"\n{where}: {check['joint']} {what} {check['value']:.3g} {unit} "
             f"(limit {check['limit']:.3g} {unit}) at t = {check['time']:.2f} s")
 
