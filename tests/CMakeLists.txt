@@ -1,6 +1,25 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Each GoogleTest test its own ctest test and process, unless KLEG_TEST_SHARDS
+# is a number: then each test program runs as that many processes, each one
+# shard of its tests (GoogleTest's GTEST_TOTAL_SHARDS), in turn in one
+# process. The sanitizers' tree does so: an instrumented process takes a
+# quarter of a second to start, which a thousand tests would pay each.
+set(KLEG_TEST_SHARDS "" CACHE STRING "Run each test program as this many shards (empty: one process a test)")
+function(kleg_add_gtests target)
+  if(NOT KLEG_TEST_SHARDS)
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+    return()
+  endif()
+  math(EXPR last "${KLEG_TEST_SHARDS} - 1")
+  foreach(shard RANGE ${last})
+    add_test(NAME ${target}_shard_${shard} COMMAND ${target} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(${target}_shard_${shard} PROPERTIES TIMEOUT 1200
+      ENVIRONMENT "GTEST_TOTAL_SHARDS=${KLEG_TEST_SHARDS};GTEST_SHARD_INDEX=${shard}")
+  endforeach()
+endfunction()
+
 # One executable for every C++ test under tests/<area>/.
 file(GLOB KLEG_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 # The plan in joint space sees Pinocchio (and its Boost): a program of its own.
@@ -57,7 +76,7 @@ endforeach()
 if(KLEG_SANITIZE)
   target_compile_options(kleg_tests PRIVATE -O0)
 endif()
-gtest_discover_tests(kleg_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+kleg_add_gtests(kleg_tests)
 
 if(TARGET kleg_robot)
   # Imported targets are seen only where they were found: found again, as
@@ -76,7 +95,7 @@ if(TARGET kleg_robot)
     KLEG_ROBOTS_DIR="${KLEG_PINOCCHIO_PREFIX}/share/example-robot-data/robots")
   set_target_properties(kleg_joint_space_tests PROPERTIES BUILD_RPATH "${KLEG_PINOCCHIO_PREFIX}/lib")
   add_dependencies(kleg_joint_space_tests kleg_cli)
-  gtest_discover_tests(kleg_joint_space_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  kleg_add_gtests(kleg_joint_space_tests)
 endif()
 
 # The tests of the Python and JavaScript code carry the label `script`: the
@@ -86,13 +105,16 @@ find_program(KLEG_TEST_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(KLEG_TEST_PYTHON)
   # tests/tools/test_csv_outputs.cpp reads kleg's CSV files back with it.
   target_compile_definitions(kleg_tests PRIVATE KLEG_TEST_PYTHON="${KLEG_TEST_PYTHON}")
-  add_test(NAME plot_script
-    COMMAND ${KLEG_TEST_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/plot -v)
-  # COST (seconds, about): the longest tests start first, beside the short
-  # ones, instead of last and alone; ctest has no timings of its own on a
-  # fresh build.
-  set_tests_properties(plot_script PROPERTIES LABELS script COST 140 ENVIRONMENT
-    "KLEG_PLOT_SCRIPT=${PROJECT_SOURCE_DIR}/tools/plot/kleg_plot.py;KLEG_BINARY=$<TARGET_FILE:kleg_cli>")
+  # Four shards of the figure tests' classes (tests/plot/shard.py), which
+  # run side by side where one would take minutes alone.
+  foreach(shard RANGE 3)
+    add_test(NAME plot_script_${shard} COMMAND ${KLEG_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/plot/shard.py ${shard} 4)
+    # COST (seconds, about): the longest tests start first, beside the short
+    # ones, instead of last and alone; ctest has no timings of its own on a
+    # fresh build.
+    set_tests_properties(plot_script_${shard} PROPERTIES LABELS script COST 40 ENVIRONMENT
+      "KLEG_PLOT_SCRIPT=${PROJECT_SOURCE_DIR}/tools/plot/kleg_plot.py;KLEG_BINARY=$<TARGET_FILE:kleg_cli>")
+  endforeach()
 endif()
 
 # The Python module (tests/python, pytest in .venv).

@@ -442,10 +442,15 @@ TEST(ReferenceDocs, EveryScenarioKeyArchitectureMdNamesIsInScenarioMd) {
 
 TEST(ReferenceDocs, EveryNameTheLoaderKnowsIsInScenarioMd) {
   const std::string doc = readDoc("docs/scenario.md");
+  // Types named test_* are the ones other tests register when they share
+  // this process (a sharded run): not the loader's.
+  const auto registeredByATest = [](const std::string& type) { return type.rfind("test_", 0) == 0; };
   for (const std::string& type : terrainTypes())
-    EXPECT_TRUE(documentsName(doc, type)) << "terrain type " << type << " is not in docs/scenario.md";
+    EXPECT_TRUE(registeredByATest(type) || documentsName(doc, type))
+        << "terrain type " << type << " is not in docs/scenario.md";
   for (const auto& entry : PhaseRegistry::instance().entries())
-    EXPECT_TRUE(documentsName(doc, entry.type)) << "phase type " << entry.type << " is not in docs/scenario.md";
+    EXPECT_TRUE(registeredByATest(entry.type) || documentsName(doc, entry.type))
+        << "phase type " << entry.type << " is not in docs/scenario.md";
   for (const std::string& type : pluginPhaseTypes())
     EXPECT_TRUE(documentsName(doc, type)) << "plugin phase type " << type << " is not in docs/scenario.md";
   for (const std::string& name : terrainPassPlanners())

@@ -13,14 +13,19 @@
 # robot layer (Pinocchio, a prebuilt library without the sanitizers): its
 # Pinocchio translation units would double this build's time. The suite then
 # runs as a build without Pinocchio does, robot.urdf refused with one line.
-# The tests' own code compiles at -O0 (tests/CMakeLists.txt).
+# The tests' own code and the commands' compile at -O0 (tests/CMakeLists.txt,
+# tools/kleg/CMakeLists.txt). The programs are linked as position-dependent
+# executables (-no-pie): an instrumented PIE has three million relocations
+# to apply before main. Each test program runs as 8 shards, each one process
+# (KLEG_TEST_SHARDS): a process takes a quarter of a second to start here.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${KLEG_ASAN_BUILD_DIR:-build-asan}
 
 start=$(date +%s)
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
-  -DKLEG_SANITIZE=ON -DKLEG_BUILD_BENCH=OFF -DKLEG_PYTHON=OFF -DKLEG_CCACHE=OFF -DKLEG_WITH_PINOCCHIO=OFF -DKLEG_WITH_MUJOCO=OFF > /dev/null
+  -DKLEG_SANITIZE=ON -DCMAKE_EXE_LINKER_FLAGS=-no-pie -DKLEG_TEST_SHARDS=8 \
+  -DKLEG_BUILD_BENCH=OFF -DKLEG_PYTHON=OFF -DKLEG_CCACHE=OFF -DKLEG_WITH_PINOCCHIO=OFF -DKLEG_WITH_MUJOCO=OFF > /dev/null
 cmake --build "$build" -j2
 built=$(date +%s)
 
