@@ -7,6 +7,12 @@ add_executable(kleg_cli main.cpp command_options.cpp help_command.cpp plan_comma
   inspect_command.cpp list_command.cpp view_command.cpp viewer_page.cpp robot_files.cpp simulate_command.cpp sweep_command.cpp)
 set_target_properties(kleg_cli PROPERTIES OUTPUT_NAME kleg RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_compile_options(kleg_cli PRIVATE -Wall -Wextra)
+# Under the sanitizers the commands, as the tests, are built without
+# optimization: they parse options and call the libraries, which keep -O1,
+# and CLI11's templates compile in half the time unoptimized.
+if(KLEG_SANITIZE)
+  target_compile_options(kleg_cli PRIVATE -O0)
+endif()
 target_link_libraries(kleg_cli PRIVATE kleg_session kleg_phases kleg_solvers kleg_replan kleg_schema CLI11::CLI11 nlohmann_json::nlohmann_json
   ZLIB::ZLIB EXPAT::EXPAT)
 target_compile_definitions(kleg_cli PRIVATE
