@@ -7,7 +7,8 @@
 # leak, a timeout or an exception other than InputError fails the run; the
 # input that caused it is saved as $build/finding-* or $build/finding-inputs-*
 # (add it to tests/corpus/bad/). The seed is fixed so that CI explores the
-# same inputs on every run.
+# same inputs on every run. -O1, as libFuzzer's documentation builds its
+# targets: it compiles faster than -O2 and runs little slower instrumented.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${KLEG_FUZZ_BUILD_DIR:-build-fuzz}
@@ -17,7 +18,7 @@ inputs_seconds=$((seconds - scenario_seconds))
 
 tools/install-deps.sh clang libclang-rt-14-dev
 start=$(date +%s)
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DCMAKE_CXX_COMPILER=clang++ \
   -DKLEG_FUZZ=ON -DKLEG_BUILD_TESTS=OFF -DKLEG_CCACHE=OFF -DKLEG_WITH_PINOCCHIO=OFF -DKLEG_WITH_MUJOCO=OFF > /dev/null  # no other tree shares its objects
 cmake --build "$build" -j2 --target fuzz_scenario fuzz_inputs
