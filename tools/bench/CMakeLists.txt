@@ -32,6 +32,9 @@ kleg_add_bench(kleg_bench_gap bench_gap.cpp LIBRARIES nlohmann_json::nlohmann_js
 # The trot with optimized phase durations beside its written durations.
 kleg_add_bench(kleg_bench_durations bench_durations.cpp LIBRARIES kleg_phases kleg_solvers)
 
+# The trot with optimized swing feet beside its drawn ones, over the grid.
+kleg_add_bench(kleg_bench_swing bench_swing.cpp LIBRARIES kleg_phases kleg_solvers)
+
 # The closed loop of quadruped_mpc per solver: warm with multipliers, warm
 # with x only, and cold.
 kleg_add_bench(kleg_bench_mpc bench_mpc.cpp LIBRARIES kleg_phases kleg_replan)

@@ -16,7 +16,6 @@
 /// with the grid).
 
 #include <algorithm>
-#include <ctime>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -39,28 +38,9 @@ namespace {
 constexpr const char* kUsage = "kleg_bench [SCENARIO.yaml] [--repeats R] [--solver A,B,…] [--dt a,b,c] [--set key=value …]";
 
 using kleg::bench::median;
+using kleg::bench::logLogSlope;
+using kleg::bench::processSeconds;
 using kleg::bench::split;
-
-/// Slope of the least-squares line through (log x, log y).
-double logLogSlope(const std::vector<double>& x, const std::vector<double>& y) {
-  const std::size_t n = x.size();
-  double mx = 0.0, my = 0.0;
-  for (std::size_t i = 0; i < n; ++i) mx += std::log(x[i]) / n, my += std::log(y[i]) / n;
-  double sxy = 0.0, sxx = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double dx = std::log(x[i]) - mx;
-    sxy += dx * (std::log(y[i]) - my);
-    sxx += dx * dx;
-  }
-  return sxy / sxx;
-}
-
-/// CPU seconds used by this process so far (all its threads).
-double processSeconds() {
-  std::timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
 
 }  // namespace
 
