@@ -9,7 +9,11 @@
 /// iteration, and the ratio of the optimized solve to the drawn one (CPU
 /// and wall clock); then per mode the exponent p of a least-squares fit
 /// solve ∝ knots^p over the grids. Every repeat takes every grid and mode in
-/// turn, so that a change of load hits all of them alike.
+/// turn, so that a change of load hits all of them alike. Last, per grid,
+/// the iterations of the optimized problem from its own guess, from that
+/// guess with P replaced by the optimum's, and from there with the
+/// optimum's multipliers too (where the solver takes them): how much of the
+/// iterations a better guess of P could save.
 
 #include <algorithm>
 #include <cstdio>
@@ -44,7 +48,18 @@ struct Case {
   std::vector<double> setup, first, seconds, cpu, iterations;
   double objective = 0.0;
   std::string status;
+  kleg::SolverResult last;  ///< of the last repeat
 };
+
+/// The problem's initial guess with every P_λ,j taken from `x`.
+Eigen::VectorXd guessWithSwingsOf(const kleg::PlanningProblem& pp, const Eigen::VectorXd& x) {
+  Eigen::VectorXd guess = pp.problem.initialGuess();
+  const kleg::Layout& L = pp.layout;
+  for (int i = 0; i < L.knot_count; ++i)
+    for (int leg = 0; leg < L.leg_count; ++leg)
+      if (const int p = L.swingIndex(i, leg); p >= 0) guess.segment<3>(p) = x.segment<3>(p);
+  return guess;
+}
 
 struct Grid {
   std::string dt;
@@ -53,7 +68,7 @@ struct Grid {
 
 Case makeCase(const std::string& path, std::vector<std::string> sets) {
   auto scenario = std::make_shared<const kleg::Scenario>(kleg::loadScenarioFile(path, sets));
-  Case c{scenario, kleg::assemble(scenario), scenario->solver, {}, {}, {}, {}, {}, 0.0, {}};
+  Case c{scenario, kleg::assemble(scenario), scenario->solver, {}, {}, {}, {}, {}, 0.0, {}, {}};
   c.options.verbose = false;
   return c;
 }
@@ -118,6 +133,7 @@ int main(int argc, char** argv) {
         c.iterations.push_back(result.iterations);
         c.objective = result.objective;
         c.status = kleg::statusName(result.status);
+        c.last = result;
       }
 
   std::printf("%8s %6s %10s %7s %7s %5s %9s %9s %9s %9s %9s %7s %7s %15s %10s\n", "dt", "knots", "swing", "vars",
@@ -145,5 +161,22 @@ int main(int argc, char** argv) {
       std::printf("%s: solve time grows as knots^%.2f, CPU time as knots^%.2f (least-squares fits over %zu grids; "
                   "1 is linear)\n",
                   kModes[m], logLogSlope(knots, solve_medians[m]), logLogSlope(knots, cpu_medians[m]), knots.size());
+  std::printf("optimized, iterations from: %8s %6s %9s %14s\n", "dt", "guess", "optimum P", "P, multipliers");
+  for (const Grid& grid : grids) {
+    const Case& c = grid.cases[1];
+    if (!c.last.usable()) continue;
+    kleg::StartPoint start;
+    start.x = guessWithSwingsOf(c.pp, c.last.x);
+    const int from_p = solver->solveFrom(c.pp.problem, c.options, start).iterations;
+    std::string with_multipliers = "-";
+    if (solver->takesMultipliers() && c.last.row_multipliers.size() > 0) {
+      start.row_multipliers = c.last.row_multipliers;
+      start.lower_multipliers = c.last.lower_multipliers;
+      start.upper_multipliers = c.last.upper_multipliers;
+      with_multipliers = std::to_string(solver->solveFrom(c.pp.problem, c.options, start).iterations);
+    }
+    std::printf("%27s %8s %6.0f %9d %14s\n", "", grid.dt.c_str(), median(c.iterations), from_p,
+                with_multipliers.c_str());
+  }
   return 0;
 }
