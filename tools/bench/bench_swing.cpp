@@ -46,9 +46,7 @@ struct Case {
   kleg::PlanningProblem pp;
   kleg::SolverOptions options;
   std::vector<double> setup, first, seconds, cpu, iterations;
-  double objective = 0.0;
-  std::string status;
-  kleg::SolverResult last;  ///< of the last repeat
+  kleg::SolverResult last;  ///< the last repeat's solve
 };
 
 /// The problem's initial guess with every P_λ,j taken from `x`.
@@ -68,7 +66,7 @@ struct Grid {
 
 Case makeCase(const std::string& path, std::vector<std::string> sets) {
   auto scenario = std::make_shared<const kleg::Scenario>(kleg::loadScenarioFile(path, sets));
-  Case c{scenario, kleg::assemble(scenario), scenario->solver, {}, {}, {}, {}, {}, 0.0, {}, {}};
+  Case c{scenario, kleg::assemble(scenario), scenario->solver, {}, {}, {}, {}, {}, {}};
   c.options.verbose = false;
   return c;
 }
@@ -131,8 +129,6 @@ int main(int argc, char** argv) {
         c.cpu.push_back(processSeconds() - cpu_start);
         c.seconds.push_back(result.seconds);
         c.iterations.push_back(result.iterations);
-        c.objective = result.objective;
-        c.status = kleg::statusName(result.status);
         c.last = result;
       }
 
@@ -153,7 +149,7 @@ int main(int argc, char** argv) {
                   grid.dt.c_str(), c.pp.layout.knot_count, kModes[m], c.pp.problem.variableCount(),
                   c.pp.problem.constraintCount(), iterations, median(c.setup), median(c.first), solve, cpu,
                   1e3 * cpu / std::max(iterations, 1.0), cpu / std::max(drawn_cpu, 1e-12),
-                  solve / std::max(drawn_solve, 1e-12), c.objective, c.status.c_str());
+                  solve / std::max(drawn_solve, 1e-12), c.last.objective, kleg::statusName(c.last.status));
     }
   }
   if (knots.size() >= 2 && knots.front() != knots.back())
