@@ -4,15 +4,20 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <tuple>
 
 #include "kleg/core/input/error.h"
 #include "kleg/core/model/nominal_foothold.h"
 #include "kleg/core/model/rotation.h"
 #include "kleg/core/scenario/scenario.h"
+#include "kleg/core/terrain_pass/foothold_heights.h"
 #include "kleg/core/terrain_pass/pass_text.h"
 
 namespace kleg {
 namespace {
+
+/// Footholds whose CoM heights miss by less than this fit [m].
+constexpr double kHeightTolerance = 1e-9;
 
 /// A leg's reach box at one knot of the reference, in the ground plane: the
 /// foot stands within center ± R·half_range.
@@ -33,8 +38,16 @@ class RunFootholds {
   /// boxes of it, for a run the written timing leaves without ground.
   std::optional<SnappedFoothold> nearest(const ContactRun& run) const;
   std::string refusal(const ContactRun& run) const;
+  /// With optimized swings: footholds moved to other cells until every knot's
+  /// feet fit one CoM height (foothold_heights.h), as far as the cells allow.
+  void fitHeights(std::vector<SnappedFoothold>& snapped) const;
 
  private:
+  /// The foothold at cell centre p of the run, its box grown in the reach of the leg.
+  SnappedFoothold footholdAt(const ContactRun& run, const Eigen::Vector2d& p) const;
+  /// The knots whose reach box holds the run's foothold: first … last, and
+  /// with optimized swings the lift-off knot last + 1 when an air run follows.
+  std::vector<KnotReach> boxesOf(const ContactRun& run) const;
   const Leg& legOf(const ContactRun& run) const { return scenario_.robot.legs[static_cast<std::size_t>(run.leg)]; }
   KnotReach reachAt(int leg, int knot) const;
   bool inReach(const Eigen::Vector2d& p, const KnotReach& box, const Eigen::Vector2d& half) const {
@@ -84,8 +97,7 @@ std::optional<SnappedFoothold> RunFootholds::snap(const ContactRun& run) const {
   const Eigen::Vector2d half = leg.range.head<2>();
   const double t_mid = run.middleTime(dt_), psi = path_.yaw(t_mid);
   const Eigen::Vector2d target = nominalFoothold(path_, run, dt_, leg.nominal).head<2>();
-  std::vector<KnotReach> boxes;
-  for (int i = run.first; i <= run.last; ++i) boxes.push_back(reachAt(run.leg, i));
+  const std::vector<KnotReach> boxes = boxesOf(run);
   const auto inEvery = [&](const Eigen::Vector2d& p) {
     return std::all_of(boxes.begin(), boxes.end(), [&](const KnotReach& b) { return inReach(p, b, half); });
   };
@@ -101,25 +113,87 @@ std::optional<SnappedFoothold> RunFootholds::snap(const ContactRun& run) const {
       if (d < nearest) nearest = d, snapped = p;
     }
   }
-  // The box may reach as far as the leg does, in world axes.
-  const Eigen::Vector2d reach = yawRotation(psi).topLeftCorner<2, 2>().cwiseAbs() * half;
+  return footholdAt(run, *snapped);
+}
+
+/// A foot standing on a low tread and one landing on (or standing on) a
+/// higher one may ask CoM heights that no single one meets: then one of the
+/// two footholds moves to the cell of the reach box at its middle that best
+/// closes the miss over all knots (in every knot's box where one does, else
+/// nearest its nominal place; the NLP may shift the body), as long as the
+/// total miss shrinks.
+void RunFootholds::fitHeights(std::vector<SnappedFoothold>& snapped) const {
+  constexpr int kMaxMoves = 64;  // each move closes some miss; a bound on ground no move helps
+  const FootHeights heights(scenario_, schedule_);
+  std::vector<Eigen::Vector3d> feet;
+  for (const SnappedFoothold& f : snapped) feet.push_back(f.position);
+  const std::vector<ContactRun>& runs = schedule_.runs();
   const Terrain& terrain = *scenario_.environment.terrain;
-  return SnappedFoothold{Eigen::Vector3d(snapped->x(), snapped->y(), terrain.height(snapped->x(), snapped->y())),
-                         cells_.footholdBox(*snapped, reach), (*snapped - target).norm()};
+  for (int move = 0; move < kMaxMoves; ++move) {
+    int high = -1, low = -1;
+    int knot = 0;
+    while (knot < heights.knotCount() && heights.miss(knot, feet, &high, &low) <= kHeightTolerance) ++knot;
+    if (knot == heights.knotCount()) return;
+    const double now = heights.totalMiss(feet);
+    // The best cell: the smallest total miss, then in every box, then nearest its nominal place.
+    std::tuple<double, bool, double> best{now - kHeightTolerance, true, 0.0};
+    int best_run = -1;
+    Eigen::Vector2d best_p;
+    for (const int r : {high, low}) {
+      const ContactRun& run = runs[static_cast<std::size_t>(r)];
+      const Leg& leg = legOf(run);
+      const Eigen::Vector2d half = leg.range.head<2>();
+      const Eigen::Vector2d target = nominalFoothold(path_, run, dt_, leg.nominal).head<2>();
+      const std::vector<KnotReach> boxes = boxesOf(run);
+      std::vector<Eigen::Vector3d> trial = feet;
+      for (const Eigen::Vector2i& cell : cells_.cellsWithin(target, path_.yaw(run.middleTime(dt_)), half)) {
+        if (!cells_.footholdAllowed(cell)) continue;
+        const Eigen::Vector2d p = cells_.center(cell);
+        trial[static_cast<std::size_t>(r)] = Eigen::Vector3d(p.x(), p.y(), terrain.height(p.x(), p.y()));
+        const bool outside =
+            !std::all_of(boxes.begin(), boxes.end(), [&](const KnotReach& b) { return inReach(p, b, half); });
+        const std::tuple<double, bool, double> score{heights.totalMiss(trial), outside, (p - target).norm()};
+        if (score < best) best = score, best_run = r, best_p = p;
+      }
+    }
+    if (best_run < 0) return;
+    snapped[static_cast<std::size_t>(best_run)] = footholdAt(runs[static_cast<std::size_t>(best_run)], best_p);
+    feet[static_cast<std::size_t>(best_run)] = snapped[static_cast<std::size_t>(best_run)].position;
+  }
+}
+
+std::vector<KnotReach> RunFootholds::boxesOf(const ContactRun& run) const {
+  std::vector<KnotReach> boxes;
+  const bool lift_off = scenario_.robot.optimizesSwings() && run.last + 1 < schedule_.intervalCount();
+  for (int i = run.first; i <= run.last + (lift_off ? 1 : 0); ++i) boxes.push_back(reachAt(run.leg, i));
+  return boxes;
+}
+
+SnappedFoothold RunFootholds::footholdAt(const ContactRun& run, const Eigen::Vector2d& p) const {
+  const Leg& leg = legOf(run);
+  const double psi = path_.yaw(run.middleTime(dt_));
+  const Eigen::Vector2d target = nominalFoothold(path_, run, dt_, leg.nominal).head<2>();
+  // The box may reach as far as the leg does, in world axes.
+  const Eigen::Vector2d reach = yawRotation(psi).topLeftCorner<2, 2>().cwiseAbs() * leg.range.head<2>();
+  const Terrain& terrain = *scenario_.environment.terrain;
+  SnappedFoothold foothold;
+  foothold.position = Eigen::Vector3d(p.x(), p.y(), terrain.height(p.x(), p.y()));
+  foothold.region = cells_.footholdBox(p, reach);
+  foothold.moved = (p - target).norm();
+  return foothold;
 }
 
 std::optional<SnappedFoothold> RunFootholds::nearest(const ContactRun& run) const {
   constexpr double kSearch = 4.0;  // reach boxes: a gap is crossed within a few strides
   const Leg& leg = legOf(run);
-  const Eigen::Vector2d half = leg.range.head<2>();
   const double psi = path_.yaw(run.middleTime(dt_));
   const Eigen::Vector2d target = nominalFoothold(path_, run, dt_, leg.nominal).head<2>();
-  const std::optional<Eigen::Vector2d> snapped = cells_.nearestFoothold(target, target, psi, kSearch * half);
+  const std::optional<Eigen::Vector2d> snapped =
+      cells_.nearestFoothold(target, target, psi, kSearch * leg.range.head<2>());
   if (!snapped) return std::nullopt;
-  const Eigen::Vector2d reach = yawRotation(psi).topLeftCorner<2, 2>().cwiseAbs() * half;
-  const Terrain& terrain = *scenario_.environment.terrain;
-  return SnappedFoothold{Eigen::Vector3d(snapped->x(), snapped->y(), terrain.height(snapped->x(), snapped->y())),
-                         cells_.footholdBox(*snapped, reach), (*snapped - target).norm(), refusal(run)};
+  SnappedFoothold foothold = footholdAt(run, *snapped);
+  foothold.left_to_timing = refusal(run);
+  return foothold;
 }
 
 std::pair<Eigen::Vector2d, Eigen::Vector2d> RunFootholds::refusedStretch(const Eigen::Vector2d& p,
@@ -212,6 +286,7 @@ std::vector<SnappedFoothold> snapFootholds(const Scenario& scenario, const Conta
     if (!foothold) throw InputError(scenario.where("environment"), "environment", footholds.refusal(run));
     snapped.push_back(*foothold);
   }
+  if (scenario.robot.optimizesSwings()) footholds.fitHeights(snapped);
   return snapped;
 }
 

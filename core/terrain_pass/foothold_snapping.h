@@ -7,6 +7,11 @@
 /// to the nearest cell that does; with the box of foothold cells grown around
 /// it that the NLP may slide the foot in (FootholdRegionConstraint). A leg
 /// passes over a gap while it swings: a run needs ground only at its own knots.
+/// With optimized swings the model also holds S_lift in the box at the
+/// lift-off knot, so that knot's box joins the run's; and where the feet of
+/// a knot cannot share one CoM height (foothold_heights.h: a swing foot 3 cm
+/// over a higher tread while another stands on a lower one), a foothold moves
+/// to the cell that closes the miss.
 
 #include <Eigen/Core>
 #include <optional>

@@ -19,6 +19,12 @@ double stepOf(int k, int n) {
 
 }  // namespace
 
+double largestGuessShare(int n) {
+  double largest = 0.0;
+  for (int k = 1; k <= n; ++k) largest = std::max(largest, stepOf(k, n));
+  return largest;
+}
+
 SwingGuess swingGuess(const Terrain& terrain, const SwingGuessRequest& request) {
   const int n = request.intervals;
   if (!request.lift && !request.touch) throw std::invalid_argument("swing guess: neither end of the air run is known");
@@ -30,12 +36,11 @@ SwingGuess swingGuess(const Terrain& terrain, const SwingGuessRequest& request) 
 
   SwingGuess guess;
   Eigen::AlignedBox2d region;
-  double largest_step = 0.0;
   for (int k = 0; k <= n; ++k) {
     guess.knots.push_back(k == n ? to : from + MinimumJerkPath::s(static_cast<double>(k) / n) * (to - from));
     region.extend(guess.knots.back().head<2>());
-    if (k > 0) largest_step = std::max(largest_step, (to - from).head<2>().norm() * stepOf(k, n));
   }
+  const double largest_step = (to - from).head<2>().norm() * largestGuessShare(n);
   guess.radius = swingDiscRadius(request.foot_radius, largest_step);
   const SwingTerrain swing(terrain, guess.radius, region);
   for (int k = 0; k <= n; ++k) {

@@ -29,6 +29,10 @@ struct SwingGuess {
   double radius = 0.0;  ///< the disc radius of the h̄ the knots clear [m]
 };
 
+/// The largest share s(k/n) − s((k−1)/n) of the way from S_lift to S_touch
+/// that one step of the guess takes (the middle one), n ≥ 1.
+double largestGuessShare(int n);
+
 /// The guess of one air run, from one construction of its h̄. In x and y the
 /// knots follow the minimum-jerk blend s(k/n) from S_lift to S_touch (they
 /// stay over the one foothold a free end leaves); z is the same blend of the
