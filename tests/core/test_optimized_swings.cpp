@@ -176,15 +176,18 @@ TEST(OptimizedSwings, DrawnSwingsLeaveTheProblemAsItWas) {
 }
 
 TEST(OptimizedSwings, OnTheStairsEverySwingKnotIsInItsBoxAndClearsTheTreads) {
-  // The lift-off knot's box is new: on these stairs the drawn optimum has RH
-  // lift off at 1.6 s 1 cm below its box, beside RF on the third tread, and
-  // the terrain pass keeps each foothold on its tread; and the knot before
-  // a touch-down on the next tread clears h̄, the treads' height within the
-  // disc, by the clearance. A reach 2 cm deeper (0.12 m) leaves room for both.
+  // The lift-off knot's box is new, and the knot before a touch-down on the
+  // next tread holds the foot 3 cm above it in the same box: with the
+  // footholds the drawn plan has, RF lands on the third tread at 1.6 s while
+  // RH lifts off the ground, 0.24 m apart with the clearance in a box 0.20 m
+  // tall. The terrain pass moves RF's foothold to the second tread instead.
   const std::string file = std::string(KLEG_SOURCE_DIR) + "/examples/stairs.yaml";
-  std::vector<std::string> overrides{"robot.swing=optimized"};
-  for (int leg = 0; leg < 4; ++leg) overrides.push_back("robot.legs." + std::to_string(leg) + ".range=[0.15, 0.10, 0.12]");
-  const PlanningProblem pp = assemble(std::make_shared<Scenario>(loadScenarioFile(file, overrides)));
+  const PlanningProblem pp =
+      assemble(std::make_shared<Scenario>(loadScenarioFile(file, {"robot.swing=optimized", "solver.name=ipopt"})));
+  ASSERT_TRUE(pp.layout.schedule->inContact(40, 1));
+  EXPECT_NEAR(pp.problem.initialGuess()[pp.layout.footholdIndex(40, 1) + 2], 0.14, 1e-9);
+  const PlanningProblem drawn = assemble(std::make_shared<Scenario>(loadScenarioFile(file)));
+  EXPECT_NEAR(drawn.problem.initialGuess()[drawn.layout.footholdIndex(40, 1) + 2], 0.21, 1e-9);
   const SolverResult result = solveQuietly(pp, pp.scenario->solver.name);
   ASSERT_TRUE(result.converged()) << result.brief();
   const Layout& L = pp.layout;

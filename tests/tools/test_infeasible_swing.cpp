@@ -1,0 +1,72 @@
+/// A swing whose box cannot hold a path over a step is reported, not drawn
+/// through it: tests/corpus/infeasible_tall_step.yaml (a 17.5 cm step, 3 cm
+/// of clearance, a box 0.20 m tall) through the kleg binary.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "support/small_trot_folder.h"
+
+namespace kleg::test {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kTallStep = std::string(KLEG_SOURCE_DIR) + "/tests/corpus/infeasible_tall_step.yaml";
+
+/// Whether `leg` is in the air at `time` by solution.json's contact table.
+bool inTheAir(const json& s, const std::string& leg, double time) {
+  const std::vector<std::string> legs = s["legs"].get<std::vector<std::string>>();
+  const auto at = std::find(legs.begin(), legs.end(), leg);
+  if (at == legs.end()) return false;
+  const int knot = static_cast<int>(std::lround(time / s["dt"].get<double>()));
+  const json& contact = s["contact"];
+  if (knot <= 0 || knot >= static_cast<int>(contact.size())) return false;
+  return !contact[static_cast<std::size_t>(knot)][static_cast<std::size_t>(at - legs.begin())].get<bool>();
+}
+
+TEST(InfeasibleSwing, ATallStepIsReportedWithTheLegAndTheTimeOfTheSwing) {
+  const fs::path out = freshFolder("kleg_infeasible_swing");
+  const RunResult run = launchKleg({"plan", kTallStep, "--out", out.string(), "--no-plots", "--quiet"});
+  ASSERT_TRUE(run.exited) << run.how();
+  EXPECT_EQ(run.exit_status, 1) << run.output();
+  const json s = readJson(out / "solution.json");
+  EXPECT_EQ(s["converged"].get<bool>(), false);
+  EXPECT_NE(s["status"].get<std::string>(), "converged");
+  EXPECT_NE(s["status"].get<std::string>(), "acceptable");
+  EXPECT_NE(run.out.find("NOT CONVERGED"), std::string::npos) << run.out;
+  // A swing row of a leg in the air, named with its time on the console.
+  bool named = false;
+  for (const json& v : s["violations"]) {
+    const std::string block = v["block"].get<std::string>();
+    if (block != "swing clearance" && block != "swing reachability") continue;
+    ASSERT_FALSE(v["leg"].is_null()) << v.dump();
+    const std::string leg = v["leg"].get<std::string>();
+    const double time = v["time"].get<double>();
+    EXPECT_TRUE(inTheAir(s, leg, time)) << v.dump();
+    EXPECT_NE(run.out.find("  " + block + " " + leg + ", phase "), std::string::npos) << run.out;
+    named = true;
+  }
+  EXPECT_TRUE(named) << s["violations"].dump();
+  fs::remove_all(out);
+}
+
+TEST(InfeasibleSwing, DrawnSwingsOverTheSameStepConverge) {
+  // Standing, the feet fit the box: what the optimized swings refuse is the swing.
+  const fs::path out = freshFolder("kleg_infeasible_swing_drawn");
+  const RunResult run = launchKleg(
+      {"plan", kTallStep, "--set", "robot.swing=drawn", "--out", out.string(), "--no-plots", "--quiet"});
+  EXPECT_EQ(run.exit_status, 0) << run.output();
+  EXPECT_EQ(readJson(out / "solution.json")["converged"].get<bool>(), true);
+  fs::remove_all(out);
+}
+
+}  // namespace
+}  // namespace kleg::test
