@@ -107,7 +107,9 @@ TEST(OptimizedSwings, TheSwingBoxChecksTheLiftOffKnotAndLeavesTouchDownToTheStan
   EXPECT_EQ(box->rows(), 3 * static_cast<int>(expected.size()));
   // No knot is checked twice for one leg: the stance box has intervals of contact only.
   for (const auto& [j, leg] : checked)
-    if (j < L.interval_count) EXPECT_FALSE(L.schedule->inContact(j, leg)) << "knot " << j << " leg " << leg;
+    if (j < L.interval_count) {
+      EXPECT_FALSE(L.schedule->inContact(j, leg)) << "knot " << j << " leg " << leg;
+    }
 }
 
 TEST(OptimizedSwings, ClearanceRowsHoldTheClearanceInsideTheWindowAndTheGroundElsewhere) {
@@ -218,9 +220,10 @@ TEST(OptimizedSwings, OnTheStairsEverySwingKnotIsInItsBoxAndClearsTheTreads) {
   const Plan plan = extractPlan(pp, x);
   for (int i = 0; i < L.interval_count; ++i)
     for (int leg = 0; leg < L.leg_count; ++leg)
-      if (L.swingIndex(i, leg) >= 0)
+      if (L.swingIndex(i, leg) >= 0) {
         EXPECT_EQ(plan.foot[static_cast<std::size_t>(i)][static_cast<std::size_t>(leg)], x.segment<3>(L.swingIndex(i, leg)))
             << "leg " << leg << " knot " << i;
+      }
 }
 
 }  // namespace
