@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <optional>
 
@@ -184,6 +185,15 @@ Plan extractPlan(const PlanningProblem& pp, const Eigen::VectorXd& x) {
     for (int leg = 0; leg < K; ++leg)
       if (L.swingIndex(i, leg) >= 0)
         plan.foot[static_cast<std::size_t>(i)][static_cast<std::size_t>(leg)] = x.segment<3>(L.swingIndex(i, leg));
+  // Knot N: P_N where it is a variable (a free last end), else where the last interval left the foot.
+  for (int leg = 0; leg < K; ++leg) {
+    const std::size_t l = static_cast<std::size_t>(leg);
+    if (L.swingIndex(N, leg) >= 0) plan.final_foot.push_back(x.segment<3>(L.swingIndex(N, leg)));
+    else if (std::any_of(runs.begin(), runs.end(), [&](const ContactRun& run) { return run.leg == leg; }))
+      plan.final_foot.push_back(plan.foot.back()[l]);
+    else
+      plan.final_foot.push_back(plan.com.back() + boxRotation(pp, plan, N) * s.robot.legs[l].nominal);
+  }
   plan.external_force = pp.reference.external_force;
   plan.objective = pp.problem.objective(x.data());
   plan.objective_terms = pp.problem.objectiveTerms(x.data());
@@ -191,21 +201,86 @@ Plan extractPlan(const PlanningProblem& pp, const Eigen::VectorXd& x) {
   return plan;
 }
 
+const Vector3d& footAtKnot(const Plan& plan, std::size_t knot, std::size_t leg) {
+  return knot < plan.foot.size() ? plan.foot[knot][leg] : plan.final_foot[leg];
+}
+
+bool inAirAtKnot(const Plan& plan, std::size_t knot, std::size_t leg) {
+  return !plan.contact[std::min(knot, plan.contact.size() - 1)][leg];
+}
+
+std::vector<std::vector<std::optional<Vector3d>>> swingFeet(const Plan& plan) {
+  std::vector<std::vector<std::optional<Vector3d>>> swing(plan.time.size());
+  for (std::size_t i = 0; i < swing.size(); ++i)
+    for (std::size_t leg = 0; leg < plan.final_foot.size(); ++leg)
+      swing[i].push_back(inAirAtKnot(plan, i, leg) ? std::optional<Vector3d>(footAtKnot(plan, i, leg)) : std::nullopt);
+  return swing;
+}
+
+namespace {
+
+/// max over the axes of |q − r_λ| − b_λ, q the foot of `leg` at knot i in its box's frame [m].
+double beyondBox(const PlanningProblem& pp, const Plan& plan, int i, int leg) {
+  const Leg& l = pp.scenario->robot.legs[static_cast<std::size_t>(leg)];
+  const std::size_t k = static_cast<std::size_t>(i);
+  const Vector3d q = boxRotation(pp, plan, i).transpose() * (footAtKnot(plan, k, static_cast<std::size_t>(leg)) - plan.com[k]);
+  return ((q - l.nominal).cwiseAbs() - l.range).maxCoeff();
+}
+
+/// Calls visit(knot, leg) for each knot where a swing foot is in the air
+/// away from its footholds: inside each drawn arc, or where P is a variable.
+template <typename Visit>
+void forEachSwingKnot(const PlanningProblem& pp, Visit visit) {
+  const Layout& L = pp.layout;
+  if (L.swing.empty()) {
+    for (const Arc& arc : arcsOf(L))
+      for (int i = arc.first + 1; i <= arc.last; ++i) visit(i, arc.leg);
+    return;
+  }
+  for (int i = 0; i < L.knot_count; ++i)
+    for (int leg = 0; leg < L.leg_count; ++leg)
+      if (L.swingIndex(i, leg) >= 0) visit(i, leg);
+}
+
+}  // namespace
+
 SwingExcursion worstSwingExcursion(const PlanningProblem& pp, const Plan& plan) {
   SwingExcursion worst;
   worst.distance = kBoxRounding;
-  for (const Arc& arc : arcsOf(pp.layout)) {
-    const Leg& leg = pp.scenario->robot.legs[static_cast<std::size_t>(arc.leg)];
-    for (int i = arc.first + 1; i <= arc.last; ++i) {
-      const std::size_t k = static_cast<std::size_t>(i);
-      const Vector3d q =
-          boxRotation(pp, plan, i).transpose() * (plan.foot[k][static_cast<std::size_t>(arc.leg)] - plan.com[k]);
-      const double beyond = ((q - leg.nominal).cwiseAbs() - leg.range).maxCoeff();
-      if (beyond > worst.distance) worst = {beyond, arc.leg, plan.time[k]};
-    }
-  }
+  for (const Arc& arc : arcsOf(pp.layout))
+    for (int i = arc.first + 1; i <= arc.last; ++i)
+      if (const double beyond = beyondBox(pp, plan, i, arc.leg); beyond > worst.distance)
+        worst = {beyond, arc.leg, plan.time[static_cast<std::size_t>(i)]};
   if (worst.leg < 0) worst.distance = 0.0;
   return worst;
+}
+
+SwingCheck checkSwings(const PlanningProblem& pp, const Plan& plan) {
+  SwingCheck check;
+  const Terrain& terrain = *pp.scenario->environment.terrain;
+  forEachSwingKnot(pp, [&](int i, int leg) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    const Vector3d& p = footAtKnot(plan, k, static_cast<std::size_t>(leg));
+    const double beyond = beyondBox(pp, plan, i, leg), above = p.z() - terrain.height(p.x(), p.y());
+    // The first knot sets both; a NaN (a diverged plan) is kept once it is seen.
+    if (check.knots++ == 0 || beyond > check.reach.value || std::isnan(beyond)) check.reach = {beyond, leg, plan.time[k]};
+    if (check.knots == 1 || above < check.clearance.value || std::isnan(above))
+      check.clearance = {above, leg, plan.time[k]};
+  });
+  return check;
+}
+
+std::string swingCheckLine(const PlanningProblem& pp, const SwingCheck& check) {
+  if (check.knots == 0) return "";
+  const auto& legs = pp.scenario->robot.legs;
+  char line[320];
+  std::snprintf(line, sizeof line,
+                "swing feet (%s), %d knots: at most %.3g m beyond the reach box (%s, t = %.3f s), "
+                "at least %.3g m above the terrain (%s, t = %.3f s)\n",
+                pp.layout.swing.empty() ? "drawn" : "optimized", check.knots, check.reach.value,
+                legs[static_cast<std::size_t>(check.reach.leg)].name.c_str(), check.reach.time, check.clearance.value,
+                legs[static_cast<std::size_t>(check.clearance.leg)].name.c_str(), check.clearance.time);
+  return line;
 }
 
 std::vector<Vector3d> integratedAngularMomentum(const PlanningProblem& pp, const Eigen::VectorXd& x) {

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,7 +33,8 @@ struct Plan {
   std::vector<Eigen::Vector3d> orientation;  ///< θ_i = (roll, pitch, yaw) (rigid_body; empty otherwise)
   std::vector<std::vector<bool>> contact;             ///< [N][K]
   std::vector<std::vector<Eigen::Vector3d>> force;    ///< [N][K], zero off contact
-  std::vector<std::vector<Eigen::Vector3d>> foot;     ///< [N][K], foothold or swing path
+  std::vector<std::vector<Eigen::Vector3d>> foot;     ///< [N][K], foothold or swing path, at knot i
+  std::vector<Eigen::Vector3d> final_foot;            ///< [K], the foot at knot N
   std::vector<PlannedFoothold> footholds;             ///< by leg, then time
   std::vector<Eigen::Vector3d> external_force;        ///< [N]
   double objective = 0.0;
@@ -40,6 +42,14 @@ struct Plan {
 };
 
 Plan extractPlan(const PlanningProblem& problem, const Eigen::VectorXd& x);
+
+/// The foot of `leg` at knot i = 0..N: foot[i], and final_foot at knot N.
+const Eigen::Vector3d& footAtKnot(const Plan& plan, std::size_t knot, std::size_t leg);
+/// Whether `leg` is off the ground at knot i: on interval i, and at knot N on interval N − 1.
+bool inAirAtKnot(const Plan& plan, std::size_t knot, std::size_t leg);
+/// `swing` of solution.json, [N+1][K]: footAtKnot where the leg is in the
+/// air, nothing where it is in contact.
+std::vector<std::vector<std::optional<Eigen::Vector3d>>> swingFeet(const Plan& plan);
 
 /// How far the drawn swing arcs leave their reach boxes (docs/outputs.md).
 struct SwingExcursion {
@@ -52,6 +62,28 @@ struct SwingExcursion {
 /// lift-off and its touch-down) beyond the box r_λ ± b_λ around c_i, in the
 /// frame the model's reach rows use: R(ψ_i), or R(θ_i) with a base orientation.
 SwingExcursion worstSwingExcursion(const PlanningProblem& problem, const Plan& plan);
+
+/// One extreme of the swing feet: its value, and the leg and time of the knot.
+struct SwingExtreme {
+  double value = 0.0;  ///< [m]
+  int leg = -1;        ///< −1 when the plan has no swing knot
+  double time = 0.0;   ///< t_i [s]
+};
+
+/// The swing feet against their reach boxes and the ground (docs/outputs.md,
+/// summary.txt), over the knots where a foot is in the air away from its
+/// footholds: with drawn swings those inside each arc, with optimized swings
+/// those whose P is a variable.
+struct SwingCheck {
+  int knots = 0;           ///< how many (leg, knot) pairs were checked
+  SwingExtreme reach;      ///< the largest |q − r_λ| − b_λ over the three axes: > 0 outside the box, ≤ 0 inside
+  SwingExtreme clearance;  ///< the smallest p^z − h(p^x, p^y) above the terrain h itself
+};
+
+SwingCheck checkSwings(const PlanningProblem& problem, const Plan& plan);
+/// "swing feet (optimized), 96 knots: at most -0.012 m beyond the reach box (LF, t = 0.520 s), at least
+/// 0.030 m above the terrain (RH, t = 1.100 s)"; empty without swing knots.
+std::string swingCheckLine(const PlanningProblem& problem, const SwingCheck& check);
 
 /// k_i from eq (7) integrated from k_0 = 0 with the forces and footholds of
 /// x, one per knot: what a plan without angular momentum variables implies.

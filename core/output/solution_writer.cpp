@@ -106,14 +106,15 @@ json terrainJson(const PlanningProblem& pp, const Plan& plan) {
           {"no_go", regions}};
 }
 
-/// Where a leg's foot is at the last knot N: where it was on the last
-/// interval (its foothold, or the lift-off foothold it stays at after its
-/// last contact), or, for a leg that never touches down, its nominal place
-/// under the final CoM.
-Eigen::Vector3d finalFoot(const PlanningProblem& pp, const Plan& plan, std::size_t leg) {
-  for (const PlannedFoothold& f : plan.footholds)
-    if (static_cast<std::size_t>(f.leg) == leg) return plan.foot.back()[leg];
-  return plan.com.back() + pp.scenario->robot.legs[leg].nominal;
+/// `swing`: each leg's foot at each knot where it is in the air, null where it is in contact.
+json swingJson(const Plan& plan) {
+  json knots = json::array();
+  for (const auto& feet : swingFeet(plan)) {
+    json row = json::array();
+    for (const auto& foot : feet) row.push_back(foot ? vec(*foot) : json(nullptr));
+    knots.push_back(row);
+  }
+  return knots;
 }
 
 /// The worst violated rows, as docs/outputs.md lists them under `violations`.
@@ -253,6 +254,7 @@ std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const Solv
   j["contact"] = contact;
   j["force"] = force;
   j["foot"] = foot;
+  j["swing"] = swingJson(plan);
   json footholds = json::array();
   for (const PlannedFoothold& f : plan.footholds)
     footholds.push_back({{"leg", f.leg},
@@ -308,7 +310,7 @@ std::string trajectoryCsv(const PlanningProblem& pp, const Plan& plan) {
       const bool interval = i < N;
       const bool on = interval && plan.contact[i][leg];
       const Eigen::Vector3d F = on ? plan.force[i][leg] : Eigen::Vector3d::Constant(nan);
-      const Eigen::Vector3d p = interval ? plan.foot[i][leg] : finalFoot(pp, plan, leg);
+      const Eigen::Vector3d& p = footAtKnot(plan, i, leg);
       number(out << ",", interval ? (on ? 1.0 : 0.0) : nan);
       for (double v : {F.x(), F.y(), F.z(), p.x(), p.y(), p.z()}) number(out << ",", v);
     }
@@ -394,10 +396,11 @@ std::string summaryText(const PlanningProblem& pp, const Plan& plan, const Solve
                 result.objective, plan.objective_terms.at("lin_mom"), plan.objective_terms.at("ang_mom"),
                 plan.objective_terms.at("force"), plan.objective_terms.at("foothold"));
   out << line;
-  if (const auto orientation = plan.objective_terms.find("orientation"); orientation != plan.objective_terms.end()) {
-    std::snprintf(line, sizeof line, "  + orientation %.6g\n", orientation->second);
-    out << line;
-  }
+  for (const char* name : {"orientation", "swing"})
+    if (const auto term = plan.objective_terms.find(name); term != plan.objective_terms.end()) {
+      std::snprintf(line, sizeof line, "  + %s %.6g\n", name, term->second);
+      out << line;
+    }
   std::snprintf(line, sizeof line, "max constraint violation %.3e, re-simulated dynamics error %.3e\n",
                 result.max_violation, resimulation_error);
   out << line;
@@ -407,6 +410,7 @@ std::string summaryText(const PlanningProblem& pp, const Plan& plan, const Solve
                   arcs.distance, s.robot.legs[static_cast<std::size_t>(arcs.leg)].name.c_str(), arcs.time);
     out << line;
   }
+  out << swingCheckLine(pp, checkSwings(pp, plan));
   out << "footholds:\n";
   for (const PlannedFoothold& f : plan.footholds) {
     std::snprintf(line, sizeof line,

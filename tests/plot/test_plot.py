@@ -146,6 +146,14 @@ def height_at(terrain, x, y):
                  + fy * ((1 - fx) * h[j + 1, i] + fx * h[j + 1, i + 1]))
 
 
+def swing_of(foot, contact):
+    """`swing` as kleg writes it: the foot of each leg in the air at each
+    knot (knot N as the last interval), None in contact."""
+    rows = [min(i, len(contact) - 1) for i in range(len(contact) + 1)]
+    return [[None if contact[r][leg] else list(map(float, foot[r][leg])) for leg in range(contact.shape[1])]
+            for r in rows]
+
+
 def base_solution(name, legs, dt, mass, t, com, lin, ang, contact, force, foot,
                   holds):
     n = contact.shape[0]
@@ -161,6 +169,7 @@ def base_solution(name, legs, dt, mass, t, com, lin, ang, contact, force, foot,
         "ang_mom": ang.tolist(), "contact": contact.tolist(),
         "force": force.tolist(), "foot": foot.tolist(), "footholds": holds,
         "external_force": np.zeros((n, 3)).tolist(),
+        "swing": swing_of(foot, contact),
         # The rest of what solution.schema.json requires.
         "model": "centroidal", "converged": True, "message": "Ipopt: optimal solution found",
         "violations": [], "resimulation_error": 1e-9, "max_normal_force": None,

@@ -399,6 +399,15 @@ TEST_F(MalformedSolution, ArraysMustHaveTheLengthsOfTheTimeAxisAndTheLegs) {
   bad["foot"][0][0] = {0.1, 0.2};
   expectRefused(bad, "foot[0][0]", "expected an array of 3");
   bad = good_;
+  bad["swing"].erase(bad["swing"].begin());
+  expectRefused(bad, "swing", "expected an array of 21");
+  bad = good_;
+  bad["swing"][20].erase(bad["swing"][20].begin());
+  expectRefused(bad, "swing[20]", "expected an array of 4");
+  bad = good_;
+  bad["swing"][0][0] = {0.1, 0.2};  // null in contact, else a point
+  expectRefused(bad, "swing[0][0]", "expected an array of 3");
+  bad = good_;
   bad["orientation"] = json::array({json::array({0.0, 0.0, 0.0})});
   expectRefused(bad, "orientation", "expected an array of 21");
   bad = good_;

@@ -43,8 +43,8 @@ constexpr int kDeepestNesting = 16;
 /// Any size, for Checker::nested.
 constexpr std::size_t kAny = static_cast<std::size_t>(-1);
 
-/// What the leaves of an array must be.
-enum class Leaf { number, boolean };
+/// What the leaves of an array must be; `vector_or_null`: null, or 3 finite numbers.
+enum class Leaf { number, boolean, vector_or_null };
 
 /// Checks a solution against what the page reads of it (docs/outputs.md);
 /// each failure throws an InputError naming the key, "legs[1]" or
@@ -111,6 +111,7 @@ class Checker {
     if (depth == dims.size()) {
       if (leaf == Leaf::boolean && !value.is_boolean()) fail(where(), "must be true or false");
       if (leaf == Leaf::number && !finite(value)) fail(where(), "must be a finite number");
+      if (leaf == Leaf::vector_or_null && !value.is_null()) nested(value, where(), {3}, Leaf::number);
       return;
     }
     const std::size_t size = dims[depth];
@@ -193,6 +194,8 @@ void checkViewed(const std::string& path, const json& solution) {
   check.nested(*check.field(solution, "com", "com", true), "com", {knots, 3}, Leaf::number);
   check.nested(*check.field(solution, "foot", "foot", true), "foot", {knots - 1, k, 3}, Leaf::number);
   check.nested(*check.field(solution, "force", "force", true), "force", {knots - 1, k, 3}, Leaf::number);
+  if (const json* swing = check.field(solution, "swing", "swing", false))
+    check.nested(*swing, "swing", {knots, k}, Leaf::vector_or_null);
   check.nested(*check.field(solution, "contact", "contact", true), "contact", {knots - 1, k}, Leaf::boolean);
   if (const json* orientation = check.field(solution, "orientation", "orientation", false))
     check.nested(*orientation, "orientation", {knots, 3}, Leaf::number);

@@ -167,6 +167,18 @@ Doubles perLeg(const std::vector<std::vector<Eigen::Vector3d>>& rows, std::size_
   return doubles(std::move(values), {rows.size(), legs, 3});
 }
 
+/// `swing` as an array [N+1][K][3], NaN where the leg is in contact (JSON's null).
+Doubles swingArray(const Plan& plan) {
+  const auto swing = swingFeet(plan);
+  const std::size_t legs = plan.final_foot.size();
+  std::vector<double> values(swing.size() * legs * 3, std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t i = 0; i < swing.size(); ++i)
+    for (std::size_t k = 0; k < legs; ++k)
+      if (swing[i][k])
+        for (int c = 0; c < 3; ++c) values[(i * legs + k) * 3 + c] = (*swing[i][k])[c];
+  return doubles(std::move(values), {swing.size(), legs, 3});
+}
+
 std::vector<std::string> legNames(const Scenario& scenario) {
   std::vector<std::string> names;
   for (const auto& leg : scenario.robot.legs) names.push_back(leg.name);
@@ -515,6 +527,7 @@ NB_MODULE(_core, m) {
                    nb::rv_policy::move)
       .def_prop_ro("foot", [legCount](const Solution& s) { return perLeg(s.plan.foot, legCount(s)); }, doc("foot"),
                    nb::rv_policy::move)
+      .def_prop_ro("swing", [](const Solution& s) { return swingArray(s.plan); }, doc("swing"), nb::rv_policy::move)
       .def_prop_ro("external_force", [](const Solution& s) { return vectors(s.plan.external_force); },
                    doc("external_force"), nb::rv_policy::move)
       .def_prop_ro("footholds", [](const Solution& s) {

@@ -40,11 +40,16 @@ class _Checker:
         raise InputError(self.path, key, message)
 
     def array(self, value, key, dims, leaf="number"):
-        """value must be nested lists of shape dims; leaf 'number' or 'bool'."""
+        """value must be nested lists of shape dims; leaf 'number', 'bool', or
+        'vector_or_null' (null, or 3 finite numbers)."""
         self._array(value, key, key, dims, dims, leaf)
         return value
 
     def _array(self, value, top, key, dims, all_dims, leaf):
+        if not dims and leaf == "vector_or_null":
+            if value is not None:
+                self._array(value, top, key, [3], all_dims + [3], "number")
+            return
         if not dims:
             ok = isinstance(value, bool) if leaf == "bool" else _is_number(value)
             if not ok:
@@ -233,6 +238,7 @@ def check_solution(doc, path):
     ck.array(doc["contact"], "contact", [n, k], leaf="bool")
     ck.array(doc["force"], "force", [n, k, 3])
     ck.array(doc["foot"], "foot", [n, k, 3])
+    ck.array(doc["swing"], "swing", [n + 1, k], leaf="vector_or_null")
     ck.array(doc["external_force"], "external_force", [n, 3])
     _check_footholds(ck, doc["footholds"], n, k, doc["contact"])
     _check_reference(ck, doc["reference"], n)
