@@ -65,6 +65,17 @@ int ClosedLoopRun::failedSolves() const {
                                         [](const TickRecord& t) { return t.status != SolverStatus::kConverged; }));
 }
 
+SwingCheck ClosedLoopRun::worstSwings() const {
+  SwingCheck worst;
+  for (const TickRecord& t : ticks) {
+    if (t.swing.knots == 0) continue;
+    if (worst.knots == 0 || t.swing.reach.value > worst.reach.value) worst.reach = t.swing.reach;
+    if (worst.knots == 0 || t.swing.clearance.value < worst.clearance.value) worst.clearance = t.swing.clearance;
+    worst.knots += t.swing.knots;
+  }
+  return worst;
+}
+
 void checkClosedLoop(const Scenario& plan, const ClosedLoopSettings& settings) {
   if (plan.planner.enabled)
     throw std::invalid_argument("planner.enabled: the closed loop replans without the terrain pass");
@@ -147,6 +158,11 @@ ClosedLoopRun runClosedLoop(std::shared_ptr<const Scenario> scenario, const Solv
     record.assembled = !last && tick.assembled;
     record.missed_deadline = !last && tick.setup_seconds + tick.result.seconds > deadline;
     if (last) record.solve_seconds = record.setup_seconds = 0.0, record.iterations = 0;
+    if (!last && tick.result.usable() && !tick.problem->layout.swing.empty()) {
+      record.swing = checkSwings(*tick.problem, extractPlan(*tick.problem, tick.result.x));
+      record.swing.reach.time += record.time;  // the window counts from its start
+      record.swing.clearance.time += record.time;
+    }
     if (tick.result.converged()) good = tick;
     record.held = last || !tick.result.converged();
     // A failed tick holds the last good plan at the same absolute time.

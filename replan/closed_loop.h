@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "kleg/core/output/plan.h"
 #include "kleg/core/solve/solver_status.h"
 #include "kleg/replan/plant.h"
 #include "kleg/replan/replanner.h"
@@ -38,6 +39,9 @@ struct TickRecord {
   /// its own time window).
   PlantInput input;
   Eigen::Vector3d push = Eigen::Vector3d::Zero();          ///< the unknown part of input.external
+  /// robot.swing: optimized: the window's swing feet against their boxes and
+  /// the ground, as summary.txt checks a plan's (no knots otherwise).
+  SwingCheck swing;
 };
 
 struct ClosedLoopRun {
@@ -51,6 +55,7 @@ struct ClosedLoopRun {
   int missedDeadlines() const;
   int assembledWindows() const;        ///< ticks that assembled their window's problem
   int failedSolves() const;            ///< ticks whose solve did not converge
+  SwingCheck worstSwings() const;      ///< over every tick: the largest reach excursion, the lowest clearance
 };
 
 /// Why a tick of 1/`rate` seconds cannot drive the loop over `plan` (a rate

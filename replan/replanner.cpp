@@ -79,7 +79,8 @@ Eigen::Vector3d WindowSolve::comAt(int knot) const {
 namespace {
 
 /// Per variable of `next`, the variable of `previous` at the same absolute
-/// time (knot states, and forces and footholds of a leg down in both), or −1.
+/// time (knot states and optimized swing feet, and forces and footholds of a
+/// leg down in both), or −1.
 std::vector<int> shiftedVariables(const Layout& P, const Layout& L, int shift, int n) {
   std::vector<int> from(static_cast<std::size_t>(n), -1);
   const auto link = [&](int to_index, int from_index) {
@@ -93,6 +94,7 @@ std::vector<int> shiftedVariables(const Layout& P, const Layout& L, int shift, i
     link(L.linMomIndex(i), P.linMomIndex(j));
     if (P.hasAngularMomentum() && L.hasAngularMomentum()) link(L.angMomIndex(i), P.angMomIndex(j));
     if (P.hasOrientation() && L.hasOrientation()) link(L.orientationIndex(i), P.orientationIndex(j));
+    for (int leg = 0; leg < L.leg_count; ++leg) link(L.swingIndex(i, leg), P.swingIndex(j, leg));
   }
   for (int i = 0; i < L.interval_count; ++i) {
     const int j = i + shift;

@@ -272,28 +272,25 @@ void ProblemBuilder::addFootholds(const Seed& seed) {
     addConstraint(std::make_unique<TerrainContactConstraint>(layout_.foothold, s.environment.terrain));
 }
 
-void ProblemBuilder::addSwings(const Seed& seed) {
-  const Scenario& s = *scenario_;
-  if (!s.robot.optimizesSwings()) return;
-  const int K = layout_.leg_count;
-  layout_.air_runs = airRuns(*layout_.schedule);
-  layout_.swing.assign(static_cast<std::size_t>(layout_.knot_count * K), -1);
-  std::vector<int> per_leg(static_cast<std::size_t>(K), 0);
-  swing_fields_.assign(layout_.air_runs.size(), heightFieldOf(s.environment.terrain));
-  for (std::size_t r = 0; r < layout_.air_runs.size(); ++r) {
-    const AirRun& run = layout_.air_runs[r];
+bool swingTerrainIsLocal(const Scenario& s) { return s.environment.terrain->type() != "flat"; }
+
+std::vector<SwingStart> swingStarts(const Scenario& s, const Layout& layout, const KnotReference& reference,
+                                    const Seed& seed) {
+  std::vector<SwingStart> starts(layout.air_runs.size(), SwingStart{{}, heightFieldOf(s.environment.terrain)});
+  for (std::size_t r = 0; r < layout.air_runs.size(); ++r) {
+    const AirRun& run = layout.air_runs[r];
     if (!run.hasVariables()) continue;
     const Leg& leg = s.robot.legs[static_cast<std::size_t>(run.leg)];
     // A free end hangs over the foothold of the other end, or, for a leg
     // never down, over its nominal place at the middle of the run.
     Eigen::Vector3d lift, touch;
     if (run.lift < 0 && run.touch < 0) {
-      lift = nominalFoothold(*seed.path, ContactRun{run.leg, run.first, run.last}, layout_.dt, leg.nominal);
+      lift = nominalFoothold(*seed.path, ContactRun{run.leg, run.first, run.last}, layout.dt, leg.nominal);
       lift.z() = s.environment.terrain->height(lift.x(), lift.y());
       touch = lift;
     } else {
-      lift = reference_.footholds[static_cast<std::size_t>(run.lift >= 0 ? run.lift : run.touch)];
-      touch = reference_.footholds[static_cast<std::size_t>(run.touch >= 0 ? run.touch : run.lift)];
+      lift = reference.footholds[static_cast<std::size_t>(run.lift >= 0 ? run.lift : run.touch)];
+      touch = reference.footholds[static_cast<std::size_t>(run.touch >= 0 ? run.touch : run.lift)];
     }
     const double foot_radius = footRadius(s, run.leg);
     const SwingGuess guess = swingGuess(*s.environment.terrain, {lift, touch, run.intervalCount(),
@@ -301,22 +298,40 @@ void ProblemBuilder::addSwings(const Seed& seed) {
     // The run's clearance rows measure P against h̄ of the guess's disc, over
     // the guessed knots widened by the reach box's half-diagonal. On flat
     // ground h̄ is h.
-    if (s.environment.terrain->type() != "flat") {
+    if (swingTerrainIsLocal(s)) {
       Eigen::AlignedBox2d region;
       for (const Eigen::Vector3d& p : guess.knots) region.extend(p.head<2>());
       const double slack = leg.range.head<2>().norm() + kSwingRegionMargin;
       region.extend(Eigen::Vector2d(region.min().array() - slack));
       region.extend(Eigen::Vector2d(region.max().array() + slack));
-      swing_fields_[static_cast<std::size_t>(r)] =
-          heightFieldOf(std::make_shared<const SwingTerrain>(*s.environment.terrain, guess.radius, region));
+      starts[r].field = heightFieldOf(std::make_shared<const SwingTerrain>(*s.environment.terrain, guess.radius, region));
     }
     const int first = run.firstVariableKnot(), last = run.lastVariableKnot();
-    Eigen::VectorXd initial(3 * (last + 1 - first));
+    starts[r].initial.resize(3 * (last + 1 - first));
     for (int j = first; j <= last; ++j)
-      initial.segment<3>(3 * (j - first)) = guess.knots[static_cast<std::size_t>(j - run.first)];
+      starts[r].initial.segment<3>(3 * (j - first)) = guess.knots[static_cast<std::size_t>(j - run.first)];
+  }
+  return starts;
+}
+
+void ProblemBuilder::addSwings(const Seed& seed) {
+  const Scenario& s = *scenario_;
+  if (!s.robot.optimizesSwings()) return;
+  const int K = layout_.leg_count;
+  layout_.air_runs = airRuns(*layout_.schedule);
+  layout_.swing.assign(static_cast<std::size_t>(layout_.knot_count * K), -1);
+  std::vector<int> per_leg(static_cast<std::size_t>(K), 0);
+  const std::vector<SwingStart> starts = swingStarts(s, layout_, reference_, seed);
+  swing_fields_.clear();
+  for (std::size_t r = 0; r < layout_.air_runs.size(); ++r) {
+    const AirRun& run = layout_.air_runs[r];
+    swing_fields_.push_back(starts[r].field);
+    if (!run.hasVariables()) continue;
+    const Leg& leg = s.robot.legs[static_cast<std::size_t>(run.leg)];
     const int offset = addVariables("swing " + leg.name + " #" + std::to_string(per_leg[static_cast<std::size_t>(run.leg)]++),
-                                    initial, 3);
-    for (int j = first; j <= last; ++j) layout_.swing[static_cast<std::size_t>(j * K + run.leg)] = offset + 3 * (j - first);
+                                    starts[r].initial, 3);
+    for (int j = run.firstVariableKnot(); j <= run.lastVariableKnot(); ++j)
+      layout_.swing[static_cast<std::size_t>(j * K + run.leg)] = offset + 3 * (j - run.firstVariableKnot());
   }
 }
 

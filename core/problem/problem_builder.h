@@ -60,6 +60,18 @@ FixedValues startValues(const Scenario& scenario, const Layout& layout);
 /// The "stance feet" rows: x and y of the footholds of task.stance_feet in contact at the start.
 FixedValues stanceValues(const Scenario& scenario, const Layout& layout);
 
+/// robot.swing: optimized, what an air run of the layout starts from.
+struct SwingStart {
+  Eigen::VectorXd initial;                   ///< P at its variable knots, 3 per knot (the terrain pass's swingGuess)
+  std::shared_ptr<const HeightField> field;  ///< h̄, the swing terrain its clearance rows measure P against
+};
+/// One per layout.air_runs, between the reference footholds around each run
+/// (a receding window's own): what assembly and a window update both use.
+std::vector<SwingStart> swingStarts(const Scenario& scenario, const Layout& layout, const KnotReference& reference,
+                                    const Seed& seed);
+/// Whether h̄ depends on where the swings are (not on flat ground, where h̄ is h).
+bool swingTerrainIsLocal(const Scenario& scenario);
+
 class ProblemBuilder {
  public:
   /// `spans` and `schedule` are the scenario's phases on the grid

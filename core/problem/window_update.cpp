@@ -56,6 +56,9 @@ std::string windowShape(const Scenario& s) {
   key << '|';
   for (const Eigen::Vector3d& force : reference.external_force)
     if (!force.isZero(0.0)) key << &force - reference.external_force.data() << ':' << force.transpose() << ' ';
+  // Optimized swings off flat ground: each run's h̄ is built around the
+  // window's own footholds, so a window is a shape of its own.
+  if (s.robot.optimizesSwings() && swingTerrainIsLocal(s)) key << "|swing terrain from " << window.first;
   return key.str();
 }
 
@@ -114,6 +117,12 @@ void updateWindow(PlanningProblem& pp, std::shared_ptr<const Scenario> window) {
     for (int i = phase.first_interval; i < phase.end_interval; ++i)
       for (int leg : phase.legs) guess.segment<3>(L.forceIndex(i, leg)) = Eigen::Vector3d(0.0, 0.0, share);
   }
+  // Optimized swings: the straight guesses between the window's footholds.
+  const std::vector<SwingStart> swings = swingStarts(s, L, reference, seed);
+  for (std::size_t r = 0; r < swings.size(); ++r)
+    if (L.air_runs[r].hasVariables())
+      guess.segment(L.swingIndex(L.air_runs[r].firstVariableKnot(), L.air_runs[r].leg), swings[r].initial.size()) =
+          swings[r].initial;
   problem.setInitialGuess(guess);
   pp.reference = std::move(reference);
   pp.scenario = std::move(window);

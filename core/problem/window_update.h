@@ -16,7 +16,9 @@ namespace kleg {
 /// phases it covers (type, duration, legs, intervals), whether it reaches
 /// the end, the stance feet that start it, and the data some blocks keep
 /// in their pattern (the reference heading of the reachability rows, the
-/// known external force of the dynamics rows). Two windows with the same
+/// known external force of the dynamics rows; with optimized swings off flat
+/// ground, the window's start, since each air run's swing terrain is built
+/// around its footholds). Two windows with the same
 /// shape differ only in what updateWindow writes.
 std::string windowShape(const Scenario& window);
 

@@ -13,11 +13,12 @@
 namespace kleg::test {
 namespace {
 
-/// A trot of identical support phases, so that windows a cycle apart share a shape.
-std::string trot(const std::string& model) {
-  return "model: " + model + "\n" + quadrupedRobot(30.0, "  inertia: [0.5, 1.3, 1.6]\n") +
+/// A trot of identical support phases, so that windows a cycle apart share
+/// a shape; `robot` and `extra` add keys to the robot and the scenario.
+std::string trot(const std::string& model, const std::string& robot = "", const std::string& extra = "") {
+  return "model: " + model + "\n" + quadrupedRobot(30.0, "  inertia: [0.5, 1.3, 1.6]\n" + robot) +
          "task: {start: [0.0, 0.0], goal: [0.6, 0.0]}\n"
-         "gait:\n" + threeCycleTrotGait();
+         "gait:\n" + threeCycleTrotGait() + extra;
 }
 
 /// The window of `plan` from interval `first`, 15 intervals long, from a
@@ -77,6 +78,26 @@ TEST_P(WindowUpdate, MovedToAnotherStartItIsTheProblemAssembledThere) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, WindowUpdate, ::testing::Values("point_mass", "centroidal", "rigid_body"));
+
+TEST(WindowUpdate, WithOptimizedSwingsItIsTheProblemAssembledThereSwingGuessesIncluded) {
+  const auto plan = scenarioFrom(trot("centroidal", "  swing: optimized\n"));
+  const auto early = window(*plan, 12, 0.0), late = window(*plan, 32, 0.03);
+  ASSERT_EQ(windowShape(*early), windowShape(*late));  // on flat ground h̄ is h wherever the window is
+  PlanningProblem moved = assemble(early);
+  ASSERT_FALSE(moved.layout.air_runs.empty());
+  updateWindow(moved, late);
+  const PlanningProblem fresh = assemble(late);
+  expectSameProblem(moved.problem, fresh.problem);
+}
+
+TEST(WindowShape, OffFlatGroundWindowsWithOptimizedSwingsAreEachTheirOwn) {
+  // Each air run's swing terrain h̄ is built around the window's footholds.
+  const std::string steps = "environment:\n  terrain: {type: step, x: 0.3, height: 0.05}\n";
+  const auto optimized = scenarioFrom(trot("centroidal", "  swing: optimized\n", steps));
+  EXPECT_NE(windowShape(*window(*optimized, 12, 0.0)), windowShape(*window(*optimized, 32, 0.0)));
+  const auto drawn = scenarioFrom(trot("centroidal", "", steps));
+  EXPECT_EQ(windowShape(*window(*drawn, 12, 0.0)), windowShape(*window(*drawn, 32, 0.0)));
+}
 
 TEST(WindowShape, WindowsOfOtherPhasesOrStanceFeetDiffer) {
   const auto plan = scenarioFrom(trot("centroidal"));

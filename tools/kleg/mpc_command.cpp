@@ -148,6 +148,7 @@ void printFigures(const ClosedLoopRun& run, const LoopFigures& f) {
               1e3 * quantile(f.setup, 0.99), run.assembledWindows(), f.missed, f.failed);
   std::printf("final position error: closed loop %.3f m, open-loop replay %.3f m (largest drift %.3f m)\n",
               f.final_error, f.open_error, f.open_drift);
+  if (run.first_problem) std::printf("%s", swingCheckLine(*run.first_problem, run.worstSwings()).c_str());
 }
 
 /// True, with a line on stderr, when the scenario asks for what the closed loop does not do.

@@ -1,0 +1,42 @@
+/// Receding-horizon replanning with robot.swing: optimized: the windows of
+/// examples/quadruped_mpc.yaml, pushed as the example pushes them, each
+/// keep their swing feet in their reach boxes and above the ground, and on
+/// flat ground windows of one shape are still assembled once.
+
+#include <gtest/gtest.h>
+
+#include "kleg/phases/scenario_loader.h"
+#include "kleg/replan/closed_loop.h"
+
+namespace kleg::test {
+namespace {
+
+TEST(ReplanningSwings, EveryWindowOfThePushedTrotKeepsItsSwingFeetInTheirBoxesAboveTheGround) {
+  const auto s = std::make_shared<const Scenario>(
+      loadScenarioFile(std::string(KLEG_EXAMPLES_DIR) + "/quadruped_mpc.yaml", {"robot.swing=optimized"}));
+  SolverOptions options = s->solver;
+  options.verbose = false;
+  ClosedLoopSettings loop;
+  loop.deadline = 1e9;  // time is the benchmark's business
+  const ClosedLoopRun run = runClosedLoop(s, options, loop);
+  ASSERT_TRUE(run.first_plan.converged()) << run.first_plan.brief();
+  ASSERT_EQ(static_cast<int>(run.ticks.size()), s->gait.intervalCount());  // to the end, a tick per interval
+  EXPECT_EQ(run.failedSolves(), 0);
+  int checked = 0;
+  for (const TickRecord& tick : run.ticks) {
+    if (tick.held) continue;  // the last interval runs on the plan before it
+    ++checked;
+    EXPECT_GT(tick.swing.knots, 0) << "t = " << tick.time;
+    EXPECT_LE(tick.swing.reach.value, 1e-6) << "t = " << tick.time << ", leg " << tick.swing.reach.leg;
+    EXPECT_GE(tick.swing.clearance.value, -1e-6) << "t = " << tick.time << ", leg " << tick.swing.clearance.leg;
+    EXPECT_GE(tick.swing.reach.time, tick.time);  // absolute times, from the window's start on
+  }
+  EXPECT_GT(checked, 100);
+  const SwingCheck worst = run.worstSwings();
+  EXPECT_LE(worst.reach.value, 1e-6);
+  EXPECT_GE(worst.clearance.value, -1e-6);
+  EXPECT_LT(run.assembledWindows(), static_cast<int>(run.ticks.size()) / 2);
+}
+
+}  // namespace
+}  // namespace kleg::test
