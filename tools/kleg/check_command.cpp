@@ -1,5 +1,5 @@
-/// `kleg check`: validate the scenario and report the problem size; with
-/// --derivatives, every block's derivatives against central differences.
+/// `kleg check`: validate the scenario and report the problem size and the
+/// swing feet of the initial guess; with --derivatives, every block's derivatives against central differences.
 #include <algorithm>
 #include <cstdio>
 #include <string>
@@ -8,6 +8,7 @@
 #include "command_options.h"
 #include "commands.h"
 #include "kleg/core/nlp/derivative_check.h"
+#include "kleg/core/output/plan.h"
 #include "kleg/core/output/violation_report.h"
 
 namespace kleg::cli {
@@ -106,6 +107,10 @@ int runCheck(const CheckArguments& arguments) {
   std::printf("problem: %d variables, %d constraints, %d Jacobian nonzeros, %d Hessian nonzeros\n",
               pp.problem.variableCount(), pp.problem.constraintCount(), pp.problem.jacobianPattern().nonZeros(),
               pp.problem.hessianPattern().nonZeros());
+  // Where the solve starts the swing feet: a guess outside its box or under the ground shows here.
+  const Plan guess = extractPlan(pp, pp.problem.initialGuess());
+  if (const std::string swings = swingCheckLine(pp, checkSwings(pp, guess)); !swings.empty())
+    std::printf("initial guess: %s", swings.c_str());
   return arguments.derivatives ? checkBlockDerivatives(arguments, pp) : kConverged;
 }
 

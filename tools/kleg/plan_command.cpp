@@ -74,9 +74,11 @@ int runPlan(const PlanArguments& arguments) {
   std::printf("%s", violationText(pp, reportViolations(pp, result.x)).c_str());
   std::printf("objective terms: lin_mom %.6g, ang_mom %.6g, force %.6g, foothold %.6g", plan.objective_terms.at("lin_mom"),
               plan.objective_terms.at("ang_mom"), plan.objective_terms.at("force"), plan.objective_terms.at("foothold"));
-  if (const auto term = plan.objective_terms.find("orientation"); term != plan.objective_terms.end())
-    std::printf(", orientation %.6g", term->second);
+  for (const char* name : {"orientation", "swing"})
+    if (const auto term = plan.objective_terms.find(name); term != plan.objective_terms.end())
+      std::printf(", %s %.6g", name, term->second);
   std::printf("; re-simulation error %.3e\n", resimulationError(pp, plan));
+  std::printf("%s", swingCheckLine(pp, checkSwings(pp, plan)).c_str());
   if (joints) std::printf("%s", jointSpaceSummary(*joints, checkJointSpace(*joints)).c_str());
   std::fflush(stdout);
   if (arguments.plots) {
