@@ -62,6 +62,9 @@ def test_plan_equals_the_command_line(path, tmp_path):
         np.testing.assert_allclose(getattr(solution, name), np.array(expected[name], dtype=float), rtol=0,
                                    atol=1e-9, err_msg=name)
     np.testing.assert_array_equal(solution.contact, np.array(expected["contact"], dtype=bool))
+    # swing: the file's null (a leg in contact) is nan.
+    swing = np.array([[[np.nan] * 3 if p is None else p for p in row] for row in expected["swing"]], dtype=float)
+    np.testing.assert_allclose(solution.swing, swing, rtol=0, atol=1e-9, equal_nan=True)
     if "orientation" in expected:
         np.testing.assert_allclose(solution.orientation, expected["orientation"], rtol=0, atol=1e-9)
     else:

@@ -196,6 +196,12 @@ class Solution:
         """
 
     @property
+    def swing(self) -> NDArray[numpy.float64]:
+        """
+        [N+1][K][3]: each foot at each knot where its leg is in the air (on the interval the knot starts; at knot N on the last), null where it is in contact: P with robot.swing optimized, else the drawn arc; the same points as foot, and at knot N the foot there [m].
+        """
+
+    @property
     def external_force(self) -> NDArray[numpy.float64]:
         """[N][3]: the external force at the CoM on each interval [N]."""
 
