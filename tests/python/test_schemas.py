@@ -156,6 +156,16 @@ def numeric(values):
     return all(numeric(v) if isinstance(v, list) else isinstance(v, (int, float)) for v in values)
 
 
+def with_nan(values, shape):
+    """Nested lists of numbers and nulls as `shape`, each null (a number or a
+    whole vector) as nan: how a property holds what JSON leaves out."""
+    if values is None:
+        return np.full(shape, np.nan).tolist() if shape else np.nan
+    if not shape:
+        return values
+    return [with_nan(v, shape[1:]) for v in values]
+
+
 def same(value, expected, key):
     """A property's value against solution.json's: arrays of numbers as NumPy arrays."""
     if isinstance(expected, dict):
@@ -165,6 +175,10 @@ def same(value, expected, key):
     elif isinstance(expected, list) and expected and numeric(expected):
         assert isinstance(value, np.ndarray), f"{key}: {type(value).__name__}, not a NumPy array"
         np.testing.assert_allclose(value, np.array(expected, dtype=value.dtype), rtol=0, atol=1e-12, err_msg=key)
+    elif isinstance(expected, list) and expected and isinstance(value, np.ndarray):
+        # Nulls among the numbers (swing: a leg in contact) are nan.
+        np.testing.assert_allclose(value, np.array(with_nan(expected, value.shape), dtype=float), rtol=0,
+                                   atol=1e-12, equal_nan=True, err_msg=key)
     elif isinstance(expected, list) and not expected:
         assert len(value) == 0, key  # an empty list, or an empty array where arrays are meant (gaps)
     elif isinstance(expected, list):
