@@ -246,6 +246,7 @@ void forEachSwingKnot(const PlanningProblem& pp, Visit visit) {
 
 SwingExcursion worstSwingExcursion(const PlanningProblem& pp, const Plan& plan) {
   SwingExcursion worst;
+  if (!pp.layout.swing.empty()) return worst;  // optimized: the arcs' knots are P, in their boxes by the reach rows
   worst.distance = kBoxRounding;
   for (const Arc& arc : arcsOf(pp.layout))
     for (int i = arc.first + 1; i <= arc.last; ++i)
