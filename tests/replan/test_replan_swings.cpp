@@ -26,7 +26,10 @@ TEST(ReplanningSwings, EveryWindowOfThePushedTrotKeepsItsSwingFeetInTheirBoxesAb
   for (const TickRecord& tick : run.ticks) {
     if (tick.held) continue;  // the last interval runs on the plan before it
     ++checked;
-    EXPECT_GT(tick.swing.knots, 0) << "t = " << tick.time;
+    // The windows from the last swing's last interval on (the air run a
+    // single interval: no P) and through the closing 0.2 s settle have none.
+    const bool settling = tick.time > s->gait.duration() - 0.2 - s->gait.dt - 1e-9;
+    EXPECT_EQ(tick.swing.knots > 0, !settling) << "t = " << tick.time;
     EXPECT_LE(tick.swing.reach.value, 1e-6) << "t = " << tick.time << ", leg " << tick.swing.reach.leg;
     EXPECT_GE(tick.swing.clearance.value, -1e-6) << "t = " << tick.time << ", leg " << tick.swing.clearance.leg;
     EXPECT_GE(tick.swing.reach.time, tick.time);  // absolute times, from the window's start on
