@@ -17,6 +17,7 @@
 
 #include "kleg/core/output/solution_writer.h"
 #include "kleg/phases/scenario_loader.h"
+#include "support/csv_table.h"
 #include "support/solver_fixtures.h"
 #include "support/test_scenarios.h"
 
@@ -31,12 +32,15 @@ struct Solved {
   Plan plan;
 };
 
-Solved solveExample(const std::string& name, const std::vector<std::string>& overrides) {
-  PlanningProblem pp =
-      assemble(std::make_shared<Scenario>(loadScenarioFile(std::string(KLEG_EXAMPLES_DIR) + "/" + name, overrides)));
+Solved solved(PlanningProblem pp) {
   SolverResult result = solveQuietly(pp, pp.scenario->solver.name);
   Plan plan = extractPlan(pp, result.x);
   return {std::move(pp), std::move(result), std::move(plan)};
+}
+
+Solved solveExample(const std::string& name, const std::vector<std::string>& overrides) {
+  return solved(
+      assemble(std::make_shared<Scenario>(loadScenarioFile(std::string(KLEG_EXAMPLES_DIR) + "/" + name, overrides))));
 }
 
 /// The stairs with optimized swings, their reach 2 cm deeper, as
@@ -52,20 +56,16 @@ json solutionOf(const Solved& s) { return json::parse(solutionJson(s.problem, s.
 /// dt 0.05, N = 12: RH up from the start (a free first end), a trot pair
 /// down, LF up alone, then RF up to the end (a free last end: P_N).
 Solved smallGait(const std::string& swing) {
-  const std::string yaml = quadrupedRobot(30.0, "  swing: " + swing + "\n") +
-                           "task: {start: [0.0, 0.0], goal: [0.3, 0.0]}\ngait:\n"
-                           "  dt: 0.05\n"
-                           "  phases:\n"
-                           "    - {type: swing, leg: 3, duration: 0.1}\n"
-                           "    - {type: support, legs: [0, 3], duration: 0.2}\n"
-                           "    - {type: stance, duration: 0.05}\n"
-                           "    - {type: swing, leg: 0, duration: 0.05}\n"
-                           "    - {type: stance, duration: 0.05}\n"
-                           "    - {type: swing, leg: 1, duration: 0.15}\n";
-  PlanningProblem pp = problemFrom(yaml);
-  SolverResult result = solveQuietly(pp, pp.scenario->solver.name);
-  Plan plan = extractPlan(pp, result.x);
-  return {std::move(pp), std::move(result), std::move(plan)};
+  return solved(problemFrom(quadrupedRobot(30.0, "  swing: " + swing + "\n") +
+                            "task: {start: [0.0, 0.0], goal: [0.3, 0.0]}\ngait:\n"
+                            "  dt: 0.05\n"
+                            "  phases:\n"
+                            "    - {type: swing, leg: 3, duration: 0.1}\n"
+                            "    - {type: support, legs: [0, 3], duration: 0.2}\n"
+                            "    - {type: stance, duration: 0.05}\n"
+                            "    - {type: swing, leg: 0, duration: 0.05}\n"
+                            "    - {type: stance, duration: 0.05}\n"
+                            "    - {type: swing, leg: 1, duration: 0.15}\n"));
 }
 
 Eigen::Vector3d vectorOf(const json& v) { return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()}; }
@@ -115,36 +115,11 @@ TEST(SwingOutputs, SwingHoldsEachFootInTheAirAtEveryKnotAndNullInContact) {
   EXPECT_EQ(vectorOf(solutionOf(drawn)["swing"].back()[1]), drawn.plan.foot.back()[1]);
 }
 
-/// trajectory.csv as numbers, row by row, and its header.
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-  std::size_t column(const std::string& name) const {
-    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
-  }
-};
-
-Csv parseCsv(const std::string& text) {
-  Csv csv;
-  std::istringstream lines(text);
-  std::string line;
-  std::getline(lines, line);
-  std::istringstream names(line);
-  for (std::string name; std::getline(names, name, ',');) csv.header.push_back(name);
-  while (std::getline(lines, line)) {
-    std::vector<double> row;
-    std::istringstream fields(line);
-    for (std::string field; std::getline(fields, field, ',');) row.push_back(std::stod(field));
-    csv.rows.push_back(row);
-  }
-  return csv;
-}
-
 TEST(SwingOutputs, OnTheStairsTheCsvAirFeetAreTheSwingOfSolutionJson) {
   const Solved s = solveExample("stairs.yaml", optimizedStairs());
   ASSERT_TRUE(s.result.converged()) << s.result.brief();
   const json swing = solutionOf(s)["swing"];
-  const Csv csv = parseCsv(trajectoryCsv(s.problem, s.plan));
+  const CsvTable csv = parseCsv(trajectoryCsv(s.problem, s.plan));
   ASSERT_EQ(csv.rows.size(), swing.size());
   const auto& legs = s.problem.scenario->robot.legs;
   int air = 0;
@@ -154,10 +129,10 @@ TEST(SwingOutputs, OnTheStairsTheCsvAirFeetAreTheSwingOfSolutionJson) {
       ++air;
       for (int a = 0; a < 3; ++a) {
         const std::string name = legs[leg].name + "_foot_" + "xyz"[a] + " [m]";
-        const std::size_t c = csv.column(name);
-        ASSERT_LT(c, csv.header.size()) << name;
+        const int c = csv.column(name);
+        ASSERT_GE(c, 0) << name;
         const double want = swing[i][leg][static_cast<std::size_t>(a)].get<double>();
-        EXPECT_NEAR(csv.rows[i][c], want, 1e-9 * std::max(1.0, std::abs(want))) << name << " knot " << i;
+        EXPECT_NEAR(csv.rows[i][static_cast<std::size_t>(c)], want, 1e-9 * std::max(1.0, std::abs(want))) << name << " knot " << i;
       }
     }
   EXPECT_GT(air, 8 * 2 * 2 * 4);  // at least the knots inside every swing, with lift-offs besides

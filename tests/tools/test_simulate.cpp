@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "support/csv_table.h"
 #include "support/robot_layer.h"
 #include "support/run_kleg.h"
 
@@ -38,32 +39,7 @@ json readJsonFile(const fs::path& path) {
 }
 
 /// simulate.csv as a header and rows of numbers.
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-
-  int column(const std::string& name) const {
-    for (std::size_t c = 0; c < header.size(); ++c)
-      if (header[c] == name) return static_cast<int>(c);
-    return -1;
-  }
-};
-
-Csv readCsv(const fs::path& path) {
-  Csv csv;
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::istringstream names(line);
-  for (std::string name; std::getline(names, name, ',');) csv.header.push_back(name);
-  while (std::getline(in, line)) {
-    std::istringstream fields(line);
-    std::vector<double> row;
-    for (std::string field; std::getline(fields, field, ',');) row.push_back(std::stod(field));
-    csv.rows.push_back(row);
-  }
-  return csv;
-}
+CsvTable readCsv(const fs::path& path) { return parseCsv(readText(path)); }
 
 /// The Go2 trot (examples/go2_trot.yaml) planned once for every test here.
 class Simulate : public ::testing::Test {
@@ -145,7 +121,7 @@ TEST_F(Simulate, TheGo2TrotSettlesAndRunsToTheEndWithHonestFigures) {
   // summary averages it and at each recorded instant of the settle's last 0.1 s.
   const double weight = plan["mass"].get<double>() * 9.81;
   EXPECT_NEAR(summary["settle"]["support_ratio"].get<double>(), 1.0, 0.05);
-  const Csv csv = readCsv(out / "simulate.csv");
+  const CsvTable csv = readCsv(out / "simulate.csv");
   const std::vector<std::string> legs = plan["legs"].get<std::vector<std::string>>();
   int settle_rows = 0;
   for (const auto& row : csv.rows) {
