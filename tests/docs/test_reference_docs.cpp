@@ -348,7 +348,7 @@ TEST_F(WrittenOutputs, PerKnotAndPerIntervalArraysAreWhereOutputsMdSays) {
   const std::string doc = readDoc("docs/outputs.md");
   EXPECT_EQ(firstColumnKeys(section(doc, "### Per knot: N + 1 rows")), per_knot);
   EXPECT_EQ(firstColumnKeys(section(doc, "### Per interval: N rows")), per_interval);
-  EXPECT_EQ(per_knot, (std::set<std::string>{"time", "com", "lin_mom", "ang_mom"}));
+  EXPECT_EQ(per_knot, (std::set<std::string>{"time", "com", "lin_mom", "ang_mom", "swing"}));
   EXPECT_EQ(per_interval, (std::set<std::string>{"contact", "force", "foot", "external_force"}));
 
   // The footholds' and the reference's keys are listed in their own sections.
