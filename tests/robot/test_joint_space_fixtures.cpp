@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 namespace kleg::test {
 
 PinocchioRobot go2() {
@@ -71,7 +73,9 @@ PinocchioRobot lightLeggedBox(std::optional<double> foot_radius) {
     robot.stand[l + "_knee"] = -1.6;
   }
   urdf << "</robot>\n";
-  const std::string path = (std::filesystem::path(::testing::TempDir()) / "kleg_light_box.urdf").string();
+  // One file a process: the tests run side by side, each in its own.
+  const std::string name = "kleg_light_box_" + std::to_string(::getpid()) + ".urdf";
+  const std::string path = (std::filesystem::path(::testing::TempDir()) / name).string();
   std::ofstream(path) << urdf.str();
   robot.urdf = path;
   return loadPinocchioRobot(robot);
