@@ -16,29 +16,13 @@
 #include "kleg/core/terrain/flat_terrain.h"
 #include "kleg/core/terrain/stairs_terrain.h"
 #include "support/solver_fixtures.h"
+#include "support/small_swing_gait.h"
 #include "support/test_scenarios.h"
 
 namespace kleg::test {
 namespace {
 
-/// dt 0.05, N = 12: leg RH (3) up on intervals 0..1 (from the start), the
-/// trot pair [0, 3] down on 2..5 (legs 1 and 2 up), all down on 6, leg LF (0)
-/// up on 7 alone, all down on 8, then leg RF (1) up on 9..11 (to the end).
-const std::string kGait =
-    "  dt: 0.05\n"
-    "  phases:\n"
-    "    - {type: swing, leg: 3, duration: 0.1}\n"
-    "    - {type: support, legs: [0, 3], duration: 0.2}\n"
-    "    - {type: stance, duration: 0.05}\n"
-    "    - {type: swing, leg: 0, duration: 0.05}\n"
-    "    - {type: stance, duration: 0.05}\n"
-    "    - {type: swing, leg: 1, duration: 0.15}\n";
-
-PlanningProblem problemWith(const std::string& swing) {
-  const std::string yaml = quadrupedRobot(30.0, swing.empty() ? "" : "  swing: " + swing + "\n") +
-                     "task: {start: [0.0, 0.0], goal: [0.3, 0.0]}\ngait:\n" + kGait;
-  return problemFrom(yaml);
-}
+PlanningProblem problemWith(const std::string& swing) { return problemFrom(smallSwingGait(swing)); }
 
 const ConstraintBlock* blockNamed(const Problem& problem, const std::string& name) {
   for (const auto& block : problem.constraintBlocks())

@@ -19,6 +19,7 @@
 #include "kleg/phases/scenario_loader.h"
 #include "support/csv_table.h"
 #include "support/solver_fixtures.h"
+#include "support/small_swing_gait.h"
 #include "support/test_scenarios.h"
 
 namespace kleg::test {
@@ -53,20 +54,8 @@ std::vector<std::string> optimizedStairs() {
 
 json solutionOf(const Solved& s) { return json::parse(solutionJson(s.problem, s.plan, s.result, 0.0)); }
 
-/// dt 0.05, N = 12: RH up from the start (a free first end), a trot pair
-/// down, LF up alone, then RF up to the end (a free last end: P_N).
-Solved smallGait(const std::string& swing) {
-  return solved(problemFrom(quadrupedRobot(30.0, "  swing: " + swing + "\n") +
-                            "task: {start: [0.0, 0.0], goal: [0.3, 0.0]}\ngait:\n"
-                            "  dt: 0.05\n"
-                            "  phases:\n"
-                            "    - {type: swing, leg: 3, duration: 0.1}\n"
-                            "    - {type: support, legs: [0, 3], duration: 0.2}\n"
-                            "    - {type: stance, duration: 0.05}\n"
-                            "    - {type: swing, leg: 0, duration: 0.05}\n"
-                            "    - {type: stance, duration: 0.05}\n"
-                            "    - {type: swing, leg: 1, duration: 0.15}\n"));
-}
+/// The small gait of support/small_swing_gait.h, solved.
+Solved smallGait(const std::string& swing) { return solved(problemFrom(smallSwingGait(swing))); }
 
 Eigen::Vector3d vectorOf(const json& v) { return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()}; }
 
