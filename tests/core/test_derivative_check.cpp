@@ -18,7 +18,7 @@
 #include "support/boxed_variables.h"
 #include "support/plugin_path.h"
 #include "support/test_scenarios.h"
-#include "support/robot_layer.h"
+#include "support/example_scenarios.h"
 
 namespace kleg::test {
 namespace {
@@ -128,20 +128,18 @@ TEST(BlockFactory, HoldsEveryBlockTypeTheExamplesAssemble) {
     if (const BlockUnderTest b = variant.make(); b.constraint() != nullptr) tested.insert(typeName(*b.constraint()));
 
   loadPhasePlugin(pluginPath("kleg_jump_phase"), SourceLocation{"--plugin", 0});
-  int examples = 0;
-  for (const auto& entry : fs::directory_iterator(KLEG_EXAMPLES_DIR)) {
-    if (entry.path().extension() != ".yaml" || !loadableHere(entry.path())) continue;
-    ++examples;
-    const auto scenario = std::make_shared<Scenario>(loadScenarioFile(entry.path().string(), {}));
+  const std::vector<fs::path> examples = loadableExamples();
+  for (const fs::path& example : examples) {
+    const auto scenario = std::make_shared<Scenario>(loadScenarioFile(example.string(), {kUnhurriedPlanner}));
     std::vector<Model> models{Model::point_mass, Model::centroidal};
     if (scenario->model == Model::rigid_body) models.push_back(Model::rigid_body);  // needs the inertia
     for (const PlanningProblem& pp : assembleModels(scenario, models))
       for (const auto& block : pp.problem.constraintBlocks())
         EXPECT_TRUE(tested.count(typeName(*block)))
-            << entry.path().filename() << ": block '" << block->name() << "' (" << typeName(*block)
+            << example.filename() << ": block '" << block->name() << "' (" << typeName(*block)
             << ") has no variant in tests/support/block_factory.cpp";
   }
-  EXPECT_GE(examples, 16);
+  EXPECT_GE(examples.size(), 16u);
 }
 
 }  // namespace

@@ -19,7 +19,7 @@
 #include "support/plugin_path.h"
 #include "support/solver_fixtures.h"
 #include "support/test_scenarios.h"
-#include "support/robot_layer.h"
+#include "support/example_scenarios.h"
 
 namespace kleg::test {
 namespace {
@@ -156,13 +156,11 @@ TEST(ModelLadder, ARigidQuadrupedTurnsOnTheSpotToTheGoalHeadingAndEndsAtRest) {
 
 TEST(ModelLadder, ThePointMassOptimumIsNeverAboveTheCentroidalOneOnAnyExample) {
   loadPhasePlugin(pluginPath("kleg_jump_phase"), SourceLocation{"--plugin", 0});
-  std::vector<fs::path> examples;
-  for (const auto& entry : fs::directory_iterator(KLEG_EXAMPLES_DIR))
-    if (entry.path().extension() == ".yaml" && loadableHere(entry.path())) examples.push_back(entry.path());
-  std::sort(examples.begin(), examples.end());
+  const std::vector<fs::path> examples = loadableExamples();
   ASSERT_GE(examples.size(), 16u);
   for (const fs::path& path : examples) {
-    const auto scenario = std::make_shared<Scenario>(loadScenarioFile(path.string(), {"solver.verbose=false"}));
+    const auto scenario =
+        std::make_shared<Scenario>(loadScenarioFile(path.string(), {"solver.verbose=false", kUnhurriedPlanner}));
     const Model model = scenario->model == Model::point_mass ? Model::centroidal : scenario->model;
     std::vector<PlanningProblem> both = assembleModels(scenario, {Model::point_mass, model});
     const SolverResult relaxed = solveQuietly(both[0]);

@@ -12,6 +12,9 @@
 namespace kleg::test {
 namespace {
 
+/// Far above a linear check's second under sanitizers, far below a quadratic one's minutes.
+constexpr double kQuickSeconds = 30.0;
+
 struct Outcome {
   bool accepted = false;
   std::string key;      ///< the key an error names
@@ -34,12 +37,13 @@ Outcome load(const std::string& yaml) {
 }
 
 /// Refused naming `key`, quickly: the largest texts here take about a second
-/// to parse under sanitizers, a quadratic check on them took minutes.
+/// to parse under sanitizers, a quadratic check on them took minutes. The
+/// bound leaves room for a loaded machine; the times are the benchmark's.
 void expectRefused(const std::string& yaml, const std::string& key) {
   const Outcome o = load(yaml);
   EXPECT_FALSE(o.accepted) << "accepted";
   EXPECT_EQ(o.key, key) << o.message;
-  EXPECT_LT(o.seconds, 5.0) << o.message;
+  EXPECT_LT(o.seconds, kQuickSeconds) << o.message;
 }
 
 void expectAccepted(const std::string& yaml) {

@@ -38,7 +38,7 @@
 #include "support/polynomial_rows.h"
 #include "support/solver_fixtures.h"
 #include "support/test_scenarios.h"
-#include "support/robot_layer.h"
+#include "support/example_scenarios.h"
 
 /// Every operator new of the process, counted: a solve that allocates in
 /// its iteration loop allocates more the more iterations it takes. Every
@@ -111,15 +111,13 @@ std::string jumpPlugin() {
 
 TEST(IpmSolver, ReachesIpoptsOptimumOnEveryExample) {
   loadPhasePlugin(jumpPlugin(), SourceLocation{"--plugin", 0});
-  int examples = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(KLEG_EXAMPLES_DIR)) {
-    if (entry.path().extension() != ".yaml" || !loadableHere(entry.path())) continue;
-    SCOPED_TRACE(entry.path().filename().string());
-    auto scenario = std::make_shared<Scenario>(loadScenarioFile(entry.path().string(), {}));
+  const std::vector<std::filesystem::path> examples = loadableExamples();
+  for (const std::filesystem::path& example : examples) {
+    SCOPED_TRACE(example.filename().string());
+    auto scenario = std::make_shared<Scenario>(loadScenarioFile(example.string(), {kUnhurriedPlanner}));
     expectIpoptsOptimum(assemble(scenario));
-    ++examples;
   }
-  EXPECT_GE(examples, 16);
+  EXPECT_GE(examples.size(), 16u);
 }
 
 /// K legs on an ellipse around the body, each with room to step.

@@ -7,7 +7,7 @@
 #include <filesystem>
 
 #include "support/run_kleg.h"
-#include "support/robot_layer.h"
+#include "support/example_scenarios.h"
 
 namespace kleg::test {
 namespace {
@@ -22,12 +22,9 @@ const char* const kTimingKeys[] = {"solve_seconds", "setup_seconds"};
 std::vector<std::string> determinismScenarios() {
   std::vector<std::string> names{"quadruped_trot.yaml"};
   std::vector<std::string> terrain_pass;
-  for (const auto& entry : fs::directory_iterator(KLEG_EXAMPLES_DIR)) {
-    if (entry.path().extension() != ".yaml" || !loadableHere(entry.path())) continue;
-    const std::string text = readText(entry.path());
-    if (text.find("planner: {enabled: true") != std::string::npos) terrain_pass.push_back(entry.path().filename());
-  }
-  std::sort(terrain_pass.begin(), terrain_pass.end());
+  for (const fs::path& example : loadableExamples())
+    if (readText(example).find("planner: {enabled: true") != std::string::npos)
+      terrain_pass.push_back(example.filename());
   if (terrain_pass.empty()) terrain_pass.push_back("quadruped_push.yaml");
   names.insert(names.end(), terrain_pass.begin(), terrain_pass.end());
   return names;
@@ -35,7 +32,7 @@ std::vector<std::string> determinismScenarios() {
 
 nlohmann::json planOnce(const std::string& scenario, const fs::path& out) {
   const RunResult run = launchKleg({"plan", (fs::path(KLEG_EXAMPLES_DIR) / scenario).string(), "--out", out.string(),
-                                 "--no-plots", "--quiet"});
+                                 "--no-plots", "--quiet", "--set", kUnhurriedPlanner});
   EXPECT_TRUE(run.exited && run.exit_status <= 1) << scenario << ": " << run.how() << "\n" << run.err;
   nlohmann::json solution = nlohmann::json::parse(readText(out / "solution.json"));
   for (const char* key : kTimingKeys) {

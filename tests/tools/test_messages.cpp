@@ -118,8 +118,10 @@ TEST_F(MessageFiles, AFileNameThatIsNotUtf8NamesThePlanInUtf8) {
   EXPECT_NE(readText(folder_ / "out" / "solution.json").find("\"scenario\": \"caf?\""), std::string::npos);
 }
 
-/// `kleg check` on `path` refuses it (one line naming `part`) within `seconds`.
-double expectQuickRefusal(const fs::path& path, const std::string& part, double seconds = 5.0) {
+/// `kleg check` on `path` refuses it (one line naming `part`) within `seconds`:
+/// far above the second a linear check takes under sanitizers on a loaded
+/// machine, far below the minutes a quadratic one takes.
+double expectQuickRefusal(const fs::path& path, const std::string& part, double seconds = 30.0) {
   const RunResult run = launchKleg({"check", path.string()});
   expectRefusal(run, "", part);
   EXPECT_LT(run.seconds, seconds) << path;

@@ -15,7 +15,7 @@
 #include "kleg/tools/schema/schema_check.h"
 #include "support/plugin_path.h"
 #include "support/run_kleg.h"
-#include "support/robot_layer.h"
+#include "support/example_scenarios.h"
 
 namespace kleg::test {
 namespace {
@@ -56,14 +56,11 @@ class Schemas : public ::testing::Test {
 };
 
 TEST_F(Schemas, TheSolutionOfEveryExampleMatchesTheSchema) {
-  std::vector<fs::path> examples;
-  for (const auto& entry : fs::directory_iterator(KLEG_EXAMPLES_DIR))
-    if (entry.path().extension() == ".yaml" && loadableHere(entry.path())) examples.push_back(entry.path());
-  std::sort(examples.begin(), examples.end());
+  const std::vector<fs::path> examples = loadableExamples();
   ASSERT_GE(examples.size(), 20u);
   bool durations = false, orientation = false, no_go = false;
   for (const fs::path& example : examples) {
-    const json solution = plan(example);
+    const json solution = plan(example, {"--set", kUnhurriedPlanner});
     EXPECT_EQ(faultText(checkAgainstSchema("solution", solution.dump())), "matches") << example.filename();
     durations |= solution.contains("durations");
     orientation |= solution.contains("orientation");
