@@ -274,14 +274,27 @@ SwingCheck checkSwings(const PlanningProblem& pp, const Plan& plan) {
 std::string swingCheckLine(const PlanningProblem& pp, const SwingCheck& check) {
   if (check.knots == 0) return "";
   const auto& legs = pp.scenario->robot.legs;
-  char line[320];
-  std::snprintf(line, sizeof line,
-                "swing feet (%s), %d knots: at most %.3g m beyond the reach box (%s, t = %.3f s), "
-                "at least %.3g m above the terrain (%s, t = %.3f s)\n",
-                pp.layout.swing.empty() ? "drawn" : "optimized", check.knots, check.reach.value,
-                legs[static_cast<std::size_t>(check.reach.leg)].name.c_str(), check.reach.time, check.clearance.value,
-                legs[static_cast<std::size_t>(check.clearance.leg)].name.c_str(), check.clearance.time);
-  return line;
+  const auto where = [&](const SwingExtreme& e) {
+    char text[64];
+    std::snprintf(text, sizeof text, " (%s, t = %.3f s)", legs[static_cast<std::size_t>(e.leg)].name.c_str(), e.time);
+    return std::string(text);
+  };
+  // Said the way round a reader checks it: inside by how much, or beyond (a
+  // NaN of a diverged plan as outside). To the nanometre: an arc clamped to
+  // its box lies on the edge, not 1e-16 m beyond.
+  const double beyond = std::round(check.reach.value * 1e9) / 1e9;
+  char reach[80], clearance[80];
+  if (!(beyond <= 0.0))
+    std::snprintf(reach, sizeof reach, "up to %.3g m beyond the reach box", beyond);
+  else
+    std::snprintf(reach, sizeof reach, "inside the reach box by at least %.3g m", -beyond + 0.0);
+  if (check.clearance.value >= 0.0)
+    std::snprintf(clearance, sizeof clearance, "at least %.3g m above the terrain", check.clearance.value);
+  else
+    std::snprintf(clearance, sizeof clearance, "down to %.3g m below the terrain", std::abs(check.clearance.value));
+  return std::string("swing feet (") + (pp.layout.swing.empty() ? "drawn" : "optimized") + "), " +
+         std::to_string(check.knots) + " knots: " + reach + where(check.reach) + ", " + clearance +
+         where(check.clearance) + "\n";
 }
 
 std::vector<Vector3d> integratedAngularMomentum(const PlanningProblem& pp, const Eigen::VectorXd& x) {

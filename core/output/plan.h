@@ -81,8 +81,9 @@ struct SwingCheck {
 };
 
 SwingCheck checkSwings(const PlanningProblem& problem, const Plan& plan);
-/// "swing feet (optimized), 96 knots: at most -0.012 m beyond the reach box (LF, t = 0.520 s), at least
-/// 0.030 m above the terrain (RH, t = 1.100 s)"; empty without swing knots.
+/// "swing feet (optimized), 96 knots: inside the reach box by at least 0.012 m (LF, t = 0.520 s), at least
+/// 0.03 m above the terrain (RH, t = 1.100 s)", or "up to 0.09 m beyond the reach box" and "down to … below
+/// the terrain" where they are outside; empty without swing knots.
 std::string swingCheckLine(const PlanningProblem& problem, const SwingCheck& check);
 
 /// k_i from eq (7) integrated from k_0 = 0 with the forces and footholds of

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -20,6 +21,7 @@
 #include "support/csv_table.h"
 #include "support/solver_fixtures.h"
 #include "support/small_swing_gait.h"
+#include "support/swing_line.h"
 #include "support/test_scenarios.h"
 
 namespace kleg::test {
@@ -127,15 +129,6 @@ TEST(SwingOutputs, OnTheStairsTheCsvAirFeetAreTheSwingOfSolutionJson) {
   EXPECT_GT(air, 8 * 2 * 2 * 4);  // at least the knots inside every swing, with lift-offs besides
 }
 
-/// The figures of the swing line of summary.txt: {reach, clearance}.
-std::vector<double> swingLineFigures(const std::string& summary) {
-  static const std::regex line(R"(swing feet \((drawn|optimized)\), \d+ knots: at most (\S+) m beyond the reach box )"
-                               R"(\(\S+, t = \S+ s\), at least (\S+) m above the terrain)");
-  std::smatch m;
-  if (!std::regex_search(summary, m, line)) return {};
-  return {std::stod(m[2]), std::stod(m[3])};
-}
-
 std::string summaryOf(const Solved& s) { return summaryText(s.problem, s.plan, s.result, 0.0, 0.0); }
 
 TEST(SwingOutputs, OverTheWideGapOptimizedSwingsStayInTheirBoxesAboveTheGround) {
@@ -150,10 +143,10 @@ TEST(SwingOutputs, OverTheWideGapOptimizedSwingsStayInTheirBoxesAboveTheGround) 
   EXPECT_GE(check.clearance.value, 0.0);  // above the terrain itself, not h̄
   const std::string summary = summaryOf(s);
   EXPECT_NE(summary.find(swingCheckLine(s.problem, check)), std::string::npos) << summary;
-  const std::vector<double> figures = swingLineFigures(summary);
-  ASSERT_EQ(figures.size(), 2u) << summary;
-  EXPECT_LE(figures[0], 1e-6);
-  EXPECT_GE(figures[1], 0.0);
+  const std::optional<SwingLineFigures> figures = swingLineFigures(summary);
+  ASSERT_TRUE(figures) << summary;
+  EXPECT_LE(figures->reach, 1e-6);
+  EXPECT_GE(figures->clearance, 0.0);
 }
 
 TEST(SwingOutputs, OverTheWideGapDrawnArcsAreInsideTheirBoxesAboveTheGround) {
@@ -163,6 +156,13 @@ TEST(SwingOutputs, OverTheWideGapDrawnArcsAreInsideTheirBoxesAboveTheGround) {
   EXPECT_GT(check.knots, 0);
   EXPECT_LE(check.reach.value, 1e-9);
   EXPECT_GE(check.clearance.value, 0.0);
+  // The summary says it as a margin inside the box, to 3 significant digits.
+  const std::string summary = summaryOf(s);
+  EXPECT_NE(summary.find("knots: inside the reach box by at least "), std::string::npos) << summary;
+  const std::optional<SwingLineFigures> figures = swingLineFigures(summary);
+  ASSERT_TRUE(figures) << summary;
+  EXPECT_NEAR(figures->reach, check.reach.value, 1e-9 + 1e-3 * std::abs(check.reach.value));  // to the nanometre
+  EXPECT_NEAR(figures->clearance, check.clearance.value, 1e-3 * check.clearance.value);
 }
 
 TEST(SwingOutputs, DrawnOnTheStairsTheReachFigureIsTheExcursionLines) {
@@ -178,10 +178,11 @@ TEST(SwingOutputs, DrawnOnTheStairsTheReachFigureIsTheExcursionLines) {
   std::smatch m;
   ASSERT_TRUE(std::regex_search(summary, m, std::regex(R"(drawn swing arcs: leave their reach boxes by up to (\S+) m)")))
       << summary;
-  const std::vector<double> figures = swingLineFigures(summary);
-  ASSERT_EQ(figures.size(), 2u) << summary;
-  EXPECT_NEAR(figures[0], std::stod(m[1]), 5e-4);  // printed to 3 significant digits and to the millimetre
-  EXPECT_GE(figures[1], 0.0);
+  EXPECT_NE(summary.find("knots: up to "), std::string::npos) << summary;
+  const std::optional<SwingLineFigures> figures = swingLineFigures(summary);
+  ASSERT_TRUE(figures) << summary;
+  EXPECT_NEAR(figures->reach, std::stod(m[1]), 5e-4);  // printed to 3 significant digits and to the millimetre
+  EXPECT_GE(figures->clearance, 0.0);
 }
 
 TEST(SwingOutputs, TheObjectiveLineOfTheSummaryNamesTheSwingTerm) {

@@ -9,10 +9,12 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "support/run_kleg.h"
+#include "support/swing_line.h"
 
 namespace kleg::test {
 namespace {
@@ -78,14 +80,10 @@ TEST_F(SwingReports, MpcRunsOptimizedSwingsToTheEndWithEveryWindowInItsBoxes) {
   EXPECT_EQ(summary["failed_solves"], 0);
   const std::string swings = lineStarting(run.out, "swing feet (optimized), ");
   ASSERT_FALSE(swings.empty()) << run.out;
-  double reach = 1.0, clearance = -1.0;
-  ASSERT_EQ(std::sscanf(swings.c_str(), "swing feet (optimized), %*d knots: at most %lf m beyond the reach box (%*[^)]), "
-                                        "at least %lf m above the terrain",
-                        &reach, &clearance),
-            2)
-      << swings;
-  EXPECT_LE(reach, 1e-6);
-  EXPECT_GE(clearance, -1e-6);
+  const std::optional<SwingLineFigures> figures = swingLineFigures(swings);
+  ASSERT_TRUE(figures) << swings;
+  EXPECT_LE(figures->reach, 1e-6);
+  EXPECT_GE(figures->clearance, -1e-6);
 }
 
 }  // namespace
