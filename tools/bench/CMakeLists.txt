@@ -3,11 +3,17 @@
 # where the examples are (KLEG_EXAMPLES_DIR), and a target that runs it and
 # prints the figures, named as the program without its kleg_ prefix
 # (`cmake --build build --target bench` runs kleg_bench).
+find_package(CLI11 REQUIRED)
+
+# The benchmarks' command line, CLI11 compiled once for all of them.
+add_library(kleg_bench_command_line STATIC bench_command_line.cpp)
+target_link_libraries(kleg_bench_command_line PRIVATE CLI11::CLI11)
+
 function(kleg_add_bench name)
   cmake_parse_arguments(PARSE_ARGV 1 BENCH "" "" "LIBRARIES;DEFINITIONS;DEPENDS")
   add_executable(${name} ${BENCH_UNPARSED_ARGUMENTS})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-  target_link_libraries(${name} PRIVATE ${BENCH_LIBRARIES})
+  target_link_libraries(${name} PRIVATE kleg_bench_command_line ${BENCH_LIBRARIES})
   target_compile_definitions(${name} PRIVATE KLEG_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples" ${BENCH_DEFINITIONS})
   if(BENCH_DEPENDS)
     add_dependencies(${name} ${BENCH_DEPENDS})

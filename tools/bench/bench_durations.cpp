@@ -19,15 +19,15 @@
 #include "kleg/phases/scenario_loader.h"
 #include "kleg/solvers/solver_registry.h"
 #include "bench_solvers.h"
+#include "bench_command_line.h"
 #include "bench_statistics.h"
 
 
 namespace {
 
-constexpr const char* kUsage = "kleg_bench_durations [SCENARIO.yaml] [--repeats R] [--solver A,B,…] [--set key=value …]";
+constexpr const char* kAbout = "The trot with optimized phase durations beside its written durations, per solver.";
 
 using kleg::bench::median;
-using kleg::bench::split;
 
 struct Figures {
   std::vector<double> iterations, seconds;
@@ -42,14 +42,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> solver_names = kleg::bench::defaultSolvers();
   std::vector<std::string> overrides;
   int repeats = 5;
-  for (int a = 1; a < argc; ++a) {
-    const std::string arg = argv[a];
-    if (arg == "--repeats" && a + 1 < argc) repeats = std::max(1, std::atoi(argv[++a]));
-    else if (arg == "--solver" && a + 1 < argc) solver_names = split(argv[++a]);
-    else if (arg == "--set" && a + 1 < argc) overrides.push_back(argv[++a]);
-    else if (const int status = kleg::bench::answerOption(arg, kUsage); status >= 0) return status;
-    else scenario_path = arg;
-  }
+  kleg::bench::CommandLine command_line("kleg_bench_durations", kAbout);
+  command_line.scenario(scenario_path).repeats(repeats).solvers(solver_names).overrides(overrides);
+  if (const int status = command_line.parse(argc, argv); status >= 0) return status;
   try {
     // The two problems: the written durations, and the same gait with them free.
     auto timed = std::make_shared<kleg::Scenario>(kleg::loadScenarioFile(scenario_path, overrides));

@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_command_line.h"
 #include "bench_statistics.h"
 
 #ifndef KLEG_BINARY
@@ -34,7 +35,7 @@ extern char** environ;
 
 namespace {
 
-constexpr const char* kUsage = "kleg_bench_gap [SCENARIO.yaml[:SOLVER] …] [--repeats R] [--kleg PATH]";
+constexpr const char* kAbout = "Whole `kleg plan` runs over a gap, terrain pass included: gap_wide against gap.yaml.";
 
 using kleg::bench::median;
 
@@ -86,18 +87,11 @@ int main(int argc, char** argv) {
   std::vector<std::string> scenarios;
   int repeats = 5;
   std::string kleg = KLEG_BINARY;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--repeats" && i + 1 < argc) {
-      repeats = std::max(1, std::atoi(argv[++i]));
-    } else if (a == "--kleg" && i + 1 < argc) {
-      kleg = argv[++i];
-    } else if (const int status = kleg::bench::answerOption(a, kUsage); status >= 0) {
-      return status;
-    } else {
-      scenarios.push_back(a);
-    }
-  }
+  kleg::bench::CommandLine command_line("kleg_bench_gap", kAbout);
+  command_line.option("scenarios", scenarios, "SCENARIO.yaml[:SOLVER], each planned by `kleg plan`")
+      .repeats(repeats)
+      .option("--kleg", kleg, "the kleg program");
+  if (const int status = command_line.parse(argc, argv); status >= 0) return status;
   if (scenarios.empty())
     scenarios = {std::string(KLEG_EXAMPLES_DIR) + "/gap.yaml", std::string(KLEG_EXAMPLES_DIR) + "/gap_wide.yaml",
                  std::string(KLEG_EXAMPLES_DIR) + "/gap_wide.yaml:ipopt"};

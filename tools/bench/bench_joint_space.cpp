@@ -27,11 +27,14 @@
 #include "kleg/solvers/solver_registry.h"
 #include "kleg/tools/robot/joint_space_pass.h"
 #include "kleg/tools/robot/pinocchio_robot.h"
+#include "bench_command_line.h"
 #include "bench_statistics.h"
 
 namespace {
 
-constexpr const char* kUsage = "kleg_bench_joint_space [SCENARIO.yaml] [--repeats R] [--solver NAME] [--set key=value …]";
+constexpr const char* kAbout =
+    "The joint-space pass on the Go2: the solve, the robot's derivation and the IK, "
+    "medians.";
 /// The Go2's reach box half-widths [m]: within what its legs reach from the
 /// stand (thigh and calf 0.213 m each), so that the IK meets every foothold.
 const Eigen::Vector3d kGo2Range(0.08, 0.05, 0.05);
@@ -78,14 +81,9 @@ int main(int argc, char** argv) {
   std::string solver_name;
   std::vector<std::string> overrides;
   int repeats = 5;
-  for (int a = 1; a < argc; ++a) {
-    const std::string arg = argv[a];
-    if (arg == "--repeats" && a + 1 < argc) repeats = std::max(1, std::atoi(argv[++a]));
-    else if (arg == "--solver" && a + 1 < argc) solver_name = argv[++a];
-    else if (arg == "--set" && a + 1 < argc) overrides.push_back(argv[++a]);
-    else if (const int status = kleg::bench::answerOption(arg, kUsage); status >= 0) return status;
-    else scenario_path = arg;
-  }
+  kleg::bench::CommandLine command_line("kleg_bench_joint_space", kAbout);
+  command_line.scenario(scenario_path).repeats(repeats).solver(solver_name).overrides(overrides);
+  if (const int status = command_line.parse(argc, argv); status >= 0) return status;
   try {
     const kleg::UrdfRobot urdf = go2();
     auto scenario = std::make_shared<kleg::Scenario>(kleg::loadScenarioFile(scenario_path, overrides));

@@ -25,6 +25,7 @@
 #include "kleg/phases/gait_builder.h"
 #include "kleg/phases/scenario_loader.h"
 #include "kleg/solvers/solver_registry.h"
+#include "bench_command_line.h"
 #include "bench_statistics.h"
 
 #ifndef KLEG_JUMP_PLUGIN
@@ -33,7 +34,9 @@
 
 namespace {
 
-constexpr const char* kUsage = "kleg_bench_models [--repeats R]";
+constexpr const char* kAbout =
+    "The model ladder: centroidal against rigid_body, the turn, and every example "
+    "with and without the point-mass warm start.";
 
 using kleg::bench::median;
 
@@ -103,15 +106,8 @@ std::shared_ptr<const kleg::Scenario> load(const std::string& path, const std::v
 
 int main(int argc, char** argv) {
   int repeats = 5;
-  for (int a = 1; a < argc; ++a) {
-    const std::string arg = argv[a];
-    if (arg == "--repeats" && a + 1 < argc) repeats = std::max(1, std::atoi(argv[++a]));
-    else if (const int status = kleg::bench::answerOption(arg, kUsage); status >= 0) return status;
-    else {
-      std::fprintf(stderr, "%s: unknown argument\nusage: %s\n", arg.c_str(), kUsage);
-      return 2;
-    }
-  }
+  kleg::bench::CommandLine command_line("kleg_bench_models", kAbout);
+  if (const int status = command_line.repeats(repeats).parse(argc, argv); status >= 0) return status;
   const std::string examples = KLEG_EXAMPLES_DIR;
   try {
     if (*KLEG_JUMP_PLUGIN) kleg::loadPhasePlugin(KLEG_JUMP_PLUGIN, kleg::SourceLocation{"--plugin", 0});

@@ -7,7 +7,7 @@
 /// shifted start), mean iterations, the rate the solves would hold, the
 /// ticks over the 0.02 s deadline, and the final position error.
 ///
-///   kleg_bench_mpc [SCENARIO] [--solvers a,b] [--warm-barrier MU]
+///   kleg_bench_mpc [SCENARIO] [--solver a,b] [--warm-barrier MU]
 
 #include <algorithm>
 #include <cmath>
@@ -20,13 +20,16 @@
 #include "kleg/phases/scenario_loader.h"
 #include "kleg/solvers/solver_registry.h"
 #include "kleg/replan/closed_loop.h"
+#include "bench_command_line.h"
 #include "bench_statistics.h"
 
 namespace {
 
 using namespace kleg;
 
-constexpr const char* kUsage = "kleg_bench_mpc [SCENARIO] [--solvers a,b] [--warm-barrier MU]";
+constexpr const char* kAbout =
+    "The closed loop of a receding-horizon scenario per solver: warm with "
+    "multipliers, warm with x only, and cold.";
 
 double quantile(std::vector<double> values, double q) {
   if (values.empty()) return 0.0;
@@ -80,20 +83,10 @@ int main(int argc, char** argv) {
   std::string file = std::string(KLEG_EXAMPLES_DIR) + "/quadruped_mpc.yaml";
   std::vector<std::string> solvers = {"kleg-ipm", "ipopt"};
   double warm_barrier = 0.0;  // 0: ReplanSettings' own
-  for (int a = 1; a < argc; ++a) {
-    const std::string arg = argv[a];
-    if (arg == "--solvers" && a + 1 < argc) {
-      solvers.clear();
-      std::stringstream list(argv[++a]);
-      for (std::string name; std::getline(list, name, ',');) solvers.push_back(name);
-    } else if (arg == "--warm-barrier" && a + 1 < argc) {
-      warm_barrier = std::atof(argv[++a]);
-    } else if (const int status = kleg::bench::answerOption(arg, kUsage); status >= 0) {
-      return status;
-    } else {
-      file = arg;
-    }
-  }
+  kleg::bench::CommandLine command_line("kleg_bench_mpc", kAbout);
+  command_line.scenario(file).solvers(solvers).option("--warm-barrier", warm_barrier,
+                                                      "the barrier a warm start begins at (0: the loop's own)");
+  if (const int status = command_line.parse(argc, argv); status >= 0) return status;
   std::shared_ptr<const Scenario> scenario;
   try {
     scenario = std::make_shared<const Scenario>(loadScenarioFile(file));

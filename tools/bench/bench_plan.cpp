@@ -30,17 +30,17 @@
 #include "kleg/solvers/solver_registry.h"
 #include "kleg/phases/scenario_loader.h"
 #include "bench_solvers.h"
+#include "bench_command_line.h"
 #include "bench_statistics.h"
 
 
 namespace {
 
-constexpr const char* kUsage = "kleg_bench [SCENARIO.yaml] [--repeats R] [--solver A,B,…] [--dt a,b,c] [--set key=value …]";
+constexpr const char* kAbout = "The solvers side by side as the grid is refined: medians and the growth exponent.";
 
 using kleg::bench::median;
 using kleg::bench::logLogSlope;
 using kleg::bench::processSeconds;
-using kleg::bench::split;
 
 }  // namespace
 
@@ -50,15 +50,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> steps{"0.02", "0.01", "0.005", "0.0025"};
   std::vector<std::string> overrides;
   int repeats = 11;
-  for (int a = 1; a < argc; ++a) {
-    const std::string arg = argv[a];
-    if (arg == "--repeats" && a + 1 < argc) repeats = std::max(1, std::atoi(argv[++a]));
-    else if (arg == "--solver" && a + 1 < argc) solver_names = split(argv[++a]);
-    else if (arg == "--dt" && a + 1 < argc) steps = split(argv[++a]);
-    else if (arg == "--set" && a + 1 < argc) overrides.push_back(argv[++a]);
-    else if (const int status = kleg::bench::answerOption(arg, kUsage); status >= 0) return status;
-    else scenario_path = arg;
-  }
+  kleg::bench::CommandLine command_line("kleg_bench", kAbout);
+  command_line.scenario(scenario_path).repeats(repeats).solvers(solver_names).steps(steps).overrides(overrides);
+  if (const int status = command_line.parse(argc, argv); status >= 0) return status;
   std::vector<std::unique_ptr<kleg::Solver>> solvers;
   std::string listed;
   for (const std::string& name : solver_names) {

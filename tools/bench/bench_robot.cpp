@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_command_line.h"
 #include "bench_statistics.h"
 #include "kleg/core/input/config_node.h"
 #include "kleg/core/scenario/urdf_robot_loader.h"
@@ -17,7 +18,9 @@
 
 namespace {
 
-constexpr const char* kUsage = "kleg_bench_robot [SCENARIO] (default: examples/go2_trot.yaml)";
+constexpr const char* kAbout =
+    "Deriving a robot from its URDF: cold cache against cached read (default: "
+    "examples/go2_trot.yaml).";
 constexpr int kColdRuns = 5;
 constexpr int kCachedRuns = 50;
 
@@ -37,11 +40,8 @@ double secondsOf(const kleg::UrdfRobot& robot, double friction, bool expect_cach
 
 int main(int argc, char** argv) {
   std::string path = std::string(KLEG_EXAMPLES_DIR) + "/go2_trot.yaml";
-  if (argc > 1) {
-    const int answer = kleg::bench::answerOption(argv[1], kUsage);
-    if (answer >= 0) return answer;
-    path = argv[1];
-  }
+  kleg::bench::CommandLine command_line("kleg_bench_robot", kAbout);
+  if (const int status = command_line.scenario(path).parse(argc, argv); status >= 0) return status;
   namespace fs = std::filesystem;
   const fs::path cache = fs::temp_directory_path() / ("kleg_bench_robot_" + std::to_string(::getpid()));
   ::setenv("XDG_CACHE_HOME", cache.c_str(), 1);

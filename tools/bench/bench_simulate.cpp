@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_command_line.h"
 #include "bench_statistics.h"
 #include "kleg/tools/simulate/simulate_options.h"
 #include "kleg/tools/simulate/simulation.h"
@@ -19,7 +20,7 @@
 
 namespace {
 
-constexpr const char* kUsage = "kleg_bench_simulate [SOLUTION.json] (default: examples/go2_trot.yaml planned)";
+constexpr const char* kAbout = "Stepping a plan in MuJoCo: wall time and real-time factor.";
 constexpr int kRuns = 5;
 
 /// Plans examples/go2_trot.yaml into `out`; its solution.json.
@@ -41,13 +42,10 @@ int main(int argc, char** argv) {
   namespace fs = std::filesystem;
   std::string solution;
   const fs::path out = fs::temp_directory_path() / ("kleg_bench_simulate_" + std::to_string(::getpid()));
-  if (argc > 1) {
-    const int answer = kleg::bench::answerOption(argv[1], kUsage);
-    if (answer >= 0) return answer;
-    solution = argv[1];
-  } else {
-    solution = planGo2(out);
-  }
+  kleg::bench::CommandLine command_line("kleg_bench_simulate", kAbout);
+  command_line.option("solution", solution, "a plan's solution.json (default: examples/go2_trot.yaml planned)");
+  if (const int status = command_line.parse(argc, argv); status >= 0) return status;
+  if (solution.empty()) solution = planGo2(out);
   try {
     const kleg::simulate::SimulationPlan plan = kleg::simulate::readSimulationPlan(solution);
     kleg::simulate::SimulateOptions options;

@@ -26,17 +26,16 @@
 #include "kleg/core/scenario/scenario.h"
 #include "kleg/phases/scenario_loader.h"
 #include "kleg/solvers/solver_registry.h"
+#include "bench_command_line.h"
 #include "bench_statistics.h"
 
 namespace {
 
-constexpr const char* kUsage =
-    "kleg_bench_swing [SCENARIO.yaml] [--repeats R] [--solver NAME] [--dt a,b,c] [--set key=value …]";
+constexpr const char* kAbout = "The trot with optimized swing feet beside its drawn ones, over the grid.";
 
 using kleg::bench::logLogSlope;
 using kleg::bench::median;
 using kleg::bench::processSeconds;
-using kleg::bench::split;
 
 constexpr const char* kModes[2] = {"drawn", "optimized"};
 
@@ -79,15 +78,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> steps{"0.02", "0.01", "0.005", "0.0025"};
   std::vector<std::string> overrides;
   int repeats = 7;
-  for (int a = 1; a < argc; ++a) {
-    const std::string arg = argv[a];
-    if (arg == "--repeats" && a + 1 < argc) repeats = std::max(1, std::atoi(argv[++a]));
-    else if (arg == "--solver" && a + 1 < argc) solver_name = argv[++a];
-    else if (arg == "--dt" && a + 1 < argc) steps = split(argv[++a]);
-    else if (arg == "--set" && a + 1 < argc) overrides.push_back(argv[++a]);
-    else if (const int status = kleg::bench::answerOption(arg, kUsage); status >= 0) return status;
-    else scenario_path = arg;
-  }
+  kleg::bench::CommandLine command_line("kleg_bench_swing", kAbout);
+  command_line.scenario(scenario_path).repeats(repeats).solver(solver_name).steps(steps).overrides(overrides);
+  if (const int status = command_line.parse(argc, argv); status >= 0) return status;
   const std::unique_ptr<kleg::Solver> solver = kleg::makeSolver(solver_name);
   if (!solver) {
     std::fprintf(stderr, "--solver %s: unknown solver\n", solver_name.c_str());
