@@ -166,6 +166,19 @@ TEST_F(Simulate, AMissingUrdfIsRefused) {
   expectRefused({path.string()}, {path.string(), "robot.urdf", "gone.urdf", "does not exist"});
 }
 
+TEST_F(Simulate, AUrdfOtherThanThePlansIsRefused) {
+  // The plan's URDF with one comment more: the same robot to MuJoCo, but not
+  // the file the plan's masses and joints were derived from.
+  const json planned = readJsonFile(solution());
+  const fs::path urdf = *folder_ / "go2_edited.urdf";
+  std::ofstream(urdf) << readText(planned["robot"]["urdf"].get<std::string>()) << "<!-- edited -->\n";
+  const fs::path path = edited("other_urdf.json", [&](json& s) { s["robot"]["urdf"] = urdf.string(); });
+  expectRefused({path.string()}, {path.string(), "robot.sha256", "go2_edited.urdf", "not the URDF the plan was made for"});
+  // Without the fingerprint it is not a solution kleg wrote.
+  const fs::path bare = edited("no_sha.json", [](json& s) { s["robot"].erase("sha256"); });
+  expectRefused({bare.string()}, {bare.string(), "robot.sha256"});
+}
+
 TEST_F(Simulate, AMissingPackageIsRefused) {
   const fs::path path = edited("missing_package.json", [](json& s) { s["robot"]["urdf"] = "package://no_such_robot/x.urdf"; });
   expectRefused({path.string()}, {path.string(), "robot.urdf", "no_such_robot"});

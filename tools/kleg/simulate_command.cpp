@@ -6,6 +6,9 @@
 #include "command_options.h"
 #include "commands.h"
 #include "kleg/core/input/error.h"
+#include "kleg/core/input/input_file.h"
+#include "kleg/core/input/limits.h"
+#include "kleg/core/input/sha256.h"
 #include "kleg/core/output/output_folder.h"
 #include "robot_files.h"
 
@@ -30,14 +33,22 @@ struct SimulateArguments {
 };
 
 #ifdef KLEG_WITH_SIMULATE
-/// robot.urdf as a file that exists, else InputError at robot.urdf.
+/// robot.urdf as a file that exists and is the one the plan was made for,
+/// else InputError at robot.urdf or robot.sha256: the joint torques of a
+/// plan hold only for the masses and the links it was derived from.
 std::string urdfFile(const simulate::SimulationPlan& plan) {
+  const SourceLocation where{plan.path, 0};
   std::string problem;
   const std::string path = urdfLocation(plan.path, plan.urdf, problem);
   std::error_code error;
-  if (path.empty()) throw InputError(SourceLocation{plan.path, 0}, "robot.urdf", plan.urdf + ": " + problem);
-  if (!fs::is_regular_file(path, error))
-    throw InputError(SourceLocation{plan.path, 0}, "robot.urdf", path + " does not exist");
+  if (path.empty()) throw InputError(where, "robot.urdf", plan.urdf + ": " + problem);
+  if (!fs::is_regular_file(path, error)) throw InputError(where, "robot.urdf", path + " does not exist");
+  const InputFile urdf = readInputFile(path, limits::kRobotFileBytes);
+  if (!urdf.problem.empty()) throw InputError(where, "robot.urdf", path + " " + urdf.problem);
+  if (const std::string found = sha256Hex(urdf.text); found != plan.urdf_sha256)
+    throw InputError(where, "robot.sha256",
+                     path + " is not the URDF the plan was made for (SHA-256 " + found.substr(0, 12) +
+                         "…, the plan's " + plan.urdf_sha256.substr(0, 12) + "…): plan again with it");
   return path;
 }
 

@@ -91,6 +91,7 @@ SimulationPlan readSimulationPlan(const std::string& path) {
   const json& joints = root.at("joints");
   const json& robot = read.member(root, "robot", "robot");
   plan.urdf = read.text(read.member(robot, "urdf", "robot.urdf"), "robot.urdf");
+  plan.urdf_sha256 = read.text(read.member(robot, "sha256", "robot.sha256"), "robot.sha256");
   plan.nominal_height = read.number(read.member(robot, "nominal_height", "robot.nominal_height"), "robot.nominal_height");
   if (!(plan.nominal_height > 0.0)) read.fail("robot.nominal_height", "must be positive");
   plan.terrain = read.text(read.member(read.member(root, "terrain", "terrain"), "type", "terrain.type"), "terrain.type");

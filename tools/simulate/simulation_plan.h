@@ -19,6 +19,7 @@ struct SimulatedLeg {
 struct SimulationPlan {
   std::string path;  ///< the solution.json read, for messages
   std::string urdf;  ///< robot.urdf as written
+  std::string urdf_sha256;  ///< robot.sha256: of the URDF the plan was made for, hex
   std::string terrain;  ///< terrain.type
   double friction = 0.0;  ///< μ the plan was made with
   std::array<double, 3> gravity{0.0, 0.0, -9.81};  ///< [m/s²]
