@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <utility>
 
 #include "kleg/core/input/limits.h"
@@ -191,6 +192,19 @@ Simulation loadSimulation(const ConfigNode& root) {
   return simulation;
 }
 
+/// A heading [rad] within a whole turn either way (so that a turn of up to
+/// 4π stays possible): beyond it, it was almost surely written in degrees.
+double heading(const ConfigNode& node, const std::string& key, double fallback) {
+  const double yaw = node.number(key, fallback);
+  constexpr double kTurn = 2.0 * 3.14159265358979323846;
+  if (std::abs(yaw) > kTurn) {
+    char meant[96];
+    std::snprintf(meant, sizeof meant, "headings are in radians: did you mean %.4g (%g°)?", yaw * kTurn / 360.0, yaw);
+    node[key].fail(quantityText(yaw, "rad") + " is more than a whole turn; " + meant);
+  }
+  return yaw;
+}
+
 Task loadTask(const ConfigNode& root, const Robot& robot) {
   Task task;
   const ConfigNode node = root["task"];
@@ -200,8 +214,8 @@ Task loadTask(const ConfigNode& root, const Robot& robot) {
   if (node.has("stance_feet")) task.stance_feet = loadStanceFeet(node["stance_feet"], robot);
   task.start = place(node["start"]);
   task.goal = place(node["goal"]);
-  task.yaw = node.number("yaw", 0.0);
-  task.start_yaw = node.number("start_yaw", task.yaw);
+  task.yaw = heading(node, "yaw", 0.0);
+  task.start_yaw = heading(node, "start_yaw", task.yaw);
   if (node.has("final")) {
     const ConfigNode final_node = node["final"];
     final_node.allowOnly({"com_xy", "rest"});

@@ -152,6 +152,25 @@ TEST(Turning, ATerrainPassWalkStartsAtTheStartHeadingAndEndsAtTheGoalHeading) {
   EXPECT_LT((seed.path->position(T).head<2>() - Vector2d(0.0, 1.0)).norm(), 1e-9);
 }
 
+TEST(Turning, AHeadingBeyondAWholeTurnIsTakenForDegrees) {
+  const std::string gait = "}\ngait:\n  dt: 0.1\n  phases: [{type: stance, duration: 0.2}]\n";
+  const auto refusal = [&](const std::string& headings) -> std::string {
+    try {
+      scenarioFrom(quadrupedRobot() + "task: {start: [0, 0], goal: [1, 0], " + headings + gait);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(refusal("yaw: 90").find("task.yaw: 90 rad is more than a whole turn; headings are in radians: did you "
+                                    "mean 1.571 (90°)?"),
+            std::string::npos)
+      << refusal("yaw: 90");
+  EXPECT_NE(refusal("yaw: 0, start_yaw: -7").find("task.start_yaw: -7 rad"), std::string::npos);
+  // Each within a whole turn, the turn between them nearly two.
+  EXPECT_EQ(refusal("yaw: 6.28, start_yaw: -6.28"), "");
+}
+
 TEST(Turning, TheStartHeadingIsTheGoalHeadingUnlessGiven) {
   const std::string task = "task: {start: [0, 0], goal: [1, 0], yaw: 0.7";
   const std::string gait = "}\ngait:\n  dt: 0.1\n  phases: [{type: stance, duration: 0.2}]\n";
