@@ -7,6 +7,7 @@
 
 #include "kleg/core/input/limits.h"
 #include "kleg/phases/gait_pattern.h"
+#include "kleg/phases/pattern_geometry.h"
 #include "kleg/phases/phase_registry.h"
 
 namespace kleg {
@@ -151,6 +152,7 @@ Gait buildGait(const ConfigNode& node, const Robot& robot, Model model) {
     const ConfigNode pattern = node["pattern"];
     checkPatternSize(pattern, robot.legCount());
     gait.phases = expandGaitPattern(pattern, robot.legCount());
+    checkPatternGeometry(pattern, gait.phases, robot);
     const std::string type = pattern["type"].asText();
     // Every phase of a pattern lasts one of its duration keys (or the
     // default settle), so an off-grid phase is blamed on that key.

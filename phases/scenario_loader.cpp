@@ -1,5 +1,6 @@
 #include "kleg/phases/scenario_loader.h"
 
+#include "kleg/core/scenario/weight_support_check.h"
 #include "kleg/phases/gait_builder.h"
 
 namespace kleg {
@@ -10,6 +11,7 @@ Scenario loadScenario(const ConfigNode& root) {
   scenario.gait = buildGait(root["gait"], scenario.robot, scenario.model);
   checkPushesAct(scenario);
   checkMovingStart(scenario);
+  checkWeightCanBeCarried(scenario);
   return scenario;
 }
 

@@ -14,9 +14,7 @@ bool hasLimitRow(const std::optional<double>& max_normal_force, const Terrain& t
 }
 }  // namespace
 
-bool FrictionPyramidConstraint::normalLimitIsBound(const Terrain& terrain) {
-  return terrain.hasConstantNormal() && terrain.frame(0.0, 0.0).R.col(2) == Vector3d::UnitZ();
-}
+bool FrictionPyramidConstraint::normalLimitIsBound(const Terrain& terrain) { return terrain.isLevel(); }
 
 FrictionPyramidConstraint::FrictionPyramidConstraint(const Layout& layout, double mu,
                                                      std::optional<double> max_normal_force,

@@ -66,6 +66,8 @@ SurfaceFrame frameOfSlope(const Eigen::Vector2d& g) {
 ///   ∂²R/∂x_k∂x_l   = Σ_ij ∂²R/∂g_i∂g_j h_ik h_jl + Σ_i ∂R/∂g_i h_ikl
 /// A third derivative h_ikl depends only on how many of i, k, l are y, which is
 /// its index in thirdDerivatives() = (h_xxx, h_xxy, h_xyy, h_yyy).
+bool Terrain::isLevel() const { return hasConstantNormal() && frame(0.0, 0.0).R.col(2) == Eigen::Vector3d::UnitZ(); }
+
 SurfaceFrame Terrain::frame(double x, double y) const {
   const Eigen::Vector2d g = gradient(x, y);
   const Eigen::Matrix2d H = hessian(x, y);

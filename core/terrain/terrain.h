@@ -46,6 +46,9 @@ class Terrain {
   /// correct, only slower.
   virtual bool hasConstantNormal() const { return false; }
 
+  /// Whether the normal is e_z everywhere: then F_z is the normal force.
+  bool isLevel() const;
+
   /// The surface frame and its derivatives, from the derivatives of h.
   SurfaceFrame frame(double x, double y) const;
 };
