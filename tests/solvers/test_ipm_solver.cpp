@@ -34,6 +34,7 @@
 #include "kleg/solvers/ipm/split_fronts.h"
 #include "kleg/solvers/ipm/stage_analysis.h"
 #include "kleg/solvers/ipm/staged_kkt.h"
+#include "solvers/jump_plugin.h"
 #include "support/boxed_variables.h"
 #include "support/polynomial_rows.h"
 #include "support/solver_fixtures.h"
@@ -102,11 +103,6 @@ void expectIpoptsOptimum(const PlanningProblem& pp) {
   EXPECT_LE(result.max_violation, options.tolerance);
   const double optimum = ipoptOptimum(pp.problem, options);
   EXPECT_NEAR(result.objective, optimum, kRelativeObjective * std::abs(optimum)) << result.brief();
-}
-
-std::string jumpPlugin() {
-  const std::string binary = KLEG_BINARY;
-  return binary.substr(0, binary.find_last_of('/')) + "/../plugins/libkleg_jump_phase.so";
 }
 
 TEST(IpmSolver, ReachesIpoptsOptimumOnEveryExample) {

@@ -2,14 +2,23 @@
 /// smoothness cost's second differences join knots j − 1..j + 1, so the
 /// factorization stays a chain of one front per knot whose widest front is
 /// that of drawn swings plus a constant, at every step: the work grows
-/// linearly with the horizon.
+/// linearly with the horizon. Every example but the two stairs converges
+/// with `robot.swing: optimized` (one test each, so that they run in
+/// parallel); the stairs end infeasible today (docs/solvers.md).
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
 #include <string>
 #include <vector>
 
+#include "kleg/phases/gait_builder.h"
 #include "kleg/solvers/ipm/staged_kkt.h"
+#include "solvers/jump_plugin.h"
+#include "support/robot_layer.h"
+#include "support/solver_fixtures.h"
 #include "support/test_scenarios.h"
 
 namespace kleg::test {
@@ -45,6 +54,52 @@ TEST(IpmSwings, OptimizedSwingsWidenTheFrontsByTheSameConstantAtEveryStep) {
   }
   for (int e : extra) EXPECT_EQ(e, extra.front()) << "the fronts widen by more on a finer grid";
 }
+
+// Where kleg-ipm ends infeasible with optimized swings while Ipopt converges:
+// the reach boxes and the clearance over the stair edges together
+// (docs/solvers.md, "Optimized swing feet").
+const std::vector<std::string> kInfeasibleWithOptimizedSwings{"anymal_c_stairs.yaml", "stairs.yaml"};
+
+std::vector<std::string> examplesWithOptimizedSwings() {
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(KLEG_EXAMPLES_DIR)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() != ".yaml" || !loadableHere(entry.path())) continue;
+    if (std::find(kInfeasibleWithOptimizedSwings.begin(), kInfeasibleWithOptimizedSwings.end(), name) !=
+        kInfeasibleWithOptimizedSwings.end())
+      continue;
+    names.push_back(name);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+class OptimizedSwingsOnExample : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(OptimizedSwingsOnExample, KlegIpmConverges) {
+  loadPhasePlugin(jumpPlugin(), SourceLocation{"--plugin", 0});
+  const std::string file = std::string(KLEG_EXAMPLES_DIR) + "/" + GetParam();
+  const PlanningProblem pp =
+      assemble(std::make_shared<Scenario>(loadScenarioFile(file, {"robot.swing=optimized"})));
+  ASSERT_GT(pp.layout.air_runs.size(), 0u) << "no swing to optimize";
+  const SolverResult result = solveQuietly(pp, "kleg-ipm");
+  EXPECT_TRUE(result.converged()) << result.brief() << " | " << result.message;
+  EXPECT_LE(result.max_violation, quietOptions(pp).tolerance);
+}
+
+TEST(IpmSwings, EveryExampleButTheStairsIsSolvedWithOptimizedSwings) {
+  // A new example joins the list above by itself; this keeps the list from
+  // losing them all to a wrong folder or a filter.
+  EXPECT_GE(examplesWithOptimizedSwings().size(), 25u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, OptimizedSwingsOnExample, ::testing::ValuesIn(examplesWithOptimizedSwings()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string name = info.param.substr(0, info.param.find('.'));
+                           for (char& c : name)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return name;
+                         });
 
 }  // namespace
 }  // namespace kleg::test
