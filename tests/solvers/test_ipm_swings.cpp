@@ -60,17 +60,24 @@ TEST(IpmSwings, OptimizedSwingsWidenTheFrontsByTheSameConstantAtEveryStep) {
 // (docs/solvers.md, "Optimized swing feet").
 const std::vector<std::string> kInfeasibleWithOptimizedSwings{"anymal_c_stairs.yaml", "stairs.yaml"};
 
-std::vector<std::string> examplesWithOptimizedSwings() {
+bool knownInfeasible(const std::string& name) {
+  return std::find(kInfeasibleWithOptimizedSwings.begin(), kInfeasibleWithOptimizedSwings.end(), name) !=
+         kInfeasibleWithOptimizedSwings.end();
+}
+
+/// The examples this build loads, sorted by name.
+std::vector<std::string> loadableExamples() {
   std::vector<std::string> names;
-  for (const auto& entry : std::filesystem::directory_iterator(KLEG_EXAMPLES_DIR)) {
-    const std::string name = entry.path().filename().string();
-    if (entry.path().extension() != ".yaml" || !loadableHere(entry.path())) continue;
-    if (std::find(kInfeasibleWithOptimizedSwings.begin(), kInfeasibleWithOptimizedSwings.end(), name) !=
-        kInfeasibleWithOptimizedSwings.end())
-      continue;
-    names.push_back(name);
-  }
+  for (const auto& entry : std::filesystem::directory_iterator(KLEG_EXAMPLES_DIR))
+    if (entry.path().extension() == ".yaml" && loadableHere(entry.path()))
+      names.push_back(entry.path().filename().string());
   std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::vector<std::string> examplesWithOptimizedSwings() {
+  std::vector<std::string> names = loadableExamples();
+  names.erase(std::remove_if(names.begin(), names.end(), knownInfeasible), names.end());
   return names;
 }
 
@@ -87,10 +94,14 @@ TEST_P(OptimizedSwingsOnExample, KlegIpmConverges) {
   EXPECT_LE(result.max_violation, quietOptions(pp).tolerance);
 }
 
-TEST(IpmSwings, EveryExampleButTheStairsIsSolvedWithOptimizedSwings) {
-  // A new example joins the list above by itself; this keeps the list from
-  // losing them all to a wrong folder or a filter.
-  EXPECT_GE(examplesWithOptimizedSwings().size(), 25u);
+TEST(IpmSwings, EveryExampleButTheNamedStairsIsTested) {
+  // A new example joins the tests above by itself; the names set apart are
+  // examples of the folder, and nothing else is left out.
+  const std::vector<std::string> all = loadableExamples(), tested = examplesWithOptimizedSwings();
+  for (const std::string& name : kInfeasibleWithOptimizedSwings)
+    EXPECT_TRUE(std::filesystem::exists(std::string(KLEG_EXAMPLES_DIR) + "/" + name)) << name << " is not an example";
+  EXPECT_GE(tested.size() + kInfeasibleWithOptimizedSwings.size(), all.size());
+  EXPECT_GE(tested.size(), 25u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, OptimizedSwingsOnExample, ::testing::ValuesIn(examplesWithOptimizedSwings()),
