@@ -141,8 +141,8 @@ Gait buildGait(const ConfigNode& node, const Robot& robot, Model model) {
       checkIntervalsOf(phase->duration(), dt_node);
       if (phase->intervalCount(gait.dt) < 0)
         entry["duration"].fail("phase " + std::to_string(p) + " (" + phase->type() + "): duration " +
-                               std::to_string(phase->duration()) + " s is not a whole multiple of dt = " +
-                               std::to_string(gait.dt) + " s");
+                               quantityText(phase->duration(), "s") + " is not a whole multiple of dt = " +
+                               quantityText(gait.dt, "s"));
       const std::string plugin = PhaseRegistry::instance().pluginOf(phase->type());
       if (!plugin.empty()) gait.type_plugins[phase->type()] = plugin;
       gait.phases.push_back(std::move(phase));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "kleg/core/input/did_you_mean.h"
 #include "kleg/phases/flight_phase.h"
 #include "kleg/phases/stance_phase.h"
 #include "kleg/phases/support_phase.h"
@@ -113,7 +114,11 @@ std::vector<std::shared_ptr<const Phase>> expandGaitPattern(const ConfigNode& pa
   if (info == known.end()) {
     std::string list;
     for (const auto& p : known) list += (list.empty() ? "" : ", ") + p.name;
-    type_node.fail("unknown gait pattern '" + type + "' (known: " + list + ")");
+    std::vector<std::string> names;
+    for (const auto& p : known) names.push_back(p.name);
+    const std::string nearest = nearestName(type, names);
+    type_node.fail("unknown gait pattern '" + type + "'" + (nearest.empty() ? "" : ", did you mean " + nearest + "?") +
+                   " (known: " + list + ")");
   }
   if (!fits(type, K))
     type_node.fail("gait pattern '" + type + "' does not fit K = " + std::to_string(K) + " legs (" + type + " needs " +

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "kleg/core/input/did_you_mean.h"
 #include "kleg/core/input/input_file.h"
 #include "kleg/core/input/limits.h"
 #include "kleg/core/input/yaml_screen.h"
@@ -319,7 +320,10 @@ void ConfigNode::allowOnly(const std::vector<std::string>& allowed) const {
     if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      throw InputError(at, childKey(key_, name), "unknown key (expected one of: " + list + ")");
+      const std::string nearest = nearestName(name, allowed);
+      throw InputError(at, childKey(key_, name),
+                       "unknown key" + (nearest.empty() ? "" : ", did you mean " + nearest + "?") +
+                           " (expected one of: " + list + ")");
     }
     // yaml-cpp keeps both entries and reads the first: a second one is a mistake.
     if (!seen.insert(name).second) throw InputError(at, childKey(key_, name), "given twice");

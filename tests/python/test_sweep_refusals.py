@@ -51,7 +51,7 @@ def free_port() -> int:
 
 @pytest.mark.parametrize("grid, message", [
     # An unknown key, with the loader's own message; refused, not 12 points of input_error.
-    (["robot.mss=10,12"], "kleg: sweep: --grid robot.mss=10: robot.mss: unknown key (expected one of: mass,"),
+    (["robot.mss=10,12"], "kleg: sweep: --grid robot.mss=10: robot.mss: unknown key, did you mean mass? (expected one of: mass,"),
     # The first bad value, named with its key.
     (["robot.mass=10,-1,-2"], "kleg: sweep: --grid robot.mass=-1: robot.mass: must be positive"),
     # Bad beside every other value too: a dt that divides no swing of the grid.
