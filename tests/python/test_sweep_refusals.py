@@ -267,7 +267,9 @@ def test_the_table_streams_in_as_points_finish(tmp_path):
 def test_a_killed_sweep_leaves_the_table_of_its_points_done(tmp_path):
     out = tmp_path / "sweep"
     # A session of its own: the kill takes the sweep's worker processes too.
-    sweep = subprocess.Popen([KLEG, "sweep", TROT, "--grid", "robot.mass=" + ",".join(map(str, range(10, 400))),
+    sweep = subprocess.Popen([KLEG, "sweep", TROT, "--grid",
+                              # 390 masses the trot's 800 N feet can carry
+                              "robot.mass=" + ",".join(f"{10 + 0.1 * k:.1f}" for k in range(390)),
                               "--workers", "1", "--quiet", "--out", str(out)],
                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
     try:
