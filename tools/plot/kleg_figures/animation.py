@@ -36,9 +36,9 @@ def write_animation(plan, writer):
     canvas.draw()
     background = canvas.copy_from_bbox(fig.bbox)
     size = canvas.get_width_height()
-    count = min(plan.n, GIF_MAX_FRAMES)
+    count = min(plan.n + 1, GIF_MAX_FRAMES)
     frames, palette = [], None
-    for i in np.unique(np.linspace(0, plan.n - 1, count).round().astype(int)):
+    for i in np.unique(np.linspace(0, plan.n, count).round().astype(int)):
         canvas.restore_region(background)
         scene.update(i)
         for artist in scene.artists:
@@ -72,7 +72,7 @@ class AnimationScene:
         path = SidePath(plan)
         s_lo, s_hi = side_limits(plan, path)
         lo, hi = view_limits(plan)
-        zs = np.concatenate([plan.com[:, 2], plan.foot[:, :, 2].ravel()])
+        zs = np.concatenate([plan.com[:, 2], plan.feet[:, :, 2].ravel()])
         z_pad = 0.1 * max(np.ptp(zs), 0.1)
         floor = zs.min() - z_pad
         span = s_hi - s_lo
@@ -92,7 +92,7 @@ class AnimationScene:
             ax.set_ylabel(y_label, fontsize=GIF_FONT["label"])
             ax.tick_params(labelsize=GIF_FONT["tick"])
         weight = plan.mass * max(np.linalg.norm(plan.gravity), 1e-9)
-        height = np.median(plan.com[:, 2]) - np.median(plan.foot[:, :, 2])
+        height = np.median(plan.com[:, 2]) - np.median(plan.feet[:, :, 2])
         self.force_scale = 0.6 * max(height, 0.1) / weight  # [m/N]: m g -> 0.6 h
         self.draw_force_scale(side, weight, zs.max() + z_pad)
         self.views = [self._moving(side, path.view), self._moving(top, lambda p: p[..., :2])]
@@ -155,12 +155,14 @@ class AnimationScene:
         return project, legs, forces, feet, body, box
 
     def update(self, i):
-        """Knot i: legs from the hips to the feet, the forces from the feet in
-        contact, the body box and the CoM, in every view."""
+        """Knot i: legs from the hips to the feet, the forces (of interval i,
+        at knot N the last) from the feet in contact, the body box and the
+        CoM, in every view."""
         plan = self.plan
-        on = np.flatnonzero(plan.contact[i])
-        points = np.vstack([plan.foot[i], hips(plan, i), plan.foot[i] + self.force_scale *
-                            plan.force[i], plan.com[i][None], body_corners(plan, i)])
+        on = np.flatnonzero(~plan.in_air[i])
+        feet = plan.feet[i]
+        points = np.vstack([feet, hips(plan, i), feet + self.force_scale *
+                            plan.force[plan.interval(i)], plan.com[i][None], body_corners(plan, i)])
         k = plan.k
         for project, legs, forces, scatter, body, box in self.views:
             p = project(points)
@@ -169,6 +171,6 @@ class AnimationScene:
             legs.set_segments(np.stack([hip, feet], axis=1))
             forces.set_segments(np.stack([feet[on], tips[on]], axis=1))
             scatter.set_offsets(feet)
-            scatter.set_sizes(np.where(plan.contact[i], 28.0, 8.0))
+            scatter.set_sizes(np.where(plan.in_air[i], 8.0, 28.0))
             body.set_data([c[0]], [c[1]])
         self.clock.set_text(f"t = {plan.t[i]:.2f} s")

@@ -8,6 +8,7 @@ import time
 
 from .inputs import InputError, check_layout, check_solution, load_json, load_mpc, load_terrain_file
 from .output import Writer, import_matplotlib, new_figure
+from .scenario import check_legs_match, load_scenario_legs
 
 
 EXIT_BAD_INPUT = 2
@@ -98,6 +99,8 @@ def parse_args(argv):
     parser.add_argument("--out", required=True, help="folder for the figures")
     parser.add_argument("--terrain", help="terrain.json (overrides the solution's terrain)")
     parser.add_argument("--layout", help="layout.json: draw layout.png")
+    parser.add_argument("--scenario", help="the plan's scenario file: its legs' reach boxes, "
+                                           "drawn in the side and top views")
     parser.add_argument("--no-animation", action="store_true", help="skip plan.gif")
     parser.add_argument("--only", metavar="NAME,...",
                         help="draw only these figures, by file stem: " + ", ".join(FIGURE_NAMES))
@@ -112,8 +115,9 @@ def parse_args(argv):
     args = parser.parse_args(argv)
     if args.solution is None and args.layout is None:
         parser.error("give SOLUTION.json, --layout LAYOUT.json, or both")
-    if args.terrain and args.solution is None:
-        parser.error("--terrain needs SOLUTION.json")
+    for option in ("terrain", "scenario"):
+        if getattr(args, option) and args.solution is None:
+            parser.error(f"--{option} needs SOLUTION.json")
     if args.jobs < 1:
         parser.error("--jobs must be at least 1")
     args.only = figure_list(args.only, parser) if args.only is not None else set(FIGURE_NAMES)
@@ -222,22 +226,26 @@ def main(argv=None):
     args = parse_args(argv)
 
     def load():
-        solution = layout = terrain = None
+        solution = layout = terrain = legs = None
         if args.solution:
             solution = check_solution(load_json(args.solution), args.solution)
             terrain = solution.get("terrain")
             if args.terrain:
                 terrain = load_terrain_file(args.terrain)
+            if args.scenario:
+                legs = load_scenario_legs(args.scenario)
+                if legs is not None:
+                    check_legs_match(legs, solution, args.scenario)
         if args.layout:
             layout = check_layout(load_json(args.layout), args.layout)
-        return solution, terrain, layout
+        return solution, terrain, layout, legs
     inputs, failed = load_inputs(load, args.out)
     if failed is not None:
         return failed
-    solution, terrain, layout = inputs
+    solution, terrain, layout, legs = inputs
     from .plan import Plan
     start = time.perf_counter() - args.drawn_before[1]
-    data = {"solution": Plan(solution, terrain) if solution is not None else None,
+    data = {"solution": Plan(solution, terrain, legs) if solution is not None else None,
             "layout": layout}
     tasks = [(drawing_function(figure), data[needs], args.out)
              for name, figure, needs in FIGURES

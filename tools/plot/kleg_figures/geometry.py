@@ -31,7 +31,7 @@ def nominal_feet(plan):
         if on.size == 0:
             nominal.append(None)
             continue
-        rel = plan.foot[on, leg, :2] - plan.com[on, :2]
+        rel = plan.feet[on, leg, :2] - plan.com[on, :2]
         c, s_ = np.cos(yaw[on]), np.sin(yaw[on])
         nominal.append((np.mean(c * rel[:, 0] + s_ * rel[:, 1]),
                         np.mean(-s_ * rel[:, 0] + c * rel[:, 1])))
@@ -59,10 +59,12 @@ def hips(plan, i):
     return plan.com[i] + plan.hip_offsets @ rotation(*plan.attitude(i)).T
 
 
+BOX_SIGNS = np.array([[a, b, c] for a in (-1, 1) for b in (-1, 1) for c in (-1, 1)], float)
+
+
 def body_corners(plan, i):
     """[8][3] world corners of the body box at knot i."""
-    signs = np.array([[a, b, c] for a in (-1, 1) for b in (-1, 1) for c in (-1, 1)])
-    return plan.com[i] + (signs * plan.body_half) @ rotation(*plan.attitude(i)).T
+    return plan.com[i] + (BOX_SIGNS * plan.body_half) @ rotation(*plan.attitude(i)).T
 
 
 def body_outline(plan, i, axes):
@@ -179,7 +181,7 @@ def runs(mask):
 
 def view_limits(plan, margin=0.12):
     """(lo, hi) corners in x, y of everything the views show, with a margin."""
-    pts = [plan.com[:, :2], plan.foot[:, :, :2].reshape(-1, 2)]
+    pts = [plan.com[:, :2], plan.feet[:, :, :2].reshape(-1, 2)]
     if "com" in plan.ref:
         pts.append(plan.ref["com"][:, :2])
     for fh in plan.footholds:

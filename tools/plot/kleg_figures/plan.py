@@ -4,13 +4,16 @@ import numpy as np
 
 from .geometry import body_half_extents, headings, hip_offsets, nominal_feet, runs
 from .inputs import KNOT_VECTORS
+from .reach import reach_boxes
 from .terrain import Ground
 
 
 class Plan:
     """The solution as numpy arrays, with the derived quantities figures share."""
 
-    def __init__(self, doc, terrain):
+    def __init__(self, doc, terrain, scenario_legs=None):
+        """scenario_legs: the scenario's robot.legs, which give the reach
+        boxes when solution.json has no `robot` (a robot not read from a URDF)."""
         self.legs = doc["legs"]
         self.n, self.k = len(doc["time"]) - 1, len(self.legs)
         self.mass = float(doc["mass"])
@@ -24,6 +27,7 @@ class Plan:
         self.contact = np.asarray(doc["contact"], bool)
         self.force = np.asarray(doc["force"], float)
         self.foot = np.asarray(doc["foot"], float)
+        self.in_air, self.feet = knot_feet(self.foot, doc["swing"])
         self.footholds = doc["footholds"]
         ref = doc.get("reference") or {}
         self.ref = {key: np.asarray(ref[key], float)
@@ -44,6 +48,11 @@ class Plan:
         nominal = nominal_feet(self)
         self.body_half = body_half_extents(nominal)
         self.hip_offsets = hip_offsets(nominal, self.body_half)
+        self.reach = reach_boxes(doc, scenario_legs)
+
+    def interval(self, i):
+        """The interval whose contacts and forces hold at knot i (knot N: the last)."""
+        return min(i, self.n - 1)
 
     def attitude(self, i):
         """(roll, pitch, yaw) at knot i: the planned orientation, else level
@@ -68,3 +77,15 @@ class Plan:
         starts = np.concatenate(([0], change))
         ends = np.concatenate((change - 1, [len(self.contact) - 1]))
         return list(zip(starts, ends))
+
+
+def knot_feet(foot, swing):
+    """([N+1][K] in the air, [N+1][K][3] feet at the knots): `swing` where a
+    leg is in the air, else its foothold from `foot` (at knot N the last
+    interval's): one path per foot through lift-off and touch-down."""
+    n, k = foot.shape[:2]
+    in_air = np.array([[p is not None for p in row] for row in swing], bool).reshape(n + 1, k)
+    feet = np.concatenate([foot, foot[-1:]])
+    for i, leg in zip(*np.nonzero(in_air)):
+        feet[i, leg] = swing[i][leg]
+    return in_air, feet

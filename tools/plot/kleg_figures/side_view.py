@@ -10,6 +10,7 @@ from matplotlib.lines import Line2D
 from .geometry import (BODY_STYLE, SidePath, body_corners, convex_hull, hips,
                        spread_snapshots)
 from .output import REF_STYLE, keep_apart, leg_color, margins, new_figure, set_equal_scale
+from .reach import draw_reach_box
 from .terrain import PROFILE_SAMPLES, draw_ground_profile
 from .top_view import foothold_handles
 
@@ -18,10 +19,10 @@ def figure_side_view(plan, writer):
     fig = new_figure()
     ax = fig.add_subplot(fig.add_gridspec(1, 1, **margins(left=0.06, right=0.8))[0, 0])
     path = SidePath(plan)
-    feet = path.view(plan.foot)
+    feet = path.view(plan.feet)
     com = path.view(plan.com)
     lo, hi = side_limits(plan, path)
-    zs = np.concatenate([plan.com[:, 2], plan.foot[:, :, 2].ravel()])
+    zs = np.concatenate([plan.com[:, 2], plan.feet[:, :, 2].ravel()])
     z_pad = 0.15 * max(np.ptp(zs), 0.1)
     floor, ceiling = zs.min() - z_pad, zs.max() + z_pad
     span = hi - lo
@@ -39,6 +40,7 @@ def figure_side_view(plan, writer):
         ref = path.view(plan.ref["com"])
         ax.plot(ref[:, 0], ref[:, 1], zorder=5, label="reference CoM", **REF_STYLE)
     ax.plot(com[:, 0], com[:, 1], color="k", lw=2.0, zorder=6, label="CoM")
+    draw_reach_box(ax, plan, path.view)
     # true scale, z as x: heights and slopes look as they are
     set_equal_scale(ax, (lo, hi), (floor, ceiling), y_from_floor=True)
     draw_snapshots(ax, plan, path)
@@ -63,7 +65,7 @@ def path_axis_label(plan, path):
 
 def side_limits(plan, path, margin=0.12):
     """(lo, hi) arc lengths of everything the side view shows, with a margin."""
-    pts = [plan.com, plan.foot.reshape(-1, 3)]
+    pts = [plan.com, plan.feet.reshape(-1, 3)]
     if "com" in plan.ref:
         pts.append(plan.ref["com"])
     pts += [np.array([fh["position"], fh["desired"]]) for fh in plan.footholds]
@@ -92,8 +94,8 @@ def draw_snapshots(ax, plan, path):
         body = outline(i)
         ax.add_patch(Polygon(body, closed=True, zorder=3, gid="body",
                              label="body" if j == 0 else None, **BODY_STYLE))
-        hip, foot = path.view(hips(plan, i)), path.view(plan.foot[i])
-        for leg in np.flatnonzero(plan.contact[i]):
+        hip, foot = path.view(hips(plan, i)), path.view(plan.feet[i])
+        for leg in np.flatnonzero(~plan.in_air[i]):
             ax.plot([hip[leg, 0], foot[leg, 0]], [hip[leg, 1], foot[leg, 1]], zorder=3,
                     gid="leg", **SNAPSHOT_LEG)
         c = path.view(plan.com[i])

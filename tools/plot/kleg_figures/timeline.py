@@ -213,8 +213,8 @@ def figure_feet(plan, writer):
     fig = new_figure()
     axes = fig.subplots(3, plan.k, sharex=True, sharey="row", squeeze=False,
                         gridspec_kw=margins(top=0.84, hspace=0.1, wspace=0.06))
-    under = plan.ground.height(plan.foot[:, :, 0], plan.foot[:, :, 1])
-    z = plan.foot[:, :, 2]
+    under = plan.ground.height(plan.feet[:, :, 0], plan.feet[:, :, 1])
+    z = plan.feet[:, :, 2]
     z_pad = 0.12 * max(np.ptp(z), 0.05)
     z_floor = min(z.min(), under.min()) - z_pad
     for leg in range(plan.k):
@@ -226,12 +226,12 @@ def figure_feet(plan, writer):
             if a == 0:
                 shade_gaps(ax, plan)
             if a == 2:
-                ax.fill_between(plan.t_mid, under[:, leg], z_floor - 1.0,
+                ax.fill_between(plan.t, under[:, leg], z_floor - 1.0,
                                 color=GROUND_COLOR, lw=0, zorder=1,
                                 label="terrain under foot")
                 shade_over_forbidden(ax, plan, leg)
-            ax.plot(plan.t_mid, plan.foot[:, leg, a], color=AXIS_COLORS[a],
-                    zorder=3, label="foot")
+            ax.plot(plan.t, plan.feet[:, leg, a], color=AXIS_COLORS[a],
+                    zorder=3, gid="foot", label="foot")
             plot_desired_footholds(ax, plan, leg, a)
             time_axis(ax, plan, label=a == 2)
             if leg == 0:
@@ -268,7 +268,7 @@ def shade_gaps(ax, plan):
 
 def shade_over_forbidden(ax, plan, leg):
     """The intervals on which the foot is over a gap or a no-go region."""
-    x, y = plan.foot[:, leg, 0], plan.foot[:, leg, 1]
+    x, y = plan.feet[:-1, leg, 0], plan.feet[:-1, leg, 1]
     over = plan.ground.in_gap(x) | plan.ground.in_no_go(x, y)
     for j, (a, b) in enumerate(runs(over)):
         ax.axvspan(plan.t[a], plan.t[b + 1], facecolor=NO_GO_COLOR, alpha=0.18, lw=0,

@@ -4,6 +4,7 @@ import numpy as np
 
 from .geometry import body_outline, draw_bodies, headings, spread_snapshots, view_limits
 from .output import REF_STYLE, keep_apart, leg_color, margins, new_figure, set_equal_scale
+from .reach import draw_reach_box
 from .terrain import draw_obstacles, draw_terrain_map
 
 
@@ -20,7 +21,7 @@ def figure_top_view(plan, writer):
     draw_terrain_map(ax, plan, cbar_ax)
     draw_obstacles(ax, plan)
     for leg in range(plan.k):
-        ax.plot(plan.foot[:, leg, 0], plan.foot[:, leg, 1], color=leg_color(leg),
+        ax.plot(plan.feet[:, leg, 0], plan.feet[:, leg, 1], color=leg_color(leg),
                 lw=FOOT_PATH_WIDTH, alpha=0.55, zorder=3, gid="foot_path")
     if "com" in plan.ref:
         ax.plot(plan.ref["com"][:, 0], plan.ref["com"][:, 1], zorder=4,
@@ -30,6 +31,7 @@ def figure_top_view(plan, writer):
     knots = spread_snapshots(plan, lambda i: body_outline(plan, i, (0, 1)))
     draw_bodies(ax, plan, (0, 1), knots)
     draw_headings(ax, plan)
+    draw_reach_box(ax, plan, lambda p: np.asarray(p)[..., :2])
     ax.plot(*plan.com[0, :2], "s", color="k", ms=8, zorder=7, label="start")
     ax.plot(*plan.com[-1, :2], "*", color="k", ms=13, zorder=7, label="end")
     lo, hi = view_limits(plan)

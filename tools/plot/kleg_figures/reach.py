@@ -1,0 +1,68 @@
+"""The legs' reach boxes (SPEC section 1, docs/model.md): the box
+r_λ ± b_λ about the CoM in the frame of the body's attitude (the heading for
+a level model), and how far a foot lies beyond its box."""
+
+import numpy as np
+
+from .geometry import BOX_SIGNS, rotation
+
+
+def reach_boxes(doc, scenario_legs):
+    """[K] of (nominal r_λ [3], half extents b_λ [3]) [m]: solution.json's
+    robot.legs (a robot read from its URDF), else the scenario's legs; None
+    when neither is at hand."""
+    legs = (doc.get("robot") or {}).get("legs") or scenario_legs
+    if not legs:
+        return None
+    return [(np.asarray(leg["nominal"], float), np.asarray(leg["range"], float)) for leg in legs]
+
+
+def beyond_box(plan, i, leg):
+    """max over the axes of |q − r_λ| − b_λ [m], q = R_iᵀ (p − c_i) the foot
+    of `leg` at knot i in its box's frame: negative inside, by that much."""
+    nominal, half = plan.reach[leg]
+    q = rotation(*plan.attitude(i)).T @ (plan.feet[i, leg] - plan.com[i])
+    return float((np.abs(q - nominal) - half).max())
+
+
+def farthest_swing(plan):
+    """(knot, leg, distance beyond its box [m]) of the air foot that lies
+    farthest out of its box over every knot where a leg is in the air; None
+    without reach boxes or air knots."""
+    if plan.reach is None or not plan.in_air.any():
+        return None
+    return max(((int(i), int(leg), beyond_box(plan, i, leg)) for i, leg in zip(*np.nonzero(plan.in_air))),
+               key=lambda found: found[2])
+
+
+def box_corners(plan, i, leg):
+    """[8][3] world corners of the reach box of `leg` at knot i: c_i + R_i (r_λ ± b_λ)."""
+    nominal, half = plan.reach[leg]
+    return plan.com[i] + (nominal + BOX_SIGNS * half) @ rotation(*plan.attitude(i)).T
+
+
+REACH_STYLE = {"facecolor": "none", "lw": 1.2, "ls": (0, (4, 2))}
+
+
+def draw_reach_box(ax, plan, project):
+    """The reach box of the swing foot farthest out of it, at that knot, as
+    the outline of its corners seen in the view (project: world points
+    [..][3] to the view's [..][2]), and that foot marked; the artist's gid
+    is "reach_box". Nothing without reach boxes or air knots."""
+    from matplotlib.patches import Polygon
+    from .geometry import convex_hull
+    from .output import leg_color
+    found = farthest_swing(plan)
+    if found is None:
+        return None
+    i, leg, beyond = found
+    color = leg_color(leg)
+    where = "beyond" if beyond > 0 else "inside"
+    label = (f"reach box, {plan.legs[leg]} at {plan.t[i]:.2f} s:\nswing foot (×) farthest\n"
+             f"out, {abs(beyond):.3f} m {where}")
+    patch = ax.add_patch(Polygon(convex_hull(project(box_corners(plan, i, leg))), closed=True,
+                                 edgecolor=color, zorder=7, gid="reach_box", label=label,
+                                 **REACH_STYLE))
+    foot = project(plan.feet[i, leg])
+    ax.plot(foot[0], foot[1], "x", color=color, ms=8, mew=1.6, zorder=8, gid="reach_foot")
+    return patch
