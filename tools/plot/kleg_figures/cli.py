@@ -8,7 +8,7 @@ import time
 
 from .inputs import InputError, check_layout, check_solution, load_json, load_mpc, load_terrain_file
 from .output import Writer, import_matplotlib, new_figure
-from .scenario import check_legs_match, load_scenario_legs
+from .scenario import load_scenario_legs
 
 
 EXIT_BAD_INPUT = 2
@@ -233,9 +233,7 @@ def main(argv=None):
             if args.terrain:
                 terrain = load_terrain_file(args.terrain)
             if args.scenario:
-                legs = load_scenario_legs(args.scenario)
-                if legs is not None:
-                    check_legs_match(legs, solution, args.scenario)
+                legs = load_scenario_legs(args.scenario, solution["legs"])
         if args.layout:
             layout = check_layout(load_json(args.layout), args.layout)
         return solution, terrain, layout, legs

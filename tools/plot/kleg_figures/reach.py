@@ -25,13 +25,24 @@ def beyond_box(plan, i, leg):
     return float((np.abs(q - nominal) - half).max())
 
 
+def swing_knots(plan):
+    """[N+1][K]: where a foot is in the air away from its lift-off foothold,
+    the knots kleg's swing check counts: in the air, but not at the knot of
+    lift-off (an air knot after a knot in contact), where the foot still
+    stands on the foothold it leaves."""
+    lifting = np.zeros_like(plan.in_air)
+    lifting[1:] = plan.in_air[1:] & ~plan.in_air[:-1]
+    return plan.in_air & ~lifting
+
+
 def farthest_swing(plan):
-    """(knot, leg, distance beyond its box [m]) of the air foot that lies
-    farthest out of its box over every knot where a leg is in the air; None
-    without reach boxes or air knots."""
-    if plan.reach is None or not plan.in_air.any():
+    """(knot, leg, distance beyond its box [m]) of the swing foot that lies
+    farthest out of its box over swing_knots; None without reach boxes or
+    such knots."""
+    knots = swing_knots(plan)
+    if plan.reach is None or not knots.any():
         return None
-    return max(((int(i), int(leg), beyond_box(plan, i, leg)) for i, leg in zip(*np.nonzero(plan.in_air))),
+    return max(((int(i), int(leg), beyond_box(plan, i, leg)) for i, leg in zip(*np.nonzero(knots))),
                key=lambda found: found[2])
 
 

@@ -36,9 +36,10 @@ def _vector(path, node, key, least=-math.inf):
     return values
 
 
-def load_scenario_legs(path):
-    """[K] of {name, nominal, range} of the scenario's robot.legs; None for a
-    robot read from its URDF (its boxes are derived: solution.json has them)."""
+def load_scenario_legs(path, names):
+    """[K] of {name, nominal, range} of the scenario's robot.legs, which must
+    be the solution's legs `names` in order; None for a robot read from its
+    URDF (its boxes are derived: solution.json has them)."""
     import yaml
     try:
         text = read_input(path).decode("utf-8")
@@ -61,11 +62,7 @@ def load_scenario_legs(path):
         out.append({"name": _entry(path, leg, "name", key).value,
                     "nominal": _vector(path, _entry(path, leg, "nominal", key), key + ".nominal"),
                     "range": _vector(path, _entry(path, leg, "range", key), key + ".range", least=0.0)})
+    if [leg["name"] for leg in out] != list(names):
+        _fail(path, legs, "robot.legs", f"legs {[leg['name'] for leg in out]} are not the "
+                                        f"solution's {list(names)}")
     return out
-
-
-def check_legs_match(legs, solution, path):
-    """The scenario's legs are the solution's, by name and in order."""
-    names = [leg["name"] for leg in legs]
-    if names != solution["legs"]:
-        raise InputError(path, "robot.legs", f"legs {names} are not the solution's {solution['legs']}")
