@@ -15,6 +15,8 @@ left as written. The parts:
   timing    how long the default example takes, solve alone and with figures
   figures   examples/figures/: the default example as `kleg plan` draws it,
             and viewer.png, its plan.html in headless Chromium (node, chromium)
+  swings    gap_wide and stairs, swings drawn and optimized side by side:
+            their side views with the reach box and the summaries' swing check
   robots    the robots read from their URDF: each example's solve and its
             joints against their limits, with the Go2 trot's figures
   compare   the solver comparison table (`kleg compare`)
@@ -143,7 +145,7 @@ def part_figures(kleg):
         target = os.path.join(ROOT, "examples", "figures")
         os.makedirs(target, exist_ok=True)
         for name in os.listdir(target):
-            if name.endswith((".png", ".gif")) and name not in ROBOT_FIGURES.values():
+            if name.endswith((".png", ".gif")) and name not in {*ROBOT_FIGURES.values(), *swing_figures()}:
                 os.remove(os.path.join(target, name))
         drawn = sorted(n for n in os.listdir(out) if n.endswith((".png", ".gif")))
         for name in drawn:
@@ -176,6 +178,72 @@ def part_figures(kleg):
     lines += [f"![gap_wide.yaml, {n[len('gap_wide_'):-len('.png')].replace('_', ' ')}](examples/figures/{n})"
               for n in gap_drawn]
     return "\n".join(lines) + "\n"
+
+
+SWING_EXAMPLES = ("examples/gap_wide.yaml", "examples/stairs.yaml")  # drawn and optimized swings side by side
+SWING_MODES = ("drawn", "optimized")
+SWING_CHECK = re.compile(r"swing feet \((?P<mode>\w+)\), (?P<knots>\d+) knots: at most (?P<out>\S+) m beyond the "
+                         r"reach box \((?P<out_leg>\w+), t = (?P<out_t>\S+) s\), at least (?P<clear>\S+) m above "
+                         r"the terrain \((?P<clear_leg>\w+), t = (?P<clear_t>\S+) s\)")
+
+
+def swing_figure(scenario, mode):
+    """The swings part's image of one scenario and mode, in examples/figures."""
+    return f"{os.path.splitext(os.path.basename(scenario))[0]}_side_view_{mode}.png"
+
+
+def swing_figures():
+    return [swing_figure(scenario, mode) for scenario in SWING_EXAMPLES for mode in SWING_MODES]
+
+
+def swing_plan(kleg, scenario, mode, out):
+    """`kleg plan` with robot.swing = mode; Ipopt's plan where kleg-ipm's
+    does not converge. The summary's swing check and the solver."""
+    for solver in ([], ["--solver", "ipopt"]):
+        result = run([kleg, "plan", scenario, "--set", f"robot.swing={mode}", "--out", out, "--quiet",
+                      "--no-plots", *solver])
+        if result.returncode == 0:
+            break
+    with open(os.path.join(out, "summary.txt")) as f:
+        check = SWING_CHECK.search(f.read())
+    if check is None:
+        sys.exit(f"refresh_readme: {out}/summary.txt has no swing check line")
+    with open(os.path.join(out, "solution.json")) as f:
+        solution = json.load(f)
+    return check, solution["solver"], solution["status"]
+
+
+def part_swings(kleg):
+    """gap_wide and stairs, side views with the reach box, drawn and
+    optimized side by side, the swing check of each summary under it."""
+    target = os.path.join(ROOT, "examples", "figures")
+    plot = os.path.join(ROOT, "tools", "plot", "kleg_plot.py")
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for scenario in SWING_EXAMPLES:
+            stem = os.path.splitext(os.path.basename(scenario))[0]
+            images, notes = [], []
+            for mode in SWING_MODES:
+                out = os.path.join(tmp, f"{stem}_{mode}")
+                check, solver, status = swing_plan(kleg, scenario, mode, out)
+                run([sys.executable, plot, os.path.join(out, "solution.json"), "--scenario", scenario,
+                     "--out", out, "--only", "side_view", "--jobs", "1"])
+                name = swing_figure(scenario, mode)
+                shutil.copyfile(os.path.join(out, "side_view.png"), os.path.join(target, name))
+                images.append(f"![{stem}.yaml, side view, robot.swing: {mode}](examples/figures/{name})")
+                notes.append(f"`{mode}` ({solver}, {status}), {check['knots']} swing knots: at most "
+                             f"{check['out']} m beyond the reach box ({check['out_leg']}, t = {check['out_t']} s), "
+                             f"at least {check['clear']} m above the terrain ({check['clear_leg']}, "
+                             f"t = {check['clear_t']} s)")
+            rows.append((stem, images, notes))
+    lines = [f"Swing feet drawn after the solve (`robot.swing: drawn`, left) and optimized in the model "
+             f"(`optimized`, right): the side view with the reach box (dashed) of the swing foot farthest "
+             f"out of it (×), at that knot; under each, the swing check of its `summary.txt` (drawn on "
+             f"{date.today().isoformat()}):", ""]
+    for stem, images, notes in rows:
+        lines += [f"| `{stem}.yaml`, drawn | `{stem}.yaml`, optimized |", "|---|---|",
+                  "| " + " | ".join(images) + " |", "| " + " | ".join(notes) + " |", ""]
+    return "\n".join(lines)
 
 
 def urdf_examples():
@@ -366,6 +434,7 @@ def main():
     makers = {
         "timing": lambda: part_timing(kleg, repeats),
         "figures": lambda: part_figures(kleg),
+        "swings": lambda: part_swings(kleg),
         "robots": lambda: part_robots(kleg),
         "compare": lambda: part_compare(kleg, args.quick),
         "speed": lambda: part_speed(bench, repeats),
