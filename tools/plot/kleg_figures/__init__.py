@@ -4,11 +4,13 @@ layout), one module per family of figures. Run as tools/plot/kleg_plot.py or
 `python3 -m kleg_figures` with tools/plot on the path.
 
 Usage
-    kleg_plot.py SOLUTION.json --out DIR [--terrain TERRAIN.json] [--no-animation]
+    kleg_plot.py SOLUTION.json --out DIR [--terrain TERRAIN.json] [--scenario SCENARIO.yaml] [--no-animation]
     kleg_plot.py --layout LAYOUT.json --out DIR
     kleg_plot.py SOLUTION.json --layout LAYOUT.json --out DIR     (both at once)
     kleg_plot.py models --out DIR --labels A,B,... SOL_A.json SOL_B.json ...
     kleg_plot.py mpc --out DIR MPC_FOLDER        (mpc.csv and mpc.json of kleg mpc)
+    --scenario SCENARIO.yaml: the legs' reach boxes (robot.legs' nominal and
+    range) for the side and top views, when solution.json has no `robot`.
     --jobs J draws J figures at a time in forked processes (default: the CPUs,
     at most 4; --jobs 1 draws everything in this process).
     --only NAME,... draws only the figures of these names (the file stems:
@@ -23,13 +25,15 @@ Figures written to DIR (PNG, 1200 x 800 px unless said):
     forces.png      contact force per leg: f_z and f_max on the left axis,
                     f_x, f_y and the friction band (|f_x|, |f_y| <= mu f_z)
                     on a right axis of their own scale; the gait diagram
-    feet.png        foot x, y, z over time, one column per leg, gaps shaded
+    feet.png        foot x, y, z at the knots, one column per leg, gaps shaded
     top_view.png    terrain (one cell per sample), body path, heading, the
                     bodies that stand apart with their times, foot paths,
-                    desired and optimized footholds, gaps and no-go regions
+                    desired and optimized footholds, gaps and no-go regions,
+                    the reach box of the swing foot farthest out of it
     side_view.png   the view at true scale along the reference path (else
                     the CoM path): terrain profile under the path (vertical
-                    risers for steps and stairs), CoM, feet, and the bodies
+                    risers for steps and stairs), CoM, feet, the reach box
+                    of the swing foot farthest out of it, and the bodies
                     that stand apart, legs from the hips, with their times
     orientation.png roll, pitch, yaw against (0, 0, reference yaw) and the
                     ground's roll and pitch under the CoM (only with
@@ -57,13 +61,15 @@ Figures written to DIR (PNG, 1200 x 800 px unless said):
 
 SOLUTION.json: the keys of docs/outputs.md (scenario, solver, status, dt, mass,
 gravity[3], friction, legs, time[N+1], com/lin_mom/ang_mom[N+1][3],
-contact[N][K], force[N][K][3], foot[N][K][3], footholds, external_force[N][3]),
-and optionally
+contact[N][K], force[N][K][3], foot[N][K][3], swing[N+1][K] ([3] in the
+air, null in contact), footholds, external_force[N][3]), and optionally
     model             str (point_mass, centroidal, rigid_body)
     orientation       [N+1][3] roll, pitch, yaw of the base per knot [rad]
     objective_terms   {name: number}
     reference         {com, lin_mom, ang_mom: [N+1][3], yaw: [N+1]}, each optional
     max_normal_force  number or null
+    robot             {legs: [{nominal: [3], range: [3]}, ...]} (a robot read
+                      from its URDF): the legs' reach boxes
     durations, written_durations
                       [phases] optimized and written phase durations [s];
                       with them time[] is the optimized time (steps need
