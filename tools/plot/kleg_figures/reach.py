@@ -58,8 +58,9 @@ REACH_STYLE = {"facecolor": "none", "lw": 1.2, "ls": (0, (4, 2))}
 def draw_reach_box(ax, plan, project):
     """The reach box of the swing foot farthest out of it, at that knot, as
     the outline of its corners seen in the view (project: world points
-    [..][3] to the view's [..][2]), and that foot marked; the artist's gid
-    is "reach_box". Nothing without reach boxes or air knots."""
+    [..][3] to the view's [..][2]), and that foot marked ×, both in the
+    legend (gids "reach_box" and "reach_foot"). Nothing without reach boxes
+    or swing knots."""
     from matplotlib.patches import Polygon
     from .geometry import convex_hull
     from .output import leg_color
@@ -69,11 +70,10 @@ def draw_reach_box(ax, plan, project):
     i, leg, beyond = found
     color = leg_color(leg)
     where = "beyond" if beyond > 0 else "inside"
-    label = (f"reach box, {plan.legs[leg]} at {plan.t[i]:.2f} s:\nswing foot (×) farthest\n"
-             f"out, {abs(beyond):.3f} m {where}")
     patch = ax.add_patch(Polygon(convex_hull(project(box_corners(plan, i, leg))), closed=True,
-                                 edgecolor=color, zorder=7, gid="reach_box", label=label,
-                                 **REACH_STYLE))
+                                 edgecolor=color, zorder=7, gid="reach_box",
+                                 label=f"reach box, {plan.legs[leg]} at {plan.t[i]:.2f} s", **REACH_STYLE))
     foot = project(plan.feet[i, leg])
-    ax.plot(foot[0], foot[1], "x", color=color, ms=8, mew=1.6, zorder=8, gid="reach_foot")
+    ax.plot(foot[0], foot[1], "x", color=color, ms=8, mew=1.6, zorder=8, gid="reach_foot",
+            label=f"its swing foot, farthest\nout: {abs(beyond):.3f} m {where}")
     return patch
