@@ -142,6 +142,29 @@ TEST_F(Go2Standing, UnreachableFootholdIsReportedPerKnotAndLeg) {
   EXPECT_NE(warnings.back().find("(leg RL) at t = 0.050 s"), std::string::npos) << warnings.back();
 }
 
+TEST_F(Go2Standing, LastKnotPutsTheFeetAtTheKnotsOwnPositions) {
+  const PinocchioRobot& robot = *robot_;
+  const int N = 4;
+  Plan plan = test::standingPlan(robot, N, 0.05, kG0);
+  // FL lifts for the last interval: 2 cm up at knot N − 1, and at knot N
+  // (its own P_N, a free last end) 5 cm up and 3 cm forward.
+  plan.contact[N - 1][0] = false;
+  plan.force[N - 1][0].setZero();
+  plan.foot[N - 1][0] += Eigen::Vector3d(0.0, 0.0, 0.02);
+  plan.final_foot[0] += Eigen::Vector3d(0.03, 0.0, 0.05);
+  const JointSpacePlan joints = planInJointSpace(robot, plan, test::levelOptions(plan, kG0));
+  pinocchio::Data data(robot.model);
+  for (const std::size_t i : {std::size_t(N - 1), std::size_t(N)}) {
+    pinocchio::framesForwardKinematics(robot.model, data, test::configuration(joints, i));
+    EXPECT_LT(joints.ik_residual[i], 1e-6) << "knot " << i;
+    for (std::size_t leg = 0; leg < 4; ++leg) {
+      const Eigen::Vector3d contact = data.oMf[robot.legs[leg].foot].translation() -
+                                      robot.legs[leg].foot_radius * Eigen::Vector3d::UnitZ();
+      EXPECT_LT((contact - footAtKnot(plan, i, leg)).norm(), 1e-6) << "knot " << i << ", leg " << leg;
+    }
+  }
+}
+
 TEST_F(Go2Standing, VelocitiesAreTheDiscreteModelsDifferences) {
   const PinocchioRobot& robot = *robot_;
   Plan plan = test::standingPlan(robot, 5, 0.04, kG0);

@@ -109,6 +109,7 @@ Plan standingPlan(const PinocchioRobot& robot, int N, double h, double g0) {
     plan.foot.push_back(stand.contact);
     plan.external_force.push_back(Eigen::Vector3d::Zero());
   }
+  plan.final_foot = stand.contact;
   return plan;
 }
 

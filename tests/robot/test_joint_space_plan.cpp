@@ -1,8 +1,10 @@
 /// `kleg plan` of a Go2 read from its URDF: the plan in joint space follows
 /// the solve, into solution.json (robot, joints: matching the schema),
 /// joints.csv, summary.txt and the console; a limit exceeded is named there
-/// and leaves the exit status alone.
+/// and leaves the exit status alone; the last knot's angles put each foot
+/// where solution.json has it at that knot, in the air or on the ground.
 #include <gtest/gtest.h>
+#include <pinocchio/algorithm/frames.hpp>
 #include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
@@ -14,6 +16,7 @@
 #include <string>
 
 #include "kleg/tools/schema/schema_check.h"
+#include "test_joint_space_fixtures.h"
 
 namespace kleg {
 namespace {
@@ -124,6 +127,44 @@ TEST_F(Go2Plan, ExceededEffortIsNamedOnTheConsoleAndLeavesTheExitStatus) {
   const nlohmann::json torque = nlohmann::json::parse(readText(out / "solution.json"))["joints"]["checks"]["torque"];
   EXPECT_EQ(torque["exceeded"], true);
   EXPECT_EQ(torque["limit"], 2.0);
+}
+
+TEST_F(Go2Plan, LastKnotsAnglesPutTheFeetWhereTheSolutionHasThem) {
+  // Optimized swings and no settle at the end: two legs are in the air at
+  // knot N, at their own P_N, not where the last interval left them.
+  const std::string urdf = std::string(KLEG_ROBOTS_DIR) + "/go2_description/urdf/go2.urdf";
+  const fs::path trot = scenario("go2_end", urdf);
+  const std::string text = replaceAll(replaceAll(readText(trot), "settle: 0.2", "settle: 0.0"), "robot:\n",
+                                      "robot:\n  swing: optimized\n");
+  std::ofstream(trot) << text;
+  std::string output;
+  const fs::path out = folder_ / "out";
+  ASSERT_EQ(plan(trot, out, output), 0) << output;
+  const nlohmann::json solution = nlohmann::json::parse(readText(out / "solution.json"));
+  const nlohmann::json& joints = solution["joints"];
+  const std::size_t N = solution["time"].size() - 1, K = solution["legs"].size();
+  const PinocchioRobot robot = test::go2();
+  ASSERT_EQ(joints["names"].get<std::vector<std::string>>(), robot.joint_names);
+  Eigen::VectorXd q(robot.model.nq);
+  for (Eigen::Index j = 0; j < 7; ++j) q[j] = joints["base"][N][static_cast<std::size_t>(j)].get<double>();
+  for (Eigen::Index j = 7; j < q.size(); ++j) q[j] = joints["q"][N][static_cast<std::size_t>(j - 7)].get<double>();
+  pinocchio::Data data(robot.model);
+  pinocchio::framesForwardKinematics(robot.model, data, q);
+  const auto vec = [](const nlohmann::json& v) { return Eigen::Vector3d(v[0].get<double>(), v[1].get<double>(), v[2].get<double>()); };
+  int in_air = 0, moved = 0;
+  for (std::size_t leg = 0; leg < K; ++leg) {
+    const nlohmann::json& air = solution["swing"][N][leg];
+    const Eigen::Vector3d last = vec(solution["foot"][N - 1][leg]), wanted = air.is_null() ? last : vec(air);
+    in_air += !air.is_null();
+    moved += (wanted - last).norm() > 1e-4;
+    const Eigen::Vector3d contact = data.oMf[robot.legs[leg].foot].translation() -
+                                    robot.legs[leg].foot_radius * Eigen::Vector3d::UnitZ();
+    EXPECT_LT((contact - wanted).norm(), 1e-6) << "leg " << leg << ": at " << contact.transpose() << ", not "
+                                               << wanted.transpose();
+  }
+  EXPECT_EQ(in_air, 2);
+  EXPECT_GE(moved, 1) << "P_N is where the last interval left every foot: the test sees nothing";
+  EXPECT_LT(joints["ik_residual"][N].get<double>(), 1e-6);
 }
 
 }  // namespace

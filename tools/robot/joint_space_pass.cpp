@@ -63,7 +63,7 @@ void checkInputs(const PinocchioRobot& robot, const Plan& plan, const JointSpace
   const std::size_t N = plan.contact.size(), K = robot.legs.size();
   if (plan.com.size() != N + 1 || plan.lin_mom.size() != N + 1 || plan.ang_mom.size() != N + 1 ||
       plan.step.size() != N || plan.force.size() != N || plan.foot.size() != N || plan.external_force.size() != N ||
-      N == 0)
+      plan.final_foot.size() != K || N == 0)
     throw std::invalid_argument("joint space: the plan's knots and intervals do not agree");
   for (std::size_t i = 0; i < N; ++i)
     if (plan.contact[i].size() != K || plan.force[i].size() != K || plan.foot[i].size() != K)
@@ -120,7 +120,8 @@ JointSpacePlan planInJointSpace(const PinocchioRobot& robot, const Plan& plan, c
     IkTarget target;
     target.com = plan.com[i];
     target.orientation = plan.orientation.empty() ? rotation({0.0, 0.0, options.heading[i]}) : rotation(plan.orientation[i]);
-    target.contact = plan.foot[std::min(i, N - 1)];  // knot N: where the last interval left the feet
+    // Knot N's own feet: P_N where a leg is in the air there, else its foothold.
+    target.contact = i < N ? plan.foot[i] : plan.final_foot;
     if (i == 0) guess = ik.standAt(target.com, target.orientation);
     const IkResult result = ik.solve(guess, target);
     q[i] = guess = result.q;
