@@ -201,6 +201,37 @@ test('the robot moves when the timeline moves', async (browser) => {
   await page.close();
 });
 
+test('the feet follow swing at the knots, knot N included, and blend between knots', async (browser) => {
+  // Optimized swings with no settle at the end: two legs are in the air at knot N.
+  const file = plan('swing_end', '--set', 'robot.swing=optimized', '--set', 'gait.pattern.settle=0');
+  const solution = JSON.parse(fs.readFileSync(file, 'utf8'));
+  const n = solution.time.length - 1;
+  // The page holds the numbers to 6 significant digits.
+  const footAt = (i) => solution.swing[i].map((air, leg) =>
+    (air ?? solution.foot[Math.min(i, n - 1)][leg]).map((v) => Number(v.toPrecision(6))));
+  assert.ok(solution.swing[n].some((air) => air !== null), 'no leg in the air at knot N');
+  const page = await open(browser, view('swing_end.html', file));
+  await page.evaluate(() => klegViewer.pause());
+  const near = (shown, expected, what) =>
+    shown.forEach((p, leg) => p.forEach((v, c) =>
+      assert.ok(Math.abs(v - expected[leg][c]) < 1e-9, `${what}, leg ${leg}: ${p} is not ${expected[leg]}`)));
+  const air = [...solution.swing.keys()].filter((i) => solution.swing[i].some((p) => p !== null));
+  let checked = 0;
+  for (const i of [...air.filter((_, j) => j % 9 === 0), n]) {
+    await page.evaluate((t) => klegViewer.setTime(t), solution.time[i]);
+    near(await page.evaluate(() => klegViewer.feet(0)), footAt(i), `knot ${i}`);
+    ++checked;
+  }
+  const i = air[Math.floor(air.length / 2)];
+  await page.evaluate((t) => klegViewer.setTime(t), 0.5 * (solution.time[i] + solution.time[i + 1]));
+  const [a, b] = [footAt(i), footAt(i + 1)];
+  near(await page.evaluate(() => klegViewer.feet(0)), a.map((p, leg) => p.map((v, c) => 0.5 * (v + b[leg][c]))),
+    `between knots ${i} and ${i + 1}`);
+  console.log(`  ${checked} knots and one midpoint: the feet are swing's, in contact the footholds`);
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
+
 test('play, pause, the gait diagram and the mouse work the page', async (browser) => {
   const page = await open(browser, single);
   const time = () => page.evaluate(() => klegViewer.time);

@@ -231,9 +231,9 @@ void checkViewed(const std::string& path, const json& solution) {
 /// What the page draws of a solution, numbers to 6 significant digits (a
 /// micrometre on a metre, a milli-newton on a hundred newtons): a third of
 /// the size, so that a long plan's page loads fast.
-const char* const kViewedKeys[] = {"time",    "legs",  "com",    "foot",     "force",    "contact",
-                                   "footholds", "orientation", "terrain", "mass", "gravity", "scenario",
-                                   "solver",  "model", "status"};
+const char* const kViewedKeys[] = {"time",      "legs",        "com",     "foot", "swing",   "force",
+                                   "contact",   "footholds",   "orientation", "terrain", "mass", "gravity",
+                                   "scenario",  "solver",      "model",   "status"};
 
 json rounded(const json& value) {
   if (value.is_number_float()) {

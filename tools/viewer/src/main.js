@@ -50,7 +50,7 @@ function motionBounds(plans) {
   const point = new THREE.Vector3();
   for (const plan of plans) {
     for (let i = 0; i <= plan.n; ++i) box.expandByPoint(point.fromArray(plan.com, 3 * i));
-    for (let j = 0; j < plan.foot.length; j += 3) box.expandByPoint(point.fromArray(plan.foot, j));
+    for (let j = 0; j < plan.feet.length; j += 3) box.expandByPoint(point.fromArray(plan.feet, j));
   }
   return box;
 }
@@ -428,6 +428,8 @@ function start() {
     setTime: (t) => viewer.setTime(t),
     showPlan: (j, visible) => viewer.showPlan(j, visible),
     bodyOnScreen: (j) => viewer.bodyOnScreen(j),
+    /// Where plan j's feet are drawn now, [K][3] in the world, for the page's tests.
+    feet: (j) => viewer.robots[j].feet.map((foot) => foot.getWorldPosition(new THREE.Vector3()).toArray()),
     /// Each leg's tube on the screen in CSS pixels: its ends {x, y} and its
     /// width at its middle, for the page's tests.
     legsOnScreen: (j) => viewer.legsOnScreen(j),

@@ -35,6 +35,29 @@ function require(solution, key, path) {
   return solution[key];
 }
 
+/// Each foot at the knots 0..N as [(N + 1) K 3]: `swing` where the leg is in
+/// the air (knot N included), else its foothold, the interval's `foot` (knot
+/// N: the last interval's), as the figures draw it. A solution written
+/// before `swing` existed has its air feet in `foot` alone.
+function knotFeet(swing, foot, n, k, path) {
+  if (swing === null) swing = Array.from({ length: n + 1 }, () => new Array(k).fill(null));
+  if (!Array.isArray(swing) || swing.length !== n + 1)
+    throw new Error(`${path}: swing: expected ${n + 1} knots, found ${Array.isArray(swing) ? swing.length : 'none'}`);
+  const feet = new Float64Array((n + 1) * k * 3);
+  for (let i = 0; i <= n; ++i) {
+    if (!Array.isArray(swing[i]) || swing[i].length !== k)
+      throw new Error(`${path}: swing[${i}]: expected ${k} legs`);
+    for (let leg = 0; leg < k; ++leg) {
+      const air = swing[i][leg];
+      if (air !== null && !(Array.isArray(air) && air.length === 3 && air.every(Number.isFinite)))
+        throw new Error(`${path}: swing[${i}][${leg}]: expected null or [x, y, z]`);
+      const from = (Math.min(i, n - 1) * k + leg) * 3;
+      for (let c = 0; c < 3; ++c) feet[(i * k + leg) * 3 + c] = air === null ? foot[from + c] : air[c];
+    }
+  }
+  return feet;
+}
+
 export class PlanData {
   constructor(solution, path) {
     this.path = path;
@@ -71,6 +94,7 @@ export class PlanData {
     this.jointNames = joints ? joints.names : null;
     this.q = joints ? flat(joints.q, joints.names.length) : null;
     this.base = joints ? flat(joints.base, 7) : null;
+    this.feet = knotFeet(solution.swing ?? null, this.foot, this.n, this.k, path);
     this.footholds = solution.footholds ?? [];
     this.terrain = solution.terrain ?? null;
     this.mass = Number(solution.mass ?? 1);

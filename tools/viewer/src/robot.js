@@ -228,12 +228,11 @@ export class Robot {
     this.body.quaternion.setFromEuler(this.euler);
     this.body.updateMatrixWorld();
     this.com.position.copy(this.body.position);
-    // Feet are per interval: blend towards the next interval's.
-    const next = Math.min(i + 1, plan.n - 1);
+    // Feet are at the knots: blend towards the next knot's.
     for (let leg = 0; leg < k; ++leg) {
       const at = (i * k + leg) * 3;
-      const to = (next * k + leg) * 3;
-      const f = plan.foot;
+      const to = at + k * 3;
+      const f = plan.feet;
       this.footPoint.set(
         f[at] + s * (f[to] - f[at]),
         f[at + 1] + s * (f[to + 1] - f[at + 1]),
