@@ -51,7 +51,7 @@ def yaw_rotation(yaw):
 def farthest_out(doc, legs):
     """(knot, leg, distance) of the foot in the air away from its lift-off
     knot that lies farthest beyond its box r ± b about the CoM, turned by the
-    reference yaw (SPEC section 10)."""
+    reference yaw (docs/model.md, optimized swings)."""
     feet, air = knot_feet(doc)
     com, yaw = np.asarray(doc["com"], float), doc["reference"]["yaw"]
     best = None
@@ -169,8 +169,9 @@ class ReachBoxInTheViews(PlotTestCase):
                 np.testing.assert_allclose(np.ravel(mark.get_data()), project(feet[i, leg]), atol=1e-9)
 
     def test_the_farthest_foot_is_the_one_the_summary_names(self):
-        line = re.compile(r"swing feet \((?P<mode>\w+)\), (?P<knots>\d+) knots: at most (?P<out>\S+) m "
-                          r"beyond the reach box \((?P<leg>\w+), t = (?P<t>\S+) s\)")
+        line = re.compile(r"swing feet \((?P<mode>\w+)\), (?P<knots>\d+) knots: (?:inside the reach box by at "
+                          r"least (?P<inside>\S+) m|up to (?P<beyond>\S+) m beyond the reach box) "
+                          r"\((?P<leg>\w+), t = (?P<t>\S+) s\)")
         for example, (doc, folder, legs) in self.plans.items():
             with open(os.path.join(folder, "summary.txt"), encoding="utf-8") as f:
                 found = line.search(f.read())
@@ -181,7 +182,9 @@ class ReachBoxInTheViews(PlotTestCase):
             self.assertEqual(int(swing_knots(plan).sum()), int(found["knots"]), example)
             self.assertEqual(doc["legs"][leg], found["leg"], example)
             self.assertAlmostEqual(doc["time"][i], float(found["t"]), places=6)
-            self.assertAlmostEqual(out, float(found["out"]), delta=abs(float(found["out"])) * 1e-2 + 1e-15)
+            stated = -float(found["inside"]) if found["inside"] else float(found["beyond"])
+            # %.3g of the distance rounded to the nanometre
+            self.assertAlmostEqual(out, stated, delta=abs(stated) * 5e-3 + 1e-9)
 
     def test_no_box_without_the_legs_boxes(self):
         doc, _, _ = self.plans["gap_wide"]

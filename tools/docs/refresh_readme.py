@@ -14,9 +14,10 @@ left as written. The parts:
 
   timing    how long the default example takes, solve alone and with figures
   figures   examples/figures/: the default example as `kleg plan` draws it,
-            and viewer.png, its plan.html in headless Chromium (node, chromium)
-  swings    gap_wide and stairs, swings drawn and optimized side by side:
-            their side views with the reach box and the summaries' swing check
+            and viewer.png, its plan.html in headless Chromium (node, chromium);
+            gap_wide's views; gap_wide and stairs with swings drawn and
+            optimized side by side: their side views with the reach box and
+            the swing check of their summaries
   robots    the robots read from their URDF: each example's solve and its
             joints against their limits, with the Go2 trot's figures
   compare   the solver comparison table (`kleg compare`)
@@ -145,7 +146,7 @@ def part_figures(kleg):
         target = os.path.join(ROOT, "examples", "figures")
         os.makedirs(target, exist_ok=True)
         for name in os.listdir(target):
-            if name.endswith((".png", ".gif")) and name not in {*ROBOT_FIGURES.values(), *swing_figures()}:
+            if name.endswith((".png", ".gif")) and name not in ROBOT_FIGURES.values():
                 os.remove(os.path.join(target, name))
         drawn = sorted(n for n in os.listdir(out) if n.endswith((".png", ".gif")))
         for name in drawn:
@@ -177,23 +178,17 @@ def part_figures(kleg):
     lines += ["", f"`{os.path.basename(GAP_EXAMPLE)}`, a flying trot over a 45 cm gap (the hatched band):", ""]
     lines += [f"![gap_wide.yaml, {n[len('gap_wide_'):-len('.png')].replace('_', ' ')}](examples/figures/{n})"
               for n in gap_drawn]
-    return "\n".join(lines) + "\n"
+    return "\n".join(lines) + "\n\n" + part_swings(kleg)
 
 
 SWING_EXAMPLES = ("examples/gap_wide.yaml", "examples/stairs.yaml")  # drawn and optimized swings side by side
 SWING_MODES = ("drawn", "optimized")
-SWING_CHECK = re.compile(r"swing feet \((?P<mode>\w+)\), (?P<knots>\d+) knots: at most (?P<out>\S+) m beyond the "
-                         r"reach box \((?P<out_leg>\w+), t = (?P<out_t>\S+) s\), at least (?P<clear>\S+) m above "
-                         r"the terrain \((?P<clear_leg>\w+), t = (?P<clear_t>\S+) s\)")
+SWING_CHECK = re.compile(r"swing feet \((?P<mode>\w+)\), (?P<knots>\d+) knots: (?P<check>.*)")
 
 
 def swing_figure(scenario, mode):
     """The swings part's image of one scenario and mode, in examples/figures."""
     return f"{os.path.splitext(os.path.basename(scenario))[0]}_side_view_{mode}.png"
-
-
-def swing_figures():
-    return [swing_figure(scenario, mode) for scenario in SWING_EXAMPLES for mode in SWING_MODES]
 
 
 def swing_plan(kleg, scenario, mode, out):
@@ -231,10 +226,7 @@ def part_swings(kleg):
                 name = swing_figure(scenario, mode)
                 shutil.copyfile(os.path.join(out, "side_view.png"), os.path.join(target, name))
                 images.append(f"![{stem}.yaml, side view, robot.swing: {mode}](examples/figures/{name})")
-                notes.append(f"`{mode}` ({solver}, {status}), {check['knots']} swing knots: at most "
-                             f"{check['out']} m beyond the reach box ({check['out_leg']}, t = {check['out_t']} s), "
-                             f"at least {check['clear']} m above the terrain ({check['clear_leg']}, "
-                             f"t = {check['clear_t']} s)")
+                notes.append(f"`{mode}` ({solver}, {status}), {check['knots']} swing knots: {check['check']}")
             rows.append((stem, images, notes))
     lines = [f"Swing feet drawn after the solve (`robot.swing: drawn`, left) and optimized in the model "
              f"(`optimized`, right): the side view with the reach box (dashed) of the swing foot farthest "
@@ -434,7 +426,6 @@ def main():
     makers = {
         "timing": lambda: part_timing(kleg, repeats),
         "figures": lambda: part_figures(kleg),
-        "swings": lambda: part_swings(kleg),
         "robots": lambda: part_robots(kleg),
         "compare": lambda: part_compare(kleg, args.quick),
         "speed": lambda: part_speed(bench, repeats),

@@ -1,4 +1,4 @@
-"""The legs' reach boxes (SPEC section 1, docs/model.md): the box
+"""The legs' reach boxes (docs/model.md, constraints at the contacts): the box
 r_λ ± b_λ about the CoM in the frame of the body's attitude (the heading for
 a level model), and how far a foot lies beyond its box."""
 
@@ -69,7 +69,8 @@ def draw_reach_box(ax, plan, project):
         return None
     i, leg, beyond = found
     color = leg_color(leg)
-    where = "beyond" if beyond > 0 else "inside"
+    # To the nanometre, as the summary's swing check: a foot on its box's edge is inside.
+    where = "beyond" if round(beyond, 9) > 0 else "inside"
     patch = ax.add_patch(Polygon(convex_hull(project(box_corners(plan, i, leg))), closed=True,
                                  edgecolor=color, zorder=7, gid="reach_box",
                                  label=f"reach box, {plan.legs[leg]} at {plan.t[i]:.2f} s", **REACH_STYLE))
