@@ -14,7 +14,10 @@ left as written. The parts:
 
   timing    how long the default example takes, solve alone and with figures
   figures   examples/figures/: the default example as `kleg plan` draws it,
-            and viewer.png, its plan.html in headless Chromium (node, chromium)
+            and viewer.png, its plan.html in headless Chromium (node, chromium);
+            gap_wide's views; gap_wide and stairs with swings drawn and
+            optimized side by side: their side views with the reach box and
+            the swing check of their summaries
   robots    the robots read from their URDF: each example's solve and its
             joints against their limits, with the Go2 trot's figures
   compare   the solver comparison table (`kleg compare`)
@@ -175,7 +178,64 @@ def part_figures(kleg):
     lines += ["", f"`{os.path.basename(GAP_EXAMPLE)}`, a flying trot over a 45 cm gap (the hatched band):", ""]
     lines += [f"![gap_wide.yaml, {n[len('gap_wide_'):-len('.png')].replace('_', ' ')}](examples/figures/{n})"
               for n in gap_drawn]
-    return "\n".join(lines) + "\n"
+    return "\n".join(lines) + "\n\n" + part_swings(kleg)
+
+
+SWING_EXAMPLES = ("examples/gap_wide.yaml", "examples/stairs.yaml")  # drawn and optimized swings side by side
+SWING_MODES = ("drawn", "optimized")
+SWING_CHECK = re.compile(r"swing feet \((?P<mode>\w+)\), (?P<knots>\d+) knots: (?P<check>.*)")
+
+
+def swing_figure(scenario, mode):
+    """The swings part's image of one scenario and mode, in examples/figures."""
+    return f"{os.path.splitext(os.path.basename(scenario))[0]}_side_view_{mode}.png"
+
+
+def swing_plan(kleg, scenario, mode, out):
+    """`kleg plan` with robot.swing = mode; Ipopt's plan where kleg-ipm's
+    does not converge. The summary's swing check and the solver."""
+    for solver in ([], ["--solver", "ipopt"]):
+        result = run([kleg, "plan", scenario, "--set", f"robot.swing={mode}", "--out", out, "--quiet",
+                      "--no-plots", *solver])
+        if result.returncode == 0:
+            break
+    with open(os.path.join(out, "summary.txt")) as f:
+        check = SWING_CHECK.search(f.read())
+    if check is None:
+        sys.exit(f"refresh_readme: {out}/summary.txt has no swing check line")
+    with open(os.path.join(out, "solution.json")) as f:
+        solution = json.load(f)
+    return check, solution["solver"], solution["status"]
+
+
+def part_swings(kleg):
+    """gap_wide and stairs, side views with the reach box, drawn and
+    optimized side by side, the swing check of each summary under it."""
+    target = os.path.join(ROOT, "examples", "figures")
+    plot = os.path.join(ROOT, "tools", "plot", "kleg_plot.py")
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for scenario in SWING_EXAMPLES:
+            stem = os.path.splitext(os.path.basename(scenario))[0]
+            images, notes = [], []
+            for mode in SWING_MODES:
+                out = os.path.join(tmp, f"{stem}_{mode}")
+                check, solver, status = swing_plan(kleg, scenario, mode, out)
+                run([sys.executable, plot, os.path.join(out, "solution.json"), "--scenario", scenario,
+                     "--out", out, "--only", "side_view", "--jobs", "1"])
+                name = swing_figure(scenario, mode)
+                shutil.copyfile(os.path.join(out, "side_view.png"), os.path.join(target, name))
+                images.append(f"![{stem}.yaml, side view, robot.swing: {mode}](examples/figures/{name})")
+                notes.append(f"`{mode}` ({solver}, {status}), {check['knots']} swing knots: {check['check']}")
+            rows.append((stem, images, notes))
+    lines = [f"Swing feet drawn after the solve (`robot.swing: drawn`, left) and optimized in the model "
+             f"(`optimized`, right): the side view with the reach box (dashed) of the swing foot farthest "
+             f"out of it (×), at that knot; under each, the swing check of its `summary.txt` (drawn on "
+             f"{date.today().isoformat()}):", ""]
+    for stem, images, notes in rows:
+        lines += [f"| `{stem}.yaml`, drawn | `{stem}.yaml`, optimized |", "|---|---|",
+                  "| " + " | ".join(images) + " |", "| " + " | ".join(notes) + " |", ""]
+    return "\n".join(lines)
 
 
 def urdf_examples():
