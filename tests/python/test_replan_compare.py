@@ -139,10 +139,12 @@ def test_the_closed_loop_refuses_a_scenario_with_the_terrain_pass():
         kleg.ClosedLoop(kleg.Scenario.load(MPC, overrides={"planner.enabled": True}))
 
 
-@pytest.mark.parametrize("key", ["robot.mss", "gait.dtt", "solver.max_iteration"])
-def test_a_sweep_refuses_an_unknown_grid_key_before_any_point(key, tmp_path):
+@pytest.mark.parametrize("key,meant", [("robot.mss", "mass"), ("gait.dtt", "dt"),
+                                       ("solver.max_iteration", "max_iterations")])
+def test_a_sweep_refuses_an_unknown_grid_key_before_any_point(key, meant, tmp_path):
     out = tmp_path / "sweep"
-    with pytest.raises(kleg.InputError, match=rf"^--grid {key}=1: {key}: unknown key \(expected one of: "):
+    with pytest.raises(kleg.InputError,
+                       match=rf"^--grid {key}=1: {key}: unknown key, did you mean {meant}\? \(expected one of: "):
         kleg.sweep(TROT, {key: [1, 2]}, out=out, executor="sequential")
     assert not out.exists()
     run = subprocess.run([KLEG, "sweep", TROT, "--grid", f"{key}=1,2", "--out", str(out), "--quiet"],
