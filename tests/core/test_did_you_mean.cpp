@@ -28,21 +28,13 @@ TEST(DidYouMean, TheNearestWithinTwoEditsOrNone) {
 }
 
 TEST(DidYouMean, AnUnknownKeyAndAnUnknownPatternSayWhatWasMeant) {
-  const auto refusal = [](const std::string& yaml) -> std::string {
-    try {
-      scenarioFrom(yaml);
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    return "";
-  };
   std::string robot = quadrupedRobot();
   robot.replace(robot.find("nominal_height"), 14, "nominal_heigth");
-  EXPECT_NE(refusal(robot + "task: {start: [0, 0], goal: [0.3, 0]}\ngait: {dt: 0.1, phases: [{type: stance, "
+  EXPECT_NE(refusalOf(robot + "task: {start: [0, 0], goal: [0.3, 0]}\ngait: {dt: 0.1, phases: [{type: stance, "
                             "duration: 0.2}]}\n")
                 .find("robot.nominal_heigth: unknown key, did you mean nominal_height? (expected one of:"),
             std::string::npos);
-  EXPECT_NE(refusal(quadrupedScenario("  dt: 0.05\n  pattern: {type: trott, swing: 0.2}\n"))
+  EXPECT_NE(refusalOf(quadrupedScenario("  dt: 0.05\n  pattern: {type: trott, swing: 0.2}\n"))
                 .find("unknown gait pattern 'trott', did you mean trot?"),
             std::string::npos);
 }

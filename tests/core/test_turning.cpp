@@ -154,13 +154,8 @@ TEST(Turning, ATerrainPassWalkStartsAtTheStartHeadingAndEndsAtTheGoalHeading) {
 
 TEST(Turning, AHeadingBeyondAWholeTurnIsTakenForDegrees) {
   const std::string gait = "}\ngait:\n  dt: 0.1\n  phases: [{type: stance, duration: 0.2}]\n";
-  const auto refusal = [&](const std::string& headings) -> std::string {
-    try {
-      scenarioFrom(quadrupedRobot() + "task: {start: [0, 0], goal: [1, 0], " + headings + gait);
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    return "";
+  const auto refusal = [&](const std::string& headings) {
+    return refusalOf(quadrupedRobot() + "task: {start: [0, 0], goal: [1, 0], " + headings + gait);
   };
   EXPECT_NE(refusal("yaw: 90").find("task.yaw: 90 rad is more than a whole turn; headings are in radians: did you "
                                     "mean 1.571 (90°)?"),

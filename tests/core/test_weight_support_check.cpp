@@ -23,15 +23,6 @@ std::string standingWith(double f_max, const std::string& task_extra = "", const
          "gait:\n  dt: 0.05\n  phases:\n    - {type: stance, duration: 0.4}\n";
 }
 
-std::string refusal(const std::string& yaml) {
-  try {
-    scenarioFrom(yaml);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 TEST(WeightSupportCheck, FourFeetJustAboveAQuarterOfTheWeightStandAndPlan) {
   const auto scenario = scenarioFrom(standingWith(1.01 * kWeight / 4));
   const VerticalImpulse impulse = verticalImpulse(*scenario);
@@ -43,7 +34,7 @@ TEST(WeightSupportCheck, FourFeetJustAboveAQuarterOfTheWeightStandAndPlan) {
 }
 
 TEST(WeightSupportCheck, FourFeetJustBelowAQuarterOfTheWeightAreRefusedWithTheForceThatWould) {
-  const std::string text = refusal(standingWith(0.99 * kWeight / 4));
+  const std::string text = refusalOf(standingWith(0.99 * kWeight / 4));
   EXPECT_NE(text.find("robot.max_normal_force: 72.84 N per foot carries at most 116.5 N s"), std::string::npos) << text;
   EXPECT_NE(text.find("raise it to at least 73.5"), std::string::npos) << text;
 }
@@ -52,12 +43,12 @@ TEST(WeightSupportCheck, ATrotOnTwoFeetNeedsHalfTheWeightEach) {
   const std::string robot = quadrupedRobot(30.0, "  max_normal_force: 100\n");
   const std::string trot = "task: {start: [0.0, 0.0], goal: [0.3, 0.0]}\ngait:\n  dt: 0.05\n"
                            "  pattern: {type: trot, cycles: 2, swing: 0.3, stance: 0.1}\n";
-  EXPECT_NE(refusal(robot + trot).find("robot.max_normal_force"), std::string::npos);
-  EXPECT_EQ(refusal(quadrupedRobot(30.0, "  max_normal_force: 200\n") + trot), "");
+  EXPECT_NE(refusalOf(robot + trot).find("robot.max_normal_force"), std::string::npos);
+  EXPECT_EQ(refusalOf(quadrupedRobot(30.0, "  max_normal_force: 200\n") + trot), "");
 }
 
 TEST(WeightSupportCheck, ABodyThatMayEndFallingIsNotHeldToIt) {
-  EXPECT_EQ(refusal(standingWith(10.0, ", final: {rest: false}")), "");
+  EXPECT_EQ(refusalOf(standingWith(10.0, ", final: {rest: false}")), "");
 }
 
 TEST(WeightSupportCheck, AnUpwardPushAndAnUpwardStartCarryPartOfTheWeight) {

@@ -7,6 +7,7 @@
 
 #include "kleg/core/model/contact_schedule.h"
 #include "kleg/core/problem/planning_problem.h"
+#include "kleg/core/input/error.h"
 #include "kleg/core/scenario/scenario.h"
 #include "kleg/phases/scenario_loader.h"
 
@@ -72,6 +73,16 @@ inline std::shared_ptr<const Scenario> scenarioFrom(const std::string& yaml, con
 }
 
 inline PlanningProblem problemFrom(const std::string& yaml) { return assemble(scenarioFrom(yaml)); }
+
+/// The message a scenario is refused with, or empty when it loads.
+inline std::string refusalOf(const std::string& yaml) {
+  try {
+    scenarioFrom(yaml);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
 
 /// The contact schedule assemble() builds for the scenario.
 inline ContactSchedule scheduleOf(const Scenario& s) {
