@@ -107,7 +107,10 @@ Command addSimulateCommand(CLI::App& kleg) {
   command->add_option("--controller", simulate->controller, "wbc: the whole-body QP; pd: the joint PD baseline")
       ->type_name("NAME")
       ->check(CLI::Validator(
-          [](std::string& name) { return name == "wbc" || name == "pd" ? std::string() : "must be wbc or pd"; }, ""))
+          [](std::string& name) {
+            return name == "wbc" || name == "pd" ? std::string() : name + " is not a controller: must be wbc or pd";
+          },
+          ""))
       ->default_val("wbc");
   return {command, [simulate] { return runSimulate(*simulate); }};
 }

@@ -60,7 +60,7 @@ struct WholeBodyController::Impl {
   MatrixXd H, A, C, J6, Jfoot;
   VectorXd g, b, l, u;
   std::unique_ptr<proxsuite::proxqp::dense::QP<double>> qp;
-  bool initialised = false;
+  std::vector<bool> last_stance;  ///< the contact set of the last QP: none before the first
 
   Impl(const SimulationPlan& p, const std::string& urdf_path, const SimulateOptions& options)
       : plan(p), gains(options.wbc) {
@@ -254,13 +254,19 @@ struct WholeBodyController::Impl {
       u[row] = limit - data.nle[c];
     }
 
-    if (!initialised) {
+    // A new contact set changes the QP's structure: the previous solution is
+    // a poor start and its preconditioner stale, so start it afresh.
+    using proxsuite::proxqp::InitialGuessStatus;
+    if (stance != last_stance) {
+      qp->settings.initial_guess = InitialGuessStatus::EQUALITY_CONSTRAINED_INITIAL_GUESS;
       qp->init(H, g, A, b, C, l, u);
-      initialised = true;
+      qp->solve();
+      qp->settings.initial_guess = InitialGuessStatus::WARM_START_WITH_PREVIOUS_RESULT;
+      last_stance = stance;
     } else {
       qp->update(H, g, A, b, C, l, u);
+      qp->solve();
     }
-    qp->solve();
     WholeBodyStep step;
     step.solved = qp->results.info.status == proxsuite::proxqp::QPSolverOutput::PROXQP_SOLVED;
     if (step.solved) {
