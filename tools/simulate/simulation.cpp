@@ -160,11 +160,15 @@ class Simulation {
   /// or a fallback's); false when the QP failed.
   bool wholeBodyControl(int i, double a) {
     RobotState state;
-    state.base = basePose();
     for (int x = 0; x < 3; ++x) {
+      state.base[x] = d_->qpos[x];
       state.linear[x] = d_->qvel[x];
       state.angular[x] = d_->qvel[3 + x];
     }
+    state.base[3] = d_->qpos[4];
+    state.base[4] = d_->qpos[5];
+    state.base[5] = d_->qpos[6];
+    state.base[6] = d_->qpos[3];
     for (std::size_t j = 0; j < robot_.qpos.size(); ++j) {
       state.q.push_back(d_->qpos[robot_.qpos[j]]);
       state.dq.push_back(d_->qvel[robot_.dof[j]]);
@@ -300,17 +304,14 @@ class Simulation {
     return std::hypot(foot[0] - touchdown_[k][0], foot[1] - touchdown_[k][1]);
   }
 
-  /// The free joint's pose as the plan writes it: position, quaternion x y z w
-  /// (MuJoCo's is w x y z).
-  std::array<double, 7> basePose() const {
-    const double* q = d_->qpos;
-    return {q[0], q[1], q[2], q[4], q[5], q[6], q[3]};
-  }
-
   void record(const Vec3& planned_com) {
     SimulationSample sample;
     sample.time = now();
-    sample.base = basePose();
+    for (int x = 0; x < 3; ++x) sample.base[x] = d_->qpos[x];
+    sample.base[3] = d_->qpos[4];
+    sample.base[4] = d_->qpos[5];
+    sample.base[5] = d_->qpos[6];
+    sample.base[6] = d_->qpos[3];
     sample.com = com();
     sample.planned_com = planned_com;
     for (int address : robot_.qpos) sample.q.push_back(d_->qpos[address]);
