@@ -107,13 +107,18 @@ if(KLEG_TEST_PYTHON)
   target_compile_definitions(kleg_tests PRIVATE KLEG_TEST_PYTHON="${KLEG_TEST_PYTHON}")
   # Four shards of the figure tests' classes (tests/plot/shard.py), which
   # run side by side where one would take minutes alone.
+  # The figure of kleg simulate is tested where kleg has MuJoCo.
+  set(KLEG_PLOT_SIMULATE "")
+  if(TARGET kleg_simulate)
+    set(KLEG_PLOT_SIMULATE ";KLEG_SIMULATE=1")
+  endif()
   foreach(shard RANGE 3)
     add_test(NAME plot_script_${shard} COMMAND ${KLEG_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/plot/shard.py ${shard} 4)
     # COST (seconds, about): the longest tests start first, beside the short
     # ones, instead of last and alone; ctest has no timings of its own on a
     # fresh build.
     set_tests_properties(plot_script_${shard} PROPERTIES LABELS script COST 40 ENVIRONMENT
-      "KLEG_PLOT_SCRIPT=${PROJECT_SOURCE_DIR}/tools/plot/kleg_plot.py;KLEG_BINARY=$<TARGET_FILE:kleg_cli>")
+      "KLEG_PLOT_SCRIPT=${PROJECT_SOURCE_DIR}/tools/plot/kleg_plot.py;KLEG_BINARY=$<TARGET_FILE:kleg_cli>${KLEG_PLOT_SIMULATE}")
   endforeach()
 endif()
 

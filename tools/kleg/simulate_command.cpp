@@ -10,6 +10,7 @@
 #include "kleg/core/input/limits.h"
 #include "kleg/core/input/sha256.h"
 #include "kleg/core/output/output_folder.h"
+#include "kleg/tools/session/figures.h"
 #include "robot_files.h"
 
 #ifdef KLEG_WITH_SIMULATE
@@ -30,6 +31,7 @@ struct SimulateArguments {
   std::string out;  ///< default: the folder simulate beside the solution
   double rate = 1000.0;
   std::optional<double> friction;
+  bool plots = true;
 };
 
 #ifdef KLEG_WITH_SIMULATE
@@ -72,6 +74,9 @@ int runSimulate(const SimulateArguments& arguments) {
   folder.write("simulate.csv", simulate::simulationCsv(plan, run));
   folder.write("simulate.json", simulate::simulationJson(plan, run, options));
   std::fputs(simulate::simulationSummaryText(plan, run).c_str(), stdout);
+  if (arguments.plots)
+    session::drawFigures(folder, {"simulate", folder.staging(), "--solution", arguments.solution},
+                         session::Deadline());
   for (const auto& path : folder.commit()) std::printf("wrote %s\n", path.c_str());
   return run.summary.fell ? kNotConverged : kConverged;
 }
@@ -100,6 +105,7 @@ Command addSimulateCommand(CLI::App& kleg) {
       ->default_val(1000);
   command->add_option("--friction", simulate->friction, "the ground's friction coefficient (default: the plan's)")
       ->type_name("MU");
+  command->add_flag_callback("--no-plots", [simulate] { simulate->plots = false; }, "skip the figure");
   return {command, [simulate] { return runSimulate(*simulate); }};
 }
 

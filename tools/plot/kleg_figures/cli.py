@@ -6,7 +6,8 @@ import os
 import sys
 import time
 
-from .inputs import InputError, check_layout, check_solution, load_json, load_mpc, load_terrain_file
+from .inputs import (InputError, check_layout, check_solution, load_json, load_mpc, load_simulate,
+                     load_terrain_file)
 from .output import Writer, import_matplotlib, new_figure
 from .scenario import load_scenario_legs
 
@@ -155,6 +156,14 @@ def parse_mpc_args(argv):
     return parser.parse_args(argv)
 
 
+def parse_simulate_args(argv):
+    parser = command_parser(
+        "simulate", "simulate.png from the folder of kleg simulate.")
+    parser.add_argument("folder", metavar="SIMULATE_FOLDER", help="holds simulate.csv and simulate.json")
+    parser.add_argument("--solution", help="the plan simulated (default: simulate.json's solution)")
+    return parser.parse_args(argv)
+
+
 def prepare_out(folder):
     """Creates the output folder; returns an exit status, or None when done."""
     try:
@@ -217,12 +226,23 @@ def main_mpc(argv):
     return draw_all(args.out, lambda: load_mpc(args.folder), draw)
 
 
+def main_simulate(argv):
+    args = parse_simulate_args(argv)
+
+    def draw(run, writer):
+        from .simulate import figure_simulate
+        figure_simulate(*run, writer)
+    return draw_all(args.out, lambda: load_simulate(args.folder, args.solution), draw)
+
+
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     if argv[:1] == ["models"]:
         return main_models(argv[1:])
     if argv[:1] == ["mpc"]:
         return main_mpc(argv[1:])
+    if argv[:1] == ["simulate"]:
+        return main_simulate(argv[1:])
     args = parse_args(argv)
 
     def load():

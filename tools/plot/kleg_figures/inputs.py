@@ -371,21 +371,18 @@ def check_layout(doc, path):
     return doc
 
 
-def load_mpc(folder):
-    """The columns of mpc.csv (as float arrays, status as strings) and mpc.json."""
+def load_columns(csv_path, needed, empty):
+    """The columns of a CSV file by header, as float arrays (a column that is
+    not numeric as strings); InputError when it cannot be read, has no rows
+    (`empty` says what is missing) or lacks a needed column."""
     import numpy as np
-    csv_path, json_path = os.path.join(folder, "mpc.csv"), os.path.join(folder, "mpc.json")
     try:
         with open(csv_path, newline="", encoding="utf-8") as f:
             rows = list(csv.DictReader(f))
     except OSError as e:
         raise InputError(csv_path, None, f"cannot read: {e.strerror}") from None
-    summary = load_json(json_path)
-    needed = ("time", "solve_seconds", "setup_seconds", "com_x", "com_y", "com_z",
-              "planned_com_x", "planned_com_y", "open_loop_com_x", "open_loop_com_y",
-              "push_x", "push_y")
     if not rows:
-        raise InputError(csv_path, None, "no ticks")
+        raise InputError(csv_path, None, empty)
     for key in needed:
         if key not in rows[0]:
             raise InputError(csv_path, key, "no such column")
@@ -395,4 +392,47 @@ def load_mpc(folder):
             columns[key] = np.array([float(r[key]) for r in rows])
         except ValueError:
             columns[key] = [r[key] for r in rows]
-    return columns, summary
+    return columns
+
+
+def load_mpc(folder):
+    """The columns of mpc.csv (as float arrays, status as strings) and mpc.json."""
+    needed = ("time", "solve_seconds", "setup_seconds", "com_x", "com_y", "com_z",
+              "planned_com_x", "planned_com_y", "open_loop_com_x", "open_loop_com_y",
+              "push_x", "push_y")
+    columns = load_columns(os.path.join(folder, "mpc.csv"), needed, "no ticks")
+    return columns, load_json(os.path.join(folder, "mpc.json"))
+
+
+def simulated_solution_path(folder, summary_path, summary, given):
+    """The plan a simulation ran: `given`, else simulate.json's `solution` as
+    written (relative to the working directory of the run), else beside the
+    folder (kleg simulate's default folder is `simulate` beside the plan)."""
+    if given:
+        return given
+    recorded = summary.get("solution")
+    if not isinstance(recorded, str) or not recorded:
+        raise InputError(summary_path, "solution", "names no plan: give --solution")
+    beside = os.path.join(os.path.dirname(os.path.abspath(folder)), os.path.basename(recorded))
+    for path in (recorded, beside):
+        if os.path.isfile(path):
+            return path
+    raise InputError(summary_path, "solution", f"{recorded} is not found (nor {beside}): give --solution")
+
+
+def load_simulate(folder, solution_path=None):
+    """The columns of simulate.csv, simulate.json and the plan it ran."""
+    summary_path = os.path.join(folder, "simulate.json")
+    summary = load_json(summary_path)
+    for key in ("com_error_max", "orientation_error_max", "slip_max"):
+        if key not in summary:
+            raise InputError(summary_path, key, "missing")
+    path = simulated_solution_path(folder, summary_path, summary, solution_path)
+    solution = check_solution(load_json(path), path)
+    if "joints" not in solution:
+        raise InputError(path, "joints", "missing: the plan of a robot from its URDF has them")
+    needed = ["time", "base_qx", "base_qy", "base_qz", "base_qw"]
+    needed += [f"{kind}_{axis}" for kind in ("com", "planned_com") for axis in "xyz"]
+    needed += [f"force_{leg}_z" for leg in solution["legs"]] + [f"slip_{leg}" for leg in solution["legs"]]
+    columns = load_columns(os.path.join(folder, "simulate.csv"), needed, "no rows")
+    return columns, summary, solution
