@@ -233,6 +233,10 @@ std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const Solv
   json legs = json::array();
   for (const Leg& leg : s.robot.legs) legs.push_back(leg.name);
   j["legs"] = legs;
+  // The reach boxes, for figures and programs that check a foot against them.
+  json reach = json::array();
+  for (const Leg& leg : s.robot.legs) reach.push_back({{"nominal", vec(leg.nominal)}, {"range", vec(leg.range)}});
+  j["reach"] = reach;
   if (s.derived_robot) j["robot"] = robotJson(s);
   j["time"] = plan.time;
   if (!plan.durations.empty()) {

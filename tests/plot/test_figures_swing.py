@@ -186,8 +186,21 @@ class ReachBoxInTheViews(PlotTestCase):
             # %.3g of the distance rounded to the nanometre
             self.assertAlmostEqual(out, stated, delta=abs(stated) * 5e-3 + 1e-9)
 
+    def test_every_plan_brings_its_boxes(self):
+        for example, (doc, _, legs) in self.plans.items():
+            self.assertEqual([(leg["nominal"], leg["range"]) for leg in doc["reach"]],
+                             [(leg["nominal"], leg["range"]) for leg in legs], example)
+            for name, figure in (("side_view.png", side_view.figure_side_view),
+                                 ("top_view.png", top_view.figure_top_view)):
+                self.box_patch(draw(figure, doc)[name].axes[0])
+
+    def test_the_boxes_of_a_plan_are_those_it_was_planned_with(self):
+        doc, _ = real_plan("gap_wide", "--set", "robot.legs.1.range=[0.16,0.1,0.1]")
+        self.assertEqual(doc["reach"][1]["range"], [0.16, 0.1, 0.1])
+
     def test_no_box_without_the_legs_boxes(self):
         doc, _, _ = self.plans["gap_wide"]
+        doc = {key: value for key, value in doc.items() if key != "reach"}
         for name, figure in (("side_view.png", side_view.figure_side_view),
                              ("top_view.png", top_view.figure_top_view)):
             ax = draw(figure, doc)[name].axes[0]
@@ -195,8 +208,8 @@ class ReachBoxInTheViews(PlotTestCase):
 
     def test_a_robot_read_from_its_urdf_brings_its_boxes(self):
         doc, _, legs = self.plans["gap_wide"]
-        doc = dict(doc, robot={"legs": [dict(leg, frame="foot", foot_radius=0.0, max_normal_force=None)
-                                        for leg in legs]})
+        doc = {key: value for key, value in doc.items() if key != "reach"}
+        doc["robot"] = {"legs": [dict(leg, frame="foot", foot_radius=0.0, max_normal_force=None) for leg in legs]}
         self.box_patch(draw(side_view.figure_side_view, doc)["side_view.png"].axes[0])
 
     def test_the_script_draws_the_box_of_scenario(self):

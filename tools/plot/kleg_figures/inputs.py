@@ -244,6 +244,8 @@ def check_solution(doc, path):
     _check_reference(ck, doc["reference"], n)
     if doc.get("orientation") is not None:
         ck.array(doc["orientation"], "orientation", [n + 1, 3])
+    if doc.get("reach") is not None and len(doc["reach"]) != k:
+        ck.fail("reach", f"{len(doc['reach'])} boxes for {k} legs")
     for name in doc["objective_terms"]:
         ck.number(doc["objective_terms"], name, prefix="objective_terms.")
     fmax = doc["max_normal_force"]

@@ -9,9 +9,9 @@ from .geometry import BOX_SIGNS, rotation
 
 def reach_boxes(doc, scenario_legs):
     """[K] of (nominal r_λ [3], half extents b_λ [3]) [m]: solution.json's
-    robot.legs (a robot read from its URDF), else the scenario's legs; None
-    when neither is at hand."""
-    legs = (doc.get("robot") or {}).get("legs") or scenario_legs
+    reach, else its robot.legs (a robot read from its URDF, in a file written
+    before reach was), else the scenario's legs; None when none is at hand."""
+    legs = doc.get("reach") or (doc.get("robot") or {}).get("legs") or scenario_legs
     if not legs:
         return None
     return [(np.asarray(leg["nominal"], float), np.asarray(leg["range"], float)) for leg in legs]
