@@ -19,8 +19,9 @@ std::string shortNumber(double value) { return significant(value, 3); }
 
 std::string numberBeside(double value, double limit) {
   int digits = 3;
-  while (digits < 17 && significant(value, digits) == significant(limit, digits)) ++digits;
-  return significant(value, digits);
+  while (digits < kMostDigitsBeside && significant(value, digits) == significant(limit, digits)) ++digits;
+  if (significant(value, digits) != significant(limit, digits)) return significant(value, digits);
+  return (value < limit ? "just under " : "just over ") + significant(limit, 3);
 }
 
 std::string groundPoint(const Eigen::Vector2d& p) {

@@ -107,16 +107,16 @@ TerrainPass::TerrainPass(const Scenario& scenario) : scenario_(scenario) {
       std::make_unique<Traversability>(scenario.robot, scenario.planner, scenario.environment.no_go, cells_);
 }
 
-/// The feet stand at their nominal places at the start and the goal: there
-/// the trunk keeps the clearance, and the walk may leave or reach an end
-/// whose reach box meets a region.
+/// The robot stands at the start and the goal with its feet at their nominal
+/// places: there the trunk must stay out of the regions, and the walk may
+/// leave or reach an end whose reach box meets one.
 void TerrainPass::checkEnd(const Eigen::Vector2d& p, double yaw, const char* which) {
   if (traversability_->check(p.x(), p.y(), yaw).ok()) return;
   const PoseCheck check = traversability_->checkEnd(p.x(), p.y(), yaw);
   if (!check.ok())
     throw error(std::string("task.") + which, std::string("no path from start to goal: at the ") + which + ", " +
                                                   traversability_->describe(check, p, yaw));
-  traversability_->relaxNear(p);
+  traversability_->relaxNear(p.x(), p.y(), yaw);
 }
 
 std::shared_ptr<const TimedPath> TerrainPass::straightLine() const {

@@ -1,6 +1,8 @@
 #include "kleg/core/terrain_pass/traversability.h"
 
 #include <algorithm>
+#include <limits>
+#include <optional>
 #include <array>
 #include <cmath>
 
@@ -105,32 +107,43 @@ Traversability::Traversability(const Robot& robot, const PlannerSettings& limits
 
 PoseCheck Traversability::check(double x, double y, double yaw) const {
   const Eigen::Vector2d com(x, y);
-  const bool near_end = std::any_of(relaxed_ends_.begin(), relaxed_ends_.end(),
-                                    [&](const Eigen::Vector2d& end) { return (com - end).norm() <= reach_radius_; });
-  return checkWith(x, y, yaw, near_end ? BodyExtent::trunk : BodyExtent::reach, timing_ != nullptr);
+  // Near more than one relaxed end, the least clearance of theirs.
+  std::optional<double> relaxed;
+  for (const RelaxedEnd& end : relaxed_ends_)
+    if ((com - end.where).norm() <= reach_radius_) relaxed = std::min(relaxed.value_or(end.clearance), end.clearance);
+  if (relaxed) return checkWith(x, y, yaw, BodyExtent::trunk, *relaxed, timing_ != nullptr);
+  return checkWith(x, y, yaw, BodyExtent::reach, limits_.body_clearance, timing_ != nullptr);
 }
 
 PoseCheck Traversability::checkEnd(double x, double y, double yaw) const {
-  return checkWith(x, y, yaw, BodyExtent::trunk, false);
+  return checkWith(x, y, yaw, BodyExtent::trunk, 0.0, false);
 }
 
-void Traversability::relaxNear(const Eigen::Vector2d& end) { relaxed_ends_.push_back(end); }
+void Traversability::relaxNear(double x, double y, double yaw) {
+  const double distance = regionDistance({x, y}, yawRotation(yaw).topLeftCorner<2, 2>(), BodyExtent::trunk);
+  relaxed_ends_.push_back({{x, y}, std::clamp(distance, 0.0, limits_.body_clearance)});
+}
 
-PoseCheck Traversability::checkWith(double x, double y, double yaw, BodyExtent extent, bool timed) const {
+double Traversability::regionDistance(const Eigen::Vector2d& com, const Eigen::Matrix2d& R, BodyExtent extent) const {
+  const bool trunk = extent == BodyExtent::trunk;
+  const Eigen::Vector2d lower = trunk ? trunk_lower_ : box_lower_, upper = trunk ? trunk_upper_ : box_upper_;
+  const Eigen::Vector2d center = com + R * (0.5 * (lower + upper)), half = 0.5 * (upper - lower);
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const NoGoRegion& region : no_go_) nearest = std::min(nearest, rectangleDistance(region, center, R, half));
+  return nearest;
+}
+
+PoseCheck Traversability::checkWith(double x, double y, double yaw, BodyExtent extent, double clearance,
+                                    bool timed) const {
   const Eigen::Matrix2d R = yawRotation(yaw).topLeftCorner<2, 2>();
   const Eigen::Vector2d com(x, y);
   const GroundCells& cells = *cells_;
 
   const Eigen::Vector2d middle = com + R * body_middle_;
-  {
-    const bool trunk = extent == BodyExtent::trunk;
-    const Eigen::Vector2d lower = trunk ? trunk_lower_ : box_lower_, upper = trunk ? trunk_upper_ : box_upper_;
-    const Eigen::Vector2d center = com + R * (0.5 * (lower + upper)), half = 0.5 * (upper - lower);
-    for (const NoGoRegion& region : no_go_) {
-      const double d = rectangleDistance(region, center, R, half);
-      if (d < limits_.body_clearance) return {PoseProblem::no_go, -1, d, extent};
-    }
-  }
+  // An end's trunk (clearance 0) may touch a region, to rounding, not enter it.
+  constexpr double kTouching = 1e-9;  // [m]
+  if (const double d = regionDistance(com, R, extent); clearance > 0.0 ? d < clearance : d < -kTouching)
+    return {PoseProblem::no_go, -1, d, extent, clearance};
 
   // The plane h ≈ a + g·u through the heights under the box. The samples form
   // a grid symmetric about the box middle, so Σu = 0 and Σ u_x u_y = 0, and
@@ -185,14 +198,18 @@ std::string Traversability::describe(const PoseCheck& c, const Eigen::Vector2d& 
   switch (c.problem) {
     case PoseProblem::none:
       return "the pose" + at + " is traversable";
-    case PoseProblem::no_go:
-      return (c.extent == BodyExtent::trunk ? "the trunk (the CoM and the nominal feet)"
-                                            : "the body (the legs' reach box)") + at +
-             (c.value <= 0.0 ? " overlaps a no-go region, where planner.body_clearance " +
-                                   shortNumber(limits_.body_clearance) + " m must stay between them"
-                             : " comes within " + numberBeside(c.value, limits_.body_clearance) +
-                                   " m of a no-go region, closer than planner.body_clearance " +
-                                   shortNumber(limits_.body_clearance) + " m");
+    case PoseProblem::no_go: {
+      const std::string what = c.extent == BodyExtent::trunk ? "the trunk (the CoM and the nominal feet)"
+                                                             : "the body (the legs' reach box)";
+      if (c.clearance == 0.0) return what + at + " lies in a no-go region: the robot cannot stand there";
+      const std::string limit = c.clearance == limits_.body_clearance
+                                    ? "planner.body_clearance " + shortNumber(limits_.body_clearance)
+                                    : "the " + shortNumber(c.clearance) + " the end beside it keeps";
+      return what + at +
+             (c.value <= 0.0 ? " overlaps a no-go region, where " + limit + " m must stay between them"
+                             : " comes within " + numberBeside(c.value, c.clearance) +
+                                   " m of a no-go region, closer than " + limit + " m");
+    }
     case PoseProblem::slope:
       return "the body slope " + numberBeside(c.value, limits_.max_body_slope) + at +
              " exceeds planner.max_body_slope " + shortNumber(limits_.max_body_slope);

@@ -16,10 +16,13 @@
 ///   given (useContactTiming), every leg the gait has down on some interval
 ///   around the time the walk reaches the pose (contact_timing.h): a leg in
 ///   the air may pass over a gap wider than its reach.
-/// At the start and the goal the feet stand at their nominal places, so there
-/// only the trunk (the rectangle of the CoM and the nominal feet) keeps the
-/// clearance; a walk from a start whose reach box meets a region (or to such
-/// a goal) relaxes the test the same way within reachRadius of it.
+/// At the start and the goal the robot stands where it is given: there the
+/// trunk (the rectangle of the CoM and the nominal feet, the feet its
+/// corners) must only stay out of every region, without a clearance. A walk
+/// from a start whose reach box comes within the clearance of a region (or
+/// to such a goal) tests the trunk instead within reachRadius of it, against
+/// the clearance the end itself keeps (body_clearance at most), so that it
+/// can leave the end.
 
 #include <Eigen/Core>
 #include <memory>
@@ -54,6 +57,7 @@ struct PoseCheck {
   int leg = -1;        ///< the leg without a foothold (no_foothold)
   double value = 0.0;  ///< the offending distance [m], slope [m/m] or height difference [m]
   BodyExtent extent = BodyExtent::reach;  ///< what came too close (no_go)
+  double clearance = 0.0;  ///< the clearance it had to keep (no_go) [m]
 
   bool ok() const { return problem == PoseProblem::none; }
 };
@@ -77,13 +81,14 @@ class Traversability {
   /// The test a planner asks: the reach box keeps the clearance, the trunk
   /// only near an end passed to relaxNear().
   PoseCheck check(double x, double y, double yaw) const;
-  /// The test of a pose the walk starts or ends at: the trunk keeps the
-  /// clearance (the footholds keep off the regions by themselves).
+  /// The test of a pose the walk starts or ends at: the trunk stays out of
+  /// every region (the footholds keep off the regions by themselves).
   PoseCheck checkEnd(double x, double y, double yaw) const;
-  /// From now on check() tests the poses within reachRadius of `end` as
-  /// checkEnd() does, so that a walk can leave (or reach) an end whose reach
-  /// box meets a region: its reach box overlaps the one at the end.
-  void relaxNear(const Eigen::Vector2d& end);
+  /// From now on check() tests the trunk of the poses within reachRadius of
+  /// the end (x, y, yaw), against the clearance the trunk keeps there
+  /// (body_clearance at most), so that a walk can leave (or reach) an end
+  /// whose reach box meets a region: its reach box overlaps the one at the end.
+  void relaxNear(double x, double y, double yaw);
   /// From now on check() asks footholds only of the legs the gait has down
   /// around the time the walk reaches a pose (checkEnd() still of every leg).
   void useContactTiming(std::shared_ptr<const ContactTiming> timing) { timing_ = std::move(timing); }
@@ -104,7 +109,9 @@ class Traversability {
   double meanFootHeight(double x, double y, double yaw) const;
 
  private:
-  PoseCheck checkWith(double x, double y, double yaw, BodyExtent extent, bool timed) const;
+  PoseCheck checkWith(double x, double y, double yaw, BodyExtent extent, double clearance, bool timed) const;
+  /// The distance from the box of `extent` at the pose to the nearest region [m].
+  double regionDistance(const Eigen::Vector2d& com, const Eigen::Matrix2d& R, BodyExtent extent) const;
   /// Whether leg's reach box holds a foothold cell at the pose.
   bool hasFoothold(std::size_t leg, const Eigen::Vector2d& com, const Eigen::Matrix2d& R) const;
 
@@ -123,7 +130,11 @@ class Traversability {
   Eigen::Vector2d body_middle_;
   Eigen::Vector2d trunk_lower_, trunk_upper_;  ///< the CoM and the nominal feet, body frame [m]
   double reach_radius_ = 0.0;                  ///< [m]
-  std::vector<Eigen::Vector2d> relaxed_ends_;
+  struct RelaxedEnd {
+    Eigen::Vector2d where;
+    double clearance;  ///< what the trunk keeps there, at most body_clearance [m]
+  };
+  std::vector<RelaxedEnd> relaxed_ends_;
   std::vector<Eigen::Vector2d> foot_samples_;  ///< rectangle of the nominal feet
   std::vector<std::vector<Eigen::Vector2d>> reach_samples_;  ///< per leg
   std::shared_ptr<const ContactTiming> timing_;

@@ -260,9 +260,28 @@ TEST(TerrainPass, AnEndWhoseReachBoxMeetsARegionPlansWhileTheTrunkAndNominalFeet
     for (const PlannedFoothold& f : s.plan.footholds) EXPECT_GT(nearestRegion(*s.problem.scenario, f.position), 0.0);
     for (const Eigen::Vector3d& c : s.plan.com) EXPECT_GT(nearestRegion(*s.problem.scenario, c), 0.0);
   }
-  // A circle that reaches the trunk at the start is still refused.
+  // A circle that reaches into the trunk at the start is still refused.
   expectInputError(passScenario("{no_go: [{circle: [-0.45, 0.35, 0.2]}]}", "[1.0, 0.0]", 5),
-                   "at the start, the trunk (the CoM and the nominal feet) at (0.00, 0.00) overlaps a no-go region");
+                   "at the start, the trunk (the CoM and the nominal feet) at (0.00, 0.00) lies in a no-go region: "
+                   "the robot cannot stand there");
+}
+
+TEST(TerrainPass, AnEndIsRefusedOnlyWhereItsTrunkEntersARegionNotForTheClearance) {
+  // The trunk's side is y = 0.2; a circle of radius 0.1 centred at y leaves
+  // y − 0.3 between them at the start: 0.049 and 0.02, under the clearance
+  // 0.05, and touching.
+  for (const char* y : {"0.349", "0.32", "0.3"}) {
+    SCOPED_TRACE(y);
+    const std::string circle = std::string("{no_go: [{circle: [0.0, ") + y + ", 0.1]}]}";
+    const Solved s = solve(passScenario(circle, "[1.0, 0.0]", 5));
+    ASSERT_TRUE(s.result.converged()) << s.result.brief();
+    for (const PlannedFoothold& f : s.plan.footholds) EXPECT_GT(nearestRegion(*s.problem.scenario, f.position), 0.0);
+  }
+  // Into the trunk by a millimetre: refused, the same at the goal.
+  expectInputError(passScenario("{no_go: [{circle: [0.0, 0.299, 0.1]}]}", "[1.0, 0.0]", 5),
+                   "at the start, the trunk (the CoM and the nominal feet) at (0.00, 0.00) lies in a no-go region");
+  expectInputError(passScenario("{no_go: [{circle: [1.0, -0.299, 0.1]}]}", "[1.0, 0.0]", 5),
+                   "at the goal, the trunk (the CoM and the nominal feet) at (1.00, 0.00) lies in a no-go region");
 }
 
 TEST(TerrainPass, AnUnknownPlannerIsAnInputErrorNamingTheKey) {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <vector>
 
+#include "kleg/core/terrain_pass/pass_text.h"
 #include "support/terrain_pass_fixtures.h"
 
 namespace kleg::test {
@@ -74,6 +75,10 @@ TEST_P(EveryLimit, PassesByDefaultAndRefusesByNameWhenTightened) {
 /// A circle beside the start: 0.3 m from the legs' reach box, 0.4 m from
 /// the nominal feet.
 const std::string kCircleBeside = "{no_go: [{circle: [0.0, 0.8, 0.2]}]}";
+/// Two circles either side of the way from (0, 0) to (2, 0), at x = 1: the
+/// legs' reach box passes 0.4 m from each, where its width leaves no way
+/// round that keeps 0.5 m from both.
+const std::string kGate = "{no_go: [{circle: [1.0, 0.9, 0.2]}, {circle: [1.0, -0.9, 0.2]}]}";
 /// A circle across the straight line and a wall below it: the way round
 /// passes above the circle, up to y ≈ 0.45.
 const std::string kAbove =
@@ -88,8 +93,8 @@ INSTANTIATE_TEST_SUITE_P(
                   "max_foothold_slope: 0.15", "are steeper than planner.max_foothold_slope 0.15 (the gentlest 0.2)"},
         LimitCase{"step", "{terrain: {type: step, x: 0.75, height: 0.17}}", "[1.5, 0.0]", "step_reach_share: 0.5",
                   "m in height, more than planner.step_reach_share 0.5 of the legs' vertical reach 0.2 m"},
-        LimitCase{"body_clearance", kCircleBeside, "[1.0, 0.0]", "body_clearance: 0.5",
-                  "of a no-go region, closer than planner.body_clearance 0.5 m"},
+        LimitCase{"body_clearance", kGate, "[2.0, 0.0]", "body_clearance: 0.5",
+                  "comes within 0.4 m of a no-go region, closer than planner.body_clearance 0.5 m"},
         LimitCase{"foot_clearance", kCircleBeside, "[1.0, 0.0]", "foot_clearance: 0.7",
                   "leg LF at (0.00, 0.00) has no foothold within reach"},
         LimitCase{"foot_clearance_named", kCircleBeside, "[1.0, 0.0]", "foot_clearance: 0.7",
@@ -99,6 +104,13 @@ INSTANTIATE_TEST_SUITE_P(
         LimitCase{"ground_cells", "{terrain: {type: flat}}", "[1.5, 0.0]", "max_ground_cells: 1000",
                   "ground cells of 0.025 m, more than planner.max_ground_cells 1e+03"}),
     [](const testing::TestParamInfo<LimitCase>& info) { return std::string(info.param.name); });
+
+TEST(TerrainPassLimits, AValueBesideItsLimitIsWrittenRounded) {
+  EXPECT_EQ(numberBeside(0.4004, 0.4), "0.4004");
+  EXPECT_EQ(numberBeside(0.0401, 0.05), "0.0401");
+  EXPECT_EQ(numberBeside(0.04999999999999996, 0.05), "just under 0.05");
+  EXPECT_EQ(numberBeside(0.40000000001, 0.4), "just over 0.4");
+}
 
 TEST(TerrainPassLimits, NoFootholdIsSteeperThanTheFrictionAllows) {
   // The walk ends 0.3 m before a 0.4 slope: the front feet's nominal places
