@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "kleg/core/solve/linear_algebra_count.h"
 #include "kleg/core/solve/solver_status.h"
 
 namespace kleg {
@@ -26,6 +27,7 @@ struct SolverResult {
   /// interior point method at the end (0 otherwise).
   Eigen::VectorXd row_multipliers, lower_multipliers, upper_multipliers;
   double barrier = 0.0;
+  LinearAlgebraCount linear_algebra;  ///< kleg-ipm's factorizations and solves; zero for the other solvers
 
   bool converged() const { return status == SolverStatus::kConverged; }
   /// A solution with finite values exists (possibly not converged).

@@ -21,6 +21,7 @@ CondensedFronts::CondensedFronts(const FrontLayout& layout) : fronts_(layout.fro
     fronts_[s].matrix.setZero(f.size(), f.pivots);
     fronts_[s].work.setZero(f.size());
     operations_ += frontCost(f.pivots, f.handed);
+    solve_operations_ += frontSolveCost(f.pivots, f.handed);
   }
   const int widest_handed = layout.widestHanded();
   for (auto& schur : schur_) schur.assign(static_cast<std::size_t>(widest_handed) * widest_handed, 0.0);

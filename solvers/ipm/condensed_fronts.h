@@ -29,6 +29,8 @@ class CondensedFronts {
   void solve(const FrontLayout& layout, Eigen::VectorXd& b);
   /// Multiply-adds of one factorization.
   double operations() const { return operations_; }
+  /// Multiply-adds of one solve.
+  double solveOperations() const { return solve_operations_; }
 
  private:
   /// Front s's values: K = [A; B], its first p columns, after factoring
@@ -55,6 +57,7 @@ class CondensedFronts {
   // The Schur complement being built and the one handed on: r × r each.
   std::vector<double> schur_[2];
   double operations_ = 0.0;
+  double solve_operations_ = 0.0;
 };
 
 }  // namespace kleg

@@ -31,6 +31,8 @@ void FrontLayout::loadFront(int s, const Eigen::VectorXd& b, const double* hande
   for (int i = 0; i < before.handed; ++i) t[before.next[i]] += handed[i];
 }
 
+double frontSolveCost(double pivots, double handed) { return pivots * pivots + 2.0 * pivots * handed; }
+
 double frontCost(double pivots, double handed) {
   return pivots * pivots * pivots / 6.0 + handed * pivots * pivots / 2.0 + handed * handed * pivots / 2.0;
 }

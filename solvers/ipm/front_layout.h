@@ -52,5 +52,7 @@ struct FrontLayout {
 /// Multiply-adds of a dense Cholesky of `pivots` pivots and the Schur
 /// complement it hands on to `handed` positions.
 double frontCost(double pivots, double handed);
+/// Multiply-adds of one solve (forward and backward) with such a front.
+double frontSolveCost(double pivots, double handed);
 
 }  // namespace kleg

@@ -59,7 +59,7 @@ bool NewtonSystem::factor(const Iterate& point, double mu, const Proximity* prox
   }
   if (proximity) std::fill(hessian.begin(), hessian.end(), 0.0);
   delta_w_ = 0.0;
-  if (kkt_->factor(hessian.data(), jacobian, diag_, weight_)) return true;
+  if (factorCounted(hessian.data(), jacobian)) return true;
   // Ipopt's search for δ_w: from the first perturbation, or from a share of
   // the last one that worked, up by a factor until M is positive definite.
   const IpmOptions& o = options_;
@@ -70,12 +70,22 @@ bool NewtonSystem::factor(const Iterate& point, double mu, const Proximity* prox
     delta_w_ = delta;
     for (int j = 0; j < n_; ++j) diag_[j] = sigma_x_[j] + delta;
     for (int r = 0; r < m_; ++r) weighRow(r, delta);
-    if (kkt_->factor(hessian.data(), jacobian, diag_, weight_)) {
+    if (factorCounted(hessian.data(), jacobian)) {
       delta_w_last_ = delta;
       return true;
     }
   }
   return false;
+}
+
+bool NewtonSystem::factorCounted(const double* hessian, const double* jacobian) {
+  if (!kkt_->factor(hessian, jacobian, diag_, weight_)) {
+    ++count_.failed_factorizations;
+    return false;
+  }
+  ++count_.factorizations;
+  count_.factor_flops += 2.0 * kkt_->factorOperations();
+  return true;
 }
 
 void NewtonSystem::regularizedSolve(const VectorXd& a, const VectorXd& b, VectorXd& u, VectorXd& v, VectorXd& ju) {
@@ -86,6 +96,8 @@ void NewtonSystem::regularizedSolve(const VectorXd& a, const VectorXd& b, Vector
   derivatives_.multiplyJacobianTransposed(ju, cond_);
   for (int j = 0; j < n_; ++j) u[j] = fixed_[j] ? 0.0 : a[j] + cond_[j];
   kkt_->solve(u, b, v);
+  ++count_.solves;
+  count_.solve_flops += 2.0 * kkt_->solveOperations();
   derivatives_.multiplyJacobian(u, ju);
   for (int r = 0; r < m_; ++r)
     if (weight_[r] == 0.0 || !kkt_->keepsRow(r)) v[r] = weight_[r] * (ju[r] - b[r]);

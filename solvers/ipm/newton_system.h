@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "kleg/core/nlp/problem.h"
+#include "kleg/core/solve/linear_algebra_count.h"
 #include "kleg/solvers/ipm/bounds.h"
 #include "kleg/solvers/ipm/derivatives.h"
 #include "kleg/solvers/ipm/ipm_options.h"
@@ -56,8 +57,12 @@ class NewtonSystem {
   bool factor(const Iterate& point, double mu, const Proximity* proximity);
   /// The step at `point` for `target`, from the last factorization.
   void computeStep(const Iterate& point, const StepTarget& target, Step& step);
+  /// The factorizations and solves so far, and their floating-point operations.
+  const LinearAlgebraCount& count() const { return count_; }
 
  private:
+  /// kkt_->factor(), counted.
+  bool factorCounted(const double* hessian, const double* jacobian);
   /// The row weights and D for the regularization δ.
   void weighRow(int r, double delta);
   /// Solves the reduced system for (a, b), refining unless `refine` is
@@ -86,6 +91,7 @@ class NewtonSystem {
   Eigen::VectorXd rx_, rs_, rc_;       // right-hand sides
   Eigen::VectorXd cond_, jdx_, res_x_, res_c_, corr_x_, corr_y_, corr_c_;
   double delta_w_ = 0.0, delta_w_last_ = 0.0;
+  LinearAlgebraCount count_;
 };
 
 }  // namespace kleg

@@ -60,8 +60,9 @@ struct SplitFronts::Sink {
 /// slot_node_ on, its slots.
 class SplitFronts::FrontAnalysis {
  public:
-  FrontAnalysis(const FrontLayout& layout, int s, Split& x, double& operations)
-      : l_(layout), s_(s), x_(x), operations_(operations), f_(layout.fronts[s]), p_(f_.pivots), r_(f_.handed),
+  FrontAnalysis(const FrontLayout& layout, int s, Split& x, double& operations, double& solve_operations)
+      : l_(layout), s_(s), x_(x), operations_(operations), solve_operations_(solve_operations), f_(layout.fronts[s]),
+        p_(f_.pivots), r_(f_.handed),
         slot_node_(f_.size()) {
     keepRows();
     groupPivots();
@@ -117,6 +118,7 @@ class SplitFronts::FrontAnalysis {
   const int s_;
   Split& x_;
   double& operations_;
+  double& solve_operations_;
   const FrontVariables& f_;
   const int p_, r_, slot_node_;
   int a_ = 0, q_ = 0, dense_ = 0;  // slots, rest, dense indices: a + q + r
@@ -205,10 +207,12 @@ void SplitFronts::FrontAnalysis::findNeighbours() {
     block.offset = offset;
     offset += (block.size + nb) * block.size;
     operations_ += frontCost(block.size, nb);
+    solve_operations_ += frontSolveCost(block.size, nb);
   }
   x_.dense_offset = offset;
   x_.storage.assign(static_cast<std::size_t>(offset + dense_ * (a_ + q_)), 0.0);
   operations_ += frontCost(a_ + q_, r_);
+  solve_operations_ += frontSolveCost(a_ + q_, r_);
 }
 
 // Where the value joining dense indices du and dv lands.
@@ -256,7 +260,7 @@ void SplitFronts::FrontAnalysis::sizeWorkspaces() {
 }
 
 SplitFronts::SplitFronts(const FrontLayout& layout, double budget) : splits_(layout.fronts.size()) {
-  for (std::size_t s = 0; s < splits_.size(); ++s) FrontAnalysis(layout, static_cast<int>(s), splits_[s], operations_);
+  for (std::size_t s = 0; s < splits_.size(); ++s) FrontAnalysis(layout, static_cast<int>(s), splits_[s], operations_, solve_operations_);
   if (!(operations_ < budget)) {
     splits_ = {};
     return;

@@ -33,6 +33,8 @@ class SplitFronts {
   bool empty() const { return splits_.empty(); }
   /// Multiply-adds of one factorization of the split analysed.
   double operations() const { return operations_; }
+  /// Multiply-adds of one solve with it.
+  double solveOperations() const { return solve_operations_; }
   /// True when row r is kept as a slot.
   bool keepsRow(int r) const { return row_slot_[r] != 0; }
 
@@ -96,6 +98,7 @@ class SplitFronts {
   // The Schur complement being built and the one handed on: r × r each.
   std::vector<double> schur_[2];
   double operations_ = 0.0;
+  double solve_operations_ = 0.0;
 };
 
 }  // namespace kleg

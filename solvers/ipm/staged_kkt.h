@@ -61,6 +61,11 @@ class StagedKkt {
   /// True when row r is kept as a slot by the fronts of the last factor().
   bool keepsRow(int r) const { return split_factored_ && split_.keepsRow(r); }
 
+  /// Multiply-adds of the last factor() that succeeded (of the form it
+  /// took), and of one solve with it.
+  double factorOperations() const { return split_factored_ ? split_.operations() : condensed_.operations(); }
+  double solveOperations() const { return split_factored_ ? split_.solveOperations() : condensed_.solveOperations(); }
+
   int frontCount() const { return static_cast<int>(layout_.fronts.size()); }
   /// The widest front (pivots + handed on), a measure of the cost per stage.
   int widestFront() const;

@@ -25,6 +25,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "kleg/core/problem/planning_problem.h"
 #include "kleg/core/scenario/scenario.h"
 #include "kleg/solvers/solver_registry.h"
@@ -41,6 +43,53 @@ constexpr const char* kAbout = "The solvers side by side as the grid is refined:
 using kleg::bench::median;
 using kleg::bench::logLogSlope;
 using kleg::bench::processSeconds;
+
+/// The single-core rate of a large dense matrix product in this build
+/// (Eigen, the same flags as the solvers) [GFLOP/s]: the best of a few.
+double denseProductRate() {
+  constexpr int kSize = 384;
+  const Eigen::MatrixXd a = Eigen::MatrixXd::Random(kSize, kSize), b = Eigen::MatrixXd::Random(kSize, kSize);
+  Eigen::MatrixXd c(kSize, kSize);
+  double best = 0.0;
+  for (int trial = 0; trial < 5; ++trial) {
+    const double start = processSeconds();
+    c.noalias() = a * b;
+    const double seconds = processSeconds() - start;
+    if (seconds > 0.0) best = std::max(best, 2.0 * kSize * kSize * kSize / seconds * 1e-9);
+  }
+  return best + 0.0 * c(0, 0);
+}
+
+/// Per grid and solver that counts its linear algebra (kleg-ipm): the
+/// factorizations and solves per iteration, their floating-point operations,
+/// the CPU time per knot and iteration, and the rate the whole solve
+/// achieves, beside the dense product's.
+template <typename Grids>
+void printLinearAlgebra(const Grids& grids, const std::vector<std::string>& names,
+                        const std::vector<std::vector<double>>& per_iteration) {
+  bool any = false;
+  for (const auto& grid : grids)
+    for (const kleg::LinearAlgebraCount& count : grid.linear_algebra) any = any || count.flops() > 0.0;
+  if (!any) return;
+  std::printf("\nlinear algebra per iteration (counted from the fronts' sizes; a multiply-add is 2 flops):\n");
+  std::printf("%8s %6s %10s %7s %7s %11s %11s %13s %9s\n", "dt", "knots", "solver", "fact.", "solves",
+              "fact[Mflop]", "solve[Mflop]", "cpu/knot[us]", "GFLOP/s");
+  for (std::size_t g = 0; g < grids.size(); ++g) {
+    const auto& grid = grids[g];
+    const int knots = grid.pp.layout.knot_count;
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      const kleg::LinearAlgebraCount& count = grid.linear_algebra[k];
+      const double iterations = std::max(1.0, median(grid.iterations[k]));
+      if (count.flops() <= 0.0) continue;
+      const double cpu = per_iteration[k][g];
+      std::printf("%8s %6d %10s %7.2f %7.2f %11.3f %11.3f %13.2f %9.2f\n", grid.dt.c_str(), knots, names[k].c_str(),
+                  count.factorizations / iterations, count.solves / iterations, 1e-6 * count.factor_flops / iterations,
+                  1e-6 * count.solve_flops / iterations, 1e6 * cpu / knots, 1e-9 * count.flops() / iterations / cpu);
+    }
+  }
+  std::printf("a dense %dx%d matrix product on one core: %.2f GFLOP/s (the best of 5)\n", 384, 384,
+              denseProductRate());
+}
 
 }  // namespace
 
@@ -78,6 +127,7 @@ int main(int argc, char** argv) {
     kleg::SolverOptions options;
     std::vector<std::vector<double>> seconds, cpu, iterations, shares;
     std::vector<std::string> status;
+    std::vector<kleg::LinearAlgebraCount> linear_algebra;  ///< of the last solve, per solver
   };
   std::vector<Grid> grids;
   for (const std::string& dt : steps) {
@@ -89,6 +139,7 @@ int main(int argc, char** argv) {
       grid.options.verbose = false;
       for (auto* samples : {&grid.seconds, &grid.cpu, &grid.iterations, &grid.shares}) samples->resize(solvers.size());
       grid.status.resize(solvers.size());
+      grid.linear_algebra.resize(solvers.size());
       grids.push_back(std::move(grid));
     } catch (const std::exception& e) {
       std::fprintf(stderr, "dt %s: %s\n", dt.c_str(), e.what());
@@ -109,6 +160,7 @@ int main(int argc, char** argv) {
         grid.iterations[k].push_back(result.iterations);
         grid.shares[k].push_back(100.0 * result.evaluation_seconds / std::max(result.seconds, 1e-12));
         grid.status[k] = kleg::statusName(result.status);
+        grid.linear_algebra[k] = result.linear_algebra;
       }
 
   std::vector<double> knot_counts;
@@ -135,5 +187,6 @@ int main(int argc, char** argv) {
                   solver_names[k].c_str(), logLogSlope(knot_counts, solve_medians[k]),
                   logLogSlope(knot_counts, cpu_medians[k]), logLogSlope(knot_counts, per_iteration_medians[k]),
                   knot_counts.size());
+  printLinearAlgebra(grids, solver_names, per_iteration_medians);
   return 0;
 }
