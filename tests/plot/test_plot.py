@@ -991,6 +991,19 @@ class OptimizedDurations(PlotTestCase):
             self.assertGoodPng(os.path.join(out, name))
 
 
+class ReadmePlotsTable(unittest.TestCase):
+    """README.md's "## Plots" table has a row for every figure kleg plan draws."""
+
+    def test_every_figure_has_its_row(self):
+        with open(os.path.join(HERE, "..", "..", "README.md"), encoding="utf-8") as f:
+            text = f.read()
+        section = text[text.index("## Plots"):]
+        section = section[:section.index("\n## ", 1)]
+        rows = set(re.findall(r"^\| `([a-z_]+)\.(?:png|gif)` \|", section, re.M))
+        drawn = {name for name in cli.FIGURE_NAMES}
+        self.assertEqual(rows, drawn)
+
+
 class FigureSelection(PlotTestCase):
 
     def test_only_draws_the_named_figures(self):
