@@ -502,6 +502,8 @@ NB_MODULE(_core, m) {
         return robot.max_normal_force;
       }, doc("max_normal_force"))
       .def_prop_ro("legs", [](const Solution& s) { return legNames(*s.prepared->scenario); }, doc("legs"))
+      .def_prop_ro("reach", [](const Solution& s) { return nb::cast<nb::list>(pythonValue(documentOf(s)["reach"])); },
+                   doc("reach"))
       .def_prop_ro("time", [](const Solution& s) { return doubles(s.plan.time, {s.plan.time.size()}); }, doc("time"),
                    nb::rv_policy::move)
       .def_prop_ro("durations", [](const Solution& s) -> std::optional<Doubles> {

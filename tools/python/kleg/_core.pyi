@@ -146,6 +146,12 @@ class Solution:
         """The K leg names, in index order."""
 
     @property
+    def reach(self) -> list:
+        """
+        Per leg, in index order: the reach box r_λ ± b_λ about the CoM in the body frame, as planned (overrides applied); kleg writes it for every plan.
+        """
+
+    @property
     def time(self) -> NDArray[numpy.float64]:
         """The time t_i of each of the N + 1 knots [s]."""
 
