@@ -163,6 +163,13 @@ void Problem::setInitialGuess(const Eigen::VectorXd& x) {
   initial_ = x;
 }
 
+void Problem::setLinearCost(const Eigen::VectorXd& c) {
+  if (c.size() != variable_count_)
+    throw std::invalid_argument("a linear cost of " + std::to_string(c.size()) + " coefficients for " +
+                                std::to_string(variable_count_) + " variables");
+  linear_ = c;
+}
+
 void Problem::setConstraintBounds(std::size_t block, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
   if (block >= constraints_.size() || lower.size() != constraints_[block]->rows() || upper.size() != lower.size())
     throw std::invalid_argument("new bounds that do not fit constraint block " + std::to_string(block));
@@ -206,6 +213,11 @@ EvaluationStatus Problem::objective(const double* x, double* f) const {
     if (!std::isfinite(value)) return notFinite("cost '" + cost.name + "'", value);
     *f += value;
   }
+  if (linear_.size() > 0) {
+    const double value = linear_.dot(Eigen::Map<const Eigen::VectorXd>(x, variable_count_));
+    if (!std::isfinite(value)) return notFinite("the linear cost", value);
+    *f += value;
+  }
   return {};
 }
 
@@ -224,6 +236,7 @@ EvaluationStatus Problem::objectiveGradient(const double* x, double* gradient) c
     for (const auto& c : cost.coefficients)
       gradient[c.col] += cost.weight * c.value * r[static_cast<std::size_t>(c.row)];
   }
+  for (int j = 0; j < linear_.size(); ++j) gradient[j] += linear_[j];
   const int bad = firstNonFinite(gradient, variable_count_);
   if (bad < variable_count_) return notFinite("the objective gradient at " + variableName(bad), gradient[bad]);
   return {};

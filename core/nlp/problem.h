@@ -1,11 +1,13 @@
 #pragma once
 /// The assembled nonlinear program, the one thing a solver adapter sees:
 ///
-///   min f(x) = Σ_blocks ½ w ‖A x − b‖²   s.t.  g_l ≤ g(x) ≤ g_u,  x_l ≤ x ≤ x_u
+///   min f(x) = Σ_blocks ½ w ‖A x − b‖² + cᵀx   s.t.  g_l ≤ g(x) ≤ g_u,  x_l ≤ x ≤ x_u
 ///
 /// with the Jacobian of g and the Hessian of the Lagrangian σ∇²f + Σ λ_r ∇²g_r
 /// in fixed sparse patterns (coordinate form, Hessian lower triangle). The
-/// objective is also available as residuals for least-squares solvers.
+/// quadratic part of the objective is also available as residuals for
+/// least-squares solvers; the linear term c (none unless setLinearCost gave
+/// one: the ℓ1 penalty of the elastic problem, core/diagnosis/) is not.
 ///
 /// x is partitioned into variable blocks (com, lin_mom, ang_mom, a force per
 /// leg and phase, a foothold per contact): contiguous, in order, tiling 0..n.
@@ -50,6 +52,11 @@ class Problem {
   /// New targets b of cost block `cost` (a reference at another time); A, w
   /// and the Hessian stay. Throws std::invalid_argument on a size mismatch.
   void setCostTargets(std::size_t cost, const std::vector<double>& targets);
+  /// The linear term c of the objective, one coefficient per variable; its
+  /// Hessian is zero. Throws std::invalid_argument on a size mismatch.
+  void setLinearCost(const Eigen::VectorXd& c);
+  /// c, or empty when the objective has no linear term.
+  const Eigen::VectorXd& linearCost() const { return linear_; }
   const Eigen::VectorXd& variableLower() const { return x_lower_; }
   const Eigen::VectorXd& variableUpper() const { return x_upper_; }
   const Eigen::VectorXd& constraintLower() const { return g_lower_; }
@@ -88,7 +95,7 @@ class Problem {
   EvaluationStatus hessianValues(const double* x, double objective_factor, const double* multipliers,
                                  double* values) const;
 
-  /// Objective as residuals: f = ½ Σ r_j², r = √w (A x − b).
+  /// The quadratic part of the objective as residuals: ½ Σ r_j², r = √w (A x − b).
   int residualCount() const { return residual_count_; }
   EvaluationStatus residuals(const double* x, double* r) const;
   /// ∂r/∂x: constant.
@@ -125,6 +132,7 @@ class Problem {
   std::vector<QuadraticCost> costs_;
 
   Eigen::VectorXd initial_, x_lower_, x_upper_, g_lower_, g_upper_;
+  Eigen::VectorXd linear_;  ///< c; empty: none
 
   SparsityPattern jacobian_;
   std::vector<int> jacobian_slots_;

@@ -136,6 +136,26 @@ json violationsJson(const PlanningProblem& pp, const ViolationReport& report) {
 /// A number, or null where it does not exist (a limit the URDF lacks).
 json numberOrNull(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
+/// The findings of the elastic problem, as docs/outputs.md lists them under `diagnosis`.
+json diagnosisJson(const PlanningProblem& pp, const Diagnosis& d) {
+  const Scenario& s = *pp.scenario;
+  json list = json::array();
+  for (const DiagnosisFinding& f : d.findings) {
+    json legs = json::array();
+    for (int leg : f.legs) legs.push_back(s.robot.legs[static_cast<std::size_t>(leg)].name);
+    list.push_back({{"family", f.family},
+                    {"legs", legs},
+                    {"t_start", f.t_start},
+                    {"t_end", f.t_end},
+                    {"slack", f.slack},
+                    {"unit", f.unit},
+                    {"parameter", f.parameter.empty() ? json(nullptr) : json(f.parameter)},
+                    {"needed", numberOrNull(f.needed)},
+                    {"text", f.text}});
+  }
+  return list;
+}
+
 json rows(const std::vector<Eigen::VectorXd>& list) {
   json a = json::array();
   for (const auto& v : list) a.push_back(std::vector<double>(v.data(), v.data() + v.size()));
@@ -202,7 +222,7 @@ json jointsJson(const JointSpacePlan& joints) {
 }  // namespace
 
 std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const SolverResult& result, double setup_seconds,
-                         const SolverResult* warm_start, const JointSpacePlan* joints) {
+                         const SolverResult* warm_start, const JointSpacePlan* joints, const Diagnosis* diagnosis) {
   const Scenario& s = *pp.scenario;
   json j;
   j["scenario"] = s.name;
@@ -218,6 +238,12 @@ std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const Solv
   j["objective_terms"] = plan.objective_terms;
   j["max_violation"] = result.max_violation;
   j["violations"] = violationsJson(pp, reportViolations(pp, result.x));
+  j["diagnosis"] = diagnosis ? diagnosisJson(pp, *diagnosis) : json(nullptr);
+  j["diagnosis_solve"] = diagnosis ? json{{"solver", diagnosis->solver},
+                                          {"status", statusName(diagnosis->status)},
+                                          {"iterations", diagnosis->iterations},
+                                          {"seconds", diagnosis->seconds}}
+                                   : json(nullptr);
   if (warm_start)
     j["warm_start"] = {{"model", modelName(Model::point_mass)},
                        {"status", statusName(warm_start->status)},
@@ -354,7 +380,8 @@ std::string jointsCsv(const JointSpacePlan& joints) {
 }
 
 std::string summaryText(const PlanningProblem& pp, const Plan& plan, const SolverResult& result, double setup_seconds,
-                        double resimulation_error, const SolverResult* warm_start, const JointSpacePlan* joints) {
+                        double resimulation_error, const SolverResult* warm_start, const JointSpacePlan* joints,
+                        const Diagnosis* diagnosis) {
   const Scenario& s = *pp.scenario;
   std::ostringstream out;
   char line[256];
@@ -405,6 +432,7 @@ std::string summaryText(const PlanningProblem& pp, const Plan& plan, const Solve
                 result.max_violation, resimulation_error);
   out << line;
   out << violationText(pp, reportViolations(pp, result.x));
+  if (diagnosis) out << diagnosisText(*diagnosis);
   if (const SwingExcursion arcs = worstSwingExcursion(pp, plan); arcs.leg >= 0) {
     std::snprintf(line, sizeof line, "drawn swing arcs: leave their reach boxes by up to %.3f m (%s, t = %.3f s)\n",
                   arcs.distance, s.robot.legs[static_cast<std::size_t>(arcs.leg)].name.c_str(), arcs.time);
@@ -445,11 +473,12 @@ std::string layoutJson(const Problem& problem) {
 
 void writePlanFiles(OutputFolder& folder, const PlanningProblem& pp, const Plan& plan, const SolverResult& result,
                     double setup_seconds, const SolverResult* warm_start, const std::string& subfolder,
-                    const JointSpacePlan* joints) {
+                    const JointSpacePlan* joints, const Diagnosis* diagnosis) {
   // Render everything first: the folder receives whole files only.
-  const std::string solution = solutionJson(pp, plan, result, setup_seconds, warm_start, joints);
+  const std::string solution = solutionJson(pp, plan, result, setup_seconds, warm_start, joints, diagnosis);
   const std::string csv = trajectoryCsv(pp, plan);
-  const std::string text = summaryText(pp, plan, result, setup_seconds, resimulationError(pp, plan), warm_start, joints);
+  const std::string text =
+      summaryText(pp, plan, result, setup_seconds, resimulationError(pp, plan), warm_start, joints, diagnosis);
   const std::string layout = layoutJson(pp.problem);
   const std::string joint_csv = joints ? jointsCsv(*joints) : "";
   const std::string in = subfolder.empty() ? "" : subfolder + "/";

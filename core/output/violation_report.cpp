@@ -227,9 +227,13 @@ std::string describeViolation(const PlanningProblem& pp, const Violation& v) {
   return text;
 }
 
+Violation locateRow(const PlanningProblem& pp, std::size_t block, int row, double amount,
+                    const std::vector<double>& times) {
+  return locatedRow(pp, VariableLocator(pp.layout, pp.problem.variableCount()), times, block, row, amount);
+}
+
 std::string describeRow(const PlanningProblem& pp, std::size_t block, int row) {
-  const VariableLocator variables(pp.layout, pp.problem.variableCount());
-  const Violation v = locatedRow(pp, variables, pp.layout.knotTimes(pp.problem.initialGuess().data()), block, row, 0.0);
+  const Violation v = locateRow(pp, block, row, 0.0, pp.layout.knotTimes(pp.problem.initialGuess().data()));
   return placeOf(pp, v) + (v.what.empty() ? "" : " (" + v.what + ")");
 }
 
@@ -247,6 +251,16 @@ std::string violationText(const PlanningProblem& pp, const ViolationReport& repo
     text += " (" + std::to_string(report.worst.size()) + " of " + std::to_string(report.groups) + ")";
   text += ":\n";
   for (const Violation& v : report.worst) text += "  " + describeViolation(pp, v) + "\n";
+  return text;
+}
+
+std::string diagnosisText(const Diagnosis& d) {
+  std::string text = "diagnosis (the elastic problem, " + d.solver + ": " + statusName(d.status) + " after " +
+                     std::to_string(d.iterations) + " iterations in " + number("%.3g", d.seconds) + " s";
+  if (d.status != SolverStatus::kConverged) text += "; it did not converge, so the amounts are approximate";
+  text += "):\n";
+  if (d.findings.empty()) text += "  no constraint family needs slack beyond the dynamics' own rows\n";
+  for (const DiagnosisFinding& f : d.findings) text += "  " + f.text + "\n";
   return text;
 }
 

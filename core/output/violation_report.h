@@ -6,10 +6,12 @@
 /// (docs/outputs.md, `violations`).
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "kleg/core/problem/planning_problem.h"
+#include "kleg/core/solve/solver_status.h"
 
 namespace kleg {
 
@@ -42,8 +44,36 @@ struct ViolationReport {
   std::vector<Violation> worst;
 };
 
+/// One constraint family that needed slack in the elastic problem
+/// (core/diagnosis/, docs/outputs.md `diagnosis`).
+struct DiagnosisFinding {
+  std::string family;     ///< "friction pyramid", "normal force limit", "reach box", "final state", …
+  std::vector<int> legs;  ///< the legs whose rows needed slack, in order; empty when no row is a leg's
+  double t_start = 0.0;   ///< [s] the first row with slack
+  double t_end = 0.0;     ///< [s] the end of the last one
+  double slack = 0.0;     ///< how much more the family needs, in `unit`
+  std::string unit;       ///< "N/N" for friction, "N", "m", …
+  std::string parameter;  ///< the scenario key that would remove the slack; empty when none
+  double needed = std::numeric_limits<double>::quiet_NaN();  ///< its value that would; NaN when none is one number
+  std::string text;       ///< the finding in a sentence
+};
+
+/// What the elastic problem says of an infeasible solve.
+struct Diagnosis {
+  std::string solver;  ///< the adapter that solved the elastic problem
+  SolverStatus status = SolverStatus::kError;
+  int iterations = 0;
+  double seconds = 0.0;
+  std::vector<DiagnosisFinding> findings;  ///< by the penalty each family paid, largest first
+};
+
 /// The report of `x` against solver.tolerance of the problem's scenario.
 ViolationReport reportViolations(const PlanningProblem& problem, const Eigen::VectorXd& x);
+
+/// Row `row` of constraint block `block`, `amount` beyond its bounds, located
+/// at the times `times` of the knots (Layout::knotTimes).
+Violation locateRow(const PlanningProblem& problem, std::size_t block, int row, double amount,
+                    const std::vector<double>& times);
 
 /// "friction LF, phase 3 support, t = 1.24 s: 0.42 N (μ f_n ≥ f_t1)".
 std::string describeViolation(const PlanningProblem& problem, const Violation& violation);
@@ -56,5 +86,9 @@ std::string describeRow(const PlanningProblem& problem, std::size_t block, int r
 /// 1e-06 (worst 1.5e-10)", or the count of rows beyond it and then
 /// describeViolation of each of the worst, one indented line each.
 std::string violationText(const PlanningProblem& problem, const ViolationReport& report);
+
+/// The diagnosis for people: a heading line with the elastic solve, then
+/// each finding's sentence, one indented line each.
+std::string diagnosisText(const Diagnosis& diagnosis);
 
 }  // namespace kleg

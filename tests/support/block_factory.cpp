@@ -13,6 +13,7 @@
 #include "kleg/core/blocks/fixed_value_constraint.h"
 #include "kleg/core/blocks/foothold_region_constraint.h"
 #include "kleg/core/blocks/friction_pyramid_constraint.h"
+#include "kleg/core/diagnosis/elastic_constraint.h"
 #include "kleg/core/blocks/orientation_dynamics_constraint.h"
 #include "kleg/core/blocks/reachability_constraint.h"
 #include "kleg/core/blocks/swing_clearance_constraint.h"
@@ -429,6 +430,30 @@ std::shared_ptr<const Terrain> incline() { return std::make_shared<SlopeTerrain>
 std::shared_ptr<const Terrain> inclineEdge() { return std::make_shared<SlopeTerrain>(0.35, 0.3); }
 std::shared_ptr<const Terrain> rough() { return std::make_shared<RoughTerrain>(0.03, 0.4, 3u); }
 
+/// The friction block on rough ground (nonlinear in S) with slack: s⁺ on
+/// every row, s⁻ on every other one.
+BlockUnderTest elasticFriction() {
+  const std::shared_ptr<const Terrain> terrain = rough();
+  Horizon h = horizon(4, kQuadrupedLegs, *terrain, kFootSpread);
+  auto block = std::make_unique<FrictionPyramidConstraint>(h.layout, kMu, kMaxNormalForce, terrain,
+                                                           h.span.first_interval, h.span.end_interval, h.span.legs);
+  const int rows = block->rows();
+  const int first = h.variables.add("slack", VectorXd::Constant(2 * rows, 0.5), 0.4);
+  std::vector<int> plus(static_cast<std::size_t>(rows)), minus(static_cast<std::size_t>(rows), -1);
+  for (int r = 0; r < rows; ++r) {
+    plus[static_cast<std::size_t>(r)] = first + r;
+    if (r % 2 == 1) minus[static_cast<std::size_t>(r)] = first + rows + r;
+  }
+  return std::move(h.variables).with(std::make_unique<ElasticConstraint>(std::move(block), plus, minus));
+}
+
+BlockUnderTest upperBoundRows() {
+  Variables variables;
+  variables.add("x", (VectorXd(4) << 1.0, -2.0, 0.5, 3.0).finished(), 0.5);
+  return std::move(variables).with(std::make_unique<UpperBoundRows>("bounds", std::vector<int>{3, 1},
+                                                                    std::vector<double>{2.0, 0.0}, "x ≤ u", "N"));
+}
+
 }  // namespace
 
 const std::vector<BlockVariant>& blockVariants() {
@@ -482,6 +507,8 @@ const std::vector<BlockVariant>& blockVariants() {
       {"body_reachability", [] { return bodyReachability(kTrotPair, kTilted); }},
       {"body_reachability_level", [] { return bodyReachability(kQuadrupedLegs, Vector3d::Zero()); }},
       {"fixed_value", fixedValue},
+      {"elastic_friction_rough", elasticFriction},
+      {"upper_bound_rows", upperBoundRows},
       {"duration_sum", durationSum},
       {"foothold_region", footholdRegion},
       {"com_corridor", comCorridor},

@@ -24,7 +24,7 @@ set -euo pipefail
 
 # Core's folders, lowest first: a file of one includes only its own folder
 # and those before it (docs/architecture.md draws this order).
-core_folders=(input nlp solve terrain model scenario blocks terrain_pass problem output)
+core_folders=(input nlp solve terrain model scenario blocks terrain_pass problem output diagnosis)
 
 root="$(dirname "$0")/../.." show_core=
 while [ $# -gt 0 ]; do

@@ -7,6 +7,7 @@
 
 #include "command_options.h"
 #include "commands.h"
+#include "kleg/core/diagnosis/diagnosis.h"
 #include "kleg/core/output/layout_text.h"
 #include "kleg/core/output/plan.h"
 #include "kleg/core/output/solution_writer.h"
@@ -56,22 +57,30 @@ int runPlan(const PlanArguments& arguments) {
   SolverOptions options = scenario.solver;
   options.time_limit = prepared.deadline.solverLimit();
   const Deadline& deadline = prepared.deadline;
-  const Solves solves = solvePrepared(prepared, options.name, options, [&](SolverOptions& final_options) {
-    final_options.time_limit = deadline.solverLimit();
-  });
+  const auto before_final = [&](SolverOptions& final_options) { final_options.time_limit = deadline.solverLimit(); };
+  Solves solves = solvePrepared(prepared, options.name, options, before_final);
+  if (needsDiagnosis(pp, solves.result)) {
+    std::printf("\ndiagnosis: the elastic problem of the failed solve\n");
+    std::fflush(stdout);
+    SolverOptions elastic = options;
+    before_final(elastic);
+    diagnoseSolve(prepared, solves, options.name, elastic);
+  }
   const SolverResult& result = solves.result;
   if (solves.relaxed) std::printf("\nwarm start (point_mass): %s\n", solves.relaxed->brief().c_str());
   const Plan plan = extractPlan(pp, result.x);
   const std::optional<JointSpacePlan> joints = planJointSpace(pp, plan);
   OutputFolder folder(arguments.out, prepared.deadline.remaining());
+  const Diagnosis* diagnosis = solves.diagnosis ? &*solves.diagnosis : nullptr;
   writePlanFiles(folder, pp, plan, result, prepared.setup_seconds, solves.relaxed ? &*solves.relaxed : nullptr, "",
-                 joints ? &*joints : nullptr);
+                 joints ? &*joints : nullptr, diagnosis);
 
   std::printf("\n%s\n", result.brief().c_str());
   if (!result.converged())
     std::printf("NOT CONVERGED (%s): %s; outputs are marked status \"%s\"\n", statusName(result.status),
                 result.message.c_str(), statusName(result.status));
   std::printf("%s", violationText(pp, reportViolations(pp, result.x)).c_str());
+  if (diagnosis) std::printf("%s", diagnosisText(*diagnosis).c_str());
   std::printf("objective terms: lin_mom %.6g, ang_mom %.6g, force %.6g, foothold %.6g", plan.objective_terms.at("lin_mom"),
               plan.objective_terms.at("ang_mom"), plan.objective_terms.at("force"), plan.objective_terms.at("foothold"));
   for (const char* name : {"orientation", "swing"})

@@ -261,7 +261,7 @@ const nlohmann::json& documentOf(const Solution& s) {
     const SolverResult* relaxed = s.solves.relaxed ? &*s.solves.relaxed : nullptr;
     s.document = std::make_shared<const nlohmann::json>(nlohmann::json::parse(
         solutionJson(*s.prepared->problem, s.plan, s.solves.result, s.prepared->setup_seconds, relaxed,
-                     s.joints ? &*s.joints : nullptr)));
+                     s.joints ? &*s.joints : nullptr, s.solves.diagnosis ? &*s.solves.diagnosis : nullptr)));
   }
   return *s.document;
 }
@@ -369,9 +369,10 @@ std::shared_ptr<Solution> solve(const LoadedScenario& loaded, bool verbose) {
     session::PreparedProblem& prepared = *solution->prepared;
     SolverOptions options = prepared.scenario->solver;
     options.time_limit = deadline.solverLimit();
-    solution->solves = session::solvePrepared(prepared, options.name, options, [&](SolverOptions& final_options) {
-      final_options.time_limit = deadline.solverLimit();
-    });
+    const auto before_final = [&](SolverOptions& final_options) { final_options.time_limit = deadline.solverLimit(); };
+    solution->solves = session::solvePrepared(prepared, options.name, options, before_final);
+    before_final(options);
+    session::diagnoseSolve(prepared, solution->solves, options.name, options);
     solution->plan = extractPlan(*prepared.problem, solution->solves.result.x);
     solution->joints = session::planJointSpace(*prepared.problem, solution->plan);
     solution->resimulation_error = resimulationError(*prepared.problem, solution->plan);
@@ -385,7 +386,8 @@ std::vector<std::string> save(const Solution& solution, const std::string& folde
   OutputFolder folder(folder_path);
   const SolverResult* relaxed = solution.solves.relaxed ? &*solution.solves.relaxed : nullptr;
   writePlanFiles(folder, *prepared.problem, solution.plan, solution.solves.result, prepared.setup_seconds, relaxed, "",
-                 solution.joints ? &*solution.joints : nullptr);
+                 solution.joints ? &*solution.joints : nullptr,
+                 solution.solves.diagnosis ? &*solution.solves.diagnosis : nullptr);
   return folder.commit();
 }
 
@@ -475,6 +477,13 @@ NB_MODULE(_core, m) {
       .def_prop_ro("violations",
                    [](const Solution& s) { return nb::cast<nb::list>(pythonValue(documentOf(s)["violations"])); },
                    doc("violations"))
+      .def_prop_ro("diagnosis",
+                   [](const Solution& s) -> std::optional<nb::list> {
+                     const nlohmann::json& findings = documentOf(s)["diagnosis"];
+                     if (findings.is_null()) return std::nullopt;
+                     return nb::cast<nb::list>(pythonValue(findings));
+                   },
+                   doc("diagnosis"))
       .def_prop_ro("resimulation_error", [](const Solution& s) { return s.resimulation_error; },
                    doc("resimulation_error"))
       .def_prop_ro("warm_start", [](const Solution& s) -> std::optional<nb::dict> {

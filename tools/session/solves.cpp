@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "kleg/core/diagnosis/diagnosis.h"
 #include "kleg/core/output/warm_start.h"
 #include "kleg/solvers/solver_registry.h"
 #ifdef KLEG_WITH_URDF_ROBOTS
@@ -29,6 +30,18 @@ Solves solvePrepared(PreparedProblem& prepared, const std::string& solver, const
   if (before_final) before_final(final_options);
   solves.result = makeSolver(solver)->solve(prepared.problem->problem, final_options);
   return solves;
+}
+
+void diagnoseSolve(const PreparedProblem& prepared, Solves& solves, const std::string& solver,
+                   const SolverOptions& options) {
+  if (!needsDiagnosis(*prepared.problem, solves.result)) return;
+  const std::string elastic_solver = solver == "ceres" ? "kleg-ipm" : solver;
+  solves.diagnosis = diagnose(*prepared.problem, solves.result, options,
+                              [&](const Problem& problem, const SolverOptions& elastic, const Eigen::VectorXd& x) {
+                                StartPoint start;
+                                start.x = x;
+                                return makeSolver(elastic_solver)->solveFrom(problem, elastic, start);
+                              });
 }
 
 std::optional<JointSpacePlan> planJointSpace(const PlanningProblem& problem, const Plan& plan) {
