@@ -12,22 +12,18 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// `value` to two significant digits.
-double twoDigits(double value) {
+/// `value` to two significant digits, upwards where it is what a parameter
+/// must grow by.
+double twoDigits(double value, bool up = false) {
   if (!(value > 0.0) || !std::isfinite(value)) return value;
   const double step = std::pow(10.0, std::floor(std::log10(value)) - 1.0);
-  return std::round(value / step) * step;
+  return (up ? std::ceil(value / step - 1e-9) : std::round(value / step)) * step;
 }
 
 std::string rounded(double value, const std::string& unit = "") { return quantityText(twoDigits(value), unit); }
 
-/// `needed` rounded up at the second significant digit of `slack`, what it
-/// exceeds its parameter by: 800 N + 73.4 N is 874 N, 0.05 + 0.069 is 0.119.
-double neededText(double needed, double slack) {
-  if (!(slack > 0.0) || !std::isfinite(slack)) return needed;
-  const double step = std::pow(10.0, std::floor(std::log10(slack)) - 1.0);
-  return std::ceil(needed / step - 1e-9) * step;
-}
+/// A sum of rounded numbers as it is written (0.05 + 0.07 is 0.12, not 0.12000000000000001).
+double written(double value) { return std::stod(quantityText(value)); }
 
 /// What the rows of one family with slack add up to.
 struct Group {
@@ -68,9 +64,10 @@ void describe(const Scenario& s, const Group& g, DiagnosisFinding& f) {
     case Family::kFriction: {
       const double mu = s.environment.friction;
       f.slack = g.needed - mu;
-      f.needed = neededText(g.needed, f.slack);
+      f.needed = written(mu + twoDigits(f.slack, true));
       f.unit = "N/N";
-      f.text = "the friction pyramid" + legs + " needs " + rounded(f.slack, "N/N") + " more than μ = " +
+      f.text = "the friction pyramid" + legs + " needs " + quantityText(twoDigits(f.slack, true), "N/N") +
+               " more than μ = " +
                quantityText(mu) + " allows " + when + ": raise environment.friction to at least " +
                quantityText(f.needed) + ", or slow the walk";
       return;
@@ -78,16 +75,18 @@ void describe(const Scenario& s, const Group& g, DiagnosisFinding& f) {
     case Family::kForceLimit: {
       const double f_max = s.robot.max_normal_force;
       f.slack = g.needed - f_max;
-      f.needed = neededText(g.needed, f.slack);
-      f.text = "the normal force" + legs + " needs " + rounded(f.slack, "N") + " more than robot.max_normal_force = " +
+      f.needed = written(f_max + twoDigits(f.slack, true));
+      f.text = "the normal force" + legs + " needs " + quantityText(twoDigits(f.slack, true), "N") +
+               " more than robot.max_normal_force = " +
                quantityText(f_max, "N") + " allows " + when + ": raise robot.max_normal_force to at least " +
                quantityText(f.needed, "N") + ", or lighten the robot";
       return;
     }
     case Family::kReach: {
-      f.needed = neededText(g.needed, f.slack);
+      f.needed = written(g.needed - f.slack + twoDigits(f.slack, true));  // the box's half size and what it lacks
       f.parameter += std::string(" ") + g.axis;
-      f.text = "the reach box" + legs + " needs " + rounded(f.slack, "m") + " more in " + g.axis + " " + when +
+      f.text = "the reach box" + legs + " needs " + quantityText(twoDigits(f.slack, true), "m") + " more in " +
+               g.axis + " " + when +
                ": raise range " + g.axis + " of robot.legs to at least " + quantityText(f.needed, "m") +
                ", or change robot.nominal_height or the stride";
       return;

@@ -7,7 +7,6 @@
 
 #include "command_options.h"
 #include "commands.h"
-#include "kleg/core/diagnosis/diagnosis.h"
 #include "kleg/core/output/layout_text.h"
 #include "kleg/core/output/plan.h"
 #include "kleg/core/output/solution_writer.h"
@@ -59,13 +58,9 @@ int runPlan(const PlanArguments& arguments) {
   const Deadline& deadline = prepared.deadline;
   const auto before_final = [&](SolverOptions& final_options) { final_options.time_limit = deadline.solverLimit(); };
   Solves solves = solvePrepared(prepared, options.name, options, before_final);
-  if (needsDiagnosis(pp, solves.result)) {
-    std::printf("\ndiagnosis: the elastic problem of the failed solve\n");
-    std::fflush(stdout);
-    SolverOptions elastic = options;
-    before_final(elastic);
-    diagnoseSolve(prepared, solves, options.name, elastic);
-  }
+  SolverOptions elastic = options;
+  before_final(elastic);
+  diagnoseSolve(prepared, solves, options.name, elastic);
   const SolverResult& result = solves.result;
   if (solves.relaxed) std::printf("\nwarm start (point_mass): %s\n", solves.relaxed->brief().c_str());
   const Plan plan = extractPlan(pp, result.x);
