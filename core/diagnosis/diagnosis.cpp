@@ -17,7 +17,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 double twoDigits(double value, bool up = false) {
   if (!(value > 0.0) || !std::isfinite(value)) return value;
   const double step = std::pow(10.0, std::floor(std::log10(value)) - 1.0);
-  return (up ? std::ceil(value / step - 1e-9) : std::round(value / step)) * step;
+  // Upwards less a thousandth of a step: a slack the solver left a hair above 0.15 is 0.15.
+  return (up ? std::ceil(value / step - 1e-3) : std::round(value / step)) * step;
 }
 
 std::string rounded(double value, const std::string& unit = "") { return quantityText(twoDigits(value), unit); }

@@ -340,3 +340,21 @@ def test_ipopt_in_threads_solves_one_at_a_time_and_alike():
     for t in threads:
         t.join()
     assert len(results) == 4 and len(set(results)) == 1
+
+
+def test_an_infeasible_plan_carries_the_diagnosis_of_the_command_line(tmp_path):
+    path = os.path.join(EXAMPLES, "quadruped_trot.yaml")
+    low = "environment.friction=0.05"
+    solution = kleg.plan(kleg.Scenario.load(path, overrides=[low, "solver.name=kleg-ipm"]))
+    assert solution.status == "infeasible"
+    findings = solution.diagnosis
+    assert findings and findings[0]["family"] == "friction pyramid"
+    assert findings[0]["parameter"] == "environment.friction" and 0.05 < findings[0]["needed"] < 0.7
+    assert findings[0]["legs"] == ["LF", "RF", "LH", "RH"]
+    cli_plan(path, tmp_path / "cli", "--set", low, "--solver", "kleg-ipm")
+    assert json.load(open(tmp_path / "cli" / "solution.json"))["diagnosis"] == findings
+
+
+def test_a_converged_plan_has_no_diagnosis():
+    solution = kleg.plan(kleg.Scenario.load(os.path.join(EXAMPLES, "quadruped_trot.yaml")))
+    assert solution.converged and solution.diagnosis is None

@@ -106,6 +106,12 @@ class Solution:
         """
 
     @property
+    def diagnosis(self) -> list | None:
+        """
+        What the elastic problem says of a solve that ended infeasible (or not converged with a row beyond solver.tolerance): each constraint family that needed slack, the costliest first; empty when none did; null when no diagnosis ran.
+        """
+
+    @property
     def resimulation_error(self) -> float:
         """
         The largest difference between the solved state and the dynamics integrated forward, in the state's units; null when it is not finite.
