@@ -37,15 +37,18 @@ Diagnosed diagnosed(const PlanningProblem& pp) {
   d.failed = makeSolver("kleg-ipm")->solve(pp.problem, options);
   EXPECT_TRUE(needsDiagnosis(pp, d.failed)) << d.failed.brief();
   d.diagnosis = diagnose(pp, d.failed, options,
-                         [](const Problem& problem, const SolverOptions& elastic, const Eigen::VectorXd& x) {
+                         [&](const Problem& problem, const SolverOptions& elastic, const Eigen::VectorXd& x) {
+                           EXPECT_EQ(elastic.max_iterations, std::max(3 * d.failed.iterations, 50));
+                           EXPECT_EQ(x, problem.initialGuess());
                            StartPoint start;
                            start.x = x;
                            return makeSolver("kleg-ipm")->solveFrom(problem, elastic, start);
                          });
+  EXPECT_EQ(d.diagnosis.status, SolverStatus::kConverged) << diagnosisText(d.diagnosis);
+  EXPECT_LE(d.diagnosis.iterations, std::max(3 * d.failed.iterations, 50));
   return d;
 }
 
-std::string findingsText(const Diagnosis& d) { return diagnosisText(d); }
 
 /// The family the diagnosis blames most.
 std::string blamed(const Diagnosis& d) { return d.findings.empty() ? "" : d.findings.front().family; }
@@ -81,8 +84,7 @@ TEST(ElasticProblem, KeepsTheDynamicsAndTheInitialStateHardAndGivesEveryOtherRow
 }
 
 TEST(ElasticProblem, TurnsTheForceBoundIntoRowsWithSlack) {
-  const PlanningProblem pp = problemFrom(quadrupedScenario(smallTrotGait()) + "");
-  // smallTrot's robot has no max_normal_force: give it one.
+  const PlanningProblem pp = problemFrom(smallTrot());  // a robot without max_normal_force
   const PlanningProblem limited =
       problemFrom(quadrupedRobot(30.0, "  max_normal_force: 200\n") + "task: {start: [0.0, 0.0], goal: [0.3, 0.0]}\n" +
                   "gait:\n" + smallTrotGait());
@@ -190,6 +192,22 @@ TEST(Diagnosis, OptionsAllowThreeTimesTheFailedSolvesIterationsAndAtLeastFifty) 
   EXPECT_FALSE(diagnosisOptions(options, failed).verbose);
 }
 
+TEST(Diagnosis, TheTextSaysWhenTheElasticSolveDidNotConverge) {
+  Diagnosis d;
+  d.solver = "kleg-ipm";
+  d.status = SolverStatus::kMaxIterations;
+  d.iterations = 50;
+  DiagnosisFinding f;
+  f.text = "the friction pyramid of LF needs 0.07 N/N more";
+  d.findings.push_back(f);
+  const std::string text = diagnosisText(d);
+  EXPECT_EQ(text.rfind("diagnosis (the elastic problem, kleg-ipm: max_iterations after 50 iterations", 0), 0u) << text;
+  EXPECT_NE(text.find("it did not converge"), std::string::npos) << text;
+  EXPECT_NE(text.find("\n  the friction pyramid of LF needs 0.07 N/N more\n"), std::string::npos) << text;
+  d.status = SolverStatus::kConverged;
+  EXPECT_EQ(diagnosisText(d).find("did not converge"), std::string::npos);
+}
+
 TEST(Diagnosis, AConvergedSolveNeedsNone) {
   const PlanningProblem pp = problemFrom(smallTrot());
   const SolverResult result = makeSolver("kleg-ipm")->solve(pp.problem, pp.scenario->solver);
@@ -202,8 +220,8 @@ TEST(Diagnosis, AConvergedSolveNeedsNone) {
 
 TEST(Diagnosis, AHeavyRobotNamesTheForceLimit) {
   const Diagnosed d = diagnosed(trotWith({"robot.mass=175"}));
-  ASSERT_FALSE(d.diagnosis.findings.empty()) << findingsText(d.diagnosis);
-  EXPECT_EQ(blamed(d.diagnosis), "normal force limit") << findingsText(d.diagnosis);
+  ASSERT_FALSE(d.diagnosis.findings.empty()) << diagnosisText(d.diagnosis);
+  EXPECT_EQ(blamed(d.diagnosis), "normal force limit") << diagnosisText(d.diagnosis);
   const DiagnosisFinding& f = d.diagnosis.findings.front();
   EXPECT_EQ(f.parameter, "robot.max_normal_force");
   EXPECT_GT(f.needed, 800.0);
@@ -211,7 +229,7 @@ TEST(Diagnosis, AHeavyRobotNamesTheForceLimit) {
 
 TEST(Diagnosis, ALowForceLimitNamesItWithTheForceItNeeds) {
   const Diagnosed d = diagnosed(trotWith({"robot.max_normal_force=130"}));
-  EXPECT_EQ(blamed(d.diagnosis), "normal force limit") << findingsText(d.diagnosis);
+  EXPECT_EQ(blamed(d.diagnosis), "normal force limit") << diagnosisText(d.diagnosis);
   const DiagnosisFinding& f = d.diagnosis.findings.front();
   // Two feet carry m g = 294 N in the trot: each needs about half of it.
   EXPECT_GT(f.needed, 130.0);
@@ -221,7 +239,7 @@ TEST(Diagnosis, ALowForceLimitNamesItWithTheForceItNeeds) {
 
 TEST(Diagnosis, LowFrictionNamesTheFrictionPyramidWithTheFrictionItNeeds) {
   const Diagnosed d = diagnosed(trotWith({"environment.friction=0.05"}));
-  EXPECT_EQ(blamed(d.diagnosis), "friction pyramid") << findingsText(d.diagnosis);
+  EXPECT_EQ(blamed(d.diagnosis), "friction pyramid") << diagnosisText(d.diagnosis);
   const DiagnosisFinding& f = d.diagnosis.findings.front();
   EXPECT_EQ(f.parameter, "environment.friction");
   EXPECT_GT(f.needed, 0.05);
@@ -232,12 +250,12 @@ TEST(Diagnosis, LowFrictionNamesTheFrictionPyramidWithTheFrictionItNeeds) {
 TEST(Diagnosis, AFarGoalNamesTheReachOrTheFinalState) {
   const Diagnosed d = diagnosed(trotWith({"task.goal=[5.0, 0.0]"}));
   const std::string family = blamed(d.diagnosis);
-  EXPECT_TRUE(family == "reach box" || family == "final state") << findingsText(d.diagnosis);
+  EXPECT_TRUE(family == "reach box" || family == "final state") << diagnosisText(d.diagnosis);
 }
 
 TEST(Diagnosis, ALegThatCannotReachTheGroundNamesTheReach) {
   const Diagnosed d = diagnosed(trotWith({"robot.nominal_height=0.7"}));
-  EXPECT_EQ(blamed(d.diagnosis), "reach box") << findingsText(d.diagnosis);
+  EXPECT_EQ(blamed(d.diagnosis), "reach box") << diagnosisText(d.diagnosis);
   const DiagnosisFinding& f = d.diagnosis.findings.front();
   EXPECT_EQ(f.parameter, "robot.legs.range z");
   EXPECT_EQ(f.t_start, 0.0);
