@@ -34,7 +34,7 @@ struct Group {
   double penalty = 0.0;          ///< Σ c_k s_k: what the family cost the elastic optimum
   double worst = 0.0;            ///< the largest slack, in `unit`
   std::string unit;
-  double needed = -kInf;         ///< the parameter's value that removes the slack, where one does
+  double needed = -kInf;         ///< the parameter's value that removes the slack (reach: of the worst row's axis)
   double squares = 0.0;          ///< Σ s² of the final state's rows in metres
   char axis = 0;                 ///< the reach box's axis of the worst slack
 };
@@ -58,9 +58,10 @@ void describe(const Scenario& s, const Group& g, DiagnosisFinding& f) {
   const std::string legs = f.legs.empty() ? "" : " of " + legList(s, f.legs);
   const std::string when = timeRange(f.t_start, f.t_end);
   f.parameter = traitsOf(g.family).parameter;
-  // A family whose parameter no row could say (friction without a
+  // A family whose parameter value no row could say (friction without a
   // positive normal force) is told as plain slack.
-  const Family family = std::isfinite(g.needed) || g.family == Family::kFinalState ? g.family : Family::kOther;
+  const bool valued = g.family == Family::kFriction || g.family == Family::kForceLimit || g.family == Family::kReach;
+  const Family family = valued && !std::isfinite(g.needed) ? Family::kOther : g.family;
   switch (family) {
     case Family::kFriction: {
       const double mu = s.environment.friction;
@@ -68,9 +69,8 @@ void describe(const Scenario& s, const Group& g, DiagnosisFinding& f) {
       f.needed = written(mu + twoDigits(f.slack, true));
       f.unit = "N/N";
       f.text = "the friction pyramid" + legs + " needs " + quantityText(twoDigits(f.slack, true), "N/N") +
-               " more than μ = " +
-               quantityText(mu) + " allows " + when + ": raise environment.friction to at least " +
-               quantityText(f.needed) + ", or slow the walk";
+               " more than μ = " + quantityText(mu) + " allows " + when +
+               ": raise environment.friction to at least " + quantityText(f.needed) + ", or slow the walk";
       return;
     }
     case Family::kForceLimit: {
@@ -78,18 +78,16 @@ void describe(const Scenario& s, const Group& g, DiagnosisFinding& f) {
       f.slack = g.needed - f_max;
       f.needed = written(f_max + twoDigits(f.slack, true));
       f.text = "the normal force" + legs + " needs " + quantityText(twoDigits(f.slack, true), "N") +
-               " more than robot.max_normal_force = " +
-               quantityText(f_max, "N") + " allows " + when + ": raise robot.max_normal_force to at least " +
-               quantityText(f.needed, "N") + ", or lighten the robot";
+               " more than robot.max_normal_force = " + quantityText(f_max, "N") + " allows " + when +
+               ": raise robot.max_normal_force to at least " + quantityText(f.needed, "N") + ", or lighten the robot";
       return;
     }
     case Family::kReach: {
       f.needed = written(g.needed - f.slack + twoDigits(f.slack, true));  // the box's half size and what it lacks
       f.parameter += std::string(" ") + g.axis;
       f.text = "the reach box" + legs + " needs " + quantityText(twoDigits(f.slack, true), "m") + " more in " +
-               g.axis + " " + when +
-               ": raise range " + g.axis + " of robot.legs to at least " + quantityText(f.needed, "m") +
-               ", or change robot.nominal_height or the stride";
+               g.axis + " " + when + ": raise range " + g.axis + " of robot.legs to at least " +
+               quantityText(f.needed, "m") + ", or change robot.nominal_height or the stride";
       return;
     }
     case Family::kFinalState:
@@ -191,8 +189,10 @@ std::vector<DiagnosisFinding> findingsOf(const PlanningProblem& pp, const Elasti
     if (amount > g.worst) {
       g.worst = amount;
       g.unit = v.unit;
+      // The reach the worst row needs: its box's half size (its scale) and the slack beyond it.
       const std::size_t box = v.what.find("reach box ");
       if (box != std::string::npos && box + 10 < v.what.size()) g.axis = v.what[box + 10];
+      if (slack.family == Family::kReach) g.needed = slack.scale + amount;
     }
     switch (slack.family) {
       case Family::kFriction: {
@@ -208,10 +208,6 @@ std::vector<DiagnosisFinding> findingsOf(const PlanningProblem& pp, const Elasti
       }
       case Family::kForceLimit:
         g.needed = std::max(g.needed, bound + amount);
-        break;
-      case Family::kReach:
-        // The box's half size, its scale, and the slack beyond it.
-        g.needed = std::max(g.needed, slack.scale + amount);
         break;
       case Family::kFinalState:
         if (v.unit == "m") g.squares += amount * amount;

@@ -484,6 +484,13 @@ NB_MODULE(_core, m) {
                      return nb::cast<nb::list>(pythonValue(findings));
                    },
                    doc("diagnosis"))
+      .def_prop_ro("diagnosis_solve",
+                   [](const Solution& s) -> std::optional<nb::dict> {
+                     const nlohmann::json& solve = documentOf(s)["diagnosis_solve"];
+                     if (solve.is_null()) return std::nullopt;
+                     return nb::cast<nb::dict>(pythonValue(solve));
+                   },
+                   doc("diagnosis_solve"))
       .def_prop_ro("resimulation_error", [](const Solution& s) { return s.resimulation_error; },
                    doc("resimulation_error"))
       .def_prop_ro("warm_start", [](const Solution& s) -> std::optional<nb::dict> {

@@ -112,6 +112,10 @@ class Solution:
         """
 
     @property
+    def diagnosis_solve(self) -> dict | None:
+        """The solve of the elastic problem behind diagnosis; null when none ran."""
+
+    @property
     def resimulation_error(self) -> float:
         """
         The largest difference between the solved state and the dynamics integrated forward, in the state's units; null when it is not finite.
