@@ -6,7 +6,6 @@
 #include <cmath>
 #include <map>
 #include <set>
-#include <sstream>
 
 #include "kleg/core/input/did_you_mean.h"
 #include "kleg/core/input/input_file.h"
@@ -97,28 +96,52 @@ SourceLocation locationOf(const ConfigNode::Data& document, const std::string& k
   return {document.file, lineOf(mark)};
 }
 
-/// The parts of a --set key, "robot.legs.0.range"; none may be empty.
-std::vector<std::string> keyParts(const std::string& dotted_path, const SourceLocation& where) {
-  std::vector<std::string> parts;
-  std::size_t begin = 0;
+/// One part of a --set key: a name, or a list index written `[i]`.
+struct KeyPart {
+  std::string text;
+  bool bracketed = false;
+};
+
+bool isIndex(const std::string& text) {
+  return !text.empty() && text.size() < 10 && text.find_first_not_of("0123456789") == std::string::npos;
+}
+
+/// The parts of a --set key, as messages print it ("robot.legs[0].range")
+/// or dotted ("robot.legs.0.range"): names between dots, each followed by
+/// any number of `[digits]`; no part may be empty.
+std::vector<KeyPart> keyParts(const std::string& path, const SourceLocation& where) {
+  const auto refuse = [&](const std::string& why) { throw InputError(where, path, why); };
+  if (path.empty()) refuse("empty key");
+  std::vector<KeyPart> parts;
+  std::size_t at = 0;
   while (true) {
-    const std::size_t dot = dotted_path.find('.', begin);
-    parts.push_back(dotted_path.substr(begin, dot == std::string::npos ? std::string::npos : dot - begin));
-    if (parts.back().empty())
-      throw InputError(where, dotted_path, dotted_path.empty() ? "empty key" : "empty part in the key");
-    if (dot == std::string::npos) return parts;
-    begin = dot + 1;
+    const std::size_t end = std::min(path.find_first_of(".[]", at), path.size());
+    if (end == at) refuse(path[at] == ']' ? "']' without its '['" : "empty part in the key");
+    if (path[end] == ']') refuse("']' without its '['");
+    parts.push_back({path.substr(at, end - at)});
+    at = end;
+    while (at < path.size() && path[at] == '[') {
+      const std::size_t close = path.find_first_of("[]", at + 1);
+      if (close == std::string::npos || path[close] != ']') refuse("'[' without its ']'");
+      const std::string index = path.substr(at + 1, close - at - 1);
+      if (!isIndex(index)) refuse("'[" + index + "]' is not a list index: write its digits, as [0]");
+      parts.push_back({index, true});
+      at = close + 1;
+    }
+    if (at == path.size()) return parts;
+    if (path[at] != '.') refuse("'" + path.substr(at) + "' follows ']' without a '.'");
+    if (++at == path.size()) refuse("empty part in the key");
   }
 }
 
 /// The entry `part` names in a list: digits, within its size.
-std::size_t listIndex(const YAML::Node& list, const std::string& part, const SourceLocation& where,
+std::size_t listIndex(const YAML::Node& list, const KeyPart& part, const SourceLocation& where,
                       const std::string& dotted_path) {
-  const bool digits = !part.empty() && part.size() < 10 && part.find_first_not_of("0123456789") == std::string::npos;
-  if (!digits || std::stoul(part) >= list.size())
+  const std::string written = part.bracketed ? "[" + part.text + "]" : part.text;
+  if (!isIndex(part.text) || std::stoul(part.text) >= list.size())
     throw InputError(where, dotted_path,
-                     "'" + part + "' is not an index of the list (0.." + std::to_string(list.size()) + " excluded)");
-  return std::stoul(part);
+                     "'" + written + "' is not an index of the list (0.." + std::to_string(list.size()) + " excluded)");
+  return std::stoul(part.text);
 }
 
 /// A new mapping or list with the entries of `original` but `part` set to
@@ -175,7 +198,7 @@ ConfigNode ConfigNode::loadFile(const std::string& path) {
 
 void ConfigNode::override(const std::string& dotted_path, const std::string& yaml_value) {
   const SourceLocation where{"--set " + dotted_path, 0};
-  const std::vector<std::string> parts = keyParts(dotted_path, where);
+  const std::vector<KeyPart> parts = keyParts(dotted_path, where);
 
   // The mappings and lists from this node down to the one that gets the
   // value (a missing one is null), with their dotted keys.
@@ -183,10 +206,14 @@ void ConfigNode::override(const std::string& dotted_path, const std::string& yam
   std::vector<std::string> keys{key_};
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const YAML::Node& node = path.back();
-    const std::string& part = parts[i];
+    const std::string& part = parts[i].text;
     YAML::Node next;
-    if (node.IsSequence()) {
-      const std::size_t index = listIndex(node, part, where, dotted_path);
+    if (parts[i].bracketed && !node.IsSequence()) {
+      throw InputError(where, dotted_path,
+                       "'[" + part + "]' indexes a list, but " + (keys.back().empty() ? "the scenario" : keys.back()) +
+                           (node.IsDefined() && !node.IsNull() ? " is not one" : " is not written"));
+    } else if (node.IsSequence()) {
+      const std::size_t index = listIndex(node, parts[i], where, dotted_path);
       keys.push_back(keys.back() + "[" + std::to_string(index) + "]");
       next.reset(node[index]);
     } else if (node.IsMap() || !node.IsDefined() || node.IsNull()) {
@@ -219,7 +246,7 @@ void ConfigNode::override(const std::string& dotted_path, const std::string& yam
     } else {
       document_->overridden.emplace(keys[i], dotted_path);  // made for this --set
     }
-    value.reset(withEntry(original, parts[i], value));  // reset: assigning a Node rewrites the node it refers to
+    value.reset(withEntry(original, parts[i].text, value));  // reset: assigning a Node rewrites the node it refers to
   }
   static_cast<Handle*>(node_.get())->node.reset(value);
   if (key_.empty()) document_->root.reset(value);
@@ -251,12 +278,16 @@ bool ConfigNode::child(const std::string& name, ConfigNode& out) const {
 
 SourceLocation ConfigNode::locate(const std::string& dotted_key) const {
   ConfigNode node = *this;
-  std::stringstream stream(dotted_key);
-  for (std::string part; std::getline(stream, part, '.');) {
-    if (node.isMap() && node.child(part, node)) continue;
-    if (node.isSequence() && !part.empty() && part.size() < 10 &&
-        part.find_first_not_of("0123456789") == std::string::npos && std::stoul(part) < node.size()) {
-      node = node[static_cast<std::size_t>(std::stoul(part))];
+  std::vector<KeyPart> parts;
+  try {
+    parts = keyParts(dotted_key, where());
+  } catch (const InputError&) {
+    return where();
+  }
+  for (const KeyPart& part : parts) {
+    if (!part.bracketed && node.isMap() && node.child(part.text, node)) continue;
+    if (node.isSequence() && isIndex(part.text) && std::stoul(part.text) < node.size()) {
+      node = node[static_cast<std::size_t>(std::stoul(part.text))];
       continue;
     }
     break;

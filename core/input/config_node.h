@@ -24,7 +24,8 @@ class ConfigNode {
   static ConfigNode loadString(const std::string& text, const std::string& file);
 
   /// Replaces (or adds) the value at a dotted path below this node (the
-  /// root), e.g. "solver.name" or "robot.legs.0.range", with `yaml_value`
+  /// root), e.g. "solver.name", "robot.legs[0].range" (as messages print
+  /// keys) or "robot.legs.0.range", with `yaml_value`
   /// parsed as YAML (at most limits::kScenarioBytes of it). The mappings and
   /// lists on the path are copied first, so that a node shared through an
   /// alias changes in this place only. Errors in what it wrote are reported
@@ -38,7 +39,8 @@ class ConfigNode {
   const std::string& key() const { return key_; }
   SourceLocation where() const;
   /// Where a dotted key below this node is ("planner.planner",
-  /// "robot.legs.0.range"): the deepest part of it that the file has.
+  /// "robot.legs[0].range", "robot.legs.0.range"): the deepest part of it
+  /// that the file has.
   SourceLocation locate(const std::string& dotted_key) const;
 
   bool isMap() const;

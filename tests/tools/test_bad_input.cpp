@@ -13,6 +13,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include "support/run_kleg.h"
 #include "support/robot_layer.h"
@@ -180,6 +181,80 @@ TEST(BadInputOverride, LegNamesFollowTheSameRule) {
   }
   const RunResult longest = launchKleg({"check", trot, "--set", "robot.legs.0.name=LF_1.a-b_0123456789abcdefghijklm"});
   EXPECT_EQ(longest.exit_status, 0) << longest.output();
+}
+
+/// The key of a one-line refusal "kleg: FILE:LINE: KEY: message".
+std::string refusedKey(const std::string& line) {
+  const std::size_t file_end = line.find(": ", 6);
+  const std::size_t key_begin = file_end + 2;
+  return line.substr(key_begin, line.find(": ", key_begin) - key_begin);
+}
+
+/// Every key a refusal of a list item prints goes back into --set as
+/// printed: the value set there mends the scenario.
+TEST(BadInputOverride, TheKeyOfARefusalOfAListItemIsASetKey) {
+  const std::pair<const char*, const char*> mends[] = {
+      {"range_negative.yaml", "[0.15,0.10,0.10]"},
+      {"nominal_length_2.yaml", "[0.35,-0.20,-0.45]"},
+      {"duration_zero.yaml", "0.3"},
+      {"support_leg_7.yaml", "3"},
+  };
+  for (const auto& [scenario, value] : mends) {
+    SCOPED_TRACE(scenario);
+    const std::string file = (kBad / scenario).string();
+    const RunResult refused = launchKleg({"check", file});
+    ASSERT_EQ(lines(refused.err).size(), 1u) << refused.err;
+    const std::string key = refusedKey(lines(refused.err)[0]);
+    EXPECT_NE(key.find('['), std::string::npos) << key;  // a list item, written as messages write it
+    const RunResult mended = launchKleg({"check", file, "--set", key + "=" + value});
+    EXPECT_EQ(mended.exit_status, 0) << "--set " << key << "=" << value << "\n" << mended.output();
+  }
+}
+
+TEST(BadInputOverride, BracketAndDottedIndicesSetTheSameEntry) {
+  const std::string trot = (fs::path(KLEG_EXAMPLES_DIR) / "quadruped_trot.yaml").string();
+  for (const std::string key : {"robot.legs[2].range", "robot.legs.2.range"}) {
+    SCOPED_TRACE(key);
+    const RunResult run = launchKleg({"check", trot, "--set", key + "=[0.1,-0.1,0.1]"});
+    EXPECT_EQ(run.exit_status, 2) << run.how();
+    const std::vector<std::string> err = lines(run.err);
+    ASSERT_EQ(err.size(), 1u) << run.err;
+    EXPECT_EQ(err[0], "kleg: --set " + key + ": robot.legs[2].range: ranges must not be negative");
+  }
+  const RunResult nested = launchKleg({"check", trot, "--set", "task.goal[0]=0.5", "--set", "robot.legs[3].nominal[2]=-0.4"});
+  EXPECT_EQ(nested.exit_status, 0) << nested.output();
+}
+
+/// Out-of-range indices and malformed brackets: one line naming the --set key.
+TEST(BadInputOverride, MalformedBracketsAreRefusedWithOneLine) {
+  const std::string trot = (fs::path(KLEG_EXAMPLES_DIR) / "quadruped_trot.yaml").string();
+  const std::pair<const char*, const char*> cases[] = {
+      {"robot.legs[4].range", "'[4]' is not an index of the list (0..4 excluded)"},
+      {"robot.legs.4.range", "'4' is not an index of the list (0..4 excluded)"},
+      {"robot.legs[0.range", "'[' without its ']'"},
+      {"robot.legs[[0]].range", "'[' without its ']'"},
+      {"robot.legs]0.range", "']' without its '['"},
+      {"robot.legs[0]].range", "'].range' follows ']' without a '.'"},
+      {"robot.legs[a].range", "'[a]' is not a list index: write its digits, as [0]"},
+      {"robot.legs[].range", "'[]' is not a list index: write its digits, as [0]"},
+      {"robot.legs[-1].range", "'[-1]' is not a list index: write its digits, as [0]"},
+      {"robot.legs[99999999999].range", "'[99999999999]' is not a list index: write its digits, as [0]"},
+      {"robot.legs[0]range", "'range' follows ']' without a '.'"},
+      {"robot.legs.[0].range", "empty part in the key"},
+      {"robot.legs[0].", "empty part in the key"},
+      {"[0].robot", "empty part in the key"},
+      {"robot[0].mass", "'[0]' indexes a list, but robot is not one"},
+      {"planner.limits[0]", "'[0]' indexes a list, but planner.limits is not written"},
+  };
+  for (const auto& [key, why] : cases) {
+    SCOPED_TRACE(key);
+    const RunResult run = launchKleg({"check", trot, "--set", std::string(key) + "=1"});
+    EXPECT_TRUE(run.exited) << run.how();
+    EXPECT_EQ(run.exit_status, 2) << run.how();
+    const std::vector<std::string> err = lines(run.err);
+    ASSERT_EQ(err.size(), 1u) << run.err;
+    EXPECT_EQ(err[0], "kleg: --set " + std::string(key) + ": " + key + ": " + why);
+  }
 }
 
 TEST(GoodInput, ALegNameOf32AllowedCharactersIsAccepted) {
