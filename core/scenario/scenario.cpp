@@ -422,12 +422,19 @@ Scenario parseScenario(const ConfigNode& root) {
   s.planner = loadPlanner(root);
   s.solver = loadSolver(root);
   s.simulation = loadSimulation(root);
-  // The NLP alone knows no gap and no region: only the pass keeps feet and body out.
+  // The NLP alone knows no gap and no region: only the pass keeps feet and
+  // body out. Without it the CoM reference stays at the start's height, so
+  // ground that rises or falls is followed only by the pass too.
   if (!s.planner.enabled) {
     const std::string enable = ", which is off: set planner.enabled: true";
+    const std::string& type = s.environment.terrain->type();
     if (s.environment.terrain->refusesFootholds())
-      root["environment"]["terrain"].fail("a " + s.environment.terrain->type() +
-                                          " keeps feet off its ground only through the terrain pass" + enable);
+      root["environment"]["terrain"].fail("a " + type + " keeps feet off its ground only through the terrain pass" +
+                                          enable);
+    if (!s.environment.terrain->isLevel())
+      root["environment"]["terrain"].fail("a " + type +
+                                          " terrain lifts the body's reference off the start's height only through "
+                                          "the terrain pass" + enable + ", or plan on level ground");
     if (!s.environment.no_go.empty())
       root["environment"]["no_go"].fail("no-go regions are kept clear only by the terrain pass" + enable);
   }

@@ -63,7 +63,8 @@ TEST(WeightSupportCheck, AnUpwardPushAndAnUpwardStartCarryPartOfTheWeight) {
 
 TEST(WeightSupportCheck, OnASlopeTheFrictionConeLendsVerticalForce) {
   // A foot's force F_n n + F_t: on a tilted surface up to F_n √(1 + 2μ²) of it is vertical.
-  const std::string slope = "environment: {friction: 0.7, terrain: {type: slope, x: -1.0, grade: 0.3}}\n";
+  const std::string slope = "environment: {friction: 0.7, terrain: {type: slope, x: -1.0, grade: 0.3}}\n"
+                            "planner: {enabled: true}\n";  // the body follows a slope only through the pass
   const VerticalImpulse impulse = verticalImpulse(*scenarioFrom(standingWith(100.0, "", slope)));
   EXPECT_NEAR(impulse.most, 1.6 * 100.0 * std::sqrt(1.0 + 2.0 * 0.49), 1e-9);
 }
