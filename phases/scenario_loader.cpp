@@ -1,6 +1,6 @@
 #include "kleg/phases/scenario_loader.h"
 
-#include "kleg/core/scenario/weight_support_check.h"
+#include "kleg/core/scenario/pre_checks.h"
 #include "kleg/phases/gait_builder.h"
 
 namespace kleg {
@@ -9,9 +9,7 @@ Scenario loadScenario(const ConfigNode& root) {
   Scenario scenario = parseScenario(root);
   for (std::size_t i = 0; i < scenario.plugins.size(); ++i) loadPhasePlugin(scenario.plugins[i], root["plugins"][i]);
   scenario.gait = buildGait(root["gait"], scenario.robot, scenario.model);
-  checkPushesAct(scenario);
-  checkMovingStart(scenario);
-  checkWeightCanBeCarried(scenario);
+  runPreChecks(scenario);
   return scenario;
 }
 

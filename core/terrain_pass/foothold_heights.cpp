@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "kleg/core/model/air_run.h"
+#include "kleg/core/scenario/reach_box.h"
 #include "kleg/core/scenario/scenario.h"
 #include "kleg/core/terrain/swing_terrain.h"
 #include "kleg/core/terrain_pass/swing_guess.h"
@@ -58,12 +59,15 @@ double FootHeights::groundNear(const Eigen::Vector2d& p, double radius) const {
 
 double FootHeights::miss(int knot, const std::vector<Eigen::Vector3d>& feet, int* high, int* low) const {
   double lower = -std::numeric_limits<double>::infinity(), upper = std::numeric_limits<double>::infinity();
-  for (const Ask& ask : asks_[static_cast<std::size_t>(knot)]) {
+  const std::vector<Ask>& asks = asks_[static_cast<std::size_t>(knot)];
+  for (std::size_t leg = 0; leg < asks.size(); ++leg) {
+    const Ask& ask = asks[leg];
     if (ask.kind == Ask::Kind::none) continue;
     const Eigen::Vector3d& lift = feet[static_cast<std::size_t>(ask.run)];
     if (ask.kind == Ask::Kind::ground) {
-      if (lift.z() + ask.offset - ask.half > lower) lower = lift.z() + ask.offset - ask.half, *high = ask.run;
-      if (lift.z() + ask.offset + ask.half < upper) upper = lift.z() + ask.offset + ask.half, *low = ask.run;
+      const ComSpan span = comSpanFor(scenario_.robot.legs[leg], 2, lift.z());
+      if (span.lower > lower) lower = span.lower, *high = ask.run;
+      if (span.upper < upper) upper = span.upper, *low = ask.run;
       continue;
     }
     // h̄'s disc as the swing guess builds it, widened as h̄'s nodes widen it (3√2 δ).

@@ -40,8 +40,8 @@ class FootHeights {
     int run = -1;         ///< ground: the foot's run; swing: the run it lifts off from
     int touch = -1;       ///< swing: the run it lands for
     int intervals = 0;    ///< swing: n of its air run
-    double offset = 0.0;  ///< −r^z, plus the clearance for a swing [m]
-    double half = 0.0;    ///< b^z [m]
+    double offset = 0.0;  ///< swing: −r^z plus the clearance (a ground ask takes the box from the leg) [m]
+    double half = 0.0;    ///< swing: b^z [m]
     double foot_radius = 0.0;  ///< swing: the foot's radius in h̄'s disc [m]
   };
   /// The highest ground within `radius` of p.
