@@ -25,6 +25,9 @@ endfunction()
 # The solvers side by side as the grid is refined.
 kleg_add_bench(kleg_bench bench_plan.cpp LIBRARIES kleg_phases kleg_solvers)
 
+# The pre-checks before assembly on the trot: each, and all of them, against 1 ms.
+kleg_add_bench(kleg_bench_checks bench_checks.cpp LIBRARIES kleg_phases)
+
 # The model ladder: centroidal against rigid_body, the turn, and every
 # example with and without the point-mass warm start.
 kleg_add_bench(kleg_bench_models bench_models.cpp LIBRARIES kleg_phases kleg_solvers
