@@ -151,7 +151,8 @@ namespace {
 void expectNormalForceLimitHolds(const std::string& terrain, double mass = 30.0) {
   const double limit = 0.27 * mass * 9.81;
   const std::string yaml = quadrupedRobot(mass, "  max_normal_force: " + std::to_string(limit) + "\n") +
-                           "environment: {terrain: " + terrain + "}\n"
+                           "environment: {terrain: " + terrain + "}\n" +
+                           (terrain == "{type: flat}" ? "" : "planner: {enabled: true}\n") +  // a slope needs the pass
                            "task: {start: [0, 0], goal: [0.2, 0.0]}\n"
                            "gait:\n  dt: 0.05\n  phases:\n    - {type: stance, duration: 1.0}\n";
   const PlanningProblem pp = problemFrom(yaml);

@@ -92,7 +92,8 @@ TEST(WindowUpdate, WithOptimizedSwingsItIsTheProblemAssembledThereSwingGuessesIn
 
 TEST(WindowShape, OffFlatGroundWindowsWithOptimizedSwingsAreEachTheirOwn) {
   // Each air run's swing terrain h̄ is built around the window's footholds.
-  const std::string steps = "environment:\n  terrain: {type: step, x: 0.3, height: 0.05}\n";
+  // (The pass is on, as a step needs it; windowShape reads the straight-line reference.)
+  const std::string steps = "environment:\n  terrain: {type: step, x: 0.3, height: 0.05}\nplanner: {enabled: true}\n";
   const auto optimized = scenarioFrom(trot("centroidal", "  swing: optimized\n", steps));
   EXPECT_NE(windowShape(*window(*optimized, 12, 0.0)), windowShape(*window(*optimized, 32, 0.0)));
   const auto drawn = scenarioFrom(trot("centroidal", "", steps));

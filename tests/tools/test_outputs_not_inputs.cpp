@@ -113,13 +113,14 @@ TEST_F(OutputsNotInputs, AHeightmapInTheFolderIsRefusedOnceTheScenarioNamesIt) {
   }
   const std::string terrain = "environment.terrain={type: heightmap, file: a/trajectory.csv, resolution: 0.1, "
                               "origin: [-1.5, -2.0]}";
-  expectRefused({"plan", scenario_, "--set", terrain, "--out", out.string()},
+  const std::string pass = "planner.enabled=true";  // a heightmap is followed through the terrain pass
+  expectRefused({"plan", scenario_, "--set", terrain, "--set", pass, "--out", out.string()},
                 "cannot write outputs to " + out.string() + ": it holds the input " + folder_.string() +
                     "/a/trajectory.csv, which they would replace",
                 heightmap);
   // Elsewhere it plans.
-  const RunResult run = launchKleg({"plan", scenario_, "--quiet", "--no-plots", "--set", terrain, "--out",
-                                    (folder_ / "b").string()});
+  const RunResult run = launchKleg({"plan", scenario_, "--quiet", "--no-plots", "--set", terrain, "--set", pass,
+                                    "--out", (folder_ / "b").string()});
   EXPECT_EQ(run.exit_status, 0) << run.output();
 }
 
