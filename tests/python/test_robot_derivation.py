@@ -19,7 +19,7 @@ ROBOTS = pathlib.Path(pin.__file__).parents[4] / "share" / "example-robot-data" 
 def scenario_text(urdf, stand, legs):
     legs_yaml = "\n".join(f"    - {{name: {name}, frame: {frame}}}" for name, frame in legs)
     return (f"robot:\n  urdf: {urdf}\n  stand: {stand}\n  legs:\n{legs_yaml}\n"
-            "task: {start: [0, 0], goal: [0.2, 0]}\n"
+            "task: {start: [0, 0], goal: [0.05, 0]}\n"
             "gait: {dt: 0.05, phases: [{type: stance, duration: 0.5}]}\n")
 
 
