@@ -1,6 +1,7 @@
 /// `kleg simulate` through the real binary: the Go2 trot planned, settled on
-/// the simulated ground and tracked by the joint PD baseline to its end, with
-/// figures that must hold physically; bad solutions and options refused in
+/// the simulated ground and tracked to its end by the joint PD baseline, with
+/// figures that must hold physically, and by the whole-body QP, within the
+/// bounds it promises; bad solutions and options refused in
 /// one line naming the file and key or the option, exit status 2, nothing
 /// written; a build without MuJoCo says what it needs.
 
@@ -96,7 +97,7 @@ bool Simulate::planned_ = false;
 
 TEST_F(Simulate, TheGo2TrotSettlesAndRunsToTheEndWithHonestFigures) {
   const fs::path out = *folder_ / "go2_simulated";
-  const RunResult run = launchKleg({"simulate", solution().string(), "--out", out.string()});
+  const RunResult run = launchKleg({"simulate", solution().string(), "--controller", "pd", "--out", out.string()});
   ASSERT_TRUE(run.exited) << run.how() << run.output();
   ASSERT_EQ(run.exit_status, 0) << run.output();
   const json plan = readJsonFile(solution());
@@ -106,6 +107,7 @@ TEST_F(Simulate, TheGo2TrotSettlesAndRunsToTheEndWithHonestFigures) {
   EXPECT_EQ(summary["rate"].get<double>(), 1000.0);
   EXPECT_FALSE(summary["mujoco_version"].get<std::string>().empty());
   EXPECT_EQ(summary["controller"]["name"], "joint_pd");
+  EXPECT_FALSE(summary.contains("qp"));
 
   // Every step of the settle and of the plan was run.
   const double horizon = plan["time"].back().get<double>();
@@ -156,9 +158,56 @@ TEST_F(Simulate, TheGo2TrotSettlesAndRunsToTheEndWithHonestFigures) {
   EXPECT_NE(run.out.find("CoM error max"), std::string::npos) << run.out;
 }
 
+TEST_F(Simulate, TheWholeBodyControllerTracksTheGo2TrotWithinItsBounds) {
+  const fs::path out = *folder_ / "go2_wbc";
+  // The whole-body QP is the default controller.
+  const RunResult run = launchKleg({"simulate", solution().string(), "--out", out.string()});
+  ASSERT_TRUE(run.exited) << run.how() << run.output();
+  ASSERT_EQ(run.exit_status, 0) << run.output();
+  const json plan = readJsonFile(solution());
+  const json summary = readJsonFile(out / "simulate.json");
+  EXPECT_EQ(summary["controller"]["name"], "whole_body_qp") << run.output();
+  EXPECT_FALSE(summary["fell"].get<bool>()) << run.output();
+  EXPECT_TRUE(summary["completed"].get<bool>());
+
+  // The CoM within 3 cm of the plan at every step; each stance's foot
+  // within 1 cm of where it touched down, and every stance touched.
+  EXPECT_LT(summary["com_error_max"].get<double>(), 0.03) << run.output();
+  EXPECT_LE(summary["com_error_final"].get<double>(), summary["com_error_max"].get<double>() + 1e-12);
+  ASSERT_FALSE(summary["stances"].empty());
+  for (const json& stance : summary["stances"]) {
+    EXPECT_TRUE(stance["touched"].get<bool>()) << stance.dump();
+    EXPECT_LT(stance["slip"].get<double>(), 0.01) << stance.dump();
+  }
+  EXPECT_TRUE(std::isfinite(summary["orientation_error_max"].get<double>()));
+
+  // A QP at every step of the plan (the settle is the joint PD's), each
+  // failure counted; its timings ordered.
+  const json& qp = summary["qp"];
+  const double horizon = plan["time"].back().get<double>();
+  EXPECT_EQ(qp["solves"].get<long>(), std::lround(horizon * 1000.0));
+  EXPECT_GE(qp["failures"].get<long>(), 0);
+  EXPECT_LT(qp["failures"].get<long>(), qp["solves"].get<long>() / 100) << qp.dump();
+  EXPECT_GT(qp["median_seconds"].get<double>(), 0.0);
+  EXPECT_LE(qp["median_seconds"].get<double>(), qp["max_seconds"].get<double>());
+  EXPECT_GE(summary["contact_mismatches"].get<long>(), 0);
+  EXPECT_NE(run.out.find("QP " + std::to_string(qp["solves"].get<long>()) + " steps"), std::string::npos) << run.out;
+}
+
+TEST_F(Simulate, AnUnknownControllerIsRefused) {
+  expectRefused({solution().string(), "--controller", "mpc"}, {"--controller", "mpc", "wbc or pd"});
+}
+
 TEST_F(Simulate, ASolutionWithoutJointsIsRefused) {
   const fs::path path = edited("no_joints.json", [](json& s) { s.erase("joints"); });
   expectRefused({path.string()}, {path.string(), "joints"});
+}
+
+TEST_F(Simulate, ASolutionWithoutForcesOrWithABadForceLimitIsRefused) {
+  const fs::path path = edited("no_force.json", [](json& s) { s.erase("force"); });
+  expectRefused({path.string()}, {path.string(), "force", "missing"});
+  const fs::path limit = edited("bad_limit.json", [](json& s) { s["robot"]["legs"][1]["max_normal_force"] = -5.0; });
+  expectRefused({limit.string()}, {limit.string(), "robot.legs[1].max_normal_force", "positive"});
 }
 
 TEST_F(Simulate, AMissingUrdfIsRefused) {

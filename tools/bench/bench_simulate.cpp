@@ -1,6 +1,7 @@
-/// kleg simulate's speed (docs/simulate.md): the real-time factor of the
-/// joint PD baseline on a plan, MuJoCo building the model once per run and
-/// stepping the settle and the plan at 1 kHz; the median of several runs.
+/// kleg simulate's speed (docs/simulate.md): the real-time factor of each
+/// controller on a plan, the whole-body QP and the joint PD baseline, the
+/// model built once per run and the settle and the plan stepped at 1 kHz;
+/// the median of several runs, and the QP's median and worst step.
 /// Default: examples/go2_trot.yaml, planned first with the kleg binary.
 #include <sys/wait.h>
 #include <unistd.h>
@@ -48,20 +49,33 @@ int main(int argc, char** argv) {
   if (solution.empty()) solution = planGo2(out);
   try {
     const kleg::simulate::SimulationPlan plan = kleg::simulate::readSimulationPlan(solution);
-    kleg::simulate::SimulateOptions options;
-    options.validate(plan);
-    std::vector<double> factors, walls;
-    kleg::simulate::SimulationSummary last;
-    for (int r = 0; r < kRuns; ++r) {
-      last = kleg::simulate::simulatePlan(plan, plan.urdf, options).summary;
-      factors.push_back(last.real_time_factor);
-      walls.push_back(last.wall_seconds);
+    using kleg::simulate::Controller;
+    for (const Controller controller : {Controller::kWholeBody, Controller::kJointPd}) {
+      kleg::simulate::SimulateOptions options;
+      options.controller = controller;
+      options.validate(plan);
+      std::vector<double> factors, walls, qp_median;
+      kleg::simulate::SimulationRun last;
+      double qp_worst = 0.0;
+      for (int r = 0; r < kRuns; ++r) {
+        last = kleg::simulate::simulatePlan(plan, plan.urdf, options);
+        factors.push_back(last.summary.real_time_factor);
+        walls.push_back(last.summary.wall_seconds);
+        qp_median.push_back(last.qp.median_seconds);
+        qp_worst = std::max(qp_worst, last.qp.max_seconds);
+      }
+      const bool wbc = controller == Controller::kWholeBody;
+      if (wbc)
+        std::printf("%s: %zu joints, %.2f s simulated (settle %.2f s) in %ld steps at %.4g Hz\n", solution.c_str(),
+                    plan.joints.size(), last.summary.simulated_seconds, last.summary.settle_seconds, last.summary.steps,
+                    options.rate);
+      std::printf("%-9s stepping: median %.3f s of wall time over %d runs: %.1fx real time (fastest %.1fx)\n",
+                  wbc ? "wbc:" : "joint pd:", kleg::bench::median(walls), kRuns, kleg::bench::median(factors),
+                  *std::max_element(factors.begin(), factors.end()));
+      if (wbc)
+        std::printf("          QP per step: median %.1f us, worst %.1f us over %d runs; %ld of %ld without solution\n",
+                    1e6 * kleg::bench::median(qp_median), 1e6 * qp_worst, kRuns, last.qp.failures, last.qp.solves);
     }
-    std::printf("%s: %zu joints, %.2f s simulated (settle %.2f s) in %ld steps at %.4g Hz\n", solution.c_str(),
-                plan.joints.size(), last.simulated_seconds, last.settle_seconds, last.steps, options.rate);
-    std::printf("stepping: median %.3f s of wall time over %d runs: %.1fx real time (fastest %.1fx)\n",
-                kleg::bench::median(walls), kRuns, kleg::bench::median(factors),
-                *std::max_element(factors.begin(), factors.end()));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "kleg_bench_simulate: %s\n", e.what());
     fs::remove_all(out);

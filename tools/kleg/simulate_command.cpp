@@ -30,6 +30,7 @@ struct SimulateArguments {
   std::string out;  ///< default: the folder simulate beside the solution
   double rate = 1000.0;
   std::optional<double> friction;
+  std::string controller = "wbc";
 };
 
 #ifdef KLEG_WITH_SIMULATE
@@ -60,12 +61,15 @@ int runSimulate(const SimulateArguments& arguments) {
   simulate::SimulateOptions options;
   options.rate = arguments.rate;
   options.friction = arguments.friction;
+  options.controller =
+      arguments.controller == "pd" ? simulate::Controller::kJointPd : simulate::Controller::kWholeBody;
   options.validate(plan);
   const std::string urdf = urdfFile(plan);
   checkOutputFolder(out);
   checkHoldsNoInput(out, {arguments.solution, urdf});
-  std::printf("kleg simulate %s: %zu joints, %zu legs, %d intervals, %.4g Hz, joint PD baseline\n",
-              arguments.solution.c_str(), plan.joints.size(), plan.legs.size(), plan.intervals(), options.rate);
+  std::printf("kleg simulate %s: %zu joints, %zu legs, %d intervals, %.4g Hz, %s\n", arguments.solution.c_str(),
+              plan.joints.size(), plan.legs.size(), plan.intervals(), options.rate,
+              options.controller == simulate::Controller::kWholeBody ? "whole-body QP" : "joint PD baseline");
   std::fflush(stdout);
   const simulate::SimulationRun run = simulate::simulatePlan(plan, urdf, options);
   OutputFolder folder(out);
@@ -88,7 +92,7 @@ int runSimulate(const SimulateArguments&) {
 Command addSimulateCommand(CLI::App& kleg) {
   auto simulate = std::make_shared<SimulateArguments>();
   CLI::App* command =
-      kleg.add_subcommand("simulate", "run a plan on the robot simulated in MuJoCo, tracked by joint PD");
+      kleg.add_subcommand("simulate", "run a plan on the robot simulated in MuJoCo, tracked by a whole-body QP or joint PD");
   command->add_option("solution", simulate->solution, "solution.json of a robot from its URDF")
       ->required()
       ->check(CLI::ExistingFile)
@@ -100,6 +104,14 @@ Command addSimulateCommand(CLI::App& kleg) {
       ->default_val(1000);
   command->add_option("--friction", simulate->friction, "the ground's friction coefficient (default: the plan's)")
       ->type_name("MU");
+  command->add_option("--controller", simulate->controller, "wbc: the whole-body QP; pd: the joint PD baseline")
+      ->type_name("NAME")
+      ->check(CLI::Validator(
+          [](std::string& name) {
+            return name == "wbc" || name == "pd" ? std::string() : name + " is not a controller: must be wbc or pd";
+          },
+          ""))
+      ->default_val("wbc");
   return {command, [simulate] { return runSimulate(*simulate); }};
 }
 

@@ -33,6 +33,14 @@ if(KLEG_WITH_MUJOCO AND NOT kleg_mujoco_library)
   message(FATAL_ERROR "KLEG_WITH_MUJOCO needs MuJoCo's library and headers: run tools/install-deps.sh "
     "(it installs tools/python/simulate.txt into .venv) or set KLEG_MUJOCO_DIR")
 endif()
+# The whole-body controller's dynamics are Pinocchio's and its QP ProxQP's
+# (libproxsuite, header-only, pinned in tools/python/simulate.txt): both in
+# .venv's cmeel.prefix, beside the robot layer's.
+set(kleg_proxsuite_header ${KLEG_PINOCCHIO_PREFIX}/include/proxsuite/proxqp/dense/dense.hpp)
+if(KLEG_WITH_MUJOCO AND NOT (KLEG_WITH_PINOCCHIO AND EXISTS ${kleg_proxsuite_header}))
+  message(STATUS "kleg: simulation off (it needs Pinocchio and ProxQP in .venv; tools/install-deps.sh installs them)")
+  set(KLEG_WITH_MUJOCO OFF)
+endif()
 set(KLEG_WITH_MUJOCO ${KLEG_WITH_MUJOCO} PARENT_SCOPE)
 if(NOT KLEG_WITH_MUJOCO)
   if(kleg_mujoco_library)
@@ -53,8 +61,17 @@ add_library(kleg_simulate SHARED ${KLEG_SIMULATE_SOURCES})
 add_library(kleg::simulate ALIAS kleg_simulate)
 kleg_layer(kleg_simulate tools/simulate INTERNAL)
 target_link_libraries(kleg_simulate PUBLIC kleg_core PRIVATE kleg_mujoco nlohmann_json::nlohmann_json)
-set_target_properties(kleg_simulate PROPERTIES BUILD_RPATH "${KLEG_MUJOCO_DIR}"
-  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};${KLEG_MUJOCO_DIR}")
+# Pinocchio's package, found as tools/robot finds it (its Boost first); its
+# Eigen, without -march flags, as the robot layer compiles (tools/robot/CMakeLists.txt).
+set(kleg_saved_prefix_path ${CMAKE_PREFIX_PATH})
+list(PREPEND CMAKE_PREFIX_PATH ${KLEG_PINOCCHIO_PREFIX})
+find_package(pinocchio 4.1 CONFIG QUIET REQUIRED PATHS ${KLEG_PINOCCHIO_PREFIX} NO_DEFAULT_PATH)
+set(CMAKE_PREFIX_PATH ${kleg_saved_prefix_path})
+target_link_libraries(kleg_simulate PRIVATE pinocchio::pinocchio_default pinocchio::pinocchio_parsers)
+target_include_directories(kleg_simulate SYSTEM BEFORE PRIVATE ${KLEG_PINOCCHIO_PREFIX}/include/eigen3
+  ${KLEG_PINOCCHIO_PREFIX}/include)
+set_target_properties(kleg_simulate PROPERTIES BUILD_RPATH "${KLEG_MUJOCO_DIR};${KLEG_PINOCCHIO_PREFIX}/lib"
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};${KLEG_MUJOCO_DIR};${KLEG_PINOCCHIO_PREFIX}/lib")
 # package:// meshes are looked for in .venv's robot packages too (tools/install-deps.sh).
 target_compile_definitions(kleg_simulate PRIVATE
   KLEG_CMEEL_SHARE="$<$<BOOL:${KLEG_PINOCCHIO_PREFIX}>:${KLEG_PINOCCHIO_PREFIX}/share>")

@@ -4,9 +4,14 @@
 #include <optional>
 #include <string>
 
+#include "kleg/tools/simulate/whole_body_controller.h"
+
 namespace kleg::simulate {
 
 struct SimulationPlan;
+
+/// The controller that tracks the plan: the whole-body QP, or the joint PD baseline.
+enum class Controller { kWholeBody, kJointPd };
 
 struct SimulateOptions {
   static constexpr double kStepTolerance = 1e-9;  ///< [s] how far an interval may be from a whole number of steps
@@ -14,8 +19,12 @@ struct SimulateOptions {
   double rate = 1000.0;             ///< [Hz] simulation and control steps per second
   std::optional<double> friction;   ///< μ of the ground; none: the plan's
   double settle = 0.5;              ///< [s] holding q_0 on the ground before the plan starts
+  Controller controller = Controller::kWholeBody;
   double natural_frequency = 3.0;   ///< [Hz] of the joint PD on a leg's share of the body (docs/simulate.md)
   double damping_ratio = 0.3;       ///< of that PD
+  /// The whole-body controller's tasks: natural frequencies [Hz] and damping
+  /// ratios of acceleration-level feedback, and the weights of its cost.
+  WholeBodyGains wbc{{3.0, 1.0}, {3.0, 1.0}, {10.0, 1.0}, {3.0, 1.0}, 100.0, 100.0, 100.0, 1e-2, 1e-2, 1e-6, 0.02};
   double fall_height_fraction = 0.5;  ///< a base below this fraction of its planned height has fallen
 
   /// Throws InputError naming the option and its value (file: the command

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 
 #include "kleg/core/input/error.h"
 #include "kleg/tools/simulate/mujoco_robot.h"
 #include "kleg/tools/simulate/simulate_options.h"
 #include "kleg/tools/simulate/simulation_plan.h"
+#include "kleg/tools/simulate/whole_body_controller.h"
 
 namespace kleg::simulate {
 
@@ -32,8 +34,9 @@ double rotationBetween(const double* a, const double* b) {
 /// Runs one plan on one model: the state it tracks and what it measured.
 class Simulation {
  public:
-  Simulation(const SimulationPlan& plan, MujocoRobot& robot, const SimulateOptions& options)
-      : plan_(plan), robot_(robot), m_(robot.model), d_(robot.data), options_(options) {
+  Simulation(const SimulationPlan& plan, MujocoRobot& robot, const SimulateOptions& options,
+             WholeBodyController* wbc)
+      : plan_(plan), robot_(robot), m_(robot.model), d_(robot.data), options_(options), wbc_(wbc) {
     run_.gains = jointPdGains(plan, options);
     run_.mujoco_version = mj_versionString();
     run_.foot_radius = robot.foot_radius;
@@ -60,6 +63,7 @@ class Simulation {
     summary().simulated_seconds = static_cast<double>(summary().steps) * m_->opt.timestep;
     summary().real_time_factor =
         summary().wall_seconds > 0.0 ? summary().simulated_seconds / summary().wall_seconds : 0.0;
+    summarizeQp();
     return run_;
   }
 
@@ -126,7 +130,7 @@ class Simulation {
           v_ref[j] = plan_.dq[i][j] + a * (plan_.dq[i + 1][j] - plan_.dq[i][j]);
         }
         measure(i, a);
-        control(plan_.tau[i], q_ref, v_ref);
+        if (!wbc_ || !wholeBodyControl(i, a)) control(plan_.tau[i], q_ref, v_ref);
         mj_step(m_, d_);
         ++summary().steps;
         const double next = static_cast<double>(s + 1) / n;
@@ -149,6 +153,49 @@ class Simulation {
                                                     d_->qvel[robot_.dof[j]], plan_.effort[j], saturated);
       if (saturated) ++summary().saturations;
     }
+  }
+
+  /// The whole-body controller's torques into qfrc_applied, each clip at
+  /// the effort limit counted (the QP bounds them: a clip is its tolerance
+  /// or a fallback's); false when the QP failed.
+  bool wholeBodyControl(int i, double a) {
+    RobotState state;
+    for (int x = 0; x < 3; ++x) {
+      state.base[x] = d_->qpos[x];
+      state.linear[x] = d_->qvel[x];
+      state.angular[x] = d_->qvel[3 + x];
+    }
+    state.base[3] = d_->qpos[4];
+    state.base[4] = d_->qpos[5];
+    state.base[5] = d_->qpos[6];
+    state.base[6] = d_->qpos[3];
+    for (std::size_t j = 0; j < robot_.qpos.size(); ++j) {
+      state.q.push_back(d_->qpos[robot_.qpos[j]]);
+      state.dq.push_back(d_->qvel[robot_.dof[j]]);
+    }
+    const WholeBodyStep step = wbc_->control(state, i, a, tau_);
+    ++run_.qp.solves;
+    solve_seconds_.push_back(step.solve_seconds);
+    if (!step.solved) {
+      ++run_.qp.failures;
+      return false;
+    }
+    for (std::size_t j = 0; j < robot_.dof.size(); ++j) {
+      const double effort = plan_.effort[j];
+      double tau = tau_[j];
+      if (effort > 0.0 && std::fabs(tau) > effort * (1.0 + kEffortTolerance)) ++summary().saturations;
+      if (effort > 0.0) tau = std::clamp(tau, -effort, effort);
+      d_->qfrc_applied[robot_.dof[j]] = tau;
+    }
+    return true;
+  }
+
+  void summarizeQp() {
+    if (solve_seconds_.empty()) return;
+    std::vector<double> sorted = solve_seconds_;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    run_.qp.median_seconds = sorted[sorted.size() / 2];
+    run_.qp.max_seconds = *std::max_element(solve_seconds_.begin(), solve_seconds_.end());
   }
 
   /// The ground's force on foot k in the world frame, summed over its contacts [N].
@@ -201,6 +248,7 @@ class Simulation {
     for (std::size_t k = 0; k < plan_.legs.size(); ++k) {
       const int leg = static_cast<int>(k);
       const bool stance = plan_.contact[std::min(i, plan_.intervals() - 1)][k];
+      if (stance != footOnGround(leg)) ++summary().contact_mismatches;
       if (!stance) {
         closeStance(leg, t);
         continue;
@@ -305,6 +353,10 @@ class Simulation {
   mjModel* m_;
   mjData* d_;
   const SimulateOptions& options_;
+  WholeBodyController* wbc_;  ///< none: joint PD tracks the plan
+  std::vector<double> tau_;   ///< the controller's last torques
+  std::vector<double> solve_seconds_;
+  static constexpr double kEffortTolerance = 1e-6;  ///< relative: the QP's own tolerance on its bounds
   SimulationRun run_;
   std::vector<int> stance_open_;  ///< [K] index in summary.stances of the leg's open stance, −1 in the air
   std::vector<Vec3> touchdown_;   ///< [K] where the open stance's foot touched down
@@ -315,7 +367,10 @@ class Simulation {
 
 SimulationRun simulatePlan(const SimulationPlan& plan, const std::string& urdf_path, const SimulateOptions& options) {
   MujocoRobot robot(plan, urdf_path, options);
-  return Simulation(plan, robot, options).run();
+  std::unique_ptr<WholeBodyController> wbc;
+  if (options.controller == Controller::kWholeBody)
+    wbc = std::make_unique<WholeBodyController>(plan, urdf_path, options);
+  return Simulation(plan, robot, options, wbc.get()).run();
 }
 
 }  // namespace kleg::simulate

@@ -53,12 +53,22 @@ struct SimulationSummary {
   double simulated_seconds = 0.0;      ///< [s] settle and plan
   double wall_seconds = 0.0;           ///< [s] spent stepping
   double real_time_factor = 0.0;       ///< simulated over wall seconds
+  long contact_mismatches = 0;         ///< steps × legs of the plan where MuJoCo's contact is not the plan's
+};
+
+/// The whole-body controller's QP over the plan's steps (empty under joint PD).
+struct QpSummary {
+  long solves = 0;                 ///< control steps that built and solved the QP
+  long failures = 0;               ///< of them, with no solution: joint PD ran that step instead
+  double median_seconds = 0.0;     ///< [s] per step, dynamics, QP and torques
+  double max_seconds = 0.0;        ///< [s] the worst step
 };
 
 struct SimulationRun {
   JointPdGains gains;
   std::vector<SimulationSample> samples;  ///< at the plan's knots, and at the same spacing while settling
   SimulationSummary summary;
+  QpSummary qp;
   std::string mujoco_version;
   std::vector<double> foot_radius;          ///< [K] [m] the spheres simulated
   std::vector<std::string> dropped_meshes;  ///< collision meshes MuJoCo could not read

@@ -109,6 +109,11 @@ SimulationPlan readSimulationPlan(const std::string& path) {
     leg.frame = read.text(read.member(legs[i], "frame", key + ".frame"), key + ".frame");
     leg.foot_radius = read.number(read.member(legs[i], "foot_radius", key + ".foot_radius"), key + ".foot_radius");
     if (leg.foot_radius < 0.0) read.fail(key + ".foot_radius", "must not be negative");
+    const json& limit = read.member(legs[i], "max_normal_force", key + ".max_normal_force");
+    if (!limit.is_null()) {
+      leg.max_normal_force = read.number(limit, key + ".max_normal_force");
+      if (!(leg.max_normal_force > 0.0)) read.fail(key + ".max_normal_force", "must be positive or null");
+    }
     plan.legs.push_back(leg);
   }
   const long legs_count = static_cast<long>(plan.legs.size());
@@ -145,6 +150,11 @@ SimulationPlan readSimulationPlan(const std::string& path) {
     }
     plan.contact.push_back(row);
   }
+  const json& force = read.member(root, "force", "force");
+  if (!force.is_array() || static_cast<long>(force.size()) != knots - 1)
+    read.fail("force", "must have " + std::to_string(knots - 1) + " rows");
+  for (std::size_t i = 0; i < force.size(); ++i)
+    plan.force.push_back(read.fixedRows<3>(force[i], "force[" + std::to_string(i) + "]", legs_count));
   return plan;
 }
 

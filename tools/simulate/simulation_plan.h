@@ -14,6 +14,7 @@ struct SimulatedLeg {
   std::string name;
   std::string frame;
   double foot_radius = 0.0;  ///< [m] as robot.legs[].foot_radius wrote it (0: a point foot)
+  double max_normal_force = 0.0;  ///< [N] robot.legs[].max_normal_force; 0 where it is null (no limit)
 };
 
 struct SimulationPlan {
@@ -34,6 +35,7 @@ struct SimulationPlan {
   std::vector<std::array<double, 7>> base;      ///< [N+1] position, quaternion x y z w
   std::vector<std::array<double, 3>> com;       ///< [N+1] [m]
   std::vector<std::vector<bool>> contact;       ///< [N][K]
+  std::vector<std::vector<std::array<double, 3>>> force;  ///< [N][K] the planned contact forces [N], world frame
 
   int intervals() const { return static_cast<int>(tau.size()); }
 };

@@ -42,13 +42,36 @@ std::string simulationJson(const SimulationPlan& plan, const SimulationRun& run,
   nlohmann::ordered_json out;
   out["solution"] = plan.path;
   out["mujoco_version"] = run.mujoco_version;
-  out["controller"] = {{"name", "joint_pd"},
-                       {"feed_forward", "joints.tau"},
-                       {"natural_frequency", options.natural_frequency},
-                       {"damping_ratio", options.damping_ratio},
-                       {"inertia", run.gains.inertia},
-                       {"kp", run.gains.kp},
-                       {"kd", run.gains.kd}};
+  const nlohmann::ordered_json joint_pd = {{"feed_forward", "joints.tau"},
+                                           {"natural_frequency", options.natural_frequency},
+                                           {"damping_ratio", options.damping_ratio},
+                                           {"inertia", run.gains.inertia},
+                                           {"kp", run.gains.kp},
+                                           {"kd", run.gains.kd}};
+  if (options.controller == Controller::kJointPd) {
+    out["controller"] = {{"name", "joint_pd"}};
+    out["controller"].update(joint_pd);
+  } else {
+    const WholeBodyGains& w = options.wbc;
+    const auto task = [](const TaskGains& gains, double weight) {
+      return nlohmann::ordered_json{{"natural_frequency", gains.frequency},
+                                    {"damping_ratio", gains.damping_ratio},
+                                    {"kp", gains.kp()},
+                                    {"kd", gains.kd()},
+                                    {"weight", weight}};
+    };
+    out["controller"] = {{"name", "whole_body_qp"},
+                         {"qp", "ProxQP"},
+                         {"friction_pyramid", pyramidFriction(options.friction.value_or(plan.friction))},
+                         {"com", task(w.com, w.com_weight)},
+                         {"orientation", task(w.orientation, w.orientation_weight)},
+                         {"swing", task(w.swing, w.swing_weight)},
+                         {"posture", task(w.posture, w.posture_weight)},
+                         {"force_weight", w.force_weight},
+                         {"regularisation", w.regularisation},
+                         {"contact_time_constant", w.contact_time_constant},
+                         {"fallback", joint_pd}};
+  }
   out["rate"] = options.rate;
   out["timestep"] = options.timestep();
   out["friction"] = options.friction.value_or(plan.friction);
@@ -87,6 +110,12 @@ std::string simulationJson(const SimulationPlan& plan, const SimulationRun& run,
                        {"slip", stance.slip}});
   out["stances"] = stances;
   out["saturations"] = s.saturations;
+  out["contact_mismatches"] = s.contact_mismatches;
+  if (options.controller == Controller::kWholeBody)
+    out["qp"] = {{"solves", run.qp.solves},
+                 {"failures", run.qp.failures},
+                 {"median_seconds", run.qp.median_seconds},
+                 {"max_seconds", run.qp.max_seconds}};
   out["steps"] = s.steps;
   out["simulated_seconds"] = s.simulated_seconds;
   out["wall_seconds"] = s.wall_seconds;
@@ -114,6 +143,11 @@ std::string simulationSummaryText(const SimulationPlan& plan, const SimulationRu
   std::snprintf(line, sizeof line, "slip in stance max %.4f m over %zu stances; %ld torques clipped at the effort limit\n",
                 slip, s.stances.size(), s.saturations);
   text += line;
+  if (run.qp.solves > 0) {
+    std::snprintf(line, sizeof line, "QP %ld steps, median %.1f µs, worst %.1f µs; %ld without solution (joint PD)\n",
+                  run.qp.solves, 1e6 * run.qp.median_seconds, 1e6 * run.qp.max_seconds, run.qp.failures);
+    text += line;
+  }
   std::snprintf(line, sizeof line, "%ld steps of %.4g ms in %.2f s: %.1f× real time (MuJoCo %s)\n", s.steps,
                 1e3 * s.simulated_seconds / std::max(1L, s.steps), s.wall_seconds, s.real_time_factor,
                 run.mujoco_version.c_str());
