@@ -35,7 +35,10 @@ if(KLEG_WITH_MUJOCO AND NOT kleg_mujoco_library)
 endif()
 # The whole-body controller's dynamics are Pinocchio's and its QP ProxQP's
 # (libproxsuite, header-only, pinned in tools/python/simulate.txt): both in
-# .venv's cmeel.prefix, beside the robot layer's.
+# .venv's cmeel.prefix, beside the robot layer's. Each has a source of its
+# own, for compile time: robot_dynamics.cpp (Pinocchio's algorithms),
+# urdf_model.cpp (its URDF parser), dense_qp.cpp (ProxQP's solver); they
+# build in parallel and whole_body_controller.cpp sees Eigen alone.
 set(kleg_proxsuite_header ${KLEG_PINOCCHIO_PREFIX}/include/proxsuite/proxqp/dense/dense.hpp)
 if(KLEG_WITH_MUJOCO AND NOT (KLEG_WITH_PINOCCHIO AND EXISTS ${kleg_proxsuite_header}))
   message(STATUS "kleg: simulation off (it needs Pinocchio and ProxQP in .venv; tools/install-deps.sh installs them)")

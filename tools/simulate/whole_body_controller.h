@@ -6,7 +6,8 @@
 /// force bounds and the effort limits; its cost tracks the plan's CoM, base
 /// orientation, swing feet, posture and forces. The joint torques follow
 /// from the actuated rows, τ = M_a v̇ + h_a − J_caᵀ f. Rigid-body dynamics
-/// are Pinocchio's, the QP is ProxQP's; neither appears in this header.
+/// are Pinocchio's (robot_dynamics.h), the QP is ProxQP's (dense_qp.h);
+/// neither appears in this header.
 
 #include <array>
 #include <memory>
