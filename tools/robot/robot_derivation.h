@@ -39,7 +39,9 @@ class LegIk {
   const LegChain& leg_;
   pinocchio::Data data_;
   Eigen::VectorXd lower_, upper_;
-  Eigen::MatrixXd jacobian_;  // 6 × nv
+  // 6 × nv, of the type Pinocchio's library instantiates computeFrameJacobian
+  // for: any other compiles the whole algorithm into this layer again.
+  Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian_;
   std::vector<Eigen::VectorXd> seeds_;  // leg joint values
 };
 
