@@ -15,6 +15,10 @@ struct SourceLocation {
 
 /// A number as messages write it, %g with its unit: "0.05 s", "10000 m", "10".
 std::string quantityText(double value, const std::string& unit = "");
+/// `value` rounded to `significant` digits, for a sentence: written out in
+/// full between 10⁻⁴ and 10⁹ ("126100", "30000", "0.0005"), where printf's
+/// %g would give "1.261e+05"; in e-notation only beyond.
+std::string roundedText(double value, int significant = 4);
 
 /// Bad input: printed as one line "file:line: key: message", exit status 2.
 class InputError : public std::runtime_error {

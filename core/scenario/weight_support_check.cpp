@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "kleg/core/input/error.h"
 #include "kleg/core/model/contact_schedule.h"
 
 namespace kleg {
@@ -50,15 +51,13 @@ void checkWeightCanBeCarried(const Scenario& s) {
   const bool written = robot.isMap() && robot.has("max_normal_force");
   const double suffices = impulse.needed / impulse.foot_seconds *
                           (s.robot.max_normal_force / mostVerticalForce(s));
-  char message[400];
-  std::snprintf(message, sizeof message,
-                "%.4g N per foot%s carries at most %.4g N s over the plan, with feet down %.4g s in all, but "
-                "holding up %.4g kg for %.4g s, to end at rest, needs %.4g N s: raise it to at least %.4g N, or keep "
-                "more feet down",
-                s.robot.max_normal_force, written ? "" : " (derived from the URDF)", impulse.most,
-                impulse.foot_seconds, s.robot.mass, s.gait.duration() - s.task.start_time, impulse.needed,
-                suffices);
-  (written ? robot["max_normal_force"] : robot).fail(message);
+  const auto n = [](double value) { return roundedText(value); };
+  (written ? robot["max_normal_force"] : robot)
+      .fail(n(s.robot.max_normal_force) + " N per foot" + (written ? "" : " (derived from the URDF)") +
+            " carries at most " + n(impulse.most) + " N s over the plan, with feet down " + n(impulse.foot_seconds) +
+            " s in all, but holding up " + n(s.robot.mass) + " kg for " + n(s.gait.duration() - s.task.start_time) +
+            " s, to end at rest, needs " + n(impulse.needed) + " N s: raise it to at least " + n(suffices) +
+            " N, or keep more feet down");
 }
 
 }  // namespace kleg
