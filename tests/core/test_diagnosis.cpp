@@ -9,6 +9,7 @@
 #include <set>
 
 #include "kleg/core/diagnosis/diagnosis.h"
+#include "kleg/core/input/error.h"
 #include "kleg/core/diagnosis/elastic_problem.h"
 #include "kleg/phases/scenario_loader.h"
 #include "kleg/solvers/solver_registry.h"
@@ -149,6 +150,7 @@ TEST(ElasticProblem, DerivativesMatchCentralDifferences) {
   const PlanningProblem pp = problemFrom(quadrupedRobot(30.0, "  max_normal_force: 200\n") +
                                          "task: {start: [0.0, 0.0], goal: [0.3, 0.0]}\n"
                                          "environment: {terrain: {type: rough, amplitude: 0.03, wavelength: 0.4}}\n"
+                                         "planner: {enabled: true, planner: RRTConnect, time_limit: 2.0, seed: 1}\n"
                                          "gait:\n" +
                                          smallTrotGait(0.1));
   const ElasticProblem elastic = elasticProblem(pp);
@@ -253,12 +255,16 @@ TEST(Diagnosis, AFarGoalNamesTheReachOrTheFinalState) {
   EXPECT_TRUE(family == "reach box" || family == "final state") << diagnosisText(d.diagnosis);
 }
 
-TEST(Diagnosis, ALegThatCannotReachTheGroundNamesTheReach) {
-  const Diagnosed d = diagnosed(trotWith({"robot.nominal_height=0.7"}));
-  EXPECT_EQ(blamed(d.diagnosis), "reach box") << diagnosisText(d.diagnosis);
-  const DiagnosisFinding& f = d.diagnosis.findings.front();
-  EXPECT_EQ(f.parameter, "robot.legs.range z");
-  EXPECT_EQ(f.t_start, 0.0);
+TEST(Diagnosis, ALegThatCannotReachTheGroundIsRefusedBeforeTheSolve) {
+  // The reach pre-check (core/scenario/reach_check.h) finds it on loading,
+  // naming the key, so no solve needs a diagnosis.
+  try {
+    (void)trotWith({"robot.nominal_height=0.7"});
+    ADD_FAILURE() << "planned a CoM 0.7 m above the ground with feet that reach 0.55 m";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "robot.nominal_height");
+    EXPECT_NE(std::string(e.what()).find("cannot touch the ground at t = 0 s"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
