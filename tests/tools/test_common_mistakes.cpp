@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -40,7 +41,14 @@ TEST_P(CommonMistake, IsRefusedOrDiagnosedNamingWhatItBreaks) {
   EXPECT_EQ(run.exit_status, m.exit_status) << run.output();
   if (m.exit_status == 2) EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << "one line: " << run.err;
   for (const std::string& words : m.says) EXPECT_NE(run.output().find(words), std::string::npos) << words << "\n" << run.output();
-  EXPECT_EQ(run.output().find("e+0"), std::string::npos) << "a number in e-notation: " << run.output();
+  // What it says of the mistake reads without e-notation: the refusal, or
+  // the diagnosis's findings (the solver's own lines keep theirs).
+  std::string said = m.exit_status == 2 ? run.err : "";
+  std::istringstream lines(run.out);
+  for (std::string line; m.exit_status == 1 && std::getline(lines, line);)
+    if (line.rfind("  the ", 0) == 0) said += line + "\n";
+  if (m.exit_status == 1) EXPECT_FALSE(said.empty()) << "no finding: " << run.out;
+  EXPECT_EQ(said.find("e+0"), std::string::npos) << "a number in e-notation: " << said;
 }
 
 INSTANTIATE_TEST_SUITE_P(
