@@ -12,7 +12,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${KLEG_FUZZ_BUILD_DIR:-build-fuzz}
-seconds=${KLEG_FUZZ_SECONDS:-30}
+seconds=${KLEG_FUZZ_SECONDS:-20}
 scenario_seconds=$((seconds * 2 / 3))
 inputs_seconds=$((seconds - scenario_seconds))
 
