@@ -12,7 +12,6 @@ SolverResult finishSolve(const std::string& solver, const Problem& problem, cons
   result.seconds = stopwatch.seconds();
   result.evaluation_seconds = stopwatch.evaluationSeconds();
   result.iterations = end.iterations;
-  result.linear_algebra = end.linear_algebra;
   result.message = std::move(end.message);
   result.x = end.x.size() == problem.variableCount() ? std::move(end.x) : problem.initialGuess();
 

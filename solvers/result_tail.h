@@ -19,7 +19,6 @@ struct BackendEnd {
   std::string message;  ///< the backend's own words
   int iterations = 0;
   Eigen::VectorXd x;    ///< the point to report; empty: the initial guess
-  LinearAlgebraCount linear_algebra;  ///< a solver's own count, if it keeps one
 };
 
 /// The result of `solver`: `end` with the wall and evaluation time of

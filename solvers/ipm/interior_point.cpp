@@ -417,7 +417,7 @@ BackendEnd InteriorPoint::finish(SolverStatus status, std::string message) const
     end_->upper_multipliers = point_.zu;
     end_->barrier = mu_;
   }
-  return BackendEnd{status, "kleg-ipm: " + std::move(message), iterations_, point_.x, newton_.count()};
+  return BackendEnd{status, "kleg-ipm: " + std::move(message), iterations_, point_.x};
 }
 
 BackendEnd InteriorPoint::failedEvaluation() const {

@@ -39,6 +39,8 @@ class InteriorPoint {
   /// Appends a record of each iteration run() takes to `trace` (none: the
   /// default, and then nothing is recorded).
   void keepTrace(IterationTrace* trace) { trace_ = trace; }
+  /// The factorizations and solves run() has made so far.
+  const LinearAlgebraCount& linearAlgebra() const { return newton_.count(); }
 
  private:
   // Evaluations, each recorded; false stops the solve.

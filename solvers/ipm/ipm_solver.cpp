@@ -71,7 +71,9 @@ SolverResult IpmSolver::solveFrom(const Problem& problem, const SolverOptions& o
   ProgressPrinter progress(options, name());
   EvaluationFailure failure;
   InteriorPoint method(problem, options, ipm, progress, stopwatch, failure);
-  return finishSolve(name(), problem, options, stopwatch, failure, method.run(start, end));
+  SolverResult result = finishSolve(name(), problem, options, stopwatch, failure, method.run(start, end));
+  result.linear_algebra = method.linearAlgebra();
+  return result;
 }
 
 namespace {
