@@ -58,19 +58,9 @@ TEST(AssembledProblem, JacobianGradientAndLagrangianHessianMatchCentralDifferenc
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   for (int trial = 0; trial < 2; ++trial) {
     const Eigen::VectorXd x = randomPoint(problem, rng);
-    EXPECT_LT(relativeError(problemJacobian(problem, x), numericJacobian(problem, x, kStep)), kTolerance);
-
-    Eigen::VectorXd gradient(x.size());
-    ASSERT_TRUE(problem.objectiveGradient(x.data(), gradient.data()).ok());
-    // The objective is quadratic, so a larger step is exact and rounds less.
-    EXPECT_LT(relativeError(gradient, numericGradient(problem, x, 1e-4)), kTolerance);
-
     Eigen::VectorXd lambda(problem.constraintCount());
     for (int r = 0; r < lambda.size(); ++r) lambda[r] = unit(rng);
-    const double sigma = 0.7;
-    EXPECT_LT(relativeError(problemHessian(problem, x, sigma, lambda),
-                            numericLagrangianHessian(problem, x, sigma, lambda, kStep)),
-              kTolerance);
+    expectDerivativesMatchCentralDifferences(problem, x, 0.7, lambda, kStep, kTolerance);
   }
 }
 

@@ -159,16 +159,9 @@ TEST(ElasticProblem, DerivativesMatchCentralDifferences) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   Eigen::VectorXd x = problem.initialGuess();
   for (int j = 0; j < x.size(); ++j) x[j] += 0.05 * unit(rng);
-  constexpr double kStep = 1e-6, kTolerance = 1e-5;
-  EXPECT_LT(relativeError(problemJacobian(problem, x), numericJacobian(problem, x, kStep)), kTolerance);
-  Eigen::VectorXd gradient(x.size());
-  ASSERT_TRUE(problem.objectiveGradient(x.data(), gradient.data()).ok());
-  EXPECT_LT(relativeError(gradient, numericGradient(problem, x, 1e-4)), kTolerance);
   Eigen::VectorXd lambda(problem.constraintCount());
   for (int r = 0; r < lambda.size(); ++r) lambda[r] = unit(rng);
-  EXPECT_LT(relativeError(problemHessian(problem, x, 0.7, lambda),
-                          numericLagrangianHessian(problem, x, 0.7, lambda, kStep)),
-            kTolerance);
+  expectDerivativesMatchCentralDifferences(problem, x, 0.7, lambda, 1e-6, 1e-5);
 }
 
 TEST(ConstraintFamily, NamesEveryBlockOfTheModelAndTheForceLimitInsideTheFrictionBlock) {

@@ -169,4 +169,16 @@ double largestOutside(const Eigen::MatrixXd& m, const Entries& entries, bool sym
   return largest;
 }
 
+void expectDerivativesMatchCentralDifferences(const Problem& problem, const Eigen::VectorXd& x, double sigma,
+                                              const Eigen::VectorXd& lambda, double step, double tolerance) {
+  EXPECT_LT(relativeError(problemJacobian(problem, x), numericJacobian(problem, x, step)), tolerance) << "Jacobian";
+  Eigen::VectorXd gradient(x.size());
+  ASSERT_TRUE(problem.objectiveGradient(x.data(), gradient.data()).ok());
+  EXPECT_LT(relativeError(gradient, numericGradient(problem, x, 1e-4)), tolerance) << "objective gradient";
+  EXPECT_LT(relativeError(problemHessian(problem, x, sigma, lambda),
+                          numericLagrangianHessian(problem, x, sigma, lambda, step)),
+            tolerance)
+      << "Hessian of the Lagrangian";
+}
+
 }  // namespace kleg::test

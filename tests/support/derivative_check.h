@@ -44,6 +44,14 @@ Eigen::MatrixXd numericResidualJacobian(const Problem& problem, const Eigen::Vec
 Eigen::MatrixXd numericLagrangianHessian(const Problem& problem, const Eigen::VectorXd& x, double sigma,
                                          const Eigen::VectorXd& lambda, double step);
 
+/// The whole Jacobian, the objective gradient and the Hessian of the
+/// Lagrangian at x (with σ and the multipliers `lambda`) against central
+/// differences, each within `tolerance` by relativeError. The gradient takes
+/// a step of 1e-4: every objective is quadratic, so a larger step is exact
+/// and rounds less.
+void expectDerivativesMatchCentralDifferences(const Problem& problem, const Eigen::VectorXd& x, double sigma,
+                                              const Eigen::VectorXd& lambda, double step, double tolerance);
+
 /// max |a − b| / (1 + max |b|).
 double relativeError(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b);
 /// The largest |m(r, c)| over the (r, c) that are not entries, nor mirror one when `symmetric`.

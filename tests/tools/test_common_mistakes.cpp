@@ -39,7 +39,9 @@ TEST_P(CommonMistake, IsRefusedOrDiagnosedNamingWhatItBreaks) {
   const RunResult run = plan(m);
   ASSERT_TRUE(run.exited) << run.how();
   EXPECT_EQ(run.exit_status, m.exit_status) << run.output();
-  if (m.exit_status == 2) EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << "one line: " << run.err;
+  if (m.exit_status == 2) {
+    EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << "one line: " << run.err;
+  }
   for (const std::string& words : m.says) EXPECT_NE(run.output().find(words), std::string::npos) << words << "\n" << run.output();
   // What it says of the mistake reads without e-notation: the refusal, or
   // the diagnosis's findings (the solver's own lines keep theirs).
@@ -47,7 +49,9 @@ TEST_P(CommonMistake, IsRefusedOrDiagnosedNamingWhatItBreaks) {
   std::istringstream lines(run.out);
   for (std::string line; m.exit_status == 1 && std::getline(lines, line);)
     if (line.rfind("  the ", 0) == 0) said += line + "\n";
-  if (m.exit_status == 1) EXPECT_FALSE(said.empty()) << "no finding: " << run.out;
+  if (m.exit_status == 1) {
+    EXPECT_FALSE(said.empty()) << "no finding: " << run.out;
+  }
   EXPECT_EQ(said.find("e+0"), std::string::npos) << "a number in e-notation: " << said;
 }
 
