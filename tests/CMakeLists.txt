@@ -73,8 +73,12 @@ endforeach()
 # Under the sanitizers the tests' own code is built without optimization:
 # it is thin (it calls the libraries and the kleg binary, which keep -O1),
 # and unoptimized it compiles in under half the time.
+# Optimized builds compile it at -O1: the code it runs is the libraries',
+# and at -O1 a test compiles in 0.6 of the time it takes at -O3.
 if(KLEG_SANITIZE)
   target_compile_options(kleg_tests PRIVATE -O0)
+elseif(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")
+  target_compile_options(kleg_tests PRIVATE -O1)
 endif()
 kleg_add_gtests(kleg_tests)
 
