@@ -44,6 +44,10 @@ struct TerrainPassSummary {
   /// timing the optimized durations must find, and why the first has none.
   int left_to_timing = 0;
   std::string first_left_to_timing;
+  /// The body's timing along the path is the one the pass searched for, not
+  /// the minimum-jerk one, and the fastest it moves [m/s].
+  bool retimed = false;
+  double fastest = 0.0;
 };
 
 struct Seed {

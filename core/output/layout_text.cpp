@@ -50,6 +50,10 @@ std::string terrainPassLine(const TerrainPassSummary& pass) {
       break;
   }
   std::string line = text;
+  if (pass.retimed) {
+    std::snprintf(text, sizeof text, "timed for ground in reach at every knot, at most %.3g m/s; ", pass.fastest);
+    line += text;
+  }
   if (pass.moved == 0) {
     line += "snapping moved none of the " + std::to_string(pass.footholds) + " footholds";
   } else {

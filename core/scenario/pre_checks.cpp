@@ -1,5 +1,6 @@
 #include "kleg/core/scenario/pre_checks.h"
 
+#include "kleg/core/scenario/gap_check.h"
 #include "kleg/core/scenario/reach_check.h"
 #include "kleg/core/scenario/weight_support_check.h"
 
@@ -10,6 +11,7 @@ void runPreChecks(const Scenario& scenario) {
   checkMovingStart(scenario);
   checkWeightCanBeCarried(scenario);
   checkReachAtTiming(scenario);
+  checkGapCrossing(scenario);
 }
 
 }  // namespace kleg

@@ -7,8 +7,8 @@
 
 namespace kleg {
 
-/// checkPushesAct, checkMovingStart, checkWeightCanBeCarried and
-/// checkReachAtTiming, in that order: the first refusal throws.
+/// checkPushesAct, checkMovingStart, checkWeightCanBeCarried,
+/// checkReachAtTiming and checkGapCrossing, in that order: the first refusal throws.
 void runPreChecks(const Scenario& scenario);
 
 }  // namespace kleg

@@ -16,6 +16,7 @@
 #include "kleg/core/terrain_pass/ground_cells.h"
 #include "kleg/core/terrain_pass/pass_text.h"
 #include "kleg/core/terrain_pass/planner_catalogue.h"
+#include "kleg/core/terrain_pass/timing_search.h"
 #include "kleg/core/terrain_pass/traversability.h"
 
 namespace kleg {
@@ -201,6 +202,11 @@ Seed TerrainPass::run(const ContactSchedule& schedule) {
   }
   if (!walk) source = BodyPathSource::in_place;
   if (!path) throw noPath(schedule);
+  // The timing along the path that gives every contact run ground in reach.
+  bool retimed = false;
+  if (walk)
+    if (const std::optional<BodyTiming> timing = chooseTiming(s, schedule, *path, *cells_))
+      if ((retimed = !timing->isMinimumJerk())) path = std::make_shared<TimedPath>(*path, *timing);
 
   Seed seed;
   checkTurnInPlace(*path, schedule.intervalCount());
@@ -209,6 +215,8 @@ Seed TerrainPass::run(const ContactSchedule& schedule) {
   summary.planner = s.planner.planner;
   summary.source = source;
   summary.path_length = path->length();
+  summary.retimed = retimed;
+  if (retimed) summary.fastest = path->timing().fastest();
 
   // Bad ground to keep the feet off: each foothold stays in its box.
   const bool keep_off_bad_ground = cells_->anyFootholdRefused();

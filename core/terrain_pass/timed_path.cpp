@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace kleg {
 namespace {
@@ -20,7 +21,7 @@ double angleDifference(double a, double b) {
 
 TimedPath::TimedPath(const std::vector<Eigen::Vector2d>& waypoints, double horizon, double start_yaw,
                      double goal_yaw, const std::function<double(double, double, double)>& height)
-    : horizon_(horizon), start_yaw_(start_yaw), goal_yaw_(goal_yaw) {
+    : horizon_(horizon), start_yaw_(start_yaw), goal_yaw_(goal_yaw), timing_(BodyTiming::minimumJerk(0.0, horizon)) {
   std::vector<Eigen::Vector2d> path;
   for (const Eigen::Vector2d& w : waypoints)
     if (path.empty() || (w - path.back()).norm() > 0.0) path.push_back(w);
@@ -35,6 +36,7 @@ TimedPath::TimedPath(const std::vector<Eigen::Vector2d>& waypoints, double horiz
     length_ = 0.0;
     return;
   }
+  timing_ = BodyTiming::minimumJerk(length_, horizon);
 
   // Equal arc-length samples of the polyline.
   const int M = std::max(1, static_cast<int>(std::ceil(length_ / kPathSampleSpacing)));
@@ -90,10 +92,16 @@ TimedPath::TimedPath(const std::vector<Eigen::Vector2d>& waypoints, double horiz
   }
 }
 
+TimedPath::TimedPath(const TimedPath& path, BodyTiming timing) : TimedPath(path) { timing_ = std::move(timing); }
+
 std::pair<std::size_t, double> TimedPath::locate(double t) const {
   if (points_.size() < 2) return {0, 0.0};
-  const double tau = std::clamp(t / horizon_, 0.0, 1.0);
-  const double sigma = length_ * MinimumJerkPath::s(tau) / spacing_;
+  return locateAt(timing_.progress(t));
+}
+
+std::pair<std::size_t, double> TimedPath::locateAt(double arc) const {
+  if (points_.size() < 2) return {0, 0.0};
+  const double sigma = arc / spacing_;
   const std::size_t last = points_.size() - 2;
   const std::size_t k = std::min(static_cast<std::size_t>(std::max(0.0, std::floor(sigma))), last);
   return {k, std::clamp(sigma - static_cast<double>(k), 0.0, 1.0)};
@@ -108,8 +116,7 @@ Eigen::Vector3d TimedPath::position(double t) const {
 Eigen::Vector3d TimedPath::velocity(double t) const {
   if (points_.size() < 2 || t < 0.0 || t > horizon_) return Eigen::Vector3d::Zero();
   const auto [k, f] = locate(t);
-  const double sigma_rate = length_ * MinimumJerkPath::sPrime(t / horizon_) / horizon_;  // σ̇ [m/s]
-  return (points_[k + 1] - points_[k]) / spacing_ * sigma_rate;
+  return (points_[k + 1] - points_[k]) / spacing_ * timing_.rate(t);
 }
 
 double TimedPath::yaw(double t) const {
@@ -125,8 +132,19 @@ double TimedPath::yawRate(double t) const {
   if (t < 0.0 || t > horizon_) return 0.0;
   if (yaw_.size() < 2) return (goal_yaw_ - start_yaw_) * MinimumJerkPath::sPrime(t / horizon_) / horizon_;
   const auto [k, f] = locate(t);
-  const double sigma_rate = length_ * MinimumJerkPath::sPrime(t / horizon_) / horizon_;  // σ̇ [m/s]
-  return (yaw_[k + 1] - yaw_[k]) / spacing_ * sigma_rate;
+  return (yaw_[k + 1] - yaw_[k]) / spacing_ * timing_.rate(t);
+}
+
+Eigen::Vector3d TimedPath::pointAt(double sigma) const {
+  if (points_.size() < 2) return points_.front();
+  const auto [k, f] = locateAt(sigma);
+  return (1.0 - f) * points_[k] + f * points_[k + 1];
+}
+
+double TimedPath::yawAt(double sigma) const {
+  if (yaw_.size() < 2) return yaw_.front();
+  const auto [k, f] = locateAt(sigma);
+  return (1.0 - f) * yaw_[k] + f * yaw_[k + 1];
 }
 
 }  // namespace kleg

@@ -1,9 +1,11 @@
 #pragma once
 /// A body path through planar waypoints, timed over the horizon so that it
-/// starts and ends at rest: the arc length travelled at t is
+/// starts and ends at rest: the arc length travelled at t is σ(t) of its
+/// BodyTiming, by default
 ///   σ(t) = L s(t/T),  s(τ) = 10τ³ − 15τ⁴ + 6τ⁵,
 /// the minimum-jerk profile of the straight-line reference applied to the
-/// length L of the path. The path is resampled at equal arc length; between
+/// length L of the path (the terrain pass may choose another, timing_search.h).
+/// The path is resampled at equal arc length; between
 /// samples it is linear, so ċ_ref(t) = (P_{k+1} − P_k)/Δσ · σ̇(t).
 /// The heading follows the tangent, ψ = atan2 of the chord over ± kHeadingWindow
 /// of arc length (one-sided at the ends, so it is constant there), unwrapped
@@ -30,6 +32,7 @@
 #include <vector>
 
 #include "kleg/core/model/reference_path.h"
+#include "kleg/core/terrain_pass/body_timing.h"
 
 namespace kleg {
 
@@ -52,6 +55,8 @@ class TimedPath : public ReferencePath {
   /// heads ψ_start = `start_yaw` at the start and ψ_goal = `goal_yaw` at the goal.
   TimedPath(const std::vector<Eigen::Vector2d>& waypoints, double horizon, double start_yaw, double goal_yaw,
             const std::function<double(double, double, double)>& height);
+  /// The same path with another timing over it (of the same length and horizon).
+  TimedPath(const TimedPath& path, BodyTiming timing);
 
   Eigen::Vector3d position(double t) const override;
   Eigen::Vector3d velocity(double t) const override;
@@ -60,10 +65,16 @@ class TimedPath : public ReferencePath {
   double yawRate(double t) const override;
 
   double length() const { return length_; }  ///< L [m]
+  const BodyTiming& timing() const { return timing_; }
+  /// The point and the heading at arc length σ, as position() and yaw() give them when σ(t) = σ.
+  Eigen::Vector3d pointAt(double sigma) const;
+  double yawAt(double sigma) const;
 
  private:
   /// The sample index k and the fraction within [σ_k, σ_{k+1}] at time t.
   std::pair<std::size_t, double> locate(double t) const;
+  /// The same at arc length σ.
+  std::pair<std::size_t, double> locateAt(double sigma) const;
 
   double horizon_;
   double length_ = 0.0;
@@ -71,6 +82,7 @@ class TimedPath : public ReferencePath {
   std::vector<Eigen::Vector3d> points_;  ///< P_k = (x, y, z) at σ_k = kΔσ
   std::vector<double> yaw_;              ///< ψ_k
   double start_yaw_, goal_yaw_;          ///< ψ_start, ψ_goal: the turn in place of a point path
+  BodyTiming timing_;                    ///< σ(t)
 };
 
 }  // namespace kleg
