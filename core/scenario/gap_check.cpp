@@ -109,13 +109,14 @@ std::string gapCheckSkipped(const Scenario& s) {
   return "";
 }
 
-std::optional<GapVerdict> gapVerdict(const Scenario& s, const ContactSchedule& schedule) {
+std::optional<GapVerdict> gapVerdict(const Scenario& s, const ContactSchedule& schedule, double speed_limit) {
   if (!gapCheckSkipped(s).empty()) return std::nullopt;
   const int N = schedule.intervalCount();
   const double dt = s.gait.dt, T = N * dt, psi = s.task.yaw;
   const double a_max = s.environment.friction * s.environment.gravity;
   const double walk = (s.task.goal - s.task.start).norm();
-  const double v_max = std::min(0.5 * a_max * T, std::sqrt(a_max * walk));
+  const double v_timing = std::min(0.5 * a_max * T, std::sqrt(a_max * walk));
+  const double v_max = std::min(v_timing, speed_limit);
   std::vector<double> steps = knotSteps(s, schedule, Eigen::Matrix3d::Identity(), 0);
   double fastest = 0.0;  // the largest step, over Δt [m/s]
   for (double& step : steps) step = std::min(step, v_max * dt), fastest = std::max(fastest, step / dt);
@@ -171,8 +172,10 @@ std::optional<GapVerdict> gapVerdict(const Scenario& s, const ContactSchedule& s
     const double air_needed = (width - verdict.reach) / fastest;
     const double flight = std::ceil(air_needed / dt - 1.0 - 1e-9) * dt;
     const double range = 0.5 * (width - fastest * verdict.air) / (std::abs(std::cos(psi)) + 1e-300);
-    const std::string speed_why = fastest < v_max - 1e-9 ? "the momentum robot.max_normal_force allows"
-                                  : v_max < std::sqrt(a_max * walk) ? "μ g0 T/2" : "√(μ g0 D) over the walk D = " + number(walk) + " m";
+    const std::string speed_why = fastest < v_max - 1e-9         ? "the momentum robot.max_normal_force allows"
+                                  : v_max < v_timing - 1e-9        ? "the fastest the terrain pass times the body, 3 L/T"
+                                  : v_max < std::sqrt(a_max * walk) ? "μ g0 T/2"
+                                                                    : "√(μ g0 D) over the walk D = " + number(walk) + " m";
     verdict.message =
         "the gait cannot carry " + names + " over the gap from x = " + number(near) + " to " + number(far) + " m, " +
         number(width) + " m wide: a reach row of interval i holds at c_i only, so the CoM passes " +

@@ -43,7 +43,9 @@ struct GapVerdict {
 };
 
 /// Nothing when the check does not apply or the gait crosses every gap.
-std::optional<GapVerdict> gapVerdict(const Scenario& scenario, const ContactSchedule& schedule);
+/// `speed_limit` lowers v_max to the fastest a searched timing moves.
+std::optional<GapVerdict> gapVerdict(const Scenario& scenario, const ContactSchedule& schedule,
+                                     double speed_limit = kInfinity);
 
 /// Once the gait is built: InputError at environment.terrain when the gait cannot cross.
 void checkGapCrossing(const Scenario& scenario);

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "kleg/core/input/error.h"
+#include "kleg/core/scenario/gap_check.h"
 #include "kleg/core/scenario/scenario.h"
 #include "kleg/core/terrain_pass/body_path_planner.h"
 #include "kleg/core/terrain_pass/contact_timing.h"
@@ -72,6 +73,7 @@ class TerrainPass {
  private:
   void checkEnd(const Eigen::Vector2d& p, double yaw, const char* which);
   InputError noPath(const ContactSchedule& schedule) const;
+  InputError noTiming(const ContactSchedule& schedule, const TimedPath& path) const;
   /// The straight line from start to goal, timed as a planned path is.
   std::shared_ptr<const TimedPath> straightLine() const;
   void checkTurnInPlace(const TimedPath& path, int intervals) const;
@@ -154,6 +156,22 @@ InputError TerrainPass::noPath(const ContactSchedule& schedule) const {
   return error("planner", message);
 }
 
+/// No timing along the path gives every contact run ground in reach: say
+/// which bounds the search kept to, and which run the minimum-jerk timing
+/// leaves without ground and what would cross there.
+InputError TerrainPass::noTiming(const ContactSchedule& schedule, const TimedPath& path) const {
+  const double a_max = scenario_.environment.friction * scenario_.environment.gravity;
+  const double T = schedule.intervalCount() * scenario_.gait.dt;
+  const double fastest = std::min(kSpeedFactor * path.length() / T, std::sqrt(a_max * path.length()));
+  std::string message = "no timing of the body along its path of " + shortNumber(path.length()) +
+                        " m (at rest at both ends, |s̈| ≤ μ g0 = " + shortNumber(a_max) + " m/s², at most " +
+                        shortNumber(fastest) + " m/s) gives every contact run ground in reach at each of its knots";
+  if (const std::optional<GapVerdict> gap = gapVerdict(scenario_, schedule, fastest)) return error("environment.terrain", gap->message);
+  if (const std::optional<std::string> missing = missingFoothold(scenario_, schedule, path, *cells_))
+    message += "; timed with minimum jerk, " + *missing;
+  return error("environment", message);
+}
+
 /// A walk is checked by the planner, at the headings of its states from
 /// task.start_yaw to task.yaw; a turn on the spot is planned by no one, so
 /// its poses at the knots, the ones the reach boxes are built at, are checked
@@ -204,9 +222,11 @@ Seed TerrainPass::run(const ContactSchedule& schedule) {
   if (!path) throw noPath(schedule);
   // The timing along the path that gives every contact run ground in reach.
   bool retimed = false;
-  if (walk)
-    if (const std::optional<BodyTiming> timing = chooseTiming(s, schedule, *path, *cells_))
-      if ((retimed = !timing->isMinimumJerk())) path = std::make_shared<TimedPath>(*path, *timing);
+  if (walk) {
+    const std::optional<BodyTiming> timing = chooseTiming(s, schedule, *path, *cells_);
+    if (!timing) throw noTiming(schedule, *path);
+    if ((retimed = !timing->isMinimumJerk())) path = std::make_shared<TimedPath>(*path, *timing);
+  }
 
   Seed seed;
   checkTurnInPlace(*path, schedule.intervalCount());

@@ -70,7 +70,7 @@ std::optional<BodyTiming> chooseTiming(const Scenario& scenario, const ContactSc
   const int q = static_cast<int>(std::floor(a_max / da));
   const int n_max = static_cast<int>(std::floor(std::min(kSpeedFactor * L / T, std::sqrt(a_max * L)) / dv));
   const std::size_t speeds = static_cast<std::size_t>(n_max + 1), states = static_cast<std::size_t>(K + 1) * speeds;
-  if (q < 1 || n_max < 1 || static_cast<double>(states) * (N + 1) > kMaxTimingStates) return std::nullopt;
+  if (q < 1 || n_max < 1 || static_cast<double>(states) * (N + 1) > kMaxTimingStates) return minimum_jerk;
 
   // Whether knot i's legs have ground at σ = k δσ, each leg asked once per k.
   std::vector<std::vector<std::int8_t>> leg_ground(static_cast<std::size_t>(schedule.legCount()),
