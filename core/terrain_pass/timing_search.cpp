@@ -56,6 +56,7 @@ std::optional<BodyTiming> chooseTiming(const Scenario& scenario, const ContactSc
   // The minimum-jerk timing serves when each run's box at its middle holds
   // ground, as the snapping asks: every plan it gave stays as it was.
   const BodyTiming& minimum_jerk = path.timing();
+  if (scenario.gait.optimizesDurations()) return minimum_jerk;  // the optimizer times the phases
   const std::vector<ContactRun>& runs = schedule.runs();
   if (std::all_of(runs.begin(), runs.end(), [&](const ContactRun& run) {
         return ground.at(run.leg, minimum_jerk.progress(run.middleTime(dt)));

@@ -37,8 +37,8 @@ constexpr double kMaxTimingStates = 2.0e7;
 
 /// The timing of `path` (a walk, not a point) under which every contact run
 /// of `schedule` has ground in reach at each of its knots: the path's own
-/// minimum-jerk timing when it serves (or the grid would pass
-/// kMaxTimingStates), else the searched one nearest it; nothing when the
+/// minimum-jerk timing when it serves, when the durations are optimized (the
+/// optimizer times the walk) or when the grid would pass kMaxTimingStates, else the searched one nearest it; nothing when the
 /// search finds none.
 std::optional<BodyTiming> chooseTiming(const Scenario& scenario, const ContactSchedule& schedule,
                                        const TimedPath& path, const GroundCells& cells);

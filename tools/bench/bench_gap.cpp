@@ -6,7 +6,10 @@
 /// of them, and prints side by side the medians of the process's wall time,
 /// of the terrain pass (summary.txt's line), of the setup (reading, pass and
 /// assembly) and of the solve (solution.json), with the iterations and the
-/// objective of the last run.
+/// objective of the last run. Beside the 0.3 s target it prints the median
+/// of gap_flying_trot.yaml (the timing the pass searched) and beside the
+/// 0.1 s target that of the refusal of gap_wide.yaml's trot without flights at
+/// Δt 0.02 over 0.40 m, refused before any solve.
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -38,6 +41,9 @@ namespace {
 constexpr const char* kAbout = "Whole `kleg plan` runs over a gap, terrain pass included: gap_wide against gap.yaml.";
 
 using kleg::bench::median;
+
+constexpr double kPlanTarget = 0.3;     ///< the 0.5 m gap plan, whole process [s]
+constexpr double kRefusalTarget = 0.1;  ///< the geometric refusal [s]
 
 namespace fs = std::filesystem;
 
@@ -72,6 +78,21 @@ double terrainPassSeconds(const fs::path& summary) {
   return 0.0;
 }
 
+/// gap_wide.yaml's trot without flights at dt 0.02 (supports 0.3 s, four
+/// cycles) over 0.40 m, more than 2 b_x + v_max dt, written to `path`.
+std::filesystem::path plainTrotOver040(const std::string& gap_wide, const std::string& path) {
+  std::ifstream in(gap_wide);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  std::string text = buffer.str();
+  const std::string gap = "width: 0.45}";
+  text.replace(text.find(gap), gap.size(), "width: 0.40}");
+  const std::size_t from = text.find("  dt: 0.05"), to = text.find("planner:");
+  text.replace(from, to - from, "  dt: 0.02\n  pattern: {type: trot, cycles: 4, swing: 0.3, stance: 0.0, settle: 0.2}\n");
+  std::ofstream(path) << text;
+  return path;
+}
+
 struct Runs {
   std::string scenario;
   std::string solver_option;  ///< --solver's value, empty for the scenario's
@@ -92,11 +113,14 @@ int main(int argc, char** argv) {
       .repeats(repeats)
       .option("--kleg", kleg, "the kleg program");
   if (const int status = command_line.parse(argc, argv); status >= 0) return status;
+  const std::string examples = KLEG_EXAMPLES_DIR;
   if (scenarios.empty())
-    scenarios = {std::string(KLEG_EXAMPLES_DIR) + "/gap.yaml", std::string(KLEG_EXAMPLES_DIR) + "/gap_wide.yaml",
-                 std::string(KLEG_EXAMPLES_DIR) + "/gap_wide.yaml:ipopt"};
+    scenarios = {examples + "/gap.yaml", examples + "/gap_wide.yaml", examples + "/gap_wide.yaml:ipopt",
+                 examples + "/gap_flying_trot.yaml"};
 
   const fs::path out = fs::temp_directory_path() / ("kleg_bench_gap_" + std::to_string(getpid()));
+  const fs::path refused = plainTrotOver040(examples + "/gap_wide.yaml", out.string() + "_trot.yaml");
+  std::vector<double> refusal;
   std::vector<Runs> runs;
   for (const std::string& s : scenarios) {
     const std::size_t colon = s.rfind(':');
@@ -104,6 +128,13 @@ int main(int argc, char** argv) {
     runs.push_back(Runs{named ? s.substr(0, colon) : s, named ? s.substr(colon + 1) : "", {}, {}, {}, {}, 0, 0.0, ""});
   }
   for (int r = 0; r < repeats; ++r) {
+    const auto refusal_start = std::chrono::steady_clock::now();
+    const int refusal_status = run({kleg, "plan", refused.string(), "--out", out.string(), "--no-plots", "--quiet"});
+    refusal.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - refusal_start).count());
+    if (refusal_status != 2) {
+      std::fprintf(stderr, "kleg_bench_gap: the plain trot over 0.40 m exited with %d, not 2\n", refusal_status);
+      return 1;
+    }
     for (Runs& scenario : runs) {
       const auto start = std::chrono::steady_clock::now();
       std::vector<std::string> command{kleg, "plan", scenario.scenario, "--out", out.string(), "--no-plots", "--quiet"};
@@ -128,6 +159,7 @@ int main(int argc, char** argv) {
     }
   }
   fs::remove_all(out);
+  fs::remove(refused);
 
   std::printf("kleg plan --no-plots --quiet, medians of %d runs (the first scenario is the baseline)\n", repeats);
   std::printf("%-20s %-9s %10s %10s %12s %10s %10s %14s\n", "scenario", "solver", "process s", "pass s",
@@ -137,5 +169,11 @@ int main(int argc, char** argv) {
                 fs::path(scenario.scenario).filename().string().c_str(), scenario.solver.c_str(),
                 median(scenario.process), median(scenario.pass), median(scenario.setup), median(scenario.solve),
                 scenario.iterations, scenario.objective);
+  for (const Runs& scenario : runs)
+    if (fs::path(scenario.scenario).filename() == "gap_flying_trot.yaml" && scenario.solver_option.empty())
+      std::printf("gap_flying_trot.yaml, the 0.5 m gap: %.4f s (target under %.1f s: %s)\n", median(scenario.process),
+                  kPlanTarget, median(scenario.process) < kPlanTarget ? "met" : "missed");
+  std::printf("plain trot over 0.40 m at dt 0.02, refused: %.4f s (target under %.1f s: %s)\n", median(refusal),
+              kRefusalTarget, median(refusal) < kRefusalTarget ? "met" : "missed");
   return 0;
 }
