@@ -98,9 +98,9 @@ TEST(TerrainPassGaps, AFlightBetweenTheDiagonalPairsCarriesATrotOverWhatItsReach
   // The planner's search for a way round fails; it need not take long.
   const std::string limit = "time_limit: 2.0";
   plain.replace(plain.find(limit), limit.size(), "time_limit: 0.1");
-  expectInputError(plain, "lies wholly over refused ground");
-  expectInputError(plain, "the gap from (0.70, ");
-  expectInputError(plain, "F, on the ground from t = ");  // LF or RF, a front leg
+  // No timing the pass searches crosses it (timing_search.h): the front legs' band.
+  expectInputError(plain, "the gait cannot carry LF and RF over the gap from x = 0.7 to 1.15 m, 0.45 m wide");
+  expectInputError(plain, "crosses at most 2 b_x + v_max·0.05 s = 0.3 + ");
 
   const Solved narrower = solve(flyingTrot(0.70));
   ASSERT_TRUE(narrower.result.converged()) << narrower.result.brief();
@@ -111,9 +111,9 @@ TEST(TerrainPassGaps, AFlightBetweenTheDiagonalPairsCarriesATrotOverWhatItsReach
   const auto knot = [&](double t) { return static_cast<std::size_t>(std::lround(t / dt)); };
   EXPECT_GE(narrower.plan.com[knot(1.4)].x() - narrower.plan.com[knot(1.15)].x(), 0.40 - 1e-6);
 
-  expectInputError(flyingTrot(0.85), "no foothold for leg LH, on the ground from t = 2 to 2.4 s");
-  expectInputError(flyingTrot(0.85), "the gap from (0.70, 0.20) to (1.55, 0.20), 0.85 m along the walk");
-  expectInputError(flyingTrot(0.85), "or a flight phase over the gap");
+  // Wider than the searched timings carry the front legs through a flight.
+  expectInputError(flyingTrot(0.85), "the gait cannot carry LF and RF over the gap from x = 0.7 to 1.55 m, 0.85 m wide");
+  expectInputError(flyingTrot(0.85), "the smallest change that crosses it: LF and RF in the air together for ");
 }
 
 TEST(TerrainPassGaps, TheLineSaysWhenTheStraightLineServedWithoutASearch) {
