@@ -9,7 +9,8 @@
 /// objective of the last run. Beside the 0.3 s target it prints the median
 /// of gap_flying_trot.yaml (the timing the pass searched) and beside the
 /// 0.1 s target that of the refusal of gap_wide.yaml's trot without flights at
-/// Δt 0.02 over 0.40 m, refused before any solve.
+/// Δt 0.02 over 0.40 m (tests/corpus/bad/gap_plain_trot_too_wide.yaml),
+/// refused before any solve.
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -78,21 +79,6 @@ double terrainPassSeconds(const fs::path& summary) {
   return 0.0;
 }
 
-/// gap_wide.yaml's trot without flights at dt 0.02 (supports 0.3 s, four
-/// cycles) over 0.40 m, more than 2 b_x + v_max dt, written to `path`.
-std::filesystem::path plainTrotOver040(const std::string& gap_wide, const std::string& path) {
-  std::ifstream in(gap_wide);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  std::string text = buffer.str();
-  const std::string gap = "width: 0.45}";
-  text.replace(text.find(gap), gap.size(), "width: 0.40}");
-  const std::size_t from = text.find("  dt: 0.05"), to = text.find("planner:");
-  text.replace(from, to - from, "  dt: 0.02\n  pattern: {type: trot, cycles: 4, swing: 0.3, stance: 0.0, settle: 0.2}\n");
-  std::ofstream(path) << text;
-  return path;
-}
-
 struct Runs {
   std::string scenario;
   std::string solver_option;  ///< --solver's value, empty for the scenario's
@@ -119,7 +105,7 @@ int main(int argc, char** argv) {
                  examples + "/gap_flying_trot.yaml"};
 
   const fs::path out = fs::temp_directory_path() / ("kleg_bench_gap_" + std::to_string(getpid()));
-  const fs::path refused = plainTrotOver040(examples + "/gap_wide.yaml", out.string() + "_trot.yaml");
+  const fs::path refused = fs::path(examples) / ".." / "tests" / "corpus" / "bad" / "gap_plain_trot_too_wide.yaml";
   std::vector<double> refusal;
   std::vector<Runs> runs;
   for (const std::string& s : scenarios) {
@@ -159,7 +145,6 @@ int main(int argc, char** argv) {
     }
   }
   fs::remove_all(out);
-  fs::remove(refused);
 
   std::printf("kleg plan --no-plots --quiet, medians of %d runs (the first scenario is the baseline)\n", repeats);
   std::printf("%-20s %-9s %10s %10s %12s %10s %10s %14s\n", "scenario", "solver", "process s", "pass s",
