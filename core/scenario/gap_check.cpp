@@ -77,7 +77,10 @@ bool crosses(const Scenario& s, const ContactSchedule& schedule, const std::vect
     }
     return set;
   };
-  const double start = s.startCom().x();
+  // An end whose feet stand over the gap is the terrain pass's to refuse.
+  const double start = s.startCom().x(), goal = s.goalCom().x();
+  if (outside({{start, start}}, 0).empty() || (s.task.final_com_xy && outside({{goal, goal}}, N - 1).empty()))
+    return true;
   Intervals reach = outside({{start, start}}, 0);
   for (int i = 0; i < N && !reach.empty(); ++i) {
     Intervals grown;
@@ -89,7 +92,6 @@ bool crosses(const Scenario& s, const ContactSchedule& schedule, const std::vect
     reach = outside(std::move(grown), i + 1);
   }
   if (!s.task.final_com_xy) return !reach.empty();
-  const double goal = s.goalCom().x();
   return std::any_of(reach.begin(), reach.end(),
                      [&](const auto& r) { return goal >= r.first - kSlack && goal <= r.second + kSlack; });
 }

@@ -50,12 +50,11 @@ TEST(TerrainPassGaps, TheWidestGapATrotCrossesIsTwiceItsReachAlongTheWalk) {
     const GroundBox& box = *seed.foothold_regions[r];
     EXPECT_TRUE(box.upper.x() < 0.8 || box.lower.x() > 0.8 + 0.54) << box.lower.x() << " " << box.upper.x();
   }
-  expectInputError(longLegTrot(0.66), "lies wholly over refused ground");
-  expectInputError(longLegTrot(0.66), "the gap from (0.80, ");
-  expectInputError(longLegTrot(0.66), "to (1.46, ");
-  expectInputError(longLegTrot(0.66), "0.66 m along the walk, wider than the 0.6");
-  expectInputError(longLegTrot(0.66), "must be in the air then: a swing of ");
-  expectInputError(longLegTrot(0.66), "or a flight phase over the gap");
+  // No timing carries the front feet over more: the one interval of a
+  // hand-over adds v_max Δt (at most 3 L/T, here 0.835 m/s) to 2·b_x.
+  expectInputError(longLegTrot(0.66), "the gait cannot carry LF and RF over the gap from x = 0.8 to 1.46 m, 0.66 m wide");
+  expectInputError(longLegTrot(0.66), "crosses at most 2 b_x + v_max·0.02 s = 0.6 + 0.0167 = 0.617 m");
+  expectInputError(longLegTrot(0.66), "the smallest change that crosses it: LF and RF in the air together for ");
 }
 
 /// The flying trot of gap_wide.yaml with the gap from x = 0.70 `width` wide.
@@ -134,15 +133,17 @@ TEST(TerrainPassGaps, TheLineSaysWhenTheStraightLineServedWithoutASearch) {
 }
 
 TEST(TerrainPassGaps, WithOptimizedDurationsAGapTheWrittenTimingCannotCrossIsLeftToTheOptimizer) {
-  // gap_wide's gap moved 5 cm nearer: as written, RF stands from 0.8 to
-  // 1.2 s with its reach wholly over the gap from 1 s on, and the pass
-  // refuses. With the durations free the pass gives such a run the foothold
-  // cell nearest its nominal place, says so, and the optimizer finds a
-  // timing that keeps every foot off the gap.
+  // gap_wide's gap moved 5 cm nearer: timed with minimum jerk, RF stands
+  // from 0.8 to 1.2 s with its reach wholly over the gap from 1 s on; with
+  // the durations as written the pass times the body otherwise along the
+  // line (timing_search.h). With the durations free the pass leaves the
+  // timing to the optimizer: it gives such a run the foothold cell nearest
+  // its nominal place, says so, and the optimizer finds a timing that keeps
+  // every foot off the gap.
   std::string text = exampleText("gap_wide.yaml");
   const std::string gap = "x: 0.7,";
   text.replace(text.find(gap), gap.size(), "x: 0.65,");
-  expectInputError(text, "no foothold for leg RF, on the ground from t = 0.8 to 1.2 s");
+  EXPECT_TRUE(passSeed(*scenarioFrom(text)).terrain_pass->retimed);
 
   const std::string gait_end = "    - {type: stance, duration: 0.2}\nplanner:";
   std::string scenario = text;
