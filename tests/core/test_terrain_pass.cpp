@@ -233,12 +233,12 @@ TEST(TerrainPass, AWalledOffGoalIsAnInputError) {
 }
 
 TEST(TerrainPass, AGapTooWideToStepOverIsAnInputError) {
-  // The straight line meets a pose where a leg's whole reach is over the gap.
+  // The plain trot keeps a front foot down at every knot: refused before
+  // the pass, with the widest gap it crosses (2 b_x + v_max Δt).
   expectInputError(passScenario("{terrain: {type: gap, x: 0.3, width: 1.3}}", "[2.2, 0.0]", 2,
                                 "{enabled: true, time_limit: 0.1}"),
-                   "no path from start to goal: RRTConnect found none within 0.1 s (planner.time_limit); on the "
-                   "straight line, leg LF at (0.10, 0.00) has no foothold within reach: of its 117 cells, 117 lie "
-                   "over a gap");
+                   "environment.terrain: the gait cannot carry LF and RF over the gap from x = 0.3 to 1.6 m, 1.3 m "
+                   "wide");
 }
 
 TEST(TerrainPass, AnEndWhoseReachBoxMeetsARegionPlansWhileTheTrunkAndNominalFeetAreClear) {
