@@ -1,5 +1,5 @@
 #pragma once
-/// The body's timing along its path (SPEC section 3): a progress σ(t) from
+/// The body's timing along its path (docs/model.md, References): a progress σ(t) from
 /// rest at the start to rest at the goal over the horizon, |σ̈| ≤ μ g0, the
 /// phase durations as written, under which every contact run has ground in
 /// reach at each of its knots: at t_i the leg's reach box, beside the pose

@@ -1,5 +1,5 @@
-/// The terrain pass chooses the body's timing along its path (SPEC section
-/// 3): a flying trot crosses a gap wherever it lies, the minimum-jerk timing
+/// The terrain pass chooses the body's timing along its path (docs/model.md,
+/// References): a flying trot crosses a gap wherever it lies, the minimum-jerk timing
 /// stays where it serves, and a gap no timing crosses is refused before any
 /// solve, with the bound of the discrete model.
 
