@@ -1,7 +1,8 @@
 /// `kleg simulate` through the real binary: the Go2 trot planned, settled on
 /// the simulated ground and tracked to its end by the joint PD baseline, with
 /// figures that must hold physically, and by the whole-body QP, within the
-/// bounds it promises; bad solutions and options refused in
+/// bounds it promises; `kleg view` carrying the simulation over the plan, and
+/// refusing one of another plan; bad solutions and options refused in
 /// one line naming the file and key or the option, exit status 2, nothing
 /// written; a build without MuJoCo says what it needs.
 
@@ -21,6 +22,7 @@
 #include "support/csv_table.h"
 #include "support/robot_layer.h"
 #include "support/run_kleg.h"
+#include "support/viewer_page_plans.h"
 
 namespace kleg::test {
 namespace {
@@ -86,6 +88,29 @@ class Simulate : public ::testing::Test {
     EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
     for (const std::string& text : named) EXPECT_NE(run.err.find(text), std::string::npos) << run.err;
     EXPECT_FALSE(fs::exists(out));
+  }
+
+  /// The plan simulated by the joint PD baseline into its default folder,
+  /// simulate beside the solution, once.
+  static fs::path simulatedBeside() {
+    const fs::path out = solution().parent_path() / "simulate";
+    if (fs::exists(out / "simulate.json")) return out;
+    const RunResult run = launchKleg({"simulate", solution().string(), "--controller", "pd", "--no-plots"});
+    EXPECT_EQ(run.exit_status, 0) << run.output();
+    return out;
+  }
+
+  /// Runs kleg view and checks the refusal: exit 2, one line holding each of `named`, no page.
+  static void expectViewRefused(const std::vector<std::string>& arguments, const std::vector<std::string>& named) {
+    const fs::path page = *folder_ / "refused.html";
+    std::vector<std::string> all{"view"};
+    all.insert(all.end(), arguments.begin(), arguments.end());
+    all.insert(all.end(), {"--out", page.string()});
+    const RunResult run = launchKleg(all);
+    EXPECT_EQ(run.exit_status, 2) << run.output();
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+    for (const std::string& text : named) EXPECT_NE(run.err.find(text), std::string::npos) << run.err;
+    EXPECT_FALSE(fs::exists(page));
   }
 
   static fs::path* folder_;
@@ -192,6 +217,106 @@ TEST_F(Simulate, TheWholeBodyControllerTracksTheGo2TrotWithinItsBounds) {
   EXPECT_LE(qp["median_seconds"].get<double>(), qp["max_seconds"].get<double>());
   EXPECT_GE(summary["contact_mismatches"].get<long>(), 0);
   EXPECT_NE(run.out.find("QP " + std::to_string(qp["solves"].get<long>()) + " steps"), std::string::npos) << run.out;
+}
+
+TEST_F(Simulate, TheViewerCarriesTheSimulationBesideThePlan) {
+  const fs::path simulated = simulatedBeside();
+  const fs::path page = *folder_ / "simulated.html";
+  // Found beside the solution without being named.
+  const RunResult run = launchKleg({"view", solution().string(), "--out", page.string()});
+  ASSERT_EQ(run.exit_status, 0) << run.output();
+  const json plans = plansOf(page);
+  ASSERT_EQ(plans.size(), 1u);
+  ASSERT_TRUE(plans[0].contains("simulation")) << "the page holds no simulation";
+  const json& shown = plans[0]["simulation"];
+  const json plan = readJsonFile(solution());
+  const json summary = readJsonFile(simulated / "simulate.json");
+  EXPECT_EQ(shown["folder"], simulated.string());
+  EXPECT_EQ(shown["controller"], "joint_pd");
+  EXPECT_EQ(shown["completed"], summary["completed"]);
+  EXPECT_EQ(shown["fell"], summary["fell"]);
+  ASSERT_EQ(shown["frames"].size(), plan["legs"].size());
+  for (std::size_t leg = 0; leg < plan["legs"].size(); ++leg)
+    EXPECT_EQ(shown["frames"][leg], plan["robot"]["legs"][leg]["frame"]);
+
+  // Every row of the plan's time (the settle's are left out), at its knots,
+  // with the simulated base, joints, CoM and forces of simulate.csv to the
+  // page's 6 significant digits.
+  const CsvTable csv = readCsv(simulated / "simulate.csv");
+  std::vector<const std::vector<double>*> rows;
+  for (const auto& row : csv.rows)
+    if (row[0] >= 0.0) rows.push_back(&row);
+  ASSERT_EQ(shown["time"].size(), plan["time"].size());
+  ASSERT_EQ(shown["time"].size(), rows.size());
+  ASSERT_EQ(shown["rows"].get<std::size_t>(), rows.size());
+  const auto near = [](double shown_value, double written) {
+    return std::abs(shown_value - written) <= 1e-5 * std::max(1.0, std::abs(written));
+  };
+  const std::vector<std::string> joints = plan["joints"]["names"].get<std::vector<std::string>>();
+  const std::vector<std::string> legs = plan["legs"].get<std::vector<std::string>>();
+  const char* base_columns[] = {"base_x", "base_y", "base_z", "base_qx", "base_qy", "base_qz", "base_qw"};
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const std::vector<double>& row = *rows[r];
+    ASSERT_TRUE(near(shown["time"][r].get<double>(), plan["time"][r].get<double>())) << r;
+    for (int c = 0; c < 7; ++c)
+      ASSERT_TRUE(near(shown["base"][r][c].get<double>(), row[csv.column(base_columns[c])])) << r << " " << c;
+    for (int c = 0; c < 3; ++c)
+      ASSERT_TRUE(near(shown["com"][r][c].get<double>(), row[csv.column(std::string("com_") + "xyz"[c])])) << r;
+    for (std::size_t j = 0; j < joints.size(); ++j)
+      ASSERT_TRUE(near(shown["q"][r][j].get<double>(), row[csv.column("q_" + joints[j])])) << r << " " << joints[j];
+    for (std::size_t leg = 0; leg < legs.size(); ++leg)
+      for (int c = 0; c < 3; ++c)
+        ASSERT_TRUE(near(shown["force"][r][leg][c].get<double>(),
+                         row[csv.column("force_" + legs[leg] + "_" + "xyz"[c])])) << r << " " << legs[leg];
+  }
+  // Physically the simulated robot's: its stance feet carry its weight mid-plan,
+  // and it moves with the plan from start to end.
+  const std::size_t middle = rows.size() / 2;
+  double support = 0.0;
+  for (std::size_t leg = 0; leg < legs.size(); ++leg) support += shown["force"][middle][leg][2].get<double>();
+  EXPECT_GT(support, 0.5 * plan["mass"].get<double>() * 9.81);
+  const double travelled = shown["base"].back()[0].get<double>() - shown["base"][0][0].get<double>();
+  const double planned = plan["joints"]["base"].back()[0].get<double>() - plan["joints"]["base"][0][0].get<double>();
+  EXPECT_GT(travelled, 0.5 * planned);
+
+  // Named, the same folder gives the same page.
+  const fs::path named = *folder_ / "named.html";
+  ASSERT_EQ(launchKleg({"view", solution().string(), "--simulation", simulated.string(), "--out", named.string()})
+                .exit_status,
+            0);
+  EXPECT_EQ(plansOf(named), plans);
+  // A solution with no simulation beside it shows the plan alone.
+  const fs::path alone = edited("alone.json", [](json&) {});
+  const fs::path plain = *folder_ / "alone.html";
+  ASSERT_EQ(launchKleg({"view", alone.string(), "--out", plain.string()}).exit_status, 0);
+  EXPECT_FALSE(plansOf(plain)[0].contains("simulation"));
+}
+
+TEST_F(Simulate, TheViewerRefusesAMissingOrMismatchedSimulation) {
+  const fs::path simulated = simulatedBeside();
+  const std::string folder = simulated.string();
+  expectViewRefused({solution().string(), "--simulation", (*folder_ / "nowhere").string()}, {"nowhere", "no such folder"});
+  // A plan other than the one simulated: its CoM moved, a joint renamed, no joints.
+  const fs::path moved = edited("moved.json", [](json& s) {
+    for (json& knot : s["com"]) knot[0] = knot[0].get<double>() + 0.05;
+  });
+  expectViewRefused({moved.string(), "--simulation", folder},
+                    {"simulate.csv:", "planned_com_x", "is not the CoM of", "moved.json", "another plan"});
+  const fs::path renamed = edited("renamed.json", [](json& s) { s["joints"]["names"][0] = "other_joint"; });
+  expectViewRefused({renamed.string(), "--simulation", folder}, {"simulate.csv:1", "q_other_joint", "another robot"});
+  const fs::path no_joints = edited("view_no_joints.json", [](json& s) { s.erase("joints"); });
+  expectViewRefused({no_joints.string(), "--simulation", folder}, {"view_no_joints.json", "joints", "URDF"});
+  // A folder without its summary, or with a table cut short.
+  const fs::path partial = *folder_ / "partial";
+  fs::create_directories(partial);
+  fs::copy_file(simulated / "simulate.csv", partial / "simulate.csv", fs::copy_options::overwrite_existing);
+  fs::remove(partial / "simulate.json");
+  expectViewRefused({solution().string(), "--simulation", partial.string()}, {"simulate.json", "does not exist"});
+  fs::copy_file(simulated / "simulate.json", partial / "simulate.json");
+  std::string table = readText(simulated / "simulate.csv");
+  table.resize(table.rfind(',', table.size() - 2));
+  std::ofstream(partial / "simulate.csv", std::ios::trunc) << table << '\n';
+  expectViewRefused({solution().string(), "--simulation", partial.string()}, {"simulate.csv:", "expected"});
 }
 
 TEST_F(Simulate, AnUnknownControllerIsRefused) {

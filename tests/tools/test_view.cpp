@@ -24,22 +24,13 @@
 #include "kleg/core/input/limits.h"
 #include "kleg/core/input/sha256.h"
 #include "support/small_trot_folder.h"
+#include "support/viewer_page_plans.h"
 
 namespace kleg::test {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-/// The plans a page holds: the text of its <script id="kleg-plans"> element.
-json plansOf(const fs::path& page) {
-  const std::string html = readText(page);
-  const std::string open = "<script id=\"kleg-plans\" type=\"application/json\">";
-  const std::size_t start = html.find(open);
-  if (start == std::string::npos) return json();
-  const std::size_t end = html.find("</script>", start);
-  return json::parse(html.substr(start + open.size(), end - start - open.size()));
-}
 
 class View : public SmallTrotFolder {
  protected:

@@ -13,7 +13,10 @@
 // example-robot-data's Go2 standing at every knot) shows the robot's meshes
 // where its base is, following the timeline, hidden by the legend's toggle,
 // drawn as simple shapes (and said) when its mesh files are nowhere, in
-// a page under 10 MB that requests nothing.
+// a page under 10 MB that requests nothing. A Go2 plan simulated by kleg
+// simulate shows the simulated robot over it, translucent, at simulate.csv's
+// base pose at the knots, moving with the slider, its measured forces drawn,
+// hidden by its legend entry.
 //
 //   KLEG_BINARY=build/bin/kleg KLEG_EXAMPLES_DIR=examples KLEG_ROBOT_PACKAGES=.venv/.../cmeel.prefix/share \
 //   KLEG_VIEWER_NODE_MODULES=build/tools/viewer/npm/node_modules node tests/viewer/test_viewer.mjs [NAME_PATTERN]
@@ -803,6 +806,77 @@ test('links whose mesh files are nowhere are drawn as simple shapes, and the con
   assert.equal(model.fileMeshes, 4, 'the four feet are drawn from their STL file');
   assert.ok(distance(centre(model.box), model.base) < 0.2, `the shapes' box is centred away from the base: ${JSON.stringify(model)}`);
   assert.match(await page.locator('#legend .note').textContent(), /^6 mesh files cannot be drawn \(the first: package:\/\/nowhere-robot-data\/.*base\.dae: .*\): those links are drawn as simple shapes$/);
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
+
+// The Go2 trot planned from its URDF (three cycles, for a short test) and
+// simulated by kleg simulate's joint PD baseline, into the folder simulate
+// beside the solution, where kleg view finds it.
+function simulatedGo2() {
+  const file = planExample('go2_trot', 'go2_simulated', '--set', 'gait.pattern.cycles=3', '--set', 'task.goal=[0.45, 0.0]');
+  const run = spawnSync(path.resolve(KLEG), ['simulate', file, '--controller', 'pd', '--no-plots'], { encoding: 'utf8' });
+  assert.equal(run.status, 0, run.stdout + run.stderr);
+  return file;
+}
+
+/// simulate.csv as its header and rows of numbers (its names hold no comma or quote).
+function readSimulation(file) {
+  const [header, ...rows] = fs.readFileSync(file, 'utf8').trim().split('\n').map((line) => line.split(','));
+  return { header, rows: rows.map((row) => row.map(Number)) };
+}
+
+test('a simulation is drawn over its plan, moves with the slider, and its legend entry hides it', async (browser) => {
+  const file = simulatedGo2();
+  const shown = viewWithConsole('go2_simulated.html', file);
+  const page = await openRobot(browser, shown.page);
+  const solution = JSON.parse(fs.readFileSync(file, 'utf8'));
+  const { header, rows } = readSimulation(path.join(path.dirname(file), 'simulate', 'simulate.csv'));
+  const knots = rows.filter((row) => row[0] >= 0);
+  const column = (name) => header.indexOf(name);
+  const baseAt = (row) => ['base_x', 'base_y', 'base_z'].map((name) => row[column(name)]);
+  const simulation = await page.evaluate(() => klegViewer.simulation(0));
+  const planned = await page.evaluate(() => klegViewer.model(0));
+  console.log(`  page ${(shown.bytes / 1e6).toFixed(2)} MB; ${simulation.rows} rows, ${simulation.meshes} meshes (${simulation.translucent} translucent), ${simulation.arrows} force arrows`);
+  assert.equal(simulation.rows, solution.time.length, 'a row per knot of the plan');
+  assert.equal(simulation.rows, knots.length);
+  assert.ok(simulation.model && simulation.visible, 'the simulated robot is not drawn');
+  assert.equal(simulation.meshes, planned.meshes, "the simulated robot is not the plan's robot");
+  assert.equal(simulation.translucent, simulation.meshes, 'a simulated link is opaque');
+  assert.match(await page.locator('#legend .simulation').textContent(), /^simulated \(joint PD\): ran to the end, CoM within [0-9.]+ cm of the plan$/);
+
+  // At a knot the simulated base is simulate.csv's; mid-plan, the stance feet's measured forces are drawn.
+  const slider = page.locator('#time');
+  const at = async (r) => {
+    await slider.fill(String(knots[r][0]));
+    await nextFrames(page);
+    return page.evaluate(() => klegViewer.simulation(0));
+  };
+  const first = await at(0);
+  assert.ok(distance(first.base, baseAt(knots[0])) < 1e-4, `the simulated base is at ${first.base}, not ${baseAt(knots[0])}`);
+  const middle = Math.floor(knots.length / 2);
+  const later = await at(middle);
+  assert.ok(distance(later.base, baseAt(knots[middle])) < 1e-4, `the simulated base is at ${later.base}, not ${baseAt(knots[middle])}`);
+  const moved = distance(centre(later.box), centre(first.box));
+  console.log(`  from t = 0 to ${knots[middle][0]} s the simulated robot moved ${moved.toFixed(3)} m; ${later.arrows} measured forces drawn`);
+  assert.ok(moved > 0.1, `the simulated robot moved ${moved} m with the slider`);
+  assert.ok(later.arrows >= 2, `${later.arrows} measured forces drawn mid-trot`);
+
+  // Its legend box hides it, and its region of the screen changes.
+  await page.evaluate(() => klegViewer.showPlan(0, false));
+  await nextFrames(page);
+  const clip = union(await page.evaluate(() => klegViewer.bodyOnScreen(0)));
+  const drawn = await page.screenshot({ clip });
+  await page.locator('#show-simulation-0').uncheck();
+  await nextFrames(page);
+  assert.equal((await page.evaluate(() => klegViewer.simulation(0))).visible, false);
+  const hidden = await page.screenshot({ clip });
+  await page.locator('#show-simulation-0').check();
+  await nextFrames(page);
+  const share = await overPixels(browser, [drawn, hidden], changedShare);
+  console.log(`  hiding the simulation changes ${(100 * share).toFixed(1)}% of the robot's region`);
+  assert.ok(share > 0.05, `hiding the simulation changed ${(100 * share).toFixed(2)}% of the robot's region`);
+  assert.deepEqual(page.requests, [`file://${shown.page}`], 'the page requested more than itself');
   assert.deepEqual(page.errors, []);
   await page.close();
 });

@@ -98,6 +98,7 @@ struct MpcArguments {
 struct ViewArguments {
   std::vector<std::string> solutions;
   std::string out;  ///< the page; plan.html beside the first solution when empty
+  std::string simulation;  ///< the first solution's kleg simulate folder; empty: simulate beside each, if any
 };
 
 /// Every combination of a grid of overrides planned (tools/python).

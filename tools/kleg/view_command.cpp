@@ -5,6 +5,7 @@
 #include "commands.h"
 #include "kleg/core/input/error.h"
 #include "kleg/tools/schema/schema_check.h"
+#include "viewed_simulation.h"
 #include "viewer_page.h"
 
 namespace kleg::cli {
@@ -29,9 +30,22 @@ ViewedPlan readSolution(const std::string& path) {
 
 int runView(const ViewArguments& arguments) {
   const std::string out = arguments.out.empty() ? defaultViewPath(arguments.solutions.front()) : arguments.out;
-  checkNotAnInput(out, arguments.solutions);
   std::vector<ViewedPlan> plans;
-  for (const std::string& path : arguments.solutions) plans.push_back(readSolution(path));
+  std::vector<std::string> inputs = arguments.solutions;
+  for (const std::string& path : arguments.solutions) {
+    ViewedPlan plan = readSolution(path);
+    // --simulation names the first plan's; else each shows the one beside it, if any.
+    const bool first = plans.empty();
+    const std::optional<std::string> folder =
+        first && !arguments.simulation.empty() ? std::optional<std::string>(arguments.simulation) : simulationBeside(path);
+    if (folder) {
+      plan.simulation = readViewedSimulation(*folder, path, plan.solution);
+      for (const char* file : {"simulate.csv", "simulate.json"})
+        inputs.push_back((std::filesystem::path(*folder) / file).string());
+    }
+    plans.push_back(std::move(plan));
+  }
+  checkNotAnInput(out, inputs);
   writePageFile(out, viewerPage(plans), plans.size());
   return kConverged;
 }
@@ -45,6 +59,10 @@ Command addViewCommand(CLI::App& kleg) {
       ->type_name("FILE ...");
   command->add_option("--out", view->out, "the page to write (default: plan.html beside the first solution)")
       ->type_name("FILE");
+  command->add_option("--simulation", view->simulation,
+                      "the kleg simulate folder of the first solution, overlaid (default: simulate beside each "
+                      "solution, when there is one)")
+      ->type_name("DIR");
   return {command, [view] { return runView(*view); }};
 }
 

@@ -316,7 +316,7 @@ std::string scriptText(const json& value) {
 ViewedPlan readViewedPlan(const std::string& path) {
   const InputFile file = readInputFile(path, limits::kSolutionBytes);
   if (!file.problem.empty()) throw InputError(SourceLocation{path, 0}, "", "the solution " + file.problem);
-  ViewedPlan plan{path, json(), std::nullopt};
+  ViewedPlan plan{path, json(), std::nullopt, std::nullopt};
   const auto shallow = [&](int depth, json::parse_event_t, json&) {
     if (depth > kDeepestNesting)
       throw InputError(SourceLocation{path, 0}, "", "nested more than " + std::to_string(kDeepestNesting) +
@@ -369,6 +369,7 @@ std::string viewerPage(const std::vector<ViewedPlan>& plans) {
   for (const ViewedPlan& plan : plans) {
     json entry = {{"path", plan.path}, {"solution", viewed(plan.solution)}};
     if (plan.robot) entry["robot"] = robotEntry(*plan.robot);
+    if (plan.simulation) entry["simulation"] = rounded(*plan.simulation);
     entries.push_back(std::move(entry));
   }
   page.replace(at, std::string(kPlansMarker).size(), scriptText(entries));

@@ -19,6 +19,8 @@ struct ViewedPlan {
   nlohmann::json solution;
   /// The robot's URDF and meshes, when the solution has robot.urdf and joints.
   std::optional<RobotFiles> robot;
+  /// Its simulation as the page overlays it (readViewedSimulation), when one is shown.
+  std::optional<nlohmann::json> simulation;
 };
 
 /// Reads a solution.json and checks what the viewer draws (time, com, legs,

@@ -1,7 +1,8 @@
 // The kleg viewer: the plans inlined in the page (the JSON element
 // #kleg-plans, an array of {path, solution, robot?}) shown in 3D with a
 // timeline; a plan in joint space with its robot's files (robot) shows the
-// robot's links too.
+// robot's links too, and a plan with its simulation (simulation) the
+// simulated robot over it.
 // What a plan names (legs, scenario, solver, paths) reaches the page as text
 // (text nodes, textContent), never as markup.
 import * as THREE from 'three';
@@ -11,6 +12,7 @@ import { buildTerrain, gridKey, terrainKey } from './terrain.js';
 import { LEG_RADIUS, Robot } from './robot.js';
 import { GaitDiagram } from './gait_diagram.js';
 import { RobotModel } from './robot_model.js';
+import { MEASURED_FORCE_COLOR, SIMULATION_COLOR, Simulation, SimulationData } from './simulation.js';
 
 const SPEEDS = [0.1, 0.25, 0.5, 1, 2];
 const SMOOTH_FRAME_MS = 1000 / 45; // playing slower than this lowers the resolution
@@ -45,9 +47,11 @@ function fail(message) {
   throw new Error(message);
 }
 
-function motionBounds(plans) {
+function motionBounds(plans, simulations) {
   const box = new THREE.Box3();
   const point = new THREE.Vector3();
+  for (const simulation of simulations)
+    if (simulation) for (let i = 0; i <= simulation.data.n; ++i) box.expandByPoint(point.fromArray(simulation.data.com, 3 * i));
   for (const plan of plans) {
     for (let i = 0; i <= plan.n; ++i) box.expandByPoint(point.fromArray(plan.com, 3 * i));
     for (let j = 0; j < plan.feet.length; j += 3) box.expandByPoint(point.fromArray(plan.feet, j));
@@ -82,11 +86,15 @@ class Viewer {
     sun.position.set(-2, -3, 5);
     this.scene.add(sun);
 
-    const bounds = motionBounds(this.plans);
+    // A plan's simulation, when the page holds one (null otherwise).
+    this.simulations = entries.map(({ simulation }, j) =>
+      simulation && this.plans[j].q ? new Simulation(new SimulationData(simulation, this.plans[j])) : null);
+    const bounds = motionBounds(this.plans, this.simulations);
     this.scene.add(buildTerrain(this.plans[0].terrain, bounds));
     const opacity = this.plans.length > 1 ? 0.6 : 0.85;
     this.robots = this.plans.map((plan, j) => new Robot(plan, PLAN_COLORS[j % PLAN_COLORS.length], opacity));
     for (const robot of this.robots) this.scene.add(robot.group);
+    for (const simulation of this.simulations) if (simulation) this.scene.add(simulation.group);
 
     this.camera = new THREE.PerspectiveCamera(45, 1, 0.01, 200);
     this.camera.up.set(0, 0, 1);
@@ -109,6 +117,7 @@ class Viewer {
   buildLegend() {
     const legend = document.getElementById('legend');
     this.plans.forEach((plan, j) => {
+      const simulation = this.simulations[j];
       const row = document.createElement('label');
       row.className = 'plan';
       const toggle = document.createElement('input');
@@ -121,6 +130,7 @@ class Viewer {
       const status = plan.solution.status ? ` (${plan.solution.status})` : '';
       row.append(toggle, swatch, document.createTextNode(this.labels[j] + status));
       legend.append(row);
+      if (simulation) legend.append(this.simulationRow(j, simulation));
     });
     const widest = this.plans.reduce((a, b) => (b.k > a.k ? b : a));
     legend.append(
@@ -135,6 +145,36 @@ class Viewer {
     keys.textContent =
       'red arrows: contact forces (weight = 0.6 m) · discs: footholds, rings: desired · dashed: CoM reference';
     legend.append(scale, keys);
+    if (this.simulations.some(Boolean)) {
+      const measured = document.createElement('div');
+      measured.className = 'keys';
+      const swatch = document.createElement('span');
+      swatch.className = 'swatch';
+      swatch.style.background = MEASURED_FORCE_COLOR;
+      measured.append(swatch, document.createTextNode('arrows: contact forces measured in the simulation (same scale)'));
+      legend.append(measured);
+    }
+  }
+
+  /// The legend's row of plan j's simulation: its toggle, colour and outcome.
+  simulationRow(j, simulation) {
+    const row = document.createElement('label');
+    row.className = 'simulation';
+    const toggle = document.createElement('input');
+    toggle.type = 'checkbox';
+    toggle.checked = true;
+    toggle.id = `show-simulation-${j}`;
+    toggle.addEventListener('change', () => this.showSimulation(j, toggle.checked));
+    const swatch = document.createElement('span');
+    swatch.className = 'swatch';
+    swatch.style.background = SIMULATION_COLOR;
+    row.append(toggle, swatch, document.createTextNode(simulation.data.outcome));
+    return row;
+  }
+
+  showSimulation(j, visible) {
+    this.simulations[j].group.visible = visible;
+    this.dirty = true;
   }
 
   /// The robots of the plans in joint space, parsed from the page's files
@@ -148,9 +188,12 @@ class Viewer {
         if (!files || !this.plans[j].q) return;
         if (files.problem) return say(j, `${files.problem}: the centroidal plan is drawn alone`);
         try {
-          const model = await RobotModel.load(files, this.plans[j], PLAN_COLORS[j % PLAN_COLORS.length]);
+          const parsed = await RobotModel.parse(files);
+          const model = RobotModel.build(parsed, this.plans[j], PLAN_COLORS[j % PLAN_COLORS.length]);
           this.robots[j].attachModel(model);
           if (model.note) say(j, model.note);
+          const simulation = this.simulations[j];
+          if (simulation) simulation.attachModel(RobotModel.build(parsed, simulation.data, SIMULATION_COLOR));
         } catch (error) {
           say(j, `the robot cannot be drawn (${error.message}): the centroidal plan is drawn alone`);
         }
@@ -256,6 +299,7 @@ class Viewer {
   setTime(t) {
     this.time = Math.min(Math.max(t, this.start), this.end);
     for (const robot of this.robots) robot.setTime(this.time);
+    for (const simulation of this.simulations) simulation?.setTime(this.time);
     // While playing, the slider and the clock follow a few times a second:
     // redrawing them every frame costs a software renderer frames.
     const now = performance.now();
@@ -422,6 +466,27 @@ function start() {
         base: model.robot.position.toArray(),
       };
     },
+    /// Of plan j's simulation: whether it is shown, the simulated base's
+    /// position, its meshes' world box, the measured-force arrows drawn and
+    /// the rows the page holds, for the page's tests; null without one.
+    simulation: (j) => {
+      const simulation = viewer.simulations[j];
+      if (!simulation) return null;
+      const shown = { visible: simulation.group.visible, rows: simulation.data.n + 1, model: Boolean(simulation.model) };
+      if (!simulation.model) return shown;
+      const { robot } = simulation.model;
+      robot.updateMatrixWorld(true);
+      const box = new THREE.Box3().setFromObject(robot);
+      return {
+        ...shown,
+        meshes: simulation.model.count((object) => object.isMesh),
+        translucent: simulation.model.count((object) => object.isMesh && object.material.transparent && object.material.opacity < 1),
+        base: robot.position.toArray(),
+        box: { min: box.min.toArray(), max: box.max.toArray() },
+        arrows: simulation.arrowsShown,
+      };
+    },
+    showSimulation: (j, visible) => viewer.showSimulation(j, visible),
     get resolution() { return viewer.renderer.getPixelRatio() / viewer.fullRatio; },
     play: () => viewer.play(),
     pause: () => viewer.pause(),

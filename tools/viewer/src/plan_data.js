@@ -22,7 +22,23 @@ export function planLabels(entries) {
   return entries.map((entry, j) => (unique ? short[j] : entry.path));
 }
 
-function flat(rows, width) {
+/// In the rising times `time`, the index at or before t and the fraction
+/// towards the next one, clamped to the span ([0, 0] with a single time).
+export function locateIn(time, t) {
+  const n = time.length - 1;
+  if (n < 1 || t <= time[0]) return [0, 0];
+  if (t >= time[n]) return [n - 1, 1];
+  let lo = 0;
+  let hi = n;
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >> 1;
+    if (time[mid] <= t) lo = mid;
+    else hi = mid;
+  }
+  return [lo, (t - time[lo]) / (time[lo + 1] - time[lo])];
+}
+
+export function flat(rows, width) {
   const out = new Float64Array(rows.length * width);
   rows.forEach((row, i) => {
     for (let c = 0; c < width; ++c) out[i * width + c] = row[c];
@@ -157,17 +173,7 @@ export class PlanData {
 
   /// The knot at or before time t and the fraction towards the next one.
   locate(t) {
-    const time = this.time;
-    if (t <= time[0]) return [0, 0];
-    if (t >= time[this.n]) return [this.n - 1, 1];
-    let lo = 0;
-    let hi = this.n;
-    while (hi - lo > 1) {
-      const mid = (lo + hi) >> 1;
-      if (time[mid] <= t) lo = mid;
-      else hi = mid;
-    }
-    return [lo, (t - time[lo]) / (time[lo + 1] - time[lo])];
+    return locateIn(this.time, t);
   }
 
   /// The contact runs of each leg, [first interval, last interval] pairs.

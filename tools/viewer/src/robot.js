@@ -6,7 +6,7 @@ import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js
 import { legColor } from './plan_data.js';
 
 const FORCE_COLOR = '#d62728';
-const FORCE_LENGTH_PER_WEIGHT = 0.6; // [m] arrow length of a force equal to the robot's weight
+export const FORCE_LENGTH_PER_WEIGHT = 0.6; // [m] arrow length of a force equal to the robot's weight
 const REFERENCE_COLOR = '#555555';
 const DASH = 0.03; // [m] of the reference's dashes
 const GAP = 0.02; // [m] between them
@@ -34,9 +34,9 @@ function pointAlong(object, origin, direction) {
 }
 
 /// A contact force: a shaft and a head along the force from the foot.
-class ForceArrow {
-  constructor() {
-    const material = new THREE.MeshLambertMaterial({ color: FORCE_COLOR });
+export class ForceArrow {
+  constructor(color = FORCE_COLOR) {
+    const material = new THREE.MeshLambertMaterial({ color });
     this.shaft = new THREE.Mesh(SHAFT, material);
     this.head = new THREE.Mesh(HEAD, material);
     this.group = new THREE.Group();
@@ -56,7 +56,7 @@ class ForceArrow {
   }
 }
 
-function line(points, material) {
+export function line(points, material) {
   const geometry = new THREE.BufferGeometry();
   geometry.setAttribute('position', new THREE.BufferAttribute(points, 3));
   return new THREE.Line(geometry, material);

@@ -92,7 +92,19 @@ function linkShapes(link, isRoot, material) {
 export class RobotModel {
   /// `files`: the page's robot entry {urdf, meshes, missing}; `plan` its PlanData.
   static async load(files, plan, color) {
-    const { urdf, meshes, missing } = await parseFiles(files);
+    return RobotModel.build(await RobotModel.parse(files), plan, color);
+  }
+
+  /// The robot's files parsed once, for one or more models of it (build).
+  static parse(files) {
+    return parseFiles(files);
+  }
+
+  /// A model from parsed files, posed by `plan` (a PlanData, or anything with
+  /// its time, n, locate, base, q and jointNames).
+  static build(parsed, plan, color) {
+    const { urdf, meshes } = parsed;
+    const missing = [...parsed.missing];
     const absent = new Set(missing.map((m) => m.name));
     const loader = new URDFLoader();
     // package:// paths come back as written: the names the page holds them by.
@@ -173,6 +185,22 @@ export class RobotModel {
       const from = q[i * nj + column];
       joint.setJointValue(from + s * (q[j * nj + column] - from));
     }
+  }
+
+  /// Every mesh drawn in one translucent colour, so that the model reads as
+  /// another robot over a plan's (a simulation's).
+  tint(color, opacity) {
+    const material = new THREE.MeshLambertMaterial({ color, transparent: true, opacity, depthWrite: false });
+    this.robot.traverse((object) => {
+      if (object.isMesh) object.material = material;
+    });
+  }
+
+  /// The world position of the link or frame `name` into `out`; null when the URDF has none.
+  framePosition(name, out) {
+    const frame = this.robot.links[name] ?? this.robot.frames?.[name];
+    if (!frame) return null;
+    return frame.getWorldPosition(out);
   }
 
   /// The objects of the robot that `test` holds for (meshes: those of the files and the simple shapes).
