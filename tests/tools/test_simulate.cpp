@@ -75,11 +75,11 @@ class Simulate : public ::testing::Test {
     return path;
   }
 
-  /// Runs kleg simulate and checks the refusal: exit 2, one line holding
-  /// each of `named`, no output folder.
-  static void expectRefused(const std::vector<std::string>& arguments, const std::vector<std::string>& named) {
-    const fs::path out = *folder_ / "refused";
-    std::vector<std::string> all{"simulate"};
+  /// Runs kleg COMMAND ARGUMENTS --out OUT and checks the refusal: exit 2,
+  /// one line holding each of `named`, nothing written at OUT.
+  static void expectRefusedBy(const std::string& command, const std::vector<std::string>& arguments,
+                              const std::vector<std::string>& named, const fs::path& out) {
+    std::vector<std::string> all{command};
     all.insert(all.end(), arguments.begin(), arguments.end());
     all.insert(all.end(), {"--out", out.string()});
     const RunResult run = launchKleg(all);
@@ -88,6 +88,12 @@ class Simulate : public ::testing::Test {
     EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
     for (const std::string& text : named) EXPECT_NE(run.err.find(text), std::string::npos) << run.err;
     EXPECT_FALSE(fs::exists(out));
+  }
+  static void expectRefused(const std::vector<std::string>& arguments, const std::vector<std::string>& named) {
+    expectRefusedBy("simulate", arguments, named, *folder_ / "refused");
+  }
+  static void expectViewRefused(const std::vector<std::string>& arguments, const std::vector<std::string>& named) {
+    expectRefusedBy("view", arguments, named, *folder_ / "refused.html");
   }
 
   /// The plan simulated by the joint PD baseline into its default folder,
@@ -98,19 +104,6 @@ class Simulate : public ::testing::Test {
     const RunResult run = launchKleg({"simulate", solution().string(), "--controller", "pd", "--no-plots"});
     EXPECT_EQ(run.exit_status, 0) << run.output();
     return out;
-  }
-
-  /// Runs kleg view and checks the refusal: exit 2, one line holding each of `named`, no page.
-  static void expectViewRefused(const std::vector<std::string>& arguments, const std::vector<std::string>& named) {
-    const fs::path page = *folder_ / "refused.html";
-    std::vector<std::string> all{"view"};
-    all.insert(all.end(), arguments.begin(), arguments.end());
-    all.insert(all.end(), {"--out", page.string()});
-    const RunResult run = launchKleg(all);
-    EXPECT_EQ(run.exit_status, 2) << run.output();
-    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
-    for (const std::string& text : named) EXPECT_NE(run.err.find(text), std::string::npos) << run.err;
-    EXPECT_FALSE(fs::exists(page));
   }
 
   static fs::path* folder_;

@@ -728,6 +728,23 @@ async function openRobot(browser, file, fragment = '') {
   return page;
 }
 
+/// Unchecks the legend's box `selector` and checks it again: the share of the
+/// first plan's body region on the screen that changes. `shown()` says whether
+/// what the box hides is drawn: false while unchecked, true after.
+async function toggledShare(browser, page, selector, shown) {
+  await nextFrames(page);
+  const clip = union(await page.evaluate(() => klegViewer.bodyOnScreen(0)));
+  const before = await page.screenshot({ clip });
+  await page.locator(selector).uncheck();
+  await nextFrames(page);
+  assert.equal(await shown(), false, `${selector} unchecked leaves it drawn`);
+  const hidden = await page.screenshot({ clip });
+  await page.locator(selector).check();
+  await nextFrames(page);
+  assert.equal(await shown(), true, `${selector} checked again does not draw it`);
+  return overPixels(browser, [before, hidden], changedShare);
+}
+
 const distance = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 const centre = ({ min, max }) => min.map((v, c) => 0.5 * (v + max[c]));
 
@@ -773,17 +790,7 @@ test('a Go2 plan in joint space shows its meshes at its base, following the time
   assert.ok(distance(there, baseAt(inside)) < 1e-4, `#t=${inside} put the base at ${there}, not ${baseAt(inside)}`);
 
   // The toggle: the centroidal body and legs instead, and back.
-  await nextFrames(page);
-  const clip = union(await page.evaluate(() => klegViewer.bodyOnScreen(0)));
-  const robot = await page.screenshot({ clip });
-  await page.locator('#show-model').uncheck();
-  await nextFrames(page);
-  assert.equal((await page.evaluate(() => klegViewer.model(0))).visible, false);
-  const centroidal = await page.screenshot({ clip });
-  await page.locator('#show-model').check();
-  await nextFrames(page);
-  assert.equal((await page.evaluate(() => klegViewer.model(0))).visible, true);
-  const share = await overPixels(browser, [robot, centroidal], changedShare);
+  const share = await toggledShare(browser, page, '#show-model', async () => (await page.evaluate(() => klegViewer.model(0))).visible);
   console.log(`  the toggle changes ${(100 * share).toFixed(1)}% of the robot's region`);
   assert.ok(share > 0.05, `the toggle changed ${(100 * share).toFixed(2)}% of the robot's region`);
 
@@ -854,26 +861,25 @@ test('a simulation is drawn over its plan, moves with the slider, and its legend
   };
   const first = await at(0);
   assert.ok(distance(first.base, baseAt(knots[0])) < 1e-4, `the simulated base is at ${first.base}, not ${baseAt(knots[0])}`);
-  const middle = Math.floor(knots.length / 2);
+  // 0.7 s: the middle of the second swing (a settle of 0.2 s, swings of 0.2 s), when one pair stands.
+  const middle = knots.findIndex((row) => Math.abs(row[0] - 0.7) < 1e-9);
+  assert.ok(middle > 0, 'the plan has no knot at 0.7 s');
   const later = await at(middle);
   assert.ok(distance(later.base, baseAt(knots[middle])) < 1e-4, `the simulated base is at ${later.base}, not ${baseAt(knots[middle])}`);
   const moved = distance(centre(later.box), centre(first.box));
   console.log(`  from t = 0 to ${knots[middle][0]} s the simulated robot moved ${moved.toFixed(3)} m; ${later.arrows} measured forces drawn`);
   assert.ok(moved > 0.1, `the simulated robot moved ${moved} m with the slider`);
-  assert.ok(later.arrows >= 2, `${later.arrows} measured forces drawn mid-trot`);
+  // An arrow for each foot whose measured force is long enough to draw (1 mm: a 600th of the weight).
+  const weight = solution.mass * 9.81;
+  const pushing = solution.legs.filter((leg) =>
+    Math.hypot(...['x', 'y', 'z'].map((c) => knots[middle][column(`force_${leg}_${c}`)])) > weight / 600).length;
+  assert.equal(later.arrows, pushing, `${later.arrows} measured forces drawn, ${pushing} feet push`);
+  assert.ok(pushing >= 2, `${pushing} feet push at 0.7 s`);
 
   // Its legend box hides it, and its region of the screen changes.
   await page.evaluate(() => klegViewer.showPlan(0, false));
-  await nextFrames(page);
-  const clip = union(await page.evaluate(() => klegViewer.bodyOnScreen(0)));
-  const drawn = await page.screenshot({ clip });
-  await page.locator('#show-simulation-0').uncheck();
-  await nextFrames(page);
-  assert.equal((await page.evaluate(() => klegViewer.simulation(0))).visible, false);
-  const hidden = await page.screenshot({ clip });
-  await page.locator('#show-simulation-0').check();
-  await nextFrames(page);
-  const share = await overPixels(browser, [drawn, hidden], changedShare);
+  const share = await toggledShare(browser, page, '#show-simulation-0',
+    async () => (await page.evaluate(() => klegViewer.simulation(0))).visible);
   console.log(`  hiding the simulation changes ${(100 * share).toFixed(1)}% of the robot's region`);
   assert.ok(share > 0.05, `hiding the simulation changed ${(100 * share).toFixed(2)}% of the robot's region`);
   assert.deepEqual(page.requests, [`file://${shown.page}`], 'the page requested more than itself');

@@ -108,6 +108,9 @@ json runSummary(const fs::path& path) {
   return out;
 }
 
+/// A time for a message, to the microsecond: "0.02", not "3.33e-16".
+std::string timeText(double t) { return roundedText(std::round(t * 1e6) / 1e6, 9) + " s"; }
+
 /// The index of the plan's knot at `t`, or −1 when none is within 10⁻⁶ s.
 int knotAt(const json& time, double t) {
   const auto knots = time.get<std::vector<double>>();
@@ -184,12 +187,12 @@ json readViewedSimulation(const std::string& folder, const std::string& solution
     if (row[0] < 0.0) continue;  // the settle, before the plan starts
     const int knot = knotAt(time, row[0]);
     if (knot < 0)
-      throw InputError(where, "time", roundedText(row[0], 9) + " s is not a knot of " + solution_path +
+      throw InputError(where, "time", timeText(row[0]) + " is not a knot of " + solution_path +
                                           ": a simulation of another plan");
     for (int axis = 0; axis < 3; ++axis)
       if (std::abs(row[11 + axis] - com[knot][axis].get<double>()) > 1e-6)
         throw InputError(where, columns[11 + axis], "is not the CoM of " + solution_path + " at t = " +
-                                                        roundedText(row[0], 9) + " s: a simulation of another plan");
+                                                        timeText(row[0]) + ": a simulation of another plan");
     if (!rows.empty() && !(row[0] > rows.back()[0]))
       throw InputError(where, "time", "must be greater than the time before it");
     rows.push_back(std::move(row));
