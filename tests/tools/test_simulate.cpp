@@ -262,12 +262,12 @@ TEST_F(Simulate, TheViewerCarriesTheSimulationBesideThePlan) {
         ASSERT_TRUE(near(shown["force"][r][leg][c].get<double>(),
                          row[csv.column("force_" + legs[leg] + "_" + "xyz"[c])])) << r << " " << legs[leg];
   }
-  // Physically the simulated robot's: its stance feet carry its weight mid-plan,
-  // and it moves with the plan from start to end.
-  const std::size_t middle = rows.size() / 2;
+  // Physically the simulated robot's: over the plan, which starts and ends at
+  // rest, the feet carry its weight on average, and it moves with the plan.
   double support = 0.0;
-  for (std::size_t leg = 0; leg < legs.size(); ++leg) support += shown["force"][middle][leg][2].get<double>();
-  EXPECT_GT(support, 0.5 * plan["mass"].get<double>() * 9.81);
+  for (const json& knot : shown["force"])
+    for (const json& foot : knot) support += foot[2].get<double>() / static_cast<double>(rows.size());
+  EXPECT_NEAR(support, plan["mass"].get<double>() * 9.81, 0.05 * plan["mass"].get<double>() * 9.81);
   const double travelled = shown["base"].back()[0].get<double>() - shown["base"][0][0].get<double>();
   const double planned = plan["joints"]["base"].back()[0].get<double>() - plan["joints"]["base"][0][0].get<double>();
   EXPECT_GT(travelled, 0.5 * planned);
