@@ -145,7 +145,8 @@ endif()
 if(KLEG_NODE AND KLEG_NPM)
   add_test(NAME viewer_browser COMMAND ${KLEG_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/test_viewer.mjs)
   # Alone, so that its frame-rate figure measures the page, not the tests beside it.
-  set_tests_properties(viewer_browser PROPERTIES LABELS script TIMEOUT 300 RUN_SERIAL TRUE ENVIRONMENT
+  # 450 s: on a machine at a load of 18 the tests take 300 s and more.
+  set_tests_properties(viewer_browser PROPERTIES LABELS script TIMEOUT 450 RUN_SERIAL TRUE ENVIRONMENT
     "KLEG_BINARY=$<TARGET_FILE:kleg_cli>;KLEG_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples;KLEG_VIEWER_NODE_MODULES=${KLEG_VIEWER_NODE_MODULES};KLEG_ROBOT_PACKAGES=${KLEG_PINOCCHIO_PREFIX}/share")
 else()
   add_test(NAME viewer_browser COMMAND sh -c
