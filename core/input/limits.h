@@ -30,6 +30,7 @@ constexpr std::size_t kLegName = 32;                   ///< characters of a leg'
 constexpr int kPhases = 50000;                         ///< phases of a gait, listed or generated
 constexpr int kPushes = 100;                           ///< entries of environment.external_force
 constexpr int kNoGoVertices = 1000;                    ///< all no-go regions together; a circle counts one
+constexpr int kStoneVertices = 100000;                 ///< all stepping stones together; a circle counts one
 /// The horizon, N = T/Δt: what Ipopt solves well within a minute on a 2-core
 /// machine (the trot at dt 0.02 with more cycles: 10 020 intervals in 14 s,
 /// 16 000 in 34 s, 20 020 in 67 s; the solve grows as N^2.3). A larger

@@ -174,7 +174,7 @@ ReachVerdict planarVerdict(const Scenario& s, const ContactSchedule& schedule, c
 /// Along z: at every knot some CoM height keeps each foot down on the ground
 /// in its box, the start's height among them at knot 0.
 ReachVerdict heightVerdict(const Scenario& s, const ContactSchedule& schedule) {
-  const double ground = s.environment.terrain->height(s.task.start.x(), s.task.start.y());
+  const double ground = s.environment.terrain->standingHeight(s.task.start.x(), s.task.start.y());
   const double start = s.startCom().z();
   const auto depths = [&](int leg) {  // how far below the CoM its box holds the foot
     const ComSpan span = comSpanFor(s.robot.legs[static_cast<std::size_t>(leg)], 2, ground);

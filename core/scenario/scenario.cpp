@@ -12,6 +12,7 @@
 #include "kleg/core/model/phase.h"
 #include "kleg/core/scenario/leg_name.h"
 #include "kleg/core/scenario/urdf_robot_loader.h"
+#include "kleg/core/terrain/stones_terrain.h"
 #include "kleg/core/terrain/terrain_registry.h"
 
 namespace kleg {
@@ -261,7 +262,7 @@ PlannerSettings loadPlanner(const ConfigNode& root) {
   PlannerSettings p;
   if (!root.has("planner")) return p;
   const ConfigNode node = root["planner"];
-  std::vector<std::string> keys{"enabled", "planner", "time_limit", "seed"};
+  std::vector<std::string> keys{"enabled", "planner", "time_limit", "seed", "stone_margin"};
   for (const auto& [key, field] : kPlannerLimits) keys.push_back(key);
   node.allowOnly(keys);
   p.enabled = node.boolean("enabled", false);
@@ -274,8 +275,26 @@ PlannerSettings loadPlanner(const ConfigNode& root) {
   }
   for (const auto& [key, field] : kPlannerLimits)
     if (node.has(key)) p.*field = node[key].positive();
+  if (node.has("stone_margin")) p.stone_margin = node["stone_margin"].nonNegative(limits::kCoordinate, "m");
   failIfInvalid(node, p.validate());
   return p;
+}
+
+/// Every stone must leave room for a foothold planner.stone_margin inside its edge.
+void checkStoneMargin(const ConfigNode& root, const Scenario& s) {
+  const auto* stones = dynamic_cast<const StonesTerrain*>(s.environment.terrain.get());
+  if (stones == nullptr) return;
+  const double margin = s.planner.stone_margin;
+  for (std::size_t k = 0; k < stones->stones().size(); ++k) {
+    if (stones->stones()[k].hasRoomFor(margin)) continue;
+    const ConfigNode stone = root["environment"]["terrain"]["stones"][k];
+    if (root.has("planner") && root["planner"].has("stone_margin"))
+      root["planner"]["stone_margin"].fail(quantityText(margin, "m") + " leaves no room for a foothold on stone " +
+                                           std::to_string(k) + " (" + stone.key() +
+                                           "): a smaller margin, or a larger stone");
+    stone.fail("the stone leaves no room for a foothold planner.stone_margin " + quantityText(margin, "m") +
+               " inside its edge: a larger stone, or a smaller planner.stone_margin");
+  }
 }
 
 Model loadModel(const ConfigNode& root) {
@@ -351,7 +370,7 @@ SourceLocation Scenario::where(const std::string& dotted_key) const {
 }
 
 Eigen::Vector3d Scenario::startCom() const {
-  const double ground = environment.terrain->height(task.start.x(), task.start.y());
+  const double ground = environment.terrain->standingHeight(task.start.x(), task.start.y());
   return {task.start.x(), task.start.y(), ground + robot.nominal_height};
 }
 
@@ -422,6 +441,7 @@ Scenario parseScenario(const ConfigNode& root) {
   s.planner = loadPlanner(root);
   s.solver = loadSolver(root);
   s.simulation = loadSimulation(root);
+  checkStoneMargin(root, s);
   // The NLP alone knows no gap and no region: only the pass keeps feet and
   // body out. Without it the CoM reference stays at the start's height, so
   // ground that rises or falls is followed only by the pass too.

@@ -39,6 +39,10 @@ class Terrain {
   /// Whether footholdAllowed is false anywhere: then only the terrain pass
   /// keeps the feet off that ground (the NLP sees a height field).
   virtual bool refusesFootholds() const { return false; }
+  /// The height of the ground the robot stands on near (x, y), as the body's
+  /// reference reads it: the height, except on a terrain whose refused ground
+  /// lies far below the ground a foot uses (between stepping stones).
+  virtual double standingHeight(double x, double y) const { return height(x, y); }
 
   /// Whether the normal is the same at every (x, y), so that the surface frame
   /// is a constant and the friction rows are linear in F. False unless that

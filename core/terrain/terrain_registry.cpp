@@ -10,6 +10,7 @@
 #include "kleg/core/terrain/slope_terrain.h"
 #include "kleg/core/terrain/stairs_terrain.h"
 #include "kleg/core/terrain/step_terrain.h"
+#include "kleg/core/terrain/stones_terrain.h"
 
 namespace kleg {
 namespace {
@@ -23,7 +24,7 @@ Registry& registry() {
       {"flat", &FlatTerrain::fromConfig},     {"slope", &SlopeTerrain::fromConfig},
       {"step", &StepTerrain::fromConfig},     {"stairs", &StairsTerrain::fromConfig},
       {"gap", &GapTerrain::fromConfig},       {"rough", &RoughTerrain::fromConfig},
-      {"heightmap", &HeightmapTerrain::fromConfig},
+      {"heightmap", &HeightmapTerrain::fromConfig}, {"stones", &StonesTerrain::fromConfig},
   };
   return entries;
 }

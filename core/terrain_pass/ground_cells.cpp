@@ -149,12 +149,13 @@ GroundCells::GroundCells(const Terrain& terrain, const std::vector<NoGoRegion>& 
     for (int c = span.first; c <= span.last; ++c) {
       Cell& cell = cells_[span.offset + static_cast<std::size_t>(c - span.first)];
       const Eigen::Vector2d p = center({c, r});
-      cell.height = terrain.height(p.x(), p.y());
+      const double h = terrain.height(p.x(), p.y());
+      cell.height = terrain.standingHeight(p.x(), p.y());  // the body's reference reads this
       cell.no_go_distance = std::numeric_limits<double>::infinity();
       for (const NoGoRegion& nogo : no_go)
         cell.no_go_distance = std::min(cell.no_go_distance, nogo.distance(p.x(), p.y()));
 
-      double low = cell.height, high = cell.height;
+      double low = h, high = h;
       bool allowed = terrain.footholdAllowed(p.x(), p.y());
       for (const CornerLine* line : {&below, &above}) {
         for (int dc = 0; dc <= 1; ++dc) {

@@ -74,7 +74,7 @@ class GroundCells {
   Eigen::Vector2i cellAt(const Eigen::Vector2d& p) const;
   Eigen::Vector2d center(const Eigen::Vector2i& cell) const;
 
-  /// Terrain height at the centre of the cell [m].
+  /// The ground the robot stands on at the centre of the cell, Terrain::standingHeight [m].
   double height(const Eigen::Vector2i& cell) const { return at(cell).height; }
   /// A foot may stand anywhere in the cell: the terrain allows a foothold at
   /// its centre and four corners, the slope |∇h| at the centre and the height

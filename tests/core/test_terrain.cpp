@@ -30,6 +30,7 @@
 #include "kleg/core/terrain/smooth_edge.h"
 #include "kleg/core/terrain/stairs_terrain.h"
 #include "kleg/core/terrain/step_terrain.h"
+#include "kleg/core/terrain/stones_terrain.h"
 
 namespace kleg {
 namespace {
@@ -156,6 +157,28 @@ std::vector<DerivativeCase> derivativeCases() {
                      const int row = static_cast<int>(g() % (grid.rows - 1));
                      return Eigen::Vector2d(grid.origin.x() + (col + uniform(g, 0.01, 0.99)) * grid.resolution,
                                             grid.origin.y() + (row + uniform(g, 0.01, 0.99)) * grid.resolution);
+                   }});
+  // Stones: near a side, a corner or a rim, within one band width.
+  std::vector<Stone> stones(3);
+  stones[0].vertices = {{0.0, 0.0}, {0.3, 0.0}, {0.3, 0.3}, {0.0, 0.3}};
+  stones[0].height = 0.1;
+  stones[1].vertices = {{0.5, -0.2}, {0.9, -0.1}, {0.6, 0.2}};
+  stones[1].height = 0.04;
+  stones[2].shape = Stone::Shape::circle;
+  stones[2].center = {1.2, 0.1};
+  stones[2].radius = 0.15;
+  cases.push_back({"stones", std::make_shared<StonesTerrain>(stones, 1.0), 1.1, w, [stones, w](std::mt19937& g) {
+                     const Stone& stone = stones[g() % stones.size()];
+                     const Eigen::Vector2d jitter(uniform(g, -w, w), uniform(g, -w, w));
+                     if (stone.shape == Stone::Shape::circle) {
+                       const double angle = uniform(g, 0.0, 2.0 * M_PI);
+                       return Eigen::Vector2d(stone.center + stone.radius * Eigen::Vector2d(std::cos(angle), std::sin(angle)) + jitter);
+                     }
+                     const std::size_t e = g() % stone.vertices.size();
+                     const Eigen::Vector2d& a = stone.vertices[e];
+                     const Eigen::Vector2d& b = stone.vertices[(e + 1) % stone.vertices.size()];
+                     const double along = g() % 4 == 0 ? 0.0 : uniform(g, 0.0, 1.0);  // a corner one time in four
+                     return Eigen::Vector2d(a + along * (b - a) + jitter);
                    }});
   return cases;
 }
