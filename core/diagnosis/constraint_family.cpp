@@ -26,7 +26,7 @@ constexpr std::array<std::pair<Family, FamilyTraits>, 11> kTraits{{
 }};
 
 // The blocks by name (core/blocks, core/problem/problem_builder.cpp).
-constexpr std::array<std::pair<const char*, Family>, 14> kBlocks{{
+constexpr std::array<std::pair<const char*, Family>, 15> kBlocks{{
     {"dynamics", Family::kHard},
     {"orientation dynamics", Family::kHard},
     {"initial state", Family::kHard},
@@ -39,6 +39,7 @@ constexpr std::array<std::pair<const char*, Family>, 14> kBlocks{{
     {"final state", Family::kFinalState},
     {"com corridor", Family::kCorridor},
     {"foothold regions", Family::kFootholdRegion},
+    {"stone regions", Family::kFootholdRegion},
     {"horizon", Family::kDurations},
     {"swing clearance", Family::kSwingClearance},
 }};

@@ -2,8 +2,9 @@
 /// What the terrain pass (or, without one, the straight line) hands the
 /// assembler, as data: the reference path, the footholds it chose, the box of
 /// good ground each foothold keeps to and the disc around the path the CoM
-/// keeps to. The assembler turns the boxes into a FootholdRegionConstraint
-/// and the discs into a ComCorridorConstraint. On flat ground without regions
+/// keeps to. The assembler turns the boxes into a FootholdRegionConstraint,
+/// the stones into a StoneRegionConstraint and the discs into a
+/// ComCorridorConstraint. On flat ground without regions
 /// there are neither, so the problem is exactly the one of docs/model.md.
 
 #include <Eigen/Core>
@@ -14,6 +15,7 @@
 
 #include "kleg/core/model/reference_path.h"
 #include "kleg/core/terrain/ground_box.h"
+#include "kleg/core/terrain/stone.h"
 
 namespace kleg {
 
@@ -54,6 +56,9 @@ struct Seed {
   std::vector<std::optional<Eigen::Vector3d>> footholds;
   /// Per contact run: the box its foothold stays in, where one applies.
   std::vector<std::optional<GroundBox>> foothold_regions;
+  /// Per contact run, on a stones terrain: the stone its foothold keeps
+  /// planner.stone_margin inside of (StoneRegionConstraint).
+  std::vector<std::optional<Stone>> stones;
   /// Per knot: the disc the CoM stays in, where one applies.
   std::vector<std::optional<CorridorDisc>> corridor;
   /// What the terrain pass did; nothing without one.

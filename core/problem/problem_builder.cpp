@@ -9,6 +9,7 @@
 #include "kleg/core/blocks/duration_sum_constraint.h"
 #include "kleg/core/blocks/fixed_value_constraint.h"
 #include "kleg/core/blocks/foothold_region_constraint.h"
+#include "kleg/core/blocks/stone_region_constraint.h"
 #include "kleg/core/blocks/body_reachability_constraint.h"
 #include "kleg/core/blocks/orientation_dynamics_constraint.h"
 #include "kleg/core/blocks/reachability_constraint.h"
@@ -365,6 +366,19 @@ void ProblemBuilder::addFootholdRegions(const Seed& seed) {
   if (!footholds.empty()) addConstraint(std::make_unique<FootholdRegionConstraint>(footholds, regions));
 }
 
+void ProblemBuilder::addStoneRegions(const Seed& seed) {
+  std::vector<int> footholds;
+  std::vector<Stone> stones;
+  for (std::size_t r = 0; r < layout_.foothold.size(); ++r) {
+    if (const Stone* stone = entry(seed.stones, r)) {
+      footholds.push_back(layout_.foothold[r]);
+      stones.push_back(*stone);
+    }
+  }
+  if (!footholds.empty())
+    addConstraint(std::make_unique<StoneRegionConstraint>(footholds, stones, scenario_->planner.stone_margin));
+}
+
 void ProblemBuilder::addCorridor(const Seed& seed) {
   std::vector<int> com;
   std::vector<Eigen::Vector2d> centers;
@@ -453,6 +467,7 @@ PlanningProblem ProblemBuilder::assemble(std::shared_ptr<const Scenario> scenari
     }
   }
   builder.addFootholdRegions(seed);
+  builder.addStoneRegions(seed);
   builder.addCorridor(seed);
   builder.addSwingBlocks();
   return builder.finish();

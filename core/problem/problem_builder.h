@@ -112,6 +112,8 @@ class ProblemBuilder {
   /// Their reach box, clearance and smoothness, after the phases.
   void addSwingBlocks();
   void addFootholdRegions(const Seed& seed);
+  /// On a stones terrain: each foothold planner.stone_margin inside its stone.
+  void addStoneRegions(const Seed& seed);
   void addCorridor(const Seed& seed);
   void addBoundaryConditions();
   void addMomentumCost();

@@ -10,12 +10,14 @@
 
 #include "kleg/core/input/error.h"
 #include "kleg/core/scenario/scenario.h"
+#include "kleg/core/terrain/stones_terrain.h"
 #include "kleg/core/terrain_pass/body_path_planner.h"
 #include "kleg/core/terrain_pass/contact_timing.h"
 #include "kleg/core/terrain_pass/foothold_snapping.h"
 #include "kleg/core/terrain_pass/ground_cells.h"
 #include "kleg/core/terrain_pass/pass_text.h"
 #include "kleg/core/terrain_pass/planner_catalogue.h"
+#include "kleg/core/terrain_pass/stone_choice.h"
 #include "kleg/core/terrain_pass/traversability.h"
 
 namespace kleg {
@@ -210,9 +212,21 @@ Seed TerrainPass::run(const ContactSchedule& schedule) {
   summary.source = source;
   summary.path_length = path->length();
 
+  // Stepping stones: each contact run stands on a stone the search chose
+  // and keeps its margin inside it.
+  if (const auto* stones = dynamic_cast<const StonesTerrain*>(s.environment.terrain.get())) {
+    for (const ChosenStone& chosen : chooseStones(s, schedule, *path, *stones)) {
+      seed.footholds.emplace_back(chosen.position);
+      seed.stones.emplace_back(stones->stones()[static_cast<std::size_t>(chosen.stone)]);
+      ++summary.footholds;
+      if (chosen.moved > 0.0) ++summary.moved;
+      summary.largest_move = std::max(summary.largest_move, chosen.moved);
+    }
+  }
   // Bad ground to keep the feet off: each foothold stays in its box.
   const bool keep_off_bad_ground = cells_->anyFootholdRefused();
-  for (const SnappedFoothold& foothold : snapFootholds(s, schedule, *path, *cells_)) {
+  for (const SnappedFoothold& foothold :
+       seed.stones.empty() ? snapFootholds(s, schedule, *path, *cells_) : std::vector<SnappedFoothold>{}) {
     seed.footholds.emplace_back(foothold.position);
     seed.foothold_regions.push_back(keep_off_bad_ground ? std::optional<GroundBox>(foothold.region) : std::nullopt);
     ++summary.footholds;

@@ -13,6 +13,7 @@
 #include "kleg/core/blocks/fixed_value_constraint.h"
 #include "kleg/core/blocks/foothold_region_constraint.h"
 #include "kleg/core/blocks/friction_pyramid_constraint.h"
+#include "kleg/core/blocks/stone_region_constraint.h"
 #include "kleg/core/diagnosis/elastic_constraint.h"
 #include "kleg/core/blocks/orientation_dynamics_constraint.h"
 #include "kleg/core/blocks/reachability_constraint.h"
@@ -27,6 +28,7 @@
 #include "kleg/core/terrain/slope_terrain.h"
 #include "kleg/core/terrain/stairs_terrain.h"
 #include "kleg/core/terrain/step_terrain.h"
+#include "kleg/core/terrain/stones_terrain.h"
 #include "kleg/phases/plugins/apex_height_constraint.h"
 
 namespace kleg::test {
@@ -413,6 +415,30 @@ BlockUnderTest footholdRegion() {
   return std::move(variables).with(std::make_unique<FootholdRegionConstraint>(std::move(footholds), boxes));
 }
 
+/// A square stone, a triangle and a disc, at three heights.
+std::vector<Stone> testStones() {
+  Stone square, triangle, disc;
+  square.vertices = {{0.0, 0.0}, {0.3, 0.0}, {0.3, 0.3}, {0.0, 0.3}};
+  square.height = 0.1;
+  triangle.vertices = {{0.5, -0.2}, {0.9, -0.1}, {0.6, 0.2}};
+  triangle.height = 0.04;
+  disc.shape = Stone::Shape::circle;
+  disc.center = {1.2, 0.1};
+  disc.radius = 0.15;
+  disc.height = 0.0;
+  return {square, triangle, disc};
+}
+
+std::shared_ptr<const Terrain> stones() { return std::make_shared<StonesTerrain>(testStones(), 1.0); }
+
+BlockUnderTest stoneRegion() {
+  const std::vector<Stone> list = testStones();
+  Variables variables;
+  std::vector<int> footholds = addFootholds(
+      variables, *stones(), {{0.15, 0.2, kFootSpread}, {0.65, -0.02, kFootSpread}, {1.25, 0.05, kFootSpread}});
+  return std::move(variables).with(std::make_unique<StoneRegionConstraint>(footholds, list, 0.02));
+}
+
 BlockUnderTest comCorridor() {
   Variables variables;
   const VectorXd knots = (VectorXd(9) << 0.0, 0.0, 0.45, 0.1, 0.05, 0.45, 0.2, 0.1, 0.46).finished();
@@ -491,6 +517,14 @@ const std::vector<BlockVariant>& blockVariants() {
       {"terrain_contact_gap",
        [] { return terrainContact(std::make_shared<GapTerrain>(0.3, 0.2), aroundEdge(0.3)); }},
       {"terrain_contact_rough", [] { return terrainContact(rough(), aroundEdge(0.0)); }},
+      {"terrain_contact_stones",
+       [] {
+         // On a top, in the bands of a side, a corner and a rim, and between stones.
+         return terrainContact(stones(), {{0.15, 0.15, kFootSpread}, {0.3, 0.15, kEdgeSpread},
+                                          {0.3, 0.3, kEdgeSpread}, {1.35, 0.1, kEdgeSpread},
+                                          {0.75, 0.05, kEdgeSpread}, {0.4, 0.4, kFootSpread}},
+                               kEdgeStep);
+       }},
       {"terrain_contact_heightmap",
        [] {
          // Inside the grid and beyond its border, where the height is clamped.
@@ -511,6 +545,7 @@ const std::vector<BlockVariant>& blockVariants() {
       {"upper_bound_rows", upperBoundRows},
       {"duration_sum", durationSum},
       {"foothold_region", footholdRegion},
+      {"stone_region", stoneRegion},
       {"com_corridor", comCorridor},
       {"plugin_apex_height", apexHeight},
       {"swing_reachability", [] { return swingReachability(std::nullopt); }},

@@ -1,0 +1,248 @@
+/// Stepping stones: the terrain (heights, edges, the loader's refusals), the
+/// search that chooses a stone per contact run, and the plans that keep each
+/// foot planner.stone_margin inside its stone.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <string>
+
+#include "kleg/core/terrain/stones_terrain.h"
+#include "kleg/core/terrain/terrain_registry.h"
+#include "kleg/core/terrain_pass/stone_choice.h"
+#include "support/terrain_pass_fixtures.h"
+
+namespace kleg::test {
+namespace {
+
+ConfigNode stonesNode(const std::string& stones, const std::string& more = "") {
+  const ConfigNode root = ConfigNode::loadString(
+      "environment:\n  terrain: {type: stones" + more + ", stones: " + stones + "}\n", "scenario.yaml");
+  return root["environment"]["terrain"];
+}
+
+const StonesTerrain& asStones(const Terrain& terrain) { return dynamic_cast<const StonesTerrain&>(terrain); }
+
+/// A square stone [x0, x0 + side]² at `height` and a disc of radius 0.1 at (1, 0).
+std::unique_ptr<Terrain> squareAndDisc(double height = 0.1) {
+  return makeTerrain(stonesNode("[{polygon: [[0, 0], [0.3, 0], [0.3, 0.3], [0, 0.3]], height: " +
+                                std::to_string(height) + "}, {circle: [1.0, 0.0, 0.1], height: 0.05}]"));
+}
+
+TEST(StonesTerrain, IsEachStonesHeightOnItAndMinusTheDepthBetween) {
+  const auto terrain = squareAndDisc();
+  EXPECT_EQ(terrain->type(), "stones");
+  EXPECT_DOUBLE_EQ(terrain->height(0.15, 0.15), 0.1);
+  EXPECT_DOUBLE_EQ(terrain->height(1.0, 0.05), 0.05);
+  EXPECT_DOUBLE_EQ(terrain->height(0.6, 0.0), -1.0);
+  EXPECT_EQ(terrain->gradient(0.15, 0.15), Eigen::Vector2d::Zero());
+  // Across an edge, over kEdgeSmoothingWidth, the height climbs from −1 to the top.
+  const double w = kEdgeSmoothingWidth;
+  EXPECT_DOUBLE_EQ(terrain->height(0.3 + 0.5 * w, 0.15), -1.0);
+  EXPECT_DOUBLE_EQ(terrain->height(0.3 - 0.5 * w, 0.15), 0.1);
+  EXPECT_NEAR(terrain->height(0.3, 0.15), -0.45, 1e-12);  // the middle of the step
+  EXPECT_LT(terrain->gradient(0.3, 0.15).x(), -100.0);
+  // A foot stands on a stone, its edge included, and nowhere else.
+  EXPECT_TRUE(terrain->refusesFootholds());
+  EXPECT_TRUE(terrain->footholdAllowed(0.3, 0.15));
+  EXPECT_FALSE(terrain->footholdAllowed(0.3 + 1e-6, 0.15));
+  EXPECT_TRUE(terrain->footholdAllowed(1.0, -0.1));
+  EXPECT_FALSE(terrain->footholdAllowed(0.6, 0.0));
+  // The body reads the nearest stone's top between the stones.
+  EXPECT_DOUBLE_EQ(terrain->standingHeight(0.5, 0.1), 0.1);
+  EXPECT_DOUBLE_EQ(terrain->standingHeight(0.8, 0.0), 0.05);
+  EXPECT_DOUBLE_EQ(terrain->standingHeight(-3.0, -2.0), 0.1);
+  EXPECT_DOUBLE_EQ(makeTerrain(stonesNode("[{circle: [0, 0, 0.2], height: 0}]", ", depth: 0.3"))->height(1, 1), -0.3);
+}
+
+TEST(StonesTerrain, TouchingStonesOfOneHeightJoinLevel) {
+  // S(d) + S(−d) = 1: along the shared edge the two bands add to the top.
+  const auto terrain = makeTerrain(stonesNode(
+      "[{polygon: [[0, 0], [0.2, 0], [0.2, 0.2], [0, 0.2]], height: 0.1},"
+      " {polygon: [[0.2, 0], [0.4, 0], [0.4, 0.2], [0.2, 0.2]], height: 0.1}]"));
+  for (double x = 0.19; x <= 0.21; x += 0.0005) {
+    EXPECT_NEAR(terrain->height(x, 0.1), 0.1, 1e-12) << x;
+    EXPECT_NEAR(terrain->gradient(x, 0.1).norm(), 0.0, 1e-9) << x;
+  }
+}
+
+TEST(StonesTerrain, FindsTheNearestStoneAmongAThousand) {
+  // A 40 × 25 field of 4 cm discs 10 cm apart: the bucketed search gives what
+  // a look at every stone gives.
+  std::string list = "[";
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 25; ++j)
+      list += (list.size() > 1 ? ", " : "") + std::string("{circle: [") + std::to_string(0.1 * i) + ", " +
+              std::to_string(0.1 * j) + ", 0.02], height: " + std::to_string(0.001 * (i + j)) + "}";
+  const auto terrain = makeTerrain(stonesNode(list + "]"));
+  const StonesTerrain& stones = asStones(*terrain);
+  ASSERT_EQ(stones.stones().size(), 1000u);
+  std::mt19937 generator(3);
+  for (int k = 0; k < 200; ++k) {
+    const Eigen::Vector2d p(-1.0 + 6.0 * generator() / 4294967296.0, -1.0 + 4.5 * generator() / 4294967296.0);
+    double nearest = kInfinity;
+    for (const Stone& stone : stones.stones()) nearest = std::min(nearest, std::max(0.0, -stone.inside(p)));
+    EXPECT_NEAR(stones.nearestStone(p).second, nearest, 1e-12) << p.transpose();
+  }
+}
+
+TEST(StonesTerrain, RefusesBadStonesNamingTheKey) {
+  const auto refused = [](const std::string& stones, const std::string& more = "") {
+    try {
+      makeTerrain(stonesNode(stones, more));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const auto expectRefused = [&](const std::string& stones, const std::string& key, const std::string& words) {
+    const std::string message = refused(stones);
+    EXPECT_NE(message.find("scenario.yaml:2: " + key), std::string::npos) << message;
+    EXPECT_NE(message.find(words), std::string::npos) << message;
+  };
+  expectRefused("[{polygon: [[0, 0], [1, 0]], height: 0}]", "environment.terrain.stones[0].polygon",
+                "at least 3 vertices, not 2");
+  expectRefused("[{polygon: [[0, 0], [0, 1], [1, 1], [1, 0]], height: 0}]", "environment.terrain.stones[0].polygon",
+                "clockwise; list them counter-clockwise");
+  expectRefused("[{polygon: [[0, 0], [1, 0], [0.3, 0.3], [0, 1]], height: 0}]",
+                "environment.terrain.stones[0].polygon", "not convex");
+  expectRefused("[{circle: [0, 0, 0.1], height: 0}, {circle: [1, 0, 0], height: 0}]",
+                "environment.terrain.stones[1].circle", "radius must be positive");
+  expectRefused("[{circle: [0, 0, 0.1], height: 0}, {circle: [1, 0, -0.2], height: 0}]",
+                "environment.terrain.stones[1].circle", "radius must be positive");
+  expectRefused("[{circle: [0, 0, 0.3], height: 0}, {polygon: [[0.2, 0], [1, 0], [1, 1]], height: 0}]",
+                "environment.terrain.stones[1]", "overlaps stone 0");
+  expectRefused("[{polygon: [[0, 0], [1, 0], [1, 1], [0, 1]], height: 0}, "
+                "{polygon: [[0.9, 0.9], [2, 0.9], [2, 2]], height: 0.1}]",
+                "environment.terrain.stones[1]", "overlaps stone 0");
+  expectRefused("[{circle: [0, 0, 0.3], height: 0}, {circle: [0.5, 0, 0.3], height: 0}]",
+                "environment.terrain.stones[1]", "overlaps stone 0");
+  expectRefused("[{circle: [0, 0, 0.3], height: -1.5}]", "environment.terrain.stones[0].height", "−depth");
+  expectRefused("[{circle: [0, 0, 0.3], polygon: [[0, 0], [1, 0], [1, 1]], height: 0}]",
+                "environment.terrain.stones[0]", "exactly one of polygon");
+  expectRefused("[{circle: [0, 0, 0.3]}]", "environment.terrain.stones[0].height", "missing");
+  expectRefused("[]", "environment.terrain.stones", "non-empty list");
+  // Stones that only touch, along an edge or at a point, are fine.
+  EXPECT_EQ(refused("[{circle: [0, 0, 0.3], height: 0}, {circle: [0.6, 0, 0.3], height: 0},"
+                    " {polygon: [[0.9, -0.3], [1.5, -0.3], [1.5, 0.3], [0.9, 0.3]], height: 0}]"),
+            "accepted");
+}
+
+/// stones_trot.yaml with planner.stone_margin `margin`.
+std::string trotWithMargin(const std::string& margin) {
+  std::string text = exampleText("stones_trot.yaml");
+  const std::string key = "stone_margin: 0.02";
+  text.replace(text.find(key), key.size(), "stone_margin: " + margin);
+  return text;
+}
+
+TEST(StonesTerrain, RefusesAMarginNegativeOrWiderThanAStoneAllows) {
+  const std::string negative = refusalOf(trotWithMargin("-0.01"));
+  EXPECT_NE(negative.find("test.yaml:42: planner.stone_margin"), std::string::npos) << negative;
+  // The zig-zag's circles have r = 0.12, its squares an inscribed radius of 0.11.
+  EXPECT_EQ(refusalOf(trotWithMargin("0.105")), "");
+  const std::string wide = refusalOf(trotWithMargin("0.115"));
+  EXPECT_NE(wide.find("test.yaml:42: planner.stone_margin: 0.115 m leaves no room for a foothold on stone 1 "
+                      "(environment.terrain.stones[1])"),
+            std::string::npos)
+      << wide;
+}
+
+TEST(StoneChoice, GivesEveryContactRunAStoneWithRoomInsideItsMargin) {
+  for (const char* example : {"stones_trot.yaml", "stones_biped.yaml"}) {
+    SCOPED_TRACE(example);
+    const auto scenario = scenarioFrom(exampleText(example));
+    const ContactSchedule schedule = scheduleOf(*scenario);
+    const Seed seed = passSeed(*scenario);
+    const StonesTerrain& terrain = asStones(*scenario->environment.terrain);
+    const double margin = scenario->planner.stone_margin;
+    ASSERT_EQ(seed.stones.size(), schedule.runs().size());
+    std::set<int> used;
+    for (std::size_t r = 0; r < seed.stones.size(); ++r) {
+      ASSERT_TRUE(seed.stones[r] && seed.footholds[r]);
+      EXPECT_FALSE(seed.foothold_regions.size() > r && seed.foothold_regions[r]);  // the stone is the region
+      const Eigen::Vector2d p = seed.footholds[r]->head<2>();
+      EXPECT_GE(seed.stones[r]->inside(p), margin - 1e-9) << "run " << r;
+      EXPECT_DOUBLE_EQ(seed.footholds[r]->z(), seed.stones[r]->height);
+      used.insert(terrain.stoneAt(p));
+    }
+    // The walk uses the zig-zag, not only the platforms.
+    EXPECT_GE(used.size(), 6u);
+    // The body's reference follows the stones' tops, never the depth between them.
+    for (int i = 0; i <= schedule.intervalCount(); ++i) {
+      const double z = seed.path->position(i * scenario->gait.dt).z() - scenario->robot.nominal_height;
+      EXPECT_GE(z, -1e-9) << "knot " << i;
+      EXPECT_LE(z, 0.05 + 1e-9) << "knot " << i;
+    }
+  }
+}
+
+TEST(StoneChoice, RefusesNamingTheFirstContactRunWithoutAStone) {
+  // The biped's fourth stone taken away: the left foot's run that stood on it
+  // has nothing within its reach box of ±0.25 m by ±0.05 m.
+  std::string text = exampleText("stones_biped.yaml");
+  const std::string stone = "      - {circle: [0.48, 0.1, 0.07], height: 0.05}\n";
+  text.erase(text.find(stone), stone.size());
+  try {
+    problemFrom(text);
+    ADD_FAILURE() << "planned without the stone";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("environment.terrain: no stone for leg L, on the ground from t = "), std::string::npos)
+        << message;
+    EXPECT_NE(message.find("no stone leaves room for a foothold planner.stone_margin 0.02 m inside its edge"),
+              std::string::npos)
+        << message;
+  }
+}
+
+TEST(StoneChoice, PrefersTheStoneNearestTheNominalFoothold) {
+  // A lone stance on two stones, one under the nominal foothold and one 8 cm
+  // aside, both in reach: the search takes the one under the foot.
+  const std::string yaml =
+      "robot:\n  mass: 40.0\n  nominal_height: 0.8\n  legs:\n"
+      "    - {name: L, nominal: [0.0, 0.1, -0.8], range: [0.25, 0.1, 0.1]}\n"
+      "environment:\n  terrain:\n    type: stones\n    stones:\n"
+      "      - {circle: [0.0, 0.1, 0.05], height: 0.0}\n"
+      "      - {circle: [0.0, 0.18, 0.03], height: 0.0}\n"
+      "task: {start: [0.0, 0.0], goal: [0.0, 0.0]}\n"
+      "gait:\n  dt: 0.05\n  phases:\n    - {type: stance, duration: 0.4}\n"
+      "planner: " + kPlanner + "\n";
+  const auto scenario = scenarioFrom(yaml);
+  const Seed seed = passSeed(*scenario);
+  ASSERT_EQ(seed.footholds.size(), 1u);
+  EXPECT_NEAR((seed.footholds[0]->head<2>() - Eigen::Vector2d(0.0, 0.1)).norm(), 0.0, 1e-12);
+  EXPECT_EQ(seed.stones[0]->radius, 0.05);
+}
+
+TEST(StonePlans, KeepEveryFootholdInsideItsStoneByTheMargin) {
+  for (const char* example : {"stones_trot.yaml", "stones_biped.yaml"}) {
+    SCOPED_TRACE(example);
+    const Solved s = solve(exampleText(example));
+    ASSERT_TRUE(s.result.converged()) << s.result.brief();
+    const Scenario& scenario = *s.problem.scenario;
+    const StonesTerrain& terrain = asStones(*scenario.environment.terrain);
+    const double margin = scenario.planner.stone_margin;
+    std::set<std::string> blocks;
+    for (const auto& block : s.problem.problem.constraintBlocks()) blocks.insert(block->name());
+    EXPECT_EQ(blocks.count("stone regions"), 1u);
+    EXPECT_EQ(blocks.count("foothold regions"), 0u);
+    for (const PlannedFoothold& f : s.plan.footholds) {
+      const Eigen::Vector2d p = f.position.head<2>();
+      const int k = terrain.stoneAt(p);
+      ASSERT_GE(k, 0) << "leg " << f.leg << " at " << p.transpose() << " is on no stone";
+      const Stone& stone = terrain.stones()[static_cast<std::size_t>(k)];
+      EXPECT_GE(stone.inside(p), margin - 1e-6) << "leg " << f.leg << " at " << p.transpose();
+      EXPECT_NEAR(f.position.z(), stone.height, 1e-6) << "leg " << f.leg;
+    }
+  }
+}
+
+TEST(StonePlans, OtherTerrainsHaveNoStoneRows) {
+  const Solved s = solve(exampleText("gap.yaml"));
+  for (const auto& block : s.problem.problem.constraintBlocks()) EXPECT_NE(block->name(), "stone regions");
+}
+
+}  // namespace
+}  // namespace kleg::test
