@@ -11,6 +11,7 @@
 #include "kleg/core/output/layout_text.h"
 #include "kleg/core/output/output_folder.h"
 #include "kleg/core/output/violation_report.h"
+#include "kleg/core/terrain/stones_terrain.h"
 
 namespace kleg {
 namespace {
@@ -76,13 +77,28 @@ json terrainJson(const PlanningProblem& pp, const Plan& plan) {
     heights.push_back(row);
     allowed.push_back(ok);
   }
+  // Stepping stones are drawn as they are; their gaps are the ground between.
+  const auto* stepping = dynamic_cast<const StonesTerrain*>(&terrain);
+  json stones = json::array();
+  if (stepping != nullptr)
+    for (const Stone& stone : stepping->stones()) {
+      json entry = {{"height", stone.height}};
+      if (stone.shape == Stone::Shape::circle) {
+        entry["circle"] = json::array({stone.center.x(), stone.center.y(), stone.radius});
+      } else {
+        json vertices = json::array();
+        for (const auto& v : stone.vertices) vertices.push_back(json::array({v.x(), v.y()}));
+        entry["polygon"] = vertices;
+      }
+      stones.push_back(entry);
+    }
   // Stretches in x along the path's mean y where no foot may stand (gaps).
   json gaps = json::array();
   const double y_mid = 0.5 * (lo.y() + hi.y());
   constexpr int kGapScan = 2000;
   bool open = false;
   double gap_start = 0.0;
-  for (int k = 0; k <= kGapScan; ++k) {
+  for (int k = 0; k <= kGapScan && stepping == nullptr; ++k) {
     const double x = lo.x() + (hi.x() - lo.x()) * k / kGapScan;
     const bool blocked = !terrain.footholdAllowed(x, y_mid);
     if (blocked && !open) open = true, gap_start = x;
@@ -100,10 +116,12 @@ json terrainJson(const PlanningProblem& pp, const Plan& plan) {
       regions.push_back({{"polygon", vertices}});
     }
   }
-  return {{"type", terrain.type()},
-          {"samples", {{"x", xs}, {"y", ys}, {"height", heights}, {"foothold_allowed", allowed}}},
-          {"gaps", gaps},
-          {"no_go", regions}};
+  json out = {{"type", terrain.type()},
+              {"samples", {{"x", xs}, {"y", ys}, {"height", heights}, {"foothold_allowed", allowed}}},
+              {"gaps", gaps},
+              {"no_go", regions}};
+  if (stepping != nullptr) out["stones"] = stones;
+  return out;
 }
 
 /// `swing`: each leg's foot at each knot where it is in the air, null where it is in contact.

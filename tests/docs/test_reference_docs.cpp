@@ -523,6 +523,7 @@ TEST(ReferenceDocs, DocumentedDefaultsAreTheCodes) {
       {"## planner (the terrain pass)", "area_margin", planner.area_margin},
       {"## planner (the terrain pass)", "max_detour", planner.max_detour},
       {"## planner (the terrain pass)", "max_ground_cells", planner.max_ground_cells},
+      {"## planner (the terrain pass)", "stone_margin", planner.stone_margin},
       {"## solver", "max_iterations", solver.max_iterations},
       {"## solver", "tolerance", solver.tolerance},
       {"### Generated patterns", "settle", sourceConstant("phases/gait_pattern.cpp", "kDefaultSettle")},

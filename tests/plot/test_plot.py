@@ -823,6 +823,26 @@ class GapFigures(unittest.TestCase):
         self.check_top(top, gaps[0])
 
 
+class StoneFigures(unittest.TestCase):
+    """The stepping stones of stones_biped.yaml in the top view: each stone's
+    outline, in the legend once, and no gap band across the view."""
+
+    def test_the_top_view_draws_every_stone(self):
+        doc, _ = real_plan("stones_biped")
+        stones = doc["terrain"]["stones"]
+        self.assertEqual(len(stones), 8)
+        self.assertEqual(doc["terrain"]["gaps"], [])
+        ax = draw(top_view.figure_top_view, doc)["top_view.png"].axes[0]
+        drawn = [p for p in ax.patches if p.get_gid() == "stone"]
+        self.assertEqual(len(drawn), len(stones))
+        circles = [s["circle"] for s in stones if "circle" in s]
+        centres = sorted(tuple(np.round(p.center, 6)) for p in drawn if hasattr(p, "center"))
+        self.assertEqual(centres, sorted((round(x, 6), round(y, 6)) for x, y, _ in circles))
+        labels = [p.get_label() for p in drawn]
+        self.assertEqual(labels.count("stepping stone"), 1)
+        self.assertFalse([a for a in list(ax.patches) + list(ax.collections) if a.get_gid() == "gap"])
+
+
 def with_orientation(doc, roll=0.0, pitch=0.0, yaw=None, model="rigid_body"):
     """A real solution with the keys of the rigid-body model added."""
     n = len(doc["time"]) - 1

@@ -82,3 +82,6 @@ if(TARGET kleg_robot)
   target_include_directories(kleg_bench_joint_space SYSTEM BEFORE PRIVATE ${KLEG_PINOCCHIO_PREFIX}/include/eigen3)
   set_target_properties(kleg_bench_joint_space PROPERTIES BUILD_RPATH "${KLEG_PINOCCHIO_PREFIX}/lib")
 endif()
+
+# The stone search on stepping stones, 10, 100 and 1000 of them.
+kleg_add_bench(kleg_bench_stones bench_stones.cpp LIBRARIES kleg_phases)

@@ -77,7 +77,9 @@ air, null in contact), footholds, external_force[N][3]), and optionally
     terrain           {type: str,
                        samples: {x: [nx], y: [ny], height: [ny][nx]},
                        gaps: [[x0, x1], ...],
-                       no_go: [{circle: [x, y, r]} | {polygon: [[x, y], ...]}]}
+                       no_go: [{circle: [x, y, r]} | {polygon: [[x, y], ...]}],
+                       stones: [{circle: [x, y, r] | polygon: [[x, y], ...],
+                                 height}]  (stepping stones only)}
 TERRAIN.json holds the same terrain object (bare, or as {"terrain": {...}}) and
 takes precedence over the one in SOLUTION.json. Without samples the ground is
 drawn from the foothold heights (0 when there are none).

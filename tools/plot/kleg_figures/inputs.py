@@ -313,6 +313,17 @@ def check_terrain(terrain, path, prefix=""):
     for j, (x0, x1) in enumerate(gaps):
         if x1 <= x0:
             ck.fail(f"{prefix}gaps[{j}]", "expected [x0, x1] with x0 < x1")
+    stones = terrain.get("stones") or []
+    if not isinstance(stones, list):
+        ck.fail(prefix + "stones", "expected an array")
+    for j, stone in enumerate(stones):
+        key = f"{prefix}stones[{j}]"
+        if not isinstance(stone, dict) or not isinstance(stone.get("height"), (int, float)):
+            ck.fail(key, "expected {circle: [x, y, r] | polygon: [[x, y], ...], height}")
+        if "circle" in stone:
+            ck.array(stone["circle"], key + ".circle", [3])
+        else:
+            ck.array(stone.get("polygon"), key + ".polygon", [None, 2])
     no_go = terrain.get("no_go") or []
     if not isinstance(no_go, list):
         ck.fail(prefix + "no_go", "expected an array")

@@ -21,6 +21,7 @@ class Ground:
         self.points = np.asarray(pts, float).reshape(-1, 3)
         self.gaps = terrain.get("gaps") or []
         self.no_go = terrain.get("no_go") or []
+        self.stones = terrain.get("stones") or []
         self.type = terrain.get("type", "flat" if not self.has_samples else "")
 
     def varies(self):
@@ -125,9 +126,24 @@ def draw_obstacles(ax, plan, legend=True):
         ax.axvspan(x0, x1, facecolor="white", edgecolor="0.3", hatch="//",
                    alpha=0.85, lw=0.8, zorder=1, gid="gap",
                    label="gap (no foothold)" if legend and j == 0 else None)
+    draw_stones(ax, plan, legend)
 
 
-STEPPED_TERRAINS = ("step", "stairs")
+def draw_stones(ax, plan, legend=True):
+    """Each stepping stone's outline, its top's height beside its centre."""
+    from matplotlib.patches import Circle, Polygon
+    style = {"facecolor": "none", "edgecolor": GROUND_EDGE, "lw": 1.2,
+             "zorder": 2, "gid": "stone"}
+    for j, stone in enumerate(plan.ground.stones):
+        label = "stepping stone" if legend and j == 0 else None
+        if "circle" in stone:
+            x, y, r = stone["circle"]
+            ax.add_patch(Circle((x, y), r, label=label, **style))
+        else:
+            ax.add_patch(Polygon(stone["polygon"], closed=True, label=label, **style))
+
+
+STEPPED_TERRAINS = ("step", "stairs", "stones")
 
 
 def vertical_risers(xs, h):
