@@ -42,6 +42,7 @@ struct TerrainPassSummary {
   int footholds = 0;          ///< contact runs given a foothold
   int moved = 0;              ///< footholds snapping moved off their nominal place
   double largest_move = 0.0;  ///< the farthest of those moves [m]
+  bool on_stones = false;     ///< the footholds are the stone search's (a stones terrain), not snapped to cells
   /// Contact runs the written timing leaves without ground in reach, whose
   /// timing the optimized durations must find, and why the first has none.
   int left_to_timing = 0;

@@ -50,10 +50,11 @@ std::string terrainPassLine(const TerrainPassSummary& pass) {
       break;
   }
   std::string line = text;
+  const char* mover = pass.on_stones ? "the stone search" : "snapping";
   if (pass.moved == 0) {
-    line += "snapping moved none of the " + std::to_string(pass.footholds) + " footholds";
+    line += std::string(mover) + " moved none of the " + std::to_string(pass.footholds) + " footholds";
   } else {
-    std::snprintf(text, sizeof text, "snapping moved %d of %d footholds, at most %.3g m", pass.moved, pass.footholds,
+    std::snprintf(text, sizeof text, "%s moved %d of %d footholds, at most %.3g m", mover, pass.moved, pass.footholds,
                   pass.largest_move);
     line += text;
   }

@@ -215,6 +215,7 @@ Seed TerrainPass::run(const ContactSchedule& schedule) {
   // Stepping stones: each contact run stands on a stone the search chose
   // and keeps its margin inside it.
   if (const auto* stones = dynamic_cast<const StonesTerrain*>(s.environment.terrain.get())) {
+    summary.on_stones = true;
     for (const ChosenStone& chosen : chooseStones(s, schedule, *path, *stones)) {
       seed.footholds.emplace_back(chosen.position);
       seed.stones.emplace_back(stones->stones()[static_cast<std::size_t>(chosen.stone)]);
