@@ -111,36 +111,31 @@ def draw_terrain_map(ax, plan, colorbar_axes=None, contours=True):
         bar.set_label("terrain height [m]")
 
 
-def draw_obstacles(ax, plan, legend=True):
+def add_shapes(ax, shapes, label, style):
+    """Each {circle: [x, y, r]} or {polygon: [[x, y], ...]} as a patch, the
+    first one labelled."""
     from matplotlib.patches import Circle, Polygon
-    style = {"facecolor": NO_GO_COLOR, "alpha": 0.3, "edgecolor": NO_GO_COLOR,
-             "lw": 1.2, "hatch": "xx", "zorder": 2}
-    for j, region in enumerate(plan.ground.no_go):
-        label = "no-go region" if legend and j == 0 else None
-        if "circle" in region:
-            x, y, r = region["circle"]
-            ax.add_patch(Circle((x, y), r, label=label, **style))
+    for j, shape in enumerate(shapes):
+        name = label if j == 0 else None
+        if "circle" in shape:
+            x, y, r = shape["circle"]
+            ax.add_patch(Circle((x, y), r, label=name, **style))
         else:
-            ax.add_patch(Polygon(region["polygon"], closed=True, label=label, **style))
+            ax.add_patch(Polygon(shape["polygon"], closed=True, label=name, **style))
+
+
+def draw_obstacles(ax, plan, legend=True):
+    add_shapes(ax, plan.ground.no_go, "no-go region" if legend else None,
+               {"facecolor": NO_GO_COLOR, "alpha": 0.3, "edgecolor": NO_GO_COLOR,
+                "lw": 1.2, "hatch": "xx", "zorder": 2})
     for j, (x0, x1) in enumerate(plan.ground.gaps):
         ax.axvspan(x0, x1, facecolor="white", edgecolor="0.3", hatch="//",
                    alpha=0.85, lw=0.8, zorder=1, gid="gap",
                    label="gap (no foothold)" if legend and j == 0 else None)
-    draw_stones(ax, plan, legend)
-
-
-def draw_stones(ax, plan, legend=True):
-    """Each stepping stone's outline, its top's height beside its centre."""
-    from matplotlib.patches import Circle, Polygon
-    style = {"facecolor": "none", "edgecolor": GROUND_EDGE, "lw": 1.2,
-             "zorder": 2, "gid": "stone"}
-    for j, stone in enumerate(plan.ground.stones):
-        label = "stepping stone" if legend and j == 0 else None
-        if "circle" in stone:
-            x, y, r = stone["circle"]
-            ax.add_patch(Circle((x, y), r, label=label, **style))
-        else:
-            ax.add_patch(Polygon(stone["polygon"], closed=True, label=label, **style))
+    # Stepping stones by their outlines: the height map's samples are coarser.
+    add_shapes(ax, plan.ground.stones, "stepping stone" if legend else None,
+               {"facecolor": "none", "edgecolor": GROUND_EDGE, "lw": 1.2,
+                "zorder": 2, "gid": "stone"})
 
 
 STEPPED_TERRAINS = ("step", "stairs", "stones")
