@@ -449,8 +449,10 @@ Scenario parseScenario(const ConfigNode& root) {
     const std::string enable = ", which is off: set planner.enabled: true";
     const std::string& type = s.environment.terrain->type();
     if (s.environment.terrain->refusesFootholds())
-      root["environment"]["terrain"].fail("a " + type + " keeps feet off its ground only through the terrain pass" +
-                                          enable);
+      root["environment"]["terrain"].fail((type == "stones" ? std::string("stepping stones keep feet off the ground "
+                                                                          "between them")
+                                                            : "a " + type + " keeps feet off its ground") +
+                                          " only through the terrain pass" + enable);
     if (!s.environment.terrain->isLevel())
       root["environment"]["terrain"].fail("a " + type +
                                           " terrain lifts the body's reference off the start's height only through "

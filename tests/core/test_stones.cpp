@@ -149,6 +149,16 @@ TEST(StonesTerrain, RefusesAMarginNegativeOrWiderThanAStoneAllows) {
       << wide;
 }
 
+TEST(StonesTerrain, NeedsTheTerrainPass) {
+  std::string text = exampleText("stones_trot.yaml");
+  const std::string on = "enabled: true";
+  text.replace(text.find(on), on.size(), "enabled: false");
+  EXPECT_NE(refusalOf(text).find("environment.terrain: stepping stones keep feet off the ground between them only "
+                                 "through the terrain pass, which is off: set planner.enabled: true"),
+            std::string::npos)
+      << refusalOf(text);
+}
+
 TEST(StoneChoice, GivesEveryContactRunAStoneWithRoomInsideItsMargin) {
   for (const char* example : {"stones_trot.yaml", "stones_biped.yaml"}) {
     SCOPED_TRACE(example);
