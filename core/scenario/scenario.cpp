@@ -12,6 +12,7 @@
 #include "kleg/core/model/phase.h"
 #include "kleg/core/scenario/leg_name.h"
 #include "kleg/core/scenario/urdf_robot_loader.h"
+#include "kleg/core/terrain/smooth_edge.h"
 #include "kleg/core/terrain/stones_terrain.h"
 #include "kleg/core/terrain/terrain_registry.h"
 
@@ -275,7 +276,14 @@ PlannerSettings loadPlanner(const ConfigNode& root) {
   }
   for (const auto& [key, field] : kPlannerLimits)
     if (node.has(key)) p.*field = node[key].positive();
-  if (node.has("stone_margin")) p.stone_margin = node["stone_margin"].nonNegative(limits::kCoordinate, "m");
+  if (node.has("stone_margin")) {
+    p.stone_margin = node["stone_margin"].nonNegative(limits::kCoordinate, "m");
+    // The outer half band of a stone is its smoothed edge, not its top.
+    if (p.stone_margin < 0.5 * kEdgeSmoothingWidth)
+      node["stone_margin"].fail("must be at least " + quantityText(0.5 * kEdgeSmoothingWidth, "m") +
+                                ": the outermost " + quantityText(0.5 * kEdgeSmoothingWidth, "m") +
+                                " of a stone is its edge, smoothed down to the ground between the stones");
+  }
   failIfInvalid(node, p.validate());
   return p;
 }

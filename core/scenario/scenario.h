@@ -133,7 +133,8 @@ struct PlannerSettings {
   /// 2.5e5 hold about 65 m of open walk.
   double max_ground_cells = 2.5e5;
   /// On a stones terrain: how far inside its stone's edge every foothold
-  /// stays [m]; at least 0, less than every stone's inscribed radius.
+  /// stays [m]; at least half the edge's smoothing band (the top is flat
+  /// there), less than every stone's inscribed radius.
   double stone_margin = 0.02;
 
   /// Empty when the settings can be used; else the first bad field and why,

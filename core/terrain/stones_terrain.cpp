@@ -180,7 +180,13 @@ int StonesTerrain::stoneAt(const Eigen::Vector2d& p) const {
   return -1;
 }
 
-bool StonesTerrain::footholdAllowed(double x, double y) const { return stoneAt({x, y}) >= 0; }
+bool StonesTerrain::footholdAllowed(double x, double y) const {
+  const Eigen::Vector2d p(x, y);
+  if (!p.allFinite()) return false;
+  for (int k : bucket(bucketOf(p)))
+    if (stones_[static_cast<std::size_t>(k)].inside(p) >= 0.5 * kEdgeSmoothingWidth) return true;
+  return false;
+}
 
 std::pair<int, double> StonesTerrain::nearestStone(const Eigen::Vector2d& p) const {
   const auto distance = [&](const Stone& stone) {

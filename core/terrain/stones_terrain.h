@@ -36,7 +36,7 @@ class StonesTerrain : public Terrain {
   Eigen::Vector2d gradient(double x, double y) const override;
   Eigen::Matrix2d hessian(double x, double y) const override;
   Eigen::Vector4d thirdDerivatives(double x, double y) const override;
-  /// On a stone, its edge included.
+  /// On a stone's flat top: at least half the smoothing band inside its edge.
   bool footholdAllowed(double x, double y) const override;
   bool refusesFootholds() const override { return true; }
   /// Off the stones, the height of the nearest one: the body stands on the

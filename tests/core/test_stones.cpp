@@ -9,6 +9,7 @@
 #include <string>
 
 #include "kleg/core/terrain/stones_terrain.h"
+#include "kleg/core/terrain/swing_terrain.h"
 #include "kleg/core/terrain/terrain_registry.h"
 #include "kleg/core/terrain_pass/stone_choice.h"
 #include "support/terrain_pass_fixtures.h"
@@ -43,10 +44,11 @@ TEST(StonesTerrain, IsEachStonesHeightOnItAndMinusTheDepthBetween) {
   EXPECT_DOUBLE_EQ(terrain->height(0.3 - 0.5 * w, 0.15), 0.1);
   EXPECT_NEAR(terrain->height(0.3, 0.15), -0.45, 1e-12);  // the middle of the step
   EXPECT_LT(terrain->gradient(0.3, 0.15).x(), -100.0);
-  // A foot stands on a stone, its edge included, and nowhere else.
+  // A foot stands on a stone's flat top, inside the band of its edge, and nowhere else.
   EXPECT_TRUE(terrain->refusesFootholds());
-  EXPECT_TRUE(terrain->footholdAllowed(0.3, 0.15));
-  EXPECT_FALSE(terrain->footholdAllowed(0.3 + 1e-6, 0.15));
+  EXPECT_TRUE(terrain->footholdAllowed(0.3 - 0.5 * w, 0.15));
+  EXPECT_FALSE(terrain->footholdAllowed(0.3 - 0.5 * w + 1e-6, 0.15));
+  EXPECT_FALSE(terrain->footholdAllowed(0.3, 0.15));
   EXPECT_TRUE(terrain->footholdAllowed(1.0, -0.1));
   EXPECT_FALSE(terrain->footholdAllowed(0.6, 0.0));
   // The body reads the nearest stone's top between the stones.
@@ -129,6 +131,21 @@ TEST(StonesTerrain, RefusesBadStonesNamingTheKey) {
             "accepted");
 }
 
+TEST(StonesTerrain, ASwingClearsTheGapBetweenStonesAtTheirEdges) {
+  // The swing terrain bridges ground no foot may stand on at the height of
+  // its edges: between a top at 0.1 and one at 0.04 a swing foot clears
+  // what lies between those, never the depth 1 m below.
+  const auto terrain = makeTerrain(stonesNode(
+      "[{polygon: [[0, 0], [0.3, 0], [0.3, 0.3], [0, 0.3]], height: 0.1},"
+      " {polygon: [[0.5, 0], [0.8, 0], [0.8, 0.3], [0.5, 0.3]], height: 0.04}]"));
+  const SwingTerrain swing(*terrain, 0.0, Eigen::AlignedBox2d(Eigen::Vector2d(0.1, 0.1), Eigen::Vector2d(0.7, 0.2)));
+  for (double x = 0.32; x <= 0.48; x += 0.02) {
+    EXPECT_GE(swing.height(x, 0.15), 0.04 - 1e-9) << x;
+    EXPECT_LE(swing.height(x, 0.15), 0.1 + 1e-9) << x;
+  }
+  EXPECT_GT(swing.height(0.34, 0.15), swing.height(0.46, 0.15));  // from the higher edge down to the lower
+}
+
 /// stones_trot.yaml with planner.stone_margin `margin`.
 std::string trotWithMargin(const std::string& margin) {
   std::string text = exampleText("stones_trot.yaml");
@@ -140,6 +157,9 @@ std::string trotWithMargin(const std::string& margin) {
 TEST(StonesTerrain, RefusesAMarginNegativeOrWiderThanAStoneAllows) {
   const std::string negative = refusalOf(trotWithMargin("-0.01"));
   EXPECT_NE(negative.find("test.yaml:42: planner.stone_margin"), std::string::npos) << negative;
+  const std::string on_the_edge = refusalOf(trotWithMargin("0.001"));
+  EXPECT_NE(on_the_edge.find("test.yaml:42: planner.stone_margin: must be at least 0.0025 m"), std::string::npos)
+      << on_the_edge;
   // The zig-zag's circles have r = 0.12, its squares an inscribed radius of 0.11.
   EXPECT_EQ(refusalOf(trotWithMargin("0.105")), "");
   const std::string wide = refusalOf(trotWithMargin("0.115"));
