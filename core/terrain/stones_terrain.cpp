@@ -159,12 +159,18 @@ StonesTerrain::Jet StonesTerrain::evaluate(const Eigen::Vector2d& p) const {
   for (int k : bucket(bucketOf(p))) {
     const Stone& stone = stones_[static_cast<std::size_t>(k)];
     const Jet I = indicator(stone, p);
+    if (I.value == 1.0 && I.d1.isZero()) {  // on its flat top, where no other stone's band reaches: exactly its height
+      Jet top;
+      top.value = stone.height;
+      return top;
+    }
     const double rise = stone.height + depth_;
     h.value += rise * I.value;
     h.d1 += rise * I.d1;
     h.d2 += rise * I.d2;
     h.d3 += rise * I.d3;
   }
+  h.d2(1, 0) = h.d2(0, 1);  // symmetric to the last bit
   return h;
 }
 

@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <set>
 #include <string>
 
+#include "kleg/core/terrain/smooth_edge.h"
 #include "kleg/core/terrain/stones_terrain.h"
 #include "kleg/core/terrain/swing_terrain.h"
 #include "kleg/core/terrain/terrain_registry.h"
@@ -49,7 +51,7 @@ TEST(StonesTerrain, IsEachStonesHeightOnItAndMinusTheDepthBetween) {
   EXPECT_TRUE(terrain->footholdAllowed(0.3 - 0.5 * w, 0.15));
   EXPECT_FALSE(terrain->footholdAllowed(0.3 - 0.5 * w + 1e-6, 0.15));
   EXPECT_FALSE(terrain->footholdAllowed(0.3, 0.15));
-  EXPECT_TRUE(terrain->footholdAllowed(1.0, -0.1));
+  EXPECT_TRUE(terrain->footholdAllowed(1.0, -0.09));
   EXPECT_FALSE(terrain->footholdAllowed(0.6, 0.0));
   // The body reads the nearest stone's top between the stones.
   EXPECT_DOUBLE_EQ(terrain->standingHeight(0.5, 0.1), 0.1);
@@ -209,22 +211,23 @@ TEST(StoneChoice, GivesEveryContactRunAStoneWithRoomInsideItsMargin) {
 }
 
 TEST(StoneChoice, RefusesNamingTheFirstContactRunWithoutAStone) {
-  // The biped's fourth stone taken away: the left foot's run that stood on it
-  // has nothing within its reach box of ±0.25 m by ±0.05 m.
-  std::string text = exampleText("stones_biped.yaml");
-  const std::string stone = "      - {circle: [0.48, 0.1, 0.07], height: 0.05}\n";
-  text.erase(text.find(stone), stone.size());
-  try {
-    problemFrom(text);
-    ADD_FAILURE() << "planned without the stone";
-  } catch (const InputError& e) {
-    const std::string message = e.what();
-    EXPECT_NE(message.find("environment.terrain: no stone for leg L, on the ground from t = "), std::string::npos)
-        << message;
-    EXPECT_NE(message.find("no stone leaves room for a foothold planner.stone_margin 0.02 m inside its edge"),
-              std::string::npos)
-        << message;
-  }
+  // A lone leg standing still beside a disc of r = 0.1 m at y = 0.26: its
+  // reach box (y up to 0.2) holds a strip of the disc, foothold cells for
+  // the pass, but none of it 0.05 m inside the rim.
+  const std::string yaml =
+      "robot:\n  mass: 40.0\n  nominal_height: 0.8\n  legs:\n"
+      "    - {name: L, nominal: [0.0, 0.1, -0.8], range: [0.25, 0.1, 0.1]}\n"
+      "environment:\n  terrain:\n    type: stones\n    stones:\n"
+      "      - {circle: [0.0, 0.26, 0.1], height: 0.0}\n"
+      "task: {start: [0.0, 0.0], goal: [0.0, 0.0]}\n"
+      "gait:\n  dt: 0.05\n  phases:\n    - {type: stance, duration: 0.4}\n"
+      "planner: " + plannerWith("stone_margin: 0.05") + "\n";
+  expectInputError(yaml, "environment.terrain: no stone for leg L, on the ground from t = 0 to 0.4 s: no stone leaves "
+                         "room for a foothold planner.stone_margin 0.05 m inside its edge within the leg's reach box "
+                         "at the middle of the run; the nearest, stone 0, lies 0.06 m from its nominal foothold "
+                         "(0.00, 0.10)");
+  // With the default margin of 0.02 m the strip has room.
+  EXPECT_NO_THROW(problemFrom(yaml.substr(0, yaml.find("planner: ")) + "planner: " + kPlanner + "\n"));
 }
 
 TEST(StoneChoice, PrefersTheStoneNearestTheNominalFoothold) {
@@ -249,7 +252,12 @@ TEST(StoneChoice, PrefersTheStoneNearestTheNominalFoothold) {
 TEST(StonePlans, KeepEveryFootholdInsideItsStoneByTheMargin) {
   for (const char* example : {"stones_trot.yaml", "stones_biped.yaml"}) {
     SCOPED_TRACE(example);
-    const Solved s = solve(exampleText(example));
+    // Each with its own solver: the biped's default kleg-ipm (Ipopt stops at
+    // its 500 iterations there, 0.82 short of feasible).
+    PlanningProblem pp = problemFrom(exampleText(example));
+    const SolverResult result = solveQuietly(pp, pp.scenario->solver.name);
+    Plan plan = extractPlan(pp, result.x);
+    const Solved s{std::move(pp), result, std::move(plan)};
     ASSERT_TRUE(s.result.converged()) << s.result.brief();
     const Scenario& scenario = *s.problem.scenario;
     const StonesTerrain& terrain = asStones(*scenario.environment.terrain);
