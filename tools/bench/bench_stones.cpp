@@ -2,15 +2,14 @@
 ///   kleg_bench_stones [--repeats R] [--stones 10,100,1000]
 /// The trot of examples/stones_trot.yaml walks over a field of M square
 /// stones laid on a grid over the band x ∈ [−0.6, 2.85] m, y ∈ [−0.45, 0.45] m
-/// (each 80 % of its grid cell across, planner.stone_margin a tenth of its
-/// side), for each M given. For each it prints the medians over R runs of
+/// (each 90 % of its grid cell along x and along y, planner.stone_margin a
+/// tenth of its shorter side), for each M given. For each it prints the medians over R runs (CPU time) of
 /// building the terrain from its YAML (overlap check included), of the whole
 /// terrain pass (cells, body path, search) and of the search alone
 /// (chooseStones along the pass's path). The first M is run again at the end,
 /// the baseline of that run: a change of load shows as a change there.
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -32,13 +31,14 @@ namespace {
 
 constexpr const char* kAbout = "The stone search on the trot over 10, 100 and 1000 stepping stones: medians.";
 
-/// The median wall time of `repeats` calls of `run` [ms].
+/// The median CPU time of `repeats` calls of `run` [ms]: on a shared machine
+/// the wall clock also counts the time spent waiting for a core.
 double medianMilliseconds(int repeats, const std::function<void()>& run) {
   std::vector<double> samples;
   for (int r = 0; r < repeats; ++r) {
-    const auto begin = std::chrono::steady_clock::now();
+    const double begin = kleg::bench::processSeconds();
     run();
-    samples.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count());
+    samples.push_back(1e3 * (kleg::bench::processSeconds() - begin));
   }
   return kleg::bench::median(samples);
 }
@@ -48,13 +48,15 @@ std::vector<std::string> fieldOf(int count) {
   const double x0 = -0.6, x1 = 2.85, y0 = -0.45, y1 = 0.45;
   const int rows = std::max(1, static_cast<int>(std::lround(std::sqrt(count * (y1 - y0) / (x1 - x0)))));
   const int columns = (count + rows - 1) / rows;
-  const double cx = (x1 - x0) / columns, cy = (y1 - y0) / rows, side = 0.8 * std::min(cx, cy);
+  const double cx = (x1 - x0) / columns, cy = (y1 - y0) / rows;
+  const double hx = 0.45 * cx, hy = 0.45 * cy, side = 2.0 * std::min(hx, hy);
   std::ostringstream yaml;
   yaml << "{type: stones, stones: [";
   for (int k = 0; k < count; ++k) {
-    const double x = x0 + (k % columns + 0.5) * cx, y = y0 + (k / columns + 0.5) * cy, h = 0.5 * side;
-    yaml << (k ? ", " : "") << "{polygon: [[" << x - h << ", " << y - h << "], [" << x + h << ", " << y - h << "], ["
-         << x + h << ", " << y + h << "], [" << x - h << ", " << y + h << "]], height: " << 0.01 * (k % 3) << "}";
+    const double x = x0 + (k % columns + 0.5) * cx, y = y0 + (k / columns + 0.5) * cy;
+    yaml << (k ? ", " : "") << "{polygon: [[" << x - hx << ", " << y - hy << "], [" << x + hx << ", " << y - hy
+         << "], [" << x + hx << ", " << y + hy << "], [" << x - hx << ", " << y + hy << "]], height: " << 0.01 * (k % 3)
+         << "}";
   }
   yaml << "]}";
   return {"environment.terrain=" + yaml.str(), "planner.stone_margin=" + std::to_string(0.1 * side)};
@@ -78,7 +80,7 @@ int main(int argc, char** argv) {
   counts.push_back(counts.front());  // the baseline, again
 
   const std::string path = std::string(KLEG_EXAMPLES_DIR) + "/stones_trot.yaml";
-  std::printf("kleg_bench_stones %s: medians of %d runs [ms]\n", path.c_str(), repeats);
+  std::printf("kleg_bench_stones %s: medians of %d runs, CPU time [ms]\n", path.c_str(), repeats);
   std::printf("  %7s %6s %12s %14s %12s %10s\n", "stones", "runs", "terrain", "terrain pass", "search", "per stone");
   try {
     for (std::size_t c = 0; c < counts.size(); ++c) {
