@@ -27,6 +27,13 @@ ConfigNode stonesNode(const std::string& stones, const std::string& more = "") {
 
 const StonesTerrain& asStones(const Terrain& terrain) { return dynamic_cast<const StonesTerrain&>(terrain); }
 
+/// examples/NAME, or tests/corpus/NAME for the biped on stones (which Ipopt,
+/// the solver every example is also planned with, does not converge on).
+std::string stonesText(const std::string& name) {
+  if (name != "stones_biped.yaml") return exampleText(name);
+  return exampleText("../tests/corpus/" + name);
+}
+
 /// A square stone [x0, x0 + side]² at `height` and a disc of radius 0.1 at (1, 0).
 std::unique_ptr<Terrain> squareAndDisc(double height = 0.1) {
   return makeTerrain(stonesNode("[{polygon: [[0, 0], [0.3, 0], [0.3, 0.3], [0, 0.3]], height: " +
@@ -184,7 +191,7 @@ TEST(StonesTerrain, NeedsTheTerrainPass) {
 TEST(StoneChoice, GivesEveryContactRunAStoneWithRoomInsideItsMargin) {
   for (const char* example : {"stones_trot.yaml", "stones_biped.yaml"}) {
     SCOPED_TRACE(example);
-    const auto scenario = scenarioFrom(exampleText(example));
+    const auto scenario = scenarioFrom(stonesText(example));
     const ContactSchedule schedule = scheduleOf(*scenario);
     const Seed seed = passSeed(*scenario);
     const StonesTerrain& terrain = asStones(*scenario->environment.terrain);
@@ -254,7 +261,7 @@ TEST(StonePlans, KeepEveryFootholdInsideItsStoneByTheMargin) {
     SCOPED_TRACE(example);
     // Each with its own solver: the biped's default kleg-ipm (Ipopt stops at
     // its 500 iterations there, 0.82 short of feasible).
-    PlanningProblem pp = problemFrom(exampleText(example));
+    PlanningProblem pp = problemFrom(stonesText(example));
     const SolverResult result = solveQuietly(pp, pp.scenario->solver.name);
     Plan plan = extractPlan(pp, result.x);
     const Solved s{std::move(pp), result, std::move(plan)};

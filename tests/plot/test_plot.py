@@ -824,13 +824,13 @@ class GapFigures(unittest.TestCase):
 
 
 class StoneFigures(unittest.TestCase):
-    """The stepping stones of stones_biped.yaml in the top view: each stone's
+    """The stepping stones of stones_trot.yaml in the top view: each stone's
     outline, in the legend once, and no gap band across the view."""
 
     def test_the_top_view_draws_every_stone(self):
-        doc, _ = real_plan("stones_biped")
+        doc, _ = real_plan("stones_trot")
         stones = doc["terrain"]["stones"]
-        self.assertEqual(len(stones), 8)
+        self.assertEqual(len(stones), 10)
         self.assertEqual(doc["terrain"]["gaps"], [])
         ax = draw(top_view.figure_top_view, doc)["top_view.png"].axes[0]
         drawn = [p for p in ax.patches if p.get_gid() == "stone"]
