@@ -129,6 +129,7 @@ TEST(LimitsDocs, ReadmeLimitsAreTheCodes) {
                  {"phases", {grouped(limits::kPhases)}},
                  {"pushes (`environment.external_force`)", {grouped(limits::kPushes)}},
                  {"no-go regions", {grouped(limits::kNoGoVertices) + " vertices"}},
+                 {"stepping stones (`stones` terrain)", {grouped(limits::kStoneVertices) + " vertices"}},
                  {"horizon",
                   {grouped(limits::kIntervals) + " intervals", grouped(limits::kVariables) + " variables"}},
              });
