@@ -1,6 +1,7 @@
 #include "kleg/replan/closed_loop.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <iterator>
 #include <stdexcept>
@@ -106,7 +107,9 @@ ClosedLoopRun runClosedLoop(std::shared_ptr<const Scenario> scenario, const Solv
   const int first0 = static_cast<int>(std::lround(s.task.start_time / dt));
   const int m = settings.tick_intervals;
   checkClosedLoop(s, settings);
-  const Plant plant(s, settings.plant_step);
+  const PlantFactory make_plant = settings.plant ? settings.plant : [&s, &settings](PlantRole) -> std::shared_ptr<RobotPlant> {
+    return std::make_shared<CentroidalPlant>(s, settings.plant_step);
+  };
   // Every force at the CoM: the known ones the planner is told of and the pushes.
   std::vector<ExternalPush> forces = s.environment.external_forces;
   forces.insert(forces.end(), s.simulation.pushes.begin(), s.simulation.pushes.end());
@@ -123,16 +126,30 @@ ClosedLoopRun runClosedLoop(std::shared_ptr<const Scenario> scenario, const Solv
 
   // The open-loop replay: the first plan's inputs, interval by interval.
   WindowSolve first;
+  first.first = first0;
   first.problem = run.first_problem;
   first.result = run.first_plan;
-  BodyState replay = start;
-  for (int i = 0; i < F.interval_count; ++i) {
-    if (i % m == 0) run.open_loop.push_back(replay);
-    replay = plant.advance(replay, first.inputOn(i), (first0 + i) * dt, dt, forces);
+  using Clock = std::chrono::steady_clock;
+  const auto seconds_since = [](Clock::time_point from) {
+    return std::chrono::duration<double>(Clock::now() - from).count();
+  };
+  {
+    const auto replay_start = Clock::now();
+    const std::shared_ptr<RobotPlant> open_loop = make_plant(PlantRole::kOpenLoop);
+    BodyState replay = open_loop->begin(first, start);
+    for (int i = 0; i < F.interval_count; ++i) {
+      if (i % m == 0) run.open_loop.push_back(replay);
+      if (!run.open_loop_fall.empty()) continue;  // it stays where it fell
+      replay = open_loop->advance(first, i, 1, first.inputOn(i), (first0 + i) * dt, dt, forces);
+      run.open_loop_fall = open_loop->fall();
+      if (!run.open_loop_fall.empty()) run.open_loop_fall_time = (first0 + i + 1) * dt;
+    }
+    run.open_loop.push_back(replay);
+    run.open_loop_seconds = seconds_since(replay_start);
   }
-  run.open_loop.push_back(replay);
 
-  BodyState state = start;
+  const std::shared_ptr<RobotPlant> plant = make_plant(PlantRole::kClosedLoop);
+  BodyState state = plant->begin(first, start);
   std::map<int, Eigen::Vector3d> down(s.task.stance_feet);  // the feet on the ground now
   std::optional<WindowSolve> good;
   const int ticks = (N - first0 + m - 1) / m;
@@ -178,13 +195,23 @@ ClosedLoopRun runClosedLoop(std::shared_ptr<const Scenario> scenario, const Solv
       next[static_cast<int>(leg)] = was != down.end() ? was->second : record.input.foothold[leg];
       record.input.foothold[leg] = next[static_cast<int>(leg)];
     }
+    const auto advance_start = Clock::now();
+    state = plant->advance(use, interval, steps, record.input, first * dt, steps * dt, forces);
+    run.plant_seconds.push_back(seconds_since(advance_start));
+    // The feet that stay down stand where the plant has them.
+    for (auto& [leg, foothold] : next)
+      if (const std::optional<Eigen::Vector3d> standing = plant->standingFoot(leg)) foothold = *standing;
     down = std::move(next);
-    state = plant.advance(state, record.input, first * dt, steps * dt, forces);
     const double from = first * dt, to = (first + steps) * dt;
     record.push = meanForce(s.simulation.pushes, from, to);
     record.input.external = meanForce(s.environment.external_forces, from, to) + record.push;
     run.ticks.push_back(record);
     if (progress) progress(run.ticks.back(), ticks);
+    run.fall = plant->fall();
+    if (!run.fall.empty()) {
+      run.fall_time = (first + steps) * dt;
+      break;
+    }
   }
   run.final_state = state;
   return run;

@@ -4,6 +4,7 @@
 /// of, beside the open-loop replay of the first plan under the same pushes.
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,14 +12,21 @@
 #include "kleg/core/solve/solver_status.h"
 #include "kleg/replan/plant.h"
 #include "kleg/replan/replanner.h"
+#include "kleg/replan/robot_plant.h"
 
 namespace kleg {
+
+/// Which of the loop's two plants a factory makes.
+enum class PlantRole { kClosedLoop, kOpenLoop };
+/// Makes a plant: the loop makes one for the open-loop replay, then one for itself.
+using PlantFactory = std::function<std::shared_ptr<RobotPlant>(PlantRole)>;
 
 struct ClosedLoopSettings {
   ReplanSettings replan;
   int tick_intervals = 1;      ///< Δt_mpc / Δt: the plan's intervals per tick, 1 to the plan's intervals
   double deadline = 0.0;       ///< wall seconds a tick's setup and solve may take; 0: Δt_mpc
   double plant_step = 1e-3;    ///< the RK4 step [s]
+  PlantFactory plant;          ///< empty: the centroidal plant (CentroidalPlant, RK4 at plant_step)
 };
 
 /// One tick: what was solved, what the plant was given and where it was.
@@ -51,6 +59,16 @@ struct ClosedLoopRun {
   BodyState final_state;               ///< the plant at T
   std::vector<BodyState> open_loop;    ///< the first plan replayed under the pushes, at every tick and T
   double tick_seconds = 0.0;           ///< Δt_mpc
+  /// Why the plant could carry on no longer, "" when it ran to T; the loop
+  /// stops there (ticks ends at the tick it fell in).
+  std::string fall;
+  double fall_time = 0.0;              ///< [s] the end of the tick it fell in
+  std::string open_loop_fall;          ///< the same for the open-loop replay, whose state stays where it fell
+  double open_loop_fall_time = 0.0;
+  /// [s] wall time of each tick's plant advance (the closed loop's), and of
+  /// the whole open-loop replay.
+  std::vector<double> plant_seconds;
+  double open_loop_seconds = 0.0;
 
   int missedDeadlines() const;
   int assembledWindows() const;        ///< ticks that assembled their window's problem

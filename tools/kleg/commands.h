@@ -90,6 +90,7 @@ struct MpcArguments {
   std::optional<std::string> horizon;  ///< H [s] as written; none: 0.6 s, or the plan's length if shorter
   std::optional<std::string> rate;     ///< ticks per second as written; none: one tick per gait.dt
   std::string out = "kleg_mpc";
+  std::string plant = "rk4";  ///< rk4: the centroidal model; mujoco: the URDF robot in MuJoCo
   bool quiet = false;
   bool plots = true;    ///< mpc_tracking.png and mpc_top_view.png
 };

@@ -15,6 +15,11 @@
 #include "kleg/core/output/csv_field.h"
 #include "kleg/replan/closed_loop.h"
 
+#ifdef KLEG_WITH_SIMULATE
+#include "kleg/tools/simulate/mujoco_plant.h"
+#include "kleg/tools/simulate/simulation_report.h"
+#endif
+
 namespace kleg::cli {
 namespace {
 
@@ -88,6 +93,7 @@ struct LoopFigures {
   double open_drift = 0.0;   ///< largest drift of the replay from the plan [m]
   double achieved_rate = 0.0;
   int missed = 0, failed = 0;
+  std::vector<double> plant;  ///< [s] per tick, the plant's advance
 };
 
 LoopFigures loopFigures(const Scenario& s, const ClosedLoopRun& run) {
@@ -110,15 +116,17 @@ LoopFigures loopFigures(const Scenario& s, const ClosedLoopRun& run) {
   for (std::size_t k = 0; k < f.solve.size(); ++k) busy += f.solve[k] + f.setup[k];
   f.achieved_rate = busy > 0.0 ? static_cast<double>(f.solve.size()) / busy : 0.0;
   f.missed = run.missedDeadlines(), f.failed = run.failedSolves();
+  f.plant = run.plant_seconds;
   return f;
 }
 
 /// mpc.json (docs/outputs.md).
-nlohmann::ordered_json summaryJson(const Scenario& s, const std::string& solver, double horizon, double rate,
-                                   const ClosedLoopRun& run, const LoopFigures& f) {
+nlohmann::ordered_json summaryJson(const Scenario& s, const std::string& solver, const std::string& plant,
+                                   double horizon, double rate, const ClosedLoopRun& run, const LoopFigures& f) {
   nlohmann::ordered_json summary;
   summary["scenario"] = s.name;
   summary["solver"] = solver;
+  summary["plant"] = plant;
   summary["horizon"] = horizon;
   summary["rate"] = rate;
   summary["tick_seconds"] = run.tick_seconds;
@@ -136,7 +144,14 @@ nlohmann::ordered_json summaryJson(const Scenario& s, const std::string& solver,
   summary["failed_solves"] = f.failed;
   summary["final_position_error"] = f.final_error;
   summary["max_tracking_error"] = f.worst;
-  summary["open_loop"] = {{"final_position_error", f.open_error}, {"max_drift", f.open_drift}};
+  summary["plant_seconds"] = {{"median", quantile(f.plant, 0.5)}, {"max", quantile(f.plant, 1.0)},
+                              {"open_loop", run.open_loop_seconds}};
+  summary["fell"] = !run.fall.empty();
+  if (!run.fall.empty()) summary["fall_time"] = run.fall_time, summary["fall_reason"] = run.fall;
+  summary["open_loop"] = {{"final_position_error", f.open_error}, {"max_drift", f.open_drift},
+                          {"fell", !run.open_loop_fall.empty()}};
+  if (!run.open_loop_fall.empty())
+    summary["open_loop"]["fall_time"] = run.open_loop_fall_time, summary["open_loop"]["fall_reason"] = run.open_loop_fall;
   summary["met_rate"] = f.missed == 0 && f.failed == 0;
   return summary;
 }
@@ -148,6 +163,11 @@ void printFigures(const ClosedLoopRun& run, const LoopFigures& f) {
               1e3 * quantile(f.setup, 0.99), run.assembledWindows(), f.missed, f.failed);
   std::printf("final position error: closed loop %.3f m, open-loop replay %.3f m (largest drift %.3f m)\n",
               f.final_error, f.open_error, f.open_drift);
+  std::printf("plant per tick median %.2f ms, max %.2f ms; open-loop replay %.2f s\n", 1e3 * quantile(f.plant, 0.5),
+              1e3 * quantile(f.plant, 1.0), run.open_loop_seconds);
+  if (!run.fall.empty()) std::printf("the closed loop fell at t = %.3f s: %s\n", run.fall_time, run.fall.c_str());
+  if (!run.open_loop_fall.empty())
+    std::printf("the open-loop replay fell at t = %.3f s: %s\n", run.open_loop_fall_time, run.open_loop_fall.c_str());
   if (run.first_problem) std::printf("%s", swingCheckLine(*run.first_problem, run.worstSwings()).c_str());
 }
 
@@ -168,6 +188,13 @@ bool refusesClosedLoop(const Scenario& s) {
 }  // namespace
 
 int runMpc(const MpcArguments& arguments) {
+#ifndef KLEG_WITH_SIMULATE
+  if (arguments.plant == "mujoco") {
+    std::cerr << "kleg: mpc: --plant mujoco: this kleg was built without MuJoCo: run tools/install-deps.sh "
+                 "(it installs MuJoCo into .venv) and build again with KLEG_WITH_MUJOCO\n";
+    return kBadInput;
+  }
+#endif
   ScenarioArguments scenario_arguments = arguments.scenario;
   if (!arguments.solver.empty()) scenario_arguments.overrides.push_back("solver.name=" + arguments.solver);
   checkOutputFolderFor(arguments.out, scenario_arguments);
@@ -189,8 +216,24 @@ int runMpc(const MpcArguments& arguments) {
   ClosedLoopSettings settings;
   settings.replan.horizon = *horizon;
   settings.tick_intervals = tick_intervals;
-  std::printf("kleg mpc %s: %d legs, %d intervals, window %.3g s, %.4g Hz, solver %s\n", s.name.c_str(),
-              s.robot.legCount(), s.gait.intervalCount(), *horizon, *rate, options.name.c_str());
+  const bool mujoco = arguments.plant == "mujoco";
+#ifdef KLEG_WITH_SIMULATE
+  std::shared_ptr<simulate::MujocoPlant> simulated, replayed;  // the closed loop's and the open loop's
+  if (mujoco) {
+    if (const std::string fault = simulate::mpcPlantFault(s); !fault.empty()) {
+      std::cerr << "kleg: mpc: " << s.file << ": " << fault << " (--plant mujoco)\n";
+      return kBadInput;
+    }
+    settings.plant = [&](PlantRole role) -> std::shared_ptr<RobotPlant> {
+      auto plant = std::make_shared<simulate::MujocoPlant>(scenario, simulate::SimulateOptions());
+      (role == PlantRole::kClosedLoop ? simulated : replayed) = plant;
+      return plant;
+    };
+  }
+#endif
+  std::printf("kleg mpc %s: %d legs, %d intervals, window %.3g s, %.4g Hz, solver %s, plant %s\n", s.name.c_str(),
+              s.robot.legCount(), s.gait.intervalCount(), *horizon, *rate, options.name.c_str(),
+              mujoco ? "MuJoCo (whole-body QP at 1000 Hz)" : "centroidal RK4");
   std::fflush(stdout);
   const int every = std::max(1, static_cast<int>(std::lround(0.25 / (tick_intervals * dt))));
   const ClosedLoopRun run = runClosedLoop(scenario, options, settings, [&](const TickRecord& t, int count) {
@@ -209,11 +252,27 @@ int runMpc(const MpcArguments& arguments) {
   const LoopFigures figures = loopFigures(s, run);
   OutputFolder folder(arguments.out);
   folder.write("mpc.csv", csvText(s, run));
-  folder.write("mpc.json", summaryJson(s, options.name, *horizon, *rate, run, figures).dump(2) + "\n");
+  folder.write("mpc.json", summaryJson(s, options.name, arguments.plant, *horizon, *rate, run, figures).dump(2) + "\n");
+#ifdef KLEG_WITH_SIMULATE
+  std::string simulated_text;
+  if (simulated) {
+    const simulate::SimulationRun simulation = simulated->finish();
+    folder.write("simulate.csv", simulate::simulationCsv(simulated->firstPlan(), simulation));
+    folder.write("simulate.json", simulate::simulationJson(simulated->firstPlan(), simulation, simulated->options()));
+    simulated_text = simulate::simulationSummaryText(simulated->firstPlan(), simulation);
+    char line[160];
+    std::snprintf(line, sizeof line, "joint space of the ticks' plans %.2f s (closed loop), %.2f s (open loop)\n",
+                  simulated->passSeconds(), replayed ? replayed->passSeconds() : 0.0);
+    simulated_text += line;
+  }
+#endif
   if (arguments.plots) drawFigures(folder, {"mpc", folder.staging()}, Deadline());
   printFigures(run, figures);
+#ifdef KLEG_WITH_SIMULATE
+  std::fputs(simulated_text.c_str(), stdout);
+#endif
   for (const auto& path : folder.commit()) std::printf("wrote %s\n", path.c_str());
-  return figures.missed == 0 && figures.failed == 0 ? kConverged : kNotConverged;
+  return figures.missed == 0 && figures.failed == 0 && run.fall.empty() ? kConverged : kNotConverged;
 }
 
 Command addMpcCommand(CLI::App& kleg) {
@@ -234,6 +293,14 @@ Command addMpcCommand(CLI::App& kleg) {
           "ticks per second; 1/rate a whole number of gait.dt, at most the plan (default: 1/dt)")
       ->type_name("HZ");
   command->add_option("--out", mpc->out, "output folder (default: " + mpc->out + ")")->type_name("DIR");
+  command->add_option("--plant", mpc->plant, "rk4: the centroidal model; mujoco: the URDF robot in MuJoCo, tracked by the whole-body QP")
+      ->type_name("NAME")
+      ->check(CLI::Validator(
+          [](std::string& name) {
+            return name == "rk4" || name == "mujoco" ? std::string() : name + " is not a plant: must be rk4 or mujoco";
+          },
+          ""))
+      ->default_val("rk4");
   command->add_flag("--quiet", mpc->quiet, "no per-tick progress");
   command->add_flag_callback("--no-plots", [mpc] { mpc->plots = false; }, "skip the figures");
   return {command, [mpc] { return runMpc(*mpc); }};

@@ -98,6 +98,15 @@ JointSpacePlan planInJointSpace(const UrdfRobot& robot, const Plan& plan, const 
   return planInJointSpace(loadPinocchioRobot(robot), plan, options);
 }
 
+JointSpacePass::JointSpacePass(const UrdfRobot& robot)
+    : robot_(std::make_unique<const PinocchioRobot>(loadPinocchioRobot(robot))) {}
+
+JointSpacePass::~JointSpacePass() = default;
+
+JointSpacePlan JointSpacePass::operator()(const Plan& plan, const JointSpaceOptions& options) const {
+  return planInJointSpace(*robot_, plan, options);
+}
+
 JointSpacePlan planInJointSpace(const PinocchioRobot& robot, const Plan& plan, const JointSpaceOptions& options) {
   options.validate();
   checkInputs(robot, plan, options);

@@ -6,6 +6,7 @@
 /// needed to call it.
 
 #include <Eigen/Core>
+#include <memory>
 #include <vector>
 
 #include "kleg/core/output/joint_space_plan.h"
@@ -43,5 +44,21 @@ JointSpacePlan planInJointSpace(const PinocchioRobot& robot, const Plan& plan, c
 /// The same for the robot of robot.urdf, read here (loadPinocchioRobot: it
 /// throws UrdfRobotError for a file that cannot be read).
 JointSpacePlan planInJointSpace(const UrdfRobot& robot, const Plan& plan, const JointSpaceOptions& options);
+
+/// The pass for one robot, its URDF read once: what a loop that passes a
+/// plan every tick calls.
+class JointSpacePass {
+ public:
+  /// Throws UrdfRobotError as loadPinocchioRobot does.
+  explicit JointSpacePass(const UrdfRobot& robot);
+  ~JointSpacePass();
+  JointSpacePass(const JointSpacePass&) = delete;
+  JointSpacePass& operator=(const JointSpacePass&) = delete;
+
+  JointSpacePlan operator()(const Plan& plan, const JointSpaceOptions& options) const;
+
+ private:
+  std::unique_ptr<const PinocchioRobot> robot_;
+};
 
 }  // namespace kleg

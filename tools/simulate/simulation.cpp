@@ -31,12 +31,21 @@ double rotationBetween(const double* a, const double* b) {
   return 2.0 * std::acos(std::min(1.0, dot));
 }
 
-/// Runs one plan on one model: the state it tracks and what it measured.
-class Simulation {
- public:
-  Simulation(const SimulationPlan& plan, MujocoRobot& robot, const SimulateOptions& options,
-             WholeBodyController* wbc)
-      : plan_(plan), robot_(robot), m_(robot.model), d_(robot.data), options_(options), wbc_(wbc) {
+}  // namespace
+
+/// Runs plans on one model, interval by interval: the state it tracks and
+/// what it measured.
+struct Simulator::Impl {
+  Impl(const SimulationPlan& plan, const std::string& urdf_path, const SimulateOptions& options)
+      : robot_storage_(std::make_unique<MujocoRobot>(plan, urdf_path, options)),
+        plan_(&plan),
+        robot_(*robot_storage_),
+        m_(robot_.model),
+        d_(robot_.data),
+        options_(options) {
+    if (options.controller == Controller::kWholeBody)
+      wbc_ = std::make_unique<WholeBodyController>(plan, urdf_path, options);
+    MujocoRobot& robot = robot_;
     run_.gains = jointPdGains(plan, options);
     run_.mujoco_version = mj_versionString();
     run_.foot_radius = robot.foot_radius;
@@ -54,12 +63,27 @@ class Simulation {
     touchdown_.assign(legs, Vec3{});
   }
 
-  SimulationRun run() {
+  void begin() {
     placeAtFirstKnot();
-    const auto start = std::chrono::steady_clock::now();
-    settle();
-    if (!summary().fell) track();
-    summary().wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    timed([&] { settle(); });
+  }
+
+  /// Interval i of `plan` in its whole number of steps, `forces` on the base.
+  void track(const SimulationPlan& plan, int i, const std::vector<ExternalPush>& forces) {
+    if (summary().fell) return;
+    if (&plan != plan_ && wbc_) wbc_->follow(plan);
+    plan_ = &plan;
+    timed([&] { trackInterval(i, forces); });
+    last_interval_ = i;
+  }
+
+  SimulationRun finish() {
+    if (!summary().fell && plan_ != nullptr) {
+      measure(last_interval_, 1.0);
+      record(plan_->com[last_interval_ + 1]);
+      summary().com_error_final = last_com_error_;
+      closeStances(now());
+    }
     summary().simulated_seconds = static_cast<double>(summary().steps) * m_->opt.timestep;
     summary().real_time_factor =
         summary().wall_seconds > 0.0 ? summary().simulated_seconds / summary().wall_seconds : 0.0;
@@ -67,15 +91,54 @@ class Simulation {
     return run_;
   }
 
+  bool fell() const { return run_.summary.fell; }
+  const std::string& fallReason() const { return run_.summary.fall_reason; }
+
+  /// The whole robot's centroidal state as MuJoCo has it.
+  CentroidalState centroidal() const {
+    // After mj_step the derived quantities are those of the step's start:
+    // brought to the state it ended in.
+    mj_forward(m_, d_);
+    mj_subtreeVel(m_, d_);
+    CentroidalState state;
+    const int b = robot_.base_body;
+    const double mass = m_->body_subtreemass[b];
+    for (int x = 0; x < 3; ++x) {
+      state.com[x] = d_->subtree_com[3 * b + x];
+      state.lin_mom[x] = mass * d_->subtree_linvel[3 * b + x];
+      state.ang_mom[x] = d_->subtree_angmom[3 * b + x];
+    }
+    state.base = baseNow();
+    return state;
+  }
+
+  /// Foot k's contact point: its sphere's lowest point.
+  Vec3 contactPoint(int k) const {
+    Vec3 p = footPosition(k);
+    p[2] -= robot_.foot_radius[static_cast<std::size_t>(k)];
+    return p;
+  }
+
  private:
   SimulationSummary& summary() { return run_.summary; }
+
+  template <typename Work>
+  void timed(Work work) {
+    const auto start = std::chrono::steady_clock::now();
+    work();
+    summary().wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+
+  std::array<double, 7> baseNow() const {
+    return {d_->qpos[0], d_->qpos[1], d_->qpos[2], d_->qpos[4], d_->qpos[5], d_->qpos[6], d_->qpos[3]};
+  }
   int steps(double seconds) const { return static_cast<int>(std::lround(seconds / m_->opt.timestep)); }
   double now() const { return d_->time - run_.summary.settle_seconds; }
 
   /// q_0 and the base pose of the first knot, raised so that the lowest foot
   /// sphere touches the ground (a foot radius of 0 is simulated as a sphere).
   void placeAtFirstKnot() {
-    const std::array<double, 7>& base = plan_.base.front();
+    const std::array<double, 7>& base = plan_->base.front();
     d_->qpos[0] = base[0];
     d_->qpos[1] = base[1];
     d_->qpos[2] = base[2];
@@ -83,7 +146,7 @@ class Simulation {
     d_->qpos[4] = base[3];
     d_->qpos[5] = base[4];
     d_->qpos[6] = base[5];
-    for (std::size_t j = 0; j < robot_.qpos.size(); ++j) d_->qpos[robot_.qpos[j]] = plan_.q.front()[j];
+    for (std::size_t j = 0; j < robot_.qpos.size(); ++j) d_->qpos[robot_.qpos[j]] = plan_->q.front()[j];
     mj_forward(m_, d_);
     double lowest = INFINITY;
     for (std::size_t k = 0; k < robot_.foot_geom.size(); ++k)
@@ -96,52 +159,63 @@ class Simulation {
   void settle() {
     const int count = steps(options_.settle);
     summary().settle_seconds = count * m_->opt.timestep;
-    const int every = std::max(1, steps(plan_.time[1] - plan_.time[0]));
+    const int every = std::max(1, steps(plan_->time[1] - plan_->time[0]));
     const int average_from = count - std::min(count, steps(SimulationSummary::kSupportWindow));
     double support = 0.0;
     summary().settle_base_height_min = d_->qpos[2];
-    const std::vector<double> zero(plan_.joints.size(), 0.0);
+    const std::vector<double> zero(plan_->joints.size(), 0.0);
     for (int s = 0; s < count && !summary().fell; ++s) {
-      if ((count - s) % every == 0) record(plan_.com.front());
+      if ((count - s) % every == 0) record(plan_->com.front());
       if (s >= average_from) support += verticalSupport();
-      control(plan_.tau.front(), plan_.q.front(), zero);
+      control(plan_->tau.front(), plan_->q.front(), zero);
       mj_step(m_, d_);
       ++summary().steps;
       summary().settle_base_height_min = std::min(summary().settle_base_height_min, d_->qpos[2]);
-      checkFall(plan_.base.front()[2]);
+      checkFall(plan_->base.front()[2]);
     }
-    const double weight = plan_.mass * std::sqrt(plan_.gravity[0] * plan_.gravity[0] +
-                                                 plan_.gravity[1] * plan_.gravity[1] + plan_.gravity[2] * plan_.gravity[2]);
+    const double weight = plan_->mass * std::sqrt(plan_->gravity[0] * plan_->gravity[0] +
+                                                 plan_->gravity[1] * plan_->gravity[1] + plan_->gravity[2] * plan_->gravity[2]);
     summary().settle_support_ratio = count > average_from ? support / (count - average_from) / weight : 0.0;
   }
 
-  /// Every interval of the plan, each in its whole number of steps.
-  void track() {
-    const int intervals = plan_.intervals();
-    const std::size_t nj = plan_.joints.size();
+  /// Interval i of the plan followed, in its whole number of steps.
+  void trackInterval(int i, const std::vector<ExternalPush>& forces) {
+    const SimulationPlan& plan = *plan_;
+    const std::size_t nj = plan.joints.size();
     std::vector<double> q_ref(nj), v_ref(nj);
-    for (int i = 0; i < intervals && !summary().fell; ++i) {
-      const int n = steps(plan_.time[i + 1] - plan_.time[i]);
-      record(plan_.com[i]);
-      for (int s = 0; s < n && !summary().fell; ++s) {
-        const double a = static_cast<double>(s) / n;
-        for (std::size_t j = 0; j < nj; ++j) {
-          q_ref[j] = plan_.q[i][j] + a * (plan_.q[i + 1][j] - plan_.q[i][j]);
-          v_ref[j] = plan_.dq[i][j] + a * (plan_.dq[i + 1][j] - plan_.dq[i][j]);
-        }
-        measure(i, a);
-        if (!wbc_ || !wholeBodyControl(i, a)) control(plan_.tau[i], q_ref, v_ref);
-        mj_step(m_, d_);
-        ++summary().steps;
-        const double next = static_cast<double>(s + 1) / n;
-        checkFall(plan_.base[i][2] + next * (plan_.base[i + 1][2] - plan_.base[i][2]));
+    const int n = steps(plan.time[i + 1] - plan.time[i]);
+    record(plan.com[i]);
+    for (int s = 0; s < n && !summary().fell; ++s) {
+      const double a = static_cast<double>(s) / n;
+      for (std::size_t j = 0; j < nj; ++j) {
+        q_ref[j] = plan.q[i][j] + a * (plan.q[i + 1][j] - plan.q[i][j]);
+        v_ref[j] = plan.dq[i][j] + a * (plan.dq[i + 1][j] - plan.dq[i][j]);
       }
+      measure(i, a);
+      if (!wbc_ || !wholeBodyControl(i, a)) control(plan.tau[i], q_ref, v_ref);
+      pushBase(forces);
+      mj_step(m_, d_);
+      ++summary().steps;
+      const double next = static_cast<double>(s + 1) / n;
+      checkFall(plan.base[i][2] + next * (plan.base[i + 1][2] - plan.base[i][2]));
     }
-    if (summary().fell) return;  // fall() closed the stances and took the final error
-    measure(intervals - 1, 1.0);
-    record(plan_.com.back());
-    summary().com_error_final = last_com_error_;
-    closeStances(now());
+  }
+
+  /// The forces acting at the middle of the coming step, on the base at
+  /// the whole robot's CoM: where the planner's model applies a force, so
+  /// that it turns the robot no more than the model says. They enter the
+  /// free joint's generalized forces, which the controller leaves alone.
+  void pushBase(const std::vector<ExternalPush>& forces) {
+    mjtNum total[3] = {0.0, 0.0, 0.0}, torque[3] = {0.0, 0.0, 0.0};
+    const double middle = now() + 0.5 * m_->opt.timestep;
+    for (const ExternalPush& force : forces)
+      if (force.actsAt(middle))
+        for (int x = 0; x < 3; ++x) total[x] += force.force[x];
+    for (int x = 0; x < 6; ++x) d_->qfrc_applied[x] = 0.0;
+    if (total[0] == 0.0 && total[1] == 0.0 && total[2] == 0.0) return;
+    mjtNum point[3];
+    for (int x = 0; x < 3; ++x) point[x] = d_->subtree_com[3 * robot_.base_body + x];
+    mj_applyFT(m_, d_, total, torque, point, robot_.base_body, d_->qfrc_applied);
   }
 
   /// The joint torques into qfrc_applied: feed-forward τ_ff, PD toward the
@@ -150,7 +224,7 @@ class Simulation {
     for (std::size_t j = 0; j < robot_.dof.size(); ++j) {
       bool saturated = false;
       d_->qfrc_applied[robot_.dof[j]] = jointTorque(run_.gains, tau_ff[j], q_ref[j], v_ref[j], d_->qpos[robot_.qpos[j]],
-                                                    d_->qvel[robot_.dof[j]], plan_.effort[j], saturated);
+                                                    d_->qvel[robot_.dof[j]], plan_->effort[j], saturated);
       if (saturated) ++summary().saturations;
     }
   }
@@ -181,7 +255,7 @@ class Simulation {
       return false;
     }
     for (std::size_t j = 0; j < robot_.dof.size(); ++j) {
-      const double effort = plan_.effort[j];
+      const double effort = plan_->effort[j];
       double tau = tau_[j];
       if (effort > 0.0 && std::fabs(tau) > effort * (1.0 + kEffortTolerance)) ++summary().saturations;
       if (effort > 0.0) tau = std::clamp(tau, -effort, effort);
@@ -239,15 +313,15 @@ class Simulation {
   /// Errors against the plan at fraction `a` of interval i, and each
   /// stance's slip: from where MuJoCo first sees the foot on the ground.
   void measure(int i, double a) {
-    last_com_error_ = distance(com(), lerp(plan_.com[i], plan_.com[i + 1], a));
+    last_com_error_ = distance(com(), lerp(plan_->com[i], plan_->com[i + 1], a));
     summary().com_error_max = std::max(summary().com_error_max, last_com_error_);
     double planned[4];
     plannedOrientation(i, a, planned);
     summary().orientation_error_max = std::max(summary().orientation_error_max, rotationBetween(d_->qpos + 3, planned));
     const double t = now();
-    for (std::size_t k = 0; k < plan_.legs.size(); ++k) {
+    for (std::size_t k = 0; k < plan_->legs.size(); ++k) {
       const int leg = static_cast<int>(k);
-      const bool stance = plan_.contact[std::min(i, plan_.intervals() - 1)][k];
+      const bool stance = plan_->contact[std::min(i, plan_->intervals() - 1)][k];
       if (stance != footOnGround(leg)) ++summary().contact_mismatches;
       if (!stance) {
         closeStance(leg, t);
@@ -275,8 +349,8 @@ class Simulation {
   /// The plan's base quaternion at fraction `a` of interval i, w x y z:
   /// the knots' normalized linear blend (the shorter way round).
   void plannedOrientation(int i, double a, double* wxyz) const {
-    const std::array<double, 7>& p = plan_.base[i];
-    const std::array<double, 7>& q = plan_.base[i + 1];
+    const std::array<double, 7>& p = plan_->base[i];
+    const std::array<double, 7>& q = plan_->base[i + 1];
     const double sign = p[3] * q[3] + p[4] * q[4] + p[5] * q[5] + p[6] * q[6] < 0.0 ? -1.0 : 1.0;
     const int order[4] = {6, 3, 4, 5};
     double norm = 0.0;
@@ -315,7 +389,7 @@ class Simulation {
     sample.com = com();
     sample.planned_com = planned_com;
     for (int address : robot_.qpos) sample.q.push_back(d_->qpos[address]);
-    for (std::size_t k = 0; k < plan_.legs.size(); ++k) {
+    for (std::size_t k = 0; k < plan_->legs.size(); ++k) {
       sample.force.push_back(footForce(static_cast<int>(k)));
       sample.slip.push_back(currentSlip(static_cast<int>(k)));
     }
@@ -348,12 +422,14 @@ class Simulation {
     closeStances(now());
   }
 
-  const SimulationPlan& plan_;
+  std::unique_ptr<MujocoRobot> robot_storage_;
+  const SimulationPlan* plan_;   ///< the plan followed now
   MujocoRobot& robot_;
   mjModel* m_;
   mjData* d_;
   const SimulateOptions& options_;
-  WholeBodyController* wbc_;  ///< none: joint PD tracks the plan
+  std::unique_ptr<WholeBodyController> wbc_;  ///< none: joint PD tracks the plan
+  int last_interval_ = -1;
   std::vector<double> tau_;   ///< the controller's last torques
   std::vector<double> solve_seconds_;
   static constexpr double kEffortTolerance = 1e-6;  ///< relative: the QP's own tolerance on its bounds
@@ -363,14 +439,32 @@ class Simulation {
   double last_com_error_ = 0.0;
 };
 
-}  // namespace
+Simulator::Simulator(const SimulationPlan& plan, const std::string& urdf_path, const SimulateOptions& options)
+    : impl_(std::make_unique<Impl>(plan, urdf_path, options)) {}
+
+Simulator::~Simulator() = default;
+
+void Simulator::begin() { impl_->begin(); }
+
+void Simulator::track(const SimulationPlan& plan, int interval, const std::vector<ExternalPush>& forces) {
+  impl_->track(plan, interval, forces);
+}
+
+SimulationRun Simulator::finish() { return impl_->finish(); }
+
+bool Simulator::fell() const { return impl_->fell(); }
+
+const std::string& Simulator::fallReason() const { return impl_->fallReason(); }
+
+CentroidalState Simulator::centroidal() const { return impl_->centroidal(); }
+
+std::array<double, 3> Simulator::contactPoint(int leg) const { return impl_->contactPoint(leg); }
 
 SimulationRun simulatePlan(const SimulationPlan& plan, const std::string& urdf_path, const SimulateOptions& options) {
-  MujocoRobot robot(plan, urdf_path, options);
-  std::unique_ptr<WholeBodyController> wbc;
-  if (options.controller == Controller::kWholeBody)
-    wbc = std::make_unique<WholeBodyController>(plan, urdf_path, options);
-  return Simulation(plan, robot, options, wbc.get()).run();
+  Simulator simulator(plan, urdf_path, options);
+  simulator.begin();
+  for (int i = 0; i < plan.intervals() && !simulator.fell(); ++i) simulator.track(plan, i, {});
+  return simulator.finish();
 }
 
 }  // namespace kleg::simulate

@@ -1,13 +1,15 @@
 #pragma once
 /// A plan run on the simulated robot (docs/simulate.md): settled on the
-/// ground holding q_0, then tracked by the joint PD baseline at every step,
-/// with what MuJoCo measures recorded at the plan's knots and summarised
-/// over every step.
+/// ground holding q_0, then tracked by the whole-body controller or the
+/// joint PD baseline at every step, with what MuJoCo measures recorded at
+/// the plan's knots and summarised over every step.
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "kleg/core/scenario/scenario.h"
 #include "kleg/tools/simulate/joint_pd.h"
 
 namespace kleg::simulate {
@@ -77,6 +79,49 @@ struct SimulationRun {
   std::array<double, 2> solref{};           ///< the floor's contact solref, as compiled (MuJoCo's default)
   std::array<double, 5> solimp{};           ///< and solimp
   double fall_height_fraction = 0.0;        ///< a base below this fraction of its planned height fell
+};
+
+/// The whole robot's centroidal state, as the simulator measures it.
+struct CentroidalState {
+  std::array<double, 3> com{};      ///< [m]
+  std::array<double, 3> lin_mom{};  ///< [kg m/s] m ċ
+  std::array<double, 3> ang_mom{};  ///< [kg m²/s] about the CoM, world frame
+  std::array<double, 7> base{};     ///< the base's position [m] and quaternion x y z w
+};
+
+/// A simulation driven interval by interval, each by the plan it is given:
+/// the robot set down and settled at the first plan's first knot (begin),
+/// then any plan of the same robot followed, one interval at a time, from
+/// where the robot stands (a receding-horizon loop gives each tick's window).
+class Simulator {
+ public:
+  /// Builds the robot from `urdf_path` (MujocoRobot) and, for the
+  /// whole-body controller, its dynamics. Throws InputError for a URDF
+  /// MuJoCo or Pinocchio cannot use. `plan` and `options` must outlive it.
+  Simulator(const SimulationPlan& plan, const std::string& urdf_path, const SimulateOptions& options);
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  /// Sets the robot down at the first plan's first knot and settles it.
+  void begin();
+  /// Follows interval `interval` of `plan` (which must outlive the next
+  /// call), its knot `interval` taken as now, with `forces` [N] on the base
+  /// over their own time windows (absolute time, from the plan's start).
+  /// Nothing once the robot has fallen.
+  void track(const SimulationPlan& plan, int interval, const std::vector<ExternalPush>& forces);
+  /// The summary: the last sample, the stances closed, the speed.
+  SimulationRun finish();
+
+  bool fell() const;
+  const std::string& fallReason() const;  ///< "" while it stands
+  CentroidalState centroidal() const;
+  /// [m] leg k's contact point: the lowest point of its foot sphere.
+  std::array<double, 3> contactPoint(int leg) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 /// Builds the robot from `urdf_path` and runs `plan`. Throws InputError for

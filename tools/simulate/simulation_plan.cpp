@@ -3,10 +3,15 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "kleg/core/input/error.h"
 #include "kleg/core/input/input_file.h"
 #include "kleg/core/input/limits.h"
+#include "kleg/core/output/joint_space_plan.h"
+#include "kleg/core/output/plan.h"
+#include "kleg/core/scenario/scenario.h"
+#include "kleg/core/terrain/terrain.h"
 
 namespace kleg::simulate {
 
@@ -156,6 +161,48 @@ SimulationPlan readSimulationPlan(const std::string& path) {
   for (std::size_t i = 0; i < force.size(); ++i)
     plan.force.push_back(read.fixedRows<3>(force[i], "force[" + std::to_string(i) + "]", legs_count));
   return plan;
+}
+
+namespace {
+
+std::array<double, 3> array3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+std::vector<double> values(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+
+}  // namespace
+
+SimulationPlan simulationPlanOf(const Scenario& scenario, const Plan& plan, const JointSpacePlan& joints) {
+  if (!scenario.derived_robot) throw std::invalid_argument(scenario.file + ": robot.urdf: the robot has no URDF");
+  const DerivedRobot& robot = *scenario.derived_robot;
+  SimulationPlan out;
+  out.path = scenario.file;
+  out.urdf = robot.urdf_path;
+  out.urdf_sha256 = robot.urdf_sha256;
+  out.terrain = scenario.environment.terrain->type();
+  out.friction = scenario.environment.friction;
+  out.gravity = array3(scenario.environment.gravityVector());
+  out.mass = robot.mass;
+  out.nominal_height = robot.nominal_height;
+  for (const DerivedLeg& leg : robot.legs)
+    out.legs.push_back({leg.name, leg.frame, leg.foot_radius,
+                        std::isfinite(leg.max_normal_force) ? leg.max_normal_force : 0.0});
+  out.time = plan.time;
+  out.joints = joints.names;
+  for (Eigen::Index j = 0; j < joints.effort.size(); ++j)
+    out.effort.push_back(std::isfinite(joints.effort[j]) ? joints.effort[j] : 0.0);  // none: no limit
+  for (const Eigen::VectorXd& q : joints.q) out.q.push_back(values(q));
+  for (const Eigen::VectorXd& dq : joints.dq) out.dq.push_back(values(dq));
+  for (const Eigen::VectorXd& tau : joints.tau) out.tau.push_back(values(tau));
+  for (const Vector7d& base : joints.base)
+    out.base.push_back({base[0], base[1], base[2], base[3], base[4], base[5], base[6]});
+  for (const Eigen::Vector3d& c : plan.com) out.com.push_back(array3(c));
+  out.contact = plan.contact;
+  for (const auto& forces : plan.force) {
+    std::vector<std::array<double, 3>> row;
+    for (const Eigen::Vector3d& f : forces) row.push_back(array3(f));
+    out.force.push_back(row);
+  }
+  return out;
 }
 
 }  // namespace kleg::simulate

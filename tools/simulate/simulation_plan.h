@@ -7,6 +7,12 @@
 #include <string>
 #include <vector>
 
+namespace kleg {
+struct Scenario;
+struct Plan;
+struct JointSpacePlan;
+}  // namespace kleg
+
 namespace kleg::simulate {
 
 /// A leg: its foot frame in the URDF and the sphere that stands for the foot.
@@ -39,6 +45,12 @@ struct SimulationPlan {
 
   int intervals() const { return static_cast<int>(tau.size()); }
 };
+
+/// The same from a solve in memory: `plan` and its pass in joint space
+/// `joints`, of `scenario`'s URDF robot (robot.urdf), as solution.json
+/// would hold them. Throws std::invalid_argument for a scenario without a
+/// URDF robot.
+SimulationPlan simulationPlanOf(const Scenario& scenario, const Plan& plan, const JointSpacePlan& joints);
 
 /// Reads `path`. Throws InputError naming the file and the key for a file
 /// that is not a solution kleg wrote, a solution without `joints` (a plan of

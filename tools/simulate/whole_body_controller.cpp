@@ -38,7 +38,7 @@ Vector3d vec(const std::array<double, 3>& v) { return {v[0], v[1], v[2]}; }
 }  // namespace
 
 struct WholeBodyController::Impl {
-  const SimulationPlan& plan;
+  const SimulationPlan* followed;  ///< the plan whose references are tracked
   WholeBodyGains gains;
   double mu = 0.0;  ///< of the friction pyramid
   RobotDynamics dynamics;
@@ -51,8 +51,8 @@ struct WholeBodyController::Impl {
   DenseQp qp;
   std::vector<bool> last_stance;  ///< the contact set of the last QP: none before the first
 
-  Impl(const SimulationPlan& p, const std::string& urdf_path, const SimulateOptions& options)
-      : plan(p),
+  Impl(const SimulationPlan& plan, const std::string& urdf_path, const SimulateOptions& options)
+      : followed(&plan),
         gains(options.wbc),
         mu(pyramidFriction(options.friction.value_or(plan.friction))),
         dynamics(plan, urdf_path),
@@ -61,7 +61,7 @@ struct WholeBodyController::Impl {
         legs(static_cast<int>(plan.legs.size())),
         joint_v(dynamics.jointV()),
         qp(nv + 3 * legs, 6 + 3 * legs, 5 * legs + nj) {
-    for (std::size_t i = 0; i < plan.q.size(); ++i) foot_at_knot.push_back(dynamics.feetAt(plan.base[i], plan.q[i]));
+    follow(plan);
     const int n = nv + 3 * legs, n_eq = 6 + 3 * legs, n_in = 5 * legs + nj;
     H.resize(n, n);
     g.resize(n);
@@ -70,6 +70,12 @@ struct WholeBodyController::Impl {
     C.resize(n_in, n);
     l.resize(n_in);
     u.resize(n_in);
+  }
+
+  void follow(const SimulationPlan& plan) {
+    followed = &plan;
+    foot_at_knot.clear();
+    for (std::size_t i = 0; i < plan.q.size(); ++i) foot_at_knot.push_back(dynamics.feetAt(plan.base[i], plan.q[i]));
   }
 
   /// Adds weight · ‖S x − target‖² over the columns from `column` (S the rows of `rows`).
@@ -82,6 +88,7 @@ struct WholeBodyController::Impl {
 
   WholeBodyStep control(const RobotState& state, int i, double a, std::vector<double>& tau) {
     const auto start = std::chrono::steady_clock::now();
+    const SimulationPlan& plan = *followed;
     const int fcol = nv;  // the forces' first column
     const double h = plan.time[i + 1] - plan.time[i];
 
@@ -209,6 +216,8 @@ WholeBodyController::WholeBodyController(const SimulationPlan& plan, const std::
     : impl_(std::make_unique<Impl>(plan, urdf_path, options)) {}
 
 WholeBodyController::~WholeBodyController() = default;
+
+void WholeBodyController::follow(const SimulationPlan& plan) { impl_->follow(plan); }
 
 WholeBodyStep WholeBodyController::control(const RobotState& state, int interval, double a, std::vector<double>& tau) {
   return impl_->control(state, interval, a, tau);

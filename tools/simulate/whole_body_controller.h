@@ -64,6 +64,10 @@ class WholeBodyController {
   WholeBodyController(const WholeBodyController&) = delete;
   WholeBodyController& operator=(const WholeBodyController&) = delete;
 
+  /// Tracks `plan` from now on: a plan of the same robot (its joints and
+  /// legs), which must outlive the calls of control that follow.
+  void follow(const SimulationPlan& plan);
+
   /// The joint torques [nj] at fraction `a` of interval i with the plan's
   /// contact set of that interval, unclipped (the QP bounds them by the
   /// effort limits).

@@ -1,0 +1,123 @@
+/// `kleg mpc --plant mujoco` through the real binary: the Go2 trot of
+/// examples/go2_mpc.yaml, replanned every tick from the robot simulated in
+/// MuJoCo, ends within 5 cm of its goal under a sideways push of 0.25 m/s
+/// per kilogram (20 N for 0.2 s), where the first plan tracked by the same
+/// controller under the same push without replanning falls; a robot
+/// without a URDF and a plant of no name are refused in one line, exit 2,
+/// nothing written; a build without MuJoCo says what it needs.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "support/csv_table.h"
+#include "support/robot_layer.h"
+#include "support/run_kleg.h"
+
+namespace kleg::test {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+#ifdef KLEG_TEST_SIMULATE
+constexpr bool kSimulateBuilt = true;
+#else
+constexpr bool kSimulateBuilt = false;
+#endif
+
+json readJsonFile(const fs::path& path) {
+  std::ifstream in(path);
+  return json::parse(in);
+}
+
+fs::path example(const std::string& name) { return fs::path(KLEG_EXAMPLES_DIR) / name; }
+
+/// Runs kleg mpc and checks the refusal: exit 2, one line holding each of
+/// `named`, no output folder.
+void expectRefused(const std::vector<std::string>& arguments, const std::vector<std::string>& named) {
+  const fs::path out = freshFolder("kleg_mpc_mujoco_refused") / "out";
+  std::vector<std::string> all{"mpc"};
+  all.insert(all.end(), arguments.begin(), arguments.end());
+  all.insert(all.end(), {"--quiet", "--no-plots", "--out", out.string()});
+  const RunResult run = launchKleg(all);
+  EXPECT_TRUE(run.exited) << run.how();
+  EXPECT_EQ(run.exit_status, 2) << run.output();
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  for (const std::string& text : named) EXPECT_NE(run.err.find(text), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+class MpcMujoco : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!kSimulateBuilt || !kRobotLayerBuilt) GTEST_SKIP() << "needs MuJoCo and Pinocchio (MpcMujocoWithoutMuJoCo)";
+  }
+};
+
+TEST_F(MpcMujoco, ThePushedGo2RecoversToItsGoalWhereTheOpenLoopFalls) {
+  // A quarter of the example's push, 1 m/s per kilogram, which the
+  // simulated robot does not survive yet (docs/simulate.md).
+  const fs::path out = freshFolder("kleg_mpc_mujoco") / "go2";
+  const RunResult run =
+      launchKleg({"mpc", example("go2_mpc.yaml").string(), "--plant", "mujoco", "--horizon", "0.4",
+                  "--set", "simulation.pushes.force=[0, 20.1, 0]", "--quiet", "--no-plots", "--out", out.string()});
+  ASSERT_TRUE(run.exited) << run.how() << run.output();
+  ASSERT_NE(run.exit_status, 2) << run.output();
+  const json summary = readJsonFile(out / "mpc.json");
+  const json simulated = readJsonFile(out / "simulate.json");
+  EXPECT_EQ(summary["plant"], "mujoco");
+  EXPECT_FALSE(simulated["mujoco_version"].get<std::string>().empty());
+  EXPECT_EQ(summary["ticks"].get<int>(), 120) << "every tick of the 2.4 s plan ran";
+  EXPECT_FALSE(summary["fell"].get<bool>()) << summary.dump(2);
+  EXPECT_FALSE(simulated["fell"].get<bool>());
+
+  // The closed loop ends within 5 cm of the goal; the open loop falls.
+  const double closed = summary["final_position_error"].get<double>();
+  const json& open = summary["open_loop"];
+  EXPECT_LT(closed, 0.05) << summary.dump(2);
+  EXPECT_TRUE(open["fell"].get<bool>()) << open.dump(2);
+  EXPECT_GT(open["final_position_error"].get<double>(), 0.05) << open.dump(2);
+
+  // The state each tick is the simulated robot's: the push shows in its
+  // lateral momentum, small while it trots unpushed.
+  const CsvTable csv = parseCsv(readText(out / "mpc.csv"));
+  const int time = csv.column("time"), lateral = csv.column("lin_mom_y");
+  ASSERT_GE(lateral, 0);
+  double before = 0.0, pushed = 0.0;
+  for (const std::vector<double>& row : csv.rows) {
+    if (row[time] < 0.99) before = std::max(before, std::abs(row[lateral]));
+    if (row[time] > 1.0 && row[time] < 1.45) pushed = std::max(pushed, std::abs(row[lateral]));
+  }
+  EXPECT_LT(before, 1.0);
+  EXPECT_GT(pushed, 2.0) << "the push moved the simulated robot";
+
+  // The simulator's own report: samples at every interval, feet that carry the weight.
+  const CsvTable samples = parseCsv(readText(out / "simulate.csv"));
+  EXPECT_GE(samples.rows.size(), 120u);
+  EXPECT_GT(simulated["settle"]["support_ratio"].get<double>(), 0.95);
+  EXPECT_GT(summary["plant_seconds"]["median"].get<double>(), 0.0);
+}
+
+TEST_F(MpcMujoco, ARobotWithoutURDFIsRefused) {
+  expectRefused({example("quadruped_mpc.yaml").string(), "--plant", "mujoco"}, {"quadruped_mpc.yaml", "robot.urdf"});
+}
+
+TEST(MpcPlant, APlantOfNoNameIsRefused) {
+  expectRefused({example("quadruped_mpc.yaml").string(), "--plant", "bullet"}, {"--plant", "bullet"});
+}
+
+TEST(MpcMujocoWithoutMuJoCo, SaysWhatItNeeds) {
+  if (kSimulateBuilt) GTEST_SKIP() << "this build has MuJoCo (MpcMujoco.*)";
+  expectRefused({example("quadruped_mpc.yaml").string(), "--plant", "mujoco"}, {"--plant mujoco", "MuJoCo"});
+}
+
+}  // namespace
+}  // namespace kleg::test
