@@ -20,18 +20,13 @@
 #include "support/csv_table.h"
 #include "support/robot_layer.h"
 #include "support/run_kleg.h"
+#include "support/simulate_build.h"
 
 namespace kleg::test {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-#ifdef KLEG_TEST_SIMULATE
-constexpr bool kSimulateBuilt = true;
-#else
-constexpr bool kSimulateBuilt = false;
-#endif
 
 json readJsonFile(const fs::path& path) {
   std::ifstream in(path);
