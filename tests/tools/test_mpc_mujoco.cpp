@@ -1,7 +1,7 @@
 /// `kleg mpc --plant mujoco` through the real binary: the Go2 trot of
 /// examples/go2_mpc.yaml, replanned every tick from the robot simulated in
 /// MuJoCo, ends within 5 cm of its goal under a sideways push of 0.25 m/s
-/// per kilogram (20 N for 0.2 s), where the first plan tracked by the same
+/// per kilogram (20 N for 0.2 s on 16.09 kg), where the first plan tracked by the same
 /// controller under the same push without replanning falls; a robot
 /// without a URDF and a plant of no name are refused in one line, exit 2,
 /// nothing written; a build without MuJoCo says what it needs.
@@ -14,6 +14,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -63,7 +64,7 @@ TEST_F(MpcMujoco, ThePushedGo2RecoversToItsGoalWhereTheOpenLoopFalls) {
   const fs::path out = freshFolder("kleg_mpc_mujoco") / "go2";
   const RunResult run =
       launchKleg({"mpc", example("go2_mpc.yaml").string(), "--plant", "mujoco", "--horizon", "0.4",
-                  "--set", "simulation.pushes.force=[0, 20.1, 0]", "--quiet", "--no-plots", "--out", out.string()});
+                  "--set", "simulation.pushes.force=[0, 20, 0]", "--quiet", "--no-plots", "--out", out.string()});
   ASSERT_TRUE(run.exited) << run.how() << run.output();
   ASSERT_NE(run.exit_status, 2) << run.output();
   const json summary = readJsonFile(out / "mpc.json");
@@ -83,13 +84,28 @@ TEST_F(MpcMujoco, ThePushedGo2RecoversToItsGoalWhereTheOpenLoopFalls) {
 
   // The state each tick is the simulated robot's: the push shows in its
   // lateral momentum, small while it trots unpushed.
-  const CsvTable csv = parseCsv(readText(out / "mpc.csv"));
-  const int time = csv.column("time"), lateral = csv.column("lin_mom_y");
-  ASSERT_GE(lateral, 0);
+  // mpc.csv holds the solver's status as a word: its columns split by hand.
+  std::istringstream rows(readText(out / "mpc.csv"));
+  std::string line;
+  std::getline(rows, line);
+  const auto cells = [](const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string cell; std::getline(in, cell, ',');) out.push_back(cell);
+    return out;
+  };
+  const std::vector<std::string> header = cells(line);
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const std::size_t time = column("time"), lateral = column("lin_mom_y");
+  ASSERT_LT(lateral, header.size());
   double before = 0.0, pushed = 0.0;
-  for (const std::vector<double>& row : csv.rows) {
-    if (row[time] < 0.99) before = std::max(before, std::abs(row[lateral]));
-    if (row[time] > 1.0 && row[time] < 1.45) pushed = std::max(pushed, std::abs(row[lateral]));
+  while (std::getline(rows, line)) {
+    const std::vector<std::string> row = cells(line);
+    const double t = std::stod(row[time]), l = std::abs(std::stod(row[lateral]));
+    if (t < 0.99) before = std::max(before, l);
+    if (t > 1.0 && t < 1.45) pushed = std::max(pushed, l);
   }
   EXPECT_LT(before, 1.0);
   EXPECT_GT(pushed, 2.0) << "the push moved the simulated robot";

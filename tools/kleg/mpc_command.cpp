@@ -257,9 +257,12 @@ int runMpc(const MpcArguments& arguments) {
   std::string simulated_text;
   if (simulated) {
     const simulate::SimulationRun simulation = simulated->finish();
-    folder.write("simulate.csv", simulate::simulationCsv(simulated->firstPlan(), simulation));
-    folder.write("simulate.json", simulate::simulationJson(simulated->firstPlan(), simulation, simulated->options()));
-    simulated_text = simulate::simulationSummaryText(simulated->firstPlan(), simulation);
+    // The reports' legs and joints are the first plan's; their horizon the whole plan's.
+    simulate::SimulationPlan reported = simulated->firstPlan();
+    reported.time = {s.task.start_time, s.gait.intervalCount() * dt};
+    folder.write("simulate.csv", simulate::simulationCsv(reported, simulation));
+    folder.write("simulate.json", simulate::simulationJson(reported, simulation, simulated->options()));
+    simulated_text = simulate::simulationSummaryText(reported, simulation);
     char line[160];
     std::snprintf(line, sizeof line, "joint space of the ticks' plans %.2f s (closed loop), %.2f s (open loop)\n",
                   simulated->passSeconds(), replayed ? replayed->passSeconds() : 0.0);
