@@ -3,7 +3,8 @@
 /// given the window's plan and the input of its first interval, carries them
 /// out over the tick under the forces at the CoM the planner is not told of,
 /// and says where it ends up. The centroidal plant (plant.h) is one; a
-/// physics engine tracking the plan in joint space is another (tools/simulate).
+/// physics engine tracking the plan in joint space is another (MujocoPlant,
+/// beside the command line, on tools/simulate).
 
 #include <Eigen/Core>
 #include <optional>

@@ -16,7 +16,7 @@
 #include "kleg/replan/closed_loop.h"
 
 #ifdef KLEG_WITH_SIMULATE
-#include "kleg/tools/simulate/mujoco_plant.h"
+#include "mujoco_plant.h"
 #include "kleg/tools/simulate/simulation_report.h"
 #endif
 

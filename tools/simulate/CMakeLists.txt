@@ -63,7 +63,7 @@ file(GLOB KLEG_SIMULATE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 add_library(kleg_simulate SHARED ${KLEG_SIMULATE_SOURCES})
 add_library(kleg::simulate ALIAS kleg_simulate)
 kleg_layer(kleg_simulate tools/simulate INTERNAL)
-target_link_libraries(kleg_simulate PUBLIC kleg_core kleg_replan PRIVATE kleg_robot kleg_mujoco nlohmann_json::nlohmann_json)
+target_link_libraries(kleg_simulate PUBLIC kleg_core PRIVATE kleg_mujoco nlohmann_json::nlohmann_json)
 # Pinocchio's package, found as tools/robot finds it (its Boost first); its
 # Eigen, without -march flags, as the robot layer compiles (tools/robot/CMakeLists.txt).
 set(kleg_saved_prefix_path ${CMAKE_PREFIX_PATH})

@@ -1,4 +1,5 @@
-#include "kleg/tools/simulate/mujoco_plant.h"
+#ifdef KLEG_WITH_SIMULATE
+#include "mujoco_plant.h"
 
 #include <Eigen/Geometry>
 
@@ -123,3 +124,4 @@ std::string MujocoPlant::fall() const { return simulator_ ? simulator_->fallReas
 SimulationRun MujocoPlant::finish() { return simulator_->finish(); }
 
 }  // namespace kleg::simulate
+#endif  // KLEG_WITH_SIMULATE
