@@ -22,6 +22,7 @@
 #include "support/csv_table.h"
 #include "support/robot_layer.h"
 #include "support/run_kleg.h"
+#include "support/simulate_build.h"
 #include "support/viewer_page_plans.h"
 
 namespace kleg::test {
@@ -29,12 +30,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-#ifdef KLEG_TEST_SIMULATE
-constexpr bool kSimulateBuilt = true;
-#else
-constexpr bool kSimulateBuilt = false;
-#endif
 
 json readJsonFile(const fs::path& path) {
   std::ifstream in(path);
