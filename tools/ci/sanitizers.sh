@@ -31,10 +31,11 @@ built=$(date +%s)
 
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:check_initialization_order=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-# The tests that solve every example again, and those that run kleg plan on
-# each common mistake, are the Release suite's: under the sanitizers they
-# take minutes, and the blocks, solvers and diagnosis they run are run on the
+# The tests that solve every example again, those that run kleg plan on
+# each common mistake, the gap at eleven places and the stepping-stone plans
+# are the Release suite's: under the sanitizers they take minutes, and the
+# blocks, solvers, timing search and diagnosis they run are run on the
 # smaller problems of the other tests.
-export GTEST_FILTER='-IpmSolver.ReachesIpoptsOptimumOnEveryExample:ModelLadder.ThePointMassOptimumIsNeverAboveTheCentroidalOneOnAnyExample:Examples/OptimizedSwingsOnExample.*:Trot/CommonMistake.*'
+export GTEST_FILTER='-IpmSolver.ReachesIpoptsOptimumOnEveryExample:ModelLadder.ThePointMassOptimumIsNeverAboveTheCentroidalOneOnAnyExample:Examples/OptimizedSwingsOnExample.*:Trot/CommonMistake.*:TimingSearch.AFlyingTrotCrossesAHalfMetreGapWhereverItLies:StonePlans.KeepEveryFootholdInsideItsStoneByTheMargin'
 ctest --test-dir "$build" --output-on-failure -j2 --label-exclude script
 echo "sanitizers: build $((built - start)) s, tests $(($(date +%s) - built)) s"
