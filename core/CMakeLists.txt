@@ -1,14 +1,21 @@
 # The problem and everything it is made of; it knows no phase type and no
 # solver library. Each folder is one concern (see docs/architecture.md).
 file(GLOB_RECURSE KLEG_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER KLEG_CORE_SOURCES EXCLUDE REGEX "/terrain_pass/ompl/")
 add_library(kleg_core SHARED ${KLEG_CORE_SOURCES})
 add_library(kleg::core ALIAS kleg_core)
 kleg_layer(kleg_core core)
-target_link_libraries(kleg_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
-# The terrain pass owns OMPL; no public header includes it (planner_catalogue.h
-# forward-declares the two types makePlanner takes and returns).
-target_link_libraries(kleg_core PRIVATE ${OMPL_LIBRARIES})
-target_include_directories(kleg_core SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(kleg_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+# The terrain pass's OMPL search is a library of its own, libkleg_ompl, that
+# core opens when a pass first plans a path (terrain_pass/waypoint_search.h):
+# a process that plans none never maps OMPL. Everything that plans links
+# phases, which has it built.
+add_library(kleg_ompl SHARED terrain_pass/ompl/ompl_waypoint_search.cpp terrain_pass/ompl/planner_factories.cpp)
+target_link_libraries(kleg_ompl PRIVATE kleg_core ${OMPL_LIBRARIES})
+target_include_directories(kleg_ompl SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_compile_options(kleg_ompl PRIVATE -Wall -Wextra)
+set_target_properties(kleg_ompl PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+install(TARGETS kleg_ompl LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # SHA-256 (core/input/sha256.h) is OpenSSL's libcrypto.
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 target_link_libraries(kleg_core PRIVATE OpenSSL::Crypto)

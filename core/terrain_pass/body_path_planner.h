@@ -1,8 +1,8 @@
 #pragma once
-/// The one owner of OMPL in kleg (STYLE 11): a SimpleSetup over SE(2) whose
-/// validity checker asks Traversability, planning the CoM from task.start to
-/// task.goal inside the planning area; the path it finds is simplified,
-/// smoothed and timed over the horizon (TimedPath). OMPL stays in the .cpp.
+/// The CoM's path from task.start to task.goal inside the planning area:
+/// OMPL's search over SE(2), whose validity checker asks Traversability
+/// (waypoint_search.h; OMPL is owned by ompl/ alone, STYLE 11), its path
+/// simplified, smoothed and timed over the horizon (TimedPath).
 ///
 /// OMPL's seed generator and log level are process-wide: a planner holds a
 /// lock on them from construction to destruction, so one plans at a time. It
@@ -19,6 +19,7 @@
 #include "kleg/core/terrain_pass/oriented_box.h"
 #include "kleg/core/terrain_pass/timed_path.h"
 #include "kleg/core/terrain_pass/traversability.h"
+#include "kleg/core/terrain_pass/waypoint_search.h"
 
 namespace kleg {
 
@@ -40,11 +41,9 @@ class BodyPathPlanner {
   std::shared_ptr<const TimedPath> plan();
 
  private:
-  struct Ompl;  ///< SimpleSetup, validity checker, planner and the lock on OMPL
-
   const Scenario& scenario_;
   const Traversability& traversability_;
-  std::unique_ptr<Ompl> ompl_;  ///< none for a standing path
+  std::unique_ptr<WaypointSearch> search_;  ///< none for a standing path
 };
 
 }  // namespace kleg

@@ -1,16 +1,9 @@
 #pragma once
-/// The OMPL planners planner.planner may name, and making one by name. OMPL
-/// is only forward-declared here: its headers stay in the .cpp files of the
-/// terrain pass.
+/// The OMPL planners planner.planner may name. Making one is the OMPL
+/// module's (ompl/planner_factories.h): naming them needs no OMPL.
 
-#include <memory>
 #include <string>
 #include <vector>
-
-namespace ompl::base {
-class Planner;
-class SpaceInformation;
-}  // namespace ompl::base
 
 namespace kleg {
 
@@ -22,10 +15,5 @@ constexpr unsigned kOptimizingIterations = 1000;
 std::vector<std::string> terrainPassPlanners();
 
 bool isTerrainPassPlanner(const std::string& name);
-
-/// The planner called `name` over `space`; nullptr for a name not in
-/// terrainPassPlanners().
-std::shared_ptr<ompl::base::Planner> makePlanner(const std::string& name,
-                                                 const std::shared_ptr<ompl::base::SpaceInformation>& space);
 
 }  // namespace kleg

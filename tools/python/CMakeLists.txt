@@ -39,7 +39,7 @@ if(SKBUILD)
   # the kleg binary in kleg/bin, the viewer's template in kleg/share and the
   # plotting script in kleg/plot, which kleg/_cli.py points the binary at.
   get_property(kleg_solver_targets GLOBAL PROPERTY KLEG_SOLVER_TARGETS)
-  set_target_properties(kleg_python_core kleg_core kleg_phases kleg_solver kleg_solvers kleg_replan
+  set_target_properties(kleg_python_core kleg_core kleg_ompl kleg_phases kleg_solver kleg_solvers kleg_replan
     ${kleg_solver_targets} PROPERTIES INSTALL_RPATH "$ORIGIN")
   set_target_properties(kleg_cli PROPERTIES INSTALL_RPATH "$ORIGIN/..")
   # Its install prefix is a new temporary folder every build: the installed
@@ -52,7 +52,7 @@ if(SKBUILD)
   endforeach()
   add_dependencies(kleg_python kleg_cli)  # the one target pyproject.toml builds
   install(TARGETS kleg_python_core LIBRARY DESTINATION kleg COMPONENT python)
-  install(TARGETS kleg_core kleg_phases kleg_solver kleg_solvers kleg_replan ${kleg_solver_targets}
+  install(TARGETS kleg_core kleg_ompl kleg_phases kleg_solver kleg_solvers kleg_replan ${kleg_solver_targets}
     LIBRARY DESTINATION kleg COMPONENT python)
   install(TARGETS kleg_cli RUNTIME DESTINATION kleg/bin COMPONENT python)
   install(FILES ${kleg_python_sources} DESTINATION kleg COMPONENT python)

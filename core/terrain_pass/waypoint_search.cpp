@@ -1,0 +1,14 @@
+#include "kleg/core/terrain_pass/waypoint_search.h"
+
+#include "kleg/core/modules/module_library.h"
+
+namespace kleg {
+
+std::unique_ptr<WaypointSearch> makeWaypointSearch(const Scenario& scenario, const OrientedBox& area,
+                                                   const Traversability& traversability) {
+  static MakeWaypointSearch* const make =
+      moduleFunction<MakeWaypointSearch>("libkleg_ompl.so.0", "kleg_make_waypoint_search");
+  return std::unique_ptr<WaypointSearch>(make(scenario, area, traversability));
+}
+
+}  // namespace kleg
