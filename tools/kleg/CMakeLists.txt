@@ -3,7 +3,7 @@ find_package(CLI11 REQUIRED)
 # the meshes found through the URDF's <visual> elements (expat).
 find_package(ZLIB REQUIRED)
 find_package(EXPAT REQUIRED)
-add_executable(kleg_cli main.cpp command_options.cpp help_command.cpp plan_command.cpp compare_command.cpp mpc_command.cpp mujoco_plant.cpp
+add_executable(kleg_cli main.cpp command_options.cpp help_command.cpp plan_command.cpp compare_command.cpp mpc_command.cpp
   check_command.cpp inspect_command.cpp list_command.cpp view_command.cpp viewer_page.cpp viewed_simulation.cpp robot_files.cpp
   simulate_command.cpp sweep_command.cpp)
 set_target_properties(kleg_cli PROPERTIES OUTPUT_NAME kleg RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
@@ -25,7 +25,7 @@ target_compile_definitions(kleg_cli PRIVATE
 # kleg simulate runs where MuJoCo was found (tools/simulate); elsewhere it
 # says what it needs.
 if(TARGET kleg_simulate)
-  target_link_libraries(kleg_cli PRIVATE kleg_simulate)
+  target_link_libraries(kleg_cli PRIVATE kleg_simulate_module)
   target_compile_definitions(kleg_cli PRIVATE KLEG_WITH_SIMULATE)
 endif()
 install(TARGETS kleg_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

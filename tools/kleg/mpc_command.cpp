@@ -16,8 +16,7 @@
 #include "kleg/replan/closed_loop.h"
 
 #ifdef KLEG_WITH_SIMULATE
-#include "mujoco_plant.h"
-#include "kleg/tools/simulate/simulation_report.h"
+#include "kleg/tools/simulate/simulate_module.h"
 #endif
 
 namespace kleg::cli {
@@ -218,14 +217,14 @@ int runMpc(const MpcArguments& arguments) {
   settings.tick_intervals = tick_intervals;
   const bool mujoco = arguments.plant == "mujoco";
 #ifdef KLEG_WITH_SIMULATE
-  std::shared_ptr<simulate::MujocoPlant> simulated, replayed;  // the closed loop's and the open loop's
+  std::shared_ptr<simulate::SimulatedPlant> simulated, replayed;  // the closed loop's and the open loop's
   if (mujoco) {
-    if (const std::string fault = simulate::mpcPlantFault(s); !fault.empty()) {
+    if (const std::string fault = simulate::simulateModule().mpc_plant_fault(s); !fault.empty()) {
       std::cerr << "kleg: mpc: " << s.file << ": " << fault << " (--plant mujoco)\n";
       return kBadInput;
     }
     settings.plant = [&](PlantRole role) -> std::shared_ptr<RobotPlant> {
-      auto plant = std::make_shared<simulate::MujocoPlant>(scenario, simulate::SimulateOptions());
+      auto plant = simulate::simulateModule().make_mujoco_plant(scenario, simulate::SimulateOptions());
       (role == PlantRole::kClosedLoop ? simulated : replayed) = plant;
       return plant;
     };
@@ -260,9 +259,10 @@ int runMpc(const MpcArguments& arguments) {
     // The reports' legs and joints are the first plan's; their horizon the whole plan's.
     simulate::SimulationPlan reported = simulated->firstPlan();
     reported.time = {s.task.start_time, s.gait.intervalCount() * dt};
-    folder.write("simulate.csv", simulate::simulationCsv(reported, simulation));
-    folder.write("simulate.json", simulate::simulationJson(reported, simulation, simulated->options()));
-    simulated_text = simulate::simulationSummaryText(reported, simulation);
+    const simulate::SimulateModule& simulator = simulate::simulateModule();
+    folder.write("simulate.csv", simulator.simulation_csv(reported, simulation));
+    folder.write("simulate.json", simulator.simulation_json(reported, simulation, simulated->options()));
+    simulated_text = simulator.simulation_summary_text(reported, simulation);
     char line[160];
     std::snprintf(line, sizeof line, "joint space of the ticks' plans %.2f s (closed loop), %.2f s (open loop)\n",
                   simulated->passSeconds(), replayed ? replayed->passSeconds() : 0.0);

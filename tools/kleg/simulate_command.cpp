@@ -14,10 +14,7 @@
 #include "robot_files.h"
 
 #ifdef KLEG_WITH_SIMULATE
-#include "kleg/tools/simulate/simulate_options.h"
-#include "kleg/tools/simulate/simulation.h"
-#include "kleg/tools/simulate/simulation_plan.h"
-#include "kleg/tools/simulate/simulation_report.h"
+#include "kleg/tools/simulate/simulate_module.h"
 #endif
 
 namespace kleg::cli {
@@ -59,13 +56,14 @@ int runSimulate(const SimulateArguments& arguments) {
   const std::string out = arguments.out.empty()
                               ? (fs::path(arguments.solution).parent_path() / "simulate").string()
                               : arguments.out;
-  const simulate::SimulationPlan plan = simulate::readSimulationPlan(arguments.solution);
+  const simulate::SimulateModule& simulator = simulate::simulateModule();
+  const simulate::SimulationPlan plan = simulator.read_simulation_plan(arguments.solution);
   simulate::SimulateOptions options;
   options.rate = arguments.rate;
   options.friction = arguments.friction;
   options.controller =
       arguments.controller == "pd" ? simulate::Controller::kJointPd : simulate::Controller::kWholeBody;
-  options.validate(plan);
+  simulator.validate_options(options, plan);
   const std::string urdf = urdfFile(plan);
   checkOutputFolder(out);
   checkHoldsNoInput(out, {arguments.solution, urdf});
@@ -73,11 +71,11 @@ int runSimulate(const SimulateArguments& arguments) {
               plan.joints.size(), plan.legs.size(), plan.intervals(), options.rate,
               options.controller == simulate::Controller::kWholeBody ? "whole-body QP" : "joint PD baseline");
   std::fflush(stdout);
-  const simulate::SimulationRun run = simulate::simulatePlan(plan, urdf, options);
+  const simulate::SimulationRun run = simulator.simulate_plan(plan, urdf, options);
   OutputFolder folder(out);
-  folder.write("simulate.csv", simulate::simulationCsv(plan, run));
-  folder.write("simulate.json", simulate::simulationJson(plan, run, options));
-  std::fputs(simulate::simulationSummaryText(plan, run).c_str(), stdout);
+  folder.write("simulate.csv", simulator.simulation_csv(plan, run));
+  folder.write("simulate.json", simulator.simulation_json(plan, run, options));
+  std::fputs(simulator.simulation_summary_text(plan, run).c_str(), stdout);
   if (arguments.plots)
     session::drawFigures(folder, {"simulate", folder.staging(), "--solution", arguments.solution},
                          session::Deadline());

@@ -8,7 +8,8 @@ target_compile_definitions(kleg_session PRIVATE
   KLEG_PLOT_SCRIPT_SOURCE="${PROJECT_SOURCE_DIR}/tools/plot/kleg_plot.py"
   KLEG_PLOT_SCRIPT_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/kleg/kleg_plot.py")
 if(TARGET kleg_robot)
-  # robot.urdf: the robot layer's derivation, installed by loadScenario.
-  target_link_libraries(kleg_session PUBLIC kleg_robot)
+  # robot.urdf: the robot layer's derivation, installed by loadScenario; the
+  # layer opens when a scenario first reads a URDF (tools/robot/robot_module.h).
+  target_link_libraries(kleg_session PUBLIC kleg_robot_module)
   target_compile_definitions(kleg_session PRIVATE KLEG_WITH_URDF_ROBOTS)
 endif()

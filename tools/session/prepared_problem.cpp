@@ -11,7 +11,7 @@
 #include "kleg/solvers/solver_registry.h"
 #include "kleg/tools/session/nearest_name.h"
 #ifdef KLEG_WITH_URDF_ROBOTS
-#include "kleg/tools/robot/urdf_robots.h"
+#include "kleg/tools/robot/robot_module.h"
 #endif
 
 namespace kleg::session {
@@ -34,7 +34,7 @@ void checkOutputFolderFor(const std::string& out, const ScenarioArguments& argum
 
 void installRobotLayer() {
 #ifdef KLEG_WITH_URDF_ROBOTS
-  if (!robotDerivation()) installUrdfRobots();
+  if (!robotDerivation()) installRobotModule();
 #endif
 }
 

@@ -7,7 +7,7 @@
 #include "kleg/core/output/warm_start.h"
 #include "kleg/solvers/solver_registry.h"
 #ifdef KLEG_WITH_URDF_ROBOTS
-#include "kleg/tools/robot/joint_space_pass.h"
+#include "kleg/tools/robot/robot_module.h"
 #endif
 
 namespace kleg::session {
@@ -49,7 +49,8 @@ std::optional<JointSpacePlan> planJointSpace(const PlanningProblem& problem, con
   if (!scenario.urdf_robot) return std::nullopt;
 #ifdef KLEG_WITH_URDF_ROBOTS
   try {
-    return planInJointSpace(*scenario.urdf_robot, plan, jointSpaceOptions(problem));
+    const RobotModule& robot = robotModule();
+    return robot.plan_in_joint_space(*scenario.urdf_robot, plan, robot.joint_space_options(problem));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "kleg: joint space skipped: %s: %s\n", scenario.urdf_robot->urdf.c_str(), e.what());
   }

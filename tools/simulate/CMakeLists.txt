@@ -63,7 +63,9 @@ file(GLOB KLEG_SIMULATE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 add_library(kleg_simulate SHARED ${KLEG_SIMULATE_SOURCES})
 add_library(kleg::simulate ALIAS kleg_simulate)
 kleg_layer(kleg_simulate tools/simulate INTERNAL)
-target_link_libraries(kleg_simulate PUBLIC kleg_core PRIVATE kleg_mujoco nlohmann_json::nlohmann_json)
+# MuJoCo as mpc's plant (mujoco_plant.h) takes the loop's interface and the
+# robot layer's joint-space pass.
+target_link_libraries(kleg_simulate PUBLIC kleg_core kleg_replan PRIVATE kleg_robot kleg_mujoco nlohmann_json::nlohmann_json)
 # Pinocchio's package, found as tools/robot finds it (its Boost first); its
 # Eigen, without -march flags, as the robot layer compiles (tools/robot/CMakeLists.txt).
 set(kleg_saved_prefix_path ${CMAKE_PREFIX_PATH})
@@ -77,7 +79,16 @@ set_target_properties(kleg_simulate PROPERTIES BUILD_RPATH "${KLEG_MUJOCO_DIR};$
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};${KLEG_MUJOCO_DIR};${KLEG_PINOCCHIO_PREFIX}/lib")
 # package:// meshes are looked for in .venv's robot packages too (tools/install-deps.sh).
 target_compile_definitions(kleg_simulate PRIVATE
-  KLEG_CMEEL_SHARE="$<$<BOOL:${KLEG_PINOCCHIO_PREFIX}>:${KLEG_PINOCCHIO_PREFIX}/share>")
+  KLEG_CMEEL_SHARE="$<$<BOOL:${KLEG_PINOCCHIO_PREFIX}>:${KLEG_PINOCCHIO_PREFIX}/share>"
+  KLEG_SIMULATE_LIBRARY="$<TARGET_SONAME_FILE_NAME:kleg_simulate>")
 # Internal: no header of it is part of the package; the library is installed
-# for the kleg binary that links it.
+# for the kleg binary that opens it.
 install(TARGETS kleg_simulate LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+
+# The command line opens the library when it first simulates
+# (simulate_module.h): it links this, for its headers and the build order.
+add_library(kleg_simulate_module INTERFACE)
+target_link_libraries(kleg_simulate_module INTERFACE kleg_core kleg_replan kleg_robot_module)
+target_include_directories(kleg_simulate_module INTERFACE ${PROJECT_BINARY_DIR}/include/kleg_simulate)
+target_compile_definitions(kleg_simulate_module INTERFACE KLEG_SIMULATE_LIBRARY="$<TARGET_SONAME_FILE_NAME:kleg_simulate>")
+add_dependencies(kleg_simulate_module kleg_simulate)

@@ -1,5 +1,4 @@
-#ifdef KLEG_WITH_SIMULATE
-#include "mujoco_plant.h"
+#include "kleg/tools/simulate/mujoco_plant.h"
 
 #include <Eigen/Geometry>
 
@@ -124,4 +123,3 @@ std::string MujocoPlant::fall() const { return simulator_ ? simulator_->fallReas
 SimulationRun MujocoPlant::finish() { return simulator_->finish(); }
 
 }  // namespace kleg::simulate
-#endif  // KLEG_WITH_SIMULATE

@@ -13,10 +13,8 @@
 #include <vector>
 
 #include "kleg/core/scenario/scenario.h"
-#include "kleg/replan/robot_plant.h"
-#include "kleg/tools/simulate/simulate_options.h"
+#include "kleg/tools/simulate/simulated_plant.h"
 #include "kleg/tools/simulate/simulation.h"
-#include "kleg/tools/simulate/simulation_plan.h"
 
 namespace kleg {
 class JointSpacePass;
@@ -24,7 +22,7 @@ class JointSpacePass;
 
 namespace kleg::simulate {
 
-class MujocoPlant : public RobotPlant {
+class MujocoPlant : public SimulatedPlant {
  public:
   /// `scenario` has a URDF robot on flat ground (mpcPlantFault says why
   /// not); the simulator is built at begin.
@@ -38,15 +36,10 @@ class MujocoPlant : public RobotPlant {
   std::optional<Eigen::Vector3d> standingFoot(int leg) const override;
   std::string fall() const override;
 
-  /// What was simulated (begin must have run): the samples at every interval
-  /// tracked, each against the plan of its tick, and the summary.
-  SimulationRun finish();
-  /// The first plan's first intervals, as the simulator was set down on:
-  /// the legs and joints of the reports.
-  const SimulationPlan& firstPlan() const { return first_; }
-  const SimulateOptions& options() const { return options_; }
-  /// [s] wall time of the joint-space passes, over every tick.
-  double passSeconds() const { return pass_seconds_; }
+  SimulationRun finish() override;
+  const SimulationPlan& firstPlan() const override { return first_; }
+  const SimulateOptions& options() const override { return options_; }
+  double passSeconds() const override { return pass_seconds_; }
 
  private:
   /// Intervals [interval, interval + intervals) of `plan`, with the knot
