@@ -38,6 +38,10 @@ kleg_add_bench(kleg_bench_models bench_models.cpp LIBRARIES kleg_phases kleg_sol
 kleg_add_bench(kleg_bench_gap bench_gap.cpp LIBRARIES nlohmann_json::nlohmann_json
                DEFINITIONS KLEG_BINARY="$<TARGET_FILE:kleg_cli>" DEPENDS kleg_cli)
 
+# kleg's start: the whole process of --version, check and plan --no-plots.
+kleg_add_bench(kleg_bench_startup bench_startup.cpp LIBRARIES nlohmann_json::nlohmann_json
+               DEFINITIONS KLEG_BINARY="$<TARGET_FILE:kleg_cli>" DEPENDS kleg_cli)
+
 # The trot with optimized phase durations beside its written durations.
 kleg_add_bench(kleg_bench_durations bench_durations.cpp LIBRARIES kleg_phases kleg_solvers)
 

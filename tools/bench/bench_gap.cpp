@@ -12,9 +12,6 @@
 /// Δt 0.02 over 0.40 m (tests/corpus/bad/gap_plain_trot_too_wide.yaml),
 /// refused before any solve.
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -29,13 +26,12 @@
 #include <vector>
 
 #include "bench_command_line.h"
+#include "bench_process.h"
 #include "bench_statistics.h"
 
 #ifndef KLEG_BINARY
 #define KLEG_BINARY "kleg"
 #endif
-
-extern char** environ;
 
 namespace {
 
@@ -43,29 +39,12 @@ constexpr const char* kAbout = "Whole `kleg plan` runs over a gap, terrain pass 
 
 using kleg::bench::median;
 
+int run(const std::vector<std::string>& argv) { return kleg::bench::runProcess(argv).status; }
+
 constexpr double kPlanTarget = 0.3;     ///< the 0.5 m gap plan, whole process [s]
 constexpr double kRefusalTarget = 0.1;  ///< the geometric refusal [s]
 
 namespace fs = std::filesystem;
-
-/// Runs `argv` with its output to /dev/null; its exit status, −1 when it
-/// could not be started or did not exit.
-int run(const std::vector<std::string>& argv) {
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  const int started = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (started != 0) return -1;
-  int status = 0;
-  if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status)) return -1;
-  return WEXITSTATUS(status);
-}
 
 /// The seconds of summary.txt's "terrain pass: … in X s; …" line; 0 without one.
 double terrainPassSeconds(const fs::path& summary) {

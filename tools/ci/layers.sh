@@ -3,16 +3,19 @@
 # include root per layer (docs/architecture.md):
 #   core        includes kleg/core only
 #   phases      includes kleg/core and kleg/phases
-#   solvers/*.h includes core's nlp/ and solve/ and the solver interface (solvers/*.h)
+#   solvers/*.h includes core's nlp/, solve/ and modules/ and the solver
+#               interface (solvers/*.h)
 #   a backend   includes those and its own folder
 #   replan      includes kleg/core, the Solver interface and the registry
 #               (solvers/solver.h, solvers/solver_registry.h) and kleg/replan
 #   tools/robot includes kleg/core and its own folder
-#   tools/simulate includes kleg/core and its own folder
+#   tools/simulate includes kleg/core, kleg/replan (mpc's plant), the robot
+#               layer's joint-space pass (tools/robot/joint_space_pass.h)
+#               and its own folder
 #   tools/session includes kleg/core, kleg/phases, the Solver interface and
-#               the registry, the robot layer's two Pinocchio-free faces
-#               (tools/robot/urdf_robots.h, joint_space_pass.h) and its own
-#               folder (the command line and Python above it include anything)
+#               the registry, the robot layer's table of entry points
+#               (tools/robot/robot_module.h) and its own folder (the command
+#               line and Python above it include anything)
 # and that core's folders include only folders before their own in
 # core_folders, lowest first. Prints the include graph between layers (and
 # between core's folders with --core). Exit 1 on any rule broken, naming the
@@ -24,7 +27,7 @@ set -euo pipefail
 
 # Core's folders, lowest first: a file of one includes only its own folder
 # and those before it (docs/architecture.md draws this order).
-core_folders=(input nlp solve terrain model scenario blocks terrain_pass problem output diagnosis)
+core_folders=(modules input nlp solve terrain model scenario blocks terrain_pass problem output diagnosis)
 
 root="$(dirname "$0")/../.." show_core=
 while [ $# -gt 0 ]; do
@@ -46,16 +49,18 @@ allowed() {  # layer-of-file target -> 0 if allowed
     phases/*) [[ $target == core/* || $target == phases/* ]] ;;
     solvers/*/*)
       local own=${file#solvers/}; own=${own%%/*}
-      [[ $target == core/nlp/* || $target == core/solve/* || $target =~ ^solvers/[^/]+\.h$ ||
-         $target == solvers/$own/* ]] ;;
-    solvers/*) [[ $target == core/nlp/* || $target == core/solve/* || $target =~ ^solvers/[^/]+\.h$ ]] ;;
+      [[ $target == core/nlp/* || $target == core/solve/* || $target == core/modules/* ||
+         $target =~ ^solvers/[^/]+\.h$ || $target == solvers/$own/* ]] ;;
+    solvers/*) [[ $target == core/nlp/* || $target == core/solve/* || $target == core/modules/* ||
+                  $target =~ ^solvers/[^/]+\.h$ ]] ;;
     replan/*) [[ $target == core/* || $target == solvers/solver.h || $target == solvers/solver_registry.h ||
                  $target == replan/* ]] ;;
     tools/robot/*) [[ $target == core/* || $target == tools/robot/* ]] ;;
-    tools/simulate/*) [[ $target == core/* || $target == tools/simulate/* ]] ;;
+    tools/simulate/*) [[ $target == core/* || $target == replan/* || $target == tools/robot/joint_space_pass.h ||
+                         $target == tools/simulate/* ]] ;;
     tools/session/*) [[ $target == core/* || $target == phases/* || $target == solvers/solver.h ||
                         $target == solvers/solver_registry.h || $target == tools/session/* ||
-                        $target == tools/robot/urdf_robots.h || $target == tools/robot/joint_space_pass.h ]] ;;
+                        $target == tools/robot/robot_module.h ]] ;;
     *) true ;;
   esac
 }
