@@ -18,12 +18,21 @@ std::string ownFolder() {
   return slash == std::string::npos ? "" : path.substr(0, slash + 1);
 }
 
-/// Opened libraries stay open for the process: the objects they made may
-/// live until exit, and their code with them.
-void* openModule(const std::string& file) {
+std::mutex& modulesMutex() {
   static std::mutex mutex;
+  return mutex;
+}
+
+/// (file, symbol) → address, of provideModuleSymbol.
+std::map<std::pair<std::string, std::string>, void*>& providedSymbols() {
+  static std::map<std::pair<std::string, std::string>, void*> provided;
+  return provided;
+}
+
+/// Opened libraries stay open for the process: the objects they made may
+/// live until exit, and their code with them. Called under modulesMutex().
+void* openModule(const std::string& file) {
   static std::map<std::string, void*> opened;
-  const std::lock_guard<std::mutex> lock(mutex);
   if (const auto found = opened.find(file); found != opened.end()) return found->second;
   // RTLD_LOCAL: a backend's own dependencies (two Boost versions, say) do
   // not resolve each other's symbols.
@@ -39,7 +48,14 @@ void* openModule(const std::string& file) {
 
 }  // namespace
 
+void provideModuleSymbol(const std::string& file, const std::string& symbol, void* address) {
+  const std::lock_guard<std::mutex> lock(modulesMutex());
+  providedSymbols()[{file, symbol}] = address;
+}
+
 void* moduleSymbol(const std::string& file, const std::string& symbol) {
+  const std::lock_guard<std::mutex> lock(modulesMutex());
+  if (const auto found = providedSymbols().find({file, symbol}); found != providedSymbols().end()) return found->second;
   void* handle = openModule(file);
   dlerror();
   void* address = dlsym(handle, symbol.c_str());

@@ -24,6 +24,11 @@ class ModuleError : public std::runtime_error {
 /// dynamic loader's search. Thread-safe. Throws ModuleError.
 void* moduleSymbol(const std::string& file, const std::string& symbol);
 
+/// Makes moduleSymbol(file, symbol) answer `address` without opening
+/// anything: for a program that has the module's code linked in (a static
+/// build, such as the fuzzers'). Thread-safe.
+void provideModuleSymbol(const std::string& file, const std::string& symbol, void* address);
+
 /// moduleSymbol as the function type the entry point has.
 template <class Function>
 Function* moduleFunction(const std::string& file, const std::string& symbol) {

@@ -7,7 +7,7 @@ namespace kleg {
 std::unique_ptr<WaypointSearch> makeWaypointSearch(const Scenario& scenario, const OrientedBox& area,
                                                    const Traversability& traversability) {
   static MakeWaypointSearch* const make =
-      moduleFunction<MakeWaypointSearch>("libkleg_ompl.so.0", "kleg_make_waypoint_search");
+      moduleFunction<MakeWaypointSearch>(kWaypointSearchLibrary, kWaypointSearchEntry);
   return std::unique_ptr<WaypointSearch>(make(scenario, area, traversability));
 }
 

@@ -29,7 +29,14 @@ class WaypointSearch {
 std::unique_ptr<WaypointSearch> makeWaypointSearch(const Scenario& scenario, const OrientedBox& area,
                                                    const Traversability& traversability);
 
-/// The module's entry point: makeWaypointSearch's, by that name.
+/// The library (its SONAME: core/CMakeLists.txt sets SOVERSION 0) and its
+/// entry point, kleg_make_waypoint_search, of this type.
+inline constexpr char kWaypointSearchLibrary[] = "libkleg_ompl.so.0";
+inline constexpr char kWaypointSearchEntry[] = "kleg_make_waypoint_search";
 using MakeWaypointSearch = WaypointSearch*(const Scenario&, const OrientedBox&, const Traversability&);
 
 }  // namespace kleg
+
+/// Defined by libkleg_ompl; a program that links its code in (the fuzzers)
+/// hands it to provideModuleSymbol.
+extern "C" kleg::MakeWaypointSearch kleg_make_waypoint_search;

@@ -10,8 +10,10 @@
 #include <vector>
 
 #include "kleg/core/input/config_node.h"
+#include "kleg/core/modules/module_library.h"
 #include "kleg/core/problem/planning_problem.h"
 #include "kleg/core/scenario/scenario.h"
+#include "kleg/core/terrain_pass/waypoint_search.h"
 #include "kleg/phases/scenario_loader.h"
 
 namespace kleg::fuzz {
@@ -54,6 +56,12 @@ inline void evaluateAtInitialGuess(const Problem& problem) {
 
 /// Loads, assembles and evaluates `root`; throws InputError on bad input.
 inline void loadAndAssemble(ConfigNode root) {
+  // The OMPL search is compiled into the fuzzers, not opened as libkleg_ompl.
+  static const bool provided = [] {
+    provideModuleSymbol(kWaypointSearchLibrary, kWaypointSearchEntry, reinterpret_cast<void*>(&kleg_make_waypoint_search));
+    return true;
+  }();
+  (void)provided;
   // A plugin is a shared library that kleg loads and runs: not for random input.
   if (root.has("plugins")) return;
   if (root.has("planner") && root["planner"].isMap()) root.override("planner.time_limit", kPlannerTimeLimit);
