@@ -48,15 +48,15 @@ InteriorPoint::InteriorPoint(const Problem& problem, const SolverOptions& option
       bounds_(xl_, xu_, gl_, gu_, boundedVariables(xl_, xu_, fixed_), inequalityRows(kind_)),
       derivatives_(problem, fixed_),
       newton_(problem, fixed_, kind_, bounds_, derivatives_, ipm),
-      filter_(ipm) {
+      filter_(ipm),
+      restoration_(*this, ipm, n_, m_) {
   // Sized once: the iterations do not allocate.
   point_.resize(n_, m_);
   trial_.resize(n_, m_);
   step_.resize(n_, m_);
   saved_.resize(n_, m_);
   cross_.setZero(n_, m_);
-  for (VectorXd* p : {&xr_, &dr_}) p->resize(n_);
-  for (VectorXd* p : {&y_kept_, &soc_c_}) p->resize(m_);
+  soc_c_.resize(m_);
 }
 
 double InteriorPoint::pushInside(double v, double lo, double hi) const {
@@ -344,56 +344,6 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
   return false;
 }
 
-InteriorPoint::Restoration InteriorPoint::restore() {
-  // Minimize θ by regularized Gauss-Newton steps that keep the barrier on
-  // the bounds and stay near the point where the line search failed, until
-  // the original filter accepts a point with θ well reduced.
-  clearCross();
-  const double theta_start = point_.feasibility.theta;
-  filter_.add(theta_start, point_.f - mu_ * logBarrier(point_.x, point_.s));
-  xr_ = point_.x;
-  for (int j = 0; j < n_; ++j) dr_[j] = std::min(1.0, 1.0 / std::abs(point_.x[j]));
-  y_kept_ = point_.y;
-  const Proximity proximity{xr_, dr_};
-  for (int k = 0; k < ipm_.max_restoration_iterations; ++k) {
-    if (iterations_ >= options_.max_iterations) return Restoration::kIterationLimit;
-    if (stopwatch_.seconds() > options_.time_limit) return Restoration::kTimeLimit;
-    const auto jacobian = [&] { return problem_.jacobianValues(point_.x.data(), derivatives_.jacobian.data()); };
-    if (!evaluate(jacobian)) return Restoration::kStuck;
-    if (!newton_.factor(point_, mu_, &proximity)) return Restoration::kStuck;
-    newton_.computeStep(point_, {mu_, point_.c, cross_, &proximity}, step_);
-    const double theta0 = point_.feasibility.theta;
-    const double alpha_max = fractionToBoundary(tau_);
-    bool moved = false;
-    for (double alpha = alpha_max; alpha > ipm_.restoration_alpha_min; alpha *= ipm_.alpha_red_factor) {
-      trialPoint(alpha, step_.dx, step_.ds);
-      if (!evaluatePoint(trial_.x, trial_.f, trial_.g)) return Restoration::kStuck;
-      const Feasibility trial = feasibility(trial_.g, trial_.s, trial_.c);
-      const double theta_t = trial.theta;
-      if (finite(theta_t) && finite(trial_.f) && theta_t <= (1.0 - ipm_.restoration_eta * alpha) * theta0) {
-        acceptTrial(alpha, trial);
-        point_.y = y_kept_;
-        moved = true;
-        record(IterationRecord{iterations_, true, mu_, mu_, IterationRecord::kNone, IterationRecord::kNone,
-                               IterationRecord::kNone, alpha, false, trial.theta});
-        break;
-      }
-    }
-    ++iterations_;
-    if (!moved) return Restoration::kStuck;
-    const double theta_now = point_.feasibility.theta;
-    const auto filter_takes = [&] { return filter_.accepts(theta_now, point_.f - mu_ * logBarrier(point_.x, point_.s)); };
-    if (theta_now <= ipm_.required_infeasibility_reduction * theta_start && filter_takes())
-      return Restoration::kRestored;
-    if (theta_now <= ipm_.restoration_tol_fact * options_.tolerance) return Restoration::kRestored;
-    // The line of the iterate restoration moved to (the main loop prints the
-    // one it hands back); the optimality error is not taken here.
-    progress_.iteration({iterations_, point_.f, point_.feasibility.worst, std::numeric_limits<double>::quiet_NaN(),
-                         stopwatch_.seconds()});
-  }
-  return Restoration::kStuck;
-}
-
 double InteriorPoint::rowScale() const {
   double scale = 1.0;
   for (int r = 0; r < m_; ++r) {
@@ -468,12 +418,12 @@ std::optional<BackendEnd> InteriorPoint::recover() {
   if (failure_.failed()) return failedEvaluation();
   // Rows met to rounding leave restoration nothing to reduce.
   if (feasibleToRounding()) return finishStalled("the line search failed");
-  switch (restore()) {
-    case Restoration::kRestored: return std::nullopt;
-    case Restoration::kIterationLimit:
+  switch (restoration_.run()) {
+    case RestorationPhase::End::kRestored: return std::nullopt;
+    case RestorationPhase::End::kIterationLimit:
       return finish(SolverStatus::kMaxIterations, "maximum number of iterations exceeded in restoration");
-    case Restoration::kTimeLimit: return finish(SolverStatus::kTimeLimit, "stopped at the wall-time limit");
-    case Restoration::kStuck: break;
+    case RestorationPhase::End::kTimeLimit: return finish(SolverStatus::kTimeLimit, "stopped at the wall-time limit");
+    case RestorationPhase::End::kStuck: break;
   }
   if (failure_.failed()) return failedEvaluation();
   if (feasibleToRounding()) return finishStalled("restoration could not reduce the violation");
@@ -513,7 +463,7 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
     };
     if (!evaluate(hessian))
       return failedEvaluation();
-    if (!newton_.factor(point_, mu_, nullptr))
+    if (!newton_.factor(point_, nullptr))
       return finish(SolverStatus::kError, "no regularization gives the Newton matrix its inertia");
     adaptBarrier(mu_min, error);
     record_.mu = mu_;

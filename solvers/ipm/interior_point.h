@@ -20,6 +20,7 @@
 #include "kleg/solvers/ipm/iterate.h"
 #include "kleg/solvers/ipm/iteration_trace.h"
 #include "kleg/solvers/ipm/newton_system.h"
+#include "kleg/solvers/ipm/restoration.h"
 #include "kleg/solvers/progress.h"
 #include "kleg/solvers/result_tail.h"
 #include "kleg/solvers/stopwatch.h"
@@ -43,6 +44,9 @@ class InteriorPoint {
   const LinearAlgebraCount& linearAlgebra() const { return newton_.count(); }
 
  private:
+  // Restoration is a solve of its own on the method's parts (restoration.h).
+  friend class RestorationPhase;
+
   // Evaluations, each recorded; false stops the solve.
   template <typename Evaluate>
   bool evaluate(Evaluate&& evaluation) {
@@ -144,12 +148,6 @@ class InteriorPoint {
   Correction correct(const SearchStart& from, double alpha, double theta_t, double& alpha_taken);
   /// Backtracking filter line search; false when the step fell below α_min.
   bool lineSearch(double& alpha_taken);
-  /// How feasibility restoration ended: back to the filter line search,
-  /// unable to reduce θ (or at a failed evaluation), or at a limit.
-  enum class Restoration { kRestored, kStuck, kIterationLimit, kTimeLimit };
-  /// Feasibility restoration; each of its iterations counts against
-  /// max_iterations.
-  Restoration restore();
   /// The rows' scale: the largest |g_r| at the iterate or finite bound of a
   /// row, and at least 1.
   double rowScale() const;
@@ -206,13 +204,12 @@ class InteriorPoint {
   // Σ log of the iterate's gaps, kept from the line search that accepted it.
   double log_barrier_ = 0.0;
   bool log_barrier_known_ = false;
-  // Restoration's reference point and scaling, and the multipliers it keeps.
-  Eigen::VectorXd xr_, dr_, y_kept_;
   Filter filter_;
   int iterations_ = 0;
   StartPoint* end_ = nullptr;  // where run() stores the last point
   IterationTrace* trace_ = nullptr;
   IterationRecord record_;  // of the iteration under way
+  RestorationPhase restoration_;
 };
 
 

@@ -56,9 +56,9 @@ const std::vector<Entry>& entries() {
       KLEG_REAL(residual_improvement_factor, kOpenUnit),
       KLEG_REAL(required_infeasibility_reduction, kOpenUnit),
       KLEG_INTEGER(max_restoration_iterations, kPositiveCount),
-      KLEG_REAL(restoration_alpha_min, kOpenUnit),
-      KLEG_REAL(restoration_eta, kOpenUnit),
-      KLEG_REAL(restoration_tol_fact, kPositive),
+      KLEG_REAL(resto_penalty_parameter, kPositive),
+      KLEG_REAL(resto_proximity_weight, kPositive),
+      KLEG_REAL(bound_mult_reset_threshold, kPositive),
       KLEG_REAL(acceptable_tol, kPositive),
       KLEG_REAL(s_max, kAtLeastOne),
   };

@@ -55,12 +55,12 @@ struct IpmOptions {
   double residual_ratio_max = 1e-8;             ///< refinement stops at this residual relative to the right-hand side
   double residual_improvement_factor = 0.5;     ///< a refinement that leaves more than this share of the residual ends it
 
-  // Feasibility restoration.
+  // Feasibility restoration (restoration.h).
   double required_infeasibility_reduction = 0.9;  ///< restored once the filter takes θ at most this share of the start's
-  int max_restoration_iterations = 40;            ///< restoration steps in one restoration
-  double restoration_alpha_min = 1e-8;            ///< restoration's backtracking stops below this α
-  double restoration_eta = 1e-4;                  ///< a restoration step must cut θ by this × α × θ
-  double restoration_tol_fact = 1e-2;             ///< restored once θ is within this × solver.tolerance
+  int max_restoration_iterations = 200;           ///< iterations of one restoration
+  double resto_penalty_parameter = 1000.0;        ///< ρ on the elastic variables' sum
+  double resto_proximity_weight = 1.0;            ///< ζ = this × √μ on the proximity term
+  double bound_mult_reset_threshold = 1000.0;     ///< bound multipliers above this after restoration are reset to 1
 
   // The end.
   double acceptable_tol = 1e-6;  ///< a stall with the rows met to rounding is `acceptable` within this error

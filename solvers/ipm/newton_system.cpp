@@ -27,16 +27,18 @@ NewtonSystem::NewtonSystem(const Problem& problem, const std::vector<char>& fixe
 
 NewtonSystem::~NewtonSystem() { giveBackStagedKkt(std::move(kkt_)); }
 
-void NewtonSystem::weighRow(int r, double delta) {
+void NewtonSystem::weighRow(int r, double delta, const RestorationTerms* restoration) {
   switch (kind_[r]) {
     case RowKind::kEquality: dtrue_[r] = 0.0; break;
     case RowKind::kInequality: dtrue_[r] = 1.0 / (sigma_s_[r] + delta); break;
     default: dtrue_[r] = std::numeric_limits<double>::infinity(); break;
   }
+  if (restoration && kind_[r] != RowKind::kFree)
+    dtrue_[r] += 1.0 / (restoration->sigma_p[r] + delta) + 1.0 / (restoration->sigma_n[r] + delta);
   weight_[r] = kind_[r] == RowKind::kFree ? 0.0 : 1.0 / (dtrue_[r] + options_.jacobian_regularization_value);
 }
 
-bool NewtonSystem::factor(const Iterate& point, double mu, const Proximity* proximity) {
+bool NewtonSystem::factor(const Iterate& point, const RestorationTerms* restoration) {
   std::vector<double>& hessian = derivatives_.hessian;
   const double* jacobian = derivatives_.jacobian.data();
   // Σ and the first attempt's (δ_w = 0) diagonal and weights in one pass.
@@ -46,7 +48,7 @@ bool NewtonSystem::factor(const Iterate& point, double mu, const Proximity* prox
     sigma = 0.0;
     if (!fixed_[j]) {
       bounds_.ofVariable(j, point.x, addSigma);
-      if (proximity) sigma += std::sqrt(mu) * proximity->scaling[j] * proximity->scaling[j];
+      if (restoration) sigma += restoration->zeta * restoration->scaling[j] * restoration->scaling[j];
     }
     sigma_x_[j] = sigma;
     diag_[j] = sigma;
@@ -55,9 +57,8 @@ bool NewtonSystem::factor(const Iterate& point, double mu, const Proximity* prox
     sigma = 0.0;
     if (kind_[r] == RowKind::kInequality) bounds_.ofRow(r, point.s, addSigma);
     sigma_s_[r] = sigma;
-    weighRow(r, 0.0);
+    weighRow(r, 0.0, restoration);
   }
-  if (proximity) std::fill(hessian.begin(), hessian.end(), 0.0);
   delta_w_ = 0.0;
   if (factorCounted(hessian.data(), jacobian)) return true;
   // Ipopt's search for δ_w: from the first perturbation, or from a share of
@@ -69,7 +70,7 @@ bool NewtonSystem::factor(const Iterate& point, double mu, const Proximity* prox
   for (; delta < o.max_hessian_perturbation; delta *= first ? o.perturb_inc_fact_first : o.perturb_inc_fact) {
     delta_w_ = delta;
     for (int j = 0; j < n_; ++j) diag_[j] = sigma_x_[j] + delta;
-    for (int r = 0; r < m_; ++r) weighRow(r, delta);
+    for (int r = 0; r < m_; ++r) weighRow(r, delta, restoration);
     if (factorCounted(hessian.data(), jacobian)) {
       delta_w_last_ = delta;
       return true;
@@ -139,7 +140,7 @@ void NewtonSystem::solveReduced(const VectorXd& a, const VectorXd& b, VectorXd& 
 void NewtonSystem::computeStep(const Iterate& point, const StepTarget& target, Step& step) {
   // Right-hand sides of the reduced system [H + Σ, Jᵀ; J, −D] (dx, dy) = (−r_x, −r̃_c).
   const double mu = target.mu;
-  const Proximity* proximity = target.proximity;
+  const RestorationTerms* restoration = target.restoration;
   const auto barrierTerm = [&](double& r) {
     return [&r, &target, mu](const Bound& b) { r -= b.sign * ((mu - target.cross[b]) / b.gap); };
   };
@@ -148,9 +149,10 @@ void NewtonSystem::computeStep(const Iterate& point, const StepTarget& target, S
       rx_[j] = 0.0;
       continue;
     }
-    double r = proximity ? std::sqrt(mu) * proximity->scaling[j] * proximity->scaling[j] *
-                               (point.x[j] - proximity->reference[j])
-                         : derivatives_.gradient[j] + derivatives_.jty[j];
+    const double df = restoration ? restoration->zeta * restoration->scaling[j] * restoration->scaling[j] *
+                                        (point.x[j] - restoration->reference[j])
+                                  : derivatives_.gradient[j];
+    double r = df + derivatives_.jty[j];
     bounds_.ofVariable(j, point.x, barrierTerm(r));
     rx_[j] = -r;
   }
@@ -158,14 +160,19 @@ void NewtonSystem::computeStep(const Iterate& point, const StepTarget& target, S
     rs_[r] = 0.0;
     rc_[r] = 0.0;
     if (kind_[r] == RowKind::kFree) continue;
+    double rc = target.c[r];
     if (kind_[r] == RowKind::kInequality) {
-      double rs = proximity ? 0.0 : -point.y[r];
+      double rs = -point.y[r];
       bounds_.ofRow(r, point.s, barrierTerm(rs));
       rs_[r] = rs;
-      rc_[r] = -(target.c[r] + rs / (sigma_s_[r] + delta_w_));
-    } else {
-      rc_[r] = -target.c[r];
+      rc += rs / (sigma_s_[r] + delta_w_);
     }
+    // Δp = (Δy − r_p) / (Σ_p + δ_w) and Δn = (−Δy − r_n) / (Σ_n + δ_w) leave
+    // their dual residuals in the row.
+    if (restoration)
+      rc += restoration->dual_p[r] / (restoration->sigma_p[r] + delta_w_) -
+            restoration->dual_n[r] / (restoration->sigma_n[r] + delta_w_);
+    rc_[r] = -rc;
   }
   solveReduced(rx_, rc_, step.dx, step.dy, target.refine);
   // The slacks and multipliers of variables without bounds and of other

@@ -24,11 +24,20 @@
 
 namespace kleg {
 
-/// Restoration's proximity term (√μ / 2) ‖D_R (x − x_R)‖², which takes the
-/// place of f and of the Hessian.
-struct Proximity {
+/// Feasibility restoration's problem (restoration.h) in the Newton system:
+/// the proximity term (ζ/2) ‖D_R (x − x_R)‖² takes the place of f (the
+/// Hessian is the rows' alone, evaluated by the caller), and the elastic
+/// pair p, n ≥ 0 of every row, c(x, s) − p + n = 0, is eliminated row by
+/// row into the row's dual diagonal, D += (Σ_p + δ_w)⁻¹ + (Σ_n + δ_w)⁻¹:
+/// the fronts stay those of the problem.
+struct RestorationTerms {
   const Eigen::VectorXd& reference;  ///< x_R
   const Eigen::VectorXd& scaling;    ///< D_R
+  double zeta;                       ///< ζ
+  const Eigen::VectorXd& sigma_p;    ///< Σ_p = z_p / p per row (0 on free rows)
+  const Eigen::VectorXd& sigma_n;    ///< Σ_n = z_n / n per row
+  const Eigen::VectorXd& dual_p;     ///< p's dual residual ρ − y − μ/p at the step's μ
+  const Eigen::VectorXd& dual_n;     ///< n's dual residual ρ + y − μ/n at the step's μ
 };
 
 /// What a step is computed for.
@@ -36,7 +45,7 @@ struct StepTarget {
   double mu;                             ///< the barrier; 0 for the affine-scaling predictor
   const Eigen::VectorXd& c;              ///< the rows' residuals: c(x, s) or a second-order correction's
   const PerBound& cross;                 ///< Mehrotra's terms, taken off μ (zero but in the corrector)
-  const Proximity* proximity = nullptr;  ///< restoration: its term instead of ∇f + Jᵀy, and no y
+  const RestorationTerms* restoration = nullptr;  ///< restoration: its terms instead of ∇f
   bool refine = true;                    ///< false: the regularized solve is enough (the predictor)
 };
 
@@ -51,20 +60,23 @@ class NewtonSystem {
   NewtonSystem& operator=(const NewtonSystem&) = delete;
 
   /// Σ at `point` and M factored with the smallest δ_w that gives it the
-  /// right inertia (δ_w = 0 first, then Ipopt's search). With a proximity
-  /// (restoration) its term replaces the Hessian, which is zeroed. False
-  /// when no δ_w below max_hessian_perturbation does.
-  bool factor(const Iterate& point, double mu, const Proximity* proximity);
+  /// right inertia (δ_w = 0 first, then Ipopt's search), with
+  /// restoration's terms when given. False when no δ_w below
+  /// max_hessian_perturbation does.
+  bool factor(const Iterate& point, const RestorationTerms* restoration);
   /// The step at `point` for `target`, from the last factorization.
   void computeStep(const Iterate& point, const StepTarget& target, Step& step);
   /// The factorizations and solves so far, and their floating-point operations.
   const LinearAlgebraCount& count() const { return count_; }
+  /// δ_w of the last factorization.
+  double hessianPerturbation() const { return delta_w_; }
 
  private:
   /// kkt_->factor(), counted.
   bool factorCounted(const double* hessian, const double* jacobian);
-  /// The row weights and D for the regularization δ.
-  void weighRow(int r, double delta);
+  /// The row weights and D for the regularization δ (and restoration's
+  /// elastic pair, when given).
+  void weighRow(int r, double delta, const RestorationTerms* restoration);
   /// Solves the reduced system for (a, b), refining unless `refine` is
   /// false; results in (u, v), J u left in jdx_.
   void solveReduced(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Eigen::VectorXd& u, Eigen::VectorXd& v,

@@ -613,7 +613,7 @@ TEST(IpmSolver, EveryRestorationIterationCountsAgainstTheLimit) {
   ASSERT_GE(restoration.size(), 3u) << "the solve no longer goes through restoration:\n" << log.str();
   for (const int limit : restoration) {
     SCOPED_TRACE("max_iterations " + std::to_string(limit) + ", inside restoration");
-    ASSERT_LT(limit, full.iterations);
+    ASSERT_LE(limit, full.iterations);  // the last may be restoration's, which found the rows cannot be met
     options = quietOptions(pp);
     options.max_iterations = limit;
     const SolverResult result = makeSolver("kleg-ipm")->solve(pp.problem, options);

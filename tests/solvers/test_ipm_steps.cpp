@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -190,6 +191,39 @@ TEST(IpmRestoration, AnInfeasibleProblemEndsInRestorationAsInfeasible) {
   EXPECT_GE(count(run.trace, &IterationRecord::restoration), 1);
   EXPECT_NEAR(run.end.x[0], 0.0, 1e-3);
   EXPECT_NEAR(run.end.x[1], 0.0, 1e-3);
+}
+
+/// ½ (x₁² + x₂²) on the parabola x₂ = x₁² with x₁ + x₂ ≥ 2 (an equality and
+/// an inequality row), from (3, −2): both rows violated, θ₀ = 12. With
+/// θ_max = θ₀ / 100 the first line search fails, and restoration, an
+/// interior point solve on the elastic rows c − p + n = 0, hands back a
+/// point the filter takes; the method then reaches the optimum (1, 1).
+Problem parabolaAboveALine() {
+  RowWriter rows;
+  rows({{0, 0, 0.0, 1.0}, {0, 1, -1.0, 0.0}}, 0.0, 0.0);
+  rows({{0, 0, 1.0, 0.0}, {0, 1, 1.0, 0.0}}, 2.0, std::numeric_limits<double>::infinity());
+  return handMade(rows, 1.0, {0.0, 0.0}, {3.0, -2.0}, {-10.0, -10.0}, {10.0, 10.0});
+}
+
+TEST(IpmRestoration, FromAnInfeasibleStartTheElasticProblemReachesAPointTheFilterTakes) {
+  IpmOptions ipm;
+  ipm.theta_max_fact = 1e-2;
+  const Solved run = solve(parabolaAboveALine(), ipm);
+  ASSERT_EQ(run.end.status, SolverStatus::kConverged) << run.end.message;
+  EXPECT_NEAR(run.end.x[0], 1.0, 1e-6);
+  EXPECT_NEAR(run.end.x[1], 1.0, 1e-6);
+  ASSERT_FALSE(run.trace.empty());
+  EXPECT_TRUE(run.trace.front().restoration) << "the first line search fails";
+  // One restoration, left at the first point within θ_max = 0.12 with θ
+  // below 0.9 θ₀; the method's own iterations follow.
+  std::size_t restoration = 0;
+  while (restoration < run.trace.size() && run.trace[restoration].restoration) ++restoration;
+  ASSERT_LT(restoration, run.trace.size());
+  EXPECT_LE(run.trace[restoration - 1].theta, 0.12);
+  for (std::size_t k = 0; k + 1 < restoration; ++k) EXPECT_GT(run.trace[k].theta, 0.12) << "restoration step " << k;
+  EXPECT_EQ(count(run.trace, &IterationRecord::restoration), static_cast<int>(restoration));
+  // The same start with the default θ_max needs none.
+  EXPECT_EQ(count(solve(parabolaAboveALine()).trace, &IterationRecord::restoration), 0);
 }
 
 // ---------------------------------------------------------------------------
