@@ -16,6 +16,9 @@ namespace {
 // violation starts at zero, so its filter is all but unbounded in θ.
 constexpr double kThetaMaxFactor = 1e8;
 
+// The rows' multipliers of the method start restoration's within this share of ρ.
+constexpr double kStartMultiplierShare = 0.5;
+
 bool finite(double v) { return std::isfinite(v); }
 
 /// The fraction to the boundary: α ≤ τ gap / −step for a step towards it.
@@ -120,7 +123,11 @@ void RestorationPhase::initialize() {
   tau_ = std::max(options_.tau_min, 1.0 - mu_);
   zeta_ = options_.resto_proximity_weight * std::sqrt(mu_);
   point_.x = start.x, point_.s = start.s, point_.g = start.g, point_.c = start.c, point_.f = start.f;
-  point_.y.setZero();
+  // The rows' multipliers start from the method's, within ±ρ/2: the elastic
+  // pair's dual residuals ρ ∓ y stay at least ρ/2, and the rows' Hessian
+  // has curvature from the first step (from y = 0 the first step of the
+  // stairs with optimized swings is a linear program's, 10³–10⁴ long).
+  for (int r = 0; r < rows_; ++r) point_.y[r] = std::clamp(start.y[r], -kStartMultiplierShare * rho_, kStartMultiplierShare * rho_);
   xr_ = start.x;
   for (int j = 0; j < variables_; ++j) dr_[j] = std::min(1.0, 1.0 / std::abs(start.x[j]));
   for (int r = 0; r < rows_; ++r) {

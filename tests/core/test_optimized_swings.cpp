@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -16,7 +17,9 @@
 #include "kleg/core/terrain/flat_terrain.h"
 #include "kleg/core/terrain/stairs_terrain.h"
 #include "support/solver_fixtures.h"
+#include "support/highest_ground.h"
 #include "support/small_swing_gait.h"
+#include "support/swing_checks.h"
 #include "support/test_scenarios.h"
 
 namespace kleg::test {
@@ -178,27 +181,7 @@ TEST(OptimizedSwings, OnTheStairsEverySwingKnotIsInItsBoxAndClearsTheTreads) {
   ASSERT_TRUE(result.converged()) << result.brief();
   const Layout& L = pp.layout;
   const Eigen::VectorXd& x = result.x;
-  const Robot& robot = pp.scenario->robot;
-  const Terrain& terrain = *pp.scenario->environment.terrain;
-  int knots = 0;
-  for (const AirRun& run : L.air_runs) {
-    const Leg& leg = robot.legs[static_cast<std::size_t>(run.leg)];
-    for (int j = run.first; j <= run.last + 1; ++j) {
-      const int at = L.airFootIndex(run, j);
-      if (at < 0) continue;
-      const Eigen::Vector3d p = x.segment<3>(at);
-      const Eigen::Vector3d local =
-          yawRotation(pp.reference.yaw[static_cast<std::size_t>(j)]).transpose() * (p - x.segment<3>(L.comIndex(j)));
-      for (int a = 0; a < 3; ++a)
-        EXPECT_LE(std::abs(local[a] - leg.nominal[a]), leg.range[a] + 1e-6)
-            << leg.name << " knot " << j << " axis " << a;
-      if (L.swingIndex(j, run.leg) < 0) continue;
-      ++knots;
-      const double above = p.z() - terrain.height(p.x(), p.y());
-      EXPECT_GE(above, (run.inClearanceWindow(j) ? robot.swing_clearance : 0.0) - 1e-6)
-          << leg.name << " knot " << j;
-    }
-  }
+  const int knots = expectSwingsInBoxesAndClear(pp, x);
   EXPECT_EQ(knots, 8 * 2 * 2 * 4);  // 8 cycles × 2 supports × 2 legs up × 4 knots inside 5 intervals
   // The outputs (the CSV's, the figures' and the viewer's feet) are these P, not a drawn arc.
   const Plan plan = extractPlan(pp, x);
@@ -208,6 +191,48 @@ TEST(OptimizedSwings, OnTheStairsEverySwingKnotIsInItsBoxAndClearsTheTreads) {
         EXPECT_EQ(plan.foot[static_cast<std::size_t>(i)][static_cast<std::size_t>(leg)], x.segment<3>(L.swingIndex(i, leg)))
             << "leg " << leg << " knot " << i;
       }
+}
+
+/// How far the rows of `block` are outside their bounds at x (0 when all hold).
+double worstMiss(const ConstraintBlock& block, const Eigen::VectorXd& x) {
+  Eigen::VectorXd g(block.rows());
+  block.values(x.data(), g.data());
+  double worst = 0.0;
+  for (int r = 0; r < block.rows(); ++r) worst = std::max({worst, block.lower()[r] - g[r], g[r] - block.upper()[r]});
+  return worst;
+}
+
+TEST(OptimizedSwings, OnBothStairsTheGuessClearsEveryStairEdgeByTheClearance) {
+  // The guessed P lie the clearance above the highest tread within the
+  // foot's radius wherever the window holds them, and rise higher than
+  // that where h̄ reaches over an edge. Against the clearance rows they may
+  // fall short by the difference between the guess's h̄ and the rows' (the
+  // same disc over a wider region, so a shifted grid: 2.1 mm at most on
+  // these stairs).
+  for (const char* example : {"stairs.yaml", "anymal_c_stairs.yaml"}) {
+    SCOPED_TRACE(example);
+    const std::string file = std::string(KLEG_SOURCE_DIR) + "/examples/" + example;
+    const PlanningProblem pp = assemble(std::make_shared<Scenario>(loadScenarioFile(file, {"robot.swing=optimized"})));
+    const ConstraintBlock* clearance = blockNamed(pp.problem, "swing clearance");
+    ASSERT_NE(clearance, nullptr);
+    const Eigen::VectorXd x = pp.problem.initialGuess();
+    EXPECT_LE(worstMiss(*clearance, x), 2.5e-3);
+    const Layout& L = pp.layout;
+    const Scenario& sc = *pp.scenario;
+    const Terrain& terrain = *sc.environment.terrain;
+    int over_edges = 0;
+    for (const AirRun& run : L.air_runs)
+      for (int j = run.first; j <= run.last + 1; ++j) {
+        if (L.swingIndex(j, run.leg) < 0 || !run.inClearanceWindow(j)) continue;
+        const Eigen::Vector3d p = x.segment<3>(L.swingIndex(j, run.leg));
+        const double radius =
+            sc.derived_robot ? sc.derived_robot->legs[static_cast<std::size_t>(run.leg)].foot_radius : 0.0;
+        const double above = p.z() - highestWithin(terrain, p.x(), p.y(), radius);
+        EXPECT_GE(above, sc.robot.swing_clearance - 1e-9) << "leg " << run.leg << " knot " << j;
+        over_edges += above > sc.robot.swing_clearance + 0.01 ? 1 : 0;
+      }
+    EXPECT_GT(over_edges, 0) << "no guessed knot is raised over a stair edge";
+  }
 }
 
 }  // namespace

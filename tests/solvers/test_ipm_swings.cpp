@@ -2,9 +2,10 @@
 /// smoothness cost's second differences join knots j − 1..j + 1, so the
 /// factorization stays a chain of one front per knot whose widest front is
 /// that of drawn swings plus a constant, at every step: the work grows
-/// linearly with the horizon. Every example but the two stairs converges
-/// with `robot.swing: optimized` (one test each, so that they run in
-/// parallel); the stairs end infeasible today (docs/solvers.md).
+/// linearly with the horizon. Every example converges with `robot.swing:
+/// optimized` (one test each, so that they run in parallel); on the two
+/// stairs, which need feasibility restoration, every swing foot is in its
+/// box and clear of the treads.
 
 #include <gtest/gtest.h>
 
@@ -19,6 +20,7 @@
 #include "solvers/jump_plugin.h"
 #include "support/robot_layer.h"
 #include "support/solver_fixtures.h"
+#include "support/swing_checks.h"
 #include "support/test_scenarios.h"
 
 namespace kleg::test {
@@ -55,16 +57,6 @@ TEST(IpmSwings, OptimizedSwingsWidenTheFrontsByTheSameConstantAtEveryStep) {
   for (int e : extra) EXPECT_EQ(e, extra.front()) << "the fronts widen by more on a finer grid";
 }
 
-// Where kleg-ipm ends infeasible with optimized swings while Ipopt converges:
-// the reach boxes and the clearance over the stair edges together
-// (docs/solvers.md, "Optimized swing feet").
-const std::vector<std::string> kInfeasibleWithOptimizedSwings{"anymal_c_stairs.yaml", "stairs.yaml"};
-
-bool knownInfeasible(const std::string& name) {
-  return std::find(kInfeasibleWithOptimizedSwings.begin(), kInfeasibleWithOptimizedSwings.end(), name) !=
-         kInfeasibleWithOptimizedSwings.end();
-}
-
 /// The examples this build loads, sorted by name.
 std::vector<std::string> loadableExamples() {
   std::vector<std::string> names;
@@ -75,11 +67,7 @@ std::vector<std::string> loadableExamples() {
   return names;
 }
 
-std::vector<std::string> examplesWithOptimizedSwings() {
-  std::vector<std::string> names = loadableExamples();
-  names.erase(std::remove_if(names.begin(), names.end(), knownInfeasible), names.end());
-  return names;
-}
+std::vector<std::string> examplesWithOptimizedSwings() { return loadableExamples(); }
 
 class OptimizedSwingsOnExample : public ::testing::TestWithParam<std::string> {};
 
@@ -94,14 +82,22 @@ TEST_P(OptimizedSwingsOnExample, KlegIpmConverges) {
   EXPECT_LE(result.max_violation, quietOptions(pp).tolerance);
 }
 
-TEST(IpmSwings, EveryExampleButTheNamedStairsIsTested) {
-  // A new example joins the tests above by itself; the names set apart are
-  // examples of the folder, and nothing else is left out.
-  const std::vector<std::string> all = loadableExamples(), tested = examplesWithOptimizedSwings();
-  for (const std::string& name : kInfeasibleWithOptimizedSwings)
-    EXPECT_TRUE(std::filesystem::exists(std::string(KLEG_EXAMPLES_DIR) + "/" + name)) << name << " is not an example";
-  EXPECT_GE(tested.size() + kInfeasibleWithOptimizedSwings.size(), all.size());
-  EXPECT_GE(tested.size(), 25u);
+TEST(IpmSwings, EveryExampleIsTested) {
+  // A new example joins the tests above by itself.
+  EXPECT_GE(examplesWithOptimizedSwings().size(), 25u);
+}
+
+TEST(IpmSwings, OnBothStairsEverySwingFootIsInItsBoxAndClearsTheTreads) {
+  // Both stairs pass through feasibility restoration on the way
+  // (docs/solvers.md, "Optimized swing feet").
+  for (const char* example : {"stairs.yaml", "anymal_c_stairs.yaml"}) {
+    SCOPED_TRACE(example);
+    const PlanningProblem pp = assemble(std::make_shared<Scenario>(
+        loadScenarioFile(std::string(KLEG_EXAMPLES_DIR) + "/" + example, {"robot.swing=optimized"})));
+    const SolverResult result = solveQuietly(pp, "kleg-ipm");
+    ASSERT_TRUE(result.converged()) << result.brief() << " | " << result.message;
+    EXPECT_GT(expectSwingsInBoxesAndClear(pp, result.x), 100);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, OptimizedSwingsOnExample, ::testing::ValuesIn(examplesWithOptimizedSwings()),
