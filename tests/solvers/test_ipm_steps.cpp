@@ -150,13 +150,19 @@ Problem farCircle() {
   return handMade(rows, 1.0, {3.0, 4.0}, {0.5, 0.5}, {0.0, 0.0}, {200.0, 200.0});
 }
 
-TEST(IpmRestoration, IsEnteredWhereTheLineSearchFailsAndLeftOnceTheFilterTakesThePoint) {
+/// The solve of `problem` with θ_max = θ₀ / 100, so that its first line
+/// search fails, expected to converge at `optimum`.
+Solved solveThroughRestoration(const Problem& problem, const std::vector<double>& optimum) {
   IpmOptions ipm;
   ipm.theta_max_fact = 1e-2;
-  const Solved run = solve(farCircle(), ipm);
-  ASSERT_EQ(run.end.status, SolverStatus::kConverged) << run.end.message;
-  EXPECT_NEAR(run.end.x[0], 6.0, 1e-6);
-  EXPECT_NEAR(run.end.x[1], 8.0, 1e-6);
+  Solved run = solve(problem, ipm);
+  EXPECT_EQ(run.end.status, SolverStatus::kConverged) << run.end.message;
+  for (std::size_t j = 0; j < optimum.size(); ++j) EXPECT_NEAR(run.end.x[static_cast<Eigen::Index>(j)], optimum[j], 1e-6);
+  return run;
+}
+
+TEST(IpmRestoration, IsEnteredWhereTheLineSearchFailsAndLeftOnceTheFilterTakesThePoint) {
+  const Solved run = solveThroughRestoration(farCircle(), {6.0, 8.0});
   ASSERT_GE(count(run.trace, &IterationRecord::restoration), 1) << "restoration was entered";
   EXPECT_TRUE(run.trace.front().restoration) << "the first line search fails";
   // Left once the point is within θ_max (1 % of θ₀ = 99.5): the iterations
@@ -206,12 +212,7 @@ Problem parabolaAboveALine() {
 }
 
 TEST(IpmRestoration, FromAnInfeasibleStartTheElasticProblemReachesAPointTheFilterTakes) {
-  IpmOptions ipm;
-  ipm.theta_max_fact = 1e-2;
-  const Solved run = solve(parabolaAboveALine(), ipm);
-  ASSERT_EQ(run.end.status, SolverStatus::kConverged) << run.end.message;
-  EXPECT_NEAR(run.end.x[0], 1.0, 1e-6);
-  EXPECT_NEAR(run.end.x[1], 1.0, 1e-6);
+  const Solved run = solveThroughRestoration(parabolaAboveALine(), {1.0, 1.0});
   ASSERT_FALSE(run.trace.empty());
   EXPECT_TRUE(run.trace.front().restoration) << "the first line search fails";
   // One restoration, left at the first point within θ_max = 0.12 with θ
