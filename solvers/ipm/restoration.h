@@ -13,7 +13,8 @@
 /// the problem. It ends once the method's filter takes a point whose
 /// violation is at most required_infeasibility_reduction of the start's,
 /// and reports the problem locally infeasible when it converges (its own
-/// optimality error within the tolerance) without such a point.
+/// optimality error within the larger of the tolerance and acceptable_tol)
+/// without such a point.
 
 #include <Eigen/Core>
 
