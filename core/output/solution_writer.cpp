@@ -5,12 +5,14 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "kleg/core/output/csv_field.h"
 #include "kleg/core/output/layout_text.h"
 #include "kleg/core/output/output_folder.h"
 #include "kleg/core/output/violation_report.h"
+#include "kleg/core/terrain/level_pieces.h"
 #include "kleg/core/terrain/stones_terrain.h"
 
 namespace kleg {
@@ -121,6 +123,9 @@ json terrainJson(const PlanningProblem& pp, const Plan& plan) {
               {"gaps", gaps},
               {"no_go", regions}};
   if (stepping != nullptr) out["stones"] = stones;
+  // Level pieces between edges across x, exactly, for a simulator's ground.
+  if (const std::optional<LevelPieces> pieces = levelPiecesOf(terrain))
+    out["levels"] = {{"edges", pieces->edges}, {"heights", pieces->heights}};
   return out;
 }
 

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "kleg/core/input/config_node.h"
+#include "kleg/core/terrain/level_pieces.h"
 #include "kleg/core/terrain/terrain.h"
 
 namespace kleg {
@@ -21,6 +22,7 @@ class FlatTerrain : public Terrain {
   Eigen::Matrix2d hessian(double x, double y) const override;
   Eigen::Vector4d thirdDerivatives(double x, double y) const override;
   bool hasConstantNormal() const override { return true; }
+  LevelPieces levelPieces() const { return {{}, {height_}}; }
 
  private:
   double height_;  ///< [m]

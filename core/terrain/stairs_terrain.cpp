@@ -46,4 +46,13 @@ EdgeProfile StairsTerrain::profile(double x) const {
   return h;
 }
 
+LevelPieces StairsTerrain::levelPieces() const {
+  LevelPieces pieces{{}, {0.0}};
+  for (int j = 0; j < steps_; ++j) {
+    pieces.edges.push_back(start_ + j * run_);
+    pieces.heights.push_back(rise_ * (j + 1));
+  }
+  return pieces;
+}
+
 }  // namespace kleg

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "kleg/core/input/config_node.h"
+#include "kleg/core/terrain/level_pieces.h"
 #include "kleg/core/terrain/profile_terrain.h"
 
 namespace kleg {
@@ -21,6 +22,8 @@ class StairsTerrain : public ProfileTerrain {
   static std::unique_ptr<Terrain> fromConfig(const ConfigNode& node);
 
   std::string type() const override { return "stairs"; }
+  /// Edge j at start + j·run, the tread after it at (j + 1)·rise.
+  LevelPieces levelPieces() const;
 
  private:
   EdgeProfile profile(double x) const override;

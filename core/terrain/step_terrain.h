@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "kleg/core/input/config_node.h"
+#include "kleg/core/terrain/level_pieces.h"
 #include "kleg/core/terrain/profile_terrain.h"
 
 namespace kleg {
@@ -18,6 +19,7 @@ class StepTerrain : public ProfileTerrain {
   static std::unique_ptr<Terrain> fromConfig(const ConfigNode& node);
 
   std::string type() const override { return "step"; }
+  LevelPieces levelPieces() const { return {{edge_}, {0.0, step_height_}}; }
 
  private:
   EdgeProfile profile(double x) const override;

@@ -368,9 +368,21 @@ TEST_F(Simulate, ANonNumericOptionIsRefused) {
   expectRefused({solution().string(), "--rate", "fast"}, {"--rate", "fast"});
 }
 
-TEST_F(Simulate, ATerrainOtherThanFlatIsRefused) {
-  const fs::path path = edited("stairs.json", [](json& s) { s["terrain"]["type"] = "stairs"; });
-  expectRefused({path.string()}, {path.string(), "terrain.type", "stairs"});
+TEST_F(Simulate, ATerrainThatIsNotLevelPiecesIsRefused) {
+  // A gap: the planner's ground stays level under it, a hole would not.
+  const fs::path path = edited("gap.json", [](json& s) {
+    s["terrain"]["type"] = "gap";
+    s["terrain"].erase("levels");
+  });
+  expectRefused({path.string()}, {path.string(), "terrain.type", "gap", "level pieces"});
+  const fs::path unordered = edited("unordered.json", [](json& s) {
+    s["terrain"]["levels"] = {{"edges", {0.5, 0.4}}, {"heights", {0.0, 0.05, 0.1}}};
+  });
+  expectRefused({unordered.string()}, {unordered.string(), "terrain.levels.edges[1]", "increase"});
+  const fs::path short_heights = edited("short_heights.json", [](json& s) {
+    s["terrain"]["levels"] = {{"edges", {0.5}}, {"heights", {0.0}}};
+  });
+  expectRefused({short_heights.string()}, {short_heights.string(), "terrain.levels.heights", "2 numbers"});
 }
 
 TEST(SimulateWithoutMuJoCo, SaysWhatItNeeds) {

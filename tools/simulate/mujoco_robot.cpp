@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -65,6 +66,20 @@ std::string meshFile(const std::string& written, const fs::path& urdf_folder, st
   return path;
 }
 
+/// A link's full inertia that is not positive definite (ANYmal C's hatch,
+/// 0.142 kg, writes 0.001 kg m² in all six entries: rank one) keeps its
+/// diagonal, which MuJoCo can compile; Pinocchio takes the URDF's as it is.
+void keepPositiveInertia(mjsBody* body) {
+  const double* I = body->fullinertia;  // xx yy zz xy xz yz
+  if (std::isnan(I[0])) return;        // diagonal already
+  const double minor2 = I[0] * I[1] - I[3] * I[3];
+  const double det = I[0] * (I[1] * I[2] - I[5] * I[5]) - I[3] * (I[3] * I[2] - I[5] * I[4]) +
+                     I[4] * (I[3] * I[5] - I[1] * I[4]);
+  if (I[0] > 0.0 && minor2 > 0.0 && det > 0.0) return;
+  for (int x = 0; x < 3; ++x) body->inertia[x] = I[x];
+  body->fullinertia[0] = std::nan("");
+}
+
 void setContact(mjsGeom* geom, int contype, int conaffinity, double friction) {
   geom->contype = contype;
   geom->conaffinity = conaffinity;
@@ -74,17 +89,49 @@ void setContact(mjsGeom* geom, int contype, int conaffinity, double friction) {
   geom->friction[2] = 0.0;
 }
 
-// Contact bits: the floor touches robot geometry, robot geometry never itself.
+// Contact bits: the ground touches robot geometry, robot geometry never itself.
 constexpr int kFloorBit = 1;
 constexpr int kRobotBit = 2;
+constexpr const char* kFloorName = "kleg_floor";
+/// [m] the half-extent of a tread's box across y, and along x where the piece is unbounded.
+constexpr double kGroundExtent = 100.0;
+
+/// The plan's ground: a plane at the lowest piece's height and a box under
+/// every higher piece, from that plane to its height, its sides at the
+/// piece's edges. The planner smooths each edge over 5 mm; here it is sharp.
+void addGround(mjsBody* world, const LevelPieces& ground, double mu) {
+  const double lowest = *std::min_element(ground.heights.begin(), ground.heights.end());
+  mjsGeom* floor = mjs_addGeom(world, nullptr);
+  floor->type = mjGEOM_PLANE;
+  floor->size[0] = floor->size[1] = 0.0;  // infinite
+  floor->size[2] = 1.0;
+  floor->pos[2] = lowest;
+  mjs_setName(floor->element, kFloorName);
+  setContact(floor, kFloorBit, kRobotBit, mu);
+  for (std::size_t k = 0; k < ground.heights.size(); ++k) {
+    const double top = ground.heights[k];
+    if (!(top > lowest)) continue;
+    const double from = k == 0 ? ground.edges.front() - kGroundExtent : ground.edges[k - 1];
+    const double to = k == ground.edges.size() ? ground.edges.back() + kGroundExtent : ground.edges[k];
+    mjsGeom* tread = mjs_addGeom(world, nullptr);
+    tread->type = mjGEOM_BOX;
+    tread->size[0] = 0.5 * (to - from);
+    tread->size[1] = kGroundExtent;
+    tread->size[2] = 0.5 * (top - lowest);
+    tread->pos[0] = 0.5 * (from + to);
+    tread->pos[2] = 0.5 * (top + lowest);
+    setContact(tread, kFloorBit, kRobotBit, mu);
+  }
+}
 
 }  // namespace
 
 MujocoRobot::MujocoRobot(const SimulationPlan& plan, const std::string& urdf_path, const SimulateOptions& options) {
   const SourceLocation solution{plan.path, 0};
-  if (plan.terrain != "flat")
+  if (plan.ground.heights.empty())
     throw InputError(solution, "terrain.type",
-                     "the simulated ground is a plane: a plan on " + plan.terrain + " terrain cannot be simulated yet");
+                     "the simulated ground is built of level pieces between edges across x (flat, step and stairs "
+                     "terrain): a plan on " + plan.terrain + " terrain cannot be simulated");
   char error[1024] = "";
   SpecHandle handle{mj_parseXML(urdf_path.c_str(), nullptr, error, sizeof error)};
   if (!handle.spec) throw InputError(solution, "robot.urdf", urdf_path + ": MuJoCo cannot read it: " + error);
@@ -92,6 +139,14 @@ MujocoRobot::MujocoRobot(const SimulationPlan& plan, const std::string& urdf_pat
   spec->compiler.fusestatic = 0;     // keep the foot frames' links as bodies
   spec->compiler.discardvisual = 1;  // visuals draw nothing here (and are often COLLADA)
   spec->strippath = 0;               // mesh files by the paths resolved below
+  // An inertia that breaks A + B ≥ C (ANYmal C's camera links, 0.16 kg each)
+  // is made the nearest one that does; no other link's is touched.
+  spec->compiler.balanceinertia = 1;
+  // The masses are the URDF's inertials alone, as the plan's: a link
+  // without one weighs nothing, rather than its collision geometry at
+  // 1000 kg/m³ (ANYmal C's would weigh 30 kg more).
+  spec->compiler.inertiafromgeom = mjINERTIAFROMGEOM_FALSE;
+  for (mjsBody* body : elementsOf<mjsBody>(spec, mjOBJ_BODY, mjs_asBody)) keepPositiveInertia(body);
 
   const double mu = options.friction.value_or(plan.friction);
   const fs::path urdf_folder = fs::path(urdf_path).parent_path();
@@ -152,12 +207,7 @@ MujocoRobot::MujocoRobot(const SimulationPlan& plan, const std::string& urdf_pat
   mjsBody* root_body = mjs_asBody(root);
   const std::string root_name = nameOf(root);
   mjs_addFreeJoint(root_body);
-  mjsGeom* floor = mjs_addGeom(world, nullptr);
-  floor->type = mjGEOM_PLANE;
-  floor->size[0] = floor->size[1] = 0.0;  // infinite
-  floor->size[2] = 1.0;
-  mjs_setName(floor->element, "kleg_floor");
-  setContact(floor, kFloorBit, kRobotBit, mu);
+  addGround(world, plan.ground, mu);
 
   spec->option.timestep = options.timestep();
   std::copy(plan.gravity.begin(), plan.gravity.end(), spec->option.gravity);
@@ -180,7 +230,9 @@ MujocoRobot::MujocoRobot(const SimulationPlan& plan, const std::string& urdf_pat
 void MujocoRobot::resolveIndices(const SimulationPlan& plan, const std::string& urdf_path, const std::string& root_name,
                                  const std::vector<std::string>& foot_names) {
   base_body = mj_name2id(model, mjOBJ_BODY, root_name.c_str());
-  floor_geom = mj_name2id(model, mjOBJ_GEOM, "kleg_floor");
+  floor_geom = mj_name2id(model, mjOBJ_GEOM, kFloorName);
+  for (int g = 0; g < model->ngeom; ++g)
+    if (model->geom_contype[g] & kFloorBit) ground_geoms.push_back(g);
   for (const std::string& name : foot_names) foot_geom.push_back(mj_name2id(model, mjOBJ_GEOM, name.c_str()));
   for (std::size_t j = 0; j < plan.joints.size(); ++j) {
     const int id = mj_name2id(model, mjOBJ_JOINT, plan.joints[j].c_str());
@@ -190,6 +242,10 @@ void MujocoRobot::resolveIndices(const SimulationPlan& plan, const std::string& 
     qpos.push_back(model->jnt_qposadr[id]);
     dof.push_back(model->jnt_dofadr[id]);
   }
+}
+
+bool MujocoRobot::isGround(int geom) const {
+  return std::find(ground_geoms.begin(), ground_geoms.end(), geom) != ground_geoms.end();
 }
 
 MujocoRobot::~MujocoRobot() {

@@ -1,7 +1,7 @@
 #pragma once
 /// The simulated robot: MuJoCo's model of a plan's URDF, with a floating
-/// base, a sphere at each foot frame, a ground plane and the plan's gravity
-/// and friction (docs/simulate.md, the model). Built with MuJoCo's model
+/// base, a sphere at each foot frame, the plan's ground (a plane and boxes)
+/// and its gravity and friction (docs/simulate.md, the model). Built with MuJoCo's model
 /// editing API (mjSpec): the URDF parsed, edited, compiled. The one header of
 /// kleg that includes MuJoCo's; only tools/simulate's sources include it.
 
@@ -37,13 +37,16 @@ class MujocoRobot {
   mjModel* model = nullptr;
   mjData* data = nullptr;
   int base_body = -1;             ///< the URDF's root link, on the free joint
-  int floor_geom = -1;
+  int floor_geom = -1;            ///< the plane under the lowest level piece
+  std::vector<int> ground_geoms;  ///< the plane and the boxes of the higher pieces (stairs' treads)
   std::vector<int> qpos, dof;     ///< [nj] each plan joint's address in qpos and qvel
   std::vector<int> foot_geom;     ///< [K] the foot spheres
   std::vector<double> foot_radius;  ///< [K] [m] as simulated
   std::vector<std::string> dropped_meshes;  ///< collision meshes MuJoCo cannot read (not STL, OBJ or MSH), dropped
   int collision_geoms = 0;        ///< the URDF's collision geometry kept (not the feet): it detects a fall
   int shank_geoms = 0;            ///< geometry of the links the foot frames are fixed to: it touches nothing
+
+  bool isGround(int geom) const;
 
  private:
   /// The ids of the root body, the floor, the feet and the plan's joints in the compiled model.

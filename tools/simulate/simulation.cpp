@@ -136,7 +136,7 @@ struct Simulator::Impl {
   double now() const { return d_->time - run_.summary.settle_seconds; }
 
   /// q_0 and the base pose of the first knot, raised so that the lowest foot
-  /// sphere touches the ground (a foot radius of 0 is simulated as a sphere).
+  /// sphere touches the ground under it (a foot radius of 0 is simulated as a sphere).
   void placeAtFirstKnot() {
     const std::array<double, 7>& base = plan_->base.front();
     d_->qpos[0] = base[0];
@@ -149,8 +149,10 @@ struct Simulator::Impl {
     for (std::size_t j = 0; j < robot_.qpos.size(); ++j) d_->qpos[robot_.qpos[j]] = plan_->q.front()[j];
     mj_forward(m_, d_);
     double lowest = INFINITY;
-    for (std::size_t k = 0; k < robot_.foot_geom.size(); ++k)
-      lowest = std::min(lowest, d_->geom_xpos[3 * robot_.foot_geom[k] + 2] - robot_.foot_radius[k]);
+    for (std::size_t k = 0; k < robot_.foot_geom.size(); ++k) {
+      const mjtNum* foot = d_->geom_xpos + 3 * robot_.foot_geom[k];
+      lowest = std::min(lowest, foot[2] - robot_.foot_radius[k] - plan_->ground.height(foot[0]));
+    }
     d_->qpos[2] -= lowest;
     mj_forward(m_, d_);
   }
@@ -171,7 +173,7 @@ struct Simulator::Impl {
       mj_step(m_, d_);
       ++summary().steps;
       summary().settle_base_height_min = std::min(summary().settle_base_height_min, d_->qpos[2]);
-      checkFall(plan_->base.front()[2]);
+      checkFall(plan_->base.front());
     }
     const double weight = plan_->mass * std::sqrt(plan_->gravity[0] * plan_->gravity[0] +
                                                  plan_->gravity[1] * plan_->gravity[1] + plan_->gravity[2] * plan_->gravity[2]);
@@ -197,7 +199,9 @@ struct Simulator::Impl {
       mj_step(m_, d_);
       ++summary().steps;
       const double next = static_cast<double>(s + 1) / n;
-      checkFall(plan.base[i][2] + next * (plan.base[i + 1][2] - plan.base[i][2]));
+      std::array<double, 7> planned{};
+      for (int x = 0; x < 3; ++x) planned[x] = plan.base[i][x] + next * (plan.base[i + 1][x] - plan.base[i][x]);
+      checkFall(planned);
     }
   }
 
@@ -396,17 +400,20 @@ struct Simulator::Impl {
     run_.samples.push_back(std::move(sample));
   }
 
-  /// A fall: the base below its fraction of `planned_height`, or a geom other
-  /// than a foot sphere touching the ground.
-  void checkFall(double planned_height) {
-    const double limit = options_.fall_height_fraction * planned_height;
-    if (d_->qpos[2] < limit) {
-      fall("base at " + quantityText(d_->qpos[2], "m") + ", below " + quantityText(limit, "m"));
+  /// A fall: the base's height above the ground under it below its fraction
+  /// of the planned base's (`planned`, position), or a geom other than a
+  /// foot sphere touching the ground.
+  void checkFall(const std::array<double, 7>& planned) {
+    const LevelPieces& ground = plan_->ground;
+    const double limit = options_.fall_height_fraction * (planned[2] - ground.height(planned[0]));
+    const double height = d_->qpos[2] - ground.height(d_->qpos[0]);
+    if (height < limit) {
+      fall("base " + quantityText(height, "m") + " above the ground, below " + quantityText(limit, "m"));
       return;
     }
     for (int c = 0; c < d_->ncon; ++c) {
       const mjContact& contact = d_->contact[c];
-      const int other = contact.geom[0] == robot_.floor_geom ? contact.geom[1] : contact.geom[0];
+      const int other = robot_.isGround(contact.geom[0]) ? contact.geom[1] : contact.geom[0];
       if (std::find(robot_.foot_geom.begin(), robot_.foot_geom.end(), other) != robot_.foot_geom.end()) continue;
       const char* body = mj_id2name(m_, mjOBJ_BODY, m_->geom_bodyid[other]);
       fall(std::string(body ? body : "a body") + " touches the ground");

@@ -44,7 +44,7 @@ struct SimulationSummary {
   std::vector<StanceSlip> stances;
   bool fell = false;
   double fall_time = 0.0;              ///< [s] when it fell
-  std::string fall_reason;             ///< "base at 0.12 m, below 0.16 m" or "FL_calf touches the ground"
+  std::string fall_reason;             ///< "base 0.12 m above the ground, below 0.16 m" or "FL_calf touches the ground"
   long saturations = 0;                ///< joint torques clipped at the effort limit, summed over every step (settle too) and joint
   long steps = 0;                      ///< simulation steps run, the settle included
   double settle_seconds = 0.0;         ///< [s]

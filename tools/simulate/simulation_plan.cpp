@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "kleg/core/input/error.h"
@@ -100,6 +101,17 @@ SimulationPlan readSimulationPlan(const std::string& path) {
   plan.nominal_height = read.number(read.member(robot, "nominal_height", "robot.nominal_height"), "robot.nominal_height");
   if (!(plan.nominal_height > 0.0)) read.fail("robot.nominal_height", "must be positive");
   plan.terrain = read.text(read.member(read.member(root, "terrain", "terrain"), "type", "terrain.type"), "terrain.type");
+  const json& terrain = root.at("terrain");
+  if (terrain.contains("levels")) {
+    const json& levels = terrain.at("levels");
+    plan.ground.edges = read.numbers(read.member(levels, "edges", "terrain.levels.edges"), "terrain.levels.edges", -1);
+    const long pieces = static_cast<long>(plan.ground.edges.size()) + 1;
+    plan.ground.heights =
+        read.numbers(read.member(levels, "heights", "terrain.levels.heights"), "terrain.levels.heights", pieces);
+    for (std::size_t k = 1; k < plan.ground.edges.size(); ++k)
+      if (!(plan.ground.edges[k] > plan.ground.edges[k - 1]))
+        read.fail("terrain.levels.edges[" + std::to_string(k) + "]", "must increase");
+  }
   plan.friction = read.number(read.member(root, "friction", "friction"), "friction");
   plan.mass = read.number(read.member(root, "mass", "mass"), "mass");
   const std::vector<double> gravity = read.numbers(read.member(root, "gravity", "gravity"), "gravity", 3);
@@ -179,6 +191,7 @@ SimulationPlan simulationPlanOf(const Scenario& scenario, const Plan& plan, cons
   out.urdf = robot.urdf_path;
   out.urdf_sha256 = robot.urdf_sha256;
   out.terrain = scenario.environment.terrain->type();
+  if (const std::optional<LevelPieces> pieces = levelPiecesOf(*scenario.environment.terrain)) out.ground = *pieces;
   out.friction = scenario.environment.friction;
   out.gravity = array3(scenario.environment.gravityVector());
   out.mass = robot.mass;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "kleg/core/terrain/level_pieces.h"
+
 namespace kleg {
 struct Scenario;
 struct Plan;
@@ -28,6 +30,7 @@ struct SimulationPlan {
   std::string urdf;  ///< robot.urdf as written
   std::string urdf_sha256;  ///< robot.sha256: of the URDF the plan was made for, hex
   std::string terrain;  ///< terrain.type
+  LevelPieces ground;   ///< terrain.levels; no heights: a terrain that is not level pieces (refused)
   double friction = 0.0;  ///< μ the plan was made with
   std::array<double, 3> gravity{0.0, 0.0, -9.81};  ///< [m/s²]
   double mass = 0.0;  ///< [kg]
