@@ -385,6 +385,112 @@ TEST_F(Simulate, ATerrainThatIsNotLevelPiecesIsRefused) {
   expectRefused({short_heights.string()}, {short_heights.string(), "terrain.levels.heights", "2 numbers"});
 }
 
+/// An example planned into `folder`/plan: the path of its solution.json, or
+/// empty (the output said) when the plan failed.
+fs::path plannedExample(const fs::path& folder, const std::string& example) {
+  const fs::path out = folder / "plan";
+  const RunResult plan = launchKleg({"plan", (fs::path(KLEG_EXAMPLES_DIR) / example).string(), "--quiet", "--no-plots",
+                                     "--out", out.string()});
+  EXPECT_EQ(plan.exit_status, 0) << plan.output();
+  return plan.exit_status == 0 ? out / "solution.json" : fs::path();
+}
+
+/// `kleg simulate SOLUTION ARGUMENTS --no-plots --out OUT`: its summary, the
+/// exit status `expected`.
+json simulated(const fs::path& solution, std::vector<std::string> arguments, const fs::path& out, int expected) {
+  std::vector<std::string> all{"simulate", solution.string(), "--no-plots", "--out", out.string()};
+  all.insert(all.end(), arguments.begin(), arguments.end());
+  const RunResult run = launchKleg(all);
+  EXPECT_EQ(run.exit_status, expected) << run.output();
+  json summary = readJsonFile(out / "simulate.json");
+  summary["console"] = run.out;
+  return summary;
+}
+
+TEST(SimulateStairs, AnymalCClimbsThePlannedStairsWithoutFalling) {
+  if (!kSimulateBuilt || !kRobotLayerBuilt) GTEST_SKIP() << "needs MuJoCo and Pinocchio";
+  const fs::path folder = freshFolder("kleg_simulate_stairs");
+  const fs::path solution = plannedExample(folder, "anymal_c_stairs.yaml");
+  ASSERT_FALSE(solution.empty());
+  const json plan = readJsonFile(solution);
+  // The ground simulated is the planner's: three 5 cm steps from x = 0.5, 0.35 m deep.
+  const json& levels = plan["terrain"]["levels"];
+  ASSERT_EQ(levels["edges"].size(), 3u);
+  EXPECT_NEAR(levels["edges"][2].get<double>(), 1.2, 1e-12);
+  EXPECT_NEAR(levels["heights"][3].get<double>(), 0.15, 1e-12);
+
+  const json summary = simulated(solution, {}, folder / "simulate", 0);
+  EXPECT_FALSE(summary["fell"].get<bool>()) << summary["console"].get<std::string>();
+  EXPECT_TRUE(summary["completed"].get<bool>());
+  // MuJoCo's robot weighs what the plan's does: the settled feet carry m g.
+  EXPECT_NEAR(summary["settle"]["support_ratio"].get<double>(), 1.0, 0.02);
+  EXPECT_LT(summary["com_error_max"].get<double>(), 0.05);
+  EXPECT_LT(summary["com_error_final"].get<double>(), 0.01);
+  for (const json& stance : summary["stances"]) EXPECT_TRUE(stance["touched"].get<bool>()) << stance.dump();
+  EXPECT_EQ(summary["qp"]["failures"].get<long>(), 0);
+
+  // It ends on the landing, 0.15 m up, its feet carrying its weight there.
+  const CsvTable csv = readCsv(folder / "simulate" / "simulate.csv");
+  const std::vector<double>& first = csv.rows.front();
+  const std::vector<double>& last = csv.rows.back();
+  const int com_z = csv.column("com_z");
+  const double climbed = last[com_z] - first[com_z];
+  EXPECT_NEAR(climbed, 0.15, 0.01);
+  EXPECT_GT(last[csv.column("com_x")], 1.2 + 0.3);
+  double support = 0.0;
+  for (const std::string& leg : plan["legs"].get<std::vector<std::string>>()) support += last[csv.column("force_" + leg + "_z")];
+  EXPECT_NEAR(support, plan["mass"].get<double>() * 9.81, 0.05 * plan["mass"].get<double>() * 9.81);
+  fs::remove_all(folder);
+}
+
+/// The largest |F_t| / F_n of any planned contact force (normal force above 1 N).
+double largestFrictionRatio(const json& plan) {
+  double largest = 0.0;
+  for (std::size_t i = 0; i < plan["force"].size(); ++i)
+    for (std::size_t k = 0; k < plan["force"][i].size(); ++k) {
+      const json& f = plan["force"][i][k];
+      if (!plan["contact"][i][k].get<bool>() || f[2].get<double>() < 1.0) continue;
+      largest = std::max(largest, std::hypot(f[0].get<double>(), f[1].get<double>()) / f[2].get<double>());
+    }
+  return largest;
+}
+
+TEST(SimulateSlip, APlanForAGrippyFloorSlipsOnASmoothOneAndSaysSo) {
+  if (!kSimulateBuilt || !kRobotLayerBuilt) GTEST_SKIP() << "needs MuJoCo and Pinocchio";
+  const fs::path folder = freshFolder("kleg_simulate_slip");
+  const fs::path solution = plannedExample(folder, "go2_dash.yaml");
+  ASSERT_FALSE(solution.empty());
+  const json plan = readJsonFile(solution);
+  ASSERT_EQ(plan["friction"].get<double>(), 1.0);
+  // The plan asks for more friction than the smooth floor has.
+  EXPECT_GT(largestFrictionRatio(plan), 0.3);
+
+  const json grippy = simulated(solution, {"--friction", "1.0"}, folder / "grippy", 0);
+  EXPECT_FALSE(grippy["fell"].get<bool>());
+  EXPECT_FALSE(grippy["slipped"].get<bool>()) << grippy["console"].get<std::string>();
+  EXPECT_EQ(grippy["slipped_stances"].get<long>(), 0);
+  for (const json& stance : grippy["stances"]) EXPECT_LE(stance["slip"].get<double>(), 0.01) << stance.dump();
+  EXPECT_NE(grippy["console"].get<std::string>().find("none beyond 0.01 m"), std::string::npos);
+
+  const json smooth = simulated(solution, {"--friction", "0.3"}, folder / "smooth", 0);
+  EXPECT_EQ(smooth["friction"].get<double>(), 0.3);
+  // The controller keeps the plan's μ: the robot is not told the floor changed.
+  EXPECT_NEAR(smooth["controller"]["friction_pyramid"].get<double>(), 1.0 / std::sqrt(2.0), 1e-12);
+  EXPECT_TRUE(smooth["slipped"].get<bool>()) << smooth["console"].get<std::string>();
+  EXPECT_EQ(smooth["slip_limit"].get<double>(), 0.01);
+  long beyond = 0;
+  for (const json& stance : smooth["stances"]) beyond += stance["slip"].get<double>() > 0.01;
+  EXPECT_GT(beyond, 0);
+  EXPECT_EQ(smooth["slipped_stances"].get<long>(), beyond);
+  double slip = 0.0;
+  for (const auto& [leg, value] : smooth["slip_max"].items()) slip = std::max(slip, value.get<double>());
+  EXPECT_GT(slip, 0.01);
+  EXPECT_NE(smooth["console"].get<std::string>().find("slipped, " + std::to_string(beyond) + " beyond 0.01 m"),
+            std::string::npos)
+      << smooth["console"].get<std::string>();
+  fs::remove_all(folder);
+}
+
 TEST(SimulateWithoutMuJoCo, SaysWhatItNeeds) {
   if (kSimulateBuilt) GTEST_SKIP() << "this build has MuJoCo (Simulate.*)";
   const fs::path folder = freshFolder("kleg_simulate_without");

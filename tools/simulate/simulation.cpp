@@ -53,6 +53,7 @@ struct Simulator::Impl {
     run_.collision_geoms = robot.collision_geoms;
     run_.shank_geoms = robot.shank_geoms;
     run_.fall_height_fraction = options.fall_height_fraction;
+    run_.slip_limit = options.slip_limit;
     std::copy(m_->geom_solref + mjNREF * robot.floor_geom, m_->geom_solref + mjNREF * (robot.floor_geom + 1),
               run_.solref.begin());
     std::copy(m_->geom_solimp + mjNIMP * robot.floor_geom, m_->geom_solimp + mjNIMP * (robot.floor_geom + 1),
@@ -88,6 +89,8 @@ struct Simulator::Impl {
     summary().real_time_factor =
         summary().wall_seconds > 0.0 ? summary().simulated_seconds / summary().wall_seconds : 0.0;
     summarizeQp();
+    summary().slipped_stances = std::count_if(summary().stances.begin(), summary().stances.end(),
+                                              [&](const StanceSlip& stance) { return stance.slip > run_.slip_limit; });
     return run_;
   }
 

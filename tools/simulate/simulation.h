@@ -42,6 +42,7 @@ struct SimulationSummary {
   double orientation_error_max = 0.0;  ///< [rad] the base's rotation from the plan's
   std::vector<double> slip_max;        ///< [K] [m] over the leg's stances
   std::vector<StanceSlip> stances;
+  long slipped_stances = 0;            ///< stances whose slip exceeds SimulateOptions::slip_limit
   bool fell = false;
   double fall_time = 0.0;              ///< [s] when it fell
   std::string fall_reason;             ///< "base 0.12 m above the ground, below 0.16 m" or "FL_calf touches the ground"
@@ -79,6 +80,7 @@ struct SimulationRun {
   std::array<double, 2> solref{};           ///< the floor's contact solref, as compiled (MuJoCo's default)
   std::array<double, 5> solimp{};           ///< and solimp
   double fall_height_fraction = 0.0;        ///< a base below this fraction of its planned height fell
+  double slip_limit = 0.0;                  ///< [m] a stance whose foot travelled farther slipped
 };
 
 /// The whole robot's centroidal state, as the simulator measures it.

@@ -62,7 +62,7 @@ std::string simulationJson(const SimulationPlan& plan, const SimulationRun& run,
     };
     out["controller"] = {{"name", "whole_body_qp"},
                          {"qp", "ProxQP"},
-                         {"friction_pyramid", pyramidFriction(options.friction.value_or(plan.friction))},
+                         {"friction_pyramid", pyramidFriction(plan.friction)},
                          {"com", task(w.com, w.com_weight)},
                          {"orientation", task(w.orientation, w.orientation_weight)},
                          {"swing", task(w.swing, w.swing_weight)},
@@ -109,6 +109,9 @@ std::string simulationJson(const SimulationPlan& plan, const SimulationRun& run,
                        {"touched", stance.touched},
                        {"slip", stance.slip}});
   out["stances"] = stances;
+  out["slip_limit"] = run.slip_limit;
+  out["slipped"] = s.slipped_stances > 0;
+  out["slipped_stances"] = s.slipped_stances;
   out["saturations"] = s.saturations;
   out["contact_mismatches"] = s.contact_mismatches;
   if (options.controller == Controller::kWholeBody)
@@ -140,8 +143,14 @@ std::string simulationSummaryText(const SimulationPlan& plan, const SimulationRu
   text += line;
   double slip = 0.0;
   for (double v : s.slip_max) slip = std::max(slip, v);
-  std::snprintf(line, sizeof line, "slip in stance max %.4f m over %zu stances; %ld torques clipped at the effort limit\n",
-                slip, s.stances.size(), s.saturations);
+  std::snprintf(line, sizeof line, "slip in stance max %.4f m over %zu stances: ", slip, s.stances.size());
+  text += line;
+  if (s.slipped_stances > 0)
+    std::snprintf(line, sizeof line, "slipped, %ld beyond %.3g m", s.slipped_stances, run.slip_limit);
+  else
+    std::snprintf(line, sizeof line, "none beyond %.3g m", run.slip_limit);
+  text += line;
+  std::snprintf(line, sizeof line, "; %ld torques clipped at the effort limit\n", s.saturations);
   text += line;
   if (run.qp.solves > 0) {
     std::snprintf(line, sizeof line, "QP %ld steps, median %.1f µs, worst %.1f µs; %ld without solution (joint PD)\n",

@@ -54,7 +54,7 @@ struct WholeBodyController::Impl {
   Impl(const SimulationPlan& plan, const std::string& urdf_path, const SimulateOptions& options)
       : followed(&plan),
         gains(options.wbc),
-        mu(pyramidFriction(options.friction.value_or(plan.friction))),
+        mu(pyramidFriction(plan.friction)),  // the μ planned for, whatever the ground simulated
         dynamics(plan, urdf_path),
         nv(dynamics.nv()),
         nj(static_cast<int>(plan.joints.size())),
