@@ -385,15 +385,28 @@ TEST_F(Simulate, ATerrainThatIsNotLevelPiecesIsRefused) {
   expectRefused({short_heights.string()}, {short_heights.string(), "terrain.levels.heights", "2 numbers"});
 }
 
-/// An example planned into `folder`/plan: the path of its solution.json, or
-/// empty (the output said) when the plan failed.
-fs::path plannedExample(const fs::path& folder, const std::string& example) {
-  const fs::path out = folder / "plan";
-  const RunResult plan = launchKleg({"plan", (fs::path(KLEG_EXAMPLES_DIR) / example).string(), "--quiet", "--no-plots",
-                                     "--out", out.string()});
-  EXPECT_EQ(plan.exit_status, 0) << plan.output();
-  return plan.exit_status == 0 ? out / "solution.json" : fs::path();
-}
+/// An example planned into a folder of its own, removed after the test.
+class SimulateExample : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!kSimulateBuilt || !kRobotLayerBuilt) GTEST_SKIP() << "needs MuJoCo and Pinocchio";
+    folder = freshFolder("kleg_simulate_example");
+  }
+  void TearDown() override {
+    if (!folder.empty()) fs::remove_all(folder);
+  }
+
+  /// Plans `example` into folder/plan: its solution.json, read (null when the plan failed).
+  json plan(const std::string& example) {
+    solution = folder / "plan" / "solution.json";
+    const RunResult run = launchKleg({"plan", (fs::path(KLEG_EXAMPLES_DIR) / example).string(), "--quiet",
+                                      "--no-plots", "--out", (folder / "plan").string()});
+    EXPECT_EQ(run.exit_status, 0) << run.output();
+    return run.exit_status == 0 ? readJsonFile(solution) : json();
+  }
+
+  fs::path folder, solution;
+};
 
 /// `kleg simulate SOLUTION ARGUMENTS --no-plots --out OUT`: its summary, the
 /// exit status `expected`.
@@ -407,12 +420,9 @@ json simulated(const fs::path& solution, std::vector<std::string> arguments, con
   return summary;
 }
 
-TEST(SimulateStairs, AnymalCClimbsThePlannedStairsWithoutFalling) {
-  if (!kSimulateBuilt || !kRobotLayerBuilt) GTEST_SKIP() << "needs MuJoCo and Pinocchio";
-  const fs::path folder = freshFolder("kleg_simulate_stairs");
-  const fs::path solution = plannedExample(folder, "anymal_c_stairs.yaml");
-  ASSERT_FALSE(solution.empty());
-  const json plan = readJsonFile(solution);
+TEST_F(SimulateExample, AnymalCClimbsThePlannedStairsWithoutFalling) {
+  const json plan = this->plan("anymal_c_stairs.yaml");
+  ASSERT_FALSE(plan.is_null());
   // The ground simulated is the planner's: three 5 cm steps from x = 0.5, 0.35 m deep.
   const json& levels = plan["terrain"]["levels"];
   ASSERT_EQ(levels["edges"].size(), 3u);
@@ -440,7 +450,6 @@ TEST(SimulateStairs, AnymalCClimbsThePlannedStairsWithoutFalling) {
   double support = 0.0;
   for (const std::string& leg : plan["legs"].get<std::vector<std::string>>()) support += last[csv.column("force_" + leg + "_z")];
   EXPECT_NEAR(support, plan["mass"].get<double>() * 9.81, 0.05 * plan["mass"].get<double>() * 9.81);
-  fs::remove_all(folder);
 }
 
 /// The largest |F_t| / F_n of any planned contact force (normal force above 1 N).
@@ -455,12 +464,9 @@ double largestFrictionRatio(const json& plan) {
   return largest;
 }
 
-TEST(SimulateSlip, APlanForAGrippyFloorSlipsOnASmoothOneAndSaysSo) {
-  if (!kSimulateBuilt || !kRobotLayerBuilt) GTEST_SKIP() << "needs MuJoCo and Pinocchio";
-  const fs::path folder = freshFolder("kleg_simulate_slip");
-  const fs::path solution = plannedExample(folder, "go2_dash.yaml");
-  ASSERT_FALSE(solution.empty());
-  const json plan = readJsonFile(solution);
+TEST_F(SimulateExample, APlanForAGrippyFloorSlipsOnASmoothOneAndSaysSo) {
+  const json plan = this->plan("go2_dash.yaml");
+  ASSERT_FALSE(plan.is_null());
   ASSERT_EQ(plan["friction"].get<double>(), 1.0);
   // The plan asks for more friction than the smooth floor has.
   EXPECT_GT(largestFrictionRatio(plan), 0.3);
@@ -488,7 +494,6 @@ TEST(SimulateSlip, APlanForAGrippyFloorSlipsOnASmoothOneAndSaysSo) {
   EXPECT_NE(smooth["console"].get<std::string>().find("slipped, " + std::to_string(beyond) + " beyond 0.01 m"),
             std::string::npos)
       << smooth["console"].get<std::string>();
-  fs::remove_all(folder);
 }
 
 TEST(SimulateWithoutMuJoCo, SaysWhatItNeeds) {
