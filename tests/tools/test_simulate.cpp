@@ -368,9 +368,132 @@ TEST_F(Simulate, ANonNumericOptionIsRefused) {
   expectRefused({solution().string(), "--rate", "fast"}, {"--rate", "fast"});
 }
 
-TEST_F(Simulate, ATerrainOtherThanFlatIsRefused) {
-  const fs::path path = edited("stairs.json", [](json& s) { s["terrain"]["type"] = "stairs"; });
-  expectRefused({path.string()}, {path.string(), "terrain.type", "stairs"});
+TEST_F(Simulate, ATerrainThatIsNotLevelPiecesIsRefused) {
+  // A gap: the planner's ground stays level under it, a hole would not.
+  const fs::path path = edited("gap.json", [](json& s) {
+    s["terrain"]["type"] = "gap";
+    s["terrain"].erase("levels");
+  });
+  expectRefused({path.string()}, {path.string(), "terrain.type", "gap", "level pieces"});
+  const fs::path unordered = edited("unordered.json", [](json& s) {
+    s["terrain"]["levels"] = {{"edges", {0.5, 0.4}}, {"heights", {0.0, 0.05, 0.1}}};
+  });
+  expectRefused({unordered.string()}, {unordered.string(), "terrain.levels.edges[1]", "increase"});
+  const fs::path short_heights = edited("short_heights.json", [](json& s) {
+    s["terrain"]["levels"] = {{"edges", {0.5}}, {"heights", {0.0}}};
+  });
+  expectRefused({short_heights.string()}, {short_heights.string(), "terrain.levels.heights", "2 numbers"});
+}
+
+/// An example planned into a folder of its own, removed after the test.
+class SimulateExample : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!kSimulateBuilt || !kRobotLayerBuilt) GTEST_SKIP() << "needs MuJoCo and Pinocchio";
+    folder = freshFolder("kleg_simulate_example");
+  }
+  void TearDown() override {
+    if (!folder.empty()) fs::remove_all(folder);
+  }
+
+  /// Plans `example` into folder/plan: its solution.json, read (null when the plan failed).
+  json plan(const std::string& example) {
+    solution = folder / "plan" / "solution.json";
+    const RunResult run = launchKleg({"plan", (fs::path(KLEG_EXAMPLES_DIR) / example).string(), "--quiet",
+                                      "--no-plots", "--out", (folder / "plan").string()});
+    EXPECT_EQ(run.exit_status, 0) << run.output();
+    return run.exit_status == 0 ? readJsonFile(solution) : json();
+  }
+
+  fs::path folder, solution;
+};
+
+/// `kleg simulate SOLUTION ARGUMENTS --no-plots --out OUT`: its summary, the
+/// exit status `expected`.
+json simulated(const fs::path& solution, std::vector<std::string> arguments, const fs::path& out, int expected) {
+  std::vector<std::string> all{"simulate", solution.string(), "--no-plots", "--out", out.string()};
+  all.insert(all.end(), arguments.begin(), arguments.end());
+  const RunResult run = launchKleg(all);
+  EXPECT_EQ(run.exit_status, expected) << run.output();
+  json summary = readJsonFile(out / "simulate.json");
+  summary["console"] = run.out;
+  return summary;
+}
+
+TEST_F(SimulateExample, AnymalCClimbsThePlannedStairsWithoutFalling) {
+  const json plan = this->plan("anymal_c_stairs.yaml");
+  ASSERT_FALSE(plan.is_null());
+  // The ground simulated is the planner's: three 5 cm steps from x = 0.5, 0.35 m deep.
+  const json& levels = plan["terrain"]["levels"];
+  ASSERT_EQ(levels["edges"].size(), 3u);
+  EXPECT_NEAR(levels["edges"][2].get<double>(), 1.2, 1e-12);
+  EXPECT_NEAR(levels["heights"][3].get<double>(), 0.15, 1e-12);
+
+  const json summary = simulated(solution, {}, folder / "simulate", 0);
+  EXPECT_FALSE(summary["fell"].get<bool>()) << summary["console"].get<std::string>();
+  EXPECT_TRUE(summary["completed"].get<bool>());
+  // MuJoCo's robot weighs what the plan's does: the settled feet carry m g.
+  EXPECT_NEAR(summary["settle"]["support_ratio"].get<double>(), 1.0, 0.02);
+  EXPECT_LT(summary["com_error_max"].get<double>(), 0.05);
+  EXPECT_LT(summary["com_error_final"].get<double>(), 0.01);
+  for (const json& stance : summary["stances"]) EXPECT_TRUE(stance["touched"].get<bool>()) << stance.dump();
+  EXPECT_EQ(summary["qp"]["failures"].get<long>(), 0);
+
+  // It ends on the landing, 0.15 m up, its feet carrying its weight there.
+  const CsvTable csv = readCsv(folder / "simulate" / "simulate.csv");
+  const std::vector<double>& first = csv.rows.front();
+  const std::vector<double>& last = csv.rows.back();
+  const int com_z = csv.column("com_z");
+  const double climbed = last[com_z] - first[com_z];
+  EXPECT_NEAR(climbed, 0.15, 0.01);
+  EXPECT_GT(last[csv.column("com_x")], 1.2 + 0.3);
+  double support = 0.0;
+  for (const std::string& leg : plan["legs"].get<std::vector<std::string>>()) support += last[csv.column("force_" + leg + "_z")];
+  EXPECT_NEAR(support, plan["mass"].get<double>() * 9.81, 0.05 * plan["mass"].get<double>() * 9.81);
+}
+
+/// The largest |F_t| / F_n of any planned contact force (normal force above 1 N).
+double largestFrictionRatio(const json& plan) {
+  double largest = 0.0;
+  for (std::size_t i = 0; i < plan["force"].size(); ++i)
+    for (std::size_t k = 0; k < plan["force"][i].size(); ++k) {
+      const json& f = plan["force"][i][k];
+      if (!plan["contact"][i][k].get<bool>() || f[2].get<double>() < 1.0) continue;
+      largest = std::max(largest, std::hypot(f[0].get<double>(), f[1].get<double>()) / f[2].get<double>());
+    }
+  return largest;
+}
+
+TEST_F(SimulateExample, APlanForAGrippyFloorSlipsOnASmoothOneAndSaysSo) {
+  const json plan = this->plan("go2_dash.yaml");
+  ASSERT_FALSE(plan.is_null());
+  ASSERT_EQ(plan["friction"].get<double>(), 1.0);
+  // The plan asks for more friction than the smooth floor has.
+  EXPECT_GT(largestFrictionRatio(plan), 0.3);
+
+  const json grippy = simulated(solution, {"--friction", "1.0"}, folder / "grippy", 0);
+  EXPECT_FALSE(grippy["fell"].get<bool>());
+  EXPECT_FALSE(grippy["slipped"].get<bool>()) << grippy["console"].get<std::string>();
+  EXPECT_EQ(grippy["slipped_stances"].get<long>(), 0);
+  for (const json& stance : grippy["stances"]) EXPECT_LE(stance["slip"].get<double>(), 0.01) << stance.dump();
+  EXPECT_NE(grippy["console"].get<std::string>().find("none beyond 0.01 m"), std::string::npos);
+
+  const json smooth = simulated(solution, {"--friction", "0.3"}, folder / "smooth", 0);
+  EXPECT_EQ(smooth["friction"].get<double>(), 0.3);
+  // The controller keeps the plan's μ: the robot is not told the floor changed.
+  EXPECT_NEAR(smooth["controller"]["friction_pyramid"].get<double>(), 1.0 / std::sqrt(2.0), 1e-12);
+  EXPECT_TRUE(smooth["slipped"].get<bool>()) << smooth["console"].get<std::string>();
+  EXPECT_EQ(smooth["slip_limit"].get<double>(), 0.01);
+  long beyond = 0;
+  for (const json& stance : smooth["stances"]) beyond += stance["slip"].get<double>() > 0.01;
+  EXPECT_GT(beyond, 0);
+  EXPECT_EQ(smooth["slipped_stances"].get<long>(), beyond);
+  double slip = 0.0;
+  for (const auto& [leg, value] : smooth["slip_max"].items()) slip = std::max(slip, value.get<double>());
+  EXPECT_GT(slip, 0.01);
+  EXPECT_NE(smooth["console"].get<std::string>().find("slipped, " + std::to_string(beyond) + " beyond 0.01 m"),
+            std::string::npos)
+      << smooth["console"].get<std::string>();
 }
 
 TEST(SimulateWithoutMuJoCo, SaysWhatItNeeds) {
