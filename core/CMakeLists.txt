@@ -16,6 +16,11 @@ target_include_directories(kleg_ompl SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_compile_options(kleg_ompl PRIVATE -Wall -Wextra)
 set_target_properties(kleg_ompl PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 install(TARGETS kleg_ompl LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-# SHA-256 (core/input/sha256.h) is OpenSSL's libcrypto.
+# SHA-256 (core/input/sha256.h) is OpenSSL's libcrypto, opened by the first
+# hash (its SONAME follows OpenSSL's major version).
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
-target_link_libraries(kleg_core PRIVATE OpenSSL::Crypto)
+string(REGEX MATCH "^[0-9]+" kleg_openssl_major "${OPENSSL_VERSION}")
+target_include_directories(kleg_core SYSTEM PRIVATE ${OPENSSL_INCLUDE_DIR})
+set(KLEG_CRYPTO_LIBRARY "libcrypto.so.${kleg_openssl_major}")
+set(KLEG_CRYPTO_LIBRARY ${KLEG_CRYPTO_LIBRARY} PARENT_SCOPE)  # the fuzzers compile core again
+target_compile_definitions(kleg_core PRIVATE KLEG_CRYPTO_LIBRARY="${KLEG_CRYPTO_LIBRARY}")
