@@ -16,6 +16,7 @@
 #include <string>
 
 #include "kleg/tools/schema/schema_check.h"
+#include "../support/json_file.h"
 #include "test_joint_space_fixtures.h"
 
 namespace kleg {
@@ -124,7 +125,7 @@ TEST_F(Go2Plan, ExceededEffortIsNamedOnTheConsoleAndLeavesTheExitStatus) {
   EXPECT_NE(output.find("exceeded: "), std::string::npos) << output;
   EXPECT_NE(output.find("_calf_joint (leg "), std::string::npos) << output;
   EXPECT_NE(output.find(" N m > effort 2 N m at t = "), std::string::npos) << output;
-  const nlohmann::json torque = nlohmann::json::parse(readText(out / "solution.json"))["joints"]["checks"]["torque"];
+  const nlohmann::json torque = test::readJson(out / "solution.json")["joints"]["checks"]["torque"];
   EXPECT_EQ(torque["exceeded"], true);
   EXPECT_EQ(torque["limit"], 2.0);
 }
@@ -140,7 +141,7 @@ TEST_F(Go2Plan, LastKnotsAnglesPutTheFeetWhereTheSolutionHasThem) {
   std::string output;
   const fs::path out = folder_ / "out";
   ASSERT_EQ(plan(trot, out, output), 0) << output;
-  const nlohmann::json solution = nlohmann::json::parse(readText(out / "solution.json"));
+  const nlohmann::json solution = test::readJson(out / "solution.json");
   const nlohmann::json& joints = solution["joints"];
   const std::size_t N = solution["time"].size() - 1, K = solution["legs"].size();
   const PinocchioRobot robot = test::go2();

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "kleg/solvers/solver_registry.h"
+#include "support/json_file.h"
 #include "support/run_kleg.h"
 
 namespace kleg::test {
@@ -35,7 +36,7 @@ int trotIterations(const std::vector<std::string>& settings) {
     ADD_FAILURE() << "no solution.json: " << run.err;
     return -1;
   }
-  const nlohmann::json json = nlohmann::json::parse(readText(solution));
+  const nlohmann::json json = readJson(solution);
   EXPECT_EQ(json.at("solver").get<std::string>(), "kleg-ipm");
   EXPECT_EQ(json.at("status").get<std::string>(), "converged");
   fs::remove_all(out);

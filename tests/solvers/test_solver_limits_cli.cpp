@@ -11,6 +11,7 @@
 
 #include "kleg/core/solve/solver_options.h"
 #include "kleg/solvers/solver_registry.h"
+#include "support/json_file.h"
 #include "support/run_kleg.h"
 
 namespace kleg::test {
@@ -88,7 +89,7 @@ TEST(IterationLimit, TheInfeasibleFlightWritesOutputsMarkedWithIt) {
       EXPECT_TRUE(run.exited) << run.how() << "\n" << run.err;
       EXPECT_EQ(run.exit_status, 1) << run.out << run.err;
       ASSERT_TRUE(fs::exists(out / "solution.json")) << run.out << run.err;
-      const nlohmann::json solution = nlohmann::json::parse(readText(out / "solution.json"));
+      const nlohmann::json solution = readJson(out / "solution.json");
       EXPECT_EQ(solution.at("status").get<std::string>(), "max_iterations");
       EXPECT_EQ(solution.at("converged").get<bool>(), false);
       EXPECT_LE(solution.at("iterations").get<int>(), limit);

@@ -10,15 +10,11 @@
 #include <fstream>
 #include <string>
 
+#include "support/json_file.h"
 #include "support/run_kleg.h"
 #include "support/test_scenarios.h"
 
 namespace kleg::test {
-
-inline nlohmann::json readJson(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  return nlohmann::json::parse(in);
-}
 
 class SmallTrotFolder : public ::testing::Test {
  protected:

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <utility>
 
+#include "support/json_file.h"
 #include "support/run_kleg.h"
 #include "support/robot_layer.h"
 
@@ -281,7 +282,7 @@ TEST(Infeasible, FlightTooLongWritesOutputsMarkedNotConverged) {
   EXPECT_TRUE(run.exited) << run.how() << "\n" << run.err;
   EXPECT_EQ(run.exit_status, 1) << run.out << run.err;
   ASSERT_TRUE(fs::exists(out / "solution.json")) << run.out << run.err;
-  const nlohmann::json solution = nlohmann::json::parse(readText(out / "solution.json"));
+  const nlohmann::json solution = readJson(out / "solution.json");
   EXPECT_NE(solution.at("status").get<std::string>(), "converged");
   EXPECT_NE(solution.at("status").get<std::string>(), "acceptable");
   EXPECT_EQ(solution.at("converged").get<bool>(), false);

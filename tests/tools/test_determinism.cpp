@@ -8,6 +8,7 @@
 
 #include "support/run_kleg.h"
 #include "support/example_scenarios.h"
+#include "support/json_file.h"
 
 namespace kleg::test {
 namespace {
@@ -34,7 +35,7 @@ nlohmann::json planOnce(const std::string& scenario, const fs::path& out) {
   const RunResult run = launchKleg({"plan", (fs::path(KLEG_EXAMPLES_DIR) / scenario).string(), "--out", out.string(),
                                  "--no-plots", "--quiet", "--set", kUnhurriedPlanner});
   EXPECT_TRUE(run.exited && run.exit_status <= 1) << scenario << ": " << run.how() << "\n" << run.err;
-  nlohmann::json solution = nlohmann::json::parse(readText(out / "solution.json"));
+  nlohmann::json solution = readJson(out / "solution.json");
   for (const char* key : kTimingKeys) {
     EXPECT_TRUE(solution.contains(key)) << key;
     solution.erase(key);

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "support/csv_table.h"
+#include "support/json_file.h"
 #include "support/robot_layer.h"
 #include "support/run_kleg.h"
 #include "support/simulate_build.h"
@@ -28,11 +29,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-json readJsonFile(const fs::path& path) {
-  std::ifstream in(path);
-  return json::parse(in);
-}
 
 fs::path example(const std::string& name) { return fs::path(KLEG_EXAMPLES_DIR) / name; }
 
@@ -67,8 +63,8 @@ TEST_F(MpcMujoco, ThePushedGo2RecoversToItsGoalWhereTheOpenLoopFalls) {
                   "--set", "simulation.pushes.force=[0, 20, 0]", "--quiet", "--no-plots", "--out", out.string()});
   ASSERT_TRUE(run.exited) << run.how() << run.output();
   ASSERT_NE(run.exit_status, 2) << run.output();
-  const json summary = readJsonFile(out / "mpc.json");
-  const json simulated = readJsonFile(out / "simulate.json");
+  const json summary = readJson(out / "mpc.json");
+  const json simulated = readJson(out / "simulate.json");
   EXPECT_EQ(summary["plant"], "mujoco");
   EXPECT_FALSE(simulated["mujoco_version"].get<std::string>().empty());
   EXPECT_EQ(summary["ticks"].get<int>(), 120) << "every tick of the 2.4 s plan ran";

@@ -16,6 +16,7 @@
 #include "support/plugin_path.h"
 #include "support/run_kleg.h"
 #include "support/example_scenarios.h"
+#include "support/json_file.h"
 
 namespace kleg::test {
 namespace {
@@ -41,7 +42,7 @@ class Schemas : public ::testing::Test {
     arguments.insert(arguments.end(), extra.begin(), extra.end());
     const RunResult run = launchKleg(arguments);
     EXPECT_LE(run.exit_status, 1) << scenario << ": " << run.output();
-    return json::parse(readText(out / "solution.json"));
+    return readJson(out / "solution.json");
   }
 
   /// The plan of the default example, kept for the negative cases.

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "support/csv_table.h"
+#include "support/json_file.h"
 #include "support/robot_layer.h"
 #include "support/run_kleg.h"
 #include "support/simulate_build.h"
@@ -30,11 +31,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-json readJsonFile(const fs::path& path) {
-  std::ifstream in(path);
-  return json::parse(in);
-}
 
 /// simulate.csv as a header and rows of numbers.
 CsvTable readCsv(const fs::path& path) { return parseCsv(readText(path)); }
@@ -63,7 +59,7 @@ class Simulate : public ::testing::Test {
 
   /// The Go2 solution with `edit` applied, written as `name`.
   static fs::path edited(const std::string& name, const std::function<void(json&)>& edit) {
-    json solution_json = readJsonFile(solution());
+    json solution_json = readJson(solution());
     edit(solution_json);
     const fs::path path = *folder_ / name;
     std::ofstream(path) << solution_json.dump();
@@ -113,8 +109,8 @@ TEST_F(Simulate, TheGo2TrotSettlesAndRunsToTheEndWithHonestFigures) {
   const RunResult run = launchKleg({"simulate", solution().string(), "--controller", "pd", "--out", out.string()});
   ASSERT_TRUE(run.exited) << run.how() << run.output();
   ASSERT_EQ(run.exit_status, 0) << run.output();
-  const json plan = readJsonFile(solution());
-  const json summary = readJsonFile(out / "simulate.json");
+  const json plan = readJson(solution());
+  const json summary = readJson(out / "simulate.json");
   EXPECT_TRUE(summary["completed"].get<bool>());
   EXPECT_FALSE(summary["fell"].get<bool>());
   EXPECT_EQ(summary["rate"].get<double>(), 1000.0);
@@ -177,8 +173,8 @@ TEST_F(Simulate, TheWholeBodyControllerTracksTheGo2TrotWithinItsBounds) {
   const RunResult run = launchKleg({"simulate", solution().string(), "--out", out.string()});
   ASSERT_TRUE(run.exited) << run.how() << run.output();
   ASSERT_EQ(run.exit_status, 0) << run.output();
-  const json plan = readJsonFile(solution());
-  const json summary = readJsonFile(out / "simulate.json");
+  const json plan = readJson(solution());
+  const json summary = readJson(out / "simulate.json");
   EXPECT_EQ(summary["controller"]["name"], "whole_body_qp") << run.output();
   EXPECT_FALSE(summary["fell"].get<bool>()) << run.output();
   EXPECT_TRUE(summary["completed"].get<bool>());
@@ -217,8 +213,8 @@ TEST_F(Simulate, TheViewerCarriesTheSimulationBesideThePlan) {
   ASSERT_EQ(plans.size(), 1u);
   ASSERT_TRUE(plans[0].contains("simulation")) << "the page holds no simulation";
   const json& shown = plans[0]["simulation"];
-  const json plan = readJsonFile(solution());
-  const json summary = readJsonFile(simulated / "simulate.json");
+  const json plan = readJson(solution());
+  const json summary = readJson(simulated / "simulate.json");
   EXPECT_EQ(shown["folder"], simulated.string());
   EXPECT_EQ(shown["controller"], "joint_pd");
   EXPECT_EQ(shown["completed"], summary["completed"]);
@@ -331,7 +327,7 @@ TEST_F(Simulate, AMissingUrdfIsRefused) {
 TEST_F(Simulate, AUrdfOtherThanThePlansIsRefused) {
   // The plan's URDF with one comment more: the same robot to MuJoCo, but not
   // the file the plan's masses and joints were derived from.
-  const json planned = readJsonFile(solution());
+  const json planned = readJson(solution());
   const fs::path urdf = *folder_ / "go2_edited.urdf";
   std::ofstream(urdf) << readText(planned["robot"]["urdf"].get<std::string>()) << "<!-- edited -->\n";
   const fs::path path = edited("other_urdf.json", [&](json& s) { s["robot"]["urdf"] = urdf.string(); });

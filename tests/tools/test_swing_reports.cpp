@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "support/json_file.h"
 #include "support/run_kleg.h"
 #include "support/swing_line.h"
 
@@ -46,7 +47,7 @@ class SwingReports : public ::testing::Test {
 TEST_F(SwingReports, PlanNamesTheSwingTermAndPrintsTheSwingCheckOfItsSummary) {
   const RunResult optimized = plan("optimized");
   ASSERT_EQ(optimized.exit_status, 0) << optimized.output();
-  const nlohmann::json solution = nlohmann::json::parse(readText(folder_ / "optimized" / "solution.json"));
+  const nlohmann::json solution = readJson(folder_ / "optimized" / "solution.json");
   char term[64];
   std::snprintf(term, sizeof term, ", swing %.6g; re-simulation error", solution["objective_terms"]["swing"].get<double>());
   const std::string objective = lineStarting(optimized.out, "objective terms: ");
@@ -75,7 +76,7 @@ TEST_F(SwingReports, MpcRunsOptimizedSwingsToTheEndWithEveryWindowInItsBoxes) {
                                     "--no-plots"});
   // Exit 1 only for a missed deadline, which a loaded machine may cause.
   ASSERT_TRUE(run.exited && (run.exit_status == 0 || run.exit_status == 1)) << run.how() << run.output();
-  const nlohmann::json summary = nlohmann::json::parse(readText(folder_ / "mpc" / "mpc.json"));
+  const nlohmann::json summary = readJson(folder_ / "mpc" / "mpc.json");
   EXPECT_EQ(summary["ticks"], 180);  // 3.6 s at 0.02 s a tick
   EXPECT_EQ(summary["failed_solves"], 0);
   const std::string swings = lineStarting(run.out, "swing feet (optimized), ");

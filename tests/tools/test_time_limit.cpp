@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "kleg/solvers/solver_registry.h"
+#include "support/json_file.h"
 #include "support/run_kleg.h"
 
 namespace kleg::test {
@@ -30,7 +31,7 @@ constexpr double kPromptRun = 30.0;  ///< [s] the whole `kleg plan`, setup and o
 std::string dtFor(const std::string& solver) { return solver == "nlopt-slsqp" ? "0.05" : "0.005"; }
 
 nlohmann::json solutionIn(const fs::path& out) {
-  return nlohmann::json::parse(readText(out / "solution.json"));
+  return readJson(out / "solution.json");
 }
 
 class TimeLimit : public testing::TestWithParam<std::string> {};

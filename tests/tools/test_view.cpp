@@ -63,7 +63,7 @@ TEST_F(View, ThePageHoldsEachSolutionInOrder) {
   const json plans = plansOf(page);
   ASSERT_EQ(plans.size(), 2u);
   EXPECT_EQ(plans[0]["path"], (a / "solution.json").string());
-  const json original = json::parse(readText(b / "solution.json"));
+  const json original = readJson(b / "solution.json");
   const json& shown = plans[1]["solution"];
   EXPECT_EQ(shown["time"].size(), original["time"].size());
   EXPECT_EQ(shown["legs"], original["legs"]);
@@ -100,7 +100,7 @@ TEST_F(View, BadSolutionsAreRefusedWithTheFileAndKey) {
   EXPECT_EQ(run.err, "kleg: " + truncated.string() + ":3: not valid JSON\n");
 
   const fs::path short_foot = folder_ / "short.json";
-  json solution = json::parse(readText(plan("a", {"--no-plots"}) / "solution.json"));
+  json solution = readJson(plan("a", {"--no-plots"}) / "solution.json");
   solution["foot"].erase(solution["foot"].begin());
   std::ofstream(short_foot) << solution.dump();
   run = launchKleg({"view", short_foot.string(), "--out", (folder_ / "never.html").string()});
@@ -119,7 +119,7 @@ TEST_F(View, BadSolutionsAreRefusedWithTheFileAndKey) {
 }
 
 TEST_F(View, ASolutionThatBreaksTheSchemaIsRefusedWithTheKey) {
-  const json solution = json::parse(readText(plan("a", {"--no-plots"}) / "solution.json"));
+  const json solution = readJson(plan("a", {"--no-plots"}) / "solution.json");
   const fs::path file = folder_ / "broken.json";
   const fs::path page = folder_ / "never.html";
   const auto refused = [&](const json& broken, const std::string& key_and_message) {
@@ -179,7 +179,7 @@ const std::vector<std::string> kHostileNames = {
     "<![CDATA[x]]>", "a\u2028b\u2029c", "\"quoted\" & 'single' &amp;"};
 
 TEST_F(View, ThePageEscapesEveryStringAndStatesAContentSecurityPolicy) {
-  json solution = json::parse(readText(plan("a", {"--no-plots"}) / "solution.json"));
+  json solution = readJson(plan("a", {"--no-plots"}) / "solution.json");
   // Where the schema admits any text (status and model are names it lists).
   solution["scenario"] = kHostileNames[0] + kHostileNames[1];
   solution["solver"] = kHostileNames[2];
@@ -304,7 +304,7 @@ class MalformedSolution : public View {
  protected:
   void SetUp() override {
     View::SetUp();
-    good_ = json::parse(readText(plan("a", {"--no-plots"}) / "solution.json"));
+    good_ = readJson(plan("a", {"--no-plots"}) / "solution.json");
   }
 
   /// Writes the changed solution; expects `kleg view` and `kleg plot` to
