@@ -7,10 +7,10 @@
 #include <tuple>
 
 #include "kleg/core/input/error.h"
-#include "kleg/core/model/nominal_foothold.h"
 #include "kleg/core/model/rotation.h"
 #include "kleg/core/scenario/scenario.h"
 #include "kleg/core/terrain_pass/foothold_heights.h"
+#include "kleg/core/terrain_pass/knot_reach.h"
 #include "kleg/core/terrain_pass/pass_text.h"
 
 namespace kleg {
@@ -19,19 +19,11 @@ namespace {
 /// Footholds whose CoM heights miss by less than this fit [m].
 constexpr double kHeightTolerance = 1e-9;
 
-/// A leg's reach box at one knot of the reference, in the ground plane: the
-/// foot stands within center ± R·half_range.
-struct KnotReach {
-  Eigen::Vector2d center;
-  Eigen::Matrix2d R;
-  double yaw = 0.0;
-};
-
 class RunFootholds {
  public:
   RunFootholds(const Scenario& scenario, const ContactSchedule& schedule, const ReferencePath& path,
                const GroundCells& cells)
-      : scenario_(scenario), schedule_(schedule), path_(path), cells_(cells), dt_(scenario.gait.dt) {}
+      : reach_(scenario, schedule, path), cells_(cells) {}
 
   std::optional<SnappedFoothold> snap(const ContactRun& run) const;
   /// The foothold cell nearest the run's nominal place within `kSearch` reach
@@ -45,37 +37,20 @@ class RunFootholds {
  private:
   /// The foothold at cell centre p of the run, its box grown in the reach of the leg.
   SnappedFoothold footholdAt(const ContactRun& run, const Eigen::Vector2d& p) const;
-  /// The knots whose reach box holds the run's foothold: first … last, and
-  /// with optimized swings the lift-off knot last + 1 when an air run follows.
-  std::vector<KnotReach> boxesOf(const ContactRun& run) const;
-  const Leg& legOf(const ContactRun& run) const { return scenario_.robot.legs[static_cast<std::size_t>(run.leg)]; }
-  KnotReach reachAt(int leg, int knot) const;
-  bool inReach(const Eigen::Vector2d& p, const KnotReach& box, const Eigen::Vector2d& half) const {
-    return ((box.R.transpose() * (p - box.center)).cwiseAbs().array() <= half.array() + 1e-9).all();
-  }
-  bool hasFoothold(const KnotReach& box, const Eigen::Vector2d& half) const;
+  bool hasFoothold(const KnotReach& box) const;
   /// The refused ground along the walk through p: its two edges, found in
   /// steps of half a cell along `direction` from p (which lies on it).
   std::pair<Eigen::Vector2d, Eigen::Vector2d> refusedStretch(const Eigen::Vector2d& p,
                                                              const Eigen::Vector2d& direction) const;
 
-  const Scenario& scenario_;
-  const ContactSchedule& schedule_;
-  const ReferencePath& path_;
+  RunReach reach_;
   const GroundCells& cells_;
-  double dt_;
 };
-
-KnotReach RunFootholds::reachAt(int leg, int knot) const {
-  const double t = knot * dt_, psi = path_.yaw(t);
-  const Eigen::Matrix2d R = yawRotation(psi).topLeftCorner<2, 2>();
-  const Eigen::Vector2d nominal = scenario_.robot.legs[static_cast<std::size_t>(leg)].nominal.head<2>();
-  return {path_.position(t).head<2>() + R * nominal, R, psi};
-}
 
 /// As the planner's check asks it (traversability.h): a cell under some point
 /// of the box, the points a cell length apart.
-bool RunFootholds::hasFoothold(const KnotReach& box, const Eigen::Vector2d& half) const {
+bool RunFootholds::hasFoothold(const KnotReach& box) const {
+  const Eigen::Vector2d& half = box.half;
   const int nx = std::max(1, static_cast<int>(std::ceil(2.0 * half.x() / kCellSize)));
   const int ny = std::max(1, static_cast<int>(std::ceil(2.0 * half.y() / kCellSize)));
   for (int j = 0; j <= ny; ++j)
@@ -93,13 +68,13 @@ bool RunFootholds::hasFoothold(const KnotReach& box, const Eigen::Vector2d& half
 /// that does, else (the NLP may still move the body) the first. Nothing when
 /// the box at the middle holds no foothold cell.
 std::optional<SnappedFoothold> RunFootholds::snap(const ContactRun& run) const {
-  const Leg& leg = legOf(run);
+  const Leg& leg = reach_.legOf(run);
   const Eigen::Vector2d half = leg.range.head<2>();
-  const double t_mid = run.middleTime(dt_), psi = path_.yaw(t_mid);
-  const Eigen::Vector2d target = nominalFoothold(path_, run, dt_, leg.nominal).head<2>();
-  const std::vector<KnotReach> boxes = boxesOf(run);
+  const double t_mid = run.middleTime(reach_.dt()), psi = reach_.path().yaw(t_mid);
+  const Eigen::Vector2d target = reach_.nominal(run);
+  const std::vector<KnotReach> boxes = reach_.boxesOf(run);
   const auto inEvery = [&](const Eigen::Vector2d& p) {
-    return std::all_of(boxes.begin(), boxes.end(), [&](const KnotReach& b) { return inReach(p, b, half); });
+    return std::all_of(boxes.begin(), boxes.end(), [&](const KnotReach& b) { return b.holds(p); });
   };
 
   std::optional<Eigen::Vector2d> snapped = cells_.nearestFoothold(target, target, psi, half);
@@ -124,11 +99,11 @@ std::optional<SnappedFoothold> RunFootholds::snap(const ContactRun& run) const {
 /// total miss shrinks.
 void RunFootholds::fitHeights(std::vector<SnappedFoothold>& snapped) const {
   constexpr int kMaxMoves = 64;  // each move closes some miss; a bound on ground no move helps
-  const FootHeights heights(scenario_, schedule_);
+  const FootHeights heights(reach_.scenario(), reach_.schedule());
   std::vector<Eigen::Vector3d> feet;
   for (const SnappedFoothold& f : snapped) feet.push_back(f.position);
-  const std::vector<ContactRun>& runs = schedule_.runs();
-  const Terrain& terrain = *scenario_.environment.terrain;
+  const std::vector<ContactRun>& runs = reach_.schedule().runs();
+  const Terrain& terrain = *reach_.scenario().environment.terrain;
   for (int move = 0; move < kMaxMoves; ++move) {
     int high = -1, low = -1;
     int knot = 0;
@@ -141,17 +116,17 @@ void RunFootholds::fitHeights(std::vector<SnappedFoothold>& snapped) const {
     Eigen::Vector2d best_p;
     for (const int r : {high, low}) {
       const ContactRun& run = runs[static_cast<std::size_t>(r)];
-      const Leg& leg = legOf(run);
+      const Leg& leg = reach_.legOf(run);
       const Eigen::Vector2d half = leg.range.head<2>();
-      const Eigen::Vector2d target = nominalFoothold(path_, run, dt_, leg.nominal).head<2>();
-      const std::vector<KnotReach> boxes = boxesOf(run);
+      const Eigen::Vector2d target = reach_.nominal(run);
+      const std::vector<KnotReach> boxes = reach_.boxesOf(run);
       std::vector<Eigen::Vector3d> trial = feet;
-      for (const Eigen::Vector2i& cell : cells_.cellsWithin(target, path_.yaw(run.middleTime(dt_)), half)) {
+      for (const Eigen::Vector2i& cell : cells_.cellsWithin(target, reach_.path().yaw(run.middleTime(reach_.dt())), half)) {
         if (!cells_.footholdAllowed(cell)) continue;
         const Eigen::Vector2d p = cells_.center(cell);
         trial[static_cast<std::size_t>(r)] = Eigen::Vector3d(p.x(), p.y(), terrain.height(p.x(), p.y()));
         const bool outside =
-            !std::all_of(boxes.begin(), boxes.end(), [&](const KnotReach& b) { return inReach(p, b, half); });
+            !std::all_of(boxes.begin(), boxes.end(), [&](const KnotReach& b) { return b.holds(p); });
         const std::tuple<double, bool, double> score{heights.totalMiss(trial), outside, (p - target).norm()};
         if (score < best) best = score, best_run = r, best_p = p;
       }
@@ -162,20 +137,13 @@ void RunFootholds::fitHeights(std::vector<SnappedFoothold>& snapped) const {
   }
 }
 
-std::vector<KnotReach> RunFootholds::boxesOf(const ContactRun& run) const {
-  std::vector<KnotReach> boxes;
-  const bool lift_off = scenario_.robot.optimizesSwings() && run.last + 1 < schedule_.intervalCount();
-  for (int i = run.first; i <= run.last + (lift_off ? 1 : 0); ++i) boxes.push_back(reachAt(run.leg, i));
-  return boxes;
-}
-
 SnappedFoothold RunFootholds::footholdAt(const ContactRun& run, const Eigen::Vector2d& p) const {
-  const Leg& leg = legOf(run);
-  const double psi = path_.yaw(run.middleTime(dt_));
-  const Eigen::Vector2d target = nominalFoothold(path_, run, dt_, leg.nominal).head<2>();
+  const Leg& leg = reach_.legOf(run);
+  const double psi = reach_.path().yaw(run.middleTime(reach_.dt()));
+  const Eigen::Vector2d target = reach_.nominal(run);
   // The box may reach as far as the leg does, in world axes.
   const Eigen::Vector2d reach = yawRotation(psi).topLeftCorner<2, 2>().cwiseAbs() * leg.range.head<2>();
-  const Terrain& terrain = *scenario_.environment.terrain;
+  const Terrain& terrain = *reach_.scenario().environment.terrain;
   SnappedFoothold foothold;
   foothold.position = Eigen::Vector3d(p.x(), p.y(), terrain.height(p.x(), p.y()));
   foothold.region = cells_.footholdBox(p, reach);
@@ -185,9 +153,9 @@ SnappedFoothold RunFootholds::footholdAt(const ContactRun& run, const Eigen::Vec
 
 std::optional<SnappedFoothold> RunFootholds::nearest(const ContactRun& run) const {
   constexpr double kSearch = 4.0;  // reach boxes: a gap is crossed within a few strides
-  const Leg& leg = legOf(run);
-  const double psi = path_.yaw(run.middleTime(dt_));
-  const Eigen::Vector2d target = nominalFoothold(path_, run, dt_, leg.nominal).head<2>();
+  const Leg& leg = reach_.legOf(run);
+  const double psi = reach_.path().yaw(run.middleTime(reach_.dt()));
+  const Eigen::Vector2d target = reach_.nominal(run);
   const std::optional<Eigen::Vector2d> snapped =
       cells_.nearestFoothold(target, target, psi, kSearch * leg.range.head<2>());
   if (!snapped) return std::nullopt;
@@ -200,7 +168,7 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> RunFootholds::refusedStretch(const E
                                                                          const Eigen::Vector2d& direction) const {
   // Over a gap the terrain's own test gives its edges exactly; other refused
   // ground (steep, near a region) shows in the cells.
-  const Terrain& terrain = *scenario_.environment.terrain;
+  const Terrain& terrain = *reach_.scenario().environment.terrain;
   const bool gap = !terrain.footholdAllowed(p.x(), p.y());
   const GroundBox& area = cells_.area();
   const auto refused = [&](const Eigen::Vector2d& q) {
@@ -226,47 +194,47 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> RunFootholds::refusedStretch(const E
 /// would have to be in the air to pass over it; or, when every knot's box
 /// holds some, that the foot cannot stay on one side for the whole run.
 std::string RunFootholds::refusal(const ContactRun& run) const {
-  const Leg& leg = legOf(run);
+  const Leg& leg = reach_.legOf(run);
   const Eigen::Vector2d half = leg.range.head<2>();
   const std::string where = "no foothold for leg " + leg.name + ", on the ground from t = " +
-                            shortNumber(run.first * dt_) + " to " + shortNumber((run.last + 1) * dt_) + " s";
+                            shortNumber(run.first * reach_.dt()) + " to " + shortNumber((run.last + 1) * reach_.dt()) + " s";
   // The knot of the run whose box holds no foothold nearest its middle (the
   // middle itself when only the box there holds none).
   int blocked = -1;
-  const int middle = static_cast<int>(std::floor(run.middleTime(dt_) / dt_));
+  const int middle = static_cast<int>(std::floor(run.middleTime(reach_.dt()) / reach_.dt()));
   for (int i = run.first; i <= run.last; ++i)
-    if (!hasFoothold(reachAt(run.leg, i), half) && (blocked < 0 || std::abs(i - middle) < std::abs(blocked - middle)))
+    if (!hasFoothold(reach_.at(run.leg, i)) && (blocked < 0 || std::abs(i - middle) < std::abs(blocked - middle)))
       blocked = i;
   if (blocked < 0) blocked = std::clamp(middle, run.first, run.last);
   // The walk's direction there, for the extent of the refused ground along it.
   const int knot = blocked;
-  const KnotReach box = reachAt(run.leg, knot);
-  Eigen::Vector2d direction = path_.velocity(knot * dt_).head<2>();
+  const KnotReach box = reach_.at(run.leg, knot);
+  Eigen::Vector2d direction = reach_.path().velocity(knot * reach_.dt()).head<2>();
   direction = direction.norm() > 0.0 ? direction.normalized() : box.R.col(0);
   const Eigen::Vector2d local = box.R.transpose() * direction;
   const double reach = 2.0 * (half.cwiseProduct(local.cwiseAbs())).sum();  // the box's extent along the walk
 
   // The whole stretch of knots over which this leg's reach holds no foothold.
-  const int N = schedule_.intervalCount();
+  const int N = reach_.schedule().intervalCount();
   int from = blocked, to = blocked;
-  while (from > 0 && !hasFoothold(reachAt(run.leg, from - 1), half)) --from;
-  while (to < N && !hasFoothold(reachAt(run.leg, to + 1), half)) ++to;
+  while (from > 0 && !hasFoothold(reach_.at(run.leg, from - 1))) --from;
+  while (to < N && !hasFoothold(reach_.at(run.leg, to + 1))) ++to;
   const auto [near, far] = refusedStretch(box.center, direction);
   const double width = (far - near).norm();
-  const Terrain& terrain = *scenario_.environment.terrain;
+  const Terrain& terrain = *reach_.scenario().environment.terrain;
   const std::string what = terrain.footholdAllowed(box.center.x(), box.center.y()) ? "the refused ground" : "the gap";
   // The leg must be off the ground on intervals from … to (the knot of an
   // interval is its first), (to − from + 1)Δt in all.
-  const double air = (std::min(to, N - 1) - from + 1) * dt_;
+  const double air = (std::min(to, N - 1) - from + 1) * reach_.dt();
   int longest = 0;
   for (int i = 0, up = 0; i < N; ++i) {
-    up = schedule_.inContact(i, run.leg) ? 0 : up + 1;
+    up = reach_.schedule().inContact(i, run.leg) ? 0 : up + 1;
     longest = std::max(longest, up);
   }
   std::string needed = "a swing of " + leg.name + " over those " + shortNumber(air) + " s";
-  if (longest * dt_ < air - 1e-9)
-    needed += " (its longest swing lasts " + shortNumber(longest * dt_) + " s: a longer gait.pattern.swing)";
-  return where + ": from t = " + shortNumber(from * dt_) + " to " + shortNumber(std::min(to + 1, N) * dt_) +
+  if (longest * reach_.dt() < air - 1e-9)
+    needed += " (its longest swing lasts " + shortNumber(longest * reach_.dt()) + " s: a longer gait.pattern.swing)";
+  return where + ": from t = " + shortNumber(from * reach_.dt()) + " to " + shortNumber(std::min(to + 1, N) * reach_.dt()) +
           " s its reach box lies wholly over refused ground (" +
           cells_.whyRefused(cells_.cellsWithin(box.center, box.yaw, half)) + "), " + what + " from " + groundPoint(near) +
           " to " + groundPoint(far) + ", " + shortNumber(width) + " m along the walk, wider than the " +

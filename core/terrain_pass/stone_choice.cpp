@@ -6,10 +6,9 @@
 #include <string>
 
 #include "kleg/core/input/error.h"
-#include "kleg/core/model/nominal_foothold.h"
-#include "kleg/core/model/rotation.h"
 #include "kleg/core/scenario/scenario.h"
 #include "kleg/core/terrain/stones_terrain.h"
+#include "kleg/core/terrain_pass/knot_reach.h"
 #include "kleg/core/terrain_pass/pass_text.h"
 
 namespace kleg {
@@ -24,80 +23,42 @@ struct Candidate {
   double distance = 0.0;  ///< to the nominal foothold [m]
 };
 
-/// The leg's reach box at a knot as four half-planes, and its world-axis box.
-struct KnotBox {
-  std::vector<HalfPlane> sides;
-  Eigen::AlignedBox2d bounds;
-};
-
 class StoneChooser {
  public:
   StoneChooser(const Scenario& scenario, const ContactSchedule& schedule, const ReferencePath& path,
                const StonesTerrain& terrain)
-      : scenario_(scenario), schedule_(schedule), path_(path), terrain_(terrain), dt_(scenario.gait.dt) {}
+      : reach_(scenario, schedule, path), terrain_(terrain) {}
 
   std::vector<ChosenStone> choose() const;
 
  private:
-  KnotBox boxAt(int leg, int knot) const;
-  /// The knots whose reach box holds the run's foothold (foothold_snapping.h's
-  /// rule: first … last, and the lift-off knot with optimized swings).
-  std::vector<int> knotsOf(const ContactRun& run) const;
   std::vector<Candidate> candidates(const ContactRun& run) const;
-  Eigen::Vector2d target(const ContactRun& run) const {
-    return nominalFoothold(path_, run, dt_, legOf(run).nominal).head<2>();
-  }
-  const Leg& legOf(const ContactRun& run) const { return scenario_.robot.legs[static_cast<std::size_t>(run.leg)]; }
   std::string runText(const ContactRun& run) const {
-    return "no stone for leg " + legOf(run).name + ", on the ground from t = " + shortNumber(run.first * dt_) +
-           " to " + shortNumber((run.last + 1) * dt_) + " s";
+    const double dt = reach_.dt();
+    return "no stone for leg " + reach_.legOf(run).name + ", on the ground from t = " + shortNumber(run.first * dt) +
+           " to " + shortNumber((run.last + 1) * dt) + " s";
   }
   std::string noCandidate(const ContactRun& run) const;
   [[noreturn]] void refuse(const std::string& message) const {
-    throw InputError(scenario_.where("environment.terrain"), "environment.terrain", message);
+    throw InputError(reach_.scenario().where("environment.terrain"), "environment.terrain", message);
   }
 
-  const Scenario& scenario_;
-  const ContactSchedule& schedule_;
-  const ReferencePath& path_;
+  RunReach reach_;
   const StonesTerrain& terrain_;
-  double dt_;
 };
 
-KnotBox StoneChooser::boxAt(int leg, int knot) const {
-  const Leg& l = scenario_.robot.legs[static_cast<std::size_t>(leg)];
-  const double t = knot * dt_;
-  const Eigen::Matrix2d R = yawRotation(path_.yaw(t)).topLeftCorner<2, 2>();
-  const Eigen::Vector2d center = path_.position(t).head<2>() + R * l.nominal.head<2>();
-  KnotBox box;
-  for (int a = 0; a < 2; ++a) {
-    const Eigen::Vector2d u = R.col(a);
-    const double half = l.range[a];
-    box.sides.push_back({u, u.dot(center) - half});      // u·p ≥ u·c − b
-    box.sides.push_back({-u, -u.dot(center) - half});    // u·p ≤ u·c + b
-  }
-  const Eigen::Vector2d extent = R.cwiseAbs() * l.range.head<2>();
-  box.bounds = Eigen::AlignedBox2d(center - extent, center + extent);
-  return box;
-}
-
-std::vector<int> StoneChooser::knotsOf(const ContactRun& run) const {
-  const bool lift_off = scenario_.robot.optimizesSwings() && run.last + 1 < schedule_.intervalCount();
-  std::vector<int> knots;
-  for (int i = run.first; i <= run.last + (lift_off ? 1 : 0); ++i) knots.push_back(i);
-  return knots;
-}
-
 std::vector<Candidate> StoneChooser::candidates(const ContactRun& run) const {
-  const double margin = scenario_.planner.stone_margin;
-  const Eigen::Vector2d goal = target(run);
-  std::vector<KnotBox> boxes;
-  for (int knot : knotsOf(run)) boxes.push_back(boxAt(run.leg, knot));
-  const KnotBox& middle = boxes[static_cast<std::size_t>(
-      std::clamp(static_cast<int>(std::floor(run.middleTime(dt_) / dt_)) - run.first, 0,
+  const double margin = reach_.scenario().planner.stone_margin, dt = reach_.dt();
+  const Eigen::Vector2d goal = reach_.nominal(run);
+  const std::vector<KnotReach> boxes = reach_.boxesOf(run);
+  const KnotReach& middle = boxes[static_cast<std::size_t>(
+      std::clamp(static_cast<int>(std::floor(run.middleTime(dt) / dt)) - run.first, 0,
                  static_cast<int>(boxes.size()) - 1))];
   std::vector<HalfPlane> every;
-  for (const KnotBox& box : boxes) every.insert(every.end(), box.sides.begin(), box.sides.end());
+  for (const KnotReach& box : boxes) {
+    const std::vector<HalfPlane> sides = box.sides();
+    every.insert(every.end(), sides.begin(), sides.end());
+  }
 
   const auto room = [&](const std::vector<HalfPlane>& sides, const Eigen::AlignedBox2d& near) {
     std::vector<Candidate> found;
@@ -109,23 +70,24 @@ std::vector<Candidate> StoneChooser::candidates(const ContactRun& run) const {
     }
     return found;
   };
-  std::vector<Candidate> found = room(every, middle.bounds);
-  if (found.empty()) found = room(middle.sides, middle.bounds);
+  std::vector<Candidate> found = room(every, middle.bounds());
+  if (found.empty()) found = room(middle.sides(), middle.bounds());
   return found;
 }
 
 std::string StoneChooser::noCandidate(const ContactRun& run) const {
-  const Eigen::Vector2d goal = target(run);
+  const Eigen::Vector2d goal = reach_.nominal(run);
   const auto [nearest, distance] = terrain_.nearestStone(goal);
   return runText(run) + ": no stone leaves room for a foothold planner.stone_margin " +
-         shortNumber(scenario_.planner.stone_margin) + " m inside its edge within the leg's reach box at the middle "
+         shortNumber(reach_.scenario().planner.stone_margin) + " m inside its edge within the leg's reach box at the middle "
          "of the run; the nearest, stone " + std::to_string(nearest) + ", lies " + shortNumber(distance) +
          " m from its nominal foothold " + groundPoint(goal) + ", and the box reaches " +
-         shortNumber(legOf(run).range.x()) + " m by " + shortNumber(legOf(run).range.y()) + " m either side of it";
+         shortNumber(reach_.legOf(run).range.x()) + " m by " + shortNumber(reach_.legOf(run).range.y()) + " m either side of it";
 }
 
 std::vector<ChosenStone> StoneChooser::choose() const {
-  const std::vector<ContactRun>& runs = schedule_.runs();
+  const ContactSchedule& schedule = reach_.schedule();
+  const std::vector<ContactRun>& runs = schedule.runs();
   std::vector<ChosenStone> chosen(runs.size());
   // Failures of each leg, kept to name the one earliest in time.
   const ContactRun* first_failure = nullptr;
@@ -134,12 +96,12 @@ std::vector<ChosenStone> StoneChooser::choose() const {
     if (first_failure == nullptr || run.first < first_failure->first) first_failure = &run, failure = std::move(why);
   };
 
-  for (int leg = 0; leg < schedule_.legCount(); ++leg) {
+  for (int leg = 0; leg < schedule.legCount(); ++leg) {
     std::vector<int> order;  // the leg's runs, in time
     for (std::size_t r = 0; r < runs.size(); ++r)
       if (runs[r].leg == leg) order.push_back(static_cast<int>(r));
     if (order.empty()) continue;
-    const double reach = 2.0 * scenario_.robot.legs[static_cast<std::size_t>(leg)].range.z();
+    const double reach = 2.0 * reach_.scenario().robot.legs[static_cast<std::size_t>(leg)].range.z();
     std::vector<std::vector<Candidate>> layers;
     std::vector<std::vector<double>> cost;
     std::vector<std::vector<int>> from;
@@ -186,7 +148,7 @@ std::vector<ChosenStone> StoneChooser::choose() const {
       ChosenStone& out = chosen[static_cast<std::size_t>(order[j])];
       out.stone = pick.stone;
       out.position = Eigen::Vector3d(pick.point.x(), pick.point.y(), terrain_.height(pick.point.x(), pick.point.y()));
-      out.moved = (pick.point - target(run)).norm();
+      out.moved = (pick.point - reach_.nominal(run)).norm();
       c = from[j][static_cast<std::size_t>(c)];
     }
   }
