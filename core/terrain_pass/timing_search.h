@@ -15,6 +15,15 @@
 /// δσ ≤ kProgressStep and δa ≤ μ g0. Of the profiles whose knots all have
 /// ground it returns the one nearest the minimum-jerk knots in Σ_i (σ_i −
 /// σ_mj,i)². Speeds stay under kSpeedFactor times the mean speed L/T.
+///
+/// On stepping stones the minimum-jerk timing is kept only while every run's
+/// nominal foothold at t_mid also lies near room on a stone (a quarter of the
+/// leg's reach b^x); else the same program asks every run's nominal foothold
+/// at t_mid to stand on a stone, planner.stone_margin inside its edge, and
+/// adds to the cost how far each lies from its stone's middle and how much
+/// the speed changes, so that the steps land on the stones in turn at a
+/// steady walk. Without such a timing the minimum-jerk one stays, and the
+/// stone choice (stone_choice.h) moves the footholds.
 
 #include <optional>
 

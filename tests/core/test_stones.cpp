@@ -14,6 +14,7 @@
 #include "kleg/core/terrain/swing_terrain.h"
 #include "kleg/core/terrain/terrain_registry.h"
 #include "kleg/core/terrain_pass/stone_choice.h"
+#include "kleg/core/terrain_pass/timed_path.h"
 #include "support/terrain_pass_fixtures.h"
 
 namespace kleg::test {
@@ -26,13 +27,6 @@ ConfigNode stonesNode(const std::string& stones, const std::string& more = "") {
 }
 
 const StonesTerrain& asStones(const Terrain& terrain) { return dynamic_cast<const StonesTerrain&>(terrain); }
-
-/// examples/NAME, or tests/corpus/NAME for the biped on stones (which Ipopt,
-/// the solver every example is also planned with, does not converge on).
-std::string stonesText(const std::string& name) {
-  if (name != "stones_biped.yaml") return exampleText(name);
-  return exampleText("../tests/corpus/" + name);
-}
 
 /// A square stone [x0, x0 + side]² at `height` and a disc of radius 0.1 at (1, 0).
 std::unique_ptr<Terrain> squareAndDisc(double height = 0.1) {
@@ -191,7 +185,7 @@ TEST(StonesTerrain, NeedsTheTerrainPass) {
 TEST(StoneChoice, GivesEveryContactRunAStoneWithRoomInsideItsMargin) {
   for (const char* example : {"stones_trot.yaml", "stones_biped.yaml"}) {
     SCOPED_TRACE(example);
-    const auto scenario = scenarioFrom(stonesText(example));
+    const auto scenario = scenarioFrom(exampleText(example));
     const ContactSchedule schedule = scheduleOf(*scenario);
     const Seed seed = passSeed(*scenario);
     const StonesTerrain& terrain = asStones(*scenario->environment.terrain);
@@ -256,32 +250,64 @@ TEST(StoneChoice, PrefersTheStoneNearestTheNominalFoothold) {
   EXPECT_EQ(seed.stones[0]->radius, 0.05);
 }
 
-TEST(StonePlans, KeepEveryFootholdInsideItsStoneByTheMargin) {
-  for (const char* example : {"stones_trot.yaml", "stones_biped.yaml"}) {
-    SCOPED_TRACE(example);
-    // Each with its own solver: the biped's default kleg-ipm (Ipopt stops at
-    // its 500 iterations there, 0.82 short of feasible).
-    PlanningProblem pp = problemFrom(stonesText(example));
-    const SolverResult result = solveQuietly(pp, pp.scenario->solver.name);
-    Plan plan = extractPlan(pp, result.x);
-    const Solved s{std::move(pp), result, std::move(plan)};
-    ASSERT_TRUE(s.result.converged()) << s.result.brief();
-    const Scenario& scenario = *s.problem.scenario;
-    const StonesTerrain& terrain = asStones(*scenario.environment.terrain);
-    const double margin = scenario.planner.stone_margin;
-    std::set<std::string> blocks;
-    for (const auto& block : s.problem.problem.constraintBlocks()) blocks.insert(block->name());
-    EXPECT_EQ(blocks.count("stone regions"), 1u);
-    EXPECT_EQ(blocks.count("foothold regions"), 0u);
-    for (const PlannedFoothold& f : s.plan.footholds) {
-      const Eigen::Vector2d p = f.position.head<2>();
-      const int k = terrain.stoneAt(p);
-      ASSERT_GE(k, 0) << "leg " << f.leg << " at " << p.transpose() << " is on no stone";
-      const Stone& stone = terrain.stones()[static_cast<std::size_t>(k)];
-      EXPECT_GE(stone.inside(p), margin - 1e-6) << "leg " << f.leg << " at " << p.transpose();
-      EXPECT_NEAR(f.position.z(), stone.height, 1e-6) << "leg " << f.leg;
-    }
+TEST(StoneChoice, TheBipedIsTimedToStepOnEveryStoneInTurn) {
+  // Timed with minimum jerk the body is still near the start when the first
+  // steps land and hurries over the middle: each foot would step twice on
+  // the start platform and then over a stone, 0.5 m, its whole reach. The
+  // searched timing lands every step at the middle of the next stone.
+  const auto scenario = scenarioFrom(exampleText("stones_biped.yaml"));
+  const ContactSchedule schedule = scheduleOf(*scenario);
+  const Seed seed = passSeed(*scenario);
+  const StonesTerrain& terrain = asStones(*scenario->environment.terrain);
+  ASSERT_TRUE(seed.terrain_pass->retimed);
+  EXPECT_EQ(seed.terrain_pass->moved, 0);
+  const std::vector<ContactRun>& runs = schedule.runs();
+  std::vector<std::vector<int>> stones_of(2);  // each leg's stones in time order
+  for (std::size_t r = 0; r < runs.size(); ++r) stones_of[static_cast<std::size_t>(runs[r].leg)].push_back(
+      terrain.stoneAt(seed.footholds[r]->head<2>()));
+  // Stones 1, 3, 5 lie under the left foot, 2, 4, 6 under the right; 0 and 7 are the platforms.
+  EXPECT_EQ(stones_of[0], (std::vector<int>{0, 1, 3, 5, 7}));
+  EXPECT_EQ(stones_of[1], (std::vector<int>{0, 2, 4, 6, 7}));
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const Stone& stone = *seed.stones[r];
+    if (stone.shape == Stone::Shape::circle)
+      EXPECT_LT((seed.footholds[r]->head<2>() - stone.center).norm(), 0.01) << "run " << r;
   }
+  // At rest at both ends, |s̈| ≤ μ g0.
+  const auto& path = dynamic_cast<const TimedPath&>(*seed.path);
+  const double T = scenario->gait.duration();
+  EXPECT_NEAR(path.timing().rate(0.0), 0.0, 1e-12);
+  EXPECT_NEAR(path.timing().rate(T), 0.0, 1e-9);
+  EXPECT_LE(path.timing().largestAcceleration(), scenario->environment.friction * scenario->environment.gravity + 1e-9);
+}
+
+TEST(StonePlans, KeepEveryFootholdInsideItsStoneByTheMargin) {
+  for (const char* example : {"stones_trot.yaml", "stones_biped.yaml"})
+    for (const char* solver : {"ipopt", "kleg-ipm"}) {
+      SCOPED_TRACE(std::string(example) + ", " + solver);
+      PlanningProblem pp = problemFrom(exampleText(example));
+      const SolverResult result = solveQuietly(pp, solver);
+      Plan plan = extractPlan(pp, result.x);
+      const Solved s{std::move(pp), result, std::move(plan)};
+      ASSERT_TRUE(s.result.converged()) << s.result.brief();
+      const Scenario& scenario = *s.problem.scenario;
+      const StonesTerrain& terrain = asStones(*scenario.environment.terrain);
+      const double margin = scenario.planner.stone_margin;
+      std::set<std::string> blocks;
+      for (const auto& block : s.problem.problem.constraintBlocks()) blocks.insert(block->name());
+      EXPECT_EQ(blocks.count("stone regions"), 1u);
+      EXPECT_EQ(blocks.count("foothold regions"), 0u);
+      for (const PlannedFoothold& f : s.plan.footholds) {
+        const Eigen::Vector2d p = f.position.head<2>();
+        const int k = terrain.stoneAt(p);
+        ASSERT_GE(k, 0) << "leg " << f.leg << " at " << p.transpose() << " is on no stone";
+        const Stone& stone = terrain.stones()[static_cast<std::size_t>(k)];
+        EXPECT_GE(stone.inside(p), margin - 1e-6) << "leg " << f.leg << " at " << p.transpose();
+        EXPECT_NEAR(f.position.z(), stone.height, 1e-6) << "leg " << f.leg;
+      }
+      // Integrated forward from its forces, the plan stays on itself.
+      EXPECT_LT(resimulationError(s.problem, s.plan), 1e-5);
+    }
 }
 
 TEST(StonePlans, OtherTerrainsHaveNoStoneRows) {

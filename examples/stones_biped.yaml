@@ -1,7 +1,9 @@
-# The biped of biped_walk.yaml walks 1 m on stepping stones: round stones
-# 14 cm across, alternately under the left and the right foot, between a
-# start and a goal platform, over ground 1 m down. Each foot stands 2 cm
-# inside the stone the terrain pass chose for it.
+# The biped of biped_walk.yaml walks 1 m on stepping stones: six round
+# stones 14 cm across, 2 to 5 cm high, 13 cm apart along the walk and
+# alternately under the left and the right foot (a stride of 26 cm per
+# foot), between a start and a goal platform, over ground 1 m down. The
+# terrain pass times the body so that each step lands on the next stone,
+# and the NLP keeps each foot 2 cm inside it.
 name: stones_biped
 robot:
   mass: 40.0
