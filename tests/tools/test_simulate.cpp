@@ -398,7 +398,7 @@ class SimulateExample : public ::testing::Test {
     const RunResult run = launchKleg({"plan", (fs::path(KLEG_EXAMPLES_DIR) / example).string(), "--quiet",
                                       "--no-plots", "--out", (folder / "plan").string()});
     EXPECT_EQ(run.exit_status, 0) << run.output();
-    return run.exit_status == 0 ? readJsonFile(solution) : json();
+    return run.exit_status == 0 ? readJson(solution) : json();
   }
 
   fs::path folder, solution;
@@ -411,7 +411,7 @@ json simulated(const fs::path& solution, std::vector<std::string> arguments, con
   all.insert(all.end(), arguments.begin(), arguments.end());
   const RunResult run = launchKleg(all);
   EXPECT_EQ(run.exit_status, expected) << run.output();
-  json summary = readJsonFile(out / "simulate.json");
+  json summary = readJson(out / "simulate.json");
   summary["console"] = run.out;
   return summary;
 }
