@@ -92,8 +92,10 @@ TEST(IpmSwings, OnBothStairsEverySwingFootIsInItsBoxAndClearsTheTreads) {
   // (docs/solvers.md, "Optimized swing feet").
   for (const char* example : {"stairs.yaml", "anymal_c_stairs.yaml"}) {
     SCOPED_TRACE(example);
-    const PlanningProblem pp = assemble(std::make_shared<Scenario>(
-        loadScenarioFile(std::string(KLEG_EXAMPLES_DIR) + "/" + example, {"robot.swing=optimized"})));
+    const std::string file = std::string(KLEG_EXAMPLES_DIR) + "/" + example;
+    if (!loadableHere(file)) continue;  // ANYmal C is read from its URDF
+    const PlanningProblem pp =
+        assemble(std::make_shared<Scenario>(loadScenarioFile(file, {"robot.swing=optimized"})));
     const SolverResult result = solveQuietly(pp, "kleg-ipm");
     ASSERT_TRUE(result.converged()) << result.brief() << " | " << result.message;
     EXPECT_GT(expectSwingsInBoxesAndClear(pp, result.x), 100);

@@ -36,6 +36,8 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 # are the Release suite's: under the sanitizers they take minutes, and the
 # blocks, solvers, timing search and diagnosis they run are run on the
 # smaller problems of the other tests.
-export GTEST_FILTER='-IpmSolver.ReachesIpoptsOptimumOnEveryExample:ModelLadder.ThePointMassOptimumIsNeverAboveTheCentroidalOneOnAnyExample:Examples/OptimizedSwingsOnExample.*:Trot/CommonMistake.*:TimingSearch.AFlyingTrotCrossesAHalfMetreGapWhereverItLies:StonePlans.KeepEveryFootholdInsideItsStoneByTheMargin'
+# Modules.*: under the sanitizers kleg links the libraries it opens when
+# first used elsewhere (tools/kleg/CMakeLists.txt), which those tests check.
+export GTEST_FILTER='-Modules.*:IpmSolver.ReachesIpoptsOptimumOnEveryExample:ModelLadder.ThePointMassOptimumIsNeverAboveTheCentroidalOneOnAnyExample:Examples/OptimizedSwingsOnExample.*:Trot/CommonMistake.*:TimingSearch.AFlyingTrotCrossesAHalfMetreGapWhereverItLies:StonePlans.KeepEveryFootholdInsideItsStoneByTheMargin'
 ctest --test-dir "$build" --output-on-failure -j2 --label-exclude script
 echo "sanitizers: build $((built - start)) s, tests $(($(date +%s) - built)) s"

@@ -13,6 +13,13 @@ target_compile_options(kleg_cli PRIVATE -Wall -Wextra)
 # and CLI11's templates compile in half the time unoptimized.
 if(KLEG_SANITIZE)
   target_compile_options(kleg_cli PRIVATE -O0)
+  # LeakSanitizer's check at exit faults on the dynamic TLS of a library
+  # opened after start (kleg-ipm's KKT cache is thread_local): under the
+  # sanitizers the command line links the libraries it would open, and
+  # opening one finds it loaded.
+  get_property(kleg_opened_libraries GLOBAL PROPERTY KLEG_SOLVER_TARGETS)
+  target_link_options(kleg_cli PRIVATE -Wl,--no-as-needed)
+  target_link_libraries(kleg_cli PRIVATE ${kleg_opened_libraries} kleg_ompl)
 endif()
 target_link_libraries(kleg_cli PRIVATE kleg_session kleg_phases kleg_solvers kleg_replan kleg_schema CLI11::CLI11 nlohmann_json::nlohmann_json
   ZLIB::ZLIB EXPAT::EXPAT)
