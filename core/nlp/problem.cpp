@@ -73,6 +73,7 @@ Problem::Problem(std::vector<VariableBlock> variables, std::vector<std::unique_p
   }
   g_lower_.resize(constraint_count_);
   g_upper_.resize(constraint_count_);
+  initial_multipliers_ = Eigen::VectorXd::Zero(constraint_count_);
   for (std::size_t b = 0; b < constraints_.size(); ++b) {
     g_lower_.segment(constraint_offsets_[b], constraints_[b]->rows()) = constraints_[b]->lower();
     g_upper_.segment(constraint_offsets_[b], constraints_[b]->rows()) = constraints_[b]->upper();
@@ -161,6 +162,14 @@ void Problem::setInitialGuess(const Eigen::VectorXd& x) {
     throw std::invalid_argument("an initial guess of " + std::to_string(x.size()) + " values for " +
                                 std::to_string(variable_count_) + " variables");
   initial_ = x;
+  initial_multipliers_.setZero();
+}
+
+void Problem::setInitialMultipliers(const Eigen::VectorXd& y) {
+  if (y.size() != constraint_count_)
+    throw std::invalid_argument("initial multipliers of " + std::to_string(y.size()) + " values for " +
+                                std::to_string(constraint_count_) + " rows");
+  initial_multipliers_ = y;
 }
 
 void Problem::setLinearCost(const Eigen::VectorXd& c) {

@@ -45,6 +45,12 @@ class Problem {
   /// Replaces the point the solvers start from (a warm start); the patterns
   /// stay those recorded at assembly. Throws std::invalid_argument on a size mismatch.
   void setInitialGuess(const Eigen::VectorXd& x);
+  /// A guess of the row multipliers y at the initial guess (the sign of
+  /// solver.h's Lagrangian f + yᵀg), one per row: zero unless the model
+  /// knows some. kleg-ipm starts from it. A new initial guess resets it.
+  const Eigen::VectorXd& initialMultipliers() const { return initial_multipliers_; }
+  /// Throws std::invalid_argument on a size mismatch.
+  void setInitialMultipliers(const Eigen::VectorXd& y);
   /// New bounds for the rows of constraint block `block` (the fixed values
   /// of a boundary condition moved to another start); the patterns stay.
   /// Throws std::invalid_argument on a size mismatch.
@@ -131,7 +137,7 @@ class Problem {
   std::vector<int> constraint_offsets_;
   std::vector<QuadraticCost> costs_;
 
-  Eigen::VectorXd initial_, x_lower_, x_upper_, g_lower_, g_upper_;
+  Eigen::VectorXd initial_, initial_multipliers_, x_lower_, x_upper_, g_lower_, g_upper_;
   Eigen::VectorXd linear_;  ///< c; empty: none
 
   SparsityPattern jacobian_;

@@ -89,11 +89,11 @@ void InteriorPoint::initialize(const StartPoint* start) {
         z = std::max(given[j], ipm_.warm_start_mult_bound_push * z);
       }
     });
-  point_.y.setZero();
-  if (start) point_.y = start->row_multipliers;
+  // Without a start, the model's guess of the rows' multipliers (zero unless it knows some).
+  point_.y = start ? start->row_multipliers : problem_.initialMultipliers();
 }
 
-void InteriorPoint::initializeSlacks(const StartPoint* start) {
+void InteriorPoint::initializeSlacks() {
   for (int r = 0; r < m_; ++r)
     point_.s[r] = kind_[r] == RowKind::kInequality ? pushInside(point_.g[r], gl_[r], gu_[r]) : 0.0;
   point_.vl.setZero();
@@ -102,9 +102,9 @@ void InteriorPoint::initializeSlacks(const StartPoint* start) {
     bounds_.ofRow(r, point_.s, [&](const Bound& b) {
       double& v = point_.z(b);
       v = mu_ / b.gap;
-      // The row multiplier y of a start is −v_L + v_U of its slack: each
-      // side takes −sign·y where that is positive.
-      const double given = start ? -b.sign * start->row_multipliers[r] : 0.0;
+      // The row multiplier y (of a start, or the model's guess) is −v_L + v_U
+      // of its slack: each side takes −sign·y where that is positive.
+      const double given = -b.sign * point_.y[r];
       if (given > 0.0 && v > 0.0) v = std::max(v, given);
     });
 }
@@ -486,7 +486,7 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
   end_ = end;
   initialize(start);
   if (!evaluatePoint(point_.x, point_.f, point_.g)) return failedEvaluation();
-  initializeSlacks(start);
+  initializeSlacks();
   point_.feasibility = feasibility(point_.g, point_.s, point_.c);
   filter_.setLimits(point_.feasibility.theta);
   // At most one filter entry per iteration: sized here, not in the loop.

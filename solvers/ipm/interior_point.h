@@ -60,8 +60,8 @@ class InteriorPoint {
   /// x inside its bounds, y and z_L, z_U from `start` or the central path.
   void initialize(const StartPoint* start);
   /// s inside its bounds at g(x), v_L and v_U on the central path or from
-  /// the start's row multipliers.
-  void initializeSlacks(const StartPoint* start);
+  /// the row multipliers y that initialize() took.
+  void initializeSlacks();
   double pushInside(double v, double lo, double hi) const;
   /// c(x, s): g − bound on equality rows, g − s on inequality rows.
   double residual(int r, const Eigen::VectorXd& g, const Eigen::VectorXd& s) const {
