@@ -1,6 +1,8 @@
 // The terrain pass's guess of a swing foot: on the stairs and gap examples'
 // terrains the window's knots clear the ground within h̄'s disc by the
-// clearance, the other free knots lie above it, the ends stay the footholds.
+// clearance, the other free knots lie above it, the ends stay the footholds,
+// and the heights are those of least acceleration, held a margin inside
+// their bounds.
 
 #include <gtest/gtest.h>
 
@@ -67,20 +69,35 @@ TEST(SwingGuess, TheWindowIsTheKnotsAtLeastATenthOfTheRunFromBothEnds) {
   EXPECT_FALSE(inClearanceWindow(1, 1));
 }
 
-TEST(SwingGuess, OnFlatGroundTheWindowIsAtTheClearanceAndTheRestOnTheGround) {
+TEST(SwingGuess, OnFlatGroundTheFootRisesSmoothlyOverTheClearanceAndUnderTheBox) {
   const FlatTerrain flat(0.1);
-  const SwingGuess guess =
-      checkedGuess(flat, {Vector3d(0, 0, 0.1), Vector3d(0.3, 0.05, 0.1), 20, 0.03, 0.0});
+  const SwingGuessRequest free_top{Vector3d(0, 0, 0.1), Vector3d(0.3, 0.05, 0.1), 20, 0.03, 0.0, {}, {}};
+  const SwingGuess guess = checkedGuess(flat, free_top);
   for (int k = 1; k < 20; ++k) {
     const Vector3d& p = guess.knots[static_cast<std::size_t>(k)];
-    EXPECT_NEAR(p.z(), inClearanceWindow(k, 20) ? 0.13 : 0.1, 1e-12) << k;
     // Straight across, in order, with the minimum-jerk spacing (the middle step the longest).
     EXPECT_NEAR(p.y(), p.x() / 6.0, 1e-12);
     EXPECT_GT(p.x(), guess.knots[static_cast<std::size_t>(k - 1)].x());
+    // Up to the middle and down again, symmetric.
+    EXPECT_NEAR(p.z(), guess.knots[static_cast<std::size_t>(20 - k)].z(), 1e-12) << k;
+    if (k <= 10) EXPECT_GT(p.z(), guess.knots[static_cast<std::size_t>(k - 1)].z()) << k;
   }
+  // The window's first knot (⌈0.1 · 20⌉ = 2) holds the foot up, the margin inside.
+  EXPECT_NEAR(guess.knots[2].z(), 0.13 + kSwingGuessMargin, 1e-12);
   const double middle = guess.knots[10].x() - guess.knots[9].x();
   EXPECT_NEAR(guess.radius, 0.5 * std::hypot(middle, middle / 6.0), 1e-12);
   EXPECT_GT(middle, guess.knots[1].x() - guess.knots[0].x());
+  EXPECT_GT(guess.knots[10].z(), 0.16);
+
+  // A box 5 cm above the ground at every knot caps the rise.
+  SwingGuessRequest capped = free_top;
+  capped.lowest.assign(21, 0.0);
+  capped.highest.assign(21, 0.15);
+  const SwingGuess low = checkedGuess(flat, capped);
+  for (const Vector3d& p : low.knots) EXPECT_LE(p.z(), 0.15 - kSwingGuessMargin + 1e-12);
+  EXPECT_NEAR(low.knots[10].z(), 0.15 - kSwingGuessMargin, 1e-12);
+  capped.highest.pop_back();
+  EXPECT_THROW(swingGuess(flat, capped), std::invalid_argument);
 }
 
 TEST(SwingGuess, ClearsTheStairsEdges) {
@@ -91,7 +108,7 @@ TEST(SwingGuess, ClearsTheStairsEdges) {
     for (const int n : {1, 2, 5, 12, 20})
       for (const double foot : {0.0, 0.02}) {
         const Vector3d lift = onGround(*stairs, ends[0], 0.2), touch = onGround(*stairs, ends[1], 0.18);
-        const SwingGuess guess = checkedGuess(*stairs, {lift, touch, n, 0.03, foot});
+        const SwingGuess guess = checkedGuess(*stairs, {lift, touch, n, 0.03, foot, {}, {}});
         EXPECT_NEAR(guess.radius,
                     foot + 0.5 * (guess.knots[static_cast<std::size_t>(n / 2 + (n % 2))] -
                                   guess.knots[static_cast<std::size_t>(n / 2 + (n % 2) - 1)])
@@ -104,14 +121,17 @@ TEST(SwingGuess, ClearsTheStairsEdges) {
 TEST(SwingGuess, AFreeEndStaysOverTheOneFoothold) {
   const auto stairs = exampleTerrain("stairs.yaml");
   const Vector3d touch = onGround(*stairs, 0.41, 0.0);  // just past the first edge
-  const SwingGuess before = checkedGuess(*stairs, {std::nullopt, touch, 6, 0.03, 0.01});
-  const SwingGuess after = checkedGuess(*stairs, {touch, std::nullopt, 6, 0.03, 0.01});
+  const SwingGuess before = checkedGuess(*stairs, {std::nullopt, touch, 6, 0.03, 0.01, {}, {}});
+  const SwingGuess after = checkedGuess(*stairs, {touch, std::nullopt, 6, 0.03, 0.01, {}, {}});
   for (const SwingGuess* guess : {&before, &after})
     for (const Vector3d& p : guess->knots) EXPECT_EQ(p.head<2>(), touch.head<2>());
-  // The free end is a variable: on h̄ (here the tread it stands on), not clear of it.
-  EXPECT_NEAR(before.knots.front().z(), 0.07, 1e-12);
-  EXPECT_NEAR(after.knots.back().z(), 0.07, 1e-12);
-  EXPECT_NEAR(before.knots[3].z(), 0.1, 1e-12);
+  // The free end is a variable: above h̄ (the tread it stands over, checked),
+  // the window's knot next to the foothold held at the clearance, and the
+  // two runs mirror each other.
+  EXPECT_NEAR(before.knots[5].z(), 0.1 + kSwingGuessMargin, 1e-9);
+  EXPECT_GT(before.knots.front().z(), 0.1 + kSwingGuessMargin);
+  for (int k = 0; k <= 6; ++k)
+    EXPECT_NEAR(before.knots[static_cast<std::size_t>(k)].z(), after.knots[static_cast<std::size_t>(6 - k)].z(), 1e-12);
   EXPECT_DOUBLE_EQ(before.radius, 0.01);
 }
 
@@ -126,21 +146,24 @@ TEST(SwingGuess, CrossesTheGapsAtTheirEdgesHeight) {
     const Vector3d lift = onGround(*gap, from, -0.2), touch = onGround(*gap, to, -0.2);
     ASSERT_TRUE(gap->footholdAllowed(lift.x(), lift.y()) && gap->footholdAllowed(touch.x(), touch.y()));
     for (const int n : {4, 10, 30}) {
-      const SwingGuess guess = checkedGuess(*gap, {lift, touch, n, 0.03, 0.0});
+      const SwingGuess guess = checkedGuess(*gap, {lift, touch, n, 0.03, 0.0, {}, {}});
+      // h̄ over the gap is its edges' height, 0: the window's lowest knots
+      // are held at the clearance, the margin above.
+      double lowest = 1.0;
       for (int k = 1; k < n; ++k)
-        EXPECT_NEAR(guess.knots[static_cast<std::size_t>(k)].z(), inClearanceWindow(k, n) ? 0.03 : 0.0, 1e-12)
-            << name << " knot " << k << " of " << n;
+        if (inClearanceWindow(k, n)) lowest = std::min(lowest, guess.knots[static_cast<std::size_t>(k)].z());
+      EXPECT_NEAR(lowest, 0.03 + kSwingGuessMargin, 1e-9) << name << ", " << n << " intervals";
     }
   }
 }
 
 TEST(SwingGuess, RefusesARunWithoutEndsOrIntervals) {
   const FlatTerrain flat;
-  EXPECT_THROW(swingGuess(flat, {std::nullopt, std::nullopt, 4, 0.03, 0.0}), std::invalid_argument);
-  EXPECT_THROW(swingGuess(flat, {Vector3d::Zero(), Vector3d::UnitX(), 0, 0.03, 0.0}), std::invalid_argument);
-  EXPECT_THROW(swingGuess(flat, {Vector3d::Zero(), Vector3d::UnitX(), 3, -0.01, 0.0}), std::invalid_argument);
+  EXPECT_THROW(swingGuess(flat, {std::nullopt, std::nullopt, 4, 0.03, 0.0, {}, {}}), std::invalid_argument);
+  EXPECT_THROW(swingGuess(flat, {Vector3d::Zero(), Vector3d::UnitX(), 0, 0.03, 0.0, {}, {}}), std::invalid_argument);
+  EXPECT_THROW(swingGuess(flat, {Vector3d::Zero(), Vector3d::UnitX(), 3, -0.01, 0.0, {}, {}}), std::invalid_argument);
   // A one-interval run has no free knot: the guess is its two footholds.
-  const SwingGuess one = swingGuess(flat, {Vector3d::Zero(), Vector3d::UnitX(), 1, 0.03, 0.0});
+  const SwingGuess one = swingGuess(flat, {Vector3d::Zero(), Vector3d::UnitX(), 1, 0.03, 0.0, {}, {}});
   ASSERT_EQ(one.knots.size(), 2u);
   EXPECT_EQ(one.knots[1], Vector3d::UnitX());
 }
