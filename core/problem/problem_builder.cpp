@@ -1,5 +1,6 @@
 #include "kleg/core/problem/problem_builder.h"
 #include "kleg/core/problem/stage_map_of_layout.h"
+#include "kleg/core/problem/swing_multipliers.h"
 
 #include <algorithm>
 #include <cmath>
@@ -294,8 +295,14 @@ std::vector<SwingStart> swingStarts(const Scenario& s, const Layout& layout, con
       touch = reference.footholds[static_cast<std::size_t>(run.touch >= 0 ? run.touch : run.lift)];
     }
     const double foot_radius = footRadius(s, run.leg);
-    const SwingGuess guess = swingGuess(*s.environment.terrain, {lift, touch, run.intervalCount(),
-                                                                 s.robot.swing_clearance, foot_radius});
+    SwingGuessRequest request{lift, touch, run.intervalCount(), s.robot.swing_clearance, foot_radius, {}, {}};
+    // The reach box's heights around the guessed CoM (z is not turned by ψ).
+    for (int j = run.first; j <= run.last + 1; ++j) {
+      const double c = reference.com[static_cast<std::size_t>(j)].z() + leg.nominal.z();
+      request.lowest.push_back(c - leg.range.z());
+      request.highest.push_back(c + leg.range.z());
+    }
+    const SwingGuess guess = swingGuess(*s.environment.terrain, request);
     // The run's clearance rows measure P against h̄ of the guess's disc, over
     // the guessed knots widened by the reach box's half-diagonal. On flat
     // ground h̄ is h.
@@ -444,6 +451,7 @@ PlanningProblem ProblemBuilder::finish() {
                                std::to_string(i));
   Problem problem(std::move(variables_), std::move(constraints_), std::move(costs_));
   problem.setStages(stageMapOf(layout_, problem.variableCount()));
+  problem.setInitialMultipliers(swingMultipliers(problem, layout_));
   return PlanningProblem{scenario_, std::move(layout_), std::move(reference_), std::move(problem), std::nullopt};
 }
 

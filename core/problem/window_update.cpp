@@ -6,6 +6,7 @@
 #include "kleg/core/blocks/tracking_costs.h"
 #include "kleg/core/model/phase.h"
 #include "kleg/core/problem/problem_builder.h"
+#include "kleg/core/problem/swing_multipliers.h"
 #include "kleg/core/model/seed.h"
 
 namespace kleg {
@@ -124,6 +125,7 @@ void updateWindow(PlanningProblem& pp, std::shared_ptr<const Scenario> window) {
       guess.segment(L.swingIndex(L.air_runs[r].firstVariableKnot(), L.air_runs[r].leg), swings[r].initial.size()) =
           swings[r].initial;
   problem.setInitialGuess(guess);
+  problem.setInitialMultipliers(swingMultipliers(problem, L));
   pp.reference = std::move(reference);
   pp.scenario = std::move(window);
 }

@@ -8,6 +8,8 @@
 
 #include <cmath>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "kleg/core/blocks/foot_box_constraint.h"
 #include "kleg/core/model/air_run.h"
@@ -15,6 +17,7 @@
 #include "kleg/core/output/plan.h"
 #include "kleg/core/terrain/flat_terrain.h"
 #include "kleg/core/terrain/stairs_terrain.h"
+#include "kleg/core/terrain_pass/swing_guess.h"
 #include "support/solver_fixtures.h"
 #include "support/small_swing_gait.h"
 #include "support/test_scenarios.h"
@@ -150,6 +153,53 @@ TEST(OptimizedSwings, TheSmoothnessCostIsZeroOnAStraightLineAtRestAndPenalisesAB
   const double h = 0.01, dt = L.dt;
   x[L.swingIndex(4, 1) + 2] += h;
   EXPECT_NEAR(runResidual(x, first, 15), 6.0 * h * h / std::pow(dt, 4), 1e-9 / std::pow(dt, 4));
+}
+
+TEST(OptimizedSwings, TheGuessCarriesTheMultipliersOfTheSwingRowsItHolds) {
+  const PlanningProblem pp = problemWith("optimized");
+  const Problem& problem = pp.problem;
+  const Eigen::VectorXd& x = problem.initialGuess();
+  const Eigen::VectorXd& y = problem.initialMultipliers();
+  ASSERT_EQ(y.size(), problem.constraintCount());
+  Eigen::VectorXd gradient(problem.variableCount()), g(problem.constraintCount());
+  ASSERT_TRUE(problem.objectiveGradient(x.data(), gradient.data()).ok());
+  ASSERT_TRUE(problem.constraints(x.data(), g.data()).ok());
+  const SparsityPattern& pattern = problem.jacobianPattern();
+  std::vector<double> jacobian(static_cast<std::size_t>(pattern.nonZeros()));
+  ASSERT_TRUE(problem.jacobianValues(x.data(), jacobian.data()).ok());
+
+  // Only the swing rows carry one, and only where the guess holds the row
+  // at its bound (the margin inside) on the side the multiplier's sign says.
+  std::vector<char> swing_row(static_cast<std::size_t>(problem.constraintCount()), 0);
+  for (std::size_t b = 0; b < problem.constraintBlocks().size(); ++b) {
+    const std::string& name = problem.constraintBlocks()[b]->name();
+    if (name != "swing clearance" && name != "swing reachability") continue;
+    for (int r = 0; r < problem.constraintBlocks()[b]->rows(); ++r)
+      swing_row[static_cast<std::size_t>(problem.constraintOffset(b) + r)] = 1;
+  }
+  int held = 0;
+  for (int r = 0; r < problem.constraintCount(); ++r) {
+    if (std::abs(y[r]) < 1e-9) continue;
+    EXPECT_TRUE(swing_row[static_cast<std::size_t>(r)]) << "row " << r;
+    const double gap = y[r] < 0.0 ? g[r] - problem.constraintLower()[r] : problem.constraintUpper()[r] - g[r];
+    EXPECT_NEAR(gap, kSwingGuessMargin, 1e-9) << "row " << r << ", y " << y[r];
+    ++held;
+  }
+  EXPECT_GT(held, 0);
+  // Along each P^z the cost's gradient and the rows' multipliers balance.
+  Eigen::VectorXd balance = gradient;
+  for (int e = 0; e < pattern.nonZeros(); ++e)
+    balance[pattern.cols[e]] += jacobian[static_cast<std::size_t>(e)] * y[pattern.rows[e]];
+  for (const int p : pp.layout.swing)
+    if (p >= 0) EXPECT_NEAR(balance[p + 2], 0.0, 1e-9 * (1.0 + std::abs(gradient[p + 2]))) << "P^z at " << p;
+
+  // None without optimized swings, and none once the guess is replaced.
+  const PlanningProblem drawn = problemWith("drawn");
+  EXPECT_EQ(drawn.problem.initialMultipliers().size(), drawn.problem.constraintCount());
+  EXPECT_EQ(drawn.problem.initialMultipliers().cwiseAbs().maxCoeff(), 0.0);
+  PlanningProblem moved = problemWith("optimized");
+  moved.problem.setInitialGuess(moved.problem.initialGuess());
+  EXPECT_EQ(moved.problem.initialMultipliers().cwiseAbs().maxCoeff(), 0.0);
 }
 
 TEST(OptimizedSwings, DrawnSwingsLeaveTheProblemAsItWas) {
