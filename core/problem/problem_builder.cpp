@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "kleg/core/blocks/com_corridor_constraint.h"
@@ -295,7 +296,12 @@ std::vector<SwingStart> swingStarts(const Scenario& s, const Layout& layout, con
       touch = reference.footholds[static_cast<std::size_t>(run.touch >= 0 ? run.touch : run.lift)];
     }
     const double foot_radius = footRadius(s, run.leg);
-    SwingGuessRequest request{lift, touch, run.intervalCount(), s.robot.swing_clearance, foot_radius, {}, {}};
+    // A free end beside a foothold is free in the guess too: its height is
+    // the profile's, not the foothold's.
+    const bool both_free = run.lift < 0 && run.touch < 0;
+    SwingGuessRequest request{run.lift >= 0 || both_free ? std::optional(lift) : std::nullopt,
+                              run.touch >= 0 || both_free ? std::optional(touch) : std::nullopt,
+                              run.intervalCount(), s.robot.swing_clearance, foot_radius, {}, {}};
     // The reach box's heights around the guessed CoM (z is not turned by ψ).
     for (int j = run.first; j <= run.last + 1; ++j) {
       const double c = reference.com[static_cast<std::size_t>(j)].z() + leg.nominal.z();

@@ -4,7 +4,16 @@
 #include <limits>
 #include <vector>
 
+#include "kleg/core/terrain_pass/swing_guess.h"
+
 namespace kleg {
+namespace {
+
+// A row within this of its bound at the guess is one the guess holds (it
+// keeps them kSwingGuessMargin inside) [m].
+constexpr double kHeldGap = 2.0 * kSwingGuessMargin;
+
+}  // namespace
 
 Eigen::VectorXd swingMultipliers(const Problem& problem, const Layout& layout) {
   const int m = problem.constraintCount();
@@ -36,7 +45,7 @@ Eigen::VectorXd swingMultipliers(const Problem& problem, const Layout& layout) {
     if (!height[static_cast<std::size_t>(j)] || a == 0.0 || d == 0.0) continue;
     const bool towards_lower = a * d > 0.0;
     const double gap = towards_lower ? g[r] - lower[r] : upper[r] - g[r];
-    if (!std::isfinite(gap) || gap >= nearest[static_cast<std::size_t>(j)]) continue;
+    if (!(gap <= kHeldGap) || gap >= nearest[static_cast<std::size_t>(j)]) continue;
     nearest[static_cast<std::size_t>(j)] = gap;
     row_of[static_cast<std::size_t>(j)] = r;
     coefficient_of[static_cast<std::size_t>(j)] = a;

@@ -20,7 +20,8 @@ namespace kleg {
 
 /// y per row of `problem` at its initial guess: −∂f/∂P^z ÷ ∂g_r/∂P^z for
 /// each swing foot's P^z, on the row r through it whose bound that gradient
-/// presses against (the nearest one, where two do); zero on every other row.
+/// presses against and which the guess holds (within twice
+/// kSwingGuessMargin; the nearest, where two are); zero on every other row.
 /// Zero throughout without optimized swings.
 Eigen::VectorXd swingMultipliers(const Problem& problem, const Layout& layout);
 
