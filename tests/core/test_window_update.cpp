@@ -42,6 +42,12 @@ void expectSameProblem(const Problem& updated, const Problem& fresh) {
   EXPECT_EQ(updated.constraintLower(), fresh.constraintLower());
   EXPECT_EQ(updated.constraintUpper(), fresh.constraintUpper());
   EXPECT_EQ(updated.variableLower(), fresh.variableLower());
+  // The guess's multipliers (optimized swings) come with the guess.
+  ASSERT_EQ(updated.initialMultipliers().size(), fresh.initialMultipliers().size());
+  for (Eigen::Index r = 0; r < fresh.initialMultipliers().size(); ++r)
+    EXPECT_NEAR(updated.initialMultipliers()[r], fresh.initialMultipliers()[r],
+                1e-12 * std::max(1.0, std::abs(fresh.initialMultipliers()[r])))
+        << "row " << r;
   std::mt19937 random(7);
   std::normal_distribution<double> noise(0.0, 0.05);
   for (int trial = 0; trial < 3; ++trial) {
@@ -88,6 +94,7 @@ TEST(WindowUpdate, WithOptimizedSwingsItIsTheProblemAssembledThereSwingGuessesIn
   updateWindow(moved, late);
   const PlanningProblem fresh = assemble(late);
   expectSameProblem(moved.problem, fresh.problem);
+  EXPECT_GT(fresh.problem.initialMultipliers().cwiseAbs().maxCoeff(), 0.0);
 }
 
 TEST(WindowShape, OffFlatGroundWindowsWithOptimizedSwingsAreEachTheirOwn) {
