@@ -123,7 +123,7 @@ SolverOptions diagnosisOptions(const SolverOptions& failed_options, const Solver
 }
 
 Diagnosis diagnose(const PlanningProblem& pp, const SolverResult& failed, const SolverOptions& failed_options,
-                   const ElasticSolve& solve) {
+                   const ElasticSolve& solve, Eigen::VectorXd* least_infeasible) {
   const ElasticProblem elastic = elasticProblem(pp);
   // From the plan's own start, not from the failed solution: a point of
   // local infeasibility is often far from anything feasible (a robot that
@@ -137,6 +137,8 @@ Diagnosis diagnose(const PlanningProblem& pp, const SolverResult& failed, const 
   diagnosis.seconds = result.seconds;
   if (result.usable() && result.x.size() == elastic.problem.variableCount())
     diagnosis.findings = findingsOf(pp, elastic, result.x);
+  if (least_infeasible && result.converged() && result.x.size() == elastic.problem.variableCount())
+    *least_infeasible = result.x.head(elastic.slack_offset);
   return diagnosis;
 }
 

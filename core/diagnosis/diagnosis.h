@@ -33,10 +33,13 @@ bool needsDiagnosis(const PlanningProblem& problem, const SolverResult& result);
 /// max(3 × its iterations, 50) iterations.
 SolverOptions diagnosisOptions(const SolverOptions& failed_options, const SolverResult& failed);
 
-/// Solves the elastic problem of `problem` from the failed solution with
-/// `solve` and reads its slacks.
+/// Solves the elastic problem of `problem` from the plan's start with
+/// `solve` and reads its slacks. Where the elastic solve converged and
+/// `least_infeasible` is given, it gets the plan's variables at the elastic
+/// optimum: the plan nearest to feasible by the families' weights, which
+/// meets the hard rows and misses exactly what the findings name.
 Diagnosis diagnose(const PlanningProblem& problem, const SolverResult& failed, const SolverOptions& failed_options,
-                   const ElasticSolve& solve);
+                   const ElasticSolve& solve, Eigen::VectorXd* least_infeasible = nullptr);
 
 /// The findings of the elastic solution `x` (of elastic.problem's size).
 std::vector<DiagnosisFinding> findingsOf(const PlanningProblem& problem, const ElasticProblem& elastic,

@@ -72,9 +72,9 @@ TEST_F(FailureReports, AnInfeasiblePlanNamesItsWorstRowsEverywhereAlike) {
   EXPECT_DOUBLE_EQ(violations[0]["violation"].get<double>(), s["max_violation"].get<double>());
 
   const std::string summary = readText(out / "summary.txt");
-  EXPECT_NE(run.out.find("beyond solver.tolerance 1e-06; the worst of each block, phase and leg:"), std::string::npos)
+  EXPECT_NE(run.out.find("beyond solver.tolerance 1e-06; the worst of each block, phase and leg"), std::string::npos)
       << run.out;
-  EXPECT_NE(summary.find("beyond solver.tolerance 1e-06; the worst of each block, phase and leg:"), std::string::npos)
+  EXPECT_NE(summary.find("beyond solver.tolerance 1e-06; the worst of each block, phase and leg"), std::string::npos)
       << summary;
   for (const json& v : violations) {
     const std::string line = "  " + lineOf(v, s, types) + "\n";

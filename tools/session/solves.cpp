@@ -36,12 +36,27 @@ void diagnoseSolve(const PreparedProblem& prepared, Solves& solves, const std::s
                    const SolverOptions& options) {
   if (!needsDiagnosis(*prepared.problem, solves.result)) return;
   const std::string elastic_solver = solver == "ceres" ? "kleg-ipm" : solver;
-  solves.diagnosis = diagnose(*prepared.problem, solves.result, options,
-                              [&](const Problem& problem, const SolverOptions& elastic, const Eigen::VectorXd& x) {
-                                StartPoint start;
-                                start.x = x;
-                                return makeSolver(elastic_solver)->solveFrom(problem, elastic, start);
-                              });
+  Eigen::VectorXd least_infeasible;
+  solves.diagnosis = diagnose(
+      *prepared.problem, solves.result, options,
+      [&](const Problem& problem, const SolverOptions& elastic, const Eigen::VectorXd& x) {
+        StartPoint start;
+        start.x = x;
+        return makeSolver(elastic_solver)->solveFrom(problem, elastic, start);
+      },
+      &least_infeasible);
+  // Where the solver stopped at a point of local infeasibility, that point
+  // is one of many and need not miss what the diagnosis names (restoration
+  // weighs every row alike): the plan is the elastic optimum instead.
+  SolverResult& result = solves.result;
+  if (result.status != SolverStatus::kInfeasible || least_infeasible.size() != result.x.size()) return;
+  const Problem& problem = prepared.problem->problem;
+  result.x = std::move(least_infeasible);
+  result.objective = problem.objective(result.x.data());
+  result.max_violation = problem.maxViolation(result.x.data());
+  result.row_multipliers.resize(0);
+  result.lower_multipliers.resize(0);
+  result.upper_multipliers.resize(0);
 }
 
 std::optional<JointSpacePlan> planJointSpace(const PlanningProblem& problem, const Plan& plan) {
