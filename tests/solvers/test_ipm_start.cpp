@@ -13,14 +13,11 @@
 
 #include "kleg/core/nlp/problem.h"
 #include "kleg/core/nlp/quadratic_cost.h"
-#include "kleg/solvers/evaluation_failure.h"
-#include "kleg/solvers/ipm/interior_point.h"
 #include "kleg/solvers/ipm/ipm_options.h"
 #include "kleg/solvers/ipm/iteration_trace.h"
-#include "kleg/solvers/progress.h"
-#include "kleg/solvers/stopwatch.h"
 #include "support/boxed_variables.h"
 #include "support/polynomial_rows.h"
+#include "support/traced_ipm.h"
 
 namespace kleg::test {
 namespace {
@@ -42,32 +39,12 @@ Problem pressedRow() {
   return Problem({x}, std::move(blocks), {cost});
 }
 
-struct Solved {
-  BackendEnd end;
-  IterationTrace trace;
-};
-
-Solved solve(const Problem& problem) {
-  SolverOptions options;
-  options.verbose = false;
-  options.tolerance = 1e-8;
-  const IpmOptions ipm;
-  ProgressPrinter progress(options, "kleg-ipm");
-  Stopwatch stopwatch;
-  EvaluationFailure failure;
-  InteriorPoint method(problem, options, ipm, progress, stopwatch, failure);
-  Solved run;
-  method.keepTrace(&run.trace);
-  run.end = method.run(nullptr, nullptr);
-  return run;
-}
-
 TEST(IpmStart, TheProblemsMultiplierGuessLetsTheFirstStepReachTheBound) {
   Problem without = pressedRow();
   Problem with = pressedRow();
   with.setInitialMultipliers(Eigen::VectorXd::Constant(1, kWeight));
-  const Solved cold = solve(without), guessed = solve(with);
-  for (const Solved* run : {&cold, &guessed}) {
+  const TracedSolve cold = solveTraced(without), guessed = solveTraced(with);
+  for (const TracedSolve* run : {&cold, &guessed}) {
     ASSERT_EQ(run->end.status, SolverStatus::kConverged) << run->end.message;
     EXPECT_NEAR(run->end.x[0], 1.0, 1e-7);
     ASSERT_FALSE(run->trace.empty());

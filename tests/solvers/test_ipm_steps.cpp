@@ -16,14 +16,11 @@
 
 #include "kleg/core/nlp/problem.h"
 #include "kleg/core/nlp/quadratic_cost.h"
-#include "kleg/solvers/evaluation_failure.h"
-#include "kleg/solvers/ipm/interior_point.h"
 #include "kleg/solvers/ipm/ipm_options.h"
 #include "kleg/solvers/ipm/iteration_trace.h"
-#include "kleg/solvers/progress.h"
-#include "kleg/solvers/stopwatch.h"
 #include "support/boxed_variables.h"
 #include "support/polynomial_rows.h"
+#include "support/traced_ipm.h"
 
 namespace kleg::test {
 namespace {
@@ -45,23 +42,10 @@ Problem handMade(const RowWriter& rows, double weight, const std::vector<double>
   return Problem({x}, std::move(blocks), {cost});
 }
 
-struct Solved {
-  BackendEnd end;
-  IterationTrace trace;
-};
+using Solved = TracedSolve;
 
 Solved solve(const Problem& problem, const IpmOptions& ipm = {}, double tolerance = 1e-8) {
-  SolverOptions options;
-  options.verbose = false;
-  options.tolerance = tolerance;
-  ProgressPrinter progress(options, "kleg-ipm");
-  Stopwatch stopwatch;
-  EvaluationFailure failure;
-  InteriorPoint method(problem, options, ipm, progress, stopwatch, failure);
-  Solved run;
-  method.keepTrace(&run.trace);
-  run.end = method.run(nullptr, nullptr);
-  return run;
+  return solveTraced(problem, ipm, tolerance);
 }
 
 int count(const IterationTrace& trace, bool IterationRecord::*flag) {
