@@ -12,6 +12,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <string>
 
 #include "support/small_trot_folder.h"
@@ -80,6 +82,26 @@ TEST_F(FailureReports, AnInfeasiblePlanNamesItsWorstRowsEverywhereAlike) {
     const std::string line = "  " + lineOf(v, s, types) + "\n";
     EXPECT_NE(run.out.find(line), std::string::npos) << line << "\n" << run.out;
     EXPECT_NE(summary.find(line), std::string::npos) << line << "\n" << summary;
+  }
+}
+
+TEST_F(FailureReports, AnInfeasiblePlanIsTheElasticOptimumThatKeepsTheDynamics) {
+  // The flight is too long for f_max: the written plan keeps the dynamics
+  // (hard in the elastic problem) and misses only what the diagnosis names.
+  const fs::path out = folder_ / "out";
+  const RunResult run = launchKleg({"plan", kInfeasible, "--out", out.string(), "--no-plots", "--quiet"});
+  ASSERT_EQ(run.exit_status, 1) << run.output();
+  const json s = readJson(out / "solution.json");
+  ASSERT_EQ(s["status"].get<std::string>(), "infeasible");
+  EXPECT_LT(s["resimulation_error"].get<double>(), 1e-5);
+  std::set<std::string> named;
+  for (const json& d : s["diagnosis"]) named.insert(d["family"].get<std::string>());
+  const std::map<std::string, std::string> family_of{{"bounds", "normal force limit"}, {"reachability", "reach box"}};
+  ASSERT_FALSE(s["violations"].empty());
+  for (const json& v : s["violations"]) {
+    const auto family = family_of.find(v["block"].get<std::string>());
+    ASSERT_NE(family, family_of.end()) << v.dump();
+    EXPECT_EQ(named.count(family->second), 1u) << v.dump() << " " << s["diagnosis"].dump();
   }
 }
 
