@@ -14,7 +14,10 @@ struct DenseQp::Impl {
 DenseQp::DenseQp(int n, int n_eq, int n_in) : impl_(std::make_unique<Impl>(n, n_eq, n_in)) {
   auto& settings = impl_->qp.settings;
   settings.eps_abs = 1e-6;
-  settings.max_iter = 200;
+  // A step solves in at most 11 outer iterations on the Go2 trot, ANYmal's
+  // stairs and the pushed Go2 (docs/simulate.md); one that finds no solution
+  // spent 200 of them, 0.2 s, before this limit.
+  settings.max_iter = 30;
   settings.initial_guess = InitialGuessStatus::WARM_START_WITH_PREVIOUS_RESULT;
   settings.verbose = false;
 }

@@ -15,7 +15,7 @@ class DenseQp {
   static constexpr double kUnbounded = 1e20;
 
   /// n variables, n_eq equalities, n_in two-sided inequalities; solved to
-  /// an absolute accuracy of 1e-6 in at most 200 iterations.
+  /// an absolute accuracy of 1e-6 in at most 30 (outer) iterations.
   DenseQp(int n, int n_eq, int n_in);
   ~DenseQp();
   DenseQp(const DenseQp&) = delete;
