@@ -143,8 +143,8 @@ nlohmann::ordered_json summaryJson(const Scenario& s, const std::string& solver,
   summary["failed_solves"] = f.failed;
   summary["final_position_error"] = f.final_error;
   summary["max_tracking_error"] = f.worst;
-  summary["plant_seconds"] = {{"median", quantile(f.plant, 0.5)}, {"max", quantile(f.plant, 1.0)},
-                              {"open_loop", run.open_loop_seconds}};
+  summary["plant_seconds"] = {{"median", quantile(f.plant, 0.5)}, {"p99", quantile(f.plant, 0.99)},
+                              {"max", quantile(f.plant, 1.0)}, {"open_loop", run.open_loop_seconds}};
   summary["fell"] = !run.fall.empty();
   if (!run.fall.empty()) summary["fall_time"] = run.fall_time, summary["fall_reason"] = run.fall;
   summary["open_loop"] = {{"final_position_error", f.open_error}, {"max_drift", f.open_drift},
@@ -162,8 +162,9 @@ void printFigures(const ClosedLoopRun& run, const LoopFigures& f) {
               1e3 * quantile(f.setup, 0.99), run.assembledWindows(), f.missed, f.failed);
   std::printf("final position error: closed loop %.3f m, open-loop replay %.3f m (largest drift %.3f m)\n",
               f.final_error, f.open_error, f.open_drift);
-  std::printf("plant per tick median %.2f ms, max %.2f ms; open-loop replay %.2f s\n", 1e3 * quantile(f.plant, 0.5),
-              1e3 * quantile(f.plant, 1.0), run.open_loop_seconds);
+  std::printf("plant per tick median %.2f ms, p99 %.2f ms, max %.2f ms; open-loop replay %.2f s\n",
+              1e3 * quantile(f.plant, 0.5), 1e3 * quantile(f.plant, 0.99), 1e3 * quantile(f.plant, 1.0),
+              run.open_loop_seconds);
   if (!run.fall.empty()) std::printf("the closed loop fell at t = %.3f s: %s\n", run.fall_time, run.fall.c_str());
   if (!run.open_loop_fall.empty())
     std::printf("the open-loop replay fell at t = %.3f s: %s\n", run.open_loop_fall_time, run.open_loop_fall.c_str());
