@@ -4,6 +4,8 @@
 # as quadruped_mpc's 150 N on 30 kg. `kleg mpc --plant mujoco` replans every
 # 0.02 s from the robot simulated in MuJoCo; the first plan tracked by the
 # same controller under the same push, without replanning, falls or drifts.
+# On μ 0.3 with the derived reach box this push topples both loops;
+# go2_push.yaml recovers from it (docs/simulate.md, push recovery).
 name: go2_mpc
 robot:
   urdf: package://example-robot-data/robots/go2_description/urdf/go2.urdf
