@@ -11,8 +11,9 @@ robot:
   stand: {srdf: package://example-robot-data/robots/go2_description/srdf/go2.srdf, config: standing}
   # The push is taken by stepping sideways: a foot set 0.08 m out from its
   # nominal place leans the leg's force 14° into the push. The derived box
-  # (±0.04 m sideways, the cube reach_aspect makes of the knee's limit) is
-  # traded for a flatter one the legs reach as well (checked at load).
+  # (±0.04 m sideways: s · reach_aspect, s = 0.041 m set by the knee's
+  # limit) is traded for a flatter one the legs reach as well (checked at
+  # load).
   # At μ 0.7 the derived force limit is 56 N a foot, less than the 79 N a
   # trot pair carries; written here, 120 N, as go2_dash.yaml.
   legs:
