@@ -194,8 +194,11 @@ TEST(OptimizedSwings, TheGuessCarriesTheMultipliersOfTheSwingRowsItHolds) {
   Eigen::VectorXd balance = gradient;
   for (int e = 0; e < pattern.nonZeros(); ++e)
     balance[pattern.cols[e]] += jacobian[static_cast<std::size_t>(e)] * y[pattern.rows[e]];
-  for (const int p : pp.layout.swing)
-    if (p >= 0) EXPECT_NEAR(balance[p + 2], 0.0, 1e-9 * (1.0 + std::abs(gradient[p + 2]))) << "P^z at " << p;
+  for (const int p : pp.layout.swing) {
+    if (p >= 0) {
+      EXPECT_NEAR(balance[p + 2], 0.0, 1e-9 * (1.0 + std::abs(gradient[p + 2]))) << "P^z at " << p;
+    }
+  }
 
   // None without optimized swings, and none once the guess is replaced.
   const PlanningProblem drawn = problemWith("drawn");

@@ -270,8 +270,9 @@ TEST(StoneChoice, TheBipedIsTimedToStepOnEveryStoneInTurn) {
   EXPECT_EQ(stones_of[1], (std::vector<int>{0, 2, 4, 6, 7}));
   for (std::size_t r = 0; r < runs.size(); ++r) {
     const Stone& stone = *seed.stones[r];
-    if (stone.shape == Stone::Shape::circle)
+    if (stone.shape == Stone::Shape::circle) {
       EXPECT_LT((seed.footholds[r]->head<2>() - stone.center).norm(), 0.01) << "run " << r;
+    }
   }
   // At rest at both ends, |s̈| ≤ μ g0.
   const auto& path = dynamic_cast<const TimedPath&>(*seed.path);

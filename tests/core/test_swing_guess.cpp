@@ -80,7 +80,9 @@ TEST(SwingGuess, OnFlatGroundTheFootRisesSmoothlyOverTheClearanceAndUnderTheBox)
     EXPECT_GT(p.x(), guess.knots[static_cast<std::size_t>(k - 1)].x());
     // Up to the middle and down again, symmetric.
     EXPECT_NEAR(p.z(), guess.knots[static_cast<std::size_t>(20 - k)].z(), 1e-12) << k;
-    if (k <= 10) EXPECT_GT(p.z(), guess.knots[static_cast<std::size_t>(k - 1)].z()) << k;
+    if (k <= 10) {
+      EXPECT_GT(p.z(), guess.knots[static_cast<std::size_t>(k - 1)].z()) << k;
+    }
   }
   // The window's first knot (⌈0.1 · 20⌉ = 2) holds the foot up, the margin inside.
   EXPECT_NEAR(guess.knots[2].z(), 0.13 + kSwingGuessMargin, 1e-12);

@@ -441,7 +441,8 @@ BlockUnderTest stoneRegion() {
 
 BlockUnderTest comCorridor() {
   Variables variables;
-  const VectorXd knots = (VectorXd(9) << 0.0, 0.0, 0.45, 0.1, 0.05, 0.45, 0.2, 0.1, 0.46).finished();
+  VectorXd knots(9);
+  knots << 0.0, 0.0, 0.45, 0.1, 0.05, 0.45, 0.2, 0.1, 0.46;
   const int com = variables.add("com", knots, 0.1);
   return std::move(variables).with(std::make_unique<ComCorridorConstraint>(
       std::vector<int>{com, com + 3, com + 6},
