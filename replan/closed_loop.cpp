@@ -169,12 +169,13 @@ ClosedLoopRun runClosedLoop(std::shared_ptr<const Scenario> scenario, const Solv
     const WindowSolve tick = last ? *good : replanner.solve(first, state, down);
     record.solve_seconds = tick.result.seconds;
     record.setup_seconds = tick.setup_seconds;
+    record.cpu_seconds = tick.cpu_seconds;
     record.iterations = tick.result.iterations;
     record.status = tick.result.status;
     record.warm = tick.warm;
     record.assembled = !last && tick.assembled;
     record.missed_deadline = !last && tick.setup_seconds + tick.result.seconds > deadline;
-    if (last) record.solve_seconds = record.setup_seconds = 0.0, record.iterations = 0;
+    if (last) record.solve_seconds = record.setup_seconds = record.cpu_seconds = 0.0, record.iterations = 0;
     if (!last && tick.result.usable() && !tick.problem->layout.swing.empty()) {
       record.swing = checkSwings(*tick.problem, extractPlan(*tick.problem, tick.result.x));
       record.swing.reach.time += record.time;  // the window counts from its start

@@ -34,6 +34,7 @@ struct TickRecord {
   double time = 0.0;            ///< t_k [s]
   double solve_seconds = 0.0;
   double setup_seconds = 0.0;
+  double cpu_seconds = 0.0;     ///< the setup's and the solve's, of the loop's thread
   int iterations = 0;
   SolverStatus status = SolverStatus::kError;
   bool warm = false;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <stdexcept>
 
 #include "kleg/core/input/error.h"
@@ -16,6 +17,13 @@ namespace {
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// CPU seconds this thread has used.
+double threadSeconds() {
+  std::timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 std::string vectorText(const Eigen::Vector3d& v) {
@@ -264,6 +272,7 @@ const std::vector<RowTag>& Replanner::tagsOf(const PlanningProblem& problem) {
 WindowSolve Replanner::solve(int first, const BodyState& state, const std::map<int, Eigen::Vector3d>& stance_feet) {
   checkArguments(first, state, stance_feet);
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = threadSeconds();
   const double dt = plan_->gait.dt;
   auto window = std::make_shared<Scenario>(*plan_);
   window->task.start_time = first * dt;
@@ -279,7 +288,7 @@ WindowSolve Replanner::solve(int first, const BodyState& state, const std::map<i
   tick.first = first;
   std::shared_ptr<PlanningProblem>& problem = shapes_[windowShape(*window)];
   if (problem) {
-    updateWindow(*problem, window);
+    updateSameShapeWindow(*problem, window);
   } else {
     problem = std::make_shared<PlanningProblem>(assemble(window));
     tick.assembled = true;
@@ -300,6 +309,7 @@ WindowSolve Replanner::solve(int first, const BodyState& state, const std::map<i
   tick.problem = problem;
   tick.setup_seconds = secondsSince(start);
   tick.result = solver_->solveFrom(problem->problem, options_, point);
+  tick.cpu_seconds = threadSeconds() - cpu_start;
   if (tick.result.usable()) previous_ = tick;
   return tick;
 }

@@ -47,6 +47,9 @@ struct WindowSolve {
   int first = 0;                ///< t_k / Δt
   SolverResult result;
   double setup_seconds = 0.0;   ///< the window's data, its problem (assembled or updated) and the shifted start
+  /// CPU seconds of the calling thread over the setup and the solve: on a
+  /// shared machine the wall clock also counts the waits for a core.
+  double cpu_seconds = 0.0;
   bool assembled = false;       ///< the first window of its shape: its problem was assembled
   bool warm = false;            ///< started from a previous solution
   bool warm_multipliers = false;  ///< with its multipliers

@@ -2,6 +2,7 @@
 
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "kleg/core/blocks/tracking_costs.h"
 #include "kleg/core/model/phase.h"
@@ -63,8 +64,12 @@ std::string windowShape(const Scenario& s) {
 }
 
 void updateWindow(PlanningProblem& pp, std::shared_ptr<const Scenario> window) {
+  if (windowShape(*window) != windowShape(*pp.scenario)) throw std::logic_error("updateWindow: a window of another shape");
+  updateSameShapeWindow(pp, std::move(window));
+}
+
+void updateSameShapeWindow(PlanningProblem& pp, std::shared_ptr<const Scenario> window) {
   const Scenario& s = *window;
-  if (windowShape(s) != windowShape(*pp.scenario)) throw std::logic_error("updateWindow: a window of another shape");
   const Layout& L = pp.layout;
   const Window w = planWindow(s);
   const int K = s.robot.legCount();

@@ -26,5 +26,8 @@ std::string windowShape(const Scenario& window);
 /// `window`: what assemble(window) would give, without the assembly.
 /// Throws std::logic_error when the shapes differ.
 void updateWindow(PlanningProblem& problem, std::shared_ptr<const Scenario> window);
+/// updateWindow where the caller has found the shapes equal (a replanner
+/// keeps its problems by windowShape): they are not computed again.
+void updateSameShapeWindow(PlanningProblem& problem, std::shared_ptr<const Scenario> window);
 
 }  // namespace kleg

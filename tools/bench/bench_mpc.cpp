@@ -2,12 +2,14 @@
 /// sideways by 150 N) replanned every 0.02 s over a 0.6 s window (30
 /// intervals), per solver and per start of each window: from the previous
 /// solution shifted with its multipliers, with x only (the baseline), and
-/// cold from the plain guess. Per row: median and p99 per-tick solve time,
-/// median setup (the window's data, its problem updated or assembled, the
-/// shifted start), mean iterations, the rate the solves would hold, the
-/// ticks over the 0.02 s deadline, and the final position error.
+/// cold from the plain guess, the loop run R times. Per row, over the ticks
+/// of every run: median and p99 per-tick solve time, median setup (the
+/// window's data, its problem updated or assembled, the shifted start),
+/// median and p99 CPU time of a tick's setup and solve (the targets: 0.5 ms
+/// and 1 ms), mean iterations, the rate the solves would hold, the ticks
+/// over the 0.02 s deadline, and the final position error of the last run.
 ///
-///   kleg_bench_mpc [SCENARIO] [--solver a,b] [--warm-barrier MU]
+///   kleg_bench_mpc [SCENARIO] [--solver a,b] [--repeats R] [--set model=rigid_body] [--warm-barrier MU]
 
 #include <algorithm>
 #include <cmath>
@@ -27,6 +29,9 @@ namespace {
 
 using namespace kleg;
 
+constexpr double kMedianTarget = 0.5e-3;  ///< [s] CPU time of a tick's setup and solve
+constexpr double kTailTarget = 1e-3;      ///< [s] its 99th percentile
+
 constexpr const char* kAbout =
     "The closed loop of a receding-horizon scenario per solver: warm with "
     "multipliers, warm with x only, and cold.";
@@ -44,7 +49,7 @@ struct Mode {
 };
 
 void row(const std::shared_ptr<const Scenario>& scenario, const std::string& solver, const Mode& mode,
-         double warm_barrier) {
+         double warm_barrier, int repeats) {
   SolverOptions options = scenario->solver;
   options.name = solver;
   options.verbose = false;
@@ -54,26 +59,35 @@ void row(const std::shared_ptr<const Scenario>& scenario, const std::string& sol
   settings.replan.warm_multipliers = mode.multipliers;
   if (warm_barrier > 0.0) settings.replan.warm_barrier = warm_barrier;
   settings.tick_intervals = 1;
-  const ClosedLoopRun run = runClosedLoop(scenario, options, settings);
-  if (!run.first_plan.usable()) {
-    std::printf("| %-9s | %-11s | the first plan failed: %s\n", solver.c_str(), mode.name, run.first_plan.brief().c_str());
-    return;
+  std::vector<double> solve, setup, cpu;
+  double iterations = 0.0, busy = 0.0, error = 0.0;
+  int missed = 0, failed = 0;
+  std::size_t ticks = 0;
+  for (int r = 0; r < repeats; ++r) {
+    const ClosedLoopRun run = runClosedLoop(scenario, options, settings);
+    if (!run.first_plan.usable()) {
+      std::printf("| %-9s | %-11s | the first plan failed: %s\n", solver.c_str(), mode.name,
+                  run.first_plan.brief().c_str());
+      return;
+    }
+    for (const TickRecord& t : run.ticks) {
+      if (t.held && t.iterations == 0) continue;  // the last interval runs on the plan before it
+      solve.push_back(t.solve_seconds);
+      setup.push_back(t.setup_seconds);
+      cpu.push_back(t.cpu_seconds);
+      iterations += t.iterations;
+      busy += t.solve_seconds + t.setup_seconds;
+    }
+    missed += run.missedDeadlines();
+    failed += run.failedSolves();
+    ticks += run.ticks.size();
+    error = (run.final_state.com.head<2>() - scenario->task.goal).norm();
   }
-  std::vector<double> solve, setup;
-  double iterations = 0.0, busy = 0.0;
-  for (const TickRecord& t : run.ticks) {
-    if (t.held && t.iterations == 0) continue;  // the last interval runs on the plan before it
-    solve.push_back(t.solve_seconds);
-    setup.push_back(t.setup_seconds);
-    iterations += t.iterations;
-    busy += t.solve_seconds + t.setup_seconds;
-  }
-  const double error = (run.final_state.com.head<2>() - scenario->task.goal).norm();
-  std::printf("| %-9s | %-11s | %8.2f | %8.2f | %8.3f | %5.2f | %7.0f | %4d/%-4zu | %5d | %7.4f |\n", solver.c_str(),
-              mode.name, 1e3 * quantile(solve, 0.5), 1e3 * quantile(solve, 0.99), 1e3 * quantile(setup, 0.5),
+  std::printf("| %-9s | %-11s | %8.2f | %8.2f | %8.3f | %7.3f | %7.3f | %5.2f | %7.0f | %4d/%-4zu | %5d | %7.4f |\n",
+              solver.c_str(), mode.name, 1e3 * quantile(solve, 0.5), 1e3 * quantile(solve, 0.99),
+              1e3 * quantile(setup, 0.5), 1e3 * quantile(cpu, 0.5), 1e3 * quantile(cpu, 0.99),
               solve.empty() ? 0.0 : iterations / static_cast<double>(solve.size()),
-              busy > 0.0 ? static_cast<double>(solve.size()) / busy : 0.0, run.missedDeadlines(), run.ticks.size(),
-              run.failedSolves(), error);
+              busy > 0.0 ? static_cast<double>(solve.size()) / busy : 0.0, missed, ticks, failed, error);
   std::fflush(stdout);
 }
 
@@ -82,24 +96,28 @@ void row(const std::shared_ptr<const Scenario>& scenario, const std::string& sol
 int main(int argc, char** argv) {
   std::string file = std::string(KLEG_EXAMPLES_DIR) + "/quadruped_mpc.yaml";
   std::vector<std::string> solvers = {"kleg-ipm", "ipopt"};
+  std::vector<std::string> overrides;
   double warm_barrier = 0.0;  // 0: ReplanSettings' own
+  int repeats = 6;            // 6 × 180 ticks of quadruped_mpc
   kleg::bench::CommandLine command_line("kleg_bench_mpc", kAbout);
-  command_line.scenario(file).solvers(solvers).option("--warm-barrier", warm_barrier,
-                                                      "the barrier a warm start begins at (0: the loop's own)");
+  command_line.scenario(file).solvers(solvers).repeats(repeats).overrides(overrides).option(
+      "--warm-barrier", warm_barrier, "the barrier a warm start begins at (0: the loop's own)");
   if (const int status = command_line.parse(argc, argv); status >= 0) return status;
   std::shared_ptr<const Scenario> scenario;
   try {
-    scenario = std::make_shared<const Scenario>(loadScenarioFile(file));
+    scenario = std::make_shared<const Scenario>(loadScenarioFile(file, overrides));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
   }
-  std::printf("%s: window 0.6 s (%d intervals of %.3g s), a tick per interval, deadline %.3g s\n\n", file.c_str(),
-              static_cast<int>(std::lround(0.6 / scenario->gait.dt)), scenario->gait.dt, scenario->gait.dt);
-  std::printf("| solver    | start       | median ms | p99 ms | setup ms | iter. | rate Hz | missed    | fails | final m |\n");
-  std::printf("|-----------|-------------|----------:|-------:|---------:|------:|--------:|----------:|------:|--------:|\n");
+  std::printf("%s (model %s): window 0.6 s (%d intervals of %.3g s), a tick per interval, deadline %.3g s, "
+              "%d runs of the loop per row; CPU targets: median %.3g ms, p99 %.3g ms\n\n",
+              file.c_str(), modelName(scenario->model), static_cast<int>(std::lround(0.6 / scenario->gait.dt)),
+              scenario->gait.dt, scenario->gait.dt, repeats, 1e3 * kMedianTarget, 1e3 * kTailTarget);
+  std::printf("| solver    | start       | median ms | p99 ms | setup ms | CPU ms | CPU p99 | iter. | rate Hz | missed    | fails | final m |\n");
+  std::printf("|-----------|-------------|----------:|-------:|---------:|-------:|--------:|------:|--------:|----------:|------:|--------:|\n");
   const Mode modes[] = {{"multipliers", true, true}, {"x only", true, false}, {"cold", false, false}};
   for (const std::string& solver : solvers)
-    for (const Mode& mode : modes) row(scenario, solver, mode, warm_barrier);
+    for (const Mode& mode : modes) row(scenario, solver, mode, warm_barrier, repeats);
   return 0;
 }
