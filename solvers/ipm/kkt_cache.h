@@ -2,9 +2,9 @@
 /// The analysis of a StagedKkt (its fronts, destinations and storage) kept
 /// from one solve for the next: a Problem solved again, or another Problem
 /// with the same patterns — a receding-horizon replanner's next window —
-/// skips the analysis and reuses the fronts' memory. One StagedKkt is kept
-/// per thread, the one given back last in it; a solve that finds it taken
-/// or made for other patterns analyses its own.
+/// skips the analysis and reuses the fronts' memory. Each thread keeps the
+/// StagedKkts given back last in it, a few dozen at most; a solve that finds
+/// none made for its patterns (or the one that is taken) analyses its own.
 
 #include <memory>
 #include <vector>
@@ -17,8 +17,8 @@ namespace kleg {
 /// variables of `problem`, else a new one.
 std::unique_ptr<StagedKkt> borrowStagedKkt(const Problem& problem, const std::vector<char>& fixed);
 
-/// Keeps `kkt` for the next borrowStagedKkt of this thread, dropping the one
-/// kept before.
+/// Keeps `kkt` for a later borrowStagedKkt of this thread, dropping the one
+/// given back longest ago when the thread keeps its most.
 void giveBackStagedKkt(std::unique_ptr<StagedKkt> kkt);
 
 }  // namespace kleg

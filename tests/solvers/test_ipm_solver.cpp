@@ -331,6 +331,28 @@ TEST(StagedKkt, IsKeptForTheNextProblemOfTheSamePatternsOnly) {
   EXPECT_EQ(kkt->frontCount(), finer.layout.knot_count);
 }
 
+TEST(StagedKkt, IsKeptForEachOfTheShapesAReplannerTakesInTurn) {
+  // A receding-horizon window alternates between shapes: each keeps its analysis.
+  const PlanningProblem coarse = problemFrom(smallTrot(0.1)), finer = problemFrom(smallTrot(0.05));
+  const std::vector<char> coarse_free(static_cast<std::size_t>(coarse.problem.variableCount()), 0),
+      finer_free(static_cast<std::size_t>(finer.problem.variableCount()), 0);
+  std::unique_ptr<StagedKkt> kkt = borrowStagedKkt(coarse.problem, coarse_free);
+  const StagedKkt* coarse_analysis = kkt.get();
+  giveBackStagedKkt(std::move(kkt));
+  kkt = borrowStagedKkt(finer.problem, finer_free);
+  const StagedKkt* finer_analysis = kkt.get();
+  EXPECT_NE(finer_analysis, coarse_analysis);
+  giveBackStagedKkt(std::move(kkt));
+  for (int turn = 0; turn < 3; ++turn) {
+    kkt = borrowStagedKkt(coarse.problem, coarse_free);
+    EXPECT_EQ(kkt.get(), coarse_analysis);
+    giveBackStagedKkt(std::move(kkt));
+    kkt = borrowStagedKkt(finer.problem, finer_free);
+    EXPECT_EQ(kkt.get(), finer_analysis);
+    giveBackStagedKkt(std::move(kkt));
+  }
+}
+
 TEST(StagedKkt, IsKeptPerThreadSoThatAnotherThreadsSolveLeavesIt) {
   const PlanningProblem pp = problemFrom(smallTrot(0.1)), finer = problemFrom(smallTrot(0.05));
   const std::vector<char> free(static_cast<std::size_t>(pp.problem.variableCount()), 0);
