@@ -1,5 +1,6 @@
 #include "kleg/core/output/output_folder.h"
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <sys/file.h>
 #include <sys/stat.h>
@@ -14,8 +15,10 @@
 #include <cstring>
 #include <filesystem>
 #include <optional>
+#include <string_view>
 #include <thread>
 #include <utility>
+#include <vector>
 
 namespace kleg {
 namespace {
@@ -29,7 +32,7 @@ const char* const kOutputNames[] = {"solution.json", "trajectory.csv", "summary.
                                     "plan.gif",      "layout.png",   "orientation.png", "models.png",
                                     "mpc.csv",       "mpc.json",      "plan.html",    "simulate.csv",  "simulate.json"};
 
-bool allDigits(const std::string& text) {
+bool allDigits(std::string_view text) {
   return !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
@@ -41,12 +44,24 @@ std::string sibling(const fs::path& target, const std::string& what) {
   return (target.parent_path() / ("." + target.filename().string() + ".kleg-" + what)).string();
 }
 
-bool isLeftover(const fs::path& target, const std::string& name) {
-  for (const char* what : {"new-", "old-"}) {
-    const std::string prefix = fs::path(sibling(target, what)).filename().string();
-    if (startsWith(name, prefix) && allDigits(name.substr(prefix.size()))) return true;
-  }
-  return false;
+/// Removes every staging or set-aside sibling of `target` (a killed
+/// writer's). Its parent may hold many entries: they are read as names,
+/// each compared with the two prefixes made once.
+void removeLeftovers(const fs::path& target) {
+  const fs::path parent = target.parent_path();
+  const std::string prefixes[] = {fs::path(sibling(target, "new-")).filename().string(),
+                                  fs::path(sibling(target, "old-")).filename().string()};
+  std::vector<std::string> leftovers;
+  DIR* folder = ::opendir(parent.c_str());
+  if (folder == nullptr) return;
+  while (const dirent* entry = ::readdir(folder))
+    for (const std::string& prefix : prefixes)
+      if (std::strncmp(entry->d_name, prefix.c_str(), prefix.size()) == 0 &&
+          allDigits(entry->d_name + prefix.size()))
+        leftovers.emplace_back(entry->d_name);
+  ::closedir(folder);
+  std::error_code error;
+  for (const std::string& name : leftovers) fs::remove_all(parent / name, error);
 }
 
 /// KLEG_TEST_OUTPUT_FAULT=K:SIGNAL raises SIGNAL at the K-th step of a write
@@ -140,13 +155,16 @@ std::string inputNamed(const fs::path& path, const std::vector<std::string>& inp
   return "";
 }
 
-/// Flushes a folder's entries to disk, so a rename in it survives a crash.
-bool syncFolder(const std::string& folder) {
-  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+/// Flushes a file, or a folder's entries, to disk, so that a rename in it
+/// survives a crash.
+bool syncPath(const std::string& path, int flags) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | flags);
   if (fd < 0) return false;
   const bool synced = ::fsync(fd) == 0;
   return ::close(fd) == 0 && synced;
 }
+
+bool syncFolder(const std::string& folder) { return syncPath(folder, O_DIRECTORY); }
 
 }  // namespace
 
@@ -249,8 +267,7 @@ void OutputFolder::open(double lock_wait) {
   locked_ = true;
   step();
   // Holding the lock, every staging or set-aside sibling is a killed writer's.
-  for (const auto& entry : fs::directory_iterator(target.parent_path(), error))
-    if (isLeftover(target, entry.path().filename().string())) fs::remove_all(entry.path(), error);
+  removeLeftovers(target);
   step();
   staging_ = sibling(target, "new-" + std::to_string(::getpid()));
   if (::mkdir(staging_.c_str(), 0777) != 0) {
@@ -289,7 +306,9 @@ void OutputFolder::write(const std::string& name, const std::string& contents) {
     ok = n > 0;
     if (ok) done += static_cast<std::size_t>(n);
   }
-  ok = ok && ::fsync(fd) == 0;
+  // Its data starts on its way to disk now; commit() waits for it. Flushed
+  // one by one here, each file would wait for a journal commit of its own.
+  if (ok) ::sync_file_range(fd, 0, 0, SYNC_FILE_RANGE_WRITE);
   const int why = errno;
   if (fd >= 0 && ::close(fd) != 0) ok = false;
   if (!ok) throw OutputError("cannot write " + folder_ + "/" + name + ": " + std::strerror(why ? why : EIO));
@@ -325,6 +344,8 @@ std::vector<std::string> OutputFolder::commit() {
     if (std::find(names.begin(), names.end(), name) == names.end()) others.push_back(name);
   std::sort(others.begin(), others.end());
   names.insert(names.end(), others.begin(), others.end());
+  for (const std::string& name : written_)
+    if (!syncPath(staging_ + "/" + name, 0)) fail("cannot flush " + name + ": " + std::strerror(errno));
   if (!syncFolder(staging_)) fail(std::string("cannot flush the new outputs: ") + std::strerror(errno));
   step();
 
