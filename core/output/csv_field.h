@@ -13,4 +13,8 @@ namespace kleg {
 /// quotes, each " doubled.
 std::string csvField(std::string_view text);
 
+/// Appends `value` as printf's %.{digits}g writes it, and "nan" for any NaN:
+/// the numbers of trajectory.csv, without a stream's per-number cost.
+void appendCsvNumber(std::string& text, double value, int digits = 10);
+
 }  // namespace kleg

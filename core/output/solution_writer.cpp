@@ -333,43 +333,46 @@ std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const Solv
 std::string trajectoryCsv(const PlanningProblem& pp, const Plan& plan) {
   const Scenario& s = *pp.scenario;
   const std::size_t N = plan.contact.size(), K = s.robot.legs.size();
-  std::ostringstream out;
-  out.precision(10);
+  std::string out;
   const bool turning = !plan.orientation.empty();
-  out << "t [s],com_x [m],com_y [m],com_z [m],lin_mom_x [kg m/s],lin_mom_y [kg m/s],lin_mom_z [kg m/s],"
+  out += "t [s],com_x [m],com_y [m],com_z [m],lin_mom_x [kg m/s],lin_mom_y [kg m/s],lin_mom_z [kg m/s],"
          "ang_mom_x [kg m^2/s],ang_mom_y [kg m^2/s],ang_mom_z [kg m^2/s]";
-  if (turning) out << ",roll [rad],pitch [rad],yaw [rad]";
+  if (turning) out += ",roll [rad],pitch [rad],yaw [rad]";
   // Optimized durations: the step of the interval that starts at the knot.
   const bool timed = !plan.durations.empty();
-  if (timed) out << ",step [s]";
+  if (timed) out += ",step [s]";
   for (const Leg& leg : s.robot.legs)
     for (const char* what : {"contact", "force_x [N]", "force_y [N]", "force_z [N]", "foot_x [m]", "foot_y [m]",
                              "foot_z [m]"})
-      out << "," << csvField(leg.name + "_" + what);
-  out << "\n";
+      out += "," + csvField(leg.name + "_" + what);
+  out += "\n";
   // A value that does not exist is written as nan, so that every row has
   // every column: the force of a leg off the ground, and at knot N (which
   // starts no interval) the contact and forces.
-  const auto number = [](std::ostream& to, double v) { std::isnan(v) ? to << "nan" : to << v; };
+  const auto field = [&out](double v) {
+    out += ',';
+    appendCsvNumber(out, v);
+  };
+  const auto vector = [&field](const Eigen::Vector3d& v) {
+    for (int a = 0; a < 3; ++a) field(v[a]);
+  };
   const double nan = std::numeric_limits<double>::quiet_NaN();
+  out.reserve(out.size() * (plan.time.size() + 1) * 2);
   for (std::size_t i = 0; i < plan.time.size(); ++i) {
-    out << plan.time[i];
-    for (const auto* v : {&plan.com[i], &plan.lin_mom[i], &plan.ang_mom[i]})
-      out << "," << v->x() << "," << v->y() << "," << v->z();
-    if (turning)
-      out << "," << plan.orientation[i].x() << "," << plan.orientation[i].y() << "," << plan.orientation[i].z();
-    if (timed) number(out << ",", i < N ? plan.step[i] : nan);
+    appendCsvNumber(out, plan.time[i]);
+    for (const auto* v : {&plan.com[i], &plan.lin_mom[i], &plan.ang_mom[i]}) vector(*v);
+    if (turning) vector(plan.orientation[i]);
+    if (timed) field(i < N ? plan.step[i] : nan);
     for (std::size_t leg = 0; leg < K; ++leg) {
       const bool interval = i < N;
       const bool on = interval && plan.contact[i][leg];
-      const Eigen::Vector3d F = on ? plan.force[i][leg] : Eigen::Vector3d::Constant(nan);
-      const Eigen::Vector3d& p = footAtKnot(plan, i, leg);
-      number(out << ",", interval ? (on ? 1.0 : 0.0) : nan);
-      for (double v : {F.x(), F.y(), F.z(), p.x(), p.y(), p.z()}) number(out << ",", v);
+      field(interval ? (on ? 1.0 : 0.0) : nan);
+      vector(on ? plan.force[i][leg] : Eigen::Vector3d::Constant(nan));
+      vector(footAtKnot(plan, i, leg));
     }
-    out << "\n";
+    out += "\n";
   }
-  return out.str();
+  return out;
 }
 
 std::string jointsCsv(const JointSpacePlan& joints) {
