@@ -20,10 +20,29 @@ SparseWriter SparseWriter::filler(double* values, const int* slots, bool lower_t
   return w;
 }
 
+namespace {
+
+/// `order` stably sorted by key(entry) in [0, keys): a counting sort.
+template <class Key>
+std::vector<int> stableSortedBy(const std::vector<int>& order, int keys, Key key) {
+  std::vector<int> starts(static_cast<std::size_t>(keys) + 1, 0), sorted(order.size());
+  for (int k : order) ++starts[static_cast<std::size_t>(key(k)) + 1];
+  for (std::size_t b = 1; b < starts.size(); ++b) starts[b] += starts[b - 1];
+  for (int k : order) sorted[static_cast<std::size_t>(starts[static_cast<std::size_t>(key(k))]++)] = k;
+  return sorted;
+}
+
+}  // namespace
+
 SparsityPattern compressPattern(const std::vector<std::pair<int, int>>& recorded, std::vector<int>* slots) {
+  // By (row, col), equal entries in the order recorded: two stable counting
+  // sorts, by column then by row, in time linear in the entries.
+  int rows = 0, cols = 0;
+  for (const auto& [r, c] : recorded) rows = std::max(rows, r + 1), cols = std::max(cols, c + 1);
   std::vector<int> order(recorded.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return recorded[a] < recorded[b]; });
+  order = stableSortedBy(order, cols, [&](int k) { return recorded[static_cast<std::size_t>(k)].second; });
+  order = stableSortedBy(order, rows, [&](int k) { return recorded[static_cast<std::size_t>(k)].first; });
   SparsityPattern pattern;
   slots->assign(recorded.size(), -1);
   for (std::size_t k = 0; k < order.size(); ++k) {
