@@ -61,6 +61,16 @@ TEST_F(Modules, KlegMapsNoBackendItDoesNotRun) {
   expectUnmapped(mapped, {}, "kleg --version");
 }
 
+TEST_F(Modules, ACheckMapsNoSolver) {
+  // The small trot solves with kleg-ipm, the default, and sets no solver.<section>.<key> to check.
+  const RunResult run = launchTraced({"check", scenario_});
+  ASSERT_EQ(run.exit_status, 0) << run.output();
+  const std::set<std::string> mapped = mappedLibraries(run);
+  ASSERT_TRUE(mapped.count("libkleg_core")) << "LD_DEBUG named no library: " << run.err.substr(0, 400);
+  EXPECT_EQ(mapped.count("libkleg_solver_kleg_ipm"), 0u) << "kleg check opened the solver it does not run";
+  expectUnmapped(mapped, {}, "kleg check");
+}
+
 TEST_F(Modules, APlanMapsItsSolverAlone) {
   const RunResult run =
       launchTraced({"plan", scenario_, "--solver", "ipopt", "--out", (folder_ / "out").string(), "--no-plots"});

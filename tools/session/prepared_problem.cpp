@@ -55,7 +55,9 @@ void checkSolverName(const Scenario& scenario) {
     throw InputError(scenario.where("solver.name"), "solver.name",
                      "unknown solver '" + options.name + "' (known: " + known + ")");
   }
-  // The backend's own settings (solver.<section>.<key>), checked by its adapter.
+  // The backend's own settings (solver.<section>.<key>), checked by its
+  // adapter; with none its library stays closed until a solve needs it.
+  if (options.backend_settings.empty()) return;
   const RefusedSetting refused = makeSolver(options.name)->checkOptions(options);
   if (refused.index < 0) return;
   const BackendSetting& s = options.backend_settings[refused.index];
