@@ -49,6 +49,7 @@ find_package(PkgConfig REQUIRED)
 # of its own that holds only its own folder, and gets the roots of the layers
 # below by linking them, so an include of a layer above fails to compile.
 include(tools/cmake/KlegLayer.cmake)
+include(tools/cmake/KlegModuleFace.cmake)
 
 add_subdirectory(core)
 add_subdirectory(phases)

@@ -16,6 +16,9 @@ target_include_directories(kleg_ompl SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_compile_options(kleg_ompl PRIVATE -Wall -Wextra)
 set_target_properties(kleg_ompl PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 install(TARGETS kleg_ompl LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+set(KLEG_OMPL_LIBRARY "$<TARGET_SONAME_FILE_NAME:kleg_ompl>")
+set(KLEG_OMPL_LIBRARY ${KLEG_OMPL_LIBRARY} PARENT_SCOPE)  # the fuzzers compile core again
+target_compile_definitions(kleg_core PRIVATE KLEG_OMPL_LIBRARY="${KLEG_OMPL_LIBRARY}")
 # SHA-256 (core/input/sha256.h) is OpenSSL's libcrypto, opened by the first
 # hash (its SONAME follows OpenSSL's major version).
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)

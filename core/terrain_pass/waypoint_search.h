@@ -29,9 +29,9 @@ class WaypointSearch {
 std::unique_ptr<WaypointSearch> makeWaypointSearch(const Scenario& scenario, const OrientedBox& area,
                                                    const Traversability& traversability);
 
-/// The library (its SONAME: core/CMakeLists.txt sets SOVERSION 0) and its
-/// entry point, kleg_make_waypoint_search, of this type.
-inline constexpr char kWaypointSearchLibrary[] = "libkleg_ompl.so.0";
+/// The library's file name (its SONAME, as core/CMakeLists.txt builds it)
+/// and its entry point, kleg_make_waypoint_search, of this type.
+const char* waypointSearchLibrary();
 inline constexpr char kWaypointSearchEntry[] = "kleg_make_waypoint_search";
 using MakeWaypointSearch = WaypointSearch*(const Scenario&, const OrientedBox&, const Traversability&);
 

@@ -17,7 +17,8 @@ add_library(kleg_fuzz_core STATIC ${KLEG_FUZZ_LIBRARY_SOURCES})
 target_compile_options(kleg_fuzz_core PRIVATE ${KLEG_FUZZ_FLAGS} -fsanitize=fuzzer-no-link)
 target_include_directories(kleg_fuzz_core PUBLIC ${PROJECT_BINARY_DIR}/include/kleg_core ${PROJECT_BINARY_DIR}/include/kleg_phases)
 target_include_directories(kleg_fuzz_core SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-target_compile_definitions(kleg_fuzz_core PRIVATE KLEG_CRYPTO_LIBRARY="${KLEG_CRYPTO_LIBRARY}")
+target_compile_definitions(kleg_fuzz_core PRIVATE KLEG_CRYPTO_LIBRARY="${KLEG_CRYPTO_LIBRARY}"
+  KLEG_OMPL_LIBRARY="${KLEG_OMPL_LIBRARY}")
 target_link_libraries(kleg_fuzz_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json ${OMPL_LIBRARIES}
   ${CMAKE_DL_LIBS})
 

@@ -58,7 +58,7 @@ inline void evaluateAtInitialGuess(const Problem& problem) {
 inline void loadAndAssemble(ConfigNode root) {
   // The OMPL search is compiled into the fuzzers, not opened as libkleg_ompl.
   static const bool provided = [] {
-    provideModuleSymbol(kWaypointSearchLibrary, kWaypointSearchEntry, reinterpret_cast<void*>(&kleg_make_waypoint_search));
+    provideModuleSymbol(waypointSearchLibrary(), kWaypointSearchEntry, reinterpret_cast<void*>(&kleg_make_waypoint_search));
     return true;
   }();
   (void)provided;

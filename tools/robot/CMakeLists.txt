@@ -61,14 +61,10 @@ set_target_properties(kleg_robot PROPERTIES BUILD_RPATH "${KLEG_PINOCCHIO_PREFIX
 # robot layer catches for its one-line error.
 find_library(KLEG_CONSOLE_BRIDGE console_bridge PATHS ${KLEG_PINOCCHIO_PREFIX}/lib NO_DEFAULT_PATH REQUIRED)
 target_link_libraries(kleg_robot PRIVATE ${KLEG_CONSOLE_BRIDGE} nlohmann_json::nlohmann_json)
-target_compile_definitions(kleg_robot PRIVATE KLEG_ROBOT_PACKAGES="${KLEG_PINOCCHIO_PREFIX}/share"
-  KLEG_ROBOT_LIBRARY="$<TARGET_SONAME_FILE_NAME:kleg_robot>")
+target_compile_definitions(kleg_robot PRIVATE KLEG_ROBOT_PACKAGES="${KLEG_PINOCCHIO_PREFIX}/share")
 
 # The front ends open the library when a scenario first reads a URDF
 # (robot_module.h): they link this, for its headers and the build order.
-add_library(kleg_robot_module INTERFACE)
+kleg_add_module_face(kleg_robot_module kleg_robot)
 target_link_libraries(kleg_robot_module INTERFACE kleg_core)
-target_include_directories(kleg_robot_module INTERFACE ${PROJECT_BINARY_DIR}/include/kleg_robot)
-target_compile_definitions(kleg_robot_module INTERFACE KLEG_ROBOT_LIBRARY="$<TARGET_SONAME_FILE_NAME:kleg_robot>")
-add_dependencies(kleg_robot_module kleg_robot)
 

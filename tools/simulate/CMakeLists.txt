@@ -79,16 +79,12 @@ set_target_properties(kleg_simulate PROPERTIES BUILD_RPATH "${KLEG_MUJOCO_DIR};$
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};${KLEG_MUJOCO_DIR};${KLEG_PINOCCHIO_PREFIX}/lib")
 # package:// meshes are looked for in .venv's robot packages too (tools/install-deps.sh).
 target_compile_definitions(kleg_simulate PRIVATE
-  KLEG_CMEEL_SHARE="$<$<BOOL:${KLEG_PINOCCHIO_PREFIX}>:${KLEG_PINOCCHIO_PREFIX}/share>"
-  KLEG_SIMULATE_LIBRARY="$<TARGET_SONAME_FILE_NAME:kleg_simulate>")
+  KLEG_CMEEL_SHARE="$<$<BOOL:${KLEG_PINOCCHIO_PREFIX}>:${KLEG_PINOCCHIO_PREFIX}/share>")
 # Internal: no header of it is part of the package; the library is installed
 # for the kleg binary that opens it.
 install(TARGETS kleg_simulate LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
 # The command line opens the library when it first simulates
 # (simulate_module.h): it links this, for its headers and the build order.
-add_library(kleg_simulate_module INTERFACE)
+kleg_add_module_face(kleg_simulate_module kleg_simulate)
 target_link_libraries(kleg_simulate_module INTERFACE kleg_core kleg_replan kleg_robot_module)
-target_include_directories(kleg_simulate_module INTERFACE ${PROJECT_BINARY_DIR}/include/kleg_simulate)
-target_compile_definitions(kleg_simulate_module INTERFACE KLEG_SIMULATE_LIBRARY="$<TARGET_SONAME_FILE_NAME:kleg_simulate>")
-add_dependencies(kleg_simulate_module kleg_simulate)
