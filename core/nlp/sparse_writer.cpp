@@ -44,6 +44,8 @@ SparsityPattern compressPattern(const std::vector<std::pair<int, int>>& recorded
   order = stableSortedBy(order, cols, [&](int k) { return recorded[static_cast<std::size_t>(k)].second; });
   order = stableSortedBy(order, rows, [&](int k) { return recorded[static_cast<std::size_t>(k)].first; });
   SparsityPattern pattern;
+  pattern.rows.reserve(recorded.size());
+  pattern.cols.reserve(recorded.size());
   slots->assign(recorded.size(), -1);
   for (std::size_t k = 0; k < order.size(); ++k) {
     const auto& entry = recorded[static_cast<std::size_t>(order[k])];
