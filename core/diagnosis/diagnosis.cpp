@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <utility>
 
 #include "kleg/core/input/error.h"
 
@@ -236,6 +237,16 @@ std::vector<DiagnosisFinding> findingsOf(const PlanningProblem& pp, const Elasti
   std::vector<DiagnosisFinding> findings;
   for (auto& entry : ranked) findings.push_back(std::move(entry.second));
   return findings;
+}
+
+void adoptElasticOptimum(const Problem& problem, Eigen::VectorXd least_infeasible, SolverResult& result) {
+  if (result.status != SolverStatus::kInfeasible || least_infeasible.size() != result.x.size()) return;
+  result.x = std::move(least_infeasible);
+  result.objective = problem.objective(result.x.data());
+  result.max_violation = problem.maxViolation(result.x.data());
+  result.row_multipliers.resize(0);
+  result.lower_multipliers.resize(0);
+  result.upper_multipliers.resize(0);
 }
 
 }  // namespace kleg

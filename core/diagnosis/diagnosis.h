@@ -41,6 +41,13 @@ SolverOptions diagnosisOptions(const SolverOptions& failed_options, const Solver
 Diagnosis diagnose(const PlanningProblem& problem, const SolverResult& failed, const SolverOptions& failed_options,
                    const ElasticSolve& solve, Eigen::VectorXd* least_infeasible = nullptr);
 
+/// Where `result` stopped infeasible, at a point of local infeasibility (one
+/// of many, which need not miss what the diagnosis names: restoration weighs
+/// every row alike), it becomes the elastic optimum `least_infeasible` from
+/// diagnose(), with that point's objective and violation and no multipliers.
+/// Any other result, or an empty optimum, is left as it is.
+void adoptElasticOptimum(const Problem& problem, Eigen::VectorXd least_infeasible, SolverResult& result);
+
 /// The findings of the elastic solution `x` (of elastic.problem's size).
 std::vector<DiagnosisFinding> findingsOf(const PlanningProblem& problem, const ElasticProblem& elastic,
                                          const Eigen::VectorXd& x);

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <utility>
 
 #include "kleg/core/diagnosis/diagnosis.h"
 #include "kleg/core/output/warm_start.h"
@@ -45,18 +46,7 @@ void diagnoseSolve(const PreparedProblem& prepared, Solves& solves, const std::s
         return makeSolver(elastic_solver)->solveFrom(problem, elastic, start);
       },
       &least_infeasible);
-  // Where the solver stopped at a point of local infeasibility, that point
-  // is one of many and need not miss what the diagnosis names (restoration
-  // weighs every row alike): the plan is the elastic optimum instead.
-  SolverResult& result = solves.result;
-  if (result.status != SolverStatus::kInfeasible || least_infeasible.size() != result.x.size()) return;
-  const Problem& problem = prepared.problem->problem;
-  result.x = std::move(least_infeasible);
-  result.objective = problem.objective(result.x.data());
-  result.max_violation = problem.maxViolation(result.x.data());
-  result.row_multipliers.resize(0);
-  result.lower_multipliers.resize(0);
-  result.upper_multipliers.resize(0);
+  adoptElasticOptimum(prepared.problem->problem, std::move(least_infeasible), solves.result);
 }
 
 std::optional<JointSpacePlan> planJointSpace(const PlanningProblem& problem, const Plan& plan) {
