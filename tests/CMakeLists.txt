@@ -128,10 +128,18 @@ endif()
 
 # The Python module (tests/python, pytest in .venv).
 if(TARGET kleg_python)
-  add_test(NAME python_module
-    COMMAND ${KLEG_PYTHON_INTERPRETER} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  set_tests_properties(python_module PROPERTIES TIMEOUT 300 COST 50 ENVIRONMENT
+  # In two parts that run side by side: the sweeps (their process pools and
+  # Dask clusters take most of the time) and the rest.
+  set(python_environment
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;KLEG_BINARY=$<TARGET_FILE:kleg_cli>;KLEG_JUMP_PLUGIN=$<TARGET_FILE:kleg_jump_phase>")
+  file(GLOB python_sweep_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_sweep*.py)
+  list(TRANSFORM python_sweep_tests PREPEND "--ignore=" OUTPUT_VARIABLE python_not_sweep)
+  add_test(NAME python_module
+    COMMAND ${KLEG_PYTHON_INTERPRETER} -m pytest -q -p no:cacheprovider ${python_not_sweep} ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  add_test(NAME python_module_sweep
+    COMMAND ${KLEG_PYTHON_INTERPRETER} -m pytest -q -p no:cacheprovider ${python_sweep_tests})
+  set_tests_properties(python_module PROPERTIES TIMEOUT 300 COST 20 ENVIRONMENT "${python_environment}")
+  set_tests_properties(python_module_sweep PROPERTIES TIMEOUT 300 COST 35 ENVIRONMENT "${python_environment}")
   # The checked-in stubs are what nanobind's stubgen makes of the built module.
   add_test(NAME python_stubs
     COMMAND ${KLEG_PYTHON_INTERPRETER} ${PROJECT_SOURCE_DIR}/tools/python/stubs.py --check --build ${PROJECT_BINARY_DIR})
@@ -147,11 +155,21 @@ endif()
 # The viewer page in headless Chromium (tests/viewer). Without node, npm or
 # Chromium it fails and says what to install: it is never skipped.
 if(KLEG_NODE AND KLEG_NPM)
-  add_test(NAME viewer_browser COMMAND ${KLEG_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/test_viewer.mjs)
-  # Alone, so that its frame-rate figure measures the page, not the tests beside it.
-  # 450 s: on a machine at a load of 18 the tests take 300 s and more.
-  set_tests_properties(viewer_browser PROPERTIES LABELS script TIMEOUT 450 RUN_SERIAL TRUE ENVIRONMENT
+  set(viewer_environment
     "KLEG_BINARY=$<TARGET_FILE:kleg_cli>;KLEG_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples;KLEG_VIEWER_NODE_MODULES=${KLEG_VIEWER_NODE_MODULES};KLEG_ROBOT_PACKAGES=${KLEG_PINOCCHIO_PREFIX}/share")
+  # The frame-rate test alone, so that its figure measures the page, not the
+  # tests beside it; the others in two shards that run beside the rest.
+  # 450 s: on a machine at a load of 18 the tests take 300 s and more.
+  set(frame_rate "^a 960-interval plan")
+  add_test(NAME viewer_browser_frame_rate COMMAND ${KLEG_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/test_viewer.mjs "${frame_rate}")
+  set_tests_properties(viewer_browser_frame_rate PROPERTIES LABELS script TIMEOUT 450 RUN_SERIAL TRUE
+    ENVIRONMENT "${viewer_environment}")
+  foreach(shard RANGE 1)
+    add_test(NAME viewer_browser_${shard} COMMAND ${KLEG_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/test_viewer.mjs
+      "^(?!${frame_rate})" ${shard}/2)
+    set_tests_properties(viewer_browser_${shard} PROPERTIES LABELS script TIMEOUT 450 COST 30
+      ENVIRONMENT "${viewer_environment}")
+  endforeach()
 else()
   add_test(NAME viewer_browser COMMAND sh -c
     "echo 'viewer_browser: node and npm are missing, so the viewer was not built (tools/install-deps.sh installs nodejs, npm and chromium)' >&2; exit 1")

@@ -19,7 +19,7 @@
 // hidden by its legend entry.
 //
 //   KLEG_BINARY=build/bin/kleg KLEG_EXAMPLES_DIR=examples KLEG_ROBOT_PACKAGES=.venv/.../cmeel.prefix/share \
-//   KLEG_VIEWER_NODE_MODULES=build/tools/viewer/npm/node_modules node tests/viewer/test_viewer.mjs [NAME_PATTERN]
+//   KLEG_VIEWER_NODE_MODULES=build/tools/viewer/npm/node_modules node tests/viewer/test_viewer.mjs [NAME_PATTERN [INDEX/COUNT]]
 import assert from 'node:assert/strict';
 import { execFileSync, spawnSync } from 'node:child_process';
 import crypto from 'node:crypto';
@@ -887,6 +887,17 @@ test('a simulation is drawn over its plan, moves with the slider, and its legend
   await page.close();
 });
 
+// An argument (a regular expression) runs only the tests whose name matches
+// it; a second, INDEX/COUNT, only those of them whose place, counted from 0,
+// is INDEX modulo COUNT, so that ctest can run shards side by side.
+const only = new RegExp(process.argv[2] ?? '');
+const [index, count] = (process.argv[3] ?? '0/1').split('/').map(Number);
+const chosen = tests.filter((t) => only.test(t.name)).filter((_, place) => place % count === index);
+if (!(count >= 1 && index >= 0 && index < count) || !chosen.length) {
+  fs.rmSync(work, { recursive: true, force: true });
+  console.error(`test_viewer: no test matches ${only} in shard ${process.argv[3] ?? '0/1'} (INDEX/COUNT, 0 <= INDEX < COUNT)`);
+  process.exit(1);
+}
 const browser = await chromium.launch({
   executablePath: CHROMIUM,
   // WebGL in software, through ANGLE's SwiftShader backend for WebGL.
@@ -894,10 +905,8 @@ const browser = await chromium.launch({
 });
 let passed = 0;
 let failed = 0;
-// An argument (a regular expression) runs only the tests whose name matches it.
-const only = new RegExp(process.argv[2] ?? '');
 try {
-  for (const { name, body } of tests.filter((t) => only.test(t.name))) {
+  for (const { name, body } of chosen) {
     const begin = Date.now();
     try {
       await body(browser);
