@@ -69,6 +69,11 @@ CommandLine& CommandLine::option(const std::string& name, double& value, const s
   return *this;
 }
 
+CommandLine& CommandLine::flag(const std::string& name, bool& value, const std::string& help) {
+  app_->add_flag(name, value, help);
+  return *this;
+}
+
 int CommandLine::parse(int argc, char** argv) {
   try {
     app_->parse(argc, argv);

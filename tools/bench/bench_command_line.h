@@ -36,6 +36,8 @@ class CommandLine {
   CommandLine& option(const std::string& name, std::string& value, const std::string& help);
   CommandLine& option(const std::string& name, std::vector<std::string>& values, const std::string& help);
   CommandLine& option(const std::string& name, double& value, const std::string& help);
+  /// A switch: `name` with its dashes, true when given.
+  CommandLine& flag(const std::string& name, bool& value, const std::string& help);
 
   /// Reads argv: −1 to go on, or the status to exit with, 0 after --help
   /// (printed on stdout) and 2 after a bad argument (one line on stderr).

@@ -13,9 +13,13 @@
 /// the iterations of the optimized problem from its own guess, from that
 /// guess with P replaced by the optimum's, and from there with the
 /// optimum's multipliers too (where the solver takes them): how much of the
-/// iterations a better guess of P could save.
+/// iterations a better guess of P could save. With --starts, per grid also
+/// the swing rows the guess and the optimum hold, and the iterations from
+/// the drawn plan's optimum: whether the guess of P or that of the rest
+/// stands between the start and the optimum.
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -58,6 +62,67 @@ Eigen::VectorXd guessWithSwingsOf(const kleg::PlanningProblem& pp, const Eigen::
   return guess;
 }
 
+/// One swing block's rows at the guess and at the optimum. The optimum
+/// holds a row whose multiplier exceeds kHeld; the guess holds one within
+/// kGuessHeld [m] of a bound (it keeps them kSwingGuessMargin inside).
+struct SwingRows {
+  static constexpr double kHeld = 1e-3, kGuessHeld = 0.004;
+  int rows = 0, held = 0, guess_held = 0, guess_only = 0, violated = 0;
+  double worst = 0.0, y_optimum = 0.0, y_guess = 0.0;
+};
+
+SwingRows swingRows(const kleg::Problem& problem, std::size_t block, const Eigen::VectorXd& g_guess,
+                    const Eigen::VectorXd& y_optimum) {
+  SwingRows rows;
+  const int first = problem.constraintOffset(block);
+  rows.rows = problem.constraintBlocks()[block]->rows();
+  const Eigen::VectorXd& y_guess = problem.initialMultipliers();
+  for (int r = first; r < first + rows.rows; ++r) {
+    const double gap = std::min(g_guess[r] - problem.constraintLower()[r], problem.constraintUpper()[r] - g_guess[r]);
+    const bool held = std::abs(y_optimum[r]) > SwingRows::kHeld, guess_held = gap <= SwingRows::kGuessHeld;
+    rows.held += held;
+    rows.guess_held += held && guess_held;
+    rows.guess_only += !held && guess_held;
+    if (gap < 0.0) ++rows.violated, rows.worst = std::max(rows.worst, -gap);
+    rows.y_optimum = std::max(rows.y_optimum, std::abs(y_optimum[r]));
+    rows.y_guess = std::max(rows.y_guess, std::abs(y_guess[r]));
+  }
+  return rows;
+}
+
+/// The optimized problem's start with every variable, row and bound
+/// multiplier the drawn problem has taken from its optimum (matched by
+/// block name, the rows by block order, which the swing blocks only extend),
+/// P and the swing rows' multipliers from the guess.
+kleg::StartPoint startFromDrawn(const kleg::Problem& optimized, const kleg::Problem& drawn,
+                                const kleg::SolverResult& optimum) {
+  kleg::StartPoint start;
+  start.x = optimized.initialGuess();
+  start.lower_multipliers = Eigen::VectorXd::Zero(optimized.variableCount());
+  start.upper_multipliers = Eigen::VectorXd::Zero(optimized.variableCount());
+  for (const kleg::VariableBlock& to : optimized.variableBlocks())
+    for (const kleg::VariableBlock& from : drawn.variableBlocks())
+      if (from.name == to.name && from.size == to.size) {
+        start.x.segment(to.offset, to.size) = optimum.x.segment(from.offset, from.size);
+        if (optimum.lower_multipliers.size() == 0) continue;
+        start.lower_multipliers.segment(to.offset, to.size) = optimum.lower_multipliers.segment(from.offset, from.size);
+        start.upper_multipliers.segment(to.offset, to.size) = optimum.upper_multipliers.segment(from.offset, from.size);
+      }
+  start.row_multipliers = optimized.initialMultipliers();
+  if (optimum.row_multipliers.size() == drawn.constraintCount())
+    start.row_multipliers.head(drawn.constraintCount()) = optimum.row_multipliers;
+  start.barrier = optimum.barrier;
+  return start;
+}
+
+/// Whether the optimized problem's blocks begin with the drawn one's.
+bool rowsAlign(const kleg::Problem& optimized, const kleg::Problem& drawn) {
+  if (drawn.constraintBlocks().size() > optimized.constraintBlocks().size()) return false;
+  for (std::size_t b = 0; b < drawn.constraintBlocks().size(); ++b)
+    if (drawn.constraintBlocks()[b]->name() != optimized.constraintBlocks()[b]->name()) return false;
+  return true;
+}
+
 struct Grid {
   std::string dt;
   std::vector<Case> cases;  ///< drawn, optimized
@@ -78,8 +143,11 @@ int main(int argc, char** argv) {
   std::vector<std::string> steps{"0.02", "0.01", "0.005", "0.0025"};
   std::vector<std::string> overrides;
   int repeats = 7;
+  bool starts = false;
   kleg::bench::CommandLine command_line("kleg_bench_swing", kAbout);
   command_line.scenario(scenario_path).repeats(repeats).solver(solver_name).steps(steps).overrides(overrides);
+  command_line.flag("--starts", starts, "also the swing rows at the guess and at the optimum, and the iterations "
+                                        "from the drawn optimum");
   if (const int status = command_line.parse(argc, argv); status >= 0) return status;
   const std::unique_ptr<kleg::Solver> solver = kleg::makeSolver(solver_name);
   if (!solver) {
@@ -166,6 +234,42 @@ int main(int argc, char** argv) {
     }
     std::printf("%27s %8s %6.0f %9d %14s\n", "", grid.dt.c_str(), median(c.iterations), from_p,
                 with_multipliers.c_str());
+  }
+  if (!starts) return 0;
+
+  std::printf("optimized, the swing rows (held at the optimum: |y| > %g; by the guess: within %g m of a bound):\n",
+              SwingRows::kHeld, SwingRows::kGuessHeld);
+  std::printf("%8s %-20s %6s %5s %11s %11s %9s %8s %12s %10s\n", "dt", "block", "rows", "held", "guess too",
+              "guess only", "violated", "by[m]", "|y| optimum", "|y| guess");
+  for (const Grid& grid : grids) {
+    const Case& c = grid.cases[1];
+    const kleg::Problem& problem = c.pp.problem;
+    if (!c.last.usable() || c.last.row_multipliers.size() != problem.constraintCount()) continue;
+    Eigen::VectorXd g(problem.constraintCount());
+    if (!problem.constraints(problem.initialGuess().data(), g.data()).ok()) continue;
+    for (std::size_t b = 0; b < problem.constraintBlocks().size(); ++b) {
+      const std::string& name = problem.constraintBlocks()[b]->name();
+      if (name.rfind("swing", 0) != 0) continue;
+      const SwingRows rows = swingRows(problem, b, g, c.last.row_multipliers);
+      std::printf("%8s %-20s %6d %5d %11d %11d %9d %8.4f %12.3g %10.3g\n", grid.dt.c_str(), name.c_str(), rows.rows,
+                  rows.held, rows.guess_held, rows.guess_only, rows.violated, rows.worst, rows.y_optimum, rows.y_guess);
+    }
+  }
+  std::printf("optimized, iterations from the drawn optimum: %8s %6s %6s %14s %15s\n", "dt", "drawn", "x", "x, multipliers",
+              "objective");
+  for (const Grid& grid : grids) {
+    const Case &drawn = grid.cases[0], &optimized = grid.cases[1];
+    if (!drawn.last.usable() || !rowsAlign(optimized.pp.problem, drawn.pp.problem)) continue;
+    const kleg::StartPoint start = startFromDrawn(optimized.pp.problem, drawn.pp.problem, drawn.last);
+    kleg::StartPoint only_x;
+    only_x.x = start.x;
+    const kleg::SolverResult from_x = solver->solveFrom(optimized.pp.problem, optimized.options, only_x);
+    std::string with_multipliers = "-";
+    if (solver->takesMultipliers() && start.row_multipliers.size() > 0)
+      with_multipliers =
+          std::to_string(solver->solveFrom(optimized.pp.problem, optimized.options, start).iterations);
+    std::printf("%45s %8s %6.0f %6d %14s %15.10g\n", "", grid.dt.c_str(), median(drawn.iterations), from_x.iterations,
+                with_multipliers.c_str(), from_x.objective);
   }
   return 0;
 }
