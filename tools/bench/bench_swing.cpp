@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "kleg/core/blocks/foot_box_constraint.h"
 #include "kleg/core/problem/planning_problem.h"
 #include "kleg/core/scenario/scenario.h"
 #include "kleg/phases/scenario_loader.h"
@@ -69,10 +70,31 @@ struct SwingRows {
   static constexpr double kHeld = 1e-3, kGuessHeld = 0.004;
   int rows = 0, held = 0, guess_held = 0, guess_only = 0, violated = 0;
   double worst = 0.0, y_optimum = 0.0, y_guess = 0.0;
+  int held_lift_off = 0;      ///< of `held`, rows on S_lift at a lift-off knot
+  double y_lift_off = 0.0;    ///< their largest multiplier at the optimum
+  double worst_lift_off = 0.0;  ///< how far the guess leaves their bounds [m]
 };
 
+/// Per row of the swing reachability block: whether it bounds S_lift at a
+/// lift-off knot (not a P); the rows follow airFeet, three per foot.
+std::vector<char> liftOffRows(const kleg::Layout& layout) {
+  std::vector<char> lift_off;
+  std::vector<char> is_swing;
+  for (const int p : layout.swing)
+    if (p >= 0) {
+      if (is_swing.size() <= static_cast<std::size_t>(p)) is_swing.resize(static_cast<std::size_t>(p) + 1, 0);
+      is_swing[static_cast<std::size_t>(p)] = 1;
+    }
+  for (const kleg::KnotFeet& knot : kleg::airFeet(layout))
+    for (const int foot : knot.feet) {
+      const bool p = static_cast<std::size_t>(foot) < is_swing.size() && is_swing[static_cast<std::size_t>(foot)];
+      lift_off.insert(lift_off.end(), 3, p ? 0 : 1);
+    }
+  return lift_off;
+}
+
 SwingRows swingRows(const kleg::Problem& problem, std::size_t block, const Eigen::VectorXd& g_guess,
-                    const Eigen::VectorXd& y_optimum) {
+                    const Eigen::VectorXd& y_optimum, const std::vector<char>& lift_off) {
   SwingRows rows;
   const int first = problem.constraintOffset(block);
   rows.rows = problem.constraintBlocks()[block]->rows();
@@ -80,6 +102,11 @@ SwingRows swingRows(const kleg::Problem& problem, std::size_t block, const Eigen
   for (int r = first; r < first + rows.rows; ++r) {
     const double gap = std::min(g_guess[r] - problem.constraintLower()[r], problem.constraintUpper()[r] - g_guess[r]);
     const bool held = std::abs(y_optimum[r]) > SwingRows::kHeld, guess_held = gap <= SwingRows::kGuessHeld;
+    if (held && static_cast<std::size_t>(r - first) < lift_off.size() && lift_off[static_cast<std::size_t>(r - first)]) {
+      ++rows.held_lift_off;
+      rows.y_lift_off = std::max(rows.y_lift_off, std::abs(y_optimum[r]));
+      rows.worst_lift_off = std::max(rows.worst_lift_off, -gap);
+    }
     rows.held += held;
     rows.guess_held += held && guess_held;
     rows.guess_only += !held && guess_held;
@@ -239,8 +266,9 @@ int main(int argc, char** argv) {
 
   std::printf("optimized, the swing rows (held at the optimum: |y| > %g; by the guess: within %g m of a bound):\n",
               SwingRows::kHeld, SwingRows::kGuessHeld);
-  std::printf("%8s %-20s %6s %5s %11s %11s %9s %8s %12s %10s\n", "dt", "block", "rows", "held", "guess too",
-              "guess only", "violated", "by[m]", "|y| optimum", "|y| guess");
+  std::printf("%8s %-20s %6s %5s %11s %11s %9s %8s %12s %10s %9s %12s %8s\n", "dt", "block", "rows", "held",
+              "guess too", "guess only", "violated", "by[m]", "|y| optimum", "|y| guess", "lift-off", "|y| lift-off",
+              "by[m]");
   for (const Grid& grid : grids) {
     const Case& c = grid.cases[1];
     const kleg::Problem& problem = c.pp.problem;
@@ -250,9 +278,12 @@ int main(int argc, char** argv) {
     for (std::size_t b = 0; b < problem.constraintBlocks().size(); ++b) {
       const std::string& name = problem.constraintBlocks()[b]->name();
       if (name.rfind("swing", 0) != 0) continue;
-      const SwingRows rows = swingRows(problem, b, g, c.last.row_multipliers);
-      std::printf("%8s %-20s %6d %5d %11d %11d %9d %8.4f %12.3g %10.3g\n", grid.dt.c_str(), name.c_str(), rows.rows,
-                  rows.held, rows.guess_held, rows.guess_only, rows.violated, rows.worst, rows.y_optimum, rows.y_guess);
+      const bool box = name == "swing reachability";
+      const SwingRows rows =
+          swingRows(problem, b, g, c.last.row_multipliers, box ? liftOffRows(c.pp.layout) : std::vector<char>{});
+      std::printf("%8s %-20s %6d %5d %11d %11d %9d %8.4f %12.3g %10.3g %9d %12.3g %8.4f\n", grid.dt.c_str(),
+                  name.c_str(), rows.rows, rows.held, rows.guess_held, rows.guess_only, rows.violated, rows.worst,
+                  rows.y_optimum, rows.y_guess, rows.held_lift_off, rows.y_lift_off, rows.worst_lift_off);
     }
   }
   std::printf("optimized, iterations from the drawn optimum: %8s %6s %6s %14s %15s\n", "dt", "drawn", "x", "x, multipliers",
