@@ -32,6 +32,14 @@ if(KLEG_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# A program's start is mostly the dynamic loader's work. A shared library's
+# calls to its own functions are bound when it is linked, not looked up at
+# each start or first call (-Bsymbolic-functions; data and type identities
+# stay shared between libraries), and its symbol tables are laid out for
+# lookups (-O1).
+set(kleg_shared_type $<TARGET_PROPERTY:TYPE>)
+add_link_options(-Wl,-O1 "$<$<OR:$<STREQUAL:${kleg_shared_type},SHARED_LIBRARY>,$<STREQUAL:${kleg_shared_type},MODULE_LIBRARY>>:-Wl,-Bsymbolic-functions>")
+
 include(GNUInstallDirs)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
