@@ -29,9 +29,11 @@ struct Command {
   std::function<int()> run;
 };
 
-/// Every subcommand added to `kleg`, in the order its help lists them; each
-/// declares its own options in its own file (add*Command below).
-std::vector<Command> addCommands(CLI::App& kleg);
+/// The subcommands added to `kleg` for the command line argv, in the order
+/// its help lists them; each declares its own options in its own file
+/// (add*Command below). A command named first comes alone, `kleg --version`
+/// has none, any other command line has every one.
+std::vector<Command> addCommands(CLI::App& kleg, int argc, const char* const* argv);
 
 Command addPlanCommand(CLI::App& kleg);
 Command addCompareCommand(CLI::App& kleg);

@@ -1,6 +1,9 @@
 /// `kleg help [COMMAND]`, and the names of the commands for messages.
 #include <algorithm>
 #include <iostream>
+#include <iterator>
+#include <string>
+#include <utility>
 
 #include "command_options.h"
 #include "commands.h"
@@ -49,10 +52,25 @@ Command addHelpCommand(CLI::App& kleg) {
           }};
 }
 
-std::vector<Command> addCommands(CLI::App& kleg) {
-  return {addPlanCommand(kleg),    addCompareCommand(kleg), addMpcCommand(kleg),  addCheckCommand(kleg),
-          addInspectCommand(kleg), addListCommand(kleg),    addPlotCommand(kleg), addViewCommand(kleg),
-          addSimulateCommand(kleg), addSweepCommand(kleg), addHelpCommand(kleg)};
+std::vector<Command> addCommands(CLI::App& kleg, int argc, const char* const* argv) {
+  using Add = Command (*)(CLI::App&);
+  static constexpr std::pair<const char*, Add> kCommands[] = {
+      {"plan", addPlanCommand},         {"compare", addCompareCommand}, {"mpc", addMpcCommand},
+      {"check", addCheckCommand},       {"inspect", addInspectCommand}, {"list", addListCommand},
+      {"plot", addPlotCommand},         {"view", addViewCommand},       {"simulate", addSimulateCommand},
+      {"sweep", addSweepCommand},       {"help", addHelpCommand}};
+  // Building a command's options is most of what the program's start does:
+  // a command named first is the only one parsed, so only it is built, and
+  // `kleg --version` alone needs none. Help and the messages about commands
+  // list them all.
+  const std::string first = argc > 1 ? argv[1] : "";
+  const bool named = first != "help" && std::any_of(std::begin(kCommands), std::end(kCommands),
+                                                     [&](const auto& command) { return first == command.first; });
+  std::vector<Command> commands;
+  if (argc == 2 && first == "--version") return commands;
+  for (const auto& [name, add] : kCommands)
+    if (!named || first == name) commands.push_back(add(kleg));
+  return commands;
 }
 
 }  // namespace kleg::cli

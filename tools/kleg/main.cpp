@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "kleg " KLEG_VERSION, "print the version and exit");
   app.footer("kleg help COMMAND (or kleg COMMAND --help) shows the options of a command.");
-  const std::vector<Command> commands = addCommands(app);
+  const std::vector<Command> commands = addCommands(app, argc, argv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --help-all, --version
