@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "kleg/core/output/csv_field.h"
+#include "kleg/core/output/json_writer.h"
 #include "kleg/core/output/layout_text.h"
 #include "kleg/core/output/output_folder.h"
 #include "kleg/core/output/violation_report.h"
@@ -24,32 +25,50 @@ constexpr int kTerrainSamplesX = 80;       ///< grid of the terrain picture
 constexpr int kTerrainSamplesY = 50;
 constexpr double kTerrainMargin = 0.5;     ///< [m] around path and footholds
 
-json vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+void vec(JsonWriter& w, const Eigen::Vector3d& v) { w.numbers(v.data(), 3); }
 
-json vecs(const std::vector<Eigen::Vector3d>& list) {
-  json a = json::array();
-  for (const auto& v : list) a.push_back(vec(v));
-  return a;
+void vecs(JsonWriter& w, const std::vector<Eigen::Vector3d>& list) {
+  w.beginArray();
+  for (const auto& v : list) vec(w, v);
+  w.endArray();
 }
 
-/// Infinity as null: JSON has no number for it.
-json finiteOrNull(double value) { return std::isfinite(value) ? json(value) : json(nullptr); }
+void strings(JsonWriter& w, const std::vector<std::string>& list) {
+  w.beginArray();
+  for (const auto& text : list) w.value(text);
+  w.endArray();
+}
 
 /// `robot`: what a URDF robot's derivation gave (docs/robots.md); null for a
 /// robot written by hand.
-json robotJson(const Scenario& s) {
-  if (!s.derived_robot || !s.urdf_robot) return nullptr;
+void robotJson(JsonWriter& w, const Scenario& s) {
+  if (!s.derived_robot || !s.urdf_robot) {
+    w.null();
+    return;
+  }
   const DerivedRobot& d = *s.derived_robot;
-  json inertia = json::array(), legs = json::array();
-  for (int r = 0; r < 3; ++r) inertia.push_back(vec(d.inertia.row(r).transpose()));
-  for (const DerivedLeg& leg : d.legs)
-    legs.push_back({{"name", leg.name}, {"frame", leg.frame}, {"nominal", vec(leg.nominal)}, {"range", vec(leg.range)},
-                    {"max_normal_force", finiteOrNull(leg.max_normal_force)}, {"foot_radius", leg.foot_radius}});
-  return {{"mass", d.mass}, {"inertia", inertia}, {"com", vec(d.com)}, {"nominal_height", d.nominal_height},
-          {"legs", legs}, {"urdf", d.urdf_path}, {"sha256", d.urdf_sha256}};
+  w.beginObject().key("mass").value(d.mass).key("inertia").beginArray();
+  for (int r = 0; r < 3; ++r) vec(w, d.inertia.row(r).transpose());
+  w.endArray().key("com");
+  vec(w, d.com);
+  w.key("nominal_height").value(d.nominal_height).key("legs").beginArray();
+  for (const DerivedLeg& leg : d.legs) {
+    w.beginObject().key("name").value(leg.name).key("frame").value(leg.frame).key("nominal");
+    vec(w, leg.nominal);
+    w.key("range");
+    vec(w, leg.range);
+    w.key("max_normal_force").value(leg.max_normal_force).key("foot_radius").value(leg.foot_radius).endObject();
+  }
+  w.endArray().key("urdf").value(d.urdf_path).key("sha256").value(d.urdf_sha256).endObject();
 }
 
-json terrainJson(const PlanningProblem& pp, const Plan& plan) {
+void polygon(JsonWriter& w, const std::vector<Eigen::Vector2d>& vertices) {
+  w.beginArray();
+  for (const auto& v : vertices) w.numbers(v.data(), 2);
+  w.endArray();
+}
+
+void terrainJson(JsonWriter& w, const PlanningProblem& pp, const Plan& plan) {
   const Environment& env = pp.scenario->environment;
   const Terrain& terrain = *env.terrain;
   Eigen::Vector2d lo(plan.com.front().x(), plan.com.front().y()), hi = lo;
@@ -66,36 +85,42 @@ json terrainJson(const PlanningProblem& pp, const Plan& plan) {
   lo.array() -= kTerrainMargin;
   hi.array() += kTerrainMargin;
 
-  json xs = json::array(), ys = json::array(), heights = json::array(), allowed = json::array();
+  std::vector<double> xs, ys;
   for (int c = 0; c < kTerrainSamplesX; ++c) xs.push_back(lo.x() + (hi.x() - lo.x()) * c / (kTerrainSamplesX - 1));
   for (int r = 0; r < kTerrainSamplesY; ++r) ys.push_back(lo.y() + (hi.y() - lo.y()) * r / (kTerrainSamplesY - 1));
-  for (int r = 0; r < kTerrainSamplesY; ++r) {
-    json row = json::array(), ok = json::array();
-    for (int c = 0; c < kTerrainSamplesX; ++c) {
-      const double x = xs[static_cast<std::size_t>(c)], y = ys[static_cast<std::size_t>(r)];
-      row.push_back(terrain.height(x, y));
-      ok.push_back(terrain.footholdAllowed(x, y));
-    }
-    heights.push_back(row);
-    allowed.push_back(ok);
+  w.beginObject().key("type").value(terrain.type()).key("samples").beginObject();
+  w.key("x").numbers(xs).key("y").numbers(ys).key("height").beginArray();
+  for (const double y : ys) {
+    w.beginArray();
+    for (const double x : xs) w.value(terrain.height(x, y));
+    w.endArray();
   }
+  w.endArray().key("foothold_allowed").beginArray();
+  for (const double y : ys) {
+    w.beginArray();
+    for (const double x : xs) w.value(terrain.footholdAllowed(x, y));
+    w.endArray();
+  }
+  w.endArray().endObject();
   // Stepping stones are drawn as they are; their gaps are the ground between.
   const auto* stepping = dynamic_cast<const StonesTerrain*>(&terrain);
-  json stones = json::array();
-  if (stepping != nullptr)
+  if (stepping != nullptr) {
+    w.key("stones").beginArray();
     for (const Stone& stone : stepping->stones()) {
-      json entry = {{"height", stone.height}};
+      w.beginObject().key("height").value(stone.height);
       if (stone.shape == Stone::Shape::circle) {
-        entry["circle"] = json::array({stone.center.x(), stone.center.y(), stone.radius});
+        const double circle[] = {stone.center.x(), stone.center.y(), stone.radius};
+        w.key("circle").numbers(circle, 3);
       } else {
-        json vertices = json::array();
-        for (const auto& v : stone.vertices) vertices.push_back(json::array({v.x(), v.y()}));
-        entry["polygon"] = vertices;
+        w.key("polygon");
+        polygon(w, stone.vertices);
       }
-      stones.push_back(entry);
+      w.endObject();
     }
+    w.endArray();
+  }
   // Stretches in x along the path's mean y where no foot may stand (gaps).
-  json gaps = json::array();
+  w.key("gaps").beginArray();
   const double y_mid = 0.5 * (lo.y() + hi.y());
   constexpr int kGapScan = 2000;
   bool open = false;
@@ -104,142 +129,162 @@ json terrainJson(const PlanningProblem& pp, const Plan& plan) {
     const double x = lo.x() + (hi.x() - lo.x()) * k / kGapScan;
     const bool blocked = !terrain.footholdAllowed(x, y_mid);
     if (blocked && !open) open = true, gap_start = x;
-    if (!blocked && open) open = false, gaps.push_back(json::array({gap_start, x}));
-  }
-  if (open) gaps.push_back(json::array({gap_start, hi.x()}));
-
-  json regions = json::array();
-  for (const NoGoRegion& region : env.no_go) {
-    if (region.shape() == NoGoRegion::Shape::circle) {
-      regions.push_back({{"circle", json::array({region.center().x(), region.center().y(), region.radius()})}});
-    } else {
-      json vertices = json::array();
-      for (const auto& v : region.vertices()) vertices.push_back(json::array({v.x(), v.y()}));
-      regions.push_back({{"polygon", vertices}});
+    if (!blocked && open) {
+      open = false;
+      const double gap[] = {gap_start, x};
+      w.numbers(gap, 2);
     }
   }
-  json out = {{"type", terrain.type()},
-              {"samples", {{"x", xs}, {"y", ys}, {"height", heights}, {"foothold_allowed", allowed}}},
-              {"gaps", gaps},
-              {"no_go", regions}};
-  if (stepping != nullptr) out["stones"] = stones;
+  if (open) {
+    const double gap[] = {gap_start, hi.x()};
+    w.numbers(gap, 2);
+  }
+  w.endArray().key("no_go").beginArray();
+  for (const NoGoRegion& region : env.no_go) {
+    w.beginObject();
+    if (region.shape() == NoGoRegion::Shape::circle) {
+      const double circle[] = {region.center().x(), region.center().y(), region.radius()};
+      w.key("circle").numbers(circle, 3);
+    } else {
+      w.key("polygon");
+      polygon(w, region.vertices());
+    }
+    w.endObject();
+  }
+  w.endArray();
   // Level pieces between edges across x, exactly, for a simulator's ground.
   if (const std::optional<LevelPieces> pieces = levelPiecesOf(terrain))
-    out["levels"] = {{"edges", pieces->edges}, {"heights", pieces->heights}};
-  return out;
+    w.key("levels").beginObject().key("edges").numbers(pieces->edges).key("heights").numbers(pieces->heights).endObject();
+  w.endObject();
 }
 
 /// `swing`: each leg's foot at each knot where it is in the air, null where it is in contact.
-json swingJson(const Plan& plan) {
-  json knots = json::array();
+void swingJson(JsonWriter& w, const Plan& plan) {
+  w.beginArray();
   for (const auto& feet : swingFeet(plan)) {
-    json row = json::array();
-    for (const auto& foot : feet) row.push_back(foot ? vec(*foot) : json(nullptr));
-    knots.push_back(row);
+    w.beginArray();
+    for (const auto& foot : feet)
+      if (foot) vec(w, *foot);
+      else w.null();
+    w.endArray();
   }
-  return knots;
+  w.endArray();
+}
+
+/// An index, or null where there is none (−1).
+void indexOrNull(JsonWriter& w, int index) {
+  if (index >= 0) w.value(index);
+  else w.null();
+}
+
+/// A leg's name, or null for −1.
+void legOrNull(JsonWriter& w, const std::vector<std::string>& names, int leg) {
+  if (leg >= 0) w.value(names[static_cast<std::size_t>(leg)]);
+  else w.null();
+}
+
+std::vector<std::string> legNames(const Scenario& s) {
+  std::vector<std::string> names;
+  for (const Leg& leg : s.robot.legs) names.push_back(leg.name);
+  return names;
 }
 
 /// The worst violated rows, as docs/outputs.md lists them under `violations`.
-json violationsJson(const PlanningProblem& pp, const ViolationReport& report) {
-  const Scenario& s = *pp.scenario;
-  json list = json::array();
-  for (const Violation& v : report.worst)
-    list.push_back({{"block", v.block},
-                    {"phase", v.phase >= 0 ? json(v.phase) : json(nullptr)},
-                    {"leg", v.leg >= 0 ? json(s.robot.legs[static_cast<std::size_t>(v.leg)].name) : json(nullptr)},
-                    {"time", v.time},
-                    {"violation", v.violation},
-                    {"unit", v.unit},
-                    {"row", v.row >= 0 ? json(v.row) : json(nullptr)},
-                    {"what", v.what}});
-  return list;
+void violationsJson(JsonWriter& w, const PlanningProblem& pp, const ViolationReport& report) {
+  const std::vector<std::string> legs = legNames(*pp.scenario);
+  w.beginArray();
+  for (const Violation& v : report.worst) {
+    w.beginObject().key("block").value(v.block).key("phase");
+    indexOrNull(w, v.phase);
+    w.key("leg");
+    legOrNull(w, legs, v.leg);
+    w.key("time").value(v.time).key("violation").value(v.violation).key("unit").value(v.unit).key("row");
+    indexOrNull(w, v.row);
+    w.key("what").value(v.what).endObject();
+  }
+  w.endArray();
 }
-
-/// A number, or null where it does not exist (a limit the URDF lacks).
-json numberOrNull(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 /// The findings of the elastic problem, as docs/outputs.md lists them under `diagnosis`.
-json diagnosisJson(const PlanningProblem& pp, const Diagnosis& d) {
-  const Scenario& s = *pp.scenario;
-  json list = json::array();
+void diagnosisJson(JsonWriter& w, const PlanningProblem& pp, const Diagnosis& d) {
+  const std::vector<std::string> names = legNames(*pp.scenario);
+  w.beginArray();
   for (const DiagnosisFinding& f : d.findings) {
-    json legs = json::array();
-    for (int leg : f.legs) legs.push_back(s.robot.legs[static_cast<std::size_t>(leg)].name);
-    list.push_back({{"family", f.family},
-                    {"legs", legs},
-                    {"t_start", f.t_start},
-                    {"t_end", f.t_end},
-                    {"slack", f.slack},
-                    {"unit", f.unit},
-                    {"parameter", f.parameter.empty() ? json(nullptr) : json(f.parameter)},
-                    {"needed", numberOrNull(f.needed)},
-                    {"text", f.text}});
+    w.beginObject().key("family").value(f.family).key("legs").beginArray();
+    for (int leg : f.legs) w.value(names[static_cast<std::size_t>(leg)]);
+    w.endArray().key("t_start").value(f.t_start).key("t_end").value(f.t_end).key("slack").value(f.slack);
+    w.key("unit").value(f.unit).key("parameter");
+    if (f.parameter.empty()) w.null();
+    else w.value(f.parameter);
+    w.key("needed").value(f.needed).key("text").value(f.text).endObject();
   }
-  return list;
+  w.endArray();
 }
 
-json rows(const std::vector<Eigen::VectorXd>& list) {
-  json a = json::array();
-  for (const auto& v : list) a.push_back(std::vector<double>(v.data(), v.data() + v.size()));
-  return a;
+void rows(JsonWriter& w, const std::vector<Eigen::VectorXd>& list) {
+  w.beginArray();
+  for (const auto& v : list) w.numbers(v.data(), static_cast<std::size_t>(v.size()));
+  w.endArray();
 }
 
 template <int Size>
-json fixedRows(const std::vector<Eigen::Matrix<double, Size, 1>>& list) {
-  json a = json::array();
-  for (const auto& v : list) a.push_back(std::vector<double>(v.data(), v.data() + Size));
-  return a;
+void fixedRows(JsonWriter& w, const std::vector<Eigen::Matrix<double, Size, 1>>& list) {
+  w.beginArray();
+  for (const auto& v : list) w.numbers(v.data(), Size);
+  w.endArray();
 }
 
-json limitsJson(const Eigen::VectorXd& limits) {
-  json a = json::array();
-  for (Eigen::Index j = 0; j < limits.size(); ++j) a.push_back(numberOrNull(limits[j]));
-  return a;
-}
-
-json limitCheckJson(const JointSpacePlan& joints, const JointLimitCheck& check) {
-  if (check.joint < 0) return nullptr;
-  const int leg = joints.leg[static_cast<std::size_t>(check.joint)];
-  return {{"joint", joints.names[static_cast<std::size_t>(check.joint)]},
-          {"leg", leg >= 0 ? json(joints.legs[static_cast<std::size_t>(leg)]) : json(nullptr)},
-          {"time", joints.time[static_cast<std::size_t>(check.knot)]},
-          {"value", check.value},
-          {"limit", check.limit},
-          {"exceeded", check.exceeded}};
+void limitCheckJson(JsonWriter& w, const JointSpacePlan& joints, const JointLimitCheck& check) {
+  if (check.joint < 0) {
+    w.null();
+    return;
+  }
+  w.beginObject().key("joint").value(joints.names[static_cast<std::size_t>(check.joint)]).key("leg");
+  legOrNull(w, joints.legs, joints.leg[static_cast<std::size_t>(check.joint)]);
+  w.key("time").value(joints.time[static_cast<std::size_t>(check.knot)]).key("value").value(check.value);
+  w.key("limit").value(check.limit).key("exceeded").value(check.exceeded).endObject();
 }
 
 /// The `joints` block (docs/outputs.md): the plan in joint space and its checks.
-json jointsJson(const JointSpacePlan& joints) {
+void jointsJson(JsonWriter& w, const JointSpacePlan& joints) {
   const JointSpaceChecks checks = checkJointSpace(joints);
-  json leg = json::array();
-  for (int l : joints.leg) leg.push_back(l >= 0 ? json(joints.legs[static_cast<std::size_t>(l)]) : json(nullptr));
-  json j;
-  j["names"] = joints.names;
-  j["leg"] = leg;
-  j["q"] = rows(joints.q);
-  j["dq"] = rows(joints.dq);
-  j["ddq"] = rows(joints.ddq);
-  j["tau"] = rows(joints.tau);
-  j["base"] = fixedRows(joints.base);
-  j["lower"] = limitsJson(joints.lower);
-  j["upper"] = limitsJson(joints.upper);
-  j["velocity"] = limitsJson(joints.velocity);
-  j["effort"] = limitsJson(joints.effort);
-  j["ik_tolerance"] = joints.ik_tolerance;
-  j["ik_residual"] = joints.ik_residual;
-  j["ik_leg_residual"] = joints.ik_leg_residual;
-  j["base_wrench_residual"] = fixedRows(joints.base_wrench_residual);
-  j["momentum_mismatch"] = joints.momentum_mismatch;
-  j["checks"] = {{"position", limitCheckJson(joints, checks.position)},
-                 {"velocity", limitCheckJson(joints, checks.velocity)},
-                 {"torque", limitCheckJson(joints, checks.torque)},
-                 {"ik_residual", checks.ik_residual},
-                 {"base_force", checks.base_force},
-                 {"base_moment", checks.base_moment},
-                 {"momentum_mismatch", checks.momentum_mismatch},
-                 {"warnings", jointSpaceWarnings(joints, checks)}};
-  return j;
+  w.beginObject().key("names");
+  strings(w, joints.names);
+  w.key("leg").beginArray();
+  for (int l : joints.leg) legOrNull(w, joints.legs, l);
+  w.endArray();
+  w.key("q");
+  rows(w, joints.q);
+  w.key("dq");
+  rows(w, joints.dq);
+  w.key("ddq");
+  rows(w, joints.ddq);
+  w.key("tau");
+  rows(w, joints.tau);
+  w.key("base");
+  fixedRows(w, joints.base);
+  w.key("lower").numbers(joints.lower.data(), static_cast<std::size_t>(joints.lower.size()));
+  w.key("upper").numbers(joints.upper.data(), static_cast<std::size_t>(joints.upper.size()));
+  w.key("velocity").numbers(joints.velocity.data(), static_cast<std::size_t>(joints.velocity.size()));
+  w.key("effort").numbers(joints.effort.data(), static_cast<std::size_t>(joints.effort.size()));
+  w.key("ik_tolerance").value(joints.ik_tolerance).key("ik_residual").numbers(joints.ik_residual);
+  w.key("ik_leg_residual").beginArray();
+  for (const auto& residuals : joints.ik_leg_residual) w.numbers(residuals);
+  w.endArray();
+  w.key("base_wrench_residual");
+  fixedRows(w, joints.base_wrench_residual);
+  w.key("momentum_mismatch").numbers(joints.momentum_mismatch);
+  w.key("checks").beginObject().key("position");
+  limitCheckJson(w, joints, checks.position);
+  w.key("velocity");
+  limitCheckJson(w, joints, checks.velocity);
+  w.key("torque");
+  limitCheckJson(w, joints, checks.torque);
+  w.key("ik_residual").value(checks.ik_residual).key("base_force").value(checks.base_force);
+  w.key("base_moment").value(checks.base_moment).key("momentum_mismatch").value(checks.momentum_mismatch);
+  w.key("warnings");
+  strings(w, jointSpaceWarnings(joints, checks));
+  w.endObject().endObject();
 }
 
 }  // namespace
@@ -247,87 +292,105 @@ json jointsJson(const JointSpacePlan& joints) {
 std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const SolverResult& result, double setup_seconds,
                          const SolverResult* warm_start, const JointSpacePlan* joints, const Diagnosis* diagnosis) {
   const Scenario& s = *pp.scenario;
-  json j;
-  j["scenario"] = s.name;
-  j["model"] = modelName(s.model);
-  j["solver"] = result.solver;
-  j["status"] = statusName(result.status);
-  j["converged"] = result.converged();
-  j["message"] = result.message;
-  j["iterations"] = result.iterations;
-  j["solve_seconds"] = result.seconds;
-  j["setup_seconds"] = setup_seconds;
-  j["objective"] = result.objective;
-  j["objective_terms"] = plan.objective_terms;
-  j["max_violation"] = result.max_violation;
-  j["violations"] = violationsJson(pp, reportViolations(pp, result.x));
-  j["diagnosis"] = diagnosis ? diagnosisJson(pp, *diagnosis) : json(nullptr);
-  j["diagnosis_solve"] = diagnosis ? json{{"solver", diagnosis->solver},
-                                          {"status", statusName(diagnosis->status)},
-                                          {"iterations", diagnosis->iterations},
-                                          {"seconds", diagnosis->seconds}}
-                                   : json(nullptr);
+  JsonWriter w;
+  w.beginObject();
+  w.key("scenario").value(s.name).key("model").value(modelName(s.model)).key("solver").value(result.solver);
+  w.key("status").value(statusName(result.status)).key("converged").value(result.converged());
+  w.key("message").value(result.message).key("iterations").value(result.iterations);
+  w.key("solve_seconds").value(result.seconds).key("setup_seconds").value(setup_seconds);
+  w.key("objective").value(result.objective).key("objective_terms").beginObject();
+  for (const auto& [name, term] : plan.objective_terms) w.key(name).value(term);
+  w.endObject().key("max_violation").value(result.max_violation).key("violations");
+  violationsJson(w, pp, reportViolations(pp, result.x));
+  w.key("diagnosis");
+  if (diagnosis) diagnosisJson(w, pp, *diagnosis);
+  else w.null();
+  w.key("diagnosis_solve");
+  if (diagnosis)
+    w.beginObject().key("solver").value(diagnosis->solver).key("status").value(statusName(diagnosis->status))
+        .key("iterations").value(diagnosis->iterations).key("seconds").value(diagnosis->seconds).endObject();
+  else
+    w.null();
   if (warm_start)
-    j["warm_start"] = {{"model", modelName(Model::point_mass)},
-                       {"status", statusName(warm_start->status)},
-                       {"iterations", warm_start->iterations},
-                       {"seconds", warm_start->seconds},
-                       {"objective", warm_start->objective}};
-  j["resimulation_error"] = resimulationError(pp, plan);
-  j["dt"] = pp.layout.dt;
-  j["mass"] = s.robot.mass;
-  j["gravity"] = vec(s.environment.gravityVector());
-  j["friction"] = s.environment.friction;
-  j["max_normal_force"] = s.robot.hasMaxNormalForce() ? json(s.robot.max_normal_force) : json(nullptr);
-  json legs = json::array();
-  for (const Leg& leg : s.robot.legs) legs.push_back(leg.name);
-  j["legs"] = legs;
+    w.key("warm_start").beginObject().key("model").value(modelName(Model::point_mass))
+        .key("status").value(statusName(warm_start->status)).key("iterations").value(warm_start->iterations)
+        .key("seconds").value(warm_start->seconds).key("objective").value(warm_start->objective).endObject();
+  w.key("resimulation_error").value(resimulationError(pp, plan)).key("dt").value(pp.layout.dt);
+  w.key("mass").value(s.robot.mass).key("gravity");
+  vec(w, s.environment.gravityVector());
+  w.key("friction").value(s.environment.friction).key("max_normal_force");
+  if (s.robot.hasMaxNormalForce()) w.value(s.robot.max_normal_force);
+  else w.null();
+  w.key("legs");
+  strings(w, legNames(s));
   // The reach boxes, for figures and programs that check a foot against them.
-  json reach = json::array();
-  for (const Leg& leg : s.robot.legs) reach.push_back({{"nominal", vec(leg.nominal)}, {"range", vec(leg.range)}});
-  j["reach"] = reach;
-  if (s.derived_robot) j["robot"] = robotJson(s);
-  j["time"] = plan.time;
-  if (!plan.durations.empty()) {
-    j["durations"] = plan.durations;
-    j["written_durations"] = plan.written_durations;
+  w.key("reach").beginArray();
+  for (const Leg& leg : s.robot.legs) {
+    w.beginObject().key("nominal");
+    vec(w, leg.nominal);
+    w.key("range");
+    vec(w, leg.range);
+    w.endObject();
   }
-  j["com"] = vecs(plan.com);
-  j["lin_mom"] = vecs(plan.lin_mom);
-  j["ang_mom"] = vecs(plan.ang_mom);
-  if (!plan.orientation.empty()) j["orientation"] = vecs(plan.orientation);
-  json contact = json::array(), force = json::array(), foot = json::array();
-  for (std::size_t i = 0; i < plan.contact.size(); ++i) {
-    json c = json::array();
-    for (bool b : plan.contact[i]) c.push_back(b);
-    contact.push_back(c);
-    force.push_back(vecs(plan.force[i]));
-    foot.push_back(vecs(plan.foot[i]));
+  w.endArray();
+  if (s.derived_robot) {
+    w.key("robot");
+    robotJson(w, s);
   }
-  j["contact"] = contact;
-  j["force"] = force;
-  j["foot"] = foot;
-  j["swing"] = swingJson(plan);
-  json footholds = json::array();
-  for (const PlannedFoothold& f : plan.footholds)
-    footholds.push_back({{"leg", f.leg},
-                         {"first_interval", f.first_interval},
-                         {"last_interval", f.last_interval},
-                         {"position", vec(f.position)},
-                         {"desired", vec(f.desired)}});
-  j["footholds"] = footholds;
-  j["external_force"] = vecs(plan.external_force);
-  j["reference"] = {{"com", vecs(pp.reference.com)},
-                    {"lin_mom", vecs(pp.reference.lin_mom)},
-                    {"ang_mom", vecs(pp.reference.ang_mom)},
-                    {"yaw", pp.reference.yaw}};
-  j["problem"] = {{"variables", pp.problem.variableCount()},
-                  {"constraints", pp.problem.constraintCount()},
-                  {"jacobian_nonzeros", pp.problem.jacobianPattern().nonZeros()},
-                  {"hessian_nonzeros", pp.problem.hessianPattern().nonZeros()}};
-  j["terrain"] = terrainJson(pp, plan);
-  if (joints) j["joints"] = jointsJson(*joints);
-  return j.dump(1) + "\n";
+  w.key("time").numbers(plan.time);
+  if (!plan.durations.empty()) w.key("durations").numbers(plan.durations).key("written_durations").numbers(plan.written_durations);
+  w.key("com");
+  vecs(w, plan.com);
+  w.key("lin_mom");
+  vecs(w, plan.lin_mom);
+  w.key("ang_mom");
+  vecs(w, plan.ang_mom);
+  if (!plan.orientation.empty()) {
+    w.key("orientation");
+    vecs(w, plan.orientation);
+  }
+  w.key("contact").beginArray();
+  for (const auto& contacts : plan.contact) {
+    w.beginArray();
+    for (bool b : contacts) w.value(b);
+    w.endArray();
+  }
+  w.endArray().key("force").beginArray();
+  for (std::size_t i = 0; i < plan.contact.size(); ++i) vecs(w, plan.force[i]);
+  w.endArray().key("foot").beginArray();
+  for (std::size_t i = 0; i < plan.contact.size(); ++i) vecs(w, plan.foot[i]);
+  w.endArray().key("swing");
+  swingJson(w, plan);
+  w.key("footholds").beginArray();
+  for (const PlannedFoothold& f : plan.footholds) {
+    w.beginObject().key("leg").value(f.leg).key("first_interval").value(f.first_interval);
+    w.key("last_interval").value(f.last_interval).key("position");
+    vec(w, f.position);
+    w.key("desired");
+    vec(w, f.desired);
+    w.endObject();
+  }
+  w.endArray().key("external_force");
+  vecs(w, plan.external_force);
+  w.key("reference").beginObject().key("com");
+  vecs(w, pp.reference.com);
+  w.key("lin_mom");
+  vecs(w, pp.reference.lin_mom);
+  w.key("ang_mom");
+  vecs(w, pp.reference.ang_mom);
+  w.key("yaw").numbers(pp.reference.yaw).endObject();
+  w.key("problem").beginObject().key("variables").value(pp.problem.variableCount());
+  w.key("constraints").value(pp.problem.constraintCount());
+  w.key("jacobian_nonzeros").value(pp.problem.jacobianPattern().nonZeros());
+  w.key("hessian_nonzeros").value(pp.problem.hessianPattern().nonZeros()).endObject();
+  w.key("terrain");
+  terrainJson(w, pp, plan);
+  if (joints) {
+    w.key("joints");
+    jointsJson(w, *joints);
+  }
+  w.endObject();
+  return w.finish();
 }
 
 std::string trajectoryCsv(const PlanningProblem& pp, const Plan& plan) {
