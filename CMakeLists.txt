@@ -72,6 +72,24 @@ set_property(GLOBAL APPEND PROPERTY KLEG_EXPORTED_TARGETS kleg)
 
 add_subdirectory(tools)
 
+get_property(kleg_exported GLOBAL PROPERTY KLEG_EXPORTED_TARGETS)
+# What is installed runs in the build tree with the run path it is
+# installed with, since the tree lays programs and libraries out as the
+# install does (bin/, lib/). With the build's own path instead, CMake pads
+# it for the rewrite at install with empty entries, which the dynamic
+# loader reads as the current folder: every start searched it for each
+# system library, and loaded one it found there.
+if(NOT SKBUILD AND CMAKE_INSTALL_LIBDIR STREQUAL "lib")
+  foreach(target ${kleg_exported} kleg_ompl kleg_cli kleg_robot kleg_simulate)
+    if(TARGET ${target})
+      get_target_property(type ${target} TYPE)
+      if(NOT type STREQUAL "INTERFACE_LIBRARY")
+        set_target_properties(${target} PROPERTIES BUILD_WITH_INSTALL_RPATH ON)
+      endif()
+    endif()
+  endforeach()
+endif()
+
 if(KLEG_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
