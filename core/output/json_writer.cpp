@@ -10,6 +10,23 @@
 #include <utility>
 
 namespace kleg {
+namespace {
+
+/// `text` quoted, with nlohmann's escapes and its refusal of text that is
+/// not UTF-8; printable ASCII without a quote or backslash, which it writes
+/// as it is (names, units, most messages), without building its document.
+void appendQuoted(std::string& out, const std::string& text) {
+  const bool plain = std::all_of(text.begin(), text.end(), [](char c) { return c >= 0x20 && c < 0x7f && c != '"' && c != '\\'; });
+  if (!plain) {
+    out += nlohmann::json(text).dump();
+    return;
+  }
+  out += '"';
+  out += text;
+  out += '"';
+}
+
+}  // namespace
 
 void JsonWriter::newline(std::size_t depth) {
   text_ += '\n';
@@ -58,7 +75,7 @@ JsonWriter& JsonWriter::value(bool flag) {
 
 JsonWriter& JsonWriter::value(const std::string& text) {
   place();
-  text_ += nlohmann::json(text).dump();  // its escapes, and its refusal of text that is not UTF-8
+  appendQuoted(text_, text);
   return *this;
 }
 
@@ -103,7 +120,7 @@ JsonWriter& JsonWriter::key(const std::string& name) {
   if (!level.members.empty() && !(level.members.back().key < name)) level.ordered = false;
   level.members.push_back({name, text_.size()});
   newline(levels_.size());
-  text_ += nlohmann::json(name).dump();
+  appendQuoted(text_, name);
   text_ += ": ";
   after_key_ = true;
   return *this;
