@@ -3,10 +3,12 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <initializer_list>
 #include <cstdio>
 #include <limits>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 #include "kleg/core/output/csv_field.h"
 #include "kleg/core/output/json_writer.h"
@@ -31,6 +33,15 @@ void vecs(JsonWriter& w, const std::vector<Eigen::Vector3d>& list) {
   w.beginArray();
   for (const auto& v : list) vec(w, v);
   w.endArray();
+}
+
+/// Members of an object, each a list of vectors.
+void vecMembers(JsonWriter& w,
+                std::initializer_list<std::pair<const char*, const std::vector<Eigen::Vector3d>*>> members) {
+  for (const auto& [name, list] : members) {
+    w.key(name);
+    vecs(w, *list);
+  }
 }
 
 void strings(JsonWriter& w, const std::vector<std::string>& list) {
@@ -153,8 +164,10 @@ void terrainJson(JsonWriter& w, const PlanningProblem& pp, const Plan& plan) {
   }
   w.endArray();
   // Level pieces between edges across x, exactly, for a simulator's ground.
-  if (const std::optional<LevelPieces> pieces = levelPiecesOf(terrain))
-    w.key("levels").beginObject().key("edges").numbers(pieces->edges).key("heights").numbers(pieces->heights).endObject();
+  if (const std::optional<LevelPieces> pieces = levelPiecesOf(terrain)) {
+    w.key("levels").beginObject().key("edges").numbers(pieces->edges);
+    w.key("heights").numbers(pieces->heights).endObject();
+  }
   w.endObject();
 }
 
@@ -253,14 +266,12 @@ void jointsJson(JsonWriter& w, const JointSpacePlan& joints) {
   w.key("leg").beginArray();
   for (int l : joints.leg) legOrNull(w, joints.legs, l);
   w.endArray();
-  w.key("q");
-  rows(w, joints.q);
-  w.key("dq");
-  rows(w, joints.dq);
-  w.key("ddq");
-  rows(w, joints.ddq);
-  w.key("tau");
-  rows(w, joints.tau);
+  const std::pair<const char*, const std::vector<Eigen::VectorXd>*> per_knot[] = {
+      {"q", &joints.q}, {"dq", &joints.dq}, {"ddq", &joints.ddq}, {"tau", &joints.tau}};
+  for (const auto& [name, list] : per_knot) {
+    w.key(name);
+    rows(w, *list);
+  }
   w.key("base");
   fixedRows(w, joints.base);
   w.key("lower").numbers(joints.lower.data(), static_cast<std::size_t>(joints.lower.size()));
@@ -338,13 +349,9 @@ std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const Solv
     robotJson(w, s);
   }
   w.key("time").numbers(plan.time);
-  if (!plan.durations.empty()) w.key("durations").numbers(plan.durations).key("written_durations").numbers(plan.written_durations);
-  w.key("com");
-  vecs(w, plan.com);
-  w.key("lin_mom");
-  vecs(w, plan.lin_mom);
-  w.key("ang_mom");
-  vecs(w, plan.ang_mom);
+  if (!plan.durations.empty())
+    w.key("durations").numbers(plan.durations).key("written_durations").numbers(plan.written_durations);
+  vecMembers(w, {{"com", &plan.com}, {"lin_mom", &plan.lin_mom}, {"ang_mom", &plan.ang_mom}});
   if (!plan.orientation.empty()) {
     w.key("orientation");
     vecs(w, plan.orientation);
@@ -372,13 +379,10 @@ std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const Solv
   }
   w.endArray().key("external_force");
   vecs(w, plan.external_force);
-  w.key("reference").beginObject().key("com");
-  vecs(w, pp.reference.com);
-  w.key("lin_mom");
-  vecs(w, pp.reference.lin_mom);
-  w.key("ang_mom");
-  vecs(w, pp.reference.ang_mom);
-  w.key("yaw").numbers(pp.reference.yaw).endObject();
+  w.key("reference").beginObject();
+  const KnotReference& reference = pp.reference;
+  vecMembers(w, {{"com", &reference.com}, {"lin_mom", &reference.lin_mom}, {"ang_mom", &reference.ang_mom}});
+  w.key("yaw").numbers(reference.yaw).endObject();
   w.key("problem").beginObject().key("variables").value(pp.problem.variableCount());
   w.key("constraints").value(pp.problem.constraintCount());
   w.key("jacobian_nonzeros").value(pp.problem.jacobianPattern().nonZeros());
