@@ -16,7 +16,8 @@ namespace {
 /// not UTF-8; printable ASCII without a quote or backslash, which it writes
 /// as it is (names, units, most messages), without building its document.
 void appendQuoted(std::string& out, const std::string& text) {
-  const bool plain = std::all_of(text.begin(), text.end(), [](char c) { return c >= 0x20 && c < 0x7f && c != '"' && c != '\\'; });
+  const bool plain =
+      std::all_of(text.begin(), text.end(), [](char c) { return c >= 0x20 && c < 0x7f && c != '"' && c != '\\'; });
   if (!plain) {
     out += nlohmann::json(text).dump();
     return;
@@ -114,7 +115,8 @@ JsonWriter& JsonWriter::beginObject() {
 }
 
 JsonWriter& JsonWriter::key(const std::string& name) {
-  if (levels_.empty() || !levels_.back().object || after_key_) throw std::logic_error("JsonWriter: a key outside an object");
+  if (levels_.empty() || !levels_.back().object || after_key_)
+    throw std::logic_error("JsonWriter: a key outside an object");
   Level& level = levels_.back();
   if (level.count++ > 0) text_ += ',';
   if (!level.members.empty() && !(level.members.back().key < name)) level.ordered = false;
@@ -134,7 +136,8 @@ JsonWriter& JsonWriter::endObject() {
     const std::vector<Member>& members = level.members;
     std::vector<std::size_t> order(members.size());
     std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return members[a].key < members[b].key; });
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return members[a].key < members[b].key; });
     std::string sorted;
     sorted.reserve(text_.size() - members.front().begin);
     for (std::size_t k = 0; k < order.size(); ++k) {
