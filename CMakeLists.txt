@@ -32,6 +32,14 @@ if(KLEG_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# A program's start is mostly the dynamic loader's work. A shared library's
+# calls to its own functions are bound when it is linked, not looked up at
+# each start or first call (-Bsymbolic-functions; data and type identities
+# stay shared between libraries), and its symbol tables are laid out for
+# lookups (-O1).
+set(kleg_shared_type $<TARGET_PROPERTY:TYPE>)
+add_link_options(-Wl,-O1 "$<$<OR:$<STREQUAL:${kleg_shared_type},SHARED_LIBRARY>,$<STREQUAL:${kleg_shared_type},MODULE_LIBRARY>>:-Wl,-Bsymbolic-functions>")
+
 include(GNUInstallDirs)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
@@ -63,6 +71,24 @@ target_link_libraries(kleg INTERFACE kleg_core kleg_phases kleg_solvers kleg_rep
 set_property(GLOBAL APPEND PROPERTY KLEG_EXPORTED_TARGETS kleg)
 
 add_subdirectory(tools)
+
+get_property(kleg_exported GLOBAL PROPERTY KLEG_EXPORTED_TARGETS)
+# What is installed runs in the build tree with the run path it is
+# installed with, since the tree lays programs and libraries out as the
+# install does (bin/, lib/). With the build's own path instead, CMake pads
+# it for the rewrite at install with empty entries, which the dynamic
+# loader reads as the current folder: every start searched it for each
+# system library, and loaded one it found there.
+if(NOT SKBUILD AND CMAKE_INSTALL_LIBDIR STREQUAL "lib")
+  foreach(target ${kleg_exported} kleg_ompl kleg_cli kleg_robot kleg_simulate)
+    if(TARGET ${target})
+      get_target_property(type ${target} TYPE)
+      if(NOT type STREQUAL "INTERFACE_LIBRARY")
+        set_target_properties(${target} PROPERTIES BUILD_WITH_INSTALL_RPATH ON)
+      endif()
+    endif()
+  endforeach()
+endif()
 
 if(KLEG_BUILD_TESTS)
   enable_testing()
