@@ -6,6 +6,10 @@
 namespace kleg {
 namespace {
 
+// Fronts up to this width take the loops of front_kernels.h; wider ones
+// Eigen's blocked kernels, which reach their rate there.
+constexpr int kWidestLoopFront = 64;
+
 /// Column-major offset of the lower-triangle entry (i, j) in the (p + r)²
 /// matrix [K | S] of front f: in K, or K's size on in the r × r S.
 int offsetInFront(const FrontVariables& f, int i, int j) {
@@ -20,6 +24,7 @@ CondensedFronts::CondensedFronts(const FrontLayout& layout) : fronts_(layout.fro
     const FrontVariables& f = layout.fronts[s];
     fronts_[s].matrix.setZero(f.size(), f.pivots);
     fronts_[s].work.setZero(f.size());
+    if (f.size() <= kWidestLoopFront) fronts_[s].kernels = front_kernels::kernelsFor(f.pivots, f.handed);
     operations_ += frontCost(f.pivots, f.handed);
     solve_operations_ += frontSolveCost(f.pivots, f.handed);
   }
@@ -116,6 +121,7 @@ bool CondensedFronts::eliminate(const FrontLayout& layout, int s, Eigen::Map<Eig
   const int p = layout.fronts[s].pivots, r = layout.fronts[s].handed;
   if (p == 0) return true;
   Eigen::MatrixXd& K = fronts_[s].matrix;
+  if (fronts_[s].kernels.factor) return fronts_[s].kernels.factor(K.data(), S.data(), p, r);
   Eigen::Ref<Eigen::MatrixXd> A = K.topRows(p);
   Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(A);
   if (llt.info() != Eigen::Success) return false;
@@ -136,6 +142,10 @@ void CondensedFronts::solve(const FrontLayout& layout, Eigen::VectorXd& b) {
     const int p = f.pivots, r = f.handed;
     layout.loadFront(static_cast<int>(s), b, s > 0 ? fronts_[s - 1].work.data() + layout.fronts[s - 1].pivots : nullptr,
                      x.work);
+    if (x.kernels.forward) {
+      x.kernels.forward(x.matrix.data(), x.work.data(), p, r);
+      continue;
+    }
     auto y = x.work.head(p);
     x.matrix.topRows(p).triangularView<Eigen::Lower>().solveInPlace(y);
     if (r == 0) continue;
@@ -146,10 +156,14 @@ void CondensedFronts::solve(const FrontLayout& layout, Eigen::VectorXd& b) {
     const FrontVariables& f = layout.fronts[s];
     Front& x = fronts_[s];
     const int p = f.pivots, r = f.handed;
-    if (r > 0 && s + 1 < count) {
+    const bool handed_back = r > 0 && s + 1 < count;
+    if (handed_back)
       for (int i = 0; i < r; ++i) x.work[p + i] = fronts_[s + 1].work[f.next[i]];
-      x.work.head(p).noalias() -= x.matrix.bottomRows(r).transpose() * x.work.tail(r);
+    if (x.kernels.backward && (handed_back || r == 0)) {
+      x.kernels.backward(x.matrix.data(), x.work.data(), p, r);
+      continue;
     }
+    if (handed_back) x.work.head(p).noalias() -= x.matrix.bottomRows(r).transpose() * x.work.tail(r);
     auto y = x.work.head(p);
     x.matrix.topRows(p).triangularView<Eigen::Lower>().transpose().solveInPlace(y);
   }

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "kleg/solvers/ipm/front_kernels.h"
 #include "kleg/solvers/ipm/front_layout.h"
 
 namespace kleg {
@@ -42,6 +43,9 @@ class CondensedFronts {
     std::vector<int> from_before;
     Eigen::MatrixXd matrix;  ///< (p + r) × p
     Eigen::VectorXd work;
+    /// The loops of front_kernels.h for its widths; none (null) for a front
+    /// wide enough for Eigen's blocked kernels.
+    front_kernels::Kernels kernels{};
   };
   void placeValues(const FrontLayout& layout);
   void assemble(const FrontLayout& layout, int s, Eigen::Map<Eigen::MatrixXd>& S, const double* handed,

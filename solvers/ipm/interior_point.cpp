@@ -52,11 +52,17 @@ InteriorPoint::InteriorPoint(const Problem& problem, const SolverOptions& option
       restoration_(*this, ipm, n_, m_) {
   // Sized once: the iterations do not allocate.
   point_.resize(n_, m_);
-  trial_.resize(n_, m_);
+  trial_.allocate(n_, m_);  // a trial has x, s, f, g and c alone, written before read
   step_.resize(n_, m_);
-  saved_.resize(n_, m_);
+  saved_.allocate(n_, m_);  // a copy of the step, written before read
   cross_.setZero(n_, m_);
   soc_c_.resize(m_);
+  // Last, once the solve's workspace is sized: a factorization analysed
+  // here outlives the solve (kkt_cache.h), and allocated after the
+  // workspace it leaves that memory to the next solve's workspace, already
+  // mapped, where allocated before it the workspace's memory went back to
+  // the system at the end of every solve and was faulted in anew.
+  newton_.borrowFactorization(problem);
 }
 
 double InteriorPoint::pushInside(double v, double lo, double hi) const {

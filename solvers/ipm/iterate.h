@@ -32,8 +32,14 @@ struct Iterate {
   double z(const Bound& b) const { return atBound(b, zl, zu, vl, vu); }
   /// Sized for n variables and m rows; the multipliers are zero.
   void resize(int n, int m) {
-    x.resize(n), zl.setZero(n), zu.setZero(n);
-    s.resize(m), y.setZero(m), vl.setZero(m), vu.setZero(m), g.resize(m), c.resize(m);
+    allocate(n, m);
+    zl.setZero(), zu.setZero(), y.setZero(), vl.setZero(), vu.setZero();
+  }
+  /// Sized for n variables and m rows, every value unset: memory a solve
+  /// may never touch (restoration's) costs no page until written.
+  void allocate(int n, int m) {
+    x.resize(n), zl.resize(n), zu.resize(n);
+    s.resize(m), y.resize(m), vl.resize(m), vu.resize(m), g.resize(m), c.resize(m);
   }
 };
 
@@ -47,9 +53,16 @@ struct Step {
   double dz(const Bound& b) const { return atBound(b, dzl, dzu, dvl, dvu); }
   double dgap(const Bound& b) const { return b.sign * (b.onSlack() ? ds : dx)[b.index]; }
 
+  /// Sized, every value zero.
   void resize(int n, int m) {
-    dx.setZero(n), dzl.setZero(n), dzu.setZero(n);
-    ds.setZero(m), dy.setZero(m), dvl.setZero(m), dvu.setZero(m);
+    allocate(n, m);
+    for (Eigen::VectorXd* v : {&dx, &dzl, &dzu, &ds, &dy, &dvl, &dvu}) v->setZero();
+  }
+  /// Sized, every value unset (a copy's destination, or memory a solve may
+  /// never touch).
+  void allocate(int n, int m) {
+    dx.resize(n), dzl.resize(n), dzu.resize(n);
+    ds.resize(m), dy.resize(m), dvl.resize(m), dvu.resize(m);
   }
 };
 

@@ -18,14 +18,17 @@ NewtonSystem::NewtonSystem(const Problem& problem, const std::vector<char>& fixe
       kind_(kind),
       bounds_(bounds),
       derivatives_(derivatives),
-      options_(options),
-      kkt_(borrowStagedKkt(problem, fixed)) {
+      options_(options) {
   // Sized, not zeroed: each is written whole before it is read.
   for (VectorXd* p : {&sigma_x_, &diag_, &rx_, &cond_, &res_x_, &corr_x_}) p->resize(n_);
   for (VectorXd* p : {&sigma_s_, &weight_, &dtrue_, &rs_, &rc_, &jdx_, &res_c_, &corr_y_, &corr_c_}) p->resize(m_);
 }
 
-NewtonSystem::~NewtonSystem() { giveBackStagedKkt(std::move(kkt_)); }
+NewtonSystem::~NewtonSystem() {
+  if (kkt_) giveBackStagedKkt(std::move(kkt_));
+}
+
+void NewtonSystem::borrowFactorization(const Problem& problem) { kkt_ = borrowStagedKkt(problem, fixed_); }
 
 void NewtonSystem::weighRow(int r, double delta, const RestorationTerms* restoration) {
   switch (kind_[r]) {

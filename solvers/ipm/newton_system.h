@@ -51,11 +51,14 @@ struct StepTarget {
 
 class NewtonSystem {
  public:
-  /// Borrows a StagedKkt for the Problem's patterns (kkt_cache.h).
+  /// Sized for the Problem; borrowFactorization() gives it its StagedKkt.
   NewtonSystem(const Problem& problem, const std::vector<char>& fixed, const std::vector<RowKind>& kind,
                const Bounds& bounds, Derivatives& derivatives, const IpmOptions& options);
   /// Gives the StagedKkt back for the next solve of the same patterns.
   ~NewtonSystem();
+  /// Borrows a StagedKkt for the Problem's patterns (kkt_cache.h): the one
+  /// kept from the last solve when it fits, else a new analysis.
+  void borrowFactorization(const Problem& problem);
   NewtonSystem(const NewtonSystem&) = delete;
   NewtonSystem& operator=(const NewtonSystem&) = delete;
 

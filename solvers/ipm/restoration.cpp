@@ -1,6 +1,7 @@
 #include "kleg/solvers/ipm/restoration.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -41,15 +42,31 @@ double elasticStart(double c, double mu, double rho) {
 RestorationPhase::RestorationPhase(InteriorPoint& method, const IpmOptions& options, int n, int m)
     : method_(method), options_(options), filter_(options_), variables_(n), rows_(m) {
   options_.theta_max_fact = kThetaMaxFactor;
-  point_.resize(n, m);
-  trial_.resize(n, m);
-  step_.resize(n, m);
-  no_cross_.setZero(n, m);
-  for (VectorXd* v : {&p_, &n_, &zp_, &zn_, &dp_, &dn_, &dzp_, &dzn_, &trial_p_, &trial_n_, &cr_, &trial_cr_,
-                      &sigma_p_, &sigma_n_, &dual_p_, &dual_n_})
-    v->setZero(m);
-  for (VectorXd* v : {&xr_, &dr_}) v->setZero(n);
+  // Sized here, zeroed when first entered: most solves never enter, and
+  // memory never written costs them no page.
+  point_.allocate(n, m);
+  trial_.allocate(n, m);
+  step_.allocate(n, m);
+  for (VectorXd* v : {&no_cross_.lower_x, &no_cross_.upper_x, &xr_, &dr_}) v->resize(n);
+  for (VectorXd* v : rowVectors()) v->resize(m);
+  for (VectorXd* v : {&no_cross_.lower_s, &no_cross_.upper_s}) v->resize(m);
   filter_.reserve(static_cast<std::size_t>(options.max_restoration_iterations) + 2);
+}
+
+std::array<VectorXd*, 16> RestorationPhase::rowVectors() {
+  return {&p_, &n_, &zp_, &zn_, &dp_, &dn_, &dzp_, &dzn_, &trial_p_, &trial_n_, &cr_, &trial_cr_,
+          &sigma_p_, &sigma_n_, &dual_p_, &dual_n_};
+}
+
+void RestorationPhase::zeroOnFirstEntry() {
+  if (zeroed_) return;
+  zeroed_ = true;
+  point_.resize(variables_, rows_);
+  trial_.resize(variables_, rows_);
+  step_.resize(variables_, rows_);
+  no_cross_.setZero(variables_, rows_);
+  for (VectorXd* v : rowVectors()) v->setZero();
+  for (VectorXd* v : {&xr_, &dr_}) v->setZero();
 }
 
 double RestorationPhase::objective(const VectorXd& x, const VectorXd& p, const VectorXd& n) const {
@@ -117,6 +134,7 @@ double RestorationPhase::optimalityError(double mu) const {
 }
 
 void RestorationPhase::initialize() {
+  zeroOnFirstEntry();
   const Iterate& start = method_.point_;
   rho_ = options_.resto_penalty_parameter;
   mu_ = std::max(method_.mu_, start.feasibility.worst);

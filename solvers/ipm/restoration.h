@@ -17,6 +17,7 @@
 /// without such a point.
 
 #include <Eigen/Core>
+#include <array>
 
 #include "kleg/solvers/ipm/filter.h"
 #include "kleg/solvers/ipm/ipm_options.h"
@@ -79,6 +80,10 @@ class RestorationPhase {
   /// multipliers moved, the row multipliers zero.
   void handBack();
   void updateBarrier();
+  /// The per-row vectors of the elastic pair.
+  std::array<Eigen::VectorXd*, 16> rowVectors();
+  /// Zeroes the workspace the first time restoration starts in a solve.
+  void zeroOnFirstEntry();
 
   InteriorPoint& method_;
   IpmOptions options_;  // the method's, with restoration's θ_max
@@ -99,6 +104,7 @@ class RestorationPhase {
   double theta_r_ = 0.0, phi_r_ = 0.0;        // θ_R and φ_R at the point
   Feasibility feasibility_;                  // of the problem's rows at the point
   double phi_ = 0.0;                         // the method's barrier objective at the point
+  bool zeroed_ = false;                      // the workspace, once restoration is first entered
 };
 
 }  // namespace kleg

@@ -25,6 +25,11 @@ endfunction()
 # The solvers side by side as the grid is refined.
 kleg_add_bench(kleg_bench bench_plan.cpp LIBRARIES kleg_phases kleg_solvers)
 
+# kleg-ipm per iteration against another build's kleg_bench (an earlier
+# commit's, say), interleaved, with Ipopt in the same run.
+kleg_add_bench(kleg_bench_baseline bench_baseline.cpp
+               DEFINITIONS KLEG_BENCH_BINARY="$<TARGET_FILE:kleg_bench>" DEPENDS kleg_bench)
+
 # The pre-checks before assembly on the trot: each, and all of them, against 1 ms.
 kleg_add_bench(kleg_bench_checks bench_checks.cpp LIBRARIES kleg_phases)
 

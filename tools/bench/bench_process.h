@@ -1,7 +1,8 @@
 #pragma once
 /// Runs a program as the benchmarks of whole processes time it: its output
-/// to /dev/null, its wall time and the CPU time it used (user and system,
-/// from wait4), which a loaded machine stretches less than the wall time.
+/// to /dev/null (or to a file), its wall time and the CPU time it used (user
+/// and system, from wait4), which a loaded machine stretches less than the
+/// wall time.
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -23,13 +24,14 @@ struct ProcessRun {
   double cpu = 0.0;    ///< [s] user + system
 };
 
-inline ProcessRun runProcess(const std::vector<std::string>& argv) {
+/// `output`: where its standard output goes.
+inline ProcessRun runProcess(const std::vector<std::string>& argv, const std::string& output = "/dev/null") {
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
   ProcessRun result;
   const auto start = std::chrono::steady_clock::now();

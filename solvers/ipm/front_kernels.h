@@ -1,0 +1,122 @@
+#pragma once
+/// The dense kernels of one condensed front, as plain loops over its
+/// column-major storage: the Cholesky factorization of its pivots with the
+/// Schur complement it hands on, and the forward and backward solves. The
+/// fronts are small (15 to 30 pivots on the quadrupeds), where a general
+/// kernel spends more on blocking, packing and dispatch than on the
+/// arithmetic; these loops run in place, with no temporaries, and each one
+/// passes over a column once. The widths of the common fronts are compile-
+/// time constants (the loops unroll and vectorize), any other width takes
+/// the same loops with its sizes given at run time.
+///
+/// A front K = [A; B] is (p + r) × p with leading dimension p + r (only A's
+/// lower triangle is read); S is the r × r Schur complement, leading
+/// dimension r, lower triangle.
+
+#include <cmath>
+
+namespace kleg::front_kernels {
+
+/// N when it is known at compile time (N > 0), else the n given.
+template <int N>
+constexpr int sized(int n) {
+  return N > 0 ? N : n;
+}
+
+/// target[i] −= Σ_{k < count} c_k[row] c_k[i] for i in [begin, end), c_k
+/// the k-th column of `columns` (leading dimension n): rows taken in blocks
+/// held in registers across the k, each product subtracted in the order of
+/// k, as a column-by-column update would.
+template <int Block>
+inline int subtractBlocks(double* target, const double* columns, int n, int row, int count, int begin, int end) {
+  int i = begin;
+  for (; i + Block <= end; i += Block) {
+    double a[Block];
+    for (int q = 0; q < Block; ++q) a[q] = target[i + q];
+    for (int k = 0; k < count; ++k) {
+      const double* c = columns + k * n;
+      const double f = c[row];
+      for (int q = 0; q < Block; ++q) a[q] -= f * c[i + q];
+    }
+    for (int q = 0; q < Block; ++q) target[i + q] = a[q];
+  }
+  return i;
+}
+
+inline void subtractProducts(double* target, const double* columns, int n, int row, int count, int begin, int end) {
+  int i = subtractBlocks<8>(target, columns, n, row, count, begin, end);
+  i = subtractBlocks<4>(target, columns, n, row, count, i, end);
+  subtractBlocks<1>(target, columns, n, row, count, i, end);
+}
+
+/// K → [L; W] with A = L Lᵀ and W = B L⁻ᵀ, then S −= W Wᵀ (lower triangle).
+/// False at the first pivot that is not positive: A is not positive definite.
+template <int P, int R>
+bool factor(double* K, double* S, int pivots, int handed) {
+  const int p = sized<P>(pivots), r = sized<R>(handed), n = p + r;
+  // Left-looking: column j takes the updates of the columns before it, then
+  // its pivot's root.
+  for (int j = 0; j < p; ++j) {
+    double* column = K + j * n;
+    subtractProducts(column, K, n, j, j, j, n);
+    const double pivot = column[j];
+    if (pivot <= 0.0) return false;
+    const double l = std::sqrt(pivot);
+    column[j] = l;
+    for (int i = j + 1; i < n; ++i) column[i] /= l;
+  }
+  // S −= W Wᵀ, column by column of S; W is K's rows from p on.
+  for (int c = 0; c < r; ++c) subtractProducts(S + c * r, K + p, n, c, p, c, r);
+  return true;
+}
+
+/// Forward: t[0, p) ← L⁻¹ t[0, p) and t[p, p + r) −= W (that result).
+template <int P, int R>
+void solveForward(const double* K, double* t, int pivots, int handed) {
+  const int p = sized<P>(pivots), n = p + sized<R>(handed);
+  for (int j = 0; j < p; ++j) {
+    const double* column = K + j * n;
+    const double y = t[j] / column[j];
+    t[j] = y;
+    for (int i = j + 1; i < n; ++i) t[i] -= column[i] * y;
+  }
+}
+
+/// Backward: t[0, p) ← L⁻ᵀ (t[0, p) − Wᵀ t[p, p + r)).
+template <int P, int R>
+void solveBackward(const double* K, double* t, int pivots, int handed) {
+  const int p = sized<P>(pivots), n = p + sized<R>(handed);
+  for (int j = p - 1; j >= 0; --j) {
+    const double* column = K + j * n;
+    // Four partial sums: independent chains the loop can keep in registers.
+    double sum[4] = {0.0, 0.0, 0.0, 0.0};
+    int i = j + 1;
+    for (; i + 4 <= n; i += 4)
+      for (int q = 0; q < 4; ++q) sum[q] += column[i + q] * t[i + q];
+    for (; i < n; ++i) sum[0] += column[i] * t[i];
+    t[j] = (t[j] - ((sum[0] + sum[1]) + (sum[2] + sum[3]))) / column[j];
+  }
+}
+
+/// The three kernels for one front's widths: compile-time ones where a
+/// common front has them, run-time ones otherwise.
+struct Kernels {
+  bool (*factor)(double*, double*, int, int);
+  void (*forward)(const double*, double*, int, int);
+  void (*backward)(const double*, double*, int, int);
+};
+
+template <int P, int R>
+constexpr Kernels kernelsOf() {
+  return {&factor<P, R>, &solveForward<P, R>, &solveBackward<P, R>};
+}
+
+/// The kernels for a front of p pivots handing r on.
+inline Kernels kernelsFor(int p, int r) {
+  // The fronts of the quadrupeds' trot: two legs in stance, and four.
+  if (p == 15 && r == 15) return kernelsOf<15, 15>();
+  if (p == 21 && r == 21) return kernelsOf<21, 21>();
+  return kernelsOf<0, 0>();
+}
+
+}  // namespace kleg::front_kernels
