@@ -8,8 +8,11 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -18,10 +21,12 @@
 #include <sstream>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "kleg/solvers/ipm/bounds.h"
 #include "kleg/solvers/ipm/filter.h"
+#include "kleg/solvers/ipm/front_kernels.h"
 #include "kleg/solvers/ipm/ipm_options.h"
 #include "kleg/solvers/ipm/ipm_solver.h"
 #include "kleg/solvers/ipm/iterate.h"
@@ -349,6 +354,46 @@ TEST(IpmOptionsDocs, TheTableOfSolversMdGivesEveryOptionItsDefault) {
     documented.erase(it);
   }
   for (const auto& [key, cell] : documented) ADD_FAILURE() << "docs/solvers.md lists " << key << ", no option";
+}
+
+// A front of p pivots handing r on, factored by the kernel for its widths
+// (compile-time for 15 + 15 and 21 + 21, run-time otherwise), against
+// Eigen's dense Cholesky: L = chol(A), W = B L⁻ᵀ, S − W Wᵀ.
+TEST(IpmFrontKernels, TheFactorIsTheDenseCholeskyAndItsSchurComplement) {
+  for (const auto& [p, r] : std::vector<std::pair<int, int>>{{15, 15}, {21, 21}, {7, 5}, {13, 0}, {1, 9}}) {
+    SCOPED_TRACE(std::to_string(p) + " pivots, " + std::to_string(r) + " handed");
+    const int n = p + r;
+    std::srand(17);
+    const Eigen::MatrixXd x = Eigen::MatrixXd::Random(n, n);
+    const Eigen::MatrixXd m = x * x.transpose() + n * Eigen::MatrixXd::Identity(n, n);
+    Eigen::MatrixXd front = m.leftCols(p), schur = m.bottomRightCorner(r, r);
+    front.topRows(p).triangularView<Eigen::StrictlyUpper>().setConstant(7.0);  // not read
+    ASSERT_TRUE(front_kernels::factorKernelFor(p, r)(front.data(), schur.data(), p, r));
+
+    const Eigen::MatrixXd l = m.topLeftCorner(p, p).llt().matrixL();
+    const Eigen::MatrixXd w = l.triangularView<Eigen::Lower>().solve(m.bottomLeftCorner(r, p).transpose()).transpose();
+    const Eigen::MatrixXd s = m.bottomRightCorner(r, r) - w * w.transpose();
+    const double scale = m.cwiseAbs().maxCoeff();
+    EXPECT_LE((Eigen::MatrixXd(front.topRows(p).triangularView<Eigen::Lower>()) - l).cwiseAbs().maxCoeff(), 1e-13 * scale);
+    if (r == 0) continue;
+    EXPECT_LE((front.bottomRows(r) - w).cwiseAbs().maxCoeff(), 1e-13 * scale);
+    EXPECT_LE((Eigen::MatrixXd(schur.triangularView<Eigen::Lower>()) - Eigen::MatrixXd(s.triangularView<Eigen::Lower>()))
+                  .cwiseAbs()
+                  .maxCoeff(),
+              1e-12 * scale);
+  }
+}
+
+// A pivot block with a negative eigenvalue is refused, at every width.
+TEST(IpmFrontKernels, AMatrixThatIsNotPositiveDefiniteIsRefused) {
+  for (const auto& [p, r] : std::vector<std::pair<int, int>>{{15, 15}, {21, 21}, {6, 4}}) {
+    SCOPED_TRACE(std::to_string(p) + " pivots");
+    const int n = p + r;
+    Eigen::MatrixXd m = Eigen::MatrixXd::Identity(n, n);
+    m(p - 1, p - 2) = m(p - 2, p - 1) = 2.0;  // the last 2 × 2 pivot block has eigenvalues 3 and −1
+    Eigen::MatrixXd front = m.leftCols(p), schur = m.bottomRightCorner(r, r);
+    EXPECT_FALSE(front_kernels::factorKernelFor(p, r)(front.data(), schur.data(), p, r));
+  }
 }
 
 }  // namespace
