@@ -6,8 +6,9 @@
 namespace kleg {
 namespace {
 
-// Fronts up to this width are factored by the loops of front_kernels.h;
-// wider ones by Eigen's blocked kernels, which reach their rate there.
+// Fronts up to this width are factored and solved by the loops of
+// front_kernels.h; wider ones by Eigen's blocked kernels, which reach their
+// rate there.
 constexpr int kWidestLoopFront = 64;
 
 /// Column-major offset of the lower-triangle entry (i, j) in the (p + r)²
@@ -24,7 +25,7 @@ CondensedFronts::CondensedFronts(const FrontLayout& layout) : fronts_(layout.fro
     const FrontVariables& f = layout.fronts[s];
     fronts_[s].matrix.setZero(f.size(), f.pivots);
     fronts_[s].work.setZero(f.size());
-    if (f.size() <= kWidestLoopFront) fronts_[s].factor = front_kernels::factorKernelFor(f.pivots, f.handed);
+    if (f.size() <= kWidestLoopFront) fronts_[s].kernels = front_kernels::kernelsFor(f.pivots, f.handed);
     operations_ += frontCost(f.pivots, f.handed);
     solve_operations_ += frontSolveCost(f.pivots, f.handed);
   }
@@ -121,7 +122,7 @@ bool CondensedFronts::eliminate(const FrontLayout& layout, int s, Eigen::Map<Eig
   const int p = layout.fronts[s].pivots, r = layout.fronts[s].handed;
   if (p == 0) return true;
   Eigen::MatrixXd& K = fronts_[s].matrix;
-  if (fronts_[s].factor) return fronts_[s].factor(K.data(), S.data(), p, r);
+  if (fronts_[s].kernels.factor) return fronts_[s].kernels.factor(K.data(), S.data(), p, r);
   Eigen::Ref<Eigen::MatrixXd> A = K.topRows(p);
   Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(A);
   if (llt.info() != Eigen::Success) return false;
@@ -142,6 +143,10 @@ void CondensedFronts::solve(const FrontLayout& layout, Eigen::VectorXd& b) {
     const int p = f.pivots, r = f.handed;
     layout.loadFront(static_cast<int>(s), b, s > 0 ? fronts_[s - 1].work.data() + layout.fronts[s - 1].pivots : nullptr,
                      x.work);
+    if (x.kernels.forward) {
+      x.kernels.forward(x.matrix.data(), x.work.data(), p, r);
+      continue;
+    }
     auto y = x.work.head(p);
     x.matrix.topRows(p).triangularView<Eigen::Lower>().solveInPlace(y);
     if (r == 0) continue;
@@ -152,10 +157,15 @@ void CondensedFronts::solve(const FrontLayout& layout, Eigen::VectorXd& b) {
     const FrontVariables& f = layout.fronts[s];
     Front& x = fronts_[s];
     const int p = f.pivots, r = f.handed;
-    if (r > 0 && s + 1 < count) {
+    const bool handed_back = r > 0 && s + 1 < count;
+    if (handed_back)
       for (int i = 0; i < r; ++i) x.work[p + i] = fronts_[s + 1].work[f.next[i]];
-      x.work.head(p).noalias() -= x.matrix.bottomRows(r).transpose() * x.work.tail(r);
+    // The loops take the handed part from the work's tail: all of it, or none.
+    if (x.kernels.backward && (handed_back || r == 0)) {
+      x.kernels.backward(x.matrix.data(), x.work.data(), p, r);
+      continue;
     }
+    if (handed_back) x.work.head(p).noalias() -= x.matrix.bottomRows(r).transpose() * x.work.tail(r);
     auto y = x.work.head(p);
     x.matrix.topRows(p).triangularView<Eigen::Lower>().transpose().solveInPlace(y);
   }

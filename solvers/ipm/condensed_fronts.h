@@ -45,7 +45,7 @@ class CondensedFronts {
     Eigen::VectorXd work;
     /// The loops of front_kernels.h for its widths; none (null) for a front
     /// wide enough for Eigen's blocked kernels.
-    front_kernels::FactorKernel factor = nullptr;
+    front_kernels::Kernels kernels{};
   };
   void placeValues(const FrontLayout& layout);
   void assemble(const FrontLayout& layout, int s, Eigen::Map<Eigen::MatrixXd>& S, const double* handed,

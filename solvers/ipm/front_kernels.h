@@ -1,7 +1,8 @@
 #pragma once
-/// The factorization of one condensed front as plain loops over its
-/// column-major storage: the Cholesky factorization of its pivots and the
-/// Schur complement it hands on. The fronts are small (15 and 21 pivots on
+/// The dense kernels of one condensed front as plain loops over its
+/// column-major storage: the Cholesky factorization of its pivots with the
+/// Schur complement it hands on, and the forward and backward solves. The
+/// fronts are small (15 and 21 pivots on
 /// the quadrupeds), where a general kernel spends more on blocking, packing
 /// and dispatch than on the arithmetic; these loops run in place, with no
 /// temporaries, and keep blocks of rows in registers. The widths of the
@@ -70,16 +71,51 @@ bool factor(double* K, double* S, int pivots, int handed) {
   return true;
 }
 
-/// A front's factorization: factor<P, R> for the widths of the front.
-using FactorKernel = bool (*)(double* K, double* S, int pivots, int handed);
+/// Forward: t[0, p) ← L⁻¹ t[0, p), and t[p, p + r) −= W (that result) in
+/// the same pass over the columns.
+template <int P, int R>
+void solveForward(const double* K, double* t, int pivots, int handed) {
+  const int p = sized<P>(pivots), n = p + sized<R>(handed);
+  for (int j = 0; j < p; ++j) {
+    const double* column = K + j * n;
+    const double y = t[j] / column[j];
+    t[j] = y;
+    for (int i = j + 1; i < n; ++i) t[i] -= column[i] * y;
+  }
+}
 
-/// The kernel for a front of p pivots handing r on: its widths at compile
+/// Backward: t[0, p) ← L⁻ᵀ (t[0, p) − Wᵀ t[p, p + r)), a column's products
+/// summed in its order.
+template <int P, int R>
+void solveBackward(const double* K, double* t, int pivots, int handed) {
+  const int p = sized<P>(pivots), n = p + sized<R>(handed);
+  for (int j = p - 1; j >= 0; --j) {
+    const double* column = K + j * n;
+    double sum = 0.0;
+    for (int i = j + 1; i < n; ++i) sum += column[i] * t[i];
+    t[j] = (t[j] - sum) / column[j];
+  }
+}
+
+/// The three kernels for one front's widths.
+struct Kernels {
+  bool (*factor)(double* K, double* S, int pivots, int handed);
+  void (*forward)(const double* K, double* t, int pivots, int handed);
+  void (*backward)(const double* K, double* t, int pivots, int handed);
+};
+
+template <int P, int R>
+constexpr Kernels kernelsOf() {
+  return {&factor<P, R>, &solveForward<P, R>, &solveBackward<P, R>};
+}
+
+/// The kernels for a front of p pivots handing r on: its widths at compile
 /// time where a common front has them, given at run time otherwise.
-inline FactorKernel factorKernelFor(int p, int r) {
+inline Kernels kernelsFor(int p, int r) {
   // The fronts of the quadrupeds' trot: two legs in stance, and four.
-  if (p == 15 && r == 15) return &factor<15, 15>;
-  if (p == 21 && r == 21) return &factor<21, 21>;
-  return &factor<0, 0>;
+  if (p == 15 && r == 15) return kernelsOf<15, 15>();
+  if (p == 21 && r == 21) return kernelsOf<21, 21>();
+  return kernelsOf<0, 0>();
 }
 
 }  // namespace kleg::front_kernels

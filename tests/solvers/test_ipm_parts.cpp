@@ -356,10 +356,11 @@ TEST(IpmOptionsDocs, TheTableOfSolversMdGivesEveryOptionItsDefault) {
   for (const auto& [key, cell] : documented) ADD_FAILURE() << "docs/solvers.md lists " << key << ", no option";
 }
 
-// A front of p pivots handing r on, factored by the kernel for its widths
-// (compile-time for 15 + 15 and 21 + 21, run-time otherwise), against
-// Eigen's dense Cholesky: L = chol(A), W = B L⁻ᵀ, S − W Wᵀ.
-TEST(IpmFrontKernels, TheFactorIsTheDenseCholeskyAndItsSchurComplement) {
+// A front of p pivots handing r on, factored and solved by the kernels for
+// its widths (compile-time for 15 + 15 and 21 + 21, run-time otherwise),
+// against Eigen's dense Cholesky: L = chol(A), W = B L⁻ᵀ, S − W Wᵀ, and the
+// triangular solves with L and W.
+TEST(IpmFrontKernels, TheyAreTheDenseCholeskyItsSchurComplementAndItsSolves) {
   for (const auto& [p, r] : std::vector<std::pair<int, int>>{{15, 15}, {21, 21}, {7, 5}, {13, 0}, {1, 9}}) {
     SCOPED_TRACE(std::to_string(p) + " pivots, " + std::to_string(r) + " handed");
     const int n = p + r;
@@ -368,13 +369,25 @@ TEST(IpmFrontKernels, TheFactorIsTheDenseCholeskyAndItsSchurComplement) {
     const Eigen::MatrixXd m = x * x.transpose() + n * Eigen::MatrixXd::Identity(n, n);
     Eigen::MatrixXd front = m.leftCols(p), schur = m.bottomRightCorner(r, r);
     front.topRows(p).triangularView<Eigen::StrictlyUpper>().setConstant(7.0);  // not read
-    ASSERT_TRUE(front_kernels::factorKernelFor(p, r)(front.data(), schur.data(), p, r));
+    ASSERT_TRUE(front_kernels::kernelsFor(p, r).factor(front.data(), schur.data(), p, r));
 
     const Eigen::MatrixXd l = m.topLeftCorner(p, p).llt().matrixL();
     const Eigen::MatrixXd w = l.triangularView<Eigen::Lower>().solve(m.bottomLeftCorner(r, p).transpose()).transpose();
     const Eigen::MatrixXd s = m.bottomRightCorner(r, r) - w * w.transpose();
     const double scale = m.cwiseAbs().maxCoeff();
     EXPECT_LE((Eigen::MatrixXd(front.topRows(p).triangularView<Eigen::Lower>()) - l).cwiseAbs().maxCoeff(), 1e-13 * scale);
+    // The solves with it: forward, then backward from a given handed part z.
+    const Eigen::VectorXd t = Eigen::VectorXd::Random(n), z = Eigen::VectorXd::Random(r);
+    const Eigen::VectorXd y = l.triangularView<Eigen::Lower>().solve(t.head(p));
+    const Eigen::VectorXd u = l.transpose().triangularView<Eigen::Upper>().solve(y - w.transpose() * z);
+    Eigen::VectorXd work = t;
+    const front_kernels::Kernels kernels = front_kernels::kernelsFor(p, r);
+    kernels.forward(front.data(), work.data(), p, r);
+    EXPECT_LE((work.head(p) - y).cwiseAbs().maxCoeff(), 1e-12);
+    if (r > 0) EXPECT_LE((work.tail(r) - (t.tail(r) - w * y)).cwiseAbs().maxCoeff(), 1e-12);
+    work.tail(r) = z;
+    kernels.backward(front.data(), work.data(), p, r);
+    EXPECT_LE((work.head(p) - u).cwiseAbs().maxCoeff(), 1e-12);
     if (r == 0) continue;
     EXPECT_LE((front.bottomRows(r) - w).cwiseAbs().maxCoeff(), 1e-13 * scale);
     EXPECT_LE((Eigen::MatrixXd(schur.triangularView<Eigen::Lower>()) - Eigen::MatrixXd(s.triangularView<Eigen::Lower>()))
@@ -392,7 +405,7 @@ TEST(IpmFrontKernels, AMatrixThatIsNotPositiveDefiniteIsRefused) {
     Eigen::MatrixXd m = Eigen::MatrixXd::Identity(n, n);
     m(p - 1, p - 2) = m(p - 2, p - 1) = 2.0;  // the last 2 × 2 pivot block has eigenvalues 3 and −1
     Eigen::MatrixXd front = m.leftCols(p), schur = m.bottomRightCorner(r, r);
-    EXPECT_FALSE(front_kernels::factorKernelFor(p, r)(front.data(), schur.data(), p, r));
+    EXPECT_FALSE(front_kernels::kernelsFor(p, r).factor(front.data(), schur.data(), p, r));
   }
 }
 
