@@ -42,8 +42,26 @@ TEST(InfeasibleSwing, ATallStepIsReportedWithTheLegAndTheTimeOfTheSwing) {
   EXPECT_NE(s["status"].get<std::string>(), "converged");
   EXPECT_NE(s["status"].get<std::string>(), "acceptable");
   EXPECT_NE(run.out.find("NOT CONVERGED"), std::string::npos) << run.out;
-  // A swing row of a leg in the air, named with its time on the console.
-  bool named = false;
+  // The swing clearance is blamed by the diagnosis, on legs in the air in
+  // its time range: the elastic problem starts from the guess, so this does
+  // not depend on where the failed solve ended.
+  bool blamed = false;
+  for (const json& d : s["diagnosis"]) {
+    if (d["family"].get<std::string>() != "swing clearance") continue;
+    const double start = d["t_start"].get<double>(), end = d["t_end"].get<double>();
+    for (const std::string& leg : d["legs"].get<std::vector<std::string>>()) {
+      bool airborne = false;
+      for (double t = start; t <= end + 1e-9; t += s["dt"].get<double>()) airborne = airborne || inTheAir(s, leg, t);
+      EXPECT_TRUE(airborne) << leg << " " << d.dump();
+    }
+    EXPECT_NE(run.out.find("the swing clearance rows of "), std::string::npos) << run.out;
+    blamed = true;
+  }
+  EXPECT_TRUE(blamed) << s["diagnosis"].dump();
+  // Which rows the failed solve's point of local infeasibility leaves
+  // violated depends on its path there (the foot rows of the stance legs, or
+  // the swing rows): a swing row among them is of a leg in the air, named
+  // with its time on the console.
   for (const json& v : s["violations"]) {
     const std::string block = v["block"].get<std::string>();
     if (block != "swing clearance" && block != "swing reachability") continue;
@@ -52,9 +70,7 @@ TEST(InfeasibleSwing, ATallStepIsReportedWithTheLegAndTheTimeOfTheSwing) {
     const double time = v["time"].get<double>();
     EXPECT_TRUE(inTheAir(s, leg, time)) << v.dump();
     EXPECT_NE(run.out.find("  " + block + " " + leg + ", phase "), std::string::npos) << run.out;
-    named = true;
   }
-  EXPECT_TRUE(named) << s["violations"].dump();
   fs::remove_all(out);
 }
 
