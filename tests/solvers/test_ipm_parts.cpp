@@ -384,7 +384,9 @@ TEST(IpmFrontKernels, TheyAreTheDenseCholeskyItsSchurComplementAndItsSolves) {
     const front_kernels::Kernels kernels = front_kernels::kernelsFor(p, r);
     kernels.forward(front.data(), work.data(), p, r);
     EXPECT_LE((work.head(p) - y).cwiseAbs().maxCoeff(), 1e-12);
-    if (r > 0) EXPECT_LE((work.tail(r) - (t.tail(r) - w * y)).cwiseAbs().maxCoeff(), 1e-12);
+    if (r > 0) {
+      EXPECT_LE((work.tail(r) - (t.tail(r) - w * y)).cwiseAbs().maxCoeff(), 1e-12);
+    }
     work.tail(r) = z;
     kernels.backward(front.data(), work.data(), p, r);
     EXPECT_LE((work.head(p) - u).cwiseAbs().maxCoeff(), 1e-12);

@@ -58,10 +58,10 @@ TEST(InfeasibleSwing, ATallStepIsReportedWithTheLegAndTheTimeOfTheSwing) {
     blamed = true;
   }
   EXPECT_TRUE(blamed) << s["diagnosis"].dump();
-  // Which rows the failed solve's point of local infeasibility leaves
-  // violated depends on its path there (the foot rows of the stance legs, or
-  // the swing rows): a swing row among them is of a leg in the air, named
-  // with its time on the console.
+  // The written plan is the diagnosis's elastic optimum, so its violated
+  // rows are the swing's too: each of a leg in the air, named with its time
+  // on the console.
+  bool named = false;
   for (const json& v : s["violations"]) {
     const std::string block = v["block"].get<std::string>();
     if (block != "swing clearance" && block != "swing reachability") continue;
@@ -70,7 +70,9 @@ TEST(InfeasibleSwing, ATallStepIsReportedWithTheLegAndTheTimeOfTheSwing) {
     const double time = v["time"].get<double>();
     EXPECT_TRUE(inTheAir(s, leg, time)) << v.dump();
     EXPECT_NE(run.out.find("  " + block + " " + leg + ", phase "), std::string::npos) << run.out;
+    named = true;
   }
+  EXPECT_TRUE(named) << s["violations"].dump();
   fs::remove_all(out);
 }
 
