@@ -330,6 +330,7 @@ bool InteriorPoint::lineSearch(double& alpha_taken) {
   from.phi = point_.f - mu_ * log_barrier_;
   double alpha_max = 1.0;
   slopeAndFraction(from.slope, alpha_max);
+  record_.alpha_max = alpha_max;
   const double alpha_min = filter_.minimumStep(from.theta, from.slope);
   for (double alpha = alpha_max; alpha >= alpha_min; alpha *= ipm_.alpha_red_factor) {
     TrialValues trial;
@@ -471,6 +472,7 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
       return failedEvaluation();
     if (!newton_.factor(point_, nullptr))
       return finish(SolverStatus::kError, "no regularization gives the Newton matrix its inertia");
+    record_.hessian_perturbation = newton_.hessianPerturbation();
     adaptBarrier(mu_min, error);
     record_.mu = mu_;
 

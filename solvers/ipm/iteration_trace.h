@@ -1,7 +1,8 @@
 #pragma once
 /// What each iteration of kleg-ipm did: its barrier and Mehrotra's
-/// centering, the step it took, and whether it was a corrected step or one
-/// of feasibility restoration. Kept only when a trace is asked for
+/// centering, the regularization of its Newton matrix, the step it took
+/// and how far the bounds let it go, and whether it was a corrected step or
+/// one of feasibility restoration. Kept only when a trace is asked for
 /// (InteriorPoint::keepTrace), for the method's tests and for diagnosis.
 
 #include <limits>
@@ -22,6 +23,8 @@ struct IterationRecord {
   double alpha = 0.0;               ///< the primal step length taken
   bool second_order_correction = false;  ///< the step accepted was a corrected one
   double theta = kNone;             ///< θ after the step
+  double hessian_perturbation = kNone;  ///< δ_w of the factorization the step came from
+  double alpha_max = kNone;         ///< the fraction to the boundary of the step; none: a tiny step, taken whole
 };
 
 using IterationTrace = std::vector<IterationRecord>;

@@ -247,6 +247,7 @@ bool RestorationPhase::lineSearch(double& alpha_taken) {
     slope += (rho_ - mu_ / p_[r]) * dp_[r] + (rho_ - mu_ / n_[r]) * dn_[r];
   }
   const double alpha_max = primalFraction();
+  alpha_max_ = alpha_max;
   const double alpha_min = filter_.minimumStep(theta0, slope);
   for (double alpha = alpha_max; alpha >= alpha_min; alpha *= options_.alpha_red_factor) {
     trial_.x = point_.x + alpha * step_.dx;
@@ -364,8 +365,11 @@ RestorationPhase::End RestorationPhase::iterate() {
     updateBarrier();
     double alpha = 0.0;
     if (!computeStep() || !lineSearch(alpha)) return End::kStuck;
-    method_.record(IterationRecord{method_.iterations_, true, mu_, mu_, IterationRecord::kNone,
-                                   IterationRecord::kNone, IterationRecord::kNone, alpha, false, feasibility_.theta});
+    IterationRecord record{method_.iterations_, true, mu_, mu_, IterationRecord::kNone,
+                           IterationRecord::kNone, IterationRecord::kNone, alpha, false, feasibility_.theta};
+    record.hessian_perturbation = method_.newton_.hessianPerturbation();
+    record.alpha_max = alpha_max_;
+    method_.record(record);
     ++method_.iterations_;
     if (restored()) {
       handBack();

@@ -104,6 +104,7 @@ class RestorationPhase {
   double theta_r_ = 0.0, phi_r_ = 0.0;        // θ_R and φ_R at the point
   Feasibility feasibility_;                  // of the problem's rows at the point
   double phi_ = 0.0;                         // the method's barrier objective at the point
+  double alpha_max_ = 0.0;                   // the last line search's fraction to the boundary
   bool zeroed_ = false;                      // the workspace, once restoration is first entered
 };
 

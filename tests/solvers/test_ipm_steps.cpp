@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -262,6 +263,46 @@ TEST(IpmMehrotra, FarFromTheRowsItTakesThePlainStepAndLeavesMu) {
   EXPECT_EQ(first.mu, first.mu_before);
   // Once the row is met, the predictor takes over.
   EXPECT_FALSE(std::isnan(run.trace.back().sigma));
+}
+
+// ---------------------------------------------------------------------------
+// The regularization and the fraction to the boundary in the trace
+// ---------------------------------------------------------------------------
+
+TEST(IpmTrace, AConvexProblemNeedsNoRegularizationAndItsStepsStayWithinTheBounds) {
+  const Solved run = solve(boxedQuadratic());
+  ASSERT_EQ(run.end.status, SolverStatus::kConverged) << run.end.message;
+  bool cut = false;
+  for (const IterationRecord& r : run.trace) {
+    EXPECT_EQ(r.hessian_perturbation, 0.0) << "iteration " << r.iteration;
+    ASSERT_FALSE(std::isnan(r.alpha_max)) << "iteration " << r.iteration;
+    EXPECT_GT(r.alpha_max, 0.0);
+    EXPECT_LE(r.alpha_max, 1.0);
+    EXPECT_LE(r.alpha, r.alpha_max) << "iteration " << r.iteration;
+    cut |= r.alpha_max < 1.0;
+  }
+  // The targets −0.5 and 1.7 lie outside the box: the first Newton step leaves it.
+  EXPECT_TRUE(cut);
+}
+
+TEST(IpmTrace, TheFarSideOfACircleNeedsTheHessianPerturbed) {
+  // ½ |x − (−0.5, 0)|² on the circle x₁² + x₂² = 1, from near (1, 0), the
+  // point farthest from the target: there the Lagrangian's curvature along
+  // the circle is 1 + 2y with y = −0.75, negative, until the iterate has
+  // gone round to the optimum (−1, 0), where it is 1 + 2 · (−0.25) > 0.
+  RowWriter rows;
+  rows({{0, 0, 0.0, 1.0}, {0, 1, 0.0, 1.0}}, 1.0, 1.0);
+  const Solved run = solve(handMade(rows, 1.0, {-0.5, 0.0}, {std::cos(0.3), std::sin(0.3)}, {-10.0, -10.0},
+                                    {10.0, 10.0}));
+  ASSERT_EQ(run.end.status, SolverStatus::kConverged) << run.end.message;
+  EXPECT_NEAR(run.end.x[0], -1.0, 1e-6);
+  EXPECT_NEAR(run.end.x[1], 0.0, 1e-6);
+  ASSERT_FALSE(run.trace.empty());
+  EXPECT_EQ(run.trace.front().hessian_perturbation, 0.0) << "y = 0 at the start: the Hessian is the cost's";
+  double largest = 0.0;
+  for (const IterationRecord& r : run.trace) largest = std::max(largest, r.hessian_perturbation);
+  EXPECT_GT(largest, 0.0);
+  EXPECT_EQ(run.trace.back().hessian_perturbation, 0.0) << "convex near the optimum";
 }
 
 }  // namespace
