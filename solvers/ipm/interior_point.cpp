@@ -472,7 +472,7 @@ BackendEnd InteriorPoint::run(const StartPoint* start, StartPoint* end) {
       return failedEvaluation();
     if (!newton_.factor(point_, nullptr))
       return finish(SolverStatus::kError, "no regularization gives the Newton matrix its inertia");
-    record_.hessian_perturbation = newton_.hessianPerturbation();
+    record_.hessian_perturbation = newton_.largestShift();
     adaptBarrier(mu_min, error);
     record_.mu = mu_;
 

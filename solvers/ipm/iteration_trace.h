@@ -23,7 +23,7 @@ struct IterationRecord {
   double alpha = 0.0;               ///< the primal step length taken
   bool second_order_correction = false;  ///< the step accepted was a corrected one
   double theta = kNone;             ///< θ after the step
-  double hessian_perturbation = kNone;  ///< δ_w of the factorization the step came from
+  double hessian_perturbation = kNone;  ///< the most the factorization the step came from added to a diagonal entry
   double alpha_max = kNone;         ///< the fraction to the boundary of the step; none: a tiny step, taken whole
 };
 

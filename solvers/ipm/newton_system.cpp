@@ -10,6 +10,16 @@ namespace kleg {
 
 using Eigen::VectorXd;
 
+namespace {
+
+// The most the local search adds to a variable whose row of H + Σ is
+// diagonally dominant already: enough to make it strictly so.
+constexpr double kDominanceMargin = 1e-8;
+// The local search ends at this many times the largest deficit.
+constexpr double kLocalSearchReach = 1e3;
+
+}  // namespace
+
 NewtonSystem::NewtonSystem(const Problem& problem, const std::vector<char>& fixed, const std::vector<RowKind>& kind,
                            const Bounds& bounds, Derivatives& derivatives, const IpmOptions& options)
     : n_(problem.variableCount()),
@@ -18,9 +28,10 @@ NewtonSystem::NewtonSystem(const Problem& problem, const std::vector<char>& fixe
       kind_(kind),
       bounds_(bounds),
       derivatives_(derivatives),
-      options_(options) {
+      options_(options),
+      hessian_pattern_(problem.hessianPattern()) {
   // Sized, not zeroed: each is written whole before it is read.
-  for (VectorXd* p : {&sigma_x_, &diag_, &rx_, &cond_, &res_x_, &corr_x_}) p->resize(n_);
+  for (VectorXd* p : {&sigma_x_, &diag_, &deficit_, &rx_, &cond_, &res_x_, &corr_x_}) p->resize(n_);
   for (VectorXd* p : {&sigma_s_, &weight_, &dtrue_, &rs_, &rc_, &jdx_, &res_c_, &corr_y_, &corr_c_}) p->resize(m_);
 }
 
@@ -62,24 +73,70 @@ bool NewtonSystem::factor(const Iterate& point, const RestorationTerms* restorat
     sigma_s_[r] = sigma;
     weighRow(r, 0.0, restoration);
   }
-  delta_w_ = 0.0;
+  delta_w_ = 0.0, largest_shift_ = 0.0;
   if (factorCounted(hessian.data(), jacobian)) return true;
+  // Outside restoration, δ goes to the variables whose rows of H + Σ are
+  // not diagonally dominant (the others get at most kDominanceMargin), so
+  // that the curvature of a few rows (a stair edge's swing terrain) does not
+  // perturb every variable; from δ ≥ the largest deficit on, H + Σ + δ is
+  // positive definite there (Gershgorin). Should that search fail, the one
+  // over every variable follows.
+  if (restoration == nullptr) {
+    dominanceDeficits(hessian);
+    // Past a thousand times the largest deficit, rounding is what fails.
+    const double ceiling = kLocalSearchReach * std::max(deficit_max_, options_.first_hessian_perturbation);
+    if (search(hessian, jacobian, nullptr, ceiling)) return true;
+  }
+  return search(hessian, jacobian, restoration, options_.max_hessian_perturbation);
+}
+
+bool NewtonSystem::search(const std::vector<double>& hessian, const double* jacobian,
+                          const RestorationTerms* restoration, double ceiling) {
+  const bool local = ceiling < options_.max_hessian_perturbation;
   // Ipopt's search for δ_w: from the first perturbation, or from a share of
   // the last one that worked, up by a factor until M is positive definite.
   const IpmOptions& o = options_;
   const bool first = delta_w_last_ == 0.0;
   double delta = first ? o.first_hessian_perturbation
                        : std::max(o.min_hessian_perturbation, delta_w_last_ * o.perturb_dec_fact);
-  for (; delta < o.max_hessian_perturbation; delta *= first ? o.perturb_inc_fact_first : o.perturb_inc_fact) {
-    delta_w_ = delta;
-    for (int j = 0; j < n_; ++j) diag_[j] = sigma_x_[j] + delta;
-    for (int r = 0; r < m_; ++r) weighRow(r, delta, restoration);
+  for (; delta < ceiling; delta *= first ? o.perturb_inc_fact_first : o.perturb_inc_fact) {
+    if (local) {
+      delta_w_ = 0.0, largest_shift_ = delta;
+      for (int j = 0; j < n_; ++j)
+        diag_[j] = sigma_x_[j] + (deficit_[j] > 0.0 ? delta : std::min(delta, kDominanceMargin));
+    } else {
+      delta_w_ = largest_shift_ = delta;
+      for (int j = 0; j < n_; ++j) diag_[j] = sigma_x_[j] + delta;
+      for (int r = 0; r < m_; ++r) weighRow(r, delta, restoration);
+    }
     if (factorCounted(hessian.data(), jacobian)) {
       delta_w_last_ = delta;
       return true;
     }
   }
   return false;
+}
+
+void NewtonSystem::dominanceDeficits(const std::vector<double>& hessian) {
+  // What each row of H + Σ lacks to be diagonally dominant. The slacks'
+  // Σ is positive already: they get no δ in the local search.
+  const SparsityPattern& pattern = hessian_pattern_;
+  deficit_.setZero();
+  for (int e = 0; e < pattern.nonZeros(); ++e) {
+    const int r = pattern.rows[e], c = pattern.cols[e];
+    const double v = hessian[static_cast<std::size_t>(e)];
+    if (r == c) {
+      deficit_[r] -= v;
+    } else {
+      deficit_[r] += std::abs(v);
+      deficit_[c] += std::abs(v);
+    }
+  }
+  deficit_max_ = 0.0;
+  for (int j = 0; j < n_; ++j) {
+    deficit_[j] = std::max(0.0, deficit_[j] - sigma_x_[j]);
+    deficit_max_ = std::max(deficit_max_, deficit_[j]);
+  }
 }
 
 bool NewtonSystem::factorCounted(const double* hessian, const double* jacobian) {

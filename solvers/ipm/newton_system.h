@@ -64,17 +64,28 @@ class NewtonSystem {
 
   /// Σ at `point` and M factored with the smallest δ_w that gives it the
   /// right inertia (δ_w = 0 first, then Ipopt's search), with
-  /// restoration's terms when given. False when no δ_w below
-  /// max_hessian_perturbation does.
+  /// restoration's terms when given. Outside restoration δ goes first to
+  /// the variables whose rows of H + Σ are not diagonally dominant alone,
+  /// the slacks none. False when no δ_w below max_hessian_perturbation does.
   bool factor(const Iterate& point, const RestorationTerms* restoration);
   /// The step at `point` for `target`, from the last factorization.
   void computeStep(const Iterate& point, const StepTarget& target, Step& step);
   /// The factorizations and solves so far, and their floating-point operations.
   const LinearAlgebraCount& count() const { return count_; }
-  /// δ_w of the last factorization.
+  /// δ_w of the last factorization's slacks and elastic pairs (0 unless
+  /// every variable was perturbed alike: in restoration, or after the local search failed).
   double hessianPerturbation() const { return delta_w_; }
+  /// The most the last factorization added to a variable's diagonal.
+  double largestShift() const { return largest_shift_; }
 
  private:
+  /// Per variable, what its row of H + Σ lacks to be diagonally dominant, into deficit_.
+  void dominanceDeficits(const std::vector<double>& hessian);
+  /// Ipopt's search for δ up to `ceiling`: on every variable and slack at
+  /// max_hessian_perturbation, else (local) on the variables with a
+  /// deficit alone. False when no δ below the ceiling gives M its inertia.
+  bool search(const std::vector<double>& hessian, const double* jacobian, const RestorationTerms* restoration,
+              double ceiling);
   /// kkt_->factor(), counted.
   bool factorCounted(const double* hessian, const double* jacobian);
   /// The row weights and D for the regularization δ (and restoration's
@@ -98,14 +109,16 @@ class NewtonSystem {
   const Bounds& bounds_;
   Derivatives& derivatives_;
   const IpmOptions& options_;
+  const SparsityPattern& hessian_pattern_;  // the Problem's, which outlives the solve
   std::unique_ptr<StagedKkt> kkt_;
 
   Eigen::VectorXd sigma_x_, sigma_s_;  // Σ of the variables' and the slacks' bounds
   Eigen::VectorXd diag_, weight_;      // M's diagonal and row weights W
+  Eigen::VectorXd deficit_;            // what each row of H + Σ lacks to be diagonally dominant
   Eigen::VectorXd dtrue_;              // D, the unregularized dual diagonal
   Eigen::VectorXd rx_, rs_, rc_;       // right-hand sides
   Eigen::VectorXd cond_, jdx_, res_x_, res_c_, corr_x_, corr_y_, corr_c_;
-  double delta_w_ = 0.0, delta_w_last_ = 0.0;
+  double delta_w_ = 0.0, delta_w_last_ = 0.0, largest_shift_ = 0.0, deficit_max_ = 0.0;
   LinearAlgebraCount count_;
 };
 

@@ -367,7 +367,7 @@ RestorationPhase::End RestorationPhase::iterate() {
     if (!computeStep() || !lineSearch(alpha)) return End::kStuck;
     IterationRecord record{method_.iterations_, true, mu_, mu_, IterationRecord::kNone,
                            IterationRecord::kNone, IterationRecord::kNone, alpha, false, feasibility_.theta};
-    record.hessian_perturbation = method_.newton_.hessianPerturbation();
+    record.hessian_perturbation = method_.newton_.largestShift();
     record.alpha_max = alpha_max_;
     method_.record(record);
     ++method_.iterations_;
