@@ -305,5 +305,26 @@ TEST(IpmTrace, TheFarSideOfACircleNeedsTheHessianPerturbed) {
   EXPECT_EQ(run.trace.back().hessian_perturbation, 0.0) << "convex near the optimum";
 }
 
+TEST(IpmTrace, ThePerturbationLeavesTheVariablesOfDiagonallyDominantRowsAlone) {
+  // The far side of the circle in x₀, x₁ as above, started with its row's
+  // multiplier y = −0.75, so that the first Newton matrix is indefinite in
+  // x₀ and x₁; x₂ is pulled to 1 by a cost of its own and is in no row.
+  // Its row of H + Σ is dominant: the first step takes it to 1 (but for
+  // its bounds' barrier), where δ on every variable would give it
+  // 1 / (1 + δ) with δ ≥ 0.5, the most x₀ and x₁ lack (1 + 2y = −0.5).
+  RowWriter rows;
+  rows({{0, 0, 0.0, 1.0}, {0, 1, 0.0, 1.0}}, 1.0, 1.0);
+  Problem problem = handMade(rows, 1.0, {-0.5, 0.0, 1.0}, {std::cos(0.3), std::sin(0.3), 0.0}, {-10.0, -10.0, -10.0},
+                             {10.0, 10.0, 10.0});
+  problem.setInitialMultipliers(Eigen::VectorXd::Constant(1, -0.75));
+  const Solved run = solveTraced(problem, {}, 1e-8, /*max_iterations=*/1);
+  const IterationTrace& trace = run.trace;
+  const BackendEnd& end = run.end;
+  ASSERT_EQ(trace.size(), 1u);
+  EXPECT_GE(trace[0].hessian_perturbation, 0.5) << "the first matrix is indefinite";
+  EXPECT_EQ(trace[0].alpha, 1.0);
+  EXPECT_NEAR(end.x[2], 1.0, 1e-6);
+}
+
 }  // namespace
 }  // namespace kleg::test

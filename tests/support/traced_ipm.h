@@ -17,10 +17,12 @@ struct TracedSolve {
   IterationTrace trace;
 };
 
-inline TracedSolve solveTraced(const Problem& problem, const IpmOptions& ipm = {}, double tolerance = 1e-8) {
+inline TracedSolve solveTraced(const Problem& problem, const IpmOptions& ipm = {}, double tolerance = 1e-8,
+                               int max_iterations = SolverOptions{}.max_iterations) {
   SolverOptions options;
   options.verbose = false;
   options.tolerance = tolerance;
+  options.max_iterations = max_iterations;
   ProgressPrinter progress(options, "kleg-ipm");
   Stopwatch stopwatch;
   EvaluationFailure failure;
