@@ -42,7 +42,25 @@ TEST(InfeasibleSwing, ATallStepIsReportedWithTheLegAndTheTimeOfTheSwing) {
   EXPECT_NE(s["status"].get<std::string>(), "converged");
   EXPECT_NE(s["status"].get<std::string>(), "acceptable");
   EXPECT_NE(run.out.find("NOT CONVERGED"), std::string::npos) << run.out;
-  // A swing row of a leg in the air, named with its time on the console.
+  // The swing clearance is blamed by the diagnosis, on legs in the air in
+  // its time range: the elastic problem starts from the guess, so this does
+  // not depend on where the failed solve ended.
+  bool blamed = false;
+  for (const json& d : s["diagnosis"]) {
+    if (d["family"].get<std::string>() != "swing clearance") continue;
+    const double start = d["t_start"].get<double>(), end = d["t_end"].get<double>();
+    for (const std::string& leg : d["legs"].get<std::vector<std::string>>()) {
+      bool airborne = false;
+      for (double t = start; t <= end + 1e-9; t += s["dt"].get<double>()) airborne = airborne || inTheAir(s, leg, t);
+      EXPECT_TRUE(airborne) << leg << " " << d.dump();
+    }
+    EXPECT_NE(run.out.find("the swing clearance rows of "), std::string::npos) << run.out;
+    blamed = true;
+  }
+  EXPECT_TRUE(blamed) << s["diagnosis"].dump();
+  // The written plan is the diagnosis's elastic optimum, so its violated
+  // rows are the swing's too: each of a leg in the air, named with its time
+  // on the console.
   bool named = false;
   for (const json& v : s["violations"]) {
     const std::string block = v["block"].get<std::string>();
