@@ -35,7 +35,7 @@ BodyState Plant::rate(const BodyState& s, const PlantInput& input) const {
   }
   if (inertia_) {
     // θ̇ = T(θ)⁻¹ ω with ω = R I_b⁻¹ Rᵀ k.
-    const Eigen::Matrix3d R = EulerRotation(s.orientation).matrix();
+    const Eigen::Matrix3d R = EulerRotation::matrixOf(s.orientation);
     const Eigen::Vector3d omega = R * inertia_->inverse() * R.transpose() * s.ang_mom;
     d.orientation = EulerRateMap(s.orientation).matrix().partialPivLu().solve(omega);
   }

@@ -29,7 +29,7 @@ void BodyReachabilityConstraint::valuesAt(std::size_t sample, const double* x, d
   const Instance& n = instances_[sample];
   const std::vector<int>& feet = samples()[sample].feet;
   const Map<const Vector3d> c(x + n.com);
-  const Matrix3d Rt = EulerRotation(Map<const Vector3d>(x + n.theta)).matrix().transpose();
+  const Matrix3d Rt = EulerRotation::matrixOf(Map<const Vector3d>(x + n.theta)).transpose();
   for (std::size_t k = 0; k < feet.size(); ++k) {
     Map<Vector3d> local(g + 3 * k);
     local = Rt * (Map<const Vector3d>(x + feet[k]) - c);

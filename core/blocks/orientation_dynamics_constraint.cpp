@@ -36,7 +36,7 @@ OrientationDynamicsConstraint::OrientationDynamicsConstraint(const Layout& layou
 void OrientationDynamicsConstraint::valuesAt(int interval, const double* x, double* g) const {
   const Instance& n = at(interval);
   const Map<const Vector3d> theta(x + n.theta), theta_next(x + n.theta_next), k(x + n.k);
-  const Matrix3d R = EulerRotation(theta).matrix();
+  const Matrix3d R = EulerRotation::matrixOf(theta);
   const double h = n.step.at(x);
   Map<Vector3d> defect(g);
   defect = EulerRateMap(theta).matrix() * (theta_next - theta) - h * R * (inverse_inertia_ * (R.transpose() * k));

@@ -15,6 +15,8 @@ namespace kleg {
 class EulerRotation {
  public:
   explicit EulerRotation(const Eigen::Vector3d& theta);
+  /// R(θ) alone, without the partials: what an evaluation of values needs.
+  static Eigen::Matrix3d matrixOf(const Eigen::Vector3d& theta);
 
   /// R(θ).
   const Eigen::Matrix3d& matrix() const { return matrix_; }

@@ -1,6 +1,7 @@
 /// The roll-pitch-yaw rotation R(θ) and the rate map T(θ): their first and
 /// second partials against central differences at random angles, R a proper
-/// rotation, the factor order R_z R_y R_x, and ω = T θ̇ against the angular
+/// rotation (alone, as the values take it, and with its partials), the
+/// factor order R_z R_y R_x, and ω = T θ̇ against the angular
 /// velocity that R itself implies, [ω]× = Ṙ Rᵀ.
 
 #include <gtest/gtest.h>
@@ -41,6 +42,14 @@ TEST(EulerRotation, IsAProperRotationInTheOrderZYX) {
                                Eigen::AngleAxisd(theta[0], Vector3d::UnitX()))
                                   .toRotationMatrix();
     EXPECT_LT((R - expected).cwiseAbs().maxCoeff(), 1e-14);
+  }
+}
+
+TEST(EulerRotation, TheMatrixAloneIsTheOneWithItsPartials) {
+  for (const Vector3d& theta : randomAngles(4)) {
+    const Matrix3d alone = EulerRotation::matrixOf(theta);
+    EXPECT_LT((alone - EulerRotation(theta).matrix()).cwiseAbs().maxCoeff(), 1e-15);
+    EXPECT_LT((alone.transpose() * alone - Matrix3d::Identity()).cwiseAbs().maxCoeff(), 1e-14);
   }
 }
 
