@@ -53,6 +53,15 @@ struct RefusedSetting {
   std::vector<std::string> known;  ///< for an unknown key: the section's keys, for a suggestion
 };
 
+/// What an adapter keeps of one Problem's patterns for its solves, made
+/// ahead of them by Solver::prepare (kleg-ipm: the analysis of its Newton
+/// system's fronts). A receding-horizon replanner makes one per window
+/// shape before its loop, so that no tick analyses a pattern.
+class SolverWorkspace {
+ public:
+  virtual ~SolverWorkspace() = default;
+};
+
 /// An adapter; solver_registry.h makes them by name. solve() refuses options
 /// that do not validate (status error, validate()'s message), stops its
 /// backend on the first failed evaluation (status error, the failure in the
@@ -67,6 +76,15 @@ class Solver {
   /// takes them, its multipliers. A start whose sizes do not fit the Problem
   /// is refused (status error).
   virtual SolverResult solveFrom(const Problem& problem, const SolverOptions& options, const StartPoint& start) const = 0;
+  /// What solves of `problem`, or of any Problem of its patterns, would
+  /// work out first: null where the adapter keeps nothing between solves.
+  virtual std::unique_ptr<SolverWorkspace> prepare(const Problem& /*problem*/) const { return nullptr; }
+  /// solveFrom with the `workspace` prepare() made for a Problem of these
+  /// patterns (or null); the solve may change what it holds, never its patterns.
+  virtual SolverResult solvePrepared(const Problem& problem, const SolverOptions& options, const StartPoint& start,
+                                     SolverWorkspace* /*workspace*/) const {
+    return solveFrom(problem, options, start);
+  }
   /// Whether solveFrom uses the multipliers of its start (else x only).
   virtual bool takesMultipliers() const { return false; }
   /// The first backend setting of `options` this adapter does not take, so

@@ -8,6 +8,7 @@
 #include "kleg/solvers/evaluation_failure.h"
 #include "kleg/solvers/ipm/interior_point.h"
 #include "kleg/solvers/ipm/ipm_options.h"
+#include "kleg/solvers/ipm/kkt_cache.h"
 #include "kleg/solvers/progress.h"
 #include "kleg/solvers/result_tail.h"
 #include "kleg/solvers/stopwatch.h"
@@ -91,7 +92,31 @@ SolverResult withMultipliers(SolverResult result, StartPoint& end, const Problem
   return result;
 }
 
+/// The analysis of one Problem's fronts, kept between its solves.
+struct IpmWorkspace : SolverWorkspace {
+  std::unique_ptr<StagedKkt> kkt;
+};
+
 }  // namespace
+
+std::unique_ptr<SolverWorkspace> IpmSolver::prepare(const Problem& problem) const {
+  auto workspace = std::make_unique<IpmWorkspace>();
+  workspace->kkt =
+      std::make_unique<StagedKkt>(problem, fixedVariables(problem.variableLower(), problem.variableUpper()));
+  return workspace;
+}
+
+SolverResult IpmSolver::solvePrepared(const Problem& problem, const SolverOptions& options, const StartPoint& start,
+                                      SolverWorkspace* workspace) const {
+  auto* prepared = dynamic_cast<IpmWorkspace*>(workspace);
+  if (!prepared || !prepared->kkt) return solveFrom(problem, options, start);
+  // Lent through this thread's kept analyses: the solve borrows it first
+  // (a StagedKkt checks that it fits) and gives it back on top.
+  giveBackStagedKkt(std::move(prepared->kkt));
+  SolverResult result = solveFrom(problem, options, start);
+  prepared->kkt = takeBackLastStagedKkt();
+  return result;
+}
 
 SolverResult IpmSolver::solve(const Problem& problem, const SolverOptions& options) const {
   StartPoint end;

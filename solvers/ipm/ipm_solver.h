@@ -18,6 +18,11 @@ class IpmSolver : public Solver {
   /// the result carries the last point's multipliers and barrier.
   SolverResult solveFrom(const Problem& problem, const SolverOptions& options, const StartPoint& start) const override;
   bool takesMultipliers() const override { return true; }
+  /// The analysis of the Newton system's fronts (kkt_cache.h) of `problem`.
+  std::unique_ptr<SolverWorkspace> prepare(const Problem& problem) const override;
+  /// solveFrom with the fronts of `workspace`, analysed by prepare().
+  SolverResult solvePrepared(const Problem& problem, const SolverOptions& options, const StartPoint& start,
+                             SolverWorkspace* workspace) const override;
   /// Takes the settings of the section `ipm` (IpmOptions' fields by name),
   /// refusing unknown keys, bad values and any other section.
   RefusedSetting checkOptions(const SolverOptions& options) const override;

@@ -30,4 +30,11 @@ void giveBackStagedKkt(std::unique_ptr<StagedKkt> kkt) {
   if (kept.size() > kKeptPerThread) kept.pop_back();
 }
 
+std::unique_ptr<StagedKkt> takeBackLastStagedKkt() {
+  if (kept.empty()) return nullptr;
+  std::unique_ptr<StagedKkt> last = std::move(kept.front());
+  kept.erase(kept.begin());
+  return last;
+}
+
 }  // namespace kleg
