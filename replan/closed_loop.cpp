@@ -14,13 +14,14 @@
 namespace kleg {
 namespace {
 
-BodyState startState(const PlanningProblem& pp, const Eigen::VectorXd& x) {
+/// The state a solution `x` of `pp` has at knot `knot`.
+BodyState startState(const PlanningProblem& pp, const Eigen::VectorXd& x, int knot = 0) {
   const Layout& L = pp.layout;
   BodyState s;
-  s.com = x.segment<3>(L.comIndex(0));
-  s.lin_mom = x.segment<3>(L.linMomIndex(0));
-  if (L.hasAngularMomentum()) s.ang_mom = x.segment<3>(L.angMomIndex(0));
-  if (L.hasOrientation()) s.orientation = x.segment<3>(L.orientationIndex(0));
+  s.com = x.segment<3>(L.comIndex(knot));
+  s.lin_mom = x.segment<3>(L.linMomIndex(knot));
+  if (L.hasAngularMomentum()) s.ang_mom = x.segment<3>(L.angMomIndex(knot));
+  if (L.hasOrientation()) s.orientation = x.segment<3>(L.orientationIndex(knot));
   return s;
 }
 
@@ -148,6 +149,29 @@ ClosedLoopRun runClosedLoop(std::shared_ptr<const Scenario> scenario, const Solv
     run.open_loop_seconds = seconds_since(replay_start);
   }
 
+  {
+    // Every window the ticks will solve, from where the first plan has the
+    // robot and its feet: the shapes are the gait's, whatever the state.
+    const auto prepare_start = Clock::now();
+    std::map<int, Eigen::Vector3d> feet(s.task.stance_feet);
+    for (int at = first0; at < N; at += m) {
+      for (auto foot = feet.begin(); foot != feet.end();)
+        foot = replanner.inContact(at, foot->first) ? std::next(foot) : feet.erase(foot);
+      replanner.prepare(at, startState(*run.first_problem, run.first_plan.x, at - first0), feet);
+      // The feet down over the tick stay for the next: where they stood, or where planned.
+      const PlantInput input = first.inputOn(at - first0);
+      std::map<int, Eigen::Vector3d> next;
+      for (std::size_t leg = 0; leg < input.contact.size(); ++leg) {
+        if (!input.contact[leg]) continue;
+        const auto was = feet.find(static_cast<int>(leg));
+        next[static_cast<int>(leg)] = was != feet.end() ? was->second : input.foothold[leg];
+      }
+      feet = std::move(next);
+    }
+    run.prepared_shapes = replanner.shapeCount();
+    run.prepare_seconds = seconds_since(prepare_start);
+  }
+
   const std::shared_ptr<RobotPlant> plant = make_plant(PlantRole::kClosedLoop);
   BodyState state = plant->begin(first, start);
   std::map<int, Eigen::Vector3d> down(s.task.stance_feet);  // the feet on the ground now
@@ -182,7 +206,11 @@ ClosedLoopRun runClosedLoop(std::shared_ptr<const Scenario> scenario, const Solv
       record.swing.clearance.time += record.time;
     }
     if (tick.result.converged()) good = tick;
-    record.held = last || !tick.result.converged();
+    // A window stopped at the replanner's iteration cap gives its last
+    // iterate: the plan the solve was converging to, a tick's work on.
+    const bool capped = settings.replan.max_iterations > 0 && tick.result.status == SolverStatus::kMaxIterations &&
+                        tick.result.usable();
+    record.held = last || (!tick.result.converged() && !capped);
     // A failed tick holds the last good plan at the same absolute time.
     const WindowSolve& use = record.held && good ? *good : tick;
     const int interval = std::min(first - use.first, use.problem->layout.interval_count - 1);

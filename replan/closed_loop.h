@@ -40,7 +40,7 @@ struct TickRecord {
   bool warm = false;
   bool assembled = false;        ///< the window's problem was assembled, not updated
   bool missed_deadline = false;  ///< setup + solve took longer than the deadline
-  bool held = false;             ///< the solve failed: the last good plan's input was applied
+  bool held = false;             ///< the solve failed (not at the iteration cap): the last good plan's input was applied
   BodyState state;               ///< the plant at t_k
   Eigen::Vector3d planned_com = Eigen::Vector3d::Zero();  ///< the first plan's c at t_k
   /// Held over [t_k, t_k+1); input.external is the mean force at the CoM
@@ -70,9 +70,13 @@ struct ClosedLoopRun {
   /// the whole open-loop replay.
   std::vector<double> plant_seconds;
   double open_loop_seconds = 0.0;
+  /// The window shapes assembled and analysed before the loop, from the
+  /// first plan's states and footholds, and the wall seconds that took.
+  int prepared_shapes = 0;
+  double prepare_seconds = 0.0;
 
   int missedDeadlines() const;
-  int assembledWindows() const;        ///< ticks that assembled their window's problem
+  int assembledWindows() const;        ///< ticks that assembled their window's problem (not prepared)
   int failedSolves() const;            ///< ticks whose solve did not converge
   SwingCheck worstSwings() const;      ///< over every tick: the largest reach excursion, the lowest clearance
 };

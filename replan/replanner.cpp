@@ -214,6 +214,15 @@ Replanner::Replanner(std::shared_ptr<const Scenario> plan, const ReplanSettings&
   if (!fault.empty()) throw std::invalid_argument("horizon " + quantityText(horizon) + ": " + fault);
   // At most the plan's intervals: the conversion cannot overflow.
   window_intervals_ = std::max(1, static_cast<int>(std::floor(horizon / plan_->gait.dt + 1e-9)));
+  if (settings_.max_iterations < 0)
+    throw std::invalid_argument("max_iterations " + std::to_string(settings_.max_iterations) +
+                                ": must be at least 0 (0: the solver's own)");
+  if (settings_.max_iterations > 0) options_.max_iterations = settings_.max_iterations;
+  if (!std::isfinite(settings_.tolerance) || settings_.tolerance < 0.0 ||
+      (settings_.tolerance > 0.0 && settings_.tolerance < SolverOptions::kMinTolerance))
+    throw std::invalid_argument("tolerance " + quantityText(settings_.tolerance) + ": must be 0 (the solver's own) or " +
+                                "at least " + quantityText(SolverOptions::kMinTolerance));
+  if (settings_.tolerance > 0.0) options_.tolerance = settings_.tolerance;
 }
 
 bool Replanner::inContact(int interval, int leg) const {
@@ -269,10 +278,8 @@ const std::vector<RowTag>& Replanner::tagsOf(const PlanningProblem& problem) {
   return tags;
 }
 
-WindowSolve Replanner::solve(int first, const BodyState& state, const std::map<int, Eigen::Vector3d>& stance_feet) {
-  checkArguments(first, state, stance_feet);
-  const auto start = std::chrono::steady_clock::now();
-  const double cpu_start = threadSeconds();
+std::shared_ptr<Scenario> Replanner::windowOf(int first, const BodyState& state,
+                                              const std::map<int, Eigen::Vector3d>& stance_feet) const {
   const double dt = plan_->gait.dt;
   auto window = std::make_shared<Scenario>(*plan_);
   window->task.start_time = first * dt;
@@ -283,16 +290,65 @@ WindowSolve Replanner::solve(int first, const BodyState& state, const std::map<i
   if (plan_->model == Model::rigid_body) window->task.start_state.orientation = state.orientation;
   window->task.stance_feet = stance_feet;
   window->solver.warm_start.clear();
+  return window;
+}
 
+namespace {
+
+std::vector<int> legsOf(const std::map<int, Eigen::Vector3d>& stance_feet) {
+  std::vector<int> legs;
+  for (const auto& [leg, foot] : stance_feet) legs.push_back(leg);
+  return legs;
+}
+
+}  // namespace
+
+std::string Replanner::keyOf(int first, const std::map<int, Eigen::Vector3d>& stance_feet,
+                             const Scenario& window) const {
+  const auto prepared = prepared_keys_.find({first, legsOf(stance_feet)});
+  return prepared != prepared_keys_.end() ? prepared->second : windowShape(window);
+}
+
+Replanner::Shape& Replanner::shapeOf(const std::string& key, const std::shared_ptr<Scenario>& window,
+                                     bool& assembled) {
+  Shape& shape = shapes_[key];
+  assembled = !shape.problem;
+  if (shape.problem) {
+    updateSameShapeWindow(*shape.problem, window);
+  } else {
+    try {
+      shape.problem = std::make_shared<PlanningProblem>(assemble(window));
+    } catch (...) {
+      shapes_.erase(key);
+      throw;
+    }
+    shape.workspace = solver_->prepare(shape.problem->problem);
+  }
+  return shape;
+}
+
+void Replanner::prepare(int first, const BodyState& state, const std::map<int, Eigen::Vector3d>& stance_feet) {
+  checkArguments(first, state, stance_feet);
+  const std::shared_ptr<Scenario> window = windowOf(first, state, stance_feet);
+  const std::string key = windowShape(*window);
+  bool assembled = false;
+  const Shape& shape = shapeOf(key, window, assembled);
+  prepared_keys_[{first, legsOf(stance_feet)}] = key;
+  if (settings_.warm_start && settings_.warm_multipliers && solver_->takesMultipliers() && last_prepared_)
+    (void)shiftMapOf(*last_prepared_, *shape.problem, first - last_prepared_first_);
+  last_prepared_ = shape.problem.get();
+  last_prepared_first_ = first;
+}
+
+WindowSolve Replanner::solve(int first, const BodyState& state, const std::map<int, Eigen::Vector3d>& stance_feet) {
+  checkArguments(first, state, stance_feet);
+  const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = threadSeconds();
   WindowSolve tick;
   tick.first = first;
-  std::shared_ptr<PlanningProblem>& problem = shapes_[windowShape(*window)];
-  if (problem) {
-    updateSameShapeWindow(*problem, window);
-  } else {
-    problem = std::make_shared<PlanningProblem>(assemble(window));
-    tick.assembled = true;
-  }
+  const std::shared_ptr<Scenario> window = windowOf(first, state, stance_feet);
+  Shape& shape = shapeOf(keyOf(first, stance_feet, *window), window, tick.assembled);
+  const std::shared_ptr<PlanningProblem>& problem = shape.problem;
   StartPoint point;
   point.x = problem->problem.initialGuess();
   if (settings_.warm_start && previous_) {
@@ -308,7 +364,7 @@ WindowSolve Replanner::solve(int first, const BodyState& state, const std::map<i
   }
   tick.problem = problem;
   tick.setup_seconds = secondsSince(start);
-  tick.result = solver_->solveFrom(problem->problem, options_, point);
+  tick.result = solver_->solvePrepared(problem->problem, options_, point, shape.workspace.get());
   tick.cpu_seconds = threadSeconds() - cpu_start;
   if (tick.result.usable()) previous_ = tick;
   return tick;

@@ -5,7 +5,8 @@
 /// started from the previous solution shifted to the new window: x and,
 /// for the solvers that take them, the multipliers. A window's problem is
 /// assembled once per shape (core/problem/window_update.h) and updated in
-/// place for every later window of that shape.
+/// place for every later window of that shape; prepare() does the
+/// assembly, and the solver's analysis of the shape, ahead of the loop.
 
 #include <Eigen/Core>
 #include <array>
@@ -40,6 +41,15 @@ struct ReplanSettings {
   /// 2.9 iterations a tick on quadruped_mpc, against 3.4 from 1e-6 and 4.0
   /// from 1e-4 (kleg_bench_mpc --warm-barrier).
   double warm_barrier = 1e-7;
+  /// The most iterations a window's solve may take (0: the solver options'
+  /// own). A tick that reaches it ends at its iteration limit, counted as a
+  /// failed solve: the loop applies its last iterate, and the next window
+  /// starts from where it stopped.
+  int max_iterations = 0;
+  /// The tolerance of a window's solve (0: the solver options' own): a
+  /// tick applies one interval of its plan, which needs rows met to a
+  /// fraction of a millimetre and of a newton, not to the plan's 1e-6.
+  double tolerance = 0.0;
 };
 
 /// One solve of the window starting at interval `first` of the whole plan.
@@ -50,7 +60,7 @@ struct WindowSolve {
   /// CPU seconds of the calling thread over the setup and the solve: on a
   /// shared machine the wall clock also counts the waits for a core.
   double cpu_seconds = 0.0;
-  bool assembled = false;       ///< the first window of its shape: its problem was assembled
+  bool assembled = false;       ///< the first window of its shape, not prepared: its problem was assembled
   bool warm = false;            ///< started from a previous solution
   bool warm_multipliers = false;  ///< with its multipliers
   /// The problem of the window's shape: later windows of that shape update
@@ -107,6 +117,13 @@ class Replanner {
   /// finite or a stance foot of no leg, of a leg not in contact on interval
   /// `first`, or not finite.
   WindowSolve solve(int first, const BodyState& state, const std::map<int, Eigen::Vector3d>& stance_feet);
+  /// Does ahead of the loop what solve() would do first for that window
+  /// (the state and feet a prediction, the first plan's): assembles the
+  /// window's shape if it is new, has the solver analyse its patterns
+  /// (Solver::prepare) and maps the start of the window prepared before it
+  /// onto it. A later solve of that shape only updates its data. Throws as
+  /// solve() does.
+  void prepare(int first, const BodyState& state, const std::map<int, Eigen::Vector3d>& stance_feet);
   /// Forgets the previous solution: the next solve starts cold.
   void reset() { previous_.reset(); }
 
@@ -115,7 +132,7 @@ class Replanner {
 
   const Scenario& plan() const { return *plan_; }
   int windowIntervals() const { return window_intervals_; }
-  /// The window shapes met so far, each assembled once.
+  /// The window shapes met or prepared so far, each assembled once.
   int shapeCount() const { return static_cast<int>(shapes_.size()); }
 
  private:
@@ -125,12 +142,31 @@ class Replanner {
   std::unique_ptr<Solver> solver_;
   int window_intervals_ = 0;
   std::optional<WindowSolve> previous_;
-  std::map<std::string, std::shared_ptr<PlanningProblem>> shapes_;
+  /// A window shape's problem and what the solver keeps of its patterns.
+  struct Shape {
+    std::shared_ptr<PlanningProblem> problem;
+    std::unique_ptr<SolverWorkspace> workspace;
+  };
+  std::map<std::string, Shape> shapes_;
+  /// The shape of each window prepared, by its first interval and the legs
+  /// down at its start: a tick finds its shape without working it out.
+  std::map<std::pair<int, std::vector<int>>, std::string> prepared_keys_;
+  /// The window prepare() was last given, which the next starts from.
+  const PlanningProblem* last_prepared_ = nullptr;
+  int last_prepared_first_ = 0;
   std::map<const PlanningProblem*, std::vector<RowTag>> row_tags_;  ///< per shape's problem
   std::map<std::string, int> row_names_;
   std::map<std::tuple<const PlanningProblem*, const PlanningProblem*, int>, ShiftMap> shift_maps_;
   const std::vector<RowTag>& tagsOf(const PlanningProblem& problem);
   void checkArguments(int first, const BodyState& state, const std::map<int, Eigen::Vector3d>& stance_feet) const;
+  /// The scenario of the window from interval `first` of the whole plan.
+  std::shared_ptr<Scenario> windowOf(int first, const BodyState& state,
+                                     const std::map<int, Eigen::Vector3d>& stance_feet) const;
+  /// The shape of `window` (of key `key`), assembled and prepared for the
+  /// solver if new (`assembled` says so), else updated to its data.
+  Shape& shapeOf(const std::string& key, const std::shared_ptr<Scenario>& window, bool& assembled);
+  /// The key of the window from `first` with `stance_feet` down: as prepared, else windowShape's.
+  std::string keyOf(int first, const std::map<int, Eigen::Vector3d>& stance_feet, const Scenario& window) const;
   const ShiftMap& shiftMapOf(const PlanningProblem& previous, const PlanningProblem& next, int shift);
 };
 

@@ -1,7 +1,8 @@
 /// Receding-horizon replanning (replan/): the plant integrates eqs
 /// (1)–(2) exactly where they are polynomial and applies a push over its own
 /// time window, the closed loop without a push follows the open-loop plan,
-/// warm-started windows take fewer iterations than cold ones, a push the
+/// warm-started windows take fewer iterations than cold ones, a window
+/// prepared before the loop solves as one assembled in its tick, a push the
 /// planner is not told of is rejected, and a horizon, rate, window start,
 /// state, stance foot or index out of its range is refused.
 
@@ -321,15 +322,84 @@ TEST_P(WarmStartBySolver, WithoutAPushTheClosedLoopFollowsTheOpenLoopPlan) {
 
 INSTANTIATE_TEST_SUITE_P(Solvers, WarmStartBySolver, ::testing::Values("kleg-ipm", "ipopt"));
 
-TEST(Replanning, WindowsOfOneShapeAreAssembledOnce) {
+TEST(Replanning, WindowsOfOneShapeAreAssembledOnceBeforeTheLoop) {
   const auto s = scenarioFrom(trot());
   const ClosedLoopRun run = runClosedLoop(s, quiet(*s), settings(true));
-  const int assembled = run.assembledWindows();
-  EXPECT_GT(assembled, 0);
+  EXPECT_GT(run.prepared_shapes, 0);
   // The trot repeats every 20 intervals: the windows from 30 to 40 are
   // those from 10 to 20 a cycle later, with the same feet down.
-  EXPECT_LE(assembled, static_cast<int>(run.ticks.size()) - 10);
+  EXPECT_LE(run.prepared_shapes, static_cast<int>(run.ticks.size()) - 10);
+  // Every shape a tick meets was foreseen: no tick assembles.
+  EXPECT_EQ(run.assembledWindows(), 0);
   for (const TickRecord& tick : run.ticks) EXPECT_EQ(tick.status, SolverStatus::kConverged);
+}
+
+TEST(Replanning, APreparedWindowSolvesAsOneAssembledInItsTick) {
+  const auto s = scenarioFrom(trot("simulation:\n  pushes: {force: [0, 60, 0], start: 0.4, duration: 0.2}\n"));
+  const ClosedLoopRun run = runClosedLoop(s, quiet(*s), settings(true));
+  ASSERT_GT(run.ticks.size(), 30u);
+  // A tick after the push, solved again by a replanner that meets its shape
+  // there first and assembles it from the measured state.
+  const int k = 30;
+  const TickRecord& tick = run.ticks[static_cast<std::size_t>(k)];
+  const int first = static_cast<int>(std::lround(tick.time / s->gait.dt));
+  std::map<int, Vector3d> feet;
+  const TickRecord& before = run.ticks[static_cast<std::size_t>(k - 1)];
+  for (std::size_t leg = 0; leg < before.input.contact.size(); ++leg)
+    if (before.input.contact[leg]) feet[static_cast<int>(leg)] = before.input.foothold[leg];
+  Replanner fresh(s, settings(true).replan, quiet(*s));
+  for (auto foot = feet.begin(); foot != feet.end();)
+    foot = fresh.inContact(first, foot->first) ? std::next(foot) : feet.erase(foot);
+  Replanner prepared(s, settings(true).replan, quiet(*s));
+  prepared.prepare(first, BodyState{}, feet);  // another state: the shape's, not its data
+  const WindowSolve cold = fresh.solve(first, tick.state, feet);
+  const WindowSolve from_prepared = prepared.solve(first, tick.state, feet);
+  EXPECT_TRUE(cold.assembled);
+  EXPECT_FALSE(from_prepared.assembled);
+  ASSERT_TRUE(cold.result.converged());
+  ASSERT_TRUE(from_prepared.result.converged());
+  EXPECT_EQ(cold.result.iterations, from_prepared.result.iterations);
+  EXPECT_NEAR(cold.result.objective, from_prepared.result.objective, 1e-9 * std::abs(cold.result.objective));
+  EXPECT_LT((cold.result.x - from_prepared.result.x).cwiseAbs().maxCoeff(), 1e-8);
+}
+
+TEST(Replanning, ATickAtItsIterationCapIsMarkedAndAppliesItsLastIterate) {
+  const auto s = scenarioFrom(trot("simulation:\n  pushes: {force: [0, 60, 0], start: 0.4, duration: 0.2}\n"));
+  ClosedLoopSettings capped = settings(true);
+  capped.replan.max_iterations = 2;
+  const ClosedLoopRun run = runClosedLoop(s, quiet(*s), capped);
+  ASSERT_TRUE(run.first_plan.converged());
+  int at_cap = 0;
+  for (const TickRecord& tick : run.ticks) {
+    EXPECT_LE(tick.iterations, 2);
+    if (tick.status == SolverStatus::kMaxIterations) {
+      ++at_cap;
+      EXPECT_FALSE(tick.held);
+    }
+  }
+  EXPECT_GT(at_cap, 0);  // the push takes more than two iterations to answer
+  EXPECT_EQ(run.failedSolves(), at_cap);
+  capped.replan.max_iterations = -1;
+  EXPECT_EQ(thrown<std::invalid_argument>([&] { runClosedLoop(s, quiet(*s), capped); }),
+            "max_iterations -1: must be at least 0 (0: the solver's own)");
+}
+
+TEST(Replanning, WindowsSolvedToALooserToleranceMeetItInFewerIterations) {
+  const auto s = scenarioFrom(trot("simulation:\n  pushes: {force: [0, 60, 0], start: 0.4, duration: 0.2}\n"));
+  ClosedLoopSettings loose = settings(true);
+  loose.replan.tolerance = 1e-4;
+  const ClosedLoopRun tight = runClosedLoop(s, quiet(*s), settings(true));
+  const ClosedLoopRun run = runClosedLoop(s, quiet(*s), loose);
+  EXPECT_EQ(run.failedSolves(), 0);
+  int tight_iterations = 0, loose_iterations = 0;
+  for (const TickRecord& tick : tight.ticks) tight_iterations += tick.iterations;
+  for (const TickRecord& tick : run.ticks) loose_iterations += tick.iterations;
+  EXPECT_LT(loose_iterations, tight_iterations);
+  const Eigen::Vector2d goal(0.6, 0.0);
+  EXPECT_LT((run.final_state.com.head<2>() - goal).norm(), 0.05);
+  loose.replan.tolerance = 1e-13;
+  EXPECT_EQ(thrown<std::invalid_argument>([&] { runClosedLoop(s, quiet(*s), loose); }),
+            "tolerance 1e-13: must be 0 (the solver's own) or at least 1e-12");
 }
 
 TEST(Replanning, TheLoopRejectsAPushTheOpenLoopPlanDriftsUnder) {

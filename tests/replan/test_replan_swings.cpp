@@ -1,7 +1,8 @@
 /// Receding-horizon replanning with robot.swing: optimized: the windows of
 /// examples/quadruped_mpc.yaml, pushed as the example pushes them, each
 /// keep their swing feet in their reach boxes and above the ground, and on
-/// flat ground windows of one shape are still assembled once.
+/// flat ground windows of one shape are still assembled once, before the
+/// loop.
 
 #include <gtest/gtest.h>
 
@@ -38,7 +39,8 @@ TEST(ReplanningSwings, EveryWindowOfThePushedTrotKeepsItsSwingFeetInTheirBoxesAb
   const SwingCheck worst = run.worstSwings();
   EXPECT_LE(worst.reach.value, 1e-6);
   EXPECT_GE(worst.clearance.value, -1e-6);
-  EXPECT_LT(run.assembledWindows(), static_cast<int>(run.ticks.size()) / 2);
+  EXPECT_EQ(run.assembledWindows(), 0);  // every shape was prepared before the loop
+  EXPECT_LT(run.prepared_shapes, static_cast<int>(run.ticks.size()) / 2);
 }
 
 }  // namespace

@@ -137,6 +137,7 @@ nlohmann::ordered_json summaryJson(const Scenario& s, const std::string& solver,
                               {"max", quantile(f.solve, 1.0)}};
   summary["setup_seconds"] = {{"median", quantile(f.setup, 0.5)}, {"p99", quantile(f.setup, 0.99)}};
   summary["assembled_windows"] = run.assembledWindows();
+  summary["prepared_shapes"] = {{"count", run.prepared_shapes}, {"seconds", run.prepare_seconds}};
   summary["achieved_rate"] = f.achieved_rate;
   summary["mean_warm_iterations"] = f.mean_warm_iterations;
   summary["missed_deadlines"] = f.missed;
@@ -156,10 +157,11 @@ nlohmann::ordered_json summaryJson(const Scenario& s, const std::string& solver,
 }
 
 void printFigures(const ClosedLoopRun& run, const LoopFigures& f) {
-  std::printf("\nsolve median %.2f ms, p99 %.2f ms; setup median %.2f ms, p99 %.2f ms (%d windows assembled, the "
-              "rest updated); %d missed deadlines, %d failed solves\n",
+  std::printf("\nsolve median %.2f ms, p99 %.2f ms; setup median %.2f ms, p99 %.2f ms (%d window shapes assembled "
+              "before the loop in %.2f s, %d in it); %d missed deadlines, %d failed solves\n",
               1e3 * quantile(f.solve, 0.5), 1e3 * quantile(f.solve, 0.99), 1e3 * quantile(f.setup, 0.5),
-              1e3 * quantile(f.setup, 0.99), run.assembledWindows(), f.missed, f.failed);
+              1e3 * quantile(f.setup, 0.99), run.prepared_shapes, run.prepare_seconds, run.assembledWindows(),
+              f.missed, f.failed);
   std::printf("final position error: closed loop %.3f m, open-loop replay %.3f m (largest drift %.3f m)\n",
               f.final_error, f.open_error, f.open_drift);
   std::printf("plant per tick median %.2f ms, p99 %.2f ms, max %.2f ms; open-loop replay %.2f s\n",
