@@ -69,6 +69,11 @@ CommandLine& CommandLine::option(const std::string& name, double& value, const s
   return *this;
 }
 
+CommandLine& CommandLine::option(const std::string& name, int& value, const std::string& help) {
+  app_->add_option(name, value, help)->capture_default_str()->check(CLI::NonNegativeNumber);
+  return *this;
+}
+
 int CommandLine::parse(int argc, char** argv) {
   try {
     app_->parse(argc, argv);

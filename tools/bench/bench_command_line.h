@@ -36,6 +36,8 @@ class CommandLine {
   CommandLine& option(const std::string& name, std::string& value, const std::string& help);
   CommandLine& option(const std::string& name, std::vector<std::string>& values, const std::string& help);
   CommandLine& option(const std::string& name, double& value, const std::string& help);
+  /// A count, at least 0.
+  CommandLine& option(const std::string& name, int& value, const std::string& help);
 
   /// Reads argv: −1 to go on, or the status to exit with, 0 after --help
   /// (printed on stdout) and 2 after a bad argument (one line on stderr).

@@ -6,10 +6,14 @@
 /// of every run: median and p99 per-tick solve time, median setup (the
 /// window's data, its problem updated or assembled, the shifted start),
 /// median and p99 CPU time of a tick's setup and solve (the targets: 0.5 ms
-/// and 1 ms), mean iterations, the rate the solves would hold, the ticks
-/// over the 0.02 s deadline, and the final position error of the last run.
+/// and 1 ms), mean and largest iterations, the rate the solves would hold,
+/// the ticks over the 0.02 s deadline, the ticks that did not converge
+/// (infeasible, or at the iteration cap), and the final position error of
+/// the last run. Every window shape is assembled and analysed before each
+/// loop (the time it takes is printed, not counted in the ticks).
 ///
 ///   kleg_bench_mpc [SCENARIO] [--solver a,b] [--repeats R] [--set model=rigid_body] [--warm-barrier MU]
+///                  [--max-iterations N] [--tolerance TOL]
 
 #include <algorithm>
 #include <cmath>
@@ -49,7 +53,7 @@ struct Mode {
 };
 
 void row(const std::shared_ptr<const Scenario>& scenario, const std::string& solver, const Mode& mode,
-         double warm_barrier, int repeats) {
+         double warm_barrier, int max_iterations, double tolerance, int repeats) {
   SolverOptions options = scenario->solver;
   options.name = solver;
   options.verbose = false;
@@ -58,10 +62,12 @@ void row(const std::shared_ptr<const Scenario>& scenario, const std::string& sol
   settings.replan.warm_start = mode.warm;
   settings.replan.warm_multipliers = mode.multipliers;
   if (warm_barrier > 0.0) settings.replan.warm_barrier = warm_barrier;
+  settings.replan.max_iterations = max_iterations;
+  settings.replan.tolerance = tolerance;
   settings.tick_intervals = 1;
   std::vector<double> solve, setup, cpu;
-  double iterations = 0.0, busy = 0.0, error = 0.0;
-  int missed = 0, failed = 0;
+  double iterations = 0.0, busy = 0.0, error = 0.0, prepare = 0.0;
+  int missed = 0, failed = 0, most_iterations = 0, shapes = 0;
   std::size_t ticks = 0;
   for (int r = 0; r < repeats; ++r) {
     const ClosedLoopRun run = runClosedLoop(scenario, options, settings);
@@ -76,18 +82,23 @@ void row(const std::shared_ptr<const Scenario>& scenario, const std::string& sol
       setup.push_back(t.setup_seconds);
       cpu.push_back(t.cpu_seconds);
       iterations += t.iterations;
+      most_iterations = std::max(most_iterations, t.iterations);
       busy += t.solve_seconds + t.setup_seconds;
     }
     missed += run.missedDeadlines();
     failed += run.failedSolves();
     ticks += run.ticks.size();
+    prepare += run.prepare_seconds / repeats;
+    shapes = run.prepared_shapes;
     error = (run.final_state.com.head<2>() - scenario->task.goal).norm();
   }
-  std::printf("| %-9s | %-11s | %8.2f | %8.2f | %8.3f | %7.3f | %7.3f | %5.2f | %7.0f | %4d/%-4zu | %5d | %7.4f |\n",
+  std::printf("| %-9s | %-11s | %8.2f | %8.2f | %8.3f | %7.3f | %7.3f | %5.2f | %4d | %7.0f | %4d/%-4zu | %5d | %7.4f | "
+              "%3d, %5.3f |\n",
               solver.c_str(), mode.name, 1e3 * quantile(solve, 0.5), 1e3 * quantile(solve, 0.99),
               1e3 * quantile(setup, 0.5), 1e3 * quantile(cpu, 0.5), 1e3 * quantile(cpu, 0.99),
-              solve.empty() ? 0.0 : iterations / static_cast<double>(solve.size()),
-              busy > 0.0 ? static_cast<double>(solve.size()) / busy : 0.0, missed, ticks, failed, error);
+              solve.empty() ? 0.0 : iterations / static_cast<double>(solve.size()), most_iterations,
+              busy > 0.0 ? static_cast<double>(solve.size()) / busy : 0.0, missed, ticks, failed, error, shapes,
+              prepare);
   std::fflush(stdout);
 }
 
@@ -99,9 +110,13 @@ int main(int argc, char** argv) {
   std::vector<std::string> overrides;
   double warm_barrier = 0.0;  // 0: ReplanSettings' own
   int repeats = 6;            // 6 × 180 ticks of quadruped_mpc
+  int max_iterations = 0;     // 0: the solver's own
+  double tolerance = 0.0;     // 0: the solver's own
   kleg::bench::CommandLine command_line("kleg_bench_mpc", kAbout);
   command_line.scenario(file).solvers(solvers).repeats(repeats).overrides(overrides).option(
-      "--warm-barrier", warm_barrier, "the barrier a warm start begins at (0: the loop's own)");
+      "--warm-barrier", warm_barrier, "the barrier a warm start begins at (0: the loop's own)").option(
+      "--max-iterations", max_iterations, "the most iterations a tick's solve may take (0: the solver's own)").option(
+      "--tolerance", tolerance, "the tolerance of a tick's solve (0: the solver's own)");
   if (const int status = command_line.parse(argc, argv); status >= 0) return status;
   std::shared_ptr<const Scenario> scenario;
   try {
@@ -111,13 +126,18 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::printf("%s (model %s): window 0.6 s (%d intervals of %.3g s), a tick per interval, deadline %.3g s, "
-              "%d runs of the loop per row; CPU targets: median %.3g ms, p99 %.3g ms\n\n",
+              "%d runs of the loop per row, at most %d iterations a tick to a tolerance of %.3g; CPU targets: median "
+              "%.3g ms, p99 %.3g ms\n\n",
               file.c_str(), modelName(scenario->model), static_cast<int>(std::lround(0.6 / scenario->gait.dt)),
-              scenario->gait.dt, scenario->gait.dt, repeats, 1e3 * kMedianTarget, 1e3 * kTailTarget);
-  std::printf("| solver    | start       | median ms | p99 ms | setup ms | CPU ms | CPU p99 | iter. | rate Hz | missed    | fails | final m |\n");
-  std::printf("|-----------|-------------|----------:|-------:|---------:|-------:|--------:|------:|--------:|----------:|------:|--------:|\n");
+              scenario->gait.dt, scenario->gait.dt, repeats,
+              max_iterations > 0 ? max_iterations : scenario->solver.max_iterations,
+              tolerance > 0.0 ? tolerance : scenario->solver.tolerance, 1e3 * kMedianTarget, 1e3 * kTailTarget);
+  std::printf("| solver    | start       | median ms | p99 ms | setup ms | CPU ms | CPU p99 | iter. | most | rate Hz | missed    | "
+              "fails | final m | shapes, prepared in s |\n");
+  std::printf("|-----------|-------------|----------:|-------:|---------:|-------:|--------:|------:|-----:|--------:|----------:|"
+              "------:|--------:|------:|\n");
   const Mode modes[] = {{"multipliers", true, true}, {"x only", true, false}, {"cold", false, false}};
   for (const std::string& solver : solvers)
-    for (const Mode& mode : modes) row(scenario, solver, mode, warm_barrier, repeats);
+    for (const Mode& mode : modes) row(scenario, solver, mode, warm_barrier, max_iterations, tolerance, repeats);
   return 0;
 }
