@@ -74,6 +74,11 @@ CommandLine& CommandLine::flag(const std::string& name, bool& value, const std::
   return *this;
 }
 
+CommandLine& CommandLine::option(const std::string& name, int& value, const std::string& help) {
+  app_->add_option(name, value, help)->capture_default_str()->check(CLI::NonNegativeNumber);
+  return *this;
+}
+
 int CommandLine::parse(int argc, char** argv) {
   try {
     app_->parse(argc, argv);
