@@ -372,7 +372,10 @@ TEST(IpmFrontKernels, TheyAreTheDenseCholeskyItsSchurComplementAndItsSolves) {
     ASSERT_TRUE(front_kernels::kernelsFor(p, r).factor(front.data(), schur.data(), p, r));
 
     const Eigen::MatrixXd l = m.topLeftCorner(p, p).llt().matrixL();
-    const Eigen::MatrixXd w = l.triangularView<Eigen::Lower>().solve(m.bottomLeftCorner(r, p).transpose()).transpose();
+    // (Eigen's triangular solve reads the first entry of its right-hand side, even of none.)
+    const Eigen::MatrixXd w =
+        r == 0 ? Eigen::MatrixXd(0, p)
+               : Eigen::MatrixXd(l.triangularView<Eigen::Lower>().solve(m.bottomLeftCorner(r, p).transpose()).transpose());
     const Eigen::MatrixXd s = m.bottomRightCorner(r, r) - w * w.transpose();
     const double scale = m.cwiseAbs().maxCoeff();
     EXPECT_LE((Eigen::MatrixXd(front.topRows(p).triangularView<Eigen::Lower>()) - l).cwiseAbs().maxCoeff(), 1e-13 * scale);
