@@ -73,7 +73,8 @@ bool NewtonSystem::factor(const Iterate& point, const RestorationTerms* restorat
     sigma_s_[r] = sigma;
     weighRow(r, 0.0, restoration);
   }
-  delta_w_ = 0.0, largest_shift_ = 0.0;
+  delta_w_ = 0.0;
+  largest_shift_ = 0.0;
   if (factorCounted(hessian.data(), jacobian)) return true;
   // Outside restoration, δ goes to the variables whose rows of H + Σ are
   // not diagonally dominant (the others get at most kDominanceMargin), so
@@ -85,14 +86,13 @@ bool NewtonSystem::factor(const Iterate& point, const RestorationTerms* restorat
     dominanceDeficits(hessian);
     // Past a thousand times the largest deficit, rounding is what fails.
     const double ceiling = kLocalSearchReach * std::max(deficit_max_, options_.first_hessian_perturbation);
-    if (search(hessian, jacobian, nullptr, ceiling)) return true;
+    if (search(PerturbationScope::kDeficientRows, hessian, jacobian, nullptr, ceiling)) return true;
   }
-  return search(hessian, jacobian, restoration, options_.max_hessian_perturbation);
+  return search(PerturbationScope::kEveryVariable, hessian, jacobian, restoration, options_.max_hessian_perturbation);
 }
 
-bool NewtonSystem::search(const std::vector<double>& hessian, const double* jacobian,
+bool NewtonSystem::search(PerturbationScope scope, const std::vector<double>& hessian, const double* jacobian,
                           const RestorationTerms* restoration, double ceiling) {
-  const bool local = ceiling < options_.max_hessian_perturbation;
   // Ipopt's search for δ_w: from the first perturbation, or from a share of
   // the last one that worked, up by a factor until M is positive definite.
   const IpmOptions& o = options_;
@@ -100,12 +100,13 @@ bool NewtonSystem::search(const std::vector<double>& hessian, const double* jaco
   double delta = first ? o.first_hessian_perturbation
                        : std::max(o.min_hessian_perturbation, delta_w_last_ * o.perturb_dec_fact);
   for (; delta < ceiling; delta *= first ? o.perturb_inc_fact_first : o.perturb_inc_fact) {
-    if (local) {
-      delta_w_ = 0.0, largest_shift_ = delta;
+    largest_shift_ = delta;
+    if (scope == PerturbationScope::kDeficientRows) {
+      delta_w_ = 0.0;
       for (int j = 0; j < n_; ++j)
         diag_[j] = sigma_x_[j] + (deficit_[j] > 0.0 ? delta : std::min(delta, kDominanceMargin));
     } else {
-      delta_w_ = largest_shift_ = delta;
+      delta_w_ = delta;
       for (int j = 0; j < n_; ++j) diag_[j] = sigma_x_[j] + delta;
       for (int r = 0; r < m_; ++r) weighRow(r, delta, restoration);
     }

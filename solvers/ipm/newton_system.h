@@ -81,10 +81,14 @@ class NewtonSystem {
  private:
   /// Per variable, what its row of H + Σ lacks to be diagonally dominant, into deficit_.
   void dominanceDeficits(const std::vector<double>& hessian);
-  /// Ipopt's search for δ up to `ceiling`: on every variable and slack at
-  /// max_hessian_perturbation, else (local) on the variables with a
-  /// deficit alone. False when no δ below the ceiling gives M its inertia.
-  bool search(const std::vector<double>& hessian, const double* jacobian, const RestorationTerms* restoration,
+  /// Which variables the inertia correction perturbs.
+  enum class PerturbationScope {
+    kDeficientRows,  ///< those whose rows of H + Σ lack diagonal dominance; the slacks none
+    kEveryVariable,  ///< every variable and slack alike (Ipopt's)
+  };
+  /// Ipopt's search for δ over `scope`, up to `ceiling`. False when no δ
+  /// below the ceiling gives M its inertia.
+  bool search(PerturbationScope scope, const std::vector<double>& hessian, const double* jacobian, const RestorationTerms* restoration,
               double ceiling);
   /// kkt_->factor(), counted.
   bool factorCounted(const double* hessian, const double* jacobian);
