@@ -115,6 +115,9 @@ inline Kernels kernelsFor(int p, int r) {
   // The fronts of the quadrupeds' trot: two legs in stance, and four.
   if (p == 15 && r == 15) return kernelsOf<15, 15>();
   if (p == 21 && r == 21) return kernelsOf<21, 21>();
+  // With optimized swings: two legs in stance, the other two's P handed on
+  // over two knots (the second difference).
+  if (p == 21 && r == 27) return kernelsOf<21, 27>();
   return kernelsOf<0, 0>();
 }
 

@@ -357,11 +357,11 @@ TEST(IpmOptionsDocs, TheTableOfSolversMdGivesEveryOptionItsDefault) {
 }
 
 // A front of p pivots handing r on, factored and solved by the kernels for
-// its widths (compile-time for 15 + 15 and 21 + 21, run-time otherwise),
+// its widths (compile-time for 15 + 15, 21 + 21 and 21 + 27, run-time otherwise),
 // against Eigen's dense Cholesky: L = chol(A), W = B L⁻ᵀ, S − W Wᵀ, and the
 // triangular solves with L and W.
 TEST(IpmFrontKernels, TheyAreTheDenseCholeskyItsSchurComplementAndItsSolves) {
-  for (const auto& [p, r] : std::vector<std::pair<int, int>>{{15, 15}, {21, 21}, {7, 5}, {13, 0}, {1, 9}}) {
+  for (const auto& [p, r] : std::vector<std::pair<int, int>>{{15, 15}, {21, 21}, {21, 27}, {7, 5}, {13, 0}, {1, 9}}) {
     SCOPED_TRACE(std::to_string(p) + " pivots, " + std::to_string(r) + " handed");
     const int n = p + r;
     std::srand(17);
@@ -402,9 +402,38 @@ TEST(IpmFrontKernels, TheyAreTheDenseCholeskyItsSchurComplementAndItsSolves) {
   }
 }
 
+// The widths fixed at compile time change how the loops are unrolled, not
+// the order of any sum: the factor and the solves equal the run-time loops'
+// to the last bit, so a plan's iterates do not depend on which one a front
+// takes.
+TEST(IpmFrontKernels, CompileTimeWidthsGiveTheRunTimeLoopsResultsBitForBit) {
+  for (const auto& [p, r] : std::vector<std::pair<int, int>>{{15, 15}, {21, 21}, {21, 27}}) {
+    SCOPED_TRACE(std::to_string(p) + " pivots, " + std::to_string(r) + " handed");
+    const int n = p + r;
+    std::srand(29);
+    const Eigen::MatrixXd x = Eigen::MatrixXd::Random(n, n);
+    const Eigen::MatrixXd m = x * x.transpose() + n * Eigen::MatrixXd::Identity(n, n);
+    const front_kernels::Kernels fixed = front_kernels::kernelsFor(p, r), given = front_kernels::kernelsOf<0, 0>();
+    ASSERT_NE(fixed.factor, given.factor);
+    Eigen::MatrixXd front[2] = {m.leftCols(p), m.leftCols(p)};
+    Eigen::MatrixXd schur[2] = {m.bottomRightCorner(r, r), m.bottomRightCorner(r, r)};
+    Eigen::VectorXd work[2] = {Eigen::VectorXd::Random(n), Eigen::VectorXd()};
+    work[1] = work[0];
+    for (int k = 0; k < 2; ++k) {
+      const front_kernels::Kernels& kernels = k == 0 ? fixed : given;
+      ASSERT_TRUE(kernels.factor(front[k].data(), schur[k].data(), p, r));
+      kernels.forward(front[k].data(), work[k].data(), p, r);
+      kernels.backward(front[k].data(), work[k].data(), p, r);
+    }
+    EXPECT_TRUE((front[0].array() == front[1].array()).all());
+    EXPECT_TRUE((schur[0].array() == schur[1].array()).all());
+    EXPECT_TRUE((work[0].array() == work[1].array()).all());
+  }
+}
+
 // A pivot block with a negative eigenvalue is refused, at every width.
 TEST(IpmFrontKernels, AMatrixThatIsNotPositiveDefiniteIsRefused) {
-  for (const auto& [p, r] : std::vector<std::pair<int, int>>{{15, 15}, {21, 21}, {6, 4}}) {
+  for (const auto& [p, r] : std::vector<std::pair<int, int>>{{15, 15}, {21, 21}, {21, 27}, {6, 4}}) {
     SCOPED_TRACE(std::to_string(p) + " pivots");
     const int n = p + r;
     Eigen::MatrixXd m = Eigen::MatrixXd::Identity(n, n);
