@@ -30,7 +30,8 @@ void limitToBoundary(double tau, double gap, double step, double& alpha) {
 }  // namespace
 
 InteriorPoint::InteriorPoint(const Problem& problem, const SolverOptions& options, const IpmOptions& ipm,
-                             ProgressPrinter& progress, Stopwatch& stopwatch, EvaluationFailure& failure)
+                             ProgressPrinter& progress, Stopwatch& stopwatch, EvaluationFailure& failure,
+                             StagedKkt* prepared)
     : problem_(problem),
       options_(options),
       ipm_(ipm),
@@ -62,7 +63,7 @@ InteriorPoint::InteriorPoint(const Problem& problem, const SolverOptions& option
   // workspace it leaves that memory to the next solve's workspace, already
   // mapped, where allocated before it the workspace's memory went back to
   // the system at the end of every solve and was faulted in anew.
-  newton_.borrowFactorization(problem);
+  newton_.useFactorization(problem, prepared);
 }
 
 double InteriorPoint::pushInside(double v, double lo, double hi) const {

@@ -30,8 +30,10 @@ namespace kleg {
 /// One solve of the method; run() once.
 class InteriorPoint {
  public:
+  /// `prepared`, when given, is the analysis of the Problem's fronts a
+  /// caller keeps (IpmSolver::prepare), used if it fits.
   InteriorPoint(const Problem& problem, const SolverOptions& options, const IpmOptions& ipm, ProgressPrinter& progress,
-                Stopwatch& stopwatch, EvaluationFailure& failure);
+                Stopwatch& stopwatch, EvaluationFailure& failure, StagedKkt* prepared = nullptr);
   InteriorPoint(const InteriorPoint&) = delete;
   InteriorPoint& operator=(const InteriorPoint&) = delete;
 

@@ -55,7 +55,7 @@ RefusedSetting IpmSolver::checkOptions(const SolverOptions& options) const {
 }
 
 SolverResult IpmSolver::solveFrom(const Problem& problem, const SolverOptions& options, const StartPoint* start,
-                                  StartPoint* end) const {
+                                  StartPoint* end, StagedKkt* prepared) const {
   Stopwatch stopwatch;
   if (const std::string invalid = options.validate(); !invalid.empty())
     return refuseSolve(name(), problem, options, stopwatch, invalid);
@@ -71,7 +71,7 @@ SolverResult IpmSolver::solveFrom(const Problem& problem, const SolverOptions& o
     return refuseSolve(name(), problem, options, stopwatch, "kleg-ipm: the start point does not fit the problem");
   ProgressPrinter progress(options, name());
   EvaluationFailure failure;
-  InteriorPoint method(problem, options, ipm, progress, stopwatch, failure);
+  InteriorPoint method(problem, options, ipm, progress, stopwatch, failure, prepared);
   SolverResult result = finishSolve(name(), problem, options, stopwatch, failure, method.run(start, end));
   result.linear_algebra = method.linearAlgebra();
   return result;
@@ -109,13 +109,7 @@ std::unique_ptr<SolverWorkspace> IpmSolver::prepare(const Problem& problem) cons
 SolverResult IpmSolver::solvePrepared(const Problem& problem, const SolverOptions& options, const StartPoint& start,
                                       SolverWorkspace* workspace) const {
   auto* prepared = dynamic_cast<IpmWorkspace*>(workspace);
-  if (!prepared || !prepared->kkt) return solveFrom(problem, options, start);
-  // Lent through this thread's kept analyses: the solve borrows it first
-  // (a StagedKkt checks that it fits) and gives it back on top.
-  giveBackStagedKkt(std::move(prepared->kkt));
-  SolverResult result = solveFrom(problem, options, start);
-  prepared->kkt = takeBackLastStagedKkt();
-  return result;
+  return solveFromPoint(problem, options, start, prepared ? prepared->kkt.get() : nullptr);
 }
 
 SolverResult IpmSolver::solve(const Problem& problem, const SolverOptions& options) const {
@@ -124,6 +118,11 @@ SolverResult IpmSolver::solve(const Problem& problem, const SolverOptions& optio
 }
 
 SolverResult IpmSolver::solveFrom(const Problem& problem, const SolverOptions& options, const StartPoint& start) const {
+  return solveFromPoint(problem, options, start, nullptr);
+}
+
+SolverResult IpmSolver::solveFromPoint(const Problem& problem, const SolverOptions& options, const StartPoint& start,
+                                       StagedKkt* prepared) const {
   if (const std::string mismatch = startMismatch(problem, start); !mismatch.empty())
     return refuseSolve(name(), problem, options, Stopwatch{}, "kleg-ipm: " + mismatch);
   StartPoint point;
@@ -149,7 +148,7 @@ SolverResult IpmSolver::solveFrom(const Problem& problem, const SolverOptions& o
     }
   }
   StartPoint end;
-  return withMultipliers(solveFrom(problem, options, &point, &end), end, problem);
+  return withMultipliers(solveFrom(problem, options, &point, &end, prepared), end, problem);
 }
 
 }  // namespace kleg

@@ -9,6 +9,8 @@
 
 namespace kleg {
 
+class StagedKkt;
+
 class IpmSolver : public Solver {
  public:
   std::string name() const override { return "kleg-ipm"; }
@@ -28,10 +30,16 @@ class IpmSolver : public Solver {
   RefusedSetting checkOptions(const SolverOptions& options) const override;
   /// Solves from `start` (the initial guess and the method's own first
   /// multipliers when null), which must bring all its multipliers, and, when
-  /// `end` is given, stores the last point, its barrier included. A start of
-  /// the wrong sizes is refused as an error.
+  /// `end` is given, stores the last point, its barrier included, with the
+  /// analysis `prepared` of the Problem's fronts where given and fitting. A
+  /// start of the wrong sizes is refused as an error.
   SolverResult solveFrom(const Problem& problem, const SolverOptions& options, const StartPoint* start,
-                         StartPoint* end) const;
+                         StartPoint* end, StagedKkt* prepared = nullptr) const;
+
+ private:
+  /// solveFrom of a StartPoint, its missing multipliers made, with `prepared` as above.
+  SolverResult solveFromPoint(const Problem& problem, const SolverOptions& options, const StartPoint& start,
+                              StagedKkt* prepared) const;
 };
 
 }  // namespace kleg

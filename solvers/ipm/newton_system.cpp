@@ -36,10 +36,17 @@ NewtonSystem::NewtonSystem(const Problem& problem, const std::vector<char>& fixe
 }
 
 NewtonSystem::~NewtonSystem() {
-  if (kkt_) giveBackStagedKkt(std::move(kkt_));
+  if (borrowed_) giveBackStagedKkt(std::move(borrowed_));
 }
 
-void NewtonSystem::borrowFactorization(const Problem& problem) { kkt_ = borrowStagedKkt(problem, fixed_); }
+void NewtonSystem::useFactorization(const Problem& problem, StagedKkt* prepared) {
+  if (prepared && prepared->madeFor(problem, fixed_)) {
+    kkt_ = prepared;
+    return;
+  }
+  borrowed_ = borrowStagedKkt(problem, fixed_);
+  kkt_ = borrowed_.get();
+}
 
 void NewtonSystem::weighRow(int r, double delta, const RestorationTerms* restoration) {
   switch (kind_[r]) {

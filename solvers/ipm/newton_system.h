@@ -51,14 +51,16 @@ struct StepTarget {
 
 class NewtonSystem {
  public:
-  /// Sized for the Problem; borrowFactorization() gives it its StagedKkt.
+  /// Sized for the Problem; useFactorization() gives it its StagedKkt.
   NewtonSystem(const Problem& problem, const std::vector<char>& fixed, const std::vector<RowKind>& kind,
                const Bounds& bounds, Derivatives& derivatives, const IpmOptions& options);
-  /// Gives the StagedKkt back for the next solve of the same patterns.
+  /// Gives a borrowed StagedKkt back for the next solve of the same patterns.
   ~NewtonSystem();
-  /// Borrows a StagedKkt for the Problem's patterns (kkt_cache.h): the one
-  /// kept from the last solve when it fits, else a new analysis.
-  void borrowFactorization(const Problem& problem);
+  /// The StagedKkt for the Problem's patterns: `prepared` when it was made
+  /// for them (the analysis a caller keeps of them, lent for this solve),
+  /// else one borrowed from this thread's kept analyses (kkt_cache.h): the
+  /// one kept from the last solve when it fits, else a new analysis.
+  void useFactorization(const Problem& problem, StagedKkt* prepared);
   NewtonSystem(const NewtonSystem&) = delete;
   NewtonSystem& operator=(const NewtonSystem&) = delete;
 
@@ -110,7 +112,8 @@ class NewtonSystem {
   Derivatives& derivatives_;
   const IpmOptions& options_;
   const SparsityPattern& hessian_pattern_;  // the Problem's, which outlives the solve
-  std::unique_ptr<StagedKkt> kkt_;
+  StagedKkt* kkt_ = nullptr;            // prepared_ or borrowed_
+  std::unique_ptr<StagedKkt> borrowed_;  // null when the caller lent its own
 
   Eigen::VectorXd sigma_x_, sigma_s_;  // Σ of the variables' and the slacks' bounds
   Eigen::VectorXd diag_, weight_;      // M's diagonal and row weights W
