@@ -5,10 +5,13 @@
 namespace kleg {
 namespace {
 
-/// How many analyses a thread keeps: a receding-horizon window takes a
-/// handful of shapes in turn (a trot's windows repeat every gait cycle, 20
-/// ticks at Δt = 0.02 s), each of which would otherwise be analysed again.
+/// How many analyses a thread keeps, and the memory they may hold: a few
+/// Problems solved in turn (a sweep's, a model ladder's) each find theirs.
+/// The default trot's analysis holds 1.2 MB, its N = 960 one 9.3 MB.
+/// A receding-horizon replanner keeps each window shape's analysis itself
+/// (IpmSolver::prepare) and lends it to the solve directly.
 constexpr std::size_t kKeptPerThread = 32;
+constexpr std::size_t kKeptBytesPerThread = std::size_t{64} << 20;
 
 // One list per thread, the last given back first: solves in parallel threads
 // neither wait for nor evict each other's analyses.
@@ -27,14 +30,13 @@ std::unique_ptr<StagedKkt> borrowStagedKkt(const Problem& problem, const std::ve
 
 void giveBackStagedKkt(std::unique_ptr<StagedKkt> kkt) {
   kept.insert(kept.begin(), std::move(kkt));
-  if (kept.size() > kKeptPerThread) kept.pop_back();
-}
-
-std::unique_ptr<StagedKkt> takeBackLastStagedKkt() {
-  if (kept.empty()) return nullptr;
-  std::unique_ptr<StagedKkt> last = std::move(kept.front());
-  kept.erase(kept.begin());
-  return last;
+  std::size_t bytes = 0, keep = 0;
+  // The newest first, while both bounds hold; the one just given back always stays.
+  for (; keep < kept.size() && keep < kKeptPerThread; ++keep) {
+    bytes += kept[keep]->bytes();
+    if (keep > 0 && bytes > kKeptBytesPerThread) break;
+  }
+  kept.resize(keep);
 }
 
 }  // namespace kleg

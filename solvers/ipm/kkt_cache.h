@@ -3,10 +3,11 @@
 /// from one solve for the next: a Problem solved again, or another Problem
 /// with the same patterns — a receding-horizon replanner's next window —
 /// skips the analysis and reuses the fronts' memory. Each thread keeps the
-/// StagedKkts given back last in it, a few dozen at most; a solve that finds
-/// none made for its patterns (or the one that is taken) analyses its own.
-/// A replanner whose windows take more shapes than that keeps each shape's
-/// analysis itself (IpmSolver::prepare) and lends it to that shape's solves.
+/// StagedKkts given back last in it, at most 32 and 64 MB of them
+/// (StagedKkt::bytes); a solve that finds none made for its patterns (or
+/// the one that is taken) analyses its own. A replanner keeps each window
+/// shape's analysis itself (IpmSolver::prepare) and lends it to that
+/// shape's solves, past this cache.
 
 #include <memory>
 #include <vector>
@@ -22,10 +23,5 @@ std::unique_ptr<StagedKkt> borrowStagedKkt(const Problem& problem, const std::ve
 /// Keeps `kkt` for a later borrowStagedKkt of this thread, dropping the one
 /// given back longest ago when the thread keeps its most.
 void giveBackStagedKkt(std::unique_ptr<StagedKkt> kkt);
-
-/// Takes back the StagedKkt this thread gave back last (null when it keeps
-/// none): a caller that lends its own to a solve, by giveBackStagedKkt
-/// before it, has it back so.
-std::unique_ptr<StagedKkt> takeBackLastStagedKkt();
 
 }  // namespace kleg

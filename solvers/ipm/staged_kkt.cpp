@@ -40,6 +40,23 @@ bool StagedKkt::madeFor(const Problem& problem, const std::vector<char>& fixed) 
 
 int StagedKkt::widestFront() const { return layout_.widestFront(); }
 
+std::size_t StagedKkt::bytes() const {
+  std::size_t values = 0, indices = 0;
+  for (const FrontVariables& front : layout_.fronts) {
+    const auto p = static_cast<std::size_t>(front.pivots), r = static_cast<std::size_t>(front.handed);
+    values += (p + r) * p + r * r;
+    indices += front.variables.size() + front.next.size() + r * (r + 1) / 2;
+  }
+  if (!split_.empty()) values *= 2, indices *= 2;
+  for (const std::vector<int>* v : {&layout_.row_start, &layout_.row_entry, &layout_.row_position,
+                                    &layout_.rows_by_front, &layout_.hessian_by_front, &layout_.pivot_front,
+                                    &layout_.pivot_position, &jacobian_pattern_.rows, &jacobian_pattern_.cols,
+                                    &hessian_pattern_.rows, &hessian_pattern_.cols})
+    indices += v->size();
+  indices += 2 * layout_.hessian_positions.size();
+  return values * sizeof(double) + indices * sizeof(int);
+}
+
 bool StagedKkt::factor(const double* hessian, const double* jacobian, const Eigen::VectorXd& diagonal,
                        const Eigen::VectorXd& row_weight) {
   // The split fronts need their blocks of pivots positive definite on their

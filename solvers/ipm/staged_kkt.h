@@ -25,6 +25,7 @@
 /// form and falls back from the split fronts to the condensed ones.
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <vector>
 
 #include "kleg/core/nlp/problem.h"
@@ -67,6 +68,10 @@ class StagedKkt {
   double solveOperations() const { return split_factored_ ? split_.solveOperations() : condensed_.solveOperations(); }
 
   int frontCount() const { return static_cast<int>(layout_.fronts.size()); }
+  /// About the memory it holds [bytes]: each front's (p + r) × p values
+  /// and its Schur complement's r × r destinations, twice where the fronts
+  /// are split too, and the patterns and index arrays it keeps.
+  std::size_t bytes() const;
   /// The widest front (pivots + handed on), a measure of the cost per stage.
   int widestFront() const;
   /// Variables coupling several stages after the analysis.

@@ -353,6 +353,40 @@ TEST(StagedKkt, IsKeptForEachOfTheShapesAReplannerTakesInTurn) {
   }
 }
 
+TEST(StagedKkt, HoldsMemoryInProportionToItsStages) {
+  const PlanningProblem coarse = problemFrom(smallTrot(0.1)), finer = problemFrom(smallTrot(0.05));
+  const StagedKkt a(coarse.problem, std::vector<char>(static_cast<std::size_t>(coarse.problem.variableCount()), 0));
+  const StagedKkt b(finer.problem, std::vector<char>(static_cast<std::size_t>(finer.problem.variableCount()), 0));
+  // At least the fronts' values; twice the knots, about twice the bytes.
+  EXPECT_GT(a.bytes(), sizeof(double) * static_cast<std::size_t>(coarse.problem.variableCount()));
+  const double ratio = static_cast<double>(b.bytes()) / static_cast<double>(a.bytes());
+  const double knots = static_cast<double>(finer.layout.knot_count) / coarse.layout.knot_count;
+  EXPECT_GT(ratio, 0.7 * knots);
+  EXPECT_LT(ratio, 1.3 * knots);
+}
+
+TEST(StagedKkt, APreparedAnalysisServesItsSolvesPastTheThreadsKeptOnes) {
+  const PlanningProblem pp = problemFrom(smallTrot(0.1));
+  const std::vector<char> free(static_cast<std::size_t>(pp.problem.variableCount()), 0);
+  const IpmSolver solver;
+  const std::unique_ptr<SolverWorkspace> workspace = solver.prepare(pp.problem);
+  std::unique_ptr<StagedKkt> kept = borrowStagedKkt(pp.problem, free);
+  const StagedKkt* kept_analysis = kept.get();
+  giveBackStagedKkt(std::move(kept));
+  const SolverOptions options = quietOptions(pp);
+  StartPoint start;
+  start.x = pp.problem.initialGuess();
+  const SolverResult prepared = solver.solvePrepared(pp.problem, options, start, workspace.get());
+  const SolverResult plain = solver.solveFrom(pp.problem, options, start);
+  ASSERT_TRUE(prepared.converged());
+  EXPECT_EQ(prepared.iterations, plain.iterations);
+  EXPECT_EQ(prepared.x, plain.x);
+  // The prepared solve took nothing from this thread's kept analyses.
+  kept = borrowStagedKkt(pp.problem, free);
+  EXPECT_EQ(kept.get(), kept_analysis);
+  giveBackStagedKkt(std::move(kept));
+}
+
 TEST(StagedKkt, IsKeptPerThreadSoThatAnotherThreadsSolveLeavesIt) {
   const PlanningProblem pp = problemFrom(smallTrot(0.1)), finer = problemFrom(smallTrot(0.05));
   const std::vector<char> free(static_cast<std::size_t>(pp.problem.variableCount()), 0);
