@@ -67,6 +67,17 @@ int ClosedLoopRun::failedSolves() const {
                                         [](const TickRecord& t) { return t.status != SolverStatus::kConverged; }));
 }
 
+int ClosedLoopRun::elasticStarts() const {
+  return static_cast<int>(
+      std::count_if(ticks.begin(), ticks.end(), [](const TickRecord& t) { return t.start_slack.rows > 0; }));
+}
+
+double ClosedLoopRun::largestStartSlack() const {
+  double largest = 0.0;
+  for (const TickRecord& t : ticks) largest = std::max(largest, t.start_slack.largest);
+  return largest;
+}
+
 SwingCheck ClosedLoopRun::worstSwings() const {
   SwingCheck worst;
   for (const TickRecord& t : ticks) {
@@ -197,6 +208,7 @@ ClosedLoopRun runClosedLoop(std::shared_ptr<const Scenario> scenario, const Solv
     record.iterations = tick.result.iterations;
     record.status = tick.result.status;
     record.warm = tick.warm;
+    if (!last) record.start_slack = tick.start_slack;
     record.assembled = !last && tick.assembled;
     record.missed_deadline = !last && tick.setup_seconds + tick.result.seconds > deadline;
     if (last) record.solve_seconds = record.setup_seconds = record.cpu_seconds = 0.0, record.iterations = 0;

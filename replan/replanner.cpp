@@ -214,15 +214,12 @@ Replanner::Replanner(std::shared_ptr<const Scenario> plan, const ReplanSettings&
   if (!fault.empty()) throw std::invalid_argument("horizon " + quantityText(horizon) + ": " + fault);
   // At most the plan's intervals: the conversion cannot overflow.
   window_intervals_ = std::max(1, static_cast<int>(std::floor(horizon / plan_->gait.dt + 1e-9)));
-  if (settings_.max_iterations < 0)
-    throw std::invalid_argument("max_iterations " + std::to_string(settings_.max_iterations) +
-                                ": must be at least 0 (0: the solver's own)");
-  if (settings_.max_iterations > 0) options_.max_iterations = settings_.max_iterations;
-  if (!std::isfinite(settings_.tolerance) || settings_.tolerance < 0.0 ||
-      (settings_.tolerance > 0.0 && settings_.tolerance < SolverOptions::kMinTolerance))
-    throw std::invalid_argument("tolerance " + quantityText(settings_.tolerance) + ": must be 0 (the solver's own) or " +
-                                "at least " + quantityText(SolverOptions::kMinTolerance));
-  if (settings_.tolerance > 0.0) options_.tolerance = settings_.tolerance;
+  // 0 leaves the solver options' own; anything else replaces it, and the
+  // options' validation judges it.
+  if (settings_.max_iterations != 0) options_.max_iterations = settings_.max_iterations;
+  if (settings_.tolerance != 0.0) options_.tolerance = settings_.tolerance;
+  if (const std::string invalid = options_.validate(); !invalid.empty())
+    throw std::invalid_argument("replanning: " + invalid);
 }
 
 bool Replanner::inContact(int interval, int leg) const {
@@ -301,12 +298,34 @@ std::vector<int> legsOf(const std::map<int, Eigen::Vector3d>& stance_feet) {
   return legs;
 }
 
+/// −1, 0 or 1 as the legs `legs` come before, with or after the keys of `feet`.
+int compareLegs(const std::vector<int>& legs, const std::map<int, Eigen::Vector3d>& feet) {
+  auto foot = feet.begin();
+  for (int leg : legs) {
+    if (foot == feet.end() || leg > foot->first) return 1;
+    if (leg < foot->first) return -1;
+    ++foot;
+  }
+  return foot == feet.end() ? 0 : -1;
+}
+
 }  // namespace
 
-std::string Replanner::keyOf(int first, const std::map<int, Eigen::Vector3d>& stance_feet,
-                             const Scenario& window) const {
-  const auto prepared = prepared_keys_.find({first, legsOf(stance_feet)});
-  return prepared != prepared_keys_.end() ? prepared->second : windowShape(window);
+bool Replanner::PreparedOrder::operator()(const PreparedKey& a, const TickKey& b) const {
+  return a.first != b.first ? a.first < b.first : compareLegs(a.second, *b.stance_feet) < 0;
+}
+
+bool Replanner::PreparedOrder::operator()(const TickKey& a, const PreparedKey& b) const {
+  return a.first != b.first ? a.first < b.first : compareLegs(b.second, *a.stance_feet) > 0;
+}
+
+Replanner::Shape& Replanner::tickShape(int first, const std::map<int, Eigen::Vector3d>& stance_feet,
+                                       const std::shared_ptr<Scenario>& window, bool& assembled) {
+  const auto prepared = prepared_shapes_.find(TickKey{first, &stance_feet});
+  if (prepared == prepared_shapes_.end()) return shapeOf(windowShape(*window), window, assembled);
+  assembled = false;
+  updateSameShapeWindow(*prepared->second->problem, window);
+  return *prepared->second;
 }
 
 Replanner::Shape& Replanner::shapeOf(const std::string& key, const std::shared_ptr<Scenario>& window,
@@ -323,6 +342,7 @@ Replanner::Shape& Replanner::shapeOf(const std::string& key, const std::shared_p
       throw;
     }
     shape.workspace = solver_->prepare(shape.problem->problem);
+    if (settings_.elastic_start) shape.elastic = std::make_unique<ElasticStart>(*shape.problem);
   }
   return shape;
 }
@@ -332,8 +352,8 @@ void Replanner::prepare(int first, const BodyState& state, const std::map<int, E
   const std::shared_ptr<Scenario> window = windowOf(first, state, stance_feet);
   const std::string key = windowShape(*window);
   bool assembled = false;
-  const Shape& shape = shapeOf(key, window, assembled);
-  prepared_keys_[{first, legsOf(stance_feet)}] = key;
+  Shape& shape = shapeOf(key, window, assembled);
+  prepared_shapes_[{first, legsOf(stance_feet)}] = &shape;
   if (settings_.warm_start && settings_.warm_multipliers && solver_->takesMultipliers() && last_prepared_)
     (void)shiftMapOf(*last_prepared_, *shape.problem, first - last_prepared_first_);
   last_prepared_ = shape.problem.get();
@@ -347,8 +367,9 @@ WindowSolve Replanner::solve(int first, const BodyState& state, const std::map<i
   WindowSolve tick;
   tick.first = first;
   const std::shared_ptr<Scenario> window = windowOf(first, state, stance_feet);
-  Shape& shape = shapeOf(keyOf(first, stance_feet, *window), window, tick.assembled);
+  Shape& shape = tickShape(first, stance_feet, window, tick.assembled);
   const std::shared_ptr<PlanningProblem>& problem = shape.problem;
+  if (shape.elastic) tick.start_slack = shape.elastic->apply(*problem);
   StartPoint point;
   point.x = problem->problem.initialGuess();
   if (settings_.warm_start && previous_) {

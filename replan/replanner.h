@@ -17,6 +17,7 @@
 #include <tuple>
 #include <vector>
 
+#include "kleg/core/problem/elastic_start.h"
 #include "kleg/core/problem/planning_problem.h"
 #include "kleg/core/scenario/scenario.h"
 #include "kleg/core/solve/solver_options.h"
@@ -50,6 +51,11 @@ struct ReplanSettings {
   /// tick applies one interval of its plan, which needs rows met to a
   /// fraction of a millimetre and of a newton, not to the plan's 1e-6.
   double tolerance = 0.0;
+  /// Whether the reach rows of the feet already down at a window's first
+  /// interval, which its start state alone fixes, are softened to what that
+  /// state gives (elastic_start.h): a window whose pushed start puts such a
+  /// foot outside its box then still has a solution, its slack reported.
+  bool elastic_start = true;
 };
 
 /// One solve of the window starting at interval `first` of the whole plan.
@@ -63,6 +69,9 @@ struct WindowSolve {
   bool assembled = false;       ///< the first window of its shape, not prepared: its problem was assembled
   bool warm = false;            ///< started from a previous solution
   bool warm_multipliers = false;  ///< with its multipliers
+  /// The reach rows of the first interval its start state put outside their
+  /// boxes, softened by that much (ReplanSettings::elastic_start).
+  StartSlack start_slack;
   /// The problem of the window's shape: later windows of that shape update
   /// its data, its layout stays.
   std::shared_ptr<const PlanningProblem> problem;
@@ -104,8 +113,10 @@ std::string horizonFault(const Scenario& plan, double horizon);
 class Replanner {
  public:
   /// `plan` is the whole scenario (its terrain pass off); `options` how each
-  /// window is solved, by the solver `options.name`. Throws
-  /// std::invalid_argument for a horizon horizonFault refuses.
+  /// window is solved, by the solver `options.name`, with the settings'
+  /// iteration cap and tolerance where given. Throws std::invalid_argument
+  /// for a horizon horizonFault refuses, and for options that then do not
+  /// validate (SolverOptions::validate).
   Replanner(std::shared_ptr<const Scenario> plan, const ReplanSettings& settings, const SolverOptions& options);
   ~Replanner();
 
@@ -142,15 +153,31 @@ class Replanner {
   std::unique_ptr<Solver> solver_;
   int window_intervals_ = 0;
   std::optional<WindowSolve> previous_;
-  /// A window shape's problem and what the solver keeps of its patterns.
+  /// A window shape's problem, what the solver keeps of its patterns, and
+  /// the rows of its first interval its data fixes.
   struct Shape {
     std::shared_ptr<PlanningProblem> problem;
     std::unique_ptr<SolverWorkspace> workspace;
+    std::unique_ptr<ElasticStart> elastic;
   };
   std::map<std::string, Shape> shapes_;
-  /// The shape of each window prepared, by its first interval and the legs
-  /// down at its start: a tick finds its shape without working it out.
-  std::map<std::pair<int, std::vector<int>>, std::string> prepared_keys_;
+  /// A window prepared: its first interval and the legs down at its start.
+  using PreparedKey = std::pair<int, std::vector<int>>;
+  /// A tick's window as PreparedKey compares it, without making one.
+  struct TickKey {
+    int first;
+    const std::map<int, Eigen::Vector3d>* stance_feet;
+  };
+  /// Orders PreparedKeys and TickKeys together.
+  struct PreparedOrder {
+    using is_transparent = void;
+    bool operator()(const PreparedKey& a, const PreparedKey& b) const { return a < b; }
+    bool operator()(const PreparedKey& a, const TickKey& b) const;
+    bool operator()(const TickKey& a, const PreparedKey& b) const;
+  };
+  /// The shape of each window prepared: a tick finds its shape without
+  /// working it out.
+  std::map<PreparedKey, Shape*, PreparedOrder> prepared_shapes_;
   /// The window prepare() was last given, which the next starts from.
   const PlanningProblem* last_prepared_ = nullptr;
   int last_prepared_first_ = 0;
@@ -165,8 +192,10 @@ class Replanner {
   /// The shape of `window` (of key `key`), assembled and prepared for the
   /// solver if new (`assembled` says so), else updated to its data.
   Shape& shapeOf(const std::string& key, const std::shared_ptr<Scenario>& window, bool& assembled);
-  /// The key of the window from `first` with `stance_feet` down: as prepared, else windowShape's.
-  std::string keyOf(int first, const std::map<int, Eigen::Vector3d>& stance_feet, const Scenario& window) const;
+  /// The shape of `window`, from `first` with `stance_feet` down, updated to
+  /// its data: the one prepared for it, else shapeOf's.
+  Shape& tickShape(int first, const std::map<int, Eigen::Vector3d>& stance_feet,
+                   const std::shared_ptr<Scenario>& window, bool& assembled);
   const ShiftMap& shiftMapOf(const PlanningProblem& previous, const PlanningProblem& next, int shift);
 };
 

@@ -381,7 +381,7 @@ TEST(Replanning, ATickAtItsIterationCapIsMarkedAndAppliesItsLastIterate) {
   EXPECT_EQ(run.failedSolves(), at_cap);
   capped.replan.max_iterations = -1;
   EXPECT_EQ(thrown<std::invalid_argument>([&] { runClosedLoop(s, quiet(*s), capped); }),
-            "max_iterations -1: must be at least 0 (0: the solver's own)");
+            "replanning: max_iterations: must be positive");
 }
 
 TEST(Replanning, WindowsSolvedToALooserToleranceMeetItInFewerIterations) {
@@ -398,8 +398,10 @@ TEST(Replanning, WindowsSolvedToALooserToleranceMeetItInFewerIterations) {
   const Eigen::Vector2d goal(0.6, 0.0);
   EXPECT_LT((run.final_state.com.head<2>() - goal).norm(), 0.05);
   loose.replan.tolerance = 1e-13;
+  SolverOptions too_tight = quiet(*s);
+  too_tight.tolerance = 1e-13;
   EXPECT_EQ(thrown<std::invalid_argument>([&] { runClosedLoop(s, quiet(*s), loose); }),
-            "tolerance 1e-13: must be 0 (the solver's own) or at least 1e-12");
+            "replanning: " + too_tight.validate());
 }
 
 TEST(Replanning, TheLoopRejectsAPushTheOpenLoopPlanDriftsUnder) {

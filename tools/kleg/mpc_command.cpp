@@ -142,6 +142,7 @@ nlohmann::ordered_json summaryJson(const Scenario& s, const std::string& solver,
   summary["mean_warm_iterations"] = f.mean_warm_iterations;
   summary["missed_deadlines"] = f.missed;
   summary["failed_solves"] = f.failed;
+  summary["elastic_start"] = {{"windows", run.elasticStarts()}, {"largest_slack", run.largestStartSlack()}};
   summary["final_position_error"] = f.final_error;
   summary["max_tracking_error"] = f.worst;
   summary["plant_seconds"] = {{"median", quantile(f.plant, 0.5)}, {"p99", quantile(f.plant, 0.99)},
