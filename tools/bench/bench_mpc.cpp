@@ -8,12 +8,14 @@
 /// median and p99 CPU time of a tick's setup and solve (the targets: 0.5 ms
 /// and 1 ms), mean and largest iterations, the rate the solves would hold,
 /// the ticks over the 0.02 s deadline, the ticks that did not converge
-/// (infeasible, or at the iteration cap), and the final position error of
-/// the last run. Every window shape is assembled and analysed before each
+/// (infeasible, or at the iteration cap) and of those the ticks marked at
+/// the cap (their last iterate applied), the windows whose first interval
+/// was softened (elastic_start.h), and the final position error of the
+/// last run. Every window shape is assembled and analysed before each
 /// loop (the time it takes is printed, not counted in the ticks).
 ///
 ///   kleg_bench_mpc [SCENARIO] [--solver a,b] [--repeats R] [--set model=rigid_body] [--warm-barrier MU]
-///                  [--max-iterations N] [--tolerance TOL]
+///                  [--max-iterations N] [--tolerance TOL] [--elastic 0|1]
 
 #include <algorithm>
 #include <cmath>
@@ -53,7 +55,7 @@ struct Mode {
 };
 
 void row(const std::shared_ptr<const Scenario>& scenario, const std::string& solver, const Mode& mode,
-         double warm_barrier, int max_iterations, double tolerance, int repeats) {
+         double warm_barrier, int max_iterations, double tolerance, bool elastic_start, int repeats) {
   SolverOptions options = scenario->solver;
   options.name = solver;
   options.verbose = false;
@@ -64,10 +66,11 @@ void row(const std::shared_ptr<const Scenario>& scenario, const std::string& sol
   if (warm_barrier > 0.0) settings.replan.warm_barrier = warm_barrier;
   settings.replan.max_iterations = max_iterations;
   settings.replan.tolerance = tolerance;
+  settings.replan.elastic_start = elastic_start;
   settings.tick_intervals = 1;
   std::vector<double> solve, setup, cpu;
   double iterations = 0.0, busy = 0.0, error = 0.0, prepare = 0.0;
-  int missed = 0, failed = 0, most_iterations = 0, shapes = 0;
+  int missed = 0, failed = 0, capped = 0, elastic = 0, most_iterations = 0, shapes = 0;
   std::size_t ticks = 0;
   for (int r = 0; r < repeats; ++r) {
     const ClosedLoopRun run = runClosedLoop(scenario, options, settings);
@@ -84,7 +87,9 @@ void row(const std::shared_ptr<const Scenario>& scenario, const std::string& sol
       iterations += t.iterations;
       most_iterations = std::max(most_iterations, t.iterations);
       busy += t.solve_seconds + t.setup_seconds;
+      if (t.status == SolverStatus::kMaxIterations && !t.held) ++capped;
     }
+    elastic += run.elasticStarts();
     missed += run.missedDeadlines();
     failed += run.failedSolves();
     ticks += run.ticks.size();
@@ -92,12 +97,12 @@ void row(const std::shared_ptr<const Scenario>& scenario, const std::string& sol
     shapes = run.prepared_shapes;
     error = (run.final_state.com.head<2>() - scenario->task.goal).norm();
   }
-  std::printf("| %-9s | %-11s | %8.2f | %8.2f | %8.3f | %7.3f | %7.3f | %5.2f | %4d | %7.0f | %4d/%-4zu | %5d | %7.4f | "
-              "%3d, %5.3f |\n",
+  std::printf("| %-9s | %-11s | %8.2f | %8.2f | %8.3f | %7.3f | %7.3f | %5.2f | %4d | %7.0f | %4d/%-4zu | %5d | %6d | "
+              "%7d | %7.4f | %3d, %5.3f |\n",
               solver.c_str(), mode.name, 1e3 * quantile(solve, 0.5), 1e3 * quantile(solve, 0.99),
               1e3 * quantile(setup, 0.5), 1e3 * quantile(cpu, 0.5), 1e3 * quantile(cpu, 0.99),
               solve.empty() ? 0.0 : iterations / static_cast<double>(solve.size()), most_iterations,
-              busy > 0.0 ? static_cast<double>(solve.size()) / busy : 0.0, missed, ticks, failed, error, shapes,
+              busy > 0.0 ? static_cast<double>(solve.size()) / busy : 0.0, missed, ticks, failed, capped, elastic, error, shapes,
               prepare);
   std::fflush(stdout);
 }
@@ -112,11 +117,13 @@ int main(int argc, char** argv) {
   int repeats = 6;            // 6 × 180 ticks of quadruped_mpc
   int max_iterations = 0;     // 0: the solver's own
   double tolerance = 0.0;     // 0: the solver's own
+  int elastic = 1;            // the loop's own: the first interval's fixed rows softened
   kleg::bench::CommandLine command_line("kleg_bench_mpc", kAbout);
   command_line.scenario(file).solvers(solvers).repeats(repeats).overrides(overrides).option(
       "--warm-barrier", warm_barrier, "the barrier a warm start begins at (0: the loop's own)").option(
       "--max-iterations", max_iterations, "the most iterations a tick's solve may take (0: the solver's own)").option(
-      "--tolerance", tolerance, "the tolerance of a tick's solve (0: the solver's own)");
+      "--tolerance", tolerance, "the tolerance of a tick's solve (0: the solver's own)").option(
+      "--elastic", elastic, "1: soften the rows a window's start state fixes (the loop's own), 0: keep them hard");
   if (const int status = command_line.parse(argc, argv); status >= 0) return status;
   std::shared_ptr<const Scenario> scenario;
   try {
@@ -133,11 +140,12 @@ int main(int argc, char** argv) {
               max_iterations > 0 ? max_iterations : scenario->solver.max_iterations,
               tolerance > 0.0 ? tolerance : scenario->solver.tolerance, 1e3 * kMedianTarget, 1e3 * kTailTarget);
   std::printf("| solver    | start       | median ms | p99 ms | setup ms | CPU ms | CPU p99 | iter. | most | rate Hz | missed    | "
-              "fails | final m | shapes, prepared in s |\n");
+              "fails | capped | elastic | final m | shapes, prepared in s |\n");
   std::printf("|-----------|-------------|----------:|-------:|---------:|-------:|--------:|------:|-----:|--------:|----------:|"
-              "------:|--------:|------:|\n");
+              "------:|-------:|--------:|--------:|------:|\n");
   const Mode modes[] = {{"multipliers", true, true}, {"x only", true, false}, {"cold", false, false}};
   for (const std::string& solver : solvers)
-    for (const Mode& mode : modes) row(scenario, solver, mode, warm_barrier, max_iterations, tolerance, repeats);
+    for (const Mode& mode : modes)
+      row(scenario, solver, mode, warm_barrier, max_iterations, tolerance, elastic != 0, repeats);
   return 0;
 }
