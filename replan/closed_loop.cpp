@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "kleg/core/input/error.h"
+#include "kleg/replan/freed_memory.h"
 
 #include "kleg/solvers/solver.h"
 #include "kleg/solvers/solver_registry.h"
@@ -67,6 +68,17 @@ int ClosedLoopRun::failedSolves() const {
                                         [](const TickRecord& t) { return t.status != SolverStatus::kConverged; }));
 }
 
+int ClosedLoopRun::elasticStarts() const {
+  return static_cast<int>(
+      std::count_if(ticks.begin(), ticks.end(), [](const TickRecord& t) { return t.start_slack.rows > 0; }));
+}
+
+double ClosedLoopRun::largestStartSlack() const {
+  double largest = 0.0;
+  for (const TickRecord& t : ticks) largest = std::max(largest, t.start_slack.largest);
+  return largest;
+}
+
 SwingCheck ClosedLoopRun::worstSwings() const {
   SwingCheck worst;
   for (const TickRecord& t : ticks) {
@@ -102,6 +114,7 @@ void checkClosedLoop(const Scenario& plan, const ClosedLoopSettings& settings) {
 ClosedLoopRun runClosedLoop(std::shared_ptr<const Scenario> scenario, const SolverOptions& options,
                             const ClosedLoopSettings& settings,
                             const std::function<void(const TickRecord&, int tick_count)>& progress) {
+  keepFreedMemoryMapped();
   const Scenario& s = *scenario;
   const double dt = s.gait.dt;
   const int N = s.gait.intervalCount();
@@ -197,6 +210,7 @@ ClosedLoopRun runClosedLoop(std::shared_ptr<const Scenario> scenario, const Solv
     record.iterations = tick.result.iterations;
     record.status = tick.result.status;
     record.warm = tick.warm;
+    if (!last) record.start_slack = tick.start_slack;
     record.assembled = !last && tick.assembled;
     record.missed_deadline = !last && tick.setup_seconds + tick.result.seconds > deadline;
     if (last) record.solve_seconds = record.setup_seconds = record.cpu_seconds = 0.0, record.iterations = 0;
