@@ -7,7 +7,6 @@
 #include <stdexcept>
 
 #include "kleg/core/input/error.h"
-#include "kleg/replan/freed_memory.h"
 
 #include "kleg/solvers/solver.h"
 #include "kleg/solvers/solver_registry.h"
@@ -114,7 +113,6 @@ void checkClosedLoop(const Scenario& plan, const ClosedLoopSettings& settings) {
 ClosedLoopRun runClosedLoop(std::shared_ptr<const Scenario> scenario, const SolverOptions& options,
                             const ClosedLoopSettings& settings,
                             const std::function<void(const TickRecord&, int tick_count)>& progress) {
-  keepFreedMemoryMapped();
   const Scenario& s = *scenario;
   const double dt = s.gait.dt;
   const int N = s.gait.intervalCount();

@@ -99,8 +99,9 @@ int tickIntervalsOf(const Scenario& plan, double rate);
 void checkClosedLoop(const Scenario& plan, const ClosedLoopSettings& settings);
 
 /// Runs the loop over the whole plan of `scenario`: the first plan from its
-/// start state, then one window per tick from the plant's state. The
-/// process then keeps the memory it frees mapped (freed_memory.h). `progress`
+/// start state, then one window per tick from the plant's state. A
+/// real-time program calls keepFreedMemoryMapped() (freed_memory.h) first:
+/// the loop does not set the process's allocator itself. `progress`
 /// (if given) is called after every tick. Throws as checkClosedLoop does,
 /// before anything is solved.
 ClosedLoopRun runClosedLoop(std::shared_ptr<const Scenario> scenario, const SolverOptions& options,

@@ -28,6 +28,7 @@
 #include "kleg/phases/scenario_loader.h"
 #include "kleg/solvers/solver_registry.h"
 #include "kleg/replan/closed_loop.h"
+#include "kleg/replan/freed_memory.h"
 #include "bench_command_line.h"
 #include "bench_statistics.h"
 
@@ -72,6 +73,7 @@ void row(const std::shared_ptr<const Scenario>& scenario, const std::string& sol
   double iterations = 0.0, busy = 0.0, error = 0.0, prepare = 0.0;
   int missed = 0, failed = 0, capped = 0, elastic = 0, most_iterations = 0, shapes = 0;
   std::size_t ticks = 0;
+  keepFreedMemoryMapped();  // as kleg mpc does
   for (int r = 0; r < repeats; ++r) {
     const ClosedLoopRun run = runClosedLoop(scenario, options, settings);
     if (!run.first_plan.usable()) {

@@ -14,6 +14,7 @@
 #include "commands.h"
 #include "kleg/core/output/csv_field.h"
 #include "kleg/replan/closed_loop.h"
+#include "kleg/replan/freed_memory.h"
 
 #ifdef KLEG_WITH_SIMULATE
 #include "kleg/tools/simulate/simulate_module.h"
@@ -239,6 +240,7 @@ int runMpc(const MpcArguments& arguments) {
               mujoco ? "MuJoCo (whole-body QP at 1000 Hz)" : "centroidal RK4");
   std::fflush(stdout);
   const int every = std::max(1, static_cast<int>(std::lround(0.25 / (tick_intervals * dt))));
+  keepFreedMemoryMapped();
   const ClosedLoopRun run = runClosedLoop(scenario, options, settings, [&](const TickRecord& t, int count) {
     const int k = static_cast<int>(std::lround(t.time / (tick_intervals * dt)));
     if (arguments.quiet || (k % every != 0 && k + 1 != count)) return;
