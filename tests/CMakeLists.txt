@@ -59,6 +59,11 @@ target_compile_definitions(kleg_tests PRIVATE
   KLEG_BINARY="$<TARGET_FILE:kleg_cli>"
   KLEG_VERSION="${PROJECT_VERSION}")
 add_dependencies(kleg_tests kleg_cli kleg_jump_phase kleg_not_a_plugin)
+# The command line has kleg's layers and kleg-ipm linked in, except under the
+# sanitizers (tools/kleg/CMakeLists.txt).
+if(NOT KLEG_SANITIZE AND TARGET kleg_solver_kleg_ipm)
+  target_compile_definitions(kleg_tests PRIVATE KLEG_TEST_LINKED_LAYERS)
+endif()
 
 # A library without the plugin entry point, for the loader's error path.
 add_library(kleg_not_a_plugin MODULE phases/not_a_plugin.cpp)

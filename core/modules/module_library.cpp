@@ -1,6 +1,7 @@
 #include "kleg/core/modules/module_library.h"
 
 #include <dlfcn.h>
+#include <link.h>
 
 #include <map>
 #include <mutex>
@@ -9,13 +10,24 @@ namespace kleg {
 namespace {
 
 /// The folder of the library this function is in (libkleg_core), with its
-/// trailing slash; "" when the loader cannot say.
+/// trailing slash; "" when the loader cannot say, or when core is linked
+/// into the program itself (kleg's command line), whose run path leads to
+/// kleg's libraries.
 std::string ownFolder() {
   Dl_info info{};
-  if (dladdr(reinterpret_cast<void*>(&ownFolder), &info) == 0 || info.dli_fname == nullptr) return "";
+  link_map* object = nullptr;
+  if (dladdr1(reinterpret_cast<void*>(&ownFolder), &info, reinterpret_cast<void**>(&object), RTLD_DL_LINKMAP) == 0 ||
+      info.dli_fname == nullptr || object == nullptr || object->l_name == nullptr || object->l_name[0] == '\0')
+    return "";
   const std::string path = info.dli_fname;
   const auto slash = path.rfind('/');
   return slash == std::string::npos ? "" : path.substr(0, slash + 1);
+}
+
+/// The dynamic loader's last error.
+std::string loaderMessage() {
+  const char* message = dlerror();
+  return message ? message : "unknown error";
 }
 
 std::mutex& modulesMutex() {
@@ -35,13 +47,13 @@ void* openModule(const std::string& file) {
   static std::map<std::string, void*> opened;
   if (const auto found = opened.find(file); found != opened.end()) return found->second;
   // RTLD_LOCAL: a backend's own dependencies (two Boost versions, say) do
-  // not resolve each other's symbols.
-  void* handle = dlopen((ownFolder() + file).c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (handle == nullptr) {
-    const std::string beside = dlerror();
-    handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (handle == nullptr) throw ModuleError("cannot load " + file + ": " + beside);
-  }
+  // not resolve each other's symbols. From kleg's own folder first; what the
+  // loader said there is the reason given when the search by name fails too.
+  const std::string folder = ownFolder();
+  void* handle = folder.empty() ? nullptr : dlopen((folder + file).c_str(), RTLD_NOW | RTLD_LOCAL);
+  std::string why = handle || folder.empty() ? "" : loaderMessage();
+  if (handle == nullptr) handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (handle == nullptr) throw ModuleError("cannot load " + file + ": " + (why.empty() ? loaderMessage() : why));
   opened.emplace(file, handle);
   return handle;
 }

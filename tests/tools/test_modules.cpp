@@ -1,6 +1,7 @@
 /// The libraries a kleg process maps: its backends only when it runs them
-/// (docs/architecture.md, "Libraries opened when first used"). The dynamic
-/// loader names every file it maps under LD_DEBUG=files.
+/// (docs/architecture.md, "Libraries opened when first used"), and none of
+/// kleg's own shared libraries unless a module it opens links them. The
+/// dynamic loader names every file it maps under LD_DEBUG=files.
 
 #include <gtest/gtest.h>
 
@@ -42,6 +43,17 @@ const std::vector<std::pair<std::string, std::string>> kBackends = {
     {"libpinocchio_default", "libkleg_robot"},  {"libmujoco", "libkleg_simulate"},
 };
 
+/// None of kleg's own shared libraries is among `mapped` where the command
+/// line has its layers linked in (and opens no module).
+void expectOwnLibrariesUnmapped(const std::set<std::string>& mapped, const std::string& command) {
+#ifdef KLEG_TEST_LINKED_LAYERS
+  for (const std::string& name : mapped) EXPECT_NE(name.rfind("libkleg_", 0), 0u) << command << " mapped " << name;
+#else
+  (void)mapped;
+  (void)command;
+#endif
+}
+
 void expectUnmapped(const std::set<std::string>& mapped, const std::set<std::string>& used,
                     const std::string& command) {
   for (const auto& [backend, carrier] : kBackends) {
@@ -57,8 +69,9 @@ TEST_F(Modules, KlegMapsNoBackendItDoesNotRun) {
   const RunResult run = launchTraced({"--version"});
   ASSERT_EQ(run.exit_status, 0) << run.output();
   const std::set<std::string> mapped = mappedLibraries(run);
-  ASSERT_TRUE(mapped.count("libkleg_core")) << "LD_DEBUG named no library: " << run.err.substr(0, 400);
+  ASSERT_TRUE(mapped.count("libstdc++")) << "LD_DEBUG named no library: " << run.err.substr(0, 400);
   expectUnmapped(mapped, {}, "kleg --version");
+  expectOwnLibrariesUnmapped(mapped, "kleg --version");
 }
 
 TEST_F(Modules, ACheckMapsNoSolver) {
@@ -66,9 +79,19 @@ TEST_F(Modules, ACheckMapsNoSolver) {
   const RunResult run = launchTraced({"check", scenario_});
   ASSERT_EQ(run.exit_status, 0) << run.output();
   const std::set<std::string> mapped = mappedLibraries(run);
-  ASSERT_TRUE(mapped.count("libkleg_core")) << "LD_DEBUG named no library: " << run.err.substr(0, 400);
+  ASSERT_TRUE(mapped.count("libstdc++")) << "LD_DEBUG named no library: " << run.err.substr(0, 400);
   EXPECT_EQ(mapped.count("libkleg_solver_kleg_ipm"), 0u) << "kleg check opened the solver it does not run";
   expectUnmapped(mapped, {}, "kleg check");
+  expectOwnLibrariesUnmapped(mapped, "kleg check");
+}
+
+TEST_F(Modules, APlanWithKlegIpmMapsNoLibraryOfKlegs) {
+  const RunResult run = launchTraced({"plan", scenario_, "--out", (folder_ / "out").string(), "--no-plots"});
+  ASSERT_EQ(run.exit_status, 0) << run.output();
+  const std::set<std::string> mapped = mappedLibraries(run);
+  ASSERT_TRUE(mapped.count("libstdc++")) << "LD_DEBUG named no library: " << run.err.substr(0, 400);
+  expectUnmapped(mapped, {}, "kleg plan");
+  expectOwnLibrariesUnmapped(mapped, "kleg plan");
 }
 
 TEST_F(Modules, APlanMapsItsSolverAlone) {

@@ -21,8 +21,43 @@ if(KLEG_SANITIZE)
   target_link_options(kleg_cli PRIVATE -Wl,--no-as-needed)
   target_link_libraries(kleg_cli PRIVATE ${kleg_opened_libraries} kleg_ompl)
 endif()
+# A start is mostly the dynamic loader mapping and relocating libraries. So
+# the command line has kleg's own layers linked in, with kleg-ipm, the
+# default solver, and yaml-cpp, zlib and expat from their static archives
+# where those are installed. The shared layers stay for the Python module,
+# the installed package and the modules opened when first used (each brings
+# the layers it links: docs/architecture.md, "What a start costs"). Under
+# the sanitizers the command line links the shared layers.
+set(kleg_cli_archives ZLIB::ZLIB EXPAT::EXPAT)
+if(NOT KLEG_SANITIZE)
+  set(kleg_cli_layers kleg_core kleg_phases kleg_solver kleg_solvers kleg_replan)
+  if(TARGET kleg_solver_kleg_ipm)
+    list(APPEND kleg_cli_layers kleg_solver_kleg_ipm)
+    target_compile_definitions(kleg_cli PRIVATE
+      KLEG_LINKED_IPM_LIBRARY="$<TARGET_SONAME_FILE_NAME:kleg_solver_kleg_ipm>")
+  endif()
+  foreach(layer ${kleg_cli_layers})
+    target_sources(kleg_cli PRIVATE $<TARGET_OBJECTS:${layer}>)
+  endforeach()
+  # The shared layers on the link line (kleg_session's) then define nothing
+  # the objects do not, and as needed none is recorded.
+  target_link_options(kleg_cli PRIVATE -Wl,--as-needed)
+  set(kleg_cli_archives)
+  foreach(library yaml-cpp:yaml-cpp z:ZLIB::ZLIB expat:EXPAT::EXPAT)
+    string(REPLACE ":" ";" library ${library})
+    list(GET library 0 name)
+    list(GET library 1 shared)
+    find_library(KLEG_STATIC_${name} NAMES lib${name}.a)
+    if(KLEG_STATIC_${name})
+      list(APPEND kleg_cli_archives ${KLEG_STATIC_${name}})
+    else()
+      list(APPEND kleg_cli_archives ${shared})
+    endif()
+  endforeach()
+  list(APPEND kleg_cli_archives ${CMAKE_DL_LIBS})
+endif()
 target_link_libraries(kleg_cli PRIVATE kleg_session kleg_phases kleg_solvers kleg_replan kleg_schema CLI11::CLI11 nlohmann_json::nlohmann_json
-  ZLIB::ZLIB EXPAT::EXPAT)
+  ${kleg_cli_archives})
 target_compile_definitions(kleg_cli PRIVATE
   KLEG_VERSION="${PROJECT_VERSION}"
   KLEG_VIEWER_TEMPLATE_BUILT="${KLEG_VIEWER_TEMPLATE}"

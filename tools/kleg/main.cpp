@@ -7,14 +7,27 @@
 
 #include "commands.h"
 #include "kleg/core/input/error.h"
+#include "kleg/core/modules/module_library.h"
 #include "kleg/core/output/output_folder.h"
 
 #ifndef KLEG_VERSION
 #define KLEG_VERSION "unknown"
 #endif
 
+#ifdef KLEG_LINKED_IPM_LIBRARY
+namespace kleg {
+class Solver;
+}
+extern "C" kleg::Solver* kleg_make_solver_kleg_ipm();  // solvers/CMakeLists.txt generates it
+#endif
+
 int main(int argc, char** argv) {
   using namespace kleg::cli;
+#ifdef KLEG_LINKED_IPM_LIBRARY
+  // kleg-ipm is linked in (tools/kleg/CMakeLists.txt): its solves open no library.
+  kleg::provideModuleSymbol(KLEG_LINKED_IPM_LIBRARY, "kleg_make_solver_kleg_ipm",
+                            reinterpret_cast<void*>(&kleg_make_solver_kleg_ipm));
+#endif
   // The name is set, so that help shows "kleg", not the path it was run by.
   CLI::App app{"kleg: trajectory optimization for robots with any number of legs", "kleg"};
   app.require_subcommand(1);
