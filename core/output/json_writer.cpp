@@ -30,6 +30,7 @@ void appendQuoted(std::string& out, const std::string& text) {
 }  // namespace
 
 void JsonWriter::newline(std::size_t depth) {
+  if (compact_) return;
   text_ += '\n';
   text_.append(depth, ' ');
 }
@@ -92,6 +93,12 @@ JsonWriter& JsonWriter::numbers(const double* first, std::size_t count) {
   return endArray();
 }
 
+JsonWriter& JsonWriter::numbers(const std::vector<int>& list) {
+  beginArray();
+  for (int number : list) value(number);
+  return endArray();
+}
+
 JsonWriter& JsonWriter::beginArray() {
   place();
   text_ += '[';
@@ -123,7 +130,7 @@ JsonWriter& JsonWriter::key(const std::string& name) {
   level.members.push_back({name, text_.size()});
   newline(levels_.size());
   appendQuoted(text_, name);
-  text_ += ": ";
+  text_ += compact_ ? ":" : ": ";
   after_key_ = true;
   return *this;
 }

@@ -552,20 +552,20 @@ std::string summaryText(const PlanningProblem& pp, const Plan& plan, const Solve
 }
 
 std::string layoutJson(const Problem& problem) {
-  json variables = json::array(), constraints = json::array();
-  for (const VariableBlock& block : problem.variableBlocks())
-    variables.push_back({{"name", block.name}, {"offset", block.offset}, {"size", block.size}});
+  JsonWriter out(JsonWriter::Layout::kCompact);
+  const auto block = [&](const std::string& name, int offset, int size) {
+    out.beginObject().key("name").value(name).key("offset").value(offset).key("size").value(size).endObject();
+  };
+  out.beginObject().key("variables").beginArray();
+  for (const VariableBlock& variables : problem.variableBlocks()) block(variables.name, variables.offset, variables.size);
+  out.endArray().key("constraints").beginArray();
   for (std::size_t b = 0; b < problem.constraintBlocks().size(); ++b)
-    constraints.push_back({{"name", problem.constraintBlocks()[b]->name()},
-                           {"offset", problem.constraintOffset(b)},
-                           {"size", problem.constraintBlocks()[b]->rows()}});
-  json j;
-  j["variables"] = variables;
-  j["constraints"] = constraints;
-  j["jacobian"] = {{"rows", problem.jacobianPattern().rows}, {"cols", problem.jacobianPattern().cols}};
-  j["variable_count"] = problem.variableCount();
-  j["constraint_count"] = problem.constraintCount();
-  return j.dump() + "\n";
+    block(problem.constraintBlocks()[b]->name(), problem.constraintOffset(b), problem.constraintBlocks()[b]->rows());
+  out.endArray().key("jacobian").beginObject();
+  out.key("rows").numbers(problem.jacobianPattern().rows).key("cols").numbers(problem.jacobianPattern().cols);
+  out.endObject();
+  out.key("variable_count").value(problem.variableCount()).key("constraint_count").value(problem.constraintCount());
+  return out.endObject().finish();
 }
 
 void writePlanFiles(OutputFolder& folder, const PlanningProblem& pp, const Plan& plan, const SolverResult& result,

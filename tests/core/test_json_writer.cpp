@@ -1,4 +1,5 @@
-// JsonWriter writes what nlohmann::json's dump(1) writes for the same values.
+// JsonWriter writes what nlohmann::json's dump(1) writes for the same values,
+// and in the compact layout what dump() writes.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -58,10 +59,15 @@ void write(JsonWriter& w, const json& value, bool reverse) {
   }
 }
 
-std::string written(const json& value, bool reverse = false) {
-  JsonWriter w;
+std::string written(const json& value, bool reverse = false,
+                    JsonWriter::Layout layout = JsonWriter::Layout::kIndented) {
+  JsonWriter w(layout);
   write(w, value, reverse);
   return w.finish();
+}
+
+std::string compact(const json& value, bool reverse = false) {
+  return written(value, reverse, JsonWriter::Layout::kCompact);
 }
 
 TEST(JsonWriter, WritesWhatNlohmannDumpsByteForByte) {
@@ -80,6 +86,18 @@ TEST(JsonWriter, WritesWhatNlohmannDumpsByteForByte) {
   };
   EXPECT_EQ(written(document), document.dump(1) + "\n");
   EXPECT_EQ(written(document, true), document.dump(1) + "\n");
+  EXPECT_EQ(compact(document), document.dump() + "\n");
+  EXPECT_EQ(compact(document, true), document.dump() + "\n");
+}
+
+TEST(JsonWriter, WritesIntegerArraysAsNlohmannDoes) {
+  const std::vector<int> list{0, -3, 2147483647, -2147483647 - 1, 12};
+  for (const auto layout : {JsonWriter::Layout::kIndented, JsonWriter::Layout::kCompact}) {
+    JsonWriter w(layout);
+    w.beginObject().key("list").numbers(list).key("none").numbers(std::vector<int>{}).endObject();
+    const json same = {{"list", list}, {"none", json::array()}};
+    EXPECT_EQ(w.finish(), (layout == JsonWriter::Layout::kCompact ? same.dump() : same.dump(1)) + "\n");
+  }
 }
 
 TEST(JsonWriter, WritesNonFiniteNumbersAsNull) {
@@ -118,6 +136,7 @@ TEST(JsonWriter, MatchesRandomDocuments) {
   for (int trial = 0; trial < 200; ++trial) {
     const json document = make(0);
     ASSERT_EQ(written(document, trial % 2 == 1), document.dump(1) + "\n") << "trial " << trial;
+    ASSERT_EQ(compact(document, trial % 2 == 0), document.dump() + "\n") << "trial " << trial << ", compact";
   }
 }
 
