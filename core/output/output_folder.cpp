@@ -349,7 +349,9 @@ std::vector<std::string> OutputFolder::commit() {
   if (!syncFolder(staging_)) fail(std::string("cannot flush the new outputs: ") + std::strerror(errno));
   step();
 
-  const std::string parent = fs::path(target_).parent_path().string();
+  // The swap is not flushed after it: a crash that loses it leaves the
+  // previous outputs, whole, and the removal of those below is lost with it
+  // (the journal keeps the order), so a reader still sees one run's files.
   if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) == 0) {
     committed_ = true;
     step();
@@ -374,7 +376,6 @@ std::vector<std::string> OutputFolder::commit() {
   } else {
     fail(std::strerror(errno));
   }
-  syncFolder(parent);
   step();
   std::vector<std::string> paths;
   for (const std::string& name : names) paths.push_back(folder_ + "/" + name);
