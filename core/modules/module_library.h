@@ -21,12 +21,13 @@ class ModuleError : public std::runtime_error {
 /// The address of `symbol` in the library `file` (a file name, e.g.
 /// "libkleg_solver_ipopt.so.0"), opened once for the process: from the
 /// folder libkleg_core is in, where kleg installs its libraries, else by the
-/// dynamic loader's search. Thread-safe. Throws ModuleError.
+/// dynamic loader's search (for a program with core linked in, along its
+/// run path). Thread-safe. Throws ModuleError.
 void* moduleSymbol(const std::string& file, const std::string& symbol);
 
 /// Makes moduleSymbol(file, symbol) answer `address` without opening
 /// anything: for a program that has the module's code linked in (a static
-/// build, such as the fuzzers'). Thread-safe.
+/// build, such as the fuzzers', or kleg-ipm in the kleg program). Thread-safe.
 void provideModuleSymbol(const std::string& file, const std::string& symbol, void* address);
 
 /// moduleSymbol as the function type the entry point has.
