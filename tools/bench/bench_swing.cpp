@@ -63,6 +63,16 @@ Eigen::VectorXd guessWithSwingsOf(const kleg::PlanningProblem& pp, const Eigen::
   return guess;
 }
 
+/// The problem's initial guess with the blocks named `prefixes` taken from `x`.
+Eigen::VectorXd guessWithBlocksOf(const kleg::Problem& problem, const Eigen::VectorXd& x,
+                                  const std::vector<std::string>& prefixes) {
+  Eigen::VectorXd guess = problem.initialGuess();
+  for (const kleg::VariableBlock& block : problem.variableBlocks())
+    for (const std::string& prefix : prefixes)
+      if (block.name.rfind(prefix, 0) == 0) guess.segment(block.offset, block.size) = x.segment(block.offset, block.size);
+  return guess;
+}
+
 /// One swing block's rows at the guess and at the optimum. The optimum
 /// holds a row whose multiplier exceeds kHeld; the guess holds one within
 /// kGuessHeld [m] of a bound (it keeps them kSwingGuessMargin inside).
@@ -263,6 +273,25 @@ int main(int argc, char** argv) {
                 with_multipliers.c_str());
   }
   if (!starts) return 0;
+  // How much of the iterations a start nearer the optimum could save, block
+  // family by block family: the primal part of the start alone.
+  std::printf("optimized, iterations from the optimum's: %8s %6s %12s %12s %12s %12s %12s %12s\n", "dt", "guess", "com",
+              "+ lin_mom", "+ footholds", "+ ang_mom", "+ forces", "+ swings");
+  for (const Grid& grid : grids) {
+    const Case& c = grid.cases[1];
+    if (!c.last.usable()) continue;
+    std::vector<std::string> prefixes;
+    std::string cells;
+    for (const char* name : {"com", "lin_mom", "foothold", "ang_mom", "force", "swing"}) {
+      prefixes.push_back(name);
+      kleg::StartPoint start;
+      start.x = guessWithBlocksOf(c.pp.problem, c.last.x, prefixes);
+      char cell[32];
+      std::snprintf(cell, sizeof cell, " %12d", solver->solveFrom(c.pp.problem, c.options, start).iterations);
+      cells += cell;
+    }
+    std::printf("%40s %8s %6.0f %s\n", "", grid.dt.c_str(), median(c.iterations), cells.c_str());
+  }
 
   std::printf("optimized, the swing rows (held at the optimum: |y| > %g; by the guess: within %g m of a bound):\n",
               SwingRows::kHeld, SwingRows::kGuessHeld);
@@ -301,6 +330,35 @@ int main(int argc, char** argv) {
           std::to_string(solver->solveFrom(optimized.pp.problem, optimized.options, start).iterations);
     std::printf("%45s %8s %6.0f %6d %14s %15.10g\n", "", grid.dt.c_str(), median(drawn.iterations), from_x.iterations,
                 with_multipliers.c_str(), from_x.objective);
+  }
+  // A cheap drawn solve as the start, counted in the optimized solve's time.
+  std::printf("optimized, from a drawn solve to a loose tolerance: %8s %9s %6s %6s %6s %10s %10s %10s %15s\n", "dt",
+              "tolerance", "drawn", "x", "x, y", "cpu x[s]", "cpu x,y[s]", "cpu own[s]", "objective");
+  for (const Grid& grid : grids) {
+    const Case &drawn = grid.cases[0], &optimized = grid.cases[1];
+    if (!rowsAlign(optimized.pp.problem, drawn.pp.problem)) continue;
+    for (const double tolerance : {1e-1, 1e-2, 1e-3, 1e-4}) {
+      kleg::SolverOptions loose = drawn.options;
+      loose.tolerance = tolerance;
+      double t0 = processSeconds();
+      const kleg::SolverResult cheap = solver->solve(drawn.pp.problem, loose);
+      const double cheap_cpu = processSeconds() - t0;
+      const kleg::StartPoint start = startFromDrawn(optimized.pp.problem, drawn.pp.problem, cheap);
+      kleg::StartPoint only_x;
+      only_x.x = start.x;
+      t0 = processSeconds();
+      const kleg::SolverResult from_x = solver->solveFrom(optimized.pp.problem, optimized.options, only_x);
+      const double x_cpu = processSeconds() - t0;
+      t0 = processSeconds();
+      const kleg::SolverResult from_xy = solver->solveFrom(optimized.pp.problem, optimized.options, start);
+      const double xy_cpu = processSeconds() - t0;
+      t0 = processSeconds();
+      solver->solve(optimized.pp.problem, optimized.options);
+      const double plain_cpu = processSeconds() - t0;
+      std::printf("%50s %8s %9.0e %6d %6d %6d %10.4f %10.4f %10.4f %15.10g %s\n", "", grid.dt.c_str(), tolerance,
+                  cheap.iterations, from_x.iterations, from_xy.iterations, cheap_cpu + x_cpu, cheap_cpu + xy_cpu,
+                  plain_cpu, from_xy.objective, kleg::statusName(from_xy.status));
+    }
   }
   return 0;
 }
