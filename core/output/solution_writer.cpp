@@ -15,6 +15,7 @@
 #include "kleg/core/output/layout_text.h"
 #include "kleg/core/output/output_folder.h"
 #include "kleg/core/output/violation_report.h"
+#include "kleg/core/output/warm_start.h"
 #include "kleg/core/terrain/level_pieces.h"
 #include "kleg/core/terrain/stones_terrain.h"
 
@@ -323,7 +324,8 @@ std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const Solv
   else
     w.null();
   if (warm_start)
-    w.key("warm_start").beginObject().key("model").value(modelName(Model::point_mass))
+    w.key("warm_start").beginObject().key("model").value(modelName(warmStartModel(s)))
+        .key("swing").value(warmStartSwing(s))
         .key("status").value(statusName(warm_start->status)).key("iterations").value(warm_start->iterations)
         .key("seconds").value(warm_start->seconds).key("objective").value(warm_start->objective).endObject();
   w.key("resimulation_error").value(resimulationError(pp, plan)).key("dt").value(pp.layout.dt);
@@ -509,8 +511,9 @@ std::string summaryText(const PlanningProblem& pp, const Plan& plan, const Solve
                 result.iterations, result.seconds, setup_seconds);
   out << line;
   if (warm_start) {
-    std::snprintf(line, sizeof line, "warm start: point_mass, status %s, %d iterations, %.3f s, objective %.10g\n",
-                  statusName(warm_start->status), warm_start->iterations, warm_start->seconds, warm_start->objective);
+    std::snprintf(line, sizeof line, "warm start: %s, %s swings, status %s, %d iterations, %.3f s, objective %.10g\n",
+                  modelName(warmStartModel(s)), warmStartSwing(s), statusName(warm_start->status),
+                  warm_start->iterations, warm_start->seconds, warm_start->objective);
     out << line;
   }
   std::istringstream report(result.fullReport());

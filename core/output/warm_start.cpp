@@ -44,4 +44,12 @@ Eigen::VectorXd warmStartGuess(const PlanningProblem& relaxed, const Eigen::Vect
   return guess;
 }
 
+Model warmStartModel(const Scenario& scenario) {
+  return scenario.solver.warm_start == "drawn" ? scenario.model : Model::point_mass;
+}
+
+const char* warmStartSwing(const Scenario& scenario) {
+  return scenario.solver.warm_start != "drawn" && scenario.robot.optimizesSwings() ? "optimized" : "drawn";
+}
+
 }  // namespace kleg

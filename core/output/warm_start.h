@@ -17,4 +17,15 @@ namespace kleg {
 /// when the two problems do not share horizon, legs and contact runs.
 Eigen::VectorXd warmStartGuess(const PlanningProblem& relaxed, const Eigen::VectorXd& x, const PlanningProblem& target);
 
+/// solver.warm_start "drawn": the tolerance of the drawn-swing solve that
+/// starts the optimized one. The stairs and stones solve fastest from it
+/// (kleg_bench_swing --starts, docs/solvers.md).
+constexpr double kDrawnStartTolerance = 0.1;
+
+/// The model of the solve solver.warm_start runs first: point_mass, or the
+/// scenario's own for "drawn".
+Model warmStartModel(const Scenario& scenario);
+/// Its robot.swing: "drawn" for warm_start "drawn", else the scenario's.
+const char* warmStartSwing(const Scenario& scenario);
+
 }  // namespace kleg

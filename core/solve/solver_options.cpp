@@ -18,8 +18,8 @@ std::string SolverOptions::validate() const {
     return why;
   }
   if (!(time_limit > 0.0)) return "time_limit: must be positive";
-  if (!warm_start.empty() && warm_start != "point_mass")
-    return "warm_start: must be 'point_mass' (or left out), not '" + warm_start + "'";
+  if (!warm_start.empty() && warm_start != "point_mass" && warm_start != "drawn")
+    return "warm_start: must be 'point_mass' or 'drawn' (or left out), not '" + warm_start + "'";
   return "";
 }
 

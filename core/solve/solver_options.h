@@ -34,8 +34,10 @@ struct SolverOptions {
   bool limited_memory = false;  ///< quasi-Newton Hessian instead of the exact one (Ipopt)
   bool verbose = true;          ///< one progress line per iteration on `log`
   /// "point_mass": the point-mass relaxation is solved first and its solution
-  /// starts the scenario's model; empty: the plain initial guess. The
-  /// adapters ignore it: whoever drives the solves reads it.
+  /// starts the scenario's model; "drawn": with robot.swing: optimized, the
+  /// plan with drawn swings is solved first to a loose tolerance and its
+  /// solution and multipliers start the optimized one; empty: the plain
+  /// initial guess. The adapters ignore it: whoever drives the solves reads it.
   std::string warm_start;
   std::ostream* log = nullptr;  ///< defaults to std::cout
   /// The scenario's backend sections, in the order written.

@@ -14,6 +14,7 @@
 #include "kleg/core/output/output_folder.h"
 #include "kleg/core/output/plan.h"
 #include "kleg/core/output/solution_writer.h"
+#include "kleg/core/output/warm_start.h"
 #include "kleg/solvers/solver_registry.h"
 
 namespace kleg::cli {
@@ -34,7 +35,8 @@ struct Row {
   double resimulation_error = 0.0;
   bool beyond_tolerance = false;  ///< resimulation_error above solver.tolerance
   double setup_seconds = 0.0;
-  std::optional<SolverResult> warm_start;  ///< the point-mass solve that started it
+  std::optional<SolverResult> warm_start;  ///< the point-mass or drawn-swing solve that started it
+  std::string warm_start_model, warm_start_swing;  ///< its model and swings
 };
 
 /// A solve that ended in `error` before its first iteration never had a plan:
@@ -101,6 +103,8 @@ Row solve(const Entry& entry, PreparedProblem& prepared, OutputFolder& folder) {
   Solves solves = solvePrepared(prepared, options.name, options);
   row.result = std::move(solves.result);
   row.warm_start = std::move(solves.relaxed);
+  row.warm_start_model = modelName(warmStartModel(*prepared.scenario));
+  row.warm_start_swing = warmStartSwing(*prepared.scenario);
   row.refused = refused(row.result);
   if (row.refused) return row;
   const Plan plan = extractPlan(pp, row.result.x);
@@ -168,7 +172,8 @@ void writeTables(OutputFolder& folder, const std::string& first_column, const st
                        {"resimulation_within_tolerance", row.refused ? nlohmann::json() : nlohmann::json(!row.beyond_tolerance)},
                        {"solution", row.refused ? nlohmann::json() : nlohmann::json(row.entry.label + "/solution.json")}});
     if (row.warm_start)
-      records.back()["warm_start"] = {{"model", modelName(Model::point_mass)},
+      records.back()["warm_start"] = {{"model", row.warm_start_model},
+                                      {"swing", row.warm_start_swing},
                                       {"status", statusName(row.warm_start->status)},
                                       {"iterations", row.warm_start->iterations},
                                       {"seconds", row.warm_start->seconds}};

@@ -11,6 +11,7 @@
 #include "kleg/core/output/plan.h"
 #include "kleg/core/output/solution_writer.h"
 #include "kleg/core/output/violation_report.h"
+#include "kleg/core/output/warm_start.h"
 #include "kleg/solvers/solver_registry.h"
 #include "viewer_page.h"
 
@@ -45,7 +46,8 @@ int runPlan(const PlanArguments& arguments) {
   const Scenario& scenario = *prepared.scenario;
   const PlanningProblem& pp = *prepared.problem;
   if (prepared.relaxed)
-    std::printf("warm start: the point-mass relaxation first (%d variables, %d constraints)\n",
+    std::printf("warm start: %s first (%d variables, %d constraints)\n",
+                scenario.solver.warm_start == "drawn" ? "the plan with drawn swings" : "the point-mass relaxation",
                 prepared.relaxed->problem.variableCount(), prepared.relaxed->problem.constraintCount());
   std::printf("kleg plan %s: %d legs, %d intervals, %d variables, %d constraints (setup %.3f s)\n",
               scenario.name.c_str(), scenario.robot.legCount(), pp.layout.interval_count,
@@ -62,7 +64,9 @@ int runPlan(const PlanArguments& arguments) {
   before_final(elastic);
   diagnoseSolve(prepared, solves, options.name, elastic);
   const SolverResult& result = solves.result;
-  if (solves.relaxed) std::printf("\nwarm start (point_mass): %s\n", solves.relaxed->brief().c_str());
+  if (solves.relaxed)
+    std::printf("\nwarm start (%s, %s swings): %s\n", modelName(warmStartModel(scenario)), warmStartSwing(scenario),
+                solves.relaxed->brief().c_str());
   const Plan plan = extractPlan(pp, result.x);
   const std::optional<JointSpacePlan> joints = planJointSpace(pp, plan);
   OutputFolder folder(arguments.out, prepared.deadline.remaining());

@@ -28,6 +28,7 @@
 #include "kleg/core/output/output_folder.h"
 #include "kleg/core/output/plan.h"
 #include "kleg/core/output/solution_writer.h"
+#include "kleg/core/output/warm_start.h"
 #include "kleg/core/terrain/terrain_registry.h"
 #include "kleg/core/terrain_pass/planner_catalogue.h"
 #include "kleg/phases/gait_builder.h"
@@ -496,7 +497,9 @@ NB_MODULE(_core, m) {
       .def_prop_ro("warm_start", [](const Solution& s) -> std::optional<nb::dict> {
         if (!s.solves.relaxed) return std::nullopt;
         const SolverResult& r = *s.solves.relaxed;
-        return record({{"model", nb::cast("point_mass")},
+        const Scenario& scenario = *s.prepared->scenario;
+        return record({{"model", nb::cast(modelName(warmStartModel(scenario)))},
+                       {"swing", nb::cast(warmStartSwing(scenario))},
                        {"status", nb::cast(statusName(r.status))},
                        {"iterations", nb::cast(r.iterations)},
                        {"seconds", nb::cast(r.seconds)},

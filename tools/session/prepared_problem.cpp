@@ -85,6 +85,11 @@ PreparedProblem prepare(std::shared_ptr<Scenario> scenario, const Deadline& dead
       std::vector<PlanningProblem> both = assembleModels(prepared.scenario, {Model::point_mass, scenario->model});
       prepared.relaxed = std::make_unique<PlanningProblem>(std::move(both[0]));
       prepared.problem = std::make_unique<PlanningProblem>(std::move(both[1]));
+    } else if (scenario->solver.warm_start == "drawn" && scenario->robot.optimizesSwings()) {
+      auto drawn = std::make_shared<Scenario>(*scenario);
+      drawn->robot.swing = SwingMode::drawn;
+      prepared.relaxed = std::make_unique<PlanningProblem>(assemble(std::move(drawn)));
+      prepared.problem = std::make_unique<PlanningProblem>(assemble(prepared.scenario));
     } else {
       prepared.problem = std::make_unique<PlanningProblem>(assemble(prepared.scenario));
     }

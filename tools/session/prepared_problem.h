@@ -22,7 +22,8 @@ struct ScenarioArguments {
 struct PreparedProblem {
   std::shared_ptr<const Scenario> scenario;
   std::unique_ptr<PlanningProblem> problem;
-  /// The point-mass relaxation solved first (solver.warm_start); null without one.
+  /// The problem solved first to start this one (solver.warm_start): the
+  /// point-mass relaxation, or the plan with drawn swings; null without one.
   std::unique_ptr<PlanningProblem> relaxed;
   double setup_seconds = 0.0;  ///< loading, terrain pass, assembly
   Deadline deadline;

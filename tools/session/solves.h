@@ -1,6 +1,7 @@
 #pragma once
-/// The solve of a prepared problem, after the point-mass relaxation that
-/// starts it when the scenario asks for one (solver.warm_start).
+/// The solve of a prepared problem, after the point-mass relaxation or the
+/// drawn-swing plan that starts it when the scenario asks for one
+/// (solver.warm_start).
 
 #include <functional>
 #include <optional>
@@ -17,7 +18,7 @@ namespace kleg::session {
 
 struct Solves {
   SolverResult result;                  ///< the scenario's model
-  std::optional<SolverResult> relaxed;  ///< the point-mass solve that started it
+  std::optional<SolverResult> relaxed;  ///< the point-mass or drawn-swing solve that started it
   /// The elastic problem's reading of a solve that ended infeasible (or not
   /// converged with rows violated): core/diagnosis/diagnosis.h.
   std::optional<Diagnosis> diagnosis;
