@@ -124,7 +124,7 @@ class Solution:
     @property
     def warm_start(self) -> dict | None:
         """
-        Only with solver.warm_start: point_mass: the point-mass solve that gave the starting point.
+        Only with solver.warm_start (point_mass, or drawn with optimized swings): the solve that gave the starting point.
         """
 
     @property
