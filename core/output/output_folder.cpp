@@ -26,11 +26,12 @@ namespace {
 namespace fs = std::filesystem;
 
 /// Every name a kleg command writes into its output folder.
-const char* const kOutputNames[] = {"solution.json", "trajectory.csv", "summary.txt",  "layout.json",
-                                    "compare.csv",   "compare.json",   "com.png",      "momentum.png",
-                                    "forces.png",    "feet.png",       "top_view.png", "side_view.png",
-                                    "plan.gif",      "layout.png",   "orientation.png", "models.png",
-                                    "mpc.csv",       "mpc.json",      "plan.html",    "simulate.csv",  "simulate.json"};
+const char* const kOutputNames[] = {
+    "solution.json", "trajectory.csv",  "summary.txt", "layout.json",  "joints.csv",       "compare.csv",
+    "compare.json",  "com.png",         "momentum.png", "forces.png",  "feet.png",         "top_view.png",
+    "side_view.png", "orientation.png", "joints.png",  "plan.gif",     "layout.png",       "models.png",
+    "plan.html",     "mpc.csv",         "mpc.json",    "mpc_top_view.png", "mpc_tracking.png", "simulate.csv",
+    "simulate.json", "simulate.png"};
 
 bool allDigits(std::string_view text) {
   return !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });

@@ -23,6 +23,7 @@
 #include <tuple>
 #include <vector>
 
+#include "kleg/core/output/output_folder.h"
 #include "kleg/core/problem/planning_problem.h"
 #include "kleg/core/scenario/scenario.h"
 #include "kleg/core/solve/solver_status.h"
@@ -386,6 +387,29 @@ TEST_F(WrittenOutputs, EveryFileKeyAndColumnIsInOutputsMd) {
   }
   // compare.csv's header is quoted whole.
   EXPECT_TRUE(documentsName(doc, lines(readText(*folder_ / "compare" / "compare.csv")).front()));
+}
+
+// An output folder is replaced only when it holds nothing but kleg's own
+// files (core/output/output_folder.h): a file the docs say kleg writes and
+// the folder check does not know makes the next run into that folder fail.
+TEST(ReferenceDocs, EveryFileTheDocsSayKlegWritesIsOneItMayReplace) {
+  const std::regex file_table_row("^\\| (`[^|]+)\\|"), figure("(?:^|[\\s`*])([a-z_]+\\.png)\\b"),
+      file_name("`([a-z_]+\\.(json|csv|txt|png|gif|html))`");
+  std::set<std::string> written;
+  std::istringstream outputs(readDoc("docs/outputs.md"));
+  for (std::string line; std::getline(outputs, line);) {
+    std::smatch row;
+    if (!std::regex_search(line, row, file_table_row)) continue;
+    const std::string cell = row[1];
+    for (std::sregex_iterator it(cell.begin(), cell.end(), file_name), end; it != end; ++it) written.insert((*it)[1]);
+  }
+  for (const char* doc : {"docs/outputs.md", "docs/cli.md", "docs/simulate.md"}) {
+    const std::string text = readDoc(doc);
+    for (std::sregex_iterator it(text.begin(), text.end(), figure), end; it != end; ++it) written.insert((*it)[1]);
+  }
+  for (const char* expected : {"solution.json", "joints.csv", "joints.png", "mpc_tracking.png", "simulate.png"})
+    EXPECT_TRUE(written.count(expected)) << expected << " is not read from the docs";
+  for (const std::string& name : written) EXPECT_TRUE(isOutputFileName(name)) << name;
 }
 
 TEST(ReferenceDocs, EveryStatusValueIsInOutputsMd) {
