@@ -100,6 +100,16 @@ SwingTerrain::SwingTerrain(const Terrain& terrain, double radius, const Eigen::A
     spacing_ *= 1.25;
   }
   origin_ = region.min() - Eigen::Vector2d::Constant(2.0 * spacing_);
+  const std::size_t nodes = static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_);
+
+  // Level ground that refuses no foothold: every sample is the one height, and
+  // so is every node's largest sample. Sampling it would be most of a check's
+  // setup on flat ground.
+  if (terrain.hasConstantNormal() && !terrain.refusesFootholds() &&
+      terrain.gradient(origin_.x(), origin_.y()) == Eigen::Vector2d::Zero()) {
+    coefficients_.assign(nodes, terrain.height(origin_.x(), origin_.y()));
+    return;
+  }
 
   // 1. Samples, sample (I, J) at origin + (I − reach, J − reach) δ; gaps bridged.
   const int sample_columns = columns_ + 2 * reach, sample_rows = rows_ + 2 * reach;
@@ -125,8 +135,7 @@ SwingTerrain::SwingTerrain(const Terrain& terrain, double radius, const Eigen::A
   const double reach2 = (dilation / spacing_) * (dilation / spacing_);
   for (int d = -reach; d <= reach; ++d)
     chord[static_cast<std::size_t>(d + reach)] = static_cast<int>(std::floor(std::sqrt(std::max(0.0, reach2 - d * d))));
-  coefficients_.assign(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_),
-                       -std::numeric_limits<double>::infinity());
+  coefficients_.assign(nodes, -std::numeric_limits<double>::infinity());
   for (int J = 0; J < sample_rows; ++J) {
     const RangeMax line(sample.data() + static_cast<std::size_t>(J) * static_cast<std::size_t>(sample_columns),
                         sample_columns);

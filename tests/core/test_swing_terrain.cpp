@@ -56,6 +56,30 @@ TEST(SwingTerrain, EqualsTheGroundOnFlatGround) {
   }
 }
 
+/// Level ground that does not say so: the swing terrain samples it.
+class UnannouncedLevel : public FlatTerrain {
+ public:
+  using FlatTerrain::FlatTerrain;
+  bool hasConstantNormal() const override { return false; }
+};
+
+TEST(SwingTerrain, LevelGroundGivesTheSampledNodesWithoutSampling) {
+  for (const double level : {0.0, -0.21}) {
+    const Eigen::AlignedBox2d region = around(0.4, 0.1, 0.45);
+    const SwingTerrain level_ground(FlatTerrain(level), 0.05, region);
+    const SwingTerrain sampled(UnannouncedLevel(level), 0.05, region);
+    ASSERT_EQ(level_ground.spacing(), sampled.spacing());
+    std::mt19937 random(5);
+    std::uniform_real_distribution<double> coordinate(-0.3, 1.1);  // inside and beyond the region
+    for (int k = 0; k < 500; ++k) {
+      const double x = coordinate(random), y = coordinate(random);
+      ASSERT_EQ(level_ground.height(x, y), sampled.height(x, y)) << x << " " << y;
+      ASSERT_EQ(level_ground.gradient(x, y), sampled.gradient(x, y)) << x << " " << y;
+      ASSERT_EQ(level_ground.hessian(x, y), sampled.hessian(x, y)) << x << " " << y;
+    }
+  }
+}
+
 TEST(SwingTerrain, IsAtLeastTheStairsOverItsDisc) {
   const auto stairs = exampleTerrain("stairs.yaml");
   std::mt19937 random(7);
