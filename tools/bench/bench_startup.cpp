@@ -76,7 +76,12 @@ int main(int argc, char** argv) {
       .option("--scenario", scenario, "the scenario checked and planned");
   if (const int status = command_line.parse(argc, argv); status >= 0) return status;
 
-  const fs::path out = fs::temp_directory_path() / ("kleg_bench_startup_" + std::to_string(getpid()));
+  // The plan writes into a folder of its own: a writer reads its output
+  // folder's parent for a killed writer's leftovers, and a shared temporary
+  // folder's thousands of entries would be timed with it.
+  const fs::path scratch = fs::temp_directory_path() / ("kleg_bench_startup_" + std::to_string(getpid()));
+  const fs::path out = scratch / "out";
+  fs::create_directories(scratch);
   std::vector<Program> programs{{kleg, {}, {}, {}}};
   if (!baseline.empty()) programs.push_back({baseline, {}, {}, {}});
   for (int r = 0; r < repeats; ++r) {
@@ -84,14 +89,14 @@ int main(int argc, char** argv) {
       const bool ran = time({p.path, "--version"}, p.version) && time({p.path, "check", scenario}, p.check) &&
                        time({p.path, "plan", scenario, "--out", out.string(), "--no-plots", "--quiet"}, p.plan);
       if (!ran) {
-        fs::remove_all(out);
+        fs::remove_all(scratch);
         return 1;
       }
       std::ifstream in(out / "solution.json");
       p.plan.solve.push_back(nlohmann::json::parse(in).at("solve_seconds").get<double>());
     }
   }
-  fs::remove_all(out);
+  fs::remove_all(scratch);
 
   std::printf("whole processes, medians of %d runs [ms]; %s\n", repeats, scenario.c_str());
   std::printf("%-18s %-10s %9s %9s %9s %9s\n", "command", "program", "wall", "CPU", "solve", "target");
