@@ -43,11 +43,13 @@ const std::vector<std::pair<std::string, std::string>> kBackends = {
     {"libpinocchio_default", "libkleg_robot"},  {"libmujoco", "libkleg_simulate"},
 };
 
-/// None of kleg's own shared libraries is among `mapped` where the command
-/// line has its layers linked in (and opens no module).
+/// None of kleg's own shared libraries, nor the shared C++ runtime, is among
+/// `mapped` where the command line has its layers and the runtime linked in
+/// (and opens no module).
 void expectOwnLibrariesUnmapped(const std::set<std::string>& mapped, const std::string& command) {
 #ifdef KLEG_TEST_LINKED_LAYERS
   for (const std::string& name : mapped) EXPECT_NE(name.rfind("libkleg_", 0), 0u) << command << " mapped " << name;
+  EXPECT_EQ(mapped.count("libstdc++"), 0u) << command << " mapped the shared C++ runtime";
 #else
   (void)mapped;
   (void)command;
@@ -69,7 +71,7 @@ TEST_F(Modules, KlegMapsNoBackendItDoesNotRun) {
   const RunResult run = launchTraced({"--version"});
   ASSERT_EQ(run.exit_status, 0) << run.output();
   const std::set<std::string> mapped = mappedLibraries(run);
-  ASSERT_TRUE(mapped.count("libstdc++")) << "LD_DEBUG named no library: " << run.err.substr(0, 400);
+  ASSERT_TRUE(mapped.count("libc")) << "LD_DEBUG named no library: " << run.err.substr(0, 400);
   expectUnmapped(mapped, {}, "kleg --version");
   expectOwnLibrariesUnmapped(mapped, "kleg --version");
 }
@@ -79,7 +81,7 @@ TEST_F(Modules, ACheckMapsNoSolver) {
   const RunResult run = launchTraced({"check", scenario_});
   ASSERT_EQ(run.exit_status, 0) << run.output();
   const std::set<std::string> mapped = mappedLibraries(run);
-  ASSERT_TRUE(mapped.count("libstdc++")) << "LD_DEBUG named no library: " << run.err.substr(0, 400);
+  ASSERT_TRUE(mapped.count("libc")) << "LD_DEBUG named no library: " << run.err.substr(0, 400);
   EXPECT_EQ(mapped.count("libkleg_solver_kleg_ipm"), 0u) << "kleg check opened the solver it does not run";
   expectUnmapped(mapped, {}, "kleg check");
   expectOwnLibrariesUnmapped(mapped, "kleg check");
@@ -89,7 +91,7 @@ TEST_F(Modules, APlanWithKlegIpmMapsNoLibraryOfKlegs) {
   const RunResult run = launchTraced({"plan", scenario_, "--out", (folder_ / "out").string(), "--no-plots"});
   ASSERT_EQ(run.exit_status, 0) << run.output();
   const std::set<std::string> mapped = mappedLibraries(run);
-  ASSERT_TRUE(mapped.count("libstdc++")) << "LD_DEBUG named no library: " << run.err.substr(0, 400);
+  ASSERT_TRUE(mapped.count("libc")) << "LD_DEBUG named no library: " << run.err.substr(0, 400);
   expectUnmapped(mapped, {}, "kleg plan");
   expectOwnLibrariesUnmapped(mapped, "kleg plan");
 }
