@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <optional>
 #include <string_view>
+#include <system_error>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -166,6 +167,34 @@ bool syncPath(const std::string& path, int flags) {
 }
 
 bool syncFolder(const std::string& folder) { return syncPath(folder, O_DIRECTORY); }
+
+/// Flushes the files `names` of `folder`, and the folder, all at once: each
+/// fsync ends in a flush of the disk's write cache, which the block layer
+/// merges for fsyncs waiting together, where one after another each waits
+/// for a flush of its own. Returns "" or the name that failed, with errno.
+std::string syncTogether(const std::string& folder, const std::vector<std::string>& names) {
+  std::vector<int> errors(names.size() + 1, 0);
+  const auto sync = [&](std::size_t k) {
+    const bool synced = k < names.size() ? syncPath(folder + "/" + names[k], 0) : syncFolder(folder);
+    errors[k] = synced ? 0 : errno != 0 ? errno : EIO;
+  };
+  std::vector<std::thread> threads;
+  for (std::size_t k = 1; k < errors.size(); ++k) {
+    try {
+      threads.emplace_back(sync, k);
+    } catch (const std::system_error&) {  // no thread to spare: this one waits for it
+      sync(k);
+    }
+  }
+  sync(0);
+  for (std::thread& thread : threads) thread.join();
+  for (std::size_t k = 0; k < errors.size(); ++k) {
+    if (errors[k] == 0) continue;
+    errno = errors[k];
+    return k < names.size() ? names[k] : std::string("the new outputs");
+  }
+  return "";
+}
 
 }  // namespace
 
@@ -345,9 +374,8 @@ std::vector<std::string> OutputFolder::commit() {
     if (std::find(names.begin(), names.end(), name) == names.end()) others.push_back(name);
   std::sort(others.begin(), others.end());
   names.insert(names.end(), others.begin(), others.end());
-  for (const std::string& name : written_)
-    if (!syncPath(staging_ + "/" + name, 0)) fail("cannot flush " + name + ": " + std::strerror(errno));
-  if (!syncFolder(staging_)) fail(std::string("cannot flush the new outputs: ") + std::strerror(errno));
+  if (const std::string failed = syncTogether(staging_, written_); !failed.empty())
+    fail("cannot flush " + failed + ": " + std::strerror(errno));
   step();
 
   // The swap is not flushed after it: a crash that loses it leaves the
