@@ -168,32 +168,56 @@ bool syncPath(const std::string& path, int flags) {
 
 bool syncFolder(const std::string& folder) { return syncPath(folder, O_DIRECTORY); }
 
-/// Flushes the files `names` of `folder`, and the folder, all at once: each
-/// fsync ends in a flush of the disk's write cache, which the block layer
-/// merges for fsyncs waiting together, where one after another each waits
-/// for a flush of its own. Returns "" or the name that failed, with errno.
-std::string syncTogether(const std::string& folder, const std::vector<std::string>& names) {
-  std::vector<int> errors(names.size() + 1, 0);
-  const auto sync = [&](std::size_t k) {
-    const bool synced = k < names.size() ? syncPath(folder + "/" + names[k], 0) : syncFolder(folder);
-    errors[k] = synced ? 0 : errno != 0 ? errno : EIO;
+/// Runs `task(0)` … `task(count − 1)` at once, on up to kTogether threads
+/// (this one among them; on this one alone when no thread can be made),
+/// and returns when all have. File system calls that wait (for the disk's
+/// cache to be flushed, for the journal) then wait together: the block
+/// layer merges flushes issued together, where one after another each
+/// waits for its own.
+template <typename Task>
+void runTogether(std::size_t count, const Task& task) {
+  constexpr std::size_t kTogether = 8;
+  const std::size_t lanes = std::min(count, kTogether);
+  const auto lane = [&](std::size_t first) {
+    for (std::size_t k = first; k < count; k += lanes) task(k);
   };
   std::vector<std::thread> threads;
-  for (std::size_t k = 1; k < errors.size(); ++k) {
+  for (std::size_t first = 1; first < lanes; ++first) {
     try {
-      threads.emplace_back(sync, k);
-    } catch (const std::system_error&) {  // no thread to spare: this one waits for it
-      sync(k);
+      threads.emplace_back(lane, first);
+    } catch (const std::system_error&) {
+      lane(first);
     }
   }
-  sync(0);
+  if (lanes > 0) lane(0);
   for (std::thread& thread : threads) thread.join();
+}
+
+/// Flushes the files `names` of `folder`, and the folder, all at once.
+/// Returns "" or the name that failed, with errno set.
+std::string syncTogether(const std::string& folder, const std::vector<std::string>& names) {
+  std::vector<int> errors(names.size() + 1, 0);
+  runTogether(errors.size(), [&](std::size_t k) {
+    const bool synced = k < names.size() ? syncPath(folder + "/" + names[k], 0) : syncFolder(folder);
+    errors[k] = synced ? 0 : errno != 0 ? errno : EIO;
+  });
   for (std::size_t k = 0; k < errors.size(); ++k) {
     if (errors[k] == 0) continue;
     errno = errors[k];
     return k < names.size() ? names[k] : std::string("the new outputs");
   }
   return "";
+}
+
+/// Removes `folder` and what it holds, its files all at once (each unlink
+/// may wait for the journal); what cannot be removed stays.
+void removeTogether(const fs::path& folder) {
+  std::vector<fs::path> files;
+  std::error_code error;
+  for (const auto& entry : fs::recursive_directory_iterator(folder, error))
+    if (!entry.is_directory(error)) files.push_back(entry.path());
+  runTogether(files.size(), [&](std::size_t k) { ::unlink(files[k].c_str()); });
+  fs::remove_all(folder, error);
 }
 
 }  // namespace
@@ -384,7 +408,7 @@ std::vector<std::string> OutputFolder::commit() {
   if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) == 0) {
     committed_ = true;
     step();
-    fs::remove_all(staging_, error);  // now the previous outputs
+    removeTogether(staging_);  // now the previous outputs
   } else if (errno == ENOENT) {
     if (std::rename(staging_.c_str(), target_.c_str()) != 0) fail(std::strerror(errno));
     committed_ = true;
@@ -401,7 +425,7 @@ std::vector<std::string> OutputFolder::commit() {
     }
     committed_ = true;
     step();
-    fs::remove_all(aside, error);
+    removeTogether(aside);
   } else {
     fail(std::strerror(errno));
   }
