@@ -299,10 +299,15 @@ void jointsJson(JsonWriter& w, const JointSpacePlan& joints) {
   w.endObject().endObject();
 }
 
-}  // namespace
+/// What solution.json and summary.txt both state, found once for the two.
+struct PlanReadings {
+  ViolationReport violations;
+  double resimulation_error = 0.0;
+};
 
-std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const SolverResult& result, double setup_seconds,
-                         const SolverResult* warm_start, const JointSpacePlan* joints, const Diagnosis* diagnosis) {
+std::string solutionText(const PlanningProblem& pp, const Plan& plan, const SolverResult& result, double setup_seconds,
+                         const PlanReadings& readings, const SolverResult* warm_start, const JointSpacePlan* joints,
+                         const Diagnosis* diagnosis) {
   const Scenario& s = *pp.scenario;
   JsonWriter w;
   w.beginObject();
@@ -313,7 +318,7 @@ std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const Solv
   w.key("objective").value(result.objective).key("objective_terms").beginObject();
   for (const auto& [name, term] : plan.objective_terms) w.key(name).value(term);
   w.endObject().key("max_violation").value(result.max_violation).key("violations");
-  violationsJson(w, pp, reportViolations(pp, result.x));
+  violationsJson(w, pp, readings.violations);
   w.key("diagnosis");
   if (diagnosis) diagnosisJson(w, pp, *diagnosis);
   else w.null();
@@ -328,7 +333,7 @@ std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const Solv
         .key("swing").value(warmStartSwing(s))
         .key("status").value(statusName(warm_start->status)).key("iterations").value(warm_start->iterations)
         .key("seconds").value(warm_start->seconds).key("objective").value(warm_start->objective).endObject();
-  w.key("resimulation_error").value(resimulationError(pp, plan)).key("dt").value(pp.layout.dt);
+  w.key("resimulation_error").value(readings.resimulation_error).key("dt").value(pp.layout.dt);
   w.key("mass").value(s.robot.mass).key("gravity");
   vec(w, s.environment.gravityVector());
   w.key("friction").value(s.environment.friction).key("max_normal_force");
@@ -397,6 +402,14 @@ std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const Solv
   }
   w.endObject();
   return w.finish();
+}
+
+}  // namespace
+
+std::string solutionJson(const PlanningProblem& pp, const Plan& plan, const SolverResult& result, double setup_seconds,
+                         const SolverResult* warm_start, const JointSpacePlan* joints, const Diagnosis* diagnosis) {
+  const PlanReadings readings{reportViolations(pp, result.x), resimulationError(pp, plan)};
+  return solutionText(pp, plan, result, setup_seconds, readings, warm_start, joints, diagnosis);
 }
 
 std::string trajectoryCsv(const PlanningProblem& pp, const Plan& plan) {
@@ -478,9 +491,11 @@ std::string jointsCsv(const JointSpacePlan& joints) {
   return out.str();
 }
 
-std::string summaryText(const PlanningProblem& pp, const Plan& plan, const SolverResult& result, double setup_seconds,
-                        double resimulation_error, const SolverResult* warm_start, const JointSpacePlan* joints,
-                        const Diagnosis* diagnosis) {
+namespace {
+
+std::string summaryOf(const PlanningProblem& pp, const Plan& plan, const SolverResult& result, double setup_seconds,
+                      const PlanReadings& readings, const SolverResult* warm_start, const JointSpacePlan* joints,
+                      const Diagnosis* diagnosis) {
   const Scenario& s = *pp.scenario;
   std::ostringstream out;
   char line[256];
@@ -529,9 +544,9 @@ std::string summaryText(const PlanningProblem& pp, const Plan& plan, const Solve
       out << line;
     }
   std::snprintf(line, sizeof line, "max constraint violation %.3e, re-simulated dynamics error %.3e\n",
-                result.max_violation, resimulation_error);
+                result.max_violation, readings.resimulation_error);
   out << line;
-  out << violationText(pp, reportViolations(pp, result.x));
+  out << violationText(pp, readings.violations);
   if (diagnosis) out << diagnosisText(*diagnosis);
   if (const SwingExcursion arcs = worstSwingExcursion(pp, plan); arcs.leg >= 0) {
     std::snprintf(line, sizeof line, "drawn swing arcs: leave their reach boxes by up to %.3f m (%s, t = %.3f s)\n",
@@ -552,6 +567,15 @@ std::string summaryText(const PlanningProblem& pp, const Plan& plan, const Solve
   }
   if (joints) out << jointSpaceSummary(*joints, checkJointSpace(*joints));
   return out.str();
+}
+
+}  // namespace
+
+std::string summaryText(const PlanningProblem& pp, const Plan& plan, const SolverResult& result, double setup_seconds,
+                        double resimulation_error, const SolverResult* warm_start, const JointSpacePlan* joints,
+                        const Diagnosis* diagnosis) {
+  const PlanReadings readings{reportViolations(pp, result.x), resimulation_error};
+  return summaryOf(pp, plan, result, setup_seconds, readings, warm_start, joints, diagnosis);
 }
 
 std::string layoutJson(const Problem& problem) {
@@ -575,10 +599,10 @@ void writePlanFiles(OutputFolder& folder, const PlanningProblem& pp, const Plan&
                     double setup_seconds, const SolverResult* warm_start, const std::string& subfolder,
                     const JointSpacePlan* joints, const Diagnosis* diagnosis) {
   // Render everything first: the folder receives whole files only.
-  const std::string solution = solutionJson(pp, plan, result, setup_seconds, warm_start, joints, diagnosis);
+  const PlanReadings readings{reportViolations(pp, result.x), resimulationError(pp, plan)};
+  const std::string solution = solutionText(pp, plan, result, setup_seconds, readings, warm_start, joints, diagnosis);
   const std::string csv = trajectoryCsv(pp, plan);
-  const std::string text =
-      summaryText(pp, plan, result, setup_seconds, resimulationError(pp, plan), warm_start, joints, diagnosis);
+  const std::string text = summaryOf(pp, plan, result, setup_seconds, readings, warm_start, joints, diagnosis);
   const std::string layout = layoutJson(pp.problem);
   const std::string joint_csv = joints ? jointsCsv(*joints) : "";
   const std::string in = subfolder.empty() ? "" : subfolder + "/";
