@@ -8,13 +8,28 @@
 /// temporaries, and keep blocks of rows in registers. The widths of the
 /// common fronts are compile-time constants (the loops unroll and
 /// vectorize); any other width takes the same loops with its sizes given at
-/// run time.
+/// run time. On x86-64 processors with AVX2 the factorization and the
+/// forward solve run as a copy of the same loops compiled for AVX2 (four
+/// lanes instead of SSE2's two, chosen when the library loads; no FMA): the
+/// same operations on each value in the same order, so the same results to
+/// the bit, while the library itself is built for the baseline instruction
+/// set.
 ///
 /// A front K = [A; B] is (p + r) × p with leading dimension p + r (only A's
 /// lower triangle is read); S is the r × r Schur complement, leading
 /// dimension r, lower triangle.
 
 #include <cmath>
+
+// GCC and Clang on x86-64 compile a function for AVX2 on request
+// (target("avx2")), and tell at run time whether the processor has it.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define KLEG_FRONT_KERNELS_AVX2 1
+#define KLEG_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define KLEG_FRONT_KERNELS_AVX2 0
+#define KLEG_ALWAYS_INLINE inline
+#endif
 
 namespace kleg::front_kernels {
 
@@ -29,7 +44,7 @@ constexpr int sized(int n) {
 /// held in registers across the k, each product subtracted in the order of
 /// k, as a column-by-column update would.
 template <int Block>
-inline int subtractBlocks(double* target, const double* columns, int n, int row, int count, int begin, int end) {
+KLEG_ALWAYS_INLINE int subtractBlocks(double* target, const double* columns, int n, int row, int count, int begin, int end) {
   int i = begin;
   for (; i + Block <= end; i += Block) {
     double a[Block];
@@ -44,7 +59,7 @@ inline int subtractBlocks(double* target, const double* columns, int n, int row,
   return i;
 }
 
-inline void subtractProducts(double* target, const double* columns, int n, int row, int count, int begin, int end) {
+KLEG_ALWAYS_INLINE void subtractProducts(double* target, const double* columns, int n, int row, int count, int begin, int end) {
   int i = subtractBlocks<8>(target, columns, n, row, count, begin, end);
   i = subtractBlocks<4>(target, columns, n, row, count, i, end);
   subtractBlocks<1>(target, columns, n, row, count, i, end);
@@ -53,7 +68,7 @@ inline void subtractProducts(double* target, const double* columns, int n, int r
 /// K → [L; W] with A = L Lᵀ and W = B L⁻ᵀ, then S −= W Wᵀ (lower triangle).
 /// False at the first pivot that is not positive: A is not positive definite.
 template <int P, int R>
-bool factor(double* K, double* S, int pivots, int handed) {
+KLEG_ALWAYS_INLINE bool factorLoops(double* K, double* S, int pivots, int handed) {
   const int p = sized<P>(pivots), r = sized<R>(handed), n = p + r;
   // Left-looking: column j takes the updates of the columns before it, then
   // its pivot's root.
@@ -74,7 +89,7 @@ bool factor(double* K, double* S, int pivots, int handed) {
 /// Forward: t[0, p) ← L⁻¹ t[0, p), and t[p, p + r) −= W (that result) in
 /// the same pass over the columns.
 template <int P, int R>
-void solveForward(const double* K, double* t, int pivots, int handed) {
+KLEG_ALWAYS_INLINE void forwardLoops(const double* K, double* t, int pivots, int handed) {
   const int p = sized<P>(pivots), n = p + sized<R>(handed);
   for (int j = 0; j < p; ++j) {
     const double* column = K + j * n;
@@ -97,6 +112,41 @@ void solveBackward(const double* K, double* t, int pivots, int handed) {
   }
 }
 
+template <int P, int R>
+bool factor(double* K, double* S, int pivots, int handed) {
+  return factorLoops<P, R>(K, S, pivots, handed);
+}
+template <int P, int R>
+void solveForward(const double* K, double* t, int pivots, int handed) {
+  forwardLoops<P, R>(K, t, pivots, handed);
+}
+
+#if KLEG_FRONT_KERNELS_AVX2
+/// The same loops compiled for AVX2. The backward solve's sums are one
+/// chain each, which wider lanes do not shorten: it has no such copy.
+template <int P, int R>
+__attribute__((target("avx2"))) bool factorAvx2(double* K, double* S, int pivots, int handed) {
+  return factorLoops<P, R>(K, S, pivots, handed);
+}
+template <int P, int R>
+__attribute__((target("avx2"))) void solveForwardAvx2(const double* K, double* t, int pivots, int handed) {
+  forwardLoops<P, R>(K, t, pivots, handed);
+}
+#endif
+
+/// The instructions the factorization and the forward solve are compiled for.
+enum class InstructionSet { kBaseline, kAvx2 };
+
+/// AVX2 where the library was built for x86-64 and the processor has it.
+inline InstructionSet fastestInstructionSet() {
+#if KLEG_FRONT_KERNELS_AVX2
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  return avx2 ? InstructionSet::kAvx2 : InstructionSet::kBaseline;
+#else
+  return InstructionSet::kBaseline;
+#endif
+}
+
 /// The three kernels for one front's widths.
 struct Kernels {
   bool (*factor)(double* K, double* S, int pivots, int handed);
@@ -105,20 +155,24 @@ struct Kernels {
 };
 
 template <int P, int R>
-constexpr Kernels kernelsOf() {
+constexpr Kernels kernelsOf(InstructionSet set = InstructionSet::kBaseline) {
+#if KLEG_FRONT_KERNELS_AVX2
+  if (set == InstructionSet::kAvx2) return {&factorAvx2<P, R>, &solveForwardAvx2<P, R>, &solveBackward<P, R>};
+#endif
+  (void)set;
   return {&factor<P, R>, &solveForward<P, R>, &solveBackward<P, R>};
 }
 
 /// The kernels for a front of p pivots handing r on: its widths at compile
 /// time where a common front has them, given at run time otherwise.
-inline Kernels kernelsFor(int p, int r) {
+inline Kernels kernelsFor(int p, int r, InstructionSet set = fastestInstructionSet()) {
   // The fronts of the quadrupeds' trot: two legs in stance, and four.
-  if (p == 15 && r == 15) return kernelsOf<15, 15>();
-  if (p == 21 && r == 21) return kernelsOf<21, 21>();
+  if (p == 15 && r == 15) return kernelsOf<15, 15>(set);
+  if (p == 21 && r == 21) return kernelsOf<21, 21>(set);
   // With optimized swings: two legs in stance, the other two's P handed on
   // over two knots (the second difference).
-  if (p == 21 && r == 27) return kernelsOf<21, 27>();
-  return kernelsOf<0, 0>();
+  if (p == 21 && r == 27) return kernelsOf<21, 27>(set);
+  return kernelsOf<0, 0>(set);
 }
 
 }  // namespace kleg::front_kernels

@@ -431,6 +431,37 @@ TEST(IpmFrontKernels, CompileTimeWidthsGiveTheRunTimeLoopsResultsBitForBit) {
   }
 }
 
+// The copy of the loops compiled for AVX2 (where the processor has it) does
+// the same operations in the same order as the baseline one: the factor
+// and the solves equal it to the last bit, at compile-time and run-time
+// widths alike.
+TEST(IpmFrontKernels, TheAvx2LoopsGiveTheBaselineResultsBitForBit) {
+  if (front_kernels::fastestInstructionSet() != front_kernels::InstructionSet::kAvx2)
+    GTEST_SKIP() << "no AVX2 on this processor or build";
+  for (const auto& [p, r] : std::vector<std::pair<int, int>>{{15, 15}, {21, 21}, {21, 27}, {7, 5}, {13, 0}, {9, 30}}) {
+    SCOPED_TRACE(std::to_string(p) + " pivots, " + std::to_string(r) + " handed");
+    const int n = p + r;
+    std::srand(31);
+    const Eigen::MatrixXd x = Eigen::MatrixXd::Random(n, n);
+    const Eigen::MatrixXd m = x * x.transpose() + n * Eigen::MatrixXd::Identity(n, n);
+    const front_kernels::Kernels kernels[2] = {front_kernels::kernelsFor(p, r, front_kernels::InstructionSet::kBaseline),
+                                               front_kernels::kernelsFor(p, r, front_kernels::InstructionSet::kAvx2)};
+    ASSERT_NE(kernels[0].factor, kernels[1].factor);
+    Eigen::MatrixXd front[2] = {m.leftCols(p), m.leftCols(p)};
+    Eigen::MatrixXd schur[2] = {m.bottomRightCorner(r, r), m.bottomRightCorner(r, r)};
+    Eigen::VectorXd work[2] = {Eigen::VectorXd::Random(n), Eigen::VectorXd()};
+    work[1] = work[0];
+    for (int k = 0; k < 2; ++k) {
+      ASSERT_TRUE(kernels[k].factor(front[k].data(), schur[k].data(), p, r));
+      kernels[k].forward(front[k].data(), work[k].data(), p, r);
+      kernels[k].backward(front[k].data(), work[k].data(), p, r);
+    }
+    EXPECT_TRUE((front[0].array() == front[1].array()).all());
+    EXPECT_TRUE((schur[0].array() == schur[1].array()).all());
+    EXPECT_TRUE((work[0].array() == work[1].array()).all());
+  }
+}
+
 // A pivot block with a negative eigenvalue is refused, at every width.
 TEST(IpmFrontKernels, AMatrixThatIsNotPositiveDefiniteIsRefused) {
   for (const auto& [p, r] : std::vector<std::pair<int, int>>{{15, 15}, {21, 21}, {21, 27}, {6, 4}}) {
