@@ -25,6 +25,11 @@ struct Derivatives {
  private:
   const SparsityPattern &jacobian_pattern_, &hessian_pattern_;
   const std::vector<char>& fixed_;
+  // J's entries of free columns, row by row (the pattern's order) and
+  // column by column (by row within a column): each product sums an
+  // entry's terms in a register, in the order the scatter over the
+  // pattern would add them.
+  std::vector<int> row_start_, row_entry_, column_start_, column_entry_;
 };
 
 }  // namespace kleg
