@@ -7,11 +7,15 @@
 #include <vector>
 
 #include "kleg/core/nlp/problem.h"
+#include "kleg/solvers/ipm/jacobian_order.h"
 
 namespace kleg {
 
 struct Derivatives {
   Derivatives(const Problem& problem, const std::vector<char>& fixed);
+  /// The order of J's entries the products with J and Jᵀ go by, kept with
+  /// the analysis of the fronts; given before any product.
+  void useOrder(const JacobianOrder& order) { order_ = &order; }
 
   Eigen::VectorXd gradient;      ///< ∇f
   Eigen::VectorXd jty;           ///< Jᵀy at the iterate, kept by the method
@@ -25,11 +29,7 @@ struct Derivatives {
  private:
   const SparsityPattern &jacobian_pattern_, &hessian_pattern_;
   const std::vector<char>& fixed_;
-  // J's entries of free columns, row by row (the pattern's order) and
-  // column by column (by row within a column): each product sums an
-  // entry's terms in a register, in the order the scatter over the
-  // pattern would add them.
-  std::vector<int> row_start_, row_entry_, column_start_, column_entry_;
+  const JacobianOrder* order_ = nullptr;
 };
 
 }  // namespace kleg

@@ -64,6 +64,7 @@ InteriorPoint::InteriorPoint(const Problem& problem, const SolverOptions& option
   // mapped, where allocated before it the workspace's memory went back to
   // the system at the end of every solve and was faulted in anew.
   newton_.useFactorization(problem, prepared);
+  derivatives_.useOrder(newton_.jacobianOrder());
 }
 
 double InteriorPoint::pushInside(double v, double lo, double hi) const {

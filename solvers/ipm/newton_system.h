@@ -72,6 +72,8 @@ class NewtonSystem {
   bool factor(const Iterate& point, const RestorationTerms* restoration);
   /// The step at `point` for `target`, from the last factorization.
   void computeStep(const Iterate& point, const StepTarget& target, Step& step);
+  /// The order of J's entries kept with the StagedKkt useFactorization() gave.
+  const JacobianOrder& jacobianOrder() const { return kkt_->jacobianOrder(); }
   /// The factorizations and solves so far, and their floating-point operations.
   const LinearAlgebraCount& count() const { return count_; }
   /// δ_w of the last factorization's slacks and elastic pairs (0 unless

@@ -22,6 +22,7 @@ StagedKkt::StagedKkt(const Problem& problem, const std::vector<char>& fixed, Fro
       fixed_(fixed),
       constraint_count_(problem.constraintCount()),
       variable_count_(problem.variableCount()) {
+  jacobian_order_ = JacobianOrder(problem.jacobianPattern(), constraint_count_, variable_count_, fixed);
   if (form == FrontForm::kCondensed) return;
   split_ = SplitFronts(layout_, form == FrontForm::kSplit ? HUGE_VAL : kSplitShare * condensed_.operations());
 }
@@ -51,7 +52,9 @@ std::size_t StagedKkt::bytes() const {
   for (const std::vector<int>* v : {&layout_.row_start, &layout_.row_entry, &layout_.row_position,
                                     &layout_.rows_by_front, &layout_.hessian_by_front, &layout_.pivot_front,
                                     &layout_.pivot_position, &jacobian_pattern_.rows, &jacobian_pattern_.cols,
-                                    &hessian_pattern_.rows, &hessian_pattern_.cols})
+                                    &hessian_pattern_.rows, &hessian_pattern_.cols, &jacobian_order_.row_start,
+                                    &jacobian_order_.row_entry, &jacobian_order_.column_start,
+                                    &jacobian_order_.column_entry, &jacobian_order_.column_row})
     indices += v->size();
   indices += 2 * layout_.hessian_positions.size();
   return values * sizeof(double) + indices * sizeof(int);

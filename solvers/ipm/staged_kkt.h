@@ -31,6 +31,7 @@
 #include "kleg/core/nlp/problem.h"
 #include "kleg/solvers/ipm/condensed_fronts.h"
 #include "kleg/solvers/ipm/front_layout.h"
+#include "kleg/solvers/ipm/jacobian_order.h"
 #include "kleg/solvers/ipm/split_fronts.h"
 
 namespace kleg {
@@ -67,6 +68,9 @@ class StagedKkt {
   double factorOperations() const { return split_factored_ ? split_.operations() : condensed_.operations(); }
   double solveOperations() const { return split_factored_ ? split_.solveOperations() : condensed_.solveOperations(); }
 
+  /// The order of J's entries for the products with J and Jᵀ.
+  const JacobianOrder& jacobianOrder() const { return jacobian_order_; }
+
   int frontCount() const { return static_cast<int>(layout_.fronts.size()); }
   /// About the memory it holds [bytes]: each front's (p + r) × p values
   /// and its Schur complement's r × r destinations, twice where the fronts
@@ -91,6 +95,7 @@ class StagedKkt {
   CondensedFronts condensed_;  // always: it decides where the split's blocks are not definite
   SplitFronts split_;          // empty: the condensed fronts only
   bool split_factored_ = false;
+  JacobianOrder jacobian_order_;
   // What the analysis was made for, compared by madeFor().
   SparsityPattern jacobian_pattern_, hessian_pattern_;
   StageMap stage_map_;
