@@ -7,7 +7,7 @@ namespace {
 
 /// How many analyses a thread keeps, and the memory they may hold: a few
 /// Problems solved in turn (a sweep's, a model ladder's) each find theirs.
-/// The default trot's analysis holds 1.2 MB, its N = 960 one 9.3 MB.
+/// The default trot's analysis holds 1.3 MB, its N = 960 one 10.5 MB.
 /// A receding-horizon replanner keeps each window shape's analysis itself
 /// (IpmSolver::prepare) and lends it to the solve directly.
 constexpr std::size_t kKeptPerThread = 32;
