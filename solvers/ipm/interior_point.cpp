@@ -57,6 +57,7 @@ InteriorPoint::InteriorPoint(const Problem& problem, const SolverOptions& option
   step_.resize(n_, m_);
   saved_.allocate(n_, m_);  // a copy of the step, written before read
   cross_.setZero(n_, m_);
+  no_cross_.setZero(n_, m_);
   soc_c_.resize(m_);
   // Last, once the solve's workspace is sized: a factorization analysed
   // here outlives the solve (kkt_cache.h), and allocated after the
@@ -192,7 +193,7 @@ double InteriorPoint::meanComplementarity(double alpha_p, double alpha_d) const 
 }
 
 void InteriorPoint::adaptBarrier(double mu_min, const Errors& error) {
-  clearCross();
+  cross_in_use_ = &no_cross_;
   const double mean = error.mean_product;
   record_.mean_complementarity = mean;
   if (error.primal > ipm_.predictor_feasibility_factor * mean) {
@@ -205,7 +206,9 @@ void InteriorPoint::adaptBarrier(double mu_min, const Errors& error) {
   // second-order terms, so the regularized solve is accurate enough.
   computeStep(point_.c, /*refine=*/false);
   mu_ = mu;
-  const double mean_affine = meanComplementarity(fractionToBoundary(1.0), dualFractionToBoundary(1.0));
+  double alpha_primal = 1.0, alpha_dual = 1.0;
+  fractionsToBoundary(1.0, alpha_primal, alpha_dual);
+  const double mean_affine = meanComplementarity(alpha_primal, alpha_dual);
   const double sigma = mean > 0.0 ? std::pow(std::max(0.0, mean_affine) / mean, ipm_.predictor_sigma_power) : 1.0;
   record_.mean_affine = mean_affine, record_.sigma = sigma;
   const double next = std::max(mu_min, std::min(mu_, sigma * mean));
@@ -214,7 +217,17 @@ void InteriorPoint::adaptBarrier(double mu_min, const Errors& error) {
   }
   // The corrector: the affine step's second-order terms come off μ.
   bounds_.forEach(point_.x, point_.s, [&](const Bound& b) { cross_[b] = step_.dgap(b) * step_.dz(b); });
+  cross_in_use_ = &cross_;
   computeStep(point_.c);
+}
+
+void InteriorPoint::fractionsToBoundary(double tau, double& alpha_primal, double& alpha_dual) const {
+  alpha_primal = 1.0, alpha_dual = 1.0;
+  bounds_.forEach(point_.x, point_.s, [&](const Bound& b) {
+    limitToBoundary(tau, b.gap, step_.dgap(b), alpha_primal);
+    const double z = point_.z(b), dz = step_.dz(b);
+    if (dz < 0.0 && z > 0.0) alpha_dual = std::min(alpha_dual, -tau * z / dz);
+  });
 }
 
 double InteriorPoint::fractionToBoundary(double tau) const {

@@ -96,7 +96,7 @@ class InteriorPoint {
   /// residuals taken from `c` (c(x, s) itself, or the second-order
   /// corrected one).
   void computeStep(const Eigen::VectorXd& c, bool refine = true) {
-    newton_.computeStep(point_, {mu_, c, cross_, nullptr, refine}, step_);
+    newton_.computeStep(point_, {mu_, c, *cross_in_use_, nullptr, refine}, step_);
   }
   /// The mean complementarity product over the bounds after the primal
   /// step α_p and the dual step α_d (both 0: at the iterate).
@@ -117,11 +117,10 @@ class InteriorPoint {
     tau_ = std::max(ipm_.tau_min, 1.0 - mu_);
     filter_.clear();
   }
-  void clearCross() {
-    bounds_.forEach(point_.x, point_.s, [&](const Bound& b) { cross_[b] = 0.0; });
-  }
   double fractionToBoundary(double tau) const;
   double dualFractionToBoundary(double tau) const;
+  /// Both fractions to the boundary, of the primal and the dual step, in one pass.
+  void fractionsToBoundary(double tau, double& alpha_primal, double& alpha_dual) const;
   void trialPoint(double alpha, const Eigen::VectorXd& dx, const Eigen::VectorXd& ds);
   /// Where the line search starts: θ₀, φ₀ and the slope ∇φᵀd along the step.
   struct SearchStart {
@@ -198,8 +197,10 @@ class InteriorPoint {
   double mu_ = 1e-2, tau_ = 0.99;  // set by initialize()
   Step step_;
   // Mehrotra's second-order terms Δgap_aff Δz_aff of each bound, taken off μ
-  // in the corrector (zero otherwise).
-  PerBound cross_;
+  // in the corrector and its second-order corrections; no_cross_ (zero) in any
+  // other step.
+  PerBound cross_, no_cross_;
+  const PerBound* cross_in_use_ = &no_cross_;
   Step saved_;  // a step kept while second-order corrections are tried
   Iterate trial_;           // the trial point
   Eigen::VectorXd soc_c_;   // the rows' residuals of a second-order correction

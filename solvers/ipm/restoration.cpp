@@ -347,7 +347,7 @@ RestorationPhase::End RestorationPhase::run() {
 
 RestorationPhase::End RestorationPhase::iterate() {
   initialize();
-  method_.clearCross();
+  method_.cross_in_use_ = &method_.no_cross_;
   for (int k = 0; k < options_.max_restoration_iterations; ++k) {
     if (method_.iterations_ >= method_.options_.max_iterations) return End::kIterationLimit;
     if (method_.stopwatch_.seconds() > method_.options_.time_limit) return End::kTimeLimit;
