@@ -402,33 +402,39 @@ TEST(IpmFrontKernels, TheyAreTheDenseCholeskyItsSchurComplementAndItsSolves) {
   }
 }
 
+// Two sets of kernels factor a random positive definite front of p pivots
+// handing r on, then solve with it: true when every value of the factor,
+// the Schur complement and the solution is the same to the last bit.
+void expectBitForBitEqual(const front_kernels::Kernels& one, const front_kernels::Kernels& other, int p, int r,
+                          unsigned seed) {
+  SCOPED_TRACE(std::to_string(p) + " pivots, " + std::to_string(r) + " handed");
+  const int n = p + r;
+  std::srand(seed);
+  const Eigen::MatrixXd x = Eigen::MatrixXd::Random(n, n);
+  const Eigen::MatrixXd m = x * x.transpose() + n * Eigen::MatrixXd::Identity(n, n);
+  ASSERT_NE(one.factor, other.factor);
+  Eigen::MatrixXd front[2] = {m.leftCols(p), m.leftCols(p)};
+  Eigen::MatrixXd schur[2] = {m.bottomRightCorner(r, r), m.bottomRightCorner(r, r)};
+  Eigen::VectorXd work[2] = {Eigen::VectorXd::Random(n), Eigen::VectorXd()};
+  work[1] = work[0];
+  for (int k = 0; k < 2; ++k) {
+    const front_kernels::Kernels& kernels = k == 0 ? one : other;
+    ASSERT_TRUE(kernels.factor(front[k].data(), schur[k].data(), p, r));
+    kernels.forward(front[k].data(), work[k].data(), p, r);
+    kernels.backward(front[k].data(), work[k].data(), p, r);
+  }
+  EXPECT_TRUE((front[0].array() == front[1].array()).all());
+  EXPECT_TRUE((schur[0].array() == schur[1].array()).all());
+  EXPECT_TRUE((work[0].array() == work[1].array()).all());
+}
+
 // The widths fixed at compile time change how the loops are unrolled, not
 // the order of any sum: the factor and the solves equal the run-time loops'
 // to the last bit, so a plan's iterates do not depend on which one a front
 // takes.
 TEST(IpmFrontKernels, CompileTimeWidthsGiveTheRunTimeLoopsResultsBitForBit) {
-  for (const auto& [p, r] : std::vector<std::pair<int, int>>{{15, 15}, {21, 21}, {21, 27}}) {
-    SCOPED_TRACE(std::to_string(p) + " pivots, " + std::to_string(r) + " handed");
-    const int n = p + r;
-    std::srand(29);
-    const Eigen::MatrixXd x = Eigen::MatrixXd::Random(n, n);
-    const Eigen::MatrixXd m = x * x.transpose() + n * Eigen::MatrixXd::Identity(n, n);
-    const front_kernels::Kernels fixed = front_kernels::kernelsFor(p, r), given = front_kernels::kernelsOf<0, 0>();
-    ASSERT_NE(fixed.factor, given.factor);
-    Eigen::MatrixXd front[2] = {m.leftCols(p), m.leftCols(p)};
-    Eigen::MatrixXd schur[2] = {m.bottomRightCorner(r, r), m.bottomRightCorner(r, r)};
-    Eigen::VectorXd work[2] = {Eigen::VectorXd::Random(n), Eigen::VectorXd()};
-    work[1] = work[0];
-    for (int k = 0; k < 2; ++k) {
-      const front_kernels::Kernels& kernels = k == 0 ? fixed : given;
-      ASSERT_TRUE(kernels.factor(front[k].data(), schur[k].data(), p, r));
-      kernels.forward(front[k].data(), work[k].data(), p, r);
-      kernels.backward(front[k].data(), work[k].data(), p, r);
-    }
-    EXPECT_TRUE((front[0].array() == front[1].array()).all());
-    EXPECT_TRUE((schur[0].array() == schur[1].array()).all());
-    EXPECT_TRUE((work[0].array() == work[1].array()).all());
-  }
+  for (const auto& [p, r] : std::vector<std::pair<int, int>>{{15, 15}, {21, 21}, {21, 27}})
+    expectBitForBitEqual(front_kernels::kernelsFor(p, r), front_kernels::kernelsOf<0, 0>(), p, r, 29);
 }
 
 // The copy of the loops compiled for AVX2 (where the processor has it) does
@@ -436,30 +442,12 @@ TEST(IpmFrontKernels, CompileTimeWidthsGiveTheRunTimeLoopsResultsBitForBit) {
 // and the solves equal it to the last bit, at compile-time and run-time
 // widths alike.
 TEST(IpmFrontKernels, TheAvx2LoopsGiveTheBaselineResultsBitForBit) {
-  if (front_kernels::fastestInstructionSet() != front_kernels::InstructionSet::kAvx2)
+  using front_kernels::InstructionSet;
+  if (front_kernels::fastestInstructionSet() != InstructionSet::kAvx2)
     GTEST_SKIP() << "no AVX2 on this processor or build";
-  for (const auto& [p, r] : std::vector<std::pair<int, int>>{{15, 15}, {21, 21}, {21, 27}, {7, 5}, {13, 0}, {9, 30}}) {
-    SCOPED_TRACE(std::to_string(p) + " pivots, " + std::to_string(r) + " handed");
-    const int n = p + r;
-    std::srand(31);
-    const Eigen::MatrixXd x = Eigen::MatrixXd::Random(n, n);
-    const Eigen::MatrixXd m = x * x.transpose() + n * Eigen::MatrixXd::Identity(n, n);
-    const front_kernels::Kernels kernels[2] = {front_kernels::kernelsFor(p, r, front_kernels::InstructionSet::kBaseline),
-                                               front_kernels::kernelsFor(p, r, front_kernels::InstructionSet::kAvx2)};
-    ASSERT_NE(kernels[0].factor, kernels[1].factor);
-    Eigen::MatrixXd front[2] = {m.leftCols(p), m.leftCols(p)};
-    Eigen::MatrixXd schur[2] = {m.bottomRightCorner(r, r), m.bottomRightCorner(r, r)};
-    Eigen::VectorXd work[2] = {Eigen::VectorXd::Random(n), Eigen::VectorXd()};
-    work[1] = work[0];
-    for (int k = 0; k < 2; ++k) {
-      ASSERT_TRUE(kernels[k].factor(front[k].data(), schur[k].data(), p, r));
-      kernels[k].forward(front[k].data(), work[k].data(), p, r);
-      kernels[k].backward(front[k].data(), work[k].data(), p, r);
-    }
-    EXPECT_TRUE((front[0].array() == front[1].array()).all());
-    EXPECT_TRUE((schur[0].array() == schur[1].array()).all());
-    EXPECT_TRUE((work[0].array() == work[1].array()).all());
-  }
+  for (const auto& [p, r] : std::vector<std::pair<int, int>>{{15, 15}, {21, 21}, {21, 27}, {7, 5}, {13, 0}, {9, 30}})
+    expectBitForBitEqual(front_kernels::kernelsFor(p, r, InstructionSet::kBaseline),
+                         front_kernels::kernelsFor(p, r, InstructionSet::kAvx2), p, r, 31);
 }
 
 // A pivot block with a negative eigenvalue is refused, at every width.
