@@ -29,7 +29,9 @@
 
 #include "kleg/phases/gait_builder.h"
 #include "kleg/solvers/ipm/condensed_fronts.h"
+#include "kleg/solvers/ipm/derivatives.h"
 #include "kleg/solvers/ipm/ipm_solver.h"
+#include "kleg/solvers/ipm/jacobian_order.h"
 #include "kleg/solvers/ipm/kkt_cache.h"
 #include "kleg/solvers/ipm/split_fronts.h"
 #include "kleg/solvers/ipm/stage_analysis.h"
@@ -351,6 +353,39 @@ TEST(StagedKkt, IsKeptForEachOfTheShapesAReplannerTakesInTurn) {
     EXPECT_EQ(kkt.get(), finer_analysis);
     giveBackStagedKkt(std::move(kkt));
   }
+}
+
+// J v and Jᵀ v sum each row and column in a register over the lists of
+// JacobianOrder; the terms come in the order of a scatter over the pattern
+// (sorted by row, then column) into a zeroed vector, so the products are
+// the scatter's to the bit, fixed columns left out of both.
+TEST(JacobianOrder, ItsProductsAreTheScatterOverThePatternBitForBit) {
+  const PlanningProblem pp = problemFrom(smallTrot(0.05));
+  const Problem& problem = pp.problem;
+  const int n = problem.variableCount(), m = problem.constraintCount();
+  std::vector<char> fixed(static_cast<std::size_t>(n), 0);
+  for (int j = 0; j < n; j += 7) fixed[static_cast<std::size_t>(j)] = 1;
+  const JacobianOrder order(problem.jacobianPattern(), m, n, fixed);
+  Derivatives derivatives(problem, fixed);
+  derivatives.useOrder(order);
+  std::srand(41);
+  for (double& v : derivatives.jacobian) v = std::rand() / static_cast<double>(RAND_MAX) - 0.5;
+  const Eigen::VectorXd u = Eigen::VectorXd::Random(n), y = Eigen::VectorXd::Random(m);
+  Eigen::VectorXd ju(m), jty(n);
+  derivatives.multiplyJacobian(u, ju);
+  derivatives.multiplyJacobianTransposed(y, jty);
+  const SparsityPattern& pattern = problem.jacobianPattern();
+  Eigen::VectorXd scatter_ju = Eigen::VectorXd::Zero(m), scatter_jty = Eigen::VectorXd::Zero(n);
+  for (int k = 0; k < pattern.nonZeros(); ++k) {
+    const int r = pattern.rows[k], c = pattern.cols[k];
+    if (fixed[static_cast<std::size_t>(c)]) continue;
+    scatter_ju[r] += derivatives.jacobian[k] * u[c];
+    scatter_jty[c] += derivatives.jacobian[k] * y[r];
+  }
+  EXPECT_TRUE((ju.array() == scatter_ju.array()).all());
+  EXPECT_TRUE((jty.array() == scatter_jty.array()).all());
+  for (int j = 0; j < n; j += 7) EXPECT_EQ(jty[j], 0.0);
+  EXPECT_GT(scatter_jty.cwiseAbs().maxCoeff(), 0.0);
 }
 
 TEST(StagedKkt, HoldsMemoryInProportionToItsStages) {
