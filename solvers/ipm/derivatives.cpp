@@ -12,18 +12,26 @@ Derivatives::Derivatives(const Problem& problem, const std::vector<char>& fixed)
       fixed_(fixed) {}
 
 void Derivatives::multiplyJacobianTransposed(const Eigen::VectorXd& v, Eigen::VectorXd& out) const {
-  const SparsityPattern& p = jacobian_pattern_;
-  out.setZero();
-  for (int k = 0; k < p.nonZeros(); ++k) out[p.cols[k]] += jacobian[k] * v[p.rows[k]];
-  for (Eigen::Index j = 0; j < out.size(); ++j)
-    if (fixed_[j]) out[j] = 0.0;
+  // Each column's terms in the order of their rows, as a scatter over the pattern adds them.
+  const JacobianOrder& o = *order_;
+  for (Eigen::Index j = 0; j < out.size(); ++j) {
+    double sum = 0.0;  // a fixed column has no entries
+    for (int e = o.column_start[j]; e < o.column_start[j + 1]; ++e) sum += jacobian[o.column_entry[e]] * v[o.column_row[e]];
+    out[j] = sum;
+  }
 }
 
 void Derivatives::multiplyJacobian(const Eigen::VectorXd& v, Eigen::VectorXd& out) const {
-  const SparsityPattern& p = jacobian_pattern_;
-  out.setZero();
-  for (int k = 0; k < p.nonZeros(); ++k)
-    if (!fixed_[p.cols[k]]) out[p.rows[k]] += jacobian[k] * v[p.cols[k]];
+  const JacobianOrder& o = *order_;
+  const std::vector<int>& cols = jacobian_pattern_.cols;
+  for (Eigen::Index r = 0; r < out.size(); ++r) {
+    double sum = 0.0;
+    for (int e = o.row_start[r]; e < o.row_start[r + 1]; ++e) {
+      const int k = o.row_entry[e];
+      sum += jacobian[k] * v[cols[k]];
+    }
+    out[r] = sum;
+  }
 }
 
 void Derivatives::multiplyHessian(const Eigen::VectorXd& v, Eigen::VectorXd& out) const {

@@ -7,11 +7,15 @@
 #include <vector>
 
 #include "kleg/core/nlp/problem.h"
+#include "kleg/solvers/ipm/jacobian_order.h"
 
 namespace kleg {
 
 struct Derivatives {
   Derivatives(const Problem& problem, const std::vector<char>& fixed);
+  /// The order of J's entries the products with J and Jᵀ go by, kept with
+  /// the analysis of the fronts; given before any product.
+  void useOrder(const JacobianOrder& order) { order_ = &order; }
 
   Eigen::VectorXd gradient;      ///< ∇f
   Eigen::VectorXd jty;           ///< Jᵀy at the iterate, kept by the method
@@ -25,6 +29,7 @@ struct Derivatives {
  private:
   const SparsityPattern &jacobian_pattern_, &hessian_pattern_;
   const std::vector<char>& fixed_;
+  const JacobianOrder* order_ = nullptr;
 };
 
 }  // namespace kleg
