@@ -5,7 +5,8 @@
 #include <limits>
 #include <memory>
 
-#include "kleg/core/diagnosis/elastic_constraint.h"
+#include "kleg/core/diagnosis/upper_bound_rows.h"
+#include "kleg/core/nlp/elastic_constraint.h"
 
 namespace kleg {
 namespace {

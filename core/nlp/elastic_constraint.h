@@ -1,14 +1,11 @@
 #pragma once
-/// The rows of the elastic problem (docs/solvers.md, "Diagnosis").
-///
-/// ElasticConstraint is a block of the plan's problem with slack:
+/// Rows of a block with slack:
 ///   l ≤ g(x) − s⁺ + s⁻ ≤ u,  s± ≥ 0,
 /// s⁺ only where u is finite and s⁻ only where l is; a row with neither
-/// (a hard row) is g(x) itself. It reads the block it wraps, which must
-/// outlive it unless it is handed over.
-///
-/// UpperBoundRows turns variable bounds x_j ≤ u_j into rows, so that they
-/// can take slack (F^z ≤ f_max on flat ground).
+/// (a hard row) is g(x) itself. With a penalty ρ (s⁺ + s⁻) in the objective
+/// it is the row's exact L1 relaxation: for ρ above the row's multiplier a
+/// feasible problem keeps its optimum. It reads the block it wraps, which
+/// must outlive it unless it is handed over.
 
 #include <memory>
 #include <vector>
@@ -33,22 +30,6 @@ class ElasticConstraint : public ConstraintBlock {
   std::unique_ptr<const ConstraintBlock> owned_;
   const ConstraintBlock& original_;
   std::vector<int> plus_, minus_;
-};
-
-class UpperBoundRows : public ConstraintBlock {
- public:
-  /// Row r: x[variables[r]] ≤ upper[r], described as `what` in `unit`.
-  UpperBoundRows(std::string name, std::vector<int> variables, const std::vector<double>& upper, std::string what,
-                 std::string unit);
-
-  void values(const double* x, double* g) const override;
-  void jacobian(const double* x, SparseWriter& jacobian) const override;
-  void hessian(const double*, const double*, SparseWriter&) const override {}  // linear
-  RowMeaning describeRow(int row) const override;
-
- private:
-  std::vector<int> variables_;
-  std::string what_, unit_;
 };
 
 }  // namespace kleg
