@@ -22,6 +22,7 @@ const std::vector<Entry>& entries() {
       KLEG_REAL(bound_push, kPositive),
       KLEG_REAL(bound_frac, kHalfUnit),
       KLEG_REAL(mu_init, kPositive),
+      KLEG_REAL(warm_start_bound_push, kPositive),
       KLEG_REAL(warm_start_mult_bound_push, kPositive),
       KLEG_REAL(mu_min_fact, kPositive),
       KLEG_REAL(barrier_tol_factor, kPositive),

@@ -55,7 +55,7 @@ RefusedSetting IpmSolver::checkOptions(const SolverOptions& options) const {
 }
 
 SolverResult IpmSolver::solveFrom(const Problem& problem, const SolverOptions& options, const StartPoint* start,
-                                  StartPoint* end, StagedKkt* prepared) const {
+                                  StartPoint* end, StagedKkt* prepared, bool warm) const {
   Stopwatch stopwatch;
   if (const std::string invalid = options.validate(); !invalid.empty())
     return refuseSolve(name(), problem, options, stopwatch, invalid);
@@ -69,6 +69,7 @@ SolverResult IpmSolver::solveFrom(const Problem& problem, const SolverOptions& o
                 start->lower_multipliers.size() != problem.variableCount() ||
                 start->upper_multipliers.size() != problem.variableCount()))
     return refuseSolve(name(), problem, options, stopwatch, "kleg-ipm: the start point does not fit the problem");
+  if (start && warm) ipm.bound_push = ipm.warm_start_bound_push;  // the start's push, and only its
   ProgressPrinter progress(options, name());
   EvaluationFailure failure;
   InteriorPoint method(problem, options, ipm, progress, stopwatch, failure, prepared);
@@ -148,7 +149,7 @@ SolverResult IpmSolver::solveFromPoint(const Problem& problem, const SolverOptio
     }
   }
   StartPoint end;
-  return withMultipliers(solveFrom(problem, options, &point, &end, prepared), end, problem);
+  return withMultipliers(solveFrom(problem, options, &point, &end, prepared, start.hasMultipliers()), end, problem);
 }
 
 }  // namespace kleg

@@ -32,9 +32,11 @@ class IpmSolver : public Solver {
   /// multipliers when null), which must bring all its multipliers, and, when
   /// `end` is given, stores the last point, its barrier included, with the
   /// analysis `prepared` of the Problem's fronts where given and fitting. A
-  /// start of the wrong sizes is refused as an error.
+  /// start of the wrong sizes is refused as an error. `warm`: its
+  /// multipliers are a solve's, not made for it, and it is pushed inside
+  /// its bounds by warm_start_bound_push (IpmOptions) only.
   SolverResult solveFrom(const Problem& problem, const SolverOptions& options, const StartPoint* start,
-                         StartPoint* end, StagedKkt* prepared = nullptr) const;
+                         StartPoint* end, StagedKkt* prepared = nullptr, bool warm = false) const;
 
  private:
   /// solveFrom of a StartPoint, its missing multipliers made, with `prepared` as above.
