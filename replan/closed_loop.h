@@ -41,7 +41,7 @@ struct TickRecord {
   bool assembled = false;        ///< the window's problem was assembled, not updated
   bool missed_deadline = false;  ///< setup + solve took longer than the deadline
   bool held = false;             ///< the solve failed (not at the iteration cap): the last good plan's input was applied
-  StartSlack start_slack;        ///< the window's elastic first interval (WindowSolve::start_slack)
+  StartSlack start_slack;        ///< the slack its held feet's reach rows took (WindowSolve::start_slack)
   BodyState state;               ///< the plant at t_k
   Eigen::Vector3d planned_com = Eigen::Vector3d::Zero();  ///< the first plan's c at t_k
   /// Held over [t_k, t_k+1); input.external is the mean force at the CoM
@@ -79,7 +79,7 @@ struct ClosedLoopRun {
   int missedDeadlines() const;
   int assembledWindows() const;        ///< ticks that assembled their window's problem (not prepared)
   int failedSolves() const;            ///< ticks whose solve did not converge
-  int elasticStarts() const;           ///< ticks whose window softened a row of its first interval
+  int elasticStarts() const;           ///< ticks whose window took slack on a held foot's reach row
   double largestStartSlack() const;    ///< [m] the largest slack of those
   SwingCheck worstSwings() const;      ///< over every tick: the largest reach excursion, the lowest clearance
 };

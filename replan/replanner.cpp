@@ -87,8 +87,8 @@ Eigen::Vector3d WindowSolve::comAt(int knot) const {
 namespace {
 
 /// Per variable of `next`, the variable of `previous` at the same absolute
-/// time (knot states and optimized swing feet, and forces and footholds of a
-/// leg down in both), or −1.
+/// time (knot states and optimized swing feet, forces and footholds of a
+/// leg down in both, the slacks of a foot held in both), or −1.
 std::vector<int> shiftedVariables(const Layout& P, const Layout& L, int shift, int n) {
   std::vector<int> from(static_cast<std::size_t>(n), -1);
   const auto link = [&](int to_index, int from_index) {
@@ -113,6 +113,14 @@ std::vector<int> shiftedVariables(const Layout& P, const Layout& L, int shift, i
       link(L.footholdIndex(i, leg), P.footholdIndex(j, leg));
     }
   }
+  // The slacks of a held foot's reach row, where the previous window held
+  // it too.
+  for (const StartSlackIndex& to : L.start_slacks)
+    for (const StartSlackIndex& at : P.start_slacks)
+      if (at.interval == to.interval + shift && at.leg == to.leg && at.axis == to.axis) {
+        from[static_cast<std::size_t>(to.plus)] = at.plus;
+        from[static_cast<std::size_t>(to.minus)] = at.minus;
+      }
   return from;
 }
 
@@ -286,6 +294,7 @@ std::shared_ptr<Scenario> Replanner::windowOf(int first, const BodyState& state,
   window->task.start_state.ang_mom = state.ang_mom;
   if (plan_->model == Model::rigid_body) window->task.start_state.orientation = state.orientation;
   window->task.stance_feet = stance_feet;
+  window->task.elastic_start = settings_.elastic_start;
   window->solver.warm_start.clear();
   return window;
 }
@@ -342,7 +351,6 @@ Replanner::Shape& Replanner::shapeOf(const std::string& key, const std::shared_p
       throw;
     }
     shape.workspace = solver_->prepare(shape.problem->problem);
-    if (settings_.elastic_start) shape.elastic = std::make_unique<ElasticStart>(*shape.problem);
   }
   return shape;
 }
@@ -369,7 +377,6 @@ WindowSolve Replanner::solve(int first, const BodyState& state, const std::map<i
   const std::shared_ptr<Scenario> window = windowOf(first, state, stance_feet);
   Shape& shape = tickShape(first, stance_feet, window, tick.assembled);
   const std::shared_ptr<PlanningProblem>& problem = shape.problem;
-  if (shape.elastic) tick.start_slack = shape.elastic->apply(*problem);
   StartPoint point;
   point.x = problem->problem.initialGuess();
   if (settings_.warm_start && previous_) {
@@ -387,6 +394,7 @@ WindowSolve Replanner::solve(int first, const BodyState& state, const std::map<i
   tick.setup_seconds = secondsSince(start);
   tick.result = solver_->solvePrepared(problem->problem, options_, point, shape.workspace.get());
   tick.cpu_seconds = threadSeconds() - cpu_start;
+  tick.start_slack = startSlackOf(problem->layout, tick.result.x, options_.tolerance);
   if (tick.result.usable()) previous_ = tick;
   return tick;
 }

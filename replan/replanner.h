@@ -51,10 +51,10 @@ struct ReplanSettings {
   /// tick applies one interval of its plan, which needs rows met to a
   /// fraction of a millimetre and of a newton, not to the plan's 1e-6.
   double tolerance = 0.0;
-  /// Whether the reach rows of the feet already down at a window's first
-  /// interval, which its start state alone fixes, are softened to what that
-  /// state gives (elastic_start.h): a window whose pushed start puts such a
-  /// foot outside its box then still has a solution, its slack reported.
+  /// Whether the reach rows of the feet already down at a window's start
+  /// take an L1 slack over the rest of their contact run (elastic_start.h):
+  /// a window whose pushed start puts such a foot out of reach then still
+  /// has a solution, its slack reported.
   bool elastic_start = true;
 };
 
@@ -69,8 +69,8 @@ struct WindowSolve {
   bool assembled = false;       ///< the first window of its shape, not prepared: its problem was assembled
   bool warm = false;            ///< started from a previous solution
   bool warm_multipliers = false;  ///< with its multipliers
-  /// The reach rows of the first interval its start state put outside their
-  /// boxes, softened by that much (ReplanSettings::elastic_start).
+  /// The slack its solution gives the reach rows of the feet held from its
+  /// start (ReplanSettings::elastic_start), beyond the solve's tolerance.
   StartSlack start_slack;
   /// The problem of the window's shape: later windows of that shape update
   /// its data, its layout stays.
@@ -153,12 +153,10 @@ class Replanner {
   std::unique_ptr<Solver> solver_;
   int window_intervals_ = 0;
   std::optional<WindowSolve> previous_;
-  /// A window shape's problem, what the solver keeps of its patterns, and
-  /// the rows of its first interval its data fixes.
+  /// A window shape's problem and what the solver keeps of its patterns.
   struct Shape {
     std::shared_ptr<PlanningProblem> problem;
     std::unique_ptr<SolverWorkspace> workspace;
-    std::unique_ptr<ElasticStart> elastic;
   };
   std::map<std::string, Shape> shapes_;
   /// A window prepared: its first interval and the legs down at its start.

@@ -18,6 +18,16 @@ struct ContactIndex {
   int foothold;  ///< S_λ(i)
 };
 
+/// The L1 slacks of one reach row of a foot held from a receding window's
+/// start (core/problem/elastic_start.h).
+struct StartSlackIndex {
+  int plus = -1;   ///< s⁺ in x: the row's value above its box
+  int minus = -1;  ///< s⁻ in x: below it
+  int interval = 0;  ///< the row's interval; the pair belongs to its knot's stage
+  int leg = 0;
+  int axis = 0;  ///< of the reach box
+};
+
 /// Indices of the physical quantities in the decision vector.
 struct Layout {
   int knot_count = 0;      ///< N + 1
@@ -38,6 +48,9 @@ struct Layout {
   std::vector<int> swing;
   /// Every air run of the schedule with optimized swings; empty otherwise.
   std::vector<AirRun> air_runs;
+  /// Per reach row of a foot held from the start over its first contact
+  /// run (task.elastic_start), its slacks; empty otherwise.
+  std::vector<StartSlackIndex> start_slacks;
   std::vector<PhaseSpan> spans;
   std::shared_ptr<const ContactSchedule> schedule;
   /// Per constraint block, in the problem's order: the index of the phase

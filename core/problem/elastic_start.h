@@ -1,63 +1,48 @@
 #pragma once
-/// The elastic first knot of a receding window. A window starts from a
-/// measured state with the feet already down where they stand, so the reach
-/// box of each such foot at the window's first interval is a function of the
-/// window's data alone: after a push has pitched the body it can lie outside
-/// its box, and then no iterate meets that row. Softened with an L1 slack,
+/// The elastic stance of a receding window. A window starts from a measured
+/// state with the feet already down where they stand, and each of them
+/// stays there for the rest of its contact run. After a push has pitched the
+/// body, the reach box of such a foot can lie out of reach: at the window's
+/// first interval, where the data alone fix the row, and over the next
+/// intervals of the run, which the body cannot turn back in time for. Every
+/// reach row of a held foot over that run takes an exact L1 slack,
 ///
-///   min f + ρ (p + n)  s.t.  lower ≤ g − p + n ≤ upper,  p, n ≥ 0,
+///   min f + ρ Σ (s⁺ + s⁻)  s.t.  l ≤ g − s⁺ + s⁻ ≤ u,  s± ≥ 0,
 ///
-/// a row whose value the data fixes has p + n equal to its violation for
-/// any ρ > 0, the rest of the problem untouched: the elastic window is the
-/// window with that row's bounds moved past its value. This does that, with
-/// no variable added (the fronts of the staged solve stay the shape's), and
-/// reports the slack. Plans never use it; replanning windows do.
+/// so that the window always has a solution, the slack its distance from
+/// the boxes; for ρ above the multipliers those rows take, a window that
+/// meets its boxes keeps its optimum. The slacks are part of the window's
+/// shape whether they are needed or not, so its patterns, and a solver's
+/// analysis of them, stay from tick to tick; each pair belongs to the stage
+/// of its row's knot. Plans never have them (task.elastic_start).
 
-#include <cstddef>
-#include <vector>
+#include <Eigen/Core>
 
-#include "kleg/core/problem/planning_problem.h"
+#include "kleg/core/model/layout.h"
 
 namespace kleg {
 
-/// How far beyond its value a softened row's bound is moved [m]: the row
-/// stays inactive, so it has no multiplier and leaves the equality rows of
-/// the data that fix it their own.
-constexpr double kElasticMargin = 1e-3;
+/// The block of the stance feet's reach boxes (either model's).
+constexpr const char* kReachBlock = "reachability";
 
-/// The slack a window's first interval needed.
+/// ρ, per metre of slack, in the objective's units. On quadruped_mpc as a
+/// rigid body (solved to 1e-6, the rows hard) the held feet's reach rows
+/// take multipliers up to 25 away from the push, and from 43 to 8 218 in
+/// the windows under it, which near the edge of their reach: those then
+/// take a slack below a millimetre rather than pay that price. A ρ of 10³
+/// or 10⁴ leaves 5 or 3 of the loop's 180 windows failed (restoration lets
+/// s⁺ and s⁻ grow together), 300 none.
+constexpr double kStartSlackPenalty = 300.0;
+
+/// The slack a window's solution uses.
 struct StartSlack {
-  double largest = 0.0;  ///< [m] the largest violation of a softened row (0: every row met)
-  int rows = 0;          ///< the rows softened
+  double largest = 0.0;  ///< [m] the largest s⁺ + s⁻ of a row beyond the tolerance (0: none)
+  int rows = 0;          ///< the rows whose slack is beyond it
 };
 
-class ElasticStart {
- public:
-  /// Finds the reach rows of the first interval of `problem` (as assembled,
-  /// its bounds the robot's boxes) for the feet of task.stance_feet.
-  explicit ElasticStart(const PlanningProblem& problem);
-
-  /// Gives the rows of `problem` (of the shape this was made for, its data
-  /// updated to a window) their boxes again, moved past each value the
-  /// window's start state and stance feet give that lies outside its box.
-  StartSlack apply(PlanningProblem& problem);
-
-  /// The rows it watches.
-  int rowCount() const { return row_count_; }
-
- private:
-  struct Row {
-    int row;              ///< in its block
-    double lower, upper;  ///< the box
-  };
-  struct BlockRows {
-    std::size_t block;
-    std::vector<Row> rows;
-    bool widened = false;  ///< its bounds are not the boxes now
-  };
-  std::vector<BlockRows> blocks_;
-  int row_count_ = 0;
-  Eigen::VectorXd x_, g_, lower_, upper_;  // reused by apply()
-};
+/// What the solution `x` of a window of `layout` uses of its slacks: a row
+/// counts where s⁺ + s⁻ exceeds `tolerance` (the solve's: an interior point
+/// leaves a slack nobody needs at about μ/ρ, not 0).
+StartSlack startSlackOf(const Layout& layout, const Eigen::VectorXd& x, double tolerance);
 
 }  // namespace kleg

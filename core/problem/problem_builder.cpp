@@ -1,9 +1,11 @@
 #include "kleg/core/problem/problem_builder.h"
+#include "kleg/core/problem/elastic_start.h"
 #include "kleg/core/problem/stage_map_of_layout.h"
 #include "kleg/core/problem/swing_multipliers.h"
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <stdexcept>
 
@@ -20,6 +22,7 @@
 #include "kleg/core/blocks/terrain_contact_constraint.h"
 #include "kleg/core/blocks/tracking_costs.h"
 #include "kleg/core/model/nominal_foothold.h"
+#include "kleg/core/nlp/elastic_constraint.h"
 #include "kleg/core/model/phase.h"
 #include "kleg/core/model/rotation.h"
 #include "kleg/core/terrain/swing_terrain.h"
@@ -436,6 +439,55 @@ void ProblemBuilder::addBoundaryConditions() {
   if (!indices.empty()) addConstraint(std::make_unique<FixedValueConstraint>("final state", indices, values));
 }
 
+void ProblemBuilder::addStartSlacks() {
+  const Scenario& s = *scenario_;
+  if (!s.task.elastic_start || layout_.interval_count == 0) return;
+  // The last interval of the contact run each held foot starts.
+  std::map<int, int> held_until;
+  for (const auto& [leg, foot] : s.task.stance_feet) {
+    const int run = layout_.schedule->runAt(0, leg);
+    if (run >= 0) held_until[leg] = layout_.schedule->runs()[static_cast<std::size_t>(run)].last;
+  }
+  struct SoftRow {
+    std::size_t block;
+    int row;
+  };
+  std::vector<SoftRow> rows;
+  for (std::size_t b = 0; b < constraints_.size(); ++b) {
+    const ConstraintBlock& block = *constraints_[b];
+    if (block.name() != kReachBlock) continue;
+    for (int r = 0; r < block.rows(); ++r) {
+      const RowMeaning meaning = block.describeRow(r);
+      const auto held = held_until.find(meaning.leg);
+      if (held == held_until.end() || meaning.interval > held->second) continue;
+      rows.push_back({b, r});
+      // Three rows per foot, x, y, z of its box.
+      layout_.start_slacks.push_back({-1, -1, meaning.interval, meaning.leg, r % 3});
+    }
+  }
+  if (rows.empty()) return;
+  const int pairs = static_cast<int>(rows.size());
+  const int offset = addVariables("start slack", Eigen::VectorXd::Zero(2 * pairs), Eigen::VectorXd::Zero(2 * pairs),
+                                  Eigen::VectorXd::Constant(2 * pairs, kInfinity), 2);
+  std::map<std::size_t, std::pair<std::vector<int>, std::vector<int>>> slacks;  // per block: s⁺, s⁻ of each row
+  for (int k = 0; k < pairs; ++k) {
+    StartSlackIndex& pair = layout_.start_slacks[static_cast<std::size_t>(k)];
+    pair.plus = offset + 2 * k;
+    pair.minus = offset + 2 * k + 1;
+    const SoftRow& row = rows[static_cast<std::size_t>(k)];
+    auto& [plus, minus] = slacks[row.block];
+    if (plus.empty()) {
+      plus.assign(static_cast<std::size_t>(constraints_[row.block]->rows()), -1);
+      minus = plus;
+    }
+    plus[static_cast<std::size_t>(row.row)] = pair.plus;
+    minus[static_cast<std::size_t>(row.row)] = pair.minus;
+  }
+  for (auto& [b, pm] : slacks)
+    constraints_[b] = std::make_unique<ElasticConstraint>(std::move(constraints_[b]), std::move(pm.first),
+                                                          std::move(pm.second));
+}
+
 void ProblemBuilder::addMomentumCost() {
   addCost(linearMomentumCost(layout_, reference_));
   if (layout_.hasAngularMomentum()) addCost(angularMomentumCost(layout_, reference_, scenario_->weights.k));
@@ -458,6 +510,12 @@ PlanningProblem ProblemBuilder::finish() {
   Problem problem(std::move(variables_), std::move(constraints_), std::move(costs_));
   problem.setStages(stageMapOf(layout_, problem.variableCount()));
   problem.setInitialMultipliers(swingMultipliers(problem, layout_));
+  if (!layout_.start_slacks.empty()) {
+    Eigen::VectorXd penalty = Eigen::VectorXd::Zero(problem.variableCount());
+    for (const StartSlackIndex& pair : layout_.start_slacks)
+      penalty[pair.plus] = penalty[pair.minus] = kStartSlackPenalty;
+    problem.setLinearCost(penalty);
+  }
   return PlanningProblem{scenario_, std::move(layout_), std::move(reference_), std::move(problem), std::nullopt};
 }
 
@@ -484,6 +542,7 @@ PlanningProblem ProblemBuilder::assemble(std::shared_ptr<const Scenario> scenari
   builder.addStoneRegions(seed);
   builder.addCorridor(seed);
   builder.addSwingBlocks();
+  builder.addStartSlacks();
   return builder.finish();
 }
 

@@ -33,6 +33,12 @@ StageMap stageMapOf(const Layout& layout, int variable_count) {
     for (std::size_t p = 0; p < layout.spans.size(); ++p)
       place(layout.duration + static_cast<int>(p), 1, layout.spans[p].first_interval,
             std::min(layout.spans[p].end_interval, stages - 1));
+  // A held foot's reach row on interval i measures S from knot i: its
+  // slacks are states of knot i.
+  for (const StartSlackIndex& pair : layout.start_slacks) {
+    place(pair.plus, 1, pair.interval, pair.interval);
+    place(pair.minus, 1, pair.interval, pair.interval);
+  }
   const auto& runs = layout.schedule->runs();
   for (std::size_t r = 0; r < runs.size() && r < layout.foothold.size(); ++r)
     place(layout.foothold[r], 3, runs[r].first, std::min(runs[r].last + 1, stages - 1));

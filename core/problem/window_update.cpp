@@ -51,6 +51,7 @@ std::string windowShape(const Scenario& s) {
       if (span.first_interval == 0)
         for (int down : span.legs)
           if (down == leg) key << 's' << leg;
+  if (s.task.elastic_start) key << " elastic";
   key << '|';
   const KnotReference reference = sampleReference(s, window, *straightLineSeed(s).path);
   if (s.model != Model::rigid_body)

@@ -70,6 +70,10 @@ struct Task {
   /// (not a scenario key; the replanning loop sets it). The final conditions
   /// hold only at T.
   double end_time = kInfinity;
+  /// Whether the reach rows of the feet of stance_feet take an L1 slack over
+  /// the contact run they start (not a scenario key; the replanning loop
+  /// sets it for its windows: core/problem/elastic_start.h).
+  bool elastic_start = false;
 };
 
 /// The range a phase's duration may take when the durations are optimized [s].

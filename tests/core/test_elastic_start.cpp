@@ -1,10 +1,14 @@
-/// The elastic first knot of a receding window (core/problem/elastic_start.h):
-/// a stance foot the start state puts outside its reach box leaves the
-/// window without a solution until that row, fixed by the window's data, is
-/// softened by its slack; a window whose data meets every box keeps the
-/// assembled bounds, so its optimum does not move.
+/// The elastic stance of a receding window (core/problem/elastic_start.h):
+/// the reach rows of a foot held from the window's start take an L1 slack
+/// over the rest of its contact run. A window whose start puts such a foot
+/// out of reach has no solution without them and one with them, its slack
+/// what the foot lies outside its box; a window that meets its boxes keeps
+/// its optimum; the slacks are states of their rows' knots.
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
 
 #include "kleg/core/problem/elastic_start.h"
 #include "kleg/core/problem/window_update.h"
@@ -20,10 +24,15 @@ std::string trot(const std::string& model) {
          "gait:\n" + threeCycleTrotGait();
 }
 
+/// Intervals 12 to 19 of the trot have legs 0 and 3 down: leg 0's run in
+/// the window from interval 12.
+constexpr int kHeldIntervals = 8;
+
 /// The window of `plan` from interval 12 (legs 0 and 3 down), 15 intervals
-/// long, moving ahead at 0.3 m/s, with leg 0 standing `beyond` [m] ahead of
-/// the front of its box (inside it where negative).
-std::shared_ptr<const Scenario> window(const Scenario& plan, double beyond) {
+/// long, moving ahead at 0.3 m/s, pitched by `pitch` [rad] (rigid body),
+/// with leg 0 standing `beyond` [m] ahead of the front of its box (inside it
+/// where negative) and its slacks as `elastic` says.
+std::shared_ptr<const Scenario> window(const Scenario& plan, double beyond, bool elastic, double pitch = 0.0) {
   auto w = std::make_shared<Scenario>(plan);
   const Leg& leg = plan.robot.legs[0];
   w->task.start_time = 12 * plan.gait.dt;
@@ -32,9 +41,10 @@ std::shared_ptr<const Scenario> window(const Scenario& plan, double beyond) {
   w->task.start_state.com = com;
   w->task.start_state.lin_mom = Eigen::Vector3d(9.0, 0.0, 0.0);
   w->task.start_state.ang_mom = Eigen::Vector3d::Zero();
-  w->task.start_state.orientation = Eigen::Vector3d::Zero();
+  w->task.start_state.orientation = Eigen::Vector3d(0.0, pitch, 0.0);
   const double ahead = com.x() + leg.nominal.x() + leg.range.x() + beyond;
   w->task.stance_feet = {{0, Eigen::Vector3d(ahead, leg.nominal.y(), 0.0)}};
+  w->task.elastic_start = elastic;
   return w;
 }
 
@@ -45,60 +55,91 @@ SolverResult solved(const PlanningProblem& pp) {
   return makeSolver("kleg-ipm")->solve(pp.problem, options);
 }
 
-class ElasticStartByModel : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(ElasticStartByModel, AStanceFootOutsideItsBoxIsSoftenedByItsSlack) {
-  const auto plan = scenarioFrom(trot(GetParam()));
-  PlanningProblem pp = assemble(window(*plan, 0.004));
-  const Eigen::VectorXd lower = pp.problem.constraintLower(), upper = pp.problem.constraintUpper();
-  ElasticStart elastic(pp);
-  EXPECT_EQ(elastic.rowCount(), 3);  // x, y and z of leg 0's box on interval 0
-  // As assembled no iterate meets the row: the solve cannot converge.
-  EXPECT_FALSE(solved(pp).converged());
-
-  const StartSlack slack = elastic.apply(pp);
-  EXPECT_EQ(slack.rows, 1);
-  EXPECT_NEAR(slack.largest, 0.004, 1e-12);
-  const SolverResult result = solved(pp);
-  ASSERT_TRUE(result.converged()) << result.brief();
-  // One bound moved, past the value the data gives, by the margin.
-  int moved = 0;
-  Eigen::VectorXd g(pp.problem.constraintCount());
-  ASSERT_TRUE(pp.problem.constraints(result.x.data(), g.data()).ok());
-  for (Eigen::Index r = 0; r < g.size(); ++r) {
-    if (pp.problem.constraintUpper()[r] == upper[r] && pp.problem.constraintLower()[r] == lower[r]) continue;
-    ++moved;
-    EXPECT_EQ(pp.problem.constraintLower()[r], lower[r]);
-    EXPECT_NEAR(g[r], upper[r] + 0.004, 1e-7);  // the solution's row is the data's
-    EXPECT_NEAR(pp.problem.constraintUpper()[r], upper[r] + 0.004 + kElasticMargin, 1e-12);
-  }
-  EXPECT_EQ(moved, 1);
-
-  // The next window of the shape meets its boxes: they are the boxes again.
-  updateWindow(pp, window(*plan, -0.05));
-  const StartSlack none = elastic.apply(pp);
-  EXPECT_EQ(none.rows, 0);
-  EXPECT_EQ(none.largest, 0.0);
-  const PlanningProblem inside = assemble(window(*plan, -0.05));
-  EXPECT_EQ(pp.problem.constraintLower(), inside.problem.constraintLower());
-  EXPECT_EQ(pp.problem.constraintUpper(), inside.problem.constraintUpper());
+/// The slack of leg 0's box row x on interval 0.
+double firstSlack(const PlanningProblem& pp, const Eigen::VectorXd& x) {
+  for (const StartSlackIndex& pair : pp.layout.start_slacks)
+    if (pair.interval == 0 && pair.leg == 0 && pair.axis == 0) return x[pair.plus] + x[pair.minus];
+  ADD_FAILURE() << "no slack on leg 0's row x of interval 0";
+  return 0.0;
 }
 
-TEST_P(ElasticStartByModel, AWindowThatMeetsItsBoxesSolvesAsAssembled) {
+class ElasticStartByModel : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ElasticStartByModel, EveryReachRowOfTheHeldRunHasASlackOfItsKnot) {
   const auto plan = scenarioFrom(trot(GetParam()));
-  PlanningProblem pp = assemble(window(*plan, -0.05));
-  const PlanningProblem fresh = assemble(window(*plan, -0.05));
-  ElasticStart elastic(pp);
-  EXPECT_EQ(elastic.apply(pp).rows, 0);
-  EXPECT_EQ(pp.problem.constraintLower(), fresh.problem.constraintLower());
-  EXPECT_EQ(pp.problem.constraintUpper(), fresh.problem.constraintUpper());
-  const SolverResult a = solved(pp), b = solved(fresh);
-  ASSERT_TRUE(a.converged());
-  EXPECT_EQ(a.iterations, b.iterations);
-  EXPECT_EQ(a.objective, b.objective);
+  const PlanningProblem pp = assemble(window(*plan, -0.05, true));
+  const PlanningProblem plain = assemble(window(*plan, -0.05, false));
+  EXPECT_TRUE(plain.layout.start_slacks.empty());
+  ASSERT_EQ(pp.layout.start_slacks.size(), static_cast<std::size_t>(3 * kHeldIntervals));  // x, y, z per interval
+  EXPECT_EQ(pp.problem.variableCount(), plain.problem.variableCount() + 6 * kHeldIntervals);
+  EXPECT_EQ(pp.problem.constraintCount(), plain.problem.constraintCount());
+  const StageMap& stages = pp.problem.stages();
+  for (const StartSlackIndex& pair : pp.layout.start_slacks) {
+    EXPECT_EQ(pair.leg, 0);
+    EXPECT_LT(pair.interval, kHeldIntervals);
+    for (int j : {pair.plus, pair.minus}) {
+      EXPECT_EQ(pp.problem.variableLower()[j], 0.0);
+      EXPECT_EQ(pp.problem.linearCost()[j], kStartSlackPenalty);
+      EXPECT_EQ(stages.spans[static_cast<std::size_t>(j)].first, pair.interval);
+      EXPECT_EQ(stages.spans[static_cast<std::size_t>(j)].last, pair.interval);
+    }
+  }
+  // The slacks are part of the shape: a window of it with other data
+  // updates them in place.
+  EXPECT_NE(windowShape(*pp.scenario), windowShape(*plain.scenario));
+  EXPECT_EQ(windowShape(*pp.scenario), windowShape(*window(*plan, 0.01, true)));
+}
+
+TEST_P(ElasticStartByModel, AStanceFootOutsideItsBoxTakesItsDistanceAsSlack) {
+  const auto plan = scenarioFrom(trot(GetParam()));
+  // Without slack no iterate meets the row the data fix.
+  EXPECT_FALSE(solved(assemble(window(*plan, 0.004, false))).converged());
+
+  const PlanningProblem pp = assemble(window(*plan, 0.004, true));
+  const SolverResult result = solved(pp);
+  ASSERT_TRUE(result.converged()) << result.brief();
+  EXPECT_NEAR(firstSlack(pp, result.x), 0.004, 1e-6);  // the foot's distance outside its box
+  const StartSlack slack = startSlackOf(pp.layout, result.x, 1e-6);
+  EXPECT_GE(slack.rows, 1);
+  EXPECT_NEAR(slack.largest, 0.004, 1e-6);
+}
+
+TEST_P(ElasticStartByModel, AWindowThatMeetsItsBoxesKeepsItsOptimum) {
+  const auto plan = scenarioFrom(trot(GetParam()));
+  const PlanningProblem pp = assemble(window(*plan, -0.05, true));
+  const PlanningProblem plain = assemble(window(*plan, -0.05, false));
+  const SolverResult a = solved(pp), b = solved(plain);
+  ASSERT_TRUE(a.converged()) << a.brief();
+  ASSERT_TRUE(b.converged()) << b.brief();
+  EXPECT_EQ(startSlackOf(pp.layout, a.x, 1e-6).rows, 0);
+  EXPECT_NEAR(a.objective, b.objective, 1e-5 * std::abs(b.objective));
+  // The plain window's variables come first, in the same order.
+  EXPECT_LT((a.x.head(b.x.size()) - b.x).lpNorm<Eigen::Infinity>(), 1e-4);
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, ElasticStartByModel, ::testing::Values("centroidal", "rigid_body"));
+
+/// The push's windows: a body pitched so far that a held foot stays out of
+/// reach for several intervals, the body unable to turn back in time.
+TEST(ElasticStart, APitchedBodyKeepsAHeldFootOutOfReachForSeveralIntervals) {
+  const auto plan = scenarioFrom(trot("rigid_body"));
+  EXPECT_FALSE(solved(assemble(window(*plan, -0.02, false, 0.3))).converged());
+
+  const PlanningProblem pp = assemble(window(*plan, -0.02, true, 0.3));
+  const SolverResult result = solved(pp);
+  ASSERT_TRUE(result.converged()) << result.brief();
+  int intervals_softened = 0;
+  for (int i = 0; i < kHeldIntervals; ++i) {
+    double used = 0.0;
+    for (const StartSlackIndex& pair : pp.layout.start_slacks)
+      if (pair.interval == i) used += result.x[pair.plus] + result.x[pair.minus];
+    if (used > 1e-6) ++intervals_softened;
+  }
+  EXPECT_GE(intervals_softened, 2);
+  // A row is outside its box on one side: the L1 slack takes only that one.
+  for (const StartSlackIndex& pair : pp.layout.start_slacks)
+    EXPECT_LT(std::min(result.x[pair.plus], result.x[pair.minus]), 1e-6);
+}
 
 }  // namespace
 }  // namespace kleg::test

@@ -325,6 +325,26 @@ BlockUnderTest bodyReachability(std::vector<int> legs, const Vector3d& tilt) {
                                                          h.span.end_interval, h.span.legs));
 }
 
+/// The tilted body's box of a trot pair with the L1 slacks of a foot held
+/// from the start (core/problem/elastic_start.h): s⁺ and s⁻ on the rows of
+/// the pair's first leg.
+BlockUnderTest elasticBodyReachability() {
+  const FlatTerrain ground;
+  Horizon h = horizon(4, kTrotPair, ground);
+  addOrientation(h, kTilted);
+  auto block = std::make_unique<BodyReachabilityConstraint>(h.layout, h.robot_legs, h.span.first_interval,
+                                                            h.span.end_interval, h.span.legs);
+  const int rows = block->rows();
+  const int first = h.variables.add("start slack", VectorXd::Constant(2 * rows, 0.01), 0.005);
+  std::vector<int> plus(static_cast<std::size_t>(rows), -1), minus(static_cast<std::size_t>(rows), -1);
+  for (int r = 0; r < rows; ++r) {
+    if (block->describeRow(r).leg != kTrotPair.front()) continue;
+    plus[static_cast<std::size_t>(r)] = first + 2 * r;
+    minus[static_cast<std::size_t>(r)] = first + 2 * r + 1;
+  }
+  return std::move(h.variables).with(std::make_unique<ElasticConstraint>(std::move(block), plus, minus));
+}
+
 /// The swing feet's box at their knots, turned with the reference heading
 /// or, with `tilt`, with the base orientation.
 BlockUnderTest swingReachability(std::optional<Vector3d> tilt) {
@@ -544,6 +564,7 @@ const std::vector<BlockVariant>& blockVariants() {
       {"body_reachability_level", [] { return bodyReachability(kQuadrupedLegs, Vector3d::Zero()); }},
       {"fixed_value", fixedValue},
       {"elastic_friction_rough", elasticFriction},
+      {"elastic_body_reachability", elasticBodyReachability},
       {"upper_bound_rows", upperBoundRows},
       {"duration_sum", durationSum},
       {"foothold_region", footholdRegion},

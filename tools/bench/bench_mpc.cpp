@@ -9,8 +9,8 @@
 /// and 1 ms), mean and largest iterations, the rate the solves would hold,
 /// the ticks over the 0.02 s deadline, the ticks that did not converge
 /// (infeasible, or at the iteration cap) and of those the ticks marked at
-/// the cap (their last iterate applied), the windows whose first interval
-/// was softened (elastic_start.h), and the final position error of the
+/// the cap (their last iterate applied), the windows whose held feet's
+/// reach rows took slack (elastic_start.h), and the final position error of the
 /// last run. Every window shape is assembled and analysed before each
 /// loop (the time it takes is printed, not counted in the ticks).
 ///
@@ -125,7 +125,7 @@ int main(int argc, char** argv) {
       "--warm-barrier", warm_barrier, "the barrier a warm start begins at (0: the loop's own)").option(
       "--max-iterations", max_iterations, "the most iterations a tick's solve may take (0: the solver's own)").option(
       "--tolerance", tolerance, "the tolerance of a tick's solve (0: the solver's own)").option(
-      "--elastic", elastic, "1: soften the rows a window's start state fixes (the loop's own), 0: keep them hard");
+      "--elastic", elastic, "1: the held feet's reach rows take an L1 slack (the loop's own), 0: they stay hard");
   if (const int status = command_line.parse(argc, argv); status >= 0) return status;
   std::shared_ptr<const Scenario> scenario;
   try {
