@@ -5,7 +5,9 @@
 /// body, the reach box of such a foot can lie out of reach: at the window's
 /// first interval, where the data alone fix the row, and over the next
 /// intervals of the run, which the body cannot turn back in time for. Every
-/// reach row of a held foot over that run takes an exact L1 slack,
+/// reach row of a held foot over that run (rigid_body; for the other models,
+/// whose box turns with the reference heading alone, over the first
+/// interval) takes an exact L1 slack,
 ///
 ///   min f + ρ Σ (s⁺ + s⁻)  s.t.  l ≤ g − s⁺ + s⁻ ≤ u,  s± ≥ 0,
 ///
@@ -28,10 +30,10 @@ constexpr const char* kReachBlock = "reachability";
 /// ρ, per metre of slack, in the objective's units. On quadruped_mpc as a
 /// rigid body (solved to 1e-6, the rows hard) the held feet's reach rows
 /// take multipliers up to 25 away from the push, and from 43 to 8 218 in
-/// the windows under it, which near the edge of their reach: those then
-/// take a slack below a millimetre rather than pay that price. A ρ of 10³
-/// or 10⁴ leaves 5 or 3 of the loop's 180 windows failed (restoration lets
-/// s⁺ and s⁻ grow together), 300 none.
+/// the windows under it; with ρ = 300 the loop's windows take slack only
+/// where the push has put a held foot out of reach (9 of 180, at most
+/// 19 mm). A ρ of 10³ or 10⁴ leaves 5 or 3 of the 180 windows failed
+/// (restoration lets s⁺ and s⁻ grow together), 300 none.
 constexpr double kStartSlackPenalty = 300.0;
 
 /// The slack a window's solution uses.

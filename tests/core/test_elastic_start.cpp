@@ -1,6 +1,7 @@
 /// The elastic stance of a receding window (core/problem/elastic_start.h):
 /// the reach rows of a foot held from the window's start take an L1 slack
-/// over the rest of its contact run. A window whose start puts such a foot
+/// over the rest of its contact run (the first interval where the body does
+/// not turn). A window whose start puts such a foot
 /// out of reach has no solution without them and one with them, its slack
 /// what the foot lies outside its box; a window that meets its boxes keeps
 /// its optimum; the slacks are states of their rows' knots.
@@ -70,13 +71,16 @@ TEST_P(ElasticStartByModel, EveryReachRowOfTheHeldRunHasASlackOfItsKnot) {
   const PlanningProblem pp = assemble(window(*plan, -0.05, true));
   const PlanningProblem plain = assemble(window(*plan, -0.05, false));
   EXPECT_TRUE(plain.layout.start_slacks.empty());
-  ASSERT_EQ(pp.layout.start_slacks.size(), static_cast<std::size_t>(3 * kHeldIntervals));  // x, y, z per interval
-  EXPECT_EQ(pp.problem.variableCount(), plain.problem.variableCount() + 6 * kHeldIntervals);
+  // x, y, z per interval: over the run where the body turns, else on the
+  // first interval, the one the data fix.
+  const int intervals = GetParam() == "rigid_body" ? kHeldIntervals : 1;
+  ASSERT_EQ(pp.layout.start_slacks.size(), static_cast<std::size_t>(3 * intervals));
+  EXPECT_EQ(pp.problem.variableCount(), plain.problem.variableCount() + 6 * intervals);
   EXPECT_EQ(pp.problem.constraintCount(), plain.problem.constraintCount());
   const StageMap& stages = pp.problem.stages();
   for (const StartSlackIndex& pair : pp.layout.start_slacks) {
     EXPECT_EQ(pair.leg, 0);
-    EXPECT_LT(pair.interval, kHeldIntervals);
+    EXPECT_LT(pair.interval, intervals);
     for (int j : {pair.plus, pair.minus}) {
       EXPECT_EQ(pp.problem.variableLower()[j], 0.0);
       EXPECT_EQ(pp.problem.linearCost()[j], kStartSlackPenalty);
