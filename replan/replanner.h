@@ -52,7 +52,8 @@ struct ReplanSettings {
   /// fraction of a millimetre and of a newton, not to the plan's 1e-6.
   double tolerance = 0.0;
   /// Whether the reach rows of the feet already down at a window's start
-  /// take an L1 slack over the rest of their contact run (elastic_start.h):
+  /// take an L1 slack over the rest of their contact run (rigid_body,
+  /// elastic_start.h):
   /// a window whose pushed start puts such a foot out of reach then still
   /// has a solution, its slack reported.
   bool elastic_start = true;

@@ -4,10 +4,9 @@
 /// stays there for the rest of its contact run. After a push has pitched the
 /// body, the reach box of such a foot can lie out of reach: at the window's
 /// first interval, where the data alone fix the row, and over the next
-/// intervals of the run, which the body cannot turn back in time for. Every
-/// reach row of a held foot over that run (rigid_body; for the other models,
-/// whose box turns with the reference heading alone, over the first
-/// interval) takes an exact L1 slack,
+/// intervals of the run, which the body cannot turn back in time for. Where
+/// the orientation is a variable (rigid_body) every reach row of a held
+/// foot over that run takes an exact L1 slack,
 ///
 ///   min f + ρ Σ (s⁺ + s⁻)  s.t.  l ≤ g − s⁺ + s⁻ ≤ u,  s± ≥ 0,
 ///
@@ -16,7 +15,12 @@
 /// meets its boxes keeps its optimum. The slacks are part of the window's
 /// shape whether they are needed or not, so its patterns, and a solver's
 /// analysis of them, stay from tick to tick; each pair belongs to the stage
-/// of its row's knot. Plans never have them (task.elastic_start).
+/// of its row's knot. Plans never have them (task.elastic_start), nor the
+/// windows of a box turned by the reference heading alone, which the body
+/// cannot pitch away: as columns of the stages' fronts, slacks over the
+/// held run cost the centroidal loop of quadruped_mpc 15 to 30 % a tick,
+/// and only on the first interval, where the next window has none to
+/// start them from, 0.8 iterations a tick; none of its windows needs one.
 
 #include <Eigen/Core>
 

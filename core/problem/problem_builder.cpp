@@ -441,16 +441,14 @@ void ProblemBuilder::addBoundaryConditions() {
 
 void ProblemBuilder::addStartSlacks() {
   const Scenario& s = *scenario_;
-  if (!s.task.elastic_start || layout_.interval_count == 0) return;
-  // The last interval of the contact run each held foot starts. With the
-  // box turned by the reference heading only the first interval's row is
-  // out of any iterate's reach (the data fix it); a body that pitches
-  // carries its box away for the rest of the run.
+  // A box that turns with the reference heading alone cannot be pitched
+  // away from a held foot: those windows keep their rows hard.
+  if (!s.task.elastic_start || !layout_.hasOrientation() || layout_.interval_count == 0) return;
+  // The last interval of the contact run each held foot starts.
   std::map<int, int> held_until;
   for (const auto& [leg, foot] : s.task.stance_feet) {
     const int run = layout_.schedule->runAt(0, leg);
-    if (run >= 0)
-      held_until[leg] = layout_.hasOrientation() ? layout_.schedule->runs()[static_cast<std::size_t>(run)].last : 0;
+    if (run >= 0) held_until[leg] = layout_.schedule->runs()[static_cast<std::size_t>(run)].last;
   }
   struct SoftRow {
     std::size_t block;

@@ -116,9 +116,9 @@ class ProblemBuilder {
   void addStoneRegions(const Seed& seed);
   void addCorridor(const Seed& seed);
   void addBoundaryConditions();
-  /// task.elastic_start: the L1 slacks of the reach rows of the feet held
-  /// from the start over their first contact run, or its first interval
-  /// where the orientation is not a variable (elastic_start.h).
+  /// task.elastic_start, where the orientation is a variable: the L1 slacks
+  /// of the reach rows of the feet held from the start over their first
+  /// contact run (elastic_start.h).
   void addStartSlacks();
   void addMomentumCost();
   /// rigid_body: eq (8) over the horizon and the orientation tracking term.

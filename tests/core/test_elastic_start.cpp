@@ -1,10 +1,11 @@
 /// The elastic stance of a receding window (core/problem/elastic_start.h):
 /// the reach rows of a foot held from the window's start take an L1 slack
-/// over the rest of its contact run (the first interval where the body does
-/// not turn). A window whose start puts such a foot
+/// over the rest of its contact run, where the body's orientation is a
+/// variable. A window whose start puts such a foot
 /// out of reach has no solution without them and one with them, its slack
 /// what the foot lies outside its box; a window that meets its boxes keeps
-/// its optimum; the slacks are states of their rows' knots.
+/// its optimum; the slacks are states of their rows' knots; a centroidal
+/// window has none.
 
 #include <gtest/gtest.h>
 
@@ -64,23 +65,18 @@ double firstSlack(const PlanningProblem& pp, const Eigen::VectorXd& x) {
   return 0.0;
 }
 
-class ElasticStartByModel : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(ElasticStartByModel, EveryReachRowOfTheHeldRunHasASlackOfItsKnot) {
-  const auto plan = scenarioFrom(trot(GetParam()));
+TEST(ElasticStart, EveryReachRowOfTheHeldRunHasASlackOfItsKnot) {
+  const auto plan = scenarioFrom(trot("rigid_body"));
   const PlanningProblem pp = assemble(window(*plan, -0.05, true));
   const PlanningProblem plain = assemble(window(*plan, -0.05, false));
   EXPECT_TRUE(plain.layout.start_slacks.empty());
-  // x, y, z per interval: over the run where the body turns, else on the
-  // first interval, the one the data fix.
-  const int intervals = GetParam() == "rigid_body" ? kHeldIntervals : 1;
-  ASSERT_EQ(pp.layout.start_slacks.size(), static_cast<std::size_t>(3 * intervals));
-  EXPECT_EQ(pp.problem.variableCount(), plain.problem.variableCount() + 6 * intervals);
+  ASSERT_EQ(pp.layout.start_slacks.size(), static_cast<std::size_t>(3 * kHeldIntervals));  // x, y, z per interval
+  EXPECT_EQ(pp.problem.variableCount(), plain.problem.variableCount() + 6 * kHeldIntervals);
   EXPECT_EQ(pp.problem.constraintCount(), plain.problem.constraintCount());
   const StageMap& stages = pp.problem.stages();
   for (const StartSlackIndex& pair : pp.layout.start_slacks) {
     EXPECT_EQ(pair.leg, 0);
-    EXPECT_LT(pair.interval, intervals);
+    EXPECT_LT(pair.interval, kHeldIntervals);
     for (int j : {pair.plus, pair.minus}) {
       EXPECT_EQ(pp.problem.variableLower()[j], 0.0);
       EXPECT_EQ(pp.problem.linearCost()[j], kStartSlackPenalty);
@@ -94,8 +90,8 @@ TEST_P(ElasticStartByModel, EveryReachRowOfTheHeldRunHasASlackOfItsKnot) {
   EXPECT_EQ(windowShape(*pp.scenario), windowShape(*window(*plan, 0.01, true)));
 }
 
-TEST_P(ElasticStartByModel, AStanceFootOutsideItsBoxTakesItsDistanceAsSlack) {
-  const auto plan = scenarioFrom(trot(GetParam()));
+TEST(ElasticStart, AStanceFootOutsideItsBoxTakesItsDistanceAsSlack) {
+  const auto plan = scenarioFrom(trot("rigid_body"));
   // Without slack no iterate meets the row the data fix.
   EXPECT_FALSE(solved(assemble(window(*plan, 0.004, false))).converged());
 
@@ -108,8 +104,8 @@ TEST_P(ElasticStartByModel, AStanceFootOutsideItsBoxTakesItsDistanceAsSlack) {
   EXPECT_NEAR(slack.largest, 0.004, 1e-6);
 }
 
-TEST_P(ElasticStartByModel, AWindowThatMeetsItsBoxesKeepsItsOptimum) {
-  const auto plan = scenarioFrom(trot(GetParam()));
+TEST(ElasticStart, AWindowThatMeetsItsBoxesKeepsItsOptimum) {
+  const auto plan = scenarioFrom(trot("rigid_body"));
   const PlanningProblem pp = assemble(window(*plan, -0.05, true));
   const PlanningProblem plain = assemble(window(*plan, -0.05, false));
   const SolverResult a = solved(pp), b = solved(plain);
@@ -121,7 +117,16 @@ TEST_P(ElasticStartByModel, AWindowThatMeetsItsBoxesKeepsItsOptimum) {
   EXPECT_LT((a.x.head(b.x.size()) - b.x).lpNorm<Eigen::Infinity>(), 1e-4);
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, ElasticStartByModel, ::testing::Values("centroidal", "rigid_body"));
+/// A box turned by the reference heading alone: the body cannot pitch it
+/// away, and the window's rows stay hard.
+TEST(ElasticStart, ACentroidalWindowHasNoSlacks) {
+  const auto plan = scenarioFrom(trot("centroidal"));
+  const PlanningProblem pp = assemble(window(*plan, -0.05, true));
+  const PlanningProblem plain = assemble(window(*plan, -0.05, false));
+  EXPECT_TRUE(pp.layout.start_slacks.empty());
+  EXPECT_EQ(pp.problem.variableCount(), plain.problem.variableCount());
+  EXPECT_EQ(pp.problem.linearCost().size(), 0);
+}
 
 /// The push's windows: a body pitched so far that a held foot stays out of
 /// reach for several intervals, the body unable to turn back in time.
