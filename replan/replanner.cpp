@@ -30,6 +30,13 @@ std::string vectorText(const Eigen::Vector3d& v) {
   return "[" + quantityText(v.x()) + ", " + quantityText(v.y()) + ", " + quantityText(v.z()) + "]";
 }
 
+/// kleg-ipm's push of a start with multipliers inside its bounds for a
+/// tick (solver.ipm.warm_start_bound_push, docs/solvers.md): 1e-4 keeps
+/// every window of quadruped_mpc's loop solved, 1e-2 pushes the held feet's
+/// slacks a centimetre out.
+constexpr const char* kTickBoundPushKey = "warm_start_bound_push";
+constexpr double kTickBoundPush = 1e-4;
+
 /// t_0/Δt: the plan's first interval.
 int firstInterval(const Scenario& plan) { return static_cast<int>(std::lround(plan.task.start_time / plan.gait.dt)); }
 
@@ -226,6 +233,12 @@ Replanner::Replanner(std::shared_ptr<const Scenario> plan, const ReplanSettings&
   // options' validation judges it.
   if (settings_.max_iterations != 0) options_.max_iterations = settings_.max_iterations;
   if (settings_.tolerance != 0.0) options_.tolerance = settings_.tolerance;
+  // A tick starts from the last solve shifted, all but optimal: kleg-ipm
+  // pushes it barely inside its bounds, unless the scenario says otherwise.
+  const auto given = std::find_if(options_.backend_settings.begin(), options_.backend_settings.end(),
+                                  [](const BackendSetting& s) { return s.key == kTickBoundPushKey; });
+  if (options_.name == "kleg-ipm" && given == options_.backend_settings.end())
+    options_.backend_settings.push_back({"ipm", kTickBoundPushKey, kTickBoundPush, "", 0});
   if (const std::string invalid = options_.validate(); !invalid.empty())
     throw std::invalid_argument("replanning: " + invalid);
 }

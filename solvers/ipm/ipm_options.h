@@ -15,11 +15,11 @@ struct IpmOptions {
   double bound_frac = 1e-2;                  ///< κ₂: least push inside two bounds, relative to their distance
   double mu_init = 1e-2;                     ///< μ₀ of a start that brings no barrier
   /// κ₁ of a start that brings a solve's multipliers (Ipopt's
-  /// warm_start_bound_push): that point is all but optimal, and pushed 1 cm
-  /// off its active bounds it is not. On quadruped_mpc's loop 1e-4 keeps
-  /// every window solved; 1e-3 leaves 6 of the rigid body's 180 failed,
-  /// 1e-6 one with optimized swings.
-  double warm_start_bound_push = 1e-4;
+  /// warm_start_bound_push). A replanning tick's start is the last solve's,
+  /// all but optimal, and pushed 1 cm off its active bounds it is not: the
+  /// loop sets 1e-4 (replan/replanner.h). A plan's start from another
+  /// problem's solution (solver.warm_start: drawn) keeps bound_push.
+  double warm_start_bound_push = 1e-2;
   double warm_start_mult_bound_push = 1e-3;  ///< a start's bound multiplier is at least this share of μ/gap
 
   // The barrier.
