@@ -17,7 +17,7 @@ struct IpmOptions {
   /// κ₁ of a start that brings a solve's multipliers (Ipopt's
   /// warm_start_bound_push). A replanning tick's start is the last solve's,
   /// all but optimal, and pushed 1 cm off its active bounds it is not: the
-  /// loop sets 1e-4 (replan/replanner.h). A plan's start from another
+  /// loop sets 1e-4 (replan/replanner.cpp). A plan's start from another
   /// problem's solution (solver.warm_start: drawn) keeps bound_push.
   double warm_start_bound_push = 1e-2;
   double warm_start_mult_bound_push = 1e-3;  ///< a start's bound multiplier is at least this share of μ/gap
