@@ -30,6 +30,13 @@ std::string vectorText(const Eigen::Vector3d& v) {
   return "[" + quantityText(v.x()) + ", " + quantityText(v.y()) + ", " + quantityText(v.z()) + "]";
 }
 
+/// kleg-ipm's push of a start with multipliers inside its bounds for a
+/// tick (solver.ipm.warm_start_bound_push, docs/solvers.md): 1e-4 keeps
+/// every window of quadruped_mpc's loop solved, 1e-2 pushes the held feet's
+/// slacks a centimetre out.
+constexpr const char* kTickBoundPushKey = "warm_start_bound_push";
+constexpr double kTickBoundPush = 1e-4;
+
 /// t_0/Δt: the plan's first interval.
 int firstInterval(const Scenario& plan) { return static_cast<int>(std::lround(plan.task.start_time / plan.gait.dt)); }
 
@@ -87,8 +94,8 @@ Eigen::Vector3d WindowSolve::comAt(int knot) const {
 namespace {
 
 /// Per variable of `next`, the variable of `previous` at the same absolute
-/// time (knot states and optimized swing feet, and forces and footholds of a
-/// leg down in both), or −1.
+/// time (knot states and optimized swing feet, forces and footholds of a
+/// leg down in both, the slacks of a foot held in both), or −1.
 std::vector<int> shiftedVariables(const Layout& P, const Layout& L, int shift, int n) {
   std::vector<int> from(static_cast<std::size_t>(n), -1);
   const auto link = [&](int to_index, int from_index) {
@@ -113,6 +120,14 @@ std::vector<int> shiftedVariables(const Layout& P, const Layout& L, int shift, i
       link(L.footholdIndex(i, leg), P.footholdIndex(j, leg));
     }
   }
+  // The slacks of a held foot's reach row, where the previous window held
+  // it too.
+  for (const StartSlackIndex& to : L.start_slacks)
+    for (const StartSlackIndex& at : P.start_slacks)
+      if (at.interval == to.interval + shift && at.leg == to.leg && at.axis == to.axis) {
+        from[static_cast<std::size_t>(to.plus)] = at.plus;
+        from[static_cast<std::size_t>(to.minus)] = at.minus;
+      }
   return from;
 }
 
@@ -218,6 +233,12 @@ Replanner::Replanner(std::shared_ptr<const Scenario> plan, const ReplanSettings&
   // options' validation judges it.
   if (settings_.max_iterations != 0) options_.max_iterations = settings_.max_iterations;
   if (settings_.tolerance != 0.0) options_.tolerance = settings_.tolerance;
+  // A tick starts from the last solve shifted, all but optimal: kleg-ipm
+  // pushes it barely inside its bounds, unless the scenario says otherwise.
+  const auto given = std::find_if(options_.backend_settings.begin(), options_.backend_settings.end(),
+                                  [](const BackendSetting& s) { return s.key == kTickBoundPushKey; });
+  if (options_.name == "kleg-ipm" && given == options_.backend_settings.end())
+    options_.backend_settings.push_back({"ipm", kTickBoundPushKey, kTickBoundPush, "", 0});
   if (const std::string invalid = options_.validate(); !invalid.empty())
     throw std::invalid_argument("replanning: " + invalid);
 }
@@ -286,6 +307,7 @@ std::shared_ptr<Scenario> Replanner::windowOf(int first, const BodyState& state,
   window->task.start_state.ang_mom = state.ang_mom;
   if (plan_->model == Model::rigid_body) window->task.start_state.orientation = state.orientation;
   window->task.stance_feet = stance_feet;
+  window->task.elastic_start = settings_.elastic_start;
   window->solver.warm_start.clear();
   return window;
 }
@@ -342,7 +364,6 @@ Replanner::Shape& Replanner::shapeOf(const std::string& key, const std::shared_p
       throw;
     }
     shape.workspace = solver_->prepare(shape.problem->problem);
-    if (settings_.elastic_start) shape.elastic = std::make_unique<ElasticStart>(*shape.problem);
   }
   return shape;
 }
@@ -369,7 +390,6 @@ WindowSolve Replanner::solve(int first, const BodyState& state, const std::map<i
   const std::shared_ptr<Scenario> window = windowOf(first, state, stance_feet);
   Shape& shape = tickShape(first, stance_feet, window, tick.assembled);
   const std::shared_ptr<PlanningProblem>& problem = shape.problem;
-  if (shape.elastic) tick.start_slack = shape.elastic->apply(*problem);
   StartPoint point;
   point.x = problem->problem.initialGuess();
   if (settings_.warm_start && previous_) {
@@ -387,6 +407,7 @@ WindowSolve Replanner::solve(int first, const BodyState& state, const std::map<i
   tick.setup_seconds = secondsSince(start);
   tick.result = solver_->solvePrepared(problem->problem, options_, point, shape.workspace.get());
   tick.cpu_seconds = threadSeconds() - cpu_start;
+  tick.start_slack = startSlackOf(problem->layout, tick.result.x, options_.tolerance);
   if (tick.result.usable()) previous_ = tick;
   return tick;
 }
