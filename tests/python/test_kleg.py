@@ -272,11 +272,13 @@ def test_threads_plan_in_parallel():
     once use two cores: their CPU times add up to more than the wall time of
     the section, which threads taking turns under the GIL cannot do.
 
-    A loaded machine may not give this process two cores at a time. Each
-    round therefore also measures a control known to run in parallel
-    (hashlib releases the GIL on large buffers); only when the control
-    could not overlap either, in every round, does the test fall back to
-    asserting that one thread spends CPU inside plans while the other is
+    A loaded machine may not give this process two cores at a time, and
+    the cores it gives come and go as other processes run. Each round
+    therefore measures a control known to run in parallel (hashlib releases
+    the GIL on large buffers) just before and just after the plans; a round
+    counts against the plans only when the control overlapped on both sides
+    of it. When no round had two cores on both sides, the test falls back
+    to asserting that one thread spends CPU inside plans while the other is
     inside one (with the GIL held it could not run at all)."""
     import hashlib
 
@@ -288,15 +290,22 @@ def test_threads_plan_in_parallel():
         objectives.extend(kleg.plan(scenario).objective for _ in range(12))
 
     data = bytes(1 << 24)
+
+    def control():
+        return cpu_overlap(lambda: [hashlib.sha256(data).digest() for _ in range(4)])
+
     rounds = []
-    for _ in range(6):
-        rounds.append((cpu_overlap(plans), cpu_overlap(lambda: [hashlib.sha256(data).digest() for _ in range(4)])))
-        if rounds[-1][0] > 1.25:
+    for _ in range(8):
+        before = control()
+        overlap = cpu_overlap(plans)
+        rounds.append((before, overlap, control()))
+        if overlap > 1.25:
             break
     assert objectives and set(objectives) == {expected}
-    if rounds[-1][0] > 1.25:
+    if rounds[-1][1] > 1.25:
         return
-    assert all(control <= 1.25 for _, control in rounds), f"(plans, control) CPU / wall per round: {rounds}"
+    two_cores = [r for r in rounds if min(r[0], r[2]) > 1.25]
+    assert not two_cores, f"(control before, plans, control after) CPU / wall per round: {rounds}"
     assert_plans_while_another_plans()
 
 
