@@ -27,7 +27,7 @@ file(GLOB KLEG_JOINT_SPACE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE
 list(REMOVE_ITEM KLEG_TEST_SOURCES ${KLEG_JOINT_SPACE_TEST_SOURCES})
 # A backend's own tests only where it is built.
 foreach(backend ipopt:ipopt_solver nlopt_slsqp:nlopt_slsqp ceres:ceres_solver kleg_ipm:ipm_solver kleg_ipm:ipm_durations
-        kleg_ipm:ipm_parts kleg_ipm:ipm_steps kleg_ipm:ipm_options_cli kleg_ipm:ipm_swings)
+        kleg_ipm:ipm_parts kleg_ipm:ipm_steps kleg_ipm:ipm_diagonal_columns kleg_ipm:ipm_options_cli kleg_ipm:ipm_swings)
   string(REPLACE ":" ";" pair ${backend})
   list(GET pair 0 name)
   list(GET pair 1 file)

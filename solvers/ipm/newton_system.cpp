@@ -32,7 +32,9 @@ NewtonSystem::NewtonSystem(const Problem& problem, const std::vector<char>& fixe
       hessian_pattern_(problem.hessianPattern()) {
   // Sized, not zeroed: each is written whole before it is read.
   for (VectorXd* p : {&sigma_x_, &diag_, &deficit_, &rx_, &cond_, &res_x_, &corr_x_}) p->resize(n_);
-  for (VectorXd* p : {&sigma_s_, &weight_, &dtrue_, &rs_, &rc_, &jdx_, &res_c_, &corr_y_, &corr_c_}) p->resize(m_);
+  for (VectorXd* p : {&sigma_s_, &weight_, &dtrue_, &rs_, &rc_, &jdx_, &res_c_, &corr_y_, &corr_c_, &condensed_d_,
+                      &condensed_b_})
+    p->resize(m_);
 }
 
 NewtonSystem::~NewtonSystem() {
@@ -42,10 +44,23 @@ NewtonSystem::~NewtonSystem() {
 void NewtonSystem::useFactorization(const Problem& problem, StagedKkt* prepared) {
   if (prepared && prepared->madeFor(problem, fixed_)) {
     kkt_ = prepared;
-    return;
+  } else {
+    borrowed_ = borrowStagedKkt(problem, fixed_);
+    kkt_ = borrowed_.get();
   }
-  borrowed_ = borrowStagedKkt(problem, fixed_);
-  kkt_ = borrowed_.get();
+  diagonal_columns_ = &kkt_->diagonalColumns();
+}
+
+void NewtonSystem::condenseDiagonalColumns() {
+  const std::vector<double>& jacobian = derivatives_.jacobian;
+  for (const DiagonalColumn& c : *diagonal_columns_) condensed_d_[c.row] = dtrue_[c.row];
+  for (const DiagonalColumn& c : *diagonal_columns_) {
+    const double a = jacobian[static_cast<std::size_t>(c.entry)];
+    condensed_d_[c.row] += a * a / diag_[c.column];
+  }
+  for (const DiagonalColumn& c : *diagonal_columns_)
+    if (kind_[c.row] != RowKind::kFree)
+      weight_[c.row] = 1.0 / (condensed_d_[c.row] + options_.jacobian_regularization_value);
 }
 
 void NewtonSystem::weighRow(int r, double delta, const RestorationTerms* restoration) {
@@ -148,6 +163,7 @@ void NewtonSystem::dominanceDeficits(const std::vector<double>& hessian) {
 }
 
 bool NewtonSystem::factorCounted(const double* hessian, const double* jacobian) {
+  condenseDiagonalColumns();
   if (!kkt_->factor(hessian, jacobian, diag_, weight_)) {
     ++count_.failed_factorizations;
     return false;
@@ -158,18 +174,34 @@ bool NewtonSystem::factorCounted(const double* hessian, const double* jacobian) 
 }
 
 void NewtonSystem::regularizedSolve(const VectorXd& a, const VectorXd& b, VectorXd& u, VectorXd& v, VectorXd& ju) {
+  // A diagonal column j of row r leaves u_j = (a_j − J_rj v_r) / d_j, which
+  // takes J_rj a_j / d_j off b_r (its J_rj² / d_j is in W_r already).
+  const std::vector<double>& jacobian = derivatives_.jacobian;
+  const VectorXd* rows = &b;
+  if (!diagonal_columns_->empty()) {
+    condensed_b_ = b;
+    for (const DiagonalColumn& c : *diagonal_columns_)
+      condensed_b_[c.row] -= jacobian[static_cast<std::size_t>(c.entry)] * a[c.column] / diag_[c.column];
+    rows = &condensed_b_;
+  }
+  const VectorXd& rhs = *rows;
   // Condensed: M u = a + Jᵀ W b, v = W (J u − b). Rows the fronts keep as
   // slots take their part of the right-hand side and give their multiplier
   // themselves.
-  for (int r = 0; r < m_; ++r) ju[r] = kkt_->keepsRow(r) ? 0.0 : weight_[r] * b[r];
+  for (int r = 0; r < m_; ++r) ju[r] = kkt_->keepsRow(r) ? 0.0 : weight_[r] * rhs[r];
   derivatives_.multiplyJacobianTransposed(ju, cond_);
   for (int j = 0; j < n_; ++j) u[j] = fixed_[j] ? 0.0 : a[j] + cond_[j];
-  kkt_->solve(u, b, v);
+  kkt_->solve(u, rhs, v);  // 0 in the diagonal columns
   ++count_.solves;
   count_.solve_flops += 2.0 * kkt_->solveOperations();
   derivatives_.multiplyJacobian(u, ju);
   for (int r = 0; r < m_; ++r)
-    if (weight_[r] == 0.0 || !kkt_->keepsRow(r)) v[r] = weight_[r] * (ju[r] - b[r]);
+    if (weight_[r] == 0.0 || !kkt_->keepsRow(r)) v[r] = weight_[r] * (ju[r] - rhs[r]);
+  for (const DiagonalColumn& c : *diagonal_columns_) {
+    const double entry = jacobian[static_cast<std::size_t>(c.entry)];
+    u[c.column] = (a[c.column] - entry * v[c.row]) / diag_[c.column];
+    ju[c.row] += entry * u[c.column];
+  }
 }
 
 double NewtonSystem::residualNorm(const VectorXd& a, const VectorXd& b, const VectorXd& u, const VectorXd& v) {

@@ -8,7 +8,9 @@
 /// to M = H + Σ_x + δ_w I + Jᵀ W J over StagedKkt (W = (D + δ_c)⁻¹, δ_c the
 /// dual regularization), the inertia correction by δ_w, iterative
 /// refinement against the unregularized system, and the recovery of the
-/// full step (Δx, Δs, Δy, Δz, Δv) from the reduced solve.
+/// full step (Δx, Δs, Δy, Δz, Δv) from the reduced solve. The diagonal
+/// columns (diagonal_columns.h) are condensed into their rows' D before M
+/// is formed and recovered from Δy after each solve.
 
 #include <Eigen/Core>
 #include <memory>
@@ -99,6 +101,9 @@ class NewtonSystem {
   /// The row weights and D for the regularization δ (and restoration's
   /// elastic pair, when given).
   void weighRow(int r, double delta, const RestorationTerms* restoration);
+  /// The weights of the diagonal columns' rows with their columns condensed,
+  /// W_r = (D_r + Σ_j J_rj² / d_j + δ_c)⁻¹, at the diagonal d of this attempt.
+  void condenseDiagonalColumns();
   /// Solves the reduced system for (a, b), refining unless `refine` is
   /// false; results in (u, v), J u left in jdx_.
   void solveReduced(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Eigen::VectorXd& u, Eigen::VectorXd& v,
@@ -119,6 +124,7 @@ class NewtonSystem {
   const IpmOptions& options_;
   const SparsityPattern& hessian_pattern_;  // the Problem's, which outlives the solve
   StagedKkt* kkt_ = nullptr;            // prepared_ or borrowed_
+  const std::vector<DiagonalColumn>* diagonal_columns_ = nullptr;  // kkt_'s, left out of its fronts
   std::unique_ptr<StagedKkt> borrowed_;  // null when the caller lent its own
 
   Eigen::VectorXd sigma_x_, sigma_s_;  // Σ of the variables' and the slacks' bounds
@@ -127,6 +133,7 @@ class NewtonSystem {
   Eigen::VectorXd dtrue_;              // D, the unregularized dual diagonal
   Eigen::VectorXd rx_, rs_, rc_;       // right-hand sides
   Eigen::VectorXd cond_, jdx_, res_x_, res_c_, corr_x_, corr_y_, corr_c_;
+  Eigen::VectorXd condensed_d_, condensed_b_;  // the rows' D and right-hand side with the diagonal columns condensed
   double delta_w_ = 0.0, delta_w_last_ = 0.0, largest_shift_ = 0.0, deficit_max_ = 0.0;
   LinearAlgebraCount count_;
 };

@@ -11,10 +11,15 @@ namespace {
 // condensed fronts' multiply-adds.
 constexpr double kSplitShare = 0.8;
 
+bool hasFiniteBound(const Problem& problem, int j) {
+  return std::isfinite(problem.variableLower()[j]) || std::isfinite(problem.variableUpper()[j]);
+}
+
 }  // namespace
 
 StagedKkt::StagedKkt(const Problem& problem, const std::vector<char>& fixed, FrontForm form)
-    : layout_(analyseStages(problem, fixed)),
+    : diagonal_columns_(kleg::diagonalColumns(problem, fixed)),
+      layout_(analyseStages(problem, leftOutOfFronts(fixed, diagonal_columns_))),
       condensed_(layout_),
       jacobian_pattern_(problem.jacobianPattern()),
       hessian_pattern_(problem.hessianPattern()),
@@ -22,6 +27,8 @@ StagedKkt::StagedKkt(const Problem& problem, const std::vector<char>& fixed, Fro
       fixed_(fixed),
       constraint_count_(problem.constraintCount()),
       variable_count_(problem.variableCount()) {
+  bounded_.resize(static_cast<std::size_t>(variable_count_));
+  for (int j = 0; j < variable_count_; ++j) bounded_[j] = hasFiniteBound(problem, j);
   jacobian_order_ = JacobianOrder(problem.jacobianPattern(), constraint_count_, variable_count_, fixed);
   if (form == FrontForm::kCondensed) return;
   split_ = SplitFronts(layout_, form == FrontForm::kSplit ? HUGE_VAL : kSplitShare * condensed_.operations());
@@ -36,6 +43,8 @@ bool StagedKkt::madeFor(const Problem& problem, const std::vector<char>& fixed) 
     return false;
   for (std::size_t j = 0; j < map.spans.size(); ++j)
     if (map.spans[j].first != stage_map_.spans[j].first || map.spans[j].last != stage_map_.spans[j].last) return false;
+  for (int j = 0; j < variable_count_; ++j)
+    if (hasFiniteBound(problem, j) != static_cast<bool>(bounded_[j])) return false;
   return true;
 }
 
@@ -49,6 +58,7 @@ std::size_t StagedKkt::bytes() const {
     indices += front.variables.size() + front.next.size() + r * (r + 1) / 2;
   }
   if (!split_.empty()) values *= 2, indices *= 2;
+  indices += 3 * diagonal_columns_.size();
   for (const std::vector<int>* v : {&layout_.row_start, &layout_.row_entry, &layout_.row_position,
                                     &layout_.rows_by_front, &layout_.hessian_by_front, &layout_.pivot_front,
                                     &layout_.pivot_position, &jacobian_pattern_.rows, &jacobian_pattern_.cols,

@@ -19,6 +19,10 @@
 /// exact for any problem, it only grows wider. Everything is sized at
 /// construction; factor() and solve() do not allocate.
 ///
+/// The diagonal columns (diagonal_columns.h) stay out of the fronts: the
+/// caller condenses each into its row's weight and recovers it after the
+/// solve.
+///
 /// The parts: the analysis of the stages into the fronts' layout
 /// (stage_analysis.h), and the two forms of the fronts over it, condensed
 /// (condensed_fronts.h) and split (split_fronts.h); this class picks the
@@ -30,6 +34,7 @@
 
 #include "kleg/core/nlp/problem.h"
 #include "kleg/solvers/ipm/condensed_fronts.h"
+#include "kleg/solvers/ipm/diagonal_columns.h"
 #include "kleg/solvers/ipm/front_layout.h"
 #include "kleg/solvers/ipm/jacobian_order.h"
 #include "kleg/solvers/ipm/split_fronts.h"
@@ -42,7 +47,8 @@ enum class FrontForm { kCheapest, kCondensed, kSplit };
 
 class StagedKkt {
  public:
-  /// Analyses the patterns of `problem`; variables with fixed[j] stay out.
+  /// Analyses the patterns of `problem`; variables with fixed[j] and the
+  /// diagonal columns stay out.
   StagedKkt(const Problem& problem, const std::vector<char>& fixed, FrontForm form = FrontForm::kCheapest);
 
   /// Assembles M from Hessian values (the Problem's pattern), Jacobian
@@ -52,7 +58,7 @@ class StagedKkt {
   bool factor(const double* hessian, const double* jacobian, const Eigen::VectorXd& diagonal,
               const Eigen::VectorXd& row_weight);
 
-  /// Solves M x = b in place; fixed variables get 0.
+  /// Solves M x = b in place; fixed variables and diagonal columns get 0.
   void solve(Eigen::VectorXd& b);
   /// The same for M x = b + Jᵀ diag(w) c with, where the fronts were split,
   /// the kept rows' part of Jᵀ diag(w) c left out of b: each kept row r then
@@ -68,7 +74,9 @@ class StagedKkt {
   double factorOperations() const { return split_factored_ ? split_.operations() : condensed_.operations(); }
   double solveOperations() const { return split_factored_ ? split_.solveOperations() : condensed_.solveOperations(); }
 
-  /// The order of J's entries for the products with J and Jᵀ.
+  /// The columns left out of the fronts for the caller to condense.
+  const std::vector<DiagonalColumn>& diagonalColumns() const { return diagonal_columns_; }
+  /// The order of J's entries (of every free column) for the products with J and Jᵀ.
   const JacobianOrder& jacobianOrder() const { return jacobian_order_; }
 
   int frontCount() const { return static_cast<int>(layout_.fronts.size()); }
@@ -91,6 +99,7 @@ class StagedKkt {
   bool madeFor(const Problem& problem, const std::vector<char>& fixed) const;
 
  private:
+  std::vector<DiagonalColumn> diagonal_columns_;
   FrontLayout layout_;
   CondensedFronts condensed_;  // always: it decides where the split's blocks are not definite
   SplitFronts split_;          // empty: the condensed fronts only
@@ -100,6 +109,7 @@ class StagedKkt {
   SparsityPattern jacobian_pattern_, hessian_pattern_;
   StageMap stage_map_;
   std::vector<char> fixed_;
+  std::vector<char> bounded_;  // per variable: a finite bound, which makes a column diagonal
   int constraint_count_ = 0;
   int variable_count_ = 0;
 };
