@@ -42,20 +42,21 @@ struct ChainOptions {
   bool second_slack_fixed = false;
 };
 
-/// x_{i+1} = x_i + 0.1 u_i + 0.05 x_i², each x_i + 0.2 x_i² in ±0.3 with an
+/// x_{i+1} = x_i + 0.1 u_i + 0.05 x_i², each x_i + 0.2 x_i² in ±0.02 with an
 /// L1 slack pair, u_0 = 0.8 with one too; x pulled to 1.2 sin(0.7 i).
 Problem elasticChain(const ChainOptions& o = {}) {
   RowWriter row;
   for (int i = 0; i + 1 < kStages; ++i)
     row({{0, 2 * i + 2, 1.0, 0.0}, {0, 2 * i, -1.0, -0.05}, {0, 2 * i + 1, -0.1, 0.0}}, 0.0, 0.0);
   for (int i = 0; i < kStages; ++i)
-    row({{0, 2 * i, 1.0, 0.2}, {0, slackOf(i), -1.0, 0.0}, {0, slackOf(i) + 1, 1.0, 0.0}}, -0.3, 0.3);
+    row({{0, 2 * i, 1.0, 0.2}, {0, slackOf(i), -1.0, 0.0}, {0, slackOf(i) + 1, 1.0, 0.0}}, -0.02, 0.02);
   row({{0, 1, 1.0, 0.0}, {0, kEqualityPair, -1.0, 0.0}, {0, kEqualityPair + 1, 1.0, 0.0}}, 0.8, 0.8);
   std::vector<std::unique_ptr<ConstraintBlock>> blocks;
   blocks.push_back(std::make_unique<PolynomialRows>(row.terms, row.bounds));
 
   VariableBlock states = boxedVariables("x", 2 * kStages);
   VariableBlock slacks = boxedVariables("s", 2 * kStages + 2);
+  slacks.offset = 2 * kStages;
   slacks.lower.setZero();
   slacks.upper.setConstant(HUGE_VAL);
   if (o.first_slack_unbounded) slacks.lower[0] = -HUGE_VAL;
@@ -144,11 +145,12 @@ TEST(IpmDiagonalColumns, CondensingThemKeepsTheIteratesOfTheSolveThatCarriesThem
   EXPECT_EQ(a.iterations, b.iterations);
   EXPECT_NEAR(a.objective, b.objective, 1e-10 * std::abs(b.objective));
   EXPECT_LE((a.x - b.x).lpNorm<Eigen::Infinity>(), 1e-8);
-  // The penalty is below the reach rows' multipliers: some slacks take value,
-  // the equality row's included (|u_0 − 0.8| is dearer than ρ).
+  // The penalty is below some rows' multipliers: their slacks take value,
+  // on reach rows and on the equality row alike.
   double largest = 0.0;
   for (int i = 0; i < kStages; ++i) largest = std::max({largest, a.x[slackOf(i)], a.x[slackOf(i) + 1]});
   EXPECT_GT(largest, 1e-2);
+  EXPECT_GT(a.x[kEqualityPair] + a.x[kEqualityPair + 1], 0.1);
   const SolverOptions reference = [&] {
     SolverOptions r = options;
     r.name = "ipopt";
