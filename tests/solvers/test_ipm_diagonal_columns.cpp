@@ -4,11 +4,12 @@
 /// leave them out and are narrower for it; and the solve that condenses
 /// them takes the iterates of the same problem with the slacks in the fronts
 /// (a zero-weight cost on them makes them not diagonal), to rounding, at
-/// Ipopt's optimum. A rigid-body window's held-foot slacks leave its fronts
+/// Ipopt's optimum, and allocates nothing in its iterations. A rigid-body window's held-foot slacks leave its fronts
 /// as wide as those of the window without them.
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -23,6 +24,9 @@
 #include "support/boxed_variables.h"
 #include "support/polynomial_rows.h"
 #include "support/test_scenarios.h"
+
+/// Every operator new of the test program (test_ipm_solver.cpp counts them).
+extern std::atomic<long> g_allocations;
 
 namespace kleg::test {
 namespace {
@@ -160,6 +164,22 @@ TEST(IpmDiagonalColumns, CondensingThemKeepsTheIteratesOfTheSolveThatCarriesThem
   const SolverResult ipopt = makeSolver("ipopt")->solve(condensed, reference);
   ASSERT_TRUE(ipopt.converged()) << ipopt.brief();
   EXPECT_NEAR(a.objective, ipopt.objective, 1e-6 * std::abs(ipopt.objective));
+}
+
+TEST(IpmDiagonalColumns, CondensingThemAllocatesNothingInTheIterations) {
+  const Problem problem = elasticChain();
+  const auto allocationsWithin = [&](int iterations) {
+    SolverOptions options;
+    options.name = "kleg-ipm";
+    options.verbose = false;
+    options.max_iterations = iterations;
+    const long before = g_allocations.load();
+    const SolverResult result = makeSolver("kleg-ipm")->solve(problem, options);
+    EXPECT_EQ(result.iterations, iterations) << result.brief();
+    return g_allocations.load() - before;
+  };
+  allocationsWithin(1);  // what a first solve of the process sets up once
+  EXPECT_EQ(allocationsWithin(1), allocationsWithin(4));
 }
 
 /// The rigid-body trot's window from interval 12, 15 intervals long, leg 0
