@@ -50,6 +50,7 @@ InteriorPoint::InteriorPoint(const Problem& problem, const SolverOptions& option
       derivatives_(problem, fixed_),
       newton_(problem, fixed_, kind_, bounds_, derivatives_, ipm),
       filter_(ipm),
+      correctors_(ipm, n_, m_),
       restoration_(*this, ipm, n_, m_) {
   // Sized once: the iterations do not allocate.
   point_.resize(n_, m_);
@@ -206,9 +207,8 @@ void InteriorPoint::adaptBarrier(double mu_min, const Errors& error) {
   // second-order terms, so the regularized solve is accurate enough.
   computeStep(point_.c, /*refine=*/false);
   mu_ = mu;
-  double alpha_primal = 1.0, alpha_dual = 1.0;
-  fractionsToBoundary(1.0, alpha_primal, alpha_dual);
-  const double mean_affine = meanComplementarity(alpha_primal, alpha_dual);
+  const StepFractions affine = fractionsToBoundary(bounds_, point_, step_, 1.0);
+  const double mean_affine = meanComplementarity(affine.primal, affine.dual);
   const double sigma = mean > 0.0 ? std::pow(std::max(0.0, mean_affine) / mean, ipm_.predictor_sigma_power) : 1.0;
   record_.mean_affine = mean_affine, record_.sigma = sigma;
   const double next = std::max(mu_min, std::min(mu_, sigma * mean));
@@ -219,15 +219,9 @@ void InteriorPoint::adaptBarrier(double mu_min, const Errors& error) {
   bounds_.forEach(point_.x, point_.s, [&](const Bound& b) { cross_[b] = step_.dgap(b) * step_.dz(b); });
   cross_in_use_ = &cross_;
   computeStep(point_.c);
-}
-
-void InteriorPoint::fractionsToBoundary(double tau, double& alpha_primal, double& alpha_dual) const {
-  alpha_primal = 1.0, alpha_dual = 1.0;
-  bounds_.forEach(point_.x, point_.s, [&](const Bound& b) {
-    limitToBoundary(tau, b.gap, step_.dgap(b), alpha_primal);
-    const double z = point_.z(b), dz = step_.dz(b);
-    if (dz < 0.0 && z > 0.0) alpha_dual = std::min(alpha_dual, -tau * z / dz);
-  });
+  int correctors = 0;
+  cross_in_use_ = &correctors_.improve(newton_, bounds_, point_, mu_, tau_, cross_, step_, correctors);
+  record_.centrality_correctors = correctors;
 }
 
 double InteriorPoint::fractionToBoundary(double tau) const {
@@ -252,6 +246,7 @@ void InteriorPoint::trialPoint(double alpha, const VectorXd& dx, const VectorXd&
 
 void InteriorPoint::acceptTrial(double alpha, const Feasibility& trial) {
   const double alpha_z = dualFractionToBoundary(tau_);
+  record_.alpha_dual = alpha_z;
   log_barrier_known_ = false;  // x moves: its barrier is not known yet
   point_.x.swap(trial_.x);
   point_.s.swap(trial_.s);

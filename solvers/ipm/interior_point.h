@@ -13,6 +13,7 @@
 
 #include "kleg/solvers/evaluation_failure.h"
 #include "kleg/solvers/ipm/bounds.h"
+#include "kleg/solvers/ipm/centrality_correctors.h"
 #include "kleg/solvers/ipm/derivatives.h"
 #include "kleg/solvers/ipm/filter.h"
 #include "kleg/solvers/ipm/ipm_options.h"
@@ -104,7 +105,8 @@ class InteriorPoint {
   /// Mehrotra's predictor–corrector: the affine-scaling step (μ = 0) of the
   /// current factorization gives σ = (μ̄_aff / μ̄)³ and μ ← max(μ_min,
   /// min(μ, σ μ̄)); the step is then recomputed for the new μ with the
-  /// predictor's second-order terms taken off the complementarity. Far
+  /// predictor's second-order terms taken off the complementarity, and
+  /// improved by centrality correctors (centrality_correctors.h). Far
   /// from feasible (largest violation above κ μ̄) it leaves μ and computes
   /// the plain step. `error`: the iterate's errors.
   void adaptBarrier(double mu_min, const Errors& error);
@@ -119,8 +121,6 @@ class InteriorPoint {
   }
   double fractionToBoundary(double tau) const;
   double dualFractionToBoundary(double tau) const;
-  /// Both fractions to the boundary, of the primal and the dual step, in one pass.
-  void fractionsToBoundary(double tau, double& alpha_primal, double& alpha_dual) const;
   void trialPoint(double alpha, const Eigen::VectorXd& dx, const Eigen::VectorXd& ds);
   /// Where the line search starts: θ₀, φ₀ and the slope ∇φᵀd along the step.
   struct SearchStart {
@@ -208,6 +208,7 @@ class InteriorPoint {
   double log_barrier_ = 0.0;
   bool log_barrier_known_ = false;
   Filter filter_;
+  CentralityCorrectors correctors_;
   int iterations_ = 0;
   StartPoint* end_ = nullptr;  // where run() stores the last point
   IterationTrace* trace_ = nullptr;

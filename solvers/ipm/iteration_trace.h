@@ -25,6 +25,8 @@ struct IterationRecord {
   double theta = kNone;             ///< θ after the step
   double hessian_perturbation = kNone;  ///< the most the factorization the step came from added to a diagonal entry
   double alpha_max = kNone;         ///< the fraction to the boundary of the step; none: a tiny step, taken whole
+  int centrality_correctors = 0;    ///< the centrality correctors kept in the step (centrality_correctors.h)
+  double alpha_dual = kNone;        ///< the bound multipliers' step length taken
 };
 
 using IterationTrace = std::vector<IterationRecord>;
