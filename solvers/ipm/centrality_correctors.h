@@ -13,7 +13,8 @@
 /// (at least −β_max μ) added to the right-hand side of its complementarity
 /// row: a corrector changes the target of z gap = μ alone, so the rows and
 /// the dual residual are still met by the new step. It is kept when its
-/// smaller fraction to the boundary grows by at least γ δ_α, and at most
+/// smaller fraction to the boundary grows by at least γ of what the trial
+/// asked, γ (min(α̃_p, α̃_d) − min(α_p, α_d)), and at most
 /// max_centrality_correctors are tried. A step whose fractions are both 1
 /// tries none, so that a step taken whole stays what it was.
 

@@ -33,11 +33,11 @@ struct IpmOptions {
   double predictor_sigma_power = 3.0;           ///< σ = (μ̄_aff / μ̄)^this
 
   // Gondzio's centrality correctors of the predictor–corrector step (centrality_correctors.h).
-  int max_centrality_correctors = 2;       ///< K: at most this many correctors per step; 0: none
+  int max_centrality_correctors = 1;       ///< K: at most this many correctors per step; 0: none
   double centrality_step_increase = 0.1;   ///< δ_α: the trial step is min(1, α + δ_α)
   double centrality_beta_min = 0.1;        ///< β_min: products below β_min μ are raised to it
   double centrality_beta_max = 10.0;       ///< β_max: products above β_max μ are lowered to it
-  double centrality_acceptance = 0.1;      ///< γ: a corrector is kept when its fraction grows by γ δ_α
+  double centrality_acceptance = 0.1;      ///< γ: a corrector is kept when its fraction gains γ of what the trial asked
 
   // The filter line search.
   double theta_max_fact = 1e4;   ///< θ_max = this × max(1, θ₀)
