@@ -3,7 +3,8 @@
 /// on a circle), feasibility restoration, entered where the line search fails and left
 /// once the filter takes the point (and Wächter and Biegler's example), and
 /// Mehrotra's predictor–corrector (σ from the affine-scaling step, μ from
-/// σ, and the plain step while the rows are far from met). The method's
+/// σ, and the plain step while the rows are far from met), Gondzio's
+/// centrality correctors on a cut step and none on a whole one. The method's
 /// IterationTrace shows what each iteration did.
 
 #include <gtest/gtest.h>
@@ -263,6 +264,62 @@ TEST(IpmMehrotra, FarFromTheRowsItTakesThePlainStepAndLeavesMu) {
   EXPECT_EQ(first.mu, first.mu_before);
   // Once the row is met, the predictor takes over.
   EXPECT_FALSE(std::isnan(run.trace.back().sigma));
+}
+
+// ---------------------------------------------------------------------------
+// Gondzio's centrality correctors
+// ---------------------------------------------------------------------------
+
+IpmOptions withCorrectors(int k) {
+  IpmOptions ipm;
+  ipm.max_centrality_correctors = k;
+  return ipm;
+}
+
+/// The smaller of the step's two fractions to the boundary, as the trace records them.
+double smallerFraction(const IterationRecord& r) { return std::min(r.alpha_max, r.alpha_dual); }
+
+TEST(IpmCentralityCorrectors, ACutStepIsLengthenedByWhatTheCorrectorPromised) {
+  // The box's targets outside it cut the first steps; until the first
+  // corrector is kept, both solves are the same, and at that iteration the
+  // kept step goes at least γ of the way to its trial step farther.
+  const IpmOptions ipm = withCorrectors(1);
+  const Solved plain = solve(boxedQuadratic(), withCorrectors(0)), corrected = solve(boxedQuadratic(), ipm);
+  ASSERT_EQ(plain.end.status, SolverStatus::kConverged) << plain.end.message;
+  ASSERT_EQ(corrected.end.status, SolverStatus::kConverged) << corrected.end.message;
+  for (const IterationRecord& r : plain.trace) EXPECT_EQ(r.centrality_correctors, 0);
+  std::size_t first = 0;
+  while (first < corrected.trace.size() && corrected.trace[first].centrality_correctors == 0) ++first;
+  ASSERT_LT(first, corrected.trace.size()) << "no corrector was kept";
+  ASSERT_LT(first, plain.trace.size());
+  for (std::size_t k = 0; k < first; ++k) {
+    EXPECT_EQ(corrected.trace[k].alpha, plain.trace[k].alpha) << "iteration " << k;
+    EXPECT_EQ(corrected.trace[k].mu, plain.trace[k].mu) << "iteration " << k;
+  }
+  const double before = smallerFraction(plain.trace[first]), after = smallerFraction(corrected.trace[first]);
+  ASSERT_LT(before, 1.0);
+  const double asked = std::min(1.0, before + ipm.centrality_step_increase) - before;
+  EXPECT_GE(after, before + ipm.centrality_acceptance * asked) << "iteration " << first;
+  EXPECT_LE(corrected.trace[first].centrality_correctors, ipm.max_centrality_correctors);
+  for (int j = 0; j < 4; ++j) EXPECT_NEAR(corrected.end.x[j], plain.end.x[j], 1e-7) << "x" << j;
+}
+
+TEST(IpmCentralityCorrectors, StepsTakenWholeTryNoneAndStayTheSame) {
+  // ½ |x − t|² with t inside a wide box: every step is taken whole, so
+  // the correctors leave every iterate as it was, to the bit.
+  const Problem problem = handMade(RowWriter{}, 1.0, {0.3, -0.2, 0.7}, {0.0, 0.0, 0.0}, {-10, -10, -10}, {10, 10, 10});
+  const Solved plain = solve(problem, withCorrectors(0)), corrected = solve(problem, withCorrectors(3));
+  ASSERT_EQ(corrected.end.status, SolverStatus::kConverged) << corrected.end.message;
+  ASSERT_EQ(corrected.trace.size(), plain.trace.size());
+  for (std::size_t k = 0; k < plain.trace.size(); ++k) {
+    const IterationRecord &a = plain.trace[k], &b = corrected.trace[k];
+    EXPECT_EQ(a.alpha_max, 1.0) << "iteration " << k;
+    EXPECT_EQ(a.alpha_dual, 1.0) << "iteration " << k;
+    EXPECT_EQ(b.centrality_correctors, 0) << "iteration " << k;
+    EXPECT_EQ(b.mu, a.mu);
+    EXPECT_EQ(b.theta, a.theta);
+  }
+  for (int j = 0; j < 3; ++j) EXPECT_EQ(corrected.end.x[j], plain.end.x[j]) << "x" << j;
 }
 
 // ---------------------------------------------------------------------------

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "kleg/phases/gait_builder.h"
+#include "kleg/solvers/ipm/ipm_options.h"
 #include "kleg/solvers/ipm/staged_kkt.h"
 #include "solvers/jump_plugin.h"
 #include "support/robot_layer.h"
@@ -55,6 +56,32 @@ TEST(IpmSwings, OptimizedSwingsWidenTheFrontsByTheSameConstantAtEveryStep) {
                 optimized.widest);
   }
   for (int e : extra) EXPECT_EQ(e, extra.front()) << "the fronts widen by more on a finer grid";
+}
+
+/// The trot at `dt` with `swing`, solved by kleg-ipm with at most
+/// `correctors` centrality correctors per step.
+SolverResult trotWithCorrectors(const std::string& dt, const std::string& swing, int correctors) {
+  const PlanningProblem pp = assemble(std::make_shared<Scenario>(loadScenarioFile(
+      kTrot, {"gait.dt=" + dt, "robot.swing=" + swing,
+              "solver.ipm.max_centrality_correctors=" + std::to_string(correctors)})));
+  return solveQuietly(pp, "kleg-ipm");
+}
+
+TEST(IpmSwings, CentralityCorrectorsSaveIterationsOnTheFinestGridAndLeaveTheDrawnTrot) {
+  // At Δt = 0.0025 a few box rows at each swing's apex cut the optimized
+  // solve's steps (docs/solvers.md, "Optimized swing feet"); the drawn
+  // trot takes every step whole, so the correctors change none of it.
+  const SolverResult plain = trotWithCorrectors("0.0025", "optimized", 0);
+  const SolverResult corrected = trotWithCorrectors("0.0025", "optimized", IpmOptions{}.max_centrality_correctors);
+  ASSERT_TRUE(plain.converged()) << plain.brief();
+  ASSERT_TRUE(corrected.converged()) << corrected.brief();
+  EXPECT_LT(corrected.iterations, plain.iterations);
+  EXPECT_NEAR(corrected.objective, plain.objective, 1e-6 * plain.objective);
+  const SolverResult drawn = trotWithCorrectors("0.0025", "drawn", 0);
+  const SolverResult drawn_corrected = trotWithCorrectors("0.0025", "drawn", 3);
+  EXPECT_EQ(drawn_corrected.iterations, drawn.iterations);
+  EXPECT_EQ(drawn_corrected.objective, drawn.objective);
+  EXPECT_TRUE(drawn_corrected.x == drawn.x) << "the drawn trot moved";
 }
 
 /// The examples this build loads, sorted by name.
