@@ -40,6 +40,7 @@ const PerBound& CentralityCorrectors::improve(NewtonSystem& newton, const Bounds
   accepted = 0;
   const PerBound* terms = &cross;
   StepFractions alpha = fractionsToBoundary(bounds, point, step, tau);
+  if (alpha.smaller() >= options_.centrality_threshold) return cross;
   const double lowest = options_.centrality_beta_min * mu, highest = options_.centrality_beta_max * mu;
   for (int k = 0; k < options_.max_centrality_correctors && alpha.smaller() < 1.0; ++k) {
     const double primal = std::min(1.0, alpha.primal + options_.centrality_step_increase);

@@ -15,8 +15,9 @@
 /// the dual residual are still met by the new step. It is kept when its
 /// smaller fraction to the boundary grows by at least γ of what the trial
 /// asked, γ (min(α̃_p, α̃_d) − min(α_p, α_d)), and at most
-/// max_centrality_correctors are tried. A step whose fractions are both 1
-/// tries none, so that a step taken whole stays what it was.
+/// max_centrality_correctors are tried. A step whose fractions are both at
+/// least centrality_threshold (0.9) tries none: a step taken whole stays
+/// what it was, and one cut by a few per cent is not worth a solve.
 
 #include <Eigen/Core>
 

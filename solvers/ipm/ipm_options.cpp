@@ -37,6 +37,7 @@ const std::vector<Entry>& entries() {
       KLEG_REAL(centrality_beta_min, kOpenUnit),
       KLEG_REAL(centrality_beta_max, kAboveOne),
       KLEG_REAL(centrality_acceptance, kOpenUnit),
+      KLEG_REAL(centrality_threshold, kPositive),
       KLEG_REAL(theta_max_fact, kPositive),
       KLEG_REAL(theta_min_fact, kPositive),
       KLEG_REAL(gamma_theta, kOpenUnit),

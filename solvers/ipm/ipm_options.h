@@ -38,6 +38,7 @@ struct IpmOptions {
   double centrality_beta_min = 0.1;        ///< β_min: products below β_min μ are raised to it
   double centrality_beta_max = 10.0;       ///< β_max: products above β_max μ are lowered to it
   double centrality_acceptance = 0.1;      ///< γ: a corrector is kept when its fraction gains γ of what the trial asked
+  double centrality_threshold = 0.9;       ///< a step whose fractions to the boundary are both at least this tries none (1: every cut step tries)
 
   // The filter line search.
   double theta_max_fact = 1e4;   ///< θ_max = this × max(1, θ₀)

@@ -241,6 +241,7 @@ TEST(IpmOptionsValidate, DefaultsPassAndEachRangeIsChecked) {
       {"centrality_beta_min", 0.0, "centrality_beta_min: must be in (0, 1)"},
       {"centrality_beta_max", 1.0, "centrality_beta_max: must be above 1 and finite"},
       {"centrality_acceptance", 1.0, "centrality_acceptance: must be in (0, 1)"},
+      {"centrality_threshold", 0.0, "centrality_threshold: must be positive and finite"},
       {"max_restoration_iterations", 0.0, "max_restoration_iterations: must be a positive integer"},
       {"tiny_step_tol", -1e-20, "tiny_step_tol: must be at least 0 and finite"},
       {"perturb_dec_fact", 1.0, "perturb_dec_fact: must be in (0, 1)"},
