@@ -38,6 +38,7 @@ const PerBound& CentralityCorrectors::improve(NewtonSystem& newton, const Bounds
                                               double mu, double tau, const PerBound& cross, Step& step,
                                               int& accepted) {
   accepted = 0;
+  if (options_.max_centrality_correctors <= 0) return cross;
   const PerBound* terms = &cross;
   StepFractions alpha = fractionsToBoundary(bounds, point, step, tau);
   if (alpha.smaller() >= options_.centrality_threshold) return cross;
