@@ -219,6 +219,10 @@ void InteriorPoint::adaptBarrier(double mu_min, const Errors& error) {
   bounds_.forEach(point_.x, point_.s, [&](const Bound& b) { cross_[b] = step_.dgap(b) * step_.dz(b); });
   cross_in_use_ = &cross_;
   computeStep(point_.c);
+  // The correctors centre the products around μ. Where the predictor asked
+  // for a larger μ than the monotone barrier allows (σ μ̄ > μ), the iterate
+  // lies far from this barrier's path, and they would pull it off course.
+  if (sigma * mean > mu_) return;
   int correctors = 0;
   cross_in_use_ = &correctors_.improve(newton_, bounds_, point_, mu_, tau_, cross_, step_, correctors);
   record_.centrality_correctors = correctors;
