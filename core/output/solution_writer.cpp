@@ -299,12 +299,6 @@ void jointsJson(JsonWriter& w, const JointSpacePlan& joints) {
   w.endObject().endObject();
 }
 
-/// What solution.json and summary.txt both state, found once for the two.
-struct PlanReadings {
-  ViolationReport violations;
-  double resimulation_error = 0.0;
-};
-
 std::string solutionText(const PlanningProblem& pp, const Plan& plan, const SolverResult& result, double setup_seconds,
                          const PlanReadings& readings, const SolverResult* warm_start, const JointSpacePlan* joints,
                          const Diagnosis* diagnosis) {
@@ -595,9 +589,9 @@ std::string layoutJson(const Problem& problem) {
   return out.endObject().finish();
 }
 
-void writePlanFiles(OutputFolder& folder, const PlanningProblem& pp, const Plan& plan, const SolverResult& result,
-                    double setup_seconds, const SolverResult* warm_start, const std::string& subfolder,
-                    const JointSpacePlan* joints, const Diagnosis* diagnosis) {
+PlanReadings writePlanFiles(OutputFolder& folder, const PlanningProblem& pp, const Plan& plan, const SolverResult& result,
+                            double setup_seconds, const SolverResult* warm_start, const std::string& subfolder,
+                            const JointSpacePlan* joints, const Diagnosis* diagnosis) {
   // Render everything first: the folder receives whole files only.
   const PlanReadings readings{reportViolations(pp, result.x), resimulationError(pp, plan)};
   const std::string solution = solutionText(pp, plan, result, setup_seconds, readings, warm_start, joints, diagnosis);
@@ -611,6 +605,7 @@ void writePlanFiles(OutputFolder& folder, const PlanningProblem& pp, const Plan&
   folder.write(in + "summary.txt", text);
   folder.write(in + "layout.json", layout);
   folder.write(in + "solution.json", solution);
+  return readings;
 }
 
 }  // namespace kleg

@@ -36,12 +36,20 @@ std::string summaryText(const PlanningProblem& problem, const Plan& plan, const 
 /// Variable and constraint blocks with offsets, and the Jacobian pattern.
 std::string layoutJson(const Problem& problem);
 
+/// What solution.json, summary.txt and the command's own report all state,
+/// found once for them.
+struct PlanReadings {
+  ViolationReport violations;
+  double resimulation_error = 0.0;
+};
+
 /// Writes solution.json, trajectory.csv, summary.txt and layout.json into
 /// `folder` (into its `subfolder` when one is named), and joints.csv with a
 /// plan in joint space, to be committed with whatever else goes there.
-void writePlanFiles(OutputFolder& folder, const PlanningProblem& problem, const Plan& plan, const SolverResult& result,
-                    double setup_seconds, const SolverResult* warm_start = nullptr,
-                    const std::string& subfolder = "", const JointSpacePlan* joints = nullptr,
-                    const Diagnosis* diagnosis = nullptr);
+/// Returns the readings the files state.
+PlanReadings writePlanFiles(OutputFolder& folder, const PlanningProblem& problem, const Plan& plan,
+                            const SolverResult& result, double setup_seconds, const SolverResult* warm_start = nullptr,
+                            const std::string& subfolder = "", const JointSpacePlan* joints = nullptr,
+                            const Diagnosis* diagnosis = nullptr);
 
 }  // namespace kleg

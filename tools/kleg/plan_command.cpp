@@ -71,21 +71,22 @@ int runPlan(const PlanArguments& arguments) {
   const std::optional<JointSpacePlan> joints = planJointSpace(pp, plan);
   OutputFolder folder(arguments.out, prepared.deadline.remaining());
   const Diagnosis* diagnosis = solves.diagnosis ? &*solves.diagnosis : nullptr;
-  writePlanFiles(folder, pp, plan, result, prepared.setup_seconds, solves.relaxed ? &*solves.relaxed : nullptr, "",
-                 joints ? &*joints : nullptr, diagnosis);
+  const PlanReadings readings = writePlanFiles(folder, pp, plan, result, prepared.setup_seconds,
+                                               solves.relaxed ? &*solves.relaxed : nullptr, "",
+                                               joints ? &*joints : nullptr, diagnosis);
 
   std::printf("\n%s\n", result.brief().c_str());
   if (!result.converged())
     std::printf("NOT CONVERGED (%s): %s; outputs are marked status \"%s\"\n", statusName(result.status),
                 result.message.c_str(), statusName(result.status));
-  std::printf("%s", violationText(pp, reportViolations(pp, result.x)).c_str());
+  std::printf("%s", violationText(pp, readings.violations).c_str());
   if (diagnosis) std::printf("%s", diagnosisText(*diagnosis).c_str());
   std::printf("objective terms: lin_mom %.6g, ang_mom %.6g, force %.6g, foothold %.6g", plan.objective_terms.at("lin_mom"),
               plan.objective_terms.at("ang_mom"), plan.objective_terms.at("force"), plan.objective_terms.at("foothold"));
   for (const char* name : {"orientation", "swing"})
     if (const auto term = plan.objective_terms.find(name); term != plan.objective_terms.end())
       std::printf(", %s %.6g", name, term->second);
-  std::printf("; re-simulation error %.3e\n", resimulationError(pp, plan));
+  std::printf("; re-simulation error %.3e\n", readings.resimulation_error);
   std::printf("%s", swingCheckLine(pp, checkSwings(pp, plan)).c_str());
   if (joints) std::printf("%s", jointSpaceSummary(*joints, checkJointSpace(*joints)).c_str());
   std::fflush(stdout);
