@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "command_options.h"
 #include "commands.h"
+#include "kept_until_exit.h"
 #include "kleg/core/nlp/derivative_check.h"
 #include "kleg/core/output/plan.h"
 #include "kleg/core/output/violation_report.h"
@@ -94,7 +96,7 @@ int checkBlockDerivatives(const CheckArguments& arguments, const PlanningProblem
 }  // namespace
 
 int runCheck(const CheckArguments& arguments) {
-  const PreparedProblem prepared = prepare(arguments.scenario);
+  PreparedProblem prepared = prepare(arguments.scenario);
   const Scenario& s = *prepared.scenario;
   const PlanningProblem& pp = *prepared.problem;
   std::printf("%s: valid\n", s.file.c_str());
@@ -111,7 +113,9 @@ int runCheck(const CheckArguments& arguments) {
   const Plan guess = extractPlan(pp, pp.problem.initialGuess());
   if (const std::string swings = swingCheckLine(pp, checkSwings(pp, guess)); !swings.empty())
     std::printf("initial guess: %s", swings.c_str());
-  return arguments.derivatives ? checkBlockDerivatives(arguments, pp) : kConverged;
+  const int status = arguments.derivatives ? checkBlockDerivatives(arguments, pp) : kConverged;
+  keepUntilExit(std::move(prepared));
+  return status;
 }
 
 Command addCheckCommand(CLI::App& kleg) {

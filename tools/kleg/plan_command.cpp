@@ -4,9 +4,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <utility>
 
 #include "command_options.h"
 #include "commands.h"
+#include "kept_until_exit.h"
 #include "kleg/core/output/layout_text.h"
 #include "kleg/core/output/plan.h"
 #include "kleg/core/output/solution_writer.h"
@@ -112,7 +114,10 @@ int runPlan(const PlanArguments& arguments) {
     }
   }
   for (const auto& path : folder.commit()) std::printf("wrote %s\n", path.c_str());
-  return result.converged() ? kConverged : kNotConverged;
+  const int status = result.converged() ? kConverged : kNotConverged;
+  keepUntilExit(std::move(prepared));
+  keepUntilExit(std::move(solves));
+  return status;
 }
 
 int runPlot(const std::string& solution, const std::string& out) {
