@@ -58,7 +58,9 @@ if(NOT KLEG_SANITIZE)
   # The C++ runtime too: mapping libstdc++.so and binding its symbols was a
   # quarter of `kleg --version`. A module the program opens (a solver, OMPL,
   # the robot layer) brings the shared runtime with it, as it brings kleg's
-  # shared layers: types still match by name across the two.
+  # shared layers: types still match by name across the two. The unwinder
+  # stays shared (libgcc_s): with libgcc's archive in the program, an
+  # exception the robot module throws ends the process (std::terminate).
   target_link_options(kleg_cli PRIVATE -static-libstdc++)
 endif()
 target_link_libraries(kleg_cli PRIVATE kleg_session kleg_phases kleg_solvers kleg_replan kleg_schema CLI11::CLI11 nlohmann_json::nlohmann_json
