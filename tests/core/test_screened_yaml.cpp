@@ -5,30 +5,22 @@
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "kleg/core/input/error.h"
 #include "kleg/core/input/screened_yaml.h"
+#include "support/run_kleg.h"
 
 namespace kleg::test {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string fileText(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 TEST(ScreenedYaml, EveryExampleLoadsAsYamlCppLoadsIt) {
   int examples = 0;
   for (const auto& entry : fs::directory_iterator(KLEG_EXAMPLES_DIR)) {
     if (entry.path().extension() != ".yaml") continue;
-    const std::string text = fileText(entry.path());
+    const std::string text = readText(entry.path());
     const YAML::Node node = loadScreenedYaml(text, entry.path().string(), "", true);
     EXPECT_EQ(YAML::Dump(node), YAML::Dump(YAML::Load(text))) << entry.path();
     EXPECT_EQ(node.Mark().line, YAML::Load(text).Mark().line) << entry.path();
