@@ -33,6 +33,15 @@ CondensedFronts::CondensedFronts(const FrontLayout& layout) : fronts_(layout.fro
   for (auto& schur : schur_) schur.assign(static_cast<std::size_t>(widest_handed) * widest_handed, 0.0);
   row_values_.assign(static_cast<std::size_t>(layout.widestRow()), 0.0);
   placeValues(layout);
+  rows_.reserve(layout.rows_by_front.size());
+  entry_.reserve(layout.row_entry.size());
+  position_.reserve(layout.row_entry.size());
+  for (const int row : layout.rows_by_front) {
+    const int begin = layout.row_start[row], count = layout.rowEntries(row);
+    rows_.push_back({row, static_cast<int>(entry_.size()), count});
+    entry_.insert(entry_.end(), layout.row_entry.begin() + begin, layout.row_entry.begin() + begin + count);
+    position_.insert(position_.end(), layout.row_position.begin() + begin, layout.row_position.begin() + begin + count);
+  }
 }
 
 // Where each Hessian entry and each entry of the handed Schur complement
@@ -82,21 +91,23 @@ void CondensedFronts::assemble(const FrontLayout& layout, int s, Eigen::Map<Eige
     (offset < k_size ? K.data()[offset] : S.data()[offset - k_size]) += value;
   };
   // The Cholesky factor and the solves read the lower triangle only.
-  for (int j = 0; j < p; ++j) K.col(j).tail(p + r - j).setZero();
-  S.triangularView<Eigen::Lower>().setZero();
+  // (Zeroed whole, each in one pass: the upper triangles are never read.)
+  K.setZero();
+  S.setZero();
   for (int e = layout.front_hessian[s]; e < layout.front_hessian[s + 1]; ++e)
     add(hessian_to_[e], hessian[layout.hessian_by_front[e]]);
   for (int i = 0; i < p; ++i) K(i, i) += diagonal[f.variables[i]];
   for (int e = layout.front_rows[s]; e < layout.front_rows[s + 1]; ++e) {
-    const int row = layout.rows_by_front[e];
-    const double w = row_weight[row];
+    const AssembledRow& assembled = rows_[e];
+    const double w = row_weight[assembled.row];
     if (w == 0.0) continue;
     // Entries by rising position, one per column (the pattern is unique):
     // entry b after entry a lies below the diagonal in a's column.
-    const int begin = layout.row_start[row], count = layout.rowEntries(row);
-    const int* position = layout.row_position.data() + begin;
+    const int count = assembled.count;
+    const int* position = position_.data() + assembled.begin;
+    const int* entry = entry_.data() + assembled.begin;
     double* value = row_values_.data();
-    for (int a = 0; a < count; ++a) value[a] = jacobian[layout.row_entry[begin + a]];
+    for (int a = 0; a < count; ++a) value[a] = jacobian[entry[a]];
     for (int a = 0; a < count; ++a) {
       const int pa = position[a];
       const double va = w * value[a];

@@ -53,7 +53,15 @@ class CondensedFronts {
                 const Eigen::VectorXd& row_weight);
   bool eliminate(const FrontLayout& layout, int s, Eigen::Map<Eigen::MatrixXd>& S);
 
+  /// A row front s assembles: its weight's index and its entries at
+  /// entry_[begin ...], by rising position. The rows are stored in the
+  /// order of their fronts, so that the assembly reads them as one stream.
+  struct AssembledRow {
+    int row, begin, count;
+  };
   std::vector<Front> fronts_;
+  std::vector<AssembledRow> rows_;     // rows_[layout.front_rows[s] ...] for front s
+  std::vector<int> entry_, position_;  // each row's Jacobian entries and their positions in the front
   // Per e of layout.hessian_by_front: column-major offset in its front's
   // [K | S], K its first p columns, S the r × r rest.
   std::vector<int> hessian_to_;
