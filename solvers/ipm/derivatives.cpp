@@ -11,12 +11,23 @@ Derivatives::Derivatives(const Problem& problem, const std::vector<char>& fixed)
       hessian_pattern_(problem.hessianPattern()),
       fixed_(fixed) {}
 
+EvaluationStatus Derivatives::evaluateJacobian(const Problem& problem, const double* x) {
+  EvaluationStatus status = problem.jacobianValues(x, jacobian.data());
+  if (status) jacobianWritten();
+  return status;
+}
+
+void Derivatives::jacobianWritten() {
+  const std::vector<int>& entries = order_->column_entry;
+  for (std::size_t e = 0; e < entries.size(); ++e) by_column_[e] = jacobian[entries[e]];
+}
+
 void Derivatives::multiplyJacobianTransposed(const Eigen::VectorXd& v, Eigen::VectorXd& out) const {
   // Each column's terms in the order of their rows, as a scatter over the pattern adds them.
   const JacobianOrder& o = *order_;
   for (Eigen::Index j = 0; j < out.size(); ++j) {
     double sum = 0.0;  // a fixed column has no entries
-    for (int e = o.column_start[j]; e < o.column_start[j + 1]; ++e) sum += jacobian[o.column_entry[e]] * v[o.column_row[e]];
+    for (int e = o.column_start[j]; e < o.column_start[j + 1]; ++e) sum += by_column_[e] * v[o.column_row[e]];
     out[j] = sum;
   }
 }

@@ -15,12 +15,21 @@ struct Derivatives {
   Derivatives(const Problem& problem, const std::vector<char>& fixed);
   /// The order of J's entries the products with J and Jᵀ go by, kept with
   /// the analysis of the fronts; given before any product.
-  void useOrder(const JacobianOrder& order) { order_ = &order; }
+  void useOrder(const JacobianOrder& order) {
+    order_ = &order;
+    by_column_.resize(order.column_entry.size());
+  }
 
   Eigen::VectorXd gradient;      ///< ∇f
   Eigen::VectorXd jty;           ///< Jᵀy at the iterate, kept by the method
   std::vector<double> jacobian;  ///< J's values, in the Problem's pattern
   std::vector<double> hessian;   ///< the Lagrangian's Hessian, lower triangle, in the Problem's pattern
+
+  /// J's values at x into `jacobian`, then jacobianWritten().
+  EvaluationStatus evaluateJacobian(const Problem& problem, const double* x);
+  /// Copies J's values in column order for the products with Jᵀ, which then
+  /// read them as one stream: after every change of `jacobian`.
+  void jacobianWritten();
 
   void multiplyJacobianTransposed(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
   void multiplyJacobian(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
@@ -30,6 +39,7 @@ struct Derivatives {
   const SparsityPattern &jacobian_pattern_, &hessian_pattern_;
   const std::vector<char>& fixed_;
   const JacobianOrder* order_ = nullptr;
+  std::vector<double> by_column_;  // J's free entries in the order of order_->column_entry
 };
 
 }  // namespace kleg

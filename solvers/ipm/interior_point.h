@@ -60,7 +60,7 @@ class InteriorPoint {
   }
   bool evaluateDerivatives() {
     return evaluate([&] { return problem_.objectiveGradient(point_.x.data(), derivatives_.gradient.data()); }) &&
-           evaluate([&] { return problem_.jacobianValues(point_.x.data(), derivatives_.jacobian.data()); });
+           evaluate([&] { return derivatives_.evaluateJacobian(problem_, point_.x.data()); });
   }
 
   /// x inside its bounds, y and z_L, z_U from `start` or the central path.

@@ -353,7 +353,7 @@ RestorationPhase::End RestorationPhase::iterate() {
     if (method_.stopwatch_.seconds() > method_.options_.time_limit) return End::kTimeLimit;
     const Problem& problem = method_.problem_;
     Derivatives& d = method_.derivatives_;
-    const auto jacobian = [&] { return problem.jacobianValues(point_.x.data(), d.jacobian.data()); };
+    const auto jacobian = [&] { return d.evaluateJacobian(problem, point_.x.data()); };
     // The Hessian of the rows alone: restoration's objective is the proximity term.
     const auto hessian = [&] { return problem.hessianValues(point_.x.data(), 0.0, point_.y.data(), d.hessian.data()); };
     if (!method_.evaluate(jacobian) || !method_.evaluate(hessian)) return End::kStuck;

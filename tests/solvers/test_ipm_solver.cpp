@@ -370,6 +370,7 @@ TEST(JacobianOrder, ItsProductsAreTheScatterOverThePatternBitForBit) {
   derivatives.useOrder(order);
   std::srand(41);
   for (double& v : derivatives.jacobian) v = std::rand() / static_cast<double>(RAND_MAX) - 0.5;
+  derivatives.jacobianWritten();
   const Eigen::VectorXd u = Eigen::VectorXd::Random(n), y = Eigen::VectorXd::Random(m);
   Eigen::VectorXd ju(m), jty(n);
   derivatives.multiplyJacobian(u, ju);
