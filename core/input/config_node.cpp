@@ -10,7 +10,7 @@
 #include "kleg/core/input/did_you_mean.h"
 #include "kleg/core/input/input_file.h"
 #include "kleg/core/input/limits.h"
-#include "kleg/core/input/screened_yaml.h"
+#include "kleg/core/input/yaml_screen.h"
 
 namespace kleg {
 
@@ -174,8 +174,9 @@ ConfigNode::ConfigNode(std::shared_ptr<Data> document, std::shared_ptr<void> nod
 ConfigNode ConfigNode::loadString(const std::string& text, const std::string& file) {
   auto document = std::make_shared<Data>();
   document->file = file;
+  screenYaml(text, file, "", true);
   try {
-    document->root = loadScreenedYaml(text, file, "", true);
+    document->root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError({file, std::max(lineOf(e.mark), 1)}, "", "not valid YAML: " + e.msg);
   }
@@ -229,9 +230,10 @@ void ConfigNode::override(const std::string& dotted_path, const std::string& yam
   if (yaml_value.size() > limits::kScenarioBytes)
     throw InputError(where, key, "the value has " + std::to_string(yaml_value.size()) + " bytes, more than the " +
                                      std::to_string(limits::kScenarioBytes) + " a scenario file may have");
+  screenYaml(yaml_value, where.file, key, false);
   YAML::Node value;
   try {
-    value.reset(loadScreenedYaml(yaml_value, where.file, key, false));
+    value.reset(YAML::Load(yaml_value));
   } catch (const YAML::Exception& e) {
     throw InputError(where, key, "not valid YAML: " + e.msg);
   }
