@@ -363,11 +363,12 @@ TEST(IpmOptionsDocs, TheTableOfSolversMdGivesEveryOptionItsDefault) {
 }
 
 // A front of p pivots handing r on, factored and solved by the kernels for
-// its widths (compile-time for 15 + 15, 21 + 21 and 21 + 27, run-time otherwise),
+// its widths (compile-time for the trot's fronts, 15 + 15 to 27 + 33; run-time otherwise),
 // against Eigen's dense Cholesky: L = chol(A), W = B L⁻ᵀ, S − W Wᵀ, and the
 // triangular solves with L and W.
 TEST(IpmFrontKernels, TheyAreTheDenseCholeskyItsSchurComplementAndItsSolves) {
-  for (const auto& [p, r] : std::vector<std::pair<int, int>>{{15, 15}, {21, 21}, {21, 27}, {7, 5}, {13, 0}, {1, 9}}) {
+  for (const auto& [p, r] : std::vector<std::pair<int, int>>{
+           {15, 15}, {21, 21}, {21, 27}, {15, 21}, {15, 27}, {27, 21}, {27, 33}, {7, 5}, {13, 0}, {1, 9}}) {
     SCOPED_TRACE(std::to_string(p) + " pivots, " + std::to_string(r) + " handed");
     const int n = p + r;
     std::srand(17);
@@ -439,7 +440,8 @@ void expectBitForBitEqual(const front_kernels::Kernels& one, const front_kernels
 // to the last bit, so a plan's iterates do not depend on which one a front
 // takes.
 TEST(IpmFrontKernels, CompileTimeWidthsGiveTheRunTimeLoopsResultsBitForBit) {
-  for (const auto& [p, r] : std::vector<std::pair<int, int>>{{15, 15}, {21, 21}, {21, 27}})
+  for (const auto& [p, r] :
+       std::vector<std::pair<int, int>>{{15, 15}, {21, 21}, {21, 27}, {15, 21}, {15, 27}, {27, 21}, {27, 33}})
     expectBitForBitEqual(front_kernels::kernelsFor(p, r), front_kernels::kernelsOf<0, 0>(), p, r, 29);
 }
 
@@ -451,14 +453,15 @@ TEST(IpmFrontKernels, TheAvx2LoopsGiveTheBaselineResultsBitForBit) {
   using front_kernels::InstructionSet;
   if (front_kernels::fastestInstructionSet() != InstructionSet::kAvx2)
     GTEST_SKIP() << "no AVX2 on this processor or build";
-  for (const auto& [p, r] : std::vector<std::pair<int, int>>{{15, 15}, {21, 21}, {21, 27}, {7, 5}, {13, 0}, {9, 30}})
+  for (const auto& [p, r] :
+       std::vector<std::pair<int, int>>{{15, 15}, {21, 21}, {21, 27}, {27, 33}, {7, 5}, {13, 0}, {9, 30}})
     expectBitForBitEqual(front_kernels::kernelsFor(p, r, InstructionSet::kBaseline),
                          front_kernels::kernelsFor(p, r, InstructionSet::kAvx2), p, r, 31);
 }
 
 // A pivot block with a negative eigenvalue is refused, at every width.
 TEST(IpmFrontKernels, AMatrixThatIsNotPositiveDefiniteIsRefused) {
-  for (const auto& [p, r] : std::vector<std::pair<int, int>>{{15, 15}, {21, 21}, {21, 27}, {6, 4}}) {
+  for (const auto& [p, r] : std::vector<std::pair<int, int>>{{15, 15}, {21, 21}, {21, 27}, {27, 33}, {6, 4}}) {
     SCOPED_TRACE(std::to_string(p) + " pivots");
     const int n = p + r;
     Eigen::MatrixXd m = Eigen::MatrixXd::Identity(n, n);
