@@ -173,7 +173,7 @@ inline Kernels kernelsFor(int p, int r, InstructionSet set = fastestInstructionS
   // over two knots (the second difference).
   if (p == 21 && r == 27) return kernelsOf<21, 27>(set);
   // Where a swing of the trot begins and ends: at 121 knots 40 of the 121
-  // fronts and a third of the factorization's multiply-adds.
+  // fronts and 36 % of the factorization's multiply-adds.
   if (p == 15 && r == 21) return kernelsOf<15, 21>(set);
   if (p == 15 && r == 27) return kernelsOf<15, 27>(set);
   if (p == 27 && r == 21) return kernelsOf<27, 21>(set);

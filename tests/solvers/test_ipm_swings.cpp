@@ -16,7 +16,9 @@
 #include <vector>
 
 #include "kleg/phases/gait_builder.h"
+#include "kleg/solvers/ipm/front_kernels.h"
 #include "kleg/solvers/ipm/ipm_options.h"
+#include "kleg/solvers/ipm/stage_analysis.h"
 #include "kleg/solvers/ipm/staged_kkt.h"
 #include "solvers/jump_plugin.h"
 #include "support/robot_layer.h"
@@ -56,6 +58,28 @@ TEST(IpmSwings, OptimizedSwingsWidenTheFrontsByTheSameConstantAtEveryStep) {
                 optimized.widest);
   }
   for (int e : extra) EXPECT_EQ(e, extra.front()) << "the fronts widen by more on a finer grid";
+}
+
+TEST(IpmSwings, EveryFrontOfTheOptimizedTrotButTheLastTwoHasItsWidthsAtCompileTime) {
+  // docs/solvers.md, "The front kernels": at Δt = 0.02, 40 of the 121 fronts
+  // begin or end a swing; only the last two (33 + 9, 9 + 0) take the
+  // run-time loops.
+  const PlanningProblem pp =
+      assemble(std::make_shared<Scenario>(loadScenarioFile(kTrot, {"gait.dt=0.02", "robot.swing=optimized"})));
+  const FrontLayout layout =
+      analyseStages(pp.problem, std::vector<char>(static_cast<std::size_t>(pp.problem.variableCount()), 0));
+  const auto run_time = front_kernels::kernelsOf<0, 0>(front_kernels::fastestInstructionSet()).factor;
+  const std::vector<std::pair<int, int>> swing_end_widths{{15, 21}, {15, 27}, {27, 21}, {27, 33}};
+  int at_run_time = 0, swing_ends = 0;
+  for (const FrontVariables& f : layout.fronts) {
+    at_run_time += front_kernels::kernelsFor(f.pivots, f.handed).factor == run_time;
+    swing_ends += std::count(swing_end_widths.begin(), swing_end_widths.end(), std::pair{f.pivots, f.handed});
+  }
+  ASSERT_EQ(layout.fronts.size(), 121u);
+  EXPECT_EQ(at_run_time, 2);
+  EXPECT_EQ(front_kernels::kernelsFor(layout.fronts[119].pivots, layout.fronts[119].handed).factor, run_time);
+  EXPECT_EQ(front_kernels::kernelsFor(layout.fronts[120].pivots, layout.fronts[120].handed).factor, run_time);
+  EXPECT_EQ(swing_ends, 40);
 }
 
 /// The trot at `dt` with `swing`, solved by kleg-ipm with at most
