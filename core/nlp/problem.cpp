@@ -89,6 +89,10 @@ Problem::Problem(std::vector<VariableBlock> variables, std::vector<std::unique_p
     jacobian_counts_.push_back(writer.count());
   }
   jacobian_ = compressPattern(recorded, &jacobian_slots_);
+  // The pattern is sorted by row and a block's rows are contiguous: so are its values.
+  const std::vector<int> row_start = rowStarts(jacobian_, constraint_count_);
+  for (const int offset : constraint_offsets_) jacobian_block_start_.push_back(row_start[offset]);
+  jacobian_block_start_.push_back(jacobian_.nonZeros());
 
   recorded.clear();
   const Eigen::VectorXd ones = Eigen::VectorXd::Ones(std::max(constraint_count_, 1));
@@ -264,30 +268,34 @@ EvaluationStatus Problem::constraints(const double* x, double* g) const {
   return {};
 }
 
-EvaluationStatus Problem::jacobianValues(const double* x, double* values) const {
-  std::fill(values, values + jacobian_.nonZeros(), 0.0);
-  SparseWriter writer = SparseWriter::filler(values, jacobian_slots_.data(), false);
-  int expected = 0;
-  for (std::size_t b = 0; b < constraints_.size(); ++b) {
+EvaluationStatus Problem::jacobianValues(const double* x, double* values, JacobianPart part) const {
+  const auto written = [&](std::size_t b) { return part == JacobianPart::kAll || hessian_counts_[b] > 0; };
+  int first = 0;  // block b's first entry among all the blocks emit
+  for (std::size_t b = 0; b < constraints_.size(); first += jacobian_counts_[b], ++b) {
+    if (!written(b)) continue;
     const ConstraintBlock& block = *constraints_[b];
+    std::fill(values + jacobian_block_start_[b], values + jacobian_block_start_[b + 1], 0.0);
+    SparseWriter writer = SparseWriter::filler(values, jacobian_slots_.data() + first, false);
     writer.setRowOffset(constraint_offsets_[b]);
-    const int before = expected;
-    expected += jacobian_counts_[b];
-    writer.limitEntries(expected);
+    writer.limitEntries(jacobian_counts_[b]);
     EvaluationStatus status = guarded("the Jacobian", block, [&] { block.jacobian(x, writer); });
     if (!status) return status;
-    if (writer.count() != expected)
-      return countMismatch("Jacobian", block, writer.count() - before, expected - before);
+    if (writer.count() != jacobian_counts_[b]) return countMismatch("Jacobian", block, writer.count(), jacobian_counts_[b]);
   }
-  const int bad = firstNonFinite(values, jacobian_.nonZeros());
-  if (bad < jacobian_.nonZeros()) {
-    const int row = jacobian_.rows[static_cast<std::size_t>(bad)];
-    const ConstraintBlock& block = *constraints_[constraintBlockOf(row)];
-    return notFinite("the Jacobian of block '" + block.name() + "' in " +
-                         variableName(jacobian_.cols[static_cast<std::size_t>(bad)]),
-                     values[bad]);
+  for (std::size_t b = 0; b < constraints_.size(); ++b) {
+    if (!written(b)) continue;
+    const int begin = jacobian_block_start_[b], end = jacobian_block_start_[b + 1];
+    const int bad = begin + firstNonFinite(values + begin, end - begin);
+    if (bad < end)
+      return notFinite("the Jacobian of block '" + constraints_[b]->name() + "' in " +
+                           variableName(jacobian_.cols[static_cast<std::size_t>(bad)]),
+                       values[bad]);
   }
   return {};
+}
+
+bool Problem::hasLinearBlocks() const {
+  return std::find(hessian_counts_.begin(), hessian_counts_.end(), 0) != hessian_counts_.end();
 }
 
 EvaluationStatus Problem::hessianValues(const double* x, double objective_factor, const double* multipliers,

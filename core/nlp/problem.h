@@ -94,7 +94,17 @@ class Problem {
   EvaluationStatus constraints(const double* x, double* g) const;
 
   const SparsityPattern& jacobianPattern() const { return jacobian_; }
-  EvaluationStatus jacobianValues(const double* x, double* values) const;
+  /// Which of J's values an evaluation writes.
+  enum class JacobianPart {
+    kAll,      ///< every block's
+    kVarying,  ///< those of the blocks with Hessian entries; the others' are left as they are
+  };
+  /// J's values at x. A block that emits no Hessian entry is linear: its
+  /// values do not depend on x, and kVarying leaves them as the last kAll
+  /// into the same array wrote them (the blocks' data unchanged since).
+  EvaluationStatus jacobianValues(const double* x, double* values, JacobianPart part = JacobianPart::kAll) const;
+  /// True when some block is linear (kVarying then writes fewer values).
+  bool hasLinearBlocks() const;
 
   /// Lower triangle of σ∇²f + Σ_r λ_r ∇²g_r.
   const SparsityPattern& hessianPattern() const { return hessian_; }
@@ -143,6 +153,7 @@ class Problem {
   SparsityPattern jacobian_;
   std::vector<int> jacobian_slots_;
   std::vector<int> jacobian_counts_;  // entries emitted per block
+  std::vector<int> jacobian_block_start_;  // block b's values: [start[b], start[b + 1]), its rows' in the pattern
 
   SparsityPattern hessian_;
   std::vector<int> hessian_slots_;

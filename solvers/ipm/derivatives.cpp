@@ -12,8 +12,11 @@ Derivatives::Derivatives(const Problem& problem, const std::vector<char>& fixed)
       fixed_(fixed) {}
 
 EvaluationStatus Derivatives::evaluateJacobian(const Problem& problem, const double* x) {
-  EvaluationStatus status = problem.jacobianValues(x, jacobian.data());
-  if (status) jacobianWritten();
+  EvaluationStatus status = problem.jacobianValues(
+      x, jacobian.data(), linear_rows_known_ ? Problem::JacobianPart::kVarying : Problem::JacobianPart::kAll);
+  if (!status) return status;
+  linear_rows_known_ = true;
+  jacobianWritten();
   return status;
 }
 

@@ -25,7 +25,8 @@ struct Derivatives {
   std::vector<double> jacobian;  ///< J's values, in the Problem's pattern
   std::vector<double> hessian;   ///< the Lagrangian's Hessian, lower triangle, in the Problem's pattern
 
-  /// J's values at x into `jacobian`, then jacobianWritten().
+  /// J's values at x into `jacobian`, then jacobianWritten(). After the
+  /// first evaluation only the rows of the blocks that are not linear.
   EvaluationStatus evaluateJacobian(const Problem& problem, const double* x);
   /// Copies J's values in column order for the products with Jᵀ, which then
   /// read them as one stream: after every change of `jacobian`.
@@ -40,6 +41,7 @@ struct Derivatives {
   const std::vector<char>& fixed_;
   const JacobianOrder* order_ = nullptr;
   std::vector<double> by_column_;  // J's free entries in the order of order_->column_entry
+  bool linear_rows_known_ = false;  // the linear blocks' values are in `jacobian`
 };
 
 }  // namespace kleg
