@@ -19,8 +19,9 @@ SolverResult finishSolve(const std::string& solver, const Problem& problem, cons
   if (!failed.record(problem.objective(result.x.data(), &result.objective)))
     result.objective = std::numeric_limits<double>::quiet_NaN();
   Eigen::VectorXd g(problem.constraintCount());
-  (void)failed.record(problem.constraints(result.x.data(), g.data()));
-  result.max_violation = problem.maxViolation(result.x.data());
+  result.max_violation = failed.record(problem.constraints(result.x.data(), g.data()))
+                             ? problem.maxViolation(result.x.data(), g.data())
+                             : std::numeric_limits<double>::infinity();
 
   result.status = confirmConvergence(end.status, result.max_violation, options.tolerance);
   if (failed.failed()) {

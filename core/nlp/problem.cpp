@@ -345,6 +345,10 @@ EvaluationStatus Problem::residuals(const double* x, double* r) const {
 double Problem::maxViolation(const double* x) const {
   Eigen::VectorXd g(constraint_count_);
   if (!constraints(x, g.data())) return std::numeric_limits<double>::infinity();
+  return maxViolation(x, g.data());
+}
+
+double Problem::maxViolation(const double* x, const double* g) const {
   double worst = 0.0;
   for (int r = 0; r < constraint_count_; ++r)
     worst = std::max({worst, g_lower_[r] - g[r], g[r] - g_upper_[r]});

@@ -121,6 +121,8 @@ class Problem {
   /// Largest violation of any constraint row or variable bound (unscaled);
   /// +∞ where g cannot be evaluated.
   double maxViolation(const double* x) const;
+  /// The same with g(x) given, evaluated by the caller.
+  double maxViolation(const double* x, const double* g) const;
   /// Per constraint row, how far g(x) lies outside its bounds (0 within
   /// them), unscaled; +∞ on every row of a block that cannot be evaluated at
   /// x, and on a row that is not finite.
