@@ -59,7 +59,9 @@ class ConstraintBlock {
   /// ∂g/∂x; rows relative to the block, columns global.
   virtual void jacobian(const double* x, SparseWriter& jacobian) const = 0;
   /// Σ_r multipliers[r] ∇²g_r (lower triangle, global indices). A block that is
-  /// linear in x emits nothing and says so by implementing this empty.
+  /// linear in x emits nothing and says so by implementing this empty; a
+  /// block that emits nothing is taken to be linear, its Jacobian the same
+  /// at every x (Problem::jacobianValues writes it once per solve).
   virtual void hessian(const double* x, const double* multipliers, SparseWriter& hessian) const = 0;
 
   /// What row `row` (relative to the block) constrains; by default only its
