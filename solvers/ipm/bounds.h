@@ -63,7 +63,16 @@ class Bounds {
   /// free variables with a finite bound, `inequalities` the rows with a slack.
   Bounds(const Eigen::VectorXd& xl, const Eigen::VectorXd& xu, const Eigen::VectorXd& gl, const Eigen::VectorXd& gu,
          std::vector<int> bounded, std::vector<int> inequalities)
-      : xl_(xl), xu_(xu), gl_(gl), gu_(gu), bounded_(std::move(bounded)), inequalities_(std::move(inequalities)) {}
+      : xl_(xl), xu_(xu), gl_(gl), gu_(gu), bounded_(std::move(bounded)), inequalities_(std::move(inequalities)) {
+    for (const int j : bounded_) {
+      if (std::isfinite(xl_[j])) lower_x_.push_back(j);
+      if (std::isfinite(xu_[j])) upper_x_.push_back(j);
+    }
+    for (const int r : inequalities_) {
+      if (std::isfinite(gl_[r])) lower_s_.push_back(r);
+      if (std::isfinite(gu_[r])) upper_s_.push_back(r);
+    }
+  }
 
   const std::vector<int>& bounded() const { return bounded_; }
   const std::vector<int>& inequalities() const { return inequalities_; }
@@ -87,10 +96,22 @@ class Bounds {
     for (const int j : bounded_) ofVariable(j, x, f);
     for (const int r : inequalities_) ofRow(r, s, f);
   }
+  /// The same bounds family by family, each family's indices in one list:
+  /// no test of which sides are finite, and a family known in each loop.
+  /// Only for passes whose result does not depend on the order (minima,
+  /// each bound's own update), never for sums.
+  template <typename F>
+  void forEachByFamily(const Eigen::VectorXd& x, const Eigen::VectorXd& s, F&& f) const {
+    for (const int j : lower_x_) f(Bound{BoundFamily::kLowerX, j, 1.0, x[j] - xl_[j]});
+    for (const int j : upper_x_) f(Bound{BoundFamily::kUpperX, j, -1.0, xu_[j] - x[j]});
+    for (const int r : lower_s_) f(Bound{BoundFamily::kLowerS, r, 1.0, s[r] - gl_[r]});
+    for (const int r : upper_s_) f(Bound{BoundFamily::kUpperS, r, -1.0, gu_[r] - s[r]});
+  }
 
  private:
   const Eigen::VectorXd &xl_, &xu_, &gl_, &gu_;
   std::vector<int> bounded_, inequalities_;
+  std::vector<int> lower_x_, upper_x_, lower_s_, upper_s_;  // the indices with a finite bound, per family
 };
 
 }  // namespace kleg

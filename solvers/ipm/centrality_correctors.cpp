@@ -18,7 +18,7 @@ void swapTerms(PerBound& a, PerBound& b) {
 
 StepFractions fractionsToBoundary(const Bounds& bounds, const Iterate& point, const Step& step, double tau) {
   StepFractions f;
-  bounds.forEach(point.x, point.s, [&](const Bound& b) {
+  bounds.forEachByFamily(point.x, point.s, [&](const Bound& b) {
     const double dgap = step.dgap(b);
     if (dgap < 0.0) f.primal = std::min(f.primal, -tau * b.gap / dgap);
     const double z = point.z(b), dz = step.dz(b);
@@ -49,7 +49,7 @@ const PerBound& CentralityCorrectors::improve(NewtonSystem& newton, const Bounds
     // The products at the longer trial step, projected into [β_min μ, β_max μ]:
     // the difference joins the right-hand side of z gap = μ, that is, comes
     // off Mehrotra's terms.
-    bounds.forEach(point.x, point.s, [&](const Bound& b) {
+    bounds.forEachByFamily(point.x, point.s, [&](const Bound& b) {
       const double w = (b.gap + primal * step.dgap(b)) * (point.z(b) + dual * step.dz(b));
       const double correction = std::max(std::clamp(w, lowest, highest) - w, -highest);
       trial_cross_[b] = (*terms)[b] - correction;

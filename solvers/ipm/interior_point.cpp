@@ -216,7 +216,7 @@ void InteriorPoint::adaptBarrier(double mu_min, const Errors& error) {
     lowerBarrier(next);
   }
   // The corrector: the affine step's second-order terms come off μ.
-  bounds_.forEach(point_.x, point_.s, [&](const Bound& b) { cross_[b] = step_.dgap(b) * step_.dz(b); });
+  bounds_.forEachByFamily(point_.x, point_.s, [&](const Bound& b) { cross_[b] = step_.dgap(b) * step_.dz(b); });
   cross_in_use_ = &cross_;
   computeStep(point_.c);
   // The correctors centre the products around μ. Where the predictor asked
@@ -230,13 +230,13 @@ void InteriorPoint::adaptBarrier(double mu_min, const Errors& error) {
 
 double InteriorPoint::fractionToBoundary(double tau) const {
   double alpha = 1.0;
-  bounds_.forEach(point_.x, point_.s, [&](const Bound& b) { limitToBoundary(tau, b.gap, step_.dgap(b), alpha); });
+  bounds_.forEachByFamily(point_.x, point_.s, [&](const Bound& b) { limitToBoundary(tau, b.gap, step_.dgap(b), alpha); });
   return alpha;
 }
 
 double InteriorPoint::dualFractionToBoundary(double tau) const {
   double alpha = 1.0;
-  bounds_.forEach(point_.x, point_.s, [&](const Bound& b) {
+  bounds_.forEachByFamily(point_.x, point_.s, [&](const Bound& b) {
     const double z = point_.z(b), dz = step_.dz(b);
     if (dz < 0.0 && z > 0.0) alpha = std::min(alpha, -tau * z / dz);
   });
@@ -260,7 +260,7 @@ void InteriorPoint::acceptTrial(double alpha, const Feasibility& trial) {
   point_.feasibility = trial;
   point_.y += alpha * step_.dy;
   // Each bound multiplier moves by α_z and stays within κ_Σ of μ / slack.
-  bounds_.forEach(point_.x, point_.s, [&](const Bound& b) {
+  bounds_.forEachByFamily(point_.x, point_.s, [&](const Bound& b) {
     double& z = point_.z(b);
     z = std::clamp(z + alpha_z * step_.dz(b), mu_ / (ipm_.kappa_sigma * b.gap), ipm_.kappa_sigma * mu_ / b.gap);
   });

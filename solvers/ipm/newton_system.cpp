@@ -279,7 +279,7 @@ void NewtonSystem::computeStep(const Iterate& point, const StepTarget& target, S
   // rows stay 0.
   for (const int r : bounds_.inequalities()) step.ds[r] = (step.dy[r] - rs_[r]) / (sigma_s_[r] + delta_w_);
   // Δz = (μ − cross − z gap − z Δgap) / gap from the linearized z gap = μ.
-  bounds_.forEach(point.x, point.s, [&](const Bound& b) {
+  bounds_.forEachByFamily(point.x, point.s, [&](const Bound& b) {
     const double z = point.z(b);
     step.dz(b) = (mu - target.cross[b] - z * b.gap - z * step.dgap(b)) / b.gap;
   });

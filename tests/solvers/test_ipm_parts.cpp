@@ -162,6 +162,20 @@ TEST(IpmBounds, VisitsEachFiniteSideOnceInOrder) {
   }
 }
 
+TEST(IpmBounds, ByFamilyVisitsTheSameBoundsFamilyAfterFamily) {
+  const Fixture f;
+  const Eigen::VectorXd x{{0.25, 1.5, 1.0, 7.0, 0.0}};
+  const Eigen::VectorXd s{{0.0, 2.0, 4.0, 0.5, 0.0}};
+  using Seen = std::tuple<BoundFamily, int, double, double>;
+  std::vector<Seen> in_order, by_family;
+  f.bounds.forEach(x, s, [&](const Bound& b) { in_order.emplace_back(b.family, b.index, b.sign, b.gap); });
+  f.bounds.forEachByFamily(x, s, [&](const Bound& b) { by_family.emplace_back(b.family, b.index, b.sign, b.gap); });
+  // Families in the order of BoundFamily, indices rising within each.
+  EXPECT_TRUE(std::is_sorted(by_family.begin(), by_family.end()));
+  std::sort(in_order.begin(), in_order.end());
+  EXPECT_EQ(by_family, in_order);
+}
+
 TEST(IpmBounds, MultipliersAndStepPartsAreThoseOfTheirFamily) {
   const Fixture f;
   Iterate point;
