@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "kleg/core/nlp/counting_sort.h"
+
 namespace kleg {
 namespace {
 
@@ -100,15 +102,17 @@ Problem::Problem(std::vector<VariableBlock> variables, std::vector<std::unique_p
   cost_hessian_first_slot_ = static_cast<int>(recorded.size());
   // w AᵀA: each residual row contributes w a_p a_q for every pair of its entries.
   for (const QuadraticCost& cost : costs_) {
-    std::vector<std::vector<QuadraticCost::Coefficient>> rows(static_cast<std::size_t>(cost.residualCount()));
-    for (const auto& c : cost.coefficients) rows[static_cast<std::size_t>(c.row)].push_back(c);
-    for (const auto& row : rows) {
-      for (std::size_t p = 0; p < row.size(); ++p) {
-        for (std::size_t q = 0; q <= p; ++q) {
-          const int i = std::max(row[p].col, row[q].col);
-          const int j = std::min(row[p].col, row[q].col);
-          recorded.emplace_back(i, j);
-          cost_hessian_.push_back(cost.weight * row[p].value * row[q].value);
+    const KeyGroups rows = groupByKey(cost.coefficients.size(), cost.residualCount(),
+                                      [&](std::size_t k) { return cost.coefficients[k].row; });
+    for (std::size_t r = 0; r + 1 < rows.starts.size(); ++r) {
+      const int* const row = rows.order.data() + rows.starts[r];
+      const int size = rows.starts[r + 1] - rows.starts[r];
+      for (int p = 0; p < size; ++p) {
+        const QuadraticCost::Coefficient& a = cost.coefficients[static_cast<std::size_t>(row[p])];
+        for (int q = 0; q <= p; ++q) {
+          const QuadraticCost::Coefficient& b = cost.coefficients[static_cast<std::size_t>(row[q])];
+          recorded.emplace_back(std::max(a.col, b.col), std::min(a.col, b.col));
+          cost_hessian_.push_back(cost.weight * a.value * b.value);
         }
       }
     }

@@ -1,7 +1,10 @@
 #include "kleg/core/nlp/sparse_writer.h"
 
 #include <algorithm>
-#include <numeric>
+#include <cstddef>
+#include <utility>
+
+#include "kleg/core/nlp/counting_sort.h"
 
 namespace kleg {
 
@@ -22,27 +25,39 @@ SparseWriter SparseWriter::filler(double* values, const int* slots, bool lower_t
 
 namespace {
 
-/// `order` stably sorted by key(entry) in [0, keys): a counting sort.
-template <class Key>
-std::vector<int> stableSortedBy(const std::vector<int>& order, int keys, Key key) {
-  std::vector<int> starts(static_cast<std::size_t>(keys) + 1, 0), sorted(order.size());
-  for (int k : order) ++starts[static_cast<std::size_t>(key(k)) + 1];
-  for (std::size_t b = 1; b < starts.size(); ++b) starts[b] += starts[b - 1];
-  for (int k : order) sorted[static_cast<std::size_t>(starts[static_cast<std::size_t>(key(k))]++)] = k;
-  return sorted;
+constexpr std::ptrdiff_t kInsertionSortLength = 32;  ///< longer rows are merge-sorted
+
+/// The recorded entries' indices sorted by (row, col), equal entries in the
+/// order recorded: a counting sort by row, then each row in column order, by
+/// insertion where it has few entries (most have a handful).
+std::vector<int> sortedOrder(const std::vector<std::pair<int, int>>& recorded, int rows) {
+  KeyGroups groups = groupByKey(recorded.size(), rows, [&](std::size_t k) { return recorded[k].first; });
+  const std::vector<int>& starts = groups.starts;
+  std::vector<int>& order = groups.order;
+  const auto col = [&](int k) { return recorded[static_cast<std::size_t>(k)].second; };
+  for (std::size_t r = 0; r + 1 < starts.size(); ++r) {
+    int* const first = order.data() + starts[r];
+    int* const last = order.data() + starts[r + 1];
+    if (last - first > kInsertionSortLength) {
+      std::stable_sort(first, last, [&](int a, int b) { return col(a) < col(b); });
+      continue;
+    }
+    for (int* i = first + 1; i < last; ++i) {
+      const int k = *i;
+      int* j = i;
+      for (; j > first && col(*(j - 1)) > col(k); --j) *j = *(j - 1);
+      *j = k;
+    }
+  }
+  return std::move(groups.order);
 }
 
 }  // namespace
 
 SparsityPattern compressPattern(const std::vector<std::pair<int, int>>& recorded, std::vector<int>* slots) {
-  // By (row, col), equal entries in the order recorded: two stable counting
-  // sorts, by column then by row, in time linear in the entries.
-  int rows = 0, cols = 0;
-  for (const auto& [r, c] : recorded) rows = std::max(rows, r + 1), cols = std::max(cols, c + 1);
-  std::vector<int> order(recorded.size());
-  std::iota(order.begin(), order.end(), 0);
-  order = stableSortedBy(order, cols, [&](int k) { return recorded[static_cast<std::size_t>(k)].second; });
-  order = stableSortedBy(order, rows, [&](int k) { return recorded[static_cast<std::size_t>(k)].first; });
+  int rows = 0;
+  for (const auto& entry : recorded) rows = std::max(rows, entry.first + 1);
+  const std::vector<int> order = sortedOrder(recorded, rows);
   SparsityPattern pattern;
   pattern.rows.reserve(recorded.size());
   pattern.cols.reserve(recorded.size());

@@ -90,25 +90,28 @@ TEST(SparseWriter, EntriesPastTheLimitAreCountedButNotWritten) {
 }
 
 TEST(SparseWriter, CompressedPatternIsSortedUniqueAndEachEntryFindsItsSlot) {
-  // Entries in any order, repeated, as blocks record them.
+  // Entries in any order, repeated, as blocks record them: rows of a few
+  // entries each (sorted by insertion), and rows of hundreds (merge-sorted).
   std::mt19937 random(7);
-  std::uniform_int_distribution<int> row(0, 40), col(0, 25);
-  std::vector<std::pair<int, int>> recorded(600);
-  for (auto& entry : recorded) entry = {row(random), col(random)};
-  std::vector<int> slots;
-  const SparsityPattern pattern = compressPattern(recorded, &slots);
-  const std::set<std::pair<int, int>> unique(recorded.begin(), recorded.end());
-  ASSERT_EQ(static_cast<std::size_t>(pattern.nonZeros()), unique.size());
-  std::size_t k = 0;
-  for (const auto& entry : unique) {  // (row, col) ascending
-    EXPECT_EQ(pattern.rows[k], entry.first);
-    EXPECT_EQ(pattern.cols[k], entry.second);
-    ++k;
-  }
-  ASSERT_EQ(slots.size(), recorded.size());
-  for (std::size_t e = 0; e < recorded.size(); ++e) {
-    const auto slot = static_cast<std::size_t>(slots[e]);
-    EXPECT_EQ(std::make_pair(pattern.rows[slot], pattern.cols[slot]), recorded[e]);
+  for (const auto& [rows, cols] : {std::pair{40, 25}, std::pair{3, 400}}) {
+    std::uniform_int_distribution<int> row(0, rows), col(0, cols);
+    std::vector<std::pair<int, int>> recorded(600);
+    for (auto& entry : recorded) entry = {row(random), col(random)};
+    std::vector<int> slots;
+    const SparsityPattern pattern = compressPattern(recorded, &slots);
+    const std::set<std::pair<int, int>> unique(recorded.begin(), recorded.end());
+    ASSERT_EQ(static_cast<std::size_t>(pattern.nonZeros()), unique.size());
+    std::size_t k = 0;
+    for (const auto& entry : unique) {  // (row, col) ascending
+      EXPECT_EQ(pattern.rows[k], entry.first);
+      EXPECT_EQ(pattern.cols[k], entry.second);
+      ++k;
+    }
+    ASSERT_EQ(slots.size(), recorded.size());
+    for (std::size_t e = 0; e < recorded.size(); ++e) {
+      const auto slot = static_cast<std::size_t>(slots[e]);
+      EXPECT_EQ(std::make_pair(pattern.rows[slot], pattern.cols[slot]), recorded[e]);
+    }
   }
 }
 
