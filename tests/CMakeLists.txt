@@ -43,7 +43,9 @@ add_executable(kleg_tests ${KLEG_TEST_SOURCES})
 target_compile_options(kleg_tests PRIVATE -Wall -Wextra)
 target_include_directories(kleg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 get_property(KLEG_SOLVER_TARGETS GLOBAL PROPERTY KLEG_SOLVER_TARGETS)
-target_link_libraries(kleg_tests PRIVATE kleg kleg_jump_blocks kleg_replan kleg_schema ${KLEG_SOLVER_TARGETS} GTest::gtest GTest::gtest_main)
+# yaml-cpp too: the screened load's test compares its nodes with yaml-cpp's own.
+target_link_libraries(kleg_tests PRIVATE kleg kleg_jump_blocks kleg_replan kleg_schema ${KLEG_SOLVER_TARGETS} yaml-cpp
+  GTest::gtest GTest::gtest_main)
 if(TARGET kleg_robot)
   target_link_libraries(kleg_tests PRIVATE kleg_robot)
   target_compile_definitions(kleg_tests PRIVATE KLEG_TEST_ROBOT_LAYER

@@ -10,6 +10,7 @@
 #include "kleg/core/input/did_you_mean.h"
 #include "kleg/core/input/input_file.h"
 #include "kleg/core/input/limits.h"
+#include "kleg/core/input/screened_yaml.h"
 #include "kleg/core/input/yaml_screen.h"
 
 namespace kleg {
@@ -174,9 +175,8 @@ ConfigNode::ConfigNode(std::shared_ptr<Data> document, std::shared_ptr<void> nod
 ConfigNode ConfigNode::loadString(const std::string& text, const std::string& file) {
   auto document = std::make_shared<Data>();
   document->file = file;
-  screenYaml(text, file, "", true);
   try {
-    document->root = YAML::Load(text);
+    document->root = loadScreenedYaml(text, file);
   } catch (const YAML::Exception& e) {
     throw InputError({file, std::max(lineOf(e.mark), 1)}, "", "not valid YAML: " + e.msg);
   }
