@@ -58,17 +58,21 @@ SparsityPattern compressPattern(const std::vector<std::pair<int, int>>& recorded
   int rows = 0;
   for (const auto& entry : recorded) rows = std::max(rows, entry.first + 1);
   const std::vector<int> order = sortedOrder(recorded, rows);
-  SparsityPattern pattern;
-  pattern.rows.reserve(recorded.size());
-  pattern.cols.reserve(recorded.size());
-  slots->assign(recorded.size(), -1);
+  // Equal entries are adjacent in `order`: each run is one slot.
+  slots->resize(recorded.size());
+  int* const slot = slots->data();
+  int last = -1;
   for (std::size_t k = 0; k < order.size(); ++k) {
-    const auto& entry = recorded[static_cast<std::size_t>(order[k])];
-    if (k == 0 || entry != recorded[static_cast<std::size_t>(order[k - 1])]) {
-      pattern.rows.push_back(entry.first);
-      pattern.cols.push_back(entry.second);
-    }
-    (*slots)[static_cast<std::size_t>(order[k])] = pattern.nonZeros() - 1;
+    const int e = order[k];
+    if (k == 0 || recorded[static_cast<std::size_t>(e)] != recorded[static_cast<std::size_t>(order[k - 1])]) ++last;
+    slot[e] = last;
+  }
+  SparsityPattern pattern;
+  pattern.rows.resize(static_cast<std::size_t>(last + 1));
+  pattern.cols.resize(static_cast<std::size_t>(last + 1));
+  for (std::size_t e = 0; e < recorded.size(); ++e) {
+    pattern.rows[static_cast<std::size_t>(slot[e])] = recorded[e].first;
+    pattern.cols[static_cast<std::size_t>(slot[e])] = recorded[e].second;
   }
   return pattern;
 }
