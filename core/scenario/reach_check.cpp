@@ -9,6 +9,7 @@
 
 #include "kleg/core/model/contact_schedule.h"
 #include "kleg/core/model/rotation.h"
+#include "kleg/core/nlp/counting_sort.h"
 #include "kleg/core/scenario/knot_steps.h"
 #include "kleg/core/scenario/reach_box.h"
 
@@ -58,22 +59,21 @@ double longestMove(const Scenario& s, const ContactSchedule& schedule, const std
   const int N = schedule.intervalCount();
   const std::vector<ContactRun>& runs = schedule.runs();
   const int nodes = N + 1 + static_cast<int>(runs.size());
-  struct Edge {
-    int to;
+  struct Link {
+    int a, b;
     double length;
   };
-  std::vector<std::vector<Edge>> edges(static_cast<std::size_t>(nodes));
-  const auto link = [&](int a, int b, double length) {
-    edges[static_cast<std::size_t>(a)].push_back({b, length});
-    edges[static_cast<std::size_t>(b)].push_back({a, length});
-  };
+  std::vector<Link> links;
   for (std::size_t r = 0; r < runs.size(); ++r) {
     const double half = s.robot.legs[static_cast<std::size_t>(runs[r].leg)].range[axis];
-    for (int i = runs[r].first; i <= runs[r].last; ++i) link(i, N + 1 + static_cast<int>(r), half);
+    for (int i = runs[r].first; i <= runs[r].last; ++i) links.push_back({i, N + 1 + static_cast<int>(r), half});
   }
   for (int i = 0; i < N; ++i)
-    if (std::isfinite(steps[static_cast<std::size_t>(i)])) link(i, i + 1, steps[static_cast<std::size_t>(i)]);
-
+    if (std::isfinite(steps[static_cast<std::size_t>(i)])) links.push_back({i, i + 1, steps[static_cast<std::size_t>(i)]});
+  // Each node's edges, in the order they were linked: the ends of link k
+  // are half-edges 2k (at a) and 2k + 1 (at b).
+  const auto end = [&](std::size_t h) { return h % 2 == 0 ? links[h / 2].a : links[h / 2].b; };
+  const KeyGroups edges = groupByKey(2 * links.size(), nodes, end);
   std::vector<double> distance(static_cast<std::size_t>(nodes), kInfinity);
   std::vector<int> previous(static_cast<std::size_t>(nodes), -1);
   using Entry = std::pair<double, int>;
@@ -85,11 +85,14 @@ double longestMove(const Scenario& s, const ContactSchedule& schedule, const std
     queue.pop();
     if (d > distance[static_cast<std::size_t>(node)]) continue;
     if (node == N) break;
-    for (const Edge& e : edges[static_cast<std::size_t>(node)]) {
-      if (d + e.length >= distance[static_cast<std::size_t>(e.to)]) continue;
-      distance[static_cast<std::size_t>(e.to)] = d + e.length;
-      previous[static_cast<std::size_t>(e.to)] = node;
-      queue.push({d + e.length, e.to});
+    for (int k = edges.starts[static_cast<std::size_t>(node)]; k < edges.starts[static_cast<std::size_t>(node) + 1]; ++k) {
+      const auto h = static_cast<std::size_t>(edges.order[static_cast<std::size_t>(k)]);
+      const int to = end(h ^ 1);
+      const double length = d + links[h / 2].length;
+      if (length >= distance[static_cast<std::size_t>(to)]) continue;
+      distance[static_cast<std::size_t>(to)] = length;
+      previous[static_cast<std::size_t>(to)] = node;
+      queue.push({length, to});
     }
   }
   const double longest = distance[static_cast<std::size_t>(N)];
@@ -162,12 +165,12 @@ ReachVerdict heightVerdict(const Scenario& s, const ContactSchedule& schedule) {
       if (span.lower > lower) lower = span.lower, high = leg;
       if (span.upper < upper) upper = span.upper, low = leg;
     }
-    const std::string when = "at t = " + seconds(i * s.gait.dt) + " s";
+    const auto when = [&] { return "at t = " + seconds(i * s.gait.dt) + " s"; };
     if (lower > upper + kSlack) {
       const std::string& a = s.robot.legs[static_cast<std::size_t>(high)].name;
       const std::string& b = s.robot.legs[static_cast<std::size_t>(low)].name;
       return {robotKey(s, "legs", "robot.legs[" + std::to_string(low) + "].nominal"),
-              a + " and " + b + " are both down " + when + ", but " + a + "'s reach box holds its foot " +
+              a + " and " + b + " are both down " + when() + ", but " + a + "'s reach box holds its foot " +
                   depths(high) + " below the CoM and " + b + "'s " + depths(low) +
                   ": no CoM height keeps both on the ground; give the legs nominal heights whose boxes overlap"};
     }
@@ -176,7 +179,7 @@ ReachVerdict heightVerdict(const Scenario& s, const ContactSchedule& schedule) {
     return {robotKey(s, "nominal_height", "robot.nominal_height"),
             "the CoM starts " + metres(start - ground) + " above the ground, but " +
                 s.robot.legs[static_cast<std::size_t>(leg)].name + "'s reach box holds its foot " + depths(leg) +
-                " below the CoM: it cannot touch the ground " + when +
+                " below the CoM: it cannot touch the ground " + when() +
                 "; set robot.nominal_height within that, or the leg's nominal and range to reach it"};
   }
   return {};
