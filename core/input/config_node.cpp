@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 
+#include "kleg/core/input/decimal_number.h"
 #include "kleg/core/input/did_you_mean.h"
 #include "kleg/core/input/input_file.h"
 #include "kleg/core/input/limits.h"
@@ -387,10 +389,14 @@ double ConfigNode::asNumber() const {
   if (isText(yaml(node_))) fail("must be a number, not the text \"" + yaml(node_).Scalar() + "\"");
   if (!tagAllows(yaml(node_), {"int", "float"})) fail("must be a number, not a value tagged " + yaml(node_).Tag());
   double value = 0.0;
-  try {
-    value = yaml(node_).as<double>();
-  } catch (const YAML::Exception&) {
-    fail("must be a number, not '" + yaml(node_).Scalar() + "'");
+  if (const std::optional<double> decimal = decimalNumber(yaml(node_).Scalar())) {
+    value = *decimal;
+  } else {
+    try {
+      value = yaml(node_).as<double>();
+    } catch (const YAML::Exception&) {
+      fail("must be a number, not '" + yaml(node_).Scalar() + "'");
+    }
   }
   if (!std::isfinite(value)) fail("must be a finite number");
   return value;
