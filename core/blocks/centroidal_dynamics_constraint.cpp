@@ -13,6 +13,7 @@ CentroidalDynamicsConstraint::CentroidalDynamicsConstraint(const Layout& layout,
     : IntervalConstraint("dynamics", first, end, layout.ang_mom >= 0 ? 9 : 6),
       mass_(mass),
       angular_(layout.ang_mom >= 0) {
+  instances_.reserve(static_cast<std::size_t>(end - first));
   for (int i = first; i < end; ++i) {
     Instance inst;
     inst.c = layout.comIndex(i);
@@ -22,6 +23,7 @@ CentroidalDynamicsConstraint::CentroidalDynamicsConstraint(const Layout& layout,
     inst.l_next = layout.linMomIndex(i + 1);
     inst.k_next = angular_ ? layout.angMomIndex(i + 1) : -1;
     inst.constant_force = mass * gravity + reference.external_force[static_cast<std::size_t>(i)];
+    inst.contacts.reserve(legs.size());
     for (int leg : legs) inst.contacts.push_back(layout.contactIndex(i, leg));
     inst.step = layout.step(i);
     instances_.push_back(std::move(inst));

@@ -29,8 +29,10 @@ FrictionPyramidConstraint::FrictionPyramidConstraint(const Layout& layout, doubl
   rows_ = {Vector3d(-1, 0, mu), Vector3d(1, 0, mu), Vector3d(0, -1, mu), Vector3d(0, 1, mu)};
   if (hasLimitRow(max_normal_force, *terrain_)) rows_.emplace_back(0, 0, 1);
   const int per = static_cast<int>(rows_.size());
+  contacts_.reserve(static_cast<std::size_t>(end - first));
   for (int i = first; i < end; ++i) {
     std::vector<Contact> at;
+    at.reserve(legs.size());
     for (std::size_t c = 0; c < legs.size(); ++c) {
       at.push_back(layout.contactIndex(i, legs[c]));
       for (int k = 0; k < 4; ++k) setBounds(i, per * static_cast<int>(c) + k, 0.0, kInfinity);

@@ -22,9 +22,11 @@ ReachabilityConstraint::ReachabilityConstraint(const Layout& layout, const KnotR
                                                const std::vector<Leg>& robot_legs, std::vector<KnotFeet> samples,
                                                Sampling sampling, std::string name)
     : FootBoxConstraint(std::move(name), robot_legs, std::move(samples), sampling, "heading") {
+  instances_.reserve(this->samples().size());
   for (const KnotFeet& s : this->samples()) {
     Instance inst{layout.comIndex(s.knot), yawRotation(reference.yaw[static_cast<std::size_t>(s.knot)]).transpose(),
                   {}};
+    inst.entries.reserve(9);
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c)
         if (inst.Rt(r, c) != 0.0) inst.entries.push_back({r, c, inst.Rt(r, c)});

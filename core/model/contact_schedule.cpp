@@ -23,6 +23,7 @@ ContactSchedule::ContactSchedule(const std::vector<PhaseSpan>& spans, int leg_co
 
 std::vector<int> ContactSchedule::legsInContact(int interval) const {
   std::vector<int> legs;
+  legs.reserve(static_cast<std::size_t>(leg_count_));
   for (int leg = 0; leg < leg_count_; ++leg)
     if (inContact(interval, leg)) legs.push_back(leg);
   return legs;
