@@ -21,6 +21,10 @@
 
 #include <cmath>
 
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <cpuid.h>
+#endif
+
 // GCC and Clang on x86-64 compile a function for AVX2 on request
 // (target("avx2")), and tell at run time whether the processor has it.
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
@@ -137,10 +141,27 @@ __attribute__((target("avx2"))) void solveForwardAvx2(const double* K, double* t
 /// The instructions the factorization and the forward solve are compiled for.
 enum class InstructionSet { kBaseline, kAvx2 };
 
+#if KLEG_FRONT_KERNELS_AVX2
+/// Whether the processor has AVX2 and the system saves its registers
+/// (XCR0's SSE and AVX state), as __builtin_cpu_supports("avx2") tells; asked
+/// with cpuid at the first solve, where that builtin has libgcc's cpuinfo
+/// ask a dozen cpuid leaves in a constructor at every start of the program,
+/// each a trap to the hypervisor on a virtual machine.
+inline bool processorHasAvx2() {
+  unsigned a = 0, b = 0, c = 0, d = 0;
+  if (!__get_cpuid(1, &a, &b, &c, &d) || (c & bit_OSXSAVE) == 0) return false;
+  unsigned xcr0 = 0, high = 0;
+  __asm__("xgetbv" : "=a"(xcr0), "=d"(high) : "c"(0));
+  if ((xcr0 & 0x6) != 0x6 || __get_cpuid_max(0, nullptr) < 7) return false;
+  __cpuid_count(7, 0, a, b, c, d);
+  return (b & bit_AVX2) != 0;
+}
+#endif
+
 /// AVX2 where the library was built for x86-64 and the processor has it.
 inline InstructionSet fastestInstructionSet() {
 #if KLEG_FRONT_KERNELS_AVX2
-  static const bool avx2 = __builtin_cpu_supports("avx2");
+  static const bool avx2 = processorHasAvx2();
   return avx2 ? InstructionSet::kAvx2 : InstructionSet::kBaseline;
 #else
   return InstructionSet::kBaseline;

@@ -456,6 +456,14 @@ TEST(IpmFrontKernels, TheAvx2LoopsGiveTheBaselineResultsBitForBit) {
                          front_kernels::kernelsFor(p, r, InstructionSet::kAvx2), p, r, 31);
 }
 
+#if KLEG_FRONT_KERNELS_AVX2
+// The kernels ask cpuid themselves, at the first solve: the answer is the
+// compiler's own run-time test's.
+TEST(IpmFrontKernels, TheAvx2TestAgreesWithTheCompilersOwn) {
+  EXPECT_EQ(front_kernels::processorHasAvx2(), static_cast<bool>(__builtin_cpu_supports("avx2")));
+}
+#endif
+
 // A pivot block with a negative eigenvalue is refused, at every width.
 TEST(IpmFrontKernels, AMatrixThatIsNotPositiveDefiniteIsRefused) {
   for (const auto& [p, r] : std::vector<std::pair<int, int>>{{15, 15}, {21, 21}, {21, 27}, {6, 4}}) {
