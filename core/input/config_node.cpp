@@ -5,11 +5,14 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 
+#include "kleg/core/input/decimal_number.h"
 #include "kleg/core/input/did_you_mean.h"
 #include "kleg/core/input/input_file.h"
 #include "kleg/core/input/limits.h"
+#include "kleg/core/input/screened_yaml.h"
 #include "kleg/core/input/yaml_screen.h"
 
 namespace kleg {
@@ -174,9 +177,8 @@ ConfigNode::ConfigNode(std::shared_ptr<Data> document, std::shared_ptr<void> nod
 ConfigNode ConfigNode::loadString(const std::string& text, const std::string& file) {
   auto document = std::make_shared<Data>();
   document->file = file;
-  screenYaml(text, file, "", true);
   try {
-    document->root = YAML::Load(text);
+    document->root = loadScreenedYaml(text, file);
   } catch (const YAML::Exception& e) {
     throw InputError({file, std::max(lineOf(e.mark), 1)}, "", "not valid YAML: " + e.msg);
   }
@@ -387,10 +389,14 @@ double ConfigNode::asNumber() const {
   if (isText(yaml(node_))) fail("must be a number, not the text \"" + yaml(node_).Scalar() + "\"");
   if (!tagAllows(yaml(node_), {"int", "float"})) fail("must be a number, not a value tagged " + yaml(node_).Tag());
   double value = 0.0;
-  try {
-    value = yaml(node_).as<double>();
-  } catch (const YAML::Exception&) {
-    fail("must be a number, not '" + yaml(node_).Scalar() + "'");
+  if (const std::optional<double> decimal = decimalNumber(yaml(node_).Scalar())) {
+    value = *decimal;
+  } else {
+    try {
+      value = yaml(node_).as<double>();
+    } catch (const YAML::Exception&) {
+      fail("must be a number, not '" + yaml(node_).Scalar() + "'");
+    }
   }
   if (!std::isfinite(value)) fail("must be a finite number");
   return value;
