@@ -44,8 +44,10 @@ class Plant {
   BodyState advance(const BodyState& state, const PlantInput& input, double time, double duration,
                     const std::vector<ExternalPush>& forces) const;
 
- private:
+  /// ẋ = f(x, u): eqs (1)–(2), and θ̇ for rigid_body.
   BodyState rate(const BodyState& state, const PlantInput& input) const;
+
+ private:
   BodyState rk4(const BodyState& state, const PlantInput& input, double h) const;
 
   double mass_;
