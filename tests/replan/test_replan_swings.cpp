@@ -6,20 +6,15 @@
 
 #include <gtest/gtest.h>
 
-#include "kleg/phases/scenario_loader.h"
-#include "kleg/replan/closed_loop.h"
+#include "support/mpc_example.h"
 
 namespace kleg::test {
 namespace {
 
 TEST(ReplanningSwings, EveryWindowOfThePushedTrotKeepsItsSwingFeetInTheirBoxesAboveTheGround) {
-  const auto s = std::make_shared<const Scenario>(
-      loadScenarioFile(std::string(KLEG_EXAMPLES_DIR) + "/quadruped_mpc.yaml", {"robot.swing=optimized"}));
-  SolverOptions options = s->solver;
-  options.verbose = false;
-  ClosedLoopSettings loop;
-  loop.deadline = 1e9;  // time is the benchmark's business
-  const ClosedLoopRun run = runClosedLoop(s, options, loop);
+  const MpcExample example = runMpcExample("robot.swing=optimized");
+  const auto& s = example.scenario;
+  const ClosedLoopRun& run = example.run;
   ASSERT_TRUE(run.first_plan.converged()) << run.first_plan.brief();
   ASSERT_EQ(static_cast<int>(run.ticks.size()), s->gait.intervalCount());  // to the end, a tick per interval
   EXPECT_EQ(run.failedSolves(), 0);

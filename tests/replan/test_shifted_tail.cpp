@@ -8,9 +8,8 @@
 #include <cmath>
 #include <string>
 
-#include "kleg/phases/scenario_loader.h"
-#include "kleg/replan/closed_loop.h"
 #include "kleg/replan/shifted_tail.h"
+#include "support/mpc_example.h"
 
 namespace kleg::test {
 namespace {
@@ -37,17 +36,13 @@ double dynamicsResidual(const Problem& problem, const Eigen::VectorXd& x, int in
 }
 
 TEST(ShiftedTail, TheKnotPastThePreviousWindowMeetsTheLastIntervalsDynamics) {
-  const auto s = std::make_shared<const Scenario>(
-      loadScenarioFile(std::string(KLEG_EXAMPLES_DIR) + "/quadruped_mpc.yaml", {"model=rigid_body"}));
-  SolverOptions options = s->solver;
-  options.verbose = false;
-  ClosedLoopSettings loop;
-  loop.deadline = 1e9;  // time is the benchmark's business
-  const ClosedLoopRun run = runClosedLoop(s, options, loop);
+  const MpcExample example = runMpcExample("model=rigid_body");
+  const auto& s = example.scenario;
+  const ClosedLoopRun& run = example.run;
   ASSERT_GT(run.ticks.size(), 42u);
 
   // Ticks 40 and 41 (before the push) solved again by a replanner of their own.
-  Replanner replanner(s, loop.replan, options);
+  Replanner replanner(s, example.loop.replan, example.options);
   const auto feetOf = [&](int k) {
     const int first = static_cast<int>(std::lround(run.ticks[static_cast<std::size_t>(k)].time / s->gait.dt));
     std::map<int, Eigen::Vector3d> feet;
