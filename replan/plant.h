@@ -44,10 +44,8 @@ class Plant {
   BodyState advance(const BodyState& state, const PlantInput& input, double time, double duration,
                     const std::vector<ExternalPush>& forces) const;
 
-  /// ẋ = f(x, u): eqs (1)–(2), and θ̇ for rigid_body.
-  BodyState rate(const BodyState& state, const PlantInput& input) const;
-
  private:
+  BodyState rate(const BodyState& state, const PlantInput& input) const;
   BodyState rk4(const BodyState& state, const PlantInput& input, double h) const;
 
   double mass_;

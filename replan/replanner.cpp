@@ -10,7 +10,6 @@
 #include "kleg/core/problem/window_update.h"
 #include "kleg/core/solve/solver_status.h"
 
-#include "kleg/replan/shifted_tail.h"
 #include "kleg/solvers/solver_registry.h"
 
 namespace kleg {
@@ -31,12 +30,21 @@ std::string vectorText(const Eigen::Vector3d& v) {
   return "[" + quantityText(v.x()) + ", " + quantityText(v.y()) + ", " + quantityText(v.z()) + "]";
 }
 
-/// kleg-ipm's push of a start with multipliers inside its bounds for a
-/// tick (solver.ipm.warm_start_bound_push, docs/solvers.md): 1e-4 keeps
-/// every window of quadruped_mpc's loop solved, 1e-2 pushes the held feet's
-/// slacks a centimetre out.
-constexpr const char* kTickBoundPushKey = "warm_start_bound_push";
-constexpr double kTickBoundPush = 1e-4;
+/// kleg-ipm's settings for a tick where the scenario sets none
+/// (docs/solvers.md):
+/// - warm_start_bound_push, the push of a start with multipliers inside its
+///   bounds: 1e-4 keeps every window of quadruped_mpc's loop solved, 1e-2
+///   pushes the held feet's slacks a centimetre out;
+/// - max_centrality_correctors: none. On quadruped_mpc's loop they change
+///   no tick's iterations and cost 0.6 % (rigid body) to 0.9 %
+///   (centroidal) of the ticks' instructions (callgrind); on go2_push's
+///   loop in MuJoCo the ticks take 30.4 iterations on average without
+///   them, 38.5 with one.
+struct TickSetting {
+  const char* key;
+  double value;
+};
+constexpr TickSetting kTickSettings[] = {{"warm_start_bound_push", 1e-4}, {"max_centrality_correctors", 0.0}};
 
 /// t_0/Δt: the plan's first interval.
 int firstInterval(const Scenario& plan) { return static_cast<int>(std::lround(plan.task.start_time / plan.gait.dt)); }
@@ -114,17 +122,7 @@ std::vector<int> shiftedVariables(const Layout& P, const Layout& L, int shift, i
   }
   for (int i = 0; i < L.interval_count; ++i) {
     const int j = i + shift;
-    if (j < 0) continue;
-    if (j >= P.interval_count) {
-      // An interval past the previous window: a foot down since the interval
-      // before it keeps the force of the previous window's last interval.
-      const int last = P.interval_count - 1;
-      if (i == 0 || last < 0) continue;
-      for (int leg = 0; leg < L.leg_count; ++leg)
-        if (L.schedule->inContact(i, leg) && L.schedule->inContact(i - 1, leg) && P.schedule->inContact(last, leg))
-          link(L.forceIndex(i, leg), P.forceIndex(last, leg));
-      continue;
-    }
+    if (j < 0 || j >= P.interval_count) continue;
     for (int leg = 0; leg < L.leg_count; ++leg) {
       if (!L.schedule->inContact(i, leg) || !P.schedule->inContact(j, leg)) continue;
       link(L.forceIndex(i, leg), P.forceIndex(j, leg));
@@ -188,29 +186,19 @@ ShiftMap shiftMap(const PlanningProblem& previous, const std::vector<RowTag>& pr
     const RowTag& tag = next_rows[r];
     const int variable = tag[4] < 0 ? -1 : map.variables[static_cast<std::size_t>(tag[4])];
     if (tag[4] >= 0 && variable < 0) continue;  // a variable the previous window does not have
-    auto match = rows.find(shifted(tag, shift, variable));
-    // A row past the previous window takes the multiplier of its kind on
-    // the previous window's last interval or knot.
-    if (match == rows.end() && tag[4] < 0 &&
-        (tag[2] + shift >= previous.layout.interval_count || tag[3] + shift >= previous.layout.knot_count))
-      match = rows.find(shifted(tag, shift - 1, variable));
+    const auto match = rows.find(shifted(tag, shift, variable));
     if (match != rows.end()) map.rows[r] = match->second;
   }
   return map;
-}
-
-Eigen::VectorXd shiftedX(const ShiftMap& map, const Eigen::VectorXd& x, const Problem& next) {
-  Eigen::VectorXd guess = next.initialGuess();
-  for (std::size_t j = 0; j < map.variables.size(); ++j)
-    if (map.variables[j] >= 0) guess[static_cast<Eigen::Index>(j)] = x[map.variables[j]];
-  return guess;
 }
 
 StartPoint shiftedPoint(const ShiftMap& map, const SolverResult& result, const Problem& next, double least_barrier) {
   const int n = next.variableCount(), m = next.constraintCount();
   const auto from = [&map](int j) { return map.variables[static_cast<std::size_t>(j)]; };
   StartPoint start;
-  start.x = shiftedX(map, result.x, next);
+  start.x = next.initialGuess();
+  for (int j = 0; j < n; ++j)
+    if (from(j) >= 0) start.x[j] = result.x[from(j)];
   if (result.row_multipliers.size() == 0) return start;
 
   start.barrier = std::max(result.barrier, least_barrier);
@@ -243,11 +231,7 @@ StartPoint shiftedPoint(const PlanningProblem& previous, int previous_first, con
 
 Replanner::Replanner(std::shared_ptr<const Scenario> plan, const ReplanSettings& settings,
                      const SolverOptions& options)
-    : plan_(std::move(plan)),
-      settings_(settings),
-      options_(options),
-      solver_(makeSolver(options.name)),
-      model_(*plan_) {
+    : plan_(std::move(plan)), settings_(settings), options_(options), solver_(makeSolver(options.name)) {
   if (plan_->planner.enabled) throw std::invalid_argument("replanning needs planner.enabled: false");
   const double horizon = horizonOf(*plan_, settings_);
   const std::string fault = horizonFault(*plan_, horizon);
@@ -259,11 +243,14 @@ Replanner::Replanner(std::shared_ptr<const Scenario> plan, const ReplanSettings&
   if (settings_.max_iterations != 0) options_.max_iterations = settings_.max_iterations;
   if (settings_.tolerance != 0.0) options_.tolerance = settings_.tolerance;
   // A tick starts from the last solve shifted, all but optimal: kleg-ipm
-  // pushes it barely inside its bounds, unless the scenario says otherwise.
-  const auto given = std::find_if(options_.backend_settings.begin(), options_.backend_settings.end(),
-                                  [](const BackendSetting& s) { return s.key == kTickBoundPushKey; });
-  if (options_.name == "kleg-ipm" && given == options_.backend_settings.end())
-    options_.backend_settings.push_back({"ipm", kTickBoundPushKey, kTickBoundPush, "", 0});
+  // pushes it barely inside its bounds and takes no centrality correctors,
+  // unless the scenario says otherwise.
+  for (const TickSetting& setting : kTickSettings) {
+    const auto given = std::find_if(options_.backend_settings.begin(), options_.backend_settings.end(),
+                                    [&setting](const BackendSetting& s) { return s.key == setting.key; });
+    if (options_.name == "kleg-ipm" && given == options_.backend_settings.end())
+      options_.backend_settings.push_back({"ipm", setting.key, setting.value, "", 0});
+  }
   if (const std::string invalid = options_.validate(); !invalid.empty())
     throw std::invalid_argument("replanning: " + invalid);
 }
@@ -400,7 +387,7 @@ void Replanner::prepare(int first, const BodyState& state, const std::map<int, E
   bool assembled = false;
   Shape& shape = shapeOf(key, window, assembled);
   prepared_shapes_[{first, legsOf(stance_feet)}] = &shape;
-  if (settings_.warm_start && last_prepared_)
+  if (settings_.warm_start && settings_.warm_multipliers && solver_->takesMultipliers() && last_prepared_)
     (void)shiftMapOf(*last_prepared_, *shape.problem, first - last_prepared_first_);
   last_prepared_ = shape.problem.get();
   last_prepared_first_ = first;
@@ -419,13 +406,12 @@ WindowSolve Replanner::solve(int first, const BodyState& state, const std::map<i
   point.x = problem->problem.initialGuess();
   if (settings_.warm_start && previous_) {
     const SolverResult& last = previous_->result;
-    const ShiftMap& map = shiftMapOf(*previous_->problem, *problem, first - previous_->first);
     if (settings_.warm_multipliers && solver_->takesMultipliers() &&
         last.row_multipliers.size() == previous_->problem->problem.constraintCount())
-      point = shiftedPoint(map, last, problem->problem, settings_.warm_barrier);
+      point = shiftedPoint(shiftMapOf(*previous_->problem, *problem, first - previous_->first), last,
+                           problem->problem, settings_.warm_barrier);
     else
-      point.x = shiftedX(map, last.x, problem->problem);
-    rollOutShiftedTail(*plan_, model_, *problem, first, map.variables, point.x);
+      point.x = shiftedStart(*previous_->problem, previous_->first, previous_->result.x, *problem, first);
     tick.warm = true;
     tick.warm_multipliers = point.hasMultipliers();
   }

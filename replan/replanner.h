@@ -152,7 +152,6 @@ class Replanner {
   ReplanSettings settings_;
   SolverOptions options_;
   std::unique_ptr<Solver> solver_;
-  Plant model_;  ///< the plan's dynamics, that a shifted start's tail is rolled out by
   int window_intervals_ = 0;
   std::optional<WindowSolve> previous_;
   /// A window shape's problem and what the solver keeps of its patterns.
@@ -201,28 +200,21 @@ class Replanner {
 
 /// The guess for `next` from a solution of `previous`, which starts
 /// `next_first − previous_first` intervals earlier: each knot, force and
-/// foothold takes the value of the same absolute time; past the previous
-/// window, a foot down since the interval before keeps the force of the
-/// previous window's last interval, and the rest keeps the guess already
-/// in `next` (a replanner then rolls the knots there out: shifted_tail.h).
+/// foothold takes the value of the same absolute time, and what the
+/// previous window does not reach keeps the guess already in `next`.
 Eigen::VectorXd shiftedStart(const PlanningProblem& previous, int previous_first, const Eigen::VectorXd& x,
                              const PlanningProblem& next, int next_first);
 
 /// The start for `next` from a result of `previous` as shiftedStart places
 /// it, with the multipliers moved the same way: a row takes the multiplier
 /// of the row of the same block kind, meaning, leg and absolute interval
-/// or knot (or variable), a bound that of the same variable; a row past
-/// the previous window takes that of its kind on the previous window's
-/// last interval or knot; the rest
+/// or knot (or variable), a bound that of the same variable; the rest
 /// starts at 0 for the rows and on the central path z = μ / slack for the
 /// bounds, with μ = max(result.barrier, `least_barrier`).
 std::vector<RowTag> rowTags(const Problem& problem, std::map<std::string, int>& names);
 
 ShiftMap shiftMap(const PlanningProblem& previous, const std::vector<RowTag>& previous_rows,
                   const PlanningProblem& next, const std::vector<RowTag>& next_rows, int shift);
-/// The x of a start for `next` through a map made before: each variable
-/// the map places takes its value in `x`, the rest `next`'s guess.
-Eigen::VectorXd shiftedX(const ShiftMap& map, const Eigen::VectorXd& x, const Problem& next);
 /// shiftedPoint through a map made before.
 StartPoint shiftedPoint(const ShiftMap& map, const SolverResult& result, const Problem& next, double least_barrier);
 
