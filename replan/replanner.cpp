@@ -36,7 +36,8 @@ std::string vectorText(const Eigen::Vector3d& v) {
 ///   bounds: 1e-4 keeps every window of quadruped_mpc's loop solved, 1e-2
 ///   pushes the held feet's slacks a centimetre out;
 /// - max_centrality_correctors: none. On quadruped_mpc's loop they change
-///   no tick's iterations and cost 0.6 % (rigid body) to 0.9 %
+///   no tick's iterations (at a tick tolerance of 1e-3, one tick in 1080
+///   takes one more without them) and cost 0.5 % (rigid body) to 1.0 %
 ///   (centroidal) of the ticks' instructions (callgrind); on go2_push's
 ///   loop in MuJoCo the ticks take 30.4 iterations on average without
 ///   them, 38.5 with one.
