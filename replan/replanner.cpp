@@ -30,12 +30,22 @@ std::string vectorText(const Eigen::Vector3d& v) {
   return "[" + quantityText(v.x()) + ", " + quantityText(v.y()) + ", " + quantityText(v.z()) + "]";
 }
 
-/// kleg-ipm's push of a start with multipliers inside its bounds for a
-/// tick (solver.ipm.warm_start_bound_push, docs/solvers.md): 1e-4 keeps
-/// every window of quadruped_mpc's loop solved, 1e-2 pushes the held feet's
-/// slacks a centimetre out.
-constexpr const char* kTickBoundPushKey = "warm_start_bound_push";
-constexpr double kTickBoundPush = 1e-4;
+/// kleg-ipm's settings for a tick where the scenario sets none
+/// (docs/solvers.md):
+/// - warm_start_bound_push, the push of a start with multipliers inside its
+///   bounds: 1e-4 keeps every window of quadruped_mpc's loop solved, 1e-2
+///   pushes the held feet's slacks a centimetre out;
+/// - max_centrality_correctors: none. On quadruped_mpc's loop they change
+///   no tick's iterations (at a tick tolerance of 1e-3, one tick in 1080
+///   takes one more without them) and cost 0.5 % (rigid body) to 1.0 %
+///   (centroidal) of the ticks' instructions (callgrind); on go2_push's
+///   loop in MuJoCo the ticks take 30.4 iterations on average without
+///   them, 38.5 with one.
+struct TickSetting {
+  const char* key;
+  double value;
+};
+constexpr TickSetting kTickSettings[] = {{"warm_start_bound_push", 1e-4}, {"max_centrality_correctors", 0.0}};
 
 /// t_0/Δt: the plan's first interval.
 int firstInterval(const Scenario& plan) { return static_cast<int>(std::lround(plan.task.start_time / plan.gait.dt)); }
@@ -234,11 +244,14 @@ Replanner::Replanner(std::shared_ptr<const Scenario> plan, const ReplanSettings&
   if (settings_.max_iterations != 0) options_.max_iterations = settings_.max_iterations;
   if (settings_.tolerance != 0.0) options_.tolerance = settings_.tolerance;
   // A tick starts from the last solve shifted, all but optimal: kleg-ipm
-  // pushes it barely inside its bounds, unless the scenario says otherwise.
-  const auto given = std::find_if(options_.backend_settings.begin(), options_.backend_settings.end(),
-                                  [](const BackendSetting& s) { return s.key == kTickBoundPushKey; });
-  if (options_.name == "kleg-ipm" && given == options_.backend_settings.end())
-    options_.backend_settings.push_back({"ipm", kTickBoundPushKey, kTickBoundPush, "", 0});
+  // pushes it barely inside its bounds and takes no centrality correctors,
+  // unless the scenario says otherwise.
+  for (const TickSetting& setting : kTickSettings) {
+    const auto given = std::find_if(options_.backend_settings.begin(), options_.backend_settings.end(),
+                                    [&setting](const BackendSetting& s) { return s.key == setting.key; });
+    if (options_.name == "kleg-ipm" && given == options_.backend_settings.end())
+      options_.backend_settings.push_back({"ipm", setting.key, setting.value, "", 0});
+  }
   if (const std::string invalid = options_.validate(); !invalid.empty())
     throw std::invalid_argument("replanning: " + invalid);
 }
